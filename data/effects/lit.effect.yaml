@@ -1,0 +1,30 @@
+schema: effect/1
+description: >
+  The seed's material: diffuse and specular colour, specular power, smoothness, Blinn-Phong blended with
+  Heidrich-Seidel anisotropy; colour, normal, AO and roughness maps; metallic and clear coat beyond the seed.
+stages:
+  vertex: shaders/surface/lit.vert
+  fragment: shaders/surface/lit.frag
+state:
+  cull: back
+  depth_test: less
+parameters:
+  diffuseColor:   {type: color, default: [0.8, 0.8, 0.8], ui: color}
+  specularColor:  {type: color, default: [1.0, 1.0, 1.0], ui: color}
+  specularPower:  {type: float, default: 32.0, range: [1.0, 512.0], ui: drag, description: "sharpness of the highlight"}
+  smoothness:     {type: float, default: 0.5, range: [0.0, 1.0], description: "how much specular is added: 0 matte, 1 shiny"}
+  anisotropy:     {type: float, default: 0.0, range: [0.0, 1.0], description: "0 Blinn-Phong, 1 Heidrich-Seidel"}
+  metallic:       {type: float, default: 0.0, range: [0.0, 1.0]}
+  clearcoat:      {type: float, default: 0.0, range: [0.0, 1.0]}
+  clearcoatPower: {type: float, default: 256.0, range: [8.0, 2048.0], ui: drag}
+  uvScale:        {type: float, default: 1.0, range: [0.01, 64.0], ui: drag}
+  normalStrength: {type: float, default: 1.0, range: [0.0, 4.0]}
+  emissive:       {type: float, default: 0.0, range: [0.0, 100.0], ui: drag}
+  useColorMap:    {type: bool, default: false}
+  useNormalMap:   {type: bool, default: false}
+  useAoMap:       {type: bool, default: false}
+  useRoughnessMap: {type: bool, default: false}
+  colorMap:       {type: texture2d, default: white, srgb: true}
+  normalMap:      {type: texture2d, default: flat_normal}
+  aoMap:          {type: texture2d, default: white}
+  roughnessMap:   {type: texture2d, default: black}

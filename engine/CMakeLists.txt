@@ -1,0 +1,11 @@
+# One target per module; each links only the modules above it in DESIGN.md's table.
+add_subdirectory(core)
+add_subdirectory(gl)
+add_subdirectory(platform)
+add_subdirectory(asset)
+add_subdirectory(effect)
+add_subdirectory(scene)
+add_subdirectory(render)
+if(TESSERA_WITH_WINDOW AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
+  add_subdirectory(ui)
+endif()

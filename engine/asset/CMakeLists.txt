@@ -1,0 +1,16 @@
+find_package(ZLIB REQUIRED)
+
+add_library(tessera_asset STATIC
+  src/asset_roots.cpp
+  src/image_data.cpp
+  src/png_encode.cpp
+  src/mesh_data.cpp
+  src/model_import.cpp
+  src/model_validate.cpp
+  src/gltf_preflight.cpp
+  src/obj_preflight.cpp
+)
+target_include_directories(tessera_asset PUBLIC include PRIVATE src)
+target_link_libraries(tessera_asset
+  PUBLIC tessera_core glm::glm
+  PRIVATE assimp::assimp PkgConfig::STB ZLIB::ZLIB nlohmann_json::nlohmann_json tessera_warnings)

@@ -1,0 +1,69 @@
+#include "tessera/asset/asset_roots.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <system_error>
+
+namespace tessera::asset {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Absolute and lexically normal, without a trailing separator, so prefix tests in display() are exact.
+fs::path normalised(const fs::path& path) {
+    std::error_code error;
+    fs::path absolute = fs::absolute(path, error);
+    if (error) absolute = path;
+    fs::path normal = absolute.lexically_normal();
+    if (!normal.has_filename() && normal.has_parent_path() && normal != normal.root_path())
+        normal = normal.parent_path();
+    return normal;
+}
+
+bool isProjectRoot(const fs::path& folder) {
+    std::error_code error;
+    return fs::is_directory(folder / "data", error) && fs::is_directory(folder / "shaders", error);
+}
+
+}  // namespace
+
+AssetRoots::AssetRoots(std::string root) : mRoot(normalised(root).string()) {}
+
+std::optional<AssetRoots> AssetRoots::discover(const std::string& start) {
+    // An explicit override wins, and a wrong one is reported (nullopt) rather than silently replaced by a
+    // folder found by walking up, which would load someone else's data.
+    if (const char* override = std::getenv("TESSERA_ROOT"); override && *override) {
+        std::error_code error;
+        if (!fs::is_directory(override, error)) return std::nullopt;
+        return AssetRoots(override);
+    }
+    fs::path folder = normalised(start.empty() ? fs::path(".") : fs::path(start));
+    std::error_code error;
+    if (!fs::is_directory(folder, error)) folder = folder.parent_path();
+    while (true) {
+        if (isProjectRoot(folder)) return AssetRoots(folder.string());
+        if (!folder.has_parent_path() || folder.parent_path() == folder) return std::nullopt;
+        folder = folder.parent_path();
+    }
+}
+
+std::string AssetRoots::resolve(const std::string& path) const {
+    if (path.empty()) return mRoot;
+    const fs::path given(path);
+    if (given.is_absolute()) return path;
+    return (fs::path(mRoot) / given).lexically_normal().string();
+}
+
+std::string AssetRoots::display(const std::string& path) const {
+    if (path.empty()) return path;
+    const fs::path full = normalised(fs::path(resolve(path)));
+    const fs::path relative = full.lexically_relative(fs::path(mRoot));
+    if (relative.empty()) return path;
+    if (relative == ".") return ".";
+    // Outside the root: the absolute path is the only unambiguous way to print it.
+    if (*relative.begin() == "..") return full.string();
+    return relative.string();
+}
+
+}  // namespace tessera::asset

@@ -1,0 +1,635 @@
+#include "gltf_preflight.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace tessera::asset::detail {
+
+namespace {
+
+using Json = nlohmann::json;
+namespace fs = std::filesystem;
+
+constexpr std::uint32_t kGlbMagic = 0x46546C67;      // "glTF"
+constexpr std::uint32_t kChunkJson = 0x4E4F534A;     // "JSON"
+constexpr std::uint32_t kChunkBinary = 0x004E4942;   // "BIN\0"
+constexpr int kMaxNesting = 64;       // real files nest about 6 deep; deep nesting only exhausts parser stacks
+constexpr std::size_t kMaxErrors = 20;  // one broken array can produce thousands of identical errors
+
+std::uint32_t readLittleEndian32(const std::string& bytes, std::size_t offset) {
+    std::uint32_t value = 0;
+    for (int i = 3; i >= 0; --i) value = (value << 8) | static_cast<std::uint8_t>(bytes[offset + static_cast<std::size_t>(i)]);
+    return value;
+}
+
+int componentSize(std::uint64_t componentType) {
+    switch (componentType) {
+        case 5120: case 5121: return 1;  // BYTE, UNSIGNED_BYTE
+        case 5122: case 5123: return 2;  // SHORT, UNSIGNED_SHORT
+        case 5125: case 5126: return 4;  // UNSIGNED_INT, FLOAT
+        default: return 0;
+    }
+}
+
+int componentCount(const std::string& type) {
+    if (type == "SCALAR") return 1;
+    if (type == "VEC2") return 2;
+    if (type == "VEC3") return 3;
+    if (type == "VEC4") return 4;
+    if (type == "MAT2") return 4;
+    if (type == "MAT3") return 9;
+    if (type == "MAT4") return 16;
+    return 0;
+}
+
+std::string percentDecode(std::string_view text) {
+    std::string out;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] == '%' && i + 2 < text.size() && std::isxdigit(static_cast<unsigned char>(text[i + 1])) &&
+            std::isxdigit(static_cast<unsigned char>(text[i + 2]))) {
+            out += static_cast<char>(std::stoi(std::string(text.substr(i + 1, 2)), nullptr, 16));
+            i += 2;
+        } else {
+            out += text[i];
+        }
+    }
+    return out;
+}
+
+// Bracket depth outside strings; run before parsing so the parser never sees a stack-exhausting document.
+int nestingDepth(std::string_view text) {
+    int depth = 0;
+    int deepest = 0;
+    bool inString = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            if (c == '\\') ++i;
+            else if (c == '"') inString = false;
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == '{' || c == '[') {
+            deepest = std::max(deepest, ++depth);
+        } else if (c == '}' || c == ']') {
+            --depth;
+        }
+    }
+    return deepest;
+}
+
+struct AccessorInfo {
+    std::string type;
+    std::uint64_t componentType = 0;
+    std::uint64_t count = 0;
+};
+
+class Checker {
+public:
+    Checker(const std::string& path, Diagnostics& out) : mPath(path), mOut(out) {}
+
+    void error(const std::string& message) {
+        ++mErrors;
+        if (mErrors <= kMaxErrors) mOut.error(SourcePos{mPath}, message);
+        if (mErrors == kMaxErrors + 1) mOut.error(SourcePos{mPath}, "too many glTF errors; stopped reporting");
+    }
+    [[nodiscard]] bool failed() const { return mErrors > 0; }
+
+    // The array under `key`, or an empty one when absent. Elements that are not objects are reported.
+    std::vector<const Json*> objects(const Json& parent, const char* key, const std::string& where) {
+        std::vector<const Json*> items;
+        if (!parent.contains(key)) return items;
+        const Json& value = parent[key];
+        if (!value.is_array()) {
+            error(where + "'" + key + "' is not an array");
+            return items;
+        }
+        for (std::size_t i = 0; i < value.size(); ++i) {
+            if (!value[i].is_object()) {
+                error(where + "'" + key + "'[" + std::to_string(i) + "] is not an object");
+                items.push_back(&kEmpty);
+            } else {
+                items.push_back(&value[i]);
+            }
+        }
+        return items;
+    }
+
+    // An unsigned integer property; nullopt when absent (no error) or invalid (error).
+    std::optional<std::uint64_t> unsignedValue(const Json& object, const char* key, const std::string& what) {
+        if (!object.contains(key)) return std::nullopt;
+        const Json& value = object[key];
+        if (!value.is_number_unsigned() && !(value.is_number_integer() && value.get<std::int64_t>() >= 0)) {
+            error(what + " has a '" + key + "' that is not a non-negative integer");
+            return std::nullopt;
+        }
+        return value.get<std::uint64_t>();
+    }
+
+    // An index into an array of `size` items; reports a dangling reference.
+    std::optional<std::uint64_t> reference(const Json& object, const char* key, std::size_t size,
+                                           const std::string& what, const char* target) {
+        const std::optional<std::uint64_t> index = unsignedValue(object, key, what);
+        if (index && *index >= size) {
+            error(what + " refers to " + target + " " + std::to_string(*index) + ", but the file has " +
+                  std::to_string(size));
+            return std::nullopt;
+        }
+        return index;
+    }
+
+    void finiteNumbers(const Json& object, const char* key, std::size_t expected, const std::string& what) {
+        if (!object.contains(key)) return;
+        const Json& value = object[key];
+        bool ok = value.is_array() && value.size() == expected;
+        if (ok)
+            for (const Json& number : value) ok = ok && number.is_number() && std::isfinite(number.get<double>());
+        if (!ok) error(what + " has a '" + key + "' that is not " + std::to_string(expected) + " finite numbers");
+    }
+
+private:
+    static inline const Json kEmpty = Json::object();
+    const std::string& mPath;
+    Diagnostics& mOut;
+    std::size_t mErrors = 0;
+};
+
+struct Document {
+    const Json& root;
+    fs::path folder;
+    std::optional<std::uint64_t> binaryChunkBytes;  // .glb only
+    std::uint64_t maxElements = 0;
+    std::vector<std::uint64_t> bufferBytes;
+    std::vector<std::uint64_t> viewBytes;
+    std::vector<std::uint64_t> viewStride;  // 0 = tightly packed
+    std::vector<AccessorInfo> accessors;
+};
+
+std::uint64_t base64DecodedSize(std::string_view payload) {
+    std::uint64_t size = payload.size() / 4 * 3;
+    if (!payload.empty() && payload.back() == '=') --size;
+    if (payload.size() > 1 && payload[payload.size() - 2] == '=') --size;
+    return size;
+}
+
+void checkBuffers(Checker& check, Document& doc) {
+    const auto buffers = check.objects(doc.root, "buffers", "");
+    for (std::size_t i = 0; i < buffers.size(); ++i) {
+        const Json& buffer = *buffers[i];
+        const std::string what = "glTF buffer " + std::to_string(i);
+        const std::uint64_t length = check.unsignedValue(buffer, "byteLength", what).value_or(0);
+        doc.bufferBytes.push_back(length);
+        if (length == 0) {
+            check.error(what + " has no positive 'byteLength'");
+            continue;
+        }
+        if (!buffer.contains("uri")) {
+            if (i != 0 || !doc.binaryChunkBytes)
+                check.error(what + " has no 'uri' and is not the binary chunk of a .glb file");
+            else if (length > *doc.binaryChunkBytes)
+                check.error(what + " says " + std::to_string(length) + " bytes but the binary chunk holds " +
+                            std::to_string(*doc.binaryChunkBytes));
+            continue;
+        }
+        if (!buffer["uri"].is_string()) {
+            check.error(what + " has a 'uri' that is not a string");
+            continue;
+        }
+        const std::string uri = buffer["uri"].get<std::string>();
+        if (uri.rfind("data:", 0) == 0) {
+            const std::size_t comma = uri.find(',');
+            if (comma == std::string::npos) {
+                check.error(what + " has a malformed data URI (no ',')");
+                continue;
+            }
+            const std::string_view header(uri.data(), comma);
+            const std::string_view payload(uri.data() + comma + 1, uri.size() - comma - 1);
+            const bool base64 = header.size() >= 7 && header.substr(header.size() - 7) == ";base64";
+            const std::uint64_t available = base64 ? base64DecodedSize(payload) : payload.size();
+            if (available < length)
+                check.error(what + " says " + std::to_string(length) + " bytes but its data URI holds " +
+                            std::to_string(available));
+            continue;
+        }
+        const fs::path file = doc.folder / fs::path(percentDecode(uri));
+        std::error_code error;
+        if (!fs::is_regular_file(file, error)) {
+            check.error(what + " refers to '" + uri + "', which does not exist (looked for " + file.string() + ")");
+            continue;
+        }
+        const std::uint64_t size = fs::file_size(file, error);
+        if (error || size < length)
+            check.error(what + " says " + std::to_string(length) + " bytes but '" + uri + "' has " +
+                        std::to_string(size));
+    }
+}
+
+void checkBufferViews(Checker& check, Document& doc) {
+    const auto views = check.objects(doc.root, "bufferViews", "");
+    for (std::size_t i = 0; i < views.size(); ++i) {
+        const Json& view = *views[i];
+        const std::string what = "glTF bufferView " + std::to_string(i);
+        const auto buffer = check.reference(view, "buffer", doc.bufferBytes.size(), what, "buffer");
+        const std::uint64_t offset = check.unsignedValue(view, "byteOffset", what).value_or(0);
+        const std::uint64_t length = check.unsignedValue(view, "byteLength", what).value_or(0);
+        const std::uint64_t stride = check.unsignedValue(view, "byteStride", what).value_or(0);
+        doc.viewBytes.push_back(length);
+        doc.viewStride.push_back(stride);
+        if (!buffer) {
+            if (!view.contains("buffer")) check.error(what + " has no 'buffer'");
+            continue;
+        }
+        if (length == 0) check.error(what + " has no positive 'byteLength'");
+        if (view.contains("byteStride") && (stride < 4 || stride > 252 || stride % 4 != 0))
+            check.error(what + " has byteStride " + std::to_string(stride) + " (expected a multiple of 4 in 4..252)");
+        // Both terms are below 2^64 / 2 for any file that passed the size check, so the sum cannot wrap.
+        if (offset > doc.bufferBytes[*buffer] || length > doc.bufferBytes[*buffer] - offset)
+            check.error(what + " covers bytes " + std::to_string(offset) + ".." + std::to_string(offset + length) +
+                        " of buffer " + std::to_string(*buffer) + ", which has only " +
+                        std::to_string(doc.bufferBytes[*buffer]));
+    }
+}
+
+// Does [offset, offset + stride * (count - 1) + elementBytes) fit in `available` bytes? Computed in long double
+// style steps that cannot overflow because count is already bounded.
+bool fits(std::uint64_t offset, std::uint64_t stride, std::uint64_t count, std::uint64_t elementBytes,
+          std::uint64_t available) {
+    if (count == 0) return offset <= available;
+    if (offset > available) return false;
+    const std::uint64_t room = available - offset;
+    if (elementBytes > room) return false;
+    return stride == 0 || (count - 1) <= (room - elementBytes) / stride;
+}
+
+void checkSparse(Checker& check, Document& doc, const Json& sparse, const AccessorInfo& info,
+                 std::uint64_t elementBytes, const std::string& what) {
+    const std::uint64_t count = check.unsignedValue(sparse, "count", what + " sparse").value_or(0);
+    if (count == 0 || count > info.count) {
+        check.error(what + " has a sparse count of " + std::to_string(count) + " (expected 1.." +
+                    std::to_string(info.count) + ")");
+        return;
+    }
+    const char* parts[] = {"indices", "values"};
+    for (const char* part : parts) {
+        const std::string partWhat = what + " sparse " + part;
+        if (!sparse.contains(part) || !sparse[part].is_object()) {
+            check.error(partWhat + " is missing");
+            continue;
+        }
+        const Json& block = sparse[part];
+        const auto view = check.reference(block, "bufferView", doc.viewBytes.size(), partWhat, "bufferView");
+        if (!view) {
+            if (!block.contains("bufferView")) check.error(partWhat + " has no 'bufferView'");
+            continue;
+        }
+        std::uint64_t bytes = elementBytes;
+        if (std::strcmp(part, "indices") == 0) {
+            const std::uint64_t type = check.unsignedValue(block, "componentType", partWhat).value_or(0);
+            if (type != 5121 && type != 5123 && type != 5125) {
+                check.error(partWhat + " has componentType " + std::to_string(type) + " (expected an unsigned integer type)");
+                continue;
+            }
+            bytes = static_cast<std::uint64_t>(componentSize(type));
+        }
+        const std::uint64_t offset = check.unsignedValue(block, "byteOffset", partWhat).value_or(0);
+        if (!fits(offset, bytes, count, bytes, doc.viewBytes[*view]))
+            check.error(partWhat + " reads past the end of bufferView " + std::to_string(*view));
+    }
+}
+
+void checkAccessors(Checker& check, Document& doc) {
+    const auto accessors = check.objects(doc.root, "accessors", "");
+    for (std::size_t i = 0; i < accessors.size(); ++i) {
+        const Json& accessor = *accessors[i];
+        const std::string what = "glTF accessor " + std::to_string(i);
+        AccessorInfo info;
+        info.componentType = check.unsignedValue(accessor, "componentType", what).value_or(0);
+        info.count = check.unsignedValue(accessor, "count", what).value_or(0);
+        if (accessor.contains("type") && accessor["type"].is_string()) info.type = accessor["type"].get<std::string>();
+        doc.accessors.push_back(info);
+
+        const int size = componentSize(info.componentType);
+        const int components = componentCount(info.type);
+        if (size == 0) check.error(what + " has unknown componentType " + std::to_string(info.componentType));
+        if (components == 0) check.error(what + " has unknown type '" + info.type + "'");
+        if (info.count == 0 || info.count > doc.maxElements) {
+            check.error(what + " has count " + std::to_string(info.count) + " (expected 1.." +
+                        std::to_string(doc.maxElements) + ")");
+            continue;
+        }
+        if (size == 0 || components == 0) continue;
+        const auto elementBytes = static_cast<std::uint64_t>(size) * static_cast<std::uint64_t>(components);
+        const std::uint64_t offset = check.unsignedValue(accessor, "byteOffset", what).value_or(0);
+        if (accessor.contains("bufferView")) {
+            const auto view = check.reference(accessor, "bufferView", doc.viewBytes.size(), what, "bufferView");
+            if (!view) continue;
+            if (offset % static_cast<std::uint64_t>(size) != 0)
+                check.error(what + " has byteOffset " + std::to_string(offset) + ", not a multiple of its component size");
+            const std::uint64_t stride = doc.viewStride[*view] != 0 ? doc.viewStride[*view] : elementBytes;
+            if (!fits(offset, stride, info.count, elementBytes, doc.viewBytes[*view]))
+                check.error(what + " needs " + std::to_string(info.count) + " elements of " + std::to_string(elementBytes) +
+                            " bytes from byte " + std::to_string(offset) + " of bufferView " + std::to_string(*view) +
+                            ", which has only " + std::to_string(doc.viewBytes[*view]) + " bytes");
+        }
+        if (accessor.contains("sparse")) {
+            if (!accessor["sparse"].is_object()) check.error(what + " has a 'sparse' that is not an object");
+            else checkSparse(check, doc, accessor["sparse"], info, elementBytes, what);
+        }
+    }
+}
+
+// The accessor types Assimp assumes for each attribute; anything else makes it misread the buffer.
+bool attributeTypeOk(const std::string& semantic, const AccessorInfo& info, std::string& expected) {
+    const auto startsWith = [&](const char* prefix) { return semantic.rfind(prefix, 0) == 0; };
+    const std::uint64_t t = info.componentType;
+    if (semantic == "POSITION" || semantic == "NORMAL") {
+        expected = "VEC3 of FLOAT";
+        return info.type == "VEC3" && t == 5126;
+    }
+    if (semantic == "TANGENT") {
+        expected = "VEC4 of FLOAT";
+        return info.type == "VEC4" && t == 5126;
+    }
+    if (startsWith("TEXCOORD_")) {
+        expected = "VEC2 of FLOAT, UNSIGNED_BYTE or UNSIGNED_SHORT";
+        return info.type == "VEC2" && (t == 5126 || t == 5121 || t == 5123);
+    }
+    if (startsWith("COLOR_")) {
+        expected = "VEC3 or VEC4 of FLOAT, UNSIGNED_BYTE or UNSIGNED_SHORT";
+        return (info.type == "VEC3" || info.type == "VEC4") && (t == 5126 || t == 5121 || t == 5123);
+    }
+    if (startsWith("JOINTS_")) {
+        expected = "VEC4 of UNSIGNED_BYTE or UNSIGNED_SHORT";
+        return info.type == "VEC4" && (t == 5121 || t == 5123);
+    }
+    if (startsWith("WEIGHTS_")) {
+        expected = "VEC4 of FLOAT, UNSIGNED_BYTE or UNSIGNED_SHORT";
+        return info.type == "VEC4" && (t == 5126 || t == 5121 || t == 5123);
+    }
+    return true;  // application-specific attributes ("_FOO") are ignored by Assimp
+}
+
+void checkAttributes(Checker& check, Document& doc, const Json& attributes, const std::string& what, bool target) {
+    if (!attributes.is_object()) {
+        check.error(what + " has 'attributes' that is not an object");
+        return;
+    }
+    std::optional<std::uint64_t> count;
+    for (const auto& [semantic, value] : attributes.items()) {
+        const std::string attributeWhat = what + " attribute " + semantic;
+        if (!value.is_number_unsigned() || value.get<std::uint64_t>() >= doc.accessors.size()) {
+            check.error(attributeWhat + " does not name one of the file's " + std::to_string(doc.accessors.size()) + " accessors");
+            continue;
+        }
+        const std::uint64_t index = value.get<std::uint64_t>();
+        const AccessorInfo& info = doc.accessors[index];
+        std::string expected;
+        // Morph targets store VEC3 deltas for tangents too.
+        const bool ok = target && semantic == "TANGENT" ? info.type == "VEC3" && info.componentType == 5126
+                                                         : attributeTypeOk(semantic, info, expected);
+        if (!ok)
+            check.error(attributeWhat + " uses accessor " + std::to_string(index) + " of type " + info.type +
+                        " with componentType " + std::to_string(info.componentType) + " (expected " +
+                        (expected.empty() ? std::string("VEC3 of FLOAT") : expected) + ")");
+        if (count && *count != info.count)
+            check.error(attributeWhat + " has " + std::to_string(info.count) + " elements, but the other attributes have " +
+                        std::to_string(*count));
+        count = info.count;
+    }
+    if (!target && !attributes.contains("POSITION")) check.error(what + " has no POSITION attribute");
+}
+
+void checkMeshes(Checker& check, Document& doc) {
+    const std::size_t materials = doc.root.contains("materials") && doc.root["materials"].is_array() ? doc.root["materials"].size() : 0;
+    const auto meshes = check.objects(doc.root, "meshes", "");
+    for (std::size_t m = 0; m < meshes.size(); ++m) {
+        const std::string meshWhat = "glTF mesh " + std::to_string(m);
+        const auto primitives = check.objects(*meshes[m], "primitives", meshWhat + " ");
+        if (primitives.empty()) check.error(meshWhat + " has no primitives");
+        for (std::size_t p = 0; p < primitives.size(); ++p) {
+            const Json& primitive = *primitives[p];
+            const std::string what = meshWhat + " primitive " + std::to_string(p);
+            if (!primitive.contains("attributes")) check.error(what + " has no 'attributes'");
+            else checkAttributes(check, doc, primitive["attributes"], what, false);
+            if (const auto indices = check.reference(primitive, "indices", doc.accessors.size(), what, "accessor")) {
+                const AccessorInfo& info = doc.accessors[*indices];
+                if (info.type != "SCALAR" || (info.componentType != 5121 && info.componentType != 5123 && info.componentType != 5125))
+                    check.error(what + " has indices in accessor " + std::to_string(*indices) + " of type " + info.type +
+                                " with componentType " + std::to_string(info.componentType) +
+                                " (expected SCALAR of an unsigned integer type)");
+            }
+            if (const auto mode = check.unsignedValue(primitive, "mode", what); mode && *mode > 6)
+                check.error(what + " has unknown mode " + std::to_string(*mode));
+            (void)check.reference(primitive, "material", materials, what, "material");
+            const auto targets = check.objects(primitive, "targets", what + " ");
+            for (std::size_t t = 0; t < targets.size(); ++t)
+                checkAttributes(check, doc, *targets[t], what + " morph target " + std::to_string(t), true);
+        }
+    }
+}
+
+void checkNodes(Checker& check, Document& doc) {
+    const auto count = [&](const char* key) {
+        return doc.root.contains(key) && doc.root[key].is_array() ? doc.root[key].size() : std::size_t{0};
+    };
+    const auto nodes = check.objects(doc.root, "nodes", "");
+    std::vector<std::optional<std::size_t>> parent(nodes.size());
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+        const Json& node = *nodes[n];
+        const std::string what = "glTF node " + std::to_string(n);
+        (void)check.reference(node, "mesh", count("meshes"), what, "mesh");
+        (void)check.reference(node, "skin", count("skins"), what, "skin");
+        (void)check.reference(node, "camera", count("cameras"), what, "camera");
+        check.finiteNumbers(node, "matrix", 16, what);
+        check.finiteNumbers(node, "translation", 3, what);
+        check.finiteNumbers(node, "rotation", 4, what);
+        check.finiteNumbers(node, "scale", 3, what);
+        if (!node.contains("children")) continue;
+        if (!node["children"].is_array()) {
+            check.error(what + " has 'children' that is not an array");
+            continue;
+        }
+        for (const Json& child : node["children"]) {
+            if (!child.is_number_unsigned() || child.get<std::uint64_t>() >= nodes.size()) {
+                check.error(what + " has a child that is not one of the file's " + std::to_string(nodes.size()) + " nodes");
+                continue;
+            }
+            const auto c = static_cast<std::size_t>(child.get<std::uint64_t>());
+            if (parent[c]) check.error("glTF node " + std::to_string(c) + " has two parents (the node graph must be a forest)");
+            else parent[c] = n;
+        }
+    }
+    // With single parents, a cycle is a parent chain longer than the node count.
+    for (std::size_t n = 0; n < nodes.size() && !check.failed(); ++n) {
+        std::size_t steps = 0;
+        for (std::optional<std::size_t> at = parent[n]; at; at = parent[*at]) {
+            if (++steps > nodes.size()) {
+                check.error("glTF node " + std::to_string(n) + " is its own ancestor (the node graph has a cycle)");
+                break;
+            }
+        }
+    }
+    const auto scenes = check.objects(doc.root, "scenes", "");
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
+        if (!scenes[s]->contains("nodes")) continue;
+        const Json& roots = (*scenes[s])["nodes"];
+        if (!roots.is_array()) check.error("glTF scene " + std::to_string(s) + " has 'nodes' that is not an array");
+        else
+            for (const Json& root : roots)
+                if (!root.is_number_unsigned() || root.get<std::uint64_t>() >= nodes.size())
+                    check.error("glTF scene " + std::to_string(s) + " names a node that does not exist");
+    }
+    (void)check.reference(doc.root, "scene", scenes.size(), "glTF document", "scene");
+}
+
+void checkSkinsAndAnimations(Checker& check, Document& doc) {
+    const std::size_t nodeCount = doc.root.contains("nodes") && doc.root["nodes"].is_array() ? doc.root["nodes"].size() : 0;
+    const auto skins = check.objects(doc.root, "skins", "");
+    for (std::size_t s = 0; s < skins.size(); ++s) {
+        const std::string what = "glTF skin " + std::to_string(s);
+        if (const auto matrices = check.reference(*skins[s], "inverseBindMatrices", doc.accessors.size(), what, "accessor"))
+            if (doc.accessors[*matrices].type != "MAT4" || doc.accessors[*matrices].componentType != 5126)
+                check.error(what + " has inverseBindMatrices that are not MAT4 of FLOAT");
+        (void)check.reference(*skins[s], "skeleton", nodeCount, what, "node");
+        if (skins[s]->contains("joints") && (*skins[s])["joints"].is_array())
+            for (const Json& joint : (*skins[s])["joints"])
+                if (!joint.is_number_unsigned() || joint.get<std::uint64_t>() >= nodeCount)
+                    check.error(what + " names a joint node that does not exist");
+    }
+    const auto animations = check.objects(doc.root, "animations", "");
+    for (std::size_t a = 0; a < animations.size(); ++a) {
+        const std::string what = "glTF animation " + std::to_string(a);
+        const auto samplers = check.objects(*animations[a], "samplers", what + " ");
+        for (const Json* sampler : samplers) {
+            (void)check.reference(*sampler, "input", doc.accessors.size(), what + " sampler", "accessor");
+            (void)check.reference(*sampler, "output", doc.accessors.size(), what + " sampler", "accessor");
+        }
+        for (const Json* channel : check.objects(*animations[a], "channels", what + " ")) {
+            (void)check.reference(*channel, "sampler", samplers.size(), what + " channel", "sampler");
+            if (channel->contains("target") && (*channel)["target"].is_object())
+                (void)check.reference((*channel)["target"], "node", nodeCount, what + " channel target", "node");
+        }
+    }
+    const auto images = check.objects(doc.root, "images", "");
+    for (std::size_t i = 0; i < images.size(); ++i)
+        (void)check.reference(*images[i], "bufferView", doc.viewBytes.size(), "glTF image " + std::to_string(i), "bufferView");
+    const std::size_t samplers = doc.root.contains("samplers") && doc.root["samplers"].is_array() ? doc.root["samplers"].size() : 0;
+    const auto textures = check.objects(doc.root, "textures", "");
+    for (std::size_t t = 0; t < textures.size(); ++t) {
+        (void)check.reference(*textures[t], "source", images.size(), "glTF texture " + std::to_string(t), "image");
+        (void)check.reference(*textures[t], "sampler", samplers, "glTF texture " + std::to_string(t), "sampler");
+    }
+    const auto materials = check.objects(doc.root, "materials", "");
+    for (std::size_t m = 0; m < materials.size(); ++m) {
+        const std::string what = "glTF material " + std::to_string(m);
+        const Json& material = *materials[m];
+        const auto textureInfo = [&](const Json& owner, const char* key) {
+            if (owner.contains(key) && owner[key].is_object())
+                (void)check.reference(owner[key], "index", textures.size(), what + " " + key, "texture");
+        };
+        textureInfo(material, "normalTexture");
+        textureInfo(material, "occlusionTexture");
+        textureInfo(material, "emissiveTexture");
+        if (material.contains("pbrMetallicRoughness") && material["pbrMetallicRoughness"].is_object()) {
+            textureInfo(material["pbrMetallicRoughness"], "baseColorTexture");
+            textureInfo(material["pbrMetallicRoughness"], "metallicRoughnessTexture");
+        }
+    }
+}
+
+void checkDocument(Checker& check, Document& doc) {
+    if (!doc.root.is_object()) {
+        check.error("glTF document is not a JSON object");
+        return;
+    }
+    const Json* asset = doc.root.contains("asset") ? &doc.root["asset"] : nullptr;
+    if (!asset || !asset->is_object() || !asset->contains("version") || !(*asset)["version"].is_string()) {
+        check.error("glTF document has no 'asset.version'");
+        return;
+    }
+    const std::string version = (*asset)["version"].get<std::string>();
+    if (version.rfind("2.", 0) != 0) {
+        check.error("glTF version '" + version + "' is not supported (only glTF 2)");
+        return;
+    }
+    checkBuffers(check, doc);
+    checkBufferViews(check, doc);
+    checkAccessors(check, doc);
+    checkMeshes(check, doc);
+    checkNodes(check, doc);
+    checkSkinsAndAnimations(check, doc);
+}
+
+}  // namespace
+
+GltfContainer sniffGltf(const std::string& contents) {
+    if (contents.size() >= 4 && readLittleEndian32(contents, 0) == kGlbMagic) return GltfContainer::Binary;
+    std::size_t i = contents.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;  // UTF-8 byte order mark
+    while (i < contents.size() && std::isspace(static_cast<unsigned char>(contents[i]))) ++i;
+    return i < contents.size() && contents[i] == '{' ? GltfContainer::Text : GltfContainer::None;
+}
+
+void preflightGltf(const std::string& path, const std::string& contents, GltfContainer container,
+                   std::uint64_t maxElements, Diagnostics& out) {
+    Checker check(path, out);
+    std::string_view text = contents;
+    std::optional<std::uint64_t> binaryChunkBytes;
+    if (container == GltfContainer::Binary) {
+        const std::uint64_t fileBytes = contents.size();
+        if (fileBytes < 20) {
+            check.error("truncated binary glTF: " + std::to_string(fileBytes) + " bytes, shorter than the header");
+            return;
+        }
+        const std::uint32_t version = readLittleEndian32(contents, 4);
+        const std::uint32_t total = readLittleEndian32(contents, 8);
+        if (version != 2) {
+            check.error("binary glTF version " + std::to_string(version) + " is not supported (only glTF 2)");
+            return;
+        }
+        if (total > fileBytes || total < 20) {
+            check.error("truncated binary glTF: the header says " + std::to_string(total) + " bytes but the file has " +
+                        std::to_string(fileBytes));
+            return;
+        }
+        const std::uint32_t jsonBytes = readLittleEndian32(contents, 12);
+        if (readLittleEndian32(contents, 16) != kChunkJson || jsonBytes > total - 20) {
+            check.error("truncated binary glTF: the JSON chunk (" + std::to_string(jsonBytes) +
+                        " bytes) does not fit in the file's " + std::to_string(total) + " bytes");
+            return;
+        }
+        text = std::string_view(contents.data() + 20, jsonBytes);
+        const std::uint64_t next = 20ull + jsonBytes + (4 - jsonBytes % 4) % 4;  // chunks are 4-byte aligned
+        if (next + 8 <= total) {
+            const std::uint32_t binBytes = readLittleEndian32(contents, static_cast<std::size_t>(next));
+            const std::uint32_t type = readLittleEndian32(contents, static_cast<std::size_t>(next + 4));
+            if (type == kChunkBinary) {
+                if (binBytes > total - next - 8) {
+                    check.error("truncated binary glTF: the binary chunk says " + std::to_string(binBytes) +
+                                " bytes but only " + std::to_string(total - next - 8) + " remain");
+                    return;
+                }
+                binaryChunkBytes = binBytes;
+            }
+        }
+    }
+    if (nestingDepth(text) > kMaxNesting) {
+        check.error("glTF JSON nests deeper than " + std::to_string(kMaxNesting) + " levels");
+        return;
+    }
+    const Json root = Json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
+    if (root.is_discarded()) {
+        check.error("glTF JSON does not parse");
+        return;
+    }
+    Document doc{root, fs::path(path).parent_path(), binaryChunkBytes, maxElements, {}, {}, {}, {}};
+    checkDocument(check, doc);
+}
+
+}  // namespace tessera::asset::detail

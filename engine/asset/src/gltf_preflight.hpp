@@ -1,0 +1,22 @@
+#pragma once
+// Checks a glTF 2 document (.gltf text or .glb container) before Assimp sees it. Assimp trusts counts,
+// offsets and accessor types in the file, so a hostile file can make it read past a buffer or allocate
+// gigabytes; here every reference and every byte range is checked against what actually exists.
+#include <cstdint>
+#include <string>
+
+#include "tessera/core/diagnostic.hpp"
+
+namespace tessera::asset::detail {
+
+enum class GltfContainer { None, Text, Binary };
+
+// What kind of glTF the bytes look like, from their content (not the extension, which can lie).
+[[nodiscard]] GltfContainer sniffGltf(const std::string& contents);
+
+// Adds errors naming `path` for everything that would make the import unsafe. `maxElements` bounds every
+// accessor's element count.
+void preflightGltf(const std::string& path, const std::string& contents, GltfContainer container,
+                   std::uint64_t maxElements, Diagnostics& out);
+
+}  // namespace tessera::asset::detail

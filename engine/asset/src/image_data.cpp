@@ -1,0 +1,158 @@
+#include "tessera/asset/image_data.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <string_view>
+
+#include <stb_image.h>
+
+#include "tessera/core/text.hpp"
+
+namespace tessera::asset {
+
+namespace {
+
+// Refuse decoded images above 1 GiB: a hostile header can claim 16k x 16k RGBA16, and the allocation alone
+// would take the process down (or trip ASan) before stb notices the data is missing.
+constexpr std::uint64_t kMaxDecodedBytes = 1ull << 30;
+
+std::size_t pixelOffset(const ImageData& image, int x, int y, int channel) {
+    return ((static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x)) *
+                static_cast<std::size_t>(image.channels) +
+            static_cast<std::size_t>(channel)) *
+           image.bytesPerChannel();
+}
+
+Result<ImageData> fail(const std::string& path, std::string message) {
+    return Result<ImageData>::failure(SourcePos{path}, std::move(message));
+}
+
+// stb keeps its last failure in a global; read it right after the failing call.
+std::string stbReason() {
+    const char* reason = stbi_failure_reason();
+    return reason ? reason : "unknown reason";
+}
+
+// stb returns malloc'd pixels; copying into the vector keeps ImageData a plain value type.
+template <typename Pixel>
+ImageData takePixels(Pixel* pixels, int width, int height, int channels, PixelType type) {
+    ImageData image;
+    image.width = width;
+    image.height = height;
+    image.channels = channels;
+    image.type = type;
+    image.bytes.resize(image.byteSize());
+    std::memcpy(image.bytes.data(), pixels, image.bytes.size());
+    stbi_image_free(pixels);
+    return image;
+}
+
+}  // namespace
+
+float ImageData::sample(int x, int y, int channel) const {
+    TESSERA_ASSERT(x >= 0 && x < width && y >= 0 && y < height && channel >= 0 && channel < channels);
+    TESSERA_ASSERT(bytes.size() == byteSize());
+    const std::size_t offset = pixelOffset(*this, x, y, channel);
+    switch (type) {
+        case PixelType::U8: return static_cast<float>(bytes[offset]) / 255.0f;
+        case PixelType::U16: {
+            std::uint16_t value = 0;
+            std::memcpy(&value, bytes.data() + offset, sizeof value);
+            return static_cast<float>(value) / 65535.0f;
+        }
+        case PixelType::F32: {
+            float value = 0.0f;
+            std::memcpy(&value, bytes.data() + offset, sizeof value);
+            return value;
+        }
+    }
+    return 0.0f;
+}
+
+void ImageData::setSample(int x, int y, int channel, float value) {
+    TESSERA_ASSERT(x >= 0 && x < width && y >= 0 && y < height && channel >= 0 && channel < channels);
+    TESSERA_ASSERT(bytes.size() == byteSize());
+    const std::size_t offset = pixelOffset(*this, x, y, channel);
+    // NaN would make the float-to-integer conversion undefined; treat it as 0.
+    const float unit = std::isnan(value) ? 0.0f : std::clamp(value, 0.0f, 1.0f);
+    switch (type) {
+        case PixelType::U8: bytes[offset] = static_cast<std::uint8_t>(std::lround(unit * 255.0f)); return;
+        case PixelType::U16: {
+            const auto stored = static_cast<std::uint16_t>(std::lround(unit * 65535.0f));
+            std::memcpy(bytes.data() + offset, &stored, sizeof stored);
+            return;
+        }
+        case PixelType::F32: std::memcpy(bytes.data() + offset, &value, sizeof value); return;
+    }
+}
+
+ImageData ImageData::allocate(int width, int height, int channels, PixelType type) {
+    TESSERA_ASSERT(width > 0 && height > 0 && channels >= 1 && channels <= 4);
+    ImageData image;
+    image.width = width;
+    image.height = height;
+    image.channels = channels;
+    image.type = type;
+    image.bytes.assign(image.byteSize(), 0);
+    return image;
+}
+
+Result<ImageData> loadImage(const std::string& path, int desiredChannels) {
+    TESSERA_ASSERT(desiredChannels >= 0 && desiredChannels <= 4);
+    std::error_code error;
+    const auto status = std::filesystem::status(path, error);
+    if (!std::filesystem::exists(status)) return fail(path, "cannot open image file (it does not exist)");
+    if (std::filesystem::is_directory(status)) return fail(path, "cannot open image file (it is a directory)");
+
+    // One read, then every stb call works on the same bytes (no reopening between probing and decoding).
+    const std::optional<std::string> contents = readTextFile(path);
+    if (!contents) return fail(path, "cannot open image file (permission denied or unreadable)");
+    if (contents->empty()) return fail(path, "image file is empty");
+    if (contents->size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+        return fail(path, "image file is too large (over 2 GiB)");
+    const auto* data = reinterpret_cast<const stbi_uc*>(contents->data());
+    const int length = static_cast<int>(contents->size());
+
+    int width = 0;
+    int height = 0;
+    int fileChannels = 0;
+    if (!stbi_info_from_memory(data, length, &width, &height, &fileChannels))
+        return fail(path, "cannot decode image: " + stbReason());
+    const bool isHdr = stbi_is_hdr_from_memory(data, length) != 0;
+    const bool is16 = !isHdr && stbi_is_16_bit_from_memory(data, length) != 0;
+    const int channels = desiredChannels != 0 ? desiredChannels : fileChannels;
+    const std::uint64_t bytesPerChannel = isHdr ? 4 : is16 ? 2 : 1;
+    const std::uint64_t decodedBytes = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) *
+                                       static_cast<std::uint64_t>(channels) * bytesPerChannel;
+    if (width <= 0 || height <= 0 || decodedBytes > kMaxDecodedBytes)
+        return fail(path, "image is " + std::to_string(width) + "x" + std::to_string(height) + " with " +
+                              std::to_string(channels) + " channels, over the 1 GiB limit for decoded images");
+
+    int w = 0;
+    int h = 0;
+    int ignored = 0;
+    if (isHdr) {
+        float* pixels = stbi_loadf_from_memory(data, length, &w, &h, &ignored, channels);
+        if (!pixels) return fail(path, "cannot decode HDR image: " + stbReason());
+        return takePixels(pixels, w, h, channels, PixelType::F32);
+    }
+    if (is16) {
+        stbi_us* pixels = stbi_load_16_from_memory(data, length, &w, &h, &ignored, channels);
+        if (!pixels) return fail(path, "cannot decode 16-bit image: " + stbReason());
+        return takePixels(pixels, w, h, channels, PixelType::U16);
+    }
+    stbi_uc* pixels = stbi_load_from_memory(data, length, &w, &h, &ignored, channels);
+    if (!pixels) return fail(path, "cannot decode image: " + stbReason());
+    return takePixels(pixels, w, h, channels, PixelType::U8);
+}
+
+bool writePng(const std::string& path, const ImageData& image) {
+    const std::vector<std::uint8_t> png = encodePng(image);
+    if (png.empty()) return false;
+    return writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+}
+
+}  // namespace tessera::asset

@@ -1,0 +1,64 @@
+#pragma once
+// A loaded effect: its descriptor and its compiled pass variants, one per (pass, material switch values).
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tessera/effect/effect_parser.hpp"
+#include "tessera/effect/program.hpp"
+
+namespace tessera::effect {
+
+struct EffectBuildContext {
+    const asset::AssetRoots& roots;
+    bool viewportLayerSupported = false;
+};
+
+// Where one parameter lives in the std140 'Material' block (or which texture unit it is bound to).
+struct ParameterSlot {
+    std::string name;
+    ParamType type = ParamType::Float;
+    GLint offset = -1;         // -1: not in the block (define switch, texture, or unused)
+    GLint matrixStride = 0;
+    int textureUnit = -1;      // textures: engine-assigned unit, in declaration order
+};
+
+class Effect {
+public:
+    // Parse, validate and compile every variant with default switches. Warnings travel with the value.
+    static Result<std::unique_ptr<Effect>> load(const std::string& path, const EffectBuildContext& context);
+
+    [[nodiscard]] const EffectDesc& desc() const { return mDesc; }
+    [[nodiscard]] const std::string& path() const { return mPath; }
+    // The program for a pass and a set of material switches, compiled on first use. nullptr when the effect
+    // has no such variant or it failed (the failure is added to `d`).
+    const CompiledProgram* program(PassKind pass, const std::vector<Define>& switches, Diagnostics& d);
+    [[nodiscard]] bool hasVariant(PassKind pass) const;
+
+    [[nodiscard]] const std::vector<ParameterSlot>& slots() const { return mSlots; }
+    [[nodiscard]] int materialBlockSize() const { return mMaterialBlockSize; }
+    // First texture unit free for engine textures (shadow maps, post inputs) after the material's own.
+    [[nodiscard]] int engineTextureUnitBase() const { return mTextureCount; }
+    // Every file this effect was built from: descriptor, stages, includes (hot reload edges).
+    [[nodiscard]] const std::set<std::string>& dependencies() const { return mDependencies; }
+    [[nodiscard]] std::size_t compiledVariantCount() const { return mPrograms.size(); }
+
+private:
+    Effect(std::string path, EffectDesc desc, const EffectBuildContext& context);
+    Diagnostics buildLayout(const CompiledProgram& forward);
+    [[nodiscard]] std::string key(PassKind pass, const std::vector<Define>& switches) const;
+
+    std::string mPath;
+    EffectDesc mDesc;
+    asset::AssetRoots mRoots;
+    bool mViewportLayer = false;
+    std::map<std::string, std::unique_ptr<CompiledProgram>> mPrograms;
+    std::map<std::string, Diagnostics> mFailures;
+    std::vector<ParameterSlot> mSlots;
+    int mMaterialBlockSize = 0;
+    int mTextureCount = 0;
+    std::set<std::string> mDependencies;
+};
+
+}  // namespace tessera::effect

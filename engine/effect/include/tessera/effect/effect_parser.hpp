@@ -1,0 +1,22 @@
+#pragma once
+// parse -> resolve defaults -> validate, for effect descriptors. Pure: no GL, no file system beyond reading
+// the descriptor itself (stage files are checked for existence by `validate` through the roots).
+#include "tessera/asset/asset_roots.hpp"
+#include "tessera/effect/document.hpp"
+#include "tessera/effect/effect_desc.hpp"
+
+namespace tessera::effect {
+
+inline constexpr int kEffectSchemaVersion = 1;
+
+[[nodiscard]] Result<EffectDesc> parseEffect(const Node& root);
+// Checks references (stage files exist, texture files exist), ranges and stage combinations.
+void validateEffect(const EffectDesc& effect, const asset::AssetRoots& roots, Diagnostics& diagnostics);
+// Load, parse and validate in one go.
+[[nodiscard]] Result<EffectDesc> loadEffect(const std::string& path, const asset::AssetRoots& roots);
+
+// Shared by materials and pipelines: a parameter value of the given type from a node.
+[[nodiscard]] std::optional<std::vector<float>> readParameterValue(const Node& node, ParamType type, Diagnostics& d);
+[[nodiscard]] std::optional<gl::RenderState> readRenderState(const Node& node, const gl::RenderState& base, Diagnostics& d);
+
+}  // namespace tessera::effect

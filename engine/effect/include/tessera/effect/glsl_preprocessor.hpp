@@ -1,0 +1,41 @@
+#pragma once
+// GLSL preprocessing before the driver sees a stage: `#version` and the engine prelude (stage and pass
+// defines, user defines, extensions), `#include "file"` resolved relative to the including file and then
+// `shaders/include/`, each file once, with `#line` so compiler errors name the right file and line.
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tessera/asset/asset_roots.hpp"
+#include "tessera/core/result.hpp"
+#include "tessera/effect/effect_desc.hpp"
+
+namespace tessera::effect {
+
+struct ShaderSource {
+    std::string text;
+    std::vector<std::string> files;                 // source-string number -> display path (0 is the prelude)
+    std::vector<std::pair<int, int>> lineOrigin;    // output line (0-based) -> (file index, 1-based line)
+    std::set<std::string> dependencies;             // resolved paths of every file read (hot reload edges)
+
+    // Where a whole-word identifier is declared as a uniform (first line naming it with `uniform` or
+    // inside a uniform block); unknown position when not found.
+    [[nodiscard]] SourcePos findUniformDeclaration(const std::string& name) const;
+    [[nodiscard]] SourcePos origin(int fileIndex, int line) const;
+};
+
+struct PreprocessOptions {
+    std::vector<Define> defines;
+    std::vector<std::string> extensions;  // "#extension NAME : require"
+};
+
+[[nodiscard]] Result<ShaderSource> preprocessShader(const StageRef& stage, Stage kind, const PreprocessOptions& options,
+                                                    const asset::AssetRoots& roots);
+
+// Turns a driver's info log into diagnostics at the original files and lines. Understands Mesa
+// ("0:12(5): error: ...") and NVIDIA ("0(12) : error C0000: ...") formats; anything else is kept whole.
+[[nodiscard]] Diagnostics mapCompilerLog(const std::string& log, const ShaderSource& source, const asset::AssetRoots& roots,
+                                         const SourcePos& fallback);
+
+}  // namespace tessera::effect

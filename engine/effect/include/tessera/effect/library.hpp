@@ -1,0 +1,45 @@
+#pragma once
+// Owns every loaded effect, material and texture, keyed by path. Pointers it hands out stay valid until the
+// library is destroyed or the entry is replaced by a hot reload (replace* below).
+#include <map>
+#include <memory>
+#include <string>
+
+#include "tessera/asset/model_import.hpp"
+#include "tessera/effect/material.hpp"
+
+namespace tessera::effect {
+
+class Library {
+public:
+    Library(asset::AssetRoots roots, bool viewportLayerSupported);
+
+    [[nodiscard]] Result<Effect*> effect(const std::string& path);
+    [[nodiscard]] Result<Material*> material(const std::string& path);
+    // A model's own textures on a scene material: the material with colour/normal/AO/roughness maps replaced
+    // by the file's where the effect declares colorMap/normalMap/aoMap/roughnessMap (and their use flags).
+    [[nodiscard]] Result<Material*> modelMaterial(const std::string& basePath, const asset::ModelMaterialTextures& textures);
+    // A material owned by a pipeline pass: the effect with the pass's parameter values.
+    [[nodiscard]] Result<Material*> passMaterial(const std::string& key, const std::string& effectPath,
+                                                 const std::vector<MaterialValue>& values);
+    [[nodiscard]] TextureCache& textures() { return mTextures; }
+    [[nodiscard]] const asset::AssetRoots& roots() const { return mRoots; }
+    [[nodiscard]] bool viewportLayerSupported() const { return mViewportLayer; }
+
+    // Hot reload: rebuild off to the side; only on success the new object replaces the old one in place
+    // (the same address), so everything pointing at it keeps working.
+    [[nodiscard]] Diagnostics reloadEffect(const std::string& path);
+    [[nodiscard]] Diagnostics reloadMaterial(const std::string& path);
+    [[nodiscard]] const std::map<std::string, std::unique_ptr<Effect>>& effects() const { return mEffects; }
+    [[nodiscard]] const std::map<std::string, std::unique_ptr<Material>>& materials() const { return mMaterials; }
+
+private:
+    [[nodiscard]] Result<std::unique_ptr<Material>> buildMaterial(const std::string& path);
+    asset::AssetRoots mRoots;
+    bool mViewportLayer;
+    TextureCache mTextures;
+    std::map<std::string, std::unique_ptr<Effect>> mEffects;
+    std::map<std::string, std::unique_ptr<Material>> mMaterials;
+};
+
+}  // namespace tessera::effect

@@ -1,0 +1,83 @@
+#pragma once
+// Compiling a pass variant into a linked program, and what the program exposes (reflection through
+// glGetProgramResource*), checked against the descriptor's parameter list.
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "tessera/asset/asset_roots.hpp"
+#include "tessera/core/result.hpp"
+#include "tessera/effect/effect_desc.hpp"
+#include "tessera/gl/objects.hpp"
+
+namespace tessera::effect {
+
+// Uniform block bindings the engine owns. Blocks are found by name after linking and bound here.
+namespace block {
+inline constexpr int kFrame = 0;
+inline constexpr int kLights = 1;
+inline constexpr int kObject = 2;
+inline constexpr int kMaterial = 3;
+inline constexpr int kShadow = 4;
+}  // namespace block
+
+struct UniformInfo {
+    std::string name;  // array uniforms without the "[0]" suffix
+    GLenum type = 0;
+    GLint location = -1;
+    GLint blockIndex = -1;
+    GLint offset = -1;
+    GLint arraySize = 1;
+    GLint arrayStride = 0;
+    GLint matrixStride = 0;
+};
+
+struct BlockInfo {
+    std::string name;
+    GLint index = -1;
+    GLint dataSize = 0;
+};
+
+struct ProgramInterface {
+    std::vector<UniformInfo> uniforms;
+    std::vector<BlockInfo> blocks;
+    [[nodiscard]] const UniformInfo* uniform(const std::string& name) const;
+    [[nodiscard]] const BlockInfo* block(const std::string& name) const;
+};
+
+[[nodiscard]] ProgramInterface reflectProgram(GLuint program);
+[[nodiscard]] const char* glslTypeName(GLenum type);
+
+struct CompiledProgram {
+    gl::Program program;
+    ProgramInterface interface;
+    VariantDesc variant;
+    std::set<std::string> dependencies;  // every shader file and include read
+    std::vector<std::pair<std::string, SourcePos>> uniformDeclarations;  // for contract diagnostics
+    // Engine samplers (`tessera_*`, e.g. shadow maps, post inputs): first texture unit of each, assigned
+    // after the material's own units in reflection order. Arrays take consecutive units.
+    std::vector<std::pair<std::string, int>> engineUnits;
+    [[nodiscard]] int engineUnit(const std::string& name) const {
+        for (const auto& [n, unit] : engineUnits)
+            if (n == name) return unit;
+        return -1;
+    }
+};
+
+struct BuildOptions {
+    std::vector<Define> extraDefines;  // material define switches
+    bool viewportLayerSupported = false;
+    std::string label;
+};
+
+// Preprocess, compile and link every stage of the variant. Errors point at the original files and lines.
+[[nodiscard]] Result<CompiledProgram> buildProgram(const VariantDesc& variant, const asset::AssetRoots& roots,
+                                                   const BuildOptions& options, const SourcePos& effectPos);
+
+// Contract between a descriptor and a program: a declared parameter the program does not use (warning), a
+// uniform or sampler the program uses that is not declared (error), or a type mismatch (error).
+// Engine uniforms (`tessera_*`) and the engine blocks are exempt.
+void checkContract(const EffectDesc& effect, const CompiledProgram& program, Diagnostics& d, bool reportUnused);
+
+}  // namespace tessera::effect

@@ -1,0 +1,35 @@
+#pragma once
+// GPU textures made from image files, shared by every material that names the same file. A file that cannot
+// be loaded gives a visible fallback (magenta checker) and a diagnostic, never a crash.
+#include <map>
+#include <memory>
+#include <string>
+
+#include "tessera/asset/asset_roots.hpp"
+#include "tessera/core/result.hpp"
+#include "tessera/effect/effect_desc.hpp"
+#include "tessera/gl/objects.hpp"
+
+namespace tessera::effect {
+
+class TextureCache {
+public:
+    explicit TextureCache(const asset::AssetRoots& roots) : mRoots(roots) {}
+
+    // Builtins: "white", "black", "flat_normal", "missing". Other names are files under the asset root.
+    // On failure returns the "missing" texture and adds the diagnostic at `from`.
+    const gl::Texture& get(const std::string& path, bool srgb, const SourcePos& from, Diagnostics& d);
+    const gl::Sampler& sampler(const SamplerDesc& desc);
+    // Drops a file's texture so the next get() reloads it (hot reload). Returns true if it was cached.
+    bool invalidate(const std::string& path);
+    [[nodiscard]] bool isBuiltin(const std::string& name) const;
+    [[nodiscard]] std::size_t size() const { return mTextures.size(); }
+
+private:
+    const gl::Texture& builtin(const std::string& name);
+    const asset::AssetRoots& mRoots;
+    std::map<std::string, gl::Texture> mTextures;  // key: path + (srgb ? "#srgb" : "")
+    std::map<std::string, gl::Sampler> mSamplers;
+};
+
+}  // namespace tessera::effect

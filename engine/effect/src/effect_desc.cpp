@@ -1,0 +1,139 @@
+#include "tessera/effect/effect_desc.hpp"
+
+namespace tessera::effect {
+
+const char* stageKey(Stage stage) {
+    switch (stage) {
+        case Stage::Vertex: return "vertex";
+        case Stage::TessControl: return "tess_control";
+        case Stage::TessEvaluation: return "tess_evaluation";
+        case Stage::Geometry: return "geometry";
+        case Stage::Fragment: return "fragment";
+        case Stage::Compute: return "compute";
+    }
+    return "vertex";
+}
+
+const char* passKey(PassKind pass) {
+    switch (pass) {
+        case PassKind::Forward: return "forward";
+        case PassKind::Shadow: return "shadow";
+        case PassKind::ShadowCube: return "shadow_cube";
+        case PassKind::ShadowCubeInstanced: return "shadow_cube_instanced";
+        case PassKind::ShadowCubeFace: return "shadow_cube_face";
+    }
+    return "forward";
+}
+
+const char* paramTypeKey(ParamType type) {
+    switch (type) {
+        case ParamType::Float: return "float";
+        case ParamType::Int: return "int";
+        case ParamType::Bool: return "bool";
+        case ParamType::Vec2: return "vec2";
+        case ParamType::Vec3: return "vec3";
+        case ParamType::Vec4: return "vec4";
+        case ParamType::Color: return "color";
+        case ParamType::Mat4: return "mat4";
+        case ParamType::Texture2D: return "texture2d";
+        case ParamType::TextureCube: return "texture_cube";
+    }
+    return "float";
+}
+
+std::size_t paramComponents(ParamType type) {
+    switch (type) {
+        case ParamType::Float:
+        case ParamType::Int:
+        case ParamType::Bool: return 1;
+        case ParamType::Vec2: return 2;
+        case ParamType::Vec3:
+        case ParamType::Color: return 3;
+        case ParamType::Vec4: return 4;
+        case ParamType::Mat4: return 16;
+        case ParamType::Texture2D:
+        case ParamType::TextureCube: return 0;
+    }
+    return 0;
+}
+
+const ParameterDesc* EffectDesc::parameter(const std::string& name) const {
+    for (const ParameterDesc& p : parameters)
+        if (p.name == name) return &p;
+    return nullptr;
+}
+
+std::vector<PassKind> variantsOf(const EffectDesc& effect) {
+    if (effect.kind == EffectKind::Post || effect.hasStage(Stage::Compute)) return {PassKind::Forward};
+    std::vector<PassKind> out{PassKind::Forward};
+    for (PassKind pass : {PassKind::Shadow, PassKind::ShadowCube, PassKind::ShadowCubeInstanced, PassKind::ShadowCubeFace}) {
+        const auto& override = effect.passes[static_cast<std::size_t>(pass)];
+        const auto& shadow = effect.passes[static_cast<std::size_t>(PassKind::Shadow)];
+        // `shadow: false` turns off every shadow variant: the object casts no shadow at all.
+        if ((override && override->disabled) || (shadow && shadow->disabled)) continue;
+        out.push_back(pass);
+    }
+    return out;
+}
+
+namespace {
+constexpr const char* kShadowFragment = "shaders/engine/shadow_depth.frag";
+constexpr const char* kCubeFragment = "shaders/engine/shadow_cube.frag";
+constexpr const char* kCubeGeometry = "shaders/engine/shadow_cube.geom";
+
+const char* passDefine(PassKind pass) {
+    switch (pass) {
+        case PassKind::Forward: return "TESSERA_PASS_FORWARD";
+        case PassKind::Shadow: return "TESSERA_PASS_SHADOW";
+        case PassKind::ShadowCube: return "TESSERA_PASS_SHADOW_CUBE_LAYERED";
+        case PassKind::ShadowCubeInstanced: return "TESSERA_PASS_SHADOW_CUBE_INSTANCED";
+        case PassKind::ShadowCubeFace: return "TESSERA_PASS_SHADOW_CUBE_FACE";
+    }
+    return "TESSERA_PASS_FORWARD";
+}
+}  // namespace
+
+Result<VariantDesc> resolveVariant(const EffectDesc& effect, PassKind pass) {
+    VariantDesc v;
+    v.pass = pass;
+    v.stages = effect.stages;
+    v.defines = effect.defines;
+    v.state = effect.state;
+    v.patchVertices = effect.patchVertices;
+    v.defines.push_back({passDefine(pass), "1", {}});
+    const bool cube = pass == PassKind::ShadowCube || pass == PassKind::ShadowCubeInstanced || pass == PassKind::ShadowCubeFace;
+    if (cube) v.defines.push_back({"TESSERA_PASS_SHADOW_CUBE", "1", {}});
+    if (pass != PassKind::Forward) {
+        v.defines.push_back({"TESSERA_PASS_SHADOW_ANY", "1", {}});
+        // Depth only: the forward fragment stage is replaced, the geometry stages are kept as they are so
+        // that tessellated, displaced geometry casts exactly the shadow of what the camera sees.
+        v.stages[static_cast<std::size_t>(Stage::Fragment)] = StageRef{cube ? kCubeFragment : kShadowFragment, {}};
+        v.state.blend = gl::BlendMode::Off;
+        v.state.colorWrite = false;
+        v.state.depthWrite = true;
+        if (v.state.depthTest == gl::DepthTest::Off) v.state.depthTest = gl::DepthTest::Less;
+    }
+    if (pass == PassKind::ShadowCube) {
+        auto& geometry = v.stages[static_cast<std::size_t>(Stage::Geometry)];
+        const auto& override = effect.passes[static_cast<std::size_t>(pass)];
+        const bool overridesGeometry = override && override->stages[static_cast<std::size_t>(Stage::Geometry)];
+        if (geometry && !overridesGeometry) {
+            Diagnostics d;
+            d.error(geometry->pos,
+                    "the layered cube shadow pass needs the engine's geometry stage, but this effect has its own; override "
+                    "passes.shadow_cube.stages.geometry or disable it with 'shadow_cube: false'");
+            return d;
+        }
+        geometry = StageRef{kCubeGeometry, {}};
+    }
+    if (pass == PassKind::ShadowCubeInstanced) v.needsViewportLayer = true;
+    if (const auto& override = effect.passes[static_cast<std::size_t>(pass)]) {
+        for (std::size_t s = 0; s < kStageCount; ++s)
+            if (override->stages[s]) v.stages[s] = override->stages[s];
+        for (const Define& d : override->defines) v.defines.push_back(d);
+        if (override->state) v.state = *override->state;
+    }
+    return v;
+}
+
+}  // namespace tessera::effect

@@ -1,0 +1,199 @@
+#include "tessera/effect/glsl_preprocessor.hpp"
+
+#include <filesystem>
+#include <regex>
+
+#include "tessera/core/text.hpp"
+
+namespace tessera::effect {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* stageDefine(Stage stage) {
+    switch (stage) {
+        case Stage::Vertex: return "TESSERA_STAGE_VERTEX";
+        case Stage::TessControl: return "TESSERA_STAGE_TESS_CONTROL";
+        case Stage::TessEvaluation: return "TESSERA_STAGE_TESS_EVALUATION";
+        case Stage::Geometry: return "TESSERA_STAGE_GEOMETRY";
+        case Stage::Fragment: return "TESSERA_STAGE_FRAGMENT";
+        case Stage::Compute: return "TESSERA_STAGE_COMPUTE";
+    }
+    return "TESSERA_STAGE_VERTEX";
+}
+
+// `#line` numbers encode the file as well as the line (file * kLineStride + line), and the source-string
+// number names the file too. Mesa 22 reports source string 0 whatever #line says, so the encoded line is what
+// makes errors in included files name the right file and line on every driver.
+constexpr int kLineStride = 100000;
+
+std::string lineDirective(int file, int line) {
+    return "#line " + std::to_string(file * kLineStride + line) + " " + std::to_string(file);
+}
+
+class Preprocessor {
+public:
+    Preprocessor(const asset::AssetRoots& roots, ShaderSource& out, Diagnostics& d) : mRoots(roots), mOut(out), mDiagnostics(d) {}
+
+    void emit(std::string_view line, int file, int lineNumber) {
+        mOut.text.append(line);
+        mOut.text.push_back('\n');
+        mOut.lineOrigin.emplace_back(file, lineNumber);
+    }
+
+    bool include(const std::string& displayPath, const std::string& resolved, const SourcePos& from) {
+        const std::string canonical = fs::weakly_canonical(resolved).string();
+        for (const std::string& active : mStack)
+            if (active == canonical) {
+                mDiagnostics.error(from, "#include cycle: '" + displayPath + "' includes itself (through " + joinList(mStack, " -> ") + ")");
+                return false;
+            }
+        if (mDone.count(canonical)) return true;  // every file once, like #pragma once
+        const auto text = readTextFile(resolved);
+        if (!text) {
+            mDiagnostics.error(from, "cannot open shader file '" + displayPath + "'");
+            return false;
+        }
+        mDone.insert(canonical);
+        mOut.dependencies.insert(canonical);
+        const int index = static_cast<int>(mOut.files.size());
+        mOut.files.push_back(displayPath);
+        mStack.push_back(canonical);
+        emit(lineDirective(index, 1), index, 0);
+        const auto lines = splitLines(*text);
+        bool ok = true;
+        for (std::size_t i = 0; i < lines.size(); ++i) {
+            const int lineNumber = static_cast<int>(i) + 1;
+            const std::string_view line = lines[i];
+            const std::size_t first = line.find_first_not_of(" \t");
+            const std::string_view trimmed = first == std::string_view::npos ? std::string_view() : line.substr(first);
+            if (startsWith(trimmed, "#version")) {
+                emit("// #version is written by the engine", index, lineNumber);
+                continue;
+            }
+            if (startsWith(trimmed, "#include")) {
+                const SourcePos pos{displayPath, lineNumber, static_cast<int>(first) + 1};
+                const std::size_t open = trimmed.find('"');
+                const std::size_t close = open == std::string_view::npos ? open : trimmed.find('"', open + 1);
+                if (close == std::string_view::npos) {
+                    mDiagnostics.error(pos, "expected #include \"file\"");
+                    ok = false;
+                    continue;
+                }
+                const std::string name(trimmed.substr(open + 1, close - open - 1));
+                std::string childDisplay, childResolved;
+                if (!resolveInclude(name, displayPath, childDisplay, childResolved)) {
+                    mDiagnostics.error(pos, "cannot find include '" + name + "' (looked next to '" + displayPath + "' and in shaders/include/)");
+                    ok = false;
+                    continue;
+                }
+                ok = include(childDisplay, childResolved, pos) && ok;
+                emit(lineDirective(index, lineNumber + 1), index, 0);
+                continue;
+            }
+            emit(line, index, lineNumber);
+        }
+        mStack.pop_back();
+        return ok;
+    }
+
+private:
+    bool resolveInclude(const std::string& name, const std::string& parentDisplay, std::string& display, std::string& resolved) const {
+        const fs::path sibling = fs::path(parentDisplay).parent_path() / name;
+        for (const fs::path& candidate : {sibling, fs::path("shaders/include") / name}) {
+            const std::string path = candidate.lexically_normal().string();
+            if (fs::exists(mRoots.resolve(path))) {
+                display = path;
+                resolved = mRoots.resolve(path);
+                return true;
+            }
+        }
+        return false;
+    }
+
+    const asset::AssetRoots& mRoots;
+    ShaderSource& mOut;
+    Diagnostics& mDiagnostics;
+    std::vector<std::string> mStack;
+    std::set<std::string> mDone;
+};
+
+}  // namespace
+
+SourcePos ShaderSource::origin(int fileIndex, int line) const {
+    if (line >= kLineStride) {
+        fileIndex = line / kLineStride;
+        line %= kLineStride;
+    }
+    if (fileIndex < 0 || static_cast<std::size_t>(fileIndex) >= files.size()) return {};
+    return {files[static_cast<std::size_t>(fileIndex)], line, 0};
+}
+
+SourcePos ShaderSource::findUniformDeclaration(const std::string& name) const {
+    const std::regex word("\\b" + name + "\\b");
+    const auto lines = splitLines(text);
+    bool inBlock = false;
+    for (std::size_t i = 0; i < lines.size() && i < lineOrigin.size(); ++i) {
+        const std::string line(lines[i]);
+        const bool hasUniform = line.find("uniform") != std::string::npos;
+        if (hasUniform && line.find('{') != std::string::npos) inBlock = true;
+        std::smatch match;
+        if ((hasUniform || inBlock) && std::regex_search(line, match, word)) {
+            SourcePos pos = origin(lineOrigin[i].first, lineOrigin[i].second);
+            pos.column = static_cast<int>(match.position(0)) + 1;
+            return pos;
+        }
+        if (inBlock && line.find('}') != std::string::npos) inBlock = false;
+    }
+    return {};
+}
+
+Result<ShaderSource> preprocessShader(const StageRef& stage, Stage kind, const PreprocessOptions& options, const asset::AssetRoots& roots) {
+    ShaderSource out;
+    Diagnostics d;
+    out.files.push_back("<engine prelude>");
+    out.text = "#version 450 core\n";
+    out.lineOrigin.emplace_back(0, 1);
+    Preprocessor pre(roots, out, d);
+    for (const std::string& extension : options.extensions) pre.emit("#extension " + extension + " : require", 0, 0);
+    pre.emit(std::string("#define ") + stageDefine(kind) + " 1", 0, 0);
+    for (const Define& define : options.defines) pre.emit("#define " + define.name + " " + define.value, 0, 0);
+    const SourcePos from = stage.pos.known() ? stage.pos : SourcePos{stage.path};
+    pre.include(stage.path, roots.resolve(stage.path), from);
+    if (d.hasErrors()) return d;
+    return out;
+}
+
+Diagnostics mapCompilerLog(const std::string& log, const ShaderSource& source, const asset::AssetRoots& roots, const SourcePos& fallback) {
+    Diagnostics d;
+    static const std::regex mesa(R"(^\s*(\d+):(\d+)\((\d+)\):\s*(error|warning):\s*(.*)$)");
+    static const std::regex nvidia(R"(^\s*(\d+)\((\d+)\)\s*:\s*(error|warning)\s*\w*:\s*(.*)$)");
+    for (std::string_view rawLine : splitLines(log)) {
+        const std::string line(rawLine);
+        if (line.find_first_not_of(" \t") == std::string::npos) continue;
+        std::smatch m;
+        Diagnostic diagnostic;
+        if (std::regex_match(line, m, mesa)) {
+            diagnostic.pos = source.origin(std::stoi(m[1]), std::stoi(m[2]));
+            diagnostic.pos.column = std::stoi(m[3]);
+            diagnostic.severity = m[4] == "error" ? Severity::Error : Severity::Warning;
+            diagnostic.message = m[5];
+        } else if (std::regex_match(line, m, nvidia)) {
+            diagnostic.pos = source.origin(std::stoi(m[1]), std::stoi(m[2]));
+            diagnostic.severity = m[3] == "error" ? Severity::Error : Severity::Warning;
+            diagnostic.message = m[4];
+        } else {
+            diagnostic.pos = fallback;
+            diagnostic.severity = line.find("error") != std::string::npos ? Severity::Error : Severity::Warning;
+            diagnostic.message = line;
+        }
+        if (diagnostic.pos.file.empty()) diagnostic.pos = fallback;
+        if (diagnostic.pos.line > 0 && diagnostic.pos.file != "<engine prelude>")
+            if (const auto text = readTextFile(roots.resolve(diagnostic.pos.file))) diagnostic.sourceLine = lineOf(*text, diagnostic.pos.line);
+        d.add(std::move(diagnostic));
+    }
+    return d;
+}
+
+}  // namespace tessera::effect

@@ -1,0 +1,121 @@
+#include "tessera/effect/library.hpp"
+
+namespace tessera::effect {
+
+Library::Library(asset::AssetRoots roots, bool viewportLayerSupported)
+    : mRoots(std::move(roots)), mViewportLayer(viewportLayerSupported), mTextures(mRoots) {}
+
+Result<Effect*> Library::effect(const std::string& path) {
+    if (auto it = mEffects.find(path); it != mEffects.end()) return it->second.get();
+    auto loaded = Effect::load(path, {mRoots, mViewportLayer});
+    if (!loaded) return std::move(loaded.diagnostics());
+    Diagnostics warnings = loaded.diagnostics();
+    Effect* raw = mEffects.emplace(path, loaded.take()).first->second.get();
+    return Result<Effect*>(raw, std::move(warnings));
+}
+
+Result<std::unique_ptr<Material>> Library::buildMaterial(const std::string& path) {
+    auto document = loadDocument(mRoots.resolve(path), path);
+    if (!document) return std::move(document.diagnostics());
+    auto header = parseMaterialHeader(*document);
+    if (!header) return std::move(header.diagnostics());
+    auto fx = effect(header->effect);
+    if (!fx) {
+        Diagnostics d = fx.diagnostics();
+        d.add({Severity::Note, header->effectPos, "while loading the effect of material '" + path + "'", {}, {}});
+        return d;
+    }
+    auto desc = parseMaterial(*document, (*fx)->desc());
+    if (!desc) return std::move(desc.diagnostics());
+    return Material::create(*desc, **fx, mTextures);
+}
+
+Result<Material*> Library::material(const std::string& path) {
+    if (auto it = mMaterials.find(path); it != mMaterials.end()) return it->second.get();
+    auto built = buildMaterial(path);
+    if (!built) return std::move(built.diagnostics());
+    Diagnostics warnings = built.diagnostics();
+    Material* raw = mMaterials.emplace(path, built.take()).first->second.get();
+    return Result<Material*>(raw, std::move(warnings));
+}
+
+Result<Material*> Library::modelMaterial(const std::string& basePath, const asset::ModelMaterialTextures& t) {
+    const std::string key = basePath + "#model:" + t.color + "|" + t.normal + "|" + t.ambientOcclusion + "|" + t.roughness;
+    if (auto it = mMaterials.find(key); it != mMaterials.end()) return it->second.get();
+    auto document = loadDocument(mRoots.resolve(basePath), basePath);
+    if (!document) return std::move(document.diagnostics());
+    auto header = parseMaterialHeader(*document);
+    if (!header) return std::move(header.diagnostics());
+    auto fx = effect(header->effect);
+    if (!fx) return std::move(fx.diagnostics());
+    auto desc = parseMaterial(*document, (*fx)->desc());
+    if (!desc) return std::move(desc.diagnostics());
+    auto override = [&](const std::string& map, const std::string& flag, const std::string& file) {
+        if (file.empty() || !(*fx)->desc().parameter(map)) return;
+        desc->values.push_back({map, header->pos, {}, file});
+        if (const ParameterDesc* f = (*fx)->desc().parameter(flag); f && !isTexture(f->type)) desc->values.push_back({flag, header->pos, {1.0f}, {}});
+    };
+    override("colorMap", "useColorMap", t.color);
+    override("normalMap", "useNormalMap", t.normal);
+    override("aoMap", "useAoMap", t.ambientOcclusion);
+    override("roughnessMap", "useRoughnessMap", t.roughness);
+    auto built = Material::create(*desc, **fx, mTextures);
+    if (!built) return std::move(built.diagnostics());
+    Diagnostics warnings = built.diagnostics();
+    Material* raw = mMaterials.emplace(key, built.take()).first->second.get();
+    return Result<Material*>(raw, std::move(warnings));
+}
+
+Result<Material*> Library::passMaterial(const std::string& key, const std::string& effectPath, const std::vector<MaterialValue>& values) {
+    auto fx = effect(effectPath);
+    if (!fx) return std::move(fx.diagnostics());
+    MaterialDesc desc;
+    desc.path = key;
+    desc.effect = effectPath;
+    Diagnostics d = fx.diagnostics();
+    for (const MaterialValue& v : values) {
+        const ParameterDesc* p = (*fx)->desc().parameter(v.name);
+        if (!p) {
+            d.error(v.pos, "effect '" + effectPath + "' has no parameter '" + v.name + "'");
+            continue;
+        }
+        if (v.values.size() != paramComponents(p->type)) {
+            d.error(v.pos, "parameter '" + v.name + "' takes " + std::to_string(paramComponents(p->type)) + " number(s)");
+            continue;
+        }
+        desc.values.push_back(v);
+    }
+    if (d.hasErrors()) return d;
+    auto built = Material::create(desc, **fx, mTextures);
+    if (!built) return std::move(built.diagnostics());
+    d.append(built.diagnostics());
+    Material* raw = (mMaterials[key] = built.take()).get();
+    return Result<Material*>(raw, std::move(d));
+}
+
+Diagnostics Library::reloadEffect(const std::string& path) {
+    auto it = mEffects.find(path);
+    auto loaded = Effect::load(path, {mRoots, mViewportLayer});
+    if (!loaded) return loaded.diagnostics();
+    Diagnostics d = loaded.diagnostics();
+    if (it == mEffects.end()) {
+        mEffects.emplace(path, loaded.take());
+        return d;
+    }
+    // Swap contents so materials keep their Effect pointer.
+    *it->second = std::move(*loaded.take());
+    for (auto& [materialPath, material] : mMaterials)
+        if (&material->effect() == it->second.get()) d.append(reloadMaterial(materialPath));
+    return d;
+}
+
+Diagnostics Library::reloadMaterial(const std::string& path) {
+    auto built = buildMaterial(path);
+    if (!built) return built.diagnostics();
+    Diagnostics d = built.diagnostics();
+    if (auto it = mMaterials.find(path); it != mMaterials.end()) *it->second = std::move(*built.take());
+    else mMaterials.emplace(path, built.take());
+    return d;
+}
+
+}  // namespace tessera::effect

@@ -1,0 +1,177 @@
+#include "tessera/effect/material.hpp"
+
+#include <cstring>
+
+#include "tessera/core/text.hpp"
+#include "tessera/effect/schema_reader.hpp"
+
+namespace tessera::effect {
+
+Result<MaterialDesc> parseMaterialHeader(const Node& root) {
+    Diagnostics d;
+    MaterialDesc m;
+    m.path = root.pos().file;
+    m.pos = root.pos();
+    if (!root.isMap()) {
+        d.error(root.pos(), "material must be a mapping of keys to values");
+        return d;
+    }
+    readSchemaVersion(root.find("schema"), root, "material", kMaterialSchemaVersion, d);
+    const Node* effect = root.find("effect");
+    if (!effect) d.error(root.pos(), "material is missing the required key 'effect'");
+    else if (auto path = readString(*effect, d)) {
+        m.effect = *path;
+        m.effectPos = effect->pos();
+    }
+    if (d.hasErrors()) return d;
+    return m;
+}
+
+Result<MaterialDesc> parseMaterial(const Node& root, const EffectDesc& effect) {
+    auto header = parseMaterialHeader(root);
+    if (!header) return header;
+    Diagnostics d;
+    MaterialDesc m = header.take();
+    MapReader reader(root, d, "material", {"schema", "effect", "description", "parameters"});
+    (void)reader.optional("description");
+    std::vector<std::string> names;
+    for (const ParameterDesc& p : effect.parameters) names.push_back(p.name);
+    if (const Node* params = reader.optional("parameters")) {
+        if (!params->isMap()) d.error(params->pos(), "parameters must be a mapping of name to value");
+        for (std::size_t i = 0; params->isMap() && i < params->size(); ++i) {
+            const Node& key = params->keys()[i];
+            const Node& value = params->items()[i];
+            const ParameterDesc* p = effect.parameter(key.text());
+            if (!p) {
+                std::string message = "effect '" + m.effect + "' has no parameter '" + key.text() + "'";
+                if (auto s = nearest(key.text(), names)) message += " (did you mean '" + *s + "'?)";
+                d.add({Severity::Error, key.pos(), message, {p ? p->pos : effect.pos}, {}});
+                continue;
+            }
+            MaterialValue v{p->name, key.pos(), {}, {}};
+            if (isTexture(p->type)) {
+                if (auto t = readString(value, d)) v.texture = *t;
+            } else if (auto values = readParameterValue(value, p->type, d)) {
+                v.values = *values;
+                if (p->hasRange)
+                    for (float f : v.values)
+                        if (f < p->rangeMin || f > p->rangeMax) {
+                            d.add({Severity::Error, value.pos(),
+                                   "value " + std::to_string(f) + " of '" + p->name + "' is outside its range [" + std::to_string(p->rangeMin) +
+                                       ", " + std::to_string(p->rangeMax) + "]",
+                                   {p->pos},
+                                   {}});
+                            break;
+                        }
+            }
+            m.values.push_back(std::move(v));
+        }
+    }
+    reader.finish();
+    if (d.hasErrors()) return d;
+    return m;
+}
+
+Result<std::unique_ptr<Material>> Material::create(const MaterialDesc& desc, Effect& effect, TextureCache& textures) {
+    Diagnostics d;
+    std::unique_ptr<Material> m(new Material());
+    m->mPath = desc.path;
+    m->mEffect = &effect;
+    const auto& params = effect.desc().parameters;
+    m->mValues.resize(params.size());
+    m->mTexturePaths.resize(params.size());
+    m->mTextures.resize(params.size(), nullptr);
+    m->mSamplers.resize(params.size(), nullptr);
+    for (std::size_t i = 0; i < params.size(); ++i) {
+        const ParameterDesc& p = params[i];
+        m->mValues[i] = p.defaultValue;
+        m->mTexturePaths[i] = p.texture;
+        SourcePos from = p.pos;
+        for (const MaterialValue& v : desc.values)
+            if (v.name == p.name) {
+                if (isTexture(p.type)) m->mTexturePaths[i] = v.texture;
+                else m->mValues[i] = v.values;
+                from = v.pos;
+            }
+        if (isTexture(p.type)) {
+            m->mTextures[i] = &textures.get(m->mTexturePaths[i], p.srgb, from, d);
+            m->mSamplers[i] = &textures.sampler(p.sampler);
+        } else if (!p.define.empty()) {
+            m->mSwitches.push_back({p.define, std::to_string(static_cast<int>(m->mValues[i][0])), p.pos});
+        }
+    }
+    m->mBlockData.assign(static_cast<std::size_t>(effect.materialBlockSize()), 0);
+    if (!m->mBlockData.empty()) m->mBlock = gl::Buffer("material " + desc.path, m->mBlockData.size());
+    m->writeBlock();
+    // Compile the variants this material's switches need now, so errors show at load time.
+    for (PassKind pass : variantsOf(effect.desc())) (void)m->program(pass, d);
+    if (d.hasErrors()) return d;
+    return Result<std::unique_ptr<Material>>(std::move(m), std::move(d));
+}
+
+const std::vector<float>& Material::value(const std::string& name) const {
+    static const std::vector<float> kNone;
+    const auto& params = mEffect->desc().parameters;
+    for (std::size_t i = 0; i < params.size(); ++i)
+        if (params[i].name == name) return mValues[i];
+    return kNone;
+}
+
+const std::string& Material::texturePath(const std::string& name) const {
+    static const std::string kNone;
+    const auto& params = mEffect->desc().parameters;
+    for (std::size_t i = 0; i < params.size(); ++i)
+        if (params[i].name == name) return mTexturePaths[i];
+    return kNone;
+}
+
+bool Material::set(const std::string& name, const std::vector<float>& value) {
+    const auto& params = mEffect->desc().parameters;
+    for (std::size_t i = 0; i < params.size(); ++i) {
+        if (params[i].name != name || isTexture(params[i].type)) continue;
+        if (value.size() != mValues[i].size()) return false;
+        mValues[i] = value;
+        if (!params[i].define.empty())
+            for (Define& d : mSwitches)
+                if (d.name == params[i].define) d.value = std::to_string(static_cast<int>(value[0]));
+        writeBlock();
+        return true;
+    }
+    return false;
+}
+
+void Material::writeBlock() {
+    if (mBlockData.empty()) return;
+    const auto& slots = mEffect->slots();
+    for (std::size_t i = 0; i < slots.size() && i < mValues.size(); ++i) {
+        const ParameterSlot& slot = slots[i];
+        if (slot.offset < 0) continue;
+        auto* at = mBlockData.data() + slot.offset;
+        const std::vector<float>& v = mValues[i];
+        switch (slot.type) {
+            case ParamType::Int:
+            case ParamType::Bool: {
+                const std::int32_t n = static_cast<std::int32_t>(v[0]);
+                std::memcpy(at, &n, sizeof n);
+                break;
+            }
+            case ParamType::Mat4:
+                for (int c = 0; c < 4; ++c) std::memcpy(at + c * slot.matrixStride, v.data() + c * 4, 4 * sizeof(float));
+                break;
+            default: std::memcpy(at, v.data(), v.size() * sizeof(float)); break;
+        }
+    }
+    mBlock.update(0, mBlockData.size(), mBlockData.data());
+}
+
+void Material::bind(gl::StateTracker& state) const {
+    if (mBlock) state.bindUniformBuffer(block::kMaterial, mBlock.id(), 0, static_cast<GLsizeiptr>(mBlockData.size()));
+    const auto& slots = mEffect->slots();
+    for (std::size_t i = 0; i < slots.size(); ++i) {
+        if (slots[i].textureUnit < 0 || !mTextures[i]) continue;
+        state.bindTexture(slots[i].textureUnit, mTextures[i]->id());
+        state.bindSampler(slots[i].textureUnit, mSamplers[i]->id());
+    }
+}
+
+}  // namespace tessera::effect

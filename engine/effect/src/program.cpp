@@ -1,0 +1,229 @@
+#include "tessera/effect/program.hpp"
+
+#include "tessera/core/text.hpp"
+#include "tessera/effect/glsl_preprocessor.hpp"
+
+namespace tessera::effect {
+
+const UniformInfo* ProgramInterface::uniform(const std::string& name) const {
+    for (const UniformInfo& u : uniforms)
+        if (u.name == name) return &u;
+    return nullptr;
+}
+
+const BlockInfo* ProgramInterface::block(const std::string& name) const {
+    for (const BlockInfo& b : blocks)
+        if (b.name == name) return &b;
+    return nullptr;
+}
+
+ProgramInterface reflectProgram(GLuint program) {
+    ProgramInterface out;
+    GLint count = 0;
+    glGetProgramInterfaceiv(program, GL_UNIFORM, GL_ACTIVE_RESOURCES, &count);
+    const GLenum props[] = {GL_TYPE, GL_LOCATION, GL_BLOCK_INDEX, GL_OFFSET, GL_ARRAY_SIZE, GL_ARRAY_STRIDE, GL_MATRIX_STRIDE, GL_NAME_LENGTH};
+    for (GLint i = 0; i < count; ++i) {
+        GLint values[8] = {};
+        glGetProgramResourceiv(program, GL_UNIFORM, static_cast<GLuint>(i), 8, props, 8, nullptr, values);
+        std::string name(static_cast<std::size_t>(values[7]), '\0');
+        glGetProgramResourceName(program, GL_UNIFORM, static_cast<GLuint>(i), values[7], nullptr, name.data());
+        while (!name.empty() && name.back() == '\0') name.pop_back();
+        if (endsWith(name, "[0]")) name.resize(name.size() - 3);
+        out.uniforms.push_back({name, static_cast<GLenum>(values[0]), values[1], values[2], values[3], values[4], values[5], values[6]});
+    }
+    glGetProgramInterfaceiv(program, GL_UNIFORM_BLOCK, GL_ACTIVE_RESOURCES, &count);
+    const GLenum blockProps[] = {GL_BUFFER_DATA_SIZE, GL_NAME_LENGTH};
+    for (GLint i = 0; i < count; ++i) {
+        GLint values[2] = {};
+        glGetProgramResourceiv(program, GL_UNIFORM_BLOCK, static_cast<GLuint>(i), 2, blockProps, 2, nullptr, values);
+        std::string name(static_cast<std::size_t>(values[1]), '\0');
+        glGetProgramResourceName(program, GL_UNIFORM_BLOCK, static_cast<GLuint>(i), values[1], nullptr, name.data());
+        while (!name.empty() && name.back() == '\0') name.pop_back();
+        out.blocks.push_back({name, i, values[0]});
+    }
+    return out;
+}
+
+const char* glslTypeName(GLenum type) {
+    switch (type) {
+        case GL_FLOAT: return "float";
+        case GL_FLOAT_VEC2: return "vec2";
+        case GL_FLOAT_VEC3: return "vec3";
+        case GL_FLOAT_VEC4: return "vec4";
+        case GL_INT: return "int";
+        case GL_UNSIGNED_INT: return "uint";
+        case GL_BOOL: return "bool";
+        case GL_FLOAT_MAT4: return "mat4";
+        case GL_FLOAT_MAT3: return "mat3";
+        case GL_SAMPLER_2D: return "sampler2D";
+        case GL_SAMPLER_CUBE: return "samplerCube";
+        case GL_SAMPLER_2D_SHADOW: return "sampler2DShadow";
+        case GL_SAMPLER_CUBE_SHADOW: return "samplerCubeShadow";
+        case GL_SAMPLER_2D_ARRAY: return "sampler2DArray";
+        case GL_IMAGE_2D: return "image2D";
+        default: return "another type";
+    }
+}
+
+namespace {
+
+GLenum glStage(Stage stage) {
+    switch (stage) {
+        case Stage::Vertex: return GL_VERTEX_SHADER;
+        case Stage::TessControl: return GL_TESS_CONTROL_SHADER;
+        case Stage::TessEvaluation: return GL_TESS_EVALUATION_SHADER;
+        case Stage::Geometry: return GL_GEOMETRY_SHADER;
+        case Stage::Fragment: return GL_FRAGMENT_SHADER;
+        case Stage::Compute: return GL_COMPUTE_SHADER;
+    }
+    return GL_VERTEX_SHADER;
+}
+
+bool typeMatches(ParamType declared, GLenum actual) {
+    switch (declared) {
+        case ParamType::Float: return actual == GL_FLOAT;
+        case ParamType::Int: return actual == GL_INT || actual == GL_UNSIGNED_INT;
+        case ParamType::Bool: return actual == GL_BOOL || actual == GL_INT || actual == GL_UNSIGNED_INT;
+        case ParamType::Vec2: return actual == GL_FLOAT_VEC2;
+        case ParamType::Vec3: return actual == GL_FLOAT_VEC3;
+        case ParamType::Vec4: return actual == GL_FLOAT_VEC4;
+        case ParamType::Color: return actual == GL_FLOAT_VEC3 || actual == GL_FLOAT_VEC4;
+        case ParamType::Mat4: return actual == GL_FLOAT_MAT4;
+        case ParamType::Texture2D: return actual == GL_SAMPLER_2D;
+        case ParamType::TextureCube: return actual == GL_SAMPLER_CUBE;
+    }
+    return false;
+}
+
+bool isEngineBlock(const std::string& name) {
+    return name == "Frame" || name == "Lights" || name == "Object" || name == "Shadow";
+}
+
+}  // namespace
+
+Result<CompiledProgram> buildProgram(const VariantDesc& variant, const asset::AssetRoots& roots, const BuildOptions& options,
+                                     const SourcePos& effectPos) {
+    Diagnostics d;
+    CompiledProgram out;
+    out.variant = variant;
+    PreprocessOptions pre;
+    pre.defines = variant.defines;
+    pre.defines.insert(pre.defines.end(), options.extraDefines.begin(), options.extraDefines.end());
+    if (variant.needsViewportLayer) {
+        if (!options.viewportLayerSupported) {
+            d.error(effectPos, std::string("pass '") + passKey(variant.pass) +
+                                   "' needs GL_ARB_shader_viewport_layer_array, which this renderer lacks");
+            return d;
+        }
+        pre.extensions.push_back("GL_ARB_shader_viewport_layer_array");
+    }
+    out.program = gl::Program(options.label);
+    std::vector<gl::Shader> shaders;
+    std::vector<ShaderSource> sources;
+    for (std::size_t s = 0; s < kStageCount; ++s) {
+        const auto& ref = variant.stages[s];
+        if (!ref) continue;
+        const Stage stage = static_cast<Stage>(s);
+        // The last vertex-processing stage projects (tessera_emitPosition); earlier ones pass world space on.
+        const bool hasTess = variant.stages[static_cast<std::size_t>(Stage::TessEvaluation)].has_value();
+        const bool last = stage == (hasTess ? Stage::TessEvaluation : Stage::Vertex);
+        PreprocessOptions stageOptions = pre;
+        if (last) stageOptions.defines.push_back({"TESSERA_LAST_VERTEX_STAGE", "1", {}});
+        auto source = preprocessShader(*ref, stage, stageOptions, roots);
+        if (!source) {
+            d.append(source.diagnostics());
+            continue;
+        }
+        gl::Shader shader(options.label + " " + stageKey(stage), glStage(stage));
+        std::string log;
+        const bool ok = shader.compile(source->text, log);
+        if (!log.empty()) {
+            Diagnostics mapped = mapCompilerLog(log, *source, roots, ref->pos.known() ? ref->pos : effectPos);
+            for (Diagnostic& m : mapped.items())
+                if (m.severity == Severity::Error || !ok) d.add(m);
+        }
+        if (!ok && !d.hasErrors()) d.error(ref->pos, std::string(stageKey(stage)) + " stage failed to compile");
+        out.dependencies.insert(source->dependencies.begin(), source->dependencies.end());
+        out.program.attach(shader);
+        shaders.push_back(std::move(shader));
+        sources.push_back(source.take());
+    }
+    if (d.hasErrors()) return d;
+    std::string log;
+    if (!out.program.link(log)) {
+        d.error(effectPos, std::string("pass '") + passKey(variant.pass) + "' failed to link: " + log);
+        return d;
+    }
+    out.interface = reflectProgram(out.program.id());
+    for (const BlockInfo& b : out.interface.blocks) {
+        int binding = -1;
+        if (b.name == "Frame") binding = block::kFrame;
+        else if (b.name == "Lights") binding = block::kLights;
+        else if (b.name == "Object") binding = block::kObject;
+        else if (b.name == "Material") binding = block::kMaterial;
+        else if (b.name == "Shadow") binding = block::kShadow;
+        if (binding >= 0) glUniformBlockBinding(out.program.id(), static_cast<GLuint>(b.index), static_cast<GLuint>(binding));
+    }
+    for (const UniformInfo& u : out.interface.uniforms)
+        for (const ShaderSource& source : sources) {
+            const SourcePos pos = source.findUniformDeclaration(u.name);
+            if (pos.known()) {
+                out.uniformDeclarations.emplace_back(u.name, pos);
+                break;
+            }
+        }
+    return out;
+}
+
+void checkContract(const EffectDesc& effect, const CompiledProgram& program, Diagnostics& d, bool reportUnused) {
+    const ProgramInterface& api = program.interface;
+    const BlockInfo* material = api.block("Material");
+    auto declaredAt = [&](const std::string& name) {
+        for (const auto& [n, pos] : program.uniformDeclarations)
+            if (n == name) return pos;
+        return SourcePos{};
+    };
+    for (const UniformInfo& u : api.uniforms) {
+        if (startsWith(u.name, "tessera_")) continue;
+        const bool inMaterial = material && u.blockIndex == material->index;
+        if (u.blockIndex >= 0 && !inMaterial) {
+            bool engine = false;
+            for (const BlockInfo& b : api.blocks) engine = engine || (b.index == u.blockIndex && isEngineBlock(b.name));
+            if (engine) continue;
+        }
+        const ParameterDesc* p = effect.parameter(u.name);
+        const SourcePos glslPos = declaredAt(u.name);
+        if (!p || !p->define.empty()) {
+            Diagnostic diag{Severity::Error, glslPos.known() ? glslPos : effect.pos,
+                            "the program uses " + std::string(glslTypeName(u.type)) + " '" + u.name +
+                                "', which the effect does not declare in 'parameters'",
+                            {effect.pos},
+                            {}};
+            if (u.blockIndex < 0 && !isTexture(p ? p->type : ParamType::Float) && u.type != GL_SAMPLER_2D && u.type != GL_SAMPLER_CUBE)
+                diag.message += " (plain uniforms must live in the 'Material' block)";
+            d.add(diag);
+            continue;
+        }
+        if (!typeMatches(p->type, u.type)) {
+            d.add({Severity::Error, p->pos,
+                   "parameter '" + u.name + "' is declared as " + paramTypeKey(p->type) + " but the program declares it as " +
+                       glslTypeName(u.type),
+                   {glslPos},
+                   {}});
+        }
+        if (!isTexture(p->type) && !inMaterial)
+            d.add({Severity::Error, glslPos.known() ? glslPos : p->pos,
+                   "parameter '" + u.name + "' must be a member of the 'Material' uniform block", {p->pos}, {}});
+    }
+    if (!reportUnused) return;
+    for (const ParameterDesc& p : effect.parameters) {
+        if (!p.define.empty()) continue;
+        if (!api.uniform(p.name))
+            d.add({Severity::Warning, p.pos, std::string("parameter '") + p.name + "' is declared but the " + passKey(program.variant.pass) +
+                                                  " program does not use it",
+                   {},
+                   {}});
+    }
+}
+
+}  // namespace tessera::effect

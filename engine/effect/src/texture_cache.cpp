@@ -1,0 +1,111 @@
+#include "tessera/effect/texture_cache.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "tessera/asset/image_data.hpp"
+
+namespace tessera::effect {
+
+namespace {
+gl::Texture solid(const std::string& label, std::array<std::uint8_t, 4> rgba, bool checker) {
+    constexpr int kSize = 8;
+    std::vector<std::uint8_t> pixels(kSize * kSize * 4);
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x)
+            for (int c = 0; c < 4; ++c) {
+                const bool dark = checker && ((x / 2 + y / 2) % 2 == 1);
+                pixels[static_cast<std::size_t>((y * kSize + x) * 4 + c)] = dark && c < 3 ? 0 : rgba[static_cast<std::size_t>(c)];
+            }
+    gl::Texture t(label, GL_TEXTURE_2D, GL_RGBA8, kSize, kSize, 1);
+    t.upload(0, kSize, kSize, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    return t;
+}
+
+GLenum internalFormatFor(const asset::ImageData& image, bool srgb) {
+    const int c = image.channels;
+    switch (image.type) {
+        case asset::PixelType::U8:
+            if (srgb) return c == 4 ? GL_SRGB8_ALPHA8 : GL_SRGB8;
+            return c == 1 ? GL_R8 : c == 2 ? GL_RG8 : c == 3 ? GL_RGB8 : GL_RGBA8;
+        case asset::PixelType::U16: return c == 1 ? GL_R16 : c == 2 ? GL_RG16 : c == 3 ? GL_RGB16 : GL_RGBA16;
+        case asset::PixelType::F32: return c == 1 ? GL_R32F : c == 2 ? GL_RG32F : c == 3 ? GL_RGB32F : GL_RGBA32F;
+    }
+    return GL_RGBA8;
+}
+}  // namespace
+
+bool TextureCache::isBuiltin(const std::string& name) const {
+    return name == "white" || name == "black" || name == "flat_normal" || name == "missing";
+}
+
+const gl::Texture& TextureCache::builtin(const std::string& name) {
+    auto it = mTextures.find(name);
+    if (it != mTextures.end()) return it->second;
+    gl::Texture t;
+    if (name == "white") t = solid("builtin white", {255, 255, 255, 255}, false);
+    else if (name == "black") t = solid("builtin black", {0, 0, 0, 255}, false);
+    else if (name == "flat_normal") t = solid("builtin flat normal", {128, 128, 255, 255}, false);
+    else t = solid("builtin missing", {255, 0, 255, 255}, true);
+    return mTextures.emplace(name, std::move(t)).first->second;
+}
+
+const gl::Texture& TextureCache::get(const std::string& path, bool srgb, const SourcePos& from, Diagnostics& d) {
+    if (isBuiltin(path)) return builtin(path);
+    const std::string key = path + (srgb ? "#srgb" : "");
+    if (auto it = mTextures.find(key); it != mTextures.end()) return it->second;
+    auto image = asset::loadImage(mRoots.resolve(path));
+    if (!image) {
+        Diagnostic diag{Severity::Error, from, "cannot load texture '" + path + "'", {}, {}};
+        if (!image.diagnostics().empty()) diag.message += ": " + image.diagnostics().items().front().message;
+        diag.message += " (using the magenta fallback)";
+        d.add(diag);
+        return builtin("missing");
+    }
+    const asset::ImageData& img = *image;
+    const int levels = 1 + static_cast<int>(std::floor(std::log2(static_cast<double>(std::max(img.width, img.height)))));
+    gl::Texture t(path, GL_TEXTURE_2D, internalFormatFor(img, srgb), img.width, img.height, levels);
+    const GLenum format = img.channels == 1 ? GL_RED : img.channels == 2 ? GL_RG : img.channels == 3 ? GL_RGB : GL_RGBA;
+    const GLenum type = img.type == asset::PixelType::U8 ? GL_UNSIGNED_BYTE : img.type == asset::PixelType::U16 ? GL_UNSIGNED_SHORT : GL_FLOAT;
+    // Images are stored top row first; GL's first row is the bottom (v = 0). Flip so v runs up the image
+    // as every DCC tool assumes.
+    std::vector<std::uint8_t> flipped(img.bytes.size());
+    const std::size_t row = img.byteSize() / static_cast<std::size_t>(img.height);
+    for (int y = 0; y < img.height; ++y)
+        std::copy_n(img.bytes.data() + static_cast<std::size_t>(img.height - 1 - y) * row, row, flipped.data() + static_cast<std::size_t>(y) * row);
+    t.upload(0, img.width, img.height, format, type, flipped.data());
+    if (img.channels == 1) {
+        // Single-channel maps (AO, roughness, heights) read as grey in every channel.
+        t.parameter(GL_TEXTURE_SWIZZLE_G, GL_RED);
+        t.parameter(GL_TEXTURE_SWIZZLE_B, GL_RED);
+    }
+    t.generateMipmaps();
+    return mTextures.emplace(key, std::move(t)).first->second;
+}
+
+const gl::Sampler& TextureCache::sampler(const SamplerDesc& desc) {
+    const std::string key = std::to_string(static_cast<int>(desc.filter)) + "/" + std::to_string(static_cast<int>(desc.wrap)) + "/" +
+                            std::to_string(desc.anisotropy);
+    if (auto it = mSamplers.find(key); it != mSamplers.end()) return it->second;
+    gl::Sampler s("sampler " + key);
+    const GLint wrap = desc.wrap == Wrap::Repeat ? GL_REPEAT : desc.wrap == Wrap::Clamp ? GL_CLAMP_TO_EDGE : GL_MIRRORED_REPEAT;
+    s.parameter(GL_TEXTURE_WRAP_S, wrap);
+    s.parameter(GL_TEXTURE_WRAP_T, wrap);
+    s.parameter(GL_TEXTURE_WRAP_R, wrap);
+    const GLint mag = desc.filter == Filter::Nearest ? GL_NEAREST : GL_LINEAR;
+    const GLint min = desc.filter == Filter::Nearest ? GL_NEAREST : desc.filter == Filter::Linear ? GL_LINEAR : GL_LINEAR_MIPMAP_LINEAR;
+    s.parameter(GL_TEXTURE_MAG_FILTER, mag);
+    s.parameter(GL_TEXTURE_MIN_FILTER, min);
+    if (desc.anisotropy > 1.0f && (GLAD_GL_ARB_texture_filter_anisotropic || GLAD_GL_EXT_texture_filter_anisotropic))
+        s.parameterf(GL_TEXTURE_MAX_ANISOTROPY, desc.anisotropy);
+    return mSamplers.emplace(key, std::move(s)).first->second;
+}
+
+bool TextureCache::invalidate(const std::string& path) {
+    const bool a = mTextures.erase(path) > 0;
+    const bool b = mTextures.erase(path + "#srgb") > 0;
+    return a || b;
+}
+
+}  // namespace tessera::effect

@@ -1,0 +1,21 @@
+#pragma once
+// Loads GL entry points through the current context backend's own GetProcAddress.
+#include <string>
+
+namespace tessera::gl {
+
+using ProcLoader = void (*(*)(const char*))();
+
+struct DeviceInfo {
+    std::string vendor;
+    std::string renderer;
+    std::string version;
+    bool viewportLayerArray = false;  // GL_ARB_shader_viewport_layer_array or GL_AMD_vertex_shader_layer
+    bool llvmpipe = false;
+};
+
+// Returns false when the context does not provide GL 4.5 core.
+[[nodiscard]] bool loadFunctions(ProcLoader loader);
+[[nodiscard]] DeviceInfo queryDeviceInfo();
+
+}  // namespace tessera::gl

@@ -1,0 +1,142 @@
+#pragma once
+// RAII wrappers for GL 4.5 objects, created with DSA (glCreate*). Construct with a label to create;
+// default construction makes an empty handle. See handle.hpp for ownership rules.
+#include <cstddef>
+#include <span>
+#include <string_view>
+
+#include "tessera/gl/handle.hpp"
+
+namespace tessera::gl {
+
+struct BufferTraits {
+    static constexpr GLenum kLabelIdentifier = GL_BUFFER;
+    static void destroy(GLuint id) { glDeleteBuffers(1, &id); }
+};
+struct VertexArrayTraits {
+    static constexpr GLenum kLabelIdentifier = GL_VERTEX_ARRAY;
+    static void destroy(GLuint id) { glDeleteVertexArrays(1, &id); }
+};
+struct TextureTraits {
+    static constexpr GLenum kLabelIdentifier = GL_TEXTURE;
+    static void destroy(GLuint id) { glDeleteTextures(1, &id); }
+};
+struct SamplerTraits {
+    static constexpr GLenum kLabelIdentifier = GL_SAMPLER;
+    static void destroy(GLuint id) { glDeleteSamplers(1, &id); }
+};
+struct FramebufferTraits {
+    static constexpr GLenum kLabelIdentifier = GL_FRAMEBUFFER;
+    static void destroy(GLuint id) { glDeleteFramebuffers(1, &id); }
+};
+struct ShaderTraits {
+    static constexpr GLenum kLabelIdentifier = GL_SHADER;
+    static void destroy(GLuint id) { glDeleteShader(id); }
+};
+struct ProgramTraits {
+    static constexpr GLenum kLabelIdentifier = GL_PROGRAM;
+    static void destroy(GLuint id) { glDeleteProgram(id); }
+};
+struct QueryTraits {
+    static constexpr GLenum kLabelIdentifier = GL_QUERY;
+    static void destroy(GLuint id) { glDeleteQueries(1, &id); }
+};
+
+class Buffer : public Handle<BufferTraits> {
+public:
+    Buffer() = default;
+    // Immutable storage (glNamedBufferStorage); DYNAMIC_STORAGE so it can be updated with update().
+    Buffer(std::string_view label, std::size_t bytes, const void* data = nullptr);
+    template <typename T>
+    Buffer(std::string_view label, std::span<const T> items) : Buffer(label, items.size_bytes(), items.data()) {}
+    void update(std::size_t offset, std::size_t bytes, const void* data) const;
+    [[nodiscard]] std::size_t size() const { return mSize; }
+
+private:
+    std::size_t mSize = 0;
+};
+
+class VertexArray : public Handle<VertexArrayTraits> {
+public:
+    VertexArray() = default;
+    explicit VertexArray(std::string_view label);
+    // Float attribute `location` read from binding 0 at `offset` within a vertex of `stride` bytes.
+    void attribute(GLuint location, GLint components, GLuint offset) const;
+    void vertexBuffer(const Buffer& buffer, GLsizei stride) const;
+    void indexBuffer(const Buffer& buffer) const;
+};
+
+class Texture : public Handle<TextureTraits> {
+public:
+    Texture() = default;
+    // target: GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_2D_ARRAY, GL_TEXTURE_CUBE_MAP_ARRAY.
+    // For 2D arrays `layers` is the layer count; for cube arrays it is the cube count.
+    Texture(std::string_view label, GLenum target, GLenum internalFormat, int width, int height, int levels = 1, int layers = 1);
+    void upload(int level, int width, int height, GLenum format, GLenum type, const void* pixels) const;
+    void generateMipmaps() const;
+    void parameter(GLenum name, GLint value) const;
+    [[nodiscard]] GLenum target() const { return mTarget; }
+    [[nodiscard]] GLenum internalFormat() const { return mInternalFormat; }
+    [[nodiscard]] int width() const { return mWidth; }
+    [[nodiscard]] int height() const { return mHeight; }
+    [[nodiscard]] int levels() const { return mLevels; }
+
+private:
+    GLenum mTarget = GL_TEXTURE_2D;
+    GLenum mInternalFormat = GL_RGBA8;
+    int mWidth = 0;
+    int mHeight = 0;
+    int mLevels = 1;
+};
+
+class Sampler : public Handle<SamplerTraits> {
+public:
+    Sampler() = default;
+    explicit Sampler(std::string_view label);
+    void parameter(GLenum name, GLint value) const;
+    void parameterf(GLenum name, GLfloat value) const;
+};
+
+class Framebuffer : public Handle<FramebufferTraits> {
+public:
+    Framebuffer() = default;
+    explicit Framebuffer(std::string_view label);
+    void attach(GLenum attachment, const Texture& texture, int level = 0) const;
+    void attachLayer(GLenum attachment, const Texture& texture, int level, int layer) const;
+    void drawBuffers(std::span<const GLenum> buffers) const;
+    // GL_FRAMEBUFFER_COMPLETE or the status enum.
+    [[nodiscard]] GLenum status() const;
+};
+
+class Shader : public Handle<ShaderTraits> {
+public:
+    Shader() = default;
+    Shader(std::string_view label, GLenum stage);
+    // Compiles; on failure returns false and fills `log`.
+    bool compile(std::string_view source, std::string& log) const;
+};
+
+class Program : public Handle<ProgramTraits> {
+public:
+    Program() = default;
+    explicit Program(std::string_view label);
+    void attach(const Shader& shader) const;
+    bool link(std::string& log) const;
+};
+
+class Query : public Handle<QueryTraits> {
+public:
+    Query() = default;
+    Query(std::string_view label, GLenum target);
+};
+
+// Pushes a debug group for the lifetime of the object so captures show pass names.
+class DebugGroup {
+public:
+    explicit DebugGroup(std::string_view name);
+    ~DebugGroup();
+    DebugGroup(const DebugGroup&) = delete;
+    DebugGroup& operator=(const DebugGroup&) = delete;
+};
+
+}  // namespace tessera::gl

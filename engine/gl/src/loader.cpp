@@ -1,0 +1,23 @@
+#include "tessera/gl/loader.hpp"
+
+#include <glad/gl.h>
+
+namespace tessera::gl {
+
+bool loadFunctions(ProcLoader loader) {
+    const int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(loader));
+    return version != 0 && GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) >= 45;
+}
+
+DeviceInfo queryDeviceInfo() {
+    auto text = [](GLenum name) {
+        const auto* s = reinterpret_cast<const char*>(glGetString(name));
+        return std::string(s ? s : "");
+    };
+    DeviceInfo info{text(GL_VENDOR), text(GL_RENDERER), text(GL_VERSION), false, false};
+    info.viewportLayerArray = GLAD_GL_ARB_shader_viewport_layer_array || GLAD_GL_AMD_vertex_shader_layer;
+    info.llvmpipe = info.renderer.find("llvmpipe") != std::string::npos;
+    return info;
+}
+
+}  // namespace tessera::gl

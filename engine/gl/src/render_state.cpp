@@ -1,0 +1,130 @@
+#include "tessera/gl/render_state.hpp"
+
+#include "tessera/core/assert.hpp"
+
+namespace tessera::gl {
+
+namespace {
+GLenum depthFunction(DepthTest test) {
+    switch (test) {
+        case DepthTest::Off: return GL_ALWAYS;
+        case DepthTest::Less: return GL_LESS;
+        case DepthTest::LessEqual: return GL_LEQUAL;
+        case DepthTest::Equal: return GL_EQUAL;
+        case DepthTest::Greater: return GL_GREATER;
+        case DepthTest::Always: return GL_ALWAYS;
+    }
+    return GL_LESS;
+}
+
+void setEnabled(GLenum capability, bool enabled) { enabled ? glEnable(capability) : glDisable(capability); }
+
+void applyBlend(BlendMode mode) {
+    setEnabled(GL_BLEND, mode != BlendMode::Off);
+    switch (mode) {
+        case BlendMode::Off: break;
+        case BlendMode::Alpha: glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA); break;
+        case BlendMode::Add: glBlendFunc(GL_ONE, GL_ONE); break;
+        case BlendMode::Multiply: glBlendFunc(GL_DST_COLOR, GL_ZERO); break;
+        case BlendMode::Premultiplied: glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA); break;
+    }
+}
+}  // namespace
+
+void StateTracker::apply(const RenderState& s) {
+    const bool all = !mStateKnown;
+    if (!all && s == mState) {
+        ++mDropped;
+        return;
+    }
+    if (all || s.cull != mState.cull) {
+        setEnabled(GL_CULL_FACE, s.cull != CullMode::None);
+        if (s.cull != CullMode::None) glCullFace(s.cull == CullMode::Back ? GL_BACK : GL_FRONT);
+    }
+    if (all || s.depthTest != mState.depthTest) {
+        setEnabled(GL_DEPTH_TEST, s.depthTest != DepthTest::Off);
+        glDepthFunc(depthFunction(s.depthTest));
+    }
+    if (all || s.depthWrite != mState.depthWrite) glDepthMask(s.depthWrite ? GL_TRUE : GL_FALSE);
+    if (all || s.blend != mState.blend) applyBlend(s.blend);
+    if (all || s.polygonOffsetFactor != mState.polygonOffsetFactor || s.polygonOffsetUnits != mState.polygonOffsetUnits) {
+        const bool on = s.polygonOffsetFactor != 0.0f || s.polygonOffsetUnits != 0.0f;
+        setEnabled(GL_POLYGON_OFFSET_FILL, on);
+        if (on) glPolygonOffset(s.polygonOffsetFactor, s.polygonOffsetUnits);
+    }
+    if (all || s.wireframe != mState.wireframe) glPolygonMode(GL_FRONT_AND_BACK, s.wireframe ? GL_LINE : GL_FILL);
+    if (all || s.colorWrite != mState.colorWrite) {
+        const GLboolean on = s.colorWrite ? GL_TRUE : GL_FALSE;
+        glColorMask(on, on, on, on);
+    }
+    if (all) glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    mState = s;
+    mStateKnown = true;
+}
+
+void StateTracker::useProgram(GLuint program) {
+    if (program == mProgram) return void(++mDropped);
+    glUseProgram(program);
+    mProgram = program;
+}
+
+void StateTracker::bindVertexArray(GLuint vertexArray) {
+    if (vertexArray == mVertexArray) return void(++mDropped);
+    glBindVertexArray(vertexArray);
+    mVertexArray = vertexArray;
+}
+
+void StateTracker::bindTexture(int unit, GLuint texture) {
+    TESSERA_ASSERT(unit >= 0 && unit < kMaxTextureUnits);
+    auto& slot = mTextures[static_cast<std::size_t>(unit)];
+    if (slot == texture) return void(++mDropped);
+    glBindTextureUnit(static_cast<GLuint>(unit), texture);
+    slot = texture;
+}
+
+void StateTracker::bindSampler(int unit, GLuint sampler) {
+    TESSERA_ASSERT(unit >= 0 && unit < kMaxTextureUnits);
+    auto& slot = mSamplers[static_cast<std::size_t>(unit)];
+    if (slot == sampler) return void(++mDropped);
+    glBindSampler(static_cast<GLuint>(unit), sampler);
+    slot = sampler;
+}
+
+void StateTracker::bindUniformBuffer(int binding, GLuint buffer, GLintptr offset, GLsizeiptr size) {
+    TESSERA_ASSERT(binding >= 0 && binding < kMaxUniformBindings);
+    auto& slot = mUniforms[static_cast<std::size_t>(binding)];
+    if (slot.buffer == buffer && slot.offset == offset && slot.size == size) return void(++mDropped);
+    glBindBufferRange(GL_UNIFORM_BUFFER, static_cast<GLuint>(binding), buffer, offset, size);
+    slot = {buffer, offset, size};
+}
+
+void StateTracker::bindFramebuffer(GLuint framebuffer) {
+    if (framebuffer == mFramebuffer) return void(++mDropped);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    mFramebuffer = framebuffer;
+}
+
+void StateTracker::viewport(int x, int y, int width, int height) {
+    const std::array<int, 4> v{x, y, width, height};
+    if (v == mViewport) return void(++mDropped);
+    glViewport(x, y, width, height);
+    mViewport = v;
+}
+
+void StateTracker::setPatchVertices(int count) {
+    if (count == mPatchVertices) return void(++mDropped);
+    glPatchParameteri(GL_PATCH_VERTICES, count);
+    mPatchVertices = count;
+}
+
+void StateTracker::invalidate() {
+    mStateKnown = false;
+    mProgram = mVertexArray = mFramebuffer = ~0u;
+    mPatchVertices = -1;
+    mViewport = {-1, -1, -1, -1};
+    mTextures.fill(~0u);
+    mSamplers.fill(~0u);
+    mUniforms.fill(UniformBinding{});
+}
+
+}  // namespace tessera::gl

@@ -1,0 +1,112 @@
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <cstdlib>
+
+#include "tessera/platform/window_context.hpp"
+
+namespace tessera::platform {
+
+void scrollCallback(GLFWwindow* window, double /*x*/, double y) {
+    auto* self = static_cast<WindowContext*>(glfwGetWindowUserPointer(window));
+    if (self) self->mScrollAccumulator += y;
+}
+
+namespace {
+GlProc glfwProc(const char* name) { return glfwGetProcAddress(name); }
+
+int glfwKey(Key key) {
+    switch (key) {
+        case Key::W: return GLFW_KEY_W;
+        case Key::A: return GLFW_KEY_A;
+        case Key::S: return GLFW_KEY_S;
+        case Key::D: return GLFW_KEY_D;
+        case Key::Q: return GLFW_KEY_Q;
+        case Key::E: return GLFW_KEY_E;
+        case Key::Shift: return GLFW_KEY_LEFT_SHIFT;
+        case Key::Escape: return GLFW_KEY_ESCAPE;
+        case Key::F1: return GLFW_KEY_F1;
+        case Key::F5: return GLFW_KEY_F5;
+        case Key::Space: return GLFW_KEY_SPACE;
+        case Key::Count: break;
+    }
+    return GLFW_KEY_UNKNOWN;
+}
+}  // namespace
+
+WindowContext::~WindowContext() {
+    if (mWindow) glfwDestroyWindow(mWindow);
+    glfwTerminate();
+}
+
+void WindowContext::makeCurrent() { glfwMakeContextCurrent(mWindow); }
+GlProcLoader WindowContext::procLoader() const { return &glfwProc; }
+bool WindowContext::shouldClose() const { return glfwWindowShouldClose(mWindow) != 0; }
+void WindowContext::requestClose() { glfwSetWindowShouldClose(mWindow, GLFW_TRUE); }
+void WindowContext::swapBuffers() { glfwSwapBuffers(mWindow); }
+void WindowContext::setVsync(bool on) { glfwSwapInterval(on ? 1 : 0); }
+double WindowContext::seconds() const { return glfwGetTime(); }
+
+int WindowContext::framebufferWidth() const {
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(mWindow, &w, &h);
+    return w;
+}
+int WindowContext::framebufferHeight() const {
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(mWindow, &w, &h);
+    return h;
+}
+
+void WindowContext::setCursorCaptured(bool captured) {
+    glfwSetInputMode(mWindow, GLFW_CURSOR, captured ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);
+}
+
+void WindowContext::pollEvents() {
+    glfwPollEvents();
+    for (std::size_t i = 0; i < mInput.down.size(); ++i)
+        mInput.down[i] = glfwGetKey(mWindow, glfwKey(static_cast<Key>(i))) == GLFW_PRESS;
+    mInput.rightMouse = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(mWindow, &x, &y);
+    mInput.mouseDeltaX = mHaveLast ? x - mLastX : 0.0;
+    mInput.mouseDeltaY = mHaveLast ? y - mLastY : 0.0;
+    mLastX = x;
+    mLastY = y;
+    mHaveLast = true;
+    mInput.scroll = mScrollAccumulator;
+    mScrollAccumulator = 0.0;
+}
+
+bool WindowContext::displayAvailable() {
+    const char* x11 = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if ((!x11 || !*x11) && (!wayland || !*wayland)) return false;
+    if (!glfwInit()) return false;
+    glfwTerminate();
+    return true;
+}
+
+Result<std::unique_ptr<WindowContext>> WindowContext::create(const WindowOptions& options, const Logger& logger) {
+    using R = Result<std::unique_ptr<WindowContext>>;
+    if (!glfwInit()) return R::failure({"glfw"}, "glfwInit failed (no display?)");
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, options.debug ? GLFW_TRUE : GLFW_FALSE);
+    GLFWwindow* window = glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
+    if (!window) {
+        glfwTerminate();
+        return R::failure({"glfw"}, "cannot create a window with an OpenGL 4.5 core context");
+    }
+    std::unique_ptr<WindowContext> context(new WindowContext(window));
+    glfwSetWindowUserPointer(window, context.get());
+    glfwSetScrollCallback(window, &scrollCallback);
+    context->makeCurrent();
+    context->setVsync(options.vsync);
+    logger.debug("GLFW window created");
+    return R(std::move(context));
+}
+
+}  // namespace tessera::platform

@@ -1,0 +1,54 @@
+#pragma once
+// std140 mirrors of the engine's uniform blocks in shaders/include/tessera/{frame,lights,object,shadow}.glsl.
+// Only vec4/mat4 members, so C++ and std140 layouts agree by construction (checked by static_asserts and
+// by a GL test that compares with reflected offsets).
+#include <glm/glm.hpp>
+
+#include "tessera/scene/scene_desc.hpp"
+
+namespace tessera::render {
+
+struct FrameBlock {
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    glm::mat4 viewProjection{1.0f};
+    glm::mat4 inverseViewProjection{1.0f};
+    // The main camera, also in shadow passes: tessellation factors computed from it match the view exactly.
+    glm::mat4 cameraViewProjection{1.0f};
+    glm::vec4 cameraPosition{0.0f};  // xyz, w = time in seconds
+    glm::vec4 viewport{1.0f};        // width, height, 1/width, 1/height of the target drawn now
+    glm::vec4 cameraViewport{1.0f};  // the same for the main camera's view
+    glm::vec4 clip{0.1f, 500.0f, 0.0f, 0.0f};  // near, far, pass (0 forward, 1 shadow), unused
+};
+static_assert(sizeof(FrameBlock) == 5 * 64 + 4 * 16);
+
+struct LightData {
+    glm::vec4 positionType{0.0f};     // xyz position, w type (0 directional, 1 point, 2 spot)
+    glm::vec4 directionRange{0.0f};   // xyz direction the light points to, w range
+    glm::vec4 colorPower{0.0f};       // rgb colour, w power
+    glm::vec4 attenuation{1, 0, 0, 0};  // constant, linear, quadratic, unused
+    glm::vec4 spot{0.0f};             // cos(inner), cos(outer), shadow slot (-1 none), shadow kind (0 2D, 1 cube)
+    glm::vec4 shadowParams{0.0f};     // bias, pcf radius, texel size, far plane (cube)
+    glm::mat4 shadowMatrix{1.0f};     // world -> shadow clip (2D maps)
+};
+static_assert(sizeof(LightData) == 6 * 16 + 64);
+
+struct LightsBlock {
+    LightData lights[scene::kMaxLights];
+    glm::ivec4 count{0};    // x = number of lights
+    glm::vec4 ambient{0.0f};
+};
+
+struct ObjectBlock {
+    glm::mat4 model{1.0f};
+    glm::mat4 normalMatrix{1.0f};
+};
+
+struct ShadowBlock {
+    glm::mat4 faceViewProjection[6];
+    glm::vec4 lightPositionFar{0.0f};  // xyz light position, w far plane
+    glm::ivec4 faceInfo{0};            // x: face of a six-pass draw, y: mask of faces to emit, z: first array layer
+    glm::ivec4 faceList[2]{};          // instanced: face for each instance, packed 4 per vector
+};
+
+}  // namespace tessera::render

@@ -1,0 +1,21 @@
+#pragma once
+// A mesh uploaded to the GPU: interleaved asset::Vertex data (locations 0 position, 1 normal, 2 uv,
+// 3 tangent, 4 bitangent) and 32-bit indices.
+#include "tessera/asset/mesh_data.hpp"
+#include "tessera/gl/objects.hpp"
+
+namespace tessera::render {
+
+struct GpuMesh {
+    gl::VertexArray vertexArray;
+    gl::Buffer vertices;
+    gl::Buffer indices;
+    GLsizei indexCount = 0;
+    bool patches = false;
+    int patchVertices = 0;
+    asset::Bounds bounds;
+
+    static GpuMesh upload(const asset::MeshData& mesh, const std::string& label);
+};
+
+}  // namespace tessera::render

@@ -1,0 +1,59 @@
+#pragma once
+// The pipeline file: render targets and the ordered list of passes.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "tessera/asset/asset_roots.hpp"
+#include "tessera/effect/document.hpp"
+#include "tessera/effect/material.hpp"
+#include "tessera/scene/scene_desc.hpp"
+
+namespace tessera::render {
+
+inline constexpr int kPipelineSchemaVersion = 1;
+
+enum class TargetFormat { Rgba8, Rgba16f, Rgba32f, R32f, Depth };
+
+struct TargetDesc {
+    std::string name;
+    SourcePos pos;
+    TargetFormat format = TargetFormat::Rgba16f;
+    float scale = 1.0f;  // size relative to the viewport
+    bool depth = false;  // a depth attachment besides the colour one
+    int mips = 1;
+};
+
+enum class PassType { Shadows, Scene, Post, Ui };
+
+struct PassDesc {
+    PassType type = PassType::Scene;
+    SourcePos pos;
+    std::string name;
+    // scene
+    scene::Queue queue = scene::Queue::Opaque;
+    std::string target;  // scene and post output
+    std::optional<glm::vec4> clearColor;
+    bool clearDepth = false;
+    // post
+    std::string effect;
+    std::vector<std::pair<std::string, std::string>> inputs;  // sampler parameter -> target name ("name.depth" for depth)
+    std::vector<effect::MaterialValue> parameters;
+    std::string enabledIf;  // a bool parameter of this pass's effect; empty: always on
+};
+
+struct PipelineDesc {
+    std::string path;
+    std::vector<TargetDesc> targets;
+    std::vector<PassDesc> passes;
+    std::string output;  // target shown on screen / written to the PNG
+    SourcePos outputPos;
+    [[nodiscard]] const TargetDesc* target(const std::string& name) const;
+};
+
+[[nodiscard]] Result<PipelineDesc> parsePipeline(const effect::Node& root);
+[[nodiscard]] Result<PipelineDesc> loadPipeline(const std::string& path, const asset::AssetRoots& roots);
+
+}  // namespace tessera::render

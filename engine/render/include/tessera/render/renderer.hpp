@@ -1,0 +1,112 @@
+#pragma once
+// Runs a pipeline over a scene: shadow maps, scene queues, post stages, UI hook. Everything it draws comes
+// from the effect library; the renderer itself names no shader.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tessera/asset/image_data.hpp"
+#include "tessera/core/log.hpp"
+#include "tessera/effect/library.hpp"
+#include "tessera/gl/render_state.hpp"
+#include "tessera/render/blocks.hpp"
+#include "tessera/render/gpu_mesh.hpp"
+#include "tessera/render/pipeline_desc.hpp"
+#include "tessera/render/render_targets.hpp"
+#include "tessera/render/shadow_maps.hpp"
+#include "tessera/scene/scene_desc.hpp"
+
+namespace tessera::render {
+
+struct RenderObject {
+    std::string name;
+    const GpuMesh* mesh = nullptr;
+    effect::Material* material = nullptr;
+    glm::mat4 model{1.0f};
+    asset::Bounds worldBounds;
+    scene::Queue queue = scene::Queue::Opaque;
+    bool castShadows = true;
+    bool animated = false;  // its effect moves geometry with time (re-rendered into shadows every frame)
+    int slot = 0;           // index of its range in the per-object uniform buffer
+};
+
+enum class TimingMode { Off, Queries, Finish };
+
+struct PassTiming {
+    std::string name;
+    double cpuMs = 0.0;  // submission time; with TimingMode::Finish, submission plus GPU completion
+    double gpuMs = -1.0; // GL_TIME_ELAPSED, -1 when unavailable
+};
+
+struct FrameSettings {
+    int width = 640;
+    int height = 360;
+    float time = 0.0f;
+    bool wireframe = false;
+    TimingMode timing = TimingMode::Off;
+    std::function<void()> ui;  // called for `ui` passes, with the output target bound
+};
+
+class Renderer {
+public:
+    // Loads the scene file, its pipeline, every material and mesh. All problems of all files come back at once.
+    static Result<std::unique_ptr<Renderer>> create(effect::Library& library, const std::string& scenePath, const Logger& logger);
+    ~Renderer();
+
+    void render(const FrameSettings& settings);
+    // The pipeline's output target as 8-bit RGBA, top row first.
+    [[nodiscard]] asset::ImageData readOutput();
+    [[nodiscard]] const gl::Texture* outputTexture();
+
+    [[nodiscard]] scene::SceneDesc& scene() { return mScene; }
+    [[nodiscard]] const PipelineDesc& pipeline() const { return mPipeline; }
+    [[nodiscard]] std::vector<RenderObject>& objects() { return mObjects; }
+    [[nodiscard]] const std::vector<PassTiming>& timings() const { return mTimings; }
+    [[nodiscard]] ShadowMaps& shadows() { return *mShadows; }
+    [[nodiscard]] gl::StateTracker& state() { return mState; }
+    [[nodiscard]] std::vector<effect::Material*>& postMaterials() { return mPostMaterials; }
+    // Marks scene-level data (lights, transforms) changed: shadow caches are checked against it.
+    void sceneChanged() { ++mSceneVersion; }
+
+    // Draws one object with the given pass variant; used by the scene queues and the shadow passes.
+    void drawObject(const RenderObject& object, effect::PassKind pass, GLsizei instances, bool wireframe);
+    void setFrameBlock(const FrameBlock& frame);
+    void setShadowBlock(const ShadowBlock& block);
+    // Slope-scaled depth bias (polygon offset factor) applied to shadow pass draws; 0 turns it off.
+    void setShadowSlopeBias(float factor) { mShadowSlopeBias = factor; }
+    [[nodiscard]] const FrameBlock& cameraFrameBlock() const { return mCameraFrame; }
+
+private:
+    Renderer(effect::Library& library, const Logger& logger);
+    Diagnostics load(const std::string& scenePath);
+    void uploadLights();
+    void runScenePass(const PassDesc& pass, const FrameSettings& settings);
+    void runPostPass(const PassDesc& pass, std::size_t index, const FrameSettings& settings);
+    void bindEngineTextures(const effect::CompiledProgram& program);
+    FrameBlock cameraFrame(const FrameSettings& settings) const;
+
+    effect::Library& mLibrary;
+    const Logger& mLogger;
+    scene::SceneDesc mScene;
+    PipelineDesc mPipeline;
+    std::vector<std::unique_ptr<GpuMesh>> mMeshes;
+    std::vector<RenderObject> mObjects;
+    std::vector<effect::Material*> mPostMaterials;  // per pipeline pass (nullptr for non-post passes)
+    RenderTargets mTargets;
+    gl::StateTracker mState;
+    gl::Buffer mFrameBuffer;
+    gl::Buffer mLightsBuffer;
+    gl::Buffer mObjectBuffer;
+    gl::Buffer mShadowBuffer;
+    gl::VertexArray mEmptyVertexArray;
+    std::unique_ptr<ShadowMaps> mShadows;
+    std::vector<PassTiming> mTimings;
+    std::vector<gl::Query> mQueries;
+    int mSceneVersion = 0;
+    float mTime = 0.0f;
+    float mShadowSlopeBias = 0.0f;
+    FrameBlock mCameraFrame;  // the main camera's frame, for passes that draw from elsewhere
+};
+
+}  // namespace tessera::render

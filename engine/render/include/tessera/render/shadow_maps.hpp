@@ -1,0 +1,81 @@
+#pragma once
+// Shadow maps for every shadow-casting light: an orthographic 2D map for directional lights, a 2D
+// perspective map for spots whose cone fits one frustum, a cube map for point lights and wide spots.
+// Cube maps render in one pass (layered geometry stage or instanced gl_Layer) or six passes.
+#include <array>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "tessera/asset/mesh_data.hpp"
+#include "tessera/gl/objects.hpp"
+#include "tessera/render/blocks.hpp"
+#include "tessera/scene/scene_desc.hpp"
+
+namespace tessera::render {
+
+class Renderer;
+struct RenderObject;
+
+enum class CubeMethod { Geometry, Instanced, SixPass };
+[[nodiscard]] const char* cubeMethodName(CubeMethod method);
+
+// One light's map: a layer of the shared 2D depth array, or six layers of the shared cube-map array.
+// Arrays (not one texture per light) keep the lighting shader free of dynamically indexed sampler arrays,
+// which llvmpipe expands into a switch per tap (and LLVM 15 crashed compiling with PCF loops).
+struct ShadowSlot {
+    int lightIndex = -1;
+    bool cube = false;
+    int size = 0;
+    int layer = 0;                 // 2D: array layer; cube: cube index (first layer = 6 * layer)
+    gl::Framebuffer target;        // 2D: the layer; cube: the whole array, layered (gl_Layer = 6 * layer + face)
+    std::array<gl::Framebuffer, 6> faces;  // six-pass fallback: one layer each
+    glm::mat4 viewProjection{1.0f};        // 2D
+    std::array<glm::mat4, 6> faceViewProjection{};
+    float farPlane = 1.0f;
+    std::size_t cacheKey = 0;  // hash of the light and its casters; 0 = never rendered
+    int renders = 0;
+};
+
+struct ShadowStats {
+    int mapsRendered = 0;
+    int mapsCached = 0;
+    int draws = 0;
+};
+
+class ShadowMaps {
+public:
+    ShadowMaps();
+    // Allocates maps for the scene's shadow-casting lights (at most 8).
+    void configure(const scene::SceneDesc& scene, bool viewportLayerSupported);
+    // Renders the maps that are out of date. Returns what was done.
+    ShadowStats render(Renderer& renderer, const std::vector<RenderObject>& objects, const scene::SceneDesc& scene, float time);
+    // Fills the shadow part of each light's data (slot, kind, matrix, params).
+    void describe(const scene::SceneDesc& scene, std::array<LightData, scene::kMaxLights>& lights) const;
+
+    [[nodiscard]] const std::vector<ShadowSlot>& slots() const { return mSlots; }
+    // The depth arrays to bind (a 1-layer placeholder when no light needs one).
+    [[nodiscard]] const gl::Texture& maps2D() const { return mMaps2D; }
+    [[nodiscard]] const gl::Texture& mapsCube() const { return mMapsCube; }
+    // Method used for cube maps of lights with method `auto`; the default comes from measurements
+    // (docs/benchmarks.md) and can be overridden globally (bench --set shadow.cube_method=...).
+    void setDefaultCubeMethod(CubeMethod method) { mDefaultMethod = method; }
+    [[nodiscard]] CubeMethod defaultCubeMethod() const { return mDefaultMethod; }
+    void setCaching(bool on) { mCaching = on; }
+    [[nodiscard]] bool caching() const { return mCaching; }
+    void invalidate();
+    [[nodiscard]] static bool usesCube(const scene::Light& light);
+
+private:
+    CubeMethod methodFor(const scene::Light& light) const;
+    void renderSlot(ShadowSlot& slot, Renderer& renderer, const std::vector<RenderObject>& objects, const scene::Light& light,
+                    const asset::Bounds& sceneBounds, ShadowStats& stats);
+    std::vector<ShadowSlot> mSlots;
+    gl::Texture mMaps2D;
+    gl::Texture mMapsCube;
+    CubeMethod mDefaultMethod = CubeMethod::Geometry;
+    bool mViewportLayer = false;
+    bool mCaching = true;
+};
+
+}  // namespace tessera::render

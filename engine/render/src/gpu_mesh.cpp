@@ -1,0 +1,27 @@
+#include "tessera/render/gpu_mesh.hpp"
+
+#include <cstddef>
+#include <span>
+
+namespace tessera::render {
+
+GpuMesh GpuMesh::upload(const asset::MeshData& mesh, const std::string& label) {
+    GpuMesh out;
+    out.vertexArray = gl::VertexArray(label);
+    out.vertices = gl::Buffer(label + " vertices", std::span<const asset::Vertex>(mesh.vertices));
+    out.indices = gl::Buffer(label + " indices", std::span<const std::uint32_t>(mesh.indices));
+    out.indexCount = static_cast<GLsizei>(mesh.indices.size());
+    out.patches = mesh.topology == asset::Topology::Patches;
+    out.patchVertices = mesh.patchVertices;
+    out.bounds = mesh.bounds();
+    out.vertexArray.vertexBuffer(out.vertices, sizeof(asset::Vertex));
+    out.vertexArray.indexBuffer(out.indices);
+    out.vertexArray.attribute(0, 3, offsetof(asset::Vertex, position));
+    out.vertexArray.attribute(1, 3, offsetof(asset::Vertex, normal));
+    out.vertexArray.attribute(2, 2, offsetof(asset::Vertex, uv));
+    out.vertexArray.attribute(3, 3, offsetof(asset::Vertex, tangent));
+    out.vertexArray.attribute(4, 3, offsetof(asset::Vertex, bitangent));
+    return out;
+}
+
+}  // namespace tessera::render

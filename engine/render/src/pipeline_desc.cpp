@@ -1,0 +1,142 @@
+#include "tessera/render/pipeline_desc.hpp"
+
+#include <filesystem>
+#include <set>
+
+#include "tessera/effect/schema_reader.hpp"
+
+namespace tessera::render {
+
+using effect::MapReader;
+using effect::Node;
+
+const TargetDesc* PipelineDesc::target(const std::string& name) const {
+    for (const TargetDesc& t : targets)
+        if (t.name == name) return &t;
+    return nullptr;
+}
+
+namespace {
+
+TargetDesc readTarget(const Node& key, const Node& node, Diagnostics& d) {
+    TargetDesc t;
+    t.name = key.text();
+    t.pos = key.pos();
+    MapReader r(node, d, "target '" + t.name + "'", {"format", "scale", "depth", "mips"});
+    if (const Node* n = r.optional("format"))
+        if (auto e = effect::readEnum(*n, "target format", {"rgba8", "rgba16f", "rgba32f", "r32f", "depth"}, d))
+            t.format = static_cast<TargetFormat>(*e);
+    if (const Node* n = r.optional("scale"))
+        if (auto v = effect::readNumber(*n, d)) {
+            if (*v <= 0.0 || *v > 4.0) d.error(n->pos(), "target scale must be in (0, 4]");
+            t.scale = static_cast<float>(*v);
+        }
+    if (const Node* n = r.optional("depth"))
+        if (auto b = effect::readBool(*n, d)) t.depth = *b;
+    if (const Node* n = r.optional("mips"))
+        if (auto v = effect::readInt(*n, d)) {
+            if (*v < 1 || *v > 12) d.error(n->pos(), "mips must be between 1 and 12");
+            t.mips = *v;
+        }
+    return t;
+}
+
+PassDesc readPass(const Node& node, Diagnostics& d) {
+    PassDesc p;
+    p.pos = node.pos();
+    MapReader r(node, d, "pass", {"type", "name", "queue", "target", "clear", "clear_depth", "effect", "inputs", "output", "parameters", "enabled_if"});
+    if (const Node* n = r.required("type"))
+        if (auto e = effect::readEnum(*n, "pass type", {"shadows", "scene", "post", "ui"}, d)) p.type = static_cast<PassType>(*e);
+    if (const Node* n = r.optional("name"))
+        if (auto s = effect::readString(*n, d)) p.name = *s;
+    if (const Node* n = r.optional("queue"))
+        if (auto e = effect::readEnum(*n, "queue", {"opaque", "transparent"}, d)) p.queue = static_cast<scene::Queue>(*e);
+    if (const Node* n = r.optional("target"))
+        if (auto s = effect::readString(*n, d)) p.target = *s;
+    if (const Node* n = r.optional("output"))
+        if (auto s = effect::readString(*n, d)) p.target = *s;
+    if (const Node* n = r.optional("clear"))
+        if (auto v = effect::readFloats(*n, 4, d)) {
+            p.clearColor = glm::vec4((*v)[0], (*v)[1], (*v)[2], (*v)[3]);
+            p.clearDepth = true;
+        }
+    if (const Node* n = r.optional("clear_depth"))
+        if (auto b = effect::readBool(*n, d)) p.clearDepth = *b;
+    if (const Node* n = r.optional("effect"))
+        if (auto s = effect::readString(*n, d)) p.effect = *s;
+    if (const Node* n = r.optional("inputs")) {
+        if (!n->isMap()) d.error(n->pos(), "inputs must map sampler parameters to target names");
+        for (std::size_t i = 0; n->isMap() && i < n->size(); ++i)
+            if (auto s = effect::readString(n->items()[i], d)) p.inputs.emplace_back(n->keys()[i].text(), *s);
+    }
+    if (const Node* n = r.optional("parameters")) {
+        if (!n->isMap()) d.error(n->pos(), "parameters must be a mapping");
+        for (std::size_t i = 0; n->isMap() && i < n->size(); ++i) {
+            effect::MaterialValue v{n->keys()[i].text(), n->keys()[i].pos(), {}, {}};
+            const Node& value = n->items()[i];
+            // Typed later against the effect; keep numbers (or lists of numbers) here.
+            if (auto f = effect::readFloats(value, value.isSequence() ? value.size() : 1, d)) v.values = *f;
+            p.parameters.push_back(v);
+        }
+    }
+    if (const Node* n = r.optional("enabled_if"))
+        if (auto s = effect::readString(*n, d)) p.enabledIf = *s;
+    if ((p.type == PassType::Scene || p.type == PassType::Post) && p.target.empty())
+        d.error(node.pos(), "scene and post passes need a target ('target' or 'output')");
+    if (p.type == PassType::Post && p.effect.empty()) d.error(node.pos(), "a post pass needs an 'effect'");
+    return p;
+}
+
+}  // namespace
+
+Result<PipelineDesc> parsePipeline(const Node& root) {
+    Diagnostics d;
+    PipelineDesc p;
+    p.path = root.pos().file;
+    MapReader r(root, d, "pipeline", {"schema", "description", "targets", "passes", "output"});
+    if (!r.valid()) return d;
+    effect::readSchemaVersion(r.optional("schema"), root, "pipeline", kPipelineSchemaVersion, d);
+    (void)r.optional("description");
+    if (const Node* n = r.optional("targets")) {
+        if (!n->isMap()) d.error(n->pos(), "targets must be a mapping of name to target");
+        for (std::size_t i = 0; n->isMap() && i < n->size(); ++i) p.targets.push_back(readTarget(n->keys()[i], n->items()[i], d));
+    }
+    if (const Node* n = r.required("passes")) {
+        if (!n->isSequence()) d.error(n->pos(), "passes must be a list");
+        for (std::size_t i = 0; n->isSequence() && i < n->size(); ++i) p.passes.push_back(readPass(n->items()[i], d));
+    }
+    if (const Node* n = r.required("output"))
+        if (auto s = effect::readString(*n, d)) {
+            p.output = *s;
+            p.outputPos = n->pos();
+        }
+    r.finish();
+    // References: every target a pass names exists.
+    auto known = [&](const std::string& name) {
+        const std::string base = name.substr(0, name.find('.'));
+        return p.target(base) != nullptr;
+    };
+    for (const PassDesc& pass : p.passes) {
+        if (!pass.target.empty() && !known(pass.target)) d.error(pass.pos, "pass names unknown target '" + pass.target + "'");
+        for (const auto& [param, target] : pass.inputs)
+            if (!known(target)) d.error(pass.pos, "input '" + param + "' names unknown target '" + target + "'");
+    }
+    if (!p.output.empty() && !known(p.output)) d.error(p.outputPos, "output names unknown target '" + p.output + "'");
+    if (d.hasErrors()) return d;
+    return p;
+}
+
+Result<PipelineDesc> loadPipeline(const std::string& path, const asset::AssetRoots& roots) {
+    auto document = effect::loadDocument(roots.resolve(path), path);
+    if (!document) return std::move(document.diagnostics());
+    auto pipeline = parsePipeline(*document);
+    if (!pipeline) return pipeline;
+    Diagnostics d;
+    for (const PassDesc& pass : pipeline->passes)
+        if (!pass.effect.empty() && !std::filesystem::exists(roots.resolve(pass.effect)))
+            d.error(pass.pos, "post effect '" + pass.effect + "' does not exist");
+    if (d.hasErrors()) return d;
+    return pipeline;
+}
+
+}  // namespace tessera::render

@@ -1,0 +1,75 @@
+#include "tessera/render/render_targets.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tessera::render {
+
+namespace {
+GLenum internalFormat(TargetFormat format) {
+    switch (format) {
+        case TargetFormat::Rgba8: return GL_RGBA8;
+        case TargetFormat::Rgba16f: return GL_RGBA16F;
+        case TargetFormat::Rgba32f: return GL_RGBA32F;
+        case TargetFormat::R32f: return GL_R32F;
+        case TargetFormat::Depth: return GL_DEPTH_COMPONENT32F;
+    }
+    return GL_RGBA8;
+}
+}  // namespace
+
+void RenderTargets::resize(const PipelineDesc& pipeline, int width, int height) {
+    if (width == mWidth && height == mHeight && mTargets.size() == pipeline.targets.size()) return;
+    mTargets.clear();
+    mWidth = width;
+    mHeight = height;
+    for (const TargetDesc& desc : pipeline.targets) {
+        RenderTarget t;
+        t.desc = desc;
+        t.width = std::max(1, static_cast<int>(std::lround(static_cast<float>(width) * desc.scale)));
+        t.height = std::max(1, static_cast<int>(std::lround(static_cast<float>(height) * desc.scale)));
+        const int maxMips = 1 + static_cast<int>(std::floor(std::log2(static_cast<double>(std::max(t.width, t.height)))));
+        const int mips = std::min(desc.mips, maxMips);
+        t.framebuffer = gl::Framebuffer("target " + desc.name);
+        if (desc.format == TargetFormat::Depth) {
+            t.depth = gl::Texture("target " + desc.name + " depth", GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, t.width, t.height, 1);
+            t.framebuffer.attach(GL_DEPTH_ATTACHMENT, t.depth);
+            t.framebuffer.drawBuffers({});
+        } else {
+            t.color = gl::Texture("target " + desc.name, GL_TEXTURE_2D, internalFormat(desc.format), t.width, t.height, mips);
+            t.color.parameter(GL_TEXTURE_MIN_FILTER, mips > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+            t.color.parameter(GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+            t.color.parameter(GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+            t.color.parameter(GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+            t.framebuffer.attach(GL_COLOR_ATTACHMENT0, t.color);
+            const GLenum buffers[] = {GL_COLOR_ATTACHMENT0};
+            t.framebuffer.drawBuffers(buffers);
+            if (desc.depth) {
+                t.depth = gl::Texture("target " + desc.name + " depth", GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, t.width, t.height, 1);
+                t.framebuffer.attach(GL_DEPTH_ATTACHMENT, t.depth);
+            }
+        }
+        if (t.depth) {
+            t.depth.parameter(GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+            t.depth.parameter(GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+            t.depth.parameter(GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+            t.depth.parameter(GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        }
+        mTargets.emplace(desc.name, std::move(t));
+    }
+}
+
+RenderTarget* RenderTargets::find(const std::string& name) {
+    auto it = mTargets.find(name);
+    return it == mTargets.end() ? nullptr : &it->second;
+}
+
+const gl::Texture* RenderTargets::texture(const std::string& reference) {
+    const auto dot = reference.find('.');
+    RenderTarget* t = find(reference.substr(0, dot));
+    if (!t) return nullptr;
+    if (dot != std::string::npos) return reference.substr(dot + 1) == "depth" && t->depth ? &t->depth : nullptr;
+    return t->color ? &t->color : (t->depth ? &t->depth : nullptr);
+}
+
+}  // namespace tessera::render

@@ -1,0 +1,358 @@
+#include "tessera/render/renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "tessera/asset/model_import.hpp"
+#include "tessera/scene/procedural.hpp"
+
+namespace tessera::render {
+
+namespace {
+constexpr GLsizeiptr kObjectStride = 256;  // >= GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT on every driver we know
+
+asset::Bounds transformBounds(const asset::Bounds& b, const glm::mat4& m) {
+    asset::Bounds out{glm::vec3(1e30f), glm::vec3(-1e30f)};
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec3 corner{(i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z};
+        const glm::vec3 p = glm::vec3(m * glm::vec4(corner, 1.0f));
+        out.min = glm::min(out.min, p);
+        out.max = glm::max(out.max, p);
+    }
+    return out;
+}
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+const char* passTypeName(PassType type) {
+    switch (type) {
+        case PassType::Shadows: return "shadows";
+        case PassType::Scene: return "scene";
+        case PassType::Post: return "post";
+        case PassType::Ui: return "ui";
+    }
+    return "pass";
+}
+}  // namespace
+
+Renderer::Renderer(effect::Library& library, const Logger& logger) : mLibrary(library), mLogger(logger) {}
+Renderer::~Renderer() = default;
+
+Result<std::unique_ptr<Renderer>> Renderer::create(effect::Library& library, const std::string& scenePath, const Logger& logger) {
+    std::unique_ptr<Renderer> renderer(new Renderer(library, logger));
+    Diagnostics d = renderer->load(scenePath);
+    if (d.hasErrors()) return d;
+    return Result<std::unique_ptr<Renderer>>(std::move(renderer), std::move(d));
+}
+
+Diagnostics Renderer::load(const std::string& scenePath) {
+    Diagnostics d;
+    auto sceneDesc = scene::loadScene(scenePath, mLibrary.roots());
+    if (!sceneDesc) return sceneDesc.diagnostics();
+    mScene = sceneDesc.take();
+    auto pipeline = loadPipeline(mScene.pipeline, mLibrary.roots());
+    if (!pipeline) return pipeline.diagnostics();
+    mPipeline = pipeline.take();
+
+    auto addObject = [&](const scene::Object& o, asset::MeshData mesh, effect::Material* material) {
+        if (mesh.vertices.empty() || mesh.indices.empty()) {
+            d.error(o.pos, "object '" + o.name + "' has an empty mesh");
+            return;
+        }
+        const bool tessellated = material->effect().desc().tessellated();
+        const bool patches = mesh.topology == asset::Topology::Patches;
+        if (tessellated != patches) {
+            d.error(o.mesh.pos, "object '" + o.name + "': " +
+                                    (tessellated ? std::string("its effect is tessellated and needs a patch_grid mesh")
+                                                 : std::string("a patch_grid mesh needs a tessellated effect (tess_control and tess_evaluation stages)")));
+            return;
+        }
+        if (patches && mesh.patchVertices != material->effect().desc().patchVertices)
+            d.error(o.mesh.pos, "object '" + o.name + "': mesh patches have " + std::to_string(mesh.patchVertices) +
+                                    " control points but the effect expects " + std::to_string(material->effect().desc().patchVertices));
+        mMeshes.push_back(std::make_unique<GpuMesh>(GpuMesh::upload(mesh, o.name)));
+        RenderObject r;
+        r.name = o.name;
+        r.mesh = mMeshes.back().get();
+        r.material = material;
+        r.model = o.transform.matrix();
+        r.worldBounds = transformBounds(r.mesh->bounds, r.model);
+        r.queue = o.queue;
+        r.castShadows = o.castShadows;
+        r.animated = material->effect().desc().animated;
+        r.slot = static_cast<int>(mObjects.size());
+        mObjects.push_back(r);
+    };
+
+    for (const scene::Object& o : mScene.objects) {
+        auto material = mLibrary.material(o.material);
+        d.append(material.diagnostics());
+        if (!material) {
+            d.add({Severity::Note, o.materialPos, "while loading material of object '" + o.name + "'", {}, {}});
+            continue;
+        }
+        if (o.mesh.kind != scene::MeshKind::Model) {
+            addObject(o, scene::makeMesh(o.mesh), *material);
+            continue;
+        }
+        auto model = asset::importModel(mLibrary.roots().resolve(o.mesh.model));
+        if (!model) {
+            for (const Diagnostic& diag : model.diagnostics().items()) d.add({diag.severity, o.mesh.pos, diag.message, {}, {}});
+            continue;
+        }
+        for (std::size_t i = 0; i < model->meshes.size(); ++i) {
+            effect::Material* used = *material;
+            const int materialIndex = i < model->meshMaterial.size() ? model->meshMaterial[i] : -1;
+            if (materialIndex >= 0 && static_cast<std::size_t>(materialIndex) < model->materials.size()) {
+                auto derived = mLibrary.modelMaterial(o.material, model->materials[static_cast<std::size_t>(materialIndex)]);
+                d.append(derived.diagnostics());
+                if (derived) used = *derived;
+            }
+            addObject(o, model->meshes[i], used);
+        }
+    }
+    mPostMaterials.assign(mPipeline.passes.size(), nullptr);
+    for (std::size_t i = 0; i < mPipeline.passes.size(); ++i) {
+        const PassDesc& pass = mPipeline.passes[i];
+        if (pass.type != PassType::Post) continue;
+        auto material = mLibrary.passMaterial(mPipeline.path + "#" + std::to_string(i), pass.effect, pass.parameters);
+        d.append(material.diagnostics());
+        if (material) mPostMaterials[i] = *material;
+    }
+    if (d.hasErrors()) return d;
+
+    mFrameBuffer = gl::Buffer("frame block", sizeof(FrameBlock));
+    mLightsBuffer = gl::Buffer("lights block", sizeof(LightsBlock));
+    mObjectBuffer = gl::Buffer("object blocks", static_cast<std::size_t>(kObjectStride) * std::max<std::size_t>(1, mObjects.size()));
+    mShadowBuffer = gl::Buffer("shadow block", sizeof(ShadowBlock));
+    mEmptyVertexArray = gl::VertexArray("fullscreen triangle");
+    mShadows = std::make_unique<ShadowMaps>();
+    mShadows->configure(mScene, mLibrary.viewportLayerSupported());
+    return d;
+}
+
+FrameBlock Renderer::cameraFrame(const FrameSettings& settings) const {
+    FrameBlock f;
+    const float aspect = static_cast<float>(settings.width) / static_cast<float>(std::max(1, settings.height));
+    f.view = mScene.camera.view();
+    f.projection = mScene.camera.projection(aspect);
+    f.viewProjection = f.projection * f.view;
+    f.inverseViewProjection = glm::inverse(f.viewProjection);
+    f.cameraViewProjection = f.viewProjection;
+    f.cameraPosition = glm::vec4(mScene.camera.position, settings.time);
+    f.viewport = {static_cast<float>(settings.width), static_cast<float>(settings.height), 1.0f / static_cast<float>(settings.width),
+                  1.0f / static_cast<float>(std::max(1, settings.height))};
+    f.cameraViewport = f.viewport;
+    f.clip = {mScene.camera.nearPlane, mScene.camera.farPlane, 0.0f, 0.0f};
+    return f;
+}
+
+void Renderer::setFrameBlock(const FrameBlock& frame) {
+    mFrameBuffer.update(0, sizeof frame, &frame);
+    mState.bindUniformBuffer(effect::block::kFrame, mFrameBuffer.id(), 0, sizeof(FrameBlock));
+}
+
+void Renderer::setShadowBlock(const ShadowBlock& block) {
+    mShadowBuffer.update(0, sizeof block, &block);
+    mState.bindUniformBuffer(effect::block::kShadow, mShadowBuffer.id(), 0, sizeof(ShadowBlock));
+}
+
+void Renderer::uploadLights() {
+    LightsBlock block;
+    std::array<LightData, scene::kMaxLights> lights{};
+    for (std::size_t i = 0; i < mScene.lights.size() && i < scene::kMaxLights; ++i) {
+        const scene::Light& l = mScene.lights[i];
+        LightData& out = lights[i];
+        const float type = l.type == scene::LightType::Directional ? 0.0f : l.type == scene::LightType::Point ? 1.0f : 2.0f;
+        out.positionType = glm::vec4(l.position, type);
+        out.directionRange = glm::vec4(l.direction, l.range);
+        out.colorPower = glm::vec4(l.color, l.power);
+        out.attenuation = glm::vec4(l.attenuation, 0.0f);
+        out.spot = {std::cos(glm::radians(l.innerAngleDegrees * 0.5f)), std::cos(glm::radians(l.outerAngleDegrees * 0.5f)), -1.0f, 0.0f};
+    }
+    mShadows->describe(mScene, lights);
+    std::copy(lights.begin(), lights.end(), block.lights);
+    block.count = glm::ivec4(static_cast<int>(std::min(mScene.lights.size(), scene::kMaxLights)), 0, 0, 0);
+    block.ambient = glm::vec4(mScene.ambient, 0.0f);
+    mLightsBuffer.update(0, sizeof block, &block);
+    mState.bindUniformBuffer(effect::block::kLights, mLightsBuffer.id(), 0, sizeof(LightsBlock));
+}
+
+void Renderer::bindEngineTextures(const effect::CompiledProgram& program) {
+    if (const int unit = program.engineUnit("tessera_shadow2D"); unit >= 0) {
+        mState.bindTexture(unit, mShadows->maps2D().id());
+        mState.bindSampler(unit, 0);
+    }
+    if (const int unit = program.engineUnit("tessera_shadowCube"); unit >= 0) {
+        mState.bindTexture(unit, mShadows->mapsCube().id());
+        mState.bindSampler(unit, 0);
+    }
+}
+
+void Renderer::drawObject(const RenderObject& object, effect::PassKind pass, GLsizei instances, bool wireframe) {
+    Diagnostics ignored;  // every variant was compiled at load; a failure there was reported then
+    const effect::CompiledProgram* program = object.material->program(pass, ignored);
+    if (!program) return;
+    mState.useProgram(program->program.id());
+    gl::RenderState rs = program->variant.state;
+    rs.wireframe = wireframe && pass == effect::PassKind::Forward;
+    if (pass != effect::PassKind::Forward && mShadowSlopeBias > 0.0f) {
+        rs.polygonOffsetFactor = mShadowSlopeBias;
+        rs.polygonOffsetUnits = 1.0f;
+    }
+    mState.apply(rs);
+    object.material->bind(mState);
+    bindEngineTextures(*program);
+    mState.bindUniformBuffer(effect::block::kObject, mObjectBuffer.id(), object.slot * kObjectStride, sizeof(ObjectBlock));
+    mState.bindVertexArray(object.mesh->vertexArray.id());
+    GLenum mode = GL_TRIANGLES;
+    if (object.mesh->patches) {
+        mState.setPatchVertices(object.mesh->patchVertices);
+        mode = GL_PATCHES;
+    }
+    glDrawElementsInstanced(mode, object.mesh->indexCount, GL_UNSIGNED_INT, nullptr, instances);
+}
+
+void Renderer::runScenePass(const PassDesc& pass, const FrameSettings& settings) {
+    RenderTarget* target = mTargets.find(pass.target);
+    if (!target) return;
+    mState.bindFramebuffer(target->framebuffer.id());
+    mState.viewport(0, 0, target->width, target->height);
+    if (pass.clearColor || pass.clearDepth) {
+        // Clears obey the write masks: open them first.
+        gl::RenderState open;
+        open.colorWrite = true;
+        open.depthWrite = true;
+        mState.apply(open);
+        if (pass.clearColor) glClearNamedFramebufferfv(target->framebuffer.id(), GL_COLOR, 0, &pass.clearColor->x);
+        const float one = 1.0f;
+        if (pass.clearDepth && target->depth) glClearNamedFramebufferfv(target->framebuffer.id(), GL_DEPTH, 0, &one);
+    }
+    FrameSettings sized = settings;
+    sized.width = target->width;
+    sized.height = target->height;
+    setFrameBlock(cameraFrame(sized));
+    std::vector<const RenderObject*> queue;
+    for (const RenderObject& o : mObjects)
+        if (o.queue == pass.queue) queue.push_back(&o);
+    if (pass.queue == scene::Queue::Transparent) {
+        const glm::vec3 eye = mScene.camera.position;
+        auto distance = [&](const RenderObject* o) { return glm::length((o->worldBounds.min + o->worldBounds.max) * 0.5f - eye); };
+        std::stable_sort(queue.begin(), queue.end(), [&](auto* a, auto* b) { return distance(a) > distance(b); });
+    }
+    for (const RenderObject* o : queue) drawObject(*o, effect::PassKind::Forward, 1, settings.wireframe);
+}
+
+void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameSettings& settings) {
+    effect::Material* material = mPostMaterials[index];
+    RenderTarget* target = mTargets.find(pass.target);
+    if (!material || !target) return;
+    if (!pass.enabledIf.empty()) {
+        const auto& v = material->value(pass.enabledIf);
+        if (!v.empty() && v[0] == 0.0f) return;
+    }
+    Diagnostics ignored;
+    const effect::CompiledProgram* program = material->program(effect::PassKind::Forward, ignored);
+    if (!program) return;
+    mState.bindFramebuffer(target->framebuffer.id());
+    mState.viewport(0, 0, target->width, target->height);
+    FrameSettings sized = settings;
+    sized.width = target->width;
+    sized.height = target->height;
+    setFrameBlock(cameraFrame(sized));
+    mState.useProgram(program->program.id());
+    mState.apply(program->variant.state);
+    material->bind(mState);
+    for (const auto& [param, reference] : pass.inputs) {
+        const gl::Texture* texture = mTargets.texture(reference);
+        for (const effect::ParameterSlot& slot : material->effect().slots())
+            if (slot.name == param && slot.textureUnit >= 0 && texture) {
+                mState.bindTexture(slot.textureUnit, texture->id());
+                mState.bindSampler(slot.textureUnit, mLibrary.textures().sampler({effect::Filter::Linear, effect::Wrap::Clamp, 1.0f}).id());
+            }
+    }
+    mState.bindVertexArray(mEmptyVertexArray.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void Renderer::render(const FrameSettings& settings) {
+    gl::DebugGroup frameGroup("frame");
+    mTargets.resize(mPipeline, settings.width, settings.height);
+    mTime = settings.time;
+    // Per-object blocks: written once per frame, bound by range per draw.
+    std::vector<std::uint8_t> objects(static_cast<std::size_t>(kObjectStride) * std::max<std::size_t>(1, mObjects.size()));
+    for (const RenderObject& o : mObjects) {
+        ObjectBlock b{o.model, glm::inverseTranspose(o.model)};
+        std::memcpy(objects.data() + static_cast<std::size_t>(o.slot) * kObjectStride, &b, sizeof b);
+    }
+    mObjectBuffer.update(0, objects.size(), objects.data());
+    uploadLights();
+    mTimings.clear();
+    if (settings.timing == TimingMode::Queries && mQueries.size() < mPipeline.passes.size())
+        for (std::size_t i = mQueries.size(); i < mPipeline.passes.size(); ++i) mQueries.emplace_back("pass timer", GL_TIME_ELAPSED);
+    for (std::size_t i = 0; i < mPipeline.passes.size(); ++i) {
+        const PassDesc& pass = mPipeline.passes[i];
+        const std::string name = pass.name.empty() ? std::string(passTypeName(pass.type)) + " " + std::to_string(i) : pass.name;
+        gl::DebugGroup group(name);
+        if (settings.timing == TimingMode::Finish) glFinish();
+        if (settings.timing == TimingMode::Queries) glBeginQuery(GL_TIME_ELAPSED, mQueries[i].id());
+        const auto start = std::chrono::steady_clock::now();
+        switch (pass.type) {
+            case PassType::Shadows: {
+                mCameraFrame = cameraFrame(settings);
+                mShadows->render(*this, mObjects, mScene, settings.time);
+                mShadowSlopeBias = 0.0f;
+                uploadLights();
+                break;
+            }
+            case PassType::Scene: runScenePass(pass, settings); break;
+            case PassType::Post: runPostPass(pass, i, settings); break;
+            case PassType::Ui:
+                if (settings.ui) {
+                    if (RenderTarget* t = mTargets.find(pass.target.empty() ? mPipeline.output : pass.target)) {
+                        mState.bindFramebuffer(t->framebuffer.id());
+                        mState.viewport(0, 0, t->width, t->height);
+                    }
+                    settings.ui();
+                    mState.invalidate();  // ImGui's backend changed state behind our back
+                }
+                break;
+        }
+        if (settings.timing == TimingMode::Finish) glFinish();
+        PassTiming timing{name, millisecondsSince(start), -1.0};
+        if (settings.timing == TimingMode::Queries) {
+            glEndQuery(GL_TIME_ELAPSED);
+            GLuint64 ns = 0;
+            glGetQueryObjectui64v(mQueries[i].id(), GL_QUERY_RESULT, &ns);
+            timing.gpuMs = static_cast<double>(ns) / 1e6;
+        }
+        mTimings.push_back(timing);
+    }
+}
+
+const gl::Texture* Renderer::outputTexture() { return mTargets.texture(mPipeline.output); }
+
+asset::ImageData Renderer::readOutput() {
+    asset::ImageData image;
+    const gl::Texture* texture = outputTexture();
+    if (!texture) return image;
+    image.width = texture->width();
+    image.height = texture->height();
+    image.channels = 4;
+    image.type = asset::PixelType::U8;
+    std::vector<std::uint8_t> pixels(image.byteSize());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTextureImage(texture->id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(pixels.size()), pixels.data());
+    image.bytes.resize(pixels.size());
+    const std::size_t row = static_cast<std::size_t>(image.width) * 4;
+    for (int y = 0; y < image.height; ++y)
+        std::copy_n(pixels.data() + static_cast<std::size_t>(image.height - 1 - y) * row, row, image.bytes.data() + static_cast<std::size_t>(y) * row);
+    return image;
+}
+
+}  // namespace tessera::render

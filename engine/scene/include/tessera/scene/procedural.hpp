@@ -1,0 +1,17 @@
+#pragma once
+// Procedural meshes with normals, tangents (+U) and bitangents (+V).
+#include "tessera/asset/mesh_data.hpp"
+#include "tessera/scene/scene_desc.hpp"
+
+namespace tessera::scene {
+
+// Quad patches of 4 control points (counter-clockwise seen from +Y) on the XZ plane centred at the origin;
+// UV 0..1 over the whole grid. Neighbouring patches share their edge vertices exactly.
+[[nodiscard]] asset::MeshData makePatchGrid(glm::vec2 size, glm::ivec2 cells);
+[[nodiscard]] asset::MeshData makeSphere(float radius, int segments, int rings);
+[[nodiscard]] asset::MeshData makeBox(glm::vec3 size);
+[[nodiscard]] asset::MeshData makeCylinder(float radius, float height, int segments);
+// The spec's mesh (not models: those come from asset::importModel).
+[[nodiscard]] asset::MeshData makeMesh(const MeshSpec& spec);
+
+}  // namespace tessera::scene

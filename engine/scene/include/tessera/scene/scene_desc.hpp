@@ -1,0 +1,107 @@
+#pragma once
+// The scene file as plain data: camera, pipeline reference, lights and objects.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "tessera/asset/asset_roots.hpp"
+#include "tessera/core/result.hpp"
+#include "tessera/effect/document.hpp"
+
+namespace tessera::scene {
+
+inline constexpr int kSceneSchemaVersion = 1;
+inline constexpr std::size_t kMaxLights = 8;
+
+struct Camera {
+    glm::vec3 position{0.0f, 2.0f, 8.0f};
+    glm::vec3 target{0.0f};
+    float fovDegrees = 60.0f;
+    float nearPlane = 0.1f;
+    float farPlane = 500.0f;
+
+    [[nodiscard]] glm::mat4 view() const;
+    [[nodiscard]] glm::mat4 projection(float aspect) const;
+};
+
+enum class LightType { Directional, Point, Spot };
+enum class CubeShadowMethod { Auto, Geometry, Instanced, SixPass };
+
+struct ShadowSettings {
+    bool enabled = false;
+    int size = 1024;
+    float bias = 0.0015f;         // constant depth bias in light-space depth units
+    float slopeBias = 2.0f;       // polygon offset factor while rendering the map
+    int pcfRadius = 1;            // PCF kernel (2r+1)^2 taps
+    float extent = 0.0f;          // directional: half-size of the ortho box; 0 fits the scene bounds
+    CubeShadowMethod method = CubeShadowMethod::Auto;
+};
+
+struct Light {
+    std::string name;
+    SourcePos pos;
+    LightType type = LightType::Point;
+    glm::vec3 position{0.0f};
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};
+    glm::vec3 color{1.0f};
+    float power = 1.0f;
+    glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // constant, linear, quadratic
+    float range = 50.0f;
+    float innerAngleDegrees = 20.0f;  // spot: full intensity inside
+    float outerAngleDegrees = 30.0f;  // spot: zero outside
+    ShadowSettings shadow;
+};
+
+enum class MeshKind { PatchGrid, Sphere, Box, Cylinder, Model };
+
+struct MeshSpec {
+    MeshKind kind = MeshKind::Sphere;
+    SourcePos pos;
+    glm::vec2 size{1.0f};      // patch grid: extent in x and z; box uses boxSize
+    glm::ivec2 cells{8, 8};    // patch grid cells
+    glm::vec3 boxSize{1.0f};
+    float radius = 0.5f;
+    float height = 1.0f;
+    int segments = 32;
+    int rings = 16;
+    glm::vec2 uvScale{1.0f};
+    std::string model;         // model file
+};
+
+struct Transform {
+    glm::vec3 position{0.0f};
+    glm::vec3 rotationDegrees{0.0f};  // applied as Y, then X, then Z
+    glm::vec3 scale{1.0f};
+    [[nodiscard]] glm::mat4 matrix() const;
+};
+
+enum class Queue { Opaque, Transparent };
+
+struct Object {
+    std::string name;
+    SourcePos pos;
+    MeshSpec mesh;
+    std::string material;  // empty for models: the model's own material mapping on `modelEffect`
+    SourcePos materialPos;
+    Transform transform;
+    Queue queue = Queue::Opaque;
+    bool castShadows = true;
+};
+
+struct SceneDesc {
+    std::string path;
+    std::string pipeline;
+    SourcePos pipelinePos;
+    Camera camera;
+    glm::vec3 ambient{0.03f};
+    std::vector<Light> lights;
+    std::vector<Object> objects;
+};
+
+[[nodiscard]] Result<SceneDesc> parseScene(const effect::Node& root);
+void validateScene(const SceneDesc& scene, const asset::AssetRoots& roots, Diagnostics& d);
+[[nodiscard]] Result<SceneDesc> loadScene(const std::string& path, const asset::AssetRoots& roots);
+
+}  // namespace tessera::scene

@@ -1,0 +1,15 @@
+// Per-frame block (engine/render/include/tessera/render/blocks.hpp FrameBlock). In shadow passes viewProjection
+// is the light's and cameraPosition stays the main camera's (tessellation then matches the view).
+layout(std140) uniform Frame {
+    mat4 view;
+    mat4 projection;
+    mat4 viewProjection;
+    mat4 inverseViewProjection;
+    mat4 cameraViewProjection;  // the main camera, also in shadow passes
+    vec4 cameraPosition;  // xyz, w = time in seconds
+    vec4 viewport;        // width, height, 1/width, 1/height of the target drawn now
+    vec4 cameraViewport;  // the same for the main camera's view
+    vec4 clip;            // near, far, pass (0 forward, 1 shadow), unused
+} frame;
+
+float tessera_time() { return frame.cameraPosition.w; }

@@ -1,0 +1,34 @@
+// Sums every light of the scene over a surface, with shadows. Used by every lit effect.
+#ifndef TESSERA_LIGHTING_GLSL
+#define TESSERA_LIGHTING_GLSL
+#include "tessera/brdf.glsl"
+#include "tessera/shadows.glsl"
+
+vec3 tessera_ambient(TesseraSurface s) {
+    return lights.ambient.rgb * s.diffuseColor * (1.0 - 0.5 * s.metallic) * s.ambientOcclusion;
+}
+
+vec3 tessera_lightSurface(TesseraSurface s) {
+    vec3 color = tessera_ambient(s);
+    for (int i = 0; i < lights.count.x; ++i) {
+        vec3 L;
+        vec3 radiance = tessera_lightIncoming(i, s.position, L);
+        if (dot(radiance, radiance) <= 0.0) continue;
+        float visibility = tessera_shadow(i, s.position, s.geometricNormal);
+        color += radiance * visibility * tessera_shade(s, L);
+    }
+    return color;
+}
+
+// Diffuse only (terrain: the seed's terrain receives shadows and diffuse light, no specular).
+vec3 tessera_lightDiffuse(vec3 P, vec3 N, vec3 albedo) {
+    vec3 color = lights.ambient.rgb * albedo;
+    for (int i = 0; i < lights.count.x; ++i) {
+        vec3 L;
+        vec3 radiance = tessera_lightIncoming(i, P, L);
+        if (dot(radiance, radiance) <= 0.0) continue;
+        color += radiance * tessera_shadow(i, P, N) * albedo * max(dot(N, L), 0.0);
+    }
+    return color;
+}
+#endif

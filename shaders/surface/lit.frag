@@ -1,0 +1,61 @@
+// Fragment stage of the seed material. Parameters come from data/effects/lit.effect.yaml.
+#include "tessera/frame.glsl"
+#include "tessera/lighting.glsl"
+
+layout(std140) uniform Material {
+    vec3 diffuseColor;
+    float specularPower;
+    vec3 specularColor;
+    float smoothness;
+    float anisotropy;
+    float metallic;
+    float clearcoat;
+    float clearcoatPower;
+    float uvScale;
+    float normalStrength;
+    float emissive;
+    bool useColorMap;
+    bool useNormalMap;
+    bool useAoMap;
+    bool useRoughnessMap;
+};
+uniform sampler2D colorMap;
+uniform sampler2D normalMap;
+uniform sampler2D aoMap;
+uniform sampler2D roughnessMap;
+
+in vec3 worldPosition;
+in vec3 worldNormal;
+in vec3 worldTangent;
+in vec3 worldBitangent;
+in vec2 uv;
+out vec4 fragColor;
+
+void main() {
+    vec2 st = uv * uvScale;
+    vec3 N = normalize(worldNormal);
+    vec3 T = normalize(worldTangent - dot(worldTangent, N) * N);
+    vec3 B = normalize(worldBitangent - dot(worldBitangent, N) * N - dot(worldBitangent, T) * T);
+    TesseraSurface s;
+    s.position = worldPosition;
+    s.geometricNormal = N;
+    s.normal = N;
+    if (useNormalMap) {
+        vec3 t = texture(normalMap, st).xyz * 2.0 - 1.0;  // tangent space, remapped to -1..1
+        t.xy *= normalStrength;
+        s.normal = normalize(mat3(T, B, N) * t);
+    }
+    s.tangent = T;
+    s.view = normalize(frame.cameraPosition.xyz - worldPosition);
+    s.diffuseColor = diffuseColor * (useColorMap ? texture(colorMap, st).rgb : vec3(1.0));
+    s.specularColor = specularColor;
+    s.specularPower = specularPower;
+    s.smoothness = useRoughnessMap ? 1.0 - texture(roughnessMap, st).r : smoothness;
+    s.anisotropy = anisotropy;
+    s.metallic = metallic;
+    s.clearcoat = clearcoat;
+    s.clearcoatPower = clearcoatPower;
+    s.ambientOcclusion = useAoMap ? texture(aoMap, st).r : 1.0;
+    vec3 color = tessera_lightSurface(s) + s.diffuseColor * emissive;
+    fragColor = vec4(color, 1.0);
+}

@@ -1,0 +1,12 @@
+include(GoogleTest)
+
+add_executable(tessera_asset_tests
+  image_data_test.cpp
+  model_import_test.cpp
+  hostile_model_test.cpp
+  asset_roots_test.cpp
+  gen_assets_test.cpp
+)
+target_link_libraries(tessera_asset_tests PRIVATE tessera_asset tessera_gen_assets_lib GTest::gtest_main PkgConfig::STB nlohmann_json::nlohmann_json tessera_warnings)
+# Tests read data/ relative to the project root.
+gtest_discover_tests(tessera_asset_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,338 @@
+// Hostile model files: each must give a failure naming the file and the reason, never a crash or a hang
+// (run these under TESSERA_SANITIZE too).
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tessera/asset/model_import.hpp"
+#include "tessera/gen_assets/model_writers.hpp"
+#include "test_files.hpp"
+
+namespace tessera::asset {
+namespace {
+
+using Json = nlohmann::json;
+using test::freshTempFolder;
+using test::writeFile;
+
+void expectFailure(const std::string& path, const std::string& reason, const ModelImportLimits& limits = {}) {
+    const Result<ModelData> result = importModel(path, limits);
+    ASSERT_FALSE(result.ok()) << path << " was accepted";
+    // "path: error: ..." or, where the line is known, "path:line: error: ...".
+    ASSERT_FALSE(result.diagnostics().empty());
+    const Diagnostic& first = result.diagnostics().items().front();
+    EXPECT_EQ(first.severity, Severity::Error);
+    EXPECT_EQ(first.pos.file, path);
+    EXPECT_TRUE(result.diagnostics().contains(path)) << result.diagnostics().str();
+    EXPECT_GT(first.message.size(), 10u) << "a reason";
+    EXPECT_TRUE(result.diagnostics().contains(reason)) << "expected '" << reason << "' in:\n" << result.diagnostics().str();
+}
+
+// Deterministic pseudo-random bytes (a linear congruential generator; the values only need to look random).
+std::string garbage(std::size_t size, std::uint32_t seed) {
+    std::string bytes(size, '\0');
+    for (char& c : bytes) {
+        seed = seed * 1664525u + 1013904223u;
+        c = static_cast<char>(seed >> 24);
+    }
+    return bytes;
+}
+
+// A valid one-triangle glTF: three float positions and three u16 indices in one 44-byte buffer.
+std::vector<std::uint8_t> triangleBuffer(std::uint16_t lastIndex = 2) {
+    const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    const std::uint16_t indices[4] = {0, 1, lastIndex, 0};
+    std::vector<std::uint8_t> bytes(44);
+    std::memcpy(bytes.data(), positions, 36);
+    std::memcpy(bytes.data() + 36, indices, 8);
+    return bytes;
+}
+
+Json triangleGltf(const std::vector<std::uint8_t>& buffer = triangleBuffer()) {
+    return Json::parse(R"({
+      "asset": {"version": "2.0"},
+      "scene": 0, "scenes": [{"nodes": [0]}],
+      "nodes": [{"mesh": 0}],
+      "meshes": [{"name": "tri", "primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+      "accessors": [
+        {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+        {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}],
+      "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 6}],
+      "buffers": [{"byteLength": 44}]
+    })")
+        .patch(Json::array({{{"op", "add"}, {"path", "/buffers/0/uri"},
+                             {"value", "data:application/octet-stream;base64," + gen_assets::base64Encode(buffer)}}}));
+}
+
+std::string writeGltf(const std::string& name, const Json& document) {
+    return writeFile(freshTempFolder() / name, document.dump());
+}
+
+void appendU32(std::string& out, std::uint32_t value) {
+    for (int shift = 0; shift < 32; shift += 8) out += static_cast<char>(value >> shift);
+}
+
+// The triangle as a .glb: JSON chunk plus BIN chunk.
+std::string triangleGlb() {
+    Json document = triangleGltf();
+    document["buffers"][0].erase("uri");
+    std::string json = document.dump();
+    while (json.size() % 4 != 0) json += ' ';
+    const std::vector<std::uint8_t> bin = triangleBuffer();
+    std::string out = "glTF";
+    appendU32(out, 2);
+    appendU32(out, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+    appendU32(out, static_cast<std::uint32_t>(json.size()));
+    out += "JSON";
+    out += json;
+    appendU32(out, static_cast<std::uint32_t>(bin.size()));
+    out += std::string("BIN\0", 4);
+    out.append(bin.begin(), bin.end());
+    return out;
+}
+
+TEST(HostileModel, ValidTriangleBaselinesImport) {
+    // The hostile glTF cases below are each one edit away from these files, which must import.
+    const Result<ModelData> gltf = importModel(writeGltf("triangle.gltf", triangleGltf()));
+    ASSERT_TRUE(gltf.ok()) << gltf.diagnostics().str();
+    EXPECT_EQ(gltf->meshes.front().indices.size(), 3u);
+    const Result<ModelData> glb = importModel(writeFile(freshTempFolder() / "triangle.glb", triangleGlb()));
+    ASSERT_TRUE(glb.ok()) << glb.diagnostics().str();
+}
+
+TEST(HostileModel, MissingFile) { expectFailure("data/models/does_not_exist.obj", "cannot open model file (it does not exist)"); }
+
+TEST(HostileModel, Directory) { expectFailure(freshTempFolder().string(), "is a directory"); }
+
+TEST(HostileModel, EmptyFiles) {
+    const auto folder = freshTempFolder();
+    for (const char* name : {"empty.obj", "empty.gltf", "empty.glb", "empty.fbx"}) expectFailure(writeFile(folder / name, ""), "model file is empty");
+}
+
+TEST(HostileModel, GarbageBytes) {
+    const auto folder = freshTempFolder();
+    std::uint32_t seed = 1;
+    for (const char* name : {"garbage.obj", "garbage.gltf", "garbage.glb", "garbage.fbx", "garbage.ply", "garbage.stl",
+                             "garbage.dae", "garbage.bin"})
+        for (std::size_t size : {1u, 7u, 100u, 4096u}) expectFailure(writeFile(folder / name, garbage(size, seed++)), "");
+}
+
+TEST(HostileModel, GarbageAfterValidHeaders) {
+    const auto folder = freshTempFolder();
+    expectFailure(writeFile(folder / "json.gltf", "{ \"asset\": {\"version\": \"2.0\"}, " + garbage(200, 5)), "glTF JSON does not parse");
+    expectFailure(writeFile(folder / "magic.glb", "glTF" + garbage(200, 6)), "binary glTF");
+}
+
+TEST(HostileModel, ObjFaceIndicesOutOfRange) {
+    const auto folder = freshTempFolder();
+    const std::string vertices = "o foo\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n";
+    const char* faces[] = {"f 1 2 7\n", "f -1 -2 -9\n", "f 0 1 2\n", "f 1/5 2/1 3/1\n", "f 1//1 2//9 3//1\n", "f 1 2 99999999999999999999\n",
+                           "f 1 2 -99999999999999999999\n"};
+    int i = 0;
+    for (const char* face : faces) expectFailure(writeFile(folder / ("bad_face_" + std::to_string(i++) + ".obj"), vertices + face), "");
+}
+
+TEST(HostileModel, ObjNonFiniteCoordinates) {
+    const auto folder = freshTempFolder();
+    int i = 0;
+    for (const char* value : {"nan", "inf", "-inf", "1e999", "NaN"}) {
+        const std::string path = writeFile(folder / ("nan_" + std::to_string(i++) + ".obj"),
+                                           std::string("o foo\nv ") + value + " 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        expectFailure(path, "model has a vertex with a non-finite coordinate (NaN or infinity) in mesh 'foo'");
+    }
+}
+
+TEST(HostileModel, ObjReferencesNameTheLine) {
+    const std::string path = writeFile(freshTempFolder() / "lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\n\nf 1/1 2/1 3/4\n");
+    expectFailure(path, path + ":6: error: texture coordinate index 4 is out of range (the file has 1)");
+}
+
+TEST(HostileModel, GltfNonFiniteBufferData) {
+    std::vector<std::uint8_t> buffer = triangleBuffer();
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    std::memcpy(buffer.data() + 12, &nan, 4);
+    expectFailure(writeGltf("nan_position.gltf", triangleGltf(buffer)),
+                  "model has a vertex with a non-finite coordinate (NaN or infinity) in mesh 'tri'");
+    // Finite positions, and UVs in a buffer of their own with an infinity in them.
+    std::vector<std::uint8_t> uvBuffer = triangleBuffer();
+    const float uvs[6] = {0, 0, std::numeric_limits<float>::infinity(), 0, 0, 1};
+    uvBuffer.resize(44 + sizeof uvs);
+    std::memcpy(uvBuffer.data() + 44, uvs, sizeof uvs);
+    Json uv = triangleGltf(uvBuffer);
+    uv["buffers"][0]["byteLength"] = uvBuffer.size();
+    uv["bufferViews"].push_back(Json::parse(R"({"buffer": 0, "byteOffset": 44, "byteLength": 24})"));
+    uv["accessors"].push_back(Json::parse(R"({"bufferView": 2, "componentType": 5126, "count": 3, "type": "VEC2"})"));
+    uv["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = 2;
+    expectFailure(writeGltf("inf_uv.gltf", uv), "model has a non-finite texture coordinate (NaN or infinity) in mesh 'tri'");
+}
+
+TEST(HostileModel, ObjHugeCoordinates) {
+    const std::string path = writeFile(freshTempFolder() / "huge.obj", "v 1e30 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    expectFailure(path, "coordinate of magnitude");
+}
+
+TEST(HostileModel, ObjNonFiniteNormalsAndUvs) {
+    const auto folder = freshTempFolder();
+    expectFailure(writeFile(folder / "normal.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn nan 0 1\nf 1//1 2//1 3//1\n"), "non-finite normal");
+    // (Assimp reads "vt inf" as 0, so non-finite UVs are covered by the glTF case below.)
+}
+
+TEST(HostileModel, ObjWithoutTriangles) {
+    const auto folder = freshTempFolder();
+    expectFailure(writeFile(folder / "lines.obj", "v 0 0 0\nv 1 0 0\nl 1 2\n"), "model contains no triangles or polygons (only points or lines)");
+    expectFailure(writeFile(folder / "points.obj", "v 0 0 0\np 1\n"), "");
+    expectFailure(writeFile(folder / "nothing.obj", "# only a comment\n"), "model contains no meshes");
+}
+
+TEST(HostileModel, ObjManyVerticesOverTheLimit) {
+    std::string text;
+    for (int i = 0; i < 300; ++i) text += "v " + std::to_string(i) + " 0 0\nv 0 1 0\nv 0 0 1\n";
+    for (int i = 0; i < 300; ++i) text += "f " + std::to_string(3 * i + 1) + " " + std::to_string(3 * i + 2) + " " + std::to_string(3 * i + 3) + "\n";
+    ModelImportLimits limits;
+    limits.maxVertices = 500;
+    expectFailure(writeFile(freshTempFolder() / "many.obj", text), "over the limit of 500", limits);
+}
+
+TEST(HostileModel, GltfMissingExternalBuffer) {
+    Json document = triangleGltf();
+    document["buffers"][0]["uri"] = "missing.bin";
+    expectFailure(writeGltf("missing_buffer.gltf", document), "glTF buffer 0 refers to 'missing.bin', which does not exist");
+}
+
+TEST(HostileModel, GltfExternalBufferTooShort) {
+    const auto folder = freshTempFolder();
+    writeFile(folder / "short.bin", "12345678");
+    Json document = triangleGltf();
+    document["buffers"][0]["uri"] = "short.bin";
+    expectFailure(writeFile(folder / "short.gltf", document.dump()), "glTF buffer 0 says 44 bytes but 'short.bin' has 8");
+}
+
+TEST(HostileModel, GltfDataUriShorterThanByteLength) {
+    Json document = triangleGltf();
+    document["buffers"][0]["byteLength"] = 4000;
+    expectFailure(writeGltf("short_uri.gltf", document), "its data URI holds 44");
+}
+
+TEST(HostileModel, GltfWrongAccessorTypes) {
+    Json scalar = triangleGltf();
+    scalar["accessors"][0]["type"] = "SCALAR";
+    expectFailure(writeGltf("scalar_position.gltf", scalar), "attribute POSITION uses accessor 0 of type SCALAR");
+    Json bytes = triangleGltf();
+    bytes["accessors"][0]["componentType"] = 5121;
+    expectFailure(writeGltf("byte_position.gltf", bytes), "expected VEC3 of FLOAT");
+    Json floatIndices = triangleGltf();
+    floatIndices["meshes"][0]["primitives"][0]["indices"] = 0;
+    expectFailure(writeGltf("float_indices.gltf", floatIndices), "expected SCALAR of an unsigned integer type");
+    Json unknown = triangleGltf();
+    unknown["accessors"][1]["type"] = "VEC7";
+    expectFailure(writeGltf("unknown_type.gltf", unknown), "unknown type 'VEC7'");
+}
+
+TEST(HostileModel, GltfHugeCounts) {
+    Json huge = triangleGltf();
+    huge["accessors"][0]["count"] = 4000000000u;
+    expectFailure(writeGltf("huge_count.gltf", huge), "glTF accessor 0 has count 4000000000");
+    Json past = triangleGltf();
+    past["accessors"][0]["count"] = 1000;
+    expectFailure(writeGltf("past_view.gltf", past), "glTF accessor 0 needs 1000 elements");
+    Json view = triangleGltf();
+    view["bufferViews"][1]["byteLength"] = 1u << 30;
+    expectFailure(writeGltf("past_buffer.gltf", view), "glTF bufferView 1 covers bytes");
+    Json offset = triangleGltf();
+    offset["bufferViews"][1]["byteOffset"] = 18446744073709551615ull;
+    expectFailure(writeGltf("offset.gltf", offset), "glTF bufferView 1");
+    Json buffer = triangleGltf();
+    buffer["buffers"][0]["byteLength"] = 18446744073709551615ull;
+    expectFailure(writeGltf("huge_buffer.gltf", buffer), "glTF buffer 0 says");
+    Json sparse = triangleGltf();
+    sparse["accessors"][0]["sparse"] = Json::parse(R"({"count": 100000, "indices": {"bufferView": 1, "componentType": 5123}, "values": {"bufferView": 0}})");
+    expectFailure(writeGltf("sparse.gltf", sparse), "sparse count of 100000");
+}
+
+TEST(HostileModel, GltfDanglingReferences) {
+    Json accessor = triangleGltf();
+    accessor["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 99;
+    expectFailure(writeGltf("accessor.gltf", accessor), "does not name one of the file's 2 accessors");
+    Json mesh = triangleGltf();
+    mesh["nodes"][0]["mesh"] = 5;
+    expectFailure(writeGltf("mesh.gltf", mesh), "glTF node 0 refers to mesh 5, but the file has 1");
+    Json view = triangleGltf();
+    view["accessors"][1]["bufferView"] = 7;
+    expectFailure(writeGltf("view.gltf", view), "refers to bufferView 7");
+    Json scene = triangleGltf();
+    scene["scenes"][0]["nodes"] = Json::array({3});
+    expectFailure(writeGltf("scene.gltf", scene), "names a node that does not exist");
+}
+
+TEST(HostileModel, GltfNodeGraphCycle) {
+    Json cycle = triangleGltf();
+    cycle["nodes"] = Json::parse(R"([{"mesh": 0, "children": [1]}, {"children": [0]}])");
+    expectFailure(writeGltf("cycle.gltf", cycle), "");
+    Json self = triangleGltf();
+    self["nodes"] = Json::parse(R"([{"mesh": 0, "children": [0]}])");
+    expectFailure(writeGltf("self.gltf", self), "");
+}
+
+TEST(HostileModel, GltfIndexValuesOutOfRange) {
+    expectFailure(writeGltf("index_values.gltf", triangleGltf(triangleBuffer(7))), "");
+}
+
+TEST(HostileModel, GltfTransforms) {
+    const auto folder = freshTempFolder();
+    // JSON has no NaN; 1e400 overflows to infinity when parsed.
+    std::string text = triangleGltf().dump();
+    text.replace(text.find("{\"mesh\":0}"), 10, "{\"mesh\":0,\"scale\":[1e400,1,1]}");
+    expectFailure(writeFile(folder / "inf_scale.gltf", text), "");
+    Json huge = triangleGltf();
+    huge["nodes"][0]["scale"] = Json::array({1e13, 1, 1});
+    expectFailure(writeFile(folder / "huge_scale.gltf", huge.dump()), "beyond the coordinate limit");
+}
+
+TEST(HostileModel, GltfStructure) {
+    const auto folder = freshTempFolder();
+    expectFailure(writeFile(folder / "deep.gltf", std::string(100000, '[') + std::string(100000, ']')), "");
+    expectFailure(writeFile(folder / "deep_object.gltf", "{\"asset\": " + std::string(5000, '[') + std::string(5000, ']') + "}"), "nests deeper than 64");
+    Json version = triangleGltf();
+    version["asset"]["version"] = "1.0";
+    expectFailure(writeFile(folder / "v1.gltf", version.dump()), "glTF version '1.0' is not supported");
+    expectFailure(writeFile(folder / "array.gltf", "{\"asset\": {\"version\": \"2.0\"}, \"accessors\": 5}"), "'accessors' is not an array");
+    expectFailure(writeFile(folder / "no_asset.gltf", "{}"), "no 'asset.version'");
+    Json noMeshes = triangleGltf();
+    noMeshes.erase("meshes");
+    noMeshes["nodes"][0].erase("mesh");
+    expectFailure(writeFile(folder / "no_meshes.gltf", noMeshes.dump()), "");
+}
+
+TEST(HostileModel, TruncatedGlb) {
+    const auto folder = freshTempFolder();
+    const std::string glb = triangleGlb();
+    for (std::size_t length : {std::size_t{3}, std::size_t{12}, std::size_t{19}, std::size_t{40}, glb.size() / 2, glb.size() - 1}) {
+        const std::string path = writeFile(folder / ("cut_" + std::to_string(length) + ".glb"), glb.substr(0, length));
+        expectFailure(path, length < 4 ? "" : "truncated binary glTF");
+    }
+    // The extension does not matter: content decides which checks run.
+    expectFailure(writeFile(folder / "renamed.obj", glb.substr(0, glb.size() / 2)), "truncated binary glTF");
+}
+
+TEST(HostileModel, GlbBadChunks) {
+    const auto folder = freshTempFolder();
+    std::string version = triangleGlb();
+    version[4] = 1;
+    expectFailure(writeFile(folder / "v1.glb", version), "binary glTF version 1 is not supported");
+    std::string jsonLength = triangleGlb();
+    jsonLength[12] = '\xff';
+    jsonLength[13] = '\xff';
+    expectFailure(writeFile(folder / "json_length.glb", jsonLength), "the JSON chunk");
+    std::string binLength = triangleGlb();
+    const std::size_t binHeader = binLength.size() - 44 - 8;
+    binLength[binHeader] = '\x7f';
+    binLength[binHeader + 1] = '\x7f';
+    expectFailure(writeFile(folder / "bin_length.glb", binLength), "the binary chunk says");
+}
+
+}  // namespace
+}  // namespace tessera::asset

@@ -1,0 +1,5 @@
+add_subdirectory(common)
+add_subdirectory(render)
+add_subdirectory(validate)
+add_subdirectory(imgdiff)
+add_subdirectory(gen_assets)

@@ -1,0 +1,31 @@
+#include "headless.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace tessera::tools {
+
+Result<Headless> startHeadless(platform::Backend backend, const asset::AssetRoots& roots, const Logger& logger) {
+    Headless h;
+    auto context = platform::createHeadlessContext({backend, true}, logger);
+    if (!context) return std::move(context.diagnostics());
+    h.context = context.take();
+    h.context->makeCurrent();
+    if (!gl::loadFunctions(h.context->procLoader()))
+        return Result<Headless>::failure({h.context->description()}, "the context does not provide OpenGL 4.5 core");
+    h.device = gl::queryDeviceInfo();
+    h.debug = std::make_unique<gl::DebugOutput>(logger);
+    h.library = std::make_unique<effect::Library>(roots, h.device.viewportLayerArray);
+    return h;
+}
+
+std::optional<asset::AssetRoots> findRoots(const std::string& explicitRoot) {
+    if (!explicitRoot.empty()) return asset::AssetRoots(std::filesystem::absolute(explicitRoot).string());
+    return asset::AssetRoots::discover(std::filesystem::current_path().string());
+}
+
+bool parseSize(const std::string& text, int& width, int& height) {
+    return std::sscanf(text.c_str(), "%dx%d", &width, &height) == 2 && width > 0 && height > 0 && width <= 16384 && height <= 16384;
+}
+
+}  // namespace tessera::tools

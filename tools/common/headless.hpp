@@ -1,0 +1,31 @@
+#pragma once
+// What every headless program starts with: a context from the chosen backend, GL entry points loaded
+// through it, KHR_debug output to the log, and an effect library on the asset root.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "tessera/asset/asset_roots.hpp"
+#include "tessera/core/log.hpp"
+#include "tessera/effect/library.hpp"
+#include "tessera/gl/debug_output.hpp"
+#include "tessera/gl/loader.hpp"
+#include "tessera/platform/context.hpp"
+
+namespace tessera::tools {
+
+struct Headless {
+    std::unique_ptr<platform::Context> context;
+    std::unique_ptr<gl::DebugOutput> debug;
+    gl::DeviceInfo device;
+    std::unique_ptr<effect::Library> library;
+};
+
+// Creates everything or returns the diagnostics (which backend refused and why).
+[[nodiscard]] Result<Headless> startHeadless(platform::Backend backend, const asset::AssetRoots& roots, const Logger& logger);
+
+// Command-line helpers shared by the tools.
+[[nodiscard]] std::optional<asset::AssetRoots> findRoots(const std::string& explicitRoot);
+[[nodiscard]] bool parseSize(const std::string& text, int& width, int& height);
+
+}  // namespace tessera::tools

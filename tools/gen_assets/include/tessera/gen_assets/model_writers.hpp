@@ -1,0 +1,23 @@
+#pragma once
+// Text writers for the generated model files. Numbers go through std::to_chars, so output is independent
+// of the C locale and identical on every run.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tessera/asset/mesh_data.hpp"
+
+namespace tessera::gen_assets {
+
+// Wavefront OBJ with one material. OBJ puts v = 0 at the bottom of the image, so `1 - v` is written and
+// the importer's flip brings it back to the engine's top-left origin.
+[[nodiscard]] std::string writeObj(const asset::MeshData& mesh, const std::string& mtlFile, const std::string& materialName);
+[[nodiscard]] std::string writeMtl(const std::string& materialName, const std::string& colorTexture);
+// glTF 2 with the whole buffer embedded as a base64 data: URI and one PBR material using `colorTextureUri`.
+// glTF's uv origin is the top-left texel already, so UVs are written as they are.
+[[nodiscard]] std::string writeGltf(const asset::MeshData& mesh, const std::string& colorTextureUri,
+                                    const std::string& materialName);
+
+[[nodiscard]] std::string base64Encode(const std::vector<std::uint8_t>& bytes);
+
+}  // namespace tessera::gen_assets

@@ -1,0 +1,3 @@
+add_executable(tool_imgdiff main.cpp)
+target_link_libraries(tool_imgdiff PRIVATE tessera_tool_common tessera_warnings)
+set_target_properties(tool_imgdiff PROPERTIES OUTPUT_NAME imgdiff)

@@ -1,0 +1,3 @@
+add_executable(tool_render main.cpp)
+target_link_libraries(tool_render PRIVATE tessera_tool_common tessera_warnings)
+set_target_properties(tool_render PROPERTIES OUTPUT_NAME render)

@@ -1,0 +1,103 @@
+// tessera_render: renders a scene file headless to a PNG.
+//   tessera_render FILE --out x.png --size WxH [--time T] [--backend auto|osmesa|egl] [--stats] [--root DIR]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "headless.hpp"
+#include "tessera/asset/image_data.hpp"
+#include "tessera/render/renderer.hpp"
+
+using namespace tessera;
+
+namespace {
+int usage() {
+    std::fprintf(stderr,
+                 "usage: tessera_render SCENE --out FILE.png [--size WxH] [--time T] [--backend auto|osmesa|egl] [--stats] [--root DIR]\n");
+    return 2;
+}
+double since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string scene, out, root, backendName = "auto";
+    int width = 640, height = 360;
+    float time = 0.0f;
+    bool stats = false;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
+        if (a == "--out") out = next();
+        else if (a == "--size") {
+            if (!tools::parseSize(next(), width, height)) return usage();
+        } else if (a == "--time") time = std::strtof(next().c_str(), nullptr);
+        else if (a == "--backend") backendName = next();
+        else if (a == "--stats") stats = true;
+        else if (a == "--root") root = next();
+        else if (a == "--help" || a == "-h") return usage(), 0;
+        else if (!a.empty() && a[0] != '-' && scene.empty()) scene = a;
+        else {
+            std::fprintf(stderr, "tessera_render: unknown argument '%s'\n", a.c_str());
+            return usage();
+        }
+    }
+    if (scene.empty() || out.empty()) return usage();
+    const auto backend = platform::parseBackend(backendName);
+    if (!backend || *backend == platform::Backend::Window) {
+        std::fprintf(stderr, "tessera_render: unknown backend '%s' (expected: auto, osmesa, egl)\n", backendName.c_str());
+        return 2;
+    }
+    const auto roots = tools::findRoots(root);
+    if (!roots) {
+        std::fprintf(stderr, "tessera_render: cannot find the project root (a folder with data/ and shaders/); pass --root\n");
+        return 2;
+    }
+    Logger logger;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto headless = tools::startHeadless(*backend, *roots, logger);
+    if (!headless) {
+        std::fprintf(stderr, "%s", headless.diagnostics().str().c_str());
+        return 1;
+    }
+    const double contextMs = since(t0);
+    const auto t1 = std::chrono::steady_clock::now();
+    auto renderer = render::Renderer::create(*headless->library, scene, logger);
+    if (!renderer.diagnostics().empty()) std::fprintf(stderr, "%s", renderer.diagnostics().str().c_str());
+    if (!renderer) return 1;
+    const double loadMs = since(t1);
+    render::FrameSettings frame;
+    frame.width = width;
+    frame.height = height;
+    frame.time = time;
+    const auto t2 = std::chrono::steady_clock::now();
+    (*renderer)->render(frame);
+    glFinish();
+    const double firstFrameMs = since(t2);
+    const auto t3 = std::chrono::steady_clock::now();
+    frame.timing = render::TimingMode::Finish;
+    (*renderer)->render(frame);
+    glFinish();
+    const double frameMs = since(t3);
+    const asset::ImageData image = (*renderer)->readOutput();
+    if (!asset::writePng(out, image)) {
+        std::fprintf(stderr, "%s: error: cannot write the PNG\n", out.c_str());
+        return 1;
+    }
+    if (stats) {
+        std::printf("renderer: %s | %s | backend %s\n", headless->device.renderer.c_str(), headless->device.version.c_str(),
+                    headless->context->description().c_str());
+        std::printf("context %.1f ms, load+compile %.1f ms (%zu effects, %zu materials), first frame %.1f ms (includes shader JIT), frame %.1f ms at %dx%d\n",
+                    contextMs, loadMs, headless->library->effects().size(), headless->library->materials().size(), firstFrameMs,
+                    frameMs, width, height);
+        for (const auto& t : (*renderer)->timings()) std::printf("  pass %-24s %8.2f ms\n", t.name.c_str(), t.cpuMs);
+    }
+    if (headless->debug->errorCount() > 0) {
+        std::fprintf(stderr, "tessera_render: %d GL error message(s)\n", headless->debug->errorCount());
+        return 1;
+    }
+    std::printf("%s\n", out.c_str());
+    return 0;
+}

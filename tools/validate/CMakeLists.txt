@@ -1,0 +1,3 @@
+add_executable(tool_validate main.cpp)
+target_link_libraries(tool_validate PRIVATE tessera_tool_common nlohmann_json::nlohmann_json tessera_warnings)
+set_target_properties(tool_validate PROPERTIES OUTPUT_NAME validate)
