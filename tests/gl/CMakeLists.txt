@@ -1,0 +1,27 @@
+add_library(tessera_gl_fixture STATIC gl_fixture.cpp)
+target_include_directories(tessera_gl_fixture PUBLIC .)
+target_link_libraries(tessera_gl_fixture PUBLIC tessera_tool_common GTest::gtest PRIVATE tessera_warnings)
+
+add_executable(tessera_gl_tests foundation_test.cpp)
+target_link_libraries(tessera_gl_tests PRIVATE tessera_gl_fixture GTest::gtest_main tessera_warnings)
+
+# The same GL tests run twice: on OSMesa (as the design asks) and on EGL (OSMesa is gone from Mesa 25.1 on).
+set(TESSERA_GL_BACKENDS egl)
+if(TESSERA_WITH_OSMESA)
+  list(PREPEND TESSERA_GL_BACKENDS osmesa)
+endif()
+foreach(backend IN LISTS TESSERA_GL_BACKENDS)
+  gtest_discover_tests(tessera_gl_tests
+    TEST_PREFIX "${backend}."
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES ENVIRONMENT "TESSERA_BACKEND=${backend};LP_NUM_THREADS=2"
+    DISCOVERY_TIMEOUT 60)
+endforeach()
+
+# The explicit command that rewrites golden references (then look at every changed PNG before committing):
+#   cmake --build build --target update-goldens
+add_custom_target(update-goldens
+  COMMAND ${CMAKE_COMMAND} -E env TESSERA_UPDATE_GOLDENS=1 TESSERA_BACKEND=osmesa $<TARGET_FILE:tessera_gl_tests> --gtest_filter=*MatchesGolden*
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  DEPENDS tessera_gl_tests
+  COMMENT "Rewriting tests/golden/*.png from the current renderer")

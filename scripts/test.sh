@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Sets up, builds and runs the whole test suite: a regular build, then an AddressSanitizer + UBSan build.
+#   scripts/test.sh            both builds
+#   scripts/test.sh --quick    the regular build only
+set -euo pipefail
+cd "$(dirname "$0")/.."
+start=$(date +%s)
+scripts/setup.sh build
+(cd build && ctest --output-on-failure -j 2 --timeout 600)
+if [ "${1:-}" != "--quick" ]; then
+  # Mesa and LLVM keep allocations alive for the process lifetime; only our own leaks count.
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0"
+  export LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  scripts/setup.sh build-asan -DTESSERA_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug -DTESSERA_WITH_WINDOW=OFF
+  (cd build-asan && ctest --output-on-failure -j 2 --timeout 900)
+fi
+echo "test.sh: all tests passed in $(( $(date +%s) - start )) s"

@@ -1,0 +1,5 @@
+schema: effect/1
+kind: post
+stages:
+  vertex: shaders/engine/fullscreen.vert
+  fragment: tests/data/shaders/include_error/main.frag

@@ -1,0 +1,138 @@
+// Foundation GL tests: every data effect compiles every variant, the layered cube stage fills all six faces,
+// the first scene matches its golden, and shader/contract errors point at the right files and lines.
+#include <filesystem>
+#include <stddef.h>
+
+#include "gl_fixture.hpp"
+#include "tessera/core/text.hpp"
+
+namespace tessera::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using effect::PassKind;
+
+class Foundation : public GlTest {};
+
+TEST_F(Foundation, EveryDataEffectCompilesEveryVariant) {
+    int effects = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(fs::current_path() / "data" / "effects")) {
+        const std::string path = fs::relative(entry.path(), fs::current_path()).string();
+        if (!endsWith(path, ".effect.yaml") && !endsWith(path, ".effect.json")) continue;
+        ++effects;
+        auto lib = freshLibrary();
+        auto fx = lib->effect(path);
+        ASSERT_TRUE(fx.ok()) << fx.diagnostics().str();
+        EXPECT_FALSE(fx.diagnostics().hasErrors()) << fx.diagnostics().str();
+        std::size_t expected = 0;
+        for (PassKind pass : effect::variantsOf((*fx)->desc()))
+            expected += pass == PassKind::ShadowCubeInstanced && !headless().device.viewportLayerArray ? 0 : 1;
+        EXPECT_EQ((*fx)->compiledVariantCount(), expected) << path;
+        for (PassKind pass : effect::variantsOf((*fx)->desc())) {
+            if (pass == PassKind::ShadowCubeInstanced && !headless().device.viewportLayerArray) continue;
+            Diagnostics d;
+            EXPECT_NE((*fx)->program(pass, {}, d), nullptr) << path << " " << effect::passKey(pass) << "\n" << d.str();
+        }
+    }
+    EXPECT_GE(effects, 3);
+}
+
+std::vector<float> readCubeFace(const gl::Texture& cubes, int layer, int size) {
+    std::vector<float> depth(static_cast<std::size_t>(size * size));
+    glGetTextureSubImage(cubes.id(), 0, 0, 0, layer, size, size, 1, GL_DEPTH_COMPONENT, GL_FLOAT, static_cast<GLsizei>(depth.size() * 4),
+                         depth.data());
+    return depth;
+}
+
+void checkSixFaces(render::Renderer& r) {
+    const int size = 64;
+    for (int face = 0; face < 6; ++face) {
+        const auto depth = readCubeFace(r.shadows().mapsCube(), face, size);
+        // The box on this face's axis is centred in it: its near side is 2.5 units away, range 10.
+        const float center = depth[static_cast<std::size_t>((size / 2) * size + size / 2)];
+        const float corner = depth[0];
+        EXPECT_NEAR(center, 0.25f, 0.02f) << "face " << face;
+        EXPECT_EQ(corner, 1.0f) << "face " << face << " should be empty at its corner";
+    }
+}
+
+TEST_F(Foundation, LayeredGeometryStageFillsAllSixCubeFaces) {
+    auto lib = freshLibrary();
+    auto renderer = render::Renderer::create(*lib, "tests/data/scenes/cube_faces.scene.yaml", logger());
+    ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
+    render::FrameSettings frame{160, 90};
+    (*renderer)->render(frame);
+    ASSERT_EQ((*renderer)->shadows().slots().size(), 1u);
+    EXPECT_TRUE((*renderer)->shadows().slots()[0].cube);
+    checkSixFaces(**renderer);
+}
+
+TEST_F(Foundation, FirstSceneMatchesGolden) {
+    const asset::ImageData image = renderScene("data/scenes/first.scene.yaml", 320, 180);
+    ASSERT_EQ(image.width, 320);
+    writeArtifact(image, "first");
+    expectMatchesGolden(image, "first");
+}
+
+TEST_F(Foundation, PerturbedFirstSceneFailsTheGoldenComparison) {
+    // The comparison must be able to fail: move the sun a little and expect a mismatch.
+    const asset::ImageData image = renderScene("data/scenes/first.scene.yaml", 320, 180, 0.0f, [](render::Renderer& r) {
+        r.scene().lights[0].direction = glm::normalize(r.scene().lights[0].direction + glm::vec3(0.15f, 0.0f, 0.0f));
+    });
+    auto golden = asset::loadImage((fs::current_path() / "tests/golden/first.png").string(), 4);
+    ASSERT_TRUE(golden.ok());
+    const tools::CompareResult r = tools::compareImages(*golden, image, 3);
+    EXPECT_FALSE(r.passes(0.999)) << r.str();
+}
+
+TEST_F(Foundation, CompileErrorInIncludedFileNamesThatFileAndLine) {
+    expectCompileErrors(true);
+    auto lib = freshLibrary();
+    auto fx = lib->effect("tests/data/effects/include_error.effect.yaml");
+    expectCompileErrors(false);
+    ASSERT_FALSE(fx.ok());
+    const Diagnostic& first = fx.diagnostics().items().front();
+    EXPECT_EQ(first.pos.file, "tests/data/shaders/include_error/helper.glsl");
+    EXPECT_EQ(first.pos.line, 4);
+    EXPECT_EQ(first.sourceLine, "    float broken = c;");
+    EXPECT_NE(first.str().find("tests/data/shaders/include_error/helper.glsl:4:"), std::string::npos) << first.str();
+}
+
+TEST_F(Foundation, ContractCheckReportsUndeclaredTypeMismatchAndUnused) {
+    auto lib = freshLibrary();
+    auto fx = lib->effect("tests/data/effects/contract.effect.yaml");
+    ASSERT_FALSE(fx.ok());
+    const Diagnostics& d = fx.diagnostics();
+    // Undeclared sampler: at its GLSL declaration, with the effect's position as related.
+    EXPECT_TRUE(d.contains("tests/data/shaders/contract.frag:6:19: error: the program uses sampler2D 'undeclaredMap', which the effect does not declare in 'parameters'"))
+        << d.str();
+    // Type mismatch: at the descriptor, with the GLSL position as related.
+    EXPECT_TRUE(d.contains("tests/data/effects/contract.effect.yaml:7:3: error: parameter 'tint' is declared as vec4 but the program declares it as vec3 (see tests/data/shaders/contract.frag:2:10)"))
+        << d.str();
+    EXPECT_TRUE(d.contains("tests/data/effects/contract.effect.yaml:10:3: warning: parameter 'unusedMap' is declared but the forward program does not use it"))
+        << d.str();
+}
+
+TEST_F(Foundation, EngineBlockLayoutsMatchReflection) {
+    auto fx = library().effect("data/effects/lit.effect.yaml");
+    ASSERT_TRUE(fx.ok()) << fx.diagnostics().str();
+    Diagnostics d;
+    const effect::CompiledProgram* p = (*fx)->program(PassKind::Forward, {}, d);
+    ASSERT_NE(p, nullptr);
+    auto offset = [&](const std::string& name) {
+        const effect::UniformInfo* u = p->interface.uniform(name);
+        return u ? u->offset : -1;
+    };
+    EXPECT_EQ(offset("Frame.cameraViewProjection"), static_cast<GLint>(offsetof(render::FrameBlock, cameraViewProjection)));
+    EXPECT_EQ(offset("Frame.cameraPosition"), static_cast<GLint>(offsetof(render::FrameBlock, cameraPosition)));
+    EXPECT_EQ(offset("Frame.clip"), static_cast<GLint>(offsetof(render::FrameBlock, clip)));
+    EXPECT_EQ(offset("Lights.count"), static_cast<GLint>(offsetof(render::LightsBlock, count)));
+    EXPECT_EQ(offset("Lights.ambient"), static_cast<GLint>(offsetof(render::LightsBlock, ambient)));
+    EXPECT_EQ(offset("Lights.items[1].positionType"), static_cast<GLint>(sizeof(render::LightData)));
+    EXPECT_EQ(offset("Lights.items[0].shadowMatrix"), static_cast<GLint>(offsetof(render::LightData, shadowMatrix)));
+    EXPECT_EQ(p->interface.block("Lights")->dataSize, static_cast<GLint>(sizeof(render::LightsBlock)));
+    EXPECT_EQ(p->interface.block("Frame")->dataSize, static_cast<GLint>(sizeof(render::FrameBlock)));
+}
+
+}  // namespace
+}  // namespace tessera::testing

@@ -1,0 +1,92 @@
+#include "gl_fixture.hpp"
+
+#include <cstdlib>
+
+namespace tessera::testing {
+
+namespace fs = std::filesystem;
+
+void GlTest::SetUpTestSuite() {
+    if (sHeadless) return;
+    auto roots = asset::AssetRoots::discover(fs::current_path().string());
+    ASSERT_TRUE(roots.has_value()) << "run the GL tests from the project root";
+    auto backend = platform::Backend::OsMesa;
+    if (const char* env = std::getenv("TESSERA_BACKEND"); env && *env) {
+        auto parsed = platform::parseBackend(env);
+        ASSERT_TRUE(parsed.has_value()) << "unknown TESSERA_BACKEND " << env;
+        backend = *parsed;
+    }
+    auto started = tools::startHeadless(backend, *roots, sLogger);
+    ASSERT_TRUE(started.ok()) << started.diagnostics().str();
+    sHeadless = std::make_unique<tools::Headless>(started.take());
+}
+
+void GlTest::TearDownTestSuite() {
+    // The context lives for the whole process: creating one per suite costs ~20 ms and LLVM JIT warm-up.
+}
+
+void GlTest::SetUp() {
+    ASSERT_TRUE(sHeadless) << "no headless context";
+    sHeadless->context->makeCurrent();
+    sHeadless->debug->clearErrors();
+    sHeadless->debug->setExpectingCompileErrors(false);
+}
+
+void GlTest::TearDown() {
+    if (!sHeadless) return;
+    glFinish();
+    EXPECT_EQ(sHeadless->debug->errorCount(), 0) << "GL error messages:\n"
+                                                 << [&] {
+                                                        std::string all;
+                                                        for (const auto& e : sHeadless->debug->errors()) all += "  " + e + "\n";
+                                                        return all;
+                                                    }();
+}
+
+std::unique_ptr<effect::Library> GlTest::freshLibrary() {
+    return std::make_unique<effect::Library>(sHeadless->library->roots(), sHeadless->device.viewportLayerArray);
+}
+
+asset::ImageData GlTest::renderScene(const std::string& scene, int width, int height, float time,
+                                     const std::function<void(render::Renderer&)>& tweak) {
+    auto lib = freshLibrary();
+    auto renderer = render::Renderer::create(*lib, scene, sLogger);
+    EXPECT_TRUE(renderer.ok()) << renderer.diagnostics().str();
+    if (!renderer) return {};
+    if (tweak) tweak(**renderer);
+    render::FrameSettings frame;
+    frame.width = width;
+    frame.height = height;
+    frame.time = time;
+    (*renderer)->render(frame);
+    return (*renderer)->readOutput();
+}
+
+std::string GlTest::writeArtifact(const asset::ImageData& image, const std::string& name) {
+    const fs::path dir = fs::current_path() / "build" / "test-output";
+    fs::create_directories(dir);
+    const std::string path = (dir / (name + ".png")).string();
+    EXPECT_TRUE(asset::writePng(path, image)) << path;
+    return path;
+}
+
+void GlTest::expectMatchesGolden(const asset::ImageData& image, const std::string& name, int tolerance, double minMatching) {
+    const std::string golden = (fs::current_path() / "tests" / "golden" / (name + ".png")).string();
+    const char* update = std::getenv("TESSERA_UPDATE_GOLDENS");
+    if (update && std::string(update) == "1") {
+        ASSERT_TRUE(asset::writePng(golden, image));
+        std::fprintf(stderr, "updated golden %s: look at it before committing\n", golden.c_str());
+        return;
+    }
+    auto expected = asset::loadImage(golden, 4);
+    ASSERT_TRUE(expected.ok()) << "missing golden " << golden << " (run the update-goldens target, then look at it)\n"
+                               << expected.diagnostics().str();
+    const tools::CompareResult r = tools::compareImages(*expected, image, tolerance);
+    if (!r.passes(minMatching)) {
+        writeArtifact(image, name + ".actual");
+        if (r.sameSize) writeArtifact(r.diff, name + ".diff");
+    }
+    EXPECT_TRUE(r.passes(minMatching)) << name << ": " << r.str() << " (need " << minMatching * 100 << "% within " << tolerance << "/255)";
+}
+
+}  // namespace tessera::testing

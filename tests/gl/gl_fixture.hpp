@@ -1,0 +1,52 @@
+#pragma once
+// GL tests: one headless context per test suite (backend from $TESSERA_BACKEND: osmesa in CI, egl for the
+// second run), GL entry points through that backend, and a KHR_debug hook that fails the test on any
+// error-type message unless the test said it expects shader compile errors.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "headless.hpp"
+#include "image_compare.hpp"
+#include "tessera/asset/image_data.hpp"
+#include "tessera/render/renderer.hpp"
+
+namespace tessera::testing {
+
+class GlTest : public ::testing::Test {
+public:
+    static void SetUpTestSuite();
+    static void TearDownTestSuite();
+
+protected:
+    void SetUp() override;
+    void TearDown() override;
+
+    static tools::Headless& headless() { return *sHeadless; }
+    static effect::Library& library() { return *sHeadless->library; }
+    static const asset::AssetRoots& roots() { return sHeadless->library->roots(); }
+    static const Logger& logger() { return sLogger; }
+    // A fresh library (no cached effects/materials) on the same context.
+    static std::unique_ptr<effect::Library> freshLibrary();
+    void expectCompileErrors(bool on) { sHeadless->debug->setExpectingCompileErrors(on); }
+
+    // Renders a scene file and returns the output image (fails the test on load errors).
+    asset::ImageData renderScene(const std::string& scene, int width, int height, float time = 0.0f,
+                                 const std::function<void(render::Renderer&)>& tweak = {});
+    // Compares with tests/golden/<name>.png (per channel within `tolerance`, on `minMatching` of the pixels).
+    // TESSERA_UPDATE_GOLDENS=1 rewrites the reference instead (and the test reports it).
+    void expectMatchesGolden(const asset::ImageData& image, const std::string& name, int tolerance = 3, double minMatching = 0.999);
+    // Writes an image under build/test-output/ for people to look at.
+    static std::string writeArtifact(const asset::ImageData& image, const std::string& name);
+
+private:
+    static inline std::unique_ptr<tools::Headless> sHeadless;
+    static inline Logger sLogger{[](LogLevel level, std::string_view m) {
+                                     if (level >= LogLevel::Warning) std::fprintf(stderr, "%.*s\n", static_cast<int>(m.size()), m.data());
+                                 },
+                                 LogLevel::Warning};
+};
+
+}  // namespace tessera::testing
