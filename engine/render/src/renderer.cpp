@@ -102,7 +102,8 @@ Diagnostics Renderer::load(const std::string& scenePath) {
         }
         auto model = asset::importModel(mLibrary.roots().resolve(o.mesh.model));
         if (!model) {
-            for (const Diagnostic& diag : model.diagnostics().items()) d.add({diag.severity, o.mesh.pos, diag.message, {}, {}});
+            for (const Diagnostic& diag : model.diagnostics().items())
+                d.add({diag.severity, o.mesh.pos, "cannot load model '" + o.mesh.model + "': " + diag.message, {diag.pos}, {}});
             continue;
         }
         for (std::size_t i = 0; i < model->meshes.size(); ++i) {
@@ -333,6 +334,19 @@ void Renderer::render(const FrameSettings& settings) {
         }
         mTimings.push_back(timing);
     }
+}
+
+std::vector<float> Renderer::readTargetFloat(const std::string& target, int& width, int& height) {
+    const gl::Texture* texture = mTargets.texture(target);
+    if (!texture) return {};
+    width = texture->width();
+    height = texture->height();
+    const std::size_t row = static_cast<std::size_t>(width) * 4;
+    std::vector<float> pixels(row * static_cast<std::size_t>(height)), flipped(pixels.size());
+    glGetTextureImage(texture->id(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(pixels.size() * sizeof(float)), pixels.data());
+    for (int y = 0; y < height; ++y)
+        std::copy_n(pixels.data() + static_cast<std::size_t>(height - 1 - y) * row, row, flipped.data() + static_cast<std::size_t>(y) * row);
+    return flipped;
 }
 
 const gl::Texture* Renderer::outputTexture() { return mTargets.texture(mPipeline.output); }

@@ -58,6 +58,9 @@ public:
     // The pipeline's output target as 8-bit RGBA, top row first.
     [[nodiscard]] asset::ImageData readOutput();
     [[nodiscard]] const gl::Texture* outputTexture();
+    // A target's colour as floats (RGBA, top row first), e.g. the unclamped HDR scene; empty when unknown.
+    [[nodiscard]] std::vector<float> readTargetFloat(const std::string& target, int& width, int& height);
+    [[nodiscard]] RenderTargets& targets() { return mTargets; }
 
     [[nodiscard]] scene::SceneDesc& scene() { return mScene; }
     [[nodiscard]] const PipelineDesc& pipeline() const { return mPipeline; }

@@ -1,0 +1,169 @@
+// #include resolution, cycles and missing files, and compiler logs mapped back through the `#line` encoding.
+#include <regex>
+
+#include <gtest/gtest.h>
+
+#include "descriptor_test_support.hpp"
+#include "tessera/effect/glsl_preprocessor.hpp"
+
+namespace tessera::effect {
+namespace {
+
+using test::failureOf;
+using test::firstError;
+using test::writeFile;
+
+class Preprocessor : public ::testing::Test {
+protected:
+    void SetUp() override {
+        mFolder = test::freshTempFolder("tessera_effect_tests");
+        writeFile(mFolder / "shaders/include/common.glsl", "uniform float uGain;\nfloat common1() { return uGain; }\n");
+        // lib.glsl line 3 holds the error of the log tests.
+        writeFile(mFolder / "shaders/x/lib.glsl", "#include \"common.glsl\"\nfloat lib() {\n  return oops;\n}\n");
+        writeFile(mFolder / "shaders/x/main.frag", "#version 450\n#include \"lib.glsl\"\n#include \"common.glsl\"\nvoid main() {}\n");
+    }
+    [[nodiscard]] asset::AssetRoots roots() const { return asset::AssetRoots(mFolder.string()); }
+    Result<ShaderSource> run(const std::string& path, PreprocessOptions options = {}) {
+        return preprocessShader(StageRef{path, {"e.effect.yaml", 3, 13}}, Stage::Fragment, options, roots());
+    }
+    // The line number a `#line N file` directive gives the text line after it.
+    static int lineAfterDirective(const std::string& text, int file, const std::string& followingLine) {
+        const std::regex directive("#line (\\d+) " + std::to_string(file) + "\n" + followingLine);
+        std::smatch m;
+        if (!std::regex_search(text, m, directive)) {
+            ADD_FAILURE() << "no #line for file " << file << " before '" << followingLine << "' in:\n" << text;
+            return 0;
+        }
+        return std::stoi(m[1]);
+    }
+    std::filesystem::path mFolder;
+};
+
+TEST_F(Preprocessor, PreludeThenFilesOnceEach) {
+    auto source = run("shaders/x/main.frag", {{{"QUALITY", "2", {}}}, {"GL_ARB_shader_viewport_layer_array"}});
+    ASSERT_TRUE(source) << source.diagnostics().str();
+    EXPECT_EQ(source->files,
+              (std::vector<std::string>{"<engine prelude>", "shaders/x/main.frag", "shaders/x/lib.glsl", "shaders/include/common.glsl"}));
+    const std::string& text = source->text;
+    EXPECT_EQ(text.rfind("#version 450 core\n#extension GL_ARB_shader_viewport_layer_array : require\n"
+                         "#define TESSERA_STAGE_FRAGMENT 1\n#define QUALITY 2\n",
+                         0),
+              0u)
+        << text;
+    EXPECT_EQ(text.find("#version 450\n"), std::string::npos);  // the file's own #version is dropped
+    // common.glsl is included twice but emitted once.
+    const auto first = text.find("float common1()");
+    ASSERT_NE(first, std::string::npos);
+    EXPECT_EQ(text.find("float common1()", first + 1), std::string::npos);
+    EXPECT_EQ(source->dependencies.size(), 3u);
+    EXPECT_EQ(source->lineOrigin.size(), static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')));
+}
+
+TEST_F(Preprocessor, LineDirectivesEncodeFileAndLine) {
+    auto source = run("shaders/x/main.frag");
+    ASSERT_TRUE(source) << source.diagnostics().str();
+    // File 2 (lib.glsl) resumes at its line 2 after its #include on line 1.
+    EXPECT_EQ(lineAfterDirective(source->text, 2, "float lib\\(\\)"), 200002);
+    EXPECT_EQ(lineAfterDirective(source->text, 3, "uniform float uGain;"), 300001);
+    EXPECT_EQ(lineAfterDirective(source->text, 1, "void main"), 100004);
+}
+
+TEST_F(Preprocessor, MesaErrorInAnIncludedFileMapsToThatFileAndLine) {
+    auto source = run("shaders/x/main.frag");
+    ASSERT_TRUE(source) << source.diagnostics().str();
+    // "  return oops;" is the line after "float lib() {": Mesa numbers it one past the directive's value and
+    // reports source string 0 whatever #line said.
+    const int line = lineAfterDirective(source->text, 2, "float lib\\(\\)") + 1;
+    const std::string log = "0:" + std::to_string(line) + "(10): error: `oops' undeclared\n";
+    const Diagnostics d = mapCompilerLog(log, *source, roots(), {"e.effect.yaml", 3, 13});
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(d.items()[0].severity, Severity::Error);
+    EXPECT_EQ(firstError(d), "shaders/x/lib.glsl:3:10: error: `oops' undeclared\n      return oops;");
+}
+
+TEST_F(Preprocessor, NvidiaLogsAndWarningsInTheMainFile) {
+    auto source = run("shaders/x/main.frag");
+    ASSERT_TRUE(source) << source.diagnostics().str();
+    const int mainLine = lineAfterDirective(source->text, 1, "void main");
+    const int libLine = lineAfterDirective(source->text, 2, "float lib\\(\\)") + 1;
+    const std::string log = "1(" + std::to_string(mainLine) + ") : warning C7050: \"x\" might be used before being initialized\n" +
+                            "2(" + std::to_string(libLine) + ") : error C1008: undefined variable \"oops\"\n";
+    const Diagnostics d = mapCompilerLog(log, *source, roots(), {});
+    ASSERT_EQ(d.size(), 2u);
+    EXPECT_EQ(d.items()[0].str(),
+              "shaders/x/main.frag:4: warning: \"x\" might be used before being initialized\n    void main() {}");
+    EXPECT_EQ(d.items()[1].str(), "shaders/x/lib.glsl:3: error: undefined variable \"oops\"\n      return oops;");
+}
+
+TEST_F(Preprocessor, PreludeAndUnknownLogLinesFallBack) {
+    auto source = run("shaders/x/main.frag");
+    ASSERT_TRUE(source) << source.diagnostics().str();
+    const SourcePos fallback{"e.effect.yaml", 3, 13};
+    const Diagnostics d = mapCompilerLog("0:2(9): error: macro redefined\nerror: linking failed\n\n", *source, roots(), fallback);
+    ASSERT_EQ(d.size(), 2u);
+    EXPECT_EQ(d.items()[0].str(), "<engine prelude>:2:9: error: macro redefined");
+    EXPECT_EQ(d.items()[1].str(), "e.effect.yaml:3:13: error: error: linking failed");
+}
+
+TEST_F(Preprocessor, UniformDeclarationInAnIncludedFile) {
+    auto source = run("shaders/x/main.frag");
+    ASSERT_TRUE(source) << source.diagnostics().str();
+    EXPECT_EQ(source->findUniformDeclaration("uGain").str(), "shaders/include/common.glsl:1:15");
+    EXPECT_FALSE(source->findUniformDeclaration("uMissing").known());
+}
+
+TEST_F(Preprocessor, MissingIncludeNamesTheIncludingLine) {
+    writeFile(mFolder / "shaders/x/bad.frag", "void a() {}\n  #include \"nope.glsl\"\n");
+    const auto d = failureOf(run("shaders/x/bad.frag"));
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(firstError(d),
+              "shaders/x/bad.frag:2:3: error: cannot find include 'nope.glsl' (looked next to 'shaders/x/bad.frag' and in "
+              "shaders/include/)");
+}
+
+TEST_F(Preprocessor, AllMissingIncludesAreReported) {
+    writeFile(mFolder / "shaders/x/bad.frag", "#include \"a.glsl\"\n#include <b.glsl>\n#include \"lib.glsl\"\n#include \"c.glsl\"\n");
+    const auto d = failureOf(run("shaders/x/bad.frag"));
+    ASSERT_EQ(d.size(), 3u) << d.str();
+    EXPECT_EQ(d.items()[0].pos.str(), "shaders/x/bad.frag:1:1");
+    EXPECT_EQ(d.items()[1].str(), "shaders/x/bad.frag:2:1: error: expected #include \"file\"");
+    EXPECT_EQ(d.items()[2].pos.str(), "shaders/x/bad.frag:4:1");
+}
+
+TEST_F(Preprocessor, IncludeCycleIsAnError) {
+    writeFile(mFolder / "shaders/c/a.glsl", "float a();\n#include \"b.glsl\"\n");
+    writeFile(mFolder / "shaders/c/b.glsl", "#include \"a.glsl\"\nfloat b();\n");
+    writeFile(mFolder / "shaders/c/main.frag", "#include \"a.glsl\"\n");
+    const auto d = failureOf(run("shaders/c/main.frag"));
+    ASSERT_EQ(d.size(), 1u) << d.str();
+    EXPECT_EQ(d.items()[0].pos.str(), "shaders/c/b.glsl:1:1");
+    EXPECT_EQ(d.items()[0].message.rfind("#include cycle: 'shaders/c/a.glsl' includes itself (through ", 0), 0u)
+        << d.items()[0].message;
+}
+
+TEST_F(Preprocessor, SelfIncludeIsACycle) {
+    writeFile(mFolder / "shaders/c/self.frag", "void main() {}\n#include \"self.frag\"\n");
+    const auto d = failureOf(run("shaders/c/self.frag"));
+    ASSERT_EQ(d.size(), 1u) << d.str();
+    EXPECT_EQ(d.items()[0].pos.str(), "shaders/c/self.frag:2:1");
+    EXPECT_NE(d.items()[0].message.find("'shaders/c/self.frag' includes itself"), std::string::npos) << d.items()[0].message;
+}
+
+TEST_F(Preprocessor, SiblingWinsOverTheSharedIncludeFolder) {
+    writeFile(mFolder / "shaders/y/common.glsl", "float local();\n");
+    writeFile(mFolder / "shaders/y/main.frag", "#include \"common.glsl\"\n");
+    auto source = run("shaders/y/main.frag");
+    ASSERT_TRUE(source) << source.diagnostics().str();
+    EXPECT_EQ(source->files.back(), "shaders/y/common.glsl");
+    EXPECT_NE(source->text.find("float local();"), std::string::npos);
+    EXPECT_EQ(source->text.find("uGain"), std::string::npos);
+}
+
+TEST_F(Preprocessor, MissingStageFileIsReportedAtTheDescriptor) {
+    const auto d = failureOf(run("shaders/none.frag"));
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(firstError(d), "e.effect.yaml:3:13: error: cannot open shader file 'shaders/none.frag'");
+}
+
+}  // namespace
+}  // namespace tessera::effect
