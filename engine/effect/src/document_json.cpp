@@ -3,6 +3,7 @@
 // (whitespace, ',' and ':') that JSON allows between the previous token and this one.
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <iterator>
 #include <set>
 
@@ -74,7 +75,7 @@ public:
         std::string message = e.what();
         // "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error ..." -> "syntax error ..."
         if (const auto colon = message.find(": "); colon != std::string::npos) message = message.substr(colon + 2);
-        mDiagnostics.error(at(offset > 0 ? offset - 1 : 0), "JSON " + message);
+        mDiagnostics.error(at(tokenStart(offset > 0 ? offset - 1 : 0, message)), "JSON " + message);
         return false;
     }
 
@@ -92,6 +93,25 @@ private:
         std::size_t line = 0;
         while (line + 1 < mLineStarts.size() && mLineStarts[line + 1] <= offset) ++line;
         return {mPath, static_cast<int>(line) + 1, static_cast<int>(offset - mLineStarts[line]) + 1};
+    }
+
+    // nlohmann's offset is just past the last character read. For "... - unexpected <token>" that is the end
+    // of a complete token; point at its start instead (a string's opening quote, a number's first digit).
+    std::size_t tokenStart(std::size_t last, const std::string& message) const {
+        const auto dash = message.find(" - ");
+        if (dash == std::string::npos || message.compare(dash, 14, " - unexpected ") != 0 || last >= mText.size()) return last;
+        if (mText[last] == '"') {
+            for (std::size_t i = last; i-- > 0;) {
+                std::size_t backslashes = 0;
+                while (backslashes < i && mText[i - 1 - backslashes] == '\\') ++backslashes;
+                if (mText[i] == '"' && backslashes % 2 == 0) return i;
+            }
+            return last;
+        }
+        auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+'; };
+        std::size_t first = last;
+        while (first > 0 && word(mText[last]) && word(mText[first - 1])) --first;
+        return first;
     }
 
     SourcePos start() {

@@ -91,6 +91,12 @@ const char* passDefine(PassKind pass) {
     }
     return "TESSERA_PASS_FORWARD";
 }
+void makeDepthOnly(gl::RenderState& state) {
+    state.blend = gl::BlendMode::Off;
+    state.colorWrite = false;
+    state.depthWrite = true;
+    if (state.depthTest == gl::DepthTest::Off) state.depthTest = gl::DepthTest::Less;
+}
 }  // namespace
 
 Result<VariantDesc> resolveVariant(const EffectDesc& effect, PassKind pass) {
@@ -108,10 +114,7 @@ Result<VariantDesc> resolveVariant(const EffectDesc& effect, PassKind pass) {
         // Depth only: the forward fragment stage is replaced, the geometry stages are kept as they are so
         // that tessellated, displaced geometry casts exactly the shadow of what the camera sees.
         v.stages[static_cast<std::size_t>(Stage::Fragment)] = StageRef{cube ? kCubeFragment : kShadowFragment, {}};
-        v.state.blend = gl::BlendMode::Off;
-        v.state.colorWrite = false;
-        v.state.depthWrite = true;
-        if (v.state.depthTest == gl::DepthTest::Off) v.state.depthTest = gl::DepthTest::Less;
+        makeDepthOnly(v.state);
     }
     if (pass == PassKind::ShadowCube) {
         auto& geometry = v.stages[static_cast<std::size_t>(Stage::Geometry)];
@@ -131,7 +134,12 @@ Result<VariantDesc> resolveVariant(const EffectDesc& effect, PassKind pass) {
         for (std::size_t s = 0; s < kStageCount; ++s)
             if (override->stages[s]) v.stages[s] = override->stages[s];
         for (const Define& d : override->defines) v.defines.push_back(d);
-        if (override->state) v.state = *override->state;
+        // An override's state starts from the forward state (parseEffect), so fields it does not name would
+        // bring back blending or a disabled depth write: a shadow pass stays depth only whatever it changes.
+        if (override->state) {
+            v.state = *override->state;
+            if (pass != PassKind::Forward) makeDepthOnly(v.state);
+        }
     }
     return v;
 }

@@ -113,7 +113,9 @@ const char* const kJson = R"({
 void expectSameStages(const StageSet& a, const StageSet& b) {
     for (std::size_t s = 0; s < kStageCount; ++s) {
         ASSERT_EQ(a[s].has_value(), b[s].has_value()) << stageKey(static_cast<Stage>(s));
-        if (a[s]) EXPECT_EQ(a[s]->path, b[s]->path);
+        if (a[s]) {
+            EXPECT_EQ(a[s]->path, b[s]->path);
+        }
     }
 }
 
@@ -172,7 +174,9 @@ TEST(EffectFiles, YamlAndJsonGiveEqualDescriptions) {
         expectSameStages(y.passes[p]->stages, j.passes[p]->stages);
         expectSameDefines(y.passes[p]->defines, j.passes[p]->defines);
         ASSERT_EQ(y.passes[p]->state.has_value(), j.passes[p]->state.has_value());
-        if (y.passes[p]->state) EXPECT_TRUE(*y.passes[p]->state == *j.passes[p]->state);
+        if (y.passes[p]->state) {
+            EXPECT_TRUE(*y.passes[p]->state == *j.passes[p]->state);
+        }
     }
     EXPECT_EQ(variantsOf(y), variantsOf(j));
 }

@@ -64,6 +64,7 @@ public:
     void setCaching(bool on) { mCaching = on; }
     [[nodiscard]] bool caching() const { return mCaching; }
     void invalidate();
+    [[nodiscard]] bool viewportLayerSupported() const { return mViewportLayer; }
     [[nodiscard]] static bool usesCube(const scene::Light& light);
 
 private:

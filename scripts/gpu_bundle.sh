@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Builds a self-contained bundle for a machine with only an NVIDIA driver and the glvnd EGL loader:
+# static libstdc++/libgcc, no OSMesa, no GLFW; shared libraries the binaries need (Assimp, yaml-cpp, ...)
+# copied next to them; data/ and shaders/. Run there with:  .bundle/run.sh bench SCENE ...
+#   scripts/gpu_bundle.sh [OUT_DIR]     (default .bundle)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+OUT="${1:-.bundle}"
+scripts/setup.sh build-bundle -DTESSERA_STATIC_RUNTIME=ON -DTESSERA_WITH_OSMESA=OFF -DTESSERA_WITH_WINDOW=OFF -DTESSERA_BUILD_TESTS=OFF \
+  -DCMAKE_BUILD_TYPE=Release >/dev/null
+rm -rf "$OUT"
+mkdir -p "$OUT/bin" "$OUT/lib"
+cp build-bundle/bin/bench build-bundle/bin/render build-bundle/bin/validate "$OUT/bin/"
+# Shared libraries, minus the C runtime and the GL/EGL stack (those come from the target's driver).
+for lib in $(ldd build-bundle/bin/bench build-bundle/bin/render | awk '/=> \//{print $3}' | sort -u); do
+  case "$(basename "$lib")" in
+    libc.so*|libm.so*|libdl.so*|libpthread.so*|librt.so*|ld-linux*|libEGL*|libGL*|libOpenGL*|libGLdispatch*) ;;
+    *) cp -L "$lib" "$OUT/lib/" ;;
+  esac
+done
+cp -r data shaders "$OUT/"
+cat > "$OUT/run.sh" <<'RUN'
+#!/usr/bin/env bash
+# Runs a bundled tool with the bundled libraries, headless through the EGL device platform.
+here="$(cd "$(dirname "$0")" && pwd)"
+tool="$1"; shift
+cd "$here"
+LD_LIBRARY_PATH="$here/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" exec "$here/bin/$tool" --backend egl "$@"
+RUN
+chmod +x "$OUT/run.sh"
+du -sh "$OUT"

@@ -1,0 +1,3 @@
+add_executable(tool_bench main.cpp)
+target_link_libraries(tool_bench PRIVATE tessera_tool_common nlohmann_json::nlohmann_json tessera_warnings)
+set_target_properties(tool_bench PROPERTIES OUTPUT_NAME bench)

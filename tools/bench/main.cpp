@@ -1,0 +1,236 @@
+// tessera_bench (build/bin/bench): where a frame's time goes, pass by pass, and method comparisons in one run.
+//   bench SCENE [--size WxH] [--warmup N] [--frames M] [--set KEY=VALUE]... [--compare KEY=V1,V2,...]
+//         [--json FILE] [--backend auto|osmesa|egl] [--root DIR]
+// Keys: cube_method=geometry|instanced|six_pass, shadow_cache=on|off, lights=N (keep the first N),
+//       shadow_size=N (every light), size=WxH, MATERIAL_PATH:PARAM=v[,v...] (a material or post parameter),
+//       post:PASS_NAME:PARAM=v (a post pass parameter).
+// Per pass: wall time with glFinish around the pass (valid on every renderer) and GL_TIME_ELAPSED (valid
+// on NVIDIA; llvmpipe returns nonsense, so its column is only printed, never used for decisions).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "headless.hpp"
+#include "tessera/core/text.hpp"
+#include "tessera/render/renderer.hpp"
+
+using namespace tessera;
+
+namespace {
+
+struct Options {
+    std::string scene;
+    int width = 960, height = 540, warmup = 3, frames = 10;
+    std::vector<std::pair<std::string, std::string>> sets;
+    std::string compareKey;
+    std::vector<std::string> compareValues;
+    std::string json;
+};
+
+struct Stats {
+    double median = 0, min = 0, max = 0;
+};
+
+Stats stats(std::vector<double> v) {
+    if (v.empty()) return {};
+    std::sort(v.begin(), v.end());
+    return {v[v.size() / 2], v.front(), v.back()};
+}
+
+std::vector<float> numbers(const std::string& text) {
+    std::vector<float> out;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t comma = text.find(',', start);
+        out.push_back(std::strtof(text.substr(start, comma - start).c_str(), nullptr));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    return out;
+}
+
+// Applies one KEY=VALUE to a loaded renderer; false (with a message) when the key is not understood.
+bool apply(render::Renderer& r, Options& o, const std::string& key, const std::string& value) {
+    if (key == "cube_method") {
+        const std::map<std::string, render::CubeMethod> methods = {
+            {"geometry", render::CubeMethod::Geometry}, {"instanced", render::CubeMethod::Instanced}, {"six_pass", render::CubeMethod::SixPass}};
+        if (!methods.count(value)) return false;
+        r.shadows().setDefaultCubeMethod(methods.at(value));
+        for (auto& l : r.scene().lights) l.shadow.method = scene::CubeShadowMethod::Auto;
+        return true;
+    }
+    if (key == "shadow_cache") {
+        r.shadows().setCaching(value == "on");
+        return value == "on" || value == "off";
+    }
+    if (key == "lights") {
+        const auto n = static_cast<std::size_t>(std::atoi(value.c_str()));
+        if (n > r.scene().lights.size()) return false;
+        r.scene().lights.resize(n);
+        r.shadows().configure(r.scene(), r.shadows().viewportLayerSupported());
+        return true;
+    }
+    if (key == "size") return tools::parseSize(value, o.width, o.height);
+    const auto colon = key.find(':');
+    if (colon == std::string::npos) return false;
+    if (startsWith(key, "post:")) {
+        const auto second = key.find(':', 5);
+        const std::string pass = key.substr(5, second - 5), param = key.substr(second + 1);
+        for (std::size_t i = 0; i < r.pipeline().passes.size(); ++i)
+            if (r.pipeline().passes[i].name == pass && r.postMaterials()[i]) return r.postMaterials()[i]->set(param, numbers(value));
+        return false;
+    }
+    const std::string material = key.substr(0, colon), param = key.substr(colon + 1);
+    bool any = false;
+    for (auto& object : r.objects())
+        if (object.material->path() == material) any = object.material->set(param, numbers(value)) || any;
+    return any;
+}
+
+struct RunResult {
+    std::string label;
+    std::vector<std::string> passes;
+    std::vector<Stats> wall, gpu;
+    Stats frame;
+};
+
+std::optional<RunResult> run(effect::Library& library, Options options, const std::vector<std::pair<std::string, std::string>>& sets,
+                             const std::string& label, const Logger& logger) {
+    auto renderer = render::Renderer::create(library, options.scene, logger);
+    if (!renderer) {
+        std::fprintf(stderr, "%s", renderer.diagnostics().str().c_str());
+        return std::nullopt;
+    }
+    for (const auto& [k, v] : sets)
+        if (!apply(**renderer, options, k, v)) {
+            std::fprintf(stderr, "bench: cannot apply --set %s=%s\n", k.c_str(), v.c_str());
+            return std::nullopt;
+        }
+    render::FrameSettings frame{options.width, options.height};
+    std::map<std::string, std::vector<double>> wall, gpu;
+    std::vector<double> frames;
+    std::vector<std::string> order;
+    const int total = options.warmup + 2 * options.frames;
+    for (int i = 0; i < total; ++i) {
+        std::fprintf(stderr, "\r[%s] frame %d/%d", label.c_str(), i + 1, total);
+        const bool measuring = i >= options.warmup;
+        const bool queries = i >= options.warmup + options.frames;
+        frame.time = static_cast<float>(i) / 60.0f;
+        frame.timing = !measuring ? render::TimingMode::Off : queries ? render::TimingMode::Queries : render::TimingMode::Finish;
+        const auto start = std::chrono::steady_clock::now();
+        (*renderer)->render(frame);
+        glFinish();
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        if (!measuring) continue;
+        for (const auto& t : (*renderer)->timings()) {
+            if (std::find(order.begin(), order.end(), t.name) == order.end()) order.push_back(t.name);
+            if (queries) gpu[t.name].push_back(t.gpuMs);
+            else wall[t.name].push_back(t.cpuMs);
+        }
+        if (!queries) frames.push_back(ms);
+    }
+    std::fprintf(stderr, "\r%*s\r", 60, "");
+    RunResult result{label, order, {}, {}, stats(frames)};
+    for (const auto& name : order) {
+        result.wall.push_back(stats(wall[name]));
+        result.gpu.push_back(stats(gpu[name]));
+    }
+    return result;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Options o;
+    std::string root, backendName = "auto";
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
+        auto keyValue = [](const std::string& s) {
+            const auto eq = s.find('=');
+            return std::make_pair(s.substr(0, eq), eq == std::string::npos ? std::string() : s.substr(eq + 1));
+        };
+        if (a == "--size") {
+            if (!tools::parseSize(next(), o.width, o.height)) return 2;
+        } else if (a == "--warmup") o.warmup = std::atoi(next().c_str());
+        else if (a == "--frames") o.frames = std::max(1, std::atoi(next().c_str()));
+        else if (a == "--set") o.sets.push_back(keyValue(next()));
+        else if (a == "--compare") {
+            auto [k, v] = keyValue(next());
+            o.compareKey = k;
+            std::size_t s = 0;
+            while (s <= v.size()) {
+                const auto c = v.find(',', s);
+                o.compareValues.push_back(v.substr(s, c - s));
+                if (c == std::string::npos) break;
+                s = c + 1;
+            }
+        } else if (a == "--json") o.json = next();
+        else if (a == "--backend") backendName = next();
+        else if (a == "--root") root = next();
+        else if (!a.empty() && a[0] != '-' && o.scene.empty()) o.scene = a;
+        else {
+            std::fprintf(stderr, "usage: bench SCENE [--size WxH] [--warmup N] [--frames M] [--set K=V]... [--compare K=V1,V2] [--json F]\n");
+            return 2;
+        }
+    }
+    if (o.scene.empty()) return 2;
+    const auto roots = tools::findRoots(root);
+    const auto backend = platform::parseBackend(backendName);
+    if (!roots || !backend) return 2;
+    Logger logger;
+    logger.setMinimum(LogLevel::Warning);
+    auto headless = tools::startHeadless(*backend, *roots, logger);
+    if (!headless) {
+        std::fprintf(stderr, "%s", headless.diagnostics().str().c_str());
+        return 1;
+    }
+    std::vector<RunResult> results;
+    if (o.compareValues.empty()) o.compareValues.push_back("");
+    for (const std::string& value : o.compareValues) {
+        auto sets = o.sets;
+        if (!o.compareKey.empty()) sets.emplace_back(o.compareKey, value);
+        const std::string label = o.compareKey.empty() ? "run" : o.compareKey + "=" + value;
+        auto r = run(*headless->library, o, sets, label, logger);
+        if (!r) return 1;
+        results.push_back(*r);
+    }
+    std::printf("device: %s | %s | %s (%s)\nscene: %s at %dx%d, %d warm-up + %d measured frames (wall with glFinish per pass; GPU from GL_TIME_ELAPSED%s)\n",
+                headless->device.vendor.c_str(), headless->device.renderer.c_str(), headless->device.version.c_str(),
+                headless->context->description().c_str(), o.scene.c_str(), o.width, o.height, o.warmup, o.frames,
+                headless->device.llvmpipe ? ", meaningless on llvmpipe" : "");
+    nlohmann::json out = {{"device", headless->device.renderer}, {"vendor", headless->device.vendor}, {"version", headless->device.version},
+                          {"scene", o.scene}, {"width", o.width}, {"height", o.height}, {"frames", o.frames}, {"runs", nlohmann::json::array()}};
+    for (const RunResult& r : results) {
+        std::printf("\n%-28s %12s %18s %12s\n", r.label.c_str(), "wall ms", "(min..max)", "GPU ms");
+        nlohmann::json passes = nlohmann::json::array();
+        for (std::size_t i = 0; i < r.passes.size(); ++i) {
+            std::printf("  %-26s %12.3f   (%6.3f..%7.3f) %12.3f\n", r.passes[i].c_str(), r.wall[i].median, r.wall[i].min, r.wall[i].max, r.gpu[i].median);
+            passes.push_back({{"pass", r.passes[i]}, {"wall_ms", r.wall[i].median}, {"wall_min_ms", r.wall[i].min}, {"wall_max_ms", r.wall[i].max},
+                              {"gpu_ms", r.gpu[i].median}});
+        }
+        std::printf("  %-26s %12.3f   (%6.3f..%7.3f)\n", "frame", r.frame.median, r.frame.min, r.frame.max);
+        out["runs"].push_back({{"label", r.label}, {"frame_ms", r.frame.median}, {"passes", passes}});
+    }
+    if (results.size() > 1) {
+        std::printf("\nratios against %s (frame, and per pass where both ran it):\n", results.front().label.c_str());
+        for (const RunResult& r : results) {
+            std::printf("  %-28s frame %.3fx", r.label.c_str(), r.frame.median / std::max(1e-9, results.front().frame.median));
+            for (std::size_t i = 0; i < r.passes.size(); ++i)
+                for (std::size_t j = 0; j < results.front().passes.size(); ++j)
+                    if (r.passes[i] == results.front().passes[j] && results.front().wall[j].median > 0.05)
+                        std::printf(" | %s %.3fx", r.passes[i].c_str(), r.wall[i].median / results.front().wall[j].median);
+            std::printf("\n");
+        }
+    }
+    if (!o.json.empty()) {
+        if (!writeFileAtomically(o.json, out.dump(2))) std::fprintf(stderr, "bench: cannot write %s\n", o.json.c_str());
+    }
+    return headless->debug->errorCount() > 0 ? 1 : 0;
+}
