@@ -79,3 +79,8 @@ objects:
   - {name: wood sphere, mesh: {type: sphere, radius: 0.8, segments: 48, rings: 24}, material: data/materials/wood.material.yaml, transform: {position: [2.4, 5.3, -1.2]}}
   - {name: rgb sphere, mesh: {type: sphere, radius: 0.7, segments: 48, rings: 24}, material: data/materials/white_plastic.material.yaml, transform: {position: [0.0, 5.2, 1.9]}}
   - {name: pastry, mesh: {type: model, file: data/models/pastry.obj}, material: data/materials/pastry.material.yaml, transform: {position: [-2.6, 4.5, 2.2], rotation: [0, 30, 0], scale: 1.3}}
+  - name: ocean
+    mesh: {type: patch_grid, size: [240.0, 240.0], cells: [24, 24]}
+    material: data/materials/ocean.material.yaml
+    queue: transparent
+    cast_shadows: false

@@ -8,6 +8,7 @@ add_library(tessera_asset STATIC
   src/model_import.cpp
   src/model_validate.cpp
   src/gltf_preflight.cpp
+  src/gltf_structure.cpp
   src/obj_preflight.cpp
 )
 target_include_directories(tessera_asset PUBLIC include PRIVATE src)

@@ -1,5 +1,7 @@
 // Displaces the interpolated patch by the heightmap: y = (2h - 1) * amplitude (SEED.md).
 #include "tessera/shadow_pass.glsl"
+#include "tessera/tessellation.glsl"
+#include "tessera/heightmap.glsl"
 layout(quads, fractional_odd_spacing, ccw) in;
 
 layout(std140) uniform Material {
@@ -18,9 +20,9 @@ out vec2 uv;
 
 void main() {
     vec2 t = gl_TessCoord.xy;
-    vec3 p = mix(mix(gl_in[0].gl_Position.xyz, gl_in[1].gl_Position.xyz, t.x), mix(gl_in[3].gl_Position.xyz, gl_in[2].gl_Position.xyz, t.x), t.y);
-    uv = mix(mix(patchUv[0], patchUv[1], t.x), mix(patchUv[3], patchUv[2], t.x), t.y);
-    float h = textureLod(heightMap, uv, 0.0).r;
+    precise vec3 p = tessera_patchLerp(gl_in[0].gl_Position.xyz, gl_in[1].gl_Position.xyz, gl_in[2].gl_Position.xyz, gl_in[3].gl_Position.xyz, t);
+    uv = tessera_patchLerp(patchUv[0], patchUv[1], patchUv[2], patchUv[3], t);
+    float h = tessera_heightAt(heightMap, uv);
     p.y += (2.0 * h - 1.0) * amplitude + heightOffset;
     worldPosition = p;
     tessera_emitPosition(p);

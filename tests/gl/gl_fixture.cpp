@@ -18,7 +18,7 @@ void GlTest::SetUpTestSuite() {
     }
     auto started = tools::startHeadless(backend, *roots, sLogger);
     ASSERT_TRUE(started.ok()) << started.diagnostics().str();
-    sHeadless = std::make_unique<tools::Headless>(started.take());
+    sHeadless = new tools::Headless(started.take());
 }
 
 void GlTest::TearDownTestSuite() {

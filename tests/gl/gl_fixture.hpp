@@ -42,7 +42,9 @@ protected:
     static std::string writeArtifact(const asset::ImageData& image, const std::string& name);
 
 private:
-    static inline std::unique_ptr<tools::Headless> sHeadless;
+    // Never destroyed: the context lives for the whole process. Tearing it down at exit makes Mesa unload its
+    // driver before LeakSanitizer runs, and the driver's own leftovers then show up as unattributable leaks.
+    static inline tools::Headless* sHeadless = nullptr;
     static inline Logger sLogger{[](LogLevel level, std::string_view m) {
                                      if (level >= LogLevel::Warning) std::fprintf(stderr, "%.*s\n", static_cast<int>(m.size()), m.data());
                                  },

@@ -11,18 +11,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gltf_checker.hpp"
+
 namespace tessera::asset::detail {
 
 namespace {
 
-using Json = nlohmann::json;
-namespace fs = std::filesystem;
+using namespace gltf;  // NOLINT(google-build-using-namespace): this file is the glTF preflight
 
 constexpr std::uint32_t kGlbMagic = 0x46546C67;      // "glTF"
 constexpr std::uint32_t kChunkJson = 0x4E4F534A;     // "JSON"
 constexpr std::uint32_t kChunkBinary = 0x004E4942;   // "BIN\0"
 constexpr int kMaxNesting = 64;       // real files nest about 6 deep; deep nesting only exhausts parser stacks
-constexpr std::size_t kMaxErrors = 20;  // one broken array can produce thousands of identical errors
 
 std::uint32_t readLittleEndian32(const std::string& bytes, std::size_t offset) {
     std::uint32_t value = 0;
@@ -85,92 +85,6 @@ int nestingDepth(std::string_view text) {
     return deepest;
 }
 
-struct AccessorInfo {
-    std::string type;
-    std::uint64_t componentType = 0;
-    std::uint64_t count = 0;
-};
-
-class Checker {
-public:
-    Checker(const std::string& path, Diagnostics& out) : mPath(path), mOut(out) {}
-
-    void error(const std::string& message) {
-        ++mErrors;
-        if (mErrors <= kMaxErrors) mOut.error(SourcePos{mPath}, message);
-        if (mErrors == kMaxErrors + 1) mOut.error(SourcePos{mPath}, "too many glTF errors; stopped reporting");
-    }
-    [[nodiscard]] bool failed() const { return mErrors > 0; }
-
-    // The array under `key`, or an empty one when absent. Elements that are not objects are reported.
-    std::vector<const Json*> objects(const Json& parent, const char* key, const std::string& where) {
-        std::vector<const Json*> items;
-        if (!parent.contains(key)) return items;
-        const Json& value = parent[key];
-        if (!value.is_array()) {
-            error(where + "'" + key + "' is not an array");
-            return items;
-        }
-        for (std::size_t i = 0; i < value.size(); ++i) {
-            if (!value[i].is_object()) {
-                error(where + "'" + key + "'[" + std::to_string(i) + "] is not an object");
-                items.push_back(&kEmpty);
-            } else {
-                items.push_back(&value[i]);
-            }
-        }
-        return items;
-    }
-
-    // An unsigned integer property; nullopt when absent (no error) or invalid (error).
-    std::optional<std::uint64_t> unsignedValue(const Json& object, const char* key, const std::string& what) {
-        if (!object.contains(key)) return std::nullopt;
-        const Json& value = object[key];
-        if (!value.is_number_unsigned() && !(value.is_number_integer() && value.get<std::int64_t>() >= 0)) {
-            error(what + " has a '" + key + "' that is not a non-negative integer");
-            return std::nullopt;
-        }
-        return value.get<std::uint64_t>();
-    }
-
-    // An index into an array of `size` items; reports a dangling reference.
-    std::optional<std::uint64_t> reference(const Json& object, const char* key, std::size_t size,
-                                           const std::string& what, const char* target) {
-        const std::optional<std::uint64_t> index = unsignedValue(object, key, what);
-        if (index && *index >= size) {
-            error(what + " refers to " + target + " " + std::to_string(*index) + ", but the file has " +
-                  std::to_string(size));
-            return std::nullopt;
-        }
-        return index;
-    }
-
-    void finiteNumbers(const Json& object, const char* key, std::size_t expected, const std::string& what) {
-        if (!object.contains(key)) return;
-        const Json& value = object[key];
-        bool ok = value.is_array() && value.size() == expected;
-        if (ok)
-            for (const Json& number : value) ok = ok && number.is_number() && std::isfinite(number.get<double>());
-        if (!ok) error(what + " has a '" + key + "' that is not " + std::to_string(expected) + " finite numbers");
-    }
-
-private:
-    static inline const Json kEmpty = Json::object();
-    const std::string& mPath;
-    Diagnostics& mOut;
-    std::size_t mErrors = 0;
-};
-
-struct Document {
-    const Json& root;
-    fs::path folder;
-    std::optional<std::uint64_t> binaryChunkBytes;  // .glb only
-    std::uint64_t maxElements = 0;
-    std::vector<std::uint64_t> bufferBytes;
-    std::vector<std::uint64_t> viewBytes;
-    std::vector<std::uint64_t> viewStride;  // 0 = tightly packed
-    std::vector<AccessorInfo> accessors;
-};
 
 std::uint64_t base64DecodedSize(std::string_view payload) {
     std::uint64_t size = payload.size() / 4 * 3;
@@ -346,204 +260,6 @@ void checkAccessors(Checker& check, Document& doc) {
 }
 
 // The accessor types Assimp assumes for each attribute; anything else makes it misread the buffer.
-bool attributeTypeOk(const std::string& semantic, const AccessorInfo& info, std::string& expected) {
-    const auto startsWith = [&](const char* prefix) { return semantic.rfind(prefix, 0) == 0; };
-    const std::uint64_t t = info.componentType;
-    if (semantic == "POSITION" || semantic == "NORMAL") {
-        expected = "VEC3 of FLOAT";
-        return info.type == "VEC3" && t == 5126;
-    }
-    if (semantic == "TANGENT") {
-        expected = "VEC4 of FLOAT";
-        return info.type == "VEC4" && t == 5126;
-    }
-    if (startsWith("TEXCOORD_")) {
-        expected = "VEC2 of FLOAT, UNSIGNED_BYTE or UNSIGNED_SHORT";
-        return info.type == "VEC2" && (t == 5126 || t == 5121 || t == 5123);
-    }
-    if (startsWith("COLOR_")) {
-        expected = "VEC3 or VEC4 of FLOAT, UNSIGNED_BYTE or UNSIGNED_SHORT";
-        return (info.type == "VEC3" || info.type == "VEC4") && (t == 5126 || t == 5121 || t == 5123);
-    }
-    if (startsWith("JOINTS_")) {
-        expected = "VEC4 of UNSIGNED_BYTE or UNSIGNED_SHORT";
-        return info.type == "VEC4" && (t == 5121 || t == 5123);
-    }
-    if (startsWith("WEIGHTS_")) {
-        expected = "VEC4 of FLOAT, UNSIGNED_BYTE or UNSIGNED_SHORT";
-        return info.type == "VEC4" && (t == 5126 || t == 5121 || t == 5123);
-    }
-    return true;  // application-specific attributes ("_FOO") are ignored by Assimp
-}
-
-void checkAttributes(Checker& check, Document& doc, const Json& attributes, const std::string& what, bool target) {
-    if (!attributes.is_object()) {
-        check.error(what + " has 'attributes' that is not an object");
-        return;
-    }
-    std::optional<std::uint64_t> count;
-    for (const auto& [semantic, value] : attributes.items()) {
-        const std::string attributeWhat = what + " attribute " + semantic;
-        if (!value.is_number_unsigned() || value.get<std::uint64_t>() >= doc.accessors.size()) {
-            check.error(attributeWhat + " does not name one of the file's " + std::to_string(doc.accessors.size()) + " accessors");
-            continue;
-        }
-        const std::uint64_t index = value.get<std::uint64_t>();
-        const AccessorInfo& info = doc.accessors[index];
-        std::string expected;
-        // Morph targets store VEC3 deltas for tangents too.
-        const bool ok = target && semantic == "TANGENT" ? info.type == "VEC3" && info.componentType == 5126
-                                                         : attributeTypeOk(semantic, info, expected);
-        if (!ok)
-            check.error(attributeWhat + " uses accessor " + std::to_string(index) + " of type " + info.type +
-                        " with componentType " + std::to_string(info.componentType) + " (expected " +
-                        (expected.empty() ? std::string("VEC3 of FLOAT") : expected) + ")");
-        if (count && *count != info.count)
-            check.error(attributeWhat + " has " + std::to_string(info.count) + " elements, but the other attributes have " +
-                        std::to_string(*count));
-        count = info.count;
-    }
-    if (!target && !attributes.contains("POSITION")) check.error(what + " has no POSITION attribute");
-}
-
-void checkMeshes(Checker& check, Document& doc) {
-    const std::size_t materials = doc.root.contains("materials") && doc.root["materials"].is_array() ? doc.root["materials"].size() : 0;
-    const auto meshes = check.objects(doc.root, "meshes", "");
-    for (std::size_t m = 0; m < meshes.size(); ++m) {
-        const std::string meshWhat = "glTF mesh " + std::to_string(m);
-        const auto primitives = check.objects(*meshes[m], "primitives", meshWhat + " ");
-        if (primitives.empty()) check.error(meshWhat + " has no primitives");
-        for (std::size_t p = 0; p < primitives.size(); ++p) {
-            const Json& primitive = *primitives[p];
-            const std::string what = meshWhat + " primitive " + std::to_string(p);
-            if (!primitive.contains("attributes")) check.error(what + " has no 'attributes'");
-            else checkAttributes(check, doc, primitive["attributes"], what, false);
-            if (const auto indices = check.reference(primitive, "indices", doc.accessors.size(), what, "accessor")) {
-                const AccessorInfo& info = doc.accessors[*indices];
-                if (info.type != "SCALAR" || (info.componentType != 5121 && info.componentType != 5123 && info.componentType != 5125))
-                    check.error(what + " has indices in accessor " + std::to_string(*indices) + " of type " + info.type +
-                                " with componentType " + std::to_string(info.componentType) +
-                                " (expected SCALAR of an unsigned integer type)");
-            }
-            if (const auto mode = check.unsignedValue(primitive, "mode", what); mode && *mode > 6)
-                check.error(what + " has unknown mode " + std::to_string(*mode));
-            (void)check.reference(primitive, "material", materials, what, "material");
-            const auto targets = check.objects(primitive, "targets", what + " ");
-            for (std::size_t t = 0; t < targets.size(); ++t)
-                checkAttributes(check, doc, *targets[t], what + " morph target " + std::to_string(t), true);
-        }
-    }
-}
-
-void checkNodes(Checker& check, Document& doc) {
-    const auto count = [&](const char* key) {
-        return doc.root.contains(key) && doc.root[key].is_array() ? doc.root[key].size() : std::size_t{0};
-    };
-    const auto nodes = check.objects(doc.root, "nodes", "");
-    std::vector<std::optional<std::size_t>> parent(nodes.size());
-    for (std::size_t n = 0; n < nodes.size(); ++n) {
-        const Json& node = *nodes[n];
-        const std::string what = "glTF node " + std::to_string(n);
-        (void)check.reference(node, "mesh", count("meshes"), what, "mesh");
-        (void)check.reference(node, "skin", count("skins"), what, "skin");
-        (void)check.reference(node, "camera", count("cameras"), what, "camera");
-        check.finiteNumbers(node, "matrix", 16, what);
-        check.finiteNumbers(node, "translation", 3, what);
-        check.finiteNumbers(node, "rotation", 4, what);
-        check.finiteNumbers(node, "scale", 3, what);
-        if (!node.contains("children")) continue;
-        if (!node["children"].is_array()) {
-            check.error(what + " has 'children' that is not an array");
-            continue;
-        }
-        for (const Json& child : node["children"]) {
-            if (!child.is_number_unsigned() || child.get<std::uint64_t>() >= nodes.size()) {
-                check.error(what + " has a child that is not one of the file's " + std::to_string(nodes.size()) + " nodes");
-                continue;
-            }
-            const auto c = static_cast<std::size_t>(child.get<std::uint64_t>());
-            if (parent[c]) check.error("glTF node " + std::to_string(c) + " has two parents (the node graph must be a forest)");
-            else parent[c] = n;
-        }
-    }
-    // With single parents, a cycle is a parent chain longer than the node count.
-    for (std::size_t n = 0; n < nodes.size() && !check.failed(); ++n) {
-        std::size_t steps = 0;
-        for (std::optional<std::size_t> at = parent[n]; at; at = parent[*at]) {
-            if (++steps > nodes.size()) {
-                check.error("glTF node " + std::to_string(n) + " is its own ancestor (the node graph has a cycle)");
-                break;
-            }
-        }
-    }
-    const auto scenes = check.objects(doc.root, "scenes", "");
-    for (std::size_t s = 0; s < scenes.size(); ++s) {
-        if (!scenes[s]->contains("nodes")) continue;
-        const Json& roots = (*scenes[s])["nodes"];
-        if (!roots.is_array()) check.error("glTF scene " + std::to_string(s) + " has 'nodes' that is not an array");
-        else
-            for (const Json& root : roots)
-                if (!root.is_number_unsigned() || root.get<std::uint64_t>() >= nodes.size())
-                    check.error("glTF scene " + std::to_string(s) + " names a node that does not exist");
-    }
-    (void)check.reference(doc.root, "scene", scenes.size(), "glTF document", "scene");
-}
-
-void checkSkinsAndAnimations(Checker& check, Document& doc) {
-    const std::size_t nodeCount = doc.root.contains("nodes") && doc.root["nodes"].is_array() ? doc.root["nodes"].size() : 0;
-    const auto skins = check.objects(doc.root, "skins", "");
-    for (std::size_t s = 0; s < skins.size(); ++s) {
-        const std::string what = "glTF skin " + std::to_string(s);
-        if (const auto matrices = check.reference(*skins[s], "inverseBindMatrices", doc.accessors.size(), what, "accessor"))
-            if (doc.accessors[*matrices].type != "MAT4" || doc.accessors[*matrices].componentType != 5126)
-                check.error(what + " has inverseBindMatrices that are not MAT4 of FLOAT");
-        (void)check.reference(*skins[s], "skeleton", nodeCount, what, "node");
-        if (skins[s]->contains("joints") && (*skins[s])["joints"].is_array())
-            for (const Json& joint : (*skins[s])["joints"])
-                if (!joint.is_number_unsigned() || joint.get<std::uint64_t>() >= nodeCount)
-                    check.error(what + " names a joint node that does not exist");
-    }
-    const auto animations = check.objects(doc.root, "animations", "");
-    for (std::size_t a = 0; a < animations.size(); ++a) {
-        const std::string what = "glTF animation " + std::to_string(a);
-        const auto samplers = check.objects(*animations[a], "samplers", what + " ");
-        for (const Json* sampler : samplers) {
-            (void)check.reference(*sampler, "input", doc.accessors.size(), what + " sampler", "accessor");
-            (void)check.reference(*sampler, "output", doc.accessors.size(), what + " sampler", "accessor");
-        }
-        for (const Json* channel : check.objects(*animations[a], "channels", what + " ")) {
-            (void)check.reference(*channel, "sampler", samplers.size(), what + " channel", "sampler");
-            if (channel->contains("target") && (*channel)["target"].is_object())
-                (void)check.reference((*channel)["target"], "node", nodeCount, what + " channel target", "node");
-        }
-    }
-    const auto images = check.objects(doc.root, "images", "");
-    for (std::size_t i = 0; i < images.size(); ++i)
-        (void)check.reference(*images[i], "bufferView", doc.viewBytes.size(), "glTF image " + std::to_string(i), "bufferView");
-    const std::size_t samplers = doc.root.contains("samplers") && doc.root["samplers"].is_array() ? doc.root["samplers"].size() : 0;
-    const auto textures = check.objects(doc.root, "textures", "");
-    for (std::size_t t = 0; t < textures.size(); ++t) {
-        (void)check.reference(*textures[t], "source", images.size(), "glTF texture " + std::to_string(t), "image");
-        (void)check.reference(*textures[t], "sampler", samplers, "glTF texture " + std::to_string(t), "sampler");
-    }
-    const auto materials = check.objects(doc.root, "materials", "");
-    for (std::size_t m = 0; m < materials.size(); ++m) {
-        const std::string what = "glTF material " + std::to_string(m);
-        const Json& material = *materials[m];
-        const auto textureInfo = [&](const Json& owner, const char* key) {
-            if (owner.contains(key) && owner[key].is_object())
-                (void)check.reference(owner[key], "index", textures.size(), what + " " + key, "texture");
-        };
-        textureInfo(material, "normalTexture");
-        textureInfo(material, "occlusionTexture");
-        textureInfo(material, "emissiveTexture");
-        if (material.contains("pbrMetallicRoughness") && material["pbrMetallicRoughness"].is_object()) {
-            textureInfo(material["pbrMetallicRoughness"], "baseColorTexture");
-            textureInfo(material["pbrMetallicRoughness"], "metallicRoughnessTexture");
-        }
-    }
-}
-
 void checkDocument(Checker& check, Document& doc) {
     if (!doc.root.is_object()) {
         check.error("glTF document is not a JSON object");

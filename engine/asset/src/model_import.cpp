@@ -23,12 +23,13 @@ namespace fs = std::filesystem;
 namespace {
 
 // Post-processing runs only after validateRawScene has accepted the raw data (see model_validate.hpp).
-// FlipUVs puts uv (0,0) at the top-left texel, matching ImageData's top-row-first layout and glTF's
-// convention, so textures upload without a vertical flip.
+// No aiProcess_FlipUVs: Assimp already gives every format the OBJ/OpenGL convention (v = 0 at the bottom
+// of the image; it converts glTF's top-left origin), which is what effect::TextureCache expects when it
+// flips ImageData's top-first rows on upload.
 constexpr unsigned kPostProcess = aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_SortByPType |
                                   aiProcess_FindDegenerates | aiProcess_FindInvalidData |
                                   aiProcess_PreTransformVertices | aiProcess_GenSmoothNormals |
-                                  aiProcess_CalcTangentSpace | aiProcess_JoinIdenticalVertices | aiProcess_FlipUVs;
+                                  aiProcess_CalcTangentSpace | aiProcess_JoinIdenticalVertices;
 
 Result<ModelData> fail(const std::string& path, std::string message) {
     return Result<ModelData>::failure(SourcePos{path}, std::move(message));

@@ -58,6 +58,7 @@ const CompiledProgram* Effect::program(PassKind pass, const std::vector<Define>&
         const bool sampler = u.type == GL_SAMPLER_2D || u.type == GL_SAMPLER_CUBE || u.type == GL_SAMPLER_2D_SHADOW ||
                              u.type == GL_SAMPLER_CUBE_SHADOW || u.type == GL_SAMPLER_2D_ARRAY || u.type == GL_SAMPLER_2D_ARRAY_SHADOW ||
                              u.type == GL_SAMPLER_CUBE_MAP_ARRAY_SHADOW || u.type == GL_SAMPLER_CUBE_MAP_ARRAY;
+        // (tessera_sceneDepth and other engine samplers follow the same rule)
         if (!sampler || u.location < 0 || u.name.rfind("tessera_", 0) != 0) continue;
         stored->engineUnits.emplace_back(u.name, unit);
         std::vector<GLint> units;
@@ -73,13 +74,14 @@ Diagnostics Effect::buildLayout(const CompiledProgram& forward) {
     mMaterialBlockSize = block ? block->dataSize : 0;
     int unit = 0;
     for (const ParameterDesc& p : mDesc.parameters) {
-        ParameterSlot slot{p.name, p.type, -1, 0, -1};
+        ParameterSlot slot{p.name, p.type, -1, 0, 0, p.arraySize, -1};
         if (isTexture(p.type)) {
             slot.textureUnit = unit++;
         } else if (p.define.empty()) {
             if (const UniformInfo* u = forward.interface.uniform(p.name); u && block && u->blockIndex == block->index) {
                 slot.offset = u->offset;
                 slot.matrixStride = u->matrixStride;
+                slot.arrayStride = u->arrayStride;
             }
         }
         mSlots.push_back(slot);
@@ -97,7 +99,7 @@ Result<std::unique_ptr<Effect>> Effect::load(const std::string& path, const Effe
     // Units are needed before the first program is stored; offsets come from the forward program.
     int unit = 0;
     for (const ParameterDesc& p : effect->mDesc.parameters)
-        effect->mSlots.push_back({p.name, p.type, -1, 0, isTexture(p.type) ? unit++ : -1});
+        effect->mSlots.push_back({p.name, p.type, -1, 0, 0, p.arraySize, isTexture(p.type) ? unit++ : -1});
     effect->mTextureCount = unit;
     const CompiledProgram* forward = effect->program(PassKind::Forward, {}, d);
     if (!forward) {

@@ -69,7 +69,7 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
     p.name = key.text();
     p.pos = key.pos();
     MapReader reader(node, d, "parameter '" + p.name + "'",
-                     {"type", "default", "range", "ui", "description", "define", "srgb", "sampler"});
+                     {"type", "array", "default", "range", "ui", "description", "define", "srgb", "sampler"});
     if (!reader.valid()) return std::nullopt;
     const Node* typeNode = reader.required("type");
     if (!typeNode) return std::nullopt;
@@ -86,11 +86,16 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
         if (const Node* n = reader.optional("sampler")) p.sampler = readSampler(*n, d);
         if (p.type == ParamType::TextureCube) p.sampler.wrap = Wrap::Clamp;
     } else {
-        p.defaultValue.assign(paramComponents(p.type), 0.0f);
+        if (const Node* n = reader.optional("array"))
+            if (auto v = readInt(*n, d)) {
+                if (*v < 1 || *v > 64) d.error(n->pos(), "array size must be between 1 and 64");
+                else p.arraySize = *v;
+            }
+        p.defaultValue.assign(paramComponents(p.type) * static_cast<std::size_t>(std::max(1, p.arraySize)), 0.0f);
         if (p.type == ParamType::Mat4)
             for (int i = 0; i < 4; ++i) p.defaultValue[static_cast<std::size_t>(i * 5)] = 1.0f;
         if (const Node* n = reader.optional("default"))
-            if (auto v = readParameterValue(*n, p.type, d)) p.defaultValue = *v;
+            if (auto v = readParameterValue(*n, p.type, d, p.arraySize)) p.defaultValue = *v;
         if (const Node* n = reader.optional("range")) {
             if (auto r = readFloats(*n, 2, d)) {
                 p.hasRange = true;
@@ -120,7 +125,24 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
 
 }  // namespace
 
-std::optional<std::vector<float>> readParameterValue(const Node& node, ParamType type, Diagnostics& d) {
+std::optional<std::vector<float>> readParameterValue(const Node& node, ParamType type, Diagnostics& d, int arraySize) {
+    if (arraySize > 0) {
+        if (!node.isSequence() || node.size() > static_cast<std::size_t>(arraySize)) {
+            d.error(node.pos(), "expected a list of at most " + std::to_string(arraySize) + " " + paramTypeKey(type) + " values" +
+                                    (node.isSequence() ? ", found " + std::to_string(node.size()) : std::string()));
+            return std::nullopt;
+        }
+        std::vector<float> out;
+        bool ok = true;
+        for (const Node& item : node.items()) {
+            auto v = readParameterValue(item, type, d, 0);
+            ok = ok && v.has_value();
+            if (v) out.insert(out.end(), v->begin(), v->end());
+        }
+        if (!ok) return std::nullopt;
+        out.resize(paramComponents(type) * static_cast<std::size_t>(arraySize), 0.0f);
+        return out;
+    }
     switch (type) {
         case ParamType::Bool: {
             const auto b = readBool(node, d);

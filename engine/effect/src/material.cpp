@@ -51,7 +51,7 @@ Result<MaterialDesc> parseMaterial(const Node& root, const EffectDesc& effect) {
             MaterialValue v{p->name, key.pos(), {}, {}};
             if (isTexture(p->type)) {
                 if (auto t = readString(value, d)) v.texture = *t;
-            } else if (auto values = readParameterValue(value, p->type, d)) {
+            } else if (auto values = readParameterValue(value, p->type, d, p->arraySize)) {
                 v.values = *values;
                 if (p->hasRange)
                     for (float f : v.values)
@@ -146,8 +146,12 @@ void Material::writeBlock() {
     for (std::size_t i = 0; i < slots.size() && i < mValues.size(); ++i) {
         const ParameterSlot& slot = slots[i];
         if (slot.offset < 0) continue;
-        auto* at = mBlockData.data() + slot.offset;
-        const std::vector<float>& v = mValues[i];
+        const std::vector<float>& all = mValues[i];
+        const std::size_t components = paramComponents(slot.type);
+        for (int element = 0; element < std::max(1, slot.arraySize); ++element) {
+        auto* at = mBlockData.data() + slot.offset + element * slot.arrayStride;
+        const std::vector<float> v(all.begin() + static_cast<std::ptrdiff_t>(element * components),
+                                   all.begin() + static_cast<std::ptrdiff_t>((element + 1) * components));
         switch (slot.type) {
             case ParamType::Int:
             case ParamType::Bool: {
@@ -159,6 +163,7 @@ void Material::writeBlock() {
                 for (int c = 0; c < 4; ++c) std::memcpy(at + c * slot.matrixStride, v.data() + c * 4, 4 * sizeof(float));
                 break;
             default: std::memcpy(at, v.data(), v.size() * sizeof(float)); break;
+        }
         }
     }
     mBlock.update(0, mBlockData.size(), mBlockData.data());

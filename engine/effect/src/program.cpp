@@ -204,6 +204,13 @@ void checkContract(const EffectDesc& effect, const CompiledProgram& program, Dia
             d.add(diag);
             continue;
         }
+        if (typeMatches(p->type, u.type) && (p->arraySize > 0 ? p->arraySize : 1) != u.arraySize) {
+            d.add({Severity::Error, p->pos,
+                   "parameter '" + u.name + "' is declared with " + std::to_string(std::max(1, p->arraySize)) +
+                       " element(s) but the program's has " + std::to_string(u.arraySize),
+                   {glslPos},
+                   {}});
+        }
         if (!typeMatches(p->type, u.type)) {
             d.add({Severity::Error, p->pos,
                    "parameter '" + u.name + "' is declared as " + paramTypeKey(p->type) + " but the program declares it as " +

@@ -44,15 +44,17 @@ TargetDesc readTarget(const Node& key, const Node& node, Diagnostics& d) {
 PassDesc readPass(const Node& node, Diagnostics& d) {
     PassDesc p;
     p.pos = node.pos();
-    MapReader r(node, d, "pass", {"type", "name", "queue", "target", "clear", "clear_depth", "effect", "inputs", "output", "parameters", "enabled_if"});
+    MapReader r(node, d, "pass", {"type", "name", "queue", "target", "from", "clear", "clear_depth", "effect", "inputs", "output", "parameters", "enabled_if"});
     if (const Node* n = r.required("type"))
-        if (auto e = effect::readEnum(*n, "pass type", {"shadows", "scene", "post", "ui"}, d)) p.type = static_cast<PassType>(*e);
+        if (auto e = effect::readEnum(*n, "pass type", {"shadows", "scene", "post", "copy", "ui"}, d)) p.type = static_cast<PassType>(*e);
     if (const Node* n = r.optional("name"))
         if (auto s = effect::readString(*n, d)) p.name = *s;
     if (const Node* n = r.optional("queue"))
         if (auto e = effect::readEnum(*n, "queue", {"opaque", "transparent"}, d)) p.queue = static_cast<scene::Queue>(*e);
     if (const Node* n = r.optional("target"))
         if (auto s = effect::readString(*n, d)) p.target = *s;
+    if (const Node* n = r.optional("from"))
+        if (auto s = effect::readString(*n, d)) p.from = *s;
     if (const Node* n = r.optional("output"))
         if (auto s = effect::readString(*n, d)) p.target = *s;
     if (const Node* n = r.optional("clear"))
@@ -83,6 +85,7 @@ PassDesc readPass(const Node& node, Diagnostics& d) {
         if (auto s = effect::readString(*n, d)) p.enabledIf = *s;
     if ((p.type == PassType::Scene || p.type == PassType::Post) && p.target.empty())
         d.error(node.pos(), "scene and post passes need a target ('target' or 'output')");
+    if (p.type == PassType::Copy && (p.from.empty() || p.target.empty())) d.error(node.pos(), "a copy pass needs 'from' and 'target'");
     if (p.type == PassType::Post && p.effect.empty()) d.error(node.pos(), "a post pass needs an 'effect'");
     return p;
 }
@@ -117,6 +120,7 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
         return p.target(base) != nullptr;
     };
     for (const PassDesc& pass : p.passes) {
+        if (!pass.from.empty() && !known(pass.from)) d.error(pass.pos, "pass copies from unknown target '" + pass.from + "'");
         if (!pass.target.empty() && !known(pass.target)) d.error(pass.pos, "pass names unknown target '" + pass.target + "'");
         for (const auto& [param, target] : pass.inputs)
             if (!known(target)) d.error(pass.pos, "input '" + param + "' names unknown target '" + target + "'");

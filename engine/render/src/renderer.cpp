@@ -34,6 +34,7 @@ const char* passTypeName(PassType type) {
         case PassType::Shadows: return "shadows";
         case PassType::Scene: return "scene";
         case PassType::Post: return "post";
+        case PassType::Copy: return "copy";
         case PassType::Ui: return "ui";
     }
     return "pass";
@@ -189,6 +190,10 @@ void Renderer::bindEngineTextures(const effect::CompiledProgram& program) {
         mState.bindTexture(unit, mShadows->maps2D().id());
         mState.bindSampler(unit, 0);
     }
+    if (const int unit = program.engineUnit("tessera_sceneDepth"); unit >= 0) {
+        mState.bindTexture(unit, mSceneDepth ? mSceneDepth->id() : mShadows->maps2D().id());
+        mState.bindSampler(unit, mLibrary.textures().sampler({effect::Filter::Nearest, effect::Wrap::Clamp, 1.0f}).id());
+    }
     if (const int unit = program.engineUnit("tessera_shadowCube"); unit >= 0) {
         mState.bindTexture(unit, mShadows->mapsCube().id());
         mState.bindSampler(unit, 0);
@@ -249,6 +254,19 @@ void Renderer::runScenePass(const PassDesc& pass, const FrameSettings& settings)
     for (const RenderObject* o : queue) drawObject(*o, effect::PassKind::Forward, 1, settings.wireframe);
 }
 
+void Renderer::runCopyPass(const PassDesc& pass) {
+    RenderTarget* from = mTargets.find(pass.from);
+    RenderTarget* to = mTargets.find(pass.target);
+    if (!from || !to || from->width != to->width || from->height != to->height) return;
+    GLbitfield mask = 0;
+    if (from->color && to->color) mask |= GL_COLOR_BUFFER_BIT;
+    if (from->depth && to->depth) mask |= GL_DEPTH_BUFFER_BIT;
+    if (!mask) return;
+    glBlitNamedFramebuffer(from->framebuffer.id(), to->framebuffer.id(), 0, 0, from->width, from->height, 0, 0, to->width, to->height, mask,
+                           GL_NEAREST);
+    if (to->depth) mSceneDepth = &to->depth;
+}
+
 void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameSettings& settings) {
     effect::Material* material = mPostMaterials[index];
     RenderTarget* target = mTargets.find(pass.target);
@@ -294,6 +312,7 @@ void Renderer::render(const FrameSettings& settings) {
     mObjectBuffer.update(0, objects.size(), objects.data());
     uploadLights();
     mTimings.clear();
+    mSceneDepth = nullptr;
     if (settings.timing == TimingMode::Queries && mQueries.size() < mPipeline.passes.size())
         for (std::size_t i = mQueries.size(); i < mPipeline.passes.size(); ++i) mQueries.emplace_back("pass timer", GL_TIME_ELAPSED);
     for (std::size_t i = 0; i < mPipeline.passes.size(); ++i) {
@@ -313,6 +332,7 @@ void Renderer::render(const FrameSettings& settings) {
             }
             case PassType::Scene: runScenePass(pass, settings); break;
             case PassType::Post: runPostPass(pass, i, settings); break;
+            case PassType::Copy: runCopyPass(pass); break;
             case PassType::Ui:
                 if (settings.ui) {
                     if (RenderTarget* t = mTargets.find(pass.target.empty() ? mPipeline.output : pass.target)) {

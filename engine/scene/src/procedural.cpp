@@ -140,7 +140,9 @@ MeshData makeCylinder(float radius, float height, int segments) {
             const float theta = static_cast<float>(s) / static_cast<float>(segments) * 2.0f * pi;
             Vertex v = c;
             v.position = {std::cos(theta) * radius, y, -std::sin(theta) * radius};
-            v.uv = {0.5f + 0.5f * std::cos(theta), 0.5f + 0.5f * std::sin(theta)};
+            // +V towards -Z on the top cap and +Z on the bottom one, so both caps match their tangent frame
+            // (bitangent = cross(normal, tangent)) and neither shows its texture mirrored from outside.
+            v.uv = {0.5f + 0.5f * std::cos(theta), 0.5f + (cap == 0 ? -0.5f : 0.5f) * std::sin(theta)};
             mesh.vertices.push_back(v);
         }
         for (int s = 0; s < segments; ++s) {

@@ -40,6 +40,10 @@ int tessera_instanceFace() { return shadow.faceList[gl_InstanceID / 4][gl_Instan
 #endif
 
 #if defined(TESSERA_STAGE_VERTEX) || defined(TESSERA_STAGE_TESS_EVALUATION)
+#if defined(TESSERA_STAGE_TESS_EVALUATION)
+// Shared patch edges must project to bit-identical positions (see tessellation.glsl).
+precise gl_Position;
+#endif
 void tessera_emitPosition(vec3 world) {
 #if defined(TESSERA_PASS_SHADOW_CUBE_INSTANCED) && defined(TESSERA_STAGE_VERTEX) && !defined(TESSERA_LAST_VERTEX_STAGE)
     tessera_faceVertex = tessera_instanceFace();

@@ -132,14 +132,14 @@ TEST(GenAssets, NormalMapsHoldUnitVectors) {
 }
 
 TEST(GenAssets, NormalMapFollowsTheDocumentedConvention) {
-    // Height rising towards +U (right) tilts the normal towards -U: red below 0.5. Rising towards +V (down
-    // the image) gives green below 0.5.
+    // Height rising towards +U (right) tilts the normal towards -U: red below 0.5. Rising towards +V (up
+    // the image: row 0 is v = 1) gives green below 0.5.
     constexpr int kSize = 8;
     std::vector<float> alongU(kSize * kSize), alongV(kSize * kSize);
     for (int y = 0; y < kSize; ++y)
         for (int x = 0; x < kSize; ++x) {
             alongU[static_cast<std::size_t>(y * kSize + x)] = 0.1f * static_cast<float>(x);
-            alongV[static_cast<std::size_t>(y * kSize + x)] = 0.1f * static_cast<float>(y);
+            alongV[static_cast<std::size_t>(y * kSize + x)] = 0.1f * static_cast<float>(kSize - 1 - y);
         }
     const ImageData u = normalMapFromHeight(alongU, kSize, 1.0f);
     const ImageData v = normalMapFromHeight(alongV, kSize, 1.0f);

@@ -105,15 +105,16 @@ std::vector<GeneratedFile> generateAll() {
     addTextures(files);
     addModels(files);
     const std::string conventions =
-        "Conventions (shared with `engine/asset`): images are stored top row first and uv (0, 0) is the top-left "
-        "texel, so +V runs down the image and textures upload without a vertical flip. Normal maps are tangent "
-        "space, stored as n * 0.5 + 0.5 with R along +U (Vertex::tangent), G along +V (Vertex::bitangent) and B "
-        "along the surface normal.";
+        "Conventions (shared with `engine/asset` and `engine/effect`): PNG rows are top first, uv follows OpenGL "
+        "(v = 0 is the bottom row; the texture cache flips rows on upload), so +V runs up the image. Normal maps are "
+        "tangent space, stored as n * 0.5 + 0.5 with R along +U (Vertex::tangent), G along +V (Vertex::bitangent, "
+        "green up, \"OpenGL style\") and B along the surface normal.";
     files.push_back({"textures/README.md", "", bytesOf(readme(files, "textures", conventions))});
     files.push_back({"models/README.md", "",
                      bytesOf(readme(files, "models",
-                                    "Models are loaded by `tessera::asset::importModel` (Assimp). The OBJ stores v flipped "
-                                    "(OBJ's origin is bottom-left); both files give the same UVs after import. " + conventions))});
+                                    "Models are loaded by `tessera::asset::importModel` (Assimp). The glTF stores 1 - v "
+                                    "(glTF's uv origin is top-left) and Assimp flips it back, so both files give the same UVs "
+                                    "after import. " + conventions))});
     return files;
 }
 

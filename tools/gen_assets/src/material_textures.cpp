@@ -47,7 +47,7 @@ ImageData normalMapFromHeight(const std::vector<float>& height, int size, float 
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
             const float dx = 0.5f * (at(x + 1, y) - at(x - 1, y)) * strength;
-            const float dy = 0.5f * (at(x, y + 1) - at(x, y - 1)) * strength;  // along +V (down the image)
+            const float dy = 0.5f * (at(x, y - 1) - at(x, y + 1)) * strength;  // along +V, which is up the image
             const float length = std::sqrt(dx * dx + dy * dy + 1.0f);
             store(image, x, y, {0.5f - 0.5f * dx / length, 0.5f - 0.5f * dy / length, 0.5f + 0.5f / length});
         }
@@ -175,7 +175,7 @@ ImageData generatePastryColor(int size) {
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
             const float u = centre(x, size);
-            const float v = centre(y, size);
+            const float v = 1.0f - centre(y, size);  // v = 0 is the bottom row (see the conventions in textures.hpp)
             const float ridge = 0.5f + 0.5f * std::cos(2.0f * kPi * (u * kPastryTwists + v));
             const float top = 0.5f + 0.5f * std::sin(2.0f * kPi * v);  // v = 0.25 is the top of the cross-section
             const float tips = 1.0f - std::sin(kPi * u);                // thin tips bake darker

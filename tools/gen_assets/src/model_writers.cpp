@@ -58,7 +58,7 @@ std::string writeObj(const asset::MeshData& mesh, const std::string& mtlFile, co
     out += "o " + mesh.name + "\n";
     for (const asset::Vertex& v : mesh.vertices)
         out += "v " + fixed(v.position.x) + " " + fixed(v.position.y) + " " + fixed(v.position.z) + "\n";
-    for (const asset::Vertex& v : mesh.vertices) out += "vt " + fixed(v.uv.x) + " " + fixed(1.0f - v.uv.y) + "\n";
+    for (const asset::Vertex& v : mesh.vertices) out += "vt " + fixed(v.uv.x) + " " + fixed(v.uv.y) + "\n";
     for (const asset::Vertex& v : mesh.vertices)
         out += "vn " + fixed(v.normal.x) + " " + fixed(v.normal.y) + " " + fixed(v.normal.z) + "\n";
     out += "usemtl " + materialName + "\n";
@@ -113,8 +113,10 @@ std::string writeGltf(const asset::MeshData& mesh, const std::string& colorTextu
     for (const asset::Vertex& v : mesh.vertices)
         for (int c = 0; c < 3; ++c) appendFloat(buffer, v.normal[c]);
     const std::size_t uvsOffset = buffer.size();
-    for (const asset::Vertex& v : mesh.vertices)
-        for (int c = 0; c < 2; ++c) appendFloat(buffer, v.uv[c]);
+    for (const asset::Vertex& v : mesh.vertices) {
+        appendFloat(buffer, v.uv.x);
+        appendFloat(buffer, 1.0f - v.uv.y);
+    }
 
     const auto n = [](std::size_t value) { return std::to_string(value); };
     const auto vec3 = [](const glm::vec3& v) { return "[" + shortest(v.x) + ", " + shortest(v.y) + ", " + shortest(v.z) + "]"; };

@@ -21,6 +21,8 @@ struct ParameterSlot {
     ParamType type = ParamType::Float;
     GLint offset = -1;         // -1: not in the block (define switch, texture, or unused)
     GLint matrixStride = 0;
+    GLint arrayStride = 0;
+    int arraySize = 0;
     int textureUnit = -1;      // textures: engine-assigned unit, in declaration order
 };
 

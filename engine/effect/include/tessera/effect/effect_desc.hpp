@@ -41,7 +41,8 @@ struct ParameterDesc {
     std::string name;
     SourcePos pos;
     ParamType type = ParamType::Float;
-    std::vector<float> defaultValue;  // paramComponents(type) floats; ints and bools stored as floats
+    int arraySize = 0;                // > 0: a GLSL array of that many elements (e.g. ocean waves)
+    std::vector<float> defaultValue;  // paramComponents(type) * max(1, arraySize) floats; ints and bools stored as floats
     bool hasRange = false;
     float rangeMin = 0.0f;
     float rangeMax = 1.0f;

@@ -16,7 +16,8 @@ void validateEffect(const EffectDesc& effect, const asset::AssetRoots& roots, Di
 [[nodiscard]] Result<EffectDesc> loadEffect(const std::string& path, const asset::AssetRoots& roots);
 
 // Shared by materials and pipelines: a parameter value of the given type from a node.
-[[nodiscard]] std::optional<std::vector<float>> readParameterValue(const Node& node, ParamType type, Diagnostics& d);
+// Arrays (arraySize > 0) take a list of up to arraySize elements; missing ones are zero.
+[[nodiscard]] std::optional<std::vector<float>> readParameterValue(const Node& node, ParamType type, Diagnostics& d, int arraySize = 0);
 [[nodiscard]] std::optional<gl::RenderState> readRenderState(const Node& node, const gl::RenderState& base, Diagnostics& d);
 
 }  // namespace tessera::effect

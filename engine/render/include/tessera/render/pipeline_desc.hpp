@@ -26,7 +26,7 @@ struct TargetDesc {
     int mips = 1;
 };
 
-enum class PassType { Shadows, Scene, Post, Ui };
+enum class PassType { Shadows, Scene, Post, Copy, Ui };
 
 struct PassDesc {
     PassType type = PassType::Scene;
@@ -37,6 +37,9 @@ struct PassDesc {
     std::string target;  // scene and post output
     std::optional<glm::vec4> clearColor;
     bool clearDepth = false;
+    // copy: `from` target into `target` (colour into colour, depth into depth). The last copied depth is what
+    // effects read as `tessera_sceneDepth` (water thickness, soft particles).
+    std::string from;
     // post
     std::string effect;
     std::vector<std::pair<std::string, std::string>> inputs;  // sampler parameter -> target name ("name.depth" for depth)

@@ -86,6 +86,7 @@ private:
     void uploadLights();
     void runScenePass(const PassDesc& pass, const FrameSettings& settings);
     void runPostPass(const PassDesc& pass, std::size_t index, const FrameSettings& settings);
+    void runCopyPass(const PassDesc& pass);
     void bindEngineTextures(const effect::CompiledProgram& program);
     FrameBlock cameraFrame(const FrameSettings& settings) const;
 
@@ -109,6 +110,7 @@ private:
     int mSceneVersion = 0;
     float mTime = 0.0f;
     float mShadowSlopeBias = 0.0f;
+    const gl::Texture* mSceneDepth = nullptr;  // the depth of the last copy pass this frame
     FrameBlock mCameraFrame;  // the main camera's frame, for passes that draw from elsewhere
 };
 

@@ -9,12 +9,12 @@
 
 namespace tessera::gen_assets {
 
-// Wavefront OBJ with one material. OBJ puts v = 0 at the bottom of the image, so `1 - v` is written and
-// the importer's flip brings it back to the engine's top-left origin.
+// Wavefront OBJ with one material. OBJ's uv convention (v = 0 at the bottom of the image) is the engine's,
+// so UVs are written as they are.
 [[nodiscard]] std::string writeObj(const asset::MeshData& mesh, const std::string& mtlFile, const std::string& materialName);
 [[nodiscard]] std::string writeMtl(const std::string& materialName, const std::string& colorTexture);
 // glTF 2 with the whole buffer embedded as a base64 data: URI and one PBR material using `colorTextureUri`.
-// glTF's uv origin is the top-left texel already, so UVs are written as they are.
+// glTF puts uv (0, 0) at the top-left of the image, so `1 - v` is written (Assimp flips it back on import).
 [[nodiscard]] std::string writeGltf(const asset::MeshData& mesh, const std::string& colorTextureUri,
                                     const std::string& materialName);
 

@@ -1,9 +1,11 @@
 #pragma once
 // Procedural textures for the demo content. Every function is pure and deterministic (fixed seeds).
 //
-// Conventions shared with the engine: images are top row first and uv (0,0) is the top-left texel, so +V
-// runs down the image. Tangent-space normal maps store n * 0.5 + 0.5 with R along +U, G along +V and B along
-// the surface normal, which is what `TBN * n` with Vertex::tangent (+U) and Vertex::bitangent (+V) expects.
+// Conventions shared with the engine: ImageData is top row first, but uv follows OpenGL and every DCC tool
+// (v = 0 is the bottom row; effect::TextureCache flips rows on upload), so +V runs up the image.
+// Tangent-space normal maps store n * 0.5 + 0.5 with R along +U, G along +V (up: "OpenGL style", green up)
+// and B along the surface normal, which is what `mat3(T, B, N) * n` with Vertex::tangent (+U) and
+// Vertex::bitangent (+V) in shaders/surface/lit.frag expects.
 #include <vector>
 
 #include "tessera/asset/image_data.hpp"

@@ -1,0 +1,57 @@
+// Summed Gerstner waves (GPU Gems 1, ch. 1; SEED.md). engine/scene/include/tessera/scene/gerstner.hpp is the
+// CPU reference of exactly these formulas.
+#ifndef TESSERA_GERSTNER_GLSL
+#define TESSERA_GERSTNER_GLSL
+#define TESSERA_MAX_WAVES 8
+const float TESSERA_TAU = 6.28318530718;
+
+// wave: (direction x, direction z, amplitude, wavelength); shape: (steepness Q, phase speed, unused, unused).
+vec3 tessera_gerstnerPosition(vec2 xz, float t, vec4 waves[TESSERA_MAX_WAVES], vec4 shapes[TESSERA_MAX_WAVES], int count) {
+    vec3 p = vec3(xz.x, 0.0, xz.y);
+    for (int i = 0; i < count; ++i) {
+        vec2 D = normalize(waves[i].xy);
+        float A = waves[i].z, w = TESSERA_TAU / waves[i].w, Q = shapes[i].x, phi = shapes[i].y * w;
+        float theta = w * dot(D, xz) + phi * t;
+        p.x += Q * A * D.x * cos(theta);
+        p.z += Q * A * D.y * cos(theta);
+        p.y += A * sin(theta);
+    }
+    return p;
+}
+
+// Exact: the cross product of the exact partial derivatives of the summed position at grid point xz.
+vec3 tessera_gerstnerNormal(vec2 xz, float t, vec4 waves[TESSERA_MAX_WAVES], vec4 shapes[TESSERA_MAX_WAVES], int count) {
+    vec3 dx = vec3(1.0, 0.0, 0.0), dz = vec3(0.0, 0.0, 1.0);
+    for (int i = 0; i < count; ++i) {
+        vec2 D = normalize(waves[i].xy);
+        float A = waves[i].z, w = TESSERA_TAU / waves[i].w, Q = shapes[i].x, phi = shapes[i].y * w;
+        float theta = w * dot(D, xz) + phi * t;
+        float s = sin(theta), c = cos(theta);
+        dx += vec3(-Q * A * D.x * w * D.x * s, A * w * D.x * c, -Q * A * D.y * w * D.x * s);
+        dz += vec3(-Q * A * D.x * w * D.y * s, A * w * D.y * c, -Q * A * D.y * w * D.y * s);
+    }
+    return normalize(cross(dz, dx));
+}
+
+// The seed's closed form, evaluated at the displaced point P as the coursework did (kept for comparison:
+// it drops the cross terms between waves).
+vec3 tessera_gerstnerSeedNormal(vec3 P, float t, vec4 waves[TESSERA_MAX_WAVES], vec4 shapes[TESSERA_MAX_WAVES], int count) {
+    vec3 n = vec3(0.0, 1.0, 0.0);
+    for (int i = 0; i < count; ++i) {
+        vec2 D = normalize(waves[i].xy);
+        float A = waves[i].z, w = TESSERA_TAU / waves[i].w, Q = shapes[i].x, phi = shapes[i].y * w;
+        float theta = w * dot(D, P.xz) + phi * t;
+        float WA = w * A, S = sin(theta), C = cos(theta);
+        n.x -= D.x * WA * C;
+        n.z -= D.y * WA * C;
+        n.y -= Q * WA * S;
+    }
+    return normalize(n);
+}
+
+float tessera_gerstnerMaxDisplacement(vec4 waves[TESSERA_MAX_WAVES], vec4 shapes[TESSERA_MAX_WAVES], int count) {
+    float m = 0.0;
+    for (int i = 0; i < count; ++i) m += waves[i].z * (1.0 + abs(shapes[i].x));
+    return m;
+}
+#endif
