@@ -14,5 +14,6 @@ parameters:
   tessDistances:  {type: vec4, default: [4.0, 80.0, 1.0, 32.0], description: "min distance, max distance, min factor, max factor"}
   tessMode:       {type: int, default: 0, range: [0, 1], description: "0 distance (seed), 1 screen-space edge length"}
   tessEdgePixels: {type: float, default: 16.0, range: [1.0, 256.0]}
+  debugView:      {type: int, default: 0, range: [0, 1], ui: hidden, description: "1 writes the normal instead of the colour"}
   heightMap:      {type: texture2d, default: black, sampler: {filter: linear, wrap: clamp}}
   colorMap:       {type: texture2d, default: white, srgb: true, sampler: {filter: trilinear, wrap: clamp}}

@@ -8,6 +8,7 @@ layout(std140) uniform Material {
     int tessMode;
     float tessEdgePixels;
     float heightOffset;
+    int debugView;  // 0 shaded, 1 normal
 };
 uniform sampler2D heightMap;
 uniform sampler2D colorMap;
@@ -30,6 +31,7 @@ vec3 terrainNormal(vec2 st) {
 
 void main() {
     vec3 N = terrainNormal(uv);
+    if (debugView == 1) { fragColor = vec4(N, 1.0); return; }
     vec3 albedo = texture(colorMap, uv).rgb;
     fragColor = vec4(tessera_lightDiffuse(worldPosition, N, albedo), 1.0);
 }

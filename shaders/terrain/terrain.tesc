@@ -9,6 +9,7 @@ layout(std140) uniform Material {
     int tessMode;         // 0 distance (seed), 1 screen-space edge length
     float tessEdgePixels;
     float heightOffset;
+    int debugView;  // 0 shaded, 1 normal
 };
 uniform sampler2D heightMap;
 uniform sampler2D colorMap;

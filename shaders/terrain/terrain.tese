@@ -11,6 +11,7 @@ layout(std140) uniform Material {
     int tessMode;
     float tessEdgePixels;
     float heightOffset;
+    int debugView;  // 0 shaded, 1 normal
 };
 uniform sampler2D heightMap;
 

@@ -1,14 +1,26 @@
 // Terrain and ocean: crack-free tessellation, heightmap normals on a known ramp, Gerstner on the GPU
 // against the CPU reference.
+#include <filesystem>
+#include <fstream>
+
 #include <glm/gtc/matrix_transform.hpp>
+
+#include "tessera/effect/glsl_preprocessor.hpp"
+#include "tessera/scene/procedural.hpp"
 
 #include "gl_fixture.hpp"
 #include "tessera/scene/gerstner.hpp"
+#include "tessera/core/text.hpp"
+#include <cstring>
 
 namespace tessera::testing {
 namespace {
 
 class Terrain : public GlTest {};
+
+struct GlTestAccess : GlTest {
+    static const Logger& logger() { return GlTest::logger(); }
+};
 
 bool isBackground(const asset::ImageData& img, int x, int y) {
     const std::uint8_t* p = &img.bytes[static_cast<std::size_t>((y * img.width + x) * 4)];
@@ -48,6 +60,175 @@ TEST_F(Terrain, NoCracksBetweenPatchesFromSeveralCameras) {
         }
         ++view;
     }
+}
+
+std::vector<float> renderProbe(GlTest& test, effect::Library& lib, const std::string& scene, int w, int h, float time,
+                               const std::function<void(render::Renderer&)>& tweak) {
+    auto renderer = render::Renderer::create(lib, scene, GlTestAccess::logger());
+    EXPECT_TRUE(renderer.ok()) << renderer.diagnostics().str();
+    if (!renderer) return {};
+    tweak(**renderer);
+    render::FrameSettings frame{w, h, time};
+    (*renderer)->render(frame);
+    int rw = 0, rh = 0;
+    (void)test;
+    return (*renderer)->readTargetFloat("hdr", rw, rh);
+}
+
+TEST_F(Terrain, GerstnerOnTheGpuMatchesTheCpuReference) {
+    const int w = 96, h = 96;
+    const float time = 1.75f;
+    std::vector<float> views[4];
+    std::vector<float> waves, shapes;
+    int count = 0;
+    for (int view = 1; view <= 3; ++view) {
+        auto lib = freshLibrary();
+        views[view] = renderProbe(*this, *lib, "tests/data/scenes/ocean_probe.scene.yaml", w, h, time, [&](render::Renderer& r) {
+            effect::Material& m = *r.objects()[0].material;
+            ASSERT_TRUE(m.set("debugView", {float(view)}));
+            waves = m.value("waves");
+            shapes = m.value("waveShapes");
+            count = static_cast<int>(m.value("waveCount")[0]);
+        });
+        ASSERT_EQ(views[view].size(), std::size_t(w * h * 4));
+    }
+    const auto cpuWaves = scene::gerstnerWaves(waves, shapes, count);
+    ASSERT_EQ(cpuWaves.size(), 5u);
+    int compared = 0;
+    double worstPosition = 0.0, worstNormal = 0.0;
+    for (int p = 0; p < w * h; ++p) {
+        if (views[1][std::size_t(p * 4 + 3)] != 1.0f) continue;  // no water at this pixel
+        const glm::dvec2 grid(views[1][std::size_t(p * 4)], views[1][std::size_t(p * 4 + 2)]);
+        const glm::dvec3 gpuP(views[2][std::size_t(p * 4)], views[2][std::size_t(p * 4 + 1)], views[2][std::size_t(p * 4 + 2)]);
+        const glm::dvec3 gpuN(views[3][std::size_t(p * 4)], views[3][std::size_t(p * 4 + 1)], views[3][std::size_t(p * 4 + 2)]);
+        const glm::dvec3 cpuP = scene::gerstnerPosition(cpuWaves, grid, time);
+        const glm::dvec3 cpuN = scene::gerstnerNormal(cpuWaves, grid, time);
+        worstPosition = std::max(worstPosition, glm::length(gpuP - cpuP));
+        worstNormal = std::max(worstNormal, glm::degrees(std::acos(std::clamp(glm::dot(glm::normalize(gpuN), cpuN), -1.0, 1.0))));
+        ++compared;
+    }
+    std::printf("Gerstner GPU vs CPU: %d pixels, worst position error %.2e m, worst normal error %.4f deg\n", compared, worstPosition, worstNormal);
+    EXPECT_GT(compared, 4000);
+    EXPECT_LT(worstPosition, 2e-4);   // single precision sin/cos of arguments up to ~20 rad
+    EXPECT_LT(worstNormal, 0.05);
+}
+
+TEST_F(Terrain, HeightmapNormalsOnAKnownRamp) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / "tessera_ramp";
+    fs::create_directories(dir);
+    asset::ImageData ramp;
+    ramp.width = ramp.height = 64;
+    ramp.channels = 1;
+    ramp.type = asset::PixelType::U16;
+    ramp.bytes.resize(ramp.byteSize());
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            // h = (u + v) / 2 with v = 1 at the top row of the image (rows are stored top first).
+            const double u = (x + 0.5) / 64.0, v = 1.0 - (y + 0.5) / 64.0;
+            const auto value = static_cast<std::uint16_t>(std::lround((u + v) * 0.5 * 65535.0));
+            std::memcpy(&ramp.bytes[std::size_t((y * 64 + x) * 2)], &value, 2);
+        }
+    ASSERT_TRUE(asset::writePng((dir / "ramp.png").string(), ramp));
+    std::ofstream(dir / "ramp.material.yaml") << "schema: material/1\neffect: data/effects/terrain.effect.yaml\nparameters:\n  amplitude: 4.0\n"
+                                                 "  terrainSize: [32.0, 32.0]\n  debugView: 1\n  tessDistances: [1.0, 2.0, 4.0, 4.0]\n  heightMap: "
+                                              << (dir / "ramp.png").string() << "\n";
+    std::string scene = *readTextFile("tests/data/scenes/ramp.scene.yaml");
+    scene.replace(scene.find("data/materials/first_ground.material.yaml"), 41, (dir / "ramp.material.yaml").string());
+    std::ofstream(dir / "ramp.scene.yaml") << scene;
+    auto lib = freshLibrary();
+    const auto normals = renderProbe(*this, *lib, (dir / "ramp.scene.yaml").string(), 64, 64, 0.0f, [](render::Renderer&) {});
+    ASSERT_EQ(normals.size(), std::size_t(64 * 64 * 4));
+    // height = (u + v - 1) * 4 over 32 m: dh/dx = 4/32, and +V runs towards -z so dh/dz = -4/32.
+    const glm::dvec3 expected = glm::normalize(glm::dvec3(-0.125, 1.0, 0.125));
+    int checked = 0;
+    for (int y = 24; y < 40; ++y)
+        for (int x = 24; x < 40; ++x) {
+            const std::size_t i = std::size_t((y * 64 + x) * 4);
+            const glm::dvec3 n(normals[i], normals[i + 1], normals[i + 2]);
+            EXPECT_NEAR(n.x, expected.x, 0.01) << x << "," << y;
+            EXPECT_NEAR(n.y, expected.y, 0.01) << x << "," << y;
+            EXPECT_NEAR(n.z, expected.z, 0.01) << x << "," << y;
+            ++checked;
+        }
+    EXPECT_EQ(checked, 256);
+}
+
+TEST_F(Terrain, SharedEdgesGetIdenticalFactorsWithinBoundsAndCulledPatchesAreFlagged) {
+    effect::VariantDesc variant;
+    variant.stages[static_cast<std::size_t>(effect::Stage::Compute)] = effect::StageRef{"tests/data/shaders/tess_factors.comp", {}};
+    auto program = effect::buildProgram(variant, roots(), {{}, false, "tess factors"}, {});
+    ASSERT_TRUE(program.ok()) << program.diagnostics().str();
+    const glm::ivec2 cells(12, 12);
+    const asset::MeshData grid = scene::makePatchGrid({96.0f, 96.0f}, cells);
+    std::vector<glm::vec4> corners;
+    for (std::uint32_t index : grid.indices) corners.emplace_back(grid.vertices[index].position, 1.0f);
+    const std::size_t patches = corners.size() / 4;
+    gl::Buffer in("corners", corners.size() * sizeof(glm::vec4), corners.data());
+    gl::Buffer factors("factors", patches * sizeof(glm::vec4));
+    gl::Buffer culled("culled", patches * sizeof(int));
+    render::FrameBlock frame;
+    const glm::vec3 eye(10.0f, 12.0f, 30.0f);
+    const glm::mat4 view = glm::lookAt(eye, glm::vec3(0.0f, 0.0f, 20.0f), glm::vec3(0, 1, 0));
+    frame.projection = glm::perspective(glm::radians(60.0f), 16.0f / 9.0f, 0.1f, 500.0f);
+    frame.cameraViewProjection = frame.viewProjection = frame.projection * view;
+    frame.cameraPosition = glm::vec4(eye, 0.0f);
+    frame.cameraViewport = frame.viewport = {320.0f, 180.0f, 1.0f / 320.0f, 1.0f / 180.0f};
+    gl::Buffer frameBuffer("frame", sizeof frame, &frame);
+    glBindBufferBase(GL_UNIFORM_BUFFER, effect::block::kFrame, frameBuffer.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, in.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, factors.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, culled.id());
+    const GLuint id = program->program.id();
+    for (int mode = 0; mode < 2; ++mode) {
+        glProgramUniform1i(id, glGetUniformLocation(id, "tessera_mode"), mode);
+        glProgramUniform4f(id, glGetUniformLocation(id, "tessera_distances"), 5.0f, 60.0f, 1.0f, 32.0f);
+        glProgramUniform1f(id, glGetUniformLocation(id, "tessera_targetPixels"), 8.0f);
+        glProgramUniform1f(id, glGetUniformLocation(id, "tessera_displacement"), 6.0f);
+        glUseProgram(id);
+        glDispatchCompute(static_cast<GLuint>(patches), 1, 1);
+        glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+        std::vector<glm::vec4> f(patches);
+        std::vector<int> c(patches);
+        glGetNamedBufferSubData(factors.id(), 0, static_cast<GLsizeiptr>(patches * sizeof(glm::vec4)), f.data());
+        glGetNamedBufferSubData(culled.id(), 0, static_cast<GLsizeiptr>(patches * sizeof(int)), c.data());
+        auto at = [&](int x, int z) { return std::size_t(z * cells.x + x); };
+        int shared = 0, inView = 0, outOfView = 0;
+        float lowest = 1e9f, highest = -1e9f;
+        for (int z = 0; z < cells.y; ++z)
+            for (int x = 0; x < cells.x; ++x) {
+                const glm::vec4 e = f[at(x, z)];
+                for (int k = 0; k < 4; ++k) {
+                    lowest = std::min(lowest, e[k]);
+                    highest = std::max(highest, e[k]);
+                }
+                // Right neighbour's u=0 edge is this patch's u=1 edge; the next row's v=0 edge is this v=1 edge.
+                if (x + 1 < cells.x) {
+                    EXPECT_EQ(e[2], f[at(x + 1, z)][0]) << "mode " << mode << " patch " << x << "," << z;
+                    ++shared;
+                }
+                if (z + 1 < cells.y) {
+                    EXPECT_EQ(e[3], f[at(x, z + 1)][1]) << "mode " << mode << " patch " << x << "," << z;
+                    ++shared;
+                }
+                (c[at(x, z)] ? outOfView : inView)++;
+            }
+        EXPECT_EQ(shared, 2 * 11 * 12);
+        EXPECT_GE(lowest, 1.0f);
+        EXPECT_LE(highest, 32.0f);
+        EXPECT_GT(highest, lowest) << "factors should vary with distance / size";
+        // The camera looks at the near edge of the grid from outside it: patches behind it are culled.
+        EXPECT_GT(outOfView, 20) << "mode " << mode;
+        EXPECT_GT(inView, 10) << "mode " << mode;
+        // A culled patch really is outside: its centre projects outside the view or behind the camera.
+        for (std::size_t i = 0; i < patches; ++i) {
+            if (!c[i]) continue;
+            const glm::vec3 center = (glm::vec3(corners[i * 4]) + glm::vec3(corners[i * 4 + 2])) * 0.5f;
+            const glm::vec4 clip = frame.viewProjection * glm::vec4(center, 1.0f);
+            EXPECT_TRUE(clip.w < 0.0f || std::abs(clip.x) > clip.w || std::abs(clip.y) > clip.w) << "patch " << i;
+        }
+    }
+    glUseProgram(0);
 }
 
 }  // namespace

@@ -133,6 +133,9 @@ Diagnostics Renderer::load(const std::string& scenePath) {
     mObjectBuffer = gl::Buffer("object blocks", static_cast<std::size_t>(kObjectStride) * std::max<std::size_t>(1, mObjects.size()));
     mShadowBuffer = gl::Buffer("shadow block", sizeof(ShadowBlock));
     mEmptyVertexArray = gl::VertexArray("fullscreen triangle");
+    mFarDepth = gl::Texture("far-plane depth", GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, 1, 1, 1);
+    const float far = 1.0f;
+    glClearTexImage(mFarDepth.id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, &far);
     mShadows = std::make_unique<ShadowMaps>();
     mShadows->configure(mScene, mLibrary.viewportLayerSupported());
     return d;
@@ -191,7 +194,7 @@ void Renderer::bindEngineTextures(const effect::CompiledProgram& program) {
         mState.bindSampler(unit, 0);
     }
     if (const int unit = program.engineUnit("tessera_sceneDepth"); unit >= 0) {
-        mState.bindTexture(unit, mSceneDepth ? mSceneDepth->id() : mShadows->maps2D().id());
+        mState.bindTexture(unit, mSceneDepth ? mSceneDepth->id() : mFarDepth.id());
         mState.bindSampler(unit, mLibrary.textures().sampler({effect::Filter::Nearest, effect::Wrap::Clamp, 1.0f}).id());
     }
     if (const int unit = program.engineUnit("tessera_shadowCube"); unit >= 0) {

@@ -5,6 +5,7 @@ add_executable(tessera_scene_tests
   scene_desc_test.cpp
   pipeline_desc_test.cpp
   procedural_test.cpp
+  gerstner_test.cpp
 )
 # Shares the small document helpers of the effect tests.
 target_include_directories(tessera_scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../effect)

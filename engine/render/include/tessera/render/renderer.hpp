@@ -111,6 +111,7 @@ private:
     float mTime = 0.0f;
     float mShadowSlopeBias = 0.0f;
     const gl::Texture* mSceneDepth = nullptr;  // the depth of the last copy pass this frame
+    gl::Texture mFarDepth;                     // 1x1 depth at the far plane, when no copy pass ran
     FrameBlock mCameraFrame;  // the main camera's frame, for passes that draw from elsewhere
 };
 
