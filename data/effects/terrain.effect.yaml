@@ -15,5 +15,8 @@ parameters:
   tessMode:       {type: int, default: 0, range: [0, 1], description: "0 distance (seed), 1 screen-space edge length"}
   tessEdgePixels: {type: float, default: 16.0, range: [1.0, 256.0]}
   debugView:      {type: int, default: 0, range: [0, 1], ui: hidden, description: "1 writes the normal instead of the colour"}
-  heightMap:      {type: texture2d, default: black, sampler: {filter: linear, wrap: clamp}}
+  smoothing:      {type: bool, default: false, description: "Gaussian smoothing of the heightmap, computed once into a texture"}
+  smoothRadius:   {type: int, default: 2, range: [0, 8], description: "smoothing kernel radius in texels"}
+  smoothPerSample: {type: bool, default: false, define: SMOOTH_PER_SAMPLE, description: "the seed's method: smooth per vertex and pixel (slow; for comparison)"}
+  heightMap:      {type: texture2d, default: black, sampler: {filter: linear, wrap: clamp}, smoothing: {enabled: smoothing, radius: smoothRadius}}
   colorMap:       {type: texture2d, default: white, srgb: true, sampler: {filter: trilinear, wrap: clamp}}

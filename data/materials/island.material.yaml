@@ -6,3 +6,5 @@ parameters:
   tessDistances: [10.0, 120.0, 1.0, 24.0]
   heightMap: data/textures/island_height.png
   colorMap: data/textures/island_color.png
+  smoothing: true
+  smoothRadius: 2

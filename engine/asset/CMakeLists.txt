@@ -3,6 +3,7 @@ find_package(ZLIB REQUIRED)
 add_library(tessera_asset STATIC
   src/asset_roots.cpp
   src/image_data.cpp
+  src/image_filter.cpp
   src/png_encode.cpp
   src/mesh_data.cpp
   src/model_import.cpp

@@ -1,5 +1,6 @@
 // Per-pixel normals from the heightmap's rate of change; colour map; diffuse light and shadows, no specular.
 #include "tessera/lighting.glsl"
+#include "tessera/heightmap.glsl"
 
 layout(std140) uniform Material {
     float amplitude;
@@ -9,6 +10,8 @@ layout(std140) uniform Material {
     float tessEdgePixels;
     float heightOffset;
     int debugView;  // 0 shaded, 1 normal
+    bool smoothing;
+    int smoothRadius;
 };
 uniform sampler2D heightMap;
 uniform sampler2D colorMap;
@@ -19,10 +22,10 @@ out vec4 fragColor;
 
 vec3 terrainNormal(vec2 st) {
     vec2 texel = 1.0 / vec2(textureSize(heightMap, 0));
-    float hl = textureLod(heightMap, st - vec2(texel.x, 0.0), 0.0).r;
-    float hr = textureLod(heightMap, st + vec2(texel.x, 0.0), 0.0).r;
-    float hd = textureLod(heightMap, st - vec2(0.0, texel.y), 0.0).r;
-    float hu = textureLod(heightMap, st + vec2(0.0, texel.y), 0.0).r;
+    float hl = tessera_terrainHeight(heightMap, st - vec2(texel.x, 0.0), smoothRadius);
+    float hr = tessera_terrainHeight(heightMap, st + vec2(texel.x, 0.0), smoothRadius);
+    float hd = tessera_terrainHeight(heightMap, st - vec2(0.0, texel.y), smoothRadius);
+    float hu = tessera_terrainHeight(heightMap, st + vec2(0.0, texel.y), smoothRadius);
     // Tangent along +U (+x), bitangent along +V (-z in the engine's patch grid).
     vec3 T = vec3(2.0 * texel.x * terrainSize.x, 2.0 * amplitude * (hr - hl), 0.0);
     vec3 B = vec3(0.0, 2.0 * amplitude * (hu - hd), -2.0 * texel.y * terrainSize.y);

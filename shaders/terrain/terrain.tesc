@@ -10,6 +10,8 @@ layout(std140) uniform Material {
     float tessEdgePixels;
     float heightOffset;
     int debugView;  // 0 shaded, 1 normal
+    bool smoothing;
+    int smoothRadius;
 };
 uniform sampler2D heightMap;
 uniform sampler2D colorMap;

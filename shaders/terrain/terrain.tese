@@ -12,6 +12,8 @@ layout(std140) uniform Material {
     float tessEdgePixels;
     float heightOffset;
     int debugView;  // 0 shaded, 1 normal
+    bool smoothing;
+    int smoothRadius;
 };
 uniform sampler2D heightMap;
 
@@ -23,7 +25,7 @@ void main() {
     vec2 t = gl_TessCoord.xy;
     precise vec3 p = tessera_patchLerp(gl_in[0].gl_Position.xyz, gl_in[1].gl_Position.xyz, gl_in[2].gl_Position.xyz, gl_in[3].gl_Position.xyz, t);
     uv = tessera_patchLerp(patchUv[0], patchUv[1], patchUv[2], patchUv[3], t);
-    float h = tessera_heightAt(heightMap, uv);
+    float h = tessera_terrainHeight(heightMap, uv, smoothRadius);
     p.y += (2.0 * h - 1.0) * amplitude + heightOffset;
     worldPosition = p;
     tessera_emitPosition(p);

@@ -62,6 +62,39 @@ TEST_F(Terrain, NoCracksBetweenPatchesFromSeveralCameras) {
     }
 }
 
+TEST_F(Terrain, TerrainMatchesGolden) {
+    const asset::ImageData image = renderScene("tests/data/scenes/crack_terrain.scene.yaml", 320, 180);
+    writeArtifact(image, "terrain");
+    expectMatchesGolden(image, "terrain");
+}
+
+TEST_F(Terrain, OceanMatchesGolden) {
+    const asset::ImageData image = renderScene("tests/data/scenes/ocean_shore.scene.yaml", 320, 180, 2.5f);
+    writeArtifact(image, "ocean");
+    expectMatchesGolden(image, "ocean");
+}
+
+TEST_F(Terrain, SmoothingIsComputedOnceAndChangesTheSurface) {
+    auto lib = freshLibrary();
+    auto renderer = render::Renderer::create(*lib, "tests/data/scenes/crack_terrain.scene.yaml", logger());
+    ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
+    render::FrameSettings frame{160, 90};
+    effect::Material& m = *(*renderer)->objects()[0].material;
+    ASSERT_TRUE(m.set("smoothing", {0.0f}));
+    (*renderer)->render(frame);
+    const asset::ImageData rough = (*renderer)->readOutput();
+    const std::size_t texturesBefore = lib->textures().size();
+    ASSERT_TRUE(m.set("smoothing", {1.0f}));
+    ASSERT_TRUE(m.set("smoothRadius", {4.0f}));
+    (*renderer)->render(frame);
+    (*renderer)->render(frame);
+    const asset::ImageData smooth = (*renderer)->readOutput();
+    // The material loaded with radius 2 (cached); turning smoothing back on reuses it, radius 4 is computed once.
+    EXPECT_EQ(lib->textures().size(), texturesBefore + 1);
+    const tools::CompareResult r = tools::compareImages(rough, smooth, 3);
+    EXPECT_FALSE(r.passes(0.999)) << "smoothing should change the picture: " << r.str();
+}
+
 std::vector<float> renderProbe(GlTest& test, effect::Library& lib, const std::string& scene, int w, int h, float time,
                                const std::function<void(render::Renderer&)>& tweak) {
     auto renderer = render::Renderer::create(lib, scene, GlTestAccess::logger());

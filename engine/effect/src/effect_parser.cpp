@@ -69,7 +69,7 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
     p.name = key.text();
     p.pos = key.pos();
     MapReader reader(node, d, "parameter '" + p.name + "'",
-                     {"type", "array", "default", "range", "ui", "description", "define", "srgb", "sampler"});
+                     {"type", "array", "default", "range", "ui", "description", "define", "srgb", "sampler", "smoothing"});
     if (!reader.valid()) return std::nullopt;
     const Node* typeNode = reader.required("type");
     if (!typeNode) return std::nullopt;
@@ -85,6 +85,13 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
             if (auto b = readBool(*n, d)) p.srgb = *b;
         if (const Node* n = reader.optional("sampler")) p.sampler = readSampler(*n, d);
         if (p.type == ParamType::TextureCube) p.sampler.wrap = Wrap::Clamp;
+        if (const Node* n = reader.optional("smoothing")) {
+            MapReader smoothing(*n, d, "smoothing of '" + p.name + "'", {"enabled", "radius"});
+            if (const Node* e = smoothing.required("enabled"))
+                if (auto s = readString(*e, d)) p.smoothEnabled = *s;
+            if (const Node* r = smoothing.required("radius"))
+                if (auto s = readString(*r, d)) p.smoothRadius = *s;
+        }
     } else {
         if (const Node* n = reader.optional("array"))
             if (auto v = readInt(*n, d)) {
@@ -261,6 +268,18 @@ void validateEffect(const EffectDesc& e, const asset::AssetRoots& roots, Diagnos
             for (const auto& ref : pass->stages) checkFile(ref);
     std::set<std::string> names;
     for (const ParameterDesc& p : e.parameters) {
+        auto refers = [&](const std::string& name, std::initializer_list<ParamType> types, const char* what) {
+            if (name.empty()) return;
+            const ParameterDesc* other = e.parameter(name);
+            bool ok = other != nullptr;
+            if (ok) {
+                ok = false;
+                for (ParamType t : types) ok = ok || other->type == t;
+            }
+            if (!ok) d.error(p.pos, "smoothing of '" + p.name + "' names '" + name + "', which is not a " + what + " parameter of this effect");
+        };
+        refers(p.smoothEnabled, {ParamType::Bool}, "bool");
+        refers(p.smoothRadius, {ParamType::Int}, "int");
         if (!names.insert(p.name).second) d.error(p.pos, "parameter '" + p.name + "' is declared twice");
         if (isTexture(p.type)) {
             bool builtin = false;

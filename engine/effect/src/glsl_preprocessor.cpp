@@ -167,7 +167,7 @@ Result<ShaderSource> preprocessShader(const StageRef& stage, Stage kind, const P
 
 Diagnostics mapCompilerLog(const std::string& log, const ShaderSource& source, const asset::AssetRoots& roots, const SourcePos& fallback) {
     Diagnostics d;
-    static const std::regex mesa(R"(^\s*(\d+):(\d+)\((\d+)\):\s*(error|warning):\s*(.*)$)");
+    static const std::regex mesa(R"(^\s*(\d+):(\d+)\((\d+)\):\s*(?:preprocessor )?(error|warning):\s*(.*)$)");
     static const std::regex nvidia(R"(^\s*(\d+)\((\d+)\)\s*:\s*(error|warning)\s*\w*:\s*(.*)$)");
     for (std::string_view rawLine : splitLines(log)) {
         const std::string line(rawLine);

@@ -94,12 +94,14 @@ Result<std::unique_ptr<Material>> Material::create(const MaterialDesc& desc, Eff
                 from = v.pos;
             }
         if (isTexture(p.type)) {
-            m->mTextures[i] = &textures.get(m->mTexturePaths[i], p.srgb, from, d);
             m->mSamplers[i] = &textures.sampler(p.sampler);
         } else if (!p.define.empty()) {
             m->mSwitches.push_back({p.define, std::to_string(static_cast<int>(m->mValues[i][0])), p.pos});
         }
     }
+    m->mTextureCache = &textures;
+    for (std::size_t i = 0; i < params.size(); ++i)
+        if (isTexture(params[i].type)) m->refreshTexture(i, d);
     m->mBlockData.assign(static_cast<std::size_t>(effect.materialBlockSize()), 0);
     if (!m->mBlockData.empty()) m->mBlock = gl::Buffer("material " + desc.path, m->mBlockData.size());
     m->writeBlock();
@@ -125,6 +127,14 @@ const std::string& Material::texturePath(const std::string& name) const {
     return kNone;
 }
 
+void Material::refreshTexture(std::size_t index, Diagnostics& d) {
+    const ParameterDesc& p = mEffect->desc().parameters[index];
+    int radius = 0;
+    if (!p.smoothEnabled.empty() && !value(p.smoothEnabled).empty() && value(p.smoothEnabled)[0] != 0.0f && !value(p.smoothRadius).empty())
+        radius = static_cast<int>(value(p.smoothRadius)[0]);
+    mTextures[index] = &mTextureCache->get(mTexturePaths[index], p.srgb, p.pos, d, radius);
+}
+
 bool Material::set(const std::string& name, const std::vector<float>& value) {
     const auto& params = mEffect->desc().parameters;
     for (std::size_t i = 0; i < params.size(); ++i) {
@@ -135,6 +145,12 @@ bool Material::set(const std::string& name, const std::vector<float>& value) {
             for (Define& d : mSwitches)
                 if (d.name == params[i].define) d.value = std::to_string(static_cast<int>(value[0]));
         writeBlock();
+        // Parameters that control a texture's smoothing: fetch (or compute once) the matching texture.
+        for (std::size_t t = 0; t < params.size(); ++t)
+            if (isTexture(params[t].type) && (params[t].smoothEnabled == name || params[t].smoothRadius == name)) {
+                Diagnostics ignored;  // the image loaded before; a failure would show the fallback
+                refreshTexture(t, ignored);
+            }
         return true;
     }
     return false;

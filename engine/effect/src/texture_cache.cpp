@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "tessera/asset/image_data.hpp"
+#include "tessera/asset/image_filter.hpp"
 
 namespace tessera::effect {
 
@@ -51,9 +52,9 @@ const gl::Texture& TextureCache::builtin(const std::string& name) {
     return mTextures.emplace(name, std::move(t)).first->second;
 }
 
-const gl::Texture& TextureCache::get(const std::string& path, bool srgb, const SourcePos& from, Diagnostics& d) {
+const gl::Texture& TextureCache::get(const std::string& path, bool srgb, const SourcePos& from, Diagnostics& d, int smoothRadius) {
     if (isBuiltin(path)) return builtin(path);
-    const std::string key = path + (srgb ? "#srgb" : "");
+    const std::string key = path + (srgb ? "#srgb" : "") + (smoothRadius > 0 ? "#smooth" + std::to_string(smoothRadius) : "");
     if (auto it = mTextures.find(key); it != mTextures.end()) return it->second;
     auto image = asset::loadImage(mRoots.resolve(path));
     if (!image) {
@@ -63,6 +64,7 @@ const gl::Texture& TextureCache::get(const std::string& path, bool srgb, const S
         d.add(diag);
         return builtin("missing");
     }
+    if (smoothRadius > 0) image.value() = asset::gaussianBlur(*image, smoothRadius);
     const asset::ImageData& img = *image;
     const int levels = 1 + static_cast<int>(std::floor(std::log2(static_cast<double>(std::max(img.width, img.height)))));
     gl::Texture t(path, GL_TEXTURE_2D, internalFormatFor(img, srgb), img.width, img.height, levels);

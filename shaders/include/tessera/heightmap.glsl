@@ -14,4 +14,29 @@ float tessera_heightAt(sampler2D map, vec2 uv) {
     precise float h = (h00 * (1.0 - f.x) + h10 * f.x) * (1.0 - f.y) + (h01 * (1.0 - f.x) + h11 * f.x) * f.y;
     return h;
 }
+
+// The seed's smoothing, per sample: Gaussian-weighted taps through the bilinear reader, (2r + 1)^2 of them.
+// Kept for comparison (bench); the default is a smoothed texture computed once (engine TextureCache).
+float tessera_heightSmoothedPerSample(sampler2D map, vec2 uv, int radius) {
+    vec2 texel = 1.0 / vec2(textureSize(map, 0));
+    float sigma = max(0.5, float(radius) * 0.5);
+    float sum = 0.0, total = 0.0;
+    for (int y = -radius; y <= radius; ++y)
+        for (int x = -radius; x <= radius; ++x) {
+            float w = exp(-0.5 * float(x * x + y * y) / (sigma * sigma));
+            sum += w * tessera_heightAt(map, uv + vec2(x, y) * texel);
+            total += w;
+        }
+    return sum / total;
+}
+
+// What displacement and normals read: the per-sample path only when the effect asks for the seed's method.
+float tessera_terrainHeight(sampler2D map, vec2 uv, int radius) {
+#ifdef SMOOTH_PER_SAMPLE
+#if SMOOTH_PER_SAMPLE
+    return tessera_heightSmoothedPerSample(map, uv, radius);
+#endif
+#endif
+    return tessera_heightAt(map, uv);
+}
 #endif

@@ -52,6 +52,10 @@ struct ParameterDesc {
     std::string texture;      // textures: default file or builtin ("white", "black", "flat_normal")
     bool srgb = false;
     SamplerDesc sampler;
+    // Textures: a Gaussian-smoothed copy computed once when the image or these parameters change
+    // (`smoothing: {enabled: BOOL_PARAM, radius: INT_PARAM}`), e.g. the terrain's heightmap smoothing.
+    std::string smoothEnabled;
+    std::string smoothRadius;
 };
 
 struct Define {

@@ -51,6 +51,8 @@ public:
 
 private:
     void writeBlock();
+    void refreshTexture(std::size_t index, Diagnostics& d);
+    TextureCache* mTextureCache = nullptr;
     std::string mPath;
     Effect* mEffect = nullptr;
     std::vector<std::vector<float>> mValues;   // per effect parameter

@@ -18,7 +18,8 @@ public:
 
     // Builtins: "white", "black", "flat_normal", "missing". Other names are files under the asset root.
     // On failure returns the "missing" texture and adds the diagnostic at `from`.
-    const gl::Texture& get(const std::string& path, bool srgb, const SourcePos& from, Diagnostics& d);
+    // smoothRadius > 0: the Gaussian-smoothed image (computed once per path and radius, then cached).
+    const gl::Texture& get(const std::string& path, bool srgb, const SourcePos& from, Diagnostics& d, int smoothRadius = 0);
     const gl::Sampler& sampler(const SamplerDesc& desc);
     // Drops a file's texture so the next get() reloads it (hot reload). Returns true if it was cached.
     bool invalidate(const std::string& path);
