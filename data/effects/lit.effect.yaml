@@ -28,3 +28,25 @@ parameters:
   normalMap:      {type: texture2d, default: flat_normal}
   aoMap:          {type: texture2d, default: white}
   roughnessMap:   {type: texture2d, default: black}
+axes:
+  DEBUG_VIEW: {type: enum, values: [shaded, normal, uv], default: shaded, description: "what the fragment writes: the lit colour, the normal or the UV"}
+variant_budget: 4
+# Rendered headless by the GL tests for every permutation of the axes (tests/gl/descriptor_tests_test.cpp),
+# compared with tests/golden/descriptors/lit.<test>.<permutation>.png.
+tests:
+  - name: sphere
+    mesh: {type: sphere, radius: 1.0, segments: 32, rings: 16}
+    camera: {position: [0.0, 0.6, 3.2], target: [0.0, 0.0, 0.0], fov: 45}
+    parameters: {diffuseColor: [0.85, 0.35, 0.2], specularPower: 48.0, smoothness: 0.6}
+    size: [64, 64]
+    tolerance: 3
+  - name: brick_box
+    mesh: {type: box, size: [1.4, 1.4, 1.4]}
+    camera: {position: [2.2, 1.8, 2.6], target: [0.0, 0.0, 0.0], fov: 45}
+    parameters:
+      uvScale: 1.0
+      useColorMap: true
+      useNormalMap: true
+      colorMap: data/textures/brick_color.png
+      normalMap: data/textures/brick_normal.png
+    size: [64, 64]

@@ -1,9 +1,10 @@
 schema: effect/1
 kind: post
-description: Exposure, filmic curve and gamma from the HDR scene target to the 8-bit output.
+description: Exposure, filmic curve and gamma from the HDR scene target to the 8-bit output (fragment and compute forms).
 stages:
   vertex: shaders/engine/fullscreen.vert
   fragment: shaders/post/tonemap.frag
+  compute: shaders/post/tonemap.comp
 state: {cull: none, depth_test: off, depth_write: false}
 parameters:
   exposure:   {type: float, default: 1.0, range: [0.0, 16.0]}

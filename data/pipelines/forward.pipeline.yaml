@@ -1,8 +1,22 @@
 schema: pipeline/1
-description: Shadow maps, opaque then transparent scene queues into an HDR target, tone mapping to 8-bit.
+description: Shadow maps, opaque then transparent queues into HDR, fast bloom (mip chain), gather depth of field, tone mapping.
+post_form: fragment
+switches: {bloom: true, dof: true}
 targets:
   hdr: {format: rgba16f, scale: 1.0, depth: true}
   scene_depth: {format: depth, scale: 1.0}
+  bright: {format: rgba16f, scale: 1.0}
+  down1: {format: rgba16f, scale: 0.5}
+  down2: {format: rgba16f, scale: 0.25}
+  down3: {format: rgba16f, scale: 0.125}
+  down4: {format: rgba16f, scale: 0.0625}
+  down5: {format: rgba16f, scale: 0.03125}
+  up1: {format: rgba16f, scale: 0.5}
+  up2: {format: rgba16f, scale: 0.25}
+  up3: {format: rgba16f, scale: 0.125}
+  up4: {format: rgba16f, scale: 0.0625}
+  bloomed: {format: rgba16f, scale: 1.0}
+  dof: {format: rgba16f, scale: 1.0}
   ldr: {format: rgba8, scale: 1.0}
 passes:
   - {type: shadows, name: shadows}
@@ -10,9 +24,85 @@ passes:
   - {type: copy, name: copy depth, from: hdr, target: scene_depth}
   - {type: scene, name: transparent, queue: transparent, target: hdr}
   - type: post
+    name: bloom threshold
+    effect: data/effects/bloom_threshold.effect.yaml
+    inputs: {sceneColor: hdr}
+    output: bright
+    parameters: {threshold: 1.0}
+    enabled_if: bloom
+  - type: post
+    name: bloom down 1
+    effect: data/effects/bloom_down.effect.yaml
+    inputs: {source: bright}
+    output: down1
+    enabled_if: bloom
+  - type: post
+    name: bloom down 2
+    effect: data/effects/bloom_down.effect.yaml
+    inputs: {source: down1}
+    output: down2
+    enabled_if: bloom
+  - type: post
+    name: bloom down 3
+    effect: data/effects/bloom_down.effect.yaml
+    inputs: {source: down2}
+    output: down3
+    enabled_if: bloom
+  - type: post
+    name: bloom down 4
+    effect: data/effects/bloom_down.effect.yaml
+    inputs: {source: down3}
+    output: down4
+    enabled_if: bloom
+  - type: post
+    name: bloom down 5
+    effect: data/effects/bloom_down.effect.yaml
+    inputs: {source: down4}
+    output: down5
+    enabled_if: bloom
+  - type: post
+    name: bloom up 4
+    effect: data/effects/bloom_up.effect.yaml
+    inputs: {base: down4, smaller: down5}
+    output: up4
+    enabled_if: bloom
+  - type: post
+    name: bloom up 3
+    effect: data/effects/bloom_up.effect.yaml
+    inputs: {base: down3, smaller: up4}
+    output: up3
+    enabled_if: bloom
+  - type: post
+    name: bloom up 2
+    effect: data/effects/bloom_up.effect.yaml
+    inputs: {base: down2, smaller: up3}
+    output: up2
+    enabled_if: bloom
+  - type: post
+    name: bloom up 1
+    effect: data/effects/bloom_up.effect.yaml
+    inputs: {base: down1, smaller: up2}
+    output: up1
+    enabled_if: bloom
+  - type: post
+    name: bloom composite
+    effect: data/effects/bloom_composite.effect.yaml
+    inputs: {sceneColor: hdr, bloom: up1}
+    output: bloomed
+    parameters: {intensity: 0.6}
+    enabled_if: bloom
+    bypass: sceneColor
+  - type: post
+    name: depth of field
+    effect: data/effects/dof_gather.effect.yaml
+    inputs: {sceneColor: bloomed, sceneDepth: hdr.depth}
+    output: dof
+    enabled_if: dof
+    bypass: sceneColor
+  - type: post
     name: tonemap
     effect: data/effects/tonemap.effect.yaml
-    inputs: {sceneColor: hdr}
+    inputs: {sceneColor: dof}
     output: ldr
     parameters: {exposure: 1.0}
   - {type: ui, name: ui}

@@ -11,6 +11,7 @@ add_library(tessera_asset STATIC
   src/gltf_preflight.cpp
   src/gltf_structure.cpp
   src/obj_preflight.cpp
+  src/file_watcher.cpp
 )
 target_include_directories(tessera_asset PUBLIC include PRIVATE src)
 target_link_libraries(tessera_asset

@@ -1,4 +1,5 @@
-// Fragment stage of the seed material. Parameters come from data/effects/lit.effect.yaml.
+// Fragment stage of the seed material. Parameters come from data/effects/lit.effect.yaml; DEBUG_VIEW is
+// its permutation axis (the shaded colour, or the normal or UV for looking at a mesh).
 #include "tessera/frame.glsl"
 #include "tessera/lighting.glsl"
 
@@ -56,6 +57,12 @@ void main() {
     s.clearcoat = clearcoat;
     s.clearcoatPower = clearcoatPower;
     s.ambientOcclusion = useAoMap ? texture(aoMap, st).r : 1.0;
+#if DEBUG_VIEW == DEBUG_VIEW_NORMAL
+    fragColor = vec4(s.normal * 0.5 + 0.5, 1.0);
+#elif DEBUG_VIEW == DEBUG_VIEW_UV
+    fragColor = vec4(fract(st), 0.0, 1.0);
+#else
     vec3 color = tessera_lightSurface(s) + s.diffuseColor * emissive;
     fragColor = vec4(color, 1.0);
+#endif
 }

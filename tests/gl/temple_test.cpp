@@ -151,7 +151,11 @@ TEST_F(Temple, NinthLightIsALoadError) {
 }
 
 TEST_F(Temple, TempleMatchesGolden) {
-    const asset::ImageData image = renderScene("data/scenes/temple.scene.yaml", 320, 180);
+    // The scene itself: bloom and depth of field have their own golden (post_test.cpp).
+    const asset::ImageData image = renderScene("data/scenes/temple.scene.yaml", 320, 180, 0.0f, [](render::Renderer& r) {
+        r.pipeline().setSwitch("bloom", false);
+        r.pipeline().setSwitch("dof", false);
+    });
     writeArtifact(image, "temple");
     expectMatchesGolden(image, "temple");
 }

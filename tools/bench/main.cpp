@@ -2,6 +2,7 @@
 //   bench SCENE [--size WxH] [--warmup N] [--frames M] [--set KEY=VALUE]... [--compare KEY=V1,V2,...]
 //         [--json FILE] [--backend auto|osmesa|egl] [--root DIR]
 // Keys: cube_method=geometry|instanced|six_pass, shadow_cache=on|off, lights=N (keep the first N),
+//       pipeline=FILE, post_form=fragment|compute, switch:NAME=on|off (a pipeline switch: bloom, dof),
 //       shadow_size=N (every light), size=WxH, MATERIAL_PATH:PARAM=v[,v...] (a material or post parameter),
 //       post:PASS_NAME:PARAM=v (a post pass parameter).
 // Per pass: wall time with glFinish around the pass (valid on every renderer) and GL_TIME_ELAPSED (valid
@@ -77,6 +78,15 @@ bool apply(render::Renderer& r, Options& o, const std::string& key, const std::s
         return true;
     }
     if (key == "size") return tools::parseSize(value, o.width, o.height);
+    if (key == "pipeline") return true;  // applied when the renderer is created
+    if (key == "post_form") {
+        r.pipeline().computeByDefault = value == "compute";
+        return value == "compute" || value == "fragment";
+    }
+    if (startsWith(key, "switch:")) {
+        r.pipeline().setSwitch(key.substr(7), value == "on" || value == "1" || value == "true");
+        return true;
+    }
     const auto colon = key.find(':');
     if (colon == std::string::npos) return false;
     if (startsWith(key, "post:")) {
@@ -102,7 +112,10 @@ struct RunResult {
 
 std::optional<RunResult> run(effect::Library& library, Options options, const std::vector<std::pair<std::string, std::string>>& sets,
                              const std::string& label, const Logger& logger) {
-    auto renderer = render::Renderer::create(library, options.scene, logger);
+    std::string pipeline;
+    for (const auto& [k, v] : sets)
+        if (k == "pipeline") pipeline = v;
+    auto renderer = render::Renderer::create(library, options.scene, logger, pipeline);
     if (!renderer) {
         std::fprintf(stderr, "%s", renderer.diagnostics().str().c_str());
         return std::nullopt;

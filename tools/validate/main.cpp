@@ -1,8 +1,12 @@
-// tessera_validate: loads every descriptor under data/ (effects, materials, pipelines, scenes), compiles
-// every pass variant headless, prints all problems; exit 1 when any is an error.
-//   tessera_validate [FILE...] [--json] [--werror] [--backend auto|osmesa|egl] [--root DIR]
+// tessera_validate: checks every descriptor under data/ (effects, materials, pipelines, scenes) against its
+// published JSON Schema (schemas/), loads it through the engine, compiles every pass variant headless and
+// prints all problems; exit 1 when any is an error.
+//   tessera_validate [FILE...] [--json] [--werror] [--variants] [--program-cache DIR|default]
+//                    [--backend auto|osmesa|egl] [--root DIR]
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,31 +14,45 @@
 
 #include "headless.hpp"
 #include "tessera/core/text.hpp"
+#include "tessera/effect/program_cache.hpp"
 #include "tessera/render/pipeline_desc.hpp"
 #include "tessera/render/renderer.hpp"
+#include "validation.hpp"
 
 using namespace tessera;
+using tools::FileKind;
 namespace fs = std::filesystem;
 
 namespace {
 
-enum class Kind { Effect, Material, Pipeline, Scene, Unknown };
+struct Options {
+    std::vector<std::string> files;
+    std::string root, backend = "auto", programCache;
+    bool json = false, werror = false, variants = false;
+};
 
-Kind kindOf(const std::string& path) {
-    for (const char* ext : {".yaml", ".yml", ".json"}) {
-        if (endsWith(path, std::string(".effect") + ext)) return Kind::Effect;
-        if (endsWith(path, std::string(".material") + ext)) return Kind::Material;
-        if (endsWith(path, std::string(".pipeline") + ext)) return Kind::Pipeline;
-        if (endsWith(path, std::string(".scene") + ext)) return Kind::Scene;
+std::optional<Options> parseArguments(int argc, char** argv) {
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
+        if (a == "--json") o.json = true;
+        else if (a == "--werror") o.werror = true;
+        else if (a == "--variants") o.variants = true;
+        else if (a == "--program-cache") o.programCache = next();
+        else if (a == "--backend") o.backend = next();
+        else if (a == "--root") o.root = next();
+        else if (!a.empty() && a[0] == '-') return std::nullopt;
+        else o.files.push_back(a);
     }
-    return Kind::Unknown;
+    return o;
 }
 
-Diagnostics validateFile(const std::string& path, Kind kind, effect::Library& library, const Logger& logger) {
+Diagnostics loadWithEngine(const std::string& path, FileKind kind, effect::Library& library, const Logger& logger) {
     switch (kind) {
-        case Kind::Effect: return library.effect(path).diagnostics();
-        case Kind::Material: return library.material(path).diagnostics();
-        case Kind::Pipeline: {
+        case FileKind::Effect: return library.effect(path).diagnostics();
+        case FileKind::Material: return library.material(path).diagnostics();
+        case FileKind::Pipeline: {
             auto pipeline = render::loadPipeline(path, library.roots());
             Diagnostics d = pipeline.diagnostics();
             if (pipeline)
@@ -44,80 +62,116 @@ Diagnostics validateFile(const std::string& path, Kind kind, effect::Library& li
                                      .diagnostics());
             return d;
         }
-        case Kind::Scene: return render::Renderer::create(library, path, logger).diagnostics();
-        case Kind::Unknown: break;
+        case FileKind::Scene: return render::Renderer::create(library, path, logger).diagnostics();
+        case FileKind::Unknown: break;
     }
-    Diagnostics d;
-    d.error({path}, "not a descriptor (expected *.effect|material|pipeline|scene.yaml or .json)");
-    return d;
+    return tools::checkWithLoader(path, library.roots());
 }
 
-nlohmann::json toJson(const Diagnostic& d) {
-    nlohmann::json related = nlohmann::json::array();
-    for (const SourcePos& r : d.related) related.push_back({{"file", r.file}, {"line", r.line}, {"column", r.column}});
-    return {{"file", d.pos.file}, {"line", d.pos.line},         {"column", d.pos.column},
-            {"severity", severityName(d.severity)}, {"message", d.message}, {"related", related}};
+// Schema first (the file as written), then the engine: loaders, and compiling unless the file is an
+// abstract base, which validates only as a descriptor.
+Diagnostics validateFile(const std::string& path, effect::Library& library, const Logger& logger) {
+    const FileKind kind = tools::kindOf(path);
+    if (kind == FileKind::Unknown) return tools::checkWithLoader(path, library.roots());
+    const Diagnostics schema = tools::checkAgainstSchema(path, library.roots());
+    const Diagnostics loader = tools::isAbstract(path, library.roots()) ? tools::checkWithLoader(path, library.roots())
+                                                                        : loadWithEngine(path, kind, library, logger);
+    return tools::combineDiagnostics(schema, loader);
+}
+
+std::vector<std::string> everyDescriptor(const asset::AssetRoots& roots) {
+    std::vector<std::string> found, out;
+    for (const auto& entry : fs::recursive_directory_iterator(fs::path(roots.root()) / "data"))
+        if (entry.is_regular_file() && tools::kindOf(entry.path().string()) != FileKind::Unknown)
+            found.push_back(fs::relative(entry.path(), roots.root()).string());
+    std::sort(found.begin(), found.end());
+    // Effects first, then materials, pipelines and scenes: each later kind builds on the earlier.
+    for (FileKind k : {FileKind::Effect, FileKind::Material, FileKind::Pipeline, FileKind::Scene})
+        for (const std::string& f : found)
+            if (tools::kindOf(f) == k) out.push_back(f);
+    return out;
+}
+
+std::string switchesText(const std::vector<effect::Define>& switches) {
+    std::string out;
+    for (const effect::Define& d : switches) out += (out.empty() ? "" : " ") + d.name + "=" + d.value;
+    return out.empty() ? "defaults" : out;
+}
+
+nlohmann::json variantLog(const effect::Library& library, bool print) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& [path, fx] : library.effects())
+        for (const effect::VariantRecord& v : fx->variantLog()) {
+            out.push_back({{"effect", path}, {"pass", effect::passKey(v.pass)}, {"switches", switchesText(v.switches)},
+                           {"milliseconds", v.milliseconds}, {"from_cache", v.fromCache}});
+            if (print)
+                std::printf("variant %-40s %-22s %-30s %8.1f ms%s\n", path.c_str(), effect::passKey(v.pass), switchesText(v.switches).c_str(),
+                            v.milliseconds, v.fromCache ? " (cache)" : "");
+        }
+    return out;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::vector<std::string> files;
-    std::string root, backendName = "auto";
-    bool json = false, werror = false;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
-        if (a == "--json") json = true;
-        else if (a == "--werror") werror = true;
-        else if (a == "--backend") backendName = next();
-        else if (a == "--root") root = next();
-        else if (!a.empty() && a[0] == '-') {
-            std::fprintf(stderr, "usage: tessera_validate [FILE...] [--json] [--werror] [--backend auto|osmesa|egl] [--root DIR]\n");
-            return 2;
-        } else files.push_back(a);
+    auto options = parseArguments(argc, argv);
+    if (!options) {
+        std::fprintf(stderr, "usage: tessera_validate [FILE...] [--json] [--werror] [--variants] [--program-cache DIR|default] "
+                             "[--backend auto|osmesa|egl] [--root DIR]\n");
+        return 2;
     }
-    const auto roots = tools::findRoots(root);
+    const auto roots = tools::findRoots(options->root);
     if (!roots) {
         std::fprintf(stderr, "tessera_validate: cannot find the project root (a folder with data/ and shaders/); pass --root\n");
         return 2;
     }
-    if (files.empty()) {
-        std::vector<std::string> found;
-        for (const auto& entry : fs::recursive_directory_iterator(fs::path(roots->root()) / "data"))
-            if (entry.is_regular_file() && kindOf(entry.path().string()) != Kind::Unknown)
-                found.push_back(fs::relative(entry.path(), roots->root()).string());
-        std::sort(found.begin(), found.end());
-        // Effects first, then materials, pipelines and scenes: each later kind builds on the earlier.
-        for (Kind k : {Kind::Effect, Kind::Material, Kind::Pipeline, Kind::Scene})
-            for (const std::string& f : found)
-                if (kindOf(f) == k) files.push_back(f);
-    }
+    if (options->files.empty()) options->files = everyDescriptor(*roots);
     Logger logger;
     logger.setMinimum(LogLevel::Warning);
-    const auto backend = platform::parseBackend(backendName);
+    const auto backend = platform::parseBackend(options->backend);
     if (!backend) return 2;
+    const auto start = std::chrono::steady_clock::now();
     auto headless = tools::startHeadless(*backend, *roots, logger);
     if (!headless) {
         std::fprintf(stderr, "%s", headless.diagnostics().str().c_str());
         return 1;
     }
+    std::optional<effect::ProgramCache> cache;
+    if (!options->programCache.empty()) {
+        cache.emplace(effect::ProgramCache::forCurrentContext(options->programCache == "default" ? effect::ProgramCache::defaultDirectory()
+                                                                                                 : options->programCache));
+        headless->library->setProgramCache(&*cache);
+        if (!options->json) std::printf("%s\n", cache->status().c_str());
+    }
     int errors = 0, warnings = 0;
     nlohmann::json report = nlohmann::json::array();
-    for (const std::string& file : files) {
-        const Diagnostics d = validateFile(file, kindOf(file), *headless->library, logger);
+    for (const std::string& file : options->files) {
+        const Diagnostics d = validateFile(file, *headless->library, logger);
         for (const Diagnostic& diag : d.items()) {
             errors += diag.severity == Severity::Error;
             warnings += diag.severity == Severity::Warning;
-            if (json) report.push_back(toJson(diag));
+            if (options->json) report.push_back(tools::toJson(diag));
             else std::printf("%s\n", diag.str().c_str());
         }
-        if (!json) std::printf("%-56s %s\n", file.c_str(), d.hasErrors() ? "FAILED" : "ok");
+        if (!options->json) std::printf("%-56s %s\n", file.c_str(), d.hasErrors() ? "FAILED" : "ok");
     }
-    std::size_t variants = 0;
-    for (const auto& [path, fx] : headless->library->effects()) variants += fx->compiledVariantCount();
-    if (json) std::printf("%s\n", nlohmann::json{{"files", files.size()}, {"errors", errors}, {"warnings", warnings}, {"diagnostics", report}}.dump(2).c_str());
-    else std::printf("%zu files, %zu compiled program variants, %d errors, %d warnings\n", files.size(), variants, errors, warnings);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    std::size_t variants = 0, cached = 0;
+    for (const auto& [path, fx] : headless->library->effects()) {
+        variants += fx->compiledVariantCount();
+        for (const effect::VariantRecord& v : fx->variantLog()) cached += v.fromCache;
+    }
+    const nlohmann::json log = variantLog(*headless->library, options->variants && !options->json);
+    if (options->json) {
+        nlohmann::json summary{{"files", options->files.size()}, {"errors", errors}, {"warnings", warnings}, {"diagnostics", report},
+                               {"milliseconds", ms}, {"compiled_variants", variants}, {"variants_from_cache", cached}};
+        if (options->variants) summary["variants"] = log;
+        if (cache) summary["program_cache"] = cache->status();
+        std::printf("%s\n", summary.dump(2).c_str());
+    } else {
+        std::printf("%zu files, %zu compiled program variants (%zu from the program cache), %d errors, %d warnings, %.0f ms\n",
+                    options->files.size(), variants, cached, errors, warnings, ms);
+    }
     if (headless->debug->errorCount() > 0) ++errors;
-    return errors > 0 || (werror && warnings > 0) ? 1 : 0;
+    return errors > 0 || (options->werror && warnings > 0) ? 1 : 0;
 }

@@ -22,6 +22,8 @@ const char* severityName(Severity severity) {
 
 std::string Diagnostic::str() const {
     std::string out = pos.str() + ": " + severityName(severity) + ": " + message;
+    for (std::size_t i = 0; i < pos.inheritedFrom.size(); ++i)
+        out += (i == 0 ? " (inherited from " : ", from ") + pos.inheritedFrom[i].str() + (i + 1 == pos.inheritedFrom.size() ? ")" : "");
     for (const SourcePos& r : related) out += " (see " + r.str() + ")";
     if (!sourceLine.empty()) out += "\n    " + sourceLine;
     return out;

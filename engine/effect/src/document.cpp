@@ -1,5 +1,7 @@
 #include "tessera/effect/document.hpp"
 
+#include <cstdlib>
+
 #include "tessera/core/text.hpp"
 
 namespace tessera::effect {
@@ -39,6 +41,25 @@ const Node* Node::find(std::string_view key) const {
     return nullptr;
 }
 
+Node* Node::find(std::string_view key) {
+    const int i = indexOf(key);
+    return i < 0 ? nullptr : &mItems[static_cast<std::size_t>(i)];
+}
+
+int Node::indexOf(std::string_view key) const {
+    for (std::size_t i = 0; i < mKeys.size(); ++i)
+        if (mKeys[i].text() == key) return static_cast<int>(i);
+    return -1;
+}
+
+bool Node::erase(std::string_view key) {
+    const int i = indexOf(key);
+    if (i < 0) return false;
+    mKeys.erase(mKeys.begin() + i);
+    mItems.erase(mItems.begin() + i);
+    return true;
+}
+
 const char* Node::kindName(Kind kind) {
     switch (kind) {
         case Kind::Null: return "nothing";
@@ -47,6 +68,53 @@ const char* Node::kindName(Kind kind) {
         case Kind::Map: return "a mapping";
     }
     return "a value";
+}
+
+namespace {
+std::string quoted(const std::string& text) {
+    std::string out = "\"";
+    for (char c : text) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (c == '\n') {
+            out += "\\n";
+            continue;
+        }
+        out += c;
+    }
+    return out + "\"";
+}
+
+bool plainNumber(const std::string& t) {
+    if (t.empty()) return false;
+    char* end = nullptr;
+    (void)std::strtod(t.c_str(), &end);
+    return end == t.c_str() + t.size() && t.find_first_of("xXnN") == std::string::npos;
+}
+}  // namespace
+
+std::string toJsonText(const Node& node) {
+    switch (node.kind()) {
+        case Node::Kind::Null: return "null";
+        case Node::Kind::Scalar: {
+            const std::string& t = node.text();
+            if (node.quoted()) return quoted(t);
+            if (t == "true" || t == "yes" || t == "on") return "true";
+            if (t == "false" || t == "no" || t == "off") return "false";
+            return plainNumber(t) ? t : quoted(t);
+        }
+        case Node::Kind::Sequence: {
+            std::string out = "[";
+            for (std::size_t i = 0; i < node.size(); ++i) out += (i ? ", " : "") + toJsonText(node.items()[i]);
+            return out + "]";
+        }
+        case Node::Kind::Map: {
+            std::string out = "{";
+            for (std::size_t i = 0; i < node.size(); ++i)
+                out += (i ? ", " : "") + quoted(node.keys()[i].text()) + ": " + toJsonText(node.items()[i]);
+            return out + "}";
+        }
+    }
+    return "null";
 }
 
 Result<Node> parseYaml(const std::string& path, std::string_view text);

@@ -1,9 +1,52 @@
 #include "tessera/effect/effect.hpp"
 
+#include <chrono>
+
 namespace tessera::effect {
 
 Effect::Effect(std::string path, EffectDesc desc, const EffectBuildContext& context)
-    : mPath(std::move(path)), mDesc(std::move(desc)), mRoots(context.roots), mViewportLayer(context.viewportLayerSupported) {}
+    : mPath(std::move(path)),
+      mDesc(std::move(desc)),
+      mRoots(context.roots),
+      mViewportLayer(context.viewportLayerSupported),
+      mProgramCache(context.programCache) {}
+
+std::vector<Define> Effect::permutation(const std::vector<Define>& switches) const {
+    std::vector<Define> out;
+    auto last = [&](const std::string& name) -> const Define* {
+        const Define* found = nullptr;
+        for (const Define& d : switches)
+            if (d.name == name) found = &d;
+        return found;
+    };
+    for (const AxisDesc& a : mDesc.axes) {
+        const Define* given = last(a.name);
+        out.push_back(given ? *given : Define{a.name, a.defineValue(a.defaultIndex), a.pos});
+    }
+    for (const Define& d : switches) {
+        bool seen = false;
+        for (const Define& o : out) seen = seen || o.name == d.name;
+        if (!seen) out.push_back(*last(d.name));
+    }
+    return out;
+}
+
+bool Effect::withinBudget(const std::string& permutationKey, const std::vector<Define>& switches, Diagnostics& d) const {
+    if (mDesc.variantBudget <= 0 || mPermutations.count(permutationKey) ||
+        mPermutations.size() < static_cast<std::size_t>(mDesc.variantBudget))
+        return true;
+    std::string used;
+    for (const std::string& p : mPermutations) used += (used.empty() ? "" : "; ") + (p.empty() ? std::string("defaults") : p);
+    Diagnostic diag{Severity::Error, mDesc.variantBudgetPos.known() ? mDesc.variantBudgetPos : mDesc.pos,
+                    "'" + mPath + "' would compile permutation '" + permutationKey + "', one more than its variant_budget of " +
+                        std::to_string(mDesc.variantBudget) + " (already compiled: " + used + ")",
+                    {},
+                    {}};
+    for (const Define& s : switches)
+        if (s.pos.known()) diag.related.push_back(s.pos);
+    d.add(diag);
+    return false;
+}
 
 bool Effect::hasVariant(PassKind pass) const {
     for (PassKind p : variantsOf(mDesc))
@@ -20,19 +63,23 @@ std::string Effect::key(PassKind pass, const std::vector<Define>& switches) cons
 const CompiledProgram* Effect::program(PassKind pass, const std::vector<Define>& switches, Diagnostics& d) {
     if (!hasVariant(pass)) return nullptr;
     if (pass == PassKind::ShadowCubeInstanced && !mViewportLayer) return nullptr;
-    const std::string k = key(pass, switches);
+    const std::vector<Define> permuted = permutation(switches);
+    const std::string k = key(pass, permuted);
     if (auto it = mPrograms.find(k); it != mPrograms.end()) return it->second.get();
     if (auto it = mFailures.find(k); it != mFailures.end()) {
         d.append(it->second);
         return nullptr;
     }
+    const std::string permutationKey = k.substr(k.find('|') == std::string::npos ? k.size() : k.find('|') + 1);
+    if (!withinBudget(permutationKey, permuted, d)) return nullptr;  // not cached as a failure: a reload may raise the budget
+    const auto start = std::chrono::steady_clock::now();
     auto variant = resolveVariant(mDesc, pass);
     if (!variant) {
         mFailures[k] = variant.diagnostics();
         d.append(variant.diagnostics());
         return nullptr;
     }
-    BuildOptions options{switches, mViewportLayer, mPath + " [" + passKey(pass) + "]"};
+    BuildOptions options{permuted, mViewportLayer, mPath + " [" + passKey(pass) + "]", mProgramCache};
     auto built = buildProgram(*variant, mRoots, options, mDesc.pos);
     if (!built) {
         mFailures[k] = built.diagnostics();
@@ -40,7 +87,7 @@ const CompiledProgram* Effect::program(PassKind pass, const std::vector<Define>&
         return nullptr;
     }
     Diagnostics contract;
-    checkContract(mDesc, *built, contract, pass == PassKind::Forward && switches.empty());
+    checkContract(mDesc, *built, contract, pass == variantsOf(mDesc).front() && switches.empty());
     d.append(contract);
     if (contract.hasErrors()) {
         mFailures[k] = contract;
@@ -48,6 +95,15 @@ const CompiledProgram* Effect::program(PassKind pass, const std::vector<Define>&
     }
     mDependencies.insert(built->dependencies.begin(), built->dependencies.end());
     auto stored = std::make_unique<CompiledProgram>(built.take());
+    assignUnits(*stored);
+    mPermutations.insert(permutationKey);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    mVariantLog.push_back({pass, permuted, ms, stored->fromCache});
+    return mPrograms.emplace(k, std::move(stored)).first->second.get();
+}
+
+void Effect::assignUnits(CompiledProgram& program) const {
+    CompiledProgram* stored = &program;
     // Texture units are assigned by the engine in declaration order; the program only names samplers.
     for (const ParameterSlot& slot : mSlots)
         if (slot.textureUnit >= 0)
@@ -65,7 +121,6 @@ const CompiledProgram* Effect::program(PassKind pass, const std::vector<Define>&
         for (GLint i = 0; i < u.arraySize; ++i) units.push_back(unit++);
         glProgramUniform1iv(stored->program.id(), u.location, u.arraySize, units.data());
     }
-    return mPrograms.emplace(k, std::move(stored)).first->second.get();
 }
 
 Diagnostics Effect::buildLayout(const CompiledProgram& forward) {
@@ -94,22 +149,29 @@ Result<std::unique_ptr<Effect>> Effect::load(const std::string& path, const Effe
     auto desc = loadEffect(path, context.roots);
     if (!desc) return std::move(desc.diagnostics());
     Diagnostics d = desc.diagnostics();
+    if (desc->abstract) {
+        d.error(desc->pos, "'" + path + "' is abstract (a base for 'extends:'): it is never compiled on its own");
+        return d;
+    }
     std::unique_ptr<Effect> effect(new Effect(path, desc.take(), context));
     effect->mDependencies.insert(context.roots.resolve(path));
+    effect->mDependencies.insert(effect->mDesc.files.begin(), effect->mDesc.files.end());  // `extends` bases
     // Units are needed before the first program is stored; offsets come from the forward program.
     int unit = 0;
     for (const ParameterDesc& p : effect->mDesc.parameters)
         effect->mSlots.push_back({p.name, p.type, -1, 0, 0, p.arraySize, isTexture(p.type) ? unit++ : -1});
     effect->mTextureCount = unit;
-    const CompiledProgram* forward = effect->program(PassKind::Forward, {}, d);
+    // The material block layout comes from the first form (forward, or compute for compute-only effects).
+    const auto variants = variantsOf(effect->mDesc);
+    const CompiledProgram* forward = variants.empty() ? nullptr : effect->program(variants.front(), {}, d);
     if (!forward) {
-        if (!d.hasErrors()) d.error(effect->mDesc.pos, "forward pass did not build");
+        if (!d.hasErrors()) d.error(effect->mDesc.pos, "the effect's first pass did not build");
         return d;
     }
     effect->mSlots.clear();
     d.append(effect->buildLayout(*forward));
-    for (PassKind pass : variantsOf(effect->mDesc)) {
-        if (pass == PassKind::Forward) continue;
+    for (PassKind pass : variants) {
+        if (pass == variants.front()) continue;
         if (pass == PassKind::ShadowCubeInstanced && !context.viewportLayerSupported) continue;
         (void)effect->program(pass, {}, d);
     }

@@ -1,5 +1,9 @@
 #include "tessera/effect/effect_desc.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+
 namespace tessera::effect {
 
 const char* stageKey(Stage stage) {
@@ -21,6 +25,7 @@ const char* passKey(PassKind pass) {
         case PassKind::ShadowCube: return "shadow_cube";
         case PassKind::ShadowCubeInstanced: return "shadow_cube_instanced";
         case PassKind::ShadowCubeFace: return "shadow_cube_face";
+        case PassKind::Compute: return "compute";
     }
     return "forward";
 }
@@ -63,8 +68,68 @@ const ParameterDesc* EffectDesc::parameter(const std::string& name) const {
     return nullptr;
 }
 
+std::string AxisDesc::defineValue(std::size_t index) const {
+    return type == AxisType::Int ? values.at(index) : std::to_string(index);
+}
+
+const AxisDesc* EffectDesc::axis(const std::string& name) const {
+    for (const AxisDesc& a : axes)
+        if (a.name == name) return &a;
+    return nullptr;
+}
+
+std::size_t axisPermutationCount(const EffectDesc& effect) {
+    std::size_t count = 1;
+    for (const AxisDesc& a : effect.axes) {
+        const std::size_t n = std::max<std::size_t>(1, a.values.size());
+        count = count > SIZE_MAX / n ? SIZE_MAX : count * n;
+    }
+    return count;
+}
+
+std::vector<std::vector<Define>> axisPermutations(const EffectDesc& effect, std::size_t limit) {
+    // An odometer over the axes, starting at every default, so the first permutation is the one a material
+    // that names no axis gets.
+    std::vector<std::size_t> digit(effect.axes.size(), 0);
+    std::vector<std::vector<Define>> out;
+    while (out.size() < limit) {
+        std::vector<Define> defines;
+        for (std::size_t a = 0; a < effect.axes.size(); ++a) {
+            const AxisDesc& axis = effect.axes[a];
+            const std::size_t index = (axis.defaultIndex + digit[a]) % std::max<std::size_t>(1, axis.values.size());
+            defines.push_back({axis.name, axis.defineValue(index), axis.pos});
+        }
+        out.push_back(std::move(defines));
+        std::size_t a = 0;
+        for (; a < digit.size(); ++a) {
+            if (++digit[a] < effect.axes[a].values.size()) break;
+            digit[a] = 0;
+        }
+        if (a == digit.size()) break;
+    }
+    return out;
+}
+
+std::vector<Define> axisConstants(const EffectDesc& effect) {
+    std::vector<Define> out;
+    for (const AxisDesc& a : effect.axes) {
+        if (a.type != AxisType::Enum) continue;
+        for (std::size_t i = 0; i < a.values.size(); ++i) {
+            std::string suffix;
+            for (char c : a.values[i]) suffix += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+            out.push_back({a.name + "_" + suffix, std::to_string(i), a.pos});
+        }
+    }
+    return out;
+}
+
 std::vector<PassKind> variantsOf(const EffectDesc& effect) {
-    if (effect.kind == EffectKind::Post || effect.hasStage(Stage::Compute)) return {PassKind::Forward};
+    if (effect.kind == EffectKind::Post || effect.hasStage(Stage::Compute)) {
+        std::vector<PassKind> forms;
+        if (effect.hasStage(Stage::Fragment)) forms.push_back(PassKind::Forward);
+        if (effect.hasStage(Stage::Compute)) forms.push_back(PassKind::Compute);
+        return forms;
+    }
     std::vector<PassKind> out{PassKind::Forward};
     for (PassKind pass : {PassKind::Shadow, PassKind::ShadowCube, PassKind::ShadowCubeInstanced, PassKind::ShadowCubeFace}) {
         const auto& override = effect.passes[static_cast<std::size_t>(pass)];
@@ -88,6 +153,7 @@ const char* passDefine(PassKind pass) {
         case PassKind::ShadowCube: return "TESSERA_PASS_SHADOW_CUBE_LAYERED";
         case PassKind::ShadowCubeInstanced: return "TESSERA_PASS_SHADOW_CUBE_INSTANCED";
         case PassKind::ShadowCubeFace: return "TESSERA_PASS_SHADOW_CUBE_FACE";
+        case PassKind::Compute: return "TESSERA_PASS_COMPUTE";
     }
     return "TESSERA_PASS_FORWARD";
 }
@@ -106,10 +172,22 @@ Result<VariantDesc> resolveVariant(const EffectDesc& effect, PassKind pass) {
     v.defines = effect.defines;
     v.state = effect.state;
     v.patchVertices = effect.patchVertices;
+    const std::vector<Define> constants = axisConstants(effect);
+    v.defines.insert(v.defines.end(), constants.begin(), constants.end());
     v.defines.push_back({passDefine(pass), "1", {}});
+    if (pass == PassKind::Compute || (pass == PassKind::Forward && effect.hasStage(Stage::Compute))) {
+        // One descriptor, two forms: the compute form keeps only the compute stage, the fragment form drops it.
+        const auto compute = v.stages[static_cast<std::size_t>(Stage::Compute)];
+        if (pass == PassKind::Compute) {
+            v.stages = {};
+            v.stages[static_cast<std::size_t>(Stage::Compute)] = compute;
+        } else {
+            v.stages[static_cast<std::size_t>(Stage::Compute)].reset();
+        }
+    }
     const bool cube = pass == PassKind::ShadowCube || pass == PassKind::ShadowCubeInstanced || pass == PassKind::ShadowCubeFace;
     if (cube) v.defines.push_back({"TESSERA_PASS_SHADOW_CUBE", "1", {}});
-    if (pass != PassKind::Forward) {
+    if (pass != PassKind::Forward && pass != PassKind::Compute) {
         v.defines.push_back({"TESSERA_PASS_SHADOW_ANY", "1", {}});
         // Depth only: the forward fragment stage is replaced, the geometry stages are kept as they are so
         // that tessellated, displaced geometry casts exactly the shadow of what the camera sees.
@@ -138,7 +216,7 @@ Result<VariantDesc> resolveVariant(const EffectDesc& effect, PassKind pass) {
         // bring back blending or a disabled depth write: a shadow pass stays depth only whatever it changes.
         if (override->state) {
             v.state = *override->state;
-            if (pass != PassKind::Forward) makeDepthOnly(v.state);
+            if (pass != PassKind::Forward && pass != PassKind::Compute) makeDepthOnly(v.state);
         }
     }
     return v;

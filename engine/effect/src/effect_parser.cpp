@@ -4,14 +4,16 @@
 #include <set>
 
 #include "tessera/core/text.hpp"
+#include "tessera/effect/document_resolve.hpp"
 #include "tessera/effect/schema_reader.hpp"
+#include "effect_sections.hpp"
 
 namespace tessera::effect {
 
 namespace {
 
 const std::vector<std::string> kStageKeys = {"vertex", "tess_control", "tess_evaluation", "geometry", "fragment", "compute"};
-const std::vector<std::string> kPassKeys = {"forward", "shadow", "shadow_cube", "shadow_cube_instanced", "shadow_cube_face"};
+const std::vector<std::string> kPassKeys = {"forward", "shadow", "shadow_cube", "shadow_cube_instanced", "shadow_cube_face", "compute"};
 const std::vector<std::string> kTypeKeys = {"float", "int", "bool", "vec2", "vec3", "vec4", "color", "mat4", "texture2d", "texture_cube"};
 const std::vector<std::string> kBuiltinTextures = {"white", "black", "flat_normal"};
 
@@ -111,10 +113,14 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
                 if (p.rangeMin > p.rangeMax) d.error(n->pos(), "range minimum is larger than its maximum");
             }
         }
+        // The default and the range may come from different files (a child overriding one of them): the
+        // error sits at the default and says where the parameter was inherited from.
+        SourcePos defaultPos = reader.optional("default") ? reader.optional("default")->pos() : p.pos;
+        if (defaultPos.inheritedFrom.empty()) defaultPos.inheritedFrom = p.pos.inheritedFrom;
         if (p.hasRange && d.size() == errorsBefore)
             for (float v : p.defaultValue)
                 if (v < p.rangeMin || v > p.rangeMax)
-                    d.error(reader.optional("default") ? reader.optional("default")->pos() : p.pos,
+                    d.error(defaultPos,
                             "default value " + std::to_string(v) + " of '" + p.name + "' is outside its range [" +
                                 std::to_string(p.rangeMin) + ", " + std::to_string(p.rangeMax) + "]");
         if (const Node* n = reader.optional("define")) {
@@ -198,15 +204,29 @@ Result<EffectDesc> parseEffect(const Node& root) {
     EffectDesc e;
     e.path = root.pos().file;
     e.pos = root.pos();
-    MapReader reader(root, d, "effect", {"schema", "kind", "animated", "description", "stages", "patch_vertices", "defines", "state", "parameters", "passes"});
+    MapReader reader(root, d, "effect", {"schema", "extends", "abstract", "kind", "animated", "description", "stages", "patch_vertices",
+                                         "defines", "state", "parameters", "passes", "axes", "variant_budget", "tests"});
     if (!reader.valid()) return d;
     readSchemaVersion(reader.optional("schema"), root, "effect", kEffectSchemaVersion, d);
+    if (const Node* n = reader.optional("extends"))
+        d.error(n->pos(), "'extends' is resolved when the file is loaded (loadEffect), not by parseEffect");
+    if (const Node* n = reader.optional("abstract"))
+        if (auto b = readBool(*n, d)) e.abstract = *b;
+    if (const Node* n = reader.optional("axes")) e.axes = detail::readAxes(*n, d);
+    if (const Node* n = reader.optional("variant_budget"))
+        if (auto v = readInt(*n, d)) {
+            if (*v < 1 || *v > 4096) d.error(n->pos(), "variant_budget must be between 1 and 4096");
+            e.variantBudget = *v;
+            e.variantBudgetPos = n->pos();
+        }
+    if (const Node* n = reader.optional("tests")) e.tests = detail::readTests(*n, d);
     if (const Node* n = reader.optional("kind"))
         if (auto k = readEnum(*n, "effect kind", {"surface", "post"}, d)) e.kind = static_cast<EffectKind>(*k);
     (void)reader.optional("description");
     if (const Node* n = reader.optional("animated"))
         if (auto b = readBool(*n, d)) e.animated = *b;
-    if (const Node* n = reader.required("stages")) e.stages = readStages(*n, d);
+    // An abstract base may leave the stages to its children.
+    if (const Node* n = e.abstract ? reader.optional("stages") : reader.required("stages")) e.stages = readStages(*n, d);
     if (const Node* n = reader.optional("patch_vertices"))
         if (auto v = readInt(*n, d)) {
             if (*v < 1 || *v > 32) d.error(n->pos(), "patch_vertices must be between 1 and 32");
@@ -240,6 +260,7 @@ Result<EffectDesc> parseEffect(const Node& root) {
         }
     }
     reader.finish();
+    detail::checkSections(e, d);
     // Defaults resolved in one place: tessellated effects read quads unless told otherwise.
     if (e.tessellated() && e.patchVertices == 0) e.patchVertices = 4;
     if (d.hasErrors()) return d;
@@ -249,10 +270,16 @@ Result<EffectDesc> parseEffect(const Node& root) {
 void validateEffect(const EffectDesc& e, const asset::AssetRoots& roots, Diagnostics& d) {
     auto stageAt = [&](Stage s) { return e.stages[static_cast<std::size_t>(s)]; };
     const bool compute = e.hasStage(Stage::Compute);
-    if (compute) {
+    const bool bothForms = compute && e.kind == EffectKind::Post && e.hasStage(Stage::Fragment);
+    if (bothForms) {
+        // A post effect with a fragment and a compute form of the same stage.
+        if (!e.hasStage(Stage::Vertex)) d.error(e.pos, "the fragment form of a post effect needs a vertex stage (shaders/engine/fullscreen.vert)");
+        for (Stage s : {Stage::TessControl, Stage::TessEvaluation, Stage::Geometry})
+            if (auto ref = stageAt(s)) d.error(ref->pos, std::string("a post effect cannot have a ") + stageKey(s) + " stage");
+    } else if (compute) {
         for (Stage s : {Stage::Vertex, Stage::TessControl, Stage::TessEvaluation, Stage::Geometry, Stage::Fragment})
             if (auto ref = stageAt(s)) d.error(ref->pos, std::string("a compute effect cannot also have a ") + stageKey(s) + " stage");
-    } else {
+    } else if (!e.abstract) {  // a base is complete only through its children
         if (!e.hasStage(Stage::Vertex)) d.error(e.pos, "effect has no vertex stage (stages.vertex)");
         if (!e.hasStage(Stage::Fragment)) d.error(e.pos, "effect has no fragment stage (stages.fragment)");
         if (e.hasStage(Stage::TessControl) != e.hasStage(Stage::TessEvaluation))
@@ -292,11 +319,16 @@ void validateEffect(const EffectDesc& e, const asset::AssetRoots& roots, Diagnos
 }
 
 Result<EffectDesc> loadEffect(const std::string& path, const asset::AssetRoots& roots) {
-    auto document = loadDocument(roots.resolve(path), path);
+    auto document = loadResolvedDocument(roots.resolve(path), path, "effect", roots);
     if (!document) return std::move(document.diagnostics());
-    auto effect = parseEffect(*document);
-    if (!effect) return effect;
-    Diagnostics d = effect.diagnostics();
+    auto effect = parseEffect(document->root);
+    Diagnostics d = document.diagnostics();
+    if (!effect) {
+        d.append(effect.diagnostics());
+        return d;
+    }
+    d.append(effect.diagnostics());
+    effect->files = document->files;
     validateEffect(*effect, roots, d);
     if (d.hasErrors()) return d;
     return Result<EffectDesc>(effect.take(), std::move(d));

@@ -1,5 +1,7 @@
 #include "tessera/effect/library.hpp"
 
+#include "tessera/effect/document_resolve.hpp"
+
 namespace tessera::effect {
 
 Library::Library(asset::AssetRoots roots, bool viewportLayerSupported)
@@ -7,7 +9,7 @@ Library::Library(asset::AssetRoots roots, bool viewportLayerSupported)
 
 Result<Effect*> Library::effect(const std::string& path) {
     if (auto it = mEffects.find(path); it != mEffects.end()) return it->second.get();
-    auto loaded = Effect::load(path, {mRoots, mViewportLayer});
+    auto loaded = Effect::load(path, {mRoots, mViewportLayer, mProgramCache});
     if (!loaded) return std::move(loaded.diagnostics());
     Diagnostics warnings = loaded.diagnostics();
     Effect* raw = mEffects.emplace(path, loaded.take()).first->second.get();
@@ -15,18 +17,20 @@ Result<Effect*> Library::effect(const std::string& path) {
 }
 
 Result<std::unique_ptr<Material>> Library::buildMaterial(const std::string& path) {
-    auto document = loadDocument(mRoots.resolve(path), path);
+    auto document = loadResolvedDocument(mRoots.resolve(path), path, "material", mRoots);
     if (!document) return std::move(document.diagnostics());
-    auto header = parseMaterialHeader(*document);
+    auto header = parseMaterialHeader(document->root);
     if (!header) return std::move(header.diagnostics());
+    if (header->abstract) return Result<std::unique_ptr<Material>>::failure(header->pos, "'" + path + "' is abstract (a base for 'extends:'): it cannot be used directly");
     auto fx = effect(header->effect);
     if (!fx) {
         Diagnostics d = fx.diagnostics();
         d.add({Severity::Note, header->effectPos, "while loading the effect of material '" + path + "'", {}, {}});
         return d;
     }
-    auto desc = parseMaterial(*document, (*fx)->desc());
+    auto desc = parseMaterial(document->root, (*fx)->desc());
     if (!desc) return std::move(desc.diagnostics());
+    desc->files = document->files;
     return Material::create(*desc, **fx, mTextures);
 }
 
@@ -42,13 +46,13 @@ Result<Material*> Library::material(const std::string& path) {
 Result<Material*> Library::modelMaterial(const std::string& basePath, const asset::ModelMaterialTextures& t) {
     const std::string key = basePath + "#model:" + t.color + "|" + t.normal + "|" + t.ambientOcclusion + "|" + t.roughness;
     if (auto it = mMaterials.find(key); it != mMaterials.end()) return it->second.get();
-    auto document = loadDocument(mRoots.resolve(basePath), basePath);
+    auto document = loadResolvedDocument(mRoots.resolve(basePath), basePath, "material", mRoots);
     if (!document) return std::move(document.diagnostics());
-    auto header = parseMaterialHeader(*document);
+    auto header = parseMaterialHeader(document->root);
     if (!header) return std::move(header.diagnostics());
     auto fx = effect(header->effect);
     if (!fx) return std::move(fx.diagnostics());
-    auto desc = parseMaterial(*document, (*fx)->desc());
+    auto desc = parseMaterial(document->root, (*fx)->desc());
     if (!desc) return std::move(desc.diagnostics());
     auto override = [&](const std::string& map, const std::string& flag, const std::string& file) {
         if (file.empty() || !(*fx)->desc().parameter(map)) return;
@@ -66,12 +70,14 @@ Result<Material*> Library::modelMaterial(const std::string& basePath, const asse
     return Result<Material*>(raw, std::move(warnings));
 }
 
-Result<Material*> Library::passMaterial(const std::string& key, const std::string& effectPath, const std::vector<MaterialValue>& values) {
+Result<Material*> Library::passMaterial(const std::string& key, const std::string& effectPath, const std::vector<MaterialValue>& values,
+                                        const std::vector<Define>& switches) {
     auto fx = effect(effectPath);
     if (!fx) return std::move(fx.diagnostics());
     MaterialDesc desc;
     desc.path = key;
     desc.effect = effectPath;
+    desc.switches = switches;
     Diagnostics d = fx.diagnostics();
     for (const MaterialValue& v : values) {
         const ParameterDesc* p = (*fx)->desc().parameter(v.name);
@@ -95,7 +101,7 @@ Result<Material*> Library::passMaterial(const std::string& key, const std::strin
 
 Diagnostics Library::reloadEffect(const std::string& path) {
     auto it = mEffects.find(path);
-    auto loaded = Effect::load(path, {mRoots, mViewportLayer});
+    auto loaded = Effect::load(path, {mRoots, mViewportLayer, mProgramCache});
     if (!loaded) return loaded.diagnostics();
     Diagnostics d = loaded.diagnostics();
     if (it == mEffects.end()) {

@@ -2,6 +2,7 @@
 
 #include "tessera/core/text.hpp"
 #include "tessera/effect/glsl_preprocessor.hpp"
+#include "tessera/effect/program_cache.hpp"
 
 namespace tessera::effect {
 
@@ -101,6 +102,111 @@ bool isEngineBlock(const std::string& name) {
 
 }  // namespace
 
+namespace {
+
+struct PreparedStage {
+    Stage stage;
+    const StageRef* ref;
+    ShaderSource source;
+};
+
+// Preprocesses every stage first: the cache key is the text the driver would compile.
+std::vector<PreparedStage> prepareStages(const VariantDesc& variant, const PreprocessOptions& pre, const asset::AssetRoots& roots,
+                                         Diagnostics& d) {
+    std::vector<PreparedStage> out;
+    const bool hasTess = variant.stages[static_cast<std::size_t>(Stage::TessEvaluation)].has_value();
+    for (std::size_t s = 0; s < kStageCount; ++s) {
+        const auto& ref = variant.stages[s];
+        if (!ref) continue;
+        const Stage stage = static_cast<Stage>(s);
+        // The last vertex-processing stage projects (tessera_emitPosition); earlier ones pass world space on.
+        PreprocessOptions stageOptions = pre;
+        if (stage == (hasTess ? Stage::TessEvaluation : Stage::Vertex)) stageOptions.defines.push_back({"TESSERA_LAST_VERTEX_STAGE", "1", {}});
+        auto source = preprocessShader(*ref, stage, stageOptions, roots);
+        if (!source) {
+            d.append(source.diagnostics());
+            continue;
+        }
+        out.push_back({stage, &*ref, source.take()});
+    }
+    return out;
+}
+
+bool compileAndLink(CompiledProgram& out, const std::vector<PreparedStage>& stages, const asset::AssetRoots& roots,
+                    const BuildOptions& options, const SourcePos& effectPos, Diagnostics& d) {
+    std::vector<gl::Shader> shaders;
+    for (const PreparedStage& p : stages) {
+        gl::Shader shader(options.label + " " + stageKey(p.stage), glStage(p.stage));
+        std::string log;
+        const bool ok = shader.compile(p.source.text, log);
+        if (!log.empty()) {
+            Diagnostics mapped = mapCompilerLog(log, p.source, roots, p.ref->pos.known() ? p.ref->pos : effectPos);
+            for (Diagnostic& m : mapped.items())
+                if (m.severity == Severity::Error || !ok) d.add(m);
+        }
+        if (!ok && !d.hasErrors()) d.error(p.ref->pos, std::string(stageKey(p.stage)) + " stage failed to compile");
+        out.program.attach(shader);
+        shaders.push_back(std::move(shader));
+    }
+    if (d.hasErrors()) return false;
+    // Asked for before linking: without the hint a driver may not keep what glGetProgramBinary returns.
+    if (options.cache && options.cache->enabled()) glProgramParameteri(out.program.id(), GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
+    std::string log;
+    if (!out.program.link(log)) {
+        d.error(effectPos, std::string("pass '") + passKey(out.variant.pass) + "' failed to link: " + log);
+        return false;
+    }
+    return true;
+}
+
+bool linkFromCache(CompiledProgram& out, ProgramCache& cache) {
+    const auto binary = cache.load(out.cacheKey);
+    if (!binary) return false;
+    glProgramBinary(out.program.id(), binary->format, binary->data.data(), static_cast<GLsizei>(binary->data.size()));
+    GLint linked = GL_FALSE;
+    glGetProgramiv(out.program.id(), GL_LINK_STATUS, &linked);
+    if (linked != GL_TRUE) {
+        cache.reject(out.cacheKey);  // a driver update or a foreign file: rebuild from source
+        return false;
+    }
+    return true;
+}
+
+void storeInCache(const CompiledProgram& out, ProgramCache& cache) {
+    GLint length = 0;
+    glGetProgramiv(out.program.id(), GL_PROGRAM_BINARY_LENGTH, &length);
+    if (length <= 0) return;
+    ProgramBinary binary;
+    binary.data.resize(static_cast<std::size_t>(length));
+    GLenum format = 0;
+    glGetProgramBinary(out.program.id(), length, nullptr, &format, binary.data.data());
+    binary.format = format;
+    (void)cache.store(out.cacheKey, binary);
+}
+
+void bindEngineBlocks(CompiledProgram& out, const std::vector<PreparedStage>& stages) {
+    out.interface = reflectProgram(out.program.id());
+    for (const BlockInfo& b : out.interface.blocks) {
+        int binding = -1;
+        if (b.name == "Frame") binding = block::kFrame;
+        else if (b.name == "Lights") binding = block::kLights;
+        else if (b.name == "Object") binding = block::kObject;
+        else if (b.name == "Material") binding = block::kMaterial;
+        else if (b.name == "Shadow") binding = block::kShadow;
+        if (binding >= 0) glUniformBlockBinding(out.program.id(), static_cast<GLuint>(b.index), static_cast<GLuint>(binding));
+    }
+    for (const UniformInfo& u : out.interface.uniforms)
+        for (const PreparedStage& p : stages) {
+            const SourcePos pos = p.source.findUniformDeclaration(u.name);
+            if (pos.known()) {
+                out.uniformDeclarations.emplace_back(u.name, pos);
+                break;
+            }
+        }
+}
+
+}  // namespace
+
 Result<CompiledProgram> buildProgram(const VariantDesc& variant, const asset::AssetRoots& roots, const BuildOptions& options,
                                      const SourcePos& effectPos) {
     Diagnostics d;
@@ -117,61 +223,23 @@ Result<CompiledProgram> buildProgram(const VariantDesc& variant, const asset::As
         }
         pre.extensions.push_back("GL_ARB_shader_viewport_layer_array");
     }
-    out.program = gl::Program(options.label);
-    std::vector<gl::Shader> shaders;
-    std::vector<ShaderSource> sources;
-    for (std::size_t s = 0; s < kStageCount; ++s) {
-        const auto& ref = variant.stages[s];
-        if (!ref) continue;
-        const Stage stage = static_cast<Stage>(s);
-        // The last vertex-processing stage projects (tessera_emitPosition); earlier ones pass world space on.
-        const bool hasTess = variant.stages[static_cast<std::size_t>(Stage::TessEvaluation)].has_value();
-        const bool last = stage == (hasTess ? Stage::TessEvaluation : Stage::Vertex);
-        PreprocessOptions stageOptions = pre;
-        if (last) stageOptions.defines.push_back({"TESSERA_LAST_VERTEX_STAGE", "1", {}});
-        auto source = preprocessShader(*ref, stage, stageOptions, roots);
-        if (!source) {
-            d.append(source.diagnostics());
-            continue;
-        }
-        gl::Shader shader(options.label + " " + stageKey(stage), glStage(stage));
-        std::string log;
-        const bool ok = shader.compile(source->text, log);
-        if (!log.empty()) {
-            Diagnostics mapped = mapCompilerLog(log, *source, roots, ref->pos.known() ? ref->pos : effectPos);
-            for (Diagnostic& m : mapped.items())
-                if (m.severity == Severity::Error || !ok) d.add(m);
-        }
-        if (!ok && !d.hasErrors()) d.error(ref->pos, std::string(stageKey(stage)) + " stage failed to compile");
-        out.dependencies.insert(source->dependencies.begin(), source->dependencies.end());
-        out.program.attach(shader);
-        shaders.push_back(std::move(shader));
-        sources.push_back(source.take());
-    }
+    const std::vector<PreparedStage> stages = prepareStages(variant, pre, roots, d);
     if (d.hasErrors()) return d;
-    std::string log;
-    if (!out.program.link(log)) {
-        d.error(effectPos, std::string("pass '") + passKey(variant.pass) + "' failed to link: " + log);
-        return d;
+    for (const PreparedStage& p : stages) out.dependencies.insert(p.source.dependencies.begin(), p.source.dependencies.end());
+    out.program = gl::Program(options.label);
+    ProgramCache* cache = options.cache && options.cache->enabled() ? options.cache : nullptr;
+    if (cache) {
+        std::vector<std::pair<int, std::string>> texts;
+        for (const PreparedStage& p : stages) texts.emplace_back(static_cast<int>(p.stage), p.source.text);
+        out.cacheKey = cache->key(texts);
+        out.fromCache = linkFromCache(out, *cache);
     }
-    out.interface = reflectProgram(out.program.id());
-    for (const BlockInfo& b : out.interface.blocks) {
-        int binding = -1;
-        if (b.name == "Frame") binding = block::kFrame;
-        else if (b.name == "Lights") binding = block::kLights;
-        else if (b.name == "Object") binding = block::kObject;
-        else if (b.name == "Material") binding = block::kMaterial;
-        else if (b.name == "Shadow") binding = block::kShadow;
-        if (binding >= 0) glUniformBlockBinding(out.program.id(), static_cast<GLuint>(b.index), static_cast<GLuint>(binding));
+    if (!out.fromCache) {
+        if (cache) out.program = gl::Program(options.label);  // a refused binary may leave the object unusable
+        if (!compileAndLink(out, stages, roots, options, effectPos, d)) return d;
+        if (cache) storeInCache(out, *cache);
     }
-    for (const UniformInfo& u : out.interface.uniforms)
-        for (const ShaderSource& source : sources) {
-            const SourcePos pos = source.findUniformDeclaration(u.name);
-            if (pos.known()) {
-                out.uniformDeclarations.emplace_back(u.name, pos);
-                break;
-            }
-        }
+    bindEngineBlocks(out, stages);
     return out;
 }
 

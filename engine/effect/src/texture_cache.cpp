@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 
 #include "tessera/asset/image_data.hpp"
 #include "tessera/asset/image_filter.hpp"
@@ -52,17 +54,12 @@ const gl::Texture& TextureCache::builtin(const std::string& name) {
     return mTextures.emplace(name, std::move(t)).first->second;
 }
 
-const gl::Texture& TextureCache::get(const std::string& path, bool srgb, const SourcePos& from, Diagnostics& d, int smoothRadius) {
-    if (isBuiltin(path)) return builtin(path);
-    const std::string key = path + (srgb ? "#srgb" : "") + (smoothRadius > 0 ? "#smooth" + std::to_string(smoothRadius) : "");
-    if (auto it = mTextures.find(key); it != mTextures.end()) return it->second;
+Result<gl::Texture> TextureCache::loadFile(const std::string& path, bool srgb, int smoothRadius) const {
     auto image = asset::loadImage(mRoots.resolve(path));
     if (!image) {
-        Diagnostic diag{Severity::Error, from, "cannot load texture '" + path + "'", {}, {}};
-        if (!image.diagnostics().empty()) diag.message += ": " + image.diagnostics().items().front().message;
-        diag.message += " (using the magenta fallback)";
-        d.add(diag);
-        return builtin("missing");
+        std::string message = "cannot load texture '" + path + "'";
+        if (!image.diagnostics().empty()) message += ": " + image.diagnostics().items().front().message;
+        return Result<gl::Texture>::failure({}, message);
     }
     if (smoothRadius > 0) image.value() = asset::gaussianBlur(*image, smoothRadius);
     const asset::ImageData& img = *image;
@@ -83,7 +80,49 @@ const gl::Texture& TextureCache::get(const std::string& path, bool srgb, const S
         t.parameter(GL_TEXTURE_SWIZZLE_B, GL_RED);
     }
     t.generateMipmaps();
-    return mTextures.emplace(key, std::move(t)).first->second;
+    return t;
+}
+
+const gl::Texture& TextureCache::get(const std::string& path, bool srgb, const SourcePos& from, Diagnostics& d, int smoothRadius) {
+    if (isBuiltin(path)) return builtin(path);
+    const std::string key = path + (srgb ? "#srgb" : "") + (smoothRadius > 0 ? "#smooth" + std::to_string(smoothRadius) : "");
+    if (auto it = mTextures.find(key); it != mTextures.end()) return it->second;
+    auto loaded = loadFile(path, srgb, smoothRadius);
+    if (!loaded) {
+        d.add({Severity::Error, from, loaded.diagnostics().items().front().message + " (using the magenta fallback)", {}, {}});
+        return builtin("missing");
+    }
+    return mTextures.emplace(key, loaded.take()).first->second;
+}
+
+int TextureCache::reload(const std::string& resolvedPath, Diagnostics& d) {
+    const std::string wanted = std::filesystem::path(resolvedPath).lexically_normal().string();
+    int entries = 0;
+    for (auto& [key, texture] : mTextures) {
+        if (isBuiltin(key)) continue;
+        // key: path, then "#srgb" and "#smoothN" when those apply (paths never contain '#').
+        const std::size_t hash = key.find('#');
+        const std::string path = key.substr(0, hash);
+        if (std::filesystem::path(mRoots.resolve(path)).lexically_normal().string() != wanted) continue;
+        const bool srgb = key.find("#srgb") != std::string::npos;
+        const std::size_t smooth = key.find("#smooth");
+        const int smoothRadius = smooth == std::string::npos ? 0 : std::atoi(key.c_str() + smooth + 7);
+        ++entries;
+        std::error_code error;
+        if (!std::filesystem::exists(wanted, error)) {
+            // Deleted: show it, loudly, rather than keep drawing a file that is gone.
+            texture = solid("missing " + path, {255, 0, 255, 255}, true);
+            d.error({path}, "texture '" + path + "' was deleted (showing the magenta fallback)");
+            continue;
+        }
+        auto loaded = loadFile(path, srgb, smoothRadius);
+        if (!loaded) {
+            d.error({path}, loaded.diagnostics().items().front().message + " (keeping the previous version)");
+            continue;
+        }
+        texture = loaded.take();  // move-assigned into the same map node: references stay valid
+    }
+    return entries;
 }
 
 const gl::Sampler& TextureCache::sampler(const SamplerDesc& desc) {

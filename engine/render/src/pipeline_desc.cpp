@@ -10,6 +10,17 @@ namespace tessera::render {
 using effect::MapReader;
 using effect::Node;
 
+bool PipelineDesc::switchOn(const std::string& name) const {
+    for (const auto& [n, on] : switches)
+        if (n == name) return on;
+    return true;
+}
+
+void PipelineDesc::setSwitch(const std::string& name, bool on) {
+    for (auto& [n, value] : switches)
+        if (n == name) value = on;
+}
+
 const TargetDesc* PipelineDesc::target(const std::string& name) const {
     for (const TargetDesc& t : targets)
         if (t.name == name) return &t;
@@ -44,7 +55,7 @@ TargetDesc readTarget(const Node& key, const Node& node, Diagnostics& d) {
 PassDesc readPass(const Node& node, Diagnostics& d) {
     PassDesc p;
     p.pos = node.pos();
-    MapReader r(node, d, "pass", {"type", "name", "queue", "target", "from", "clear", "clear_depth", "effect", "inputs", "output", "parameters", "enabled_if"});
+    MapReader r(node, d, "pass", {"type", "name", "queue", "target", "from", "clear", "clear_depth", "effect", "inputs", "output", "parameters", "enabled_if", "bypass", "form"});
     if (const Node* n = r.required("type"))
         if (auto e = effect::readEnum(*n, "pass type", {"shadows", "scene", "post", "copy", "ui"}, d)) p.type = static_cast<PassType>(*e);
     if (const Node* n = r.optional("name"))
@@ -83,6 +94,11 @@ PassDesc readPass(const Node& node, Diagnostics& d) {
     }
     if (const Node* n = r.optional("enabled_if"))
         if (auto s = effect::readString(*n, d)) p.enabledIf = *s;
+    if (const Node* n = r.optional("bypass"))
+        if (auto s = effect::readString(*n, d)) p.bypass = *s;
+    if (const Node* n = r.optional("form"))
+        if (auto e = effect::readEnum(*n, "post form", {"fragment", "compute"}, d))
+            p.form = *e == 0 ? PassDesc::Form::Fragment : PassDesc::Form::Compute;
     if ((p.type == PassType::Scene || p.type == PassType::Post) && p.target.empty())
         d.error(node.pos(), "scene and post passes need a target ('target' or 'output')");
     if (p.type == PassType::Copy && (p.from.empty() || p.target.empty())) d.error(node.pos(), "a copy pass needs 'from' and 'target'");
@@ -96,10 +112,17 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
     Diagnostics d;
     PipelineDesc p;
     p.path = root.pos().file;
-    MapReader r(root, d, "pipeline", {"schema", "description", "targets", "passes", "output"});
+    MapReader r(root, d, "pipeline", {"schema", "description", "targets", "passes", "output", "post_form", "switches"});
     if (!r.valid()) return d;
     effect::readSchemaVersion(r.optional("schema"), root, "pipeline", kPipelineSchemaVersion, d);
     (void)r.optional("description");
+    if (const Node* n = r.optional("post_form"))
+        if (auto e = effect::readEnum(*n, "post form", {"fragment", "compute"}, d)) p.computeByDefault = *e == 1;
+    if (const Node* n = r.optional("switches")) {
+        if (!n->isMap()) d.error(n->pos(), "switches must map names to true or false");
+        for (std::size_t i = 0; n->isMap() && i < n->size(); ++i)
+            if (auto b = effect::readBool(n->items()[i], d)) p.switches.emplace_back(n->keys()[i].text(), *b);
+    }
     if (const Node* n = r.optional("targets")) {
         if (!n->isMap()) d.error(n->pos(), "targets must be a mapping of name to target");
         for (std::size_t i = 0; n->isMap() && i < n->size(); ++i) p.targets.push_back(readTarget(n->keys()[i], n->items()[i], d));
@@ -124,6 +147,16 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
         if (!pass.target.empty() && !known(pass.target)) d.error(pass.pos, "pass names unknown target '" + pass.target + "'");
         for (const auto& [param, target] : pass.inputs)
             if (!known(target)) d.error(pass.pos, "input '" + param + "' names unknown target '" + target + "'");
+        if (!pass.enabledIf.empty()) {
+            bool declared = false;
+            for (const auto& [name, on] : p.switches) declared = declared || name == pass.enabledIf;
+            if (!declared) d.error(pass.pos, "enabled_if names '" + pass.enabledIf + "', which is not one of the pipeline's switches");
+        }
+        if (!pass.bypass.empty()) {
+            bool input = false;
+            for (const auto& [param, target] : pass.inputs) input = input || param == pass.bypass;
+            if (!input) d.error(pass.pos, "bypass names '" + pass.bypass + "', which is not one of the pass's inputs");
+        }
     }
     if (!p.output.empty() && !known(p.output)) d.error(p.outputPos, "output names unknown target '" + p.output + "'");
     if (d.hasErrors()) return d;

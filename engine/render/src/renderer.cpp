@@ -29,6 +29,17 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+const char* imageFormatName(TargetFormat format) {
+    switch (format) {
+        case TargetFormat::Rgba8: return "rgba8";
+        case TargetFormat::Rgba16f: return "rgba16f";
+        case TargetFormat::Rgba32f: return "rgba32f";
+        case TargetFormat::R32f: return "r32f";
+        case TargetFormat::Depth: return "r32f";
+    }
+    return "rgba16f";
+}
+
 const char* passTypeName(PassType type) {
     switch (type) {
         case PassType::Shadows: return "shadows";
@@ -44,18 +55,20 @@ const char* passTypeName(PassType type) {
 Renderer::Renderer(effect::Library& library, const Logger& logger) : mLibrary(library), mLogger(logger) {}
 Renderer::~Renderer() = default;
 
-Result<std::unique_ptr<Renderer>> Renderer::create(effect::Library& library, const std::string& scenePath, const Logger& logger) {
+Result<std::unique_ptr<Renderer>> Renderer::create(effect::Library& library, const std::string& scenePath, const Logger& logger,
+                                                   const std::string& pipelineOverride) {
     std::unique_ptr<Renderer> renderer(new Renderer(library, logger));
-    Diagnostics d = renderer->load(scenePath);
+    Diagnostics d = renderer->load(scenePath, pipelineOverride);
     if (d.hasErrors()) return d;
     return Result<std::unique_ptr<Renderer>>(std::move(renderer), std::move(d));
 }
 
-Diagnostics Renderer::load(const std::string& scenePath) {
+Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipelineOverride) {
     Diagnostics d;
     auto sceneDesc = scene::loadScene(scenePath, mLibrary.roots());
     if (!sceneDesc) return sceneDesc.diagnostics();
     mScene = sceneDesc.take();
+    if (!pipelineOverride.empty()) mScene.pipeline = pipelineOverride;
     auto pipeline = loadPipeline(mScene.pipeline, mLibrary.roots());
     if (!pipeline) return pipeline.diagnostics();
     mPipeline = pipeline.take();
@@ -122,7 +135,11 @@ Diagnostics Renderer::load(const std::string& scenePath) {
     for (std::size_t i = 0; i < mPipeline.passes.size(); ++i) {
         const PassDesc& pass = mPipeline.passes[i];
         if (pass.type != PassType::Post) continue;
-        auto material = mLibrary.passMaterial(mPipeline.path + "#" + std::to_string(i), pass.effect, pass.parameters);
+        // A compute form writes its target through an image: its format is a compile-time switch.
+        std::vector<effect::Define> switches;
+        if (const TargetDesc* t = mPipeline.target(pass.target))
+            switches.push_back({"TESSERA_OUTPUT_FORMAT", imageFormatName(t->format), {}});
+        auto material = mLibrary.passMaterial(mPipeline.path + "#" + std::to_string(i), pass.effect, pass.parameters, switches);
         d.append(material.diagnostics());
         if (material) mPostMaterials[i] = *material;
     }
@@ -270,25 +287,32 @@ void Renderer::runCopyPass(const PassDesc& pass) {
     if (to->depth) mSceneDepth = &to->depth;
 }
 
+bool Renderer::usesCompute(const PassDesc& pass) const {
+    return pass.form == PassDesc::Form::Compute || (pass.form == PassDesc::Form::Default && mPipeline.computeByDefault);
+}
+
 void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameSettings& settings) {
     effect::Material* material = mPostMaterials[index];
     RenderTarget* target = mTargets.find(pass.target);
     if (!material || !target) return;
-    if (!pass.enabledIf.empty()) {
-        const auto& v = material->value(pass.enabledIf);
-        if (!v.empty() && v[0] == 0.0f) return;
+    if (!pass.enabledIf.empty() && !mPipeline.switchOn(pass.enabledIf)) {
+        // Disabled: hand the bypass input through unchanged so later passes still read a complete chain.
+        for (const auto& [param, reference] : pass.inputs)
+            if (param == pass.bypass)
+                if (RenderTarget* from = mTargets.find(reference.substr(0, reference.find('.'))); from && from->color)
+                    glBlitNamedFramebuffer(from->framebuffer.id(), target->framebuffer.id(), 0, 0, from->width, from->height, 0, 0, target->width,
+                                           target->height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+        return;
     }
+    const bool compute = usesCompute(pass) && material->effect().hasVariant(effect::PassKind::Compute);
     Diagnostics ignored;
-    const effect::CompiledProgram* program = material->program(effect::PassKind::Forward, ignored);
+    const effect::CompiledProgram* program = material->program(compute ? effect::PassKind::Compute : effect::PassKind::Forward, ignored);
     if (!program) return;
-    mState.bindFramebuffer(target->framebuffer.id());
-    mState.viewport(0, 0, target->width, target->height);
     FrameSettings sized = settings;
     sized.width = target->width;
     sized.height = target->height;
     setFrameBlock(cameraFrame(sized));
     mState.useProgram(program->program.id());
-    mState.apply(program->variant.state);
     material->bind(mState);
     for (const auto& [param, reference] : pass.inputs) {
         const gl::Texture* texture = mTargets.texture(reference);
@@ -298,6 +322,20 @@ void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameS
                 mState.bindSampler(slot.textureUnit, mLibrary.textures().sampler({effect::Filter::Linear, effect::Wrap::Clamp, 1.0f}).id());
             }
     }
+    bindEngineTextures(*program);
+    if (compute) {
+        // The output image is image unit 0; work groups of 8x8 (shaders/include/tessera/post_compute.glsl).
+        if (const effect::UniformInfo* out = program->interface.uniform("tessera_output"); out && out->location >= 0)
+            glProgramUniform1i(program->program.id(), out->location, 0);
+        glBindImageTexture(0, target->color.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, target->color.internalFormat());
+        glDispatchCompute(static_cast<GLuint>((target->width + 7) / 8), static_cast<GLuint>((target->height + 7) / 8), 1);
+        // Later passes sample what this one wrote, or blit it.
+        glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+        return;
+    }
+    mState.bindFramebuffer(target->framebuffer.id());
+    mState.viewport(0, 0, target->width, target->height);
+    mState.apply(program->variant.state);
     mState.bindVertexArray(mEmptyVertexArray.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }
@@ -316,6 +354,12 @@ void Renderer::render(const FrameSettings& settings) {
     uploadLights();
     mTimings.clear();
     mSceneDepth = nullptr;
+    // The camera decides what is in focus (its target, unless the scene sets a distance).
+    for (effect::Material* m : mPostMaterials) {
+        if (!m || !m->effect().desc().parameter("focusDistance")) continue;
+        m->set("focusDistance", {mScene.camera.focus()});
+        if (mScene.camera.focusRange > 0.0f) m->set("focusRange", {mScene.camera.focusRange});
+    }
     if (settings.timing == TimingMode::Queries && mQueries.size() < mPipeline.passes.size())
         for (std::size_t i = mQueries.size(); i < mPipeline.passes.size(); ++i) mQueries.emplace_back("pass timer", GL_TIME_ELAPSED);
     for (std::size_t i = 0; i < mPipeline.passes.size(); ++i) {

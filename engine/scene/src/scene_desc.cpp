@@ -12,6 +12,8 @@ using effect::MapReader;
 using effect::Node;
 
 glm::mat4 Camera::view() const { return glm::lookAt(position, target, glm::vec3(0, 1, 0)); }
+float Camera::focus() const { return focusDistance > 0.0f ? focusDistance : glm::length(target - position); }
+
 glm::mat4 Camera::projection(float aspect) const {
     return glm::perspective(glm::radians(fovDegrees), aspect, nearPlane, farPlane);
 }
@@ -54,12 +56,14 @@ void readIntIn(const Node* n, int& out, Diagnostics& d, int min, int max, const 
 
 Camera readCamera(const Node& node, Diagnostics& d) {
     Camera c;
-    MapReader r(node, d, "camera", {"position", "target", "fov", "near", "far"});
+    MapReader r(node, d, "camera", {"position", "target", "fov", "near", "far", "focus_distance", "focus_range"});
     readVec3(r.optional("position"), c.position, d);
     readVec3(r.optional("target"), c.target, d);
     readFloat(r.optional("fov"), c.fovDegrees, d, 1.0f, 170.0f, "fov");
     readFloat(r.optional("near"), c.nearPlane, d, 1e-4f, 1e4f, "near");
     readFloat(r.optional("far"), c.farPlane, d, 1e-3f, 1e7f, "far");
+    readFloat(r.optional("focus_distance"), c.focusDistance, d, 0.01f, 1e6f, "focus_distance");
+    readFloat(r.optional("focus_range"), c.focusRange, d, 0.01f, 1e6f, "focus_range");
     return c;
 }
 

@@ -43,8 +43,8 @@ TEST(EffectParser, UnknownKeyWithoutACloseMatchListsTheKeys) {
     const auto d = errorsOf(kBase + "colour_grading: 1\n");
     ASSERT_EQ(d.size(), 1u);
     EXPECT_EQ(firstError(d),
-              "t.effect.yaml:5:1: error: unknown key 'colour_grading' in effect (expected one of: schema, kind, animated, "
-              "description, stages, patch_vertices, defines, state, parameters, passes)");
+              "t.effect.yaml:5:1: error: unknown key 'colour_grading' in effect (expected one of: schema, extends, abstract, kind, "
+              "animated, description, stages, patch_vertices, defines, state, parameters, passes, axes, variant_budget, tests)");
 }
 
 TEST(EffectParser, WrongTypeNamesWhatWasFound) {

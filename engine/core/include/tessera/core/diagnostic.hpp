@@ -10,6 +10,9 @@ struct SourcePos {
     std::string file;
     int line = 0;
     int column = 0;
+    // Set on values merged through `extends:`: the positions of the same value in the base files it merges
+    // with, nearest base first. Travels with the position so every diagnostic about the value can say so.
+    std::vector<SourcePos> inheritedFrom;
 
     [[nodiscard]] std::string str() const;  // "file:line:col", "file:line" or "file"
     [[nodiscard]] bool known() const { return line > 0; }
@@ -27,7 +30,7 @@ struct Diagnostic {
     std::vector<SourcePos> related;
     std::string sourceLine;  // the offending line of text, when known
 
-    // "file:line:col: error: message" followed by related notes and the source line.
+    // "file:line:col: error: message (inherited from base:9:3)" followed by related notes and the source line.
     [[nodiscard]] std::string str() const;
 };
 

@@ -36,6 +36,15 @@ public:
     // Map keys (parallel to items()), each with its own position.
     [[nodiscard]] const std::vector<Node>& keys() const { return mKeys; }
     [[nodiscard]] const Node* find(std::string_view key) const;
+    [[nodiscard]] Node* find(std::string_view key);
+    [[nodiscard]] int indexOf(std::string_view key) const;  // -1 when absent
+
+    // Editing, for migrations and `extends:` merging; positions stay those of the file that wrote the value.
+    [[nodiscard]] std::vector<Node>& items() { return mItems; }
+    [[nodiscard]] std::vector<Node>& keys() { return mKeys; }
+    void setText(std::string text) { mText = std::move(text); }
+    void setPos(SourcePos pos) { mPos = std::move(pos); }
+    bool erase(std::string_view key);
 
     void push(Node item) { mItems.push_back(std::move(item)); }
     void insert(Node key, Node value) {
@@ -53,6 +62,10 @@ private:
     std::vector<Node> mItems;
     std::vector<Node> mKeys;
 };
+
+// The node as JSON text (plain YAML scalars that read as numbers or booleans stay unquoted), e.g. to write a
+// generated descriptor from pieces of another one.
+[[nodiscard]] std::string toJsonText(const Node& node);
 
 // Parses YAML or JSON, chosen by the path's extension (.json is JSON, anything else YAML). Syntax errors
 // and duplicate keys come back as diagnostics with 1-based line and column.

@@ -1,6 +1,7 @@
 #pragma once
 // A loaded effect: its descriptor and its compiled pass variants, one per (pass, material switch values).
 #include <map>
+#include <set>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,9 +11,20 @@
 
 namespace tessera::effect {
 
+class ProgramCache;
+
 struct EffectBuildContext {
     const asset::AssetRoots& roots;
     bool viewportLayerSupported = false;
+    ProgramCache* programCache = nullptr;  // null: every program compiles from source
+};
+
+// One program an effect compiled (the variant log: which permutations a run really used, and their cost).
+struct VariantRecord {
+    PassKind pass = PassKind::Forward;
+    std::vector<Define> switches;  // the permutation: every axis, then other define switches
+    double milliseconds = 0.0;     // preprocess + compile + link (or load from the cache)
+    bool fromCache = false;
 };
 
 // Where one parameter lives in the std140 'Material' block (or which texture unit it is bound to).
@@ -45,11 +57,19 @@ public:
     // Every file this effect was built from: descriptor, stages, includes (hot reload edges).
     [[nodiscard]] const std::set<std::string>& dependencies() const { return mDependencies; }
     [[nodiscard]] std::size_t compiledVariantCount() const { return mPrograms.size(); }
+    // Programs compiled so far, in order; distinct switch permutations among them (what variant_budget limits).
+    [[nodiscard]] const std::vector<VariantRecord>& variantLog() const { return mVariantLog; }
+    [[nodiscard]] std::size_t permutationCount() const { return mPermutations.size(); }
+    // Every axis at its value in `switches` (else its default) in declaration order, then the other switches
+    // (the last of each name wins): the same permutation always has the same key.
+    [[nodiscard]] std::vector<Define> permutation(const std::vector<Define>& switches) const;
 
 private:
     Effect(std::string path, EffectDesc desc, const EffectBuildContext& context);
     Diagnostics buildLayout(const CompiledProgram& forward);
     [[nodiscard]] std::string key(PassKind pass, const std::vector<Define>& switches) const;
+    [[nodiscard]] bool withinBudget(const std::string& permutationKey, const std::vector<Define>& switches, Diagnostics& d) const;
+    void assignUnits(CompiledProgram& program) const;
 
     std::string mPath;
     EffectDesc mDesc;
@@ -61,6 +81,9 @@ private:
     int mMaterialBlockSize = 0;
     int mTextureCount = 0;
     std::set<std::string> mDependencies;
+    ProgramCache* mProgramCache = nullptr;
+    std::set<std::string> mPermutations;
+    std::vector<VariantRecord> mVariantLog;
 };
 
 }  // namespace tessera::effect

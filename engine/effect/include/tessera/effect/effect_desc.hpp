@@ -17,8 +17,10 @@ inline constexpr std::size_t kStageCount = 6;
 // Pass variants. The three cube methods route the same geometry to the 6 faces of a cube map:
 // a layered geometry stage (ShadowCube), gl_Layer from the last vertex stage of an instanced draw
 // (ShadowCubeInstanced), or one face per draw (ShadowCubeFace, the six-pass fallback).
-enum class PassKind { Forward, Shadow, ShadowCube, ShadowCubeInstanced, ShadowCubeFace };
-inline constexpr std::size_t kPassKindCount = 5;
+// Post effects may have two forms of the same stage: fragment (Forward: fullscreen triangle) and Compute
+// (dispatched over the output target), selected in the pipeline file.
+enum class PassKind { Forward, Shadow, ShadowCube, ShadowCubeInstanced, ShadowCubeFace, Compute };
+inline constexpr std::size_t kPassKindCount = 6;
 [[nodiscard]] const char* passKey(PassKind pass);  // "forward", "shadow", "shadow_cube", ...
 
 enum class ParamType { Float, Int, Bool, Vec2, Vec3, Vec4, Color, Mat4, Texture2D, TextureCube };
@@ -80,6 +82,32 @@ struct PassOverride {
 
 enum class EffectKind { Surface, Post };
 
+// A compile-time switch with a known set of values (`axes:`): every value is one permutation of every pass.
+// The shader sees `#define NAME <index>`; enum axes also get `NAME_<VALUE>` constants (`#if QUALITY == QUALITY_HIGH`).
+enum class AxisType { Bool, Enum, Int };
+struct AxisDesc {
+    std::string name;
+    SourcePos pos;
+    AxisType type = AxisType::Bool;
+    std::vector<std::string> values;  // bool: false, true; enum: the names; int: the numbers of its range
+    std::size_t defaultIndex = 0;
+    [[nodiscard]] std::string defineValue(std::size_t index) const;  // what `#define NAME` gets
+};
+
+// A render the GL test suite makes of this effect (`tests:`), for every permutation of its axes within budget.
+struct DescriptorTest {
+    std::string name;
+    SourcePos pos;
+    std::string mesh;        // the scene file's mesh value, as JSON text
+    std::string camera;      // the scene file's camera value, as JSON text; empty: a default camera
+    std::string parameters;  // material parameter values, as JSON text
+    int width = 64;
+    int height = 64;
+    std::string expected;    // PNG path; empty: tests/golden/descriptors/<effect>.<test>[.<permutation>].png
+    int tolerance = 3;
+    double minMatching = 0.999;
+};
+
 struct EffectDesc {
     std::string path;  // as shown in diagnostics
     SourcePos pos;
@@ -91,7 +119,14 @@ struct EffectDesc {
     gl::RenderState state;
     std::vector<ParameterDesc> parameters;
     std::array<std::optional<PassOverride>, kPassKindCount> passes;
+    bool abstract = false;  // a base for `extends:` only: never compiled on its own
+    std::vector<AxisDesc> axes;
+    int variantBudget = 0;  // most distinct permutations compiled; 0: no budget
+    SourcePos variantBudgetPos;
+    std::vector<DescriptorTest> tests;
+    std::vector<std::string> files;  // the descriptor and its `extends` bases, resolved (set by loadEffect)
 
+    [[nodiscard]] const AxisDesc* axis(const std::string& name) const;
     [[nodiscard]] const ParameterDesc* parameter(const std::string& name) const;
     [[nodiscard]] bool hasStage(Stage s) const { return stages[static_cast<std::size_t>(s)].has_value(); }
     [[nodiscard]] bool tessellated() const { return hasStage(Stage::TessEvaluation); }
@@ -106,6 +141,13 @@ struct VariantDesc {
     int patchVertices = 0;
     bool needsViewportLayer = false;  // ShadowCubeInstanced writes gl_Layer outside a geometry stage
 };
+
+// Every combination of the axes' values as defines (the first is all defaults), at most `limit` of them.
+[[nodiscard]] std::vector<std::vector<Define>> axisPermutations(const EffectDesc& effect, std::size_t limit);
+// How many permutations the axes make (saturating).
+[[nodiscard]] std::size_t axisPermutationCount(const EffectDesc& effect);
+// `NAME_VALUE` constants of enum axes, injected into every variant.
+[[nodiscard]] std::vector<Define> axisConstants(const EffectDesc& effect);
 
 // Pass variants an effect has: post effects only forward; surfaces forward + every shadow variant not disabled.
 [[nodiscard]] std::vector<PassKind> variantsOf(const EffectDesc& effect);

@@ -21,10 +21,14 @@ public:
     [[nodiscard]] Result<Material*> modelMaterial(const std::string& basePath, const asset::ModelMaterialTextures& textures);
     // A material owned by a pipeline pass: the effect with the pass's parameter values.
     [[nodiscard]] Result<Material*> passMaterial(const std::string& key, const std::string& effectPath,
-                                                 const std::vector<MaterialValue>& values);
+                                                 const std::vector<MaterialValue>& values, const std::vector<Define>& switches = {});
     [[nodiscard]] TextureCache& textures() { return mTextures; }
     [[nodiscard]] const asset::AssetRoots& roots() const { return mRoots; }
     [[nodiscard]] bool viewportLayerSupported() const { return mViewportLayer; }
+    // Program binaries on disk for effects loaded from now on; null (the default) turns the cache off. The
+    // cache must outlive the library.
+    void setProgramCache(ProgramCache* cache) { mProgramCache = cache; }
+    [[nodiscard]] ProgramCache* programCache() const { return mProgramCache; }
 
     // Hot reload: rebuild off to the side; only on success the new object replaces the old one in place
     // (the same address), so everything pointing at it keeps working.
@@ -37,6 +41,7 @@ private:
     [[nodiscard]] Result<std::unique_ptr<Material>> buildMaterial(const std::string& path);
     asset::AssetRoots mRoots;
     bool mViewportLayer;
+    ProgramCache* mProgramCache = nullptr;
     TextureCache mTextures;
     std::map<std::string, std::unique_ptr<Effect>> mEffects;
     std::map<std::string, std::unique_ptr<Material>> mMaterials;

@@ -26,10 +26,15 @@ struct MaterialDesc {
     std::string effect;
     SourcePos effectPos;
     std::vector<MaterialValue> values;
+    std::vector<Define> switches;  // engine-chosen compile-time switches (e.g. a compute pass's output format)
+    bool abstract = false;          // a base for `extends:` only
+    std::vector<std::string> files; // the material and its `extends` bases, resolved (set by the library)
 };
 
+// `root` is the merged document (loadResolvedDocument): `extends` is resolved before parsing.
 [[nodiscard]] Result<MaterialDesc> parseMaterialHeader(const Node& root);
-// Values are typed by the effect's declarations; unknown names get the nearest declared one.
+// Values are typed by the effect's declarations; unknown names get the nearest declared one. `axes` picks a
+// value of each of the effect's permutation axes (the rest keep their defaults) into `switches`.
 [[nodiscard]] Result<MaterialDesc> parseMaterial(const Node& root, const EffectDesc& effect);
 
 class Material {
@@ -38,6 +43,8 @@ public:
 
     [[nodiscard]] Effect& effect() const { return *mEffect; }
     [[nodiscard]] const std::string& path() const { return mPath; }
+    // The material file and its `extends` bases, resolved (hot reload edges); empty for built materials.
+    [[nodiscard]] const std::vector<std::string>& files() const { return mFiles; }
     [[nodiscard]] const std::vector<Define>& switches() const { return mSwitches; }
     // Current value of a numeric parameter (for inspectors); empty for textures and unknown names.
     [[nodiscard]] const std::vector<float>& value(const std::string& name) const;
@@ -54,6 +61,7 @@ private:
     void refreshTexture(std::size_t index, Diagnostics& d);
     TextureCache* mTextureCache = nullptr;
     std::string mPath;
+    std::vector<std::string> mFiles;
     Effect* mEffect = nullptr;
     std::vector<std::vector<float>> mValues;   // per effect parameter
     std::vector<std::string> mTexturePaths;    // per effect parameter

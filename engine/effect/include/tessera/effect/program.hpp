@@ -58,6 +58,8 @@ struct CompiledProgram {
     // Engine samplers (`tessera_*`, e.g. shadow maps, post inputs): first texture unit of each, assigned
     // after the material's own units in reflection order. Arrays take consecutive units.
     std::vector<std::pair<std::string, int>> engineUnits;
+    bool fromCache = false;  // linked from a cached binary instead of compiled
+    std::string cacheKey;    // empty without a cache
     [[nodiscard]] int engineUnit(const std::string& name) const {
         for (const auto& [n, unit] : engineUnits)
             if (n == name) return unit;
@@ -65,10 +67,13 @@ struct CompiledProgram {
     }
 };
 
+class ProgramCache;
+
 struct BuildOptions {
     std::vector<Define> extraDefines;  // material define switches
     bool viewportLayerSupported = false;
     std::string label;
+    ProgramCache* cache = nullptr;  // null (the default): always compile from source
 };
 
 // Preprocess, compile and link every stage of the variant. Errors point at the original files and lines.

@@ -23,11 +23,17 @@ public:
     const gl::Sampler& sampler(const SamplerDesc& desc);
     // Drops a file's texture so the next get() reloads it (hot reload). Returns true if it was cached.
     bool invalidate(const std::string& path);
+    // Hot reload in place: every cached entry made from `resolvedPath` (either colour space) gets the file's
+    // new contents inside the same gl::Texture object, so materials holding a reference keep working. A file
+    // that fails to load keeps the old texture; a deleted file shows the magenta fallback. Both add an error.
+    // Returns how many entries were made from this file (0: nothing cached uses it).
+    int reload(const std::string& resolvedPath, Diagnostics& d);
     [[nodiscard]] bool isBuiltin(const std::string& name) const;
     [[nodiscard]] std::size_t size() const { return mTextures.size(); }
 
 private:
     const gl::Texture& builtin(const std::string& name);
+    [[nodiscard]] Result<gl::Texture> loadFile(const std::string& path, bool srgb, int smoothRadius) const;
     const asset::AssetRoots& mRoots;
     std::map<std::string, gl::Texture> mTextures;  // key: path + (srgb ? "#srgb" : "")
     std::map<std::string, gl::Sampler> mSamplers;

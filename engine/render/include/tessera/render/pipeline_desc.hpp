@@ -44,7 +44,9 @@ struct PassDesc {
     std::string effect;
     std::vector<std::pair<std::string, std::string>> inputs;  // sampler parameter -> target name ("name.depth" for depth)
     std::vector<effect::MaterialValue> parameters;
-    std::string enabledIf;  // a bool parameter of this pass's effect; empty: always on
+    std::string enabledIf;  // a pipeline switch (see PipelineDesc::switches); empty: always on
+    std::string bypass;     // when disabled: copy this input's target to the output instead (keeps the chain whole)
+    enum class Form { Default, Fragment, Compute } form = Form::Default;
 };
 
 struct PipelineDesc {
@@ -53,6 +55,10 @@ struct PipelineDesc {
     std::vector<PassDesc> passes;
     std::string output;  // target shown on screen / written to the PNG
     SourcePos outputPos;
+    bool computeByDefault = false;  // `post_form: compute`: post passes without their own `form` dispatch compute
+    std::vector<std::pair<std::string, bool>> switches;  // named on/off switches that passes' enabled_if refer to
+    [[nodiscard]] bool switchOn(const std::string& name) const;
+    void setSwitch(const std::string& name, bool on);
     [[nodiscard]] const TargetDesc* target(const std::string& name) const;
 };
 

@@ -51,7 +51,9 @@ struct FrameSettings {
 class Renderer {
 public:
     // Loads the scene file, its pipeline, every material and mesh. All problems of all files come back at once.
-    static Result<std::unique_ptr<Renderer>> create(effect::Library& library, const std::string& scenePath, const Logger& logger);
+    // `pipelineOverride` replaces the scene's pipeline file (benchmarks compare pipelines on one scene).
+    static Result<std::unique_ptr<Renderer>> create(effect::Library& library, const std::string& scenePath, const Logger& logger,
+                                                    const std::string& pipelineOverride = {});
     ~Renderer();
 
     void render(const FrameSettings& settings);
@@ -64,6 +66,7 @@ public:
 
     [[nodiscard]] scene::SceneDesc& scene() { return mScene; }
     [[nodiscard]] const PipelineDesc& pipeline() const { return mPipeline; }
+    [[nodiscard]] PipelineDesc& pipeline() { return mPipeline; }
     [[nodiscard]] std::vector<RenderObject>& objects() { return mObjects; }
     [[nodiscard]] const std::vector<PassTiming>& timings() const { return mTimings; }
     [[nodiscard]] ShadowMaps& shadows() { return *mShadows; }
@@ -82,11 +85,12 @@ public:
 
 private:
     Renderer(effect::Library& library, const Logger& logger);
-    Diagnostics load(const std::string& scenePath);
+    Diagnostics load(const std::string& scenePath, const std::string& pipelineOverride);
     void uploadLights();
     void runScenePass(const PassDesc& pass, const FrameSettings& settings);
     void runPostPass(const PassDesc& pass, std::size_t index, const FrameSettings& settings);
     void runCopyPass(const PassDesc& pass);
+    [[nodiscard]] bool usesCompute(const PassDesc& pass) const;
     void bindEngineTextures(const effect::CompiledProgram& program);
     FrameBlock cameraFrame(const FrameSettings& settings) const;
 

@@ -21,6 +21,10 @@ struct Camera {
     float fovDegrees = 60.0f;
     float nearPlane = 0.1f;
     float farPlane = 500.0f;
+    // Depth of field focus: the distance to `target` unless set; a focus range of 0 keeps the pipeline's.
+    float focusDistance = -1.0f;
+    float focusRange = 0.0f;
+    [[nodiscard]] float focus() const;
 
     [[nodiscard]] glm::mat4 view() const;
     [[nodiscard]] glm::mat4 projection(float aspect) const;

@@ -1,0 +1,15 @@
+schema: effect/1
+kind: post
+description: Depth of field, 9-layer reference in the spirit of the seed (comparison only; slow).
+stages:
+  vertex: shaders/engine/fullscreen.vert
+  fragment: shaders/post/dof_layered.frag
+  compute: shaders/post/dof_layered.comp
+state: {cull: none, depth_test: off, depth_write: false}
+parameters:
+  focusDistance: {type: float, default: 18.0, range: [0.1, 500.0], ui: drag}
+  focusRange:    {type: float, default: 10.0, range: [0.1, 500.0], ui: drag}
+  maxRadius:     {type: float, default: 8.0, range: [1.0, 32.0]}
+  radiusScale:   {type: float, default: 1.0, range: [0.25, 4.0], ui: hidden}
+  sceneColor:    {type: texture2d, default: black}
+  sceneDepth:    {type: texture2d, default: white}

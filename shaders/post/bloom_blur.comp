@@ -1,0 +1,2 @@
+#include "bloom_blur.glsl"
+#include "tessera/post_compute.glsl"

@@ -1,0 +1,2 @@
+#include "bloom_composite.glsl"
+#include "tessera/post_fragment.glsl"

@@ -1,0 +1,2 @@
+#include "bloom_down.glsl"
+#include "tessera/post_compute.glsl"

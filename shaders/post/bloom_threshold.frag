@@ -1,0 +1,2 @@
+#include "bloom_threshold.glsl"
+#include "tessera/post_fragment.glsl"

@@ -1,0 +1,2 @@
+#include "bloom_up.glsl"
+#include "tessera/post_compute.glsl"

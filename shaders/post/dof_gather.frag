@@ -1,0 +1,2 @@
+#include "dof_gather.glsl"
+#include "tessera/post_fragment.glsl"

@@ -1,0 +1,2 @@
+#include "dof_layered.glsl"
+#include "tessera/post_fragment.glsl"

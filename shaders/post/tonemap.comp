@@ -1,0 +1,2 @@
+#include "tonemap.glsl"
+#include "tessera/post_compute.glsl"

@@ -1,0 +1,62 @@
+schema: pipeline/1
+description: Tests - the post chain of a data pipeline on a synthetic input (generated from it; keep in step).
+switches: {bloom: true, dof: false}
+targets:
+  hdr: {format: rgba16f, scale: 1.0, depth: true}
+  scene_depth: {format: depth, scale: 1.0}
+  bright: {format: rgba16f, scale: 1.0}
+  blur_h: {format: rgba16f, scale: 1.0}
+  blur_v: {format: rgba16f, scale: 1.0}
+  bloomed: {format: rgba16f, scale: 1.0}
+  dof: {format: rgba16f, scale: 1.0}
+  ldr: {format: rgba8, scale: 1.0}
+passes:
+  - type: post
+    name: pattern
+    effect: tests/data/effects/pattern.effect.yaml
+    inputs: {}
+    output: hdr
+  - type: post
+    name: bloom threshold
+    effect: data/effects/bloom_threshold.effect.yaml
+    inputs: {sceneColor: hdr}
+    output: bright
+    parameters: {threshold: 1.0}
+    enabled_if: bloom
+  - type: post
+    name: bloom blur horizontal
+    effect: data/effects/bloom_blur.effect.yaml
+    inputs: {source: bright}
+    output: blur_h
+    parameters: {direction: [1, 0], radius: 16, skip: 1}
+    enabled_if: bloom
+  - type: post
+    name: bloom blur vertical
+    effect: data/effects/bloom_blur.effect.yaml
+    inputs: {source: blur_h}
+    output: blur_v
+    parameters: {direction: [0, 1], radius: 16, skip: 1}
+    enabled_if: bloom
+  - type: post
+    name: bloom composite
+    effect: data/effects/bloom_composite.effect.yaml
+    inputs: {sceneColor: hdr, bloom: blur_v}
+    output: bloomed
+    parameters: {intensity: 0.6}
+    enabled_if: bloom
+    bypass: sceneColor
+  - type: post
+    name: depth of field
+    effect: data/effects/dof_layered.effect.yaml
+    inputs: {sceneColor: bloomed, sceneDepth: hdr.depth}
+    output: dof
+    enabled_if: dof
+    bypass: sceneColor
+  - type: post
+    name: tonemap
+    effect: data/effects/tonemap.effect.yaml
+    inputs: {sceneColor: dof}
+    output: ldr
+    parameters: {exposure: 1.0}
+  - {type: ui, name: ui}
+output: ldr

@@ -1,0 +1,5 @@
+schema: effect/0
+description: The legacy spelling of the stages, read through the effect/0 migration.
+shaders: {vs: shaders/surface/lit.vert, fs: shaders/surface/lit.frag}
+passes:
+  shadow: {shaders: {fs: shaders/engine/shadow_depth.frag}}

@@ -1,0 +1,2 @@
+#include "pattern.glsl"
+#include "tessera/post_fragment.glsl"

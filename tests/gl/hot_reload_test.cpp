@@ -1,0 +1,337 @@
+// Hot reload end to end: files are saved the way editors save them (write a temporary, rename it over the
+// file), the watcher reports them, the reloader rebuilds what depends on them, and the next frame shows it.
+// Everything happens in a temporary asset root holding only this test's files (an effect with an include,
+// a material, a texture, a scene and a pipeline), so the project's own data is never touched and edits to
+// it cannot break these tests.
+#include <chrono>
+#include <filesystem>
+
+#include "gl_fixture.hpp"
+#include "tessera/asset/file_watcher.hpp"
+#include "tessera/core/text.hpp"
+#include "tessera/render/hot_reload.hpp"
+
+namespace tessera::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+constexpr auto kWait = 3000ms;  // for the watcher's settled batch on a busy machine (normally ~30 ms)
+constexpr int kSize = 32;
+
+const char* const kEffect = R"(schema: effect/1
+description: Hot reload test - a flat colour from an include constant, a tint and a texture.
+stages: {vertex: shaders/hot/hot.vert, fragment: shaders/hot/hot.frag}
+state: {cull: none, depth_test: less}
+passes:
+  shadow: false
+parameters:
+  tint:    {type: color, default: [1, 1, 1]}
+  tintMap: {type: texture2d, default: white, sampler: {filter: nearest, wrap: clamp}}
+)";
+
+const char* const kMaterial = R"(schema: material/1
+effect: data/hot/hot.effect.yaml
+parameters:
+  tint: [1, 1, 1]   # the texture decides
+  tintMap: data/hot/tint.png
+)";
+
+const char* const kScene = R"(schema: scene/1
+pipeline: data/hot/flat.pipeline.yaml
+camera: {position: [0, 0, 3], target: [0, 0, 0], fov: 60}
+objects:
+  - name: quad
+    mesh: {type: box, size: [4.0, 4.0, 0.01]}
+    material: data/hot/hot.material.yaml
+)";
+
+const char* const kPipeline = R"(schema: pipeline/1
+targets:
+  color: {format: rgba8, depth: true}
+passes:
+  - {type: scene, queue: opaque, target: color, clear: [0, 0, 0, 1]}
+output: color
+)";
+
+std::string common(const std::string& base) { return "// Shared by both stages.\nconst vec3 kBase = vec3(" + base + ");\n"; }
+
+// The box spans +-2 in x and y: scaled into clip space it covers the whole target, no camera involved.
+const char* const kVertex = R"(#include "common.glsl"
+layout(location = 0) in vec3 inPosition;
+out vec2 uv;
+void main() {
+    uv = inPosition.xy * 0.25 + 0.5;
+    gl_Position = vec4(inPosition.xy * 0.5, inPosition.z * 0.1, 1.0);
+}
+)";
+
+std::string fragment(const std::string& expression) {
+    return "#include \"common.glsl\"\n"
+           "layout(std140) uniform Material { vec3 tint; };\n"
+           "uniform sampler2D tintMap;\n"
+           "in vec2 uv;\n"
+           "out vec4 fragColor;\n"
+           "void main() {\n"
+           "    fragColor = vec4(" + expression + ", 1.0);\n"  // line 7
+           "}\n";
+}
+const std::string kGoodExpression = "kBase * tint * texture(tintMap, uv).rgb";
+
+asset::ImageData solidImage(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+    asset::ImageData image;
+    image.width = image.height = 4;
+    image.channels = 4;
+    image.type = asset::PixelType::U8;
+    for (int i = 0; i < 16; ++i) image.bytes.insert(image.bytes.end(), {r, g, b, 255});
+    return image;
+}
+
+using Rgb = std::array<int, 3>;
+
+class HotReload : public GlTest {
+protected:
+    void SetUp() override {
+        GlTest::SetUp();
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        mRoot = fs::temp_directory_path() / "tessera_hot_reload" / info->name();
+        fs::remove_all(mRoot);
+        fs::create_directories(mRoot / "data" / "hot");
+        fs::create_directories(mRoot / "shaders" / "hot");
+        save("data/hot/hot.effect.yaml", kEffect);
+        save("data/hot/hot.material.yaml", kMaterial);
+        save("data/hot/hot.scene.yaml", kScene);
+        save("data/hot/flat.pipeline.yaml", kPipeline);
+        save("shaders/hot/common.glsl", common("1.0"));
+        save("shaders/hot/hot.vert", kVertex);
+        save("shaders/hot/hot.frag", fragment(kGoodExpression));
+        ASSERT_TRUE(asset::writePng((mRoot / "data/hot/tint.png").string(), solidImage(255, 255, 255)));
+
+        render::HotReloadOptions options{asset::AssetRoots(mRoot.string()), headless().device.viewportLayerArray, "data/hot/hot.scene.yaml"};
+        mReloader = std::make_unique<render::HotReloader>(std::move(options), mLog);
+        ASSERT_TRUE(mReloader->load()) << problems();
+        auto watcher = asset::FileWatcher::create(mReloader->watchFolders());
+        ASSERT_TRUE(watcher.ok()) << watcher.diagnostics().str();
+        mWatcher = watcher.take();
+        ASSERT_EQ(mWatcher->watchedFolders(), 4u);
+    }
+    void TearDown() override {
+        mWatcher.reset();
+        mReloader.reset();
+        GlTest::TearDown();
+    }
+
+    // Saved like an editor saves: a temporary next to the file, renamed over it.
+    void save(const std::string& relative, const std::string& text) {
+        ASSERT_TRUE(writeFileAtomically((mRoot / relative).string(), text)) << relative;
+    }
+    // Waits for the watcher's batch and applies it; false when no batch came.
+    bool reload() {
+        const asset::FileChanges changes = mWatcher->wait(kWait);
+        if (changes.empty()) return false;
+        (void)mReloader->apply(changes);
+        return true;
+    }
+    Rgb centre() {
+        render::Renderer* r = mReloader->renderer();
+        if (!r) return {-1, -1, -1};
+        render::FrameSettings frame{kSize, kSize};
+        r->render(frame);
+        mLastImage = r->readOutput();
+        const std::size_t at = (static_cast<std::size_t>(kSize / 2) * kSize + kSize / 2) * 4;
+        return {mLastImage.bytes[at], mLastImage.bytes[at + 1], mLastImage.bytes[at + 2]};
+    }
+    std::string problems() const {
+        std::string all;
+        for (const auto& [key, d] : mReloader->problems()) all += key + ":\n" + d.str();
+        return all;
+    }
+    const Diagnostics* problem(const std::string& key) const {
+        auto it = mReloader->problems().find(key);
+        return it == mReloader->problems().end() ? nullptr : &it->second;
+    }
+
+    fs::path mRoot;
+    std::vector<std::string> mLogged;
+    Logger mLog{[this](LogLevel level, std::string_view m) {
+                    if (level >= LogLevel::Error) mLogged.emplace_back(m);
+                },
+                LogLevel::Info};
+    std::unique_ptr<render::HotReloader> mReloader;
+    std::unique_ptr<asset::FileWatcher> mWatcher;
+    asset::ImageData mLastImage;
+};
+
+TEST_F(HotReload, IncludeConstantChangeShowsInTheNextFrame) {
+    EXPECT_EQ(centre(), (Rgb{255, 255, 255}));
+    effect::Material* material = mReloader->renderer()->objects()[0].material;
+    save("shaders/hot/common.glsl", common("0.0, 0.0, 1.0"));
+    ASSERT_TRUE(reload()) << "the watcher reported nothing";
+    EXPECT_EQ(centre(), (Rgb{0, 0, 255}));
+    EXPECT_TRUE(mReloader->problems().empty()) << problems();
+    ASSERT_FALSE(mReloader->history().empty());
+    EXPECT_EQ(mReloader->history().back().what, "effect data/hot/hot.effect.yaml");
+    // Rebuilt in place: the render object's material is the same object, and no wholesale rebuild happened.
+    EXPECT_EQ(mReloader->renderer()->objects()[0].material, material);
+    EXPECT_EQ(mReloader->generation(), 1u);
+}
+
+TEST_F(HotReload, BrokenShaderKeepsTheLastGoodProgramAndNamesFileAndLine) {
+    save("shaders/hot/common.glsl", common("0.0, 1.0, 0.0"));
+    ASSERT_TRUE(reload());
+    ASSERT_EQ(centre(), (Rgb{0, 255, 0}));
+
+    expectCompileErrors(true);
+    save("shaders/hot/hot.frag", fragment("kBase * undefinedThing"));
+    ASSERT_TRUE(reload());
+    EXPECT_EQ(centre(), (Rgb{0, 255, 0})) << "the last good program must keep drawing";
+    const Diagnostics* d = problem("effect data/hot/hot.effect.yaml");
+    ASSERT_NE(d, nullptr) << problems();
+    EXPECT_TRUE(d->contains("shaders/hot/hot.frag:7:")) << d->str();
+    EXPECT_TRUE(d->contains("undefinedThing")) << d->str();
+    EXPECT_TRUE(d->contains("fragColor = vec4(kBase * undefinedThing, 1.0);")) << "the source line is shown\n" << d->str();
+    EXPECT_FALSE(mReloader->history().back().ok);
+    ASSERT_FALSE(mLogged.empty()) << "the failure is logged";
+    EXPECT_NE(mLogged.back().find("shaders/hot/hot.frag:7:"), std::string::npos) << mLogged.back();
+
+    // A broken include points into the include, not into the file that includes it.
+    save("shaders/hot/hot.frag", fragment(kGoodExpression));
+    save("shaders/hot/common.glsl", "// Shared by both stages.\nconst vec3 kBase = vec3(1.0, 0.0, missingInInclude);\n");
+    ASSERT_TRUE(reload());
+    EXPECT_EQ(centre(), (Rgb{0, 255, 0}));
+    d = problem("effect data/hot/hot.effect.yaml");
+    ASSERT_NE(d, nullptr) << problems();
+    EXPECT_TRUE(d->contains("shaders/hot/common.glsl:2:")) << d->str();
+    expectCompileErrors(false);
+
+    save("shaders/hot/common.glsl", common("1.0, 0.0, 0.0"));
+    ASSERT_TRUE(reload());
+    EXPECT_EQ(centre(), (Rgb{255, 0, 0})) << "fixing the file recovers";
+    EXPECT_TRUE(mReloader->problems().empty()) << problems();
+}
+
+TEST_F(HotReload, TextureChangesInPlaceAndADeletedOneShowsTheFallback) {
+    ASSERT_TRUE(asset::writePng((mRoot / "data/hot/tint.png").string(), solidImage(0, 255, 0)));
+    ASSERT_TRUE(reload());
+    EXPECT_EQ(centre(), (Rgb{0, 255, 0}));
+    EXPECT_EQ(mReloader->history().back().what, "texture data/hot/tint.png");
+
+    fs::remove(mRoot / "data/hot/tint.png");
+    ASSERT_TRUE(reload());
+    (void)centre();
+    // The magenta-and-black checker (filtered between its cells): no green left anywhere.
+    int magenta = 0, green = 0;
+    for (std::size_t i = 0; i < mLastImage.bytes.size(); i += 4) {
+        magenta += mLastImage.bytes[i] == 255 && mLastImage.bytes[i + 1] == 0 && mLastImage.bytes[i + 2] == 255;
+        green += mLastImage.bytes[i + 1] != 0;
+    }
+    EXPECT_GT(magenta, kSize * kSize / 8) << writeArtifact(mLastImage, "hot_reload_fallback");
+    EXPECT_EQ(green, 0);
+    const Diagnostics* d = problem("texture data/hot/tint.png");
+    ASSERT_NE(d, nullptr) << problems();
+    EXPECT_TRUE(d->contains("texture 'data/hot/tint.png' was deleted (showing the magenta fallback)")) << d->str();
+
+    ASSERT_TRUE(asset::writePng((mRoot / "data/hot/tint.png").string(), solidImage(255, 255, 0)));
+    ASSERT_TRUE(reload());
+    EXPECT_EQ(centre(), (Rgb{255, 255, 0}));
+    EXPECT_TRUE(mReloader->problems().empty()) << problems();
+}
+
+TEST_F(HotReload, MaterialFileReloadsInPlace) {
+    effect::Material* material = mReloader->renderer()->objects()[0].material;
+    save("data/hot/hot.material.yaml", "schema: material/1\neffect: data/hot/hot.effect.yaml\nparameters:\n  tint: [1, 0, 0]\n  tintMap: data/hot/tint.png\n");
+    ASSERT_TRUE(reload());
+    EXPECT_EQ(centre(), (Rgb{255, 0, 0}));
+    EXPECT_EQ(mReloader->renderer()->objects()[0].material, material);
+    save("data/hot/hot.material.yaml", "schema: material/1\neffect: data/hot/hot.effect.yaml\nparameters:\n  tnt: [0, 1, 0]\n");
+    ASSERT_TRUE(reload());
+    EXPECT_EQ(centre(), (Rgb{255, 0, 0}));
+    const Diagnostics* d = problem("material data/hot/hot.material.yaml");
+    ASSERT_NE(d, nullptr) << problems();
+    EXPECT_TRUE(d->contains("data/hot/hot.material.yaml:4:3: error: effect 'data/hot/hot.effect.yaml' has no parameter 'tnt' (did you mean 'tint'?)"))
+        << d->str();
+}
+
+TEST_F(HotReload, SceneFileRebuildsTheRendererAndKeepsTheCamera) {
+    mReloader->renderer()->scene().camera.position = {1.0f, 2.0f, 3.0f};
+    std::string scene = kScene;
+    scene.replace(scene.find("[4.0, 4.0, 0.01]"), 16, "[1.0, 1.0, 0.01]");  // a quarter of the target, centred
+    save("data/hot/hot.scene.yaml", scene);
+    ASSERT_TRUE(reload());
+    EXPECT_EQ(mReloader->generation(), 2u);
+    EXPECT_EQ(centre(), (Rgb{255, 255, 255}));
+    EXPECT_EQ(mLastImage.bytes[0], 0) << "the corner is background now";
+    EXPECT_EQ(mReloader->renderer()->scene().camera.position, glm::vec3(1.0f, 2.0f, 3.0f));
+
+    save("data/hot/hot.scene.yaml", "schema: scene/1\npipeline: data/hot/flat.pipeline.yaml\nobjects:\n  - name: quad\n    mesh: {type: bx}\n");
+    ASSERT_TRUE(reload());
+    EXPECT_EQ(mReloader->generation(), 2u) << "a broken scene must not replace the live one";
+    EXPECT_EQ(centre(), (Rgb{255, 255, 255}));
+    ASSERT_NE(problem("scene"), nullptr);
+    EXPECT_TRUE(problem("scene")->contains("data/hot/hot.scene.yaml:5:")) << problems();
+
+    save("data/hot/hot.scene.yaml", kScene);
+    ASSERT_TRUE(reload());
+    EXPECT_EQ(mReloader->generation(), 3u);
+    EXPECT_TRUE(mReloader->problems().empty()) << problems();
+    EXPECT_EQ(mReloader->renderer()->scene().camera.position, glm::vec3(1.0f, 2.0f, 3.0f));
+}
+
+// Live GL objects, counted by asking GL about every name up to a bound past the highest one in use (Mesa
+// hands out names in increasing order). Programs and shaders share one namespace.
+int liveGlObjects() {
+    GLuint probe[6] = {};
+    glCreateBuffers(1, &probe[0]);
+    glCreateTextures(GL_TEXTURE_2D, 1, &probe[1]);
+    glCreateVertexArrays(1, &probe[2]);
+    glCreateFramebuffers(1, &probe[3]);
+    glCreateSamplers(1, &probe[4]);
+    probe[5] = glCreateProgram();
+    GLuint bound = 0;
+    for (GLuint p : probe) bound = std::max(bound, p);
+    glDeleteBuffers(1, &probe[0]);
+    glDeleteTextures(1, &probe[1]);
+    glDeleteVertexArrays(1, &probe[2]);
+    glDeleteFramebuffers(1, &probe[3]);
+    glDeleteSamplers(1, &probe[4]);
+    glDeleteProgram(probe[5]);
+    bound = std::max<GLuint>(bound + 4096, 65536);
+    int live = 0;
+    for (GLuint id = 1; id < bound; ++id)
+        live += glIsBuffer(id) + glIsTexture(id) + glIsVertexArray(id) + glIsFramebuffer(id) + glIsSampler(id) + glIsProgram(id) + glIsShader(id);
+    return live;
+}
+
+TEST_F(HotReload, TwoHundredRapidMixedSavesNeitherCrashNorLeak) {
+    ASSERT_EQ(centre(), (Rgb{255, 255, 255}));
+    const int before = liveGlObjects();
+    const std::uint64_t reloadsBefore = mReloader->reloads();
+    expectCompileErrors(true);
+    const std::string fragPath = (mRoot / "shaders/hot/hot.frag").string();
+    for (int i = 0; i < 200; ++i) {
+        // Good and broken saves in an irregular pattern, some of them half-written lines.
+        const int kind = (i * 7 + i / 3) % 5;
+        const std::string expression = kind == 0   ? "kBase * tint"
+                                       : kind == 1 ? "kBase * (tint"
+                                       : kind == 2 ? kGoodExpression
+                                       : kind == 3 ? "vec3(" + std::to_string(i % 2) + ")"
+                                                   : "kBase * nothing" + std::to_string(i);
+        save("shaders/hot/hot.frag", fragment(expression));
+        // Most saves land inside one debounce window and coalesce; every tenth is also applied directly,
+        // as if each save had been its own batch, so many rebuilds really run.
+        (void)mReloader->poll(*mWatcher);
+        if (i % 10 == 0) (void)mReloader->apply({{{fragPath, asset::FileEvent::Changed}}, false});
+        (void)centre();
+    }
+    expectCompileErrors(false);
+    save("shaders/hot/hot.frag", fragment(kGoodExpression));
+    for (auto changes = mWatcher->wait(kWait); !changes.empty(); changes = mWatcher->wait(300ms)) (void)mReloader->apply(changes);
+    EXPECT_EQ(centre(), (Rgb{255, 255, 255}));
+    EXPECT_TRUE(mReloader->problems().empty()) << problems();
+    EXPECT_GE(mReloader->reloads() - reloadsBefore, 20u);
+    EXPECT_EQ(liveGlObjects(), before) << "GL objects leaked or were lost across the reloads";
+}
+
+}  // namespace
+}  // namespace tessera::testing

@@ -1,0 +1,161 @@
+// Post-processing tests: bloom falloff and energy (reference vs fast), compute and fragment forms give the
+// same image, depth of field keeps the focus plane and blurs the rest, and the chain stays finite.
+#include <cmath>
+
+#include "gl_fixture.hpp"
+
+namespace tessera::testing {
+namespace {
+
+class Post : public GlTest {
+protected:
+    struct Frame {
+        std::vector<float> pixels;
+        int width = 0, height = 0;
+        // x, y in GL window coordinates (origin bottom left), as the pattern shader places its pixels.
+        float at(int x, int y, int c = 0) const { return pixels[std::size_t(((height - 1 - y) * width + x) * 4 + c)]; }
+        float background() const { return at(width - 3, 3); }
+    };
+    Frame renderTarget(const std::string& scene, const std::string& target, int w, int h,
+                       const std::function<void(render::Renderer&)>& tweak = {}) {
+        auto lib = freshLibrary();
+        auto renderer = render::Renderer::create(*lib, scene, logger());
+        EXPECT_TRUE(renderer.ok()) << renderer.diagnostics().str();
+        if (!renderer) return {};
+        if (tweak) tweak(**renderer);
+        render::FrameSettings frame{w, h};
+        (*renderer)->render(frame);
+        Frame f;
+        f.pixels = (*renderer)->readTargetFloat(target, f.width, f.height);
+        return f;
+    }
+    // Bloom alone: the composite minus its scene input, over the whole image.
+    static double bloomEnergy(const Frame& bloomed, float background) {
+        double sum = 0.0;
+        for (int y = 0; y < bloomed.height; ++y)
+            for (int x = 0; x < bloomed.width; ++x) sum += bloomed.at(x, y) - background;
+        return sum;
+    }
+};
+
+constexpr int kW = 640, kH = 360;
+
+TEST_F(Post, ReferenceBloomOfOnePixelIsSymmetricAndIgnoresDimPixels) {
+    const Frame f = renderTarget("tests/data/scenes/bloom_reference.scene.yaml", "bloomed", kW, kH);
+    ASSERT_EQ(f.width, kW);
+    const int bx = 160, by = 90;
+    for (int d : {1, 3, 6, 10}) {
+        const float right = f.at(bx + d, by), left = f.at(bx - d, by), up = f.at(bx, by - d), down = f.at(bx, by + d);
+        EXPECT_NEAR(left, right, 1e-3f * right) << "distance " << d;
+        EXPECT_NEAR(up, down, 1e-3f * down) << "distance " << d;
+        EXPECT_NEAR(left, up, 1e-3f * up) << "distance " << d;
+        EXPECT_GT(right, f.background() + 1e-3f) << "the bright pixel must bloom at distance " << d;
+    }
+    EXPECT_GT(f.at(bx + 3, by), f.at(bx + 6, by)) << "falloff decreases with distance";
+    // The dim pixel (0.9, threshold 1.0) adds nothing around it.
+    for (int d : {0, 1, 2, 5}) EXPECT_EQ(f.at(520 + d, 270), d == 0 ? f.at(520, 270) : f.background()) << d;
+    EXPECT_NEAR(f.at(520, 270), 0.9f, 1e-3f);
+}
+
+TEST_F(Post, FastBloomFalloffAndEnergyMatchTheReference) {
+    const Frame reference = renderTarget("tests/data/scenes/bloom_reference.scene.yaml", "bloomed", kW, kH);
+    const Frame fast = renderTarget("tests/data/scenes/bloom_fast.scene.yaml", "bloomed", kW, kH);
+    ASSERT_EQ(fast.width, kW);
+    const double eReference = bloomEnergy(reference, reference.background()), eFast = bloomEnergy(fast, fast.background());
+    std::printf("bloom energy: reference %.3f, fast %.3f (ratio %.3f)\n", eReference, eFast, eFast / eReference);
+    // Both filters are normalised; what differs is the share clamped away at image borders and the half-float
+    // rounding of the small tails. Stated tolerance: 10%.
+    EXPECT_NEAR(eFast / eReference, 1.0, 0.10);
+    // The mip chain's texel grid cannot be centred on a single pixel, so the fast falloff is symmetric only
+    // in the aggregate: its energy centroid lies within one pixel of the bright pixel, and it falls off
+    // monotonically in all four directions.
+    double cx = 0.0, cy = 0.0, total = 0.0;
+    for (int y = 0; y < fast.height; ++y)
+        for (int x = 0; x < fast.width; ++x) {
+            if ((x == 160 && y == 90) || (x == 520 && y == 270)) continue;  // the bright pixel itself, and the dim one
+            const double e = fast.at(x, y) - fast.background();
+            cx += e * x;
+            cy += e * y;
+            total += e;
+        }
+    std::printf("fast bloom centroid offset: %.3f, %.3f px\n", cx / total - 160.0, cy / total - 90.0);
+    EXPECT_LT(std::abs(cx / total - 160.0), 1.0);
+    EXPECT_LT(std::abs(cy / total - 90.0), 1.0);
+    for (auto [dx, dy] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}})
+        for (int d : {2, 8, 32}) {
+            EXPECT_GT(fast.at(160 + dx * d, 90 + dy * d), fast.at(160 + dx * d * 2, 90 + dy * d * 2)) << dx << "," << dy << " at " << d;
+            EXPECT_GT(fast.at(160 + dx * d, 90 + dy * d), fast.background()) << dx << "," << dy << " at " << d;
+        }
+    for (int d : {1, 2, 3}) EXPECT_EQ(fast.at(520 + d, 270), fast.background()) << "dim pixel adds nothing";
+}
+
+TEST_F(Post, ComputeAndFragmentFormsGiveTheSameImage) {
+    for (const char* scene : {"tests/data/scenes/bloom_fast.scene.yaml", "tests/data/scenes/bloom_reference.scene.yaml"}) {
+        const Frame fragment = renderTarget(scene, "ldr", 320, 180);
+        const Frame compute = renderTarget(scene, "ldr", 320, 180, [](render::Renderer& r) { r.pipeline().computeByDefault = true; });
+        ASSERT_EQ(fragment.pixels.size(), compute.pixels.size());
+        double worst = 0.0;
+        for (std::size_t i = 0; i < fragment.pixels.size(); ++i) worst = std::max(worst, double(std::abs(fragment.pixels[i] - compute.pixels[i])));
+        EXPECT_LE(worst, 1.0 / 255.0) << scene;
+    }
+    const asset::ImageData fragmentTemple = renderScene("data/scenes/temple.scene.yaml", 192, 108);
+    const asset::ImageData computeTemple =
+        renderScene("data/scenes/temple.scene.yaml", 192, 108, 0.0f, [](render::Renderer& r) { r.pipeline().computeByDefault = true; });
+    const tools::CompareResult r = tools::compareImages(fragmentTemple, computeTemple, 1);
+    EXPECT_TRUE(r.passes(1.0)) << r.str();
+}
+
+TEST_F(Post, ExtremeInputsStayFiniteThroughTheWholeChain) {
+    for (const char* scene : {"tests/data/scenes/bloom_fast.scene.yaml", "tests/data/scenes/bloom_reference.scene.yaml"})
+        for (const char* target : {"bright", "bloomed", "dof", "ldr"}) {
+            const Frame f = renderTarget(scene, target, 320, 180, [](render::Renderer& r) {
+                r.pipeline().setSwitch("dof", true);
+                ASSERT_TRUE(r.postMaterials()[0]->set("mode", {1.0f}));
+                ASSERT_TRUE(r.postMaterials()[0]->set("brightValue", {60000.0f}));
+            });
+            ASSERT_FALSE(f.pixels.empty());
+            int bad = 0;
+            for (float v : f.pixels) bad += std::isfinite(v) ? 0 : 1;
+            EXPECT_EQ(bad, 0) << scene << " target " << target;
+        }
+}
+
+double psnr(const std::vector<float>& a, const std::vector<float>& b, int w, int h, int x0, int x1, int y0, int y1) {
+    double sq = 0.0;
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const double d = a[std::size_t((y * w + x) * 4 + c)] - b[std::size_t((y * w + x) * 4 + c)];
+                sq += d * d;
+                ++n;
+            }
+    return sq == 0.0 ? 200.0 : 10.0 * std::log10(1.0 / (sq / n));
+}
+
+TEST_F(Post, DepthOfFieldKeepsTheFocusPlaneAndBlursTheOthers) {
+    const int w = 320, h = 180;
+    // Focus comes from the scene's camera (focus_distance 18, focus_range 8): the renderer sets it each frame.
+    auto focus = [](render::Renderer& r) { r.pipeline().setSwitch("bloom", false); };
+    const Frame on = renderTarget("tests/data/scenes/dof_planes.scene.yaml", "ldr", w, h, focus);
+    const Frame off = renderTarget("tests/data/scenes/dof_planes.scene.yaml", "ldr", w, h, [&](render::Renderer& r) {
+        focus(r);
+        r.pipeline().setSwitch("dof", false);
+    });
+    ASSERT_EQ(on.pixels.size(), off.pixels.size());
+    // The focus plane covers x 68..155, y 58..122 of the view (top row first); keep a margin from its edges.
+    const double inFocus = psnr(on.pixels, off.pixels, w, h, 80, 144, 66, 114);
+    const double farAway = psnr(on.pixels, off.pixels, w, h, 200, 270, 20, 160);
+    std::printf("DOF PSNR against DOF off: focus plane %.1f dB, far plane %.1f dB\n", inFocus, farAway);
+    EXPECT_GT(inFocus, 40.0);
+    EXPECT_LT(farAway, 30.0) << "the far plane must be blurred";
+}
+
+TEST_F(Post, TempleWithBloomAndDepthOfFieldMatchesGolden) {
+    const asset::ImageData image = renderScene("data/scenes/temple.scene.yaml", 320, 180);
+    writeArtifact(image, "temple_post");
+    expectMatchesGolden(image, "temple_post");
+}
+
+}  // namespace
+}  // namespace tessera::testing

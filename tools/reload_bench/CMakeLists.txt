@@ -1,0 +1,3 @@
+add_executable(tool_reload_bench main.cpp)
+target_link_libraries(tool_reload_bench PRIVATE tessera_tool_common tessera_warnings)
+set_target_properties(tool_reload_bench PROPERTIES OUTPUT_NAME reload_bench)

@@ -1,0 +1,170 @@
+// reload_bench: how long from saving a shader to the first frame drawn with it, headless.
+//   reload_bench [--scene S] [--shader FILE] [--edits N] [--size WxH] [--backend auto|osmesa|egl] [--root DIR]
+// Copies data/ and shaders/ into a temporary root (the project's files are never written), then saves the
+// shader N times the way an editor does (temporary + rename), each time with a different constant, and times
+// the stages of the loop the game runs: watcher (write -> settled batch), rebuild (preprocess, compile, link
+// every variant, rebuild the dependent materials), first frame (draw + the driver's first-use JIT) against a
+// steady frame. Prints each stage's p50 / p95 and which one dominates.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "headless.hpp"
+#include "tessera/asset/file_watcher.hpp"
+#include "tessera/core/text.hpp"
+#include "tessera/render/hot_reload.hpp"
+
+using namespace tessera;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+int usage() {
+    std::fprintf(stderr,
+                 "usage: reload_bench [--scene S] [--shader FILE] [--edits N] [--size WxH] [--backend auto|osmesa|egl] [--root DIR]\n");
+    return 2;
+}
+
+double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const std::size_t rank = static_cast<std::size_t>(std::max(0.0, std::ceil(p * static_cast<double>(v.size())) - 1.0));
+    return v[std::min(rank, v.size() - 1)];
+}
+
+struct Sample {
+    double watcher = 0, rebuild = 0, compile = 0, firstFrame = 0, total = 0, overhead = 0;
+};
+
+// A temporary copy of the asset root's data/ and shaders/ (the bench edits files; never the project's own).
+fs::path copyRoot(const std::string& from) {
+    const fs::path to = fs::temp_directory_path() / ("tessera_reload_bench_" + std::to_string(::getpid()));
+    fs::remove_all(to);
+    fs::create_directories(to);
+    for (const char* folder : {"data", "shaders"}) fs::copy(fs::path(from) / folder, to / folder, fs::copy_options::recursive);
+    return to;
+}
+
+double renderFrame(render::Renderer& renderer, const render::FrameSettings& frame) {
+    const auto start = Clock::now();
+    renderer.render(frame);
+    glFinish();
+    return ms(start, Clock::now());
+}
+
+// Sum of the compile times the effects using `shader` logged for their newest programs.
+double compileMs(effect::Library& library, const std::string& shaderPath, std::size_t& programs) {
+    double total = 0.0;
+    programs = 0;
+    for (const auto& [key, fx] : library.effects()) {
+        bool uses = false;
+        for (const std::string& d : fx->dependencies()) uses = uses || render::canonicalPath(d) == shaderPath;
+        if (!uses) continue;
+        for (const effect::VariantRecord& r : fx->variantLog()) total += r.milliseconds;
+        programs += fx->variantLog().size();
+    }
+    return total;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string scene = "data/scenes/temple.scene.yaml", shader = "shaders/surface/lit.frag", root, backendName = "auto";
+    int edits = 20, width = 640, height = 360;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
+        if (a == "--scene") scene = next();
+        else if (a == "--shader") shader = next();
+        else if (a == "--edits") edits = std::max(1, std::atoi(next().c_str()));
+        else if (a == "--size") {
+            if (!tools::parseSize(next(), width, height)) return usage();
+        } else if (a == "--backend") backendName = next();
+        else if (a == "--root") root = next();
+        else if (a == "--help" || a == "-h") return usage(), 0;
+        else return usage();
+    }
+    const auto backend = platform::parseBackend(backendName);
+    const auto roots = tools::findRoots(root);
+    if (!backend || !roots) return usage();
+    Logger logger([](LogLevel level, std::string_view m) {
+        if (level >= LogLevel::Warning) std::fprintf(stderr, "%.*s\n", static_cast<int>(m.size()), m.data());
+    });
+    auto headless = tools::startHeadless(*backend, *roots, logger);
+    if (!headless) return std::fprintf(stderr, "%s", headless.diagnostics().str().c_str()), 1;
+
+    const fs::path copy = copyRoot(roots->root());
+    const std::string shaderFile = render::canonicalPath((copy / shader).string());
+    const auto original = readTextFile(shaderFile);
+    if (!original) return std::fprintf(stderr, "reload_bench: cannot read %s\n", shaderFile.c_str()), 1;
+    render::HotReloader reloader({asset::AssetRoots(copy.string()), headless->device.viewportLayerArray, scene}, logger);
+    if (!reloader.load()) return 1;
+    auto watcher = asset::FileWatcher::create(reloader.watchFolders());
+    if (!watcher) return std::fprintf(stderr, "%s", watcher.diagnostics().str().c_str()), 1;
+    render::FrameSettings frame{width, height};
+    for (int i = 0; i < 3; ++i) (void)renderFrame(*reloader.renderer(), frame);
+    double steady = 0.0;
+    for (int i = 0; i < 5; ++i) steady += renderFrame(*reloader.renderer(), frame) / 5.0;
+
+    std::vector<Sample> samples;
+    for (int e = 0; e < edits; ++e) {
+        // A different constant each time: new text for the compiler (and any program cache), a different image.
+        const std::string text = "#define TESSERA_RELOAD_BENCH_EDIT " + std::to_string(e + 1) + "\n" + *original;
+        Sample s;
+        const auto written = Clock::now();
+        if (!writeFileAtomically(shaderFile, text)) return std::fprintf(stderr, "reload_bench: cannot write %s\n", shaderFile.c_str()), 1;
+        asset::FileChanges changes;
+        // The game polls once per frame; a tight poll measures the watcher itself.
+        while ((changes = (*watcher)->poll()).empty()) std::this_thread::sleep_for(std::chrono::microseconds(500));
+        const auto detected = Clock::now();
+        if (!reloader.apply(changes) || !reloader.problems().empty()) {
+            std::fprintf(stderr, "reload_bench: edit %d did not reload\n", e + 1);
+            return 1;
+        }
+        const auto rebuilt = Clock::now();
+        s.firstFrame = renderFrame(*reloader.renderer(), frame);
+        s.watcher = ms(written, detected);
+        s.rebuild = ms(detected, rebuilt);
+        std::size_t programs = 0;
+        s.compile = compileMs(*reloader.library(), shaderFile, programs);
+        s.total = ms(written, Clock::now());
+        s.overhead = s.total - steady;
+        samples.push_back(s);
+        if (e == 0) std::printf("each edit rebuilds %zu program(s)\n", programs);
+    }
+    fs::remove_all(copy);
+
+    auto column = [&](double Sample::*field) {
+        std::vector<double> v;
+        for (const Sample& s : samples) v.push_back(s.*field);
+        return std::make_pair(percentile(v, 0.5), percentile(v, 0.95));
+    };
+    std::printf("renderer: %s | %s\n", headless->device.renderer.c_str(), headless->device.version.c_str());
+    std::printf("%s edited %d times in %s at %dx%d (steady frame %.1f ms)\n", shader.c_str(), edits, scene.c_str(), width, height, steady);
+    std::printf("%-36s %9s %9s\n", "stage", "p50 ms", "p95 ms");
+    const std::pair<const char*, double Sample::*> rows[] = {{"watcher (write -> settled batch)", &Sample::watcher},
+                                                             {"rebuild (parse+compile+link+materials)", &Sample::rebuild},
+                                                             {"  of which compile+link (variant log)", &Sample::compile},
+                                                             {"first frame (draw + first-use JIT)", &Sample::firstFrame},
+                                                             {"total: write -> frame finished", &Sample::total},
+                                                             {"total minus a steady frame", &Sample::overhead}};
+    for (const auto& [name, field] : rows) {
+        const auto [p50, p95] = column(field);
+        std::printf("%-38s %7.1f %9.1f\n", name, p50, p95);
+    }
+    const double jit = column(&Sample::firstFrame).first - steady;
+    const double watch = column(&Sample::watcher).first, build = column(&Sample::rebuild).first;
+    const char* dominant = build >= watch && build >= jit ? "rebuild" : jit >= watch ? "first-frame JIT" : "watcher";
+    std::printf("dominant: %s (first-frame JIT over a steady frame: %.1f ms)\n", dominant, jit);
+    return 0;
+}

@@ -1,0 +1,34 @@
+#pragma once
+// What tools/validate checks besides compiling: each descriptor against its published JSON Schema
+// (schemas/KIND.schema.json, picked by the file's `schema:` version), and the loaders' own parse and
+// validate steps without a GL context. A library so the unit tests check exactly what the tool checks.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "tessera/asset/asset_roots.hpp"
+#include "tessera/core/result.hpp"
+
+namespace tessera::tools {
+
+enum class FileKind { Effect, Material, Pipeline, Scene, Unknown };
+
+[[nodiscard]] FileKind kindOf(const std::string& path);
+[[nodiscard]] const char* kindName(FileKind kind);  // "effect", "material", ...
+[[nodiscard]] int currentSchemaVersion(FileKind kind);
+
+// The file as written (no migration, no `extends` merge) against the schema its `schema:` key names.
+[[nodiscard]] Diagnostics checkAgainstSchema(const std::string& path, const asset::AssetRoots& roots);
+// parse -> resolve -> validate through the engine's loaders, no GL: what a file's problems are before compiling.
+[[nodiscard]] Diagnostics checkWithLoader(const std::string& path, const asset::AssetRoots& roots);
+// True when the file says `abstract: true` (after its `extends` chain is merged).
+[[nodiscard]] bool isAbstract(const std::string& path, const asset::AssetRoots& roots);
+
+// The loader's diagnostics, then the schema's that the loader did not report at the same position (so a
+// problem both find is printed once, in the loader's words).
+[[nodiscard]] Diagnostics combineDiagnostics(const Diagnostics& schema, const Diagnostics& loader);
+
+// {file, line, column, severity, message, related: [...], inherited_from: [...]}
+[[nodiscard]] nlohmann::json toJson(const Diagnostic& d);
+
+}  // namespace tessera::tools
