@@ -1,6 +1,6 @@
 schema: pipeline/1
 description: Shadow maps, opaque then transparent queues into HDR, fast bloom (mip chain), gather depth of field, tone mapping.
-post_form: fragment
+post_form: auto
 switches: {bloom: true, dof: true}
 targets:
   hdr: {format: rgba16f, scale: 1.0, depth: true}

@@ -1,6 +1,6 @@
 schema: pipeline/1
 description: The seed's post processing for comparison - separable Gaussian bloom with blur size and skip, 9-layer depth of field.
-post_form: fragment
+post_form: auto
 switches: {bloom: true, dof: true}
 targets:
   hdr: {format: rgba16f, scale: 1.0, depth: true}

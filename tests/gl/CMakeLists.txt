@@ -3,8 +3,11 @@ target_include_directories(tessera_gl_fixture PUBLIC .)
 target_link_libraries(tessera_gl_fixture PUBLIC tessera_tool_common GTest::gtest PRIVATE tessera_warnings)
 
 add_executable(tessera_gl_tests foundation_test.cpp temple_test.cpp shadow_test.cpp terrain_test.cpp post_test.cpp
-  hot_reload_test.cpp)
-target_link_libraries(tessera_gl_tests PRIVATE tessera_gl_fixture GTest::gtest_main tessera_warnings)
+  hot_reload_test.cpp descriptor_tests_test.cpp)
+target_link_libraries(tessera_gl_tests PRIVATE tessera_gl_fixture GTest::gtest_main nlohmann_json::nlohmann_json tessera_warnings)
+# descriptor_tests_test.cpp runs tools/validate --json end to end.
+add_dependencies(tessera_gl_tests tool_validate)
+target_compile_definitions(tessera_gl_tests PRIVATE TESSERA_VALIDATE_BINARY="$<TARGET_FILE:tool_validate>")
 
 # The same GL tests run twice: on OSMesa (as the design asks) and on EGL (OSMesa is gone from Mesa 25.1 on).
 set(TESSERA_GL_BACKENDS egl)

@@ -81,6 +81,7 @@ bool apply(render::Renderer& r, Options& o, const std::string& key, const std::s
     if (key == "pipeline") return true;  // applied when the renderer is created
     if (key == "post_form") {
         r.pipeline().computeByDefault = value == "compute";
+        r.pipeline().postFormAuto = false;
         return value == "compute" || value == "fragment";
     }
     if (startsWith(key, "switch:")) {

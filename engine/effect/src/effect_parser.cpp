@@ -66,6 +66,19 @@ SamplerDesc readSampler(const Node& node, Diagnostics& d) {
     return s;
 }
 
+// The default and the range may come from different files (a child overriding one of them): the error sits
+// at the default and says where the parameter was inherited from.
+void checkDefaultInRange(const ParameterDesc& p, const Node* defaultNode, Diagnostics& d) {
+    SourcePos at = defaultNode ? defaultNode->pos() : p.pos;
+    if (at.inheritedFrom.empty()) at.inheritedFrom = p.pos.inheritedFrom;
+    for (float v : p.defaultValue)
+        if (v < p.rangeMin || v > p.rangeMax) {
+            d.error(at, "default value " + std::to_string(v) + " of '" + p.name + "' is outside its range [" + std::to_string(p.rangeMin) +
+                            ", " + std::to_string(p.rangeMax) + "]");
+            return;
+        }
+}
+
 std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Diagnostics& d) {
     ParameterDesc p;
     p.name = key.text();
@@ -113,16 +126,7 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
                 if (p.rangeMin > p.rangeMax) d.error(n->pos(), "range minimum is larger than its maximum");
             }
         }
-        // The default and the range may come from different files (a child overriding one of them): the
-        // error sits at the default and says where the parameter was inherited from.
-        SourcePos defaultPos = reader.optional("default") ? reader.optional("default")->pos() : p.pos;
-        if (defaultPos.inheritedFrom.empty()) defaultPos.inheritedFrom = p.pos.inheritedFrom;
-        if (p.hasRange && d.size() == errorsBefore)
-            for (float v : p.defaultValue)
-                if (v < p.rangeMin || v > p.rangeMax)
-                    d.error(defaultPos,
-                            "default value " + std::to_string(v) + " of '" + p.name + "' is outside its range [" +
-                                std::to_string(p.rangeMin) + ", " + std::to_string(p.rangeMax) + "]");
+        if (p.hasRange && d.size() == errorsBefore) checkDefaultInRange(p, reader.optional("default"), d);
         if (const Node* n = reader.optional("define")) {
             if (auto t = readString(*n, d)) p.define = *t;
             if (p.type != ParamType::Bool && p.type != ParamType::Int)
@@ -134,6 +138,42 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
     if (const Node* n = reader.optional("description"))
         if (auto t = readString(*n, d)) p.description = *t;
     return p;
+}
+
+void readPasses(const Node& node, EffectDesc& e, Diagnostics& d) {
+    MapReader passes(node, d, "passes", kPassKeys);
+    for (std::size_t k = 0; k < kPassKindCount; ++k) {
+        const Node* passNode = passes.optional(kPassKeys[k]);
+        if (!passNode) continue;
+        PassOverride o;
+        o.pos = passNode->pos();
+        if (passNode->isScalar()) {
+            if (auto b = readBool(*passNode, d)) o.disabled = !*b;
+            if (k == 0 && o.disabled) d.error(passNode->pos(), "the forward pass cannot be disabled");
+        } else {
+            MapReader pass(*passNode, d, "pass '" + kPassKeys[k] + "'", {"stages", "defines", "state"});
+            if (const Node* s = pass.optional("stages")) o.stages = readStages(*s, d);
+            if (const Node* s = pass.optional("defines")) o.defines = readDefines(*s, d);
+            if (const Node* s = pass.optional("state")) o.state = readRenderState(*s, e.state, d);
+        }
+        e.passes[k] = std::move(o);
+    }
+}
+
+// `abstract`, `axes`, `variant_budget` and `tests` (issue #9).
+void readSections(MapReader& reader, EffectDesc& e, Diagnostics& d) {
+    if (const Node* n = reader.optional("extends"))
+        d.error(n->pos(), "'extends' is resolved when the file is loaded (loadEffect), not by parseEffect");
+    if (const Node* n = reader.optional("abstract"))
+        if (auto b = readBool(*n, d)) e.abstract = *b;
+    if (const Node* n = reader.optional("axes")) e.axes = detail::readAxes(*n, d);
+    if (const Node* n = reader.optional("variant_budget"))
+        if (auto v = readInt(*n, d)) {
+            if (*v < 1 || *v > 4096) d.error(n->pos(), "variant_budget must be between 1 and 4096");
+            e.variantBudget = *v;
+            e.variantBudgetPos = n->pos();
+        }
+    if (const Node* n = reader.optional("tests")) e.tests = detail::readTests(*n, d);
 }
 
 }  // namespace
@@ -208,18 +248,7 @@ Result<EffectDesc> parseEffect(const Node& root) {
                                          "defines", "state", "parameters", "passes", "axes", "variant_budget", "tests"});
     if (!reader.valid()) return d;
     readSchemaVersion(reader.optional("schema"), root, "effect", kEffectSchemaVersion, d);
-    if (const Node* n = reader.optional("extends"))
-        d.error(n->pos(), "'extends' is resolved when the file is loaded (loadEffect), not by parseEffect");
-    if (const Node* n = reader.optional("abstract"))
-        if (auto b = readBool(*n, d)) e.abstract = *b;
-    if (const Node* n = reader.optional("axes")) e.axes = detail::readAxes(*n, d);
-    if (const Node* n = reader.optional("variant_budget"))
-        if (auto v = readInt(*n, d)) {
-            if (*v < 1 || *v > 4096) d.error(n->pos(), "variant_budget must be between 1 and 4096");
-            e.variantBudget = *v;
-            e.variantBudgetPos = n->pos();
-        }
-    if (const Node* n = reader.optional("tests")) e.tests = detail::readTests(*n, d);
+    readSections(reader, e, d);
     if (const Node* n = reader.optional("kind"))
         if (auto k = readEnum(*n, "effect kind", {"surface", "post"}, d)) e.kind = static_cast<EffectKind>(*k);
     (void)reader.optional("description");
@@ -240,25 +269,7 @@ Result<EffectDesc> parseEffect(const Node& root) {
         for (std::size_t i = 0; n->isMap() && i < n->size(); ++i)
             if (auto p = readParameter(n->keys()[i], n->items()[i], d)) e.parameters.push_back(std::move(*p));
     }
-    if (const Node* n = reader.optional("passes")) {
-        MapReader passes(*n, d, "passes", kPassKeys);
-        for (std::size_t k = 0; k < kPassKindCount; ++k) {
-            const Node* passNode = passes.optional(kPassKeys[k]);
-            if (!passNode) continue;
-            PassOverride o;
-            o.pos = passNode->pos();
-            if (passNode->isScalar()) {
-                if (auto b = readBool(*passNode, d)) o.disabled = !*b;
-                if (k == 0 && o.disabled) d.error(passNode->pos(), "the forward pass cannot be disabled");
-            } else {
-                MapReader pass(*passNode, d, "pass '" + kPassKeys[k] + "'", {"stages", "defines", "state"});
-                if (const Node* s = pass.optional("stages")) o.stages = readStages(*s, d);
-                if (const Node* s = pass.optional("defines")) o.defines = readDefines(*s, d);
-                if (const Node* s = pass.optional("state")) o.state = readRenderState(*s, e.state, d);
-            }
-            e.passes[k] = std::move(o);
-        }
-    }
+    if (const Node* n = reader.optional("passes")) readPasses(*n, e, d);
     reader.finish();
     detail::checkSections(e, d);
     // Defaults resolved in one place: tessellated effects read quads unless told otherwise.

@@ -95,6 +95,12 @@ const gl::Texture& TextureCache::get(const std::string& path, bool srgb, const S
     return mTextures.emplace(key, loaded.take()).first->second;
 }
 
+const gl::Texture* TextureCache::find(const std::string& path, bool srgb, int smoothRadius) const {
+    const std::string key = isBuiltin(path) ? path : path + (srgb ? "#srgb" : "") + (smoothRadius > 0 ? "#smooth" + std::to_string(smoothRadius) : "");
+    const auto it = mTextures.find(key);
+    return it == mTextures.end() ? nullptr : &it->second;
+}
+
 int TextureCache::reload(const std::string& resolvedPath, Diagnostics& d) {
     const std::string wanted = std::filesystem::path(resolvedPath).lexically_normal().string();
     int entries = 0;

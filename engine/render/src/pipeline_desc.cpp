@@ -117,7 +117,10 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
     effect::readSchemaVersion(r.optional("schema"), root, "pipeline", kPipelineSchemaVersion, d);
     (void)r.optional("description");
     if (const Node* n = r.optional("post_form"))
-        if (auto e = effect::readEnum(*n, "post form", {"fragment", "compute"}, d)) p.computeByDefault = *e == 1;
+        if (auto e = effect::readEnum(*n, "post form", {"auto", "fragment", "compute"}, d)) {
+            p.postFormAuto = *e == 0;
+            p.computeByDefault = *e == 2;
+        }
     if (const Node* n = r.optional("switches")) {
         if (!n->isMap()) d.error(n->pos(), "switches must map names to true or false");
         for (std::size_t i = 0; n->isMap() && i < n->size(); ++i)

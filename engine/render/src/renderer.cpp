@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "tessera/asset/model_import.hpp"
+#include "tessera/render/method_choice.hpp"
 #include "tessera/scene/procedural.hpp"
 
 namespace tessera::render {
@@ -155,6 +156,11 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     glClearTexImage(mFarDepth.id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, &far);
     mShadows = std::make_unique<ShadowMaps>();
     mShadows->configure(mScene, mLibrary.viewportLayerSupported());
+    const auto* rendererName = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const MethodChoice choice = chooseMethods(rendererName ? rendererName : "", mLibrary.viewportLayerSupported());
+    mShadows->setDefaultCubeMethod(choice.cube);
+    if (mPipeline.postFormAuto) mPipeline.computeByDefault = choice.computePost;
+    mLogger.debug(choice.why);
     return d;
 }
 

@@ -37,6 +37,7 @@ std::set<std::string> errorPositions(const Diagnostics& d) {
 TEST(Schemas, EverySchemaUsesOnlySupportedKeywords) {
     int count = 0;
     for (const auto& entry : fs::directory_iterator(projectRoots().resolve("schemas"))) {
+        if (entry.path().extension() != ".json") continue;
         auto schema = JsonSchema::load(entry.path().string(), entry.path().filename().string());
         EXPECT_TRUE(schema) << schema.diagnostics().str();
         ++count;

@@ -28,6 +28,9 @@ public:
     // that fails to load keeps the old texture; a deleted file shows the magenta fallback. Both add an error.
     // Returns how many entries were made from this file (0: nothing cached uses it).
     int reload(const std::string& resolvedPath, Diagnostics& d);
+    // The cached texture get() would return, without loading anything (inspector previews); nullptr when the
+    // file is not cached (it failed to load, so materials naming it show the "missing" builtin).
+    [[nodiscard]] const gl::Texture* find(const std::string& path, bool srgb, int smoothRadius = 0) const;
     [[nodiscard]] bool isBuiltin(const std::string& name) const;
     [[nodiscard]] std::size_t size() const { return mTextures.size(); }
 

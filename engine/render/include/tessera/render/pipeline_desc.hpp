@@ -55,7 +55,8 @@ struct PipelineDesc {
     std::vector<PassDesc> passes;
     std::string output;  // target shown on screen / written to the PNG
     SourcePos outputPos;
-    bool computeByDefault = false;  // `post_form: compute`: post passes without their own `form` dispatch compute
+    bool computeByDefault = false;  // post passes without their own `form` dispatch compute
+    bool postFormAuto = true;       // `post_form: auto` (the default): the renderer picks (method_choice.hpp)
     std::vector<std::pair<std::string, bool>> switches;  // named on/off switches that passes' enabled_if refer to
     [[nodiscard]] bool switchOn(const std::string& name) const;
     void setSwitch(const std::string& name, bool on);

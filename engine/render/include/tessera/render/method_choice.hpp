@@ -1,0 +1,24 @@
+#pragma once
+// The `auto` defaults: which cube-shadow method and which post form a renderer runs fastest, from the
+// measurements in docs/benchmarks.md (each comparison run in one process on one device).
+//
+// | renderer            | cube shadows (vs six passes)            | post stages (vs fragment)                 |
+// | ------------------- | --------------------------------------- | ----------------------------------------- |
+// | NVIDIA (H200)       | instanced gl_Layer 0.71x, geometry 0.79x | compute: 0.05x (DOF) .. 0.41x per stage    |
+// | llvmpipe (Mesa 22.3)| geometry 0.54x, instanced 1.2x           | fragment: compute no faster (1.0-1.5x)     |
+// | anything else       | geometry (never slower than six passes where measured) | fragment (the safe form)     |
+#include <string>
+
+#include "tessera/render/shadow_maps.hpp"
+
+namespace tessera::render {
+
+struct MethodChoice {
+    CubeMethod cube = CubeMethod::Geometry;
+    bool computePost = false;
+    const char* why = "";
+};
+
+[[nodiscard]] MethodChoice chooseMethods(const std::string& rendererName, bool viewportLayerSupported);
+
+}  // namespace tessera::render

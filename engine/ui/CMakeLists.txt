@@ -1,0 +1,13 @@
+# Dear ImGui glue and inspectors generated from descriptor metadata. Debian's libimgui-dev ships the GLFW and
+# OpenGL 3 backends inside libimgui.a; the GLFW backend needs glfw at link time, but no header here
+# includes GLFW (imgui_impl_glfw.h only forward-declares GLFWwindow).
+add_library(tessera_ui STATIC
+  src/imgui_layer.cpp
+  src/parameter_inspector.cpp
+  src/material_edits.cpp
+  src/light_editor.cpp
+  src/frame_stats.cpp
+  src/reload_view.cpp)
+target_include_directories(tessera_ui PUBLIC include)
+target_link_libraries(tessera_ui PUBLIC tessera_core tessera_effect tessera_scene tessera_render PkgConfig::IMGUI
+  PRIVATE glfw ${CMAKE_DL_LIBS} tessera_warnings)

@@ -1,0 +1,34 @@
+#pragma once
+// Dear ImGui on a GLFW window: context, platform and renderer backends, one frame at a time. The UI draws over
+// whatever is bound when endFrame() runs (the default framebuffer, after the scene was blitted there).
+#include <memory>
+
+#include "tessera/core/result.hpp"
+#include "tessera/gl/render_state.hpp"
+
+struct GLFWwindow;
+
+namespace tessera::ui {
+
+class ImGuiLayer {
+public:
+    // `window` comes from platform::WindowContext::native(); its GL context must be current.
+    [[nodiscard]] static Result<std::unique_ptr<ImGuiLayer>> create(GLFWwindow* window);
+    ~ImGuiLayer();
+    ImGuiLayer(const ImGuiLayer&) = delete;
+    ImGuiLayer& operator=(const ImGuiLayer&) = delete;
+
+    void beginFrame();
+    // Renders the frame's UI, then tells the engine's state tracker that GL state changed behind its back.
+    void endFrame(gl::StateTracker& state);
+    // The UI has the mouse or keyboard (a hovered panel, a text field): the camera should not react.
+    [[nodiscard]] bool wantsMouse() const;
+    [[nodiscard]] bool wantsKeyboard() const;
+
+private:
+    ImGuiLayer() = default;
+    bool mPlatformReady = false;
+    bool mRendererReady = false;
+};
+
+}  // namespace tessera::ui

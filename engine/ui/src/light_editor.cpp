@@ -1,0 +1,69 @@
+#include "tessera/ui/light_editor.hpp"
+
+#include <imgui.h>
+
+#include <glm/glm.hpp>
+
+namespace tessera::ui {
+
+namespace {
+
+// Returns {changed, shadowLayoutChanged}.
+std::pair<bool, bool> editLight(scene::Light& light) {
+    bool changed = false, layout = false;
+    int type = static_cast<int>(light.type);
+    if (ImGui::Combo("type", &type, "directional\0point\0spot\0")) {
+        light.type = static_cast<scene::LightType>(type);
+        changed = layout = true;
+    }
+    changed = ImGui::ColorEdit3("colour", &light.color.x, ImGuiColorEditFlags_Float) || changed;
+    changed = ImGui::DragFloat("power", &light.power, 0.05f, 0.0f, 1000.0f) || changed;
+    if (light.type != scene::LightType::Directional) {
+        changed = ImGui::DragFloat3("position", &light.position.x, 0.05f) || changed;
+        changed = ImGui::DragFloat3("attenuation", &light.attenuation.x, 0.005f, 0.0f, 10.0f) || changed;
+        changed = ImGui::DragFloat("range", &light.range, 0.1f, 0.1f, 1000.0f) || changed;
+    }
+    if (light.type != scene::LightType::Point && ImGui::DragFloat3("direction", &light.direction.x, 0.01f, -1.0f, 1.0f)) {
+        if (glm::length(light.direction) < 1e-4f) light.direction = {0.0f, -1.0f, 0.0f};  // a zero vector has no direction
+        changed = true;
+    }
+    if (light.type == scene::LightType::Spot) {
+        changed = ImGui::SliderFloat("inner angle", &light.innerAngleDegrees, 1.0f, light.outerAngleDegrees) || changed;
+        if (ImGui::SliderFloat("outer angle", &light.outerAngleDegrees, light.innerAngleDegrees, 179.0f)) {
+            changed = true;
+            layout = true;  // a wide cone moves the light from a 2D map to a cube map
+        }
+    }
+    if (ImGui::Checkbox("shadow", &light.shadow.enabled)) changed = layout = true;
+    if (light.shadow.enabled) {
+        changed = ImGui::DragFloat("shadow bias", &light.shadow.bias, 0.0001f, 0.0f, 0.1f, "%.4f") || changed;
+        changed = ImGui::SliderInt("pcf radius", &light.shadow.pcfRadius, 0, 4) || changed;
+    }
+    return {changed, layout};
+}
+
+}  // namespace
+
+bool editLights(render::Renderer& renderer) {
+    scene::SceneDesc& scene = renderer.scene();
+    bool changed = false, layout = false;
+    ImGui::ColorEdit3("ambient", &scene.ambient.x, ImGuiColorEditFlags_Float);
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        scene::Light& light = scene.lights[i];
+        ImGui::PushID(static_cast<int>(i));
+        const std::string header = (light.name.empty() ? "light " + std::to_string(i) : light.name) + (light.shadow.enabled ? "  (shadow)" : "");
+        ImGui::SetNextItemOpen(i == 0, ImGuiCond_FirstUseEver);  // the first light open shows what can be edited
+        if (ImGui::TreeNode("light", "%s", header.c_str())) {
+            const auto [c, l] = editLight(light);
+            changed = changed || c;
+            layout = layout || l;
+            ImGui::TreePop();
+        }
+        ImGui::PopID();
+    }
+    if (layout) renderer.shadows().configure(scene, renderer.shadows().viewportLayerSupported());
+    if (changed) renderer.sceneChanged();
+    return changed;
+}
+
+}  // namespace tessera::ui

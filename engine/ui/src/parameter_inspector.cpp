@@ -1,0 +1,146 @@
+#include "tessera/ui/parameter_inspector.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <string>
+
+namespace tessera::ui {
+
+namespace {
+
+using effect::ParamType;
+using effect::ParameterDesc;
+using effect::UiHint;
+
+// Drag speed: about 1/200 of the declared range per pixel, or a small fixed step for unbounded values.
+float dragSpeed(const ParameterDesc& p) { return p.hasRange ? std::max(1e-4f, (p.rangeMax - p.rangeMin) / 200.0f) : 0.01f; }
+
+bool editFloats(const ParameterDesc& p, const char* label, float* v, int n) {
+    const bool slider = p.hasRange && p.ui != UiHint::Drag;
+    if (slider) return ImGui::SliderScalarN(label, ImGuiDataType_Float, v, n, &p.rangeMin, &p.rangeMax, "%.3f");
+    const float lo = p.hasRange ? p.rangeMin : 0.0f;
+    const float hi = p.hasRange ? p.rangeMax : 0.0f;  // 0, 0: unbounded
+    return ImGui::DragScalarN(label, ImGuiDataType_Float, v, n, dragSpeed(p), p.hasRange ? &lo : nullptr, p.hasRange ? &hi : nullptr, "%.3f",
+                              p.hasRange ? ImGuiSliderFlags_AlwaysClamp : 0);
+}
+
+// One element of a parameter (the whole value for non-arrays): `v` holds paramComponents(p.type) floats.
+bool editElement(const ParameterDesc& p, const char* label, float* v) {
+    switch (p.type) {
+        case ParamType::Bool: {
+            bool b = v[0] != 0.0f;
+            if (!ImGui::Checkbox(label, &b)) return false;
+            v[0] = b ? 1.0f : 0.0f;
+            return true;
+        }
+        case ParamType::Int: {
+            int i = static_cast<int>(v[0]);
+            const bool changed = p.hasRange && p.ui != UiHint::Drag
+                                     ? ImGui::SliderInt(label, &i, static_cast<int>(p.rangeMin), static_cast<int>(p.rangeMax))
+                                     : ImGui::DragInt(label, &i, 0.1f, p.hasRange ? static_cast<int>(p.rangeMin) : 0,
+                                                      p.hasRange ? static_cast<int>(p.rangeMax) : 0);  // 0, 0: unbounded
+            if (changed) v[0] = static_cast<float>(i);
+            return changed;
+        }
+        case ParamType::Float:
+            if (p.ui == UiHint::Checkbox) {
+                bool b = v[0] != 0.0f;
+                if (!ImGui::Checkbox(label, &b)) return false;
+                v[0] = b ? 1.0f : 0.0f;
+                return true;
+            }
+            return editFloats(p, label, v, 1);
+        case ParamType::Color: return ImGui::ColorEdit3(label, v, ImGuiColorEditFlags_Float);
+        case ParamType::Vec3:
+            if (p.ui == UiHint::Color) return ImGui::ColorEdit3(label, v, ImGuiColorEditFlags_Float);
+            return editFloats(p, label, v, 3);
+        case ParamType::Vec4:
+            if (p.ui == UiHint::Color) return ImGui::ColorEdit4(label, v, ImGuiColorEditFlags_Float);
+            return editFloats(p, label, v, 4);
+        case ParamType::Vec2: return editFloats(p, label, v, 2);
+        case ParamType::Mat4: {
+            bool changed = false;
+            for (int row = 0; row < 4; ++row) {
+                ImGui::PushID(row);
+                changed = ImGui::DragFloat4(row == 0 ? label : "", v + row * 4, 0.01f) || changed;
+                ImGui::PopID();
+            }
+            return changed;
+        }
+        case ParamType::Texture2D:
+        case ParamType::TextureCube: return false;
+    }
+    return false;
+}
+
+void tooltip(const ParameterDesc& p) {
+    if (!ImGui::IsItemHovered()) return;
+    std::string text = std::string(effect::paramTypeKey(p.type));
+    if (p.arraySize > 0) text += "[" + std::to_string(p.arraySize) + "]";
+    if (p.hasRange) text += " in [" + std::to_string(p.rangeMin) + ", " + std::to_string(p.rangeMax) + "]";
+    if (!p.define.empty()) text += "\ncompile-time switch " + p.define + " (recompiles on change)";
+    if (!p.description.empty()) text += "\n" + p.description;
+    ImGui::SetTooltip("%s", text.c_str());
+}
+
+}  // namespace
+
+std::vector<std::string> inspectParameters(effect::Material& material) {
+    std::vector<std::string> changed;
+    for (const ParameterDesc& p : material.effect().desc().parameters) {
+        if (p.ui == UiHint::Hidden || effect::isTexture(p.type)) continue;
+        std::vector<float> value = material.value(p.name);
+        const std::size_t components = effect::paramComponents(p.type);
+        if (components == 0 || value.size() < components) continue;
+        ImGui::PushID(p.name.c_str());
+        bool edited = false;
+        if (p.arraySize > 0) {
+            const std::string header = p.name + " [" + std::to_string(p.arraySize) + "]";
+            const bool open = ImGui::TreeNode(header.c_str());
+            tooltip(p);
+            if (open) {
+                for (std::size_t e = 0; e * components < value.size(); ++e) {
+                    const std::string label = "[" + std::to_string(e) + "]";
+                    ImGui::PushID(static_cast<int>(e));
+                    edited = editElement(p, label.c_str(), value.data() + e * components) || edited;
+                    ImGui::PopID();
+                }
+                ImGui::TreePop();
+            }
+        } else {
+            edited = editElement(p, p.name.c_str(), value.data());
+            tooltip(p);
+        }
+        if (edited && material.set(p.name, value)) changed.push_back(p.name);
+        ImGui::PopID();
+    }
+    return changed;
+}
+
+void inspectTextures(const effect::Material& material, const effect::TextureCache& textures, float previewSize) {
+    for (const ParameterDesc& p : material.effect().desc().parameters) {
+        if (!effect::isTexture(p.type)) continue;
+        const std::string& path = material.texturePath(p.name);
+        int radius = 0;  // the smoothed copy the material draws with, as Material chooses it
+        if (!p.smoothEnabled.empty() && !material.value(p.smoothEnabled).empty() && material.value(p.smoothEnabled)[0] != 0.0f &&
+            !material.value(p.smoothRadius).empty())
+            radius = static_cast<int>(material.value(p.smoothRadius)[0]);
+        const gl::Texture* texture = textures.find(path, p.srgb, radius);
+        if (!texture) texture = textures.find("missing", false);
+        if (texture && texture->target() == GL_TEXTURE_2D) {
+            // GL's first row is the image's bottom: flip v so the preview reads like the file.
+            ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(texture->id())), ImVec2(previewSize, previewSize),
+                         ImVec2(0, 1), ImVec2(1, 0));
+            ImGui::SameLine();
+        }
+        ImGui::BeginGroup();
+        ImGui::TextUnformatted(p.name.c_str());
+        ImGui::TextDisabled("%s", path.c_str());
+        if (texture) ImGui::TextDisabled("%dx%d%s", texture->width(), texture->height(), p.srgb ? " sRGB" : "");
+        ImGui::EndGroup();
+    }
+}
+
+}  // namespace tessera::ui

@@ -1,0 +1,23 @@
+#pragma once
+// The game's command line.
+#include <optional>
+#include <string>
+
+namespace tessera::game {
+
+struct GameOptions {
+    std::string scene = "data/scenes/temple.scene.yaml";
+    std::string root;  // empty: $TESSERA_ROOT, else the folder above the working directory holding data/ and shaders/
+    int width = 1280;
+    int height = 720;
+    bool vsync = true;
+    bool panels = true;
+    bool watch = true;
+    std::string screenshot;  // non-empty: render `frames` frames, write the window (panels included) here, exit
+    int frames = 5;
+};
+
+// nullopt after printing the problem (or the usage, for --help) to stderr; `exitCode` says how to exit.
+[[nodiscard]] std::optional<GameOptions> parseOptions(int argc, char** argv, int& exitCode);
+
+}  // namespace tessera::game

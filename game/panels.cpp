@@ -1,0 +1,158 @@
+#include "panels.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "tessera/ui/light_editor.hpp"
+#include "tessera/ui/parameter_inspector.hpp"
+#include "tessera/ui/reload_view.hpp"
+
+namespace tessera::game {
+
+namespace {
+constexpr float kSideWidth = 370.0f;
+constexpr float kMargin = 8.0f;
+
+// The library key a material is stored under (inspector edits are kept by key).
+std::string keyOf(const effect::Library& library, const effect::Material* material) {
+    for (const auto& [key, m] : library.materials())
+        if (m.get() == material) return key;
+    return {};
+}
+
+// Materials the scene draws with, in object order, each once.
+std::vector<std::string> sceneMaterials(render::Renderer& renderer, const effect::Library& library) {
+    std::vector<std::string> keys;
+    for (const render::RenderObject& o : renderer.objects()) {
+        const std::string key = keyOf(library, o.material);
+        if (!key.empty() && std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+    }
+    return keys;
+}
+
+bool header(const char* label) {
+    ImGui::SetNextItemOpen(true, ImGuiCond_FirstUseEver);
+    return ImGui::CollapsingHeader(label);
+}
+}  // namespace
+
+void Panels::draw(render::HotReloader& reloader, CameraController* camera, const ui::FrameStats& stats, ViewSettings& view, int width,
+                  int height) {
+    render::Renderer* renderer = reloader.renderer();
+    effect::Library* library = reloader.library();
+    if (renderer && library && camera) {
+        sceneWindow(*renderer, *library, *camera, stats, view, height);
+        materialWindow(*renderer, *library, width, height);
+    }
+    if (!reloader.problems().empty() || !renderer) reloadWindow(reloader, width, height);
+}
+
+void Panels::sceneWindow(render::Renderer& renderer, effect::Library& library, CameraController& camera, const ui::FrameStats& stats,
+                         ViewSettings& view, int height) {
+    ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(kSideWidth, static_cast<float>(height) - 2.0f * kMargin), ImGuiCond_FirstUseEver);
+    if (!ImGui::Begin("Scene")) return ImGui::End();
+    ImGui::TextDisabled("%s", renderer.scene().path.c_str());
+    if (header("Frame")) {
+        ImGui::Checkbox("wireframe", &view.wireframe);
+        ImGui::SameLine();
+        ImGui::Checkbox("vsync", &view.vsync);
+        ImGui::SameLine();
+        ImGui::Checkbox("GPU timers", &view.timing);
+        stats.draw(renderer.timings());
+    }
+    if (header("Camera")) {
+        const glm::vec3 p = camera.position();
+        ImGui::Text("position %.2f %.2f %.2f   yaw %.0f  pitch %.0f", p.x, p.y, p.z, camera.yawDegrees(), camera.pitchDegrees());
+        float speed = camera.speed();
+        if (ImGui::SliderFloat("speed m/s", &speed, 0.1f, 500.0f, "%.1f", ImGuiSliderFlags_Logarithmic)) camera.setSpeed(speed);
+        ImGui::SliderFloat("fov", &renderer.scene().camera.fovDegrees, 10.0f, 120.0f, "%.0f deg");
+        ImGui::TextDisabled("right mouse: look   WASD/QE: move   Shift: fast   wheel: speed");
+    }
+    if (header("Lights")) ui::editLights(renderer);
+    postSection(renderer, library);
+    ImGui::End();
+}
+
+void Panels::postSection(render::Renderer& renderer, effect::Library& library) {
+    if (!header("Post")) return;
+    const auto& passes = renderer.pipeline().passes;
+    for (std::size_t i = 0; i < renderer.postMaterials().size() && i < passes.size(); ++i) {
+        effect::Material* material = renderer.postMaterials()[i];
+        if (!material) continue;
+        ImGui::PushID(static_cast<int>(i));
+        const std::string name = passes[i].name.empty() ? "post " + std::to_string(i) : passes[i].name;
+        if (ImGui::TreeNode("pass", "%s  (%s)", name.c_str(), passes[i].effect.c_str())) {
+            const auto changed = ui::inspectParameters(*material);
+            if (!changed.empty()) mEdits.record(keyOf(library, material), *material, changed);
+            ImGui::TreePop();
+        }
+        ImGui::PopID();
+    }
+    ImGui::TextDisabled("post values live in the pipeline file: edits here are not saved");
+}
+
+void Panels::materialWindow(render::Renderer& renderer, effect::Library& library, int width, int height) {
+    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(width) - kSideWidth - kMargin, kMargin), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(kSideWidth, static_cast<float>(height) * 0.72f), ImGuiCond_FirstUseEver);
+    if (!ImGui::Begin("Material")) return ImGui::End();
+    const std::vector<std::string> keys = sceneMaterials(renderer, library);
+    if (keys.empty()) {
+        ImGui::TextDisabled("the scene has no materials");
+        return ImGui::End();
+    }
+    if (std::find(keys.begin(), keys.end(), mSelected) == keys.end()) mSelected = keys.front();
+    if (ImGui::BeginCombo("material", mSelected.c_str())) {
+        for (const std::string& key : keys) {
+            const std::size_t edits = mEdits.count(key);
+            const std::string label = key + (edits ? "  *" : "");
+            if (ImGui::Selectable(label.c_str(), key == mSelected)) mSelected = key;
+        }
+        ImGui::EndCombo();
+    }
+    effect::Material& material = *library.materials().at(mSelected);
+    ImGui::TextDisabled("effect %s", material.effect().path().c_str());
+    materialActions(mSelected, library);
+    ImGui::Separator();
+    const auto changed = ui::inspectParameters(material);
+    if (!changed.empty()) mEdits.record(mSelected, material, changed);
+    if (ImGui::CollapsingHeader("Textures", ImGuiTreeNodeFlags_DefaultOpen)) ui::inspectTextures(material, library.textures());
+    ImGui::End();
+}
+
+void Panels::materialActions(const std::string& key, effect::Library& library) {
+    const std::size_t edits = mEdits.count(key);
+    if (!ui::MaterialEdits::saveable(key)) {
+        ImGui::TextDisabled("derived from a model: edits are live only");
+        return;
+    }
+    ImGui::BeginDisabled(edits == 0);
+    if (ImGui::Button("Save to file")) {
+        const Diagnostics d = mEdits.save(key, library);
+        mMessageIsError = d.hasErrors();
+        mMessage = d.hasErrors() ? d.str() : "saved " + std::to_string(edits) + " value(s) into " + key;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Revert")) {
+        mEdits.forget(key);
+        const Diagnostics d = library.reloadMaterial(key);
+        mMessageIsError = d.hasErrors();
+        mMessage = d.hasErrors() ? d.str() : "reverted to " + key;
+    }
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::TextDisabled(edits ? "%zu unsaved" : "no unsaved edits", edits);
+    if (!mMessage.empty()) ImGui::TextColored(mMessageIsError ? ImVec4(1, 0.45f, 0.4f, 1) : ImVec4(0.55f, 0.9f, 0.55f, 1), "%s", mMessage.c_str());
+}
+
+void Panels::reloadWindow(const render::HotReloader& reloader, int width, int height) {
+    const float w = static_cast<float>(width) - 2.0f * (kSideWidth + 2.0f * kMargin);
+    ImGui::SetNextWindowPos(ImVec2(kSideWidth + 2.0f * kMargin, static_cast<float>(height) * 0.62f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(std::max(320.0f, w), static_cast<float>(height) * 0.38f - kMargin), ImGuiCond_FirstUseEver);
+    if (ImGui::Begin("Hot reload")) ui::drawReloadStatus(reloader);
+    ImGui::End();
+}
+
+}  // namespace tessera::game

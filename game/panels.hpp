@@ -1,0 +1,40 @@
+#pragma once
+// The game's windows, composed from engine/ui's generated inspectors: view and timings, camera, lights and
+// post settings on the left; the selected material (parameters, textures, save) on the right; hot reload
+// problems at the bottom whenever something is broken.
+#include <string>
+
+#include "camera_controller.hpp"
+#include "tessera/render/hot_reload.hpp"
+#include "tessera/ui/frame_stats.hpp"
+#include "tessera/ui/material_edits.hpp"
+
+namespace tessera::game {
+
+struct ViewSettings {
+    bool wireframe = false;
+    bool vsync = true;
+    bool timing = true;  // GPU timer queries per pass (TimingMode::Queries)
+};
+
+class Panels {
+public:
+    explicit Panels(ui::MaterialEdits& edits) : mEdits(edits) {}
+    // `camera` is null until the scene first loaded.
+    void draw(render::HotReloader& reloader, CameraController* camera, const ui::FrameStats& stats, ViewSettings& view, int width, int height);
+
+private:
+    void sceneWindow(render::Renderer& renderer, effect::Library& library, CameraController& camera, const ui::FrameStats& stats,
+                     ViewSettings& view, int height);
+    void postSection(render::Renderer& renderer, effect::Library& library);
+    void materialWindow(render::Renderer& renderer, effect::Library& library, int width, int height);
+    void materialActions(const std::string& key, effect::Library& library);
+    void reloadWindow(const render::HotReloader& reloader, int width, int height);
+
+    ui::MaterialEdits& mEdits;
+    std::string mSelected;  // library key of the material shown on the right
+    std::string mMessage;   // result of the last save
+    bool mMessageIsError = false;
+};
+
+}  // namespace tessera::game

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Runs every benchmark comparison of docs/benchmarks.md and writes one JSON per comparison into OUT_DIR.
+#   scripts/bench_suite.sh OUT_DIR [BENCH_BINARY] [SIZE] [extra bench args...]
+# Used here (llvmpipe, 960x540) and in the GPU bundle (NVIDIA, 1920x1080): .bundle/bench_suite.sh.
+set -euo pipefail
+OUT="$1"; BENCH="${2:-build/bin/bench}"; SIZE="${3:-960x540}"; shift 3 || true
+mkdir -p "$OUT"
+F="--warmup ${WARMUP:-2} --frames ${FRAMES:-5} --size $SIZE $*"
+run() { local name="$1"; shift; echo "== $name" >&2; "$BENCH" "$@" $F --json "$OUT/$name.json" > "$OUT/$name.txt"; }
+run temple_passes        data/scenes/temple.scene.yaml
+run cube_methods         data/scenes/bench/cube_shadows.scene.yaml --set shadow_cache=off --compare cube_method=six_pass,geometry,instanced
+run shadow_cache         data/scenes/bench/cube_shadows.scene.yaml --compare shadow_cache=off,on
+run bloom_dof_variants   data/scenes/temple.scene.yaml --compare pipeline=data/pipelines/reference.pipeline.yaml,data/pipelines/forward.pipeline.yaml
+run post_forms           data/scenes/temple.scene.yaml --compare post_form=fragment,compute
+run post_forms_reference data/scenes/temple.scene.yaml --set pipeline=data/pipelines/reference.pipeline.yaml --compare post_form=fragment,compute
+run terrain_smoothing    data/scenes/temple.scene.yaml --compare data/materials/island.material.yaml:smoothPerSample=1,0
+run tessellation_modes   data/scenes/temple.scene.yaml --compare data/materials/island.material.yaml:tessMode=0,1
+run light_count          data/scenes/bench/lights.scene.yaml --set shadow_cache=off --compare lights=1,2,4,8
+run resolution           data/scenes/temple.scene.yaml --compare size=480x270,960x540,1920x1080
