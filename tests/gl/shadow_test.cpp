@@ -1,5 +1,9 @@
 // Shadow tests: known answers per light type, the three cube methods give the same maps and image, and
 // static caching re-renders a map only when its light or a caster in range changes.
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gl_fixture.hpp"
@@ -97,6 +101,64 @@ TEST_F(Shadows, StaticCachingRendersAMapOnlyWhenItsLightOrACasterChanges) {
     r.shadows().setCaching(false);
     r.render(frame);
     EXPECT_EQ(renders(), first + 5);
+}
+
+}  // namespace
+}  // namespace tessera::testing
+
+namespace tessera::testing {
+namespace {
+
+// A tessellated caster shadows where its displaced geometry is, not where its flat patch is: a heightmap
+// raises a disc of the patch to +A and drops the rest to -A (below the floor). With the sun at 45 degrees the
+// disc's shadow lands A further along x on the floor; the flat patch (at the floor's height) would cast none.
+TEST_F(Shadows, DisplacedTessellatedCasterShadowsWhereItsGeometryIs) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / "tessera_displaced_caster";
+    fs::create_directories(dir);
+    asset::ImageData bump;
+    bump.width = bump.height = 64;
+    bump.channels = 1;
+    bump.type = asset::PixelType::U16;
+    bump.bytes.resize(bump.byteSize());
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const double dx = x + 0.5 - 32.0, dy = y + 0.5 - 32.0;
+            const std::uint16_t v = dx * dx + dy * dy < 10.0 * 10.0 ? 65535 : 0;  // disc of radius 10 texels = 2.5 m
+            std::memcpy(&bump.bytes[std::size_t((y * 64 + x) * 2)], &v, 2);
+        }
+    ASSERT_TRUE(asset::writePng((dir / "bump.png").string(), bump));
+    std::ofstream(dir / "bump.material.yaml") << "schema: material/1\neffect: data/effects/terrain.effect.yaml\nparameters:\n  amplitude: 2.0\n"
+                                                 "  terrainSize: [16.0, 16.0]\n  tessDistances: [1.0, 2.0, 32.0, 32.0]\n  heightMap: "
+                                              << (dir / "bump.png").string() << "\n";
+    std::ofstream(dir / "caster.scene.yaml")
+        << "schema: scene/1\npipeline: tests/data/pipelines/hdr.pipeline.yaml\n"
+           "camera: {position: [0.0, 20.0, 0.01], target: [0.0, 0.0, 0.0], fov: 60}\nambient: [0.1, 0.1, 0.1]\nlights:\n"
+           "  - {name: sun, type: directional, direction: [1.0, -1.0, 0.0], color: [1, 1, 1], power: 2, shadow: {size: 1024, bias: 0.001, pcf_radius: 0}}\n"
+           "objects:\n"
+           "  - {name: floor, mesh: {type: box, size: [20, 0.2, 20]}, material: data/materials/white_plastic.material.yaml, transform: {position: [0, -0.1, 0]}}\n"
+           "  - {name: caster, mesh: {type: patch_grid, size: [16.0, 16.0], cells: [4, 4]}, material: "
+        << (dir / "bump.material.yaml").string() << "}\n";
+    auto lib = freshLibrary();
+    auto renderer = render::Renderer::create(*lib, (dir / "caster.scene.yaml").string(), logger());
+    ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
+    render::FrameSettings settings{160, 160};
+    (*renderer)->render(settings);
+    int w = 0, h = 0;
+    const auto hdr = (*renderer)->readTargetFloat("hdr", w, h);
+    const scene::Camera& c = (*renderer)->scene().camera;
+    const glm::mat4 vp = c.projection(1.0f) * c.view();
+    auto at = [&](glm::vec3 world) {
+        const glm::vec4 p = vp * glm::vec4(world, 1.0f);
+        const int x = static_cast<int>((p.x / p.w * 0.5f + 0.5f) * float(w)), y = static_cast<int>((0.5f - p.y / p.w * 0.5f) * float(h));
+        return hdr[std::size_t((y * w + x) * 4)];
+    };
+    // The disc top is at y = +2, radius 2.5 m: its shadow is the disc moved 2 m along +x. The point x = +4.0
+    // (1.5 m beyond the disc's edge, inside the moved disc) is seen by the camera and in shadow; a flat patch
+    // would leave it lit. x = -4.0 is lit (nothing above it casts).
+    EXPECT_NEAR(at({4.0f, 0.0f, 0.0f}), 0.09f, 0.005f) << "floor in the displaced disc's shadow";
+    EXPECT_GT(at({-4.0f, 0.0f, 0.0f}), 0.5f) << "floor away from the disc is lit";
+    EXPECT_GT(at({5.5f, 0.0f, 0.0f}), 0.5f) << "beyond the moved disc the floor is lit again";
 }
 
 }  // namespace
