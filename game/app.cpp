@@ -17,6 +17,7 @@ App::App(const GameOptions& options, platform::WindowContext& window, render::Ho
     : mOptions(options), mWindow(window), mReloader(reloader), mWatcher(watcher), mUi(ui), mLogger(logger) {
     mView.vsync = options.vsync;
     mShowPanels = options.panels;
+    mPanels.select(options.material);
 }
 
 int App::run() {

@@ -9,7 +9,7 @@ namespace {
 void usage() {
     std::fprintf(stderr,
                  "usage: tessera [SCENE] [--size WxH] [--no-vsync] [--no-panels] [--no-watch] [--root DIR]\n"
-                 "               [--screenshot FILE.png [--frames N]]\n"
+                 "               [--material FILE] [--screenshot FILE.png [--frames N]]\n"
                  "  SCENE defaults to data/scenes/temple.scene.yaml. In the window: right mouse to look, WASD to move,\n"
                  "  Q/E down/up, Shift faster, scroll to change speed, F1 panels, F5 reload everything, Esc quit.\n");
 }
@@ -32,6 +32,7 @@ std::optional<GameOptions> parseOptions(int argc, char** argv, int& exitCode) {
         else if (a == "--no-watch") o.watch = false;
         else if (a == "--root" && hasValue) o.root = argv[++i];
         else if (a == "--screenshot" && hasValue) o.screenshot = argv[++i];
+        else if (a == "--material" && hasValue) o.material = argv[++i];
         else if (a == "--frames" && hasValue) o.frames = std::max(1, std::atoi(argv[++i]));
         else if (a == "--help" || a == "-h") {
             usage();

@@ -13,6 +13,7 @@ struct GameOptions {
     bool vsync = true;
     bool panels = true;
     bool watch = true;
+    std::string material;    // shown in the inspector at start (e.g. data/materials/brick.material.yaml)
     std::string screenshot;  // non-empty: render `frames` frames, write the window (panels included) here, exit
     int frames = 5;
 };

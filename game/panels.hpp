@@ -20,6 +20,8 @@ struct ViewSettings {
 class Panels {
 public:
     explicit Panels(ui::MaterialEdits& edits) : mEdits(edits) {}
+    // The material the inspector shows (a library key); the scene's first one when it is not in the scene.
+    void select(std::string materialKey) { mSelected = std::move(materialKey); }
     // `camera` is null until the scene first loaded.
     void draw(render::HotReloader& reloader, CameraController* camera, const ui::FrameStats& stats, ViewSettings& view, int width, int height);
 

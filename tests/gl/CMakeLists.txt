@@ -8,6 +8,11 @@ target_link_libraries(tessera_gl_tests PRIVATE tessera_gl_fixture GTest::gtest_m
 # descriptor_tests_test.cpp runs tools/validate --json end to end.
 add_dependencies(tessera_gl_tests tool_validate)
 target_compile_definitions(tessera_gl_tests PRIVATE TESSERA_VALIDATE_BINARY="$<TARGET_FILE:tool_validate>")
+# The inspector's save path is tested end to end where the UI module is built (not in the GPU bundle).
+if(TARGET tessera_ui)
+  target_link_libraries(tessera_gl_tests PRIVATE tessera_ui)
+  target_compile_definitions(tessera_gl_tests PRIVATE TESSERA_HAVE_UI=1)
+endif()
 
 # The same GL tests run twice: on OSMesa (as the design asks) and on EGL (OSMesa is gone from Mesa 25.1 on).
 set(TESSERA_GL_BACKENDS egl)

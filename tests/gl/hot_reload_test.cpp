@@ -10,6 +10,9 @@
 #include "tessera/asset/file_watcher.hpp"
 #include "tessera/core/text.hpp"
 #include "tessera/render/hot_reload.hpp"
+#if TESSERA_HAVE_UI
+#include "tessera/ui/material_edits.hpp"
+#endif
 
 namespace tessera::testing {
 namespace {
@@ -306,6 +309,7 @@ int liveGlObjects() {
 TEST_F(HotReload, TwoHundredRapidMixedSavesNeitherCrashNorLeak) {
     ASSERT_EQ(centre(), (Rgb{255, 255, 255}));
     const int before = liveGlObjects();
+    ASSERT_GT(before, 10) << "the probe must see the objects that exist (targets, buffers, programs)";
     const std::uint64_t reloadsBefore = mReloader->reloads();
     expectCompileErrors(true);
     const std::string fragPath = (mRoot / "shaders/hot/hot.frag").string();
@@ -332,6 +336,40 @@ TEST_F(HotReload, TwoHundredRapidMixedSavesNeitherCrashNorLeak) {
     EXPECT_GE(mReloader->reloads() - reloadsBefore, 20u);
     EXPECT_EQ(liveGlObjects(), before) << "GL objects leaked or were lost across the reloads";
 }
+
+#if TESSERA_HAVE_UI
+// The inspector's unsaved edits survive rebuilds, and an explicit save rewrites only the edited value's text.
+TEST_F(HotReload, InspectorEditsSurviveReloadsAndSaveRewritesOnlyTheirValues) {
+    const std::string key = "data/hot/hot.material.yaml";
+    ui::MaterialEdits edits;
+    effect::Material* material = mReloader->renderer()->objects()[0].material;
+    ASSERT_TRUE(material->set("tint", {1.0f, 0.0f, 1.0f}));
+    edits.record(key, *material, {"tint"});
+    ASSERT_EQ(centre(), (Rgb{255, 0, 255}));
+
+    save("shaders/hot/common.glsl", common("1.0, 1.0, 1.0 "));  // a shader edit: swapped in place, values kept
+    ASSERT_TRUE(reload());
+    EXPECT_EQ(centre(), (Rgb{255, 0, 255}));
+
+    std::string scene = kScene;  // a scene edit: a new library, materials re-read from their files
+    save("data/hot/hot.scene.yaml", scene.replace(scene.find("fov: 60"), 7, "fov: 50"));
+    ASSERT_TRUE(reload());
+    ASSERT_EQ(mReloader->generation(), 2u);
+    EXPECT_EQ(centre(), (Rgb{255, 255, 255})) << "the file's value, until the edits are put back";
+    edits.reapply(*mReloader->library());
+    EXPECT_EQ(centre(), (Rgb{255, 0, 255}));
+
+    const Diagnostics d = edits.save(key, *mReloader->library());
+    ASSERT_FALSE(d.hasErrors()) << d.str();
+    EXPECT_EQ(edits.count(key), 0u);
+    std::string expected = kMaterial;
+    expected.replace(expected.find("[1, 1, 1]"), 9, "[1, 0, 1]");
+    EXPECT_EQ(readTextFile((mRoot / key).string()).value_or(""), expected) << "only the value text changes; the comment stays";
+    ASSERT_TRUE(reload());  // the engine sees its own save like any other
+    EXPECT_EQ(centre(), (Rgb{255, 0, 255}));
+    EXPECT_TRUE(mReloader->problems().empty()) << problems();
+}
+#endif
 
 }  // namespace
 }  // namespace tessera::testing

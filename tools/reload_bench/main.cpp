@@ -76,60 +76,50 @@ double compileMs(effect::Library& library, const std::string& shaderPath, std::s
     return total;
 }
 
-}  // namespace
+struct BenchOptions {
+    std::string scene = "data/scenes/temple.scene.yaml";
+    std::string shader = "shaders/surface/lit.frag";
+    std::string root;
+    std::string backend = "auto";
+    int edits = 20;
+    int width = 640;
+    int height = 360;
+};
 
-int main(int argc, char** argv) {
-    std::string scene = "data/scenes/temple.scene.yaml", shader = "shaders/surface/lit.frag", root, backendName = "auto";
-    int edits = 20, width = 640, height = 360;
+bool parseArguments(int argc, char** argv, BenchOptions& o) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
-        if (a == "--scene") scene = next();
-        else if (a == "--shader") shader = next();
-        else if (a == "--edits") edits = std::max(1, std::atoi(next().c_str()));
+        if (a == "--scene") o.scene = next();
+        else if (a == "--shader") o.shader = next();
+        else if (a == "--edits") o.edits = std::max(1, std::atoi(next().c_str()));
         else if (a == "--size") {
-            if (!tools::parseSize(next(), width, height)) return usage();
-        } else if (a == "--backend") backendName = next();
-        else if (a == "--root") root = next();
-        else if (a == "--help" || a == "-h") return usage(), 0;
-        else return usage();
+            if (!tools::parseSize(next(), o.width, o.height)) return false;
+        } else if (a == "--backend") o.backend = next();
+        else if (a == "--root") o.root = next();
+        else return false;
     }
-    const auto backend = platform::parseBackend(backendName);
-    const auto roots = tools::findRoots(root);
-    if (!backend || !roots) return usage();
-    Logger logger([](LogLevel level, std::string_view m) {
-        if (level >= LogLevel::Warning) std::fprintf(stderr, "%.*s\n", static_cast<int>(m.size()), m.data());
-    });
-    auto headless = tools::startHeadless(*backend, *roots, logger);
-    if (!headless) return std::fprintf(stderr, "%s", headless.diagnostics().str().c_str()), 1;
+    return true;
+}
 
-    const fs::path copy = copyRoot(roots->root());
-    const std::string shaderFile = render::canonicalPath((copy / shader).string());
-    const auto original = readTextFile(shaderFile);
-    if (!original) return std::fprintf(stderr, "reload_bench: cannot read %s\n", shaderFile.c_str()), 1;
-    render::HotReloader reloader({asset::AssetRoots(copy.string()), headless->device.viewportLayerArray, scene}, logger);
-    if (!reloader.load()) return 1;
-    auto watcher = asset::FileWatcher::create(reloader.watchFolders());
-    if (!watcher) return std::fprintf(stderr, "%s", watcher.diagnostics().str().c_str()), 1;
-    render::FrameSettings frame{width, height};
-    for (int i = 0; i < 3; ++i) (void)renderFrame(*reloader.renderer(), frame);
-    double steady = 0.0;
-    for (int i = 0; i < 5; ++i) steady += renderFrame(*reloader.renderer(), frame) / 5.0;
-
+// Saves the shader `edits` times and times each stage; empty when an edit did not reload.
+std::vector<Sample> measureEdits(const BenchOptions& o, render::HotReloader& reloader, asset::FileWatcher& watcher,
+                                 const std::string& shaderFile, const std::string& original, double steady) {
+    const render::FrameSettings frame{o.width, o.height};
     std::vector<Sample> samples;
-    for (int e = 0; e < edits; ++e) {
-        // A different constant each time: new text for the compiler (and any program cache), a different image.
-        const std::string text = "#define TESSERA_RELOAD_BENCH_EDIT " + std::to_string(e + 1) + "\n" + *original;
+    for (int e = 0; e < o.edits; ++e) {
+        // New text for the compiler (and for any program cache) each time; the image stays the same.
+        const std::string text = "#define TESSERA_RELOAD_BENCH_EDIT " + std::to_string(e + 1) + "\n" + original;
         Sample s;
         const auto written = Clock::now();
-        if (!writeFileAtomically(shaderFile, text)) return std::fprintf(stderr, "reload_bench: cannot write %s\n", shaderFile.c_str()), 1;
+        if (!writeFileAtomically(shaderFile, text)) return {};
         asset::FileChanges changes;
         // The game polls once per frame; a tight poll measures the watcher itself.
-        while ((changes = (*watcher)->poll()).empty()) std::this_thread::sleep_for(std::chrono::microseconds(500));
+        while ((changes = watcher.poll()).empty()) std::this_thread::sleep_for(std::chrono::microseconds(500));
         const auto detected = Clock::now();
         if (!reloader.apply(changes) || !reloader.problems().empty()) {
             std::fprintf(stderr, "reload_bench: edit %d did not reload\n", e + 1);
-            return 1;
+            return {};
         }
         const auto rebuilt = Clock::now();
         s.firstFrame = renderFrame(*reloader.renderer(), frame);
@@ -142,18 +132,21 @@ int main(int argc, char** argv) {
         samples.push_back(s);
         if (e == 0) std::printf("each edit rebuilds %zu program(s)\n", programs);
     }
-    fs::remove_all(copy);
+    return samples;
+}
 
+void printReport(const BenchOptions& o, const gl::DeviceInfo& device, const std::vector<Sample>& samples, double steady) {
     auto column = [&](double Sample::*field) {
         std::vector<double> v;
         for (const Sample& s : samples) v.push_back(s.*field);
         return std::make_pair(percentile(v, 0.5), percentile(v, 0.95));
     };
-    std::printf("renderer: %s | %s\n", headless->device.renderer.c_str(), headless->device.version.c_str());
-    std::printf("%s edited %d times in %s at %dx%d (steady frame %.1f ms)\n", shader.c_str(), edits, scene.c_str(), width, height, steady);
-    std::printf("%-36s %9s %9s\n", "stage", "p50 ms", "p95 ms");
+    std::printf("renderer: %s | %s\n", device.renderer.c_str(), device.version.c_str());
+    std::printf("%s edited %d times in %s at %dx%d (steady frame %.1f ms)\n", o.shader.c_str(), o.edits, o.scene.c_str(), o.width,
+                o.height, steady);
+    std::printf("%-38s %7s %9s\n", "stage", "p50 ms", "p95 ms");
     const std::pair<const char*, double Sample::*> rows[] = {{"watcher (write -> settled batch)", &Sample::watcher},
-                                                             {"rebuild (parse+compile+link+materials)", &Sample::rebuild},
+                                                             {"rebuild (parse+compile+link+checks)", &Sample::rebuild},
                                                              {"  of which compile+link (variant log)", &Sample::compile},
                                                              {"first frame (draw + first-use JIT)", &Sample::firstFrame},
                                                              {"total: write -> frame finished", &Sample::total},
@@ -165,6 +158,38 @@ int main(int argc, char** argv) {
     const double jit = column(&Sample::firstFrame).first - steady;
     const double watch = column(&Sample::watcher).first, build = column(&Sample::rebuild).first;
     const char* dominant = build >= watch && build >= jit ? "rebuild" : jit >= watch ? "first-frame JIT" : "watcher";
-    std::printf("dominant: %s (first-frame JIT over a steady frame: %.1f ms)\n", dominant, jit);
+    std::printf("dominant: %s (first frame minus a steady frame: %.1f ms)\n", dominant, jit);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    BenchOptions o;
+    if (!parseArguments(argc, argv, o)) return usage();
+    const auto backend = platform::parseBackend(o.backend);
+    const auto roots = tools::findRoots(o.root);
+    if (!backend || !roots) return usage();
+    Logger logger([](LogLevel level, std::string_view m) {
+        if (level >= LogLevel::Warning) std::fprintf(stderr, "%.*s\n", static_cast<int>(m.size()), m.data());
+    });
+    auto headless = tools::startHeadless(*backend, *roots, logger);
+    if (!headless) return std::fprintf(stderr, "%s", headless.diagnostics().str().c_str()), 1;
+
+    const fs::path copy = copyRoot(roots->root());
+    const std::string shaderFile = render::canonicalPath((copy / o.shader).string());
+    const auto original = readTextFile(shaderFile);
+    if (!original) return std::fprintf(stderr, "reload_bench: cannot read %s\n", shaderFile.c_str()), 1;
+    render::HotReloader reloader({asset::AssetRoots(copy.string()), headless->device.viewportLayerArray, o.scene}, logger);
+    if (!reloader.load()) return 1;
+    auto watcher = asset::FileWatcher::create(reloader.watchFolders());
+    if (!watcher) return std::fprintf(stderr, "%s", watcher.diagnostics().str().c_str()), 1;
+    const render::FrameSettings frame{o.width, o.height};
+    for (int i = 0; i < 3; ++i) (void)renderFrame(*reloader.renderer(), frame);  // first-use JIT of everything
+    double steady = 0.0;
+    for (int i = 0; i < 5; ++i) steady += renderFrame(*reloader.renderer(), frame) / 5.0;
+    const std::vector<Sample> samples = measureEdits(o, reloader, **watcher, shaderFile, *original, steady);
+    fs::remove_all(copy);
+    if (samples.empty()) return 1;
+    printReport(o, headless->device, samples, steady);
     return 0;
 }

@@ -111,6 +111,33 @@ nlohmann::json variantLog(const effect::Library& library, bool print) {
     return out;
 }
 
+
+void printSummary(const Options& options, const effect::Library& library, const effect::ProgramCache* cache, const nlohmann::json& report,
+                  int errors, int warnings, double ms) {
+    std::size_t variants = 0, cached = 0;
+    double buildMs = 0.0;  // preprocess + compile + link (or load from the cache), the part the cache saves
+    for (const auto& [path, fx] : library.effects()) {
+        variants += fx->compiledVariantCount();
+        for (const effect::VariantRecord& v : fx->variantLog()) {
+            cached += v.fromCache;
+            buildMs += v.milliseconds;
+        }
+    }
+    const nlohmann::json log = variantLog(library, options.variants && !options.json);
+    if (options.json) {
+        nlohmann::json summary{{"files", options.files.size()}, {"errors", errors}, {"warnings", warnings}, {"diagnostics", report},
+                               {"milliseconds", ms}, {"program_build_milliseconds", buildMs}, {"compiled_variants", variants},
+                               {"variants_from_cache", cached}};
+        if (options.variants) summary["variants"] = log;
+        if (cache) summary["program_cache"] = cache->status();
+        std::printf("%s\n", summary.dump(2).c_str());
+    } else {
+        std::printf("%zu files, %zu compiled program variants (%zu from the program cache, %.0f ms building programs), %d errors, "
+                    "%d warnings, %.0f ms\n",
+                    options.files.size(), variants, cached, buildMs, errors, warnings, ms);
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -156,22 +183,7 @@ int main(int argc, char** argv) {
         if (!options->json) std::printf("%-56s %s\n", file.c_str(), d.hasErrors() ? "FAILED" : "ok");
     }
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    std::size_t variants = 0, cached = 0;
-    for (const auto& [path, fx] : headless->library->effects()) {
-        variants += fx->compiledVariantCount();
-        for (const effect::VariantRecord& v : fx->variantLog()) cached += v.fromCache;
-    }
-    const nlohmann::json log = variantLog(*headless->library, options->variants && !options->json);
-    if (options->json) {
-        nlohmann::json summary{{"files", options->files.size()}, {"errors", errors}, {"warnings", warnings}, {"diagnostics", report},
-                               {"milliseconds", ms}, {"compiled_variants", variants}, {"variants_from_cache", cached}};
-        if (options->variants) summary["variants"] = log;
-        if (cache) summary["program_cache"] = cache->status();
-        std::printf("%s\n", summary.dump(2).c_str());
-    } else {
-        std::printf("%zu files, %zu compiled program variants (%zu from the program cache), %d errors, %d warnings, %.0f ms\n",
-                    options->files.size(), variants, cached, errors, warnings, ms);
-    }
+    printSummary(*options, *headless->library, cache ? &*cache : nullptr, report, errors, warnings, ms);
     if (headless->debug->errorCount() > 0) ++errors;
     return errors > 0 || (options->werror && warnings > 0) ? 1 : 0;
 }

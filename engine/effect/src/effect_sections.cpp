@@ -16,6 +16,40 @@ bool isIdentifier(const std::string& name) {
     return ok;
 }
 
+bool readEnumValues(const Node& axis, const Node* values, AxisDesc& a, Diagnostics& d) {
+    if (!values) {
+        d.error(axis.pos(), "axis '" + a.name + "' is missing the required key 'values'");
+        return false;
+    }
+    if (!values->isSequence() || values->size() < 1 || values->size() > 16) {
+        d.error(values->pos(), "values of an enum axis must be a list of 1 to 16 names");
+        return false;
+    }
+    std::set<std::string> seen;
+    for (const Node& v : values->items()) {
+        if (!v.isScalar() || !isIdentifier(v.text())) d.error(v.pos(), "enum value must be an identifier");
+        else if (!seen.insert(v.text()).second) d.error(v.pos(), "enum value '" + v.text() + "' is listed twice");
+        a.values.push_back(v.text());
+    }
+    return true;
+}
+
+bool readIntRange(const Node& axis, const Node* range, AxisDesc& a, Diagnostics& d) {
+    if (!range) {
+        d.error(axis.pos(), "axis '" + a.name + "' is missing the required key 'range'");
+        return false;
+    }
+    const auto bounds = readFloats(*range, 2, d);
+    if (!bounds) return false;
+    const int low = static_cast<int>((*bounds)[0]), high = static_cast<int>((*bounds)[1]);
+    if (low > high || high - low > 15) {
+        d.error(range->pos(), "an int axis covers 1 to 16 values (range [low, high] with low <= high)");
+        return false;
+    }
+    for (int i = low; i <= high; ++i) a.values.push_back(std::to_string(i));
+    return true;
+}
+
 std::optional<AxisDesc> readAxis(const Node& key, const Node& node, Diagnostics& d) {
     AxisDesc a;
     a.name = key.text();
@@ -32,37 +66,8 @@ std::optional<AxisDesc> readAxis(const Node& key, const Node& node, Diagnostics&
     a.type = static_cast<AxisType>(*type);
     const Node* values = r.optional("values");
     const Node* range = r.optional("range");
-    if (a.type == AxisType::Bool) {
-        a.values = {"false", "true"};
-    } else if (a.type == AxisType::Enum) {
-        if (!values) {
-            d.error(node.pos(), "axis '" + a.name + "' is missing the required key 'values'");
-            return std::nullopt;
-        }
-        if (!values->isSequence() || values->size() < 1 || values->size() > 16) {
-            d.error(values->pos(), "values of an enum axis must be a list of 1 to 16 names");
-            return std::nullopt;
-        }
-        std::set<std::string> seen;
-        for (const Node& v : values->items()) {
-            if (!v.isScalar() || !isIdentifier(v.text())) d.error(v.pos(), "enum value must be an identifier");
-            else if (!seen.insert(v.text()).second) d.error(v.pos(), "enum value '" + v.text() + "' is listed twice");
-            a.values.push_back(v.text());
-        }
-    } else {
-        if (!range) {
-            d.error(node.pos(), "axis '" + a.name + "' is missing the required key 'range'");
-            return std::nullopt;
-        }
-        const auto r2 = readFloats(*range, 2, d);
-        if (!r2) return std::nullopt;
-        const int low = static_cast<int>((*r2)[0]), high = static_cast<int>((*r2)[1]);
-        if (low > high || high - low > 15) {
-            d.error(range->pos(), "an int axis covers 1 to 16 values (range [low, high] with low <= high)");
-            return std::nullopt;
-        }
-        for (int i = low; i <= high; ++i) a.values.push_back(std::to_string(i));
-    }
+    if (a.type == AxisType::Bool) a.values = {"false", "true"};
+    else if (!(a.type == AxisType::Enum ? readEnumValues(node, values, a, d) : readIntRange(node, range, a, d))) return std::nullopt;
     if (a.type != AxisType::Enum && values) d.error(values->pos(), "only enum axes take 'values'");
     if (a.type != AxisType::Int && range) d.error(range->pos(), "only int axes take 'range'");
     if (const Node* n = r.optional("default")) {

@@ -113,7 +113,9 @@ struct Entry {
 struct Plan {
     std::map<std::size_t, std::string> replace;
     std::map<std::size_t, bool> remove;
-    std::map<std::size_t, std::vector<std::string>> insertAfter;
+    std::map<std::size_t, std::vector<std::string>> insertAfter;  // an entry's new sequence items
+    // New keys at the end of the section: after any items added to the last entry on the same line.
+    std::map<std::size_t, std::vector<std::string>> appendAfter;
 };
 
 void rewriteEntry(const std::vector<Line>& lines, const Entry& e, const YamlValue& value, std::size_t childIndent, Plan& plan) {
@@ -162,28 +164,71 @@ std::vector<std::string> newEntryLines(const YamlEdit& edit, std::size_t childIn
 std::string assemble(const std::vector<Line>& lines, const Plan& plan, const std::string& newline) {
     std::string out;
     for (std::size_t i = 0; i < lines.size(); ++i) {
-        const auto added = plan.insertAfter.find(i);
+        std::vector<std::string> added;
+        for (const auto* from : {&plan.insertAfter, &plan.appendAfter})
+            if (const auto it = from->find(i); it != from->end()) added.insert(added.end(), it->second.begin(), it->second.end());
         const bool last = i + 1 == lines.size();
         if (!plan.remove.count(i)) {
             const auto r = plan.replace.find(i);
             out += r != plan.replace.end() ? r->second : lines[i].body;
             // A last line without a newline keeps that property after lines are added below it.
-            out += lines[i].ending.empty() && added != plan.insertAfter.end() ? newline : lines[i].ending;
+            out += lines[i].ending.empty() && !added.empty() ? newline : lines[i].ending;
         }
-        if (added == plan.insertAfter.end()) continue;
-        for (std::size_t n = 0; n < added->second.size(); ++n) {
-            out += added->second[n];
-            if (!(last && lines[i].ending.empty() && n + 1 == added->second.size())) out += newline;
+        for (std::size_t n = 0; n < added.size(); ++n) {
+            out += added[n];
+            if (!(last && lines[i].ending.empty() && n + 1 == added.size())) out += newline;
         }
     }
     return out;
+}
+
+struct SectionLayout {
+    std::vector<Entry> entries;
+    std::size_t childIndent = 2;
+    std::size_t lastContent = 0;  // appended keys go after this line
+};
+
+// The entries of the block mapping that starts at line `s`. An empty flow mapping (`parameters: {}`) is turned
+// into a block through `plan`; anything else inline is refused.
+Result<SectionLayout> readSection(const std::vector<Line>& lines, std::size_t s, std::string_view section, const std::string& displayPath,
+                                  Plan& plan) {
+    const KeyLine head = *parseKeyLine(lines[s].body, 0);
+    if (head.valueBegin != head.valueEnd) {
+        if (lines[s].body.substr(head.valueBegin, head.valueEnd - head.valueBegin) != "{}")
+            return Result<SectionLayout>::failure({displayPath, static_cast<int>(s) + 1, static_cast<int>(head.valueBegin) + 1},
+                                                  "'" + std::string(section) + "' is a flow mapping; only block mappings (one key per line) are edited");
+        plan.replace[s] = lines[s].body.substr(0, head.colon + 1) + lines[s].body.substr(head.valueEnd);
+    }
+    std::size_t end = s + 1;
+    while (end < lines.size() && !(isContent(lines[end].body) && indentOf(lines[end].body) == 0)) ++end;
+    SectionLayout layout;
+    layout.lastContent = s;
+    std::optional<std::size_t> childIndent;
+    for (std::size_t i = s + 1; i < end; ++i) {
+        if (!isContent(lines[i].body)) continue;
+        layout.lastContent = i;
+        const std::size_t indent = indentOf(lines[i].body);
+        if (!childIndent) childIndent = indent;
+        if (indent < *childIndent)
+            return Result<SectionLayout>::failure({displayPath, static_cast<int>(i) + 1, static_cast<int>(indent) + 1},
+                                                  "line is indented less than the first key of '" + std::string(section) + "'");
+        if (indent != *childIndent || isItemLine(lines[i].body, indent)) continue;  // continuation of the entry above
+        auto k = parseKeyLine(lines[i].body, indent);
+        if (!k) continue;
+        if (!layout.entries.empty()) layout.entries.back().end = i;
+        layout.entries.push_back({i, end, *k});
+    }
+    // Lines after the last content line (blank, comments) may introduce the next section: they stay after.
+    if (!layout.entries.empty()) layout.entries.back().end = layout.lastContent + 1;
+    layout.childIndent = childIndent.value_or(2);
+    return layout;
 }
 
 }  // namespace
 
 Result<std::string> patchYamlSection(std::string_view text, std::string_view section, const std::vector<YamlEdit>& edits,
                                      const std::string& displayPath) {
-    std::vector<Line> lines = splitKeepingEndings(text);
+    const std::vector<Line> lines = splitKeepingEndings(text);
     const std::string newline = !lines.empty() && lines.front().ending == "\r\n" ? "\r\n" : "\n";
     Diagnostics d;
     std::optional<std::size_t> sectionLine;
@@ -204,44 +249,16 @@ Result<std::string> patchYamlSection(std::string_view text, std::string_view sec
             for (const std::string& l : newEntryLines(edit, 2)) out += l + newline;
         return out;
     }
-    const std::size_t s = *sectionLine;
     Plan plan;
-    const KeyLine head = *parseKeyLine(lines[s].body, 0);
-    if (head.valueBegin != head.valueEnd) {
-        if (lines[s].body.substr(head.valueBegin, head.valueEnd - head.valueBegin) != "{}")
-            return Result<std::string>::failure({displayPath, static_cast<int>(s) + 1, static_cast<int>(head.valueBegin) + 1},
-                                                "'" + std::string(section) + "' is a flow mapping; only block mappings (one key per line) are edited");
-        plan.replace[s] = lines[s].body.substr(0, head.colon + 1) + lines[s].body.substr(head.valueEnd);
-    }
-    std::size_t end = s + 1;
-    while (end < lines.size() && !(isContent(lines[end].body) && indentOf(lines[end].body) == 0)) ++end;
-    std::optional<std::size_t> childIndent;
-    std::size_t lastContent = s;
-    std::vector<Entry> entries;
-    for (std::size_t i = s + 1; i < end; ++i) {
-        if (!isContent(lines[i].body)) continue;
-        lastContent = i;
-        const std::size_t indent = indentOf(lines[i].body);
-        if (!childIndent) childIndent = indent;
-        if (indent < *childIndent)
-            return Result<std::string>::failure({displayPath, static_cast<int>(i) + 1, static_cast<int>(indent) + 1},
-                                                "line is indented less than the first key of '" + std::string(section) + "'");
-        if (indent != *childIndent || isItemLine(lines[i].body, indent)) continue;  // continuation of the entry above
-        auto k = parseKeyLine(lines[i].body, indent);
-        if (!k) continue;
-        if (!entries.empty()) entries.back().end = i;
-        entries.push_back({i, end, *k});
-    }
-    // Lines after the last content line (blank, comments) may introduce the next section: keep them after.
-    if (!entries.empty()) entries.back().end = lastContent + 1;
-    const std::size_t indent = childIndent.value_or(2);
+    auto layout = readSection(lines, *sectionLine, section, displayPath, plan);
+    if (!layout) return std::move(layout.diagnostics());
     for (const YamlEdit& edit : edits) {
         const Entry* found = nullptr;
-        for (const Entry& e : entries)
+        for (const Entry& e : layout->entries)
             if (e.key.key == edit.key) found = &e;
-        if (found) rewriteEntry(lines, *found, edit.value, indent, plan);
+        if (found) rewriteEntry(lines, *found, edit.value, layout->childIndent, plan);
         else
-            for (const std::string& l : newEntryLines(edit, indent)) plan.insertAfter[lastContent].push_back(l);
+            for (const std::string& l : newEntryLines(edit, layout->childIndent)) plan.appendAfter[layout->lastContent].push_back(l);
     }
     return assemble(lines, plan, newline);
 }

@@ -7,7 +7,8 @@ MethodChoice chooseMethods(const std::string& rendererName, bool viewportLayerSu
         return {viewportLayerSupported ? CubeMethod::Instanced : CubeMethod::Geometry, true,
                 "NVIDIA: instanced cube shadows and compute post stages measured fastest"};
     if (rendererName.find("llvmpipe") != std::string::npos)
-        return {CubeMethod::Geometry, false, "llvmpipe: layered geometry cube shadows and fragment post stages measured fastest"};
+        return {viewportLayerSupported ? CubeMethod::Instanced : CubeMethod::Geometry, false,
+                "llvmpipe: instanced cube shadows and fragment post stages measured fastest"};
     return {CubeMethod::Geometry, false, "unmeasured renderer: layered geometry cube shadows, fragment post stages"};
 }
 

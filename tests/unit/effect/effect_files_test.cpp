@@ -50,7 +50,7 @@ TEST(EffectFiles, LitValues) {
     EXPECT_EQ(colorMap->type, ParamType::Texture2D);
     EXPECT_TRUE(colorMap->srgb);
     EXPECT_EQ(colorMap->texture, "white");
-    EXPECT_EQ(variantsOf(*effect).size(), kPassKindCount);
+    EXPECT_EQ(variantsOf(*effect).size(), kPassKindCount - 1);  // every pass but compute, which only post effects have
 }
 
 TEST(EffectFiles, TerrainIsTessellatedAndTonemapIsPost) {
@@ -66,7 +66,7 @@ TEST(EffectFiles, TerrainIsTessellatedAndTonemapIsPost) {
     auto tonemap = loadEffect("data/effects/tonemap.effect.yaml", projectRoots());
     ASSERT_TRUE(tonemap) << tonemap.diagnostics().str();
     EXPECT_EQ(tonemap->kind, EffectKind::Post);
-    EXPECT_EQ(variantsOf(*tonemap), std::vector<PassKind>{PassKind::Forward});
+    EXPECT_EQ(variantsOf(*tonemap), (std::vector<PassKind>{PassKind::Forward, PassKind::Compute}));  // fragment and compute forms
     EXPECT_EQ(tonemap->state.depthTest, gl::DepthTest::Off);
     EXPECT_FALSE(tonemap->state.depthWrite);
 }

@@ -88,7 +88,7 @@ TEST(Schemas, LegacyVersionHasItsOwnSchema) {
     Diagnostics d;
     current->validate(*document, d);  // the effect/1 schema refuses the old spelling...
     EXPECT_TRUE(d.contains("legacy.effect.yaml:1:9: error: expected 'effect/1', found 'effect/0'")) << d.str();
-    EXPECT_TRUE(d.contains("legacy.effect.yaml:3:1: error: unknown key 'shaders'")) << d.str();
+    EXPECT_TRUE(d.contains("legacy.effect.yaml:4:1: error: unknown key 'shaders'")) << d.str();
     EXPECT_TRUE(tools::checkAgainstSchema(file, projectRoots()).empty());  // ...the file's own version accepts it
     EXPECT_EQ(schemaFileFor("s", "effect/0", 1), (fs::path("s") / "effect.v0.schema.json").string());
     EXPECT_EQ(schemaFileFor("s", "effect/1", 1), (fs::path("s") / "effect.schema.json").string());

@@ -5,7 +5,7 @@
 // | renderer            | cube shadows (vs six passes)            | post stages (vs fragment)                 |
 // | ------------------- | --------------------------------------- | ----------------------------------------- |
 // | NVIDIA (H200)       | instanced gl_Layer 0.71x, geometry 0.79x | compute: 0.05x (DOF) .. 0.41x per stage    |
-// | llvmpipe (Mesa 22.3)| geometry 0.54x, instanced 1.2x           | fragment: compute no faster (1.0-1.5x)     |
+// | llvmpipe (Mesa 22.3)| instanced 0.86-0.88x, geometry 1.02-1.06x | fragment: compute no faster (1.0-1.5x)    |
 // | anything else       | geometry (never slower than six passes where measured) | fragment (the safe form)     |
 #include <string>
 
