@@ -101,12 +101,59 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     EXPECT_EQ(p->output, "ldr");
     ASSERT_NE(p->target("hdr"), nullptr);
     EXPECT_EQ(p->target("hdr")->format, TargetFormat::Rgba16f);
-    ASSERT_EQ(p->passes.size(), 5u);
+    ASSERT_EQ(p->passes.size(), 18u);
     EXPECT_EQ(p->passes[1].clearColor.value_or(glm::vec4(0)), glm::vec4(0.46f, 0.62f, 0.80f, 1.0f));
     EXPECT_TRUE(p->passes[1].clearDepth);
-    EXPECT_EQ(p->passes[3].effect, "data/effects/tonemap.effect.yaml");
-    ASSERT_EQ(p->passes[3].parameters.size(), 1u);
-    EXPECT_EQ(p->passes[3].parameters[0].values, std::vector<float>{1.0f});
+    EXPECT_EQ(p->passes[2].type, PassType::Copy);
+    EXPECT_EQ(p->passes[2].from, "hdr");
+    EXPECT_TRUE(p->postFormAuto);
+    EXPECT_TRUE(p->switchOn("bloom"));
+    EXPECT_TRUE(p->switchOn("dof"));
+    const PassDesc& tonemap = p->passes[16];
+    EXPECT_EQ(tonemap.effect, "data/effects/tonemap.effect.yaml");
+    ASSERT_EQ(tonemap.parameters.size(), 1u);
+    EXPECT_EQ(tonemap.parameters[0].values, std::vector<float>{1.0f});
+    const PassDesc& composite = p->passes[14];
+    EXPECT_EQ(composite.enabledIf, "bloom");
+    EXPECT_EQ(composite.bypass, "sceneColor");
+}
+
+}  // namespace
+}  // namespace tessera::render
+
+namespace tessera::render {
+namespace {
+
+Result<PipelineDesc> parseText(const std::string& text) {
+    auto doc = effect::parseDocument("p.pipeline.yaml", text);
+    if (!doc) return std::move(doc.diagnostics());
+    return parsePipeline(*doc);
+}
+
+TEST(PipelineDesc, EnabledIfMustNameAPipelineSwitch) {
+    auto p = parseText("schema: pipeline/1\ntargets: {a: {}, b: {}}\nswitches: {bloom: true}\npasses:\n"
+                       "  - {type: post, effect: e.yaml, inputs: {x: a}, output: b, enabled_if: blom}\noutput: b\n");
+    ASSERT_FALSE(p.ok());
+    EXPECT_EQ(p.diagnostics().items()[0].str(), "p.pipeline.yaml:5:5: error: enabled_if names 'blom', which is not one of the pipeline's switches");
+}
+
+TEST(PipelineDesc, BypassMustNameAnInputAndCopyNeedsFrom) {
+    auto p = parseText("schema: pipeline/1\ntargets: {a: {}, b: {}}\nswitches: {bloom: true}\npasses:\n"
+                       "  - {type: post, effect: e.yaml, inputs: {x: a}, output: b, enabled_if: bloom, bypass: y}\n"
+                       "  - {type: copy, target: b}\noutput: b\n");
+    ASSERT_FALSE(p.ok());
+    EXPECT_TRUE(p.diagnostics().contains("p.pipeline.yaml:6:5: error: a copy pass needs 'from' and 'target'")) << p.diagnostics().str();
+    EXPECT_TRUE(p.diagnostics().contains("p.pipeline.yaml:5:5: error: bypass names 'y', which is not one of the pass's inputs")) << p.diagnostics().str();
+}
+
+TEST(PipelineDesc, PostFormIsAutoUnlessSaid) {
+    auto p = parseText("schema: pipeline/1\ntargets: {a: {}}\npost_form: compute\npasses: []\noutput: a\n");
+    ASSERT_TRUE(p.ok()) << p.diagnostics().str();
+    EXPECT_FALSE(p->postFormAuto);
+    EXPECT_TRUE(p->computeByDefault);
+    auto q = parseText("schema: pipeline/1\ntargets: {a: {}}\npasses: []\noutput: a\n");
+    ASSERT_TRUE(q.ok());
+    EXPECT_TRUE(q->postFormAuto);
 }
 
 }  // namespace
