@@ -62,6 +62,22 @@ asset::ImageData GlTest::renderScene(const std::string& scene, int width, int he
     return (*renderer)->readOutput();
 }
 
+std::vector<float> GlTest::renderTargetFloat(const std::string& scene, const std::string& target, int width, int height,
+                                             const std::function<void(render::Renderer&)>& tweak, float time) {
+    auto lib = freshLibrary();
+    auto renderer = render::Renderer::create(*lib, scene, sLogger);
+    EXPECT_TRUE(renderer.ok()) << renderer.diagnostics().str();
+    if (!renderer) return {};
+    if (tweak) tweak(**renderer);
+    render::FrameSettings frame{width, height, time};
+    (*renderer)->render(frame);
+    int w = 0, h = 0;
+    auto pixels = (*renderer)->readTargetFloat(target, w, h);
+    EXPECT_EQ(w, width);
+    EXPECT_EQ(h, height);
+    return pixels;
+}
+
 std::string GlTest::writeArtifact(const asset::ImageData& image, const std::string& name) {
     const fs::path dir = fs::current_path() / "build" / "test-output";
     fs::create_directories(dir);

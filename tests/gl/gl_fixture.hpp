@@ -35,6 +35,9 @@ protected:
     // Renders a scene file and returns the output image (fails the test on load errors).
     asset::ImageData renderScene(const std::string& scene, int width, int height, float time = 0.0f,
                                  const std::function<void(render::Renderer&)>& tweak = {});
+    // Renders one frame and reads a target back as floats (RGBA, top row first); empty on load errors.
+    std::vector<float> renderTargetFloat(const std::string& scene, const std::string& target, int width, int height,
+                                         const std::function<void(render::Renderer&)>& tweak = {}, float time = 0.0f);
     // Compares with tests/golden/<name>.png (per channel within `tolerance`, on `minMatching` of the pixels).
     // TESSERA_UPDATE_GOLDENS=1 rewrites the reference instead (and the test reports it).
     void expectMatchesGolden(const asset::ImageData& image, const std::string& name, int tolerance = 3, double minMatching = 0.999);

@@ -18,16 +18,7 @@ protected:
     };
     Frame renderTarget(const std::string& scene, const std::string& target, int w, int h,
                        const std::function<void(render::Renderer&)>& tweak = {}) {
-        auto lib = freshLibrary();
-        auto renderer = render::Renderer::create(*lib, scene, logger());
-        EXPECT_TRUE(renderer.ok()) << renderer.diagnostics().str();
-        if (!renderer) return {};
-        if (tweak) tweak(**renderer);
-        render::FrameSettings frame{w, h};
-        (*renderer)->render(frame);
-        Frame f;
-        f.pixels = (*renderer)->readTargetFloat(target, f.width, f.height);
-        return f;
+        return {renderTargetFloat(scene, target, w, h, tweak), w, h};
     }
     // Bloom alone: the composite minus its scene input, over the whole image.
     static double bloomEnergy(const Frame& bloomed, float background) {

@@ -18,17 +18,7 @@ namespace fs = std::filesystem;
 class Temple : public GlTest {
 protected:
     std::vector<float> renderHdr(const std::string& scene, int w, int h, const std::function<void(render::Renderer&)>& tweak = {}) {
-        auto lib = freshLibrary();
-        auto renderer = render::Renderer::create(*lib, scene, logger());
-        EXPECT_TRUE(renderer.ok()) << renderer.diagnostics().str();
-        if (!renderer) return {};
-        if (tweak) tweak(**renderer);
-        render::FrameSettings frame{w, h};
-        (*renderer)->render(frame);
-        int rw = 0, rh = 0;
-        auto pixels = (*renderer)->readTargetFloat("hdr", rw, rh);
-        EXPECT_EQ(rw, w);
-        return pixels;
+        return renderTargetFloat(scene, "hdr", w, h, tweak);
     }
 };
 

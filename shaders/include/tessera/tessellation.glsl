@@ -72,22 +72,18 @@ vec2 tessera_edgeLerp(vec2 a, vec2 b, float t) {
     precise vec2 p = a * (1.0 - t) + b * t;
     return p;
 }
-vec3 tessera_patchLerp(vec3 p0, vec3 p1, vec3 p2, vec3 p3, vec2 t) {
-    t = tessera_snapTessCoord(t);
-    if (t.y == 0.0) return tessera_edgeLerp(p0, p1, t.x);
-    if (t.y == 1.0) return tessera_edgeLerp(p3, p2, t.x);
-    if (t.x == 0.0) return tessera_edgeLerp(p0, p3, t.y);
-    if (t.x == 1.0) return tessera_edgeLerp(p1, p2, t.y);
-    return tessera_edgeLerp(tessera_edgeLerp(p0, p1, t.x), tessera_edgeLerp(p3, p2, t.x), t.y);
-}
-vec2 tessera_patchLerp(vec2 p0, vec2 p1, vec2 p2, vec2 p3, vec2 t) {
-    t = tessera_snapTessCoord(t);
-    if (t.y == 0.0) return tessera_edgeLerp(p0, p1, t.x);
-    if (t.y == 1.0) return tessera_edgeLerp(p3, p2, t.x);
-    if (t.x == 0.0) return tessera_edgeLerp(p0, p3, t.y);
-    if (t.x == 1.0) return tessera_edgeLerp(p1, p2, t.y);
-    return tessera_edgeLerp(tessera_edgeLerp(p0, p1, t.x), tessera_edgeLerp(p3, p2, t.x), t.y);
-}
+// GLSL has no templates: one definition for vec2 (uv) and vec3 (positions).
+#define TESSERA_DEFINE_PATCH_LERP(T)                                                       \
+    T tessera_patchLerp(T p0, T p1, T p2, T p3, vec2 t) {                                  \
+        t = tessera_snapTessCoord(t);                                                      \
+        if (t.y == 0.0) return tessera_edgeLerp(p0, p1, t.x);                              \
+        if (t.y == 1.0) return tessera_edgeLerp(p3, p2, t.x);                              \
+        if (t.x == 0.0) return tessera_edgeLerp(p0, p3, t.y);                              \
+        if (t.x == 1.0) return tessera_edgeLerp(p1, p2, t.y);                              \
+        return tessera_edgeLerp(tessera_edgeLerp(p0, p1, t.x), tessera_edgeLerp(p3, p2, t.x), t.y); \
+    }
+TESSERA_DEFINE_PATCH_LERP(vec3)
+TESSERA_DEFINE_PATCH_LERP(vec2)
 
 #if defined(TESSERA_STAGE_TESS_CONTROL)
 // Writes the quad's factors. p0..p3 in the engine's patch order: (0,0) (1,0) (1,1) (0,1).
