@@ -16,6 +16,7 @@ App::App(const GameOptions& options, platform::WindowContext& window, render::Ho
          ui::ImGuiLayer& ui, const Logger& logger)
     : mOptions(options), mWindow(window), mReloader(reloader), mWatcher(watcher), mUi(ui), mLogger(logger) {
     mView.vsync = options.vsync;
+    mVsyncApplied = options.vsync;  // the window was created with it
     mShowPanels = options.panels;
     mPanels.select(options.material);
 }
@@ -73,9 +74,10 @@ void App::updateCamera(double seconds) {
     platform::InputState input = mWindow.input();
     // A drag that starts over a panel belongs to the panel; one that starts over the scene keeps looking
     // even when the cursor crosses a panel.
+    const bool wasLooking = mLooking;
     if (!input.rightMouse) mLooking = false;
     else if (!mLooking && !mUi.wantsMouse()) mLooking = true;
-    mWindow.setCursorCaptured(mLooking);
+    if (mLooking != wasLooking) mWindow.setCursorCaptured(mLooking);
     if (mUi.wantsMouse() && !mLooking) input.scroll = 0.0;
     if (mUi.wantsKeyboard()) input.down = {};
     mCamera->update(input, mLooking, seconds);
@@ -83,7 +85,10 @@ void App::updateCamera(double seconds) {
 }
 
 gl::StateTracker& App::drawFrame(int width, int height, double time) {
-    mWindow.setVsync(mView.vsync);
+    if (mView.vsync != mVsyncApplied) {
+        mWindow.setVsync(mView.vsync);
+        mVsyncApplied = mView.vsync;
+    }
     render::Renderer* renderer = mReloader.renderer();
     gl::StateTracker& state = renderer ? renderer->state() : mIdleState;
     if (renderer) {
@@ -106,7 +111,14 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
 }
 
 bool App::writeScreenshot(gl::StateTracker& state, int width, int height) const {
-    const asset::ImageData image = render::readDefaultFramebuffer(state, width, height);
+    const asset::ImageData rgba = render::readDefaultFramebuffer(state, width, height);
+    // The window is opaque: RGB keeps the file a quarter smaller.
+    asset::ImageData image = rgba;
+    image.channels = 3;
+    image.bytes.clear();
+    image.bytes.reserve(rgba.bytes.size() / 4 * 3);
+    for (std::size_t i = 0; i < rgba.bytes.size(); i += 4)
+        for (std::size_t c = 0; c < 3; ++c) image.bytes.push_back(rgba.bytes[i + c]);
     if (!asset::writePng(mOptions.screenshot, image)) {
         mLogger.error("cannot write the screenshot " + mOptions.screenshot);
         return false;

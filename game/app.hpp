@@ -44,6 +44,7 @@ private:
     std::uint64_t mSeenReloads = 0;
     bool mShowPanels = true;
     bool mLooking = false;
+    bool mVsyncApplied = true;
     bool mF1WasDown = false;
     bool mF5WasDown = false;
 };

@@ -26,6 +26,7 @@ CameraController::CameraController(const scene::Camera& start) : mPosition(start
     }
     // A sensible pace for the scene's scale: cross the distance to the target in about three seconds.
     setSpeed(glm::length(d) / 3.0f);
+    setFocusDistance(glm::length(d));
 }
 
 glm::vec3 CameraController::forward() const {
@@ -33,6 +34,7 @@ glm::vec3 CameraController::forward() const {
 }
 
 void CameraController::setSpeed(float metresPerSecond) { mSpeed = std::clamp(metresPerSecond, kMinSpeed, kMaxSpeed); }
+void CameraController::setFocusDistance(float metres) { mFocusDistance = std::clamp(metres, 0.05f, 10000.0f); }
 float CameraController::yawDegrees() const { return glm::degrees(mYaw); }
 float CameraController::pitchDegrees() const { return glm::degrees(mPitch); }
 
@@ -59,7 +61,7 @@ void CameraController::update(const platform::InputState& input, bool look, doub
 
 void CameraController::apply(scene::Camera& camera) const {
     camera.position = mPosition;
-    camera.target = mPosition + forward();
+    camera.target = mPosition + forward() * mFocusDistance;
 }
 
 }  // namespace tessera::game

@@ -69,6 +69,8 @@ void Panels::sceneWindow(render::Renderer& renderer, effect::Library& library, C
         float speed = camera.speed();
         if (ImGui::SliderFloat("speed m/s", &speed, 0.1f, 500.0f, "%.1f", ImGuiSliderFlags_Logarithmic)) camera.setSpeed(speed);
         ImGui::SliderFloat("fov", &renderer.scene().camera.fovDegrees, 10.0f, 120.0f, "%.0f deg");
+        float focus = camera.focusDistance();
+        if (ImGui::SliderFloat("focus m", &focus, 0.1f, 200.0f, "%.1f", ImGuiSliderFlags_Logarithmic)) camera.setFocusDistance(focus);
         ImGui::TextDisabled("right mouse: look   WASD/QE: move   Shift: fast   wheel: speed");
     }
     if (header("Lights")) ui::editLights(renderer);
@@ -96,7 +98,7 @@ void Panels::postSection(render::Renderer& renderer, effect::Library& library) {
 
 void Panels::materialWindow(render::Renderer& renderer, effect::Library& library, int width, int height) {
     ImGui::SetNextWindowPos(ImVec2(static_cast<float>(width) - kSideWidth - kMargin, kMargin), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(kSideWidth, static_cast<float>(height) * 0.72f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(kSideWidth, static_cast<float>(height) - 2.0f * kMargin), ImGuiCond_FirstUseEver);
     if (!ImGui::Begin("Material")) return ImGui::End();
     const std::vector<std::string> keys = sceneMaterials(renderer, library);
     if (keys.empty()) {

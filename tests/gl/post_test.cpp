@@ -111,7 +111,7 @@ TEST_F(Post, ExtremeInputsStayFiniteThroughTheWholeChain) {
         }
 }
 
-double psnr(const std::vector<float>& a, const std::vector<float>& b, int w, int h, int x0, int x1, int y0, int y1) {
+double psnr(const std::vector<float>& a, const std::vector<float>& b, int w, int x0, int x1, int y0, int y1) {
     double sq = 0.0;
     int n = 0;
     for (int y = y0; y < y1; ++y)
@@ -135,8 +135,8 @@ TEST_F(Post, DepthOfFieldKeepsTheFocusPlaneAndBlursTheOthers) {
     });
     ASSERT_EQ(on.pixels.size(), off.pixels.size());
     // The focus plane covers x 68..155, y 58..122 of the view (top row first); keep a margin from its edges.
-    const double inFocus = psnr(on.pixels, off.pixels, w, h, 80, 144, 66, 114);
-    const double farAway = psnr(on.pixels, off.pixels, w, h, 200, 270, 20, 160);
+    const double inFocus = psnr(on.pixels, off.pixels, w, 80, 144, 66, 114);
+    const double farAway = psnr(on.pixels, off.pixels, w, 200, 270, 20, 160);
     std::printf("DOF PSNR against DOF off: focus plane %.1f dB, far plane %.1f dB\n", inFocus, farAway);
     EXPECT_GT(inFocus, 40.0);
     EXPECT_LT(farAway, 30.0) << "the far plane must be blurred";

@@ -1,5 +1,6 @@
 // reload_bench: how long from saving a shader to the first frame drawn with it, headless.
 //   reload_bench [--scene S] [--shader FILE] [--edits N] [--size WxH] [--backend auto|osmesa|egl] [--root DIR]
+//                [--program-cache DIR|default]
 // Copies data/ and shaders/ into a temporary root (the project's files are never written), then saves the
 // shader N times the way an editor does (temporary + rename), each time with a different constant, and times
 // the stages of the loop the game runs: watcher (write -> settled batch), rebuild (preprocess, compile, link
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -19,6 +21,7 @@
 #include "headless.hpp"
 #include "tessera/asset/file_watcher.hpp"
 #include "tessera/core/text.hpp"
+#include "tessera/effect/program_cache.hpp"
 #include "tessera/render/hot_reload.hpp"
 
 using namespace tessera;
@@ -29,7 +32,8 @@ namespace {
 
 int usage() {
     std::fprintf(stderr,
-                 "usage: reload_bench [--scene S] [--shader FILE] [--edits N] [--size WxH] [--backend auto|osmesa|egl] [--root DIR]\n");
+                 "usage: reload_bench [--scene S] [--shader FILE] [--edits N] [--size WxH] [--backend auto|osmesa|egl] [--root DIR]\n"
+                 "                    [--program-cache DIR|default]\n");
     return 2;
 }
 
@@ -81,6 +85,7 @@ struct BenchOptions {
     std::string shader = "shaders/surface/lit.frag";
     std::string root;
     std::string backend = "auto";
+    std::string programCache;  // a folder, or "default"; empty: every program compiles from source
     int edits = 20;
     int width = 640;
     int height = 360;
@@ -97,6 +102,7 @@ bool parseArguments(int argc, char** argv, BenchOptions& o) {
             if (!tools::parseSize(next(), o.width, o.height)) return false;
         } else if (a == "--backend") o.backend = next();
         else if (a == "--root") o.root = next();
+        else if (a == "--program-cache") o.programCache = next();
         else return false;
     }
     return true;
@@ -179,7 +185,14 @@ int main(int argc, char** argv) {
     const std::string shaderFile = render::canonicalPath((copy / o.shader).string());
     const auto original = readTextFile(shaderFile);
     if (!original) return std::fprintf(stderr, "reload_bench: cannot read %s\n", shaderFile.c_str()), 1;
-    render::HotReloader reloader({asset::AssetRoots(copy.string()), headless->device.viewportLayerArray, o.scene}, logger);
+    // With a program cache, variants whose preprocessed text did not change (the shadow passes of a fragment
+    // edit) load as binaries instead of compiling again.
+    std::optional<effect::ProgramCache> cache;
+    if (!o.programCache.empty())
+        cache.emplace(effect::ProgramCache::forCurrentContext(o.programCache == "default" ? effect::ProgramCache::defaultDirectory() : o.programCache));
+    if (cache) std::printf("program cache: %s\n", cache->status().c_str());
+    render::HotReloader reloader({asset::AssetRoots(copy.string()), headless->device.viewportLayerArray, o.scene, cache ? &*cache : nullptr},
+                                 logger);
     if (!reloader.load()) return 1;
     auto watcher = asset::FileWatcher::create(reloader.watchFolders());
     if (!watcher) return std::fprintf(stderr, "%s", watcher.diagnostics().str().c_str()), 1;

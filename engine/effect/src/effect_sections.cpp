@@ -122,6 +122,7 @@ std::vector<DescriptorTest> readTests(const Node& node, Diagnostics& d) {
         if (const Node* n = r.optional("parameters")) {
             if (!n->isMap()) d.error(n->pos(), "test parameters must be a mapping of name to value");
             t.parameters = toJsonText(*n);
+            for (const Node& key : n->keys()) t.parameterKeys.emplace_back(key.text(), key.pos());
         }
         if (const Node* n = r.optional("size"))
             if (auto v = readFloats(*n, 2, d)) {
@@ -172,8 +173,18 @@ void checkSections(const EffectDesc& e, Diagnostics& d) {
                                           std::to_string(e.variantBudget) + ": only the first " + std::to_string(e.variantBudget) +
                                           " can be compiled, tested and validated");
     std::set<std::string> testNames;
-    for (const DescriptorTest& t : e.tests)
+    std::vector<std::string> parameterNames;
+    for (const ParameterDesc& p : e.parameters) parameterNames.push_back(p.name);
+    for (const DescriptorTest& t : e.tests) {
         if (!t.name.empty() && !testNames.insert(t.name).second) d.error(t.pos, "test '" + t.name + "' is declared twice");
+        // Checked here so a typo points at the descriptor, not at the material the test suite generates.
+        for (const auto& [name, pos] : t.parameterKeys) {
+            if (e.parameter(name)) continue;
+            std::string message = "test '" + t.name + "' sets '" + name + "', which is not a parameter of this effect";
+            if (auto s = nearest(name, parameterNames)) message += " (did you mean '" + *s + "'?)";
+            d.error(pos, message);
+        }
+    }
 }
 
 }  // namespace tessera::effect::detail

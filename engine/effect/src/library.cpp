@@ -95,7 +95,11 @@ Result<Material*> Library::passMaterial(const std::string& key, const std::strin
     auto built = Material::create(desc, **fx, mTextures);
     if (!built) return std::move(built.diagnostics());
     d.append(built.diagnostics());
-    Material* raw = (mMaterials[key] = built.take()).get();
+    // An existing entry is replaced in place: a renderer still drawing with it keeps a valid pointer.
+    auto& slot = mMaterials[key];
+    if (slot) *slot = std::move(*built.take());
+    else slot = built.take();
+    Material* raw = slot.get();
     return Result<Material*>(raw, std::move(d));
 }
 
@@ -110,8 +114,14 @@ Diagnostics Library::reloadEffect(const std::string& path) {
     }
     // Swap contents so materials keep their Effect pointer.
     *it->second = std::move(*loaded.take());
-    for (auto& [materialPath, material] : mMaterials)
-        if (&material->effect() == it->second.get()) d.append(reloadMaterial(materialPath));
+    // Every material of this effect - files, model-derived and pipeline-pass ones alike - is rebuilt from the
+    // description it was made from, in place (same address), so renderers keep their pointers.
+    for (auto& [key, material] : mMaterials) {
+        if (&material->effect() != it->second.get()) continue;
+        auto rebuilt = Material::create(material->desc(), *it->second, mTextures);
+        d.append(rebuilt.diagnostics());
+        if (rebuilt) *material = std::move(*rebuilt.take());
+    }
     return d;
 }
 

@@ -124,6 +124,7 @@ Result<std::unique_ptr<Material>> Material::create(const MaterialDesc& desc, Eff
     Diagnostics d;
     std::unique_ptr<Material> m(new Material());
     m->mPath = desc.path;
+    m->mDesc = desc;
     m->mFiles = desc.files;
     m->mEffect = &effect;
     const auto& params = effect.desc().parameters;

@@ -101,15 +101,24 @@ const gl::Texture* TextureCache::find(const std::string& path, bool srgb, int sm
     return it == mTextures.end() ? nullptr : &it->second;
 }
 
+namespace {
+// Symbolic links resolved where they exist, so a watcher's path and a descriptor's path compare equal.
+std::string comparable(const std::string& path) {
+    std::error_code error;
+    const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, error);
+    return (error ? std::filesystem::path(path) : canonical).lexically_normal().string();
+}
+}  // namespace
+
 int TextureCache::reload(const std::string& resolvedPath, Diagnostics& d) {
-    const std::string wanted = std::filesystem::path(resolvedPath).lexically_normal().string();
+    const std::string wanted = comparable(resolvedPath);
     int entries = 0;
     for (auto& [key, texture] : mTextures) {
         if (isBuiltin(key)) continue;
         // key: path, then "#srgb" and "#smoothN" when those apply (paths never contain '#').
         const std::size_t hash = key.find('#');
         const std::string path = key.substr(0, hash);
-        if (std::filesystem::path(mRoots.resolve(path)).lexically_normal().string() != wanted) continue;
+        if (comparable(mRoots.resolve(path)) != wanted) continue;
         const bool srgb = key.find("#srgb") != std::string::npos;
         const std::size_t smooth = key.find("#smooth");
         const int smoothRadius = smooth == std::string::npos ? 0 : std::atoi(key.c_str() + smooth + 7);

@@ -192,7 +192,7 @@ void HotReloader::planRetries(Plan& plan) {
             if (plan.wholeReason.empty()) plan.wholeReason = "retrying the scene after an error";
         } else if (startsWith(key, "effect ") && mLibrary && mLibrary->effects().count(key.substr(7))) {
             (void)plan.effects[key.substr(7)];  // no path: treated as "anything may have changed"
-        } else if (startsWith(key, "material ")) {
+        } else if (startsWith(key, "material ") && mLibrary && mLibrary->materials().count(key.substr(9))) {
             plan.materials.insert(key.substr(9));
         } else if (startsWith(key, "texture ")) {
             plan.textures.insert(mOptions.roots.resolve(key.substr(8)));

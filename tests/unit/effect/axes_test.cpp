@@ -97,6 +97,7 @@ TEST(Axes, MaterialsChooseAxisValues) {
 TEST(DescriptorTests, Parse) {
     auto effect = parseEffect(document("a.effect.yaml", R"(schema: effect/1
 stages: {vertex: a.vert, fragment: a.frag}
+parameters: {gain: {type: float}, tint: {type: color}, map: {type: texture2d}}
 tests:
   - name: ball
     mesh: {type: sphere, radius: 1}
@@ -119,6 +120,10 @@ tests:
     EXPECT_EQ(effect->tests[1].mesh, R"("box")");
     EXPECT_EQ(effect->tests[1].tolerance, 3);
     EXPECT_EQ(effect->tests[1].expected, "tests/golden/descriptors/custom.png");
+    auto typo = parseEffect(document("a.effect.yaml", "schema: effect/1\nstages: {vertex: a.vert, fragment: a.frag}\n"
+                                                      "parameters: {gain: {type: float}}\ntests:\n  - {name: a, mesh: box, parameters: {gian: 1}}\n"));
+    EXPECT_EQ(test::firstError(test::failureOf(typo)),
+              "a.effect.yaml:5:39: error: test 'a' sets 'gian', which is not a parameter of this effect (did you mean 'gain'?)");
     auto twice = parseEffect(document("a.effect.yaml", "schema: effect/1\nstages: {vertex: a.vert, fragment: a.frag}\ntests:\n  - {name: a, mesh: box}\n  - {name: a, mesh: box}\n"));
     EXPECT_EQ(test::firstError(test::failureOf(twice)), "a.effect.yaml:5:5: error: test 'a' is declared twice");
 }

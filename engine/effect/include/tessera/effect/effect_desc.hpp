@@ -3,6 +3,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tessera/core/result.hpp"
@@ -101,6 +102,7 @@ struct DescriptorTest {
     std::string mesh;        // the scene file's mesh value, as JSON text
     std::string camera;      // the scene file's camera value, as JSON text; empty: a default camera
     std::string parameters;  // material parameter values, as JSON text
+    std::vector<std::pair<std::string, SourcePos>> parameterKeys;  // for checking them against the declarations
     int width = 64;
     int height = 64;
     std::string expected;    // PNG path; empty: tests/golden/descriptors/<effect>.<test>[.<permutation>].png

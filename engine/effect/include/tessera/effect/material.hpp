@@ -43,6 +43,7 @@ public:
 
     [[nodiscard]] Effect& effect() const { return *mEffect; }
     [[nodiscard]] const std::string& path() const { return mPath; }
+    [[nodiscard]] const MaterialDesc& desc() const { return mDesc; }
     // The material file and its `extends` bases, resolved (hot reload edges); empty for built materials.
     [[nodiscard]] const std::vector<std::string>& files() const { return mFiles; }
     [[nodiscard]] const std::vector<Define>& switches() const { return mSwitches; }
@@ -61,6 +62,7 @@ private:
     void refreshTexture(std::size_t index, Diagnostics& d);
     TextureCache* mTextureCache = nullptr;
     std::string mPath;
+    MaterialDesc mDesc;  // what it was built from: an effect reload rebuilds it from this
     std::vector<std::string> mFiles;
     Effect* mEffect = nullptr;
     std::vector<std::vector<float>> mValues;   // per effect parameter
