@@ -18,7 +18,7 @@ for lib in $(ldd build-bundle/bin/bench build-bundle/bin/render | awk '/=> \//{p
     *) cp -L "$lib" "$OUT/lib/" ;;
   esac
 done
-cp -r data shaders "$OUT/"
+cp -r data shaders schemas "$OUT/"
 cat > "$OUT/run.sh" <<'RUN'
 #!/usr/bin/env bash
 # Runs a bundled tool with the bundled libraries, headless through the EGL device platform.

@@ -60,7 +60,9 @@ struct Candidate {
 
 std::vector<Candidate> candidateDisplays() {
     std::vector<Candidate> out;
-    if (GLAD_EGL_EXT_device_enumeration && GLAD_EGL_EXT_platform_device && eglQueryDevicesEXT && eglGetPlatformDisplayEXT) {
+    // NVIDIA advertises EGL_EXT_device_base, which contains device_enumeration without naming it separately.
+    const bool enumeration = GLAD_EGL_EXT_device_enumeration || GLAD_EGL_EXT_device_base;
+    if (enumeration && GLAD_EGL_EXT_platform_device && eglQueryDevicesEXT && eglGetPlatformDisplayEXT) {
         EGLint count = 0;
         eglQueryDevicesEXT(0, nullptr, &count);
         std::vector<EGLDeviceEXT> devices(static_cast<std::size_t>(count > 0 ? count : 0));
