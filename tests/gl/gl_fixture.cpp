@@ -2,12 +2,25 @@
 
 #include <cstdlib>
 
+#include <unistd.h>
+
 namespace tessera::testing {
 
 namespace fs = std::filesystem;
 
 void GlTest::SetUpTestSuite() {
     if (sHeadless) return;
+    // CTest runs each GL test once per backend, possibly at the same time: give every process its own temp
+    // folder so tests that write files (hot reload, generated textures, program caches) never share them.
+    const fs::path scratch = fs::temp_directory_path() / ("tessera-gl-" + std::to_string(::getpid()));
+    fs::create_directories(scratch);
+    ::setenv("TMPDIR", scratch.c_str(), 1);
+    ::setenv("TEST_TMPDIR", scratch.c_str(), 1);
+    static std::string removeAtExit = scratch.string();
+    std::atexit([] {
+        std::error_code ignored;
+        fs::remove_all(removeAtExit, ignored);
+    });
     auto roots = asset::AssetRoots::discover(fs::current_path().string());
     ASSERT_TRUE(roots.has_value()) << "run the GL tests from the project root";
     auto backend = platform::Backend::OsMesa;
