@@ -173,7 +173,7 @@ TEST_F(ProgramCacheGl, SecondLoadLinksFromBinariesAndRendersTheSame) {
         auto lib = libraryWithCache(&first, roots(), headless().device.viewportLayerArray);
         ASSERT_TRUE(lib->effect("data/effects/lit.effect.yaml").ok());
         EXPECT_FALSE(fs::exists(dir));
-        GTEST_SKIP() << first.status();
+        return;  // the degraded path above is what this renderer can check
     }
     auto cold = libraryWithCache(&first, roots(), headless().device.viewportLayerArray);
     auto coldRenderer = render::Renderer::create(*cold, "data/scenes/first.scene.yaml", logger());
@@ -228,7 +228,11 @@ TempEffect makeTempEffect(const std::string& name, const std::string& extra) {
 TEST_F(ProgramCacheGl, EditedSourceMissesTheCacheAndCorruptFilesAreRebuilt) {
     fs::remove_all(scratch("program_cache_edit"));
     auto cache = effect::ProgramCache::forCurrentContext(scratch("program_cache_edit").string());
-    if (!cache.enabled()) GTEST_SKIP() << cache.status();
+    if (!cache.enabled()) {
+        // A renderer without binary formats: the cache must say why and stay out of the way (checked above too).
+        EXPECT_NE(cache.status().find("GL_NUM_PROGRAM_BINARY_FORMATS = 0"), std::string::npos) << cache.status();
+        return;
+    }
     const TempEffect t = makeTempEffect("program_cache_edit_fx", "");
     auto lib = libraryWithCache(&cache, roots(), false);
     auto fx = lib->effect(t.effect);

@@ -91,6 +91,14 @@ std::vector<float> GlTest::renderTargetFloat(const std::string& scene, const std
     return pixels;
 }
 
+void GlTest::writeHeightmap(const std::string& path, int size, const std::function<double(double, double)>& height) {
+    asset::ImageData image = asset::ImageData::allocate(size, size, 1, asset::PixelType::U16);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x)
+            image.setSample(x, y, 0, static_cast<float>(height((x + 0.5) / size, 1.0 - (y + 0.5) / size)));
+    ASSERT_TRUE(asset::writePng(path, image)) << path;
+}
+
 std::string GlTest::writeArtifact(const asset::ImageData& image, const std::string& name) {
     const fs::path dir = fs::current_path() / "build" / "test-output";
     fs::create_directories(dir);

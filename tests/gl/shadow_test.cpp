@@ -116,18 +116,11 @@ TEST_F(Shadows, DisplacedTessellatedCasterShadowsWhereItsGeometryIs) {
     namespace fs = std::filesystem;
     const fs::path dir = fs::temp_directory_path() / "tessera_displaced_caster";
     fs::create_directories(dir);
-    asset::ImageData bump;
-    bump.width = bump.height = 64;
-    bump.channels = 1;
-    bump.type = asset::PixelType::U16;
-    bump.bytes.resize(bump.byteSize());
-    for (int y = 0; y < 64; ++y)
-        for (int x = 0; x < 64; ++x) {
-            const double dx = x + 0.5 - 32.0, dy = y + 0.5 - 32.0;
-            const std::uint16_t v = dx * dx + dy * dy < 10.0 * 10.0 ? 65535 : 0;  // disc of radius 10 texels = 2.5 m
-            std::memcpy(&bump.bytes[std::size_t((y * 64 + x) * 2)], &v, 2);
-        }
-    ASSERT_TRUE(asset::writePng((dir / "bump.png").string(), bump));
+    // A disc of radius 10 texels (2.5 m) at full height, the rest at zero.
+    writeHeightmap((dir / "bump.png").string(), 64, [](double u, double v) {
+        const double dx = (u - 0.5) * 64.0, dy = (v - 0.5) * 64.0;
+        return dx * dx + dy * dy < 10.0 * 10.0 ? 1.0 : 0.0;
+    });
     std::ofstream(dir / "bump.material.yaml") << "schema: material/1\neffect: data/effects/terrain.effect.yaml\nparameters:\n  amplitude: 2.0\n"
                                                  "  terrainSize: [16.0, 16.0]\n  tessDistances: [1.0, 2.0, 32.0, 32.0]\n  heightMap: "
                                               << (dir / "bump.png").string() << "\n";

@@ -150,19 +150,7 @@ TEST_F(Terrain, HeightmapNormalsOnAKnownRamp) {
     namespace fs = std::filesystem;
     const fs::path dir = fs::temp_directory_path() / "tessera_ramp";
     fs::create_directories(dir);
-    asset::ImageData ramp;
-    ramp.width = ramp.height = 64;
-    ramp.channels = 1;
-    ramp.type = asset::PixelType::U16;
-    ramp.bytes.resize(ramp.byteSize());
-    for (int y = 0; y < 64; ++y)
-        for (int x = 0; x < 64; ++x) {
-            // h = (u + v) / 2 with v = 1 at the top row of the image (rows are stored top first).
-            const double u = (x + 0.5) / 64.0, v = 1.0 - (y + 0.5) / 64.0;
-            const auto value = static_cast<std::uint16_t>(std::lround((u + v) * 0.5 * 65535.0));
-            std::memcpy(&ramp.bytes[std::size_t((y * 64 + x) * 2)], &value, 2);
-        }
-    ASSERT_TRUE(asset::writePng((dir / "ramp.png").string(), ramp));
+    writeHeightmap((dir / "ramp.png").string(), 64, [](double u, double v) { return (u + v) * 0.5; });
     std::ofstream(dir / "ramp.material.yaml") << "schema: material/1\neffect: data/effects/terrain.effect.yaml\nparameters:\n  amplitude: 4.0\n"
                                                  "  terrainSize: [32.0, 32.0]\n  debugView: 1\n  tessDistances: [1.0, 2.0, 4.0, 4.0]\n  heightMap: "
                                               << (dir / "ramp.png").string() << "\n";

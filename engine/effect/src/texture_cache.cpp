@@ -158,10 +158,5 @@ const gl::Sampler& TextureCache::sampler(const SamplerDesc& desc) {
     return mSamplers.emplace(key, std::move(s)).first->second;
 }
 
-bool TextureCache::invalidate(const std::string& path) {
-    const bool a = mTextures.erase(path) > 0;
-    const bool b = mTextures.erase(path + "#srgb") > 0;
-    return a || b;
-}
 
 }  // namespace tessera::effect

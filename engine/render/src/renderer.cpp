@@ -349,7 +349,6 @@ void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameS
 void Renderer::render(const FrameSettings& settings) {
     gl::DebugGroup frameGroup("frame");
     mTargets.resize(mPipeline, settings.width, settings.height);
-    mTime = settings.time;
     // Per-object blocks: written once per frame, bound by range per draw.
     std::vector<std::uint8_t> objects(static_cast<std::size_t>(kObjectStride) * std::max<std::size_t>(1, mObjects.size()));
     for (const RenderObject& o : mObjects) {

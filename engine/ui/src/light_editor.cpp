@@ -62,7 +62,7 @@ bool editLights(render::Renderer& renderer) {
         ImGui::PopID();
     }
     if (layout) renderer.shadows().configure(scene, renderer.shadows().viewportLayerSupported());
-    if (changed) renderer.sceneChanged();
+    // No notification needed for value edits: shadow caches hash each light and its casters every frame.
     return changed;
 }
 

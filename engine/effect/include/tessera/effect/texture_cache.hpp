@@ -21,8 +21,6 @@ public:
     // smoothRadius > 0: the Gaussian-smoothed image (computed once per path and radius, then cached).
     const gl::Texture& get(const std::string& path, bool srgb, const SourcePos& from, Diagnostics& d, int smoothRadius = 0);
     const gl::Sampler& sampler(const SamplerDesc& desc);
-    // Drops a file's texture so the next get() reloads it (hot reload). Returns true if it was cached.
-    bool invalidate(const std::string& path);
     // Hot reload in place: every cached entry made from `resolvedPath` (either colour space) gets the file's
     // new contents inside the same gl::Texture object, so materials holding a reference keep working. A file
     // that fails to load keeps the old texture; a deleted file shows the magenta fallback. Both add an error.

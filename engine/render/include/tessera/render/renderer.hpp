@@ -72,8 +72,6 @@ public:
     [[nodiscard]] ShadowMaps& shadows() { return *mShadows; }
     [[nodiscard]] gl::StateTracker& state() { return mState; }
     [[nodiscard]] std::vector<effect::Material*>& postMaterials() { return mPostMaterials; }
-    // Marks scene-level data (lights, transforms) changed: shadow caches are checked against it.
-    void sceneChanged() { ++mSceneVersion; }
 
     // Draws one object with the given pass variant; used by the scene queues and the shadow passes.
     void drawObject(const RenderObject& object, effect::PassKind pass, GLsizei instances, bool wireframe);
@@ -111,8 +109,6 @@ private:
     std::unique_ptr<ShadowMaps> mShadows;
     std::vector<PassTiming> mTimings;
     std::vector<gl::Query> mQueries;
-    int mSceneVersion = 0;
-    float mTime = 0.0f;
     float mShadowSlopeBias = 0.0f;
     const gl::Texture* mSceneDepth = nullptr;  // the depth of the last copy pass this frame
     gl::Texture mFarDepth;                     // 1x1 depth at the far plane, when no copy pass ran
