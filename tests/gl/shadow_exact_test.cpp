@@ -1,0 +1,255 @@
+// Exact-answer shadow tests: every pixel of a render compared with a CPU ray cast of the same scene
+// (ray_caster.hpp: boxes, the documented light formulas, exact visibility), in the hard cases: occluders a
+// few centimetres above their receiver, walls the light grazes, filtering on.
+//
+// Stated tolerances: a pixel is compared when every pixel within kEdgeMargin (2 px, Chebyshev) shows the same
+// surface lit by the same lights in the CPU answer; it must match within 3/255 (of linear HDR radiance) in
+// every channel. Shadow edges are measured to sub-pixel precision along image rows (the lit fraction summed
+// over a window, which a symmetric PCF blur does not move) and compared with the edge found by bisection
+// on the CPU.
+#include <cstdio>
+#include <sstream>
+
+#include "gl_fixture.hpp"
+#include "ray_caster.hpp"
+
+namespace tessera::testing {
+namespace {
+
+constexpr int kEdgeMargin = 2;
+constexpr double kTolerance = 3.0 / 255.0;
+constexpr int kEdgeWindow = 5;  // pixels on each side of a measured edge
+const glm::dvec3 kAlbedo{0.8};  // tests/data/materials/matte.material.yaml
+
+struct ExactResult {
+    int compared = 0, wrong = 0;
+    int shadowCompared = 0, shadowWrong = 0;  // pixels where a light is blocked (inside a shadow)
+    int litWrong = 0;                         // pixels every light reaches, rendered wrong (acne, light bleeding)
+    double worst = 0.0;                       // largest difference, in 1/255
+    int edges = 0;
+    double edgeMean = 0.0, edgeMax = 0.0;     // |render edge - CPU edge| in pixels
+    std::vector<int> shadowByOccluder, shadowWrongByOccluder;  // per box index of the first occluder
+    [[nodiscard]] std::string str() const {
+        std::ostringstream s;
+        s << compared << " pixels compared, " << wrong << " wrong (worst " << worst << "/255); inside shadows " << shadowCompared
+          << " compared, " << shadowWrong << " wrong; fully lit but wrong " << litWrong << "; " << edges << " edges measured, mean error "
+          << edgeMean << " px, max " << edgeMax << " px";
+        return s.str();
+    }
+};
+
+class ShadowExact : public GlTest {
+protected:
+    struct Pixel {
+        ReferencePixel ref;
+        double added[scene::kMaxLights] = {};  // what light i adds (channel 0) where it is not blocked
+        int occluder = -1;
+    };
+
+    ExactResult run(const std::string& scenePath, const std::string& name, int width, int height,
+                    const std::function<void(render::Renderer&)>& tweak = {}) {
+        ExactResult result;
+        auto renderer = render::Renderer::create(library(), scenePath, logger());
+        EXPECT_TRUE(renderer.ok()) << renderer.diagnostics().str();
+        if (!renderer) return result;
+        render::Renderer& r = **renderer;
+        if (tweak) tweak(r);
+        r.shadows().configure(r.scene(), headless().device.viewportLayerArray);
+        render::FrameSettings settings{width, height};
+        r.render(settings);
+        int w = 0, h = 0;
+        const std::vector<float> hdr = r.readTargetFloat("hdr", w, h);
+        EXPECT_EQ(w, width);
+        EXPECT_EQ(h, height);
+        if (hdr.empty()) return result;
+
+        const scene::SceneDesc& scene = r.scene();
+        const RayCaster caster(scene);
+        EXPECT_TRUE(caster.ok()) << "exact-answer scenes are made of boxes";
+        const std::vector<ReferencePixel> ref = referenceImage(caster, scene, width, height, kAlbedo);
+        std::vector<Pixel> px(ref.size());
+        const glm::dmat4 inverse =
+            glm::inverse(glm::dmat4(scene.camera.projection(float(width) / float(height))) * glm::dmat4(scene.camera.view()));
+        auto hitAt = [&](double x, double y) {
+            glm::dvec3 o, d;
+            pixelRay(inverse, x, y, width, height, o, d);
+            return caster.cast(o, d);
+        };
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                Pixel& p = px[std::size_t(y * width + x)];
+                p.ref = ref[std::size_t(y * width + x)];
+                if (p.ref.surface < 0) continue;
+                const auto hit = hitAt(x + 0.5, y + 0.5);
+                for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+                    glm::dvec3 L;
+                    const glm::dvec3 radiance = RayCaster::incoming(scene.lights[i], hit->position, L);
+                    p.added[i] = radiance.x * kAlbedo.x * std::max(glm::dot(hit->normal, L), 0.0);
+                    if ((p.ref.shadowed >> i & 1u) && p.occluder < 0) {
+                        const glm::dvec3 toLight = scene.lights[i].type == scene::LightType::Directional
+                                                       ? -glm::dvec3(scene.lights[i].direction)
+                                                       : glm::normalize(glm::dvec3(scene.lights[i].position) - hit->position);
+                        if (const auto blocker = caster.cast(hit->position, toLight, 1e-7)) p.occluder = blocker->surface / 6;
+                    }
+                }
+            }
+        auto same = [&](const Pixel& a, const Pixel& b) {
+            return a.ref.surface == b.ref.surface && a.ref.visible == b.ref.visible && a.ref.shadowed == b.ref.shadowed;
+        };
+        auto at = [&](int x, int y) -> const Pixel& { return px[std::size_t(y * width + x)]; };
+
+        asset::ImageData rendered = asset::ImageData::allocate(width, height, 4, asset::PixelType::U8);
+        asset::ImageData expected = rendered, verdict = rendered;
+        auto put = [](asset::ImageData& img, int x, int y, glm::dvec3 c) {
+            for (int k = 0; k < 3; ++k)
+                img.bytes[std::size_t((y * img.width + x) * 4 + k)] = static_cast<std::uint8_t>(std::clamp(c[k], 0.0, 1.0) * 255.0 + 0.5);
+            img.bytes[std::size_t((y * img.width + x) * 4 + 3)] = 255;
+        };
+        result.shadowByOccluder.assign(scene.objects.size(), 0);
+        result.shadowWrongByOccluder.assign(scene.objects.size(), 0);
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                const Pixel& p = at(x, y);
+                const float* v = &hdr[std::size_t((y * width + x) * 4)];
+                put(rendered, x, y, {v[0], v[1], v[2]});
+                put(expected, x, y, p.ref.color);
+                bool interior = p.ref.surface >= 0 && x >= kEdgeMargin && y >= kEdgeMargin && x < width - kEdgeMargin && y < height - kEdgeMargin;
+                for (int dy = -kEdgeMargin; interior && dy <= kEdgeMargin; ++dy)
+                    for (int dx = -kEdgeMargin; interior && dx <= kEdgeMargin; ++dx) interior = same(p, at(x + dx, y + dy));
+                if (!interior) {
+                    put(verdict, x, y, {0.1, 0.1, 0.35});
+                    continue;
+                }
+                double diff = 0.0;
+                for (int k = 0; k < 3; ++k) diff = std::max(diff, std::abs(double(v[k]) - p.ref.color[k]));
+                const bool bad = diff > kTolerance;
+                ++result.compared;
+                result.wrong += bad;
+                result.worst = std::max(result.worst, diff * 255.0);
+                if (p.ref.shadowed) {
+                    ++result.shadowCompared;
+                    result.shadowWrong += bad;
+                    if (p.occluder >= 0) {
+                        ++result.shadowByOccluder[std::size_t(p.occluder)];
+                        result.shadowWrongByOccluder[std::size_t(p.occluder)] += bad;
+                    }
+                } else if (p.ref.visible) {
+                    result.litWrong += bad;
+                }
+                put(verdict, x, y, bad ? glm::dvec3(1.0, 0.1, 0.1) : glm::dvec3(0.5 * p.ref.color.x + 0.1));
+            }
+
+        // Sub-pixel shadow edges along rows: a single change of one light's visibility between x and x + 1,
+        // the same surface and the same lights on either side for kEdgeWindow pixels, and an edge that crosses
+        // the rows above and below within a pixel (steep enough that the blur along the row stays in the window).
+        std::vector<double> errors;
+        for (int y = 1; y + 1 < height; ++y)
+            for (int x = kEdgeWindow; x + kEdgeWindow < width; ++x) {
+                const Pixel& left = at(x, y);
+                const Pixel& right = at(x + 1, y);
+                if (left.ref.surface < 0 || left.ref.surface != right.ref.surface || left.ref.shadowed == right.ref.shadowed) continue;
+                const unsigned changed = left.ref.shadowed ^ right.ref.shadowed;
+                if (changed & (changed - 1)) continue;
+                const int light = __builtin_ctz(changed);
+                bool clean = true;
+                for (int k = 0; k < kEdgeWindow && clean; ++k)
+                    clean = same(at(x - k, y), left) && same(at(x + 1 + k, y), right) && at(x - k, y).added[light] > 0.1 &&
+                            at(x + 1 + k, y).added[light] > 0.1;
+                auto crossesNear = [&](int row) {
+                    for (int dx = -1; dx <= 1; ++dx)
+                        if (!same(at(x + dx, row), at(x + dx + 1, row)) && same(at(x + dx, row), left)) return true;
+                    return false;
+                };
+                if (!clean || !crossesNear(y - 1) || !crossesNear(y + 1)) continue;
+                const bool leftLit = !(left.ref.shadowed & changed);
+                double lit = 0.0;
+                for (int k = -kEdgeWindow + 1; k <= kEdgeWindow; ++k) {
+                    const Pixel& p = at(x + k, y);
+                    const double without = p.ref.color.x - ((p.ref.visible & changed) ? p.added[light] : 0.0);
+                    lit += std::clamp((double(hdr[std::size_t((y * width + x + k) * 4)]) - without) / p.added[light], 0.0, 1.0);
+                }
+                const double renderEdge = x - kEdgeWindow + 1 + (leftLit ? lit : 2.0 * kEdgeWindow - lit);
+                // The CPU edge: bisection between the two pixel centres on the visibility of the hit point.
+                const scene::Light& l = scene.lights[std::size_t(light)];
+                double a = x + 0.5, b = x + 1.5;
+                for (int it = 0; it < 30; ++it) {
+                    const double m = 0.5 * (a + b);
+                    const auto hit = hitAt(m, y + 0.5);
+                    const bool seen = hit && caster.sees(l, hit->position);
+                    (seen == leftLit ? a : b) = m;
+                }
+                errors.push_back(std::abs(renderEdge - 0.5 * (a + b)));
+            }
+        result.edges = static_cast<int>(errors.size());
+        for (double e : errors) {
+            result.edgeMean += e / double(errors.size());
+            result.edgeMax = std::max(result.edgeMax, e);
+        }
+        // One picture to look at: the render, the CPU answer, and the verdict (red: wrong, blue: not compared).
+        asset::ImageData sheet = asset::ImageData::allocate(width * 3, height, 4, asset::PixelType::U8);
+        for (int y = 0; y < height; ++y)
+            for (int i = 0; i < 3; ++i) {
+                const asset::ImageData& part = i == 0 ? rendered : i == 1 ? expected : verdict;
+                std::copy_n(&part.bytes[std::size_t(y * width * 4)], width * 4, &sheet.bytes[std::size_t((y * width * 3 + i * width) * 4)]);
+            }
+        writeArtifact(sheet, "shadow_exact." + name);
+        std::fprintf(stderr, "[exact %s] %s\n", name.c_str(), result.str().c_str());
+        return result;
+    }
+
+    static void expectExact(const ExactResult& r, int minShadowPixels, const std::string& what) {
+        EXPECT_GE(r.shadowCompared, minShadowPixels) << what << ": too few shadow pixels to judge (" << r.str() << ")";
+        EXPECT_EQ(r.wrong, 0) << what << ": " << r.str();
+        EXPECT_GE(r.edges, 20) << what << ": " << r.str();
+        EXPECT_LE(r.edgeMean, 0.35) << what << ": " << r.str();
+        EXPECT_LE(r.edgeMax, 1.0) << what << ": " << r.str();
+    }
+};
+
+// The temple's spot settings, unchanged, on plates 5 to 80 cm above a floor 6.7 m from the light.
+TEST_F(ShadowExact, SpotShadowsOfOccludersNearTheReceiverMatchARayCast) {
+    auto temple = scene::loadScene("data/scenes/temple.scene.yaml", roots());
+    ASSERT_TRUE(temple.ok()) << temple.diagnostics().str();
+    const scene::Light& templeSpot = temple->lights[2];
+    ASSERT_EQ(templeSpot.type, scene::LightType::Spot);
+    const ExactResult r = run("tests/data/scenes/shadow_exact/spot.scene.yaml", "spot", 256, 256, [&](render::Renderer& renderer) {
+        renderer.scene().lights[0].shadow = templeSpot.shadow;
+    });
+    for (std::size_t plate = 1; plate < r.shadowByOccluder.size(); ++plate)
+        std::fprintf(stderr, "[exact spot] plate %zu: %d shadow pixels compared, %d wrong\n", plate, r.shadowByOccluder[plate],
+                     r.shadowWrongByOccluder[plate]);
+    // Every plate, the 5 cm one included, must cast its shadow.
+    for (std::size_t plate = 1; plate < r.shadowByOccluder.size(); ++plate) {
+        EXPECT_GE(r.shadowByOccluder[plate], 20) << "plate " << plate;
+        EXPECT_EQ(r.shadowWrongByOccluder[plate], 0) << "plate " << plate << " (" << r.shadowByOccluder[plate] << " shadow pixels)";
+    }
+    expectExact(r, 300, "spot");
+}
+
+// A point light 0.4 m from two walls: the walls are seen at grazing angles. PCF off and on, every cube method.
+TEST_F(ShadowExact, PointLightShadowsOnGrazingWallsMatchARayCastWithAndWithoutPcf) {
+    std::vector<render::CubeMethod> methods{render::CubeMethod::Geometry, render::CubeMethod::SixPass};
+    if (headless().device.viewportLayerArray) methods.push_back(render::CubeMethod::Instanced);
+    for (int pcf : {0, 1})
+        for (render::CubeMethod method : methods) {
+            const std::string name = std::string("point_pcf") + std::to_string(pcf) + "_" + render::cubeMethodName(method);
+            const ExactResult r = run("tests/data/scenes/shadow_exact/point_room.scene.yaml", name, 256, 256, [&](render::Renderer& renderer) {
+                renderer.scene().lights[0].shadow.pcfRadius = pcf;
+                renderer.shadows().setDefaultCubeMethod(method);
+            });
+            EXPECT_EQ(r.litWrong, 0) << name << ": lit wall pixels rendered darker or brighter than the ray cast";
+            expectExact(r, 500, name);
+        }
+}
+
+TEST_F(ShadowExact, DirectionalShadowsOfALowSunMatchARayCast) {
+    for (int pcf : {0, 1}) {
+        const std::string name = "directional_pcf" + std::to_string(pcf);
+        const ExactResult r = run("tests/data/scenes/shadow_exact/directional.scene.yaml", name, 256, 256,
+                                  [&](render::Renderer& renderer) { renderer.scene().lights[0].shadow.pcfRadius = pcf; });
+        expectExact(r, 500, name);
+    }
+}
+
+}  // namespace
+}  // namespace tessera::testing
