@@ -9,7 +9,7 @@ lights:
     direction: [-0.5, -1.0, -0.35]
     color: [1.0, 0.95, 0.85]
     power: 2.5
-    shadow: {size: 1024, bias: 0.002, pcf_radius: 1}
+    shadow: {size: 1024, depth_bias: 0.01, pcf_radius: 1}
   - name: lamp
     type: point
     position: [2.5, 2.5, 2.0]
@@ -17,7 +17,7 @@ lights:
     power: 6.0
     attenuation: [1.0, 0.2, 0.15]
     range: 12.0
-    shadow: {size: 256, bias: 0.01}
+    shadow: {size: 256, depth_bias: 0.01}
 objects:
   - name: ground
     mesh: {type: patch_grid, size: [16.0, 16.0], cells: [8, 8]}

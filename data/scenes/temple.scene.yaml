@@ -12,7 +12,7 @@ lights:
     direction: [-0.45, -0.75, -0.5]
     color: [1.0, 0.94, 0.84]
     power: 2.2
-    shadow: {size: 2048, bias: 0.0008, slope_bias: 1.5, pcf_radius: 1}
+    shadow: {size: 2048, depth_bias: 0.01, slope_bias: 1.5, pcf_radius: 1}
   - name: lamp
     type: point
     position: [0.0, 7.6, -2.4]
@@ -20,7 +20,7 @@ lights:
     power: 5.0
     attenuation: [1.0, 0.25, 0.12]
     range: 11.0
-    shadow: {size: 512, bias: 0.004, pcf_radius: 1}
+    shadow: {size: 512, depth_bias: 0.01, pcf_radius: 1}
   - name: red spot
     type: spot
     position: [-2.2, 8.2, 3.2]
@@ -31,7 +31,7 @@ lights:
     range: 14.0
     inner_angle: 22
     outer_angle: 34
-    shadow: {size: 1024, bias: 0.0006}
+    shadow: {size: 1024, depth_bias: 0.01}
   - name: green spot
     type: spot
     position: [0.0, 8.2, 3.6]
@@ -42,7 +42,7 @@ lights:
     range: 14.0
     inner_angle: 22
     outer_angle: 34
-    shadow: {size: 1024, bias: 0.0006}
+    shadow: {size: 1024, depth_bias: 0.01}
   - name: blue spot
     type: spot
     position: [2.2, 8.2, 3.2]
@@ -53,7 +53,7 @@ lights:
     range: 14.0
     inner_angle: 22
     outer_angle: 34
-    shadow: {size: 1024, bias: 0.0006}
+    shadow: {size: 1024, depth_bias: 0.01}
 objects:
   - name: island
     mesh: {type: patch_grid, size: [96.0, 96.0], cells: [16, 16]}

@@ -25,6 +25,7 @@ void main() {
     if (debugView == 2) { fragColor = vec4(flatPosition, 1.0); return; }
     if (debugView == 3) { fragColor = vec4(flatNormal, 1.0); return; }
     vec3 N = normalize(worldNormal);
+    vec3 receiver = tessera_receiverNormal(worldPosition, N);
     vec3 V = normalize(frame.cameraPosition.xyz - worldPosition);
     vec2 screen = gl_FragCoord.xy * frame.viewport.zw;
     float behind = linearDepth(texture(tessera_sceneDepth, screen).r);
@@ -40,7 +41,7 @@ void main() {
         vec3 L;
         vec3 radiance = tessera_lightIncoming(i, worldPosition, L);
         if (dot(radiance, radiance) <= 0.0) continue;
-        float visibility = tessera_shadow(i, worldPosition, N);
+        float visibility = tessera_shadow(i, worldPosition, receiver);
         float NdotL = max(dot(N, L), 0.0);
         float spec = NdotL > 0.0 ? tessera_blinnPhong(N, L, V, specularPower) * specularStrength * (1.0 - foam) : 0.0;
         color += radiance * visibility * (albedo * NdotL + vec3(spec));

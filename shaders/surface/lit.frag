@@ -39,7 +39,7 @@ void main() {
     vec3 B = normalize(worldBitangent - dot(worldBitangent, N) * N - dot(worldBitangent, T) * T);
     TesseraSurface s;
     s.position = worldPosition;
-    s.geometricNormal = N;
+    s.geometricNormal = tessera_receiverNormal(worldPosition, N);
     s.normal = N;
     if (useNormalMap) {
         vec3 t = texture(normalMap, st).xyz * 2.0 - 1.0;  // tangent space, remapped to -1..1

@@ -102,7 +102,7 @@ std::string writeCaseScene(const DescriptorCase& c, const fs::path& folder, cons
     const std::string camera = c.test.camera.empty() ? R"({"position": [0, 0.5, 3], "target": [0, 0, 0], "fov": 45})" : c.test.camera;
     const std::string scene = R"({"schema": "scene/1", "pipeline": ")" + (folder / "test.pipeline.json").string() + R"(", "camera": )" + camera +
                               R"(, "ambient": [0.08, 0.08, 0.1], "lights": [{"name": "sun", "type": "directional", "direction": [-0.5, -0.8, -0.6],
-        "color": [1, 0.96, 0.9], "power": 2.5, "shadow": {"size": 256, "bias": 0.002}}],
+        "color": [1, 0.96, 0.9], "power": 2.5, "shadow": {"size": 256, "depth_bias": 0.01}}],
         "objects": [{"name": "subject", "mesh": )" + c.test.mesh + R"(, "material": ")" + (folder / "test.material.json").string() + R"("}]})";
     EXPECT_TRUE(writeFileAtomically((folder / "test.material.json").string(), material));
     EXPECT_TRUE(writeFileAtomically((folder / "test.pipeline.json").string(), pipeline));

@@ -19,6 +19,8 @@ class GlTest : public ::testing::Test {
 public:
     static void SetUpTestSuite();
     static void TearDownTestSuite();
+    // Writes a 16-bit greyscale heightmap PNG; height(u, v) in 0..1 with v = 1 on the image's top row.
+    static void writeHeightmap(const std::string& path, int size, const std::function<double(double u, double v)>& height);
 
 protected:
     void SetUp() override;
@@ -41,8 +43,6 @@ protected:
     // Compares with tests/golden/<name>.png (per channel within `tolerance`, on `minMatching` of the pixels).
     // TESSERA_UPDATE_GOLDENS=1 rewrites the reference instead (and the test reports it).
     void expectMatchesGolden(const asset::ImageData& image, const std::string& name, int tolerance = 3, double minMatching = 0.999);
-    // Writes a 16-bit greyscale heightmap PNG; height(u, v) in 0..1 with v = 1 on the image's top row.
-    static void writeHeightmap(const std::string& path, int size, const std::function<double(double u, double v)>& height);
     // Writes an image under build/test-output/ for people to look at.
     static std::string writeArtifact(const asset::ImageData& image, const std::string& name);
 

@@ -109,15 +109,14 @@ TEST_F(Shadows, StaticCachingRendersAMapOnlyWhenItsLightOrACasterChanges) {
 namespace tessera::testing {
 namespace {
 
-// A tessellated caster shadows where its displaced geometry is, not where its flat patch is: a heightmap
-// raises a disc of the patch to +A and drops the rest to -A (below the floor). With the sun at 45 degrees the
-// disc's shadow lands A further along x on the floor; the flat patch (at the floor's height) would cast none.
-TEST_F(Shadows, DisplacedTessellatedCasterShadowsWhereItsGeometryIs) {
+// Writes the displaced-caster scene (a heightmap disc raised to +amplitude over a floor, sun at 45 degrees)
+// into a temporary folder and returns the scene path.
+std::string writeDisplacedCaster(const std::string& folder) {
     namespace fs = std::filesystem;
-    const fs::path dir = fs::temp_directory_path() / "tessera_displaced_caster";
+    const fs::path dir = fs::temp_directory_path() / folder;
     fs::create_directories(dir);
     // A disc of radius 10 texels (2.5 m) at full height, the rest at zero.
-    writeHeightmap((dir / "bump.png").string(), 64, [](double u, double v) {
+    GlTest::writeHeightmap((dir / "bump.png").string(), 64, [](double u, double v) {
         const double dx = (u - 0.5) * 64.0, dy = (v - 0.5) * 64.0;
         return dx * dx + dy * dy < 10.0 * 10.0 ? 1.0 : 0.0;
     });
@@ -127,13 +126,21 @@ TEST_F(Shadows, DisplacedTessellatedCasterShadowsWhereItsGeometryIs) {
     std::ofstream(dir / "caster.scene.yaml")
         << "schema: scene/1\npipeline: tests/data/pipelines/hdr.pipeline.yaml\n"
            "camera: {position: [0.0, 20.0, 0.01], target: [0.0, 0.0, 0.0], fov: 60}\nambient: [0.1, 0.1, 0.1]\nlights:\n"
-           "  - {name: sun, type: directional, direction: [1.0, -1.0, 0.0], color: [1, 1, 1], power: 2, shadow: {size: 1024, bias: 0.001, pcf_radius: 0}}\n"
+           "  - {name: sun, type: directional, direction: [1.0, -1.0, 0.0], color: [1, 1, 1], power: 2, shadow: {size: 1024, depth_bias: 0.01, pcf_radius: 0}}\n"
            "objects:\n"
            "  - {name: floor, mesh: {type: box, size: [20, 0.2, 20]}, material: data/materials/white_plastic.material.yaml, transform: {position: [0, -0.1, 0]}}\n"
            "  - {name: caster, mesh: {type: patch_grid, size: [16.0, 16.0], cells: [4, 4]}, material: "
         << (dir / "bump.material.yaml").string() << "}\n";
+    return (dir / "caster.scene.yaml").string();
+}
+
+// A tessellated caster shadows where its displaced geometry is, not where its flat patch is: a heightmap
+// raises a disc of the patch to +A and drops the rest to -A (below the floor). With the sun at 45 degrees the
+// disc's shadow lands A further along x on the floor; the flat patch (at the floor's height) would cast none.
+TEST_F(Shadows, DisplacedTessellatedCasterShadowsWhereItsGeometryIs) {
+    const std::string scenePath = writeDisplacedCaster("tessera_displaced_caster");
     auto lib = freshLibrary();
-    auto renderer = render::Renderer::create(*lib, (dir / "caster.scene.yaml").string(), logger());
+    auto renderer = render::Renderer::create(*lib, scenePath, logger());
     ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
     render::FrameSettings settings{160, 160};
     (*renderer)->render(settings);
@@ -152,6 +159,56 @@ TEST_F(Shadows, DisplacedTessellatedCasterShadowsWhereItsGeometryIs) {
     EXPECT_NEAR(at({4.0f, 0.0f, 0.0f}), 0.09f, 0.005f) << "floor in the displaced disc's shadow";
     EXPECT_GT(at({-4.0f, 0.0f, 0.0f}), 0.5f) << "floor away from the disc is lit";
     EXPECT_GT(at({5.5f, 0.0f, 0.0f}), 0.5f) << "beyond the moved disc the floor is lit again";
+}
+
+}  // namespace
+}  // namespace tessera::testing
+
+namespace tessera::testing {
+namespace {
+
+// The static cache follows everything that moves a caster's geometry: material values (the island's
+// amplitude in the inspector), its effect's reload, its heightmap's reload, and light edits.
+TEST_F(Shadows, EditingACastersAmplitudeReRendersItsShadow) {
+    const std::string scenePath = writeDisplacedCaster("tessera_cache_caster");
+    auto lib = freshLibrary();
+    auto renderer = render::Renderer::create(*lib, scenePath, logger());
+    ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
+    render::Renderer& r = **renderer;
+    render::FrameSettings settings{160, 160};
+    auto lit = [&](glm::vec3 world) {
+        r.render(settings);
+        int w = 0, h = 0;
+        const auto hdr = r.readTargetFloat("hdr", w, h);
+        const scene::Camera& c = r.scene().camera;
+        const glm::vec4 p = c.projection(1.0f) * c.view() * glm::vec4(world, 1.0f);
+        const int x = int((p.x / p.w * 0.5f + 0.5f) * float(w)), y = int((0.5f - p.y / p.w * 0.5f) * float(h));
+        return hdr[std::size_t((y * w + x) * 4)] > 0.3f;
+    };
+    auto renders = [&] { return r.shadows().slots()[0].renders; };
+    EXPECT_FALSE(lit({4.0f, 0.0f, 0.0f})) << "amplitude 2: the disc's shadow lands 2 m along +x";
+    const int first = renders();
+    EXPECT_FALSE(lit({4.0f, 0.0f, 0.0f}));
+    EXPECT_EQ(renders(), first) << "nothing changed: cached";
+    effect::Material* caster = r.objects()[1].material;
+    ASSERT_TRUE(caster->set("amplitude", {1.0f}));
+    EXPECT_TRUE(lit({4.0f, 0.0f, 0.0f})) << "amplitude 1: the shadow moved back to x < 3.5";
+    EXPECT_EQ(renders(), first + 1);
+    const Diagnostics reloaded = lib->reloadEffect("data/effects/terrain.effect.yaml");
+    ASSERT_FALSE(reloaded.hasErrors()) << reloaded.str();
+    (void)lit({4.0f, 0.0f, 0.0f});
+    // The reload rebuilt the material from its file (amplitude 2 again): the map follows.
+    EXPECT_EQ(renders(), first + 2) << "effect reload";
+    EXPECT_FALSE(lit({4.0f, 0.0f, 0.0f}));
+    Diagnostics d;
+    const std::string heightmap = (std::filesystem::temp_directory_path() / "tessera_cache_caster" / "bump.png").string();
+    writeHeightmap(heightmap, 64, [](double, double) { return 0.0; });  // flat: the disc is gone
+    EXPECT_GE(lib->textures().reload(heightmap, d), 1) << d.str();
+    EXPECT_TRUE(lit({4.0f, 0.0f, 0.0f})) << "heightmap reload: no disc, no shadow";
+    EXPECT_EQ(renders(), first + 3);
+    r.scene().lights[0].shadow.slopeBias += 0.5f;
+    (void)lit({4.0f, 0.0f, 0.0f});
+    EXPECT_EQ(renders(), first + 4) << "light edit";
 }
 
 }  // namespace

@@ -4,8 +4,8 @@ pipeline: data/pipelines/forward.pipeline.yaml
 camera: {position: [0.0, 12.0, 16.0], target: [0.0, 0.0, 0.0]}
 ambient: [0.05, 0.05, 0.05]
 lights:
-  - {name: left bulb, type: point, position: [-3, 3, 0], color: [1, 0.8, 0.6], power: 8, range: 14, attenuation: [1, 0.1, 0.05], shadow: {size: 512, bias: 0.004}}
-  - {name: right bulb, type: point, position: [3, 3, 0], color: [0.6, 0.8, 1], power: 8, range: 14, attenuation: [1, 0.1, 0.05], shadow: {size: 512, bias: 0.004}}
+  - {name: left bulb, type: point, position: [-3, 3, 0], color: [1, 0.8, 0.6], power: 8, range: 14, attenuation: [1, 0.1, 0.05], shadow: {size: 512, depth_bias: 0.01}}
+  - {name: right bulb, type: point, position: [3, 3, 0], color: [0.6, 0.8, 1], power: 8, range: 14, attenuation: [1, 0.1, 0.05], shadow: {size: 512, depth_bias: 0.01}}
 objects:
   - name: ground
     mesh: {type: patch_grid, size: [24.0, 24.0], cells: [8, 8]}

@@ -60,6 +60,11 @@ std::string Effect::key(PassKind pass, const std::vector<Define>& switches) cons
     return k;
 }
 
+const CompiledProgram* Effect::compiled(PassKind pass, const std::vector<Define>& switches) const {
+    const auto it = mPrograms.find(key(pass, permutation(switches)));
+    return it == mPrograms.end() ? nullptr : it->second.get();
+}
+
 const CompiledProgram* Effect::program(PassKind pass, const std::vector<Define>& switches, Diagnostics& d) {
     if (!hasVariant(pass)) return nullptr;
     if (pass == PassKind::ShadowCubeInstanced && !mViewportLayer) return nullptr;

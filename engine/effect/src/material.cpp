@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "tessera/core/hash.hpp"
 #include "tessera/core/text.hpp"
 #include "tessera/effect/schema_reader.hpp"
 
@@ -205,6 +206,18 @@ bool Material::set(const std::string& name, const std::vector<float>& value) {
         return true;
     }
     return false;
+}
+
+std::size_t Material::drawHash(PassKind pass) const {
+    std::size_t h = 0;
+    hashBytes(h, mBlockData.data(), mBlockData.size());
+    for (const std::vector<float>& v : mValues) hashFloats(h, v.data(), v.size());
+    for (const Define& d : mSwitches) hashCombine(h, std::hash<std::string>{}(d.name + "=" + d.value));
+    for (const gl::Texture* t : mTextures) hashCombine(h, t ? t->id() : 0u);
+    hashCombine(h, mTextureCache ? mTextureCache->revision() : 0u);
+    const CompiledProgram* program = mEffect->compiled(pass, mSwitches);
+    hashCombine(h, program ? program->sourceHash : 0u);
+    return h;
 }
 
 void Material::writeBlock() {

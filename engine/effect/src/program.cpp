@@ -1,5 +1,6 @@
 #include "tessera/effect/program.hpp"
 
+#include "tessera/core/hash.hpp"
 #include "tessera/core/text.hpp"
 #include "tessera/effect/glsl_preprocessor.hpp"
 #include "tessera/effect/program_cache.hpp"
@@ -225,7 +226,11 @@ Result<CompiledProgram> buildProgram(const VariantDesc& variant, const asset::As
     }
     const std::vector<PreparedStage> stages = prepareStages(variant, pre, roots, d);
     if (d.hasErrors()) return d;
-    for (const PreparedStage& p : stages) out.dependencies.insert(p.source.dependencies.begin(), p.source.dependencies.end());
+    for (const PreparedStage& p : stages) {
+        out.dependencies.insert(p.source.dependencies.begin(), p.source.dependencies.end());
+        hashCombine(out.sourceHash, static_cast<std::size_t>(p.stage));
+        hashCombine(out.sourceHash, std::hash<std::string>{}(p.source.text));
+    }
     out.program = gl::Program(options.label);
     ProgramCache* cache = options.cache && options.cache->enabled() ? options.cache : nullptr;
     if (cache) {

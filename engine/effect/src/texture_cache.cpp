@@ -123,6 +123,7 @@ int TextureCache::reload(const std::string& resolvedPath, Diagnostics& d) {
         const std::size_t smooth = key.find("#smooth");
         const int smoothRadius = smooth == std::string::npos ? 0 : std::atoi(key.c_str() + smooth + 7);
         ++entries;
+        ++mRevision;
         std::error_code error;
         if (!std::filesystem::exists(wanted, error)) {
             // Deleted: show it, loudly, rather than keep drawing a file that is gone.

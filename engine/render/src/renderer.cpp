@@ -192,10 +192,9 @@ void Renderer::setShadowBlock(const ShadowBlock& block) {
 
 void Renderer::uploadLights() {
     LightsBlock block;
-    std::array<LightData, scene::kMaxLights> lights{};
     for (std::size_t i = 0; i < mScene.lights.size() && i < scene::kMaxLights; ++i) {
         const scene::Light& l = mScene.lights[i];
-        LightData& out = lights[i];
+        LightData& out = block.lights[i];
         const float type = l.type == scene::LightType::Directional ? 0.0f : l.type == scene::LightType::Point ? 1.0f : 2.0f;
         out.positionType = glm::vec4(l.position, type);
         out.directionRange = glm::vec4(l.direction, l.range);
@@ -203,8 +202,7 @@ void Renderer::uploadLights() {
         out.attenuation = glm::vec4(l.attenuation, 0.0f);
         out.spot = {std::cos(glm::radians(l.innerAngleDegrees * 0.5f)), std::cos(glm::radians(l.outerAngleDegrees * 0.5f)), -1.0f, 0.0f};
     }
-    mShadows->describe(mScene, lights);
-    std::copy(lights.begin(), lights.end(), block.lights);
+    mShadows->describe(mScene, block);
     block.count = glm::ivec4(static_cast<int>(std::min(mScene.lights.size(), scene::kMaxLights)), 0, 0, 0);
     block.ambient = glm::vec4(mScene.ambient, 0.0f);
     mLightsBuffer.update(0, sizeof block, &block);

@@ -1,9 +1,12 @@
 #include "tessera/render/shadow_maps.hpp"
 
-#include <functional>
+#include <algorithm>
+#include <cmath>
+
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "tessera/core/hash.hpp"
 #include "tessera/render/renderer.hpp"
 
 namespace tessera::render {
@@ -69,9 +72,35 @@ bool withinRange(const scene::Light& light, const asset::Bounds& b) {
     return glm::length(closest - light.position) <= light.range;
 }
 
-void hashCombine(std::size_t& seed, std::size_t value) { seed ^= value + 0x9e3779b97f4a7c15ull + (seed << 6) + (seed >> 2); }
-void hashFloats(std::size_t& seed, const float* data, std::size_t count) {
-    for (std::size_t i = 0; i < count; ++i) hashCombine(seed, std::hash<float>{}(data[i]));
+effect::PassKind cubePass(CubeMethod method) {
+    switch (method) {
+        case CubeMethod::Geometry: return effect::PassKind::ShadowCube;
+        case CubeMethod::Instanced: return effect::PassKind::ShadowCubeInstanced;
+        case CubeMethod::SixPass: return effect::PassKind::ShadowCubeFace;
+    }
+    return effect::PassKind::ShadowCube;
+}
+
+// Split distances of `count` cascades from `near` to `far`: `lambda` between uniform (0) and logarithmic (1).
+std::array<float, scene::kMaxCascades + 1> cascadeSplits(int count, float near, float far, float lambda) {
+    std::array<float, scene::kMaxCascades + 1> s{};
+    for (int i = 0; i <= count; ++i) {
+        const float f = static_cast<float>(i) / static_cast<float>(count);
+        s[static_cast<std::size_t>(i)] = lambda * near * std::pow(far / near, f) + (1.0f - lambda) * (near + (far - near) * f);
+    }
+    s[0] = near;
+    s[static_cast<std::size_t>(count)] = far;
+    return s;
+}
+
+// The smallest sphere around the camera frustum between view depths n and f (centre on the view axis, as a
+// view depth, and radius). It depends only on the projection, so it does not change while the camera turns.
+glm::vec2 sliceSphere(float n, float f, float tanX, float tanY) {
+    const float k2 = tanX * tanX + tanY * tanY;
+    const float a2 = n * n * k2, b2 = f * f * k2;
+    const float z = std::clamp(((f * f + b2) - (n * n + a2)) / (2.0f * (f - n)), n, f);
+    const float r = std::sqrt(std::max((z - n) * (z - n) + a2, (f - z) * (f - z) + b2));
+    return {z, r};
 }
 
 }  // namespace
@@ -95,21 +124,35 @@ void ShadowMaps::configure(const scene::SceneDesc& scene, bool viewportLayerSupp
         ShadowSlot slot;
         slot.lightIndex = static_cast<int>(i);
         slot.cube = usesCube(light);
-        slot.layer = slot.cube ? countCube++ : count2D++;
+        slot.cascades = light.type == scene::LightType::Directional ? light.shadow.cascades : 1;
+        slot.layer = slot.cube ? countCube++ : count2D;
+        if (!slot.cube) count2D += slot.cascades;
         (slot.cube ? sizeCube : size2D) = std::max(slot.cube ? sizeCube : size2D, light.shadow.size);
         mSlots.push_back(std::move(slot));
     }
     // Maps of one kind share a size: the largest any light of that kind asks for.
     mMaps2D = depthTexture("shadow maps 2D", GL_TEXTURE_2D_ARRAY, count2D ? size2D : 1, std::max(1, count2D));
     mMapsCube = depthTexture("shadow maps cube", GL_TEXTURE_CUBE_MAP_ARRAY, countCube ? sizeCube : 1, std::max(1, countCube));
+    int cascadeSlots = 0;  // the scene loader keeps the total within scene::kMaxCascadeSlots
     for (ShadowSlot& slot : mSlots) {
         const std::string label = "shadow " + scene.lights[static_cast<std::size_t>(slot.lightIndex)].name;
         slot.size = slot.cube ? sizeCube : size2D;
+        if (!slot.cube) {
+            for (int c = 0; c < slot.cascades; ++c) {
+                gl::Framebuffer& f = slot.layers[static_cast<std::size_t>(c)];
+                f = gl::Framebuffer(slot.cascades > 1 ? label + " cascade " + std::to_string(c) : label);
+                f.attachLayer(GL_DEPTH_ATTACHMENT, mMaps2D, 0, slot.layer + c);
+                f.drawBuffers({});
+            }
+            if (slot.cascades > 1) {
+                slot.firstCascade = cascadeSlots;
+                cascadeSlots += slot.cascades;
+            }
+            continue;
+        }
         slot.target = gl::Framebuffer(label);
-        if (slot.cube) slot.target.attach(GL_DEPTH_ATTACHMENT, mMapsCube);
-        else slot.target.attachLayer(GL_DEPTH_ATTACHMENT, mMaps2D, 0, slot.layer);
+        slot.target.attach(GL_DEPTH_ATTACHMENT, mMapsCube);
         slot.target.drawBuffers({});
-        if (!slot.cube) continue;
         for (int face = 0; face < 6; ++face) {
             gl::Framebuffer& f = slot.faces[static_cast<std::size_t>(face)];
             f = gl::Framebuffer(label + " face " + std::to_string(face));
@@ -120,7 +163,7 @@ void ShadowMaps::configure(const scene::SceneDesc& scene, bool viewportLayerSupp
 }
 
 void ShadowMaps::invalidate() {
-    for (ShadowSlot& s : mSlots) s.cacheKey = 0;
+    for (ShadowSlot& s : mSlots) s.cacheKey.fill(0);
 }
 
 CubeMethod ShadowMaps::methodFor(const scene::Light& light) const {
@@ -135,107 +178,191 @@ CubeMethod ShadowMaps::methodFor(const scene::Light& light) const {
     return m;
 }
 
-void ShadowMaps::describe(const scene::SceneDesc& scene, std::array<LightData, scene::kMaxLights>& lights) const {
+void ShadowMaps::describe(const scene::SceneDesc& scene, LightsBlock& block) const {
     for (const ShadowSlot& s : mSlots) {
         const scene::Light& light = scene.lights[static_cast<std::size_t>(s.lightIndex)];
-        LightData& data = lights[static_cast<std::size_t>(s.lightIndex)];
+        LightData& data = block.lights[static_cast<std::size_t>(s.lightIndex)];
         data.spot.z = static_cast<float>(s.layer);
         data.spot.w = s.cube ? 1.0f : 0.0f;
-        data.shadowParams = {light.shadow.bias, static_cast<float>(light.shadow.pcfRadius), 1.0f / static_cast<float>(s.size), s.farPlane};
-        data.shadowMatrix = s.viewProjection;
+        data.shadowParams = {s.depthBias, static_cast<float>(light.shadow.pcfRadius), 1.0f / static_cast<float>(s.size), s.farPlane};
+        const bool cascaded = s.firstCascade >= 0;
+        data.shadowBias = {light.shadow.normalBias, s.texelWorld, cascaded ? static_cast<float>(s.cascades) : 0.0f,
+                           static_cast<float>(std::max(0, s.firstCascade))};
+        data.shadowMatrix = s.viewProjection[0];
+        for (int c = 0; cascaded && c < s.cascades; ++c)
+            block.cascades[s.firstCascade + c] = {s.viewProjection[static_cast<std::size_t>(c)], s.cascadeInfo[static_cast<std::size_t>(c)]};
     }
+}
+
+void ShadowMaps::place2D(ShadowSlot& slot, const scene::Light& light, const asset::Bounds& casterBounds, const FrameBlock& camera) const {
+    const float size = static_cast<float>(slot.size);
+    if (light.type == scene::LightType::Spot) {
+        const float fov = glm::radians(light.outerAngleDegrees + 4.0f);
+        const glm::mat4 view = glm::lookAt(light.position, light.position + light.direction, upFor(light.direction));
+        const glm::mat4 projection = glm::perspective(fov, 1.0f, kNearPlane, light.range);
+        slot.viewProjection[0] = projection * view;
+        slot.farPlane = light.range;
+        slot.texelWorld = 2.0f * std::tan(fov * 0.5f) / size;  // per metre of depth along the axis
+        // scene/1 bias was window depth: d(depth)/dz = f n / ((f - n) z^2), taken at z = 1 m.
+        slot.depthBias = light.shadow.legacyBias >= 0.0f ? light.shadow.legacyBias * (light.range - kNearPlane) / (light.range * kNearPlane)
+                                                         : light.shadow.depthBias;
+        return;
+    }
+    // Directional: the light looks along its direction from the origin; maps differ only in their ortho box.
+    const glm::mat4 rotation = glm::lookAt(glm::vec3(0.0f), light.direction, upFor(light.direction));
+    float zMin = 1e30f, zMax = -1e30f;  // light-space depth range of every caster (light looks down -z)
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec3 corner{(i & 1) ? casterBounds.max.x : casterBounds.min.x, (i & 2) ? casterBounds.max.y : casterBounds.min.y,
+                               (i & 4) ? casterBounds.max.z : casterBounds.min.z};
+        const float z = (rotation * glm::vec4(corner, 1.0f)).z;
+        zMin = std::min(zMin, z);
+        zMax = std::max(zMax, z);
+    }
+    auto box = [&](int c, glm::vec3 centre, float radius, bool snap) {
+        glm::vec3 ls = glm::vec3(rotation * glm::vec4(centre, 1.0f));
+        const float texel = 2.0f * radius / size;
+        if (snap) ls = glm::vec3(glm::floor(glm::vec2(ls) / texel) * texel, ls.z);  // whole texels: no shimmer as the camera moves
+        const float near = std::min(-zMax, -ls.z - radius) - 1.0f, far = std::max(-zMin, -ls.z + radius) + 1.0f;
+        slot.viewProjection[static_cast<std::size_t>(c)] = glm::ortho(ls.x - radius, ls.x + radius, ls.y - radius, ls.y + radius, near, far) * rotation;
+        slot.cascadeInfo[static_cast<std::size_t>(c)].y = texel;
+        slot.cascadeInfo[static_cast<std::size_t>(c)].w = static_cast<float>(slot.layer + c);
+        return far - near;
+    };
+    float depthRange = 1.0f;
+    if (slot.cascades == 1) {
+        const glm::vec3 centre = (casterBounds.min + casterBounds.max) * 0.5f;
+        const float radius = light.shadow.extent > 0.0f ? light.shadow.extent : glm::length(casterBounds.max - casterBounds.min) * 0.5f;
+        depthRange = box(0, centre, std::max(radius, 1e-3f), false);
+    } else {
+        // Cascades over the camera's view: projection[0][0] = 1 / (aspect tan(fov/2)), projection[1][1] = 1 / tan(fov/2).
+        const float near = camera.clip.x;
+        const float far = light.shadow.cascadeDistance > 0.0f ? std::min(light.shadow.cascadeDistance, camera.clip.y) : camera.clip.y;
+        const auto splits = cascadeSplits(slot.cascades, near, far, light.shadow.cascadeSplit);
+        const glm::mat4 cameraToWorld = glm::inverse(camera.view);
+        for (int c = 0; c < slot.cascades; ++c) {
+            const float n = splits[static_cast<std::size_t>(c)], f = splits[static_cast<std::size_t>(c) + 1];
+            glm::vec2 sphere = sliceSphere(n, f, 1.0f / camera.projection[0][0], 1.0f / camera.projection[1][1]);
+            sphere.y = std::ceil(sphere.y * 64.0f) / 64.0f;  // keep float noise from changing the texel size
+            const glm::vec3 centre = glm::vec3(cameraToWorld * glm::vec4(0.0f, 0.0f, -sphere.x, 1.0f));
+            depthRange = box(c, centre, sphere.y, true);
+            slot.cascadeInfo[static_cast<std::size_t>(c)].x = f;
+            slot.cascadeInfo[static_cast<std::size_t>(c)].z = f - light.shadow.cascadeBlend * (f - n);
+        }
+    }
+    slot.farPlane = depthRange;
+    slot.texelWorld = slot.cascadeInfo[0].y;
+    // scene/1 bias was ortho depth: metres = bias * (far - near).
+    slot.depthBias = light.shadow.legacyBias >= 0.0f ? light.shadow.legacyBias * depthRange : light.shadow.depthBias;
 }
 
 ShadowStats ShadowMaps::render(Renderer& renderer, const std::vector<RenderObject>& objects, const scene::SceneDesc& scene, float time) {
     ShadowStats stats;
-    asset::Bounds sceneBounds{glm::vec3(1e30f), glm::vec3(-1e30f)};
+    asset::Bounds casterBounds{glm::vec3(1e30f), glm::vec3(-1e30f)};
     for (const RenderObject& o : objects) {
         if (!o.castShadows) continue;
-        sceneBounds.min = glm::min(sceneBounds.min, o.worldBounds.min);
-        sceneBounds.max = glm::max(sceneBounds.max, o.worldBounds.max);
+        casterBounds.min = glm::min(casterBounds.min, o.worldBounds.min);
+        casterBounds.max = glm::max(casterBounds.max, o.worldBounds.max);
     }
+    if (casterBounds.min.x > casterBounds.max.x) casterBounds = {glm::vec3(-1.0f), glm::vec3(1.0f)};
     for (ShadowSlot& slot : mSlots) {
         const scene::Light& light = scene.lights[static_cast<std::size_t>(slot.lightIndex)];
+        if (slot.cube) {
+            slot.farPlane = light.range;
+            slot.texelWorld = 2.0f / static_cast<float>(slot.size);
+            slot.depthBias = light.shadow.legacyBias >= 0.0f ? light.shadow.legacyBias * light.range : light.shadow.depthBias;
+        } else {
+            place2D(slot, light, casterBounds, renderer.cameraFrameBlock());
+        }
+        // Everything that changes what the map holds: the light's placement and settings, and each caster in
+        // range: transform, mesh, and what its material draws in the shadow pass (values, textures, program).
+        const effect::PassKind pass = slot.cube ? cubePass(methodFor(light)) : effect::PassKind::Shadow;
         std::size_t key = 1469598103934665603ull;
         hashFloats(key, &light.position.x, 3);
         hashFloats(key, &light.direction.x, 3);
         hashFloats(key, &light.range, 1);
         hashFloats(key, &light.outerAngleDegrees, 1);
-        hashFloats(key, &light.shadow.bias, 1);
         hashFloats(key, &light.shadow.slopeBias, 1);
-        hashFloats(key, &light.shadow.extent, 1);
-        hashCombine(key, static_cast<std::size_t>(methodFor(light)));
+        hashCombine(key, static_cast<std::size_t>(light.type));
+        hashCombine(key, static_cast<std::size_t>(pass));
         bool animated = false;
         for (const RenderObject& o : objects) {
             if (!o.castShadows || !withinRange(light, o.worldBounds)) continue;
             hashFloats(key, &o.model[0][0], 16);
-            hashCombine(key, reinterpret_cast<std::size_t>(o.material));
+            hashCombine(key, reinterpret_cast<std::size_t>(o.mesh));
+            hashCombine(key, o.material->drawHash(pass));
             animated = animated || o.animated;
         }
         if (animated) hashFloats(key, &time, 1);  // animated casters: re-render every frame they move
-        if (mCaching && key == slot.cacheKey) {
-            ++stats.mapsCached;
-            continue;
+        gl::DebugGroup group("shadow " + light.name);
+        renderer.setShadowSlopeBias(light.shadow.slopeBias);
+        for (int c = 0; c < (slot.cube ? 1 : slot.cascades); ++c) {
+            std::size_t mapKey = key;
+            if (!slot.cube) hashFloats(mapKey, &slot.viewProjection[static_cast<std::size_t>(c)][0][0], 16);
+            if (mapKey == 0) mapKey = 1;
+            std::size_t& cached = slot.cacheKey[static_cast<std::size_t>(c)];
+            if (mCaching && mapKey == cached) {
+                ++stats.mapsCached;
+                continue;
+            }
+            if (slot.cube) renderCube(slot, renderer, objects, light, stats);
+            else render2D(slot, c, renderer, objects, stats);
+            cached = mapKey;
+            ++slot.renders;
+            ++stats.mapsRendered;
         }
-        renderSlot(slot, renderer, objects, light, sceneBounds, stats);
-        slot.cacheKey = key;
-        ++slot.renders;
-        ++stats.mapsRendered;
     }
     return stats;
 }
 
-void ShadowMaps::renderSlot(ShadowSlot& slot, Renderer& renderer, const std::vector<RenderObject>& objects, const scene::Light& light,
-                            const asset::Bounds& sceneBounds, ShadowStats& stats) {
-    gl::DebugGroup group("shadow " + light.name);
-    gl::StateTracker& state = renderer.state();
-    renderer.setShadowSlopeBias(light.shadow.slopeBias);
+namespace {
+// The frame block of a shadow pass: the light's matrices, the main camera's position (tessellation factors
+// then match the view, so displaced geometry casts the shadow of exactly what the camera sees).
+FrameBlock shadowFrame(const FrameBlock& camera, const ShadowSlot& slot, float far) {
     FrameBlock frame;
-    frame.clip = {kNearPlane, light.range, 1.0f, 0.0f};
-    frame.viewport = {static_cast<float>(slot.size), static_cast<float>(slot.size), 1.0f / static_cast<float>(slot.size),
-                      1.0f / static_cast<float>(slot.size)};
-    // Keep the main camera's position: tessellation factors then match the view, so displaced geometry
-    // casts the shadow of exactly what the camera sees.
-    frame.cameraPosition = renderer.cameraFrameBlock().cameraPosition;
-    frame.cameraViewProjection = renderer.cameraFrameBlock().cameraViewProjection;
-    frame.cameraViewport = renderer.cameraFrameBlock().cameraViewport;
+    frame.clip = {kNearPlane, far, 1.0f, 0.0f};
+    const float size = static_cast<float>(slot.size);
+    frame.viewport = {size, size, 1.0f / size, 1.0f / size};
+    frame.cameraPosition = camera.cameraPosition;
+    // Only the camera's: screen-space tessellation reads projection[1][1] (tessellation.glsl).
+    frame.view = camera.view;
+    frame.projection = camera.projection;
+    frame.cameraViewProjection = camera.cameraViewProjection;
+    frame.cameraViewport = camera.cameraViewport;
+    return frame;
+}
+}  // namespace
+
+void ShadowMaps::render2D(ShadowSlot& slot, int cascade, Renderer& renderer, const std::vector<RenderObject>& objects, ShadowStats& stats) {
+    gl::StateTracker& state = renderer.state();
+    const glm::mat4& viewProjection = slot.viewProjection[static_cast<std::size_t>(cascade)];
+    FrameBlock frame = shadowFrame(renderer.cameraFrameBlock(), slot, slot.farPlane);
+    frame.viewProjection = viewProjection;
+    frame.inverseViewProjection = glm::inverse(viewProjection);
+    renderer.setFrameBlock(frame);
+    const gl::Framebuffer& target = slot.layers[static_cast<std::size_t>(cascade)];
+    state.bindFramebuffer(target.id());
+    state.viewport(0, 0, slot.size, slot.size);
+    gl::RenderState open;
+    open.colorWrite = false;
+    open.depthWrite = true;
+    state.apply(open);
+    const float one = 1.0f;
+    glClearNamedFramebufferfv(target.id(), GL_DEPTH, 0, &one);
+    for (const RenderObject& o : objects) {
+        if (!o.castShadows || !boundsTouch(viewProjection, o.worldBounds)) continue;
+        renderer.drawObject(o, effect::PassKind::Shadow, 1, false);
+        ++stats.draws;
+    }
+}
+
+void ShadowMaps::renderCube(ShadowSlot& slot, Renderer& renderer, const std::vector<RenderObject>& objects, const scene::Light& light,
+                            ShadowStats& stats) {
+    gl::StateTracker& state = renderer.state();
     state.viewport(0, 0, slot.size, slot.size);
     gl::RenderState open;
     open.colorWrite = false;
     open.depthWrite = true;
     const float one = 1.0f;
-
-    if (!slot.cube) {
-        glm::mat4 view, projection;
-        if (light.type == scene::LightType::Directional) {
-            const glm::vec3 center = (sceneBounds.min + sceneBounds.max) * 0.5f;
-            const float radius = light.shadow.extent > 0.0f ? light.shadow.extent : glm::length(sceneBounds.max - sceneBounds.min) * 0.5f;
-            view = glm::lookAt(center - light.direction * radius * 2.0f, center, upFor(light.direction));
-            projection = glm::ortho(-radius, radius, -radius, radius, 0.01f, radius * 4.0f);
-            slot.farPlane = radius * 4.0f;
-        } else {
-            view = glm::lookAt(light.position, light.position + light.direction, upFor(light.direction));
-            projection = glm::perspective(glm::radians(light.outerAngleDegrees + 4.0f), 1.0f, kNearPlane, light.range);
-            slot.farPlane = light.range;
-        }
-        slot.viewProjection = projection * view;
-        frame.view = view;
-        frame.projection = projection;
-        frame.viewProjection = slot.viewProjection;
-        frame.inverseViewProjection = glm::inverse(slot.viewProjection);
-        renderer.setFrameBlock(frame);
-        state.bindFramebuffer(slot.target.id());
-        state.apply(open);
-        glClearNamedFramebufferfv(slot.target.id(), GL_DEPTH, 0, &one);
-        for (const RenderObject& o : objects) {
-            if (!o.castShadows || !boundsTouch(slot.viewProjection, o.worldBounds)) continue;
-            renderer.drawObject(o, effect::PassKind::Shadow, 1, false);
-            ++stats.draws;
-        }
-        return;
-    }
-
-    slot.farPlane = light.range;
     const glm::mat4 projection = glm::perspective(glm::radians(90.0f), 1.0f, kNearPlane, light.range);
     const auto views = cubeFaceViews(light.position);
     ShadowBlock block;
@@ -244,8 +371,8 @@ void ShadowMaps::renderSlot(ShadowSlot& slot, Renderer& renderer, const std::vec
         block.faceViewProjection[f] = slot.faceViewProjection[static_cast<std::size_t>(f)];
     }
     block.lightPositionFar = glm::vec4(light.position, light.range);
-    frame.projection = projection;
-    frame.view = views[0];
+    block.bias = {light.shadow.slopeBias, slot.texelWorld, 0.0f, 0.0f};
+    FrameBlock frame = shadowFrame(renderer.cameraFrameBlock(), slot, light.range);
     frame.viewProjection = block.faceViewProjection[0];
     renderer.setFrameBlock(frame);
     const CubeMethod method = methodFor(light);
@@ -287,8 +414,7 @@ void ShadowMaps::renderSlot(ShadowSlot& slot, Renderer& renderer, const std::vec
                 ++instances;
             }
         renderer.setShadowBlock(block);
-        if (method == CubeMethod::Instanced) renderer.drawObject(o, effect::PassKind::ShadowCubeInstanced, instances, false);
-        else renderer.drawObject(o, effect::PassKind::ShadowCube, 1, false);
+        renderer.drawObject(o, cubePass(method), method == CubeMethod::Instanced ? instances : 1, false);
         ++stats.draws;
     }
 }

@@ -74,14 +74,28 @@ ShadowSettings readShadow(const Node& node, Diagnostics& d) {
         return s;
     }
     s.enabled = true;
-    MapReader r(node, d, "shadow", {"enabled", "size", "bias", "slope_bias", "pcf_radius", "extent", "method"});
+    MapReader r(node, d, "shadow", {"enabled", "size", "depth_bias", "normal_bias", "slope_bias", "bias", "pcf_radius", "extent", "cascades",
+                                    "distance", "split", "blend", "method"});
     if (const Node* n = r.optional("enabled"))
         if (auto b = effect::readBool(*n, d)) s.enabled = *b;
     readIntIn(r.optional("size"), s.size, d, 16, 8192, "shadow size");
-    readFloat(r.optional("bias"), s.bias, d, 0.0f, 1.0f, "shadow bias");
+    readFloat(r.optional("depth_bias"), s.depthBias, d, 0.0f, 10.0f, "shadow depth_bias");
+    readFloat(r.optional("normal_bias"), s.normalBias, d, 0.0f, 16.0f, "shadow normal_bias");
     readFloat(r.optional("slope_bias"), s.slopeBias, d, 0.0f, 16.0f, "shadow slope_bias");
+    if (const Node* n = r.optional("bias")) {
+        // scene/1's bias was light-space depth: its size in metres grew with the square of the distance for spots.
+        readFloat(n, s.legacyBias, d, 0.0f, 1.0f, "shadow bias");
+        if (r.optional("depth_bias")) d.error(n->pos(), "shadow: give depth_bias (metres) or the old bias, not both");
+        else
+            d.warning(n->pos(), "shadow 'bias' is in light-space depth units, whose size in metres depends on the distance; it is converted "
+                                "(exactly for point and directional lights, at 1 m for spots) - write depth_bias in metres instead");
+    }
     readIntIn(r.optional("pcf_radius"), s.pcfRadius, d, 0, 4, "pcf_radius");
     readFloat(r.optional("extent"), s.extent, d, 0.0f, 1e5f, "shadow extent");
+    readIntIn(r.optional("cascades"), s.cascades, d, 1, kMaxCascades, "shadow cascades");
+    readFloat(r.optional("distance"), s.cascadeDistance, d, 0.0f, 1e7f, "shadow distance");
+    readFloat(r.optional("split"), s.cascadeSplit, d, 0.0f, 1.0f, "shadow split");
+    readFloat(r.optional("blend"), s.cascadeBlend, d, 0.0f, 0.5f, "shadow blend");
     if (const Node* n = r.optional("method"))
         if (auto e = effect::readEnum(*n, "cube shadow method", {"auto", "geometry", "instanced", "six_pass"}, d))
             s.method = static_cast<CubeShadowMethod>(*e);
@@ -110,6 +124,8 @@ Light readLight(const Node& node, std::size_t index, Diagnostics& d) {
     readFloat(r.optional("outer_angle"), l.outerAngleDegrees, d, 0.1f, 179.0f, "outer_angle");
     if (l.innerAngleDegrees > l.outerAngleDegrees) d.error(node.pos(), "inner_angle must not exceed outer_angle");
     if (const Node* n = r.optional("shadow")) l.shadow = readShadow(*n, d);
+    if (l.shadow.cascades > 1 && l.type != LightType::Directional)
+        d.error(node.pos(), "shadow cascades are for directional lights ('" + l.name + "' is not one)");
     return l;
 }
 
@@ -205,6 +221,11 @@ Result<SceneDesc> parseScene(const Node& root) {
                                                  std::to_string(i + 1));
             s.lights.push_back(readLight(n->items()[i], i, d));
         }
+        int cascades = 0;
+        for (const Light& l : s.lights)
+            if (l.shadow.enabled && l.shadow.cascades > 1 && (cascades += l.shadow.cascades) > kMaxCascadeSlots)
+                d.error(l.pos, "too many shadow cascades: the directional lights of a scene share " + std::to_string(kMaxCascadeSlots) +
+                                   ", '" + l.name + "' brings the total to " + std::to_string(cascades));
     }
     if (const Node* n = r.optional("objects")) {
         if (!n->isSequence()) d.error(n->pos(), "objects must be a list");

@@ -36,7 +36,17 @@ std::pair<bool, bool> editLight(scene::Light& light) {
     }
     if (ImGui::Checkbox("shadow", &light.shadow.enabled)) changed = layout = true;
     if (light.shadow.enabled) {
-        changed = ImGui::DragFloat("shadow bias", &light.shadow.bias, 0.0001f, 0.0f, 0.1f, "%.4f") || changed;
+        if (light.shadow.legacyBias >= 0.0f) {
+            ImGui::TextDisabled("old 'bias' %.5f (light-space depth) in use", light.shadow.legacyBias);
+            if (ImGui::Button("use depth bias in metres")) {
+                light.shadow.legacyBias = -1.0f;
+                changed = true;
+            }
+        } else {
+            changed = ImGui::DragFloat("depth bias (m)", &light.shadow.depthBias, 0.0005f, 0.0f, 0.5f, "%.4f") || changed;
+        }
+        changed = ImGui::DragFloat("normal bias (texels)", &light.shadow.normalBias, 0.05f, 0.0f, 8.0f, "%.2f") || changed;
+        changed = ImGui::DragFloat("slope bias", &light.shadow.slopeBias, 0.05f, 0.0f, 16.0f, "%.2f") || changed;
         changed = ImGui::SliderInt("pcf radius", &light.shadow.pcfRadius, 0, 4) || changed;
     }
     return {changed, layout};

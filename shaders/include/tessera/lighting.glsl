@@ -23,11 +23,12 @@ vec3 tessera_lightSurface(TesseraSurface s) {
 // Diffuse only (terrain: the seed's terrain receives shadows and diffuse light, no specular).
 vec3 tessera_lightDiffuse(vec3 P, vec3 N, vec3 albedo) {
     vec3 color = lights.ambient.rgb * albedo;
+    vec3 receiver = tessera_receiverNormal(P, N);
     for (int i = 0; i < lights.count.x; ++i) {
         vec3 L;
         vec3 radiance = tessera_lightIncoming(i, P, L);
         if (dot(radiance, radiance) <= 0.0) continue;
-        color += radiance * tessera_shadow(i, P, N) * albedo * max(dot(N, L), 0.0);
+        color += radiance * tessera_shadow(i, P, receiver) * albedo * max(dot(N, L), 0.0);
     }
     return color;
 }

@@ -12,14 +12,22 @@ struct TesseraLight {
     vec4 colorPower;      // rgb colour, w power
     vec4 attenuation;     // constant, linear, quadratic
     vec4 spot;            // cos(inner half angle), cos(outer half angle), shadow slot (-1 none), shadow kind (0 2D, 1 cube)
-    vec4 shadowParams;    // bias, pcf radius, texel size, far plane
+    vec4 shadowParams;    // depth bias (m), pcf radius, 1 / map size, far plane
+    vec4 shadowBias;      // normal bias (texels), world size of a texel (see blocks.hpp), cascade count, first cascade
     mat4 shadowMatrix;
+};
+
+#define TESSERA_MAX_CASCADE_SLOTS 8
+struct TesseraCascade {
+    mat4 matrix;
+    vec4 info;  // far end (view depth), world size of a texel, view depth where blending starts, array layer
 };
 
 layout(std140) uniform Lights {
     TesseraLight items[TESSERA_MAX_LIGHTS];
     ivec4 count;
     vec4 ambient;
+    TesseraCascade cascades[TESSERA_MAX_CASCADE_SLOTS];
 } lights;
 
 int tessera_lightType(int i) { return int(lights.items[i].positionType.w + 0.5); }

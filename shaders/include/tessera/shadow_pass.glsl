@@ -8,6 +8,7 @@ layout(std140) uniform Shadow {
     vec4 lightPositionFar;  // xyz, w = far plane
     ivec4 faceInfo;         // x: face (six-pass), y: face mask (layered), z: first layer of this cube in the array
     ivec4 faceList[2];      // instanced: face per instance
+    vec4 bias;              // x: slope bias, y: 2 / map size
 } shadow;
 
 #if defined(TESSERA_PASS_SHADOW_CUBE_INSTANCED) || defined(TESSERA_PASS_SHADOW_CUBE_FACE)

@@ -3,7 +3,7 @@ description: A point light at the origin with one box on each of the six axes (c
 pipeline: data/pipelines/forward.pipeline.yaml
 camera: {position: [6.0, 5.0, 9.0], target: [0.0, 0.0, 0.0]}
 lights:
-  - {name: bulb, type: point, position: [0, 0, 0], color: [1, 1, 1], power: 4, range: 10, shadow: {size: 64, bias: 0.005, method: geometry}}
+  - {name: bulb, type: point, position: [0, 0, 0], color: [1, 1, 1], power: 4, range: 10, shadow: {size: 64, depth_bias: 0.01, method: geometry}}
 objects:
   - {name: px, mesh: {type: box, size: [1, 1, 1]}, material: data/materials/red_plastic.material.yaml, transform: {position: [3, 0, 0]}}
   - {name: nx, mesh: {type: box, size: [1, 1, 1]}, material: data/materials/red_plastic.material.yaml, transform: {position: [-3, 0, 0]}}

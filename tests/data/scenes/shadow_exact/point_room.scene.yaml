@@ -8,7 +8,7 @@ camera: {position: [-2.4, 1.7, 2.4], target: [1.2, 1.1, -1.6], fov: 70}
 ambient: [0.1, 0.1, 0.1]
 lights:
   - {name: bulb, type: point, position: [2.6, 2.3, -2.6], color: [1, 1, 1], power: 1.2, attenuation: [1.0, 0.0, 0.05], range: 20,
-     shadow: {size: 512, bias: 0.002, pcf_radius: 1}}
+     shadow: {size: 512, depth_bias: 0.01, pcf_radius: 1}}
 objects:
   - {name: floor, mesh: {type: box, size: [6.4, 0.2, 6.4]}, material: tests/data/materials/matte.material.yaml, transform: {position: [0, -0.1, 0]}}
   - {name: ceiling, mesh: {type: box, size: [6.4, 0.2, 6.4]}, material: tests/data/materials/matte.material.yaml, transform: {position: [0, 3.1, 0]}}

@@ -49,6 +49,8 @@ public:
     // has no such variant or it failed (the failure is added to `d`).
     const CompiledProgram* program(PassKind pass, const std::vector<Define>& switches, Diagnostics& d);
     [[nodiscard]] bool hasVariant(PassKind pass) const;
+    // The program program() would return if it is compiled already; never compiles (nullptr otherwise).
+    [[nodiscard]] const CompiledProgram* compiled(PassKind pass, const std::vector<Define>& switches) const;
 
     [[nodiscard]] const std::vector<ParameterSlot>& slots() const { return mSlots; }
     [[nodiscard]] int materialBlockSize() const { return mMaterialBlockSize; }

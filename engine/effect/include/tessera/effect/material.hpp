@@ -56,6 +56,9 @@ public:
     // Binds the material block and textures for drawing with `program` (a program of this material's effect).
     void bind(gl::StateTracker& state) const;
     [[nodiscard]] const CompiledProgram* program(PassKind pass, Diagnostics& d) const { return mEffect->program(pass, mSwitches, d); }
+    // Changes whenever what this material draws in `pass` may change: parameter values, switches, textures
+    // (also reloaded in place), or the program's preprocessed source (an effect, shader or include reload).
+    [[nodiscard]] std::size_t drawHash(PassKind pass) const;
 
 private:
     void writeBlock();

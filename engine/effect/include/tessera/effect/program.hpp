@@ -60,6 +60,7 @@ struct CompiledProgram {
     std::vector<std::pair<std::string, int>> engineUnits;
     bool fromCache = false;  // linked from a cached binary instead of compiled
     std::string cacheKey;    // empty without a cache
+    std::size_t sourceHash = 0;  // of every preprocessed stage: equal sources, equal hash (shadow cache keys)
     [[nodiscard]] int engineUnit(const std::string& name) const {
         for (const auto& [n, unit] : engineUnits)
             if (n == name) return unit;

@@ -31,6 +31,8 @@ public:
     [[nodiscard]] const gl::Texture* find(const std::string& path, bool srgb, int smoothRadius = 0) const;
     [[nodiscard]] bool isBuiltin(const std::string& name) const;
     [[nodiscard]] std::size_t size() const { return mTextures.size(); }
+    // Goes up whenever reload() changes a cached texture (caches of what was drawn with one compare it).
+    [[nodiscard]] std::size_t revision() const { return mRevision; }
 
 private:
     const gl::Texture& builtin(const std::string& name);
@@ -38,6 +40,7 @@ private:
     const asset::AssetRoots& mRoots;
     std::map<std::string, gl::Texture> mTextures;  // key: path + (srgb ? "#srgb" : "")
     std::map<std::string, gl::Sampler> mSamplers;
+    std::size_t mRevision = 0;
 };
 
 }  // namespace tessera::effect

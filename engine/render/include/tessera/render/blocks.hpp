@@ -28,15 +28,24 @@ struct LightData {
     glm::vec4 colorPower{0.0f};       // rgb colour, w power
     glm::vec4 attenuation{1, 0, 0, 0};  // constant, linear, quadratic, unused
     glm::vec4 spot{0.0f};             // cos(inner), cos(outer), shadow slot (-1 none), shadow kind (0 2D, 1 cube)
-    glm::vec4 shadowParams{0.0f};     // bias, pcf radius, texel size, far plane (cube)
+    glm::vec4 shadowParams{0.0f};     // depth bias (m), pcf radius, 1 / map size, far plane (cube)
+    // normal bias (texels); world size of a texel (ortho: metres; spot: per metre of depth; cube: per metre of
+    // the major axis); cascade count (0: no cascades); first cascade in LightsBlock::cascades
+    glm::vec4 shadowBias{0.0f};
     glm::mat4 shadowMatrix{1.0f};     // world -> shadow clip (2D maps)
 };
-static_assert(sizeof(LightData) == 6 * 16 + 64);
+static_assert(sizeof(LightData) == 7 * 16 + 64);
+
+struct CascadeData {
+    glm::mat4 matrix{1.0f};  // world -> shadow clip
+    glm::vec4 info{0.0f};    // far end (view depth), world size of a texel, view depth where blending starts, array layer
+};
 
 struct LightsBlock {
     LightData lights[scene::kMaxLights];
     glm::ivec4 count{0};    // x = number of lights
     glm::vec4 ambient{0.0f};
+    CascadeData cascades[scene::kMaxCascadeSlots];
 };
 
 struct ObjectBlock {
@@ -49,6 +58,7 @@ struct ShadowBlock {
     glm::vec4 lightPositionFar{0.0f};  // xyz light position, w far plane
     glm::ivec4 faceInfo{0};            // x: face of a six-pass draw, y: mask of faces to emit, z: first array layer
     glm::ivec4 faceList[2]{};          // instanced: face for each instance, packed 4 per vector
+    glm::vec4 bias{0.0f};              // x: slope bias, y: 2 / map size (a texel per metre of the major axis)
 };
 
 }  // namespace tessera::render

@@ -20,21 +20,28 @@ struct RenderObject;
 enum class CubeMethod { Geometry, Instanced, SixPass };
 [[nodiscard]] const char* cubeMethodName(CubeMethod method);
 
-// One light's map: a layer of the shared 2D depth array, or six layers of the shared cube-map array.
-// Arrays (not one texture per light) keep the lighting shader free of dynamically indexed sampler arrays,
-// which llvmpipe expands into a switch per tap (and LLVM 15 crashed compiling with PCF loops).
+// One light's map: a layer of the shared 2D depth array (one per cascade for cascaded directional lights),
+// or six layers of the shared cube-map array. Arrays (not one texture per light) keep the lighting shader
+// free of dynamically indexed sampler arrays, which llvmpipe expands into a switch per tap (and LLVM 15
+// crashed compiling with PCF loops).
 struct ShadowSlot {
     int lightIndex = -1;
     bool cube = false;
     int size = 0;
-    int layer = 0;                 // 2D: array layer; cube: cube index (first layer = 6 * layer)
-    gl::Framebuffer target;        // 2D: the layer; cube: the whole array, layered (gl_Layer = 6 * layer + face)
+    int layer = 0;                 // 2D: first array layer (cascade c is layer + c); cube: cube index (first layer = 6 * layer)
+    int cascades = 1;              // 2D maps: 1, or the directional light's cascade count
+    int firstCascade = -1;         // cascaded: first entry in LightsBlock::cascades
+    gl::Framebuffer target;        // cube: the whole array, layered (gl_Layer = 6 * layer + face)
+    std::array<gl::Framebuffer, scene::kMaxCascades> layers;  // 2D: one target per cascade
     std::array<gl::Framebuffer, 6> faces;  // six-pass fallback: one layer each
-    glm::mat4 viewProjection{1.0f};        // 2D
+    std::array<glm::mat4, scene::kMaxCascades> viewProjection{};  // 2D, per cascade
+    std::array<glm::vec4, scene::kMaxCascades> cascadeInfo{};     // CascadeData::info
     std::array<glm::mat4, 6> faceViewProjection{};
     float farPlane = 1.0f;
-    std::size_t cacheKey = 0;  // hash of the light and its casters; 0 = never rendered
-    int renders = 0;
+    float texelWorld = 0.0f;  // world size of a texel: ortho metres; spot per metre of depth; cube per metre of the major axis
+    float depthBias = 0.0f;   // metres (the scene/1 bias converted where the light uses one)
+    std::array<std::size_t, scene::kMaxCascades> cacheKey{};  // hash of the light, its casters and the map's matrix; 0 = never rendered
+    int renders = 0;          // maps (cascades) rendered so far
 };
 
 struct ShadowStats {
@@ -50,8 +57,8 @@ public:
     void configure(const scene::SceneDesc& scene, bool viewportLayerSupported);
     // Renders the maps that are out of date. Returns what was done.
     ShadowStats render(Renderer& renderer, const std::vector<RenderObject>& objects, const scene::SceneDesc& scene, float time);
-    // Fills the shadow part of each light's data (slot, kind, matrix, params).
-    void describe(const scene::SceneDesc& scene, std::array<LightData, scene::kMaxLights>& lights) const;
+    // Fills the shadow part of each light's data (slot, kind, matrices, bias) and the cascades.
+    void describe(const scene::SceneDesc& scene, LightsBlock& block) const;
 
     [[nodiscard]] const std::vector<ShadowSlot>& slots() const { return mSlots; }
     // The depth arrays to bind (a 1-layer placeholder when no light needs one).
@@ -69,8 +76,11 @@ public:
 
 private:
     CubeMethod methodFor(const scene::Light& light) const;
-    void renderSlot(ShadowSlot& slot, Renderer& renderer, const std::vector<RenderObject>& objects, const scene::Light& light,
-                    const asset::Bounds& sceneBounds, ShadowStats& stats);
+    // The 2D maps' matrices for this frame (cascades follow the camera, snapped to whole texels).
+    void place2D(ShadowSlot& slot, const scene::Light& light, const asset::Bounds& casterBounds, const FrameBlock& camera) const;
+    void render2D(ShadowSlot& slot, int cascade, Renderer& renderer, const std::vector<RenderObject>& objects, ShadowStats& stats);
+    void renderCube(ShadowSlot& slot, Renderer& renderer, const std::vector<RenderObject>& objects, const scene::Light& light,
+                    ShadowStats& stats);
     std::vector<ShadowSlot> mSlots;
     gl::Texture mMaps2D;
     gl::Texture mMapsCube;

@@ -33,13 +33,30 @@ struct Camera {
 enum class LightType { Directional, Point, Spot };
 enum class CubeShadowMethod { Auto, Geometry, Instanced, SixPass };
 
+inline constexpr int kMaxCascades = 4;      // per directional light
+inline constexpr int kMaxCascadeSlots = 8;  // all directional lights of a scene together
+
+// One bias model for every light kind, in units that do not change with distance (README "Shadows"):
+// the receiver point moves `normalBias` shadow texels (their world size at the receiver) along its normal and
+// `depthBias` metres towards the light; the caster's depth moves `slopeBias` times its depth slope across one
+// texel away from the light (polygon offset for 2D maps, the same formula in the cube-map fragment stage).
+// PCF taps each compare with the receiver plane's depth under that tap.
 struct ShadowSettings {
     bool enabled = false;
     int size = 1024;
-    float bias = 0.0015f;         // constant depth bias in light-space depth units
-    float slopeBias = 2.0f;       // polygon offset factor while rendering the map
+    float depthBias = 0.005f;     // metres, along the light's ray
+    float normalBias = 0.0f;      // shadow texels, along the receiver's normal (for receivers far from their plane)
+    float slopeBias = 1.5f;       // multiples of the caster's depth slope per texel
+    float legacyBias = -1.0f;     // scene/1 `bias` in light-space depth units (converted where exact, see shadow_maps.cpp); -1 none
     int pcfRadius = 1;            // PCF kernel (2r+1)^2 taps
-    float extent = 0.0f;          // directional: half-size of the ortho box; 0 fits the scene bounds
+    float extent = 0.0f;          // directional, 1 cascade: half-size of the ortho box; 0 fits the scene bounds
+    // Directional lights: cascades split the camera's view from its near plane to `distance` (0: the camera's
+    // far plane), at `split` between uniform (0) and logarithmic (1) spacing, blending over the last `blend`
+    // fraction of each cascade. One cascade is the single map fitted to the scene (or `extent`).
+    int cascades = 1;
+    float cascadeDistance = 0.0f;
+    float cascadeSplit = 0.75f;
+    float cascadeBlend = 0.1f;
     CubeShadowMethod method = CubeShadowMethod::Auto;
 };
 
