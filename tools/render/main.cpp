@@ -1,5 +1,5 @@
 // tessera_render: renders a scene file headless to a PNG.
-//   tessera_render FILE --out x.png --size WxH [--time T] [--backend auto|osmesa|egl] [--stats] [--root DIR]
+//   tessera_render FILE --out x.png --size WxH [--time T] [--backend auto|osmesa|egl] [--stats] [--root DIR] [--switch NAME=on|off]...
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
     int width = 640, height = 360;
     float time = 0.0f;
     bool stats = false;
+    std::vector<std::pair<std::string, bool>> switches;  // pipeline switches, e.g. dof=off
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
@@ -37,6 +38,15 @@ int main(int argc, char** argv) {
         else if (a == "--backend") backendName = next();
         else if (a == "--stats") stats = true;
         else if (a == "--root") root = next();
+        else if (a == "--switch") {
+            const std::string s = next();
+            const std::size_t eq = s.find('=');
+            if (eq == std::string::npos || (s.substr(eq + 1) != "on" && s.substr(eq + 1) != "off")) {
+                std::fprintf(stderr, "tessera_render: --switch wants NAME=on or NAME=off, got '%s'\n", s.c_str());
+                return usage();
+            }
+            switches.emplace_back(s.substr(0, eq), s.substr(eq + 1) == "on");
+        }
         else if (a == "--help" || a == "-h") return usage(), 0;
         else if (!a.empty() && a[0] != '-' && scene.empty()) scene = a;
         else {
@@ -68,6 +78,7 @@ int main(int argc, char** argv) {
     if (!renderer.diagnostics().empty()) std::fprintf(stderr, "%s", renderer.diagnostics().str().c_str());
     if (!renderer) return 1;
     const double loadMs = since(t1);
+    for (const auto& [name, on] : switches) (*renderer)->pipeline().setSwitch(name, on);
     render::FrameSettings frame;
     frame.width = width;
     frame.height = height;
