@@ -121,6 +121,10 @@ TEST_P(DescriptorGolden, MatchesGolden) {
     const asset::ImageData image = renderScene(scene, c.test.width, c.test.height);
     ASSERT_EQ(image.width, c.test.width);
     expectMatchesGolden(image, c.golden, c.test.tolerance, c.test.minMatching);
+    // Control: the same case seen from a camera moved 2 cm must not pass.
+    const asset::ImageData moved =
+        renderScene(scene, c.test.width, c.test.height, 0.0f, [](render::Renderer& r) { r.scene().camera.position += glm::vec3(0.02f, 0.02f, 0.0f); });
+    expectRejectedByGolden(moved, c.golden, c.test.tolerance, c.test.minMatching);
 }
 
 INSTANTIATE_TEST_SUITE_P(Descriptors, DescriptorGolden, ::testing::ValuesIn(discoverCases()),

@@ -72,6 +72,10 @@ TEST_F(Foundation, FirstSceneMatchesGolden) {
     ASSERT_EQ(image.width, 320);
     writeArtifact(image, "first");
     expectMatchesGolden(image, "first");
+    // Control: the sun turned by about 2 degrees moves shading and the sphere's shadow.
+    expectRejectedByGolden(renderScene("data/scenes/first.scene.yaml", 320, 180, 0.0f,
+                                       [](render::Renderer& r) { r.scene().lights[0].direction = glm::normalize(r.scene().lights[0].direction + glm::vec3(0.035f, 0.0f, 0.0f)); }),
+                           "first");
 }
 
 TEST_F(Foundation, PerturbedFirstSceneFailsTheGoldenComparison) {

@@ -126,4 +126,11 @@ void GlTest::expectMatchesGolden(const asset::ImageData& image, const std::strin
     EXPECT_TRUE(r.passes(minMatching)) << name << ": " << r.str() << " (need " << minMatching * 100 << "% within " << tolerance << "/255)";
 }
 
+void GlTest::expectRejectedByGolden(const asset::ImageData& perturbed, const std::string& name, int tolerance, double minMatching) {
+    auto expected = asset::loadImage((fs::current_path() / "tests" / "golden" / (name + ".png")).string(), 4);
+    ASSERT_TRUE(expected.ok()) << expected.diagnostics().str();
+    const tools::CompareResult r = tools::compareImages(*expected, perturbed, tolerance);
+    EXPECT_FALSE(r.passes(minMatching)) << name << ": a perturbed render passed the golden comparison (" << r.str() << ")";
+}
+
 }  // namespace tessera::testing

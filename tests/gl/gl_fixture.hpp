@@ -43,6 +43,9 @@ protected:
     // Compares with tests/golden/<name>.png (per channel within `tolerance`, on `minMatching` of the pixels).
     // TESSERA_UPDATE_GOLDENS=1 rewrites the reference instead (and the test reports it).
     void expectMatchesGolden(const asset::ImageData& image, const std::string& name, int tolerance = 3, double minMatching = 0.999);
+    // The must-differ control of a golden test: a perturbed render (a light moved, a value changed by a few
+    // percent) that the same comparison must reject, so the golden can find a wrong frame at all.
+    void expectRejectedByGolden(const asset::ImageData& perturbed, const std::string& name, int tolerance = 3, double minMatching = 0.999);
     // Writes an image under build/test-output/ for people to look at.
     static std::string writeArtifact(const asset::ImageData& image, const std::string& name);
 

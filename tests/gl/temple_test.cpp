@@ -148,6 +148,14 @@ TEST_F(Temple, TempleMatchesGolden) {
     });
     writeArtifact(image, "temple");
     expectMatchesGolden(image, "temple");
+    // Control: the lamp 10 cm lower (its light and shadows under the roof move).
+    expectRejectedByGolden(renderScene("data/scenes/temple.scene.yaml", 320, 180, 0.0f,
+                                       [](render::Renderer& r) {
+                                           r.pipeline().setSwitch("bloom", false);
+                                           r.pipeline().setSwitch("dof", false);
+                                           r.scene().lights[1].position.y -= 0.1f;
+                                       }),
+                           "temple");
 }
 
 TEST_F(Temple, BrokenModelFilesInASceneAreClearErrors) {

@@ -66,12 +66,18 @@ TEST_F(Terrain, TerrainMatchesGolden) {
     const asset::ImageData image = renderScene("tests/data/scenes/crack_terrain.scene.yaml", 320, 180);
     writeArtifact(image, "terrain");
     expectMatchesGolden(image, "terrain");
+    // Control: the camera 3 cm higher.
+    expectRejectedByGolden(renderScene("tests/data/scenes/crack_terrain.scene.yaml", 320, 180, 0.0f,
+                                       [](render::Renderer& r) { r.scene().camera.position.y += 0.03f; }),
+                           "terrain");
 }
 
 TEST_F(Terrain, OceanMatchesGolden) {
     const asset::ImageData image = renderScene("tests/data/scenes/ocean_shore.scene.yaml", 320, 180, 2.5f);
     writeArtifact(image, "ocean");
     expectMatchesGolden(image, "ocean");
+    // Control: 50 ms later the waves have moved.
+    expectRejectedByGolden(renderScene("tests/data/scenes/ocean_shore.scene.yaml", 320, 180, 2.55f), "ocean");
 }
 
 TEST_F(Terrain, SmoothingIsComputedOnceAndChangesTheSurface) {
