@@ -15,5 +15,7 @@ run post_forms           data/scenes/temple.scene.yaml --compare post_form=fragm
 run post_forms_reference data/scenes/temple.scene.yaml --set pipeline=data/pipelines/reference.pipeline.yaml --compare post_form=fragment,compute
 run terrain_smoothing    data/scenes/temple.scene.yaml --compare data/materials/island.material.yaml:smoothPerSample=1,0
 run tessellation_modes   data/scenes/temple.scene.yaml --compare data/materials/island.material.yaml:tessMode=0,1
+run shadow_cascades     data/scenes/temple.scene.yaml --set shadow_cache=off --compare shadow_cascades=1,2,4
+run shadow_pcf          data/scenes/temple.scene.yaml --set shadow_cache=off --compare shadow_pcf=0,1,2
 run light_count          data/scenes/bench/lights.scene.yaml --set shadow_cache=off --compare lights=1,2,4,8
 run resolution           data/scenes/temple.scene.yaml --compare size=480x270,960x540,1920x1080

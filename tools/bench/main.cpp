@@ -77,6 +77,18 @@ bool apply(render::Renderer& r, Options& o, const std::string& key, const std::s
         r.shadows().configure(r.scene(), r.shadows().viewportLayerSupported());
         return true;
     }
+    if (key == "shadow_cascades" || key == "shadow_pcf") {
+        // Every shadowed directional light gets this many cascades / every shadowed light this PCF radius.
+        const int n = std::atoi(value.c_str());
+        if (key == "shadow_cascades" && (n < 1 || n > scene::kMaxCascades)) return false;
+        if (key == "shadow_pcf" && (n < 0 || n > 4)) return false;
+        for (auto& l : r.scene().lights) {
+            if (key == "shadow_pcf") l.shadow.pcfRadius = n;
+            else if (l.type == scene::LightType::Directional) l.shadow.cascades = n;
+        }
+        r.shadows().configure(r.scene(), r.shadows().viewportLayerSupported());
+        return true;
+    }
     if (key == "size") return tools::parseSize(value, o.width, o.height);
     if (key == "pipeline") return true;  // applied when the renderer is created
     if (key == "post_form") {

@@ -68,6 +68,7 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     Diagnostics d;
     auto sceneDesc = scene::loadScene(scenePath, mLibrary.roots());
     if (!sceneDesc) return sceneDesc.diagnostics();
+    d.append(sceneDesc.diagnostics());  // warnings (e.g. an old shadow bias key)
     mScene = sceneDesc.take();
     if (!pipelineOverride.empty()) mScene.pipeline = pipelineOverride;
     auto pipeline = loadPipeline(mScene.pipeline, mLibrary.roots());

@@ -233,7 +233,7 @@ Result<SceneDesc> parseScene(const Node& root) {
     }
     r.finish();
     if (d.hasErrors()) return d;
-    return s;
+    return Result<SceneDesc>(std::move(s), std::move(d));  // with its warnings
 }
 
 void validateScene(const SceneDesc& s, const asset::AssetRoots& roots, Diagnostics& d) {

@@ -145,3 +145,46 @@ TEST(SceneDesc, ValidateNamesMissingFiles) {
 
 }  // namespace
 }  // namespace tessera::scene
+
+namespace tessera::scene {
+namespace {
+
+TEST(SceneDesc, ShadowBiasInMetresTexelsAndCascades) {
+    auto scene = parseScene(document("s.scene.yaml", kHeader +
+                                                         "lights:\n"
+                                                         "  - {type: directional, shadow: {depth_bias: 0.02, normal_bias: 0.5, slope_bias: 2, cascades: 3, "
+                                                         "distance: 80, split: 0.6, blend: 0.2}}\n"));
+    ASSERT_TRUE(scene) << scene.diagnostics().str();
+    const ShadowSettings& s = scene->lights[0].shadow;
+    EXPECT_TRUE(s.enabled);
+    EXPECT_FLOAT_EQ(s.depthBias, 0.02f);
+    EXPECT_FLOAT_EQ(s.normalBias, 0.5f);
+    EXPECT_FLOAT_EQ(s.slopeBias, 2.0f);
+    EXPECT_FLOAT_EQ(s.legacyBias, -1.0f);
+    EXPECT_EQ(s.cascades, 3);
+    EXPECT_FLOAT_EQ(s.cascadeDistance, 80.0f);
+    EXPECT_FLOAT_EQ(s.cascadeSplit, 0.6f);
+    EXPECT_FLOAT_EQ(s.cascadeBlend, 0.2f);
+}
+
+TEST(SceneDesc, OldShadowBiasLoadsWithAWarning) {
+    auto scene = parseScene(document("s.scene.yaml", kHeader + "lights:\n  - {type: point, shadow: {size: 512, bias: 0.002}}\n"));
+    ASSERT_TRUE(scene) << scene.diagnostics().str();
+    EXPECT_FLOAT_EQ(scene->lights[0].shadow.legacyBias, 0.002f);
+    const std::string text = scene.diagnostics().str();
+    EXPECT_NE(text.find("s.scene.yaml:4:45: warning: shadow 'bias' is in light-space depth units"), std::string::npos) << text;
+}
+
+TEST(SceneDesc, ShadowBiasErrors) {
+    EXPECT_EQ(firstError(errorsOf(kHeader + "lights:\n  - {type: point, shadow: {bias: 0.002, depth_bias: 0.01}}\n")),
+              "s.scene.yaml:4:34: error: shadow: give depth_bias (metres) or the old bias, not both");
+    EXPECT_EQ(firstError(errorsOf(kHeader + "lights:\n  - {type: spot, shadow: {cascades: 2}}\n")),
+              "s.scene.yaml:4:5: error: shadow cascades are for directional lights ('light 0' is not one)");
+    std::string many = kHeader + "lights:\n";
+    for (int i = 0; i < 3; ++i) many += "  - {type: directional, shadow: {cascades: 4}}\n";
+    EXPECT_EQ(firstError(errorsOf(many)),
+              "s.scene.yaml:6:5: error: too many shadow cascades: the directional lights of a scene share 8, 'light 2' brings the total to 12");
+}
+
+}  // namespace
+}  // namespace tessera::scene
