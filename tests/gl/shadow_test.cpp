@@ -213,3 +213,29 @@ TEST_F(Shadows, EditingACastersAmplitudeReRendersItsShadow) {
 
 }  // namespace
 }  // namespace tessera::testing
+
+namespace tessera::testing {
+namespace {
+
+// The temple itself: editing the island's amplitude (as the inspector does) re-renders the sun's map, which
+// the island is in, and leaves the cached maps alone when nothing changes.
+TEST_F(Shadows, EditingTheIslandsAmplitudeReRendersTheSunsMap) {
+    auto lib = freshLibrary();
+    auto renderer = render::Renderer::create(*lib, "data/scenes/temple.scene.yaml", logger());
+    ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
+    render::Renderer& r = **renderer;
+    render::FrameSettings frame{64, 36};
+    r.render(frame);
+    ASSERT_EQ(r.objects()[0].name, "island");
+    const auto& sun = r.shadows().slots()[0];
+    ASSERT_EQ(r.scene().lights[std::size_t(sun.lightIndex)].name, "sun");
+    const int before = sun.renders;
+    r.render(frame);
+    EXPECT_EQ(sun.renders, before) << "nothing changed";
+    ASSERT_TRUE(r.objects()[0].material->set("amplitude", {5.0f}));
+    r.render(frame);
+    EXPECT_EQ(sun.renders, before + 1) << "the island moved";
+}
+
+}  // namespace
+}  // namespace tessera::testing
