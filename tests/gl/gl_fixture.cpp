@@ -102,9 +102,10 @@ void GlTest::writeHeightmap(const std::string& path, int size, const std::functi
 std::string GlTest::writeArtifact(const asset::ImageData& image, const std::string& name) {
     const fs::path dir = fs::current_path() / "build" / "test-output";
     fs::create_directories(dir);
-    const std::string path = (dir / (name + ".png")).string();
-    EXPECT_TRUE(asset::writePng(path, image)) << path;
-    return path;
+    const fs::path path = dir / (name + ".png");
+    fs::create_directories(path.parent_path());  // names may have folders (descriptors/...)
+    EXPECT_TRUE(asset::writePng(path.string(), image)) << path;
+    return path.string();
 }
 
 void GlTest::expectMatchesGolden(const asset::ImageData& image, const std::string& name, int tolerance, double minMatching) {

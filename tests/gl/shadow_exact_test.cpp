@@ -295,8 +295,9 @@ TEST_F(ShadowExact, CascadesMoveInWholeTexelsAndStayCachedForAStillCamera) {
     const int renders = r.shadows().slots()[0].renders;
     r.render(settings);
     EXPECT_EQ(r.shadows().slots()[0].renders, renders) << "still camera: cascades cached";
-    r.scene().camera.position += glm::vec3(0.0137f, 0.0f, -0.0071f);
-    r.scene().camera.target += glm::vec3(0.0137f, 0.0f, -0.0071f);
+    // Moved 1.4 m and turned: every cascade moves (several texels), always by whole texels.
+    r.scene().camera.position += glm::vec3(1.37f, 0.0f, -0.71f);
+    r.scene().camera.target += glm::vec3(2.9f, 0.3f, -0.4f);
     r.render(settings);
     const auto& after = r.shadows().slots()[0];
     for (int c = 0; c < 3; ++c) {
@@ -306,6 +307,7 @@ TEST_F(ShadowExact, CascadesMoveInWholeTexelsAndStayCachedForAStillCamera) {
             const glm::vec2 texels = (glm::vec2(a * glm::vec4(p, 1.0f)) - glm::vec2(b * glm::vec4(p, 1.0f))) * 0.5f * float(before.size);
             EXPECT_NEAR(texels.x, std::round(texels.x), 0.02) << "cascade " << c;
             EXPECT_NEAR(texels.y, std::round(texels.y), 0.02) << "cascade " << c;
+            EXPECT_GE(std::abs(texels.x) + std::abs(texels.y), 1.0f) << "cascade " << c << " did not follow the camera";
         }
     }
 }
@@ -318,6 +320,18 @@ TEST_F(ShadowExact, OldBiasKeyIsConvertedToMetres) {
     r.scene().lights[0].shadow.legacyBias = 0.002f;  // what `bias: 0.002` reads as
     r.render({32, 32});
     EXPECT_NEAR(r.shadows().slots()[0].depthBias, 0.002f * 20.0f, 1e-6f) << "point light: bias * range (its far plane)";
+    // Directional: the old map was an ortho box of depth 4 r - 0.01 around the casters (r: half their diagonal).
+    auto sun = render::Renderer::create(library(), "tests/data/scenes/shadow_exact/directional.scene.yaml", logger());
+    ASSERT_TRUE(sun.ok());
+    (*sun)->scene().lights[0].shadow.legacyBias = 0.001f;
+    (*sun)->render({32, 32});
+    asset::Bounds b{glm::vec3(1e30f), glm::vec3(-1e30f)};
+    for (const render::RenderObject& o : (*sun)->objects()) {
+        b.min = glm::min(b.min, o.worldBounds.min);
+        b.max = glm::max(b.max, o.worldBounds.max);
+    }
+    const float radius = glm::length(b.max - b.min) * 0.5f;
+    EXPECT_NEAR((*sun)->shadows().slots()[0].depthBias, 0.001f * (4.0f * radius - 0.01f), 1e-5f);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "headless.hpp"
+#include "tessera/gl/loader.hpp"
 #include "tessera/core/text.hpp"
 #include "tessera/render/renderer.hpp"
 
@@ -142,7 +143,7 @@ std::optional<RunResult> run(effect::Library& library, Options options, const st
     std::map<std::string, std::vector<double>> wall, gpu;
     std::vector<double> frames;
     std::vector<std::string> order;
-    const int total = options.warmup + 2 * options.frames;
+    const int total = options.warmup + 2 * options.frames + 1;  // + 1: the last frame's query results arrive then
     for (int i = 0; i < total; ++i) {
         std::fprintf(stderr, "\r[%s] frame %d/%d", label.c_str(), i + 1, total);
         const bool measuring = i >= options.warmup;
@@ -151,12 +152,12 @@ std::optional<RunResult> run(effect::Library& library, Options options, const st
         frame.timing = !measuring ? render::TimingMode::Off : queries ? render::TimingMode::Queries : render::TimingMode::Finish;
         const auto start = std::chrono::steady_clock::now();
         (*renderer)->render(frame);
-        glFinish();
+        gl::finish();
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         if (!measuring) continue;
         for (const auto& t : (*renderer)->timings()) {
             if (std::find(order.begin(), order.end(), t.name) == order.end()) order.push_back(t.name);
-            if (queries) gpu[t.name].push_back(t.gpuMs);
+            if (queries && t.gpuMs >= 0.0) gpu[t.name].push_back(t.gpuMs);  // results arrive a frame or more later
             else wall[t.name].push_back(t.cpuMs);
         }
         if (!queries) frames.push_back(ms);

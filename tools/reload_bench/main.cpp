@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "headless.hpp"
+#include "tessera/gl/loader.hpp"
 #include "tessera/asset/file_watcher.hpp"
 #include "tessera/core/text.hpp"
 #include "tessera/effect/program_cache.hpp"
@@ -62,7 +63,7 @@ fs::path copyRoot(const std::string& from) {
 double renderFrame(render::Renderer& renderer, const render::FrameSettings& frame) {
     const auto start = Clock::now();
     renderer.render(frame);
-    glFinish();
+    gl::finish();
     return ms(start, Clock::now());
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "headless.hpp"
+#include "tessera/gl/loader.hpp"
 #include "tessera/asset/image_data.hpp"
 #include "tessera/render/renderer.hpp"
 
@@ -85,12 +86,12 @@ int main(int argc, char** argv) {
     frame.time = time;
     const auto t2 = std::chrono::steady_clock::now();
     (*renderer)->render(frame);
-    glFinish();
+    gl::finish();
     const double firstFrameMs = since(t2);
     const auto t3 = std::chrono::steady_clock::now();
     frame.timing = render::TimingMode::Finish;
     (*renderer)->render(frame);
-    glFinish();
+    gl::finish();
     const double frameMs = since(t3);
     const asset::ImageData image = (*renderer)->readOutput();
     if (!asset::writePng(out, image)) {

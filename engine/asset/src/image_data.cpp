@@ -155,4 +155,11 @@ bool writePng(const std::string& path, const ImageData& image) {
     return writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
+void flipRows(const void* in, void* out, std::size_t rowBytes, int rows) {
+    const auto* from = static_cast<const std::uint8_t*>(in);
+    auto* to = static_cast<std::uint8_t*>(out);
+    for (int y = 0; y < rows; ++y)
+        std::copy_n(from + static_cast<std::size_t>(rows - 1 - y) * rowBytes, rowBytes, to + static_cast<std::size_t>(y) * rowBytes);
+}
+
 }  // namespace tessera::asset

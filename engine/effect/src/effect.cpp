@@ -113,7 +113,7 @@ void Effect::assignUnits(CompiledProgram& program) const {
     for (const ParameterSlot& slot : mSlots)
         if (slot.textureUnit >= 0)
             if (const UniformInfo* u = stored->interface.uniform(slot.name); u && u->location >= 0)
-                glProgramUniform1i(stored->program.id(), u->location, slot.textureUnit);
+                stored->program.setUniform(u->location, slot.textureUnit);
     int unit = mTextureCount;
     for (const UniformInfo& u : stored->interface.uniforms) {
         const bool sampler = u.type == GL_SAMPLER_2D || u.type == GL_SAMPLER_CUBE || u.type == GL_SAMPLER_2D_SHADOW ||
@@ -124,7 +124,7 @@ void Effect::assignUnits(CompiledProgram& program) const {
         stored->engineUnits.emplace_back(u.name, unit);
         std::vector<GLint> units;
         for (GLint i = 0; i < u.arraySize; ++i) units.push_back(unit++);
-        glProgramUniform1iv(stored->program.id(), u.location, u.arraySize, units.data());
+        stored->program.setUniform(u.location, std::span<const int>(units.data(), static_cast<std::size_t>(u.arraySize)));
     }
 }
 

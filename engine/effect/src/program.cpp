@@ -7,45 +7,6 @@
 
 namespace tessera::effect {
 
-const UniformInfo* ProgramInterface::uniform(const std::string& name) const {
-    for (const UniformInfo& u : uniforms)
-        if (u.name == name) return &u;
-    return nullptr;
-}
-
-const BlockInfo* ProgramInterface::block(const std::string& name) const {
-    for (const BlockInfo& b : blocks)
-        if (b.name == name) return &b;
-    return nullptr;
-}
-
-ProgramInterface reflectProgram(GLuint program) {
-    ProgramInterface out;
-    GLint count = 0;
-    glGetProgramInterfaceiv(program, GL_UNIFORM, GL_ACTIVE_RESOURCES, &count);
-    const GLenum props[] = {GL_TYPE, GL_LOCATION, GL_BLOCK_INDEX, GL_OFFSET, GL_ARRAY_SIZE, GL_ARRAY_STRIDE, GL_MATRIX_STRIDE, GL_NAME_LENGTH};
-    for (GLint i = 0; i < count; ++i) {
-        GLint values[8] = {};
-        glGetProgramResourceiv(program, GL_UNIFORM, static_cast<GLuint>(i), 8, props, 8, nullptr, values);
-        std::string name(static_cast<std::size_t>(values[7]), '\0');
-        glGetProgramResourceName(program, GL_UNIFORM, static_cast<GLuint>(i), values[7], nullptr, name.data());
-        while (!name.empty() && name.back() == '\0') name.pop_back();
-        if (endsWith(name, "[0]")) name.resize(name.size() - 3);
-        out.uniforms.push_back({name, static_cast<GLenum>(values[0]), values[1], values[2], values[3], values[4], values[5], values[6]});
-    }
-    glGetProgramInterfaceiv(program, GL_UNIFORM_BLOCK, GL_ACTIVE_RESOURCES, &count);
-    const GLenum blockProps[] = {GL_BUFFER_DATA_SIZE, GL_NAME_LENGTH};
-    for (GLint i = 0; i < count; ++i) {
-        GLint values[2] = {};
-        glGetProgramResourceiv(program, GL_UNIFORM_BLOCK, static_cast<GLuint>(i), 2, blockProps, 2, nullptr, values);
-        std::string name(static_cast<std::size_t>(values[1]), '\0');
-        glGetProgramResourceName(program, GL_UNIFORM_BLOCK, static_cast<GLuint>(i), values[1], nullptr, name.data());
-        while (!name.empty() && name.back() == '\0') name.pop_back();
-        out.blocks.push_back({name, i, values[0]});
-    }
-    return out;
-}
-
 const char* glslTypeName(GLenum type) {
     switch (type) {
         case GL_FLOAT: return "float";
@@ -69,7 +30,7 @@ const char* glslTypeName(GLenum type) {
 
 namespace {
 
-GLenum glStage(Stage stage) {
+GLenum stageEnum(Stage stage) {
     switch (stage) {
         case Stage::Vertex: return GL_VERTEX_SHADER;
         case Stage::TessControl: return GL_TESS_CONTROL_SHADER;
@@ -137,7 +98,7 @@ bool compileAndLink(CompiledProgram& out, const std::vector<PreparedStage>& stag
                     const BuildOptions& options, const SourcePos& effectPos, Diagnostics& d) {
     std::vector<gl::Shader> shaders;
     for (const PreparedStage& p : stages) {
-        gl::Shader shader(options.label + " " + stageKey(p.stage), glStage(p.stage));
+        gl::Shader shader(options.label + " " + stageKey(p.stage), stageEnum(p.stage));
         std::string log;
         const bool ok = shader.compile(p.source.text, log);
         if (!log.empty()) {
@@ -151,7 +112,7 @@ bool compileAndLink(CompiledProgram& out, const std::vector<PreparedStage>& stag
     }
     if (d.hasErrors()) return false;
     // Asked for before linking: without the hint a driver may not keep what glGetProgramBinary returns.
-    if (options.cache && options.cache->enabled()) glProgramParameteri(out.program.id(), GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
+    if (options.cache && options.cache->enabled()) out.program.makeBinaryRetrievable();
     std::string log;
     if (!out.program.link(log)) {
         d.error(effectPos, std::string("pass '") + passKey(out.variant.pass) + "' failed to link: " + log);
@@ -163,10 +124,7 @@ bool compileAndLink(CompiledProgram& out, const std::vector<PreparedStage>& stag
 bool linkFromCache(CompiledProgram& out, ProgramCache& cache) {
     const auto binary = cache.load(out.cacheKey);
     if (!binary) return false;
-    glProgramBinary(out.program.id(), binary->format, binary->data.data(), static_cast<GLsizei>(binary->data.size()));
-    GLint linked = GL_FALSE;
-    glGetProgramiv(out.program.id(), GL_LINK_STATUS, &linked);
-    if (linked != GL_TRUE) {
+    if (!out.program.loadBinary(binary->format, binary->data)) {
         cache.reject(out.cacheKey);  // a driver update or a foreign file: rebuild from source
         return false;
     }
@@ -174,19 +132,16 @@ bool linkFromCache(CompiledProgram& out, ProgramCache& cache) {
 }
 
 void storeInCache(const CompiledProgram& out, ProgramCache& cache) {
-    GLint length = 0;
-    glGetProgramiv(out.program.id(), GL_PROGRAM_BINARY_LENGTH, &length);
-    if (length <= 0) return;
-    ProgramBinary binary;
-    binary.data.resize(static_cast<std::size_t>(length));
     GLenum format = 0;
-    glGetProgramBinary(out.program.id(), length, nullptr, &format, binary.data.data());
+    ProgramBinary binary;
+    binary.data = out.program.binary(format);
+    if (binary.data.empty()) return;
     binary.format = format;
     (void)cache.store(out.cacheKey, binary);
 }
 
 void bindEngineBlocks(CompiledProgram& out, const std::vector<PreparedStage>& stages) {
-    out.interface = reflectProgram(out.program.id());
+    out.interface = gl::reflect(out.program);
     for (const BlockInfo& b : out.interface.blocks) {
         int binding = -1;
         if (b.name == "Frame") binding = block::kFrame;
@@ -194,7 +149,7 @@ void bindEngineBlocks(CompiledProgram& out, const std::vector<PreparedStage>& st
         else if (b.name == "Object") binding = block::kObject;
         else if (b.name == "Material") binding = block::kMaterial;
         else if (b.name == "Shadow") binding = block::kShadow;
-        if (binding >= 0) glUniformBlockBinding(out.program.id(), static_cast<GLuint>(b.index), static_cast<GLuint>(binding));
+        if (binding >= 0) out.program.bindUniformBlock(static_cast<GLuint>(b.index), static_cast<GLuint>(binding));
     }
     for (const UniformInfo& u : out.interface.uniforms)
         for (const PreparedStage& p : stages) {

@@ -10,6 +10,7 @@
 #include <glad/gl.h>
 
 #include "tessera/core/text.hpp"
+#include "tessera/gl/loader.hpp"
 
 namespace tessera::effect {
 
@@ -79,13 +80,8 @@ ProgramCache::ProgramCache(std::string directory, std::string driver, int binary
 }
 
 ProgramCache ProgramCache::forCurrentContext(std::string directory) {
-    auto text = [](GLenum name) {
-        const auto* s = reinterpret_cast<const char*>(glGetString(name));
-        return std::string(s ? s : "?");
-    };
-    GLint formats = 0;
-    glGetIntegerv(GL_NUM_PROGRAM_BINARY_FORMATS, &formats);
-    return ProgramCache(std::move(directory), text(GL_VENDOR) + "|" + text(GL_RENDERER) + "|" + text(GL_VERSION), formats);
+    const gl::DeviceInfo device = gl::queryDeviceInfo();
+    return ProgramCache(std::move(directory), device.vendor + "|" + device.renderer + "|" + device.version, device.programBinaryFormats);
 }
 
 std::string ProgramCache::defaultDirectory() {

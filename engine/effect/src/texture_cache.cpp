@@ -70,9 +70,7 @@ Result<gl::Texture> TextureCache::loadFile(const std::string& path, bool srgb, i
     // Images are stored top row first; GL's first row is the bottom (v = 0). Flip so v runs up the image
     // as every DCC tool assumes.
     std::vector<std::uint8_t> flipped(img.bytes.size());
-    const std::size_t row = img.byteSize() / static_cast<std::size_t>(img.height);
-    for (int y = 0; y < img.height; ++y)
-        std::copy_n(img.bytes.data() + static_cast<std::size_t>(img.height - 1 - y) * row, row, flipped.data() + static_cast<std::size_t>(y) * row);
+    asset::flipRows(img.bytes.data(), flipped.data(), img.byteSize() / static_cast<std::size_t>(img.height), img.height);
     t.upload(0, img.width, img.height, format, type, flipped.data());
     if (img.channels == 1) {
         // Single-channel maps (AO, roughness, heights) read as grey in every channel.

@@ -17,7 +17,10 @@ DeviceInfo queryDeviceInfo() {
     DeviceInfo info{text(GL_VENDOR), text(GL_RENDERER), text(GL_VERSION), false, false};
     info.viewportLayerArray = GLAD_GL_ARB_shader_viewport_layer_array || GLAD_GL_AMD_vertex_shader_layer;
     info.llvmpipe = info.renderer.find("llvmpipe") != std::string::npos;
+    glGetIntegerv(GL_NUM_PROGRAM_BINARY_FORMATS, &info.programBinaryFormats);
     return info;
 }
+
+void finish() { glFinish(); }
 
 }  // namespace tessera::gl

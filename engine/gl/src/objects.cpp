@@ -1,5 +1,6 @@
 #include "tessera/gl/objects.hpp"
 
+#include <algorithm>
 #include <string>
 
 namespace tessera::gl {
@@ -69,6 +70,31 @@ void Texture::upload(int level, int width, int height, GLenum format, GLenum typ
 void Texture::generateMipmaps() const { glGenerateTextureMipmap(mId); }
 void Texture::parameter(GLenum name, GLint value) const { glTextureParameteri(mId, name, value); }
 
+namespace {
+bool isDepthFormat(GLenum internalFormat) {
+    return internalFormat == GL_DEPTH_COMPONENT32F || internalFormat == GL_DEPTH_COMPONENT24 || internalFormat == GL_DEPTH_COMPONENT16 ||
+           internalFormat == GL_DEPTH_COMPONENT32;
+}
+}  // namespace
+
+void Texture::clear(float value) const {
+    if (isDepthFormat(mInternalFormat)) {
+        glClearTexImage(mId, 0, GL_DEPTH_COMPONENT, GL_FLOAT, &value);
+        return;
+    }
+    const float rgba[4] = {value, value, value, value};
+    glClearTexImage(mId, 0, GL_RGBA, GL_FLOAT, rgba);
+}
+
+void Texture::clearDepthLayers(int first, int count, float depth) const {
+    glClearTexSubImage(mId, 0, 0, 0, first, mWidth, mHeight, count, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
+}
+
+void Texture::read(GLenum format, GLenum type, std::size_t bytes, void* out) const {
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTextureImage(mId, 0, format, type, static_cast<GLsizei>(bytes), out);
+}
+
 Sampler::Sampler(std::string_view label) : Handle(createOne([](GLuint* id) { glCreateSamplers(1, id); })) { setLabel(label); }
 void Sampler::parameter(GLenum name, GLint value) const { glSamplerParameteri(mId, name, value); }
 void Sampler::parameterf(GLenum name, GLfloat value) const { glSamplerParameterf(mId, name, value); }
@@ -91,6 +117,19 @@ void Framebuffer::drawBuffers(std::span<const GLenum> buffers) const {
     glNamedFramebufferDrawBuffers(mId, static_cast<GLsizei>(buffers.size()), buffers.data());
 }
 GLenum Framebuffer::status() const { return glCheckNamedFramebufferStatus(mId, GL_FRAMEBUFFER); }
+void Framebuffer::clearColor(const float rgba[4]) const { glClearNamedFramebufferfv(mId, GL_COLOR, 0, rgba); }
+void Framebuffer::clearDepth(float depth) const { glClearNamedFramebufferfv(mId, GL_DEPTH, 0, &depth); }
+void Framebuffer::blitTo(GLuint to, int fromWidth, int fromHeight, int toWidth, int toHeight, GLbitfield mask, GLenum filter) const {
+    glBlitNamedFramebuffer(mId, to, 0, 0, fromWidth, fromHeight, 0, 0, toWidth, toHeight, mask, filter);
+}
+
+void clearDefaultFramebuffer(const float rgba[4]) { glClearNamedFramebufferfv(0, GL_COLOR, 0, rgba); }
+
+void readDefaultFramebuffer(int width, int height, std::uint8_t* rgba) {
+    glNamedFramebufferReadBuffer(0, GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+}
 
 Shader::Shader(std::string_view label, GLenum stage) : Handle(glCreateShader(stage)) { setLabel(label); }
 
@@ -112,6 +151,33 @@ bool Shader::compile(std::string_view source, std::string& log) const {
 Program::Program(std::string_view label) : Handle(glCreateProgram()) { setLabel(label); }
 void Program::attach(const Shader& shader) const { glAttachShader(mId, shader.id()); }
 
+bool Program::linked() const {
+    GLint ok = GL_FALSE;
+    glGetProgramiv(mId, GL_LINK_STATUS, &ok);
+    return ok == GL_TRUE;
+}
+
+void Program::setUniform(GLint location, int value) const { glProgramUniform1i(mId, location, value); }
+void Program::setUniform(GLint location, std::span<const int> values) const {
+    glProgramUniform1iv(mId, location, static_cast<GLsizei>(values.size()), values.data());
+}
+void Program::bindUniformBlock(GLuint blockIndex, GLuint binding) const { glUniformBlockBinding(mId, blockIndex, binding); }
+void Program::makeBinaryRetrievable() const { glProgramParameteri(mId, GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE); }
+
+std::vector<std::uint8_t> Program::binary(GLenum& format) const {
+    GLint length = 0;
+    glGetProgramiv(mId, GL_PROGRAM_BINARY_LENGTH, &length);
+    std::vector<std::uint8_t> data(static_cast<std::size_t>(std::max(length, 0)));
+    format = 0;
+    if (length > 0) glGetProgramBinary(mId, length, nullptr, &format, data.data());
+    return data;
+}
+
+bool Program::loadBinary(GLenum format, std::span<const std::uint8_t> data) const {
+    glProgramBinary(mId, format, data.data(), static_cast<GLsizei>(data.size()));
+    return linked();
+}
+
 bool Program::link(std::string& log) const {
     glLinkProgram(mId);
     GLint ok = GL_FALSE;
@@ -124,8 +190,21 @@ bool Program::link(std::string& log) const {
     return ok == GL_TRUE;
 }
 
-Query::Query(std::string_view label, GLenum target) : Handle(createOne([target](GLuint* id) { glCreateQueries(target, 1, id); })) {
+Query::Query(std::string_view label, GLenum target)
+    : Handle(createOne([target](GLuint* id) { glCreateQueries(target, 1, id); })), mTarget(target) {
     setLabel(label);
+}
+void Query::begin() const { glBeginQuery(mTarget, mId); }
+void Query::end() const { glEndQuery(mTarget); }
+bool Query::available() const {
+    GLint ready = GL_FALSE;
+    glGetQueryObjectiv(mId, GL_QUERY_RESULT_AVAILABLE, &ready);
+    return ready == GL_TRUE;
+}
+std::uint64_t Query::result() const {
+    GLuint64 value = 0;
+    glGetQueryObjectui64v(mId, GL_QUERY_RESULT, &value);
+    return value;
 }
 
 DebugGroup::DebugGroup(std::string_view name) {

@@ -117,6 +117,14 @@ void StateTracker::setPatchVertices(int count) {
     mPatchVertices = count;
 }
 
+void StateTracker::bindImage(int unit, GLuint texture, GLenum access, GLenum format) {
+    TESSERA_ASSERT(unit >= 0 && unit < kMaxImageUnits);
+    ImageBinding& b = mImages[static_cast<std::size_t>(unit)];
+    if (b.texture == texture && b.access == access && b.format == format) return void(++mDropped);
+    glBindImageTexture(static_cast<GLuint>(unit), texture, 0, GL_FALSE, 0, access, format);
+    b = {texture, access, format};
+}
+
 void StateTracker::invalidate() {
     mStateKnown = false;
     mProgram = mVertexArray = mFramebuffer = ~0u;
@@ -125,6 +133,14 @@ void StateTracker::invalidate() {
     mTextures.fill(~0u);
     mSamplers.fill(~0u);
     mUniforms.fill(UniformBinding{});
+    mImages.fill(ImageBinding{});
 }
+
+void StateTracker::drawElements(GLenum mode, GLsizei indexCount, GLsizei instances) {
+    glDrawElementsInstanced(mode, indexCount, GL_UNSIGNED_INT, nullptr, instances);
+}
+void StateTracker::drawArrays(GLenum mode, GLsizei vertexCount) { glDrawArrays(mode, 0, vertexCount); }
+void StateTracker::dispatch(GLuint groupsX, GLuint groupsY, GLuint groupsZ) { glDispatchCompute(groupsX, groupsY, groupsZ); }
+void StateTracker::memoryBarrier(GLbitfield barriers) { glMemoryBarrier(barriers); }
 
 }  // namespace tessera::gl

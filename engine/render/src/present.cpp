@@ -14,8 +14,7 @@ void presentToDefaultFramebuffer(Renderer& renderer, int width, int height) {
         return;
     }
     const GLenum filter = output->width == width && output->height == height ? GL_NEAREST : GL_LINEAR;
-    glBlitNamedFramebuffer(output->framebuffer.id(), 0, 0, 0, output->width, output->height, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
-                           filter);
+    output->framebuffer.blitTo(0, output->width, output->height, width, height, GL_COLOR_BUFFER_BIT, filter);
 }
 
 void clearDefaultFramebuffer(gl::StateTracker& state, int width, int height) {
@@ -25,7 +24,7 @@ void clearDefaultFramebuffer(gl::StateTracker& state, int width, int height) {
     open.colorWrite = true;
     state.apply(open);
     const float grey[4] = {0.12f, 0.12f, 0.14f, 1.0f};
-    glClearNamedFramebufferfv(0, GL_COLOR, 0, grey);
+    gl::clearDefaultFramebuffer(grey);
 }
 
 asset::ImageData readDefaultFramebuffer(gl::StateTracker& state, int width, int height) {
@@ -36,13 +35,9 @@ asset::ImageData readDefaultFramebuffer(gl::StateTracker& state, int width, int 
     image.type = asset::PixelType::U8;
     std::vector<std::uint8_t> pixels(image.byteSize());
     state.bindFramebuffer(0);
-    glNamedFramebufferReadBuffer(0, GL_BACK);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    gl::readDefaultFramebuffer(width, height, pixels.data());
     image.bytes.resize(pixels.size());
-    const std::size_t row = static_cast<std::size_t>(width) * 4;
-    for (int y = 0; y < height; ++y)
-        std::copy_n(pixels.data() + static_cast<std::size_t>(height - 1 - y) * row, row, image.bytes.data() + static_cast<std::size_t>(y) * row);
+    asset::flipRows(pixels.data(), image.bytes.data(), static_cast<std::size_t>(width) * 4, height);
     // The window's alpha is whatever the UI blended into it; a screenshot is opaque.
     for (std::size_t i = 3; i < image.bytes.size(); i += 4) image.bytes[i] = 255;
     return image;

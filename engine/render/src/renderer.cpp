@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "tessera/asset/model_import.hpp"
+#include "tessera/gl/loader.hpp"
 #include "tessera/render/method_choice.hpp"
 #include "tessera/scene/procedural.hpp"
 
@@ -153,12 +154,10 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     mShadowBuffer = gl::Buffer("shadow block", sizeof(ShadowBlock));
     mEmptyVertexArray = gl::VertexArray("fullscreen triangle");
     mFarDepth = gl::Texture("far-plane depth", GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, 1, 1, 1);
-    const float far = 1.0f;
-    glClearTexImage(mFarDepth.id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, &far);
+    mFarDepth.clear(1.0f);
     mShadows = std::make_unique<ShadowMaps>();
     mShadows->configure(mScene, mLibrary.viewportLayerSupported());
-    const auto* rendererName = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    const MethodChoice choice = chooseMethods(rendererName ? rendererName : "", mLibrary.viewportLayerSupported());
+    const MethodChoice choice = chooseMethods(gl::queryDeviceInfo().renderer, mLibrary.viewportLayerSupported());
     mShadows->setDefaultCubeMethod(choice.cube);
     if (mPipeline.postFormAuto) mPipeline.computeByDefault = choice.computePost;
     mLogger.debug(choice.why);
@@ -246,7 +245,7 @@ void Renderer::drawObject(const RenderObject& object, effect::PassKind pass, GLs
         mState.setPatchVertices(object.mesh->patchVertices);
         mode = GL_PATCHES;
     }
-    glDrawElementsInstanced(mode, object.mesh->indexCount, GL_UNSIGNED_INT, nullptr, instances);
+    mState.drawElements(mode, object.mesh->indexCount, instances);
 }
 
 void Renderer::runScenePass(const PassDesc& pass, const FrameSettings& settings) {
@@ -260,9 +259,8 @@ void Renderer::runScenePass(const PassDesc& pass, const FrameSettings& settings)
         open.colorWrite = true;
         open.depthWrite = true;
         mState.apply(open);
-        if (pass.clearColor) glClearNamedFramebufferfv(target->framebuffer.id(), GL_COLOR, 0, &pass.clearColor->x);
-        const float one = 1.0f;
-        if (pass.clearDepth && target->depth) glClearNamedFramebufferfv(target->framebuffer.id(), GL_DEPTH, 0, &one);
+        if (pass.clearColor) target->framebuffer.clearColor(&pass.clearColor->x);
+        if (pass.clearDepth && target->depth) target->framebuffer.clearDepth(1.0f);
     }
     FrameSettings sized = settings;
     sized.width = target->width;
@@ -287,8 +285,7 @@ void Renderer::runCopyPass(const PassDesc& pass) {
     if (from->color && to->color) mask |= GL_COLOR_BUFFER_BIT;
     if (from->depth && to->depth) mask |= GL_DEPTH_BUFFER_BIT;
     if (!mask) return;
-    glBlitNamedFramebuffer(from->framebuffer.id(), to->framebuffer.id(), 0, 0, from->width, from->height, 0, 0, to->width, to->height, mask,
-                           GL_NEAREST);
+    from->framebuffer.blitTo(to->framebuffer.id(), from->width, from->height, to->width, to->height, mask, GL_NEAREST);
     if (to->depth) mSceneDepth = &to->depth;
 }
 
@@ -305,8 +302,7 @@ void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameS
         for (const auto& [param, reference] : pass.inputs)
             if (param == pass.bypass)
                 if (RenderTarget* from = mTargets.find(reference.substr(0, reference.find('.'))); from && from->color)
-                    glBlitNamedFramebuffer(from->framebuffer.id(), target->framebuffer.id(), 0, 0, from->width, from->height, 0, 0, target->width,
-                                           target->height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+                    from->framebuffer.blitTo(target->framebuffer.id(), from->width, from->height, target->width, target->height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
         return;
     }
     const bool compute = usesCompute(pass) && material->effect().hasVariant(effect::PassKind::Compute);
@@ -331,18 +327,18 @@ void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameS
     if (compute) {
         // The output image is image unit 0; work groups of 8x8 (shaders/include/tessera/post_compute.glsl).
         if (const effect::UniformInfo* out = program->interface.uniform("tessera_output"); out && out->location >= 0)
-            glProgramUniform1i(program->program.id(), out->location, 0);
-        glBindImageTexture(0, target->color.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, target->color.internalFormat());
-        glDispatchCompute(static_cast<GLuint>((target->width + 7) / 8), static_cast<GLuint>((target->height + 7) / 8), 1);
+            program->program.setUniform(out->location, 0);
+        mState.bindImage(0, target->color.id(), GL_WRITE_ONLY, target->color.internalFormat());
+        mState.dispatch(static_cast<GLuint>((target->width + 7) / 8), static_cast<GLuint>((target->height + 7) / 8), 1);
         // Later passes sample what this one wrote, or blit it.
-        glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+        mState.memoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
         return;
     }
     mState.bindFramebuffer(target->framebuffer.id());
     mState.viewport(0, 0, target->width, target->height);
     mState.apply(program->variant.state);
     mState.bindVertexArray(mEmptyVertexArray.id());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    mState.drawArrays(GL_TRIANGLES, 3);
 }
 
 void Renderer::render(const FrameSettings& settings) {
@@ -364,14 +360,13 @@ void Renderer::render(const FrameSettings& settings) {
         m->set("focusDistance", {mScene.camera.focus()});
         if (mScene.camera.focusRange > 0.0f) m->set("focusRange", {mScene.camera.focusRange});
     }
-    if (settings.timing == TimingMode::Queries && mQueries.size() < mPipeline.passes.size())
-        for (std::size_t i = mQueries.size(); i < mPipeline.passes.size(); ++i) mQueries.emplace_back("pass timer", GL_TIME_ELAPSED);
+    if (settings.timing == TimingMode::Queries) mTimers.beginFrame(mPipeline.passes.size());
     for (std::size_t i = 0; i < mPipeline.passes.size(); ++i) {
         const PassDesc& pass = mPipeline.passes[i];
         const std::string name = pass.name.empty() ? std::string(passTypeName(pass.type)) + " " + std::to_string(i) : pass.name;
         gl::DebugGroup group(name);
-        if (settings.timing == TimingMode::Finish) glFinish();
-        if (settings.timing == TimingMode::Queries) glBeginQuery(GL_TIME_ELAPSED, mQueries[i].id());
+        if (settings.timing == TimingMode::Finish) gl::finish();
+        if (settings.timing == TimingMode::Queries) mTimers.begin(i);
         const auto start = std::chrono::steady_clock::now();
         switch (pass.type) {
             case PassType::Shadows: {
@@ -395,13 +390,11 @@ void Renderer::render(const FrameSettings& settings) {
                 }
                 break;
         }
-        if (settings.timing == TimingMode::Finish) glFinish();
+        if (settings.timing == TimingMode::Finish) gl::finish();
         PassTiming timing{name, millisecondsSince(start), -1.0};
         if (settings.timing == TimingMode::Queries) {
-            glEndQuery(GL_TIME_ELAPSED);
-            GLuint64 ns = 0;
-            glGetQueryObjectui64v(mQueries[i].id(), GL_QUERY_RESULT, &ns);
-            timing.gpuMs = static_cast<double>(ns) / 1e6;
+            mTimers.end(i);
+            timing.gpuMs = mTimers.milliseconds(i);
         }
         mTimings.push_back(timing);
     }
@@ -414,9 +407,8 @@ std::vector<float> Renderer::readTargetFloat(const std::string& target, int& wid
     height = texture->height();
     const std::size_t row = static_cast<std::size_t>(width) * 4;
     std::vector<float> pixels(row * static_cast<std::size_t>(height)), flipped(pixels.size());
-    glGetTextureImage(texture->id(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(pixels.size() * sizeof(float)), pixels.data());
-    for (int y = 0; y < height; ++y)
-        std::copy_n(pixels.data() + static_cast<std::size_t>(height - 1 - y) * row, row, flipped.data() + static_cast<std::size_t>(y) * row);
+    texture->read(GL_RGBA, GL_FLOAT, pixels.size() * sizeof(float), pixels.data());
+    asset::flipRows(pixels.data(), flipped.data(), row * sizeof(float), height);
     return flipped;
 }
 
@@ -431,12 +423,9 @@ asset::ImageData Renderer::readOutput() {
     image.channels = 4;
     image.type = asset::PixelType::U8;
     std::vector<std::uint8_t> pixels(image.byteSize());
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glGetTextureImage(texture->id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(pixels.size()), pixels.data());
+    texture->read(GL_RGBA, GL_UNSIGNED_BYTE, pixels.size(), pixels.data());
     image.bytes.resize(pixels.size());
-    const std::size_t row = static_cast<std::size_t>(image.width) * 4;
-    for (int y = 0; y < image.height; ++y)
-        std::copy_n(pixels.data() + static_cast<std::size_t>(image.height - 1 - y) * row, row, image.bytes.data() + static_cast<std::size_t>(y) * row);
+    asset::flipRows(pixels.data(), image.bytes.data(), static_cast<std::size_t>(image.width) * 4, image.height);
     return image;
 }
 

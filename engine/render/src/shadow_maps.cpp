@@ -35,8 +35,7 @@ gl::Texture depthTexture(const std::string& label, GLenum target, int size, int 
     t.parameter(GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
     t.parameter(GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
     t.parameter(GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-    const float one = 1.0f;
-    glClearTexImage(t.id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, &one);
+    t.clear(1.0f);
     return t;
 }
 
@@ -117,7 +116,7 @@ bool ShadowMaps::usesCube(const scene::Light& light) {
 void ShadowMaps::configure(const scene::SceneDesc& scene, bool viewportLayerSupported) {
     mViewportLayer = viewportLayerSupported;
     mSlots.clear();
-    int count2D = 0, countCube = 0, size2D = 1, sizeCube = 1;
+    int count2D = 0, countCube = 0, size2D = 1, sizeCube = 1, cascadeTotal = 0;
     for (std::size_t i = 0; i < scene.lights.size() && i < scene::kMaxLights; ++i) {
         const scene::Light& light = scene.lights[i];
         if (!light.shadow.enabled) continue;
@@ -125,6 +124,10 @@ void ShadowMaps::configure(const scene::SceneDesc& scene, bool viewportLayerSupp
         slot.lightIndex = static_cast<int>(i);
         slot.cube = usesCube(light);
         slot.cascades = light.type == scene::LightType::Directional ? light.shadow.cascades : 1;
+        // The loader keeps a scene's cascades within scene::kMaxCascadeSlots; an edit at run time that goes
+        // beyond (the bench's --set, the light editor) falls back to one fitted map for this light.
+        if (slot.cascades > 1 && cascadeTotal + slot.cascades > scene::kMaxCascadeSlots) slot.cascades = 1;
+        if (slot.cascades > 1) cascadeTotal += slot.cascades;
         slot.layer = slot.cube ? countCube++ : count2D;
         if (!slot.cube) count2D += slot.cascades;
         (slot.cube ? sizeCube : size2D) = std::max(slot.cube ? sizeCube : size2D, light.shadow.size);
@@ -133,7 +136,7 @@ void ShadowMaps::configure(const scene::SceneDesc& scene, bool viewportLayerSupp
     // Maps of one kind share a size: the largest any light of that kind asks for.
     mMaps2D = depthTexture("shadow maps 2D", GL_TEXTURE_2D_ARRAY, count2D ? size2D : 1, std::max(1, count2D));
     mMapsCube = depthTexture("shadow maps cube", GL_TEXTURE_CUBE_MAP_ARRAY, countCube ? sizeCube : 1, std::max(1, countCube));
-    int cascadeSlots = 0;  // the scene loader keeps the total within scene::kMaxCascadeSlots
+    int cascadeSlots = 0;
     for (ShadowSlot& slot : mSlots) {
         const std::string label = "shadow " + scene.lights[static_cast<std::size_t>(slot.lightIndex)].name;
         slot.size = slot.cube ? sizeCube : size2D;
@@ -228,11 +231,11 @@ void ShadowMaps::place2D(ShadowSlot& slot, const scene::Light& light, const asse
         slot.cascadeInfo[static_cast<std::size_t>(c)].w = static_cast<float>(slot.layer + c);
         return far - near;
     };
+    const float fittedRadius = light.shadow.extent > 0.0f ? light.shadow.extent : glm::length(casterBounds.max - casterBounds.min) * 0.5f;
     float depthRange = 1.0f;
     if (slot.cascades == 1) {
         const glm::vec3 centre = (casterBounds.min + casterBounds.max) * 0.5f;
-        const float radius = light.shadow.extent > 0.0f ? light.shadow.extent : glm::length(casterBounds.max - casterBounds.min) * 0.5f;
-        depthRange = box(0, centre, std::max(radius, 1e-3f), false);
+        depthRange = box(0, centre, std::max(fittedRadius, 1e-3f), false);
     } else {
         // Cascades over the camera's view: projection[0][0] = 1 / (aspect tan(fov/2)), projection[1][1] = 1 / tan(fov/2).
         const float near = camera.clip.x;
@@ -241,7 +244,9 @@ void ShadowMaps::place2D(ShadowSlot& slot, const scene::Light& light, const asse
         const glm::mat4 cameraToWorld = glm::inverse(camera.view);
         for (int c = 0; c < slot.cascades; ++c) {
             const float n = splits[static_cast<std::size_t>(c)], f = splits[static_cast<std::size_t>(c) + 1];
-            glm::vec2 sphere = sliceSphere(n, f, 1.0f / camera.projection[0][0], 1.0f / camera.projection[1][1]);
+            // Each map also covers the band where the cascade before it fades into this one.
+            const float covered = c == 0 ? n : n - light.shadow.cascadeBlend * (n - splits[static_cast<std::size_t>(c) - 1]);
+            glm::vec2 sphere = sliceSphere(covered, f, 1.0f / camera.projection[0][0], 1.0f / camera.projection[1][1]);
             sphere.y = std::ceil(sphere.y * 64.0f) / 64.0f;  // keep float noise from changing the texel size
             const glm::vec3 centre = glm::vec3(cameraToWorld * glm::vec4(0.0f, 0.0f, -sphere.x, 1.0f));
             depthRange = box(c, centre, sphere.y, true);
@@ -251,8 +256,8 @@ void ShadowMaps::place2D(ShadowSlot& slot, const scene::Light& light, const asse
     }
     slot.farPlane = depthRange;
     slot.texelWorld = slot.cascadeInfo[0].y;
-    // scene/1 bias was ortho depth: metres = bias * (far - near).
-    slot.depthBias = light.shadow.legacyBias >= 0.0f ? light.shadow.legacyBias * depthRange : light.shadow.depthBias;
+    // scene/1 bias was depth in the old fitted ortho map, whose depth range was 4 r - 0.01 m.
+    slot.depthBias = light.shadow.legacyBias >= 0.0f ? light.shadow.legacyBias * (4.0f * fittedRadius - 0.01f) : light.shadow.depthBias;
 }
 
 ShadowStats ShadowMaps::render(Renderer& renderer, const std::vector<RenderObject>& objects, const scene::SceneDesc& scene, float time) {
@@ -284,15 +289,23 @@ ShadowStats ShadowMaps::render(Renderer& renderer, const std::vector<RenderObjec
         hashFloats(key, &light.shadow.slopeBias, 1);
         hashCombine(key, static_cast<std::size_t>(light.type));
         hashCombine(key, static_cast<std::size_t>(pass));
-        bool animated = false;
+        bool animated = false, tessellated = false;
         for (const RenderObject& o : objects) {
             if (!o.castShadows || !withinRange(light, o.worldBounds)) continue;
             hashFloats(key, &o.model[0][0], 16);
             hashCombine(key, reinterpret_cast<std::size_t>(o.mesh));
             hashCombine(key, o.material->drawHash(pass));
             animated = animated || o.animated;
+            tessellated = tessellated || o.mesh->patches;
         }
         if (animated) hashFloats(key, &time, 1);  // animated casters: re-render every frame they move
+        if (tessellated) {
+            // Tessellation factors come from the main camera: the caster's shape follows it.
+            const FrameBlock& camera = renderer.cameraFrameBlock();
+            hashFloats(key, &camera.cameraViewProjection[0][0], 16);
+            hashFloats(key, &camera.cameraPosition.x, 3);
+            hashFloats(key, &camera.cameraViewport.x, 2);
+        }
         gl::DebugGroup group("shadow " + light.name);
         renderer.setShadowSlopeBias(light.shadow.slopeBias);
         for (int c = 0; c < (slot.cube ? 1 : slot.cascades); ++c) {
@@ -346,8 +359,7 @@ void ShadowMaps::render2D(ShadowSlot& slot, int cascade, Renderer& renderer, con
     open.colorWrite = false;
     open.depthWrite = true;
     state.apply(open);
-    const float one = 1.0f;
-    glClearNamedFramebufferfv(target.id(), GL_DEPTH, 0, &one);
+    target.clearDepth(1.0f);
     for (const RenderObject& o : objects) {
         if (!o.castShadows || !boundsTouch(viewProjection, o.worldBounds)) continue;
         renderer.drawObject(o, effect::PassKind::Shadow, 1, false);
@@ -362,7 +374,6 @@ void ShadowMaps::renderCube(ShadowSlot& slot, Renderer& renderer, const std::vec
     gl::RenderState open;
     open.colorWrite = false;
     open.depthWrite = true;
-    const float one = 1.0f;
     const glm::mat4 projection = glm::perspective(glm::radians(90.0f), 1.0f, kNearPlane, light.range);
     const auto views = cubeFaceViews(light.position);
     ShadowBlock block;
@@ -387,7 +398,7 @@ void ShadowMaps::renderCube(ShadowSlot& slot, Renderer& renderer, const std::vec
             const gl::Framebuffer& fbo = slot.faces[static_cast<std::size_t>(f)];
             state.bindFramebuffer(fbo.id());
             state.apply(open);
-            glClearNamedFramebufferfv(fbo.id(), GL_DEPTH, 0, &one);
+            fbo.clearDepth(1.0f);
             block.faceInfo = {f, 1 << f, slot.layer * 6, 0};
             renderer.setShadowBlock(block);
             for (const RenderObject& o : objects) {
@@ -401,7 +412,7 @@ void ShadowMaps::renderCube(ShadowSlot& slot, Renderer& renderer, const std::vec
     state.bindFramebuffer(slot.target.id());
     state.apply(open);
     // The layered attachment spans every cube of the array: clear only this light's six layers.
-    glClearTexSubImage(mMapsCube.id(), 0, 0, 0, slot.layer * 6, slot.size, slot.size, 6, GL_DEPTH_COMPONENT, GL_FLOAT, &one);
+    mMapsCube.clearDepthLayers(slot.layer * 6, 6, 1.0f);
     for (const RenderObject& o : objects) {
         if (!o.castShadows) continue;
         const int mask = facesOf(o);

@@ -223,7 +223,7 @@ Result<SceneDesc> parseScene(const Node& root) {
         }
         int cascades = 0;
         for (const Light& l : s.lights)
-            if (l.shadow.enabled && l.shadow.cascades > 1 && (cascades += l.shadow.cascades) > kMaxCascadeSlots)
+            if (l.shadow.cascades > 1 && (cascades += l.shadow.cascades) > kMaxCascadeSlots)  // shadows can be switched on later
                 d.error(l.pos, "too many shadow cascades: the directional lights of a scene share " + std::to_string(kMaxCascadeSlots) +
                                    ", '" + l.name + "' brings the total to " + std::to_string(cascades));
     }

@@ -9,7 +9,8 @@ namespace tessera::ui {
 namespace {
 
 // Returns {changed, shadowLayoutChanged}.
-std::pair<bool, bool> editLight(scene::Light& light) {
+// `convertedBias`: the depth bias in metres the renderer made of an old `bias` (seeds the new field).
+std::pair<bool, bool> editLight(scene::Light& light, float convertedBias) {
     bool changed = false, layout = false;
     int type = static_cast<int>(light.type);
     if (ImGui::Combo("type", &type, "directional\0point\0spot\0")) {
@@ -39,11 +40,12 @@ std::pair<bool, bool> editLight(scene::Light& light) {
         if (light.shadow.legacyBias >= 0.0f) {
             ImGui::TextDisabled("old 'bias' %.5f (light-space depth) in use", light.shadow.legacyBias);
             if (ImGui::Button("use depth bias in metres")) {
+                light.shadow.depthBias = convertedBias;  // the same shadow, now in metres
                 light.shadow.legacyBias = -1.0f;
                 changed = true;
             }
         } else {
-            changed = ImGui::DragFloat("depth bias (m)", &light.shadow.depthBias, 0.0005f, 0.0f, 0.5f, "%.4f") || changed;
+            changed = ImGui::DragFloat("depth bias (m)", &light.shadow.depthBias, 0.0005f, 0.0f, 10.0f, "%.4f") || changed;
         }
         changed = ImGui::DragFloat("normal bias (texels)", &light.shadow.normalBias, 0.05f, 0.0f, 8.0f, "%.2f") || changed;
         changed = ImGui::DragFloat("slope bias", &light.shadow.slopeBias, 0.05f, 0.0f, 16.0f, "%.2f") || changed;
@@ -64,7 +66,10 @@ bool editLights(render::Renderer& renderer) {
         const std::string header = (light.name.empty() ? "light " + std::to_string(i) : light.name) + (light.shadow.enabled ? "  (shadow)" : "");
         ImGui::SetNextItemOpen(i == 0, ImGuiCond_FirstUseEver);  // the first light open shows what can be edited
         if (ImGui::TreeNode("light", "%s", header.c_str())) {
-            const auto [c, l] = editLight(light);
+            float converted = light.shadow.depthBias;
+            for (const render::ShadowSlot& s : renderer.shadows().slots())
+                if (s.lightIndex == static_cast<int>(i)) converted = s.depthBias;
+            const auto [c, l] = editLight(light, converted);
             changed = changed || c;
             layout = layout || l;
             ImGui::TreePop();

@@ -40,8 +40,8 @@ void tessera_shadowBasis(vec3 n, out vec3 u, out vec3 v) {
 }
 
 // A 2D map (layer `layer` of the array) seen through `m`, for the receiver point Q (already biased) on a plane
-// with normal N. `step` is a world length about one texel long on the receiver.
-float tessera_shadow2DLookup(mat4 m, float layer, vec3 Q, vec3 N, float step, int radius, float texel) {
+// with normal N, lit from direction L. `step` is a world length about one texel long on the receiver.
+float tessera_shadow2DLookup(mat4 m, float layer, vec3 Q, vec3 N, vec3 L, float step, int radius, float texel) {
     vec3 uvz = tessera_shadowProject(m, Q);
     if (any(lessThan(uvz, vec3(0.0))) || any(greaterThan(uvz, vec3(1.0)))) return 1.0;
     // The receiver plane's depth is affine in the map's (u, v) (a projective map keeps planes planar):
@@ -54,6 +54,8 @@ float tessera_shadow2DLookup(mat4 m, float layer, vec3 Q, vec3 N, float step, in
     vec2 gradient = abs(det) > 1e-14 ? vec2(a.z * b.y - a.y * b.z, a.x * b.z - b.x * a.z) / det : vec2(0.0);
     // The filtered compare reads the texels around each tap, up to one texel away: allow the plane's depth
     // change over one texel in each direction (the receiver-side slope bias, exact for a plane).
+    // Not capped: near a curved receiver's terminator (a low-poly sphere) a cap of 8 texels' depth brought
+    // back acne; where the light grazes a receiver its contribution (N.L) is near zero anyway.
     float slack = (abs(gradient.x) + abs(gradient.y)) * texel;
     float sum = 0.0;
     int taps = 0;
@@ -109,12 +111,12 @@ float tessera_shadowCascaded(TesseraLight light, vec3 P, vec3 N, vec3 L) {
         if (viewDepth > cascade.info.x) continue;
         float texelWorld = cascade.info.y;
         vec3 Q = P + N * (light.shadowBias.x * texelWorld) + L * light.shadowParams.x;
-        float near = tessera_shadow2DLookup(cascade.matrix, cascade.info.w, Q, N, texelWorld, radius, light.shadowParams.z);
+        float near = tessera_shadow2DLookup(cascade.matrix, cascade.info.w, Q, N, L, texelWorld, radius, light.shadowParams.z);
         if (c + 1 == count || viewDepth <= cascade.info.z) return near;
         // The last part of a cascade fades into the next one, so the border shows no seam.
         TesseraCascade next = lights.cascades[first + c + 1];
         vec3 Qn = P + N * (light.shadowBias.x * next.info.y) + L * light.shadowParams.x;
-        float far = tessera_shadow2DLookup(next.matrix, next.info.w, Qn, N, next.info.y, radius, light.shadowParams.z);
+        float far = tessera_shadow2DLookup(next.matrix, next.info.w, Qn, N, L, next.info.y, radius, light.shadowParams.z);
         return mix(near, far, (viewDepth - cascade.info.z) / max(cascade.info.x - cascade.info.z, 1e-6));
     }
     return 1.0;  // beyond the last cascade
@@ -142,6 +144,6 @@ float tessera_shadow(int i, vec3 P, vec3 N) {
     float texelWorld = light.shadowBias.y;
     if (type == TESSERA_LIGHT_SPOT) texelWorld *= max(dot(P - light.positionType.xyz, normalize(light.directionRange.xyz)), 0.0);
     vec3 Q = P + N * (light.shadowBias.x * texelWorld) + L * depthBias;
-    return tessera_shadow2DLookup(light.shadowMatrix, light.spot.z, Q, N, max(texelWorld, 1e-4), radius, texel);
+    return tessera_shadow2DLookup(light.shadowMatrix, light.spot.z, Q, N, L, max(texelWorld, 1e-4), radius, texel);
 }
 #endif

@@ -30,6 +30,10 @@ struct ImageData {
     [[nodiscard]] static ImageData allocate(int width, int height, int channels, PixelType type);
 };
 
+// Copies `rows` rows of `rowBytes` each from `in` to `out` in reverse order: images are top row first, GL's
+// first row is the bottom.
+void flipRows(const void* in, void* out, std::size_t rowBytes, int rows);
+
 // Loads PNG/JPEG/TGA/BMP/HDR. 16-bit PNGs stay 16-bit, .hdr becomes F32. `desiredChannels` 0 keeps the file's.
 [[nodiscard]] Result<ImageData> loadImage(const std::string& path, int desiredChannels = 0);
 // Writes an 8-bit or 16-bit PNG (16-bit is written big-endian as PNG requires). Returns false on failure.

@@ -10,6 +10,7 @@
 #include "tessera/core/result.hpp"
 #include "tessera/effect/effect_desc.hpp"
 #include "tessera/gl/objects.hpp"
+#include "tessera/gl/program_interface.hpp"
 
 namespace tessera::effect {
 
@@ -22,31 +23,9 @@ inline constexpr int kMaterial = 3;
 inline constexpr int kShadow = 4;
 }  // namespace block
 
-struct UniformInfo {
-    std::string name;  // array uniforms without the "[0]" suffix
-    GLenum type = 0;
-    GLint location = -1;
-    GLint blockIndex = -1;
-    GLint offset = -1;
-    GLint arraySize = 1;
-    GLint arrayStride = 0;
-    GLint matrixStride = 0;
-};
-
-struct BlockInfo {
-    std::string name;
-    GLint index = -1;
-    GLint dataSize = 0;
-};
-
-struct ProgramInterface {
-    std::vector<UniformInfo> uniforms;
-    std::vector<BlockInfo> blocks;
-    [[nodiscard]] const UniformInfo* uniform(const std::string& name) const;
-    [[nodiscard]] const BlockInfo* block(const std::string& name) const;
-};
-
-[[nodiscard]] ProgramInterface reflectProgram(GLuint program);
+using gl::BlockInfo;
+using gl::ProgramInterface;
+using gl::UniformInfo;
 [[nodiscard]] const char* glslTypeName(GLenum type);
 
 struct CompiledProgram {

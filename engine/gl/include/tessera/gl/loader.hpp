@@ -12,10 +12,13 @@ struct DeviceInfo {
     std::string version;
     bool viewportLayerArray = false;  // GL_ARB_shader_viewport_layer_array or GL_AMD_vertex_shader_layer
     bool llvmpipe = false;
+    int programBinaryFormats = 0;     // GL_NUM_PROGRAM_BINARY_FORMATS
 };
 
 // Returns false when the context does not provide GL 4.5 core.
 [[nodiscard]] bool loadFunctions(ProcLoader loader);
 [[nodiscard]] DeviceInfo queryDeviceInfo();
+// Waits until the context has finished all work (timing on renderers whose timer queries cannot be trusted).
+void finish();
 
 }  // namespace tessera::gl

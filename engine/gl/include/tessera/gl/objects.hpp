@@ -2,8 +2,10 @@
 // RAII wrappers for GL 4.5 objects, created with DSA (glCreate*). Construct with a label to create;
 // default construction makes an empty handle. See handle.hpp for ownership rules.
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "tessera/gl/handle.hpp"
 
@@ -75,6 +77,12 @@ public:
     void upload(int level, int width, int height, GLenum format, GLenum type, const void* pixels) const;
     void generateMipmaps() const;
     void parameter(GLenum name, GLint value) const;
+    // Level 0 of every layer set to `value`: depth for depth formats, else every channel.
+    void clear(float value) const;
+    // Level 0 of layers [first, first + count) (cube arrays count faces) set to a depth value.
+    void clearDepthLayers(int first, int count, float depth) const;
+    // Level 0 read back (pack alignment 1), rows bottom first as GL stores them.
+    void read(GLenum format, GLenum type, std::size_t bytes, void* out) const;
     [[nodiscard]] GLenum target() const { return mTarget; }
     [[nodiscard]] GLenum internalFormat() const { return mInternalFormat; }
     [[nodiscard]] int width() const { return mWidth; }
@@ -106,7 +114,16 @@ public:
     void drawBuffers(std::span<const GLenum> buffers) const;
     // GL_FRAMEBUFFER_COMPLETE or the status enum.
     [[nodiscard]] GLenum status() const;
+    void clearColor(const float rgba[4]) const;  // draw buffer 0; obeys the colour write mask
+    void clearDepth(float depth) const;          // obeys the depth write mask
+    // Copies [0, from size) into [0, to size) of `to` (0: the default framebuffer).
+    void blitTo(GLuint to, int fromWidth, int fromHeight, int toWidth, int toHeight, GLbitfield mask, GLenum filter) const;
 };
+
+// The window's framebuffer (id 0): cleared, filled and read back through these.
+void clearDefaultFramebuffer(const float rgba[4]);
+// The back buffer as RGBA8, rows bottom first.
+void readDefaultFramebuffer(int width, int height, std::uint8_t* rgba);
 
 class Shader : public Handle<ShaderTraits> {
 public:
@@ -122,12 +139,28 @@ public:
     explicit Program(std::string_view label);
     void attach(const Shader& shader) const;
     bool link(std::string& log) const;
+    [[nodiscard]] bool linked() const;
+    void setUniform(GLint location, int value) const;
+    void setUniform(GLint location, std::span<const int> values) const;
+    void bindUniformBlock(GLuint blockIndex, GLuint binding) const;
+    // Program binaries (the program cache): ask before linking that the binary be kept.
+    void makeBinaryRetrievable() const;
+    [[nodiscard]] std::vector<std::uint8_t> binary(GLenum& format) const;
+    // Replaces the program with a binary; false when the driver refuses it (then link from source).
+    bool loadBinary(GLenum format, std::span<const std::uint8_t> data) const;
 };
 
 class Query : public Handle<QueryTraits> {
 public:
     Query() = default;
     Query(std::string_view label, GLenum target);
+    void begin() const;
+    void end() const;
+    [[nodiscard]] bool available() const;
+    [[nodiscard]] std::uint64_t result() const;  // waits when not available
+
+private:
+    GLenum mTarget = GL_TIME_ELAPSED;
 };
 
 // Pushes a debug group for the lifetime of the object so captures show pass names.

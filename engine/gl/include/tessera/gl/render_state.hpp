@@ -39,8 +39,16 @@ public:
     void bindFramebuffer(GLuint framebuffer);
     void viewport(int x, int y, int width, int height);
     void setPatchVertices(int count);
+    // Image unit `unit` for a compute stage's writes (level 0, layer 0).
+    void bindImage(int unit, GLuint texture, GLenum access, GLenum format);
     // Forget everything known: the next call of each kind reaches GL.
     void invalidate();
+
+    // Work, issued through the same object that tracks what is bound (one per context).
+    void drawElements(GLenum mode, GLsizei indexCount, GLsizei instances);  // 32-bit indices from offset 0
+    void drawArrays(GLenum mode, GLsizei vertexCount);
+    void dispatch(GLuint groupsX, GLuint groupsY, GLuint groupsZ);
+    void memoryBarrier(GLbitfield barriers);
 
     [[nodiscard]] int redundantCallsDropped() const { return mDropped; }
 
@@ -60,6 +68,13 @@ private:
         GLsizeiptr size = -1;
     };
     std::array<UniformBinding, kMaxUniformBindings> mUniforms{};
+    struct ImageBinding {
+        GLuint texture = ~0u;
+        GLenum access = 0;
+        GLenum format = 0;
+    };
+    static constexpr int kMaxImageUnits = 8;
+    std::array<ImageBinding, kMaxImageUnits> mImages{};
     int mDropped = 0;
 };
 

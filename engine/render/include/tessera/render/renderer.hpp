@@ -12,6 +12,7 @@
 #include "tessera/gl/render_state.hpp"
 #include "tessera/render/blocks.hpp"
 #include "tessera/render/gpu_mesh.hpp"
+#include "tessera/render/gpu_timers.hpp"
 #include "tessera/render/pipeline_desc.hpp"
 #include "tessera/render/render_targets.hpp"
 #include "tessera/render/shadow_maps.hpp"
@@ -36,7 +37,7 @@ enum class TimingMode { Off, Queries, Finish };
 struct PassTiming {
     std::string name;
     double cpuMs = 0.0;  // submission time; with TimingMode::Finish, submission plus GPU completion
-    double gpuMs = -1.0; // GL_TIME_ELAPSED, -1 when unavailable
+    double gpuMs = -1.0; // GL_TIME_ELAPSED of this pass in the newest frame whose result has arrived; -1 until then
 };
 
 struct FrameSettings {
@@ -108,7 +109,7 @@ private:
     gl::VertexArray mEmptyVertexArray;
     std::unique_ptr<ShadowMaps> mShadows;
     std::vector<PassTiming> mTimings;
-    std::vector<gl::Query> mQueries;
+    GpuTimers mTimers;
     float mShadowSlopeBias = 0.0f;
     const gl::Texture* mSceneDepth = nullptr;  // the depth of the last copy pass this frame
     gl::Texture mFarDepth;                     // 1x1 depth at the far plane, when no copy pass ran
