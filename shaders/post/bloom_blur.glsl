@@ -1,7 +1,6 @@
 // Bloom reference (the seed's): one direction of a separable Gaussian. `radius` is the blur size in taps
 // (accurate but costly), `skip` samples every k-th texel (wider for free, less accurate).
 #include "tessera/post_common.glsl"
-layout(std140) uniform Material { vec2 direction; int radius; int skip; };
 uniform sampler2D source;
 vec4 postMain(vec2 uv, ivec2 pixel) {
     ivec2 size = textureSize(source, 0);

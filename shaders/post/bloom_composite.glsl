@@ -1,6 +1,5 @@
 // Bloom, last step (both variants): add the blurred bright pixels back over the scene.
 #include "tessera/post_common.glsl"
-layout(std140) uniform Material { float intensity; };
 uniform sampler2D sceneColor;
 uniform sampler2D bloom;
 vec4 postMain(vec2 uv, ivec2 pixel) {

@@ -1,6 +1,5 @@
 // Bloom, step 1 (both variants): keep the pixels whose luminance is above the threshold (may exceed 1).
 #include "tessera/post_common.glsl"
-layout(std140) uniform Material { float threshold; };
 uniform sampler2D sceneColor;
 vec4 postMain(vec2 uv, ivec2 pixel) {
     vec3 c = tessera_sanitize(texelFetch(sceneColor, pixel, 0).rgb);

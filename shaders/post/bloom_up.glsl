@@ -1,7 +1,6 @@
 // Bloom fast path, up: this level blended with a 3x3 tent upsample of the level below. Both fields carry
 // the same energy, so a weighted mean keeps the total (tested against the Gaussian reference).
 #include "tessera/post_common.glsl"
-layout(std140) uniform Material { float spread; };
 uniform sampler2D base;
 uniform sampler2D smaller;
 vec4 postMain(vec2 uv, ivec2 pixel) {

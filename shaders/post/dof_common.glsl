@@ -1,12 +1,6 @@
 // Depth of field: signed circle of confusion in pixels from linear depth (negative in front of the focus plane).
 #include "tessera/frame.glsl"
 #include "tessera/post_common.glsl"
-layout(std140) uniform Material {
-    float focusDistance;  // metres to the plane in focus
-    float focusRange;     // metres from the focus plane to full blur
-    float maxRadius;      // blur radius in pixels at full blur
-    float radiusScale;    // gather spiral step (smaller: more taps, smoother)
-};
 uniform sampler2D sceneColor;
 uniform sampler2D sceneDepth;
 

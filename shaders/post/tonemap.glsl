@@ -1,9 +1,5 @@
 // Exposure and a filmic curve (ACES fit by Narkowicz 2015), then gamma for the 8-bit target.
 #include "tessera/post_common.glsl"
-layout(std140) uniform Material {
-    float exposure;
-    float gamma;
-};
 uniform sampler2D sceneColor;
 
 vec3 filmic(vec3 x) {

@@ -3,23 +3,6 @@
 #include "tessera/frame.glsl"
 #include "tessera/lighting.glsl"
 
-layout(std140) uniform Material {
-    vec3 diffuseColor;
-    float specularPower;
-    vec3 specularColor;
-    float smoothness;
-    float anisotropy;
-    float metallic;
-    float clearcoat;
-    float clearcoatPower;
-    float uvScale;
-    float normalStrength;
-    float emissive;
-    bool useColorMap;
-    bool useNormalMap;
-    bool useAoMap;
-    bool useRoughnessMap;
-};
 uniform sampler2D colorMap;
 uniform sampler2D normalMap;
 uniform sampler2D aoMap;

@@ -2,17 +2,6 @@
 #include "tessera/lighting.glsl"
 #include "tessera/heightmap.glsl"
 
-layout(std140) uniform Material {
-    float amplitude;
-    vec2 terrainSize;
-    vec4 tessDistances;
-    int tessMode;
-    float tessEdgePixels;
-    float heightOffset;
-    int debugView;  // 0 shaded, 1 normal
-    bool smoothing;
-    int smoothRadius;
-};
 uniform sampler2D heightMap;
 uniform sampler2D colorMap;
 

@@ -2,17 +2,6 @@
 #include "tessera/tessellation.glsl"
 layout(vertices = 4) out;
 
-layout(std140) uniform Material {
-    float amplitude;
-    vec2 terrainSize;
-    vec4 tessDistances;   // min distance, max distance, min factor, max factor
-    int tessMode;         // 0 distance (seed), 1 screen-space edge length
-    float tessEdgePixels;
-    float heightOffset;
-    int debugView;  // 0 shaded, 1 normal
-    bool smoothing;
-    int smoothRadius;
-};
 uniform sampler2D heightMap;
 uniform sampler2D colorMap;
 

@@ -4,17 +4,6 @@
 #include "tessera/heightmap.glsl"
 layout(quads, fractional_odd_spacing, ccw) in;
 
-layout(std140) uniform Material {
-    float amplitude;
-    vec2 terrainSize;
-    vec4 tessDistances;
-    int tessMode;
-    float tessEdgePixels;
-    float heightOffset;
-    int debugView;  // 0 shaded, 1 normal
-    bool smoothing;
-    int smoothRadius;
-};
 uniform sampler2D heightMap;
 
 in vec2 patchUv[];

@@ -108,13 +108,48 @@ TEST_F(Foundation, ContractCheckReportsUndeclaredTypeMismatchAndUnused) {
     ASSERT_FALSE(fx.ok());
     const Diagnostics& d = fx.diagnostics();
     // Undeclared sampler: at its GLSL declaration, with the effect's position as related.
-    EXPECT_TRUE(d.contains("tests/data/shaders/contract.frag:6:19: error: the program uses sampler2D 'undeclaredMap', which the effect does not declare in 'parameters'"))
+    EXPECT_TRUE(d.contains("tests/data/shaders/contract.frag:2:19: error: the program uses sampler2D 'undeclaredMap', which the effect does not declare in 'parameters'"))
         << d.str();
-    // Type mismatch: at the descriptor, with the GLSL position as related.
-    EXPECT_TRUE(d.contains("tests/data/effects/contract.effect.yaml:7:3: error: parameter 'tint' is declared as vec4 but the program declares it as vec3 (see tests/data/shaders/contract.frag:2:10)"))
+    // Type mismatch: at the descriptor, with the GLSL position as related. (Numeric parameters cannot mismatch:
+    // the engine declares the Material block from them.)
+    EXPECT_TRUE(d.contains("tests/data/effects/contract.effect.yaml:9:3: error: parameter 'colorMap' is declared as texture2d but the program declares it as samplerCube (see tests/data/shaders/contract.frag:1:21)"))
         << d.str();
     EXPECT_TRUE(d.contains("tests/data/effects/contract.effect.yaml:10:3: warning: parameter 'unusedMap' is declared but the forward program does not use it"))
         << d.str();
+}
+
+// The Material block comes from the descriptor; a shader that still declares it gets one clear error at its line.
+TEST_F(Foundation, AHandWrittenMaterialBlockIsAnErrorAtItsLine) {
+    auto lib = freshLibrary();
+    auto fx = lib->effect("tests/data/effects/handwritten_block.effect.yaml");
+    ASSERT_FALSE(fx.ok());
+    EXPECT_TRUE(fx.diagnostics().contains("tests/data/shaders/handwritten_block.frag:2:24: error: the engine declares the Material block from the "
+                                          "effect's parameters: remove this declaration"))
+        << fx.diagnostics().str();
+}
+
+// The generated block: members in declaration order at std140 offsets computed by the engine, which the
+// driver's reflection confirms (Effect::buildLayout reports any disagreement as an error).
+TEST_F(Foundation, GeneratedMaterialBlockMatchesTheDriversLayout) {
+    for (const char* path : {"data/effects/lit.effect.yaml", "data/effects/ocean.effect.yaml", "data/effects/terrain.effect.yaml"}) {
+        auto fx = library().effect(path);
+        ASSERT_TRUE(fx.ok()) << fx.diagnostics().str();
+        Diagnostics d;
+        const effect::CompiledProgram* p = (*fx)->program(PassKind::Forward, {}, d);
+        ASSERT_NE(p, nullptr) << d.str();
+        const effect::BlockInfo* block = p->interface.block("Material");
+        ASSERT_NE(block, nullptr) << path;
+        EXPECT_EQ(block->dataSize, (*fx)->materialBlockSize()) << path;
+        int checked = 0;
+        for (const effect::ParameterSlot& slot : (*fx)->slots()) {
+            const effect::UniformInfo* u = p->interface.uniform(slot.name);
+            if (slot.offset < 0 || !u) continue;
+            EXPECT_EQ(u->offset, slot.offset) << path << " " << slot.name;
+            if (slot.arraySize > 0) EXPECT_EQ(u->arrayStride, slot.arrayStride) << path << " " << slot.name;
+            ++checked;
+        }
+        EXPECT_GE(checked, 5) << path;
+    }
 }
 
 TEST_F(Foundation, EngineBlockLayoutsMatchReflection) {

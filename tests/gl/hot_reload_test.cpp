@@ -72,7 +72,7 @@ void main() {
 
 std::string fragment(const std::string& expression) {
     return "#include \"common.glsl\"\n"
-           "layout(std140) uniform Material { vec3 tint; };\n"
+           "// tint comes from the engine's Material block (generated from the effect's parameters)\n"
            "uniform sampler2D tintMap;\n"
            "in vec2 uv;\n"
            "out vec4 fragColor;\n"

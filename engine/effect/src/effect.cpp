@@ -9,7 +9,9 @@ Effect::Effect(std::string path, EffectDesc desc, const EffectBuildContext& cont
       mDesc(std::move(desc)),
       mRoots(context.roots),
       mViewportLayer(context.viewportLayerSupported),
-      mProgramCache(context.programCache) {}
+      mProgramCache(context.programCache),
+      mLayout(materialLayout(mDesc)),
+      mBlockSource(materialBlockSource(mLayout)) {}
 
 std::vector<Define> Effect::permutation(const std::vector<Define>& switches) const {
     std::vector<Define> out;
@@ -84,7 +86,7 @@ const CompiledProgram* Effect::program(PassKind pass, const std::vector<Define>&
         d.append(variant.diagnostics());
         return nullptr;
     }
-    BuildOptions options{permuted, mViewportLayer, mPath + " [" + passKey(pass) + "]", mProgramCache};
+    BuildOptions options{permuted, mViewportLayer, mPath + " [" + passKey(pass) + "]", mProgramCache, mBlockSource};
     auto built = buildProgram(*variant, mRoots, options, mDesc.pos);
     if (!built) {
         mFailures[k] = built.diagnostics();
@@ -130,19 +132,22 @@ void Effect::assignUnits(CompiledProgram& program) const {
 
 Diagnostics Effect::buildLayout(const CompiledProgram& forward) {
     Diagnostics d;
+    // Offsets come from the generated layout (material_layout.cpp); the driver's reflection must agree.
     const BlockInfo* block = forward.interface.block("Material");
-    mMaterialBlockSize = block ? block->dataSize : 0;
+    mMaterialBlockSize = mLayout.size;
     int unit = 0;
     for (const ParameterDesc& p : mDesc.parameters) {
         ParameterSlot slot{p.name, p.type, -1, 0, 0, p.arraySize, -1};
         if (isTexture(p.type)) {
             slot.textureUnit = unit++;
-        } else if (p.define.empty()) {
-            if (const UniformInfo* u = forward.interface.uniform(p.name); u && block && u->blockIndex == block->index) {
-                slot.offset = u->offset;
-                slot.matrixStride = u->matrixStride;
-                slot.arrayStride = u->arrayStride;
-            }
+        } else if (const BlockMember* m = mLayout.member(p.name)) {
+            slot.offset = m->offset;
+            slot.matrixStride = m->matrixStride;
+            slot.arrayStride = m->arrayStride;
+            const UniformInfo* u = forward.interface.uniform(p.name);
+            if (u && block && u->blockIndex == block->index && (u->offset != m->offset || (m->arraySize > 0 && u->arrayStride != m->arrayStride)))
+                d.error(p.pos, "internal: the driver placed '" + p.name + "' at offset " + std::to_string(u->offset) +
+                                   " of the Material block, the engine's std140 layout at " + std::to_string(m->offset));
         }
         mSlots.push_back(slot);
     }

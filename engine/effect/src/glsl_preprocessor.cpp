@@ -92,6 +92,15 @@ public:
                 emit(lineDirective(index, lineNumber + 1), index, 0);
                 continue;
             }
+            static const std::regex materialBlock(R"(^(layout\s*\([^)]*\)\s*)?uniform\s+Material\b)");
+            std::match_results<std::string_view::const_iterator> found;
+            if (std::regex_search(trimmed.begin(), trimmed.end(), found, materialBlock)) {
+                const std::size_t at = line.find("Material", first);
+                mDiagnostics.error({displayPath, lineNumber, static_cast<int>(at) + 1},
+                                   "the engine declares the Material block from the effect's parameters: remove this declaration "
+                                   "(every numeric parameter is a member, under its own name)");
+                ok = false;
+            }
             emit(line, index, lineNumber);
         }
         mStack.pop_back();
@@ -159,6 +168,7 @@ Result<ShaderSource> preprocessShader(const StageRef& stage, Stage kind, const P
     for (const std::string& extension : options.extensions) pre.emit("#extension " + extension + " : require", 0, 0);
     pre.emit(std::string("#define ") + stageDefine(kind) + " 1", 0, 0);
     for (const Define& define : options.defines) pre.emit("#define " + define.name + " " + define.value, 0, 0);
+    for (std::string_view line : splitLines(options.prelude)) pre.emit(line, 0, 0);
     const SourcePos from = stage.pos.known() ? stage.pos : SourcePos{stage.path};
     pre.include(stage.path, roots.resolve(stage.path), from);
     if (d.hasErrors()) return d;

@@ -171,6 +171,7 @@ Result<CompiledProgram> buildProgram(const VariantDesc& variant, const asset::As
     PreprocessOptions pre;
     pre.defines = variant.defines;
     pre.defines.insert(pre.defines.end(), options.extraDefines.begin(), options.extraDefines.end());
+    pre.prelude = options.prelude;
     if (variant.needsViewportLayer) {
         if (!options.viewportLayerSupported) {
             d.error(effectPos, std::string("pass '") + passKey(variant.pass) +

@@ -1,6 +1,5 @@
 // Test input for the post chain: a grey field below the bloom threshold, one very bright pixel, one pixel just
 // under the threshold, and (mode 1) pixels of +inf, NaN and 1e30 to check the chain stays finite.
-layout(std140) uniform Material { vec2 brightPixel; float brightValue; vec2 dimPixel; float dimValue; float background; int mode; };
 vec4 postMain(vec2 uv, ivec2 pixel) {
     if (pixel == ivec2(brightPixel)) return vec4(vec3(brightValue), 1.0);
     if (pixel == ivec2(dimPixel)) return vec4(vec3(dimValue), 1.0);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "tessera/effect/effect_parser.hpp"
+#include "tessera/effect/material_layout.hpp"
 #include "tessera/effect/program.hpp"
 
 namespace tessera::effect {
@@ -86,6 +87,8 @@ private:
     ProgramCache* mProgramCache = nullptr;
     std::set<std::string> mPermutations;
     std::vector<VariantRecord> mVariantLog;
+    MaterialLayout mLayout;    // generated from the parameters (material_layout.hpp)
+    std::string mBlockSource;  // its GLSL declaration, emitted into every stage
 };
 
 }  // namespace tessera::effect

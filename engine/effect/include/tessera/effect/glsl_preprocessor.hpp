@@ -28,6 +28,7 @@ struct ShaderSource {
 struct PreprocessOptions {
     std::vector<Define> defines;
     std::vector<std::string> extensions;  // "#extension NAME : require"
+    std::string prelude;                  // engine declarations before the stage's code (the Material block)
 };
 
 [[nodiscard]] Result<ShaderSource> preprocessShader(const StageRef& stage, Stage kind, const PreprocessOptions& options,

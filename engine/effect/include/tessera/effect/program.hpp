@@ -54,6 +54,7 @@ struct BuildOptions {
     bool viewportLayerSupported = false;
     std::string label;
     ProgramCache* cache = nullptr;  // null (the default): always compile from source
+    std::string prelude;            // emitted before every stage's code: the generated Material block
 };
 
 // Preprocess, compile and link every stage of the variant. Errors point at the original files and lines.
