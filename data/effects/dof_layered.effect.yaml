@@ -7,8 +7,8 @@ stages:
   compute: shaders/post/dof_layered.comp
 state: {cull: none, depth_test: off, depth_write: false}
 parameters:
-  focusDistance: {type: float, default: 18.0, range: [0.1, 500.0], ui: drag}
-  focusRange:    {type: float, default: 10.0, range: [0.1, 500.0], ui: drag}
+  focusDistance: {type: float, default: 18.0, range: [0.1, 500.0], ui: drag, bind: camera.focus_distance}
+  focusRange:    {type: float, default: 10.0, range: [0.1, 500.0], ui: drag, bind: camera.focus_range}
   maxRadius:     {type: float, default: 8.0, range: [1.0, 32.0]}
   radiusScale:   {type: float, default: 1.0, range: [0.25, 4.0], ui: hidden}
   sceneColor:    {type: texture2d, default: black}

@@ -8,7 +8,7 @@ stages:
 state:
   cull: back
   depth_test: less
-parameters:
+parameters:  # `bind: model.*`: a model file's own maps (an .mtl's map_Kd, ...) fill these for its meshes
   diffuseColor:   {type: color, default: [0.8, 0.8, 0.8], ui: color}
   specularColor:  {type: color, default: [1.0, 1.0, 1.0], ui: color}
   specularPower:  {type: float, default: 32.0, range: [1.0, 512.0], ui: drag, description: "sharpness of the highlight"}
@@ -20,14 +20,14 @@ parameters:
   uvScale:        {type: float, default: 1.0, range: [0.01, 64.0], ui: drag}
   normalStrength: {type: float, default: 1.0, range: [0.0, 4.0]}
   emissive:       {type: float, default: 0.0, range: [0.0, 100.0], ui: drag}
-  useColorMap:    {type: bool, default: false}
-  useNormalMap:   {type: bool, default: false}
-  useAoMap:       {type: bool, default: false}
-  useRoughnessMap: {type: bool, default: false}
-  colorMap:       {type: texture2d, default: white, srgb: true}
-  normalMap:      {type: texture2d, default: flat_normal}
-  aoMap:          {type: texture2d, default: white}
-  roughnessMap:   {type: texture2d, default: black}
+  useColorMap:    {type: bool, default: false, bind: model.has_base_color_map}
+  useNormalMap:   {type: bool, default: false, bind: model.has_normal_map}
+  useAoMap:       {type: bool, default: false, bind: model.has_occlusion_map}
+  useRoughnessMap: {type: bool, default: false, bind: model.has_roughness_map}
+  colorMap:       {type: texture2d, default: white, srgb: true, bind: model.base_color_map}
+  normalMap:      {type: texture2d, default: flat_normal, bind: model.normal_map}
+  aoMap:          {type: texture2d, default: white, bind: model.occlusion_map}
+  roughnessMap:   {type: texture2d, default: black, bind: model.roughness_map}
 axes:
   DEBUG_VIEW: {type: enum, values: [shaded, normal, uv], default: shaded, description: "what the fragment writes: the lit colour, the normal or the UV"}
 variant_budget: 4

@@ -145,7 +145,9 @@ TEST_F(Foundation, GeneratedMaterialBlockMatchesTheDriversLayout) {
             const effect::UniformInfo* u = p->interface.uniform(slot.name);
             if (slot.offset < 0 || !u) continue;
             EXPECT_EQ(u->offset, slot.offset) << path << " " << slot.name;
-            if (slot.arraySize > 0) EXPECT_EQ(u->arrayStride, slot.arrayStride) << path << " " << slot.name;
+            if (slot.arraySize > 0) {
+                EXPECT_EQ(u->arrayStride, slot.arrayStride) << path << " " << slot.name;
+            }
             ++checked;
         }
         EXPECT_GE(checked, 5) << path;

@@ -46,6 +46,35 @@ const char* paramTypeKey(ParamType type) {
     return "float";
 }
 
+const std::vector<std::string>& engineBindingKeys() {
+    static const std::vector<std::string> keys = {"camera.focus_distance", "camera.focus_range", "model.base_color_map", "model.has_base_color_map",
+                                                  "model.normal_map",      "model.has_normal_map", "model.occlusion_map",   "model.has_occlusion_map",
+                                                  "model.roughness_map",   "model.has_roughness_map"};
+    return keys;
+}
+
+const char* engineBindingKey(EngineBinding binding) {
+    if (binding == EngineBinding::None) return "none";
+    return engineBindingKeys()[static_cast<std::size_t>(binding) - 1].c_str();
+}
+
+ParamType engineBindingType(EngineBinding binding) {
+    switch (binding) {
+        case EngineBinding::None:
+        case EngineBinding::CameraFocusDistance:
+        case EngineBinding::CameraFocusRange: return ParamType::Float;
+        case EngineBinding::ModelBaseColorMap:
+        case EngineBinding::ModelNormalMap:
+        case EngineBinding::ModelOcclusionMap:
+        case EngineBinding::ModelRoughnessMap: return ParamType::Texture2D;
+        case EngineBinding::ModelHasBaseColorMap:
+        case EngineBinding::ModelHasNormalMap:
+        case EngineBinding::ModelHasOcclusionMap:
+        case EngineBinding::ModelHasRoughnessMap: return ParamType::Bool;
+    }
+    return ParamType::Float;
+}
+
 std::size_t paramComponents(ParamType type) {
     switch (type) {
         case ParamType::Float:

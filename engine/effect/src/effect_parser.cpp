@@ -84,7 +84,7 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
     p.name = key.text();
     p.pos = key.pos();
     MapReader reader(node, d, "parameter '" + p.name + "'",
-                     {"type", "array", "default", "range", "ui", "description", "define", "srgb", "sampler", "smoothing"});
+                     {"type", "array", "default", "range", "ui", "description", "define", "srgb", "sampler", "smoothing", "bind"});
     if (!reader.valid()) return std::nullopt;
     const Node* typeNode = reader.required("type");
     if (!typeNode) return std::nullopt;
@@ -135,6 +135,14 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
     }
     if (const Node* n = reader.optional("ui"))
         if (auto e = readEnum(*n, "ui hint", {"auto", "slider", "drag", "color", "checkbox", "hidden"}, d)) p.ui = static_cast<UiHint>(*e);
+    if (const Node* n = reader.optional("bind"))
+        if (auto e = readEnum(*n, "engine binding", engineBindingKeys(), d)) {
+            p.bind = static_cast<EngineBinding>(*e + 1);
+            p.bindPos = n->pos();
+            if (engineBindingType(p.bind) != p.type)
+                d.error(n->pos(), std::string("'") + engineBindingKey(p.bind) + "' fills a " + paramTypeKey(engineBindingType(p.bind)) +
+                                      " parameter, not a " + paramTypeKey(p.type) + " one");
+        }
     if (const Node* n = reader.optional("description"))
         if (auto t = readString(*n, d)) p.description = *t;
     return p;

@@ -54,15 +54,31 @@ Result<Material*> Library::modelMaterial(const std::string& basePath, const asse
     if (!fx) return std::move(fx.diagnostics());
     auto desc = parseMaterial(document->root, (*fx)->desc());
     if (!desc) return std::move(desc.diagnostics());
-    auto override = [&](const std::string& map, const std::string& flag, const std::string& file) {
-        if (file.empty() || !(*fx)->desc().parameter(map)) return;
-        desc->values.push_back({map, header->pos, {}, file});
-        if (const ParameterDesc* f = (*fx)->desc().parameter(flag); f && !isTexture(f->type)) desc->values.push_back({flag, header->pos, {1.0f}, {}});
+    // The effect says which parameters take a model's maps (`bind: model.*`); a map the model has also sets
+    // the parameter bound to its `model.has_*`.
+    auto file = [&](EngineBinding b) -> const std::string& {
+        static const std::string kNone;
+        switch (b) {
+            case EngineBinding::ModelBaseColorMap:
+            case EngineBinding::ModelHasBaseColorMap: return t.color;
+            case EngineBinding::ModelNormalMap:
+            case EngineBinding::ModelHasNormalMap: return t.normal;
+            case EngineBinding::ModelOcclusionMap:
+            case EngineBinding::ModelHasOcclusionMap: return t.ambientOcclusion;
+            case EngineBinding::ModelRoughnessMap:
+            case EngineBinding::ModelHasRoughnessMap: return t.roughness;
+            case EngineBinding::None:
+            case EngineBinding::CameraFocusDistance:
+            case EngineBinding::CameraFocusRange: return kNone;
+        }
+        return kNone;
     };
-    override("colorMap", "useColorMap", t.color);
-    override("normalMap", "useNormalMap", t.normal);
-    override("aoMap", "useAoMap", t.ambientOcclusion);
-    override("roughnessMap", "useRoughnessMap", t.roughness);
+    for (const ParameterDesc& p : (*fx)->desc().parameters) {
+        const std::string& path = file(p.bind);
+        if (path.empty()) continue;
+        if (isTexture(p.type)) desc->values.push_back({p.name, header->pos, {}, path});
+        else desc->values.push_back({p.name, header->pos, {1.0f}, {}});
+    }
     auto built = Material::create(*desc, **fx, mTextures);
     if (!built) return std::move(built.diagnostics());
     Diagnostics warnings = built.diagnostics();

@@ -341,6 +341,21 @@ void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameS
     mState.drawArrays(GL_TRIANGLES, 3);
 }
 
+// Parameters bound to the camera (`bind: camera.*` in their effect): what is in focus is the camera's target
+// unless the scene sets a distance; a focus range of 0 keeps the pipeline's. Written only when it changed.
+void Renderer::bindCameraValues() {
+    for (effect::Material* m : mPostMaterials) {
+        if (!m) continue;
+        for (const effect::ParameterDesc& p : m->effect().desc().parameters) {
+            float value = 0.0f;
+            if (p.bind == effect::EngineBinding::CameraFocusDistance) value = mScene.camera.focus();
+            else if (p.bind == effect::EngineBinding::CameraFocusRange && mScene.camera.focusRange > 0.0f) value = mScene.camera.focusRange;
+            else continue;
+            if (m->value(p.name) != std::vector<float>{value}) m->set(p.name, {value});
+        }
+    }
+}
+
 void Renderer::render(const FrameSettings& settings) {
     gl::DebugGroup frameGroup("frame");
     mTargets.resize(mPipeline, settings.width, settings.height);
@@ -354,12 +369,7 @@ void Renderer::render(const FrameSettings& settings) {
     uploadLights();
     mTimings.clear();
     mSceneDepth = nullptr;
-    // The camera decides what is in focus (its target, unless the scene sets a distance).
-    for (effect::Material* m : mPostMaterials) {
-        if (!m || !m->effect().desc().parameter("focusDistance")) continue;
-        m->set("focusDistance", {mScene.camera.focus()});
-        if (mScene.camera.focusRange > 0.0f) m->set("focusRange", {mScene.camera.focusRange});
-    }
+    bindCameraValues();
     if (settings.timing == TimingMode::Queries) mTimers.beginFrame(mPipeline.passes.size());
     for (std::size_t i = 0; i < mPipeline.passes.size(); ++i) {
         const PassDesc& pass = mPipeline.passes[i];

@@ -270,3 +270,27 @@ TEST_F(ValidateEffect, LoadEffectOfAMissingFile) {
 
 }  // namespace
 }  // namespace tessera::effect
+
+namespace tessera::effect {
+namespace {
+
+TEST(EffectParser, EngineBindingsAreDeclaredPerParameter) {
+    auto e = parseEffect(test::document("t.effect.yaml", kBase + "parameters:\n  focus: {type: float, default: 1, bind: camera.focus_distance}\n"
+                                                                 "  albedo: {type: texture2d, bind: model.base_color_map}\n"));
+    ASSERT_TRUE(e) << e.diagnostics().str();
+    EXPECT_EQ(e->parameters[0].bind, EngineBinding::CameraFocusDistance);
+    EXPECT_EQ(e->parameters[1].bind, EngineBinding::ModelBaseColorMap);
+    EXPECT_EQ(std::string(engineBindingKey(EngineBinding::ModelHasRoughnessMap)), "model.has_roughness_map");
+}
+
+TEST(EffectParser, EngineBindingErrors) {
+    EXPECT_EQ(firstError(errorsOf(kBase + "parameters:\n  focus: {type: vec2, bind: camera.focus_distance}\n")),
+              "t.effect.yaml:6:29: error: 'camera.focus_distance' fills a float parameter, not a vec2 one");
+    EXPECT_EQ(firstError(errorsOf(kBase + "parameters:\n  focus: {type: float, bind: camera.focus_distanse}\n")),
+              "t.effect.yaml:6:30: error: unknown engine binding 'camera.focus_distanse' (expected: camera.focus_distance, "
+              "camera.focus_range, model.base_color_map, model.has_base_color_map, model.normal_map, model.has_normal_map, "
+              "model.occlusion_map, model.has_occlusion_map, model.roughness_map, model.has_roughness_map)");
+}
+
+}  // namespace
+}  // namespace tessera::effect

@@ -40,6 +40,26 @@ struct SamplerDesc {
 
 enum class UiHint { Auto, Slider, Drag, Color, Checkbox, Hidden };
 
+// Values the engine supplies to a parameter, declared in the descriptor (`bind:`) instead of matched by name
+// in C++: the camera's focus for depth of field, a model file's texture maps and whether it has them.
+enum class EngineBinding {
+    None,
+    CameraFocusDistance,
+    CameraFocusRange,
+    ModelBaseColorMap,
+    ModelHasBaseColorMap,
+    ModelNormalMap,
+    ModelHasNormalMap,
+    ModelOcclusionMap,
+    ModelHasOcclusionMap,
+    ModelRoughnessMap,
+    ModelHasRoughnessMap,
+};
+[[nodiscard]] const char* engineBindingKey(EngineBinding binding);  // "camera.focus_distance", ...
+[[nodiscard]] const std::vector<std::string>& engineBindingKeys();   // in enum order, without None
+// The parameter type a binding fills (float, texture2d or bool).
+[[nodiscard]] ParamType engineBindingType(EngineBinding binding);
+
 struct ParameterDesc {
     std::string name;
     SourcePos pos;
@@ -59,6 +79,8 @@ struct ParameterDesc {
     // (`smoothing: {enabled: BOOL_PARAM, radius: INT_PARAM}`), e.g. the terrain's heightmap smoothing.
     std::string smoothEnabled;
     std::string smoothRadius;
+    EngineBinding bind = EngineBinding::None;
+    SourcePos bindPos;
 };
 
 struct Define {

@@ -86,6 +86,7 @@ private:
     Renderer(effect::Library& library, const Logger& logger);
     Diagnostics load(const std::string& scenePath, const std::string& pipelineOverride);
     void uploadLights();
+    void bindCameraValues();
     void runScenePass(const PassDesc& pass, const FrameSettings& settings);
     void runPostPass(const PassDesc& pass, std::size_t index, const FrameSettings& settings);
     void runCopyPass(const PassDesc& pass);
