@@ -44,7 +44,7 @@ void Panels::draw(render::HotReloader& reloader, CameraController* camera, const
     effect::Library* library = reloader.library();
     if (renderer && library && camera) {
         sceneWindow(*renderer, *library, *camera, stats, view, height);
-        materialWindow(*renderer, *library, width, height);
+        materialWindow(reloader, *renderer, *library, width, height);
     }
     if (!reloader.problems().empty() || !renderer) reloadWindow(reloader, width, height);
 }
@@ -96,7 +96,7 @@ void Panels::postSection(render::Renderer& renderer, effect::Library& library) {
     ImGui::TextDisabled("post values live in the pipeline file: edits here are not saved");
 }
 
-void Panels::materialWindow(render::Renderer& renderer, effect::Library& library, int width, int height) {
+void Panels::materialWindow(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library, int width, int height) {
     ImGui::SetNextWindowPos(ImVec2(static_cast<float>(width) - kSideWidth - kMargin, kMargin), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(kSideWidth, static_cast<float>(height) - 2.0f * kMargin), ImGuiCond_FirstUseEver);
     if (!ImGui::Begin("Material")) return ImGui::End();
@@ -120,6 +120,9 @@ void Panels::materialWindow(render::Renderer& renderer, effect::Library& library
     ImGui::Separator();
     const auto changed = ui::inspectParameters(material);
     if (!changed.empty()) mEdits.record(mSelected, material, changed);
+    for (const std::string& name : changed)
+        if (const effect::ParameterDesc* p = material.effect().desc().parameter(name); p && !p->define.empty())
+            reloader.report("switch " + name + " of " + mSelected, material.switchDiagnostics());
     if (ImGui::CollapsingHeader("Textures", ImGuiTreeNodeFlags_DefaultOpen)) ui::inspectTextures(material, library.textures());
     ImGui::End();
 }

@@ -29,7 +29,7 @@ private:
     void sceneWindow(render::Renderer& renderer, effect::Library& library, CameraController& camera, const ui::FrameStats& stats,
                      ViewSettings& view, int height);
     void postSection(render::Renderer& renderer, effect::Library& library);
-    void materialWindow(render::Renderer& renderer, effect::Library& library, int width, int height);
+    void materialWindow(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library, int width, int height);
     void materialActions(const std::string& key, effect::Library& library);
     void reloadWindow(const render::HotReloader& reloader, int width, int height);
 

@@ -177,3 +177,29 @@ TEST_F(Foundation, EngineBlockLayoutsMatchReflection) {
 
 }  // namespace
 }  // namespace tessera::testing
+
+namespace tessera::testing {
+namespace {
+
+// A compile-time switch edited in the inspector builds its variants at once (edit time) and reports their
+// problems; the draw path never compiles, and a switch that does not build leaves the last good one drawing.
+TEST_F(Foundation, SwitchEditsBuildTheirVariantsAtOnceAndKeepTheLastGoodOne) {
+    auto lib = freshLibrary();
+    auto made = lib->passMaterial("test#switch", "tests/data/effects/switch.effect.yaml", {}, {});
+    ASSERT_TRUE(made.ok()) << made.diagnostics().str();
+    effect::Material& m = **made;
+    const effect::CompiledProgram* good = m.drawProgram(PassKind::Forward);
+    ASSERT_NE(good, nullptr);
+    expectCompileErrors(true);
+    ASSERT_TRUE(m.set("broken", {1.0f}));  // the new permutation is compiled here, at edit time
+    expectCompileErrors(false);
+    EXPECT_TRUE(m.switchDiagnostics().hasErrors());
+    EXPECT_NE(m.switchDiagnostics().str().find("tests/data/shaders/switch.frag:4:"), std::string::npos) << m.switchDiagnostics().str();
+    EXPECT_EQ(m.drawProgram(PassKind::Forward), good) << "the last good permutation keeps drawing";
+    ASSERT_TRUE(m.set("broken", {0.0f}));
+    EXPECT_FALSE(m.switchDiagnostics().hasErrors()) << m.switchDiagnostics().str();
+    EXPECT_EQ(m.drawProgram(PassKind::Forward), good);
+}
+
+}  // namespace
+}  // namespace tessera::testing

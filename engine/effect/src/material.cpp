@@ -160,6 +160,7 @@ Result<std::unique_ptr<Material>> Material::create(const MaterialDesc& desc, Eff
     // Compile the variants this material's switches need now, so errors show at load time.
     for (PassKind pass : variantsOf(effect.desc())) (void)m->program(pass, d);
     if (d.hasErrors()) return d;
+    m->mDrawSwitches = m->mSwitches;
     return Result<std::unique_ptr<Material>>(std::move(m), std::move(d));
 }
 
@@ -193,9 +194,15 @@ bool Material::set(const std::string& name, const std::vector<float>& value) {
         if (params[i].name != name || isTexture(params[i].type)) continue;
         if (value.size() != mValues[i].size()) return false;
         mValues[i] = value;
-        if (!params[i].define.empty())
+        if (!params[i].define.empty()) {
             for (Define& d : mSwitches)
                 if (d.name == params[i].define) d.value = std::to_string(static_cast<int>(value[0]));
+            // A compile-time switch: build every variant of the new permutation now (edit time), never at draw
+            // time. Until they build, the last good permutation keeps drawing.
+            mSwitchDiagnostics = Diagnostics{};
+            for (PassKind pass : variantsOf(mEffect->desc())) (void)program(pass, mSwitchDiagnostics);
+            if (!mSwitchDiagnostics.hasErrors()) mDrawSwitches = mSwitches;
+        }
         writeBlock();
         // Parameters that control a texture's smoothing: fetch (or compute once) the matching texture.
         for (std::size_t t = 0; t < params.size(); ++t)
@@ -208,14 +215,16 @@ bool Material::set(const std::string& name, const std::vector<float>& value) {
     return false;
 }
 
+const CompiledProgram* Material::drawProgram(PassKind pass) const { return mEffect->compiled(pass, mDrawSwitches); }
+
 std::size_t Material::drawHash(PassKind pass) const {
     std::size_t h = 0;
     hashBytes(h, mBlockData.data(), mBlockData.size());
     for (const std::vector<float>& v : mValues) hashFloats(h, v.data(), v.size());
-    for (const Define& d : mSwitches) hashCombine(h, std::hash<std::string>{}(d.name + "=" + d.value));
+    for (const Define& d : mDrawSwitches) hashCombine(h, std::hash<std::string>{}(d.name + "=" + d.value));
     for (const gl::Texture* t : mTextures) hashCombine(h, t ? t->id() : 0u);
     hashCombine(h, mTextureCache ? mTextureCache->revision() : 0u);
-    const CompiledProgram* program = mEffect->compiled(pass, mSwitches);
+    const CompiledProgram* program = mEffect->compiled(pass, mDrawSwitches);
     hashCombine(h, program ? program->sourceHash : 0u);
     return h;
 }

@@ -328,4 +328,9 @@ bool HotReloader::rebuildWhole(const std::string& reason) {
     return true;
 }
 
+void HotReloader::report(const std::string& what, const Diagnostics& diagnostics) {
+    if (diagnostics.hasErrors()) mProblems[what] = diagnostics;
+    else mProblems.erase(what);
+}
+
 }  // namespace tessera::render

@@ -225,8 +225,8 @@ void Renderer::bindEngineTextures(const effect::CompiledProgram& program) {
 }
 
 void Renderer::drawObject(const RenderObject& object, effect::PassKind pass, GLsizei instances, bool wireframe) {
-    Diagnostics ignored;  // every variant was compiled at load; a failure there was reported then
-    const effect::CompiledProgram* program = object.material->program(pass, ignored);
+    // Built at load or when a switch changed (never here): a failure was reported then.
+    const effect::CompiledProgram* program = object.material->drawProgram(pass);
     if (!program) return;
     mState.useProgram(program->program.id());
     gl::RenderState rs = program->variant.state;
@@ -306,8 +306,7 @@ void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameS
         return;
     }
     const bool compute = usesCompute(pass) && material->effect().hasVariant(effect::PassKind::Compute);
-    Diagnostics ignored;
-    const effect::CompiledProgram* program = material->program(compute ? effect::PassKind::Compute : effect::PassKind::Forward, ignored);
+    const effect::CompiledProgram* program = material->drawProgram(compute ? effect::PassKind::Compute : effect::PassKind::Forward);
     if (!program) return;
     FrameSettings sized = settings;
     sized.width = target->width;

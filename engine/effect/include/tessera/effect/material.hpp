@@ -50,8 +50,13 @@ public:
     // Current value of a numeric parameter (for inspectors); empty for textures and unknown names.
     [[nodiscard]] const std::vector<float>& value(const std::string& name) const;
     [[nodiscard]] const std::string& texturePath(const std::string& name) const;
-    // Sets a numeric parameter; define switches recompile lazily on next use. Returns false for unknown names.
+    // Sets a numeric parameter. Returns false for unknown names. A compile-time switch (a parameter with
+    // `define:`) builds every pass variant of the new value here; switchDiagnostics() holds their problems, and
+    // until they build, drawProgram() keeps the last permutation that did.
     bool set(const std::string& name, const std::vector<float>& value);
+    [[nodiscard]] const Diagnostics& switchDiagnostics() const { return mSwitchDiagnostics; }
+    // The compiled program to draw `pass` with; never compiles (nullptr when the effect has no such pass).
+    [[nodiscard]] const CompiledProgram* drawProgram(PassKind pass) const;
 
     // Binds the material block and textures for drawing with `program` (a program of this material's effect).
     void bind(gl::StateTracker& state) const;
@@ -72,7 +77,9 @@ private:
     std::vector<std::string> mTexturePaths;    // per effect parameter
     std::vector<const gl::Texture*> mTextures; // per effect parameter (nullptr for numbers)
     std::vector<const gl::Sampler*> mSamplers;
-    std::vector<Define> mSwitches;
+    std::vector<Define> mSwitches;      // the values the material has
+    std::vector<Define> mDrawSwitches;  // the last of them whose every variant built
+    Diagnostics mSwitchDiagnostics;     // of the last switch edit
     std::vector<std::uint8_t> mBlockData;
     gl::Buffer mBlock;
 };

@@ -58,6 +58,9 @@ public:
     [[nodiscard]] effect::Library* library() { return mLibrary.get(); }
     // Everything still broken, one entry per thing (effect, material, texture, scene), with its diagnostics.
     [[nodiscard]] const std::map<std::string, Diagnostics>& problems() const { return mProblems; }
+    // Records (diagnostics with errors) or clears (without) a problem found outside a reload, e.g. a switch
+    // edited in the inspector whose variants did not build.
+    void report(const std::string& what, const Diagnostics& diagnostics);
     [[nodiscard]] const std::vector<ReloadRecord>& history() const { return mHistory; }
     // Increments on every successful rebuild (in place or whole): material values were re-read from files.
     [[nodiscard]] std::uint64_t reloads() const { return mReloads; }
