@@ -15,7 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 ORDER = ["temple_passes", "cube_methods", "shadow_cache", "bloom_dof_variants", "post_forms", "post_forms_reference",
-         "terrain_smoothing", "tessellation_modes", "light_count", "resolution"]
+         "terrain_smoothing", "tessellation_modes", "light_count", "resolution", "shadow_cascades", "shadow_pcf"]
 TITLES = {
     "temple_passes": "Temple scene, per pass",
     "cube_methods": "Cube shadows: six passes vs layered geometry stage vs instanced gl_Layer (caching off)",
@@ -27,7 +27,10 @@ TITLES = {
     "tessellation_modes": "Tessellation: distance (seed) vs screen-space edge length",
     "light_count": "Frame time against shadowed light count (caching off)",
     "resolution": "Frame time against resolution",
+    "shadow_cascades": "Cascaded sun shadows: 1 (fitted map), 2 and 4 cascades (temple, caching off)",
+    "shadow_pcf": "Receiver-plane PCF: radius 0, 1 and 2 on every shadowed light (temple, caching off)",
 }
+SHADOW_TABLES = {"shadow_cascades", "shadow_pcf"}  # where the shadow and opaque passes are what changes
 
 
 def load(directory):
@@ -48,6 +51,21 @@ def table(data):
         passes = sorted(run["passes"], key=lambda p: -p["wall_ms"])[:4]
         detail = ", ".join(f"{p['pass']} {p['wall_ms']:.2f}" for p in passes)
         lines.append(f"| {run['label']} | {run['frame_ms']:.2f} | {run['frame_ms'] / base['frame_ms']:.3f}x | {detail} |")
+    return "\n".join(lines)
+
+
+def shadow_table(data):
+    runs = data["runs"]
+
+    def wall(run, name):
+        return next((p["wall_ms"] for p in run["passes"] if p["pass"] == name), float("nan"))
+
+    base = runs[0]
+    lines = ["| run | shadows ms | opaque ms | frame ms | shadows | opaque | frame |", "| --- | ---: | ---: | ---: | ---: | ---: | ---: |"]
+    for r in runs:
+        lines.append(f"| {r['label']} | {wall(r, 'shadows'):.3f} | {wall(r, 'opaque'):.3f} | {r['frame_ms']:.2f} | "
+                     f"{wall(r, 'shadows') / wall(base, 'shadows'):.2f}x | {wall(r, 'opaque') / wall(base, 'opaque'):.2f}x | "
+                     f"{r['frame_ms'] / base['frame_ms']:.2f}x |")
     return "\n".join(lines)
 
 
@@ -95,7 +113,8 @@ def main():
         for name in ORDER:
             if name not in data:
                 continue
-            out += [f"### {TITLES[name]}", "", pass_table(data[name]) if name == "temple_passes" else table(data[name]), ""]
+            body = pass_table(data[name]) if name == "temple_passes" else shadow_table(data[name]) if name in SHADOW_TABLES else table(data[name])
+            out += [f"### {TITLES[name]}", "", body, ""]
     notes = "docs/benchmarks_notes.md"
     if os.path.exists(notes):
         with open(notes) as f:
