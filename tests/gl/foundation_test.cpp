@@ -74,7 +74,8 @@ TEST_F(Foundation, FirstSceneMatchesGolden) {
     expectMatchesGolden(image, "first");
     // Control: the sun turned by about 2 degrees moves shading and the sphere's shadow.
     expectRejectedByGolden(renderScene("data/scenes/first.scene.yaml", 320, 180, 0.0f,
-                                       [](render::Renderer& r) { r.scene().lights[0].direction = glm::normalize(r.scene().lights[0].direction + glm::vec3(0.035f, 0.0f, 0.0f)); }),
+                                       [](render::Renderer& r) { r.scene().lights[0].direction = glm::normalize(r.scene().lights[0].direction + glm::vec3(0.035f, 0.0f, 0.0f)); },
+                                       true),
                            "first");
 }
 

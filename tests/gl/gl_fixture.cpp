@@ -61,8 +61,9 @@ std::unique_ptr<effect::Library> GlTest::freshLibrary() {
 }
 
 asset::ImageData GlTest::renderScene(const std::string& scene, int width, int height, float time,
-                                     const std::function<void(render::Renderer&)>& tweak) {
-    auto lib = freshLibrary();
+                                     const std::function<void(render::Renderer&)>& tweak, bool reuseLibrary) {
+    if (!reuseLibrary || !sLastLibrary) sLastLibrary = freshLibrary();
+    effect::Library* lib = sLastLibrary.get();
     auto renderer = render::Renderer::create(*lib, scene, sLogger);
     EXPECT_TRUE(renderer.ok()) << renderer.diagnostics().str();
     if (!renderer) return {};

@@ -34,9 +34,11 @@ protected:
     static std::unique_ptr<effect::Library> freshLibrary();
     void expectCompileErrors(bool on) { sHeadless->debug->setExpectingCompileErrors(on); }
 
-    // Renders a scene file and returns the output image (fails the test on load errors).
+    // Renders a scene file and returns the output image (fails the test on load errors). Each call makes a fresh
+    // library, unless `reuseLibrary`: then the previous call's (programs compiled, worth a minute under ASan),
+    // e.g. for the perturbed render of a golden's control.
     asset::ImageData renderScene(const std::string& scene, int width, int height, float time = 0.0f,
-                                 const std::function<void(render::Renderer&)>& tweak = {});
+                                 const std::function<void(render::Renderer&)>& tweak = {}, bool reuseLibrary = false);
     // Renders one frame and reads a target back as floats (RGBA, top row first); empty on load errors.
     std::vector<float> renderTargetFloat(const std::string& scene, const std::string& target, int width, int height,
                                          const std::function<void(render::Renderer&)>& tweak = {}, float time = 0.0f);
@@ -53,6 +55,7 @@ private:
     // Never destroyed: the context lives for the whole process. Tearing it down at exit makes Mesa unload its
     // driver before LeakSanitizer runs, and the driver's own leftovers then show up as unattributable leaks.
     static inline tools::Headless* sHeadless = nullptr;
+    static inline std::unique_ptr<effect::Library> sLastLibrary;  // renderScene's, for reuseLibrary
     static inline Logger sLogger{[](LogLevel level, std::string_view m) {
                                      if (level >= LogLevel::Warning) std::fprintf(stderr, "%.*s\n", static_cast<int>(m.size()), m.data());
                                  },

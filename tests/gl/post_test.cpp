@@ -148,7 +148,7 @@ TEST_F(Post, TempleWithBloomAndDepthOfFieldMatchesGolden) {
     expectMatchesGolden(image, "temple_post");
     // Control: the focus 5% nearer (depth of field blurs other depths).
     expectRejectedByGolden(renderScene("data/scenes/temple.scene.yaml", 320, 180, 0.0f,
-                                       [](render::Renderer& r) { r.scene().camera.focusDistance = r.scene().camera.focus() * 0.95f; }),
+                                       [](render::Renderer& r) { r.scene().camera.focusDistance = r.scene().camera.focus() * 0.95f; }, true),
                            "temple_post");
 }
 

@@ -154,7 +154,8 @@ TEST_F(Temple, TempleMatchesGolden) {
                                            r.pipeline().setSwitch("bloom", false);
                                            r.pipeline().setSwitch("dof", false);
                                            r.scene().lights[1].position.y -= 0.1f;
-                                       }),
+                                       },
+                                       true),
                            "temple");
 }
 

@@ -68,7 +68,7 @@ TEST_F(Terrain, TerrainMatchesGolden) {
     expectMatchesGolden(image, "terrain");
     // Control: the camera 3 cm higher.
     expectRejectedByGolden(renderScene("tests/data/scenes/crack_terrain.scene.yaml", 320, 180, 0.0f,
-                                       [](render::Renderer& r) { r.scene().camera.position.y += 0.03f; }),
+                                       [](render::Renderer& r) { r.scene().camera.position.y += 0.03f; }, true),
                            "terrain");
 }
 
@@ -77,7 +77,7 @@ TEST_F(Terrain, OceanMatchesGolden) {
     writeArtifact(image, "ocean");
     expectMatchesGolden(image, "ocean");
     // Control: 50 ms later the waves have moved.
-    expectRejectedByGolden(renderScene("tests/data/scenes/ocean_shore.scene.yaml", 320, 180, 2.55f), "ocean");
+    expectRejectedByGolden(renderScene("tests/data/scenes/ocean_shore.scene.yaml", 320, 180, 2.55f, {}, true), "ocean");
 }
 
 TEST_F(Terrain, SmoothingIsComputedOnceAndChangesTheSurface) {

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "headless.hpp"
+#include "tessera/core/clock.hpp"
 #include "tessera/gl/loader.hpp"
 #include "tessera/core/text.hpp"
 #include "tessera/render/renderer.hpp"
@@ -60,10 +61,9 @@ std::vector<float> numbers(const std::string& text) {
 // Applies one KEY=VALUE to a loaded renderer; false (with a message) when the key is not understood.
 bool apply(render::Renderer& r, Options& o, const std::string& key, const std::string& value) {
     if (key == "cube_method") {
-        const std::map<std::string, render::CubeMethod> methods = {
-            {"geometry", render::CubeMethod::Geometry}, {"instanced", render::CubeMethod::Instanced}, {"six_pass", render::CubeMethod::SixPass}};
-        if (!methods.count(value)) return false;
-        r.shadows().setDefaultCubeMethod(methods.at(value));
+        const auto method = enumFromName<render::CubeMethod>(value);
+        if (!method) return false;
+        r.shadows().setDefaultCubeMethod(*method);
         for (auto& l : r.scene().lights) l.shadow.method = scene::CubeShadowMethod::Auto;
         return true;
     }
@@ -153,7 +153,7 @@ std::optional<RunResult> run(effect::Library& library, Options options, const st
         const auto start = std::chrono::steady_clock::now();
         (*renderer)->render(frame);
         gl::finish();
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        const double ms = millisecondsSince(start);
         if (!measuring) continue;
         for (const auto& t : (*renderer)->timings()) {
             if (std::find(order.begin(), order.end(), t.name) == order.end()) order.push_back(t.name);

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "headless.hpp"
+#include "tessera/core/clock.hpp"
 #include "tessera/gl/loader.hpp"
 #include "tessera/asset/file_watcher.hpp"
 #include "tessera/core/text.hpp"
@@ -27,7 +28,6 @@
 
 using namespace tessera;
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 namespace {
 
@@ -38,7 +38,7 @@ int usage() {
     return 2;
 }
 
-double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+double ms(Clock::time_point a, Clock::time_point b) { return millisecondsBetween(a, b); }
 
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return 0.0;

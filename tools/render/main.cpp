@@ -6,6 +6,7 @@
 #include <string>
 
 #include "headless.hpp"
+#include "tessera/core/clock.hpp"
 #include "tessera/gl/loader.hpp"
 #include "tessera/asset/image_data.hpp"
 #include "tessera/render/renderer.hpp"
@@ -18,9 +19,7 @@ int usage() {
                  "usage: tessera_render SCENE --out FILE.png [--size WxH] [--time T] [--backend auto|osmesa|egl] [--stats] [--root DIR]\n");
     return 2;
 }
-double since(std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-}
+double since(Clock::time_point t) { return millisecondsSince(t); }
 }  // namespace
 
 int main(int argc, char** argv) {

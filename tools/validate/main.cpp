@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "headless.hpp"
+#include "tessera/core/clock.hpp"
 #include "tessera/core/text.hpp"
 #include "tessera/effect/program_cache.hpp"
 #include "tessera/render/pipeline_desc.hpp"
@@ -182,7 +183,7 @@ int main(int argc, char** argv) {
         }
         if (!options->json) std::printf("%-56s %s\n", file.c_str(), d.hasErrors() ? "FAILED" : "ok");
     }
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double ms = millisecondsSince(start);
     printSummary(*options, *headless->library, cache ? &*cache : nullptr, report, errors, warnings, ms);
     if (headless->debug->errorCount() > 0) ++errors;
     return errors > 0 || (options->werror && warnings > 0) ? 1 : 0;

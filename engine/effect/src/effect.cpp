@@ -1,5 +1,6 @@
 #include "tessera/effect/effect.hpp"
 
+#include "tessera/core/clock.hpp"
 #include <chrono>
 
 namespace tessera::effect {
@@ -104,7 +105,7 @@ const CompiledProgram* Effect::program(PassKind pass, const std::vector<Define>&
     auto stored = std::make_unique<CompiledProgram>(built.take());
     assignUnits(*stored);
     mPermutations.insert(permutationKey);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double ms = millisecondsSince(start);
     mVariantLog.push_back({pass, permuted, ms, stored->fromCache});
     return mPrograms.emplace(k, std::move(stored)).first->second.get();
 }

@@ -7,56 +7,18 @@
 namespace tessera::effect {
 
 const char* stageKey(Stage stage) {
-    switch (stage) {
-        case Stage::Vertex: return "vertex";
-        case Stage::TessControl: return "tess_control";
-        case Stage::TessEvaluation: return "tess_evaluation";
-        case Stage::Geometry: return "geometry";
-        case Stage::Fragment: return "fragment";
-        case Stage::Compute: return "compute";
-    }
-    return "vertex";
+    return enumName(stage).data();  // the table's names are string literals
 }
 
 const char* passKey(PassKind pass) {
-    switch (pass) {
-        case PassKind::Forward: return "forward";
-        case PassKind::Shadow: return "shadow";
-        case PassKind::ShadowCube: return "shadow_cube";
-        case PassKind::ShadowCubeInstanced: return "shadow_cube_instanced";
-        case PassKind::ShadowCubeFace: return "shadow_cube_face";
-        case PassKind::Compute: return "compute";
-    }
-    return "forward";
+    return enumName(pass).data();
 }
 
 const char* paramTypeKey(ParamType type) {
-    switch (type) {
-        case ParamType::Float: return "float";
-        case ParamType::Int: return "int";
-        case ParamType::Bool: return "bool";
-        case ParamType::Vec2: return "vec2";
-        case ParamType::Vec3: return "vec3";
-        case ParamType::Vec4: return "vec4";
-        case ParamType::Color: return "color";
-        case ParamType::Mat4: return "mat4";
-        case ParamType::Texture2D: return "texture2d";
-        case ParamType::TextureCube: return "texture_cube";
-    }
-    return "float";
+    return enumName(type).data();
 }
 
-const std::vector<std::string>& engineBindingKeys() {
-    static const std::vector<std::string> keys = {"camera.focus_distance", "camera.focus_range", "model.base_color_map", "model.has_base_color_map",
-                                                  "model.normal_map",      "model.has_normal_map", "model.occlusion_map",   "model.has_occlusion_map",
-                                                  "model.roughness_map",   "model.has_roughness_map"};
-    return keys;
-}
-
-const char* engineBindingKey(EngineBinding binding) {
-    if (binding == EngineBinding::None) return "none";
-    return engineBindingKeys()[static_cast<std::size_t>(binding) - 1].c_str();
-}
+const char* engineBindingKey(EngineBinding binding) { return enumName(binding).data(); }
 
 ParamType engineBindingType(EngineBinding binding) {
     switch (binding) {

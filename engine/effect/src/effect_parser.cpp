@@ -12,9 +12,8 @@ namespace tessera::effect {
 
 namespace {
 
-const std::vector<std::string> kStageKeys = {"vertex", "tess_control", "tess_evaluation", "geometry", "fragment", "compute"};
-const std::vector<std::string> kPassKeys = {"forward", "shadow", "shadow_cube", "shadow_cube_instanced", "shadow_cube_face", "compute"};
-const std::vector<std::string> kTypeKeys = {"float", "int", "bool", "vec2", "vec3", "vec4", "color", "mat4", "texture2d", "texture_cube"};
+const std::vector<std::string>& kStageKeys = enumNameList<Stage>();
+const std::vector<std::string>& kPassKeys = enumNameList<PassKind>();
 const std::vector<std::string> kBuiltinTextures = {"white", "black", "flat_normal"};
 
 StageSet readStages(const Node& node, Diagnostics& d) {
@@ -55,9 +54,9 @@ SamplerDesc readSampler(const Node& node, Diagnostics& d) {
     SamplerDesc s;
     MapReader reader(node, d, "sampler", {"filter", "wrap", "anisotropy"});
     if (const Node* n = reader.optional("filter"))
-        if (auto e = readEnum(*n, "filter", {"nearest", "linear", "trilinear"}, d)) s.filter = static_cast<Filter>(*e);
+        if (auto e = readEnum<Filter>(*n, "filter", d)) s.filter = *e;
     if (const Node* n = reader.optional("wrap"))
-        if (auto e = readEnum(*n, "wrap mode", {"repeat", "clamp", "mirror"}, d)) s.wrap = static_cast<Wrap>(*e);
+        if (auto e = readEnum<Wrap>(*n, "wrap mode", d)) s.wrap = *e;
     if (const Node* n = reader.optional("anisotropy"))
         if (auto v = readNumber(*n, d)) {
             if (*v < 1.0 || *v > 16.0) d.error(n->pos(), "anisotropy must be between 1 and 16");
@@ -88,9 +87,9 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
     if (!reader.valid()) return std::nullopt;
     const Node* typeNode = reader.required("type");
     if (!typeNode) return std::nullopt;
-    const auto type = readEnum(*typeNode, "parameter type", kTypeKeys, d);
+    const auto type = readEnum<ParamType>(*typeNode, "parameter type", d);
     if (!type) return std::nullopt;
-    p.type = static_cast<ParamType>(*type);
+    p.type = *type;
     const std::size_t errorsBefore = d.size();
     if (isTexture(p.type)) {
         p.texture = "white";
@@ -134,10 +133,10 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
         }
     }
     if (const Node* n = reader.optional("ui"))
-        if (auto e = readEnum(*n, "ui hint", {"auto", "slider", "drag", "color", "checkbox", "hidden"}, d)) p.ui = static_cast<UiHint>(*e);
+        if (auto e = readEnum<UiHint>(*n, "ui hint", d)) p.ui = *e;
     if (const Node* n = reader.optional("bind"))
-        if (auto e = readEnum(*n, "engine binding", engineBindingKeys(), d)) {
-            p.bind = static_cast<EngineBinding>(*e + 1);
+        if (auto e = readEnum<EngineBinding>(*n, "engine binding", d)) {
+            p.bind = *e;
             p.bindPos = n->pos();
             if (engineBindingType(p.bind) != p.type)
                 d.error(n->pos(), std::string("'") + engineBindingKey(p.bind) + "' fills a " + paramTypeKey(engineBindingType(p.bind)) +
@@ -226,15 +225,13 @@ std::optional<gl::RenderState> readRenderState(const Node& node, const gl::Rende
     const std::size_t before = d.size();
     MapReader reader(node, d, "state", {"cull", "depth_test", "depth_write", "blend", "polygon_offset", "wireframe"});
     if (const Node* n = reader.optional("cull"))
-        if (auto e = readEnum(*n, "cull mode", {"none", "back", "front"}, d)) s.cull = static_cast<gl::CullMode>(*e);
+        if (auto e = readEnum<gl::CullMode>(*n, "cull mode", d)) s.cull = *e;
     if (const Node* n = reader.optional("depth_test"))
-        if (auto e = readEnum(*n, "depth test", {"off", "less", "lequal", "equal", "greater", "always"}, d))
-            s.depthTest = static_cast<gl::DepthTest>(*e);
+        if (auto e = readEnum<gl::DepthTest>(*n, "depth test", d)) s.depthTest = *e;
     if (const Node* n = reader.optional("depth_write"))
         if (auto b = readBool(*n, d)) s.depthWrite = *b;
     if (const Node* n = reader.optional("blend"))
-        if (auto e = readEnum(*n, "blend mode", {"off", "alpha", "add", "multiply", "premultiplied"}, d))
-            s.blend = static_cast<gl::BlendMode>(*e);
+        if (auto e = readEnum<gl::BlendMode>(*n, "blend mode", d)) s.blend = *e;
     if (const Node* n = reader.optional("polygon_offset"))
         if (auto v = readFloats(*n, 2, d)) {
             s.polygonOffsetFactor = (*v)[0];
@@ -258,7 +255,7 @@ Result<EffectDesc> parseEffect(const Node& root) {
     readSchemaVersion(reader.optional("schema"), root, "effect", kEffectSchemaVersion, d);
     readSections(reader, e, d);
     if (const Node* n = reader.optional("kind"))
-        if (auto k = readEnum(*n, "effect kind", {"surface", "post"}, d)) e.kind = static_cast<EffectKind>(*k);
+        if (auto k = readEnum<EffectKind>(*n, "effect kind", d)) e.kind = *k;
     (void)reader.optional("description");
     if (const Node* n = reader.optional("animated"))
         if (auto b = readBool(*n, d)) e.animated = *b;

@@ -61,9 +61,9 @@ std::optional<AxisDesc> readAxis(const Node& key, const Node& node, Diagnostics&
     (void)r.optional("description");
     const Node* typeNode = r.required("type");
     if (!typeNode) return std::nullopt;
-    const auto type = readEnum(*typeNode, "axis type", {"bool", "enum", "int"}, d);
+    const auto type = readEnum<AxisType>(*typeNode, "axis type", d);
     if (!type) return std::nullopt;
-    a.type = static_cast<AxisType>(*type);
+    a.type = *type;
     const Node* values = r.optional("values");
     const Node* range = r.optional("range");
     if (a.type == AxisType::Bool) a.values = {"false", "true"};

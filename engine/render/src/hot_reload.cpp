@@ -1,5 +1,6 @@
 #include "tessera/render/hot_reload.hpp"
 
+#include "tessera/core/clock.hpp"
 #include <cctype>
 #include <filesystem>
 #include <system_error>
@@ -15,9 +16,6 @@ namespace fs = std::filesystem;
 namespace {
 constexpr std::size_t kHistoryLength = 64;
 
-double millisecondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 bool hasExtension(const std::string& path, std::initializer_list<const char*> extensions) {
     std::string ext = fs::path(path).extension().string();

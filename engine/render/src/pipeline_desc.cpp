@@ -35,8 +35,7 @@ TargetDesc readTarget(const Node& key, const Node& node, Diagnostics& d) {
     t.pos = key.pos();
     MapReader r(node, d, "target '" + t.name + "'", {"format", "scale", "depth", "mips"});
     if (const Node* n = r.optional("format"))
-        if (auto e = effect::readEnum(*n, "target format", {"rgba8", "rgba16f", "rgba32f", "r32f", "depth"}, d))
-            t.format = static_cast<TargetFormat>(*e);
+        if (auto e = effect::readEnum<TargetFormat>(*n, "target format", d)) t.format = *e;
     if (const Node* n = r.optional("scale"))
         if (auto v = effect::readNumber(*n, d)) {
             if (*v <= 0.0 || *v > 4.0) d.error(n->pos(), "target scale must be in (0, 4]");
@@ -57,11 +56,11 @@ PassDesc readPass(const Node& node, Diagnostics& d) {
     p.pos = node.pos();
     MapReader r(node, d, "pass", {"type", "name", "queue", "target", "from", "clear", "clear_depth", "effect", "inputs", "output", "parameters", "enabled_if", "bypass", "form"});
     if (const Node* n = r.required("type"))
-        if (auto e = effect::readEnum(*n, "pass type", {"shadows", "scene", "post", "copy", "ui"}, d)) p.type = static_cast<PassType>(*e);
+        if (auto e = effect::readEnum<PassType>(*n, "pass type", d)) p.type = *e;
     if (const Node* n = r.optional("name"))
         if (auto s = effect::readString(*n, d)) p.name = *s;
     if (const Node* n = r.optional("queue"))
-        if (auto e = effect::readEnum(*n, "queue", {"opaque", "transparent"}, d)) p.queue = static_cast<scene::Queue>(*e);
+        if (auto e = effect::readEnum<scene::Queue>(*n, "queue", d)) p.queue = *e;
     if (const Node* n = r.optional("target"))
         if (auto s = effect::readString(*n, d)) p.target = *s;
     if (const Node* n = r.optional("from"))
@@ -97,8 +96,7 @@ PassDesc readPass(const Node& node, Diagnostics& d) {
     if (const Node* n = r.optional("bypass"))
         if (auto s = effect::readString(*n, d)) p.bypass = *s;
     if (const Node* n = r.optional("form"))
-        if (auto e = effect::readEnum(*n, "post form", {"fragment", "compute"}, d))
-            p.form = *e == 0 ? PassDesc::Form::Fragment : PassDesc::Form::Compute;
+        if (auto e = effect::readEnum<PassDesc::Form>(*n, "post form", d)) p.form = *e;
     if ((p.type == PassType::Scene || p.type == PassType::Post) && p.target.empty())
         d.error(node.pos(), "scene and post passes need a target ('target' or 'output')");
     if (p.type == PassType::Copy && (p.from.empty() || p.target.empty())) d.error(node.pos(), "a copy pass needs 'from' and 'target'");
@@ -117,9 +115,9 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
     effect::readSchemaVersion(r.optional("schema"), root, "pipeline", kPipelineSchemaVersion, d);
     (void)r.optional("description");
     if (const Node* n = r.optional("post_form"))
-        if (auto e = effect::readEnum(*n, "post form", {"auto", "fragment", "compute"}, d)) {
-            p.postFormAuto = *e == 0;
-            p.computeByDefault = *e == 2;
+        if (auto e = effect::readEnum<PassDesc::Form>(*n, "post form", d)) {
+            p.postFormAuto = *e == PassDesc::Form::Default;
+            p.computeByDefault = *e == PassDesc::Form::Compute;
         }
     if (const Node* n = r.optional("switches")) {
         if (!n->isMap()) d.error(n->pos(), "switches must map names to true or false");

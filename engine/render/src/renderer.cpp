@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "tessera/asset/model_import.hpp"
+#include "tessera/core/clock.hpp"
 #include "tessera/gl/loader.hpp"
 #include "tessera/render/method_choice.hpp"
 #include "tessera/scene/procedural.hpp"
@@ -27,9 +28,6 @@ asset::Bounds transformBounds(const asset::Bounds& b, const glm::mat4& m) {
     return out;
 }
 
-double millisecondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 const char* imageFormatName(TargetFormat format) {
     switch (format) {
@@ -42,16 +40,6 @@ const char* imageFormatName(TargetFormat format) {
     return "rgba16f";
 }
 
-const char* passTypeName(PassType type) {
-    switch (type) {
-        case PassType::Shadows: return "shadows";
-        case PassType::Scene: return "scene";
-        case PassType::Post: return "post";
-        case PassType::Copy: return "copy";
-        case PassType::Ui: return "ui";
-    }
-    return "pass";
-}
 }  // namespace
 
 Renderer::Renderer(effect::Library& library, const Logger& logger) : mLibrary(library), mLogger(logger) {}
@@ -372,7 +360,7 @@ void Renderer::render(const FrameSettings& settings) {
     if (settings.timing == TimingMode::Queries) mTimers.beginFrame(mPipeline.passes.size());
     for (std::size_t i = 0; i < mPipeline.passes.size(); ++i) {
         const PassDesc& pass = mPipeline.passes[i];
-        const std::string name = pass.name.empty() ? std::string(passTypeName(pass.type)) + " " + std::to_string(i) : pass.name;
+        const std::string name = pass.name.empty() ? std::string(enumName(pass.type)) + " " + std::to_string(i) : pass.name;
         gl::DebugGroup group(name);
         if (settings.timing == TimingMode::Finish) gl::finish();
         if (settings.timing == TimingMode::Queries) mTimers.begin(i);

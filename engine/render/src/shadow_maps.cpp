@@ -11,14 +11,7 @@
 
 namespace tessera::render {
 
-const char* cubeMethodName(CubeMethod method) {
-    switch (method) {
-        case CubeMethod::Geometry: return "geometry";
-        case CubeMethod::Instanced: return "instanced";
-        case CubeMethod::SixPass: return "six_pass";
-    }
-    return "geometry";
-}
+const char* cubeMethodName(CubeMethod method) { return enumName(method).data(); }
 
 namespace {
 

@@ -97,8 +97,7 @@ ShadowSettings readShadow(const Node& node, Diagnostics& d) {
     readFloat(r.optional("split"), s.cascadeSplit, d, 0.0f, 1.0f, "shadow split");
     readFloat(r.optional("blend"), s.cascadeBlend, d, 0.0f, 0.5f, "shadow blend");
     if (const Node* n = r.optional("method"))
-        if (auto e = effect::readEnum(*n, "cube shadow method", {"auto", "geometry", "instanced", "six_pass"}, d))
-            s.method = static_cast<CubeShadowMethod>(*e);
+        if (auto e = effect::readEnum<CubeShadowMethod>(*n, "cube shadow method", d)) s.method = *e;
     return s;
 }
 
@@ -111,7 +110,7 @@ Light readLight(const Node& node, std::size_t index, Diagnostics& d) {
     if (const Node* n = r.optional("name"))
         if (auto s = effect::readString(*n, d)) l.name = *s;
     if (const Node* n = r.required("type"))
-        if (auto e = effect::readEnum(*n, "light type", {"directional", "point", "spot"}, d)) l.type = static_cast<LightType>(*e);
+        if (auto e = effect::readEnum<LightType>(*n, "light type", d)) l.type = *e;
     readVec3(r.optional("position"), l.position, d);
     readVec3(r.optional("direction"), l.direction, d);
     if (glm::length(l.direction) < 1e-6f) d.error(node.pos(), "light direction must not be zero");
@@ -132,15 +131,14 @@ Light readLight(const Node& node, std::size_t index, Diagnostics& d) {
 MeshSpec readMesh(const Node& node, Diagnostics& d) {
     MeshSpec m;
     m.pos = node.pos();
-    const std::vector<std::string> kinds = {"patch_grid", "sphere", "box", "cylinder", "model"};
     if (node.isScalar()) {
-        if (auto e = effect::readEnum(node, "mesh type", kinds, d)) m.kind = static_cast<MeshKind>(*e);
+        if (auto e = effect::readEnum<MeshKind>(node, "mesh type", d)) m.kind = *e;
         if (m.kind == MeshKind::Model) d.error(node.pos(), "a model mesh needs a file: {type: model, file: ...}");
         return m;
     }
     MapReader r(node, d, "mesh", {"type", "size", "cells", "radius", "height", "segments", "rings", "uv_scale", "file"});
     if (const Node* n = r.required("type"))
-        if (auto e = effect::readEnum(*n, "mesh type", kinds, d)) m.kind = static_cast<MeshKind>(*e);
+        if (auto e = effect::readEnum<MeshKind>(*n, "mesh type", d)) m.kind = *e;
     if (const Node* n = r.optional("size")) {
         if (m.kind == MeshKind::Box) readVec3(n, m.boxSize, d);
         else readVec2(n, m.size, d);
@@ -190,7 +188,7 @@ Object readObject(const Node& node, std::size_t index, Diagnostics& d) {
         }
     }
     if (const Node* n = r.optional("queue"))
-        if (auto e = effect::readEnum(*n, "queue", {"opaque", "transparent"}, d)) o.queue = static_cast<Queue>(*e);
+        if (auto e = effect::readEnum<Queue>(*n, "queue", d)) o.queue = *e;
     if (const Node* n = r.optional("cast_shadows"))
         if (auto b = effect::readBool(*n, d)) o.castShadows = *b;
     return o;

@@ -13,7 +13,13 @@ namespace {
 std::pair<bool, bool> editLight(scene::Light& light, float convertedBias) {
     bool changed = false, layout = false;
     int type = static_cast<int>(light.type);
-    if (ImGui::Combo("type", &type, "directional\0point\0spot\0")) {
+    // ImGui's item list: the enum's names, each ended by a NUL.
+    static const std::string kTypes = [] {
+        std::string items;
+        for (const std::string& name : enumNameList<scene::LightType>()) items += name + '\0';
+        return items;
+    }();
+    if (ImGui::Combo("type", &type, kTypes.c_str())) {
         light.type = static_cast<scene::LightType>(type);
         changed = layout = true;
     }

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "tessera/core/enum_names.hpp"
 #include "tessera/core/result.hpp"
 #include "tessera/gl/render_state.hpp"
 
@@ -56,7 +57,6 @@ enum class EngineBinding {
     ModelHasRoughnessMap,
 };
 [[nodiscard]] const char* engineBindingKey(EngineBinding binding);  // "camera.focus_distance", ...
-[[nodiscard]] const std::vector<std::string>& engineBindingKeys();   // in enum order, without None
 // The parameter type a binding fills (float, texture2d or bool).
 [[nodiscard]] ParamType engineBindingType(EngineBinding binding);
 
@@ -180,3 +180,52 @@ struct VariantDesc {
 [[nodiscard]] Result<VariantDesc> resolveVariant(const EffectDesc& effect, PassKind pass);
 
 }  // namespace tessera::effect
+
+namespace tessera {
+template <>
+struct EnumNames<effect::Stage> {
+    static constexpr std::array<std::string_view, 6> kNames{"vertex", "tess_control", "tess_evaluation", "geometry", "fragment", "compute"};
+};
+template <>
+struct EnumNames<effect::PassKind> {
+    static constexpr std::array<std::string_view, 6> kNames{"forward", "shadow", "shadow_cube", "shadow_cube_instanced", "shadow_cube_face", "compute"};
+};
+template <>
+struct EnumNames<effect::ParamType> {
+    static constexpr std::array<std::string_view, 10> kNames{"float", "int", "bool", "vec2", "vec3", "vec4", "color", "mat4", "texture2d", "texture_cube"};
+};
+template <>
+struct EnumNames<effect::Filter> {
+    static constexpr std::array<std::string_view, 3> kNames{"nearest", "linear", "trilinear"};
+};
+template <>
+struct EnumNames<effect::Wrap> {
+    static constexpr std::array<std::string_view, 3> kNames{"repeat", "clamp", "mirror"};
+};
+template <>
+struct EnumNames<effect::UiHint> {
+    static constexpr std::array<std::string_view, 6> kNames{"auto", "slider", "drag", "color", "checkbox", "hidden"};
+};
+template <>
+struct EnumNames<effect::EngineBinding> {
+    static constexpr std::array<std::string_view, 11> kNames{"none",
+                                                             "camera.focus_distance",
+                                                             "camera.focus_range",
+                                                             "model.base_color_map",
+                                                             "model.has_base_color_map",
+                                                             "model.normal_map",
+                                                             "model.has_normal_map",
+                                                             "model.occlusion_map",
+                                                             "model.has_occlusion_map",
+                                                             "model.roughness_map",
+                                                             "model.has_roughness_map"};
+};
+template <>
+struct EnumNames<effect::EffectKind> {
+    static constexpr std::array<std::string_view, 2> kNames{"surface", "post"};
+};
+template <>
+struct EnumNames<effect::AxisType> {
+    static constexpr std::array<std::string_view, 3> kNames{"bool", "enum", "int"};
+};
+}  // namespace tessera

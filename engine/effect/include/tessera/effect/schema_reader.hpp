@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "tessera/core/enum_names.hpp"
 #include "tessera/effect/document.hpp"
 
 namespace tessera::effect {
@@ -42,6 +43,12 @@ private:
 // One of `names`; the diagnostic lists them: "unknown blend mode 'addd' (expected: off, alpha, add, multiply)".
 [[nodiscard]] std::optional<std::size_t> readEnum(const Node& node, const std::string& what, const std::vector<std::string>& names,
                                                   Diagnostics& d);
+// The enum's own name table (tessera/core/enum_names.hpp).
+template <typename E>
+[[nodiscard]] std::optional<E> readEnum(const Node& node, const std::string& what, Diagnostics& d) {
+    const auto i = readEnum(node, what, enumNameList<E>(), d);
+    return i ? std::optional<E>(static_cast<E>(*i)) : std::nullopt;
+}
 // Checks `schema: kind/N`; reports a missing, malformed or unsupported version.
 void readSchemaVersion(const Node* node, const Node& root, const std::string& kind, int supported, Diagnostics& d);
 

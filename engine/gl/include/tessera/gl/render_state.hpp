@@ -6,6 +6,8 @@
 
 #include <glad/gl.h>
 
+#include "tessera/core/enum_names.hpp"
+
 namespace tessera::gl {
 
 enum class CullMode { None, Back, Front };
@@ -79,3 +81,18 @@ private:
 };
 
 }  // namespace tessera::gl
+
+namespace tessera {
+template <>
+struct EnumNames<gl::CullMode> {
+    static constexpr std::array<std::string_view, 3> kNames{"none", "back", "front"};
+};
+template <>
+struct EnumNames<gl::DepthTest> {
+    static constexpr std::array<std::string_view, 6> kNames{"off", "less", "lequal", "equal", "greater", "always"};
+};
+template <>
+struct EnumNames<gl::BlendMode> {
+    static constexpr std::array<std::string_view, 5> kNames{"off", "alpha", "add", "multiply", "premultiplied"};
+};
+}  // namespace tessera

@@ -46,7 +46,7 @@ struct PassDesc {
     std::vector<effect::MaterialValue> parameters;
     std::string enabledIf;  // a pipeline switch (see PipelineDesc::switches); empty: always on
     std::string bypass;     // when disabled: copy this input's target to the output instead (keeps the chain whole)
-    enum class Form { Default, Fragment, Compute } form = Form::Default;
+    enum class Form { Default, Fragment, Compute } form = Form::Default;  // `auto` (the pipeline's post_form), fragment, compute
 };
 
 struct PipelineDesc {
@@ -67,3 +67,18 @@ struct PipelineDesc {
 [[nodiscard]] Result<PipelineDesc> loadPipeline(const std::string& path, const asset::AssetRoots& roots);
 
 }  // namespace tessera::render
+
+namespace tessera {
+template <>
+struct EnumNames<render::TargetFormat> {
+    static constexpr std::array<std::string_view, 5> kNames{"rgba8", "rgba16f", "rgba32f", "r32f", "depth"};
+};
+template <>
+struct EnumNames<render::PassType> {
+    static constexpr std::array<std::string_view, 5> kNames{"shadows", "scene", "post", "copy", "ui"};
+};
+template <>
+struct EnumNames<render::PassDesc::Form> {
+    static constexpr std::array<std::string_view, 3> kNames{"auto", "fragment", "compute"};
+};
+}  // namespace tessera

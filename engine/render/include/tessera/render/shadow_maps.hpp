@@ -90,3 +90,10 @@ private:
 };
 
 }  // namespace tessera::render
+
+namespace tessera {
+template <>
+struct EnumNames<render::CubeMethod> {
+    static constexpr std::array<std::string_view, 3> kNames{"geometry", "instanced", "six_pass"};
+};
+}  // namespace tessera

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include "tessera/asset/asset_roots.hpp"
+#include "tessera/core/enum_names.hpp"
 #include "tessera/core/result.hpp"
 #include "tessera/effect/document.hpp"
 
@@ -126,3 +127,22 @@ void validateScene(const SceneDesc& scene, const asset::AssetRoots& roots, Diagn
 [[nodiscard]] Result<SceneDesc> loadScene(const std::string& path, const asset::AssetRoots& roots);
 
 }  // namespace tessera::scene
+
+namespace tessera {
+template <>
+struct EnumNames<scene::LightType> {
+    static constexpr std::array<std::string_view, 3> kNames{"directional", "point", "spot"};
+};
+template <>
+struct EnumNames<scene::CubeShadowMethod> {
+    static constexpr std::array<std::string_view, 4> kNames{"auto", "geometry", "instanced", "six_pass"};
+};
+template <>
+struct EnumNames<scene::MeshKind> {
+    static constexpr std::array<std::string_view, 5> kNames{"patch_grid", "sphere", "box", "cylinder", "model"};
+};
+template <>
+struct EnumNames<scene::Queue> {
+    static constexpr std::array<std::string_view, 2> kNames{"opaque", "transparent"};
+};
+}  // namespace tessera
