@@ -218,8 +218,7 @@ bool Material::set(const std::string& name, const std::vector<float>& value) {
 const CompiledProgram* Material::drawProgram(PassKind pass) const { return mEffect->compiled(pass, mDrawSwitches); }
 
 std::size_t Material::drawHash(PassKind pass) const {
-    std::size_t h = 0;
-    hashBytes(h, mBlockData.data(), mBlockData.size());
+    std::size_t h = 0;  // mValues: every value the block is written from, and the switches' values
     for (const std::vector<float>& v : mValues) hashFloats(h, v.data(), v.size());
     for (const Define& d : mDrawSwitches) hashCombine(h, std::hash<std::string>{}(d.name + "=" + d.value));
     for (const gl::Texture* t : mTextures) hashCombine(h, t ? t->id() : 0u);

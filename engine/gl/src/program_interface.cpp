@@ -1,5 +1,7 @@
 #include "tessera/gl/program_interface.hpp"
 
+#include "tessera/core/text.hpp"
+
 namespace tessera::gl {
 
 const UniformInfo* ProgramInterface::uniform(const std::string& name) const {
@@ -33,7 +35,7 @@ ProgramInterface reflect(const Program& program) {
         GLint values[8] = {};
         glGetProgramResourceiv(id, GL_UNIFORM, static_cast<GLuint>(i), 8, props, 8, nullptr, values);
         std::string name = resourceName(id, GL_UNIFORM, i, values[7]);
-        if (name.size() >= 3 && name.compare(name.size() - 3, 3, "[0]") == 0) name.resize(name.size() - 3);
+        if (endsWith(name, "[0]")) name.resize(name.size() - 3);
         out.uniforms.push_back({name, static_cast<GLenum>(values[0]), values[1], values[2], values[3], values[4], values[5], values[6]});
     }
     glGetProgramInterfaceiv(id, GL_UNIFORM_BLOCK, GL_ACTIVE_RESOURCES, &count);

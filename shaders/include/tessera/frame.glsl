@@ -1,8 +1,6 @@
 // Per-frame block (engine/render/include/tessera/render/blocks.hpp FrameBlock). In shadow passes viewProjection
 // is the light's; view, projection, cameraViewProjection and cameraPosition stay the main camera's (tessellation
 // then matches the view).
-#ifndef TESSERA_FRAME_GLSL
-#define TESSERA_FRAME_GLSL
 layout(std140) uniform Frame {
     mat4 view;
     mat4 projection;
@@ -16,4 +14,3 @@ layout(std140) uniform Frame {
 } frame;
 
 float tessera_time() { return frame.cameraPosition.w; }
-#endif

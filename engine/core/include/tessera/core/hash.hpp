@@ -2,7 +2,6 @@
 // Combining hashes of values into one key (cache keys: shadow maps, materials).
 #include <cstddef>
 #include <functional>
-#include <string_view>
 
 namespace tessera {
 
@@ -10,10 +9,6 @@ inline void hashCombine(std::size_t& seed, std::size_t value) { seed ^= value + 
 
 inline void hashFloats(std::size_t& seed, const float* data, std::size_t count) {
     for (std::size_t i = 0; i < count; ++i) hashCombine(seed, std::hash<float>{}(data[i]));
-}
-
-inline void hashBytes(std::size_t& seed, const void* data, std::size_t size) {
-    hashCombine(seed, std::hash<std::string_view>{}(std::string_view(static_cast<const char*>(data), size)));
 }
 
 }  // namespace tessera
