@@ -12,7 +12,7 @@
 
 #include "gl_fixture.hpp"
 #include "tessera/core/text.hpp"
-#include "tessera/effect/effect_parser.hpp"
+#include "tessera/describe/effect_parser.hpp"
 #include "tessera/effect/program_cache.hpp"
 
 namespace tessera::testing {
@@ -22,9 +22,9 @@ namespace fs = std::filesystem;
 
 struct DescriptorCase {
     std::string effect;  // project-relative path
-    effect::EffectDesc desc;
-    effect::DescriptorTest test;
-    std::vector<effect::Define> permutation;
+    describe::EffectDesc desc;
+    describe::DescriptorTest test;
+    std::vector<describe::Define> permutation;
     std::string golden;  // name under tests/golden/, without .png
     std::string label;   // gtest-safe
 };
@@ -33,20 +33,20 @@ struct DescriptorCase {
 void PrintTo(const DescriptorCase& c, std::ostream* out) { *out << c.effect << " test '" << c.test.name << "' -> " << c.golden; }
 
 // "false"/"true", an enum's value name, or an int axis's number: how a material file names the value.
-std::string valueName(const effect::AxisDesc& axis, const std::string& defineValue) {
+std::string valueName(const describe::AxisDesc& axis, const std::string& defineValue) {
     for (std::size_t i = 0; i < axis.values.size(); ++i)
         if (axis.defineValue(i) == defineValue) return axis.values[i];
     return defineValue;
 }
 
-std::string permutationSuffix(const effect::EffectDesc& desc, const std::vector<effect::Define>& permutation) {
+std::string permutationSuffix(const describe::EffectDesc& desc, const std::vector<describe::Define>& permutation) {
     std::string out;
-    for (const effect::Define& d : permutation)
-        if (const effect::AxisDesc* axis = desc.axis(d.name)) out += "." + d.name + "-" + valueName(*axis, d.value);
+    for (const describe::Define& d : permutation)
+        if (const describe::AxisDesc* axis = desc.axis(d.name)) out += "." + d.name + "-" + valueName(*axis, d.value);
     return out;
 }
 
-std::string goldenName(const std::string& effectPath, const effect::DescriptorTest& t, const std::string& suffix) {
+std::string goldenName(const std::string& effectPath, const describe::DescriptorTest& t, const std::string& suffix) {
     if (!t.expected.empty()) {
         std::string name = t.expected;
         if (startsWith(name, "tests/golden/")) name = name.substr(13);
@@ -69,11 +69,11 @@ std::vector<DescriptorCase> discoverCases() {
                 files.push_back(std::string(folder) + "/" + entry.path().filename().string());
         std::sort(files.begin(), files.end());
         for (const std::string& file : files) {
-            auto desc = effect::loadEffect(file, *roots);
+            auto desc = describe::loadEffect(file, *roots);
             if (!desc || desc->abstract || desc->tests.empty()) continue;  // broken files fail in their own tests
             const std::size_t budget = desc->variantBudget > 0 ? static_cast<std::size_t>(desc->variantBudget) : SIZE_MAX;
-            for (const effect::DescriptorTest& t : desc->tests)
-                for (const auto& permutation : effect::axisPermutations(*desc, budget)) {
+            for (const describe::DescriptorTest& t : desc->tests)
+                for (const auto& permutation : describe::axisPermutations(*desc, budget)) {
                     DescriptorCase c{file, *desc, t, permutation, goldenName(file, t, permutationSuffix(*desc, permutation)), {}};
                     for (char ch : c.golden.substr(c.golden.find('/') + 1)) c.label += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
                     out.push_back(std::move(c));
@@ -88,10 +88,10 @@ std::vector<DescriptorCase> discoverCases() {
 std::string writeCaseScene(const DescriptorCase& c, const fs::path& folder, const std::string& parameterOverride = {}) {
     fs::create_directories(folder);
     nlohmann::json axes = nlohmann::json::object();
-    for (const effect::Define& d : c.permutation)
-        if (const effect::AxisDesc* axis = c.desc.axis(d.name)) {
+    for (const describe::Define& d : c.permutation)
+        if (const describe::AxisDesc* axis = c.desc.axis(d.name)) {
             const std::string name = valueName(*axis, d.value);
-            axes[d.name] = axis->type == effect::AxisType::Bool ? nlohmann::json(name == "true") : nlohmann::json(name);
+            axes[d.name] = axis->type == describe::AxisType::Bool ? nlohmann::json(name == "true") : nlohmann::json(name);
         }
     const std::string parameters = parameterOverride.empty() ? (c.test.parameters.empty() ? "{}" : c.test.parameters) : parameterOverride;
     const std::string material = R"({"schema": "material/1", "effect": ")" + c.effect + R"(", "parameters": )" + parameters +
@@ -198,7 +198,7 @@ TEST_F(ProgramCacheGl, SecondLoadLinksFromBinariesAndRendersTheSame) {
     auto warmRenderer = render::Renderer::create(*warm, "data/scenes/first.scene.yaml", logger());
     ASSERT_TRUE(warmRenderer) << warmRenderer.diagnostics().str();
     for (const auto& [path, fx] : warm->effects())
-        for (const effect::VariantRecord& v : fx->variantLog()) EXPECT_TRUE(v.fromCache) << path << " " << effect::passKey(v.pass);
+        for (const effect::VariantRecord& v : fx->variantLog()) EXPECT_TRUE(v.fromCache) << path << " " << describe::passKey(v.pass);
     EXPECT_EQ(second.stats().hits, static_cast<int>(programs));
     EXPECT_EQ(second.stats().stores, 0);
 
@@ -243,7 +243,7 @@ TEST_F(ProgramCacheGl, EditedSourceMissesTheCacheAndCorruptFilesAreRebuilt) {
     auto fx = lib->effect(t.effect);
     ASSERT_TRUE(fx) << fx.diagnostics().str();
     Diagnostics ignored;
-    const std::string key = (*fx)->program(effect::PassKind::Forward, {}, ignored)->cacheKey;
+    const std::string key = (*fx)->program(describe::PassKind::Forward, {}, ignored)->cacheKey;
     EXPECT_TRUE(fs::exists(cache.pathFor(key)));
     // A hot reload of the unchanged file hits; an edited fragment stage gets a new key and compiles.
     EXPECT_FALSE(lib->reloadEffect(t.effect).hasErrors());
@@ -252,7 +252,7 @@ TEST_F(ProgramCacheGl, EditedSourceMissesTheCacheAndCorruptFilesAreRebuilt) {
     EXPECT_FALSE(lib->reloadEffect(t.effect).hasErrors());
     EXPECT_FALSE((*fx)->variantLog().back().fromCache);
     Diagnostics d;
-    const std::string editedKey = (*fx)->program(effect::PassKind::Forward, {}, d)->cacheKey;
+    const std::string editedKey = (*fx)->program(describe::PassKind::Forward, {}, d)->cacheKey;
     EXPECT_NE(editedKey, key);
     // A damaged file is refused (by the checksum or by the driver), removed, and the program compiled again.
     ASSERT_TRUE(writeFileAtomically(cache.pathFor(editedKey), std::string(64, 'x')));
@@ -271,11 +271,11 @@ TEST_F(DescriptorTestSuite, VariantBudgetIsEnforcedAndTheLogListsWhatWasCompiled
     ASSERT_TRUE(fx) << fx.diagnostics().str();
     EXPECT_TRUE(fx.diagnostics().contains("warning: the axes make 4 permutations but variant_budget is 2")) << fx.diagnostics().str();
     Diagnostics d;
-    EXPECT_NE((*fx)->program(effect::PassKind::Forward, {{"A", "1", {}}}, d), nullptr) << d.str();
-    EXPECT_NE((*fx)->program(effect::PassKind::Forward, {{"B", "0", {}}, {"A", "1", {}}}, d), nullptr);  // the same permutation
+    EXPECT_NE((*fx)->program(describe::PassKind::Forward, {{"A", "1", {}}}, d), nullptr) << d.str();
+    EXPECT_NE((*fx)->program(describe::PassKind::Forward, {{"B", "0", {}}, {"A", "1", {}}}, d), nullptr);  // the same permutation
     EXPECT_FALSE(d.hasErrors()) << d.str();
     EXPECT_EQ((*fx)->permutationCount(), 2u);
-    EXPECT_EQ((*fx)->program(effect::PassKind::Forward, {{"B", "1", {}}}, d), nullptr);
+    EXPECT_EQ((*fx)->program(describe::PassKind::Forward, {{"B", "1", {}}}, d), nullptr);
     ASSERT_TRUE(d.hasErrors());
     EXPECT_TRUE(d.contains(":5:17: error: '" + t.effect + "' would compile permutation 'A=0|B=1', one more than its variant_budget of 2 "
                            "(already compiled: A=0|B=0; A=1|B=0)"))

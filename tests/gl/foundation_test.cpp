@@ -10,7 +10,7 @@ namespace tessera::testing {
 namespace {
 
 namespace fs = std::filesystem;
-using effect::PassKind;
+using describe::PassKind;
 
 class Foundation : public GlTest {};
 
@@ -25,13 +25,13 @@ TEST_F(Foundation, EveryDataEffectCompilesEveryVariant) {
         ASSERT_TRUE(fx.ok()) << fx.diagnostics().str();
         EXPECT_FALSE(fx.diagnostics().hasErrors()) << fx.diagnostics().str();
         std::size_t expected = 0;
-        for (PassKind pass : effect::variantsOf((*fx)->desc()))
+        for (PassKind pass : describe::variantsOf((*fx)->desc()))
             expected += pass == PassKind::ShadowCubeInstanced && !headless().device.viewportLayerArray ? 0 : 1;
         EXPECT_EQ((*fx)->compiledVariantCount(), expected) << path;
-        for (PassKind pass : effect::variantsOf((*fx)->desc())) {
+        for (PassKind pass : describe::variantsOf((*fx)->desc())) {
             if (pass == PassKind::ShadowCubeInstanced && !headless().device.viewportLayerArray) continue;
             Diagnostics d;
-            EXPECT_NE((*fx)->program(pass, {}, d), nullptr) << path << " " << effect::passKey(pass) << "\n" << d.str();
+            EXPECT_NE((*fx)->program(pass, {}, d), nullptr) << path << " " << describe::passKey(pass) << "\n" << d.str();
         }
     }
     EXPECT_GE(effects, 3);

@@ -12,7 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "material_reference.hpp"
-#include "tessera/scene/scene_desc.hpp"
+#include "tessera/describe/scene_desc.hpp"
 
 namespace tessera::testing {
 
@@ -26,9 +26,9 @@ struct RayHit {
 class RayCaster {
 public:
     // Every object of the scene must be a box (asserted by the caller through `ok()`).
-    explicit RayCaster(const scene::SceneDesc& scene) {
-        for (const scene::Object& o : scene.objects) {
-            if (o.mesh.kind != scene::MeshKind::Box) {
+    explicit RayCaster(const describe::SceneDesc& scene) {
+        for (const describe::Object& o : scene.objects) {
+            if (o.mesh.kind != describe::MeshKind::Box) {
                 mOk = false;
                 continue;
             }
@@ -88,17 +88,17 @@ public:
     }
 
     // True when nothing lies between `p` and the light (p is on a surface facing it).
-    [[nodiscard]] bool sees(const scene::Light& light, glm::dvec3 p) const {
-        if (light.type == scene::LightType::Directional) return !cast(p, -glm::dvec3(light.direction), 1e-7);
+    [[nodiscard]] bool sees(const describe::Light& light, glm::dvec3 p) const {
+        if (light.type == describe::LightType::Directional) return !cast(p, -glm::dvec3(light.direction), 1e-7);
         const glm::dvec3 toLight = glm::dvec3(light.position) - p;
         const double distance = glm::length(toLight);
         return !cast(p, toLight / distance, 1e-7, distance);
     }
 
     // Unshadowed radiance of `light` at p and the unit direction to it (lights.glsl).
-    [[nodiscard]] static glm::dvec3 incoming(const scene::Light& light, glm::dvec3 p, glm::dvec3& toLight) {
+    [[nodiscard]] static glm::dvec3 incoming(const describe::Light& light, glm::dvec3 p, glm::dvec3& toLight) {
         const glm::dvec3 radiance = glm::dvec3(light.color) * double(light.power);
-        if (light.type == scene::LightType::Directional) {
+        if (light.type == describe::LightType::Directional) {
             toLight = -glm::normalize(glm::dvec3(light.direction));
             return radiance;
         }
@@ -106,7 +106,7 @@ public:
         const double d = glm::length(v);
         toLight = v / d;
         double falloff = pointFalloff(glm::dvec3(light.attenuation), light.range, d);
-        if (light.type == scene::LightType::Spot) {
+        if (light.type == describe::LightType::Spot) {
             const double cosAngle = glm::dot(-toLight, glm::normalize(glm::dvec3(light.direction)));
             const double inner = std::cos(glm::radians(double(light.innerAngleDegrees) * 0.5));
             const double outer = std::cos(glm::radians(double(light.outerAngleDegrees) * 0.5));
@@ -145,9 +145,9 @@ inline void pixelRay(const glm::dmat4& inverseViewProjection, double x, double y
 }
 
 // Shades every pixel of a matte scene (material_reference.hpp's Lambert case: `albedo`, no specular).
-inline std::vector<ReferencePixel> referenceImage(const RayCaster& caster, const scene::SceneDesc& scene, int width, int height,
+inline std::vector<ReferencePixel> referenceImage(const RayCaster& caster, const describe::SceneDesc& scene, int width, int height,
                                                   glm::dvec3 albedo) {
-    const scene::Camera& c = scene.camera;
+    const describe::Camera& c = scene.camera;
     const glm::dmat4 vp = glm::dmat4(c.projection(float(width) / float(height))) * glm::dmat4(c.view());
     const glm::dmat4 inverse = glm::inverse(vp);
     std::vector<ReferencePixel> out(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
@@ -161,7 +161,7 @@ inline std::vector<ReferencePixel> referenceImage(const RayCaster& caster, const
             px.surface = hit->surface;
             px.color = glm::dvec3(scene.ambient) * albedo;
             for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-                const scene::Light& light = scene.lights[i];
+                const describe::Light& light = scene.lights[i];
                 glm::dvec3 L;
                 const glm::dvec3 radiance = RayCaster::incoming(light, hit->position, L);
                 const double NdotL = glm::dot(hit->normal, L);

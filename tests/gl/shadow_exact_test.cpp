@@ -42,7 +42,7 @@ class ShadowExact : public GlTest {
 protected:
     struct Pixel {
         ReferencePixel ref;
-        double added[scene::kMaxLights] = {};  // what light i adds (channel 0) where it is not blocked
+        double added[describe::kMaxLights] = {};  // what light i adds (channel 0) where it is not blocked
         int occluder = -1;
     };
 
@@ -63,7 +63,7 @@ protected:
         EXPECT_EQ(h, height);
         if (hdr.empty()) return result;
 
-        const scene::SceneDesc& scene = r.scene();
+        const describe::SceneDesc& scene = r.scene();
         const RayCaster caster(scene);
         EXPECT_TRUE(caster.ok()) << "exact-answer scenes are made of boxes";
         const std::vector<ReferencePixel> ref = referenceImage(caster, scene, width, height, kAlbedo);
@@ -86,7 +86,7 @@ protected:
                     const glm::dvec3 radiance = RayCaster::incoming(scene.lights[i], hit->position, L);
                     p.added[i] = radiance.x * kAlbedo.x * std::max(glm::dot(hit->normal, L), 0.0);
                     if ((p.ref.shadowed >> i & 1u) && p.occluder < 0) {
-                        const glm::dvec3 toLight = scene.lights[i].type == scene::LightType::Directional
+                        const glm::dvec3 toLight = scene.lights[i].type == describe::LightType::Directional
                                                        ? -glm::dvec3(scene.lights[i].direction)
                                                        : glm::normalize(glm::dvec3(scene.lights[i].position) - hit->position);
                         if (const auto blocker = caster.cast(hit->position, toLight, 1e-7)) p.occluder = blocker->surface / 6;
@@ -170,7 +170,7 @@ protected:
                 }
                 const double renderEdge = x - kEdgeWindow + 1 + (leftLit ? lit : 2.0 * kEdgeWindow - lit);
                 // The CPU edge: bisection between the two pixel centres on the visibility of the hit point.
-                const scene::Light& l = scene.lights[std::size_t(light)];
+                const describe::Light& l = scene.lights[std::size_t(light)];
                 double a = x + 0.5, b = x + 1.5;
                 for (int it = 0; it < 30; ++it) {
                     const double m = 0.5 * (a + b);
@@ -210,10 +210,10 @@ protected:
 
 // The temple's spot settings, unchanged, on plates 5 to 80 cm above a floor 6.7 m from the light.
 TEST_F(ShadowExact, SpotShadowsOfOccludersNearTheReceiverMatchARayCast) {
-    auto temple = scene::loadScene("data/scenes/temple.scene.yaml", roots());
+    auto temple = describe::loadScene("data/scenes/temple.scene.yaml", roots());
     ASSERT_TRUE(temple.ok()) << temple.diagnostics().str();
-    const scene::Light& templeSpot = temple->lights[2];
-    ASSERT_EQ(templeSpot.type, scene::LightType::Spot);
+    const describe::Light& templeSpot = temple->lights[2];
+    ASSERT_EQ(templeSpot.type, describe::LightType::Spot);
     const ExactResult r = run("tests/data/scenes/shadow_exact/spot.scene.yaml", "spot", 256, 256, [&](render::Renderer& renderer) {
         renderer.scene().lights[0].shadow = templeSpot.shadow;
     });

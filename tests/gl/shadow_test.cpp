@@ -25,7 +25,7 @@ protected:
         }
     };
 
-    Frame renderKnown(scene::LightType type, render::CubeMethod method = render::CubeMethod::Geometry) {
+    Frame renderKnown(describe::LightType type, render::CubeMethod method = render::CubeMethod::Geometry) {
         auto lib = freshLibrary();
         auto renderer = render::Renderer::create(*lib, "tests/data/scenes/shadow_known.scene.yaml", logger());
         EXPECT_TRUE(renderer.ok()) << renderer.diagnostics().str();
@@ -40,7 +40,7 @@ protected:
         render::FrameSettings settings{f.width, f.height};
         r.render(settings);
         f.hdr = r.readTargetFloat("hdr", f.width, f.height);
-        const scene::Camera& c = r.scene().camera;
+        const describe::Camera& c = r.scene().camera;
         f.viewProjection = c.projection(160.0f / 120.0f) * c.view();
         return f;
     }
@@ -48,7 +48,7 @@ protected:
 
 TEST_F(Shadows, OccluderLeavesOnlyAmbientUnderItForEveryLightType) {
     // Floor albedo 0.9, ambient 0.1: a receiver that sees no light keeps exactly 0.09 in every channel.
-    for (scene::LightType type : {scene::LightType::Directional, scene::LightType::Point, scene::LightType::Spot}) {
+    for (describe::LightType type : {describe::LightType::Directional, describe::LightType::Point, describe::LightType::Spot}) {
         const Frame f = renderKnown(type);
         ASSERT_FALSE(f.hdr.empty());
         const float shadowed = f.at({0.0f, 0.0f, 0.0f}, 0);
@@ -59,13 +59,13 @@ TEST_F(Shadows, OccluderLeavesOnlyAmbientUnderItForEveryLightType) {
 }
 
 TEST_F(Shadows, CubeMethodsGiveTheSameImage) {
-    const Frame geometry = renderKnown(scene::LightType::Point, render::CubeMethod::Geometry);
-    const Frame six = renderKnown(scene::LightType::Point, render::CubeMethod::SixPass);
+    const Frame geometry = renderKnown(describe::LightType::Point, render::CubeMethod::Geometry);
+    const Frame six = renderKnown(describe::LightType::Point, render::CubeMethod::SixPass);
     ASSERT_EQ(geometry.hdr.size(), six.hdr.size());
     std::vector<const Frame*> others{&six};
     Frame instanced;
     if (headless().device.viewportLayerArray) {
-        instanced = renderKnown(scene::LightType::Point, render::CubeMethod::Instanced);
+        instanced = renderKnown(describe::LightType::Point, render::CubeMethod::Instanced);
         others.push_back(&instanced);
     }
     for (const Frame* other : others) {
@@ -146,7 +146,7 @@ TEST_F(Shadows, DisplacedTessellatedCasterShadowsWhereItsGeometryIs) {
     (*renderer)->render(settings);
     int w = 0, h = 0;
     const auto hdr = (*renderer)->readTargetFloat("hdr", w, h);
-    const scene::Camera& c = (*renderer)->scene().camera;
+    const describe::Camera& c = (*renderer)->scene().camera;
     const glm::mat4 vp = c.projection(1.0f) * c.view();
     auto at = [&](glm::vec3 world) {
         const glm::vec4 p = vp * glm::vec4(world, 1.0f);
@@ -180,7 +180,7 @@ TEST_F(Shadows, EditingACastersAmplitudeReRendersItsShadow) {
         r.render(settings);
         int w = 0, h = 0;
         const auto hdr = r.readTargetFloat("hdr", w, h);
-        const scene::Camera& c = r.scene().camera;
+        const describe::Camera& c = r.scene().camera;
         const glm::vec4 p = c.projection(1.0f) * c.view() * glm::vec4(world, 1.0f);
         const int x = int((p.x / p.w * 0.5f + 0.5f) * float(w)), y = int((0.5f - p.y / p.w * 0.5f) * float(h));
         return hdr[std::size_t((y * w + x) * 4)] > 0.3f;

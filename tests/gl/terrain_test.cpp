@@ -182,8 +182,8 @@ TEST_F(Terrain, HeightmapNormalsOnAKnownRamp) {
 }
 
 TEST_F(Terrain, SharedEdgesGetIdenticalFactorsWithinBoundsAndCulledPatchesAreFlagged) {
-    effect::VariantDesc variant;
-    variant.stages[static_cast<std::size_t>(effect::Stage::Compute)] = effect::StageRef{"tests/data/shaders/tess_factors.comp", {}};
+    describe::VariantDesc variant;
+    variant.stages[static_cast<std::size_t>(describe::Stage::Compute)] = describe::StageRef{"tests/data/shaders/tess_factors.comp", {}};
     auto program = effect::buildProgram(variant, roots(), {{}, false, "tess factors"}, {});
     ASSERT_TRUE(program.ok()) << program.diagnostics().str();
     const glm::ivec2 cells(12, 12);

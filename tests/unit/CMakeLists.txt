@@ -1,4 +1,5 @@
 add_subdirectory(asset)
+add_subdirectory(describe)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/effect/CMakeLists.txt)
   add_subdirectory(effect)
 endif()

@@ -5,6 +5,8 @@
 
 namespace tessera::effect {
 
+using namespace describe;  // the descriptions this module builds from
+
 Effect::Effect(std::string path, EffectDesc desc, const EffectBuildContext& context)
     : mPath(std::move(path)),
       mDesc(std::move(desc)),

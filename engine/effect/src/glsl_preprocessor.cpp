@@ -7,6 +7,8 @@
 
 namespace tessera::effect {
 
+using namespace describe;  // the descriptions this module builds from
+
 namespace fs = std::filesystem;
 
 namespace {

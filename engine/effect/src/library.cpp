@@ -1,8 +1,10 @@
 #include "tessera/effect/library.hpp"
 
-#include "tessera/effect/document_resolve.hpp"
+#include "tessera/describe/document_resolve.hpp"
 
 namespace tessera::effect {
+
+using namespace describe;  // the descriptions this module builds from
 
 Library::Library(asset::AssetRoots roots, bool viewportLayerSupported)
     : mRoots(std::move(roots)), mViewportLayer(viewportLayerSupported), mTextures(mRoots) {}

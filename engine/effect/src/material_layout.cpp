@@ -2,6 +2,8 @@
 
 namespace tessera::effect {
 
+using namespace describe;  // the descriptions this module builds from
+
 namespace {
 
 int roundUp(int value, int multiple) { return (value + multiple - 1) / multiple * multiple; }

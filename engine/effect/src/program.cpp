@@ -7,6 +7,45 @@
 
 namespace tessera::effect {
 
+using namespace describe;  // the descriptions this module builds from
+
+gl::RasterState rasterState(const RenderState& state) {
+    gl::RasterState r;
+    switch (state.cull) {
+        case CullMode::None: r.cullFace = GL_NONE; break;
+        case CullMode::Back: r.cullFace = GL_BACK; break;
+        case CullMode::Front: r.cullFace = GL_FRONT; break;
+    }
+    switch (state.depthTest) {
+        case DepthTest::Off: r.depthFunc = GL_NONE; break;
+        case DepthTest::Less: r.depthFunc = GL_LESS; break;
+        case DepthTest::LessEqual: r.depthFunc = GL_LEQUAL; break;
+        case DepthTest::Equal: r.depthFunc = GL_EQUAL; break;
+        case DepthTest::Greater: r.depthFunc = GL_GREATER; break;
+        case DepthTest::Always: r.depthFunc = GL_ALWAYS; break;
+    }
+    r.depthWrite = state.depthWrite;
+    auto blend = [&](GLenum sourceColor, GLenum destinationColor, GLenum sourceAlpha, GLenum destinationAlpha) {
+        r.blend = true;
+        r.blendSourceColor = sourceColor;
+        r.blendDestinationColor = destinationColor;
+        r.blendSourceAlpha = sourceAlpha;
+        r.blendDestinationAlpha = destinationAlpha;
+    };
+    switch (state.blend) {
+        case BlendMode::Off: break;
+        case BlendMode::Alpha: blend(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA); break;
+        case BlendMode::Add: blend(GL_ONE, GL_ONE, GL_ONE, GL_ONE); break;
+        case BlendMode::Multiply: blend(GL_DST_COLOR, GL_ZERO, GL_DST_COLOR, GL_ZERO); break;
+        case BlendMode::Premultiplied: blend(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA); break;
+    }
+    r.polygonOffsetFactor = state.polygonOffsetFactor;
+    r.polygonOffsetUnits = state.polygonOffsetUnits;
+    r.wireframe = state.wireframe;
+    r.colorWrite = state.colorWrite;
+    return r;
+}
+
 const char* glslTypeName(GLenum type) {
     switch (type) {
         case GL_FLOAT: return "float";
@@ -168,6 +207,7 @@ Result<CompiledProgram> buildProgram(const VariantDesc& variant, const asset::As
     Diagnostics d;
     CompiledProgram out;
     out.variant = variant;
+    out.raster = rasterState(variant.state);
     PreprocessOptions pre;
     pre.defines = variant.defines;
     pre.defines.insert(pre.defines.end(), options.extraDefines.begin(), options.extraDefines.end());

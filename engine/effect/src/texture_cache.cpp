@@ -11,6 +11,8 @@
 
 namespace tessera::effect {
 
+using namespace describe;  // the descriptions this module builds from
+
 namespace {
 gl::Texture solid(const std::string& label, std::array<std::uint8_t, 4> rgba, bool checker) {
     constexpr int kSize = 8;

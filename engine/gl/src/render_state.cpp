@@ -5,48 +5,28 @@
 namespace tessera::gl {
 
 namespace {
-GLenum depthFunction(DepthTest test) {
-    switch (test) {
-        case DepthTest::Off: return GL_ALWAYS;
-        case DepthTest::Less: return GL_LESS;
-        case DepthTest::LessEqual: return GL_LEQUAL;
-        case DepthTest::Equal: return GL_EQUAL;
-        case DepthTest::Greater: return GL_GREATER;
-        case DepthTest::Always: return GL_ALWAYS;
-    }
-    return GL_LESS;
-}
-
 void setEnabled(GLenum capability, bool enabled) { enabled ? glEnable(capability) : glDisable(capability); }
-
-void applyBlend(BlendMode mode) {
-    setEnabled(GL_BLEND, mode != BlendMode::Off);
-    switch (mode) {
-        case BlendMode::Off: break;
-        case BlendMode::Alpha: glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA); break;
-        case BlendMode::Add: glBlendFunc(GL_ONE, GL_ONE); break;
-        case BlendMode::Multiply: glBlendFunc(GL_DST_COLOR, GL_ZERO); break;
-        case BlendMode::Premultiplied: glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA); break;
-    }
-}
 }  // namespace
 
-void StateTracker::apply(const RenderState& s) {
+void StateTracker::apply(const RasterState& s) {
     const bool all = !mStateKnown;
     if (!all && s == mState) {
         ++mDropped;
         return;
     }
-    if (all || s.cull != mState.cull) {
-        setEnabled(GL_CULL_FACE, s.cull != CullMode::None);
-        if (s.cull != CullMode::None) glCullFace(s.cull == CullMode::Back ? GL_BACK : GL_FRONT);
+    if (all || s.cullFace != mState.cullFace) {
+        setEnabled(GL_CULL_FACE, s.cullFace != GL_NONE);
+        if (s.cullFace != GL_NONE) glCullFace(s.cullFace);
     }
-    if (all || s.depthTest != mState.depthTest) {
-        setEnabled(GL_DEPTH_TEST, s.depthTest != DepthTest::Off);
-        glDepthFunc(depthFunction(s.depthTest));
+    if (all || s.depthFunc != mState.depthFunc) {
+        setEnabled(GL_DEPTH_TEST, s.depthFunc != GL_NONE);
+        glDepthFunc(s.depthFunc == GL_NONE ? GL_ALWAYS : s.depthFunc);
     }
     if (all || s.depthWrite != mState.depthWrite) glDepthMask(s.depthWrite ? GL_TRUE : GL_FALSE);
-    if (all || s.blend != mState.blend) applyBlend(s.blend);
+    if (all || s.blend != mState.blend) setEnabled(GL_BLEND, s.blend);
+    if (s.blend && (all || !mState.blend || s.blendSourceColor != mState.blendSourceColor || s.blendDestinationColor != mState.blendDestinationColor ||
+                    s.blendSourceAlpha != mState.blendSourceAlpha || s.blendDestinationAlpha != mState.blendDestinationAlpha))
+        glBlendFuncSeparate(s.blendSourceColor, s.blendDestinationColor, s.blendSourceAlpha, s.blendDestinationAlpha);
     if (all || s.polygonOffsetFactor != mState.polygonOffsetFactor || s.polygonOffsetUnits != mState.polygonOffsetUnits) {
         const bool on = s.polygonOffsetFactor != 0.0f || s.polygonOffsetUnits != 0.0f;
         setEnabled(GL_POLYGON_OFFSET_FILL, on);

@@ -6,10 +6,12 @@
 #include <system_error>
 
 #include "tessera/core/text.hpp"
-#include "tessera/effect/document_resolve.hpp"
-#include "tessera/effect/effect_parser.hpp"
+#include "tessera/describe/document_resolve.hpp"
+#include "tessera/describe/effect_parser.hpp"
 
 namespace tessera::render {
+
+using namespace describe;  // the descriptions this module builds from
 
 namespace fs = std::filesystem;
 
@@ -35,11 +37,11 @@ bool isFileMaterial(const std::string& key) { return key.find('#') == std::strin
 
 // What must not change for an effect to be swapped under live materials and render objects: the parameter
 // list (materials' value and texture slots follow it) and the geometry contract (meshes were built for it).
-std::string signature(const effect::EffectDesc& desc) {
+std::string signature(const describe::EffectDesc& desc) {
     std::string s = std::to_string(static_cast<int>(desc.kind)) + "|" + std::to_string(desc.patchVertices) + "|" +
                     std::to_string(desc.tessellated()) + "|" + std::to_string(desc.animated);
-    for (const effect::ParameterDesc& p : desc.parameters)
-        s += ";" + p.name + ":" + effect::paramTypeKey(p.type) + "[" + std::to_string(p.arraySize) + "]" + p.define;
+    for (const describe::ParameterDesc& p : desc.parameters)
+        s += ";" + p.name + ":" + describe::paramTypeKey(p.type) + "[" + std::to_string(p.arraySize) + "]" + p.define;
     return s;
 }
 // Materials keep their uniform block (sized and filled from the slots) and texture units across a swap.
@@ -108,8 +110,8 @@ bool HotReloader::isSceneFile(const std::string& path) const {
     if (same(mOptions.scenePath)) return true;
     if (!mRenderer) return false;
     if (same(mRenderer->pipeline().path)) return true;
-    for (const scene::Object& o : mRenderer->scene().objects) {
-        if (o.mesh.kind != scene::MeshKind::Model) continue;
+    for (const describe::Object& o : mRenderer->scene().objects) {
+        if (o.mesh.kind != describe::MeshKind::Model) continue;
         if (same(o.mesh.model)) return true;
         // Companions of a model (.mtl, .bin buffers) sit next to it and share nothing we could match on
         // besides the folder.
@@ -163,7 +165,7 @@ void HotReloader::planFile(const asset::FileChange& change, Plan& plan) {
     // Possibly a base file that materials `extends`: resolve each file material's chain to find out.
     for (const auto& [key, material] : mLibrary->materials()) {
         if (!isFileMaterial(key)) continue;
-        auto chain = effect::loadResolvedDocument(mOptions.roots.resolve(key), key, "material", mOptions.roots);
+        auto chain = describe::loadResolvedDocument(mOptions.roots.resolve(key), key, "material", mOptions.roots);
         if (!chain) continue;
         for (const std::string& file : chain->files)
             if (canonicalPath(file) == path) plan.materials.insert(key);
@@ -174,7 +176,7 @@ void HotReloader::planEffect(const std::string& key, const std::string& changedP
     const effect::Effect* live = mLibrary->effects().at(key).get();
     // Parse only (no GL) first: a changed parameter list cannot be swapped under live materials, and there is
     // no point compiling it to find that out.
-    auto desc = effect::loadEffect(key, mOptions.roots);
+    auto desc = describe::loadEffect(key, mOptions.roots);
     if (desc && signature(*desc) != signature(live->desc())) {
         plan.whole = true;
         plan.wholeReason = "effect " + key + " changed its parameters or geometry";
@@ -209,8 +211,8 @@ bool HotReloader::execute(const Plan& plan) {
         }
         // Not cached: materials naming it show the fallback because it was missing when they loaded.
         for (const auto& [key, material] : mLibrary->materials())
-            for (const effect::ParameterDesc& p : material->effect().desc().parameters)
-                if (effect::isTexture(p.type) && !mLibrary->textures().isBuiltin(material->texturePath(p.name)) &&
+            for (const describe::ParameterDesc& p : material->effect().desc().parameters)
+                if (describe::isTexture(p.type) && !mLibrary->textures().isBuiltin(material->texturePath(p.name)) &&
                     canonicalPath(mOptions.roots.resolve(material->texturePath(p.name))) == texture) {
                     if (!isFileMaterial(key)) return rebuildWhole(display(texture) + " appeared (a model uses it)");
                     materials.insert(key);
@@ -266,7 +268,7 @@ HotReloader::EffectReload HotReloader::reloadEffect(const std::string& key, cons
     // swapped: a switch combination that fails to compile must not replace a working one.
     for (const auto& [materialKey, material] : mLibrary->materials())
         if (&material->effect() == live)
-            for (effect::PassKind pass : effect::variantsOf(fresh->desc())) (void)fresh->program(pass, material->switches(), d);
+            for (describe::PassKind pass : describe::variantsOf(fresh->desc())) (void)fresh->program(pass, material->switches(), d);
     if (d.hasErrors()) {
         record("effect " + key, "effect " + key, d, start);
         return EffectReload::Failed;
@@ -283,11 +285,11 @@ HotReloader::EffectReload HotReloader::reloadEffect(const std::string& key, cons
 bool HotReloader::shadowVariantsAffected(effect::Effect& live, const std::set<std::string>& changedPaths) const {
     if (changedPaths.empty()) return true;
     std::set<std::string> forward, shadow;
-    for (effect::PassKind pass : effect::variantsOf(live.desc())) {
+    for (describe::PassKind pass : describe::variantsOf(live.desc())) {
         Diagnostics ignored;
         const effect::CompiledProgram* program = live.program(pass, {}, ignored);
         if (!program) continue;
-        auto& into = pass == effect::PassKind::Forward || pass == effect::PassKind::Compute ? forward : shadow;
+        auto& into = pass == describe::PassKind::Forward || pass == describe::PassKind::Compute ? forward : shadow;
         for (const std::string& dependency : program->dependencies) into.insert(canonicalPath(dependency));
     }
     // Only a file that feeds the forward program and no shadow program (typically a fragment stage) leaves

@@ -2,6 +2,8 @@
 
 namespace tessera::render {
 
+using namespace describe;  // the descriptions this module builds from
+
 MethodChoice chooseMethods(const std::string& rendererName, bool viewportLayerSupported) {
     if (rendererName.find("NVIDIA") != std::string::npos)
         return {viewportLayerSupported ? CubeMethod::Instanced : CubeMethod::Geometry, true,

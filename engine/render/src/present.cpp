@@ -4,6 +4,8 @@
 
 namespace tessera::render {
 
+using namespace describe;  // the descriptions this module builds from
+
 void presentToDefaultFramebuffer(Renderer& renderer, int width, int height) {
     gl::StateTracker& state = renderer.state();
     RenderTarget* output = renderer.targets().find(renderer.pipeline().output);
@@ -20,7 +22,7 @@ void presentToDefaultFramebuffer(Renderer& renderer, int width, int height) {
 void clearDefaultFramebuffer(gl::StateTracker& state, int width, int height) {
     state.bindFramebuffer(0);
     state.viewport(0, 0, width, height);
-    gl::RenderState open;  // clears obey the colour write mask
+    gl::RasterState open;  // clears obey the colour write mask
     open.colorWrite = true;
     state.apply(open);
     const float grey[4] = {0.12f, 0.12f, 0.14f, 1.0f};

@@ -5,6 +5,8 @@
 
 namespace tessera::render {
 
+using namespace describe;  // the descriptions this module builds from
+
 namespace {
 GLenum internalFormat(TargetFormat format) {
     switch (format) {

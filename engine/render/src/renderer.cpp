@@ -14,6 +14,8 @@
 
 namespace tessera::render {
 
+using namespace describe;  // the descriptions this module builds from
+
 namespace {
 constexpr GLsizeiptr kObjectStride = 256;  // >= GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT on every driver we know
 
@@ -55,7 +57,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(effect::Library& library, con
 
 Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipelineOverride) {
     Diagnostics d;
-    auto sceneDesc = scene::loadScene(scenePath, mLibrary.roots());
+    auto sceneDesc = describe::loadScene(scenePath, mLibrary.roots());
     if (!sceneDesc) return sceneDesc.diagnostics();
     d.append(sceneDesc.diagnostics());  // warnings (e.g. an old shadow bias key)
     mScene = sceneDesc.take();
@@ -64,7 +66,7 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     if (!pipeline) return pipeline.diagnostics();
     mPipeline = pipeline.take();
 
-    auto addObject = [&](const scene::Object& o, asset::MeshData mesh, effect::Material* material) {
+    auto addObject = [&](const describe::Object& o, asset::MeshData mesh, effect::Material* material) {
         if (mesh.vertices.empty() || mesh.indices.empty()) {
             d.error(o.pos, "object '" + o.name + "' has an empty mesh");
             return;
@@ -94,14 +96,14 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
         mObjects.push_back(r);
     };
 
-    for (const scene::Object& o : mScene.objects) {
+    for (const describe::Object& o : mScene.objects) {
         auto material = mLibrary.material(o.material);
         d.append(material.diagnostics());
         if (!material) {
             d.add({Severity::Note, o.materialPos, "while loading material of object '" + o.name + "'", {}, {}});
             continue;
         }
-        if (o.mesh.kind != scene::MeshKind::Model) {
+        if (o.mesh.kind != describe::MeshKind::Model) {
             addObject(o, scene::makeMesh(o.mesh), *material);
             continue;
         }
@@ -127,7 +129,7 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
         const PassDesc& pass = mPipeline.passes[i];
         if (pass.type != PassType::Post) continue;
         // A compute form writes its target through an image: its format is a compile-time switch.
-        std::vector<effect::Define> switches;
+        std::vector<describe::Define> switches;
         if (const TargetDesc* t = mPipeline.target(pass.target))
             switches.push_back({"TESSERA_OUTPUT_FORMAT", imageFormatName(t->format), {}});
         auto material = mLibrary.passMaterial(mPipeline.path + "#" + std::to_string(i), pass.effect, pass.parameters, switches);
@@ -180,10 +182,10 @@ void Renderer::setShadowBlock(const ShadowBlock& block) {
 
 void Renderer::uploadLights() {
     LightsBlock block;
-    for (std::size_t i = 0; i < mScene.lights.size() && i < scene::kMaxLights; ++i) {
-        const scene::Light& l = mScene.lights[i];
+    for (std::size_t i = 0; i < mScene.lights.size() && i < describe::kMaxLights; ++i) {
+        const describe::Light& l = mScene.lights[i];
         LightData& out = block.lights[i];
-        const float type = l.type == scene::LightType::Directional ? 0.0f : l.type == scene::LightType::Point ? 1.0f : 2.0f;
+        const float type = l.type == describe::LightType::Directional ? 0.0f : l.type == describe::LightType::Point ? 1.0f : 2.0f;
         out.positionType = glm::vec4(l.position, type);
         out.directionRange = glm::vec4(l.direction, l.range);
         out.colorPower = glm::vec4(l.color, l.power);
@@ -191,7 +193,7 @@ void Renderer::uploadLights() {
         out.spot = {std::cos(glm::radians(l.innerAngleDegrees * 0.5f)), std::cos(glm::radians(l.outerAngleDegrees * 0.5f)), -1.0f, 0.0f};
     }
     mShadows->describe(mScene, block);
-    block.count = glm::ivec4(static_cast<int>(std::min(mScene.lights.size(), scene::kMaxLights)), 0, 0, 0);
+    block.count = glm::ivec4(static_cast<int>(std::min(mScene.lights.size(), describe::kMaxLights)), 0, 0, 0);
     block.ambient = glm::vec4(mScene.ambient, 0.0f);
     mLightsBuffer.update(0, sizeof block, &block);
     mState.bindUniformBuffer(effect::block::kLights, mLightsBuffer.id(), 0, sizeof(LightsBlock));
@@ -204,7 +206,7 @@ void Renderer::bindEngineTextures(const effect::CompiledProgram& program) {
     }
     if (const int unit = program.engineUnit("tessera_sceneDepth"); unit >= 0) {
         mState.bindTexture(unit, mSceneDepth ? mSceneDepth->id() : mFarDepth.id());
-        mState.bindSampler(unit, mLibrary.textures().sampler({effect::Filter::Nearest, effect::Wrap::Clamp, 1.0f}).id());
+        mState.bindSampler(unit, mLibrary.textures().sampler({describe::Filter::Nearest, describe::Wrap::Clamp, 1.0f}).id());
     }
     if (const int unit = program.engineUnit("tessera_shadowCube"); unit >= 0) {
         mState.bindTexture(unit, mShadows->mapsCube().id());
@@ -212,14 +214,14 @@ void Renderer::bindEngineTextures(const effect::CompiledProgram& program) {
     }
 }
 
-void Renderer::drawObject(const RenderObject& object, effect::PassKind pass, GLsizei instances, bool wireframe) {
+void Renderer::drawObject(const RenderObject& object, describe::PassKind pass, GLsizei instances, bool wireframe) {
     // Built at load or when a switch changed (never here): a failure was reported then.
     const effect::CompiledProgram* program = object.material->drawProgram(pass);
     if (!program) return;
     mState.useProgram(program->program.id());
-    gl::RenderState rs = program->variant.state;
-    rs.wireframe = wireframe && pass == effect::PassKind::Forward;
-    if (pass != effect::PassKind::Forward && mShadowSlopeBias > 0.0f) {
+    gl::RasterState rs = program->raster;
+    rs.wireframe = wireframe && pass == describe::PassKind::Forward;
+    if (pass != describe::PassKind::Forward && mShadowSlopeBias > 0.0f) {
         rs.polygonOffsetFactor = mShadowSlopeBias;
         rs.polygonOffsetUnits = 1.0f;
     }
@@ -243,7 +245,7 @@ void Renderer::runScenePass(const PassDesc& pass, const FrameSettings& settings)
     mState.viewport(0, 0, target->width, target->height);
     if (pass.clearColor || pass.clearDepth) {
         // Clears obey the write masks: open them first.
-        gl::RenderState open;
+        gl::RasterState open;
         open.colorWrite = true;
         open.depthWrite = true;
         mState.apply(open);
@@ -257,12 +259,12 @@ void Renderer::runScenePass(const PassDesc& pass, const FrameSettings& settings)
     std::vector<const RenderObject*> queue;
     for (const RenderObject& o : mObjects)
         if (o.queue == pass.queue) queue.push_back(&o);
-    if (pass.queue == scene::Queue::Transparent) {
+    if (pass.queue == describe::Queue::Transparent) {
         const glm::vec3 eye = mScene.camera.position;
         auto distance = [&](const RenderObject* o) { return glm::length((o->worldBounds.min + o->worldBounds.max) * 0.5f - eye); };
         std::stable_sort(queue.begin(), queue.end(), [&](auto* a, auto* b) { return distance(a) > distance(b); });
     }
-    for (const RenderObject* o : queue) drawObject(*o, effect::PassKind::Forward, 1, settings.wireframe);
+    for (const RenderObject* o : queue) drawObject(*o, describe::PassKind::Forward, 1, settings.wireframe);
 }
 
 void Renderer::runCopyPass(const PassDesc& pass) {
@@ -293,8 +295,8 @@ void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameS
                     from->framebuffer.blitTo(target->framebuffer.id(), from->width, from->height, target->width, target->height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
         return;
     }
-    const bool compute = usesCompute(pass) && material->effect().hasVariant(effect::PassKind::Compute);
-    const effect::CompiledProgram* program = material->drawProgram(compute ? effect::PassKind::Compute : effect::PassKind::Forward);
+    const bool compute = usesCompute(pass) && material->effect().hasVariant(describe::PassKind::Compute);
+    const effect::CompiledProgram* program = material->drawProgram(compute ? describe::PassKind::Compute : describe::PassKind::Forward);
     if (!program) return;
     FrameSettings sized = settings;
     sized.width = target->width;
@@ -307,7 +309,7 @@ void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameS
         for (const effect::ParameterSlot& slot : material->effect().slots())
             if (slot.name == param && slot.textureUnit >= 0 && texture) {
                 mState.bindTexture(slot.textureUnit, texture->id());
-                mState.bindSampler(slot.textureUnit, mLibrary.textures().sampler({effect::Filter::Linear, effect::Wrap::Clamp, 1.0f}).id());
+                mState.bindSampler(slot.textureUnit, mLibrary.textures().sampler({describe::Filter::Linear, describe::Wrap::Clamp, 1.0f}).id());
             }
     }
     bindEngineTextures(*program);
@@ -323,7 +325,7 @@ void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameS
     }
     mState.bindFramebuffer(target->framebuffer.id());
     mState.viewport(0, 0, target->width, target->height);
-    mState.apply(program->variant.state);
+    mState.apply(program->raster);
     mState.bindVertexArray(mEmptyVertexArray.id());
     mState.drawArrays(GL_TRIANGLES, 3);
 }
@@ -333,10 +335,10 @@ void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameS
 void Renderer::bindCameraValues() {
     for (effect::Material* m : mPostMaterials) {
         if (!m) continue;
-        for (const effect::ParameterDesc& p : m->effect().desc().parameters) {
+        for (const describe::ParameterDesc& p : m->effect().desc().parameters) {
             float value = 0.0f;
-            if (p.bind == effect::EngineBinding::CameraFocusDistance) value = mScene.camera.focus();
-            else if (p.bind == effect::EngineBinding::CameraFocusRange && mScene.camera.focusRange > 0.0f) value = mScene.camera.focusRange;
+            if (p.bind == describe::EngineBinding::CameraFocusDistance) value = mScene.camera.focus();
+            else if (p.bind == describe::EngineBinding::CameraFocusRange && mScene.camera.focusRange > 0.0f) value = mScene.camera.focusRange;
             else continue;
             if (m->value(p.name) != std::vector<float>{value}) m->set(p.name, {value});
         }

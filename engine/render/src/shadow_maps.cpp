@@ -11,6 +11,8 @@
 
 namespace tessera::render {
 
+using namespace describe;  // the descriptions this module builds from
+
 const char* cubeMethodName(CubeMethod method) { return enumName(method).data(); }
 
 namespace {
@@ -58,24 +60,24 @@ bool boundsTouch(const glm::mat4& viewProjection, const asset::Bounds& b) {
     return true;
 }
 
-bool withinRange(const scene::Light& light, const asset::Bounds& b) {
-    if (light.type == scene::LightType::Directional) return true;
+bool withinRange(const describe::Light& light, const asset::Bounds& b) {
+    if (light.type == describe::LightType::Directional) return true;
     const glm::vec3 closest = glm::clamp(light.position, b.min, b.max);
     return glm::length(closest - light.position) <= light.range;
 }
 
-effect::PassKind cubePass(CubeMethod method) {
+describe::PassKind cubePass(CubeMethod method) {
     switch (method) {
-        case CubeMethod::Geometry: return effect::PassKind::ShadowCube;
-        case CubeMethod::Instanced: return effect::PassKind::ShadowCubeInstanced;
-        case CubeMethod::SixPass: return effect::PassKind::ShadowCubeFace;
+        case CubeMethod::Geometry: return describe::PassKind::ShadowCube;
+        case CubeMethod::Instanced: return describe::PassKind::ShadowCubeInstanced;
+        case CubeMethod::SixPass: return describe::PassKind::ShadowCubeFace;
     }
-    return effect::PassKind::ShadowCube;
+    return describe::PassKind::ShadowCube;
 }
 
 // Split distances of `count` cascades from `near` to `far`: `lambda` between uniform (0) and logarithmic (1).
-std::array<float, scene::kMaxCascades + 1> cascadeSplits(int count, float near, float far, float lambda) {
-    std::array<float, scene::kMaxCascades + 1> s{};
+std::array<float, describe::kMaxCascades + 1> cascadeSplits(int count, float near, float far, float lambda) {
+    std::array<float, describe::kMaxCascades + 1> s{};
     for (int i = 0; i <= count; ++i) {
         const float f = static_cast<float>(i) / static_cast<float>(count);
         s[static_cast<std::size_t>(i)] = lambda * near * std::pow(far / near, f) + (1.0f - lambda) * (near + (far - near) * f);
@@ -101,25 +103,25 @@ ShadowMaps::ShadowMaps()
     : mMaps2D(depthTexture("shadow maps 2D (none)", GL_TEXTURE_2D_ARRAY, 1, 1)),
       mMapsCube(depthTexture("shadow maps cube (none)", GL_TEXTURE_CUBE_MAP_ARRAY, 1, 1)) {}
 
-bool ShadowMaps::usesCube(const scene::Light& light) {
-    if (light.type == scene::LightType::Point) return true;
-    return light.type == scene::LightType::Spot && light.outerAngleDegrees > kMaxSpot2DAngle;
+bool ShadowMaps::usesCube(const describe::Light& light) {
+    if (light.type == describe::LightType::Point) return true;
+    return light.type == describe::LightType::Spot && light.outerAngleDegrees > kMaxSpot2DAngle;
 }
 
-void ShadowMaps::configure(const scene::SceneDesc& scene, bool viewportLayerSupported) {
+void ShadowMaps::configure(const describe::SceneDesc& scene, bool viewportLayerSupported) {
     mViewportLayer = viewportLayerSupported;
     mSlots.clear();
     int count2D = 0, countCube = 0, size2D = 1, sizeCube = 1, cascadeTotal = 0;
-    for (std::size_t i = 0; i < scene.lights.size() && i < scene::kMaxLights; ++i) {
-        const scene::Light& light = scene.lights[i];
+    for (std::size_t i = 0; i < scene.lights.size() && i < describe::kMaxLights; ++i) {
+        const describe::Light& light = scene.lights[i];
         if (!light.shadow.enabled) continue;
         ShadowSlot slot;
         slot.lightIndex = static_cast<int>(i);
         slot.cube = usesCube(light);
-        slot.cascades = light.type == scene::LightType::Directional ? light.shadow.cascades : 1;
-        // The loader keeps a scene's cascades within scene::kMaxCascadeSlots; an edit at run time that goes
+        slot.cascades = light.type == describe::LightType::Directional ? light.shadow.cascades : 1;
+        // The loader keeps a scene's cascades within describe::kMaxCascadeSlots; an edit at run time that goes
         // beyond (the bench's --set, the light editor) falls back to one fitted map for this light.
-        if (slot.cascades > 1 && cascadeTotal + slot.cascades > scene::kMaxCascadeSlots) slot.cascades = 1;
+        if (slot.cascades > 1 && cascadeTotal + slot.cascades > describe::kMaxCascadeSlots) slot.cascades = 1;
         if (slot.cascades > 1) cascadeTotal += slot.cascades;
         slot.layer = slot.cube ? countCube++ : count2D;
         if (!slot.cube) count2D += slot.cascades;
@@ -162,21 +164,21 @@ void ShadowMaps::invalidate() {
     for (ShadowSlot& s : mSlots) s.cacheKey.fill(0);
 }
 
-CubeMethod ShadowMaps::methodFor(const scene::Light& light) const {
+CubeMethod ShadowMaps::methodFor(const describe::Light& light) const {
     CubeMethod m = mDefaultMethod;
     switch (light.shadow.method) {
-        case scene::CubeShadowMethod::Auto: break;
-        case scene::CubeShadowMethod::Geometry: m = CubeMethod::Geometry; break;
-        case scene::CubeShadowMethod::Instanced: m = CubeMethod::Instanced; break;
-        case scene::CubeShadowMethod::SixPass: m = CubeMethod::SixPass; break;
+        case describe::CubeShadowMethod::Auto: break;
+        case describe::CubeShadowMethod::Geometry: m = CubeMethod::Geometry; break;
+        case describe::CubeShadowMethod::Instanced: m = CubeMethod::Instanced; break;
+        case describe::CubeShadowMethod::SixPass: m = CubeMethod::SixPass; break;
     }
     if (m == CubeMethod::Instanced && !mViewportLayer) m = CubeMethod::Geometry;
     return m;
 }
 
-void ShadowMaps::describe(const scene::SceneDesc& scene, LightsBlock& block) const {
+void ShadowMaps::describe(const describe::SceneDesc& scene, LightsBlock& block) const {
     for (const ShadowSlot& s : mSlots) {
-        const scene::Light& light = scene.lights[static_cast<std::size_t>(s.lightIndex)];
+        const describe::Light& light = scene.lights[static_cast<std::size_t>(s.lightIndex)];
         LightData& data = block.lights[static_cast<std::size_t>(s.lightIndex)];
         data.spot.z = static_cast<float>(s.layer);
         data.spot.w = s.cube ? 1.0f : 0.0f;
@@ -190,9 +192,9 @@ void ShadowMaps::describe(const scene::SceneDesc& scene, LightsBlock& block) con
     }
 }
 
-void ShadowMaps::place2D(ShadowSlot& slot, const scene::Light& light, const asset::Bounds& casterBounds, const FrameBlock& camera) const {
+void ShadowMaps::place2D(ShadowSlot& slot, const describe::Light& light, const asset::Bounds& casterBounds, const FrameBlock& camera) const {
     const float size = static_cast<float>(slot.size);
-    if (light.type == scene::LightType::Spot) {
+    if (light.type == describe::LightType::Spot) {
         const float fov = glm::radians(light.outerAngleDegrees + 4.0f);
         const glm::mat4 view = glm::lookAt(light.position, light.position + light.direction, upFor(light.direction));
         const glm::mat4 projection = glm::perspective(fov, 1.0f, kNearPlane, light.range);
@@ -253,7 +255,7 @@ void ShadowMaps::place2D(ShadowSlot& slot, const scene::Light& light, const asse
     slot.depthBias = light.shadow.legacyBias >= 0.0f ? light.shadow.legacyBias * (4.0f * fittedRadius - 0.01f) : light.shadow.depthBias;
 }
 
-ShadowStats ShadowMaps::render(Renderer& renderer, const std::vector<RenderObject>& objects, const scene::SceneDesc& scene, float time) {
+ShadowStats ShadowMaps::render(Renderer& renderer, const std::vector<RenderObject>& objects, const describe::SceneDesc& scene, float time) {
     ShadowStats stats;
     asset::Bounds casterBounds{glm::vec3(1e30f), glm::vec3(-1e30f)};
     for (const RenderObject& o : objects) {
@@ -263,7 +265,7 @@ ShadowStats ShadowMaps::render(Renderer& renderer, const std::vector<RenderObjec
     }
     if (casterBounds.min.x > casterBounds.max.x) casterBounds = {glm::vec3(-1.0f), glm::vec3(1.0f)};
     for (ShadowSlot& slot : mSlots) {
-        const scene::Light& light = scene.lights[static_cast<std::size_t>(slot.lightIndex)];
+        const describe::Light& light = scene.lights[static_cast<std::size_t>(slot.lightIndex)];
         if (slot.cube) {
             slot.farPlane = light.range;
             slot.texelWorld = 2.0f / static_cast<float>(slot.size);
@@ -273,7 +275,7 @@ ShadowStats ShadowMaps::render(Renderer& renderer, const std::vector<RenderObjec
         }
         // Everything that changes what the map holds: the light's placement and settings, and each caster in
         // range: transform, mesh, and what its material draws in the shadow pass (values, textures, program).
-        const effect::PassKind pass = slot.cube ? cubePass(methodFor(light)) : effect::PassKind::Shadow;
+        const describe::PassKind pass = slot.cube ? cubePass(methodFor(light)) : describe::PassKind::Shadow;
         std::size_t key = 1469598103934665603ull;
         hashFloats(key, &light.position.x, 3);
         hashFloats(key, &light.direction.x, 3);
@@ -348,23 +350,23 @@ void ShadowMaps::render2D(ShadowSlot& slot, int cascade, Renderer& renderer, con
     const gl::Framebuffer& target = slot.layers[static_cast<std::size_t>(cascade)];
     state.bindFramebuffer(target.id());
     state.viewport(0, 0, slot.size, slot.size);
-    gl::RenderState open;
+    gl::RasterState open;
     open.colorWrite = false;
     open.depthWrite = true;
     state.apply(open);
     target.clearDepth(1.0f);
     for (const RenderObject& o : objects) {
         if (!o.castShadows || !boundsTouch(viewProjection, o.worldBounds)) continue;
-        renderer.drawObject(o, effect::PassKind::Shadow, 1, false);
+        renderer.drawObject(o, describe::PassKind::Shadow, 1, false);
         ++stats.draws;
     }
 }
 
-void ShadowMaps::renderCube(ShadowSlot& slot, Renderer& renderer, const std::vector<RenderObject>& objects, const scene::Light& light,
+void ShadowMaps::renderCube(ShadowSlot& slot, Renderer& renderer, const std::vector<RenderObject>& objects, const describe::Light& light,
                             ShadowStats& stats) {
     gl::StateTracker& state = renderer.state();
     state.viewport(0, 0, slot.size, slot.size);
-    gl::RenderState open;
+    gl::RasterState open;
     open.colorWrite = false;
     open.depthWrite = true;
     const glm::mat4 projection = glm::perspective(glm::radians(90.0f), 1.0f, kNearPlane, light.range);
@@ -396,7 +398,7 @@ void ShadowMaps::renderCube(ShadowSlot& slot, Renderer& renderer, const std::vec
             renderer.setShadowBlock(block);
             for (const RenderObject& o : objects) {
                 if (!o.castShadows || !(facesOf(o) & (1 << f))) continue;
-                renderer.drawObject(o, effect::PassKind::ShadowCubeFace, 1, false);
+                renderer.drawObject(o, describe::PassKind::ShadowCubeFace, 1, false);
                 ++stats.draws;
             }
         }

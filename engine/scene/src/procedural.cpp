@@ -6,6 +6,8 @@
 
 namespace tessera::scene {
 
+using namespace describe;  // the descriptions this module builds from
+
 using asset::MeshData;
 using asset::Vertex;
 

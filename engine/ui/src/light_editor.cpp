@@ -10,31 +10,31 @@ namespace {
 
 // Returns {changed, shadowLayoutChanged}.
 // `convertedBias`: the depth bias in metres the renderer made of an old `bias` (seeds the new field).
-std::pair<bool, bool> editLight(scene::Light& light, float convertedBias) {
+std::pair<bool, bool> editLight(describe::Light& light, float convertedBias) {
     bool changed = false, layout = false;
     int type = static_cast<int>(light.type);
     // ImGui's item list: the enum's names, each ended by a NUL.
     static const std::string kTypes = [] {
         std::string items;
-        for (const std::string& name : enumNameList<scene::LightType>()) items += name + '\0';
+        for (const std::string& name : enumNameList<describe::LightType>()) items += name + '\0';
         return items;
     }();
     if (ImGui::Combo("type", &type, kTypes.c_str())) {
-        light.type = static_cast<scene::LightType>(type);
+        light.type = static_cast<describe::LightType>(type);
         changed = layout = true;
     }
     changed = ImGui::ColorEdit3("colour", &light.color.x, ImGuiColorEditFlags_Float) || changed;
     changed = ImGui::DragFloat("power", &light.power, 0.05f, 0.0f, 1000.0f) || changed;
-    if (light.type != scene::LightType::Directional) {
+    if (light.type != describe::LightType::Directional) {
         changed = ImGui::DragFloat3("position", &light.position.x, 0.05f) || changed;
         changed = ImGui::DragFloat3("attenuation", &light.attenuation.x, 0.005f, 0.0f, 10.0f) || changed;
         changed = ImGui::DragFloat("range", &light.range, 0.1f, 0.1f, 1000.0f) || changed;
     }
-    if (light.type != scene::LightType::Point && ImGui::DragFloat3("direction", &light.direction.x, 0.01f, -1.0f, 1.0f)) {
+    if (light.type != describe::LightType::Point && ImGui::DragFloat3("direction", &light.direction.x, 0.01f, -1.0f, 1.0f)) {
         if (glm::length(light.direction) < 1e-4f) light.direction = {0.0f, -1.0f, 0.0f};  // a zero vector has no direction
         changed = true;
     }
-    if (light.type == scene::LightType::Spot) {
+    if (light.type == describe::LightType::Spot) {
         changed = ImGui::SliderFloat("inner angle", &light.innerAngleDegrees, 1.0f, light.outerAngleDegrees) || changed;
         if (ImGui::SliderFloat("outer angle", &light.outerAngleDegrees, light.innerAngleDegrees, 179.0f)) {
             changed = true;
@@ -63,11 +63,11 @@ std::pair<bool, bool> editLight(scene::Light& light, float convertedBias) {
 }  // namespace
 
 bool editLights(render::Renderer& renderer) {
-    scene::SceneDesc& scene = renderer.scene();
+    describe::SceneDesc& scene = renderer.scene();
     bool changed = false, layout = false;
     ImGui::ColorEdit3("ambient", &scene.ambient.x, ImGuiColorEditFlags_Float);
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        scene::Light& light = scene.lights[i];
+        describe::Light& light = scene.lights[i];
         ImGui::PushID(static_cast<int>(i));
         const std::string header = (light.name.empty() ? "light " + std::to_string(i) : light.name) + (light.shadow.enabled ? "  (shadow)" : "");
         ImGui::SetNextItemOpen(i == 0, ImGuiCond_FirstUseEver);  // the first light open shows what can be edited

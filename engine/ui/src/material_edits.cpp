@@ -1,8 +1,8 @@
 #include "tessera/ui/material_edits.hpp"
 
 #include "tessera/core/text.hpp"
-#include "tessera/effect/effect_parser.hpp"
-#include "tessera/effect/yaml_patch.hpp"
+#include "tessera/describe/effect_parser.hpp"
+#include "tessera/describe/yaml_patch.hpp"
 
 namespace tessera::ui {
 
@@ -46,20 +46,20 @@ Diagnostics MaterialEdits::save(const std::string& key, effect::Library& library
         d.error({key}, "cannot read the material file to save into it");
         return d;
     }
-    const effect::EffectDesc& desc = material->second->effect().desc();
-    std::vector<effect::YamlEdit> yamlEdits;
+    const describe::EffectDesc& desc = material->second->effect().desc();
+    std::vector<describe::YamlEdit> yamlEdits;
     for (const auto& [name, values] : edits->second)
-        if (const effect::ParameterDesc* p = desc.parameter(name)) yamlEdits.push_back({name, effect::formatParameterValue(*p, values)});
-    auto patched = effect::patchYamlSection(*text, "parameters", yamlEdits, key);
+        if (const describe::ParameterDesc* p = desc.parameter(name)) yamlEdits.push_back({name, describe::formatParameterValue(*p, values)});
+    auto patched = describe::patchYamlSection(*text, "parameters", yamlEdits, key);
     if (!patched) return patched.diagnostics();
     // Read back what is about to be written: it must parse and hold exactly the edited values.
-    auto document = effect::parseDocument(key, *patched);
+    auto document = describe::parseDocument(key, *patched);
     if (!document) return document.diagnostics();
-    const effect::Node* parameters = document->find("parameters");
+    const describe::Node* parameters = document->find("parameters");
     for (const auto& [name, values] : edits->second) {
-        const effect::ParameterDesc* p = desc.parameter(name);
-        const effect::Node* node = parameters && p ? parameters->find(name) : nullptr;
-        const auto read = node ? effect::readParameterValue(*node, p->type, d, p->arraySize) : std::nullopt;
+        const describe::ParameterDesc* p = desc.parameter(name);
+        const describe::Node* node = parameters && p ? parameters->find(name) : nullptr;
+        const auto read = node ? describe::readParameterValue(*node, p->type, d, p->arraySize) : std::nullopt;
         if (!read || *read != values) d.error({key}, "the saved text would not read back as the edited value of '" + name + "'; nothing was written");
     }
     if (d.hasErrors()) return d;

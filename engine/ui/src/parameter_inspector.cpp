@@ -10,9 +10,9 @@ namespace tessera::ui {
 
 namespace {
 
-using effect::ParamType;
-using effect::ParameterDesc;
-using effect::UiHint;
+using describe::ParamType;
+using describe::ParameterDesc;
+using describe::UiHint;
 
 // Drag speed: about 1/200 of the declared range per pixel, or a small fixed step for unbounded values.
 float dragSpeed(const ParameterDesc& p) { return p.hasRange ? std::max(1e-4f, (p.rangeMax - p.rangeMin) / 200.0f) : 0.01f; }
@@ -77,7 +77,7 @@ bool editElement(const ParameterDesc& p, const char* label, float* v) {
 
 void tooltip(const ParameterDesc& p) {
     if (!ImGui::IsItemHovered()) return;
-    std::string text = std::string(effect::paramTypeKey(p.type));
+    std::string text = std::string(describe::paramTypeKey(p.type));
     if (p.arraySize > 0) text += "[" + std::to_string(p.arraySize) + "]";
     if (p.hasRange) text += " in [" + std::to_string(p.rangeMin) + ", " + std::to_string(p.rangeMax) + "]";
     if (!p.define.empty()) text += "\ncompile-time switch " + p.define + " (recompiles on change)";
@@ -90,9 +90,9 @@ void tooltip(const ParameterDesc& p) {
 std::vector<std::string> inspectParameters(effect::Material& material) {
     std::vector<std::string> changed;
     for (const ParameterDesc& p : material.effect().desc().parameters) {
-        if (p.ui == UiHint::Hidden || effect::isTexture(p.type)) continue;
+        if (p.ui == UiHint::Hidden || describe::isTexture(p.type)) continue;
         std::vector<float> value = material.value(p.name);
-        const std::size_t components = effect::paramComponents(p.type);
+        const std::size_t components = describe::paramComponents(p.type);
         if (components == 0 || value.size() < components) continue;
         ImGui::PushID(p.name.c_str());
         bool edited = false;
@@ -121,7 +121,7 @@ std::vector<std::string> inspectParameters(effect::Material& material) {
 
 void inspectTextures(const effect::Material& material, const effect::TextureCache& textures, float previewSize) {
     for (const ParameterDesc& p : material.effect().desc().parameters) {
-        if (!effect::isTexture(p.type)) continue;
+        if (!describe::isTexture(p.type)) continue;
         const std::string& path = material.texturePath(p.name);
         int radius = 0;  // the smoothed copy the material draws with, as Material chooses it
         if (!p.smoothEnabled.empty() && !material.value(p.smoothEnabled).empty() && material.value(p.smoothEnabled)[0] != 0.0f &&

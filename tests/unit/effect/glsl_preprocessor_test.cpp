@@ -7,6 +7,8 @@
 #include "tessera/effect/glsl_preprocessor.hpp"
 
 namespace tessera::effect {
+
+using namespace describe;
 namespace {
 
 using test::failureOf;

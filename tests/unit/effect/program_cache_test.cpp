@@ -11,6 +11,8 @@
 #include "tessera/effect/program_cache.hpp"
 
 namespace tessera::effect {
+
+using namespace describe;
 namespace {
 
 namespace fs = std::filesystem;

@@ -7,11 +7,13 @@
 #include <gtest/gtest.h>
 
 #include "descriptor_test_support.hpp"
-#include "tessera/effect/effect_parser.hpp"
-#include "tessera/effect/json_schema.hpp"
+#include "tessera/describe/effect_parser.hpp"
+#include "tessera/describe/json_schema.hpp"
 #include "validation.hpp"
 
 namespace tessera::effect {
+
+using namespace describe;
 namespace {
 
 namespace fs = std::filesystem;

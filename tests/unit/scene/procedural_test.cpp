@@ -176,15 +176,15 @@ TEST(Procedural, NeighbouringPatchesShareTheirEdgeVertices) {
 }
 
 TEST(Procedural, MeshSpecAppliesUvScale) {
-    MeshSpec spec;
-    spec.kind = MeshKind::Box;
+    describe::MeshSpec spec;
+    spec.kind = describe::MeshKind::Box;
     spec.boxSize = glm::vec3(1.0f);
     spec.uvScale = {2.0f, 3.0f};
     const MeshData scaled = makeMesh(spec);
     const MeshData plain = makeBox(glm::vec3(1.0f));
     ASSERT_EQ(scaled.vertices.size(), plain.vertices.size());
     for (std::size_t i = 0; i < plain.vertices.size(); ++i) EXPECT_EQ(scaled.vertices[i].uv, plain.vertices[i].uv * glm::vec2(2.0f, 3.0f));
-    EXPECT_TRUE(makeMesh(MeshSpec{.kind = MeshKind::Model}).vertices.empty());
+    EXPECT_TRUE(makeMesh(describe::MeshSpec{.kind = describe::MeshKind::Model}).vertices.empty());
 }
 
 }  // namespace

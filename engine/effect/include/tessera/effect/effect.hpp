@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "tessera/effect/effect_parser.hpp"
+#include "tessera/describe/effect_parser.hpp"
 #include "tessera/effect/material_layout.hpp"
 #include "tessera/effect/program.hpp"
 
@@ -22,8 +22,8 @@ struct EffectBuildContext {
 
 // One program an effect compiled (the variant log: which permutations a run really used, and their cost).
 struct VariantRecord {
-    PassKind pass = PassKind::Forward;
-    std::vector<Define> switches;  // the permutation: every axis, then other define switches
+    describe::PassKind pass = describe::PassKind::Forward;
+    std::vector<describe::Define> switches;  // the permutation: every axis, then other define switches
     double milliseconds = 0.0;     // preprocess + compile + link (or load from the cache)
     bool fromCache = false;
 };
@@ -31,7 +31,7 @@ struct VariantRecord {
 // Where one parameter lives in the std140 'Material' block (or which texture unit it is bound to).
 struct ParameterSlot {
     std::string name;
-    ParamType type = ParamType::Float;
+    describe::ParamType type = describe::ParamType::Float;
     GLint offset = -1;         // -1: not in the block (define switch, texture, or unused)
     GLint matrixStride = 0;
     GLint arrayStride = 0;
@@ -44,14 +44,14 @@ public:
     // Parse, validate and compile every variant with default switches. Warnings travel with the value.
     static Result<std::unique_ptr<Effect>> load(const std::string& path, const EffectBuildContext& context);
 
-    [[nodiscard]] const EffectDesc& desc() const { return mDesc; }
+    [[nodiscard]] const describe::EffectDesc& desc() const { return mDesc; }
     [[nodiscard]] const std::string& path() const { return mPath; }
     // The program for a pass and a set of material switches, compiled on first use. nullptr when the effect
     // has no such variant or it failed (the failure is added to `d`).
-    const CompiledProgram* program(PassKind pass, const std::vector<Define>& switches, Diagnostics& d);
-    [[nodiscard]] bool hasVariant(PassKind pass) const;
+    const CompiledProgram* program(describe::PassKind pass, const std::vector<describe::Define>& switches, Diagnostics& d);
+    [[nodiscard]] bool hasVariant(describe::PassKind pass) const;
     // The program program() would return if it is compiled already; never compiles (nullptr otherwise).
-    [[nodiscard]] const CompiledProgram* compiled(PassKind pass, const std::vector<Define>& switches) const;
+    [[nodiscard]] const CompiledProgram* compiled(describe::PassKind pass, const std::vector<describe::Define>& switches) const;
 
     [[nodiscard]] const std::vector<ParameterSlot>& slots() const { return mSlots; }
     [[nodiscard]] int materialBlockSize() const { return mMaterialBlockSize; }
@@ -65,17 +65,17 @@ public:
     [[nodiscard]] std::size_t permutationCount() const { return mPermutations.size(); }
     // Every axis at its value in `switches` (else its default) in declaration order, then the other switches
     // (the last of each name wins): the same permutation always has the same key.
-    [[nodiscard]] std::vector<Define> permutation(const std::vector<Define>& switches) const;
+    [[nodiscard]] std::vector<describe::Define> permutation(const std::vector<describe::Define>& switches) const;
 
 private:
-    Effect(std::string path, EffectDesc desc, const EffectBuildContext& context);
+    Effect(std::string path, describe::EffectDesc desc, const EffectBuildContext& context);
     Diagnostics buildLayout(const CompiledProgram& forward);
-    [[nodiscard]] std::string key(PassKind pass, const std::vector<Define>& switches) const;
-    [[nodiscard]] bool withinBudget(const std::string& permutationKey, const std::vector<Define>& switches, Diagnostics& d) const;
+    [[nodiscard]] std::string key(describe::PassKind pass, const std::vector<describe::Define>& switches) const;
+    [[nodiscard]] bool withinBudget(const std::string& permutationKey, const std::vector<describe::Define>& switches, Diagnostics& d) const;
     void assignUnits(CompiledProgram& program) const;
 
     std::string mPath;
-    EffectDesc mDesc;
+    describe::EffectDesc mDesc;
     asset::AssetRoots mRoots;
     bool mViewportLayer = false;
     std::map<std::string, std::unique_ptr<CompiledProgram>> mPrograms;

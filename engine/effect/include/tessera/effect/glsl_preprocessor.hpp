@@ -9,7 +9,7 @@
 
 #include "tessera/asset/asset_roots.hpp"
 #include "tessera/core/result.hpp"
-#include "tessera/effect/effect_desc.hpp"
+#include "tessera/describe/effect_desc.hpp"
 
 namespace tessera::effect {
 
@@ -26,12 +26,12 @@ struct ShaderSource {
 };
 
 struct PreprocessOptions {
-    std::vector<Define> defines;
+    std::vector<describe::Define> defines;
     std::vector<std::string> extensions;  // "#extension NAME : require"
     std::string prelude;                  // engine declarations before the stage's code (the Material block)
 };
 
-[[nodiscard]] Result<ShaderSource> preprocessShader(const StageRef& stage, Stage kind, const PreprocessOptions& options,
+[[nodiscard]] Result<ShaderSource> preprocessShader(const describe::StageRef& stage, describe::Stage kind, const PreprocessOptions& options,
                                                     const asset::AssetRoots& roots);
 
 // Turns a driver's info log into diagnostics at the original files and lines. Understands Mesa

@@ -21,7 +21,7 @@ public:
     [[nodiscard]] Result<Material*> modelMaterial(const std::string& basePath, const asset::ModelMaterialTextures& textures);
     // A material owned by a pipeline pass: the effect with the pass's parameter values.
     [[nodiscard]] Result<Material*> passMaterial(const std::string& key, const std::string& effectPath,
-                                                 const std::vector<MaterialValue>& values, const std::vector<Define>& switches = {});
+                                                 const std::vector<describe::MaterialValue>& values, const std::vector<describe::Define>& switches = {});
     [[nodiscard]] TextureCache& textures() { return mTextures; }
     [[nodiscard]] const asset::AssetRoots& roots() const { return mRoots; }
     [[nodiscard]] bool viewportLayerSupported() const { return mViewportLayer; }

@@ -6,47 +6,22 @@
 #include <vector>
 
 #include "tessera/effect/effect.hpp"
+#include "tessera/describe/material_desc.hpp"
 #include "tessera/effect/texture_cache.hpp"
 #include "tessera/gl/render_state.hpp"
 
 namespace tessera::effect {
 
-inline constexpr int kMaterialSchemaVersion = 1;
-
-struct MaterialValue {
-    std::string name;
-    SourcePos pos;
-    std::vector<float> values;  // numbers
-    std::string texture;        // textures
-};
-
-struct MaterialDesc {
-    std::string path;
-    SourcePos pos;
-    std::string effect;
-    SourcePos effectPos;
-    std::vector<MaterialValue> values;
-    std::vector<Define> switches;  // engine-chosen compile-time switches (e.g. a compute pass's output format)
-    bool abstract = false;          // a base for `extends:` only
-    std::vector<std::string> files; // the material and its `extends` bases, resolved (set by the library)
-};
-
-// `root` is the merged document (loadResolvedDocument): `extends` is resolved before parsing.
-[[nodiscard]] Result<MaterialDesc> parseMaterialHeader(const Node& root);
-// Values are typed by the effect's declarations; unknown names get the nearest declared one. `axes` picks a
-// value of each of the effect's permutation axes (the rest keep their defaults) into `switches`.
-[[nodiscard]] Result<MaterialDesc> parseMaterial(const Node& root, const EffectDesc& effect);
-
 class Material {
 public:
-    static Result<std::unique_ptr<Material>> create(const MaterialDesc& desc, Effect& effect, TextureCache& textures);
+    static Result<std::unique_ptr<Material>> create(const describe::MaterialDesc& desc, Effect& effect, TextureCache& textures);
 
     [[nodiscard]] Effect& effect() const { return *mEffect; }
     [[nodiscard]] const std::string& path() const { return mPath; }
-    [[nodiscard]] const MaterialDesc& desc() const { return mDesc; }
+    [[nodiscard]] const describe::MaterialDesc& desc() const { return mDesc; }
     // The material file and its `extends` bases, resolved (hot reload edges); empty for built materials.
     [[nodiscard]] const std::vector<std::string>& files() const { return mFiles; }
-    [[nodiscard]] const std::vector<Define>& switches() const { return mSwitches; }
+    [[nodiscard]] const std::vector<describe::Define>& switches() const { return mSwitches; }
     // Current value of a numeric parameter (for inspectors); empty for textures and unknown names.
     [[nodiscard]] const std::vector<float>& value(const std::string& name) const;
     [[nodiscard]] const std::string& texturePath(const std::string& name) const;
@@ -56,29 +31,29 @@ public:
     bool set(const std::string& name, const std::vector<float>& value);
     [[nodiscard]] const Diagnostics& switchDiagnostics() const { return mSwitchDiagnostics; }
     // The compiled program to draw `pass` with; never compiles (nullptr when the effect has no such pass).
-    [[nodiscard]] const CompiledProgram* drawProgram(PassKind pass) const;
+    [[nodiscard]] const CompiledProgram* drawProgram(describe::PassKind pass) const;
 
     // Binds the material block and textures for drawing with `program` (a program of this material's effect).
     void bind(gl::StateTracker& state) const;
-    [[nodiscard]] const CompiledProgram* program(PassKind pass, Diagnostics& d) const { return mEffect->program(pass, mSwitches, d); }
+    [[nodiscard]] const CompiledProgram* program(describe::PassKind pass, Diagnostics& d) const { return mEffect->program(pass, mSwitches, d); }
     // Changes whenever what this material draws in `pass` may change: parameter values, switches, textures
     // (also reloaded in place), or the program's preprocessed source (an effect, shader or include reload).
-    [[nodiscard]] std::size_t drawHash(PassKind pass) const;
+    [[nodiscard]] std::size_t drawHash(describe::PassKind pass) const;
 
 private:
     void writeBlock();
     void refreshTexture(std::size_t index, Diagnostics& d);
     TextureCache* mTextureCache = nullptr;
     std::string mPath;
-    MaterialDesc mDesc;  // what it was built from: an effect reload rebuilds it from this
+    describe::MaterialDesc mDesc;  // what it was built from: an effect reload rebuilds it from this
     std::vector<std::string> mFiles;
     Effect* mEffect = nullptr;
     std::vector<std::vector<float>> mValues;   // per effect parameter
     std::vector<std::string> mTexturePaths;    // per effect parameter
     std::vector<const gl::Texture*> mTextures; // per effect parameter (nullptr for numbers)
     std::vector<const gl::Sampler*> mSamplers;
-    std::vector<Define> mSwitches;      // the values the material has
-    std::vector<Define> mDrawSwitches;  // the last of them whose every variant built
+    std::vector<describe::Define> mSwitches;      // the values the material has
+    std::vector<describe::Define> mDrawSwitches;  // the last of them whose every variant built
     Diagnostics mSwitchDiagnostics;     // of the last switch edit
     std::vector<std::uint8_t> mBlockData;
     gl::Buffer mBlock;

@@ -5,13 +5,13 @@
 #include <string>
 #include <vector>
 
-#include "tessera/effect/effect_desc.hpp"
+#include "tessera/describe/effect_desc.hpp"
 
 namespace tessera::effect {
 
 struct BlockMember {
     std::string name;
-    ParamType type = ParamType::Float;
+    describe::ParamType type = describe::ParamType::Float;
     int arraySize = 0;     // 0: not an array
     int offset = 0;        // bytes from the block's start
     int arrayStride = 0;   // bytes between array elements (0 when not an array)
@@ -26,10 +26,10 @@ struct MaterialLayout {
 };
 
 // Every numeric parameter that is not a compile-time switch, in declaration order, laid out by std140.
-[[nodiscard]] MaterialLayout materialLayout(const EffectDesc& effect);
+[[nodiscard]] MaterialLayout materialLayout(const describe::EffectDesc& effect);
 // `layout(std140) uniform Material { layout(offset = N) TYPE NAME[SIZE]; ... };` (empty without members).
 [[nodiscard]] std::string materialBlockSource(const MaterialLayout& layout);
 // The GLSL type of a numeric parameter type ("vec3" for colours).
-[[nodiscard]] const char* glslType(ParamType type);
+[[nodiscard]] const char* glslType(describe::ParamType type);
 
 }  // namespace tessera::effect

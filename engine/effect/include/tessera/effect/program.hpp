@@ -8,9 +8,10 @@
 
 #include "tessera/asset/asset_roots.hpp"
 #include "tessera/core/result.hpp"
-#include "tessera/effect/effect_desc.hpp"
+#include "tessera/describe/effect_desc.hpp"
 #include "tessera/gl/objects.hpp"
 #include "tessera/gl/program_interface.hpp"
+#include "tessera/gl/render_state.hpp"
 
 namespace tessera::effect {
 
@@ -27,11 +28,14 @@ using gl::BlockInfo;
 using gl::ProgramInterface;
 using gl::UniformInfo;
 [[nodiscard]] const char* glslTypeName(GLenum type);
+// The GL state a declared render state means (blend modes as blend functions, and so on).
+[[nodiscard]] gl::RasterState rasterState(const describe::RenderState& state);
 
 struct CompiledProgram {
     gl::Program program;
     ProgramInterface interface;
-    VariantDesc variant;
+    describe::VariantDesc variant;
+    gl::RasterState raster;  // variant.state in GL terms
     std::set<std::string> dependencies;  // every shader file and include read
     std::vector<std::pair<std::string, SourcePos>> uniformDeclarations;  // for contract diagnostics
     // Engine samplers (`tessera_*`, e.g. shadow maps, post inputs): first texture unit of each, assigned
@@ -50,7 +54,7 @@ struct CompiledProgram {
 class ProgramCache;
 
 struct BuildOptions {
-    std::vector<Define> extraDefines;  // material define switches
+    std::vector<describe::Define> extraDefines;  // material define switches
     bool viewportLayerSupported = false;
     std::string label;
     ProgramCache* cache = nullptr;  // null (the default): always compile from source
@@ -58,12 +62,12 @@ struct BuildOptions {
 };
 
 // Preprocess, compile and link every stage of the variant. Errors point at the original files and lines.
-[[nodiscard]] Result<CompiledProgram> buildProgram(const VariantDesc& variant, const asset::AssetRoots& roots,
+[[nodiscard]] Result<CompiledProgram> buildProgram(const describe::VariantDesc& variant, const asset::AssetRoots& roots,
                                                    const BuildOptions& options, const SourcePos& effectPos);
 
 // Contract between a descriptor and a program: a declared parameter the program does not use (warning), a
 // uniform or sampler the program uses that is not declared (error), or a type mismatch (error).
 // Engine uniforms (`tessera_*`) and the engine blocks are exempt.
-void checkContract(const EffectDesc& effect, const CompiledProgram& program, Diagnostics& d, bool reportUnused);
+void checkContract(const describe::EffectDesc& effect, const CompiledProgram& program, Diagnostics& d, bool reportUnused);
 
 }  // namespace tessera::effect

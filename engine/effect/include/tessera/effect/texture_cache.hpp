@@ -7,7 +7,7 @@
 
 #include "tessera/asset/asset_roots.hpp"
 #include "tessera/core/result.hpp"
-#include "tessera/effect/effect_desc.hpp"
+#include "tessera/describe/effect_desc.hpp"
 #include "tessera/gl/objects.hpp"
 
 namespace tessera::effect {
@@ -20,7 +20,7 @@ public:
     // On failure returns the "missing" texture and adds the diagnostic at `from`.
     // smoothRadius > 0: the Gaussian-smoothed image (computed once per path and radius, then cached).
     const gl::Texture& get(const std::string& path, bool srgb, const SourcePos& from, Diagnostics& d, int smoothRadius = 0);
-    const gl::Sampler& sampler(const SamplerDesc& desc);
+    const gl::Sampler& sampler(const describe::SamplerDesc& desc);
     // Hot reload in place: every cached entry made from `resolvedPath` (either colour space) gets the file's
     // new contents inside the same gl::Texture object, so materials holding a reference keep working. A file
     // that fails to load keeps the old texture; a deleted file shows the magenta fallback. Both add an error.

@@ -1,30 +1,29 @@
 #pragma once
-// Fixed-function state an effect declares, and the one tracker through which every bind goes
+// Fixed-function state in GL terms, and the one tracker through which every bind goes
 // (redundant calls dropped). Invalidate after foreign code (ImGui's backend) touched GL state.
 #include <array>
 #include <cstdint>
 
 #include <glad/gl.h>
 
-#include "tessera/core/enum_names.hpp"
 
 namespace tessera::gl {
 
-enum class CullMode { None, Back, Front };
-enum class DepthTest { Off, Less, LessEqual, Equal, Greater, Always };
-enum class BlendMode { Off, Alpha, Add, Multiply, Premultiplied };
-
-struct RenderState {
-    CullMode cull = CullMode::Back;
-    DepthTest depthTest = DepthTest::Less;
+// Fixed-function state in GL's own terms. Effects declare theirs as describe::RenderState; engine/effect
+// converts it. The defaults are GL's usual 3D state: back faces culled, depth test LESS with writes, no blend.
+struct RasterState {
+    GLenum cullFace = GL_BACK;     // GL_NONE: culling off
+    GLenum depthFunc = GL_LESS;    // GL_NONE: depth test off
     bool depthWrite = true;
-    BlendMode blend = BlendMode::Off;
+    bool blend = false;
+    GLenum blendSourceColor = GL_ONE, blendDestinationColor = GL_ZERO;
+    GLenum blendSourceAlpha = GL_ONE, blendDestinationAlpha = GL_ZERO;
     float polygonOffsetFactor = 0.0f;  // both zero: polygon offset disabled
     float polygonOffsetUnits = 0.0f;
     bool wireframe = false;
     bool colorWrite = true;
 
-    bool operator==(const RenderState&) const = default;
+    bool operator==(const RasterState&) const = default;
 };
 
 class StateTracker {
@@ -32,7 +31,7 @@ public:
     static constexpr int kMaxTextureUnits = 32;
     static constexpr int kMaxUniformBindings = 16;
 
-    void apply(const RenderState& state);
+    void apply(const RasterState& state);
     void useProgram(GLuint program);
     void bindVertexArray(GLuint vertexArray);
     void bindTexture(int unit, GLuint texture);
@@ -56,7 +55,7 @@ public:
 
 private:
     bool mStateKnown = false;
-    RenderState mState;
+    RasterState mState;
     GLuint mProgram = ~0u;
     GLuint mVertexArray = ~0u;
     GLuint mFramebuffer = ~0u;
@@ -81,18 +80,3 @@ private:
 };
 
 }  // namespace tessera::gl
-
-namespace tessera {
-template <>
-struct EnumNames<gl::CullMode> {
-    static constexpr std::array<std::string_view, 3> kNames{"none", "back", "front"};
-};
-template <>
-struct EnumNames<gl::DepthTest> {
-    static constexpr std::array<std::string_view, 6> kNames{"off", "less", "lequal", "equal", "greater", "always"};
-};
-template <>
-struct EnumNames<gl::BlendMode> {
-    static constexpr std::array<std::string_view, 5> kNames{"off", "alpha", "add", "multiply", "premultiplied"};
-};
-}  // namespace tessera

@@ -4,7 +4,7 @@
 // by a GL test that compares with reflected offsets).
 #include <glm/glm.hpp>
 
-#include "tessera/scene/scene_desc.hpp"
+#include "tessera/describe/scene_desc.hpp"
 
 namespace tessera::render {
 
@@ -42,10 +42,10 @@ struct CascadeData {
 };
 
 struct LightsBlock {
-    LightData lights[scene::kMaxLights];
+    LightData lights[describe::kMaxLights];
     glm::ivec4 count{0};    // x = number of lights
     glm::vec4 ambient{0.0f};
-    CascadeData cascades[scene::kMaxCascadeSlots];
+    CascadeData cascades[describe::kMaxCascadeSlots];
 };
 
 struct ObjectBlock {

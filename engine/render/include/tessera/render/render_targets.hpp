@@ -4,12 +4,12 @@
 #include <string>
 
 #include "tessera/gl/objects.hpp"
-#include "tessera/render/pipeline_desc.hpp"
+#include "tessera/describe/pipeline_desc.hpp"
 
 namespace tessera::render {
 
 struct RenderTarget {
-    TargetDesc desc;
+    describe::TargetDesc desc;
     int width = 0;
     int height = 0;
     gl::Texture color;
@@ -19,7 +19,7 @@ struct RenderTarget {
 
 class RenderTargets {
 public:
-    void resize(const PipelineDesc& pipeline, int width, int height);
+    void resize(const describe::PipelineDesc& pipeline, int width, int height);
     [[nodiscard]] RenderTarget* find(const std::string& name);
     // "hdr" -> colour texture, "hdr.depth" -> depth texture; nullptr when unknown.
     [[nodiscard]] const gl::Texture* texture(const std::string& reference);

@@ -13,10 +13,10 @@
 #include "tessera/render/blocks.hpp"
 #include "tessera/render/gpu_mesh.hpp"
 #include "tessera/render/gpu_timers.hpp"
-#include "tessera/render/pipeline_desc.hpp"
+#include "tessera/describe/pipeline_desc.hpp"
 #include "tessera/render/render_targets.hpp"
 #include "tessera/render/shadow_maps.hpp"
-#include "tessera/scene/scene_desc.hpp"
+#include "tessera/describe/scene_desc.hpp"
 
 namespace tessera::render {
 
@@ -26,7 +26,7 @@ struct RenderObject {
     effect::Material* material = nullptr;
     glm::mat4 model{1.0f};
     asset::Bounds worldBounds;
-    scene::Queue queue = scene::Queue::Opaque;
+    describe::Queue queue = describe::Queue::Opaque;
     bool castShadows = true;
     bool animated = false;  // its effect moves geometry with time (re-rendered into shadows every frame)
     int slot = 0;           // index of its range in the per-object uniform buffer
@@ -65,9 +65,9 @@ public:
     [[nodiscard]] std::vector<float> readTargetFloat(const std::string& target, int& width, int& height);
     [[nodiscard]] RenderTargets& targets() { return mTargets; }
 
-    [[nodiscard]] scene::SceneDesc& scene() { return mScene; }
-    [[nodiscard]] const PipelineDesc& pipeline() const { return mPipeline; }
-    [[nodiscard]] PipelineDesc& pipeline() { return mPipeline; }
+    [[nodiscard]] describe::SceneDesc& scene() { return mScene; }
+    [[nodiscard]] const describe::PipelineDesc& pipeline() const { return mPipeline; }
+    [[nodiscard]] describe::PipelineDesc& pipeline() { return mPipeline; }
     [[nodiscard]] std::vector<RenderObject>& objects() { return mObjects; }
     [[nodiscard]] const std::vector<PassTiming>& timings() const { return mTimings; }
     [[nodiscard]] ShadowMaps& shadows() { return *mShadows; }
@@ -75,7 +75,7 @@ public:
     [[nodiscard]] std::vector<effect::Material*>& postMaterials() { return mPostMaterials; }
 
     // Draws one object with the given pass variant; used by the scene queues and the shadow passes.
-    void drawObject(const RenderObject& object, effect::PassKind pass, GLsizei instances, bool wireframe);
+    void drawObject(const RenderObject& object, describe::PassKind pass, GLsizei instances, bool wireframe);
     void setFrameBlock(const FrameBlock& frame);
     void setShadowBlock(const ShadowBlock& block);
     // Slope-scaled depth bias (polygon offset factor) applied to shadow pass draws; 0 turns it off.
@@ -87,17 +87,17 @@ private:
     Diagnostics load(const std::string& scenePath, const std::string& pipelineOverride);
     void uploadLights();
     void bindCameraValues();
-    void runScenePass(const PassDesc& pass, const FrameSettings& settings);
-    void runPostPass(const PassDesc& pass, std::size_t index, const FrameSettings& settings);
-    void runCopyPass(const PassDesc& pass);
-    [[nodiscard]] bool usesCompute(const PassDesc& pass) const;
+    void runScenePass(const describe::PassDesc& pass, const FrameSettings& settings);
+    void runPostPass(const describe::PassDesc& pass, std::size_t index, const FrameSettings& settings);
+    void runCopyPass(const describe::PassDesc& pass);
+    [[nodiscard]] bool usesCompute(const describe::PassDesc& pass) const;
     void bindEngineTextures(const effect::CompiledProgram& program);
     FrameBlock cameraFrame(const FrameSettings& settings) const;
 
     effect::Library& mLibrary;
     const Logger& mLogger;
-    scene::SceneDesc mScene;
-    PipelineDesc mPipeline;
+    describe::SceneDesc mScene;
+    describe::PipelineDesc mPipeline;
     std::vector<std::unique_ptr<GpuMesh>> mMeshes;
     std::vector<RenderObject> mObjects;
     std::vector<effect::Material*> mPostMaterials;  // per pipeline pass (nullptr for non-post passes)

@@ -10,7 +10,7 @@
 #include "tessera/asset/mesh_data.hpp"
 #include "tessera/gl/objects.hpp"
 #include "tessera/render/blocks.hpp"
-#include "tessera/scene/scene_desc.hpp"
+#include "tessera/describe/scene_desc.hpp"
 
 namespace tessera::render {
 
@@ -32,15 +32,15 @@ struct ShadowSlot {
     int cascades = 1;              // 2D maps: 1, or the directional light's cascade count
     int firstCascade = -1;         // cascaded: first entry in LightsBlock::cascades
     gl::Framebuffer target;        // cube: the whole array, layered (gl_Layer = 6 * layer + face)
-    std::array<gl::Framebuffer, scene::kMaxCascades> layers;  // 2D: one target per cascade
+    std::array<gl::Framebuffer, describe::kMaxCascades> layers;  // 2D: one target per cascade
     std::array<gl::Framebuffer, 6> faces;  // six-pass fallback: one layer each
-    std::array<glm::mat4, scene::kMaxCascades> viewProjection{};  // 2D, per cascade
-    std::array<glm::vec4, scene::kMaxCascades> cascadeInfo{};     // CascadeData::info
+    std::array<glm::mat4, describe::kMaxCascades> viewProjection{};  // 2D, per cascade
+    std::array<glm::vec4, describe::kMaxCascades> cascadeInfo{};     // CascadeData::info
     std::array<glm::mat4, 6> faceViewProjection{};
     float farPlane = 1.0f;
     float texelWorld = 0.0f;  // world size of a texel: ortho metres; spot per metre of depth; cube per metre of the major axis
     float depthBias = 0.0f;   // metres (the scene/1 bias converted where the light uses one)
-    std::array<std::size_t, scene::kMaxCascades> cacheKey{};  // hash of the light, its casters and the map's matrix; 0 = never rendered
+    std::array<std::size_t, describe::kMaxCascades> cacheKey{};  // hash of the light, its casters and the map's matrix; 0 = never rendered
     int renders = 0;          // maps (cascades) rendered so far
 };
 
@@ -54,11 +54,11 @@ class ShadowMaps {
 public:
     ShadowMaps();
     // Allocates maps for the scene's shadow-casting lights (at most 8).
-    void configure(const scene::SceneDesc& scene, bool viewportLayerSupported);
+    void configure(const describe::SceneDesc& scene, bool viewportLayerSupported);
     // Renders the maps that are out of date. Returns what was done.
-    ShadowStats render(Renderer& renderer, const std::vector<RenderObject>& objects, const scene::SceneDesc& scene, float time);
+    ShadowStats render(Renderer& renderer, const std::vector<RenderObject>& objects, const describe::SceneDesc& scene, float time);
     // Fills the shadow part of each light's data (slot, kind, matrices, bias) and the cascades.
-    void describe(const scene::SceneDesc& scene, LightsBlock& block) const;
+    void describe(const describe::SceneDesc& scene, LightsBlock& block) const;
 
     [[nodiscard]] const std::vector<ShadowSlot>& slots() const { return mSlots; }
     // The depth arrays to bind (a 1-layer placeholder when no light needs one).
@@ -72,14 +72,14 @@ public:
     [[nodiscard]] bool caching() const { return mCaching; }
     void invalidate();
     [[nodiscard]] bool viewportLayerSupported() const { return mViewportLayer; }
-    [[nodiscard]] static bool usesCube(const scene::Light& light);
+    [[nodiscard]] static bool usesCube(const describe::Light& light);
 
 private:
-    CubeMethod methodFor(const scene::Light& light) const;
+    CubeMethod methodFor(const describe::Light& light) const;
     // The 2D maps' matrices for this frame (cascades follow the camera, snapped to whole texels).
-    void place2D(ShadowSlot& slot, const scene::Light& light, const asset::Bounds& casterBounds, const FrameBlock& camera) const;
+    void place2D(ShadowSlot& slot, const describe::Light& light, const asset::Bounds& casterBounds, const FrameBlock& camera) const;
     void render2D(ShadowSlot& slot, int cascade, Renderer& renderer, const std::vector<RenderObject>& objects, ShadowStats& stats);
-    void renderCube(ShadowSlot& slot, Renderer& renderer, const std::vector<RenderObject>& objects, const scene::Light& light,
+    void renderCube(ShadowSlot& slot, Renderer& renderer, const std::vector<RenderObject>& objects, const describe::Light& light,
                     ShadowStats& stats);
     std::vector<ShadowSlot> mSlots;
     gl::Texture mMaps2D;

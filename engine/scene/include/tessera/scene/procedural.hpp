@@ -1,7 +1,7 @@
 #pragma once
 // Procedural meshes with normals, tangents (+U) and bitangents (+V).
 #include "tessera/asset/mesh_data.hpp"
-#include "tessera/scene/scene_desc.hpp"
+#include "tessera/describe/scene_desc.hpp"
 
 namespace tessera::scene {
 
@@ -12,6 +12,6 @@ namespace tessera::scene {
 [[nodiscard]] asset::MeshData makeBox(glm::vec3 size);
 [[nodiscard]] asset::MeshData makeCylinder(float radius, float height, int segments);
 // The spec's mesh (not models: those come from asset::importModel).
-[[nodiscard]] asset::MeshData makeMesh(const MeshSpec& spec);
+[[nodiscard]] asset::MeshData makeMesh(const describe::MeshSpec& spec);
 
 }  // namespace tessera::scene

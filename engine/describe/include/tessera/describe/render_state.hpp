@@ -1,0 +1,43 @@
+#pragma once
+// Fixed-function state as an effect declares it: plain values, no GL. engine/effect turns it into the GL
+// state the tracker applies (effect/program.hpp, rasterState).
+#include <array>
+#include <string_view>
+
+#include "tessera/core/enum_names.hpp"
+
+namespace tessera::describe {
+
+enum class CullMode { None, Back, Front };
+enum class DepthTest { Off, Less, LessEqual, Equal, Greater, Always };
+enum class BlendMode { Off, Alpha, Add, Multiply, Premultiplied };
+
+struct RenderState {
+    CullMode cull = CullMode::Back;
+    DepthTest depthTest = DepthTest::Less;
+    bool depthWrite = true;
+    BlendMode blend = BlendMode::Off;
+    float polygonOffsetFactor = 0.0f;  // both zero: polygon offset disabled
+    float polygonOffsetUnits = 0.0f;
+    bool wireframe = false;
+    bool colorWrite = true;
+
+    bool operator==(const RenderState&) const = default;
+};
+
+}  // namespace tessera::describe
+
+namespace tessera {
+template <>
+struct EnumNames<describe::CullMode> {
+    static constexpr std::array<std::string_view, 3> kNames{"none", "back", "front"};
+};
+template <>
+struct EnumNames<describe::DepthTest> {
+    static constexpr std::array<std::string_view, 6> kNames{"off", "less", "lequal", "equal", "greater", "always"};
+};
+template <>
+struct EnumNames<describe::BlendMode> {
+    static constexpr std::array<std::string_view, 5> kNames{"off", "alpha", "add", "multiply", "premultiplied"};
+};
+}  // namespace tessera

@@ -1,0 +1,148 @@
+#pragma once
+// The scene file as plain data: camera, pipeline reference, lights and objects.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "tessera/asset/asset_roots.hpp"
+#include "tessera/core/enum_names.hpp"
+#include "tessera/core/result.hpp"
+#include "tessera/describe/document.hpp"
+
+namespace tessera::describe {
+
+inline constexpr int kSceneSchemaVersion = 1;
+inline constexpr std::size_t kMaxLights = 8;
+
+struct Camera {
+    glm::vec3 position{0.0f, 2.0f, 8.0f};
+    glm::vec3 target{0.0f};
+    float fovDegrees = 60.0f;
+    float nearPlane = 0.1f;
+    float farPlane = 500.0f;
+    // Depth of field focus: the distance to `target` unless set; a focus range of 0 keeps the pipeline's.
+    float focusDistance = -1.0f;
+    float focusRange = 0.0f;
+    [[nodiscard]] float focus() const;
+
+    [[nodiscard]] glm::mat4 view() const;
+    [[nodiscard]] glm::mat4 projection(float aspect) const;
+};
+
+enum class LightType { Directional, Point, Spot };
+enum class CubeShadowMethod { Auto, Geometry, Instanced, SixPass };
+
+inline constexpr int kMaxCascades = 4;      // per directional light
+inline constexpr int kMaxCascadeSlots = 8;  // all directional lights of a scene together
+
+// One bias model for every light kind, in units that do not change with distance (README "Shadows"):
+// the receiver point moves `normalBias` shadow texels (their world size at the receiver) along its normal and
+// `depthBias` metres towards the light; the caster's depth moves `slopeBias` times its depth slope across one
+// texel away from the light (polygon offset for 2D maps, the same formula in the cube-map fragment stage).
+// PCF taps each compare with the receiver plane's depth under that tap.
+struct ShadowSettings {
+    bool enabled = false;
+    int size = 1024;
+    float depthBias = 0.005f;     // metres, along the light's ray
+    float normalBias = 0.0f;      // shadow texels, along the receiver's normal (for receivers far from their plane)
+    float slopeBias = 1.5f;       // multiples of the caster's depth slope per texel
+    float legacyBias = -1.0f;     // scene/1 `bias` in light-space depth units (converted where exact, see shadow_maps.cpp); -1 none
+    int pcfRadius = 1;            // PCF kernel (2r+1)^2 taps
+    float extent = 0.0f;          // directional, 1 cascade: half-size of the ortho box; 0 fits the scene bounds
+    // Directional lights: cascades split the camera's view from its near plane to `distance` (0: the camera's
+    // far plane), at `split` between uniform (0) and logarithmic (1) spacing, blending over the last `blend`
+    // fraction of each cascade. One cascade is the single map fitted to the scene (or `extent`).
+    int cascades = 1;
+    float cascadeDistance = 0.0f;
+    float cascadeSplit = 0.75f;
+    float cascadeBlend = 0.1f;
+    CubeShadowMethod method = CubeShadowMethod::Auto;
+};
+
+struct Light {
+    std::string name;
+    SourcePos pos;
+    LightType type = LightType::Point;
+    glm::vec3 position{0.0f};
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};
+    glm::vec3 color{1.0f};
+    float power = 1.0f;
+    glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // constant, linear, quadratic
+    float range = 50.0f;
+    float innerAngleDegrees = 20.0f;  // spot: full intensity inside
+    float outerAngleDegrees = 30.0f;  // spot: zero outside
+    ShadowSettings shadow;
+};
+
+enum class MeshKind { PatchGrid, Sphere, Box, Cylinder, Model };
+
+struct MeshSpec {
+    MeshKind kind = MeshKind::Sphere;
+    SourcePos pos;
+    glm::vec2 size{1.0f};      // patch grid: extent in x and z; box uses boxSize
+    glm::ivec2 cells{8, 8};    // patch grid cells
+    glm::vec3 boxSize{1.0f};
+    float radius = 0.5f;
+    float height = 1.0f;
+    int segments = 32;
+    int rings = 16;
+    glm::vec2 uvScale{1.0f};
+    std::string model;         // model file
+};
+
+struct Transform {
+    glm::vec3 position{0.0f};
+    glm::vec3 rotationDegrees{0.0f};  // applied as Y, then X, then Z
+    glm::vec3 scale{1.0f};
+    [[nodiscard]] glm::mat4 matrix() const;
+};
+
+enum class Queue { Opaque, Transparent };
+
+struct Object {
+    std::string name;
+    SourcePos pos;
+    MeshSpec mesh;
+    std::string material;  // empty for models: the model's own material mapping on `modelEffect`
+    SourcePos materialPos;
+    Transform transform;
+    Queue queue = Queue::Opaque;
+    bool castShadows = true;
+};
+
+struct SceneDesc {
+    std::string path;
+    std::string pipeline;
+    SourcePos pipelinePos;
+    Camera camera;
+    glm::vec3 ambient{0.03f};
+    std::vector<Light> lights;
+    std::vector<Object> objects;
+};
+
+[[nodiscard]] Result<SceneDesc> parseScene(const describe::Node& root);
+void validateScene(const SceneDesc& scene, const asset::AssetRoots& roots, Diagnostics& d);
+[[nodiscard]] Result<SceneDesc> loadScene(const std::string& path, const asset::AssetRoots& roots);
+
+}  // namespace tessera::describe
+
+namespace tessera {
+template <>
+struct EnumNames<describe::LightType> {
+    static constexpr std::array<std::string_view, 3> kNames{"directional", "point", "spot"};
+};
+template <>
+struct EnumNames<describe::CubeShadowMethod> {
+    static constexpr std::array<std::string_view, 4> kNames{"auto", "geometry", "instanced", "six_pass"};
+};
+template <>
+struct EnumNames<describe::MeshKind> {
+    static constexpr std::array<std::string_view, 5> kNames{"patch_grid", "sphere", "box", "cylinder", "model"};
+};
+template <>
+struct EnumNames<describe::Queue> {
+    static constexpr std::array<std::string_view, 2> kNames{"opaque", "transparent"};
+};
+}  // namespace tessera

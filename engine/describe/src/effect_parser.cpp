@@ -1,0 +1,353 @@
+#include "tessera/describe/effect_parser.hpp"
+
+#include <filesystem>
+#include <set>
+
+#include "tessera/core/text.hpp"
+#include "tessera/describe/document_resolve.hpp"
+#include "tessera/describe/schema_reader.hpp"
+#include "effect_sections.hpp"
+
+namespace tessera::describe {
+
+namespace {
+
+const std::vector<std::string>& kStageKeys = enumNameList<Stage>();
+const std::vector<std::string>& kPassKeys = enumNameList<PassKind>();
+const std::vector<std::string> kBuiltinTextures = {"white", "black", "flat_normal"};
+
+StageSet readStages(const Node& node, Diagnostics& d) {
+    StageSet out;
+    MapReader reader(node, d, "stages", kStageKeys);
+    for (std::size_t s = 0; s < kStageCount; ++s) {
+        if (const Node* stage = reader.optional(kStageKeys[s]))
+            if (auto path = readString(*stage, d)) out[s] = StageRef{*path, stage->pos()};
+    }
+    return out;
+}
+
+std::vector<Define> readDefines(const Node& node, Diagnostics& d) {
+    std::vector<Define> out;
+    if (!node.isMap()) {
+        d.error(node.pos(), "defines must be a mapping of NAME: value");
+        return out;
+    }
+    for (std::size_t i = 0; i < node.size(); ++i) {
+        const Node& key = node.keys()[i];
+        const Node& value = node.items()[i];
+        const std::string& name = key.text();
+        bool identifier = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0]));
+        for (char c : name) identifier = identifier && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+        if (!identifier) d.error(key.pos(), "define name '" + name + "' is not a GLSL identifier");
+        if (startsWith(name, "TESSERA_")) d.error(key.pos(), "define names starting with TESSERA_ are reserved for the engine");
+        if (!value.isScalar()) {
+            d.error(value.pos(), "define values must be numbers, true/false or text, found " + std::string(Node::kindName(value.kind())));
+            continue;
+        }
+        std::string text = value.text() == "true" ? "1" : value.text() == "false" ? "0" : value.text();
+        out.push_back({name, text, key.pos()});
+    }
+    return out;
+}
+
+SamplerDesc readSampler(const Node& node, Diagnostics& d) {
+    SamplerDesc s;
+    MapReader reader(node, d, "sampler", {"filter", "wrap", "anisotropy"});
+    if (const Node* n = reader.optional("filter"))
+        if (auto e = readEnum<Filter>(*n, "filter", d)) s.filter = *e;
+    if (const Node* n = reader.optional("wrap"))
+        if (auto e = readEnum<Wrap>(*n, "wrap mode", d)) s.wrap = *e;
+    if (const Node* n = reader.optional("anisotropy"))
+        if (auto v = readNumber(*n, d)) {
+            if (*v < 1.0 || *v > 16.0) d.error(n->pos(), "anisotropy must be between 1 and 16");
+            s.anisotropy = static_cast<float>(*v);
+        }
+    return s;
+}
+
+// The default and the range may come from different files (a child overriding one of them): the error sits
+// at the default and says where the parameter was inherited from.
+void checkDefaultInRange(const ParameterDesc& p, const Node* defaultNode, Diagnostics& d) {
+    SourcePos at = defaultNode ? defaultNode->pos() : p.pos;
+    if (at.inheritedFrom.empty()) at.inheritedFrom = p.pos.inheritedFrom;
+    for (float v : p.defaultValue)
+        if (v < p.rangeMin || v > p.rangeMax) {
+            d.error(at, "default value " + std::to_string(v) + " of '" + p.name + "' is outside its range [" + std::to_string(p.rangeMin) +
+                            ", " + std::to_string(p.rangeMax) + "]");
+            return;
+        }
+}
+
+std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Diagnostics& d) {
+    ParameterDesc p;
+    p.name = key.text();
+    p.pos = key.pos();
+    MapReader reader(node, d, "parameter '" + p.name + "'",
+                     {"type", "array", "default", "range", "ui", "description", "define", "srgb", "sampler", "smoothing", "bind"});
+    if (!reader.valid()) return std::nullopt;
+    const Node* typeNode = reader.required("type");
+    if (!typeNode) return std::nullopt;
+    const auto type = readEnum<ParamType>(*typeNode, "parameter type", d);
+    if (!type) return std::nullopt;
+    p.type = *type;
+    const std::size_t errorsBefore = d.size();
+    if (isTexture(p.type)) {
+        p.texture = "white";
+        if (const Node* n = reader.optional("default"))
+            if (auto t = readString(*n, d)) p.texture = *t;
+        if (const Node* n = reader.optional("srgb"))
+            if (auto b = readBool(*n, d)) p.srgb = *b;
+        if (const Node* n = reader.optional("sampler")) p.sampler = readSampler(*n, d);
+        if (p.type == ParamType::TextureCube) p.sampler.wrap = Wrap::Clamp;
+        if (const Node* n = reader.optional("smoothing")) {
+            MapReader smoothing(*n, d, "smoothing of '" + p.name + "'", {"enabled", "radius"});
+            if (const Node* e = smoothing.required("enabled"))
+                if (auto s = readString(*e, d)) p.smoothEnabled = *s;
+            if (const Node* r = smoothing.required("radius"))
+                if (auto s = readString(*r, d)) p.smoothRadius = *s;
+        }
+    } else {
+        if (const Node* n = reader.optional("array"))
+            if (auto v = readInt(*n, d)) {
+                if (*v < 1 || *v > 64) d.error(n->pos(), "array size must be between 1 and 64");
+                else p.arraySize = *v;
+            }
+        p.defaultValue.assign(paramComponents(p.type) * static_cast<std::size_t>(std::max(1, p.arraySize)), 0.0f);
+        if (p.type == ParamType::Mat4)
+            for (int i = 0; i < 4; ++i) p.defaultValue[static_cast<std::size_t>(i * 5)] = 1.0f;
+        if (const Node* n = reader.optional("default"))
+            if (auto v = readParameterValue(*n, p.type, d, p.arraySize)) p.defaultValue = *v;
+        if (const Node* n = reader.optional("range")) {
+            if (auto r = readFloats(*n, 2, d)) {
+                p.hasRange = true;
+                p.rangeMin = (*r)[0];
+                p.rangeMax = (*r)[1];
+                if (p.rangeMin > p.rangeMax) d.error(n->pos(), "range minimum is larger than its maximum");
+            }
+        }
+        if (p.hasRange && d.size() == errorsBefore) checkDefaultInRange(p, reader.optional("default"), d);
+        if (const Node* n = reader.optional("define")) {
+            if (auto t = readString(*n, d)) p.define = *t;
+            if (p.type != ParamType::Bool && p.type != ParamType::Int)
+                d.error(n->pos(), "only bool and int parameters can map to a define");
+        }
+    }
+    if (const Node* n = reader.optional("ui"))
+        if (auto e = readEnum<UiHint>(*n, "ui hint", d)) p.ui = *e;
+    if (const Node* n = reader.optional("bind"))
+        if (auto e = readEnum<EngineBinding>(*n, "engine binding", d)) {
+            p.bind = *e;
+            p.bindPos = n->pos();
+            if (engineBindingType(p.bind) != p.type)
+                d.error(n->pos(), std::string("'") + engineBindingKey(p.bind) + "' fills a " + paramTypeKey(engineBindingType(p.bind)) +
+                                      " parameter, not a " + paramTypeKey(p.type) + " one");
+        }
+    if (const Node* n = reader.optional("description"))
+        if (auto t = readString(*n, d)) p.description = *t;
+    return p;
+}
+
+void readPasses(const Node& node, EffectDesc& e, Diagnostics& d) {
+    MapReader passes(node, d, "passes", kPassKeys);
+    for (std::size_t k = 0; k < kPassKindCount; ++k) {
+        const Node* passNode = passes.optional(kPassKeys[k]);
+        if (!passNode) continue;
+        PassOverride o;
+        o.pos = passNode->pos();
+        if (passNode->isScalar()) {
+            if (auto b = readBool(*passNode, d)) o.disabled = !*b;
+            if (k == 0 && o.disabled) d.error(passNode->pos(), "the forward pass cannot be disabled");
+        } else {
+            MapReader pass(*passNode, d, "pass '" + kPassKeys[k] + "'", {"stages", "defines", "state"});
+            if (const Node* s = pass.optional("stages")) o.stages = readStages(*s, d);
+            if (const Node* s = pass.optional("defines")) o.defines = readDefines(*s, d);
+            if (const Node* s = pass.optional("state")) o.state = readRenderState(*s, e.state, d);
+        }
+        e.passes[k] = std::move(o);
+    }
+}
+
+// `abstract`, `axes`, `variant_budget` and `tests` (issue #9).
+void readSections(MapReader& reader, EffectDesc& e, Diagnostics& d) {
+    if (const Node* n = reader.optional("extends"))
+        d.error(n->pos(), "'extends' is resolved when the file is loaded (loadEffect), not by parseEffect");
+    if (const Node* n = reader.optional("abstract"))
+        if (auto b = readBool(*n, d)) e.abstract = *b;
+    if (const Node* n = reader.optional("axes")) e.axes = detail::readAxes(*n, d);
+    if (const Node* n = reader.optional("variant_budget"))
+        if (auto v = readInt(*n, d)) {
+            if (*v < 1 || *v > 4096) d.error(n->pos(), "variant_budget must be between 1 and 4096");
+            e.variantBudget = *v;
+            e.variantBudgetPos = n->pos();
+        }
+    if (const Node* n = reader.optional("tests")) e.tests = detail::readTests(*n, d);
+}
+
+}  // namespace
+
+std::optional<std::vector<float>> readParameterValue(const Node& node, ParamType type, Diagnostics& d, int arraySize) {
+    if (arraySize > 0) {
+        if (!node.isSequence() || node.size() > static_cast<std::size_t>(arraySize)) {
+            d.error(node.pos(), "expected a list of at most " + std::to_string(arraySize) + " " + paramTypeKey(type) + " values" +
+                                    (node.isSequence() ? ", found " + std::to_string(node.size()) : std::string()));
+            return std::nullopt;
+        }
+        std::vector<float> out;
+        bool ok = true;
+        for (const Node& item : node.items()) {
+            auto v = readParameterValue(item, type, d, 0);
+            ok = ok && v.has_value();
+            if (v) out.insert(out.end(), v->begin(), v->end());
+        }
+        if (!ok) return std::nullopt;
+        out.resize(paramComponents(type) * static_cast<std::size_t>(arraySize), 0.0f);
+        return out;
+    }
+    switch (type) {
+        case ParamType::Bool: {
+            const auto b = readBool(node, d);
+            if (!b) return std::nullopt;
+            return std::vector<float>{*b ? 1.0f : 0.0f};
+        }
+        case ParamType::Int: {
+            const auto i = readInt(node, d);
+            if (!i) return std::nullopt;
+            return std::vector<float>{static_cast<float>(*i)};
+        }
+        case ParamType::Texture2D:
+        case ParamType::TextureCube: d.error(node.pos(), "textures take a file path"); return std::nullopt;
+        default: return readFloats(node, paramComponents(type), d);
+    }
+}
+
+std::optional<describe::RenderState> readRenderState(const Node& node, const describe::RenderState& base, Diagnostics& d) {
+    describe::RenderState s = base;
+    const std::size_t before = d.size();
+    MapReader reader(node, d, "state", {"cull", "depth_test", "depth_write", "blend", "polygon_offset", "wireframe"});
+    if (const Node* n = reader.optional("cull"))
+        if (auto e = readEnum<describe::CullMode>(*n, "cull mode", d)) s.cull = *e;
+    if (const Node* n = reader.optional("depth_test"))
+        if (auto e = readEnum<describe::DepthTest>(*n, "depth test", d)) s.depthTest = *e;
+    if (const Node* n = reader.optional("depth_write"))
+        if (auto b = readBool(*n, d)) s.depthWrite = *b;
+    if (const Node* n = reader.optional("blend"))
+        if (auto e = readEnum<describe::BlendMode>(*n, "blend mode", d)) s.blend = *e;
+    if (const Node* n = reader.optional("polygon_offset"))
+        if (auto v = readFloats(*n, 2, d)) {
+            s.polygonOffsetFactor = (*v)[0];
+            s.polygonOffsetUnits = (*v)[1];
+        }
+    if (const Node* n = reader.optional("wireframe"))
+        if (auto b = readBool(*n, d)) s.wireframe = *b;
+    reader.finish();
+    if (d.size() != before) return std::nullopt;
+    return s;
+}
+
+Result<EffectDesc> parseEffect(const Node& root) {
+    Diagnostics d;
+    EffectDesc e;
+    e.path = root.pos().file;
+    e.pos = root.pos();
+    MapReader reader(root, d, "effect", {"schema", "extends", "abstract", "kind", "animated", "description", "stages", "patch_vertices",
+                                         "defines", "state", "parameters", "passes", "axes", "variant_budget", "tests"});
+    if (!reader.valid()) return d;
+    readSchemaVersion(reader.optional("schema"), root, "effect", kEffectSchemaVersion, d);
+    readSections(reader, e, d);
+    if (const Node* n = reader.optional("kind"))
+        if (auto k = readEnum<EffectKind>(*n, "effect kind", d)) e.kind = *k;
+    (void)reader.optional("description");
+    if (const Node* n = reader.optional("animated"))
+        if (auto b = readBool(*n, d)) e.animated = *b;
+    // An abstract base may leave the stages to its children.
+    if (const Node* n = e.abstract ? reader.optional("stages") : reader.required("stages")) e.stages = readStages(*n, d);
+    if (const Node* n = reader.optional("patch_vertices"))
+        if (auto v = readInt(*n, d)) {
+            if (*v < 1 || *v > 32) d.error(n->pos(), "patch_vertices must be between 1 and 32");
+            e.patchVertices = *v;
+        }
+    if (const Node* n = reader.optional("defines")) e.defines = readDefines(*n, d);
+    if (const Node* n = reader.optional("state"))
+        if (auto s = readRenderState(*n, e.state, d)) e.state = *s;
+    if (const Node* n = reader.optional("parameters")) {
+        if (!n->isMap()) d.error(n->pos(), "parameters must be a mapping of name to description");
+        for (std::size_t i = 0; n->isMap() && i < n->size(); ++i)
+            if (auto p = readParameter(n->keys()[i], n->items()[i], d)) e.parameters.push_back(std::move(*p));
+    }
+    if (const Node* n = reader.optional("passes")) readPasses(*n, e, d);
+    reader.finish();
+    detail::checkSections(e, d);
+    // Defaults resolved in one place: tessellated effects read quads unless told otherwise.
+    if (e.tessellated() && e.patchVertices == 0) e.patchVertices = 4;
+    if (d.hasErrors()) return d;
+    return Result<EffectDesc>(std::move(e), std::move(d));
+}
+
+void validateEffect(const EffectDesc& e, const asset::AssetRoots& roots, Diagnostics& d) {
+    auto stageAt = [&](Stage s) { return e.stages[static_cast<std::size_t>(s)]; };
+    const bool compute = e.hasStage(Stage::Compute);
+    const bool bothForms = compute && e.kind == EffectKind::Post && e.hasStage(Stage::Fragment);
+    if (bothForms) {
+        // A post effect with a fragment and a compute form of the same stage.
+        if (!e.hasStage(Stage::Vertex)) d.error(e.pos, "the fragment form of a post effect needs a vertex stage (shaders/engine/fullscreen.vert)");
+        for (Stage s : {Stage::TessControl, Stage::TessEvaluation, Stage::Geometry})
+            if (auto ref = stageAt(s)) d.error(ref->pos, std::string("a post effect cannot have a ") + stageKey(s) + " stage");
+    } else if (compute) {
+        for (Stage s : {Stage::Vertex, Stage::TessControl, Stage::TessEvaluation, Stage::Geometry, Stage::Fragment})
+            if (auto ref = stageAt(s)) d.error(ref->pos, std::string("a compute effect cannot also have a ") + stageKey(s) + " stage");
+    } else if (!e.abstract) {  // a base is complete only through its children
+        if (!e.hasStage(Stage::Vertex)) d.error(e.pos, "effect has no vertex stage (stages.vertex)");
+        if (!e.hasStage(Stage::Fragment)) d.error(e.pos, "effect has no fragment stage (stages.fragment)");
+        if (e.hasStage(Stage::TessControl) != e.hasStage(Stage::TessEvaluation))
+            d.error(e.pos, "tess_control and tess_evaluation stages must be given together");
+    }
+    auto checkFile = [&](const std::optional<StageRef>& ref) {
+        if (ref && !std::filesystem::exists(roots.resolve(ref->path)))
+            d.error(ref->pos, "shader file '" + ref->path + "' does not exist");
+    };
+    for (const auto& ref : e.stages) checkFile(ref);
+    for (const auto& pass : e.passes)
+        if (pass)
+            for (const auto& ref : pass->stages) checkFile(ref);
+    std::set<std::string> names;
+    for (const ParameterDesc& p : e.parameters) {
+        auto refers = [&](const std::string& name, std::initializer_list<ParamType> types, const char* what) {
+            if (name.empty()) return;
+            const ParameterDesc* other = e.parameter(name);
+            bool ok = other != nullptr;
+            if (ok) {
+                ok = false;
+                for (ParamType t : types) ok = ok || other->type == t;
+            }
+            if (!ok) d.error(p.pos, "smoothing of '" + p.name + "' names '" + name + "', which is not a " + what + " parameter of this effect");
+        };
+        refers(p.smoothEnabled, {ParamType::Bool}, "bool");
+        refers(p.smoothRadius, {ParamType::Int}, "int");
+        if (!names.insert(p.name).second) d.error(p.pos, "parameter '" + p.name + "' is declared twice");
+        if (isTexture(p.type)) {
+            bool builtin = false;
+            for (const std::string& b : kBuiltinTextures) builtin = builtin || b == p.texture;
+            if (!builtin && !std::filesystem::exists(roots.resolve(p.texture)))
+                d.error(p.pos, "default texture '" + p.texture + "' of '" + p.name + "' does not exist (builtins: " +
+                                   joinList(kBuiltinTextures) + ")");
+        }
+    }
+}
+
+Result<EffectDesc> loadEffect(const std::string& path, const asset::AssetRoots& roots) {
+    auto document = loadResolvedDocument(roots.resolve(path), path, "effect", roots);
+    if (!document) return std::move(document.diagnostics());
+    auto effect = parseEffect(document->root);
+    Diagnostics d = document.diagnostics();
+    if (!effect) {
+        d.append(effect.diagnostics());
+        return d;
+    }
+    d.append(effect.diagnostics());
+    effect->files = document->files;
+    validateEffect(*effect, roots, d);
+    if (d.hasErrors()) return d;
+    return Result<EffectDesc>(effect.take(), std::move(d));
+}
+
+}  // namespace tessera::describe

@@ -1,0 +1,180 @@
+#include "tessera/describe/pipeline_desc.hpp"
+
+#include <filesystem>
+#include <set>
+
+#include "tessera/describe/schema_reader.hpp"
+
+namespace tessera::describe {
+
+using describe::MapReader;
+using describe::Node;
+
+bool PipelineDesc::switchOn(const std::string& name) const {
+    for (const auto& [n, on] : switches)
+        if (n == name) return on;
+    return true;
+}
+
+void PipelineDesc::setSwitch(const std::string& name, bool on) {
+    for (auto& [n, value] : switches)
+        if (n == name) value = on;
+}
+
+const TargetDesc* PipelineDesc::target(const std::string& name) const {
+    for (const TargetDesc& t : targets)
+        if (t.name == name) return &t;
+    return nullptr;
+}
+
+namespace {
+
+TargetDesc readTarget(const Node& key, const Node& node, Diagnostics& d) {
+    TargetDesc t;
+    t.name = key.text();
+    t.pos = key.pos();
+    MapReader r(node, d, "target '" + t.name + "'", {"format", "scale", "depth", "mips"});
+    if (const Node* n = r.optional("format"))
+        if (auto e = describe::readEnum<TargetFormat>(*n, "target format", d)) t.format = *e;
+    if (const Node* n = r.optional("scale"))
+        if (auto v = describe::readNumber(*n, d)) {
+            if (*v <= 0.0 || *v > 4.0) d.error(n->pos(), "target scale must be in (0, 4]");
+            t.scale = static_cast<float>(*v);
+        }
+    if (const Node* n = r.optional("depth"))
+        if (auto b = describe::readBool(*n, d)) t.depth = *b;
+    if (const Node* n = r.optional("mips"))
+        if (auto v = describe::readInt(*n, d)) {
+            if (*v < 1 || *v > 12) d.error(n->pos(), "mips must be between 1 and 12");
+            t.mips = *v;
+        }
+    return t;
+}
+
+PassDesc readPass(const Node& node, Diagnostics& d) {
+    PassDesc p;
+    p.pos = node.pos();
+    MapReader r(node, d, "pass", {"type", "name", "queue", "target", "from", "clear", "clear_depth", "effect", "inputs", "output", "parameters", "enabled_if", "bypass", "form"});
+    if (const Node* n = r.required("type"))
+        if (auto e = describe::readEnum<PassType>(*n, "pass type", d)) p.type = *e;
+    if (const Node* n = r.optional("name"))
+        if (auto s = describe::readString(*n, d)) p.name = *s;
+    if (const Node* n = r.optional("queue"))
+        if (auto e = describe::readEnum<describe::Queue>(*n, "queue", d)) p.queue = *e;
+    if (const Node* n = r.optional("target"))
+        if (auto s = describe::readString(*n, d)) p.target = *s;
+    if (const Node* n = r.optional("from"))
+        if (auto s = describe::readString(*n, d)) p.from = *s;
+    if (const Node* n = r.optional("output"))
+        if (auto s = describe::readString(*n, d)) p.target = *s;
+    if (const Node* n = r.optional("clear"))
+        if (auto v = describe::readFloats(*n, 4, d)) {
+            p.clearColor = glm::vec4((*v)[0], (*v)[1], (*v)[2], (*v)[3]);
+            p.clearDepth = true;
+        }
+    if (const Node* n = r.optional("clear_depth"))
+        if (auto b = describe::readBool(*n, d)) p.clearDepth = *b;
+    if (const Node* n = r.optional("effect"))
+        if (auto s = describe::readString(*n, d)) p.effect = *s;
+    if (const Node* n = r.optional("inputs")) {
+        if (!n->isMap()) d.error(n->pos(), "inputs must map sampler parameters to target names");
+        for (std::size_t i = 0; n->isMap() && i < n->size(); ++i)
+            if (auto s = describe::readString(n->items()[i], d)) p.inputs.emplace_back(n->keys()[i].text(), *s);
+    }
+    if (const Node* n = r.optional("parameters")) {
+        if (!n->isMap()) d.error(n->pos(), "parameters must be a mapping");
+        for (std::size_t i = 0; n->isMap() && i < n->size(); ++i) {
+            describe::MaterialValue v{n->keys()[i].text(), n->keys()[i].pos(), {}, {}};
+            const Node& value = n->items()[i];
+            // Typed later against the effect; keep numbers (or lists of numbers) here.
+            if (auto f = describe::readFloats(value, value.isSequence() ? value.size() : 1, d)) v.values = *f;
+            p.parameters.push_back(v);
+        }
+    }
+    if (const Node* n = r.optional("enabled_if"))
+        if (auto s = describe::readString(*n, d)) p.enabledIf = *s;
+    if (const Node* n = r.optional("bypass"))
+        if (auto s = describe::readString(*n, d)) p.bypass = *s;
+    if (const Node* n = r.optional("form"))
+        if (auto e = describe::readEnum<PassDesc::Form>(*n, "post form", d)) p.form = *e;
+    if ((p.type == PassType::Scene || p.type == PassType::Post) && p.target.empty())
+        d.error(node.pos(), "scene and post passes need a target ('target' or 'output')");
+    if (p.type == PassType::Copy && (p.from.empty() || p.target.empty())) d.error(node.pos(), "a copy pass needs 'from' and 'target'");
+    if (p.type == PassType::Post && p.effect.empty()) d.error(node.pos(), "a post pass needs an 'effect'");
+    return p;
+}
+
+}  // namespace
+
+Result<PipelineDesc> parsePipeline(const Node& root) {
+    Diagnostics d;
+    PipelineDesc p;
+    p.path = root.pos().file;
+    MapReader r(root, d, "pipeline", {"schema", "description", "targets", "passes", "output", "post_form", "switches"});
+    if (!r.valid()) return d;
+    describe::readSchemaVersion(r.optional("schema"), root, "pipeline", kPipelineSchemaVersion, d);
+    (void)r.optional("description");
+    if (const Node* n = r.optional("post_form"))
+        if (auto e = describe::readEnum<PassDesc::Form>(*n, "post form", d)) {
+            p.postFormAuto = *e == PassDesc::Form::Default;
+            p.computeByDefault = *e == PassDesc::Form::Compute;
+        }
+    if (const Node* n = r.optional("switches")) {
+        if (!n->isMap()) d.error(n->pos(), "switches must map names to true or false");
+        for (std::size_t i = 0; n->isMap() && i < n->size(); ++i)
+            if (auto b = describe::readBool(n->items()[i], d)) p.switches.emplace_back(n->keys()[i].text(), *b);
+    }
+    if (const Node* n = r.optional("targets")) {
+        if (!n->isMap()) d.error(n->pos(), "targets must be a mapping of name to target");
+        for (std::size_t i = 0; n->isMap() && i < n->size(); ++i) p.targets.push_back(readTarget(n->keys()[i], n->items()[i], d));
+    }
+    if (const Node* n = r.required("passes")) {
+        if (!n->isSequence()) d.error(n->pos(), "passes must be a list");
+        for (std::size_t i = 0; n->isSequence() && i < n->size(); ++i) p.passes.push_back(readPass(n->items()[i], d));
+    }
+    if (const Node* n = r.required("output"))
+        if (auto s = describe::readString(*n, d)) {
+            p.output = *s;
+            p.outputPos = n->pos();
+        }
+    r.finish();
+    // References: every target a pass names exists.
+    auto known = [&](const std::string& name) {
+        const std::string base = name.substr(0, name.find('.'));
+        return p.target(base) != nullptr;
+    };
+    for (const PassDesc& pass : p.passes) {
+        if (!pass.from.empty() && !known(pass.from)) d.error(pass.pos, "pass copies from unknown target '" + pass.from + "'");
+        if (!pass.target.empty() && !known(pass.target)) d.error(pass.pos, "pass names unknown target '" + pass.target + "'");
+        for (const auto& [param, target] : pass.inputs)
+            if (!known(target)) d.error(pass.pos, "input '" + param + "' names unknown target '" + target + "'");
+        if (!pass.enabledIf.empty()) {
+            bool declared = false;
+            for (const auto& [name, on] : p.switches) declared = declared || name == pass.enabledIf;
+            if (!declared) d.error(pass.pos, "enabled_if names '" + pass.enabledIf + "', which is not one of the pipeline's switches");
+        }
+        if (!pass.bypass.empty()) {
+            bool input = false;
+            for (const auto& [param, target] : pass.inputs) input = input || param == pass.bypass;
+            if (!input) d.error(pass.pos, "bypass names '" + pass.bypass + "', which is not one of the pass's inputs");
+        }
+    }
+    if (!p.output.empty() && !known(p.output)) d.error(p.outputPos, "output names unknown target '" + p.output + "'");
+    if (d.hasErrors()) return d;
+    return p;
+}
+
+Result<PipelineDesc> loadPipeline(const std::string& path, const asset::AssetRoots& roots) {
+    auto document = describe::loadDocument(roots.resolve(path), path);
+    if (!document) return std::move(document.diagnostics());
+    auto pipeline = parsePipeline(*document);
+    if (!pipeline) return pipeline;
+    Diagnostics d;
+    for (const PassDesc& pass : pipeline->passes)
+        if (!pass.effect.empty() && !std::filesystem::exists(roots.resolve(pass.effect)))
+            d.error(pass.pos, "post effect '" + pass.effect + "' does not exist");
+    if (d.hasErrors()) return d;
+    return pipeline;
+}
+
+}  // namespace tessera::describe

@@ -1,0 +1,257 @@
+#include "tessera/describe/scene_desc.hpp"
+
+#include <filesystem>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "tessera/describe/schema_reader.hpp"
+
+namespace tessera::describe {
+
+using describe::MapReader;
+using describe::Node;
+
+glm::mat4 Camera::view() const { return glm::lookAt(position, target, glm::vec3(0, 1, 0)); }
+float Camera::focus() const { return focusDistance > 0.0f ? focusDistance : glm::length(target - position); }
+
+glm::mat4 Camera::projection(float aspect) const {
+    return glm::perspective(glm::radians(fovDegrees), aspect, nearPlane, farPlane);
+}
+
+glm::mat4 Transform::matrix() const {
+    glm::mat4 m = glm::translate(glm::mat4(1.0f), position);
+    m = glm::rotate(m, glm::radians(rotationDegrees.y), {0, 1, 0});
+    m = glm::rotate(m, glm::radians(rotationDegrees.x), {1, 0, 0});
+    m = glm::rotate(m, glm::radians(rotationDegrees.z), {0, 0, 1});
+    return glm::scale(m, scale);
+}
+
+namespace {
+
+void readVec3(const Node* n, glm::vec3& out, Diagnostics& d) {
+    if (!n) return;
+    if (auto v = describe::readFloats(*n, 3, d)) out = {(*v)[0], (*v)[1], (*v)[2]};
+}
+void readVec2(const Node* n, glm::vec2& out, Diagnostics& d) {
+    if (!n) return;
+    if (auto v = describe::readFloats(*n, 2, d)) out = {(*v)[0], (*v)[1]};
+}
+void readFloat(const Node* n, float& out, Diagnostics& d, float min, float max, const char* what) {
+    if (!n) return;
+    if (auto v = describe::readNumber(*n, d)) {
+        if (*v < min || *v > max)
+            d.error(n->pos(), std::string(what) + " must be between " + std::to_string(min) + " and " + std::to_string(max) +
+                                  ", found " + n->text());
+        out = static_cast<float>(*v);
+    }
+}
+void readIntIn(const Node* n, int& out, Diagnostics& d, int min, int max, const char* what) {
+    if (!n) return;
+    if (auto v = describe::readInt(*n, d)) {
+        if (*v < min || *v > max)
+            d.error(n->pos(), std::string(what) + " must be between " + std::to_string(min) + " and " + std::to_string(max));
+        out = *v;
+    }
+}
+
+Camera readCamera(const Node& node, Diagnostics& d) {
+    Camera c;
+    MapReader r(node, d, "camera", {"position", "target", "fov", "near", "far", "focus_distance", "focus_range"});
+    readVec3(r.optional("position"), c.position, d);
+    readVec3(r.optional("target"), c.target, d);
+    readFloat(r.optional("fov"), c.fovDegrees, d, 1.0f, 170.0f, "fov");
+    readFloat(r.optional("near"), c.nearPlane, d, 1e-4f, 1e4f, "near");
+    readFloat(r.optional("far"), c.farPlane, d, 1e-3f, 1e7f, "far");
+    readFloat(r.optional("focus_distance"), c.focusDistance, d, 0.01f, 1e6f, "focus_distance");
+    readFloat(r.optional("focus_range"), c.focusRange, d, 0.01f, 1e6f, "focus_range");
+    return c;
+}
+
+ShadowSettings readShadow(const Node& node, Diagnostics& d) {
+    ShadowSettings s;
+    if (node.isScalar()) {
+        if (auto b = describe::readBool(node, d)) s.enabled = *b;
+        return s;
+    }
+    s.enabled = true;
+    MapReader r(node, d, "shadow", {"enabled", "size", "depth_bias", "normal_bias", "slope_bias", "bias", "pcf_radius", "extent", "cascades",
+                                    "distance", "split", "blend", "method"});
+    if (const Node* n = r.optional("enabled"))
+        if (auto b = describe::readBool(*n, d)) s.enabled = *b;
+    readIntIn(r.optional("size"), s.size, d, 16, 8192, "shadow size");
+    readFloat(r.optional("depth_bias"), s.depthBias, d, 0.0f, 10.0f, "shadow depth_bias");
+    readFloat(r.optional("normal_bias"), s.normalBias, d, 0.0f, 16.0f, "shadow normal_bias");
+    readFloat(r.optional("slope_bias"), s.slopeBias, d, 0.0f, 16.0f, "shadow slope_bias");
+    if (const Node* n = r.optional("bias")) {
+        // scene/1's bias was light-space depth: its size in metres grew with the square of the distance for spots.
+        readFloat(n, s.legacyBias, d, 0.0f, 1.0f, "shadow bias");
+        if (r.optional("depth_bias")) d.error(n->pos(), "shadow: give depth_bias (metres) or the old bias, not both");
+        else
+            d.warning(n->pos(), "shadow 'bias' is in light-space depth units, whose size in metres depends on the distance; it is converted "
+                                "(exactly for point and directional lights, at 1 m for spots) - write depth_bias in metres instead");
+    }
+    readIntIn(r.optional("pcf_radius"), s.pcfRadius, d, 0, 4, "pcf_radius");
+    readFloat(r.optional("extent"), s.extent, d, 0.0f, 1e5f, "shadow extent");
+    readIntIn(r.optional("cascades"), s.cascades, d, 1, kMaxCascades, "shadow cascades");
+    readFloat(r.optional("distance"), s.cascadeDistance, d, 0.0f, 1e7f, "shadow distance");
+    readFloat(r.optional("split"), s.cascadeSplit, d, 0.0f, 1.0f, "shadow split");
+    readFloat(r.optional("blend"), s.cascadeBlend, d, 0.0f, 0.5f, "shadow blend");
+    if (const Node* n = r.optional("method"))
+        if (auto e = describe::readEnum<CubeShadowMethod>(*n, "cube shadow method", d)) s.method = *e;
+    return s;
+}
+
+Light readLight(const Node& node, std::size_t index, Diagnostics& d) {
+    Light l;
+    l.pos = node.pos();
+    l.name = "light " + std::to_string(index);
+    MapReader r(node, d, "light", {"name", "type", "position", "direction", "color", "power", "attenuation", "range",
+                                   "inner_angle", "outer_angle", "shadow"});
+    if (const Node* n = r.optional("name"))
+        if (auto s = describe::readString(*n, d)) l.name = *s;
+    if (const Node* n = r.required("type"))
+        if (auto e = describe::readEnum<LightType>(*n, "light type", d)) l.type = *e;
+    readVec3(r.optional("position"), l.position, d);
+    readVec3(r.optional("direction"), l.direction, d);
+    if (glm::length(l.direction) < 1e-6f) d.error(node.pos(), "light direction must not be zero");
+    else l.direction = glm::normalize(l.direction);
+    readVec3(r.optional("color"), l.color, d);
+    readFloat(r.optional("power"), l.power, d, 0.0f, 1e6f, "power");
+    readVec3(r.optional("attenuation"), l.attenuation, d);
+    readFloat(r.optional("range"), l.range, d, 0.01f, 1e5f, "range");
+    readFloat(r.optional("inner_angle"), l.innerAngleDegrees, d, 0.0f, 179.0f, "inner_angle");
+    readFloat(r.optional("outer_angle"), l.outerAngleDegrees, d, 0.1f, 179.0f, "outer_angle");
+    if (l.innerAngleDegrees > l.outerAngleDegrees) d.error(node.pos(), "inner_angle must not exceed outer_angle");
+    if (const Node* n = r.optional("shadow")) l.shadow = readShadow(*n, d);
+    if (l.shadow.cascades > 1 && l.type != LightType::Directional)
+        d.error(node.pos(), "shadow cascades are for directional lights ('" + l.name + "' is not one)");
+    return l;
+}
+
+MeshSpec readMesh(const Node& node, Diagnostics& d) {
+    MeshSpec m;
+    m.pos = node.pos();
+    if (node.isScalar()) {
+        if (auto e = describe::readEnum<MeshKind>(node, "mesh type", d)) m.kind = *e;
+        if (m.kind == MeshKind::Model) d.error(node.pos(), "a model mesh needs a file: {type: model, file: ...}");
+        return m;
+    }
+    MapReader r(node, d, "mesh", {"type", "size", "cells", "radius", "height", "segments", "rings", "uv_scale", "file"});
+    if (const Node* n = r.required("type"))
+        if (auto e = describe::readEnum<MeshKind>(*n, "mesh type", d)) m.kind = *e;
+    if (const Node* n = r.optional("size")) {
+        if (m.kind == MeshKind::Box) readVec3(n, m.boxSize, d);
+        else readVec2(n, m.size, d);
+    }
+    if (const Node* n = r.optional("cells"))
+        if (auto v = describe::readFloats(*n, 2, d)) {
+            m.cells = {static_cast<int>((*v)[0]), static_cast<int>((*v)[1])};
+            if (m.cells.x < 1 || m.cells.y < 1 || m.cells.x > 1024 || m.cells.y > 1024)
+                d.error(n->pos(), "cells must be between 1 and 1024 in each direction");
+        }
+    readFloat(r.optional("radius"), m.radius, d, 1e-4f, 1e5f, "radius");
+    readFloat(r.optional("height"), m.height, d, 1e-4f, 1e5f, "height");
+    readIntIn(r.optional("segments"), m.segments, d, 3, 1024, "segments");
+    readIntIn(r.optional("rings"), m.rings, d, 2, 1024, "rings");
+    readVec2(r.optional("uv_scale"), m.uvScale, d);
+    if (const Node* n = r.optional("file"))
+        if (auto s = describe::readString(*n, d)) m.model = *s;
+    if (m.kind == MeshKind::Model && m.model.empty()) d.error(node.pos(), "a model mesh needs 'file'");
+    return m;
+}
+
+Object readObject(const Node& node, std::size_t index, Diagnostics& d) {
+    Object o;
+    o.pos = node.pos();
+    o.name = "object " + std::to_string(index);
+    MapReader r(node, d, "object", {"name", "mesh", "material", "transform", "queue", "cast_shadows"});
+    if (const Node* n = r.optional("name"))
+        if (auto s = describe::readString(*n, d)) o.name = *s;
+    if (const Node* n = r.required("mesh")) o.mesh = readMesh(*n, d);
+    if (const Node* n = r.required("material"))
+        if (auto s = describe::readString(*n, d)) {
+            o.material = *s;
+            o.materialPos = n->pos();
+        }
+    if (const Node* n = r.optional("transform")) {
+        MapReader t(*n, d, "transform", {"position", "rotation", "scale"});
+        readVec3(t.optional("position"), o.transform.position, d);
+        readVec3(t.optional("rotation"), o.transform.rotationDegrees, d);
+        if (const Node* s = t.optional("scale")) {
+            if (s->isScalar()) {
+                float uniform = 1.0f;
+                readFloat(s, uniform, d, 1e-6f, 1e6f, "scale");
+                o.transform.scale = glm::vec3(uniform);
+            } else {
+                readVec3(s, o.transform.scale, d);
+            }
+        }
+    }
+    if (const Node* n = r.optional("queue"))
+        if (auto e = describe::readEnum<Queue>(*n, "queue", d)) o.queue = *e;
+    if (const Node* n = r.optional("cast_shadows"))
+        if (auto b = describe::readBool(*n, d)) o.castShadows = *b;
+    return o;
+}
+
+}  // namespace
+
+Result<SceneDesc> parseScene(const Node& root) {
+    Diagnostics d;
+    SceneDesc s;
+    s.path = root.pos().file;
+    MapReader r(root, d, "scene", {"schema", "description", "pipeline", "camera", "ambient", "lights", "objects"});
+    if (!r.valid()) return d;
+    describe::readSchemaVersion(r.optional("schema"), root, "scene", kSceneSchemaVersion, d);
+    (void)r.optional("description");
+    if (const Node* n = r.required("pipeline"))
+        if (auto p = describe::readString(*n, d)) {
+            s.pipeline = *p;
+            s.pipelinePos = n->pos();
+        }
+    if (const Node* n = r.optional("camera")) s.camera = readCamera(*n, d);
+    readVec3(r.optional("ambient"), s.ambient, d);
+    if (const Node* n = r.optional("lights")) {
+        if (!n->isSequence()) d.error(n->pos(), "lights must be a list");
+        for (std::size_t i = 0; n->isSequence() && i < n->size(); ++i) {
+            if (i == kMaxLights)
+                d.error(n->items()[i].pos(), "too many lights: a scene holds at most " + std::to_string(kMaxLights) + ", this is light " +
+                                                 std::to_string(i + 1));
+            s.lights.push_back(readLight(n->items()[i], i, d));
+        }
+        int cascades = 0;
+        for (const Light& l : s.lights)
+            if (l.shadow.cascades > 1 && (cascades += l.shadow.cascades) > kMaxCascadeSlots)  // shadows can be switched on later
+                d.error(l.pos, "too many shadow cascades: the directional lights of a scene share " + std::to_string(kMaxCascadeSlots) +
+                                   ", '" + l.name + "' brings the total to " + std::to_string(cascades));
+    }
+    if (const Node* n = r.optional("objects")) {
+        if (!n->isSequence()) d.error(n->pos(), "objects must be a list");
+        for (std::size_t i = 0; n->isSequence() && i < n->size(); ++i) s.objects.push_back(readObject(n->items()[i], i, d));
+    }
+    r.finish();
+    if (d.hasErrors()) return d;
+    return Result<SceneDesc>(std::move(s), std::move(d));  // with its warnings
+}
+
+void validateScene(const SceneDesc& s, const asset::AssetRoots& roots, Diagnostics& d) {
+    auto exists = [&](const std::string& p) { return std::filesystem::exists(roots.resolve(p)); };
+    if (!exists(s.pipeline)) d.error(s.pipelinePos, "pipeline file '" + s.pipeline + "' does not exist");
+    for (const Object& o : s.objects) {
+        if (!exists(o.material)) d.error(o.materialPos, "material file '" + o.material + "' does not exist");
+        if (o.mesh.kind == MeshKind::Model && !exists(o.mesh.model)) d.error(o.mesh.pos, "model file '" + o.mesh.model + "' does not exist");
+    }
+}
+
+Result<SceneDesc> loadScene(const std::string& path, const asset::AssetRoots& roots) {
+    auto document = describe::loadDocument(roots.resolve(path), path);
+    if (!document) return std::move(document.diagnostics());
+    auto scene = parseScene(*document);
+    if (!scene) return scene;
+    Diagnostics d;
+    validateScene(*scene, roots, d);
+    if (d.hasErrors()) return d;
+    return scene;
+}
+
+}  // namespace tessera::describe

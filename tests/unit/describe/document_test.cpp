@@ -1,0 +1,164 @@
+// The document layer: YAML and JSON syntax errors and duplicate keys, with 1-based positions.
+#include <gtest/gtest.h>
+
+#include "descriptor_test_support.hpp"
+#include "tessera/describe/document.hpp"
+
+namespace tessera::describe {
+namespace {
+
+using test::document;
+using test::failureOf;
+using test::firstError;
+
+TEST(DocumentYaml, PositionsAreOneBased) {
+    const Node root = document("a.yaml", "schema: effect/1\nstages:\n  vertex: a.vert\nstate: {cull: back}\n");
+    ASSERT_TRUE(root.isMap());
+    ASSERT_EQ(root.keys().size(), 3u);
+    EXPECT_EQ(root.keys()[1].pos().str(), "a.yaml:2:1");
+    const Node* stages = root.find("stages");
+    ASSERT_NE(stages, nullptr);
+    EXPECT_EQ(stages->keys()[0].pos().str(), "a.yaml:3:3");
+    EXPECT_EQ(stages->items()[0].pos().str(), "a.yaml:3:11");
+    EXPECT_EQ(stages->items()[0].text(), "a.vert");
+    const Node* state = root.find("state");
+    ASSERT_NE(state, nullptr);
+    EXPECT_EQ(state->pos().str(), "a.yaml:4:8");  // the flow map's '{'
+    EXPECT_EQ(state->items()[0].pos().str(), "a.yaml:4:15");
+}
+
+TEST(DocumentYaml, QuotedScalarsAreMarked) {
+    const Node root = document("a.yaml", "a: 1\nb: '1'\nc: \"1\"\n");
+    EXPECT_FALSE(root.find("a")->quoted());
+    EXPECT_TRUE(root.find("b")->quoted());
+    EXPECT_TRUE(root.find("c")->quoted());
+}
+
+TEST(DocumentYaml, SyntaxErrorNamesYamlCppPositionPlusOne) {
+    // yaml-cpp marks the second ':' at 0-based (0, 4).
+    const auto d = failureOf(parseDocument("bad.yaml", "a: b: c\n"));
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(firstError(d), "bad.yaml:1:5: error: YAML syntax error: illegal map value");
+}
+
+TEST(DocumentYaml, UnterminatedFlowSequenceIsReportedAtTheEnd) {
+    const auto d = failureOf(parseDocument("bad.yaml", "schema: effect/1\nstages: [a, b\n"));
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(firstError(d), "bad.yaml:3:1: error: YAML syntax error: end of sequence flow not found");
+}
+
+TEST(DocumentYaml, BadIndentation) {
+    const auto d = failureOf(parseDocument("bad.yaml", "schema: effect/1\nstages:\n  vertex: a\n fragment: b\n"));
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(firstError(d), "bad.yaml:4:2: error: YAML syntax error: end of map not found");
+}
+
+TEST(DocumentYaml, DuplicateKeyPointsAtTheSecondOne) {
+    const auto d = failureOf(parseDocument("dup.yaml", "schema: effect/1\nstages:\n  vertex: a\n  vertex: b\n"));
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(firstError(d), "dup.yaml:4:3: error: duplicate key 'vertex'");
+}
+
+TEST(DocumentYaml, AllDuplicateKeysAreReported) {
+    const auto d = failureOf(parseDocument("dup.yaml", "a: 1\nb: 2\na: 3\nc: {x: 1, x: 2}\nb: 4\n"));
+    ASSERT_EQ(d.size(), 3u);
+    EXPECT_EQ(d.items()[0].str(), "dup.yaml:3:1: error: duplicate key 'a'");
+    EXPECT_EQ(d.items()[1].str(), "dup.yaml:4:11: error: duplicate key 'x'");
+    EXPECT_EQ(d.items()[2].str(), "dup.yaml:5:1: error: duplicate key 'b'");
+}
+
+TEST(DocumentJson, ChosenByExtension) {
+    // The same text is a JSON object and a YAML flow map; only JSON rejects the comment.
+    const std::string text = "{\"a\": 1} # note\n";
+    EXPECT_TRUE(parseDocument("x.yaml", text).ok());
+    EXPECT_FALSE(parseDocument("x.json", text).ok());
+}
+
+TEST(DocumentJson, TrailingCommaIsASyntaxErrorAtTheBrace) {
+    const auto d = failureOf(parseDocument("bad.json", "{\n  \"schema\": \"effect/1\",\n}\n"));
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(firstError(d),
+              "bad.json:3:1: error: JSON syntax error while parsing object key - unexpected '}'; expected string literal");
+}
+
+TEST(DocumentJson, MissingColonIsReportedAtTheValue) {
+    const auto d = failureOf(parseDocument("bad.json", "{\"schema\" \"effect/1\"}"));
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(d.items()[0].pos.line, 1);
+    EXPECT_EQ(d.items()[0].pos.column, 11);
+    EXPECT_EQ(d.items()[0].message,
+              "JSON syntax error while parsing object separator - unexpected string literal; expected ':'");
+}
+
+TEST(DocumentJson, UnexpectedNumberIsReportedAtItsFirstDigit) {
+    const auto d = failureOf(parseDocument("bad.json", "{\"a\": [1 -25.5e1]}"));
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(d.items()[0].pos.str(), "bad.json:1:10");
+    EXPECT_EQ(d.items()[0].message, "JSON syntax error while parsing array - unexpected number literal; expected ']'");
+}
+
+TEST(DocumentJson, UnexpectedStringWithEscapedQuotesIsReportedAtItsOpeningQuote) {
+    const auto d = failureOf(parseDocument("bad.json", "[\"a\" \"say \\\"hi\\\" \\\\\"]"));
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(d.items()[0].pos.str(), "bad.json:1:6");
+}
+
+TEST(DocumentJson, MissingCommaIsReportedAtTheNextKey) {
+    const auto d = failureOf(parseDocument("bad.json", "{\n  \"a\": 1\n  \"b\": 2\n}\n"));
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(d.items()[0].pos.str(), "bad.json:3:3");
+    EXPECT_EQ(d.items()[0].message, "JSON syntax error while parsing object - unexpected string literal; expected '}'");
+}
+
+TEST(DocumentJson, InvalidLiteral) {
+    const auto d = failureOf(parseDocument("bad.json", "{\"a\": [1, tru]}"));
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(d.items()[0].pos.str(), "bad.json:1:14");  // the ']' that ends the broken literal
+    // nlohmann's "last read" text also holds what came before the literal; only its start is ours to check.
+    EXPECT_EQ(d.items()[0].message.rfind("JSON syntax error while parsing value - invalid literal; last read: '", 0), 0u)
+        << d.items()[0].message;
+}
+
+TEST(DocumentJson, UnexpectedEndOfInput) {
+    const auto d = failureOf(parseDocument("bad.json", "{\"a\": [1, 2]\n"));
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(d.items()[0].pos.str(), "bad.json:2:1");
+    EXPECT_EQ(d.items()[0].message, "JSON syntax error while parsing object - unexpected end of input; expected '}'");
+}
+
+TEST(DocumentJson, DuplicateKeyPointsAtTheSecondOne) {
+    const auto d = failureOf(parseDocument("dup.json", "{\n  \"stages\": {\n    \"vertex\": \"a\",\n    \"vertex\": \"b\"\n  }\n}\n"));
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(firstError(d), "dup.json:4:5: error: duplicate key 'vertex'");
+}
+
+TEST(DocumentJson, SameKeyInDifferentObjectsIsNoDuplicate) {
+    const Node root = document("ok.json", "{\"a\": {\"x\": 1}, \"b\": {\"x\": 2}, \"x\": 3}");
+    ASSERT_TRUE(root.isMap());
+    EXPECT_EQ(root.find("a")->find("x")->text(), "1");
+    EXPECT_EQ(root.find("b")->find("x")->text(), "2");
+    EXPECT_EQ(root.find("x")->text(), "3");
+}
+
+TEST(DocumentJson, ValuesKeepTheirKindAndText) {
+    const Node root = document("v.json", R"({"s": "text", "i": -3, "f": 2.50, "b": true, "n": null, "l": [1, "2"]})");
+    EXPECT_TRUE(root.find("s")->quoted());
+    EXPECT_EQ(root.find("s")->text(), "text");
+    EXPECT_FALSE(root.find("i")->quoted());
+    EXPECT_EQ(root.find("i")->text(), "-3");
+    EXPECT_EQ(root.find("f")->text(), "2.50");  // the raw number text, as YAML would keep it
+    EXPECT_EQ(root.find("b")->text(), "true");
+    EXPECT_TRUE(root.find("n")->isNull());
+    ASSERT_TRUE(root.find("l")->isSequence());
+    ASSERT_EQ(root.find("l")->size(), 2u);
+    EXPECT_FALSE(root.find("l")->items()[0].quoted());
+    EXPECT_TRUE(root.find("l")->items()[1].quoted());
+}
+
+TEST(Document, MissingFileIsADiagnosticNamingIt) {
+    const auto d = failureOf(loadDocument("/nonexistent/tessera/x.effect.yaml", "data/effects/x.effect.yaml"));
+    EXPECT_EQ(firstError(d), "data/effects/x.effect.yaml: error: cannot open file");
+}
+
+}  // namespace
+}  // namespace tessera::describe

@@ -1,0 +1,160 @@
+// Pipeline descriptors: targets, passes and the references between them.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "descriptor_test_support.hpp"
+#include "tessera/describe/pipeline_desc.hpp"
+
+namespace tessera::describe {
+namespace {
+
+using test::document;
+using test::failureOf;
+using test::firstError;
+
+// Pass maps start at 6:5 and 7:5; the final output value is at 11:9.
+std::string pipeline(const std::string& sceneTarget, const std::string& input, const std::string& output) {
+    return "schema: pipeline/1\n"
+           "targets:\n"
+           "  hdr: {format: rgba16f, depth: true}\n"
+           "  ldr: {format: rgba8, scale: 0.5}\n"
+           "passes:\n"
+           "  - {type: scene, target: " + sceneTarget + "}\n"
+           "  - type: post\n"
+           "    effect: e.effect.yaml\n"
+           "    inputs: {color: " + input + ", depth: hdr.depth}\n"
+           "    output: ldr\n"
+           "output: " + output + "\n";
+}
+
+Diagnostics errorsOf(const std::string& text) { return failureOf(parsePipeline(document("p.pipeline.yaml", text))); }
+
+TEST(PipelineDesc, ValidReferencesParse) {
+    auto p = parsePipeline(document("p.pipeline.yaml", pipeline("hdr", "hdr", "ldr")));
+    ASSERT_TRUE(p) << p.diagnostics().str();
+    ASSERT_EQ(p->targets.size(), 2u);
+    EXPECT_TRUE(p->targets[0].depth);
+    EXPECT_EQ(p->targets[1].format, TargetFormat::Rgba8);
+    EXPECT_EQ(p->targets[1].scale, 0.5f);
+    ASSERT_EQ(p->passes.size(), 2u);
+    EXPECT_EQ(p->passes[1].type, PassType::Post);
+    EXPECT_EQ(p->passes[1].target, "ldr");  // `output` of a post pass is its target
+    ASSERT_EQ(p->passes[1].inputs.size(), 2u);
+    EXPECT_EQ(p->passes[1].inputs[1], (std::pair<std::string, std::string>{"depth", "hdr.depth"}));
+    EXPECT_EQ(p->output, "ldr");
+    EXPECT_EQ(p->outputPos.str(), "p.pipeline.yaml:11:9");
+}
+
+TEST(PipelineDesc, PassNamingAnUnknownTarget) {
+    const auto d = errorsOf(pipeline("hdrr", "hdr", "ldr"));
+    ASSERT_EQ(d.size(), 1u) << d.str();
+    EXPECT_EQ(firstError(d), "p.pipeline.yaml:6:5: error: pass names unknown target 'hdrr'");
+}
+
+TEST(PipelineDesc, InputNamingAnUnknownTarget) {
+    const auto d = errorsOf(pipeline("hdr", "bloom.depth", "ldr"));
+    ASSERT_EQ(d.size(), 1u) << d.str();
+    EXPECT_EQ(firstError(d), "p.pipeline.yaml:7:5: error: input 'color' names unknown target 'bloom.depth'");
+}
+
+TEST(PipelineDesc, OutputNamingAnUnknownTarget) {
+    const auto d = errorsOf(pipeline("hdr", "hdr", "screen"));
+    ASSERT_EQ(d.size(), 1u) << d.str();
+    EXPECT_EQ(firstError(d), "p.pipeline.yaml:11:9: error: output names unknown target 'screen'");
+}
+
+TEST(PipelineDesc, AllUnknownReferencesAreReported) {
+    const auto d = errorsOf(pipeline("a", "b", "c"));
+    ASSERT_EQ(d.size(), 3u) << d.str();
+    EXPECT_EQ(d.items()[0].message, "pass names unknown target 'a'");
+    EXPECT_EQ(d.items()[1].message, "input 'color' names unknown target 'b'");
+    EXPECT_EQ(d.items()[2].message, "output names unknown target 'c'");
+}
+
+TEST(PipelineDesc, TargetValues) {
+    const auto d = errorsOf("schema: pipeline/1\ntargets:\n  a: {format: rgb8, scale: 5, mips: 0}\npasses: []\noutput: a\n");
+    ASSERT_EQ(d.size(), 3u) << d.str();
+    EXPECT_EQ(d.items()[0].str(), "p.pipeline.yaml:3:15: error: unknown target format 'rgb8' (expected: rgba8, rgba16f, rgba32f, r32f, depth)");
+    EXPECT_EQ(d.items()[1].str(), "p.pipeline.yaml:3:28: error: target scale must be in (0, 4]");
+    EXPECT_EQ(d.items()[2].str(), "p.pipeline.yaml:3:37: error: mips must be between 1 and 12");
+}
+
+TEST(PipelineDesc, PostPassNeedsEffectAndTarget) {
+    const auto d = errorsOf("schema: pipeline/1\ntargets: {a: {}}\npasses:\n  - {type: post, nmae: x}\noutput: a\n");
+    ASSERT_EQ(d.size(), 3u) << d.str();
+    EXPECT_EQ(d.items()[0].str(), "p.pipeline.yaml:4:5: error: scene and post passes need a target ('target' or 'output')");
+    EXPECT_EQ(d.items()[1].str(), "p.pipeline.yaml:4:5: error: a post pass needs an 'effect'");
+    EXPECT_EQ(d.items()[2].str(), "p.pipeline.yaml:4:18: error: unknown key 'nmae' in pass (did you mean 'name'?)");
+}
+
+TEST(PipelineDesc, MissingPassesAndOutput) {
+    const auto d = errorsOf("schema: pipeline/1\ntargets: {a: {}}\n");
+    ASSERT_EQ(d.size(), 2u) << d.str();
+    EXPECT_EQ(d.items()[0].str(), "p.pipeline.yaml:1:1: error: pipeline is missing the required key 'passes'");
+    EXPECT_EQ(d.items()[1].str(), "p.pipeline.yaml:1:1: error: pipeline is missing the required key 'output'");
+}
+
+TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
+    auto p = loadPipeline("data/pipelines/forward.pipeline.yaml", asset::AssetRoots(std::filesystem::current_path().string()));
+    ASSERT_TRUE(p) << p.diagnostics().str();
+    EXPECT_EQ(p->output, "ldr");
+    ASSERT_NE(p->target("hdr"), nullptr);
+    EXPECT_EQ(p->target("hdr")->format, TargetFormat::Rgba16f);
+    ASSERT_EQ(p->passes.size(), 18u);
+    EXPECT_EQ(p->passes[1].clearColor.value_or(glm::vec4(0)), glm::vec4(0.46f, 0.62f, 0.80f, 1.0f));
+    EXPECT_TRUE(p->passes[1].clearDepth);
+    EXPECT_EQ(p->passes[2].type, PassType::Copy);
+    EXPECT_EQ(p->passes[2].from, "hdr");
+    EXPECT_TRUE(p->postFormAuto);
+    EXPECT_TRUE(p->switchOn("bloom"));
+    EXPECT_TRUE(p->switchOn("dof"));
+    const PassDesc& tonemap = p->passes[16];
+    EXPECT_EQ(tonemap.effect, "data/effects/tonemap.effect.yaml");
+    ASSERT_EQ(tonemap.parameters.size(), 1u);
+    EXPECT_EQ(tonemap.parameters[0].values, std::vector<float>{1.0f});
+    const PassDesc& composite = p->passes[14];
+    EXPECT_EQ(composite.enabledIf, "bloom");
+    EXPECT_EQ(composite.bypass, "sceneColor");
+}
+
+}  // namespace
+}  // namespace tessera::describe
+
+namespace tessera::describe {
+namespace {
+
+Result<PipelineDesc> parseText(const std::string& text) {
+    auto doc = describe::parseDocument("p.pipeline.yaml", text);
+    if (!doc) return std::move(doc.diagnostics());
+    return parsePipeline(*doc);
+}
+
+TEST(PipelineDesc, EnabledIfMustNameAPipelineSwitch) {
+    auto p = parseText("schema: pipeline/1\ntargets: {a: {}, b: {}}\nswitches: {bloom: true}\npasses:\n"
+                       "  - {type: post, effect: e.yaml, inputs: {x: a}, output: b, enabled_if: blom}\noutput: b\n");
+    ASSERT_FALSE(p.ok());
+    EXPECT_EQ(p.diagnostics().items()[0].str(), "p.pipeline.yaml:5:5: error: enabled_if names 'blom', which is not one of the pipeline's switches");
+}
+
+TEST(PipelineDesc, BypassMustNameAnInputAndCopyNeedsFrom) {
+    auto p = parseText("schema: pipeline/1\ntargets: {a: {}, b: {}}\nswitches: {bloom: true}\npasses:\n"
+                       "  - {type: post, effect: e.yaml, inputs: {x: a}, output: b, enabled_if: bloom, bypass: y}\n"
+                       "  - {type: copy, target: b}\noutput: b\n");
+    ASSERT_FALSE(p.ok());
+    EXPECT_TRUE(p.diagnostics().contains("p.pipeline.yaml:6:5: error: a copy pass needs 'from' and 'target'")) << p.diagnostics().str();
+    EXPECT_TRUE(p.diagnostics().contains("p.pipeline.yaml:5:5: error: bypass names 'y', which is not one of the pass's inputs")) << p.diagnostics().str();
+}
+
+TEST(PipelineDesc, PostFormIsAutoUnlessSaid) {
+    auto p = parseText("schema: pipeline/1\ntargets: {a: {}}\npost_form: compute\npasses: []\noutput: a\n");
+    ASSERT_TRUE(p.ok()) << p.diagnostics().str();
+    EXPECT_FALSE(p->postFormAuto);
+    EXPECT_TRUE(p->computeByDefault);
+    auto q = parseText("schema: pipeline/1\ntargets: {a: {}}\npasses: []\noutput: a\n");
+    ASSERT_TRUE(q.ok());
+    EXPECT_TRUE(q->postFormAuto);
+}
+
+}  // namespace
+}  // namespace tessera::describe

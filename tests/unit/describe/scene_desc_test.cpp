@@ -1,0 +1,190 @@
+// Scene descriptors: lights, objects, meshes, each error with its message and position.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "descriptor_test_support.hpp"
+#include "tessera/describe/scene_desc.hpp"
+
+namespace tessera::describe {
+namespace {
+
+using test::document;
+using test::failureOf;
+using test::firstError;
+
+// Two lines; lights and objects start on line 3.
+const std::string kHeader = "schema: scene/1\npipeline: p.pipeline.yaml\n";
+
+Diagnostics errorsOf(const std::string& text) { return failureOf(parseScene(document("s.scene.yaml", text))); }
+
+std::string lights(int count) {
+    std::string out = "lights:\n";
+    for (int i = 0; i < count; ++i) out += "  - {type: point, position: [" + std::to_string(i) + ", 1, 0]}\n";
+    return out;
+}
+
+TEST(SceneDesc, EightLightsAreAllowed) {
+    auto scene = parseScene(document("s.scene.yaml", kHeader + lights(8)));
+    ASSERT_TRUE(scene) << scene.diagnostics().str();
+    ASSERT_EQ(scene->lights.size(), kMaxLights);
+    EXPECT_EQ(scene->lights[7].position, glm::vec3(7, 1, 0));
+    EXPECT_EQ(scene->lights[7].name, "light 7");
+    EXPECT_EQ(scene->lights[7].pos.str(), "s.scene.yaml:11:5");
+}
+
+TEST(SceneDesc, ANinthLightIsAnError) {
+    const auto d = errorsOf(kHeader + lights(9));
+    ASSERT_EQ(d.size(), 1u) << d.str();
+    EXPECT_EQ(firstError(d), "s.scene.yaml:12:5: error: too many lights: a scene holds at most 8, this is light 9");
+}
+
+TEST(SceneDesc, MissingPipelineAndSchema) {
+    const auto d = errorsOf("objects: []\n");
+    ASSERT_EQ(d.size(), 2u) << d.str();
+    EXPECT_EQ(d.items()[0].str(), "s.scene.yaml:1:1: error: missing 'schema: scene/1' (every file names its schema version)");
+    EXPECT_EQ(d.items()[1].str(), "s.scene.yaml:1:1: error: scene is missing the required key 'pipeline'");
+}
+
+TEST(SceneDesc, LightTypeIsRequiredAndChecked) {
+    const auto d = errorsOf(kHeader + "lights:\n  - {position: [0, 1, 0]}\n  - {type: sun}\n");
+    ASSERT_EQ(d.size(), 2u) << d.str();
+    EXPECT_EQ(d.items()[0].str(), "s.scene.yaml:4:5: error: light is missing the required key 'type'");
+    EXPECT_EQ(d.items()[1].str(), "s.scene.yaml:5:12: error: unknown light type 'sun' (expected: directional, point, spot)");
+}
+
+TEST(SceneDesc, UnknownLightKeySuggestsTheNearest) {
+    const auto d = errorsOf(kHeader + "lights:\n  - type: point\n    colour: [1, 0, 0]\n");
+    ASSERT_EQ(d.size(), 1u) << d.str();
+    EXPECT_EQ(firstError(d), "s.scene.yaml:5:5: error: unknown key 'colour' in light (did you mean 'color'?)");
+}
+
+TEST(SceneDesc, OutOfRangeValuesNameTheLimits) {
+    const auto d = errorsOf(kHeader + "lights:\n  - {type: spot, shadow: {size: 9000, pcf_radius: 5}}\n");
+    ASSERT_EQ(d.size(), 2u) << d.str();
+    EXPECT_EQ(d.items()[0].str(), "s.scene.yaml:4:33: error: shadow size must be between 16 and 8192");
+    EXPECT_EQ(d.items()[1].str(), "s.scene.yaml:4:51: error: pcf_radius must be between 0 and 4");
+}
+
+TEST(SceneDesc, SpotInnerAngleBeyondOuter) {
+    const auto d = errorsOf(kHeader + "lights:\n  - {type: spot, inner_angle: 40, outer_angle: 30}\n");
+    ASSERT_EQ(d.size(), 1u) << d.str();
+    EXPECT_EQ(firstError(d), "s.scene.yaml:4:5: error: inner_angle must not exceed outer_angle");
+}
+
+TEST(SceneDesc, ZeroDirection) {
+    const auto d = errorsOf(kHeader + "lights:\n  - {type: directional, direction: [0, 0, 0]}\n");
+    ASSERT_EQ(d.size(), 1u) << d.str();
+    EXPECT_EQ(firstError(d), "s.scene.yaml:4:5: error: light direction must not be zero");
+}
+
+TEST(SceneDesc, ObjectsNeedMeshAndMaterial) {
+    const auto d = errorsOf(kHeader + "objects:\n  - name: a\n    mesh: cube\n");
+    ASSERT_EQ(d.size(), 2u) << d.str();
+    EXPECT_EQ(d.items()[0].str(), "s.scene.yaml:5:11: error: unknown mesh type 'cube' (expected: patch_grid, sphere, box, cylinder, model)");
+    EXPECT_EQ(d.items()[1].str(), "s.scene.yaml:4:5: error: object is missing the required key 'material'");
+}
+
+TEST(SceneDesc, ModelMeshNeedsAFile) {
+    const auto d = errorsOf(kHeader + "objects:\n  - {mesh: {type: model}, material: m.yaml}\n");
+    ASSERT_EQ(d.size(), 1u) << d.str();
+    EXPECT_EQ(firstError(d), "s.scene.yaml:4:12: error: a model mesh needs 'file'");
+}
+
+TEST(SceneDesc, ObjectValuesAndDefaults) {
+    auto scene = parseScene(document("s.scene.yaml", kHeader +
+                                                         "objects:\n"
+                                                         "  - mesh: {type: box, size: [1, 2, 3]}\n"
+                                                         "    material: m.material.yaml\n"
+                                                         "    transform: {position: [1, 2, 3], rotation: [0, 90, 0], scale: 2}\n"
+                                                         "    queue: transparent\n"
+                                                         "    cast_shadows: false\n"));
+    ASSERT_TRUE(scene) << scene.diagnostics().str();
+    ASSERT_EQ(scene->objects.size(), 1u);
+    const Object& o = scene->objects[0];
+    EXPECT_EQ(o.name, "object 0");
+    EXPECT_EQ(o.mesh.kind, MeshKind::Box);
+    EXPECT_EQ(o.mesh.boxSize, glm::vec3(1, 2, 3));
+    EXPECT_EQ(o.material, "m.material.yaml");
+    EXPECT_EQ(o.materialPos.str(), "s.scene.yaml:5:15");
+    EXPECT_EQ(o.transform.scale, glm::vec3(2.0f));
+    EXPECT_EQ(o.queue, Queue::Transparent);
+    EXPECT_FALSE(o.castShadows);
+    const glm::vec4 moved = o.transform.matrix() * glm::vec4(1, 0, 0, 1);  // +X turned 90 degrees about Y is -Z
+    EXPECT_NEAR(moved.x, 1.0f, 1e-5f);
+    EXPECT_NEAR(moved.y, 2.0f, 1e-5f);
+    EXPECT_NEAR(moved.z, 3.0f - 2.0f, 1e-5f);
+}
+
+TEST(SceneDesc, FirstSceneLoadsFromTheProject) {
+    const asset::AssetRoots roots(std::filesystem::current_path().string());
+    auto scene = loadScene("data/scenes/first.scene.yaml", roots);
+    ASSERT_TRUE(scene) << scene.diagnostics().str();
+    EXPECT_EQ(scene->pipeline, "data/pipelines/forward.pipeline.yaml");
+    ASSERT_EQ(scene->lights.size(), 2u);
+    EXPECT_EQ(scene->lights[0].type, LightType::Directional);
+    EXPECT_NEAR(glm::length(scene->lights[0].direction), 1.0f, 1e-6f);
+    EXPECT_TRUE(scene->lights[0].shadow.enabled);
+    EXPECT_EQ(scene->lights[1].shadow.size, 256);
+    ASSERT_EQ(scene->objects.size(), 2u);
+    EXPECT_EQ(scene->objects[0].mesh.kind, MeshKind::PatchGrid);
+    EXPECT_EQ(scene->objects[0].mesh.cells, glm::ivec2(8, 8));
+    EXPECT_EQ(scene->objects[1].mesh.segments, 48);
+}
+
+TEST(SceneDesc, ValidateNamesMissingFiles) {
+    auto scene = parseScene(document("s.scene.yaml", kHeader + "objects:\n  - {mesh: sphere, material: data/materials/none.material.yaml}\n"));
+    ASSERT_TRUE(scene) << scene.diagnostics().str();
+    Diagnostics d;
+    validateScene(*scene, asset::AssetRoots(std::filesystem::current_path().string()), d);
+    ASSERT_EQ(d.size(), 2u) << d.str();
+    EXPECT_EQ(d.items()[0].str(), "s.scene.yaml:2:11: error: pipeline file 'p.pipeline.yaml' does not exist");
+    EXPECT_EQ(d.items()[1].str(), "s.scene.yaml:4:30: error: material file 'data/materials/none.material.yaml' does not exist");
+}
+
+}  // namespace
+}  // namespace tessera::describe
+
+namespace tessera::describe {
+namespace {
+
+TEST(SceneDesc, ShadowBiasInMetresTexelsAndCascades) {
+    auto scene = parseScene(document("s.scene.yaml", kHeader +
+                                                         "lights:\n"
+                                                         "  - {type: directional, shadow: {depth_bias: 0.02, normal_bias: 0.5, slope_bias: 2, cascades: 3, "
+                                                         "distance: 80, split: 0.6, blend: 0.2}}\n"));
+    ASSERT_TRUE(scene) << scene.diagnostics().str();
+    const ShadowSettings& s = scene->lights[0].shadow;
+    EXPECT_TRUE(s.enabled);
+    EXPECT_FLOAT_EQ(s.depthBias, 0.02f);
+    EXPECT_FLOAT_EQ(s.normalBias, 0.5f);
+    EXPECT_FLOAT_EQ(s.slopeBias, 2.0f);
+    EXPECT_FLOAT_EQ(s.legacyBias, -1.0f);
+    EXPECT_EQ(s.cascades, 3);
+    EXPECT_FLOAT_EQ(s.cascadeDistance, 80.0f);
+    EXPECT_FLOAT_EQ(s.cascadeSplit, 0.6f);
+    EXPECT_FLOAT_EQ(s.cascadeBlend, 0.2f);
+}
+
+TEST(SceneDesc, OldShadowBiasLoadsWithAWarning) {
+    auto scene = parseScene(document("s.scene.yaml", kHeader + "lights:\n  - {type: point, shadow: {size: 512, bias: 0.002}}\n"));
+    ASSERT_TRUE(scene) << scene.diagnostics().str();
+    EXPECT_FLOAT_EQ(scene->lights[0].shadow.legacyBias, 0.002f);
+    const std::string text = scene.diagnostics().str();
+    EXPECT_NE(text.find("s.scene.yaml:4:45: warning: shadow 'bias' is in light-space depth units"), std::string::npos) << text;
+}
+
+TEST(SceneDesc, ShadowBiasErrors) {
+    EXPECT_EQ(firstError(errorsOf(kHeader + "lights:\n  - {type: point, shadow: {bias: 0.002, depth_bias: 0.01}}\n")),
+              "s.scene.yaml:4:34: error: shadow: give depth_bias (metres) or the old bias, not both");
+    EXPECT_EQ(firstError(errorsOf(kHeader + "lights:\n  - {type: spot, shadow: {cascades: 2}}\n")),
+              "s.scene.yaml:4:5: error: shadow cascades are for directional lights ('light 0' is not one)");
+    std::string many = kHeader + "lights:\n";
+    for (int i = 0; i < 3; ++i) many += "  - {type: directional, shadow: {cascades: 4}}\n";
+    EXPECT_EQ(firstError(errorsOf(many)),
+              "s.scene.yaml:6:5: error: too many shadow cascades: the directional lights of a scene share 8, 'light 2' brings the total to 12");
+}
+
+}  // namespace
+}  // namespace tessera::describe
