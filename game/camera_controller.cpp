@@ -17,7 +17,7 @@ constexpr float kMaxSpeed = 500.0f;
 constexpr float kMaxPitch = glm::half_pi<float>() - 0.01f;
 }  // namespace
 
-CameraController::CameraController(const scene::Camera& start) : mPosition(start.position) {
+CameraController::CameraController(const describe::Camera& start) : mPosition(start.position) {
     const glm::vec3 d = start.target - start.position;
     if (glm::length(d) > 1e-6f) {
         const glm::vec3 n = glm::normalize(d);
@@ -59,7 +59,7 @@ void CameraController::update(const platform::InputState& input, bool look, doub
     mPosition += glm::normalize(step) * speed * static_cast<float>(seconds);
 }
 
-void CameraController::apply(scene::Camera& camera) const {
+void CameraController::apply(describe::Camera& camera) const {
     camera.position = mPosition;
     camera.target = mPosition + forward() * mFocusDistance;
 }

@@ -4,21 +4,21 @@
 #include <glm/glm.hpp>
 
 #include "tessera/platform/window_context.hpp"
-#include "tessera/scene/scene_desc.hpp"
+#include "tessera/describe/scene_desc.hpp"
 
 namespace tessera::game {
 
 class CameraController {
 public:
     // Starts where the scene's camera stands, looking at its target.
-    explicit CameraController(const scene::Camera& start);
+    explicit CameraController(const describe::Camera& start);
 
     // `look`: the right mouse button is held for the camera (not for a panel). The caller leaves out input
     // the UI took (keys while a text field has focus, scrolling over a panel).
     void update(const platform::InputState& input, bool look, double seconds);
     // Writes position and target; field of view and clip planes stay the scene file's. The target sits at the
     // focus distance along the view, so depth of field keeps focusing where the scene's camera looked.
-    void apply(scene::Camera& camera) const;
+    void apply(describe::Camera& camera) const;
 
     [[nodiscard]] glm::vec3 position() const { return mPosition; }
     [[nodiscard]] glm::vec3 forward() const;

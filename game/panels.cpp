@@ -121,7 +121,7 @@ void Panels::materialWindow(render::HotReloader& reloader, render::Renderer& ren
     const auto changed = ui::inspectParameters(material);
     if (!changed.empty()) mEdits.record(mSelected, material, changed);
     for (const std::string& name : changed)
-        if (const effect::ParameterDesc* p = material.effect().desc().parameter(name); p && !p->define.empty())
+        if (const describe::ParameterDesc* p = material.effect().desc().parameter(name); p && !p->define.empty())
             reloader.report("switch " + name + " of " + mSelected, material.switchDiagnostics());
     if (ImGui::CollapsingHeader("Textures", ImGuiTreeNodeFlags_DefaultOpen)) ui::inspectTextures(material, library.textures());
     ImGui::End();

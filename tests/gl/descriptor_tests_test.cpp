@@ -160,8 +160,8 @@ TEST_F(DescriptorTestSuite, PerturbedRenderFailsItsGolden) {
     EXPECT_FALSE(r.passes(it->test.minMatching)) << r.str();
 }
 
-std::unique_ptr<effect::Library> libraryWithCache(effect::ProgramCache* cache, const asset::AssetRoots& roots, bool viewportLayer) {
-    auto lib = std::make_unique<effect::Library>(roots, viewportLayer);
+std::unique_ptr<effect::Library> libraryWithCache(effect::ProgramCache* cache, const asset::AssetRoots& roots, const describe::Capabilities& capabilities) {
+    auto lib = std::make_unique<effect::Library>(roots, capabilities);
     lib->setProgramCache(cache);
     return lib;
 }
@@ -175,12 +175,12 @@ TEST_F(ProgramCacheGl, SecondLoadLinksFromBinariesAndRendersTheSame) {
     if (!first.enabled()) {
         // llvmpipe without Mesa's disk cache reports no binary formats: the cache must stay out of the way.
         EXPECT_NE(first.status().find("GL_NUM_PROGRAM_BINARY_FORMATS = 0"), std::string::npos) << first.status();
-        auto lib = libraryWithCache(&first, roots(), headless().device.viewportLayerArray);
+        auto lib = libraryWithCache(&first, roots(), effect::capabilitiesOf(headless().device));
         ASSERT_TRUE(lib->effect("data/effects/lit.effect.yaml").ok());
         EXPECT_FALSE(fs::exists(dir));
         return;  // the degraded path above is what this renderer can check
     }
-    auto cold = libraryWithCache(&first, roots(), headless().device.viewportLayerArray);
+    auto cold = libraryWithCache(&first, roots(), effect::capabilitiesOf(headless().device));
     auto coldRenderer = render::Renderer::create(*cold, "data/scenes/first.scene.yaml", logger());
     ASSERT_TRUE(coldRenderer) << coldRenderer.diagnostics().str();
     std::size_t programs = 0;
@@ -194,7 +194,7 @@ TEST_F(ProgramCacheGl, SecondLoadLinksFromBinariesAndRendersTheSame) {
     EXPECT_EQ(first.stats().hits, 0);
 
     auto second = effect::ProgramCache::forCurrentContext(dir.string());
-    auto warm = libraryWithCache(&second, roots(), headless().device.viewportLayerArray);
+    auto warm = libraryWithCache(&second, roots(), effect::capabilitiesOf(headless().device));
     auto warmRenderer = render::Renderer::create(*warm, "data/scenes/first.scene.yaml", logger());
     ASSERT_TRUE(warmRenderer) << warmRenderer.diagnostics().str();
     for (const auto& [path, fx] : warm->effects())
@@ -239,7 +239,7 @@ TEST_F(ProgramCacheGl, EditedSourceMissesTheCacheAndCorruptFilesAreRebuilt) {
         return;
     }
     const TempEffect t = makeTempEffect("program_cache_edit_fx", "");
-    auto lib = libraryWithCache(&cache, roots(), false);
+    auto lib = libraryWithCache(&cache, roots(), describe::Capabilities{});
     auto fx = lib->effect(t.effect);
     ASSERT_TRUE(fx) << fx.diagnostics().str();
     Diagnostics ignored;

@@ -57,7 +57,7 @@ void GlTest::TearDown() {
 }
 
 std::unique_ptr<effect::Library> GlTest::freshLibrary() {
-    return std::make_unique<effect::Library>(sHeadless->library->roots(), sHeadless->device.viewportLayerArray);
+    return std::make_unique<effect::Library>(sHeadless->library->roots(), effect::capabilitiesOf(sHeadless->device));
 }
 
 asset::ImageData GlTest::renderScene(const std::string& scene, int width, int height, float time,

@@ -111,7 +111,7 @@ protected:
         save("shaders/hot/hot.frag", fragment(kGoodExpression));
         ASSERT_TRUE(asset::writePng((mRoot / "data/hot/tint.png").string(), solidImage(255, 255, 255)));
 
-        render::HotReloadOptions options{asset::AssetRoots(mRoot.string()), headless().device.viewportLayerArray, "data/hot/hot.scene.yaml"};
+        render::HotReloadOptions options{asset::AssetRoots(mRoot.string()), effect::capabilitiesOf(headless().device), "data/hot/hot.scene.yaml"};
         mReloader = std::make_unique<render::HotReloader>(std::move(options), mLog);
         ASSERT_TRUE(mReloader->load()) << problems();
         auto watcher = asset::FileWatcher::create(mReloader->watchFolders());

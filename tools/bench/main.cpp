@@ -64,7 +64,7 @@ bool apply(render::Renderer& r, Options& o, const std::string& key, const std::s
         const auto method = enumFromName<render::CubeMethod>(value);
         if (!method) return false;
         r.shadows().setDefaultCubeMethod(*method);
-        for (auto& l : r.scene().lights) l.shadow.method = scene::CubeShadowMethod::Auto;
+        for (auto& l : r.scene().lights) l.shadow.method = describe::CubeShadowMethod::Auto;
         return true;
     }
     if (key == "shadow_cache") {
@@ -81,11 +81,11 @@ bool apply(render::Renderer& r, Options& o, const std::string& key, const std::s
     if (key == "shadow_cascades" || key == "shadow_pcf") {
         // Every shadowed directional light gets this many cascades / every shadowed light this PCF radius.
         const int n = std::atoi(value.c_str());
-        if (key == "shadow_cascades" && (n < 1 || n > scene::kMaxCascades)) return false;
+        if (key == "shadow_cascades" && (n < 1 || n > describe::kMaxCascades)) return false;
         if (key == "shadow_pcf" && (n < 0 || n > 4)) return false;
         for (auto& l : r.scene().lights) {
             if (key == "shadow_pcf") l.shadow.pcfRadius = n;
-            else if (l.type == scene::LightType::Directional) l.shadow.cascades = n;
+            else if (l.type == describe::LightType::Directional) l.shadow.cascades = n;
         }
         r.shadows().configure(r.scene(), r.shadows().viewportLayerSupported());
         return true;

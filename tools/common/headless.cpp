@@ -15,7 +15,7 @@ Result<Headless> startHeadless(platform::Backend backend, const asset::AssetRoot
         return Result<Headless>::failure({h.context->description()}, "the context does not provide OpenGL 4.5 core");
     h.device = gl::queryDeviceInfo();
     h.debug = std::make_unique<gl::DebugOutput>(logger);
-    h.library = std::make_unique<effect::Library>(roots, h.device.viewportLayerArray);
+    h.library = std::make_unique<effect::Library>(roots, effect::capabilitiesOf(h.device));
     return h;
 }
 

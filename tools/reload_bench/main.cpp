@@ -192,7 +192,7 @@ int main(int argc, char** argv) {
     if (!o.programCache.empty())
         cache.emplace(effect::ProgramCache::forCurrentContext(o.programCache == "default" ? effect::ProgramCache::defaultDirectory() : o.programCache));
     if (cache) std::printf("program cache: %s\n", cache->status().c_str());
-    render::HotReloader reloader({asset::AssetRoots(copy.string()), headless->device.viewportLayerArray, o.scene, cache ? &*cache : nullptr},
+    render::HotReloader reloader({asset::AssetRoots(copy.string()), effect::capabilitiesOf(headless->device), o.scene, cache ? &*cache : nullptr},
                                  logger);
     if (!reloader.load()) return 1;
     auto watcher = asset::FileWatcher::create(reloader.watchFolders());

@@ -16,7 +16,7 @@
 #include "tessera/core/clock.hpp"
 #include "tessera/core/text.hpp"
 #include "tessera/effect/program_cache.hpp"
-#include "tessera/render/pipeline_desc.hpp"
+#include "tessera/describe/pipeline_desc.hpp"
 #include "tessera/render/renderer.hpp"
 #include "validation.hpp"
 
@@ -49,16 +49,17 @@ std::optional<Options> parseArguments(int argc, char** argv) {
     return o;
 }
 
-Diagnostics loadWithEngine(const std::string& path, FileKind kind, effect::Library& library, const Logger& logger) {
+// The build: what the engine makes of the file on this context (it runs the description chain first).
+Diagnostics build(const std::string& path, FileKind kind, effect::Library& library, const Logger& logger) {
     switch (kind) {
         case FileKind::Effect: return library.effect(path).diagnostics();
         case FileKind::Material: return library.material(path).diagnostics();
         case FileKind::Pipeline: {
-            auto pipeline = render::loadPipeline(path, library.roots());
+            auto pipeline = describe::loadPipeline(path, library.roots());
             Diagnostics d = pipeline.diagnostics();
             if (pipeline)
                 for (std::size_t i = 0; i < pipeline->passes.size(); ++i)
-                    if (pipeline->passes[i].type == render::PassType::Post)
+                    if (pipeline->passes[i].type == describe::PassType::Post)
                         d.append(library.passMaterial(path + "#" + std::to_string(i), pipeline->passes[i].effect, pipeline->passes[i].parameters)
                                      .diagnostics());
             return d;
@@ -66,18 +67,18 @@ Diagnostics loadWithEngine(const std::string& path, FileKind kind, effect::Libra
         case FileKind::Scene: return render::Renderer::create(library, path, logger).diagnostics();
         case FileKind::Unknown: break;
     }
-    return tools::checkWithLoader(path, library.roots());
+    return {};
 }
 
-// Schema first (the file as written), then the engine: loaders, and compiling unless the file is an
-// abstract base, which validates only as a descriptor.
+// Schema first (the file as written), then the description chain, then the build unless the chain failed or
+// the file is an abstract base (which is only ever a description).
 Diagnostics validateFile(const std::string& path, effect::Library& library, const Logger& logger) {
     const FileKind kind = tools::kindOf(path);
-    if (kind == FileKind::Unknown) return tools::checkWithLoader(path, library.roots());
+    const Diagnostics described = tools::describeFile(path, library.roots(), library.capabilities());
+    if (kind == FileKind::Unknown) return described;
     const Diagnostics schema = tools::checkAgainstSchema(path, library.roots());
-    const Diagnostics loader = tools::isAbstract(path, library.roots()) ? tools::checkWithLoader(path, library.roots())
-                                                                        : loadWithEngine(path, kind, library, logger);
-    return tools::combineDiagnostics(schema, loader);
+    if (described.hasErrors() || tools::isAbstract(path, library.roots())) return tools::combineDiagnostics(schema, described);
+    return tools::combineDiagnostics(schema, tools::mergeNew(described, build(path, kind, library, logger)));
 }
 
 std::vector<std::string> everyDescriptor(const asset::AssetRoots& roots) {
@@ -93,9 +94,9 @@ std::vector<std::string> everyDescriptor(const asset::AssetRoots& roots) {
     return out;
 }
 
-std::string switchesText(const std::vector<effect::Define>& switches) {
+std::string switchesText(const std::vector<describe::Define>& switches) {
     std::string out;
-    for (const effect::Define& d : switches) out += (out.empty() ? "" : " ") + d.name + "=" + d.value;
+    for (const describe::Define& d : switches) out += (out.empty() ? "" : " ") + d.name + "=" + d.value;
     return out.empty() ? "defaults" : out;
 }
 
@@ -103,10 +104,10 @@ nlohmann::json variantLog(const effect::Library& library, bool print) {
     nlohmann::json out = nlohmann::json::array();
     for (const auto& [path, fx] : library.effects())
         for (const effect::VariantRecord& v : fx->variantLog()) {
-            out.push_back({{"effect", path}, {"pass", effect::passKey(v.pass)}, {"switches", switchesText(v.switches)},
+            out.push_back({{"effect", path}, {"pass", describe::passKey(v.pass)}, {"switches", switchesText(v.switches)},
                            {"milliseconds", v.milliseconds}, {"from_cache", v.fromCache}});
             if (print)
-                std::printf("variant %-40s %-22s %-30s %8.1f ms%s\n", path.c_str(), effect::passKey(v.pass), switchesText(v.switches).c_str(),
+                std::printf("variant %-40s %-22s %-30s %8.1f ms%s\n", path.c_str(), describe::passKey(v.pass), switchesText(v.switches).c_str(),
                             v.milliseconds, v.fromCache ? " (cache)" : "");
         }
     return out;

@@ -3,13 +3,14 @@
 #include <filesystem>
 
 #include "tessera/core/text.hpp"
-#include "tessera/effect/document_resolve.hpp"
-#include "tessera/effect/effect_parser.hpp"
-#include "tessera/effect/json_schema.hpp"
+#include "tessera/describe/document_resolve.hpp"
+#include "tessera/describe/effect_parser.hpp"
+#include "tessera/describe/material_desc.hpp"
+#include "tessera/describe/json_schema.hpp"
 #include "tessera/effect/material.hpp"
-#include "tessera/effect/schema_reader.hpp"
-#include "tessera/render/pipeline_desc.hpp"
-#include "tessera/scene/scene_desc.hpp"
+#include "tessera/describe/schema_reader.hpp"
+#include "tessera/describe/pipeline_desc.hpp"
+#include "tessera/describe/scene_desc.hpp"
 
 namespace tessera::tools {
 
@@ -38,10 +39,10 @@ const char* kindName(FileKind kind) {
 
 int currentSchemaVersion(FileKind kind) {
     switch (kind) {
-        case FileKind::Effect: return effect::kEffectSchemaVersion;
-        case FileKind::Material: return effect::kMaterialSchemaVersion;
-        case FileKind::Pipeline: return render::kPipelineSchemaVersion;
-        case FileKind::Scene: return scene::kSceneSchemaVersion;
+        case FileKind::Effect: return describe::kEffectSchemaVersion;
+        case FileKind::Material: return describe::kMaterialSchemaVersion;
+        case FileKind::Pipeline: return describe::kPipelineSchemaVersion;
+        case FileKind::Scene: return describe::kSceneSchemaVersion;
         case FileKind::Unknown: return 0;
     }
     return 0;
@@ -50,45 +51,27 @@ int currentSchemaVersion(FileKind kind) {
 Diagnostics checkAgainstSchema(const std::string& path, const asset::AssetRoots& roots) {
     Diagnostics d;
     const FileKind kind = kindOf(path);
-    auto document = effect::loadDocument(roots.resolve(path), path);
+    auto document = describe::loadDocument(roots.resolve(path), path);
     if (!document) return document.diagnostics();
-    const effect::Node* version = document->isMap() ? document->find("schema") : nullptr;
+    const describe::Node* version = document->isMap() ? document->find("schema") : nullptr;
     // Without a readable version the current schema applies: it reports the missing or wrong `schema:`.
     std::string schemaPath = version && version->isScalar() && startsWith(version->text(), std::string(kindName(kind)) + "/")
-                                 ? effect::schemaFileFor(roots.resolve("schemas"), version->text(), currentSchemaVersion(kind))
+                                 ? describe::schemaFileFor(roots.resolve("schemas"), version->text(), currentSchemaVersion(kind))
                                  : std::string();
     if (schemaPath.empty() || !fs::exists(schemaPath))
         schemaPath = roots.resolve(std::string("schemas/") + kindName(kind) + ".schema.json");
-    auto schema = effect::JsonSchema::load(schemaPath, roots.display(schemaPath));
+    auto schema = describe::JsonSchema::load(schemaPath, roots.display(schemaPath));
     if (!schema) return schema.diagnostics();
     schema->validate(*document, d);
     return d;
 }
 
-namespace {
-Diagnostics materialWithLoader(const std::string& path, const asset::AssetRoots& roots) {
-    auto document = effect::loadResolvedDocument(roots.resolve(path), path, "material", roots);
-    if (!document) return document.diagnostics();
-    Diagnostics d = document.diagnostics();
-    auto header = effect::parseMaterialHeader(document->root);
-    d.append(header.diagnostics());
-    if (!header || header->effect.empty()) return d;
-    auto fx = effect::loadEffect(header->effect, roots);
-    if (!fx) {
-        d.append(fx.diagnostics());
-        return d;
-    }
-    d.append(effect::parseMaterial(document->root, *fx).diagnostics());
-    return d;
-}
-}  // namespace
-
-Diagnostics checkWithLoader(const std::string& path, const asset::AssetRoots& roots) {
+Diagnostics describeFile(const std::string& path, const asset::AssetRoots& roots, const describe::Capabilities& capabilities) {
     switch (kindOf(path)) {
-        case FileKind::Effect: return effect::loadEffect(path, roots).diagnostics();
-        case FileKind::Material: return materialWithLoader(path, roots);
-        case FileKind::Pipeline: return render::loadPipeline(path, roots).diagnostics();
-        case FileKind::Scene: return scene::loadScene(path, roots).diagnostics();
+        case FileKind::Effect: return describe::loadEffect(path, roots, capabilities).diagnostics();
+        case FileKind::Material: return describe::loadMaterial(path, roots, capabilities).diagnostics();
+        case FileKind::Pipeline: return describe::loadPipeline(path, roots).diagnostics();
+        case FileKind::Scene: return describe::loadScene(path, roots).diagnostics();
         case FileKind::Unknown: break;
     }
     Diagnostics d;
@@ -96,14 +79,26 @@ Diagnostics checkWithLoader(const std::string& path, const asset::AssetRoots& ro
     return d;
 }
 
+Diagnostics mergeNew(const Diagnostics& first, const Diagnostics& second) {
+    Diagnostics out = first;
+    for (const Diagnostic& s : second.items()) {
+        bool reported = false;
+        for (const Diagnostic& f : first.items())
+            reported = reported || (f.severity == s.severity && f.message == s.message && f.pos.file == s.pos.file &&
+                                    f.pos.line == s.pos.line && f.pos.column == s.pos.column);
+        if (!reported) out.add(s);
+    }
+    return out;
+}
+
 bool isAbstract(const std::string& path, const asset::AssetRoots& roots) {
     const FileKind kind = kindOf(path);
     if (kind != FileKind::Effect && kind != FileKind::Material) return false;
-    auto document = effect::loadResolvedDocument(roots.resolve(path), path, kindName(kind), roots);
+    auto document = describe::loadResolvedDocument(roots.resolve(path), path, kindName(kind), roots);
     if (!document || !document->root.isMap()) return false;
-    const effect::Node* flag = document->root.find("abstract");
+    const describe::Node* flag = document->root.find("abstract");
     Diagnostics ignored;
-    return flag && effect::readBool(*flag, ignored).value_or(false);
+    return flag && describe::readBool(*flag, ignored).value_or(false);
 }
 
 Diagnostics combineDiagnostics(const Diagnostics& schema, const Diagnostics& loader) {

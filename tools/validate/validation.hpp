@@ -8,6 +8,7 @@
 
 #include "tessera/asset/asset_roots.hpp"
 #include "tessera/core/result.hpp"
+#include "tessera/describe/capabilities.hpp"
 
 namespace tessera::tools {
 
@@ -19,8 +20,13 @@ enum class FileKind { Effect, Material, Pipeline, Scene, Unknown };
 
 // The file as written (no migration, no `extends` merge) against the schema its `schema:` key names.
 [[nodiscard]] Diagnostics checkAgainstSchema(const std::string& path, const asset::AssetRoots& roots);
-// parse -> resolve -> validate through the engine's loaders, no GL: what a file's problems are before compiling.
-[[nodiscard]] Diagnostics checkWithLoader(const std::string& path, const asset::AssetRoots& roots);
+// The description chain (engine/describe: document, parse, defaults, pure validation against the given
+// capabilities), no GL: what a file's problems are before anything is built. The engine's build runs the
+// same chain first.
+[[nodiscard]] Diagnostics describeFile(const std::string& path, const asset::AssetRoots& roots, const describe::Capabilities& capabilities = {});
+// `first`, then the diagnostics of `second` that `first` does not already hold (the build repeats the chain's
+// warnings).
+[[nodiscard]] Diagnostics mergeNew(const Diagnostics& first, const Diagnostics& second);
 // True when the file says `abstract: true` (after its `extends` chain is merged).
 [[nodiscard]] bool isAbstract(const std::string& path, const asset::AssetRoots& roots);
 

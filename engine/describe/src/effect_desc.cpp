@@ -203,7 +203,7 @@ Result<VariantDesc> resolveVariant(const EffectDesc& effect, PassKind pass) {
         for (std::size_t s = 0; s < kStageCount; ++s)
             if (override->stages[s]) v.stages[s] = override->stages[s];
         for (const Define& d : override->defines) v.defines.push_back(d);
-        // An override's state starts from the forward state (parseEffect), so fields it does not name would
+        // An override's state is resolved over the forward state (applyEffectDefaults), so fields it does not name would
         // bring back blending or a disabled depth write: a shadow pass stays depth only whatever it changes.
         if (override->state) {
             v.state = *override->state;

@@ -59,23 +59,10 @@ SamplerDesc readSampler(const Node& node, Diagnostics& d) {
         if (auto e = readEnum<Wrap>(*n, "wrap mode", d)) s.wrap = *e;
     if (const Node* n = reader.optional("anisotropy"))
         if (auto v = readNumber(*n, d)) {
-            if (*v < 1.0 || *v > 16.0) d.error(n->pos(), "anisotropy must be between 1 and 16");
             s.anisotropy = static_cast<float>(*v);
+            s.anisotropyPos = n->pos();
         }
     return s;
-}
-
-// The default and the range may come from different files (a child overriding one of them): the error sits
-// at the default and says where the parameter was inherited from.
-void checkDefaultInRange(const ParameterDesc& p, const Node* defaultNode, Diagnostics& d) {
-    SourcePos at = defaultNode ? defaultNode->pos() : p.pos;
-    if (at.inheritedFrom.empty()) at.inheritedFrom = p.pos.inheritedFrom;
-    for (float v : p.defaultValue)
-        if (v < p.rangeMin || v > p.rangeMax) {
-            d.error(at, "default value " + std::to_string(v) + " of '" + p.name + "' is outside its range [" + std::to_string(p.rangeMin) +
-                            ", " + std::to_string(p.rangeMax) + "]");
-            return;
-        }
 }
 
 std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Diagnostics& d) {
@@ -90,15 +77,12 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
     const auto type = readEnum<ParamType>(*typeNode, "parameter type", d);
     if (!type) return std::nullopt;
     p.type = *type;
-    const std::size_t errorsBefore = d.size();
     if (isTexture(p.type)) {
-        p.texture = "white";
         if (const Node* n = reader.optional("default"))
             if (auto t = readString(*n, d)) p.texture = *t;
         if (const Node* n = reader.optional("srgb"))
             if (auto b = readBool(*n, d)) p.srgb = *b;
         if (const Node* n = reader.optional("sampler")) p.sampler = readSampler(*n, d);
-        if (p.type == ParamType::TextureCube) p.sampler.wrap = Wrap::Clamp;
         if (const Node* n = reader.optional("smoothing")) {
             MapReader smoothing(*n, d, "smoothing of '" + p.name + "'", {"enabled", "radius"});
             if (const Node* e = smoothing.required("enabled"))
@@ -112,24 +96,21 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
                 if (*v < 1 || *v > 64) d.error(n->pos(), "array size must be between 1 and 64");
                 else p.arraySize = *v;
             }
-        p.defaultValue.assign(paramComponents(p.type) * static_cast<std::size_t>(std::max(1, p.arraySize)), 0.0f);
-        if (p.type == ParamType::Mat4)
-            for (int i = 0; i < 4; ++i) p.defaultValue[static_cast<std::size_t>(i * 5)] = 1.0f;
-        if (const Node* n = reader.optional("default"))
+        if (const Node* n = reader.optional("default")) {
             if (auto v = readParameterValue(*n, p.type, d, p.arraySize)) p.defaultValue = *v;
+            p.defaultPos = n->pos();
+        }
         if (const Node* n = reader.optional("range")) {
             if (auto r = readFloats(*n, 2, d)) {
                 p.hasRange = true;
                 p.rangeMin = (*r)[0];
                 p.rangeMax = (*r)[1];
-                if (p.rangeMin > p.rangeMax) d.error(n->pos(), "range minimum is larger than its maximum");
+                p.rangePos = n->pos();
             }
         }
-        if (p.hasRange && d.size() == errorsBefore) checkDefaultInRange(p, reader.optional("default"), d);
         if (const Node* n = reader.optional("define")) {
             if (auto t = readString(*n, d)) p.define = *t;
-            if (p.type != ParamType::Bool && p.type != ParamType::Int)
-                d.error(n->pos(), "only bool and int parameters can map to a define");
+            p.definePos = n->pos();
         }
     }
     if (const Node* n = reader.optional("ui"))
@@ -138,9 +119,6 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
         if (auto e = readEnum<EngineBinding>(*n, "engine binding", d)) {
             p.bind = *e;
             p.bindPos = n->pos();
-            if (engineBindingType(p.bind) != p.type)
-                d.error(n->pos(), std::string("'") + engineBindingKey(p.bind) + "' fills a " + paramTypeKey(engineBindingType(p.bind)) +
-                                      " parameter, not a " + paramTypeKey(p.type) + " one");
         }
     if (const Node* n = reader.optional("description"))
         if (auto t = readString(*n, d)) p.description = *t;
@@ -156,12 +134,11 @@ void readPasses(const Node& node, EffectDesc& e, Diagnostics& d) {
         o.pos = passNode->pos();
         if (passNode->isScalar()) {
             if (auto b = readBool(*passNode, d)) o.disabled = !*b;
-            if (k == 0 && o.disabled) d.error(passNode->pos(), "the forward pass cannot be disabled");
         } else {
             MapReader pass(*passNode, d, "pass '" + kPassKeys[k] + "'", {"stages", "defines", "state"});
             if (const Node* s = pass.optional("stages")) o.stages = readStages(*s, d);
             if (const Node* s = pass.optional("defines")) o.defines = readDefines(*s, d);
-            if (const Node* s = pass.optional("state")) o.state = readRenderState(*s, e.state, d);
+            if (const Node* s = pass.optional("state")) o.stateWritten = readRenderState(*s, d);
         }
         e.passes[k] = std::move(o);
     }
@@ -176,7 +153,6 @@ void readSections(MapReader& reader, EffectDesc& e, Diagnostics& d) {
     if (const Node* n = reader.optional("axes")) e.axes = detail::readAxes(*n, d);
     if (const Node* n = reader.optional("variant_budget"))
         if (auto v = readInt(*n, d)) {
-            if (*v < 1 || *v > 4096) d.error(n->pos(), "variant_budget must be between 1 and 4096");
             e.variantBudget = *v;
             e.variantBudgetPos = n->pos();
         }
@@ -220,25 +196,17 @@ std::optional<std::vector<float>> readParameterValue(const Node& node, ParamType
     }
 }
 
-std::optional<describe::RenderState> readRenderState(const Node& node, const describe::RenderState& base, Diagnostics& d) {
-    describe::RenderState s = base;
+std::optional<RenderStateOverride> readRenderState(const Node& node, Diagnostics& d) {
+    RenderStateOverride s;
     const std::size_t before = d.size();
     MapReader reader(node, d, "state", {"cull", "depth_test", "depth_write", "blend", "polygon_offset", "wireframe"});
-    if (const Node* n = reader.optional("cull"))
-        if (auto e = readEnum<describe::CullMode>(*n, "cull mode", d)) s.cull = *e;
-    if (const Node* n = reader.optional("depth_test"))
-        if (auto e = readEnum<describe::DepthTest>(*n, "depth test", d)) s.depthTest = *e;
-    if (const Node* n = reader.optional("depth_write"))
-        if (auto b = readBool(*n, d)) s.depthWrite = *b;
-    if (const Node* n = reader.optional("blend"))
-        if (auto e = readEnum<describe::BlendMode>(*n, "blend mode", d)) s.blend = *e;
+    if (const Node* n = reader.optional("cull")) s.cull = readEnum<CullMode>(*n, "cull mode", d);
+    if (const Node* n = reader.optional("depth_test")) s.depthTest = readEnum<DepthTest>(*n, "depth test", d);
+    if (const Node* n = reader.optional("depth_write")) s.depthWrite = readBool(*n, d);
+    if (const Node* n = reader.optional("blend")) s.blend = readEnum<BlendMode>(*n, "blend mode", d);
     if (const Node* n = reader.optional("polygon_offset"))
-        if (auto v = readFloats(*n, 2, d)) {
-            s.polygonOffsetFactor = (*v)[0];
-            s.polygonOffsetUnits = (*v)[1];
-        }
-    if (const Node* n = reader.optional("wireframe"))
-        if (auto b = readBool(*n, d)) s.wireframe = *b;
+        if (auto v = readFloats(*n, 2, d)) s.polygonOffset = std::array<float, 2>{(*v)[0], (*v)[1]};
+    if (const Node* n = reader.optional("wireframe")) s.wireframe = readBool(*n, d);
     reader.finish();
     if (d.size() != before) return std::nullopt;
     return s;
@@ -263,12 +231,12 @@ Result<EffectDesc> parseEffect(const Node& root) {
     if (const Node* n = e.abstract ? reader.optional("stages") : reader.required("stages")) e.stages = readStages(*n, d);
     if (const Node* n = reader.optional("patch_vertices"))
         if (auto v = readInt(*n, d)) {
-            if (*v < 1 || *v > 32) d.error(n->pos(), "patch_vertices must be between 1 and 32");
             e.patchVertices = *v;
+            e.patchVerticesPos = n->pos();
         }
     if (const Node* n = reader.optional("defines")) e.defines = readDefines(*n, d);
     if (const Node* n = reader.optional("state"))
-        if (auto s = readRenderState(*n, e.state, d)) e.state = *s;
+        if (auto s = readRenderState(*n, d)) e.stateWritten = *s;
     if (const Node* n = reader.optional("parameters")) {
         if (!n->isMap()) d.error(n->pos(), "parameters must be a mapping of name to description");
         for (std::size_t i = 0; n->isMap() && i < n->size(); ++i)
@@ -276,14 +244,33 @@ Result<EffectDesc> parseEffect(const Node& root) {
     }
     if (const Node* n = reader.optional("passes")) readPasses(*n, e, d);
     reader.finish();
-    detail::checkSections(e, d);
-    // Defaults resolved in one place: tessellated effects read quads unless told otherwise.
-    if (e.tessellated() && e.patchVertices == 0) e.patchVertices = 4;
     if (d.hasErrors()) return d;
     return Result<EffectDesc>(std::move(e), std::move(d));
 }
 
-void validateEffect(const EffectDesc& e, const asset::AssetRoots& roots, Diagnostics& d) {
+void applyEffectDefaults(EffectDesc& e) {
+    e.state = e.stateWritten.over(RenderState{});
+    // A pass's state is written over the effect's, so naming one field keeps the others.
+    for (auto& pass : e.passes)
+        if (pass && pass->stateWritten) pass->state = pass->stateWritten->over(e.state);
+    // Tessellated effects read quads unless told otherwise.
+    if (e.tessellated() && e.patchVertices == 0) e.patchVertices = 4;
+    for (ParameterDesc& p : e.parameters) {
+        if (isTexture(p.type)) {
+            if (p.texture.empty()) p.texture = "white";
+            if (p.type == ParamType::TextureCube) p.sampler.wrap = Wrap::Clamp;  // cube faces never repeat
+            continue;
+        }
+        if (!p.defaultValue.empty()) continue;
+        p.defaultValue.assign(paramComponents(p.type) * static_cast<std::size_t>(std::max(1, p.arraySize)), 0.0f);
+        if (p.type == ParamType::Mat4)
+            for (int i = 0; i < 4; ++i) p.defaultValue[static_cast<std::size_t>(i * 5)] = 1.0f;
+    }
+}
+
+namespace {
+
+void validateStages(const EffectDesc& e, Diagnostics& d) {
     auto stageAt = [&](Stage s) { return e.stages[static_cast<std::size_t>(s)]; };
     const bool compute = e.hasStage(Stage::Compute);
     const bool bothForms = compute && e.kind == EffectKind::Post && e.hasStage(Stage::Fragment);
@@ -301,6 +288,84 @@ void validateEffect(const EffectDesc& e, const asset::AssetRoots& roots, Diagnos
         if (e.hasStage(Stage::TessControl) != e.hasStage(Stage::TessEvaluation))
             d.error(e.pos, "tess_control and tess_evaluation stages must be given together");
     }
+    if (const auto& forward = e.passes[static_cast<std::size_t>(PassKind::Forward)]; forward && forward->disabled)
+        d.error(forward->pos, "the forward pass cannot be disabled");
+}
+
+// The default and the range may come from different files (a child overriding one of them): the error sits
+// at the default and says where the parameter was inherited from.
+void checkDefaultInRange(const ParameterDesc& p, Diagnostics& d) {
+    SourcePos at = p.defaultPos.known() ? p.defaultPos : p.pos;
+    if (at.inheritedFrom.empty()) at.inheritedFrom = p.pos.inheritedFrom;
+    for (float v : p.defaultValue)
+        if (v < p.rangeMin || v > p.rangeMax) {
+            d.error(at, "default value " + std::to_string(v) + " of '" + p.name + "' is outside its range [" + std::to_string(p.rangeMin) +
+                            ", " + std::to_string(p.rangeMax) + "]");
+            return;
+        }
+}
+
+void validateParameter(const EffectDesc& e, const ParameterDesc& p, Diagnostics& d) {
+    auto refers = [&](const std::string& name, ParamType type, const char* what) {
+        if (name.empty()) return;
+        const ParameterDesc* other = e.parameter(name);
+        if (!other || other->type != type)
+            d.error(p.pos, "smoothing of '" + p.name + "' names '" + name + "', which is not a " + what + " parameter of this effect");
+    };
+    refers(p.smoothEnabled, ParamType::Bool, "bool");
+    refers(p.smoothRadius, ParamType::Int, "int");
+    if (p.sampler.anisotropyPos.known() && (p.sampler.anisotropy < 1.0f || p.sampler.anisotropy > 16.0f))
+        d.error(p.sampler.anisotropyPos, "anisotropy must be between 1 and 16");
+    if (p.hasRange && p.rangeMin > p.rangeMax) d.error(p.rangePos, "range minimum is larger than its maximum");
+    else if (p.hasRange) checkDefaultInRange(p, d);
+    if (!p.define.empty() && p.type != ParamType::Bool && p.type != ParamType::Int)
+        d.error(p.definePos, "only bool and int parameters can map to a define");
+    if (p.bind != EngineBinding::None && engineBindingType(p.bind) != p.type)
+        d.error(p.bindPos, std::string("'") + engineBindingKey(p.bind) + "' fills a " + paramTypeKey(engineBindingType(p.bind)) +
+                               " parameter, not a " + paramTypeKey(p.type) + " one");
+}
+
+void validateTests(const EffectDesc& e, Diagnostics& d) {
+    for (const DescriptorTest& t : e.tests) {
+        if (t.sizePos.known() && (t.width < 8 || t.height < 8 || t.width > 512 || t.height > 512))
+            d.error(t.sizePos, "test size must be between 8 and 512");
+        if (t.tolerancePos.known() && (t.tolerance < 0 || t.tolerance > 255)) d.error(t.tolerancePos, "tolerance must be between 0 and 255");
+        if (t.minMatchingPos.known() && (t.minMatching <= 0.0 || t.minMatching > 1.0))
+            d.error(t.minMatchingPos, "min_matching must be in (0, 1]");
+    }
+}
+
+}  // namespace
+
+void validateEffect(const EffectDesc& e, const Capabilities& caps, Diagnostics& d) {
+    validateStages(e, d);
+    if (e.patchVerticesPos.known() && (e.patchVertices < 1 || e.patchVertices > caps.maxPatchVertices))
+        d.error(e.patchVerticesPos, "patch_vertices must be between 1 and " + std::to_string(caps.maxPatchVertices));
+    if (e.variantBudgetPos.known() && (e.variantBudget < 1 || e.variantBudget > 4096))
+        d.error(e.variantBudgetPos, "variant_budget must be between 1 and 4096");
+    std::set<std::string> names;
+    int textures = 0;
+    for (const ParameterDesc& p : e.parameters) {
+        if (!names.insert(p.name).second) d.error(p.pos, "parameter '" + p.name + "' is declared twice");
+        validateParameter(e, p, d);
+        textures += isTexture(p.type) ? 1 : 0;
+    }
+    if (textures > caps.maxTextureUnits)
+        d.error(e.pos, "the effect declares " + std::to_string(textures) + " textures; this device binds at most " +
+                           std::to_string(caps.maxTextureUnits) + " to one stage");
+    validateTests(e, d);
+    detail::checkSections(e, d);
+    if (e.abstract || d.hasErrors()) return;
+    // Every pass variant resolves now, not when it is first drawn: a layered cube pass over an effect's own
+    // geometry stage is reported at load with the file's position.
+    for (PassKind pass : variantsOf(e)) {
+        if (pass == PassKind::ShadowCubeInstanced && !caps.viewportLayerArray) continue;  // never built on this device
+        auto variant = resolveVariant(e, pass);
+        if (!variant) d.append(variant.diagnostics());
+    }
+}
+
+void checkEffectFiles(const EffectDesc& e, const asset::AssetRoots& roots, Diagnostics& d) {
     auto checkFile = [&](const std::optional<StageRef>& ref) {
         if (ref && !std::filesystem::exists(roots.resolve(ref->path)))
             d.error(ref->pos, "shader file '" + ref->path + "' does not exist");
@@ -309,43 +374,35 @@ void validateEffect(const EffectDesc& e, const asset::AssetRoots& roots, Diagnos
     for (const auto& pass : e.passes)
         if (pass)
             for (const auto& ref : pass->stages) checkFile(ref);
-    std::set<std::string> names;
     for (const ParameterDesc& p : e.parameters) {
-        auto refers = [&](const std::string& name, std::initializer_list<ParamType> types, const char* what) {
-            if (name.empty()) return;
-            const ParameterDesc* other = e.parameter(name);
-            bool ok = other != nullptr;
-            if (ok) {
-                ok = false;
-                for (ParamType t : types) ok = ok || other->type == t;
-            }
-            if (!ok) d.error(p.pos, "smoothing of '" + p.name + "' names '" + name + "', which is not a " + what + " parameter of this effect");
-        };
-        refers(p.smoothEnabled, {ParamType::Bool}, "bool");
-        refers(p.smoothRadius, {ParamType::Int}, "int");
-        if (!names.insert(p.name).second) d.error(p.pos, "parameter '" + p.name + "' is declared twice");
-        if (isTexture(p.type)) {
-            bool builtin = false;
-            for (const std::string& b : kBuiltinTextures) builtin = builtin || b == p.texture;
-            if (!builtin && !std::filesystem::exists(roots.resolve(p.texture)))
-                d.error(p.pos, "default texture '" + p.texture + "' of '" + p.name + "' does not exist (builtins: " +
-                                   joinList(kBuiltinTextures) + ")");
-        }
+        if (!isTexture(p.type)) continue;
+        bool builtin = false;
+        for (const std::string& b : kBuiltinTextures) builtin = builtin || b == p.texture;
+        if (!builtin && !std::filesystem::exists(roots.resolve(p.texture)))
+            d.error(p.pos, "default texture '" + p.texture + "' of '" + p.name + "' does not exist (builtins: " + joinList(kBuiltinTextures) + ")");
     }
 }
 
-Result<EffectDesc> loadEffect(const std::string& path, const asset::AssetRoots& roots) {
+Result<EffectDesc> readEffect(const Node& root, const Capabilities& capabilities) {
+    auto effect = parseEffect(root);
+    if (!effect) return effect;
+    Diagnostics d = effect.diagnostics();
+    EffectDesc e = effect.take();
+    applyEffectDefaults(e);
+    validateEffect(e, capabilities, d);
+    if (d.hasErrors()) return d;
+    return Result<EffectDesc>(std::move(e), std::move(d));
+}
+
+Result<EffectDesc> loadEffect(const std::string& path, const asset::AssetRoots& roots, const Capabilities& capabilities) {
     auto document = loadResolvedDocument(roots.resolve(path), path, "effect", roots);
     if (!document) return std::move(document.diagnostics());
-    auto effect = parseEffect(document->root);
     Diagnostics d = document.diagnostics();
-    if (!effect) {
-        d.append(effect.diagnostics());
-        return d;
-    }
+    auto effect = readEffect(document->root, capabilities);
     d.append(effect.diagnostics());
+    if (!effect) return d;
     effect->files = document->files;
-    validateEffect(*effect, roots, d);
+    checkEffectFiles(*effect, roots, d);
     if (d.hasErrors()) return d;
     return Result<EffectDesc>(effect.take(), std::move(d));
 }

@@ -128,19 +128,19 @@ std::vector<DescriptorTest> readTests(const Node& node, Diagnostics& d) {
             if (auto v = readFloats(*n, 2, d)) {
                 t.width = static_cast<int>((*v)[0]);
                 t.height = static_cast<int>((*v)[1]);
-                if (t.width < 8 || t.height < 8 || t.width > 512 || t.height > 512) d.error(n->pos(), "test size must be between 8 and 512");
+                t.sizePos = n->pos();
             }
         if (const Node* n = r.optional("expect"))
             if (auto s = readString(*n, d)) t.expected = *s;
         if (const Node* n = r.optional("tolerance"))
             if (auto v = readInt(*n, d)) {
-                if (*v < 0 || *v > 255) d.error(n->pos(), "tolerance must be between 0 and 255");
                 t.tolerance = *v;
+                t.tolerancePos = n->pos();
             }
         if (const Node* n = r.optional("min_matching"))
             if (auto v = readNumber(*n, d)) {
-                if (*v <= 0.0 || *v > 1.0) d.error(n->pos(), "min_matching must be in (0, 1]");
                 t.minMatching = *v;
+                t.minMatchingPos = n->pos();
             }
         out.push_back(std::move(t));
     }

@@ -8,7 +8,7 @@ namespace tessera::describe::detail {
 
 [[nodiscard]] std::vector<AxisDesc> readAxes(const Node& node, Diagnostics& d);
 [[nodiscard]] std::vector<DescriptorTest> readTests(const Node& node, Diagnostics& d);
-// Cross-checks once everything is read: axis names against defines, parameters mapped to axes, the
+// Cross-checks once everything is read and the defaults are resolved (part of validateEffect): axis names against defines, parameters mapped to axes, the
 // budget against the number of permutations, test parameters against the declared ones.
 void checkSections(const EffectDesc& e, Diagnostics& d);
 

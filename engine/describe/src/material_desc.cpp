@@ -2,6 +2,7 @@
 
 #include "tessera/core/text.hpp"
 #include "tessera/describe/effect_parser.hpp"
+#include "tessera/describe/document_resolve.hpp"
 #include "tessera/describe/schema_reader.hpp"
 
 namespace tessera::describe {
@@ -100,23 +101,115 @@ Result<MaterialDesc> parseMaterial(const Node& root, const EffectDesc& effect) {
                 if (auto t = readString(value, d)) v.texture = *t;
             } else if (auto values = readParameterValue(value, p->type, d, p->arraySize)) {
                 v.values = *values;
-                if (p->hasRange)
-                    for (float f : v.values)
-                        if (f < p->rangeMin || f > p->rangeMax) {
-                            d.add({Severity::Error, valuePos,
-                                   "value " + std::to_string(f) + " of '" + p->name + "' is outside its range [" + std::to_string(p->rangeMin) +
-                                       ", " + std::to_string(p->rangeMax) + "]",
-                                   {p->pos},
-                                   {}});
-                            break;
-                        }
             }
+            v.valuePos = valuePos;
             m.values.push_back(std::move(v));
         }
     }
     reader.finish();
     if (d.hasErrors()) return d;
     return m;
+}
+
+std::vector<MaterialValue> materialValues(const MaterialDesc& material, const EffectDesc& effect) {
+    std::vector<MaterialValue> out;
+    for (const ParameterDesc& p : effect.parameters) {
+        MaterialValue v{p.name, p.pos, p.defaultValue, p.texture, p.defaultPos};
+        for (const MaterialValue& given : material.values)
+            if (given.name == p.name) v = given;  // the last one given wins
+        out.push_back(std::move(v));
+    }
+    return out;
+}
+
+void validateMaterialValues(const std::vector<MaterialValue>& values, const EffectDesc& effect, const std::string& effectPath,
+                            Diagnostics& d) {
+    std::vector<std::string> names;
+    for (const ParameterDesc& p : effect.parameters) names.push_back(p.name);
+    for (const MaterialValue& v : values) {
+        const ParameterDesc* p = effect.parameter(v.name);
+        if (!p) {
+            std::string message = "effect '" + effectPath + "' has no parameter '" + v.name + "'";
+            if (auto s = nearest(v.name, names)) message += " (did you mean '" + *s + "'?)";
+            d.add({Severity::Error, v.pos, message, {effect.pos}, {}});
+            continue;
+        }
+        if (isTexture(p->type)) continue;
+        const std::size_t expected = paramComponents(p->type) * static_cast<std::size_t>(std::max(1, p->arraySize));
+        if (v.values.size() != expected) {
+            d.error(v.pos, "parameter '" + v.name + "' takes " + std::to_string(expected) + " number(s)");
+            continue;
+        }
+        const SourcePos at = v.valuePos.known() ? v.valuePos : v.pos;
+        if (p->hasRange)
+            for (float f : v.values)
+                if (f < p->rangeMin || f > p->rangeMax) {
+                    d.add({Severity::Error, at,
+                           "value " + std::to_string(f) + " of '" + p->name + "' is outside its range [" + std::to_string(p->rangeMin) + ", " +
+                               std::to_string(p->rangeMax) + "]",
+                           {p->pos},
+                           {}});
+                    break;
+                }
+        // A switch mapped to an axis selects one of the axis's permutations: its value must be one of them.
+        if (const AxisDesc* axis = p->define.empty() || v.values.empty() ? nullptr : effect.axis(p->define)) {
+            const std::string value = std::to_string(static_cast<int>(v.values[0]));
+            bool inDomain = false;
+            for (std::size_t i = 0; i < axis->values.size(); ++i) inDomain = inDomain || axis->defineValue(i) == value;
+            if (!inDomain)
+                d.add({Severity::Error, at, "value " + value + " of '" + p->name + "' is not a value of axis '" + axis->name + "'", {axis->pos}, {}});
+        }
+    }
+}
+
+void validateMaterial(const MaterialDesc& material, const EffectDesc& effect, const Capabilities& capabilities, Diagnostics& d) {
+    validateMaterialValues(material.values, effect, material.effect, d);
+    // Every variant this material draws with: the effect's passes on this device, resolved without compiling.
+    for (PassKind pass : variantsOf(effect)) {
+        if (pass == PassKind::ShadowCubeInstanced && !capabilities.viewportLayerArray) continue;
+        auto variant = resolveVariant(effect, pass);
+        if (!variant) {
+            d.append(variant.diagnostics());
+            d.add({Severity::Note, material.effectPos, "while checking the passes of material '" + material.path + "'", {}, {}});
+        }
+    }
+}
+
+Result<MaterialDesc> readMaterial(const Node& root, const EffectDesc& effect, const Capabilities& capabilities) {
+    auto material = parseMaterial(root, effect);
+    if (!material) return material;
+    Diagnostics d = material.diagnostics();
+    validateMaterial(*material, effect, capabilities, d);
+    if (d.hasErrors()) return d;
+    return Result<MaterialDesc>(material.take(), std::move(d));
+}
+
+Result<LoadedMaterial> loadMaterial(const std::string& path, const asset::AssetRoots& roots, const Capabilities& capabilities) {
+    auto document = loadResolvedDocument(roots.resolve(path), path, "material", roots);
+    if (!document) return std::move(document.diagnostics());
+    Diagnostics d = document.diagnostics();
+    auto header = parseMaterialHeader(document->root);
+    d.append(header.diagnostics());
+    if (!header) return d;
+    LoadedMaterial out;
+    if (header->effect.empty()) {  // an abstract base leaving the effect to its children
+        out.material = header.take();
+        out.material.files = document->files;
+        return Result<LoadedMaterial>(std::move(out), std::move(d));
+    }
+    auto effect = loadEffect(header->effect, roots, capabilities);
+    if (!effect) {
+        d.append(effect.diagnostics());
+        d.add({Severity::Note, header->effectPos, "while loading the effect of material '" + path + "'", {}, {}});
+        return d;
+    }
+    auto material = readMaterial(document->root, *effect, capabilities);
+    d.append(material.diagnostics());
+    if (!material) return d;
+    material->files = document->files;
+    out.material = material.take();
+    out.effect = effect.take();
+    return Result<LoadedMaterial>(std::move(out), std::move(d));
 }
 
 }  // namespace tessera::describe

@@ -11,7 +11,7 @@ Effect::Effect(std::string path, EffectDesc desc, const EffectBuildContext& cont
     : mPath(std::move(path)),
       mDesc(std::move(desc)),
       mRoots(context.roots),
-      mViewportLayer(context.viewportLayerSupported),
+      mViewportLayer(context.capabilities.viewportLayerArray),
       mProgramCache(context.programCache),
       mLayout(materialLayout(mDesc)),
       mBlockSource(materialBlockSource(mLayout)) {}
@@ -159,7 +159,7 @@ Diagnostics Effect::buildLayout(const CompiledProgram& forward) {
 }
 
 Result<std::unique_ptr<Effect>> Effect::load(const std::string& path, const EffectBuildContext& context) {
-    auto desc = loadEffect(path, context.roots);
+    auto desc = loadEffect(path, context.roots, context.capabilities);
     if (!desc) return std::move(desc.diagnostics());
     Diagnostics d = desc.diagnostics();
     if (desc->abstract) {
@@ -185,7 +185,7 @@ Result<std::unique_ptr<Effect>> Effect::load(const std::string& path, const Effe
     d.append(effect->buildLayout(*forward));
     for (PassKind pass : variants) {
         if (pass == variants.front()) continue;
-        if (pass == PassKind::ShadowCubeInstanced && !context.viewportLayerSupported) continue;
+        if (pass == PassKind::ShadowCubeInstanced && !context.capabilities.viewportLayerArray) continue;
         (void)effect->program(pass, {}, d);
     }
     if (d.hasErrors()) return d;

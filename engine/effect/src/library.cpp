@@ -6,34 +6,48 @@ namespace tessera::effect {
 
 using namespace describe;  // the descriptions this module builds from
 
-Library::Library(asset::AssetRoots roots, bool viewportLayerSupported)
-    : mRoots(std::move(roots)), mViewportLayer(viewportLayerSupported), mTextures(mRoots) {}
+Library::Library(asset::AssetRoots roots, const describe::Capabilities& capabilities)
+    : mRoots(std::move(roots)), mCapabilities(capabilities), mTextures(mRoots) {}
+
+describe::Capabilities capabilitiesOf(const gl::DeviceInfo& device) {
+    describe::Capabilities c;
+    c.viewportLayerArray = device.viewportLayerArray;
+    c.maxPatchVertices = device.maxPatchVertices;
+    c.maxTextureUnits = device.maxTextureUnits;
+    return c;
+}
 
 Result<Effect*> Library::effect(const std::string& path) {
     if (auto it = mEffects.find(path); it != mEffects.end()) return it->second.get();
-    auto loaded = Effect::load(path, {mRoots, mViewportLayer, mProgramCache});
+    auto loaded = Effect::load(path, {mRoots, mCapabilities, mProgramCache});
     if (!loaded) return std::move(loaded.diagnostics());
     Diagnostics warnings = loaded.diagnostics();
     Effect* raw = mEffects.emplace(path, loaded.take()).first->second.get();
     return Result<Effect*>(raw, std::move(warnings));
 }
 
-Result<std::unique_ptr<Material>> Library::buildMaterial(const std::string& path) {
-    auto document = loadResolvedDocument(mRoots.resolve(path), path, "material", mRoots);
-    if (!document) return std::move(document.diagnostics());
-    auto header = parseMaterialHeader(document->root);
-    if (!header) return std::move(header.diagnostics());
-    if (header->abstract) return Result<std::unique_ptr<Material>>::failure(header->pos, "'" + path + "' is abstract (a base for 'extends:'): it cannot be used directly");
-    auto fx = effect(header->effect);
-    if (!fx) {
-        Diagnostics d = fx.diagnostics();
-        d.add({Severity::Note, header->effectPos, "while loading the effect of material '" + path + "'", {}, {}});
+// The description chain (describe::loadMaterial: parse, defaults, validate, nothing compiled), then the build:
+// the effect compiled (or taken from the library) and the material made on it.
+Result<std::unique_ptr<Material>> Library::buildMaterial(const std::string& path, const asset::ModelMaterialTextures* modelTextures) {
+    auto loaded = describe::loadMaterial(path, mRoots, mCapabilities);
+    if (!loaded) return std::move(loaded.diagnostics());
+    Diagnostics d = loaded.diagnostics();
+    describe::MaterialDesc& desc = loaded->material;
+    if (desc.abstract) {
+        d.error(desc.pos, "'" + path + "' is abstract (a base for 'extends:'): it cannot be used directly");
         return d;
     }
-    auto desc = parseMaterial(document->root, (*fx)->desc());
-    if (!desc) return std::move(desc.diagnostics());
-    desc->files = document->files;
-    return Material::create(*desc, **fx, mTextures);
+    auto fx = effect(desc.effect);
+    d.append(fx.diagnostics());
+    if (!fx) {
+        d.add({Severity::Note, desc.effectPos, "while loading the effect of material '" + path + "'", {}, {}});
+        return d;
+    }
+    if (modelTextures) addModelTextures(desc, (*fx)->desc(), *modelTextures);
+    auto built = Material::create(desc, **fx, mTextures);
+    d.append(built.diagnostics());
+    if (!built) return d;
+    return Result<std::unique_ptr<Material>>(built.take(), std::move(d));
 }
 
 Result<Material*> Library::material(const std::string& path) {
@@ -45,43 +59,38 @@ Result<Material*> Library::material(const std::string& path) {
     return Result<Material*>(raw, std::move(warnings));
 }
 
-Result<Material*> Library::modelMaterial(const std::string& basePath, const asset::ModelMaterialTextures& t) {
-    const std::string key = basePath + "#model:" + t.color + "|" + t.normal + "|" + t.ambientOcclusion + "|" + t.roughness;
-    if (auto it = mMaterials.find(key); it != mMaterials.end()) return it->second.get();
-    auto document = loadResolvedDocument(mRoots.resolve(basePath), basePath, "material", mRoots);
-    if (!document) return std::move(document.diagnostics());
-    auto header = parseMaterialHeader(document->root);
-    if (!header) return std::move(header.diagnostics());
-    auto fx = effect(header->effect);
-    if (!fx) return std::move(fx.diagnostics());
-    auto desc = parseMaterial(document->root, (*fx)->desc());
-    if (!desc) return std::move(desc.diagnostics());
+void Library::addModelTextures(describe::MaterialDesc& desc, const describe::EffectDesc& effect, const asset::ModelMaterialTextures& t) {
     // The effect says which parameters take a model's maps (`bind: model.*`); a map the model has also sets
     // the parameter bound to its `model.has_*`.
-    auto file = [&](EngineBinding b) -> const std::string& {
+    auto file = [&](describe::EngineBinding b) -> const std::string& {
         static const std::string kNone;
         switch (b) {
-            case EngineBinding::ModelBaseColorMap:
-            case EngineBinding::ModelHasBaseColorMap: return t.color;
-            case EngineBinding::ModelNormalMap:
-            case EngineBinding::ModelHasNormalMap: return t.normal;
-            case EngineBinding::ModelOcclusionMap:
-            case EngineBinding::ModelHasOcclusionMap: return t.ambientOcclusion;
-            case EngineBinding::ModelRoughnessMap:
-            case EngineBinding::ModelHasRoughnessMap: return t.roughness;
-            case EngineBinding::None:
-            case EngineBinding::CameraFocusDistance:
-            case EngineBinding::CameraFocusRange: return kNone;
+            case describe::EngineBinding::ModelBaseColorMap:
+            case describe::EngineBinding::ModelHasBaseColorMap: return t.color;
+            case describe::EngineBinding::ModelNormalMap:
+            case describe::EngineBinding::ModelHasNormalMap: return t.normal;
+            case describe::EngineBinding::ModelOcclusionMap:
+            case describe::EngineBinding::ModelHasOcclusionMap: return t.ambientOcclusion;
+            case describe::EngineBinding::ModelRoughnessMap:
+            case describe::EngineBinding::ModelHasRoughnessMap: return t.roughness;
+            case describe::EngineBinding::None:
+            case describe::EngineBinding::CameraFocusDistance:
+            case describe::EngineBinding::CameraFocusRange: return kNone;
         }
         return kNone;
     };
-    for (const ParameterDesc& p : (*fx)->desc().parameters) {
+    for (const describe::ParameterDesc& p : effect.parameters) {
         const std::string& path = file(p.bind);
         if (path.empty()) continue;
-        if (isTexture(p.type)) desc->values.push_back({p.name, header->pos, {}, path});
-        else desc->values.push_back({p.name, header->pos, {1.0f}, {}});
+        if (isTexture(p.type)) desc.values.push_back({p.name, desc.pos, {}, path, {}});
+        else desc.values.push_back({p.name, desc.pos, {1.0f}, {}, {}});
     }
-    auto built = Material::create(*desc, **fx, mTextures);
+}
+
+Result<Material*> Library::modelMaterial(const std::string& basePath, const asset::ModelMaterialTextures& t) {
+    const std::string key = basePath + "#model:" + t.color + "|" + t.normal + "|" + t.ambientOcclusion + "|" + t.roughness;
+    if (auto it = mMaterials.find(key); it != mMaterials.end()) return it->second.get();
+    auto built = buildMaterial(basePath, &t);
     if (!built) return std::move(built.diagnostics());
     Diagnostics warnings = built.diagnostics();
     Material* raw = mMaterials.emplace(key, built.take()).first->second.get();
@@ -97,18 +106,8 @@ Result<Material*> Library::passMaterial(const std::string& key, const std::strin
     desc.effect = effectPath;
     desc.switches = switches;
     Diagnostics d = fx.diagnostics();
-    for (const MaterialValue& v : values) {
-        const ParameterDesc* p = (*fx)->desc().parameter(v.name);
-        if (!p) {
-            d.error(v.pos, "effect '" + effectPath + "' has no parameter '" + v.name + "'");
-            continue;
-        }
-        if (v.values.size() != paramComponents(p->type)) {
-            d.error(v.pos, "parameter '" + v.name + "' takes " + std::to_string(paramComponents(p->type)) + " number(s)");
-            continue;
-        }
-        desc.values.push_back(v);
-    }
+    describe::validateMaterialValues(values, (*fx)->desc(), effectPath, d);
+    desc.values = values;
     if (d.hasErrors()) return d;
     auto built = Material::create(desc, **fx, mTextures);
     if (!built) return std::move(built.diagnostics());
@@ -123,7 +122,7 @@ Result<Material*> Library::passMaterial(const std::string& key, const std::strin
 
 Diagnostics Library::reloadEffect(const std::string& path) {
     auto it = mEffects.find(path);
-    auto loaded = Effect::load(path, {mRoots, mViewportLayer, mProgramCache});
+    auto loaded = Effect::load(path, {mRoots, mCapabilities, mProgramCache});
     if (!loaded) return loaded.diagnostics();
     Diagnostics d = loaded.diagnostics();
     if (it == mEffects.end()) {

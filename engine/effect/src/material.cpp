@@ -22,17 +22,11 @@ Result<std::unique_ptr<Material>> Material::create(const MaterialDesc& desc, Eff
     m->mTexturePaths.resize(params.size());
     m->mTextures.resize(params.size(), nullptr);
     m->mSamplers.resize(params.size(), nullptr);
+    const std::vector<MaterialValue> values = materialValues(desc, effect.desc());  // the material's, else the defaults
     for (std::size_t i = 0; i < params.size(); ++i) {
         const ParameterDesc& p = params[i];
-        m->mValues[i] = p.defaultValue;
-        m->mTexturePaths[i] = p.texture;
-        SourcePos from = p.pos;
-        for (const MaterialValue& v : desc.values)
-            if (v.name == p.name) {
-                if (isTexture(p.type)) m->mTexturePaths[i] = v.texture;
-                else m->mValues[i] = v.values;
-                from = v.pos;
-            }
+        m->mValues[i] = values[i].values;
+        m->mTexturePaths[i] = values[i].texture;
         if (isTexture(p.type)) {
             m->mSamplers[i] = &textures.sampler(p.sampler);
         } else if (!p.define.empty()) {

@@ -18,6 +18,8 @@ DeviceInfo queryDeviceInfo() {
     info.viewportLayerArray = GLAD_GL_ARB_shader_viewport_layer_array || GLAD_GL_AMD_vertex_shader_layer;
     info.llvmpipe = info.renderer.find("llvmpipe") != std::string::npos;
     glGetIntegerv(GL_NUM_PROGRAM_BINARY_FORMATS, &info.programBinaryFormats);
+    glGetIntegerv(GL_MAX_PATCH_VERTICES, &info.maxPatchVertices);
+    glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &info.maxTextureUnits);
     return info;
 }
 

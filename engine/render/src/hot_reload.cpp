@@ -176,7 +176,7 @@ void HotReloader::planEffect(const std::string& key, const std::string& changedP
     const effect::Effect* live = mLibrary->effects().at(key).get();
     // Parse only (no GL) first: a changed parameter list cannot be swapped under live materials, and there is
     // no point compiling it to find that out.
-    auto desc = describe::loadEffect(key, mOptions.roots);
+    auto desc = describe::loadEffect(key, mOptions.roots, mOptions.capabilities);
     if (desc && signature(*desc) != signature(live->desc())) {
         plan.whole = true;
         plan.wholeReason = "effect " + key + " changed its parameters or geometry";
@@ -256,7 +256,7 @@ HotReloader::EffectReload HotReloader::reloadEffect(const std::string& key, cons
     const auto start = std::chrono::steady_clock::now();
     auto found = mLibrary->effect(key);  // already loaded: no build, just the live object
     effect::Effect* live = *found;
-    auto loaded = effect::Effect::load(key, {mOptions.roots, mOptions.viewportLayerSupported, mLibrary->programCache()});
+    auto loaded = effect::Effect::load(key, {mOptions.roots, mOptions.capabilities, mLibrary->programCache()});
     Diagnostics d = loaded.diagnostics();
     if (!loaded) {
         record("effect " + key, "effect " + key, d, start);
@@ -308,7 +308,7 @@ bool HotReloader::reloadMaterial(const std::string& key) {
 
 bool HotReloader::rebuildWhole(const std::string& reason) {
     const auto start = std::chrono::steady_clock::now();
-    auto library = std::make_unique<effect::Library>(mOptions.roots, mOptions.viewportLayerSupported);
+    auto library = std::make_unique<effect::Library>(mOptions.roots, mOptions.capabilities);
     library->setProgramCache(mOptions.programCache);
     auto renderer = Renderer::create(*library, mOptions.scenePath, mLogger);
     const std::string what = "scene " + mOptions.scenePath + " (" + reason + ")";

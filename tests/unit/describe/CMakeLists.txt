@@ -15,6 +15,7 @@ add_executable(tessera_describe_tests
   scene_desc_test.cpp
   pipeline_desc_test.cpp
   enum_tables_test.cpp
+  chain_test.cpp
 )
 target_include_directories(tessera_describe_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tessera_describe_tests PRIVATE tessera_describe GTest::gtest_main nlohmann_json::nlohmann_json tessera_warnings)

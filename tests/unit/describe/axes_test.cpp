@@ -29,7 +29,7 @@ std::string text(const std::vector<Define>& defines) {
 }
 
 TEST(Axes, ParseAndEnumerateFromTheDefaults) {
-    auto effect = parseEffect(document("a.effect.yaml", kAxes));
+    auto effect = readEffect(document("a.effect.yaml", kAxes));
     ASSERT_TRUE(effect) << effect.diagnostics().str();
     EXPECT_TRUE(effect.diagnostics().empty()) << effect.diagnostics().str();
     ASSERT_EQ(effect->axes.size(), 3u);
@@ -58,7 +58,7 @@ TEST(Axes, ParseAndEnumerateFromTheDefaults) {
 TEST(Axes, BudgetSmallerThanThePermutationsWarns) {
     std::string source = kAxes;
     source.replace(source.find("variant_budget: 12"), 18, "variant_budget: 4");
-    auto effect = parseEffect(document("a.effect.yaml", source));
+    auto effect = readEffect(document("a.effect.yaml", source));
     ASSERT_TRUE(effect) << effect.diagnostics().str();
     ASSERT_EQ(effect.diagnostics().size(), 1u);
     EXPECT_EQ(effect.diagnostics().items()[0].str(),
@@ -68,7 +68,7 @@ TEST(Axes, BudgetSmallerThanThePermutationsWarns) {
 
 TEST(Axes, Mistakes) {
     auto fails = [](const std::string& axes) {
-        return test::firstError(test::failureOf(parseEffect(document("a.effect.yaml", "schema: effect/1\nstages: {vertex: a.vert, fragment: a.frag}\n" + axes))));
+        return test::firstError(test::failureOf(readEffect(document("a.effect.yaml", "schema: effect/1\nstages: {vertex: a.vert, fragment: a.frag}\n" + axes))));
     };
     EXPECT_EQ(fails("axes: {Q: {type: enum, values: [low, low]}}\n"), "a.effect.yaml:3:38: error: enum value 'low' is listed twice");
     EXPECT_EQ(fails("axes: {Q: {type: enum, values: [a], default: b}}\n"), "a.effect.yaml:3:46: error: default 'b' of axis 'Q' is not one of its values (a)");
@@ -82,12 +82,12 @@ TEST(Axes, Mistakes) {
 }
 
 TEST(Axes, MaterialsChooseAxisValues) {
-    auto effect = parseEffect(document("a.effect.yaml", kAxes));
+    auto effect = readEffect(document("a.effect.yaml", kAxes));
     ASSERT_TRUE(effect);
-    auto material = parseMaterial(document("m.material.yaml", "schema: material/1\neffect: a.effect.yaml\naxes: {QUALITY: high, TAPS: 3}\n"), *effect);
+    auto material = readMaterial(document("m.material.yaml", "schema: material/1\neffect: a.effect.yaml\naxes: {QUALITY: high, TAPS: 3}\n"), *effect);
     ASSERT_TRUE(material) << material.diagnostics().str();
     EXPECT_EQ(text(material->switches), "QUALITY=2 TAPS=3");
-    auto wrong = parseMaterial(document("m.material.yaml", "schema: material/1\neffect: a.effect.yaml\naxes: {QUALITY: ultra, QUALTY: low}\n"), *effect);
+    auto wrong = readMaterial(document("m.material.yaml", "schema: material/1\neffect: a.effect.yaml\naxes: {QUALITY: ultra, QUALTY: low}\n"), *effect);
     const Diagnostics d = test::failureOf(wrong);
     ASSERT_EQ(d.size(), 2u);
     EXPECT_EQ(d.items()[0].str(), "m.material.yaml:3:17: error: axis 'QUALITY' has no value 'ultra' (expected: low, medium, high) (see a.effect.yaml:7:3)");
@@ -95,7 +95,7 @@ TEST(Axes, MaterialsChooseAxisValues) {
 }
 
 TEST(DescriptorTests, Parse) {
-    auto effect = parseEffect(document("a.effect.yaml", R"(schema: effect/1
+    auto effect = readEffect(document("a.effect.yaml", R"(schema: effect/1
 stages: {vertex: a.vert, fragment: a.frag}
 parameters: {gain: {type: float}, tint: {type: color}, map: {type: texture2d}}
 tests:
@@ -120,11 +120,11 @@ tests:
     EXPECT_EQ(effect->tests[1].mesh, R"("box")");
     EXPECT_EQ(effect->tests[1].tolerance, 3);
     EXPECT_EQ(effect->tests[1].expected, "tests/golden/descriptors/custom.png");
-    auto typo = parseEffect(document("a.effect.yaml", "schema: effect/1\nstages: {vertex: a.vert, fragment: a.frag}\n"
+    auto typo = readEffect(document("a.effect.yaml", "schema: effect/1\nstages: {vertex: a.vert, fragment: a.frag}\n"
                                                       "parameters: {gain: {type: float}}\ntests:\n  - {name: a, mesh: box, parameters: {gian: 1}}\n"));
     EXPECT_EQ(test::firstError(test::failureOf(typo)),
               "a.effect.yaml:5:39: error: test 'a' sets 'gian', which is not a parameter of this effect (did you mean 'gain'?)");
-    auto twice = parseEffect(document("a.effect.yaml", "schema: effect/1\nstages: {vertex: a.vert, fragment: a.frag}\ntests:\n  - {name: a, mesh: box}\n  - {name: a, mesh: box}\n"));
+    auto twice = readEffect(document("a.effect.yaml", "schema: effect/1\nstages: {vertex: a.vert, fragment: a.frag}\ntests:\n  - {name: a, mesh: box}\n  - {name: a, mesh: box}\n"));
     EXPECT_EQ(test::firstError(test::failureOf(twice)), "a.effect.yaml:5:5: error: test 'a' is declared twice");
 }
 

@@ -128,8 +128,8 @@ void expectSameDefines(const std::vector<Define>& a, const std::vector<Define>& 
 }
 
 TEST(EffectFiles, YamlAndJsonGiveEqualDescriptions) {
-    auto yaml = parseEffect(document("e.effect.yaml", kYaml));
-    auto json = parseEffect(document("e.effect.json", kJson));
+    auto yaml = readEffect(document("e.effect.yaml", kYaml));
+    auto json = readEffect(document("e.effect.json", kJson));
     ASSERT_TRUE(yaml) << yaml.diagnostics().str();
     ASSERT_TRUE(json) << json.diagnostics().str();
     const EffectDesc& y = *yaml;

@@ -18,10 +18,10 @@ const std::string kBase =
     "  vertex: shaders/engine/fullscreen.vert\n"
     "  fragment: shaders/post/tonemap.frag\n";
 
-Diagnostics errorsOf(const std::string& text) { return failureOf(parseEffect(document("t.effect.yaml", text))); }
+Diagnostics errorsOf(const std::string& text) { return failureOf(readEffect(document("t.effect.yaml", text))); }
 
 TEST(EffectParser, MinimalEffectParses) {
-    auto effect = parseEffect(document("t.effect.yaml", kBase));
+    auto effect = readEffect(document("t.effect.yaml", kBase));
     ASSERT_TRUE(effect) << effect.diagnostics().str();
     EXPECT_TRUE(effect.diagnostics().empty());
     EXPECT_EQ(effect->path, "t.effect.yaml");
@@ -129,7 +129,7 @@ TEST(EffectParser, DefineOnAFloatParameter) {
 }
 
 TEST(EffectParser, DefineOnBoolAndIntParametersIsAllowed) {
-    auto effect = parseEffect(document("t.effect.yaml", kBase + "parameters:\n  a: {type: bool, define: USE_A}\n  b: {type: int, define: MODE, default: 2}\n"));
+    auto effect = readEffect(document("t.effect.yaml", kBase + "parameters:\n  a: {type: bool, define: USE_A}\n  b: {type: int, define: MODE, default: 2}\n"));
     ASSERT_TRUE(effect) << effect.diagnostics().str();
     ASSERT_EQ(effect->parameters.size(), 2u);
     EXPECT_EQ(effect->parameters[0].define, "USE_A");
@@ -198,7 +198,7 @@ TEST(EffectParser, CollectsDiagnosticsAcrossParameters) {
 }
 
 TEST(EffectParser, TessellationDefaultsToQuads) {
-    auto effect = parseEffect(document("t.effect.yaml", kBase + "  tess_control: a.tesc\n  tess_evaluation: a.tese\n"));
+    auto effect = readEffect(document("t.effect.yaml", kBase + "  tess_control: a.tesc\n  tess_evaluation: a.tese\n"));
     ASSERT_TRUE(effect) << effect.diagnostics().str();
     EXPECT_TRUE(effect->tessellated());
     EXPECT_EQ(effect->patchVertices, 4);
@@ -214,12 +214,12 @@ protected:
     }
     Diagnostics validate(const std::string& text) {
         Diagnostics d;
-        auto effect = parseEffect(document("t.effect.yaml", text));
+        auto effect = readEffect(document("t.effect.yaml", text));
         if (!effect) {
             ADD_FAILURE() << effect.diagnostics().str();
             return d;
         }
-        validateEffect(*effect, asset::AssetRoots(mRoot.string()), d);
+        checkEffectFiles(*effect, asset::AssetRoots(mRoot.string()), d);
         return d;
     }
     std::filesystem::path mRoot;
@@ -242,15 +242,26 @@ TEST_F(ValidateEffect, MissingStageFileOfAPassOverride) {
     EXPECT_EQ(firstError(d), "t.effect.yaml:5:22: error: shader file 'shaders/shadow.vert' does not exist");
 }
 
-TEST_F(ValidateEffect, MissingFragmentAndUnpairedTessellation) {
-    const auto d = validate("schema: effect/1\nstages: {vertex: shaders/a.vert, tess_control: shaders/a.vert}\n");
+// Stage combinations are validation's (pure: no files), so these need no roots.
+Diagnostics validated(const std::string& text, const Capabilities& caps = {}) {
+    auto parsed = parseEffect(document("t.effect.yaml", text));
+    if (!parsed) return parsed.diagnostics();
+    EffectDesc e = parsed.take();
+    applyEffectDefaults(e);
+    Diagnostics d;
+    validateEffect(e, caps, d);
+    return d;
+}
+
+TEST(ValidateEffectPure, MissingFragmentAndUnpairedTessellation) {
+    const auto d = validated("schema: effect/1\nstages: {vertex: shaders/a.vert, tess_control: shaders/a.vert}\n");
     ASSERT_EQ(d.size(), 2u) << d.str();
     EXPECT_EQ(d.items()[0].str(), "t.effect.yaml:1:1: error: effect has no fragment stage (stages.fragment)");
     EXPECT_EQ(d.items()[1].str(), "t.effect.yaml:1:1: error: tess_control and tess_evaluation stages must be given together");
 }
 
-TEST_F(ValidateEffect, ComputeExcludesOtherStages) {
-    const auto d = validate("schema: effect/1\nstages:\n  compute: shaders/a.vert\n  vertex: shaders/a.vert\n");
+TEST(ValidateEffectPure, ComputeExcludesOtherStages) {
+    const auto d = validated("schema: effect/1\nstages:\n  compute: shaders/a.vert\n  vertex: shaders/a.vert\n");
     ASSERT_EQ(d.size(), 1u);
     EXPECT_EQ(firstError(d), "t.effect.yaml:4:11: error: a compute effect cannot also have a vertex stage");
 }
@@ -275,7 +286,7 @@ namespace tessera::describe {
 namespace {
 
 TEST(EffectParser, EngineBindingsAreDeclaredPerParameter) {
-    auto e = parseEffect(test::document("t.effect.yaml", kBase + "parameters:\n  focus: {type: float, default: 1, bind: camera.focus_distance}\n"
+    auto e = readEffect(test::document("t.effect.yaml", kBase + "parameters:\n  focus: {type: float, default: 1, bind: camera.focus_distance}\n"
                                                                  "  albedo: {type: texture2d, bind: model.base_color_map}\n"));
     ASSERT_TRUE(e) << e.diagnostics().str();
     EXPECT_EQ(e->parameters[0].bind, EngineBinding::CameraFocusDistance);

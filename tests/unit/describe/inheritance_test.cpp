@@ -170,7 +170,7 @@ TEST_F(Inheritance, AbstractBaseValidatesWithoutStagesAndIsNotInherited) {
 }
 
 TEST_F(Inheritance, ParseEffectRefusesAnUnresolvedDocument) {
-    const Diagnostics d = test::failureOf(parseEffect(test::document("x.effect.yaml", "schema: effect/1\nextends: y.effect.yaml\nstages: {}\n")));
+    const Diagnostics d = test::failureOf(readEffect(test::document("x.effect.yaml", "schema: effect/1\nextends: y.effect.yaml\nstages: {}\n")));
     EXPECT_EQ(test::firstError(d), "x.effect.yaml:2:10: error: 'extends' is resolved when the file is loaded (loadEffect), not by parseEffect");
 }
 
@@ -184,7 +184,7 @@ TEST(ShippedInheritance, StoneExtendsItsAbstractBaseWithTheSameValuesAsBefore) {
     EXPECT_FALSE(header->abstract);
     auto fx = loadEffect(header->effect, roots);
     ASSERT_TRUE(fx) << fx.diagnostics().str();
-    auto material = parseMaterial(document->root, *fx);
+    auto material = readMaterial(document->root, *fx);
     ASSERT_TRUE(material) << material.diagnostics().str();
     // The values stone.material.yaml had before it was split (commit 17f3b4d): the render must not change.
     const std::vector<std::pair<std::string, std::vector<float>>> expected = {

@@ -120,14 +120,14 @@ TEST(JsonPositions, UnknownKeyOfAnEffectAtLine3Column5) {
                        " \"stages\": {\"vertex\": \"a.vert\", \"fragment\": \"a.frag\"},\n"
                        "    \"paramters\": {}\n"
                        "}\n";
-    const auto d = failureOf(parseEffect(document("e.json", text)));
+    const auto d = failureOf(readEffect(document("e.json", text)));
     ASSERT_EQ(d.size(), 1u) << d.str();
     EXPECT_EQ(firstError(d), "e.json:3:5: error: unknown key 'paramters' in effect (did you mean 'parameters'?)");
 }
 
 TEST(JsonPositions, WrongTypeAfterANumberReportsTheValue) {
     const char* text = "{\"schema\": \"effect/1\", \"patch_vertices\": 3, \"animated\": 2, \"stages\": {}}";
-    const auto d = failureOf(parseEffect(document("e.json", text)));
+    const auto d = failureOf(readEffect(document("e.json", text)));
     // "animated" starts at column 45, its value 2 at 57.
     ASSERT_EQ(d.size(), 1u) << d.str();
     EXPECT_EQ(firstError(d), "e.json:1:57: error: expected true or false, found '2'");
@@ -135,7 +135,7 @@ TEST(JsonPositions, WrongTypeAfterANumberReportsTheValue) {
 
 TEST(JsonPositions, QuotedNumberIsNotAnInteger) {
     const char* text = "{\n  \"schema\": \"effect/1\",\n  \"stages\": {},\n  \"patch_vertices\": \"4\"\n}";
-    const auto d = failureOf(parseEffect(document("e.json", text)));
+    const auto d = failureOf(readEffect(document("e.json", text)));
     ASSERT_EQ(d.size(), 1u) << d.str();
     EXPECT_EQ(firstError(d), "e.json:4:21: error: expected an integer, found '4'");
 }

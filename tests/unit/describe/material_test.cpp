@@ -28,12 +28,12 @@ parameters:
 class MaterialTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        auto effect = parseEffect(document("fx.effect.yaml", kEffect));
+        auto effect = readEffect(document("fx.effect.yaml", kEffect));
         ASSERT_TRUE(effect) << effect.diagnostics().str();
         mEffect = effect.take();
     }
     Result<MaterialDesc> parse(const std::string& parameters) {
-        return parseMaterial(document("m.material.yaml", "schema: material/1\neffect: fx.effect.yaml\n" + parameters), mEffect);
+        return readMaterial(document("m.material.yaml", "schema: material/1\neffect: fx.effect.yaml\n" + parameters), mEffect);
     }
     EffectDesc mEffect;
 };
@@ -121,7 +121,7 @@ TEST(MaterialFiles, ShippedMaterialsParseAgainstTheirEffects) {
         ASSERT_TRUE(header) << header.diagnostics().str();
         auto effect = loadEffect(header->effect, roots);
         ASSERT_TRUE(effect) << effect.diagnostics().str();
-        auto material = parseMaterial(*root, *effect);
+        auto material = readMaterial(*root, *effect);
         ASSERT_TRUE(material) << material.diagnostics().str();
         EXPECT_FALSE(material->values.empty());
     }

@@ -13,13 +13,17 @@ using test::document;
 using test::failureOf;
 using test::firstError;
 
+// Parsed with its defaults but not validated: validation resolves every variant itself, and these tests
+// look at resolveVariant alone.
 EffectDesc effectOf(const std::string& text) {
     auto effect = parseEffect(document("v.effect.yaml", text));
     if (!effect) {
         ADD_FAILURE() << effect.diagnostics().str();
         return {};
     }
-    return effect.take();
+    EffectDesc e = effect.take();
+    applyEffectDefaults(e);
+    return e;
 }
 
 const std::string kTessellated = "schema: effect/1\nstages:\n  vertex: s/t.vert\n  tess_control: s/t.tesc\n"
@@ -116,6 +120,15 @@ TEST(Variants, LayeredCubeFailsWhenTheEffectHasItsOwnGeometryStage) {
     auto shadow = resolveVariant(effectOf(kWithGeometry), PassKind::Shadow);
     ASSERT_TRUE(shadow);
     EXPECT_EQ(stagePath(*shadow, Stage::Geometry), "s/g.geom");
+}
+
+TEST(Variants, ValidationResolvesEveryVariantSoTheConflictIsALoadError) {
+    // Reported when the descriptor is read, with no GL and nothing compiled, not when the cube pass first draws.
+    const auto d = failureOf(readEffect(document("v.effect.yaml", kWithGeometry)));
+    ASSERT_EQ(d.size(), 1u) << d.str();
+    EXPECT_EQ(firstError(d),
+              "v.effect.yaml:4:13: error: the layered cube shadow pass needs the engine's geometry stage, but this effect has its "
+              "own; override passes.shadow_cube.stages.geometry or disable it with 'shadow_cube: false'");
 }
 
 TEST(Variants, OverrideResolvesTheGeometryConflict) {

@@ -176,7 +176,7 @@ parameters:
 )";
 
 TEST(YamlPatch, ParameterValuesAreFormattedByType) {
-    auto effect = parseEffect(document("fx.effect.yaml", kEffect));
+    auto effect = readEffect(document("fx.effect.yaml", kEffect));
     ASSERT_TRUE(effect) << effect.diagnostics().str();
     const auto& p = effect->parameters;
     EXPECT_EQ(formatParameterValue(p[0], {0.25f}).text, "0.25");
@@ -190,14 +190,14 @@ TEST(YamlPatch, ParameterValuesAreFormattedByType) {
 }
 
 TEST(YamlPatch, PatchedMaterialReadsBackTheEditedValues) {
-    auto effect = parseEffect(document("fx.effect.yaml", kEffect));
+    auto effect = readEffect(document("fx.effect.yaml", kEffect));
     ASSERT_TRUE(effect) << effect.diagnostics().str();
     const std::string text = "schema: material/1\neffect: fx.effect.yaml\nparameters:\n  smoothness: 0.5  # half\n  waves:\n    - [1, 1, 1, 1]\n";
     const std::vector<float> waves{1, 2, 3, 4, 5, 6, 7, 8, 0, 0, 0, 0, 0, 0, 0, 0};
     const std::string out = patch(text, {{"smoothness", formatParameterValue(effect->parameters[0], {0.125f})},
                                          {"useMap", formatParameterValue(effect->parameters[2], {1.0f})},
                                          {"waves", formatParameterValue(effect->parameters[4], waves)}});
-    auto m = parseMaterial(document("m.material.yaml", out), *effect);
+    auto m = readMaterial(document("m.material.yaml", out), *effect);
     ASSERT_TRUE(m) << m.diagnostics().str() << out;
     ASSERT_EQ(m->values.size(), 3u);
     EXPECT_EQ(m->values[0].values, std::vector<float>{0.125f});

@@ -53,7 +53,7 @@ TEST(Schemas, EveryShippedFileValidatesAgainstItsSchemaAndLoads) {
     for (const std::string& file : files) {
         const Diagnostics schema = tools::checkAgainstSchema(file, projectRoots());
         EXPECT_TRUE(schema.empty()) << file << ":\n" << schema.str();
-        const Diagnostics loader = tools::checkWithLoader(file, projectRoots());
+        const Diagnostics loader = tools::describeFile(file, projectRoots());
         EXPECT_FALSE(loader.hasErrors()) << file << ":\n" << loader.str();
     }
 }
@@ -64,7 +64,7 @@ TEST(Schemas, GoodCorpusPassesSchemaAndLoader) {
     for (const std::string& file : files) {
         const Diagnostics schema = tools::checkAgainstSchema(file, projectRoots());
         EXPECT_TRUE(schema.empty()) << file << ":\n" << schema.str();
-        const Diagnostics loader = tools::checkWithLoader(file, projectRoots());
+        const Diagnostics loader = tools::describeFile(file, projectRoots());
         EXPECT_FALSE(loader.hasErrors()) << file << ":\n" << loader.str();
     }
 }
@@ -74,7 +74,7 @@ TEST(Schemas, BadCorpusIsRejectedByBothAtTheSamePositions) {
     EXPECT_GE(files.size(), 20u);
     for (const std::string& file : files) {
         const Diagnostics schema = tools::checkAgainstSchema(file, projectRoots());
-        const Diagnostics loader = tools::checkWithLoader(file, projectRoots());
+        const Diagnostics loader = tools::describeFile(file, projectRoots());
         EXPECT_TRUE(schema.hasErrors()) << file << ": the schema accepts it";
         EXPECT_TRUE(loader.hasErrors()) << file << ": the loader accepts it";
         EXPECT_EQ(errorPositions(schema), errorPositions(loader)) << file << "\nschema:\n" << schema.str() << "loader:\n" << loader.str();
@@ -158,7 +158,7 @@ TEST(JsonSchemaValidator, UnsupportedKeywordsAndDanglingReferencesAreSchemaError
 
 TEST(DiagnosticJson, CarriesInheritedFromPositions) {
     const auto roots = projectRoots();
-    const Diagnostics d = tools::checkWithLoader("tests/data/schema/inherit/child.material.yaml", roots);
+    const Diagnostics d = tools::describeFile("tests/data/schema/inherit/child.material.yaml", roots);
     ASSERT_TRUE(d.hasErrors()) << d.str();
     const Diagnostic& first = d.items().front();
     EXPECT_EQ(first.str(),

@@ -37,6 +37,7 @@ struct SamplerDesc {
     Filter filter = Filter::Trilinear;
     Wrap wrap = Wrap::Repeat;
     float anisotropy = 8.0f;
+    SourcePos anisotropyPos;  // where it was written (validation)
 };
 
 enum class UiHint { Auto, Slider, Drag, Color, Checkbox, Hidden };
@@ -65,14 +66,16 @@ struct ParameterDesc {
     SourcePos pos;
     ParamType type = ParamType::Float;
     int arraySize = 0;                // > 0: a GLSL array of that many elements (e.g. ocean waves)
-    std::vector<float> defaultValue;  // paramComponents(type) * max(1, arraySize) floats; ints and bools stored as floats
+    // paramComponents(type) * max(1, arraySize) floats; ints and bools stored as floats. Empty after parsing
+    // when the file gives none; the defaults fill it (zeros, identity for mat4).
+    std::vector<float> defaultValue;
     bool hasRange = false;
     float rangeMin = 0.0f;
     float rangeMax = 1.0f;
     UiHint ui = UiHint::Auto;
     std::string description;
     std::string define;       // non-empty: a compile-time switch (#define NAME value), not a uniform
-    std::string texture;      // textures: default file or builtin ("white", "black", "flat_normal")
+    std::string texture;      // textures: default file or builtin ("white", "black", "flat_normal"); defaults: "white"
     bool srgb = false;
     SamplerDesc sampler;
     // Textures: a Gaussian-smoothed copy computed once when the image or these parameters change
@@ -80,7 +83,8 @@ struct ParameterDesc {
     std::string smoothEnabled;
     std::string smoothRadius;
     EngineBinding bind = EngineBinding::None;
-    SourcePos bindPos;
+    // Where the checked values were written, for validation's messages.
+    SourcePos bindPos, defaultPos, rangePos, definePos;
 };
 
 struct Define {
@@ -100,7 +104,8 @@ struct PassOverride {
     bool disabled = false;  // `shadow: false`
     StageSet stages;
     std::vector<Define> defines;
-    std::optional<describe::RenderState> state;
+    std::optional<RenderStateOverride> stateWritten;  // as parsed
+    std::optional<RenderState> state;                 // resolved over the effect's state by the defaults
 };
 
 enum class EffectKind { Surface, Post };
@@ -130,6 +135,7 @@ struct DescriptorTest {
     std::string expected;    // PNG path; empty: tests/golden/descriptors/<effect>.<test>[.<permutation>].png
     int tolerance = 3;
     double minMatching = 0.999;
+    SourcePos sizePos, tolerancePos, minMatchingPos;
 };
 
 struct EffectDesc {
@@ -138,9 +144,11 @@ struct EffectDesc {
     EffectKind kind = EffectKind::Surface;
     bool animated = false;  // geometry moves with time: shadow maps holding it are re-rendered every frame
     StageSet stages;
-    int patchVertices = 0;  // > 0 when tessellation stages are present
+    int patchVertices = 0;  // > 0 when tessellation stages are present (the defaults: 4)
+    SourcePos patchVerticesPos;
     std::vector<Define> defines;
-    describe::RenderState state;
+    RenderStateOverride stateWritten;  // as parsed
+    RenderState state;                 // resolved by the defaults
     std::vector<ParameterDesc> parameters;
     std::array<std::optional<PassOverride>, kPassKindCount> passes;
     bool abstract = false;  // a base for `extends:` only: never compiled on its own

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "tessera/asset/asset_roots.hpp"
+#include "tessera/describe/capabilities.hpp"
 #include "tessera/describe/document.hpp"
 #include "tessera/describe/effect_desc.hpp"
 
@@ -16,6 +18,7 @@ struct MaterialValue {
     SourcePos pos;
     std::vector<float> values;  // numbers
     std::string texture;        // textures
+    SourcePos valuePos;         // the value itself (pos is its key); unknown for values the engine made
 };
 
 struct MaterialDesc {
@@ -34,5 +37,27 @@ struct MaterialDesc {
 // Values are typed by the effect's declarations; unknown names get the nearest declared one. `axes` picks a
 // value of each of the effect's permutation axes (the rest keep their defaults) into `switches`.
 [[nodiscard]] Result<MaterialDesc> parseMaterial(const Node& root, const EffectDesc& effect);
+
+// The defaults: one value per parameter of the effect, in its declaration order - the material's where it
+// gives one, the effect's default otherwise (pos then points at the declaration).
+[[nodiscard]] std::vector<MaterialValue> materialValues(const MaterialDesc& material, const EffectDesc& effect);
+
+// Pure: values against the effect's declarations (names, component counts, ranges, switch values within
+// their axis), and every pass variant the material draws with resolved for the device. `owner` names what
+// holds the values in messages ("effect 'x'" for a pipeline pass).
+void validateMaterialValues(const std::vector<MaterialValue>& values, const EffectDesc& effect, const std::string& effectPath,
+                            Diagnostics& d);
+void validateMaterial(const MaterialDesc& material, const EffectDesc& effect, const Capabilities& capabilities, Diagnostics& d);
+// parseMaterial then validateMaterial, on a document.
+[[nodiscard]] Result<MaterialDesc> readMaterial(const Node& root, const EffectDesc& effect, const Capabilities& capabilities = {});
+
+// The chain on a file: the document with `extends` resolved, the header, the effect's description
+// (loadEffect), the values typed by it, validation. An abstract base without an effect stops after the
+// header. Nothing is compiled.
+struct LoadedMaterial {
+    MaterialDesc material;
+    EffectDesc effect;  // empty path for an abstract base that names none
+};
+[[nodiscard]] Result<LoadedMaterial> loadMaterial(const std::string& path, const asset::AssetRoots& roots, const Capabilities& capabilities);
 
 }  // namespace tessera::describe

@@ -2,6 +2,7 @@
 // Fixed-function state as an effect declares it: plain values, no GL. engine/effect turns it into the GL
 // state the tracker applies (effect/program.hpp, rasterState).
 #include <array>
+#include <optional>
 #include <string_view>
 
 #include "tessera/core/enum_names.hpp"
@@ -23,6 +24,30 @@ struct RenderState {
     bool colorWrite = true;
 
     bool operator==(const RenderState&) const = default;
+};
+
+// The fields one `state:` block names. The rest come from the state it is written over (the defaults resolve
+// an effect's over RenderState{} and a pass's over the effect's), so parsing needs no base.
+struct RenderStateOverride {
+    std::optional<CullMode> cull;
+    std::optional<DepthTest> depthTest;
+    std::optional<bool> depthWrite;
+    std::optional<BlendMode> blend;
+    std::optional<std::array<float, 2>> polygonOffset;  // factor, units
+    std::optional<bool> wireframe;
+
+    [[nodiscard]] RenderState over(RenderState base) const {
+        if (cull) base.cull = *cull;
+        if (depthTest) base.depthTest = *depthTest;
+        if (depthWrite) base.depthWrite = *depthWrite;
+        if (blend) base.blend = *blend;
+        if (polygonOffset) {
+            base.polygonOffsetFactor = (*polygonOffset)[0];
+            base.polygonOffsetUnits = (*polygonOffset)[1];
+        }
+        if (wireframe) base.wireframe = *wireframe;
+        return base;
+    }
 };
 
 }  // namespace tessera::describe

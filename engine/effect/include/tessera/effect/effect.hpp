@@ -16,7 +16,7 @@ class ProgramCache;
 
 struct EffectBuildContext {
     const asset::AssetRoots& roots;
-    bool viewportLayerSupported = false;
+    describe::Capabilities capabilities;
     ProgramCache* programCache = nullptr;  // null: every program compiles from source
 };
 

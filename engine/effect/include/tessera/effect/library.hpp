@@ -6,13 +6,18 @@
 #include <string>
 
 #include "tessera/asset/model_import.hpp"
+#include "tessera/describe/capabilities.hpp"
 #include "tessera/effect/material.hpp"
+#include "tessera/gl/loader.hpp"
 
 namespace tessera::effect {
 
+// The capabilities validation checks descriptors against, from the context's device.
+[[nodiscard]] describe::Capabilities capabilitiesOf(const gl::DeviceInfo& device);
+
 class Library {
 public:
-    Library(asset::AssetRoots roots, bool viewportLayerSupported);
+    Library(asset::AssetRoots roots, const describe::Capabilities& capabilities);
 
     [[nodiscard]] Result<Effect*> effect(const std::string& path);
     [[nodiscard]] Result<Material*> material(const std::string& path);
@@ -24,7 +29,8 @@ public:
                                                  const std::vector<describe::MaterialValue>& values, const std::vector<describe::Define>& switches = {});
     [[nodiscard]] TextureCache& textures() { return mTextures; }
     [[nodiscard]] const asset::AssetRoots& roots() const { return mRoots; }
-    [[nodiscard]] bool viewportLayerSupported() const { return mViewportLayer; }
+    [[nodiscard]] const describe::Capabilities& capabilities() const { return mCapabilities; }
+    [[nodiscard]] bool viewportLayerSupported() const { return mCapabilities.viewportLayerArray; }
     // Program binaries on disk for effects loaded from now on; null (the default) turns the cache off. The
     // cache must outlive the library.
     void setProgramCache(ProgramCache* cache) { mProgramCache = cache; }
@@ -38,9 +44,10 @@ public:
     [[nodiscard]] const std::map<std::string, std::unique_ptr<Material>>& materials() const { return mMaterials; }
 
 private:
-    [[nodiscard]] Result<std::unique_ptr<Material>> buildMaterial(const std::string& path);
+    [[nodiscard]] Result<std::unique_ptr<Material>> buildMaterial(const std::string& path, const asset::ModelMaterialTextures* modelTextures = nullptr);
+    static void addModelTextures(describe::MaterialDesc& desc, const describe::EffectDesc& effect, const asset::ModelMaterialTextures& textures);
     asset::AssetRoots mRoots;
-    bool mViewportLayer;
+    describe::Capabilities mCapabilities;
     ProgramCache* mProgramCache = nullptr;
     TextureCache mTextures;
     std::map<std::string, std::unique_ptr<Effect>> mEffects;

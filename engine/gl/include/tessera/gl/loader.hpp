@@ -13,6 +13,8 @@ struct DeviceInfo {
     bool viewportLayerArray = false;  // GL_ARB_shader_viewport_layer_array or GL_AMD_vertex_shader_layer
     bool llvmpipe = false;
     int programBinaryFormats = 0;     // GL_NUM_PROGRAM_BINARY_FORMATS
+    int maxPatchVertices = 32;        // GL_MAX_PATCH_VERTICES
+    int maxTextureUnits = 16;         // GL_MAX_TEXTURE_IMAGE_UNITS
 };
 
 // Returns false when the context does not provide GL 4.5 core.

@@ -33,7 +33,7 @@ struct ReloadRecord {
 
 struct HotReloadOptions {
     asset::AssetRoots roots;
-    bool viewportLayerSupported = false;
+    describe::Capabilities capabilities;  // of the context (effect::capabilitiesOf)
     std::string scenePath;
     effect::ProgramCache* programCache = nullptr;  // handed to every library this creates; may be null
 };

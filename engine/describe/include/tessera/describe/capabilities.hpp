@@ -1,0 +1,13 @@
+#pragma once
+// What the device can do, as a value: validation takes it instead of asking a GL context, so a descriptor is
+// checked against a device without one (a CI machine can check for the artist's GPU).
+namespace tessera::describe {
+
+struct Capabilities {
+    // gl_Layer written from the vertex stages (GL_ARB_shader_viewport_layer_array): instanced cube shadows.
+    bool viewportLayerArray = false;
+    int maxPatchVertices = 32;   // GL_MAX_PATCH_VERTICES (GL 4.5 guarantees 32)
+    int maxTextureUnits = 16;    // GL_MAX_TEXTURE_IMAGE_UNITS of a fragment stage (GL 4.5 guarantees 16)
+};
+
+}  // namespace tessera::describe
