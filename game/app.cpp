@@ -90,7 +90,7 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
         mVsyncApplied = mView.vsync;
     }
     render::Renderer* renderer = mReloader.renderer();
-    gl::StateTracker& state = renderer ? renderer->state() : mIdleState;
+    gl::StateTracker& state = mReloader.state();
     if (renderer) {
         render::FrameSettings settings;
         settings.width = width;

@@ -40,7 +40,6 @@ private:
     ui::FrameStats mStats;
     Panels mPanels{mEdits};
     ViewSettings mView;
-    gl::StateTracker mIdleState;  // for frames without a renderer (the scene has not loaded yet)
     std::uint64_t mSeenReloads = 0;
     bool mShowPanels = true;
     bool mLooking = false;

@@ -181,7 +181,7 @@ TEST_F(ProgramCacheGl, SecondLoadLinksFromBinariesAndRendersTheSame) {
         return;  // the degraded path above is what this renderer can check
     }
     auto cold = libraryWithCache(&first, roots(), effect::capabilitiesOf(headless().device));
-    auto coldRenderer = render::Renderer::create(*cold, "data/scenes/first.scene.yaml", logger());
+    auto coldRenderer = render::Renderer::create(*cold, state(), "data/scenes/first.scene.yaml", logger());
     ASSERT_TRUE(coldRenderer) << coldRenderer.diagnostics().str();
     std::size_t programs = 0;
     for (const auto& [path, fx] : cold->effects())
@@ -195,7 +195,7 @@ TEST_F(ProgramCacheGl, SecondLoadLinksFromBinariesAndRendersTheSame) {
 
     auto second = effect::ProgramCache::forCurrentContext(dir.string());
     auto warm = libraryWithCache(&second, roots(), effect::capabilitiesOf(headless().device));
-    auto warmRenderer = render::Renderer::create(*warm, "data/scenes/first.scene.yaml", logger());
+    auto warmRenderer = render::Renderer::create(*warm, state(), "data/scenes/first.scene.yaml", logger());
     ASSERT_TRUE(warmRenderer) << warmRenderer.diagnostics().str();
     for (const auto& [path, fx] : warm->effects())
         for (const effect::VariantRecord& v : fx->variantLog()) EXPECT_TRUE(v.fromCache) << path << " " << describe::passKey(v.pass);

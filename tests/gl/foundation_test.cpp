@@ -58,7 +58,7 @@ void checkSixFaces(render::Renderer& r) {
 
 TEST_F(Foundation, LayeredGeometryStageFillsAllSixCubeFaces) {
     auto lib = freshLibrary();
-    auto renderer = render::Renderer::create(*lib, "tests/data/scenes/cube_faces.scene.yaml", logger());
+    auto renderer = render::Renderer::create(*lib, state(), "tests/data/scenes/cube_faces.scene.yaml", logger());
     ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
     render::FrameSettings frame{160, 90};
     (*renderer)->render(frame);

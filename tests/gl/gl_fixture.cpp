@@ -64,7 +64,7 @@ asset::ImageData GlTest::renderScene(const std::string& scene, int width, int he
                                      const std::function<void(render::Renderer&)>& tweak, bool reuseLibrary) {
     if (!reuseLibrary || !sLastLibrary) sLastLibrary = freshLibrary();
     effect::Library* lib = sLastLibrary.get();
-    auto renderer = render::Renderer::create(*lib, scene, sLogger);
+    auto renderer = render::Renderer::create(*lib, state(), scene, sLogger);
     EXPECT_TRUE(renderer.ok()) << renderer.diagnostics().str();
     if (!renderer) return {};
     if (tweak) tweak(**renderer);
@@ -79,7 +79,7 @@ asset::ImageData GlTest::renderScene(const std::string& scene, int width, int he
 std::vector<float> GlTest::renderTargetFloat(const std::string& scene, const std::string& target, int width, int height,
                                              const std::function<void(render::Renderer&)>& tweak, float time) {
     auto lib = freshLibrary();
-    auto renderer = render::Renderer::create(*lib, scene, sLogger);
+    auto renderer = render::Renderer::create(*lib, state(), scene, sLogger);
     EXPECT_TRUE(renderer.ok()) << renderer.diagnostics().str();
     if (!renderer) return {};
     if (tweak) tweak(**renderer);

@@ -28,6 +28,7 @@ protected:
 
     static tools::Headless& headless() { return *sHeadless; }
     static effect::Library& library() { return *sHeadless->library; }
+    static gl::StateTracker& state() { return *sHeadless->state; }
     static const asset::AssetRoots& roots() { return sHeadless->library->roots(); }
     static const Logger& logger() { return sLogger; }
     // A fresh library (no cached effects/materials) on the same context.

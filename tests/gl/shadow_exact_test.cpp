@@ -49,7 +49,7 @@ protected:
     ExactResult run(const std::string& scenePath, const std::string& name, int width, int height,
                     const std::function<void(render::Renderer&)>& tweak = {}) {
         ExactResult result;
-        auto renderer = render::Renderer::create(library(), scenePath, logger());
+        auto renderer = render::Renderer::create(library(), state(), scenePath, logger());
         EXPECT_TRUE(renderer.ok()) << renderer.diagnostics().str();
         if (!renderer) return result;
         render::Renderer& r = **renderer;
@@ -278,7 +278,7 @@ TEST_F(ShadowExact, CascadesShadowANearSmallOccluderAndAFarOneExactly) {
 // Cascades follow the camera in whole texels: a small camera move changes each cascade's map only by an
 // integer number of texels (no shimmer), and a still camera re-renders nothing.
 TEST_F(ShadowExact, CascadesMoveInWholeTexelsAndStayCachedForAStillCamera) {
-    auto renderer = render::Renderer::create(library(), "tests/data/scenes/shadow_exact/cascades.scene.yaml", logger());
+    auto renderer = render::Renderer::create(library(), state(), "tests/data/scenes/shadow_exact/cascades.scene.yaml", logger());
     ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
     render::Renderer& r = **renderer;
     render::FrameSettings settings{64, 64};
@@ -314,14 +314,14 @@ TEST_F(ShadowExact, CascadesMoveInWholeTexelsAndStayCachedForAStillCamera) {
 
 // scene/1's `bias` (light-space depth) still loads, with a warning, converted exactly for point lights.
 TEST_F(ShadowExact, OldBiasKeyIsConvertedToMetres) {
-    auto renderer = render::Renderer::create(library(), "tests/data/scenes/shadow_exact/point_room.scene.yaml", logger());
+    auto renderer = render::Renderer::create(library(), state(), "tests/data/scenes/shadow_exact/point_room.scene.yaml", logger());
     ASSERT_TRUE(renderer.ok());
     render::Renderer& r = **renderer;
     r.scene().lights[0].shadow.legacyBias = 0.002f;  // what `bias: 0.002` reads as
     r.render({32, 32});
     EXPECT_NEAR(r.shadows().slots()[0].depthBias, 0.002f * 20.0f, 1e-6f) << "point light: bias * range (its far plane)";
     // Directional: the old map was an ortho box of depth 4 r - 0.01 around the casters (r: half their diagonal).
-    auto sun = render::Renderer::create(library(), "tests/data/scenes/shadow_exact/directional.scene.yaml", logger());
+    auto sun = render::Renderer::create(library(), state(), "tests/data/scenes/shadow_exact/directional.scene.yaml", logger());
     ASSERT_TRUE(sun.ok());
     (*sun)->scene().lights[0].shadow.legacyBias = 0.001f;
     (*sun)->render({32, 32});

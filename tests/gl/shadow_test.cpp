@@ -27,7 +27,7 @@ protected:
 
     Frame renderKnown(describe::LightType type, render::CubeMethod method = render::CubeMethod::Geometry) {
         auto lib = freshLibrary();
-        auto renderer = render::Renderer::create(*lib, "tests/data/scenes/shadow_known.scene.yaml", logger());
+        auto renderer = render::Renderer::create(*lib, state(), "tests/data/scenes/shadow_known.scene.yaml", logger());
         EXPECT_TRUE(renderer.ok()) << renderer.diagnostics().str();
         if (!renderer) return {};
         render::Renderer& r = **renderer;
@@ -77,7 +77,7 @@ TEST_F(Shadows, CubeMethodsGiveTheSameImage) {
 
 TEST_F(Shadows, StaticCachingRendersAMapOnlyWhenItsLightOrACasterChanges) {
     auto lib = freshLibrary();
-    auto renderer = render::Renderer::create(*lib, "data/scenes/first.scene.yaml", logger());
+    auto renderer = render::Renderer::create(*lib, state(), "data/scenes/first.scene.yaml", logger());
     ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
     render::Renderer& r = **renderer;
     render::FrameSettings frame{64, 36};
@@ -140,7 +140,7 @@ std::string writeDisplacedCaster(const std::string& folder) {
 TEST_F(Shadows, DisplacedTessellatedCasterShadowsWhereItsGeometryIs) {
     const std::string scenePath = writeDisplacedCaster("tessera_displaced_caster");
     auto lib = freshLibrary();
-    auto renderer = render::Renderer::create(*lib, scenePath, logger());
+    auto renderer = render::Renderer::create(*lib, state(), scenePath, logger());
     ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
     render::FrameSettings settings{160, 160};
     (*renderer)->render(settings);
@@ -172,7 +172,7 @@ namespace {
 TEST_F(Shadows, EditingACastersAmplitudeReRendersItsShadow) {
     const std::string scenePath = writeDisplacedCaster("tessera_cache_caster");
     auto lib = freshLibrary();
-    auto renderer = render::Renderer::create(*lib, scenePath, logger());
+    auto renderer = render::Renderer::create(*lib, state(), scenePath, logger());
     ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
     render::Renderer& r = **renderer;
     render::FrameSettings settings{160, 160};
@@ -221,7 +221,7 @@ namespace {
 // the island is in, and leaves the cached maps alone when nothing changes.
 TEST_F(Shadows, EditingTheIslandsAmplitudeReRendersTheSunsMap) {
     auto lib = freshLibrary();
-    auto renderer = render::Renderer::create(*lib, "data/scenes/temple.scene.yaml", logger());
+    auto renderer = render::Renderer::create(*lib, state(), "data/scenes/temple.scene.yaml", logger());
     ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
     render::Renderer& r = **renderer;
     render::FrameSettings frame{64, 36};

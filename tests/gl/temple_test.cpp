@@ -117,7 +117,7 @@ TEST_F(Temple, RgbSpotsAddInAndOutOfEachOthersShadows) {
 
 TEST_F(Temple, EightMixedLightsRenderWithoutGlErrors) {
     auto lib = freshLibrary();
-    auto renderer = render::Renderer::create(*lib, "tests/data/scenes/eight_lights.scene.yaml", logger());
+    auto renderer = render::Renderer::create(*lib, state(), "tests/data/scenes/eight_lights.scene.yaml", logger());
     ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
     render::FrameSettings frame{160, 90};
     (*renderer)->render(frame);
@@ -134,7 +134,7 @@ TEST_F(Temple, NinthLightIsALoadError) {
     const fs::path path = fs::temp_directory_path() / "tessera_nine_lights.scene.yaml";
     std::ofstream(path) << text;
     auto lib = freshLibrary();
-    auto renderer = render::Renderer::create(*lib, path.string(), logger());
+    auto renderer = render::Renderer::create(*lib, state(), path.string(), logger());
     ASSERT_FALSE(renderer.ok());
     EXPECT_TRUE(renderer.diagnostics().contains(":14:5: error: too many lights: a scene holds at most 8, this is light 9"))
         << renderer.diagnostics().str();
@@ -175,7 +175,7 @@ TEST_F(Temple, BrokenModelFilesInASceneAreClearErrors) {
         std::ofstream(scene) << "schema: scene/1\npipeline: data/pipelines/forward.pipeline.yaml\nobjects:\n"
                                 "  - {name: broken, mesh: {type: model, file: " << model.string() << "}, material: data/materials/red_plastic.material.yaml}\n";
         auto lib = freshLibrary();
-        auto renderer = render::Renderer::create(*lib, scene.string(), logger());
+        auto renderer = render::Renderer::create(*lib, state(), scene.string(), logger());
         EXPECT_FALSE(renderer.ok()) << name;
         EXPECT_TRUE(renderer.diagnostics().contains(scene.string() + ":4:26: error: cannot load model '" + model.string() + "': "))
             << name << ": " << renderer.diagnostics().str();

@@ -20,6 +20,7 @@ class Terrain : public GlTest {};
 
 struct GlTestAccess : GlTest {
     static const Logger& logger() { return GlTest::logger(); }
+    static gl::StateTracker& state() { return GlTest::state(); }
 };
 
 bool isBackground(const asset::ImageData& img, int x, int y) {
@@ -82,7 +83,7 @@ TEST_F(Terrain, OceanMatchesGolden) {
 
 TEST_F(Terrain, SmoothingIsComputedOnceAndChangesTheSurface) {
     auto lib = freshLibrary();
-    auto renderer = render::Renderer::create(*lib, "tests/data/scenes/crack_terrain.scene.yaml", logger());
+    auto renderer = render::Renderer::create(*lib, state(), "tests/data/scenes/crack_terrain.scene.yaml", logger());
     ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
     render::FrameSettings frame{160, 90};
     effect::Material& m = *(*renderer)->objects()[0].material;
@@ -103,7 +104,7 @@ TEST_F(Terrain, SmoothingIsComputedOnceAndChangesTheSurface) {
 
 std::vector<float> renderProbe(GlTest& test, effect::Library& lib, const std::string& scene, int w, int h, float time,
                                const std::function<void(render::Renderer&)>& tweak) {
-    auto renderer = render::Renderer::create(lib, scene, GlTestAccess::logger());
+    auto renderer = render::Renderer::create(lib, GlTestAccess::state(), scene, GlTestAccess::logger());
     EXPECT_TRUE(renderer.ok()) << renderer.diagnostics().str();
     if (!renderer) return {};
     tweak(**renderer);

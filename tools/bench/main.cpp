@@ -124,12 +124,12 @@ struct RunResult {
     Stats frame;
 };
 
-std::optional<RunResult> run(effect::Library& library, Options options, const std::vector<std::pair<std::string, std::string>>& sets,
+std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, Options options, const std::vector<std::pair<std::string, std::string>>& sets,
                              const std::string& label, const Logger& logger) {
     std::string pipeline;
     for (const auto& [k, v] : sets)
         if (k == "pipeline") pipeline = v;
-    auto renderer = render::Renderer::create(library, options.scene, logger, pipeline);
+    auto renderer = render::Renderer::create(library, state, options.scene, logger, pipeline);
     if (!renderer) {
         std::fprintf(stderr, "%s", renderer.diagnostics().str().c_str());
         return std::nullopt;
@@ -224,7 +224,7 @@ int main(int argc, char** argv) {
         auto sets = o.sets;
         if (!o.compareKey.empty()) sets.emplace_back(o.compareKey, value);
         const std::string label = o.compareKey.empty() ? "run" : o.compareKey + "=" + value;
-        auto r = run(*headless->library, o, sets, label, logger);
+        auto r = run(*headless->library, *headless->state, o, sets, label, logger);
         if (!r) return 1;
         results.push_back(*r);
     }

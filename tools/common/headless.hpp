@@ -10,6 +10,7 @@
 #include "tessera/effect/library.hpp"
 #include "tessera/gl/debug_output.hpp"
 #include "tessera/gl/loader.hpp"
+#include "tessera/gl/render_state.hpp"
 #include "tessera/platform/context.hpp"
 
 namespace tessera::tools {
@@ -18,6 +19,7 @@ struct Headless {
     std::unique_ptr<platform::Context> context;
     std::unique_ptr<gl::DebugOutput> debug;
     gl::DeviceInfo device;
+    std::unique_ptr<gl::StateTracker> state = std::make_unique<gl::StateTracker>();  // the context's one tracker
     std::unique_ptr<effect::Library> library;
 };
 

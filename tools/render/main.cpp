@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
     }
     const double contextMs = since(t0);
     const auto t1 = std::chrono::steady_clock::now();
-    auto renderer = render::Renderer::create(*headless->library, scene, logger);
+    auto renderer = render::Renderer::create(*headless->library, *headless->state, scene, logger);
     if (!renderer.diagnostics().empty()) std::fprintf(stderr, "%s", renderer.diagnostics().str().c_str());
     if (!renderer) return 1;
     const double loadMs = since(t1);

@@ -50,7 +50,7 @@ std::optional<Options> parseArguments(int argc, char** argv) {
 }
 
 // The build: what the engine makes of the file on this context (it runs the description chain first).
-Diagnostics build(const std::string& path, FileKind kind, effect::Library& library, const Logger& logger) {
+Diagnostics build(const std::string& path, FileKind kind, effect::Library& library, gl::StateTracker& state, const Logger& logger) {
     switch (kind) {
         case FileKind::Effect: return library.effect(path).diagnostics();
         case FileKind::Material: return library.material(path).diagnostics();
@@ -64,7 +64,7 @@ Diagnostics build(const std::string& path, FileKind kind, effect::Library& libra
                                      .diagnostics());
             return d;
         }
-        case FileKind::Scene: return render::Renderer::create(library, path, logger).diagnostics();
+        case FileKind::Scene: return render::Renderer::create(library, state, path, logger).diagnostics();
         case FileKind::Unknown: break;
     }
     return {};
@@ -72,13 +72,13 @@ Diagnostics build(const std::string& path, FileKind kind, effect::Library& libra
 
 // Schema first (the file as written), then the description chain, then the build unless the chain failed or
 // the file is an abstract base (which is only ever a description).
-Diagnostics validateFile(const std::string& path, effect::Library& library, const Logger& logger) {
+Diagnostics validateFile(const std::string& path, effect::Library& library, gl::StateTracker& state, const Logger& logger) {
     const FileKind kind = tools::kindOf(path);
     const Diagnostics described = tools::describeFile(path, library.roots(), library.capabilities());
     if (kind == FileKind::Unknown) return described;
     const Diagnostics schema = tools::checkAgainstSchema(path, library.roots());
     if (described.hasErrors() || tools::isAbstract(path, library.roots())) return tools::combineDiagnostics(schema, described);
-    return tools::combineDiagnostics(schema, tools::mergeNew(described, build(path, kind, library, logger)));
+    return tools::combineDiagnostics(schema, tools::mergeNew(described, build(path, kind, library, state, logger)));
 }
 
 std::vector<std::string> everyDescriptor(const asset::AssetRoots& roots) {
@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
     int errors = 0, warnings = 0;
     nlohmann::json report = nlohmann::json::array();
     for (const std::string& file : options->files) {
-        const Diagnostics d = validateFile(file, *headless->library, logger);
+        const Diagnostics d = validateFile(file, *headless->library, *headless->state, logger);
         for (const Diagnostic& diag : d.items()) {
             errors += diag.severity == Severity::Error;
             warnings += diag.severity == Severity::Warning;

@@ -310,7 +310,7 @@ bool HotReloader::rebuildWhole(const std::string& reason) {
     const auto start = std::chrono::steady_clock::now();
     auto library = std::make_unique<effect::Library>(mOptions.roots, mOptions.capabilities);
     library->setProgramCache(mOptions.programCache);
-    auto renderer = Renderer::create(*library, mOptions.scenePath, mLogger);
+    auto renderer = Renderer::create(*library, mState, mOptions.scenePath, mLogger);
     const std::string what = "scene " + mOptions.scenePath + " (" + reason + ")";
     if (!renderer) {
         record(what, "scene", renderer.diagnostics(), start);

@@ -44,12 +44,12 @@ const char* imageFormatName(TargetFormat format) {
 
 }  // namespace
 
-Renderer::Renderer(effect::Library& library, const Logger& logger) : mLibrary(library), mLogger(logger) {}
+Renderer::Renderer(effect::Library& library, gl::StateTracker& state, const Logger& logger) : mLibrary(library), mLogger(logger), mState(state) {}
 Renderer::~Renderer() = default;
 
-Result<std::unique_ptr<Renderer>> Renderer::create(effect::Library& library, const std::string& scenePath, const Logger& logger,
+Result<std::unique_ptr<Renderer>> Renderer::create(effect::Library& library, gl::StateTracker& state, const std::string& scenePath, const Logger& logger,
                                                    const std::string& pipelineOverride) {
-    std::unique_ptr<Renderer> renderer(new Renderer(library, logger));
+    std::unique_ptr<Renderer> renderer(new Renderer(library, state, logger));
     Diagnostics d = renderer->load(scenePath, pipelineOverride);
     if (d.hasErrors()) return d;
     return Result<std::unique_ptr<Renderer>>(std::move(renderer), std::move(d));

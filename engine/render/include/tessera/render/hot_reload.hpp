@@ -56,6 +56,9 @@ public:
     // Null until the scene has loaded once. Replaced wholesale by scene-level rebuilds: fetch it every frame.
     [[nodiscard]] Renderer* renderer() { return mRenderer.get(); }
     [[nodiscard]] effect::Library* library() { return mLibrary.get(); }
+    // The context's one state tracker: every renderer this reloader makes draws through it, and so do the
+    // frames drawn before the first scene has loaded.
+    [[nodiscard]] gl::StateTracker& state() { return mState; }
     // Everything still broken, one entry per thing (effect, material, texture, scene), with its diagnostics.
     [[nodiscard]] const std::map<std::string, Diagnostics>& problems() const { return mProblems; }
     // Records (diagnostics with errors) or clears (without) a problem found outside a reload, e.g. a switch
@@ -94,6 +97,7 @@ private:
 
     HotReloadOptions mOptions;
     const Logger& mLogger;
+    gl::StateTracker mState;  // declared first: renderers hold a reference to it
     std::unique_ptr<effect::Library> mLibrary;
     std::unique_ptr<Renderer> mRenderer;
     // Keyed "scene", "effect K", "material K", "texture P". Each is retried with every later batch: the file

@@ -53,7 +53,8 @@ class Renderer {
 public:
     // Loads the scene file, its pipeline, every material and mesh. All problems of all files come back at once.
     // `pipelineOverride` replaces the scene's pipeline file (benchmarks compare pipelines on one scene).
-    static Result<std::unique_ptr<Renderer>> create(effect::Library& library, const std::string& scenePath, const Logger& logger,
+    // `state` is the tracker of the context it draws in (one per context, owned by whoever made the context).
+    static Result<std::unique_ptr<Renderer>> create(effect::Library& library, gl::StateTracker& state, const std::string& scenePath, const Logger& logger,
                                                     const std::string& pipelineOverride = {});
     ~Renderer();
 
@@ -83,7 +84,7 @@ public:
     [[nodiscard]] const FrameBlock& cameraFrameBlock() const { return mCameraFrame; }
 
 private:
-    Renderer(effect::Library& library, const Logger& logger);
+    Renderer(effect::Library& library, gl::StateTracker& state, const Logger& logger);
     Diagnostics load(const std::string& scenePath, const std::string& pipelineOverride);
     void uploadLights();
     void bindCameraValues();
@@ -102,7 +103,7 @@ private:
     std::vector<RenderObject> mObjects;
     std::vector<effect::Material*> mPostMaterials;  // per pipeline pass (nullptr for non-post passes)
     RenderTargets mTargets;
-    gl::StateTracker mState;
+    gl::StateTracker& mState;
     gl::Buffer mFrameBuffer;
     gl::Buffer mLightsBuffer;
     gl::Buffer mObjectBuffer;
