@@ -56,6 +56,29 @@ void checkSixFaces(render::Renderer& r) {
     }
 }
 
+// The compute form's output image is declared by the engine with the format of the target it writes (no
+// define): each format is its own program, and a format GLSL does not know fails at its build, not silently.
+TEST_F(Foundation, ComputeOutputImageIsDeclaredWithTheTargetsFormat) {
+    auto lib = freshLibrary();
+    auto wide = lib->passMaterial("test#wide", "data/effects/bloom_down.effect.yaml", {}, "rgba16f");
+    auto narrow = lib->passMaterial("test#narrow", "data/effects/bloom_down.effect.yaml", {}, "rgba8");
+    ASSERT_TRUE(wide.ok()) << wide.diagnostics().str();
+    ASSERT_TRUE(narrow.ok()) << narrow.diagnostics().str();
+    const effect::CompiledProgram* a = (*wide)->drawProgram(PassKind::Compute);
+    const effect::CompiledProgram* b = (*narrow)->drawProgram(PassKind::Compute);
+    ASSERT_NE(a, nullptr);
+    ASSERT_NE(b, nullptr);
+    EXPECT_NE(a, b);
+    EXPECT_NE(a->sourceHash, b->sourceHash);
+    EXPECT_GE(a->interface.uniform("tessera_output") ? a->interface.uniform("tessera_output")->location : -1, 0);
+    // The fragment form has no output image: one program whatever the target's format.
+    EXPECT_EQ((*wide)->drawProgram(PassKind::Forward), (*narrow)->drawProgram(PassKind::Forward));
+    expectCompileErrors(true);
+    auto wrong = lib->passMaterial("test#wrong", "data/effects/bloom_down.effect.yaml", {}, "rgba9");
+    expectCompileErrors(false);
+    EXPECT_FALSE(wrong.ok());
+}
+
 TEST_F(Foundation, LayeredGeometryStageFillsAllSixCubeFaces) {
     auto lib = freshLibrary();
     auto renderer = render::Renderer::create(*lib, state(), "tests/data/scenes/cube_faces.scene.yaml", logger());

@@ -59,22 +59,32 @@ bool Effect::hasVariant(PassKind pass) const {
     return false;
 }
 
-std::string Effect::key(PassKind pass, const std::vector<Define>& switches) const {
+namespace {
+// Only the compute form writes an output image; its format is part of what that program is.
+std::string imageFormatOf(PassKind pass, const std::string& requested) {
+    if (pass != PassKind::Compute) return {};
+    return requested.empty() ? "rgba16f" : requested;
+}
+}  // namespace
+
+std::string Effect::key(PassKind pass, const std::vector<Define>& switches, const std::string& outputImageFormat) const {
     std::string k = passKey(pass);
+    if (!outputImageFormat.empty()) k += "@" + outputImageFormat;
     for (const Define& d : switches) k += "|" + d.name + "=" + d.value;
     return k;
 }
 
-const CompiledProgram* Effect::compiled(PassKind pass, const std::vector<Define>& switches) const {
-    const auto it = mPrograms.find(key(pass, permutation(switches)));
+const CompiledProgram* Effect::compiled(PassKind pass, const std::vector<Define>& switches, const std::string& outputImageFormat) const {
+    const auto it = mPrograms.find(key(pass, permutation(switches), imageFormatOf(pass, outputImageFormat)));
     return it == mPrograms.end() ? nullptr : it->second.get();
 }
 
-const CompiledProgram* Effect::program(PassKind pass, const std::vector<Define>& switches, Diagnostics& d) {
+const CompiledProgram* Effect::program(PassKind pass, const std::vector<Define>& switches, Diagnostics& d, const std::string& outputImageFormat) {
     if (!hasVariant(pass)) return nullptr;
     if (pass == PassKind::ShadowCubeInstanced && !mViewportLayer) return nullptr;
     const std::vector<Define> permuted = permutation(switches);
-    const std::string k = key(pass, permuted);
+    const std::string image = imageFormatOf(pass, outputImageFormat);
+    const std::string k = key(pass, permuted, image);
     if (auto it = mPrograms.find(k); it != mPrograms.end()) return it->second.get();
     if (auto it = mFailures.find(k); it != mFailures.end()) {
         d.append(it->second);
@@ -89,7 +99,10 @@ const CompiledProgram* Effect::program(PassKind pass, const std::vector<Define>&
         d.append(variant.diagnostics());
         return nullptr;
     }
-    BuildOptions options{permuted, mViewportLayer, mPath + " [" + passKey(pass) + "]", mProgramCache, mBlockSource};
+    // The engine's declarations before the stage's code: the Material block, and the compute form's output image.
+    std::string prelude = mBlockSource;
+    if (!image.empty()) prelude += "layout(" + image + ") writeonly uniform image2D tessera_output;\n";
+    BuildOptions options{permuted, mViewportLayer, mPath + " [" + passKey(pass) + "]", mProgramCache, prelude};
     auto built = buildProgram(*variant, mRoots, options, mDesc.pos);
     if (!built) {
         mFailures[k] = built.diagnostics();

@@ -98,13 +98,13 @@ Result<Material*> Library::modelMaterial(const std::string& basePath, const asse
 }
 
 Result<Material*> Library::passMaterial(const std::string& key, const std::string& effectPath, const std::vector<MaterialValue>& values,
-                                        const std::vector<Define>& switches) {
+                                        const std::string& outputImageFormat) {
     auto fx = effect(effectPath);
     if (!fx) return std::move(fx.diagnostics());
     MaterialDesc desc;
     desc.path = key;
     desc.effect = effectPath;
-    desc.switches = switches;
+    desc.outputImageFormat = outputImageFormat;
     Diagnostics d = fx.diagnostics();
     describe::validateMaterialValues(values, (*fx)->desc(), effectPath, d);
     desc.values = values;

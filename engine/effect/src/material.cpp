@@ -98,7 +98,7 @@ bool Material::set(const std::string& name, const std::vector<float>& value) {
     return false;
 }
 
-const CompiledProgram* Material::drawProgram(PassKind pass) const { return mEffect->compiled(pass, mDrawSwitches); }
+const CompiledProgram* Material::drawProgram(PassKind pass) const { return mEffect->compiled(pass, mDrawSwitches, mDesc.outputImageFormat); }
 
 std::size_t Material::drawHash(PassKind pass) const {
     std::size_t h = 0;  // mValues: every value the block is written from, and the switches' values
@@ -106,7 +106,7 @@ std::size_t Material::drawHash(PassKind pass) const {
     for (const Define& d : mDrawSwitches) hashCombine(h, std::hash<std::string>{}(d.name + "=" + d.value));
     for (const gl::Texture* t : mTextures) hashCombine(h, t ? t->id() : 0u);
     hashCombine(h, mTextureCache ? mTextureCache->revision() : 0u);
-    const CompiledProgram* program = mEffect->compiled(pass, mDrawSwitches);
+    const CompiledProgram* program = mEffect->compiled(pass, mDrawSwitches, mDesc.outputImageFormat);
     hashCombine(h, program ? program->sourceHash : 0u);
     return h;
 }

@@ -128,11 +128,10 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     for (std::size_t i = 0; i < mPipeline.passes.size(); ++i) {
         const PassDesc& pass = mPipeline.passes[i];
         if (pass.type != PassType::Post) continue;
-        // A compute form writes its target through an image: its format is a compile-time switch.
-        std::vector<describe::Define> switches;
-        if (const TargetDesc* t = mPipeline.target(pass.target))
-            switches.push_back({"TESSERA_OUTPUT_FORMAT", imageFormatName(t->format), {}});
-        auto material = mLibrary.passMaterial(mPipeline.path + "#" + std::to_string(i), pass.effect, pass.parameters, switches);
+        // A compute form writes its target through an image the engine declares with the target's format.
+        const TargetDesc* t = mPipeline.target(pass.target);
+        auto material = mLibrary.passMaterial(mPipeline.path + "#" + std::to_string(i), pass.effect, pass.parameters,
+                                              t ? imageFormatName(t->format) : std::string());
         d.append(material.diagnostics());
         if (material) mPostMaterials[i] = *material;
     }

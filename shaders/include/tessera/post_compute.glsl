@@ -1,10 +1,7 @@
 // Compute form of a post stage: the same body, dispatched in 8x8 groups over the output target, written
-// through an image whose format the engine passes as TESSERA_OUTPUT_FORMAT (the target's format).
-#ifndef TESSERA_OUTPUT_FORMAT
-#define TESSERA_OUTPUT_FORMAT rgba16f
-#endif
+// through `tessera_output`, which the engine declares before the stage's code with the target's format
+// (effect.cpp; like the Material block, no shader declares it).
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(TESSERA_OUTPUT_FORMAT) writeonly uniform image2D tessera_output;
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
     ivec2 size = imageSize(tessera_output);

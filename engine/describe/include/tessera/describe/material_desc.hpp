@@ -27,7 +27,8 @@ struct MaterialDesc {
     std::string effect;
     SourcePos effectPos;
     std::vector<MaterialValue> values;
-    std::vector<Define> switches;  // engine-chosen compile-time switches (e.g. a compute pass's output format)
+    std::vector<Define> switches;  // the axis values it picks (`axes:`)
+    std::string outputImageFormat;  // a pipeline pass's compute form: the GLSL format of its target ("rgba16f")
     bool abstract = false;          // a base for `extends:` only
     std::vector<std::string> files; // the material and its `extends` bases, resolved (set by the library)
 };

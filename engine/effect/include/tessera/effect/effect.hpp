@@ -48,10 +48,14 @@ public:
     [[nodiscard]] const std::string& path() const { return mPath; }
     // The program for a pass and a set of material switches, compiled on first use. nullptr when the effect
     // has no such variant or it failed (the failure is added to `d`).
-    const CompiledProgram* program(describe::PassKind pass, const std::vector<describe::Define>& switches, Diagnostics& d);
+    // `outputImageFormat` is the GLSL image format of the target a compute form writes ("rgba16f"); the engine
+    // declares `tessera_output` with it before the stage's code. Empty: rgba16f.
+    const CompiledProgram* program(describe::PassKind pass, const std::vector<describe::Define>& switches, Diagnostics& d,
+                                   const std::string& outputImageFormat = {});
     [[nodiscard]] bool hasVariant(describe::PassKind pass) const;
     // The program program() would return if it is compiled already; never compiles (nullptr otherwise).
-    [[nodiscard]] const CompiledProgram* compiled(describe::PassKind pass, const std::vector<describe::Define>& switches) const;
+    [[nodiscard]] const CompiledProgram* compiled(describe::PassKind pass, const std::vector<describe::Define>& switches,
+                                                  const std::string& outputImageFormat = {}) const;
 
     [[nodiscard]] const std::vector<ParameterSlot>& slots() const { return mSlots; }
     [[nodiscard]] int materialBlockSize() const { return mMaterialBlockSize; }
@@ -70,7 +74,7 @@ public:
 private:
     Effect(std::string path, describe::EffectDesc desc, const EffectBuildContext& context);
     Diagnostics buildLayout(const CompiledProgram& forward);
-    [[nodiscard]] std::string key(describe::PassKind pass, const std::vector<describe::Define>& switches) const;
+    [[nodiscard]] std::string key(describe::PassKind pass, const std::vector<describe::Define>& switches, const std::string& outputImageFormat) const;
     [[nodiscard]] bool withinBudget(const std::string& permutationKey, const std::vector<describe::Define>& switches, Diagnostics& d) const;
     void assignUnits(CompiledProgram& program) const;
 

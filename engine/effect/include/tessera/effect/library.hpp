@@ -24,9 +24,10 @@ public:
     // A model's own textures on a scene material: the material with colour/normal/AO/roughness maps replaced
     // by the file's where the effect declares colorMap/normalMap/aoMap/roughnessMap (and their use flags).
     [[nodiscard]] Result<Material*> modelMaterial(const std::string& basePath, const asset::ModelMaterialTextures& textures);
-    // A material owned by a pipeline pass: the effect with the pass's parameter values.
+    // A material owned by a pipeline pass: the effect with the pass's parameter values. `outputImageFormat`:
+    // the GLSL image format of the target the pass's compute form writes (empty: rgba16f).
     [[nodiscard]] Result<Material*> passMaterial(const std::string& key, const std::string& effectPath,
-                                                 const std::vector<describe::MaterialValue>& values, const std::vector<describe::Define>& switches = {});
+                                                 const std::vector<describe::MaterialValue>& values, const std::string& outputImageFormat = {});
     [[nodiscard]] TextureCache& textures() { return mTextures; }
     [[nodiscard]] const asset::AssetRoots& roots() const { return mRoots; }
     [[nodiscard]] const describe::Capabilities& capabilities() const { return mCapabilities; }

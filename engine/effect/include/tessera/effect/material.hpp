@@ -35,7 +35,9 @@ public:
 
     // Binds the material block and textures for drawing with `program` (a program of this material's effect).
     void bind(gl::StateTracker& state) const;
-    [[nodiscard]] const CompiledProgram* program(describe::PassKind pass, Diagnostics& d) const { return mEffect->program(pass, mSwitches, d); }
+    [[nodiscard]] const CompiledProgram* program(describe::PassKind pass, Diagnostics& d) const {
+        return mEffect->program(pass, mSwitches, d, mDesc.outputImageFormat);
+    }
     // Changes whenever what this material draws in `pass` may change: parameter values, switches, textures
     // (also reloaded in place), or the program's preprocessed source (an effect, shader or include reload).
     [[nodiscard]] std::size_t drawHash(describe::PassKind pass) const;
