@@ -74,11 +74,11 @@ Diagnostics build(const std::string& path, FileKind kind, effect::Library& libra
 // the file is an abstract base (which is only ever a description).
 Diagnostics validateFile(const std::string& path, effect::Library& library, gl::StateTracker& state, const Logger& logger) {
     const FileKind kind = tools::kindOf(path);
-    const Diagnostics described = tools::describeFile(path, library.roots(), library.capabilities());
-    if (kind == FileKind::Unknown) return described;
+    const tools::Description described = tools::describeFile(path, library.roots(), library.capabilities());
+    if (kind == FileKind::Unknown) return described.diagnostics;
     const Diagnostics schema = tools::checkAgainstSchema(path, library.roots());
-    if (described.hasErrors() || tools::isAbstract(path, library.roots())) return tools::combineDiagnostics(schema, described);
-    return tools::combineDiagnostics(schema, tools::mergeNew(described, build(path, kind, library, state, logger)));
+    if (described.diagnostics.hasErrors() || described.abstract) return tools::combineDiagnostics(schema, described.diagnostics);
+    return tools::combineDiagnostics(schema, tools::mergeNew(described.diagnostics, build(path, kind, library, state, logger)));
 }
 
 std::vector<std::string> everyDescriptor(const asset::AssetRoots& roots) {

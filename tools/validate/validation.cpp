@@ -7,7 +7,6 @@
 #include "tessera/describe/effect_parser.hpp"
 #include "tessera/describe/material_desc.hpp"
 #include "tessera/describe/json_schema.hpp"
-#include "tessera/effect/material.hpp"
 #include "tessera/describe/schema_reader.hpp"
 #include "tessera/describe/pipeline_desc.hpp"
 #include "tessera/describe/scene_desc.hpp"
@@ -66,17 +65,23 @@ Diagnostics checkAgainstSchema(const std::string& path, const asset::AssetRoots&
     return d;
 }
 
-Diagnostics describeFile(const std::string& path, const asset::AssetRoots& roots, const describe::Capabilities& capabilities) {
+Description describeFile(const std::string& path, const asset::AssetRoots& roots, const describe::Capabilities& capabilities) {
     switch (kindOf(path)) {
-        case FileKind::Effect: return describe::loadEffect(path, roots, capabilities).diagnostics();
-        case FileKind::Material: return describe::loadMaterial(path, roots, capabilities).diagnostics();
-        case FileKind::Pipeline: return describe::loadPipeline(path, roots).diagnostics();
-        case FileKind::Scene: return describe::loadScene(path, roots).diagnostics();
+        case FileKind::Effect: {
+            auto effect = describe::loadEffect(path, roots, capabilities);
+            return {effect.diagnostics(), effect && effect->abstract};
+        }
+        case FileKind::Material: {
+            auto material = describe::loadMaterial(path, roots, capabilities);
+            return {material.diagnostics(), material && material->material.abstract};
+        }
+        case FileKind::Pipeline: return {describe::loadPipeline(path, roots).diagnostics(), false};
+        case FileKind::Scene: return {describe::loadScene(path, roots).diagnostics(), false};
         case FileKind::Unknown: break;
     }
     Diagnostics d;
     d.error({path}, "not a descriptor (expected *.effect|material|pipeline|scene.yaml or .json)");
-    return d;
+    return {d, false};
 }
 
 Diagnostics mergeNew(const Diagnostics& first, const Diagnostics& second) {
@@ -89,16 +94,6 @@ Diagnostics mergeNew(const Diagnostics& first, const Diagnostics& second) {
         if (!reported) out.add(s);
     }
     return out;
-}
-
-bool isAbstract(const std::string& path, const asset::AssetRoots& roots) {
-    const FileKind kind = kindOf(path);
-    if (kind != FileKind::Effect && kind != FileKind::Material) return false;
-    auto document = describe::loadResolvedDocument(roots.resolve(path), path, kindName(kind), roots);
-    if (!document || !document->root.isMap()) return false;
-    const describe::Node* flag = document->root.find("abstract");
-    Diagnostics ignored;
-    return flag && describe::readBool(*flag, ignored).value_or(false);
 }
 
 Diagnostics combineDiagnostics(const Diagnostics& schema, const Diagnostics& loader) {

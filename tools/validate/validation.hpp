@@ -23,12 +23,14 @@ enum class FileKind { Effect, Material, Pipeline, Scene, Unknown };
 // The description chain (engine/describe: document, parse, defaults, pure validation against the given
 // capabilities), no GL: what a file's problems are before anything is built. The engine's build runs the
 // same chain first.
-[[nodiscard]] Diagnostics describeFile(const std::string& path, const asset::AssetRoots& roots, const describe::Capabilities& capabilities = {});
+struct Description {
+    Diagnostics diagnostics;
+    bool abstract = false;  // `abstract: true` (after `extends`): a base, never built on its own
+};
+[[nodiscard]] Description describeFile(const std::string& path, const asset::AssetRoots& roots, const describe::Capabilities& capabilities = {});
 // `first`, then the diagnostics of `second` that `first` does not already hold (the build repeats the chain's
 // warnings).
 [[nodiscard]] Diagnostics mergeNew(const Diagnostics& first, const Diagnostics& second);
-// True when the file says `abstract: true` (after its `extends` chain is merged).
-[[nodiscard]] bool isAbstract(const std::string& path, const asset::AssetRoots& roots);
 
 // The loader's diagnostics, then the schema's that the loader did not report at the same position (so a
 // problem both find is printed once, in the loader's words).

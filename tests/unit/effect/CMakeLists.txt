@@ -1,12 +1,11 @@
 include(GoogleTest)
 
-# The GLSL preprocessor, the program cache's files and the schema/loader agreement: pure CPU, no GL context.
+# The GLSL preprocessor and the program cache's files: pure CPU, no GL context.
 add_executable(tessera_effect_tests
   glsl_preprocessor_test.cpp
-  schema_test.cpp
   program_cache_test.cpp
 )
 target_include_directories(tessera_effect_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../describe)
-target_link_libraries(tessera_effect_tests PRIVATE tessera_effect tessera_scene tessera_render tessera_validate_core GTest::gtest_main tessera_warnings)
+target_link_libraries(tessera_effect_tests PRIVATE tessera_effect tessera_scene tessera_render GTest::gtest_main tessera_warnings)
 # The positive tests read data/ and shaders/ relative to the project root.
 gtest_discover_tests(tessera_effect_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

@@ -11,9 +11,8 @@
 #include "tessera/describe/json_schema.hpp"
 #include "validation.hpp"
 
-namespace tessera::effect {
+namespace tessera::describe {
 
-using namespace describe;
 namespace {
 
 namespace fs = std::filesystem;
@@ -53,7 +52,7 @@ TEST(Schemas, EveryShippedFileValidatesAgainstItsSchemaAndLoads) {
     for (const std::string& file : files) {
         const Diagnostics schema = tools::checkAgainstSchema(file, projectRoots());
         EXPECT_TRUE(schema.empty()) << file << ":\n" << schema.str();
-        const Diagnostics loader = tools::describeFile(file, projectRoots());
+        const Diagnostics loader = tools::describeFile(file, projectRoots()).diagnostics;
         EXPECT_FALSE(loader.hasErrors()) << file << ":\n" << loader.str();
     }
 }
@@ -64,7 +63,7 @@ TEST(Schemas, GoodCorpusPassesSchemaAndLoader) {
     for (const std::string& file : files) {
         const Diagnostics schema = tools::checkAgainstSchema(file, projectRoots());
         EXPECT_TRUE(schema.empty()) << file << ":\n" << schema.str();
-        const Diagnostics loader = tools::describeFile(file, projectRoots());
+        const Diagnostics loader = tools::describeFile(file, projectRoots()).diagnostics;
         EXPECT_FALSE(loader.hasErrors()) << file << ":\n" << loader.str();
     }
 }
@@ -74,7 +73,7 @@ TEST(Schemas, BadCorpusIsRejectedByBothAtTheSamePositions) {
     EXPECT_GE(files.size(), 20u);
     for (const std::string& file : files) {
         const Diagnostics schema = tools::checkAgainstSchema(file, projectRoots());
-        const Diagnostics loader = tools::describeFile(file, projectRoots());
+        const Diagnostics loader = tools::describeFile(file, projectRoots()).diagnostics;
         EXPECT_TRUE(schema.hasErrors()) << file << ": the schema accepts it";
         EXPECT_TRUE(loader.hasErrors()) << file << ": the loader accepts it";
         EXPECT_EQ(errorPositions(schema), errorPositions(loader)) << file << "\nschema:\n" << schema.str() << "loader:\n" << loader.str();
@@ -158,7 +157,7 @@ TEST(JsonSchemaValidator, UnsupportedKeywordsAndDanglingReferencesAreSchemaError
 
 TEST(DiagnosticJson, CarriesInheritedFromPositions) {
     const auto roots = projectRoots();
-    const Diagnostics d = tools::describeFile("tests/data/schema/inherit/child.material.yaml", roots);
+    const Diagnostics d = tools::describeFile("tests/data/schema/inherit/child.material.yaml", roots).diagnostics;
     ASSERT_TRUE(d.hasErrors()) << d.str();
     const Diagnostic& first = d.items().front();
     EXPECT_EQ(first.str(),
@@ -189,4 +188,4 @@ TEST(DiagnosticJson, CombinedReportKeepsSchemaOnlyFindings) {
 }
 
 }  // namespace
-}  // namespace tessera::effect
+}  // namespace tessera::describe
