@@ -148,11 +148,11 @@ const char* passDefine(PassKind pass) {
     }
     return "TESSERA_PASS_FORWARD";
 }
-void makeDepthOnly(describe::RenderState& state) {
-    state.blend = describe::BlendMode::Off;
+void makeDepthOnly(RenderState& state) {
+    state.blend = BlendMode::Off;
     state.colorWrite = false;
     state.depthWrite = true;
-    if (state.depthTest == describe::DepthTest::Off) state.depthTest = describe::DepthTest::Less;
+    if (state.depthTest == DepthTest::Off) state.depthTest = DepthTest::Less;
 }
 }  // namespace
 

@@ -36,9 +36,7 @@ std::vector<Define> readDefines(const Node& node, Diagnostics& d) {
         const Node& key = node.keys()[i];
         const Node& value = node.items()[i];
         const std::string& name = key.text();
-        bool identifier = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0]));
-        for (char c : name) identifier = identifier && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
-        if (!identifier) d.error(key.pos(), "define name '" + name + "' is not a GLSL identifier");
+        if (!detail::isIdentifier(name)) d.error(key.pos(), "define name '" + name + "' is not a GLSL identifier");
         if (startsWith(name, "TESSERA_")) d.error(key.pos(), "define names starting with TESSERA_ are reserved for the engine");
         if (!value.isScalar()) {
             d.error(value.pos(), "define values must be numbers, true/false or text, found " + std::string(Node::kindName(value.kind())));

@@ -8,13 +8,13 @@
 
 namespace tessera::describe::detail {
 
-namespace {
-
 bool isIdentifier(const std::string& name) {
     bool ok = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0]));
     for (char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
     return ok;
 }
+
+namespace {
 
 bool readEnumValues(const Node& axis, const Node* values, AxisDesc& a, Diagnostics& d) {
     if (!values) {

@@ -6,6 +6,9 @@
 
 namespace tessera::describe::detail {
 
+// A GLSL identifier: letters, digits and underscores, not starting with a digit.
+[[nodiscard]] bool isIdentifier(const std::string& name);
+
 [[nodiscard]] std::vector<AxisDesc> readAxes(const Node& node, Diagnostics& d);
 [[nodiscard]] std::vector<DescriptorTest> readTests(const Node& node, Diagnostics& d);
 // Cross-checks once everything is read and the defaults are resolved (part of validateEffect): axis names against defines, parameters mapped to axes, the

@@ -7,8 +7,6 @@
 
 namespace tessera::describe {
 
-using describe::MapReader;
-using describe::Node;
 
 bool PipelineDesc::switchOn(const std::string& name) const {
     for (const auto& [n, on] : switches)
@@ -35,16 +33,16 @@ TargetDesc readTarget(const Node& key, const Node& node, Diagnostics& d) {
     t.pos = key.pos();
     MapReader r(node, d, "target '" + t.name + "'", {"format", "scale", "depth", "mips"});
     if (const Node* n = r.optional("format"))
-        if (auto e = describe::readEnum<TargetFormat>(*n, "target format", d)) t.format = *e;
+        if (auto e = readEnum<TargetFormat>(*n, "target format", d)) t.format = *e;
     if (const Node* n = r.optional("scale"))
-        if (auto v = describe::readNumber(*n, d)) {
+        if (auto v = readNumber(*n, d)) {
             if (*v <= 0.0 || *v > 4.0) d.error(n->pos(), "target scale must be in (0, 4]");
             t.scale = static_cast<float>(*v);
         }
     if (const Node* n = r.optional("depth"))
-        if (auto b = describe::readBool(*n, d)) t.depth = *b;
+        if (auto b = readBool(*n, d)) t.depth = *b;
     if (const Node* n = r.optional("mips"))
-        if (auto v = describe::readInt(*n, d)) {
+        if (auto v = readInt(*n, d)) {
             if (*v < 1 || *v > 12) d.error(n->pos(), "mips must be between 1 and 12");
             t.mips = *v;
         }
@@ -56,47 +54,47 @@ PassDesc readPass(const Node& node, Diagnostics& d) {
     p.pos = node.pos();
     MapReader r(node, d, "pass", {"type", "name", "queue", "target", "from", "clear", "clear_depth", "effect", "inputs", "output", "parameters", "enabled_if", "bypass", "form"});
     if (const Node* n = r.required("type"))
-        if (auto e = describe::readEnum<PassType>(*n, "pass type", d)) p.type = *e;
+        if (auto e = readEnum<PassType>(*n, "pass type", d)) p.type = *e;
     if (const Node* n = r.optional("name"))
-        if (auto s = describe::readString(*n, d)) p.name = *s;
+        if (auto s = readString(*n, d)) p.name = *s;
     if (const Node* n = r.optional("queue"))
-        if (auto e = describe::readEnum<describe::Queue>(*n, "queue", d)) p.queue = *e;
+        if (auto e = readEnum<Queue>(*n, "queue", d)) p.queue = *e;
     if (const Node* n = r.optional("target"))
-        if (auto s = describe::readString(*n, d)) p.target = *s;
+        if (auto s = readString(*n, d)) p.target = *s;
     if (const Node* n = r.optional("from"))
-        if (auto s = describe::readString(*n, d)) p.from = *s;
+        if (auto s = readString(*n, d)) p.from = *s;
     if (const Node* n = r.optional("output"))
-        if (auto s = describe::readString(*n, d)) p.target = *s;
+        if (auto s = readString(*n, d)) p.target = *s;
     if (const Node* n = r.optional("clear"))
-        if (auto v = describe::readFloats(*n, 4, d)) {
+        if (auto v = readFloats(*n, 4, d)) {
             p.clearColor = glm::vec4((*v)[0], (*v)[1], (*v)[2], (*v)[3]);
             p.clearDepth = true;
         }
     if (const Node* n = r.optional("clear_depth"))
-        if (auto b = describe::readBool(*n, d)) p.clearDepth = *b;
+        if (auto b = readBool(*n, d)) p.clearDepth = *b;
     if (const Node* n = r.optional("effect"))
-        if (auto s = describe::readString(*n, d)) p.effect = *s;
+        if (auto s = readString(*n, d)) p.effect = *s;
     if (const Node* n = r.optional("inputs")) {
         if (!n->isMap()) d.error(n->pos(), "inputs must map sampler parameters to target names");
         for (std::size_t i = 0; n->isMap() && i < n->size(); ++i)
-            if (auto s = describe::readString(n->items()[i], d)) p.inputs.emplace_back(n->keys()[i].text(), *s);
+            if (auto s = readString(n->items()[i], d)) p.inputs.emplace_back(n->keys()[i].text(), *s);
     }
     if (const Node* n = r.optional("parameters")) {
         if (!n->isMap()) d.error(n->pos(), "parameters must be a mapping");
         for (std::size_t i = 0; n->isMap() && i < n->size(); ++i) {
-            describe::MaterialValue v{n->keys()[i].text(), n->keys()[i].pos(), {}, {}};
+            MaterialValue v{n->keys()[i].text(), n->keys()[i].pos(), {}, {}};
             const Node& value = n->items()[i];
             // Typed later against the effect; keep numbers (or lists of numbers) here.
-            if (auto f = describe::readFloats(value, value.isSequence() ? value.size() : 1, d)) v.values = *f;
+            if (auto f = readFloats(value, value.isSequence() ? value.size() : 1, d)) v.values = *f;
             p.parameters.push_back(v);
         }
     }
     if (const Node* n = r.optional("enabled_if"))
-        if (auto s = describe::readString(*n, d)) p.enabledIf = *s;
+        if (auto s = readString(*n, d)) p.enabledIf = *s;
     if (const Node* n = r.optional("bypass"))
-        if (auto s = describe::readString(*n, d)) p.bypass = *s;
+        if (auto s = readString(*n, d)) p.bypass = *s;
     if (const Node* n = r.optional("form"))
-        if (auto e = describe::readEnum<PassDesc::Form>(*n, "post form", d)) p.form = *e;
+        if (auto e = readEnum<PassDesc::Form>(*n, "post form", d)) p.form = *e;
     if ((p.type == PassType::Scene || p.type == PassType::Post) && p.target.empty())
         d.error(node.pos(), "scene and post passes need a target ('target' or 'output')");
     if (p.type == PassType::Copy && (p.from.empty() || p.target.empty())) d.error(node.pos(), "a copy pass needs 'from' and 'target'");
@@ -112,17 +110,17 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
     p.path = root.pos().file;
     MapReader r(root, d, "pipeline", {"schema", "description", "targets", "passes", "output", "post_form", "switches"});
     if (!r.valid()) return d;
-    describe::readSchemaVersion(r.optional("schema"), root, "pipeline", kPipelineSchemaVersion, d);
+    readSchemaVersion(r.optional("schema"), root, "pipeline", kPipelineSchemaVersion, d);
     (void)r.optional("description");
     if (const Node* n = r.optional("post_form"))
-        if (auto e = describe::readEnum<PassDesc::Form>(*n, "post form", d)) {
+        if (auto e = readEnum<PassDesc::Form>(*n, "post form", d)) {
             p.postFormAuto = *e == PassDesc::Form::Default;
             p.computeByDefault = *e == PassDesc::Form::Compute;
         }
     if (const Node* n = r.optional("switches")) {
         if (!n->isMap()) d.error(n->pos(), "switches must map names to true or false");
         for (std::size_t i = 0; n->isMap() && i < n->size(); ++i)
-            if (auto b = describe::readBool(n->items()[i], d)) p.switches.emplace_back(n->keys()[i].text(), *b);
+            if (auto b = readBool(n->items()[i], d)) p.switches.emplace_back(n->keys()[i].text(), *b);
     }
     if (const Node* n = r.optional("targets")) {
         if (!n->isMap()) d.error(n->pos(), "targets must be a mapping of name to target");
@@ -133,7 +131,7 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
         for (std::size_t i = 0; n->isSequence() && i < n->size(); ++i) p.passes.push_back(readPass(n->items()[i], d));
     }
     if (const Node* n = r.required("output"))
-        if (auto s = describe::readString(*n, d)) {
+        if (auto s = readString(*n, d)) {
             p.output = *s;
             p.outputPos = n->pos();
         }
@@ -165,7 +163,7 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
 }
 
 Result<PipelineDesc> loadPipeline(const std::string& path, const asset::AssetRoots& roots) {
-    auto document = describe::loadDocument(roots.resolve(path), path);
+    auto document = loadDocument(roots.resolve(path), path);
     if (!document) return std::move(document.diagnostics());
     auto pipeline = parsePipeline(*document);
     if (!pipeline) return pipeline;

@@ -8,8 +8,6 @@
 
 namespace tessera::describe {
 
-using describe::MapReader;
-using describe::Node;
 
 glm::mat4 Camera::view() const { return glm::lookAt(position, target, glm::vec3(0, 1, 0)); }
 float Camera::focus() const { return focusDistance > 0.0f ? focusDistance : glm::length(target - position); }
@@ -30,15 +28,15 @@ namespace {
 
 void readVec3(const Node* n, glm::vec3& out, Diagnostics& d) {
     if (!n) return;
-    if (auto v = describe::readFloats(*n, 3, d)) out = {(*v)[0], (*v)[1], (*v)[2]};
+    if (auto v = readFloats(*n, 3, d)) out = {(*v)[0], (*v)[1], (*v)[2]};
 }
 void readVec2(const Node* n, glm::vec2& out, Diagnostics& d) {
     if (!n) return;
-    if (auto v = describe::readFloats(*n, 2, d)) out = {(*v)[0], (*v)[1]};
+    if (auto v = readFloats(*n, 2, d)) out = {(*v)[0], (*v)[1]};
 }
 void readFloat(const Node* n, float& out, Diagnostics& d, float min, float max, const char* what) {
     if (!n) return;
-    if (auto v = describe::readNumber(*n, d)) {
+    if (auto v = readNumber(*n, d)) {
         if (*v < min || *v > max)
             d.error(n->pos(), std::string(what) + " must be between " + std::to_string(min) + " and " + std::to_string(max) +
                                   ", found " + n->text());
@@ -47,7 +45,7 @@ void readFloat(const Node* n, float& out, Diagnostics& d, float min, float max, 
 }
 void readIntIn(const Node* n, int& out, Diagnostics& d, int min, int max, const char* what) {
     if (!n) return;
-    if (auto v = describe::readInt(*n, d)) {
+    if (auto v = readInt(*n, d)) {
         if (*v < min || *v > max)
             d.error(n->pos(), std::string(what) + " must be between " + std::to_string(min) + " and " + std::to_string(max));
         out = *v;
@@ -70,14 +68,14 @@ Camera readCamera(const Node& node, Diagnostics& d) {
 ShadowSettings readShadow(const Node& node, Diagnostics& d) {
     ShadowSettings s;
     if (node.isScalar()) {
-        if (auto b = describe::readBool(node, d)) s.enabled = *b;
+        if (auto b = readBool(node, d)) s.enabled = *b;
         return s;
     }
     s.enabled = true;
     MapReader r(node, d, "shadow", {"enabled", "size", "depth_bias", "normal_bias", "slope_bias", "bias", "pcf_radius", "extent", "cascades",
                                     "distance", "split", "blend", "method"});
     if (const Node* n = r.optional("enabled"))
-        if (auto b = describe::readBool(*n, d)) s.enabled = *b;
+        if (auto b = readBool(*n, d)) s.enabled = *b;
     readIntIn(r.optional("size"), s.size, d, 16, 8192, "shadow size");
     readFloat(r.optional("depth_bias"), s.depthBias, d, 0.0f, 10.0f, "shadow depth_bias");
     readFloat(r.optional("normal_bias"), s.normalBias, d, 0.0f, 16.0f, "shadow normal_bias");
@@ -97,7 +95,7 @@ ShadowSettings readShadow(const Node& node, Diagnostics& d) {
     readFloat(r.optional("split"), s.cascadeSplit, d, 0.0f, 1.0f, "shadow split");
     readFloat(r.optional("blend"), s.cascadeBlend, d, 0.0f, 0.5f, "shadow blend");
     if (const Node* n = r.optional("method"))
-        if (auto e = describe::readEnum<CubeShadowMethod>(*n, "cube shadow method", d)) s.method = *e;
+        if (auto e = readEnum<CubeShadowMethod>(*n, "cube shadow method", d)) s.method = *e;
     return s;
 }
 
@@ -108,9 +106,9 @@ Light readLight(const Node& node, std::size_t index, Diagnostics& d) {
     MapReader r(node, d, "light", {"name", "type", "position", "direction", "color", "power", "attenuation", "range",
                                    "inner_angle", "outer_angle", "shadow"});
     if (const Node* n = r.optional("name"))
-        if (auto s = describe::readString(*n, d)) l.name = *s;
+        if (auto s = readString(*n, d)) l.name = *s;
     if (const Node* n = r.required("type"))
-        if (auto e = describe::readEnum<LightType>(*n, "light type", d)) l.type = *e;
+        if (auto e = readEnum<LightType>(*n, "light type", d)) l.type = *e;
     readVec3(r.optional("position"), l.position, d);
     readVec3(r.optional("direction"), l.direction, d);
     if (glm::length(l.direction) < 1e-6f) d.error(node.pos(), "light direction must not be zero");
@@ -132,19 +130,19 @@ MeshSpec readMesh(const Node& node, Diagnostics& d) {
     MeshSpec m;
     m.pos = node.pos();
     if (node.isScalar()) {
-        if (auto e = describe::readEnum<MeshKind>(node, "mesh type", d)) m.kind = *e;
+        if (auto e = readEnum<MeshKind>(node, "mesh type", d)) m.kind = *e;
         if (m.kind == MeshKind::Model) d.error(node.pos(), "a model mesh needs a file: {type: model, file: ...}");
         return m;
     }
     MapReader r(node, d, "mesh", {"type", "size", "cells", "radius", "height", "segments", "rings", "uv_scale", "file"});
     if (const Node* n = r.required("type"))
-        if (auto e = describe::readEnum<MeshKind>(*n, "mesh type", d)) m.kind = *e;
+        if (auto e = readEnum<MeshKind>(*n, "mesh type", d)) m.kind = *e;
     if (const Node* n = r.optional("size")) {
         if (m.kind == MeshKind::Box) readVec3(n, m.boxSize, d);
         else readVec2(n, m.size, d);
     }
     if (const Node* n = r.optional("cells"))
-        if (auto v = describe::readFloats(*n, 2, d)) {
+        if (auto v = readFloats(*n, 2, d)) {
             m.cells = {static_cast<int>((*v)[0]), static_cast<int>((*v)[1])};
             if (m.cells.x < 1 || m.cells.y < 1 || m.cells.x > 1024 || m.cells.y > 1024)
                 d.error(n->pos(), "cells must be between 1 and 1024 in each direction");
@@ -155,7 +153,7 @@ MeshSpec readMesh(const Node& node, Diagnostics& d) {
     readIntIn(r.optional("rings"), m.rings, d, 2, 1024, "rings");
     readVec2(r.optional("uv_scale"), m.uvScale, d);
     if (const Node* n = r.optional("file"))
-        if (auto s = describe::readString(*n, d)) m.model = *s;
+        if (auto s = readString(*n, d)) m.model = *s;
     if (m.kind == MeshKind::Model && m.model.empty()) d.error(node.pos(), "a model mesh needs 'file'");
     return m;
 }
@@ -166,10 +164,10 @@ Object readObject(const Node& node, std::size_t index, Diagnostics& d) {
     o.name = "object " + std::to_string(index);
     MapReader r(node, d, "object", {"name", "mesh", "material", "transform", "queue", "cast_shadows"});
     if (const Node* n = r.optional("name"))
-        if (auto s = describe::readString(*n, d)) o.name = *s;
+        if (auto s = readString(*n, d)) o.name = *s;
     if (const Node* n = r.required("mesh")) o.mesh = readMesh(*n, d);
     if (const Node* n = r.required("material"))
-        if (auto s = describe::readString(*n, d)) {
+        if (auto s = readString(*n, d)) {
             o.material = *s;
             o.materialPos = n->pos();
         }
@@ -188,9 +186,9 @@ Object readObject(const Node& node, std::size_t index, Diagnostics& d) {
         }
     }
     if (const Node* n = r.optional("queue"))
-        if (auto e = describe::readEnum<Queue>(*n, "queue", d)) o.queue = *e;
+        if (auto e = readEnum<Queue>(*n, "queue", d)) o.queue = *e;
     if (const Node* n = r.optional("cast_shadows"))
-        if (auto b = describe::readBool(*n, d)) o.castShadows = *b;
+        if (auto b = readBool(*n, d)) o.castShadows = *b;
     return o;
 }
 
@@ -202,10 +200,10 @@ Result<SceneDesc> parseScene(const Node& root) {
     s.path = root.pos().file;
     MapReader r(root, d, "scene", {"schema", "description", "pipeline", "camera", "ambient", "lights", "objects"});
     if (!r.valid()) return d;
-    describe::readSchemaVersion(r.optional("schema"), root, "scene", kSceneSchemaVersion, d);
+    readSchemaVersion(r.optional("schema"), root, "scene", kSceneSchemaVersion, d);
     (void)r.optional("description");
     if (const Node* n = r.required("pipeline"))
-        if (auto p = describe::readString(*n, d)) {
+        if (auto p = readString(*n, d)) {
             s.pipeline = *p;
             s.pipelinePos = n->pos();
         }
@@ -244,7 +242,7 @@ void validateScene(const SceneDesc& s, const asset::AssetRoots& roots, Diagnosti
 }
 
 Result<SceneDesc> loadScene(const std::string& path, const asset::AssetRoots& roots) {
-    auto document = describe::loadDocument(roots.resolve(path), path);
+    auto document = loadDocument(roots.resolve(path), path);
     if (!document) return std::move(document.diagnostics());
     auto scene = parseScene(*document);
     if (!scene) return scene;

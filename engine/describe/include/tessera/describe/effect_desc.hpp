@@ -169,7 +169,7 @@ struct VariantDesc {
     PassKind pass = PassKind::Forward;
     StageSet stages;
     std::vector<Define> defines;
-    describe::RenderState state;
+    RenderState state;
     int patchVertices = 0;
     bool needsViewportLayer = false;  // ShadowCubeInstanced writes gl_Layer outside a geometry stage
 };

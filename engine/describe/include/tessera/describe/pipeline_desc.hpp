@@ -33,7 +33,7 @@ struct PassDesc {
     SourcePos pos;
     std::string name;
     // scene
-    describe::Queue queue = describe::Queue::Opaque;
+    Queue queue = Queue::Opaque;
     std::string target;  // scene and post output
     std::optional<glm::vec4> clearColor;
     bool clearDepth = false;
@@ -43,7 +43,7 @@ struct PassDesc {
     // post
     std::string effect;
     std::vector<std::pair<std::string, std::string>> inputs;  // sampler parameter -> target name ("name.depth" for depth)
-    std::vector<describe::MaterialValue> parameters;
+    std::vector<MaterialValue> parameters;
     std::string enabledIf;  // a pipeline switch (see PipelineDesc::switches); empty: always on
     std::string bypass;     // when disabled: copy this input's target to the output instead (keeps the chain whole)
     enum class Form { Default, Fragment, Compute } form = Form::Default;  // `auto` (the pipeline's post_form), fragment, compute
@@ -63,7 +63,7 @@ struct PipelineDesc {
     [[nodiscard]] const TargetDesc* target(const std::string& name) const;
 };
 
-[[nodiscard]] Result<PipelineDesc> parsePipeline(const describe::Node& root);
+[[nodiscard]] Result<PipelineDesc> parsePipeline(const Node& root);
 [[nodiscard]] Result<PipelineDesc> loadPipeline(const std::string& path, const asset::AssetRoots& roots);
 
 }  // namespace tessera::describe

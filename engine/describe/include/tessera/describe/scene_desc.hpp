@@ -122,7 +122,7 @@ struct SceneDesc {
     std::vector<Object> objects;
 };
 
-[[nodiscard]] Result<SceneDesc> parseScene(const describe::Node& root);
+[[nodiscard]] Result<SceneDesc> parseScene(const Node& root);
 void validateScene(const SceneDesc& scene, const asset::AssetRoots& roots, Diagnostics& d);
 [[nodiscard]] Result<SceneDesc> loadScene(const std::string& path, const asset::AssetRoots& roots);
 
