@@ -68,7 +68,7 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
     p.name = key.text();
     p.pos = key.pos();
     MapReader reader(node, d, "parameter '" + p.name + "'",
-                     {"type", "array", "default", "range", "ui", "description", "define", "srgb", "sampler", "smoothing", "bind"});
+                     {"type", "array", "default", "range", "ui", "description", "define", "srgb", "sampler", "smoothing", "bind", "used_when"});
     if (!reader.valid()) return std::nullopt;
     const Node* typeNode = reader.required("type");
     if (!typeNode) return std::nullopt;
@@ -117,6 +117,11 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
         if (auto e = readEnum<EngineBinding>(*n, "engine binding", d)) {
             p.bind = *e;
             p.bindPos = n->pos();
+        }
+    if (const Node* n = reader.optional("used_when"))
+        if (auto t = readString(*n, d)) {
+            p.usedWhen = *t;
+            p.usedWhenPos = n->pos();
         }
     if (const Node* n = reader.optional("description"))
         if (auto t = readString(*n, d)) p.description = *t;
@@ -312,6 +317,11 @@ void validateParameter(const EffectDesc& e, const ParameterDesc& p, Diagnostics&
     };
     refers(p.smoothEnabled, ParamType::Bool, "bool");
     refers(p.smoothRadius, ParamType::Int, "int");
+    if (!p.usedWhen.empty()) {
+        const ParameterDesc* gate = e.parameter(p.usedWhen);
+        if (!gate || gate->type != ParamType::Bool || gate->define.empty())
+            d.error(p.usedWhenPos, "used_when of '" + p.name + "' names '" + p.usedWhen + "', which is not a bool parameter with a define");
+    }
     if (p.sampler.anisotropyPos.known() && (p.sampler.anisotropy < 1.0f || p.sampler.anisotropy > 16.0f))
         d.error(p.sampler.anisotropyPos, "anisotropy must be between 1 and 16");
     if (p.hasRange && p.rangeMin > p.rangeMax) d.error(p.rangePos, "range minimum is larger than its maximum");

@@ -198,7 +198,7 @@ Result<SceneDesc> parseScene(const Node& root) {
     Diagnostics d;
     SceneDesc s;
     s.path = root.pos().file;
-    MapReader r(root, d, "scene", {"schema", "description", "pipeline", "camera", "ambient", "lights", "objects"});
+    MapReader r(root, d, "scene", {"schema", "description", "pipeline", "camera", "ambient", "environment", "lights", "objects"});
     if (!r.valid()) return d;
     readSchemaVersion(r.optional("schema"), root, "scene", kSceneSchemaVersion, d);
     (void)r.optional("description");
@@ -209,6 +209,18 @@ Result<SceneDesc> parseScene(const Node& root) {
         }
     if (const Node* n = r.optional("camera")) s.camera = readCamera(*n, d);
     readVec3(r.optional("ambient"), s.ambient, d);
+    if (const Node* n = r.optional("environment")) {
+        MapReader e(*n, d, "environment", {"color", "intensity"});
+        s.environment.present = true;
+        s.environment.pos = n->pos();
+        readVec3(e.optional("color"), s.environment.color, d);
+        if (const Node* i = e.optional("intensity"))
+            if (auto v = readNumber(*i, d)) {
+                if (*v < 0.0 || *v > 1e5) d.error(i->pos(), "environment intensity must be between 0 and 100000");
+                s.environment.intensity = static_cast<float>(*v);
+            }
+        e.finish();
+    }
     if (const Node* n = r.optional("lights")) {
         if (!n->isSequence()) d.error(n->pos(), "lights must be a list");
         for (std::size_t i = 0; n->isSequence() && i < n->size(); ++i) {

@@ -293,7 +293,7 @@ void checkContract(const EffectDesc& effect, const CompiledProgram& program, Dia
     }
     if (!reportUnused) return;
     for (const ParameterDesc& p : effect.parameters) {
-        if (!p.define.empty()) continue;
+        if (!p.define.empty() || !p.usedWhen.empty()) continue;  // switches, and what only some permutations read
         if (!api.uniform(p.name))
             d.add({Severity::Warning, p.pos, std::string("parameter '") + p.name + "' is declared but the " + passKey(program.variant.pass) +
                                                   " program does not use it",

@@ -142,6 +142,12 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     mObjectBuffer = gl::Buffer("object blocks", static_cast<std::size_t>(kObjectStride) * std::max<std::size_t>(1, mObjects.size()));
     mShadowBuffer = gl::Buffer("shadow block", sizeof(ShadowBlock));
     mEmptyVertexArray = gl::VertexArray("fullscreen triangle");
+    // The DFG table, when a material reads it (the PBR effect).
+    bool needsDfg = false;
+    for (const RenderObject& o : mObjects)
+        if (const effect::CompiledProgram* p = o.material->drawProgram(describe::PassKind::Forward)) needsDfg = needsDfg || p->engineUnit("tessera_dfgLut") >= 0;
+    d.append(mEnvironment.prepare(mLibrary, mState, needsDfg));
+    if (d.hasErrors()) return d;
     mFarDepth = gl::Texture("far-plane depth", GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, 1, 1, 1);
     mFarDepth.clear(1.0f);
     mShadows = std::make_unique<ShadowMaps>();
@@ -194,6 +200,7 @@ void Renderer::uploadLights() {
     mShadows->describe(mScene, block);
     block.count = glm::ivec4(static_cast<int>(std::min(mScene.lights.size(), describe::kMaxLights)), 0, 0, 0);
     block.ambient = glm::vec4(mScene.ambient, 0.0f);
+    EnvironmentLighting::fill(mScene.environment, block);
     mLightsBuffer.update(0, sizeof block, &block);
     mState.bindUniformBuffer(effect::block::kLights, mLightsBuffer.id(), 0, sizeof(LightsBlock));
 }
@@ -211,6 +218,7 @@ void Renderer::bindEngineTextures(const effect::CompiledProgram& program) {
         mState.bindTexture(unit, mShadows->mapsCube().id());
         mState.bindSampler(unit, 0);
     }
+    mEnvironment.bind(program, mState, mLibrary.textures().sampler({describe::Filter::Linear, describe::Wrap::Clamp, 1.0f}));
 }
 
 void Renderer::drawObject(const RenderObject& object, describe::PassKind pass, GLsizei instances, bool wireframe) {

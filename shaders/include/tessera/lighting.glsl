@@ -2,10 +2,19 @@
 #ifndef TESSERA_LIGHTING_GLSL
 #define TESSERA_LIGHTING_GLSL
 #include "tessera/brdf.glsl"
+#include "tessera/environment.glsl"
 #include "tessera/shadows.glsl"
 
+// The flat ambient colour, plus the environment's diffuse light (irradiance / pi: the radiance a white
+// Lambertian surface sends back).
+vec3 tessera_ambientLight(vec3 N) {
+    vec3 ambient = lights.ambient.rgb;
+    if (tessera_hasEnvironment()) ambient += tessera_environmentIrradiance(N) * 0.318309886;
+    return ambient;
+}
+
 vec3 tessera_ambient(TesseraSurface s) {
-    return lights.ambient.rgb * s.diffuseColor * (1.0 - 0.5 * s.metallic) * s.ambientOcclusion;
+    return tessera_ambientLight(s.normal) * s.diffuseColor * (1.0 - 0.5 * s.metallic) * s.ambientOcclusion;
 }
 
 vec3 tessera_lightSurface(TesseraSurface s) {
@@ -22,7 +31,7 @@ vec3 tessera_lightSurface(TesseraSurface s) {
 
 // Diffuse only (terrain: the seed's terrain receives shadows and diffuse light, no specular).
 vec3 tessera_lightDiffuse(vec3 P, vec3 N, vec3 albedo) {
-    vec3 color = lights.ambient.rgb * albedo;
+    vec3 color = tessera_ambientLight(N) * albedo;
     vec3 receiver = tessera_receiverNormal(P, N);
     for (int i = 0; i < lights.count.x; ++i) {
         vec3 L;

@@ -28,6 +28,8 @@ layout(std140) uniform Lights {
     ivec4 count;
     vec4 ambient;
     TesseraCascade cascades[TESSERA_MAX_CASCADE_SLOTS];
+    vec4 environment;       // rgb: radiance of a uniform environment, w: 1 when the scene has an environment
+    vec4 environmentSH[9];  // irradiance: E(n) = sum of environmentSH[i].rgb * Y_i(n) (tessera/environment.glsl)
 } lights;
 
 int tessera_lightType(int i) { return int(lights.items[i].positionType.w + 0.5); }

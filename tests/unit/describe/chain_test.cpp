@@ -132,8 +132,9 @@ TEST(DescriptionChain, PipelineValuesAreCheckedAgainstTheEffectsDescription) {
 TEST(DescriptionChain, EveryShippedMaterialLoadsWithoutAContext) {
     const asset::AssetRoots roots{std::filesystem::current_path().string()};
     int checked = 0;
-    for (const auto& entry : std::filesystem::directory_iterator("data/materials")) {
-        const std::string path = "data/materials/" + entry.path().filename().string();
+    for (const auto& entry : std::filesystem::recursive_directory_iterator("data/materials")) {
+        if (!entry.is_regular_file()) continue;
+        const std::string path = entry.path().generic_string();
         auto loaded = loadMaterial(path, roots, {});
         EXPECT_TRUE(loaded) << path << "\n" << loaded.diagnostics().str();
         if (loaded && !loaded->material.abstract) {

@@ -83,6 +83,10 @@ struct ParameterDesc {
     std::string smoothEnabled;
     std::string smoothRadius;
     EngineBinding bind = EngineBinding::None;
+    // `used_when: SWITCH`: read only when that bool define parameter is on (e.g. a texture behind its
+    // HAS_* switch), so a permutation without it is not told the parameter is unused.
+    std::string usedWhen;
+    SourcePos usedWhenPos;
     // Where the checked values were written, for validation's messages.
     SourcePos bindPos, defaultPos, rangePos, definePos;
 };

@@ -112,12 +112,22 @@ struct Object {
     bool castShadows = true;
 };
 
+// Light arriving from every direction (image-based lighting). Today a uniform radiance; a sky and HDR images
+// are the next kinds (issue #14).
+struct Environment {
+    bool present = false;
+    SourcePos pos;
+    glm::vec3 color{1.0f};   // radiance of the uniform environment, linear RGB
+    float intensity = 1.0f;  // multiplies it
+};
+
 struct SceneDesc {
     std::string path;
     std::string pipeline;
     SourcePos pipelinePos;
     Camera camera;
     glm::vec3 ambient{0.03f};
+    Environment environment;
     std::vector<Light> lights;
     std::vector<Object> objects;
 };

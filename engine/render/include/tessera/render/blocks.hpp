@@ -46,6 +46,8 @@ struct LightsBlock {
     glm::ivec4 count{0};    // x = number of lights
     glm::vec4 ambient{0.0f};
     CascadeData cascades[describe::kMaxCascadeSlots];
+    glm::vec4 environment{0.0f};  // rgb: radiance of a uniform environment (what specular reflects today), w: 1 when there is one
+    glm::vec4 environmentSH[9]{};  // irradiance E(n) = sum of rgb * Y_i(n), real spherical harmonics of bands 0-2
 };
 
 struct ObjectBlock {

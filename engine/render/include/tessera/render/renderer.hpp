@@ -10,6 +10,7 @@
 #include "tessera/core/log.hpp"
 #include "tessera/effect/library.hpp"
 #include "tessera/gl/render_state.hpp"
+#include "tessera/render/environment.hpp"
 #include "tessera/render/blocks.hpp"
 #include "tessera/render/gpu_mesh.hpp"
 #include "tessera/render/gpu_timers.hpp"
@@ -72,6 +73,7 @@ public:
     [[nodiscard]] std::vector<RenderObject>& objects() { return mObjects; }
     [[nodiscard]] const std::vector<PassTiming>& timings() const { return mTimings; }
     [[nodiscard]] ShadowMaps& shadows() { return *mShadows; }
+    [[nodiscard]] const EnvironmentLighting& environment() const { return mEnvironment; }
     [[nodiscard]] gl::StateTracker& state() { return mState; }
     [[nodiscard]] std::vector<effect::Material*>& postMaterials() { return mPostMaterials; }
 
@@ -114,6 +116,7 @@ private:
     GpuTimers mTimers;
     float mShadowSlopeBias = 0.0f;
     const gl::Texture* mSceneDepth = nullptr;  // the depth of the last copy pass this frame
+    EnvironmentLighting mEnvironment;
     gl::Texture mFarDepth;                     // 1x1 depth at the far plane, when no copy pass ran
     FrameBlock mCameraFrame;  // the main camera's frame, for passes that draw from elsewhere
 };

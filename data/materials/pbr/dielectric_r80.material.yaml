@@ -1,0 +1,4 @@
+schema: material/1
+extends: data/materials/pbr/dielectric_base.material.yaml
+parameters:
+  roughnessFactor: 0.8

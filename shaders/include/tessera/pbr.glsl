@@ -1,0 +1,96 @@
+// The glTF 2.0 metallic-roughness BRDF (glTF spec, appendix B) with Filament's choices where the spec leaves
+// room: GGX distribution, height-correlated Smith visibility, Schlick Fresnel (f90 = 1), Lambert diffuse, and
+// the glTF Fresnel mix (the dielectric's diffuse is weighted by 1 - F of its 4% specular). Multiple scattering
+// is compensated (Fdez-Aguera 2019, as Filament does) with the split-sum table tessera_dfgLut: for a white
+// lobe (F = 1) single scattering reflects A + B, so the lobe is scaled by 1 + f0 (1 / (A + B) - 1).
+// tests/gl/pbr_test.cpp checks it against a CPU evaluation and a white furnace.
+#ifndef TESSERA_PBR_GLSL
+#define TESSERA_PBR_GLSL
+#include "tessera/environment.glsl"
+#include "tessera/shadows.glsl"
+
+#ifndef ENERGY_COMPENSATION
+#define ENERGY_COMPENSATION 1
+#endif
+
+uniform sampler2D tessera_dfgLut;  // x = A, y = B of the split sum; u = N.V, v = perceptual roughness
+
+const float TESSERA_PI = 3.14159265358979;
+const float TESSERA_MIN_ROUGHNESS = 0.045;  // keeps a punctual light's highlight finite (Filament's limit)
+
+struct TesseraPbrSurface {
+    vec3 position;
+    vec3 normal;           // shading normal (normal map applied)
+    vec3 geometricNormal;  // the triangle's (shadow receiver plane)
+    vec3 view;             // towards the camera
+    vec3 baseColor;
+    float metallic;
+    float perceptualRoughness;
+    float occlusion;       // ambient occlusion: scales environment light only (glTF)
+};
+
+float tessera_distributionGgx(float NoH, float a) {
+    float a2 = a * a;
+    float f = (NoH * a2 - NoH) * NoH + 1.0;
+    return a2 / (TESSERA_PI * f * f);
+}
+
+// Height-correlated Smith, already divided by 4 N.L N.V.
+float tessera_visibilitySmithGgx(float NoV, float NoL, float a) {
+    float a2 = a * a;
+    float lambdaV = NoL * sqrt((NoV - NoV * a2) * NoV + a2);
+    float lambdaL = NoV * sqrt((NoL - NoL * a2) * NoL + a2);
+    return 0.5 / max(lambdaV + lambdaL, 1e-9);
+}
+
+vec3 tessera_fresnelSchlick(float VoH, vec3 f0) {
+    float f = pow(1.0 - VoH, 5.0);
+    return f0 + (1.0 - f0) * f;
+}
+
+vec2 tessera_dfg(float NoV, float perceptualRoughness) { return texture(tessera_dfgLut, vec2(NoV, perceptualRoughness)).xy; }
+
+vec3 tessera_energyCompensation(vec2 dfg, vec3 f0) {
+#if ENERGY_COMPENSATION
+    return 1.0 + f0 * (1.0 / max(dfg.x + dfg.y, 1e-4) - 1.0);
+#else
+    return vec3(1.0);
+#endif
+}
+
+// Outgoing radiance towards the camera: every light (with shadows), then the environment.
+vec3 tessera_pbrShade(TesseraPbrSurface s) {
+    vec3 N = s.normal, V = s.view;
+    float NoV = max(dot(N, V), 1e-4);
+    float roughness = max(s.perceptualRoughness, TESSERA_MIN_ROUGHNESS);
+    float a = roughness * roughness;
+    vec3 f0 = mix(vec3(0.04), s.baseColor, s.metallic);
+    vec3 diffuseColor = s.baseColor * (1.0 - s.metallic);
+    vec2 dfg = tessera_dfg(NoV, roughness);
+    vec3 compensation = tessera_energyCompensation(dfg, f0);
+    vec3 color = vec3(0.0);
+    for (int i = 0; i < lights.count.x; ++i) {
+        vec3 L;
+        vec3 radiance = tessera_lightIncoming(i, s.position, L);
+        float NoL = dot(N, L);
+        if (NoL <= 0.0 || dot(radiance, radiance) <= 0.0) continue;
+        vec3 H = normalize(V + L);
+        float NoH = max(dot(N, H), 0.0), VoH = max(dot(V, H), 0.0);
+        vec3 F = tessera_fresnelSchlick(VoH, f0);
+        vec3 specular = tessera_distributionGgx(NoH, a) * tessera_visibilitySmithGgx(NoV, NoL, a) * F * compensation;
+        vec3 diffuse = diffuseColor / TESSERA_PI * (1.0 - tessera_fresnelSchlick(VoH, vec3(0.04)));
+        color += (diffuse + specular) * radiance * NoL * tessera_shadow(i, s.position, s.geometricNormal);
+    }
+    if (tessera_hasEnvironment()) {
+        // Split sum: the lobe's directional albedo (f0 A + B) times the prefiltered radiance; the dielectric's
+        // diffuse keeps what its specular does not reflect.
+        vec3 specularAlbedo = (f0 * dfg.x + dfg.y) * compensation;
+        float dielectricAlbedo = 0.04 * dfg.x + dfg.y;
+        vec3 R = reflect(-V, N);
+        vec3 indirect = specularAlbedo * tessera_environmentRadiance(R, roughness);
+        indirect += diffuseColor * (1.0 - dielectricAlbedo) * tessera_environmentIrradiance(N) / TESSERA_PI;
+        color += indirect * s.occlusion;
+    }
+    return color;
+}
+#endif

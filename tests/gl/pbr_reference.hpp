@@ -1,0 +1,74 @@
+#pragma once
+// CPU references for the PBR material (tests/gl/pbr_test.cpp), in double precision and computed another way
+// than the GPU: the split-sum terms by midpoint quadrature over the hemisphere of light directions (the GPU
+// importance-samples half vectors), and the BRDF from the glTF spec's appendix B formulas written out here.
+#include <algorithm>
+#include <cmath>
+
+#include <glm/glm.hpp>
+
+namespace tessera::testing::pbr {
+
+inline constexpr double kPi = 3.14159265358979323846;
+
+inline double distributionGgx(double NoH, double a) {
+    const double a2 = a * a, f = NoH * NoH * (a2 - 1.0) + 1.0;
+    return a2 / (kPi * f * f);
+}
+
+// Height-correlated Smith G2 / (4 N.L N.V) (Heitz 2014, eq. 99 with the GGX Lambda).
+inline double visibility(double NoV, double NoL, double a) {
+    const double a2 = a * a;
+    const double lambdaV = (-1.0 + std::sqrt(1.0 + a2 * (1.0 - NoV * NoV) / (NoV * NoV))) * 0.5;
+    const double lambdaL = (-1.0 + std::sqrt(1.0 + a2 * (1.0 - NoL * NoL) / (NoL * NoL))) * 0.5;
+    return 1.0 / (1.0 + lambdaV + lambdaL) / (4.0 * NoL * NoV);
+}
+
+inline glm::dvec3 schlick(double VoH, const glm::dvec3& f0) { return f0 + (glm::dvec3(1.0) - f0) * std::pow(1.0 - VoH, 5.0); }
+
+// A and B of the split sum for N.V and perceptual roughness: integrals of D V (1 - Fc) N.L and D V Fc N.L over
+// light directions, by the midpoint rule in (theta, phi) on the hemisphere (the integrand is symmetric in phi).
+// The grid follows the lobe's width: 800 / roughness steps in theta (at least 800, at most 3200), a quarter of
+// that in phi, which converges to 1e-3 for roughness >= 0.25 at N.V down to 0.05 (a coarser grid did not).
+inline glm::dvec2 dfgQuadrature(double NoV, double roughness) {
+    const int thetaSteps = static_cast<int>(std::clamp(800.0 / std::max(roughness, 0.01), 800.0, 3200.0)), phiSteps = thetaSteps / 4;
+    const double a = roughness * roughness;
+    const glm::dvec3 V(std::sqrt(1.0 - NoV * NoV), 0.0, NoV);
+    glm::dvec2 sum(0.0);
+    const double dTheta = 0.5 * kPi / thetaSteps, dPhi = kPi / phiSteps;
+    for (int i = 0; i < thetaSteps; ++i) {
+        const double theta = (i + 0.5) * dTheta, sinTheta = std::sin(theta), cosTheta = std::cos(theta);
+        for (int j = 0; j < phiSteps; ++j) {
+            const double phi = (j + 0.5) * dPhi;
+            const glm::dvec3 L(sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta);
+            const glm::dvec3 H = glm::normalize(V + L);
+            const double VoH = glm::dot(V, H);
+            const double f = distributionGgx(H.z, a) * visibility(NoV, cosTheta, a) * cosTheta * sinTheta * dTheta * dPhi * 2.0;
+            const double Fc = std::pow(1.0 - VoH, 5.0);
+            sum += glm::dvec2(1.0 - Fc, Fc) * f;
+        }
+    }
+    return sum;
+}
+
+struct Material {
+    glm::dvec3 baseColor{1.0};
+    double metallic = 0.0;
+    double roughness = 0.5;  // perceptual
+};
+
+// BRDF times N.L for one light direction (no energy compensation), glTF appendix B with f90 = 1.
+inline glm::dvec3 shade(const Material& m, const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& L) {
+    const double NoL = glm::dot(N, L);
+    if (NoL <= 0.0) return glm::dvec3(0.0);
+    const double NoV = std::max(glm::dot(N, V), 1e-4);
+    const double a = std::pow(std::max(m.roughness, 0.045), 2.0);
+    const glm::dvec3 H = glm::normalize(V + L);
+    const double NoH = glm::dot(N, H), VoH = glm::dot(V, H);
+    const glm::dvec3 f0 = glm::mix(glm::dvec3(0.04), m.baseColor, m.metallic);
+    const glm::dvec3 specular = distributionGgx(NoH, a) * visibility(NoV, NoL, a) * schlick(VoH, f0);
+    const glm::dvec3 diffuse = m.baseColor * (1.0 - m.metallic) / kPi * (1.0 - schlick(VoH, glm::dvec3(0.04)).x);
+    return (diffuse + specular) * NoL;
+}
+
+}  // namespace tessera::testing::pbr

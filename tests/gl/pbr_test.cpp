@@ -1,0 +1,187 @@
+// The PBR material (data/effects/pbr.effect.yaml) against answers computed on the CPU another way: the DFG
+// table against quadrature, the BRDF per pixel against the glTF formulas, and a white furnace (a white sphere
+// in a uniform white environment must reflect exactly what arrives, at every roughness, metal or not).
+#include <cmath>
+#include <cstdio>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "gl_fixture.hpp"
+#include "pbr_reference.hpp"
+
+namespace tessera::testing {
+namespace {
+
+class Pbr : public GlTest {};
+
+// Pixels of the unit sphere at the origin seen from (0, 0, 3) with a 45 degree field of view: the view ray's
+// hit point and N.V, for pixels whose centre ray hits it with N.V >= minNoV (the silhouette's partly covered
+// pixels are left out).
+struct SpherePixel {
+    int index;
+    double NoV;
+};
+std::vector<SpherePixel> spherePixels(int w, int h, double minNoV) {
+    const glm::dmat4 inverse = glm::inverse(glm::perspective(glm::radians(45.0), double(w) / h, 0.1, 500.0) *
+                                            glm::lookAt(glm::dvec3(0, 0, 3), glm::dvec3(0), glm::dvec3(0, 1, 0)));
+    std::vector<SpherePixel> out;
+    const glm::dvec3 eye(0, 0, 3);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const glm::dvec2 ndc((x + 0.5) / w * 2.0 - 1.0, 1.0 - (y + 0.5) / h * 2.0);
+            const glm::dvec4 far = inverse * glm::dvec4(ndc, 1.0, 1.0);
+            const glm::dvec3 dir = glm::normalize(glm::dvec3(far) / far.w - eye);
+            const double b = glm::dot(eye, dir), c = glm::dot(eye, eye) - 1.0, disc = b * b - c;
+            if (disc <= 0.0) continue;
+            const glm::dvec3 P = eye + dir * (-b - std::sqrt(disc));
+            const double NoV = glm::dot(glm::normalize(P), -dir);
+            if (NoV >= minNoV) out.push_back({y * w + x, NoV});
+        }
+    return out;
+}
+
+TEST_F(Pbr, DfgTableMatchesQuadrature) {
+    auto lib = freshLibrary();
+    auto renderer = render::Renderer::create(*lib, state(), "tests/data/scenes/pbr_furnace.scene.yaml", logger());
+    ASSERT_TRUE(renderer) << renderer.diagnostics().str();
+    const gl::Texture& table = (*renderer)->environment().dfgLut();
+    ASSERT_TRUE(table);
+    const int n = render::kDfgLutSize;
+    std::vector<float> texels(static_cast<std::size_t>(n * n * 2));
+    table.read(GL_RG, GL_FLOAT, texels.size() * sizeof(float), texels.data());
+    // The reference itself, where the integral has a closed form: at alpha = 1 the distribution is 1 / pi, and
+    // at N.V = 1 the albedo is the integral of G2 / 4 = 2c / (1 + c) / 4 over the hemisphere: 1 - ln 2.
+    const glm::dvec2 closed = pbr::dfgQuadrature(1.0, 1.0);
+    EXPECT_NEAR(closed.x + closed.y, 1.0 - std::log(2.0), 1e-3);
+    double worst = 0.0;
+    for (int row : {15, 31, 47, 63})        // perceptual roughness (row + 0.5) / 64: 0.24 .. 1.0
+        for (int column : {3, 12, 31, 60}) {  // N.V: 0.05 .. 0.95, grazing included
+            const double NoV = (column + 0.5) / n, roughness = (row + 0.5) / n;
+            const glm::dvec2 want = pbr::dfgQuadrature(NoV, roughness);
+            const std::size_t at = static_cast<std::size_t>((row * n + column) * 2);
+            for (int k = 0; k < 2; ++k) {
+                const double error = std::abs(texels[at + k] - want[k]);
+                worst = std::max(worst, error);
+                EXPECT_LT(error, 0.01) << (k ? "B" : "A") << " at N.V " << NoV << ", roughness " << roughness << ": GPU "
+                                       << texels[at + k] << ", quadrature " << want[k];
+            }
+        }
+    std::printf("DFG table: worst absolute error against quadrature %.4f\n", worst);
+}
+
+TEST_F(Pbr, WhiteFurnaceReflectsWhatArrivesAtEveryRoughness) {
+    const int w = 96, h = 96;
+    const auto sphere = spherePixels(w, h, 0.05);
+    ASSERT_GT(sphere.size(), 3000u);
+    for (bool compensated : {true, false}) {
+        const std::string scene = compensated ? "tests/data/scenes/pbr_furnace.scene.yaml" : "tests/data/scenes/pbr_furnace_uncompensated.scene.yaml";
+        for (double metallic : {1.0, 0.0})
+            for (double roughness : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+                const auto pixels = renderTargetFloat(scene, "hdr", w, h, [&](render::Renderer& r) {
+                    effect::Material& m = *r.objects()[0].material;
+                    ASSERT_TRUE(m.set("metallicFactor", {float(metallic)}));
+                    ASSERT_TRUE(m.set("roughnessFactor", {float(roughness)}));
+                });
+                ASSERT_EQ(pixels.size(), std::size_t(w * h * 4));
+                double sum = 0.0, lowest = 1e9, highest = -1e9;
+                for (const SpherePixel& p : sphere)
+                    for (int ch = 0; ch < 3; ++ch) {
+                        const double v = pixels[std::size_t(p.index * 4 + ch)];
+                        lowest = std::min(lowest, v);
+                        highest = std::max(highest, v);
+                        sum += v;
+                    }
+                std::printf("furnace %s %s roughness %.2f: mean %.4f, range %.4f .. %.4f over %zu pixels\n",
+                            compensated ? "compensated" : "uncompensated", metallic > 0.5 ? "metal" : "dielectric", roughness,
+                            sum / (3.0 * double(sphere.size())), lowest, highest, sphere.size());
+                if (compensated) {
+                    EXPECT_NEAR(lowest, 1.0, 0.02) << "metallic " << metallic << " roughness " << roughness;
+                    EXPECT_NEAR(highest, 1.0, 0.02) << "metallic " << metallic << " roughness " << roughness;
+                } else if (metallic > 0.5 && roughness >= 0.25) {  // quadrature cannot resolve a sharper lobe
+                    // Without compensation a white metal reflects its single-scattering albedo A + B: a few pixels
+                    // against quadrature, grazing ones included.
+                    for (std::size_t k = 0; k < sphere.size(); k += sphere.size() / 5) {
+                        const glm::dvec2 ab = pbr::dfgQuadrature(sphere[k].NoV, roughness);
+                        EXPECT_NEAR(pixels[std::size_t(sphere[k].index * 4)], ab.x + ab.y, 0.02)
+                            << "roughness " << roughness << " N.V " << sphere[k].NoV;
+                    }
+                }
+            }
+    }
+}
+
+TEST_F(Pbr, BrdfMatchesCpuReference) {
+    // The uncompensated material, so every pixel is the glTF BRDF alone; tolerance 1% relative plus 1e-3.
+    const int w = 96, h = 64;
+    const pbr::Material cases[] = {
+        {{0.8, 0.2, 0.1}, 0.0, 0.5},
+        {{0.9, 0.9, 0.9}, 0.0, 0.15},
+        {{1.0, 0.77, 0.34}, 1.0, 0.3},
+        {{0.95, 0.64, 0.54}, 1.0, 0.8},
+    };
+    const glm::dmat4 inverse = glm::inverse(glm::perspective(glm::radians(60.0), double(w) / h, 0.1, 500.0) *
+                                            glm::lookAt(glm::dvec3(0, 0, 3), glm::dvec3(0), glm::dvec3(0, 1, 0)));
+    for (const pbr::Material& c : cases) {
+        const auto hdr = renderTargetFloat("tests/data/scenes/pbr_quad.scene.yaml", "hdr", w, h, [&](render::Renderer& r) {
+            effect::Material& m = *r.objects()[0].material;
+            ASSERT_TRUE(m.set("baseColorFactor", {float(c.baseColor.x), float(c.baseColor.y), float(c.baseColor.z), 1.0f}));
+            ASSERT_TRUE(m.set("metallicFactor", {float(c.metallic)}));
+            ASSERT_TRUE(m.set("roughnessFactor", {float(c.roughness)}));
+        });
+        ASSERT_EQ(hdr.size(), std::size_t(w * h * 4));
+        const glm::dvec3 N(0, 0, 1), eye(0, 0, 3);
+        const glm::dvec3 keyL = -glm::normalize(glm::dvec3(-0.3, -0.4, -1.0)), keyRadiance = glm::dvec3(1.0, 0.9, 0.8) * 1.5;
+        const glm::dvec3 fillPos(1.0, 0.5, 1.5), fillRadiance = glm::dvec3(0.6, 0.7, 1.0) * 2.0;
+        int compared = 0;
+        double worst = 0.0;
+        for (int y = 2; y < h; y += 3)
+            for (int x = 2; x < w; x += 3) {
+                const glm::dvec2 ndc((x + 0.5) / w * 2.0 - 1.0, 1.0 - (y + 0.5) / h * 2.0);
+                const glm::dvec4 a = inverse * glm::dvec4(ndc, -1.0, 1.0), b = inverse * glm::dvec4(ndc, 1.0, 1.0);
+                const glm::dvec3 p0 = glm::dvec3(a) / a.w, p1 = glm::dvec3(b) / b.w;
+                const glm::dvec3 P = p0 + (p1 - p0) * ((0.005 - p0.z) / (p1.z - p0.z));
+                if (std::abs(P.x) > 1.9 || std::abs(P.y) > 1.9) continue;
+                const glm::dvec3 V = glm::normalize(eye - P);
+                glm::dvec3 want = keyRadiance * pbr::shade(c, N, V, keyL);
+                const glm::dvec3 toFill = fillPos - P;
+                const double d = glm::length(toFill);
+                // The engine's point-light falloff (shaders/include/tessera/lights.glsl): 1 / (c + l d + q d^2),
+                // windowed to the range.
+                const double window = std::clamp(1.0 - std::pow(d / 6.0, 4.0), 0.0, 1.0);
+                want += fillRadiance * (window * window / (1.0 + 0.3 * d + 0.2 * d * d)) * pbr::shade(c, N, V, toFill / d);
+                for (int ch = 0; ch < 3; ++ch) {
+                    const double got = hdr[std::size_t((y * w + x) * 4 + ch)];
+                    const double tolerance = 1e-3 + 0.01 * std::abs(want[ch]);
+                    worst = std::max(worst, std::abs(got - want[ch]) / tolerance);
+                    EXPECT_NEAR(got, want[ch], tolerance) << "pixel " << x << "," << y << " channel " << ch << " roughness " << c.roughness;
+                }
+                ++compared;
+            }
+        EXPECT_GT(compared, 300);
+        std::printf("PBR BRDF metallic %.0f roughness %.2f: %d pixels, worst error %.3f of tolerance\n", c.metallic, c.roughness, compared, worst);
+    }
+}
+
+TEST_F(Pbr, MaterialRowMatchesGolden) {
+    // The row of data/scenes/materials.scene.yaml (roughness 0..1, gold above, red dielectric below), post off.
+    auto noPost = [](render::Renderer& r) {
+        r.pipeline().setSwitch("bloom", false);
+        r.pipeline().setSwitch("dof", false);
+    };
+    const asset::ImageData image = renderScene("data/scenes/materials.scene.yaml", 256, 144, 0.0f, noPost);
+    writeArtifact(image, "materials");
+    expectMatchesGolden(image, "materials");
+    // Control: the middle gold sphere 10% rougher (0.4 -> 0.44).
+    expectRejectedByGolden(renderScene("data/scenes/materials.scene.yaml", 256, 144, 0.0f,
+                                       [&](render::Renderer& r) {
+                                           noPost(r);
+                                           for (render::RenderObject& o : r.objects())
+                                               if (o.material->path() == "data/materials/pbr/gold_r40.material.yaml")
+                                                   ASSERT_TRUE(o.material->set("roughnessFactor", {0.44f}));
+                                       },
+                                       true),
+                           "materials");
+}
+
+}  // namespace
+}  // namespace tessera::testing
