@@ -77,9 +77,9 @@ asset::ImageData GlTest::renderScene(const std::string& scene, int width, int he
 }
 
 std::vector<float> GlTest::renderTargetFloat(const std::string& scene, const std::string& target, int width, int height,
-                                             const std::function<void(render::Renderer&)>& tweak, float time) {
-    auto lib = freshLibrary();
-    auto renderer = render::Renderer::create(*lib, state(), scene, sLogger);
+                                             const std::function<void(render::Renderer&)>& tweak, float time, bool reuseLibrary) {
+    if (!reuseLibrary || !sLastLibrary) sLastLibrary = freshLibrary();
+    auto renderer = render::Renderer::create(*sLastLibrary, state(), scene, sLogger);
     EXPECT_TRUE(renderer.ok()) << renderer.diagnostics().str();
     if (!renderer) return {};
     if (tweak) tweak(**renderer);

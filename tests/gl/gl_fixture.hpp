@@ -41,8 +41,10 @@ protected:
     asset::ImageData renderScene(const std::string& scene, int width, int height, float time = 0.0f,
                                  const std::function<void(render::Renderer&)>& tweak = {}, bool reuseLibrary = false);
     // Renders one frame and reads a target back as floats (RGBA, top row first); empty on load errors.
+    // `reuseLibrary` as for renderScene (the programs of the previous call's library).
     std::vector<float> renderTargetFloat(const std::string& scene, const std::string& target, int width, int height,
-                                         const std::function<void(render::Renderer&)>& tweak = {}, float time = 0.0f);
+                                         const std::function<void(render::Renderer&)>& tweak = {}, float time = 0.0f,
+                                         bool reuseLibrary = false);
     // Compares with tests/golden/<name>.png (per channel within `tolerance`, on `minMatching` of the pixels).
     // TESSERA_UPDATE_GOLDENS=1 rewrites the reference instead (and the test reports it).
     void expectMatchesGolden(const asset::ImageData& image, const std::string& name, int tolerance = 3, double minMatching = 0.999);

@@ -77,11 +77,16 @@ TEST_F(Pbr, WhiteFurnaceReflectsWhatArrivesAtEveryRoughness) {
         const std::string scene = compensated ? "tests/data/scenes/pbr_furnace.scene.yaml" : "tests/data/scenes/pbr_furnace_uncompensated.scene.yaml";
         for (double metallic : {1.0, 0.0})
             for (double roughness : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-                const auto pixels = renderTargetFloat(scene, "hdr", w, h, [&](render::Renderer& r) {
-                    effect::Material& m = *r.objects()[0].material;
-                    ASSERT_TRUE(m.set("metallicFactor", {float(metallic)}));
-                    ASSERT_TRUE(m.set("roughnessFactor", {float(roughness)}));
-                });
+                // One library for all ten renders of a scene: each sets both values it varies.
+                const bool first = metallic == 1.0 && roughness == 0.0;
+                const auto pixels = renderTargetFloat(
+                    scene, "hdr", w, h,
+                    [&](render::Renderer& r) {
+                        effect::Material& m = *r.objects()[0].material;
+                        ASSERT_TRUE(m.set("metallicFactor", {float(metallic)}));
+                        ASSERT_TRUE(m.set("roughnessFactor", {float(roughness)}));
+                    },
+                    0.0f, !first);
                 ASSERT_EQ(pixels.size(), std::size_t(w * h * 4));
                 double sum = 0.0, lowest = 1e9, highest = -1e9;
                 for (const SpherePixel& p : sphere)
@@ -122,12 +127,16 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
     const glm::dmat4 inverse = glm::inverse(glm::perspective(glm::radians(60.0), double(w) / h, 0.1, 500.0) *
                                             glm::lookAt(glm::dvec3(0, 0, 3), glm::dvec3(0), glm::dvec3(0, 1, 0)));
     for (const pbr::Material& c : cases) {
-        const auto hdr = renderTargetFloat("tests/data/scenes/pbr_quad.scene.yaml", "hdr", w, h, [&](render::Renderer& r) {
-            effect::Material& m = *r.objects()[0].material;
-            ASSERT_TRUE(m.set("baseColorFactor", {float(c.baseColor.x), float(c.baseColor.y), float(c.baseColor.z), 1.0f}));
-            ASSERT_TRUE(m.set("metallicFactor", {float(c.metallic)}));
-            ASSERT_TRUE(m.set("roughnessFactor", {float(c.roughness)}));
-        });
+        const bool first = &c == &cases[0];  // later cases reuse its library (each sets every value it varies)
+        const auto hdr = renderTargetFloat(
+            "tests/data/scenes/pbr_quad.scene.yaml", "hdr", w, h,
+            [&](render::Renderer& r) {
+                effect::Material& m = *r.objects()[0].material;
+                ASSERT_TRUE(m.set("baseColorFactor", {float(c.baseColor.x), float(c.baseColor.y), float(c.baseColor.z), 1.0f}));
+                ASSERT_TRUE(m.set("metallicFactor", {float(c.metallic)}));
+                ASSERT_TRUE(m.set("roughnessFactor", {float(c.roughness)}));
+            },
+            0.0f, !first);
         ASSERT_EQ(hdr.size(), std::size_t(w * h * 4));
         const glm::dvec3 N(0, 0, 1), eye(0, 0, 3);
         const glm::dvec3 keyL = -glm::normalize(glm::dvec3(-0.3, -0.4, -1.0)), keyRadiance = glm::dvec3(1.0, 0.9, 0.8) * 1.5;
