@@ -3,7 +3,6 @@
 #include <filesystem>
 
 #include "tessera/core/text.hpp"
-#include "tessera/describe/document_resolve.hpp"
 #include "tessera/describe/effect_parser.hpp"
 #include "tessera/describe/material_desc.hpp"
 #include "tessera/describe/json_schema.hpp"
