@@ -14,6 +14,7 @@ targets:
 passes:
   - {type: shadows, name: shadows}
   - {type: scene, name: opaque, queue: opaque, target: hdr, clear: [0.46, 0.62, 0.80, 1.0]}
+  - {type: post, name: sky, effect: data/effects/sky.effect.yaml, output: hdr}
   - {type: copy, name: copy depth, from: hdr, target: scene_depth}
   - {type: scene, name: transparent, queue: transparent, target: hdr}
   - type: post
@@ -57,6 +58,6 @@ passes:
     effect: data/effects/tonemap.effect.yaml
     inputs: {sceneColor: dof}
     output: ldr
-    parameters: {exposure: 1.0}
+    parameters: {ev100: -0.263}
   - {type: ui, name: ui}
 output: ldr

@@ -1,11 +1,12 @@
 schema: scene/1
 description: >
   The PBR material row: roughness 0 to 1 from left to right, gold metal above, a red dielectric below, under a
-  sun and a uniform environment (a sky comes with issue #14's next steps).
+  sun and the sky that follows it (the environment lights them: diffuse from its spherical harmonics,
+  reflections from its prefiltered cube map).
 pipeline: data/pipelines/forward.pipeline.yaml
 camera: {position: [0.0, 1.5, 8.5], target: [0.0, 1.2, 0.0], fov: 45, focus_distance: 8.5}
 ambient: [0.0, 0.0, 0.0]
-environment: {color: [0.9, 0.93, 1.0], intensity: 0.5}
+environment: {sky: {turbidity: 3.0, ground: [0.3, 0.28, 0.25]}, intensity: 0.3}
 lights:
   - name: sun
     type: directional

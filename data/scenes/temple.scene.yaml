@@ -1,11 +1,13 @@
 schema: scene/1
 description: >
   The seed scene: a temple (plinth, steps, columns, roof) on a tessellated heightmap island, spheres of
-  brick, brushed metal and wood, a pastry model loaded from a file, and five lights - a sun, a point light,
-  and red, green and blue spotlights that overlap on the white sphere.
+  brick, steel (the PBR material) and wood, a pastry model loaded from a file, and five lights - a sun,
+  a point light, and red, green and blue spotlights that overlap on the white sphere - under a sky that
+  follows the sun and lights everything with its diffuse light (and the steel with its reflections).
 pipeline: data/pipelines/forward.pipeline.yaml
 camera: {position: [11.0, 11.5, 15.0], target: [0.0, 5.6, 0.0], fov: 50, near: 0.1, far: 400}
-ambient: [0.12, 0.13, 0.16]
+ambient: [0.0, 0.0, 0.0]
+environment: {sky: {turbidity: 2.2, ground: [0.03, 0.12, 0.3]}, intensity: 0.3}
 lights:
   - name: sun
     type: directional
@@ -75,7 +77,7 @@ objects:
   - {name: roof, mesh: {type: box, size: [11.4, 0.6, 9.4]}, material: data/materials/stone.material.yaml, transform: {position: [0.0, 8.8, 0.0]}}
   - {name: roof top, mesh: {type: box, size: [10.0, 0.5, 8.0]}, material: data/materials/stone.material.yaml, transform: {position: [0.0, 9.35, 0.0]}}
   - {name: brick sphere, mesh: {type: sphere, radius: 0.8, segments: 48, rings: 24}, material: data/materials/brick.material.yaml, transform: {position: [-2.4, 5.3, -1.2]}}
-  - {name: metal sphere, mesh: {type: sphere, radius: 0.8, segments: 48, rings: 24}, material: data/materials/brushed_metal.material.yaml, transform: {position: [0.0, 5.3, -1.2], rotation: [0, 0, 25]}}
+  - {name: metal sphere, mesh: {type: sphere, radius: 0.8, segments: 48, rings: 24}, material: data/materials/pbr/brushed_steel.material.yaml, transform: {position: [0.0, 5.3, -1.2], rotation: [0, 0, 25]}}
   - {name: wood sphere, mesh: {type: sphere, radius: 0.8, segments: 48, rings: 24}, material: data/materials/wood.material.yaml, transform: {position: [2.4, 5.3, -1.2]}}
   - {name: rgb sphere, mesh: {type: sphere, radius: 0.7, segments: 48, rings: 24}, material: data/materials/white_plastic.material.yaml, transform: {position: [0.0, 5.2, 1.9]}}
   - {name: pastry, mesh: {type: model, file: data/models/pastry.obj}, material: data/materials/pastry.material.yaml, transform: {position: [-2.6, 4.5, 2.2], rotation: [0, 30, 0], scale: 1.3}}

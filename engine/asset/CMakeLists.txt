@@ -5,6 +5,7 @@ add_library(tessera_asset STATIC
   src/image_data.cpp
   src/image_filter.cpp
   src/png_encode.cpp
+  src/hdr_image.cpp
   src/mesh_data.cpp
   src/model_import.cpp
   src/model_validate.cpp

@@ -184,9 +184,11 @@ TEST_F(Pbr, MaterialRowMatchesGolden) {
     expectRejectedByGolden(renderScene("data/scenes/materials.scene.yaml", 256, 144, 0.0f,
                                        [&](render::Renderer& r) {
                                            noPost(r);
-                                           for (render::RenderObject& o : r.objects())
-                                               if (o.material->path() == "data/materials/pbr/gold_r40.material.yaml")
+                                           for (render::RenderObject& o : r.objects()) {
+                                               if (o.material->path() == "data/materials/pbr/gold_r40.material.yaml") {
                                                    ASSERT_TRUE(o.material->set("roughnessFactor", {0.44f}));
+                                               }
+                                           }
                                        },
                                        true),
                            "materials");

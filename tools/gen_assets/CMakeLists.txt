@@ -6,6 +6,7 @@ add_library(tessera_gen_assets_lib STATIC
   src/pastry.cpp
   src/model_writers.cpp
   src/generate.cpp
+  src/environment_hdr.cpp
 )
 target_include_directories(tessera_gen_assets_lib PUBLIC include)
 target_link_libraries(tessera_gen_assets_lib PUBLIC tessera_asset PRIVATE tessera_warnings)

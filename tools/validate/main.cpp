@@ -60,7 +60,8 @@ Diagnostics build(const std::string& path, FileKind kind, effect::Library& libra
             if (pipeline)
                 for (std::size_t i = 0; i < pipeline->passes.size(); ++i)
                     if (pipeline->passes[i].type == describe::PassType::Post)
-                        d.append(library.passMaterial(path + "#" + std::to_string(i), pipeline->passes[i].effect, pipeline->passes[i].parameters)
+                        d.append(library.passMaterial(path + "#" + std::to_string(i), pipeline->passes[i].effect, pipeline->passes[i].parameters, {},
+                                                      pipeline->passes[i].axes)
                                      .diagnostics());
             return d;
         }

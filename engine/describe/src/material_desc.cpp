@@ -31,43 +31,52 @@ Result<MaterialDesc> parseMaterialHeader(const Node& root) {
     return m;
 }
 
-namespace {
-// `axes: {QUALITY: high, SMOOTH: true}`: one value of each named axis of the effect.
-void readAxisChoices(const Node& node, const EffectDesc& effect, MaterialDesc& m, Diagnostics& d) {
+std::vector<AxisChoice> readAxisChoices(const Node& node, Diagnostics& d) {
+    std::vector<AxisChoice> out;
     if (!node.isMap()) {
         d.error(node.pos(), "axes must be a mapping of axis name to value");
-        return;
+        return out;
     }
-    std::vector<std::string> names;
-    for (const AxisDesc& a : effect.axes) names.push_back(a.name);
     for (std::size_t i = 0; i < node.size(); ++i) {
-        const Node& key = node.keys()[i];
         const Node& value = node.items()[i];
-        const AxisDesc* axis = effect.axis(key.text());
-        if (!axis) {
-            std::string message = "effect '" + m.effect + "' has no axis '" + key.text() + "'";
-            if (auto s = nearest(key.text(), names)) message += " (did you mean '" + *s + "'?)";
-            d.add({Severity::Error, key.pos(), message, {effect.pos}, {}});
+        if (!value.isScalar()) {
+            d.error(value.pos(), "an axis value must be a single word or boolean");
             continue;
         }
-        std::string wanted = value.text();
+        out.push_back({node.keys()[i].text(), node.keys()[i].pos(), value.text(), value.pos()});
+    }
+    return out;
+}
+
+void resolveAxisChoices(const std::vector<AxisChoice>& choices, const EffectDesc& effect, const std::string& effectPath,
+                        std::vector<Define>& switches, Diagnostics& d) {
+    std::vector<std::string> names;
+    for (const AxisDesc& a : effect.axes) names.push_back(a.name);
+    for (const AxisChoice& choice : choices) {
+        const AxisDesc* axis = effect.axis(choice.name);
+        if (!axis) {
+            std::string message = "effect '" + effectPath + "' has no axis '" + choice.name + "'";
+            if (auto s = nearest(choice.name, names)) message += " (did you mean '" + *s + "'?)";
+            d.add({Severity::Error, choice.namePos, message, {effect.pos}, {}});
+            continue;
+        }
+        std::string wanted = choice.value;
         if (axis->type == AxisType::Bool) {
-            const auto b = readBool(value, d);
-            if (!b) continue;
-            wanted = *b ? "true" : "false";
+            if (wanted == "yes" || wanted == "on" || wanted == "True" || wanted == "TRUE") wanted = "true";
+            if (wanted == "no" || wanted == "off" || wanted == "False" || wanted == "FALSE") wanted = "false";
         }
         std::optional<std::size_t> index;
-        for (std::size_t v = 0; v < axis->values.size() && value.isScalar(); ++v)
+        for (std::size_t v = 0; v < axis->values.size(); ++v)
             if (axis->values[v] == wanted) index = v;
         if (!index) {
-            d.add({Severity::Error, value.pos(), "axis '" + axis->name + "' has no value '" + value.text() + "' (expected: " + joinList(axis->values) + ")",
+            d.add({Severity::Error, choice.valuePos, "axis '" + axis->name + "' has no value '" + choice.value + "' (expected: " + joinList(axis->values) + ")",
                    {axis->pos}, {}});
             continue;
         }
-        m.switches.push_back({axis->name, axis->defineValue(*index), value.pos()});
+        switches.push_back({axis->name, axis->defineValue(*index), choice.valuePos});
     }
 }
-}  // namespace
+
 
 Result<MaterialDesc> parseMaterial(const Node& root, const EffectDesc& effect) {
     auto header = parseMaterialHeader(root);
@@ -78,7 +87,7 @@ Result<MaterialDesc> parseMaterial(const Node& root, const EffectDesc& effect) {
     (void)reader.optional("description");
     (void)reader.optional("abstract");
     (void)reader.optional("extends");
-    if (const Node* axes = reader.optional("axes")) readAxisChoices(*axes, effect, m, d);
+    if (const Node* axes = reader.optional("axes")) resolveAxisChoices(readAxisChoices(*axes, d), effect, m.effect, m.switches, d);
     std::vector<std::string> names;
     for (const ParameterDesc& p : effect.parameters) names.push_back(p.name);
     if (const Node* params = reader.optional("parameters")) {

@@ -52,7 +52,7 @@ TargetDesc readTarget(const Node& key, const Node& node, Diagnostics& d) {
 PassDesc readPass(const Node& node, Diagnostics& d) {
     PassDesc p;
     p.pos = node.pos();
-    MapReader r(node, d, "pass", {"type", "name", "queue", "target", "from", "clear", "clear_depth", "effect", "inputs", "output", "parameters", "enabled_if", "bypass", "form"});
+    MapReader r(node, d, "pass", {"type", "name", "queue", "target", "from", "clear", "clear_depth", "effect", "inputs", "output", "parameters", "axes", "enabled_if", "bypass", "form"});
     if (const Node* n = r.required("type"))
         if (auto e = readEnum<PassType>(*n, "pass type", d)) p.type = *e;
     if (const Node* n = r.optional("name"))
@@ -89,6 +89,7 @@ PassDesc readPass(const Node& node, Diagnostics& d) {
             p.parameters.push_back(v);
         }
     }
+    if (const Node* n = r.optional("axes")) p.axes = readAxisChoices(*n, d);
     if (const Node* n = r.optional("enabled_if"))
         if (auto s = readString(*n, d)) p.enabledIf = *s;
     if (const Node* n = r.optional("bypass"))

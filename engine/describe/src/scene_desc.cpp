@@ -24,6 +24,17 @@ glm::mat4 Transform::matrix() const {
     return glm::scale(m, scale);
 }
 
+const Light* SceneDesc::sun() const {
+    for (const Light& l : lights)
+        if (l.type == LightType::Directional && (environment.sky.sun.empty() || l.name == environment.sky.sun)) return &l;
+    return nullptr;
+}
+
+glm::vec3 SceneDesc::sunDirection() const {
+    const Light* l = sun();
+    return l ? glm::normalize(-l->direction) : glm::normalize(glm::vec3(0.3f, 0.7f, 0.4f));
+}
+
 namespace {
 
 void readVec3(const Node* n, glm::vec3& out, Diagnostics& d) {
@@ -192,6 +203,54 @@ Object readObject(const Node& node, std::size_t index, Diagnostics& d) {
     return o;
 }
 
+Environment readEnvironment(const Node& node, Diagnostics& d) {
+    Environment env;
+    env.present = true;
+    env.pos = node.pos();
+    MapReader e(node, d, "environment", {"color", "intensity", "sky", "image", "rotation", "size"});
+    if (!e.valid()) return env;
+    readVec3(e.optional("color"), env.color, d);
+    readFloat(e.optional("intensity"), env.intensity, d, 0.0f, 1e5f, "environment intensity");
+    readFloat(e.optional("rotation"), env.rotationDegrees, d, -360.0f, 360.0f, "environment rotation (degrees)");
+    if (const Node* n = e.optional("size"))
+        if (auto v = readInt(*n, d)) {
+            if (*v < 16 || *v > 1024 || (*v & (*v - 1)) != 0)
+                d.error(n->pos(), "environment size must be a power of two from 16 to 1024, found " + n->text());
+            else
+                env.size = *v;
+        }
+    const Node* sky = e.optional("sky");
+    const Node* image = e.optional("image");
+    if (sky && image) d.error(image->pos(), "an environment is either a sky or an image, not both (remove 'sky' or 'image')");
+    if (image) {
+        if (auto path = readString(*image, d)) {
+            env.source = EnvironmentSource::Image;
+            env.image = *path;
+            env.imagePos = image->pos();
+        }
+    }
+    if (sky) {
+        env.source = EnvironmentSource::Sky;
+        if (sky->isScalar()) {
+            if (auto on = readBool(*sky, d); on && !*on) env.source = EnvironmentSource::Uniform;
+        } else {
+            MapReader k(*sky, d, "sky", {"turbidity", "ground", "sun", "sun_disc"});
+            readFloat(k.optional("turbidity"), env.sky.turbidity, d, 1.7f, 10.0f, "sky turbidity");
+            readVec3(k.optional("ground"), env.sky.ground, d);
+            if (const Node* sun = k.optional("sun"))
+                if (auto name = readString(*sun, d)) {
+                    env.sky.sun = *name;
+                    env.sky.sunPos = sun->pos();
+                }
+            if (const Node* disc = k.optional("sun_disc"))
+                if (auto on = readBool(*disc, d)) env.sky.sunDisc = *on;
+            k.finish();
+        }
+    }
+    e.finish();
+    return env;
+}
+
 }  // namespace
 
 Result<SceneDesc> parseScene(const Node& root) {
@@ -209,18 +268,7 @@ Result<SceneDesc> parseScene(const Node& root) {
         }
     if (const Node* n = r.optional("camera")) s.camera = readCamera(*n, d);
     readVec3(r.optional("ambient"), s.ambient, d);
-    if (const Node* n = r.optional("environment")) {
-        MapReader e(*n, d, "environment", {"color", "intensity"});
-        s.environment.present = true;
-        s.environment.pos = n->pos();
-        readVec3(e.optional("color"), s.environment.color, d);
-        if (const Node* i = e.optional("intensity"))
-            if (auto v = readNumber(*i, d)) {
-                if (*v < 0.0 || *v > 1e5) d.error(i->pos(), "environment intensity must be between 0 and 100000");
-                s.environment.intensity = static_cast<float>(*v);
-            }
-        e.finish();
-    }
+    if (const Node* n = r.optional("environment")) s.environment = readEnvironment(*n, d);
     if (const Node* n = r.optional("lights")) {
         if (!n->isSequence()) d.error(n->pos(), "lights must be a list");
         for (std::size_t i = 0; n->isSequence() && i < n->size(); ++i) {
@@ -239,6 +287,8 @@ Result<SceneDesc> parseScene(const Node& root) {
         if (!n->isSequence()) d.error(n->pos(), "objects must be a list");
         for (std::size_t i = 0; n->isSequence() && i < n->size(); ++i) s.objects.push_back(readObject(n->items()[i], i, d));
     }
+    if (!s.environment.sky.sun.empty() && (!s.sun() || s.sun()->name != s.environment.sky.sun))
+        d.error(s.environment.sky.sunPos, "the sky follows the directional light '" + s.environment.sky.sun + "', which the scene does not have");
     r.finish();
     if (d.hasErrors()) return d;
     return Result<SceneDesc>(std::move(s), std::move(d));  // with its warnings
@@ -247,6 +297,8 @@ Result<SceneDesc> parseScene(const Node& root) {
 void validateScene(const SceneDesc& s, const asset::AssetRoots& roots, Diagnostics& d) {
     auto exists = [&](const std::string& p) { return std::filesystem::exists(roots.resolve(p)); };
     if (!exists(s.pipeline)) d.error(s.pipelinePos, "pipeline file '" + s.pipeline + "' does not exist");
+    if (s.environment.source == EnvironmentSource::Image && !exists(s.environment.image))
+        d.error(s.environment.imagePos, "environment image '" + s.environment.image + "' does not exist");
     for (const Object& o : s.objects) {
         if (!exists(o.material)) d.error(o.materialPos, "material file '" + o.material + "' does not exist");
         if (o.mesh.kind == MeshKind::Model && !exists(o.mesh.model)) d.error(o.mesh.pos, "model file '" + o.mesh.model + "' does not exist");

@@ -98,7 +98,7 @@ Result<Material*> Library::modelMaterial(const std::string& basePath, const asse
 }
 
 Result<Material*> Library::passMaterial(const std::string& key, const std::string& effectPath, const std::vector<MaterialValue>& values,
-                                        const std::string& outputImageFormat) {
+                                        const std::string& outputImageFormat, const std::vector<describe::AxisChoice>& axes) {
     auto fx = effect(effectPath);
     if (!fx) return std::move(fx.diagnostics());
     MaterialDesc desc;
@@ -107,6 +107,7 @@ Result<Material*> Library::passMaterial(const std::string& key, const std::strin
     desc.outputImageFormat = outputImageFormat;
     Diagnostics d = fx.diagnostics();
     describe::validateMaterialValues(values, (*fx)->desc(), effectPath, d);
+    describe::resolveAxisChoices(axes, (*fx)->desc(), effectPath, desc.switches, d);
     desc.values = values;
     if (d.hasErrors()) return d;
     auto built = Material::create(desc, **fx, mTextures);

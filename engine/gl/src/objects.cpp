@@ -90,9 +90,22 @@ void Texture::clearDepthLayers(int first, int count, float depth) const {
     glClearTexSubImage(mId, 0, 0, 0, first, mWidth, mHeight, count, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
 }
 
-void Texture::read(GLenum format, GLenum type, std::size_t bytes, void* out) const {
+void Texture::clearColor(const float rgba[4]) const {
+    for (int level = 0; level < mLevels; ++level) glClearTexImage(mId, level, GL_RGBA, GL_FLOAT, rgba);
+}
+
+void Texture::readLevel(int level, GLenum format, GLenum type, std::size_t bytes, void* out) const {
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glGetTextureImage(mId, 0, format, type, static_cast<GLsizei>(bytes), out);
+    glGetTextureImage(mId, level, format, type, static_cast<GLsizei>(bytes), out);
+}
+
+void Texture::copyLevelFrom(const Texture& from, int fromLevel, int toLevel) const {
+    const int w = std::max(1, from.width() >> fromLevel);
+    const int h = std::max(1, from.height() >> fromLevel);
+    GLint depth = 1;
+    glGetTextureLevelParameteriv(from.id(), fromLevel, GL_TEXTURE_DEPTH, &depth);
+    if (from.target() == GL_TEXTURE_CUBE_MAP) depth = 6;
+    glCopyImageSubData(from.id(), from.target(), fromLevel, 0, 0, 0, mId, mTarget, toLevel, 0, 0, 0, w, h, depth);
 }
 
 Sampler::Sampler(std::string_view label) : Handle(createOne([](GLuint* id) { glCreateSamplers(1, id); })) { setLabel(label); }

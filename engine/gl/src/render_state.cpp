@@ -97,12 +97,12 @@ void StateTracker::setPatchVertices(int count) {
     mPatchVertices = count;
 }
 
-void StateTracker::bindImage(int unit, GLuint texture, GLenum access, GLenum format) {
+void StateTracker::bindImage(int unit, GLuint texture, GLenum access, GLenum format, int level, bool layered) {
     TESSERA_ASSERT(unit >= 0 && unit < kMaxImageUnits);
     ImageBinding& b = mImages[static_cast<std::size_t>(unit)];
-    if (b.texture == texture && b.access == access && b.format == format) return void(++mDropped);
-    glBindImageTexture(static_cast<GLuint>(unit), texture, 0, GL_FALSE, 0, access, format);
-    b = {texture, access, format};
+    if (b.texture == texture && b.access == access && b.format == format && b.level == level && b.layered == layered) return void(++mDropped);
+    glBindImageTexture(static_cast<GLuint>(unit), texture, level, layered ? GL_TRUE : GL_FALSE, 0, access, format);
+    b = {texture, access, format, level, layered};
 }
 
 void StateTracker::invalidate() {

@@ -131,7 +131,7 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
         // A compute form writes its target through an image the engine declares with the target's format.
         const TargetDesc* t = mPipeline.target(pass.target);
         auto material = mLibrary.passMaterial(mPipeline.path + "#" + std::to_string(i), pass.effect, pass.parameters,
-                                              t ? imageFormatName(t->format) : std::string());
+                                              t ? imageFormatName(t->format) : std::string(), pass.axes);
         d.append(material.diagnostics());
         if (material) mPostMaterials[i] = *material;
     }
@@ -147,6 +147,7 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     for (const RenderObject& o : mObjects)
         if (const effect::CompiledProgram* p = o.material->drawProgram(describe::PassKind::Forward)) needsDfg = needsDfg || p->engineUnit("tessera_dfgLut") >= 0;
     d.append(mEnvironment.prepare(mLibrary, mState, needsDfg));
+    d.append(mEnvironment.update(mScene, mLibrary, mState));
     if (d.hasErrors()) return d;
     mFarDepth = gl::Texture("far-plane depth", GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, 1, 1, 1);
     mFarDepth.clear(1.0f);
@@ -200,7 +201,7 @@ void Renderer::uploadLights() {
     mShadows->describe(mScene, block);
     block.count = glm::ivec4(static_cast<int>(std::min(mScene.lights.size(), describe::kMaxLights)), 0, 0, 0);
     block.ambient = glm::vec4(mScene.ambient, 0.0f);
-    EnvironmentLighting::fill(mScene.environment, block);
+    mEnvironment.fill(block);
     mLightsBuffer.update(0, sizeof block, &block);
     mState.bindUniformBuffer(effect::block::kLights, mLightsBuffer.id(), 0, sizeof(LightsBlock));
 }
@@ -218,7 +219,8 @@ void Renderer::bindEngineTextures(const effect::CompiledProgram& program) {
         mState.bindTexture(unit, mShadows->mapsCube().id());
         mState.bindSampler(unit, 0);
     }
-    mEnvironment.bind(program, mState, mLibrary.textures().sampler({describe::Filter::Linear, describe::Wrap::Clamp, 1.0f}));
+    mEnvironment.bind(program, mState, mLibrary.textures().sampler({describe::Filter::Linear, describe::Wrap::Clamp, 1.0f}),
+                      mLibrary.textures().sampler({describe::Filter::Trilinear, describe::Wrap::Clamp, 1.0f}));
 }
 
 void Renderer::drawObject(const RenderObject& object, describe::PassKind pass, GLsizei instances, bool wireframe) {
@@ -362,6 +364,8 @@ void Renderer::render(const FrameSettings& settings) {
         std::memcpy(objects.data() + static_cast<std::size_t>(o.slot) * kObjectStride, &b, sizeof b);
     }
     mObjectBuffer.update(0, objects.size(), objects.data());
+    // The environment follows its sun: an edit of either rebuilds it here (a failure is reported once).
+    if (Diagnostics d = mEnvironment.update(mScene, mLibrary, mState); d.hasErrors()) mLogger.error(d.str());
     uploadLights();
     mTimings.clear();
     mSceneDepth = nullptr;

@@ -1,10 +1,12 @@
 // Light from every direction (the scene's `environment:`), for every lit effect. Diffuse: irradiance as
 // spherical harmonics of bands 0-2, already convolved with the cosine lobe by the engine (render/environment.cpp),
-// so E(n) is a dot product. Specular: the radiance arriving along the reflected ray, prefiltered for the
-// roughness. The environment is uniform today, where that radiance is its colour at every roughness.
+// so E(n) is a dot product. Specular: the radiance arriving along the reflected ray, from the GGX-prefiltered
+// cube map (one level per perceptual roughness 0, .25, .5, .75, 1; trilinear between them).
 #ifndef TESSERA_ENVIRONMENT_GLSL
 #define TESSERA_ENVIRONMENT_GLSL
 #include "tessera/lights.glsl"
+
+uniform samplerCube tessera_environmentMap;
 
 bool tessera_hasEnvironment() { return lights.environment.w > 0.5; }
 
@@ -24,6 +26,6 @@ vec3 tessera_environmentIrradiance(vec3 n) {
 
 // Radiance along R, prefiltered for a GGX lobe of the given perceptual roughness.
 vec3 tessera_environmentRadiance(vec3 R, float perceptualRoughness) {
-    return lights.environment.rgb;
+    return textureLod(tessera_environmentMap, R, perceptualRoughness * lights.environment.x).rgb;
 }
 #endif

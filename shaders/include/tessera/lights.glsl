@@ -28,8 +28,10 @@ layout(std140) uniform Lights {
     ivec4 count;
     vec4 ambient;
     TesseraCascade cascades[TESSERA_MAX_CASCADE_SLOTS];
-    vec4 environment;       // rgb: radiance of a uniform environment, w: 1 when the scene has an environment
+    vec4 environment;       // x: last level of the prefiltered map, w: 1 when the scene has an environment
     vec4 environmentSH[9];  // irradiance: E(n) = sum of environmentSH[i].rgb * Y_i(n) (tessera/environment.glsl)
+    vec4 sun;               // xyz towards the sun the sky follows, w: cos of its disc's radius (> 1: no disc)
+    vec4 sunRadiance;       // rgb: radiance of the disc
 } lights;
 
 int tessera_lightType(int i) { return int(lights.items[i].positionType.w + 0.5); }

@@ -57,6 +57,6 @@ passes:
     effect: data/effects/tonemap.effect.yaml
     inputs: {sceneColor: dof}
     output: ldr
-    parameters: {exposure: 1.0}
+    parameters: {ev100: -0.263}
   - {type: ui, name: ui}
 output: ldr

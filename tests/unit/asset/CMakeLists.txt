@@ -2,6 +2,7 @@ include(GoogleTest)
 
 add_executable(tessera_asset_tests
   image_data_test.cpp
+  hdr_image_test.cpp
   model_import_test.cpp
   hostile_model_test.cpp
   asset_roots_test.cpp

@@ -4,6 +4,7 @@
 #include <string_view>
 #include <system_error>
 
+#include "tessera/asset/hdr_image.hpp"
 #include "tessera/asset/image_data.hpp"
 #include "tessera/core/text.hpp"
 #include "tessera/gen_assets/model_writers.hpp"
@@ -98,12 +99,23 @@ void addModels(std::vector<GeneratedFile>& files) {
              "Baked-dough colour: pale underside, golden top, browned ridges that follow the mesh's spiral and darker tips.");
 }
 
+void addEnvironments(std::vector<GeneratedFile>& files) {
+    const asset::ImageData sky = generateEnvironmentHdr(256);
+    files.push_back({"environments/studio_sky.hdr",
+                     "256x128 Radiance RGBE, equirectangular (u: longitude from -Z through +X, v: from +Y down). A blue sky "
+                     "brightening to a warm horizon, a darker ground, a soft 30x16-degree light panel (radiance 4) and a "
+                     "5-degree sun disc of radiance 40 at 35 degrees elevation: the environment of `materials_hdr.scene.yaml` and of "
+                     "the prefiltering tests.",
+                     asset::encodeHdr(sky)});
+}
+
 }  // namespace
 
 std::vector<GeneratedFile> generateAll() {
     std::vector<GeneratedFile> files;
     addTextures(files);
     addModels(files);
+    addEnvironments(files);
     const std::string conventions =
         "Conventions (shared with `engine/asset` and `engine/effect`): PNG rows are top first, uv follows OpenGL "
         "(v = 0 is the bottom row; the texture cache flips rows on upload), so +V runs up the image. Normal maps are "
@@ -115,6 +127,10 @@ std::vector<GeneratedFile> generateAll() {
                                     "Models are loaded by `tessera::asset::importModel` (Assimp). The glTF stores 1 - v "
                                     "(glTF's uv origin is top-left) and Assimp flips it back, so both files give the same UVs "
                                     "after import. " + conventions))});
+    files.push_back({"environments/README.md", "",
+                     bytesOf(readme(files, "environments",
+                                    "Environment images are equirectangular Radiance `.hdr` files of linear radiance, read by "
+                                    "`tessera::asset::loadHdrImage` and turned into cube maps on the GPU (`engine/render/environment.hpp`)."))});
     return files;
 }
 

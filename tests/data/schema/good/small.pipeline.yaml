@@ -7,5 +7,5 @@ targets:
 passes:
   - {type: shadows, name: shadows}
   - {type: scene, name: opaque, queue: opaque, target: hdr, clear: [0, 0, 0, 1]}
-  - {type: post, name: tonemap, effect: data/effects/tonemap.effect.yaml, inputs: {sceneColor: hdr}, output: ldr, parameters: {exposure: 1.0}, enabled_if: tonemap}
+  - {type: post, name: tonemap, effect: data/effects/tonemap.effect.yaml, inputs: {sceneColor: hdr}, output: ldr, parameters: {ev100: -0.263}, enabled_if: tonemap}
 output: ldr

@@ -21,6 +21,21 @@ struct MaterialValue {
     SourcePos valuePos;         // the value itself (pos is its key); unknown for values the engine made
 };
 
+// One `axes:` entry as written (a material's, or a pipeline pass's), before it is checked against an effect.
+struct AxisChoice {
+    std::string name;
+    SourcePos namePos;
+    std::string value;  // the scalar's text (booleans also as yes/no/on/off)
+    SourcePos valuePos;
+};
+
+// `axes: {QUALITY: high, SMOOTH: true}` as written; errors for a non-mapping.
+[[nodiscard]] std::vector<AxisChoice> readAxisChoices(const Node& node, Diagnostics& d);
+// Each choice against the effect's axes, into the defines it selects; unknown axes and values are errors
+// (with the nearest name and the expected values). `effectPath` names the effect in messages.
+void resolveAxisChoices(const std::vector<AxisChoice>& choices, const EffectDesc& effect, const std::string& effectPath,
+                        std::vector<Define>& switches, Diagnostics& d);
+
 struct MaterialDesc {
     std::string path;
     SourcePos pos;

@@ -44,6 +44,7 @@ struct PassDesc {
     std::string effect;
     std::vector<std::pair<std::string, std::string>> inputs;  // sampler parameter -> target name ("name.depth" for depth)
     std::vector<MaterialValue> parameters;
+    std::vector<AxisChoice> axes;  // the effect's permutation axes this pass picks (`axes:`), checked when it is built
     std::string enabledIf;  // a pipeline switch (see PipelineDesc::switches); empty: always on
     std::string bypass;     // when disabled: copy this input's target to the output instead (keeps the chain whole)
     enum class Form { Default, Fragment, Compute } form = Form::Default;  // `auto` (the pipeline's post_form), fragment, compute

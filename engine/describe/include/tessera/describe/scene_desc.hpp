@@ -112,13 +112,30 @@ struct Object {
     bool castShadows = true;
 };
 
-// Light arriving from every direction (image-based lighting). Today a uniform radiance; a sky and HDR images
-// are the next kinds (issue #14).
+// Light arriving from every direction (image-based lighting): a uniform radiance, a physically based sky
+// that follows a directional light (the sun), or a Radiance .hdr image in equirectangular layout. The engine
+// builds a cube map of it, a GGX-prefiltered mip chain and its irradiance (render/environment.hpp).
+enum class EnvironmentSource { Uniform, Sky, Image };
+
+struct Sky {
+    float turbidity = 3.0f;       // Preetham's haze: 1.7 very clear .. 10 hazy
+    glm::vec3 ground{0.3f};       // albedo of the ground below the horizon
+    std::string sun;              // the directional light whose direction it follows; empty: the first one
+    SourcePos sunPos;
+    bool sunDisc = true;          // draw the sun's disc in the background (its light is the light's, not the sky's)
+};
+
 struct Environment {
     bool present = false;
     SourcePos pos;
-    glm::vec3 color{1.0f};   // radiance of the uniform environment, linear RGB
-    float intensity = 1.0f;  // multiplies it
+    EnvironmentSource source = EnvironmentSource::Uniform;
+    glm::vec3 color{1.0f};        // uniform: its radiance; sky and image: a tint
+    float intensity = 1.0f;       // multiplies it; for the sky, the zenith's luminance
+    float rotationDegrees = 0.0f; // about +Y (sky and image)
+    std::string image;            // .hdr file (image source)
+    SourcePos imagePos;
+    Sky sky;
+    int size = 128;               // cube face size in texels (power of two, 16..1024)
 };
 
 struct SceneDesc {
@@ -130,6 +147,10 @@ struct SceneDesc {
     Environment environment;
     std::vector<Light> lights;
     std::vector<Object> objects;
+    // The directional light the sky follows (named by the sky, else the first); nullptr when there is none.
+    [[nodiscard]] const Light* sun() const;
+    // Towards the sun: from that light, or a default 44 degrees high when there is none.
+    [[nodiscard]] glm::vec3 sunDirection() const;
 };
 
 [[nodiscard]] Result<SceneDesc> parseScene(const Node& root);
@@ -150,6 +171,10 @@ struct EnumNames<describe::CubeShadowMethod> {
 template <>
 struct EnumNames<describe::MeshKind> {
     static constexpr std::array<std::string_view, 5> kNames{"patch_grid", "sphere", "box", "cylinder", "model"};
+};
+template <>
+struct EnumNames<describe::EnvironmentSource> {
+    static constexpr std::array<std::string_view, 3> kNames{"color", "sky", "image"};
 };
 template <>
 struct EnumNames<describe::Queue> {

@@ -27,7 +27,8 @@ public:
     // A material owned by a pipeline pass: the effect with the pass's parameter values. `outputImageFormat`:
     // the GLSL image format of the target the pass's compute form writes (empty: rgba16f).
     [[nodiscard]] Result<Material*> passMaterial(const std::string& key, const std::string& effectPath,
-                                                 const std::vector<describe::MaterialValue>& values, const std::string& outputImageFormat = {});
+                                                 const std::vector<describe::MaterialValue>& values, const std::string& outputImageFormat = {},
+                                                 const std::vector<describe::AxisChoice>& axes = {});
     [[nodiscard]] TextureCache& textures() { return mTextures; }
     [[nodiscard]] const asset::AssetRoots& roots() const { return mRoots; }
     [[nodiscard]] const describe::Capabilities& capabilities() const { return mCapabilities; }

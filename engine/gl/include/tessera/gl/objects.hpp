@@ -81,8 +81,14 @@ public:
     void clear(float value) const;
     // Level 0 of layers [first, first + count) (cube arrays count faces) set to a depth value.
     void clearDepthLayers(int first, int count, float depth) const;
+    // Every level (every face and layer) set to one colour.
+    void clearColor(const float rgba[4]) const;
     // Level 0 read back (pack alignment 1), rows bottom first as GL stores them.
-    void read(GLenum format, GLenum type, std::size_t bytes, void* out) const;
+    void read(GLenum format, GLenum type, std::size_t bytes, void* out) const { readLevel(0, format, type, bytes, out); }
+    // One level read back; a cube map gives its six faces in GL's order, one after the other.
+    void readLevel(int level, GLenum format, GLenum type, std::size_t bytes, void* out) const;
+    // Copies level `fromLevel` of `from` (same size there, every face or layer) into level `toLevel`.
+    void copyLevelFrom(const Texture& from, int fromLevel, int toLevel) const;
     [[nodiscard]] GLenum target() const { return mTarget; }
     [[nodiscard]] GLenum internalFormat() const { return mInternalFormat; }
     [[nodiscard]] int width() const { return mWidth; }

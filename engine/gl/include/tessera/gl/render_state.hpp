@@ -40,8 +40,8 @@ public:
     void bindFramebuffer(GLuint framebuffer);
     void viewport(int x, int y, int width, int height);
     void setPatchVertices(int count);
-    // Image unit `unit` for a compute stage's writes (level 0, layer 0).
-    void bindImage(int unit, GLuint texture, GLenum access, GLenum format);
+    // Image unit `unit` for a compute stage's writes: one level, layer 0, or every layer (a cube map's faces).
+    void bindImage(int unit, GLuint texture, GLenum access, GLenum format, int level = 0, bool layered = false);
     // Forget everything known: the next call of each kind reaches GL.
     void invalidate();
 
@@ -73,6 +73,8 @@ private:
         GLuint texture = ~0u;
         GLenum access = 0;
         GLenum format = 0;
+        int level = 0;
+        bool layered = false;
     };
     static constexpr int kMaxImageUnits = 8;
     std::array<ImageBinding, kMaxImageUnits> mImages{};

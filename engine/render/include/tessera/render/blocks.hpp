@@ -46,8 +46,10 @@ struct LightsBlock {
     glm::ivec4 count{0};    // x = number of lights
     glm::vec4 ambient{0.0f};
     CascadeData cascades[describe::kMaxCascadeSlots];
-    glm::vec4 environment{0.0f};  // rgb: radiance of a uniform environment (what specular reflects today), w: 1 when there is one
+    glm::vec4 environment{0.0f};  // x: the prefiltered map's last level (perceptual roughness 1), w: 1 when there is one
     glm::vec4 environmentSH[9]{};  // irradiance E(n) = sum of rgb * Y_i(n), real spherical harmonics of bands 0-2
+    glm::vec4 sun{0.0f, 1.0f, 0.0f, 2.0f};  // xyz towards the sun the sky follows, w: cos of its disc's radius (> 1: no disc)
+    glm::vec4 sunRadiance{0.0f};            // rgb: radiance of the disc
 };
 
 struct ObjectBlock {

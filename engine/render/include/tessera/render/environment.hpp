@@ -1,8 +1,12 @@
 #pragma once
-// Light from every direction (the scene's `environment:`) and the tables image-based lighting needs: the
-// irradiance as spherical harmonics in the light block, and the split-sum DFG table of the PBR material,
-// built on the GPU (shaders/engine/dfg_lut.comp) when a program reads it.
+// Light from every direction (the scene's `environment:`), built on the GPU: a source cube map (from the sky,
+// an equirectangular .hdr image, or a uniform colour) with its box-filtered mips, a GGX-prefiltered copy with
+// one level per perceptual roughness 0, .25, .5, .75, 1 (shaders/engine/env_prefilter.comp), the irradiance
+// as spherical harmonics of bands 0-2 (env_sh.comp, convolved here with the cosine lobe), and the split-sum
+// DFG table of the PBR material (dfg_lut.comp). Rebuilt whenever what it is made of changes: the environment
+// block, or the sun the sky follows.
 #include <array>
+#include <optional>
 
 #include <glm/glm.hpp>
 
@@ -16,24 +20,75 @@
 namespace tessera::render {
 
 inline constexpr int kDfgLutSize = 64;
+inline constexpr int kEnvironmentLevels = 5;  // prefiltered levels: perceptual roughness = level / 4
 inline constexpr const char* kDfgLutEffect = "data/effects/engine/dfg_lut.effect.yaml";
+inline constexpr const char* kEnvSkyEffect = "data/effects/engine/env_sky.effect.yaml";
+inline constexpr const char* kEnvEquirectEffect = "data/effects/engine/env_equirect.effect.yaml";
+inline constexpr const char* kEnvPrefilterEffect = "data/effects/engine/env_prefilter.effect.yaml";
+inline constexpr const char* kEnvShEffect = "data/effects/engine/env_sh.effect.yaml";
 
-// Irradiance SH (bands 0-2, real basis, cosine lobe convolved in) of a uniform environment of this radiance:
-// E(n) = pi * radiance for every n.
+// The cosine-lobe convolution of SH coefficients of radiance (bands 0-2): irradiance coefficients, so that
+// E(n) = sum of c_i Y_i(n) (Ramamoorthi and Hanrahan 2001: pi, 2 pi / 3, pi / 4).
+[[nodiscard]] std::array<glm::vec3, 9> irradianceFromRadianceSh(const std::array<glm::vec3, 9>& radiance);
+// Irradiance SH of a uniform environment of this radiance: E(n) = pi * radiance for every n.
 [[nodiscard]] std::array<glm::vec3, 9> irradianceShOfUniform(const glm::vec3& radiance);
+
+struct EnvironmentSettings {
+    int samples = 64;      // GGX samples per prefiltered texel
+    float lodBias = 1.0f;  // added to the PDF-based source level
+};
 
 class EnvironmentLighting {
 public:
     // Builds the DFG table once (the first time `needed`); problems of its compute program come back.
     [[nodiscard]] Diagnostics prepare(effect::Library& library, gl::StateTracker& state, bool needed);
+    // Builds the cube maps and irradiance of the scene's environment when they are missing or what they are
+    // made of changed (cheap to call every frame). Errors (a broken .hdr) keep the last good build.
+    [[nodiscard]] Diagnostics update(const describe::SceneDesc& scene, effect::Library& library, gl::StateTracker& state);
     // The environment's part of the light block.
-    static void fill(const describe::Environment& environment, LightsBlock& block);
-    // Binds the table where `program` reads it (`tessera_dfgLut`).
-    void bind(const effect::CompiledProgram& program, gl::StateTracker& state, const gl::Sampler& linearClamp) const;
+    void fill(LightsBlock& block) const;
+    // Binds the tables where `program` reads them (`tessera_dfgLut`, `tessera_environmentMap`).
+    void bind(const effect::CompiledProgram& program, gl::StateTracker& state, const gl::Sampler& linearClamp, const gl::Sampler& trilinear) const;
+
     [[nodiscard]] const gl::Texture& dfgLut() const { return mDfgLut; }
+    [[nodiscard]] const gl::Texture& source() const { return mSource; }
+    [[nodiscard]] const gl::Texture& prefiltered() const { return mPrefiltered; }
+    [[nodiscard]] const std::array<glm::vec3, 9>& irradianceSh() const { return mIrradianceSh; }
+    [[nodiscard]] double lastBuildMilliseconds() const { return mLastBuildMs; }
+    [[nodiscard]] int builds() const { return mBuilds; }
+    EnvironmentSettings settings;
 
 private:
-    gl::Texture mDfgLut;  // RG16F: x = A, y = B; u = N.V, v = perceptual roughness
+    struct Inputs {
+        describe::EnvironmentSource source = describe::EnvironmentSource::Uniform;
+        glm::vec3 radiance{0.0f};  // colour times intensity
+        float rotation = 0.0f;
+        std::string image;
+        int size = 0;
+        float turbidity = 0.0f;
+        glm::vec3 ground{0.0f};
+        glm::vec3 sun{0.0f};
+        int samples = 0;
+        float lodBias = 0.0f;
+        bool operator==(const Inputs&) const = default;
+    };
+    [[nodiscard]] Diagnostics build(const Inputs& inputs, const describe::SceneDesc& scene, effect::Library& library, gl::StateTracker& state);
+    [[nodiscard]] Diagnostics dispatchSource(const Inputs& inputs, const describe::SceneDesc& scene, effect::Library& library, gl::StateTracker& state);
+
+    gl::Texture mDfgLut;       // RG16F: x = A, y = B; u = N.V, v = perceptual roughness
+    gl::Texture mSource;       // RGBA16F cube with box-filtered mips
+    gl::Texture mPrefiltered;  // RGBA16F cube, kEnvironmentLevels levels
+    gl::Texture mEquirect;     // the image source, RGB32F with mips
+    gl::Texture mShTexels;     // 9x1 RGBA32F: radiance SH written by env_sh.comp
+    std::optional<Inputs> mBuilt;
+    std::optional<Inputs> mFailed;
+    std::array<glm::vec3, 9> mIrradianceSh{};
+    bool mPresent = false;
+    glm::vec3 mSunDirection{0.0f, 1.0f, 0.0f};
+    bool mSunDisc = false;
+    glm::vec3 mSunRadiance{0.0f};
+    double mLastBuildMs = 0.0;
+    int mBuilds = 0;
 };
 
 }  // namespace tessera::render

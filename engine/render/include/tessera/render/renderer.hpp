@@ -73,7 +73,7 @@ public:
     [[nodiscard]] std::vector<RenderObject>& objects() { return mObjects; }
     [[nodiscard]] const std::vector<PassTiming>& timings() const { return mTimings; }
     [[nodiscard]] ShadowMaps& shadows() { return *mShadows; }
-    [[nodiscard]] const EnvironmentLighting& environment() const { return mEnvironment; }
+    [[nodiscard]] EnvironmentLighting& environment() { return mEnvironment; }
     [[nodiscard]] gl::StateTracker& state() { return mState; }
     [[nodiscard]] std::vector<effect::Material*>& postMaterials() { return mPostMaterials; }
 

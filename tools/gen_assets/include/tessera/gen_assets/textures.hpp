@@ -48,3 +48,13 @@ struct SurfaceTextures {
 [[nodiscard]] asset::ImageData generateSolid(int size, float red, float green, float blue);
 
 }  // namespace tessera::gen_assets
+
+namespace tessera::gen_assets {
+
+// An equirectangular HDR environment (RGB F32, width x width/2; u: longitude from -Z through +X, v: from +Y
+// down, as shaders/include/tessera/cubemap.glsl reads it): a blue sky brightening to a warm horizon, a
+// darker ground, a soft rectangular light panel and a small sun disc of radiance 40 (the hard case for
+// prefiltering: a source much brighter and smaller than the lobe).
+[[nodiscard]] asset::ImageData generateEnvironmentHdr(int width);
+
+}  // namespace tessera::gen_assets
