@@ -58,6 +58,7 @@ passes:
     effect: data/effects/tonemap.effect.yaml
     inputs: {sceneColor: dof}
     output: ldr
-    parameters: {ev100: -0.263}
+    parameters: {ev100: -0.263}  # EV100 log2(1 / 1.2): radiance 1 exposes to 1
+    axes: {TONEMAP: aces}        # or neutral (Khronos PBR Neutral), agx
   - {type: ui, name: ui}
 output: ldr

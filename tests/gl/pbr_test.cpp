@@ -171,16 +171,18 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
     }
 }
 
-TEST_F(Pbr, MaterialRowMatchesGolden) {
-    // The row of data/scenes/materials.scene.yaml (roughness 0..1, gold above, red dielectric below), post off.
-    auto noPost = [](render::Renderer& r) {
-        r.pipeline().setSwitch("bloom", false);
-        r.pipeline().setSwitch("dof", false);
-    };
+void noPost(render::Renderer& r) {
+    r.pipeline().setSwitch("bloom", false);
+    r.pipeline().setSwitch("dof", false);
+}
+
+TEST_F(Pbr, MaterialRowUnderTheSkyMatchesGolden) {
+    // The row of data/scenes/materials.scene.yaml (roughness 0..1, gold above, red dielectric below) under
+    // the sky that follows its sun, post off.
     const asset::ImageData image = renderScene("data/scenes/materials.scene.yaml", 256, 144, 0.0f, noPost);
     writeArtifact(image, "materials");
     expectMatchesGolden(image, "materials");
-    // Control: the middle gold sphere 10% rougher (0.4 -> 0.44).
+    // Controls: the middle gold sphere 10% rougher (0.4 -> 0.44); the sky 10% hazier (turbidity 3 -> 3.3).
     expectRejectedByGolden(renderScene("data/scenes/materials.scene.yaml", 256, 144, 0.0f,
                                        [&](render::Renderer& r) {
                                            noPost(r);
@@ -192,6 +194,28 @@ TEST_F(Pbr, MaterialRowMatchesGolden) {
                                        },
                                        true),
                            "materials");
+    expectRejectedByGolden(renderScene("data/scenes/materials.scene.yaml", 256, 144, 0.0f,
+                                       [&](render::Renderer& r) {
+                                           noPost(r);
+                                           r.scene().environment.sky.turbidity = 3.3f;
+                                       },
+                                       true),
+                           "materials");
+}
+
+TEST_F(Pbr, MaterialRowUnderTheHdrImageMatchesGolden) {
+    // The same row lit by the generated .hdr (data/environments/studio_sky.hdr), post off.
+    const asset::ImageData image = renderScene("data/scenes/materials_hdr.scene.yaml", 256, 144, 0.0f, noPost);
+    writeArtifact(image, "materials_hdr");
+    expectMatchesGolden(image, "materials_hdr");
+    // Control: the image turned 3 degrees further (40 -> 43).
+    expectRejectedByGolden(renderScene("data/scenes/materials_hdr.scene.yaml", 256, 144, 0.0f,
+                                       [&](render::Renderer& r) {
+                                           noPost(r);
+                                           r.scene().environment.rotationDegrees = 43.0f;
+                                       },
+                                       true),
+                           "materials_hdr");
 }
 
 }  // namespace

@@ -14,6 +14,7 @@ constexpr float kPi = 3.14159265358979f;
 constexpr float kSunDiscRadiusDegrees = 0.4f;
 // The SH projection reads a source level of at most this many texels a side (6 x 32 x 32 directions).
 constexpr int kShFaceSize = 32;
+constexpr int kMaxPrefilterSamples = 4096;
 
 int levelsFor(int size) {
     int levels = 1;
@@ -184,10 +185,13 @@ Diagnostics EnvironmentLighting::build(const Inputs& in, const describe::SceneDe
         state.bindTexture(unit, mSource.id());
         state.bindSampler(unit, trilinear.id());
     }
-    prefilter->material->set("samples", {static_cast<float>(in.samples)});
     prefilter->material->set("lodBias", {in.lodBias});
     for (int level = 1; level < kEnvironmentLevels; ++level) {
         const int size = std::max(1, in.size >> level);
+        // Four times the samples per level (a quarter of the texels): each level costs the same, and the wide
+        // lobes, where few samples leave visible noise, get thousands.
+        const int samples = std::min(in.samples << (2 * (level - 1)), kMaxPrefilterSamples);
+        prefilter->material->set("samples", {static_cast<float>(samples)});
         prefilter->material->set("roughness", {static_cast<float>(level) / static_cast<float>(kEnvironmentLevels - 1)});
         prefilter->material->bind(state);
         state.bindImage(0, mPrefiltered.id(), GL_WRITE_ONLY, GL_RGBA16F, level, true);

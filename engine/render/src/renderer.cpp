@@ -142,11 +142,7 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     mObjectBuffer = gl::Buffer("object blocks", static_cast<std::size_t>(kObjectStride) * std::max<std::size_t>(1, mObjects.size()));
     mShadowBuffer = gl::Buffer("shadow block", sizeof(ShadowBlock));
     mEmptyVertexArray = gl::VertexArray("fullscreen triangle");
-    // The DFG table, when a material reads it (the PBR effect).
-    bool needsDfg = false;
-    for (const RenderObject& o : mObjects)
-        if (const effect::CompiledProgram* p = o.material->drawProgram(describe::PassKind::Forward)) needsDfg = needsDfg || p->engineUnit("tessera_dfgLut") >= 0;
-    d.append(mEnvironment.prepare(mLibrary, mState, needsDfg));
+    d.append(mEnvironment.prepare(mLibrary, mState, readsDfgTable()));
     d.append(mEnvironment.update(mScene, mLibrary, mState));
     if (d.hasErrors()) return d;
     mFarDepth = gl::Texture("far-plane depth", GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, 1, 1, 1);
@@ -158,6 +154,13 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     if (mPipeline.postFormAuto) mPipeline.computeByDefault = choice.computePost;
     mLogger.debug(choice.why);
     return d;
+}
+
+// The DFG table is built when a material first reads it (the PBR effect), at load or after a hot reload.
+bool Renderer::readsDfgTable() const {
+    for (const RenderObject& o : mObjects)
+        if (const effect::CompiledProgram* p = o.material->drawProgram(describe::PassKind::Forward); p && p->engineUnit("tessera_dfgLut") >= 0) return true;
+    return false;
 }
 
 FrameBlock Renderer::cameraFrame(const FrameSettings& settings) const {
@@ -366,6 +369,8 @@ void Renderer::render(const FrameSettings& settings) {
     mObjectBuffer.update(0, objects.size(), objects.data());
     // The environment follows its sun: an edit of either rebuilds it here (a failure is reported once).
     if (Diagnostics d = mEnvironment.update(mScene, mLibrary, mState); d.hasErrors()) mLogger.error(d.str());
+    if (!mEnvironment.dfgLut() && readsDfgTable())
+        if (Diagnostics d = mEnvironment.prepare(mLibrary, mState, true); d.hasErrors()) mLogger.error(d.str());
     uploadLights();
     mTimings.clear();
     mSceneDepth = nullptr;

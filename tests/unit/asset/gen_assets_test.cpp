@@ -74,7 +74,7 @@ TEST(GenAssets, ReadmesListEveryFile) {
     std::map<std::string, std::string> readmes;
     for (const GeneratedFile& file : files)
         if (file.path.ends_with("README.md")) readmes[file.path] = std::string(file.bytes.begin(), file.bytes.end());
-    ASSERT_EQ(readmes.size(), 2u);
+    ASSERT_EQ(readmes.size(), 3u);  // textures, models, environments
     for (const GeneratedFile& file : files) {
         if (file.path.ends_with("README.md")) continue;
         const std::string folder = file.path.substr(0, file.path.find('/'));

@@ -68,8 +68,8 @@ TEST(HdrImage, BrokenFilesSayWhatIsWrong) {
     // Not an HDR file at all (a PNG's signature).
     expectError(std::string("\x89PNG\r\n\x1a\n", 8) + std::string(100, '\0'), "not a Radiance .hdr file");
     // Dimensions no environment can have, claimed by a tiny file.
-    expectError("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 100000 +X 200000\n", "100000x200000");
-    expectError("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 0 +X 8\n", "0x8");
+    expectError("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 100000 +X 200000\n", "200000x100000");
+    expectError("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 0 +X 8\n", "8x0");
     // An orientation we do not read, and a pixel format that is not RGBE.
     expectError("#?RADIANCE\n\n+Y 4 +X 8\n", "resolution line");
     expectError("#?RADIANCE\nFORMAT=32-bit_rle_xyze\n\n-Y 4 +X 8\n", "unsupported FORMAT=32-bit_rle_xyze");

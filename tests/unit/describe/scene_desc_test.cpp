@@ -186,5 +186,43 @@ TEST(SceneDesc, ShadowBiasErrors) {
               "s.scene.yaml:6:5: error: too many shadow cascades: the directional lights of a scene share 8, 'light 2' brings the total to 12");
 }
 
+TEST(SceneDesc, EnvironmentKinds) {
+    auto sky = parseScene(document("s.scene.yaml", kHeader +
+                                                       "environment: {sky: {turbidity: 4, ground: [0.1, 0.2, 0.3], sun: key, sun_disc: false}, intensity: 2, size: 256}\n"
+                                                       "lights:\n  - {name: fill, type: directional, direction: [0, -1, 0]}\n"
+                                                       "  - {name: key, type: directional, direction: [1, -1, 0]}\n"));
+    ASSERT_TRUE(sky) << sky.diagnostics().str();
+    EXPECT_EQ(sky->environment.source, EnvironmentSource::Sky);
+    EXPECT_EQ(sky->environment.sky.turbidity, 4.0f);
+    EXPECT_EQ(sky->environment.sky.ground, glm::vec3(0.1f, 0.2f, 0.3f));
+    EXPECT_FALSE(sky->environment.sky.sunDisc);
+    EXPECT_EQ(sky->environment.size, 256);
+    ASSERT_NE(sky->sun(), nullptr);
+    EXPECT_EQ(sky->sun()->name, "key") << "the sky follows the light it names, not the first";
+    EXPECT_NEAR(sky->sunDirection().y, 0.7071f, 1e-4f);
+    auto image = parseScene(document("s.scene.yaml", kHeader + "environment: {image: e.hdr, rotation: 90}\n"));
+    ASSERT_TRUE(image) << image.diagnostics().str();
+    EXPECT_EQ(image->environment.source, EnvironmentSource::Image);
+    EXPECT_EQ(image->environment.image, "e.hdr");
+    EXPECT_EQ(image->environment.imagePos.str(), "s.scene.yaml:3:22");
+    EXPECT_EQ(image->environment.rotationDegrees, 90.0f);
+    auto off = parseScene(document("s.scene.yaml", kHeader + "environment: {sky: false, color: [1, 0, 0]}\n"));
+    ASSERT_TRUE(off) << off.diagnostics().str();
+    EXPECT_EQ(off->environment.source, EnvironmentSource::Uniform);
+    EXPECT_EQ(off->sun(), nullptr);
+}
+
+TEST(SceneDesc, EnvironmentErrors) {
+    EXPECT_EQ(firstError(errorsOf(kHeader + "environment: {sky: true, image: e.hdr}\n")),
+              "s.scene.yaml:3:33: error: an environment is either a sky or an image, not both (remove 'sky' or 'image')");
+    EXPECT_EQ(firstError(errorsOf(kHeader + "environment: {image: e.hdr, size: 100}\n")),
+              "s.scene.yaml:3:35: error: environment size must be a power of two from 16 to 1024, found 100");
+    EXPECT_EQ(firstError(errorsOf(kHeader + "environment: {sky: {sun: moon}}\n")),
+              "s.scene.yaml:3:26: error: the sky follows the directional light 'moon', which the scene does not have");
+    EXPECT_EQ(firstError(errorsOf(kHeader + "environment: {sky: {turbidity: 20}}\n")).substr(0, 59),
+              "s.scene.yaml:3:32: error: sky turbidity must be between 1.7");
+    EXPECT_NE(firstError(errorsOf(kHeader + "environment: {sky: {haze: 2}}\n")).find("unknown key 'haze'"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace tessera::describe

@@ -34,8 +34,8 @@ inline constexpr const char* kEnvShEffect = "data/effects/engine/env_sh.effect.y
 [[nodiscard]] std::array<glm::vec3, 9> irradianceShOfUniform(const glm::vec3& radiance);
 
 struct EnvironmentSettings {
-    int samples = 64;      // GGX samples per prefiltered texel
-    float lodBias = 1.0f;  // added to the PDF-based source level
+    int samples = 256;     // GGX samples per texel of the first prefiltered level; four times that per level after, up to 4096
+    float lodBias = 0.0f;  // added to the PDF-based source level (more: smoother, blurrier)
 };
 
 class EnvironmentLighting {

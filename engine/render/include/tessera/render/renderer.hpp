@@ -89,6 +89,7 @@ private:
     Renderer(effect::Library& library, gl::StateTracker& state, const Logger& logger);
     Diagnostics load(const std::string& scenePath, const std::string& pipelineOverride);
     void uploadLights();
+    [[nodiscard]] bool readsDfgTable() const;
     void bindCameraValues();
     void runScenePass(const describe::PassDesc& pass, const FrameSettings& settings);
     void runPostPass(const describe::PassDesc& pass, std::size_t index, const FrameSettings& settings);
