@@ -34,6 +34,7 @@ struct Options {
     std::string compareKey;
     std::vector<std::string> compareValues;
     std::string json;
+    bool rebuildEnvironment = false;
 };
 
 struct Stats {
@@ -59,7 +60,25 @@ std::vector<float> numbers(const std::string& text) {
 }
 
 // Applies one KEY=VALUE to a loaded renderer; false (with a message) when the key is not understood.
-bool apply(render::Renderer& r, Options& o, const std::string& key, const std::string& value) {
+bool apply(render::Renderer& r, effect::Library& library, Options& o, const std::string& key, const std::string& value) {
+    if (key == "environment_size") {
+        const int n = std::atoi(value.c_str());
+        if (n < 16 || n > 1024 || (n & (n - 1)) != 0 || !r.scene().environment.present) return false;
+        r.scene().environment.size = n;
+        return true;
+    }
+    if (key == "environment_rebuild") {
+        // Every frame builds the environment again (its cost shows as the "environment build" timing).
+        o.rebuildEnvironment = value == "on";
+        return value == "on" || value == "off";
+    }
+    if (key == "material") {
+        // Every object drawn with another material (per-pixel cost of one material against another).
+        auto material = library.material(value);
+        if (!material) return false;
+        for (auto& object : r.objects()) object.material = *material;
+        return true;
+    }
     if (key == "cube_method") {
         const auto method = enumFromName<render::CubeMethod>(value);
         if (!method) return false;
@@ -135,7 +154,7 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         return std::nullopt;
     }
     for (const auto& [k, v] : sets)
-        if (!apply(**renderer, options, k, v)) {
+        if (!apply(**renderer, library, options, k, v)) {
             std::fprintf(stderr, "bench: cannot apply --set %s=%s\n", k.c_str(), v.c_str());
             return std::nullopt;
         }
@@ -150,6 +169,7 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         const bool queries = i >= options.warmup + options.frames;
         frame.time = static_cast<float>(i) / 60.0f;
         frame.timing = !measuring ? render::TimingMode::Off : queries ? render::TimingMode::Queries : render::TimingMode::Finish;
+        if (options.rebuildEnvironment) (*renderer)->environment().invalidate();
         const auto start = std::chrono::steady_clock::now();
         (*renderer)->render(frame);
         gl::finish();

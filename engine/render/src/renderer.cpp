@@ -367,12 +367,20 @@ void Renderer::render(const FrameSettings& settings) {
         std::memcpy(objects.data() + static_cast<std::size_t>(o.slot) * kObjectStride, &b, sizeof b);
     }
     mObjectBuffer.update(0, objects.size(), objects.data());
-    // The environment follows its sun: an edit of either rebuilds it here (a failure is reported once).
+    mTimings.clear();
+    // The environment follows its sun: an edit of either rebuilds it here (a failure is reported once). A
+    // build shows in the timings as its own entry.
+    const int builds = mEnvironment.builds();
+    if (settings.timing == TimingMode::Finish) gl::finish();
+    const auto environmentStart = std::chrono::steady_clock::now();
     if (Diagnostics d = mEnvironment.update(mScene, mLibrary, mState); d.hasErrors()) mLogger.error(d.str());
     if (!mEnvironment.dfgLut() && readsDfgTable())
         if (Diagnostics d = mEnvironment.prepare(mLibrary, mState, true); d.hasErrors()) mLogger.error(d.str());
+    if (mEnvironment.builds() != builds) {
+        if (settings.timing == TimingMode::Finish) gl::finish();
+        mTimings.push_back({"environment build", millisecondsSince(environmentStart), -1.0});
+    }
     uploadLights();
-    mTimings.clear();
     mSceneDepth = nullptr;
     bindCameraValues();
     if (settings.timing == TimingMode::Queries) mTimers.beginFrame(mPipeline.passes.size());

@@ -56,6 +56,8 @@ public:
     [[nodiscard]] const std::array<glm::vec3, 9>& irradianceSh() const { return mIrradianceSh; }
     [[nodiscard]] double lastBuildMilliseconds() const { return mLastBuildMs; }
     [[nodiscard]] int builds() const { return mBuilds; }
+    // Forgets the last build, so the next update() builds again (benchmarks).
+    void invalidate() { mBuilt.reset(); }
     EnvironmentSettings settings;
 
 private:
