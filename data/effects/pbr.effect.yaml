@@ -2,14 +2,22 @@ schema: effect/1
 description: >
   The glTF 2.0 metallic-roughness material (shaders/include/tessera/pbr.glsl): GGX, height-correlated Smith,
   Schlick Fresnel, Lambert diffuse, multiple-scattering compensation, lit by the scene's lights and its
-  environment. Parameters are named as glTF names them. Not yet: clear coat, UV transforms, vertex colours,
-  alpha blending (issue #14).
+  environment, with KHR_materials_clearcoat, KHR_materials_emissive_strength and KHR_texture_transform.
+  Parameters are named as glTF names them. glTF's doubleSided is the material's `state: {cull: none}`;
+  alphaMode blend is ALPHA_MODE blend with `state: {blend: alpha, depth_write: false}` in the transparent queue
+  (data/materials/pbr/glass.material.yaml).
 stages:
-  vertex: shaders/surface/lit.vert
+  vertex: shaders/surface/pbr.vert
   fragment: shaders/surface/pbr.frag
 state:
   cull: back
   depth_test: less
+passes:
+  # Masked materials cast the shadow of what they draw: the depth passes run the alpha test (pbr_shadow.frag).
+  # The layered cube pass keeps the engine's stage (its geometry stage forwards no uv): there a mask casts whole.
+  shadow: {stages: {fragment: shaders/surface/pbr_shadow.frag}}
+  shadow_cube_instanced: {stages: {fragment: shaders/surface/pbr_shadow_cube.frag}}
+  shadow_cube_face: {stages: {fragment: shaders/surface/pbr_shadow_cube.frag}}
 parameters:
   baseColorFactor:   {type: vec4, default: [1.0, 1.0, 1.0, 1.0], range: [0.0, 1.0], description: "linear RGB and alpha"}
   metallicFactor:    {type: float, default: 1.0, range: [0.0, 1.0]}
@@ -19,18 +27,52 @@ parameters:
   emissiveFactor:    {type: color, default: [0.0, 0.0, 0.0], ui: color}
   emissiveStrength:  {type: float, default: 1.0, range: [0.0, 1000.0], ui: drag, description: "KHR_materials_emissive_strength"}
   alphaCutoff:       {type: float, default: 0.5, range: [0.0, 1.0], description: "mask mode: fragments below it are discarded"}
+  clearcoatFactor:          {type: float, default: 0.0, range: [0.0, 1.0], description: "KHR_materials_clearcoat: strength of the coat (axis CLEARCOAT on)"}
+  clearcoatRoughnessFactor: {type: float, default: 0.0, range: [0.0, 1.0], description: "the coat's perceptual roughness"}
+  clearcoatNormalScale:     {type: float, default: 1.0, range: [0.0, 4.0]}
   # Each map sits behind a switch (a compile-time define), so a material without it compiles without its fetch.
   useBaseColorTexture:         {type: bool, default: false, define: HAS_BASE_COLOR_TEXTURE, bind: model.has_base_color_map}
   useMetallicRoughnessTexture: {type: bool, default: false, define: HAS_METALLIC_ROUGHNESS_TEXTURE}
   useNormalTexture:            {type: bool, default: false, define: HAS_NORMAL_TEXTURE, bind: model.has_normal_map}
   useOcclusionTexture:         {type: bool, default: false, define: HAS_OCCLUSION_TEXTURE, bind: model.has_occlusion_map}
   useEmissiveTexture:          {type: bool, default: false, define: HAS_EMISSIVE_TEXTURE}
+  useVertexColor:              {type: bool, default: false, define: HAS_VERTEX_COLOR, description: "multiply base colour by the mesh's COLOR_0"}
+  useClearcoatNormalTexture:   {type: bool, default: false, define: HAS_CLEARCOAT_NORMAL_TEXTURE, description: "the coat's normal map (CLEARCOAT on)"}
   baseColorTexture:         {type: texture2d, default: white, srgb: true, bind: model.base_color_map, used_when: useBaseColorTexture}
   metallicRoughnessTexture: {type: texture2d, default: white, used_when: useMetallicRoughnessTexture, description: "G roughness, B metallic"}
   normalTexture:            {type: texture2d, default: flat_normal, bind: model.normal_map, used_when: useNormalTexture}
   occlusionTexture:         {type: texture2d, default: white, bind: model.occlusion_map, used_when: useOcclusionTexture}
   emissiveTexture:          {type: texture2d, default: white, srgb: true, used_when: useEmissiveTexture}
+  clearcoatTexture:          {type: texture2d, default: white, used_when: CLEARCOAT, description: "R: coat strength"}
+  clearcoatRoughnessTexture: {type: texture2d, default: white, used_when: CLEARCOAT, description: "G: coat roughness"}
+  clearcoatNormalTexture:    {type: texture2d, default: flat_normal, used_when: useClearcoatNormalTexture, description: "the coat's own normal map"}
+  # KHR_texture_transform, per texture (shaders/include/tessera/texture_transform.glsl).
+  baseColorUvTransform: {type: vec4, default: [0.0, 0.0, 1.0, 1.0], used_when: useBaseColorTexture, description: "baseColorTexture: KHR_texture_transform offset (xy) and scale (zw)"}
+  baseColorUvRotation:  {type: float, default: 0.0, range: [-6.2832, 6.2832], used_when: useBaseColorTexture, description: "baseColorTexture: rotation in radians"}
+  baseColorUvSet:       {type: int, default: 0, range: [0, 1], used_when: useBaseColorTexture, description: "baseColorTexture: texture coordinate set (glTF texCoord)"}
+  metallicRoughnessUvTransform: {type: vec4, default: [0.0, 0.0, 1.0, 1.0], used_when: useMetallicRoughnessTexture, description: "metallicRoughnessTexture: KHR_texture_transform offset (xy) and scale (zw)"}
+  metallicRoughnessUvRotation:  {type: float, default: 0.0, range: [-6.2832, 6.2832], used_when: useMetallicRoughnessTexture, description: "metallicRoughnessTexture: rotation in radians"}
+  metallicRoughnessUvSet:       {type: int, default: 0, range: [0, 1], used_when: useMetallicRoughnessTexture, description: "metallicRoughnessTexture: texture coordinate set (glTF texCoord)"}
+  normalUvTransform: {type: vec4, default: [0.0, 0.0, 1.0, 1.0], used_when: useNormalTexture, description: "normalTexture: KHR_texture_transform offset (xy) and scale (zw)"}
+  normalUvRotation:  {type: float, default: 0.0, range: [-6.2832, 6.2832], used_when: useNormalTexture, description: "normalTexture: rotation in radians"}
+  normalUvSet:       {type: int, default: 0, range: [0, 1], used_when: useNormalTexture, description: "normalTexture: texture coordinate set (glTF texCoord)"}
+  occlusionUvTransform: {type: vec4, default: [0.0, 0.0, 1.0, 1.0], used_when: useOcclusionTexture, description: "occlusionTexture: KHR_texture_transform offset (xy) and scale (zw)"}
+  occlusionUvRotation:  {type: float, default: 0.0, range: [-6.2832, 6.2832], used_when: useOcclusionTexture, description: "occlusionTexture: rotation in radians"}
+  occlusionUvSet:       {type: int, default: 0, range: [0, 1], used_when: useOcclusionTexture, description: "occlusionTexture: texture coordinate set (glTF texCoord)"}
+  emissiveUvTransform: {type: vec4, default: [0.0, 0.0, 1.0, 1.0], used_when: useEmissiveTexture, description: "emissiveTexture: KHR_texture_transform offset (xy) and scale (zw)"}
+  emissiveUvRotation:  {type: float, default: 0.0, range: [-6.2832, 6.2832], used_when: useEmissiveTexture, description: "emissiveTexture: rotation in radians"}
+  emissiveUvSet:       {type: int, default: 0, range: [0, 1], used_when: useEmissiveTexture, description: "emissiveTexture: texture coordinate set (glTF texCoord)"}
+  clearcoatUvTransform: {type: vec4, default: [0.0, 0.0, 1.0, 1.0], used_when: CLEARCOAT, description: "clearcoatTexture: KHR_texture_transform offset (xy) and scale (zw)"}
+  clearcoatUvRotation:  {type: float, default: 0.0, range: [-6.2832, 6.2832], used_when: CLEARCOAT, description: "clearcoatTexture: rotation in radians"}
+  clearcoatUvSet:       {type: int, default: 0, range: [0, 1], used_when: CLEARCOAT, description: "clearcoatTexture: texture coordinate set (glTF texCoord)"}
+  clearcoatRoughnessUvTransform: {type: vec4, default: [0.0, 0.0, 1.0, 1.0], used_when: CLEARCOAT, description: "clearcoatRoughnessTexture: KHR_texture_transform offset (xy) and scale (zw)"}
+  clearcoatRoughnessUvRotation:  {type: float, default: 0.0, range: [-6.2832, 6.2832], used_when: CLEARCOAT, description: "clearcoatRoughnessTexture: rotation in radians"}
+  clearcoatRoughnessUvSet:       {type: int, default: 0, range: [0, 1], used_when: CLEARCOAT, description: "clearcoatRoughnessTexture: texture coordinate set (glTF texCoord)"}
+  clearcoatNormalUvTransform: {type: vec4, default: [0.0, 0.0, 1.0, 1.0], used_when: useClearcoatNormalTexture, description: "clearcoatNormalTexture: KHR_texture_transform offset (xy) and scale (zw)"}
+  clearcoatNormalUvRotation:  {type: float, default: 0.0, range: [-6.2832, 6.2832], used_when: useClearcoatNormalTexture, description: "clearcoatNormalTexture: rotation in radians"}
+  clearcoatNormalUvSet:       {type: int, default: 0, range: [0, 1], used_when: useClearcoatNormalTexture, description: "clearcoatNormalTexture: texture coordinate set (glTF texCoord)"}
 axes:
-  ALPHA_MODE: {type: enum, values: [opaque, mask], default: opaque, description: "glTF alphaMode (blend: not yet)"}
+  ALPHA_MODE: {type: enum, values: [opaque, mask, blend], default: opaque, description: "glTF alphaMode"}
+  CLEARCOAT: {type: bool, default: false, description: "KHR_materials_clearcoat: a second, dielectric specular layer"}
   ENERGY_COMPENSATION: {type: bool, default: true, description: "multiple-scattering compensation of the specular lobe"}
-variant_budget: 16
+variant_budget: 64

@@ -1,48 +1,52 @@
 // Fragment stage of the glTF metallic-roughness material (data/effects/pbr.effect.yaml). Texture reads sit
-// behind their HAS_* switches, so a material without a map compiles without its fetch.
+// behind their HAS_* switches (and the coat's behind CLEARCOAT), so a material without a map compiles without
+// its fetch; each texture has its own coordinate set and transform (tessera/pbr_inputs.glsl).
 #include "tessera/frame.glsl"
 #include "tessera/pbr.glsl"
+#include "tessera/pbr_inputs.glsl"
 
-uniform sampler2D baseColorTexture;
 uniform sampler2D metallicRoughnessTexture;
 uniform sampler2D normalTexture;
 uniform sampler2D occlusionTexture;
 uniform sampler2D emissiveTexture;
+uniform sampler2D clearcoatTexture;
+uniform sampler2D clearcoatRoughnessTexture;
+uniform sampler2D clearcoatNormalTexture;
 
 in vec3 worldPosition;
 in vec3 worldNormal;
 in vec3 worldTangent;
 in vec3 worldBitangent;
-in vec2 uv;
 out vec4 fragColor;
 
+// A tangent-space normal map applied to N with the interpolated tangent frame (Gram-Schmidt).
+vec3 perturbedNormal(vec3 N, vec3 mapped, float scale) {
+    vec3 T = normalize(worldTangent - dot(worldTangent, N) * N);
+    vec3 B = normalize(worldBitangent - dot(worldBitangent, N) * N - dot(worldBitangent, T) * T);
+    vec3 t = mapped * 2.0 - 1.0;
+    t.xy *= scale;
+    return normalize(mat3(T, B, N) * t);
+}
+
 void main() {
-    vec4 base = baseColorFactor;
-#if HAS_BASE_COLOR_TEXTURE
-    base *= texture(baseColorTexture, uv);
-#endif
-#if ALPHA_MODE == ALPHA_MODE_MASK
-    if (base.a < alphaCutoff) discard;
-#endif
+    vec4 base = tessera_pbrBaseColor();
+    tessera_pbrAlphaTest(base.a);
     float metallic = metallicFactor;
     float roughness = roughnessFactor;
 #if HAS_METALLIC_ROUGHNESS_TEXTURE
-    vec4 mr = texture(metallicRoughnessTexture, uv);  // glTF: G roughness, B metallic
-    roughness *= mr.g;
+    vec4 mr = texture(metallicRoughnessTexture, tessera_pbrUv(metallicRoughnessUvSet, metallicRoughnessUvTransform, metallicRoughnessUvRotation));
+    roughness *= mr.g;  // glTF: G roughness, B metallic
     metallic *= mr.b;
 #endif
-    vec3 N = normalize(worldNormal);
-    if (!gl_FrontFacing) N = -N;  // double-sided materials (cull: none) light their back faces too
+    vec3 geometric = normalize(worldNormal);
+    if (!gl_FrontFacing) geometric = -geometric;  // double-sided materials (cull: none) light their back faces too
+    vec3 N = geometric;
+#if HAS_NORMAL_TEXTURE
+    N = perturbedNormal(geometric, texture(normalTexture, tessera_pbrUv(normalUvSet, normalUvTransform, normalUvRotation)).xyz, normalScale);
+#endif
     TesseraPbrSurface s;
     s.position = worldPosition;
-    s.geometricNormal = tessera_receiverNormal(worldPosition, N);
-#if HAS_NORMAL_TEXTURE
-    vec3 T = normalize(worldTangent - dot(worldTangent, N) * N);
-    vec3 B = normalize(worldBitangent - dot(worldBitangent, N) * N - dot(worldBitangent, T) * T);
-    vec3 t = texture(normalTexture, uv).xyz * 2.0 - 1.0;
-    t.xy *= normalScale;
-    N = normalize(mat3(T, B, N) * t);
-#endif
+    s.geometricNormal = tessera_receiverNormal(worldPosition, geometric);
     s.normal = N;
     s.view = normalize(frame.cameraPosition.xyz - worldPosition);
     s.baseColor = base.rgb;
@@ -50,11 +54,30 @@ void main() {
     s.perceptualRoughness = clamp(roughness, 0.0, 1.0);
     s.occlusion = 1.0;
 #if HAS_OCCLUSION_TEXTURE
-    s.occlusion = 1.0 + occlusionStrength * (texture(occlusionTexture, uv).r - 1.0);
+    s.occlusion = 1.0 + occlusionStrength * (texture(occlusionTexture, tessera_pbrUv(occlusionUvSet, occlusionUvTransform, occlusionUvRotation)).r - 1.0);
+#endif
+    s.clearcoat = 0.0;
+    s.clearcoatRoughness = 0.0;
+    s.clearcoatNormal = geometric;
+#if CLEARCOAT
+    s.clearcoat = clearcoatFactor * texture(clearcoatTexture, tessera_pbrUv(clearcoatUvSet, clearcoatUvTransform, clearcoatUvRotation)).r;
+    s.clearcoatRoughness = clamp(clearcoatRoughnessFactor *
+                                     texture(clearcoatRoughnessTexture, tessera_pbrUv(clearcoatRoughnessUvSet, clearcoatRoughnessUvTransform, clearcoatRoughnessUvRotation)).g,
+                                 0.0, 1.0);
+#if HAS_CLEARCOAT_NORMAL_TEXTURE
+    s.clearcoatNormal = perturbedNormal(
+        geometric, texture(clearcoatNormalTexture, tessera_pbrUv(clearcoatNormalUvSet, clearcoatNormalUvTransform, clearcoatNormalUvRotation)).xyz,
+        clearcoatNormalScale);
+#endif
 #endif
     vec3 emissive = emissiveFactor * emissiveStrength;
 #if HAS_EMISSIVE_TEXTURE
-    emissive *= texture(emissiveTexture, uv).rgb;
+    emissive *= texture(emissiveTexture, tessera_pbrUv(emissiveUvSet, emissiveUvTransform, emissiveUvRotation)).rgb;
 #endif
-    fragColor = vec4(tessera_pbrShade(s) + emissive, 1.0);
+    vec3 color = tessera_pbrShade(s) + emissive;
+#if ALPHA_MODE == ALPHA_MODE_BLEND
+    fragColor = vec4(color, base.a);  // with the material's `state: {blend: alpha}`
+#else
+    fragColor = vec4(color, 1.0);
+#endif
 }

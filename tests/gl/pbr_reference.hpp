@@ -55,6 +55,8 @@ struct Material {
     glm::dvec3 baseColor{1.0};
     double metallic = 0.0;
     double roughness = 0.5;  // perceptual
+    double clearcoat = 0.0;  // KHR_materials_clearcoat strength (0: no coat)
+    double clearcoatRoughness = 0.0;
 };
 
 // BRDF times N.L for one light direction (no energy compensation), glTF appendix B with f90 = 1.
@@ -68,7 +70,14 @@ inline glm::dvec3 shade(const Material& m, const glm::dvec3& N, const glm::dvec3
     const glm::dvec3 f0 = glm::mix(glm::dvec3(0.04), m.baseColor, m.metallic);
     const glm::dvec3 specular = distributionGgx(NoH, a) * visibility(NoV, NoL, a) * schlick(VoH, f0);
     const glm::dvec3 diffuse = m.baseColor * (1.0 - m.metallic) / kPi * (1.0 - schlick(VoH, glm::dvec3(0.04)).x);
-    return (diffuse + specular) * NoL;
+    const glm::dvec3 base = (diffuse + specular) * NoL;
+    if (m.clearcoat <= 0.0) return base;
+    // The coat (glTF KHR_materials_clearcoat): a dielectric GGX lobe with Kelemen's visibility 1 / (4 (V.H)^2)
+    // on the same normal, and the base attenuated by the coat's Fresnel.
+    const double ac = std::pow(std::max(m.clearcoatRoughness, 0.045), 2.0);
+    const double Fc = schlick(VoH, glm::dvec3(0.04)).x * m.clearcoat;
+    const double coat = distributionGgx(NoH, ac) * 0.25 / (VoH * VoH) * Fc * NoL;
+    return base * (1.0 - Fc) + glm::dvec3(coat);
 }
 
 }  // namespace tessera::testing::pbr

@@ -123,26 +123,33 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
         {{0.9, 0.9, 0.9}, 0.0, 0.15},
         {{1.0, 0.77, 0.34}, 1.0, 0.3},
         {{0.95, 0.64, 0.54}, 1.0, 0.8},
+        // With a clear coat (CLEARCOAT on): a sharp coat over rough copper, a half-strength rough coat over red.
+        {{0.95, 0.64, 0.54}, 1.0, 0.7, 1.0, 0.1},
+        {{0.8, 0.1, 0.1}, 0.0, 0.6, 0.5, 0.4},
     };
     const glm::dmat4 inverse = glm::inverse(glm::perspective(glm::radians(60.0), double(w) / h, 0.1, 500.0) *
                                             glm::lookAt(glm::dvec3(0, 0, 3), glm::dvec3(0), glm::dvec3(0, 1, 0)));
     for (const pbr::Material& c : cases) {
         const bool first = &c == &cases[0];  // later cases reuse its library (each sets every value it varies)
         const auto hdr = renderTargetFloat(
-            "tests/data/scenes/pbr_quad.scene.yaml", "hdr", w, h,
+            c.clearcoat > 0.0 ? "tests/data/scenes/pbr_quad_clearcoat.scene.yaml" : "tests/data/scenes/pbr_quad.scene.yaml", "hdr", w, h,
             [&](render::Renderer& r) {
                 effect::Material& m = *r.objects()[0].material;
                 ASSERT_TRUE(m.set("baseColorFactor", {float(c.baseColor.x), float(c.baseColor.y), float(c.baseColor.z), 1.0f}));
                 ASSERT_TRUE(m.set("metallicFactor", {float(c.metallic)}));
                 ASSERT_TRUE(m.set("roughnessFactor", {float(c.roughness)}));
+                ASSERT_TRUE(m.set("clearcoatFactor", {float(c.clearcoat)}));
+                ASSERT_TRUE(m.set("clearcoatRoughnessFactor", {float(c.clearcoatRoughness)}));
             },
             0.0f, !first);
         ASSERT_EQ(hdr.size(), std::size_t(w * h * 4));
         const glm::dvec3 N(0, 0, 1), eye(0, 0, 3);
         const glm::dvec3 keyL = -glm::normalize(glm::dvec3(-0.3, -0.4, -1.0)), keyRadiance = glm::dvec3(1.0, 0.9, 0.8) * 1.5;
         const glm::dvec3 fillPos(1.0, 0.5, 1.5), fillRadiance = glm::dvec3(0.6, 0.7, 1.0) * 2.0;
-        int compared = 0;
+        int compared = 0, coatShows = 0;
         double worst = 0.0;
+        pbr::Material uncoated = c;
+        uncoated.clearcoat = 0.0;
         for (int y = 2; y < h; y += 3)
             for (int x = 2; x < w; x += 3) {
                 const glm::dvec2 ndc((x + 0.5) / w * 2.0 - 1.0, 1.0 - (y + 0.5) / h * 2.0);
@@ -158,6 +165,9 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
                 // windowed to the range.
                 const double window = std::clamp(1.0 - std::pow(d / 6.0, 4.0), 0.0, 1.0);
                 want += fillRadiance * (window * window / (1.0 + 0.3 * d + 0.2 * d * d)) * pbr::shade(c, N, V, toFill / d);
+                const glm::dvec3 withoutCoat = keyRadiance * pbr::shade(uncoated, N, V, keyL) +
+                                               fillRadiance * (window * window / (1.0 + 0.3 * d + 0.2 * d * d)) * pbr::shade(uncoated, N, V, toFill / d);
+                if (std::abs(withoutCoat.x - want.x) > 3.0 * (1e-3 + 0.01 * want.x)) ++coatShows;
                 for (int ch = 0; ch < 3; ++ch) {
                     const double got = hdr[std::size_t((y * w + x) * 4 + ch)];
                     const double tolerance = 1e-3 + 0.01 * std::abs(want[ch]);
@@ -167,7 +177,12 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
                 ++compared;
             }
         EXPECT_GT(compared, 300);
-        std::printf("PBR BRDF metallic %.0f roughness %.2f: %d pixels, worst error %.3f of tolerance\n", c.metallic, c.roughness, compared, worst);
+        // The coat cases test the coat: without it, pixels (its highlight, at least) would be far outside the tolerance.
+        if (c.clearcoat > 0.0) {
+            EXPECT_GE(coatShows, 10) << "the coat barely changes the image";
+        }
+        std::printf("PBR BRDF metallic %.0f roughness %.2f clear coat %.1f (roughness %.1f): %d pixels, worst error %.3f of tolerance\n", c.metallic,
+                    c.roughness, c.clearcoat, c.clearcoatRoughness, compared, worst);
     }
 }
 

@@ -137,6 +137,13 @@ MeshData convertMesh(const aiMesh& mesh, unsigned index, const std::string& path
         if (mesh.mNormals) v.normal = {mesh.mNormals[i].x, mesh.mNormals[i].y, mesh.mNormals[i].z};
         if (uvs) v.uv = {uvs[i].x, uvs[i].y};
         if (!std::isfinite(v.uv.x) || !std::isfinite(v.uv.y)) v.uv = glm::vec2(0.0f);
+        v.uv1 = v.uv;
+        if (const aiVector3D* second = mesh.mTextureCoords[1]; second && std::isfinite(second[i].x) && std::isfinite(second[i].y))
+            v.uv1 = {second[i].x, second[i].y};
+        if (const aiColor4D* colors = mesh.mColors[0]) {
+            const aiColor4D& c = colors[i];
+            if (std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b) && std::isfinite(c.a)) v.color = {c.r, c.g, c.b, c.a};
+        }
         if (hasTangents) {
             v.tangent = {mesh.mTangents[i].x, mesh.mTangents[i].y, mesh.mTangents[i].z};
             v.bitangent = {mesh.mBitangents[i].x, mesh.mBitangents[i].y, mesh.mBitangents[i].z};

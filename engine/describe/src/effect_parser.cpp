@@ -319,8 +319,9 @@ void validateParameter(const EffectDesc& e, const ParameterDesc& p, Diagnostics&
     refers(p.smoothRadius, ParamType::Int, "int");
     if (!p.usedWhen.empty()) {
         const ParameterDesc* gate = e.parameter(p.usedWhen);
-        if (!gate || gate->type != ParamType::Bool || gate->define.empty())
-            d.error(p.usedWhenPos, "used_when of '" + p.name + "' names '" + p.usedWhen + "', which is not a bool parameter with a define");
+        const AxisDesc* axis = e.axis(p.usedWhen);
+        if (!(gate && gate->type == ParamType::Bool && !gate->define.empty()) && !(axis && axis->type == AxisType::Bool))
+            d.error(p.usedWhenPos, "used_when of '" + p.name + "' names '" + p.usedWhen + "', which is neither a bool parameter with a define nor a bool axis");
     }
     if (p.sampler.anisotropyPos.known() && (p.sampler.anisotropy < 1.0f || p.sampler.anisotropy > 16.0f))
         d.error(p.sampler.anisotropyPos, "anisotropy must be between 1 and 16");

@@ -83,11 +83,12 @@ Result<MaterialDesc> parseMaterial(const Node& root, const EffectDesc& effect) {
     if (!header) return header;
     Diagnostics d;
     MaterialDesc m = header.take();
-    MapReader reader(root, d, "material", {"schema", "extends", "abstract", "effect", "description", "parameters", "axes"});
+    MapReader reader(root, d, "material", {"schema", "extends", "abstract", "effect", "description", "parameters", "axes", "state"});
     (void)reader.optional("description");
     (void)reader.optional("abstract");
     (void)reader.optional("extends");
     if (const Node* axes = reader.optional("axes")) resolveAxisChoices(readAxisChoices(*axes, d), effect, m.effect, m.switches, d);
+    if (const Node* state = reader.optional("state")) m.state = readRenderState(*state, d);
     std::vector<std::string> names;
     for (const ParameterDesc& p : effect.parameters) names.push_back(p.name);
     if (const Node* params = reader.optional("parameters")) {

@@ -46,6 +46,27 @@ gl::RasterState rasterState(const RenderState& state) {
     return r;
 }
 
+gl::RasterState rasterOver(gl::RasterState base, const RenderStateOverride& over, bool depthOnly) {
+    const gl::RasterState converted = rasterState(over.over(RenderState{}));
+    if (over.cull) base.cullFace = converted.cullFace;
+    if (depthOnly) return base;
+    if (over.depthTest) base.depthFunc = converted.depthFunc;
+    if (over.depthWrite) base.depthWrite = converted.depthWrite;
+    if (over.blend) {
+        base.blend = converted.blend;
+        base.blendSourceColor = converted.blendSourceColor;
+        base.blendDestinationColor = converted.blendDestinationColor;
+        base.blendSourceAlpha = converted.blendSourceAlpha;
+        base.blendDestinationAlpha = converted.blendDestinationAlpha;
+    }
+    if (over.polygonOffset) {
+        base.polygonOffsetFactor = converted.polygonOffsetFactor;
+        base.polygonOffsetUnits = converted.polygonOffsetUnits;
+    }
+    if (over.wireframe) base.wireframe = converted.wireframe;
+    return base;
+}
+
 const char* glslTypeName(GLenum type) {
     switch (type) {
         case GL_FLOAT: return "float";

@@ -21,6 +21,8 @@ GpuMesh GpuMesh::upload(const asset::MeshData& mesh, const std::string& label) {
     out.vertexArray.attribute(2, 2, offsetof(asset::Vertex, uv));
     out.vertexArray.attribute(3, 3, offsetof(asset::Vertex, tangent));
     out.vertexArray.attribute(4, 3, offsetof(asset::Vertex, bitangent));
+    out.vertexArray.attribute(5, 2, offsetof(asset::Vertex, uv1));
+    out.vertexArray.attribute(6, 4, offsetof(asset::Vertex, color));
     return out;
 }
 

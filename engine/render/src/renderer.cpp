@@ -231,7 +231,7 @@ void Renderer::drawObject(const RenderObject& object, describe::PassKind pass, G
     const effect::CompiledProgram* program = object.material->drawProgram(pass);
     if (!program) return;
     mState.useProgram(program->program.id());
-    gl::RasterState rs = program->raster;
+    gl::RasterState rs = object.material->raster(*program, pass);
     rs.wireframe = wireframe && pass == describe::PassKind::Forward;
     if (pass != describe::PassKind::Forward && mShadowSlopeBias > 0.0f) {
         rs.polygonOffsetFactor = mShadowSlopeBias;

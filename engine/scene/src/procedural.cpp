@@ -167,6 +167,7 @@ MeshData makeMesh(const MeshSpec& spec) {
     }
     if (spec.uvScale != glm::vec2(1.0f))
         for (auto& v : mesh.vertices) v.uv *= spec.uvScale;
+    for (auto& v : mesh.vertices) v.uv1 = v.uv;  // one coordinate set: the second is the first
     return mesh;
 }
 

@@ -3,6 +3,8 @@
 // the glTF Fresnel mix (the dielectric's diffuse is weighted by 1 - F of its 4% specular). Multiple scattering
 // is compensated (Fdez-Aguera 2019, as Filament does) with the split-sum table tessera_dfgLut: for a white
 // lobe (F = 1) single scattering reflects A + B, so the lobe is scaled by 1 + f0 (1 / (A + B) - 1).
+// KHR_materials_clearcoat adds a dielectric layer (f0 0.04, GGX with Kelemen's visibility, its own roughness
+// and normal) over the base, which keeps what the coat's Fresnel lets through (glTF's clearcoat mix).
 // tests/gl/pbr_test.cpp checks it against a CPU evaluation and a white furnace.
 #ifndef TESSERA_PBR_GLSL
 #define TESSERA_PBR_GLSL
@@ -11,6 +13,9 @@
 
 #ifndef ENERGY_COMPENSATION
 #define ENERGY_COMPENSATION 1
+#endif
+#ifndef CLEARCOAT
+#define CLEARCOAT 0
 #endif
 
 uniform sampler2D tessera_dfgLut;  // x = A, y = B of the split sum; u = N.V, v = perceptual roughness
@@ -27,6 +32,9 @@ struct TesseraPbrSurface {
     float metallic;
     float perceptualRoughness;
     float occlusion;       // ambient occlusion: scales environment light only (glTF)
+    float clearcoat;       // the coat's strength, 0: none
+    float clearcoatRoughness;
+    vec3 clearcoatNormal;
 };
 
 float tessera_distributionGgx(float NoH, float a) {
@@ -42,6 +50,9 @@ float tessera_visibilitySmithGgx(float NoV, float NoL, float a) {
     float lambdaL = NoV * sqrt((NoL - NoL * a2) * NoL + a2);
     return 0.5 / max(lambdaV + lambdaL, 1e-9);
 }
+
+// Kelemen and Szirmay-Kalos's visibility for the coat (cheap, and a coat is smooth).
+float tessera_visibilityKelemen(float LoH) { return 0.25 / max(LoH * LoH, 1e-4); }
 
 vec3 tessera_fresnelSchlick(float VoH, vec3 f0) {
     float f = pow(1.0 - VoH, 5.0);
@@ -79,7 +90,16 @@ vec3 tessera_pbrShade(TesseraPbrSurface s) {
         vec3 F = tessera_fresnelSchlick(VoH, f0);
         vec3 specular = tessera_distributionGgx(NoH, a) * tessera_visibilitySmithGgx(NoV, NoL, a) * F * compensation;
         vec3 diffuse = diffuseColor / TESSERA_PI * (1.0 - tessera_fresnelSchlick(VoH, vec3(0.04)));
-        color += (diffuse + specular) * radiance * NoL * tessera_shadow(i, s.position, s.geometricNormal);
+        vec3 reflected = (diffuse + specular) * NoL;
+#if CLEARCOAT
+        // The coat: its lobe on its own normal, and what its Fresnel reflects taken from the base.
+        float coatNoL = max(dot(s.clearcoatNormal, L), 0.0), coatNoH = max(dot(s.clearcoatNormal, H), 0.0);
+        float coatA = max(s.clearcoatRoughness, TESSERA_MIN_ROUGHNESS);
+        coatA *= coatA;
+        float coatF = tessera_fresnelSchlick(VoH, vec3(0.04)).x * s.clearcoat;
+        reflected = reflected * (1.0 - coatF) + tessera_distributionGgx(coatNoH, coatA) * tessera_visibilityKelemen(VoH) * coatF * coatNoL;
+#endif
+        color += reflected * radiance * tessera_shadow(i, s.position, s.geometricNormal);
     }
     if (tessera_hasEnvironment()) {
         // Split sum: the lobe's directional albedo (f0 A + B) times the prefiltered radiance; the dielectric's
@@ -89,6 +109,12 @@ vec3 tessera_pbrShade(TesseraPbrSurface s) {
         vec3 R = reflect(-V, N);
         vec3 indirect = specularAlbedo * tessera_environmentRadiance(R, roughness);
         indirect += diffuseColor * (1.0 - dielectricAlbedo) * tessera_environmentIrradiance(N) / TESSERA_PI;
+#if CLEARCOAT
+        float coatNoV = max(dot(s.clearcoatNormal, V), 1e-4);
+        float coatF = tessera_fresnelSchlick(coatNoV, vec3(0.04)).x * s.clearcoat;
+        float coatRoughness = max(s.clearcoatRoughness, TESSERA_MIN_ROUGHNESS);
+        indirect = indirect * (1.0 - coatF) + tessera_environmentRadiance(reflect(-V, s.clearcoatNormal), coatRoughness) * coatF;
+#endif
         color += indirect * s.occlusion;
     }
     return color;

@@ -14,6 +14,8 @@ struct Vertex {
     glm::vec2 uv{0.0f};
     glm::vec3 tangent{1.0f, 0.0f, 0.0f};    // along +U
     glm::vec3 bitangent{0.0f, 0.0f, 1.0f};  // along +V
+    glm::vec2 uv1{0.0f};                    // second texture coordinate set (glTF TEXCOORD_1); the first where a mesh has one set
+    glm::vec4 color{1.0f};                  // vertex colour, linear RGBA (glTF COLOR_0); white where a mesh has none
 };
 
 enum class Topology { Triangles, Patches };  // Patches: `patchVertices` control points per patch

@@ -1,6 +1,7 @@
 #pragma once
 // A material file as data: which effect, parameter values and axis choices. Typed by the effect's description,
 // so a material is parsed and validated without compiling anything.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,9 @@ struct MaterialDesc {
     SourcePos effectPos;
     std::vector<MaterialValue> values;
     std::vector<Define> switches;  // the axis values it picks (`axes:`)
+    // `state:` written over its effect's in every pass it draws (depth passes take only `cull`): glTF's
+    // doubleSided is `cull: none`, alphaMode blend `blend: alpha, depth_write: false`.
+    std::optional<RenderStateOverride> state;
     std::string outputImageFormat;  // a pipeline pass's compute form: the GLSL format of its target ("rgba16f")
     bool abstract = false;          // a base for `extends:` only
     std::vector<std::string> files; // the material and its `extends` bases, resolved (set by the library)

@@ -33,6 +33,12 @@ public:
     // The compiled program to draw `pass` with; never compiles (nullptr when the effect has no such pass).
     [[nodiscard]] const CompiledProgram* drawProgram(describe::PassKind pass) const;
 
+    // The state to draw `program` (one of this material's) with: the program's, with the material's `state:`
+    // written over it.
+    [[nodiscard]] gl::RasterState raster(const CompiledProgram& program, describe::PassKind pass) const {
+        if (!mDesc.state) return program.raster;
+        return rasterOver(program.raster, *mDesc.state, pass != describe::PassKind::Forward && pass != describe::PassKind::Compute);
+    }
     // Binds the material block and textures for drawing with `program` (a program of this material's effect).
     void bind(gl::StateTracker& state) const;
     [[nodiscard]] const CompiledProgram* program(describe::PassKind pass, Diagnostics& d) const {

@@ -30,6 +30,8 @@ using gl::UniformInfo;
 [[nodiscard]] const char* glslTypeName(GLenum type);
 // The GL state a declared render state means (blend modes as blend functions, and so on).
 [[nodiscard]] gl::RasterState rasterState(const describe::RenderState& state);
+// `over` written over `base` (a material's state over its program's); `depthOnly` passes take only the cull mode.
+[[nodiscard]] gl::RasterState rasterOver(gl::RasterState base, const describe::RenderStateOverride& over, bool depthOnly);
 
 struct CompiledProgram {
     gl::Program program;
