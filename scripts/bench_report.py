@@ -15,7 +15,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 ORDER = ["temple_passes", "cube_methods", "shadow_cache", "bloom_dof_variants", "post_forms", "post_forms_reference",
-         "terrain_smoothing", "tessellation_modes", "light_count", "resolution", "shadow_cascades", "shadow_pcf"]
+         "terrain_smoothing", "tessellation_modes", "light_count", "resolution", "shadow_cascades", "shadow_pcf",
+         "temple_before_environment", "environment_sky", "environment_hdr", "pbr_vs_seed"]
 TITLES = {
     "temple_passes": "Temple scene, per pass",
     "cube_methods": "Cube shadows: six passes vs layered geometry stage vs instanced gl_Layer (caching off)",
@@ -29,6 +30,10 @@ TITLES = {
     "resolution": "Frame time against resolution",
     "shadow_cascades": "Cascaded sun shadows: 1 (fitted map), 2 and 4 cascades (temple, caching off)",
     "shadow_pcf": "Receiver-plane PCF: radius 0, 1 and 2 on every shadowed light (temple, caching off)",
+    "temple_before_environment": "Temple before issue #14 (no environment, flat ambient, seed metal sphere), per pass: compare with the first table",
+    "environment_sky": "Environment build from the sky, cube size 128 / 256 / 512 (rebuilt every frame; the 'environment build' row)",
+    "environment_hdr": "Environment build from the 256x128 .hdr, cube size 128 / 256 / 512 (rebuilt every frame)",
+    "pbr_vs_seed": "Material cost per pixel: the seed's brick against the PBR brick with the same four maps (a wall filling the view)",
 }
 SHADOW_TABLES = {"shadow_cascades", "shadow_pcf"}  # where the shadow and opaque passes are what changes
 
@@ -113,7 +118,7 @@ def main():
         for name in ORDER:
             if name not in data:
                 continue
-            body = pass_table(data[name]) if name == "temple_passes" else shadow_table(data[name]) if name in SHADOW_TABLES else table(data[name])
+            body = pass_table(data[name]) if name in ("temple_passes", "temple_before_environment") else shadow_table(data[name]) if name in SHADOW_TABLES else table(data[name])
             out += [f"### {TITLES[name]}", "", body, ""]
     notes = "docs/benchmarks_notes.md"
     if os.path.exists(notes):

@@ -19,3 +19,7 @@ run shadow_cascades     data/scenes/temple.scene.yaml --set shadow_cache=off --c
 run shadow_pcf          data/scenes/temple.scene.yaml --set shadow_cache=off --compare shadow_pcf=0,1,2
 run light_count          data/scenes/bench/lights.scene.yaml --set shadow_cache=off --compare lights=1,2,4,8
 run resolution           data/scenes/temple.scene.yaml --compare size=480x270,960x540,1920x1080
+run temple_before_environment data/scenes/bench/temple_before_environment.scene.yaml
+run environment_sky      data/scenes/materials.scene.yaml --set environment_rebuild=on --compare environment_size=128,256,512
+run environment_hdr      data/scenes/materials_hdr.scene.yaml --set environment_rebuild=on --compare environment_size=128,256,512
+run pbr_vs_seed          data/scenes/bench_material.scene.yaml --compare material=data/materials/brick.material.yaml,data/materials/pbr/brick.material.yaml
