@@ -36,7 +36,7 @@ void main() {
     // Steepness: how far the exact normal leans; crests whiten where it leans more than the threshold.
     float foam = smoothstep(foamThreshold, foamThreshold + 0.15, 1.0 - N.y) * step(0.0, waveHeight);
     vec3 albedo = mix(water, foamColor, foam);
-    vec3 color = lights.ambient.rgb * albedo;
+    vec3 color = tessera_ambientLight(N) * albedo;  // the flat ambient and the environment's diffuse light
     for (int i = 0; i < lights.count.x; ++i) {
         vec3 L;
         vec3 radiance = tessera_lightIncoming(i, worldPosition, L);

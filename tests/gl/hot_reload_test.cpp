@@ -8,6 +8,7 @@
 
 #include "gl_fixture.hpp"
 #include "tessera/asset/file_watcher.hpp"
+#include "tessera/asset/hdr_image.hpp"
 #include "tessera/core/text.hpp"
 #include "tessera/render/hot_reload.hpp"
 #if TESSERA_HAVE_UI
@@ -254,6 +255,36 @@ TEST_F(HotReload, MaterialFileReloadsInPlace) {
     ASSERT_NE(d, nullptr) << problems();
     EXPECT_TRUE(d->contains("data/hot/hot.material.yaml:4:3: error: effect 'data/hot/hot.effect.yaml' has no parameter 'tnt' (did you mean 'tint'?)"))
         << d->str();
+}
+
+TEST_F(HotReload, AnEditedEnvironmentImageRelightsTheScene) {
+    // The environment's engine programs come from the project (this root holds only the test's files).
+    const fs::path project = fs::current_path();
+    for (const char* folder : {"data/effects/engine", "shaders/engine", "shaders/include"}) {
+        fs::create_directories((mRoot / folder).parent_path());
+        fs::copy(project / folder, mRoot / folder, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    }
+    auto writeHdr = [&](float radiance) {
+        asset::ImageData image = asset::ImageData::allocate(32, 16, 3, asset::PixelType::F32);
+        for (int y = 0; y < 16; ++y)
+            for (int x = 0; x < 32; ++x)
+                for (int c = 0; c < 3; ++c) image.setSample(x, y, c, radiance);
+        const std::vector<std::uint8_t> bytes = asset::encodeHdr(image);
+        ASSERT_TRUE(writeFileAtomically((mRoot / "data/hot/sky.hdr").string(), std::string(bytes.begin(), bytes.end())));
+    };
+    writeHdr(1.0f);
+    std::string scene = kScene;
+    scene.insert(scene.find("objects:"), "environment: {image: data/hot/sky.hdr, size: 16}\n");
+    save("data/hot/hot.scene.yaml", scene);
+    ASSERT_TRUE(reload());
+    ASSERT_NE(mReloader->renderer(), nullptr) << problems();
+    const float uniform = render::irradianceShOfUniform(glm::vec3(1.0f))[0].x;
+    EXPECT_NEAR(mReloader->renderer()->environment().irradianceSh()[0].x, uniform, 0.01f * uniform) << problems();
+    // Saving the image (not the scene) relights it: a quarter of the radiance, a quarter of the irradiance.
+    writeHdr(0.25f);
+    ASSERT_TRUE(reload());
+    EXPECT_NEAR(mReloader->renderer()->environment().irradianceSh()[0].x, 0.25f * uniform, 0.01f * uniform) << problems();
+    EXPECT_NE(mReloader->history().back().what.find("sky.hdr changed"), std::string::npos) << mReloader->history().back().what;
 }
 
 TEST_F(HotReload, SceneFileRebuildsTheRendererAndKeepsTheCamera) {

@@ -110,6 +110,9 @@ bool HotReloader::isSceneFile(const std::string& path) const {
     if (same(mOptions.scenePath)) return true;
     if (!mRenderer) return false;
     if (same(mRenderer->pipeline().path)) return true;
+    // The environment image: the scene is rebuilt, and with it the cube maps made from the image.
+    const describe::Environment& env = mRenderer->scene().environment;
+    if (env.source == describe::EnvironmentSource::Image && same(env.image)) return true;
     for (const describe::Object& o : mRenderer->scene().objects) {
         if (o.mesh.kind != describe::MeshKind::Model) continue;
         if (same(o.mesh.model)) return true;
