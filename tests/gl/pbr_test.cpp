@@ -2,6 +2,7 @@
 // table against quadrature, the BRDF per pixel against the glTF formulas, and a white furnace (a white sphere
 // in a uniform white environment must reflect exactly what arrives, at every roughness, metal or not).
 #include <cmath>
+#include <functional>
 #include <cstdio>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -191,46 +192,45 @@ void noPost(render::Renderer& r) {
     r.pipeline().setSwitch("dof", false);
 }
 
-TEST_F(Pbr, MaterialRowUnderTheSkyMatchesGolden) {
+class PbrGolden : public Pbr {
+protected:
+    // The scene's golden (`name`, post off), then each perturbation (also post off), all of which it must reject.
+    void expectGoldenWithControls(const std::string& scene, const std::string& name,
+                                  const std::vector<std::function<void(render::Renderer&)>>& controls) {
+        const asset::ImageData image = renderScene(scene, 256, 144, 0.0f, noPost);
+        writeArtifact(image, name);
+        expectMatchesGolden(image, name);
+        for (const auto& control : controls)
+            expectRejectedByGolden(renderScene(scene, 256, 144, 0.0f,
+                                               [&](render::Renderer& r) {
+                                                   noPost(r);
+                                                   control(r);
+                                               },
+                                               true),
+                                   name);
+    }
+};
+
+TEST_F(PbrGolden, MaterialRowUnderTheSkyMatchesGolden) {
     // The row of data/scenes/materials.scene.yaml (roughness 0..1, gold above, red dielectric below) under
-    // the sky that follows its sun, post off.
-    const asset::ImageData image = renderScene("data/scenes/materials.scene.yaml", 256, 144, 0.0f, noPost);
-    writeArtifact(image, "materials");
-    expectMatchesGolden(image, "materials");
-    // Controls: the middle gold sphere 10% rougher (0.4 -> 0.44); the sky 10% hazier (turbidity 3 -> 3.3).
-    expectRejectedByGolden(renderScene("data/scenes/materials.scene.yaml", 256, 144, 0.0f,
-                                       [&](render::Renderer& r) {
-                                           noPost(r);
-                                           for (render::RenderObject& o : r.objects()) {
-                                               if (o.material->path() == "data/materials/pbr/gold_r40.material.yaml") {
-                                                   ASSERT_TRUE(o.material->set("roughnessFactor", {0.44f}));
-                                               }
-                                           }
-                                       },
-                                       true),
-                           "materials");
-    expectRejectedByGolden(renderScene("data/scenes/materials.scene.yaml", 256, 144, 0.0f,
-                                       [&](render::Renderer& r) {
-                                           noPost(r);
-                                           r.scene().environment.sky.turbidity = 3.3f;
-                                       },
-                                       true),
-                           "materials");
+    // the sky that follows its sun. Controls: the middle gold sphere 10% rougher (0.4 -> 0.44); the sky 10%
+    // hazier (turbidity 3 -> 3.3).
+    expectGoldenWithControls("data/scenes/materials.scene.yaml", "materials",
+                             {[](render::Renderer& r) {
+                                  for (render::RenderObject& o : r.objects()) {
+                                      if (o.material->path() == "data/materials/pbr/gold_r40.material.yaml") {
+                                          ASSERT_TRUE(o.material->set("roughnessFactor", {0.44f}));
+                                      }
+                                  }
+                              },
+                              [](render::Renderer& r) { r.scene().environment.sky.turbidity = 3.3f; }});
 }
 
-TEST_F(Pbr, MaterialRowUnderTheHdrImageMatchesGolden) {
-    // The same row lit by the generated .hdr (data/environments/studio_sky.hdr), post off.
-    const asset::ImageData image = renderScene("data/scenes/materials_hdr.scene.yaml", 256, 144, 0.0f, noPost);
-    writeArtifact(image, "materials_hdr");
-    expectMatchesGolden(image, "materials_hdr");
-    // Control: the image turned 3 degrees further (40 -> 43).
-    expectRejectedByGolden(renderScene("data/scenes/materials_hdr.scene.yaml", 256, 144, 0.0f,
-                                       [&](render::Renderer& r) {
-                                           noPost(r);
-                                           r.scene().environment.rotationDegrees = 43.0f;
-                                       },
-                                       true),
-                           "materials_hdr");
+TEST_F(PbrGolden, MaterialRowUnderTheHdrImageMatchesGolden) {
+    // The same row lit by the generated .hdr (data/environments/studio_sky.hdr). Control: the image turned 3
+    // degrees further (40 -> 43).
+    expectGoldenWithControls("data/scenes/materials_hdr.scene.yaml", "materials_hdr",
+                             {[](render::Renderer& r) { r.scene().environment.rotationDegrees = 43.0f; }});
 }
 
 }  // namespace
