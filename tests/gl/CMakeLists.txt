@@ -19,9 +19,17 @@ set(TESSERA_GL_BACKENDS egl)
 if(TESSERA_WITH_OSMESA)
   list(PREPEND TESSERA_GL_BACKENDS osmesa)
 endif()
+# The sanitizer build runs the slowest scenes (the whole temple, each for minutes under ASan) on EGL only:
+# TESSERA_OSMESA_TEST_FILTER is a gtest filter for the OSMesa run (scripts/test.sh sets it there).
+set(TESSERA_OSMESA_TEST_FILTER "" CACHE STRING "gtest filter for the OSMesa run of the GL tests (empty: all)")
 foreach(backend IN LISTS TESSERA_GL_BACKENDS)
+  set(filter "*")
+  if(backend STREQUAL "osmesa" AND TESSERA_OSMESA_TEST_FILTER)
+    set(filter "${TESSERA_OSMESA_TEST_FILTER}")
+  endif()
   gtest_discover_tests(tessera_gl_tests
     TEST_PREFIX "${backend}."
+    TEST_FILTER "${filter}"
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     PROPERTIES ENVIRONMENT "TESSERA_BACKEND=${backend};LP_NUM_THREADS=2"
     DISCOVERY_TIMEOUT 60)

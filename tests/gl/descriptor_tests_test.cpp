@@ -1,3 +1,4 @@
+#include <fstream>
 // Tests declared in effect descriptors (`tests:`), discovered from data/effects and tests/data/effects and
 // rendered headless for every permutation of the effect's axes within its variant budget, against
 // tests/golden/descriptors/ (TESSERA_UPDATE_GOLDENS=1 rewrites them: look at every image). Also the parts of
@@ -317,6 +318,26 @@ TEST_F(DescriptorTestSuite, ValidateJsonReportsProvenance) {
     EXPECT_EQ(first["inherited_from"][0]["file"], "tests/data/schema/inherit/base.material.yaml");
     EXPECT_EQ(first["inherited_from"][0]["line"], 5);
     EXPECT_EQ(first["inherited_from"][0]["column"], 3);
+}
+
+// A message quoting bytes that are not UTF-8 (issue #20): --json replaces them instead of aborting.
+TEST_F(DescriptorTestSuite, ValidateJsonSurvivesKeysThatAreNotUtf8) {
+    const std::filesystem::path folder = std::filesystem::path(::testing::TempDir()) / "tessera_validate_utf8";
+    std::filesystem::create_directories(folder);
+    const std::string file = (folder / "latin1.material.yaml").string();
+    std::ofstream(file) << "schema: material/1\neffect: data/effects/lit.effect.yaml\nparameters:\n  sm\xf6othness: 0.5\n";
+    const std::string command = std::string(TESSERA_VALIDATE_BINARY) + " --json --backend " +
+                                (std::getenv("TESSERA_BACKEND") ? std::getenv("TESSERA_BACKEND") : "osmesa") + " '" + file + "' 2>/dev/null";
+    FILE* pipe = popen(command.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string out;
+    char buffer[4096];
+    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+    EXPECT_EQ(pclose(pipe) >> 8, 1) << out;  // an error (the unknown parameter), not an abort (134)
+    const auto report = nlohmann::json::parse(out, nullptr, false);
+    ASSERT_FALSE(report.is_discarded()) << out;
+    ASSERT_GE(report["diagnostics"].size(), 1u) << out;
+    EXPECT_EQ(report["diagnostics"][0]["line"], 4) << out;
 }
 
 }  // namespace

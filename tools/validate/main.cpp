@@ -133,7 +133,8 @@ void printSummary(const Options& options, const effect::Library& library, const 
                                {"variants_from_cache", cached}};
         if (options.variants) summary["variants"] = log;
         if (cache) summary["program_cache"] = cache->status();
-        std::printf("%s\n", summary.dump(2).c_str());
+        // Messages may quote bytes that are not UTF-8 (a key or path from a broken file): replaced, not fatal.
+        std::printf("%s\n", summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
     } else {
         std::printf("%zu files, %zu compiled program variants (%zu from the program cache, %.0f ms building programs), %d errors, "
                     "%d warnings, %.0f ms\n",

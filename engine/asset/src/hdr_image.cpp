@@ -135,16 +135,10 @@ Result<ImageData> decodeHdrImage(const std::string& bytes, const std::string& na
 }
 
 Result<ImageData> loadHdrImage(const std::string& path) {
-    std::error_code error;
-    const auto status = std::filesystem::status(path, error);
-    if (!std::filesystem::exists(status)) return fail(path, "cannot open the HDR image (it does not exist)");
-    if (!std::filesystem::is_regular_file(status)) return fail(path, "cannot open the HDR image (it is not a regular file)");
     // A header says at most 16384x8192 pixels of 4 bytes; more than that plus a header is not an image we take.
-    const auto fileSize = std::filesystem::file_size(path, error);
-    if (!error && fileSize > static_cast<std::uintmax_t>(kMaxHdrWidth) * kMaxHdrHeight * 4 + 65536)
-        return fail(path, "the HDR file is " + std::to_string(fileSize >> 20) + " MiB, larger than any image it may hold");
-    const std::optional<std::string> contents = readTextFile(path);
-    if (!contents) return fail(path, "cannot read the HDR image (permission denied or unreadable)");
+    std::string why;
+    const std::optional<std::string> contents = readRegularFile(path, std::size_t{kMaxHdrWidth} * kMaxHdrHeight * 4 + 65536, why);
+    if (!contents) return fail(path, "cannot open the HDR image (" + why + ")");
     return decodeHdrImage(*contents, path);
 }
 

@@ -102,14 +102,11 @@ ImageData ImageData::allocate(int width, int height, int channels, PixelType typ
 
 Result<ImageData> loadImage(const std::string& path, int desiredChannels) {
     TESSERA_ASSERT(desiredChannels >= 0 && desiredChannels <= 4);
-    std::error_code error;
-    const auto status = std::filesystem::status(path, error);
-    if (!std::filesystem::exists(status)) return fail(path, "cannot open image file (it does not exist)");
-    if (std::filesystem::is_directory(status)) return fail(path, "cannot open image file (it is a directory)");
-
-    // One read, then every stb call works on the same bytes (no reopening between probing and decoding).
-    const std::optional<std::string> contents = readTextFile(path);
-    if (!contents) return fail(path, "cannot open image file (permission denied or unreadable)");
+    // One read, then every stb call works on the same bytes (no reopening between probing and decoding). Only
+    // a regular file is read (a FIFO would block forever, /dev/zero never end).
+    std::string why;
+    const std::optional<std::string> contents = readRegularFile(path, kMaxImageFileBytes, why);
+    if (!contents) return fail(path, "cannot open image file (" + why + ")");
     if (contents->empty()) return fail(path, "image file is empty");
     if (contents->size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
         return fail(path, "image file is too large (over 2 GiB)");

@@ -48,6 +48,7 @@ std::optional<Diagnostics> checkFile(const std::string& path, const ModelImportL
     const fs::file_status status = fs::status(path, error);
     if (!fs::exists(status)) out.error(pos, "cannot open model file (it does not exist)");
     else if (fs::is_directory(status)) out.error(pos, "cannot open model file (it is a directory)");
+    else if (!fs::is_regular_file(status)) out.error(pos, "cannot open model file (it is a FIFO, device or socket, not a regular file)");
     else if (const std::uintmax_t size = fs::file_size(path, error); error)
         out.error(pos, "cannot read model file size: " + error.message());
     else if (size == 0) out.error(pos, "model file is empty");

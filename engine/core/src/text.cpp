@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -13,6 +14,50 @@ std::optional<std::string> readTextFile(const std::string& path) {
     std::ostringstream buffer;
     buffer << in.rdbuf();
     return buffer.str();
+}
+
+namespace {
+std::string sizeText(std::uintmax_t bytes) {
+    if (bytes >= (1u << 20)) return std::to_string(bytes >> 20) + " MiB";
+    if (bytes >= (1u << 10)) return std::to_string(bytes >> 10) + " KiB";
+    return std::to_string(bytes) + " bytes";
+}
+}  // namespace
+
+std::optional<std::string> readRegularFile(const std::string& path, std::size_t maxBytes, std::string& why) {
+    namespace fs = std::filesystem;
+    std::error_code error;
+    const fs::file_status status = fs::status(path, error);
+    if (error || !fs::exists(status)) {
+        why = "it does not exist";
+        return std::nullopt;
+    }
+    switch (status.type()) {
+        case fs::file_type::regular: break;
+        case fs::file_type::directory: why = "it is a directory, not a file"; return std::nullopt;
+        case fs::file_type::fifo: why = "it is a FIFO, not a regular file"; return std::nullopt;
+        case fs::file_type::character:
+        case fs::file_type::block: why = "it is a device, not a regular file"; return std::nullopt;
+        default: why = "it is not a regular file"; return std::nullopt;
+    }
+    const std::uintmax_t size = fs::file_size(path, error);
+    if (error) {
+        why = "its size cannot be read";
+        return std::nullopt;
+    }
+    if (size > maxBytes) {
+        why = "it is " + sizeText(size) + ", over the " + sizeText(maxBytes) + " limit for this kind of file";
+        return std::nullopt;
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        why = "permission denied or unreadable";
+        return std::nullopt;
+    }
+    std::string text(static_cast<std::size_t>(size), '\0');
+    in.read(text.data(), static_cast<std::streamsize>(size));
+    text.resize(static_cast<std::size_t>(in.gcount()));  // a file that shrank meanwhile
+    return text;
 }
 
 bool writeFileAtomically(const std::string& path, std::string_view contents) {

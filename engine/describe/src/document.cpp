@@ -126,8 +126,9 @@ Result<Node> parseDocument(const std::string& path, std::string_view text) {
 
 Result<Node> loadDocument(const std::string& path, const std::string& displayPath) {
     const std::string shown = displayPath.empty() ? path : displayPath;
-    const auto text = readTextFile(path);
-    if (!text) return Result<Node>::failure({shown}, "cannot open file");
+    std::string why;
+    const auto text = readRegularFile(path, kMaxDescriptorBytes, why);
+    if (!text) return Result<Node>::failure({shown}, "cannot read this descriptor: " + why);
     return parseDocument(shown, *text);
 }
 

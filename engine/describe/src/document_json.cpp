@@ -3,6 +3,7 @@
 // (whitespace, ',' and ':') that JSON allows between the previous token and this one.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <iterator>
 #include <set>
@@ -90,8 +91,9 @@ private:
     };
 
     SourcePos at(std::size_t offset) const {
-        std::size_t line = 0;
-        while (line + 1 < mLineStarts.size() && mLineStarts[line + 1] <= offset) ++line;
+        // The last line start at or before the offset (a binary search: documents may have millions of lines).
+        const auto next = std::upper_bound(mLineStarts.begin(), mLineStarts.end(), offset);
+        const auto line = static_cast<std::size_t>(std::distance(mLineStarts.begin(), next)) - 1;
         return {mPath, static_cast<int>(line) + 1, static_cast<int>(offset - mLineStarts[line]) + 1};
     }
 

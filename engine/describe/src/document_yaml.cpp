@@ -2,6 +2,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <set>
+#include <vector>
 
 #include "tessera/describe/document.hpp"
 
@@ -14,37 +15,80 @@ SourcePos position(const std::string& path, const YAML::Mark& mark) {
     return {path, mark.line + 1, mark.column + 1};
 }
 
-Node convert(const std::string& path, const YAML::Node& node, Diagnostics& diagnostics) {
-    const SourcePos pos = position(path, node.Mark());
-    switch (node.Type()) {
-        case YAML::NodeType::Undefined:
-        case YAML::NodeType::Null: return Node::null(pos);
-        case YAML::NodeType::Scalar: return Node::scalar(node.Scalar(), pos, node.Tag() == "!");
-        case YAML::NodeType::Sequence: {
-            Node out = Node::sequence(pos);
-            for (const auto& item : node) out.push(convert(path, item, diagnostics));
-            return out;
+// A document may hold at most this many values once YAML's aliases are expanded (a "billion laughs" file
+// names a few nodes and expands to gigabytes); no descriptor comes near it.
+constexpr std::size_t kMaxValues = 1'000'000;
+
+class Converter {
+public:
+    Converter(const std::string& path, Diagnostics& diagnostics) : mPath(path), mDiagnostics(diagnostics) {}
+
+    Node convert(const YAML::Node& node) {
+        const SourcePos pos = position(mPath, node.Mark());
+        if (mStopped) return Node::null(pos);
+        if (++mValues > kMaxValues) {
+            mDiagnostics.error(pos, "the document expands to more than " + std::to_string(kMaxValues) +
+                                        " values (YAML aliases repeat what they name); no descriptor is this large");
+            mStopped = true;
+            return Node::null(pos);
         }
-        case YAML::NodeType::Map: {
-            Node out = Node::map(pos);
-            std::set<std::string> seen;
-            for (const auto& entry : node) {
-                Node key = convert(path, entry.first, diagnostics);
-                if (!key.isScalar()) {
-                    diagnostics.error(key.pos(), "mapping keys must be plain names");
-                    continue;
-                }
-                if (!seen.insert(key.text()).second) {
-                    diagnostics.error(key.pos(), "duplicate key '" + key.text() + "'");
-                    continue;
-                }
-                out.insert(std::move(key), convert(path, entry.second, diagnostics));
+        switch (node.Type()) {
+            case YAML::NodeType::Undefined:
+            case YAML::NodeType::Null: return Node::null(pos);
+            case YAML::NodeType::Scalar: return Node::scalar(node.Scalar(), pos, node.Tag() == "!");
+            case YAML::NodeType::Sequence:
+            case YAML::NodeType::Map: break;
+        }
+        // An alias inside the node it names (`&a [*a]`) makes the document a cycle.
+        for (const YAML::Node& open : mOpen)
+            if (open.is(node)) {
+                mDiagnostics.error(pos, "a YAML alias refers to a node that contains it (the document would be infinite)");
+                mStopped = true;
+                return Node::null(pos);
             }
-            return out;
-        }
+        mOpen.push_back(node);
+        Node out = node.IsSequence() ? sequence(node, pos) : map(node, pos);
+        mOpen.pop_back();
+        return out;
     }
-    return Node::null(pos);
-}
+
+private:
+    Node sequence(const YAML::Node& node, const SourcePos& pos) {
+        Node out = Node::sequence(pos);
+        for (const auto& item : node) {
+            out.push(convert(item));
+            if (mStopped) break;
+        }
+        return out;
+    }
+
+    Node map(const YAML::Node& node, const SourcePos& pos) {
+        Node out = Node::map(pos);
+        std::set<std::string> seen;
+        for (const auto& entry : node) {
+            Node key = convert(entry.first);
+            if (mStopped) break;
+            if (!key.isScalar()) {
+                mDiagnostics.error(key.pos(), "mapping keys must be plain names");
+                continue;
+            }
+            if (!seen.insert(key.text()).second) {
+                mDiagnostics.error(key.pos(), "duplicate key '" + key.text() + "'");
+                continue;
+            }
+            Node value = convert(entry.second);
+            out.insert(std::move(key), std::move(value));
+            if (mStopped) break;
+        }
+        return out;
+    }
+
+    const std::string& mPath;
+    Diagnostics& mDiagnostics;
+    std::vector<YAML::Node> mOpen;  // the sequences and maps being converted, outermost first
+    std::size_t mValues = 0;
+    bool mStopped = false;
+};
 
 }  // namespace
 
@@ -52,7 +96,7 @@ Result<Node> parseYaml(const std::string& path, std::string_view text) {
     Diagnostics diagnostics;
     try {
         const YAML::Node root = YAML::Load(std::string(text));
-        Node out = convert(path, root, diagnostics);
+        Node out = Converter(path, diagnostics).convert(root);
         if (diagnostics.hasErrors()) return diagnostics;
         return out;
     } catch (const YAML::Exception& e) {

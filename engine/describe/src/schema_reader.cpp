@@ -1,3 +1,4 @@
+#include <limits>
 #include "tessera/describe/schema_reader.hpp"
 
 #include <charconv>
@@ -81,12 +82,25 @@ std::optional<std::string> readString(const Node& node, Diagnostics& d) {
     return std::nullopt;
 }
 
+namespace {
+// Checked as the type that is used: 1e39 is a finite double but infinity as a float.
+std::optional<float> readFloat32(const Node& node, Diagnostics& d) {
+    const auto v = readNumber(node, d);
+    if (!v) return std::nullopt;
+    if (std::abs(*v) > static_cast<double>(std::numeric_limits<float>::max())) {
+        d.error(node.pos(), "number " + node.text() + " is outside the range of a 32-bit float (about 3.4e38)");
+        return std::nullopt;
+    }
+    return static_cast<float>(*v);
+}
+}  // namespace
+
 std::optional<std::vector<float>> readFloats(const Node& node, std::size_t count, Diagnostics& d) {
     std::vector<float> out;
     if (count == 1 && node.isScalar()) {
-        const auto v = readNumber(node, d);
+        const auto v = readFloat32(node, d);
         if (!v) return std::nullopt;
-        return std::vector<float>{static_cast<float>(*v)};
+        return std::vector<float>{*v};
     }
     if (!node.isSequence() || node.size() != count) {
         d.error(node.pos(), "expected a list of " + std::to_string(count) + " numbers, found " +
@@ -95,9 +109,9 @@ std::optional<std::vector<float>> readFloats(const Node& node, std::size_t count
     }
     bool ok = true;
     for (const Node& item : node.items()) {
-        const auto v = readNumber(item, d);
+        const auto v = readFloat32(item, d);
         ok = ok && v.has_value();
-        out.push_back(v ? static_cast<float>(*v) : 0.0f);
+        out.push_back(v ? *v : 0.0f);
     }
     if (!ok) return std::nullopt;
     return out;

@@ -29,6 +29,8 @@ const char* stageDefine(Stage stage) {
 // number names the file too. Mesa 22 reports source string 0 whatever #line says, so the encoded line is what
 // makes errors in included files name the right file and line on every driver.
 constexpr int kLineStride = 100000;
+constexpr std::size_t kMaxIncludeDepth = 64;             // files open at once (a stage and its nested includes)
+constexpr std::size_t kMaxIncludedBytes = 16u << 20;     // all the source one stage pulls in
 
 std::string lineDirective(int file, int line) {
     return "#line " + std::to_string(file * kLineStride + line) + " " + std::to_string(file);
@@ -52,9 +54,19 @@ public:
                 return false;
             }
         if (mDone.count(canonical)) return true;  // every file once, like #pragma once
-        const auto text = readTextFile(resolved);
+        if (mStack.size() >= kMaxIncludeDepth) {
+            mDiagnostics.error(from, "#include nests deeper than " + std::to_string(kMaxIncludeDepth) + " files ('" + displayPath + "' would be the next)");
+            return false;
+        }
+        std::string why;
+        const auto text = readRegularFile(resolved, kMaxShaderBytes, why);
         if (!text) {
-            mDiagnostics.error(from, "cannot open shader file '" + displayPath + "'");
+            mDiagnostics.error(from, "cannot read shader file '" + displayPath + "': " + why);
+            return false;
+        }
+        mIncludedBytes += text->size();
+        if (mIncludedBytes > kMaxIncludedBytes) {
+            mDiagnostics.error(from, "the stage and its includes exceed " + std::to_string(kMaxIncludedBytes >> 20) + " MiB of source at '" + displayPath + "'");
             return false;
         }
         mDone.insert(canonical);
@@ -64,6 +76,13 @@ public:
         mStack.push_back(canonical);
         emit(lineDirective(index, 1), index, 0);
         const auto lines = splitLines(*text);
+        if (lines.size() >= static_cast<std::size_t>(kLineStride)) {
+            // Positions are encoded as file * kLineStride + line: a longer file would be reported as another.
+            mDiagnostics.error(from, "shader file '" + displayPath + "' has " + std::to_string(lines.size()) + " lines; at most " +
+                                         std::to_string(kLineStride - 1) + " are supported");
+            mStack.pop_back();
+            return false;
+        }
         bool ok = true;
         for (std::size_t i = 0; i < lines.size(); ++i) {
             const int lineNumber = static_cast<int>(i) + 1;
@@ -127,6 +146,7 @@ private:
     ShaderSource& mOut;
     Diagnostics& mDiagnostics;
     std::vector<std::string> mStack;
+    std::size_t mIncludedBytes = 0;
     std::set<std::string> mDone;
 };
 

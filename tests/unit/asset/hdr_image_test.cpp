@@ -2,6 +2,9 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include "tessera/asset/model_import.hpp"
 
 #include "tessera/asset/hdr_image.hpp"
 #include "tessera/gen_assets/textures.hpp"
@@ -86,7 +89,25 @@ TEST(HdrImage, MissingAndSpecialPathsAreErrors) {
     EXPECT_TRUE(missing.diagnostics().contains("does not exist"));
     const Result<ImageData> folder = loadHdrImage(freshTempFolder().string());
     ASSERT_FALSE(folder.ok());
-    EXPECT_TRUE(folder.diagnostics().contains("not a regular file"));
+    EXPECT_TRUE(folder.diagnostics().contains("it is a directory"));
+}
+
+// Issue #20: a FIFO named as an image or a model would block a plain open forever.
+TEST(HostileFiles, FifosAreRefusedBeforeOpening) {
+    const auto folder = freshTempFolder();
+    const std::string fifo = (folder / "pipe.png").string();
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    const Result<ImageData> image = loadImage(fifo);
+    ASSERT_FALSE(image.ok());
+    EXPECT_TRUE(image.diagnostics().contains("it is a FIFO, not a regular file")) << image.diagnostics().str();
+    const Result<ImageData> hdr = loadHdrImage(fifo);
+    ASSERT_FALSE(hdr.ok());
+    EXPECT_TRUE(hdr.diagnostics().contains("it is a FIFO")) << hdr.diagnostics().str();
+    const std::string modelFifo = (folder / "pipe.obj").string();
+    ASSERT_EQ(::mkfifo(modelFifo.c_str(), 0600), 0);
+    const auto model = importModel(modelFifo);
+    ASSERT_FALSE(model.ok());
+    EXPECT_TRUE(model.diagnostics().contains("not a regular file")) << model.diagnostics().str();
 }
 
 }  // namespace

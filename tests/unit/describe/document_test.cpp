@@ -1,5 +1,9 @@
 // The document layer: YAML and JSON syntax errors and duplicate keys, with 1-based positions.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "descriptor_test_support.hpp"
 #include "tessera/describe/document.hpp"
@@ -157,7 +161,65 @@ TEST(DocumentJson, ValuesKeepTheirKindAndText) {
 
 TEST(Document, MissingFileIsADiagnosticNamingIt) {
     const auto d = failureOf(loadDocument("/nonexistent/tessera/x.effect.yaml", "data/effects/x.effect.yaml"));
-    EXPECT_EQ(firstError(d), "data/effects/x.effect.yaml: error: cannot open file");
+    EXPECT_EQ(firstError(d), "data/effects/x.effect.yaml: error: cannot read this descriptor: it does not exist");
+}
+
+// Hostile documents (issue #20): each is a clean, positioned error in bounded time and memory.
+TEST(DocumentHostile, AnAliasInsideItsOwnAnchorIsAnErrorNotACrash) {
+    for (const char* text : {"description: &a [*a]\n", "x: &a {y: *a}\n", "a: &a [1, [2, *a]]\n"}) {
+        const auto d = failureOf(parseDocument("cycle.yaml", text));
+        EXPECT_NE(firstError(d).find("a YAML alias refers to a node that contains it"), std::string::npos) << text << ": " << d.str();
+    }
+    // An alias to a sibling is fine (not a cycle).
+    const auto fine = parseDocument("ok.yaml", "a: &x [1, 2]\nb: *x\n");
+    ASSERT_TRUE(fine) << fine.diagnostics().str();
+    EXPECT_EQ(fine->find("b")->size(), 2u);
+}
+
+TEST(DocumentHostile, BillionLaughsStopsAtTheValueLimit) {
+    // Nine levels of ten aliases each would expand to 10^9 values.
+    std::string text = "l0: &l0 [x, x, x, x, x, x, x, x, x, x]\n";
+    for (int level = 1; level <= 9; ++level) {
+        const std::string previous = "*l" + std::to_string(level - 1);
+        text += "l" + std::to_string(level) + ": &l" + std::to_string(level) + " [";
+        for (int k = 0; k < 10; ++k) text += (k ? ", " : "") + previous;
+        text += "]\n";
+    }
+    const auto d = failureOf(parseDocument("laughs.yaml", text));
+    EXPECT_NE(firstError(d).find("the document expands to more than 1000000 values"), std::string::npos) << d.str();
+}
+
+TEST(DocumentHostile, JsonPositionsStayRightInAMillionLineFile) {
+    std::string text = "[\n";
+    for (int i = 0; i < 1'000'000; ++i) text += i ? ",\n 1" : " 1";
+    text += "\n]\n";
+    const auto root = parseDocument("long.json", text);
+    ASSERT_TRUE(root) << root.diagnostics().str();
+    ASSERT_EQ(root->size(), 1'000'000u);
+    EXPECT_EQ(root->items().back().pos().str(), "long.json:1000001:2");
+}
+
+TEST(DocumentHostile, OnlyRegularFilesOfBoundedSizeAreRead) {
+    const std::filesystem::path folder = std::filesystem::path(::testing::TempDir()) / "tessera_document_hostile";
+    std::filesystem::create_directories(folder);
+    // A FIFO would block a plain open forever; it is refused before opening.
+    const std::string fifo = (folder / "pipe.material.yaml").string();
+    std::filesystem::remove(fifo);
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    EXPECT_EQ(firstError(failureOf(loadDocument(fifo, "pipe.material.yaml"))),
+              "pipe.material.yaml: error: cannot read this descriptor: it is a FIFO, not a regular file");
+    // /dev/zero never ends.
+    EXPECT_EQ(firstError(failureOf(loadDocument("/dev/zero", "zero.material.yaml"))),
+              "zero.material.yaml: error: cannot read this descriptor: it is a device, not a regular file");
+    // A directory.
+    EXPECT_EQ(firstError(failureOf(loadDocument(folder.string(), "folder.material.yaml"))),
+              "folder.material.yaml: error: cannot read this descriptor: it is a directory, not a file");
+    // 17 MiB (sparse: its size is what is checked, before any byte is read).
+    const std::string big = (folder / "big.scene.yaml").string();
+    { std::ofstream create(big); }
+    std::filesystem::resize_file(big, 17u << 20);
+    EXPECT_EQ(firstError(failureOf(loadDocument(big, "big.scene.yaml"))),
+              "big.scene.yaml: error: cannot read this descriptor: it is 17 MiB, over the 16 MiB limit for this kind of file");
 }
 
 }  // namespace

@@ -276,7 +276,7 @@ TEST_F(ValidateEffect, MissingDefaultTexture) {
 
 TEST_F(ValidateEffect, LoadEffectOfAMissingFile) {
     const auto d = failureOf(loadEffect("data/effects/none.effect.yaml", asset::AssetRoots(mRoot.string())));
-    EXPECT_EQ(firstError(d), "data/effects/none.effect.yaml: error: cannot open file");
+    EXPECT_EQ(firstError(d), "data/effects/none.effect.yaml: error: cannot read this descriptor: it does not exist");
 }
 
 }  // namespace

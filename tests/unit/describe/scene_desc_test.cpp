@@ -224,5 +224,12 @@ TEST(SceneDesc, EnvironmentErrors) {
     EXPECT_NE(firstError(errorsOf(kHeader + "environment: {sky: {haze: 2}}\n")).find("unknown key 'haze'"), std::string::npos);
 }
 
+TEST(SceneDesc, NumbersBeyondAFloatAreErrorsNotInfinity) {
+    // Issue #20: 1e39 is a finite double, but infinity once stored as the float the renderer uses.
+    EXPECT_EQ(firstError(errorsOf(kHeader + "ambient: [1e39, 0, 0]\n")), "s.scene.yaml:3:11: error: number 1e39 is outside the range of a 32-bit float (about 3.4e38)");
+    EXPECT_EQ(firstError(errorsOf(kHeader + "objects:\n  - {name: o, mesh: {type: sphere}, material: m.material.yaml, transform: {scale: [1e39, 1, 1]}}\n")).substr(0, 28),
+              "s.scene.yaml:4:84: error: nu");
+}
+
 }  // namespace
 }  // namespace tessera::describe

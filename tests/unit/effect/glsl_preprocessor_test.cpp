@@ -164,7 +164,25 @@ TEST_F(Preprocessor, SiblingWinsOverTheSharedIncludeFolder) {
 TEST_F(Preprocessor, MissingStageFileIsReportedAtTheDescriptor) {
     const auto d = failureOf(run("shaders/none.frag"));
     ASSERT_EQ(d.size(), 1u);
-    EXPECT_EQ(firstError(d), "e.effect.yaml:3:13: error: cannot open shader file 'shaders/none.frag'");
+    EXPECT_EQ(firstError(d), "e.effect.yaml:3:13: error: cannot read shader file 'shaders/none.frag': it does not exist");
+}
+
+// Hostile shaders (issue #20).
+TEST_F(Preprocessor, ADeepIncludeChainStopsAtTheDepthLimit) {
+    // 30000 files would overflow the stack in a recursive reader; the chain is refused at 64.
+    for (int i = 0; i < 100; ++i)
+        writeFile(mFolder / ("shaders/deep/d" + std::to_string(i) + ".glsl"), "#include \"d" + std::to_string(i + 1) + ".glsl\"\n");
+    writeFile(mFolder / "shaders/deep/d100.glsl", "float bottom();\n");
+    writeFile(mFolder / "shaders/deep/main.frag", "#include \"d0.glsl\"\n");
+    const auto d = failureOf(run("shaders/deep/main.frag"));
+    EXPECT_EQ(firstError(d), "shaders/deep/d62.glsl:1:1: error: #include nests deeper than 64 files ('shaders/deep/d63.glsl' would be the next)");
+}
+
+TEST_F(Preprocessor, SpecialFilesAndDirectoriesAreNotIncluded) {
+    std::filesystem::create_directories(mFolder / "shaders/s/folder.glsl");
+    writeFile(mFolder / "shaders/s/main.frag", "#include \"folder.glsl\"\n");
+    EXPECT_EQ(firstError(failureOf(run("shaders/s/main.frag"))),
+              "shaders/s/main.frag:1:1: error: cannot read shader file 'shaders/s/folder.glsl': it is a directory, not a file");
 }
 
 }  // namespace

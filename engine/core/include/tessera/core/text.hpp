@@ -9,6 +9,16 @@ namespace tessera {
 
 // Reads a whole file; nullopt when it cannot be opened.
 [[nodiscard]] std::optional<std::string> readTextFile(const std::string& path);
+
+// Input limits (issue #20): what a file of each kind may weigh before anything reads it.
+inline constexpr std::size_t kMaxDescriptorBytes = 16u << 20;  // effect, material, pipeline, scene
+inline constexpr std::size_t kMaxShaderBytes = 4u << 20;       // one stage or include
+inline constexpr std::size_t kMaxImageFileBytes = 512u << 20;  // PNG, JPEG, HDR...
+
+// Reads a whole regular file of at most `maxBytes`; nullopt with `why` ("it does not exist", "it is a FIFO,
+// not a regular file", "it is 300 MiB, over the 16 MiB limit", ...) otherwise. Never opens a FIFO, device or
+// directory, so it cannot block or read forever.
+[[nodiscard]] std::optional<std::string> readRegularFile(const std::string& path, std::size_t maxBytes, std::string& why);
 // Writes atomically (temporary file + rename) so a crash never leaves a half-written file.
 [[nodiscard]] bool writeFileAtomically(const std::string& path, std::string_view contents);
 
