@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <stddef.h>
 
+#include <fstream>
 #include "gl_fixture.hpp"
 #include "tessera/core/text.hpp"
 
@@ -223,6 +224,22 @@ TEST_F(Foundation, SwitchEditsBuildTheirVariantsAtOnceAndKeepTheLastGoodOne) {
     ASSERT_TRUE(m.set("broken", {0.0f}));
     EXPECT_FALSE(m.switchDiagnostics().hasErrors()) << m.switchDiagnostics().str();
     EXPECT_EQ(m.drawProgram(PassKind::Forward), good);
+}
+
+// Issue #20: a camera looking straight down rendered only the clear colour (lookAt with a parallel up).
+TEST_F(Foundation, ACameraLookingStraightDownSeesTheFloor) {
+    const std::filesystem::path folder = std::filesystem::path(::testing::TempDir()) / "tessera_top_view";
+    std::filesystem::create_directories(folder);
+    const std::string scene = (folder / "top.scene.yaml").string();
+    std::ofstream(scene) << "schema: scene/1\npipeline: tests/data/pipelines/hdr_blend.pipeline.yaml\n"
+                            "camera: {position: [0, 20, 0], target: [0, 0.5, 0]}\nambient: [0, 0, 0]\nobjects:\n"
+                            "  - {name: floor, mesh: {type: box, size: [40, 1, 40]}, material: tests/data/materials/pbr_white.material.yaml}\n";
+    const auto hdr = renderTargetFloat(scene, "hdr", 32, 32);
+    ASSERT_EQ(hdr.size(), 32u * 32u * 4u);
+    // No light, no environment: the floor is black where the clear colour is (0.2, 0.4, 0.6).
+    int floor = 0;
+    for (std::size_t i = 0; i < hdr.size(); i += 4) floor += hdr[i + 2] < 0.01f;
+    EXPECT_EQ(floor, 32 * 32) << "the floor fills the view";
 }
 
 }  // namespace

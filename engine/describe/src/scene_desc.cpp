@@ -1,5 +1,6 @@
 #include "tessera/describe/scene_desc.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -9,7 +10,13 @@
 namespace tessera::describe {
 
 
-glm::mat4 Camera::view() const { return glm::lookAt(position, target, glm::vec3(0, 1, 0)); }
+glm::mat4 Camera::view() const {
+    // Looking straight up or down, +Y cannot be the up vector (lookAt would divide by zero): then -Z is up on
+    // screen, as a top view in every DCC tool has it.
+    const glm::vec3 forward = glm::normalize(target - position);
+    const glm::vec3 up = std::abs(forward.y) > 0.9999f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
+    return glm::lookAt(position, target, up);
+}
 float Camera::focus() const { return focusDistance > 0.0f ? focusDistance : glm::length(target - position); }
 
 glm::mat4 Camera::projection(float aspect) const {
@@ -73,6 +80,9 @@ Camera readCamera(const Node& node, Diagnostics& d) {
     readFloat(r.optional("far"), c.farPlane, d, 1e-3f, 1e7f, "far");
     readFloat(r.optional("focus_distance"), c.focusDistance, d, 0.01f, 1e6f, "focus_distance");
     readFloat(r.optional("focus_range"), c.focusRange, d, 0.01f, 1e6f, "focus_range");
+    if (glm::length(c.target - c.position) < 1e-6f) d.error(node.pos(), "the camera's target is its position: it looks nowhere");
+    if (c.nearPlane >= c.farPlane)
+        d.error(node.pos(), "the camera's near plane (" + std::to_string(c.nearPlane) + ") must be nearer than its far plane (" + std::to_string(c.farPlane) + ")");
     return c;
 }
 
@@ -126,7 +136,13 @@ Light readLight(const Node& node, std::size_t index, Diagnostics& d) {
     else l.direction = glm::normalize(l.direction);
     readVec3(r.optional("color"), l.color, d);
     readFloat(r.optional("power"), l.power, d, 0.0f, 1e6f, "power");
-    readVec3(r.optional("attenuation"), l.attenuation, d);
+    if (const Node* a = r.optional("attenuation")) {
+        readVec3(a, l.attenuation, d);
+        if (l.attenuation.x < 0.0f || l.attenuation.y < 0.0f || l.attenuation.z < 0.0f)
+            d.error(a->pos(), "attenuation factors must not be negative");
+        else if (l.attenuation == glm::vec3(0.0f))
+            d.error(a->pos(), "attenuation [0, 0, 0] divides the light by zero: give at least the constant term (e.g. [1, 0, 0])");
+    }
     readFloat(r.optional("range"), l.range, d, 0.01f, 1e5f, "range");
     readFloat(r.optional("inner_angle"), l.innerAngleDegrees, d, 0.0f, 179.0f, "inner_angle");
     readFloat(r.optional("outer_angle"), l.outerAngleDegrees, d, 0.1f, 179.0f, "outer_angle");
@@ -193,6 +209,9 @@ Object readObject(const Node& node, std::size_t index, Diagnostics& d) {
                 o.transform.scale = glm::vec3(uniform);
             } else {
                 readVec3(s, o.transform.scale, d);
+                const glm::vec3 a = glm::abs(o.transform.scale);
+                if (a.x < 1e-6f || a.y < 1e-6f || a.z < 1e-6f || a.x > 1e6f || a.y > 1e6f || a.z > 1e6f)
+                    d.error(s->pos(), "each scale component must be between 1e-6 and 1e6 in size (a zero flattens the object and its normals)");
             }
         }
     }

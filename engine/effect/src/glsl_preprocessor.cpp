@@ -103,6 +103,14 @@ public:
                     continue;
                 }
                 const std::string name(trimmed.substr(open + 1, close - open - 1));
+                // Includes stay inside the project: no absolute paths, nothing that climbs out of the root.
+                const std::string climbed = (fs::path(displayPath).parent_path() / name).lexically_normal().string();
+                if (fs::path(name).is_absolute() || startsWith(climbed, "..")) {
+                    mDiagnostics.error(pos, "#include \"" + name + "\" leaves the project: includes are found next to the including file or in "
+                                            "shaders/include/, inside " + mRoots.root());
+                    ok = false;
+                    continue;
+                }
                 std::string childDisplay, childResolved;
                 if (!resolveInclude(name, displayPath, childDisplay, childResolved)) {
                     mDiagnostics.error(pos, "cannot find include '" + name + "' (looked next to '" + displayPath + "' and in shaders/include/)");

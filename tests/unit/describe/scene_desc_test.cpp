@@ -1,4 +1,5 @@
 // Scene descriptors: lights, objects, meshes, each error with its message and position.
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -229,6 +230,32 @@ TEST(SceneDesc, NumbersBeyondAFloatAreErrorsNotInfinity) {
     EXPECT_EQ(firstError(errorsOf(kHeader + "ambient: [1e39, 0, 0]\n")), "s.scene.yaml:3:11: error: number 1e39 is outside the range of a 32-bit float (about 3.4e38)");
     EXPECT_EQ(firstError(errorsOf(kHeader + "objects:\n  - {name: o, mesh: {type: sphere}, material: m.material.yaml, transform: {scale: [1e39, 1, 1]}}\n")).substr(0, 28),
               "s.scene.yaml:4:84: error: nu");
+}
+
+TEST(SceneDesc, DegenerateCamerasLightsAndScalesAreErrors) {
+    // Issue #20: each of these rendered a blank or white frame with exit code 0.
+    EXPECT_EQ(firstError(errorsOf(kHeader + "camera: {position: [1, 2, 3], target: [1, 2, 3]}\n")),
+              "s.scene.yaml:3:9: error: the camera's target is its position: it looks nowhere");
+    EXPECT_NE(firstError(errorsOf(kHeader + "camera: {near: 100, far: 10}\n")).find("must be nearer than its far plane"), std::string::npos);
+    EXPECT_NE(firstError(errorsOf(kHeader + "camera: {near: 5, far: 5}\n")).find("must be nearer than its far plane"), std::string::npos);
+    EXPECT_EQ(firstError(errorsOf(kHeader + "lights:\n  - {type: point, position: [0, 1, 0], attenuation: [0, 0, 0]}\n")),
+              "s.scene.yaml:4:53: error: attenuation [0, 0, 0] divides the light by zero: give at least the constant term (e.g. [1, 0, 0])");
+    EXPECT_NE(firstError(errorsOf(kHeader + "objects:\n  - {name: o, mesh: {type: sphere}, material: m.material.yaml, transform: {scale: [0, 0, 0]}}\n"))
+                  .find("each scale component must be between 1e-6 and 1e6"),
+              std::string::npos);
+}
+
+TEST(SceneDesc, ACameraLookingStraightDownHasAView) {
+    auto scene = parseScene(document("s.scene.yaml", kHeader + "camera: {position: [0, 20, 0], target: [0, 0.5, 0]}\n"));
+    ASSERT_TRUE(scene) << scene.diagnostics().str();
+    const glm::mat4 view = scene->camera.view();
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) EXPECT_TRUE(std::isfinite(view[c][r])) << c << "," << r;
+    // The target sits on the view axis, 19.5 in front.
+    const glm::vec4 target = view * glm::vec4(0, 0.5f, 0, 1);
+    EXPECT_NEAR(target.x, 0.0f, 1e-5f);
+    EXPECT_NEAR(target.y, 0.0f, 1e-5f);
+    EXPECT_NEAR(target.z, -19.5f, 1e-4f);
 }
 
 }  // namespace

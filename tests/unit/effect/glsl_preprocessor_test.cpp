@@ -185,5 +185,13 @@ TEST_F(Preprocessor, SpecialFilesAndDirectoriesAreNotIncluded) {
               "shaders/s/main.frag:1:1: error: cannot read shader file 'shaders/s/folder.glsl': it is a directory, not a file");
 }
 
+TEST_F(Preprocessor, IncludesCannotLeaveTheProject) {
+    writeFile(mFolder / "shaders/o/abs.frag", "#include \"/etc/passwd\"\n");
+    EXPECT_NE(firstError(failureOf(run("shaders/o/abs.frag"))).find("shaders/o/abs.frag:1:1: error: #include \"/etc/passwd\" leaves the project"),
+              std::string::npos);
+    writeFile(mFolder / "shaders/o/up.frag", "#include \"../../../../etc/passwd\"\n");
+    EXPECT_NE(firstError(failureOf(run("shaders/o/up.frag"))).find("leaves the project"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace tessera::effect
