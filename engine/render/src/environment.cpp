@@ -22,11 +22,6 @@ int levelsFor(int size) {
     return levels;
 }
 
-// Sets the image uniform `name` of `program` to image unit 0.
-void imageUnitZero(const effect::CompiledProgram& program, const char* name) {
-    if (const effect::UniformInfo* u = program.interface.uniform(name); u && u->location >= 0) program.program.setUniform(u->location, 0);
-}
-
 struct EngineProgram {
     effect::Material* material = nullptr;
     const effect::CompiledProgram* program = nullptr;
@@ -61,7 +56,7 @@ Diagnostics EnvironmentLighting::prepare(effect::Library& library, gl::StateTrac
     if (!engine) return engine.diagnostics();
     mDfgLut = gl::Texture("dfg table", GL_TEXTURE_2D, GL_RG16F, kDfgLutSize, kDfgLutSize, 1);
     state.useProgram(engine->program->program.id());
-    imageUnitZero(*engine->program, "tessera_output");
+    engine->program->setImageUnit("tessera_output", 0);
     state.bindImage(0, mDfgLut.id(), GL_WRITE_ONLY, GL_RG16F);
     state.dispatch(kDfgLutSize / 8, kDfgLutSize / 8, 1);
     state.memoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
@@ -120,7 +115,7 @@ Diagnostics EnvironmentLighting::dispatchSource(const Inputs& in, const describe
         engine->material->set("tint", {in.radiance.x, in.radiance.y, in.radiance.z});
         state.useProgram(engine->program->program.id());
         engine->material->bind(state);
-        imageUnitZero(*engine->program, "tessera_cube");
+        engine->program->setImageUnit("tessera_cube", 0);
         state.bindImage(0, mSource.id(), GL_WRITE_ONLY, GL_RGBA16F, 0, true);
         state.dispatch(groups, groups, 6);
         return {};
@@ -147,7 +142,7 @@ Diagnostics EnvironmentLighting::dispatchSource(const Inputs& in, const describe
         state.bindTexture(unit, mEquirect.id());
         state.bindSampler(unit, library.textures().sampler({describe::Filter::Trilinear, describe::Wrap::Repeat, 1.0f}).id());
     }
-    imageUnitZero(*engine->program, "tessera_cube");
+    engine->program->setImageUnit("tessera_cube", 0);
     state.bindImage(0, mSource.id(), GL_WRITE_ONLY, GL_RGBA16F, 0, true);
     state.dispatch(groups, groups, 6);
     return {};
@@ -180,7 +175,7 @@ Diagnostics EnvironmentLighting::build(const Inputs& in, const describe::SceneDe
     auto prefilter = engineProgram(library, kEnvPrefilterEffect, "engine#env_prefilter", "rgba16f");
     if (!prefilter) return prefilter.diagnostics();
     state.useProgram(prefilter->program->program.id());
-    imageUnitZero(*prefilter->program, "tessera_cube");
+    prefilter->program->setImageUnit("tessera_cube", 0);
     if (const int unit = prefilter->program->engineUnit("tessera_source"); unit >= 0) {
         state.bindTexture(unit, mSource.id());
         state.bindSampler(unit, trilinear.id());
@@ -208,7 +203,7 @@ Diagnostics EnvironmentLighting::build(const Inputs& in, const describe::SceneDe
     sh->material->set("level", {static_cast<float>(level)});
     state.useProgram(sh->program->program.id());
     sh->material->bind(state);
-    imageUnitZero(*sh->program, "tessera_output");
+    sh->program->setImageUnit("tessera_output", 0);
     if (const int unit = sh->program->engineUnit("tessera_source"); unit >= 0) {
         state.bindTexture(unit, mSource.id());
         state.bindSampler(unit, trilinear.id());

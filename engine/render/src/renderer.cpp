@@ -327,8 +327,7 @@ void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameS
     bindEngineTextures(*program);
     if (compute) {
         // The output image is image unit 0; work groups of 8x8 (shaders/include/tessera/post_compute.glsl).
-        if (const effect::UniformInfo* out = program->interface.uniform("tessera_output"); out && out->location >= 0)
-            program->program.setUniform(out->location, 0);
+        program->setImageUnit("tessera_output", 0);
         mState.bindImage(0, target->color.id(), GL_WRITE_ONLY, target->color.internalFormat());
         mState.dispatch(static_cast<GLuint>((target->width + 7) / 8), static_cast<GLuint>((target->height + 7) / 8), 1);
         // Later passes sample what this one wrote, or blit it.

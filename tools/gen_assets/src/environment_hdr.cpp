@@ -28,6 +28,8 @@ asset::ImageData generateEnvironmentHdr(int width) {
     const glm::vec3 sun = fromAngles(35.0f, 60.0f);
     const float sunCos = std::cos(2.5f * kPi / 180.0f);
     const glm::vec3 panel = fromAngles(20.0f, -100.0f);
+    const glm::vec3 right = glm::normalize(glm::cross(panel, glm::vec3(0, 1, 0)));
+    const glm::vec3 up = glm::cross(right, panel);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             const glm::vec3 d = directionOf((static_cast<float>(x) + 0.5f) / static_cast<float>(width), (static_cast<float>(y) + 0.5f) / static_cast<float>(height));
@@ -40,8 +42,6 @@ asset::ImageData generateEnvironmentHdr(int width) {
                 c = glm::mix(glm::vec3(0.55f, 0.5f, 0.45f), glm::vec3(0.16f, 0.14f, 0.11f), t);
             }
             // A soft-edged rectangular panel (a window), 30 x 16 degrees.
-            const glm::vec3 right = glm::normalize(glm::cross(panel, glm::vec3(0, 1, 0)));
-            const glm::vec3 up = glm::cross(right, panel);
             if (glm::dot(d, panel) > 0.0f) {
                 const float px = std::abs(glm::dot(d, right)) / glm::dot(d, panel), py = std::abs(glm::dot(d, up)) / glm::dot(d, panel);
                 const float edge = std::clamp((0.27f - px) * 20.0f, 0.0f, 1.0f) * std::clamp((0.14f - py) * 20.0f, 0.0f, 1.0f);

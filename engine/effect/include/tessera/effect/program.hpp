@@ -51,6 +51,11 @@ struct CompiledProgram {
             if (n == name) return unit;
         return -1;
     }
+    // Points the image uniform `name` (an engine image: `tessera_output`, ...) at image unit `unit`, when the
+    // program has it. The program must be in use.
+    void setImageUnit(const std::string& name, int unit) const {
+        if (const UniformInfo* u = interface.uniform(name); u && u->location >= 0) program.setUniform(u->location, unit);
+    }
 };
 
 class ProgramCache;
