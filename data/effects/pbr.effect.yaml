@@ -2,7 +2,8 @@ schema: effect/1
 description: >
   The glTF 2.0 metallic-roughness material (shaders/include/tessera/pbr.glsl): GGX, height-correlated Smith,
   Schlick Fresnel, Lambert diffuse, multiple-scattering compensation, lit by the scene's lights and its
-  environment, with KHR_materials_clearcoat, KHR_materials_emissive_strength and KHR_texture_transform.
+  environment, with KHR_materials_clearcoat, KHR_materials_emissive_strength, KHR_materials_unlit and
+  KHR_texture_transform.
   Parameters are named as glTF names them. glTF's doubleSided is the material's `state: {cull: none}`;
   alphaMode blend is ALPHA_MODE blend with `state: {blend: alpha, depth_write: false}` in the transparent queue
   (data/materials/pbr/glass.material.yaml).
@@ -74,5 +75,6 @@ parameters:
 axes:
   ALPHA_MODE: {type: enum, values: [opaque, mask, blend], default: opaque, description: "glTF alphaMode"}
   CLEARCOAT: {type: bool, default: false, description: "KHR_materials_clearcoat: a second, dielectric specular layer"}
+  UNLIT: {type: bool, default: false, description: "KHR_materials_unlit: the base colour as the output, no lighting"}
   ENERGY_COMPENSATION: {type: bool, default: true, description: "multiple-scattering compensation of the specular lobe"}
-variant_budget: 64
+variant_budget: 128

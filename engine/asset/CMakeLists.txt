@@ -8,6 +8,8 @@ add_library(tessera_asset STATIC
   src/hdr_image.cpp
   src/mesh_data.cpp
   src/model_import.cpp
+  src/model_data.cpp
+  src/gltf_document.cpp
   src/model_validate.cpp
   src/gltf_preflight.cpp
   src/gltf_structure.cpp

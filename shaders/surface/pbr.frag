@@ -31,6 +31,15 @@ vec3 perturbedNormal(vec3 N, vec3 mapped, float scale) {
 void main() {
     vec4 base = tessera_pbrBaseColor();
     tessera_pbrAlphaTest(base.a);
+#if UNLIT
+    // KHR_materials_unlit: the base colour is the output, untouched by lights, environment or emission.
+#if ALPHA_MODE == ALPHA_MODE_BLEND
+    fragColor = base;
+#else
+    fragColor = vec4(base.rgb, 1.0);
+#endif
+    return;
+#endif
     float metallic = metallicFactor;
     float roughness = roughnessFactor;
 #if HAS_METALLIC_ROUGHNESS_TEXTURE

@@ -60,7 +60,8 @@ TEST_F(PbrFeatures, TextureTransformFollowsKhrTextureTransform) {
         const glm::dvec2 uv(P.x + 1.0, P.y + 1.0);  // the box's +Z face: uv in metres from its corner
         glm::dvec2 g(uv.x, 1.0 - uv.y);
         g *= glm::dvec2(transform.z, transform.w);
-        g = glm::dvec2(std::cos(angle) * g.x - std::sin(angle) * g.y, std::sin(angle) * g.x + std::cos(angle) * g.y) + glm::dvec2(transform.x, transform.y);
+        // The rotation's direction as Khronos' TextureTransformTest sample asset defines it (its green marker).
+        g = glm::dvec2(std::cos(angle) * g.x + std::sin(angle) * g.y, -std::sin(angle) * g.x + std::cos(angle) * g.y) + glm::dvec2(transform.x, transform.y);
         const glm::dvec2 st = glm::dvec2(g.x, 1.0 - g.y) * 8.0 - 0.5;
         const glm::dvec2 base = glm::floor(st), f = st - base;
         auto texel = [](int i, int j) { return texelColour(((i % 8) + 8) % 8, 7 - ((j % 8) + 8) % 8); };

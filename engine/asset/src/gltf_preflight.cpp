@@ -292,33 +292,34 @@ GltfContainer sniffGltf(const std::string& contents) {
     return i < contents.size() && contents[i] == '{' ? GltfContainer::Text : GltfContainer::None;
 }
 
-void preflightGltf(const std::string& path, const std::string& contents, GltfContainer container,
-                   std::uint64_t maxElements, Diagnostics& out) {
+std::optional<GltfJson> preflightGltf(const std::string& path, const std::string& contents, GltfContainer container,
+                                      std::uint64_t maxElements, Diagnostics& out) {
     Checker check(path, out);
     std::string_view text = contents;
     std::optional<std::uint64_t> binaryChunkBytes;
+    std::size_t binaryOffset = 0;
     if (container == GltfContainer::Binary) {
         const std::uint64_t fileBytes = contents.size();
         if (fileBytes < 20) {
             check.error("truncated binary glTF: " + std::to_string(fileBytes) + " bytes, shorter than the header");
-            return;
+            return std::nullopt;
         }
         const std::uint32_t version = readLittleEndian32(contents, 4);
         const std::uint32_t total = readLittleEndian32(contents, 8);
         if (version != 2) {
             check.error("binary glTF version " + std::to_string(version) + " is not supported (only glTF 2)");
-            return;
+            return std::nullopt;
         }
         if (total > fileBytes || total < 20) {
             check.error("truncated binary glTF: the header says " + std::to_string(total) + " bytes but the file has " +
                         std::to_string(fileBytes));
-            return;
+            return std::nullopt;
         }
         const std::uint32_t jsonBytes = readLittleEndian32(contents, 12);
         if (readLittleEndian32(contents, 16) != kChunkJson || jsonBytes > total - 20) {
             check.error("truncated binary glTF: the JSON chunk (" + std::to_string(jsonBytes) +
                         " bytes) does not fit in the file's " + std::to_string(total) + " bytes");
-            return;
+            return std::nullopt;
         }
         text = std::string_view(contents.data() + 20, jsonBytes);
         const std::uint64_t next = 20ull + jsonBytes + (4 - jsonBytes % 4) % 4;  // chunks are 4-byte aligned
@@ -329,23 +330,26 @@ void preflightGltf(const std::string& path, const std::string& contents, GltfCon
                 if (binBytes > total - next - 8) {
                     check.error("truncated binary glTF: the binary chunk says " + std::to_string(binBytes) +
                                 " bytes but only " + std::to_string(total - next - 8) + " remain");
-                    return;
+                    return std::nullopt;
                 }
                 binaryChunkBytes = binBytes;
+                binaryOffset = static_cast<std::size_t>(next + 8);
             }
         }
     }
     if (nestingDepth(text) > kMaxNesting) {
         check.error("glTF JSON nests deeper than " + std::to_string(kMaxNesting) + " levels");
-        return;
+        return std::nullopt;
     }
-    const Json root = Json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
+    Json root = Json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
     if (root.is_discarded()) {
         check.error("glTF JSON does not parse");
-        return;
+        return std::nullopt;
     }
     Document doc{root, fs::path(path).parent_path(), binaryChunkBytes, maxElements, {}, {}, {}, {}};
     checkDocument(check, doc);
+    if (check.failed()) return std::nullopt;
+    return GltfJson{std::move(root), text, binaryOffset, static_cast<std::size_t>(binaryChunkBytes.value_or(0)), binaryChunkBytes.has_value()};
 }
 
 }  // namespace tessera::asset::detail

@@ -3,7 +3,10 @@
 // offsets and accessor types in the file, so a hostile file can make it read past a buffer or allocate
 // gigabytes; here every reference and every byte range is checked against what actually exists.
 #include <cstdint>
+#include <optional>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "tessera/core/diagnostic.hpp"
 
@@ -14,9 +17,18 @@ enum class GltfContainer { None, Text, Binary };
 // What kind of glTF the bytes look like, from their content (not the extension, which can lie).
 [[nodiscard]] GltfContainer sniffGltf(const std::string& contents);
 
+// The parsed document, for reading what Assimp does not pass on (materials' samplers, lights' ranges, ...).
+struct GltfJson {
+    nlohmann::json root;
+    std::string_view text;            // the JSON text (inside the file's bytes), for positions in messages
+    std::size_t binaryOffset = 0;     // .glb: where the binary chunk's data starts in the file's bytes
+    std::size_t binaryBytes = 0;
+    bool hasBinary = false;
+};
+
 // Adds errors naming `path` for everything that would make the import unsafe. `maxElements` bounds every
-// accessor's element count.
-void preflightGltf(const std::string& path, const std::string& contents, GltfContainer container,
-                   std::uint64_t maxElements, Diagnostics& out);
+// accessor's element count. Returns the document when it has no errors.
+std::optional<GltfJson> preflightGltf(const std::string& path, const std::string& contents, GltfContainer container,
+                                      std::uint64_t maxElements, Diagnostics& out);
 
 }  // namespace tessera::asset::detail

@@ -107,11 +107,16 @@ Result<ImageData> loadImage(const std::string& path, int desiredChannels) {
     std::string why;
     const std::optional<std::string> contents = readRegularFile(path, kMaxImageFileBytes, why);
     if (!contents) return fail(path, "cannot open image file (" + why + ")");
-    if (contents->empty()) return fail(path, "image file is empty");
-    if (contents->size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    return decodeImage(*contents, path, desiredChannels);
+}
+
+Result<ImageData> decodeImage(const std::string& encoded, const std::string& path, int desiredChannels) {
+    TESSERA_ASSERT(desiredChannels >= 0 && desiredChannels <= 4);
+    if (encoded.empty()) return fail(path, "image file is empty");
+    if (encoded.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
         return fail(path, "image file is too large (over 2 GiB)");
-    const auto* data = reinterpret_cast<const stbi_uc*>(contents->data());
-    const int length = static_cast<int>(contents->size());
+    const auto* data = reinterpret_cast<const stbi_uc*>(encoded.data());
+    const int length = static_cast<int>(encoded.size());
 
     int width = 0;
     int height = 0;

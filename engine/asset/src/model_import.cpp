@@ -1,5 +1,6 @@
 #include "tessera/asset/model_import.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
@@ -11,6 +12,9 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <assimp/anim.h>
+
+#include "gltf_document.hpp"
 #include "gltf_preflight.hpp"
 #include "model_validate.hpp"
 #include "obj_preflight.hpp"
@@ -26,9 +30,9 @@ namespace {
 // No aiProcess_FlipUVs: Assimp already gives every format the OBJ/OpenGL convention (v = 0 at the bottom
 // of the image; it converts glTF's top-left origin), which is what effect::TextureCache expects when it
 // flips ImageData's top-first rows on upload.
+// Meshes stay in their nodes' space (no aiProcess_PreTransformVertices): the node tree is imported.
 constexpr unsigned kPostProcess = aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_SortByPType |
-                                  aiProcess_FindDegenerates | aiProcess_FindInvalidData |
-                                  aiProcess_PreTransformVertices | aiProcess_GenSmoothNormals |
+                                  aiProcess_FindDegenerates | aiProcess_FindInvalidData | aiProcess_GenSmoothNormals |
                                   aiProcess_CalcTangentSpace | aiProcess_JoinIdenticalVertices;
 
 Result<ModelData> fail(const std::string& path, std::string message) {
@@ -40,8 +44,13 @@ std::string assimpError(const Assimp::Importer& importer) {
     return message.empty() ? std::string("unknown reason") : message;
 }
 
-// Checks that need only the file system and the bytes; nullopt when the file may go on to Assimp.
-std::optional<Diagnostics> checkFile(const std::string& path, const ModelImportLimits& limits) {
+struct CheckedFile {
+    std::string contents;
+    std::optional<detail::GltfJson> gltf;
+};
+
+// Checks that need only the file system and the bytes; errors when the file must not go on to Assimp.
+std::optional<Diagnostics> checkFile(const std::string& path, const ModelImportLimits& limits, CheckedFile& file) {
     Diagnostics out;
     const SourcePos pos{path};
     std::error_code error;
@@ -57,16 +66,17 @@ std::optional<Diagnostics> checkFile(const std::string& path, const ModelImportL
                            std::to_string(limits.maxFileBytes));
     if (out.hasErrors()) return out;
 
-    const std::optional<std::string> contents = readTextFile(path);
+    std::optional<std::string> contents = readTextFile(path);
     if (!contents) {
         out.error(pos, "cannot open model file (permission denied or unreadable)");
         return out;
     }
+    file.contents = std::move(*contents);
     // Sniffed from the bytes, so a .glb renamed to .obj is still checked before Assimp's glTF reader sees it.
-    if (const auto container = detail::sniffGltf(*contents); container != detail::GltfContainer::None)
-        detail::preflightGltf(path, *contents, container, std::uint64_t{limits.maxVertices} * 8, out);
+    if (const auto container = detail::sniffGltf(file.contents); container != detail::GltfContainer::None)
+        file.gltf = detail::preflightGltf(path, file.contents, container, std::uint64_t{limits.maxVertices} * 8, out);
     else if (detail::looksLikeObj(path))
-        detail::preflightObj(path, *contents, out);
+        detail::preflightObj(path, file.contents, out);
     if (out.hasErrors()) return out;
     return std::nullopt;
 }
@@ -169,10 +179,101 @@ MeshData convertMesh(const aiMesh& mesh, unsigned index, const std::string& path
     return data;
 }
 
+// The node tree in pre-order (parents first), without recursion: hostile files nest deeply.
+void convertNodes(const aiScene& scene, ModelData& model) {
+    std::vector<std::pair<const aiNode*, int>> pending{{scene.mRootNode, -1}};
+    while (!pending.empty()) {
+        const auto [node, parent] = pending.back();
+        pending.pop_back();
+        ModelNode out;
+        out.name = node->mName.C_Str();
+        out.parent = parent;
+        aiVector3D scaling, position;
+        aiQuaternion rotation;
+        node->mTransformation.Decompose(scaling, rotation, position);
+        out.translation = {position.x, position.y, position.z};
+        out.rotation = glm::normalize(glm::quat(rotation.w, rotation.x, rotation.y, rotation.z));
+        out.scale = {scaling.x, scaling.y, scaling.z};
+        for (unsigned i = 0; i < node->mNumMeshes; ++i) out.meshes.push_back(static_cast<int>(node->mMeshes[i]));
+        const int self = static_cast<int>(model.nodes.size());
+        model.nodes.push_back(std::move(out));
+        for (unsigned i = node->mNumChildren; i-- > 0;)
+            if (node->mChildren[i]) pending.emplace_back(node->mChildren[i], self);
+    }
+}
+
+template <typename Key, typename Convert>
+AnimationChannel channel(int node, AnimationChannel::Property property, const Key* keys, unsigned count, double ticksPerSecond,
+                         Convert convert) {
+    AnimationChannel out;
+    out.node = node;
+    out.property = property;
+    for (unsigned k = 0; k < count; ++k) {
+        const float t = static_cast<float>(keys[k].mTime / ticksPerSecond);
+        if (!std::isfinite(t) || (!out.times.empty() && t < out.times.back())) continue;  // keys must increase
+        out.times.push_back(t);
+        out.values.push_back(convert(keys[k].mValue));
+    }
+    return out;
+}
+
+void convertAnimations(const aiScene& scene, ModelData& model) {
+    for (unsigned a = 0; a < scene.mNumAnimations; ++a) {
+        const aiAnimation& anim = *scene.mAnimations[a];
+        ModelAnimation out;
+        out.name = anim.mName.length > 0 ? std::string(anim.mName.C_Str()) : "animation " + std::to_string(a);
+        const double tps = anim.mTicksPerSecond > 0.0 ? anim.mTicksPerSecond : 1.0;
+        for (unsigned c = 0; c < anim.mNumChannels; ++c) {
+            const aiNodeAnim& ch = *anim.mChannels[c];
+            int node = -1;
+            for (std::size_t n = 0; n < model.nodes.size() && node < 0; ++n)
+                if (model.nodes[n].name == ch.mNodeName.C_Str()) node = static_cast<int>(n);
+            if (node < 0) continue;
+            auto vec = [](const aiVector3D& v) { return glm::vec4(v.x, v.y, v.z, 0.0f); };
+            auto quat = [](const aiQuaternion& q) { return glm::vec4(q.x, q.y, q.z, q.w); };
+            using P = AnimationChannel::Property;
+            for (AnimationChannel made : {channel(node, P::Translation, ch.mPositionKeys, ch.mNumPositionKeys, tps, vec),
+                                          channel(node, P::Rotation, ch.mRotationKeys, ch.mNumRotationKeys, tps, quat),
+                                          channel(node, P::Scale, ch.mScalingKeys, ch.mNumScalingKeys, tps, vec)}) {
+                // A single key is how Assimp writes "not animated" for the other two properties of a channel.
+                if (made.times.size() < 2) continue;
+                out.duration = std::max(out.duration, made.times.back());
+                out.channels.push_back(std::move(made));
+            }
+        }
+        if (!out.channels.empty()) model.animations.push_back(std::move(out));
+    }
+}
+
+// Formats without glTF's material model: the diffuse colour and map as base colour, the rest at glTF's defaults
+// for a rough dielectric.
+ModelMaterial basicMaterial(const aiMaterial& material, const ModelMaterialTextures& maps, unsigned index) {
+    ModelMaterial out;
+    out.name = maps.name;
+    out.where = "material " + std::to_string(index);
+    aiColor4D diffuse(1.0f, 1.0f, 1.0f, 1.0f);
+    if (material.Get(AI_MATKEY_COLOR_DIFFUSE, diffuse) == AI_SUCCESS)
+        out.baseColor = glm::clamp(glm::vec4(diffuse.r, diffuse.g, diffuse.b, 1.0f), 0.0f, 1.0f);
+    float opacity = 1.0f;
+    if (material.Get(AI_MATKEY_OPACITY, opacity) == AI_SUCCESS && std::isfinite(opacity) && opacity < 1.0f) {
+        out.baseColor.a = std::clamp(opacity, 0.0f, 1.0f);
+        out.alphaMode = AlphaMode::Blend;
+    }
+    out.metallic = 0.0f;
+    out.roughness = 0.8f;
+    int twoSided = 0;
+    out.doubleSided = material.Get(AI_MATKEY_TWOSIDED, twoSided) == AI_SUCCESS && twoSided != 0;
+    out.baseColorTexture.image = maps.color;
+    out.normalTexture.image = maps.normal;
+    out.occlusionTexture.image = maps.ambientOcclusion;
+    return out;
+}
+
 }  // namespace
 
 Result<ModelData> importModel(const std::string& path, const ModelImportLimits& limits) {
-    if (std::optional<Diagnostics> problems = checkFile(path, limits)) return Result<ModelData>(std::move(*problems));
+    CheckedFile file;
+    if (std::optional<Diagnostics> problems = checkFile(path, limits, file)) return Result<ModelData>(std::move(*problems));
 
     Assimp::Importer importer;
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
@@ -190,16 +291,24 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
     if (diagnostics.hasErrors()) return Result<ModelData>(std::move(diagnostics));
 
     const aiScene* scene = importer.ApplyPostProcessing(kPostProcess);
-    if (!scene) return fail(path, "cannot process model: " + assimpError(importer));
+    if (!scene || !scene->mRootNode) return fail(path, "cannot process model: " + assimpError(importer));
 
     ModelData model;
+    model.path = path;
+    model.files.push_back(path);
+    // Mesh indices stay Assimp's (nodes refer to them); meshes without triangles are left empty and unused.
     std::size_t totalVertices = 0;
+    bool skinned = false;
+    bool morphed = false;
     for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
         const aiMesh& mesh = *scene->mMeshes[i];
-        if ((mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) continue;
-        MeshData data = convertMesh(mesh, i, path, diagnostics);
-        if (diagnostics.hasErrors()) return Result<ModelData>(std::move(diagnostics));
-        if (data.indices.empty()) continue;
+        MeshData data;
+        if ((mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) != 0) {
+            data = convertMesh(mesh, i, path, diagnostics);
+            if (diagnostics.hasErrors()) return Result<ModelData>(std::move(diagnostics));
+        }
+        skinned = skinned || mesh.mNumBones > 0;
+        morphed = morphed || mesh.mNumAnimMeshes > 0;
         totalVertices += data.vertices.size();
         if (totalVertices > limits.maxVertices)
             return fail(path, "model has " + std::to_string(totalVertices) + " or more vertices, over the limit of " +
@@ -207,14 +316,76 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
         model.meshes.push_back(std::move(data));
         model.meshMaterial.push_back(static_cast<int>(mesh.mMaterialIndex));
     }
-    if (model.meshes.empty()) return fail(path, "model contains no triangles");
+    if (std::none_of(model.meshes.begin(), model.meshes.end(), [](const MeshData& m) { return !m.indices.empty(); }))
+        return fail(path, "model contains no triangles");
+    convertNodes(*scene, model);
+    convertAnimations(*scene, model);
 
-    const fs::path folder = fs::path(path).parent_path();
-    for (unsigned i = 0; i < scene->mNumMaterials; ++i)
-        model.materials.push_back(convertMaterial(*scene->mMaterials[i], i, folder, path, diagnostics));
     // Validation guarantees material indices are in range, but a file with no materials at all is possible.
     for (int& material : model.meshMaterial)
-        if (material < 0 || static_cast<std::size_t>(material) >= model.materials.size()) material = -1;
+        if (material < 0 || material >= static_cast<int>(scene->mNumMaterials)) material = -1;
+
+    if (file.gltf) {
+        model.gltf = true;
+        detail::readGltfDocument(path, file.contents, *file.gltf, model, diagnostics);
+        detail::attachGltfNodes(*file.gltf, detail::matchGltfNodes(*file.gltf, *scene->mRootNode, model.nodes.size()), model);
+        // Assimp orders materials its own way (not the document's) and adds a default one: its materials are
+        // matched to the document's by name, then by their factors, then by position.
+        std::vector<int> toGltf(scene->mNumMaterials, -1);
+        std::vector<bool> taken(model.pbrMaterials.size(), false);
+        auto claim = [&](unsigned i, auto&& matches) {
+            int found = -1;
+            for (std::size_t g = 0; g < model.pbrMaterials.size(); ++g)
+                if (!taken[g] && matches(model.pbrMaterials[g])) {
+                    if (found >= 0) return;  // ambiguous
+                    found = static_cast<int>(g);
+                }
+            if (found >= 0) {
+                toGltf[i] = found;
+                taken[static_cast<std::size_t>(found)] = true;
+            }
+        };
+        for (unsigned i = 0; i < scene->mNumMaterials; ++i) {
+            aiString name;
+            if (scene->mMaterials[i]->Get(AI_MATKEY_NAME, name) != AI_SUCCESS || name.length == 0) continue;
+            claim(i, [&](const ModelMaterial& m) { return m.name == name.C_Str(); });
+        }
+        for (unsigned i = 0; i < scene->mNumMaterials; ++i) {
+            if (toGltf[i] >= 0) continue;
+            aiColor4D base(1.0f, 1.0f, 1.0f, 1.0f);
+            float metallic = 1.0f;
+            float roughness = 1.0f;
+            if (scene->mMaterials[i]->Get(AI_MATKEY_BASE_COLOR, base) != AI_SUCCESS) continue;
+            scene->mMaterials[i]->Get(AI_MATKEY_METALLIC_FACTOR, metallic);
+            scene->mMaterials[i]->Get(AI_MATKEY_ROUGHNESS_FACTOR, roughness);
+            claim(i, [&](const ModelMaterial& m) {
+                return glm::all(glm::equal(m.baseColor, glm::clamp(glm::vec4(base.r, base.g, base.b, base.a), 0.0f, 1.0f))) &&
+                       m.metallic == std::clamp(metallic, 0.0f, 1.0f) && m.roughness == std::clamp(roughness, 0.0f, 1.0f);
+            });
+        }
+        for (unsigned i = 0; i < scene->mNumMaterials && i < taken.size(); ++i)
+            if (toGltf[i] < 0 && !taken[i]) {
+                toGltf[i] = static_cast<int>(i);
+                taken[i] = true;
+            }
+        for (int& material : model.meshMaterial)
+            if (material >= 0) material = toGltf[static_cast<std::size_t>(material)];
+        for (const ModelMaterial& m : model.pbrMaterials)
+            model.materials.push_back({m.name, m.baseColorTexture.image, m.normalTexture.image, m.occlusionTexture.image, {}});
+    } else {
+        const fs::path folder = fs::path(path).parent_path();
+        for (unsigned i = 0; i < scene->mNumMaterials; ++i)
+            model.materials.push_back(convertMaterial(*scene->mMaterials[i], i, folder, path, diagnostics));
+        for (unsigned i = 0; i < scene->mNumMaterials; ++i)
+            model.pbrMaterials.push_back(basicMaterial(*scene->mMaterials[i], model.materials[i], i));
+        if (skinned) diagnostics.warning(SourcePos{path}, "the model has skinned meshes; skinning is not supported, so they are drawn in their bind pose");
+        if (morphed) diagnostics.warning(SourcePos{path}, "the model has morph targets; they are not supported, so those meshes are drawn with their base shape");
+    }
+    for (std::size_t i = 0; i < model.meshes.size(); ++i) {
+        const int material = model.meshMaterial[i];
+        if (material < 0 || model.meshes[i].vertices.empty()) continue;
+        if (scene->mMeshes[i]->mColors[0]) model.pbrMaterials[static_cast<std::size_t>(material)].vertexColors = true;
+    }
     return Result<ModelData>(std::move(model), std::move(diagnostics));
 }
 

@@ -1,5 +1,6 @@
 #include "tessera/describe/scene_desc.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 
@@ -14,12 +15,15 @@ glm::mat4 Camera::view() const {
     // Looking straight up or down, +Y cannot be the up vector (lookAt would divide by zero): then -Z is up on
     // screen, as a top view in every DCC tool has it.
     const glm::vec3 forward = glm::normalize(target - position);
-    const glm::vec3 up = std::abs(forward.y) > 0.9999f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
-    return glm::lookAt(position, target, up);
+    glm::vec3 upward = std::abs(forward.y) > 0.9999f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
+    if (glm::length(up) > 0.0f && glm::length(glm::cross(forward, up)) > 1e-4f) upward = glm::normalize(up);
+    return glm::lookAt(position, target, upward);
 }
 float Camera::focus() const { return focusDistance > 0.0f ? focusDistance : glm::length(target - position); }
 
 glm::mat4 Camera::projection(float aspect) const {
+    if (orthographic)
+        return glm::ortho(-orthoHalfHeight * aspect, orthoHalfHeight * aspect, -orthoHalfHeight, orthoHalfHeight, nearPlane, farPlane);
     return glm::perspective(glm::radians(fovDegrees), aspect, nearPlane, farPlane);
 }
 
@@ -185,19 +189,80 @@ MeshSpec readMesh(const Node& node, Diagnostics& d) {
     return m;
 }
 
+MaterialOverride readMaterialOverride(const Node& key, const Node& value, Diagnostics& d) {
+    MaterialOverride m{key.text(), key.pos(), {}, {}};
+    if (value.isScalar()) {
+        if (auto s = readString(value, d)) m.file = *s;
+        return m;
+    }
+    if (!value.isMap()) {
+        d.error(value.pos(), "a material override is a material file or a mapping of parameter values");
+        return m;
+    }
+    for (std::size_t i = 0; i < value.size(); ++i) {
+        MaterialValue v{value.keys()[i].text(), value.keys()[i].pos(), {}, {}, value.items()[i].pos(), {}};
+        const Node& given = value.items()[i];
+        // Typed later against the effect; a scalar that is not a number names a texture.
+        Diagnostics probe;
+        if (given.isScalar() && !readNumber(given, probe)) {
+            if (auto s = readString(given, d)) v.texture = *s;
+        } else if (auto f = readFloats(given, given.isSequence() ? given.size() : 1, d)) {
+            v.values = *f;
+        }
+        m.values.push_back(std::move(v));
+    }
+    return m;
+}
+
+ModelPlacement readModelPlacement(const Node& node, Diagnostics& d) {
+    ModelPlacement m;
+    m.pos = node.pos();
+    if (node.isScalar()) {
+        if (auto s = readString(node, d)) m.file = *s;
+        return m;
+    }
+    MapReader r(node, d, "model", {"file", "materials", "animation", "lights"});
+    if (const Node* n = r.required("file"))
+        if (auto s = readString(*n, d)) {
+            m.file = *s;
+            m.pos = n->pos();
+        }
+    if (const Node* n = r.optional("materials")) {
+        if (!n->isMap()) d.error(n->pos(), "materials must map the model's material names to a material file or parameter values");
+        for (std::size_t i = 0; n->isMap() && i < n->size(); ++i) m.materials.push_back(readMaterialOverride(n->keys()[i], n->items()[i], d));
+    }
+    if (const Node* n = r.optional("animation"))
+        if (auto s = readString(*n, d)) {
+            m.animation = *s;
+            m.animationPos = n->pos();
+        }
+    if (const Node* n = r.optional("lights"))
+        if (auto b = readBool(*n, d)) m.lights = *b;
+    r.finish();
+    return m;
+}
+
 Object readObject(const Node& node, std::size_t index, Diagnostics& d) {
     Object o;
     o.pos = node.pos();
     o.name = "object " + std::to_string(index);
-    MapReader r(node, d, "object", {"name", "mesh", "material", "transform", "queue", "cast_shadows"});
+    MapReader r(node, d, "object", {"name", "mesh", "material", "model", "transform", "queue", "cast_shadows"});
     if (const Node* n = r.optional("name"))
         if (auto s = readString(*n, d)) o.name = *s;
-    if (const Node* n = r.required("mesh")) o.mesh = readMesh(*n, d);
-    if (const Node* n = r.required("material"))
-        if (auto s = readString(*n, d)) {
-            o.material = *s;
-            o.materialPos = n->pos();
-        }
+    if (const Node* n = r.optional("model")) {
+        o.model = readModelPlacement(*n, d);
+        for (const char* key : {"mesh", "material"})
+            if (const Node* other = r.optional(key))
+                d.error(other->pos(), std::string("an object with 'model' takes its meshes and materials from the model file; remove '") + key +
+                                          "' (retune materials with model: {materials: {NAME: ...}})");
+    } else {
+        if (const Node* n = r.required("mesh")) o.mesh = readMesh(*n, d);
+        if (const Node* n = r.required("material"))
+            if (auto s = readString(*n, d)) {
+                o.material = *s;
+                o.materialPos = n->pos();
+            }
+    }
     if (const Node* n = r.optional("transform")) {
         MapReader t(*n, d, "transform", {"position", "rotation", "scale"});
         readVec3(t.optional("position"), o.transform.position, d);
@@ -319,12 +384,65 @@ void validateScene(const SceneDesc& s, const asset::AssetRoots& roots, Diagnosti
     if (s.environment.source == EnvironmentSource::Image && !exists(s.environment.image))
         d.error(s.environment.imagePos, "environment image '" + s.environment.image + "' does not exist");
     for (const Object& o : s.objects) {
+        if (o.model) {
+            if (!exists(o.model->file)) d.error(o.model->pos, "model file '" + o.model->file + "' does not exist");
+            for (const MaterialOverride& m : o.model->materials)
+                if (!m.file.empty() && !exists(m.file)) d.error(m.pos, "material file '" + m.file + "' does not exist");
+            continue;
+        }
         if (!exists(o.material)) d.error(o.materialPos, "material file '" + o.material + "' does not exist");
         if (o.mesh.kind == MeshKind::Model && !exists(o.mesh.model)) d.error(o.mesh.pos, "model file '" + o.mesh.model + "' does not exist");
     }
 }
 
-Result<SceneDesc> loadScene(const std::string& path, const asset::AssetRoots& roots) {
+bool isModelPath(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* e : {".gltf", ".glb", ".obj", ".fbx", ".dae", ".ply", ".stl", ".3ds"})
+        if (ext == e) return true;
+    return false;
+}
+
+SceneDesc modelViewerScene(const std::string& modelPath, int camera) {
+    SceneDesc s;
+    s.path = modelPath;
+    s.pipeline = "data/pipelines/forward.pipeline.yaml";
+    s.modelView.active = true;
+    s.modelView.camera = camera;
+    s.modelView.cameraGiven = camera >= 0;
+    s.ambient = glm::vec3(0.0f);
+    s.environment.present = true;
+    s.environment.source = EnvironmentSource::Sky;
+    s.environment.intensity = 0.3f;
+    s.camera.focusDistance = -1.0f;
+    Light sun;
+    sun.name = "sun";
+    sun.type = LightType::Directional;
+    sun.direction = glm::normalize(glm::vec3(-0.45f, -0.75f, -0.5f));
+    sun.color = glm::vec3(1.0f, 0.96f, 0.9f);
+    sun.power = 3.0f;
+    sun.shadow.enabled = true;
+    sun.shadow.size = 2048;
+    s.lights.push_back(sun);
+    Object o;
+    o.name = std::filesystem::path(modelPath).stem().string();
+    o.pos = SourcePos{modelPath};
+    o.model = ModelPlacement{};
+    o.model->file = modelPath;
+    o.model->pos = SourcePos{modelPath};
+    s.objects.push_back(std::move(o));
+    return s;
+}
+
+Result<SceneDesc> loadScene(const std::string& path, const asset::AssetRoots& roots, int camera) {
+    if (isModelPath(path)) {
+        Diagnostics d;
+        if (!std::filesystem::exists(roots.resolve(path))) {
+            d.error(SourcePos{path}, "model file does not exist");
+            return d;
+        }
+        return modelViewerScene(path, camera);
+    }
     auto document = loadDocument(roots.resolve(path), path);
     if (!document) return std::move(document.diagnostics());
     auto scene = parseScene(*document);

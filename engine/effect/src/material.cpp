@@ -28,7 +28,7 @@ Result<std::unique_ptr<Material>> Material::create(const MaterialDesc& desc, Eff
         m->mValues[i] = values[i].values;
         m->mTexturePaths[i] = values[i].texture;
         if (isTexture(p.type)) {
-            m->mSamplers[i] = &textures.sampler(p.sampler);
+            m->mSamplers[i] = &textures.sampler(values[i].sampler.value_or(p.sampler));
         } else if (!p.define.empty()) {
             m->mSwitches.push_back({p.define, std::to_string(static_cast<int>(m->mValues[i][0])), p.pos});
         }

@@ -57,7 +57,8 @@ const gl::Texture& TextureCache::builtin(const std::string& name) {
 }
 
 Result<gl::Texture> TextureCache::loadFile(const std::string& path, bool srgb, int smoothRadius) const {
-    auto image = asset::loadImage(mRoots.resolve(path));
+    const auto embedded = mEmbedded.find(path);
+    auto image = embedded != mEmbedded.end() ? asset::decodeImage(*embedded->second, path) : asset::loadImage(mRoots.resolve(path));
     if (!image) {
         std::string message = "cannot load texture '" + path + "'";
         if (!image.diagnostics().empty()) message += ": " + image.diagnostics().items().front().message;
@@ -141,16 +142,31 @@ int TextureCache::reload(const std::string& resolvedPath, Diagnostics& d) {
     return entries;
 }
 
+void TextureCache::addEmbedded(const asset::EmbeddedImage& image) {
+    auto [it, added] = mEmbedded.try_emplace(image.name, image.encoded);
+    if (added || *it->second == *image.encoded) return;
+    it->second = image.encoded;
+    for (auto& [key, texture] : mTextures) {
+        if (key.substr(0, key.find('#')) != image.name) continue;
+        auto loaded = loadFile(image.name, key.find("#srgb") != std::string::npos, 0);
+        if (loaded) texture = loaded.take();  // in place: references stay valid
+        ++mRevision;
+    }
+}
+
 const gl::Sampler& TextureCache::sampler(const SamplerDesc& desc) {
+    const Wrap wrapV = desc.wrapV.value_or(desc.wrap);
+    const Filter magnify = desc.magnify.value_or(desc.filter == Filter::Nearest ? Filter::Nearest : Filter::Linear);
     const std::string key = std::to_string(static_cast<int>(desc.filter)) + "/" + std::to_string(static_cast<int>(desc.wrap)) + "/" +
+                            std::to_string(static_cast<int>(wrapV)) + "/" + std::to_string(static_cast<int>(magnify)) + "/" +
                             std::to_string(desc.anisotropy);
     if (auto it = mSamplers.find(key); it != mSamplers.end()) return it->second;
     gl::Sampler s("sampler " + key);
-    const GLint wrap = desc.wrap == Wrap::Repeat ? GL_REPEAT : desc.wrap == Wrap::Clamp ? GL_CLAMP_TO_EDGE : GL_MIRRORED_REPEAT;
-    s.parameter(GL_TEXTURE_WRAP_S, wrap);
-    s.parameter(GL_TEXTURE_WRAP_T, wrap);
-    s.parameter(GL_TEXTURE_WRAP_R, wrap);
-    const GLint mag = desc.filter == Filter::Nearest ? GL_NEAREST : GL_LINEAR;
+    auto glWrap = [](Wrap w) -> GLint { return w == Wrap::Repeat ? GL_REPEAT : w == Wrap::Clamp ? GL_CLAMP_TO_EDGE : GL_MIRRORED_REPEAT; };
+    s.parameter(GL_TEXTURE_WRAP_S, glWrap(desc.wrap));
+    s.parameter(GL_TEXTURE_WRAP_T, glWrap(wrapV));
+    s.parameter(GL_TEXTURE_WRAP_R, glWrap(desc.wrap));
+    const GLint mag = magnify == Filter::Nearest ? GL_NEAREST : GL_LINEAR;
     const GLint min = desc.filter == Filter::Nearest ? GL_NEAREST : desc.filter == Filter::Linear ? GL_LINEAR : GL_LINEAR_MIPMAP_LINEAR;
     s.parameter(GL_TEXTURE_MAG_FILTER, mag);
     s.parameter(GL_TEXTURE_MIN_FILTER, min);

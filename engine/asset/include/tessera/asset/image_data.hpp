@@ -36,6 +36,8 @@ void flipRows(const void* in, void* out, std::size_t rowBytes, int rows);
 
 // Loads PNG/JPEG/TGA/BMP/HDR. 16-bit PNGs stay 16-bit, .hdr becomes F32. `desiredChannels` 0 keeps the file's.
 [[nodiscard]] Result<ImageData> loadImage(const std::string& path, int desiredChannels = 0);
+// The same from bytes already in memory (an image inside a .glb); `path` names it in messages.
+[[nodiscard]] Result<ImageData> decodeImage(const std::string& encoded, const std::string& path, int desiredChannels = 0);
 // Writes an 8-bit or 16-bit PNG (16-bit is written big-endian as PNG requires). Returns false on failure.
 [[nodiscard]] bool writePng(const std::string& path, const ImageData& image);
 // The bytes writePng writes (a complete PNG file); empty for F32 or an inconsistent image. Equal images give

@@ -3,33 +3,20 @@
 #include <string>
 #include <vector>
 
-#include "tessera/asset/mesh_data.hpp"
+#include "tessera/asset/model_data.hpp"
 #include "tessera/core/result.hpp"
 
 namespace tessera::asset {
-
-// Texture paths a model file names for one of its materials (absolute or relative to the model file's folder,
-// already resolved to a path that can be opened; empty when the file names none).
-struct ModelMaterialTextures {
-    std::string name;
-    std::string color;
-    std::string normal;
-    std::string ambientOcclusion;
-    std::string roughness;
-};
-
-struct ModelData {
-    std::vector<MeshData> meshes;                 // triangles, with normals, UVs, tangents and bitangents
-    std::vector<int> meshMaterial;                // index into materials, per mesh
-    std::vector<ModelMaterialTextures> materials;
-};
 
 struct ModelImportLimits {
     std::size_t maxVertices = 4'000'000;
     std::size_t maxFileBytes = 256u * 1024u * 1024u;
 };
 
-// glTF 2 (.gltf/.glb), OBJ, FBX and whatever else Assimp reads. Errors name the file.
+// glTF 2 (.gltf/.glb), OBJ, FBX and whatever else Assimp reads. Errors name the file (and for glTF the
+// document path, e.g. meshes[0].primitives[1]). Meshes stay in their nodes' space; glTF materials, cameras and
+// lights are read from the document itself (Assimp 5.2 drops ranges, samplers and rotates texture transforms),
+// index for index with Assimp's meshes and nodes. Skins and morph targets are not applied: a warning says so.
 [[nodiscard]] Result<ModelData> importModel(const std::string& path, const ModelImportLimits& limits = {});
 
 }  // namespace tessera::asset

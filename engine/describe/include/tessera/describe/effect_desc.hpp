@@ -38,6 +38,9 @@ struct SamplerDesc {
     Wrap wrap = Wrap::Repeat;
     float anisotropy = 8.0f;
     SourcePos anisotropyPos;  // where it was written (validation)
+    // Set where they differ from the above (glTF samplers: wrapT apart from wrapS, magFilter apart from minFilter).
+    std::optional<Wrap> wrapV;
+    std::optional<Filter> magnify;
 };
 
 enum class UiHint { Auto, Slider, Drag, Color, Checkbox, Hidden };

@@ -20,6 +20,7 @@ struct MaterialValue {
     std::vector<float> values;  // numbers
     std::string texture;        // textures
     SourcePos valuePos;         // the value itself (pos is its key); unknown for values the engine made
+    std::optional<SamplerDesc> sampler;  // textures: replaces the effect's sampler (a glTF texture's own)
 };
 
 // One `axes:` entry as written (a material's, or a pipeline pass's), before it is checked against an effect.

@@ -10,6 +10,7 @@
 #include "tessera/core/enum_names.hpp"
 #include "tessera/core/result.hpp"
 #include "tessera/describe/document.hpp"
+#include "tessera/describe/material_desc.hpp"
 
 namespace tessera::describe {
 
@@ -25,6 +26,9 @@ struct Camera {
     // Depth of field focus: the distance to `target` unless set; a focus range of 0 keeps the pipeline's.
     float focusDistance = -1.0f;
     float focusRange = 0.0f;
+    glm::vec3 up{0.0f};             // zero: +Y (-Z when looking straight up or down); glTF cameras set theirs
+    bool orthographic = false;      // glTF orthographic cameras
+    float orthoHalfHeight = 1.0f;   // orthographic: half the view's height in metres
     [[nodiscard]] float focus() const;
 
     [[nodiscard]] glm::mat4 view() const;
@@ -101,9 +105,31 @@ struct Transform {
 
 enum class Queue { Opaque, Transparent };
 
+// A scene object's retune of one material of its model, by the model's material name: another material file
+// (`"Tire": data/materials/rubber.material.yaml`) or parameter values over the model's own
+// (`"Body": {roughnessFactor: 0.2}`, typed against the PBR effect when the model loads).
+struct MaterialOverride {
+    std::string name;
+    SourcePos pos;
+    std::string file;
+    std::vector<MaterialValue> values;
+};
+
+// `model: {file: x.glb, materials: {...}, animation: 0}`: a whole model file (glTF's node tree, materials on
+// the PBR effect, lights) placed by the object's transform.
+struct ModelPlacement {
+    std::string file;
+    SourcePos pos;
+    std::vector<MaterialOverride> materials;
+    std::string animation;          // its name or index; "none" holds the rest pose; empty: the first, if any
+    SourcePos animationPos;
+    bool lights = true;             // the model's KHR_lights_punctual lights join the scene's
+};
+
 struct Object {
     std::string name;
     SourcePos pos;
+    std::optional<ModelPlacement> model;  // set: the object is a whole model (no mesh or material)
     MeshSpec mesh;
     std::string material;  // empty for models: the model's own material mapping on `modelEffect`
     SourcePos materialPos;
@@ -138,8 +164,17 @@ struct Environment {
     int size = 128;               // cube face size in texels (power of two, 16..1024)
 };
 
+// The camera of a model viewed directly (`render model.glb`): one of the model's, or framing its bounds.
+struct ModelView {
+    bool active = false;
+    int camera = -1;                // the model's camera by glTF index; -1: the first it has, else framed
+    bool cameraGiven = false;       // --camera: an error when that camera does not exist
+    bool addSun = true;             // a sun and sky unless the model brings its own lights
+};
+
 struct SceneDesc {
     std::string path;
+    ModelView modelView;
     std::string pipeline;
     SourcePos pipelinePos;
     Camera camera;
@@ -155,7 +190,11 @@ struct SceneDesc {
 
 [[nodiscard]] Result<SceneDesc> parseScene(const Node& root);
 void validateScene(const SceneDesc& scene, const asset::AssetRoots& roots, Diagnostics& d);
-[[nodiscard]] Result<SceneDesc> loadScene(const std::string& path, const asset::AssetRoots& roots);
+// A scene file, or a model file (.gltf, .glb, .obj, ...) viewed directly: the model at the origin, the forward
+// pipeline, the default sky and sun, its camera `camera` (-1: its first, or one framing it).
+[[nodiscard]] Result<SceneDesc> loadScene(const std::string& path, const asset::AssetRoots& roots, int camera = -1);
+[[nodiscard]] bool isModelPath(const std::string& path);
+[[nodiscard]] SceneDesc modelViewerScene(const std::string& modelPath, int camera);
 
 }  // namespace tessera::describe
 

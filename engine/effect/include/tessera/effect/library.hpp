@@ -7,10 +7,14 @@
 
 #include "tessera/asset/model_import.hpp"
 #include "tessera/describe/capabilities.hpp"
+#include "tessera/describe/scene_desc.hpp"
 #include "tessera/effect/material.hpp"
 #include "tessera/gl/loader.hpp"
 
 namespace tessera::effect {
+
+// The effect a model's own materials are made on.
+extern const char* const kModelEffect;
 
 // The capabilities validation checks descriptors against, from the context's device.
 [[nodiscard]] describe::Capabilities capabilitiesOf(const gl::DeviceInfo& device);
@@ -24,6 +28,11 @@ public:
     // A model's own textures on a scene material: the material with colour/normal/AO/roughness maps replaced
     // by the file's where the effect declares colorMap/normalMap/aoMap/roughnessMap (and their use flags).
     [[nodiscard]] Result<Material*> modelMaterial(const std::string& basePath, const asset::ModelMaterialTextures& textures);
+    // Material `index` of a model (-1: glTF's default material) on the PBR effect (kModelEffect), under `key`,
+    // with a scene's retune: another material file, or values over the model's. Made anew on every call (the
+    // model may have changed), replacing the entry in place.
+    [[nodiscard]] Result<Material*> gltfMaterial(const std::string& key, const asset::ModelData& model, int index,
+                                                 const describe::MaterialOverride* retune);
     // A material owned by a pipeline pass: the effect with the pass's parameter values. `outputImageFormat`:
     // the GLSL image format of the target the pass's compute form writes (empty: rgba16f).
     [[nodiscard]] Result<Material*> passMaterial(const std::string& key, const std::string& effectPath,

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "tessera/asset/asset_roots.hpp"
+#include "tessera/asset/model_data.hpp"
 #include "tessera/core/result.hpp"
 #include "tessera/describe/effect_desc.hpp"
 #include "tessera/gl/objects.hpp"
@@ -21,6 +22,10 @@ public:
     // smoothRadius > 0: the Gaussian-smoothed image (computed once per path and radius, then cached).
     const gl::Texture& get(const std::string& path, bool srgb, const SourcePos& from, Diagnostics& d, int smoothRadius = 0);
     const gl::Sampler& sampler(const describe::SamplerDesc& desc);
+    // An image inside a model file, named as ModelTexture::image names it ("model.glb|image0"), which get()
+    // then decodes from memory. Registering it again with other bytes (the model changed) re-decodes the
+    // cached textures made from it in place.
+    void addEmbedded(const asset::EmbeddedImage& image);
     // Hot reload in place: every cached entry made from `resolvedPath` (either colour space) gets the file's
     // new contents inside the same gl::Texture object, so materials holding a reference keep working. A file
     // that fails to load keeps the old texture; a deleted file shows the magenta fallback. Both add an error.
@@ -40,6 +45,7 @@ private:
     const asset::AssetRoots& mRoots;
     std::map<std::string, gl::Texture> mTextures;  // key: path + (srgb ? "#srgb" : "")
     std::map<std::string, gl::Sampler> mSamplers;
+    std::map<std::string, std::shared_ptr<const std::string>> mEmbedded;  // name -> encoded bytes
     std::size_t mRevision = 0;
 };
 

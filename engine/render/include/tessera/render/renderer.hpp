@@ -29,8 +29,20 @@ struct RenderObject {
     asset::Bounds worldBounds;
     describe::Queue queue = describe::Queue::Opaque;
     bool castShadows = true;
-    bool animated = false;  // its effect moves geometry with time (re-rendered into shadows every frame)
+    bool animated = false;  // its effect or its model's animation moves it with time (re-rendered into shadows every frame)
     int slot = 0;           // index of its range in the per-object uniform buffer
+    int instance = -1;      // the model instance it belongs to (Renderer::models()), -1 for none
+    int node = -1;          // the node of that model that places it
+};
+
+// A scene object that places a whole model: its node tree (posed each frame when animated) places its
+// render objects and lights, under the object's own transform.
+struct ModelInstance {
+    std::size_t object = 0;                      // index into the scene's objects
+    std::shared_ptr<const asset::ModelData> data;
+    std::vector<asset::ModelNode> pose;          // node locals now
+    int animation = -1;                          // into data->animations; -1 holds the rest pose
+    std::vector<std::pair<std::size_t, int>> lights;  // (index into the scene's lights, model light)
 };
 
 enum class TimingMode { Off, Queries, Finish };
@@ -55,8 +67,10 @@ public:
     // Loads the scene file, its pipeline, every material and mesh. All problems of all files come back at once.
     // `pipelineOverride` replaces the scene's pipeline file (benchmarks compare pipelines on one scene).
     // `state` is the tracker of the context it draws in (one per context, owned by whoever made the context).
+    // `scenePath` may name a model file (.gltf, .glb, ...), which is then viewed with its camera `camera` (-1:
+    // its first, or one framing it), the default sky and sun, and the forward pipeline.
     static Result<std::unique_ptr<Renderer>> create(effect::Library& library, gl::StateTracker& state, const std::string& scenePath, const Logger& logger,
-                                                    const std::string& pipelineOverride = {});
+                                                    const std::string& pipelineOverride = {}, int camera = -1);
     ~Renderer();
 
     void render(const FrameSettings& settings);
@@ -71,6 +85,10 @@ public:
     [[nodiscard]] const describe::PipelineDesc& pipeline() const { return mPipeline; }
     [[nodiscard]] describe::PipelineDesc& pipeline() { return mPipeline; }
     [[nodiscard]] std::vector<RenderObject>& objects() { return mObjects; }
+    [[nodiscard]] const std::vector<ModelInstance>& models() const { return mModels; }
+    // Files whose change means a rebuild of the scene: the scene, its pipeline, the environment image, model
+    // files and their buffers (resolved; hot reload compares them).
+    [[nodiscard]] const std::vector<std::string>& sceneFiles() const { return mSceneFiles; }
     [[nodiscard]] const std::vector<PassTiming>& timings() const { return mTimings; }
     [[nodiscard]] ShadowMaps& shadows() { return *mShadows; }
     [[nodiscard]] EnvironmentLighting& environment() { return mEnvironment; }
@@ -87,7 +105,10 @@ public:
 
 private:
     Renderer(effect::Library& library, gl::StateTracker& state, const Logger& logger);
-    Diagnostics load(const std::string& scenePath, const std::string& pipelineOverride);
+    Diagnostics load(const std::string& scenePath, const std::string& pipelineOverride, int camera);
+    void loadModel(std::size_t objectIndex, Diagnostics& d);
+    void poseModels(float time);
+    void viewModel(Diagnostics& d);
     void uploadLights();
     [[nodiscard]] bool readsDfgTable() const;
     void bindCameraValues();
@@ -104,6 +125,8 @@ private:
     describe::PipelineDesc mPipeline;
     std::vector<std::unique_ptr<GpuMesh>> mMeshes;
     std::vector<RenderObject> mObjects;
+    std::vector<ModelInstance> mModels;
+    std::vector<std::string> mSceneFiles;
     std::vector<effect::Material*> mPostMaterials;  // per pipeline pass (nullptr for non-post passes)
     RenderTargets mTargets;
     gl::StateTracker& mState;

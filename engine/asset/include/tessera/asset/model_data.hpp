@@ -1,0 +1,161 @@
+#pragma once
+// What a model file brings, CPU side (no GL): meshes, the node tree that places them, materials in glTF's
+// metallic-roughness terms, punctual lights, cameras and node animations. Filled by asset::importModel.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "tessera/asset/mesh_data.hpp"
+
+namespace tessera::asset {
+
+// Texture paths a model file names for one of its materials (absolute or relative to the model file's folder,
+// already resolved to a path that can be opened; empty when the file names none). What `bind: model.*`
+// parameters of an effect receive (the seed's lit effect on an OBJ).
+struct ModelMaterialTextures {
+    std::string name;
+    std::string color;
+    std::string normal;
+    std::string ambientOcclusion;
+    std::string roughness;
+};
+
+enum class TextureWrap { Repeat, Clamp, Mirror };
+enum class TextureFilter { Nearest, Linear, Trilinear };  // Trilinear: linear within and between mip levels
+
+// A glTF sampler (wrapS/wrapT, magFilter/minFilter), in the engine's terms.
+struct TextureSampling {
+    TextureWrap wrapU = TextureWrap::Repeat;
+    TextureWrap wrapV = TextureWrap::Repeat;
+    TextureFilter minify = TextureFilter::Trilinear;
+    TextureFilter magnify = TextureFilter::Linear;  // Nearest or Linear
+};
+
+// One glTF textureInfo: which image, which UV set, KHR_texture_transform (in glTF's uv space, origin top left).
+struct ModelTexture {
+    std::string image;  // a file path, or the name of an image in ModelData::images; empty: no texture
+    int uvSet = 0;
+    glm::vec2 offset{0.0f};
+    glm::vec2 scale{1.0f};
+    float rotation = 0.0f;  // radians
+    TextureSampling sampling;
+    [[nodiscard]] bool present() const { return !image.empty(); }
+};
+
+enum class AlphaMode { Opaque, Mask, Blend };
+
+// A glTF 2.0 material with the extensions the PBR effect implements.
+struct ModelMaterial {
+    std::string name;
+    std::string where;  // "materials[2]", for messages
+    glm::vec4 baseColor{1.0f};
+    float metallic = 1.0f;
+    float roughness = 1.0f;
+    float normalScale = 1.0f;
+    float occlusionStrength = 1.0f;
+    glm::vec3 emissive{0.0f};
+    float emissiveStrength = 1.0f;  // KHR_materials_emissive_strength
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;
+    bool doubleSided = false;
+    bool unlit = false;             // KHR_materials_unlit
+    bool clearcoat = false;         // KHR_materials_clearcoat present
+    float clearcoatFactor = 0.0f;
+    float clearcoatRoughness = 0.0f;
+    float clearcoatNormalScale = 1.0f;
+    bool vertexColors = false;      // a primitive using it has COLOR_0 (set per mesh by the importer)
+    ModelTexture baseColorTexture, metallicRoughnessTexture, normalTexture, occlusionTexture, emissiveTexture;
+    ModelTexture clearcoatTexture, clearcoatRoughnessTexture, clearcoatNormalTexture;
+};
+
+// A node of the model's tree. Its local transform is translation * rotation * scale.
+struct ModelNode {
+    std::string name;
+    int parent = -1;                // index into ModelData::nodes; -1 for a root
+    glm::vec3 translation{0.0f};
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+    glm::vec3 scale{1.0f};
+    std::vector<int> meshes;        // indices into ModelData::meshes
+    [[nodiscard]] glm::mat4 local() const;
+};
+
+struct ModelCamera {
+    std::string name;
+    int node = -1;                  // the node that places it (it looks down its -Z, +Y up)
+    bool orthographic = false;
+    float yfov = 0.8f;              // radians (perspective)
+    float aspect = 0.0f;            // 0: the viewport's
+    float ymag = 1.0f;              // half height (orthographic)
+    float znear = 0.1f;
+    float zfar = 0.0f;              // 0: infinite (perspective)
+};
+
+enum class ModelLightType { Directional, Point, Spot };
+
+// KHR_lights_punctual as written: intensity in candela (point, spot) or lux (directional).
+struct ModelLight {
+    std::string name;
+    int node = -1;                  // the node that places it (it points down its -Z)
+    ModelLightType type = ModelLightType::Point;
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;
+    float range = 0.0f;             // 0: infinite
+    float innerCone = 0.0f;         // radians
+    float outerCone = 0.7853982f;
+};
+
+// Keyframes of one node property. Values: translation/scale in xyz, rotation as a quaternion (x, y, z, w).
+struct AnimationChannel {
+    enum class Property { Translation, Rotation, Scale };
+    int node = -1;
+    Property property = Property::Translation;
+    bool step = false;              // STEP interpolation; otherwise linear (slerp for rotations)
+    std::vector<float> times;       // seconds, increasing
+    std::vector<glm::vec4> values;
+};
+
+struct ModelAnimation {
+    std::string name;
+    float duration = 0.0f;          // seconds
+    std::vector<AnimationChannel> channels;
+};
+
+// An image stored inside the model file (a .glb's binary chunk, a data URI): still encoded (PNG, JPEG).
+struct EmbeddedImage {
+    std::string name;               // what ModelTexture::image says: "<model path>|image<N>"
+    std::shared_ptr<const std::string> encoded;
+};
+
+struct ModelData {
+    std::string path;
+    bool gltf = false;                            // materials came from the glTF document itself
+    std::vector<MeshData> meshes;                 // triangles, with normals, UVs, tangents and bitangents, in node space
+    std::vector<int> meshMaterial;                // index into materials, per mesh; -1 for the default material
+    std::vector<ModelMaterialTextures> materials; // the maps per material (for effects that `bind: model.*`)
+    std::vector<ModelMaterial> pbrMaterials;      // the same materials in glTF terms
+    std::vector<ModelNode> nodes;                 // parents before children
+    std::vector<ModelCamera> cameras;
+    std::vector<ModelLight> lights;
+    std::vector<ModelAnimation> animations;
+    std::vector<EmbeddedImage> images;
+    std::vector<std::string> files;               // every file it was read from (the model, .bin buffers, .mtl)
+
+    // Node world transforms (root to leaf products) at rest, or with the animation sampled at `seconds`.
+    [[nodiscard]] std::vector<glm::mat4> worldTransforms() const;
+    // Every mesh instance with its node's rest transform baked into the vertices (for effects that take one
+    // mesh per material, the seed's lit effect on an OBJ), with its material index in `materials`.
+    [[nodiscard]] std::vector<MeshData> flattened(std::vector<int>& materials) const;
+    // The bounds of every mesh instance at rest, in model space; min > max when there is nothing.
+    [[nodiscard]] Bounds bounds() const;
+};
+
+// Node locals with `animation` sampled at `seconds` (looping over its duration), in place.
+void sampleAnimation(const ModelAnimation& animation, float seconds, std::vector<ModelNode>& nodes);
+// World transforms of `nodes` (parents before children).
+[[nodiscard]] std::vector<glm::mat4> worldTransforms(const std::vector<ModelNode>& nodes);
+
+}  // namespace tessera::asset

@@ -1,0 +1,418 @@
+#include "gltf_document.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <set>
+
+#include <assimp/scene.h>
+
+#include "tessera/core/text.hpp"
+
+namespace tessera::asset::detail {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+// Extensions whose effect on the image the PBR effect reproduces; every other one used is reported once.
+const std::set<std::string> kSupportedExtensions = {
+    "KHR_materials_emissive_strength", "KHR_materials_unlit", "KHR_materials_clearcoat", "KHR_texture_transform",
+    "KHR_lights_punctual", "KHR_mesh_quantization"};
+
+float number(const Json& object, const char* key, float fallback) {
+    if (!object.is_object() || !object.contains(key) || !object[key].is_number()) return fallback;
+    const double v = object[key].get<double>();
+    return std::isfinite(v) ? static_cast<float>(v) : fallback;
+}
+
+template <int N>
+glm::vec<N, float> numbers(const Json& object, const char* key, glm::vec<N, float> fallback) {
+    if (!object.is_object() || !object.contains(key) || !object[key].is_array() || object[key].size() != N) return fallback;
+    glm::vec<N, float> out = fallback;
+    for (int i = 0; i < N; ++i) {
+        const Json& v = object[key][static_cast<std::size_t>(i)];
+        if (!v.is_number() || !std::isfinite(v.get<double>())) return fallback;
+        out[i] = static_cast<float>(v.get<double>());
+    }
+    return out;
+}
+
+int integer(const Json& object, const char* key, int fallback) {
+    if (!object.is_object() || !object.contains(key) || !object[key].is_number_integer()) return fallback;
+    const auto v = object[key].get<std::int64_t>();
+    return v < 0 || v > 1'000'000'000 ? fallback : static_cast<int>(v);
+}
+
+std::string text(const Json& object, const char* key) {
+    if (!object.is_object() || !object.contains(key) || !object[key].is_string()) return {};
+    return object[key].get<std::string>();
+}
+
+const Json& child(const Json& object, const char* key) {
+    static const Json kNull;
+    if (!object.is_object() || !object.contains(key)) return kNull;
+    return object[key];
+}
+
+const Json& element(const Json& root, const char* array, int index) {
+    static const Json kNull;
+    const Json& a = child(root, array);
+    if (!a.is_array() || index < 0 || static_cast<std::size_t>(index) >= a.size()) return kNull;
+    return a[static_cast<std::size_t>(index)];
+}
+
+std::string percentDecoded(const std::string& uri) {
+    std::string out;
+    for (std::size_t i = 0; i < uri.size(); ++i) {
+        if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+            std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+            out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+            i += 2;
+        } else {
+            out += uri[i];
+        }
+    }
+    return out;
+}
+
+int base64Value(char c) {
+    if (c >= 'A' && c <= 'Z') return c - 'A';
+    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+    if (c >= '0' && c <= '9') return c - '0' + 52;
+    if (c == '+' || c == '-') return 62;
+    if (c == '/' || c == '_') return 63;
+    return -1;
+}
+
+std::string decodeBase64(std::string_view payload) {
+    std::string out;
+    out.reserve(payload.size() / 4 * 3);
+    unsigned bits = 0;
+    int count = 0;
+    for (char c : payload) {
+        const int v = base64Value(c);
+        if (v < 0) continue;  // padding, whitespace
+        bits = (bits << 6) | static_cast<unsigned>(v);
+        count += 6;
+        if (count >= 8) {
+            count -= 8;
+            out += static_cast<char>((bits >> count) & 0xFFu);
+        }
+    }
+    return out;
+}
+
+// The bytes of data URIs, buffers and buffer views, read once each.
+class Reader {
+public:
+    Reader(const std::string& path, const std::string& contents, const GltfJson& doc, ModelData& model, Diagnostics& out)
+        : mPath(path), mContents(contents), mDoc(doc), mModel(model), mOut(out), mFolder(fs::path(path).parent_path()) {}
+
+    // `uri` of a buffer or image: a data URI's payload, or nullptr for a file (then `file` is its path).
+    std::shared_ptr<const std::string> dataUri(const std::string& uri) {
+        if (uri.rfind("data:", 0) != 0) return nullptr;
+        const std::size_t comma = uri.find(',');
+        if (comma == std::string::npos) return std::make_shared<const std::string>();
+        const std::string_view header(uri.data(), comma);
+        const std::string_view payload(uri.data() + comma + 1, uri.size() - comma - 1);
+        const bool base64 = header.size() >= 7 && header.substr(header.size() - 7) == ";base64";
+        return std::make_shared<const std::string>(base64 ? decodeBase64(payload) : std::string(payload));
+    }
+
+    std::string file(const std::string& uri) const {
+        std::string decoded = percentDecoded(uri);
+        for (char& c : decoded)
+            if (c == '\\') c = '/';
+        fs::path p(decoded);
+        if (p.is_relative()) p = mFolder / p;
+        return p.lexically_normal().string();
+    }
+
+    std::shared_ptr<const std::string> buffer(int index) {
+        if (auto it = mBuffers.find(index); it != mBuffers.end()) return it->second;
+        std::shared_ptr<const std::string> bytes;
+        const Json& buffer = element(mDoc.root, "buffers", index);
+        const std::string uri = text(buffer, "uri");
+        if (uri.empty() && index == 0 && mDoc.hasBinary) {
+            bytes = std::make_shared<const std::string>(mContents.substr(mDoc.binaryOffset, mDoc.binaryBytes));
+        } else if (auto data = dataUri(uri)) {
+            bytes = data;
+        } else if (!uri.empty()) {
+            std::string why;
+            const std::string path = file(uri);
+            if (auto read = readRegularFile(path, std::size_t{1} << 30, why)) bytes = std::make_shared<const std::string>(std::move(*read));
+        }
+        if (!bytes) bytes = std::make_shared<const std::string>();
+        mBuffers[index] = bytes;
+        return bytes;
+    }
+
+    // An image's name for ModelTexture::image: its file, or an EmbeddedImage made once.
+    std::string image(int index, const std::string& where) {
+        if (auto it = mImages.find(index); it != mImages.end()) return it->second;
+        const Json& image = element(mDoc.root, "images", index);
+        std::string name;
+        const std::string uri = text(image, "uri");
+        if (!uri.empty() && uri.rfind("data:", 0) != 0) {
+            name = file(uri);
+            std::error_code error;
+            if (!fs::is_regular_file(name, error))
+                mOut.warning(SourcePos{mPath}, where + " uses images[" + std::to_string(index) + "] '" + uri +
+                                                   "', which does not exist (looked for " + name + ")");
+        } else {
+            std::shared_ptr<const std::string> bytes = dataUri(uri);
+            if (!bytes && image.contains("bufferView")) {
+                const Json& view = element(mDoc.root, "bufferViews", integer(image, "bufferView", -1));
+                const std::shared_ptr<const std::string> data = buffer(integer(view, "buffer", -1));
+                const auto offset = static_cast<std::size_t>(integer(view, "byteOffset", 0));
+                const auto length = static_cast<std::size_t>(integer(view, "byteLength", 0));
+                if (offset <= data->size() && length <= data->size() - offset)
+                    bytes = std::make_shared<const std::string>(data->substr(offset, length));
+            }
+            if (!bytes || bytes->empty()) {
+                mOut.warning(SourcePos{mPath}, where + " uses images[" + std::to_string(index) + "], which has no data");
+                mImages[index] = {};
+                return {};
+            }
+            name = mPath + "|image" + std::to_string(index);
+            mModel.images.push_back({name, std::move(bytes)});
+        }
+        mImages[index] = name;
+        return name;
+    }
+
+    ModelTexture texture(const Json& info, const std::string& where) {
+        ModelTexture out;
+        if (!info.is_object()) return out;
+        const int index = integer(info, "index", -1);
+        const Json& texture = element(mDoc.root, "textures", index);
+        if (!texture.is_object()) return out;
+        const int source = integer(texture, "source", -1);
+        if (source < 0) {
+            mOut.warning(SourcePos{mPath}, where + ": textures[" + std::to_string(index) +
+                                               "] has no 'source' the engine can read (KHR_texture_basisu and EXT_texture_webp are not supported); it is ignored");
+            return out;
+        }
+        out.image = image(source, where);
+        out.uvSet = integer(info, "texCoord", 0);
+        const Json& sampler = element(mDoc.root, "samplers", integer(texture, "sampler", -1));
+        auto wrap = [](int mode) {
+            return mode == 33071 ? TextureWrap::Clamp : mode == 33648 ? TextureWrap::Mirror : TextureWrap::Repeat;
+        };
+        out.sampling.wrapU = wrap(integer(sampler, "wrapS", 10497));
+        out.sampling.wrapV = wrap(integer(sampler, "wrapT", 10497));
+        const int mag = integer(sampler, "magFilter", 9729);
+        out.sampling.magnify = mag == 9728 ? TextureFilter::Nearest : TextureFilter::Linear;
+        const int min = integer(sampler, "minFilter", 9987);
+        out.sampling.minify = min == 9728 ? TextureFilter::Nearest : min == 9729 ? TextureFilter::Linear : TextureFilter::Trilinear;
+        const Json& transform = child(child(info, "extensions"), "KHR_texture_transform");
+        if (transform.is_object()) {
+            out.offset = numbers<2>(transform, "offset", glm::vec2(0.0f));
+            out.scale = numbers<2>(transform, "scale", glm::vec2(1.0f));
+            out.rotation = number(transform, "rotation", 0.0f);
+            out.uvSet = integer(transform, "texCoord", out.uvSet);
+        }
+        if (out.uvSet > 1) {
+            mOut.warning(SourcePos{mPath}, where + " reads TEXCOORD_" + std::to_string(out.uvSet) + "; only sets 0 and 1 are imported (set 0 is used)");
+            out.uvSet = 0;
+        }
+        return out;
+    }
+
+private:
+    const std::string& mPath;
+    const std::string& mContents;
+    const GltfJson& mDoc;
+    ModelData& mModel;
+    Diagnostics& mOut;
+    fs::path mFolder;
+    std::map<int, std::shared_ptr<const std::string>> mBuffers;
+    std::map<int, std::string> mImages;
+};
+
+ModelMaterial readMaterial(Reader& reader, const Json& m, std::size_t index) {
+    ModelMaterial out;
+    out.where = "materials[" + std::to_string(index) + "]";
+    out.name = text(m, "name");
+    if (out.name.empty()) out.name = "material " + std::to_string(index);
+    const std::string where = out.where + " ('" + out.name + "')";
+    const Json& pbr = child(m, "pbrMetallicRoughness");
+    out.baseColor = numbers<4>(pbr, "baseColorFactor", glm::vec4(1.0f));
+    out.metallic = number(pbr, "metallicFactor", 1.0f);
+    out.roughness = number(pbr, "roughnessFactor", 1.0f);
+    out.baseColorTexture = reader.texture(child(pbr, "baseColorTexture"), where);
+    out.metallicRoughnessTexture = reader.texture(child(pbr, "metallicRoughnessTexture"), where);
+    out.normalTexture = reader.texture(child(m, "normalTexture"), where);
+    out.normalScale = number(child(m, "normalTexture"), "scale", 1.0f);
+    out.occlusionTexture = reader.texture(child(m, "occlusionTexture"), where);
+    out.occlusionStrength = number(child(m, "occlusionTexture"), "strength", 1.0f);
+    out.emissiveTexture = reader.texture(child(m, "emissiveTexture"), where);
+    out.emissive = numbers<3>(m, "emissiveFactor", glm::vec3(0.0f));
+    const std::string alpha = text(m, "alphaMode");
+    out.alphaMode = alpha == "MASK" ? AlphaMode::Mask : alpha == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
+    out.alphaCutoff = number(m, "alphaCutoff", 0.5f);
+    out.doubleSided = child(m, "doubleSided").is_boolean() && child(m, "doubleSided").get<bool>();
+    const Json& extensions = child(m, "extensions");
+    out.emissiveStrength = number(child(extensions, "KHR_materials_emissive_strength"), "emissiveStrength", 1.0f);
+    out.unlit = child(extensions, "KHR_materials_unlit").is_object();
+    const Json& coat = child(extensions, "KHR_materials_clearcoat");
+    if (coat.is_object()) {
+        out.clearcoat = true;
+        out.clearcoatFactor = number(coat, "clearcoatFactor", 0.0f);
+        out.clearcoatRoughness = number(coat, "clearcoatRoughnessFactor", 0.0f);
+        out.clearcoatTexture = reader.texture(child(coat, "clearcoatTexture"), where);
+        out.clearcoatRoughnessTexture = reader.texture(child(coat, "clearcoatRoughnessTexture"), where);
+        out.clearcoatNormalTexture = reader.texture(child(coat, "clearcoatNormalTexture"), where);
+        out.clearcoatNormalScale = number(child(coat, "clearcoatNormalTexture"), "scale", 1.0f);
+    }
+    // Values outside glTF's ranges are clamped into them (the effect's ranges are the same).
+    out.baseColor = glm::clamp(out.baseColor, 0.0f, 1.0f);
+    out.metallic = std::clamp(out.metallic, 0.0f, 1.0f);
+    out.roughness = std::clamp(out.roughness, 0.0f, 1.0f);
+    out.alphaCutoff = std::clamp(out.alphaCutoff, 0.0f, 1.0f);
+    out.occlusionStrength = std::clamp(out.occlusionStrength, 0.0f, 1.0f);
+    out.normalScale = std::clamp(out.normalScale, 0.0f, 4.0f);
+    out.emissive = glm::clamp(out.emissive, 0.0f, 1.0f);
+    out.emissiveStrength = std::clamp(out.emissiveStrength, 0.0f, 1000.0f);
+    out.clearcoatFactor = std::clamp(out.clearcoatFactor, 0.0f, 1.0f);
+    out.clearcoatRoughness = std::clamp(out.clearcoatRoughness, 0.0f, 1.0f);
+    out.clearcoatNormalScale = std::clamp(out.clearcoatNormalScale, 0.0f, 4.0f);
+    return out;
+}
+
+ModelCamera readCamera(const Json& c, std::size_t index) {
+    ModelCamera out;
+    out.name = text(c, "name");
+    if (out.name.empty()) out.name = "camera " + std::to_string(index);
+    out.orthographic = text(c, "type") == "orthographic";
+    const Json& p = child(c, out.orthographic ? "orthographic" : "perspective");
+    out.yfov = std::clamp(number(p, "yfov", 0.8f), 0.01f, 3.1f);
+    out.aspect = std::max(0.0f, number(p, "aspectRatio", 0.0f));
+    out.ymag = std::max(1e-4f, std::abs(number(p, "ymag", 1.0f)));
+    out.znear = std::max(1e-4f, number(p, "znear", 0.1f));
+    out.zfar = std::max(0.0f, number(p, "zfar", 0.0f));
+    if (out.zfar != 0.0f && out.zfar <= out.znear) out.zfar = 0.0f;
+    return out;
+}
+
+ModelLight readLight(const Json& l, std::size_t index) {
+    ModelLight out;
+    out.name = text(l, "name");
+    if (out.name.empty()) out.name = "light " + std::to_string(index);
+    const std::string type = text(l, "type");
+    out.type = type == "directional" ? ModelLightType::Directional : type == "spot" ? ModelLightType::Spot : ModelLightType::Point;
+    out.color = glm::clamp(numbers<3>(l, "color", glm::vec3(1.0f)), 0.0f, 1e6f);
+    out.intensity = std::clamp(number(l, "intensity", 1.0f), 0.0f, 1e9f);
+    out.range = std::max(0.0f, number(l, "range", 0.0f));
+    const Json& spot = child(l, "spot");
+    out.innerCone = std::clamp(number(spot, "innerConeAngle", 0.0f), 0.0f, 1.5707963f);
+    out.outerCone = std::clamp(number(spot, "outerConeAngle", 0.7853982f), out.innerCone, 1.5707963f);
+    return out;
+}
+
+// What the engine does not implement, said once per kind, at the first place it occurs.
+void reportUnsupported(const std::string& path, const GltfJson& doc, Diagnostics& out) {
+    const Json& root = doc.root;
+    if (child(root, "skins").is_array() && !child(root, "skins").empty())
+        out.warning(gltfPosition(path, doc, "\"skins\""),
+                    "the model has " + std::to_string(child(root, "skins").size()) +
+                        " skin(s); skinning is not supported, so skinned meshes are drawn in their bind pose");
+    bool morph = false;
+    for (const Json& mesh : child(root, "meshes"))
+        for (const Json& primitive : child(mesh, "primitives")) morph = morph || child(primitive, "targets").is_array();
+    if (morph)
+        out.warning(gltfPosition(path, doc, "\"targets\""),
+                    "the model has morph targets; they are not supported, so those meshes are drawn with their base shape");
+    std::vector<std::string> unsupported;
+    for (const Json& name : child(root, "extensionsUsed"))
+        if (name.is_string() && kSupportedExtensions.count(name.get<std::string>()) == 0) unsupported.push_back(name.get<std::string>());
+    if (!unsupported.empty()) {
+        std::string list;
+        for (const std::string& name : unsupported) list += (list.empty() ? "" : ", ") + name;
+        out.warning(gltfPosition(path, doc, "\"extensionsUsed\""),
+                    "the model uses glTF extensions the engine does not implement (" + list + "); it is drawn without them");
+    }
+}
+
+}  // namespace
+
+SourcePos gltfPosition(const std::string& path, const GltfJson& doc, const std::string& needle) {
+    const std::size_t at = doc.text.find(needle);
+    if (at == std::string_view::npos) return SourcePos{path};
+    SourcePos pos{path};
+    pos.line = 1 + static_cast<int>(std::count(doc.text.begin(), doc.text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+    const std::size_t lineStart = doc.text.rfind('\n', at);
+    pos.column = static_cast<int>(at - (lineStart == std::string_view::npos ? 0 : lineStart + 1)) + 1;
+    return pos;
+}
+
+void readGltfDocument(const std::string& path, const std::string& contents, const GltfJson& doc, ModelData& model, Diagnostics& out) {
+    Reader reader(path, contents, doc, model, out);
+    const Json& root = doc.root;
+    const Json& materials = child(root, "materials");
+    for (std::size_t i = 0; materials.is_array() && i < materials.size(); ++i)
+        model.pbrMaterials.push_back(readMaterial(reader, materials[i], i));
+    const Json& cameras = child(root, "cameras");
+    for (std::size_t i = 0; cameras.is_array() && i < cameras.size(); ++i) model.cameras.push_back(readCamera(cameras[i], i));
+    const Json& lights = child(child(child(root, "extensions"), "KHR_lights_punctual"), "lights");
+    for (std::size_t i = 0; lights.is_array() && i < lights.size(); ++i) model.lights.push_back(readLight(lights[i], i));
+    for (const Json& buffer : child(root, "buffers")) {
+        const std::string uri = text(buffer, "uri");
+        if (!uri.empty() && uri.rfind("data:", 0) != 0) model.files.push_back(reader.file(uri));
+    }
+    reportUnsupported(path, doc, out);
+}
+
+std::vector<int> matchGltfNodes(const GltfJson& doc, const aiNode& root, std::size_t nodeCount) {
+    std::vector<int> out(nodeCount, -1);
+    const int sceneIndex = integer(doc.root, "scene", 0);
+    const Json& roots = child(element(doc.root, "scenes", sceneIndex), "nodes");
+    if (!roots.is_array() || roots.empty()) return out;
+    // Pre-order, as the importer numbers its nodes, without recursion (trees can be a million deep).
+    std::vector<std::pair<const aiNode*, int>> pending;
+    auto pushChildren = [&](const aiNode& node, const Json& children) {
+        for (unsigned i = node.mNumChildren; i-- > 0;) {
+            const int gltf = children.is_array() && i < children.size() && children[i].is_number_integer() ? children[i].get<int>() : -1;
+            pending.emplace_back(node.mChildren[i], gltf);
+        }
+    };
+    if (roots.size() == 1 && roots[0].is_number_integer()) {
+        pending.emplace_back(&root, roots[0].get<int>());
+    } else {
+        // Assimp adds a root above several scene roots.
+        pushChildren(root, roots);
+        out[0] = -1;
+    }
+    std::size_t next = pending.size() == 1 && roots.size() == 1 ? 0 : 1;
+    while (!pending.empty()) {
+        const auto [node, gltf] = pending.back();
+        pending.pop_back();
+        if (next < out.size()) out[next] = gltf;
+        ++next;
+        pushChildren(*node, child(element(doc.root, "nodes", gltf), "children"));
+    }
+    return out;
+}
+
+void attachGltfNodes(const GltfJson& doc, const std::vector<int>& gltfNode, ModelData& model) {
+    for (std::size_t n = 0; n < gltfNode.size() && n < model.nodes.size(); ++n) {
+        const Json& node = element(doc.root, "nodes", gltfNode[n]);
+        if (!node.is_object()) continue;
+        const int camera = integer(node, "camera", -1);
+        if (camera >= 0 && static_cast<std::size_t>(camera) < model.cameras.size() && model.cameras[static_cast<std::size_t>(camera)].node < 0)
+            model.cameras[static_cast<std::size_t>(camera)].node = static_cast<int>(n);
+        const int light = integer(child(child(node, "extensions"), "KHR_lights_punctual"), "light", -1);
+        if (light >= 0 && static_cast<std::size_t>(light) < model.lights.size() && model.lights[static_cast<std::size_t>(light)].node < 0)
+            model.lights[static_cast<std::size_t>(light)].node = static_cast<int>(n);
+    }
+    // A light no node places is not in the scene (cameras keep their glTF index for --camera; one without a
+    // node cannot be picked).
+    std::erase_if(model.lights, [](const ModelLight& l) { return l.node < 0; });
+}
+
+}  // namespace tessera::asset::detail

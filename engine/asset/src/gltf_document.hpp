@@ -1,0 +1,32 @@
+#pragma once
+// What the importer reads from a glTF document itself rather than from Assimp's scene: materials with their
+// textures, samplers and extensions, cameras, KHR_lights_punctual, embedded images, the buffer files, and the
+// features it does not implement (skins, morph targets, unsupported extensions), reported with positions.
+#include <string>
+#include <vector>
+
+#include "gltf_preflight.hpp"
+#include "tessera/asset/model_data.hpp"
+#include "tessera/core/diagnostic.hpp"
+
+struct aiNode;
+
+namespace tessera::asset::detail {
+
+// Fills model.pbrMaterials (one per glTF material, in order), cameras, lights, images and files. Texture files
+// are resolved against the model's folder.
+void readGltfDocument(const std::string& path, const std::string& contents, const GltfJson& doc, ModelData& model,
+                      Diagnostics& out);
+
+// For each ModelData node (built from Assimp's tree, parents first), the glTF node it came from, or -1 (the
+// root Assimp adds above several scene roots). Matched by position in the tree (Assimp keeps glTF's child
+// order), checked by name.
+[[nodiscard]] std::vector<int> matchGltfNodes(const GltfJson& doc, const aiNode& root, std::size_t nodeCount);
+
+// Attaches cameras and lights to the nodes that carry them (`gltfNode` from matchGltfNodes).
+void attachGltfNodes(const GltfJson& doc, const std::vector<int>& gltfNode, ModelData& model);
+
+// Where `needle` ("\"skins\"") first occurs in the document, as a position in `path` (glb: the JSON chunk's line).
+[[nodiscard]] SourcePos gltfPosition(const std::string& path, const GltfJson& doc, const std::string& needle);
+
+}  // namespace tessera::asset::detail

@@ -1,0 +1,131 @@
+// Materials made from a model file's own: a glTF material (asset::ModelMaterial) as values, axes and render
+// state of the PBR effect, with the scene's per-material overrides on top.
+#include <array>
+
+#include "tessera/effect/library.hpp"
+
+namespace tessera::effect {
+
+using namespace describe;  // the descriptions this module builds from
+
+namespace {
+
+Filter filterOf(asset::TextureFilter f) {
+    switch (f) {
+        case asset::TextureFilter::Nearest: return Filter::Nearest;
+        case asset::TextureFilter::Linear: return Filter::Linear;
+        case asset::TextureFilter::Trilinear: return Filter::Trilinear;
+    }
+    return Filter::Trilinear;
+}
+
+Wrap wrapOf(asset::TextureWrap w) {
+    switch (w) {
+        case asset::TextureWrap::Repeat: return Wrap::Repeat;
+        case asset::TextureWrap::Clamp: return Wrap::Clamp;
+        case asset::TextureWrap::Mirror: return Wrap::Mirror;
+    }
+    return Wrap::Repeat;
+}
+
+struct Values {
+    std::vector<MaterialValue>& out;
+    SourcePos pos;
+    void number(const std::string& name, std::vector<float> v) { out.push_back({name, pos, std::move(v), {}, {}, {}}); }
+    // `prefix` as the PBR effect names a texture's parameters: <prefix>Texture, <prefix>UvTransform, ...;
+    // `use` its switch ("" for the coat's textures, which CLEARCOAT switches).
+    void texture(const std::string& prefix, const std::string& use, const asset::ModelTexture& t) {
+        if (!t.present()) return;
+        SamplerDesc sampler;
+        sampler.filter = filterOf(t.sampling.minify);
+        sampler.magnify = filterOf(t.sampling.magnify);
+        sampler.wrap = wrapOf(t.sampling.wrapU);
+        sampler.wrapV = wrapOf(t.sampling.wrapV);
+        out.push_back({prefix + "Texture", pos, {}, t.image, {}, sampler});
+        if (!use.empty()) number(use, {1.0f});
+        number(prefix + "UvTransform", {t.offset.x, t.offset.y, t.scale.x, t.scale.y});
+        number(prefix + "UvRotation", {t.rotation});
+        number(prefix + "UvSet", {static_cast<float>(t.uvSet)});
+    }
+};
+
+}  // namespace
+
+const char* const kModelEffect = "data/effects/pbr.effect.yaml";
+
+Result<Material*> Library::gltfMaterial(const std::string& key, const asset::ModelData& model, int index,
+                                        const describe::MaterialOverride* retune) {
+    if (retune && !retune->file.empty()) {
+        auto file = material(retune->file);
+        if (!file) file.diagnostics().add({Severity::Note, retune->pos, "while loading the material that replaces '" + retune->name + "'", {}, {}});
+        return file;
+    }
+    for (const asset::EmbeddedImage& image : model.images) mTextures.addEmbedded(image);
+    static const asset::ModelMaterial kDefault = [] {
+        asset::ModelMaterial m;  // glTF 2.0 section 3.9.6: white, metallic 1, roughness 1
+        m.name = "default";
+        m.where = "the default material";
+        return m;
+    }();
+    const asset::ModelMaterial& m = index >= 0 && static_cast<std::size_t>(index) < model.pbrMaterials.size()
+                                        ? model.pbrMaterials[static_cast<std::size_t>(index)]
+                                        : kDefault;
+    auto fx = effect(kModelEffect);
+    if (!fx) return std::move(fx.diagnostics());
+    MaterialDesc desc;
+    desc.path = key;
+    desc.pos = SourcePos{model.path};
+    desc.effect = kModelEffect;
+    desc.files = {model.path};
+    Values v{desc.values, desc.pos};
+    v.number("baseColorFactor", {m.baseColor.r, m.baseColor.g, m.baseColor.b, m.baseColor.a});
+    v.number("metallicFactor", {m.metallic});
+    v.number("roughnessFactor", {m.roughness});
+    v.number("normalScale", {m.normalScale});
+    v.number("occlusionStrength", {m.occlusionStrength});
+    v.number("emissiveFactor", {m.emissive.r, m.emissive.g, m.emissive.b});
+    v.number("emissiveStrength", {m.emissiveStrength});
+    v.number("alphaCutoff", {m.alphaCutoff});
+    v.number("useVertexColor", {m.vertexColors ? 1.0f : 0.0f});
+    v.texture("baseColor", "useBaseColorTexture", m.baseColorTexture);
+    v.texture("metallicRoughness", "useMetallicRoughnessTexture", m.metallicRoughnessTexture);
+    v.texture("normal", "useNormalTexture", m.normalTexture);
+    v.texture("occlusion", "useOcclusionTexture", m.occlusionTexture);
+    v.texture("emissive", "useEmissiveTexture", m.emissiveTexture);
+    if (m.clearcoat) {
+        v.number("clearcoatFactor", {m.clearcoatFactor});
+        v.number("clearcoatRoughnessFactor", {m.clearcoatRoughness});
+        v.number("clearcoatNormalScale", {m.clearcoatNormalScale});
+        v.texture("clearcoat", "", m.clearcoatTexture);
+        v.texture("clearcoatRoughness", "", m.clearcoatRoughnessTexture);
+        v.texture("clearcoatNormal", "useClearcoatNormalTexture", m.clearcoatNormalTexture);
+    }
+    Diagnostics d = fx.diagnostics();
+    if (retune) {
+        validateMaterialValues(retune->values, (*fx)->desc(), kModelEffect, d);
+        desc.values.insert(desc.values.end(), retune->values.begin(), retune->values.end());
+    }
+    const char* alpha = m.alphaMode == asset::AlphaMode::Mask ? "mask" : m.alphaMode == asset::AlphaMode::Blend ? "blend" : "opaque";
+    const std::vector<AxisChoice> axes = {{"ALPHA_MODE", desc.pos, alpha, desc.pos},
+                                          {"CLEARCOAT", desc.pos, m.clearcoat ? "true" : "false", desc.pos},
+                                          {"UNLIT", desc.pos, m.unlit ? "true" : "false", desc.pos}};
+    resolveAxisChoices(axes, (*fx)->desc(), kModelEffect, desc.switches, d);
+    RenderStateOverride state;
+    if (m.doubleSided) state.cull = CullMode::None;
+    if (m.alphaMode == asset::AlphaMode::Blend) {
+        state.blend = BlendMode::Alpha;
+        state.depthWrite = false;
+    }
+    desc.state = state;
+    if (d.hasErrors()) return d;
+    auto built = Material::create(desc, **fx, mTextures);
+    if (!built) return std::move(built.diagnostics());
+    d.append(built.diagnostics());
+    // Made again on every load (the model may have changed); an existing entry is replaced in place.
+    auto& slot = mMaterials[key];
+    if (slot) *slot = std::move(*built.take());
+    else slot = built.take();
+    return Result<Material*>(slot.get(), std::move(d));
+}
+
+}  // namespace tessera::effect
