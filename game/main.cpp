@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     const gl::DeviceInfo device = gl::queryDeviceInfo();
     logger.info("OpenGL: " + device.renderer + " | " + device.version);
 
-    render::HotReloader reloader({*roots, effect::capabilitiesOf(device), options->scene}, logger);
+    render::HotReloader reloader({*roots, effect::capabilitiesOf(device), options->scene, nullptr, options->camera}, logger);
     if (!reloader.load()) logger.error("the scene did not load; fix the files and it loads on save");
     std::unique_ptr<asset::FileWatcher> watcher;
     if (options->watch) {

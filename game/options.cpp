@@ -8,9 +8,10 @@ namespace tessera::game {
 namespace {
 void usage() {
     std::fprintf(stderr,
-                 "usage: tessera [SCENE] [--size WxH] [--no-vsync] [--no-panels] [--no-watch] [--root DIR]\n"
-                 "               [--material FILE] [--screenshot FILE.png [--frames N]]\n"
-                 "  SCENE defaults to data/scenes/temple.scene.yaml. In the window: right mouse to look, WASD to move,\n"
+                 "usage: tessera [SCENE | MODEL] [--size WxH] [--no-vsync] [--no-panels] [--no-watch] [--root DIR]\n"
+                 "               [--material FILE] [--camera N] [--screenshot FILE.png [--frames N]]\n"
+                 "  SCENE defaults to data/scenes/temple.scene.yaml. A MODEL (.gltf, .glb, .obj, ...) is viewed under the\n"
+                 "  default sky and sun with its first camera (--camera N: its camera N) or one framing it. In the window: right mouse to look, WASD to move,\n"
                  "  Q/E down/up, Shift faster, scroll to change speed, F1 panels, F5 reload everything, Esc quit.\n");
 }
 }  // namespace
@@ -34,6 +35,15 @@ std::optional<GameOptions> parseOptions(int argc, char** argv, int& exitCode) {
         else if (a == "--screenshot" && hasValue) o.screenshot = argv[++i];
         else if (a == "--material" && hasValue) o.material = argv[++i];
         else if (a == "--frames" && hasValue) o.frames = std::max(1, std::atoi(argv[++i]));
+        else if (a == "--camera" && hasValue) {
+            char* end = nullptr;
+            const long n = std::strtol(argv[++i], &end, 10);
+            if (!end || *end != '\0' || n < 0 || n > 100000) {
+                std::fprintf(stderr, "tessera: --camera wants a camera index (0, 1, ...)\n");
+                return std::nullopt;
+            }
+            o.camera = static_cast<int>(n);
+        }
         else if (a == "--help" || a == "-h") {
             usage();
             exitCode = 0;

@@ -1,5 +1,5 @@
-// tessera_render: renders a scene file headless to a PNG.
-//   tessera_render FILE --out x.png --size WxH [--time T] [--backend auto|osmesa|egl] [--stats] [--root DIR] [--switch NAME=on|off]...
+// tessera_render: renders a scene file, or a model file (.gltf, .glb, .obj, ...) under the default sky, headless to a PNG.
+//   tessera_render FILE --out x.png --size WxH [--time T] [--camera N] [--backend auto|osmesa|egl] [--stats] [--root DIR] [--switch NAME=on|off]...
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -16,7 +16,8 @@ using namespace tessera;
 namespace {
 int usage() {
     std::fprintf(stderr,
-                 "usage: tessera_render SCENE --out FILE.png [--size WxH] [--time T] [--backend auto|osmesa|egl] [--stats] [--root DIR]\n");
+                 "usage: tessera_render SCENE|MODEL --out FILE.png [--size WxH] [--time T] [--camera N] [--backend auto|osmesa|egl] [--stats] [--root DIR]\n"
+                 "  MODEL (.gltf, .glb, .obj, ...): viewed under the default sky and sun with its first camera, its camera N, or one framing it\n");
     return 2;
 }
 double since(Clock::time_point t) { return millisecondsSince(t); }
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
     std::string scene, out, root, backendName = "auto";
     int width = 640, height = 360;
     float time = 0.0f;
+    int camera = -1;
     bool stats = false;
     std::vector<std::pair<std::string, bool>> switches;  // pipeline switches, e.g. dof=off
     for (int i = 1; i < argc; ++i) {
@@ -37,6 +39,16 @@ int main(int argc, char** argv) {
         } else if (a == "--time") time = std::strtof(next().c_str(), nullptr);
         else if (a == "--backend") backendName = next();
         else if (a == "--stats") stats = true;
+        else if (a == "--camera") {
+            const std::string n = next();
+            char* end = nullptr;
+            const long v = std::strtol(n.c_str(), &end, 10);
+            if (n.empty() || *end != '\0' || v < 0 || v > 100000) {
+                std::fprintf(stderr, "tessera_render: --camera wants a camera index (0, 1, ...), got '%s'\n", n.c_str());
+                return usage();
+            }
+            camera = static_cast<int>(v);
+        }
         else if (a == "--root") root = next();
         else if (a == "--switch") {
             const std::string s = next();
@@ -74,7 +86,7 @@ int main(int argc, char** argv) {
     }
     const double contextMs = since(t0);
     const auto t1 = std::chrono::steady_clock::now();
-    auto renderer = render::Renderer::create(*headless->library, *headless->state, scene, logger);
+    auto renderer = render::Renderer::create(*headless->library, *headless->state, scene, logger, {}, camera);
     if (!renderer.diagnostics().empty()) std::fprintf(stderr, "%s", renderer.diagnostics().str().c_str());
     if (!renderer) return 1;
     const double loadMs = since(t1);

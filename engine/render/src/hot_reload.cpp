@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "tessera/render/hot_reload.hpp"
 
 #include "tessera/core/clock.hpp"
@@ -80,6 +81,18 @@ std::vector<std::string> HotReloader::watchFolders() const {
         const std::string folder = mOptions.roots.resolve(name);
         if (fs::is_directory(folder, error)) folders.push_back(folder);
     }
+    // A model (or a scene) kept elsewhere, e.g. a .glb viewed from the downloads folder: its own folder too.
+    std::vector<std::string> files{mOptions.roots.resolve(mOptions.scenePath)};
+    if (mRenderer) files.insert(files.end(), mRenderer->sceneFiles().begin(), mRenderer->sceneFiles().end());
+    for (const std::string& file : files) {
+        const std::string folder = fs::path(canonicalPath(file)).parent_path().string();
+        const bool covered = std::any_of(folders.begin(), folders.end(), [&](const std::string& f) {
+            const std::string watched = canonicalPath(f);
+            return folder == watched || folder.rfind(watched + "/", 0) == 0;
+        });
+        std::error_code error;
+        if (!covered && fs::is_directory(folder, error)) folders.push_back(folder);
+    }
     return folders;
 }
 
@@ -109,16 +122,15 @@ bool HotReloader::isSceneFile(const std::string& path) const {
     auto same = [&](const std::string& p) { return !p.empty() && canonicalPath(mOptions.roots.resolve(p)) == path; };
     if (same(mOptions.scenePath)) return true;
     if (!mRenderer) return false;
-    if (same(mRenderer->pipeline().path)) return true;
-    // The environment image: the scene is rebuilt, and with it the cube maps made from the image.
-    const describe::Environment& env = mRenderer->scene().environment;
-    if (env.source == describe::EnvironmentSource::Image && same(env.image)) return true;
+    // What the renderer read to build the scene: pipeline, environment image, model files and their buffers.
+    for (const std::string& file : mRenderer->sceneFiles())
+        if (canonicalPath(file) == path) return true;
     for (const describe::Object& o : mRenderer->scene().objects) {
-        if (o.mesh.kind != describe::MeshKind::Model) continue;
-        if (same(o.mesh.model)) return true;
-        // Companions of a model (.mtl, .bin buffers) sit next to it and share nothing we could match on
-        // besides the folder.
-        const std::string folder = fs::path(canonicalPath(mOptions.roots.resolve(o.mesh.model))).parent_path().string();
+        const std::string& model = o.model ? o.model->file : o.mesh.kind == describe::MeshKind::Model ? o.mesh.model : std::string();
+        if (model.empty()) continue;
+        // Companions of a model (an .mtl, a buffer Assimp found) sit next to it and share nothing we could
+        // match on besides the folder.
+        const std::string folder = fs::path(canonicalPath(mOptions.roots.resolve(model))).parent_path().string();
         if (isModelFile(path) && fs::path(path).parent_path().string() == folder) return true;
     }
     return false;
@@ -313,7 +325,7 @@ bool HotReloader::rebuildWhole(const std::string& reason) {
     const auto start = std::chrono::steady_clock::now();
     auto library = std::make_unique<effect::Library>(mOptions.roots, mOptions.capabilities);
     library->setProgramCache(mOptions.programCache);
-    auto renderer = Renderer::create(*library, mState, mOptions.scenePath, mLogger);
+    auto renderer = Renderer::create(*library, mState, mOptions.scenePath, mLogger, {}, mOptions.camera);
     const std::string what = "scene " + mOptions.scenePath + " (" + reason + ")";
     if (!renderer) {
         record(what, "scene", renderer.diagnostics(), start);

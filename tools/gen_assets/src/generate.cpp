@@ -95,6 +95,10 @@ void addModels(std::vector<GeneratedFile>& files) {
     files.push_back({"models/pastry.gltf", "The same mesh as glTF 2, buffer embedded as a base64 `data:` URI, PBR material with "
                                            "`pastry_color.png` as base colour (roughness 0.6, not metallic).",
                      bytesOf(writeGltf(pastry, "pastry_color.png", "pastry"))});
+    files.push_back({"models/lantern.gltf", "A lantern as a glTF scene: a post, an arm that swings once about +Y in 2 s (a node rotation "
+                                            "animation), an emissive globe carrying a KHR_lights_punctual point light (5 cd, range 6 m), "
+                                            "and a camera; buffer as a base64 `data:` URI.",
+                     bytesOf(writeLanternGltf())});
     addImage(files, "models/pastry_color.png", generatePastryColor(256),
              "Baked-dough colour: pale underside, golden top, browned ridges that follow the mesh's spiral and darker tips.");
 }

@@ -36,6 +36,7 @@ struct HotReloadOptions {
     describe::Capabilities capabilities;  // of the context (effect::capabilitiesOf)
     std::string scenePath;
     effect::ProgramCache* programCache = nullptr;  // handed to every library this creates; may be null
+    int camera = -1;  // a model file viewed directly: which of its cameras (Renderer::create)
 };
 
 class HotReloader {

@@ -18,6 +18,8 @@ namespace tessera::gen_assets {
 [[nodiscard]] std::string writeGltf(const asset::MeshData& mesh, const std::string& colorTextureUri,
                                     const std::string& materialName);
 
+// A glTF scene of a lantern: node tree, a swinging-arm animation, a point light, a camera (lantern.cpp).
+[[nodiscard]] std::string writeLanternGltf();
 [[nodiscard]] std::string base64Encode(const std::vector<std::uint8_t>& bytes);
 
 }  // namespace tessera::gen_assets

@@ -1,0 +1,112 @@
+// A small glTF scene that uses what the importer reads beyond meshes: a node tree (root, post, swinging arm,
+// globe), two materials (metal; an emissive globe), a KHR_lights_punctual point light on the globe, a camera
+// and a node TRS animation (the arm turns once about +Y in 2 s, linearly).
+#include <cmath>
+#include <cstring>
+
+#include <glm/gtc/quaternion.hpp>
+#include <nlohmann/json.hpp>
+
+#include "tessera/gen_assets/model_writers.hpp"
+#include "tessera/scene/procedural.hpp"
+
+namespace tessera::gen_assets {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+struct Buffer {
+    std::vector<std::uint8_t> bytes;
+    Json views = Json::array();
+    Json accessors = Json::array();
+
+    void align() {
+        while (bytes.size() % 4 != 0) bytes.push_back(0);
+    }
+    int add(const void* data, std::size_t size, const std::string& type, int componentType, std::size_t count, Json extra = Json::object()) {
+        align();
+        const std::size_t offset = bytes.size();
+        bytes.resize(offset + size);
+        std::memcpy(bytes.data() + offset, data, size);
+        views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", size}});
+        Json accessor = {{"bufferView", views.size() - 1}, {"componentType", componentType}, {"count", count}, {"type", type}};
+        accessor.update(extra);
+        accessors.push_back(accessor);
+        return static_cast<int>(accessors.size() - 1);
+    }
+};
+
+// A mesh's primitive attributes (positions with min/max, normals, uv with glTF's v down, 16-bit indices).
+Json addMesh(Buffer& buffer, const asset::MeshData& mesh, const std::string& name, int material) {
+    std::vector<float> positions, normals, uvs;
+    glm::vec3 low(1e30f), high(-1e30f);
+    for (const asset::Vertex& v : mesh.vertices) {
+        positions.insert(positions.end(), {v.position.x, v.position.y, v.position.z});
+        normals.insert(normals.end(), {v.normal.x, v.normal.y, v.normal.z});
+        uvs.insert(uvs.end(), {v.uv.x, 1.0f - v.uv.y});
+        low = glm::min(low, v.position);
+        high = glm::max(high, v.position);
+    }
+    std::vector<std::uint16_t> indices(mesh.indices.begin(), mesh.indices.end());
+    const std::size_t n = mesh.vertices.size();
+    const int i = buffer.add(indices.data(), indices.size() * 2, "SCALAR", 5123, indices.size());
+    const int p = buffer.add(positions.data(), positions.size() * 4, "VEC3", 5126, n,
+                             {{"min", {low.x, low.y, low.z}}, {"max", {high.x, high.y, high.z}}});
+    const int nn = buffer.add(normals.data(), normals.size() * 4, "VEC3", 5126, n);
+    const int t = buffer.add(uvs.data(), uvs.size() * 4, "VEC2", 5126, n);
+    return {{"name", name},
+            {"primitives", Json::array({{{"attributes", {{"POSITION", p}, {"NORMAL", nn}, {"TEXCOORD_0", t}}}, {"indices", i}, {"material", material}}})}};
+}
+
+}  // namespace
+
+std::string writeLanternGltf() {
+    Buffer buffer;
+    Json meshes = Json::array();
+    meshes.push_back(addMesh(buffer, scene::makeBox({0.12f, 1.2f, 0.12f}), "post", 0));
+    meshes.push_back(addMesh(buffer, scene::makeBox({0.5f, 0.06f, 0.06f}), "arm", 0));
+    meshes.push_back(addMesh(buffer, scene::makeSphere(0.12f, 24, 12), "globe", 1));
+
+    const float times[] = {0.0f, 1.0f, 2.0f};
+    std::vector<float> rotations;
+    for (float degrees : {0.0f, 180.0f, 360.0f}) {
+        const glm::quat q = glm::angleAxis(glm::radians(degrees), glm::vec3(0.0f, 1.0f, 0.0f));
+        rotations.insert(rotations.end(), {q.x, q.y, q.z, q.w});
+    }
+    const int input = buffer.add(times, sizeof times, "SCALAR", 5126, 3, {{"min", {0.0}}, {"max", {2.0}}});
+    const int output = buffer.add(rotations.data(), rotations.size() * 4, "VEC4", 5126, 3);
+
+    Json gltf;
+    gltf["asset"] = {{"version", "2.0"}, {"generator", "tessera_gen_assets (tools/gen_assets)"}};
+    gltf["extensionsUsed"] = {"KHR_lights_punctual", "KHR_materials_emissive_strength"};
+    gltf["scene"] = 0;
+    gltf["scenes"] = Json::array({{{"nodes", {0, 4}}}});
+    gltf["nodes"] = Json::array({
+        {{"name", "lantern"}, {"children", {1, 2}}},
+        {{"name", "post"}, {"mesh", 0}, {"translation", {0.0, 0.6, 0.0}}},
+        {{"name", "arm"}, {"mesh", 1}, {"translation", {0.0, 1.2, 0.0}}, {"children", {3}}},
+        {{"name", "globe"}, {"mesh", 2}, {"translation", {0.4, -0.15, 0.0}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}},
+        {{"name", "viewer"}, {"camera", 0}, {"translation", {0.0, 1.0, 3.0}}},
+    });
+    gltf["meshes"] = meshes;
+    gltf["materials"] = Json::array({
+        {{"name", "Iron"}, {"pbrMetallicRoughness", {{"baseColorFactor", {0.25, 0.24, 0.23, 1.0}}, {"metallicFactor", 1.0}, {"roughnessFactor", 0.45}}}},
+        {{"name", "Glow"},
+         {"pbrMetallicRoughness", {{"baseColorFactor", {1.0, 0.9, 0.7, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.3}}},
+         {"emissiveFactor", {1.0, 0.8, 0.5}},
+         {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 2.0}}}}}},
+    });
+    gltf["cameras"] = Json::array({{{"name", "viewer"}, {"type", "perspective"}, {"perspective", {{"yfov", 0.7}, {"znear", 0.05}, {"zfar", 100.0}}}}});
+    gltf["extensions"] = {{"KHR_lights_punctual", {{"lights", Json::array({{{"name", "globe light"}, {"type", "point"}, {"color", {1.0, 0.8, 0.55}},
+                                                                             {"intensity", 5.0}, {"range", 6.0}}})}}}};
+    gltf["animations"] = Json::array({{{"name", "swing"},
+                                       {"samplers", Json::array({{{"input", input}, {"output", output}, {"interpolation", "LINEAR"}}})},
+                                       {"channels", Json::array({{{"sampler", 0}, {"target", {{"node", 2}, {"path", "rotation"}}}}})}}});
+    gltf["accessors"] = buffer.accessors;
+    gltf["bufferViews"] = buffer.views;
+    gltf["buffers"] = Json::array({{{"byteLength", buffer.bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64Encode(buffer.bytes)}}});
+    return gltf.dump(1) + "\n";
+}
+
+}  // namespace tessera::gen_assets
