@@ -41,7 +41,7 @@ vec4 postMain(vec2 uv, ivec2 pixel) {
         if (NoL <= 0.0 || VoH <= 0.0) continue;
         // f cos / pdf with pdf = D N.H / (4 V.H): the distribution cancels.
         float weight = visibility(NoV, NoL, a) * NoL * 4.0 * VoH / H.z;
-        float Fc = pow(1.0 - VoH, 5.0);
+        float Fc = pow(clamp(1.0 - VoH, 0.0, 1.0), 5.0);
         sum += vec2(1.0 - Fc, Fc) * weight;
     }
     return vec4(sum / float(kSamples), 0.0, 1.0);

@@ -364,11 +364,11 @@ void Renderer::viewModel(Diagnostics& d) {
         camera.farPlane = c.zfar > 0.0f ? c.zfar : std::max(1000.0f, glm::length(center - camera.position) + radius * 4.0f);
         return;
     }
-    // No camera: one a little above and to the right of the front, the whole bounding sphere in view.
+    // No camera: one in front, a little above and to the right, the whole bounding sphere in view.
     camera.fovDegrees = 45.0f;
     const float distance = radius / std::sin(glm::radians(camera.fovDegrees) * 0.5f) * 1.05f;
     camera.target = center;
-    camera.position = center + glm::normalize(glm::vec3(0.55f, 0.4f, 1.0f)) * distance;
+    camera.position = center + glm::normalize(glm::vec3(0.3f, 0.25f, 1.0f)) * distance;
     camera.nearPlane = std::max(1e-4f, distance - radius * 1.5f) * 0.5f;
     camera.farPlane = distance + radius * 4.0f;
 }

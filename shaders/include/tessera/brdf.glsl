@@ -44,7 +44,7 @@ vec3 tessera_shade(TesseraSurface s, vec3 L) {
     vec3 specularColor = mix(s.specularColor, s.diffuseColor, s.metallic);
     vec3 specular = specularColor * s.smoothness * lobe;
     // Clear coat: Schlick Fresnel with F0 = 0.04 weights a white Blinn-Phong lobe and dims what lies under it.
-    float fresnel = 0.04 + 0.96 * pow(1.0 - max(dot(s.normal, s.view), 0.0), 5.0);
+    float fresnel = 0.04 + 0.96 * pow(clamp(1.0 - dot(s.normal, s.view), 0.0, 1.0), 5.0);
     float coat = s.clearcoat * fresnel;
     vec3 coatLobe = vec3(coat * tessera_blinnPhong(s.normal, L, s.view, s.clearcoatPower));
     return (diffuse + specular) * (1.0 - coat) + coatLobe;

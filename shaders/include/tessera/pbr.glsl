@@ -55,7 +55,7 @@ float tessera_visibilitySmithGgx(float NoV, float NoL, float a) {
 float tessera_visibilityKelemen(float LoH) { return 0.25 / max(LoH * LoH, 1e-4); }
 
 vec3 tessera_fresnelSchlick(float VoH, vec3 f0) {
-    float f = pow(1.0 - VoH, 5.0);
+    float f = pow(clamp(1.0 - VoH, 0.0, 1.0), 5.0);  // a rounded dot of 1.0000001 must not reach pow(negative)
     return f0 + (1.0 - f0) * f;
 }
 

@@ -68,14 +68,16 @@ std::string writeLanternGltf() {
     meshes.push_back(addMesh(buffer, scene::makeBox({0.5f, 0.06f, 0.06f}), "arm", 0));
     meshes.push_back(addMesh(buffer, scene::makeSphere(0.12f, 24, 12), "globe", 1));
 
-    const float times[] = {0.0f, 1.0f, 2.0f};
+    // A key every 90 degrees: glTF interpolates rotations along the shorter arc, so keys half a turn apart
+    // would leave the direction to rounding.
+    const float times[] = {0.0f, 0.5f, 1.0f, 1.5f, 2.0f};
     std::vector<float> rotations;
-    for (float degrees : {0.0f, 180.0f, 360.0f}) {
+    for (float degrees : {0.0f, 90.0f, 180.0f, 270.0f, 360.0f}) {
         const glm::quat q = glm::angleAxis(glm::radians(degrees), glm::vec3(0.0f, 1.0f, 0.0f));
         rotations.insert(rotations.end(), {q.x, q.y, q.z, q.w});
     }
-    const int input = buffer.add(times, sizeof times, "SCALAR", 5126, 3, {{"min", {0.0}}, {"max", {2.0}}});
-    const int output = buffer.add(rotations.data(), rotations.size() * 4, "VEC4", 5126, 3);
+    const int input = buffer.add(times, sizeof times, "SCALAR", 5126, 5, {{"min", {0.0}}, {"max", {2.0}}});
+    const int output = buffer.add(rotations.data(), rotations.size() * 4, "VEC4", 5126, 5);
 
     Json gltf;
     gltf["asset"] = {{"version", "2.0"}, {"generator", "tessera_gen_assets (tools/gen_assets)"}};
