@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages Tessera needs (only those missing) and builds it.
-#   scripts/setup.sh [BUILD_DIR] [extra cmake args...]
+#   scripts/setup.sh [BUILD_DIR] [extra cmake args...]     (TESSERA_SETUP_TESTS=1: the test data packages too)
 # Idempotent: with everything installed and built it finishes in a few seconds.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -8,6 +8,8 @@ cd "$(dirname "$0")/.."
 PACKAGES=(build-essential cmake ninja-build pkg-config python3-glad
           libglfw3-dev libglm-dev libimgui-dev libstb-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev
           libosmesa6-dev libegl-dev libegl1-mesa-dev libgl1-mesa-dri libgtest-dev libgmock-dev zlib1g-dev)
+# Test data: Khronos glTF sample models (and invalid ones) in /usr/share/assimp/models; scripts/test.sh asks for it.
+if [ "${TESSERA_SETUP_TESTS:-0}" = 1 ]; then PACKAGES+=(assimp-testmodels); fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -5,6 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$(date +%s)
+export TESSERA_SETUP_TESTS=1  # assimp-testmodels: the glTF sample models the tests render
 scripts/setup.sh build
 (cd build && ctest --output-on-failure -j 2 --timeout 600)
 if [ "${1:-}" != "--quick" ]; then

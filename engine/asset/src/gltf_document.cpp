@@ -368,6 +368,47 @@ void readGltfDocument(const std::string& path, const std::string& contents, cons
     reportUnsupported(path, doc, out);
 }
 
+void checkIndexValues(const std::string& path, const std::string& contents, const GltfJson& doc, Diagnostics& out) {
+    ModelData unused;
+    Reader reader(path, contents, doc, unused, out);
+    const Json& meshes = child(doc.root, "meshes");
+    for (std::size_t m = 0; meshes.is_array() && m < meshes.size(); ++m) {
+        const Json& primitives = child(meshes[m], "primitives");
+        for (std::size_t p = 0; primitives.is_array() && p < primitives.size(); ++p) {
+            const Json& primitive = primitives[p];
+            const Json& indices = element(doc.root, "accessors", integer(primitive, "indices", -1));
+            const Json& position = element(doc.root, "accessors", integer(child(primitive, "attributes"), "POSITION", -1));
+            if (!indices.is_object() || !position.is_object() || !indices.contains("bufferView")) continue;
+            const std::uint64_t vertices = static_cast<std::uint64_t>(integer(position, "count", 0));
+            const Json& view = element(doc.root, "bufferViews", integer(indices, "bufferView", -1));
+            const std::shared_ptr<const std::string> data = reader.buffer(integer(view, "buffer", -1));
+            const int type = integer(indices, "componentType", 0);
+            const std::size_t size = type == 5121 ? 1 : type == 5123 ? 2 : 4;
+            const std::size_t stride = static_cast<std::size_t>(integer(view, "byteStride", 0)) > 0 ? static_cast<std::size_t>(integer(view, "byteStride", 0)) : size;
+            const std::size_t start = static_cast<std::size_t>(integer(view, "byteOffset", 0)) + static_cast<std::size_t>(integer(indices, "byteOffset", 0));
+            const auto count = static_cast<std::size_t>(integer(indices, "count", 0));
+            // The preflight checked that the accessor fits its view and the view its buffer.
+            if (count == 0 || start + (count - 1) * stride + size > data->size()) continue;
+            std::size_t bad = 0;
+            std::uint64_t first = 0;
+            std::size_t firstAt = 0;
+            for (std::size_t i = 0; i < count; ++i) {
+                const auto* b = reinterpret_cast<const unsigned char*>(data->data() + start + i * stride);
+                std::uint64_t v = 0;
+                for (std::size_t k = size; k-- > 0;) v = (v << 8) | b[k];
+                if (v >= vertices && bad++ == 0) {
+                    first = v;
+                    firstAt = i;
+                }
+            }
+            if (bad > 0)
+                out.error(SourcePos{path}, "meshes[" + std::to_string(m) + "].primitives[" + std::to_string(p) + "]: " + std::to_string(bad) + " of " +
+                                               std::to_string(count) + " indices are out of range (the first, index " + std::to_string(firstAt) +
+                                               ", is " + std::to_string(first) + "; the primitive has " + std::to_string(vertices) + " vertices)");
+        }
+    }
+}
+
 std::vector<int> matchGltfNodes(const GltfJson& doc, const aiNode& root, std::size_t nodeCount) {
     std::vector<int> out(nodeCount, -1);
     const int sceneIndex = integer(doc.root, "scene", 0);

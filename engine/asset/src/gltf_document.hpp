@@ -18,6 +18,10 @@ namespace tessera::asset::detail {
 void readGltfDocument(const std::string& path, const std::string& contents, const GltfJson& doc, ModelData& model,
                       Diagnostics& out);
 
+// Every primitive's index values against its vertex count (Assimp drops a triangle with a bad index without a
+// word, so a file with one drew 11 of 12 triangles): errors name meshes[m].primitives[p]. Reads the buffers.
+void checkIndexValues(const std::string& path, const std::string& contents, const GltfJson& doc, Diagnostics& out);
+
 // For each ModelData node (built from Assimp's tree, parents first), the glTF node it came from, or -1 (the
 // root Assimp adds above several scene roots). Matched by position in the tree (Assimp keeps glTF's child
 // order), checked by name.

@@ -73,10 +73,12 @@ std::optional<Diagnostics> checkFile(const std::string& path, const ModelImportL
     }
     file.contents = std::move(*contents);
     // Sniffed from the bytes, so a .glb renamed to .obj is still checked before Assimp's glTF reader sees it.
-    if (const auto container = detail::sniffGltf(file.contents); container != detail::GltfContainer::None)
+    if (const auto container = detail::sniffGltf(file.contents); container != detail::GltfContainer::None) {
         file.gltf = detail::preflightGltf(path, file.contents, container, std::uint64_t{limits.maxVertices} * 8, out);
-    else if (detail::looksLikeObj(path))
+        if (file.gltf) detail::checkIndexValues(path, file.contents, *file.gltf, out);
+    } else if (detail::looksLikeObj(path)) {
         detail::preflightObj(path, file.contents, out);
+    }
     if (out.hasErrors()) return out;
     return std::nullopt;
 }

@@ -93,6 +93,68 @@ TEST(SceneDesc, ModelMeshNeedsAFile) {
     EXPECT_EQ(firstError(d), "s.scene.yaml:4:12: error: a model mesh needs 'file'");
 }
 
+TEST(SceneDesc, ModelObjectsPlaceAWholeFileWithRetunes) {
+    auto scene = parseScene(document("s.scene.yaml", kHeader +
+                                                         "objects:\n"
+                                                         "  - {name: a, model: x.glb}\n"
+                                                         "  - name: b\n"
+                                                         "    model:\n"
+                                                         "      file: y.gltf\n"
+                                                         "      animation: none\n"
+                                                         "      lights: false\n"
+                                                         "      materials:\n"
+                                                         "        Tire: data/materials/rubber.material.yaml\n"
+                                                         "        Body: {roughnessFactor: 0.2, baseColorFactor: [1, 0, 0, 1], baseColorTexture: t.png}\n"));
+    ASSERT_TRUE(scene.ok()) << scene.diagnostics().str();
+    ASSERT_EQ(scene->objects.size(), 2u);
+    ASSERT_TRUE(scene->objects[0].model.has_value());
+    EXPECT_EQ(scene->objects[0].model->file, "x.glb");
+    EXPECT_TRUE(scene->objects[0].model->animation.empty());
+    const ModelPlacement& b = *scene->objects[1].model;
+    EXPECT_EQ(b.file, "y.gltf");
+    EXPECT_EQ(b.animation, "none");
+    EXPECT_FALSE(b.lights);
+    ASSERT_EQ(b.materials.size(), 2u);
+    EXPECT_EQ(b.materials[0].name, "Tire");
+    EXPECT_EQ(b.materials[0].file, "data/materials/rubber.material.yaml");
+    EXPECT_EQ(b.materials[0].pos.line, 11);
+    ASSERT_EQ(b.materials[1].values.size(), 3u);
+    EXPECT_EQ(b.materials[1].values[0].values, std::vector<float>{0.2f});
+    EXPECT_EQ(b.materials[1].values[1].values, (std::vector<float>{1, 0, 0, 1}));
+    EXPECT_EQ(b.materials[1].values[2].texture, "t.png");
+}
+
+TEST(SceneDesc, ModelObjectErrors) {
+    auto d = errorsOf(kHeader + "objects:\n  - {model: x.glb, material: m.yaml}\n");
+    EXPECT_NE(firstError(d).find("an object with 'model' takes its meshes and materials from the model file; remove 'material'"), std::string::npos) << d.str();
+    d = errorsOf(kHeader + "objects:\n  - {model: {materials: {}}}\n");
+    EXPECT_NE(firstError(d).find("model is missing the required key 'file'"), std::string::npos) << d.str();
+    d = errorsOf(kHeader + "objects:\n  - {model: {file: x.glb, materials: [a]}}\n");
+    EXPECT_NE(firstError(d).find("materials must map the model's material names"), std::string::npos) << d.str();
+    d = errorsOf(kHeader + "objects:\n  - {model: {file: x.glb, animaton: 0}}\n");
+    EXPECT_NE(firstError(d).find("did you mean 'animation'"), std::string::npos) << d.str();
+}
+
+TEST(SceneDesc, AModelFileIsAScene) {
+    EXPECT_TRUE(isModelPath("a/b.GLB"));
+    EXPECT_TRUE(isModelPath("x.gltf"));
+    EXPECT_FALSE(isModelPath("x.scene.yaml"));
+    const SceneDesc s = modelViewerScene("m/car.glb", 2);
+    EXPECT_TRUE(s.modelView.active);
+    EXPECT_EQ(s.modelView.camera, 2);
+    EXPECT_TRUE(s.modelView.cameraGiven);
+    EXPECT_EQ(s.pipeline, "data/pipelines/forward.pipeline.yaml");
+    EXPECT_EQ(s.environment.source, EnvironmentSource::Sky);
+    ASSERT_EQ(s.lights.size(), 1u);
+    EXPECT_EQ(s.lights[0].type, LightType::Directional);
+    ASSERT_EQ(s.objects.size(), 1u);
+    EXPECT_EQ(s.objects[0].name, "car");
+    EXPECT_EQ(s.objects[0].model->file, "m/car.glb");
+    auto missing = loadScene("no/such.glb", asset::AssetRoots("."));
+    ASSERT_FALSE(missing.ok());
+    EXPECT_EQ(firstError(missing.diagnostics()), "no/such.glb: error: model file does not exist");
+}
+
 TEST(SceneDesc, ObjectValuesAndDefaults) {
     auto scene = parseScene(document("s.scene.yaml", kHeader +
                                                          "objects:\n"

@@ -1,0 +1,230 @@
+// glTF import beyond meshes, on Khronos sample models from Debian's assimp-testmodels and the generated lantern:
+// the node tree, materials in glTF's terms (matched to Assimp's reordered ones), samplers, texture transforms,
+// embedded images, cameras, lights, animation, what is not supported (said with a position), and the
+// package's invalid models (each a clean error or a safe load).
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include <glm/gtc/quaternion.hpp>
+#include <gtest/gtest.h>
+
+#include "tessera/asset/model_import.hpp"
+
+namespace tessera::asset {
+namespace {
+
+std::string sample(const std::string& relative) {
+    const std::string path = "/usr/share/assimp/models/glTF2/" + relative;
+    EXPECT_TRUE(std::filesystem::exists(path)) << path << " is missing: install Debian's assimp-testmodels (scripts/setup.sh does)";
+    return path;
+}
+
+ModelData load(const std::string& path) {
+    Result<ModelData> r = importModel(path);
+    EXPECT_TRUE(r.ok()) << r.diagnostics().str();
+    return r.ok() ? r.take() : ModelData{};
+}
+
+const ModelMaterial* material(const ModelData& m, const std::string& name) {
+    for (const ModelMaterial& x : m.pbrMaterials)
+        if (x.name == name) return &x;
+    return nullptr;
+}
+
+int node(const ModelData& m, const std::string& name) {
+    for (std::size_t i = 0; i < m.nodes.size(); ++i)
+        if (m.nodes[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+// The material a node's first mesh draws with, by name.
+std::string materialOfNode(const ModelData& m, const std::string& nodeName) {
+    const int n = node(m, nodeName);
+    if (n < 0 || m.nodes[static_cast<std::size_t>(n)].meshes.empty()) return "(no node)";
+    const int mat = m.meshMaterial[static_cast<std::size_t>(m.nodes[static_cast<std::size_t>(n)].meshes.front())];
+    return mat < 0 ? "(default)" : m.pbrMaterials[static_cast<std::size_t>(mat)].name;
+}
+
+TEST(GltfImport, MaterialsFollowTheDocumentNotAssimpsOrder) {
+    // Assimp lists this file's materials in another order than the document; each node must still draw with its own.
+    const ModelData m = load(sample("textureTransform/TextureTransformTest.gltf"));
+    ASSERT_EQ(m.pbrMaterials.size(), 9u);
+    EXPECT_EQ(m.pbrMaterials[3].name, "Rotation");  // the document's order
+    for (const char* name : {"Offset U", "Offset V", "Offset UV", "Rotation", "Scale", "All"}) EXPECT_EQ(materialOfNode(m, name), name);
+    EXPECT_EQ(materialOfNode(m, "Rotation - Correct"), "Correct");
+    EXPECT_EQ(materialOfNode(m, "Rotation - Error"), "Error");
+    const ModelMaterial* rotation = material(m, "Rotation");
+    ASSERT_NE(rotation, nullptr);
+    EXPECT_FLOAT_EQ(rotation->baseColorTexture.rotation, 0.39269908f);
+    EXPECT_EQ(rotation->baseColorTexture.scale, glm::vec2(1.0f));
+    const ModelMaterial* all = material(m, "All");
+    ASSERT_NE(all, nullptr);
+    EXPECT_EQ(all->baseColorTexture.offset, glm::vec2(-0.2f, -0.1f));
+    EXPECT_EQ(all->baseColorTexture.scale, glm::vec2(1.5f));
+    EXPECT_FLOAT_EQ(all->baseColorTexture.rotation, 0.3f);
+    // The sampler: clamp both ways, linear without mipmaps.
+    EXPECT_EQ(all->baseColorTexture.sampling.wrapU, TextureWrap::Clamp);
+    EXPECT_EQ(all->baseColorTexture.sampling.wrapV, TextureWrap::Clamp);
+    EXPECT_EQ(all->baseColorTexture.sampling.minify, TextureFilter::Linear);
+    EXPECT_TRUE(all->baseColorTexture.image.ends_with("Arrow.png")) << all->baseColorTexture.image;
+    // The node tree: the markers are children of their quads.
+    const int marker = node(m, "Rotation - Correct");
+    ASSERT_GE(marker, 0);
+    EXPECT_EQ(m.nodes[static_cast<std::size_t>(m.nodes[static_cast<std::size_t>(marker)].parent)].name, "Rotation");
+    const glm::vec3 world(m.worldTransforms()[static_cast<std::size_t>(marker)][3]);
+    EXPECT_NEAR(glm::length(world - glm::vec3(-1.1f - 0.0790482f, -0.55f - 0.5162675f, 0.01f)), 0.0f, 1e-5f);
+}
+
+TEST(GltfImport, EmbeddedImagesAndSamplers) {
+    const ModelData glb = load(sample("BoxTextured-glTF-Binary/BoxTextured.glb"));
+    ASSERT_EQ(glb.images.size(), 1u);
+    EXPECT_EQ(glb.images[0].name, glb.path + "|image0");
+    ASSERT_GE(glb.images[0].encoded->size(), 8u);
+    EXPECT_EQ(glb.images[0].encoded->substr(1, 3), "PNG");
+    ASSERT_EQ(glb.pbrMaterials.size(), 1u);
+    const ModelTexture& t = glb.pbrMaterials[0].baseColorTexture;
+    EXPECT_EQ(t.image, glb.images[0].name);
+    EXPECT_EQ(t.sampling.wrapU, TextureWrap::Repeat);
+    EXPECT_EQ(t.sampling.minify, TextureFilter::Trilinear);  // NEAREST_MIPMAP_LINEAR: mipmapped
+    EXPECT_EQ(t.sampling.magnify, TextureFilter::Linear);
+
+    const ModelData gltf = load(sample("BoxTextured-glTF/BoxTextured.gltf"));
+    EXPECT_TRUE(gltf.images.empty());
+    const ModelTexture& file = gltf.pbrMaterials[0].baseColorTexture;
+    EXPECT_EQ(file.image, "/usr/share/assimp/models/glTF2/BoxTextured-glTF/CesiumLogoFlat.png");
+    EXPECT_EQ(file.sampling.wrapU, TextureWrap::Mirror);
+    EXPECT_EQ(file.sampling.wrapV, TextureWrap::Clamp);
+    // The buffer file is one of the model's files (hot reload watches it).
+    EXPECT_NE(std::find(gltf.files.begin(), gltf.files.end(), "/usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured0.bin"), gltf.files.end());
+    // The root node turns the Z-up mesh to Y-up: -90 degrees about X.
+    ASSERT_EQ(gltf.nodes.size(), 2u);
+    EXPECT_EQ(gltf.nodes[1].parent, 0);
+    const glm::vec3 up = glm::vec3(gltf.nodes[0].local() * glm::vec4(0, 0, 1, 0));
+    EXPECT_NEAR(glm::length(up - glm::vec3(0, 1, 0)), 0.0f, 1e-5f);
+}
+
+TEST(GltfImport, ClearCoatFactorsAndTextures) {
+    const ModelData m = load(sample("ClearCoat-glTF/ClearCoatTest.gltf"));
+    const ModelMaterial* base = material(m, "Simple_Base");
+    const ModelMaterial* coated = material(m, "Simple_Coated");
+    const ModelMaterial* partial = material(m, "Partial_Coated");
+    const ModelMaterial* normals = material(m, "CoatNorm_Coated");
+    ASSERT_TRUE(base && coated && partial && normals);
+    EXPECT_FALSE(base->clearcoat);
+    EXPECT_TRUE(coated->clearcoat);
+    EXPECT_FLOAT_EQ(coated->clearcoatFactor, 1.0f);
+    EXPECT_FLOAT_EQ(coated->clearcoatRoughness, 0.03f);
+    EXPECT_TRUE(partial->clearcoatTexture.present());
+    EXPECT_TRUE(normals->clearcoatNormalTexture.present());
+    EXPECT_FALSE(normals->clearcoatTexture.present());
+}
+
+TEST(GltfImport, CamerasAttachToTheirNodes) {
+    const ModelData m = load(sample("cameras/Cameras.gltf"));
+    ASSERT_EQ(m.cameras.size(), 2u);
+    EXPECT_FALSE(m.cameras[0].orthographic);
+    EXPECT_FLOAT_EQ(m.cameras[0].yfov, 0.7f);
+    EXPECT_FLOAT_EQ(m.cameras[0].znear, 0.01f);
+    EXPECT_FLOAT_EQ(m.cameras[0].zfar, 100.0f);
+    EXPECT_TRUE(m.cameras[1].orthographic);
+    EXPECT_FLOAT_EQ(m.cameras[1].ymag, 1.0f);
+    for (const ModelCamera& c : m.cameras) {
+        ASSERT_GE(c.node, 0);
+        const glm::vec3 at(m.worldTransforms()[static_cast<std::size_t>(c.node)][3]);
+        EXPECT_NEAR(glm::length(at - glm::vec3(0.5f, 0.5f, 3.0f)), 0.0f, 1e-5f);
+    }
+}
+
+TEST(GltfImport, LanternTreeLightCameraAndAnimation) {
+    const ModelData m = load("data/models/lantern.gltf");
+    const int globe = node(m, "globe"), arm = node(m, "arm"), root = node(m, "lantern");
+    ASSERT_TRUE(globe >= 0 && arm >= 0 && root >= 0);
+    EXPECT_EQ(m.nodes[static_cast<std::size_t>(globe)].parent, arm);
+    EXPECT_EQ(m.nodes[static_cast<std::size_t>(arm)].parent, root);
+    ASSERT_EQ(m.lights.size(), 1u);
+    EXPECT_EQ(m.lights[0].node, globe);
+    EXPECT_EQ(m.lights[0].type, ModelLightType::Point);
+    EXPECT_FLOAT_EQ(m.lights[0].intensity, 5.0f);
+    EXPECT_FLOAT_EQ(m.lights[0].range, 6.0f);
+    ASSERT_EQ(m.cameras.size(), 1u);
+    EXPECT_EQ(m.nodes[static_cast<std::size_t>(m.cameras[0].node)].name, "viewer");
+    const ModelMaterial* glow = material(m, "Glow");
+    ASSERT_NE(glow, nullptr);
+    EXPECT_FLOAT_EQ(glow->emissiveStrength, 2.0f);
+    ASSERT_EQ(m.animations.size(), 1u);
+    const ModelAnimation& swing = m.animations[0];
+    EXPECT_EQ(swing.name, "swing");
+    EXPECT_FLOAT_EQ(swing.duration, 2.0f);
+    ASSERT_EQ(swing.channels.size(), 1u);
+    EXPECT_EQ(swing.channels[0].node, arm);
+    EXPECT_EQ(swing.channels[0].property, AnimationChannel::Property::Rotation);
+    ASSERT_EQ(swing.channels[0].times.size(), 5u);
+    // Sampled between keys: slerp, 45 degrees at 0.25 s; looping past the end.
+    for (const auto& [t, degrees] : {std::pair{0.25f, 45.0f}, std::pair{1.25f, 225.0f}, std::pair{2.25f, 45.0f}}) {
+        std::vector<ModelNode> pose = m.nodes;
+        sampleAnimation(swing, t, pose);
+        const glm::vec3 x = glm::mat3_cast(pose[static_cast<std::size_t>(arm)].rotation) * glm::vec3(1, 0, 0);
+        const float angle = glm::degrees(std::atan2(-x.z, x.x));
+        EXPECT_NEAR(std::remainder(angle - degrees, 360.0f), 0.0f, 1e-3f) << "t = " << t;
+    }
+}
+
+TEST(GltfImport, UnsupportedFeaturesAreSaidOnceWithAPosition) {
+    auto skin = importModel(sample("simple_skin/simple_skin.gltf"));
+    ASSERT_TRUE(skin.ok()) << skin.diagnostics().str();
+    ASSERT_EQ(skin.diagnostics().items().size(), 1u) << skin.diagnostics().str();
+    EXPECT_NE(skin.diagnostics().items()[0].message.find("skinning is not supported"), std::string::npos);
+    EXPECT_GT(skin.diagnostics().items()[0].pos.line, 0) << "the warning points at the skins in the file";
+
+    auto morph = importModel(sample("glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf"));
+    ASSERT_TRUE(morph.ok()) << morph.diagnostics().str();
+    EXPECT_NE(morph.diagnostics().str().find("morph targets"), std::string::npos);
+    EXPECT_GT(morph.diagnostics().items()[0].pos.line, 0);
+
+    auto specGloss = importModel(sample("BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf"));
+    ASSERT_TRUE(specGloss.ok());
+    EXPECT_NE(specGloss.diagnostics().str().find("KHR_materials_pbrSpecularGlossiness"), std::string::npos);
+}
+
+// The package's invalid models: each is refused with a message naming the file, or loads safely.
+TEST(GltfImport, InvalidSampleModelsAreCleanErrors) {
+    struct Case {
+        const char* file;
+        const char* message;  // empty: it loads
+    };
+    const Case cases[] = {
+        {"IndexOutOfRange/IndexOutOfRange.gltf", "meshes[0].primitives[0]: 1 of 36 indices are out of range"},
+        {"IndexOutOfRange/AllIndicesOutOfRange.gltf", "36 of 36 indices are out of range"},
+        {"BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "non-finite coordinate"},
+        {"MissingBin/BoxTextured.gltf", "refers to 'BoxTextured0.bin', which does not exist"},
+        {"RecursiveNodes/RecursiveNodes.gltf", "cycle"},
+        {"TestNoRootNode/NoScene.gltf", "scene 0"},
+        {"TestNoRootNode/SceneWithoutNodes.gltf", "no meshes"},
+        {"wrongTypes/badArray.gltf", "'primitives' is not an array"},
+        {"wrongTypes/badExtension.gltf", "KHR_texture_transform"},
+        {"wrongTypes/badNumber.gltf", "\"scale\" was not of type \"number\""},
+        {"wrongTypes/badObject.gltf", "pbrMetallicRoughness"},
+        {"wrongTypes/badString.gltf", "\"name\" was not of type \"string\""},
+        {"wrongTypes/badUint.gltf", "not a non-negative integer"},
+        {"SchemaFailures/sceneWrongType.gltf", "'scene' that is not a non-negative integer"},
+        {"IncorrectVertexArrays/Cube.gltf", "which has only 514"},
+        {"issue_3269/texcoord_crash.gltf", "TEXCOORD_1"},
+        {"BoxBadNormals-glTF-Binary/BoxBadNormals.glb", ""},
+        {"draco/2CylinderEngine.gltf", ""},
+    };
+    for (const Case& c : cases) {
+        const std::string path = sample(c.file);
+        auto r = importModel(path);
+        if (c.message[0] == '\0') {
+            EXPECT_TRUE(r.ok()) << c.file << ": " << r.diagnostics().str();
+            continue;
+        }
+        ASSERT_FALSE(r.ok()) << c.file << " loaded";
+        EXPECT_NE(r.diagnostics().str().find(c.message), std::string::npos) << c.file << ": " << r.diagnostics().str();
+        for (const Diagnostic& d : r.diagnostics().items()) EXPECT_EQ(d.pos.file, path) << c.file << ": every message names the file";
+    }
+}
+
+}  // namespace
+}  // namespace tessera::asset
