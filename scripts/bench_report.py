@@ -16,7 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 ORDER = ["temple_passes", "cube_methods", "shadow_cache", "bloom_dof_variants", "post_forms", "post_forms_reference",
          "terrain_smoothing", "tessellation_modes", "light_count", "resolution", "shadow_cascades", "shadow_pcf",
-         "temple_before_environment", "environment_sky", "environment_hdr", "pbr_vs_seed"]
+         "temple_before_environment", "environment_sky", "environment_hdr", "pbr_vs_seed", "gltf_load"]
 TITLES = {
     "temple_passes": "Temple scene, per pass",
     "cube_methods": "Cube shadows: six passes vs layered geometry stage vs instanced gl_Layer (caching off)",
@@ -33,6 +33,7 @@ TITLES = {
     "temple_before_environment": "Temple before issue #14 (no environment, flat ambient, seed metal sphere), per pass: compare with the first table",
     "environment_sky": "Environment build from the sky, cube size 128 / 256 / 512 (rebuilt every frame; the 'environment build' row)",
     "environment_hdr": "Environment build from the 256x128 .hdr, cube size 128 / 256 / 512 (rebuilt every frame)",
+    "gltf_load": "glTF import and load: 2CylinderEngine (Khronos sample) and a generated 1 M triangle, 200 material .glb",
     "pbr_vs_seed": "Material cost per pixel: the seed's brick against the PBR brick with the same four maps (a wall filling the view)",
 }
 SHADOW_TABLES = {"shadow_cascades", "shadow_pcf"}  # where the shadow and opaque passes are what changes
@@ -45,7 +46,24 @@ def load(directory):
         if os.path.exists(path):
             with open(path) as f:
                 out[name] = json.load(f)
+    # bench --load writes one file per model: gltf_load_*.json, gathered into one table.
+    loads = sorted(f for f in os.listdir(directory) if f.startswith("gltf_load_") and f.endswith(".json"))
+    if loads:
+        out["gltf_load"] = []
+        for f in loads:
+            with open(os.path.join(directory, f)) as handle:
+                out["gltf_load"].append(json.load(handle))
     return out
+
+
+def load_table(entries):
+    rows = ["| model | triangles | mesh instances | materials | import ms | load ms (import, materials, upload) | first load ms (+ compiles) |",
+            "|---|---:|---:|---:|---:|---:|---:|"]
+    for e in entries:
+        l = e["load"]
+        rows.append(f"| `{os.path.basename(e['scene'])}` | {l['triangles']} | {l['mesh_instances']} | {l['materials']} | {l['import_ms']:.1f} | "
+                    f"{l['load_ms']:.1f} | {l['first_load_ms']:.1f} |")
+    return "\n".join(rows)
 
 
 def table(data):
@@ -112,13 +130,13 @@ def main():
     for label, data in devices:
         if not data:
             continue
-        first = next(iter(data.values()))
+        first = next(v for v in data.values() if isinstance(v, dict))
         out += [f"## {label}: {first['vendor']} {first['device']} ({first['version']})", "",
                 f"Resolution {first['width']}x{first['height']} unless the comparison varies it; {first['frames']} measured frames each.", ""]
         for name in ORDER:
             if name not in data:
                 continue
-            body = pass_table(data[name]) if name in ("temple_passes", "temple_before_environment") else shadow_table(data[name]) if name in SHADOW_TABLES else table(data[name])
+            body = load_table(data[name]) if name == "gltf_load" else pass_table(data[name]) if name in ("temple_passes", "temple_before_environment") else shadow_table(data[name]) if name in SHADOW_TABLES else table(data[name])
             out += [f"### {TITLES[name]}", "", body, ""]
     notes = "docs/benchmarks_notes.md"
     if os.path.exists(notes):

@@ -23,3 +23,11 @@ run temple_before_environment data/scenes/bench/temple_before_environment.scene.
 run environment_sky      data/scenes/materials.scene.yaml --set environment_rebuild=on --compare environment_size=128,256,512
 run environment_hdr      data/scenes/materials_hdr.scene.yaml --set environment_rebuild=on --compare environment_size=128,256,512
 run pbr_vs_seed          data/scenes/bench_material.scene.yaml --compare material=data/materials/brick.material.yaml,data/materials/pbr/brick.material.yaml
+# glTF import and load (bench --load): a Khronos sample from assimp-testmodels and a generated large asset.
+ENGINE=/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb
+GEN="$(dirname "$BENCH")/tessera_gen_assets"
+if [ -f "$ENGINE" ]; then "$BENCH" "$ENGINE" --load --frames 5 --json "$OUT/gltf_load_2cylinder_engine.json" > "$OUT/gltf_load_2cylinder_engine.txt"; fi
+if [ -x "$GEN" ]; then
+  "$GEN" --large-glb /tmp/tessera_large.glb --triangles 1000000 --materials 200 >/dev/null
+  "$BENCH" /tmp/tessera_large.glb --load --frames 3 --json "$OUT/gltf_load_large.json" > "$OUT/gltf_load_large.txt"
+fi

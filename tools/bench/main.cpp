@@ -1,6 +1,9 @@
 // tessera_bench (build/bin/bench): where a frame's time goes, pass by pass, and method comparisons in one run.
 //   bench SCENE [--size WxH] [--warmup N] [--frames M] [--set KEY=VALUE]... [--compare KEY=V1,V2,...]
 //         [--json FILE] [--backend auto|osmesa|egl] [--root DIR]
+//   bench MODEL_OR_SCENE --load [--frames M] [--json FILE]: import and load times instead of frames - the model
+//         file through asset::importModel alone, then the whole scene load (import, materials, GPU upload;
+//         the first load also compiles the programs, later ones find them in the library).
 // Keys: cube_method=geometry|instanced|six_pass, shadow_cache=on|off, lights=N (keep the first N),
 //       pipeline=FILE, post_form=fragment|compute, switch:NAME=on|off (a pipeline switch: bloom, dof),
 //       shadow_size=N (every light), size=WxH, MATERIAL_PATH:PARAM=v[,v...] (a material or post parameter),
@@ -21,6 +24,7 @@
 #include "tessera/core/clock.hpp"
 #include "tessera/gl/loader.hpp"
 #include "tessera/core/text.hpp"
+#include "tessera/asset/model_import.hpp"
 #include "tessera/render/renderer.hpp"
 
 using namespace tessera;
@@ -35,6 +39,7 @@ struct Options {
     std::vector<std::string> compareValues;
     std::string json;
     bool rebuildEnvironment = false;
+    bool load = false;
 };
 
 struct Stats {
@@ -191,6 +196,53 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
     return result;
 }
 
+// --load: import and scene load times.
+int measureLoad(tools::Headless& headless, const Options& o, const Logger& logger) {
+    const std::string path = headless.library->roots().resolve(o.scene);
+    std::vector<double> imports, loads;
+    std::size_t triangles = 0, meshes = 0, materials = 0, nodes = 0;
+    if (describe::isModelPath(path)) {
+        for (int i = 0; i < o.frames; ++i) {
+            std::fprintf(stderr, "\r[import] %d/%d", i + 1, o.frames);
+            const auto start = std::chrono::steady_clock::now();
+            auto model = asset::importModel(path);
+            imports.push_back(millisecondsSince(start));
+            if (!model) return std::fprintf(stderr, "%s", model.diagnostics().str().c_str()), 1;
+            triangles = meshes = 0;
+            for (const asset::ModelNode& n : model->nodes)
+                for (int m : n.meshes) triangles += model->meshes[static_cast<std::size_t>(m)].indices.size() / 3, ++meshes;
+            materials = model->pbrMaterials.size();
+            nodes = model->nodes.size();
+        }
+    }
+    double first = 0.0;
+    for (int i = 0; i <= o.frames; ++i) {
+        std::fprintf(stderr, "\r[load] %d/%d   ", i + 1, o.frames + 1);
+        const auto start = std::chrono::steady_clock::now();
+        auto renderer = render::Renderer::create(*headless.library, *headless.state, o.scene, logger);
+        gl::finish();
+        const double ms = millisecondsSince(start);
+        if (!renderer) return std::fprintf(stderr, "%s", renderer.diagnostics().str().c_str()), 1;
+        if (i == 0) first = ms;
+        else loads.push_back(ms);
+    }
+    std::fprintf(stderr, "\r%*s\r", 40, "");
+    const Stats imported = stats(imports), loaded = stats(loads);
+    std::printf("device: %s | %s\nmodel: %s: %zu triangles in %zu mesh instances, %zu nodes, %zu materials\n", headless.device.renderer.c_str(),
+                headless.device.version.c_str(), o.scene.c_str(), triangles, meshes, nodes, materials);
+    if (!imports.empty()) std::printf("  import (asset::importModel)        %9.1f ms   (%.1f..%.1f)\n", imported.median, imported.min, imported.max);
+    std::printf("  first load (+ program compiles)    %9.1f ms\n", first);
+    std::printf("  load (import, materials, upload)   %9.1f ms   (%.1f..%.1f)\n", loaded.median, loaded.min, loaded.max);
+    if (!o.json.empty()) {
+        const nlohmann::json out = {{"device", headless.device.renderer}, {"vendor", headless.device.vendor}, {"version", headless.device.version},
+                                    {"scene", o.scene}, {"load", {{"triangles", triangles}, {"mesh_instances", meshes}, {"nodes", nodes},
+                                                                  {"materials", materials}, {"import_ms", imported.median},
+                                                                  {"first_load_ms", first}, {"load_ms", loaded.median}, {"repeats", o.frames}}}};
+        if (!writeFileAtomically(o.json, out.dump(2))) std::fprintf(stderr, "bench: cannot write %s\n", o.json.c_str());
+    }
+    return headless.debug->errorCount() > 0 ? 1 : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -219,6 +271,7 @@ int main(int argc, char** argv) {
                 s = c + 1;
             }
         } else if (a == "--json") o.json = next();
+        else if (a == "--load") o.load = true;
         else if (a == "--backend") backendName = next();
         else if (a == "--root") root = next();
         else if (!a.empty() && a[0] != '-' && o.scene.empty()) o.scene = a;
@@ -238,6 +291,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s", headless.diagnostics().str().c_str());
         return 1;
     }
+    if (o.load) return measureLoad(*headless, o, logger);
     std::vector<RunResult> results;
     if (o.compareValues.empty()) o.compareValues.push_back("");
     for (const std::string& value : o.compareValues) {

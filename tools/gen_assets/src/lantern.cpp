@@ -1,6 +1,7 @@
 // A small glTF scene that uses what the importer reads beyond meshes: a node tree (root, post, swinging arm,
 // globe), two materials (metal; an emissive globe), a KHR_lights_punctual point light on the globe, a camera
 // and a node TRS animation (the arm turns once about +Y in 2 s, linearly).
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -109,6 +110,56 @@ std::string writeLanternGltf() {
     gltf["bufferViews"] = buffer.views;
     gltf["buffers"] = Json::array({{{"byteLength", buffer.bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64Encode(buffer.bytes)}}});
     return gltf.dump(1) + "\n";
+}
+
+std::vector<std::uint8_t> writeLargeGlb(std::size_t triangles, int materials) {
+    Buffer buffer;
+    Json meshes = Json::array(), nodes = Json::array(), mats = Json::array(), roots = Json::array();
+    // One sphere per material on a square grid, each as finely divided as the triangle budget allows.
+    const std::size_t perMesh = std::max<std::size_t>(triangles / static_cast<std::size_t>(std::max(1, materials)), 8);
+    const int rings = std::max(2, static_cast<int>(std::sqrt(static_cast<double>(perMesh) / 4.0)));
+    const int segments = std::max(3, static_cast<int>(perMesh / (2 * static_cast<std::size_t>(rings))));
+    const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(materials))));
+    for (int m = 0; m < materials; ++m) {
+        asset::MeshData sphere = scene::makeSphere(0.45f, segments, rings);
+        // 16-bit indices in addMesh: split would be needed past 65535 vertices; keep each sphere below that.
+        if (sphere.vertices.size() > 65535) sphere = scene::makeSphere(0.45f, 255, 250);
+        const float hue = static_cast<float>(m) / static_cast<float>(std::max(1, materials));
+        mats.push_back({{"name", "material " + std::to_string(m)},
+                        {"pbrMetallicRoughness", {{"baseColorFactor", {0.5 + 0.5 * std::cos(6.2832 * hue), 0.5 + 0.5 * std::cos(6.2832 * (hue - 0.33)),
+                                                                       0.5 + 0.5 * std::cos(6.2832 * (hue - 0.67)), 1.0}},
+                                                  {"metallicFactor", (m % 2) ? 1.0 : 0.0}, {"roughnessFactor", 0.2 + 0.6 * ((m * 7) % 10) / 10.0}}}});
+        meshes.push_back(addMesh(buffer, sphere, "sphere " + std::to_string(m), m));
+        nodes.push_back({{"name", "sphere " + std::to_string(m)}, {"mesh", m}, {"translation", {m % side, 0.0, m / side}}});
+        roots.push_back(m);
+    }
+    Json gltf;
+    gltf["asset"] = {{"version", "2.0"}, {"generator", "tessera_gen_assets --large-glb (tools/gen_assets)"}};
+    gltf["scene"] = 0;
+    gltf["scenes"] = Json::array({{{"nodes", roots}}});
+    gltf["nodes"] = nodes;
+    gltf["meshes"] = meshes;
+    gltf["materials"] = mats;
+    gltf["accessors"] = buffer.accessors;
+    gltf["bufferViews"] = buffer.views;
+    buffer.align();
+    gltf["buffers"] = Json::array({{{"byteLength", buffer.bytes.size()}}});
+    std::string text = gltf.dump();
+    while (text.size() % 4 != 0) text += ' ';
+    auto u32 = [](std::vector<std::uint8_t>& out, std::uint32_t v) {
+        for (int i = 0; i < 4; ++i) out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+    };
+    std::vector<std::uint8_t> out;
+    u32(out, 0x46546C67u);  // "glTF"
+    u32(out, 2);
+    u32(out, static_cast<std::uint32_t>(12 + 8 + text.size() + 8 + buffer.bytes.size()));
+    u32(out, static_cast<std::uint32_t>(text.size()));
+    u32(out, 0x4E4F534Au);  // "JSON"
+    out.insert(out.end(), text.begin(), text.end());
+    u32(out, static_cast<std::uint32_t>(buffer.bytes.size()));
+    u32(out, 0x004E4942u);  // "BIN\0"
+    out.insert(out.end(), buffer.bytes.begin(), buffer.bytes.end());
+    return out;
 }
 
 }  // namespace tessera::gen_assets

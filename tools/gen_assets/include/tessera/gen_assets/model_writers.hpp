@@ -20,6 +20,9 @@ namespace tessera::gen_assets {
 
 // A glTF scene of a lantern: node tree, a swinging-arm animation, a point light, a camera (lantern.cpp).
 [[nodiscard]] std::string writeLanternGltf();
+// A large binary glTF for import benchmarks: `materials` spheres on a grid, each with its own material,
+// about `triangles` triangles in all.
+[[nodiscard]] std::vector<std::uint8_t> writeLargeGlb(std::size_t triangles, int materials);
 [[nodiscard]] std::string base64Encode(const std::vector<std::uint8_t>& bytes);
 
 }  // namespace tessera::gen_assets
