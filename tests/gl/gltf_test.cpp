@@ -10,6 +10,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gl_fixture.hpp"
+#include "tessera/asset/file_watcher.hpp"
+#include "tessera/core/text.hpp"
+#include "tessera/render/hot_reload.hpp"
 #include "gltf_reference.hpp"
 #include "pixel_rays.hpp"
 
@@ -402,6 +405,123 @@ TEST_F(Gltf, SceneRetunesMaterialsByName) {
     ASSERT_FALSE(failed);
     EXPECT_NE(failed.diagnostics().str().find("has no material 'Irn' (did you mean 'Iron'?)"), std::string::npos) << failed.diagnostics().str();
     EXPECT_NE(failed.diagnostics().str().find("retune_wrong.scene.yaml:"), std::string::npos) << "the error points into the scene file";
+}
+
+// Hot reload of a model kept outside the project (its folder is watched): an edit of the .gltf rebuilds the
+// scene with the new material; an edit of its texture reloads the texture in place.
+TEST_F(Gltf, HotReloadOfTheModelItsBufferAndItsTexture) {
+    const fs::path dir = folder() / "reload";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    for (const char* f : {"BoxTextured.gltf", "BoxTextured0.bin", "CesiumLogoFlat.png"})
+        fs::copy_file(sample(std::string("BoxTextured-glTF/") + f), dir / f);
+    fs::copy_file(roots().resolve("data/models/lantern.gltf"), dir / "lantern.gltf");
+    const std::string scenePath = (dir / "two.scene.yaml").string();
+    std::ofstream(scenePath) << "schema: scene/1\npipeline: tests/data/pipelines/hdr.pipeline.yaml\ncamera: {position: [0, 0, 3], target: [0, 0, 0], fov: 40}\n"
+                                "environment: {color: [0.5, 0.5, 0.5]}\nobjects:\n  - {name: box, model: '" << (dir / "BoxTextured.gltf").string()
+                             << "'}\n  - {name: lantern, model: '" << (dir / "lantern.gltf").string() << "', transform: {position: [3, 0, 0]}}\n";
+    std::vector<std::string> errors;
+    Logger log([&](LogLevel level, std::string_view m) {
+        if (level >= LogLevel::Error) errors.emplace_back(m);
+    }, LogLevel::Info);
+    render::HotReloader reloader({roots(), effect::capabilitiesOf(headless().device), scenePath}, log);
+    ASSERT_TRUE(reloader.load());
+    const auto folders = reloader.watchFolders();
+    ASSERT_NE(std::find(folders.begin(), folders.end(), fs::canonical(dir).string()), folders.end()) << "the model's folder is watched";
+    auto watcher = asset::FileWatcher::create(folders);
+    ASSERT_TRUE(watcher.ok()) << watcher.diagnostics().str();
+    auto apply = [&] {
+        const asset::FileChanges changes = (*watcher)->wait(std::chrono::milliseconds(3000));
+        ASSERT_FALSE(changes.empty()) << "the watcher reported nothing";
+        (void)reloader.apply(changes);
+    };
+    auto ironColour = [&] {
+        for (const render::RenderObject& o : reloader.renderer()->objects())
+            if (o.name == "lantern/post") return o.material->value("baseColorFactor");
+        return std::vector<float>{};
+    };
+    EXPECT_EQ(ironColour(), (std::vector<float>{0.25f, 0.24f, 0.23f, 1.0f}));
+    // The .gltf: Iron turns red.
+    std::string text = *readTextFile((dir / "lantern.gltf").string());
+    const std::size_t at = text.find("0.25,");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 5, "0.9, ");
+    ASSERT_TRUE(writeFileAtomically((dir / "lantern.gltf").string(), text));
+    apply();
+    EXPECT_TRUE(errors.empty()) << errors.front();
+    ASSERT_NE(reloader.renderer(), nullptr);
+    EXPECT_EQ(ironColour(), (std::vector<float>{0.9f, 0.24f, 0.23f, 1.0f}));
+    // The texture: the box's face turns the new image's colour.
+    const int w = 64, h = 48;
+    reloader.renderer()->render({w, h});
+    int rw = 0, rh = 0;
+    const std::vector<float> before = reloader.renderer()->readTargetFloat("hdr", rw, rh);
+    asset::ImageData red = asset::ImageData::allocate(8, 8, 3, asset::PixelType::U8);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x) red.setSample(x, y, 0, 1.0f);
+    ASSERT_TRUE(asset::writePng((dir / "CesiumLogoFlat.png.tmp").string(), red));
+    fs::rename(dir / "CesiumLogoFlat.png.tmp", dir / "CesiumLogoFlat.png");
+    apply();
+    reloader.renderer()->render({w, h});
+    const std::vector<float> after = reloader.renderer()->readTargetFloat("hdr", rw, rh);
+    ASSERT_EQ(after.size(), before.size());
+    const std::size_t centre = std::size_t((h / 2 * w + w / 2) * 4);
+    EXPECT_GT(after[centre], 0.05f);
+    EXPECT_LT(after[centre + 1], 0.02f * after[centre] + 1e-4f) << "the face shows the red image";
+    EXPECT_GT(before[centre + 1], 0.05f) << "and did not before";
+}
+
+// glTF material features that land on the PBR effect's axes and state: unlit (the base colour is the
+// output), alpha blend (transparent queue, no shadow), double-sided (no culling).
+TEST_F(Gltf, UnlitBlendAndDoubleSidedMaterials) {
+    const fs::path dir = folder() / "extensions";
+    fs::create_directories(dir);
+    nlohmann::json gltf = nlohmann::json::parse(*readTextFile(roots().resolve("data/models/lantern.gltf")));
+    for (auto& m : gltf["materials"]) {
+        if (m["name"] == "Glow") {
+            m["extensions"] = {{"KHR_materials_unlit", nlohmann::json::object()}};
+            m["pbrMetallicRoughness"]["baseColorFactor"] = {0.8, 0.4, 0.2, 1.0};
+        }
+        if (m["name"] == "Iron") {
+            m["alphaMode"] = "BLEND";
+            m["doubleSided"] = true;
+        }
+    }
+    gltf["extensionsUsed"].push_back("KHR_materials_unlit");
+    std::ofstream(dir / "variant.gltf") << gltf.dump();
+    const std::string scenePath = scene("variant", (dir / "variant.gltf").string() + "\n    transform: {position: [-0.4, -1.05, 1.5]}", {0, 0, 3.0f},
+                                        {0, 0, 0}, 30.0f, "tests/data/pipelines/hdr_blend.pipeline.yaml");
+    auto lib = freshLibrary();
+    auto renderer = render::Renderer::create(*lib, state(), scenePath, logger());
+    ASSERT_TRUE(renderer) << renderer.diagnostics().str();
+    for (const render::RenderObject& o : (*renderer)->objects()) {
+        if (o.name == "asset/post") {
+            EXPECT_EQ(o.queue, describe::Queue::Transparent);
+            EXPECT_FALSE(o.castShadows);
+            const auto* program = o.material->drawProgram(describe::PassKind::Forward);
+            ASSERT_NE(program, nullptr);
+            EXPECT_EQ(o.material->raster(*program, describe::PassKind::Forward).cullFace, GLenum(GL_NONE));
+        }
+    }
+    // The globe is at (0.4, 1.2 - 0.15, 0) + (-0.4, -1.05, 1.5): in the view's centre, 1.5 m away.
+    const int w = 96, h = 64;
+    const auto hdr = renderTargetFloat(scenePath, "hdr", w, h);
+    ASSERT_EQ(hdr.size(), std::size_t(w * h * 4));
+    const PixelRays rays({0, 0, 3}, {0, 0, 0}, 30.0, w, h);
+    // The pixel whose ray passes nearest the globe's centre.
+    const glm::dvec3 globe(0.0, 0.0, 1.5);
+    int best = 0;
+    double nearest = 1e9;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const glm::dvec3 d = rays.direction(x, y);
+            const double miss = glm::length(glm::cross(globe - glm::dvec3(0, 0, 3), d));
+            if (miss < nearest) nearest = miss, best = y * w + x;
+        }
+    const float* p = &hdr[std::size_t(best * 4)];
+    EXPECT_NEAR(p[0], 0.8f, 1e-3f);
+    EXPECT_NEAR(p[1], 0.4f, 1e-3f);
+    EXPECT_NEAR(p[2], 0.2f, 1e-3f);
 }
 
 // What a user sees when viewing sample models directly (render model.glb): compared with references, each with
