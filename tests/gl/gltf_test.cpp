@@ -357,7 +357,7 @@ TEST_F(Gltf, AnimationMovesTheNodeTreeAndItsLight) {
         if (l.name == "asset/globe light") light = &l;
     ASSERT_NE(light, nullptr) << "KHR_lights_punctual joins the scene's lights";
     EXPECT_EQ(light->type, describe::LightType::Point);
-    EXPECT_FLOAT_EQ(light->power, 5.0f);  // candela, the scene's unit
+    EXPECT_FLOAT_EQ(light->power, 2.0f);  // candela, the scene's unit
     EXPECT_FLOAT_EQ(light->range, 6.0f);
     EXPECT_EQ(light->attenuation, glm::vec3(0, 0, 1));
     const glm::dvec3 arm = glm::dvec3(file.world(file.node("arm"))[3]);

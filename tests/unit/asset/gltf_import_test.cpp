@@ -145,7 +145,7 @@ TEST(GltfImport, LanternTreeLightCameraAndAnimation) {
     ASSERT_EQ(m.lights.size(), 1u);
     EXPECT_EQ(m.lights[0].node, globe);
     EXPECT_EQ(m.lights[0].type, ModelLightType::Point);
-    EXPECT_FLOAT_EQ(m.lights[0].intensity, 5.0f);
+    EXPECT_FLOAT_EQ(m.lights[0].intensity, 2.0f);
     EXPECT_FLOAT_EQ(m.lights[0].range, 6.0f);
     ASSERT_EQ(m.cameras.size(), 1u);
     EXPECT_EQ(m.nodes[static_cast<std::size_t>(m.cameras[0].node)].name, "viewer");

@@ -96,7 +96,7 @@ void addModels(std::vector<GeneratedFile>& files) {
                                            "`pastry_color.png` as base colour (roughness 0.6, not metallic).",
                      bytesOf(writeGltf(pastry, "pastry_color.png", "pastry"))});
     files.push_back({"models/lantern.gltf", "A lantern as a glTF scene: a post, an arm that swings once about +Y in 2 s (a node rotation "
-                                            "animation), an emissive globe carrying a KHR_lights_punctual point light (5 cd, range 6 m), "
+                                            "animation), an emissive globe carrying a KHR_lights_punctual point light (2 cd, range 6 m), "
                                             "and a camera; buffer as a base64 `data:` URI.",
                      bytesOf(writeLanternGltf())});
     addImage(files, "models/pastry_color.png", generatePastryColor(256),

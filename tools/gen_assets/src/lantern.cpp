@@ -102,7 +102,7 @@ std::string writeLanternGltf() {
     });
     gltf["cameras"] = Json::array({{{"name", "viewer"}, {"type", "perspective"}, {"perspective", {{"yfov", 0.7}, {"znear", 0.05}, {"zfar", 100.0}}}}});
     gltf["extensions"] = {{"KHR_lights_punctual", {{"lights", Json::array({{{"name", "globe light"}, {"type", "point"}, {"color", {1.0, 0.8, 0.55}},
-                                                                             {"intensity", 5.0}, {"range", 6.0}}})}}}};
+                                                                             {"intensity", 2.0}, {"range", 6.0}}})}}}};
     gltf["animations"] = Json::array({{{"name", "swing"},
                                        {"samplers", Json::array({{{"input", input}, {"output", output}, {"interpolation", "LINEAR"}}})},
                                        {"channels", Json::array({{{"sampler", 0}, {"target", {{"node", 2}, {"path", "rotation"}}}}})}}});
