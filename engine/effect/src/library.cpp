@@ -110,15 +110,18 @@ Result<Material*> Library::passMaterial(const std::string& key, const std::strin
     describe::resolveAxisChoices(axes, (*fx)->desc(), effectPath, desc.switches, d);
     desc.values = values;
     if (d.hasErrors()) return d;
-    auto built = Material::create(desc, **fx, mTextures);
+    return replaceMaterial(desc, **fx, std::move(d));
+}
+
+Result<Material*> Library::replaceMaterial(const describe::MaterialDesc& desc, Effect& fx, Diagnostics d) {
+    auto built = Material::create(desc, fx, mTextures);
     if (!built) return std::move(built.diagnostics());
     d.append(built.diagnostics());
     // An existing entry is replaced in place: a renderer still drawing with it keeps a valid pointer.
-    auto& slot = mMaterials[key];
+    auto& slot = mMaterials[desc.path];
     if (slot) *slot = std::move(*built.take());
     else slot = built.take();
-    Material* raw = slot.get();
-    return Result<Material*>(raw, std::move(d));
+    return Result<Material*>(slot.get(), std::move(d));
 }
 
 Diagnostics Library::reloadEffect(const std::string& path) {

@@ -118,14 +118,7 @@ Result<Material*> Library::gltfMaterial(const std::string& key, const asset::Mod
     }
     desc.state = state;
     if (d.hasErrors()) return d;
-    auto built = Material::create(desc, **fx, mTextures);
-    if (!built) return std::move(built.diagnostics());
-    d.append(built.diagnostics());
-    // Made again on every load (the model may have changed); an existing entry is replaced in place.
-    auto& slot = mMaterials[key];
-    if (slot) *slot = std::move(*built.take());
-    else slot = built.take();
-    return Result<Material*>(slot.get(), std::move(d));
+    return replaceMaterial(desc, **fx, std::move(d));  // made again on every load: the model may have changed
 }
 
 }  // namespace tessera::effect

@@ -56,6 +56,8 @@ public:
 
 private:
     [[nodiscard]] Result<std::unique_ptr<Material>> buildMaterial(const std::string& path, const asset::ModelMaterialTextures* modelTextures = nullptr);
+    // Builds `desc` (keyed by its path) and puts it in the library, replacing an entry of that key in place.
+    [[nodiscard]] Result<Material*> replaceMaterial(const describe::MaterialDesc& desc, Effect& fx, Diagnostics d);
     static void addModelTextures(describe::MaterialDesc& desc, const describe::EffectDesc& effect, const asset::ModelMaterialTextures& textures);
     asset::AssetRoots mRoots;
     describe::Capabilities mCapabilities;
