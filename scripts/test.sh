@@ -13,9 +13,11 @@ if [ "${1:-}" != "--quick" ]; then
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0"
   export LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  # The five temple-sized scenes (minutes each under ASan) run on EGL here; both backends run them above.
+  # The five temple-sized scenes and the two largest glTF renders (minutes each under ASan) run on EGL here;
+  # both backends run them above.
   heavy="Post.ComputeAndFragmentFormsGiveTheSameImage:Post.TempleWithBloomAndDepthOfFieldMatchesGolden"
   heavy="$heavy:Shadows.EditingTheIslandsAmplitudeReRendersTheSunsMap:Temple.TempleMatchesGolden:Terrain.NoCracksBetweenPatchesFromSeveralCameras"
+  heavy="$heavy:Gltf.SampleModelsMatchGoldens:Gltf.ClearCoatLayersAsTheExtensionSays"
   scripts/setup.sh build-asan -DTESSERA_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug -DTESSERA_WITH_WINDOW=OFF "-DTESSERA_OSMESA_TEST_FILTER=-$heavy"
   (cd build-asan && ctest --output-on-failure -j 2 --timeout 900)
 fi
