@@ -104,6 +104,24 @@ TEST(GltfImport, EmbeddedImagesAndSamplers) {
     EXPECT_NEAR(glm::length(up - glm::vec3(0, 1, 0)), 0.0f, 1e-5f);
 }
 
+TEST(GltfImport, TwoUvSetsAndDoubleSided) {
+    const ModelData m = load(sample("BoxTexcoords-glTF/boxTexcoords.gltf"));
+    ASSERT_EQ(m.pbrMaterials.size(), 1u);
+    const ModelMaterial& mat = m.pbrMaterials[0];
+    EXPECT_TRUE(mat.doubleSided);
+    EXPECT_EQ(mat.baseColorTexture.uvSet, 0);
+    EXPECT_EQ(mat.metallicRoughnessTexture.uvSet, 1);
+    // TEXCOORD_1 arrives as the second set, apart from the first.
+    std::size_t differ = 0, total = 0;
+    for (const MeshData& mesh : m.meshes)
+        for (const Vertex& v : mesh.vertices) {
+            ++total;
+            differ += glm::length(v.uv1 - v.uv) > 1e-3f;
+        }
+    EXPECT_GT(total, 0u);
+    EXPECT_GT(differ, total / 4) << "uv1 is not a copy of uv";
+}
+
 TEST(GltfImport, ClearCoatFactorsAndTextures) {
     const ModelData m = load(sample("ClearCoat-glTF/ClearCoatTest.gltf"));
     const ModelMaterial* base = material(m, "Simple_Base");
