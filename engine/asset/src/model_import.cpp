@@ -331,39 +331,40 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
         model.gltf = true;
         detail::readGltfDocument(path, file.contents, *file.gltf, model, diagnostics);
         detail::attachGltfNodes(*file.gltf, detail::matchGltfNodes(*file.gltf, *scene->mRootNode, model.nodes.size()), model);
-        // Assimp orders materials its own way (not the document's) and adds a default one: its materials are
-        // matched to the document's by name, then by their factors, then by position.
+        // Assimp orders materials its own way (not the document's) and adds a default one: each of its materials
+        // is matched to the first unclaimed document material with the same name and factors, else the same
+        // name, else the same factors, else the same position. Files often repeat a material under one name
+        // (2CylinderEngine: 34 materials, 8 names); repeats are equal, so the first unclaimed is as good as any.
         std::vector<int> toGltf(scene->mNumMaterials, -1);
         std::vector<bool> taken(model.pbrMaterials.size(), false);
-        auto claim = [&](unsigned i, auto&& matches) {
-            int found = -1;
-            for (std::size_t g = 0; g < model.pbrMaterials.size(); ++g)
-                if (!taken[g] && matches(model.pbrMaterials[g])) {
-                    if (found >= 0) return;  // ambiguous
-                    found = static_cast<int>(g);
-                }
-            if (found >= 0) {
-                toGltf[i] = found;
-                taken[static_cast<std::size_t>(found)] = true;
-            }
-        };
         for (unsigned i = 0; i < scene->mNumMaterials; ++i) {
+            const aiMaterial& ai = *scene->mMaterials[i];
             aiString name;
-            if (scene->mMaterials[i]->Get(AI_MATKEY_NAME, name) != AI_SUCCESS || name.length == 0) continue;
-            claim(i, [&](const ModelMaterial& m) { return m.name == name.C_Str(); });
-        }
-        for (unsigned i = 0; i < scene->mNumMaterials; ++i) {
-            if (toGltf[i] >= 0) continue;
+            const bool named = ai.Get(AI_MATKEY_NAME, name) == AI_SUCCESS && name.length > 0;
             aiColor4D base(1.0f, 1.0f, 1.0f, 1.0f);
             float metallic = 1.0f;
             float roughness = 1.0f;
-            if (scene->mMaterials[i]->Get(AI_MATKEY_BASE_COLOR, base) != AI_SUCCESS) continue;
-            scene->mMaterials[i]->Get(AI_MATKEY_METALLIC_FACTOR, metallic);
-            scene->mMaterials[i]->Get(AI_MATKEY_ROUGHNESS_FACTOR, roughness);
-            claim(i, [&](const ModelMaterial& m) {
-                return glm::all(glm::equal(m.baseColor, glm::clamp(glm::vec4(base.r, base.g, base.b, base.a), 0.0f, 1.0f))) &&
-                       m.metallic == std::clamp(metallic, 0.0f, 1.0f) && m.roughness == std::clamp(roughness, 0.0f, 1.0f);
-            });
+            const bool factors = ai.Get(AI_MATKEY_BASE_COLOR, base) == AI_SUCCESS;
+            ai.Get(AI_MATKEY_METALLIC_FACTOR, metallic);
+            ai.Get(AI_MATKEY_ROUGHNESS_FACTOR, roughness);
+            int best = -1;
+            int bestScore = 0;
+            for (std::size_t g = 0; g < model.pbrMaterials.size(); ++g) {
+                if (taken[g]) continue;
+                const ModelMaterial& m = model.pbrMaterials[g];
+                const bool sameName = named && m.name == name.C_Str();
+                const bool sameFactors = factors && glm::all(glm::equal(m.baseColor, glm::clamp(glm::vec4(base.r, base.g, base.b, base.a), 0.0f, 1.0f))) &&
+                                         m.metallic == std::clamp(metallic, 0.0f, 1.0f) && m.roughness == std::clamp(roughness, 0.0f, 1.0f);
+                const int score = (sameName ? 2 : 0) + (sameFactors ? 1 : 0);
+                if (score > bestScore) {
+                    bestScore = score;
+                    best = static_cast<int>(g);
+                }
+            }
+            if (best >= 0) {
+                toGltf[i] = best;
+                taken[static_cast<std::size_t>(best)] = true;
+            }
         }
         for (unsigned i = 0; i < scene->mNumMaterials && i < taken.size(); ++i)
             if (toGltf[i] < 0 && !taken[i]) {

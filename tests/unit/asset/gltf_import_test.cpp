@@ -3,11 +3,16 @@
 // embedded images, cameras, lights, animation, what is not supported (said with a position), and the
 // package's invalid models (each a clean error or a safe load).
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
 #include <string>
 
 #include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "tessera/asset/model_import.hpp"
 
@@ -74,6 +79,34 @@ TEST(GltfImport, MaterialsFollowTheDocumentNotAssimpsOrder) {
     EXPECT_EQ(m.nodes[static_cast<std::size_t>(m.nodes[static_cast<std::size_t>(marker)].parent)].name, "Rotation");
     const glm::vec3 world(m.worldTransforms()[static_cast<std::size_t>(marker)][3]);
     EXPECT_NEAR(glm::length(world - glm::vec3(-1.1f - 0.0790482f, -0.55f - 0.5162675f, 0.01f)), 0.0f, 1e-5f);
+}
+
+// 2CylinderEngine repeats materials under a few names (34 materials, 8 names) and Assimp lists them in its own
+// order: the colours drawn, counted over every mesh instance, must be the document's.
+TEST(GltfImport, RepeatedMaterialNamesKeepTheirPrimitives) {
+    const std::string path = sample("2CylinderEngine-glTF-Binary/2CylinderEngine.glb");
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::uint32_t jsonBytes = 0;
+    std::memcpy(&jsonBytes, bytes.data() + 12, 4);
+    const nlohmann::json doc = nlohmann::json::parse(bytes.substr(20, jsonBytes));
+    auto key = [](const glm::vec4& c) { return std::to_string(int(c.r * 1000)) + "," + std::to_string(int(c.g * 1000)) + "," + std::to_string(int(c.b * 1000)); };
+    std::map<std::string, int> want, got;
+    for (const auto& n : doc["nodes"]) {
+        if (!n.contains("mesh")) continue;
+        for (const auto& p : doc["meshes"][n["mesh"].get<std::size_t>()]["primitives"]) {
+            const auto& c = doc["materials"][p["material"].get<std::size_t>()]["pbrMetallicRoughness"]["baseColorFactor"];
+            ++want[key({c[0].get<float>(), c[1].get<float>(), c[2].get<float>(), 1.0f})];
+        }
+    }
+    const ModelData m = load(path);
+    for (const ModelNode& n : m.nodes)
+        for (int mesh : n.meshes) {
+            const int mat = m.meshMaterial[static_cast<std::size_t>(mesh)];
+            ASSERT_GE(mat, 0);
+            ++got[key(m.pbrMaterials[static_cast<std::size_t>(mat)].baseColor)];
+        }
+    EXPECT_EQ(got, want);
 }
 
 TEST(GltfImport, EmbeddedImagesAndSamplers) {
