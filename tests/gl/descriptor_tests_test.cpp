@@ -340,5 +340,24 @@ TEST_F(DescriptorTestSuite, ValidateJsonSurvivesKeysThatAreNotUtf8) {
     EXPECT_EQ(report["diagnostics"][0]["line"], 4) << out;
 }
 
+// validate FOLDER walks it (issue #20: it used to refuse a folder as "not a descriptor").
+TEST_F(DescriptorTestSuite, ValidateWalksAFolder) {
+    std::size_t materials = 0;
+    for (const auto& e : std::filesystem::recursive_directory_iterator("data/materials"))
+        materials += e.path().string().ends_with(".material.yaml");
+    const std::string command = std::string(TESSERA_VALIDATE_BINARY) + " --json --backend " +
+                                (std::getenv("TESSERA_BACKEND") ? std::getenv("TESSERA_BACKEND") : "osmesa") + " data/materials 2>/dev/null";
+    FILE* pipe = popen(command.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string out;
+    char buffer[4096];
+    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+    EXPECT_EQ(pclose(pipe) >> 8, 0) << out;
+    const auto report = nlohmann::json::parse(out, nullptr, false);
+    ASSERT_FALSE(report.is_discarded()) << out;
+    EXPECT_EQ(report["files"], materials) << "every material below the folder";
+    EXPECT_EQ(report["errors"], 0);
+}
+
 }  // namespace
 }  // namespace tessera::testing

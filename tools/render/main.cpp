@@ -105,6 +105,11 @@ int main(int argc, char** argv) {
     gl::finish();
     const double frameMs = since(t3);
     const asset::ImageData image = (*renderer)->readOutput();
+    // A frame that raised GL errors is not a picture to hand on: reported, and nothing written.
+    if (headless->debug->errorCount() > 0) {
+        std::fprintf(stderr, "tessera_render: %d GL error message(s); %s not written\n", headless->debug->errorCount(), out.c_str());
+        return 1;
+    }
     if (!asset::writePng(out, image)) {
         std::fprintf(stderr, "%s: error: cannot write the PNG\n", out.c_str());
         return 1;
@@ -116,10 +121,6 @@ int main(int argc, char** argv) {
                     contextMs, loadMs, headless->library->effects().size(), headless->library->materials().size(), firstFrameMs,
                     frameMs, width, height);
         for (const auto& t : (*renderer)->timings()) std::printf("  pass %-24s %8.2f ms\n", t.name.c_str(), t.cpuMs);
-    }
-    if (headless->debug->errorCount() > 0) {
-        std::fprintf(stderr, "tessera_render: %d GL error message(s)\n", headless->debug->errorCount());
-        return 1;
     }
     std::printf("%s\n", out.c_str());
     return 0;

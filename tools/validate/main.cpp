@@ -1,7 +1,7 @@
 // tessera_validate: checks every descriptor under data/ (effects, materials, pipelines, scenes) against its
 // published JSON Schema (schemas/), loads it through the engine, compiles every pass variant headless and
 // prints all problems; exit 1 when any is an error.
-//   tessera_validate [FILE...] [--json] [--werror] [--variants] [--program-cache DIR|default]
+//   tessera_validate [FILE|FOLDER...] [--json] [--werror] [--variants] [--program-cache DIR|default]
 //                    [--backend auto|osmesa|egl] [--root DIR]
 #include <chrono>
 #include <cstdio>
@@ -82,11 +82,18 @@ Diagnostics validateFile(const std::string& path, effect::Library& library, gl::
     return tools::combineDiagnostics(schema, tools::mergeNew(described.diagnostics, build(path, kind, library, state, logger)));
 }
 
-std::vector<std::string> everyDescriptor(const asset::AssetRoots& roots) {
+// The descriptors below `folder` (relative to the root when it lies inside it), in build order.
+std::vector<std::string> everyDescriptor(const asset::AssetRoots& roots, const fs::path& folder) {
     std::vector<std::string> found, out;
-    for (const auto& entry : fs::recursive_directory_iterator(fs::path(roots.root()) / "data"))
-        if (entry.is_regular_file() && tools::kindOf(entry.path().string()) != FileKind::Unknown)
-            found.push_back(fs::relative(entry.path(), roots.root()).string());
+    std::error_code error;
+    for (auto it = fs::recursive_directory_iterator(folder, fs::directory_options::skip_permission_denied, error);
+         !error && it != fs::recursive_directory_iterator(); it.increment(error)) {
+        const fs::directory_entry& entry = *it;
+        if (!entry.is_regular_file(error) || tools::kindOf(entry.path().string()) == FileKind::Unknown) continue;
+        const fs::path relative = fs::relative(entry.path(), roots.root(), error);
+        const bool inside = !error && !relative.empty() && *relative.begin() != "..";
+        found.push_back(inside ? relative.string() : entry.path().string());
+    }
     std::sort(found.begin(), found.end());
     // Effects first, then materials, pipelines and scenes: each later kind builds on the earlier.
     for (FileKind k : {FileKind::Effect, FileKind::Material, FileKind::Pipeline, FileKind::Scene})
@@ -147,7 +154,7 @@ void printSummary(const Options& options, const effect::Library& library, const 
 int main(int argc, char** argv) {
     auto options = parseArguments(argc, argv);
     if (!options) {
-        std::fprintf(stderr, "usage: tessera_validate [FILE...] [--json] [--werror] [--variants] [--program-cache DIR|default] "
+        std::fprintf(stderr, "usage: tessera_validate [FILE|FOLDER...] [--json] [--werror] [--variants] [--program-cache DIR|default] "
                              "[--backend auto|osmesa|egl] [--root DIR]\n");
         return 2;
     }
@@ -156,7 +163,20 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "tessera_validate: cannot find the project root (a folder with data/ and shaders/); pass --root\n");
         return 2;
     }
-    if (options->files.empty()) options->files = everyDescriptor(*roots);
+    // No files: everything under data/. A folder: the descriptors below it (validate data/materials).
+    if (options->files.empty()) options->files = everyDescriptor(*roots, fs::path(roots->root()) / "data");
+    std::vector<std::string> files;
+    for (const std::string& f : options->files) {
+        std::error_code error;
+        if (fs::is_directory(roots->resolve(f), error)) {
+            const std::vector<std::string> below = everyDescriptor(*roots, roots->resolve(f));
+            if (below.empty()) std::fprintf(stderr, "tessera_validate: %s holds no descriptors (*.effect|material|pipeline|scene.yaml or .json)\n", f.c_str());
+            files.insert(files.end(), below.begin(), below.end());
+        } else {
+            files.push_back(f);
+        }
+    }
+    options->files = files;
     Logger logger;
     logger.setMinimum(LogLevel::Warning);
     const auto backend = platform::parseBackend(options->backend);

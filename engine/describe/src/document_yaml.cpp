@@ -1,4 +1,5 @@
 // YAML through yaml-cpp. Its marks are 0-based; ours are 1-based.
+#include <algorithm>
 #include <yaml-cpp/yaml.h>
 
 #include <set>
@@ -90,10 +91,41 @@ private:
     bool mStopped = false;
 };
 
+// yaml-cpp's messages in the words of what to fix; others pass through after "YAML syntax error: ".
+std::string yamlMessage(const std::string& msg) {
+    if (msg == "bad file") return "the YAML reader gave up on the document (it nests too deeply, or is not text)";
+    if (msg == "illegal map value")
+        return "unexpected ':' here (check the indentation above, or quote a value that contains ': ')";
+    if (msg == "end of map flow not found") return "a '{' mapping is not closed with '}'";
+    if (msg == "end of map not found") return "this line's indentation matches no mapping above it (indent it as its siblings are)";
+    if (msg == "end of sequence flow not found") return "a '[' list is not closed with ']'";
+    if (msg.rfind("unknown escape character: ", 0) == 0)
+        return "unknown escape '\\" + msg.substr(26) + "' in a double-quoted string (use single quotes to keep backslashes)";
+    return "YAML syntax error: " + msg;
+}
+
+SourcePos positionAt(const std::string& path, std::string_view text, std::size_t offset) {
+    SourcePos pos{path};
+    pos.line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+    const std::size_t lineStart = text.rfind('\n', offset == 0 ? 0 : offset - 1);
+    pos.column = static_cast<int>(offset - (lineStart == std::string_view::npos || offset == 0 ? 0 : lineStart + 1)) + 1;
+    return pos;
+}
+
 }  // namespace
 
 Result<Node> parseYaml(const std::string& path, std::string_view text) {
     Diagnostics diagnostics;
+    // Bytes yaml-cpp reports only as a puzzling syntax error somewhere after them.
+    if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+        diagnostics.error(positionAt(path, text, nul), "the file contains a NUL byte here (binary data, or saved as UTF-16?)");
+        return diagnostics;
+    }
+    for (std::size_t cr = text.find('\r'); cr != std::string_view::npos; cr = text.find('\r', cr + 1))
+        if (cr + 1 >= text.size() || text[cr + 1] != '\n') {
+            diagnostics.error(positionAt(path, text, cr), "this line ends with a lone carriage return (classic Mac line endings); save the file with LF or CRLF");
+            return diagnostics;
+        }
     try {
         const YAML::Node root = YAML::Load(std::string(text));
         Node out = Converter(path, diagnostics).convert(root);
@@ -101,7 +133,7 @@ Result<Node> parseYaml(const std::string& path, std::string_view text) {
         return out;
     } catch (const YAML::Exception& e) {
         // e.msg is the message without yaml-cpp's own "line N, column M" prefix.
-        diagnostics.error(position(path, e.mark), "YAML syntax error: " + e.msg);
+        diagnostics.error(position(path, e.mark), yamlMessage(e.msg));
         return diagnostics;
     }
 }

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -175,8 +176,18 @@ MeshSpec readMesh(const Node& node, Diagnostics& d) {
     if (const Node* n = r.optional("cells"))
         if (auto v = readFloats(*n, 2, d)) {
             m.cells = {static_cast<int>((*v)[0]), static_cast<int>((*v)[1])};
-            if (m.cells.x < 1 || m.cells.y < 1 || m.cells.x > 1024 || m.cells.y > 1024)
+            if ((*v)[0] != std::floor((*v)[0]) || (*v)[1] != std::floor((*v)[1])) {
+                std::ostringstream found;
+                found << (*v)[0] << " x " << (*v)[1];
+                d.error(n->pos(), "cells must be whole numbers, found " + found.str());
+            } else if (m.cells.x < 1 || m.cells.y < 1 || m.cells.x > 1024 || m.cells.y > 1024)
                 d.error(n->pos(), "cells must be between 1 and 1024 in each direction");
+            // Each cell is a patch the GPU may subdivide 64 x 64 times: bounded so a frame stays bounded
+            // (1024 x 1024 cells took 460 s for one 160x90 frame on llvmpipe).
+            else if (static_cast<long>(m.cells.x) * m.cells.y > kMaxPatchCells)
+                d.error(n->pos(), "a patch grid has at most " + std::to_string(kMaxPatchCells) + " cells (e.g. 256 x 256), found " +
+                                      std::to_string(m.cells.x) + " x " + std::to_string(m.cells.y) +
+                                      " (each cell is a patch the GPU subdivides up to 64 x 64 times; use a larger size per cell)");
         }
     readFloat(r.optional("radius"), m.radius, d, 1e-4f, 1e5f, "radius");
     readFloat(r.optional("height"), m.height, d, 1e-4f, 1e5f, "height");

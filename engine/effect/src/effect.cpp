@@ -109,6 +109,7 @@ const CompiledProgram* Effect::program(PassKind pass, const std::vector<Define>&
         d.append(built.diagnostics());
         return nullptr;
     }
+    d.append(built.diagnostics());  // warnings
     Diagnostics contract;
     checkContract(mDesc, *built, contract, pass == variantsOf(mDesc).front() && switches.empty());
     d.append(contract);

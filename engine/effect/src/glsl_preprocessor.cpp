@@ -188,6 +188,23 @@ SourcePos ShaderSource::findUniformDeclaration(const std::string& name) const {
     return {};
 }
 
+// A loop with no condition the reader can see: llvmpipe stops it after 65535 iterations, a GPU hangs the frame
+// until the driver's watchdog resets the context. Said once per line (comments are ignored).
+void warnUnboundedLoops(const ShaderSource& source, Diagnostics& d) {
+    static const std::regex unbounded(R"(\b(while\s*\(\s*(true|1)\s*\)|for\s*\([^;]*;\s*;))");
+    std::set<std::pair<int, int>> said;
+    const std::vector<std::string_view> lines = splitLines(source.text);
+    for (std::size_t i = 0; i < lines.size() && i < source.lineOrigin.size(); ++i) {
+        std::string_view line = lines[i];
+        if (const std::size_t comment = line.find("//"); comment != std::string_view::npos) line = line.substr(0, comment);
+        if (!std::regex_search(line.begin(), line.end(), unbounded)) continue;
+        const auto [file, number] = source.lineOrigin[i];
+        if (!said.insert({file, number}).second) continue;
+        d.warning(source.origin(file, number), "a loop with no bound the validator can see: on a GPU it hangs the frame until the driver "
+                                               "resets the context (llvmpipe stops it after 65535 iterations); give it a limit");
+    }
+}
+
 Result<ShaderSource> preprocessShader(const StageRef& stage, Stage kind, const PreprocessOptions& options, const asset::AssetRoots& roots) {
     ShaderSource out;
     Diagnostics d;
@@ -202,7 +219,8 @@ Result<ShaderSource> preprocessShader(const StageRef& stage, Stage kind, const P
     const SourcePos from = stage.pos.known() ? stage.pos : SourcePos{stage.path};
     pre.include(stage.path, roots.resolve(stage.path), from);
     if (d.hasErrors()) return d;
-    return out;
+    warnUnboundedLoops(out, d);
+    return Result<ShaderSource>(std::move(out), std::move(d));
 }
 
 Diagnostics mapCompilerLog(const std::string& log, const ShaderSource& source, const asset::AssetRoots& roots, const SourcePos& fallback) {

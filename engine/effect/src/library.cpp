@@ -7,13 +7,14 @@ namespace tessera::effect {
 using namespace describe;  // the descriptions this module builds from
 
 Library::Library(asset::AssetRoots roots, const describe::Capabilities& capabilities)
-    : mRoots(std::move(roots)), mCapabilities(capabilities), mTextures(mRoots) {}
+    : mRoots(std::move(roots)), mCapabilities(capabilities), mTextures(mRoots, capabilities.maxTextureSize) {}
 
 describe::Capabilities capabilitiesOf(const gl::DeviceInfo& device) {
     describe::Capabilities c;
     c.viewportLayerArray = device.viewportLayerArray;
     c.maxPatchVertices = device.maxPatchVertices;
     c.maxTextureUnits = device.maxTextureUnits;
+    c.maxTextureSize = device.maxTextureSize;
     return c;
 }
 

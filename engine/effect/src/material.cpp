@@ -34,6 +34,10 @@ Result<std::unique_ptr<Material>> Material::create(const MaterialDesc& desc, Eff
         }
     }
     m->mTextureCache = &textures;
+    // Where each texture was named: the material's line for its own value, the effect's for a default.
+    m->mTexturePos.resize(params.size());
+    for (std::size_t i = 0; i < params.size(); ++i)
+        m->mTexturePos[i] = values[i].valuePos.known() ? values[i].valuePos : values[i].pos.known() ? values[i].pos : params[i].pos;
     for (const Define& s : desc.switches) m->mSwitches.push_back(s);
     for (std::size_t i = 0; i < params.size(); ++i)
         if (isTexture(params[i].type)) m->refreshTexture(i, d);
@@ -68,7 +72,7 @@ void Material::refreshTexture(std::size_t index, Diagnostics& d) {
     int radius = 0;
     if (!p.smoothEnabled.empty() && !value(p.smoothEnabled).empty() && value(p.smoothEnabled)[0] != 0.0f && !value(p.smoothRadius).empty())
         radius = static_cast<int>(value(p.smoothRadius)[0]);
-    mTextures[index] = &mTextureCache->get(mTexturePaths[index], p.srgb, p.pos, d, radius);
+    mTextures[index] = &mTextureCache->get(mTexturePaths[index], p.srgb, index < mTexturePos.size() ? mTexturePos[index] : p.pos, d, radius);
 }
 
 bool Material::set(const std::string& name, const std::vector<float>& value) {

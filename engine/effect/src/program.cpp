@@ -145,10 +145,8 @@ std::vector<PreparedStage> prepareStages(const VariantDesc& variant, const Prepr
         PreprocessOptions stageOptions = pre;
         if (stage == (hasTess ? Stage::TessEvaluation : Stage::Vertex)) stageOptions.defines.push_back({"TESSERA_LAST_VERTEX_STAGE", "1", {}});
         auto source = preprocessShader(*ref, stage, stageOptions, roots);
-        if (!source) {
-            d.append(source.diagnostics());
-            continue;
-        }
+        d.append(source.diagnostics());  // errors, or warnings (a loop with no bound)
+        if (!source) continue;
         out.push_back({stage, &*ref, source.take()});
     }
     return out;
@@ -262,7 +260,7 @@ Result<CompiledProgram> buildProgram(const VariantDesc& variant, const asset::As
         if (cache) storeInCache(out, *cache);
     }
     bindEngineBlocks(out, stages);
-    return out;
+    return Result<CompiledProgram>(std::move(out), std::move(d));  // with its warnings (compiler, unbounded loops)
 }
 
 void checkContract(const EffectDesc& effect, const CompiledProgram& program, Diagnostics& d, bool reportUnused) {

@@ -64,6 +64,10 @@ Result<gl::Texture> TextureCache::loadFile(const std::string& path, bool srgb, i
         if (!image.diagnostics().empty()) message += ": " + image.diagnostics().items().front().message;
         return Result<gl::Texture>::failure({}, message);
     }
+    if (image->width > mMaxSize || image->height > mMaxSize)
+        return Result<gl::Texture>::failure({}, "cannot load texture '" + path + "': it is " + std::to_string(image->width) + "x" +
+                                                    std::to_string(image->height) + ", over this device's limit of " + std::to_string(mMaxSize) +
+                                                    " texels a side (GL_MAX_TEXTURE_SIZE)");
     if (smoothRadius > 0) image.value() = asset::gaussianBlur(*image, smoothRadius);
     const asset::ImageData& img = *image;
     const int levels = 1 + static_cast<int>(std::floor(std::log2(static_cast<double>(std::max(img.width, img.height)))));
@@ -90,7 +94,8 @@ const gl::Texture& TextureCache::get(const std::string& path, bool srgb, const S
     if (auto it = mTextures.find(key); it != mTextures.end()) return it->second;
     auto loaded = loadFile(path, srgb, smoothRadius);
     if (!loaded) {
-        d.add({Severity::Error, from, loaded.diagnostics().items().front().message + " (using the magenta fallback)", {}, {}});
+        // An error fails the material's load; the fallback only stands in where the caller goes on (a reload).
+        d.add({Severity::Error, from, loaded.diagnostics().items().front().message, {}, {}});
         return builtin("missing");
     }
     return mTextures.emplace(key, loaded.take()).first->second;

@@ -20,6 +20,7 @@ DeviceInfo queryDeviceInfo() {
     glGetIntegerv(GL_NUM_PROGRAM_BINARY_FORMATS, &info.programBinaryFormats);
     glGetIntegerv(GL_MAX_PATCH_VERTICES, &info.maxPatchVertices);
     glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &info.maxTextureUnits);
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &info.maxTextureSize);
     return info;
 }
 

@@ -42,19 +42,32 @@ TEST(DocumentYaml, SyntaxErrorNamesYamlCppPositionPlusOne) {
     // yaml-cpp marks the second ':' at 0-based (0, 4).
     const auto d = failureOf(parseDocument("bad.yaml", "a: b: c\n"));
     ASSERT_EQ(d.size(), 1u);
-    EXPECT_EQ(firstError(d), "bad.yaml:1:5: error: YAML syntax error: illegal map value");
+    EXPECT_EQ(firstError(d), "bad.yaml:1:5: error: unexpected ':' here (check the indentation above, or quote a value that contains ': ')");
 }
 
 TEST(DocumentYaml, UnterminatedFlowSequenceIsReportedAtTheEnd) {
     const auto d = failureOf(parseDocument("bad.yaml", "schema: effect/1\nstages: [a, b\n"));
     ASSERT_EQ(d.size(), 1u);
-    EXPECT_EQ(firstError(d), "bad.yaml:3:1: error: YAML syntax error: end of sequence flow not found");
+    EXPECT_EQ(firstError(d), "bad.yaml:3:1: error: a '[' list is not closed with ']'");
 }
 
 TEST(DocumentYaml, BadIndentation) {
     const auto d = failureOf(parseDocument("bad.yaml", "schema: effect/1\nstages:\n  vertex: a\n fragment: b\n"));
     ASSERT_EQ(d.size(), 1u);
-    EXPECT_EQ(firstError(d), "bad.yaml:4:2: error: YAML syntax error: end of map not found");
+    EXPECT_EQ(firstError(d), "bad.yaml:4:2: error: this line's indentation matches no mapping above it (indent it as its siblings are)");
+}
+
+// yaml-cpp's own words for these were "unknown escape character", "illegal map value" and "bad file".
+TEST(DocumentYaml, BytesAndLimitsYamlCppMisreportsGetMessagesOfTheirOwn) {
+    auto d = failureOf(parseDocument("nul.yaml", std::string("schema: effect/1\nname: \"a\0b\"\n", 28)));
+    EXPECT_EQ(firstError(d), "nul.yaml:2:9: error: the file contains a NUL byte here (binary data, or saved as UTF-16?)");
+    d = failureOf(parseDocument("cr.yaml", "schema: effect/1\rstages: {}\r"));
+    EXPECT_EQ(firstError(d), "cr.yaml:1:17: error: this line ends with a lone carriage return (classic Mac line endings); save the file with LF or CRLF");
+    d = failureOf(parseDocument("escape.yaml", "a: \"x\\qy\"\n"));
+    EXPECT_NE(firstError(d).find("unknown escape '\\q' in a double-quoted string (use single quotes to keep backslashes)"), std::string::npos) << firstError(d);
+    d = failureOf(parseDocument("deep.yaml", "a: " + std::string(3000, '[') + std::string(3000, ']') + "\n"));
+    EXPECT_NE(firstError(d).find("gave up on the document (it nests too deeply, or is not text)"), std::string::npos) << firstError(d);
+    ASSERT_TRUE(parseDocument("crlf.yaml", "a: 1\r\nb: 2\r\n").ok()) << "CRLF stays fine";
 }
 
 TEST(DocumentYaml, DuplicateKeyPointsAtTheSecondOne) {

@@ -294,6 +294,15 @@ TEST(SceneDesc, NumbersBeyondAFloatAreErrorsNotInfinity) {
               "s.scene.yaml:4:84: error: nu");
 }
 
+TEST(SceneDesc, PatchGridCellsAreWholeAndBounded) {
+    auto d = errorsOf(kHeader + "objects:\n  - {mesh: {type: patch_grid, cells: [1.9, 1.9]}, material: m.yaml}\n");
+    EXPECT_EQ(firstError(d), "s.scene.yaml:4:38: error: cells must be whole numbers, found 1.9 x 1.9");
+    d = errorsOf(kHeader + "objects:\n  - {mesh: {type: patch_grid, cells: [1024, 1024]}, material: m.yaml}\n");
+    EXPECT_NE(firstError(d).find("a patch grid has at most 65536 cells (e.g. 256 x 256), found 1024 x 1024"), std::string::npos) << d.str();
+    auto ok = parseScene(document("s.scene.yaml", kHeader + "objects:\n  - {mesh: {type: patch_grid, cells: [256, 256]}, material: m.yaml}\n"));
+    EXPECT_TRUE(ok.ok()) << ok.diagnostics().str();
+}
+
 TEST(SceneDesc, DegenerateCamerasLightsAndScalesAreErrors) {
     // Issue #20: each of these rendered a blank or white frame with exit code 0.
     EXPECT_EQ(firstError(errorsOf(kHeader + "camera: {position: [1, 2, 3], target: [1, 2, 3]}\n")),

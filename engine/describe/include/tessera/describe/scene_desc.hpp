@@ -16,6 +16,7 @@ namespace tessera::describe {
 
 inline constexpr int kSceneSchemaVersion = 1;
 inline constexpr std::size_t kMaxLights = 8;
+inline constexpr long kMaxPatchCells = 65536;  // patches in one patch_grid mesh (each tessellated up to 64 x 64)
 
 struct Camera {
     glm::vec3 position{0.0f, 2.0f, 8.0f};

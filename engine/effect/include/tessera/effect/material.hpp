@@ -58,6 +58,7 @@ private:
     Effect* mEffect = nullptr;
     std::vector<std::vector<float>> mValues;   // per effect parameter
     std::vector<std::string> mTexturePaths;    // per effect parameter
+    std::vector<SourcePos> mTexturePos;        // per effect parameter: where its texture was named
     std::vector<const gl::Texture*> mTextures; // per effect parameter (nullptr for numbers)
     std::vector<const gl::Sampler*> mSamplers;
     std::vector<describe::Define> mSwitches;      // the values the material has

@@ -15,7 +15,8 @@ namespace tessera::effect {
 
 class TextureCache {
 public:
-    explicit TextureCache(const asset::AssetRoots& roots) : mRoots(roots) {}
+    // `maxSize`: the device's GL_MAX_TEXTURE_SIZE; a larger image is refused with its file and size.
+    explicit TextureCache(const asset::AssetRoots& roots, int maxSize = 16384) : mRoots(roots), mMaxSize(maxSize) {}
 
     // Builtins: "white", "black", "flat_normal", "missing". Other names are files under the asset root.
     // On failure returns the "missing" texture and adds the diagnostic at `from`.
@@ -43,6 +44,7 @@ private:
     const gl::Texture& builtin(const std::string& name);
     [[nodiscard]] Result<gl::Texture> loadFile(const std::string& path, bool srgb, int smoothRadius) const;
     const asset::AssetRoots& mRoots;
+    int mMaxSize = 16384;
     std::map<std::string, gl::Texture> mTextures;  // key: path + (srgb ? "#srgb" : "")
     std::map<std::string, gl::Sampler> mSamplers;
     std::map<std::string, std::shared_ptr<const std::string>> mEmbedded;  // name -> encoded bytes

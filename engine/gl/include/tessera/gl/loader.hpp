@@ -15,6 +15,7 @@ struct DeviceInfo {
     int programBinaryFormats = 0;     // GL_NUM_PROGRAM_BINARY_FORMATS
     int maxPatchVertices = 32;        // GL_MAX_PATCH_VERTICES
     int maxTextureUnits = 16;         // GL_MAX_TEXTURE_IMAGE_UNITS
+    int maxTextureSize = 16384;       // GL_MAX_TEXTURE_SIZE
 };
 
 // Returns false when the context does not provide GL 4.5 core.
