@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs the whole test suite: a regular build, then an AddressSanitizer + UBSan build.
+# Sets up, builds and runs the whole test suite: a regular build, then an AddressSanitizer + UBSan build, then
+# the libFuzzer targets for 15 s each (TESSERA_FUZZ_SECONDS).
 #   scripts/test.sh            both builds
 #   scripts/test.sh --quick    the regular build only
 set -euo pipefail
@@ -20,5 +21,7 @@ if [ "${1:-}" != "--quick" ]; then
   heavy="$heavy:Gltf.SampleModelsMatchGoldens:Gltf.ClearCoatLayersAsTheExtensionSays"
   scripts/setup.sh build-asan -DTESSERA_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug -DTESSERA_WITH_WINDOW=OFF "-DTESSERA_OSMESA_TEST_FILTER=-$heavy"
   (cd build-asan && ctest --output-on-failure -j 2 --timeout 900)
+  # The parsers under libFuzzer for a bounded time (scripts/fuzz.sh 600 for a longer run); a crash fails the run.
+  scripts/fuzz.sh "${TESSERA_FUZZ_SECONDS:-15}"
 fi
 echo "test.sh: all tests passed in $(( $(date +%s) - start )) s"

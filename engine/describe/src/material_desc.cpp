@@ -22,8 +22,9 @@ Result<MaterialDesc> parseMaterialHeader(const Node& root) {
     if (const Node* n = root.find("extends"))
         d.error(n->pos(), "'extends' is resolved when the file is loaded (loadResolvedDocument), not by the material parser");
     const Node* effect = root.find("effect");
-    if (!effect && !m.abstract) d.error(root.pos(), "material is missing the required key 'effect'");
-    else if (auto path = readString(*effect, d)) {
+    if (!effect) {
+        if (!m.abstract) d.error(root.pos(), "material is missing the required key 'effect'");
+    } else if (auto path = readString(*effect, d)) {  // an abstract base may leave its effect to the files extending it
         m.effect = *path;
         m.effectPos = effect->pos();
     }

@@ -17,6 +17,8 @@ add_executable(tessera_describe_tests
   enum_tables_test.cpp
   chain_test.cpp
   schema_test.cpp
+  fuzz_regressions_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_descriptors.cpp
 )
 target_include_directories(tessera_describe_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tessera_describe_tests PRIVATE tessera_describe tessera_validate_core GTest::gtest_main nlohmann_json::nlohmann_json tessera_warnings)
