@@ -6,7 +6,6 @@ add_executable(tessera_asset_tests
   model_import_test.cpp
   hostile_model_test.cpp
   gltf_import_test.cpp
-
   asset_roots_test.cpp
   gen_assets_test.cpp
   file_watcher_test.cpp
