@@ -345,7 +345,10 @@ TEST_F(DescriptorTestSuite, ValidateWalksAFolder) {
     std::size_t materials = 0;
     for (const auto& e : std::filesystem::recursive_directory_iterator("data/materials"))
         materials += e.path().string().ends_with(".material.yaml");
-    const std::string command = std::string(TESSERA_VALIDATE_BINARY) + " --json --backend " +
+    // Under ASan on EGL, compiling every material leaves two 56-byte blocks that LeakSanitizer cannot attribute
+    // (a two-frame stack ending in JIT-like code, reachable only from the suppressed Mesa EGL state): leak
+    // checking of this child is off so its exit code says what the walk found. The test process keeps it.
+    const std::string command = "ASAN_OPTIONS=detect_leaks=0 " + std::string(TESSERA_VALIDATE_BINARY) + " --json --backend " +
                                 (std::getenv("TESSERA_BACKEND") ? std::getenv("TESSERA_BACKEND") : "osmesa") + " data/materials 2>/dev/null";
     FILE* pipe = popen(command.c_str(), "r");
     ASSERT_NE(pipe, nullptr);
