@@ -14,12 +14,10 @@ if [ "${1:-}" != "--quick" ]; then
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0"
   export LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  # The five temple-sized scenes and the two largest glTF renders (minutes each under ASan) run on EGL here;
-  # both backends run them above.
-  heavy="Post.ComputeAndFragmentFormsGiveTheSameImage:Post.TempleWithBloomAndDepthOfFieldMatchesGolden"
-  heavy="$heavy:Shadows.EditingTheIslandsAmplitudeReRendersTheSunsMap:Temple.TempleMatchesGolden:Terrain.NoCracksBetweenPatchesFromSeveralCameras"
-  heavy="$heavy:Gltf.SampleModelsMatchGoldens:Gltf.ClearCoatLayersAsTheExtensionSays"
-  scripts/setup.sh build-asan -DTESSERA_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug -DTESSERA_WITH_WINDOW=OFF "-DTESSERA_OSMESA_TEST_FILTER=-$heavy"
+  # Under the sanitizers the GL tests run on EGL; OSMesa (run in full above) keeps the tests of its own context,
+  # reload and readback paths here - the rest would only repeat the same engine code at twice the time.
+  osmesa="Foundation.*:HotReload.*:Gltf.CamerasFrameWhatTheFileSays:HostileInput.*"
+  scripts/setup.sh build-asan -DTESSERA_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug -DTESSERA_WITH_WINDOW=OFF "-DTESSERA_OSMESA_TEST_FILTER=$osmesa"
   (cd build-asan && ctest --output-on-failure -j 2 --timeout 900)
   # The parsers under libFuzzer for a bounded time (scripts/fuzz.sh 600 for a longer run); a crash fails the run.
   scripts/fuzz.sh "${TESSERA_FUZZ_SECONDS:-15}"
