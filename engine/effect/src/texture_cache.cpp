@@ -167,10 +167,10 @@ const gl::Sampler& TextureCache::sampler(const SamplerDesc& desc) {
                             std::to_string(desc.anisotropy);
     if (auto it = mSamplers.find(key); it != mSamplers.end()) return it->second;
     gl::Sampler s("sampler " + key);
-    auto glWrap = [](Wrap w) -> GLint { return w == Wrap::Repeat ? GL_REPEAT : w == Wrap::Clamp ? GL_CLAMP_TO_EDGE : GL_MIRRORED_REPEAT; };
-    s.parameter(GL_TEXTURE_WRAP_S, glWrap(desc.wrap));
-    s.parameter(GL_TEXTURE_WRAP_T, glWrap(wrapV));
-    s.parameter(GL_TEXTURE_WRAP_R, glWrap(desc.wrap));
+    auto wrapMode = [](Wrap w) -> GLint { return w == Wrap::Repeat ? GL_REPEAT : w == Wrap::Clamp ? GL_CLAMP_TO_EDGE : GL_MIRRORED_REPEAT; };
+    s.parameter(GL_TEXTURE_WRAP_S, wrapMode(desc.wrap));
+    s.parameter(GL_TEXTURE_WRAP_T, wrapMode(wrapV));
+    s.parameter(GL_TEXTURE_WRAP_R, wrapMode(desc.wrap));
     const GLint mag = magnify == Filter::Nearest ? GL_NEAREST : GL_LINEAR;
     const GLint min = desc.filter == Filter::Nearest ? GL_NEAREST : desc.filter == Filter::Linear ? GL_LINEAR : GL_LINEAR_MIPMAP_LINEAR;
     s.parameter(GL_TEXTURE_MAG_FILTER, mag);

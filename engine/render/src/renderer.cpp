@@ -22,16 +22,6 @@ using namespace describe;  // the descriptions this module builds from
 namespace {
 constexpr GLsizeiptr kObjectStride = 256;  // >= GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT on every driver we know
 
-asset::Bounds transformBounds(const asset::Bounds& b, const glm::mat4& m) {
-    asset::Bounds out{glm::vec3(1e30f), glm::vec3(-1e30f)};
-    for (int i = 0; i < 8; ++i) {
-        const glm::vec3 corner{(i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z};
-        const glm::vec3 p = glm::vec3(m * glm::vec4(corner, 1.0f));
-        out.min = glm::min(out.min, p);
-        out.max = glm::max(out.max, p);
-    }
-    return out;
-}
 
 
 const char* imageFormatName(TargetFormat format) {
@@ -46,6 +36,18 @@ const char* imageFormatName(TargetFormat format) {
 }
 
 }  // namespace
+
+// The axis-aligned box of `b` moved by `m` (also used by renderer_models.cpp).
+asset::Bounds transformBounds(const asset::Bounds& b, const glm::mat4& m) {
+    asset::Bounds out{glm::vec3(1e30f), glm::vec3(-1e30f)};
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec3 corner{(i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z};
+        const glm::vec3 p = glm::vec3(m * glm::vec4(corner, 1.0f));
+        out.min = glm::min(out.min, p);
+        out.max = glm::max(out.max, p);
+    }
+    return out;
+}
 
 Renderer::Renderer(effect::Library& library, gl::StateTracker& state, const Logger& logger) : mLibrary(library), mLogger(logger), mState(state) {}
 Renderer::~Renderer() = default;
@@ -169,208 +171,6 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     if (mPipeline.postFormAuto) mPipeline.computeByDefault = choice.computePost;
     mLogger.debug(choice.why);
     return d;
-}
-
-namespace {
-// glTF's photometric units are the scene's: a point or spot light's intensity (candela) is its power at 1 m
-// with inverse-square falloff, a directional light's (lux) its power. An infinite range ends where the light
-// has fallen to 1/1000 of a unit.
-describe::Light sceneLight(const asset::ModelLight& l, const std::string& prefix) {
-    describe::Light out;
-    out.name = prefix + l.name;
-    out.type = l.type == asset::ModelLightType::Directional ? describe::LightType::Directional
-               : l.type == asset::ModelLightType::Spot      ? describe::LightType::Spot
-                                                             : describe::LightType::Point;
-    out.color = l.color;
-    out.power = l.intensity;
-    out.attenuation = {0.0f, 0.0f, 1.0f};
-    const float brightest = l.intensity * std::max({l.color.r, l.color.g, l.color.b});
-    out.range = l.range > 0.0f ? l.range : std::clamp(std::sqrt(brightest * 1000.0f), 1.0f, 1000.0f);
-    out.innerAngleDegrees = glm::degrees(l.innerCone) * 2.0f;  // the scene gives full cone angles
-    out.outerAngleDegrees = std::max(glm::degrees(l.outerCone) * 2.0f, out.innerAngleDegrees + 0.01f);
-    return out;
-}
-
-// A light or camera looks down its node's -Z.
-glm::vec3 nodeForward(const glm::mat4& world) { return glm::normalize(glm::vec3(world * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f))); }
-}  // namespace
-
-void Renderer::loadModel(std::size_t objectIndex, Diagnostics& d) {
-    const describe::Object& o = mScene.objects[objectIndex];
-    const describe::ModelPlacement& placement = *o.model;
-    auto imported = asset::importModel(mLibrary.roots().resolve(placement.file));
-    if (!imported) {
-        for (const Diagnostic& diag : imported.diagnostics().items())
-            d.add({diag.severity, placement.pos, "cannot load model '" + placement.file + "': " + diag.message, {diag.pos}, {}});
-        return;
-    }
-    for (const Diagnostic& diag : imported.diagnostics().items())
-        d.add({diag.severity, diag.pos.known() ? diag.pos : placement.pos, diag.message, {}, {}});
-    ModelInstance instance;
-    instance.object = objectIndex;
-    instance.data = std::make_shared<const asset::ModelData>(imported.take());
-    const asset::ModelData& model = *instance.data;
-    instance.pose = model.nodes;
-    mSceneFiles.insert(mSceneFiles.end(), model.files.begin(), model.files.end());
-    const int instanceIndex = static_cast<int>(mModels.size());
-
-    // The animation: by name or index, "none" for the rest pose, the first one when not named.
-    if (placement.animation.empty()) {
-        instance.animation = model.animations.empty() ? -1 : 0;
-    } else if (placement.animation != "none") {
-        for (std::size_t a = 0; a < model.animations.size(); ++a)
-            if (model.animations[a].name == placement.animation || std::to_string(a) == placement.animation) instance.animation = static_cast<int>(a);
-        if (instance.animation < 0)
-            d.error(placement.animationPos, "model '" + placement.file + "' has no animation '" + placement.animation + "' (it has " +
-                                                std::to_string(model.animations.size()) + ")");
-    }
-
-    // Materials: the model's own on the PBR effect, or the scene's retune by material name.
-    std::vector<std::string> names;
-    for (const asset::ModelMaterial& m : model.pbrMaterials) names.push_back(m.name);
-    for (const describe::MaterialOverride& retune : placement.materials)
-        if (std::find(names.begin(), names.end(), retune.name) == names.end()) {
-            std::string message = "model '" + placement.file + "' has no material '" + retune.name + "'";
-            if (auto near = nearest(retune.name, names)) message += " (did you mean '" + *near + "'?)";
-            d.error(retune.pos, message);
-        }
-    std::map<int, effect::Material*> materials;
-    auto materialFor = [&](int index) -> effect::Material* {
-        if (auto it = materials.find(index); it != materials.end()) return it->second;
-        const describe::MaterialOverride* retune = nullptr;
-        for (const describe::MaterialOverride& r : placement.materials)
-            if (index >= 0 && static_cast<std::size_t>(index) < names.size() && r.name == names[static_cast<std::size_t>(index)]) retune = &r;
-        const std::string key = model.path + "#gltf:" + o.name + ":" + std::to_string(index);
-        auto made = mLibrary.gltfMaterial(key, model, index, retune);
-        d.append(made.diagnostics());
-        return materials[index] = made ? *made : nullptr;
-    };
-
-    // Meshes once each (nodes may share one), then a render object per mesh of each node.
-    std::vector<const GpuMesh*> gpu(model.meshes.size(), nullptr);
-    for (std::size_t m = 0; m < model.meshes.size(); ++m) {
-        if (model.meshes[m].indices.empty()) continue;
-        mMeshes.push_back(std::make_unique<GpuMesh>(GpuMesh::upload(model.meshes[m], o.name + "/" + model.meshes[m].name)));
-        gpu[m] = mMeshes.back().get();
-    }
-    for (std::size_t n = 0; n < model.nodes.size(); ++n)
-        for (int m : model.nodes[n].meshes) {
-            if (m < 0 || static_cast<std::size_t>(m) >= gpu.size() || !gpu[static_cast<std::size_t>(m)]) continue;
-            const int materialIndex = model.meshMaterial[static_cast<std::size_t>(m)];
-            effect::Material* material = materialFor(materialIndex);
-            if (!material) continue;
-            if (material->effect().desc().tessellated()) {
-                d.error(placement.pos, "object '" + o.name + "': a model's material cannot use a tessellated effect");
-                continue;
-            }
-            RenderObject r;
-            r.name = o.name + "/" + (model.nodes[n].name.empty() ? "node " + std::to_string(n) : model.nodes[n].name);
-            r.mesh = gpu[static_cast<std::size_t>(m)];
-            r.material = material;
-            const bool blend = materialIndex >= 0 && model.pbrMaterials[static_cast<std::size_t>(materialIndex)].alphaMode == asset::AlphaMode::Blend;
-            r.queue = blend ? describe::Queue::Transparent : o.queue;
-            r.castShadows = o.castShadows && !blend;
-            r.animated = instance.animation >= 0 || material->effect().desc().animated;
-            r.slot = static_cast<int>(mObjects.size());
-            r.instance = instanceIndex;
-            r.node = static_cast<int>(n);
-            mObjects.push_back(r);
-        }
-
-    // KHR_lights_punctual joins the scene's lights (posed with the model below).
-    if (placement.lights) {
-        for (std::size_t l = 0; l < model.lights.size(); ++l) {
-            if (mScene.lights.size() >= describe::kMaxLights) {
-                d.warning(placement.pos, "model '" + placement.file + "' has " + std::to_string(model.lights.size()) + " lights; the scene holds " +
-                                             std::to_string(describe::kMaxLights) + ", so " + std::to_string(model.lights.size() - l) + " are left out");
-                break;
-            }
-            instance.lights.emplace_back(mScene.lights.size(), static_cast<int>(l));
-            mScene.lights.push_back(sceneLight(model.lights[l], o.name + "/"));
-            mScene.lights.back().pos = placement.pos;
-        }
-    }
-    mModels.push_back(std::move(instance));
-}
-
-void Renderer::poseModels(float time) {
-    for (ModelInstance& instance : mModels) {
-        const asset::ModelData& model = *instance.data;
-        if (instance.animation >= 0) asset::sampleAnimation(model.animations[static_cast<std::size_t>(instance.animation)], time, instance.pose);
-        // The object's transform is read every frame: moving it (an inspector, an editor) moves the whole tree.
-        const glm::mat4 placement = mScene.objects[instance.object].transform.matrix();
-        const std::vector<glm::mat4> world = asset::worldTransforms(instance.pose);
-        for (const auto& [light, index] : instance.lights) {
-            const asset::ModelLight& l = model.lights[static_cast<std::size_t>(index)];
-            const glm::mat4 m = placement * world[static_cast<std::size_t>(l.node)];
-            mScene.lights[light].position = glm::vec3(m[3]);
-            mScene.lights[light].direction = nodeForward(m);
-        }
-    }
-    for (RenderObject& r : mObjects) {
-        if (r.instance < 0) continue;
-        const ModelInstance& instance = mModels[static_cast<std::size_t>(r.instance)];
-        // Nodes are posed in order, parents first: each object's world is its chain's product.
-        glm::mat4 world = mScene.objects[instance.object].transform.matrix();
-        std::vector<int> chain;
-        for (int n = r.node; n >= 0; n = instance.pose[static_cast<std::size_t>(n)].parent) chain.push_back(n);
-        for (auto it = chain.rbegin(); it != chain.rend(); ++it) world = world * instance.pose[static_cast<std::size_t>(*it)].local();
-        r.model = world;
-        r.worldBounds = transformBounds(r.mesh->bounds, world);
-    }
-}
-
-void Renderer::viewModel(Diagnostics& d) {
-    if (mModels.empty()) return;
-    const ModelInstance& instance = mModels.front();
-    const asset::ModelData& model = *instance.data;
-    // The sun and sky stand in for lights the model does not bring.
-    if (!instance.lights.empty()) {
-        mScene.lights.erase(mScene.lights.begin());  // the viewer's sun, placed first
-        for (ModelInstance& m : mModels)
-            for (auto& [light, index] : m.lights) --light;
-        mScene.environment.sky.sunDisc = false;
-    }
-    mPipeline.setSwitch("dof", false);  // a model viewer shows the whole model sharp
-    poseModels(0.0f);
-    asset::Bounds bounds{glm::vec3(1e30f), glm::vec3(-1e30f)};
-    for (const RenderObject& r : mObjects) {
-        bounds.min = glm::min(bounds.min, r.worldBounds.min);
-        bounds.max = glm::max(bounds.max, r.worldBounds.max);
-    }
-    const glm::vec3 center = (bounds.min + bounds.max) * 0.5f;
-    const float radius = std::max(1e-3f, glm::length(bounds.max - bounds.min) * 0.5f);
-    describe::Camera& camera = mScene.camera;
-    int index = mScene.modelView.camera;
-    if (index < 0)
-        for (std::size_t c = 0; c < model.cameras.size() && index < 0; ++c)
-            if (model.cameras[c].node >= 0) index = static_cast<int>(c);
-    if (mScene.modelView.cameraGiven && (index >= static_cast<int>(model.cameras.size()) || model.cameras[static_cast<std::size_t>(index)].node < 0)) {
-        d.error(SourcePos{mScene.path}, "the model has no camera " + std::to_string(index) + " (it has " + std::to_string(model.cameras.size()) +
-                                            " placed in its scene; cameras count from 0)");
-        return;
-    }
-    if (index >= 0) {
-        const asset::ModelCamera& c = model.cameras[static_cast<std::size_t>(index)];
-        const glm::mat4 world = mScene.objects[instance.object].transform.matrix() * asset::worldTransforms(instance.pose)[static_cast<std::size_t>(c.node)];
-        camera.position = glm::vec3(world[3]);
-        const glm::vec3 forward = nodeForward(world);
-        camera.target = camera.position + forward * std::max(glm::dot(center - camera.position, forward), radius * 0.1f);
-        camera.up = glm::normalize(glm::vec3(world * glm::vec4(0.0f, 1.0f, 0.0f, 0.0f)));
-        camera.orthographic = c.orthographic;
-        camera.orthoHalfHeight = c.ymag;
-        camera.fovDegrees = glm::degrees(c.yfov);
-        camera.nearPlane = c.znear;
-        camera.farPlane = c.zfar > 0.0f ? c.zfar : std::max(1000.0f, glm::length(center - camera.position) + radius * 4.0f);
-        return;
-    }
-    // No camera: one in front, a little above and to the right, the whole bounding sphere in view.
-    camera.fovDegrees = 45.0f;
-    const float distance = radius / std::sin(glm::radians(camera.fovDegrees) * 0.5f) * 1.05f;
-    camera.target = center;
-    camera.position = center + glm::normalize(glm::vec3(0.3f, 0.25f, 1.0f)) * distance;
-    camera.nearPlane = std::max(1e-4f, distance - radius * 1.5f) * 0.5f;
-    camera.farPlane = distance + radius * 4.0f;
 }
 
 // The DFG table is built when a material first reads it (the PBR effect), at load or after a hot reload.
