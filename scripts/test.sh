@@ -17,7 +17,7 @@ if [ "${1:-}" != "--quick" ]; then
   # Under the sanitizers the GL tests run on EGL; OSMesa (run in full above) keeps the tests of its own context,
   # reload and readback paths here - the rest would only repeat the same engine code at twice the time.
   osmesa="Foundation.*:HotReload.*:Gltf.CamerasFrameWhatTheFileSays:HostileInput.*"
-  scripts/setup.sh build-asan -DTESSERA_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug -DTESSERA_WITH_WINDOW=OFF "-DTESSERA_OSMESA_TEST_FILTER=$osmesa"
+  scripts/setup.sh build-asan -DTESSERA_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-g -O1" "-DCMAKE_C_FLAGS_DEBUG=-g -O1" -DTESSERA_WITH_WINDOW=OFF "-DTESSERA_OSMESA_TEST_FILTER=$osmesa"
   (cd build-asan && ctest --output-on-failure -j 2 --timeout 900)
   # The parsers under libFuzzer for a bounded time (scripts/fuzz.sh 600 for a longer run); a crash fails the run.
   scripts/fuzz.sh "${TESSERA_FUZZ_SECONDS:-15}"

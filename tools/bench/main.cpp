@@ -7,13 +7,18 @@
 // Keys: cube_method=geometry|instanced|six_pass, shadow_cache=on|off, lights=N (keep the first N),
 //       pipeline=FILE, post_form=fragment|compute, switch:NAME=on|off (a pipeline switch: bloom, dof),
 //       shadow_size=N (every light), size=WxH, MATERIAL_PATH:PARAM=v[,v...] (a material or post parameter),
-//       post:PASS_NAME:PARAM=v (a post pass parameter).
+//       post:PASS_NAME:PARAM=v (a post pass parameter),
+//       scene.KEY=VALUE (a generated scene, tools/common/scene_gen.hpp: scene.objects=N, scene.layout=grid|scatter,
+//       scene.view=overview|inside, scene.meshes, scene.materials, scene.lights, scene.shadows, scene.seed; the
+//       SCENE argument is then `generated`), e.g. bench generated --compare scene.objects=100,1000,10000.
 // Per pass: wall time with glFinish around the pass (valid on every renderer) and GL_TIME_ELAPSED (valid
 // on NVIDIA; llvmpipe returns nonsense, so its column is only printed, never used for decisions).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <unistd.h>
 #include <map>
 #include <string>
 #include <vector>
@@ -21,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "headless.hpp"
+#include "scene_gen.hpp"
 #include "tessera/core/clock.hpp"
 #include "tessera/gl/loader.hpp"
 #include "tessera/core/text.hpp"
@@ -66,6 +72,7 @@ std::vector<float> numbers(const std::string& text) {
 
 // Applies one KEY=VALUE to a loaded renderer; false (with a message) when the key is not understood.
 bool apply(render::Renderer& r, effect::Library& library, Options& o, const std::string& key, const std::string& value) {
+    if (startsWith(key, "scene.")) return true;  // used when the scene was generated
     if (key == "environment_size") {
         const int n = std::atoi(value.c_str());
         if (n < 16 || n > 1024 || (n & (n - 1)) != 0 || !r.scene().environment.present) return false;
@@ -151,8 +158,25 @@ struct RunResult {
 std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, Options options, const std::vector<std::pair<std::string, std::string>>& sets,
                              const std::string& label, const Logger& logger) {
     std::string pipeline;
-    for (const auto& [k, v] : sets)
+    tools::SceneGenOptions generated;
+    bool generate = options.scene == "generated";
+    for (const auto& [k, v] : sets) {
         if (k == "pipeline") pipeline = v;
+        if (!startsWith(k, "scene.")) continue;
+        if (!tools::setSceneGenOption(generated, k.substr(6), v)) {
+            std::fprintf(stderr, "bench: cannot apply --set %s=%s\n", k.c_str(), v.c_str());
+            return std::nullopt;
+        }
+        generate = true;
+    }
+    if (generate) {
+        // Paths in it are relative to the project root, so it may live anywhere.
+        options.scene = (std::filesystem::temp_directory_path() / ("tessera_bench_" + std::to_string(::getpid()) + ".scene.yaml")).string();
+        if (!writeFileAtomically(options.scene, tools::generateScene(generated))) {
+            std::fprintf(stderr, "bench: cannot write %s\n", options.scene.c_str());
+            return std::nullopt;
+        }
+    }
     auto renderer = render::Renderer::create(library, state, options.scene, logger, pipeline);
     if (!renderer) {
         std::fprintf(stderr, "%s", renderer.diagnostics().str().c_str());

@@ -1,3 +1,3 @@
-add_library(tessera_tool_common STATIC headless.cpp image_compare.cpp)
+add_library(tessera_tool_common STATIC headless.cpp image_compare.cpp scene_gen.cpp)
 target_include_directories(tessera_tool_common PUBLIC .)
 target_link_libraries(tessera_tool_common PUBLIC tessera_platform tessera_gl tessera_effect tessera_render PRIVATE tessera_warnings)

@@ -22,6 +22,7 @@ Result<std::unique_ptr<Material>> Material::create(const MaterialDesc& desc, Eff
     m->mTexturePaths.resize(params.size());
     m->mTextures.resize(params.size(), nullptr);
     m->mSamplers.resize(params.size(), nullptr);
+    m->mBoundSamplers.resize(params.size(), nullptr);
     const std::vector<MaterialValue> values = materialValues(desc, effect.desc());  // the material's, else the defaults
     for (std::size_t i = 0; i < params.size(); ++i) {
         const ParameterDesc& p = params[i];
@@ -73,6 +74,7 @@ void Material::refreshTexture(std::size_t index, Diagnostics& d) {
     if (!p.smoothEnabled.empty() && !value(p.smoothEnabled).empty() && value(p.smoothEnabled)[0] != 0.0f && !value(p.smoothRadius).empty())
         radius = static_cast<int>(value(p.smoothRadius)[0]);
     mTextures[index] = &mTextureCache->get(mTexturePaths[index], p.srgb, index < mTexturePos.size() ? mTexturePos[index] : p.pos, d, radius);
+    mBoundSamplers[index] = TextureCache::isSolid(mTexturePaths[index]) ? &mTextureCache->solidSampler() : mSamplers[index];
 }
 
 bool Material::set(const std::string& name, const std::vector<float>& value) {
@@ -150,7 +152,7 @@ void Material::bind(gl::StateTracker& state) const {
     for (std::size_t i = 0; i < slots.size(); ++i) {
         if (slots[i].textureUnit < 0 || !mTextures[i]) continue;
         state.bindTexture(slots[i].textureUnit, mTextures[i]->id());
-        state.bindSampler(slots[i].textureUnit, mSamplers[i]->id());
+        state.bindSampler(slots[i].textureUnit, mBoundSamplers[i]->id());
     }
 }
 

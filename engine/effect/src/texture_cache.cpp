@@ -41,9 +41,11 @@ GLenum internalFormatFor(const asset::ImageData& image, bool srgb) {
 }
 }  // namespace
 
-bool TextureCache::isBuiltin(const std::string& name) const {
-    return name == "white" || name == "black" || name == "flat_normal" || name == "missing";
-}
+bool TextureCache::isBuiltin(const std::string& name) const { return isSolid(name) || name == "missing"; }
+
+bool TextureCache::isSolid(const std::string& name) { return name == "white" || name == "black" || name == "flat_normal"; }
+
+const gl::Sampler& TextureCache::solidSampler() { return sampler({describe::Filter::Nearest, describe::Wrap::Clamp, 1.0f}); }
 
 const gl::Texture& TextureCache::builtin(const std::string& name) {
     auto it = mTextures.find(name);

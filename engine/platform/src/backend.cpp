@@ -1,4 +1,7 @@
 #include <cstdlib>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "context_backends.hpp"
 #include "tessera/platform/context.hpp"
@@ -23,7 +26,20 @@ const char* backendName(Backend backend) {
     return "auto";
 }
 
+void keepAllocatorWarm() {
+#if defined(__GLIBC__)
+    static const bool once = [] {
+        mallopt(M_MMAP_THRESHOLD, 32 << 20);
+        mallopt(M_TRIM_THRESHOLD, 512 << 20);
+        mallopt(M_TOP_PAD, 16 << 20);
+        return true;
+    }();
+    (void)once;
+#endif
+}
+
 Result<std::unique_ptr<Context>> createHeadlessContext(const HeadlessOptions& options, const Logger& logger) {
+    keepAllocatorWarm();
     Backend backend = options.backend;
     if (backend == Backend::Auto) {
         if (const char* env = std::getenv("TESSERA_BACKEND"); env && *env) {

@@ -89,6 +89,7 @@ bool WindowContext::displayAvailable() {
 
 Result<std::unique_ptr<WindowContext>> WindowContext::create(const WindowOptions& options, const Logger& logger) {
     using R = Result<std::unique_ptr<WindowContext>>;
+    keepAllocatorWarm();
     if (!glfwInit()) return R::failure({"glfw"}, "glfwInit failed (no display?)");
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);

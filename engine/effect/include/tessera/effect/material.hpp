@@ -60,7 +60,8 @@ private:
     std::vector<std::string> mTexturePaths;    // per effect parameter
     std::vector<SourcePos> mTexturePos;        // per effect parameter: where its texture was named
     std::vector<const gl::Texture*> mTextures; // per effect parameter (nullptr for numbers)
-    std::vector<const gl::Sampler*> mSamplers;
+    std::vector<const gl::Sampler*> mSamplers;       // as declared (the parameter's, or the material's override)
+    std::vector<const gl::Sampler*> mBoundSamplers;  // what is bound: solid builtins get the cache's solid sampler
     std::vector<describe::Define> mSwitches;      // the values the material has
     std::vector<describe::Define> mDrawSwitches;  // the last of them whose every variant built
     Diagnostics mSwitchDiagnostics;     // of the last switch edit

@@ -36,6 +36,11 @@ public:
     // file is not cached (it failed to load, so materials naming it show the "missing" builtin).
     [[nodiscard]] const gl::Texture* find(const std::string& path, bool srgb, int smoothRadius = 0) const;
     [[nodiscard]] bool isBuiltin(const std::string& name) const;
+    // The builtins of one colour (white, black, flat_normal): every filter returns that colour, so they are
+    // sampled with solidSampler() - nearest, one level, no anisotropy. Anisotropic filtering of them cost
+    // llvmpipe ~40x the whole opaque pass of 1000 small objects (docs/benchmarks.md "Many objects").
+    [[nodiscard]] static bool isSolid(const std::string& name);
+    [[nodiscard]] const gl::Sampler& solidSampler();
     [[nodiscard]] std::size_t size() const { return mTextures.size(); }
     // Goes up whenever reload() changes a cached texture (caches of what was drawn with one compare it).
     [[nodiscard]] std::size_t revision() const { return mRevision; }

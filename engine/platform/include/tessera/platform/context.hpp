@@ -43,6 +43,13 @@ struct HeadlessOptions {
 };
 
 // Auto tries EGL (device, then surfaceless) and then OSMesa, and says in the diagnostics what each refused.
+// Keeps freed memory in the process instead of handing it back to the system after every frame (glibc: a
+// fixed mmap threshold of 32 MiB, trimming above 512 MiB). A software renderer (llvmpipe) allocates and frees
+// its binned scene every frame; with glibc's defaults the pages went back and were faulted in again each
+// frame, half the opaque pass of 2000 small objects (docs/benchmarks.md "Many objects"). Called by every
+// context constructor; harmless elsewhere; a no-op without glibc.
+void keepAllocatorWarm();
+
 [[nodiscard]] Result<std::unique_ptr<Context>> createHeadlessContext(const HeadlessOptions& options, const Logger& logger);
 
 }  // namespace tessera::platform

@@ -1,0 +1,133 @@
+#include "scene_gen.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+
+namespace tessera::tools {
+
+namespace {
+
+constexpr std::array<const char*, 4> kMeshes = {
+    "{type: sphere, radius: 0.6, segments: 16, rings: 8}",
+    "{type: box, size: [1.0, 1.2, 1.0]}",
+    "{type: cylinder, radius: 0.5, height: 1.4, segments: 16}",
+    "{type: sphere, radius: 0.45, segments: 24, rings: 12}",
+};
+constexpr std::array<const char*, 5> kMaterials = {
+    "data/materials/red_plastic.material.yaml", "data/materials/white_plastic.material.yaml", "data/materials/brushed_metal.material.yaml",
+    "data/materials/wood.material.yaml", "data/materials/stone.material.yaml",
+};
+
+std::string number(float v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.3f", static_cast<double>(v));
+    return buffer;
+}
+
+bool parseInt(const std::string& text, int low, int high, int& out) {
+    char* end = nullptr;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || v < low || v > high) return false;
+    out = static_cast<int>(v);
+    return true;
+}
+
+}  // namespace
+
+std::string generateScene(const SceneGenOptions& o) {
+    const int n = std::max(0, o.objects);
+    const int side = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n)))));
+    const float half = 0.5f * o.spacing * static_cast<float>(side);
+    std::mt19937 random(o.seed);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+
+    std::string s;
+    s += "schema: scene/1\n";
+    s += "description: Generated - " + std::to_string(n) + " objects (" + std::to_string(std::min<int>(o.meshes, kMeshes.size())) + " meshes, " +
+         std::to_string(std::min<int>(o.materials, kMaterials.size())) + " materials) " + (o.layout == SceneGenOptions::Layout::Grid ? "on a grid" : "scattered") +
+         ", a sun and a lamp" + (o.extraLights > 0 ? " and " + std::to_string(o.extraLights) + " small lights" : std::string()) + ".\n";
+    s += "pipeline: " + o.pipeline + "\n";
+    if (o.view == SceneGenOptions::View::Overview) {
+        const float d = std::max(6.0f, half * 1.9f);
+        s += "camera: {position: [0.0, " + number(d * 0.9f) + ", " + number(d * 1.1f) + "], target: [0.0, 0.0, 0.0], fov: 55, near: 0.1, far: " +
+             number(d * 4.0f) + ", focus_range: " + number(d * 3.0f) + "}\n";
+    } else {
+        s += "camera: {position: [0.0, 1.7, " + number(half * 0.5f) + "], target: [0.0, 1.2, " + number(-half) + "], fov: 60, near: 0.1, far: " +
+             number(half * 3.0f + 10.0f) + ", focus_range: " + number(half * 3.0f + 10.0f) + "}\n";
+    }
+    s += "ambient: [0.06, 0.07, 0.08]\n";
+    s += "lights:\n";
+    s += "  - {name: sun, type: directional, direction: [-0.45, -1.0, -0.3], color: [1.0, 0.95, 0.85], power: 2.0";
+    s += o.shadows ? ", shadow: {size: 1024, depth_bias: 0.01, pcf_radius: 1}}\n" : "}\n";
+    s += "  - {name: lamp, type: point, position: [1.0, 3.0, 1.0], color: [1.0, 0.7, 0.4], power: 6.0, attenuation: [1.0, 0.2, 0.1], range: 12.0";
+    s += o.shadows ? ", shadow: {size: 256, depth_bias: 0.01}}\n" : "}\n";
+    for (int i = 0; i < o.extraLights; ++i) {
+        const float x = (unit(random) * 2.0f - 1.0f) * half, z = (unit(random) * 2.0f - 1.0f) * half;
+        s += "  - {name: light " + std::to_string(i) + ", type: point, position: [" + number(x) + ", 1.5, " + number(z) + "], color: [" +
+             number(0.3f + 0.7f * unit(random)) + ", " + number(0.3f + 0.7f * unit(random)) + ", " + number(0.3f + 0.7f * unit(random)) +
+             "], power: 2.0, attenuation: [1.0, 0.5, 0.5], range: " + number(2.0f + 3.0f * unit(random)) + "}\n";
+    }
+    s += "objects:\n";
+    s += "  - {name: ground, mesh: {type: box, size: [" + number(2.0f * half + 4.0f) + ", 0.2, " + number(2.0f * half + 4.0f) +
+         "]}, material: data/materials/stone.material.yaml, transform: {position: [0.0, -0.1, 0.0]}}\n";
+    const int meshes = std::clamp(o.meshes, 1, static_cast<int>(kMeshes.size()));
+    const int materials = std::clamp(o.materials, 1, static_cast<int>(kMaterials.size()));
+    for (int i = 0; i < n; ++i) {
+        float x, z;
+        if (o.layout == SceneGenOptions::Layout::Grid) {
+            x = (static_cast<float>(i % side) + 0.5f) * o.spacing - half;
+            z = (static_cast<float>(i / side) + 0.5f) * o.spacing - half;
+        } else {
+            x = (unit(random) * 2.0f - 1.0f) * half;
+            z = (unit(random) * 2.0f - 1.0f) * half;
+        }
+        const float yaw = o.layout == SceneGenOptions::Layout::Grid ? 0.0f : 360.0f * unit(random);
+        s += "  - {name: object " + std::to_string(i) + ", mesh: " + kMeshes[static_cast<std::size_t>(i % meshes)] +
+             ", material: " + kMaterials[static_cast<std::size_t>((i / meshes) % materials)] + ", transform: {position: [" + number(x) + ", 0.7, " +
+             number(z) + "], rotation: [0.0, " + number(yaw) + ", 0.0]}}\n";
+    }
+    return s;
+}
+
+bool setSceneGenOption(SceneGenOptions& o, const std::string& key, const std::string& value) {
+    if (key == "objects") return parseInt(value, 0, 10'000'000, o.objects);
+    if (key == "meshes") return parseInt(value, 1, static_cast<int>(kMeshes.size()), o.meshes);
+    if (key == "materials") return parseInt(value, 1, static_cast<int>(kMaterials.size()), o.materials);
+    if (key == "lights") return parseInt(value, 0, 100'000, o.extraLights);
+    if (key == "seed") {
+        int seed = 0;
+        if (!parseInt(value, 0, 2'000'000'000, seed)) return false;
+        o.seed = static_cast<std::uint32_t>(seed);
+        return true;
+    }
+    if (key == "layout" && (value == "grid" || value == "scatter")) {
+        o.layout = value == "grid" ? SceneGenOptions::Layout::Grid : SceneGenOptions::Layout::Scatter;
+        return true;
+    }
+    if (key == "view" && (value == "overview" || value == "inside")) {
+        o.view = value == "overview" ? SceneGenOptions::View::Overview : SceneGenOptions::View::Inside;
+        return true;
+    }
+    if (key == "shadows" && (value == "on" || value == "off")) {
+        o.shadows = value == "on";
+        return true;
+    }
+    if (key == "spacing") {
+        char* end = nullptr;
+        const float v = std::strtof(value.c_str(), &end);
+        if (value.empty() || *end != '\0' || !(v >= 0.5f && v <= 100.0f)) return false;
+        o.spacing = v;
+        return true;
+    }
+    if (key == "pipeline" && !value.empty()) {
+        o.pipeline = value;
+        return true;
+    }
+    return false;
+}
+
+}  // namespace tessera::tools

@@ -1,0 +1,3 @@
+add_executable(tool_gen_scene main.cpp)
+target_link_libraries(tool_gen_scene PRIVATE tessera_tool_common tessera_warnings)
+set_target_properties(tool_gen_scene PROPERTIES OUTPUT_NAME gen_scene)
