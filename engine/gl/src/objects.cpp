@@ -31,6 +31,43 @@ void Buffer::update(std::size_t offset, std::size_t bytes, const void* data) con
     glNamedBufferSubData(mId, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
 }
 
+Buffer Buffer::persistent(std::string_view label, std::size_t bytes) {
+    Buffer b;
+    glCreateBuffers(1, &b.mId);
+    b.mSize = bytes;
+    const GLbitfield flags = GL_MAP_WRITE_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
+    glNamedBufferStorage(b.mId, static_cast<GLsizeiptr>(bytes == 0 ? 1 : bytes), nullptr, flags);
+    b.mMapped = static_cast<std::uint8_t*>(glMapNamedBufferRange(b.mId, 0, static_cast<GLsizeiptr>(bytes == 0 ? 1 : bytes), flags));
+    b.setLabel(label);
+    return b;
+}
+
+Fence::~Fence() {
+    if (mSync) glDeleteSync(mSync);
+}
+
+Fence& Fence::operator=(Fence&& other) noexcept {
+    if (this != &other) {
+        if (mSync) glDeleteSync(mSync);
+        mSync = other.mSync;
+        other.mSync = nullptr;
+    }
+    return *this;
+}
+
+void Fence::place() {
+    if (mSync) glDeleteSync(mSync);
+    mSync = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+}
+
+void Fence::wait() {
+    if (!mSync) return;
+    GLenum result = glClientWaitSync(mSync, GL_SYNC_FLUSH_COMMANDS_BIT, 0);
+    while (result == GL_TIMEOUT_EXPIRED) result = glClientWaitSync(mSync, GL_SYNC_FLUSH_COMMANDS_BIT, 1'000'000'000ull);
+    glDeleteSync(mSync);
+    mSync = nullptr;
+}
+
 VertexArray::VertexArray(std::string_view label) : Handle(createOne([](GLuint* id) { glCreateVertexArrays(1, id); })) {
     setLabel(label);
 }
@@ -46,6 +83,14 @@ void VertexArray::vertexBuffer(const Buffer& buffer, GLsizei stride) const {
 }
 
 void VertexArray::indexBuffer(const Buffer& buffer) const { glVertexArrayElementBuffer(mId, buffer.id()); }
+
+void VertexArray::instanceAttribute(GLuint location, const Buffer& buffer) const {
+    glEnableVertexArrayAttrib(mId, location);
+    glVertexArrayAttribIFormat(mId, location, 1, GL_UNSIGNED_INT, 0);
+    glVertexArrayAttribBinding(mId, location, 1);
+    glVertexArrayVertexBuffer(mId, 1, buffer.id(), 0, sizeof(std::uint32_t));
+    glVertexArrayBindingDivisor(mId, 1, 1);
+}
 
 Texture::Texture(std::string_view label, GLenum target, GLenum internalFormat, int width, int height, int levels, int layers)
     : Handle(createOne([target](GLuint* id) { glCreateTextures(target, 1, id); })),

@@ -114,10 +114,19 @@ void StateTracker::invalidate() {
     mSamplers.fill(~0u);
     mUniforms.fill(UniformBinding{});
     mImages.fill(ImageBinding{});
+    mStorage.fill(~0u);
 }
 
-void StateTracker::drawElements(GLenum mode, GLsizei indexCount, GLsizei instances) {
-    glDrawElementsInstanced(mode, indexCount, GL_UNSIGNED_INT, nullptr, instances);
+void StateTracker::drawElements(GLenum mode, GLsizei indexCount, GLsizei instances, GLuint baseInstance) {
+    glDrawElementsInstancedBaseInstance(mode, indexCount, GL_UNSIGNED_INT, nullptr, instances, baseInstance);
+}
+
+void StateTracker::bindStorageBuffer(int binding, GLuint buffer) {
+    TESSERA_ASSERT(binding >= 0 && binding < static_cast<int>(mStorage.size()));
+    GLuint& bound = mStorage[static_cast<std::size_t>(binding)];
+    if (bound == buffer) return void(++mDropped);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, static_cast<GLuint>(binding), buffer);
+    bound = buffer;
 }
 void StateTracker::drawArrays(GLenum mode, GLsizei vertexCount) { glDrawArrays(mode, 0, vertexCount); }
 void StateTracker::dispatch(GLuint groupsX, GLuint groupsY, GLuint groupsZ) { glDispatchCompute(groupsX, groupsY, groupsZ); }

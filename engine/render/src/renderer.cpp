@@ -20,7 +20,6 @@ namespace tessera::render {
 using namespace describe;  // the descriptions this module builds from
 
 namespace {
-constexpr GLsizeiptr kObjectStride = 256;  // >= GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT on every driver we know
 
 
 
@@ -36,18 +35,6 @@ const char* imageFormatName(TargetFormat format) {
 }
 
 }  // namespace
-
-// The axis-aligned box of `b` moved by `m` (also used by renderer_models.cpp).
-asset::Bounds transformBounds(const asset::Bounds& b, const glm::mat4& m) {
-    asset::Bounds out{glm::vec3(1e30f), glm::vec3(-1e30f)};
-    for (int i = 0; i < 8; ++i) {
-        const glm::vec3 corner{(i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z};
-        const glm::vec3 p = glm::vec3(m * glm::vec4(corner, 1.0f));
-        out.min = glm::min(out.min, p);
-        out.max = glm::max(out.max, p);
-    }
-    return out;
-}
 
 Renderer::Renderer(effect::Library& library, gl::StateTracker& state, const Logger& logger) : mLibrary(library), mLogger(logger), mState(state) {}
 Renderer::~Renderer() = default;
@@ -71,26 +58,22 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     if (!pipeline) return pipeline.diagnostics();
     mPipeline = pipeline.take();
 
-    auto addObject = [&](const describe::Object& o, asset::MeshData mesh, effect::Material* material) {
-        if (mesh.vertices.empty() || mesh.indices.empty()) {
-            d.error(o.pos, "object '" + o.name + "' has an empty mesh");
-            return;
-        }
+    // Objects place meshes; procedural meshes of equal parameters are one mesh (so their objects can be
+    // drawn instanced), model meshes are uploaded once per model.
+    auto placeObject = [&](const describe::Object& o, const GpuMesh* mesh, effect::Material* material) {
         const bool tessellated = material->effect().desc().tessellated();
-        const bool patches = mesh.topology == asset::Topology::Patches;
-        if (tessellated != patches) {
+        if (tessellated != mesh->patches) {
             d.error(o.mesh.pos, "object '" + o.name + "': " +
                                     (tessellated ? std::string("its effect is tessellated and needs a patch_grid mesh")
                                                  : std::string("a patch_grid mesh needs a tessellated effect (tess_control and tess_evaluation stages)")));
             return;
         }
-        if (patches && mesh.patchVertices != material->effect().desc().patchVertices)
-            d.error(o.mesh.pos, "object '" + o.name + "': mesh patches have " + std::to_string(mesh.patchVertices) +
+        if (mesh->patches && mesh->patchVertices != material->effect().desc().patchVertices)
+            d.error(o.mesh.pos, "object '" + o.name + "': mesh patches have " + std::to_string(mesh->patchVertices) +
                                     " control points but the effect expects " + std::to_string(material->effect().desc().patchVertices));
-        mMeshes.push_back(std::make_unique<GpuMesh>(GpuMesh::upload(mesh, o.name)));
         RenderObject r;
         r.name = o.name;
-        r.mesh = mMeshes.back().get();
+        r.mesh = mesh;
         r.material = material;
         r.model = o.transform.matrix();
         r.worldBounds = transformBounds(r.mesh->bounds, r.model);
@@ -100,6 +83,18 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
         r.slot = static_cast<int>(mObjects.size());
         mObjects.push_back(r);
     };
+    auto upload = [&](const describe::Object& o, const asset::MeshData& mesh) -> const GpuMesh* {
+        if (mesh.vertices.empty() || mesh.indices.empty()) {
+            d.error(o.pos, "object '" + o.name + "' has an empty mesh");
+            return nullptr;
+        }
+        mMeshes.push_back(std::make_unique<GpuMesh>(GpuMesh::upload(mesh, o.name)));
+        return mMeshes.back().get();
+    };
+    auto addObject = [&](const describe::Object& o, const asset::MeshData& mesh, effect::Material* material) {
+        if (const GpuMesh* uploaded = upload(o, mesh)) placeObject(o, uploaded, material);
+    };
+    std::map<std::string, const GpuMesh*> procedural;  // by parameters (scene::meshKey)
 
     mSceneFiles = {mLibrary.roots().resolve(scenePath), mLibrary.roots().resolve(mScene.pipeline)};
     if (mScene.environment.source == EnvironmentSource::Image) mSceneFiles.push_back(mLibrary.roots().resolve(mScene.environment.image));
@@ -116,7 +111,10 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
             continue;
         }
         if (o.mesh.kind != describe::MeshKind::Model) {
-            addObject(o, scene::makeMesh(o.mesh), *material);
+            const std::string key = scene::meshKey(o.mesh);
+            auto [it, inserted] = procedural.try_emplace(key, nullptr);
+            if (inserted) it->second = upload(o, scene::makeMesh(o.mesh));
+            if (it->second) placeObject(o, it->second, *material);
             continue;
         }
         auto model = asset::importModel(mLibrary.roots().resolve(o.mesh.model));
@@ -156,7 +154,11 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
 
     mFrameBuffer = gl::Buffer("frame block", sizeof(FrameBlock));
     mLightsBuffer = gl::Buffer("lights block", sizeof(LightsBlock));
-    mObjectBuffer = gl::Buffer("object blocks", static_cast<std::size_t>(kObjectStride) * std::max<std::size_t>(1, mObjects.size()));
+    {
+        std::vector<const GpuMesh*> meshes;
+        for (const auto& m : mMeshes) meshes.push_back(m.get());
+        mWorld.build(mObjects, meshes);
+    }
     mShadowBuffer = gl::Buffer("shadow block", sizeof(ShadowBlock));
     mEmptyVertexArray = gl::VertexArray("fullscreen triangle");
     d.append(mEnvironment.prepare(mLibrary, mState, readsDfgTable()));
@@ -243,7 +245,8 @@ void Renderer::bindEngineTextures(const effect::CompiledProgram& program) {
                       mLibrary.textures().sampler({describe::Filter::Trilinear, describe::Wrap::Clamp, 1.0f}));
 }
 
-void Renderer::drawObject(const RenderObject& object, describe::PassKind pass, GLsizei instances, bool wireframe) {
+void Renderer::drawBatch(const Batch& batch, describe::PassKind pass, bool wireframe) {
+    const RenderObject& object = *batch.object;
     // Built at load or when a switch changed (never here): a failure was reported then.
     const effect::CompiledProgram* program = object.material->drawProgram(pass);
     if (!program) return;
@@ -257,14 +260,21 @@ void Renderer::drawObject(const RenderObject& object, describe::PassKind pass, G
     mState.apply(rs);
     object.material->bind(mState);
     bindEngineTextures(*program);
-    mState.bindUniformBuffer(effect::block::kObject, mObjectBuffer.id(), object.slot * kObjectStride, sizeof(ObjectBlock));
+    mWorld.bind(mState);
     mState.bindVertexArray(object.mesh->vertexArray.id());
     GLenum mode = GL_TRIANGLES;
     if (object.mesh->patches) {
         mState.setPatchVertices(object.mesh->patchVertices);
         mode = GL_PATCHES;
     }
-    mState.drawElements(mode, object.mesh->indexCount, instances);
+    mState.drawElements(mode, object.mesh->indexCount, batch.count, batch.first);
+}
+
+int Renderer::drawObjects(describe::PassKind pass, const std::function<bool(const RenderObject&)>& wanted, const glm::mat4* cull, PassCounters& counters) {
+    const std::vector<Batch> batches = mWorld.collect(mObjects, pass, wanted, cull, DrawOrder::State, mScene.camera.position, counters);
+    for (const Batch& b : batches) drawBatch(b, pass, false);
+    counters.draws += static_cast<int>(batches.size());
+    return static_cast<int>(batches.size());
 }
 
 void Renderer::runScenePass(const PassDesc& pass, const FrameSettings& settings) {
@@ -284,16 +294,16 @@ void Renderer::runScenePass(const PassDesc& pass, const FrameSettings& settings)
     FrameSettings sized = settings;
     sized.width = target->width;
     sized.height = target->height;
-    setFrameBlock(cameraFrame(sized));
-    std::vector<const RenderObject*> queue;
-    for (const RenderObject& o : mObjects)
-        if (o.queue == pass.queue) queue.push_back(&o);
-    if (pass.queue == describe::Queue::Transparent) {
-        const glm::vec3 eye = mScene.camera.position;
-        auto distance = [&](const RenderObject* o) { return glm::length((o->worldBounds.min + o->worldBounds.max) * 0.5f - eye); };
-        std::stable_sort(queue.begin(), queue.end(), [&](auto* a, auto* b) { return distance(a) > distance(b); });
-    }
-    for (const RenderObject* o : queue) drawObject(*o, describe::PassKind::Forward, 1, settings.wireframe);
+    const FrameBlock frame = cameraFrame(sized);
+    setFrameBlock(frame);
+    PassCounters counters{pass.name.empty() ? std::string(enumName(pass.queue)) : pass.name};
+    const describe::Queue queue = pass.queue;
+    const DrawOrder order = queue == describe::Queue::Transparent ? DrawOrder::BackToFront : DrawOrder::State;
+    const std::vector<Batch> batches = mWorld.collect(mObjects, describe::PassKind::Forward, [queue](const RenderObject& o) { return o.queue == queue; },
+                                                      &frame.viewProjection, order, mScene.camera.position, counters);
+    for (const Batch& b : batches) drawBatch(b, describe::PassKind::Forward, settings.wireframe);
+    counters.draws = static_cast<int>(batches.size());
+    mCounters.push_back(std::move(counters));
 }
 
 void Renderer::runCopyPass(const PassDesc& pass) {
@@ -377,13 +387,10 @@ void Renderer::render(const FrameSettings& settings) {
     gl::DebugGroup frameGroup("frame");
     mTargets.resize(mPipeline, settings.width, settings.height);
     poseModels(settings.time);
-    // Per-object blocks: written once per frame, bound by range per draw.
-    std::vector<std::uint8_t> objects(static_cast<std::size_t>(kObjectStride) * std::max<std::size_t>(1, mObjects.size()));
-    for (const RenderObject& o : mObjects) {
-        ObjectBlock b{o.model, glm::inverseTranspose(o.model)};
-        std::memcpy(objects.data() + static_cast<std::size_t>(o.slot) * kObjectStride, &b, sizeof b);
-    }
-    mObjectBuffer.update(0, objects.size(), objects.data());
+    // Object blocks: only those whose transform changed since the last frame are written.
+    mWorld.beginFrame();
+    mWorld.update(mObjects);
+    mCounters.clear();
     mTimings.clear();
     // The environment follows its sun: an edit of either rebuilds it here (a failure is reported once). A
     // build shows in the timings as its own entry.
@@ -411,7 +418,8 @@ void Renderer::render(const FrameSettings& settings) {
         switch (pass.type) {
             case PassType::Shadows: {
                 mCameraFrame = cameraFrame(settings);
-                mShadows->render(*this, mObjects, mScene, settings.time);
+                const ShadowStats shadowStats = mShadows->render(*this, mObjects, mScene, settings.time);
+                mCounters.insert(mCounters.end(), shadowStats.passes.begin(), shadowStats.passes.end());
                 mShadowSlopeBias = 0.0f;
                 uploadLights();
                 break;
@@ -438,6 +446,7 @@ void Renderer::render(const FrameSettings& settings) {
         }
         mTimings.push_back(timing);
     }
+    mWorld.endFrame();
 }
 
 std::vector<float> Renderer::readTargetFloat(const std::string& target, int& width, int& height) {

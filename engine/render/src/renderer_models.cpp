@@ -10,7 +10,6 @@
 
 namespace tessera::render {
 
-asset::Bounds transformBounds(const asset::Bounds& b, const glm::mat4& m);  // renderer.cpp
 
 namespace {
 // glTF's photometric units are the scene's: a point or spot light's intensity (candela) is its power at 1 m

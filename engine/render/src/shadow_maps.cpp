@@ -43,23 +43,6 @@ std::array<glm::mat4, 6> cubeFaceViews(glm::vec3 p) {
 
 glm::vec3 upFor(glm::vec3 direction) { return std::abs(direction.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0); }
 
-// Conservative: false only when all 8 corners lie outside one clip plane.
-bool boundsTouch(const glm::mat4& viewProjection, const asset::Bounds& b) {
-    int outside[6] = {};
-    for (int i = 0; i < 8; ++i) {
-        const glm::vec4 c = viewProjection * glm::vec4((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z, 1.0f);
-        outside[0] += c.x < -c.w;
-        outside[1] += c.x > c.w;
-        outside[2] += c.y < -c.w;
-        outside[3] += c.y > c.w;
-        outside[4] += c.z < -c.w;
-        outside[5] += c.z > c.w;
-    }
-    for (int o : outside)
-        if (o == 8) return false;
-    return true;
-}
-
 bool withinRange(const describe::Light& light, const asset::Bounds& b) {
     if (light.type == describe::LightType::Directional) return true;
     const glm::vec3 closest = glm::clamp(light.position, b.min, b.max);
@@ -303,6 +286,7 @@ ShadowStats ShadowMaps::render(Renderer& renderer, const std::vector<RenderObjec
         }
         gl::DebugGroup group("shadow " + light.name);
         renderer.setShadowSlopeBias(light.shadow.slopeBias);
+        PassCounters counters{"shadow " + light.name};
         for (int c = 0; c < (slot.cube ? 1 : slot.cascades); ++c) {
             std::size_t mapKey = key;
             if (!slot.cube) hashFloats(mapKey, &slot.viewProjection[static_cast<std::size_t>(c)][0][0], 16);
@@ -312,11 +296,15 @@ ShadowStats ShadowMaps::render(Renderer& renderer, const std::vector<RenderObjec
                 ++stats.mapsCached;
                 continue;
             }
-            if (slot.cube) renderCube(slot, renderer, objects, light, stats);
-            else render2D(slot, c, renderer, objects, stats);
+            if (slot.cube) renderCube(slot, renderer, objects, light, counters);
+            else render2D(slot, c, renderer, counters);
             cached = mapKey;
             ++slot.renders;
             ++stats.mapsRendered;
+        }
+        if (counters.candidates > 0 || counters.draws > 0) {
+            stats.draws += counters.draws;
+            stats.passes.push_back(std::move(counters));
         }
     }
     return stats;
@@ -340,7 +328,7 @@ FrameBlock shadowFrame(const FrameBlock& camera, const ShadowSlot& slot, float f
 }
 }  // namespace
 
-void ShadowMaps::render2D(ShadowSlot& slot, int cascade, Renderer& renderer, const std::vector<RenderObject>& objects, ShadowStats& stats) {
+void ShadowMaps::render2D(ShadowSlot& slot, int cascade, Renderer& renderer, PassCounters& counters) {
     gl::StateTracker& state = renderer.state();
     const glm::mat4& viewProjection = slot.viewProjection[static_cast<std::size_t>(cascade)];
     FrameBlock frame = shadowFrame(renderer.cameraFrameBlock(), slot, slot.farPlane);
@@ -355,15 +343,11 @@ void ShadowMaps::render2D(ShadowSlot& slot, int cascade, Renderer& renderer, con
     open.depthWrite = true;
     state.apply(open);
     target.clearDepth(1.0f);
-    for (const RenderObject& o : objects) {
-        if (!o.castShadows || !boundsTouch(viewProjection, o.worldBounds)) continue;
-        renderer.drawObject(o, describe::PassKind::Shadow, 1, false);
-        ++stats.draws;
-    }
+    renderer.drawObjects(describe::PassKind::Shadow, [](const RenderObject& o) { return o.castShadows; }, &viewProjection, counters);
 }
 
 void ShadowMaps::renderCube(ShadowSlot& slot, Renderer& renderer, const std::vector<RenderObject>& objects, const describe::Light& light,
-                            ShadowStats& stats) {
+                            PassCounters& counters) {
     gl::StateTracker& state = renderer.state();
     state.viewport(0, 0, slot.size, slot.size);
     gl::RasterState open;
@@ -396,11 +380,8 @@ void ShadowMaps::renderCube(ShadowSlot& slot, Renderer& renderer, const std::vec
             fbo.clearDepth(1.0f);
             block.faceInfo = {f, 1 << f, slot.layer * 6, 0};
             renderer.setShadowBlock(block);
-            for (const RenderObject& o : objects) {
-                if (!o.castShadows || !(facesOf(o) & (1 << f))) continue;
-                renderer.drawObject(o, describe::PassKind::ShadowCubeFace, 1, false);
-                ++stats.draws;
-            }
+            renderer.drawObjects(describe::PassKind::ShadowCubeFace, [](const RenderObject& o) { return o.castShadows; },
+                                 &block.faceViewProjection[f], counters);
         }
         return;
     }
@@ -408,20 +389,28 @@ void ShadowMaps::renderCube(ShadowSlot& slot, Renderer& renderer, const std::vec
     state.apply(open);
     // The layered attachment spans every cube of the array: clear only this light's six layers.
     mMapsCube.clearDepthLayers(slot.layer * 6, 6, 1.0f);
+    // One draw per caster and face mask (the mask is in the shadow block); casters that touch no face are culled.
+    const describe::PassKind pass = cubePass(method);
     for (const RenderObject& o : objects) {
         if (!o.castShadows) continue;
+        ++counters.candidates;
         const int mask = facesOf(o);
-        if (mask == 0) continue;
-        block.faceInfo = {0, mask, slot.layer * 6, 0};
+        if (mask == 0 && renderer.world().culling) {
+            ++counters.culled;
+            continue;
+        }
+        block.faceInfo = {0, mask == 0 ? 0x3f : mask, slot.layer * 6, 0};
         int instances = 0;
         for (int f = 0; f < 6; ++f)
-            if (mask & (1 << f)) {
+            if (block.faceInfo.y & (1 << f)) {
                 block.faceList[instances / 4][instances % 4] = f;
                 ++instances;
             }
         renderer.setShadowBlock(block);
-        renderer.drawObject(o, cubePass(method), method == CubeMethod::Instanced ? instances : 1, false);
-        ++stats.draws;
+        const int count = method == CubeMethod::Instanced ? instances : 1;
+        renderer.drawBatch({&o, renderer.world().repeat(o, count), count}, pass, false);
+        ++counters.drawn;
+        ++counters.draws;
     }
 }
 

@@ -1,6 +1,7 @@
 #include "tessera/scene/procedural.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include <glm/gtc/constants.hpp>
 
@@ -169,6 +170,27 @@ MeshData makeMesh(const MeshSpec& spec) {
         for (auto& v : mesh.vertices) v.uv *= spec.uvScale;
     for (auto& v : mesh.vertices) v.uv1 = v.uv;  // one coordinate set: the second is the first
     return mesh;
+}
+
+std::string meshKey(const describe::MeshSpec& spec) {
+    // Only what makeMesh reads for the kind; floats in hexadecimal so equal keys mean equal bits.
+    std::string key = std::to_string(static_cast<int>(spec.kind));
+    auto add = [&key](float v) {
+        char buffer[32];
+        std::snprintf(buffer, sizeof buffer, " %a", static_cast<double>(v));
+        key += buffer;
+    };
+    auto addInt = [&key](int v) { key += " " + std::to_string(v); };
+    switch (spec.kind) {
+        case describe::MeshKind::PatchGrid: add(spec.size.x), add(spec.size.y), addInt(spec.cells.x), addInt(spec.cells.y); break;
+        case describe::MeshKind::Sphere: add(spec.radius), addInt(spec.segments), addInt(spec.rings); break;
+        case describe::MeshKind::Box: add(spec.boxSize.x), add(spec.boxSize.y), add(spec.boxSize.z); break;
+        case describe::MeshKind::Cylinder: add(spec.radius), add(spec.height), addInt(spec.segments); break;
+        case describe::MeshKind::Model: key += " " + spec.model; break;
+    }
+    add(spec.uvScale.x);
+    add(spec.uvScale.y);
+    return key;
 }
 
 }  // namespace tessera::scene

@@ -53,9 +53,32 @@ public:
     Buffer(std::string_view label, std::span<const T> items) : Buffer(label, items.size_bytes(), items.data()) {}
     void update(std::size_t offset, std::size_t bytes, const void* data) const;
     [[nodiscard]] std::size_t size() const { return mSize; }
+    // Immutable storage mapped once for writing, persistently and coherently (glMapNamedBufferRange with
+    // MAP_PERSISTENT | MAP_COHERENT): the CPU writes through mapped() with no GL call; fences keep it from
+    // writing what the GPU still reads.
+    [[nodiscard]] static Buffer persistent(std::string_view label, std::size_t bytes);
+    [[nodiscard]] std::uint8_t* mapped() const { return mMapped; }
 
 private:
     std::size_t mSize = 0;
+    std::uint8_t* mMapped = nullptr;  // unmapped with the buffer's deletion
+};
+
+// A fence (glFenceSync): wait() blocks until the GPU passed the commands issued before it.
+class Fence {
+public:
+    Fence() = default;
+    ~Fence();
+    Fence(const Fence&) = delete;
+    Fence& operator=(const Fence&) = delete;
+    Fence(Fence&& other) noexcept : mSync(other.mSync) { other.mSync = nullptr; }
+    Fence& operator=(Fence&& other) noexcept;
+    void place();                 // a new fence after the commands issued so far (replaces the old one)
+    void wait();                  // blocks until it signalled (flushing first); no-op when none was placed
+    [[nodiscard]] bool placed() const { return mSync != nullptr; }
+
+private:
+    GLsync mSync = nullptr;
 };
 
 class VertexArray : public Handle<VertexArrayTraits> {
@@ -66,6 +89,9 @@ public:
     void attribute(GLuint location, GLint components, GLuint offset) const;
     void vertexBuffer(const Buffer& buffer, GLsizei stride) const;
     void indexBuffer(const Buffer& buffer) const;
+    // Unsigned integer attribute `location` read once per instance (divisor 1) from binding 1 - the engine's
+    // per-instance object index.
+    void instanceAttribute(GLuint location, const Buffer& buffer) const;
 };
 
 class Texture : public Handle<TextureTraits> {

@@ -46,7 +46,9 @@ public:
     void invalidate();
 
     // Work, issued through the same object that tracks what is bound (one per context).
-    void drawElements(GLenum mode, GLsizei indexCount, GLsizei instances);  // 32-bit indices from offset 0
+    // 32-bit indices from offset 0; instance attributes start at `baseInstance` (gl_InstanceID still counts from 0).
+    void drawElements(GLenum mode, GLsizei indexCount, GLsizei instances, GLuint baseInstance = 0);
+    void bindStorageBuffer(int binding, GLuint buffer);
     void drawArrays(GLenum mode, GLsizei vertexCount);
     void dispatch(GLuint groupsX, GLuint groupsY, GLuint groupsZ);
     void memoryBarrier(GLbitfield barriers);
@@ -69,6 +71,7 @@ private:
         GLsizeiptr size = -1;
     };
     std::array<UniformBinding, kMaxUniformBindings> mUniforms{};
+    std::array<GLuint, 8> mStorage{};
     struct ImageBinding {
         GLuint texture = ~0u;
         GLenum access = 0;

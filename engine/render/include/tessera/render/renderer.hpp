@@ -16,6 +16,7 @@
 #include "tessera/render/gpu_timers.hpp"
 #include "tessera/describe/pipeline_desc.hpp"
 #include "tessera/render/render_targets.hpp"
+#include "tessera/render/render_world.hpp"
 #include "tessera/render/shadow_maps.hpp"
 #include "tessera/describe/scene_desc.hpp"
 
@@ -30,7 +31,7 @@ struct RenderObject {
     describe::Queue queue = describe::Queue::Opaque;
     bool castShadows = true;
     bool animated = false;  // its effect or its model's animation moves it with time (re-rendered into shadows every frame)
-    int slot = 0;           // index of its range in the per-object uniform buffer
+    int slot = 0;           // index of its block in the render world's object buffer
     int instance = -1;      // the model instance it belongs to (Renderer::models()), -1 for none
     int node = -1;          // the node of that model that places it
 };
@@ -95,8 +96,16 @@ public:
     [[nodiscard]] gl::StateTracker& state() { return mState; }
     [[nodiscard]] std::vector<effect::Material*>& postMaterials() { return mPostMaterials; }
 
-    // Draws one object with the given pass variant; used by the scene queues and the shadow passes.
-    void drawObject(const RenderObject& object, describe::PassKind pass, GLsizei instances, bool wireframe);
+    // Draws a batch with the given pass variant: its object's mesh and material, `batch.count` instances whose
+    // object indices start at `batch.first` in the world's ring. Used by the scene queues and the shadow passes.
+    void drawBatch(const Batch& batch, describe::PassKind pass, bool wireframe);
+    // Collects and draws: the objects `wanted` accepts that touch `cull` (null: no test), in state order.
+    // Returns the draw calls made.
+    int drawObjects(describe::PassKind pass, const std::function<bool(const RenderObject&)>& wanted, const glm::mat4* cull, PassCounters& counters);
+    [[nodiscard]] RenderWorld& world() { return mWorld; }
+    // Per pass of the last frame: objects wanted, culled, drawn and draw calls (shadow views summed per light).
+    [[nodiscard]] const std::vector<PassCounters>& counters() const { return mCounters; }
+    [[nodiscard]] std::vector<PassCounters>& counters() { return mCounters; }
     void setFrameBlock(const FrameBlock& frame);
     void setShadowBlock(const ShadowBlock& block);
     // Slope-scaled depth bias (polygon offset factor) applied to shadow pass draws; 0 turns it off.
@@ -132,7 +141,8 @@ private:
     gl::StateTracker& mState;
     gl::Buffer mFrameBuffer;
     gl::Buffer mLightsBuffer;
-    gl::Buffer mObjectBuffer;
+    RenderWorld mWorld;
+    std::vector<PassCounters> mCounters;
     gl::Buffer mShadowBuffer;
     gl::VertexArray mEmptyVertexArray;
     std::unique_ptr<ShadowMaps> mShadows;

@@ -10,6 +10,7 @@
 #include "tessera/asset/mesh_data.hpp"
 #include "tessera/gl/objects.hpp"
 #include "tessera/render/blocks.hpp"
+#include "tessera/render/render_world.hpp"
 #include "tessera/describe/scene_desc.hpp"
 
 namespace tessera::render {
@@ -48,6 +49,7 @@ struct ShadowStats {
     int mapsRendered = 0;
     int mapsCached = 0;
     int draws = 0;
+    std::vector<PassCounters> passes;  // per light whose map was rendered: its views' objects (summed over cascades / faces)
 };
 
 class ShadowMaps {
@@ -78,9 +80,9 @@ private:
     CubeMethod methodFor(const describe::Light& light) const;
     // The 2D maps' matrices for this frame (cascades follow the camera, snapped to whole texels).
     void place2D(ShadowSlot& slot, const describe::Light& light, const asset::Bounds& casterBounds, const FrameBlock& camera) const;
-    void render2D(ShadowSlot& slot, int cascade, Renderer& renderer, const std::vector<RenderObject>& objects, ShadowStats& stats);
+    void render2D(ShadowSlot& slot, int cascade, Renderer& renderer, PassCounters& counters);
     void renderCube(ShadowSlot& slot, Renderer& renderer, const std::vector<RenderObject>& objects, const describe::Light& light,
-                    ShadowStats& stats);
+                    PassCounters& counters);
     std::vector<ShadowSlot> mSlots;
     gl::Texture mMaps2D;
     gl::Texture mMapsCube;

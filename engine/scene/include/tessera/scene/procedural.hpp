@@ -1,5 +1,7 @@
 #pragma once
 // Procedural meshes with normals, tangents (+U) and bitangents (+V).
+#include <string>
+
 #include "tessera/asset/mesh_data.hpp"
 #include "tessera/describe/scene_desc.hpp"
 
@@ -13,5 +15,7 @@ namespace tessera::scene {
 [[nodiscard]] asset::MeshData makeCylinder(float radius, float height, int segments);
 // The spec's mesh (not models: those come from asset::importModel).
 [[nodiscard]] asset::MeshData makeMesh(const describe::MeshSpec& spec);
+// Equal for two specs exactly when makeMesh makes the same mesh of them (objects then share one GPU mesh).
+[[nodiscard]] std::string meshKey(const describe::MeshSpec& spec);
 
 }  // namespace tessera::scene

@@ -1,0 +1,99 @@
+#pragma once
+// The scene's objects as the GPU sees them, built once per scene load:
+// - every object's block (model and normal matrix) in one storage buffer, written only where a transform
+//   changed since the last frame (the bytes are counted);
+// - draw lists per view: the objects a pass wants, culled against the view's frustum, sorted by state (program,
+//   material, mesh, then front to back) and cut into batches of one mesh + material, each drawn once,
+//   instanced, its instances' object indices written to a persistently mapped, fenced ring;
+// - counters per pass (candidates, culled, drawn, draw calls) for render --stats, the game and bench.
+// The one-by-one path (batches of one, `instancing = false`) draws the same sorted items one draw each: the
+// reference the instanced path must match pixel for pixel.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "tessera/asset/mesh_data.hpp"
+#include "tessera/describe/effect_desc.hpp"
+#include "tessera/gl/objects.hpp"
+#include "tessera/gl/render_state.hpp"
+
+namespace tessera::render {
+
+struct RenderObject;
+struct GpuMesh;
+
+// Conservative frustum test: false only when all 8 corners of `b` lie outside one clip plane of `viewProjection`.
+[[nodiscard]] bool boundsTouch(const glm::mat4& viewProjection, const asset::Bounds& b);
+// The axis-aligned box of `b` moved by `m`.
+[[nodiscard]] asset::Bounds transformBounds(const asset::Bounds& b, const glm::mat4& m);
+
+struct PassCounters {
+    std::string pass;
+    int candidates = 0;  // objects the pass wanted (its queue, shadow casters in range)
+    int culled = 0;      // of those, outside the view
+    int drawn = 0;       // instances drawn
+    int draws = 0;       // draw calls
+};
+
+// One draw: `count` instances of `object`'s mesh and material, their object indices at `first` in the ring.
+struct Batch {
+    const RenderObject* object = nullptr;
+    GLuint first = 0;
+    GLsizei count = 0;
+};
+
+enum class DrawOrder { State, BackToFront };
+
+class RenderWorld {
+public:
+    static constexpr GLuint kInstanceLocation = 7;  // shaders/include/tessera/object.glsl
+    static constexpr int kObjectBinding = 0;        // its storage buffer binding
+
+    // Buffers for `objects`, and the per-instance attribute on every mesh's vertex array.
+    void build(const std::vector<RenderObject>& objects, const std::vector<const GpuMesh*>& meshes);
+    // Start of a frame: the ring segment about to be reused is waited for (its fence).
+    void beginFrame();
+    // End of a frame: a fence after its draws.
+    void endFrame();
+    // Writes the blocks of objects whose matrix changed since they were last written (and refreshes their
+    // world bounds); the first call writes all. Returns the bytes written.
+    std::size_t update(std::vector<RenderObject>& objects);
+    [[nodiscard]] std::size_t bytesUploaded() const { return mLastUpload; }
+    [[nodiscard]] std::size_t totalBytesUploaded() const { return mTotalUpload; }
+    void bind(gl::StateTracker& state) const;
+
+    // The batches of the objects `wanted` accepts that touch `viewProjection` (no test when `cull` is null),
+    // drawn with pass variant `pass`. Fills `counters` (except draws, which the executor counts).
+    std::vector<Batch> collect(const std::vector<RenderObject>& objects, describe::PassKind pass, const std::function<bool(const RenderObject&)>& wanted,
+                               const glm::mat4* cull, DrawOrder order, const glm::vec3& eye, PassCounters& counters);
+    // `count` copies of one object's index (the instanced cube-shadow method: one instance per face).
+    [[nodiscard]] GLuint repeat(const RenderObject& object, int count);
+
+    // Instancing off: every batch holds one object (the reference path). Culling off: nothing is culled.
+    bool instancing = true;
+    bool culling = true;
+
+private:
+    GLuint write(const std::uint32_t* indices, std::size_t count);
+    void grow(std::size_t needed);
+
+    gl::Buffer mObjects;      // ObjectBlock per object slot
+    std::vector<glm::mat4> mWritten;  // the matrix each slot was last written with
+    bool mWrittenValid = false;
+    std::size_t mLastUpload = 0, mTotalUpload = 0;
+
+    static constexpr int kSegments = 3;  // frames in flight in the instance ring
+    gl::Buffer mInstances;               // persistent, coherent: kSegments segments of mSegmentSize indices
+    std::size_t mSegmentSize = 0;        // indices per segment
+    int mSegment = 0;
+    std::size_t mCursor = 0;             // indices written in the current segment
+    std::array<gl::Fence, kSegments> mFences;
+    std::vector<const GpuMesh*> mMeshes;
+    std::vector<std::uint32_t> mScratch;
+};
+
+}  // namespace tessera::render

@@ -1,0 +1,174 @@
+#include "tessera/render/render_world.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <unordered_map>
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "tessera/gl/loader.hpp"
+#include "tessera/render/blocks.hpp"
+#include "tessera/render/gpu_mesh.hpp"
+#include "tessera/render/renderer.hpp"
+
+namespace tessera::render {
+
+bool boundsTouch(const glm::mat4& viewProjection, const asset::Bounds& b) {
+    int outside[6] = {};
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec4 c = viewProjection * glm::vec4((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z, 1.0f);
+        outside[0] += c.x < -c.w;
+        outside[1] += c.x > c.w;
+        outside[2] += c.y < -c.w;
+        outside[3] += c.y > c.w;
+        outside[4] += c.z < -c.w;
+        outside[5] += c.z > c.w;
+    }
+    for (int o : outside)
+        if (o == 8) return false;
+    return true;
+}
+
+asset::Bounds transformBounds(const asset::Bounds& b, const glm::mat4& m) {
+    asset::Bounds out{glm::vec3(1e30f), glm::vec3(-1e30f)};
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec3 corner{(i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z};
+        const glm::vec3 p = glm::vec3(m * glm::vec4(corner, 1.0f));
+        out.min = glm::min(out.min, p);
+        out.max = glm::max(out.max, p);
+    }
+    return out;
+}
+
+void RenderWorld::build(const std::vector<RenderObject>& objects, const std::vector<const GpuMesh*>& meshes) {
+    mObjects = gl::Buffer("object blocks", sizeof(ObjectBlock) * std::max<std::size_t>(1, objects.size()));
+    mWritten.assign(objects.size(), glm::mat4(0.0f));
+    mWrittenValid = false;
+    mMeshes = meshes;
+    // Every object once per view is the common case: room for the camera and a few shadow views per frame.
+    grow(std::max<std::size_t>(1024, objects.size() * 4));
+}
+
+void RenderWorld::grow(std::size_t needed) {
+    for (gl::Fence& f : mFences) f.wait();  // the old ring may still be read
+    mSegmentSize = needed;
+    mInstances = gl::Buffer::persistent("instance object indices", mSegmentSize * kSegments * sizeof(std::uint32_t));
+    for (const GpuMesh* mesh : mMeshes) mesh->vertexArray.instanceAttribute(kInstanceLocation, mInstances);
+    mSegment = 0;
+    mCursor = 0;
+}
+
+void RenderWorld::beginFrame() {
+    mSegment = (mSegment + 1) % kSegments;
+    mFences[static_cast<std::size_t>(mSegment)].wait();
+    mCursor = 0;
+}
+
+void RenderWorld::endFrame() { mFences[static_cast<std::size_t>(mSegment)].place(); }
+
+std::size_t RenderWorld::update(std::vector<RenderObject>& objects) {
+    mLastUpload = 0;
+    if (objects.size() != mWritten.size()) return 0;  // build() was not called for these objects
+    std::size_t runStart = 0, runLength = 0;
+    std::vector<ObjectBlock> run;
+    auto flush = [&] {
+        if (runLength == 0) return;
+        mObjects.update(runStart * sizeof(ObjectBlock), runLength * sizeof(ObjectBlock), run.data());
+        mLastUpload += runLength * sizeof(ObjectBlock);
+        run.clear();
+        runLength = 0;
+    };
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+        RenderObject& o = objects[i];
+        const std::size_t slot = static_cast<std::size_t>(o.slot);
+        if (mWrittenValid && mWritten[slot] == o.model) continue;
+        // Contiguous changed slots go up in one call.
+        if (runLength > 0 && runStart + runLength != slot) flush();
+        if (runLength == 0) runStart = slot;
+        run.push_back({o.model, glm::inverseTranspose(o.model)});
+        ++runLength;
+        mWritten[slot] = o.model;
+        o.worldBounds = transformBounds(o.mesh->bounds, o.model);
+    }
+    flush();
+    mWrittenValid = true;
+    mTotalUpload += mLastUpload;
+    return mLastUpload;
+}
+
+void RenderWorld::bind(gl::StateTracker& state) const { state.bindStorageBuffer(kObjectBinding, mObjects.id()); }
+
+GLuint RenderWorld::write(const std::uint32_t* indices, std::size_t count) {
+    if (mCursor + count > mSegmentSize) {
+        // More instances this frame than the ring holds: a larger ring (rare; after it, frames fit).
+        gl::finish();
+        grow(std::max(mSegmentSize * 2, mCursor + count));
+    }
+    const std::size_t first = static_cast<std::size_t>(mSegment) * mSegmentSize + mCursor;
+    std::memcpy(mInstances.mapped() + first * sizeof(std::uint32_t), indices, count * sizeof(std::uint32_t));
+    mCursor += count;
+    return static_cast<GLuint>(first);
+}
+
+GLuint RenderWorld::repeat(const RenderObject& object, int count) {
+    mScratch.assign(static_cast<std::size_t>(std::max(1, count)), static_cast<std::uint32_t>(object.slot));
+    return write(mScratch.data(), mScratch.size());
+}
+
+std::vector<Batch> RenderWorld::collect(const std::vector<RenderObject>& objects, describe::PassKind pass,
+                                        const std::function<bool(const RenderObject&)>& wanted, const glm::mat4* cull, DrawOrder order,
+                                        const glm::vec3& eye, PassCounters& counters) {
+    struct Item {
+        const RenderObject* object;
+        const void* program;
+        float distance;
+    };
+    std::vector<Item> items;
+    std::unordered_map<const effect::Material*, const void*> programs;  // resolved once per material, not per object
+    for (const RenderObject& o : objects) {
+        if (!wanted(o)) continue;
+        ++counters.candidates;
+        // Displaced geometry (tessellated or animated effects) may leave its mesh's box: never culled here (its
+        // effect culls its own patches).
+        const bool displaced = o.mesh->patches || o.animated;
+        if (culling && cull && !displaced && !boundsTouch(*cull, o.worldBounds)) {
+            ++counters.culled;
+            continue;
+        }
+        auto [it, inserted] = programs.try_emplace(o.material, nullptr);
+        if (inserted) it->second = o.material->drawProgram(pass);
+        if (!it->second) continue;  // its program failed to build: reported then, never drawn
+        const glm::vec3 centre = (o.worldBounds.min + o.worldBounds.max) * 0.5f;
+        items.push_back({&o, it->second, glm::length(centre - eye)});
+    }
+    if (order == DrawOrder::BackToFront) {
+        std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.distance > b.distance; });
+    } else {
+        // State first (fewer program, material and mesh changes), then front to back (early depth rejection).
+        std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
+            if (a.program != b.program) return std::less<const void*>()(a.program, b.program);
+            if (a.object->material != b.object->material) return std::less<const void*>()(a.object->material, b.object->material);
+            if (a.object->mesh != b.object->mesh) return std::less<const void*>()(a.object->mesh, b.object->mesh);
+            return a.distance < b.distance;
+        });
+    }
+    std::vector<Batch> batches;
+    mScratch.resize(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) mScratch[i] = static_cast<std::uint32_t>(items[i].object->slot);
+    const GLuint first = write(mScratch.data(), mScratch.size());
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        const RenderObject* o = items[i].object;
+        if (instancing && !batches.empty()) {
+            Batch& last = batches.back();
+            if (last.object->mesh == o->mesh && last.object->material == o->material) {
+                ++last.count;
+                continue;
+            }
+        }
+        batches.push_back({o, first + static_cast<GLuint>(i), 1});
+    }
+    counters.drawn += static_cast<int>(items.size());
+    return batches;
+}
+
+}  // namespace tessera::render
