@@ -62,6 +62,21 @@ void Panels::sceneWindow(render::Renderer& renderer, effect::Library& library, C
         ImGui::SameLine();
         ImGui::Checkbox("GPU timers", &view.timing);
         stats.draw(renderer.timings());
+        // What each pass drew of the scene's objects (culling and instancing at work).
+        if (ImGui::BeginTable("objects", 5, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) {
+            for (const char* column : {"pass", "wanted", "culled", "drawn", "draws"}) ImGui::TableSetupColumn(column);
+            ImGui::TableHeadersRow();
+            for (const auto& c : renderer.counters()) {
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(c.pass.c_str());
+                for (int v : {c.candidates, c.culled, c.drawn, c.draws}) {
+                    ImGui::TableNextColumn();
+                    ImGui::Text("%d", v);
+                }
+            }
+            ImGui::EndTable();
+        }
     }
     if (header("Camera")) {
         const glm::vec3 p = camera.position();

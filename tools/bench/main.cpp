@@ -153,6 +153,9 @@ struct RunResult {
     std::vector<std::string> passes;
     std::vector<Stats> wall, gpu;
     Stats frame;
+    Stats submit;                               // CPU time inside Renderer::render (no glFinish in it)
+    std::vector<render::PassCounters> counters;  // of the last frame
+    std::size_t objects = 0;
 };
 
 std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, Options options, const std::vector<std::pair<std::string, std::string>>& sets,
@@ -189,7 +192,7 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         }
     render::FrameSettings frame{options.width, options.height};
     std::map<std::string, std::vector<double>> wall, gpu;
-    std::vector<double> frames;
+    std::vector<double> frames, submits;
     std::vector<std::string> order;
     const int total = options.warmup + 2 * options.frames + 1;  // + 1: the last frame's query results arrive then
     for (int i = 0; i < total; ++i) {
@@ -201,9 +204,11 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         if (options.rebuildEnvironment) (*renderer)->environment().invalidate();
         const auto start = std::chrono::steady_clock::now();
         (*renderer)->render(frame);
+        const double submitMs = millisecondsSince(start);
         gl::finish();
         const double ms = millisecondsSince(start);
         if (!measuring) continue;
+        if (queries) submits.push_back(submitMs);
         for (const auto& t : (*renderer)->timings()) {
             if (std::find(order.begin(), order.end(), t.name) == order.end()) order.push_back(t.name);
             if (queries && t.gpuMs >= 0.0) gpu[t.name].push_back(t.gpuMs);  // results arrive a frame or more later
@@ -212,7 +217,7 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         if (!queries) frames.push_back(ms);
     }
     std::fprintf(stderr, "\r%*s\r", 60, "");
-    RunResult result{label, order, {}, {}, stats(frames)};
+    RunResult result{label, order, {}, {}, stats(frames), stats(submits), (*renderer)->counters(), (*renderer)->objects().size()};
     for (const auto& name : order) {
         result.wall.push_back(stats(wall[name]));
         result.gpu.push_back(stats(gpu[name]));
@@ -341,7 +346,16 @@ int main(int argc, char** argv) {
                               {"gpu_ms", r.gpu[i].median}});
         }
         std::printf("  %-26s %12.3f   (%6.3f..%7.3f)\n", "frame", r.frame.median, r.frame.min, r.frame.max);
-        out["runs"].push_back({{"label", r.label}, {"frame_ms", r.frame.median}, {"passes", passes}});
+        std::printf("  %-26s %12.3f   (%6.3f..%7.3f)   time inside Renderer::render, no glFinish\n", "CPU submission", r.submit.median, r.submit.min,
+                    r.submit.max);
+        std::printf("  %zu objects:\n", r.objects);
+        nlohmann::json counters = nlohmann::json::array();
+        for (const auto& c : r.counters) {
+            std::printf("    %-24s %7d wanted %7d culled %7d drawn in %6d draws\n", c.pass.c_str(), c.candidates, c.culled, c.drawn, c.draws);
+            counters.push_back({{"pass", c.pass}, {"wanted", c.candidates}, {"culled", c.culled}, {"drawn", c.drawn}, {"draws", c.draws}});
+        }
+        out["runs"].push_back({{"label", r.label}, {"frame_ms", r.frame.median}, {"submit_ms", r.submit.median}, {"objects", r.objects},
+                               {"counters", counters}, {"passes", passes}});
     }
     if (results.size() > 1) {
         std::printf("\nratios against %s (frame, and per pass where both ran it):\n", results.front().label.c_str());

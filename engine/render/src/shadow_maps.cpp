@@ -302,10 +302,9 @@ ShadowStats ShadowMaps::render(Renderer& renderer, const std::vector<RenderObjec
             ++slot.renders;
             ++stats.mapsRendered;
         }
-        if (counters.candidates > 0 || counters.draws > 0) {
-            stats.draws += counters.draws;
-            stats.passes.push_back(std::move(counters));
-        }
+        if (counters.candidates == 0 && counters.draws == 0) counters.pass += " (cached)";
+        stats.draws += counters.draws;
+        stats.passes.push_back(std::move(counters));
     }
     return stats;
 }

@@ -1,0 +1,235 @@
+// The render world (#16): per-view culling at the frustum's edge, casters culled from the camera still casting,
+// instanced batches equal to one draw per object, only changed object blocks uploaded, and the solid builtin
+// textures sampled nearest.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "gl_fixture.hpp"
+#include "scene_gen.hpp"
+#include "tessera/render/blocks.hpp"
+
+namespace tessera::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+class RenderWorld : public GlTest {
+protected:
+    static constexpr int kWidth = 320, kHeight = 180;
+
+    std::string writeScene(const std::string& name, const std::string& text) {
+        const fs::path dir = fs::temp_directory_path() / "tessera_render_world_test";
+        fs::create_directories(dir);
+        const fs::path path = dir / name;
+        std::ofstream(path) << text;
+        return path.string();
+    }
+
+    std::unique_ptr<render::Renderer> load(const std::string& scene) {
+        if (!mLibrary) mLibrary = freshLibrary();
+        auto renderer = render::Renderer::create(*mLibrary, state(), scene, logger());
+        EXPECT_TRUE(renderer.ok()) << renderer.diagnostics().str();
+        return renderer ? renderer.take() : nullptr;
+    }
+
+    static const render::PassCounters* counters(const render::Renderer& r, const std::string& pass) {
+        for (const auto& c : r.counters())
+            if (c.pass == pass) return &c;
+        return nullptr;
+    }
+
+    static std::vector<float> hdr(render::Renderer& r) {
+        int w = 0, h = 0;
+        return r.readTargetFloat("hdr", w, h);
+    }
+
+    std::unique_ptr<effect::Library> mLibrary;
+};
+
+// A camera on +z looking at the origin; two thin boxes on the z = 0 plane, one whose left edge lies 5 cm inside
+// the right edge of the view, one 5 cm outside it.
+std::string edgeScene(float insideX, float outsideX) {
+    char text[2048];
+    std::snprintf(text, sizeof text,
+                  "schema: scene/1\n"
+                  "pipeline: tests/data/pipelines/hdr.pipeline.yaml\n"
+                  "camera: {position: [0, 0, 10], target: [0, 0, 0], fov: 40, near: 0.1, far: 50}\n"
+                  "ambient: [0.2, 0.2, 0.2]\n"
+                  "lights:\n"
+                  "  - {name: key, type: directional, direction: [0, 0, -1], color: [1, 1, 1], power: 1}\n"
+                  "objects:\n"
+                  "  - {name: inside, mesh: {type: box, size: [1, 1, 0.02]}, material: data/materials/white_plastic.material.yaml,"
+                  " transform: {position: [%.6f, 0, 0]}}\n"
+                  "  - {name: outside, mesh: {type: box, size: [1, 1, 0.02]}, material: data/materials/white_plastic.material.yaml,"
+                  " transform: {position: [%.6f, 0, 0]}}\n",
+                  static_cast<double>(insideX), static_cast<double>(outsideX));
+    return text;
+}
+
+TEST_F(RenderWorld, AnObjectJustInsideTheFrustumIsDrawnAndOneJustOutsideIsNot) {
+    // Half the view's width at distance 10 (the boxes' front faces are 1 cm nearer: 9.99 m).
+    const float edge = std::tan(glm::radians(20.0f)) * 9.99f * static_cast<float>(kWidth) / static_cast<float>(kHeight);
+    const std::string scene = writeScene("edge.scene.yaml", edgeScene(edge - 0.05f + 0.5f, edge + 0.05f + 0.5f));
+    auto r = load(scene);
+    ASSERT_TRUE(r);
+    r->render({kWidth, kHeight});
+    const render::PassCounters* opaque = counters(*r, "opaque");
+    ASSERT_NE(opaque, nullptr);
+    EXPECT_EQ(opaque->candidates, 2);
+    EXPECT_EQ(opaque->culled, 1) << "the box 5 cm outside the view is culled";
+    EXPECT_EQ(opaque->drawn, 1);
+    const std::vector<float> culled = hdr(*r);
+
+    // Its pixels: the inside box shows in the rightmost column at mid height (5 cm is ~1.3 px here); the
+    // background does not reach that brightness.
+    const std::size_t right = (static_cast<std::size_t>(kHeight / 2) * kWidth + (kWidth - 1)) * 4;
+    ASSERT_GT(culled.size(), right);
+    EXPECT_GT(culled[right], 0.25f) << "the box just inside the frustum was not drawn";
+
+    // Nothing visible was lost: with culling off both are drawn and the image is the same.
+    r->world().culling = false;
+    r->render({kWidth, kHeight});
+    EXPECT_EQ(counters(*r, "opaque")->drawn, 2);
+    EXPECT_EQ(culled, hdr(*r)) << "culling changed the image";
+
+    // Moved 10 cm left, the outside box enters the view and is drawn.
+    r->world().culling = true;
+    r->objects()[1].model = glm::translate(glm::mat4(1.0f), glm::vec3(edge - 0.05f + 0.5f, 0.0f, 0.0f));
+    r->render({kWidth, kHeight});
+    EXPECT_EQ(counters(*r, "opaque")->culled, 0);
+}
+
+TEST_F(RenderWorld, CastersCulledFromTheCameraStillCastIntoTheShadowViewsThatSeeThem) {
+    // The occluder hangs far above the camera's view; the sun straight above puts its shadow in the middle of it.
+    const std::string scene = writeScene("offscreen_caster.scene.yaml",
+                                         "schema: scene/1\n"
+                                         "pipeline: tests/data/pipelines/hdr.pipeline.yaml\n"
+                                         "camera: {position: [0, 3, 6], target: [0, 0, -1], fov: 40, near: 0.1, far: 60}\n"
+                                         "ambient: [0.1, 0.1, 0.1]\n"
+                                         "lights:\n"
+                                         "  - {name: sun, type: directional, direction: [0, -1, 0], color: [1, 1, 1], power: 2,"
+                                         " shadow: {size: 512, depth_bias: 0.01, pcf_radius: 1}}\n"
+                                         "  - {name: bulb, type: point, position: [0, 9, -2], color: [1, 1, 1], power: 0.5, range: 30,"
+                                         " attenuation: [1, 0, 0], shadow: {size: 256, depth_bias: 0.01}}\n"
+                                         "objects:\n"
+                                         "  - {name: floor, mesh: {type: box, size: [30, 0.2, 30]}, material: data/materials/white_plastic.material.yaml,"
+                                         " transform: {position: [0, -0.1, 0]}}\n"
+                                         "  - {name: occluder, mesh: {type: box, size: [2, 0.4, 2]}, material: data/materials/white_plastic.material.yaml,"
+                                         " transform: {position: [0, 8, -2]}}\n");
+    auto r = load(scene);
+    ASSERT_TRUE(r);
+    r->render({kWidth, kHeight});
+    const render::PassCounters* opaque = counters(*r, "opaque");
+    ASSERT_NE(opaque, nullptr);
+    EXPECT_EQ(opaque->culled, 1) << "the occluder is outside the camera's view";
+    const render::PassCounters* sun = counters(*r, "shadow sun");
+    ASSERT_NE(sun, nullptr);
+    EXPECT_EQ(sun->culled, 0) << "the sun's view sees the occluder";
+    EXPECT_EQ(sun->drawn, 2);
+    const render::PassCounters* bulb = counters(*r, "shadow bulb");
+    ASSERT_NE(bulb, nullptr);
+    EXPECT_GE(bulb->drawn, 2) << "the bulb's cube faces see floor and occluder";
+
+    // Under the occluder (world (0, 0, -2)) only ambient and the bulb's light arrive: far darker than beside it.
+    const describe::Camera& c = r->scene().camera;
+    const glm::mat4 viewProjection = c.projection(static_cast<float>(kWidth) / kHeight) * c.view();
+    auto at = [&](const std::vector<float>& image, glm::vec3 world) {
+        const glm::vec4 p = viewProjection * glm::vec4(world, 1.0f);
+        const int x = static_cast<int>((p.x / p.w * 0.5f + 0.5f) * kWidth), y = static_cast<int>((0.5f - p.y / p.w * 0.5f) * kHeight);
+        return image[(static_cast<std::size_t>(y) * kWidth + static_cast<std::size_t>(x)) * 4];
+    };
+    const std::vector<float> image = hdr(*r);
+    const float under = at(image, {0.0f, 0.0f, -2.0f}), beside = at(image, {3.0f, 0.0f, -2.0f});
+    EXPECT_LT(under, 0.5f * beside) << "under " << under << ", beside " << beside;
+
+    // The control: without the occluder's shadow the same pixel is lit.
+    r->objects()[1].castShadows = false;
+    r->render({kWidth, kHeight});
+    EXPECT_GT(at(hdr(*r), {0.0f, 0.0f, -2.0f}), 0.8f * beside);
+}
+
+TEST_F(RenderWorld, InstancedBatchesDrawTheSameImageAsOneDrawPerObject) {
+    tools::SceneGenOptions options;
+    options.objects = 300;
+    options.layout = tools::SceneGenOptions::Layout::Scatter;
+    options.pipeline = "tests/data/pipelines/hdr.pipeline.yaml";
+    const std::string scene = writeScene("instanced.scene.yaml", tools::generateScene(options));
+    auto r = load(scene);
+    ASSERT_TRUE(r);
+    r->render({kWidth, kHeight});
+    const std::vector<float> instanced = hdr(*r);
+    const render::PassCounters batched = *counters(*r, "opaque");
+    EXPECT_GT(batched.drawn, 100);
+    EXPECT_LT(batched.draws, 10) << "2 meshes x 3 materials (+ the ground) should make a handful of batches";
+
+    r->world().instancing = false;
+    r->shadows().invalidate();  // the shadow maps drawn one by one too
+    r->render({kWidth, kHeight});
+    const render::PassCounters single = *counters(*r, "opaque");
+    EXPECT_EQ(single.draws, single.drawn);
+    EXPECT_EQ(single.drawn, batched.drawn);
+    const std::vector<float> oneByOne = hdr(*r);
+    ASSERT_EQ(instanced.size(), oneByOne.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < instanced.size(); ++i) differing += instanced[i] != oneByOne[i];
+    EXPECT_EQ(differing, 0u) << "instanced and one-by-one paths differ";
+    // The scene is not empty: objects cover a good part of the view.
+    std::size_t lit = 0;
+    for (std::size_t i = 0; i < instanced.size(); i += 4) lit += instanced[i] > 0.3f;
+    EXPECT_GT(lit, instanced.size() / 40);
+}
+
+TEST_F(RenderWorld, MovingOneObjectUploadsOneBlock) {
+    tools::SceneGenOptions options;
+    options.objects = 50;
+    options.pipeline = "tests/data/pipelines/hdr.pipeline.yaml";
+    auto r = load(writeScene("upload.scene.yaml", tools::generateScene(options)));
+    ASSERT_TRUE(r);
+    r->render({kWidth, kHeight});
+    EXPECT_EQ(r->world().bytesUploaded(), r->objects().size() * sizeof(render::ObjectBlock)) << "the first frame writes every block";
+    r->render({kWidth, kHeight});
+    EXPECT_EQ(r->world().bytesUploaded(), 0u) << "nothing moved";
+    const std::vector<float> before = hdr(*r);
+
+    render::RenderObject& moved = r->objects()[7];
+    const glm::vec3 oldCentre = (moved.worldBounds.min + moved.worldBounds.max) * 0.5f;
+    moved.model = glm::translate(moved.model, glm::vec3(0.0f, 0.8f, 0.0f));
+    r->render({kWidth, kHeight});
+    EXPECT_EQ(r->world().bytesUploaded(), sizeof(render::ObjectBlock)) << "one object moved: one block";
+    const glm::vec3 newCentre = (moved.worldBounds.min + moved.worldBounds.max) * 0.5f;
+    EXPECT_NEAR(newCentre.y - oldCentre.y, 0.8f, 1e-4f) << "its bounds follow its transform";
+    EXPECT_NE(before, hdr(*r)) << "the moved object shows where it went";
+}
+
+TEST_F(RenderWorld, SolidBuiltinTexturesAreSampledNearestAndFilesAsDeclared) {
+    mLibrary = freshLibrary();
+    auto material = mLibrary->material("data/materials/stone.material.yaml");  // colour and normal maps from files, AO and roughness builtin
+    ASSERT_TRUE(material.ok()) << material.diagnostics().str();
+    state().invalidate();
+    (*material)->bind(state());
+    auto samplerAt = [](int unit) {
+        glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+        GLint sampler = 0;
+        glGetIntegerv(GL_SAMPLER_BINDING, &sampler);
+        GLint minFilter = 0;
+        glGetSamplerParameteriv(static_cast<GLuint>(sampler), GL_TEXTURE_MIN_FILTER, &minFilter);
+        return minFilter;
+    };
+    int checked = 0;
+    for (const effect::ParameterSlot& slot : (*material)->effect().slots()) {
+        if (slot.textureUnit < 0) continue;
+        const GLint filter = samplerAt(slot.textureUnit);
+        if (slot.name == "colorMap" || slot.name == "normalMap") EXPECT_EQ(filter, GL_LINEAR_MIPMAP_LINEAR) << slot.name;
+        if (slot.name == "aoMap" || slot.name == "roughnessMap") EXPECT_EQ(filter, GL_NEAREST) << slot.name << " is a solid builtin";
+        ++checked;
+    }
+    EXPECT_EQ(checked, 4);
+    glActiveTexture(GL_TEXTURE0);
+    state().invalidate();
+}
+
+}  // namespace
+}  // namespace tessera::testing
