@@ -182,6 +182,40 @@ TEST_F(RenderWorld, InstancedBatchesDrawTheSameImageAsOneDrawPerObject) {
     EXPECT_GT(lit, instanced.size() / 40);
 }
 
+TEST_F(RenderWorld, GpuCullingDrawsExactlyWhatTheCpuPathDraws) {
+    tools::SceneGenOptions options;
+    options.objects = 600;
+    options.layout = tools::SceneGenOptions::Layout::Scatter;
+    options.view = tools::SceneGenOptions::View::Inside;  // about half the objects outside the view
+    options.pipeline = "tests/data/pipelines/hdr.pipeline.yaml";
+    auto r = load(writeScene("gpu_cull.scene.yaml", tools::generateScene(options)));
+    ASSERT_TRUE(r);
+    ASSERT_TRUE(r->world().gpuCullingAvailable());
+    r->render({kWidth, kHeight});
+    const render::PassCounters cpu = *counters(*r, "opaque");
+    const std::vector<float> cpuImage = hdr(*r);
+    EXPECT_GT(cpu.culled, 100);
+    EXPECT_GT(cpu.drawn, 100);
+
+    r->world().gpuCulling = true;
+    r->shadows().invalidate();  // the shadow views culled on the GPU too
+    r->render({kWidth, kHeight});
+    r->world().resolveGpuCounters(r->counters());
+    const render::PassCounters gpu = *counters(*r, "opaque");
+    EXPECT_FALSE(gpu.gpuCommands.empty()) << "the opaque list went through the compute pass";
+    EXPECT_EQ(gpu.candidates, cpu.candidates);
+    EXPECT_EQ(gpu.culled, cpu.culled) << "the GPU's frustum test disagrees with the CPU's";
+    EXPECT_EQ(gpu.draws, cpu.draws);
+    const render::PassCounters* sun = counters(*r, "shadow sun");
+    ASSERT_NE(sun, nullptr);
+    EXPECT_FALSE(sun->gpuCommands.empty());
+    const std::vector<float> gpuImage = hdr(*r);
+    ASSERT_EQ(cpuImage.size(), gpuImage.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < cpuImage.size(); ++i) differing += cpuImage[i] != gpuImage[i];
+    EXPECT_EQ(differing, 0u) << "GPU-driven and CPU paths draw different images";
+}
+
 TEST_F(RenderWorld, MovingOneObjectUploadsOneBlock) {
     tools::SceneGenOptions options;
     options.objects = 50;

@@ -5,6 +5,7 @@
 //         file through asset::importModel alone, then the whole scene load (import, materials, GPU upload;
 //         the first load also compiles the programs, later ones find them in the library).
 // Keys: cube_method=geometry|instanced|six_pass, shadow_cache=on|off, lights=N (keep the first N),
+//       instancing=on|off, culling=on|off (the render world's reference paths), submission=cpu|gpu,
 //       pipeline=FILE, post_form=fragment|compute, switch:NAME=on|off (a pipeline switch: bloom, dof),
 //       shadow_size=N (every light), size=WxH, MATERIAL_PATH:PARAM=v[,v...] (a material or post parameter),
 //       post:PASS_NAME:PARAM=v (a post pass parameter),
@@ -97,6 +98,18 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
         r.shadows().setDefaultCubeMethod(*method);
         for (auto& l : r.scene().lights) l.shadow.method = describe::CubeShadowMethod::Auto;
         return true;
+    }
+    if (key == "instancing" || key == "culling") {
+        // The render world's reference paths: one draw per object, or nothing culled.
+        (key == "instancing" ? r.world().instancing : r.world().culling) = value == "on";
+        return value == "on" || value == "off";
+    }
+    if (key == "submission") {
+        // Where the frustum test runs: cpu (draw lists culled before they are written) or gpu (a compute
+        // pass writes each batch's indirect draw).
+        if (value == "gpu" && !r.world().gpuCullingAvailable()) return false;
+        r.world().gpuCulling = value == "gpu";
+        return value == "gpu" || value == "cpu";
     }
     if (key == "shadow_cache") {
         r.shadows().setCaching(value == "on");

@@ -123,6 +123,7 @@ int main(int argc, char** argv) {
         for (const auto& t : (*renderer)->timings()) std::printf("  pass %-24s %8.2f ms\n", t.name.c_str(), t.cpuMs);
         std::printf("objects: %zu, object blocks uploaded this frame: %zu bytes\n", (*renderer)->objects().size(),
                     (*renderer)->world().bytesUploaded());
+        (*renderer)->world().resolveGpuCounters((*renderer)->counters());
         for (const auto& c : (*renderer)->counters())
             std::printf("  %-24s %6d wanted %6d culled %6d drawn in %5d draws\n", c.pass.c_str(), c.candidates, c.culled, c.drawn, c.draws);
     }

@@ -6,6 +6,7 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "tessera/effect/library.hpp"
 #include "tessera/gl/loader.hpp"
 #include "tessera/render/blocks.hpp"
 #include "tessera/render/gpu_mesh.hpp"
@@ -40,20 +41,46 @@ asset::Bounds transformBounds(const asset::Bounds& b, const glm::mat4& m) {
     return out;
 }
 
-void RenderWorld::build(const std::vector<RenderObject>& objects, const std::vector<const GpuMesh*>& meshes) {
+namespace {
+constexpr const char* kCullEffect = "data/effects/engine/cull_objects.effect.yaml";
+struct WorldBox {
+    glm::vec4 lo, hi;
+};
+struct IndirectCommand {
+    GLuint count, instanceCount, firstIndex;
+    GLint baseVertex;
+    GLuint baseInstance;
+};
+}  // namespace
+
+Diagnostics RenderWorld::build(const std::vector<RenderObject>& objects, const std::vector<const GpuMesh*>& meshes, gl::StateTracker& state,
+                               effect::Library* library) {
+    Diagnostics d;
+    mState = &state;
     mObjects = gl::Buffer("object blocks", sizeof(ObjectBlock) * std::max<std::size_t>(1, objects.size()));
+    mBounds = gl::Buffer("object world boxes", sizeof(WorldBox) * std::max<std::size_t>(1, objects.size()));
     mWritten.assign(objects.size(), glm::mat4(0.0f));
     mWrittenValid = false;
     mMeshes = meshes;
     // Every object once per view is the common case: room for the camera and a few shadow views per frame.
     grow(std::max<std::size_t>(1024, objects.size() * 4));
+    if (library) {
+        auto material = library->passMaterial("engine#cull_objects", kCullEffect, {});
+        if (material && (*material)->drawProgram(describe::PassKind::Compute)) mCullMaterial = *material;
+        else d.append(material.diagnostics());
+    }
+    return d;
 }
 
 void RenderWorld::grow(std::size_t needed) {
     for (gl::Fence& f : mFences) f.wait();  // the old ring may still be read
     mSegmentSize = needed;
     mInstances = gl::Buffer::persistent("instance object indices", mSegmentSize * kSegments * sizeof(std::uint32_t));
-    for (const GpuMesh* mesh : mMeshes) mesh->vertexArray.instanceAttribute(kInstanceLocation, mInstances);
+    mVisible = gl::Buffer("visible object indices", mSegmentSize * kSegments * sizeof(std::uint32_t));
+    for (const GpuMesh* mesh : mMeshes) {
+        mesh->vertexArray.instanceAttribute(kInstanceLocation, mInstances);
+        mesh->instanceSource = mInstances.id();
+    }
     mSegment = 0;
     mCursor = 0;
 }
@@ -62,6 +89,7 @@ void RenderWorld::beginFrame() {
     mSegment = (mSegment + 1) % kSegments;
     mFences[static_cast<std::size_t>(mSegment)].wait();
     mCursor = 0;
+    mCommandCursor = 0;
 }
 
 void RenderWorld::endFrame() { mFences[static_cast<std::size_t>(mSegment)].place(); }
@@ -71,11 +99,14 @@ std::size_t RenderWorld::update(std::vector<RenderObject>& objects) {
     if (objects.size() != mWritten.size()) return 0;  // build() was not called for these objects
     std::size_t runStart = 0, runLength = 0;
     std::vector<ObjectBlock> run;
+    std::vector<WorldBox> boxes;
     auto flush = [&] {
         if (runLength == 0) return;
         mObjects.update(runStart * sizeof(ObjectBlock), runLength * sizeof(ObjectBlock), run.data());
+        mBounds.update(runStart * sizeof(WorldBox), runLength * sizeof(WorldBox), boxes.data());
         mLastUpload += runLength * sizeof(ObjectBlock);
         run.clear();
+        boxes.clear();
         runLength = 0;
     };
     for (std::size_t i = 0; i < objects.size(); ++i) {
@@ -89,6 +120,7 @@ std::size_t RenderWorld::update(std::vector<RenderObject>& objects) {
         ++runLength;
         mWritten[slot] = o.model;
         o.worldBounds = transformBounds(o.mesh->bounds, o.model);
+        boxes.push_back({glm::vec4(o.worldBounds.min, 0.0f), glm::vec4(o.worldBounds.max, 0.0f)});
     }
     flush();
     mWrittenValid = true;
@@ -98,12 +130,16 @@ std::size_t RenderWorld::update(std::vector<RenderObject>& objects) {
 
 void RenderWorld::bind(gl::StateTracker& state) const { state.bindStorageBuffer(kObjectBinding, mObjects.id()); }
 
+void RenderWorld::reserve(std::size_t count) {
+    if (mCursor + count <= mSegmentSize) return;
+    // More instances this frame than the ring holds: a larger ring (rare; after it, frames fit). What this
+    // frame drew so far keeps reading the old one.
+    gl::finish();
+    grow(std::max(mSegmentSize * 2, mCursor + count));
+}
+
 GLuint RenderWorld::write(const std::uint32_t* indices, std::size_t count) {
-    if (mCursor + count > mSegmentSize) {
-        // More instances this frame than the ring holds: a larger ring (rare; after it, frames fit).
-        gl::finish();
-        grow(std::max(mSegmentSize * 2, mCursor + count));
-    }
+    reserve(count);
     const std::size_t first = static_cast<std::size_t>(mSegment) * mSegmentSize + mCursor;
     std::memcpy(mInstances.mapped() + first * sizeof(std::uint32_t), indices, count * sizeof(std::uint32_t));
     mCursor += count;
@@ -131,7 +167,8 @@ std::vector<Batch> RenderWorld::collect(const std::vector<RenderObject>& objects
         // Displaced geometry (tessellated or animated effects) may leave its mesh's box: never culled here (its
         // effect culls its own patches).
         const bool displaced = o.mesh->patches || o.animated;
-        if (culling && cull && !displaced && !boundsTouch(*cull, o.worldBounds)) {
+        const bool onGpu = gpuCulling && mCullMaterial;
+        if (culling && cull && !displaced && !onGpu && !boundsTouch(*cull, o.worldBounds)) {
             ++counters.culled;
             continue;
         }
@@ -153,6 +190,7 @@ std::vector<Batch> RenderWorld::collect(const std::vector<RenderObject>& objects
         });
     }
     std::vector<Batch> batches;
+    reserve(items.size() * 5);  // the candidates, and for GPU culling a batch table of at most 4 per item
     mScratch.resize(items.size());
     for (std::size_t i = 0; i < items.size(); ++i) mScratch[i] = static_cast<std::uint32_t>(items[i].object->slot);
     const GLuint first = write(mScratch.data(), mScratch.size());
@@ -167,8 +205,82 @@ std::vector<Batch> RenderWorld::collect(const std::vector<RenderObject>& objects
         }
         batches.push_back({o, first + static_cast<GLuint>(i), 1});
     }
+    if (gpuCulling && mCullMaterial && !batches.empty()) {
+        cullOnGpu(batches, cull, counters);
+        return batches;
+    }
     counters.drawn += static_cast<int>(items.size());
     return batches;
+}
+
+void RenderWorld::cullOnGpu(std::vector<Batch>& batches, const glm::mat4* cull, PassCounters& counters) {
+    // The batch table goes into the ring after the candidates: first, count, index count, flags.
+    mScratch.clear();
+    for (const Batch& b : batches) {
+        const bool displaced = b.object->mesh->patches || b.object->animated;
+        mScratch.insert(mScratch.end(), {b.first, static_cast<std::uint32_t>(b.count), static_cast<std::uint32_t>(b.object->mesh->indexCount),
+                                         displaced ? 1u : 0u});
+    }
+    const GLuint table = write(mScratch.data(), mScratch.size());
+    if (static_cast<std::size_t>(mCommandCursor) + batches.size() > mCommandCapacity) {
+        // Written and read by the GPU only: a larger buffer takes over from here (the old one lives until
+        // the commands that use it have run).
+        mCommandCapacity = std::max<std::size_t>(mCommandCapacity * 2, static_cast<std::size_t>(mCommandCursor) + batches.size() + 256);
+        mCommands = gl::Buffer("indirect draw commands", mCommandCapacity * sizeof(IndirectCommand));
+        mCommandCursor = 0;
+    }
+    const int firstCommand = mCommandCursor;
+    mCommandCursor += static_cast<int>(batches.size());
+    const glm::mat4 matrix = cull ? *cull : glm::mat4(1.0f);
+    mCullMaterial->set("cullMatrix", std::vector<float>(&matrix[0][0], &matrix[0][0] + 16));
+    mCullMaterial->set("cullOn", {culling && cull ? 1.0f : 0.0f});
+    mCullMaterial->set("batchTable", {static_cast<float>(table)});
+    mCullMaterial->set("firstCommand", {static_cast<float>(firstCommand)});
+    const effect::CompiledProgram* program = mCullMaterial->drawProgram(describe::PassKind::Compute);
+    gl::StateTracker& state = *mState;
+    state.useProgram(program->program.id());
+    mCullMaterial->bind(state);
+    state.bindStorageBuffer(1, mBounds.id());
+    state.bindStorageBuffer(2, mInstances.id());
+    state.bindStorageBuffer(3, mVisible.id());
+    state.bindStorageBuffer(4, mCommands.id());
+    state.dispatch(static_cast<GLuint>(batches.size()), 1, 1);
+    state.memoryBarrier(GL_COMMAND_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    for (std::size_t i = 0; i < batches.size(); ++i) batches[i].command = firstCommand + static_cast<int>(i);
+    counters.gpuCommands.emplace_back(firstCommand, static_cast<int>(batches.size()));
+}
+
+void RenderWorld::useInstanceSource(const GpuMesh& mesh, const gl::Buffer& buffer) const {
+    if (mesh.instanceSource == buffer.id()) return;
+    glVertexArrayVertexBuffer(mesh.vertexArray.id(), 1, buffer.id(), 0, sizeof(std::uint32_t));
+    mesh.instanceSource = buffer.id();
+}
+
+void RenderWorld::draw(gl::StateTracker& state, const Batch& batch, GLenum mode, GLsizei indexCount) {
+    const GpuMesh& mesh = *batch.object->mesh;
+    if (batch.command < 0) {
+        useInstanceSource(mesh, mInstances);
+        state.drawElements(mode, indexCount, batch.count, batch.first);
+        return;
+    }
+    useInstanceSource(mesh, mVisible);
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, mCommands.id());
+    glDrawElementsIndirect(mode, GL_UNSIGNED_INT, reinterpret_cast<const void*>(static_cast<std::uintptr_t>(batch.command) * sizeof(IndirectCommand)));
+}
+
+void RenderWorld::resolveGpuCounters(std::vector<PassCounters>& counters) const {
+    for (PassCounters& c : counters) {
+        if (c.gpuCommands.empty()) continue;
+        int drawn = 0;
+        for (const auto& [first, count] : c.gpuCommands) {
+            std::vector<IndirectCommand> commands(static_cast<std::size_t>(count));
+            glGetNamedBufferSubData(mCommands.id(), static_cast<GLintptr>(first * sizeof(IndirectCommand)),
+                                    static_cast<GLsizeiptr>(commands.size() * sizeof(IndirectCommand)), commands.data());
+            for (const IndirectCommand& command : commands) drawn += static_cast<int>(command.instanceCount);
+        }
+        c.drawn = drawn;
+        c.culled = c.candidates - drawn;
+    }
 }
 
 }  // namespace tessera::render

@@ -157,7 +157,7 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     {
         std::vector<const GpuMesh*> meshes;
         for (const auto& m : mMeshes) meshes.push_back(m.get());
-        mWorld.build(mObjects, meshes);
+        d.append(mWorld.build(mObjects, meshes, mState, &mLibrary));
     }
     mShadowBuffer = gl::Buffer("shadow block", sizeof(ShadowBlock));
     mEmptyVertexArray = gl::VertexArray("fullscreen triangle");
@@ -267,7 +267,7 @@ void Renderer::drawBatch(const Batch& batch, describe::PassKind pass, bool wiref
         mState.setPatchVertices(object.mesh->patchVertices);
         mode = GL_PATCHES;
     }
-    mState.drawElements(mode, object.mesh->indexCount, batch.count, batch.first);
+    mWorld.draw(mState, batch, mode, object.mesh->indexCount);
 }
 
 int Renderer::drawObjects(describe::PassKind pass, const std::function<bool(const RenderObject&)>& wanted, const glm::mat4* cull, PassCounters& counters) {

@@ -14,6 +14,7 @@ struct GpuMesh {
     bool patches = false;
     int patchVertices = 0;
     asset::Bounds bounds;
+    mutable GLuint instanceSource = 0;  // the buffer its per-instance object indices come from (render world)
 
     static GpuMesh upload(const asset::MeshData& mesh, const std::string& label);
 };

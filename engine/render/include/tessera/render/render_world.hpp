@@ -17,9 +17,15 @@
 #include <glm/glm.hpp>
 
 #include "tessera/asset/mesh_data.hpp"
+#include "tessera/core/diagnostic.hpp"
 #include "tessera/describe/effect_desc.hpp"
 #include "tessera/gl/objects.hpp"
 #include "tessera/gl/render_state.hpp"
+
+namespace tessera::effect {
+class Library;
+class Material;
+}  // namespace tessera::effect
 
 namespace tessera::render {
 
@@ -35,8 +41,9 @@ struct PassCounters {
     std::string pass;
     int candidates = 0;  // objects the pass wanted (its queue, shadow casters in range)
     int culled = 0;      // of those, outside the view
-    int drawn = 0;       // instances drawn
+    int drawn = 0;       // instances drawn (GPU culling: known after RenderWorld::resolveGpuCounters)
     int draws = 0;       // draw calls
+    std::vector<std::pair<int, int>> gpuCommands;  // GPU culling: (first command, count) of each list
 };
 
 // One draw: `count` instances of `object`'s mesh and material, their object indices at `first` in the ring.
@@ -44,6 +51,7 @@ struct Batch {
     const RenderObject* object = nullptr;
     GLuint first = 0;
     GLsizei count = 0;
+    int command = -1;  // GPU culling: its indirect command (the GPU wrote how many of `count` are drawn)
 };
 
 enum class DrawOrder { State, BackToFront };
@@ -53,8 +61,10 @@ public:
     static constexpr GLuint kInstanceLocation = 7;  // shaders/include/tessera/object.glsl
     static constexpr int kObjectBinding = 0;        // its storage buffer binding
 
-    // Buffers for `objects`, and the per-instance attribute on every mesh's vertex array.
-    void build(const std::vector<RenderObject>& objects, const std::vector<const GpuMesh*>& meshes);
+    // Buffers for `objects`, and the per-instance attribute on every mesh's vertex array. With a library, the
+    // GPU culling program (data/effects/engine/cull_objects.effect.yaml) too; its failure leaves the CPU path.
+    Diagnostics build(const std::vector<RenderObject>& objects, const std::vector<const GpuMesh*>& meshes, gl::StateTracker& state,
+                      effect::Library* library = nullptr);
     // Start of a frame: the ring segment about to be reused is waited for (its fence).
     void beginFrame();
     // End of a frame: a fence after its draws.
@@ -73,13 +83,25 @@ public:
     // `count` copies of one object's index (the instanced cube-shadow method: one instance per face).
     [[nodiscard]] GLuint repeat(const RenderObject& object, int count);
 
+    // Draws a batch's instances: indirect with the GPU's count for GPU-culled batches.
+    void draw(gl::StateTracker& state, const Batch& batch, GLenum mode, GLsizei indexCount);
+    // GPU culling: reads back (a stall: tools and tests only) how many instances each list drew.
+    void resolveGpuCounters(std::vector<PassCounters>& counters) const;
+
     // Instancing off: every batch holds one object (the reference path). Culling off: nothing is culled.
+    // GPU culling: the frustum test runs in a compute pass that writes each batch's indirect draw; the CPU
+    // path stays the fallback and the reference.
     bool instancing = true;
     bool culling = true;
+    bool gpuCulling = false;
+    [[nodiscard]] bool gpuCullingAvailable() const { return mCullMaterial != nullptr; }
 
 private:
     GLuint write(const std::uint32_t* indices, std::size_t count);
+    void reserve(std::size_t count);  // room for `count` more indices in this frame's segment
     void grow(std::size_t needed);
+    void cullOnGpu(std::vector<Batch>& batches, const glm::mat4* cull, PassCounters& counters);
+    void useInstanceSource(const GpuMesh& mesh, const gl::Buffer& buffer) const;
 
     gl::Buffer mObjects;      // ObjectBlock per object slot
     std::vector<glm::mat4> mWritten;  // the matrix each slot was last written with
@@ -94,6 +116,16 @@ private:
     std::array<gl::Fence, kSegments> mFences;
     std::vector<const GpuMesh*> mMeshes;
     std::vector<std::uint32_t> mScratch;
+
+    // GPU culling: world boxes per slot, the visible indices (same positions as the ring's candidates), and
+    // one indirect command per batch (written by the GPU only).
+    gl::StateTracker* mState = nullptr;
+    effect::Material* mCullMaterial = nullptr;
+    gl::Buffer mBounds;
+    gl::Buffer mVisible;
+    gl::Buffer mCommands;
+    std::size_t mCommandCapacity = 0;
+    int mCommandCursor = 0;
 };
 
 }  // namespace tessera::render
