@@ -17,6 +17,8 @@ DeviceInfo queryDeviceInfo() {
     DeviceInfo info{text(GL_VENDOR), text(GL_RENDERER), text(GL_VERSION), false, false};
     info.viewportLayerArray = GLAD_GL_ARB_shader_viewport_layer_array || GLAD_GL_AMD_vertex_shader_layer;
     info.llvmpipe = info.renderer.find("llvmpipe") != std::string::npos;
+    info.nvidia = info.vendor.find("NVIDIA") != std::string::npos || info.renderer.find("NVIDIA") != std::string::npos;
+    glGetIntegerv(GL_MAX_VERTEX_SHADER_STORAGE_BLOCKS, &info.maxVertexStorageBlocks);
     glGetIntegerv(GL_NUM_PROGRAM_BINARY_FORMATS, &info.programBinaryFormats);
     glGetIntegerv(GL_MAX_PATCH_VERTICES, &info.maxPatchVertices);
     glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &info.maxTextureUnits);

@@ -152,14 +152,20 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     }
     if (d.hasErrors()) return d;
 
-    mFrameBuffer = gl::Buffer("frame block", sizeof(FrameBlock));
+    mDrawer.setup([this](const effect::CompiledProgram& program) { bindEngineTextures(program); });
     mLightsBuffer = gl::Buffer("lights block", sizeof(LightsBlock));
+    const gl::DeviceInfo device = gl::queryDeviceInfo();
+    if (device.maxVertexStorageBlocks < 1) {
+        d.error(SourcePos{scenePath}, "this renderer (" + device.renderer +
+                                          ") reads no storage buffer in the vertex stage (GL_MAX_VERTEX_SHADER_STORAGE_BLOCKS = 0); "
+                                          "every object's transform comes from one (shaders/include/tessera/object.glsl)");
+        return d;
+    }
     {
         std::vector<const GpuMesh*> meshes;
         for (const auto& m : mMeshes) meshes.push_back(m.get());
         d.append(mWorld.build(mObjects, meshes, mState, &mLibrary));
     }
-    mShadowBuffer = gl::Buffer("shadow block", sizeof(ShadowBlock));
     mEmptyVertexArray = gl::VertexArray("fullscreen triangle");
     d.append(mEnvironment.prepare(mLibrary, mState, readsDfgTable()));
     d.append(mEnvironment.update(mScene, mLibrary, mState));
@@ -168,7 +174,8 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     mFarDepth.clear(1.0f);
     mShadows = std::make_unique<ShadowMaps>();
     mShadows->configure(mScene, mLibrary.viewportLayerSupported());
-    const MethodChoice choice = chooseMethods(gl::queryDeviceInfo().renderer, mLibrary.viewportLayerSupported());
+    const MethodChoice choice = chooseMethods(device, mLibrary.viewportLayerSupported());
+    mWorld.gpuCulling = choice.gpuCulling && mWorld.gpuCullingAvailable();
     mShadows->setDefaultCubeMethod(choice.cube);
     if (mPipeline.postFormAuto) mPipeline.computeByDefault = choice.computePost;
     mLogger.debug(choice.why);
@@ -196,16 +203,6 @@ FrameBlock Renderer::cameraFrame(const FrameSettings& settings) const {
     f.cameraViewport = f.viewport;
     f.clip = {mScene.camera.nearPlane, mScene.camera.farPlane, 0.0f, 0.0f};
     return f;
-}
-
-void Renderer::setFrameBlock(const FrameBlock& frame) {
-    mFrameBuffer.update(0, sizeof frame, &frame);
-    mState.bindUniformBuffer(effect::block::kFrame, mFrameBuffer.id(), 0, sizeof(FrameBlock));
-}
-
-void Renderer::setShadowBlock(const ShadowBlock& block) {
-    mShadowBuffer.update(0, sizeof block, &block);
-    mState.bindUniformBuffer(effect::block::kShadow, mShadowBuffer.id(), 0, sizeof(ShadowBlock));
 }
 
 void Renderer::uploadLights() {
@@ -245,38 +242,6 @@ void Renderer::bindEngineTextures(const effect::CompiledProgram& program) {
                       mLibrary.textures().sampler({describe::Filter::Trilinear, describe::Wrap::Clamp, 1.0f}));
 }
 
-void Renderer::drawBatch(const Batch& batch, describe::PassKind pass, bool wireframe) {
-    const RenderObject& object = *batch.object;
-    // Built at load or when a switch changed (never here): a failure was reported then.
-    const effect::CompiledProgram* program = object.material->drawProgram(pass);
-    if (!program) return;
-    mState.useProgram(program->program.id());
-    gl::RasterState rs = object.material->raster(*program, pass);
-    rs.wireframe = wireframe && pass == describe::PassKind::Forward;
-    if (pass != describe::PassKind::Forward && mShadowSlopeBias > 0.0f) {
-        rs.polygonOffsetFactor = mShadowSlopeBias;
-        rs.polygonOffsetUnits = 1.0f;
-    }
-    mState.apply(rs);
-    object.material->bind(mState);
-    bindEngineTextures(*program);
-    mWorld.bind(mState);
-    mState.bindVertexArray(object.mesh->vertexArray.id());
-    GLenum mode = GL_TRIANGLES;
-    if (object.mesh->patches) {
-        mState.setPatchVertices(object.mesh->patchVertices);
-        mode = GL_PATCHES;
-    }
-    mWorld.draw(mState, batch, mode, object.mesh->indexCount);
-}
-
-int Renderer::drawObjects(describe::PassKind pass, const std::function<bool(const RenderObject&)>& wanted, const glm::mat4* cull, PassCounters& counters) {
-    const std::vector<Batch> batches = mWorld.collect(mObjects, pass, wanted, cull, DrawOrder::State, mScene.camera.position, counters);
-    for (const Batch& b : batches) drawBatch(b, pass, false);
-    counters.draws += static_cast<int>(batches.size());
-    return static_cast<int>(batches.size());
-}
-
 void Renderer::runScenePass(const PassDesc& pass, const FrameSettings& settings) {
     RenderTarget* target = mTargets.find(pass.target);
     if (!target) return;
@@ -295,14 +260,13 @@ void Renderer::runScenePass(const PassDesc& pass, const FrameSettings& settings)
     sized.width = target->width;
     sized.height = target->height;
     const FrameBlock frame = cameraFrame(sized);
-    setFrameBlock(frame);
+    mDrawer.setFrameBlock(frame);
     PassCounters counters{pass.name.empty() ? std::string(enumName(pass.queue)) : pass.name};
     const describe::Queue queue = pass.queue;
     const DrawOrder order = queue == describe::Queue::Transparent ? DrawOrder::BackToFront : DrawOrder::State;
-    const std::vector<Batch> batches = mWorld.collect(mObjects, describe::PassKind::Forward, [queue](const RenderObject& o) { return o.queue == queue; },
-                                                      &frame.viewProjection, order, mScene.camera.position, counters);
-    for (const Batch& b : batches) drawBatch(b, describe::PassKind::Forward, settings.wireframe);
-    counters.draws = static_cast<int>(batches.size());
+    mDrawer.setCamera(frame);
+    mDrawer.drawObjects(describe::PassKind::Forward, [queue](const RenderObject& o) { return o.queue == queue; }, &frame.viewProjection, counters, order,
+                        settings.wireframe);
     mCounters.push_back(std::move(counters));
 }
 
@@ -340,7 +304,7 @@ void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameS
     FrameSettings sized = settings;
     sized.width = target->width;
     sized.height = target->height;
-    setFrameBlock(cameraFrame(sized));
+    mDrawer.setFrameBlock(cameraFrame(sized));
     mState.useProgram(program->program.id());
     material->bind(mState);
     for (const auto& [param, reference] : pass.inputs) {
@@ -417,10 +381,10 @@ void Renderer::render(const FrameSettings& settings) {
         const auto start = std::chrono::steady_clock::now();
         switch (pass.type) {
             case PassType::Shadows: {
-                mCameraFrame = cameraFrame(settings);
-                const ShadowStats shadowStats = mShadows->render(*this, mObjects, mScene, settings.time);
+                mDrawer.setCamera(cameraFrame(settings));
+                const ShadowStats shadowStats = mShadows->render(mDrawer, mObjects, mScene, settings.time);
                 mCounters.insert(mCounters.end(), shadowStats.passes.begin(), shadowStats.passes.end());
-                mShadowSlopeBias = 0.0f;
+                mDrawer.setShadowSlopeBias(0.0f);
                 uploadLights();
                 break;
             }

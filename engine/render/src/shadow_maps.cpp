@@ -7,7 +7,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "tessera/core/hash.hpp"
-#include "tessera/render/renderer.hpp"
+#include "tessera/render/renderer.hpp"  // RenderObject
+#include "tessera/render/scene_drawer.hpp"
 
 namespace tessera::render {
 
@@ -238,7 +239,7 @@ void ShadowMaps::place2D(ShadowSlot& slot, const describe::Light& light, const a
     slot.depthBias = light.shadow.legacyBias >= 0.0f ? light.shadow.legacyBias * (4.0f * fittedRadius - 0.01f) : light.shadow.depthBias;
 }
 
-ShadowStats ShadowMaps::render(Renderer& renderer, const std::vector<RenderObject>& objects, const describe::SceneDesc& scene, float time) {
+ShadowStats ShadowMaps::render(SceneDrawer& drawer, const std::vector<RenderObject>& objects, const describe::SceneDesc& scene, float time) {
     ShadowStats stats;
     asset::Bounds casterBounds{glm::vec3(1e30f), glm::vec3(-1e30f)};
     for (const RenderObject& o : objects) {
@@ -254,7 +255,7 @@ ShadowStats ShadowMaps::render(Renderer& renderer, const std::vector<RenderObjec
             slot.texelWorld = 2.0f / static_cast<float>(slot.size);
             slot.depthBias = light.shadow.legacyBias >= 0.0f ? light.shadow.legacyBias * light.range : light.shadow.depthBias;
         } else {
-            place2D(slot, light, casterBounds, renderer.cameraFrameBlock());
+            place2D(slot, light, casterBounds, drawer.camera());
         }
         // Everything that changes what the map holds: the light's placement and settings, and each caster in
         // range: transform, mesh, and what its material draws in the shadow pass (values, textures, program).
@@ -279,13 +280,13 @@ ShadowStats ShadowMaps::render(Renderer& renderer, const std::vector<RenderObjec
         if (animated) hashFloats(key, &time, 1);  // animated casters: re-render every frame they move
         if (tessellated) {
             // Tessellation factors come from the main camera: the caster's shape follows it.
-            const FrameBlock& camera = renderer.cameraFrameBlock();
+            const FrameBlock& camera = drawer.camera();
             hashFloats(key, &camera.cameraViewProjection[0][0], 16);
             hashFloats(key, &camera.cameraPosition.x, 3);
             hashFloats(key, &camera.cameraViewport.x, 2);
         }
         gl::DebugGroup group("shadow " + light.name);
-        renderer.setShadowSlopeBias(light.shadow.slopeBias);
+        drawer.setShadowSlopeBias(light.shadow.slopeBias);
         PassCounters counters{"shadow " + light.name};
         for (int c = 0; c < (slot.cube ? 1 : slot.cascades); ++c) {
             std::size_t mapKey = key;
@@ -296,8 +297,8 @@ ShadowStats ShadowMaps::render(Renderer& renderer, const std::vector<RenderObjec
                 ++stats.mapsCached;
                 continue;
             }
-            if (slot.cube) renderCube(slot, renderer, objects, light, counters);
-            else render2D(slot, c, renderer, counters);
+            if (slot.cube) renderCube(slot, drawer, objects, light, counters);
+            else render2D(slot, c, drawer, counters);
             cached = mapKey;
             ++slot.renders;
             ++stats.mapsRendered;
@@ -327,13 +328,13 @@ FrameBlock shadowFrame(const FrameBlock& camera, const ShadowSlot& slot, float f
 }
 }  // namespace
 
-void ShadowMaps::render2D(ShadowSlot& slot, int cascade, Renderer& renderer, PassCounters& counters) {
-    gl::StateTracker& state = renderer.state();
+void ShadowMaps::render2D(ShadowSlot& slot, int cascade, SceneDrawer& drawer, PassCounters& counters) {
+    gl::StateTracker& state = drawer.state();
     const glm::mat4& viewProjection = slot.viewProjection[static_cast<std::size_t>(cascade)];
-    FrameBlock frame = shadowFrame(renderer.cameraFrameBlock(), slot, slot.farPlane);
+    FrameBlock frame = shadowFrame(drawer.camera(), slot, slot.farPlane);
     frame.viewProjection = viewProjection;
     frame.inverseViewProjection = glm::inverse(viewProjection);
-    renderer.setFrameBlock(frame);
+    drawer.setFrameBlock(frame);
     const gl::Framebuffer& target = slot.layers[static_cast<std::size_t>(cascade)];
     state.bindFramebuffer(target.id());
     state.viewport(0, 0, slot.size, slot.size);
@@ -342,12 +343,12 @@ void ShadowMaps::render2D(ShadowSlot& slot, int cascade, Renderer& renderer, Pas
     open.depthWrite = true;
     state.apply(open);
     target.clearDepth(1.0f);
-    renderer.drawObjects(describe::PassKind::Shadow, [](const RenderObject& o) { return o.castShadows; }, &viewProjection, counters);
+    drawer.drawObjects(describe::PassKind::Shadow, [](const RenderObject& o) { return o.castShadows; }, &viewProjection, counters);
 }
 
-void ShadowMaps::renderCube(ShadowSlot& slot, Renderer& renderer, const std::vector<RenderObject>& objects, const describe::Light& light,
+void ShadowMaps::renderCube(ShadowSlot& slot, SceneDrawer& drawer, const std::vector<RenderObject>& objects, const describe::Light& light,
                             PassCounters& counters) {
-    gl::StateTracker& state = renderer.state();
+    gl::StateTracker& state = drawer.state();
     state.viewport(0, 0, slot.size, slot.size);
     gl::RasterState open;
     open.colorWrite = false;
@@ -361,9 +362,9 @@ void ShadowMaps::renderCube(ShadowSlot& slot, Renderer& renderer, const std::vec
     }
     block.lightPositionFar = glm::vec4(light.position, light.range);
     block.bias = {light.shadow.slopeBias, slot.texelWorld, 0.0f, 0.0f};
-    FrameBlock frame = shadowFrame(renderer.cameraFrameBlock(), slot, light.range);
+    FrameBlock frame = shadowFrame(drawer.camera(), slot, light.range);
     frame.viewProjection = block.faceViewProjection[0];
-    renderer.setFrameBlock(frame);
+    drawer.setFrameBlock(frame);
     const CubeMethod method = methodFor(light);
     auto facesOf = [&](const RenderObject& o) {
         int mask = 0;
@@ -378,8 +379,8 @@ void ShadowMaps::renderCube(ShadowSlot& slot, Renderer& renderer, const std::vec
             state.apply(open);
             fbo.clearDepth(1.0f);
             block.faceInfo = {f, 1 << f, slot.layer * 6, 0};
-            renderer.setShadowBlock(block);
-            renderer.drawObjects(describe::PassKind::ShadowCubeFace, [](const RenderObject& o) { return o.castShadows; },
+            drawer.setShadowBlock(block);
+            drawer.drawObjects(describe::PassKind::ShadowCubeFace, [](const RenderObject& o) { return o.castShadows; },
                                  &block.faceViewProjection[f], counters);
         }
         return;
@@ -394,7 +395,7 @@ void ShadowMaps::renderCube(ShadowSlot& slot, Renderer& renderer, const std::vec
         if (!o.castShadows) continue;
         ++counters.candidates;
         const int mask = facesOf(o);
-        if (mask == 0 && renderer.world().culling) {
+        if (mask == 0 && drawer.world().culling) {
             ++counters.culled;
             continue;
         }
@@ -405,9 +406,9 @@ void ShadowMaps::renderCube(ShadowSlot& slot, Renderer& renderer, const std::vec
                 block.faceList[instances / 4][instances % 4] = f;
                 ++instances;
             }
-        renderer.setShadowBlock(block);
+        drawer.setShadowBlock(block);
         const int count = method == CubeMethod::Instanced ? instances : 1;
-        renderer.drawBatch({&o, renderer.world().repeat(o, count), count}, pass, false);
+        drawer.drawBatch({&o, drawer.world().repeat(o, count), count}, pass, false);
         ++counters.drawn;
         ++counters.draws;
     }

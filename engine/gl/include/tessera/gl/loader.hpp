@@ -12,6 +12,8 @@ struct DeviceInfo {
     std::string version;
     bool viewportLayerArray = false;  // GL_ARB_shader_viewport_layer_array or GL_AMD_vertex_shader_layer
     bool llvmpipe = false;
+    bool nvidia = false;              // the vendor string names NVIDIA (method defaults measured there)
+    int maxVertexStorageBlocks = 0;   // GL_MAX_VERTEX_SHADER_STORAGE_BLOCKS (the object buffer is read in the vertex stage)
     int programBinaryFormats = 0;     // GL_NUM_PROGRAM_BINARY_FORMATS
     int maxPatchVertices = 32;        // GL_MAX_PATCH_VERTICES
     int maxTextureUnits = 16;         // GL_MAX_TEXTURE_IMAGE_UNITS

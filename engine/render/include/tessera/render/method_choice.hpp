@@ -9,6 +9,7 @@
 // | anything else       | geometry (never slower than six passes where measured) | fragment (the safe form)     |
 #include <string>
 
+#include "tessera/gl/loader.hpp"
 #include "tessera/render/shadow_maps.hpp"
 
 namespace tessera::render {
@@ -16,9 +17,11 @@ namespace tessera::render {
 struct MethodChoice {
     CubeMethod cube = CubeMethod::Geometry;
     bool computePost = false;
+    bool gpuCulling = false;  // the render world's frustum test in a compute pass (GPU-driven submission)
     const char* why = "";
 };
 
-[[nodiscard]] MethodChoice chooseMethods(const std::string& rendererName, bool viewportLayerSupported);
+// From the device's flags (gl::queryDeviceInfo, read once per load), never from its name at the call site.
+[[nodiscard]] MethodChoice chooseMethods(const gl::DeviceInfo& device, bool viewportLayerSupported);
 
 }  // namespace tessera::render

@@ -17,6 +17,7 @@
 #include "tessera/describe/pipeline_desc.hpp"
 #include "tessera/render/render_targets.hpp"
 #include "tessera/render/render_world.hpp"
+#include "tessera/render/scene_drawer.hpp"
 #include "tessera/render/shadow_maps.hpp"
 #include "tessera/describe/scene_desc.hpp"
 
@@ -96,21 +97,12 @@ public:
     [[nodiscard]] gl::StateTracker& state() { return mState; }
     [[nodiscard]] std::vector<effect::Material*>& postMaterials() { return mPostMaterials; }
 
-    // Draws a batch with the given pass variant: its object's mesh and material, `batch.count` instances whose
-    // object indices start at `batch.first` in the world's ring. Used by the scene queues and the shadow passes.
-    void drawBatch(const Batch& batch, describe::PassKind pass, bool wireframe);
-    // Collects and draws: the objects `wanted` accepts that touch `cull` (null: no test), in state order.
-    // Returns the draw calls made.
-    int drawObjects(describe::PassKind pass, const std::function<bool(const RenderObject&)>& wanted, const glm::mat4* cull, PassCounters& counters);
     [[nodiscard]] RenderWorld& world() { return mWorld; }
     // Per pass of the last frame: objects wanted, culled, drawn and draw calls (shadow views summed per light).
     [[nodiscard]] const std::vector<PassCounters>& counters() const { return mCounters; }
     [[nodiscard]] std::vector<PassCounters>& counters() { return mCounters; }
-    void setFrameBlock(const FrameBlock& frame);
-    void setShadowBlock(const ShadowBlock& block);
-    // Slope-scaled depth bias (polygon offset factor) applied to shadow pass draws; 0 turns it off.
-    void setShadowSlopeBias(float factor) { mShadowSlopeBias = factor; }
-    [[nodiscard]] const FrameBlock& cameraFrameBlock() const { return mCameraFrame; }
+    // Draws the scene's objects for the passes and the shadow maps.
+    [[nodiscard]] SceneDrawer& drawer() { return mDrawer; }
 
 private:
     Renderer(effect::Library& library, gl::StateTracker& state, const Logger& logger);
@@ -139,20 +131,17 @@ private:
     std::vector<effect::Material*> mPostMaterials;  // per pipeline pass (nullptr for non-post passes)
     RenderTargets mTargets;
     gl::StateTracker& mState;
-    gl::Buffer mFrameBuffer;
     gl::Buffer mLightsBuffer;
     RenderWorld mWorld;
+    SceneDrawer mDrawer{mState, mWorld, mObjects};
     std::vector<PassCounters> mCounters;
-    gl::Buffer mShadowBuffer;
     gl::VertexArray mEmptyVertexArray;
     std::unique_ptr<ShadowMaps> mShadows;
     std::vector<PassTiming> mTimings;
     GpuTimers mTimers;
-    float mShadowSlopeBias = 0.0f;
     const gl::Texture* mSceneDepth = nullptr;  // the depth of the last copy pass this frame
     EnvironmentLighting mEnvironment;
     gl::Texture mFarDepth;                     // 1x1 depth at the far plane, when no copy pass ran
-    FrameBlock mCameraFrame;  // the main camera's frame, for passes that draw from elsewhere
 };
 
 }  // namespace tessera::render

@@ -15,7 +15,7 @@
 
 namespace tessera::render {
 
-class Renderer;
+class SceneDrawer;
 struct RenderObject;
 
 enum class CubeMethod { Geometry, Instanced, SixPass };
@@ -58,7 +58,7 @@ public:
     // Allocates maps for the scene's shadow-casting lights (at most 8).
     void configure(const describe::SceneDesc& scene, bool viewportLayerSupported);
     // Renders the maps that are out of date. Returns what was done.
-    ShadowStats render(Renderer& renderer, const std::vector<RenderObject>& objects, const describe::SceneDesc& scene, float time);
+    ShadowStats render(SceneDrawer& drawer, const std::vector<RenderObject>& objects, const describe::SceneDesc& scene, float time);
     // Fills the shadow part of each light's data (slot, kind, matrices, bias) and the cascades.
     void describe(const describe::SceneDesc& scene, LightsBlock& block) const;
 
@@ -80,8 +80,8 @@ private:
     CubeMethod methodFor(const describe::Light& light) const;
     // The 2D maps' matrices for this frame (cascades follow the camera, snapped to whole texels).
     void place2D(ShadowSlot& slot, const describe::Light& light, const asset::Bounds& casterBounds, const FrameBlock& camera) const;
-    void render2D(ShadowSlot& slot, int cascade, Renderer& renderer, PassCounters& counters);
-    void renderCube(ShadowSlot& slot, Renderer& renderer, const std::vector<RenderObject>& objects, const describe::Light& light,
+    void render2D(ShadowSlot& slot, int cascade, SceneDrawer& drawer, PassCounters& counters);
+    void renderCube(ShadowSlot& slot, SceneDrawer& drawer, const std::vector<RenderObject>& objects, const describe::Light& light,
                     PassCounters& counters);
     std::vector<ShadowSlot> mSlots;
     gl::Texture mMaps2D;

@@ -1,0 +1,55 @@
+#pragma once
+// Executes draw lists: the engine's frame and shadow blocks, each batch's state (program, raster state,
+// material, engine textures, the object buffer) and its draw. Scene passes and shadow maps both draw through
+// it; neither the shadow maps nor the render world know the Renderer, which only builds the scene and runs the
+// pipeline's passes.
+#include <functional>
+#include <vector>
+
+#include "tessera/effect/material.hpp"
+#include "tessera/gl/objects.hpp"
+#include "tessera/gl/render_state.hpp"
+#include "tessera/render/blocks.hpp"
+#include "tessera/render/render_world.hpp"
+
+namespace tessera::render {
+
+struct RenderObject;
+
+class SceneDrawer {
+public:
+    // Binds the engine's textures (shadow maps, environment, scene depth) a program reads.
+    using EngineTextures = std::function<void(const effect::CompiledProgram&)>;
+
+    SceneDrawer(gl::StateTracker& state, RenderWorld& world, std::vector<RenderObject>& objects) : mState(state), mWorld(world), mObjects(objects) {}
+    void setup(EngineTextures engineTextures);
+
+    void setFrameBlock(const FrameBlock& frame);
+    void setShadowBlock(const ShadowBlock& block);
+    // Slope-scaled depth bias (polygon offset factor) applied to shadow pass draws; 0 turns it off.
+    void setShadowSlopeBias(float factor) { mShadowSlopeBias = factor; }
+    // The main camera's frame (shadow passes take its tessellation inputs) and where it is (draw order).
+    void setCamera(const FrameBlock& frame) { mCamera = frame; }
+    [[nodiscard]] const FrameBlock& camera() const { return mCamera; }
+
+    // One batch with the given pass variant.
+    void drawBatch(const Batch& batch, describe::PassKind pass, bool wireframe);
+    // Collects and draws the objects `wanted` accepts that touch `cull` (null: no test); returns the draw calls.
+    int drawObjects(describe::PassKind pass, const std::function<bool(const RenderObject&)>& wanted, const glm::mat4* cull, PassCounters& counters,
+                    DrawOrder order = DrawOrder::State, bool wireframe = false);
+
+    [[nodiscard]] gl::StateTracker& state() { return mState; }
+    [[nodiscard]] RenderWorld& world() { return mWorld; }
+
+private:
+    gl::StateTracker& mState;
+    RenderWorld& mWorld;
+    std::vector<RenderObject>& mObjects;
+    EngineTextures mEngineTextures;
+    gl::Buffer mFrameBuffer;
+    gl::Buffer mShadowBuffer;
+    float mShadowSlopeBias = 0.0f;
+    FrameBlock mCamera;
+};
+
+}  // namespace tessera::render

@@ -1,0 +1,58 @@
+#include "tessera/render/scene_drawer.hpp"
+
+#include "tessera/render/gpu_mesh.hpp"
+#include "tessera/render/renderer.hpp"
+
+namespace tessera::render {
+
+void SceneDrawer::setup(EngineTextures engineTextures) {
+    mEngineTextures = std::move(engineTextures);
+    mFrameBuffer = gl::Buffer("frame block", sizeof(FrameBlock));
+    mShadowBuffer = gl::Buffer("shadow block", sizeof(ShadowBlock));
+}
+
+void SceneDrawer::setFrameBlock(const FrameBlock& frame) {
+    mFrameBuffer.update(0, sizeof frame, &frame);
+    mState.bindUniformBuffer(effect::block::kFrame, mFrameBuffer.id(), 0, sizeof(FrameBlock));
+}
+
+void SceneDrawer::setShadowBlock(const ShadowBlock& block) {
+    mShadowBuffer.update(0, sizeof block, &block);
+    mState.bindUniformBuffer(effect::block::kShadow, mShadowBuffer.id(), 0, sizeof(ShadowBlock));
+}
+
+void SceneDrawer::drawBatch(const Batch& batch, describe::PassKind pass, bool wireframe) {
+    const RenderObject& object = *batch.object;
+    // Built at load or when a switch changed (never here): a failure was reported then.
+    const effect::CompiledProgram* program = object.material->drawProgram(pass);
+    if (!program) return;
+    mState.useProgram(program->program.id());
+    gl::RasterState rs = object.material->raster(*program, pass);
+    rs.wireframe = wireframe && pass == describe::PassKind::Forward;
+    if (pass != describe::PassKind::Forward && mShadowSlopeBias > 0.0f) {
+        rs.polygonOffsetFactor = mShadowSlopeBias;
+        rs.polygonOffsetUnits = 1.0f;
+    }
+    mState.apply(rs);
+    object.material->bind(mState);
+    if (mEngineTextures) mEngineTextures(*program);
+    mWorld.bind(mState);
+    mState.bindVertexArray(object.mesh->vertexArray.id());
+    GLenum mode = GL_TRIANGLES;
+    if (object.mesh->patches) {
+        mState.setPatchVertices(object.mesh->patchVertices);
+        mode = GL_PATCHES;
+    }
+    mWorld.draw(mState, batch, mode, object.mesh->indexCount);
+}
+
+int SceneDrawer::drawObjects(describe::PassKind pass, const std::function<bool(const RenderObject&)>& wanted, const glm::mat4* cull,
+                             PassCounters& counters, DrawOrder order, bool wireframe) {
+    const glm::vec3 eye = glm::vec3(mCamera.cameraPosition);
+    const std::vector<Batch> batches = mWorld.collect(mObjects, pass, wanted, cull, order, eye, counters);
+    for (const Batch& b : batches) drawBatch(b, pass, wireframe);
+    counters.draws += static_cast<int>(batches.size());
+    return static_cast<int>(batches.size());
+}
+
+}  // namespace tessera::render
