@@ -23,6 +23,14 @@ run temple_before_environment data/scenes/bench/temple_before_environment.scene.
 run environment_sky      data/scenes/materials.scene.yaml --set environment_rebuild=on --compare environment_size=128,256,512
 run environment_hdr      data/scenes/materials_hdr.scene.yaml --set environment_rebuild=on --compare environment_size=128,256,512
 run pbr_vs_seed          data/scenes/bench_material.scene.yaml --compare material=data/materials/brick.material.yaml,data/materials/pbr/brick.material.yaml
+# Many objects (#16): generated scenes. OBJECTS and OBJECT_SIZE: 100..4000 at 160x90 here (llvmpipe), the
+# bundle runs 100..100000 at 1920x1080.
+OBJ="--warmup ${WARMUP:-2} --frames ${FRAMES:-5} --size ${OBJECT_SIZE:-160x90}"
+objects() { local name="$1"; shift; echo "== $name" >&2; "$BENCH" generated "$@" $OBJ --json "$OUT/$name.json" > "$OUT/$name.txt"; }
+objects objects_cached     --compare "scene.objects=${OBJECTS:-100,1000,4000}"
+objects objects_uncached   --set shadow_cache=off --compare "scene.objects=${OBJECTS:-100,1000,4000}"
+objects objects_instancing --set "scene.objects=${OBJECTS_MANY:-4000}" --set shadow_cache=off --compare instancing=on,off
+objects objects_submission --set "scene.objects=${OBJECTS_MANY:-4000}" --set scene.view=inside --set shadow_cache=off --compare submission=cpu,gpu
 # glTF import and load (bench --load): a Khronos sample from assimp-testmodels and a generated large asset.
 ENGINE=/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb
 GEN="$(dirname "$BENCH")/tessera_gen_assets"
