@@ -107,7 +107,10 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
     if (key == "submission") {
         // Where the frustum test runs: cpu (draw lists culled before they are written) or gpu (a compute
         // pass writes each batch's indirect draw).
-        if (value == "gpu" && !r.world().gpuCullingAvailable()) return false;
+        if (value == "gpu" && !r.world().gpuCullingAvailable()) {
+            std::fprintf(stderr, "%s", r.world().gpuCullingProblems().str().c_str());
+            return false;
+        }
         r.world().gpuCulling = value == "gpu";
         return value == "gpu" || value == "cpu";
     }

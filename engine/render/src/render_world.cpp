@@ -64,12 +64,18 @@ Diagnostics RenderWorld::build(const std::vector<RenderObject>& objects, const s
     mMeshes = meshes;
     // Every object once per view is the common case: room for the camera and a few shadow views per frame.
     grow(std::max<std::size_t>(1024, objects.size() * 4));
-    if (library) {
-        auto material = library->passMaterial("engine#cull_objects", kCullEffect, {});
-        if (material && (*material)->drawProgram(describe::PassKind::Compute)) mCullMaterial = *material;
-        else d.append(material.diagnostics());
-    }
+    mLibrary = library;  // the GPU culling program is built when first wanted (gpuCullingAvailable)
     return d;
+}
+
+bool RenderWorld::gpuCullingAvailable() {
+    if (mCullMaterial) return true;
+    if (!mLibrary || mCullTried) return false;
+    mCullTried = true;
+    auto material = mLibrary->passMaterial("engine#cull_objects", kCullEffect, {});
+    if (material && (*material)->drawProgram(describe::PassKind::Compute)) mCullMaterial = *material;
+    else mCullProblems = material.diagnostics();
+    return mCullMaterial != nullptr;
 }
 
 void RenderWorld::grow(std::size_t needed) {
@@ -167,7 +173,7 @@ std::vector<Batch> RenderWorld::collect(const std::vector<RenderObject>& objects
         // Displaced geometry (tessellated or animated effects) may leave its mesh's box: never culled here (its
         // effect culls its own patches).
         const bool displaced = o.mesh->patches || o.animated;
-        const bool onGpu = gpuCulling && mCullMaterial;
+        const bool onGpu = gpuCulling && gpuCullingAvailable();
         if (culling && cull && !displaced && !onGpu && !boundsTouch(*cull, o.worldBounds)) {
             ++counters.culled;
             continue;
@@ -205,7 +211,7 @@ std::vector<Batch> RenderWorld::collect(const std::vector<RenderObject>& objects
         }
         batches.push_back({o, first + static_cast<GLuint>(i), 1});
     }
-    if (gpuCulling && mCullMaterial && !batches.empty()) {
+    if (gpuCulling && gpuCullingAvailable() && !batches.empty()) {
         cullOnGpu(batches, cull, counters);
         return batches;
     }

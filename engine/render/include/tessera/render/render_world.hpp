@@ -61,8 +61,8 @@ public:
     static constexpr GLuint kInstanceLocation = 7;  // shaders/include/tessera/object.glsl
     static constexpr int kObjectBinding = 0;        // its storage buffer binding
 
-    // Buffers for `objects`, and the per-instance attribute on every mesh's vertex array. With a library, the
-    // GPU culling program (data/effects/engine/cull_objects.effect.yaml) too; its failure leaves the CPU path.
+    // Buffers for `objects`, and the per-instance attribute on every mesh's vertex array. The library builds
+    // the GPU culling program when it is first wanted.
     Diagnostics build(const std::vector<RenderObject>& objects, const std::vector<const GpuMesh*>& meshes, gl::StateTracker& state,
                       effect::Library* library = nullptr);
     // Start of a frame: the ring segment about to be reused is waited for (its fence).
@@ -94,7 +94,10 @@ public:
     bool instancing = true;
     bool culling = true;
     bool gpuCulling = false;
-    [[nodiscard]] bool gpuCullingAvailable() const { return mCullMaterial != nullptr; }
+    // Builds the GPU culling program (data/effects/engine/cull_objects.effect.yaml) on first call; false, with
+    // gpuCullingProblems() saying why, when it cannot (the CPU path then draws).
+    [[nodiscard]] bool gpuCullingAvailable();
+    [[nodiscard]] const Diagnostics& gpuCullingProblems() const { return mCullProblems; }
 
 private:
     GLuint write(const std::uint32_t* indices, std::size_t count);
@@ -120,7 +123,10 @@ private:
     // GPU culling: world boxes per slot, the visible indices (same positions as the ring's candidates), and
     // one indirect command per batch (written by the GPU only).
     gl::StateTracker* mState = nullptr;
+    effect::Library* mLibrary = nullptr;
     effect::Material* mCullMaterial = nullptr;
+    bool mCullTried = false;
+    Diagnostics mCullProblems;
     gl::Buffer mBounds;
     gl::Buffer mVisible;
     gl::Buffer mCommands;
