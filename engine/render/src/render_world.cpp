@@ -147,7 +147,7 @@ void RenderWorld::reserve(std::size_t count) {
 GLuint RenderWorld::write(const std::uint32_t* indices, std::size_t count) {
     reserve(count);
     const std::size_t first = static_cast<std::size_t>(mSegment) * mSegmentSize + mCursor;
-    std::memcpy(mInstances.mapped() + first * sizeof(std::uint32_t), indices, count * sizeof(std::uint32_t));
+    if (count > 0) std::memcpy(mInstances.mapped() + first * sizeof(std::uint32_t), indices, count * sizeof(std::uint32_t));  // an empty list has no data()
     mCursor += count;
     return static_cast<GLuint>(first);
 }
