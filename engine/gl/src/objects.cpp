@@ -31,6 +31,11 @@ void Buffer::update(std::size_t offset, std::size_t bytes, const void* data) con
     glNamedBufferSubData(mId, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
 }
 
+void Buffer::read(std::size_t offset, std::size_t bytes, void* data) const {
+    if (bytes == 0) return;
+    glGetNamedBufferSubData(mId, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
+}
+
 Buffer Buffer::persistent(std::string_view label, std::size_t bytes) {
     Buffer b;
     glCreateBuffers(1, &b.mId);
@@ -88,9 +93,11 @@ void VertexArray::instanceAttribute(GLuint location, const Buffer& buffer) const
     glEnableVertexArrayAttrib(mId, location);
     glVertexArrayAttribIFormat(mId, location, 1, GL_UNSIGNED_INT, 0);
     glVertexArrayAttribBinding(mId, location, 1);
-    glVertexArrayVertexBuffer(mId, 1, buffer.id(), 0, sizeof(std::uint32_t));
+    instanceBuffer(buffer);
     glVertexArrayBindingDivisor(mId, 1, 1);
 }
+
+void VertexArray::instanceBuffer(const Buffer& buffer) const { glVertexArrayVertexBuffer(mId, 1, buffer.id(), 0, sizeof(std::uint32_t)); }
 
 Texture::Texture(std::string_view label, GLenum target, GLenum internalFormat, int width, int height, int levels, int layers)
     : Handle(createOne([target](GLuint* id) { glCreateTextures(target, 1, id); })),

@@ -115,10 +115,19 @@ void StateTracker::invalidate() {
     mUniforms.fill(UniformBinding{});
     mImages.fill(ImageBinding{});
     mStorage.fill(~0u);
+    mIndirect = ~0u;
 }
 
 void StateTracker::drawElements(GLenum mode, GLsizei indexCount, GLsizei instances, GLuint baseInstance) {
     glDrawElementsInstancedBaseInstance(mode, indexCount, GL_UNSIGNED_INT, nullptr, instances, baseInstance);
+}
+
+void StateTracker::drawElementsIndirect(GLenum mode, GLuint commands, std::size_t offset) {
+    if (mIndirect != commands) {
+        glBindBuffer(GL_DRAW_INDIRECT_BUFFER, commands);
+        mIndirect = commands;
+    }
+    glDrawElementsIndirect(mode, GL_UNSIGNED_INT, reinterpret_cast<const void*>(static_cast<std::uintptr_t>(offset)));
 }
 
 void StateTracker::bindStorageBuffer(int binding, GLuint buffer) {

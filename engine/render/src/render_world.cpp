@@ -258,7 +258,7 @@ void RenderWorld::cullOnGpu(std::vector<Batch>& batches, const glm::mat4* cull, 
 
 void RenderWorld::useInstanceSource(const GpuMesh& mesh, const gl::Buffer& buffer) const {
     if (mesh.instanceSource == buffer.id()) return;
-    glVertexArrayVertexBuffer(mesh.vertexArray.id(), 1, buffer.id(), 0, sizeof(std::uint32_t));
+    mesh.vertexArray.instanceBuffer(buffer);
     mesh.instanceSource = buffer.id();
 }
 
@@ -270,8 +270,7 @@ void RenderWorld::draw(gl::StateTracker& state, const Batch& batch, GLenum mode,
         return;
     }
     useInstanceSource(mesh, mVisible);
-    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, mCommands.id());
-    glDrawElementsIndirect(mode, GL_UNSIGNED_INT, reinterpret_cast<const void*>(static_cast<std::uintptr_t>(batch.command) * sizeof(IndirectCommand)));
+    state.drawElementsIndirect(mode, mCommands.id(), static_cast<std::size_t>(batch.command) * sizeof(IndirectCommand));
 }
 
 void RenderWorld::resolveGpuCounters(std::vector<PassCounters>& counters) const {
@@ -280,8 +279,7 @@ void RenderWorld::resolveGpuCounters(std::vector<PassCounters>& counters) const 
         int drawn = 0;
         for (const auto& [first, count] : c.gpuCommands) {
             std::vector<IndirectCommand> commands(static_cast<std::size_t>(count));
-            glGetNamedBufferSubData(mCommands.id(), static_cast<GLintptr>(first * sizeof(IndirectCommand)),
-                                    static_cast<GLsizeiptr>(commands.size() * sizeof(IndirectCommand)), commands.data());
+            mCommands.read(static_cast<std::size_t>(first) * sizeof(IndirectCommand), commands.size() * sizeof(IndirectCommand), commands.data());
             for (const IndirectCommand& command : commands) drawn += static_cast<int>(command.instanceCount);
         }
         c.drawn = drawn;

@@ -52,6 +52,8 @@ public:
     template <typename T>
     Buffer(std::string_view label, std::span<const T> items) : Buffer(label, items.size_bytes(), items.data()) {}
     void update(std::size_t offset, std::size_t bytes, const void* data) const;
+    // Reads back (waits for the GPU): tools and tests only.
+    void read(std::size_t offset, std::size_t bytes, void* data) const;
     [[nodiscard]] std::size_t size() const { return mSize; }
     // Immutable storage mapped once for writing, persistently and coherently (glMapNamedBufferRange with
     // MAP_PERSISTENT | MAP_COHERENT): the CPU writes through mapped() with no GL call; fences keep it from
@@ -92,6 +94,8 @@ public:
     // Unsigned integer attribute `location` read once per instance (divisor 1) from binding 1 - the engine's
     // per-instance object index.
     void instanceAttribute(GLuint location, const Buffer& buffer) const;
+    // Points binding 1 (the per-instance attribute) at another buffer.
+    void instanceBuffer(const Buffer& buffer) const;
 };
 
 class Texture : public Handle<TextureTraits> {

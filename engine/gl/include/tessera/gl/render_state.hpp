@@ -49,6 +49,8 @@ public:
     // 32-bit indices from offset 0; instance attributes start at `baseInstance` (gl_InstanceID still counts from 0).
     void drawElements(GLenum mode, GLsizei indexCount, GLsizei instances, GLuint baseInstance = 0);
     void bindStorageBuffer(int binding, GLuint buffer);
+    // One indirect draw: the DrawElementsIndirectCommand at byte `offset` of `commands` (32-bit indices).
+    void drawElementsIndirect(GLenum mode, GLuint commands, std::size_t offset);
     void drawArrays(GLenum mode, GLsizei vertexCount);
     void dispatch(GLuint groupsX, GLuint groupsY, GLuint groupsZ);
     void memoryBarrier(GLbitfield barriers);
@@ -72,6 +74,7 @@ private:
     };
     std::array<UniformBinding, kMaxUniformBindings> mUniforms{};
     std::array<GLuint, 8> mStorage{};
+    GLuint mIndirect = 0;
     struct ImageBinding {
         GLuint texture = ~0u;
         GLenum access = 0;
