@@ -37,7 +37,9 @@ void main() {
     float foam = smoothstep(foamThreshold, foamThreshold + 0.15, 1.0 - N.y) * step(0.0, waveHeight);
     vec3 albedo = mix(water, foamColor, foam);
     vec3 color = tessera_ambientLight(N) * albedo;  // the flat ambient and the environment's diffuse light
-    for (int i = 0; i < lights.count.x; ++i) {
+    TesseraLightLoop loop = tessera_lightsAt(worldPosition);
+    for (int k = 0; k < loop.count; ++k) {
+        int i = tessera_lightIndex(loop, k);
         vec3 L;
         vec3 radiance = tessera_lightIncoming(i, worldPosition, L);
         if (dot(radiance, radiance) <= 0.0) continue;

@@ -194,8 +194,21 @@ TEST_F(Foundation, EngineBlockLayoutsMatchReflection) {
     EXPECT_EQ(offset("Frame.clip"), static_cast<GLint>(offsetof(render::FrameBlock, clip)));
     EXPECT_EQ(offset("Lights.count"), static_cast<GLint>(offsetof(render::LightsBlock, count)));
     EXPECT_EQ(offset("Lights.ambient"), static_cast<GLint>(offsetof(render::LightsBlock, ambient)));
-    EXPECT_EQ(offset("Lights.items[1].positionType"), static_cast<GLint>(sizeof(render::LightData)));
-    EXPECT_EQ(offset("Lights.items[0].shadowMatrix"), static_cast<GLint>(offsetof(render::LightData, shadowMatrix)));
+    EXPECT_EQ(offset("Lights.directional"), static_cast<GLint>(offsetof(render::LightsBlock, directional)));
+    EXPECT_EQ(offset("Lights.clusterInverseProjection"), static_cast<GLint>(offsetof(render::LightsBlock, clusterInverseProjection)));
+    EXPECT_EQ(offset("Lights.cascades[0].matrix"), static_cast<GLint>(offsetof(render::LightsBlock, cascades)));
+    EXPECT_EQ(offset("Lights.sunRadiance"), static_cast<GLint>(offsetof(render::LightsBlock, sunRadiance)));
+    // The light list (std430 storage buffer): LightData's stride and members.
+    const GLuint program = p->program.id();
+    auto bufferVariable = [&](const char* name, GLenum property) {
+        const GLuint index = glGetProgramResourceIndex(program, GL_BUFFER_VARIABLE, name);
+        GLint value = -1;
+        if (index != GL_INVALID_INDEX) glGetProgramResourceiv(program, GL_BUFFER_VARIABLE, index, 1, &property, 1, nullptr, &value);
+        return value;
+    };
+    EXPECT_EQ(bufferVariable("tessera_lightItems[0].shadowMatrix", GL_OFFSET), static_cast<GLint>(offsetof(render::LightData, shadowMatrix)));
+    EXPECT_EQ(bufferVariable("tessera_lightItems[0].shadowBias", GL_OFFSET), static_cast<GLint>(offsetof(render::LightData, shadowBias)));
+    EXPECT_EQ(bufferVariable("tessera_lightItems[0].positionType", GL_TOP_LEVEL_ARRAY_STRIDE), static_cast<GLint>(sizeof(render::LightData)));
     EXPECT_EQ(p->interface.block("Lights")->dataSize, static_cast<GLint>(sizeof(render::LightsBlock)));
     EXPECT_EQ(p->interface.block("Frame")->dataSize, static_cast<GLint>(sizeof(render::FrameBlock)));
 }

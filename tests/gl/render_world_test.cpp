@@ -256,8 +256,12 @@ TEST_F(RenderWorld, SolidBuiltinTexturesAreSampledNearestAndFilesAsDeclared) {
     for (const effect::ParameterSlot& slot : (*material)->effect().slots()) {
         if (slot.textureUnit < 0) continue;
         const GLint filter = samplerAt(slot.textureUnit);
-        if (slot.name == "colorMap" || slot.name == "normalMap") EXPECT_EQ(filter, GL_LINEAR_MIPMAP_LINEAR) << slot.name;
-        if (slot.name == "aoMap" || slot.name == "roughnessMap") EXPECT_EQ(filter, GL_NEAREST) << slot.name << " is a solid builtin";
+        if (slot.name == "colorMap" || slot.name == "normalMap") {
+            EXPECT_EQ(filter, GL_LINEAR_MIPMAP_LINEAR) << slot.name;
+        }
+        if (slot.name == "aoMap" || slot.name == "roughnessMap") {
+            EXPECT_EQ(filter, GL_NEAREST) << slot.name << " is a solid builtin";
+        }
         ++checked;
     }
     EXPECT_EQ(checked, 4);

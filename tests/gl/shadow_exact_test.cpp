@@ -42,7 +42,7 @@ class ShadowExact : public GlTest {
 protected:
     struct Pixel {
         ReferencePixel ref;
-        double added[describe::kMaxLights] = {};  // what light i adds (channel 0) where it is not blocked
+        double added[describe::kSeedMaxLights] = {};  // what light i adds (channel 0) where it is not blocked
         int occluder = -1;
     };
 
@@ -81,7 +81,7 @@ protected:
                 p.ref = ref[std::size_t(y * width + x)];
                 if (p.ref.surface < 0) continue;
                 const auto hit = hitAt(x + 0.5, y + 0.5);
-                for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+                for (std::size_t i = 0; i < std::min(scene.lights.size(), describe::kSeedMaxLights); ++i) {
                     glm::dvec3 L;
                     const glm::dvec3 radiance = RayCaster::incoming(scene.lights[i], hit->position, L);
                     p.added[i] = radiance.x * kAlbedo.x * std::max(glm::dot(hit->normal, L), 0.0);

@@ -128,16 +128,18 @@ TEST_F(Temple, EightMixedLightsRenderWithoutGlErrors) {
     // The fixture's TearDown fails the test on any GL error message.
 }
 
-TEST_F(Temple, NinthLightIsALoadError) {
+TEST_F(Temple, ANinthLightLightsTheScene) {
+    // The seed held eight lights and a ninth was a load error; now the ninth (and the thousandth) just lights.
     std::string text = *readTextFile("tests/data/scenes/eight_lights.scene.yaml");
-    text.replace(text.find("objects:"), 8, "  - {name: ninth, type: point, position: [0, 3, 0]}\nobjects:");
+    text.replace(text.find("objects:"), 8, "  - {name: ninth, type: point, position: [0, 1.5, 0], range: 6, power: 4}\nobjects:");
     const fs::path path = fs::temp_directory_path() / "tessera_nine_lights.scene.yaml";
     std::ofstream(path) << text;
-    auto lib = freshLibrary();
-    auto renderer = render::Renderer::create(*lib, state(), path.string(), logger());
-    ASSERT_FALSE(renderer.ok());
-    EXPECT_TRUE(renderer.diagnostics().contains(":14:5: error: too many lights: a scene holds at most 8, this is light 9"))
-        << renderer.diagnostics().str();
+    const asset::ImageData nine = renderScene(path.string(), 160, 90);
+    const asset::ImageData eight = renderScene(path.string(), 160, 90, 0.0f, [](render::Renderer& r) { r.scene().lights[8].power = 0.0f; }, true);
+    ASSERT_EQ(nine.bytes.size(), eight.bytes.size());
+    int brighter = 0;
+    for (std::size_t i = 0; i < nine.bytes.size(); ++i) brighter += nine.bytes[i] > eight.bytes[i] + 8 ? 1 : 0;
+    EXPECT_GT(brighter, 200);
 }
 
 TEST_F(Temple, TempleMatchesGolden) {

@@ -114,6 +114,19 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
         r.world().gpuCulling = value == "gpu";
         return value == "gpu" || value == "cpu";
     }
+    if (key == "lighting") {
+        // How lit pixels find their lights: clustered, or the seed's loop over every light (the reference).
+        if (value == "clustered" && !r.lightClusters().ready()) return false;
+        r.setClusteredLighting(value == "clustered");
+        return value == "clustered" || value == "reference";
+    }
+    if (key == "shadow_budget") {
+        const int n = std::atoi(value.c_str());
+        if (n < 0 || n > describe::kMaxShadowBudget) return false;
+        r.shadows().setBudget(n);
+        r.shadows().configure(r.scene(), r.shadows().viewportLayerSupported());
+        return true;
+    }
     if (key == "shadow_cache") {
         r.shadows().setCaching(value == "on");
         return value == "on" || value == "off";

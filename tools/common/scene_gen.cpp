@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <random>
 
+#include "tessera/describe/scene_desc.hpp"
+
 namespace tessera::tools {
 
 namespace {
@@ -66,10 +68,18 @@ std::string generateScene(const SceneGenOptions& o) {
     s += "  - {name: lamp, type: point, position: [1.0, 3.0, 1.0], color: [1.0, 0.7, 0.4], power: 6.0, attenuation: [1.0, 0.2, 0.1], range: 12.0";
     s += o.shadows ? ", shadow: {size: 256, depth_bias: 0.01}}\n" : "}\n";
     for (int i = 0; i < o.extraLights; ++i) {
+        // Small lights of random colour and range over the floor; one in four a spot pointing down, the first
+        // `shadowedLights` with shadows (the pipeline's budget decides which get a map).
         const float x = (unit(random) * 2.0f - 1.0f) * half, z = (unit(random) * 2.0f - 1.0f) * half;
-        s += "  - {name: light " + std::to_string(i) + ", type: point, position: [" + number(x) + ", 1.5, " + number(z) + "], color: [" +
+        const float y = 0.8f + 1.4f * unit(random);
+        s += "  - {name: light " + std::to_string(i) + ", position: [" + number(x) + ", " + number(y) + ", " + number(z) + "], color: [" +
              number(0.3f + 0.7f * unit(random)) + ", " + number(0.3f + 0.7f * unit(random)) + ", " + number(0.3f + 0.7f * unit(random)) +
-             "], power: 2.0, attenuation: [1.0, 0.5, 0.5], range: " + number(2.0f + 3.0f * unit(random)) + "}\n";
+             "], power: 2.0, attenuation: [1.0, 0.5, 0.5], range: " + number(2.0f + 3.0f * unit(random));
+        if (i % 4 == 3)
+            s += ", type: spot, direction: [" + number(unit(random) - 0.5f) + ", -1.0, " + number(unit(random) - 0.5f) + "], inner_angle: 40, outer_angle: 80";
+        else
+            s += ", type: point";
+        s += i < o.shadowedLights ? ", shadow: {size: 256, depth_bias: 0.01}}\n" : "}\n";
     }
     s += "objects:\n";
     s += "  - {name: ground, mesh: {type: box, size: [" + number(2.0f * half + 4.0f) + ", 0.2, " + number(2.0f * half + 4.0f) +
@@ -97,7 +107,8 @@ bool setSceneGenOption(SceneGenOptions& o, const std::string& key, const std::st
     if (key == "objects") return parseInt(value, 0, 10'000'000, o.objects);
     if (key == "meshes") return parseInt(value, 1, static_cast<int>(kMeshes.size()), o.meshes);
     if (key == "materials") return parseInt(value, 1, static_cast<int>(kMaterials.size()), o.materials);
-    if (key == "lights") return parseInt(value, 0, 100'000, o.extraLights);
+    if (key == "lights") return parseInt(value, 0, static_cast<int>(describe::kMaxLights) - 2, o.extraLights);
+    if (key == "shadowed_lights") return parseInt(value, 0, static_cast<int>(describe::kMaxLights) - 2, o.shadowedLights);
     if (key == "seed") {
         int seed = 0;
         if (!parseInt(value, 0, 2'000'000'000, seed)) return false;

@@ -13,7 +13,8 @@ struct SceneGenOptions {
     enum class View { Overview, Inside } view = View::Overview;  // the whole field in view, or a camera at eye height inside it
     int meshes = 2;               // distinct meshes (sphere, box, cylinder, ... cycled)
     int materials = 3;            // distinct materials (cycled)
-    int extraLights = 0;          // small point lights without shadows, added to the sun and the lamp
+    int extraLights = 0;          // small point and spot lights of random colour and range, added to the sun and the lamp
+    int shadowedLights = 0;       // how many of them cast shadows
     bool shadows = true;          // the sun and the lamp cast shadows
     float spacing = 2.0f;         // metres between grid neighbours (scatter: the same density)
     std::uint32_t seed = 1;

@@ -103,13 +103,44 @@ PassDesc readPass(const Node& node, Diagnostics& d) {
     return p;
 }
 
+LightingDesc readLighting(const Node& node, Diagnostics& d) {
+    LightingDesc l;
+    l.pos = node.pos();
+    MapReader r(node, d, "lighting", {"method", "clusters", "cluster_capacity", "shadow_budget"});
+    if (!r.valid()) return l;
+    if (const Node* n = r.optional("method"))
+        if (auto e = readEnum<LightingDesc::Method>(*n, "lighting method", d)) l.method = *e;
+    if (const Node* n = r.optional("clusters"))
+        if (auto v = readFloats(*n, 3, d)) {
+            const glm::vec3 g((*v)[0], (*v)[1], (*v)[2]);
+            if (g != glm::floor(g) || glm::any(glm::lessThan(g, glm::vec3(1.0f))) || glm::any(glm::greaterThan(g, glm::vec3(64.0f))))
+                d.error(n->pos(), "clusters must be three whole numbers from 1 to 64 (tiles across, tiles down, depth slices)");
+            else if (g.x * g.y * g.z > 65536.0f)
+                d.error(n->pos(), "clusters: " + std::to_string(static_cast<int>(g.x * g.y * g.z)) + " clusters, at most 65536");
+            else
+                l.grid = glm::ivec3(g);
+        }
+    if (const Node* n = r.optional("cluster_capacity"))
+        if (auto v = readInt(*n, d)) {
+            if (*v < 1 || *v > kMaxClusterCapacity) d.error(n->pos(), "cluster_capacity must be from 1 to " + std::to_string(kMaxClusterCapacity));
+            else l.capacity = *v;
+        }
+    if (const Node* n = r.optional("shadow_budget"))
+        if (auto v = readInt(*n, d)) {
+            if (*v < 0 || *v > kMaxShadowBudget) d.error(n->pos(), "shadow_budget must be from 0 to " + std::to_string(kMaxShadowBudget));
+            else l.shadowBudget = *v;
+        }
+    r.finish();
+    return l;
+}
+
 }  // namespace
 
 Result<PipelineDesc> parsePipeline(const Node& root) {
     Diagnostics d;
     PipelineDesc p;
     p.path = root.pos().file;
-    MapReader r(root, d, "pipeline", {"schema", "description", "targets", "passes", "output", "post_form", "switches"});
+    MapReader r(root, d, "pipeline", {"schema", "description", "targets", "passes", "output", "post_form", "switches", "lighting"});
     if (!r.valid()) return d;
     readSchemaVersion(r.optional("schema"), root, "pipeline", kPipelineSchemaVersion, d);
     (void)r.optional("description");
@@ -118,6 +149,7 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
             p.postFormAuto = *e == PassDesc::Form::Default;
             p.computeByDefault = *e == PassDesc::Form::Compute;
         }
+    if (const Node* n = r.optional("lighting")) p.lighting = readLighting(*n, d);
     if (const Node* n = r.optional("switches")) {
         if (!n->isMap()) d.error(n->pos(), "switches must map names to true or false");
         for (std::size_t i = 0; n->isMap() && i < n->size(); ++i)

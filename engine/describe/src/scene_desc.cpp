@@ -372,6 +372,11 @@ Result<SceneDesc> parseScene(const Node& root) {
                                                  std::to_string(i + 1));
             s.lights.push_back(readLight(n->items()[i], i, d));
         }
+        std::size_t directional = 0;
+        for (const Light& l : s.lights)
+            if (l.type == LightType::Directional && ++directional == kMaxDirectionalLights + 1)
+                d.error(l.pos, "too many directional lights: a scene holds at most " + std::to_string(kMaxDirectionalLights) +
+                                   " (they light every pixel), '" + l.name + "' is directional light " + std::to_string(directional));
         int cascades = 0;
         for (const Light& l : s.lights)
             if (l.shadow.cascades > 1 && (cascades += l.shadow.cascades) > kMaxCascadeSlots)  // shadows can be switched on later

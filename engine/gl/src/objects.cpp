@@ -73,6 +73,13 @@ void Fence::wait() {
     mSync = nullptr;
 }
 
+bool Fence::signalled() const {
+    if (!mSync) return true;
+    GLint status = GL_UNSIGNALED;
+    glGetSynciv(mSync, GL_SYNC_STATUS, 1, nullptr, &status);
+    return status == GL_SIGNALED;
+}
+
 VertexArray::VertexArray(std::string_view label) : Handle(createOne([](GLuint* id) { glCreateVertexArrays(1, id); })) {
     setLabel(label);
 }

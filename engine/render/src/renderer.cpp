@@ -173,10 +173,20 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     mFarDepth = gl::Texture("far-plane depth", GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, 1, 1, 1);
     mFarDepth.clear(1.0f);
     mShadows = std::make_unique<ShadowMaps>();
+    mShadows->setBudget(mPipeline.lighting.shadowBudget);
     mShadows->configure(mScene, mLibrary.viewportLayerSupported());
     const MethodChoice choice = chooseMethods(device, mLibrary.viewportLayerSupported());
     mWorld.gpuCulling = choice.gpuCulling && mWorld.gpuCullingAvailable();
     mShadows->setDefaultCubeMethod(choice.cube);
+    {
+        const describe::LightingDesc& lighting = mPipeline.lighting;
+        d.append(mClusters.prepare(mLibrary, mState, lighting.grid, lighting.capacity));
+        const bool clustered = lighting.method == describe::LightingDesc::Method::Auto ? choice.clusteredLighting
+                                                                                      : lighting.method == describe::LightingDesc::Method::Clustered;
+        setClusteredLighting(clustered);
+        if (clustered && !mClusters.ready() && mPipeline.lighting.method == describe::LightingDesc::Method::Clustered)
+            d.warning(lighting.pos, "clustered lighting is not available (" + mClusters.problems().str() + "); every pixel loops over every light");
+    }
     if (mPipeline.postFormAuto) mPipeline.computeByDefault = choice.computePost;
     mLogger.debug(choice.why);
     return d;
@@ -205,24 +215,46 @@ FrameBlock Renderer::cameraFrame(const FrameSettings& settings) const {
     return f;
 }
 
-void Renderer::uploadLights() {
+void Renderer::uploadLights(const FrameSettings& settings, bool assign) {
     LightsBlock block;
-    for (std::size_t i = 0; i < mScene.lights.size() && i < describe::kMaxLights; ++i) {
+    mLightData.assign(mScene.lights.size(), LightData{});
+    int directional = 0;
+    for (std::size_t i = 0; i < mScene.lights.size(); ++i) {
         const describe::Light& l = mScene.lights[i];
-        LightData& out = block.lights[i];
+        LightData& out = mLightData[i];
         const float type = l.type == describe::LightType::Directional ? 0.0f : l.type == describe::LightType::Point ? 1.0f : 2.0f;
         out.positionType = glm::vec4(l.position, type);
         out.directionRange = glm::vec4(l.direction, l.range);
         out.colorPower = glm::vec4(l.color, l.power);
         out.attenuation = glm::vec4(l.attenuation, 0.0f);
         out.spot = {std::cos(glm::radians(l.innerAngleDegrees * 0.5f)), std::cos(glm::radians(l.outerAngleDegrees * 0.5f)), -1.0f, 0.0f};
+        // The loader keeps directional lights within the list; one made so at run time (an editor) lights nothing.
+        if (l.type == describe::LightType::Directional && directional < static_cast<int>(describe::kMaxDirectionalLights)) {
+            block.directional[directional / 4][directional % 4] = static_cast<int>(i);
+            ++directional;
+        }
     }
-    mShadows->describe(mScene, block);
-    block.count = glm::ivec4(static_cast<int>(std::min(mScene.lights.size(), describe::kMaxLights)), 0, 0, 0);
+    mShadows->describe(mScene, mLightData, block);
+    block.count = glm::ivec4(static_cast<int>(mScene.lights.size()), directional, mClustered ? kLightingClustered : kLightingReference, 0);
+    const FrameBlock camera = cameraFrame(settings);
+    mClusters.describe(block, camera.view, camera.projection, mScene.camera.nearPlane, mScene.camera.farPlane);
     block.ambient = glm::vec4(mScene.ambient, 0.0f);
     mEnvironment.fill(block);
     mLightsBuffer.update(0, sizeof block, &block);
     mState.bindUniformBuffer(effect::block::kLights, mLightsBuffer.id(), 0, sizeof(LightsBlock));
+    mClusters.upload(mLightData);
+    if (assign && mClustered) {
+        mClusters.assign();
+        const ClusterStats stats = mClusters.stats(false);
+        if (stats.valid && stats.overflowing > 0 && !mWarnedOverflow) {
+            mWarnedOverflow = true;
+            mLogger.warning(mPipeline.path + ": " + std::to_string(stats.overflowing) + " of " + std::to_string(stats.clusters) +
+                            " light clusters are reached by more lights than their capacity (" + std::to_string(stats.capacity) + ", at most " +
+                            std::to_string(stats.maxInCluster) + " reach one); the lights past it are left out there. Raise "
+                            "lighting.cluster_capacity or give the lights smaller ranges");
+        }
+    }
+    mClusters.bind(mState);
 }
 
 void Renderer::bindEngineTextures(const effect::CompiledProgram& program) {
@@ -368,7 +400,7 @@ void Renderer::render(const FrameSettings& settings) {
         if (settings.timing == TimingMode::Finish) gl::finish();
         mTimings.push_back({"environment build", millisecondsSince(environmentStart), -1.0});
     }
-    uploadLights();
+    uploadLights(settings, true);
     mSceneDepth = nullptr;
     bindCameraValues();
     if (settings.timing == TimingMode::Queries) mTimers.beginFrame(mPipeline.passes.size());
@@ -382,10 +414,11 @@ void Renderer::render(const FrameSettings& settings) {
         switch (pass.type) {
             case PassType::Shadows: {
                 mDrawer.setCamera(cameraFrame(settings));
+                mShadows->assignBudget(mScene, mDrawer.camera());
                 const ShadowStats shadowStats = mShadows->render(mDrawer, mObjects, mScene, settings.time);
                 mCounters.insert(mCounters.end(), shadowStats.passes.begin(), shadowStats.passes.end());
                 mDrawer.setShadowSlopeBias(0.0f);
-                uploadLights();
+                uploadLights(settings, false);  // the maps' matrices; the clusters stay as assigned
                 break;
             }
             case PassType::Scene: runScenePass(pass, settings); break;

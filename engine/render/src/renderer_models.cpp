@@ -120,6 +120,14 @@ void Renderer::loadModel(std::size_t objectIndex, Diagnostics& d) {
     // KHR_lights_punctual joins the scene's lights (posed with the model below).
     if (placement.lights) {
         for (std::size_t l = 0; l < model.lights.size(); ++l) {
+            const bool directional = model.lights[l].type == asset::ModelLightType::Directional;
+            if (directional && std::count_if(mScene.lights.begin(), mScene.lights.end(), [](const describe::Light& x) {
+                                   return x.type == describe::LightType::Directional;
+                               }) >= static_cast<long>(describe::kMaxDirectionalLights)) {
+                d.warning(placement.pos, "model '" + placement.file + "': light " + std::to_string(l) + " is directional and the scene already has " +
+                                             std::to_string(describe::kMaxDirectionalLights) + "; it is left out");
+                continue;
+            }
             if (mScene.lights.size() >= describe::kMaxLights) {
                 d.warning(placement.pos, "model '" + placement.file + "' has " + std::to_string(model.lights.size()) + " lights; the scene holds " +
                                              std::to_string(describe::kMaxLights) + ", so " + std::to_string(model.lights.size() - l) + " are left out");

@@ -95,21 +95,40 @@ bool ShadowMaps::usesCube(const describe::Light& light) {
 void ShadowMaps::configure(const describe::SceneDesc& scene, bool viewportLayerSupported) {
     mViewportLayer = viewportLayerSupported;
     mSlots.clear();
-    int count2D = 0, countCube = 0, size2D = 1, sizeCube = 1, cascadeTotal = 0;
-    for (std::size_t i = 0; i < scene.lights.size() && i < describe::kMaxLights; ++i) {
+    int count2D = 0, countCube = 0, size2D = 1, sizeCube = 1, cascadeTotal = 0, wanting2D = 0, wantingCube = 0;
+    // Directional lights: a map (or cascades) of their own.
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const describe::Light& light = scene.lights[i];
         if (!light.shadow.enabled) continue;
+        if (light.type != describe::LightType::Directional) {
+            (usesCube(light) ? wantingCube : wanting2D) += 1;
+            (usesCube(light) ? sizeCube : size2D) = std::max(usesCube(light) ? sizeCube : size2D, light.shadow.size);
+            continue;
+        }
         ShadowSlot slot;
         slot.lightIndex = static_cast<int>(i);
-        slot.cube = usesCube(light);
-        slot.cascades = light.type == describe::LightType::Directional ? light.shadow.cascades : 1;
+        slot.cascades = light.shadow.cascades;
         // The loader keeps a scene's cascades within describe::kMaxCascadeSlots; an edit at run time that goes
         // beyond (the bench's --set, the light editor) falls back to one fitted map for this light.
         if (slot.cascades > 1 && cascadeTotal + slot.cascades > describe::kMaxCascadeSlots) slot.cascades = 1;
         if (slot.cascades > 1) cascadeTotal += slot.cascades;
-        slot.layer = slot.cube ? countCube++ : count2D;
-        if (!slot.cube) count2D += slot.cascades;
-        (slot.cube ? sizeCube : size2D) = std::max(slot.cube ? sizeCube : size2D, light.shadow.size);
+        slot.layer = count2D;
+        count2D += slot.cascades;
+        size2D = std::max(size2D, light.shadow.size);
+        mSlots.push_back(std::move(slot));
+    }
+    // Point and spot lights: budget pools, given out per frame (assignBudget).
+    for (int k = 0; k < std::min(mBudget, wanting2D); ++k) {
+        ShadowSlot slot;
+        slot.pool = 1;
+        slot.layer = count2D++;
+        mSlots.push_back(std::move(slot));
+    }
+    for (int k = 0; k < std::min(mBudget, wantingCube); ++k) {
+        ShadowSlot slot;
+        slot.pool = 2;
+        slot.cube = true;
+        slot.layer = countCube++;
         mSlots.push_back(std::move(slot));
     }
     // Maps of one kind share a size: the largest any light of that kind asks for.
@@ -117,7 +136,8 @@ void ShadowMaps::configure(const describe::SceneDesc& scene, bool viewportLayerS
     mMapsCube = depthTexture("shadow maps cube", GL_TEXTURE_CUBE_MAP_ARRAY, countCube ? sizeCube : 1, std::max(1, countCube));
     int cascadeSlots = 0;
     for (ShadowSlot& slot : mSlots) {
-        const std::string label = "shadow " + scene.lights[static_cast<std::size_t>(slot.lightIndex)].name;
+        const std::string label = slot.pool == 0 ? "shadow " + scene.lights[static_cast<std::size_t>(slot.lightIndex)].name
+                                                 : std::string(slot.cube ? "shadow cube " : "shadow spot ") + std::to_string(slot.layer);
         slot.size = slot.cube ? sizeCube : size2D;
         if (!slot.cube) {
             for (int c = 0; c < slot.cascades; ++c) {
@@ -144,6 +164,65 @@ void ShadowMaps::configure(const describe::SceneDesc& scene, bool viewportLayerS
     }
 }
 
+void ShadowMaps::assignBudget(const describe::SceneDesc& scene, const FrameBlock& camera) {
+    struct Candidate {
+        float score;
+        int light;
+    };
+    std::vector<Candidate> candidates;
+    const glm::vec3 eye(camera.cameraPosition);
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const describe::Light& light = scene.lights[i];
+        if (!light.shadow.enabled || light.type == describe::LightType::Directional) continue;
+        const asset::Bounds reach{light.position - glm::vec3(light.range), light.position + glm::vec3(light.range)};
+        if (!boundsTouch(camera.viewProjection, reach)) continue;  // lights nothing the camera sees
+        const float d = glm::length(light.position - eye), r = std::max(light.range, 1e-6f);
+        const float score = d <= r ? 2.0f - d / r : (r / d) * (r / d);
+        candidates.push_back({score, static_cast<int>(i)});
+    }
+    std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+    // The chosen, each with the pool of its kind; those beyond the budget (or their pool) stay unshadowed.
+    std::vector<int> chosen;
+    int free2D = 0, freeCube = 0, wanting = 0;
+    for (const ShadowSlot& slot : mSlots) {
+        if (slot.pool == 1) ++free2D;
+        if (slot.pool == 2) ++freeCube;
+    }
+    for (const describe::Light& light : scene.lights) wanting += light.shadow.enabled && light.type != describe::LightType::Directional ? 1 : 0;
+    for (const Candidate& c : candidates) {
+        int& pool = usesCube(scene.lights[static_cast<std::size_t>(c.light)]) ? freeCube : free2D;
+        if (static_cast<int>(chosen.size()) < mBudget && pool > 0) {
+            chosen.push_back(c.light);
+            --pool;
+        }
+    }
+    mOverBudget = wanting - static_cast<int>(chosen.size());  // out of view or beyond the budget: unshadowed
+    auto isChosen = [&](int light) { return std::find(chosen.begin(), chosen.end(), light) != chosen.end(); };
+    // Keep slots whose light stays chosen (their cached maps stay valid); free the others.
+    for (ShadowSlot& slot : mSlots)
+        if (slot.pool != 0 && slot.lightIndex >= 0 &&
+            (!isChosen(slot.lightIndex) || static_cast<std::size_t>(slot.lightIndex) >= scene.lights.size() ||
+             (slot.pool == 2) != usesCube(scene.lights[static_cast<std::size_t>(slot.lightIndex)])))
+            slot.lightIndex = -1;
+    for (int light : chosen) {
+        const bool cube = usesCube(scene.lights[static_cast<std::size_t>(light)]);
+        if (std::any_of(mSlots.begin(), mSlots.end(), [&](const ShadowSlot& s) { return s.pool != 0 && s.lightIndex == light; })) continue;
+        for (ShadowSlot& slot : mSlots)
+            if (slot.pool == (cube ? 2 : 1) && slot.lightIndex < 0) {
+                slot.lightIndex = light;
+                slot.cacheKey.fill(0);
+                break;
+            }
+    }
+}
+
+std::vector<int> ShadowMaps::shadowedLights() const {
+    std::vector<int> out;
+    for (const ShadowSlot& s : mSlots)
+        if (s.lightIndex >= 0) out.push_back(s.lightIndex);
+    return out;
+}
+
 void ShadowMaps::invalidate() {
     for (ShadowSlot& s : mSlots) s.cacheKey.fill(0);
 }
@@ -160,10 +239,11 @@ CubeMethod ShadowMaps::methodFor(const describe::Light& light) const {
     return m;
 }
 
-void ShadowMaps::describe(const describe::SceneDesc& scene, LightsBlock& block) const {
+void ShadowMaps::describe(const describe::SceneDesc& scene, std::vector<LightData>& lights, LightsBlock& block) const {
     for (const ShadowSlot& s : mSlots) {
+        if (s.lightIndex < 0 || static_cast<std::size_t>(s.lightIndex) >= lights.size()) continue;
         const describe::Light& light = scene.lights[static_cast<std::size_t>(s.lightIndex)];
-        LightData& data = block.lights[static_cast<std::size_t>(s.lightIndex)];
+        LightData& data = lights[static_cast<std::size_t>(s.lightIndex)];
         data.spot.z = static_cast<float>(s.layer);
         data.spot.w = s.cube ? 1.0f : 0.0f;
         data.shadowParams = {s.depthBias, static_cast<float>(light.shadow.pcfRadius), 1.0f / static_cast<float>(s.size), s.farPlane};
@@ -248,8 +328,11 @@ ShadowStats ShadowMaps::render(SceneDrawer& drawer, const std::vector<RenderObje
         casterBounds.max = glm::max(casterBounds.max, o.worldBounds.max);
     }
     if (casterBounds.min.x > casterBounds.max.x) casterBounds = {glm::vec3(-1.0f), glm::vec3(1.0f)};
+    stats.overBudget = mOverBudget;
     for (ShadowSlot& slot : mSlots) {
+        if (slot.lightIndex < 0 || static_cast<std::size_t>(slot.lightIndex) >= scene.lights.size()) continue;
         const describe::Light& light = scene.lights[static_cast<std::size_t>(slot.lightIndex)];
+        if (slot.pool != 0) ++stats.shadowed;
         if (slot.cube) {
             slot.farPlane = light.range;
             slot.texelWorld = 2.0f / static_cast<float>(slot.size);
@@ -268,6 +351,7 @@ ShadowStats ShadowMaps::render(SceneDrawer& drawer, const std::vector<RenderObje
         hashFloats(key, &light.shadow.slopeBias, 1);
         hashCombine(key, static_cast<std::size_t>(light.type));
         hashCombine(key, static_cast<std::size_t>(pass));
+        hashCombine(key, static_cast<std::size_t>(slot.lightIndex));
         bool animated = false, tessellated = false;
         for (const RenderObject& o : objects) {
             if (!o.castShadows || !withinRange(light, o.worldBounds)) continue;

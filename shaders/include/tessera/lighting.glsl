@@ -19,7 +19,9 @@ vec3 tessera_ambient(TesseraSurface s) {
 
 vec3 tessera_lightSurface(TesseraSurface s) {
     vec3 color = tessera_ambient(s);
-    for (int i = 0; i < lights.count.x; ++i) {
+    TesseraLightLoop loop = tessera_lightsAt(s.position);
+    for (int k = 0; k < loop.count; ++k) {
+        int i = tessera_lightIndex(loop, k);
         vec3 L;
         vec3 radiance = tessera_lightIncoming(i, s.position, L);
         if (dot(radiance, radiance) <= 0.0) continue;
@@ -33,7 +35,9 @@ vec3 tessera_lightSurface(TesseraSurface s) {
 vec3 tessera_lightDiffuse(vec3 P, vec3 N, vec3 albedo) {
     vec3 color = tessera_ambientLight(N) * albedo;
     vec3 receiver = tessera_receiverNormal(P, N);
-    for (int i = 0; i < lights.count.x; ++i) {
+    TesseraLightLoop loop = tessera_lightsAt(P);
+    for (int k = 0; k < loop.count; ++k) {
+        int i = tessera_lightIndex(loop, k);
         vec3 L;
         vec3 radiance = tessera_lightIncoming(i, P, L);
         if (dot(radiance, radiance) <= 0.0) continue;

@@ -80,7 +80,9 @@ vec3 tessera_pbrShade(TesseraPbrSurface s) {
     vec2 dfg = tessera_dfg(NoV, roughness);
     vec3 compensation = tessera_energyCompensation(dfg, f0);
     vec3 color = vec3(0.0);
-    for (int i = 0; i < lights.count.x; ++i) {
+    TesseraLightLoop loop = tessera_lightsAt(s.position);
+    for (int k = 0; k < loop.count; ++k) {
+        int i = tessera_lightIndex(loop, k);
         vec3 L;
         vec3 radiance = tessera_lightIncoming(i, s.position, L);
         float NoL = dot(N, L);

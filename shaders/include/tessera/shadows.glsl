@@ -124,7 +124,7 @@ float tessera_shadowCascaded(TesseraLight light, vec3 P, vec3 N, vec3 L) {
 
 // 1 lit, 0 shadowed. N is the receiver's plane normal (tessera_receiverNormal).
 float tessera_shadow(int i, vec3 P, vec3 N) {
-    TesseraLight light = lights.items[i];
+    TesseraLight light = tessera_lightItems[i];
     if (light.spot.z < 0.0) return 1.0;
     int type = tessera_lightType(i);
     vec3 L = type == TESSERA_LIGHT_DIRECTIONAL ? -normalize(light.directionRange.xyz) : normalize(light.positionType.xyz - P);

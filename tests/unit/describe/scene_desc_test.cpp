@@ -20,25 +20,33 @@ const std::string kHeader = "schema: scene/1\npipeline: p.pipeline.yaml\n";
 
 Diagnostics errorsOf(const std::string& text) { return failureOf(parseScene(document("s.scene.yaml", text))); }
 
-std::string lights(int count) {
+std::string lights(int count, const std::string& type = "point") {
     std::string out = "lights:\n";
-    for (int i = 0; i < count; ++i) out += "  - {type: point, position: [" + std::to_string(i) + ", 1, 0]}\n";
+    for (int i = 0; i < count; ++i) out += "  - {type: " + type + ", position: [" + std::to_string(i) + ", 1, 0]}\n";
     return out;
 }
 
-TEST(SceneDesc, EightLightsAreAllowed) {
-    auto scene = parseScene(document("s.scene.yaml", kHeader + lights(8)));
+TEST(SceneDesc, ThousandsOfLightsAreAllowed) {
+    auto scene = parseScene(document("s.scene.yaml", kHeader + lights(static_cast<int>(kMaxLights))));
     ASSERT_TRUE(scene) << scene.diagnostics().str();
     ASSERT_EQ(scene->lights.size(), kMaxLights);
-    EXPECT_EQ(scene->lights[7].position, glm::vec3(7, 1, 0));
-    EXPECT_EQ(scene->lights[7].name, "light 7");
-    EXPECT_EQ(scene->lights[7].pos.str(), "s.scene.yaml:11:5");
+    EXPECT_EQ(scene->lights[1023].position, glm::vec3(1023, 1, 0));
+    EXPECT_EQ(scene->lights[1023].name, "light 1023");
+    EXPECT_EQ(scene->lights[1023].pos.str(), "s.scene.yaml:1027:5");
 }
 
-TEST(SceneDesc, ANinthLightIsAnError) {
-    const auto d = errorsOf(kHeader + lights(9));
+TEST(SceneDesc, ALightBeyondTheLimitIsAnError) {
+    const auto d = errorsOf(kHeader + lights(static_cast<int>(kMaxLights) + 1));
     ASSERT_EQ(d.size(), 1u) << d.str();
-    EXPECT_EQ(firstError(d), "s.scene.yaml:12:5: error: too many lights: a scene holds at most 8, this is light 9");
+    EXPECT_EQ(firstError(d), "s.scene.yaml:4100:5: error: too many lights: a scene holds at most 4096, this is light 4097");
+}
+
+TEST(SceneDesc, ANinthDirectionalLightIsAnError) {
+    ASSERT_TRUE(parseScene(document("s.scene.yaml", kHeader + lights(8, "directional"))));
+    const auto d = errorsOf(kHeader + lights(9, "directional"));
+    ASSERT_EQ(d.size(), 1u) << d.str();
+    EXPECT_EQ(firstError(d),
+              "s.scene.yaml:12:5: error: too many directional lights: a scene holds at most 8 (they light every pixel), 'light 8' is directional light 9");
 }
 
 TEST(SceneDesc, MissingPipelineAndSchema) {

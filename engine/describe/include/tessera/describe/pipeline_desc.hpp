@@ -50,6 +50,24 @@ struct PassDesc {
     enum class Form { Default, Fragment, Compute } form = Form::Default;  // `auto` (the pipeline's post_form), fragment, compute
 };
 
+// How lit effects find their lights (engine/render light_clusters.hpp, README "Many lights"):
+// - clustered: the view split into grid.x * grid.y tiles * grid.z depth slices (exponential from the camera's
+//   near to far plane); a compute pass lists each cluster's point and spot lights (at most `capacity`, more is
+//   reported), every lit pixel loops over its cluster's list and the directional lights;
+// - reference: the seed's loop, every pixel over every light of the scene;
+// - auto: the renderer picks (method_choice.hpp).
+// At most `shadow_budget` point and spot lights get a shadow map each frame: those that matter most (directional
+// lights always have theirs).
+struct LightingDesc {
+    enum class Method { Auto, Reference, Clustered } method = Method::Auto;
+    glm::ivec3 grid{16, 9, 24};
+    int capacity = 128;
+    int shadowBudget = 16;
+    SourcePos pos;
+};
+inline constexpr int kMaxClusterCapacity = 1024;
+inline constexpr int kMaxShadowBudget = 64;
+
 struct PipelineDesc {
     std::string path;
     std::vector<TargetDesc> targets;
@@ -58,6 +76,7 @@ struct PipelineDesc {
     SourcePos outputPos;
     bool computeByDefault = false;  // post passes without their own `form` dispatch compute
     bool postFormAuto = true;       // `post_form: auto` (the default): the renderer picks (method_choice.hpp)
+    LightingDesc lighting;
     std::vector<std::pair<std::string, bool>> switches;  // named on/off switches that passes' enabled_if refer to
     [[nodiscard]] bool switchOn(const std::string& name) const;
     void setSwitch(const std::string& name, bool on);
@@ -77,6 +96,10 @@ struct EnumNames<describe::TargetFormat> {
 template <>
 struct EnumNames<describe::PassType> {
     static constexpr std::array<std::string_view, 5> kNames{"shadows", "scene", "post", "copy", "ui"};
+};
+template <>
+struct EnumNames<describe::LightingDesc::Method> {
+    static constexpr std::array<std::string_view, 3> kNames{"auto", "reference", "clustered"};
 };
 template <>
 struct EnumNames<describe::PassDesc::Form> {

@@ -15,7 +15,14 @@
 namespace tessera::describe {
 
 inline constexpr int kSceneSchemaVersion = 1;
-inline constexpr std::size_t kMaxLights = 8;
+// Lights of one scene: point and spot lights are found per cluster of the view (engine/render
+// light_clusters.hpp), so their number costs the light assignment, not every pixel; directional lights light
+// every pixel and are kept to a short list.
+inline constexpr std::size_t kMaxLights = 4096;
+inline constexpr std::size_t kMaxDirectionalLights = 8;
+// The seed's fixed loop: the reference lighting path (pipeline `lighting: {method: reference}`) and the
+// limit of the seed's own scenes' tests.
+inline constexpr std::size_t kSeedMaxLights = 8;
 inline constexpr long kMaxPatchCells = 65536;  // patches in one patch_grid mesh (each tessellated up to 64 x 64)
 
 struct Camera {

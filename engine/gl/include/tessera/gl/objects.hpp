@@ -78,6 +78,8 @@ public:
     void place();                 // a new fence after the commands issued so far (replaces the old one)
     void wait();                  // blocks until it signalled (flushing first); no-op when none was placed
     [[nodiscard]] bool placed() const { return mSync != nullptr; }
+    // True once the GPU passed it (or none was placed); never blocks.
+    [[nodiscard]] bool signalled() const;
 
 private:
     GLsync mSync = nullptr;

@@ -41,9 +41,20 @@ struct CascadeData {
     glm::vec4 info{0.0f};    // far end (view depth), world size of a texel, view depth where blending starts, array layer
 };
 
+// Lighting method values of LightsBlock::count.z (shaders/include/tessera/lights.glsl TESSERA_LIGHTING_*).
+inline constexpr int kLightingReference = 0;
+inline constexpr int kLightingClustered = 1;
+
+// The lights themselves (LightData) live in a storage buffer (light_clusters.hpp); this block holds what every
+// lit pixel reads besides them.
 struct LightsBlock {
-    LightData lights[describe::kMaxLights];
-    glm::ivec4 count{0};    // x = number of lights
+    glm::ivec4 count{0};             // x: lights, y: directional lights, z: method (kLighting*), w: cluster capacity
+    glm::ivec4 directional[2]{};     // indices of the directional lights (describe::kMaxDirectionalLights), 4 per vector
+    glm::ivec4 clusterGrid{1, 1, 1, 1};  // tiles across, tiles down, depth slices, clusters
+    glm::vec4 clusterDepth{0.1f, 500.0f, 1.0f, 0.0f};  // near, far, slices / log(far / near), unused
+    glm::mat4 clusterView{1.0f};     // the camera the clusters were built for
+    glm::mat4 clusterProjection{1.0f};
+    glm::mat4 clusterInverseProjection{1.0f};
     glm::vec4 ambient{0.0f};
     CascadeData cascades[describe::kMaxCascadeSlots];
     glm::vec4 environment{0.0f};  // x: the prefiltered map's last level (perceptual roughness 1), w: 1 when there is one
@@ -51,6 +62,7 @@ struct LightsBlock {
     glm::vec4 sun{0.0f, 1.0f, 0.0f, 2.0f};  // xyz towards the sun the sky follows, w: cos of its disc's radius (> 1: no disc)
     glm::vec4 sunRadiance{0.0f};            // rgb: radiance of the disc
 };
+static_assert(describe::kMaxDirectionalLights <= 8);
 
 struct ObjectBlock {
     glm::mat4 model{1.0f};

@@ -18,6 +18,7 @@ struct MethodChoice {
     CubeMethod cube = CubeMethod::Geometry;
     bool computePost = false;
     bool gpuCulling = false;  // the render world's frustum test in a compute pass (GPU-driven submission)
+    bool clusteredLighting = true;  // lights listed per cluster of the view (light_clusters.hpp), not every light per pixel
     const char* why = "";
 };
 

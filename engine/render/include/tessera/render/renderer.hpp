@@ -14,6 +14,7 @@
 #include "tessera/render/blocks.hpp"
 #include "tessera/render/gpu_mesh.hpp"
 #include "tessera/render/gpu_timers.hpp"
+#include "tessera/render/light_clusters.hpp"
 #include "tessera/describe/pipeline_desc.hpp"
 #include "tessera/render/render_targets.hpp"
 #include "tessera/render/render_world.hpp"
@@ -103,6 +104,10 @@ public:
     [[nodiscard]] std::vector<PassCounters>& counters() { return mCounters; }
     // Draws the scene's objects for the passes and the shadow maps.
     [[nodiscard]] SceneDrawer& drawer() { return mDrawer; }
+    // Clustered lighting (the pipeline's `lighting`); clustered() false: the seed's reference loop.
+    [[nodiscard]] LightClusters& lightClusters() { return mClusters; }
+    [[nodiscard]] bool clusteredLighting() const { return mClustered; }
+    void setClusteredLighting(bool on) { mClustered = on && mClusters.ready(); }
 
 private:
     Renderer(effect::Library& library, gl::StateTracker& state, const Logger& logger);
@@ -110,7 +115,8 @@ private:
     void loadModel(std::size_t objectIndex, Diagnostics& d);
     void poseModels(float time);
     void viewModel(Diagnostics& d);
-    void uploadLights();
+    // The light buffer and block for this frame; `assign` also lists each cluster's lights (clustered lighting).
+    void uploadLights(const FrameSettings& settings, bool assign);
     [[nodiscard]] bool readsDfgTable() const;
     void bindCameraValues();
     void runScenePass(const describe::PassDesc& pass, const FrameSettings& settings);
@@ -132,6 +138,10 @@ private:
     RenderTargets mTargets;
     gl::StateTracker& mState;
     gl::Buffer mLightsBuffer;
+    LightClusters mClusters;
+    std::vector<LightData> mLightData;
+    bool mClustered = false;
+    bool mWarnedOverflow = false;
     RenderWorld mWorld;
     SceneDrawer mDrawer{mState, mWorld, mObjects};
     std::vector<PassCounters> mCounters;

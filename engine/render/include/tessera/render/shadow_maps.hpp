@@ -26,7 +26,8 @@ enum class CubeMethod { Geometry, Instanced, SixPass };
 // free of dynamically indexed sampler arrays, which llvmpipe expands into a switch per tap (and LLVM 15
 // crashed compiling with PCF loops).
 struct ShadowSlot {
-    int lightIndex = -1;
+    int lightIndex = -1;           // the light it holds this frame; -1: a budget slot no light was given
+    int pool = 0;                  // 0: a directional light's own; 1: spot (2D) budget pool; 2: cube budget pool
     bool cube = false;
     int size = 0;
     int layer = 0;                 // 2D: first array layer (cascade c is layer + c); cube: cube index (first layer = 6 * layer)
@@ -46,6 +47,8 @@ struct ShadowSlot {
 };
 
 struct ShadowStats {
+    int shadowed = 0;       // point and spot lights given a map this frame
+    int overBudget = 0;     // point and spot lights that want one but were left unshadowed (beyond the budget)
     int mapsRendered = 0;
     int mapsCached = 0;
     int draws = 0;
@@ -55,12 +58,23 @@ struct ShadowStats {
 class ShadowMaps {
 public:
     ShadowMaps();
-    // Allocates maps for the scene's shadow-casting lights (at most 8).
+    // Allocates maps for the scene's shadow-casting lights: one per directional light, and pools of at most
+    // budget() spot maps and budget() cube maps that point and spot lights are given each frame.
     void configure(const describe::SceneDesc& scene, bool viewportLayerSupported);
-    // Renders the maps that are out of date. Returns what was done.
+    // Point and spot lights shadowed per frame (the pipeline's `lighting.shadow_budget`); configure() after a change.
+    void setBudget(int lights) { mBudget = std::max(0, lights); }
+    [[nodiscard]] int budget() const { return mBudget; }
+    // Gives the budget's slots to the point and spot lights that matter most for this camera, in a fixed order:
+    // lights whose range the view does not reach get none; the rest rank by how much of the view their range
+    // covers, (range / distance)^2 (more than 1 with the camera inside it), ties by scene order. A light keeps
+    // the slot it had (and so its cached map) while it stays chosen.
+    void assignBudget(const describe::SceneDesc& scene, const FrameBlock& camera);
+    // Renders the maps that are out of date (assignBudget first). Returns what was done.
     ShadowStats render(SceneDrawer& drawer, const std::vector<RenderObject>& objects, const describe::SceneDesc& scene, float time);
-    // Fills the shadow part of each light's data (slot, kind, matrices, bias) and the cascades.
-    void describe(const describe::SceneDesc& scene, LightsBlock& block) const;
+    // Fills the shadow part of each shadowed light's data (slot, kind, matrices, bias) and the cascades.
+    void describe(const describe::SceneDesc& scene, std::vector<LightData>& lights, LightsBlock& block) const;
+    // The lights that have a map this frame (scene indices, in slot order).
+    [[nodiscard]] std::vector<int> shadowedLights() const;
 
     [[nodiscard]] const std::vector<ShadowSlot>& slots() const { return mSlots; }
     // The depth arrays to bind (a 1-layer placeholder when no light needs one).
@@ -84,6 +98,8 @@ private:
     void renderCube(ShadowSlot& slot, SceneDrawer& drawer, const std::vector<RenderObject>& objects, const describe::Light& light,
                     PassCounters& counters);
     std::vector<ShadowSlot> mSlots;
+    int mBudget = 16;
+    int mOverBudget = 0;
     gl::Texture mMaps2D;
     gl::Texture mMapsCube;
     CubeMethod mDefaultMethod = CubeMethod::Geometry;

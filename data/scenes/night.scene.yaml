@@ -1,0 +1,423 @@
+schema: scene/1
+description: >
+  A market square at night (issue #17): 321 lights - a moonlit sky, 20 street lamps (spots with shadows; the
+  pipeline's shadow budget, 16, gives maps to those that matter most for the view) and 300 lanterns of random
+  colour and range - over houses, stalls and barrels. Clustered lighting lists each part of the view's lights;
+  with `lighting: {method: reference}` every pixel would loop over all of them. Generated once (seeded) and
+  kept as data: edit it like any scene.
+pipeline: data/pipelines/forward.pipeline.yaml
+camera: {position: [-14.0, 7.5, 21.0], target: [2.0, 0.5, -2.0], fov: 55, near: 0.1, far: 120, focus_range: 60}
+ambient: [0.012, 0.014, 0.022]
+environment: {sky: {turbidity: 2.0, ground: [0.01, 0.01, 0.02]}, intensity: 0.02}
+lights:
+  - {name: moon, type: directional, direction: [0.35, -0.8, 0.45], color: [0.55, 0.65, 1.0], power: 0.12, shadow: {size: 2048, depth_bias: 0.01, slope_bias: 1.5, pcf_radius: 1}}
+  - {name: street lamp 0, type: spot, position: [-18.00, 4.2, -6.40], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: street lamp 1, type: spot, position: [-14.00, 4.2, -6.40], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: street lamp 2, type: spot, position: [-10.00, 4.2, -6.40], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: street lamp 3, type: spot, position: [-6.00, 4.2, -6.40], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: street lamp 4, type: spot, position: [-2.00, 4.2, -6.40], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: street lamp 5, type: spot, position: [2.00, 4.2, -6.40], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: street lamp 6, type: spot, position: [6.00, 4.2, -6.40], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: street lamp 7, type: spot, position: [10.00, 4.2, -6.40], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: street lamp 8, type: spot, position: [14.00, 4.2, -6.40], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: street lamp 9, type: spot, position: [18.00, 4.2, -6.40], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: street lamp 10, type: spot, position: [-18.00, 4.2, 9.60], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: street lamp 11, type: spot, position: [-14.00, 4.2, 9.60], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: street lamp 12, type: spot, position: [-10.00, 4.2, 9.60], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: street lamp 13, type: spot, position: [-6.00, 4.2, 9.60], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: street lamp 14, type: spot, position: [-2.00, 4.2, 9.60], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: street lamp 15, type: spot, position: [2.00, 4.2, 9.60], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: street lamp 16, type: spot, position: [6.00, 4.2, 9.60], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: street lamp 17, type: spot, position: [10.00, 4.2, 9.60], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: street lamp 18, type: spot, position: [14.00, 4.2, 9.60], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: street lamp 19, type: spot, position: [18.00, 4.2, 9.60], direction: [0, -1, 0], color: [1.0, 0.78, 0.5], power: 14, attenuation: [1, 0.1, 0.35], range: 9, inner_angle: 70, outer_angle: 110, shadow: {size: 512, depth_bias: 0.01}}
+  - {name: lantern 0, type: point, position: [-14.47, 2.33, 0.10], color: [1.00, 0.80, 0.45], power: 1.95, attenuation: [1, 0.4, 0.9], range: 2.03}
+  - {name: lantern 1, type: point, position: [3.84, 2.92, 2.15], color: [1.00, 0.80, 0.45], power: 3.04, attenuation: [1, 0.4, 0.9], range: 3.41}
+  - {name: lantern 2, type: point, position: [9.54, 1.73, 3.29], color: [1.00, 0.80, 0.45], power: 3.13, attenuation: [1, 0.4, 0.9], range: 2.04}
+  - {name: lantern 3, type: point, position: [-1.91, 2.71, 11.96], color: [1.00, 0.80, 0.45], power: 2.00, attenuation: [1, 0.4, 0.9], range: 2.26}
+  - {name: lantern 4, type: point, position: [18.24, 2.97, 16.31], color: [1.00, 0.80, 0.45], power: 1.65, attenuation: [1, 0.4, 0.9], range: 2.93}
+  - {name: lantern 5, type: point, position: [-6.07, 1.84, 2.18], color: [1.00, 0.80, 0.45], power: 2.91, attenuation: [1, 0.4, 0.9], range: 3.73}
+  - {name: lantern 6, type: point, position: [2.94, 2.76, -18.06], color: [1.00, 0.80, 0.45], power: 2.30, attenuation: [1, 0.4, 0.9], range: 2.73}
+  - {name: lantern 7, type: point, position: [3.26, 1.46, -0.06], color: [1.00, 0.80, 0.45], power: 2.70, attenuation: [1, 0.4, 0.9], range: 3.45}
+  - {name: lantern 8, type: point, position: [-0.34, 1.77, 15.84], color: [1.00, 0.80, 0.45], power: 2.46, attenuation: [1, 0.4, 0.9], range: 3.84}
+  - {name: lantern 9, type: point, position: [0.68, 1.69, -18.04], color: [1.00, 0.55, 0.20], power: 2.55, attenuation: [1, 0.4, 0.9], range: 3.92}
+  - {name: lantern 10, type: point, position: [6.48, 2.14, 8.26], color: [1.00, 0.80, 0.45], power: 1.74, attenuation: [1, 0.4, 0.9], range: 3.67}
+  - {name: lantern 11, type: point, position: [7.63, 2.77, 6.62], color: [1.00, 0.80, 0.45], power: 2.00, attenuation: [1, 0.4, 0.9], range: 3.95}
+  - {name: lantern 12, type: point, position: [-3.72, 2.41, 18.93], color: [1.00, 0.80, 0.45], power: 3.11, attenuation: [1, 0.4, 0.9], range: 3.34}
+  - {name: lantern 13, type: point, position: [-3.73, 3.03, -11.30], color: [1.00, 0.80, 0.45], power: 2.69, attenuation: [1, 0.4, 0.9], range: 3.24}
+  - {name: lantern 14, type: point, position: [-1.59, 2.28, 0.87], color: [1.00, 0.80, 0.45], power: 2.47, attenuation: [1, 0.4, 0.9], range: 2.37}
+  - {name: lantern 15, type: point, position: [0.43, 2.98, 12.39], color: [1.00, 0.80, 0.45], power: 3.16, attenuation: [1, 0.4, 0.9], range: 3.80}
+  - {name: lantern 16, type: point, position: [-6.97, 1.42, 15.84], color: [1.00, 0.80, 0.45], power: 2.53, attenuation: [1, 0.4, 0.9], range: 3.53}
+  - {name: lantern 17, type: point, position: [-1.79, 3.33, 17.68], color: [1.00, 0.80, 0.45], power: 1.63, attenuation: [1, 0.4, 0.9], range: 2.85}
+  - {name: lantern 18, type: point, position: [-8.87, 1.41, -0.06], color: [1.00, 0.80, 0.45], power: 2.40, attenuation: [1, 0.4, 0.9], range: 2.70}
+  - {name: lantern 19, type: point, position: [-18.47, 2.48, -18.99], color: [1.00, 0.80, 0.45], power: 3.09, attenuation: [1, 0.4, 0.9], range: 1.98}
+  - {name: lantern 20, type: point, position: [-9.58, 2.85, 4.60], color: [1.00, 0.80, 0.45], power: 2.77, attenuation: [1, 0.4, 0.9], range: 3.27}
+  - {name: lantern 21, type: point, position: [-13.12, 2.48, -7.09], color: [1.00, 0.80, 0.45], power: 2.48, attenuation: [1, 0.4, 0.9], range: 3.89}
+  - {name: lantern 22, type: point, position: [8.38, 1.69, -13.88], color: [1.00, 0.80, 0.45], power: 3.25, attenuation: [1, 0.4, 0.9], range: 3.91}
+  - {name: lantern 23, type: point, position: [0.18, 2.67, -15.79], color: [1.00, 0.80, 0.45], power: 3.33, attenuation: [1, 0.4, 0.9], range: 3.52}
+  - {name: lantern 24, type: point, position: [-7.37, 2.98, -3.34], color: [1.00, 0.80, 0.45], power: 1.53, attenuation: [1, 0.4, 0.9], range: 2.23}
+  - {name: lantern 25, type: point, position: [-14.97, 1.31, 14.74], color: [0.95, 0.35, 0.25], power: 3.39, attenuation: [1, 0.4, 0.9], range: 3.86}
+  - {name: lantern 26, type: point, position: [-18.03, 2.70, -0.91], color: [1.00, 0.80, 0.45], power: 2.50, attenuation: [1, 0.4, 0.9], range: 3.81}
+  - {name: lantern 27, type: point, position: [-1.27, 1.58, 4.51], color: [1.00, 0.80, 0.45], power: 2.75, attenuation: [1, 0.4, 0.9], range: 2.26}
+  - {name: lantern 28, type: point, position: [-1.56, 2.76, -10.13], color: [1.00, 0.80, 0.45], power: 2.79, attenuation: [1, 0.4, 0.9], range: 1.88}
+  - {name: lantern 29, type: point, position: [-12.41, 3.25, 5.63], color: [1.00, 0.45, 0.80], power: 2.92, attenuation: [1, 0.4, 0.9], range: 2.21}
+  - {name: lantern 30, type: point, position: [14.36, 2.37, -14.09], color: [1.00, 0.80, 0.45], power: 3.41, attenuation: [1, 0.4, 0.9], range: 2.94}
+  - {name: lantern 31, type: point, position: [-12.91, 2.06, 13.09], color: [1.00, 0.80, 0.45], power: 1.66, attenuation: [1, 0.4, 0.9], range: 2.71}
+  - {name: lantern 32, type: point, position: [-7.41, 1.78, -5.93], color: [1.00, 0.80, 0.45], power: 2.33, attenuation: [1, 0.4, 0.9], range: 3.52}
+  - {name: lantern 33, type: point, position: [-1.23, 2.26, -6.62], color: [0.60, 1.00, 0.50], power: 3.13, attenuation: [1, 0.4, 0.9], range: 3.55}
+  - {name: lantern 34, type: point, position: [13.22, 3.30, -10.21], color: [1.00, 0.80, 0.45], power: 2.32, attenuation: [1, 0.4, 0.9], range: 3.22}
+  - {name: lantern 35, type: point, position: [10.77, 2.67, 13.28], color: [1.00, 0.80, 0.45], power: 1.81, attenuation: [1, 0.4, 0.9], range: 2.57}
+  - {name: lantern 36, type: point, position: [2.36, 2.38, 2.75], color: [1.00, 0.45, 0.80], power: 3.00, attenuation: [1, 0.4, 0.9], range: 2.42}
+  - {name: lantern 37, type: point, position: [8.78, 2.44, 2.65], color: [1.00, 0.80, 0.45], power: 3.06, attenuation: [1, 0.4, 0.9], range: 2.09}
+  - {name: lantern 38, type: point, position: [-15.34, 1.43, -2.43], color: [0.95, 0.35, 0.25], power: 1.87, attenuation: [1, 0.4, 0.9], range: 3.39}
+  - {name: lantern 39, type: point, position: [4.94, 1.81, 0.25], color: [1.00, 0.80, 0.45], power: 2.13, attenuation: [1, 0.4, 0.9], range: 2.44}
+  - {name: lantern 40, type: point, position: [-9.09, 2.11, -16.61], color: [1.00, 0.80, 0.45], power: 2.33, attenuation: [1, 0.4, 0.9], range: 3.51}
+  - {name: lantern 41, type: point, position: [-18.41, 1.25, -15.33], color: [1.00, 0.45, 0.80], power: 3.48, attenuation: [1, 0.4, 0.9], range: 3.03}
+  - {name: lantern 42, type: point, position: [13.58, 2.20, -7.03], color: [1.00, 0.80, 0.45], power: 1.58, attenuation: [1, 0.4, 0.9], range: 3.37}
+  - {name: lantern 43, type: point, position: [-3.64, 2.51, 4.10], color: [1.00, 0.80, 0.45], power: 1.74, attenuation: [1, 0.4, 0.9], range: 3.29}
+  - {name: lantern 44, type: point, position: [-4.78, 3.34, 0.05], color: [0.95, 0.35, 0.25], power: 2.21, attenuation: [1, 0.4, 0.9], range: 3.88}
+  - {name: lantern 45, type: point, position: [8.94, 1.25, -2.40], color: [1.00, 0.80, 0.45], power: 3.42, attenuation: [1, 0.4, 0.9], range: 2.44}
+  - {name: lantern 46, type: point, position: [11.39, 2.89, -14.35], color: [1.00, 0.55, 0.20], power: 2.18, attenuation: [1, 0.4, 0.9], range: 2.99}
+  - {name: lantern 47, type: point, position: [2.31, 1.45, 8.42], color: [1.00, 0.80, 0.45], power: 1.75, attenuation: [1, 0.4, 0.9], range: 2.06}
+  - {name: lantern 48, type: point, position: [-5.55, 2.64, 5.62], color: [0.60, 1.00, 0.50], power: 2.33, attenuation: [1, 0.4, 0.9], range: 2.08}
+  - {name: lantern 49, type: point, position: [-4.67, 2.66, 10.51], color: [1.00, 0.80, 0.45], power: 1.56, attenuation: [1, 0.4, 0.9], range: 2.20}
+  - {name: lantern 50, type: point, position: [8.26, 2.42, 1.57], color: [1.00, 0.80, 0.45], power: 1.96, attenuation: [1, 0.4, 0.9], range: 3.53}
+  - {name: lantern 51, type: point, position: [-18.37, 2.12, 1.56], color: [1.00, 0.80, 0.45], power: 2.75, attenuation: [1, 0.4, 0.9], range: 2.11}
+  - {name: lantern 52, type: point, position: [-15.60, 1.28, -12.19], color: [1.00, 0.80, 0.45], power: 3.14, attenuation: [1, 0.4, 0.9], range: 3.61}
+  - {name: lantern 53, type: point, position: [-6.05, 2.83, 0.78], color: [1.00, 0.55, 0.20], power: 1.99, attenuation: [1, 0.4, 0.9], range: 3.18}
+  - {name: lantern 54, type: point, position: [-16.78, 2.32, -10.57], color: [1.00, 0.45, 0.80], power: 2.30, attenuation: [1, 0.4, 0.9], range: 3.79}
+  - {name: lantern 55, type: point, position: [18.09, 1.71, 17.14], color: [1.00, 0.80, 0.45], power: 1.90, attenuation: [1, 0.4, 0.9], range: 2.56}
+  - {name: lantern 56, type: point, position: [-5.35, 2.41, 5.21], color: [1.00, 0.80, 0.45], power: 2.66, attenuation: [1, 0.4, 0.9], range: 3.53}
+  - {name: lantern 57, type: point, position: [-11.86, 1.54, 4.86], color: [1.00, 0.80, 0.45], power: 3.13, attenuation: [1, 0.4, 0.9], range: 3.89}
+  - {name: lantern 58, type: point, position: [12.73, 2.95, 7.69], color: [1.00, 0.80, 0.45], power: 2.25, attenuation: [1, 0.4, 0.9], range: 1.99}
+  - {name: lantern 59, type: point, position: [8.78, 2.83, -13.76], color: [1.00, 0.80, 0.45], power: 1.93, attenuation: [1, 0.4, 0.9], range: 1.84}
+  - {name: lantern 60, type: point, position: [13.25, 2.46, 3.13], color: [1.00, 0.80, 0.45], power: 3.43, attenuation: [1, 0.4, 0.9], range: 2.64}
+  - {name: lantern 61, type: point, position: [0.63, 1.55, 5.47], color: [1.00, 0.80, 0.45], power: 2.97, attenuation: [1, 0.4, 0.9], range: 1.99}
+  - {name: lantern 62, type: point, position: [-6.32, 1.29, -9.07], color: [1.00, 0.80, 0.45], power: 1.82, attenuation: [1, 0.4, 0.9], range: 3.53}
+  - {name: lantern 63, type: point, position: [-7.87, 1.99, 1.56], color: [1.00, 0.80, 0.45], power: 2.99, attenuation: [1, 0.4, 0.9], range: 2.22}
+  - {name: lantern 64, type: point, position: [-18.64, 2.26, 4.03], color: [1.00, 0.80, 0.45], power: 3.30, attenuation: [1, 0.4, 0.9], range: 3.59}
+  - {name: lantern 65, type: point, position: [18.20, 1.58, 18.88], color: [1.00, 0.80, 0.45], power: 2.58, attenuation: [1, 0.4, 0.9], range: 2.20}
+  - {name: lantern 66, type: point, position: [-12.77, 2.33, 14.71], color: [1.00, 0.80, 0.45], power: 1.50, attenuation: [1, 0.4, 0.9], range: 3.22}
+  - {name: lantern 67, type: point, position: [-4.77, 1.68, -5.02], color: [0.60, 1.00, 0.50], power: 1.71, attenuation: [1, 0.4, 0.9], range: 2.35}
+  - {name: lantern 68, type: point, position: [-6.60, 3.04, -14.92], color: [0.95, 0.35, 0.25], power: 2.80, attenuation: [1, 0.4, 0.9], range: 3.16}
+  - {name: lantern 69, type: point, position: [-5.78, 1.47, 15.56], color: [1.00, 0.80, 0.45], power: 2.87, attenuation: [1, 0.4, 0.9], range: 3.62}
+  - {name: lantern 70, type: point, position: [-1.67, 1.38, 3.24], color: [1.00, 0.80, 0.45], power: 2.49, attenuation: [1, 0.4, 0.9], range: 1.99}
+  - {name: lantern 71, type: point, position: [-7.14, 1.70, 9.63], color: [0.60, 1.00, 0.50], power: 2.15, attenuation: [1, 0.4, 0.9], range: 3.04}
+  - {name: lantern 72, type: point, position: [15.13, 2.29, 5.97], color: [1.00, 0.80, 0.45], power: 1.94, attenuation: [1, 0.4, 0.9], range: 3.57}
+  - {name: lantern 73, type: point, position: [7.19, 2.93, -5.76], color: [1.00, 0.80, 0.45], power: 2.26, attenuation: [1, 0.4, 0.9], range: 3.57}
+  - {name: lantern 74, type: point, position: [-13.13, 2.65, 9.24], color: [0.95, 0.35, 0.25], power: 1.74, attenuation: [1, 0.4, 0.9], range: 2.52}
+  - {name: lantern 75, type: point, position: [-8.87, 1.78, 13.94], color: [1.00, 0.80, 0.45], power: 2.16, attenuation: [1, 0.4, 0.9], range: 2.39}
+  - {name: lantern 76, type: point, position: [-13.55, 1.79, 10.35], color: [1.00, 0.80, 0.45], power: 2.30, attenuation: [1, 0.4, 0.9], range: 3.19}
+  - {name: lantern 77, type: point, position: [1.89, 2.10, -6.49], color: [0.40, 0.70, 1.00], power: 3.19, attenuation: [1, 0.4, 0.9], range: 3.80}
+  - {name: lantern 78, type: point, position: [17.20, 2.40, 6.37], color: [0.95, 0.35, 0.25], power: 1.62, attenuation: [1, 0.4, 0.9], range: 3.23}
+  - {name: lantern 79, type: point, position: [-3.81, 1.79, -12.43], color: [1.00, 0.80, 0.45], power: 2.66, attenuation: [1, 0.4, 0.9], range: 2.09}
+  - {name: lantern 80, type: point, position: [4.25, 2.96, 12.65], color: [1.00, 0.80, 0.45], power: 1.52, attenuation: [1, 0.4, 0.9], range: 2.86}
+  - {name: lantern 81, type: point, position: [9.78, 2.65, 5.18], color: [1.00, 0.80, 0.45], power: 3.06, attenuation: [1, 0.4, 0.9], range: 2.52}
+  - {name: lantern 82, type: point, position: [11.05, 2.57, 0.57], color: [1.00, 0.80, 0.45], power: 1.88, attenuation: [1, 0.4, 0.9], range: 3.02}
+  - {name: lantern 83, type: point, position: [10.22, 1.54, 18.34], color: [1.00, 0.80, 0.45], power: 1.91, attenuation: [1, 0.4, 0.9], range: 3.87}
+  - {name: lantern 84, type: point, position: [6.58, 1.39, 7.81], color: [1.00, 0.80, 0.45], power: 2.68, attenuation: [1, 0.4, 0.9], range: 2.95}
+  - {name: lantern 85, type: point, position: [-13.94, 3.27, -17.92], color: [0.60, 1.00, 0.50], power: 3.48, attenuation: [1, 0.4, 0.9], range: 3.42}
+  - {name: lantern 86, type: point, position: [18.56, 2.65, 15.60], color: [0.95, 0.35, 0.25], power: 2.46, attenuation: [1, 0.4, 0.9], range: 2.50}
+  - {name: lantern 87, type: point, position: [-0.44, 1.75, -6.57], color: [1.00, 0.80, 0.45], power: 2.46, attenuation: [1, 0.4, 0.9], range: 2.09}
+  - {name: lantern 88, type: point, position: [-5.08, 2.23, 12.79], color: [1.00, 0.80, 0.45], power: 2.96, attenuation: [1, 0.4, 0.9], range: 2.93}
+  - {name: lantern 89, type: point, position: [-7.45, 2.99, 3.11], color: [1.00, 0.80, 0.45], power: 2.79, attenuation: [1, 0.4, 0.9], range: 3.40}
+  - {name: lantern 90, type: point, position: [0.34, 3.09, 1.23], color: [1.00, 0.80, 0.45], power: 3.21, attenuation: [1, 0.4, 0.9], range: 3.16}
+  - {name: lantern 91, type: point, position: [18.03, 2.28, 3.64], color: [1.00, 0.80, 0.45], power: 1.66, attenuation: [1, 0.4, 0.9], range: 2.59}
+  - {name: lantern 92, type: point, position: [2.36, 2.87, 11.32], color: [1.00, 0.80, 0.45], power: 2.56, attenuation: [1, 0.4, 0.9], range: 3.91}
+  - {name: lantern 93, type: point, position: [14.00, 3.24, 4.96], color: [1.00, 0.80, 0.45], power: 1.98, attenuation: [1, 0.4, 0.9], range: 1.86}
+  - {name: lantern 94, type: point, position: [-2.70, 1.48, 13.51], color: [0.95, 0.35, 0.25], power: 2.93, attenuation: [1, 0.4, 0.9], range: 3.51}
+  - {name: lantern 95, type: point, position: [-13.80, 3.08, 6.78], color: [1.00, 0.80, 0.45], power: 2.57, attenuation: [1, 0.4, 0.9], range: 3.23}
+  - {name: lantern 96, type: point, position: [8.59, 2.53, -11.82], color: [1.00, 0.80, 0.45], power: 1.79, attenuation: [1, 0.4, 0.9], range: 2.14}
+  - {name: lantern 97, type: point, position: [11.30, 2.46, 11.37], color: [1.00, 0.80, 0.45], power: 2.06, attenuation: [1, 0.4, 0.9], range: 3.70}
+  - {name: lantern 98, type: point, position: [-7.62, 1.51, 12.15], color: [1.00, 0.80, 0.45], power: 1.76, attenuation: [1, 0.4, 0.9], range: 3.32}
+  - {name: lantern 99, type: point, position: [-12.60, 2.85, 7.33], color: [1.00, 0.80, 0.45], power: 2.75, attenuation: [1, 0.4, 0.9], range: 2.71}
+  - {name: lantern 100, type: point, position: [15.67, 1.86, 17.38], color: [1.00, 0.80, 0.45], power: 1.68, attenuation: [1, 0.4, 0.9], range: 3.75}
+  - {name: lantern 101, type: point, position: [6.85, 3.18, -3.54], color: [0.60, 1.00, 0.50], power: 1.52, attenuation: [1, 0.4, 0.9], range: 1.89}
+  - {name: lantern 102, type: point, position: [-15.40, 2.75, 3.27], color: [1.00, 0.80, 0.45], power: 3.01, attenuation: [1, 0.4, 0.9], range: 2.37}
+  - {name: lantern 103, type: point, position: [-12.78, 3.00, -11.73], color: [1.00, 0.80, 0.45], power: 3.17, attenuation: [1, 0.4, 0.9], range: 2.75}
+  - {name: lantern 104, type: point, position: [-12.51, 3.33, -10.46], color: [1.00, 0.80, 0.45], power: 3.24, attenuation: [1, 0.4, 0.9], range: 2.98}
+  - {name: lantern 105, type: point, position: [8.40, 2.00, -1.54], color: [0.95, 0.35, 0.25], power: 2.38, attenuation: [1, 0.4, 0.9], range: 3.18}
+  - {name: lantern 106, type: point, position: [17.02, 1.40, 4.05], color: [1.00, 0.80, 0.45], power: 1.73, attenuation: [1, 0.4, 0.9], range: 3.43}
+  - {name: lantern 107, type: point, position: [-16.00, 2.57, 8.16], color: [1.00, 0.80, 0.45], power: 2.37, attenuation: [1, 0.4, 0.9], range: 2.25}
+  - {name: lantern 108, type: point, position: [15.18, 2.14, 17.70], color: [1.00, 0.80, 0.45], power: 3.29, attenuation: [1, 0.4, 0.9], range: 2.12}
+  - {name: lantern 109, type: point, position: [5.10, 2.83, -8.79], color: [1.00, 0.80, 0.45], power: 2.42, attenuation: [1, 0.4, 0.9], range: 2.85}
+  - {name: lantern 110, type: point, position: [-8.62, 3.37, -5.54], color: [1.00, 0.80, 0.45], power: 3.44, attenuation: [1, 0.4, 0.9], range: 3.03}
+  - {name: lantern 111, type: point, position: [-1.67, 2.50, 4.12], color: [1.00, 0.80, 0.45], power: 2.15, attenuation: [1, 0.4, 0.9], range: 3.27}
+  - {name: lantern 112, type: point, position: [-9.32, 2.21, 6.92], color: [0.60, 1.00, 0.50], power: 3.39, attenuation: [1, 0.4, 0.9], range: 3.61}
+  - {name: lantern 113, type: point, position: [11.92, 1.38, -7.72], color: [0.60, 1.00, 0.50], power: 2.63, attenuation: [1, 0.4, 0.9], range: 3.83}
+  - {name: lantern 114, type: point, position: [-4.32, 2.46, 5.53], color: [1.00, 0.80, 0.45], power: 1.54, attenuation: [1, 0.4, 0.9], range: 2.85}
+  - {name: lantern 115, type: point, position: [15.13, 1.43, -13.90], color: [0.60, 1.00, 0.50], power: 1.54, attenuation: [1, 0.4, 0.9], range: 3.69}
+  - {name: lantern 116, type: point, position: [-17.24, 2.86, 17.89], color: [1.00, 0.80, 0.45], power: 3.21, attenuation: [1, 0.4, 0.9], range: 3.41}
+  - {name: lantern 117, type: point, position: [-6.27, 3.31, -13.18], color: [1.00, 0.45, 0.80], power: 2.88, attenuation: [1, 0.4, 0.9], range: 3.77}
+  - {name: lantern 118, type: point, position: [-3.80, 3.07, 0.54], color: [1.00, 0.80, 0.45], power: 2.69, attenuation: [1, 0.4, 0.9], range: 2.88}
+  - {name: lantern 119, type: point, position: [-2.34, 2.49, 10.21], color: [1.00, 0.80, 0.45], power: 1.53, attenuation: [1, 0.4, 0.9], range: 2.86}
+  - {name: lantern 120, type: point, position: [16.93, 1.27, -4.38], color: [1.00, 0.80, 0.45], power: 1.98, attenuation: [1, 0.4, 0.9], range: 2.11}
+  - {name: lantern 121, type: point, position: [0.81, 2.15, -8.84], color: [1.00, 0.80, 0.45], power: 2.70, attenuation: [1, 0.4, 0.9], range: 1.86}
+  - {name: lantern 122, type: point, position: [0.76, 1.47, 17.22], color: [1.00, 0.80, 0.45], power: 1.65, attenuation: [1, 0.4, 0.9], range: 2.28}
+  - {name: lantern 123, type: point, position: [-12.54, 1.44, -3.59], color: [0.40, 0.70, 1.00], power: 1.51, attenuation: [1, 0.4, 0.9], range: 2.68}
+  - {name: lantern 124, type: point, position: [-11.53, 2.96, -9.02], color: [1.00, 0.80, 0.45], power: 1.67, attenuation: [1, 0.4, 0.9], range: 3.81}
+  - {name: lantern 125, type: point, position: [-12.63, 1.68, 15.64], color: [1.00, 0.80, 0.45], power: 2.62, attenuation: [1, 0.4, 0.9], range: 3.57}
+  - {name: lantern 126, type: point, position: [15.18, 1.28, 1.89], color: [1.00, 0.80, 0.45], power: 2.89, attenuation: [1, 0.4, 0.9], range: 3.95}
+  - {name: lantern 127, type: point, position: [12.95, 3.25, 0.59], color: [1.00, 0.80, 0.45], power: 3.43, attenuation: [1, 0.4, 0.9], range: 3.78}
+  - {name: lantern 128, type: point, position: [5.72, 1.30, 17.90], color: [1.00, 0.45, 0.80], power: 1.91, attenuation: [1, 0.4, 0.9], range: 1.94}
+  - {name: lantern 129, type: point, position: [-8.10, 2.24, 5.56], color: [1.00, 0.45, 0.80], power: 1.84, attenuation: [1, 0.4, 0.9], range: 3.40}
+  - {name: lantern 130, type: point, position: [5.16, 1.72, 3.18], color: [1.00, 0.80, 0.45], power: 1.96, attenuation: [1, 0.4, 0.9], range: 2.99}
+  - {name: lantern 131, type: point, position: [-4.07, 1.27, -15.68], color: [1.00, 0.80, 0.45], power: 2.38, attenuation: [1, 0.4, 0.9], range: 3.02}
+  - {name: lantern 132, type: point, position: [4.66, 1.56, -12.48], color: [0.95, 0.35, 0.25], power: 3.47, attenuation: [1, 0.4, 0.9], range: 2.68}
+  - {name: lantern 133, type: point, position: [5.91, 1.24, -1.21], color: [1.00, 0.80, 0.45], power: 2.63, attenuation: [1, 0.4, 0.9], range: 3.96}
+  - {name: lantern 134, type: point, position: [0.64, 3.00, -9.76], color: [1.00, 0.80, 0.45], power: 3.10, attenuation: [1, 0.4, 0.9], range: 2.13}
+  - {name: lantern 135, type: point, position: [-12.32, 1.51, 1.90], color: [1.00, 0.80, 0.45], power: 2.90, attenuation: [1, 0.4, 0.9], range: 2.00}
+  - {name: lantern 136, type: point, position: [4.91, 1.94, 6.49], color: [1.00, 0.80, 0.45], power: 2.86, attenuation: [1, 0.4, 0.9], range: 1.98}
+  - {name: lantern 137, type: point, position: [-18.20, 1.45, -9.41], color: [1.00, 0.80, 0.45], power: 2.69, attenuation: [1, 0.4, 0.9], range: 3.88}
+  - {name: lantern 138, type: point, position: [2.90, 1.60, 18.77], color: [1.00, 0.80, 0.45], power: 1.56, attenuation: [1, 0.4, 0.9], range: 1.82}
+  - {name: lantern 139, type: point, position: [15.97, 2.21, -12.33], color: [1.00, 0.45, 0.80], power: 3.38, attenuation: [1, 0.4, 0.9], range: 2.84}
+  - {name: lantern 140, type: point, position: [4.08, 2.66, 0.10], color: [1.00, 0.80, 0.45], power: 2.55, attenuation: [1, 0.4, 0.9], range: 1.81}
+  - {name: lantern 141, type: point, position: [-13.39, 1.24, 16.73], color: [1.00, 0.80, 0.45], power: 2.26, attenuation: [1, 0.4, 0.9], range: 3.89}
+  - {name: lantern 142, type: point, position: [4.76, 1.47, -2.13], color: [0.95, 0.35, 0.25], power: 1.64, attenuation: [1, 0.4, 0.9], range: 2.78}
+  - {name: lantern 143, type: point, position: [-4.36, 2.89, -8.60], color: [1.00, 0.80, 0.45], power: 2.00, attenuation: [1, 0.4, 0.9], range: 3.63}
+  - {name: lantern 144, type: point, position: [9.11, 1.85, -3.40], color: [1.00, 0.80, 0.45], power: 2.60, attenuation: [1, 0.4, 0.9], range: 2.02}
+  - {name: lantern 145, type: point, position: [-11.23, 1.85, 18.58], color: [1.00, 0.80, 0.45], power: 1.95, attenuation: [1, 0.4, 0.9], range: 3.99}
+  - {name: lantern 146, type: point, position: [7.31, 2.96, -6.63], color: [1.00, 0.80, 0.45], power: 2.79, attenuation: [1, 0.4, 0.9], range: 3.12}
+  - {name: lantern 147, type: point, position: [-4.00, 1.87, 4.42], color: [1.00, 0.80, 0.45], power: 2.89, attenuation: [1, 0.4, 0.9], range: 3.94}
+  - {name: lantern 148, type: point, position: [-5.79, 1.73, 16.04], color: [1.00, 0.80, 0.45], power: 2.74, attenuation: [1, 0.4, 0.9], range: 1.88}
+  - {name: lantern 149, type: point, position: [-11.58, 2.15, -12.55], color: [1.00, 0.80, 0.45], power: 2.25, attenuation: [1, 0.4, 0.9], range: 2.78}
+  - {name: lantern 150, type: point, position: [-0.12, 1.88, -16.75], color: [0.60, 1.00, 0.50], power: 2.62, attenuation: [1, 0.4, 0.9], range: 2.93}
+  - {name: lantern 151, type: point, position: [12.78, 2.72, -10.42], color: [1.00, 0.80, 0.45], power: 3.40, attenuation: [1, 0.4, 0.9], range: 3.74}
+  - {name: lantern 152, type: point, position: [0.41, 3.03, 11.44], color: [1.00, 0.80, 0.45], power: 3.48, attenuation: [1, 0.4, 0.9], range: 2.57}
+  - {name: lantern 153, type: point, position: [9.55, 1.23, 0.98], color: [1.00, 0.80, 0.45], power: 3.28, attenuation: [1, 0.4, 0.9], range: 2.65}
+  - {name: lantern 154, type: point, position: [-5.16, 1.74, 16.92], color: [1.00, 0.80, 0.45], power: 2.99, attenuation: [1, 0.4, 0.9], range: 2.58}
+  - {name: lantern 155, type: point, position: [14.12, 1.67, -14.93], color: [1.00, 0.80, 0.45], power: 3.50, attenuation: [1, 0.4, 0.9], range: 2.67}
+  - {name: lantern 156, type: point, position: [-13.02, 2.02, 0.50], color: [1.00, 0.80, 0.45], power: 1.73, attenuation: [1, 0.4, 0.9], range: 3.96}
+  - {name: lantern 157, type: point, position: [-3.89, 1.96, -1.62], color: [1.00, 0.80, 0.45], power: 1.70, attenuation: [1, 0.4, 0.9], range: 3.74}
+  - {name: lantern 158, type: point, position: [-10.07, 1.21, -7.20], color: [1.00, 0.80, 0.45], power: 2.82, attenuation: [1, 0.4, 0.9], range: 3.48}
+  - {name: lantern 159, type: point, position: [-1.48, 2.62, -3.27], color: [1.00, 0.80, 0.45], power: 3.10, attenuation: [1, 0.4, 0.9], range: 2.22}
+  - {name: lantern 160, type: point, position: [13.67, 1.60, -6.05], color: [1.00, 0.80, 0.45], power: 2.43, attenuation: [1, 0.4, 0.9], range: 2.13}
+  - {name: lantern 161, type: point, position: [13.48, 3.40, -15.22], color: [1.00, 0.80, 0.45], power: 3.39, attenuation: [1, 0.4, 0.9], range: 2.73}
+  - {name: lantern 162, type: point, position: [-15.54, 2.13, 7.06], color: [1.00, 0.80, 0.45], power: 1.62, attenuation: [1, 0.4, 0.9], range: 2.77}
+  - {name: lantern 163, type: point, position: [-0.93, 3.39, 9.39], color: [1.00, 0.80, 0.45], power: 1.64, attenuation: [1, 0.4, 0.9], range: 2.74}
+  - {name: lantern 164, type: point, position: [8.09, 2.13, 0.91], color: [1.00, 0.80, 0.45], power: 3.21, attenuation: [1, 0.4, 0.9], range: 2.17}
+  - {name: lantern 165, type: point, position: [3.90, 1.77, 11.07], color: [1.00, 0.80, 0.45], power: 2.89, attenuation: [1, 0.4, 0.9], range: 3.53}
+  - {name: lantern 166, type: point, position: [-5.13, 2.10, 9.59], color: [1.00, 0.80, 0.45], power: 2.74, attenuation: [1, 0.4, 0.9], range: 3.07}
+  - {name: lantern 167, type: point, position: [-6.87, 3.11, 13.60], color: [1.00, 0.45, 0.80], power: 2.55, attenuation: [1, 0.4, 0.9], range: 3.61}
+  - {name: lantern 168, type: point, position: [1.05, 2.42, -9.38], color: [0.40, 0.70, 1.00], power: 2.98, attenuation: [1, 0.4, 0.9], range: 2.44}
+  - {name: lantern 169, type: point, position: [14.03, 3.25, -11.10], color: [1.00, 0.80, 0.45], power: 2.22, attenuation: [1, 0.4, 0.9], range: 2.77}
+  - {name: lantern 170, type: point, position: [0.65, 1.88, 17.20], color: [1.00, 0.80, 0.45], power: 3.34, attenuation: [1, 0.4, 0.9], range: 2.34}
+  - {name: lantern 171, type: point, position: [3.83, 1.90, -6.17], color: [1.00, 0.80, 0.45], power: 2.82, attenuation: [1, 0.4, 0.9], range: 3.20}
+  - {name: lantern 172, type: point, position: [-3.57, 2.22, -2.88], color: [1.00, 0.80, 0.45], power: 2.25, attenuation: [1, 0.4, 0.9], range: 2.03}
+  - {name: lantern 173, type: point, position: [12.30, 2.70, -2.64], color: [1.00, 0.80, 0.45], power: 2.22, attenuation: [1, 0.4, 0.9], range: 3.05}
+  - {name: lantern 174, type: point, position: [9.90, 1.97, -4.32], color: [0.40, 0.70, 1.00], power: 2.33, attenuation: [1, 0.4, 0.9], range: 1.82}
+  - {name: lantern 175, type: point, position: [-17.33, 2.76, -18.12], color: [1.00, 0.80, 0.45], power: 1.61, attenuation: [1, 0.4, 0.9], range: 3.00}
+  - {name: lantern 176, type: point, position: [10.25, 2.04, -2.59], color: [1.00, 0.80, 0.45], power: 2.01, attenuation: [1, 0.4, 0.9], range: 3.90}
+  - {name: lantern 177, type: point, position: [-11.16, 1.70, -16.81], color: [0.95, 0.35, 0.25], power: 3.42, attenuation: [1, 0.4, 0.9], range: 3.86}
+  - {name: lantern 178, type: point, position: [1.51, 2.55, -15.08], color: [1.00, 0.80, 0.45], power: 2.08, attenuation: [1, 0.4, 0.9], range: 3.16}
+  - {name: lantern 179, type: point, position: [-14.89, 1.46, -3.10], color: [1.00, 0.80, 0.45], power: 3.09, attenuation: [1, 0.4, 0.9], range: 3.80}
+  - {name: lantern 180, type: point, position: [-16.27, 2.82, 3.39], color: [1.00, 0.80, 0.45], power: 3.44, attenuation: [1, 0.4, 0.9], range: 2.10}
+  - {name: lantern 181, type: point, position: [2.35, 2.89, -18.09], color: [0.95, 0.35, 0.25], power: 3.17, attenuation: [1, 0.4, 0.9], range: 3.02}
+  - {name: lantern 182, type: point, position: [-2.23, 2.11, 16.37], color: [1.00, 0.45, 0.80], power: 2.57, attenuation: [1, 0.4, 0.9], range: 3.85}
+  - {name: lantern 183, type: point, position: [4.05, 1.35, 8.20], color: [1.00, 0.80, 0.45], power: 2.46, attenuation: [1, 0.4, 0.9], range: 2.71}
+  - {name: lantern 184, type: point, position: [5.15, 1.20, -13.42], color: [1.00, 0.80, 0.45], power: 1.76, attenuation: [1, 0.4, 0.9], range: 2.01}
+  - {name: lantern 185, type: point, position: [-11.72, 2.22, 17.61], color: [1.00, 0.80, 0.45], power: 1.82, attenuation: [1, 0.4, 0.9], range: 2.25}
+  - {name: lantern 186, type: point, position: [11.45, 3.15, -7.79], color: [0.40, 0.70, 1.00], power: 2.28, attenuation: [1, 0.4, 0.9], range: 1.97}
+  - {name: lantern 187, type: point, position: [-16.16, 2.01, 18.79], color: [1.00, 0.80, 0.45], power: 1.94, attenuation: [1, 0.4, 0.9], range: 2.41}
+  - {name: lantern 188, type: point, position: [-6.07, 2.39, -15.47], color: [0.60, 1.00, 0.50], power: 1.95, attenuation: [1, 0.4, 0.9], range: 1.96}
+  - {name: lantern 189, type: point, position: [2.21, 3.11, 10.89], color: [1.00, 0.80, 0.45], power: 2.87, attenuation: [1, 0.4, 0.9], range: 3.02}
+  - {name: lantern 190, type: point, position: [-4.17, 2.24, 3.34], color: [1.00, 0.80, 0.45], power: 2.45, attenuation: [1, 0.4, 0.9], range: 3.86}
+  - {name: lantern 191, type: point, position: [15.56, 2.57, 3.62], color: [0.60, 1.00, 0.50], power: 2.61, attenuation: [1, 0.4, 0.9], range: 1.91}
+  - {name: lantern 192, type: point, position: [13.21, 1.81, -10.40], color: [1.00, 0.80, 0.45], power: 2.11, attenuation: [1, 0.4, 0.9], range: 1.87}
+  - {name: lantern 193, type: point, position: [-8.81, 2.94, -4.08], color: [1.00, 0.80, 0.45], power: 2.11, attenuation: [1, 0.4, 0.9], range: 2.03}
+  - {name: lantern 194, type: point, position: [-9.18, 2.11, 6.76], color: [1.00, 0.80, 0.45], power: 1.76, attenuation: [1, 0.4, 0.9], range: 2.42}
+  - {name: lantern 195, type: point, position: [16.79, 1.30, 15.59], color: [0.40, 0.70, 1.00], power: 1.90, attenuation: [1, 0.4, 0.9], range: 2.00}
+  - {name: lantern 196, type: point, position: [-11.30, 1.27, 1.53], color: [1.00, 0.55, 0.20], power: 2.14, attenuation: [1, 0.4, 0.9], range: 3.18}
+  - {name: lantern 197, type: point, position: [-9.39, 3.04, 18.19], color: [1.00, 0.80, 0.45], power: 2.73, attenuation: [1, 0.4, 0.9], range: 2.99}
+  - {name: lantern 198, type: point, position: [-17.38, 2.47, 12.99], color: [1.00, 0.80, 0.45], power: 2.88, attenuation: [1, 0.4, 0.9], range: 3.31}
+  - {name: lantern 199, type: point, position: [-16.63, 3.12, 5.74], color: [0.95, 0.35, 0.25], power: 2.55, attenuation: [1, 0.4, 0.9], range: 3.02}
+  - {name: lantern 200, type: point, position: [11.31, 2.88, 1.42], color: [1.00, 0.80, 0.45], power: 3.07, attenuation: [1, 0.4, 0.9], range: 3.75}
+  - {name: lantern 201, type: point, position: [-2.53, 1.32, 16.47], color: [1.00, 0.80, 0.45], power: 3.24, attenuation: [1, 0.4, 0.9], range: 2.84}
+  - {name: lantern 202, type: point, position: [-1.02, 3.21, -14.43], color: [1.00, 0.80, 0.45], power: 2.03, attenuation: [1, 0.4, 0.9], range: 3.91}
+  - {name: lantern 203, type: point, position: [-9.77, 1.66, -10.43], color: [1.00, 0.80, 0.45], power: 2.87, attenuation: [1, 0.4, 0.9], range: 2.81}
+  - {name: lantern 204, type: point, position: [-14.39, 2.36, 9.12], color: [1.00, 0.80, 0.45], power: 3.11, attenuation: [1, 0.4, 0.9], range: 2.67}
+  - {name: lantern 205, type: point, position: [5.42, 2.74, 11.95], color: [0.95, 0.35, 0.25], power: 2.07, attenuation: [1, 0.4, 0.9], range: 3.45}
+  - {name: lantern 206, type: point, position: [12.20, 1.64, 2.14], color: [1.00, 0.80, 0.45], power: 3.25, attenuation: [1, 0.4, 0.9], range: 3.67}
+  - {name: lantern 207, type: point, position: [4.10, 2.46, 9.06], color: [1.00, 0.80, 0.45], power: 3.04, attenuation: [1, 0.4, 0.9], range: 2.88}
+  - {name: lantern 208, type: point, position: [18.18, 3.15, -9.93], color: [1.00, 0.80, 0.45], power: 2.60, attenuation: [1, 0.4, 0.9], range: 3.53}
+  - {name: lantern 209, type: point, position: [13.52, 1.61, 9.11], color: [1.00, 0.80, 0.45], power: 3.05, attenuation: [1, 0.4, 0.9], range: 2.29}
+  - {name: lantern 210, type: point, position: [16.36, 2.23, 4.65], color: [1.00, 0.80, 0.45], power: 3.21, attenuation: [1, 0.4, 0.9], range: 3.88}
+  - {name: lantern 211, type: point, position: [8.38, 2.73, 12.28], color: [1.00, 0.80, 0.45], power: 3.28, attenuation: [1, 0.4, 0.9], range: 2.41}
+  - {name: lantern 212, type: point, position: [-1.35, 1.35, 7.42], color: [1.00, 0.80, 0.45], power: 2.36, attenuation: [1, 0.4, 0.9], range: 2.96}
+  - {name: lantern 213, type: point, position: [-7.05, 2.74, -15.52], color: [1.00, 0.45, 0.80], power: 3.23, attenuation: [1, 0.4, 0.9], range: 1.92}
+  - {name: lantern 214, type: point, position: [-9.61, 2.47, -6.63], color: [1.00, 0.80, 0.45], power: 2.85, attenuation: [1, 0.4, 0.9], range: 2.38}
+  - {name: lantern 215, type: point, position: [-18.49, 1.57, -8.23], color: [1.00, 0.80, 0.45], power: 2.06, attenuation: [1, 0.4, 0.9], range: 3.51}
+  - {name: lantern 216, type: point, position: [18.39, 3.39, 9.52], color: [0.60, 1.00, 0.50], power: 3.11, attenuation: [1, 0.4, 0.9], range: 2.08}
+  - {name: lantern 217, type: point, position: [-3.89, 3.32, -12.18], color: [1.00, 0.80, 0.45], power: 2.62, attenuation: [1, 0.4, 0.9], range: 2.69}
+  - {name: lantern 218, type: point, position: [-18.71, 1.35, 2.25], color: [1.00, 0.80, 0.45], power: 1.59, attenuation: [1, 0.4, 0.9], range: 3.96}
+  - {name: lantern 219, type: point, position: [-7.09, 1.25, -14.02], color: [1.00, 0.55, 0.20], power: 1.72, attenuation: [1, 0.4, 0.9], range: 3.11}
+  - {name: lantern 220, type: point, position: [10.18, 2.97, -11.45], color: [1.00, 0.80, 0.45], power: 1.58, attenuation: [1, 0.4, 0.9], range: 3.94}
+  - {name: lantern 221, type: point, position: [-1.79, 1.89, -11.42], color: [1.00, 0.80, 0.45], power: 2.89, attenuation: [1, 0.4, 0.9], range: 2.85}
+  - {name: lantern 222, type: point, position: [7.39, 2.13, -15.34], color: [1.00, 0.80, 0.45], power: 3.30, attenuation: [1, 0.4, 0.9], range: 3.68}
+  - {name: lantern 223, type: point, position: [-7.39, 1.38, -9.94], color: [1.00, 0.55, 0.20], power: 1.98, attenuation: [1, 0.4, 0.9], range: 2.34}
+  - {name: lantern 224, type: point, position: [-17.52, 1.21, 13.29], color: [1.00, 0.55, 0.20], power: 2.28, attenuation: [1, 0.4, 0.9], range: 2.48}
+  - {name: lantern 225, type: point, position: [9.70, 3.13, 17.64], color: [1.00, 0.80, 0.45], power: 2.20, attenuation: [1, 0.4, 0.9], range: 2.54}
+  - {name: lantern 226, type: point, position: [11.94, 1.30, -9.70], color: [1.00, 0.80, 0.45], power: 2.38, attenuation: [1, 0.4, 0.9], range: 2.10}
+  - {name: lantern 227, type: point, position: [0.43, 1.53, -15.44], color: [1.00, 0.80, 0.45], power: 2.45, attenuation: [1, 0.4, 0.9], range: 3.59}
+  - {name: lantern 228, type: point, position: [13.89, 2.53, 10.90], color: [1.00, 0.45, 0.80], power: 1.91, attenuation: [1, 0.4, 0.9], range: 3.16}
+  - {name: lantern 229, type: point, position: [13.23, 3.13, -16.43], color: [0.40, 0.70, 1.00], power: 1.76, attenuation: [1, 0.4, 0.9], range: 1.94}
+  - {name: lantern 230, type: point, position: [-0.51, 2.33, 13.71], color: [0.60, 1.00, 0.50], power: 1.77, attenuation: [1, 0.4, 0.9], range: 3.72}
+  - {name: lantern 231, type: point, position: [3.19, 2.52, 14.32], color: [1.00, 0.80, 0.45], power: 3.35, attenuation: [1, 0.4, 0.9], range: 3.97}
+  - {name: lantern 232, type: point, position: [6.28, 1.95, -1.11], color: [0.95, 0.35, 0.25], power: 2.29, attenuation: [1, 0.4, 0.9], range: 1.92}
+  - {name: lantern 233, type: point, position: [17.74, 1.41, 12.00], color: [1.00, 0.80, 0.45], power: 2.54, attenuation: [1, 0.4, 0.9], range: 3.53}
+  - {name: lantern 234, type: point, position: [18.52, 2.48, 11.91], color: [0.60, 1.00, 0.50], power: 1.78, attenuation: [1, 0.4, 0.9], range: 3.39}
+  - {name: lantern 235, type: point, position: [-14.49, 3.17, 14.98], color: [1.00, 0.80, 0.45], power: 2.25, attenuation: [1, 0.4, 0.9], range: 3.35}
+  - {name: lantern 236, type: point, position: [-10.48, 3.39, 18.49], color: [1.00, 0.80, 0.45], power: 3.12, attenuation: [1, 0.4, 0.9], range: 2.13}
+  - {name: lantern 237, type: point, position: [2.76, 3.09, 18.74], color: [1.00, 0.80, 0.45], power: 2.55, attenuation: [1, 0.4, 0.9], range: 2.18}
+  - {name: lantern 238, type: point, position: [14.94, 2.75, 16.62], color: [1.00, 0.45, 0.80], power: 2.99, attenuation: [1, 0.4, 0.9], range: 2.14}
+  - {name: lantern 239, type: point, position: [-13.83, 1.69, -12.80], color: [1.00, 0.80, 0.45], power: 3.07, attenuation: [1, 0.4, 0.9], range: 3.95}
+  - {name: lantern 240, type: point, position: [6.94, 2.74, 3.57], color: [1.00, 0.55, 0.20], power: 2.79, attenuation: [1, 0.4, 0.9], range: 3.73}
+  - {name: lantern 241, type: point, position: [1.61, 2.68, 0.79], color: [1.00, 0.80, 0.45], power: 2.13, attenuation: [1, 0.4, 0.9], range: 2.46}
+  - {name: lantern 242, type: point, position: [-1.42, 3.01, 1.37], color: [1.00, 0.45, 0.80], power: 2.19, attenuation: [1, 0.4, 0.9], range: 3.18}
+  - {name: lantern 243, type: point, position: [-12.23, 3.16, 3.48], color: [1.00, 0.80, 0.45], power: 3.47, attenuation: [1, 0.4, 0.9], range: 3.88}
+  - {name: lantern 244, type: point, position: [-1.12, 2.97, 16.76], color: [1.00, 0.80, 0.45], power: 1.57, attenuation: [1, 0.4, 0.9], range: 2.67}
+  - {name: lantern 245, type: point, position: [0.43, 3.08, -15.37], color: [1.00, 0.80, 0.45], power: 1.69, attenuation: [1, 0.4, 0.9], range: 2.04}
+  - {name: lantern 246, type: point, position: [1.09, 1.33, -5.87], color: [1.00, 0.80, 0.45], power: 2.59, attenuation: [1, 0.4, 0.9], range: 2.08}
+  - {name: lantern 247, type: point, position: [18.84, 2.06, 7.21], color: [1.00, 0.80, 0.45], power: 1.94, attenuation: [1, 0.4, 0.9], range: 2.25}
+  - {name: lantern 248, type: point, position: [-0.35, 3.12, 10.51], color: [1.00, 0.80, 0.45], power: 1.90, attenuation: [1, 0.4, 0.9], range: 1.87}
+  - {name: lantern 249, type: point, position: [16.84, 1.31, -5.25], color: [1.00, 0.80, 0.45], power: 2.37, attenuation: [1, 0.4, 0.9], range: 3.57}
+  - {name: lantern 250, type: point, position: [14.35, 3.33, 8.33], color: [1.00, 0.80, 0.45], power: 3.03, attenuation: [1, 0.4, 0.9], range: 3.82}
+  - {name: lantern 251, type: point, position: [-16.24, 1.57, 5.50], color: [1.00, 0.80, 0.45], power: 1.97, attenuation: [1, 0.4, 0.9], range: 2.39}
+  - {name: lantern 252, type: point, position: [-5.10, 2.42, -3.13], color: [0.60, 1.00, 0.50], power: 3.46, attenuation: [1, 0.4, 0.9], range: 3.24}
+  - {name: lantern 253, type: point, position: [-18.39, 1.76, -15.00], color: [1.00, 0.55, 0.20], power: 3.34, attenuation: [1, 0.4, 0.9], range: 1.89}
+  - {name: lantern 254, type: point, position: [16.45, 1.97, -13.50], color: [0.95, 0.35, 0.25], power: 1.50, attenuation: [1, 0.4, 0.9], range: 3.65}
+  - {name: lantern 255, type: point, position: [18.16, 1.80, -14.52], color: [1.00, 0.80, 0.45], power: 2.00, attenuation: [1, 0.4, 0.9], range: 3.12}
+  - {name: lantern 256, type: point, position: [-14.56, 1.66, 0.39], color: [1.00, 0.55, 0.20], power: 1.77, attenuation: [1, 0.4, 0.9], range: 3.69}
+  - {name: lantern 257, type: point, position: [-10.86, 2.82, 0.35], color: [1.00, 0.80, 0.45], power: 1.76, attenuation: [1, 0.4, 0.9], range: 2.62}
+  - {name: lantern 258, type: point, position: [-14.67, 1.61, 8.36], color: [1.00, 0.80, 0.45], power: 3.11, attenuation: [1, 0.4, 0.9], range: 3.34}
+  - {name: lantern 259, type: point, position: [14.66, 1.65, 7.30], color: [1.00, 0.80, 0.45], power: 2.56, attenuation: [1, 0.4, 0.9], range: 3.87}
+  - {name: lantern 260, type: point, position: [-0.55, 2.77, -17.25], color: [1.00, 0.80, 0.45], power: 2.07, attenuation: [1, 0.4, 0.9], range: 3.80}
+  - {name: lantern 261, type: point, position: [-4.28, 1.83, 7.14], color: [1.00, 0.80, 0.45], power: 2.36, attenuation: [1, 0.4, 0.9], range: 3.46}
+  - {name: lantern 262, type: point, position: [12.71, 2.75, -16.32], color: [1.00, 0.80, 0.45], power: 2.76, attenuation: [1, 0.4, 0.9], range: 3.78}
+  - {name: lantern 263, type: point, position: [-0.37, 2.59, -9.31], color: [1.00, 0.80, 0.45], power: 3.16, attenuation: [1, 0.4, 0.9], range: 1.89}
+  - {name: lantern 264, type: point, position: [15.98, 1.69, -1.25], color: [1.00, 0.45, 0.80], power: 2.22, attenuation: [1, 0.4, 0.9], range: 1.91}
+  - {name: lantern 265, type: point, position: [-18.20, 2.00, 2.83], color: [1.00, 0.80, 0.45], power: 1.60, attenuation: [1, 0.4, 0.9], range: 3.06}
+  - {name: lantern 266, type: point, position: [-2.77, 1.70, 7.45], color: [1.00, 0.80, 0.45], power: 3.19, attenuation: [1, 0.4, 0.9], range: 3.84}
+  - {name: lantern 267, type: point, position: [3.86, 3.06, -4.23], color: [1.00, 0.80, 0.45], power: 3.01, attenuation: [1, 0.4, 0.9], range: 1.82}
+  - {name: lantern 268, type: point, position: [3.81, 1.83, -8.31], color: [1.00, 0.80, 0.45], power: 3.13, attenuation: [1, 0.4, 0.9], range: 2.47}
+  - {name: lantern 269, type: point, position: [14.35, 1.26, -1.54], color: [1.00, 0.80, 0.45], power: 3.21, attenuation: [1, 0.4, 0.9], range: 2.34}
+  - {name: lantern 270, type: point, position: [-14.16, 3.38, -3.01], color: [1.00, 0.80, 0.45], power: 2.28, attenuation: [1, 0.4, 0.9], range: 2.85}
+  - {name: lantern 271, type: point, position: [3.52, 1.38, -4.49], color: [1.00, 0.80, 0.45], power: 2.50, attenuation: [1, 0.4, 0.9], range: 3.00}
+  - {name: lantern 272, type: point, position: [0.91, 3.28, -17.31], color: [0.40, 0.70, 1.00], power: 1.86, attenuation: [1, 0.4, 0.9], range: 2.18}
+  - {name: lantern 273, type: point, position: [3.07, 2.17, 1.24], color: [1.00, 0.80, 0.45], power: 3.32, attenuation: [1, 0.4, 0.9], range: 2.35}
+  - {name: lantern 274, type: point, position: [8.28, 1.45, -0.08], color: [0.60, 1.00, 0.50], power: 3.07, attenuation: [1, 0.4, 0.9], range: 2.94}
+  - {name: lantern 275, type: point, position: [-3.51, 1.59, -18.15], color: [1.00, 0.80, 0.45], power: 3.21, attenuation: [1, 0.4, 0.9], range: 2.08}
+  - {name: lantern 276, type: point, position: [13.41, 1.39, -18.36], color: [1.00, 0.80, 0.45], power: 2.73, attenuation: [1, 0.4, 0.9], range: 2.73}
+  - {name: lantern 277, type: point, position: [18.57, 1.89, 0.81], color: [1.00, 0.80, 0.45], power: 1.60, attenuation: [1, 0.4, 0.9], range: 2.94}
+  - {name: lantern 278, type: point, position: [-4.58, 1.54, 18.07], color: [1.00, 0.80, 0.45], power: 3.20, attenuation: [1, 0.4, 0.9], range: 2.28}
+  - {name: lantern 279, type: point, position: [10.50, 3.26, -8.62], color: [1.00, 0.80, 0.45], power: 2.76, attenuation: [1, 0.4, 0.9], range: 2.26}
+  - {name: lantern 280, type: point, position: [-14.71, 3.19, 7.56], color: [1.00, 0.80, 0.45], power: 2.07, attenuation: [1, 0.4, 0.9], range: 2.15}
+  - {name: lantern 281, type: point, position: [7.55, 1.67, 12.71], color: [1.00, 0.80, 0.45], power: 2.10, attenuation: [1, 0.4, 0.9], range: 3.99}
+  - {name: lantern 282, type: point, position: [5.41, 2.65, 3.96], color: [1.00, 0.80, 0.45], power: 3.22, attenuation: [1, 0.4, 0.9], range: 3.21}
+  - {name: lantern 283, type: point, position: [-16.60, 2.47, 15.99], color: [1.00, 0.80, 0.45], power: 1.65, attenuation: [1, 0.4, 0.9], range: 2.28}
+  - {name: lantern 284, type: point, position: [8.71, 2.32, 7.81], color: [1.00, 0.80, 0.45], power: 3.26, attenuation: [1, 0.4, 0.9], range: 2.15}
+  - {name: lantern 285, type: point, position: [-1.31, 2.36, -15.59], color: [1.00, 0.80, 0.45], power: 3.26, attenuation: [1, 0.4, 0.9], range: 2.06}
+  - {name: lantern 286, type: point, position: [-8.62, 1.40, 16.30], color: [1.00, 0.80, 0.45], power: 2.84, attenuation: [1, 0.4, 0.9], range: 3.77}
+  - {name: lantern 287, type: point, position: [5.26, 2.02, 10.16], color: [1.00, 0.80, 0.45], power: 2.09, attenuation: [1, 0.4, 0.9], range: 1.92}
+  - {name: lantern 288, type: point, position: [-6.22, 2.29, 17.37], color: [1.00, 0.80, 0.45], power: 2.48, attenuation: [1, 0.4, 0.9], range: 2.83}
+  - {name: lantern 289, type: point, position: [-3.64, 1.53, -7.72], color: [1.00, 0.80, 0.45], power: 2.35, attenuation: [1, 0.4, 0.9], range: 1.88}
+  - {name: lantern 290, type: point, position: [8.34, 3.39, -7.05], color: [0.95, 0.35, 0.25], power: 3.40, attenuation: [1, 0.4, 0.9], range: 2.62}
+  - {name: lantern 291, type: point, position: [-8.09, 3.19, -17.76], color: [1.00, 0.80, 0.45], power: 2.77, attenuation: [1, 0.4, 0.9], range: 2.59}
+  - {name: lantern 292, type: point, position: [-8.20, 3.22, 9.10], color: [1.00, 0.45, 0.80], power: 2.54, attenuation: [1, 0.4, 0.9], range: 2.39}
+  - {name: lantern 293, type: point, position: [-14.62, 1.46, -8.20], color: [1.00, 0.80, 0.45], power: 1.63, attenuation: [1, 0.4, 0.9], range: 3.57}
+  - {name: lantern 294, type: point, position: [10.72, 1.77, -2.72], color: [1.00, 0.80, 0.45], power: 3.17, attenuation: [1, 0.4, 0.9], range: 3.02}
+  - {name: lantern 295, type: point, position: [15.06, 3.19, 0.44], color: [1.00, 0.80, 0.45], power: 3.06, attenuation: [1, 0.4, 0.9], range: 3.62}
+  - {name: lantern 296, type: point, position: [16.32, 3.22, -3.00], color: [1.00, 0.55, 0.20], power: 2.92, attenuation: [1, 0.4, 0.9], range: 2.05}
+  - {name: lantern 297, type: point, position: [15.52, 3.19, -6.18], color: [0.95, 0.35, 0.25], power: 1.63, attenuation: [1, 0.4, 0.9], range: 2.48}
+  - {name: lantern 298, type: point, position: [-15.13, 2.27, -5.52], color: [1.00, 0.80, 0.45], power: 2.76, attenuation: [1, 0.4, 0.9], range: 2.34}
+  - {name: lantern 299, type: point, position: [-13.91, 2.67, -16.37], color: [1.00, 0.80, 0.45], power: 2.99, attenuation: [1, 0.4, 0.9], range: 3.06}
+objects:
+  - {name: square, mesh: {type: box, size: [44, 0.2, 44]}, material: data/materials/stone.material.yaml, transform: {position: [0, -0.1, 0]}}
+  - {name: post 0, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [-18.00, 2.1, -6.20]}}
+  - {name: post 1, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [-14.00, 2.1, -6.20]}}
+  - {name: post 2, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [-10.00, 2.1, -6.20]}}
+  - {name: post 3, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [-6.00, 2.1, -6.20]}}
+  - {name: post 4, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [-2.00, 2.1, -6.20]}}
+  - {name: post 5, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [2.00, 2.1, -6.20]}}
+  - {name: post 6, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [6.00, 2.1, -6.20]}}
+  - {name: post 7, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [10.00, 2.1, -6.20]}}
+  - {name: post 8, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [14.00, 2.1, -6.20]}}
+  - {name: post 9, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [18.00, 2.1, -6.20]}}
+  - {name: post 10, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [-18.00, 2.1, 9.80]}}
+  - {name: post 11, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [-14.00, 2.1, 9.80]}}
+  - {name: post 12, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [-10.00, 2.1, 9.80]}}
+  - {name: post 13, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [-6.00, 2.1, 9.80]}}
+  - {name: post 14, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [-2.00, 2.1, 9.80]}}
+  - {name: post 15, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [2.00, 2.1, 9.80]}}
+  - {name: post 16, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [6.00, 2.1, 9.80]}}
+  - {name: post 17, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [10.00, 2.1, 9.80]}}
+  - {name: post 18, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [14.00, 2.1, 9.80]}}
+  - {name: post 19, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [18.00, 2.1, 9.80]}}
+  - {name: house 0, mesh: {type: box, size: [3.26, 5.82, 3.26]}, material: data/materials/stone.material.yaml, transform: {position: [-16.08, 2.91, -14.89]}}
+  - {name: house 1, mesh: {type: box, size: [3.24, 5.08, 2.43]}, material: data/materials/wood.material.yaml, transform: {position: [-16.44, 2.54, -10.00]}}
+  - {name: house 2, mesh: {type: box, size: [2.11, 3.55, 2.33]}, material: data/materials/stone.material.yaml, transform: {position: [-16.38, 1.77, 9.75]}}
+  - {name: house 3, mesh: {type: box, size: [2.57, 4.48, 2.67]}, material: data/materials/wood.material.yaml, transform: {position: [-16.35, 2.24, 14.72]}}
+  - {name: house 4, mesh: {type: box, size: [2.63, 3.64, 3.42]}, material: data/materials/stone.material.yaml, transform: {position: [-11.22, 1.82, -14.51]}}
+  - {name: house 5, mesh: {type: box, size: [2.40, 5.02, 2.02]}, material: data/materials/wood.material.yaml, transform: {position: [-11.43, 2.51, -10.04]}}
+  - {name: house 6, mesh: {type: box, size: [2.75, 5.06, 2.55]}, material: data/materials/stone.material.yaml, transform: {position: [-10.90, 2.53, 10.48]}}
+  - {name: house 7, mesh: {type: box, size: [2.66, 5.33, 2.21]}, material: data/materials/wood.material.yaml, transform: {position: [-10.97, 2.66, 14.85]}}
+  - {name: house 8, mesh: {type: box, size: [2.48, 5.20, 2.11]}, material: data/materials/stone.material.yaml, transform: {position: [-5.71, 2.60, -14.97]}}
+  - {name: house 9, mesh: {type: box, size: [3.06, 3.42, 2.97]}, material: data/materials/wood.material.yaml, transform: {position: [-5.48, 1.71, -9.52]}}
+  - {name: house 10, mesh: {type: box, size: [2.74, 3.77, 2.62]}, material: data/materials/stone.material.yaml, transform: {position: [-5.62, 1.88, 9.72]}}
+  - {name: house 11, mesh: {type: box, size: [2.97, 4.76, 2.81]}, material: data/materials/wood.material.yaml, transform: {position: [-5.26, 2.38, 14.66]}}
+  - {name: house 12, mesh: {type: box, size: [2.31, 2.76, 2.92]}, material: data/materials/stone.material.yaml, transform: {position: [-0.46, 1.38, -15.19]}}
+  - {name: house 13, mesh: {type: box, size: [2.33, 2.60, 2.41]}, material: data/materials/wood.material.yaml, transform: {position: [0.49, 1.30, -9.58]}}
+  - {name: house 14, mesh: {type: box, size: [3.01, 5.24, 2.78]}, material: data/materials/stone.material.yaml, transform: {position: [-0.06, 2.62, 9.89]}}
+  - {name: house 15, mesh: {type: box, size: [2.81, 3.58, 3.19]}, material: data/materials/wood.material.yaml, transform: {position: [-0.11, 1.79, 15.07]}}
+  - {name: house 16, mesh: {type: box, size: [2.65, 2.74, 3.24]}, material: data/materials/stone.material.yaml, transform: {position: [5.74, 1.37, -15.42]}}
+  - {name: house 17, mesh: {type: box, size: [2.07, 5.69, 2.64]}, material: data/materials/wood.material.yaml, transform: {position: [5.68, 2.85, -9.85]}}
+  - {name: house 18, mesh: {type: box, size: [2.34, 5.91, 2.28]}, material: data/materials/stone.material.yaml, transform: {position: [5.66, 2.96, 9.92]}}
+  - {name: house 19, mesh: {type: box, size: [2.54, 3.47, 2.60]}, material: data/materials/wood.material.yaml, transform: {position: [5.60, 1.73, 15.36]}}
+  - {name: house 20, mesh: {type: box, size: [3.09, 5.74, 2.52]}, material: data/materials/stone.material.yaml, transform: {position: [11.31, 2.87, -14.99]}}
+  - {name: house 21, mesh: {type: box, size: [2.74, 5.86, 2.42]}, material: data/materials/wood.material.yaml, transform: {position: [10.93, 2.93, -10.39]}}
+  - {name: house 22, mesh: {type: box, size: [2.26, 3.01, 3.47]}, material: data/materials/stone.material.yaml, transform: {position: [10.87, 1.51, 9.80]}}
+  - {name: house 23, mesh: {type: box, size: [3.25, 4.42, 2.19]}, material: data/materials/wood.material.yaml, transform: {position: [11.52, 2.21, 14.69]}}
+  - {name: house 24, mesh: {type: box, size: [2.03, 3.05, 2.55]}, material: data/materials/stone.material.yaml, transform: {position: [17.08, 1.52, -14.68]}}
+  - {name: house 25, mesh: {type: box, size: [3.21, 4.05, 2.10]}, material: data/materials/wood.material.yaml, transform: {position: [16.65, 2.03, -9.74]}}
+  - {name: house 26, mesh: {type: box, size: [2.74, 3.39, 2.86]}, material: data/materials/stone.material.yaml, transform: {position: [16.48, 1.69, 10.02]}}
+  - {name: house 27, mesh: {type: box, size: [2.18, 4.58, 2.81]}, material: data/materials/wood.material.yaml, transform: {position: [17.05, 2.29, 15.27]}}
+  - {name: barrel 0, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [12.85, 0.45, -1.55]}}
+  - {name: stall 1, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [-0.31, 0.5, -0.89], rotation: [0, 1.03, 0]}}
+  - {name: globe 2, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-4.09, 0.4, 4.65]}}
+  - {name: barrel 3, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-6.67, 0.45, 0.29]}}
+  - {name: stall 4, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/white_plastic.material.yaml, transform: {position: [13.18, 0.5, 2.26], rotation: [0, 59.81, 0]}}
+  - {name: globe 5, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [5.71, 0.4, 2.05]}}
+  - {name: barrel 6, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [6.40, 0.45, -0.89]}}
+  - {name: stall 7, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [-14.12, 0.5, 0.46], rotation: [0, 44.45, 0]}}
+  - {name: globe 8, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-5.16, 0.4, -4.30]}}
+  - {name: barrel 9, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [12.57, 0.45, -2.39]}}
+  - {name: stall 10, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/white_plastic.material.yaml, transform: {position: [-6.27, 0.5, 0.19], rotation: [0, 6.08, 0]}}
+  - {name: globe 11, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-1.51, 0.4, 0.21]}}
+  - {name: barrel 12, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [13.80, 0.45, -0.93]}}
+  - {name: stall 13, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [-7.09, 0.5, 3.21], rotation: [0, 12.50, 0]}}
+  - {name: globe 14, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-13.71, 0.4, -4.14]}}
+  - {name: barrel 15, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-10.53, 0.45, -3.62]}}
+  - {name: stall 16, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/white_plastic.material.yaml, transform: {position: [-14.25, 0.5, 2.67], rotation: [0, 41.07, 0]}}
+  - {name: globe 17, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-15.00, 0.4, 0.31]}}
+  - {name: barrel 18, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-0.79, 0.45, -0.08]}}
+  - {name: stall 19, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [0.21, 0.5, 4.96], rotation: [0, 30.40, 0]}}
+  - {name: globe 20, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-6.34, 0.4, -0.25]}}
+  - {name: barrel 21, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-13.20, 0.45, -3.89]}}
+  - {name: stall 22, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/white_plastic.material.yaml, transform: {position: [14.08, 0.5, -1.15], rotation: [0, 80.43, 0]}}
+  - {name: globe 23, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-10.27, 0.4, 1.11]}}
+  - {name: barrel 24, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [7.67, 0.45, 4.99]}}
+  - {name: stall 25, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [-9.89, 0.5, -0.54], rotation: [0, 85.88, 0]}}
+  - {name: globe 26, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [11.91, 0.4, -2.19]}}
+  - {name: barrel 27, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [8.57, 0.45, 4.85]}}
+  - {name: stall 28, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/white_plastic.material.yaml, transform: {position: [-7.20, 0.5, -1.80], rotation: [0, 10.74, 0]}}
+  - {name: globe 29, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-5.62, 0.4, -2.92]}}
+  - {name: barrel 30, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [4.32, 0.45, -0.47]}}
+  - {name: stall 31, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [-3.07, 0.5, -0.19], rotation: [0, 72.13, 0]}}
+  - {name: globe 32, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [6.30, 0.4, -1.94]}}
+  - {name: barrel 33, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-13.58, 0.45, 4.72]}}
+  - {name: stall 34, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/white_plastic.material.yaml, transform: {position: [-9.75, 0.5, -2.76], rotation: [0, 14.88, 0]}}
+  - {name: globe 35, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [8.19, 0.4, -1.30]}}
+  - {name: barrel 36, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [15.54, 0.45, 4.42]}}
+  - {name: stall 37, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [12.70, 0.5, 3.90], rotation: [0, 43.92, 0]}}
+  - {name: globe 38, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-12.32, 0.4, -3.26]}}
+  - {name: barrel 39, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-1.67, 0.45, -2.48]}}
