@@ -77,6 +77,11 @@ void Panels::sceneWindow(render::Renderer& renderer, effect::Library& library, C
             }
             ImGui::EndTable();
         }
+        // How the lights were found (clustered or the reference loop) and who got a shadow map; the cluster
+        // counters are a few frames old (read back without a stall).
+        bool clustered = renderer.clusteredLighting();
+        if (renderer.lightClusters().ready() && ImGui::Checkbox("clustered lighting", &clustered)) renderer.setClusteredLighting(clustered);
+        ImGui::TextWrapped("%s", renderer.lightReport(false).str().c_str());
     }
     if (header("Camera")) {
         const glm::vec3 p = camera.position();

@@ -6,7 +6,7 @@ description: >
   with `lighting: {method: reference}` every pixel would loop over all of them. Generated once (seeded) and
   kept as data: edit it like any scene.
 pipeline: data/pipelines/forward.pipeline.yaml
-camera: {position: [-14.0, 7.5, 21.0], target: [2.0, 0.5, -2.0], fov: 55, near: 0.1, far: 120, focus_range: 60}
+camera: {position: [-17.0, 10.0, 22.0], target: [1.0, 0.0, -1.0], fov: 55, near: 0.1, far: 120, focus_range: 80}
 ambient: [0.012, 0.014, 0.022]
 environment: {sky: {turbidity: 2.0, ground: [0.01, 0.01, 0.02]}, intensity: 0.02}
 lights:
@@ -353,71 +353,57 @@ objects:
   - {name: post 17, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [10.00, 2.1, 9.80]}}
   - {name: post 18, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [14.00, 2.1, 9.80]}}
   - {name: post 19, mesh: {type: cylinder, radius: 0.08, height: 4.2, segments: 8}, material: data/materials/brushed_metal.material.yaml, transform: {position: [18.00, 2.1, 9.80]}}
-  - {name: house 0, mesh: {type: box, size: [3.26, 5.82, 3.26]}, material: data/materials/stone.material.yaml, transform: {position: [-16.08, 2.91, -14.89]}}
-  - {name: house 1, mesh: {type: box, size: [3.24, 5.08, 2.43]}, material: data/materials/wood.material.yaml, transform: {position: [-16.44, 2.54, -10.00]}}
-  - {name: house 2, mesh: {type: box, size: [2.11, 3.55, 2.33]}, material: data/materials/stone.material.yaml, transform: {position: [-16.38, 1.77, 9.75]}}
-  - {name: house 3, mesh: {type: box, size: [2.57, 4.48, 2.67]}, material: data/materials/wood.material.yaml, transform: {position: [-16.35, 2.24, 14.72]}}
-  - {name: house 4, mesh: {type: box, size: [2.63, 3.64, 3.42]}, material: data/materials/stone.material.yaml, transform: {position: [-11.22, 1.82, -14.51]}}
-  - {name: house 5, mesh: {type: box, size: [2.40, 5.02, 2.02]}, material: data/materials/wood.material.yaml, transform: {position: [-11.43, 2.51, -10.04]}}
-  - {name: house 6, mesh: {type: box, size: [2.75, 5.06, 2.55]}, material: data/materials/stone.material.yaml, transform: {position: [-10.90, 2.53, 10.48]}}
-  - {name: house 7, mesh: {type: box, size: [2.66, 5.33, 2.21]}, material: data/materials/wood.material.yaml, transform: {position: [-10.97, 2.66, 14.85]}}
-  - {name: house 8, mesh: {type: box, size: [2.48, 5.20, 2.11]}, material: data/materials/stone.material.yaml, transform: {position: [-5.71, 2.60, -14.97]}}
-  - {name: house 9, mesh: {type: box, size: [3.06, 3.42, 2.97]}, material: data/materials/wood.material.yaml, transform: {position: [-5.48, 1.71, -9.52]}}
-  - {name: house 10, mesh: {type: box, size: [2.74, 3.77, 2.62]}, material: data/materials/stone.material.yaml, transform: {position: [-5.62, 1.88, 9.72]}}
-  - {name: house 11, mesh: {type: box, size: [2.97, 4.76, 2.81]}, material: data/materials/wood.material.yaml, transform: {position: [-5.26, 2.38, 14.66]}}
-  - {name: house 12, mesh: {type: box, size: [2.31, 2.76, 2.92]}, material: data/materials/stone.material.yaml, transform: {position: [-0.46, 1.38, -15.19]}}
-  - {name: house 13, mesh: {type: box, size: [2.33, 2.60, 2.41]}, material: data/materials/wood.material.yaml, transform: {position: [0.49, 1.30, -9.58]}}
-  - {name: house 14, mesh: {type: box, size: [3.01, 5.24, 2.78]}, material: data/materials/stone.material.yaml, transform: {position: [-0.06, 2.62, 9.89]}}
-  - {name: house 15, mesh: {type: box, size: [2.81, 3.58, 3.19]}, material: data/materials/wood.material.yaml, transform: {position: [-0.11, 1.79, 15.07]}}
-  - {name: house 16, mesh: {type: box, size: [2.65, 2.74, 3.24]}, material: data/materials/stone.material.yaml, transform: {position: [5.74, 1.37, -15.42]}}
-  - {name: house 17, mesh: {type: box, size: [2.07, 5.69, 2.64]}, material: data/materials/wood.material.yaml, transform: {position: [5.68, 2.85, -9.85]}}
-  - {name: house 18, mesh: {type: box, size: [2.34, 5.91, 2.28]}, material: data/materials/stone.material.yaml, transform: {position: [5.66, 2.96, 9.92]}}
-  - {name: house 19, mesh: {type: box, size: [2.54, 3.47, 2.60]}, material: data/materials/wood.material.yaml, transform: {position: [5.60, 1.73, 15.36]}}
-  - {name: house 20, mesh: {type: box, size: [3.09, 5.74, 2.52]}, material: data/materials/stone.material.yaml, transform: {position: [11.31, 2.87, -14.99]}}
-  - {name: house 21, mesh: {type: box, size: [2.74, 5.86, 2.42]}, material: data/materials/wood.material.yaml, transform: {position: [10.93, 2.93, -10.39]}}
-  - {name: house 22, mesh: {type: box, size: [2.26, 3.01, 3.47]}, material: data/materials/stone.material.yaml, transform: {position: [10.87, 1.51, 9.80]}}
-  - {name: house 23, mesh: {type: box, size: [3.25, 4.42, 2.19]}, material: data/materials/wood.material.yaml, transform: {position: [11.52, 2.21, 14.69]}}
-  - {name: house 24, mesh: {type: box, size: [2.03, 3.05, 2.55]}, material: data/materials/stone.material.yaml, transform: {position: [17.08, 1.52, -14.68]}}
-  - {name: house 25, mesh: {type: box, size: [3.21, 4.05, 2.10]}, material: data/materials/wood.material.yaml, transform: {position: [16.65, 2.03, -9.74]}}
-  - {name: house 26, mesh: {type: box, size: [2.74, 3.39, 2.86]}, material: data/materials/stone.material.yaml, transform: {position: [16.48, 1.69, 10.02]}}
-  - {name: house 27, mesh: {type: box, size: [2.18, 4.58, 2.81]}, material: data/materials/wood.material.yaml, transform: {position: [17.05, 2.29, 15.27]}}
-  - {name: barrel 0, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [12.85, 0.45, -1.55]}}
-  - {name: stall 1, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [-0.31, 0.5, -0.89], rotation: [0, 1.03, 0]}}
-  - {name: globe 2, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-4.09, 0.4, 4.65]}}
-  - {name: barrel 3, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-6.67, 0.45, 0.29]}}
-  - {name: stall 4, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/white_plastic.material.yaml, transform: {position: [13.18, 0.5, 2.26], rotation: [0, 59.81, 0]}}
-  - {name: globe 5, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [5.71, 0.4, 2.05]}}
-  - {name: barrel 6, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [6.40, 0.45, -0.89]}}
-  - {name: stall 7, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [-14.12, 0.5, 0.46], rotation: [0, 44.45, 0]}}
-  - {name: globe 8, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-5.16, 0.4, -4.30]}}
-  - {name: barrel 9, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [12.57, 0.45, -2.39]}}
-  - {name: stall 10, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/white_plastic.material.yaml, transform: {position: [-6.27, 0.5, 0.19], rotation: [0, 6.08, 0]}}
-  - {name: globe 11, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-1.51, 0.4, 0.21]}}
-  - {name: barrel 12, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [13.80, 0.45, -0.93]}}
-  - {name: stall 13, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [-7.09, 0.5, 3.21], rotation: [0, 12.50, 0]}}
-  - {name: globe 14, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-13.71, 0.4, -4.14]}}
-  - {name: barrel 15, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-10.53, 0.45, -3.62]}}
-  - {name: stall 16, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/white_plastic.material.yaml, transform: {position: [-14.25, 0.5, 2.67], rotation: [0, 41.07, 0]}}
-  - {name: globe 17, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-15.00, 0.4, 0.31]}}
-  - {name: barrel 18, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-0.79, 0.45, -0.08]}}
-  - {name: stall 19, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [0.21, 0.5, 4.96], rotation: [0, 30.40, 0]}}
-  - {name: globe 20, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-6.34, 0.4, -0.25]}}
-  - {name: barrel 21, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-13.20, 0.45, -3.89]}}
-  - {name: stall 22, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/white_plastic.material.yaml, transform: {position: [14.08, 0.5, -1.15], rotation: [0, 80.43, 0]}}
-  - {name: globe 23, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-10.27, 0.4, 1.11]}}
-  - {name: barrel 24, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [7.67, 0.45, 4.99]}}
-  - {name: stall 25, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [-9.89, 0.5, -0.54], rotation: [0, 85.88, 0]}}
-  - {name: globe 26, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [11.91, 0.4, -2.19]}}
-  - {name: barrel 27, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [8.57, 0.45, 4.85]}}
-  - {name: stall 28, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/white_plastic.material.yaml, transform: {position: [-7.20, 0.5, -1.80], rotation: [0, 10.74, 0]}}
-  - {name: globe 29, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-5.62, 0.4, -2.92]}}
-  - {name: barrel 30, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [4.32, 0.45, -0.47]}}
-  - {name: stall 31, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [-3.07, 0.5, -0.19], rotation: [0, 72.13, 0]}}
-  - {name: globe 32, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [6.30, 0.4, -1.94]}}
-  - {name: barrel 33, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-13.58, 0.45, 4.72]}}
-  - {name: stall 34, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/white_plastic.material.yaml, transform: {position: [-9.75, 0.5, -2.76], rotation: [0, 14.88, 0]}}
-  - {name: globe 35, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [8.19, 0.4, -1.30]}}
-  - {name: barrel 36, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [15.54, 0.45, 4.42]}}
-  - {name: stall 37, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [12.70, 0.5, 3.90], rotation: [0, 43.92, 0]}}
-  - {name: globe 38, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-12.32, 0.4, -3.26]}}
-  - {name: barrel 39, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-1.67, 0.45, -2.48]}}
+  - {name: house 0, mesh: {type: box, size: [3.26, 4.38, 3.26]}, material: data/materials/stone.material.yaml, transform: {position: [-16.08, 2.19, -14.89]}}
+  - {name: house 1, mesh: {type: box, size: [3.24, 3.90, 2.43]}, material: data/materials/wood.material.yaml, transform: {position: [-16.44, 1.95, 15.00]}}
+  - {name: house 2, mesh: {type: box, size: [2.11, 2.89, 2.33]}, material: data/materials/stone.material.yaml, transform: {position: [-10.88, 1.44, -15.25]}}
+  - {name: house 3, mesh: {type: box, size: [2.57, 3.50, 2.67]}, material: data/materials/wood.material.yaml, transform: {position: [-10.85, 1.75, 14.72]}}
+  - {name: house 4, mesh: {type: box, size: [2.63, 2.95, 3.42]}, material: data/materials/stone.material.yaml, transform: {position: [-5.72, 1.48, -14.51]}}
+  - {name: house 5, mesh: {type: box, size: [2.40, 3.85, 2.02]}, material: data/materials/wood.material.yaml, transform: {position: [-5.93, 1.93, 14.96]}}
+  - {name: house 6, mesh: {type: box, size: [2.75, 3.89, 2.55]}, material: data/materials/stone.material.yaml, transform: {position: [0.10, 1.94, -14.52]}}
+  - {name: house 7, mesh: {type: box, size: [2.66, 4.06, 2.21]}, material: data/materials/wood.material.yaml, transform: {position: [0.03, 2.03, 14.85]}}
+  - {name: house 8, mesh: {type: box, size: [2.48, 3.98, 2.11]}, material: data/materials/stone.material.yaml, transform: {position: [5.29, 1.99, -14.97]}}
+  - {name: house 9, mesh: {type: box, size: [3.06, 2.80, 2.97]}, material: data/materials/wood.material.yaml, transform: {position: [5.52, 1.40, 15.48]}}
+  - {name: house 10, mesh: {type: box, size: [2.74, 3.03, 2.62]}, material: data/materials/stone.material.yaml, transform: {position: [10.88, 1.52, -15.28]}}
+  - {name: house 11, mesh: {type: box, size: [2.97, 3.68, 2.81]}, material: data/materials/wood.material.yaml, transform: {position: [11.24, 1.84, 14.66]}}
+  - {name: house 12, mesh: {type: box, size: [2.31, 2.37, 2.92]}, material: data/materials/stone.material.yaml, transform: {position: [16.04, 1.19, -15.19]}}
+  - {name: house 13, mesh: {type: box, size: [2.33, 2.27, 2.41]}, material: data/materials/wood.material.yaml, transform: {position: [16.99, 1.13, 15.42]}}
+  - {name: barrel 0, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-1.56, 0.45, -1.14]}}
+  - {name: stall 1, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [5.56, 0.5, 2.82], rotation: [0, 46.73, 0]}}
+  - {name: globe 2, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-3.07, 0.4, 0.67]}}
+  - {name: barrel 3, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [1.20, 0.45, -1.92]}}
+  - {name: stall 4, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/white_plastic.material.yaml, transform: {position: [9.46, 0.5, 1.96], rotation: [0, 6.75, 0]}}
+  - {name: globe 5, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-2.21, 0.4, -4.32]}}
+  - {name: barrel 6, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [10.47, 0.45, 1.51]}}
+  - {name: stall 7, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [4.84, 0.5, -4.54], rotation: [0, 82.10, 0]}}
+  - {name: globe 8, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-2.37, 0.4, 1.35]}}
+  - {name: barrel 9, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-2.46, 0.45, -2.72]}}
+  - {name: stall 10, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/white_plastic.material.yaml, transform: {position: [15.20, 0.5, -3.12], rotation: [0, 52.50, 0]}}
+  - {name: globe 11, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [11.38, 0.4, -1.39]}}
+  - {name: barrel 12, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-7.17, 0.45, -0.97]}}
+  - {name: stall 13, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [8.31, 0.5, 0.11], rotation: [0, 65.65, 0]}}
+  - {name: globe 14, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [13.61, 0.4, -1.50]}}
+  - {name: barrel 15, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-1.98, 0.45, -3.87]}}
+  - {name: stall 16, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/white_plastic.material.yaml, transform: {position: [-0.13, 0.5, 4.61], rotation: [0, 25.14, 0]}}
+  - {name: globe 17, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-3.59, 0.4, -2.04]}}
+  - {name: barrel 18, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-10.54, 0.45, -3.53]}}
+  - {name: stall 19, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [15.37, 0.5, 4.36], rotation: [0, 16.69, 0]}}
+  - {name: globe 20, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [10.74, 0.4, 0.48]}}
+  - {name: barrel 21, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-11.89, 0.45, 4.84]}}
+  - {name: stall 22, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/white_plastic.material.yaml, transform: {position: [10.30, 0.5, -4.78], rotation: [0, 14.14, 0]}}
+  - {name: globe 23, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-4.25, 0.4, 1.25]}}
+  - {name: barrel 24, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [8.42, 0.45, 3.04]}}
+  - {name: stall 25, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [-1.79, 0.5, -4.36], rotation: [0, 43.77, 0]}}
+  - {name: globe 26, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [0.54, 0.4, -0.06]}}
+  - {name: barrel 27, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-7.88, 0.45, 0.75]}}
+  - {name: stall 28, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/white_plastic.material.yaml, transform: {position: [14.78, 0.5, 2.73], rotation: [0, 10.81, 0]}}
+  - {name: globe 29, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [3.00, 0.4, 0.41]}}
+  - {name: barrel 30, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [12.85, 0.45, -1.55]}}
+  - {name: stall 31, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [-0.31, 0.5, -0.89], rotation: [0, 1.03, 0]}}
+  - {name: globe 32, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-4.09, 0.4, 4.65]}}
+  - {name: barrel 33, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [-6.67, 0.45, 0.29]}}
+  - {name: stall 34, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/white_plastic.material.yaml, transform: {position: [13.18, 0.5, 2.26], rotation: [0, 59.81, 0]}}
+  - {name: globe 35, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [5.71, 0.4, 2.05]}}
+  - {name: barrel 36, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [6.40, 0.45, -0.89]}}
+  - {name: stall 37, mesh: {type: box, size: [1.6, 1.0, 0.9]}, material: data/materials/red_plastic.material.yaml, transform: {position: [-14.12, 0.5, 0.46], rotation: [0, 44.45, 0]}}
+  - {name: globe 38, mesh: {type: sphere, radius: 0.4, segments: 24, rings: 12}, material: data/materials/white_plastic.material.yaml, transform: {position: [-5.16, 0.4, -4.30]}}
+  - {name: barrel 39, mesh: {type: cylinder, radius: 0.35, height: 0.9, segments: 16}, material: data/materials/wood.material.yaml, transform: {position: [12.57, 0.45, -2.39]}}

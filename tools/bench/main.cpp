@@ -185,6 +185,7 @@ struct RunResult {
     Stats submit;                               // CPU time inside Renderer::render (no glFinish in it)
     std::vector<render::PassCounters> counters;  // of the last frame
     std::size_t objects = 0;
+    render::LightReport lights;                 // of the last frame
 };
 
 std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, Options options, const std::vector<std::pair<std::string, std::string>>& sets,
@@ -246,7 +247,8 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         if (!queries) frames.push_back(ms);
     }
     std::fprintf(stderr, "\r%*s\r", 60, "");
-    RunResult result{label, order, {}, {}, stats(frames), stats(submits), (*renderer)->counters(), (*renderer)->objects().size()};
+    RunResult result{label, order, {}, {}, stats(frames), stats(submits), (*renderer)->counters(), (*renderer)->objects().size(),
+                     (*renderer)->lightReport(true)};
     for (const auto& name : order) {
         result.wall.push_back(stats(wall[name]));
         result.gpu.push_back(stats(gpu[name]));
@@ -377,14 +379,18 @@ int main(int argc, char** argv) {
         std::printf("  %-26s %12.3f   (%6.3f..%7.3f)\n", "frame", r.frame.median, r.frame.min, r.frame.max);
         std::printf("  %-26s %12.3f   (%6.3f..%7.3f)   time inside Renderer::render, no glFinish\n", "CPU submission", r.submit.median, r.submit.min,
                     r.submit.max);
+        std::printf("  %s\n", r.lights.str().c_str());
         std::printf("  %zu objects:\n", r.objects);
         nlohmann::json counters = nlohmann::json::array();
         for (const auto& c : r.counters) {
             std::printf("    %-24s %7d wanted %7d culled %7d drawn in %6d draws\n", c.pass.c_str(), c.candidates, c.culled, c.drawn, c.draws);
             counters.push_back({{"pass", c.pass}, {"wanted", c.candidates}, {"culled", c.culled}, {"drawn", c.drawn}, {"draws", c.draws}});
         }
+        const nlohmann::json lights = {{"lights", r.lights.lights}, {"clustered", r.lights.clustered}, {"listed", r.lights.clusters.listed},
+                                       {"most_in_cluster", r.lights.clusters.maxInCluster}, {"overflowing", r.lights.clusters.overflowing},
+                                       {"shadowed", r.lights.shadowed}, {"over_budget", r.lights.overBudget}};
         out["runs"].push_back({{"label", r.label}, {"frame_ms", r.frame.median}, {"submit_ms", r.submit.median}, {"objects", r.objects},
-                               {"counters", counters}, {"passes", passes}});
+                               {"counters", counters}, {"lighting", lights}, {"passes", passes}});
     }
     if (results.size() > 1) {
         std::printf("\nratios against %s (frame, and per pass where both ran it):\n", results.front().label.c_str());

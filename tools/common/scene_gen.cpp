@@ -67,6 +67,8 @@ std::string generateScene(const SceneGenOptions& o) {
     s += o.shadows ? ", shadow: {size: 1024, depth_bias: 0.01, pcf_radius: 1}}\n" : "}\n";
     s += "  - {name: lamp, type: point, position: [1.0, 3.0, 1.0], color: [1.0, 0.7, 0.4], power: 6.0, attenuation: [1.0, 0.2, 0.1], range: 12.0";
     s += o.shadows ? ", shadow: {size: 256, depth_bias: 0.01}}\n" : "}\n";
+    // Scaled ranges keep the lights reaching one point about constant from 64 lights on (range ~ 1/sqrt(N)).
+    const float rangeScale = o.scaledLightRanges && o.extraLights > 64 ? std::sqrt(64.0f / static_cast<float>(o.extraLights)) : 1.0f;
     for (int i = 0; i < o.extraLights; ++i) {
         // Small lights of random colour and range over the floor; one in four a spot pointing down, the first
         // `shadowedLights` with shadows (the pipeline's budget decides which get a map).
@@ -74,7 +76,7 @@ std::string generateScene(const SceneGenOptions& o) {
         const float y = 0.8f + 1.4f * unit(random);
         s += "  - {name: light " + std::to_string(i) + ", position: [" + number(x) + ", " + number(y) + ", " + number(z) + "], color: [" +
              number(0.3f + 0.7f * unit(random)) + ", " + number(0.3f + 0.7f * unit(random)) + ", " + number(0.3f + 0.7f * unit(random)) +
-             "], power: 2.0, attenuation: [1.0, 0.5, 0.5], range: " + number(2.0f + 3.0f * unit(random));
+             "], power: 2.0, attenuation: [1.0, 0.5, 0.5], range: " + number((2.0f + 3.0f * unit(random)) * rangeScale);
         if (i % 4 == 3)
             s += ", type: spot, direction: [" + number(unit(random) - 0.5f) + ", -1.0, " + number(unit(random) - 0.5f) + "], inner_angle: 40, outer_angle: 80";
         else
@@ -109,6 +111,10 @@ bool setSceneGenOption(SceneGenOptions& o, const std::string& key, const std::st
     if (key == "materials") return parseInt(value, 1, static_cast<int>(kMaterials.size()), o.materials);
     if (key == "lights") return parseInt(value, 0, static_cast<int>(describe::kMaxLights) - 2, o.extraLights);
     if (key == "shadowed_lights") return parseInt(value, 0, static_cast<int>(describe::kMaxLights) - 2, o.shadowedLights);
+    if (key == "light_ranges" && (value == "fixed" || value == "scaled")) {
+        o.scaledLightRanges = value == "scaled";
+        return true;
+    }
     if (key == "seed") {
         int seed = 0;
         if (!parseInt(value, 0, 2'000'000'000, seed)) return false;

@@ -15,6 +15,7 @@ struct SceneGenOptions {
     int materials = 3;            // distinct materials (cycled)
     int extraLights = 0;          // small point and spot lights of random colour and range, added to the sun and the lamp
     int shadowedLights = 0;       // how many of them cast shadows
+    bool scaledLightRanges = false;  // ranges shrink as 1/sqrt(lights) beyond 64 (about as many reach each point)
     bool shadows = true;          // the sun and the lamp cast shadows
     float spacing = 2.0f;         // metres between grid neighbours (scatter: the same density)
     std::uint32_t seed = 1;

@@ -126,6 +126,7 @@ int main(int argc, char** argv) {
         (*renderer)->world().resolveGpuCounters((*renderer)->counters());
         for (const auto& c : (*renderer)->counters())
             std::printf("  %-24s %6d wanted %6d culled %6d drawn in %5d draws\n", c.pass.c_str(), c.candidates, c.culled, c.drawn, c.draws);
+        std::printf("%s\n", (*renderer)->lightReport(true).str().c_str());
     }
     std::printf("%s\n", out.c_str());
     return 0;

@@ -1,5 +1,7 @@
 #include "tessera/render/renderer.hpp"
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -257,6 +259,43 @@ void Renderer::uploadLights(const FrameSettings& settings, bool assign) {
     mClusters.bind(mState);
 }
 
+LightReport Renderer::lightReport(bool wait) {
+    LightReport r;
+    r.lights = static_cast<int>(mScene.lights.size());
+    for (const describe::Light& l : mScene.lights) r.directional += l.type == describe::LightType::Directional ? 1 : 0;
+    r.clustered = mClustered;
+    r.grid = mClusters.grid();
+    if (mClustered) r.clusters = mClusters.stats(wait);
+    r.shadowed = mShadowStats.shadowed;
+    r.overBudget = mShadowStats.overBudget;
+    r.budget = mShadows->budget();
+    return r;
+}
+
+namespace {
+std::string formatted(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.1f", v);
+    return buffer;
+}
+}  // namespace
+
+std::string LightReport::str() const {
+    std::string s = "lights: " + std::to_string(lights) + " (" + std::to_string(directional) + " directional), ";
+    if (!clustered) {
+        s += "reference loop (every pixel over every light)";
+    } else {
+        s += "clustered " + std::to_string(grid.x) + "x" + std::to_string(grid.y) + "x" + std::to_string(grid.z);
+        if (clusters.valid)
+            s += ": " + std::to_string(clusters.listed) + " listed, " + formatted(clusters.clusters ? double(clusters.listed) / clusters.clusters : 0.0) +
+                 " per cluster on average, at most " + std::to_string(clusters.maxInCluster) + " (capacity " + std::to_string(clusters.capacity) +
+                 ", " + std::to_string(clusters.overflowing) + " clusters over it)";
+    }
+    s += "; shadows for " + std::to_string(shadowed) + " point/spot lights (budget " + std::to_string(budget) + ", " + std::to_string(overBudget) +
+         " more want one)";
+    return s;
+}
+
 void Renderer::bindEngineTextures(const effect::CompiledProgram& program) {
     if (const int unit = program.engineUnit("tessera_shadow2D"); unit >= 0) {
         mState.bindTexture(unit, mShadows->maps2D().id());
@@ -400,7 +439,11 @@ void Renderer::render(const FrameSettings& settings) {
         if (settings.timing == TimingMode::Finish) gl::finish();
         mTimings.push_back({"environment build", millisecondsSince(environmentStart), -1.0});
     }
+    if (settings.timing == TimingMode::Finish) gl::finish();
+    const auto lightsStart = std::chrono::steady_clock::now();
     uploadLights(settings, true);
+    if (settings.timing == TimingMode::Finish) gl::finish();
+    if (settings.timing != TimingMode::Off) mTimings.push_back({mClustered ? "light clusters" : "lights", millisecondsSince(lightsStart), -1.0});
     mSceneDepth = nullptr;
     bindCameraValues();
     if (settings.timing == TimingMode::Queries) mTimers.beginFrame(mPipeline.passes.size());
@@ -415,8 +458,8 @@ void Renderer::render(const FrameSettings& settings) {
             case PassType::Shadows: {
                 mDrawer.setCamera(cameraFrame(settings));
                 mShadows->assignBudget(mScene, mDrawer.camera());
-                const ShadowStats shadowStats = mShadows->render(mDrawer, mObjects, mScene, settings.time);
-                mCounters.insert(mCounters.end(), shadowStats.passes.begin(), shadowStats.passes.end());
+                mShadowStats = mShadows->render(mDrawer, mObjects, mScene, settings.time);
+                mCounters.insert(mCounters.end(), mShadowStats.passes.begin(), mShadowStats.passes.end());
                 mDrawer.setShadowSlopeBias(0.0f);
                 uploadLights(settings, false);  // the maps' matrices; the clusters stay as assigned
                 break;

@@ -65,6 +65,19 @@ struct FrameSettings {
     std::function<void()> ui;  // called for `ui` passes, with the output target bound
 };
 
+// How the last frame lit: the lights, the method, what the cluster assignment found, the shadow budget's use.
+struct LightReport {
+    int lights = 0;
+    int directional = 0;
+    bool clustered = false;
+    glm::ivec3 grid{0};
+    ClusterStats clusters;   // valid only for clustered lighting
+    int shadowed = 0;        // point and spot lights with a map this frame
+    int overBudget = 0;      // point and spot lights that want one but have none (beyond the budget or out of view)
+    int budget = 0;
+    [[nodiscard]] std::string str() const;  // one line for render --stats, bench and the game
+};
+
 class Renderer {
 public:
     // Loads the scene file, its pipeline, every material and mesh. All problems of all files come back at once.
@@ -108,6 +121,8 @@ public:
     [[nodiscard]] LightClusters& lightClusters() { return mClusters; }
     [[nodiscard]] bool clusteredLighting() const { return mClustered; }
     void setClusteredLighting(bool on) { mClustered = on && mClusters.ready(); }
+    // The last frame's lighting; `wait` reads this frame's cluster counters (a stall: tools and tests).
+    [[nodiscard]] LightReport lightReport(bool wait);
 
 private:
     Renderer(effect::Library& library, gl::StateTracker& state, const Logger& logger);
@@ -142,6 +157,7 @@ private:
     std::vector<LightData> mLightData;
     bool mClustered = false;
     bool mWarnedOverflow = false;
+    ShadowStats mShadowStats;
     RenderWorld mWorld;
     SceneDrawer mDrawer{mState, mWorld, mObjects};
     std::vector<PassCounters> mCounters;
