@@ -17,7 +17,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 ORDER = ["temple_passes", "cube_methods", "shadow_cache", "bloom_dof_variants", "post_forms", "post_forms_reference",
          "terrain_smoothing", "tessellation_modes", "light_count", "resolution", "shadow_cascades", "shadow_pcf",
          "temple_before_environment", "environment_sky", "environment_hdr", "pbr_vs_seed", "gltf_load",
-         "objects_cached", "objects_uncached", "objects_instancing", "objects_submission"]
+         "objects_cached", "objects_uncached", "objects_instancing", "objects_submission",
+         "lights_clustered", "lights_clustered_scaled", "lights_reference", "temple_lighting"]
 TITLES = {
     "temple_passes": "Temple scene, per pass",
     "cube_methods": "Cube shadows: six passes vs layered geometry stage vs instanced gl_Layer (caching off)",
@@ -39,6 +40,10 @@ TITLES = {
     "objects_uncached": "Many objects: frame against object count, shadows re-rendered every frame",
     "objects_instancing": "Many objects: instanced batches vs one draw per object (shadows uncached)",
     "objects_submission": "Many objects: CPU culling vs GPU-driven submission (camera inside the field, about half culled; shadows uncached)",
+    "lights_clustered": "Many lights: clustered lighting against light count (generated scene, 200 objects, ranges 2-5 m: more lights reach each pixel as they multiply)",
+    "lights_clustered_scaled": "Many lights: clustered, ranges shrinking as 1/sqrt(N) beyond 64 lights (about as many lights reach each pixel)",
+    "lights_reference": "Many lights: the reference loop (every pixel over every light), same scenes as the first table",
+    "temple_lighting": "Temple: the reference loop against clustered lighting (8 lights)",
     "pbr_vs_seed": "Material cost per pixel: the seed's brick against the PBR brick with the same four maps (a wall filling the view)",
 }
 SHADOW_TABLES = {"shadow_cascades", "shadow_pcf"}  # where the shadow and opaque passes are what changes
@@ -126,6 +131,60 @@ def object_table(data):
     return "\n".join(lines)
 
 
+LIGHT_TABLES = {"lights_clustered", "lights_clustered_scaled", "lights_reference", "temple_lighting"}
+
+
+def finish_log_plot(fig, ax, drawn, xlabel, title, path):
+    """Log-log axes, labels and legend, written to `path`; False (and nothing written) when nothing was drawn."""
+    if not drawn:
+        plt.close(fig)
+        return False
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("frame ms")
+    ax.set_title(title, fontsize=10)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    return True
+
+
+def light_table(data):
+    runs = data["runs"]
+    base = runs[0]
+
+    def wall(run, name):
+        return next((p["wall_ms"] for p in run["passes"] if p["pass"] == name), float("nan"))
+
+    lines = ["| run | lights | frame ms | ratio | light assignment ms | opaque ms | listed / most in a cluster / clusters over capacity |",
+             "| --- | ---: | ---: | ---: | ---: | ---: | --- |"]
+    for r in runs:
+        l = r.get("lighting", {})
+        clusters = f"{l.get('listed', 0)} / {l.get('most_in_cluster', 0)} / {l.get('overflowing', 0)}" if l.get("clustered") else "(reference loop)"
+        assign = wall(r, "light clusters") if l.get("clustered") else wall(r, "lights")
+        lines.append(f"| {r['label']} | {l.get('lights', '')} | {r['frame_ms']:.2f} | {r['frame_ms'] / base['frame_ms']:.2f}x | {assign:.3f} | "
+                     f"{wall(r, 'opaque'):.3f} | {clusters} |")
+    return "\n".join(lines)
+
+
+def plot_lights(devices, path):
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    drawn = False
+    styles = {"lights_clustered": ("-o", "clustered"), "lights_clustered_scaled": ("-^", "clustered, ranges ~ 1/sqrt(N)"),
+              "lights_reference": ("--s", "reference loop")}
+    for label, data in devices:
+        for name, (style, what) in styles.items():
+            if name not in data:
+                continue
+            runs = data[name]["runs"]
+            ax.plot([r["lighting"]["lights"] for r in runs], [r["frame_ms"] for r in runs], style,
+                    label=f"{label} {data[name]['width']}x{data[name]['height']}, {what}")
+            drawn = True
+    return finish_log_plot(fig, ax, drawn, "lights", "Frame time against light count (generated scene, 200 objects)", path)
+
+
 def plot_objects(devices, path):
     fig, ax = plt.subplots(figsize=(7, 4.5))
     drawn = False
@@ -137,19 +196,7 @@ def plot_objects(devices, path):
             ax.plot([r["objects"] for r in runs], [r["frame_ms"] for r in runs], style, label=f"{label} {data[name]['width']}x{data[name]['height']}, "
                     + ("shadows cached" if name == "objects_cached" else "shadows every frame"))
             drawn = True
-    if not drawn:
-        plt.close(fig)
-        return False
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("objects")
-    ax.set_ylabel("frame ms")
-    ax.set_title("Frame time against object count (generated scene)", fontsize=10)
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=90)
-    return True
+    return finish_log_plot(fig, ax, drawn, "objects", "Frame time against object count (generated scene)", path)
 
 
 def plot(devices, path):
@@ -174,6 +221,7 @@ def main():
     os.makedirs("docs/images", exist_ok=True)
     plot(devices, "docs/images/bench_passes.png")
     objects_plot = plot_objects(devices, "docs/images/bench_objects.png")
+    lights_plot = plot_lights(devices, "docs/images/bench_lights.png")
     out = ["# Benchmarks", "",
            f"Generated by `scripts/bench_report.sh` on {datetime.date.today()} from the JSON in "
            + ", ".join(f"`{d}`" for d in dirs) + ". Every comparison ran in one process on one device; wall times put "
@@ -181,6 +229,8 @@ def main():
            "![Per-pass time of the temple scene](images/bench_passes.png)", ""]
     if objects_plot:
         out += ["![Frame time against object count](images/bench_objects.png)", ""]
+    if lights_plot:
+        out += ["![Frame time against light count](images/bench_lights.png)", ""]
     for label, data in devices:
         if not data:
             continue
@@ -190,7 +240,7 @@ def main():
         for name in ORDER:
             if name not in data:
                 continue
-            body = load_table(data[name]) if name == "gltf_load" else pass_table(data[name]) if name in ("temple_passes", "temple_before_environment") else shadow_table(data[name]) if name in SHADOW_TABLES else object_table(data[name]) if name in OBJECT_TABLES else table(data[name])
+            body = load_table(data[name]) if name == "gltf_load" else pass_table(data[name]) if name in ("temple_passes", "temple_before_environment") else shadow_table(data[name]) if name in SHADOW_TABLES else object_table(data[name]) if name in OBJECT_TABLES else light_table(data[name]) if name in LIGHT_TABLES else table(data[name])
             out += [f"### {TITLES[name]}", "", body, ""]
     notes = "docs/benchmarks_notes.md"
     if os.path.exists(notes):

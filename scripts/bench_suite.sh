@@ -31,6 +31,14 @@ objects objects_cached     --compare "scene.objects=${OBJECTS:-100,1000,4000}"
 objects objects_uncached   --set shadow_cache=off --compare "scene.objects=${OBJECTS:-100,1000,4000}"
 objects objects_instancing --set "scene.objects=${OBJECTS_MANY:-4000}" --set shadow_cache=off --compare instancing=on,off
 objects objects_submission --set "scene.objects=${OBJECTS_MANY:-4000}" --set scene.view=inside --set shadow_cache=off --compare submission=cpu,gpu
+# Many lights (#17): generated scenes of N lights over 200 objects (N counts the sun and the lamp).
+LIGHTS_LIST="${LIGHTS:-6,62,254,1022}"
+LF="--warmup ${WARMUP:-2} --frames ${FRAMES:-5} --size ${LIGHT_SIZE:-$SIZE}"
+lights() { local name="$1"; shift; echo "== $name" >&2; "$BENCH" generated --set scene.objects=200 "$@" $LF --json "$OUT/$name.json" > "$OUT/$name.txt"; }
+lights lights_clustered        --set lighting=clustered --compare "scene.lights=$LIGHTS_LIST"
+lights lights_clustered_scaled --set lighting=clustered --set scene.light_ranges=scaled --compare "scene.lights=$LIGHTS_LIST"
+lights lights_reference        --set lighting=reference --compare "scene.lights=${LIGHTS_REFERENCE:-$LIGHTS_LIST}"
+run temple_lighting      data/scenes/temple.scene.yaml --compare lighting=reference,clustered
 # glTF import and load (bench --load): a Khronos sample from assimp-testmodels and a generated large asset.
 ENGINE=/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb
 GEN="$(dirname "$BENCH")/tessera_gen_assets"
