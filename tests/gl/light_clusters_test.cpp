@@ -295,5 +295,38 @@ TEST_F(LightClusters, AThousandLightsLoadAndRender) {
     EXPECT_EQ(c.wrong, 0) << "worst " << c.worst << "/255";
 }
 
+TEST_F(LightClusters, DepthPrepassGivesTheSameFrame) {
+    // The temple (tessellated terrain, alpha-tested and PBR materials) with and without the pipeline's depth
+    // pre-pass: the same frame within 1/255, the pre-pass counted as its own pass.
+    auto noPost = [](bool prepass) {
+        return [prepass](render::Renderer& r) {
+            r.pipeline().setSwitch("bloom", false);
+            r.pipeline().setSwitch("dof", false);
+            r.pipeline().depthPrepass = prepass;
+        };
+    };
+    const asset::ImageData plain = renderScene("data/scenes/temple.scene.yaml", 160, 90, 0.0f, noPost(false));
+    bool counted = false;
+    const asset::ImageData early = renderScene("data/scenes/temple.scene.yaml", 160, 90, 0.0f,
+                                               [&](render::Renderer& r) {
+                                                   noPost(true)(r);
+                                                   r.render(render::FrameSettings{160, 90});
+                                                   for (const auto& c : r.counters()) counted = counted || (c.pass.find("depth pre-pass") != std::string::npos && c.drawn > 0);
+                                               },
+                                               true);
+    EXPECT_TRUE(counted);
+    ASSERT_EQ(plain.bytes.size(), early.bytes.size());
+    int worst = 0, differing = 0;
+    std::string where;
+    for (std::size_t i = 0; i < plain.bytes.size(); ++i) {
+        const int d = std::abs(int(plain.bytes[i]) - int(early.bytes[i]));
+        worst = std::max(worst, d);
+        if (d > 1 && differing++ < 12) where += " (" + std::to_string(i / 4 % 160) + "," + std::to_string(i / 4 / 160) + ")";
+    }
+    EXPECT_LE(worst, 1) << differing << " channels differ by more than 1/255, at" << where;
+    writeArtifact(early, "temple_depth_prepass");
+    writeArtifact(plain, "temple_no_prepass");
+}
+
 }  // namespace
 }  // namespace tessera::testing

@@ -6,7 +6,7 @@
 //         the first load also compiles the programs, later ones find them in the library).
 // Keys: cube_method=geometry|instanced|six_pass, shadow_cache=on|off, lights=N (keep the first N),
 //       instancing=on|off, culling=on|off (the render world's reference paths), submission=cpu|gpu,
-//       pipeline=FILE, post_form=fragment|compute, switch:NAME=on|off (a pipeline switch: bloom, dof),
+//       pipeline=FILE, post_form=fragment|compute, lighting=clustered|reference, depth_prepass=on|off, shadow_budget=N, switch:NAME=on|off (a pipeline switch: bloom, dof),
 //       shadow_size=N (every light), size=WxH, MATERIAL_PATH:PARAM=v[,v...] (a material or post parameter),
 //       post:PASS_NAME:PARAM=v (a post pass parameter),
 //       scene.KEY=VALUE (a generated scene, tools/common/scene_gen.hpp: scene.objects=N, scene.layout=grid|scatter,
@@ -119,6 +119,10 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
         if (value == "clustered" && !r.lightClusters().ready()) return false;
         r.setClusteredLighting(value == "clustered");
         return value == "clustered" || value == "reference";
+    }
+    if (key == "depth_prepass") {
+        r.pipeline().depthPrepass = value == "on";
+        return value == "on" || value == "off";
     }
     if (key == "shadow_budget") {
         const int n = std::atoi(value.c_str());

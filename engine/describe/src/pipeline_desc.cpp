@@ -52,7 +52,7 @@ TargetDesc readTarget(const Node& key, const Node& node, Diagnostics& d) {
 PassDesc readPass(const Node& node, Diagnostics& d) {
     PassDesc p;
     p.pos = node.pos();
-    MapReader r(node, d, "pass", {"type", "name", "queue", "target", "from", "clear", "clear_depth", "effect", "inputs", "output", "parameters", "axes", "enabled_if", "bypass", "form"});
+    MapReader r(node, d, "pass", {"type", "name", "queue", "target", "from", "clear", "clear_depth", "effect", "inputs", "output", "parameters", "axes", "enabled_if", "bypass", "form", "depth_only", "depth_test"});
     if (const Node* n = r.required("type"))
         if (auto e = readEnum<PassType>(*n, "pass type", d)) p.type = *e;
     if (const Node* n = r.optional("name"))
@@ -96,6 +96,16 @@ PassDesc readPass(const Node& node, Diagnostics& d) {
         if (auto s = readString(*n, d)) p.bypass = *s;
     if (const Node* n = r.optional("form"))
         if (auto e = readEnum<PassDesc::Form>(*n, "post form", d)) p.form = *e;
+    if (const Node* n = r.optional("depth_only"))
+        if (auto b = readBool(*n, d)) {
+            p.depthOnly = *b;
+            if (*b && p.type != PassType::Scene) d.error(n->pos(), "depth_only is for scene passes (a depth pre-pass)");
+        }
+    if (const Node* n = r.optional("depth_test"))
+        if (auto e = readEnum<DepthTest>(*n, "depth test", d)) {
+            p.depthTest = *e;
+            if (p.type != PassType::Scene) d.error(n->pos(), "depth_test is for scene passes");
+        }
     if ((p.type == PassType::Scene || p.type == PassType::Post) && p.target.empty())
         d.error(node.pos(), "scene and post passes need a target ('target' or 'output')");
     if (p.type == PassType::Copy && (p.from.empty() || p.target.empty())) d.error(node.pos(), "a copy pass needs 'from' and 'target'");
@@ -140,7 +150,7 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
     Diagnostics d;
     PipelineDesc p;
     p.path = root.pos().file;
-    MapReader r(root, d, "pipeline", {"schema", "description", "targets", "passes", "output", "post_form", "switches", "lighting"});
+    MapReader r(root, d, "pipeline", {"schema", "description", "targets", "passes", "output", "post_form", "switches", "lighting", "depth_prepass"});
     if (!r.valid()) return d;
     readSchemaVersion(r.optional("schema"), root, "pipeline", kPipelineSchemaVersion, d);
     (void)r.optional("description");
@@ -150,6 +160,8 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
             p.computeByDefault = *e == PassDesc::Form::Compute;
         }
     if (const Node* n = r.optional("lighting")) p.lighting = readLighting(*n, d);
+    if (const Node* n = r.optional("depth_prepass"))
+        if (auto b = readBool(*n, d)) p.depthPrepass = *b;
     if (const Node* n = r.optional("switches")) {
         if (!n->isMap()) d.error(n->pos(), "switches must map names to true or false");
         for (std::size_t i = 0; n->isMap() && i < n->size(); ++i)
@@ -190,6 +202,10 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
             if (!input) d.error(pass.pos, "bypass names '" + pass.bypass + "', which is not one of the pass's inputs");
         }
     }
+    for (const PassDesc& pass : p.passes)
+        if (pass.depthOnly)
+            if (const TargetDesc* t = p.target(pass.target); t && !t->depth && t->format != TargetFormat::Depth)
+                d.error(pass.pos, "a depth_only pass draws into a target with depth: '" + pass.target + "' has none (add depth: true)");
     if (!p.output.empty() && !known(p.output)) d.error(p.outputPos, "output names unknown target '" + p.output + "'");
     if (d.hasErrors()) return d;
     return p;

@@ -336,8 +336,26 @@ void Renderer::runScenePass(const PassDesc& pass, const FrameSettings& settings)
     const describe::Queue queue = pass.queue;
     const DrawOrder order = queue == describe::Queue::Transparent ? DrawOrder::BackToFront : DrawOrder::State;
     mDrawer.setCamera(frame);
-    mDrawer.drawObjects(describe::PassKind::Forward, [queue](const RenderObject& o) { return o.queue == queue; }, &frame.viewProjection, counters, order,
-                        settings.wireframe);
+    const auto inQueue = [queue](const RenderObject& o) { return o.queue == queue; };
+    // The pipeline's depth_prepass: the opaque queue's depth first, then its colour where the depth is equal.
+    const bool prepass = mPipeline.depthPrepass && queue == describe::Queue::Opaque && !pass.depthOnly && target->depth;
+    if (prepass) {
+        PassCounters early{counters.pass + " (depth pre-pass)"};
+        mDrawer.setPassDepth(0, 1.0f);
+        // Tessellated objects stay out: their depth-only variants did not reproduce the colour pass's depth
+        // everywhere (a few pixels at the temple's horizon; tests/gl/light_clusters_test.cpp), so they are
+        // only tested against the others' depth.
+        const auto flat = [queue](const RenderObject& o) { return o.queue == queue && !o.mesh->patches; };
+        mDrawer.drawObjects(describe::PassKind::Shadow, flat, &frame.viewProjection, early, order);
+        mCounters.push_back(std::move(early));
+    }
+    GLenum depthFunc = prepass ? GL_LEQUAL : 0;
+    if (pass.depthTest) depthFunc = effect::rasterState(describe::RenderState{.depthTest = *pass.depthTest}).depthFunc;
+    mDrawer.setPassDepth(depthFunc, pass.depthOnly ? 1.0f : 0.0f);
+    // A depth-only pass draws each object's depth-only (shadow) variant from the camera.
+    mDrawer.drawObjects(pass.depthOnly ? describe::PassKind::Shadow : describe::PassKind::Forward, inQueue, &frame.viewProjection, counters, order,
+                        settings.wireframe && !pass.depthOnly);
+    mDrawer.setPassDepth(0, 0.0f);
     mCounters.push_back(std::move(counters));
 }
 

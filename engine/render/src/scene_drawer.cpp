@@ -33,6 +33,15 @@ void SceneDrawer::drawBatch(const Batch& batch, describe::PassKind pass, bool wi
         rs.polygonOffsetFactor = mShadowSlopeBias;
         rs.polygonOffsetUnits = 1.0f;
     }
+    if (mPassDepthFunc != 0) rs.depthFunc = mPassDepthFunc;
+    if (pass != describe::PassKind::Forward && mDepthOnlyUnits > 0.0f) {
+        // A depth pre-pass from the camera culls as the colour pass will (shadow variants may cull other faces).
+        if (const effect::CompiledProgram* forward = object.material->drawProgram(describe::PassKind::Forward))
+            rs.cullFace = object.material->raster(*forward, describe::PassKind::Forward).cullFace;
+        rs.polygonOffsetUnits = mDepthOnlyUnits;
+        rs.colorWrite = false;
+        rs.depthWrite = true;
+    }
     mState.apply(rs);
     object.material->bind(mState);
     if (mEngineTextures) mEngineTextures(*program);

@@ -9,6 +9,7 @@
 #include "tessera/asset/asset_roots.hpp"
 #include "tessera/describe/document.hpp"
 #include "tessera/describe/material_desc.hpp"
+#include "tessera/describe/render_state.hpp"
 #include "tessera/describe/scene_desc.hpp"
 
 namespace tessera::describe {
@@ -37,6 +38,10 @@ struct PassDesc {
     std::string target;  // scene and post output
     std::optional<glm::vec4> clearColor;
     bool clearDepth = false;
+    // A depth pre-pass: the queue's objects drawn depth only (their shadow variants, from the camera), pushed
+    // back by one depth unit so the colour pass after it (`depth_test: lequal`) shades each pixel once.
+    bool depthOnly = false;
+    std::optional<DepthTest> depthTest;  // overrides the materials' depth test in this pass
     // copy: `from` target into `target` (colour into colour, depth into depth). The last copied depth is what
     // effects read as `tessera_sceneDepth` (water thickness, soft particles).
     std::string from;
@@ -77,6 +82,10 @@ struct PipelineDesc {
     bool computeByDefault = false;  // post passes without their own `form` dispatch compute
     bool postFormAuto = true;       // `post_form: auto` (the default): the renderer picks (method_choice.hpp)
     LightingDesc lighting;
+    // Every opaque scene pass preceded by a depth pre-pass of its objects (their depth-only variants; tessellated
+    // objects excepted, see Renderer::runScenePass), then
+    // shaded with `lequal`: each pixel's lighting runs once, for the price of drawing the geometry twice.
+    bool depthPrepass = false;
     std::vector<std::pair<std::string, bool>> switches;  // named on/off switches that passes' enabled_if refer to
     [[nodiscard]] bool switchOn(const std::string& name) const;
     void setSwitch(const std::string& name, bool on);

@@ -28,6 +28,12 @@ public:
     void setShadowBlock(const ShadowBlock& block);
     // Slope-scaled depth bias (polygon offset factor) applied to shadow pass draws; 0 turns it off.
     void setShadowSlopeBias(float factor) { mShadowSlopeBias = factor; }
+    // For the scene pass drawn now: a depth test over the materials' (0: theirs), and depth-only draws pushed
+    // back by `depthOnlyUnits` (polygon offset units) so a later pass with `lequal` passes its own surfaces.
+    void setPassDepth(GLenum depthFunc, float depthOnlyUnits) {
+        mPassDepthFunc = depthFunc;
+        mDepthOnlyUnits = depthOnlyUnits;
+    }
     // The main camera's frame (shadow passes take its tessellation inputs) and where it is (draw order).
     void setCamera(const FrameBlock& frame) { mCamera = frame; }
     [[nodiscard]] const FrameBlock& camera() const { return mCamera; }
@@ -49,6 +55,8 @@ private:
     gl::Buffer mFrameBuffer;
     gl::Buffer mShadowBuffer;
     float mShadowSlopeBias = 0.0f;
+    GLenum mPassDepthFunc = 0;
+    float mDepthOnlyUnits = 0.0f;
     FrameBlock mCamera;
 };
 
