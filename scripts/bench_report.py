@@ -18,7 +18,8 @@ ORDER = ["temple_passes", "cube_methods", "shadow_cache", "bloom_dof_variants", 
          "terrain_smoothing", "tessellation_modes", "light_count", "resolution", "shadow_cascades", "shadow_pcf",
          "temple_before_environment", "environment_sky", "environment_hdr", "pbr_vs_seed", "gltf_load",
          "objects_cached", "objects_uncached", "objects_instancing", "objects_submission",
-         "lights_clustered", "lights_clustered_scaled", "lights_reference", "temple_lighting"]
+         "lights_clustered", "lights_clustered_scaled", "lights_reference", "temple_lighting",
+         "temple_prepass", "night_lighting"]
 TITLES = {
     "temple_passes": "Temple scene, per pass",
     "cube_methods": "Cube shadows: six passes vs layered geometry stage vs instanced gl_Layer (caching off)",
@@ -44,6 +45,8 @@ TITLES = {
     "lights_clustered_scaled": "Many lights: clustered, ranges shrinking as 1/sqrt(N) beyond 64 lights (about as many lights reach each pixel)",
     "lights_reference": "Many lights: the reference loop (every pixel over every light), same scenes as the first table",
     "temple_lighting": "Temple: the reference loop against clustered lighting (8 lights)",
+    "temple_prepass": "Temple: the opaque pass without and with the depth pre-pass (tessellated terrain not pre-passed)",
+    "night_lighting": "Night market (321 lights): clustered lighting against the reference loop",
     "pbr_vs_seed": "Material cost per pixel: the seed's brick against the PBR brick with the same four maps (a wall filling the view)",
 }
 SHADOW_TABLES = {"shadow_cascades", "shadow_pcf"}  # where the shadow and opaque passes are what changes
@@ -131,7 +134,7 @@ def object_table(data):
     return "\n".join(lines)
 
 
-LIGHT_TABLES = {"lights_clustered", "lights_clustered_scaled", "lights_reference", "temple_lighting"}
+LIGHT_TABLES = {"lights_clustered", "lights_clustered_scaled", "lights_reference", "temple_lighting", "night_lighting"}
 
 
 def finish_log_plot(fig, ax, drawn, xlabel, title, path):

@@ -18,11 +18,11 @@ if [ "${1:-}" != "--quick" ]; then
   # reload and readback paths here - the rest would only repeat the same engine code at twice the time.
   osmesa="Foundation.*:HotReload.*:Gltf.CamerasFrameWhatTheFileSays:HostileInput.*"
   scripts/setup.sh build-asan -DTESSERA_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-g -O1" "-DCMAKE_C_FLAGS_DEBUG=-g -O1" -DTESSERA_WITH_WINDOW=OFF "-DTESSERA_OSMESA_TEST_FILTER=$osmesa"
-  # Three whole-temple renders are left to the regular stage (both backends): under ASan 95% of their time is
+  # Four whole-temple renders are left to the regular stage (both backends): under ASan 95% of their time is
   # llvmpipe's geometry-stage output buffer, which Mesa reallocs inside every cube-shadow draw (a fresh mmap
   # each under ASan: 6 million page faults a render), 6 of the 30 CI minutes. Temple.TempleMatchesGolden keeps
   # the whole temple under ASan; the same engine paths run in the smaller Shadows, Post and Terrain tests.
-  heavy="egl\.Shadows\.EditingTheIslandsAmplitudeReRendersTheSunsMap|egl\.Post\.ComputeAndFragmentFormsGiveTheSameImage|egl\.Post\.TempleWithBloomAndDepthOfFieldMatchesGolden"
+  heavy="egl\.Shadows\.EditingTheIslandsAmplitudeReRendersTheSunsMap|egl\.Post\.ComputeAndFragmentFormsGiveTheSameImage|egl\.Post\.TempleWithBloomAndDepthOfFieldMatchesGolden|egl\.LightClusters\.DepthPrepassGivesTheSameFrame"
   (cd build-asan && ctest --output-on-failure -j 2 --timeout 900 -E "$heavy")
   # The parsers under libFuzzer for a bounded time (scripts/fuzz.sh 600 for a longer run); a crash fails the run.
   scripts/fuzz.sh "${TESSERA_FUZZ_SECONDS:-15}"

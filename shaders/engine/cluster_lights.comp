@@ -67,7 +67,7 @@ void main() {
     float nearPlane = lights.clusterDepth.x, scale = lights.clusterDepth.z;
     float z0 = nearPlane * exp(float(tz) / scale), z1 = nearPlane * exp(float(tz + 1) / scale);
     if (tz == 0) z0 = 0.0;  // everything in front of the first slice's far end lands in it
-    if (tz == grid.z - 1) z1 = max(z1, lights.clusterDepth.y) * 4.0;  // and everything beyond the last slice in the last
+    if (tz == grid.z - 1) z1 = 1e20;  // and everything beyond the last slice in the last
     z0 *= 0.999;
     z1 *= 1.001;
     vec2 tile0 = vec2(tx, ty) / vec2(grid.xy) * 2.0 - 1.0, tile1 = vec2(tx + 1, ty + 1) / vec2(grid.xy) * 2.0 - 1.0;

@@ -58,7 +58,9 @@ void LightClusters::describe(LightsBlock& block, const glm::mat4& view, const gl
     const int clusters = mGrid.x * mGrid.y * mGrid.z;
     block.count.w = mCapacity;
     block.clusterGrid = glm::ivec4(mGrid, clusters);
-    const float n = std::max(nearPlane, 1e-4f), f = std::max(farPlane, n * 1.001f);
+    // An infinite far plane (glTF cameras may have one): slices out to 10^5 near planes, the last one beyond.
+    const float n = std::isfinite(nearPlane) ? std::max(nearPlane, 1e-4f) : 0.1f;
+    const float f = std::isfinite(farPlane) ? std::min(std::max(farPlane, n * 1.001f), n * 1e5f) : n * 1e5f;
     block.clusterDepth = {n, f, static_cast<float>(mGrid.z) / std::log(f / n), 0.0f};
     block.clusterView = view;
     block.clusterProjection = projection;
