@@ -6,7 +6,8 @@
 //         the first load also compiles the programs, later ones find them in the library).
 // Keys: cube_method=geometry|instanced|six_pass, shadow_cache=on|off, lights=N (keep the first N),
 //       instancing=on|off, culling=on|off (the render world's reference paths), submission=cpu|gpu,
-//       pipeline=FILE, post_form=fragment|compute, lighting=clustered|reference, depth_prepass=on|off, shadow_budget=N, switch:NAME=on|off (a pipeline switch: bloom, dof),
+//       pipeline=FILE, post_form=fragment|compute, lighting=clustered|reference, depth_prepass=on|off, shadow_budget=N,
+//       clusters=XxYxZ (light cluster grid, e.g. 16x9x24), cluster_capacity=N, switch:NAME=on|off (a pipeline switch: bloom, dof),
 //       shadow_size=N (every light), size=WxH, MATERIAL_PATH:PARAM=v[,v...] (a material or post parameter),
 //       post:PASS_NAME:PARAM=v (a post pass parameter),
 //       scene.KEY=VALUE (a generated scene, tools/common/scene_gen.hpp: scene.objects=N, scene.layout=grid|scatter,
@@ -119,6 +120,23 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
         if (value == "clustered" && !r.lightClusters().ready()) return false;
         r.setClusteredLighting(value == "clustered");
         return value == "clustered" || value == "reference";
+    }
+    if (key == "clusters" || key == "cluster_capacity") {
+        // clusters=XxYxZ (tiles across, down, depth slices); cluster_capacity=N.
+        glm::ivec3 grid = r.lightClusters().grid();
+        int capacity = r.lightClusters().capacity();
+        std::string list = value;
+        std::replace(list.begin(), list.end(), 'x', ',');
+        const std::vector<float> v = numbers(list);
+        if (key == "clusters") {
+            if (v.size() != 3) return false;
+            grid = glm::ivec3(static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]));
+            if (glm::any(glm::lessThan(grid, glm::ivec3(1))) || glm::any(glm::greaterThan(grid, glm::ivec3(64)))) return false;
+        } else {
+            if (v.size() != 1 || v[0] < 1.0f || v[0] > static_cast<float>(describe::kMaxClusterCapacity)) return false;
+            capacity = static_cast<int>(v[0]);
+        }
+        return r.setClusterGrid(grid, capacity);
     }
     if (key == "depth_prepass") {
         r.pipeline().depthPrepass = value == "on";

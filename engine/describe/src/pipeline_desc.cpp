@@ -160,8 +160,14 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
             p.computeByDefault = *e == PassDesc::Form::Compute;
         }
     if (const Node* n = r.optional("lighting")) p.lighting = readLighting(*n, d);
-    if (const Node* n = r.optional("depth_prepass"))
-        if (auto b = readBool(*n, d)) p.depthPrepass = *b;
+    if (const Node* n = r.optional("depth_prepass")) {
+        if (n->isScalar() && n->text() == "auto") {
+            p.depthPrepassAuto = true;
+        } else if (auto b = readBool(*n, d)) {
+            p.depthPrepass = *b;
+            p.depthPrepassAuto = false;
+        }
+    }
     if (const Node* n = r.optional("switches")) {
         if (!n->isMap()) d.error(n->pos(), "switches must map names to true or false");
         for (std::size_t i = 0; n->isMap() && i < n->size(); ++i)

@@ -190,6 +190,7 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
             d.warning(lighting.pos, "clustered lighting is not available (" + mClusters.problems().str() + "); every pixel loops over every light");
     }
     if (mPipeline.postFormAuto) mPipeline.computeByDefault = choice.computePost;
+    if (mPipeline.depthPrepassAuto) mPipeline.depthPrepass = choice.depthPrepass;
     mLogger.debug(choice.why);
     return d;
 }
@@ -257,6 +258,13 @@ void Renderer::uploadLights(const FrameSettings& settings, bool assign) {
         }
     }
     mClusters.bind(mState);
+}
+
+bool Renderer::setClusterGrid(glm::ivec3 grid, int capacity) {
+    if (Diagnostics d = mClusters.prepare(mLibrary, mState, grid, capacity); d.hasErrors()) mLogger.error(d.str());
+    mWarnedOverflow = false;
+    mClustered = mClustered && mClusters.ready();
+    return mClusters.ready();
 }
 
 LightReport Renderer::lightReport(bool wait) {

@@ -86,6 +86,7 @@ struct PipelineDesc {
     // objects excepted, see Renderer::runScenePass), then
     // shaded with `lequal`: each pixel's lighting runs once, for the price of drawing the geometry twice.
     bool depthPrepass = false;
+    bool depthPrepassAuto = true;  // `depth_prepass: auto` (the default): the renderer picks (method_choice.hpp)
     std::vector<std::pair<std::string, bool>> switches;  // named on/off switches that passes' enabled_if refer to
     [[nodiscard]] bool switchOn(const std::string& name) const;
     void setSwitch(const std::string& name, bool on);

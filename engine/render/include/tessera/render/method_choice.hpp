@@ -19,6 +19,7 @@ struct MethodChoice {
     bool computePost = false;
     bool gpuCulling = false;  // the render world's frustum test in a compute pass (GPU-driven submission)
     bool clusteredLighting = true;  // lights listed per cluster of the view (light_clusters.hpp), not every light per pixel
+    bool depthPrepass = false;      // the opaque queue's depth before its colour (pipeline depth_prepass: auto)
     const char* why = "";
 };
 

@@ -121,6 +121,8 @@ public:
     [[nodiscard]] LightClusters& lightClusters() { return mClusters; }
     [[nodiscard]] bool clusteredLighting() const { return mClustered; }
     void setClusteredLighting(bool on) { mClustered = on && mClusters.ready(); }
+    // Another cluster grid or capacity (bench, experiments); false when the assignment program is missing.
+    bool setClusterGrid(glm::ivec3 grid, int capacity);
     // The last frame's lighting; `wait` reads this frame's cluster counters (a stall: tools and tests).
     [[nodiscard]] LightReport lightReport(bool wait);
 
