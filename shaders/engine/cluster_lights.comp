@@ -2,7 +2,8 @@
 // the part of the camera's view between two exponential depth slices and inside one screen tile, bounded by
 // the box of its 8 corners in view space. It lists, in scene order, every point and spot light whose volume
 // touches that box: the sphere of its range, or for a spot the smallest sphere around its cone. The lights are
-// read in batches of 64 into shared memory, each moved to view space once per batch.
+// read in batches of 64 into shared memory, each moved to view space once per batch and tested once against
+// the box around all 64 clusters of the work group; only those that touch it are tested per cluster.
 #define TESSERA_CLUSTER_WRITER
 #include "tessera/lights.glsl"
 
@@ -19,6 +20,10 @@ layout(std430, binding = 7) buffer TesseraClusterStats {
 };
 
 shared vec4 batchSphere[64];  // view-space centre and radius; radius < 0: not a point or spot light
+shared int batchTouches[64];  // 1: the light touches the work group's box
+shared int batchList[64];     // the batch's lights that do, in scene order
+shared int batchCount;
+shared vec3 groupLo[64], groupHi[64];  // the work group's box (a reduction of its clusters' boxes)
 
 // The point of the view-space line through NDC (x, y), from the near plane to the far plane, at view depth `depth`
 // (perspective and orthographic projections alike).
@@ -82,21 +87,43 @@ void main() {
         hi = max(hi, p);
     }
 
+    uint id = gl_LocalInvocationIndex;
+    groupLo[id] = inGrid ? lo : vec3(1e30);
+    groupHi[id] = inGrid ? hi : vec3(-1e30);
+    barrier();
+    for (uint stride = 32u; stride > 0u; stride >>= 1u) {
+        if (id < stride) {
+            groupLo[id] = min(groupLo[id], groupLo[id + stride]);
+            groupHi[id] = max(groupHi[id], groupHi[id + stride]);
+        }
+        barrier();
+    }
+    vec3 groupMin = groupLo[0], groupMax = groupHi[0];
+
     uint capacity = uint(lights.count.w);
     uint base = uint(total) + uint(c) * capacity;
     uint found = 0u;
     int lightCount = lights.count.x;
     for (int first = 0; first < lightCount; first += 64) {
-        int j = first + int(gl_LocalInvocationIndex);
-        batchSphere[gl_LocalInvocationIndex] = j < lightCount ? lightSphere(j) : vec4(0.0, 0.0, 0.0, -1.0);
+        int j = first + int(id);
+        vec4 s = j < lightCount ? lightSphere(j) : vec4(0.0, 0.0, 0.0, -1.0);
+        vec3 toGroup = clamp(s.xyz, groupMin, groupMax) - s.xyz;
+        batchSphere[id] = s;
+        batchTouches[id] = s.w >= 0.0 && dot(toGroup, toGroup) <= s.w * s.w ? 1 : 0;
         barrier();
-        int batch = min(64, lightCount - first);
-        for (int k = 0; k < batch; ++k) {
-            vec4 s = batchSphere[k];
-            if (s.w < 0.0) continue;
-            vec3 d = clamp(s.xyz, lo, hi) - s.xyz;
-            if (dot(d, d) > s.w * s.w) continue;
-            if (inGrid && found < capacity) tessera_clusterData[base + found] = uint(first + k);
+        if (id == 0u) {  // compacted in order, so every cluster lists its lights in scene order
+            int n = 0;
+            for (int k = 0; k < 64; ++k)
+                if (batchTouches[k] != 0) batchList[n++] = k;
+            batchCount = n;
+        }
+        barrier();
+        for (int k = 0; k < batchCount; ++k) {
+            int slot = batchList[k];
+            vec4 b = batchSphere[slot];
+            vec3 d = clamp(b.xyz, lo, hi) - b.xyz;
+            if (dot(d, d) > b.w * b.w) continue;
+            if (inGrid && found < capacity) tessera_clusterData[base + found] = uint(first + slot);
             ++found;
         }
         barrier();

@@ -65,7 +65,7 @@ struct PassDesc {
 // lights always have theirs).
 struct LightingDesc {
     enum class Method { Auto, Reference, Clustered } method = Method::Auto;
-    glm::ivec3 grid{16, 9, 24};
+    glm::ivec3 grid{32, 18, 48};  // docs/benchmarks.md "Many lights": 0.56x the frame of 16x9x24 at 1024 lights on llvmpipe, equal at 8
     int capacity = 128;
     int shadowBudget = 16;
     SourcePos pos;

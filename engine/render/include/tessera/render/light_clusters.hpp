@@ -66,7 +66,7 @@ private:
     gl::StateTracker* mState = nullptr;
     effect::Material* mAssign = nullptr;
     Diagnostics mProblems;
-    glm::ivec3 mGrid{16, 9, 24};
+    glm::ivec3 mGrid{32, 18, 48};
     int mCapacity = 128;
     gl::Buffer mLights;
     std::size_t mLightCapacity = 0;
