@@ -44,7 +44,7 @@ TITLES = {
     "lights_clustered": "Many lights: clustered lighting against light count (generated scene, 200 objects, ranges 2-5 m: more lights reach each pixel as they multiply)",
     "lights_clustered_scaled": "Many lights: clustered, ranges shrinking as 1/sqrt(N) beyond 64 lights (about as many lights reach each pixel)",
     "lights_reference": "Many lights: the reference loop (every pixel over every light), same scenes as the first table",
-    "temple_lighting": "Temple: the reference loop against clustered lighting (8 lights)",
+    "temple_lighting": "Temple: the reference loop against clustered lighting (its 5 lights; depth pre-pass on, the llvmpipe default)",
     "temple_prepass": "Temple: the opaque pass without and with the depth pre-pass (tessellated terrain not pre-passed)",
     "night_lighting": "Night market (321 lights): clustered lighting against the reference loop",
     "pbr_vs_seed": "Material cost per pixel: the seed's brick against the PBR brick with the same four maps (a wall filling the view)",
