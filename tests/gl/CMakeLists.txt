@@ -7,8 +7,8 @@ add_executable(tessera_gl_tests foundation_test.cpp temple_test.cpp shadow_test.
   render_world_test.cpp light_clusters_test.cpp)
 target_link_libraries(tessera_gl_tests PRIVATE tessera_gl_fixture GTest::gtest_main nlohmann_json::nlohmann_json tessera_warnings)
 # descriptor_tests_test.cpp runs tools/validate --json end to end.
-add_dependencies(tessera_gl_tests tool_validate)
-target_compile_definitions(tessera_gl_tests PRIVATE TESSERA_VALIDATE_BINARY="$<TARGET_FILE:tool_validate>")
+add_dependencies(tessera_gl_tests tool_validate tool_render)
+target_compile_definitions(tessera_gl_tests PRIVATE TESSERA_VALIDATE_BINARY="$<TARGET_FILE:tool_validate>" TESSERA_RENDER_BINARY="$<TARGET_FILE:tool_render>")
 # The inspector's save path is tested end to end where the UI module is built (not in the GPU bundle).
 if(TARGET tessera_ui)
   target_link_libraries(tessera_gl_tests PRIVATE tessera_ui)

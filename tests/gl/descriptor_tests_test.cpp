@@ -340,6 +340,38 @@ TEST_F(DescriptorTestSuite, ValidateJsonSurvivesKeysThatAreNotUtf8) {
     EXPECT_EQ(report["diagnostics"][0]["line"], 4) << out;
 }
 
+// render --werror (issue #20): a scene that loads with a warning renders without it, and fails with it, writing nothing.
+TEST_F(DescriptorTestSuite, RenderWerrorFailsOnAWarningAndWritesNothing) {
+    const std::filesystem::path folder = std::filesystem::path(::testing::TempDir()) / "tessera_render_werror";
+    std::filesystem::create_directories(folder);
+    const std::string scene = (folder / "legacy_bias.scene.yaml").string();
+    std::ofstream(scene) << "schema: scene/1\npipeline: tests/data/pipelines/hdr.pipeline.yaml\n"
+                            "lights:\n  - {type: point, position: [0, 2, 0], range: 6, shadow: {bias: 0.002}}\n"
+                            "objects:\n  - {name: floor, mesh: {type: box, size: [4, 0.2, 4]}, material: tests/data/materials/matte.material.yaml}\n";
+    const std::string backend = std::getenv("TESSERA_BACKEND") ? std::getenv("TESSERA_BACKEND") : "osmesa";
+    auto run = [&](const std::string& png, const std::string& extra) {
+        std::filesystem::remove(png);
+        const std::string command = std::string(TESSERA_RENDER_BINARY) + " '" + scene + "' --out '" + png + "' --size 32x18 --backend " + backend + extra + " 2>&1";
+        FILE* pipe = popen(command.c_str(), "r");
+        std::string out;
+        char buffer[4096];
+        while (pipe)
+            if (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+            else break;
+        const int rc = pipe ? pclose(pipe) >> 8 : -1;
+        return std::make_pair(rc, out);
+    };
+    const std::string plain = (folder / "plain.png").string(), strict = (folder / "strict.png").string();
+    const auto [rcPlain, outPlain] = run(plain, "");
+    EXPECT_EQ(rcPlain, 0) << outPlain;
+    EXPECT_NE(outPlain.find("warning"), std::string::npos) << outPlain;
+    EXPECT_TRUE(std::filesystem::exists(plain));
+    const auto [rcStrict, outStrict] = run(strict, " --werror");
+    EXPECT_EQ(rcStrict, 1) << outStrict;
+    EXPECT_NE(outStrict.find("--werror"), std::string::npos) << outStrict;
+    EXPECT_FALSE(std::filesystem::exists(strict));
+}
+
 // validate FOLDER walks it (issue #20: it used to refuse a folder as "not a descriptor").
 TEST_F(DescriptorTestSuite, ValidateWalksAFolder) {
     std::size_t materials = 0;

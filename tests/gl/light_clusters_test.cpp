@@ -285,6 +285,25 @@ TEST_F(LightClusters, ShadowBudgetGoesToTheLightsThatMatterMost) {
     EXPECT_NE(r.shadows().shadowedLights(), chosen);
 }
 
+TEST_F(LightClusters, OnlyChangedLightsAreUploaded) {
+    auto lib = freshLibrary();
+    auto renderer = render::Renderer::create(*lib, state(), writeFloorScene("lights_upload", 64), logger());
+    ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
+    render::Renderer& r = **renderer;
+    render::FrameSettings frame{kWidth, kHeight};
+    r.render(frame);
+    EXPECT_EQ(r.lightReport(false).bytesUploaded, 65 * sizeof(render::LightData));  // the first frame: all of them
+    r.render(frame);
+    EXPECT_EQ(r.lightReport(false).bytesUploaded, 0u);
+    r.scene().lights[5].position.y += 0.25f;
+    r.render(frame);
+    EXPECT_EQ(r.lightReport(false).bytesUploaded, sizeof(render::LightData));
+    r.scene().lights[3].color.x *= 0.5f;
+    r.scene().lights[9].range *= 0.5f;
+    r.render(frame);
+    EXPECT_EQ(r.lightReport(false).bytesUploaded, 7 * sizeof(render::LightData));  // the span from 3 to 9
+}
+
 TEST_F(LightClusters, AThousandLightsLoadAndRender) {
     // The scene limit is 4096 lights; 1024 in a scene render with clustered lighting and no GL error.
     const std::string scene = writeFloorScene("lights1024", 1024);

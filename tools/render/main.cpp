@@ -1,5 +1,6 @@
 // tessera_render: renders a scene file, or a model file (.gltf, .glb, .obj, ...) under the default sky, headless to a PNG.
 //   tessera_render FILE --out x.png --size WxH [--time T] [--camera N] [--backend auto|osmesa|egl] [--stats] [--root DIR] [--switch NAME=on|off]...
+//                  [--werror]   (any warning - load, shader compile, render - fails the run and writes nothing)
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -16,7 +17,7 @@ using namespace tessera;
 namespace {
 int usage() {
     std::fprintf(stderr,
-                 "usage: tessera_render SCENE|MODEL --out FILE.png [--size WxH] [--time T] [--camera N] [--backend auto|osmesa|egl] [--stats] [--root DIR]\n"
+                 "usage: tessera_render SCENE|MODEL --out FILE.png [--size WxH] [--time T] [--camera N] [--backend auto|osmesa|egl] [--stats] [--root DIR] [--werror]\n"
                  "  MODEL (.gltf, .glb, .obj, ...): viewed under the default sky and sun with its first camera, its camera N, or one framing it\n");
     return 2;
 }
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
     float time = 0.0f;
     int camera = -1;
     bool stats = false;
+    bool werror = false;
     std::vector<std::pair<std::string, bool>> switches;  // pipeline switches, e.g. dof=off
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -39,6 +41,7 @@ int main(int argc, char** argv) {
         } else if (a == "--time") time = std::strtof(next().c_str(), nullptr);
         else if (a == "--backend") backendName = next();
         else if (a == "--stats") stats = true;
+        else if (a == "--werror") werror = true;
         else if (a == "--camera") {
             const std::string n = next();
             char* end = nullptr;
@@ -77,7 +80,12 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "tessera_render: cannot find the project root (a folder with data/ and shaders/); pass --root\n");
         return 2;
     }
-    Logger logger;
+    int warnings = 0;  // logged while loading and rendering, and in the load's diagnostics
+    const Logger logger([&warnings](LogLevel level, std::string_view message) {
+        if (level == LogLevel::Warning) ++warnings;
+        std::fprintf(stderr, "[%s] %.*s\n", level == LogLevel::Warning ? "warning" : level == LogLevel::Error ? "error" : level == LogLevel::Info ? "info" : "debug",
+                     static_cast<int>(message.size()), message.data());
+    });
     const auto t0 = std::chrono::steady_clock::now();
     auto headless = tools::startHeadless(*backend, *roots, logger);
     if (!headless) {
@@ -89,6 +97,7 @@ int main(int argc, char** argv) {
     auto renderer = render::Renderer::create(*headless->library, *headless->state, scene, logger, {}, camera);
     if (!renderer.diagnostics().empty()) std::fprintf(stderr, "%s", renderer.diagnostics().str().c_str());
     if (!renderer) return 1;
+    for (const auto& item : renderer.diagnostics().items()) warnings += item.severity == Severity::Warning ? 1 : 0;
     const double loadMs = since(t1);
     for (const auto& [name, on] : switches) (*renderer)->pipeline().setSwitch(name, on);
     render::FrameSettings frame;
@@ -105,6 +114,10 @@ int main(int argc, char** argv) {
     gl::finish();
     const double frameMs = since(t3);
     const asset::ImageData image = (*renderer)->readOutput();
+    if (werror && warnings > 0) {
+        std::fprintf(stderr, "tessera_render: %d warning(s) and --werror; %s not written\n", warnings, out.c_str());
+        return 1;
+    }
     // A frame that raised GL errors is not a picture to hand on: reported, and nothing written.
     if (headless->debug->errorCount() > 0) {
         std::fprintf(stderr, "tessera_render: %d GL error message(s); %s not written\n", headless->debug->errorCount(), out.c_str());

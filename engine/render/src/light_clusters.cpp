@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "tessera/effect/library.hpp"
 #include "tessera/effect/material.hpp"
@@ -50,8 +51,17 @@ void LightClusters::upload(const std::vector<LightData>& lights) {
     if (lights.size() > mLightCapacity || !mLights) {
         mLightCapacity = std::max<std::size_t>({lights.size(), 16, mLightCapacity * 2});
         mLights = gl::Buffer("lights", mLightCapacity * sizeof(LightData));
+        mUploaded.clear();
     }
-    if (!lights.empty()) mLights.update(0, lights.size() * sizeof(LightData), lights.data());
+    // Only the span of lights that changed since the last upload (a moved light, a shadow map's new matrix).
+    std::size_t first = 0, last = lights.size();
+    if (mUploaded.size() == lights.size()) {
+        while (first < last && std::memcmp(&lights[first], &mUploaded[first], sizeof(LightData)) == 0) ++first;
+        while (last > first && std::memcmp(&lights[last - 1], &mUploaded[last - 1], sizeof(LightData)) == 0) --last;
+    }
+    mUploadedBytes = (last - first) * sizeof(LightData);
+    if (last > first) mLights.update(first * sizeof(LightData), mUploadedBytes, &lights[first]);
+    mUploaded = lights;
 }
 
 void LightClusters::describe(LightsBlock& block, const glm::mat4& view, const glm::mat4& projection, float nearPlane, float farPlane) const {

@@ -246,6 +246,7 @@ void Renderer::uploadLights(const FrameSettings& settings, bool assign) {
     mLightsBuffer.update(0, sizeof block, &block);
     mState.bindUniformBuffer(effect::block::kLights, mLightsBuffer.id(), 0, sizeof(LightsBlock));
     mClusters.upload(mLightData);
+    mLightBytes = (assign ? 0 : mLightBytes) + mClusters.bytesUploaded();  // the frame's first upload assigns
     if (assign && mClustered) {
         mClusters.assign();
         const ClusterStats stats = mClusters.stats(false);
@@ -277,6 +278,7 @@ LightReport Renderer::lightReport(bool wait) {
     r.shadowed = mShadowStats.shadowed;
     r.overBudget = mShadowStats.overBudget;
     r.budget = mShadows->budget();
+    r.bytesUploaded = mLightBytes;
     return r;
 }
 
@@ -299,7 +301,7 @@ std::string LightReport::str() const {
                  " per cluster on average, at most " + std::to_string(clusters.maxInCluster) + " (capacity " + std::to_string(clusters.capacity) +
                  ", " + std::to_string(clusters.overflowing) + " clusters over it)";
     }
-    s += "; shadows for " + std::to_string(shadowed) + " point/spot lights (budget " + std::to_string(budget) + ", " + std::to_string(overBudget) +
+    s += "; " + std::to_string(bytesUploaded) + " bytes of lights uploaded; shadows for " + std::to_string(shadowed) + " point/spot lights (budget " + std::to_string(budget) + ", " + std::to_string(overBudget) +
          " more want one)";
     return s;
 }

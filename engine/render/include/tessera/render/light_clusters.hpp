@@ -45,8 +45,10 @@ public:
     // The grid and capacity (pipeline `lighting`); the assignment program is built from the engine's effects
     // (without them, ready() is false and problems() says why).
     [[nodiscard]] Diagnostics prepare(effect::Library& library, gl::StateTracker& state, glm::ivec3 grid, int capacity);
-    // The lights as the shaders read them (every light of the scene, in scene order).
+    // The lights as the shaders read them (every light of the scene, in scene order); writes only the span that
+    // changed since the last call.
     void upload(const std::vector<LightData>& lights);
+    [[nodiscard]] std::size_t bytesUploaded() const { return mUploadedBytes; }  // by the last upload()
     // Fills the block's cluster fields for the camera (`view`, `projection`, its near and far planes).
     void describe(LightsBlock& block, const glm::mat4& view, const glm::mat4& projection, float nearPlane, float farPlane) const;
     // Lists each cluster's lights on the GPU. The lights block filled by describe() must be bound (the pass reads it).
@@ -71,6 +73,8 @@ private:
     gl::Buffer mLights;
     std::size_t mLightCapacity = 0;
     std::size_t mLightCount = 0;
+    std::vector<LightData> mUploaded;  // what the buffer holds
+    std::size_t mUploadedBytes = 0;
     gl::Buffer mClusters;
     // Counters: one small buffer per frame in flight, each read once its fence has passed.
     std::array<gl::Buffer, 3> mCounters;

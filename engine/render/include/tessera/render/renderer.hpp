@@ -75,6 +75,7 @@ struct LightReport {
     int shadowed = 0;        // point and spot lights with a map this frame
     int overBudget = 0;      // point and spot lights that want one but have none (beyond the budget or out of view)
     int budget = 0;
+    std::size_t bytesUploaded = 0;  // of the light buffer this frame (only what changed)
     [[nodiscard]] std::string str() const;  // one line for render --stats, bench and the game
 };
 
@@ -159,6 +160,7 @@ private:
     std::vector<LightData> mLightData;
     bool mClustered = false;
     bool mWarnedOverflow = false;
+    std::size_t mLightBytes = 0;
     ShadowStats mShadowStats;
     RenderWorld mWorld;
     SceneDrawer mDrawer{mState, mWorld, mObjects};
