@@ -351,7 +351,8 @@ TEST_F(DescriptorTestSuite, RenderWerrorFailsOnAWarningAndWritesNothing) {
     const std::string backend = std::getenv("TESSERA_BACKEND") ? std::getenv("TESSERA_BACKEND") : "osmesa";
     auto run = [&](const std::string& png, const std::string& extra) {
         std::filesystem::remove(png);
-        const std::string command = std::string(TESSERA_RENDER_BINARY) + " '" + scene + "' --out '" + png + "' --size 32x18 --backend " + backend + extra + " 2>&1";
+        // detect_leaks=0: the two unattributable 56-byte blocks of Mesa's EGL state (see ValidateWalksAFolder).
+        const std::string command = "ASAN_OPTIONS=detect_leaks=0 " + std::string(TESSERA_RENDER_BINARY) + " '" + scene + "' --out '" + png + "' --size 32x18 --backend " + backend + extra + " 2>&1";
         FILE* pipe = popen(command.c_str(), "r");
         std::string out;
         char buffer[4096];
