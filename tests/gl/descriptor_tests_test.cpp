@@ -298,16 +298,22 @@ TEST_F(DescriptorTestSuite, AbstractEffectIsNeverCompiled) {
     EXPECT_EQ(lib->effects().size(), 0u);
 }
 
+// Runs a shell command; its exit status and everything it printed on stdout.
+std::pair<int, std::string> runCommand(const std::string& command) {
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return {-1, ""};
+    std::string out;
+    char buffer[4096];
+    while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+    return {pclose(pipe) >> 8, out};
+}
+
 // tools/validate --json carries the inherited-from positions of a diagnostic (issue #9, item 5).
 TEST_F(DescriptorTestSuite, ValidateJsonReportsProvenance) {
     const std::string command = std::string(TESSERA_VALIDATE_BINARY) + " --json --backend " + (std::getenv("TESSERA_BACKEND") ? std::getenv("TESSERA_BACKEND") : "osmesa") +
                                 " tests/data/schema/inherit/child.material.yaml 2>/dev/null";
-    FILE* pipe = popen(command.c_str(), "r");
-    ASSERT_NE(pipe, nullptr);
-    std::string out;
-    char buffer[4096];
-    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-    EXPECT_EQ(pclose(pipe) >> 8, 1) << out;  // the file has an error
+    const auto [rc, out] = runCommand(command);
+    EXPECT_EQ(rc, 1) << out;  // the file has an error
     const auto report = nlohmann::json::parse(out, nullptr, false);
     ASSERT_FALSE(report.is_discarded()) << out;
     ASSERT_GE(report["diagnostics"].size(), 1u) << out;
@@ -328,12 +334,8 @@ TEST_F(DescriptorTestSuite, ValidateJsonSurvivesKeysThatAreNotUtf8) {
     std::ofstream(file) << "schema: material/1\neffect: data/effects/lit.effect.yaml\nparameters:\n  sm\xf6othness: 0.5\n";
     const std::string command = std::string(TESSERA_VALIDATE_BINARY) + " --json --backend " +
                                 (std::getenv("TESSERA_BACKEND") ? std::getenv("TESSERA_BACKEND") : "osmesa") + " '" + file + "' 2>/dev/null";
-    FILE* pipe = popen(command.c_str(), "r");
-    ASSERT_NE(pipe, nullptr);
-    std::string out;
-    char buffer[4096];
-    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-    EXPECT_EQ(pclose(pipe) >> 8, 1) << out;  // an error (the unknown parameter), not an abort (134)
+    const auto [rc, out] = runCommand(command);
+    EXPECT_EQ(rc, 1) << out;  // an error (the unknown parameter), not an abort (134)
     const auto report = nlohmann::json::parse(out, nullptr, false);
     ASSERT_FALSE(report.is_discarded()) << out;
     ASSERT_GE(report["diagnostics"].size(), 1u) << out;
@@ -353,14 +355,7 @@ TEST_F(DescriptorTestSuite, RenderWerrorFailsOnAWarningAndWritesNothing) {
         std::filesystem::remove(png);
         // detect_leaks=0: the two unattributable 56-byte blocks of Mesa's EGL state (see ValidateWalksAFolder).
         const std::string command = "ASAN_OPTIONS=detect_leaks=0 " + std::string(TESSERA_RENDER_BINARY) + " '" + scene + "' --out '" + png + "' --size 32x18 --backend " + backend + extra + " 2>&1";
-        FILE* pipe = popen(command.c_str(), "r");
-        std::string out;
-        char buffer[4096];
-        while (pipe)
-            if (const std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-            else break;
-        const int rc = pipe ? pclose(pipe) >> 8 : -1;
-        return std::make_pair(rc, out);
+        return runCommand(command);
     };
     const std::string plain = (folder / "plain.png").string(), strict = (folder / "strict.png").string();
     const auto [rcPlain, outPlain] = run(plain, "");
@@ -383,12 +378,8 @@ TEST_F(DescriptorTestSuite, ValidateWalksAFolder) {
     // checking of this child is off so its exit code says what the walk found. The test process keeps it.
     const std::string command = "ASAN_OPTIONS=detect_leaks=0 " + std::string(TESSERA_VALIDATE_BINARY) + " --json --backend " +
                                 (std::getenv("TESSERA_BACKEND") ? std::getenv("TESSERA_BACKEND") : "osmesa") + " data/materials 2>/dev/null";
-    FILE* pipe = popen(command.c_str(), "r");
-    ASSERT_NE(pipe, nullptr);
-    std::string out;
-    char buffer[4096];
-    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-    EXPECT_EQ(pclose(pipe) >> 8, 0) << out;
+    const auto [rc, out] = runCommand(command);
+    EXPECT_EQ(rc, 0) << out;
     const auto report = nlohmann::json::parse(out, nullptr, false);
     ASSERT_FALSE(report.is_discarded()) << out;
     EXPECT_EQ(report["files"], materials) << "every material below the folder";
