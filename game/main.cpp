@@ -14,12 +14,14 @@ int main(int argc, char** argv) {
     const auto options = game::parseOptions(argc, argv, exitCode);
     if (!options) return exitCode;
     Logger logger;
-    const auto roots = options->root.empty() ? asset::AssetRoots::discover(std::filesystem::current_path().string())
-                                             : std::optional(asset::AssetRoots(std::filesystem::absolute(options->root).string()));
+    auto roots = options->root.empty() ? asset::AssetRoots::discover(std::filesystem::current_path().string())
+                                       : std::optional(asset::AssetRoots(std::filesystem::absolute(options->root).string()));
     if (!roots) {
         std::fprintf(stderr, "tessera: cannot find the project root (a folder with data/ and shaders/); run from it or pass --root\n");
         return 2;
     }
+    for (const std::string& folder : options->allowedRoots) roots->allow(std::filesystem::absolute(folder).string());
+    roots->allowFolderOf(options->scene);
     auto window = platform::WindowContext::create({options->width, options->height, "Tessera - " + options->scene, options->vsync, true}, logger);
     if (!window) {
         std::fprintf(stderr, "%s(no display? build/bin/render draws a scene to a PNG without one)\n", window.diagnostics().str().c_str());

@@ -8,7 +8,7 @@ namespace tessera::game {
 namespace {
 void usage() {
     std::fprintf(stderr,
-                 "usage: tessera [SCENE | MODEL] [--size WxH] [--no-vsync] [--no-panels] [--no-watch] [--root DIR]\n"
+                 "usage: tessera [SCENE | MODEL] [--size WxH] [--no-vsync] [--no-panels] [--no-watch] [--root DIR] [--allow-root DIR]...\n"
                  "               [--material FILE] [--camera N] [--screenshot FILE.png [--frames N]]\n"
                  "  SCENE defaults to data/scenes/temple.scene.yaml. A MODEL (.gltf, .glb, .obj, ...) is viewed under the\n"
                  "  default sky and sun with its first camera (--camera N: its camera N) or one framing it. In the window: right mouse to look, WASD to move,\n"
@@ -32,6 +32,7 @@ std::optional<GameOptions> parseOptions(int argc, char** argv, int& exitCode) {
         else if (a == "--no-panels") o.panels = false;
         else if (a == "--no-watch") o.watch = false;
         else if (a == "--root" && hasValue) o.root = argv[++i];
+        else if (a == "--allow-root" && hasValue) o.allowedRoots.push_back(argv[++i]);
         else if (a == "--screenshot" && hasValue) o.screenshot = argv[++i];
         else if (a == "--material" && hasValue) o.material = argv[++i];
         else if (a == "--frames" && hasValue) o.frames = std::max(1, std::atoi(argv[++i]));

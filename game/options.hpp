@@ -2,11 +2,13 @@
 // The game's command line.
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace tessera::game {
 
 struct GameOptions {
     std::string scene = "data/scenes/temple.scene.yaml";
+    std::vector<std::string> allowedRoots;  // --allow-root: folders outside the project the data may name
     std::string root;  // empty: $TESSERA_ROOT, else the folder above the working directory holding data/ and shaders/
     int width = 1280;
     int height = 720;

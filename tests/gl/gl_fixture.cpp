@@ -23,6 +23,9 @@ void GlTest::SetUpTestSuite() {
     });
     auto roots = asset::AssetRoots::discover(fs::current_path().string());
     ASSERT_TRUE(roots.has_value()) << "run the GL tests from the project root";
+    // Allowed on purpose, as a user passes --allow-root: the files the tests write, and Debian's test models.
+    roots->allow(scratch.string());
+    roots->allow("/usr/share/assimp/models");
     auto backend = platform::Backend::OsMesa;
     if (const char* env = std::getenv("TESSERA_BACKEND"); env && *env) {
         auto parsed = platform::parseBackend(env);

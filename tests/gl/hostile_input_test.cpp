@@ -50,6 +50,20 @@ TEST_F(HostileInput, AMissingTextureIsReportedAtTheMaterialsLine) {
     EXPECT_EQ(text.find("fallback"), std::string::npos) << "the load fails; no fallback is drawn: " << text;
 }
 
+TEST_F(HostileInput, ATextureOutsideTheAssetRootsIsRefusedAtTheMaterialsLine) {
+    // /etc/hostname is a regular file anyone can read; the material may still not make the engine open it.
+    const std::string material = write("outside.material.yaml", "schema: material/1\neffect: data/effects/lit.effect.yaml\nparameters:\n  useColorMap: true\n"
+                                                                "  colorMap: /etc/hostname\n");
+    auto lib = freshLibrary();
+    auto m = lib->material(material);
+    ASSERT_FALSE(m);
+    const std::string text = m.diagnostics().str();
+    EXPECT_NE(text.find("outside.material.yaml:5:13: error: texture '/etc/hostname' is outside the asset roots (searched the project root " +
+                        roots().root()),
+              std::string::npos)
+        << text;
+}
+
 TEST_F(HostileInput, ALoopWithNoBoundIsAWarningAtItsLine) {
     const fs::path shaders = folder() / "loop";
     fs::create_directories(shaders);

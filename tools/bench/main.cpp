@@ -1,6 +1,6 @@
 // tessera_bench (build/bin/bench): where a frame's time goes, pass by pass, and method comparisons in one run.
 //   bench SCENE [--size WxH] [--warmup N] [--frames M] [--set KEY=VALUE]... [--compare KEY=V1,V2,...]
-//         [--json FILE] [--backend auto|osmesa|egl] [--root DIR]
+//         [--json FILE] [--backend auto|osmesa|egl] [--root DIR] [--allow-root DIR]...
 //   bench MODEL_OR_SCENE --load [--frames M] [--json FILE]: import and load times instead of frames - the model
 //         file through asset::importModel alone, then the whole scene load (import, materials, GPU upload;
 //         the first load also compiles the programs, later ones find them in the library).
@@ -287,7 +287,7 @@ int measureLoad(tools::Headless& headless, const Options& o, const Logger& logge
         for (int i = 0; i < o.frames; ++i) {
             std::fprintf(stderr, "\r[import] %d/%d", i + 1, o.frames);
             const auto start = std::chrono::steady_clock::now();
-            auto model = asset::importModel(path);
+            auto model = asset::importModel(path, {.roots = &headless.library->roots()});
             imports.push_back(millisecondsSince(start));
             if (!model) return std::fprintf(stderr, "%s", model.diagnostics().str().c_str()), 1;
             triangles = meshes = 0;
@@ -330,6 +330,7 @@ int measureLoad(tools::Headless& headless, const Options& o, const Logger& logge
 int main(int argc, char** argv) {
     Options o;
     std::string root, backendName = "auto";
+    std::vector<std::string> allowed;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
@@ -356,6 +357,7 @@ int main(int argc, char** argv) {
         else if (a == "--load") o.load = true;
         else if (a == "--backend") backendName = next();
         else if (a == "--root") root = next();
+        else if (a == "--allow-root") allowed.push_back(next());
         else if (!a.empty() && a[0] != '-' && o.scene.empty()) o.scene = a;
         else {
             std::fprintf(stderr, "usage: bench SCENE [--size WxH] [--warmup N] [--frames M] [--set K=V]... [--compare K=V1,V2] [--json F]\n");
@@ -363,7 +365,7 @@ int main(int argc, char** argv) {
         }
     }
     if (o.scene.empty()) return 2;
-    const auto roots = tools::findRoots(root);
+    const auto roots = tools::findRoots(root, allowed, {o.scene});
     const auto backend = platform::parseBackend(backendName);
     if (!roots || !backend) return 2;
     Logger logger;

@@ -19,9 +19,14 @@ Result<Headless> startHeadless(platform::Backend backend, const asset::AssetRoot
     return h;
 }
 
-std::optional<asset::AssetRoots> findRoots(const std::string& explicitRoot) {
-    if (!explicitRoot.empty()) return asset::AssetRoots(std::filesystem::absolute(explicitRoot).string());
-    return asset::AssetRoots::discover(std::filesystem::current_path().string());
+std::optional<asset::AssetRoots> findRoots(const std::string& explicitRoot, const std::vector<std::string>& allowed,
+                                           const std::vector<std::string>& named) {
+    auto roots = explicitRoot.empty() ? asset::AssetRoots::discover(std::filesystem::current_path().string())
+                                      : std::optional(asset::AssetRoots(std::filesystem::absolute(explicitRoot).string()));
+    if (!roots) return roots;
+    for (const std::string& folder : allowed) roots->allow(std::filesystem::absolute(folder).string());
+    for (const std::string& file : named) roots->allowFolderOf(file);
+    return roots;
 }
 
 bool parseSize(const std::string& text, int& width, int& height) {

@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tessera/asset/asset_roots.hpp"
 #include "tessera/core/log.hpp"
@@ -27,7 +28,10 @@ struct Headless {
 [[nodiscard]] Result<Headless> startHeadless(platform::Backend backend, const asset::AssetRoots& roots, const Logger& logger);
 
 // Command-line helpers shared by the tools.
-[[nodiscard]] std::optional<asset::AssetRoots> findRoots(const std::string& explicitRoot);
+// The project root (`--root`, else $TESSERA_ROOT, else found above the working directory), with the folders
+// allowed on purpose (`--allow-root`) and those of the files named on the command line (`named`).
+[[nodiscard]] std::optional<asset::AssetRoots> findRoots(const std::string& explicitRoot, const std::vector<std::string>& allowed = {},
+                                                         const std::vector<std::string>& named = {});
 [[nodiscard]] bool parseSize(const std::string& text, int& width, int& height);
 
 }  // namespace tessera::tools

@@ -17,7 +17,7 @@ using namespace tessera;
 namespace {
 int usage() {
     std::fprintf(stderr,
-                 "usage: tessera_render SCENE|MODEL --out FILE.png [--size WxH] [--time T] [--camera N] [--backend auto|osmesa|egl] [--stats] [--root DIR] [--werror]\n"
+                 "usage: tessera_render SCENE|MODEL --out FILE.png [--size WxH] [--time T] [--camera N] [--backend auto|osmesa|egl] [--stats] [--root DIR] [--allow-root DIR]... [--werror]\n"
                  "  MODEL (.gltf, .glb, .obj, ...): viewed under the default sky and sun with its first camera, its camera N, or one framing it\n");
     return 2;
 }
@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
     bool stats = false;
     bool werror = false;
     std::vector<std::pair<std::string, bool>> switches;  // pipeline switches, e.g. dof=off
+    std::vector<std::string> allowed;                    // --allow-root folders
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
             camera = static_cast<int>(v);
         }
         else if (a == "--root") root = next();
+        else if (a == "--allow-root") allowed.push_back(next());
         else if (a == "--switch") {
             const std::string s = next();
             const std::size_t eq = s.find('=');
@@ -75,7 +77,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "tessera_render: unknown backend '%s' (expected: auto, osmesa, egl)\n", backendName.c_str());
         return 2;
     }
-    const auto roots = tools::findRoots(root);
+    const auto roots = tools::findRoots(root, allowed, {scene});
     if (!roots) {
         std::fprintf(stderr, "tessera_render: cannot find the project root (a folder with data/ and shaders/); pass --root\n");
         return 2;

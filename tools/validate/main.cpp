@@ -2,7 +2,7 @@
 // published JSON Schema (schemas/), loads it through the engine, compiles every pass variant headless and
 // prints all problems; exit 1 when any is an error.
 //   tessera_validate [FILE|FOLDER...] [--json] [--werror] [--variants] [--program-cache DIR|default]
-//                    [--backend auto|osmesa|egl] [--root DIR]
+//                    [--backend auto|osmesa|egl] [--root DIR] [--allow-root DIR]...
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Options {
-    std::vector<std::string> files;
+    std::vector<std::string> files, allowed;
     std::string root, backend = "auto", programCache;
     bool json = false, werror = false, variants = false;
 };
@@ -43,6 +43,7 @@ std::optional<Options> parseArguments(int argc, char** argv) {
         else if (a == "--program-cache") o.programCache = next();
         else if (a == "--backend") o.backend = next();
         else if (a == "--root") o.root = next();
+        else if (a == "--allow-root") o.allowed.push_back(next());
         else if (!a.empty() && a[0] == '-') return std::nullopt;
         else o.files.push_back(a);
     }
@@ -155,10 +156,10 @@ int main(int argc, char** argv) {
     auto options = parseArguments(argc, argv);
     if (!options) {
         std::fprintf(stderr, "usage: tessera_validate [FILE|FOLDER...] [--json] [--werror] [--variants] [--program-cache DIR|default] "
-                             "[--backend auto|osmesa|egl] [--root DIR]\n");
+                             "[--backend auto|osmesa|egl] [--root DIR] [--allow-root DIR]...\n");
         return 2;
     }
-    const auto roots = tools::findRoots(options->root);
+    const auto roots = tools::findRoots(options->root, options->allowed, options->files);
     if (!roots) {
         std::fprintf(stderr, "tessera_validate: cannot find the project root (a folder with data/ and shaders/); pass --root\n");
         return 2;

@@ -21,6 +21,11 @@ fs::path normalised(const fs::path& path) {
     return normal;
 }
 
+bool below(const fs::path& path, const fs::path& folder) {
+    const fs::path relative = path.lexically_relative(folder);
+    return !relative.empty() && *relative.begin() != "..";
+}
+
 bool isProjectRoot(const fs::path& folder) {
     std::error_code error;
     return fs::is_directory(folder / "data", error) && fs::is_directory(folder / "shaders", error);
@@ -64,6 +69,32 @@ std::string AssetRoots::display(const std::string& path) const {
     // Outside the root: the absolute path is the only unambiguous way to print it.
     if (*relative.begin() == "..") return full.string();
     return relative.string();
+}
+
+void AssetRoots::allow(const std::string& folder) {
+    if (folder.empty() || contains(folder)) return;
+    const fs::path normal = normalised(fs::path(folder));
+    std::erase_if(mAllowed, [&](const std::string& a) { return below(fs::path(a), normal); });
+    mAllowed.push_back(normal.string());
+}
+
+void AssetRoots::allowFolderOf(const std::string& file) {
+    if (file.empty() || contains(file)) return;
+    allow(normalised(fs::path(resolve(file))).parent_path().string());
+}
+
+bool AssetRoots::contains(const std::string& path) const {
+    const fs::path full = normalised(fs::path(resolve(path)));
+    if (below(full, fs::path(mRoot))) return true;
+    for (const std::string& a : mAllowed)
+        if (below(full, fs::path(a))) return true;
+    return false;
+}
+
+std::string AssetRoots::outside(const std::string& path) const {
+    std::string roots = "the project root " + mRoot;
+    for (const std::string& a : mAllowed) roots += ", " + a;
+    return "'" + path + "' is outside the asset roots (searched " + roots + "); allow its folder on purpose with --allow-root DIR";
 }
 
 }  // namespace tessera::asset

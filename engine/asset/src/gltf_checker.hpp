@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model_validate.hpp"
 #include "tessera/core/diagnostic.hpp"
 
 namespace tessera::asset::detail::gltf {
@@ -98,6 +99,7 @@ private:
 struct Document {
     const Json& root;
     fs::path folder;
+    const ModelFileScope& scope;
     std::optional<std::uint64_t> binaryChunkBytes;  // .glb only
     std::uint64_t maxElements = 0;
     std::vector<std::uint64_t> bufferBytes;

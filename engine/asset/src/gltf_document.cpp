@@ -110,8 +110,9 @@ std::string decodeBase64(std::string_view payload) {
 // The bytes of data URIs, buffers and buffer views, read once each.
 class Reader {
 public:
-    Reader(const std::string& path, const std::string& contents, const GltfJson& doc, ModelData& model, Diagnostics& out)
-        : mPath(path), mContents(contents), mDoc(doc), mModel(model), mOut(out), mFolder(fs::path(path).parent_path()) {}
+    Reader(const std::string& path, const std::string& contents, const GltfJson& doc, const ModelFileScope& scope, ModelData& model,
+           Diagnostics& out)
+        : mPath(path), mContents(contents), mDoc(doc), mScope(scope), mModel(model), mOut(out), mFolder(fs::path(path).parent_path()) {}
 
     // `uri` of a buffer or image: a data URI's payload, or nullptr for a file (then `file` is its path).
     std::shared_ptr<const std::string> dataUri(const std::string& uri) {
@@ -160,10 +161,12 @@ public:
         const std::string uri = text(image, "uri");
         if (!uri.empty() && uri.rfind("data:", 0) != 0) {
             name = file(uri);
-            std::error_code error;
-            if (!fs::is_regular_file(name, error))
-                mOut.warning(SourcePos{mPath}, where + " uses images[" + std::to_string(index) + "] '" + uri +
-                                                   "', which does not exist (looked for " + name + ")");
+            if (const std::string why = mScope.refuse(name); !why.empty()) {
+                mOut.warning(SourcePos{mPath}, where + " uses images[" + std::to_string(index) + "] '" + uri + "', which " + why +
+                                                   " (looked for " + name + ")");
+                // Left out, so nothing reads it: a missing file draws as the factor alone, as before.
+                if (why.rfind("does not exist", 0) != 0) name.clear();
+            }
         } else {
             std::shared_ptr<const std::string> bytes = dataUri(uri);
             if (!bytes && image.contains("bufferView")) {
@@ -228,6 +231,7 @@ private:
     const std::string& mPath;
     const std::string& mContents;
     const GltfJson& mDoc;
+    const ModelFileScope& mScope;
     ModelData& mModel;
     Diagnostics& mOut;
     fs::path mFolder;
@@ -351,8 +355,9 @@ SourcePos gltfPosition(const std::string& path, const GltfJson& doc, const std::
     return pos;
 }
 
-void readGltfDocument(const std::string& path, const std::string& contents, const GltfJson& doc, ModelData& model, Diagnostics& out) {
-    Reader reader(path, contents, doc, model, out);
+void readGltfDocument(const std::string& path, const std::string& contents, const GltfJson& doc, const ModelFileScope& scope,
+                      ModelData& model, Diagnostics& out) {
+    Reader reader(path, contents, doc, scope, model, out);
     const Json& root = doc.root;
     const Json& materials = child(root, "materials");
     for (std::size_t i = 0; materials.is_array() && i < materials.size(); ++i)
@@ -368,9 +373,9 @@ void readGltfDocument(const std::string& path, const std::string& contents, cons
     reportUnsupported(path, doc, out);
 }
 
-void checkIndexValues(const std::string& path, const std::string& contents, const GltfJson& doc, Diagnostics& out) {
+void checkIndexValues(const std::string& path, const std::string& contents, const GltfJson& doc, const ModelFileScope& scope, Diagnostics& out) {
     ModelData unused;
-    Reader reader(path, contents, doc, unused, out);
+    Reader reader(path, contents, doc, scope, unused, out);
     const Json& meshes = child(doc.root, "meshes");
     for (std::size_t m = 0; meshes.is_array() && m < meshes.size(); ++m) {
         const Json& primitives = child(meshes[m], "primitives");

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gltf_preflight.hpp"
+#include "model_validate.hpp"
 #include "tessera/asset/model_data.hpp"
 #include "tessera/core/diagnostic.hpp"
 
@@ -14,13 +15,13 @@ struct aiNode;
 namespace tessera::asset::detail {
 
 // Fills model.pbrMaterials (one per glTF material, in order), cameras, lights, images and files. Texture files
-// are resolved against the model's folder.
-void readGltfDocument(const std::string& path, const std::string& contents, const GltfJson& doc, ModelData& model,
-                      Diagnostics& out);
+// are resolved against the model's folder; one `scope` refuses is left out with a warning.
+void readGltfDocument(const std::string& path, const std::string& contents, const GltfJson& doc, const ModelFileScope& scope,
+                      ModelData& model, Diagnostics& out);
 
 // Every primitive's index values against its vertex count (Assimp drops a triangle with a bad index without a
 // word, so a file with one drew 11 of 12 triangles): errors name meshes[m].primitives[p]. Reads the buffers.
-void checkIndexValues(const std::string& path, const std::string& contents, const GltfJson& doc, Diagnostics& out);
+void checkIndexValues(const std::string& path, const std::string& contents, const GltfJson& doc, const ModelFileScope& scope, Diagnostics& out);
 
 // For each ModelData node (built from Assimp's tree, parents first), the glTF node it came from, or -1 (the
 // root Assimp adds above several scene roots). Matched by position in the tree (Assimp keeps glTF's child

@@ -133,11 +133,11 @@ void checkBuffers(Checker& check, Document& doc) {
             continue;
         }
         const fs::path file = doc.folder / fs::path(percentDecode(uri));
-        std::error_code error;
-        if (!fs::is_regular_file(file, error)) {
-            check.error(what + " refers to '" + uri + "', which does not exist (looked for " + file.string() + ")");
+        if (const std::string why = doc.scope.refuse(file.string()); !why.empty()) {
+            check.error(what + " refers to '" + uri + "', which " + why + " (looked for " + file.lexically_normal().string() + ")");
             continue;
         }
+        std::error_code error;
         const std::uint64_t size = fs::file_size(file, error);
         if (error || size < length)
             check.error(what + " says " + std::to_string(length) + " bytes but '" + uri + "' has " +
@@ -293,7 +293,7 @@ GltfContainer sniffGltf(const std::string& contents) {
 }
 
 std::optional<GltfJson> preflightGltf(const std::string& path, const std::string& contents, GltfContainer container,
-                                      std::uint64_t maxElements, Diagnostics& out) {
+                                      std::uint64_t maxElements, const ModelFileScope& scope, Diagnostics& out) {
     Checker check(path, out);
     std::string_view text = contents;
     std::optional<std::uint64_t> binaryChunkBytes;
@@ -346,7 +346,7 @@ std::optional<GltfJson> preflightGltf(const std::string& path, const std::string
         check.error("glTF JSON does not parse");
         return std::nullopt;
     }
-    Document doc{root, fs::path(path).parent_path(), binaryChunkBytes, maxElements, {}, {}, {}, {}};
+    Document doc{root, fs::path(path).parent_path(), scope, binaryChunkBytes, maxElements, {}, {}, {}, {}};
     checkDocument(check, doc);
     if (check.failed()) return std::nullopt;
     return GltfJson{std::move(root), text, binaryOffset, static_cast<std::size_t>(binaryChunkBytes.value_or(0)), binaryChunkBytes.has_value()};

@@ -11,6 +11,10 @@
 #include "tessera/core/diagnostic.hpp"
 
 namespace tessera::asset::detail {
+class ModelFileScope;
+}
+
+namespace tessera::asset::detail {
 
 enum class GltfContainer { None, Text, Binary };
 
@@ -27,8 +31,9 @@ struct GltfJson {
 };
 
 // Adds errors naming `path` for everything that would make the import unsafe. `maxElements` bounds every
-// accessor's element count. Returns the document when it has no errors.
+// accessor's element count; buffer files must be ones `scope` lets the model read. Returns the document when it
+// has no errors.
 std::optional<GltfJson> preflightGltf(const std::string& path, const std::string& contents, GltfContainer container,
-                                      std::uint64_t maxElements, Diagnostics& out);
+                                      std::uint64_t maxElements, const ModelFileScope& scope, Diagnostics& out);
 
 }  // namespace tessera::asset::detail

@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <system_error>
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/material.h>
@@ -44,13 +45,35 @@ std::string assimpError(const Assimp::Importer& importer) {
     return message.empty() ? std::string("unknown reason") : message;
 }
 
+// Assimp opens files itself (.mtl libraries, glTF buffers, the file again): every open goes through the scope,
+// so a model cannot make it read outside its folder and the asset roots, or block on a FIFO. Refusals are
+// remembered for a warning (Assimp goes on without the file: an OBJ without its .mtl gets default materials).
+class ScopedIOSystem : public Assimp::DefaultIOSystem {
+public:
+    explicit ScopedIOSystem(const detail::ModelFileScope& scope) : mScope(scope) {}
+    bool Exists(const char* file) const override { return mScope.refuse(file).empty(); }
+    Assimp::IOStream* Open(const char* file, const char* mode) override {
+        if (const std::string why = mScope.refuse(file); !why.empty()) {
+            if (std::find(mRefused.begin(), mRefused.end(), file) == mRefused.end()) mRefused.push_back("'" + std::string(file) + "', which " + why);
+            return nullptr;
+        }
+        return Assimp::DefaultIOSystem::Open(file, mode);
+    }
+    [[nodiscard]] const std::vector<std::string>& refused() const { return mRefused; }
+
+private:
+    const detail::ModelFileScope& mScope;
+    std::vector<std::string> mRefused;
+};
+
 struct CheckedFile {
     std::string contents;
     std::optional<detail::GltfJson> gltf;
 };
 
 // Checks that need only the file system and the bytes; errors when the file must not go on to Assimp.
-std::optional<Diagnostics> checkFile(const std::string& path, const ModelImportLimits& limits, CheckedFile& file) {
+std::optional<Diagnostics> checkFile(const std::string& path, const ModelImportLimits& limits, const detail::ModelFileScope& scope,
+                                     CheckedFile& file) {
     Diagnostics out;
     const SourcePos pos{path};
     std::error_code error;
@@ -74,8 +97,8 @@ std::optional<Diagnostics> checkFile(const std::string& path, const ModelImportL
     file.contents = std::move(*contents);
     // Sniffed from the bytes, so a .glb renamed to .obj is still checked before Assimp's glTF reader sees it.
     if (const auto container = detail::sniffGltf(file.contents); container != detail::GltfContainer::None) {
-        file.gltf = detail::preflightGltf(path, file.contents, container, std::uint64_t{limits.maxVertices} * 8, out);
-        if (file.gltf) detail::checkIndexValues(path, file.contents, *file.gltf, out);
+        file.gltf = detail::preflightGltf(path, file.contents, container, std::uint64_t{limits.maxVertices} * 8, scope, out);
+        if (file.gltf) detail::checkIndexValues(path, file.contents, *file.gltf, scope, out);
     } else if (detail::looksLikeObj(path)) {
         detail::preflightObj(path, file.contents, out);
     }
@@ -84,7 +107,7 @@ std::optional<Diagnostics> checkFile(const std::string& path, const ModelImportL
 }
 
 std::string resolveTexture(const fs::path& folder, const aiString& given, const std::string& materialName,
-                           const std::string& path, Diagnostics& warnings) {
+                           const std::string& path, const detail::ModelFileScope& scope, Diagnostics& warnings) {
     std::string name = given.C_Str();
     if (name.empty()) return {};
     if (name[0] == '*') {
@@ -98,35 +121,37 @@ std::string resolveTexture(const fs::path& folder, const aiString& given, const 
     fs::path texture(name);
     if (texture.is_relative()) texture = folder / texture;
     const std::string resolved = texture.lexically_normal().string();
-    std::error_code error;
-    if (!fs::is_regular_file(resolved, error))
-        warnings.warning(SourcePos{path}, "material '" + materialName + "' names texture '" + std::string(given.C_Str()) +
-                                              "', which does not exist (looked for " + resolved + ")");
+    if (const std::string why = scope.refuse(resolved); !why.empty()) {
+        warnings.warning(SourcePos{path}, "material '" + materialName + "' names texture '" + std::string(given.C_Str()) + "', which " + why +
+                                              " (looked for " + resolved + ")");
+        if (why.rfind("does not exist", 0) != 0) return {};  // never read
+    }
     return resolved;
 }
 
 std::string firstTexture(const aiMaterial& material, std::initializer_list<aiTextureType> types, const fs::path& folder,
-                         const std::string& materialName, const std::string& path, Diagnostics& warnings) {
+                         const std::string& materialName, const std::string& path, const detail::ModelFileScope& scope,
+                         Diagnostics& warnings) {
     for (aiTextureType type : types) {
         aiString texture;
         if (material.GetTextureCount(type) > 0 && material.GetTexture(type, 0, &texture) == AI_SUCCESS)
-            return resolveTexture(folder, texture, materialName, path, warnings);
+            return resolveTexture(folder, texture, materialName, path, scope, warnings);
     }
     return {};
 }
 
 ModelMaterialTextures convertMaterial(const aiMaterial& material, unsigned index, const fs::path& folder,
-                                      const std::string& path, Diagnostics& warnings) {
+                                      const std::string& path, const detail::ModelFileScope& scope, Diagnostics& warnings) {
     ModelMaterialTextures out;
     aiString name;
     out.name = material.Get(AI_MATKEY_NAME, name) == AI_SUCCESS && name.length > 0 ? std::string(name.C_Str())
                                                                                   : "material " + std::to_string(index);
-    out.color = firstTexture(material, {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE}, folder, out.name, path, warnings);
+    out.color = firstTexture(material, {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE}, folder, out.name, path, scope, warnings);
     // OBJ files often put normal maps under map_bump, which Assimp reports as a height map.
-    out.normal = firstTexture(material, {aiTextureType_NORMALS, aiTextureType_HEIGHT}, folder, out.name, path, warnings);
+    out.normal = firstTexture(material, {aiTextureType_NORMALS, aiTextureType_HEIGHT}, folder, out.name, path, scope, warnings);
     out.ambientOcclusion =
-        firstTexture(material, {aiTextureType_AMBIENT_OCCLUSION, aiTextureType_LIGHTMAP}, folder, out.name, path, warnings);
-    out.roughness = firstTexture(material, {aiTextureType_DIFFUSE_ROUGHNESS}, folder, out.name, path, warnings);
+        firstTexture(material, {aiTextureType_AMBIENT_OCCLUSION, aiTextureType_LIGHTMAP}, folder, out.name, path, scope, warnings);
+    out.roughness = firstTexture(material, {aiTextureType_DIFFUSE_ROUGHNESS}, folder, out.name, path, scope, warnings);
     return out;
 }
 
@@ -275,13 +300,19 @@ ModelMaterial basicMaterial(const aiMaterial& material, const ModelMaterialTextu
 
 Result<ModelData> importModel(const std::string& path, const ModelImportLimits& limits) {
     CheckedFile file;
-    if (std::optional<Diagnostics> problems = checkFile(path, limits, file)) return Result<ModelData>(std::move(*problems));
+    const detail::ModelFileScope scope(path, limits.roots);
+    if (std::optional<Diagnostics> problems = checkFile(path, limits, scope, file)) return Result<ModelData>(std::move(*problems));
 
     Assimp::Importer importer;
+    auto* io = new ScopedIOSystem(scope);
+    importer.SetIOHandler(io);  // owned by the importer from here
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
     importer.SetPropertyBool(AI_CONFIG_PP_FD_REMOVE, true);
+    // Degenerate means two corners at one position. Assimp's area test (on unless turned off) compares a
+    // triangle's absolute area with 1e-6, which drops every small triangle of a model built in metres.
+    importer.SetPropertyBool(AI_CONFIG_PP_FD_CHECKAREA, false);
     const aiScene* raw = importer.ReadFile(path, 0);
-    if (!raw) return fail(path, "cannot import model: " + assimpError(importer));
+    if (!raw) return fail(path, "cannot import model: " + assimpError(importer) + (io->refused().empty() ? "" : " (it names " + io->refused().front() + ")"));
     if ((raw->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || raw->mNumMeshes == 0)
         return fail(path, "model contains no meshes");
     // Validation as a separate step, so "no meshes" above gets a plain message instead of Assimp's.
@@ -289,6 +320,7 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
     if (!raw) return fail(path, "model is malformed: " + assimpError(importer));
 
     Diagnostics diagnostics;
+    for (const std::string& refused : io->refused()) diagnostics.warning(SourcePos{path}, "the model names " + refused + "; it is not read");
     detail::validateRawScene(*raw, path, limits, diagnostics);
     if (diagnostics.hasErrors()) return Result<ModelData>(std::move(diagnostics));
 
@@ -329,7 +361,7 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
 
     if (file.gltf) {
         model.gltf = true;
-        detail::readGltfDocument(path, file.contents, *file.gltf, model, diagnostics);
+        detail::readGltfDocument(path, file.contents, *file.gltf, scope, model, diagnostics);
         detail::attachGltfNodes(*file.gltf, detail::matchGltfNodes(*file.gltf, *scene->mRootNode, model.nodes.size()), model);
         // Assimp orders materials its own way (not the document's) and adds a default one: each of its materials
         // is matched to the first unclaimed document material with the same name and factors, else the same
@@ -378,7 +410,7 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
     } else {
         const fs::path folder = fs::path(path).parent_path();
         for (unsigned i = 0; i < scene->mNumMaterials; ++i)
-            model.materials.push_back(convertMaterial(*scene->mMaterials[i], i, folder, path, diagnostics));
+            model.materials.push_back(convertMaterial(*scene->mMaterials[i], i, folder, path, scope, diagnostics));
         for (unsigned i = 0; i < scene->mNumMaterials; ++i)
             model.pbrMaterials.push_back(basicMaterial(*scene->mMaterials[i], model.materials[i], i));
         if (skinned) diagnostics.warning(SourcePos{path}, "the model has skinned meshes; skinning is not supported, so they are drawn in their bind pose");

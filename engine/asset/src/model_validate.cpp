@@ -6,7 +6,11 @@
 #include <utility>
 #include <vector>
 
+#include <filesystem>
+
 #include <assimp/scene.h>
+
+#include "tessera/core/text.hpp"
 
 namespace tessera::asset::detail {
 
@@ -121,7 +125,55 @@ glm::vec3 anyPerpendicular(const glm::vec3& n) {
     return glm::normalize(glm::cross(axis, n));
 }
 
+// What Assimp's FindDegenerates does to a mesh's faces (AI_CONFIG_PP_FD_REMOVE on, the area test off): a corner
+// at the same position as an earlier one is removed (in polygons of more than 4 corners only when adjacent);
+// a face left with fewer than 3 corners is dropped, one that keeps 3 or more is repaired.
+struct DegenerateCount {
+    std::size_t dropped = 0;
+    std::size_t repaired = 0;
+};
+
+DegenerateCount degenerateFaces(const aiMesh& mesh) {
+    DegenerateCount count;
+    if (!mesh.mFaces || !mesh.mVertices) return count;
+    std::vector<unsigned> corners;
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+        const aiFace& face = mesh.mFaces[f];
+        if (face.mNumIndices < 3 || !face.mIndices) continue;
+        corners.assign(face.mIndices, face.mIndices + face.mNumIndices);
+        const bool polygon = corners.size() > 4;
+        bool removed = false;
+        for (std::size_t i = 0; i < corners.size(); ++i)
+            for (std::size_t t = i + 1; t < (polygon ? std::min(corners.size(), i + 2) : corners.size());) {
+                const bool same = corners[i] < mesh.mNumVertices && corners[t] < mesh.mNumVertices &&
+                                  mesh.mVertices[corners[i]] == mesh.mVertices[corners[t]];
+                if (!same) {
+                    ++t;
+                    continue;
+                }
+                corners.erase(corners.begin() + static_cast<std::ptrdiff_t>(t));
+                removed = true;
+            }
+        if (removed) ++(corners.size() < 3 ? count.dropped : count.repaired);
+    }
+    return count;
+}
+
 }  // namespace
+
+ModelFileScope::ModelFileScope(const std::string& modelPath, const AssetRoots* roots)
+    : mFolder(std::filesystem::absolute(std::filesystem::path(modelPath)).lexically_normal().parent_path().string()), mRoots(roots) {}
+
+std::string ModelFileScope::refuse(const std::string& file) const {
+    namespace fs = std::filesystem;
+    const fs::path full = fs::absolute(fs::path(file)).lexically_normal();
+    const fs::path relative = full.lexically_relative(fs::path(mFolder));
+    const bool inFolder = !relative.empty() && *relative.begin() != "..";
+    if (!inFolder && !(mRoots && mRoots->contains(full.string())))
+        return "is outside the model's folder " + mFolder + (mRoots ? " and the asset roots (allow its folder with --allow-root DIR)" : "");
+    const std::string why = notARegularFile(full.string());
+    return why.empty() ? why : why.substr(3);  // "it is a FIFO..." -> "is a FIFO..."
+}
 
 std::string meshLabel(const aiMesh& mesh, unsigned index) {
     if (mesh.mName.length > 0) return "mesh '" + std::string(mesh.mName.C_Str()) + "'";
@@ -153,6 +205,13 @@ void validateRawScene(const aiScene& scene, const std::string& path, const Model
         }
         largest[i] = largestCoordinate(mesh);
         checkMesh(mesh, i, largest[i], path, out);
+        const DegenerateCount degenerate = degenerateFaces(mesh);
+        if (degenerate.dropped > 0)
+            out.warning(pos, meshLabel(mesh, i) + ": " + std::to_string(degenerate.dropped) + " of " + std::to_string(mesh.mNumFaces) +
+                                 " faces have two corners at one position and are dropped");
+        if (degenerate.repaired > 0)
+            out.warning(pos, meshLabel(mesh, i) + ": " + std::to_string(degenerate.repaired) + " of " + std::to_string(mesh.mNumFaces) +
+                                 " faces repeat a corner's position; the repeated corner is removed");
     }
     if (out.hasErrors()) return;
     checkNodes(scene, largest, path, limits, out);

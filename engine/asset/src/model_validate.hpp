@@ -4,6 +4,7 @@
 // transforms into vertices (a huge scale overflows to infinity).
 #include <string>
 
+#include "tessera/asset/asset_roots.hpp"
 #include "tessera/asset/mesh_data.hpp"
 #include "tessera/asset/model_import.hpp"
 #include "tessera/core/diagnostic.hpp"
@@ -18,9 +19,24 @@ inline constexpr double kMaxCoordinate = 1.0e12;
 // A node graph this large is not a model anyone renders; walking it would only burn time.
 inline constexpr std::size_t kMaxNodes = 1'000'000;
 
+// The files a model may make the importer read (buffers, images, .mtl): regular files in the model's folder or
+// below it, or inside the asset roots when the importer was given them.
+class ModelFileScope {
+public:
+    ModelFileScope(const std::string& modelPath, const AssetRoots* roots);
+    // Empty when `file` may be read; else why not, to follow "'<uri>', which ": "does not exist", "is a FIFO, not
+    // a regular file", "is outside the model's folder ...".
+    [[nodiscard]] std::string refuse(const std::string& file) const;
+
+private:
+    std::string mFolder;
+    const AssetRoots* mRoots;
+};
+
 [[nodiscard]] std::string meshLabel(const aiMesh& mesh, unsigned index);
 
-// The scene as Assimp read it, before any post-processing step runs.
+// The scene as Assimp read it, before any post-processing step runs. Faces Assimp's FindDegenerates will drop
+// (two corners at one position) are warned about per mesh.
 void validateRawScene(const aiScene& scene, const std::string& path, const ModelImportLimits& limits, Diagnostics& out);
 
 // Makes normal, tangent and bitangent an orthonormal frame, keeping the bitangent's handedness. Builds an

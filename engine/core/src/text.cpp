@@ -24,22 +24,26 @@ std::string sizeText(std::uintmax_t bytes) {
 }
 }  // namespace
 
-std::optional<std::string> readRegularFile(const std::string& path, std::size_t maxBytes, std::string& why) {
+std::string notARegularFile(const std::string& path) {
     namespace fs = std::filesystem;
     std::error_code error;
     const fs::file_status status = fs::status(path, error);
-    if (error || !fs::exists(status)) {
-        why = "it does not exist";
-        return std::nullopt;
-    }
+    if (error || !fs::exists(status)) return "it does not exist";
     switch (status.type()) {
-        case fs::file_type::regular: break;
-        case fs::file_type::directory: why = "it is a directory, not a file"; return std::nullopt;
-        case fs::file_type::fifo: why = "it is a FIFO, not a regular file"; return std::nullopt;
+        case fs::file_type::regular: return {};
+        case fs::file_type::directory: return "it is a directory, not a file";
+        case fs::file_type::fifo: return "it is a FIFO, not a regular file";
         case fs::file_type::character:
-        case fs::file_type::block: why = "it is a device, not a regular file"; return std::nullopt;
-        default: why = "it is not a regular file"; return std::nullopt;
+        case fs::file_type::block: return "it is a device, not a regular file";
+        default: return "it is not a regular file";
     }
+}
+
+std::optional<std::string> readRegularFile(const std::string& path, std::size_t maxBytes, std::string& why) {
+    namespace fs = std::filesystem;
+    why = notARegularFile(path);
+    if (!why.empty()) return std::nullopt;
+    std::error_code error;
     const std::uintmax_t size = fs::file_size(path, error);
     if (error) {
         why = "its size cannot be read";

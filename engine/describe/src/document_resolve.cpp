@@ -137,6 +137,10 @@ private:
             mDiagnostics.error(extends.pos(), "inheritance chain is deeper than " + std::to_string(mMaxDepth) + " levels: " + joinList(chain, " -> "));
             return std::nullopt;
         }
+        if (!mRoots.contains(baseResolved)) {
+            mDiagnostics.error(extends.pos(), "base " + mKind + " " + mRoots.outside(extends.text()));
+            return std::nullopt;
+        }
         if (!fs::exists(baseResolved)) {
             mDiagnostics.error(extends.pos(), "base " + mKind + " '" + extends.text() + "' does not exist");
             return std::nullopt;
@@ -145,7 +149,7 @@ private:
         if (base && base->isMap()) {
             const Node* schema = base->find("schema");
             if (!schema || !versionOf(*schema, mKind)) {
-                mDiagnostics.error(extends.pos(), "'" + baseDisplay + "' is not a " + mKind + " file (its schema is '" +
+                mDiagnostics.error(extends.pos(), "'" + baseDisplay + "' is not " + (mKind.front() == 'e' ? "an " : "a ") + mKind + " file (its schema is '" +
                                                       (schema && schema->isScalar() ? schema->text() : std::string("missing")) + "')");
                 return std::nullopt;
             }
@@ -171,6 +175,18 @@ private:
 };
 
 }  // namespace
+
+bool checkNamedFile(const asset::AssetRoots& roots, const std::string& path, const SourcePos& pos, const std::string& what, Diagnostics& d) {
+    if (!roots.contains(path)) {
+        d.error(pos, what + " " + roots.outside(path));
+        return false;
+    }
+    if (!fs::exists(roots.resolve(path))) {
+        d.error(pos, what + " '" + path + "' does not exist");
+        return false;
+    }
+    return true;
+}
 
 Node mergeDocuments(const Node& base, const Node& child) {
     if (!base.isMap() || !child.isMap()) return child;

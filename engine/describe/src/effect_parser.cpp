@@ -376,8 +376,7 @@ void validateEffect(const EffectDesc& e, const Capabilities& caps, Diagnostics& 
 
 void checkEffectFiles(const EffectDesc& e, const asset::AssetRoots& roots, Diagnostics& d) {
     auto checkFile = [&](const std::optional<StageRef>& ref) {
-        if (ref && !std::filesystem::exists(roots.resolve(ref->path)))
-            d.error(ref->pos, "shader file '" + ref->path + "' does not exist");
+        if (ref) checkNamedFile(roots, ref->path, ref->pos, "shader file", d);
     };
     for (const auto& ref : e.stages) checkFile(ref);
     for (const auto& pass : e.passes)
@@ -387,7 +386,9 @@ void checkEffectFiles(const EffectDesc& e, const asset::AssetRoots& roots, Diagn
         if (!isTexture(p.type)) continue;
         bool builtin = false;
         for (const std::string& b : kBuiltinTextures) builtin = builtin || b == p.texture;
-        if (!builtin && !std::filesystem::exists(roots.resolve(p.texture)))
+        if (builtin) continue;
+        if (!roots.contains(p.texture)) d.error(p.pos, "default texture of '" + p.name + "' " + roots.outside(p.texture));
+        else if (!std::filesystem::exists(roots.resolve(p.texture)))
             d.error(p.pos, "default texture '" + p.texture + "' of '" + p.name + "' does not exist (builtins: " + joinList(kBuiltinTextures) + ")");
     }
 }

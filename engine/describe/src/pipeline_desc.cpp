@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <set>
 
+#include "tessera/describe/document_resolve.hpp"
 #include "tessera/describe/schema_reader.hpp"
 
 namespace tessera::describe {
@@ -224,8 +225,7 @@ Result<PipelineDesc> loadPipeline(const std::string& path, const asset::AssetRoo
     if (!pipeline) return pipeline;
     Diagnostics d;
     for (const PassDesc& pass : pipeline->passes)
-        if (!pass.effect.empty() && !std::filesystem::exists(roots.resolve(pass.effect)))
-            d.error(pass.pos, "post effect '" + pass.effect + "' does not exist");
+        if (!pass.effect.empty()) checkNamedFile(roots, pass.effect, pass.pos, "post effect", d);
     if (d.hasErrors()) return d;
     return pipeline;
 }

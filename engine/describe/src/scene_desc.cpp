@@ -7,6 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "tessera/describe/document_resolve.hpp"
 #include "tessera/describe/schema_reader.hpp"
 
 namespace tessera::describe {
@@ -395,19 +396,17 @@ Result<SceneDesc> parseScene(const Node& root) {
 }
 
 void validateScene(const SceneDesc& s, const asset::AssetRoots& roots, Diagnostics& d) {
-    auto exists = [&](const std::string& p) { return std::filesystem::exists(roots.resolve(p)); };
-    if (!exists(s.pipeline)) d.error(s.pipelinePos, "pipeline file '" + s.pipeline + "' does not exist");
-    if (s.environment.source == EnvironmentSource::Image && !exists(s.environment.image))
-        d.error(s.environment.imagePos, "environment image '" + s.environment.image + "' does not exist");
+    checkNamedFile(roots, s.pipeline, s.pipelinePos, "pipeline file", d);
+    if (s.environment.source == EnvironmentSource::Image) checkNamedFile(roots, s.environment.image, s.environment.imagePos, "environment image", d);
     for (const Object& o : s.objects) {
         if (o.model) {
-            if (!exists(o.model->file)) d.error(o.model->pos, "model file '" + o.model->file + "' does not exist");
+            checkNamedFile(roots, o.model->file, o.model->pos, "model file", d);
             for (const MaterialOverride& m : o.model->materials)
-                if (!m.file.empty() && !exists(m.file)) d.error(m.pos, "material file '" + m.file + "' does not exist");
+                if (!m.file.empty()) checkNamedFile(roots, m.file, m.pos, "material file", d);
             continue;
         }
-        if (!exists(o.material)) d.error(o.materialPos, "material file '" + o.material + "' does not exist");
-        if (o.mesh.kind == MeshKind::Model && !exists(o.mesh.model)) d.error(o.mesh.pos, "model file '" + o.mesh.model + "' does not exist");
+        checkNamedFile(roots, o.material, o.materialPos, "material file", d);
+        if (o.mesh.kind == MeshKind::Model) checkNamedFile(roots, o.mesh.model, o.mesh.pos, "model file", d);
     }
 }
 

@@ -217,6 +217,10 @@ Result<ShaderSource> preprocessShader(const StageRef& stage, Stage kind, const P
     for (const Define& define : options.defines) pre.emit("#define " + define.name + " " + define.value, 0, 0);
     for (std::string_view line : splitLines(options.prelude)) pre.emit(line, 0, 0);
     const SourcePos from = stage.pos.known() ? stage.pos : SourcePos{stage.path};
+    if (!roots.contains(stage.path)) {
+        d.error(from, "shader file " + roots.outside(stage.path));
+        return d;
+    }
     pre.include(stage.path, roots.resolve(stage.path), from);
     if (d.hasErrors()) return d;
     warnUnboundedLoops(out, d);

@@ -60,6 +60,7 @@ const gl::Texture& TextureCache::builtin(const std::string& name) {
 
 Result<gl::Texture> TextureCache::loadFile(const std::string& path, bool srgb, int smoothRadius) const {
     const auto embedded = mEmbedded.find(path);
+    if (embedded == mEmbedded.end() && !mRoots.contains(path)) return Result<gl::Texture>::failure({}, "texture " + mRoots.outside(path));
     auto image = embedded != mEmbedded.end() ? asset::decodeImage(*embedded->second, path) : asset::loadImage(mRoots.resolve(path));
     if (!image) {
         std::string message = "cannot load texture '" + path + "'";

@@ -119,7 +119,7 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
             if (it->second) placeObject(o, it->second, *material);
             continue;
         }
-        auto model = asset::importModel(mLibrary.roots().resolve(o.mesh.model));
+        auto model = asset::importModel(mLibrary.roots().resolve(o.mesh.model), {.roots = &mLibrary.roots()});
         if (!model) {
             for (const Diagnostic& diag : model.diagnostics().items())
                 d.add({diag.severity, o.mesh.pos, "cannot load model '" + o.mesh.model + "': " + diag.message, {diag.pos}, {}});

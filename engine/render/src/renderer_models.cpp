@@ -38,7 +38,7 @@ glm::vec3 nodeForward(const glm::mat4& world) { return glm::normalize(glm::vec3(
 void Renderer::loadModel(std::size_t objectIndex, Diagnostics& d) {
     const describe::Object& o = mScene.objects[objectIndex];
     const describe::ModelPlacement& placement = *o.model;
-    auto imported = asset::importModel(mLibrary.roots().resolve(placement.file));
+    auto imported = asset::importModel(mLibrary.roots().resolve(placement.file), {.roots = &mLibrary.roots()});
     if (!imported) {
         for (const Diagnostic& diag : imported.diagnostics().items())
             d.add({diag.severity, placement.pos, "cannot load model '" + placement.file + "': " + diag.message, {diag.pos}, {}});

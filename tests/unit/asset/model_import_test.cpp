@@ -3,6 +3,8 @@
 #include <map>
 #include <utility>
 
+#include <sys/stat.h>
+
 #include <gtest/gtest.h>
 
 #include "tessera/asset/model_import.hpp"
@@ -13,6 +15,7 @@ namespace {
 
 using test::freshTempFolder;
 using test::writeFile;
+namespace fs = std::filesystem;
 
 // Checks every invariant importModel promises for each mesh.
 void expectWellFormed(const ModelData& model) {
@@ -128,14 +131,103 @@ TEST(ModelImport, MaterialTexturesResolveRelativeToTheModel) {
     writeFile(folder / "models" / "m.mtl", "newmtl shiny\nmap_Kd ../tex/c.png\nmap_Bump ..\\tex\\n.png\nmap_Pr ../tex/r.png\n");
     const std::string path = writeFile(folder / "models" / "m.obj",
                                        "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl shiny\nf 1/1 2/2 3/3\n");
-    const Result<ModelData> result = importModel(path);
+    // ../tex is outside the model's folder but inside the project (the asset root): read.
+    const AssetRoots project(folder.string());
+    const Result<ModelData> result = importModel(path, {.roots = &project});
     ASSERT_TRUE(result.ok()) << result.diagnostics().str();
+    EXPECT_FALSE(result.diagnostics().contains("outside")) << result.diagnostics().str();
     const ModelMaterialTextures& material = result->materials.at(static_cast<std::size_t>(result->meshMaterial.front()));
     EXPECT_EQ(material.name, "shiny");
     EXPECT_EQ(material.color, (folder / "tex" / "c.png").string());
     EXPECT_EQ(material.normal, (folder / "tex" / "n.png").string());
     EXPECT_EQ(material.roughness, (folder / "tex" / "r.png").string());
     EXPECT_TRUE(material.ambientOcclusion.empty());
+}
+
+// Issue #20: a model names files only in its own folder (and below) or inside the asset roots.
+TEST(ModelImport, TexturesOutsideTheModelsFolderAndTheRootsAreNotRead) {
+    const auto folder = freshTempFolder();
+    writeFile(folder / "tex" / "c.png", "");
+    writeFile(folder / "models" / "m.mtl", "newmtl shiny\nmap_Kd ../tex/c.png\nmap_Bump /etc/passwd\n");
+    const std::string path = writeFile(folder / "models" / "m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl shiny\nf 1 2 3\n");
+    const AssetRoots elsewhere((folder / "project").string());
+    const Result<ModelData> result = importModel(path, {.roots = &elsewhere});
+    ASSERT_TRUE(result.ok()) << result.diagnostics().str();
+    const ModelMaterialTextures& material = result->materials.at(static_cast<std::size_t>(result->meshMaterial.front()));
+    EXPECT_TRUE(material.color.empty()) << material.color;
+    EXPECT_TRUE(material.normal.empty()) << material.normal;
+    const std::string models = (folder / "models").string();
+    EXPECT_TRUE(result.diagnostics().contains(path + ": warning: material 'shiny' names texture '../tex/c.png', which is outside the model's folder " +
+                                              models + " and the asset roots"))
+        << result.diagnostics().str();
+    EXPECT_TRUE(result.diagnostics().contains("names texture '/etc/passwd', which is outside the model's folder")) << result.diagnostics().str();
+    // No roots given: only the model's folder.
+    const Result<ModelData> alone = importModel(path);
+    ASSERT_TRUE(alone.ok()) << alone.diagnostics().str();
+    EXPECT_TRUE(alone->materials.at(0).color.empty() && alone->materials.back().color.empty());
+}
+
+TEST(ModelImport, AMaterialLibraryOutsideOrNotARegularFileIsNotOpened) {
+    const auto folder = freshTempFolder();
+    writeFile(folder / "secret.mtl", "newmtl secret\nKd 1 0 0\n");
+    const std::string path = writeFile(folder / "models" / "m.obj", "mtllib ../secret.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl secret\nf 1 2 3\n");
+    const Result<ModelData> result = importModel(path);
+    ASSERT_TRUE(result.ok()) << result.diagnostics().str();
+    EXPECT_TRUE(result.diagnostics().contains("secret.mtl', which is outside the model's folder " + (folder / "models").string()))
+        << result.diagnostics().str();
+    // Assimp names a default material after `usemtl`; the library's red was never read.
+    for (const ModelMaterial& m : result->pbrMaterials) EXPECT_NE(m.baseColor, glm::vec4(1, 0, 0, 1)) << m.name;
+    // A FIFO as the library: Assimp would block in open() forever; refused by the file's type.
+    const fs::path fifo = folder / "models" / "pipe.mtl";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    const std::string piped = writeFile(folder / "models" / "p.obj", "mtllib pipe.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    const Result<ModelData> blocked = importModel(piped);
+    ASSERT_TRUE(blocked.ok()) << blocked.diagnostics().str();
+    EXPECT_TRUE(blocked.diagnostics().contains("pipe.mtl', which is a FIFO, not a regular file; it is not read")) << blocked.diagnostics().str();
+}
+
+TEST(ModelImport, GltfBuffersOutsideTheModelsFolderOrNotFilesAreErrors) {
+    const auto folder = freshTempFolder();
+    writeFile(folder / "outside.bin", std::string(36, '\0'));
+    auto gltf = [&](const std::string& uri) {
+        return writeFile(folder / "models" / "b.gltf", R"({"asset": {"version": "2.0"}, "buffers": [{"uri": ")" + uri + R"(", "byteLength": 36}],
+            "bufferViews": [{"buffer": 0, "byteLength": 36}],
+            "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0,0,0], "max": [0,0,0]}],
+            "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})");
+    };
+    const std::string outside = gltf("../outside.bin");
+    EXPECT_TRUE(importModel(outside).diagnostics().contains("glTF buffer 0 refers to '../outside.bin', which is outside the model's folder"))
+        << importModel(outside).diagnostics().str();
+    // Inside a root given on purpose, the same file is read.
+    const AssetRoots project(folder.string());
+    EXPECT_FALSE(importModel(outside, {.roots = &project}).diagnostics().contains("outside")) << importModel(outside, {.roots = &project}).diagnostics().str();
+    EXPECT_TRUE(importModel(gltf("/dev/zero")).diagnostics().contains("refers to '/dev/zero', which is outside the model's folder"));
+    const AssetRoots everything("/");
+    EXPECT_TRUE(importModel(gltf("/dev/zero"), {.roots = &everything}).diagnostics().contains("'/dev/zero', which is a device, not a regular file"))
+        << importModel(gltf("/dev/zero"), {.roots = &everything}).diagnostics().str();
+    EXPECT_TRUE(importModel(gltf(".")).diagnostics().contains("refers to '.', which is a directory, not a file"))
+        << importModel(gltf(".")).diagnostics().str();
+}
+
+// Issue #20: geometry Assimp drops or repairs is said, mesh by mesh; small but sound triangles are kept.
+TEST(ModelImport, DegenerateFacesAreWarnedAndSmallTrianglesKept) {
+    const auto folder = freshTempFolder();
+    const std::string path = writeFile(folder / "d.obj",
+                                       "o parts\nv 0 0 0\nv 0.0001 0 0\nv 0 0.0001 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 1 0 0\n"
+                                       "f 1 2 3\n"       // area 5e-9: small, not degenerate
+                                       "f 4 5 6\n"
+                                       "f 1 1 2\n"       // two corners at one index: dropped
+                                       "f 4 5 7\n"       // vertices 4 and 7 share a position: dropped
+                                       "f 4 5 6 1 1\n"); // a polygon whose repeated corner is removed: repaired
+    const Result<ModelData> result = importModel(path);
+    ASSERT_TRUE(result.ok()) << result.diagnostics().str();
+    EXPECT_TRUE(result.diagnostics().contains(path + ": warning: mesh 'parts': 2 of 5 faces have two corners at one position and are dropped"))
+        << result.diagnostics().str();
+    EXPECT_TRUE(result.diagnostics().contains(path + ": warning: mesh 'parts': 1 of 5 faces repeat a corner's position; the repeated corner is removed"))
+        << result.diagnostics().str();
+    std::size_t triangles = 0;
+    for (const MeshData& mesh : result->meshes) triangles += mesh.indices.size() / 3;
+    EXPECT_EQ(triangles, 2u + 2u);  // the small and the large triangle, and the repaired quad's two
 }
 
 TEST(ModelImport, MissingTextureIsAWarningNamingIt) {

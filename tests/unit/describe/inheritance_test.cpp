@@ -150,7 +150,33 @@ TEST_F(Inheritance, MissingBaseAndWrongKind) {
     write("data/m.material.yaml", "schema: material/1\neffect: data/a.effect.yaml\n");
     write("data/b.effect.yaml", "schema: effect/1\nextends: m.material.yaml\n");
     EXPECT_EQ(test::firstError(test::failureOf(load("data/b.effect.yaml"))),
-              "data/b.effect.yaml:2:10: error: 'data/m.material.yaml' is not a effect file (its schema is 'material/1')");
+              "data/b.effect.yaml:2:10: error: 'data/m.material.yaml' is not an effect file (its schema is 'material/1')");
+}
+
+// Issue #20: a base, a stage or a default texture outside the project is refused where it is named.
+TEST_F(Inheritance, FilesOutsideTheProjectAreRefusedWhereTheyAreNamed) {
+    const fs::path outside = test::freshTempFolder("inheritance_outside");
+    writeFile(outside / "base.effect.yaml", kBase);
+    write("data/a.effect.yaml", "schema: effect/1\nextends: " + (outside / "base.effect.yaml").string() + "\n");
+    const std::string first = test::firstError(test::failureOf(load("data/a.effect.yaml")));
+    EXPECT_EQ(first.rfind("data/a.effect.yaml:2:10: error: base effect '" + (outside / "base.effect.yaml").string() + "' is outside the asset roots", 0), 0u) << first;
+    write("data/b.effect.yaml", "schema: effect/1\nextends: ../../../../../../../../../etc/passwd\n");
+    EXPECT_NE(test::firstError(test::failureOf(load("data/b.effect.yaml"))).find("is outside the asset roots"), std::string::npos);
+    // Stages and default textures, checked as the effect loads.
+    write("data/c.effect.yaml", "schema: effect/1\nstages: {vertex: shaders/a.vert, fragment: /etc/passwd}\n"
+                                "parameters:\n  map: {type: texture2d, default: ../outside.png}\n");
+    const Diagnostics d = test::failureOf(load("data/c.effect.yaml"));
+    ASSERT_EQ(d.size(), 2u) << d.str();
+    EXPECT_EQ(d.items()[0].pos.str(), "data/c.effect.yaml:2:44");
+    EXPECT_NE(d.items()[0].message.find("shader file '/etc/passwd' is outside the asset roots"), std::string::npos) << d.str();
+    EXPECT_EQ(d.items()[1].pos.str(), "data/c.effect.yaml:4:3");
+    EXPECT_NE(d.items()[1].message.find("default texture of 'map' '../outside.png' is outside the asset roots"), std::string::npos) << d.str();
+    // Allowing the folder on purpose makes the base load.
+    write("data/d.effect.yaml", "schema: effect/1\nextends: " + (outside / "base.effect.yaml").string() + "\n");
+    asset::AssetRoots allowed = roots();
+    allowed.allow(outside.string());
+    auto d2 = loadEffect("data/d.effect.yaml", allowed);
+    EXPECT_TRUE(d2) << d2.diagnostics().str();
 }
 
 TEST_F(Inheritance, AbstractBaseValidatesWithoutStagesAndIsNotInherited) {

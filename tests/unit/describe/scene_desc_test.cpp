@@ -214,6 +214,31 @@ TEST(SceneDesc, ValidateNamesMissingFiles) {
     EXPECT_EQ(d.items()[1].str(), "s.scene.yaml:4:30: error: material file 'data/materials/none.material.yaml' does not exist");
 }
 
+// Issue #20: a scene names files inside the asset roots only, unless a folder is allowed on purpose.
+TEST(SceneDesc, PathsOutsideTheAssetRootsAreErrorsUntilAllowed) {
+    auto scene = parseScene(document("s.scene.yaml", "schema: scene/1\npipeline: /etc/passwd\n"
+                                                     "objects:\n  - {mesh: sphere, material: ../../outside.material.yaml}\n"
+                                                     "  - {model: {file: /usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf}}\n"));
+    ASSERT_TRUE(scene) << scene.diagnostics().str();
+    const std::string root = std::filesystem::current_path().string();
+    asset::AssetRoots roots(root);
+    Diagnostics d;
+    validateScene(*scene, roots, d);
+    ASSERT_EQ(d.size(), 3u) << d.str();
+    EXPECT_EQ(d.items()[0].str(), "s.scene.yaml:2:11: error: pipeline file '/etc/passwd' is outside the asset roots (searched the project root " + root +
+                                      "); allow its folder on purpose with --allow-root DIR");
+    EXPECT_EQ(d.items()[1].pos.str(), "s.scene.yaml:4:30");
+    EXPECT_NE(d.items()[1].message.find("material file '../../outside.material.yaml' is outside the asset roots"), std::string::npos) << d.str();
+    EXPECT_NE(d.items()[2].message.find("model file '/usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf' is outside"), std::string::npos) << d.str();
+    // Allowed on purpose: the model is found; a folder that merely starts with an allowed one's name is not inside it.
+    roots.allow("/usr/share/assimp/models");
+    roots.allow("/et");
+    Diagnostics allowed;
+    validateScene(*scene, roots, allowed);
+    ASSERT_EQ(allowed.size(), 2u) << allowed.str();
+    EXPECT_NE(allowed.items()[0].message.find("searched the project root " + root + ", /usr/share/assimp/models, /et)"), std::string::npos) << allowed.str();
+}
+
 }  // namespace
 }  // namespace tessera::describe
 

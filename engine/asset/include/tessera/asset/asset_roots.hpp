@@ -1,8 +1,11 @@
 #pragma once
 // Where relative paths in data files are resolved: every path in a descriptor is relative to the project root
 // (the folder holding data/ and shaders/), so files can move between folders without rewriting paths.
+// A path a file names must lie inside the root or a folder allowed on purpose (`--allow-root DIR`, the folder of
+// a file given on the command line): a descriptor cannot read /etc/passwd or ../../ of someone else's disk.
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace tessera::asset {
 
@@ -18,8 +21,20 @@ public:
     // The inverse, for messages: a path below the root printed relative to it.
     [[nodiscard]] std::string display(const std::string& path) const;
 
+    // Another folder whose files the data may name. Idempotent; a folder inside one already allowed adds nothing.
+    void allow(const std::string& folder);
+    // The folder of a file named on purpose (a scene or model given on the command line), when it is outside.
+    void allowFolderOf(const std::string& file);
+    [[nodiscard]] const std::vector<std::string>& allowed() const { return mAllowed; }
+    // Whether `path` (resolved as resolve() does, then lexically normalised) lies inside the root or an allowed
+    // folder. Lexical: a symbolic link inside the root is followed on purpose by whoever made it.
+    [[nodiscard]] bool contains(const std::string& path) const;
+    // The message for a path that is not inside: what was searched and how to allow more.
+    [[nodiscard]] std::string outside(const std::string& path) const;
+
 private:
     std::string mRoot;
+    std::vector<std::string> mAllowed;
 };
 
 }  // namespace tessera::asset

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "tessera/asset/asset_roots.hpp"
 #include "tessera/asset/model_data.hpp"
 #include "tessera/core/result.hpp"
 
@@ -11,6 +12,9 @@ namespace tessera::asset {
 struct ModelImportLimits {
     std::size_t maxVertices = 4'000'000;
     std::size_t maxFileBytes = 256u * 1024u * 1024u;
+    // Files the model names (buffers, images, .mtl) are read only from its own folder (and below) or from inside
+    // these roots; others are refused with a message (errors for geometry, warnings for textures).
+    const AssetRoots* roots = nullptr;
 };
 
 // glTF 2 (.gltf/.glb), OBJ, FBX and whatever else Assimp reads. Errors name the file (and for glTF the

@@ -15,6 +15,8 @@ inline constexpr std::size_t kMaxDescriptorBytes = 16u << 20;  // effect, materi
 inline constexpr std::size_t kMaxShaderBytes = 4u << 20;       // one stage or include
 inline constexpr std::size_t kMaxImageFileBytes = 512u << 20;  // PNG, JPEG, HDR...
 
+// Empty for a regular file; else why it is not one ("it does not exist", "it is a FIFO, not a regular file", ...).
+[[nodiscard]] std::string notARegularFile(const std::string& path);
 // Reads a whole regular file of at most `maxBytes`; nullopt with `why` ("it does not exist", "it is a FIFO,
 // not a regular file", "it is 300 MiB, over the 16 MiB limit", ...) otherwise. Never opens a FIFO, device or
 // directory, so it cannot block or read forever.

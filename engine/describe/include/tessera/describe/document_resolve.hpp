@@ -26,6 +26,10 @@ struct ResolvedDocument {
                                                             const std::string& kind, const asset::AssetRoots& roots,
                                                             int maxDepth = kMaxInheritanceDepth);
 
+// A file a descriptor names (`what`: "model file", "shader file", ...): inside the asset roots and present, or
+// an error at `pos` saying which. True when it may be read.
+bool checkNamedFile(const asset::AssetRoots& roots, const std::string& path, const SourcePos& pos, const std::string& what, Diagnostics& d);
+
 // The child's values win: mappings merge key by key (base order first, then the child's new keys), anything
 // else is replaced whole. Top-level keys that describe the file itself (schema, extends, abstract, tests) are
 // never inherited.
