@@ -1,5 +1,7 @@
 #include "tessera/effect/glsl_preprocessor.hpp"
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <regex>
 
@@ -25,25 +27,22 @@ const char* stageDefine(Stage stage) {
     return "TESSERA_STAGE_VERTEX";
 }
 
-// `#line` numbers encode the file as well as the line (file * kLineStride + line), and the source-string
-// number names the file too. Mesa 22 reports source string 0 whatever #line says, so the encoded line is what
-// makes errors in included files name the right file and line on every driver.
-constexpr int kLineStride = 100000;
+// No `#line` directives: the stage goes to the driver as one source string whose line k came from
+// ShaderSource::lineOrigin[k - 1], so a compiler message maps back through that table, never through numbers
+// that could overflow or collide (the old `file * 100000 + line` encoding named the wrong file past line 99 999
+// or file 21 474).
 constexpr std::size_t kMaxIncludeDepth = 64;             // files open at once (a stage and its nested includes)
 constexpr std::size_t kMaxIncludedBytes = 16u << 20;     // all the source one stage pulls in
-
-std::string lineDirective(int file, int line) {
-    return "#line " + std::to_string(file * kLineStride + line) + " " + std::to_string(file);
-}
 
 class Preprocessor {
 public:
     Preprocessor(const asset::AssetRoots& roots, ShaderSource& out, Diagnostics& d) : mRoots(roots), mOut(out), mDiagnostics(d) {}
 
+    // The prelude (file 0) is numbered by its own lines, so a message about it says which.
     void emit(std::string_view line, int file, int lineNumber) {
         mOut.text.append(line);
         mOut.text.push_back('\n');
-        mOut.lineOrigin.emplace_back(file, lineNumber);
+        mOut.lineOrigin.emplace_back(file, file == 0 ? static_cast<int>(mOut.lineOrigin.size()) + 1 : lineNumber);
     }
 
     bool include(const std::string& displayPath, const std::string& resolved, const SourcePos& from) {
@@ -74,15 +73,7 @@ public:
         const int index = static_cast<int>(mOut.files.size());
         mOut.files.push_back(displayPath);
         mStack.push_back(canonical);
-        emit(lineDirective(index, 1), index, 0);
         const auto lines = splitLines(*text);
-        if (lines.size() >= static_cast<std::size_t>(kLineStride)) {
-            // Positions are encoded as file * kLineStride + line: a longer file would be reported as another.
-            mDiagnostics.error(from, "shader file '" + displayPath + "' has " + std::to_string(lines.size()) + " lines; at most " +
-                                         std::to_string(kLineStride - 1) + " are supported");
-            mStack.pop_back();
-            return false;
-        }
         bool ok = true;
         for (std::size_t i = 0; i < lines.size(); ++i) {
             const int lineNumber = static_cast<int>(i) + 1;
@@ -91,6 +82,13 @@ public:
             const std::string_view trimmed = first == std::string_view::npos ? std::string_view() : line.substr(first);
             if (startsWith(trimmed, "#version")) {
                 emit("// #version is written by the engine", index, lineNumber);
+                continue;
+            }
+            if (startsWith(trimmed, "#line")) {
+                // It would renumber what the driver reports and break the table messages are mapped through.
+                mDiagnostics.warning({displayPath, lineNumber, static_cast<int>(first) + 1},
+                                     "#line is ignored: the engine maps compiler messages to files and lines itself");
+                emit("// #line removed by the engine", index, lineNumber);
                 continue;
             }
             if (startsWith(trimmed, "#include")) {
@@ -118,7 +116,6 @@ public:
                     continue;
                 }
                 ok = include(childDisplay, childResolved, pos) && ok;
-                emit(lineDirective(index, lineNumber + 1), index, 0);
                 continue;
             }
             static const std::regex materialBlock(R"(^(layout\s*\([^)]*\)\s*)?uniform\s+Material\b)");
@@ -160,11 +157,13 @@ private:
 
 }  // namespace
 
+SourcePos ShaderSource::originOfLine(long outputLine) const {
+    if (outputLine < 1 || static_cast<std::size_t>(outputLine) > lineOrigin.size()) return {};
+    const auto [file, line] = lineOrigin[static_cast<std::size_t>(outputLine) - 1];
+    return origin(file, line);
+}
+
 SourcePos ShaderSource::origin(int fileIndex, int line) const {
-    if (line >= kLineStride) {
-        fileIndex = line / kLineStride;
-        line %= kLineStride;
-    }
     if (fileIndex < 0 || static_cast<std::size_t>(fileIndex) >= files.size()) return {};
     return {files[static_cast<std::size_t>(fileIndex)], line, 0};
 }
@@ -227,6 +226,14 @@ Result<ShaderSource> preprocessShader(const StageRef& stage, Stage kind, const P
     return Result<ShaderSource>(std::move(out), std::move(d));
 }
 
+namespace {
+// A number from a driver's log; never throws (std::stoi would on 20 digits).
+long logNumber(const std::string& digits) {
+    const long value = std::strtol(digits.c_str(), nullptr, 10);
+    return value < 0 ? 0 : value;
+}
+}  // namespace
+
 Diagnostics mapCompilerLog(const std::string& log, const ShaderSource& source, const asset::AssetRoots& roots, const SourcePos& fallback) {
     Diagnostics d;
     static const std::regex mesa(R"(^\s*(\d+):(\d+)\((\d+)\):\s*(?:preprocessor )?(error|warning):\s*(.*)$)");
@@ -236,13 +243,14 @@ Diagnostics mapCompilerLog(const std::string& log, const ShaderSource& source, c
         if (line.find_first_not_of(" \t") == std::string::npos) continue;
         std::smatch m;
         Diagnostic diagnostic;
+        // Both formats say source string, then line: there is one string, and its lines are in the table.
         if (std::regex_match(line, m, mesa)) {
-            diagnostic.pos = source.origin(std::stoi(m[1]), std::stoi(m[2]));
-            diagnostic.pos.column = std::stoi(m[3]);
+            diagnostic.pos = source.originOfLine(logNumber(m[2]));
+            diagnostic.pos.column = static_cast<int>(std::min(logNumber(m[3]), 1000000L));
             diagnostic.severity = m[4] == "error" ? Severity::Error : Severity::Warning;
             diagnostic.message = m[5];
         } else if (std::regex_match(line, m, nvidia)) {
-            diagnostic.pos = source.origin(std::stoi(m[1]), std::stoi(m[2]));
+            diagnostic.pos = source.originOfLine(logNumber(m[2]));
             diagnostic.severity = m[3] == "error" ? Severity::Error : Severity::Warning;
             diagnostic.message = m[4];
         } else {

@@ -1,9 +1,10 @@
-// #include resolution, cycles and missing files, and compiler logs mapped back through the `#line` encoding.
+// #include resolution, cycles and missing files, and compiler logs mapped back through the line table.
 #include <regex>
 
 #include <gtest/gtest.h>
 
 #include "descriptor_test_support.hpp"
+#include "tessera/core/text.hpp"
 #include "tessera/effect/glsl_preprocessor.hpp"
 
 namespace tessera::effect {
@@ -28,15 +29,13 @@ protected:
     Result<ShaderSource> run(const std::string& path, PreprocessOptions options = {}) {
         return preprocessShader(StageRef{path, {"e.effect.yaml", 3, 13}}, Stage::Fragment, options, roots());
     }
-    // The line number a `#line N file` directive gives the text line after it.
-    static int lineAfterDirective(const std::string& text, int file, const std::string& followingLine) {
-        const std::regex directive("#line (\\d+) " + std::to_string(file) + "\n" + followingLine);
-        std::smatch m;
-        if (!std::regex_search(text, m, directive)) {
-            ADD_FAILURE() << "no #line for file " << file << " before '" << followingLine << "' in:\n" << text;
-            return 0;
-        }
-        return std::stoi(m[1]);
+    // The driver's (1-based) number of the first output line that is `text`.
+    static int outputLineOf(const ShaderSource& source, const std::string& text) {
+        const auto lines = splitLines(source.text);
+        for (std::size_t i = 0; i < lines.size(); ++i)
+            if (lines[i] == text) return static_cast<int>(i) + 1;
+        ADD_FAILURE() << "no line '" << text << "' in:\n" << source.text;
+        return 0;
     }
     std::filesystem::path mFolder;
 };
@@ -61,22 +60,22 @@ TEST_F(Preprocessor, PreludeThenFilesOnceEach) {
     EXPECT_EQ(source->lineOrigin.size(), static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')));
 }
 
-TEST_F(Preprocessor, LineDirectivesEncodeFileAndLine) {
+TEST_F(Preprocessor, EveryOutputLineMapsToItsFileAndLine) {
     auto source = run("shaders/x/main.frag");
     ASSERT_TRUE(source) << source.diagnostics().str();
-    // File 2 (lib.glsl) resumes at its line 2 after its #include on line 1.
-    EXPECT_EQ(lineAfterDirective(source->text, 2, "float lib\\(\\)"), 200002);
-    EXPECT_EQ(lineAfterDirective(source->text, 3, "uniform float uGain;"), 300001);
-    EXPECT_EQ(lineAfterDirective(source->text, 1, "void main"), 100004);
+    EXPECT_EQ(source->text.find("#line"), std::string::npos) << "no directive renumbers what the driver reports";
+    EXPECT_EQ(source->originOfLine(outputLineOf(*source, "float lib() {")).str(), "shaders/x/lib.glsl:2");
+    EXPECT_EQ(source->originOfLine(outputLineOf(*source, "uniform float uGain;")).str(), "shaders/include/common.glsl:1");
+    EXPECT_EQ(source->originOfLine(outputLineOf(*source, "void main() {}")).str(), "shaders/x/main.frag:4");
+    EXPECT_EQ(source->originOfLine(1).str(), "<engine prelude>:1");
+    EXPECT_FALSE(source->originOfLine(0).known());
+    EXPECT_FALSE(source->originOfLine(static_cast<long>(source->lineOrigin.size()) + 1).known());
 }
 
 TEST_F(Preprocessor, MesaErrorInAnIncludedFileMapsToThatFileAndLine) {
     auto source = run("shaders/x/main.frag");
     ASSERT_TRUE(source) << source.diagnostics().str();
-    // "  return oops;" is the line after "float lib() {": Mesa numbers it one past the directive's value and
-    // reports source string 0 whatever #line said.
-    const int line = lineAfterDirective(source->text, 2, "float lib\\(\\)") + 1;
-    const std::string log = "0:" + std::to_string(line) + "(10): error: `oops' undeclared\n";
+    const std::string log = "0:" + std::to_string(outputLineOf(*source, "  return oops;")) + "(10): error: `oops' undeclared\n";
     const Diagnostics d = mapCompilerLog(log, *source, roots(), {"e.effect.yaml", 3, 13});
     ASSERT_EQ(d.size(), 1u);
     EXPECT_EQ(d.items()[0].severity, Severity::Error);
@@ -86,15 +85,36 @@ TEST_F(Preprocessor, MesaErrorInAnIncludedFileMapsToThatFileAndLine) {
 TEST_F(Preprocessor, NvidiaLogsAndWarningsInTheMainFile) {
     auto source = run("shaders/x/main.frag");
     ASSERT_TRUE(source) << source.diagnostics().str();
-    const int mainLine = lineAfterDirective(source->text, 1, "void main");
-    const int libLine = lineAfterDirective(source->text, 2, "float lib\\(\\)") + 1;
-    const std::string log = "1(" + std::to_string(mainLine) + ") : warning C7050: \"x\" might be used before being initialized\n" +
-                            "2(" + std::to_string(libLine) + ") : error C1008: undefined variable \"oops\"\n";
+    const int mainLine = outputLineOf(*source, "void main() {}");
+    const int libLine = outputLineOf(*source, "  return oops;");
+    const std::string log = "0(" + std::to_string(mainLine) + ") : warning C7050: \"x\" might be used before being initialized\n" +
+                            "0(" + std::to_string(libLine) + ") : error C1008: undefined variable \"oops\"\n";
     const Diagnostics d = mapCompilerLog(log, *source, roots(), {});
     ASSERT_EQ(d.size(), 2u);
     EXPECT_EQ(d.items()[0].str(),
               "shaders/x/main.frag:4: warning: \"x\" might be used before being initialized\n    void main() {}");
     EXPECT_EQ(d.items()[1].str(), "shaders/x/lib.glsl:3: error: undefined variable \"oops\"\n      return oops;");
+}
+
+// Issue #20: the old `file * 100000 + line` encoding named another file past line 99 999.
+TEST_F(Preprocessor, ErrorsPastLine100000AndBeyondManyFilesNameTheRightFile) {
+    std::string longText;
+    for (int i = 0; i < 150000; ++i) longText += "//\n";
+    writeFile(mFolder / "shaders/x/long.glsl", longText + "float late = missing;\n");
+    writeFile(mFolder / "shaders/x/long.frag", "#include \"lib.glsl\"\n#include \"long.glsl\"\nvoid main() {}\n#line 5\n");
+    auto source = run("shaders/x/long.frag");
+    ASSERT_TRUE(source) << source.diagnostics().str();
+    const Diagnostics d = mapCompilerLog("0:" + std::to_string(outputLineOf(*source, "float late = missing;")) + "(14): error: `missing' undeclared\n",
+                                         *source, roots(), {});
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(d.items()[0].pos.str(), "shaders/x/long.glsl:150001:14");
+    // A #line of the file's own would renumber the driver's report: dropped, with a warning at it.
+    EXPECT_TRUE(source.diagnostics().contains("shaders/x/long.frag:4:1: warning: #line is ignored")) << source.diagnostics().str();
+    EXPECT_EQ(source->text.find("\n#line"), std::string::npos);
+    // A log number too long for an int neither throws nor maps.
+    const Diagnostics huge = mapCompilerLog("0:99999999999999999999999(3): error: x\n", *source, roots(), {"e.effect.yaml", 3, 13});
+    ASSERT_EQ(huge.size(), 1u);
+    EXPECT_EQ(huge.items()[0].pos.file, "e.effect.yaml");
 }
 
 TEST_F(Preprocessor, PreludeAndUnknownLogLinesFallBack) {

@@ -1,7 +1,8 @@
 #pragma once
 // GLSL preprocessing before the driver sees a stage: `#version` and the engine prelude (stage and pass
 // defines, user defines, extensions), `#include "file"` resolved relative to the including file and then
-// `shaders/include/`, each file once, with `#line` so compiler errors name the right file and line.
+// `shaders/include/`, each file once. The result is one source string with a table from its lines to the files
+// and lines they came from, through which compiler messages are mapped back.
 #include <set>
 #include <string>
 #include <utility>
@@ -15,7 +16,7 @@ namespace tessera::effect {
 
 struct ShaderSource {
     std::string text;
-    std::vector<std::string> files;                 // source-string number -> display path (0 is the prelude)
+    std::vector<std::string> files;                 // file index -> display path (0 is the engine prelude)
     std::vector<std::pair<int, int>> lineOrigin;    // output line (0-based) -> (file index, 1-based line)
     std::set<std::string> dependencies;             // resolved paths of every file read (hot reload edges)
 
@@ -23,6 +24,8 @@ struct ShaderSource {
     // inside a uniform block); unknown position when not found.
     [[nodiscard]] SourcePos findUniformDeclaration(const std::string& name) const;
     [[nodiscard]] SourcePos origin(int fileIndex, int line) const;
+    // The file and line of the text's line `outputLine` (1-based, as drivers number it); unknown past the end.
+    [[nodiscard]] SourcePos originOfLine(long outputLine) const;
 };
 
 struct PreprocessOptions {
