@@ -50,13 +50,18 @@ glm::vec3 SceneDesc::sunDirection() const {
 
 namespace {
 
-void readVec3(const Node* n, glm::vec3& out, Diagnostics& d) {
-    if (!n) return;
-    if (auto v = readFloats(*n, 3, d)) out = {(*v)[0], (*v)[1], (*v)[2]};
+// True when the value was there and read.
+bool readVec3(const Node* n, glm::vec3& out, Diagnostics& d) {
+    if (!n) return false;
+    auto v = readFloats(*n, 3, d);
+    if (v) out = {(*v)[0], (*v)[1], (*v)[2]};
+    return v.has_value();
 }
-void readVec2(const Node* n, glm::vec2& out, Diagnostics& d) {
-    if (!n) return;
-    if (auto v = readFloats(*n, 2, d)) out = {(*v)[0], (*v)[1]};
+bool readVec2(const Node* n, glm::vec2& out, Diagnostics& d) {
+    if (!n) return false;
+    auto v = readFloats(*n, 2, d);
+    if (v) out = {(*v)[0], (*v)[1]};
+    return v.has_value();
 }
 void readFloat(const Node* n, float& out, Diagnostics& d, float min, float max, const char* what) {
     if (!n) return;
@@ -171,8 +176,11 @@ MeshSpec readMesh(const Node& node, Diagnostics& d) {
     if (const Node* n = r.required("type"))
         if (auto e = readEnum<MeshKind>(*n, "mesh type", d)) m.kind = *e;
     if (const Node* n = r.optional("size")) {
-        if (m.kind == MeshKind::Box) readVec3(n, m.boxSize, d);
-        else readVec2(n, m.size, d);
+        const bool read = m.kind == MeshKind::Box ? readVec3(n, m.boxSize, d) : readVec2(n, m.size, d);
+        const glm::vec3 size = m.kind == MeshKind::Box ? m.boxSize : glm::vec3(m.size, 1.0f);
+        // A zero or negative side makes a mesh with no area (or inside out): nothing drawn, and no message.
+        if (read && !(glm::all(glm::greaterThanEqual(size, glm::vec3(1e-4f))) && glm::all(glm::lessThanEqual(size, glm::vec3(1e6f)))))
+            d.error(n->pos(), "each side of a mesh's size must be between 1e-4 and 1e6");
     }
     if (const Node* n = r.optional("cells"))
         if (auto v = readFloats(*n, 2, d)) {

@@ -214,6 +214,16 @@ TEST(SceneDesc, ValidateNamesMissingFiles) {
     EXPECT_EQ(d.items()[1].str(), "s.scene.yaml:4:30: error: material file 'data/materials/none.material.yaml' does not exist");
 }
 
+// Issue #20: a mesh of no area drew nothing and said nothing.
+TEST(SceneDesc, AMeshSizeOfZeroOrLessIsAnError) {
+    for (const char* mesh : {"{type: patch_grid, size: [0, 0], cells: [2, 2]}", "{type: patch_grid, size: [4, -1]}", "{type: box, size: [1, 0, 1]}"}) {
+        const auto d = errorsOf(kHeader + "objects:\n  - {mesh: " + mesh + ", material: m.material.yaml}\n");
+        ASSERT_EQ(d.size(), 1u) << mesh << "\n" << d.str();
+        EXPECT_NE(d.items()[0].message.find("each side of a mesh's size must be between 1e-4 and 1e6"), std::string::npos) << d.str();
+        EXPECT_EQ(d.items()[0].pos.line, 4) << d.str();
+    }
+}
+
 // Issue #20: a scene names files inside the asset roots only, unless a folder is allowed on purpose.
 TEST(SceneDesc, PathsOutsideTheAssetRootsAreErrorsUntilAllowed) {
     auto scene = parseScene(document("s.scene.yaml", "schema: scene/1\npipeline: /etc/passwd\n"
