@@ -16,7 +16,8 @@ parameters:
   waves:
     type: vec4
     array: 8
-    description: "per wave: direction x, direction z, amplitude (m), wavelength (m)"
+    description: "per wave: direction x, direction z, amplitude (m), wavelength (m); a wave with no direction is off"
+    range: [[-1000, 1000], [-1000, 1000], [0, 100], [0.01, 100000]]
     default: [[1.0, 0.2, 0.35, 14.0], [0.6, 1.0, 0.2, 7.0], [-0.4, 0.8, 0.12, 4.0]]
   waveShapes:
     type: vec4

@@ -21,6 +21,7 @@ class Terrain : public GlTest {};
 struct GlTestAccess : GlTest {
     static const Logger& logger() { return GlTest::logger(); }
     static gl::StateTracker& state() { return GlTest::state(); }
+    static std::unique_ptr<effect::Library> freshLibrary() { return GlTest::freshLibrary(); }
 };
 
 bool isBackground(const asset::ImageData& img, int x, int y) {
@@ -115,17 +116,25 @@ std::vector<float> renderProbe(GlTest& test, effect::Library& lib, const std::st
     return (*renderer)->readTargetFloat("hdr", rw, rh);
 }
 
-TEST_F(Terrain, GerstnerOnTheGpuMatchesTheCpuReference) {
+// `offWaves`: the second wave's direction zeroed and the count raised past the waves given (zero slots). Those
+// waves are off on both sides (issue #20: the division by a zero wavelength turned the ocean black).
+void compareGerstner(GlTest& test, bool offWaves) {
     const int w = 96, h = 96;
     const float time = 1.75f;
     std::vector<float> views[4];
     std::vector<float> waves, shapes;
     int count = 0;
     for (int view = 1; view <= 3; ++view) {
-        auto lib = freshLibrary();
-        views[view] = renderProbe(*this, *lib, "tests/data/scenes/ocean_probe.scene.yaml", w, h, time, [&](render::Renderer& r) {
+        auto lib = GlTestAccess::freshLibrary();
+        views[view] = renderProbe(test, *lib, "tests/data/scenes/ocean_probe.scene.yaml", w, h, time, [&](render::Renderer& r) {
             effect::Material& m = *r.objects()[0].material;
             ASSERT_TRUE(m.set("debugView", {float(view)}));
+            if (offWaves) {
+                std::vector<float> edited = m.value("waves");
+                edited[4] = edited[5] = 0.0f;
+                ASSERT_TRUE(m.set("waves", edited));
+                ASSERT_TRUE(m.set("waveCount", {7.0f}));
+            }
             waves = m.value("waves");
             shapes = m.value("waveShapes");
             count = static_cast<int>(m.value("waveCount")[0]);
@@ -133,7 +142,7 @@ TEST_F(Terrain, GerstnerOnTheGpuMatchesTheCpuReference) {
         ASSERT_EQ(views[view].size(), std::size_t(w * h * 4));
     }
     const auto cpuWaves = scene::gerstnerWaves(waves, shapes, count);
-    ASSERT_EQ(cpuWaves.size(), 5u);
+    ASSERT_EQ(cpuWaves.size(), offWaves ? 4u : 5u);
     int compared = 0;
     double worstPosition = 0.0, worstNormal = 0.0;
     for (int p = 0; p < w * h; ++p) {
@@ -147,11 +156,16 @@ TEST_F(Terrain, GerstnerOnTheGpuMatchesTheCpuReference) {
         worstNormal = std::max(worstNormal, glm::degrees(std::acos(std::clamp(glm::dot(glm::normalize(gpuN), cpuN), -1.0, 1.0))));
         ++compared;
     }
-    std::printf("Gerstner GPU vs CPU: %d pixels, worst position error %.2e m, worst normal error %.4f deg\n", compared, worstPosition, worstNormal);
+    std::printf("Gerstner GPU vs CPU%s: %d pixels, worst position error %.2e m, worst normal error %.4f deg\n", offWaves ? " (waves off)" : "", compared,
+                worstPosition, worstNormal);
     EXPECT_GT(compared, 4000);
     EXPECT_LT(worstPosition, 2e-4);   // single precision sin/cos of arguments up to ~20 rad
     EXPECT_LT(worstNormal, 0.05);
 }
+
+TEST_F(Terrain, GerstnerOnTheGpuMatchesTheCpuReference) { compareGerstner(*this, false); }
+
+TEST_F(Terrain, WavesWithNoDirectionOrLengthAreOffOnTheGpuAsOnTheCpu) { compareGerstner(*this, true); }
 
 TEST_F(Terrain, HeightmapNormalsOnAKnownRamp) {
     namespace fs = std::filesystem;

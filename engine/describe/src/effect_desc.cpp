@@ -213,4 +213,29 @@ Result<VariantDesc> resolveVariant(const EffectDesc& effect, PassKind pass) {
     return v;
 }
 
+std::optional<std::size_t> firstOutOfRange(const ParameterDesc& p, const std::vector<float>& values) {
+    if (!p.hasRange) return std::nullopt;
+    const std::size_t components = std::max<std::size_t>(1, paramComponents(p.type));
+    for (std::size_t element = 0; element * components < values.size(); ++element) {
+        const std::size_t first = element * components;
+        const std::size_t end = std::min(values.size(), first + components);
+        if (p.arraySize > 0 && std::all_of(values.begin() + static_cast<std::ptrdiff_t>(first), values.begin() + static_cast<std::ptrdiff_t>(end),
+                                           [](float v) { return v == 0.0f; }))
+            continue;
+        for (std::size_t i = first; i < end; ++i) {
+            const auto [lo, hi] = p.rangeOf(i);
+            if (!(values[i] >= lo && values[i] <= hi)) return i;
+        }
+    }
+    return std::nullopt;
+}
+
+std::string rangePlace(const ParameterDesc& p, std::size_t i) {
+    const std::size_t components = std::max<std::size_t>(1, paramComponents(p.type));
+    std::string where;
+    if (p.arraySize > 0) where += "element " + std::to_string(i / components);
+    if (!p.componentRanges.empty()) where += (where.empty() ? "" : ", ") + std::string("component ") + std::to_string(i % components);
+    return where.empty() ? where : " (" + where + ")";
+}
+
 }  // namespace tessera::describe

@@ -1,5 +1,6 @@
 #include "tessera/describe/effect_parser.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -99,11 +100,34 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
             p.defaultPos = n->pos();
         }
         if (const Node* n = reader.optional("range")) {
-            if (auto r = readFloats(*n, 2, d)) {
+            p.rangePos = n->pos();
+            if (n->isSequence() && n->size() > 0 && n->items()[0].isSequence()) {
+                // One [lo, hi] per component.
+                const std::size_t components = paramComponents(p.type);
+                if (n->size() != components) {
+                    d.error(n->pos(), "a range per component needs " + std::to_string(components) + " [low, high] pairs for a " +
+                                          std::string(paramTypeKey(p.type)) + ", found " + std::to_string(n->size()));
+                } else {
+                    bool ok = true;
+                    for (std::size_t c = 0; c < n->size(); ++c)
+                        if (auto r = readFloats(n->items()[c], 2, d)) p.componentRanges.emplace_back((*r)[0], (*r)[1]);
+                        else ok = false;
+                    if (ok) {
+                        p.hasRange = true;
+                        p.rangeMin = p.componentRanges[0].first;
+                        p.rangeMax = p.componentRanges[0].second;
+                        for (const auto& [lo, hi] : p.componentRanges) {
+                            p.rangeMin = std::min(p.rangeMin, lo);
+                            p.rangeMax = std::max(p.rangeMax, hi);
+                        }
+                    } else {
+                        p.componentRanges.clear();
+                    }
+                }
+            } else if (auto r = readFloats(*n, 2, d)) {
                 p.hasRange = true;
                 p.rangeMin = (*r)[0];
                 p.rangeMax = (*r)[1];
-                p.rangePos = n->pos();
             }
         }
         if (const Node* n = reader.optional("define")) {
@@ -300,12 +324,11 @@ void validateStages(const EffectDesc& e, Diagnostics& d) {
 void checkDefaultInRange(const ParameterDesc& p, Diagnostics& d) {
     SourcePos at = p.defaultPos.known() ? p.defaultPos : p.pos;
     if (at.inheritedFrom.empty()) at.inheritedFrom = p.pos.inheritedFrom;
-    for (float v : p.defaultValue)
-        if (v < p.rangeMin || v > p.rangeMax) {
-            d.error(at, "default value " + std::to_string(v) + " of '" + p.name + "' is outside its range [" + std::to_string(p.rangeMin) +
-                            ", " + std::to_string(p.rangeMax) + "]");
-            return;
-        }
+    if (const auto i = firstOutOfRange(p, p.defaultValue)) {
+        const auto [lo, hi] = p.rangeOf(*i);
+        d.error(at, "default value " + std::to_string(p.defaultValue[*i]) + " of '" + p.name + "'" + rangePlace(p, *i) + " is outside its range [" +
+                        std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    }
 }
 
 void validateParameter(const EffectDesc& e, const ParameterDesc& p, Diagnostics& d) {
@@ -325,7 +348,9 @@ void validateParameter(const EffectDesc& e, const ParameterDesc& p, Diagnostics&
     }
     if (p.sampler.anisotropyPos.known() && (p.sampler.anisotropy < 1.0f || p.sampler.anisotropy > 16.0f))
         d.error(p.sampler.anisotropyPos, "anisotropy must be between 1 and 16");
-    if (p.hasRange && p.rangeMin > p.rangeMax) d.error(p.rangePos, "range minimum is larger than its maximum");
+    const bool inverted = (p.hasRange && p.rangeMin > p.rangeMax) ||
+                          std::any_of(p.componentRanges.begin(), p.componentRanges.end(), [](const auto& r) { return r.first > r.second; });
+    if (inverted) d.error(p.rangePos, "range minimum is larger than its maximum");
     else if (p.hasRange) checkDefaultInRange(p, d);
     if (!p.define.empty() && p.type != ParamType::Bool && p.type != ParamType::Int)
         d.error(p.definePos, "only bool and int parameters can map to a define");

@@ -152,16 +152,14 @@ void validateMaterialValues(const std::vector<MaterialValue>& values, const Effe
             continue;
         }
         const SourcePos at = v.valuePos.known() ? v.valuePos : v.pos;
-        if (p->hasRange)
-            for (float f : v.values)
-                if (f < p->rangeMin || f > p->rangeMax) {
-                    d.add({Severity::Error, at,
-                           "value " + std::to_string(f) + " of '" + p->name + "' is outside its range [" + std::to_string(p->rangeMin) + ", " +
-                               std::to_string(p->rangeMax) + "]",
-                           {p->pos},
-                           {}});
-                    break;
-                }
+        if (const auto i = firstOutOfRange(*p, v.values)) {
+            const auto [lo, hi] = p->rangeOf(*i);
+            d.add({Severity::Error, at,
+                   "value " + std::to_string(v.values[*i]) + " of '" + p->name + "'" + rangePlace(*p, *i) + " is outside its range [" + std::to_string(lo) +
+                       ", " + std::to_string(hi) + "]",
+                   {p->pos},
+                   {}});
+        }
         // A switch mapped to an axis selects one of the axis's permutations: its value must be one of them.
         if (const AxisDesc* axis = p->define.empty() || v.values.empty() ? nullptr : effect.axis(p->define)) {
             const std::string value = std::to_string(static_cast<int>(v.values[0]));

@@ -60,6 +60,8 @@ std::vector<GerstnerWave> gerstnerWaves(const std::vector<float>& waves, const s
     std::vector<GerstnerWave> out;
     for (int i = 0; i < count && static_cast<std::size_t>(i * 4 + 3) < waves.size() && static_cast<std::size_t>(i * 4 + 1) < shapes.size(); ++i) {
         const auto b = static_cast<std::size_t>(i * 4);
+        // Off, as tessera_waveIsOn says on the GPU: no direction, or no wavelength (zeros past the waves given).
+        if (!(waves[b + 3] > 0.0f) || (waves[b] == 0.0f && waves[b + 1] == 0.0f)) continue;
         out.push_back({{waves[b], waves[b + 1]}, waves[b + 2], waves[b + 3], shapes[b], shapes[b + 1]});
     }
     return out;

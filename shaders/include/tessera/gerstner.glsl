@@ -6,9 +6,13 @@
 const float TESSERA_TAU = 6.28318530718;
 
 // wave: (direction x, direction z, amplitude, wavelength); shape: (steepness Q, phase speed, unused, unused).
+// A wave with no direction or no wavelength (the zeros past the waves a material gives) is off, as in
+// scene::gerstnerWaves.
+bool tessera_waveIsOn(vec4 wave) { return wave.w > 0.0 && dot(wave.xy, wave.xy) > 0.0; }
 vec3 tessera_gerstnerPosition(vec2 xz, float t, vec4 waves[TESSERA_MAX_WAVES], vec4 shapes[TESSERA_MAX_WAVES], int count) {
     vec3 p = vec3(xz.x, 0.0, xz.y);
     for (int i = 0; i < count; ++i) {
+        if (!tessera_waveIsOn(waves[i])) continue;
         vec2 D = normalize(waves[i].xy);
         float A = waves[i].z, w = TESSERA_TAU / waves[i].w, Q = shapes[i].x, phi = shapes[i].y * w;
         float theta = w * dot(D, xz) + phi * t;
@@ -23,6 +27,7 @@ vec3 tessera_gerstnerPosition(vec2 xz, float t, vec4 waves[TESSERA_MAX_WAVES], v
 vec3 tessera_gerstnerNormal(vec2 xz, float t, vec4 waves[TESSERA_MAX_WAVES], vec4 shapes[TESSERA_MAX_WAVES], int count) {
     vec3 dx = vec3(1.0, 0.0, 0.0), dz = vec3(0.0, 0.0, 1.0);
     for (int i = 0; i < count; ++i) {
+        if (!tessera_waveIsOn(waves[i])) continue;
         vec2 D = normalize(waves[i].xy);
         float A = waves[i].z, w = TESSERA_TAU / waves[i].w, Q = shapes[i].x, phi = shapes[i].y * w;
         float theta = w * dot(D, xz) + phi * t;
@@ -38,6 +43,7 @@ vec3 tessera_gerstnerNormal(vec2 xz, float t, vec4 waves[TESSERA_MAX_WAVES], vec
 vec3 tessera_gerstnerSeedNormal(vec3 P, float t, vec4 waves[TESSERA_MAX_WAVES], vec4 shapes[TESSERA_MAX_WAVES], int count) {
     vec3 n = vec3(0.0, 1.0, 0.0);
     for (int i = 0; i < count; ++i) {
+        if (!tessera_waveIsOn(waves[i])) continue;
         vec2 D = normalize(waves[i].xy);
         float A = waves[i].z, w = TESSERA_TAU / waves[i].w, Q = shapes[i].x, phi = shapes[i].y * w;
         float theta = w * dot(D, P.xz) + phi * t;

@@ -51,6 +51,41 @@ TEST(DescriptionChain, ParseReadsOnlyWhatIsWrittenAndChecksNoRanges) {
     EXPECT_EQ(firstError(d), "c.effect.yaml:4:32: error: default value 7.000000 of 'gain' is outside its range [0.000000, 1.000000]");
 }
 
+// Issue #20: a wavelength of 0 (a division by zero in the shader) turned the ocean black with no message; a
+// range per component says which element and component is wrong. Unused (all-zero) array slots are not checked.
+TEST(DescriptionChain, ARangePerComponentChecksEveryElementGiven) {
+    auto effect = readEffect(document("fx.effect.yaml", kHeader + R"(parameters:
+  waves: {type: vec4, array: 4, default: [[1, 0, 0.5, 10]], range: [[-10, 10], [-10, 10], [0, 5], [0.01, 1000]]}
+)"));
+    ASSERT_TRUE(effect) << effect.diagnostics().str();
+    const ParameterDesc& waves = effect->parameters[0];
+    EXPECT_EQ(waves.componentRanges.size(), 4u);
+    EXPECT_EQ(waves.rangeMin, -10.0f);
+    EXPECT_EQ(waves.rangeMax, 1000.0f);
+    Diagnostics fine;
+    validateEffect(*effect, {}, fine);
+    EXPECT_TRUE(fine.empty()) << "the three padded slots are unused: " << fine.str();
+
+    auto material = parseMaterial(document("m.material.yaml", "schema: material/1\neffect: fx.effect.yaml\nparameters:\n"
+                                                              "  waves:\n    - [1, 0, 0.5, 10]\n    - [0.5, 1, 0.2, 0]\n"),
+                                  *effect);
+    ASSERT_TRUE(material) << material.diagnostics().str();
+    Diagnostics d;
+    validateMaterial(*material, *effect, {}, d);
+    ASSERT_EQ(d.size(), 1u) << d.str();
+    EXPECT_EQ(d.items()[0].str(), "m.material.yaml:5:5: error: value 0.000000 of 'waves' (element 1, component 3) is outside its range "
+                                  "[0.010000, 1000.000000] (see fx.effect.yaml:4:3)");
+
+    // A default outside its component's range, and the wrong number of pairs.
+    Diagnostics bad;
+    validateEffect(parsed(kHeader + "parameters:\n  v: {type: vec2, default: [0.5, 3], range: [[0, 1], [0, 2]]}\n"), {}, bad);
+    ASSERT_EQ(bad.size(), 1u) << bad.str();
+    EXPECT_EQ(firstError(bad), "c.effect.yaml:4:28: error: default value 3.000000 of 'v' (component 1) is outside its range [0.000000, 2.000000]");
+    auto pairs = parseEffect(document("c.effect.yaml", kHeader + "parameters:\n  v: {type: vec2, range: [[0, 1], [0, 2], [0, 3]]}\n"));
+    EXPECT_EQ(firstError(test::failureOf(pairs)),
+              "c.effect.yaml:4:26: error: a range per component needs 2 [low, high] pairs for a vec2, found 3");
+}
+
 TEST(DescriptionChain, APassStateIsWrittenOverTheEffectsState) {
     EffectDesc e = parsed(kHeader + "state: {blend: alpha, depth_write: false}\npasses:\n  forward:\n    state: {cull: none}\n");
     ASSERT_TRUE(e.passes[0] && e.passes[0]->stateWritten);

@@ -73,8 +73,15 @@ struct ParameterDesc {
     // when the file gives none; the defaults fill it (zeros, identity for mat4).
     std::vector<float> defaultValue;
     bool hasRange = false;
-    float rangeMin = 0.0f;
+    float rangeMin = 0.0f;  // with per-component ranges: the smallest minimum and largest maximum (UI bounds)
     float rangeMax = 1.0f;
+    // `range: [[lo, hi], ...]`, one per component (a wave's direction, amplitude and wavelength); empty when one
+    // range covers every component. Checked on every array element.
+    std::vector<std::pair<float, float>> componentRanges;
+    // The range of value component `i` (of a flattened value, array elements included).
+    [[nodiscard]] std::pair<float, float> rangeOf(std::size_t i) const {
+        return componentRanges.empty() ? std::pair(rangeMin, rangeMax) : componentRanges[i % componentRanges.size()];
+    }
     UiHint ui = UiHint::Auto;
     std::string description;
     std::string define;       // non-empty: a compile-time switch (#define NAME value), not a uniform
@@ -93,6 +100,12 @@ struct ParameterDesc {
     // Where the checked values were written, for validation's messages.
     SourcePos bindPos, defaultPos, rangePos, definePos;
 };
+
+// The index of the first value outside the parameter's range (per component where it has component ranges),
+// or nullopt. In arrays an element of all zeros is an unused slot (what padding fills) and is not checked.
+[[nodiscard]] std::optional<std::size_t> firstOutOfRange(const ParameterDesc& p, const std::vector<float>& values);
+// " (element 2, component 3)" for messages about value index `i`; empty for a plain scalar range.
+[[nodiscard]] std::string rangePlace(const ParameterDesc& p, std::size_t i);
 
 struct Define {
     std::string name;
