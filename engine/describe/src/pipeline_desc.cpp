@@ -32,7 +32,7 @@ TargetDesc readTarget(const Node& key, const Node& node, Diagnostics& d) {
     TargetDesc t;
     t.name = key.text();
     t.pos = key.pos();
-    MapReader r(node, d, "target '" + t.name + "'", {"format", "scale", "depth", "mips"});
+    MapReader r(node, d, "target '" + t.name + "'", {"format", "scale", "depth", "mips", "samples"});
     if (const Node* n = r.optional("format"))
         if (auto e = readEnum<TargetFormat>(*n, "target format", d)) t.format = *e;
     if (const Node* n = r.optional("scale"))
@@ -46,6 +46,13 @@ TargetDesc readTarget(const Node& key, const Node& node, Diagnostics& d) {
         if (auto v = readInt(*n, d)) {
             if (*v < 1 || *v > 12) d.error(n->pos(), "mips must be between 1 and 12");
             t.mips = *v;
+        }
+    if (const Node* n = r.optional("samples"))
+        if (auto v = readInt(*n, d)) {
+            if (*v != 1 && *v != 2 && *v != 4 && *v != 8) d.error(n->pos(), "samples must be 1, 2, 4 or 8");
+            else if (*v > 1 && t.format == TargetFormat::Depth) d.error(n->pos(), "a depth-only target is not multisampled (give its colour target samples)");
+            else if (*v > 1 && t.mips > 1) d.error(n->pos(), "a multisampled target has one mip level");
+            else t.samples = *v;
         }
     return t;
 }

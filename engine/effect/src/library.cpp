@@ -15,6 +15,7 @@ describe::Capabilities capabilitiesOf(const gl::DeviceInfo& device) {
     c.maxPatchVertices = device.maxPatchVertices;
     c.maxTextureUnits = device.maxTextureUnits;
     c.maxTextureSize = device.maxTextureSize;
+    c.maxSamples = device.maxSamples;
     return c;
 }
 

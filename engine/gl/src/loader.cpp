@@ -23,6 +23,7 @@ DeviceInfo queryDeviceInfo() {
     glGetIntegerv(GL_MAX_PATCH_VERTICES, &info.maxPatchVertices);
     glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &info.maxTextureUnits);
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &info.maxTextureSize);
+    glGetIntegerv(GL_MAX_SAMPLES, &info.maxSamples);
     return info;
 }
 

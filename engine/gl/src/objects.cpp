@@ -116,6 +116,7 @@ Texture::Texture(std::string_view label, GLenum target, GLenum internalFormat, i
     switch (target) {
         case GL_TEXTURE_2D_ARRAY: glTextureStorage3D(mId, levels, internalFormat, width, height, layers); break;
         case GL_TEXTURE_CUBE_MAP_ARRAY: glTextureStorage3D(mId, levels, internalFormat, width, height, layers * 6); break;
+        case GL_TEXTURE_2D_MULTISAMPLE: glTextureStorage2DMultisample(mId, layers, internalFormat, width, height, GL_TRUE); break;
         default: glTextureStorage2D(mId, levels, internalFormat, width, height); break;
     }
     setLabel(label);

@@ -15,6 +15,7 @@ void presentToDefaultFramebuffer(Renderer& renderer, int width, int height) {
         clearDefaultFramebuffer(state, width, height);
         return;
     }
+    output->resolve();
     const GLenum filter = output->width == width && output->height == height ? GL_NEAREST : GL_LINEAR;
     output->framebuffer.blitTo(0, output->width, output->height, width, height, GL_COLOR_BUFFER_BIT, filter);
 }

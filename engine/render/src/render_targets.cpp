@@ -20,7 +20,16 @@ GLenum internalFormat(TargetFormat format) {
 }
 }  // namespace
 
-void RenderTargets::resize(const PipelineDesc& pipeline, int width, int height) {
+void RenderTarget::resolve() {
+    if (!unresolved) return;
+    unresolved = false;
+    GLbitfield mask = 0;
+    if (multisampleColor) mask |= GL_COLOR_BUFFER_BIT;
+    if (multisampleDepth) mask |= GL_DEPTH_BUFFER_BIT;
+    multisampleFramebuffer.blitTo(framebuffer.id(), width, height, width, height, mask, GL_NEAREST);
+}
+
+void RenderTargets::resize(const PipelineDesc& pipeline, int width, int height, int maxSamples) {
     if (width == mWidth && height == mHeight && mTargets.size() == pipeline.targets.size()) return;
     mTargets.clear();
     mWidth = width;
@@ -51,6 +60,22 @@ void RenderTargets::resize(const PipelineDesc& pipeline, int width, int height) 
                 t.framebuffer.attach(GL_DEPTH_ATTACHMENT, t.depth);
             }
         }
+        t.samples = std::clamp(desc.samples, 1, std::max(1, maxSamples));
+        if (t.samples > 1 && t.color) {
+            t.multisampleFramebuffer = gl::Framebuffer("target " + desc.name + " multisampled");
+            t.multisampleColor = gl::Texture("target " + desc.name + " multisampled", GL_TEXTURE_2D_MULTISAMPLE, internalFormat(desc.format), t.width,
+                                             t.height, 1, t.samples);
+            t.multisampleFramebuffer.attach(GL_COLOR_ATTACHMENT0, t.multisampleColor);
+            const GLenum buffers[] = {GL_COLOR_ATTACHMENT0};
+            t.multisampleFramebuffer.drawBuffers(buffers);
+            if (desc.depth) {
+                t.multisampleDepth = gl::Texture("target " + desc.name + " multisampled depth", GL_TEXTURE_2D_MULTISAMPLE, GL_DEPTH_COMPONENT32F,
+                                                 t.width, t.height, 1, t.samples);
+                t.multisampleFramebuffer.attach(GL_DEPTH_ATTACHMENT, t.multisampleDepth);
+            }
+        } else {
+            t.samples = 1;
+        }
         if (t.depth) {
             t.depth.parameter(GL_TEXTURE_MIN_FILTER, GL_NEAREST);
             t.depth.parameter(GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -70,6 +95,7 @@ const gl::Texture* RenderTargets::texture(const std::string& reference) {
     const auto dot = reference.find('.');
     RenderTarget* t = find(reference.substr(0, dot));
     if (!t) return nullptr;
+    t->resolve();
     if (dot != std::string::npos) return reference.substr(dot + 1) == "depth" && t->depth ? &t->depth : nullptr;
     return t->color ? &t->color : (t->depth ? &t->depth : nullptr);
 }

@@ -326,7 +326,8 @@ void Renderer::bindEngineTextures(const effect::CompiledProgram& program) {
 void Renderer::runScenePass(const PassDesc& pass, const FrameSettings& settings) {
     RenderTarget* target = mTargets.find(pass.target);
     if (!target) return;
-    mState.bindFramebuffer(target->framebuffer.id());
+    const gl::Framebuffer& framebuffer = target->drawInto();
+    mState.bindFramebuffer(framebuffer.id());
     mState.viewport(0, 0, target->width, target->height);
     if (pass.clearColor || pass.clearDepth) {
         // Clears obey the write masks: open them first.
@@ -334,8 +335,8 @@ void Renderer::runScenePass(const PassDesc& pass, const FrameSettings& settings)
         open.colorWrite = true;
         open.depthWrite = true;
         mState.apply(open);
-        if (pass.clearColor) target->framebuffer.clearColor(&pass.clearColor->x);
-        if (pass.clearDepth && target->depth) target->framebuffer.clearDepth(1.0f);
+        if (pass.clearColor) framebuffer.clearColor(&pass.clearColor->x);
+        if (pass.clearDepth && target->depth) framebuffer.clearDepth(1.0f);
     }
     FrameSettings sized = settings;
     sized.width = target->width;
@@ -373,6 +374,7 @@ void Renderer::runCopyPass(const PassDesc& pass) {
     RenderTarget* from = mTargets.find(pass.from);
     RenderTarget* to = mTargets.find(pass.target);
     if (!from || !to || from->width != to->width || from->height != to->height) return;
+    from->resolve();
     GLbitfield mask = 0;
     if (from->color && to->color) mask |= GL_COLOR_BUFFER_BIT;
     if (from->depth && to->depth) mask |= GL_DEPTH_BUFFER_BIT;
@@ -393,11 +395,13 @@ void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameS
         // Disabled: hand the bypass input through unchanged so later passes still read a complete chain.
         for (const auto& [param, reference] : pass.inputs)
             if (param == pass.bypass)
-                if (RenderTarget* from = mTargets.find(reference.substr(0, reference.find('.'))); from && from->color)
-                    from->framebuffer.blitTo(target->framebuffer.id(), from->width, from->height, target->width, target->height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+                if (RenderTarget* from = mTargets.find(reference.substr(0, reference.find('.'))); from && from->color && target->samples == 1)
+                    from->resolve(), from->framebuffer.blitTo(target->framebuffer.id(), from->width, from->height, target->width, target->height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
         return;
     }
-    const bool compute = usesCompute(pass) && material->effect().hasVariant(describe::PassKind::Compute);
+    // A compute pass writes the target's texture as an image, which a multisampled target only gets by resolve:
+    // a pass over one (the sky) draws its fragment form into the samples.
+    const bool compute = usesCompute(pass) && material->effect().hasVariant(describe::PassKind::Compute) && target->samples == 1;
     const effect::CompiledProgram* program = material->drawProgram(compute ? describe::PassKind::Compute : describe::PassKind::Forward);
     if (!program) return;
     FrameSettings sized = settings;
@@ -424,7 +428,7 @@ void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameS
         mState.memoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
         return;
     }
-    mState.bindFramebuffer(target->framebuffer.id());
+    mState.bindFramebuffer(target->drawInto().id());
     mState.viewport(0, 0, target->width, target->height);
     mState.apply(program->raster);
     mState.bindVertexArray(mEmptyVertexArray.id());
@@ -448,7 +452,7 @@ void Renderer::bindCameraValues() {
 
 void Renderer::render(const FrameSettings& settings) {
     gl::DebugGroup frameGroup("frame");
-    mTargets.resize(mPipeline, settings.width, settings.height);
+    mTargets.resize(mPipeline, settings.width, settings.height, mLibrary.capabilities().maxSamples);
     poseModels(settings.time);
     // Object blocks: only those whose transform changed since the last frame are written.
     mWorld.beginFrame();

@@ -80,6 +80,18 @@ TEST(PipelineDesc, TargetValues) {
     EXPECT_EQ(d.items()[2].str(), "p.pipeline.yaml:3:37: error: mips must be between 1 and 12");
 }
 
+TEST(PipelineDesc, TargetSamples) {
+    const auto d = errorsOf("schema: pipeline/1\ntargets:\n  a: {samples: 3}\n  b: {format: depth, samples: 4}\n  c: {mips: 4, samples: 2}\n"
+                            "passes: []\noutput: a\n");
+    ASSERT_EQ(d.size(), 3u) << d.str();
+    EXPECT_EQ(d.items()[0].str(), "p.pipeline.yaml:3:16: error: samples must be 1, 2, 4 or 8");
+    EXPECT_EQ(d.items()[1].message, "a depth-only target is not multisampled (give its colour target samples)");
+    EXPECT_EQ(d.items()[2].message, "a multisampled target has one mip level");
+    auto fine = parsePipeline(test::document("p.pipeline.yaml", "schema: pipeline/1\ntargets:\n  a: {depth: true, samples: 8}\npasses: []\noutput: a\n"));
+    ASSERT_TRUE(fine) << fine.diagnostics().str();
+    EXPECT_EQ(fine->targets[0].samples, 8);
+}
+
 TEST(PipelineDesc, PostPassNeedsEffectAndTarget) {
     const auto d = errorsOf("schema: pipeline/1\ntargets: {a: {}}\npasses:\n  - {type: post, nmae: x}\noutput: a\n");
     ASSERT_EQ(d.size(), 3u) << d.str();

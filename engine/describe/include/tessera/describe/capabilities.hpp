@@ -8,6 +8,7 @@ struct Capabilities {
     bool viewportLayerArray = false;
     int maxPatchVertices = 32;   // GL_MAX_PATCH_VERTICES (GL 4.5 guarantees 32)
     int maxTextureUnits = 16;    // GL_MAX_TEXTURE_IMAGE_UNITS of a fragment stage (GL 4.5 guarantees 16)
+    int maxSamples = 4;          // GL_MAX_SAMPLES: a target asking for more MSAA samples gets this many
     int maxTextureSize = 16384;  // GL_MAX_TEXTURE_SIZE: the widest or tallest image a texture may be (GL 4.5 guarantees 16384)
 };
 

@@ -25,6 +25,9 @@ struct TargetDesc {
     float scale = 1.0f;  // size relative to the viewport
     bool depth = false;  // a depth attachment besides the colour one
     int mips = 1;
+    // Multisampled (2, 4, 8): scene passes draw into a multisampled image, resolved into this target's texture
+    // the first time something reads it after a draw (a post pass, a copy, the output).
+    int samples = 1;
 };
 
 enum class PassType { Shadows, Scene, Post, Copy, Ui };

@@ -18,6 +18,7 @@ struct DeviceInfo {
     int maxPatchVertices = 32;        // GL_MAX_PATCH_VERTICES
     int maxTextureUnits = 16;         // GL_MAX_TEXTURE_IMAGE_UNITS
     int maxTextureSize = 16384;       // GL_MAX_TEXTURE_SIZE
+    int maxSamples = 4;               // GL_MAX_SAMPLES (GL 4.5 guarantees 4)
 };
 
 // Returns false when the context does not provide GL 4.5 core.

@@ -104,7 +104,8 @@ class Texture : public Handle<TextureTraits> {
 public:
     Texture() = default;
     // target: GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_2D_ARRAY, GL_TEXTURE_CUBE_MAP_ARRAY.
-    // For 2D arrays `layers` is the layer count; for cube arrays it is the cube count.
+    // For 2D arrays `layers` is the layer count; for cube arrays it is the cube count. GL_TEXTURE_2D_MULTISAMPLE:
+    // `layers` is the sample count (fixed sample locations), `levels` must be 1.
     Texture(std::string_view label, GLenum target, GLenum internalFormat, int width, int height, int levels = 1, int layers = 1);
     void upload(int level, int width, int height, GLenum format, GLenum type, const void* pixels) const;
     void generateMipmaps() const;

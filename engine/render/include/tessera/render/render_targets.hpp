@@ -12,16 +12,31 @@ struct RenderTarget {
     describe::TargetDesc desc;
     int width = 0;
     int height = 0;
-    gl::Texture color;
+    gl::Texture color;            // what passes read (the resolved image of a multisampled target)
     gl::Texture depth;
-    gl::Framebuffer framebuffer;
+    gl::Framebuffer framebuffer;  // color + depth
+    // Multisampled targets (desc.samples > 1): the images draws go into, resolved into color/depth on read.
+    int samples = 1;
+    gl::Texture multisampleColor;
+    gl::Texture multisampleDepth;
+    gl::Framebuffer multisampleFramebuffer;
+    bool unresolved = false;
+
+    // The framebuffer a pass draws into; marks a multisampled target as needing a resolve.
+    [[nodiscard]] const gl::Framebuffer& drawInto() {
+        unresolved = samples > 1;
+        return samples > 1 ? multisampleFramebuffer : framebuffer;
+    }
+    // Brings color/depth up to date with the multisampled images (a blit: colour averaged, depth of one sample).
+    void resolve();
 };
 
 class RenderTargets {
 public:
-    void resize(const describe::PipelineDesc& pipeline, int width, int height);
+    // `maxSamples`: the device's GL_MAX_SAMPLES (a target asking for more gets that many).
+    void resize(const describe::PipelineDesc& pipeline, int width, int height, int maxSamples = 8);
     [[nodiscard]] RenderTarget* find(const std::string& name);
-    // "hdr" -> colour texture, "hdr.depth" -> depth texture; nullptr when unknown.
+    // "hdr" -> colour texture, "hdr.depth" -> depth texture, resolved first; nullptr when unknown.
     [[nodiscard]] const gl::Texture* texture(const std::string& reference);
     [[nodiscard]] int width() const { return mWidth; }
     [[nodiscard]] int height() const { return mHeight; }

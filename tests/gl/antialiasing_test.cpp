@@ -1,0 +1,93 @@
+// Anti-aliasing (issue #18) against an independent answer: the same view rendered 4x larger without AA and
+// box-filtered down (16 ordered samples a pixel). Quality is the PSNR over edge pixels, where that reference
+// has local contrast; MSAA must gain at least 6 dB of it over no AA.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "gl_fixture.hpp"
+
+namespace tessera::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Antialiasing : public GlTest {
+protected:
+    static constexpr const char* kScene = "tests/data/scenes/aa_edges.scene.yaml";
+    // The scene with another pipeline, written where the tests may write.
+    static std::string withPipeline(const std::string& pipeline) {
+        std::ifstream in(kScene);
+        std::stringstream text;
+        text << in.rdbuf();
+        std::string s = text.str();
+        const std::string from = "tests/data/pipelines/hdr.pipeline.yaml";
+        s.replace(s.find(from), from.size(), pipeline);
+        const fs::path path = fs::path(::testing::TempDir()) / ("aa_" + fs::path(pipeline).stem().stem().string() + ".scene.yaml");
+        std::ofstream(path) << s;
+        return path.string();
+    }
+};
+
+// RGB clamped to [0, 1] (the alpha of the cleared background is not part of the picture).
+double channel(const std::vector<float>& image, std::size_t pixel, int c) { return std::clamp(double(image[pixel * 4 + std::size_t(c)]), 0.0, 1.0); }
+double luminance(const std::vector<float>& image, std::size_t pixel) {
+    return 0.2126 * channel(image, pixel, 0) + 0.7152 * channel(image, pixel, 1) + 0.0722 * channel(image, pixel, 2);
+}
+
+std::vector<float> boxFilter(const std::vector<float>& big, int width, int height, int factor) {
+    std::vector<float> out(std::size_t(width * height * 4), 0.0f);
+    const int bigWidth = width * factor;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            for (int c = 0; c < 4; ++c) {
+                double sum = 0.0;
+                for (int j = 0; j < factor; ++j)
+                    for (int i = 0; i < factor; ++i)
+                        sum += std::clamp(double(big[std::size_t(((y * factor + j) * bigWidth + x * factor + i) * 4 + c)]), 0.0, 1.0);
+                out[std::size_t((y * width + x) * 4 + c)] = float(sum / (factor * factor));
+            }
+    return out;
+}
+
+double psnr(const std::vector<float>& image, const std::vector<float>& reference, const std::vector<std::size_t>& pixels) {
+    double squared = 0.0;
+    for (std::size_t p : pixels)
+        for (int c = 0; c < 3; ++c) squared += std::pow(channel(image, p, c) - channel(reference, p, c), 2.0);
+    const double mse = squared / double(pixels.size() * 3);
+    return 10.0 * std::log10(1.0 / std::max(mse, 1e-12));
+}
+
+TEST_F(Antialiasing, MsaaGainsAtLeast6DbOfEdgePsnrOverNoAa) {
+    const int w = 160, h = 90, factor = 4;
+    const std::vector<float> big = renderTargetFloat(kScene, "hdr", w * factor, h * factor);
+    ASSERT_EQ(big.size(), std::size_t(w * h * factor * factor * 4));
+    const std::vector<float> reference = boxFilter(big, w, h, factor);
+    // Edge pixels: the reference differs from a 4-neighbour by more than 0.05 in luminance.
+    std::vector<std::size_t> edges, interior;
+    for (int y = 1; y + 1 < h; ++y)
+        for (int x = 1; x + 1 < w; ++x) {
+            const std::size_t p = std::size_t(y * w + x);
+            double contrast = 0.0;
+            for (std::size_t q : {p - 1, p + 1, p - std::size_t(w), p + std::size_t(w)})
+                contrast = std::max(contrast, std::fabs(luminance(reference, p) - luminance(reference, q)));
+            (contrast > 0.05 ? edges : interior).push_back(p);
+        }
+    ASSERT_GT(edges.size(), 300u) << "the scene must have silhouettes to measure";
+
+    const std::vector<float> plain = renderTargetFloat(kScene, "hdr", w, h);
+    const std::vector<float> msaa = renderTargetFloat(withPipeline("tests/data/pipelines/hdr_msaa.pipeline.yaml"), "hdr", w, h);
+    ASSERT_EQ(plain.size(), std::size_t(w * h * 4));
+    ASSERT_EQ(msaa.size(), plain.size());
+    const double none = psnr(plain, reference, edges), four = psnr(msaa, reference, edges);
+    std::printf("edge PSNR over %zu edge pixels: no AA %.2f dB, MSAA 4x %.2f dB (+%.2f dB); interior: no AA %.2f dB, MSAA %.2f dB\n", edges.size(), none,
+                four, four - none, psnr(plain, reference, interior), psnr(msaa, reference, interior));
+    EXPECT_GE(four - none, 6.0);
+    // MSAA shades once a pixel: away from edges it is the plain image.
+    EXPECT_GT(psnr(msaa, plain, interior), 45.0);
+}
+
+}  // namespace
+}  // namespace tessera::testing
