@@ -1,7 +1,7 @@
 schema: pipeline/1
-description: Shadow maps, opaque then transparent queues into HDR, fast bloom (mip chain), gather depth of field, tone mapping.
+description: Shadow maps, opaque then transparent queues into HDR, fast bloom (mip chain), gather depth of field, tone mapping, FXAA (a switch, off by default).
 post_form: auto
-switches: {bloom: true, dof: true}
+switches: {bloom: true, dof: true, fxaa: false}
 targets:
   hdr: {format: rgba16f, scale: 1.0, depth: true}
   scene_depth: {format: depth, scale: 1.0}
@@ -18,6 +18,7 @@ targets:
   bloomed: {format: rgba16f, scale: 1.0}
   dof: {format: rgba16f, scale: 1.0}
   ldr: {format: rgba8, scale: 1.0}
+  aa: {format: rgba8, scale: 1.0}
 passes:
   - {type: shadows, name: shadows}
   - {type: scene, name: opaque, queue: opaque, target: hdr, clear: [0.46, 0.62, 0.80, 1.0]}
@@ -107,5 +108,12 @@ passes:
     output: ldr
     parameters: {ev100: -0.263}  # EV100 log2(1 / 1.2): radiance 1 exposes to 1
     axes: {TONEMAP: aces}        # or neutral (Khronos PBR Neutral), agx
+  - type: post
+    name: fxaa
+    effect: data/effects/fxaa.effect.yaml
+    inputs: {sceneColor: ldr}
+    output: aa
+    enabled_if: fxaa
+    bypass: sceneColor
   - {type: ui, name: ui}
-output: ldr
+output: aa

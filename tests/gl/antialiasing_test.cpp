@@ -60,7 +60,7 @@ double psnr(const std::vector<float>& image, const std::vector<float>& reference
     return 10.0 * std::log10(1.0 / std::max(mse, 1e-12));
 }
 
-TEST_F(Antialiasing, MsaaGainsAtLeast6DbOfEdgePsnrOverNoAa) {
+TEST_F(Antialiasing, MsaaGainsAtLeast6DbAndFxaaGainsOfEdgePsnrOverNoAa) {
     const int w = 160, h = 90, factor = 4;
     const std::vector<float> big = renderTargetFloat(kScene, "hdr", w * factor, h * factor);
     ASSERT_EQ(big.size(), std::size_t(w * h * factor * factor * 4));
@@ -79,14 +79,27 @@ TEST_F(Antialiasing, MsaaGainsAtLeast6DbOfEdgePsnrOverNoAa) {
 
     const std::vector<float> plain = renderTargetFloat(kScene, "hdr", w, h);
     const std::vector<float> msaa = renderTargetFloat(withPipeline("tests/data/pipelines/hdr_msaa.pipeline.yaml"), "hdr", w, h);
+    const std::vector<float> fxaa = renderTargetFloat(withPipeline("tests/data/pipelines/hdr_fxaa.pipeline.yaml"), "aa", w, h);
     ASSERT_EQ(plain.size(), std::size_t(w * h * 4));
     ASSERT_EQ(msaa.size(), plain.size());
-    const double none = psnr(plain, reference, edges), four = psnr(msaa, reference, edges);
-    std::printf("edge PSNR over %zu edge pixels: no AA %.2f dB, MSAA 4x %.2f dB (+%.2f dB); interior: no AA %.2f dB, MSAA %.2f dB\n", edges.size(), none,
-                four, four - none, psnr(plain, reference, interior), psnr(msaa, reference, interior));
+    ASSERT_EQ(fxaa.size(), plain.size());
+    const double none = psnr(plain, reference, edges), four = psnr(msaa, reference, edges), fast = psnr(fxaa, reference, edges);
+    std::printf("edge PSNR over %zu edge pixels: no AA %.2f dB, MSAA 4x %.2f dB (+%.2f dB), FXAA %.2f dB (+%.2f dB); interior: no AA %.2f dB, "
+                "MSAA %.2f dB, FXAA %.2f dB\n",
+                edges.size(), none, four, four - none, fast, fast - none, psnr(plain, reference, interior), psnr(msaa, reference, interior),
+                psnr(fxaa, reference, interior));
     EXPECT_GE(four - none, 6.0);
     // MSAA shades once a pixel: away from edges it is the plain image.
     EXPECT_GT(psnr(msaa, plain, interior), 45.0);
+    // FXAA: better edges, and the flat interior left nearly alone.
+    EXPECT_GE(fast - none, 1.0);
+    EXPECT_GT(psnr(fxaa, plain, interior), 40.0);
+    // The compute form is the same filter.
+    const std::vector<float> fxaaCompute = renderTargetFloat(withPipeline("tests/data/pipelines/hdr_fxaa_compute.pipeline.yaml"), "aa", w, h);
+    ASSERT_EQ(fxaaCompute.size(), fxaa.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < fxaa.size(); ++i) worst = std::max(worst, double(std::fabs(fxaa[i] - fxaaCompute[i])));
+    EXPECT_LT(worst, 1.0 / 255.0) << "compute and fragment FXAA differ by " << worst;
 }
 
 }  // namespace

@@ -110,10 +110,10 @@ TEST(PipelineDesc, MissingPassesAndOutput) {
 TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     auto p = loadPipeline("data/pipelines/forward.pipeline.yaml", asset::AssetRoots(std::filesystem::current_path().string()));
     ASSERT_TRUE(p) << p.diagnostics().str();
-    EXPECT_EQ(p->output, "ldr");
+    EXPECT_EQ(p->output, "aa");  // FXAA's target, a copy of ldr while its switch is off
     ASSERT_NE(p->target("hdr"), nullptr);
     EXPECT_EQ(p->target("hdr")->format, TargetFormat::Rgba16f);
-    ASSERT_EQ(p->passes.size(), 19u);
+    ASSERT_EQ(p->passes.size(), 20u);
     EXPECT_EQ(p->passes[1].clearColor.value_or(glm::vec4(0)), glm::vec4(0.46f, 0.62f, 0.80f, 1.0f));
     EXPECT_TRUE(p->passes[1].clearDepth);
     EXPECT_EQ(p->passes[2].effect, "data/effects/sky.effect.yaml");
@@ -123,6 +123,7 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     EXPECT_TRUE(p->postFormAuto);
     EXPECT_TRUE(p->switchOn("bloom"));
     EXPECT_TRUE(p->switchOn("dof"));
+    EXPECT_FALSE(p->switchOn("fxaa"));
     const PassDesc& tonemap = p->passes[17];
     EXPECT_EQ(tonemap.effect, "data/effects/tonemap.effect.yaml");
     ASSERT_EQ(tonemap.parameters.size(), 1u);
@@ -130,7 +131,7 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     ASSERT_EQ(tonemap.axes.size(), 1u);
     EXPECT_EQ(tonemap.axes[0].name, "TONEMAP");
     EXPECT_EQ(tonemap.axes[0].value, "aces");
-    EXPECT_EQ(tonemap.axes[0].valuePos.line, 109);
+    EXPECT_EQ(tonemap.axes[0].valuePos.line, 110);  // the line of "axes: {TONEMAP: aces}"
     const PassDesc& composite = p->passes[15];
     EXPECT_EQ(composite.enabledIf, "bloom");
     EXPECT_EQ(composite.bypass, "sceneColor");

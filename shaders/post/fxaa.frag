@@ -1,0 +1,2 @@
+#include "fxaa.glsl"
+#include "tessera/post_fragment.glsl"
