@@ -21,6 +21,15 @@ protected:
         std::ofstream(folder() / name) << text;
         return (folder() / name).string();
     }
+    // The diagnostics of a lit material whose colour map is `colorMap` (the load must fail), written as `name`.
+    static std::string failedColorMap(const std::string& name, const std::string& colorMap) {
+        const std::string material = write(name, "schema: material/1\neffect: data/effects/lit.effect.yaml\nparameters:\n  useColorMap: true\n"
+                                                 "  colorMap: " + colorMap + "\n");
+        auto lib = freshLibrary();
+        auto m = lib->material(material);
+        EXPECT_FALSE(m) << "the material must not load";
+        return m.diagnostics().str();
+    }
 };
 
 TEST_F(HostileInput, ATextureWiderThanTheDeviceAllowsIsAnErrorWithItsSize) {
@@ -40,24 +49,14 @@ TEST_F(HostileInput, ATextureWiderThanTheDeviceAllowsIsAnErrorWithItsSize) {
 }
 
 TEST_F(HostileInput, AMissingTextureIsReportedAtTheMaterialsLine) {
-    const std::string material = write("missing.material.yaml", "schema: material/1\neffect: data/effects/lit.effect.yaml\nparameters:\n  useColorMap: true\n"
-                                                                "  colorMap: textures/not_there.png\n");
-    auto lib = freshLibrary();
-    auto m = lib->material(material);
-    ASSERT_FALSE(m);
-    const std::string text = m.diagnostics().str();
+    const std::string text = failedColorMap("missing.material.yaml", "textures/not_there.png");
     EXPECT_NE(text.find("missing.material.yaml:5:13: error: cannot load texture 'textures/not_there.png'"), std::string::npos) << text;
     EXPECT_EQ(text.find("fallback"), std::string::npos) << "the load fails; no fallback is drawn: " << text;
 }
 
 TEST_F(HostileInput, ATextureOutsideTheAssetRootsIsRefusedAtTheMaterialsLine) {
     // /etc/hostname is a regular file anyone can read; the material may still not make the engine open it.
-    const std::string material = write("outside.material.yaml", "schema: material/1\neffect: data/effects/lit.effect.yaml\nparameters:\n  useColorMap: true\n"
-                                                                "  colorMap: /etc/hostname\n");
-    auto lib = freshLibrary();
-    auto m = lib->material(material);
-    ASSERT_FALSE(m);
-    const std::string text = m.diagnostics().str();
+    const std::string text = failedColorMap("outside.material.yaml", "/etc/hostname");
     EXPECT_NE(text.find("outside.material.yaml:5:13: error: texture '/etc/hostname' is outside the asset roots (searched the project root " +
                         roots().root()),
               std::string::npos)

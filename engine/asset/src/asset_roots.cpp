@@ -83,6 +83,10 @@ void AssetRoots::allowFolderOf(const std::string& file) {
     allow(normalised(fs::path(resolve(file))).parent_path().string());
 }
 
+bool AssetRoots::inside(const std::string& path, const std::string& folder) {
+    return below(normalised(fs::path(path)), normalised(fs::path(folder)));
+}
+
 bool AssetRoots::contains(const std::string& path) const {
     const fs::path full = normalised(fs::path(resolve(path)));
     if (below(full, fs::path(mRoot))) return true;

@@ -165,7 +165,7 @@ public:
                 mOut.warning(SourcePos{mPath}, where + " uses images[" + std::to_string(index) + "] '" + uri + "', which " + why +
                                                    " (looked for " + name + ")");
                 // Left out, so nothing reads it: a missing file draws as the factor alone, as before.
-                if (why.rfind("does not exist", 0) != 0) name.clear();
+                if (!mScope.mayName(name)) name.clear();
             }
         } else {
             std::shared_ptr<const std::string> bytes = dataUri(uri);

@@ -124,7 +124,7 @@ std::string resolveTexture(const fs::path& folder, const aiString& given, const 
     if (const std::string why = scope.refuse(resolved); !why.empty()) {
         warnings.warning(SourcePos{path}, "material '" + materialName + "' names texture '" + std::string(given.C_Str()) + "', which " + why +
                                               " (looked for " + resolved + ")");
-        if (why.rfind("does not exist", 0) != 0) return {};  // never read
+        if (!scope.mayName(resolved)) return {};  // never read
     }
     return resolved;
 }

@@ -164,14 +164,14 @@ DegenerateCount degenerateFaces(const aiMesh& mesh) {
 ModelFileScope::ModelFileScope(const std::string& modelPath, const AssetRoots* roots)
     : mFolder(std::filesystem::absolute(std::filesystem::path(modelPath)).lexically_normal().parent_path().string()), mRoots(roots) {}
 
+bool ModelFileScope::mayName(const std::string& file) const {
+    return AssetRoots::inside(file, mFolder) || (mRoots && mRoots->contains(file));
+}
+
 std::string ModelFileScope::refuse(const std::string& file) const {
-    namespace fs = std::filesystem;
-    const fs::path full = fs::absolute(fs::path(file)).lexically_normal();
-    const fs::path relative = full.lexically_relative(fs::path(mFolder));
-    const bool inFolder = !relative.empty() && *relative.begin() != "..";
-    if (!inFolder && !(mRoots && mRoots->contains(full.string())))
+    if (!mayName(file))
         return "is outside the model's folder " + mFolder + (mRoots ? " and the asset roots (allow its folder with --allow-root DIR)" : "");
-    const std::string why = notARegularFile(full.string());
+    const std::string why = notARegularFile(file);
     return why.empty() ? why : why.substr(3);  // "it is a FIFO..." -> "is a FIFO..."
 }
 

@@ -27,6 +27,8 @@ public:
     // Empty when `file` may be read; else why not, to follow "'<uri>', which ": "does not exist", "is a FIFO, not
     // a regular file", "is outside the model's folder ...".
     [[nodiscard]] std::string refuse(const std::string& file) const;
+    // Whether the model may name `file` at all (its folder or the roots), whatever is there.
+    [[nodiscard]] bool mayName(const std::string& file) const;
 
 private:
     std::string mFolder;

@@ -395,8 +395,10 @@ void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameS
         // Disabled: hand the bypass input through unchanged so later passes still read a complete chain.
         for (const auto& [param, reference] : pass.inputs)
             if (param == pass.bypass)
-                if (RenderTarget* from = mTargets.find(reference.substr(0, reference.find('.'))); from && from->color && target->samples == 1)
-                    from->resolve(), from->framebuffer.blitTo(target->framebuffer.id(), from->width, from->height, target->width, target->height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+                if (RenderTarget* from = mTargets.find(reference.substr(0, reference.find('.'))); from && from->color && target->samples == 1) {
+                    from->resolve();
+                    from->framebuffer.blitTo(target->framebuffer.id(), from->width, from->height, target->width, target->height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+                }
         return;
     }
     // A compute pass writes the target's texture as an image, which a multisampled target only gets by resolve:

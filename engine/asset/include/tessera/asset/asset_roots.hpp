@@ -29,6 +29,8 @@ public:
     // Whether `path` (resolved as resolve() does, then lexically normalised) lies inside the root or an allowed
     // folder. Lexical: a symbolic link inside the root is followed on purpose by whoever made it.
     [[nodiscard]] bool contains(const std::string& path) const;
+    // Whether `path` lies in `folder` or below it, compared lexically after making both absolute and normal.
+    [[nodiscard]] static bool inside(const std::string& path, const std::string& folder);
     // The message for a path that is not inside: what was searched and how to allow more.
     [[nodiscard]] std::string outside(const std::string& path) const;
 
