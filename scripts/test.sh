@@ -7,7 +7,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$(date +%s)
 export TESSERA_SETUP_TESTS=1  # assimp-testmodels: the glTF sample models the tests render
-scripts/setup.sh build
+# Line tables only (-g1): backtraces keep file and line, and the build takes half the time of full -g.
+scripts/setup.sh build "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
 (cd build && ctest --output-on-failure -j 2 --timeout 600)
 if [ "${1:-}" != "--quick" ]; then
   # Mesa and LLVM keep allocations alive for the process lifetime; only our own leaks count.
@@ -17,7 +18,7 @@ if [ "${1:-}" != "--quick" ]; then
   # Under the sanitizers the GL tests run on EGL; OSMesa (run in full above) keeps the tests of its own context,
   # reload and readback paths here - the rest would only repeat the same engine code at twice the time.
   osmesa="Foundation.*:HotReload.*:Gltf.CamerasFrameWhatTheFileSays:HostileInput.*"
-  scripts/setup.sh build-asan -DTESSERA_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-g -O1" "-DCMAKE_C_FLAGS_DEBUG=-g -O1" -DTESSERA_WITH_WINDOW=OFF "-DTESSERA_OSMESA_TEST_FILTER=$osmesa"
+  scripts/setup.sh build-asan -DTESSERA_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-g1 -O1" "-DCMAKE_C_FLAGS_DEBUG=-g1 -O1" -DTESSERA_WITH_WINDOW=OFF "-DTESSERA_OSMESA_TEST_FILTER=$osmesa"
   # Four whole-temple renders are left to the regular stage (both backends): under ASan 95% of their time is
   # llvmpipe's geometry-stage output buffer, which Mesa reallocs inside every cube-shadow draw (a fresh mmap
   # each under ASan: 6 million page faults a render), 6 of the 30 CI minutes. Temple.TempleMatchesGolden keeps
