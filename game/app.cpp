@@ -1,6 +1,11 @@
 #include "app.hpp"
 
+#include <imgui.h>
+
 #include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
 
 #include "tessera/asset/image_data.hpp"
 #include "tessera/render/present.hpp"
@@ -25,7 +30,13 @@ int App::run() {
     const double start = mWindow.seconds();
     double last = start;
     int frames = 0;
-    while (!mWindow.shouldClose()) {
+    while (true) {
+        if (mWindow.shouldClose()) {
+            // The close button or Esc with unsaved edits: ask first (the prompt is an ImGui modal).
+            if (mQuitConfirmed || !unsaved() || !mOptions.screenshot.empty()) break;
+            mWindow.cancelClose();
+            mQuitAsked = true;
+        }
         const auto frameStart = Clock::now();
         mWindow.pollEvents();
         const double now = mWindow.seconds();
@@ -37,32 +48,50 @@ int App::run() {
         const int height = mWindow.framebufferHeight();
         if (width <= 0 || height <= 0) continue;  // minimised: nothing to draw into
         gl::StateTracker& state = drawFrame(width, height, now - start);
-        if (!mOptions.screenshot.empty() && ++frames >= mOptions.frames) return writeScreenshot(state, width, height) ? 0 : 1;
+        if (!mOptions.screenshot.empty() && ++frames >= mOptions.frames) return writeScreenshot(state, width, height, mOptions.screenshot) ? 0 : 1;
+        if (mScreenshotWanted) takeScreenshot(state, width, height);
         mWindow.swapBuffers();
         mStats.addFrame(millisecondsSince(frameStart));
     }
     return 0;
 }
 
+bool App::pressed(platform::Key key) const {
+    return mWindow.input().isDown(key) && !mWasDown[static_cast<std::size_t>(key)];
+}
+
 void App::handleKeys() {
     const platform::InputState& input = mWindow.input();
-    if (input.isDown(platform::Key::Escape) && !mUi.wantsKeyboard()) mWindow.requestClose();
-    const bool f1 = input.isDown(platform::Key::F1), f5 = input.isDown(platform::Key::F5);
-    if (f1 && !mF1WasDown) mShowPanels = !mShowPanels;
-    if (f5 && !mF5WasDown) {
+    const bool typing = mUi.wantsTextInput();
+    if (pressed(platform::Key::Escape) && !mUi.wantsKeyboard()) mWindow.requestClose();
+    if (pressed(platform::Key::F1)) mShowPanels = !mShowPanels;
+    if (pressed(platform::Key::F5)) {
         // Everything from the files, as if they had all changed.
         asset::FileChanges all;
         all.overflow = true;
         (void)mReloader.apply(all);
     }
-    mF1WasDown = f1;
-    mF5WasDown = f5;
+    if (pressed(platform::Key::F12)) mScreenshotWanted = true;
+    if (!typing && input.isDown(platform::Key::Control)) {
+        const bool shift = input.isDown(platform::Key::Shift);
+        if (pressed(platform::Key::Z)) (void)(shift ? mSceneEditor.redo() : mSceneEditor.undo());
+        if (pressed(platform::Key::Y)) (void)mSceneEditor.redo();
+        if (pressed(platform::Key::S) && mSceneEditor.dirty()) (void)mSceneEditor.save();
+    }
+    for (std::size_t i = 0; i < mWasDown.size(); ++i) mWasDown[i] = input.down[i];
 }
 
 void App::hotReload() {
     if (mWatcher) (void)mReloader.poll(*mWatcher);
     if (mReloader.reloads() == mSeenReloads || !mReloader.library()) return;
     mSeenReloads = mReloader.reloads();
+    // What was rebuilt, and in how long (a failed reload keeps the last good frame and says why below).
+    if (!mReloader.history().empty()) {
+        const render::ReloadRecord& r = mReloader.history().back();
+        char ms[32];
+        std::snprintf(ms, sizeof ms, "%.0f ms", r.milliseconds);
+        mToasts.push((r.ok ? "reloaded " : "reload failed: ") + r.what + (r.ok ? " in " + std::string(ms) : std::string()), !r.ok, mWindow.seconds());
+    }
     // Rebuilt materials were read back from their files: put the unsaved inspector edits back on top.
     mEdits.reapply(*mReloader.library());
 }
@@ -104,13 +133,60 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
     } else {
         render::clearDefaultFramebuffer(state, width, height);
     }
+    mSceneEditor.attach(renderer, mReloader.generation(), mReloader.roots());
     mUi.beginFrame();
     if (mShowPanels || !renderer) mPanels.draw(mReloader, mCamera.get(), mStats, mView, width, height);
+    if (auto message = mSceneEditor.takeMessage()) mToasts.push(message->first, message->second, mWindow.seconds());
+    if (mQuitAsked) quitPrompt();
+    mToasts.draw(mWindow.seconds(), width, height);
     mUi.endFrame(state);
     return state;
 }
 
-bool App::writeScreenshot(gl::StateTracker& state, int width, int height) const {
+void App::quitPrompt() {
+    ImGui::OpenPopup("Unsaved edits");
+    if (!ImGui::BeginPopupModal("Unsaved edits", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    ImGui::Text("The scene has %s and %zu material(s) have unsaved edits.", mSceneEditor.dirty() ? "unsaved edits" : "no unsaved edits",
+                mEdits.materials().size());
+    if (ImGui::Button("Save all and quit")) {
+        bool ok = !mSceneEditor.dirty() || !mSceneEditor.save().hasErrors();
+        if (effect::Library* library = mReloader.library())
+            for (const std::string& key : mEdits.materials())
+                if (ui::MaterialEdits::saveable(key)) ok = !mEdits.save(key, *library).hasErrors() && ok;
+        if (ok) mQuitConfirmed = true;
+        else mToasts.push("not everything could be saved; nothing quit", true, mWindow.seconds());
+        mQuitAsked = false;
+        if (ok) mWindow.requestClose();
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Quit without saving")) {
+        mQuitConfirmed = true;
+        mQuitAsked = false;
+        mWindow.requestClose();
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) {
+        mQuitAsked = false;
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+}
+
+void App::takeScreenshot(gl::StateTracker& state, int width, int height) {
+    mScreenshotWanted = false;
+    char stamp[32];
+    const std::time_t now = std::time(nullptr);
+    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+    std::error_code ec;
+    std::filesystem::create_directories("screenshots", ec);
+    const std::string path = (std::filesystem::absolute("screenshots") / ("tessera-" + std::string(stamp) + ".png")).string();
+    const bool ok = writeScreenshot(state, width, height, path);
+    mToasts.push(ok ? "screenshot " + path : "cannot write " + path, !ok, mWindow.seconds());
+}
+
+bool App::writeScreenshot(gl::StateTracker& state, int width, int height, const std::string& path) const {
     const asset::ImageData rgba = render::readDefaultFramebuffer(state, width, height);
     // The window is opaque: RGB keeps the file a quarter smaller.
     asset::ImageData image = rgba;
@@ -119,11 +195,11 @@ bool App::writeScreenshot(gl::StateTracker& state, int width, int height) const 
     image.bytes.reserve(rgba.bytes.size() / 4 * 3);
     for (std::size_t i = 0; i < rgba.bytes.size(); i += 4)
         for (std::size_t c = 0; c < 3; ++c) image.bytes.push_back(rgba.bytes[i + c]);
-    if (!asset::writePng(mOptions.screenshot, image)) {
-        mLogger.error("cannot write the screenshot " + mOptions.screenshot);
+    if (!asset::writePng(path, image)) {
+        mLogger.error("cannot write the screenshot " + path);
         return false;
     }
-    mLogger.info("wrote " + mOptions.screenshot);
+    mLogger.info("wrote " + path);
     return true;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 // The game loop: input -> camera, watched files -> hot reload, render -> window, panels on top.
+#include <array>
 #include <memory>
+#include <string>
 
 #include "camera_controller.hpp"
 #include "options.hpp"
@@ -10,6 +12,8 @@
 #include "tessera/platform/window_context.hpp"
 #include "tessera/render/hot_reload.hpp"
 #include "tessera/ui/imgui_layer.hpp"
+#include "tessera/ui/scene_editor.hpp"
+#include "tessera/ui/toasts.hpp"
 
 namespace tessera::game {
 
@@ -23,11 +27,17 @@ public:
 
 private:
     void handleKeys();
+    // True on the frame `key` went down.
+    [[nodiscard]] bool pressed(platform::Key key) const;
+    // Unsaved edits of scene or materials: quitting asks first.
+    [[nodiscard]] bool unsaved() const { return mSceneEditor.dirty() || !mEdits.empty(); }
+    void quitPrompt();
+    void takeScreenshot(gl::StateTracker& state, int width, int height);
     void hotReload();
     void updateCamera(double seconds);
     // Renders the scene and the panels into the window's back buffer; returns the state tracker it used.
     gl::StateTracker& drawFrame(int width, int height, double time);
-    [[nodiscard]] bool writeScreenshot(gl::StateTracker& state, int width, int height) const;
+    [[nodiscard]] bool writeScreenshot(gl::StateTracker& state, int width, int height, const std::string& path) const;
 
     const GameOptions& mOptions;
     platform::WindowContext& mWindow;
@@ -38,14 +48,18 @@ private:
     std::unique_ptr<CameraController> mCamera;  // made from the scene's camera once it first loads
     ui::MaterialEdits mEdits;
     ui::FrameStats mStats;
-    Panels mPanels{mEdits};
+    ui::SceneEditor mSceneEditor;
+    ui::Toasts mToasts;
+    Panels mPanels{mEdits, mSceneEditor};
     ViewSettings mView;
     std::uint64_t mSeenReloads = 0;
     bool mShowPanels = true;
     bool mLooking = false;
     bool mVsyncApplied = true;
-    bool mF1WasDown = false;
-    bool mF5WasDown = false;
+    std::array<bool, static_cast<std::size_t>(platform::Key::Count)> mWasDown{};
+    bool mQuitAsked = false;      // the quit prompt is open
+    bool mQuitConfirmed = false;  // "quit without saving" (or everything saved)
+    bool mScreenshotWanted = false;
 };
 
 }  // namespace tessera::game

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <vector>
 
-#include "tessera/ui/light_editor.hpp"
 #include "tessera/ui/parameter_inspector.hpp"
 #include "tessera/ui/reload_view.hpp"
 
@@ -92,8 +91,9 @@ void Panels::sceneWindow(render::Renderer& renderer, effect::Library& library, C
         float focus = camera.focusDistance();
         if (ImGui::SliderFloat("focus m", &focus, 0.1f, 200.0f, "%.1f", ImGuiSliderFlags_Logarithmic)) camera.setFocusDistance(focus);
         ImGui::TextDisabled("right mouse: look   WASD/QE: move   Shift: fast   wheel: speed");
+        ImGui::TextDisabled("Ctrl+Z / Ctrl+Shift+Z: undo / redo   Ctrl+S: save scene   F12: screenshot");
     }
-    if (header("Lights")) ui::editLights(renderer);
+    if (header("Outliner")) mSceneEditor.draw(renderer.scene().camera);
     postSection(renderer, library);
     ImGui::End();
 }

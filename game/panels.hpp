@@ -1,6 +1,6 @@
 #pragma once
-// The game's windows, composed from engine/ui's generated inspectors: view and timings, camera, lights and
-// post settings on the left; the selected material (parameters, textures, save) on the right; hot reload
+// The game's windows, composed from engine/ui's generated inspectors: view and timings, camera, the outliner
+// (lights and objects, undo, save) and post settings on the left; the selected material (parameters, textures, save) on the right; hot reload
 // problems at the bottom whenever something is broken.
 #include <string>
 
@@ -8,6 +8,7 @@
 #include "tessera/render/hot_reload.hpp"
 #include "tessera/ui/frame_stats.hpp"
 #include "tessera/ui/material_edits.hpp"
+#include "tessera/ui/scene_editor.hpp"
 
 namespace tessera::game {
 
@@ -19,7 +20,7 @@ struct ViewSettings {
 
 class Panels {
 public:
-    explicit Panels(ui::MaterialEdits& edits) : mEdits(edits) {}
+    Panels(ui::MaterialEdits& edits, ui::SceneEditor& sceneEditor) : mEdits(edits), mSceneEditor(sceneEditor) {}
     // The material the inspector shows (a library key); the scene's first one when it is not in the scene.
     void select(std::string materialKey) { mSelected = std::move(materialKey); }
     // `camera` is null until the scene first loaded.
@@ -34,6 +35,7 @@ private:
     void reloadWindow(const render::HotReloader& reloader, int width, int height);
 
     ui::MaterialEdits& mEdits;
+    ui::SceneEditor& mSceneEditor;
     std::string mSelected;  // library key of the material shown on the right
     std::string mMessage;   // result of the last save
     bool mMessageIsError = false;

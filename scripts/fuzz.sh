@@ -10,7 +10,7 @@ TARGETS=("$@"); [ ${#TARGETS[@]} -eq 0 ] && TARGETS=(descriptors glsl models)
 TESSERA_SETUP_TESTS=1 scripts/setup.sh build >/dev/null  # the packages (and clang below)
 command -v clang++ >/dev/null || { SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"; $SUDO apt-get install -y -qq --no-install-recommends clang >/dev/null; }
 if [ ! -f build-fuzz/build.ninja ]; then
-  CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTESSERA_FUZZ=ON -DTESSERA_BUILD_TESTS=OFF \
+  CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" -DTESSERA_FUZZ=ON -DTESSERA_BUILD_TESTS=OFF \
     -DTESSERA_WITH_WINDOW=OFF >/dev/null
 fi
 cmake --build build-fuzz --target "${TARGETS[@]/#/fuzz_}" >/dev/null

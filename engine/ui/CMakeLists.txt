@@ -7,7 +7,9 @@ add_library(tessera_ui STATIC
   src/material_edits.cpp
   src/light_editor.cpp
   src/frame_stats.cpp
-  src/reload_view.cpp)
+  src/reload_view.cpp
+  src/scene_editor.cpp
+  src/toasts.cpp)
 target_include_directories(tessera_ui PUBLIC include)
-target_link_libraries(tessera_ui PUBLIC tessera_core tessera_effect tessera_scene tessera_render PkgConfig::IMGUI
+target_link_libraries(tessera_ui PUBLIC tessera_core tessera_effect tessera_scene tessera_render tessera_editor PkgConfig::IMGUI
   PRIVATE glfw ${CMAKE_DL_LIBS} tessera_warnings)

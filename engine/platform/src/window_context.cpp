@@ -28,6 +28,10 @@ int glfwKey(Key key) {
         case Key::F1: return GLFW_KEY_F1;
         case Key::F5: return GLFW_KEY_F5;
         case Key::Space: return GLFW_KEY_SPACE;
+        case Key::F12: return GLFW_KEY_F12;
+        case Key::Control: return GLFW_KEY_LEFT_CONTROL;
+        case Key::Z: return GLFW_KEY_Z;
+        case Key::Y: return GLFW_KEY_Y;
         case Key::Count: break;
     }
     return GLFW_KEY_UNKNOWN;
@@ -43,6 +47,7 @@ void WindowContext::makeCurrent() { glfwMakeContextCurrent(mWindow); }
 GlProcLoader WindowContext::procLoader() const { return &glfwProc; }
 bool WindowContext::shouldClose() const { return glfwWindowShouldClose(mWindow) != 0; }
 void WindowContext::requestClose() { glfwSetWindowShouldClose(mWindow, GLFW_TRUE); }
+void WindowContext::cancelClose() { glfwSetWindowShouldClose(mWindow, GLFW_FALSE); }
 void WindowContext::swapBuffers() { glfwSwapBuffers(mWindow); }
 void WindowContext::setVsync(bool on) { glfwSwapInterval(on ? 1 : 0); }
 double WindowContext::seconds() const { return glfwGetTime(); }
@@ -66,6 +71,10 @@ void WindowContext::pollEvents() {
     glfwPollEvents();
     for (std::size_t i = 0; i < mInput.down.size(); ++i)
         mInput.down[i] = glfwGetKey(mWindow, glfwKey(static_cast<Key>(i))) == GLFW_PRESS;
+    mInput.down[static_cast<std::size_t>(Key::Control)] =
+        mInput.down[static_cast<std::size_t>(Key::Control)] || glfwGetKey(mWindow, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
+    mInput.down[static_cast<std::size_t>(Key::Shift)] =
+        mInput.down[static_cast<std::size_t>(Key::Shift)] || glfwGetKey(mWindow, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
     mInput.rightMouse = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
     double x = 0.0, y = 0.0;
     glfwGetCursorPos(mWindow, &x, &y);

@@ -83,6 +83,7 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
         r.castShadows = o.castShadows;
         r.animated = material->effect().desc().animated;
         r.slot = static_cast<int>(mObjects.size());
+        r.object = static_cast<int>(&o - mScene.objects.data());
         mObjects.push_back(r);
     };
     auto upload = [&](const describe::Object& o, const asset::MeshData& mesh) -> const GpuMesh* {
@@ -193,6 +194,16 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     if (mPipeline.depthPrepassAuto) mPipeline.depthPrepass = choice.depthPrepass;
     mLogger.debug(choice.why);
     return d;
+}
+
+void Renderer::transformChanged(std::size_t object) {
+    if (object >= mScene.objects.size()) return;
+    const glm::mat4 model = mScene.objects[object].transform.matrix();
+    for (RenderObject& r : mObjects) {
+        if (r.object != static_cast<int>(object) || r.instance >= 0) continue;
+        r.model = model;  // the render world writes the block of a changed matrix in the next frame
+        r.worldBounds = transformBounds(r.mesh->bounds, model);
+    }
 }
 
 // The DFG table is built when a material first reads it (the PBR effect), at load or after a hot reload.

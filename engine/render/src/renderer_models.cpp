@@ -113,6 +113,7 @@ void Renderer::loadModel(std::size_t objectIndex, Diagnostics& d) {
             r.animated = instance.animation >= 0 || material->effect().desc().animated;
             r.slot = static_cast<int>(mObjects.size());
             r.instance = instanceIndex;
+            r.object = static_cast<int>(instance.object);
             r.node = static_cast<int>(n);
             mObjects.push_back(r);
         }

@@ -1,10 +1,25 @@
 #include "tessera/ui/imgui_layer.hpp"
 
 #include <imgui.h>
+
+#include <cstdlib>
+#include <filesystem>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
 namespace tessera::ui {
+
+std::string ImGuiLayer::settingsPath() {
+    std::filesystem::path dir;
+    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) dir = xdg;
+    else if (const char* home = std::getenv("HOME"); home && *home) dir = std::filesystem::path(home) / ".config";
+    else return {};
+    dir /= "tessera";
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) return {};
+    return (dir / "imgui.ini").string();
+}
 
 Result<std::unique_ptr<ImGuiLayer>> ImGuiLayer::create(GLFWwindow* window) {
     using R = Result<std::unique_ptr<ImGuiLayer>>;
@@ -12,7 +27,10 @@ Result<std::unique_ptr<ImGuiLayer>> ImGuiLayer::create(GLFWwindow* window) {
     std::unique_ptr<ImGuiLayer> layer(new ImGuiLayer());
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;  // panel placement comes from code, not from a file written next to the data
+    // Panel placement and sizes are remembered per user ($XDG_CONFIG_HOME/tessera/imgui.ini, else
+    // ~/.config/tessera/imgui.ini), never in the project's folders; without a home they come from code.
+    layer->mIniPath = settingsPath();
+    io.IniFilename = layer->mIniPath.empty() ? nullptr : layer->mIniPath.c_str();
     ImGui::StyleColorsDark();
     ImGui::GetStyle().WindowRounding = 4.0f;
     // Installs its callbacks and chains the ones the window context set (scroll), so both see the input.
@@ -44,5 +62,6 @@ void ImGuiLayer::endFrame(gl::StateTracker& state) {
 
 bool ImGuiLayer::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
 bool ImGuiLayer::wantsKeyboard() const { return ImGui::GetIO().WantCaptureKeyboard; }
+bool ImGuiLayer::wantsTextInput() const { return ImGui::GetIO().WantTextInput; }
 
 }  // namespace tessera::ui

@@ -6,10 +6,6 @@
 
 namespace tessera::ui {
 
-namespace {
-
-// Returns {changed, shadowLayoutChanged}.
-// `convertedBias`: the depth bias in metres the renderer made of an old `bias` (seeds the new field).
 std::pair<bool, bool> editLight(describe::Light& light, float convertedBias) {
     bool changed = false, layout = false;
     int type = static_cast<int>(light.type);
@@ -60,7 +56,12 @@ std::pair<bool, bool> editLight(describe::Light& light, float convertedBias) {
     return {changed, layout};
 }
 
-}  // namespace
+float convertedDepthBias(render::Renderer& renderer, std::size_t index) {
+    float converted = renderer.scene().lights[index].shadow.depthBias;
+    for (const render::ShadowSlot& s : renderer.shadows().slots())
+        if (s.lightIndex == static_cast<int>(index)) converted = s.depthBias;
+    return converted;
+}
 
 bool editLights(render::Renderer& renderer) {
     describe::SceneDesc& scene = renderer.scene();
@@ -72,10 +73,7 @@ bool editLights(render::Renderer& renderer) {
         const std::string header = (light.name.empty() ? "light " + std::to_string(i) : light.name) + (light.shadow.enabled ? "  (shadow)" : "");
         ImGui::SetNextItemOpen(i == 0, ImGuiCond_FirstUseEver);  // the first light open shows what can be edited
         if (ImGui::TreeNode("light", "%s", header.c_str())) {
-            float converted = light.shadow.depthBias;
-            for (const render::ShadowSlot& s : renderer.shadows().slots())
-                if (s.lightIndex == static_cast<int>(i)) converted = s.depthBias;
-            const auto [c, l] = editLight(light, converted);
+            const auto [c, l] = editLight(light, convertedDepthBias(renderer, i));
             changed = changed || c;
             layout = layout || l;
             ImGui::TreePop();

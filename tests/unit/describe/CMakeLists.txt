@@ -10,6 +10,7 @@ add_executable(tessera_describe_tests
   material_test.cpp
   variant_test.cpp
   yaml_patch_test.cpp
+  yaml_edit_test.cpp
   inheritance_test.cpp
   axes_test.cpp
   scene_desc_test.cpp

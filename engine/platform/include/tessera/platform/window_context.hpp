@@ -10,7 +10,7 @@ struct GLFWwindow;  // for ImGui's GLFW backend in engine/ui; nothing outside th
 
 namespace tessera::platform {
 
-enum class Key { W, A, S, D, Q, E, Shift, Escape, F1, F5, Space, Count };
+enum class Key { W, A, S, D, Q, E, Shift, Escape, F1, F5, Space, F12, Control, Z, Y, Count };
 
 struct InputState {
     std::array<bool, static_cast<std::size_t>(Key::Count)> down{};
@@ -41,6 +41,7 @@ public:
 
     [[nodiscard]] bool shouldClose() const;
     void requestClose();
+    void cancelClose();  // the close button or Esc was answered "cancel" (unsaved edits)
     void pollEvents();
     void swapBuffers();
     void setVsync(bool on);

@@ -70,6 +70,7 @@ public:
     [[nodiscard]] std::uint64_t reloads() const { return mReloads; }
     // Increments when library and renderer were replaced: any pointer into the old ones is gone.
     [[nodiscard]] std::uint64_t generation() const { return mGeneration; }
+    [[nodiscard]] const asset::AssetRoots& roots() const { return mOptions.roots; }
     // The folders a watcher should watch for this reloader: the asset root's data/ and shaders/.
     [[nodiscard]] std::vector<std::string> watchFolders() const;
 

@@ -34,6 +34,7 @@ struct RenderObject {
     bool castShadows = true;
     bool animated = false;  // its effect or its model's animation moves it with time (re-rendered into shadows every frame)
     int slot = 0;           // index of its block in the render world's object buffer
+    int object = -1;        // the scene object that places it (index into the scene's objects)
     int instance = -1;      // the model instance it belongs to (Renderer::models()), -1 for none
     int node = -1;          // the node of that model that places it
 };
@@ -102,6 +103,9 @@ public:
     [[nodiscard]] const describe::PipelineDesc& pipeline() const { return mPipeline; }
     [[nodiscard]] describe::PipelineDesc& pipeline() { return mPipeline; }
     [[nodiscard]] std::vector<RenderObject>& objects() { return mObjects; }
+    // After scene().objects[object].transform changed (an editor): its render objects follow it. Objects that
+    // place a model follow every frame anyway.
+    void transformChanged(std::size_t object);
     [[nodiscard]] const std::vector<ModelInstance>& models() const { return mModels; }
     // Files whose change means a rebuild of the scene: the scene, its pipeline, the environment image, model
     // files and their buffers (resolved; hot reload compares them).

@@ -1,4 +1,5 @@
 #pragma once
+#include <string>
 // Dear ImGui on a GLFW window: context, platform and renderer backends, one frame at a time. The UI draws over
 // whatever is bound when endFrame() runs (the default framebuffer, after the scene was blitted there).
 #include <memory>
@@ -24,11 +25,17 @@ public:
     // The UI has the mouse or keyboard (a hovered panel, a text field): the camera should not react.
     [[nodiscard]] bool wantsMouse() const;
     [[nodiscard]] bool wantsKeyboard() const;
+    // A text field is being typed into: shortcuts (Ctrl+Z, F12) are the field's.
+    [[nodiscard]] bool wantsTextInput() const;
+    // Where the panel layout is remembered (empty: nowhere).
+    [[nodiscard]] static std::string settingsPath();
+    [[nodiscard]] const std::string& iniPath() const { return mIniPath; }
 
 private:
     ImGuiLayer() = default;
     bool mPlatformReady = false;
     bool mRendererReady = false;
+    std::string mIniPath;
 };
 
 }  // namespace tessera::ui

@@ -21,6 +21,12 @@ public:
     void reapply(effect::Library& library);
     [[nodiscard]] std::size_t count(const std::string& materialKey) const;
     [[nodiscard]] bool empty() const { return mEdits.empty(); }
+    // Keys of the materials with unsaved edits.
+    [[nodiscard]] std::vector<std::string> materials() const {
+        std::vector<std::string> keys;
+        for (const auto& [key, values] : mEdits) keys.push_back(key);
+        return keys;
+    }
     void forget(const std::string& materialKey) { mEdits.erase(materialKey); }
     // Only materials loaded from a material file can be saved (pipeline passes and model-derived ones have none).
     [[nodiscard]] static bool saveable(const std::string& materialKey);

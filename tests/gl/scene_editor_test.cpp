@@ -1,0 +1,130 @@
+// The scene editor on a real renderer (ui/scene_editor.hpp): moving an object and retuning a light show in
+// the frame, undo and redo give back the very same frames, saving writes the file that reloads to the same
+// frame, and the history survives that reload.
+#if TESSERA_HAVE_UI
+#include <filesystem>
+
+#include "gl_fixture.hpp"
+#include "tessera/core/text.hpp"
+#include "tessera/render/hot_reload.hpp"
+#include "tessera/ui/scene_editor.hpp"
+
+namespace tessera::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+int differingPixels(const asset::ImageData& a, const asset::ImageData& b) {
+    if (a.bytes.size() != b.bytes.size()) return -1;
+    int n = 0;
+    for (std::size_t i = 0; i < a.bytes.size(); i += 4)
+        if (a.bytes[i] != b.bytes[i] || a.bytes[i + 1] != b.bytes[i + 1] || a.bytes[i + 2] != b.bytes[i + 2]) ++n;
+    return n;
+}
+
+class SceneEditorGl : public GlTest {
+protected:
+    void SetUp() override {
+        GlTest::SetUp();
+        mDir = fs::temp_directory_path() / "tessera_scene_editor";
+        fs::remove_all(mDir);
+        fs::create_directories(mDir);
+        // The anti-aliasing test's scene, with comments, in a scratch folder (saving must not touch the project).
+        std::string text = readTextFile("tests/data/scenes/aa_edges.scene.yaml").value_or("");
+        ASSERT_FALSE(text.empty());
+        text = "# An editor test scene: this comment must survive saving.\n" + text;
+        text.replace(text.find("  - name: ball"), 14, "  - name: ball   # the one that moves");
+        mScene = (mDir / "edit.scene.yaml").string();
+        ASSERT_TRUE(writeFileAtomically(mScene, text));
+        asset::AssetRoots roots = GlTest::roots();
+        roots.allowFolderOf(mScene);
+        mReloader = std::make_unique<render::HotReloader>(render::HotReloadOptions{roots, effect::capabilitiesOf(headless().device), mScene}, logger());
+        ASSERT_TRUE(mReloader->load());
+        attach();
+    }
+    void TearDown() override {
+        mReloader.reset();
+        fs::remove_all(mDir);
+        GlTest::TearDown();
+    }
+    void attach() { mEditor.attach(mReloader->renderer(), mReloader->generation(), mReloader->roots()); }
+    asset::ImageData frame() {
+        render::Renderer* r = mReloader->renderer();
+        if (!r) return {};
+        r->render({160, 90});
+        return r->readOutput();
+    }
+    // Everything from the files again, as F5 does.
+    void reloadAll() {
+        asset::FileChanges all;
+        all.overflow = true;
+        (void)mReloader->apply(all);
+        attach();
+    }
+    std::size_t objectIndex(const std::string& name) {
+        const auto& objects = mReloader->renderer()->scene().objects;
+        for (std::size_t i = 0; i < objects.size(); ++i)
+            if (objects[i].name == name) return i;
+        ADD_FAILURE() << "no object " << name;
+        return 0;
+    }
+
+    fs::path mDir;
+    std::string mScene;
+    std::unique_ptr<render::HotReloader> mReloader;
+    ui::SceneEditor mEditor;
+};
+
+TEST_F(SceneEditorGl, UndoRedoAndSaveGiveBackTheSameFramesThroughAReload) {
+    const asset::ImageData original = frame();
+    const std::size_t ball = objectIndex("ball");
+    describe::Transform moved = mReloader->renderer()->scene().objects[ball].transform;
+    // A drag over several frames: one undo step.
+    for (int step = 1; step <= 4; ++step) {
+        moved.position.x -= 0.25f;
+        mEditor.setTransform(ball, moved);
+        (void)frame();
+    }
+    EXPECT_EQ(mEditor.history().size(), 1u);
+    const asset::ImageData afterMove = frame();
+    EXPECT_GT(differingPixels(original, afterMove), 200) << "the ball did not move in the frame";
+    describe::Light sun = mReloader->renderer()->scene().lights[0];
+    sun.power *= 0.5f;
+    mEditor.setLight(0, sun, false);
+    const asset::ImageData afterLight = frame();
+    EXPECT_GT(differingPixels(afterMove, afterLight), 1000) << "the sun's power did not change the frame";
+    EXPECT_TRUE(mEditor.dirty());
+
+    ASSERT_TRUE(mEditor.undo());
+    EXPECT_EQ(differingPixels(frame(), afterMove), 0);
+    ASSERT_TRUE(mEditor.undo());
+    EXPECT_EQ(differingPixels(frame(), original), 0) << "undo must give back the very same frame";
+    EXPECT_FALSE(mEditor.dirty());
+    ASSERT_TRUE(mEditor.redo());
+    ASSERT_TRUE(mEditor.redo());
+    EXPECT_EQ(differingPixels(frame(), afterLight), 0);
+
+    // Saved, then reloaded from the file (a new renderer): the same frame, the comments kept.
+    const Diagnostics saved = mEditor.save();
+    ASSERT_FALSE(saved.hasErrors()) << saved.str();
+    EXPECT_FALSE(mEditor.dirty());
+    const std::string text = readTextFile(mScene).value_or("");
+    EXPECT_NE(text.find("# An editor test scene: this comment must survive saving."), std::string::npos);
+    EXPECT_NE(text.find("  - name: ball   # the one that moves"), std::string::npos) << text;
+    const std::uint64_t generation = mReloader->generation();
+    reloadAll();
+    ASSERT_GT(mReloader->generation(), generation) << "the scene was not rebuilt from its file";
+    EXPECT_EQ(differingPixels(frame(), afterLight), 0) << "the saved file does not reload to the edited frame";
+
+    // The history outlives the reload: undo still works on the new renderer, and unsaved edits survive another.
+    ASSERT_TRUE(mEditor.undo());
+    EXPECT_EQ(differingPixels(frame(), afterMove), 0);
+    EXPECT_TRUE(mEditor.dirty());
+    reloadAll();
+    EXPECT_TRUE(mEditor.dirty());
+    EXPECT_EQ(differingPixels(frame(), afterMove), 0) << "unsaved edits were lost in a reload";
+}
+
+}  // namespace
+}  // namespace tessera::testing
+#endif
