@@ -125,6 +125,57 @@ TEST_F(SceneEditorGl, UndoRedoAndSaveGiveBackTheSameFramesThroughAReload) {
     EXPECT_EQ(differingPixels(frame(), afterMove), 0) << "unsaved edits were lost in a reload";
 }
 
+// An artist's small scene without a text editor: primitives and a model added, an object deleted, a light
+// added; every step undoes to the frame before it, and the saved file reloads to the edited frame.
+TEST_F(SceneEditorGl, ObjectsAndLightsAddedAndDeletedUndoAndSaveExactly) {
+    const asset::ImageData original = frame();
+    const std::size_t objects = mReloader->renderer()->scene().objects.size();
+    ASSERT_FALSE(mEditor.addObject(mEditor.newObject(describe::MeshKind::Box, {0.0f, 1.7f, 0.8f}, "data/materials/wood.material.yaml")).hasErrors());
+    const asset::ImageData withBox = frame();
+    EXPECT_GT(differingPixels(original, withBox), 100);
+    ASSERT_FALSE(mEditor.addObject(mEditor.newObject(describe::MeshKind::Model, {-0.4f, 0.2f, 1.0f}, "data/materials/pastry.material.yaml",
+                                                     "data/models/pastry.obj"))
+                     .hasErrors());
+    const asset::ImageData withModel = frame();
+    EXPECT_GT(differingPixels(withBox, withModel), 30);
+    EXPECT_EQ(mReloader->renderer()->scene().objects.size(), objects + 2);
+    mEditor.removeObject(objectIndex("rod"));
+    const asset::ImageData withoutRod = frame();
+    EXPECT_GT(differingPixels(withModel, withoutRod), 20);
+    mEditor.addLight(mEditor.newLight(describe::LightType::Point, {0.5f, 2.0f, 2.0f}));
+    const asset::ImageData lit = frame();
+    EXPECT_GT(differingPixels(withoutRod, lit), 500);
+    // A material that does not load: nothing changes, and nothing is recorded.
+    const std::size_t steps = mEditor.history().size();
+    EXPECT_TRUE(mEditor.addObject(mEditor.newObject(describe::MeshKind::Sphere, {}, "data/materials/missing.material.yaml")).hasErrors());
+    EXPECT_EQ(mEditor.history().size(), steps);
+    EXPECT_EQ(differingPixels(frame(), lit), 0);
+
+    for (const asset::ImageData* expected : {&withoutRod, &withModel, &withBox, &original}) {
+        ASSERT_TRUE(mEditor.undo());
+        EXPECT_EQ(differingPixels(frame(), *expected), 0) << "after undoing " << mEditor.history().redoLabel();
+    }
+    while (mEditor.redo()) {}
+    EXPECT_EQ(differingPixels(frame(), lit), 0);
+
+    const Diagnostics saved = mEditor.save();
+    ASSERT_FALSE(saved.hasErrors()) << saved.str();
+    const std::string text = readTextFile(mScene).value_or("");
+    EXPECT_EQ(text.find("name: rod"), std::string::npos) << text;
+    EXPECT_NE(text.find("  - name: box 2\n    mesh: {type: box, size: [1, 1, 1]}"), std::string::npos) << text;
+    EXPECT_NE(text.find("name: pastry"), std::string::npos);
+    EXPECT_NE(text.find("name: point light"), std::string::npos);
+    reloadAll();
+    EXPECT_EQ(differingPixels(frame(), lit), 0) << "the saved file does not reload to the edited frame";
+    EXPECT_FALSE(mEditor.dirty());
+    // Undo across the reload still takes the light out again.
+    ASSERT_TRUE(mEditor.undo());
+    EXPECT_EQ(differingPixels(frame(), withoutRod), 0);
+    // Unsaved structure survives a reload too.
+    reloadAll();
+    EXPECT_EQ(differingPixels(frame(), withoutRod), 0);
+}
+
 }  // namespace
 }  // namespace tessera::testing
 #endif

@@ -49,19 +49,9 @@ Result<std::unique_ptr<Renderer>> Renderer::create(effect::Library& library, gl:
     return Result<std::unique_ptr<Renderer>>(std::move(renderer), std::move(d));
 }
 
-Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipelineOverride, int camera) {
-    Diagnostics d;
-    auto sceneDesc = describe::loadScene(scenePath, mLibrary.roots(), camera);
-    if (!sceneDesc) return sceneDesc.diagnostics();
-    d.append(sceneDesc.diagnostics());  // warnings (e.g. an old shadow bias key)
-    mScene = sceneDesc.take();
-    if (!pipelineOverride.empty()) mScene.pipeline = pipelineOverride;
-    auto pipeline = loadPipeline(mScene.pipeline, mLibrary.roots());
-    if (!pipeline) return pipeline.diagnostics();
-    mPipeline = pipeline.take();
-
-    // Objects place meshes; procedural meshes of equal parameters are one mesh (so their objects can be
-    // drawn instanced), model meshes are uploaded once per model.
+// Objects place meshes; procedural meshes of equal parameters are one mesh (so their objects can be drawn
+// instanced), model meshes are uploaded once per model.
+void Renderer::buildObject(std::size_t index, Diagnostics& d) {
     auto placeObject = [&](const describe::Object& o, const GpuMesh* mesh, effect::Material* material) {
         const bool tessellated = material->effect().desc().tessellated();
         if (tessellated != mesh->patches) {
@@ -97,50 +87,60 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     auto addObject = [&](const describe::Object& o, const asset::MeshData& mesh, effect::Material* material) {
         if (const GpuMesh* uploaded = upload(o, mesh)) placeObject(o, uploaded, material);
     };
-    std::map<std::string, const GpuMesh*> procedural;  // by parameters (scene::meshKey)
+    const describe::Object& o = mScene.objects[index];
+    if (o.model) {
+        loadModel(index, d);
+        return;
+    }
+    auto material = mLibrary.material(o.material);
+    d.append(material.diagnostics());
+    if (!material) {
+        d.add({Severity::Note, o.materialPos, "while loading material of object '" + o.name + "'", {}, {}});
+        return;
+    }
+    if (o.mesh.kind != describe::MeshKind::Model) {
+        const std::string key = scene::meshKey(o.mesh);
+        auto [it, inserted] = mProcedural.try_emplace(key, nullptr);
+        if (inserted) it->second = upload(o, scene::makeMesh(o.mesh));
+        if (it->second) placeObject(o, it->second, *material);
+        return;
+    }
+    auto model = asset::importModel(mLibrary.roots().resolve(o.mesh.model), {.roots = &mLibrary.roots()});
+    if (!model) {
+        for (const Diagnostic& diag : model.diagnostics().items())
+            d.add({diag.severity, o.mesh.pos, "cannot load model '" + o.mesh.model + "': " + diag.message, {diag.pos}, {}});
+        return;
+    }
+    mSceneFiles.insert(mSceneFiles.end(), model->files.begin(), model->files.end());
+    for (const asset::EmbeddedImage& image : model->images) mLibrary.textures().addEmbedded(image);
+    std::vector<int> meshMaterial;
+    const std::vector<asset::MeshData> meshes = model->flattened(meshMaterial);
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
+        effect::Material* used = *material;
+        const int materialIndex = meshMaterial[i];
+        if (materialIndex >= 0 && static_cast<std::size_t>(materialIndex) < model->materials.size()) {
+            auto derived = mLibrary.modelMaterial(o.material, model->materials[static_cast<std::size_t>(materialIndex)]);
+            d.append(derived.diagnostics());
+            if (derived) used = *derived;
+        }
+        addObject(o, meshes[i], used);
+    }
+}
+
+Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipelineOverride, int camera) {
+    Diagnostics d;
+    auto sceneDesc = describe::loadScene(scenePath, mLibrary.roots(), camera);
+    if (!sceneDesc) return sceneDesc.diagnostics();
+    d.append(sceneDesc.diagnostics());  // warnings (e.g. an old shadow bias key)
+    mScene = sceneDesc.take();
+    if (!pipelineOverride.empty()) mScene.pipeline = pipelineOverride;
+    auto pipeline = loadPipeline(mScene.pipeline, mLibrary.roots());
+    if (!pipeline) return pipeline.diagnostics();
+    mPipeline = pipeline.take();
 
     mSceneFiles = {mLibrary.roots().resolve(scenePath), mLibrary.roots().resolve(mScene.pipeline)};
     if (mScene.environment.source == EnvironmentSource::Image) mSceneFiles.push_back(mLibrary.roots().resolve(mScene.environment.image));
-    for (std::size_t i = 0; i < mScene.objects.size(); ++i) {
-        const describe::Object& o = mScene.objects[i];
-        if (o.model) {
-            loadModel(i, d);
-            continue;
-        }
-        auto material = mLibrary.material(o.material);
-        d.append(material.diagnostics());
-        if (!material) {
-            d.add({Severity::Note, o.materialPos, "while loading material of object '" + o.name + "'", {}, {}});
-            continue;
-        }
-        if (o.mesh.kind != describe::MeshKind::Model) {
-            const std::string key = scene::meshKey(o.mesh);
-            auto [it, inserted] = procedural.try_emplace(key, nullptr);
-            if (inserted) it->second = upload(o, scene::makeMesh(o.mesh));
-            if (it->second) placeObject(o, it->second, *material);
-            continue;
-        }
-        auto model = asset::importModel(mLibrary.roots().resolve(o.mesh.model), {.roots = &mLibrary.roots()});
-        if (!model) {
-            for (const Diagnostic& diag : model.diagnostics().items())
-                d.add({diag.severity, o.mesh.pos, "cannot load model '" + o.mesh.model + "': " + diag.message, {diag.pos}, {}});
-            continue;
-        }
-        mSceneFiles.insert(mSceneFiles.end(), model->files.begin(), model->files.end());
-        for (const asset::EmbeddedImage& image : model->images) mLibrary.textures().addEmbedded(image);
-        std::vector<int> meshMaterial;
-        const std::vector<asset::MeshData> meshes = model->flattened(meshMaterial);
-        for (std::size_t i = 0; i < meshes.size(); ++i) {
-            effect::Material* used = *material;
-            const int materialIndex = meshMaterial[i];
-            if (materialIndex >= 0 && static_cast<std::size_t>(materialIndex) < model->materials.size()) {
-                auto derived = mLibrary.modelMaterial(o.material, model->materials[static_cast<std::size_t>(materialIndex)]);
-                d.append(derived.diagnostics());
-                if (derived) used = *derived;
-            }
-            addObject(o, meshes[i], used);
-        }
-    }
+    for (std::size_t i = 0; i < mScene.objects.size(); ++i) buildObject(i, d);
     if (mScene.modelView.active) viewModel(d);
     mPostMaterials.assign(mPipeline.passes.size(), nullptr);
     for (std::size_t i = 0; i < mPipeline.passes.size(); ++i) {
@@ -193,6 +193,94 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     if (mPipeline.postFormAuto) mPipeline.computeByDefault = choice.computePost;
     if (mPipeline.depthPrepassAuto) mPipeline.depthPrepass = choice.depthPrepass;
     mLogger.debug(choice.why);
+    return d;
+}
+
+Diagnostics Renderer::insertObject(std::size_t index, describe::Object object) {
+    index = std::min(index, mScene.objects.size());
+    auto shift = [&](int by) {
+        for (RenderObject& r : mObjects)
+            if (r.object >= static_cast<int>(index)) r.object += by;
+        for (ModelInstance& m : mModels)
+            if (m.object >= index) m.object = static_cast<std::size_t>(static_cast<long>(m.object) + by);
+    };
+    shift(1);
+    mScene.objects.insert(mScene.objects.begin() + static_cast<std::ptrdiff_t>(index), std::move(object));
+    const std::size_t objects = mObjects.size(), models = mModels.size(), lights = mScene.lights.size();
+    Diagnostics d;
+    buildObject(index, d);
+    if (d.hasErrors()) {  // as it was: nothing of the object stays
+        mObjects.resize(objects);
+        mModels.resize(models);
+        mScene.lights.resize(lights);
+        mScene.objects.erase(mScene.objects.begin() + static_cast<std::ptrdiff_t>(index));
+        shift(-1);
+        return d;
+    }
+    if (mModels.size() > models) poseModels(0.0f);
+    d.append(rebuildWorld(mScene.lights.size() != lights));
+    return d;
+}
+
+void Renderer::removeObject(std::size_t index) {
+    if (index >= mScene.objects.size()) return;
+    // Its model's lights leave the scene's lights; the other models' light indices close the gap.
+    std::vector<std::size_t> lightsGone;
+    std::vector<int> newInstance(mModels.size(), -1);
+    std::vector<ModelInstance> kept;
+    for (std::size_t m = 0; m < mModels.size(); ++m) {
+        if (mModels[m].object == index) {
+            for (const auto& [light, l] : mModels[m].lights) lightsGone.push_back(light);
+            continue;
+        }
+        newInstance[m] = static_cast<int>(kept.size());
+        kept.push_back(std::move(mModels[m]));
+    }
+    mModels = std::move(kept);
+    std::sort(lightsGone.rbegin(), lightsGone.rend());
+    for (const std::size_t light : lightsGone) mScene.lights.erase(mScene.lights.begin() + static_cast<std::ptrdiff_t>(light));
+    for (ModelInstance& m : mModels) {
+        if (m.object > index) --m.object;
+        for (auto& [light, l] : m.lights)
+            light -= static_cast<std::size_t>(std::count_if(lightsGone.begin(), lightsGone.end(), [&](std::size_t g) { return g < light; }));
+    }
+    std::erase_if(mObjects, [&](const RenderObject& r) { return r.object == static_cast<int>(index); });
+    for (std::size_t i = 0; i < mObjects.size(); ++i) {
+        RenderObject& r = mObjects[i];
+        r.slot = static_cast<int>(i);
+        if (r.object > static_cast<int>(index)) --r.object;
+        if (r.instance >= 0) r.instance = newInstance[static_cast<std::size_t>(r.instance)];
+    }
+    mScene.objects.erase(mScene.objects.begin() + static_cast<std::ptrdiff_t>(index));
+    (void)rebuildWorld(!lightsGone.empty());
+}
+
+void Renderer::insertLight(std::size_t index, describe::Light light) {
+    index = std::min(index, mScene.lights.size());
+    for (ModelInstance& m : mModels)
+        for (auto& [l, modelLight] : m.lights)
+            if (l >= index) ++l;
+    mScene.lights.insert(mScene.lights.begin() + static_cast<std::ptrdiff_t>(index), std::move(light));
+    if (mShadows) mShadows->configure(mScene, mLibrary.viewportLayerSupported());
+}
+
+void Renderer::removeLight(std::size_t index) {
+    if (index >= mScene.lights.size()) return;
+    for (ModelInstance& m : mModels) {
+        std::erase_if(m.lights, [&](const std::pair<std::size_t, int>& l) { return l.first == index; });
+        for (auto& [l, modelLight] : m.lights)
+            if (l > index) --l;
+    }
+    mScene.lights.erase(mScene.lights.begin() + static_cast<std::ptrdiff_t>(index));
+    if (mShadows) mShadows->configure(mScene, mLibrary.viewportLayerSupported());
+}
+
+Diagnostics Renderer::rebuildWorld(bool lightsChanged) {
+    std::vector<const GpuMesh*> meshes;
+    for (const auto& m : mMeshes) meshes.push_back(m.get());
+    Diagnostics d = mWorld.build(mObjects, meshes, mState, &mLibrary);
+    // Shadow caches hash their casters each frame; a new light list needs its maps laid out again.
+    if (lightsChanged && mShadows) mShadows->configure(mScene, mLibrary.viewportLayerSupported());
     return d;
 }
 

@@ -2,6 +2,9 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+#include <filesystem>
+
 #include "tessera/describe/document.hpp"
 #include "tessera/ui/light_editor.hpp"
 
@@ -43,14 +46,7 @@ void SceneEditor::attach(render::Renderer* renderer, std::uint64_t generation, c
     const bool keep = readable && live.path == mScenePath && sameShape(file, mSaved);
     if (keep && mHistory.dirty()) {
         // A reload re-read the files: the unsaved scene edits go back on top.
-        for (std::size_t i = 0; i < live.objects.size() && i < mEdited.objects.size(); ++i) {
-            live.objects[i].transform = mEdited.objects[i].transform;
-            live.objects[i].name = mEdited.objects[i].name;
-            live.objects[i].castShadows = mEdited.objects[i].castShadows;
-            renderer->transformChanged(i);
-        }
-        for (std::size_t i = 0; i < file.lights.size() && i < mEdited.lights.size() && i < live.lights.size(); ++i) live.lights[i] = mEdited.lights[i];
-        renderer->shadows().configure(live, renderer->shadows().viewportLayerSupported());
+        reapply(file);
         mMessage = "unsaved scene edits kept over the reload";
         mMessageIsError = false;
         mMessageNew = true;
@@ -66,11 +62,233 @@ void SceneEditor::attach(render::Renderer* renderer, std::uint64_t generation, c
     }
     mScenePath = readable ? live.path : std::string();
     mSceneFile = readable ? roots.resolve(live.path) : std::string();
+    mMaterialsFolder = roots.resolve("data/materials");
     mSaved = std::move(file);
     mFileLights = mSaved.lights.size();
-    mOrigins = editor::SceneOrigins::identity(live.objects.size(), mFileLights, live.lights.size() - std::min(live.lights.size(), mFileLights));
+    if (!keep || !mHistory.dirty())
+        mOrigins = editor::SceneOrigins::identity(live.objects.size(), mFileLights, live.lights.size() - std::min(live.lights.size(), mFileLights));
     if (!keep) mHistory.markSaved();
     remember();
+}
+
+void SceneEditor::reapply(const describe::SceneDesc& file) {
+    render::Renderer& r = *mRenderer;
+    // Structure first: file objects and lights removed in the editor go again, added ones come back at their places.
+    std::vector<bool> keptObjects(file.objects.size(), false), keptLights(file.lights.size(), false);
+    for (const int o : mOrigins.objects)
+        if (o >= 0 && static_cast<std::size_t>(o) < keptObjects.size()) keptObjects[static_cast<std::size_t>(o)] = true;
+    for (const int o : mOrigins.lights)
+        if (o >= 0 && static_cast<std::size_t>(o) < keptLights.size()) keptLights[static_cast<std::size_t>(o)] = true;
+    for (std::size_t i = file.objects.size(); i-- > 0;)
+        if (!keptObjects[i]) r.removeObject(i);
+    for (std::size_t i = file.lights.size(); i-- > 0;)
+        if (!keptLights[i]) r.removeLight(i);
+    for (std::size_t j = 0; j < mOrigins.objects.size() && j < mEdited.objects.size(); ++j)
+        if (mOrigins.objects[j] == editor::kNew) (void)r.insertObject(j, mEdited.objects[j]);
+    for (std::size_t j = 0; j < mOrigins.lights.size() && j < mEdited.lights.size(); ++j)
+        if (mOrigins.lights[j] == editor::kNew) r.insertLight(j, mEdited.lights[j]);
+    // Then the values.
+    describe::SceneDesc& live = r.scene();
+    for (std::size_t i = 0; i < live.objects.size() && i < mEdited.objects.size(); ++i) {
+        live.objects[i].transform = mEdited.objects[i].transform;
+        live.objects[i].name = mEdited.objects[i].name;
+        live.objects[i].castShadows = mEdited.objects[i].castShadows;
+        r.transformChanged(i);
+    }
+    for (std::size_t i = 0; i < live.lights.size() && i < mEdited.lights.size() && i < mOrigins.lights.size(); ++i)
+        if (mOrigins.lights[i] != editor::kNotInFile) live.lights[i] = mEdited.lights[i];
+    r.shadows().configure(live, r.shadows().viewportLayerSupported());
+}
+
+std::string SceneEditor::uniqueName(const std::string& base) const {
+    auto taken = [&](const std::string& name) {
+        for (const describe::Object& o : mRenderer->scene().objects)
+            if (o.name == name) return true;
+        for (const describe::Light& l : mRenderer->scene().lights)
+            if (l.name == name) return true;
+        return false;
+    };
+    if (!taken(base)) return base;
+    for (int n = 2;; ++n)
+        if (!taken(base + " " + std::to_string(n))) return base + " " + std::to_string(n);
+}
+
+describe::Object SceneEditor::newObject(describe::MeshKind kind, const glm::vec3& at, const std::string& material, const std::string& file) const {
+    describe::Object o;
+    o.mesh.kind = kind;
+    o.material = material;
+    o.transform.position = at;
+    switch (kind) {
+        case describe::MeshKind::Sphere: o.mesh.radius = 0.5f; break;
+        case describe::MeshKind::Box: o.mesh.boxSize = glm::vec3(1.0f); break;
+        case describe::MeshKind::Cylinder: o.mesh.radius = 0.4f, o.mesh.height = 1.0f; break;
+        case describe::MeshKind::Model: o.mesh.model = file; break;
+        case describe::MeshKind::PatchGrid: break;
+    }
+    const std::string stem = kind == describe::MeshKind::Model ? std::filesystem::path(file).stem().string() : std::string(enumName(kind));
+    o.name = mRenderer ? uniqueName(stem) : stem;
+    return o;
+}
+
+describe::Light SceneEditor::newLight(describe::LightType type, const glm::vec3& at) const {
+    describe::Light l;
+    l.type = type;
+    l.position = at;
+    l.power = type == describe::LightType::Directional ? 1.0f : 5.0f;
+    l.range = 10.0f;
+    l.attenuation = {1.0f, 0.0f, 0.1f};
+    l.direction = {0.0f, -1.0f, 0.0f};
+    l.name = mRenderer ? uniqueName(std::string(enumName(type)) + " light") : std::string(enumName(type)) + " light";
+    return l;
+}
+
+Diagnostics SceneEditor::insertObject(std::size_t index, const describe::Object& object, int origin) {
+    const std::size_t lights = mRenderer->scene().lights.size();
+    Diagnostics d = mRenderer->insertObject(index, object);
+    if (d.hasErrors()) return d;
+    mOrigins.objects.insert(mOrigins.objects.begin() + static_cast<std::ptrdiff_t>(std::min(index, mOrigins.objects.size())), origin);
+    mOrigins.lights.insert(mOrigins.lights.end(), mRenderer->scene().lights.size() - lights, editor::kNotInFile);  // a model's lights
+    remember();
+    return d;
+}
+
+std::pair<describe::Object, int> SceneEditor::takeObject(std::size_t index) {
+    std::pair<describe::Object, int> taken{mRenderer->scene().objects[index], index < mOrigins.objects.size() ? mOrigins.objects[index] : editor::kNew};
+    // The model's lights leave with it.
+    std::vector<std::size_t> lights;
+    for (const render::ModelInstance& m : mRenderer->models())
+        if (m.object == index)
+            for (const auto& [light, l] : m.lights) lights.push_back(light);
+    std::sort(lights.rbegin(), lights.rend());
+    for (const std::size_t l : lights)
+        if (l < mOrigins.lights.size()) mOrigins.lights.erase(mOrigins.lights.begin() + static_cast<std::ptrdiff_t>(l));
+    mRenderer->removeObject(index);
+    if (index < mOrigins.objects.size()) mOrigins.objects.erase(mOrigins.objects.begin() + static_cast<std::ptrdiff_t>(index));
+    if (mKind == Kind::Object && mIndex >= mRenderer->scene().objects.size()) mKind = Kind::None;
+    remember();
+    return taken;
+}
+
+void SceneEditor::insertLight(std::size_t index, const describe::Light& light, int origin) {
+    mRenderer->insertLight(index, light);
+    mOrigins.lights.insert(mOrigins.lights.begin() + static_cast<std::ptrdiff_t>(std::min(index, mOrigins.lights.size())), origin);
+    remember();
+}
+
+std::pair<describe::Light, int> SceneEditor::takeLight(std::size_t index) {
+    std::pair<describe::Light, int> taken{mRenderer->scene().lights[index], index < mOrigins.lights.size() ? mOrigins.lights[index] : editor::kNew};
+    mRenderer->removeLight(index);
+    if (index < mOrigins.lights.size()) mOrigins.lights.erase(mOrigins.lights.begin() + static_cast<std::ptrdiff_t>(index));
+    if (mKind == Kind::Light && mIndex >= mRenderer->scene().lights.size()) mKind = Kind::None;
+    remember();
+    return taken;
+}
+
+Diagnostics SceneEditor::addObject(describe::Object object) {
+    Diagnostics d;
+    if (!mRenderer) return d;
+    const std::size_t index = mRenderer->scene().objects.size();
+    d = insertObject(index, object, editor::kNew);
+    if (d.hasErrors()) {
+        mMessage = "cannot add '" + object.name + "':\n" + d.str();
+        mMessageIsError = true;
+        mMessageNew = true;
+        return d;
+    }
+    mHistory.record(
+        "add " + object.name, [this, index] { (void)takeObject(index); },
+        [this, index, object] { (void)insertObject(index, object, editor::kNew); });
+    selectObject(index);
+    return d;
+}
+
+Diagnostics SceneEditor::duplicateObject(std::size_t object) {
+    if (!mRenderer || object >= mRenderer->scene().objects.size()) return {};
+    describe::Object copy = mRenderer->scene().objects[object];
+    copy.name = uniqueName(copy.name);
+    copy.transform.position.x += 1.0f;  // beside the original, not inside it
+    return addObject(std::move(copy));
+}
+
+void SceneEditor::removeObject(std::size_t object) {
+    if (!mRenderer || object >= mRenderer->scene().objects.size()) return;
+    auto [taken, origin] = takeObject(object);
+    mHistory.record(
+        "delete " + taken.name, [this, object, taken = taken, origin = origin] { (void)insertObject(object, taken, origin); },
+        [this, object] { (void)takeObject(object); });
+}
+
+void SceneEditor::addLight(describe::Light light) {
+    if (!mRenderer) return;
+    // Before the lights that models bring (they follow the scene file's, in load order).
+    std::size_t index = 0;
+    while (index < mOrigins.lights.size() && mOrigins.lights[index] != editor::kNotInFile) ++index;
+    insertLight(index, light, editor::kNew);
+    mHistory.record(
+        "add " + light.name, [this, index] { (void)takeLight(index); }, [this, index, light] { insertLight(index, light, editor::kNew); });
+    selectLight(index);
+}
+
+void SceneEditor::removeLight(std::size_t light) {
+    if (!mRenderer || light >= mRenderer->scene().lights.size()) return;
+    if (light < mOrigins.lights.size() && mOrigins.lights[light] == editor::kNotInFile) {
+        mMessage = "a model's light is removed with its model (or by 'lights: false' on the object)";
+        mMessageIsError = true;
+        mMessageNew = true;
+        return;
+    }
+    auto [taken, origin] = takeLight(light);
+    mHistory.record(
+        "delete " + taken.name, [this, light, taken = taken, origin = origin] { insertLight(light, taken, origin); },
+        [this, light] { (void)takeLight(light); });
+}
+
+void SceneEditor::setName(std::size_t object, const std::string& name) {
+    if (!mRenderer || object >= mRenderer->scene().objects.size() || mRenderer->scene().objects[object].name == name) return;
+    auto apply = [this, object](const std::string& n) {
+        if (!mRenderer || object >= mRenderer->scene().objects.size()) return;
+        mRenderer->scene().objects[object].name = n;
+        remember();
+    };
+    const std::string before = mRenderer->scene().objects[object].name;
+    apply(name);
+    mHistory.change<std::string>("rename " + before, {}, before, name, apply);
+}
+
+Diagnostics SceneEditor::setMaterial(std::size_t object, const std::string& material) {
+    if (!mRenderer || object >= mRenderer->scene().objects.size()) return {};
+    describe::Object before = mRenderer->scene().objects[object];
+    if (before.material == material || before.model) return {};
+    describe::Object after = before;
+    after.material = material;
+    auto apply = [this, object](const describe::Object& o) {
+        if (!mRenderer || object >= mRenderer->scene().objects.size()) return Diagnostics{};
+        const int origin = object < mOrigins.objects.size() ? mOrigins.objects[object] : editor::kNew;
+        const describe::Object old = takeObject(object).first;
+        Diagnostics d = insertObject(object, o, origin);
+        if (d.hasErrors()) (void)insertObject(object, old, origin);
+        return d;
+    };
+    Diagnostics d = apply(after);
+    if (d.hasErrors()) {
+        mMessage = "cannot use " + material + ":\n" + d.str();
+        mMessageIsError = true;
+        mMessageNew = true;
+        return d;
+    }
+    mHistory.change<describe::Object>("material of " + before.name, {}, before, after, [apply](const describe::Object& o) { (void)apply(o); });
+    selectObject(object);
+    return d;
+}
+
+void SceneEditor::selectObject(std::size_t object) {
+    mKind = Kind::Object;
+    mIndex = object;
+}
+
+void SceneEditor::selectLight(std::size_t light) {
+    mKind = Kind::Light;
+    mIndex = light;
 }
 
 void SceneEditor::remember() {
@@ -153,8 +371,18 @@ Diagnostics SceneEditor::save() {
         const describe::SceneDesc current = editedScene();
         d = editor::saveScene(mSceneFile, mSaved, current, mOrigins);
         if (!d.hasErrors()) {
+            // The file now lists the objects in their order, and the lights that are not a model's.
             mSaved.objects = current.objects;
-            mSaved.lights.assign(current.lights.begin(), current.lights.begin() + static_cast<std::ptrdiff_t>(std::min(mFileLights, current.lights.size())));
+            mSaved.lights.clear();
+            editor::SceneOrigins saved;
+            for (std::size_t i = 0; i < current.objects.size(); ++i) saved.objects.push_back(static_cast<int>(i));
+            for (std::size_t j = 0; j < current.lights.size(); ++j) {
+                const bool model = j < mOrigins.lights.size() && mOrigins.lights[j] == editor::kNotInFile;
+                saved.lights.push_back(model ? editor::kNotInFile : static_cast<int>(mSaved.lights.size()));
+                if (!model) mSaved.lights.push_back(current.lights[j]);
+            }
+            mOrigins = std::move(saved);
+            mFileLights = mSaved.lights.size();
             mSaved.camera = mCamera;
             mHistory.markSaved();
         }
@@ -196,7 +424,8 @@ void SceneEditor::draw(const describe::Camera& view) {
         if (ImGui::TreeNode("lights", "lights (%zu)", scene.lights.size())) {
             for (std::size_t i = 0; i < scene.lights.size(); ++i) {
                 ImGui::PushID(static_cast<int>(i));
-                const std::string label = labelOf(scene.lights[i].name, "light", i) + (i >= mFileLights ? "  (from a model)" : "");
+                const bool model = i < mOrigins.lights.size() && mOrigins.lights[i] == editor::kNotInFile;
+                const std::string label = labelOf(scene.lights[i].name, "light", i) + (model ? "  (from a model)" : "");
                 if (ImGui::Selectable(label.c_str(), mKind == Kind::Light && mIndex == i)) {
                     mKind = Kind::Light;
                     mIndex = i;
@@ -221,9 +450,56 @@ void SceneEditor::draw(const describe::Camera& view) {
         }
     }
     ImGui::EndChild();
+    drawAddMenu(view);
+    ImGui::Separator();
     drawInspector(view);
     // A drag ends when its widget lets go: the next change is a new undo step.
     if (!ImGui::IsAnyItemActive()) mHistory.closeMerge();
+}
+
+void SceneEditor::drawAddMenu(const describe::Camera& view) {
+    // New things go where the player looks: a few metres in front of the view.
+    const glm::vec3 forward = glm::normalize(view.target - view.position);
+    const glm::vec3 at = view.position + forward * 4.0f;
+    if (ImGui::Button("+ object")) ImGui::OpenPopup("add object");
+    ImGui::SameLine();
+    if (ImGui::Button("+ light")) ImGui::OpenPopup("add light");
+    if (ImGui::BeginPopup("add object")) {
+        for (const describe::MeshKind kind : {describe::MeshKind::Sphere, describe::MeshKind::Box, describe::MeshKind::Cylinder})
+            if (ImGui::Selectable(std::string(enumName(kind)).c_str())) (void)addObject(newObject(kind, at, mNewMaterial));
+        ImGui::Separator();
+        ImGui::SetNextItemWidth(220.0f);
+        ImGui::InputText("##model", mModelPath, sizeof mModelPath);
+        ImGui::SameLine();
+        if (ImGui::Button("add model")) {
+            const std::string file = mModelPath;
+            const bool gltf = file.ends_with(".gltf") || file.ends_with(".glb");
+            describe::Object o = newObject(describe::MeshKind::Model, at, mNewMaterial, file);
+            if (gltf) {  // a glTF scene: its own node tree and PBR materials
+                o.model = describe::ModelPlacement{};
+                o.model->file = file;
+                o.material.clear();
+            }
+            (void)addObject(std::move(o));
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::TextDisabled("new primitives use %s", mNewMaterial.c_str());
+        ImGui::EndPopup();
+    }
+    if (ImGui::BeginPopup("add light")) {
+        for (const describe::LightType type : {describe::LightType::Point, describe::LightType::Spot, describe::LightType::Directional})
+            if (ImGui::Selectable(std::string(enumName(type)).c_str())) addLight(newLight(type, at + glm::vec3(0.0f, 2.0f, 0.0f)));
+        ImGui::EndPopup();
+    }
+    if (mKind == Kind::Object || (mKind == Kind::Light && mIndex < mOrigins.lights.size() && mOrigins.lights[mIndex] != editor::kNotInFile)) {
+        ImGui::SameLine();
+        if (mKind == Kind::Object && ImGui::Button("duplicate")) (void)duplicateObject(mIndex);
+        ImGui::SameLine();
+        if (ImGui::Button("delete")) {
+            if (mKind == Kind::Object) removeObject(mIndex);
+            else removeLight(mIndex);
+        }
+    }
 }
 
 void SceneEditor::drawInspector(const describe::Camera& view) {
@@ -252,15 +528,15 @@ void SceneEditor::drawInspector(const describe::Camera& view) {
         }
         case Kind::Light: {
             if (mIndex >= scene.lights.size()) break;
-            if (mIndex >= mFileLights) ImGui::TextDisabled("a model's light: edits are live only (the model file places it)");
+            if (mIndex < mOrigins.lights.size() && mOrigins.lights[mIndex] == editor::kNotInFile)
+                ImGui::TextDisabled("a model's light: edits are live only (the model file places it)");
             describe::Light l = scene.lights[mIndex];
             char name[128] = {};
             l.name.copy(name, sizeof name - 1);
-            if (ImGui::InputText("name", name, sizeof name, ImGuiInputTextFlags_EnterReturnsTrue) || ImGui::IsItemDeactivatedAfterEdit()) {
-                if (l.name != name) {
-                    l.name = name;
-                    setLight(mIndex, l, false);
-                }
+            ImGui::InputText("name", name, sizeof name);
+            if (ImGui::IsItemDeactivatedAfterEdit() && l.name != name) {
+                l.name = name;
+                setLight(mIndex, l, false);
             }
             const auto [changed, layout] = editLight(l, convertedDepthBias(*mRenderer, mIndex));
             (void)layout;  // setLight re-lays the shadow maps out when needed
@@ -270,13 +546,38 @@ void SceneEditor::drawInspector(const describe::Camera& view) {
         case Kind::Object: {
             if (mIndex >= scene.objects.size()) break;
             const describe::Object& o = scene.objects[mIndex];
-            ImGui::TextDisabled("%s", o.model ? ("model " + o.model->file).c_str() : (std::string(enumName(o.mesh.kind)) + "  " + o.material).c_str());
-            describe::Transform t = o.transform;
+            char name[128] = {};
+            o.name.copy(name, sizeof name - 1);
+            ImGui::InputText("name", name, sizeof name);
+            if (ImGui::IsItemDeactivatedAfterEdit()) setName(mIndex, name);
+            ImGui::TextDisabled("%s", o.model ? ("model " + o.model->file).c_str() : std::string(enumName(o.mesh.kind)).c_str());
+            if (!o.model) {
+                // Every material file under data/materials, as a list to pick from.
+                if (ImGui::BeginCombo("material", o.material.c_str())) {
+                    std::error_code ec;
+                    const std::filesystem::path root = mMaterialsFolder;
+                    std::vector<std::string> files;
+                    for (auto it = std::filesystem::recursive_directory_iterator(root, ec); !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec))
+                        if (it->path().string().ends_with(".material.yaml"))
+                            files.push_back("data/materials/" + std::filesystem::relative(it->path(), root, ec).generic_string());
+                    std::sort(files.begin(), files.end());
+                    for (const std::string& f : files)
+                        if (ImGui::Selectable(f.c_str(), f == o.material)) {
+                            const std::size_t i = mIndex;
+                            mNewMaterial = f;
+                            (void)setMaterial(i, f);
+                        }
+                    ImGui::EndCombo();
+                }
+                if (mIndex >= scene.objects.size()) break;
+            }
+            const describe::Object& current = scene.objects[mIndex];  // setMaterial rebuilt the list
+            describe::Transform t = current.transform;
             bool changed = ImGui::DragFloat3("position", &t.position.x, 0.02f);
             changed = ImGui::DragFloat3("rotation", &t.rotationDegrees.x, 0.5f, -360.0f, 360.0f, "%.1f deg") || changed;
             changed = ImGui::DragFloat3("scale", &t.scale.x, 0.01f, 1e-3f, 1e3f) || changed;
             if (changed) setTransform(mIndex, t);
-            bool casts = o.castShadows;
+            bool casts = current.castShadows;
             if (ImGui::Checkbox("casts shadows", &casts)) {
                 const std::size_t i = mIndex;
                 auto apply = [this, i](const bool& v) {
@@ -287,7 +588,7 @@ void SceneEditor::drawInspector(const describe::Camera& view) {
                     remember();
                 };
                 apply(casts);
-                mHistory.change<bool>("shadows of " + labelOf(o.name, "object", i), {}, !casts, casts, apply);
+                mHistory.change<bool>("shadows of " + labelOf(current.name, "object", i), {}, !casts, casts, apply);
             }
             break;
         }

@@ -2,6 +2,7 @@
 // Runs a pipeline over a scene: shadow maps, scene queues, post stages, UI hook. Everything it draws comes
 // from the effect library; the renderer itself names no shader.
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -106,6 +107,14 @@ public:
     // After scene().objects[object].transform changed (an editor): its render objects follow it. Objects that
     // place a model follow every frame anyway.
     void transformChanged(std::size_t object);
+    // Editors: an object put into the scene at `index` (at most the object count), built as a load builds it
+    // (mesh, material, a model with its lights); with errors nothing of it stays. removeObject takes one out
+    // with what it placed. Either rebuilds the render world's buffers.
+    [[nodiscard]] Diagnostics insertObject(std::size_t index, describe::Object object);
+    void removeObject(std::size_t index);
+    // Editors: a light put into the scene's lights at `index`, or taken out (shadow maps laid out again).
+    void insertLight(std::size_t index, describe::Light light);
+    void removeLight(std::size_t index);
     [[nodiscard]] const std::vector<ModelInstance>& models() const { return mModels; }
     // Files whose change means a rebuild of the scene: the scene, its pipeline, the environment image, model
     // files and their buffers (resolved; hot reload compares them).
@@ -135,6 +144,8 @@ private:
     Renderer(effect::Library& library, gl::StateTracker& state, const Logger& logger);
     Diagnostics load(const std::string& scenePath, const std::string& pipelineOverride, int camera);
     void loadModel(std::size_t objectIndex, Diagnostics& d);
+    void buildObject(std::size_t index, Diagnostics& d);
+    Diagnostics rebuildWorld(bool lightsChanged);
     void poseModels(float time);
     void viewModel(Diagnostics& d);
     // The light buffer and block for this frame; `assign` also lists each cluster's lights (clustered lighting).
@@ -153,6 +164,7 @@ private:
     describe::SceneDesc mScene;
     describe::PipelineDesc mPipeline;
     std::vector<std::unique_ptr<GpuMesh>> mMeshes;
+    std::map<std::string, const GpuMesh*> mProcedural;  // procedural meshes by parameters (scene::meshKey): one mesh, drawn instanced
     std::vector<RenderObject> mObjects;
     std::vector<ModelInstance> mModels;
     std::vector<std::string> mSceneFiles;

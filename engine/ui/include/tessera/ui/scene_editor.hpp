@@ -33,9 +33,34 @@ public:
     void setTransform(std::size_t object, const describe::Transform& to, bool merge = true);
     void setLight(std::size_t light, const describe::Light& to, bool merge = true);
     void setSceneCamera(const describe::Camera& to);
+    void setName(std::size_t object, const std::string& name);
+    // Another material for an object (its render objects are built again); errors leave it as it was.
+    [[nodiscard]] Diagnostics setMaterial(std::size_t object, const std::string& material);
+    // Objects and lights added, duplicated or removed; each one undo step, selected when added.
+    [[nodiscard]] Diagnostics addObject(describe::Object object);
+    [[nodiscard]] Diagnostics duplicateObject(std::size_t object);
+    void removeObject(std::size_t object);
+    void addLight(describe::Light light);
+    void removeLight(std::size_t light);
+    // A primitive mesh (sphere, box, cylinder) or a model file (kind Model, `file`) at `at`, named uniquely.
+    [[nodiscard]] describe::Object newObject(describe::MeshKind kind, const glm::vec3& at, const std::string& material, const std::string& file = {}) const;
+    [[nodiscard]] describe::Light newLight(describe::LightType type, const glm::vec3& at) const;
+    // The selection (outliner, picking): objects and lights by index.
+    void selectObject(std::size_t object);
+    void selectLight(std::size_t light);
+    [[nodiscard]] int selectedObject() const { return mKind == Kind::Object ? static_cast<int>(mIndex) : -1; }
 
 private:
     void drawInspector(const describe::Camera& view);
+    void drawAddMenu(const describe::Camera& view);
+    // The structural steps, with the origins kept parallel (undo and redo call these).
+    Diagnostics insertObject(std::size_t index, const describe::Object& object, int origin);
+    std::pair<describe::Object, int> takeObject(std::size_t index);
+    void insertLight(std::size_t index, const describe::Light& light, int origin);
+    std::pair<describe::Light, int> takeLight(std::size_t index);
+    // After a reload re-read the file: the unsaved structure and values back on top of the new renderer.
+    void reapply(const describe::SceneDesc& file);
+    [[nodiscard]] std::string uniqueName(const std::string& base) const;
     void remember();  // copies the edited state (re-applied after a reload)
     [[nodiscard]] describe::SceneDesc editedScene() const;
 
@@ -43,6 +68,7 @@ private:
     std::uint64_t mGeneration = ~std::uint64_t{0};
     std::string mScenePath;          // as the scene names itself (messages)
     std::string mSceneFile;          // resolved (what is written)
+    std::string mMaterialsFolder;    // data/materials, resolved: the material list
     describe::SceneDesc mSaved;      // the scene as its file says
     describe::SceneDesc mEdited;     // objects, lights and camera as edited (what a reload gets back)
     describe::Camera mCamera;        // the scene's camera as edited (the player's view is not it)
@@ -54,6 +80,8 @@ private:
     std::string mMessage;
     bool mMessageIsError = false;
     bool mMessageNew = false;
+    char mModelPath[256] = "data/models/pastry.obj";
+    std::string mNewMaterial = "data/materials/white_plastic.material.yaml";
 };
 
 }  // namespace tessera::ui
