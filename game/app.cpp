@@ -134,6 +134,12 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
         render::clearDefaultFramebuffer(state, width, height);
     }
     mSceneEditor.attach(renderer, mReloader.generation(), mReloader.roots());
+    if (renderer && !mOptions.select.empty() && !mSelectionApplied) {
+        mSelectionApplied = true;
+        const auto& objects = renderer->scene().objects;
+        for (std::size_t i = 0; i < objects.size(); ++i)
+            if (objects[i].name == mOptions.select) mSceneEditor.selectObject(i);
+    }
     mUi.beginFrame();
     if (mShowPanels || !renderer) mPanels.draw(mReloader, mCamera.get(), mStats, mView, width, height);
     if (auto message = mSceneEditor.takeMessage()) mToasts.push(message->first, message->second, mWindow.seconds());

@@ -60,6 +60,7 @@ private:
     bool mQuitAsked = false;      // the quit prompt is open
     bool mQuitConfirmed = false;  // "quit without saving" (or everything saved)
     bool mScreenshotWanted = false;
+    bool mSelectionApplied = false;  // --select
 };
 
 }  // namespace tessera::game

@@ -9,10 +9,12 @@ namespace {
 void usage() {
     std::fprintf(stderr,
                  "usage: tessera [SCENE | MODEL] [--size WxH] [--no-vsync] [--no-panels] [--no-watch] [--root DIR] [--allow-root DIR]...\n"
-                 "               [--material FILE] [--camera N] [--screenshot FILE.png [--frames N]]\n"
+                 "               [--material FILE] [--select OBJECT] [--camera N] [--screenshot FILE.png [--frames N]]\n"
                  "  SCENE defaults to data/scenes/temple.scene.yaml. A MODEL (.gltf, .glb, .obj, ...) is viewed under the\n"
                  "  default sky and sun with its first camera (--camera N: its camera N) or one framing it. In the window: right mouse to look, WASD to move,\n"
-                 "  Q/E down/up, Shift faster, scroll to change speed, F1 panels, F5 reload everything, Esc quit.\n");
+                 "  Q/E down/up, Shift faster, scroll to change speed, F1 panels, F5 reload everything, F12 screenshot (screenshots/),\n"
+                 "  Ctrl+Z / Ctrl+Shift+Z undo / redo, Ctrl+S save the scene, Esc quit (asks first with unsaved edits).\n"
+                 "  --select OBJECT selects that scene object in the outliner at start.\n");
 }
 }  // namespace
 
@@ -35,6 +37,7 @@ std::optional<GameOptions> parseOptions(int argc, char** argv, int& exitCode) {
         else if (a == "--allow-root" && hasValue) o.allowedRoots.push_back(argv[++i]);
         else if (a == "--screenshot" && hasValue) o.screenshot = argv[++i];
         else if (a == "--material" && hasValue) o.material = argv[++i];
+        else if (a == "--select" && hasValue) o.select = argv[++i];
         else if (a == "--frames" && hasValue) o.frames = std::max(1, std::atoi(argv[++i]));
         else if (a == "--camera" && hasValue) {
             char* end = nullptr;

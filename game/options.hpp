@@ -16,6 +16,7 @@ struct GameOptions {
     bool panels = true;
     bool watch = true;
     std::string material;    // shown in the inspector at start (e.g. data/materials/brick.material.yaml)
+    std::string select;      // the scene object selected in the outliner at start
     std::string screenshot;  // non-empty: render `frames` frames, write the window (panels included) here, exit
     int frames = 5;
     int camera = -1;         // a model file as the scene: its camera N (-1: its first, or one framing it)

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "tessera/ui/parameter_inspector.hpp"
@@ -42,16 +43,35 @@ void Panels::draw(render::HotReloader& reloader, CameraController* camera, const
     render::Renderer* renderer = reloader.renderer();
     effect::Library* library = reloader.library();
     if (renderer && library && camera) {
+        // The material panel follows the outliner's selection.
+        if (const int selected = mSceneEditor.selectedObject(); selected != mFollowed) {
+            mFollowed = selected;
+            for (const render::RenderObject& r : renderer->objects())
+                if (r.object == selected) {
+                    if (const std::string key = keyOf(*library, r.material); !key.empty()) mSelected = key;
+                    break;
+                }
+        }
         sceneWindow(*renderer, *library, *camera, stats, view, height);
+        outlinerWindow(*renderer, height);
         materialWindow(reloader, *renderer, *library, width, height);
     }
     if (!reloader.problems().empty() || !renderer) reloadWindow(reloader, width, height);
 }
 
+void Panels::outlinerWindow(render::Renderer& renderer, int height) {
+    // The left column's lower part: the scene's things, the selection's inspector, undo and save.
+    const float top = std::floor(static_cast<float>(height) * 0.45f);
+    ImGui::SetNextWindowPos(ImVec2(kMargin, top + kMargin), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(kSideWidth, static_cast<float>(height) - top - 2.0f * kMargin), ImGuiCond_FirstUseEver);
+    if (ImGui::Begin("Outliner")) mSceneEditor.draw(renderer.scene().camera);
+    ImGui::End();
+}
+
 void Panels::sceneWindow(render::Renderer& renderer, effect::Library& library, CameraController& camera, const ui::FrameStats& stats,
                          ViewSettings& view, int height) {
     ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(kSideWidth, static_cast<float>(height) - 2.0f * kMargin), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(kSideWidth, std::floor(static_cast<float>(height) * 0.45f) - kMargin), ImGuiCond_FirstUseEver);
     if (!ImGui::Begin("Scene")) return ImGui::End();
     ImGui::TextDisabled("%s", renderer.scene().path.c_str());
     if (header("Frame")) {
@@ -93,7 +113,6 @@ void Panels::sceneWindow(render::Renderer& renderer, effect::Library& library, C
         ImGui::TextDisabled("right mouse: look   WASD/QE: move   Shift: fast   wheel: speed");
         ImGui::TextDisabled("Ctrl+Z / Ctrl+Shift+Z: undo / redo   Ctrl+S: save scene   F12: screenshot");
     }
-    if (header("Outliner")) mSceneEditor.draw(renderer.scene().camera);
     postSection(renderer, library);
     ImGui::End();
 }

@@ -30,6 +30,7 @@ private:
     void sceneWindow(render::Renderer& renderer, effect::Library& library, CameraController& camera, const ui::FrameStats& stats,
                      ViewSettings& view, int height);
     void postSection(render::Renderer& renderer, effect::Library& library);
+    void outlinerWindow(render::Renderer& renderer, int height);
     void materialWindow(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library, int width, int height);
     void materialActions(const std::string& key, effect::Library& library);
     void reloadWindow(const render::HotReloader& reloader, int width, int height);
@@ -37,6 +38,7 @@ private:
     ui::MaterialEdits& mEdits;
     ui::SceneEditor& mSceneEditor;
     std::string mSelected;  // library key of the material shown on the right
+    int mFollowed = -1;     // the outliner's selected object the material panel last followed
     std::string mMessage;   // result of the last save
     bool mMessageIsError = false;
 };
