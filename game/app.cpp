@@ -72,6 +72,9 @@ void App::handleKeys() {
         (void)mReloader.apply(all);
     }
     if (pressed(platform::Key::F12)) mScreenshotWanted = true;
+    // A left click on the view (not on a panel) picks; the right button is the camera's.
+    if (input.leftMouse && !mLeftWasDown && !mUi.wantsMouse() && !mLooking) mClickPending = true;
+    mLeftWasDown = input.leftMouse;
     if (!typing && input.isDown(platform::Key::Control)) {
         const bool shift = input.isDown(platform::Key::Shift);
         if (pressed(platform::Key::Z)) (void)(shift ? mSceneEditor.redo() : mSceneEditor.undo());
@@ -134,6 +137,19 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
         render::clearDefaultFramebuffer(state, width, height);
     }
     mSceneEditor.attach(renderer, mReloader.generation(), mReloader.roots());
+    if (renderer) {
+        // A click on the view picks what is under it (answered a frame or two later, without a stall).
+        if (const std::optional<int> picked = renderer->pickResult()) {
+            if (*picked >= 0) mSceneEditor.selectObject(static_cast<std::size_t>(*picked));
+            else mSceneEditor.clearSelection();
+        }
+        if (mClickPending) {
+            renderer->requestPick(static_cast<int>(mWindow.input().mouseX), static_cast<int>(mWindow.input().mouseY));
+            state.bindFramebuffer(0);  // the panels draw onto the window again
+            state.viewport(0, 0, width, height);
+        }
+    }
+    mClickPending = false;
     if (renderer && !mOptions.select.empty() && !mSelectionApplied) {
         mSelectionApplied = true;
         const auto& objects = renderer->scene().objects;
@@ -141,6 +157,11 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
             if (objects[i].name == mOptions.select) mSceneEditor.selectObject(i);
     }
     mUi.beginFrame();
+    if (renderer && mShowPanels) {
+        const float aspect = static_cast<float>(width) / static_cast<float>(std::max(1, height));
+        const describe::Camera& camera = renderer->scene().camera;
+        mSceneEditor.drawOverlay(camera.projection(aspect) * camera.view(), width, height);
+    }
     if (mShowPanels || !renderer) mPanels.draw(mReloader, mCamera.get(), mStats, mView, width, height);
     if (auto message = mSceneEditor.takeMessage()) mToasts.push(message->first, message->second, mWindow.seconds());
     if (mQuitAsked) quitPrompt();
@@ -152,8 +173,10 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
 void App::quitPrompt() {
     ImGui::OpenPopup("Unsaved edits");
     if (!ImGui::BeginPopupModal("Unsaved edits", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-    ImGui::Text("The scene has %s and %zu material(s) have unsaved edits.", mSceneEditor.dirty() ? "unsaved edits" : "no unsaved edits",
-                mEdits.materials().size());
+    std::string what;
+    if (mSceneEditor.dirty()) what = "the scene (" + mSceneEditor.history().undoLabel() + (mSceneEditor.history().position() > 1 ? ", ..." : "") + ")";
+    for (const std::string& key : mEdits.materials()) what += (what.empty() ? "" : ", ") + key;
+    ImGui::Text("Unsaved edits: %s", what.c_str());
     if (ImGui::Button("Save all and quit")) {
         bool ok = !mSceneEditor.dirty() || !mSceneEditor.save().hasErrors();
         if (effect::Library* library = mReloader.library())

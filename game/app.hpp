@@ -61,6 +61,8 @@ private:
     bool mQuitConfirmed = false;  // "quit without saving" (or everything saved)
     bool mScreenshotWanted = false;
     bool mSelectionApplied = false;  // --select
+    bool mLeftWasDown = false;
+    bool mClickPending = false;      // a click on the view: pick at the cursor this frame
 };
 
 }  // namespace tessera::game

@@ -1,3 +1,4 @@
+#include <algorithm>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
@@ -76,8 +77,15 @@ void WindowContext::pollEvents() {
     mInput.down[static_cast<std::size_t>(Key::Shift)] =
         mInput.down[static_cast<std::size_t>(Key::Shift)] || glfwGetKey(mWindow, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
     mInput.rightMouse = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+    mInput.leftMouse = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
     double x = 0.0, y = 0.0;
     glfwGetCursorPos(mWindow, &x, &y);
+    // Cursor positions are in window units; on a scaled display the framebuffer has more pixels.
+    int windowWidth = 1, windowHeight = 1, fbWidth = 1, fbHeight = 1;
+    glfwGetWindowSize(mWindow, &windowWidth, &windowHeight);
+    glfwGetFramebufferSize(mWindow, &fbWidth, &fbHeight);
+    mInput.mouseX = x * fbWidth / std::max(1, windowWidth);
+    mInput.mouseY = y * fbHeight / std::max(1, windowHeight);
     mInput.mouseDeltaX = mHaveLast ? x - mLastX : 0.0;
     mInput.mouseDeltaY = mHaveLast ? y - mLastY : 0.0;
     mLastX = x;
@@ -113,6 +121,10 @@ Result<std::unique_ptr<WindowContext>> WindowContext::create(const WindowOptions
     std::unique_ptr<WindowContext> context(new WindowContext(window));
     glfwSetWindowUserPointer(window, context.get());
     glfwSetScrollCallback(window, &scrollCallback);
+    // A key or button pressed and released between two polls still reads as pressed once: at a few frames a
+    // second (a software renderer) a tap of F12 or a click would otherwise be lost.
+    glfwSetInputMode(window, GLFW_STICKY_KEYS, GLFW_TRUE);
+    glfwSetInputMode(window, GLFW_STICKY_MOUSE_BUTTONS, GLFW_TRUE);
     context->makeCurrent();
     context->setVsync(options.vsync);
     logger.debug("GLFW window created");

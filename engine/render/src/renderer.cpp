@@ -554,6 +554,7 @@ void Renderer::bindCameraValues() {
 void Renderer::render(const FrameSettings& settings) {
     gl::DebugGroup frameGroup("frame");
     mTargets.resize(mPipeline, settings.width, settings.height, mLibrary.capabilities().maxSamples);
+    mFrameTime = settings.time;
     poseModels(settings.time);
     // Object blocks: only those whose transform changed since the last frame are written.
     mWorld.beginFrame();

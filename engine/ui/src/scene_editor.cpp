@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 
 #include "tessera/describe/document.hpp"
 #include "tessera/ui/light_editor.hpp"
@@ -455,6 +456,75 @@ void SceneEditor::draw(const describe::Camera& view) {
     drawInspector(view);
     // A drag ends when its widget lets go: the next change is a new undo step.
     if (!ImGui::IsAnyItemActive()) mHistory.closeMerge();
+}
+
+void SceneEditor::drawOverlay(const glm::mat4& viewProjection, int width, int height) const {
+    if (!mRenderer || mKind == Kind::None || mKind == Kind::Camera) return;
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    const ImU32 colour = IM_COL32(255, 200, 60, 230);
+    // A world point on the screen; false behind the camera.
+    auto project = [&](const glm::vec3& p, ImVec2& out) {
+        const glm::vec4 c = viewProjection * glm::vec4(p, 1.0f);
+        if (c.w <= 1e-4f) return false;
+        out = ImVec2((c.x / c.w * 0.5f + 0.5f) * static_cast<float>(width), (0.5f - c.y / c.w * 0.5f) * static_cast<float>(height));
+        return true;
+    };
+    auto line = [&](const glm::vec3& a, const glm::vec3& b) {
+        ImVec2 pa, pb;
+        if (project(a, pa) && project(b, pb)) draw->AddLine(pa, pb, colour, 1.5f);
+    };
+    if (mKind == Kind::Object) {
+        if (mIndex >= mRenderer->scene().objects.size()) return;
+        asset::Bounds box{glm::vec3(std::numeric_limits<float>::max()), glm::vec3(-std::numeric_limits<float>::max())};
+        bool any = false;
+        for (const render::RenderObject& r : mRenderer->objects())
+            if (r.object == static_cast<int>(mIndex)) {
+                box.min = glm::min(box.min, r.worldBounds.min);
+                box.max = glm::max(box.max, r.worldBounds.max);
+                any = true;
+            }
+        if (!any) return;
+        for (int e = 0; e < 12; ++e) {  // the box's 12 edges: 4 along each axis
+            const int axis = e / 4, a = (axis + 1) % 3, b = (axis + 2) % 3;
+            glm::vec3 p = box.min, q;
+            p[a] = (e & 1) ? box.max[a] : box.min[a];
+            p[b] = (e & 2) ? box.max[b] : box.min[b];
+            q = p;
+            q[axis] = box.max[axis];
+            line(p, q);
+        }
+        return;
+    }
+    if (mIndex >= mRenderer->scene().lights.size()) return;
+    const describe::Light& l = mRenderer->scene().lights[mIndex];
+    constexpr int kSteps = 48;
+    auto circle = [&](const glm::vec3& centre, const glm::vec3& u, const glm::vec3& v, float radius) {
+        for (int i = 0; i < kSteps; ++i) {
+            const float a0 = 6.2831853f * static_cast<float>(i) / kSteps, a1 = 6.2831853f * static_cast<float>(i + 1) / kSteps;
+            line(centre + radius * (std::cos(a0) * u + std::sin(a0) * v), centre + radius * (std::cos(a1) * u + std::sin(a1) * v));
+        }
+    };
+    if (l.type == describe::LightType::Point) {
+        circle(l.position, {1, 0, 0}, {0, 1, 0}, l.range);
+        circle(l.position, {1, 0, 0}, {0, 0, 1}, l.range);
+        circle(l.position, {0, 1, 0}, {0, 0, 1}, l.range);
+    } else {
+        const glm::vec3 d = glm::normalize(l.direction);
+        const glm::vec3 u = glm::normalize(glm::cross(d, std::abs(d.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+        const glm::vec3 v = glm::cross(d, u);
+        if (l.type == describe::LightType::Spot) {
+            // The outer cone to the light's range: its rim and four lines from the apex.
+            const float half = glm::radians(std::min(l.outerAngleDegrees, 170.0f) * 0.5f);
+            const float rim = l.range * std::tan(half);
+            const glm::vec3 end = l.position + d * l.range * std::cos(std::min(half, 1.2f));
+            circle(end, u, v, std::min(rim, l.range));
+            for (const glm::vec3& side : {u, -u, v, -v}) line(l.position, end + side * std::min(rim, l.range));
+        } else {
+            line(l.position, l.position + d * 3.0f);  // a directional light: where it shines
+        }
+    }
+    ImVec2 at;
+    if (project(l.position, at)) draw->AddCircleFilled(at, 4.0f, colour);
 }
 
 void SceneEditor::drawAddMenu(const describe::Camera& view) {

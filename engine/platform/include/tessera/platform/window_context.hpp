@@ -15,6 +15,9 @@ enum class Key { W, A, S, D, Q, E, Shift, Escape, F1, F5, Space, F12, Control, Z
 struct InputState {
     std::array<bool, static_cast<std::size_t>(Key::Count)> down{};
     bool rightMouse = false;
+    bool leftMouse = false;
+    double mouseX = 0.0;  // the cursor in framebuffer pixels, top-left origin
+    double mouseY = 0.0;
     double mouseDeltaX = 0.0;
     double mouseDeltaY = 0.0;
     double scroll = 0.0;  // accumulated since the last pollEvents()

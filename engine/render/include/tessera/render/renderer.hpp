@@ -4,6 +4,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -112,6 +113,15 @@ public:
     // with what it placed. Either rebuilds the render world's buffers.
     [[nodiscard]] Diagnostics insertObject(std::size_t index, describe::Object object);
     void removeObject(std::size_t index);
+    // Picking (editors): which scene object covers pixel (x, y) of the last frame's output (top-left origin).
+    // requestPick draws the objects the pixel's ray meets (by their world bounds) with their depth-only
+    // variants into a depth target scissored to that pixel, then each again where the depth is equal inside an
+    // occlusion query; pickResult() reads the queries once the GPU has answered (nullopt until then, or when
+    // nothing was asked; `wait`: now, a stall for tools and tests). -1: no object there. Objects whose effect
+    // has no depth-only variant are not picked.
+    void requestPick(int x, int y);
+    [[nodiscard]] std::optional<int> pickResult(bool wait = false);
+    [[nodiscard]] int pickCandidates() const { return mPickCandidates; }
     // Editors: a light put into the scene's lights at `index`, or taken out (shadow maps laid out again).
     void insertLight(std::size_t index, describe::Light light);
     void removeLight(std::size_t index);
@@ -164,7 +174,17 @@ private:
     describe::SceneDesc mScene;
     describe::PipelineDesc mPipeline;
     std::vector<std::unique_ptr<GpuMesh>> mMeshes;
-    std::map<std::string, const GpuMesh*> mProcedural;  // procedural meshes by parameters (scene::meshKey): one mesh, drawn instanced
+    std::map<std::string, const GpuMesh*> mProcedural;
+    struct PickQuery {
+        int object = -1;
+        gl::Query query;
+    };
+    std::vector<PickQuery> mPickQueries;
+    std::optional<int> mPicked;  // answered, not yet taken
+    gl::Texture mPickDepth;
+    gl::Framebuffer mPickFramebuffer;
+    int mPickCandidates = 0;
+    float mFrameTime = 0.0f;  // procedural meshes by parameters (scene::meshKey): one mesh, drawn instanced
     std::vector<RenderObject> mObjects;
     std::vector<ModelInstance> mModels;
     std::vector<std::string> mSceneFiles;

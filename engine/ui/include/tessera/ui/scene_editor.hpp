@@ -49,6 +49,10 @@ public:
     void selectObject(std::size_t object);
     void selectLight(std::size_t light);
     [[nodiscard]] int selectedObject() const { return mKind == Kind::Object ? static_cast<int>(mIndex) : -1; }
+    void clearSelection() { mKind = Kind::None; }
+    // Over the view (ImGui's background list): the selected object's world box, a selected light's position,
+    // a point light's range (three circles) or a spot light's cone. `viewProjection` of the frame drawn.
+    void drawOverlay(const glm::mat4& viewProjection, int width, int height) const;
 
 private:
     void drawInspector(const describe::Camera& view);
