@@ -167,6 +167,42 @@ protected:
     asset::ImageData mLastImage;
 };
 
+// A fragment edit rebuilds what reads the fragment stage only: the shadow variants (the engine's depth
+// fragments) keep their linked programs - no compile, no link, no first-draw JIT on the next frame.
+TEST_F(HotReload, AFragmentEditReusesTheProgramsItDidNotChange) {
+    for (const char* folder : {"shaders/engine", "shaders/include"})
+        fs::copy(fs::current_path() / folder, mRoot / folder, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    // The 2D shadow variant (the engine's depth fragment); hot.vert does not write the cube variants' outputs.
+    std::string shadowed = kEffect;
+    shadowed.replace(shadowed.find("  shadow: false"), 15, "  shadow_cube: false\n  shadow_cube_instanced: false\n  shadow_cube_face: false");
+    save("data/hot/hot.effect.yaml", shadowed);
+    ASSERT_TRUE(reload());
+    ASSERT_TRUE(mReloader->problems().empty()) << problems();
+    effect::Effect& effect = mReloader->renderer()->objects()[0].material->effect();
+    const std::size_t variants = effect.compiledVariantCount();
+    ASSERT_EQ(variants, 2u) << "forward and the 2D shadow variant";
+    EXPECT_EQ(effect.reusedProgramCount(), 1u) << "the descriptor changed the passes, not the forward program's sources or state";
+    const std::size_t before = mReloader->reusedPrograms();
+
+    save("shaders/hot/hot.frag", fragment("vec3(0.0, 1.0, 0.0)"));
+    ASSERT_TRUE(reload());
+    ASSERT_TRUE(mReloader->problems().empty()) << problems();
+    EXPECT_EQ(centre(), (Rgb{0, 255, 0}));
+    EXPECT_EQ(mReloader->reusedPrograms() - before, variants - 1) << "every shadow variant reused, the forward one rebuilt";
+    EXPECT_EQ(effect.reusedProgramCount(), variants - 1);
+
+    // A state change is not a source change: the forward program is built again with it.
+    std::string culled = shadowed;
+    culled.replace(culled.find("cull: none"), 10, "cull: back");
+    save("data/hot/hot.effect.yaml", culled);
+    ASSERT_TRUE(reload());
+    EXPECT_LT(effect.reusedProgramCount(), variants) << "forward's state changed: it cannot be the old program";
+    const effect::CompiledProgram* forward = effect.compiled(describe::PassKind::Forward, {});
+    ASSERT_NE(forward, nullptr);
+    EXPECT_EQ(forward->raster.cullFace, static_cast<GLenum>(GL_BACK));
+    EXPECT_EQ(centre(), (Rgb{0, 255, 0}));
+}
+
 TEST_F(HotReload, IncludeConstantChangeShowsInTheNextFrame) {
     EXPECT_EQ(centre(), (Rgb{255, 255, 255}));
     effect::Material* material = mReloader->renderer()->objects()[0].material;

@@ -34,7 +34,8 @@ namespace {
 int usage() {
     std::fprintf(stderr,
                  "usage: reload_bench [--scene S] [--shader FILE] [--edits N] [--size WxH] [--backend auto|osmesa|egl] [--root DIR]\n"
-                 "                    [--program-cache DIR|default]\n");
+                 "                    [--program-cache DIR|default] [--no-reuse]\n"
+                 "  --no-reuse: every variant of the edited effect compiles again (the unchanged ones are reused by default)\n");
     return 2;
 }
 
@@ -88,6 +89,7 @@ struct BenchOptions {
     std::string backend = "auto";
     std::string programCache;  // a folder, or "default"; empty: every program compiles from source
     int edits = 20;
+    bool reuse = true;
     int width = 640;
     int height = 360;
 };
@@ -104,6 +106,7 @@ bool parseArguments(int argc, char** argv, BenchOptions& o) {
         } else if (a == "--backend") o.backend = next();
         else if (a == "--root") o.root = next();
         else if (a == "--program-cache") o.programCache = next();
+        else if (a == "--no-reuse") o.reuse = false;
         else return false;
     }
     return true;
@@ -115,8 +118,11 @@ std::vector<Sample> measureEdits(const BenchOptions& o, render::HotReloader& rel
     const render::FrameSettings frame{o.width, o.height};
     std::vector<Sample> samples;
     for (int e = 0; e < o.edits; ++e) {
-        // New text for the compiler (and for any program cache) each time; the image stays the same.
-        const std::string text = "#define TESSERA_RELOAD_BENCH_EDIT " + std::to_string(e + 1) + "\n" + original;
+        // New text for the compiler (and for any program cache) each time, and new across runs: Mesa keeps
+        // compiled shaders in its disk cache, and a text seen by an earlier run would skip the JIT measured here.
+        // The image stays the same.
+        static const std::string run = std::to_string(std::chrono::system_clock::now().time_since_epoch().count());
+        const std::string text = "#define TESSERA_RELOAD_BENCH_EDIT_" + run + " " + std::to_string(e + 1) + "\n" + original;
         Sample s;
         const auto written = Clock::now();
         if (!writeFileAtomically(shaderFile, text)) return {};
@@ -137,7 +143,7 @@ std::vector<Sample> measureEdits(const BenchOptions& o, render::HotReloader& rel
         s.total = ms(written, Clock::now());
         s.overhead = s.total - steady;
         samples.push_back(s);
-        if (e == 0) std::printf("each edit rebuilds %zu program(s)\n", programs);
+        if (e == 0) std::printf("each edit rebuilds %zu program(s), %zu of them reused unchanged\n", programs, reloader.reusedPrograms());
     }
     return samples;
 }
@@ -192,8 +198,10 @@ int main(int argc, char** argv) {
     if (!o.programCache.empty())
         cache.emplace(effect::ProgramCache::forCurrentContext(o.programCache == "default" ? effect::ProgramCache::defaultDirectory() : o.programCache));
     if (cache) std::printf("program cache: %s\n", cache->status().c_str());
-    render::HotReloader reloader({asset::AssetRoots(copy.string()), effect::capabilitiesOf(headless->device), o.scene, cache ? &*cache : nullptr},
-                                 logger);
+    render::HotReloadOptions options{asset::AssetRoots(copy.string()), effect::capabilitiesOf(headless->device), o.scene, cache ? &*cache : nullptr};
+    options.reusePrograms = o.reuse;
+    std::printf("unchanged programs: %s\n", o.reuse ? "reused" : "compiled again (--no-reuse)");
+    render::HotReloader reloader(std::move(options), logger);
     if (!reloader.load()) return 1;
     auto watcher = asset::FileWatcher::create(reloader.watchFolders());
     if (!watcher) return std::fprintf(stderr, "%s", watcher.diagnostics().str().c_str()), 1;

@@ -102,8 +102,28 @@ const CompiledProgram* Effect::program(PassKind pass, const std::vector<Define>&
     // The engine's declarations before the stage's code: the Material block, and the compute form's output image.
     std::string prelude = mBlockSource;
     if (!image.empty()) prelude += "layout(" + image + ") writeonly uniform image2D tessera_output;\n";
-    BuildOptions options{permuted, mViewportLayer, mPath + " [" + passKey(pass) + "]", mProgramCache, prelude};
+    BuildOptions options{permuted, mViewportLayer, mPath + " [" + passKey(pass) + "]", mProgramCache, prelude, {}};
+    std::shared_ptr<CompiledProgram> previous;
+    if (mPrevious)
+        if (auto it = mPrevious->mPrograms.find(k); it != mPrevious->mPrograms.end()) previous = it->second;
+    if (previous)
+        options.reusable = [&](std::size_t hash, const gl::RasterState& raster) { return hash == previous->sourceHash && raster == previous->raster; };
     auto built = buildProgram(*variant, mRoots, options, mDesc.pos);
+    if (built && built->reused) {
+        // The same sources and state: the linked program (and its reflection and units) as it was.
+        Diagnostics contract;
+        checkContract(mDesc, *previous, contract, pass == variantsOf(mDesc).front() && switches.empty());
+        d.append(contract);
+        if (!contract.hasErrors()) {
+            mDependencies.insert(previous->dependencies.begin(), previous->dependencies.end());
+            mPermutations.insert(permutationKey);
+            mVariantLog.push_back({pass, permuted, millisecondsSince(start), previous->fromCache});
+            ++mReusedPrograms;
+            return mPrograms.emplace(k, previous).first->second.get();
+        }
+        mFailures[k] = contract;
+        return nullptr;
+    }
     if (!built) {
         mFailures[k] = built.diagnostics();
         d.append(built.diagnostics());
@@ -118,7 +138,7 @@ const CompiledProgram* Effect::program(PassKind pass, const std::vector<Define>&
         return nullptr;
     }
     mDependencies.insert(built->dependencies.begin(), built->dependencies.end());
-    auto stored = std::make_unique<CompiledProgram>(built.take());
+    auto stored = std::make_shared<CompiledProgram>(built.take());
     assignUnits(*stored);
     mPermutations.insert(permutationKey);
     const double ms = millisecondsSince(start);
@@ -181,6 +201,7 @@ Result<std::unique_ptr<Effect>> Effect::load(const std::string& path, const Effe
         return d;
     }
     std::unique_ptr<Effect> effect(new Effect(path, desc.take(), context));
+    effect->mPrevious = context.previous;
     effect->mDependencies.insert(context.roots.resolve(path));
     effect->mDependencies.insert(effect->mDesc.files.begin(), effect->mDesc.files.end());  // `extends` bases
     // Units are needed before the first program is stored; offsets come from the forward program.

@@ -246,6 +246,10 @@ Result<CompiledProgram> buildProgram(const VariantDesc& variant, const asset::As
         hashCombine(out.sourceHash, static_cast<std::size_t>(p.stage));
         hashCombine(out.sourceHash, std::hash<std::string>{}(p.source.text));
     }
+    if (options.reusable && options.reusable(out.sourceHash, out.raster)) {
+        out.reused = true;
+        return Result<CompiledProgram>(std::move(out), std::move(d));
+    }
     out.program = gl::Program(options.label);
     ProgramCache* cache = options.cache && options.cache->enabled() ? options.cache : nullptr;
     if (cache) {

@@ -271,7 +271,7 @@ HotReloader::EffectReload HotReloader::reloadEffect(const std::string& key, cons
     const auto start = std::chrono::steady_clock::now();
     auto found = mLibrary->effect(key);  // already loaded: no build, just the live object
     effect::Effect* live = *found;
-    auto loaded = effect::Effect::load(key, {mOptions.roots, mOptions.capabilities, mLibrary->programCache()});
+    auto loaded = effect::Effect::load(key, {mOptions.roots, mOptions.capabilities, mLibrary->programCache(), mOptions.reusePrograms ? live : nullptr});
     Diagnostics d = loaded.diagnostics();
     if (!loaded) {
         record("effect " + key, "effect " + key, d, start);
@@ -291,6 +291,8 @@ HotReloader::EffectReload HotReloader::reloadEffect(const std::string& key, cons
     const bool shadowsStale = shadowVariantsAffected(*live, changedPaths);
     // Same address, new contents: materials, render objects and pipeline passes keep their pointers, and
     // since the material layout is unchanged their blocks, values (and unsaved edits) stay valid.
+    fresh->forgetPrevious();
+    mReusedPrograms += fresh->reusedProgramCount();
     *live = std::move(*fresh);
     if (shadowsStale) mRenderer->shadows().invalidate();
     record("effect " + key, "effect " + key, d, start);

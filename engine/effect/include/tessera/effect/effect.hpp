@@ -14,10 +14,15 @@ namespace tessera::effect {
 
 class ProgramCache;
 
+class Effect;
+
 struct EffectBuildContext {
     const asset::AssetRoots& roots;
     describe::Capabilities capabilities;
     ProgramCache* programCache = nullptr;  // null: every program compiles from source
+    // The effect this one replaces (a hot reload): its linked programs whose preprocessed sources and state
+    // did not change are shared instead of compiled again (no compile, no link, no first-draw JIT).
+    const Effect* previous = nullptr;
 };
 
 // One program an effect compiled (the variant log: which permutations a run really used, and their cost).
@@ -64,6 +69,10 @@ public:
     // Every file this effect was built from: descriptor, stages, includes (hot reload edges).
     [[nodiscard]] const std::set<std::string>& dependencies() const { return mDependencies; }
     [[nodiscard]] std::size_t compiledVariantCount() const { return mPrograms.size(); }
+    // Programs taken over from the effect this one replaced, unchanged (hot reload).
+    [[nodiscard]] std::size_t reusedProgramCount() const { return mReusedPrograms; }
+    // The effect this one replaces is about to go: later programs compile from source.
+    void forgetPrevious() { mPrevious = nullptr; }
     // Programs compiled so far, in order; distinct switch permutations among them (what variant_budget limits).
     [[nodiscard]] const std::vector<VariantRecord>& variantLog() const { return mVariantLog; }
     [[nodiscard]] std::size_t permutationCount() const { return mPermutations.size(); }
@@ -82,7 +91,9 @@ private:
     describe::EffectDesc mDesc;
     asset::AssetRoots mRoots;
     bool mViewportLayer = false;
-    std::map<std::string, std::unique_ptr<CompiledProgram>> mPrograms;
+    std::map<std::string, std::shared_ptr<CompiledProgram>> mPrograms;  // shared with the effect a reload replaced
+    const Effect* mPrevious = nullptr;  // only while loading (EffectBuildContext::previous)
+    std::size_t mReusedPrograms = 0;
     std::map<std::string, Diagnostics> mFailures;
     std::vector<ParameterSlot> mSlots;
     int mMaterialBlockSize = 0;

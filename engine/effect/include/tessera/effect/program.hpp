@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 // Compiling a pass variant into a linked program, and what the program exposes (reflection through
 // glGetProgramResource*), checked against the descriptor's parameter list.
 #include <optional>
@@ -46,6 +47,7 @@ struct CompiledProgram {
     bool fromCache = false;  // linked from a cached binary instead of compiled
     std::string cacheKey;    // empty without a cache
     std::size_t sourceHash = 0;  // of every preprocessed stage: equal sources, equal hash (shadow cache keys)
+    bool reused = false;         // BuildOptions::reusable said so: nothing was compiled, `program` is empty
     [[nodiscard]] int engineUnit(const std::string& name) const {
         for (const auto& [n, unit] : engineUnits)
             if (n == name) return unit;
@@ -66,6 +68,10 @@ struct BuildOptions {
     std::string label;
     ProgramCache* cache = nullptr;  // null (the default): always compile from source
     std::string prelude;            // emitted before every stage's code: the generated Material block
+    // Asked with the preprocessed sources' hash before compiling: true when a linked program of exactly these
+    // sources can be used instead (a reload of an effect whose other variants changed). buildProgram then
+    // returns without compiling, `reused` set.
+    std::function<bool(std::size_t sourceHash, const gl::RasterState& raster)> reusable;
 };
 
 // Preprocess, compile and link every stage of the variant. Errors point at the original files and lines.

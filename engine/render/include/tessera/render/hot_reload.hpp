@@ -37,6 +37,9 @@ struct HotReloadOptions {
     std::string scenePath;
     effect::ProgramCache* programCache = nullptr;  // handed to every library this creates; may be null
     int camera = -1;  // a model file viewed directly: which of its cameras (Renderer::create)
+    // An effect reloaded in place takes over its unchanged linked programs (off: every variant compiles, the
+    // comparison reload_bench --no-reuse makes).
+    bool reusePrograms = true;
 };
 
 class HotReloader {
@@ -71,6 +74,8 @@ public:
     // Increments when library and renderer were replaced: any pointer into the old ones is gone.
     [[nodiscard]] std::uint64_t generation() const { return mGeneration; }
     [[nodiscard]] const asset::AssetRoots& roots() const { return mOptions.roots; }
+    // Linked programs an in-place effect reload took over unchanged (their sources and state were equal).
+    [[nodiscard]] std::size_t reusedPrograms() const { return mReusedPrograms; }
     // The folders a watcher should watch for this reloader: the asset root's data/ and shaders/.
     [[nodiscard]] std::vector<std::string> watchFolders() const;
 
@@ -98,6 +103,7 @@ private:
     [[nodiscard]] std::string display(const std::string& path) const;
 
     HotReloadOptions mOptions;
+    std::size_t mReusedPrograms = 0;
     const Logger& mLogger;
     gl::StateTracker mState;  // declared first: renderers hold a reference to it
     std::unique_ptr<effect::Library> mLibrary;
