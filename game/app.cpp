@@ -73,7 +73,7 @@ void App::handleKeys() {
     }
     if (pressed(platform::Key::F12)) mScreenshotWanted = true;
     // A left click on the view (not on a panel) picks; the right button is the camera's.
-    if (input.leftMouse && !mLeftWasDown && !mUi.wantsMouse() && !mLooking) mClickPending = true;
+    if (input.leftMouse && !mLeftWasDown && !mUi.wantsMouse() && !mLooking && !mSceneEditor.gizmoHasMouse()) mClickPending = true;
     mLeftWasDown = input.leftMouse;
     if (!typing && input.isDown(platform::Key::Control)) {
         const bool shift = input.isDown(platform::Key::Shift);
@@ -160,7 +160,7 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
     if (renderer && mShowPanels) {
         const float aspect = static_cast<float>(width) / static_cast<float>(std::max(1, height));
         const describe::Camera& camera = renderer->scene().camera;
-        mSceneEditor.drawOverlay(camera.projection(aspect) * camera.view(), width, height);
+        mSceneEditor.manipulate(camera.projection(aspect) * camera.view(), width, height);
     }
     if (mShowPanels || !renderer) mPanels.draw(mReloader, mCamera.get(), mStats, mView, width, height);
     if (auto message = mSceneEditor.takeMessage()) mToasts.push(message->first, message->second, mWindow.seconds());

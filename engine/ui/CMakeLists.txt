@@ -9,7 +9,8 @@ add_library(tessera_ui STATIC
   src/frame_stats.cpp
   src/reload_view.cpp
   src/scene_editor.cpp
-  src/toasts.cpp)
+  src/toasts.cpp
+  src/gizmo.cpp)
 target_include_directories(tessera_ui PUBLIC include)
 target_link_libraries(tessera_ui PUBLIC tessera_core tessera_effect tessera_scene tessera_render tessera_editor PkgConfig::IMGUI
   PRIVATE glfw ${CMAKE_DL_LIBS} tessera_warnings)

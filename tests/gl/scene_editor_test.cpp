@@ -7,7 +7,10 @@
 #include "gl_fixture.hpp"
 #include "tessera/core/text.hpp"
 #include "tessera/render/hot_reload.hpp"
+#include "tessera/ui/gizmo.hpp"
 #include "tessera/ui/scene_editor.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace tessera::testing {
 namespace {
@@ -174,6 +177,33 @@ TEST_F(SceneEditorGl, ObjectsAndLightsAddedAndDeletedUndoAndSaveExactly) {
     // Unsaved structure survives a reload too.
     reloadAll();
     EXPECT_EQ(differingPixels(frame(), withoutRod), 0);
+}
+
+// The gizmo's math against glm's own projection: a point dragged to where the cursor is lands under it.
+TEST(Gizmo, DraggingAnAxisPutsThePointUnderTheCursor) {
+    const glm::mat4 vp = glm::perspective(glm::radians(50.0f), 16.0f / 9.0f, 0.1f, 100.0f) *
+                         glm::lookAt(glm::vec3(4.0f, 3.0f, 6.0f), glm::vec3(0.0f, 0.5f, 0.0f), glm::vec3(0, 1, 0));
+    const ui::GizmoView view{vp, {1280.0f, 720.0f}};
+    const glm::vec3 origin(0.5f, 0.5f, -0.25f);
+    for (const glm::vec3& axis : {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)})
+        for (const float distance : {-2.5f, 0.0f, 0.75f, 3.0f}) {
+            const auto pixel = ui::toScreen(view, origin + axis * distance);
+            ASSERT_TRUE(pixel);
+            const auto s = ui::axisParameterUnder(view, origin, axis, *pixel);
+            ASSERT_TRUE(s);
+            EXPECT_NEAR(*s, distance, 2e-3f) << "axis " << axis.x << axis.y << axis.z;
+        }
+    // A cursor off the axis gives the axis point nearest its ray: its screen position is the nearest there.
+    const auto off = ui::axisParameterUnder(view, origin, {1, 0, 0}, {700.0f, 200.0f});
+    ASSERT_TRUE(off);
+    const glm::vec2 at = *ui::toScreen(view, origin + glm::vec3(*off, 0, 0));
+    const glm::vec2 a = *ui::toScreen(view, origin + glm::vec3(*off - 0.05f, 0, 0)), b = *ui::toScreen(view, origin + glm::vec3(*off + 0.05f, 0, 0));
+    EXPECT_LE(glm::length(at - glm::vec2(700, 200)), glm::length(a - glm::vec2(700, 200)) + 0.5f);
+    EXPECT_LE(glm::length(at - glm::vec2(700, 200)), glm::length(b - glm::vec2(700, 200)) + 0.5f);
+    EXPECT_FLOAT_EQ(ui::distanceToSegment({5, 5}, {0, 0}, {10, 0}), 5.0f);
+    EXPECT_FLOAT_EQ(ui::distanceToSegment({-3, 4}, {0, 0}, {10, 0}), 5.0f);
+    // Behind the camera there is no screen position.
+    EXPECT_FALSE(ui::toScreen(view, glm::vec3(8.0f, 6.0f, 12.0f)));
 }
 
 }  // namespace

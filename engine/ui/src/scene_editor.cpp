@@ -455,7 +455,7 @@ void SceneEditor::draw(const describe::Camera& view) {
     ImGui::Separator();
     drawInspector(view);
     // A drag ends when its widget lets go: the next change is a new undo step.
-    if (!ImGui::IsAnyItemActive()) mHistory.closeMerge();
+    if (!ImGui::IsAnyItemActive() && !mGizmo.dragging()) mHistory.closeMerge();
 }
 
 void SceneEditor::drawOverlay(const glm::mat4& viewProjection, int width, int height) const {
@@ -525,6 +525,22 @@ void SceneEditor::drawOverlay(const glm::mat4& viewProjection, int width, int he
     }
     ImVec2 at;
     if (project(l.position, at)) draw->AddCircleFilled(at, 4.0f, colour);
+}
+
+void SceneEditor::manipulate(const glm::mat4& viewProjection, int width, int height) {
+    drawOverlay(viewProjection, width, height);
+    if (!mRenderer) return;
+    const GizmoView view{viewProjection, {static_cast<float>(width), static_cast<float>(height)}};
+    const float snap = ImGui::GetIO().KeyCtrl ? 0.25f : 0.0f;
+    if (mKind == Kind::Object && mIndex < mRenderer->scene().objects.size()) {
+        describe::Transform t = mRenderer->scene().objects[mIndex].transform;
+        if (mGizmo.manipulate(view, t.position, snap)) setTransform(mIndex, t);
+    } else if (mKind == Kind::Light && mIndex < mRenderer->scene().lights.size() &&
+               mRenderer->scene().lights[mIndex].type != describe::LightType::Directional) {
+        describe::Light l = mRenderer->scene().lights[mIndex];
+        if (mGizmo.manipulate(view, l.position, snap)) setLight(mIndex, l);
+    }
+    if (!mGizmo.dragging() && !ImGui::IsAnyItemActive()) mHistory.closeMerge();
 }
 
 void SceneEditor::drawAddMenu(const describe::Camera& view) {

@@ -10,6 +10,7 @@
 #include "tessera/editor/edit_history.hpp"
 #include "tessera/editor/scene_save.hpp"
 #include "tessera/render/renderer.hpp"
+#include "tessera/ui/gizmo.hpp"
 
 namespace tessera::ui {
 
@@ -53,6 +54,11 @@ public:
     // Over the view (ImGui's background list): the selected object's world box, a selected light's position,
     // a point light's range (three circles) or a spot light's cone. `viewProjection` of the frame drawn.
     void drawOverlay(const glm::mat4& viewProjection, int width, int height) const;
+    // drawOverlay and the translate gizmo on the selection (an object, a point or spot light): dragging an
+    // arrow moves it along that axis (Ctrl: in steps of 0.25 m), one undo step per drag.
+    void manipulate(const glm::mat4& viewProjection, int width, int height);
+    // The cursor is on a gizmo arrow (or dragging one): a click there is not a pick.
+    [[nodiscard]] bool gizmoHasMouse() const { return mGizmo.hovered() || mGizmo.dragging(); }
 
 private:
     void drawInspector(const describe::Camera& view);
@@ -85,6 +91,7 @@ private:
     bool mMessageIsError = false;
     bool mMessageNew = false;
     char mModelPath[256] = "data/models/pastry.obj";
+    TranslateGizmo mGizmo;
     std::string mNewMaterial = "data/materials/white_plastic.material.yaml";
 };
 
