@@ -70,8 +70,7 @@ const char* Node::kindName(Kind kind) {
     return "a value";
 }
 
-namespace {
-std::string quoted(const std::string& text) {
+std::string quotedString(const std::string& text) {
     std::string out = "\"";
     for (char c : text) {
         if (c == '"' || c == '\\') out += '\\';
@@ -83,6 +82,8 @@ std::string quoted(const std::string& text) {
     }
     return out + "\"";
 }
+
+namespace {
 
 bool plainNumber(const std::string& t) {
     if (t.empty()) return false;
@@ -97,10 +98,10 @@ std::string toJsonText(const Node& node) {
         case Node::Kind::Null: return "null";
         case Node::Kind::Scalar: {
             const std::string& t = node.text();
-            if (node.quoted()) return quoted(t);
+            if (node.quoted()) return quotedString(t);
             if (t == "true" || t == "yes" || t == "on") return "true";
             if (t == "false" || t == "no" || t == "off") return "false";
-            return plainNumber(t) ? t : quoted(t);
+            return plainNumber(t) ? t : quotedString(t);
         }
         case Node::Kind::Sequence: {
             std::string out = "[";
@@ -110,7 +111,7 @@ std::string toJsonText(const Node& node) {
         case Node::Kind::Map: {
             std::string out = "{";
             for (std::size_t i = 0; i < node.size(); ++i)
-                out += (i ? ", " : "") + quoted(node.keys()[i].text()) + ": " + toJsonText(node.items()[i]);
+                out += (i ? ", " : "") + quotedString(node.keys()[i].text()) + ": " + toJsonText(node.items()[i]);
             return out + "}";
         }
     }

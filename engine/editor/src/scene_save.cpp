@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "tessera/core/text.hpp"
+#include "tessera/describe/document.hpp"
 #include "tessera/describe/yaml_edit.hpp"
 #include "tessera/describe/yaml_patch.hpp"
 
@@ -29,17 +30,7 @@ std::string yamlString(const std::string& s) {
     std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     for (const char* word : kReserved) plain = plain && lower != word;
     plain = plain && !std::isdigit(static_cast<unsigned char>(s.front()));
-    if (plain) return s;
-    std::string out = "\"";
-    for (const char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        if (c == '\n') {
-            out += "\\n";
-            continue;
-        }
-        out += c;
-    }
-    return out + "\"";
+    return plain ? s : describe::quotedString(s);
 }
 
 SceneOrigins SceneOrigins::identity(std::size_t objects, std::size_t fileLights, std::size_t modelLights) {

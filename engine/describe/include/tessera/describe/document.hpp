@@ -66,6 +66,8 @@ private:
 // The node as JSON text (plain YAML scalars that read as numbers or booleans stay unquoted), e.g. to write a
 // generated descriptor from pieces of another one.
 [[nodiscard]] std::string toJsonText(const Node& node);
+// `text` as a double-quoted string that JSON and YAML both read back as itself ('"', '\\' and newlines escaped).
+[[nodiscard]] std::string quotedString(const std::string& text);
 
 // Parses YAML or JSON, chosen by the path's extension (.json is JSON, anything else YAML). Syntax errors
 // and duplicate keys come back as diagnostics with 1-based line and column.
