@@ -137,6 +137,7 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
         render::clearDefaultFramebuffer(state, width, height);
     }
     mSceneEditor.attach(renderer, mReloader.generation(), mReloader.roots());
+    mSceneEditor.autosave(mWindow.seconds());
     if (renderer) {
         // A click on the view picks what is under it (answered a frame or two later, without a stall).
         if (const std::optional<int> picked = renderer->pickResult()) {

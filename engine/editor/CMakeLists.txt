@@ -2,6 +2,7 @@
 # (engine/ui) and the game drive it; its tests run everywhere, the sanitizer build included.
 add_library(tessera_editor STATIC
   src/edit_history.cpp
-  src/scene_save.cpp)
+  src/scene_save.cpp
+  src/autosave.cpp)
 target_include_directories(tessera_editor PUBLIC include)
 target_link_libraries(tessera_editor PUBLIC tessera_core tessera_describe PRIVATE tessera_warnings)

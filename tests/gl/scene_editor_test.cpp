@@ -6,6 +6,7 @@
 
 #include "gl_fixture.hpp"
 #include "tessera/core/text.hpp"
+#include "tessera/describe/yaml_patch.hpp"
 #include "tessera/render/hot_reload.hpp"
 #include "tessera/ui/gizmo.hpp"
 #include "tessera/ui/scene_editor.hpp"
@@ -43,6 +44,7 @@ protected:
         roots.allowFolderOf(mScene);
         mReloader = std::make_unique<render::HotReloader>(render::HotReloadOptions{roots, effect::capabilitiesOf(headless().device), mScene}, logger());
         ASSERT_TRUE(mReloader->load());
+        mEditor.setAutosaveFolder(mDir / "autosave");
         attach();
     }
     void TearDown() override {
@@ -107,6 +109,14 @@ TEST_F(SceneEditorGl, UndoRedoAndSaveGiveBackTheSameFramesThroughAReload) {
     ASSERT_TRUE(mEditor.redo());
     EXPECT_EQ(differingPixels(frame(), afterLight), 0);
 
+    // Unsaved edits go to the side file (as saving would write the scene), and leave it when saved.
+    mEditor.autosave(100.0);
+    const fs::path side = mEditor.autosaveStore().sideFile(mScene);
+    ASSERT_TRUE(fs::exists(side));
+    const std::string autosaved = readTextFile(side.string()).value_or("");
+    EXPECT_NE(autosaved.find("power: " + describe::formatYamlNumber(sun.power)), std::string::npos) << autosaved;
+    EXPECT_NE(autosaved.find("# the one that moves"), std::string::npos);
+
     // Saved, then reloaded from the file (a new renderer): the same frame, the comments kept.
     const Diagnostics saved = mEditor.save();
     ASSERT_FALSE(saved.hasErrors()) << saved.str();
@@ -114,6 +124,8 @@ TEST_F(SceneEditorGl, UndoRedoAndSaveGiveBackTheSameFramesThroughAReload) {
     const std::string text = readTextFile(mScene).value_or("");
     EXPECT_NE(text.find("# An editor test scene: this comment must survive saving."), std::string::npos);
     EXPECT_NE(text.find("  - name: ball   # the one that moves"), std::string::npos) << text;
+    mEditor.autosave(200.0);
+    EXPECT_FALSE(fs::exists(side)) << "saved: the side file goes";
     const std::uint64_t generation = mReloader->generation();
     reloadAll();
     ASSERT_GT(mReloader->generation(), generation) << "the scene was not rebuilt from its file";

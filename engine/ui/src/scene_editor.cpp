@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "tessera/core/text.hpp"
 #include "tessera/describe/document.hpp"
 #include "tessera/ui/light_editor.hpp"
 
@@ -62,7 +63,14 @@ void SceneEditor::attach(render::Renderer* renderer, std::uint64_t generation, c
         mKind = Kind::None;
     }
     mScenePath = readable ? live.path : std::string();
+    const bool newScene = readable && roots.resolve(live.path) != mSceneFile;
     mSceneFile = readable ? roots.resolve(live.path) : std::string();
+    if (newScene && mAutosave.pending(mSceneFile)) {
+        mAutosavePending = true;
+        mMessage = "unsaved edits of this scene from an earlier session were kept: restore them in the outliner";
+        mMessageIsError = false;
+        mMessageNew = true;
+    }
     mMaterialsFolder = roots.resolve("data/materials");
     mSaved = std::move(file);
     mFileLights = mSaved.lights.size();
@@ -364,6 +372,25 @@ bool SceneEditor::redo() {
     return true;
 }
 
+void SceneEditor::autosave(double now) {
+    if (!mRenderer || mSceneFile.empty() || !mAutosave.enabled()) return;
+    if (!mHistory.dirty()) {
+        if (mAutosaveWritten) mAutosave.discard(mSceneFile);  // saved, or undone back to the file
+        mAutosaveWritten = false;
+        return;
+    }
+    if (mHistory.revision() == mAutosavedRevision || now - mLastAutosave < 5.0) return;
+    mLastAutosave = now;
+    std::string why;
+    const auto text = readRegularFile(mSceneFile, kMaxDescriptorBytes, why);
+    if (!text) return;
+    auto patched = editor::patchScene(*text, mSceneFile, mSaved, editedScene(), mOrigins);
+    if (patched && mAutosave.write(mSceneFile, *patched)) {
+        mAutosavedRevision = mHistory.revision();
+        mAutosaveWritten = true;
+    }
+}
+
 Diagnostics SceneEditor::save() {
     Diagnostics d;
     if (!mRenderer || mScenePath.empty()) {
@@ -386,6 +413,9 @@ Diagnostics SceneEditor::save() {
             mFileLights = mSaved.lights.size();
             mSaved.camera = mCamera;
             mHistory.markSaved();
+            mAutosave.discard(mSceneFile);
+            mAutosaveWritten = false;
+            mAutosavePending = false;
         }
     }
     mMessage = d.hasErrors() ? d.str() : "saved the scene into " + mScenePath;
@@ -417,6 +447,22 @@ void SceneEditor::draw(const describe::Camera& view) {
     ImGui::SameLine();
     ImGui::TextDisabled(mScenePath.empty() ? "(no scene file)" : mHistory.dirty() ? "unsaved edits" : "saved");
     if (mHistory.canUndo()) ImGui::TextDisabled("Ctrl+Z: %s", mHistory.undoLabel().c_str());
+    if (mAutosavePending) {
+        ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.35f, 1.0f), "Unsaved edits from an earlier session were kept.");
+        if (ImGui::Button("Restore them")) {
+            // Written over the scene file (its text kept beside the side file); the hot reload loads it.
+            const bool ok = mAutosave.restore(mSceneFile);
+            mMessage = ok ? "restored the autosaved edits into " + mScenePath : "cannot restore the autosave of " + mScenePath;
+            mMessageIsError = !ok;
+            mMessageNew = true;
+            mAutosavePending = false;
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Discard them")) {
+            mAutosave.discard(mSceneFile);
+            mAutosavePending = false;
+        }
+    }
 
     const float listHeight = std::max(120.0f, ImGui::GetContentRegionAvail().y * 0.45f);
     if (ImGui::BeginChild("outliner", ImVec2(0, listHeight), true)) {

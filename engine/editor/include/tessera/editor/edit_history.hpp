@@ -39,6 +39,8 @@ public:
     // The current state is what is in the files (call after saving, and after loading).
     void markSaved() { mSavedId = currentId(); }
     [[nodiscard]] bool dirty() const { return currentId() != mSavedId; }
+    // Changes whenever the state does (an edit, a merge, an undo or redo): "has anything changed since".
+    [[nodiscard]] std::uint64_t revision() const { return currentId(); }
     void clear();
 
 private:

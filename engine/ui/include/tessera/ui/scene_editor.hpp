@@ -4,9 +4,11 @@
 // (editor/scene_save.hpp), comments and layout kept. Edits go to the live scene of whatever renderer is
 // attached; a hot reload that replaces the renderer gets them back on top when the file's objects and lights
 // are still the same ones, and says so when it cannot.
+#include <filesystem>
 #include <optional>
 #include <string>
 
+#include "tessera/editor/autosave.hpp"
 #include "tessera/editor/edit_history.hpp"
 #include "tessera/editor/scene_save.hpp"
 #include "tessera/render/renderer.hpp"
@@ -24,6 +26,11 @@ public:
     void draw(const describe::Camera& view);
     bool undo();
     bool redo();
+    // Every few seconds while there are unsaved scene edits: the scene as saving would write it, into a side
+    // file in the user's config folder (editor/autosave.hpp). `now` in seconds.
+    void autosave(double now);
+    void setAutosaveFolder(std::filesystem::path folder) { mAutosave = editor::Autosave(std::move(folder)); }
+    [[nodiscard]] const editor::Autosave& autosaveStore() const { return mAutosave; }
     [[nodiscard]] Diagnostics save();
     [[nodiscard]] bool dirty() const { return mHistory.dirty(); }
     [[nodiscard]] const editor::EditHistory& history() const { return mHistory; }
@@ -92,6 +99,11 @@ private:
     bool mMessageNew = false;
     char mModelPath[256] = "data/models/pastry.obj";
     TranslateGizmo mGizmo;
+    editor::Autosave mAutosave;
+    double mLastAutosave = -1e9;
+    std::uint64_t mAutosavedRevision = 0;
+    bool mAutosaveWritten = false;
+    bool mAutosavePending = false;  // a side file from an earlier session is newer than the scene
     std::string mNewMaterial = "data/materials/white_plastic.material.yaml";
 };
 
