@@ -138,6 +138,8 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
     }
     mSceneEditor.attach(renderer, mReloader.generation(), mReloader.roots());
     mSceneEditor.autosave(mWindow.seconds());
+    if (const std::vector<std::string> dropped = mWindow.takeDroppedFiles(); !dropped.empty() && renderer)
+        (void)mSceneEditor.dropFiles(dropped, renderer->scene().camera);
     if (renderer) {
         // A click on the view picks what is under it (answered a frame or two later, without a stall).
         if (const std::optional<int> picked = renderer->pickResult()) {

@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
         if (created) watcher = created.take();
         else logger.warning("hot reload is off: " + created.diagnostics().str());
     }
-    auto ui = ui::ImGuiLayer::create((*window)->native());
+    auto ui = ui::ImGuiLayer::create((*window)->native(), options->uiScale > 0.0f ? options->uiScale : (*window)->contentScale());
     if (!ui) {
         std::fprintf(stderr, "%s", ui.diagnostics().str().c_str());
         return 1;

@@ -12,7 +12,7 @@
 namespace tessera::game {
 
 namespace {
-constexpr float kSideWidth = 370.0f;
+constexpr float kSideWidth = 370.0f;  // at UI scale 1, on a window wide enough
 constexpr float kMargin = 8.0f;
 
 // The library key a material is stored under (inspector edits are kept by key).
@@ -42,6 +42,8 @@ void Panels::draw(render::HotReloader& reloader, CameraController* camera, const
                   int height) {
     render::Renderer* renderer = reloader.renderer();
     effect::Library* library = reloader.library();
+    // Side panels grow with the UI scale, and leave the view its middle on a small window (640x360).
+    mSideWidth = std::min(kSideWidth * ImGui::GetIO().FontGlobalScale, 0.32f * static_cast<float>(width));
     if (renderer && library && camera) {
         // The material panel follows the outliner's selection.
         if (const int selected = mSceneEditor.selectedObject(); selected != mFollowed) {
@@ -63,7 +65,7 @@ void Panels::outlinerWindow(render::Renderer& renderer, int height) {
     // The left column's lower part: the scene's things, the selection's inspector, undo and save.
     const float top = std::floor(static_cast<float>(height) * 0.45f);
     ImGui::SetNextWindowPos(ImVec2(kMargin, top + kMargin), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(kSideWidth, static_cast<float>(height) - top - 2.0f * kMargin), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(mSideWidth, static_cast<float>(height) - top - 2.0f * kMargin), ImGuiCond_FirstUseEver);
     if (ImGui::Begin("Outliner")) mSceneEditor.draw(renderer.scene().camera);
     ImGui::End();
 }
@@ -71,7 +73,7 @@ void Panels::outlinerWindow(render::Renderer& renderer, int height) {
 void Panels::sceneWindow(render::Renderer& renderer, effect::Library& library, CameraController& camera, const ui::FrameStats& stats,
                          ViewSettings& view, int height) {
     ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(kSideWidth, std::floor(static_cast<float>(height) * 0.45f) - kMargin), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(mSideWidth, std::floor(static_cast<float>(height) * 0.45f) - kMargin), ImGuiCond_FirstUseEver);
     if (!ImGui::Begin("Scene")) return ImGui::End();
     ImGui::TextDisabled("%s", renderer.scene().path.c_str());
     if (header("Frame")) {
@@ -136,8 +138,8 @@ void Panels::postSection(render::Renderer& renderer, effect::Library& library) {
 }
 
 void Panels::materialWindow(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library, int width, int height) {
-    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(width) - kSideWidth - kMargin, kMargin), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(kSideWidth, static_cast<float>(height) - 2.0f * kMargin), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(width) - mSideWidth - kMargin, kMargin), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(mSideWidth, static_cast<float>(height) - 2.0f * kMargin), ImGuiCond_FirstUseEver);
     if (!ImGui::Begin("Material")) return ImGui::End();
     const std::vector<std::string> keys = sceneMaterials(renderer, library);
     if (keys.empty()) {
@@ -192,8 +194,8 @@ void Panels::materialActions(const std::string& key, effect::Library& library) {
 }
 
 void Panels::reloadWindow(const render::HotReloader& reloader, int width, int height) {
-    const float w = static_cast<float>(width) - 2.0f * (kSideWidth + 2.0f * kMargin);
-    ImGui::SetNextWindowPos(ImVec2(kSideWidth + 2.0f * kMargin, static_cast<float>(height) * 0.62f), ImGuiCond_FirstUseEver);
+    const float w = static_cast<float>(width) - 2.0f * (mSideWidth + 2.0f * kMargin);
+    ImGui::SetNextWindowPos(ImVec2(mSideWidth + 2.0f * kMargin, static_cast<float>(height) * 0.62f), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(std::max(320.0f, w), static_cast<float>(height) * 0.38f - kMargin), ImGuiCond_FirstUseEver);
     if (ImGui::Begin("Hot reload")) ui::drawReloadStatus(reloader);
     ImGui::End();

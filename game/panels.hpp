@@ -38,7 +38,8 @@ private:
     ui::MaterialEdits& mEdits;
     ui::SceneEditor& mSceneEditor;
     std::string mSelected;  // library key of the material shown on the right
-    int mFollowed = -1;     // the outliner's selected object the material panel last followed
+    int mFollowed = -1;
+    float mSideWidth = 370.0f;  // this frame's side panel width     // the outliner's selected object the material panel last followed
     std::string mMessage;   // result of the last save
     bool mMessageIsError = false;
 };

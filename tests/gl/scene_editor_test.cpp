@@ -191,6 +191,29 @@ TEST_F(SceneEditorGl, ObjectsAndLightsAddedAndDeletedUndoAndSaveExactly) {
     EXPECT_EQ(differingPixels(frame(), withoutRod), 0);
 }
 
+// Files dropped onto the window: a model inside the roots is added where the view looks (and named in the
+// scene as the project names it), one outside the roots and a file that is no model are refused and named.
+TEST_F(SceneEditorGl, DroppedModelsAreAddedAndOthersRefused) {
+    const std::size_t objects = mReloader->renderer()->scene().objects.size();
+    const describe::Camera view = mReloader->renderer()->scene().camera;
+    const std::string inside = (fs::current_path() / "data/models/pastry.obj").string();
+    const std::string outside = (fs::temp_directory_path() / "tessera_not_a_root" / "x.obj").string();
+    EXPECT_EQ(mEditor.dropFiles({inside, outside, (mDir / "notes.txt").string()}, view), 1);
+    const auto& now = mReloader->renderer()->scene().objects;
+    ASSERT_EQ(now.size(), objects + 1);
+    EXPECT_EQ(now.back().mesh.kind, describe::MeshKind::Model);
+    EXPECT_EQ(now.back().mesh.model, "data/models/pastry.obj");
+    const glm::vec3 expected = view.position + glm::normalize(view.target - view.position) * 4.0f;
+    EXPECT_LT(glm::length(now.back().transform.position - expected), 1e-4f);
+    const auto message = mEditor.takeMessage();
+    ASSERT_TRUE(message);
+    EXPECT_TRUE(message->second);
+    EXPECT_NE(message->first.find("notes.txt"), std::string::npos) << message->first;
+    EXPECT_EQ(mEditor.history().size(), 1u) << "one step: the model that was added";
+    ASSERT_TRUE(mEditor.undo());
+    EXPECT_EQ(mReloader->renderer()->scene().objects.size(), objects);
+}
+
 // The gizmo's math against glm's own projection: a point dragged to where the cursor is lands under it.
 TEST(Gizmo, DraggingAnAxisPutsThePointUnderTheCursor) {
     const glm::mat4 vp = glm::perspective(glm::radians(50.0f), 16.0f / 9.0f, 0.1f, 100.0f) *

@@ -13,6 +13,13 @@ void scrollCallback(GLFWwindow* window, double /*x*/, double y) {
     if (self) self->mScrollAccumulator += y;
 }
 
+void dropCallback(GLFWwindow* window, int count, const char** paths) {
+    auto* self = static_cast<WindowContext*>(glfwGetWindowUserPointer(window));
+    if (!self) return;
+    for (int i = 0; i < count; ++i)
+        if (paths[i]) self->mDropped.emplace_back(paths[i]);
+}
+
 namespace {
 GlProc glfwProc(const char* name) { return glfwGetProcAddress(name); }
 
@@ -48,6 +55,18 @@ void WindowContext::makeCurrent() { glfwMakeContextCurrent(mWindow); }
 GlProcLoader WindowContext::procLoader() const { return &glfwProc; }
 bool WindowContext::shouldClose() const { return glfwWindowShouldClose(mWindow) != 0; }
 void WindowContext::requestClose() { glfwSetWindowShouldClose(mWindow, GLFW_TRUE); }
+std::vector<std::string> WindowContext::takeDroppedFiles() {
+    std::vector<std::string> out;
+    out.swap(mDropped);
+    return out;
+}
+
+float WindowContext::contentScale() const {
+    float x = 1.0f, y = 1.0f;
+    glfwGetWindowContentScale(mWindow, &x, &y);
+    return std::max(x, y) > 0.0f ? std::max(x, y) : 1.0f;
+}
+
 void WindowContext::cancelClose() { glfwSetWindowShouldClose(mWindow, GLFW_FALSE); }
 void WindowContext::swapBuffers() { glfwSwapBuffers(mWindow); }
 void WindowContext::setVsync(bool on) { glfwSwapInterval(on ? 1 : 0); }
@@ -121,6 +140,7 @@ Result<std::unique_ptr<WindowContext>> WindowContext::create(const WindowOptions
     std::unique_ptr<WindowContext> context(new WindowContext(window));
     glfwSetWindowUserPointer(window, context.get());
     glfwSetScrollCallback(window, &scrollCallback);
+    glfwSetDropCallback(window, &dropCallback);
     // A key or button pressed and released between two polls still reads as pressed once: at a few frames a
     // second (a software renderer) a tap of F12 or a click would otherwise be lost.
     glfwSetInputMode(window, GLFW_STICKY_KEYS, GLFW_TRUE);

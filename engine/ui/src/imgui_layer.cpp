@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <backends/imgui_impl_glfw.h>
@@ -21,7 +22,7 @@ std::string ImGuiLayer::settingsPath() {
     return (dir / "imgui.ini").string();
 }
 
-Result<std::unique_ptr<ImGuiLayer>> ImGuiLayer::create(GLFWwindow* window) {
+Result<std::unique_ptr<ImGuiLayer>> ImGuiLayer::create(GLFWwindow* window, float scale) {
     using R = Result<std::unique_ptr<ImGuiLayer>>;
     IMGUI_CHECKVERSION();
     std::unique_ptr<ImGuiLayer> layer(new ImGuiLayer());
@@ -33,6 +34,10 @@ Result<std::unique_ptr<ImGuiLayer>> ImGuiLayer::create(GLFWwindow* window) {
     io.IniFilename = layer->mIniPath.empty() ? nullptr : layer->mIniPath.c_str();
     ImGui::StyleColorsDark();
     ImGui::GetStyle().WindowRounding = 4.0f;
+    if (scale > 0.0f && std::abs(scale - 1.0f) > 0.01f) {
+        ImGui::GetStyle().ScaleAllSizes(scale);
+        io.FontGlobalScale = scale;  // the default bitmap font, scaled (crisp enough up to 2x)
+    }
     // Installs its callbacks and chains the ones the window context set (scroll), so both see the input.
     layer->mPlatformReady = ImGui_ImplGlfw_InitForOpenGL(window, true);
     if (!layer->mPlatformReady) return R::failure({"imgui"}, "ImGui GLFW backend failed to initialise");

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <limits>
 
@@ -72,6 +73,7 @@ void SceneEditor::attach(render::Renderer* renderer, std::uint64_t generation, c
         mMessageNew = true;
     }
     mMaterialsFolder = roots.resolve("data/materials");
+    mRoots = roots;
     mSaved = std::move(file);
     mFileLights = mSaved.lights.size();
     if (!keep || !mHistory.dirty())
@@ -217,6 +219,50 @@ Diagnostics SceneEditor::duplicateObject(std::size_t object) {
     copy.name = uniqueName(copy.name);
     copy.transform.position.x += 1.0f;  // beside the original, not inside it
     return addObject(std::move(copy));
+}
+
+Diagnostics SceneEditor::addModel(const std::string& file, const glm::vec3& at) {
+    Diagnostics d;
+    if (!mRenderer || !mRoots) return d;
+    if (!mRoots->contains(file)) {
+        d.error({file}, mRoots->outside(file));
+        mMessage = "cannot add " + file + ": " + d.str();
+        mMessageIsError = true;
+        mMessageNew = true;
+        return d;
+    }
+    const std::string named = mRoots->display(mRoots->resolve(file));  // as the scene file will name it
+    describe::Object o = newObject(describe::MeshKind::Model, at, mNewMaterial, named);
+    if (named.ends_with(".gltf") || named.ends_with(".glb")) {  // a glTF scene: its own node tree and PBR materials
+        o.model = describe::ModelPlacement{};
+        o.model->file = named;
+        o.material.clear();
+    }
+    return addObject(std::move(o));
+}
+
+int SceneEditor::dropFiles(const std::vector<std::string>& paths, const describe::Camera& view) {
+    static const char* kModels[] = {".gltf", ".glb", ".obj", ".fbx", ".dae", ".ply", ".stl", ".3ds"};
+    const glm::vec3 forward = glm::normalize(view.target - view.position);
+    int added = 0;
+    std::string ignored;
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+        std::string extension = std::filesystem::path(paths[i]).extension().string();
+        std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        if (std::find(std::begin(kModels), std::end(kModels), extension) == std::end(kModels)) {
+            ignored += (ignored.empty() ? "" : ", ") + std::filesystem::path(paths[i]).filename().string();
+            continue;
+        }
+        // Several files side by side, in front of the view.
+        const glm::vec3 at = view.position + forward * 4.0f + glm::vec3(1.5f * static_cast<float>(i), 0.0f, 0.0f);
+        if (!addModel(paths[i], at).hasErrors()) ++added;
+    }
+    if (!ignored.empty()) {
+        mMessage = "dropped files that are not models were left: " + ignored + " (textures are set in the material panel's files)";
+        mMessageIsError = true;
+        mMessageNew = true;
+    }
+    return added;
 }
 
 void SceneEditor::removeObject(std::size_t object) {
@@ -604,15 +650,7 @@ void SceneEditor::drawAddMenu(const describe::Camera& view) {
         ImGui::InputText("##model", mModelPath, sizeof mModelPath);
         ImGui::SameLine();
         if (ImGui::Button("add model")) {
-            const std::string file = mModelPath;
-            const bool gltf = file.ends_with(".gltf") || file.ends_with(".glb");
-            describe::Object o = newObject(describe::MeshKind::Model, at, mNewMaterial, file);
-            if (gltf) {  // a glTF scene: its own node tree and PBR materials
-                o.model = describe::ModelPlacement{};
-                o.model->file = file;
-                o.material.clear();
-            }
-            (void)addObject(std::move(o));
+            (void)addModel(mModelPath, at);
             ImGui::CloseCurrentPopup();
         }
         ImGui::TextDisabled("new primitives use %s", mNewMaterial.c_str());

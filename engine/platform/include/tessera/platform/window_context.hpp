@@ -3,6 +3,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "tessera/platform/context.hpp"
 
@@ -52,6 +53,10 @@ public:
     [[nodiscard]] int framebufferHeight() const;
     [[nodiscard]] double seconds() const;
     [[nodiscard]] const InputState& input() const { return mInput; }
+    // Files dropped onto the window since the last call (absolute paths, in drop order).
+    [[nodiscard]] std::vector<std::string> takeDroppedFiles();
+    // The monitor's content scale (1 on a 96 dpi display, 2 on a "retina" one): what the UI is scaled by.
+    [[nodiscard]] float contentScale() const;
     // Mouse capture while looking around.
     void setCursorCaptured(bool captured);
     [[nodiscard]] GLFWwindow* native() const { return mWindow; }
@@ -68,7 +73,9 @@ private:
     double mLastY = 0.0;
     bool mHaveLast = false;
     double mScrollAccumulator = 0.0;
+    std::vector<std::string> mDropped;
     friend void scrollCallback(GLFWwindow*, double, double);
+    friend void dropCallback(GLFWwindow*, int, const char**);
 };
 
 }  // namespace tessera::platform

@@ -14,7 +14,9 @@ namespace tessera::ui {
 class ImGuiLayer {
 public:
     // `window` comes from platform::WindowContext::native(); its GL context must be current.
-    [[nodiscard]] static Result<std::unique_ptr<ImGuiLayer>> create(GLFWwindow* window);
+    // `scale` sizes the UI for the display (platform::WindowContext::contentScale, or --ui-scale): fonts and
+    // every padding and spacing grow with it.
+    [[nodiscard]] static Result<std::unique_ptr<ImGuiLayer>> create(GLFWwindow* window, float scale = 1.0f);
     ~ImGuiLayer();
     ImGuiLayer(const ImGuiLayer&) = delete;
     ImGuiLayer& operator=(const ImGuiLayer&) = delete;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tessera/editor/autosave.hpp"
 #include "tessera/editor/edit_history.hpp"
@@ -49,6 +50,12 @@ public:
     [[nodiscard]] Diagnostics duplicateObject(std::size_t object);
     void removeObject(std::size_t object);
     void addLight(describe::Light light);
+    // A model file (.gltf/.glb: its node tree and PBR materials; .obj and other Assimp formats: a mesh with
+    // the material new primitives use) placed at `at`. The file must lie inside the asset roots.
+    [[nodiscard]] Diagnostics addModel(const std::string& file, const glm::vec3& at);
+    // Files dropped onto the window: models are added in front of `view`; anything else is named and left.
+    // Returns how many objects were added.
+    int dropFiles(const std::vector<std::string>& paths, const describe::Camera& view);
     void removeLight(std::size_t light);
     // A primitive mesh (sphere, box, cylinder) or a model file (kind Model, `file`) at `at`, named uniquely.
     [[nodiscard]] describe::Object newObject(describe::MeshKind kind, const glm::vec3& at, const std::string& material, const std::string& file = {}) const;
@@ -86,6 +93,7 @@ private:
     std::string mScenePath;          // as the scene names itself (messages)
     std::string mSceneFile;          // resolved (what is written)
     std::string mMaterialsFolder;    // data/materials, resolved: the material list
+    std::optional<asset::AssetRoots> mRoots;
     describe::SceneDesc mSaved;      // the scene as its file says
     describe::SceneDesc mEdited;     // objects, lights and camera as edited (what a reload gets back)
     describe::Camera mCamera;        // the scene's camera as edited (the player's view is not it)
