@@ -70,6 +70,8 @@ void App::handleKeys() {
         asset::FileChanges all;
         all.overflow = true;
         (void)mReloader.apply(all);
+        // The renderer may be new: the editor follows it before a shortcut below edits the scene.
+        mSceneEditor.attach(mReloader.renderer(), mReloader.generation(), mReloader.roots());
     }
     if (pressed(platform::Key::F12)) mScreenshotWanted = true;
     // A left click on the view (not on a panel) picks; the right button is the camera's.
