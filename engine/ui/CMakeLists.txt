@@ -9,6 +9,7 @@ add_library(tessera_ui STATIC
   src/frame_stats.cpp
   src/reload_view.cpp
   src/scene_editor.cpp
+  src/scene_editor_view.cpp
   src/toasts.cpp
   src/gizmo.cpp)
 target_include_directories(tessera_ui PUBLIC include)

@@ -109,40 +109,26 @@ const CompiledProgram* Effect::program(PassKind pass, const std::vector<Define>&
     if (previous)
         options.reusable = [&](std::size_t hash, const gl::RasterState& raster) { return hash == previous->sourceHash && raster == previous->raster; };
     auto built = buildProgram(*variant, mRoots, options, mDesc.pos);
-    if (built && built->reused) {
-        // The same sources and state: the linked program (and its reflection and units) as it was.
-        Diagnostics contract;
-        checkContract(mDesc, *previous, contract, pass == variantsOf(mDesc).front() && switches.empty());
-        d.append(contract);
-        if (!contract.hasErrors()) {
-            mDependencies.insert(previous->dependencies.begin(), previous->dependencies.end());
-            mPermutations.insert(permutationKey);
-            mVariantLog.push_back({pass, permuted, millisecondsSince(start), previous->fromCache});
-            ++mReusedPrograms;
-            return mPrograms.emplace(k, previous).first->second.get();
-        }
-        mFailures[k] = contract;
-        return nullptr;
-    }
     if (!built) {
         mFailures[k] = built.diagnostics();
         d.append(built.diagnostics());
         return nullptr;
     }
     d.append(built.diagnostics());  // warnings
+    // Reused: the same sources and state, so the linked program (its reflection and units) as it was.
+    std::shared_ptr<CompiledProgram> stored = built->reused ? previous : std::make_shared<CompiledProgram>(built.take());
     Diagnostics contract;
-    checkContract(mDesc, *built, contract, pass == variantsOf(mDesc).front() && switches.empty());
+    checkContract(mDesc, *stored, contract, pass == variantsOf(mDesc).front() && switches.empty());
     d.append(contract);
     if (contract.hasErrors()) {
         mFailures[k] = contract;
         return nullptr;
     }
-    mDependencies.insert(built->dependencies.begin(), built->dependencies.end());
-    auto stored = std::make_shared<CompiledProgram>(built.take());
-    assignUnits(*stored);
+    mDependencies.insert(stored->dependencies.begin(), stored->dependencies.end());
+    if (stored == previous) ++mReusedPrograms;
+    else assignUnits(*stored);
     mPermutations.insert(permutationKey);
-    const double ms = millisecondsSince(start);
-    mVariantLog.push_back({pass, permuted, ms, stored->fromCache});
+    mVariantLog.push_back({pass, permuted, millisecondsSince(start), stored->fromCache});
     return mPrograms.emplace(k, std::move(stored)).first->second.get();
 }
 

@@ -91,6 +91,15 @@ void StateTracker::viewport(int x, int y, int width, int height) {
     mViewport = v;
 }
 
+void StateTracker::scissor(const std::optional<std::array<int, 4>>& box) {
+    if (!box) {
+        glDisable(GL_SCISSOR_TEST);
+        return;
+    }
+    glEnable(GL_SCISSOR_TEST);
+    glScissor((*box)[0], (*box)[1], (*box)[2], (*box)[3]);
+}
+
 void StateTracker::setPatchVertices(int count) {
     if (count == mPatchVertices) return void(++mDropped);
     glPatchParameteri(GL_PATCH_VERTICES, count);

@@ -1,7 +1,7 @@
-#include <algorithm>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "tessera/platform/window_context.hpp"

@@ -70,8 +70,7 @@ void Renderer::requestPick(int x, int y) {
     gl::DebugGroup group("pick");
     mState.bindFramebuffer(mPickFramebuffer.id());
     mState.viewport(0, 0, w, h);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(x, h - 1 - y, 1, 1);
+    mState.scissor(std::array<int, 4>{x, h - 1 - y, 1, 1});
     gl::RasterState open;
     open.depthWrite = true;
     mState.apply(open);
@@ -93,7 +92,7 @@ void Renderer::requestPick(int x, int y) {
         mPickQueries.push_back(std::move(q));
     }
     mDrawer.setPassDepth(0, 0.0f);
-    glDisable(GL_SCISSOR_TEST);
+    mState.scissor(std::nullopt);
 }
 
 std::optional<int> Renderer::pickResult(bool wait) {

@@ -63,26 +63,4 @@ float convertedDepthBias(render::Renderer& renderer, std::size_t index) {
     return converted;
 }
 
-bool editLights(render::Renderer& renderer) {
-    describe::SceneDesc& scene = renderer.scene();
-    bool changed = false, layout = false;
-    ImGui::ColorEdit3("ambient", &scene.ambient.x, ImGuiColorEditFlags_Float);
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        describe::Light& light = scene.lights[i];
-        ImGui::PushID(static_cast<int>(i));
-        const std::string header = (light.name.empty() ? "light " + std::to_string(i) : light.name) + (light.shadow.enabled ? "  (shadow)" : "");
-        ImGui::SetNextItemOpen(i == 0, ImGuiCond_FirstUseEver);  // the first light open shows what can be edited
-        if (ImGui::TreeNode("light", "%s", header.c_str())) {
-            const auto [c, l] = editLight(light, convertedDepthBias(renderer, i));
-            changed = changed || c;
-            layout = layout || l;
-            ImGui::TreePop();
-        }
-        ImGui::PopID();
-    }
-    if (layout) renderer.shadows().configure(scene, renderer.shadows().viewportLayerSupported());
-    // No notification needed for value edits: shadow caches hash each light and its casters every frame.
-    return changed;
-}
-
 }  // namespace tessera::ui

@@ -2,6 +2,7 @@
 // Fixed-function state in GL terms, and the one tracker through which every bind goes
 // (redundant calls dropped). Invalidate after foreign code (ImGui's backend) touched GL state.
 #include <array>
+#include <optional>
 #include <cstdint>
 
 #include <glad/gl.h>
@@ -39,6 +40,9 @@ public:
     void bindUniformBuffer(int binding, GLuint buffer, GLintptr offset, GLsizeiptr size);
     void bindFramebuffer(GLuint framebuffer);
     void viewport(int x, int y, int width, int height);
+    // Draws limited to a box (x, y, width, height; GL's bottom-left origin), or, with none, not limited. Not
+    // cached: the UI backend sets the scissor behind the tracker's back.
+    void scissor(const std::optional<std::array<int, 4>>& box);
     void setPatchVertices(int count);
     // Image unit `unit` for a compute stage's writes: one level, layer 0, or every layer (a cube map's faces).
     void bindImage(int unit, GLuint texture, GLenum access, GLenum format, int level = 0, bool layered = false);

@@ -7,8 +7,6 @@
 
 namespace tessera::ui {
 
-// Returns true when anything changed this frame.
-bool editLights(render::Renderer& renderer);
 // One light's widgets. Returns {changed, the shadow maps must be laid out again}. `convertedBias`: the depth
 // bias in metres the renderer made of an old `bias` (what "use depth bias in metres" sets).
 std::pair<bool, bool> editLight(describe::Light& light, float convertedBias);

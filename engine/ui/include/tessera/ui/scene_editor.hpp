@@ -85,6 +85,9 @@ private:
     // After a reload re-read the file: the unsaved structure and values back on top of the new renderer.
     void reapply(const describe::SceneDesc& file);
     [[nodiscard]] std::string uniqueName(const std::string& base) const;
+    bool step(bool forward);  // undo (false) or redo (true), with its message
+    void say(std::string message, bool error);  // the message takeMessage() hands out next
+    [[nodiscard]] static std::string labelOf(const std::string& name, const char* kind, std::size_t i);
     void remember();  // copies the edited state (re-applied after a reload)
     [[nodiscard]] describe::SceneDesc editedScene() const;
 
@@ -93,12 +96,12 @@ private:
     std::string mScenePath;          // as the scene names itself (messages)
     std::string mSceneFile;          // resolved (what is written)
     std::string mMaterialsFolder;    // data/materials, resolved: the material list
+    std::vector<std::string> mMaterialFiles;  // read when the material list opens
     std::optional<asset::AssetRoots> mRoots;
     describe::SceneDesc mSaved;      // the scene as its file says
     describe::SceneDesc mEdited;     // objects, lights and camera as edited (what a reload gets back)
     describe::Camera mCamera;        // the scene's camera as edited (the player's view is not it)
     editor::SceneOrigins mOrigins;
-    std::size_t mFileLights = 0;
     editor::EditHistory mHistory;
     enum class Kind { None, Camera, Light, Object } mKind = Kind::None;
     std::size_t mIndex = 0;

@@ -1,0 +1,107 @@
+// Editors change the scene a renderer draws: objects moved, added and removed, lights added and removed. Each
+// keeps the render objects, model instances and light indices consistent and rebuilds what depends on them.
+#include <algorithm>
+
+#include "tessera/render/renderer.hpp"
+
+namespace tessera::render {
+
+Diagnostics Renderer::insertObject(std::size_t index, describe::Object object) {
+    index = std::min(index, mScene.objects.size());
+    auto shift = [&](int by) {
+        for (RenderObject& r : mObjects)
+            if (r.object >= static_cast<int>(index)) r.object += by;
+        for (ModelInstance& m : mModels)
+            if (m.object >= index) m.object = static_cast<std::size_t>(static_cast<long>(m.object) + by);
+    };
+    shift(1);
+    mScene.objects.insert(mScene.objects.begin() + static_cast<std::ptrdiff_t>(index), std::move(object));
+    const std::size_t objects = mObjects.size(), models = mModels.size(), lights = mScene.lights.size();
+    Diagnostics d;
+    buildObject(index, d);
+    if (d.hasErrors()) {  // as it was: nothing of the object stays
+        mObjects.resize(objects);
+        mModels.resize(models);
+        mScene.lights.resize(lights);
+        mScene.objects.erase(mScene.objects.begin() + static_cast<std::ptrdiff_t>(index));
+        shift(-1);
+        return d;
+    }
+    if (mModels.size() > models) poseModels(0.0f);
+    d.append(rebuildWorld(mScene.lights.size() != lights));
+    return d;
+}
+
+void Renderer::removeObject(std::size_t index) {
+    if (index >= mScene.objects.size()) return;
+    // Its model's lights leave the scene's lights; the other models' light indices close the gap.
+    std::vector<std::size_t> lightsGone;
+    std::vector<int> newInstance(mModels.size(), -1);
+    std::vector<ModelInstance> kept;
+    for (std::size_t m = 0; m < mModels.size(); ++m) {
+        if (mModels[m].object == index) {
+            for (const auto& [light, l] : mModels[m].lights) lightsGone.push_back(light);
+            continue;
+        }
+        newInstance[m] = static_cast<int>(kept.size());
+        kept.push_back(std::move(mModels[m]));
+    }
+    mModels = std::move(kept);
+    std::sort(lightsGone.rbegin(), lightsGone.rend());
+    for (const std::size_t light : lightsGone) mScene.lights.erase(mScene.lights.begin() + static_cast<std::ptrdiff_t>(light));
+    for (ModelInstance& m : mModels) {
+        if (m.object > index) --m.object;
+        for (auto& [light, l] : m.lights)
+            light -= static_cast<std::size_t>(std::count_if(lightsGone.begin(), lightsGone.end(), [&](std::size_t g) { return g < light; }));
+    }
+    std::erase_if(mObjects, [&](const RenderObject& r) { return r.object == static_cast<int>(index); });
+    for (std::size_t i = 0; i < mObjects.size(); ++i) {
+        RenderObject& r = mObjects[i];
+        r.slot = static_cast<int>(i);
+        if (r.object > static_cast<int>(index)) --r.object;
+        if (r.instance >= 0) r.instance = newInstance[static_cast<std::size_t>(r.instance)];
+    }
+    mScene.objects.erase(mScene.objects.begin() + static_cast<std::ptrdiff_t>(index));
+    (void)rebuildWorld(!lightsGone.empty());
+}
+
+void Renderer::insertLight(std::size_t index, describe::Light light) {
+    index = std::min(index, mScene.lights.size());
+    for (ModelInstance& m : mModels)
+        for (auto& [l, modelLight] : m.lights)
+            if (l >= index) ++l;
+    mScene.lights.insert(mScene.lights.begin() + static_cast<std::ptrdiff_t>(index), std::move(light));
+    if (mShadows) mShadows->configure(mScene, mLibrary.viewportLayerSupported());
+}
+
+void Renderer::removeLight(std::size_t index) {
+    if (index >= mScene.lights.size()) return;
+    for (ModelInstance& m : mModels) {
+        std::erase_if(m.lights, [&](const std::pair<std::size_t, int>& l) { return l.first == index; });
+        for (auto& [l, modelLight] : m.lights)
+            if (l > index) --l;
+    }
+    mScene.lights.erase(mScene.lights.begin() + static_cast<std::ptrdiff_t>(index));
+    if (mShadows) mShadows->configure(mScene, mLibrary.viewportLayerSupported());
+}
+
+Diagnostics Renderer::rebuildWorld(bool lightsChanged) {
+    std::vector<const GpuMesh*> meshes;
+    for (const auto& m : mMeshes) meshes.push_back(m.get());
+    Diagnostics d = mWorld.build(mObjects, meshes, mState, &mLibrary);
+    // Shadow caches hash their casters each frame; a new light list needs its maps laid out again.
+    if (lightsChanged && mShadows) mShadows->configure(mScene, mLibrary.viewportLayerSupported());
+    return d;
+}
+
+void Renderer::transformChanged(std::size_t object) {
+    if (object >= mScene.objects.size()) return;
+    const glm::mat4 model = mScene.objects[object].transform.matrix();
+    for (RenderObject& r : mObjects) {
+        if (r.object != static_cast<int>(object) || r.instance >= 0) continue;
+        r.model = model;  // the render world writes the block of a changed matrix in the next frame
+        r.worldBounds = transformBounds(r.mesh->bounds, model);
+    }
+}
+
+}  // namespace tessera::render

@@ -1,0 +1,297 @@
+// The scene editor's widgets: the outliner tree, the add menu, the selection's inspector, and what it draws
+// over the view (the selection's outline and the translate gizmo). The edits themselves are scene_editor.cpp's.
+#include <imgui.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <limits>
+
+#include "tessera/ui/light_editor.hpp"
+#include "tessera/ui/scene_editor.hpp"
+
+namespace tessera::ui {
+
+void SceneEditor::draw(const describe::Camera& view) {
+    if (!mRenderer) return;
+    describe::SceneDesc& scene = mRenderer->scene();
+    ImGui::BeginDisabled(!mHistory.canUndo());
+    if (ImGui::Button("Undo")) undo();
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!mHistory.canRedo());
+    if (ImGui::Button("Redo")) redo();
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!mHistory.dirty() || mScenePath.empty());
+    if (ImGui::Button("Save scene")) (void)save();
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::TextDisabled(mScenePath.empty() ? "(no scene file)" : mHistory.dirty() ? "unsaved edits" : "saved");
+    if (mHistory.canUndo()) ImGui::TextDisabled("Ctrl+Z: %s", mHistory.undoLabel().c_str());
+    if (mAutosavePending) {
+        ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.35f, 1.0f), "Unsaved edits from an earlier session were kept.");
+        if (ImGui::Button("Restore them")) {
+            // Written over the scene file (its text kept beside the side file); the hot reload loads it.
+            const bool ok = mAutosave.restore(mSceneFile);
+            say(ok ? "restored the autosaved edits into " + mScenePath : "cannot restore the autosave of " + mScenePath, !ok);
+            mAutosavePending = false;
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Discard them")) {
+            mAutosave.discard(mSceneFile);
+            mAutosavePending = false;
+        }
+    }
+
+    const float listHeight = std::max(120.0f, ImGui::GetContentRegionAvail().y * 0.45f);
+    if (ImGui::BeginChild("outliner", ImVec2(0, listHeight), true)) {
+        if (ImGui::Selectable("camera", mKind == Kind::Camera)) mKind = Kind::Camera;
+        ImGui::SetNextItemOpen(true, ImGuiCond_FirstUseEver);
+        if (ImGui::TreeNode("lights", "lights (%zu)", scene.lights.size())) {
+            for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+                ImGui::PushID(static_cast<int>(i));
+                const bool model = i < mOrigins.lights.size() && mOrigins.lights[i] == editor::kNotInFile;
+                const std::string label = labelOf(scene.lights[i].name, "light", i) + (model ? "  (from a model)" : "");
+                if (ImGui::Selectable(label.c_str(), mKind == Kind::Light && mIndex == i)) {
+                    mKind = Kind::Light;
+                    mIndex = i;
+                }
+                ImGui::PopID();
+            }
+            ImGui::TreePop();
+        }
+        ImGui::SetNextItemOpen(true, ImGuiCond_FirstUseEver);
+        if (ImGui::TreeNode("objects", "objects (%zu)", scene.objects.size())) {
+            for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+                ImGui::PushID(static_cast<int>(i));
+                const describe::Object& o = scene.objects[i];
+                const std::string label = labelOf(o.name, "object", i) + (o.model ? "  (" + o.model->file + ")" : "");
+                if (ImGui::Selectable(label.c_str(), mKind == Kind::Object && mIndex == i)) {
+                    mKind = Kind::Object;
+                    mIndex = i;
+                }
+                ImGui::PopID();
+            }
+            ImGui::TreePop();
+        }
+    }
+    ImGui::EndChild();
+    drawAddMenu(view);
+    ImGui::Separator();
+    drawInspector(view);
+    // A drag ends when its widget lets go: the next change is a new undo step.
+    if (!ImGui::IsAnyItemActive() && !mGizmo.dragging()) mHistory.closeMerge();
+}
+
+void SceneEditor::drawOverlay(const glm::mat4& viewProjection, int width, int height) const {
+    if (!mRenderer || mKind == Kind::None || mKind == Kind::Camera) return;
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    const ImU32 colour = IM_COL32(255, 200, 60, 230);
+    const GizmoView view{viewProjection, {static_cast<float>(width), static_cast<float>(height)}};
+    auto line = [&](const glm::vec3& a, const glm::vec3& b) {
+        const auto pa = toScreen(view, a), pb = toScreen(view, b);
+        if (pa && pb) draw->AddLine(ImVec2(pa->x, pa->y), ImVec2(pb->x, pb->y), colour, 1.5f);
+    };
+    if (mKind == Kind::Object) {
+        if (mIndex >= mRenderer->scene().objects.size()) return;
+        asset::Bounds box{glm::vec3(std::numeric_limits<float>::max()), glm::vec3(-std::numeric_limits<float>::max())};
+        bool any = false;
+        for (const render::RenderObject& r : mRenderer->objects())
+            if (r.object == static_cast<int>(mIndex)) {
+                box.min = glm::min(box.min, r.worldBounds.min);
+                box.max = glm::max(box.max, r.worldBounds.max);
+                any = true;
+            }
+        if (!any) return;
+        for (int e = 0; e < 12; ++e) {  // the box's 12 edges: 4 along each axis
+            const int axis = e / 4, a = (axis + 1) % 3, b = (axis + 2) % 3;
+            glm::vec3 p = box.min, q;
+            p[a] = (e & 1) ? box.max[a] : box.min[a];
+            p[b] = (e & 2) ? box.max[b] : box.min[b];
+            q = p;
+            q[axis] = box.max[axis];
+            line(p, q);
+        }
+        return;
+    }
+    if (mIndex >= mRenderer->scene().lights.size()) return;
+    const describe::Light& l = mRenderer->scene().lights[mIndex];
+    constexpr int kSteps = 48;
+    auto circle = [&](const glm::vec3& centre, const glm::vec3& u, const glm::vec3& v, float radius) {
+        for (int i = 0; i < kSteps; ++i) {
+            const float a0 = 6.2831853f * static_cast<float>(i) / kSteps, a1 = 6.2831853f * static_cast<float>(i + 1) / kSteps;
+            line(centre + radius * (std::cos(a0) * u + std::sin(a0) * v), centre + radius * (std::cos(a1) * u + std::sin(a1) * v));
+        }
+    };
+    if (l.type == describe::LightType::Point) {
+        circle(l.position, {1, 0, 0}, {0, 1, 0}, l.range);
+        circle(l.position, {1, 0, 0}, {0, 0, 1}, l.range);
+        circle(l.position, {0, 1, 0}, {0, 0, 1}, l.range);
+    } else {
+        const glm::vec3 d = glm::normalize(l.direction);
+        const glm::vec3 u = glm::normalize(glm::cross(d, std::abs(d.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+        const glm::vec3 v = glm::cross(d, u);
+        if (l.type == describe::LightType::Spot) {
+            // The outer cone to the light's range: its rim and four lines from the apex.
+            const float half = glm::radians(std::min(l.outerAngleDegrees, 170.0f) * 0.5f);
+            const float rim = l.range * std::tan(half);
+            const glm::vec3 end = l.position + d * l.range * std::cos(std::min(half, 1.2f));
+            circle(end, u, v, std::min(rim, l.range));
+            for (const glm::vec3& side : {u, -u, v, -v}) line(l.position, end + side * std::min(rim, l.range));
+        } else {
+            line(l.position, l.position + d * 3.0f);  // a directional light: where it shines
+        }
+    }
+    if (const auto at = toScreen(view, l.position)) draw->AddCircleFilled(ImVec2(at->x, at->y), 4.0f, colour);
+}
+
+void SceneEditor::manipulate(const glm::mat4& viewProjection, int width, int height) {
+    drawOverlay(viewProjection, width, height);
+    if (!mRenderer) return;
+    const GizmoView view{viewProjection, {static_cast<float>(width), static_cast<float>(height)}};
+    const float snap = ImGui::GetIO().KeyCtrl ? 0.25f : 0.0f;
+    if (mKind == Kind::Object && mIndex < mRenderer->scene().objects.size()) {
+        describe::Transform t = mRenderer->scene().objects[mIndex].transform;
+        if (mGizmo.manipulate(view, t.position, snap)) setTransform(mIndex, t);
+    } else if (mKind == Kind::Light && mIndex < mRenderer->scene().lights.size() &&
+               mRenderer->scene().lights[mIndex].type != describe::LightType::Directional) {
+        describe::Light l = mRenderer->scene().lights[mIndex];
+        if (mGizmo.manipulate(view, l.position, snap)) setLight(mIndex, l);
+    }
+    if (!mGizmo.dragging() && !ImGui::IsAnyItemActive()) mHistory.closeMerge();
+}
+
+void SceneEditor::drawAddMenu(const describe::Camera& view) {
+    // New things go where the player looks: a few metres in front of the view.
+    const glm::vec3 forward = glm::normalize(view.target - view.position);
+    const glm::vec3 at = view.position + forward * 4.0f;
+    if (ImGui::Button("+ object")) ImGui::OpenPopup("add object");
+    ImGui::SameLine();
+    if (ImGui::Button("+ light")) ImGui::OpenPopup("add light");
+    if (ImGui::BeginPopup("add object")) {
+        for (const describe::MeshKind kind : {describe::MeshKind::Sphere, describe::MeshKind::Box, describe::MeshKind::Cylinder})
+            if (ImGui::Selectable(std::string(enumName(kind)).c_str())) (void)addObject(newObject(kind, at, mNewMaterial));
+        ImGui::Separator();
+        ImGui::SetNextItemWidth(220.0f);
+        ImGui::InputText("##model", mModelPath, sizeof mModelPath);
+        ImGui::SameLine();
+        if (ImGui::Button("add model")) {
+            (void)addModel(mModelPath, at);
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::TextDisabled("new primitives use %s", mNewMaterial.c_str());
+        ImGui::EndPopup();
+    }
+    if (ImGui::BeginPopup("add light")) {
+        for (const describe::LightType type : {describe::LightType::Point, describe::LightType::Spot, describe::LightType::Directional})
+            if (ImGui::Selectable(std::string(enumName(type)).c_str())) addLight(newLight(type, at + glm::vec3(0.0f, 2.0f, 0.0f)));
+        ImGui::EndPopup();
+    }
+    if (mKind == Kind::Object || (mKind == Kind::Light && mIndex < mOrigins.lights.size() && mOrigins.lights[mIndex] != editor::kNotInFile)) {
+        ImGui::SameLine();
+        if (mKind == Kind::Object && ImGui::Button("duplicate")) (void)duplicateObject(mIndex);
+        ImGui::SameLine();
+        if (ImGui::Button("delete")) {
+            if (mKind == Kind::Object) removeObject(mIndex);
+            else removeLight(mIndex);
+        }
+    }
+}
+
+void SceneEditor::drawInspector(const describe::Camera& view) {
+    describe::SceneDesc& scene = mRenderer->scene();
+    switch (mKind) {
+        case Kind::None: ImGui::TextDisabled("select a light or an object above"); break;
+        case Kind::Camera: {
+            describe::Camera c = mCamera;
+            ImGui::TextDisabled("the camera the scene file starts with");
+            bool changed = ImGui::DragFloat3("position", &c.position.x, 0.05f);
+            changed = ImGui::DragFloat3("target", &c.target.x, 0.05f) || changed;
+            changed = ImGui::SliderFloat("fov", &c.fovDegrees, 10.0f, 120.0f, "%.0f deg") || changed;
+            if (changed) {
+                const describe::Camera before = mCamera;
+                mCamera = c;
+                mHistory.change<describe::Camera>("scene camera", "camera", before, c, [this](const describe::Camera& v) { mCamera = v; });
+            }
+            if (ImGui::Button("use this view")) {
+                describe::Camera v = mCamera;
+                v.position = view.position;
+                v.target = view.target;
+                v.fovDegrees = view.fovDegrees;
+                setSceneCamera(v);
+            }
+            break;
+        }
+        case Kind::Light: {
+            if (mIndex >= scene.lights.size()) break;
+            if (mIndex < mOrigins.lights.size() && mOrigins.lights[mIndex] == editor::kNotInFile)
+                ImGui::TextDisabled("a model's light: edits are live only (the model file places it)");
+            describe::Light l = scene.lights[mIndex];
+            char name[128] = {};
+            l.name.copy(name, sizeof name - 1);
+            ImGui::InputText("name", name, sizeof name);
+            if (ImGui::IsItemDeactivatedAfterEdit() && l.name != name) {
+                l.name = name;
+                setLight(mIndex, l, false);
+            }
+            const auto [changed, layout] = editLight(l, convertedDepthBias(*mRenderer, mIndex));
+            (void)layout;  // setLight re-lays the shadow maps out when needed
+            if (changed) setLight(mIndex, l);
+            break;
+        }
+        case Kind::Object: {
+            if (mIndex >= scene.objects.size()) break;
+            const describe::Object& o = scene.objects[mIndex];
+            char name[128] = {};
+            o.name.copy(name, sizeof name - 1);
+            ImGui::InputText("name", name, sizeof name);
+            if (ImGui::IsItemDeactivatedAfterEdit()) setName(mIndex, name);
+            ImGui::TextDisabled("%s", o.model ? ("model " + o.model->file).c_str() : std::string(enumName(o.mesh.kind)).c_str());
+            if (!o.model) {
+                // Every material file under data/materials, as a list to pick from.
+                if (ImGui::BeginCombo("material", o.material.c_str())) {
+                    if (ImGui::IsWindowAppearing()) {  // the folder is read when the list opens, not every frame
+                        std::error_code ec;
+                        const std::filesystem::path root = mMaterialsFolder;
+                        mMaterialFiles.clear();
+                        for (auto it = std::filesystem::recursive_directory_iterator(root, ec); !ec && it != std::filesystem::recursive_directory_iterator();
+                             it.increment(ec))
+                            if (it->path().string().ends_with(".material.yaml"))
+                                mMaterialFiles.push_back("data/materials/" + std::filesystem::relative(it->path(), root, ec).generic_string());
+                        std::sort(mMaterialFiles.begin(), mMaterialFiles.end());
+                    }
+                    for (const std::string& f : mMaterialFiles)
+                        if (ImGui::Selectable(f.c_str(), f == o.material)) {
+                            const std::size_t i = mIndex;
+                            mNewMaterial = f;
+                            (void)setMaterial(i, f);
+                        }
+                    ImGui::EndCombo();
+                }
+                if (mIndex >= scene.objects.size()) break;
+            }
+            const describe::Object& current = scene.objects[mIndex];  // setMaterial rebuilt the list
+            describe::Transform t = current.transform;
+            bool changed = ImGui::DragFloat3("position", &t.position.x, 0.02f);
+            changed = ImGui::DragFloat3("rotation", &t.rotationDegrees.x, 0.5f, -360.0f, 360.0f, "%.1f deg") || changed;
+            changed = ImGui::DragFloat3("scale", &t.scale.x, 0.01f, 1e-3f, 1e3f) || changed;
+            if (changed) setTransform(mIndex, t);
+            bool casts = current.castShadows;
+            if (ImGui::Checkbox("casts shadows", &casts)) {
+                const std::size_t i = mIndex;
+                auto apply = [this, i](const bool& v) {
+                    if (!mRenderer || i >= mRenderer->scene().objects.size()) return;
+                    mRenderer->scene().objects[i].castShadows = v;
+                    for (render::RenderObject& r : mRenderer->objects())
+                        if (r.object == static_cast<int>(i)) r.castShadows = v;
+                    remember();
+                };
+                apply(casts);
+                mHistory.change<bool>("shadows of " + labelOf(current.name, "object", i), {}, !casts, casts, apply);
+            }
+            break;
+        }
+    }
+}
+
+}  // namespace tessera::ui
