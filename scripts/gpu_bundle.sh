@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds a self-contained bundle for a machine with only an NVIDIA driver and the glvnd EGL loader:
 # static libstdc++/libgcc, no OSMesa, no GLFW; shared libraries the binaries need (Assimp, yaml-cpp, ...)
-# copied next to them; data/ and shaders/. Run there with:  .bundle/run.sh bench SCENE ...
+# copied next to them; data/ and shaders/. Run there with:  .bundle/run.sh bench SCENE ...  or the device
+# machine's measurements (issues #16-#18):  .bundle/device_run.sh OUT_DIR objects lights temple aa
 #   scripts/gpu_bundle.sh [OUT_DIR]     (default .bundle)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,4 +29,9 @@ cd "$here"
 LD_LIBRARY_PATH="$here/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" exec "$here/bin/$tool" --backend egl "$@"
 RUN
 chmod +x "$OUT/run.sh"
+# bench as one executable for scripts that take a bench binary (bench_suite.sh), and the device's run script.
+printf '#!/usr/bin/env bash\nexec "$(dirname "$0")/run.sh" bench "$@"\n' > "$OUT/bench"
+chmod +x "$OUT/bench"
+cp scripts/bench_suite.sh "$OUT/bench_suite.sh"
+cp scripts/gpu_device_run.sh "$OUT/device_run.sh"
 du -sh "$OUT"

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Runs on the NVIDIA device machine, from the bundle (scripts/gpu_bundle.sh copies it there as device_run.sh):
+#   .bundle/device_run.sh OUT_DIR SECTION...     SECTION: objects | lights | temple | aa | suite
+# Every bench writes OUT_DIR/NAME.json and NAME.txt; at the end OUT_DIR/results.tar.gz holds them all (the
+# device tool brings back at most 8 files).
+set -uo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+OUT="$(mkdir -p "$1" && cd "$1" && pwd)"; shift
+cd "$here"
+B="$here/bench"
+F="--warmup ${WARMUP:-3} --frames ${FRAMES:-10} --size ${SIZE:-1920x1080}"
+run() { local name="$1"; shift; echo "== $name $(date +%T)" >&2; timeout "${LIMIT:-240}" "$B" "$@" $F --json "$OUT/$name.json" > "$OUT/$name.txt" 2> "$OUT/$name.err" || echo "   $name failed rc=$?" >&2; }
+# The forward pipeline with its scene target at 4 samples a pixel.
+sed 's/hdr: {format: rgba16f, scale: 1.0, depth: true}/hdr: {format: rgba16f, scale: 1.0, depth: true, samples: 4}/' \
+  data/pipelines/forward.pipeline.yaml > data/pipelines/forward_msaa4.pipeline.yaml
+grep -q "samples: 4" data/pipelines/forward_msaa4.pipeline.yaml || echo "msaa pipeline edit failed" >&2
+nvidia-smi --query-gpu=name,driver_version --format=csv,noheader > "$OUT/gpu.txt" 2>&1
+for section in "$@"; do
+  case "$section" in
+    objects)
+      run objects_cached     generated --compare scene.objects=100,1000,10000,100000
+      run objects_uncached   generated --set shadow_cache=off --compare scene.objects=100,1000,10000,100000
+      run objects_instancing generated --set scene.objects=10000 --set shadow_cache=off --compare instancing=on,off
+      run objects_submission generated --set scene.objects=10000 --set shadow_cache=off --compare submission=cpu,gpu
+      run objects_culling    generated --set scene.objects=10000 --set scene.view=inside --compare culling=on,off ;;
+    lights)
+      run lights_clustered        generated --set scene.objects=200 --set lighting=clustered --compare scene.lights=6,62,254,1022
+      run lights_clustered_scaled generated --set scene.objects=200 --set lighting=clustered --set scene.light_ranges=scaled --compare scene.lights=6,62,254,1022
+      run lights_reference        generated --set scene.objects=200 --set lighting=reference --compare scene.lights=6,62,254,1022
+      run night_lighting          data/scenes/night.scene.yaml --compare lighting=clustered,reference ;;
+    temple)
+      run temple_passes   data/scenes/temple.scene.yaml
+      run temple_lighting data/scenes/temple.scene.yaml --compare lighting=reference,clustered
+      run temple_prepass  data/scenes/temple.scene.yaml --compare depth_prepass=off,on ;;
+    aa)
+      run temple_aa       data/scenes/temple.scene.yaml --compare pipeline=data/pipelines/forward.pipeline.yaml,data/pipelines/forward_msaa4.pipeline.yaml
+      run temple_fxaa     data/scenes/temple.scene.yaml --compare switch:fxaa=off,on ;;
+    suite) "$here/bench_suite.sh" "$OUT/suite" "$B" "${SIZE:-1920x1080}" ;;
+  esac
+done
+tar czf "$OUT/results.tar.gz" -C "$OUT" --exclude results.tar.gz .
+ls -la "$OUT"
