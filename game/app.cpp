@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -9,6 +10,7 @@
 
 #include "tessera/asset/image_data.hpp"
 #include "tessera/render/present.hpp"
+#include "tessera/ui/material_edits.hpp"
 
 namespace tessera::game {
 
@@ -77,6 +79,16 @@ void App::handleKeys() {
     // A left click on the view (not on a panel) picks; the right button is the camera's.
     if (input.leftMouse && !mLeftWasDown && !mUi.wantsMouse() && !mLooking && !mSceneEditor.gizmoHasMouse()) mClickPending = true;
     mLeftWasDown = input.leftMouse;
+    // The gizmo: 1 move, 2 rotate, 3 scale, 4 world / local axes.
+    if (!typing && !input.isDown(platform::Key::Control)) {
+        ui::GizmoMode mode = mSceneEditor.gizmoMode();
+        ui::GizmoSpace space = mSceneEditor.gizmoSpace();
+        if (pressed(platform::Key::Digit1)) mode = ui::GizmoMode::Translate;
+        if (pressed(platform::Key::Digit2)) mode = ui::GizmoMode::Rotate;
+        if (pressed(platform::Key::Digit3)) mode = ui::GizmoMode::Scale;
+        if (pressed(platform::Key::Digit4)) space = space == ui::GizmoSpace::World ? ui::GizmoSpace::Local : ui::GizmoSpace::World;
+        mSceneEditor.setGizmo(mode, space);
+    }
     if (!typing && input.isDown(platform::Key::Control)) {
         const bool shift = input.isDown(platform::Key::Shift);
         if (pressed(platform::Key::Z)) (void)(shift ? mSceneEditor.redo() : mSceneEditor.undo());
@@ -140,8 +152,25 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
     }
     mSceneEditor.attach(renderer, mReloader.generation(), mReloader.roots());
     mSceneEditor.autosave(mWindow.seconds());
-    if (const std::vector<std::string> dropped = mWindow.takeDroppedFiles(); !dropped.empty() && renderer)
-        (void)mSceneEditor.dropFiles(dropped, renderer->scene().camera);
+    if (std::vector<std::string> dropped = mWindow.takeDroppedFiles(); !dropped.empty() && renderer) {
+        // An image dropped on a texture slot of the material panel goes into that slot; models go into the scene.
+        const auto& [key, slot] = mPanels.textureSlot();
+        if (!slot.empty() && mReloader.library()) {
+            for (auto it = dropped.begin(); it != dropped.end();) {
+                std::string extension = std::filesystem::path(*it).extension().string();
+                for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+                if (extension != ".png" && extension != ".jpg" && extension != ".jpeg" && extension != ".tga" && extension != ".hdr") {
+                    ++it;
+                    continue;
+                }
+                const Diagnostics d = ui::assignTexture(*mReloader.library(), key, slot, *it, mEdits, mSceneEditor.history());
+                mToasts.push(d.hasErrors() ? "cannot use " + *it + ": " + d.str() : slot + " of " + key + " = " + std::filesystem::path(*it).filename().string(),
+                             d.hasErrors(), mWindow.seconds());
+                it = dropped.erase(it);
+            }
+        }
+        if (!dropped.empty()) (void)mSceneEditor.dropFiles(dropped, renderer->scene().camera);
+    }
     if (renderer) {
         // A click on the view picks what is under it (answered a frame or two later, without a stall).
         if (const std::optional<int> picked = renderer->pickResult()) {

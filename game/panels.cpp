@@ -4,8 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
 #include <vector>
 
+#include "tessera/editor/pipeline_save.hpp"
 #include "tessera/ui/parameter_inspector.hpp"
 #include "tessera/ui/reload_view.hpp"
 
@@ -32,6 +38,35 @@ std::vector<std::string> sceneMaterials(render::Renderer& renderer, const effect
     return keys;
 }
 
+std::string fileName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
+// What the material list shows for a library key: a glTF model's own material by the model's file and the
+// material's name, an .obj's by its base material and texture, a pipeline pass's by the pass, a file by its path.
+std::string displayName(const std::string& key, render::Renderer& renderer) {
+    if (const auto at = key.find("#gltf:"); at != std::string::npos) {
+        const std::string file = key.substr(0, at);
+        const int index = std::atoi(key.substr(key.rfind(':') + 1).c_str());
+        std::string name;
+        for (const render::ModelInstance& m : renderer.models())
+            if (m.data && m.data->path == file && index >= 0 && static_cast<std::size_t>(index) < m.data->materials.size()) {
+                name = m.data->materials[static_cast<std::size_t>(index)].name;
+                break;
+            }
+        if (name.empty()) name = index < 0 ? "default material" : "material " + std::to_string(index);
+        return fileName(file) + " : " + name;
+    }
+    if (const auto at = key.find("#model:"); at != std::string::npos) {
+        const std::string color = key.substr(at + 7, key.find('|', at) - at - 7);
+        return key.substr(0, at) + " + " + (color.empty() ? std::string("a model's maps") : fileName(color));
+    }
+    if (const auto at = key.find('#'); at != std::string::npos) {
+        const auto pass = static_cast<std::size_t>(std::atoi(key.substr(at + 1).c_str()));
+        const auto& passes = renderer.pipeline().passes;
+        if (pass < passes.size()) return "pass '" + passes[pass].name + "' of " + fileName(key.substr(0, at));
+    }
+    return key;
+}
+
 bool header(const char* label) {
     ImGui::SetNextItemOpen(true, ImGuiCond_FirstUseEver);
     return ImGui::CollapsingHeader(label);
@@ -49,12 +84,12 @@ void Panels::draw(render::HotReloader& reloader, CameraController* camera, const
         if (const int selected = mSceneEditor.selectedObject(); selected != mFollowed) {
             mFollowed = selected;
             for (const render::RenderObject& r : renderer->objects())
-                if (r.object == selected) {
+                if (r.object == selected && r.debugView < 0) {
                     if (const std::string key = keyOf(*library, r.material); !key.empty()) mSelected = key;
                     break;
                 }
         }
-        sceneWindow(*renderer, *library, *camera, stats, view, height);
+        sceneWindow(reloader, *renderer, *library, *camera, stats, view, height);
         outlinerWindow(*renderer, height);
         materialWindow(reloader, *renderer, *library, width, height);
     }
@@ -70,7 +105,7 @@ void Panels::outlinerWindow(render::Renderer& renderer, int height) {
     ImGui::End();
 }
 
-void Panels::sceneWindow(render::Renderer& renderer, effect::Library& library, CameraController& camera, const ui::FrameStats& stats,
+void Panels::sceneWindow(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library, CameraController& camera, const ui::FrameStats& stats,
                          ViewSettings& view, int height) {
     ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(mSideWidth, std::floor(static_cast<float>(height) * 0.45f) - kMargin), ImGuiCond_FirstUseEver);
@@ -115,26 +150,85 @@ void Panels::sceneWindow(render::Renderer& renderer, effect::Library& library, C
         ImGui::TextDisabled("right mouse: look   WASD/QE: move   Shift: fast   wheel: speed");
         ImGui::TextDisabled("Ctrl+Z / Ctrl+Shift+Z: undo / redo   Ctrl+S: save scene   F12: screenshot");
     }
-    postSection(renderer, library);
+    pipelineSection(reloader, renderer, library);
     ImGui::End();
 }
 
-void Panels::postSection(render::Renderer& renderer, effect::Library& library) {
-    if (!header("Post")) return;
-    const auto& passes = renderer.pipeline().passes;
+std::vector<std::string> Panels::inspectWithUndo(render::HotReloader& reloader, const std::string& key, effect::Material& material,
+                                                 const std::string& label, const std::string& document) {
+    std::map<std::string, std::vector<float>> before;
+    for (const describe::ParameterDesc& p : material.effect().desc().parameters)
+        if (!describe::isTexture(p.type)) before[p.name] = material.value(p.name);
+    const std::vector<std::string> changed = ui::inspectParameters(material);
+    for (const std::string& name : changed) {
+        // Undo and redo find the material by its key when they run: a reload may have rebuilt it.
+        auto set = [r = &reloader, edits = &mEdits, key, name](const std::vector<float>& v) {
+            effect::Library* library = r->library();
+            if (!library) return;
+            if (const auto it = library->materials().find(key); it != library->materials().end() && it->second->set(name, v))
+                edits->record(key, *it->second, {name});
+        };
+        mSceneEditor.history().change<std::vector<float>>(name + " of " + label, key + "/" + name, before[name], material.value(name), set, document);
+    }
+    if (!changed.empty()) mEdits.record(key, material, changed);
+    return changed;
+}
+
+void Panels::pipelineSection(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library) {
+    if (!header("Pipeline")) return;
+    describe::PipelineDesc& pipeline = renderer.pipeline();
+    const std::string document = pipeline.path;  // undo steps and "unsaved" of the pipeline file
+    ImGui::TextDisabled("%s", pipeline.path.c_str());
+    for (const auto& [name, on] : pipeline.switches) {
+        bool value = on;
+        if (ImGui::Checkbox(name.c_str(), &value)) {
+            const std::string n = name;  // setSwitch may touch the list this loop reads
+            auto set = [r = &reloader, n](const bool& v) {
+                if (render::Renderer* current = r->renderer()) current->pipeline().setSwitch(n, v);
+            };
+            set(value);
+            mSceneEditor.history().change<bool>(std::string(value ? "switch on " : "switch off ") + n, {}, !value, value, set, document);
+            break;
+        }
+        ImGui::SameLine();
+    }
+    ImGui::NewLine();
+    const auto& passes = pipeline.passes;
     for (std::size_t i = 0; i < renderer.postMaterials().size() && i < passes.size(); ++i) {
         effect::Material* material = renderer.postMaterials()[i];
         if (!material) continue;
         ImGui::PushID(static_cast<int>(i));
         const std::string name = passes[i].name.empty() ? "post " + std::to_string(i) : passes[i].name;
         if (ImGui::TreeNode("pass", "%s  (%s)", name.c_str(), passes[i].effect.c_str())) {
-            const auto changed = ui::inspectParameters(*material);
-            if (!changed.empty()) mEdits.record(keyOf(library, material), *material, changed);
+            (void)inspectWithUndo(reloader, keyOf(library, material), *material, "pass '" + name + "'", document);
             ImGui::TreePop();
         }
         ImGui::PopID();
     }
-    ImGui::TextDisabled("post values live in the pipeline file: edits here are not saved");
+    const bool dirty = mSceneEditor.history().dirty(document);
+    ImGui::BeginDisabled(!dirty);
+    if (ImGui::Button("Save pipeline")) {
+        // What differs from the file now: its switches and the post passes' values.
+        editor::PipelineValues live;
+        live.switches = pipeline.switches;
+        for (std::size_t i = 0; i < renderer.postMaterials().size() && i < passes.size(); ++i)
+            if (const effect::Material* m = renderer.postMaterials()[i])
+                for (const describe::ParameterDesc& p : m->effect().desc().parameters)
+                    if (!describe::isTexture(p.type) && p.bind == describe::EngineBinding::None) live.post.push_back({i, p, m->value(p.name)});
+        auto file = describe::loadPipeline(pipeline.path, library.roots());
+        Diagnostics d = file ? editor::savePipeline(library.roots().resolve(pipeline.path), pipeline.path, editor::pipelineChanges(*file, live))
+                             : file.diagnostics();
+        mMessageIsError = d.hasErrors();
+        mMessage = d.hasErrors() ? d.str() : "saved the pipeline's switches and post values into " + pipeline.path;
+        if (!d.hasErrors()) {
+            mSceneEditor.history().markSaved(document);
+            for (effect::Material* m : renderer.postMaterials())
+                if (m) mEdits.forget(keyOf(library, m));
+        }
+    }
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::TextDisabled(dirty ? "unsaved pipeline edits" : "as the file says");
 }
 
 void Panels::materialWindow(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library, int width, int height) {
@@ -147,31 +241,78 @@ void Panels::materialWindow(render::HotReloader& reloader, render::Renderer& ren
         return ImGui::End();
     }
     if (std::find(keys.begin(), keys.end(), mSelected) == keys.end()) mSelected = keys.front();
-    if (ImGui::BeginCombo("material", mSelected.c_str())) {
+    if (ImGui::BeginCombo("material", displayName(mSelected, renderer).c_str())) {
         for (const std::string& key : keys) {
             const std::size_t edits = mEdits.count(key);
-            const std::string label = key + (edits ? "  *" : "");
+            const std::string label = displayName(key, renderer) + (edits ? "  *" : "");
+            ImGui::PushID(key.c_str());
             if (ImGui::Selectable(label.c_str(), key == mSelected)) mSelected = key;
+            ImGui::PopID();
         }
         ImGui::EndCombo();
     }
     effect::Material& material = *library.materials().at(mSelected);
     ImGui::TextDisabled("effect %s", material.effect().path().c_str());
     materialActions(mSelected, library);
+    saveAsActions(mSelected, renderer, library);
     ImGui::Separator();
-    const auto changed = ui::inspectParameters(material);
-    if (!changed.empty()) mEdits.record(mSelected, material, changed);
+    const auto changed = inspectWithUndo(reloader, mSelected, material, displayName(mSelected, renderer), mSelected);
     for (const std::string& name : changed)
         if (const describe::ParameterDesc* p = material.effect().desc().parameter(name); p && !p->define.empty())
             reloader.report("switch " + name + " of " + mSelected, material.switchDiagnostics());
-    if (ImGui::CollapsingHeader("Textures", ImGuiTreeNodeFlags_DefaultOpen)) ui::inspectTextures(material, library.textures());
+    mTextureSlot = {};
+    if (ImGui::CollapsingHeader("Textures", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::TextDisabled("drop an image file on a slot to use it");
+        if (const std::string slot = ui::inspectTextures(material, library.textures()); !slot.empty()) mTextureSlot = {mSelected, slot};
+    }
     ImGui::End();
+}
+
+void Panels::saveAsActions(const std::string& key, render::Renderer& renderer, effect::Library& library) {
+    if (mSaveAsFor != key) {  // a name to start from, next to the original
+        mSaveAsFor = key;
+        std::string base = ui::MaterialEdits::saveable(key) ? key.substr(0, key.size() - std::string(".material.yaml").size()) + "_variant" : std::string();
+        if (base.empty()) {
+            base = "data/materials/";
+            for (const char c : displayName(key, renderer)) base += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(static_cast<unsigned char>(c))) : '_';
+        }
+        std::snprintf(mSaveAsPath, sizeof mSaveAsPath, "%s.material.yaml", base.c_str());
+    }
+    ImGui::SetNextItemWidth(-1.0f);
+    ImGui::InputText("##save as", mSaveAsPath, sizeof mSaveAsPath);
+    auto saveAs = [&](bool extend) {
+        const std::string path = mSaveAsPath;
+        const Diagnostics d = ui::saveMaterialAs(library, key, path, extend);
+        mMessageIsError = d.hasErrors();
+        mMessage = d.hasErrors() ? d.str() : "saved " + path + (extend ? " (extends " + key + ")" : " (a copy)");
+        if (d.hasErrors()) return;
+        // The selected object takes the new material (one undo step); the original goes back to its file.
+        const int selected = mSceneEditor.selectedObject();
+        bool uses = false;
+        for (const render::RenderObject& r : renderer.objects())
+            uses = uses || (r.object == selected && r.debugView < 0 && keyOf(library, r.material) == key);
+        if (ui::MaterialEdits::saveable(key)) {
+            mEdits.forget(key);
+            if (!library.reloadMaterial(key).hasErrors()) mSceneEditor.history().markSaved(key);
+        }
+        if (uses && selected >= 0 && !renderer.scene().objects[static_cast<std::size_t>(selected)].model) {
+            (void)mSceneEditor.setMaterial(static_cast<std::size_t>(selected), path);
+            mSelected = path;
+        }
+    };
+    ImGui::BeginDisabled(!ui::MaterialEdits::saveable(key));
+    if (ImGui::Button("Save as variant")) saveAs(true);
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("a new file that extends this one with the values changed here");
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Save as copy")) saveAs(false);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("a new file with this material's effect and every value it draws with");
 }
 
 void Panels::materialActions(const std::string& key, effect::Library& library) {
     const std::size_t edits = mEdits.count(key);
     if (!ui::MaterialEdits::saveable(key)) {
-        ImGui::TextDisabled("derived from a model: edits are live only");
+        ImGui::TextDisabled("derived from a model: edits are live only (or save a copy)");
         return;
     }
     ImGui::BeginDisabled(edits == 0);
@@ -179,6 +320,7 @@ void Panels::materialActions(const std::string& key, effect::Library& library) {
         const Diagnostics d = mEdits.save(key, library);
         mMessageIsError = d.hasErrors();
         mMessage = d.hasErrors() ? d.str() : "saved " + std::to_string(edits) + " value(s) into " + key;
+        if (!d.hasErrors()) mSceneEditor.history().markSaved(key);
     }
     ImGui::SameLine();
     if (ImGui::Button("Revert")) {
@@ -186,6 +328,7 @@ void Panels::materialActions(const std::string& key, effect::Library& library) {
         const Diagnostics d = library.reloadMaterial(key);
         mMessageIsError = d.hasErrors();
         mMessage = d.hasErrors() ? d.str() : "reverted to " + key;
+        if (!d.hasErrors()) mSceneEditor.history().markSaved(key);
     }
     ImGui::EndDisabled();
     ImGui::SameLine();

@@ -3,6 +3,8 @@
 // (lights and objects, undo, save) and post settings on the left; the selected material (parameters, textures, save) on the right; hot reload
 // problems at the bottom whenever something is broken.
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "camera_controller.hpp"
 #include "tessera/render/hot_reload.hpp"
@@ -23,16 +25,25 @@ public:
     Panels(ui::MaterialEdits& edits, ui::SceneEditor& sceneEditor) : mEdits(edits), mSceneEditor(sceneEditor) {}
     // The material the inspector shows (a library key); the scene's first one when it is not in the scene.
     void select(std::string materialKey) { mSelected = std::move(materialKey); }
+    // The texture slot (material key, parameter) under the mouse in the last frame: where a dropped image goes.
+    [[nodiscard]] const std::pair<std::string, std::string>& textureSlot() const { return mTextureSlot; }
     // `camera` is null until the scene first loaded.
     void draw(render::HotReloader& reloader, CameraController* camera, const ui::FrameStats& stats, ViewSettings& view, int width, int height);
 
 private:
-    void sceneWindow(render::Renderer& renderer, effect::Library& library, CameraController& camera, const ui::FrameStats& stats,
+    void sceneWindow(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library, CameraController& camera, const ui::FrameStats& stats,
                      ViewSettings& view, int height);
-    void postSection(render::Renderer& renderer, effect::Library& library);
+    // Switches and post passes' values, with undo, saved into the pipeline file.
+    void pipelineSection(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library);
+    // The generated inspector over `material` (library key `key`), each change an undo step of `document`
+    // (the file it belongs to) and an unsaved edit. Returns the names changed.
+    std::vector<std::string> inspectWithUndo(render::HotReloader& reloader, const std::string& key, effect::Material& material, const std::string& label,
+                                             const std::string& document);
     void outlinerWindow(render::Renderer& renderer, int height);
     void materialWindow(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library, int width, int height);
     void materialActions(const std::string& key, effect::Library& library);
+    // "Save as" a variant (extends the original) or a copy, into a new file the selected object then uses.
+    void saveAsActions(const std::string& key, render::Renderer& renderer, effect::Library& library);
     void reloadWindow(const render::HotReloader& reloader, int width, int height);
 
     ui::MaterialEdits& mEdits;
@@ -40,6 +51,9 @@ private:
     std::string mSelected;  // library key of the material shown on the right
     int mFollowed = -1;
     float mSideWidth = 370.0f;  // this frame's side panel width     // the outliner's selected object the material panel last followed
+    std::pair<std::string, std::string> mTextureSlot;
+    std::string mSaveAsFor;   // the material mSaveAsPath was proposed for
+    char mSaveAsPath[256] = {};
     std::string mMessage;   // result of the last save
     bool mMessageIsError = false;
 };

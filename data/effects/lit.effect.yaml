@@ -12,7 +12,7 @@ parameters:  # `bind: model.*`: a model file's own maps (an .mtl's map_Kd, ...) 
   diffuseColor:   {type: color, default: [0.8, 0.8, 0.8], ui: color}
   specularColor:  {type: color, default: [1.0, 1.0, 1.0], ui: color}
   specularPower:  {type: float, default: 32.0, range: [1.0, 512.0], ui: drag, description: "sharpness of the highlight"}
-  smoothness:     {type: float, default: 0.5, range: [0.0, 1.0], description: "how much specular is added: 0 matte, 1 shiny"}
+  smoothness:     {type: float, default: 0.5, range: [0.0, 1.0], ignored_when: useRoughnessMap, description: "how much specular is added: 0 matte, 1 shiny"}
   anisotropy:     {type: float, default: 0.0, range: [0.0, 1.0], description: "0 Blinn-Phong, 1 Heidrich-Seidel"}
   metallic:       {type: float, default: 0.0, range: [0.0, 1.0]}
   clearcoat:      {type: float, default: 0.0, range: [0.0, 1.0]}

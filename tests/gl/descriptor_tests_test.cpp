@@ -56,6 +56,8 @@ std::string goldenName(const std::string& effectPath, const describe::Descriptor
     }
     std::string stem = fs::path(effectPath).filename().string();
     stem = stem.substr(0, stem.find('.'));
+    // An effect in a subfolder (data/effects/debug/wireframe) is named with it: debug_wireframe.
+    if (const std::string parent = fs::path(effectPath).parent_path().filename().string(); parent != "effects") stem = parent + "_" + stem;
     return "descriptors/" + stem + "." + t.name + suffix;
 }
 
@@ -65,9 +67,10 @@ std::vector<DescriptorCase> discoverCases() {
     if (!roots) return out;
     for (const char* folder : {"data/effects", "tests/data/effects"}) {
         std::vector<std::string> files;
-        for (const auto& entry : fs::directory_iterator(roots->resolve(folder)))
+        const fs::path root = roots->resolve(folder);
+        for (const auto& entry : fs::recursive_directory_iterator(root))
             if (endsWith(entry.path().string(), ".effect.yaml") || endsWith(entry.path().string(), ".effect.json"))
-                files.push_back(std::string(folder) + "/" + entry.path().filename().string());
+                files.push_back(std::string(folder) + "/" + fs::relative(entry.path(), root).generic_string());
         std::sort(files.begin(), files.end());
         for (const std::string& file : files) {
             auto desc = describe::loadEffect(file, *roots);

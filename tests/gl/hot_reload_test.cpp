@@ -436,6 +436,72 @@ TEST_F(HotReload, InspectorEditsSurviveReloadsAndSaveRewritesOnlyTheirValues) {
     EXPECT_EQ(centre(), (Rgb{255, 0, 255}));
     EXPECT_TRUE(mReloader->problems().empty()) << problems();
 }
+
+// An image dropped on a texture slot (ui::assignTexture): the frame shows it, undo and redo swap it back and
+// forth, a file that does not load changes nothing, and saving writes the path into the material's file.
+TEST_F(HotReload, ADroppedTextureIsUsedUndoneAndSaved) {
+    const std::string key = "data/hot/hot.material.yaml";
+    ui::MaterialEdits edits;
+    editor::EditHistory history;
+    ASSERT_TRUE(asset::writePng((mRoot / "data/hot/red.png").string(), solidImage(255, 0, 0)));
+    ASSERT_EQ(centre(), (Rgb{255, 255, 255}));
+    Diagnostics d = ui::assignTexture(*mReloader->library(), key, "tintMap", (mRoot / "data/hot/red.png").string(), edits, history);
+    ASSERT_FALSE(d.hasErrors()) << d.str();
+    EXPECT_EQ(centre(), (Rgb{255, 0, 0}));
+    EXPECT_EQ(edits.count(key), 1u);
+    EXPECT_TRUE(history.dirty(key));
+    ASSERT_TRUE(history.undo());
+    EXPECT_EQ(centre(), (Rgb{255, 255, 255}));
+    ASSERT_TRUE(history.redo());
+    EXPECT_EQ(centre(), (Rgb{255, 0, 0}));
+    // Not an image, and outside the project: refused, the red one stays.
+    ASSERT_TRUE(writeFileAtomically((mRoot / "data/hot/notes.png").string(), "not a png"));
+    d = ui::assignTexture(*mReloader->library(), key, "tintMap", (mRoot / "data/hot/notes.png").string(), edits, history);
+    EXPECT_TRUE(d.hasErrors());
+    EXPECT_TRUE(ui::assignTexture(*mReloader->library(), key, "tintMap", "/tmp/elsewhere.png", edits, history).hasErrors());
+    EXPECT_EQ(centre(), (Rgb{255, 0, 0}));
+    EXPECT_EQ(history.size(), 1u);
+    // Saved: the path goes into the file, the comment stays, and the engine reloads it as it is drawn.
+    d = edits.save(key, *mReloader->library());
+    ASSERT_FALSE(d.hasErrors()) << d.str();
+    std::string expected = kMaterial;
+    expected.replace(expected.find("data/hot/tint.png"), 17, "data/hot/red.png");
+    EXPECT_EQ(readTextFile((mRoot / key).string()).value_or(""), expected);
+    ASSERT_TRUE(reload());
+    EXPECT_EQ(centre(), (Rgb{255, 0, 0}));
+}
+
+// "Save as": a variant that extends the original with the edited values only, or a whole copy; both load back
+// to the material as it draws, and neither writes over a file.
+TEST_F(HotReload, SaveAsWritesAVariantOrACopyThatDrawsTheSame) {
+    const std::string key = "data/hot/hot.material.yaml";
+    effect::Material* material = mReloader->renderer()->objects()[0].material;
+    ASSERT_TRUE(material->set("tint", {0.0f, 1.0f, 1.0f}));
+    effect::Library& library = *mReloader->library();
+    Diagnostics d = ui::saveMaterialAs(library, key, "data/hot/cyan.material.yaml", true);
+    ASSERT_FALSE(d.hasErrors()) << d.str();
+    EXPECT_EQ(readTextFile((mRoot / "data/hot/cyan.material.yaml").string()).value_or(""),
+              "schema: material/1\nextends: hot.material.yaml\ndescription: \"A variant of data/hot/hot.material.yaml, saved from the editor.\"\n"
+              "parameters:\n  tint: [0, 1, 1]\n");
+    d = ui::saveMaterialAs(library, key, "data/hot/copy.material.yaml", false);
+    ASSERT_FALSE(d.hasErrors()) << d.str();
+    const std::string copy = readTextFile((mRoot / "data/hot/copy.material.yaml").string()).value_or("");
+    EXPECT_NE(copy.find("effect: data/hot/hot.effect.yaml\n"), std::string::npos) << copy;
+    EXPECT_NE(copy.find("  tint: [0, 1, 1]\n"), std::string::npos) << copy;
+    EXPECT_NE(copy.find("  tintMap: data/hot/tint.png\n"), std::string::npos) << copy;
+    // Each loads as the edited original draws: the same effect, values and texture.
+    for (const char* path : {"data/hot/cyan.material.yaml", "data/hot/copy.material.yaml"}) {
+        auto loaded = library.material(path);
+        ASSERT_TRUE(loaded) << loaded.diagnostics().str();
+        EXPECT_EQ(&(*loaded)->effect(), &material->effect()) << path;
+        EXPECT_EQ((*loaded)->value("tint"), material->value("tint")) << path;
+        EXPECT_EQ((*loaded)->texturePath("tintMap"), material->texturePath("tintMap")) << path;
+    }
+    // Never over a file, never outside the project, never without the suffix.
+    EXPECT_TRUE(ui::saveMaterialAs(library, key, "data/hot/cyan.material.yaml", true).hasErrors());
+    EXPECT_TRUE(ui::saveMaterialAs(library, key, "/tmp/tessera_outside.material.yaml", false).hasErrors());
+    EXPECT_TRUE(ui::saveMaterialAs(library, key, "data/hot/cyan.yaml", false).hasErrors());
+}
 #endif
 
 }  // namespace

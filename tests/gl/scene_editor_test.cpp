@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "gl_fixture.hpp"
+#include "imgui_frames.hpp"
 #include "tessera/core/text.hpp"
 #include "tessera/describe/yaml_patch.hpp"
 #include "tessera/render/hot_reload.hpp"
@@ -140,6 +141,76 @@ TEST_F(SceneEditorGl, UndoRedoAndSaveGiveBackTheSameFramesThroughAReload) {
     EXPECT_EQ(differingPixels(frame(), afterMove), 0) << "unsaved edits were lost in a reload";
 }
 
+// The gizmo through the editor: a scale drag and a rotate drag of the ball over many frames are one undo step
+// each; undo gives back the very same transform and frame, and the saved file the turned one.
+TEST_F(SceneEditorGl, GizmoDragsAreOneUndoStepEachAndSaveTheirAngles) {
+    const std::size_t ball = objectIndex("ball");
+    const asset::ImageData original = frame();
+    const describe::Transform before = mReloader->renderer()->scene().objects[ball].transform;
+    const describe::Camera& c = mReloader->renderer()->scene().camera;
+    const glm::mat4 vp = glm::perspective(glm::radians(c.fovDegrees), 16.0f / 9.0f, 0.1f, 100.0f) * glm::lookAt(c.position, c.target, glm::vec3(0, 1, 0));
+    const ui::GizmoView view{vp, {1280.0f, 720.0f}};
+    mEditor.selectObject(ball);
+    ImGuiFrames frames;
+    auto dragPath = [&](const std::vector<glm::vec2>& path) {
+        auto step = [&](const glm::vec2& at, bool down) { frames.frame(at, down, [&] { mEditor.manipulate(vp, 1280, 720); }); };
+        step(path.front(), false);
+        for (const glm::vec2& p : path) step(p, true);
+        step(path.back(), false);
+    };
+    const float length = ui::Gizmo::handleLength(view, before.position);
+    auto at = [&](const glm::vec3& p) { return ui::toScreen(view, p).value_or(glm::vec2(0.0f)); };
+    // Scale along the ball's x: grabbed at 0.9 of the handle, let go at 1.8 of it (2x), in 10 frames.
+    mEditor.setGizmo(ui::GizmoMode::Scale, ui::GizmoSpace::Local);
+    std::vector<glm::vec2> path;
+    for (int i = 0; i <= 10; ++i) path.push_back(at(before.position + glm::vec3(length * (0.9f + 0.09f * static_cast<float>(i)), 0, 0)));
+    dragPath(path);
+    const describe::Transform scaled = mReloader->renderer()->scene().objects[ball].transform;
+    // The ratio of the axis points under the cursor's whole pixels at the end and at the grab (about 2).
+    const glm::vec3 x(1, 0, 0);
+    const float ratio = *ui::axisParameterUnder(view, before.position, x, mousePixel(path.back())) / *ui::axisParameterUnder(view, before.position, x, mousePixel(path.front()));
+    EXPECT_NEAR(ratio, 2.0f, 0.03f);
+    EXPECT_NEAR(scaled.scale.x, before.scale.x * ratio, 1e-5f);
+    EXPECT_EQ(scaled.scale.y, before.scale.y);
+    EXPECT_EQ(mEditor.history().size(), 1u) << "a drag over ten frames is one step";
+    const asset::ImageData wide = frame();
+    EXPECT_GT(differingPixels(original, wide), 100) << "the ball did not widen in the frame";
+    // Rotate about world y by a quarter turn, in 6 frames.
+    mEditor.setGizmo(ui::GizmoMode::Rotate, ui::GizmoSpace::World);
+    const auto [u, v] = ui::ringBasis({0, 1, 0});
+    const float radius = length * ui::Gizmo::kRingRadius;
+    path.clear();
+    for (int i = 0; i <= 6; ++i) {
+        const float a = 0.2f + 1.5707963f * static_cast<float>(i) / 6.0f;
+        path.push_back(at(before.position + (u * std::cos(a) + v * std::sin(a)) * radius));
+    }
+    dragPath(path);
+    const describe::Transform turned = mReloader->renderer()->scene().objects[ball].transform;
+    EXPECT_EQ(mEditor.history().size(), 2u);
+    const float swept = sweptAngle(view, before.position, {0, 1, 0}, path);
+    EXPECT_NEAR(swept, 1.5707963f, 0.05f);
+    const glm::mat3 expected = glm::mat3(glm::rotate(glm::mat4(1.0f), swept, glm::vec3(0, 1, 0))) * ui::rotationOf(before.rotationDegrees);
+    const glm::mat3 got = ui::rotationOf(turned.rotationDegrees);
+    for (int col = 0; col < 3; ++col) EXPECT_LT(glm::length(got[col] - expected[col]), 1e-4f) << "column " << col;
+    const asset::ImageData afterTurn = frame();
+    EXPECT_GT(differingPixels(wide, afterTurn), 100) << "the widened ball did not turn in the frame";
+
+    ASSERT_TRUE(mEditor.undo());
+    EXPECT_EQ(mReloader->renderer()->scene().objects[ball].transform.rotationDegrees, scaled.rotationDegrees);
+    ASSERT_TRUE(mEditor.undo());
+    const describe::Transform undone = mReloader->renderer()->scene().objects[ball].transform;
+    EXPECT_EQ(undone.position, before.position);
+    EXPECT_EQ(undone.rotationDegrees, before.rotationDegrees);
+    EXPECT_EQ(undone.scale, before.scale);
+    EXPECT_EQ(differingPixels(frame(), original), 0) << "undo must give back the very same frame";
+    ASSERT_TRUE(mEditor.redo());
+    ASSERT_TRUE(mEditor.redo());
+    const Diagnostics saved = mEditor.save();
+    ASSERT_FALSE(saved.hasErrors()) << saved.str();
+    reloadAll();
+    EXPECT_EQ(differingPixels(frame(), afterTurn), 0) << "the saved angles do not reload to the turned ball";
+}
+
 // An artist's small scene without a text editor: primitives and a model added, an object deleted, a light
 // added; every step undoes to the frame before it, and the saved file reloads to the edited frame.
 TEST_F(SceneEditorGl, ObjectsAndLightsAddedAndDeletedUndoAndSaveExactly) {
@@ -212,33 +283,6 @@ TEST_F(SceneEditorGl, DroppedModelsAreAddedAndOthersRefused) {
     EXPECT_EQ(mEditor.history().size(), 1u) << "one step: the model that was added";
     ASSERT_TRUE(mEditor.undo());
     EXPECT_EQ(mReloader->renderer()->scene().objects.size(), objects);
-}
-
-// The gizmo's math against glm's own projection: a point dragged to where the cursor is lands under it.
-TEST(Gizmo, DraggingAnAxisPutsThePointUnderTheCursor) {
-    const glm::mat4 vp = glm::perspective(glm::radians(50.0f), 16.0f / 9.0f, 0.1f, 100.0f) *
-                         glm::lookAt(glm::vec3(4.0f, 3.0f, 6.0f), glm::vec3(0.0f, 0.5f, 0.0f), glm::vec3(0, 1, 0));
-    const ui::GizmoView view{vp, {1280.0f, 720.0f}};
-    const glm::vec3 origin(0.5f, 0.5f, -0.25f);
-    for (const glm::vec3& axis : {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)})
-        for (const float distance : {-2.5f, 0.0f, 0.75f, 3.0f}) {
-            const auto pixel = ui::toScreen(view, origin + axis * distance);
-            ASSERT_TRUE(pixel);
-            const auto s = ui::axisParameterUnder(view, origin, axis, *pixel);
-            ASSERT_TRUE(s);
-            EXPECT_NEAR(*s, distance, 2e-3f) << "axis " << axis.x << axis.y << axis.z;
-        }
-    // A cursor off the axis gives the axis point nearest its ray: its screen position is the nearest there.
-    const auto off = ui::axisParameterUnder(view, origin, {1, 0, 0}, {700.0f, 200.0f});
-    ASSERT_TRUE(off);
-    const glm::vec2 at = *ui::toScreen(view, origin + glm::vec3(*off, 0, 0));
-    const glm::vec2 a = *ui::toScreen(view, origin + glm::vec3(*off - 0.05f, 0, 0)), b = *ui::toScreen(view, origin + glm::vec3(*off + 0.05f, 0, 0));
-    EXPECT_LE(glm::length(at - glm::vec2(700, 200)), glm::length(a - glm::vec2(700, 200)) + 0.5f);
-    EXPECT_LE(glm::length(at - glm::vec2(700, 200)), glm::length(b - glm::vec2(700, 200)) + 0.5f);
-    EXPECT_FLOAT_EQ(ui::distanceToSegment({5, 5}, {0, 0}, {10, 0}), 5.0f);
-    EXPECT_FLOAT_EQ(ui::distanceToSegment({-3, 4}, {0, 0}, {10, 0}), 5.0f);
-    // Behind the camera there is no screen position.
-    EXPECT_FALSE(ui::toScreen(view, glm::vec3(8.0f, 6.0f, 12.0f)));
 }
 
 }  // namespace

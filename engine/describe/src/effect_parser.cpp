@@ -69,7 +69,7 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
     p.name = key.text();
     p.pos = key.pos();
     MapReader reader(node, d, "parameter '" + p.name + "'",
-                     {"type", "array", "default", "range", "ui", "description", "define", "srgb", "sampler", "smoothing", "bind", "used_when"});
+                     {"type", "array", "default", "range", "ui", "description", "define", "srgb", "sampler", "smoothing", "bind", "used_when", "ignored_when"});
     if (!reader.valid()) return std::nullopt;
     const Node* typeNode = reader.required("type");
     if (!typeNode) return std::nullopt;
@@ -146,6 +146,11 @@ std::optional<ParameterDesc> readParameter(const Node& key, const Node& node, Di
         if (auto t = readString(*n, d)) {
             p.usedWhen = *t;
             p.usedWhenPos = n->pos();
+        }
+    if (const Node* n = reader.optional("ignored_when"))
+        if (auto t = readString(*n, d)) {
+            p.ignoredWhen = *t;
+            p.ignoredWhenPos = n->pos();
         }
     if (const Node* n = reader.optional("description"))
         if (auto t = readString(*n, d)) p.description = *t;
@@ -345,6 +350,11 @@ void validateParameter(const EffectDesc& e, const ParameterDesc& p, Diagnostics&
         const AxisDesc* axis = e.axis(p.usedWhen);
         if (!(gate && gate->type == ParamType::Bool && !gate->define.empty()) && !(axis && axis->type == AxisType::Bool))
             d.error(p.usedWhenPos, "used_when of '" + p.name + "' names '" + p.usedWhen + "', which is neither a bool parameter with a define nor a bool axis");
+    }
+    if (!p.ignoredWhen.empty()) {
+        const ParameterDesc* gate = e.parameter(p.ignoredWhen);
+        if (!gate || gate->type != ParamType::Bool || gate == &p)
+            d.error(p.ignoredWhenPos, "ignored_when of '" + p.name + "' names '" + p.ignoredWhen + "', which is not another bool parameter of this effect");
     }
     if (p.sampler.anisotropyPos.known() && (p.sampler.anisotropy < 1.0f || p.sampler.anisotropy > 16.0f))
         d.error(p.sampler.anisotropyPos, "anisotropy must be between 1 and 16");

@@ -1,5 +1,7 @@
 #include "tessera/editor/edit_history.hpp"
 
+#include <algorithm>
+
 namespace tessera::editor {
 
 struct EditHistory::FunctionStep final : Step {
@@ -10,10 +12,29 @@ struct EditHistory::FunctionStep final : Step {
     std::function<void()> undoFn, redoFn;
 };
 
-void EditHistory::record(std::string label, std::function<void()> undo, std::function<void()> redo) {
+void EditHistory::record(std::string label, std::function<void()> undo, std::function<void()> redo, std::string document) {
     auto step = std::make_unique<FunctionStep>(std::move(undo), std::move(redo));
     step->label = std::move(label);
+    step->document = std::move(document);
     push(std::move(step));
+}
+
+std::uint64_t EditHistory::currentId(const std::string& document) const {
+    for (std::size_t i = mPosition; i-- > 0;)
+        if (mSteps[i]->document == document) return mSteps[i]->id;
+    return 0;
+}
+
+bool EditHistory::dirty(const std::string& document) const {
+    const auto saved = mSaved.find(document);
+    return currentId(document) != (saved == mSaved.end() ? 0 : saved->second);
+}
+
+std::vector<std::string> EditHistory::documents() const {
+    std::vector<std::string> out;
+    for (const auto& step : mSteps)
+        if (std::find(out.begin(), out.end(), step->document) == out.end()) out.push_back(step->document);
+    return out;
 }
 
 void EditHistory::push(std::unique_ptr<Step> step) {
@@ -46,7 +67,7 @@ void EditHistory::clear() {
     mSteps.clear();
     mPosition = 0;
     mOpen = false;
-    mSavedId = 0;
+    mSaved.clear();
 }
 
 }  // namespace tessera::editor

@@ -68,6 +68,32 @@ const std::string& Material::texturePath(const std::string& name) const {
     return kNone;
 }
 
+bool Material::setTexture(const std::string& name, const std::string& path, Diagnostics& d) {
+    const auto& params = mEffect->desc().parameters;
+    for (std::size_t i = 0; i < params.size(); ++i) {
+        if (params[i].name != name || !isTexture(params[i].type)) continue;
+        if (params[i].type != describe::ParamType::Texture2D) {
+            d.error({path}, "'" + name + "' is a cube map: only 2D textures can be set by file");
+            return false;
+        }
+        const std::string before = mTexturePaths[i];
+        const SourcePos beforePos = i < mTexturePos.size() ? mTexturePos[i] : SourcePos{};
+        mTexturePaths[i] = path;
+        if (i < mTexturePos.size()) mTexturePos[i] = SourcePos{path};
+        Diagnostics loaded;
+        refreshTexture(i, loaded);
+        d.append(loaded);
+        if (!loaded.hasErrors()) return true;
+        mTexturePaths[i] = before;  // as it was: the old texture keeps drawing
+        if (i < mTexturePos.size()) mTexturePos[i] = beforePos;
+        Diagnostics ignored;
+        refreshTexture(i, ignored);
+        return false;
+    }
+    d.error({path}, "no texture parameter '" + name + "' in " + mEffect->path());
+    return false;
+}
+
 void Material::refreshTexture(std::size_t index, Diagnostics& d) {
     const ParameterDesc& p = mEffect->desc().parameters[index];
     int radius = 0;

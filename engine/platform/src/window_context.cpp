@@ -40,6 +40,10 @@ int glfwKey(Key key) {
         case Key::Control: return GLFW_KEY_LEFT_CONTROL;
         case Key::Z: return GLFW_KEY_Z;
         case Key::Y: return GLFW_KEY_Y;
+        case Key::Digit1: return GLFW_KEY_1;
+        case Key::Digit2: return GLFW_KEY_2;
+        case Key::Digit3: return GLFW_KEY_3;
+        case Key::Digit4: return GLFW_KEY_4;
         case Key::Count: break;
     }
     return GLFW_KEY_UNKNOWN;

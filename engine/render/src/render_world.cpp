@@ -168,7 +168,7 @@ std::vector<Batch> RenderWorld::collect(const std::vector<RenderObject>& objects
     std::vector<Item> items;
     std::unordered_map<const effect::Material*, const void*> programs;  // resolved once per material, not per object
     for (const RenderObject& o : objects) {
-        if (!wanted(o)) continue;
+        if (o.hidden || !wanted(o)) continue;
         ++counters.candidates;
         // Displaced geometry (tessellated or animated effects) may leave its mesh's box: never culled here (its
         // effect culls its own patches).

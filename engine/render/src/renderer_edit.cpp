@@ -65,6 +65,52 @@ void Renderer::removeObject(std::size_t index) {
     (void)rebuildWorld(!lightsGone.empty());
 }
 
+Diagnostics Renderer::setDebugViews(std::size_t object, unsigned views) {
+    if (object >= mScene.objects.size()) return {};
+    const int o = static_cast<int>(object);
+    std::erase_if(mObjects, [&](const RenderObject& r) { return r.object == o && r.debugView >= 0; });
+    Diagnostics d;
+    std::vector<RenderObject> overlays;
+    for (int v = 0; v < static_cast<int>(DebugView::Count); ++v) {
+        if (!(views & debugViewBit(static_cast<DebugView>(v)))) continue;
+        auto material = mLibrary.material(kDebugViewMaterials[v]);
+        d.append(material.diagnostics());
+        if (!material) continue;
+        for (const RenderObject& r : mObjects) {
+            if (r.object != o || r.mesh->patches) continue;
+            RenderObject overlay = r;
+            overlay.material = *material;
+            overlay.queue = describe::Queue::Transparent;
+            overlay.castShadows = false;
+            overlay.animated = false;
+            overlay.debugView = v;  // hidden as its object is
+            overlays.push_back(std::move(overlay));
+        }
+    }
+    mObjects.insert(mObjects.end(), overlays.begin(), overlays.end());
+    for (std::size_t i = 0; i < mObjects.size(); ++i) mObjects[i].slot = static_cast<int>(i);
+    d.append(rebuildWorld(false));
+    return d;
+}
+
+void Renderer::setHidden(std::size_t object, bool hidden) {
+    for (RenderObject& r : mObjects)
+        if (r.object == static_cast<int>(object)) r.hidden = hidden;
+}
+
+bool Renderer::hidden(std::size_t object) const {
+    for (const RenderObject& r : mObjects)
+        if (r.object == static_cast<int>(object)) return r.hidden;
+    return false;
+}
+
+unsigned Renderer::debugViews(std::size_t object) const {
+    unsigned views = 0;
+    for (const RenderObject& r : mObjects)
+        if (r.object == static_cast<int>(object) && r.debugView >= 0) views |= debugViewBit(static_cast<DebugView>(r.debugView));
+    return views;
+}
+
 void Renderer::insertLight(std::size_t index, describe::Light light) {
     index = std::min(index, mScene.lights.size());
     for (ModelInstance& m : mModels)

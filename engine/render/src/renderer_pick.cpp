@@ -53,7 +53,7 @@ void Renderer::requestPick(int x, int y) {
     farPoint /= farPoint.w;
     std::set<const RenderObject*> candidates;
     for (const RenderObject& r : mObjects)
-        if (r.object >= 0 && r.material->drawProgram(describe::PassKind::Shadow) &&
+        if (r.object >= 0 && r.debugView < 0 && !r.hidden && r.material->drawProgram(describe::PassKind::Shadow) &&
             rayMeetsBox(glm::vec3(nearPoint), glm::vec3(farPoint - nearPoint), r.worldBounds))
             candidates.insert(&r);
     mPickCandidates = static_cast<int>(candidates.size());

@@ -323,7 +323,7 @@ ShadowStats ShadowMaps::render(SceneDrawer& drawer, const std::vector<RenderObje
     ShadowStats stats;
     asset::Bounds casterBounds{glm::vec3(1e30f), glm::vec3(-1e30f)};
     for (const RenderObject& o : objects) {
-        if (!o.castShadows) continue;
+        if (!o.casts()) continue;
         casterBounds.min = glm::min(casterBounds.min, o.worldBounds.min);
         casterBounds.max = glm::max(casterBounds.max, o.worldBounds.max);
     }
@@ -354,7 +354,7 @@ ShadowStats ShadowMaps::render(SceneDrawer& drawer, const std::vector<RenderObje
         hashCombine(key, static_cast<std::size_t>(slot.lightIndex));
         bool animated = false, tessellated = false;
         for (const RenderObject& o : objects) {
-            if (!o.castShadows || !withinRange(light, o.worldBounds)) continue;
+            if (!o.casts() || !withinRange(light, o.worldBounds)) continue;
             hashFloats(key, &o.model[0][0], 16);
             hashCombine(key, reinterpret_cast<std::size_t>(o.mesh));
             hashCombine(key, o.material->drawHash(pass));
@@ -427,7 +427,7 @@ void ShadowMaps::render2D(ShadowSlot& slot, int cascade, SceneDrawer& drawer, Pa
     open.depthWrite = true;
     state.apply(open);
     target.clearDepth(1.0f);
-    drawer.drawObjects(describe::PassKind::Shadow, [](const RenderObject& o) { return o.castShadows; }, &viewProjection, counters);
+    drawer.drawObjects(describe::PassKind::Shadow, [](const RenderObject& o) { return o.casts(); }, &viewProjection, counters);
 }
 
 void ShadowMaps::renderCube(ShadowSlot& slot, SceneDrawer& drawer, const std::vector<RenderObject>& objects, const describe::Light& light,
@@ -464,7 +464,7 @@ void ShadowMaps::renderCube(ShadowSlot& slot, SceneDrawer& drawer, const std::ve
             fbo.clearDepth(1.0f);
             block.faceInfo = {f, 1 << f, slot.layer * 6, 0};
             drawer.setShadowBlock(block);
-            drawer.drawObjects(describe::PassKind::ShadowCubeFace, [](const RenderObject& o) { return o.castShadows; },
+            drawer.drawObjects(describe::PassKind::ShadowCubeFace, [](const RenderObject& o) { return o.casts(); },
                                  &block.faceViewProjection[f], counters);
         }
         return;
@@ -476,7 +476,7 @@ void ShadowMaps::renderCube(ShadowSlot& slot, SceneDrawer& drawer, const std::ve
     // One draw per caster and face mask (the mask is in the shadow block); casters that touch no face are culled.
     const describe::PassKind pass = cubePass(method);
     for (const RenderObject& o : objects) {
-        if (!o.castShadows) continue;
+        if (!o.casts()) continue;
         ++counters.candidates;
         const int mask = facesOf(o);
         if (mask == 0 && drawer.world().culling) {

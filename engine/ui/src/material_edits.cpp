@@ -1,8 +1,12 @@
 #include "tessera/ui/material_edits.hpp"
 
+#include <filesystem>
+
 #include "tessera/core/text.hpp"
 #include "tessera/describe/effect_parser.hpp"
+#include "tessera/describe/material_desc.hpp"
 #include "tessera/describe/yaml_patch.hpp"
+#include "tessera/editor/scene_save.hpp"
 
 namespace tessera::ui {
 
@@ -10,7 +14,27 @@ void MaterialEdits::record(const std::string& materialKey, const effect::Materia
     for (const std::string& name : names) mEdits[materialKey][name] = material.value(name);
 }
 
+std::vector<std::string> MaterialEdits::materials() const {
+    std::vector<std::string> keys;
+    for (const auto& [key, values] : mEdits) keys.push_back(key);
+    for (const auto& [key, textures] : mTextures)
+        if (!mEdits.count(key)) keys.push_back(key);
+    return keys;
+}
+
 void MaterialEdits::reapply(effect::Library& library) {
+    for (auto it = mTextures.begin(); it != mTextures.end();) {
+        const auto found = library.materials().find(it->first);
+        if (found == library.materials().end()) {
+            ++it;
+            continue;
+        }
+        for (auto t = it->second.begin(); t != it->second.end();) {
+            Diagnostics ignored;
+            t = found->second->setTexture(t->first, t->second, ignored) ? std::next(t) : it->second.erase(t);
+        }
+        it = it->second.empty() ? mTextures.erase(it) : std::next(it);
+    }
     for (auto it = mEdits.begin(); it != mEdits.end();) {
         const auto found = library.materials().find(it->first);
         if (found == library.materials().end()) {
@@ -26,16 +50,22 @@ void MaterialEdits::reapply(effect::Library& library) {
 
 std::size_t MaterialEdits::count(const std::string& materialKey) const {
     const auto it = mEdits.find(materialKey);
-    return it == mEdits.end() ? 0 : it->second.size();
+    const auto t = mTextures.find(materialKey);
+    return (it == mEdits.end() ? 0 : it->second.size()) + (t == mTextures.end() ? 0 : t->second.size());
 }
 
 bool MaterialEdits::saveable(const std::string& materialKey) { return materialKey.find('#') == std::string::npos; }
 
 Diagnostics MaterialEdits::save(const std::string& key, effect::Library& library) {
     Diagnostics d;
-    const auto edits = mEdits.find(key);
+    const auto found = mEdits.find(key);
+    const auto textures = mTextures.find(key);
     const auto material = library.materials().find(key);
-    if (edits == mEdits.end() || material == library.materials().end()) return d;
+    if ((found == mEdits.end() && textures == mTextures.end()) || material == library.materials().end()) return d;
+    static const std::map<std::string, std::vector<float>> kNoValues;
+    static const std::map<std::string, std::string> kNoTextures;
+    const auto& values = found == mEdits.end() ? kNoValues : found->second;
+    const auto& files = textures == mTextures.end() ? kNoTextures : textures->second;
     if (!saveable(key)) {
         d.error({key}, "only material files can be saved; this material belongs to a pipeline pass or a model");
         return d;
@@ -48,26 +78,130 @@ Diagnostics MaterialEdits::save(const std::string& key, effect::Library& library
     }
     const describe::EffectDesc& desc = material->second->effect().desc();
     std::vector<describe::YamlEdit> yamlEdits;
-    for (const auto& [name, values] : edits->second)
-        if (const describe::ParameterDesc* p = desc.parameter(name)) yamlEdits.push_back({name, describe::formatParameterValue(*p, values)});
+    for (const auto& [name, v] : values)
+        if (const describe::ParameterDesc* p = desc.parameter(name)) yamlEdits.push_back({name, describe::formatParameterValue(*p, v)});
+    for (const auto& [name, file] : files) yamlEdits.push_back({name, {editor::yamlString(file), {}}});
     auto patched = describe::patchYamlSection(*text, "parameters", yamlEdits, key);
     if (!patched) return patched.diagnostics();
     // Read back what is about to be written: it must parse and hold exactly the edited values.
     auto document = describe::parseDocument(key, *patched);
     if (!document) return document.diagnostics();
     const describe::Node* parameters = document->find("parameters");
-    for (const auto& [name, values] : edits->second) {
+    for (const auto& [name, v] : values) {
         const describe::ParameterDesc* p = desc.parameter(name);
         const describe::Node* node = parameters && p ? parameters->find(name) : nullptr;
         const auto read = node ? describe::readParameterValue(*node, p->type, d, p->arraySize) : std::nullopt;
-        if (!read || *read != values) d.error({key}, "the saved text would not read back as the edited value of '" + name + "'; nothing was written");
+        if (!read || *read != v) d.error({key}, "the saved text would not read back as the edited value of '" + name + "'; nothing was written");
+    }
+    for (const auto& [name, file] : files) {
+        const describe::Node* node = parameters ? parameters->find(name) : nullptr;
+        if (!node || !node->isScalar() || node->text() != file)
+            d.error({key}, "the saved text would not read back as the texture of '" + name + "'; nothing was written");
     }
     if (d.hasErrors()) return d;
     if (!writeFileAtomically(file, *patched)) {
         d.error({key}, "cannot write the material file");
         return d;
     }
-    mEdits.erase(edits);
+    forget(key);
+    return d;
+}
+
+Diagnostics saveMaterialAs(effect::Library& library, const std::string& key, const std::string& newPath, bool extend) {
+    namespace fs = std::filesystem;
+    Diagnostics d;
+    const auto found = library.materials().find(key);
+    if (found == library.materials().end()) {
+        d.error({newPath}, "no material " + key);
+        return d;
+    }
+    const effect::Material& m = *found->second;
+    const std::string file = library.roots().resolve(newPath);
+    if (!newPath.ends_with(".material.yaml")) d.error({newPath}, "a material file's name ends in .material.yaml");
+    else if (!library.roots().contains(file)) d.error({newPath}, library.roots().outside(file));
+    else if (fs::exists(file)) d.error({newPath}, "the file exists already: choose another name (save as never writes over a file)");
+    if (extend && !MaterialEdits::saveable(key)) d.error({newPath}, key + " is not a material file, so nothing can extend it: save a copy");
+    if (d.hasErrors()) return d;
+    const describe::EffectDesc& effect = m.effect().desc();
+    // What the new file must give: against the original's values when it extends it, the effect's defaults otherwise.
+    std::map<std::string, const describe::MaterialValue*> base;
+    std::vector<describe::MaterialValue> defaults;
+    if (extend) {
+        for (const describe::MaterialValue& v : m.desc().values) base[v.name] = &v;
+    } else {
+        describe::MaterialDesc none;
+        none.effect = m.desc().effect;
+        defaults = describe::materialValues(none, effect);
+        for (const describe::MaterialValue& v : defaults) base[v.name] = &v;
+    }
+    std::string text = "schema: material/1\n";
+    if (extend) text += "extends: " + editor::yamlString(fs::relative(library.roots().resolve(key), fs::path(file).parent_path()).generic_string()) + "\n";
+    else text += "effect: " + editor::yamlString(m.desc().effect) + "\n";
+    text += "description: " + editor::yamlString((extend ? "A variant of " : "A copy of ") + key + ", saved from the editor.") + "\n";
+    if (!extend && !m.switches().empty()) {
+        std::string axes;
+        for (const describe::Define& sw : m.switches())
+            for (const describe::AxisDesc& a : effect.axes)
+                if (a.name == sw.name)
+                    for (std::size_t i = 0; i < a.values.size(); ++i)
+                        if (a.defineValue(i) == sw.value) axes += (axes.empty() ? "" : ", ") + a.name + ": " + a.values[i];
+        if (!axes.empty()) text += "axes: {" + axes + "}\n";
+    }
+    std::string parameters;
+    for (const describe::ParameterDesc& p : effect.parameters) {
+        const auto b = base.find(p.name);
+        if (describe::isTexture(p.type)) {
+            const std::string& path = m.texturePath(p.name);
+            if (b == base.end() || b->second->texture != path) parameters += "  " + p.name + ": " + editor::yamlString(path) + "\n";
+        } else if (p.bind == describe::EngineBinding::None) {
+            const std::vector<float>& now = m.value(p.name);
+            if (b == base.end() || b->second->values != now) parameters += "  " + p.name + ": " + describe::formatParameterValue(p, now).text + "\n";
+        }
+    }
+    text += parameters.empty() ? "parameters: {}\n" : "parameters:\n" + parameters;
+    if (!writeFileAtomically(file, text)) {
+        d.error({newPath}, "cannot write the material file");
+        return d;
+    }
+    // Loaded back as the engine will load it: every value as the material draws now, or the file goes again.
+    auto loaded = describe::loadMaterial(newPath, library.roots(), library.capabilities());
+    if (!loaded) d.append(loaded.diagnostics());
+    else
+        for (const describe::MaterialValue& v : describe::materialValues(loaded->material, loaded->effect)) {
+            const describe::ParameterDesc* p = effect.parameter(v.name);
+            if (!p || p->bind != describe::EngineBinding::None) continue;
+            const bool same = describe::isTexture(p->type) ? v.texture == m.texturePath(v.name) : v.values == m.value(v.name);
+            if (!same) d.error({newPath}, "the saved file would not load as the material draws ('" + v.name + "'); nothing was kept");
+        }
+    if (d.hasErrors()) {
+        std::error_code ec;
+        fs::remove(file, ec);
+    }
+    return d;
+}
+
+Diagnostics assignTexture(effect::Library& library, const std::string& key, const std::string& parameter, const std::string& file, MaterialEdits& edits,
+                          editor::EditHistory& history) {
+    Diagnostics d;
+    const auto it = library.materials().find(key);
+    if (it == library.materials().end()) {
+        d.error({file}, "no material " + key);
+        return d;
+    }
+    if (!library.roots().contains(file)) {
+        d.error({file}, library.roots().outside(file));
+        return d;
+    }
+    const std::string named = library.roots().display(library.roots().resolve(file));  // as the material file will name it
+    const std::string before = it->second->texturePath(parameter);
+    if (!it->second->setTexture(parameter, named, d)) return d;
+    edits.recordTexture(key, parameter, named);
+    auto set = [&library, &edits, key, parameter](const std::string& path) {
+        const auto m = library.materials().find(key);
+        Diagnostics ignored;
+        if (m != library.materials().end() && m->second->setTexture(parameter, path, ignored)) edits.recordTexture(key, parameter, path);
+    };
+    history.change<std::string>(parameter + " of " + key + " = " + named, {}, before, named, set, key);
     return d;
 }
 

@@ -87,6 +87,12 @@ void tooltip(const ParameterDesc& p) {
 
 }  // namespace
 
+std::string ignoredBecause(const effect::Material& material, const describe::ParameterDesc& p) {
+    if (p.ignoredWhen.empty()) return {};
+    const std::vector<float> gate = material.value(p.ignoredWhen);
+    return !gate.empty() && gate[0] != 0.0f ? "ignored: " + p.ignoredWhen + " is on" : std::string();
+}
+
 std::vector<std::string> inspectParameters(effect::Material& material) {
     std::vector<std::string> changed;
     for (const ParameterDesc& p : material.effect().desc().parameters) {
@@ -110,8 +116,15 @@ std::vector<std::string> inspectParameters(effect::Material& material) {
                 ImGui::TreePop();
             }
         } else {
+            // A value the shader does not read now (a map replaces it) stays editable, dimmed, with the reason.
+            const std::string ignored = ignoredBecause(material, p);
+            if (!ignored.empty()) ImGui::PushStyleVar(ImGuiStyleVar_Alpha, ImGui::GetStyle().Alpha * 0.5f);
             edited = editElement(p, p.name.c_str(), value.data());
             tooltip(p);
+            if (!ignored.empty()) {
+                ImGui::PopStyleVar();
+                ImGui::TextDisabled("  %s", ignored.c_str());
+            }
         }
         if (edited && material.set(p.name, value)) changed.push_back(p.name);
         ImGui::PopID();
@@ -119,7 +132,8 @@ std::vector<std::string> inspectParameters(effect::Material& material) {
     return changed;
 }
 
-void inspectTextures(const effect::Material& material, const effect::TextureCache& textures, float previewSize) {
+std::string inspectTextures(const effect::Material& material, const effect::TextureCache& textures, float previewSize) {
+    std::string hovered;
     for (const ParameterDesc& p : material.effect().desc().parameters) {
         if (!describe::isTexture(p.type)) continue;
         const std::string& path = material.texturePath(p.name);
@@ -140,7 +154,12 @@ void inspectTextures(const effect::Material& material, const effect::TextureCach
         ImGui::TextDisabled("%s", path.c_str());
         if (texture) ImGui::TextDisabled("%dx%d%s", texture->width(), texture->height(), p.srgb ? " sRGB" : "");
         ImGui::EndGroup();
+        // The whole row (preview and text): a file dropped there while the mouse is over it goes into this slot.
+        if (p.type == ParamType::Texture2D && ImGui::IsMouseHoveringRect(ImVec2(ImGui::GetWindowPos().x, ImGui::GetItemRectMin().y),
+                                                                     ImVec2(ImGui::GetWindowPos().x + ImGui::GetWindowWidth(), ImGui::GetItemRectMax().y)))
+            hovered = p.name;
     }
+    return hovered;
 }
 
 }  // namespace tessera::ui

@@ -73,6 +73,7 @@ void SceneEditor::attach(render::Renderer* renderer, std::uint64_t generation, c
         mOrigins = editor::SceneOrigins::identity(live.objects.size(), fileLights, live.lights.size() - std::min(live.lights.size(), fileLights));
     if (!keep) mHistory.markSaved();
     remember();
+    reapplyViewSettings();
 }
 
 void SceneEditor::reapply(const describe::SceneDesc& file) {
@@ -153,7 +154,38 @@ Diagnostics SceneEditor::insertObject(std::size_t index, const describe::Object&
     mOrigins.objects.insert(mOrigins.objects.begin() + static_cast<std::ptrdiff_t>(std::min(index, mOrigins.objects.size())), origin);
     mOrigins.lights.insert(mOrigins.lights.end(), mRenderer->scene().lights.size() - lights, editor::kNotInFile);  // a model's lights
     remember();
+    reapplyViewSettings();
     return d;
+}
+
+void SceneEditor::setDebugViews(std::size_t object, unsigned views) {
+    if (!mRenderer || object >= mRenderer->scene().objects.size()) return;
+    const std::string key = labelOf(mRenderer->scene().objects[object].name, "object", object);
+    if (Diagnostics d = mRenderer->setDebugViews(object, views); d.hasErrors()) {
+        say("cannot show the debug view of " + key + ":\n" + d.str(), true);
+        return;
+    }
+    if (views) mDebugViews[key] = views;
+    else mDebugViews.erase(key);
+}
+
+void SceneEditor::setHidden(std::size_t object, bool hidden) {
+    if (!mRenderer || object >= mRenderer->scene().objects.size()) return;
+    mRenderer->setHidden(object, hidden);
+    const std::string key = labelOf(mRenderer->scene().objects[object].name, "object", object);
+    if (hidden) mHidden.insert(key);
+    else mHidden.erase(key);
+}
+
+void SceneEditor::reapplyViewSettings() {
+    if (!mRenderer || (mDebugViews.empty() && mHidden.empty())) return;
+    const auto& objects = mRenderer->scene().objects;
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+        const std::string key = labelOf(objects[i].name, "object", i);
+        if (const auto it = mDebugViews.find(key); it != mDebugViews.end() && mRenderer->debugViews(i) != it->second)
+            (void)mRenderer->setDebugViews(i, it->second);
+        if (mHidden.count(key)) mRenderer->setHidden(i, true);
+    }
 }
 
 std::pair<describe::Object, int> SceneEditor::takeObject(std::size_t index) {

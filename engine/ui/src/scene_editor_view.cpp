@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <limits>
 
 #include "tessera/ui/light_editor.hpp"
@@ -65,10 +66,23 @@ void SceneEditor::draw(const describe::Camera& view) {
             for (std::size_t i = 0; i < scene.objects.size(); ++i) {
                 ImGui::PushID(static_cast<int>(i));
                 const describe::Object& o = scene.objects[i];
-                const std::string label = labelOf(o.name, "object", i) + (o.model ? "  (" + o.model->file + ")" : "");
-                if (ImGui::Selectable(label.c_str(), mKind == Kind::Object && mIndex == i)) {
-                    mKind = Kind::Object;
-                    mIndex = i;
+                const std::string label = labelOf(o.name, "object", i) + (o.model ? "  (" + o.model->file + ")" : "") +
+                                          (mRenderer->hidden(i) ? "  (hidden)" : "");
+                const bool selected = mKind == Kind::Object && mIndex == i;
+                const render::ModelInstance* model = nullptr;
+                for (const render::ModelInstance& m : mRenderer->models())
+                    if (m.object == i && m.data && !m.data->nodes.empty()) model = &m;
+                if (model) {
+                    // A glTF model's node tree under its object (read only: the model file places its nodes).
+                    const ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_SpanAvailWidth | (selected ? ImGuiTreeNodeFlags_Selected : 0);
+                    const bool open = ImGui::TreeNodeEx("model", flags, "%s", label.c_str());
+                    if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) selectObject(i);
+                    if (open) {
+                        drawModelNodes(*model->data);
+                        ImGui::TreePop();
+                    }
+                } else if (ImGui::Selectable(label.c_str(), selected)) {
+                    selectObject(i);
                 }
                 ImGui::PopID();
             }
@@ -78,9 +92,32 @@ void SceneEditor::draw(const describe::Camera& view) {
     ImGui::EndChild();
     drawAddMenu(view);
     ImGui::Separator();
+    if (mKind == Kind::Object || mKind == Kind::Light) drawGizmoChoice();
     drawInspector(view);
     // A drag ends when its widget lets go: the next change is a new undo step.
     if (!ImGui::IsAnyItemActive() && !mGizmo.dragging()) mHistory.closeMerge();
+}
+
+void SceneEditor::drawModelNodes(const asset::ModelData& model) {
+    std::vector<std::vector<int>> children(model.nodes.size());
+    std::vector<int> roots;
+    for (std::size_t n = 0; n < model.nodes.size(); ++n) {
+        const int parent = model.nodes[n].parent;
+        (parent >= 0 && static_cast<std::size_t>(parent) < model.nodes.size() ? children[static_cast<std::size_t>(parent)] : roots).push_back(static_cast<int>(n));
+    }
+    std::function<void(int)> node = [&](int n) {
+        const asset::ModelNode& m = model.nodes[static_cast<std::size_t>(n)];
+        const std::string name = (m.name.empty() ? "node " + std::to_string(n) : m.name) +
+                                 (m.meshes.empty() ? std::string() : "  (" + std::to_string(m.meshes.size()) + (m.meshes.size() == 1 ? " mesh)" : " meshes)"));
+        ImGui::PushID(n);
+        const auto& below = children[static_cast<std::size_t>(n)];
+        if (ImGui::TreeNodeEx("node", below.empty() ? ImGuiTreeNodeFlags_Leaf | ImGuiTreeNodeFlags_NoTreePushOnOpen : 0, "%s", name.c_str()) && !below.empty()) {
+            for (const int c : below) node(c);
+            ImGui::TreePop();
+        }
+        ImGui::PopID();
+    };
+    for (const int r : roots) node(r);
 }
 
 void SceneEditor::drawOverlay(const glm::mat4& viewProjection, int width, int height) const {
@@ -145,20 +182,62 @@ void SceneEditor::drawOverlay(const glm::mat4& viewProjection, int width, int he
     if (const auto at = toScreen(view, l.position)) draw->AddCircleFilled(ImVec2(at->x, at->y), 4.0f, colour);
 }
 
+namespace {
+
+// A light's axes for the gizmo: it shines along -z (as a camera looks).
+glm::mat3 lightAxes(const glm::vec3& direction) {
+    const glm::vec3 z = -glm::normalize(direction);
+    const glm::vec3 up = std::abs(z.y) < 0.99f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    const glm::vec3 x = glm::normalize(glm::cross(up, z));
+    return glm::mat3(x, glm::cross(z, x), z);
+}
+
+}  // namespace
+
 void SceneEditor::manipulate(const glm::mat4& viewProjection, int width, int height) {
     drawOverlay(viewProjection, width, height);
     if (!mRenderer) return;
+    const ImGuiIO& io = ImGui::GetIO();
     const GizmoView view{viewProjection, {static_cast<float>(width), static_cast<float>(height)}};
-    const float snap = ImGui::GetIO().KeyCtrl ? 0.25f : 0.0f;
+    GizmoSnap snap;
+    if (io.KeyCtrl) snap = {0.25f, 15.0f, 0.1f};
     if (mKind == Kind::Object && mIndex < mRenderer->scene().objects.size()) {
         describe::Transform t = mRenderer->scene().objects[mIndex].transform;
-        if (mGizmo.manipulate(view, t.position, snap)) setTransform(mIndex, t);
+        GizmoTarget target = GizmoTarget::of(t);
+        if (mGizmo.manipulate(view, mGizmoMode, mGizmoSpace, target, snap)) {
+            target.applyTo(t);
+            setTransform(mIndex, t);
+        }
     } else if (mKind == Kind::Light && mIndex < mRenderer->scene().lights.size() &&
                mRenderer->scene().lights[mIndex].type != describe::LightType::Directional) {
+        // Lights move and turn (a spot light's cone); they have no scale.
         describe::Light l = mRenderer->scene().lights[mIndex];
-        if (mGizmo.manipulate(view, l.position, snap)) setLight(mIndex, l);
+        const GizmoMode mode = mGizmoMode == GizmoMode::Scale || (l.type == describe::LightType::Point && mGizmoMode == GizmoMode::Rotate)
+                                   ? GizmoMode::Translate : mGizmoMode;
+        GizmoTarget target{l.position, lightAxes(l.direction), glm::vec3(1.0f)};
+        if (mGizmo.manipulate(view, mode, mGizmoSpace, target, snap)) {
+            l.position = target.position;
+            l.direction = -glm::normalize(target.rotation[2]);
+            setLight(mIndex, l);
+        }
     }
     if (!mGizmo.dragging() && !ImGui::IsAnyItemActive()) mHistory.closeMerge();
+}
+
+void SceneEditor::drawGizmoChoice() {
+    int mode = static_cast<int>(mGizmoMode);
+    ImGui::TextUnformatted("gizmo");
+    ImGui::SameLine();
+    ImGui::RadioButton("move (1)", &mode, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("rotate (2)", &mode, 1);
+    ImGui::SameLine();
+    ImGui::RadioButton("scale (3)", &mode, 2);
+    mGizmoMode = static_cast<GizmoMode>(mode);
+    bool local = mGizmoSpace == GizmoSpace::Local;
+    if (ImGui::Checkbox("local axes (4)", &local)) mGizmoSpace = local ? GizmoSpace::Local : GizmoSpace::World;
+    ImGui::SameLine();
+    ImGui::TextDisabled("Ctrl: snap");
 }
 
 void SceneEditor::drawAddMenu(const describe::Camera& view) {
@@ -256,7 +335,7 @@ void SceneEditor::drawInspector(const describe::Camera& view) {
                         mMaterialFiles.clear();
                         for (auto it = std::filesystem::recursive_directory_iterator(root, ec); !ec && it != std::filesystem::recursive_directory_iterator();
                              it.increment(ec))
-                            if (it->path().string().ends_with(".material.yaml"))
+                            if (it->path().string().ends_with(".material.yaml") && !it->path().parent_path().string().ends_with("debug"))
                                 mMaterialFiles.push_back("data/materials/" + std::filesystem::relative(it->path(), root, ec).generic_string());
                         std::sort(mMaterialFiles.begin(), mMaterialFiles.end());
                     }
@@ -283,12 +362,25 @@ void SceneEditor::drawInspector(const describe::Camera& view) {
                     if (!mRenderer || i >= mRenderer->scene().objects.size()) return;
                     mRenderer->scene().objects[i].castShadows = v;
                     for (render::RenderObject& r : mRenderer->objects())
-                        if (r.object == static_cast<int>(i)) r.castShadows = v;
+                        if (r.object == static_cast<int>(i) && r.debugView < 0) r.castShadows = v;
                     remember();
                 };
                 apply(casts);
                 mHistory.change<bool>("shadows of " + labelOf(current.name, "object", i), {}, !casts, casts, apply);
             }
+            // Hidden and debug views: view settings, not edits (no undo step, not saved).
+            bool visible = !mRenderer->hidden(mIndex);
+            if (ImGui::Checkbox("visible", &visible)) setHidden(mIndex, !visible);
+            ImGui::SameLine();
+            unsigned views = mRenderer->debugViews(mIndex);
+            bool wire = views & render::debugViewBit(render::DebugView::Wireframe);
+            bool normals = views & render::debugViewBit(render::DebugView::Normals);
+            const bool a = ImGui::Checkbox("wireframe", &wire);
+            ImGui::SameLine();
+            const bool b = ImGui::Checkbox("normals", &normals);
+            if (a || b)
+                setDebugViews(mIndex, (wire ? render::debugViewBit(render::DebugView::Wireframe) : 0u) |
+                                          (normals ? render::debugViewBit(render::DebugView::Normals) : 0u));
             break;
         }
     }

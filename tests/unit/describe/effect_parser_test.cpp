@@ -303,5 +303,22 @@ TEST(EffectParser, EngineBindingErrors) {
               "model.occlusion_map, model.has_occlusion_map, model.roughness_map, model.has_roughness_map)");
 }
 
+// `ignored_when`: a value the shader skips while a map replaces it; the gate must be another bool parameter.
+TEST(EffectParser, IgnoredWhenNamesAnotherBoolParameter) {
+    auto effect = readEffect(document("t.effect.yaml", kBase +
+                                                           "parameters:\n"
+                                                           "  useRoughnessMap: {type: bool, default: false}\n"
+                                                           "  smoothness: {type: float, default: 0.5, ignored_when: useRoughnessMap}\n"));
+    ASSERT_TRUE(effect) << effect.diagnostics().str();
+    EXPECT_EQ(effect->parameter("smoothness")->ignoredWhen, "useRoughnessMap");
+    EXPECT_TRUE(effect->parameter("useRoughnessMap")->ignoredWhen.empty());
+    const auto d = errorsOf(kBase +
+                            "parameters:\n"
+                            "  level: {type: float, default: 0.5}\n"
+                            "  smoothness: {type: float, default: 0.5, ignored_when: level}\n");
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(firstError(d), "t.effect.yaml:7:57: error: ignored_when of 'smoothness' names 'level', which is not another bool parameter of this effect");
+}
+
 }  // namespace
 }  // namespace tessera::describe

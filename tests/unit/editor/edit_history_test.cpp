@@ -107,3 +107,46 @@ TEST(EditHistory, UnsavedMeansDifferentFromWhatWasSaved) {
     ASSERT_TRUE(h.redo());
     EXPECT_FALSE(h.dirty());
 }
+
+// One history for every file the editor changes, "unsaved" per file: a material's edits and undos leave the
+// scene's state alone, and saving one file does not mark the other saved.
+TEST(EditHistory, UnsavedIsPerDocument) {
+    EditHistory h;
+    float roughness = 0.5f;
+    bool bloom = true;
+    Model m;
+    move(h, m, {1, 0, 0});
+    h.closeMerge();
+    h.change<float>("roughness", "brick#roughness", 0.5f, 0.2f, [&](const float& v) { roughness = v; }, "data/materials/brick.material.yaml");
+    roughness = 0.2f;
+    h.record("bloom off", [&] { bloom = true; }, [&] { bloom = false; }, "data/pipelines/forward.pipeline.yaml");
+    bloom = false;
+    EXPECT_TRUE(h.dirty());
+    EXPECT_TRUE(h.dirty("data/materials/brick.material.yaml"));
+    EXPECT_TRUE(h.dirty("data/pipelines/forward.pipeline.yaml"));
+    EXPECT_FALSE(h.dirty("data/materials/other.material.yaml"));
+    EXPECT_EQ(h.documents(), (std::vector<std::string>{"", "data/materials/brick.material.yaml", "data/pipelines/forward.pipeline.yaml"}));
+    h.markSaved("data/materials/brick.material.yaml");
+    EXPECT_FALSE(h.dirty("data/materials/brick.material.yaml"));
+    EXPECT_TRUE(h.dirty()) << "saving the material does not save the scene";
+    h.markSaved();
+    EXPECT_FALSE(h.dirty());
+    // Undoing the pipeline's step: only the pipeline goes back to its file's state.
+    ASSERT_TRUE(h.undo());
+    EXPECT_TRUE(bloom);
+    EXPECT_FALSE(h.dirty("data/pipelines/forward.pipeline.yaml"));
+    EXPECT_FALSE(h.dirty("data/materials/brick.material.yaml"));
+    EXPECT_FALSE(h.dirty());
+    // Undoing the material's saved step: it now differs from its file, the scene still does not.
+    ASSERT_TRUE(h.undo());
+    EXPECT_EQ(roughness, 0.5f);
+    EXPECT_TRUE(h.dirty("data/materials/brick.material.yaml"));
+    EXPECT_FALSE(h.dirty());
+    ASSERT_TRUE(h.undo());
+    EXPECT_TRUE(h.dirty()) << "the scene is back before its saved state";
+    ASSERT_TRUE(h.redo());
+    ASSERT_TRUE(h.redo());
+    EXPECT_FALSE(h.dirty());
+    EXPECT_FALSE(h.dirty("data/materials/brick.material.yaml"));
+    EXPECT_EQ(roughness, 0.2f);
+}

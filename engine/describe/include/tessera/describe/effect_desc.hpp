@@ -97,6 +97,10 @@ struct ParameterDesc {
     // HAS_* switch), so a permutation without it is not told the parameter is unused.
     std::string usedWhen;
     SourcePos usedWhenPos;
+    // `ignored_when: SWITCH`: the shader does not read this value while that bool parameter is on (a map
+    // replaces it: the seed material's smoothness with useRoughnessMap). Inspectors say so.
+    std::string ignoredWhen;
+    SourcePos ignoredWhenPos;
     // Where the checked values were written, for validation's messages.
     SourcePos bindPos, defaultPos, rangePos, definePos;
 };

@@ -30,6 +30,9 @@ public:
     // until they build, drawProgram() keeps the last permutation that did.
     bool set(const std::string& name, const std::vector<float>& value);
     [[nodiscard]] const Diagnostics& switchDiagnostics() const { return mSwitchDiagnostics; }
+    // Another image file (a path the asset roots resolve) for 2D texture parameter `name`. A file that does not
+    // load leaves the old texture drawing and returns false, with the reason in `d`.
+    bool setTexture(const std::string& name, const std::string& path, Diagnostics& d);
     // The compiled program to draw `pass` with; never compiles (nullptr when the effect has no such pass).
     [[nodiscard]] const CompiledProgram* drawProgram(describe::PassKind pass) const;
 

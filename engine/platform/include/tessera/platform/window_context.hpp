@@ -11,7 +11,7 @@ struct GLFWwindow;  // for ImGui's GLFW backend in engine/ui; nothing outside th
 
 namespace tessera::platform {
 
-enum class Key { W, A, S, D, Q, E, Shift, Escape, F1, F5, Space, F12, Control, Z, Y, Count };
+enum class Key { W, A, S, D, Q, E, Shift, Escape, F1, F5, Space, F12, Control, Z, Y, Digit1, Digit2, Digit3, Digit4, Count };
 
 struct InputState {
     std::array<bool, static_cast<std::size_t>(Key::Count)> down{};

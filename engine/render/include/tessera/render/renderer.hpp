@@ -39,7 +39,17 @@ struct RenderObject {
     int object = -1;        // the scene object that places it (index into the scene's objects)
     int instance = -1;      // the model instance it belongs to (Renderer::models()), -1 for none
     int node = -1;          // the node of that model that places it
+    int debugView = -1;     // >= 0: not the object itself but a debug view (DebugView) drawn over it
+    bool hidden = false;    // an editor hid it: not drawn in any pass, casts nothing, not picked
+    [[nodiscard]] bool casts() const { return castShadows && !hidden; }
 };
+
+// Debug views drawn over the shaded view, per scene object (editors): effects in data/effects/debug, with a
+// geometry stage each, drawn with the transparent queue on the object's own meshes (its base meshes:
+// tessellated objects have none, their patches need their own effect's tessellation).
+enum class DebugView { Wireframe, Normals, Count };
+inline constexpr const char* kDebugViewMaterials[] = {"data/materials/debug/wireframe.material.yaml", "data/materials/debug/normals.material.yaml"};
+[[nodiscard]] constexpr unsigned debugViewBit(DebugView v) { return 1u << static_cast<unsigned>(v); }
 
 // A scene object that places a whole model: its node tree (posed each frame when animated) places its
 // render objects and lights, under the object's own transform.
@@ -122,6 +132,13 @@ public:
     void requestPick(int x, int y);
     [[nodiscard]] std::optional<int> pickResult(bool wait = false);
     [[nodiscard]] int pickCandidates() const { return mPickCandidates; }
+    // Editors: the debug views (debugViewBit flags) over scene object `object`, replacing those it had; its
+    // tessellated meshes get none. The views go with the object (removeObject).
+    [[nodiscard]] Diagnostics setDebugViews(std::size_t object, unsigned views);
+    [[nodiscard]] unsigned debugViews(std::size_t object) const;
+    // Editors: scene object `object` hidden (not drawn anywhere, casting nothing) or shown again.
+    void setHidden(std::size_t object, bool hidden);
+    [[nodiscard]] bool hidden(std::size_t object) const;
     // Editors: a light put into the scene's lights at `index`, or taken out (shadow maps laid out again).
     void insertLight(std::size_t index, describe::Light light);
     void removeLight(std::size_t index);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "tessera/editor/edit_history.hpp"
 #include "tessera/effect/library.hpp"
 
 namespace tessera::ui {
@@ -16,18 +17,19 @@ public:
     // Remembers the current values of `names` on the material the library holds under `materialKey` (call
     // after the inspector changed them). The key, not Material::path(): a model's material shares its path.
     void record(const std::string& materialKey, const effect::Material& material, const std::vector<std::string>& names);
+    // A texture parameter set to another file (a path relative to the project root).
+    void recordTexture(const std::string& materialKey, const std::string& name, const std::string& path) { mTextures[materialKey][name] = path; }
     // Sets every remembered value again, on whatever materials the library holds under those keys now.
     // Values that no longer fit (the parameter was removed or changed type) are dropped.
     void reapply(effect::Library& library);
     [[nodiscard]] std::size_t count(const std::string& materialKey) const;
-    [[nodiscard]] bool empty() const { return mEdits.empty(); }
+    [[nodiscard]] bool empty() const { return mEdits.empty() && mTextures.empty(); }
     // Keys of the materials with unsaved edits.
-    [[nodiscard]] std::vector<std::string> materials() const {
-        std::vector<std::string> keys;
-        for (const auto& [key, values] : mEdits) keys.push_back(key);
-        return keys;
+    [[nodiscard]] std::vector<std::string> materials() const;
+    void forget(const std::string& materialKey) {
+        mEdits.erase(materialKey);
+        mTextures.erase(materialKey);
     }
-    void forget(const std::string& materialKey) { mEdits.erase(materialKey); }
     // Only materials loaded from a material file can be saved (pipeline passes and model-derived ones have none).
     [[nodiscard]] static bool saveable(const std::string& materialKey);
     // Writes the edits into the material's file (atomically) and forgets them. Nothing is written unless the
@@ -36,6 +38,20 @@ public:
 
 private:
     std::map<std::string, std::map<std::string, std::vector<float>>> mEdits;
+    std::map<std::string, std::map<std::string, std::string>> mTextures;  // texture parameter -> file
 };
+
+// "Save as": the material the library holds under `materialKey`, as it draws now (unsaved edits included),
+// into a new material file `newPath` (relative to the project root, ending in .material.yaml; never over an
+// existing file). `extend`: the new file `extends:` the original (a material file) and holds only the values
+// that differ from it; otherwise it is a whole copy (the effect, its axes and every value that is not the
+// effect's default). The written file is loaded back and compared with the live values before it is kept.
+[[nodiscard]] Diagnostics saveMaterialAs(effect::Library& library, const std::string& materialKey, const std::string& newPath, bool extend);
+
+// A texture file for a material's texture slot (a file dropped on it): the file, inside the asset roots, set
+// on the material the library holds under `materialKey`, remembered as an unsaved edit and recorded as an undo
+// step of `history` (document: the key). A file that does not load changes nothing and says why.
+[[nodiscard]] Diagnostics assignTexture(effect::Library& library, const std::string& materialKey, const std::string& parameter, const std::string& file,
+                                        MaterialEdits& edits, editor::EditHistory& history);
 
 }  // namespace tessera::ui

@@ -12,7 +12,11 @@ namespace tessera::ui {
 
 // Draws the numeric parameters and applies changes with Material::set. Returns the names changed this frame.
 std::vector<std::string> inspectParameters(effect::Material& material);
-// Lists the texture parameters: name, file, and a preview of the texture the material draws with.
-void inspectTextures(const effect::Material& material, const effect::TextureCache& textures, float previewSize = 56.0f);
+// Why the shader ignores parameter `p` now ("ignored: useRoughnessMap is on": its ignored_when switch is on);
+// empty when it reads it. The inspector dims such a value and shows this under it.
+[[nodiscard]] std::string ignoredBecause(const effect::Material& material, const describe::ParameterDesc& p);
+// Lists the texture parameters: name, file, and a preview of the texture the material draws with. Returns the
+// 2D texture parameter whose row the mouse is over (where a dropped image file goes), empty when none.
+std::string inspectTextures(const effect::Material& material, const effect::TextureCache& textures, float previewSize = 56.0f);
 
 }  // namespace tessera::ui

@@ -5,6 +5,8 @@
 // attached; a hot reload that replaces the renderer gets them back on top when the file's objects and lights
 // are still the same ones, and says so when it cannot.
 #include <filesystem>
+#include <map>
+#include <set>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +37,9 @@ public:
     [[nodiscard]] Diagnostics save();
     [[nodiscard]] bool dirty() const { return mHistory.dirty(); }
     [[nodiscard]] const editor::EditHistory& history() const { return mHistory; }
+    // For edits of other files (material and post values, pipeline switches: their documents), so one Ctrl+Z
+    // undoes every edit in the order it was made.
+    [[nodiscard]] editor::EditHistory& history() { return mHistory; }
     // The last save's or reload's outcome, once (for a toast); empty when there is nothing new.
     [[nodiscard]] std::optional<std::pair<std::string, bool>> takeMessage();
 
@@ -60,6 +65,11 @@ public:
     // A primitive mesh (sphere, box, cylinder) or a model file (kind Model, `file`) at `at`, named uniquely.
     [[nodiscard]] describe::Object newObject(describe::MeshKind kind, const glm::vec3& at, const std::string& material, const std::string& file = {}) const;
     [[nodiscard]] describe::Light newLight(describe::LightType type, const glm::vec3& at) const;
+    // Debug views over an object (render::DebugView bits): a view setting, kept by the object's label through
+    // reloads and rebuilds, not an undo step and not saved.
+    void setDebugViews(std::size_t object, unsigned views);
+    // Hides an object (not drawn, casting nothing, not picked) or shows it: a view setting like the debug views.
+    void setHidden(std::size_t object, bool hidden);
     // The selection (outliner, picking): objects and lights by index.
     void selectObject(std::size_t object);
     void selectLight(std::size_t light);
@@ -68,15 +78,21 @@ public:
     // Over the view (ImGui's background list): the selected object's world box, a selected light's position,
     // a point light's range (three circles) or a spot light's cone. `viewProjection` of the frame drawn.
     void drawOverlay(const glm::mat4& viewProjection, int width, int height) const;
-    // drawOverlay and the translate gizmo on the selection (an object, a point or spot light): dragging an
-    // arrow moves it along that axis (Ctrl: in steps of 0.25 m), one undo step per drag.
+    // drawOverlay and the gizmo on the selection (an object, a point or spot light): move, rotate (objects and
+    // spot lights) or scale (objects) along the world's or the selection's own axes (Ctrl: in steps of
+    // 0.25 m, 15 degrees, 0.1x), one undo step per drag. The game's keys 1/2/3 pick the mode, 4 the axes.
     void manipulate(const glm::mat4& viewProjection, int width, int height);
+    void setGizmo(GizmoMode mode, GizmoSpace space) { mGizmoMode = mode, mGizmoSpace = space; }
+    [[nodiscard]] GizmoMode gizmoMode() const { return mGizmoMode; }
+    [[nodiscard]] GizmoSpace gizmoSpace() const { return mGizmoSpace; }
     // The cursor is on a gizmo arrow (or dragging one): a click there is not a pick.
     [[nodiscard]] bool gizmoHasMouse() const { return mGizmo.hovered() || mGizmo.dragging(); }
 
 private:
     void drawInspector(const describe::Camera& view);
     void drawAddMenu(const describe::Camera& view);
+    void drawGizmoChoice();
+    void drawModelNodes(const asset::ModelData& model);  // a glTF model's node tree, in the outliner
     // The structural steps, with the origins kept parallel (undo and redo call these).
     Diagnostics insertObject(std::size_t index, const describe::Object& object, int origin);
     std::pair<describe::Object, int> takeObject(std::size_t index);
@@ -89,6 +105,7 @@ private:
     void say(std::string message, bool error);  // the message takeMessage() hands out next
     [[nodiscard]] static std::string labelOf(const std::string& name, const char* kind, std::size_t i);
     void remember();  // copies the edited state (re-applied after a reload)
+    void reapplyViewSettings();  // debug views and hidden objects, onto a new renderer or a rebuilt object
     [[nodiscard]] describe::SceneDesc editedScene() const;
 
     render::Renderer* mRenderer = nullptr;
@@ -109,13 +126,17 @@ private:
     bool mMessageIsError = false;
     bool mMessageNew = false;
     char mModelPath[256] = "data/models/pastry.obj";
-    TranslateGizmo mGizmo;
+    Gizmo mGizmo;
+    GizmoMode mGizmoMode = GizmoMode::Translate;
+    GizmoSpace mGizmoSpace = GizmoSpace::World;
     editor::Autosave mAutosave;
     double mLastAutosave = -1e9;
     std::uint64_t mAutosavedRevision = 0;
     bool mAutosaveWritten = false;
     bool mAutosavePending = false;  // a side file from an earlier session is newer than the scene
     std::string mNewMaterial = "data/materials/white_plastic.material.yaml";
+    std::map<std::string, unsigned> mDebugViews;  // by object label
+    std::set<std::string> mHidden;                // labels of hidden objects
 };
 
 }  // namespace tessera::ui
