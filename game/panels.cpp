@@ -64,7 +64,7 @@ std::string displayName(const std::string& key, render::Renderer& renderer) {
         const auto& passes = renderer.pipeline().passes;
         if (pass < passes.size()) return "pass '" + passes[pass].name + "' of " + fileName(key.substr(0, at));
     }
-    return key;
+    return ui::shortMaterialName(key);
 }
 
 bool header(const char* label) {
@@ -241,17 +241,20 @@ void Panels::materialWindow(render::HotReloader& reloader, render::Renderer& ren
         return ImGui::End();
     }
     if (std::find(keys.begin(), keys.end(), mSelected) == keys.end()) mSelected = keys.front();
-    if (ImGui::BeginCombo("material", displayName(mSelected, renderer).c_str())) {
+    ImGui::SetNextItemWidth(-1.0f);
+    if (ImGui::BeginCombo("##material", displayName(mSelected, renderer).c_str())) {
         for (const std::string& key : keys) {
             const std::size_t edits = mEdits.count(key);
             const std::string label = displayName(key, renderer) + (edits ? "  *" : "");
             ImGui::PushID(key.c_str());
             if (ImGui::Selectable(label.c_str(), key == mSelected)) mSelected = key;
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", key.c_str());
             ImGui::PopID();
         }
         ImGui::EndCombo();
     }
     effect::Material& material = *library.materials().at(mSelected);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", mSelected.c_str());
     ImGui::TextDisabled("effect %s", material.effect().path().c_str());
     materialActions(mSelected, library);
     saveAsActions(mSelected, renderer, library);
@@ -304,7 +307,7 @@ void Panels::saveAsActions(const std::string& key, render::Renderer& renderer, e
     if (ImGui::Button("Save as variant")) saveAs(true);
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("a new file that extends this one with the values changed here");
     ImGui::EndDisabled();
-    ImGui::SameLine();
+    ui::sameLineIfFits("Save as copy");
     if (ImGui::Button("Save as copy")) saveAs(false);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("a new file with this material's effect and every value it draws with");
 }
@@ -322,7 +325,7 @@ void Panels::materialActions(const std::string& key, effect::Library& library) {
         mMessage = d.hasErrors() ? d.str() : "saved " + std::to_string(edits) + " value(s) into " + key;
         if (!d.hasErrors()) mSceneEditor.history().markSaved(key);
     }
-    ImGui::SameLine();
+    ui::sameLineIfFits("Revert");
     if (ImGui::Button("Revert")) {
         mEdits.forget(key);
         const Diagnostics d = library.reloadMaterial(key);
@@ -331,7 +334,7 @@ void Panels::materialActions(const std::string& key, effect::Library& library) {
         if (!d.hasErrors()) mSceneEditor.history().markSaved(key);
     }
     ImGui::EndDisabled();
-    ImGui::SameLine();
+    ui::sameLineIfFits("no unsaved edits");
     ImGui::TextDisabled(edits ? "%zu unsaved" : "no unsaved edits", edits);
     if (!mMessage.empty()) ImGui::TextColored(mMessageIsError ? ImVec4(1, 0.45f, 0.4f, 1) : ImVec4(0.55f, 0.9f, 0.55f, 1), "%s", mMessage.c_str());
 }

@@ -107,6 +107,13 @@ Diagnostics MaterialEdits::save(const std::string& key, effect::Library& library
     return d;
 }
 
+std::string shortMaterialName(const std::string& path) {
+    std::string s = path;
+    if (s.starts_with("data/materials/")) s = s.substr(15);
+    if (s.ends_with(".material.yaml")) s.resize(s.size() - 14);
+    return s;
+}
+
 Diagnostics saveMaterialAs(effect::Library& library, const std::string& key, const std::string& newPath, bool extend) {
     namespace fs = std::filesystem;
     Diagnostics d;

@@ -14,6 +14,8 @@ using describe::ParamType;
 using describe::ParameterDesc;
 using describe::UiHint;
 
+constexpr float kStackedBelow = 330.0f;  // content width (at UI scale 1) under which names go above their widgets
+
 // Drag speed: about 1/200 of the declared range per pixel, or a small fixed step for unbounded values.
 float dragSpeed(const ParameterDesc& p) { return p.hasRange ? std::max(1e-4f, (p.rangeMax - p.rangeMin) / 200.0f) : 0.01f; }
 
@@ -87,6 +89,13 @@ void tooltip(const ParameterDesc& p) {
 
 }  // namespace
 
+void sameLineIfFits(const char* next, float extra) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float width = ImGui::CalcTextSize(next).x + style.FramePadding.x * 2.0f + extra;
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    if (ImGui::GetItemRectMax().x + style.ItemSpacing.x + width <= right) ImGui::SameLine();
+}
+
 std::string ignoredBecause(const effect::Material& material, const describe::ParameterDesc& p) {
     if (p.ignoredWhen.empty()) return {};
     const std::vector<float> gate = material.value(p.ignoredWhen);
@@ -119,7 +128,17 @@ std::vector<std::string> inspectParameters(effect::Material& material) {
             // A value the shader does not read now (a map replaces it) stays editable, dimmed, with the reason.
             const std::string ignored = ignoredBecause(material, p);
             if (!ignored.empty()) ImGui::PushStyleVar(ImGuiStyleVar_Alpha, ImGui::GetStyle().Alpha * 0.5f);
-            edited = editElement(p, p.name.c_str(), value.data());
+            // In a narrow panel (a small window) the name goes on its own line above a full-width widget, so
+            // neither is cut off; checkboxes keep theirs beside them.
+            const bool checkbox = p.type == ParamType::Bool || (p.type == ParamType::Float && p.ui == UiHint::Checkbox);
+            const bool stacked = !checkbox && ImGui::GetContentRegionAvail().x < kStackedBelow * ImGui::GetIO().FontGlobalScale;
+            std::string label = p.name;
+            if (stacked) {
+                ImGui::TextUnformatted(p.name.c_str());
+                ImGui::SetNextItemWidth(-1.0f);
+                label = "##" + p.name;
+            }
+            edited = editElement(p, label.c_str(), value.data());
             tooltip(p);
             if (!ignored.empty()) {
                 ImGui::PopStyleVar();

@@ -387,7 +387,8 @@ void SceneEditor::setTransform(std::size_t object, const describe::Transform& to
     };
     apply(to);
     const std::string name = labelOf(mRenderer->scene().objects[object].name, "object", object);
-    mHistory.change<describe::Transform>("move " + name, merge ? "objects[" + std::to_string(object) + "].transform" : std::string(), before, to, apply);
+    const char* verb = before.position != to.position ? "move " : before.rotationDegrees != to.rotationDegrees ? "rotate " : "scale ";
+    mHistory.change<describe::Transform>(verb + name, merge ? "objects[" + std::to_string(object) + "].transform" : std::string(), before, to, apply);
 }
 
 void SceneEditor::setLight(std::size_t light, const describe::Light& to, bool merge) {

@@ -8,6 +8,8 @@
 #include <limits>
 
 #include "tessera/ui/light_editor.hpp"
+#include "tessera/ui/material_edits.hpp"
+#include "tessera/ui/parameter_inspector.hpp"
 #include "tessera/ui/scene_editor.hpp"
 
 namespace tessera::ui {
@@ -18,15 +20,15 @@ void SceneEditor::draw(const describe::Camera& view) {
     ImGui::BeginDisabled(!mHistory.canUndo());
     if (ImGui::Button("Undo")) undo();
     ImGui::EndDisabled();
-    ImGui::SameLine();
+    sameLineIfFits("Redo");
     ImGui::BeginDisabled(!mHistory.canRedo());
     if (ImGui::Button("Redo")) redo();
     ImGui::EndDisabled();
-    ImGui::SameLine();
+    sameLineIfFits("Save scene");
     ImGui::BeginDisabled(!mHistory.dirty() || mScenePath.empty());
     if (ImGui::Button("Save scene")) (void)save();
     ImGui::EndDisabled();
-    ImGui::SameLine();
+    sameLineIfFits("unsaved edits");
     ImGui::TextDisabled(mScenePath.empty() ? "(no scene file)" : mHistory.dirty() ? "unsaved edits" : "saved");
     if (mHistory.canUndo()) ImGui::TextDisabled("Ctrl+Z: %s", mHistory.undoLabel().c_str());
     if (mAutosavePending) {
@@ -229,14 +231,15 @@ void SceneEditor::drawGizmoChoice() {
     ImGui::TextUnformatted("gizmo");
     ImGui::SameLine();
     ImGui::RadioButton("move (1)", &mode, 0);
-    ImGui::SameLine();
+    const float circle = ImGui::GetFrameHeight();
+    sameLineIfFits("rotate (2)", circle);
     ImGui::RadioButton("rotate (2)", &mode, 1);
-    ImGui::SameLine();
+    sameLineIfFits("scale (3)", circle);
     ImGui::RadioButton("scale (3)", &mode, 2);
     mGizmoMode = static_cast<GizmoMode>(mode);
     bool local = mGizmoSpace == GizmoSpace::Local;
     if (ImGui::Checkbox("local axes (4)", &local)) mGizmoSpace = local ? GizmoSpace::Local : GizmoSpace::World;
-    ImGui::SameLine();
+    sameLineIfFits("Ctrl: snap");
     ImGui::TextDisabled("Ctrl: snap");
 }
 
@@ -328,7 +331,7 @@ void SceneEditor::drawInspector(const describe::Camera& view) {
             ImGui::TextDisabled("%s", o.model ? ("model " + o.model->file).c_str() : std::string(enumName(o.mesh.kind)).c_str());
             if (!o.model) {
                 // Every material file under data/materials, as a list to pick from.
-                if (ImGui::BeginCombo("material", o.material.c_str())) {
+                if (ImGui::BeginCombo("material", shortMaterialName(o.material).c_str())) {
                     if (ImGui::IsWindowAppearing()) {  // the folder is read when the list opens, not every frame
                         std::error_code ec;
                         const std::filesystem::path root = mMaterialsFolder;
@@ -340,7 +343,7 @@ void SceneEditor::drawInspector(const describe::Camera& view) {
                         std::sort(mMaterialFiles.begin(), mMaterialFiles.end());
                     }
                     for (const std::string& f : mMaterialFiles)
-                        if (ImGui::Selectable(f.c_str(), f == o.material)) {
+                        if (ImGui::Selectable(shortMaterialName(f).c_str(), f == o.material)) {
                             const std::size_t i = mIndex;
                             mNewMaterial = f;
                             (void)setMaterial(i, f);

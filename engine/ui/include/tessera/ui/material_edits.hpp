@@ -41,6 +41,10 @@ private:
     std::map<std::string, std::map<std::string, std::string>> mTextures;  // texture parameter -> file
 };
 
+// A material file as lists show it where room is short: "pbr/brick" for data/materials/pbr/brick.material.yaml
+// (other paths as they are).
+[[nodiscard]] std::string shortMaterialName(const std::string& path);
+
 // "Save as": the material the library holds under `materialKey`, as it draws now (unsaved edits included),
 // into a new material file `newPath` (relative to the project root, ending in .material.yaml; never over an
 // existing file). `extend`: the new file `extends:` the original (a material file) and holds only the values

@@ -10,6 +10,11 @@
 
 namespace tessera::ui {
 
+// SameLine() when an item showing `next` (a button's or radio's label, a text) still fits on this line of the
+// window; otherwise it starts the next line, so rows of buttons wrap in a narrow panel instead of being cut.
+// `extra`: room the item needs beside its text (a radio button's circle).
+void sameLineIfFits(const char* next, float extra = 0.0f);
+
 // Draws the numeric parameters and applies changes with Material::set. Returns the names changed this frame.
 std::vector<std::string> inspectParameters(effect::Material& material);
 // Why the shader ignores parameter `p` now ("ignored: useRoughnessMap is on": its ignored_when switch is on);
