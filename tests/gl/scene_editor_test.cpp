@@ -211,6 +211,25 @@ TEST_F(SceneEditorGl, GizmoDragsAreOneUndoStepEachAndSaveTheirAngles) {
     EXPECT_EQ(differingPixels(frame(), afterTurn), 0) << "the saved angles do not reload to the turned ball";
 }
 
+// The light from everywhere through the editor: the ambient raised shows in the frame, undo gives the very
+// frame back, and the saved file reloads to the edited frame.
+TEST_F(SceneEditorGl, AmbientEditsUndoAndSaveExactly) {
+    const asset::ImageData original = frame();
+    describe::Environment environment = mReloader->renderer()->scene().environment;
+    mEditor.setEnvironment(environment, glm::vec3(0.3f, 0.25f, 0.2f));
+    const asset::ImageData brighter = frame();
+    EXPECT_GT(differingPixels(original, brighter), 1000);
+    EXPECT_TRUE(mEditor.dirty());
+    ASSERT_TRUE(mEditor.undo());
+    EXPECT_EQ(differingPixels(frame(), original), 0);
+    ASSERT_TRUE(mEditor.redo());
+    const Diagnostics saved = mEditor.save();
+    ASSERT_FALSE(saved.hasErrors()) << saved.str();
+    EXPECT_NE(readTextFile(mScene).value_or("").find("ambient: [0.3, 0.25, 0.2]"), std::string::npos);
+    reloadAll();
+    EXPECT_EQ(differingPixels(frame(), brighter), 0);
+}
+
 // An artist's small scene without a text editor: primitives and a model added, an object deleted, a light
 // added; every step undoes to the frame before it, and the saved file reloads to the edited frame.
 TEST_F(SceneEditorGl, ObjectsAndLightsAddedAndDeletedUndoAndSaveExactly) {

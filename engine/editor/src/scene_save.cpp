@@ -190,6 +190,13 @@ Result<std::string> patchScene(std::string_view text, const std::string& display
     if (c.target != c0.target) set("camera.target", yamlVec3(c.target));
     if (c.fovDegrees != c0.fovDegrees) set("camera.fov", formatYamlNumber(c.fovDegrees));
     if (current.ambient != saved.ambient) set("ambient", yamlVec3(current.ambient));
+    const describe::Environment &env = current.environment, &env0 = saved.environment;
+    if (env.present && env0.present) {
+        if (env.color != env0.color) set("environment.color", yamlVec3(env.color));
+        if (env.intensity != env0.intensity) set("environment.intensity", formatYamlNumber(env.intensity));
+        if (env.rotationDegrees != env0.rotationDegrees) set("environment.rotation", formatYamlNumber(env.rotationDegrees));
+        if (env.sky.turbidity != env0.sky.turbidity) set("environment.sky.turbidity", formatYamlNumber(env.sky.turbidity));
+    }
 
     const Reordered<Object> objects = reorder(saved.objects, current.objects, origins.objects, d, "object");
     const Reordered<Light> lights = reorder(saved.lights, current.lights, origins.lights, d, "light");
@@ -259,6 +266,10 @@ Result<std::string> patchScene(std::string_view text, const std::string& display
     auto mismatch = [&](const std::string& what) { d.error({displayPath}, "saving would not read back as edited (" + what + "); nothing is written"); };
     if (p.camera.position != c.position || p.camera.target != c.target || p.camera.fovDegrees != c.fovDegrees) mismatch("camera");
     if (p.ambient != current.ambient) mismatch("ambient");
+    if (env.present && env0.present &&
+        (p.environment.color != env.color || p.environment.intensity != env.intensity || p.environment.rotationDegrees != env.rotationDegrees ||
+         p.environment.sky.turbidity != env.sky.turbidity))
+        mismatch("environment");
     if (p.objects.size() != objects.items.size()) mismatch(std::to_string(p.objects.size()) + " objects instead of " + std::to_string(objects.items.size()));
     else
         for (std::size_t i = 0; i < p.objects.size(); ++i)

@@ -102,6 +102,8 @@ void SceneEditor::reapply(const describe::SceneDesc& file) {
     }
     for (std::size_t i = 0; i < live.lights.size() && i < mEdited.lights.size() && i < mOrigins.lights.size(); ++i)
         if (mOrigins.lights[i] != editor::kNotInFile) live.lights[i] = mEdited.lights[i];
+    live.environment = mEdited.environment;
+    live.ambient = mEdited.ambient;
     r.shadows().configure(live, r.shadows().viewportLayerSupported());
 }
 
@@ -365,12 +367,16 @@ void SceneEditor::remember() {
     if (!mRenderer) return;
     mEdited.objects = mRenderer->scene().objects;
     mEdited.lights = mRenderer->scene().lights;
+    mEdited.environment = mRenderer->scene().environment;
+    mEdited.ambient = mRenderer->scene().ambient;
 }
 
 describe::SceneDesc SceneEditor::editedScene() const {
     describe::SceneDesc s = mSaved;
     s.objects = mRenderer->scene().objects;
     s.lights = mRenderer->scene().lights;
+    s.environment = mRenderer->scene().environment;
+    s.ambient = mRenderer->scene().ambient;
     s.camera = mCamera;
     return s;
 }
@@ -414,6 +420,20 @@ void SceneEditor::setSceneCamera(const describe::Camera& to) {
     mCamera = to;
     mHistory.change<describe::Camera>("scene camera", "camera", before, to, [this](const describe::Camera& c) { mCamera = c; });
     mHistory.closeMerge();
+}
+
+void SceneEditor::setEnvironment(const describe::Environment& to, const glm::vec3& ambient) {
+    if (!mRenderer) return;
+    using Lighting = std::pair<describe::Environment, glm::vec3>;
+    const Lighting before{mRenderer->scene().environment, mRenderer->scene().ambient};
+    auto apply = [this](const Lighting& v) {
+        if (!mRenderer) return;
+        mRenderer->scene().environment = v.first;  // the renderer rebuilds the environment when its inputs change
+        mRenderer->scene().ambient = v.second;
+        remember();
+    };
+    apply({to, ambient});
+    mHistory.change<Lighting>("environment", "environment", before, {to, ambient}, apply);
 }
 
 bool SceneEditor::undo() { return step(false); }
@@ -471,6 +491,8 @@ Diagnostics SceneEditor::save() {
             }
             mOrigins = std::move(saved);
             mSaved.camera = mCamera;
+            mSaved.environment = current.environment;
+            mSaved.ambient = current.ambient;
             mHistory.markSaved();
             mAutosave.discard(mSceneFile);
             mAutosaveWritten = false;

@@ -49,6 +49,7 @@ void SceneEditor::draw(const describe::Camera& view) {
     const float listHeight = std::max(120.0f, ImGui::GetContentRegionAvail().y * 0.45f);
     if (ImGui::BeginChild("outliner", ImVec2(0, listHeight), true)) {
         if (ImGui::Selectable("camera", mKind == Kind::Camera)) mKind = Kind::Camera;
+        if (ImGui::Selectable("environment", mKind == Kind::Environment)) mKind = Kind::Environment;
         ImGui::SetNextItemOpen(true, ImGuiCond_FirstUseEver);
         if (ImGui::TreeNode("lights", "lights (%zu)", scene.lights.size())) {
             for (std::size_t i = 0; i < scene.lights.size(); ++i) {
@@ -302,6 +303,24 @@ void SceneEditor::drawInspector(const describe::Camera& view) {
                 v.fovDegrees = view.fovDegrees;
                 setSceneCamera(v);
             }
+            break;
+        }
+        case Kind::Environment: {
+            describe::Environment e = scene.environment;
+            glm::vec3 ambient = scene.ambient;
+            bool changed = ImGui::ColorEdit3("ambient", &ambient.x, ImGuiColorEditFlags_Float);
+            if (!e.present) {
+                ImGui::TextDisabled("no environment: only the ambient colour lights from everywhere");
+            } else {
+                static constexpr const char* kSources[] = {"uniform", "sky", "image"};
+                ImGui::TextDisabled("%s%s", kSources[static_cast<int>(e.source) % 3], e.source == describe::EnvironmentSource::Image ? (" " + e.image).c_str() : "");
+                changed = ImGui::ColorEdit3(e.source == describe::EnvironmentSource::Uniform ? "radiance" : "tint", &e.color.x, ImGuiColorEditFlags_Float) || changed;
+                changed = ImGui::DragFloat("intensity", &e.intensity, 0.01f, 0.0f, 1e5f, "%.3f") || changed;
+                if (e.source != describe::EnvironmentSource::Uniform)
+                    changed = ImGui::SliderFloat("rotation", &e.rotationDegrees, -180.0f, 180.0f, "%.0f deg") || changed;
+                if (e.source == describe::EnvironmentSource::Sky) changed = ImGui::SliderFloat("turbidity", &e.sky.turbidity, 1.7f, 10.0f, "%.2f") || changed;
+            }
+            if (changed) setEnvironment(e, ambient);
             break;
         }
         case Kind::Light: {

@@ -115,6 +115,31 @@ TEST(SceneSave, MovedObjectsAndRetunedLightsReloadAsEditedWithTheCommentsKept) {
     EXPECT_GE(linesNotIn(text, *patched), 6);
 }
 
+// The light from everywhere: the environment's intensity, tint, rotation and the sky's turbidity, and the
+// ambient, written into the temple's one-line flow mapping (keys inserted where missing), read back exactly.
+TEST(SceneSave, EnvironmentAndAmbientReloadAsEdited) {
+    const std::string text = commentedTemple();
+    const SceneDesc saved = parse(text);
+    ASSERT_TRUE(saved.environment.present);
+    ASSERT_EQ(saved.environment.source, describe::EnvironmentSource::Sky);
+    SceneDesc edited = saved;
+    edited.environment.intensity = 0.45f;
+    edited.environment.color = glm::vec3(1.0f, 0.9f, 0.8f);
+    edited.environment.rotationDegrees = -30.0f;
+    edited.environment.sky.turbidity = 3.5f;
+    edited.ambient = glm::vec3(0.02f, 0.03f, 0.05f);
+    auto patched = patchScene(text, kTemple, saved, edited, SceneOrigins::identity(saved.objects.size(), saved.lights.size()));
+    ASSERT_TRUE(patched) << patched.diagnostics().str();
+    const SceneDesc reread = parse(*patched);
+    EXPECT_EQ(reread.environment.intensity, 0.45f);
+    EXPECT_EQ(reread.environment.color, edited.environment.color);
+    EXPECT_EQ(reread.environment.rotationDegrees, -30.0f);
+    EXPECT_EQ(reread.environment.sky.turbidity, 3.5f);
+    EXPECT_EQ(reread.environment.sky.ground, saved.environment.sky.ground);
+    EXPECT_EQ(reread.ambient, edited.ambient);
+    EXPECT_EQ(commentLines(*patched), commentLines(text));
+}
+
 TEST(SceneSave, AddedAndRemovedObjectsAndLightsAreWrittenInTheFilesStyle) {
     const std::string text = commentedTemple();
     const SceneDesc saved = parse(text);

@@ -47,6 +47,8 @@ public:
     void setTransform(std::size_t object, const describe::Transform& to, bool merge = true);
     void setLight(std::size_t light, const describe::Light& to, bool merge = true);
     void setSceneCamera(const describe::Camera& to);
+    // The light from everywhere: the environment's colour, intensity, rotation and sky turbidity, and the ambient.
+    void setEnvironment(const describe::Environment& to, const glm::vec3& ambient);
     void setName(std::size_t object, const std::string& name);
     // Another material for an object (its render objects are built again); errors leave it as it was.
     [[nodiscard]] Diagnostics setMaterial(std::size_t object, const std::string& material);
@@ -120,7 +122,7 @@ private:
     describe::Camera mCamera;        // the scene's camera as edited (the player's view is not it)
     editor::SceneOrigins mOrigins;
     editor::EditHistory mHistory;
-    enum class Kind { None, Camera, Light, Object } mKind = Kind::None;
+    enum class Kind { None, Camera, Environment, Light, Object } mKind = Kind::None;
     std::size_t mIndex = 0;
     std::string mMessage;
     bool mMessageIsError = false;
