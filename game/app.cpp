@@ -11,6 +11,7 @@
 #include "tessera/asset/image_data.hpp"
 #include "tessera/render/present.hpp"
 #include "tessera/ui/material_edits.hpp"
+#include "tessera/ui/quit_prompt.hpp"
 
 namespace tessera::game {
 
@@ -205,36 +206,36 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
 }
 
 void App::quitPrompt() {
-    ImGui::OpenPopup("Unsaved edits");
-    if (!ImGui::BeginPopupModal("Unsaved edits", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-    std::string what;
-    if (mSceneEditor.dirty()) what = "the scene (" + mSceneEditor.history().undoLabel() + (mSceneEditor.history().position() > 1 ? ", ..." : "") + ")";
-    for (const std::string& key : mEdits.materials()) what += (what.empty() ? "" : ", ") + key;
-    ImGui::Text("Unsaved edits: %s", what.c_str());
-    if (ImGui::Button("Save all and quit")) {
-        bool ok = !mSceneEditor.dirty() || !mSceneEditor.save().hasErrors();
-        if (effect::Library* library = mReloader.library())
-            for (const std::string& key : mEdits.materials())
-                if (ui::MaterialEdits::saveable(key)) ok = !mEdits.save(key, *library).hasErrors() && ok;
-        if (ok) mQuitConfirmed = true;
-        else mToasts.push("not everything could be saved; nothing quit", true, mWindow.seconds());
-        mQuitAsked = false;
-        if (ok) mWindow.requestClose();
-        ImGui::CloseCurrentPopup();
+    switch (mQuitPrompt.draw(ui::unsavedWork(mSceneEditor.history(), mEdits))) {
+        case ui::QuitPrompt::Choice::None: return;
+        case ui::QuitPrompt::Choice::SaveAll: {
+            bool ok = !mSceneEditor.dirty() || !mSceneEditor.save().hasErrors();
+            if (effect::Library* library = mReloader.library()) {
+                for (const std::string& key : mEdits.materials())
+                    if (ui::MaterialEdits::saveable(key)) {
+                        const bool saved = !mEdits.save(key, *library).hasErrors();
+                        if (saved) mSceneEditor.history().markSaved(key);
+                        ok = saved && ok;
+                    }
+                if (render::Renderer* renderer = mReloader.renderer(); renderer && mSceneEditor.history().dirty(renderer->pipeline().path))
+                    ok = !mPanels.savePipeline(*renderer, *library).hasErrors() && ok;
+            }
+            mQuitAsked = false;
+            if (ok) {
+                mQuitConfirmed = true;
+                mWindow.requestClose();
+            } else {
+                mToasts.push("not everything could be saved; nothing quit", true, mWindow.seconds());
+            }
+            return;
+        }
+        case ui::QuitPrompt::Choice::Quit:
+            mQuitConfirmed = true;
+            mQuitAsked = false;
+            mWindow.requestClose();
+            return;
+        case ui::QuitPrompt::Choice::Cancel: mQuitAsked = false; return;
     }
-    ImGui::SameLine();
-    if (ImGui::Button("Quit without saving")) {
-        mQuitConfirmed = true;
-        mQuitAsked = false;
-        mWindow.requestClose();
-        ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) {
-        mQuitAsked = false;
-        ImGui::CloseCurrentPopup();
-    }
-    ImGui::EndPopup();
 }
 
 void App::takeScreenshot(gl::StateTracker& state, int width, int height) {

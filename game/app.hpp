@@ -12,6 +12,7 @@
 #include "tessera/platform/window_context.hpp"
 #include "tessera/render/hot_reload.hpp"
 #include "tessera/ui/imgui_layer.hpp"
+#include "tessera/ui/quit_prompt.hpp"
 #include "tessera/ui/scene_editor.hpp"
 #include "tessera/ui/toasts.hpp"
 
@@ -30,7 +31,7 @@ private:
     // True on the frame `key` went down.
     [[nodiscard]] bool pressed(platform::Key key) const;
     // Unsaved edits of scene or materials: quitting asks first.
-    [[nodiscard]] bool unsaved() const { return mSceneEditor.dirty() || !mEdits.empty(); }
+    [[nodiscard]] bool unsaved() const { return !ui::unsavedWork(mSceneEditor.history(), mEdits).empty(); }
     void quitPrompt();
     void takeScreenshot(gl::StateTracker& state, int width, int height);
     void hotReload();
@@ -50,6 +51,7 @@ private:
     ui::FrameStats mStats;
     ui::SceneEditor mSceneEditor;
     ui::Toasts mToasts;
+    ui::QuitPrompt mQuitPrompt;
     Panels mPanels{mEdits, mSceneEditor};
     ViewSettings mView;
     std::uint64_t mSeenReloads = 0;

@@ -174,6 +174,25 @@ std::vector<std::string> Panels::inspectWithUndo(render::HotReloader& reloader, 
     return changed;
 }
 
+Diagnostics Panels::savePipeline(render::Renderer& renderer, effect::Library& library) {
+    // What differs from the file now: its switches and the post passes' values.
+    const describe::PipelineDesc& pipeline = renderer.pipeline();
+    editor::PipelineValues live;
+    live.switches = pipeline.switches;
+    for (std::size_t i = 0; i < renderer.postMaterials().size() && i < pipeline.passes.size(); ++i)
+        if (const effect::Material* m = renderer.postMaterials()[i])
+            for (const describe::ParameterDesc& p : m->effect().desc().parameters)
+                if (!describe::isTexture(p.type) && p.bind == describe::EngineBinding::None) live.post.push_back({i, p, m->value(p.name)});
+    auto file = describe::loadPipeline(pipeline.path, library.roots());
+    Diagnostics d = file ? editor::savePipeline(library.roots().resolve(pipeline.path), pipeline.path, editor::pipelineChanges(*file, live)) : file.diagnostics();
+    if (!d.hasErrors()) {
+        mSceneEditor.history().markSaved(pipeline.path);
+        for (effect::Material* m : renderer.postMaterials())
+            if (m) mEdits.forget(keyOf(library, m));
+    }
+    return d;
+}
+
 void Panels::pipelineSection(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library) {
     if (!header("Pipeline")) return;
     describe::PipelineDesc& pipeline = renderer.pipeline();
@@ -208,23 +227,9 @@ void Panels::pipelineSection(render::HotReloader& reloader, render::Renderer& re
     const bool dirty = mSceneEditor.history().dirty(document);
     ImGui::BeginDisabled(!dirty);
     if (ImGui::Button("Save pipeline")) {
-        // What differs from the file now: its switches and the post passes' values.
-        editor::PipelineValues live;
-        live.switches = pipeline.switches;
-        for (std::size_t i = 0; i < renderer.postMaterials().size() && i < passes.size(); ++i)
-            if (const effect::Material* m = renderer.postMaterials()[i])
-                for (const describe::ParameterDesc& p : m->effect().desc().parameters)
-                    if (!describe::isTexture(p.type) && p.bind == describe::EngineBinding::None) live.post.push_back({i, p, m->value(p.name)});
-        auto file = describe::loadPipeline(pipeline.path, library.roots());
-        Diagnostics d = file ? editor::savePipeline(library.roots().resolve(pipeline.path), pipeline.path, editor::pipelineChanges(*file, live))
-                             : file.diagnostics();
+        const Diagnostics d = savePipeline(renderer, library);
         mMessageIsError = d.hasErrors();
         mMessage = d.hasErrors() ? d.str() : "saved the pipeline's switches and post values into " + pipeline.path;
-        if (!d.hasErrors()) {
-            mSceneEditor.history().markSaved(document);
-            for (effect::Material* m : renderer.postMaterials())
-                if (m) mEdits.forget(keyOf(library, m));
-        }
     }
     ImGui::EndDisabled();
     ImGui::SameLine();

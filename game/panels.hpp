@@ -27,6 +27,9 @@ public:
     void select(std::string materialKey) { mSelected = std::move(materialKey); }
     // The texture slot (material key, parameter) under the mouse in the last frame: where a dropped image goes.
     [[nodiscard]] const std::pair<std::string, std::string>& textureSlot() const { return mTextureSlot; }
+    // The pipeline's switches and post values that differ from its file, written into it (the quit prompt's
+    // "save all" too).
+    [[nodiscard]] Diagnostics savePipeline(render::Renderer& renderer, effect::Library& library);
     // `camera` is null until the scene first loaded.
     void draw(render::HotReloader& reloader, CameraController* camera, const ui::FrameStats& stats, ViewSettings& view, int width, int height);
 

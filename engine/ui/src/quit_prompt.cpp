@@ -1,0 +1,41 @@
+#include "tessera/ui/quit_prompt.hpp"
+
+#include <algorithm>
+
+namespace tessera::ui {
+
+std::vector<std::string> unsavedWork(const editor::EditHistory& history, const MaterialEdits& edits) {
+    std::vector<std::string> out;
+    if (history.dirty()) out.push_back("the scene");
+    for (const std::string& document : history.documents())
+        if (!document.empty() && history.dirty(document)) out.push_back(document);
+    for (const std::string& key : edits.materials())
+        if (std::find(out.begin(), out.end(), key) == out.end() && !history.dirty(key) && edits.count(key) > 0 && !MaterialEdits::saveable(key))
+            out.push_back(key + " (live only)");
+    return out;
+}
+
+QuitPrompt::Choice QuitPrompt::draw(const std::vector<std::string>& unsaved) {
+    ImGui::OpenPopup("Unsaved edits");
+    const ImVec2 centre(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f);
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (!ImGui::BeginPopupModal("Unsaved edits", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return Choice::None;
+    ImGui::TextUnformatted("Unsaved edits in:");
+    for (const std::string& u : unsaved) ImGui::BulletText("%s", u.c_str());
+    Choice choice = Choice::None;
+    auto button = [&](const char* label, Choice c) {
+        if (ImGui::Button(label)) choice = c;
+        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+        mCentres[static_cast<int>(c)] = ImVec2((a.x + b.x) * 0.5f, (a.y + b.y) * 0.5f);
+    };
+    button("Save all and quit", Choice::SaveAll);
+    ImGui::SameLine();
+    button("Quit without saving", Choice::Quit);
+    ImGui::SameLine();
+    button("Cancel", Choice::Cancel);
+    if (choice != Choice::None) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+    return choice;
+}
+
+}  // namespace tessera::ui

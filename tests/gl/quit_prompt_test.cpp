@@ -1,0 +1,60 @@
+// Asking before quitting (ui/quit_prompt.hpp): what counts as unsaved, per file, and the modal itself driven
+// through ImGui's input - it shows while there is unsaved work and each button gives its answer.
+#if TESSERA_HAVE_UI
+#include <gtest/gtest.h>
+
+#include "imgui_frames.hpp"
+#include "tessera/ui/quit_prompt.hpp"
+
+namespace tessera::testing {
+namespace {
+
+TEST(QuitPrompt, UnsavedWorkListsEveryDirtyFileOnce) {
+    editor::EditHistory history;
+    ui::MaterialEdits edits;
+    EXPECT_TRUE(ui::unsavedWork(history, edits).empty()) << "nothing edited: no prompt";
+    int value = 0;
+    auto set = [&](const int& v) { value = v; };
+    history.change<int>("move ball", {}, 0, 1, set);
+    history.change<int>("roughness", {}, 0, 1, set, "data/materials/brick.material.yaml");
+    history.change<int>("bloom off", {}, 0, 1, set, "data/pipelines/forward.pipeline.yaml");
+    EXPECT_EQ(ui::unsavedWork(history, edits),
+              (std::vector<std::string>{"the scene", "data/materials/brick.material.yaml", "data/pipelines/forward.pipeline.yaml"}));
+    history.markSaved();
+    history.markSaved("data/pipelines/forward.pipeline.yaml");
+    EXPECT_EQ(ui::unsavedWork(history, edits), (std::vector<std::string>{"data/materials/brick.material.yaml"}));
+    ASSERT_TRUE(history.undo());  // the pipeline goes back before its save: unsaved again
+    EXPECT_EQ(ui::unsavedWork(history, edits), (std::vector<std::string>{"data/materials/brick.material.yaml", "data/pipelines/forward.pipeline.yaml"}));
+}
+
+TEST(QuitPrompt, TheModalShowsTheFilesAndAnswersWithTheButtonClicked) {
+    for (const ui::QuitPrompt::Choice wanted : {ui::QuitPrompt::Choice::SaveAll, ui::QuitPrompt::Choice::Quit, ui::QuitPrompt::Choice::Cancel}) {
+        ImGuiFrames frames;
+        ui::QuitPrompt prompt;
+        const std::vector<std::string> unsaved{"the scene", "data/materials/brick.material.yaml"};
+        ui::QuitPrompt::Choice got = ui::QuitPrompt::Choice::None;
+        bool open = false;
+        auto frame = [&](const glm::vec2& mouse, bool down) {
+            frames.frame(mouse, down, [&] {
+                const ui::QuitPrompt::Choice c = prompt.draw(unsaved);
+                if (c != ui::QuitPrompt::Choice::None) got = c;
+                open = ImGui::IsPopupOpen("Unsaved edits");
+            });
+        };
+        // Two frames for the modal to appear and lay out, then a click on the button.
+        frame({0, 0}, false);
+        frame({0, 0}, false);
+        EXPECT_TRUE(open) << "the prompt shows while work is unsaved";
+        EXPECT_EQ(got, ui::QuitPrompt::Choice::None) << "no answer without a click";
+        const ImVec2 at = prompt.buttonCentre(wanted);
+        ASSERT_GT(at.x, 0.0f);
+        frame({at.x, at.y}, false);
+        frame({at.x, at.y}, true);
+        frame({at.x, at.y}, false);
+        EXPECT_EQ(got, wanted);
+    }
+}
+
+}  // namespace
+}  // namespace tessera::testing
+#endif
