@@ -26,6 +26,7 @@ App::App(const GameOptions& options, platform::WindowContext& window, render::Ho
     mView.vsync = options.vsync;
     mVsyncApplied = options.vsync;  // the window was created with it
     mShowPanels = options.panels;
+    mView.quality = options.quality;
     mPanels.select(options.material);
 }
 
@@ -153,6 +154,11 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
     }
     mSceneEditor.attach(renderer, mReloader.generation(), mReloader.roots());
     mSceneEditor.autosave(mWindow.seconds());
+    // Every new renderer (a load, a reload) draws with the chosen quality preset.
+    if (renderer && mQualityGeneration != mReloader.generation()) {
+        mQualityGeneration = mReloader.generation();
+        if (const Diagnostics q = renderer->setQuality(mView.quality); !q.empty()) mToasts.push(q.str(), q.hasErrors(), mWindow.seconds());
+    }
     if (std::vector<std::string> dropped = mWindow.takeDroppedFiles(); !dropped.empty() && renderer) {
         // An image dropped on a texture slot of the material panel goes into that slot; models go into the scene.
         const auto& [key, slot] = mPanels.textureSlot();

@@ -1,6 +1,7 @@
 #pragma once
 // The game loop: input -> camera, watched files -> hot reload, render -> window, panels on top.
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -52,6 +53,7 @@ private:
     ui::SceneEditor mSceneEditor;
     ui::Toasts mToasts;
     ui::QuitPrompt mQuitPrompt;
+    std::uint64_t mQualityGeneration = ~std::uint64_t{0};  // the renderer the quality preset was applied to
     Panels mPanels{mEdits, mSceneEditor};
     ViewSettings mView;
     std::uint64_t mSeenReloads = 0;

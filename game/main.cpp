@@ -48,6 +48,9 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s", ui.diagnostics().str().c_str());
         return 1;
     }
-    game::App app(*options, **window, reloader, watcher.get(), **ui, logger);
+    game::GameOptions chosen = *options;
+    if (chosen.quality == "auto") chosen.quality = device.llvmpipe ? "low" : "high";
+    logger.info("quality preset: " + chosen.quality + (options->quality == "auto" ? " (auto: a software renderer gets low)" : ""));
+    game::App app(chosen, **window, reloader, watcher.get(), **ui, logger);
     return app.run();
 }

@@ -9,13 +9,15 @@ namespace {
 void usage() {
     std::fprintf(stderr,
                  "usage: tessera [SCENE | MODEL] [--size WxH] [--no-vsync] [--no-panels] [--no-watch] [--root DIR] [--allow-root DIR]...\n"
-                 "               [--material FILE] [--select OBJECT] [--ui-scale S] [--camera N] [--screenshot FILE.png [--frames N]]\n"
+                 "               [--material FILE] [--select OBJECT] [--ui-scale S] [--quality high|low|auto] [--camera N]\n"
+                 "               [--screenshot FILE.png [--frames N]]\n"
                  "  SCENE defaults to data/scenes/temple.scene.yaml. A MODEL (.gltf, .glb, .obj, ...) is viewed under the\n"
                  "  default sky and sun with its first camera (--camera N: its camera N) or one framing it. In the window: right mouse to look, WASD to move,\n"
                  "  Q/E down/up, Shift faster, scroll to change speed, F1 panels, F5 reload everything, F12 screenshot (screenshots/),\n"
                  "  Ctrl+Z / Ctrl+Shift+Z undo / redo, Ctrl+S save the scene, Esc quit (asks first with unsaved edits).\n"
                  "  --select OBJECT selects that scene object in the outliner at start; --ui-scale S sizes the panels (default: the\n"
-                 "  monitor's content scale). Drop .gltf/.glb/.obj files onto the window to add them.\n");
+                 "  monitor's content scale). Drop .gltf/.glb/.obj files onto the window to add them, an image on a texture slot.\n"
+                 "  --quality picks the pipeline's quality preset (auto, the default: low on a software renderer such as llvmpipe).\n");
 }
 }  // namespace
 
@@ -39,6 +41,7 @@ std::optional<GameOptions> parseOptions(int argc, char** argv, int& exitCode) {
         else if (a == "--screenshot" && hasValue) o.screenshot = argv[++i];
         else if (a == "--material" && hasValue) o.material = argv[++i];
         else if (a == "--select" && hasValue) o.select = argv[++i];
+        else if (a == "--quality" && hasValue) o.quality = argv[++i];
         else if (a == "--ui-scale" && hasValue) {
             o.uiScale = std::strtof(argv[++i], nullptr);
             if (!(o.uiScale >= 0.5f && o.uiScale <= 4.0f)) {

@@ -150,7 +150,7 @@ void Panels::sceneWindow(render::HotReloader& reloader, render::Renderer& render
         ImGui::TextDisabled("right mouse: look   WASD/QE: move   Shift: fast   wheel: speed");
         ImGui::TextDisabled("Ctrl+Z / Ctrl+Shift+Z: undo / redo   Ctrl+S: save scene   F12: screenshot");
     }
-    pipelineSection(reloader, renderer, library);
+    pipelineSection(reloader, renderer, library, view);
     ImGui::End();
 }
 
@@ -193,11 +193,24 @@ Diagnostics Panels::savePipeline(render::Renderer& renderer, effect::Library& li
     return d;
 }
 
-void Panels::pipelineSection(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library) {
+void Panels::pipelineSection(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library, ViewSettings& view) {
     if (!header("Pipeline")) return;
     describe::PipelineDesc& pipeline = renderer.pipeline();
     const std::string document = pipeline.path;  // undo steps and "unsaved" of the pipeline file
     ImGui::TextDisabled("%s", pipeline.path.c_str());
+    // The quality preset (a view setting: the file's own values are "high"; presets are not saved edits).
+    if (!pipeline.quality.empty() && ImGui::BeginCombo("quality", renderer.quality().c_str())) {
+        std::vector<std::string> names{"high"};
+        for (const describe::QualityPreset& q : pipeline.quality) names.push_back(q.name);
+        for (const std::string& n : names)
+            if (ImGui::Selectable(n.c_str(), n == renderer.quality())) {
+                const Diagnostics d = renderer.setQuality(n);
+                mMessageIsError = d.hasErrors();
+                mMessage = d.empty() ? "" : d.str();
+                if (!d.hasErrors()) view.quality = n;  // kept for the renderers reloads make
+            }
+        ImGui::EndCombo();
+    }
     for (const auto& [name, on] : pipeline.switches) {
         bool value = on;
         if (ImGui::Checkbox(name.c_str(), &value)) {

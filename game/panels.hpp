@@ -18,6 +18,7 @@ struct ViewSettings {
     bool wireframe = false;
     bool vsync = true;
     bool timing = true;  // GPU timer queries per pass (TimingMode::Queries)
+    std::string quality = "high";  // the pipeline's quality preset in use
 };
 
 class Panels {
@@ -37,7 +38,7 @@ private:
     void sceneWindow(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library, CameraController& camera, const ui::FrameStats& stats,
                      ViewSettings& view, int height);
     // Switches and post passes' values, with undo, saved into the pipeline file.
-    void pipelineSection(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library);
+    void pipelineSection(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library, ViewSettings& view);
     // The generated inspector over `material` (library key `key`), each change an undo step of `document`
     // (the file it belongs to) and an unsaved edit. Returns the names changed.
     std::vector<std::string> inspectWithUndo(render::HotReloader& reloader, const std::string& key, effect::Material& material, const std::string& label,

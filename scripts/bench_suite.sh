@@ -40,6 +40,7 @@ lights lights_clustered_scaled --set lighting=clustered --set scene.light_ranges
 lights lights_reference        --set lighting=reference --compare "scene.lights=${LIGHTS_REFERENCE:-$LIGHTS_LIST}"
 run temple_lighting      data/scenes/temple.scene.yaml --compare lighting=reference,clustered
 run temple_prepass       data/scenes/temple.scene.yaml --compare depth_prepass=off,on
+run temple_quality       data/scenes/temple.scene.yaml --compare quality=high,low
 run night_lighting       data/scenes/night.scene.yaml --compare lighting=clustered,reference
 # glTF import and load (bench --load): a Khronos sample from assimp-testmodels and a generated large asset.
 ENGINE=/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb

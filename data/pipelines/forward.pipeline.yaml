@@ -2,6 +2,13 @@ schema: pipeline/1
 description: Shadow maps, opaque then transparent queues into HDR, fast bloom (mip chain), gather depth of field, tone mapping, FXAA (a switch, off by default).
 post_form: auto
 switches: {bloom: true, dof: true, fxaa: false}
+# `low`: what the game picks on a software renderer (llvmpipe): no depth of field, and the terrain tessellated to
+# 16-pixel edges on screen instead of by distance (temple at 960x540 on llvmpipe: 382 -> 238 ms, docs/benchmarks.md).
+quality:
+  low:
+    switches: {dof: false}
+    effects:
+      data/effects/terrain.effect.yaml: {tessMode: 1, tessEdgePixels: 16}
 targets:
   hdr: {format: rgba16f, scale: 1.0, depth: true}
   scene_depth: {format: depth, scale: 1.0}

@@ -8,7 +8,7 @@
 //       instancing=on|off, culling=on|off (the render world's reference paths), submission=cpu|gpu,
 //       pipeline=FILE, post_form=fragment|compute, lighting=clustered|reference, depth_prepass=on|off, shadow_budget=N,
 //       clusters=XxYxZ (light cluster grid, e.g. 16x9x24), cluster_capacity=N, switch:NAME=on|off (a pipeline switch: bloom, dof),
-//       shadow_size=N (every light), size=WxH, MATERIAL_PATH:PARAM=v[,v...] (a material or post parameter),
+//       shadow_size=N (every light), size=WxH, quality=high|low (a pipeline quality preset), MATERIAL_PATH:PARAM=v[,v...] (a material or post parameter),
 //       post:PASS_NAME:PARAM=v (a post pass parameter),
 //       scene.KEY=VALUE (a generated scene, tools/common/scene_gen.hpp: scene.objects=N, scene.layout=grid|scatter,
 //       scene.view=overview|inside, scene.meshes, scene.materials, scene.lights, scene.shadows, scene.seed; the
@@ -174,6 +174,11 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
     }
     if (key == "size") return tools::parseSize(value, o.width, o.height);
     if (key == "pipeline") return true;  // applied when the renderer is created
+    if (key == "quality") {
+        const Diagnostics d = r.setQuality(value);
+        if (!d.empty()) std::fprintf(stderr, "%s", d.str().c_str());
+        return !d.hasErrors();
+    }
     if (key == "post_form") {
         r.pipeline().computeByDefault = value == "compute";
         r.pipeline().postFormAuto = false;

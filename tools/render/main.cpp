@@ -1,5 +1,6 @@
 // tessera_render: renders a scene file, or a model file (.gltf, .glb, .obj, ...) under the default sky, headless to a PNG.
 //   tessera_render FILE --out x.png --size WxH [--time T] [--camera N] [--backend auto|osmesa|egl] [--stats] [--root DIR] [--switch NAME=on|off]...
+//                  [--quality high|low|auto]   (a pipeline quality preset; auto: low on a software renderer; default high)
 //                  [--werror]   (any warning - load, shader compile, render - fails the run and writes nothing)
 #include <chrono>
 #include <cstdio>
@@ -17,7 +18,7 @@ using namespace tessera;
 namespace {
 int usage() {
     std::fprintf(stderr,
-                 "usage: tessera_render SCENE|MODEL --out FILE.png [--size WxH] [--time T] [--camera N] [--backend auto|osmesa|egl] [--stats] [--root DIR] [--allow-root DIR]... [--werror]\n"
+                 "usage: tessera_render SCENE|MODEL --out FILE.png [--size WxH] [--time T] [--camera N] [--backend auto|osmesa|egl] [--stats] [--root DIR] [--allow-root DIR]... [--switch NAME=on|off]... [--quality high|low|auto] [--werror]\n"
                  "  MODEL (.gltf, .glb, .obj, ...): viewed under the default sky and sun with its first camera, its camera N, or one framing it\n");
     return 2;
 }
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
     bool stats = false;
     bool werror = false;
     std::vector<std::pair<std::string, bool>> switches;  // pipeline switches, e.g. dof=off
+    std::string quality = "high";                         // the files as they are: the goldens' settings
     std::vector<std::string> allowed;                    // --allow-root folders
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -64,6 +66,7 @@ int main(int argc, char** argv) {
             }
             switches.emplace_back(s.substr(0, eq), s.substr(eq + 1) == "on");
         }
+        else if (a == "--quality") quality = next();
         else if (a == "--help" || a == "-h") return usage(), 0;
         else if (!a.empty() && a[0] != '-' && scene.empty()) scene = a;
         else {
@@ -101,6 +104,12 @@ int main(int argc, char** argv) {
     if (!renderer) return 1;
     for (const auto& item : renderer.diagnostics().items()) warnings += item.severity == Severity::Warning ? 1 : 0;
     const double loadMs = since(t1);
+    if (quality == "auto") quality = gl::queryDeviceInfo().llvmpipe ? "low" : "high";
+    if (const Diagnostics q = (*renderer)->setQuality(quality); !q.empty()) {
+        std::fprintf(stderr, "%s", q.str().c_str());
+        if (q.hasErrors()) return 1;
+        warnings += static_cast<int>(q.size());
+    }
     for (const auto& [name, on] : switches) (*renderer)->pipeline().setSwitch(name, on);
     render::FrameSettings frame;
     frame.width = width;

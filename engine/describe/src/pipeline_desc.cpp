@@ -158,7 +158,7 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
     Diagnostics d;
     PipelineDesc p;
     p.path = root.pos().file;
-    MapReader r(root, d, "pipeline", {"schema", "description", "targets", "passes", "output", "post_form", "switches", "lighting", "depth_prepass"});
+    MapReader r(root, d, "pipeline", {"schema", "description", "targets", "passes", "output", "post_form", "switches", "lighting", "depth_prepass", "quality"});
     if (!r.valid()) return d;
     readSchemaVersion(r.optional("schema"), root, "pipeline", kPipelineSchemaVersion, d);
     (void)r.optional("description");
@@ -180,6 +180,40 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
         if (!n->isMap()) d.error(n->pos(), "switches must map names to true or false");
         for (std::size_t i = 0; n->isMap() && i < n->size(); ++i)
             if (auto b = readBool(n->items()[i], d)) p.switches.emplace_back(n->keys()[i].text(), *b);
+    }
+    if (const Node* n = r.optional("quality")) {
+        if (!n->isMap()) d.error(n->pos(), "quality must map preset names (low, ...) to what each changes");
+        for (std::size_t i = 0; n->isMap() && i < n->size(); ++i) {
+            QualityPreset q{n->keys()[i].text(), n->keys()[i].pos(), {}, {}};
+            if (q.name == "high") d.error(q.pos, "'high' is the pipeline as the file says; name the other presets (low, ...)");
+            MapReader qr(n->items()[i], d, "quality preset", {"switches", "effects"});
+            if (!qr.valid()) continue;
+            if (const Node* sw = qr.optional("switches")) {
+                if (!sw->isMap()) d.error(sw->pos(), "switches must map names to true or false");
+                for (std::size_t k = 0; sw->isMap() && k < sw->size(); ++k)
+                    if (auto b = readBool(sw->items()[k], d)) q.switches.emplace_back(sw->keys()[k].text(), *b);
+            }
+            if (const Node* fx = qr.optional("effects")) {
+                if (!fx->isMap()) d.error(fx->pos(), "effects must map effect files to parameter values");
+                for (std::size_t k = 0; fx->isMap() && k < fx->size(); ++k) {
+                    const Node& values = fx->items()[k];
+                    if (!values.isMap()) {
+                        d.error(values.pos(), "the values of " + fx->keys()[k].text() + " must be a mapping of parameter to value");
+                        continue;
+                    }
+                    std::vector<MaterialValue> list;
+                    for (std::size_t v = 0; v < values.size(); ++v) {
+                        MaterialValue mv{values.keys()[v].text(), values.keys()[v].pos(), {}, {}};
+                        const Node& value = values.items()[v];
+                        if (auto f = readFloats(value, value.isSequence() ? value.size() : 1, d)) mv.values = *f;
+                        list.push_back(std::move(mv));
+                    }
+                    q.effects.emplace_back(fx->keys()[k].text(), std::move(list));
+                }
+            }
+            qr.finish();
+            p.quality.push_back(std::move(q));
+        }
     }
     if (const Node* n = r.optional("targets")) {
         if (!n->isMap()) d.error(n->pos(), "targets must be a mapping of name to target");
@@ -216,6 +250,12 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
             if (!input) d.error(pass.pos, "bypass names '" + pass.bypass + "', which is not one of the pass's inputs");
         }
     }
+    for (const QualityPreset& q : p.quality)
+        for (const auto& [name, on] : q.switches) {
+            bool declared = false;
+            for (const auto& [n, v] : p.switches) declared = declared || n == name;
+            if (!declared) d.error(q.pos, "quality preset '" + q.name + "' sets switch '" + name + "', which is not one of the pipeline's switches");
+        }
     for (const PassDesc& pass : p.passes)
         if (pass.depthOnly)
             if (const TargetDesc* t = p.target(pass.target); t && !t->depth && t->format != TargetFormat::Depth)
@@ -223,6 +263,12 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
     if (!p.output.empty() && !known(p.output)) d.error(p.outputPos, "output names unknown target '" + p.output + "'");
     if (d.hasErrors()) return d;
     return p;
+}
+
+const QualityPreset* PipelineDesc::preset(const std::string& name) const {
+    for (const QualityPreset& q : quality)
+        if (q.name == name) return &q;
+    return nullptr;
 }
 
 Result<PipelineDesc> loadPipeline(const std::string& path, const asset::AssetRoots& roots) {

@@ -131,6 +131,43 @@ void Renderer::removeLight(std::size_t index) {
     if (mShadows) mShadows->configure(mScene, mLibrary.viewportLayerSupported());
 }
 
+Diagnostics Renderer::setQuality(const std::string& name) {
+    Diagnostics d;
+    const describe::QualityPreset* preset = name == "high" ? nullptr : mPipeline.preset(name);
+    if (name != "high" && !preset) {
+        std::string known = "high";
+        for (const describe::QualityPreset& q : mPipeline.quality) known += ", " + q.name;
+        d.error({mPipeline.path}, "no quality preset '" + name + "' in " + mPipeline.path + " (it has: " + known + ")");
+        return d;
+    }
+    // What the last preset changed goes back first: "high" is always the files' own settings.
+    for (const auto& [switchName, on] : mQualitySwitches) mPipeline.setSwitch(switchName, on);
+    for (const auto& [material, parameter, values] : mQualityValues) (void)material->set(parameter, values);
+    mQualitySwitches.clear();
+    mQualityValues.clear();
+    mQuality = name;
+    if (!preset) return d;
+    for (const auto& [switchName, on] : preset->switches) {
+        mQualitySwitches.emplace_back(switchName, mPipeline.switchOn(switchName));
+        mPipeline.setSwitch(switchName, on);
+    }
+    std::vector<effect::Material*> materials;
+    for (const RenderObject& r : mObjects)
+        if (std::find(materials.begin(), materials.end(), r.material) == materials.end()) materials.push_back(r.material);
+    for (effect::Material* m : mPostMaterials)
+        if (m && std::find(materials.begin(), materials.end(), m) == materials.end()) materials.push_back(m);
+    for (const auto& [effectPath, values] : preset->effects)
+        for (effect::Material* m : materials) {
+            if (m->effect().path() != effectPath) continue;
+            for (const describe::MaterialValue& v : values) {
+                const std::vector<float> before = m->value(v.name);
+                if (!before.empty() && m->set(v.name, v.values)) mQualityValues.emplace_back(m, v.name, before);
+                else d.warning(v.pos, "quality preset '" + name + "': " + effectPath + " takes no value '" + v.name + "' of " + std::to_string(v.values.size()) + " number(s)");
+            }
+        }
+    return d;
+}
+
 Diagnostics Renderer::rebuildWorld(bool lightsChanged) {
     std::vector<const GpuMesh*> meshes;
     for (const auto& m : mMeshes) meshes.push_back(m.get());

@@ -46,6 +46,29 @@ TEST(PipelineDesc, ValidReferencesParse) {
     EXPECT_EQ(p->outputPos.str(), "p.pipeline.yaml:11:9");
 }
 
+// Quality presets: switches and effect values over the file's own settings ("high"), every name checked.
+TEST(PipelineDesc, QualityPresetsParseAndNameOnlyDeclaredSwitches) {
+    const std::string base = pipeline("hdr", "hdr", "ldr") + "switches: {dof: true}\n";
+    auto p = parsePipeline(document("p.pipeline.yaml", base + "quality:\n  low:\n    switches: {dof: false}\n"
+                                                              "    effects: {data/effects/terrain.effect.yaml: {tessMode: 1, tessDistances: [5, 60, 1, 12]}}\n"));
+    ASSERT_TRUE(p) << p.diagnostics().str();
+    ASSERT_EQ(p->quality.size(), 1u);
+    const QualityPreset* low = p->preset("low");
+    ASSERT_NE(low, nullptr);
+    EXPECT_EQ(p->preset("high"), nullptr) << "high is the file itself";
+    EXPECT_EQ(low->switches, (std::vector<std::pair<std::string, bool>>{{"dof", false}}));
+    ASSERT_EQ(low->effects.size(), 1u);
+    EXPECT_EQ(low->effects[0].first, "data/effects/terrain.effect.yaml");
+    ASSERT_EQ(low->effects[0].second.size(), 2u);
+    EXPECT_EQ(low->effects[0].second[1].values, (std::vector<float>{5, 60, 1, 12}));
+    auto d = errorsOf(base + "quality:\n  low: {switches: {bloom: false}}\n");
+    ASSERT_EQ(d.size(), 1u) << d.str();
+    EXPECT_EQ(firstError(d), "p.pipeline.yaml:14:3: error: quality preset 'low' sets switch 'bloom', which is not one of the pipeline's switches");
+    d = errorsOf(base + "quality:\n  high: {switches: {dof: false}}\n");
+    ASSERT_EQ(d.size(), 1u) << d.str();
+    EXPECT_EQ(firstError(d), "p.pipeline.yaml:14:3: error: 'high' is the pipeline as the file says; name the other presets (low, ...)");
+}
+
 TEST(PipelineDesc, PassNamingAnUnknownTarget) {
     const auto d = errorsOf(pipeline("hdrr", "hdr", "ldr"));
     ASSERT_EQ(d.size(), 1u) << d.str();
@@ -124,6 +147,7 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     EXPECT_TRUE(p->switchOn("bloom"));
     EXPECT_TRUE(p->switchOn("dof"));
     EXPECT_FALSE(p->switchOn("fxaa"));
+    ASSERT_NE(p->preset("low"), nullptr) << "the game's preset for software renderers";
     const PassDesc& tonemap = p->passes[17];
     EXPECT_EQ(tonemap.effect, "data/effects/tonemap.effect.yaml");
     ASSERT_EQ(tonemap.parameters.size(), 1u);
@@ -131,7 +155,7 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     ASSERT_EQ(tonemap.axes.size(), 1u);
     EXPECT_EQ(tonemap.axes[0].name, "TONEMAP");
     EXPECT_EQ(tonemap.axes[0].value, "aces");
-    EXPECT_EQ(tonemap.axes[0].valuePos.line, 110);  // the line of "axes: {TONEMAP: aces}"
+    EXPECT_EQ(tonemap.axes[0].valuePos.line, 117);  // the line of "axes: {TONEMAP: aces}"
     const PassDesc& composite = p->passes[15];
     EXPECT_EQ(composite.enabledIf, "bloom");
     EXPECT_EQ(composite.bypass, "sceneColor");

@@ -76,6 +76,15 @@ struct LightingDesc {
 inline constexpr int kMaxClusterCapacity = 1024;
 inline constexpr int kMaxShadowBudget = 64;
 
+// A quality preset (`quality: {low: {...}}`): what it changes over the file's own settings, which are the
+// preset "high". Switches, and parameter values for every material of an effect (the terrain's tessellation).
+struct QualityPreset {
+    std::string name;
+    SourcePos pos;
+    std::vector<std::pair<std::string, bool>> switches;
+    std::vector<std::pair<std::string, std::vector<MaterialValue>>> effects;  // effect file -> values
+};
+
 struct PipelineDesc {
     std::string path;
     std::vector<TargetDesc> targets;
@@ -91,6 +100,8 @@ struct PipelineDesc {
     bool depthPrepass = false;
     bool depthPrepassAuto = true;  // `depth_prepass: auto` (the default): the renderer picks (method_choice.hpp)
     std::vector<std::pair<std::string, bool>> switches;  // named on/off switches that passes' enabled_if refer to
+    std::vector<QualityPreset> quality;                   // presets besides "high" (the file as it is)
+    [[nodiscard]] const QualityPreset* preset(const std::string& name) const;
     [[nodiscard]] bool switchOn(const std::string& name) const;
     void setSwitch(const std::string& name, bool on);
     [[nodiscard]] const TargetDesc* target(const std::string& name) const;

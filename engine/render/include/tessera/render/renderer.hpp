@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "tessera/asset/image_data.hpp"
@@ -139,6 +140,12 @@ public:
     // Editors: scene object `object` hidden (not drawn anywhere, casting nothing) or shown again.
     void setHidden(std::size_t object, bool hidden);
     [[nodiscard]] bool hidden(std::size_t object) const;
+    // A quality preset of the pipeline (`quality:`): "high" is the files as they say; another name applies that
+    // preset's switches and effect values over them (to every material of the effect the scene draws with), after
+    // putting back what an earlier preset changed. An unknown name is an error and changes nothing; a value an
+    // effect does not take is a warning.
+    [[nodiscard]] Diagnostics setQuality(const std::string& name);
+    [[nodiscard]] const std::string& quality() const { return mQuality; }
     // Editors: a light put into the scene's lights at `index`, or taken out (shadow maps laid out again).
     void insertLight(std::size_t index, describe::Light light);
     void removeLight(std::size_t index);
@@ -201,6 +208,9 @@ private:
     gl::Texture mPickDepth;
     gl::Framebuffer mPickFramebuffer;
     int mPickCandidates = 0;
+    std::string mQuality = "high";
+    std::vector<std::pair<std::string, bool>> mQualitySwitches;  // what the preset changed, as it was
+    std::vector<std::tuple<effect::Material*, std::string, std::vector<float>>> mQualityValues;
     float mFrameTime = 0.0f;  // procedural meshes by parameters (scene::meshKey): one mesh, drawn instanced
     std::vector<RenderObject> mObjects;
     std::vector<ModelInstance> mModels;

@@ -1,0 +1,49 @@
+// Quality presets (Renderer::setQuality, `quality:` in the pipeline): the shipped forward pipeline's `low`
+// turns depth of field off and tessellates the terrain by screen-space edge length; "high" puts the files'
+// own settings back, to the very frame; an unknown preset changes nothing.
+#include "gl_fixture.hpp"
+#include "tessera/render/renderer.hpp"
+
+namespace tessera::testing {
+namespace {
+
+class Quality : public GlTest {};
+
+TEST_F(Quality, LowChangesWhatItSaysAndHighGivesTheVeryFrameBack) {
+    auto created = render::Renderer::create(library(), state(), "data/scenes/first.scene.yaml", logger());
+    ASSERT_TRUE(created) << created.diagnostics().str();
+    render::Renderer& r = **created;
+    auto frame = [&] {
+        r.render({160, 90});
+        return r.readOutput();
+    };
+    effect::Material* terrain = nullptr;
+    for (const render::RenderObject& o : r.objects())
+        if (o.material->effect().path() == "data/effects/terrain.effect.yaml") terrain = o.material;
+    ASSERT_NE(terrain, nullptr);
+    ASSERT_EQ(terrain->value("tessMode"), std::vector<float>{0.0f});
+    ASSERT_TRUE(r.pipeline().switchOn("dof"));
+    const asset::ImageData high = frame();
+    EXPECT_EQ(r.quality(), "high");
+
+    const Diagnostics d = r.setQuality("low");
+    EXPECT_TRUE(d.empty()) << d.str();
+    EXPECT_EQ(r.quality(), "low");
+    EXPECT_FALSE(r.pipeline().switchOn("dof"));
+    EXPECT_EQ(terrain->value("tessMode"), std::vector<float>{1.0f});
+    EXPECT_EQ(terrain->value("tessEdgePixels"), std::vector<float>{16.0f});
+    const asset::ImageData low = frame();
+    EXPECT_NE(low.bytes, high.bytes);
+
+    EXPECT_TRUE(r.setQuality("ultra").hasErrors());
+    EXPECT_EQ(r.quality(), "low") << "an unknown preset changes nothing";
+    EXPECT_EQ(frame().bytes, low.bytes);
+
+    EXPECT_TRUE(r.setQuality("high").empty());
+    EXPECT_TRUE(r.pipeline().switchOn("dof"));
+    EXPECT_EQ(terrain->value("tessMode"), std::vector<float>{0.0f});
+    EXPECT_EQ(frame().bytes, high.bytes) << "high must be the files' own frame again";
+}
+
+}  // namespace
+}  // namespace tessera::testing
