@@ -170,7 +170,7 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
                     ++it;
                     continue;
                 }
-                const Diagnostics d = ui::assignTexture(*mReloader.library(), key, slot, *it, mEdits, mSceneEditor.history());
+                const Diagnostics d = ui::assignTexture(mReloader, key, slot, *it, mEdits, mSceneEditor.history());
                 mToasts.push(d.hasErrors() ? "cannot use " + *it + ": " + d.str() : slot + " of " + key + " = " + std::filesystem::path(*it).filename().string(),
                              d.hasErrors(), mWindow.seconds());
                 it = dropped.erase(it);

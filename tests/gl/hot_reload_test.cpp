@@ -445,7 +445,7 @@ TEST_F(HotReload, ADroppedTextureIsUsedUndoneAndSaved) {
     editor::EditHistory history;
     ASSERT_TRUE(asset::writePng((mRoot / "data/hot/red.png").string(), solidImage(255, 0, 0)));
     ASSERT_EQ(centre(), (Rgb{255, 255, 255}));
-    Diagnostics d = ui::assignTexture(*mReloader->library(), key, "tintMap", (mRoot / "data/hot/red.png").string(), edits, history);
+    Diagnostics d = ui::assignTexture(*mReloader, key, "tintMap", (mRoot / "data/hot/red.png").string(), edits, history);
     ASSERT_FALSE(d.hasErrors()) << d.str();
     EXPECT_EQ(centre(), (Rgb{255, 0, 0}));
     EXPECT_EQ(edits.count(key), 1u);
@@ -454,11 +454,21 @@ TEST_F(HotReload, ADroppedTextureIsUsedUndoneAndSaved) {
     EXPECT_EQ(centre(), (Rgb{255, 255, 255}));
     ASSERT_TRUE(history.redo());
     EXPECT_EQ(centre(), (Rgb{255, 0, 0}));
+    // A scene edit makes a new library: the edit is put back on it, and undo works on the new one.
+    std::string scene = kScene;
+    save("data/hot/hot.scene.yaml", scene.replace(scene.find("fov: 60"), 7, "fov: 59"));
+    ASSERT_TRUE(reload());
+    edits.reapply(*mReloader->library());
+    EXPECT_EQ(centre(), (Rgb{255, 0, 0}));
+    ASSERT_TRUE(history.undo());
+    EXPECT_EQ(centre(), (Rgb{255, 255, 255})) << "undo must reach the material of the library there is now";
+    ASSERT_TRUE(history.redo());
+    EXPECT_EQ(centre(), (Rgb{255, 0, 0}));
     // Not an image, and outside the project: refused, the red one stays.
     ASSERT_TRUE(writeFileAtomically((mRoot / "data/hot/notes.png").string(), "not a png"));
-    d = ui::assignTexture(*mReloader->library(), key, "tintMap", (mRoot / "data/hot/notes.png").string(), edits, history);
+    d = ui::assignTexture(*mReloader, key, "tintMap", (mRoot / "data/hot/notes.png").string(), edits, history);
     EXPECT_TRUE(d.hasErrors());
-    EXPECT_TRUE(ui::assignTexture(*mReloader->library(), key, "tintMap", "/tmp/elsewhere.png", edits, history).hasErrors());
+    EXPECT_TRUE(ui::assignTexture(*mReloader, key, "tintMap", "/tmp/elsewhere.png", edits, history).hasErrors());
     EXPECT_EQ(centre(), (Rgb{255, 0, 0}));
     EXPECT_EQ(history.size(), 1u);
     // Saved: the path goes into the file, the comment stays, and the engine reloads it as it is drawn.

@@ -7,6 +7,7 @@
 #include "tessera/describe/material_desc.hpp"
 #include "tessera/describe/yaml_patch.hpp"
 #include "tessera/editor/scene_save.hpp"
+#include "tessera/render/hot_reload.hpp"
 
 namespace tessera::ui {
 
@@ -187,9 +188,14 @@ Diagnostics saveMaterialAs(effect::Library& library, const std::string& key, con
     return d;
 }
 
-Diagnostics assignTexture(effect::Library& library, const std::string& key, const std::string& parameter, const std::string& file, MaterialEdits& edits,
-                          editor::EditHistory& history) {
+Diagnostics assignTexture(render::HotReloader& reloader, const std::string& key, const std::string& parameter, const std::string& file,
+                          MaterialEdits& edits, editor::EditHistory& history) {
     Diagnostics d;
+    if (!reloader.library()) {
+        d.error({file}, "no scene is loaded");
+        return d;
+    }
+    effect::Library& library = *reloader.library();
     const auto it = library.materials().find(key);
     if (it == library.materials().end()) {
         d.error({file}, "no material " + key);
@@ -203,10 +209,13 @@ Diagnostics assignTexture(effect::Library& library, const std::string& key, cons
     const std::string before = it->second->texturePath(parameter);
     if (!it->second->setTexture(parameter, named, d)) return d;
     edits.recordTexture(key, parameter, named);
-    auto set = [&library, &edits, key, parameter](const std::string& path) {
-        const auto m = library.materials().find(key);
+    // A reload may have made a new library since: look the material up in the one there is when it runs.
+    auto set = [r = &reloader, &edits, key, parameter](const std::string& path) {
+        effect::Library* now = r->library();
+        if (!now) return;
+        const auto m = now->materials().find(key);
         Diagnostics ignored;
-        if (m != library.materials().end() && m->second->setTexture(parameter, path, ignored)) edits.recordTexture(key, parameter, path);
+        if (m != now->materials().end() && m->second->setTexture(parameter, path, ignored)) edits.recordTexture(key, parameter, path);
     };
     history.change<std::string>(parameter + " of " + key + " = " + named, {}, before, named, set, key);
     return d;

@@ -10,6 +10,10 @@
 #include "tessera/editor/edit_history.hpp"
 #include "tessera/effect/library.hpp"
 
+namespace tessera::render {
+class HotReloader;
+}
+
 namespace tessera::ui {
 
 class MaterialEdits {
@@ -53,9 +57,10 @@ private:
 [[nodiscard]] Diagnostics saveMaterialAs(effect::Library& library, const std::string& materialKey, const std::string& newPath, bool extend);
 
 // A texture file for a material's texture slot (a file dropped on it): the file, inside the asset roots, set
-// on the material the library holds under `materialKey`, remembered as an unsaved edit and recorded as an undo
-// step of `history` (document: the key). A file that does not load changes nothing and says why.
-[[nodiscard]] Diagnostics assignTexture(effect::Library& library, const std::string& materialKey, const std::string& parameter, const std::string& file,
+// on the material the reloader's library holds under `materialKey`, remembered as an unsaved edit and recorded
+// as an undo step of `history` (document: the key; undo finds the material in whatever library the reloader
+// has then). A file that does not load changes nothing and says why.
+[[nodiscard]] Diagnostics assignTexture(render::HotReloader& reloader, const std::string& materialKey, const std::string& parameter, const std::string& file,
                                         MaterialEdits& edits, editor::EditHistory& history);
 
 }  // namespace tessera::ui
