@@ -25,6 +25,11 @@ TEST(QuitPrompt, UnsavedWorkListsEveryDirtyFileOnce) {
     EXPECT_EQ(ui::unsavedWork(history, edits), (std::vector<std::string>{"data/materials/brick.material.yaml"}));
     ASSERT_TRUE(history.undo());  // the pipeline goes back before its save: unsaved again
     EXPECT_EQ(ui::unsavedWork(history, edits), (std::vector<std::string>{"data/materials/brick.material.yaml", "data/pipelines/forward.pipeline.yaml"}));
+    // Edits the history no longer knows (it was cleared) still count: nothing unsaved is let go silently.
+    history.clear();
+    edits.recordTexture("data/materials/stone.material.yaml", "colorMap", "data/textures/brick_color.png");
+    edits.recordTexture("data/models/car.glb#gltf:car:0", "baseColorTexture", "data/textures/brick_color.png");
+    EXPECT_EQ(ui::unsavedWork(history, edits), (std::vector<std::string>{"data/materials/stone.material.yaml", "data/models/car.glb#gltf:car:0 (live only)"}));
 }
 
 TEST(QuitPrompt, TheModalShowsTheFilesAndAnswersWithTheButtonClicked) {

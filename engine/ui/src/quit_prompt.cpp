@@ -9,9 +9,12 @@ std::vector<std::string> unsavedWork(const editor::EditHistory& history, const M
     if (history.dirty()) out.push_back("the scene");
     for (const std::string& document : history.documents())
         if (!document.empty() && history.dirty(document)) out.push_back(document);
+    // Inspector edits the history does not know (it was cleared when the scene file changed shape under the
+    // editor): unsaved as far as anyone can tell.
+    const std::vector<std::string> known = history.documents();
     for (const std::string& key : edits.materials())
-        if (std::find(out.begin(), out.end(), key) == out.end() && !history.dirty(key) && edits.count(key) > 0 && !MaterialEdits::saveable(key))
-            out.push_back(key + " (live only)");
+        if (edits.count(key) > 0 && std::find(known.begin(), known.end(), key) == known.end())
+            out.push_back(MaterialEdits::saveable(key) ? key : key + " (live only)");
     return out;
 }
 

@@ -14,7 +14,8 @@ namespace tessera::ui {
 
 // The files with unsaved edits: "the scene" when its document is dirty, then every other document the history
 // holds that is dirty (materials by key, the pipeline by path), then materials with inspector edits that the
-// history does not know (a retune of a model's material, kept live only).
+// history does not know (its steps were cleared when the scene file changed shape; a model's material is
+// marked live only, having no file).
 [[nodiscard]] std::vector<std::string> unsavedWork(const editor::EditHistory& history, const MaterialEdits& edits);
 
 class QuitPrompt {
