@@ -2,7 +2,6 @@
 
 #include <imgui.h>
 
-#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -164,8 +163,7 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
         const auto& [key, slot] = mPanels.textureSlot();
         if (!slot.empty() && mReloader.library()) {
             for (auto it = dropped.begin(); it != dropped.end();) {
-                std::string extension = std::filesystem::path(*it).extension().string();
-                for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+                const std::string extension = ui::lowerExtension(*it);
                 if (extension != ".png" && extension != ".jpg" && extension != ".jpeg" && extension != ".tga" && extension != ".hdr") {
                     ++it;
                     continue;

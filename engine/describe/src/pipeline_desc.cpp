@@ -28,6 +28,19 @@ const TargetDesc* PipelineDesc::target(const std::string& name) const {
 
 namespace {
 
+// A mapping of parameter name to numbers (or lists of numbers), typed later against the effect: a post pass's
+// `parameters`, a quality preset's values for an effect.
+std::vector<MaterialValue> readNumberValues(const Node& map, Diagnostics& d) {
+    std::vector<MaterialValue> out;
+    for (std::size_t i = 0; i < map.size(); ++i) {
+        MaterialValue v{map.keys()[i].text(), map.keys()[i].pos(), {}, {}};
+        const Node& value = map.items()[i];
+        if (auto f = readFloats(value, value.isSequence() ? value.size() : 1, d)) v.values = *f;
+        out.push_back(std::move(v));
+    }
+    return out;
+}
+
 TargetDesc readTarget(const Node& key, const Node& node, Diagnostics& d) {
     TargetDesc t;
     t.name = key.text();
@@ -89,13 +102,7 @@ PassDesc readPass(const Node& node, Diagnostics& d) {
     }
     if (const Node* n = r.optional("parameters")) {
         if (!n->isMap()) d.error(n->pos(), "parameters must be a mapping");
-        for (std::size_t i = 0; n->isMap() && i < n->size(); ++i) {
-            MaterialValue v{n->keys()[i].text(), n->keys()[i].pos(), {}, {}};
-            const Node& value = n->items()[i];
-            // Typed later against the effect; keep numbers (or lists of numbers) here.
-            if (auto f = readFloats(value, value.isSequence() ? value.size() : 1, d)) v.values = *f;
-            p.parameters.push_back(v);
-        }
+        else p.parameters = readNumberValues(*n, d);
     }
     if (const Node* n = r.optional("axes")) p.axes = readAxisChoices(*n, d);
     if (const Node* n = r.optional("enabled_if"))
@@ -201,14 +208,7 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
                         d.error(values.pos(), "the values of " + fx->keys()[k].text() + " must be a mapping of parameter to value");
                         continue;
                     }
-                    std::vector<MaterialValue> list;
-                    for (std::size_t v = 0; v < values.size(); ++v) {
-                        MaterialValue mv{values.keys()[v].text(), values.keys()[v].pos(), {}, {}};
-                        const Node& value = values.items()[v];
-                        if (auto f = readFloats(value, value.isSequence() ? value.size() : 1, d)) mv.values = *f;
-                        list.push_back(std::move(mv));
-                    }
-                    q.effects.emplace_back(fx->keys()[k].text(), std::move(list));
+                    q.effects.emplace_back(fx->keys()[k].text(), readNumberValues(values, d));
                 }
             }
             qr.finish();

@@ -264,14 +264,19 @@ Diagnostics SceneEditor::addModel(const std::string& file, const glm::vec3& at) 
     return addObject(std::move(o));
 }
 
+std::string lowerExtension(const std::string& path) {
+    std::string extension = std::filesystem::path(path).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return extension;
+}
+
 int SceneEditor::dropFiles(const std::vector<std::string>& paths, const describe::Camera& view) {
     static const char* kModels[] = {".gltf", ".glb", ".obj", ".fbx", ".dae", ".ply", ".stl", ".3ds"};
     const glm::vec3 forward = glm::normalize(view.target - view.position);
     int added = 0;
     std::string ignored;
     for (std::size_t i = 0; i < paths.size(); ++i) {
-        std::string extension = std::filesystem::path(paths[i]).extension().string();
-        std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        const std::string extension = lowerExtension(paths[i]);
         if (std::find(std::begin(kModels), std::end(kModels), extension) == std::end(kModels)) {
             ignored += (ignored.empty() ? "" : ", ") + std::filesystem::path(paths[i]).filename().string();
             continue;

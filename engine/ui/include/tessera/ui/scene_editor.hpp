@@ -19,6 +19,9 @@
 
 namespace tessera::ui {
 
+// A file's extension in lower case (".glb", ".png"): what dropped files are sorted by.
+[[nodiscard]] std::string lowerExtension(const std::string& path);
+
 class SceneEditor {
 public:
     // Every frame, before drawing: the renderer now in use (null while the scene does not load) and its
