@@ -82,7 +82,7 @@ objects:
   - {name: rgb sphere, mesh: {type: sphere, radius: 0.7, segments: 48, rings: 24}, material: data/materials/white_plastic.material.yaml, transform: {position: [0.0, 5.2, 1.9]}}
   - {name: pastry, mesh: {type: model, file: data/models/pastry.obj}, material: data/materials/pastry.material.yaml, transform: {position: [-2.6, 4.5, 2.2], rotation: [0, 30, 0], scale: 1.3}}
   - name: ocean
-    mesh: {type: patch_grid, size: [240.0, 240.0], cells: [24, 24]}
+    mesh: {type: patch_grid, size: [16000.0, 16000.0], cells: [64, 64], growth: 1.2}
     material: data/materials/ocean.material.yaml
     queue: transparent
     cast_shadows: false

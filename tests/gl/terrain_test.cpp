@@ -9,6 +9,7 @@
 #include "tessera/scene/procedural.hpp"
 
 #include "gl_fixture.hpp"
+#include "ray_caster.hpp"
 #include "tessera/scene/gerstner.hpp"
 #include "tessera/core/text.hpp"
 #include <cstring>
@@ -58,6 +59,31 @@ TEST_F(Terrain, NoCracksBetweenPatchesFromSeveralCameras) {
             ASSERT_EQ(image.width, 320);
             const int cracks = countCracks(image);
             if (cracks) writeArtifact(image, "cracks_view" + std::to_string(view) + "_mode" + std::to_string(mode));
+            EXPECT_EQ(cracks, 0) << "camera " << view << " mode " << mode;
+        }
+        ++view;
+    }
+}
+
+// The same on the ocean: a grid of growing cells, waves at two times, both tessellation modes, and the distance
+// fade of the displacement (a function of the point alone, so both patches of an edge move it alike).
+TEST_F(Terrain, NoCracksInTheOceanOnAGrowingGrid) {
+    const glm::vec3 cameras[] = {{30, 25, 40}, {5, 300, 5}, {-80, 6, 20}, {0, 60, 400}};
+    int view = 0;
+    for (const glm::vec3& eye : cameras) {
+        for (int mode = 0; mode < 2; ++mode) {
+            const float time = 1.3f * float(view + mode);
+            const asset::ImageData image = renderScene("tests/data/scenes/crack_ocean.scene.yaml", 320, 180, time, [&](render::Renderer& r) {
+                r.scene().camera.position = eye;
+                ASSERT_TRUE(r.objects()[0].material->set("tessMode", {float(mode)}));
+            });
+            ASSERT_EQ(image.width, 320);
+            int water = 0;
+            for (int y = 0; y < image.height; ++y)
+                for (int x = 0; x < image.width; ++x) water += isBackground(image, x, y) ? 0 : 1;
+            EXPECT_GT(water, 320 * 180 / 4) << "camera " << view;
+            const int cracks = countCracks(image);
+            if (cracks) writeArtifact(image, "ocean_cracks_view" + std::to_string(view) + "_mode" + std::to_string(mode));
             EXPECT_EQ(cracks, 0) << "camera " << view << " mode " << mode;
         }
         ++view;
@@ -118,13 +144,17 @@ std::vector<float> renderProbe(GlTest& test, effect::Library& lib, const std::st
 
 // `offWaves`: the second wave's direction zeroed and the count raised past the waves given (zero slots). Those
 // waves are off on both sides (issue #20: the division by a zero wavelength turned the ocean black).
-void compareGerstner(GlTest& test, bool offWaves) {
+// `fade`: the effect's default distance fade of the displacement, against the same fade on the CPU (each wave's
+// amplitude times 1 - smoothstep(fade.x, fade.y, distance / wavelength)); off, the formulas alone.
+// The Jacobian (debug view 4) is checked against central differences of the CPU position: an answer that
+// shares no code with the shader's analytic derivative.
+void compareGerstner(GlTest& test, bool offWaves, bool fade) {
     const int w = 96, h = 96;
     const float time = 1.75f;
-    std::vector<float> views[4];
-    std::vector<float> waves, shapes;
+    std::vector<float> views[5];
+    std::vector<float> waves, shapes, waveFade;
     int count = 0;
-    for (int view = 1; view <= 3; ++view) {
+    for (int view = 1; view <= 4; ++view) {
         auto lib = GlTestAccess::freshLibrary();
         views[view] = renderProbe(test, *lib, "tests/data/scenes/ocean_probe.scene.yaml", w, h, time, [&](render::Renderer& r) {
             effect::Material& m = *r.objects()[0].material;
@@ -135,37 +165,118 @@ void compareGerstner(GlTest& test, bool offWaves) {
                 ASSERT_TRUE(m.set("waves", edited));
                 ASSERT_TRUE(m.set("waveCount", {7.0f}));
             }
+            if (!fade) ASSERT_TRUE(m.set("waveFade", {0.0f, 0.0f}));
             waves = m.value("waves");
             shapes = m.value("waveShapes");
+            waveFade = m.value("waveFade");
             count = static_cast<int>(m.value("waveCount")[0]);
         });
         ASSERT_EQ(views[view].size(), std::size_t(w * h * 4));
     }
     const auto cpuWaves = scene::gerstnerWaves(waves, shapes, count);
     ASSERT_EQ(cpuWaves.size(), offWaves ? 4u : 5u);
-    int compared = 0;
-    double worstPosition = 0.0, worstNormal = 0.0;
+    const glm::dvec3 eye(0.0, 30.0, 0.01);  // tests/data/scenes/ocean_probe.scene.yaml
+    auto smoothstep = [](double a, double b, double x) {
+        const double t = std::clamp((x - a) / (b - a), 0.0, 1.0);
+        return t * t * (3.0 - 2.0 * t);
+    };
+    int compared = 0, faded = 0;
+    double worstPosition = 0.0, worstNormal = 0.0, worstJacobian = 0.0, lowestJacobian = 1.0;
     for (int p = 0; p < w * h; ++p) {
         if (views[1][std::size_t(p * 4 + 3)] != 1.0f) continue;  // no water at this pixel
         const glm::dvec2 grid(views[1][std::size_t(p * 4)], views[1][std::size_t(p * 4 + 2)]);
         const glm::dvec3 gpuP(views[2][std::size_t(p * 4)], views[2][std::size_t(p * 4 + 1)], views[2][std::size_t(p * 4 + 2)]);
         const glm::dvec3 gpuN(views[3][std::size_t(p * 4)], views[3][std::size_t(p * 4 + 1)], views[3][std::size_t(p * 4 + 2)]);
-        const glm::dvec3 cpuP = scene::gerstnerPosition(cpuWaves, grid, time);
+        const double gpuJ = views[4][std::size_t(p * 4)];
+        auto displacing = cpuWaves;
+        if (fade) {
+            const double distance = glm::length(glm::dvec3(grid.x, 0.0, grid.y) - eye);
+            for (auto& wave : displacing) wave.amplitude *= float(1.0 - smoothstep(waveFade[0], waveFade[1], distance / wave.wavelength));
+            if (displacing != cpuWaves) ++faded;
+        }
+        const glm::dvec3 cpuP = scene::gerstnerPosition(displacing, grid, time);
         const glm::dvec3 cpuN = scene::gerstnerNormal(cpuWaves, grid, time);
+        const double e = 1e-4;
+        const glm::dvec3 ddx = (scene::gerstnerPosition(cpuWaves, grid + glm::dvec2(e, 0), time) - scene::gerstnerPosition(cpuWaves, grid - glm::dvec2(e, 0), time)) / (2 * e);
+        const glm::dvec3 ddz = (scene::gerstnerPosition(cpuWaves, grid + glm::dvec2(0, e), time) - scene::gerstnerPosition(cpuWaves, grid - glm::dvec2(0, e), time)) / (2 * e);
+        const double cpuJ = ddx.x * ddz.z - ddx.z * ddz.x;
         worstPosition = std::max(worstPosition, glm::length(gpuP - cpuP));
         worstNormal = std::max(worstNormal, glm::degrees(std::acos(std::clamp(glm::dot(glm::normalize(gpuN), cpuN), -1.0, 1.0))));
+        worstJacobian = std::max(worstJacobian, std::abs(gpuJ - cpuJ));
+        lowestJacobian = std::min(lowestJacobian, cpuJ);
         ++compared;
     }
-    std::printf("Gerstner GPU vs CPU%s: %d pixels, worst position error %.2e m, worst normal error %.4f deg\n", offWaves ? " (waves off)" : "", compared,
-                worstPosition, worstNormal);
+    std::printf("Gerstner GPU vs CPU%s%s: %d pixels (%d with faded waves), worst position error %.2e m, worst normal error %.4f deg, worst Jacobian "
+                "error %.2e (lowest Jacobian %.3f)\n",
+                offWaves ? " (waves off)" : "", fade ? " (distance fade)" : "", compared, faded, worstPosition, worstNormal, worstJacobian, lowestJacobian);
     EXPECT_GT(compared, 4000);
+    if (fade) EXPECT_GT(faded, compared / 2);  // the probe's camera is 30 m up: the short waves fade over most of the view
     EXPECT_LT(worstPosition, 2e-4);   // single precision sin/cos of arguments up to ~20 rad
     EXPECT_LT(worstNormal, 0.05);
+    EXPECT_LT(worstJacobian, 1e-4);
+    EXPECT_LT(lowestJacobian, 0.9);  // the waves do bunch: the comparison covers the range where foam starts
 }
 
-TEST_F(Terrain, GerstnerOnTheGpuMatchesTheCpuReference) { compareGerstner(*this, false); }
+TEST_F(Terrain, GerstnerOnTheGpuMatchesTheCpuReference) { compareGerstner(*this, false, false); }
 
-TEST_F(Terrain, WavesWithNoDirectionOrLengthAreOffOnTheGpuAsOnTheCpu) { compareGerstner(*this, true); }
+TEST_F(Terrain, WavesWithNoDirectionOrLengthAreOffOnTheGpuAsOnTheCpu) { compareGerstner(*this, true, false); }
+
+TEST_F(Terrain, DisplacementFadesWithDistanceAsDocumented) { compareGerstner(*this, false, true); }
+
+// Still water under a uniform environment L: each pixel whose ray meets the plane y = 0 must be Schlick's
+// Fresnel of its own angle, F = 0.02 + 0.98 (1 - cos)^5, times L (a mirror: the reflected ray sees L whatever its
+// direction), from a CPU ray cast per pixel. The camera is 2 m up, so the rows near the horizon are the hardest
+// case (cos -> 0, F rising steeply), and its far plane is at 20 m: water past it is drawn only through the effect's
+// depth clamp and the patches there must not be culled by the far plane. Every pixel above the horizon stays empty.
+TEST_F(Terrain, StillWaterReflectsItsFresnelShareOfTheEnvironmentToTheHorizon) {
+    const int w = 160, h = 90;
+    auto lib = freshLibrary();
+    const std::string scenePath = "tests/data/scenes/ocean_fresnel.scene.yaml";
+    const auto hdr = renderProbe(*this, *lib, scenePath, w, h, 0.0f, [](render::Renderer&) {});
+    ASSERT_EQ(hdr.size(), std::size_t(w * h * 4));
+    auto scene = describe::loadScene(scenePath, roots());
+    ASSERT_TRUE(scene.ok()) << scene.diagnostics().str();
+    const describe::Camera& cam = scene->camera;
+    const glm::dvec3 environment = glm::dvec3(scene->environment.color) * double(scene->environment.intensity);
+    const glm::dmat4 inverse = glm::inverse(glm::dmat4(cam.projection(float(w) / float(h))) * glm::dmat4(cam.view()));
+    int water = 0, wrong = 0, beyondFar = 0, grazing = 0, sky = 0, skyWrong = 0;
+    double worst = 0.0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            glm::dvec3 origin, direction;
+            pixelRay(inverse, x + 0.5, y + 0.5, w, h, origin, direction);
+            const float* px = &hdr[std::size_t((y * w + x) * 4)];
+            if (direction.y >= 0.0) {
+                ++sky;
+                skyWrong += (px[0] != 0.0f || px[3] != 0.0f) ? 1 : 0;
+                continue;
+            }
+            const double distance = -origin.y / direction.y;
+            if (distance > 7900.0) continue;  // past the grid's edge (8 km out): less than a pixel from the horizon here
+            const double cosine = -direction.y;
+            const double fresnel = 0.02 + 0.98 * std::pow(1.0 - cosine, 5.0);
+            bool bad = false;
+            for (int c = 0; c < 3; ++c) {
+                const double expected = fresnel * environment[c];
+                const double error = std::abs(px[c] - expected);
+                worst = std::max(worst, error / std::max(expected, 1e-3));
+                bad = bad || error > 0.003 + 0.01 * expected;
+            }
+            wrong += bad ? 1 : 0;
+            ++water;
+            beyondFar += distance > 20.0 ? 1 : 0;
+            grazing += cosine < 0.05 ? 1 : 0;
+        }
+    std::printf("still water: %d pixels of water (%d past the far plane, %d within 3 degrees of grazing), %d wrong, worst relative error %.4f; "
+                "%d sky pixels, %d not empty\n",
+                water, beyondFar, grazing, wrong, worst, sky, skyWrong);
+    EXPECT_GT(water, w * h / 3);
+    EXPECT_GT(beyondFar, w * 4);  // rows of water past the far plane
+    EXPECT_GT(grazing, w * 4);
+    EXPECT_EQ(wrong, 0);
+    EXPECT_GT(sky, w * h / 4);
+    EXPECT_EQ(skyWrong, 0);
+}
 
 TEST_F(Terrain, HeightmapNormalsOnAKnownRamp) {
     namespace fs = std::filesystem;

@@ -210,6 +210,8 @@ Result<VariantDesc> resolveVariant(const EffectDesc& effect, PassKind pass) {
             if (pass != PassKind::Forward && pass != PassKind::Compute) makeDepthOnly(v.state);
         }
     }
+    // Geometry past the far plane is drawn: tessellated effects must not cull their patches by it.
+    if (v.state.depthClamp) v.defines.push_back({"TESSERA_DEPTH_CLAMP", "1", {}});
     return v;
 }
 

@@ -231,7 +231,7 @@ std::optional<std::vector<float>> readParameterValue(const Node& node, ParamType
 std::optional<RenderStateOverride> readRenderState(const Node& node, Diagnostics& d) {
     RenderStateOverride s;
     const std::size_t before = d.size();
-    MapReader reader(node, d, "state", {"cull", "depth_test", "depth_write", "blend", "polygon_offset", "wireframe"});
+    MapReader reader(node, d, "state", {"cull", "depth_test", "depth_write", "blend", "polygon_offset", "wireframe", "depth_clamp", "alpha_to_coverage"});
     if (const Node* n = reader.optional("cull")) s.cull = readEnum<CullMode>(*n, "cull mode", d);
     if (const Node* n = reader.optional("depth_test")) s.depthTest = readEnum<DepthTest>(*n, "depth test", d);
     if (const Node* n = reader.optional("depth_write")) s.depthWrite = readBool(*n, d);
@@ -239,6 +239,8 @@ std::optional<RenderStateOverride> readRenderState(const Node& node, Diagnostics
     if (const Node* n = reader.optional("polygon_offset"))
         if (auto v = readFloats(*n, 2, d)) s.polygonOffset = std::array<float, 2>{(*v)[0], (*v)[1]};
     if (const Node* n = reader.optional("wireframe")) s.wireframe = readBool(*n, d);
+    if (const Node* n = reader.optional("depth_clamp")) s.depthClamp = readBool(*n, d);
+    if (const Node* n = reader.optional("alpha_to_coverage")) s.alphaToCoverage = readBool(*n, d);
     reader.finish();
     if (d.size() != before) return std::nullopt;
     return s;

@@ -172,7 +172,7 @@ MeshSpec readMesh(const Node& node, Diagnostics& d) {
         if (m.kind == MeshKind::Model) d.error(node.pos(), "a model mesh needs a file: {type: model, file: ...}");
         return m;
     }
-    MapReader r(node, d, "mesh", {"type", "size", "cells", "radius", "height", "segments", "rings", "uv_scale", "file"});
+    MapReader r(node, d, "mesh", {"type", "size", "cells", "growth", "radius", "height", "segments", "rings", "uv_scale", "file"});
     if (const Node* n = r.required("type"))
         if (auto e = readEnum<MeshKind>(*n, "mesh type", d)) m.kind = *e;
     if (const Node* n = r.optional("size")) {
@@ -198,6 +198,7 @@ MeshSpec readMesh(const Node& node, Diagnostics& d) {
                                       std::to_string(m.cells.x) + " x " + std::to_string(m.cells.y) +
                                       " (each cell is a patch the GPU subdivides up to 64 x 64 times; use a larger size per cell)");
         }
+    readFloat(r.optional("growth"), m.growth, d, 1.0f, 2.0f, "growth");
     readFloat(r.optional("radius"), m.radius, d, 1e-4f, 1e5f, "radius");
     readFloat(r.optional("height"), m.height, d, 1e-4f, 1e5f, "height");
     readIntIn(r.optional("segments"), m.segments, d, 3, 1024, "segments");

@@ -59,6 +59,7 @@ std::string meshText(const describe::MeshSpec& m) {
         case describe::MeshKind::PatchGrid:
             out += ", size: [" + formatYamlNumber(m.size.x) + ", " + formatYamlNumber(m.size.y) + "], cells: [" + std::to_string(m.cells.x) + ", " +
                    std::to_string(m.cells.y) + "]";
+            if (m.growth != 1.0f) out += ", growth: " + formatYamlNumber(m.growth);
             break;
         case describe::MeshKind::Model: out += ", file: " + yamlString(m.model); break;
     }

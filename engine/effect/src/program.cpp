@@ -43,12 +43,15 @@ gl::RasterState rasterState(const RenderState& state) {
     r.polygonOffsetUnits = state.polygonOffsetUnits;
     r.wireframe = state.wireframe;
     r.colorWrite = state.colorWrite;
+    r.depthClamp = state.depthClamp;
+    r.alphaToCoverage = state.alphaToCoverage;
     return r;
 }
 
 gl::RasterState rasterOver(gl::RasterState base, const RenderStateOverride& over, bool depthOnly) {
     const gl::RasterState converted = rasterState(over.over(RenderState{}));
     if (over.cull) base.cullFace = converted.cullFace;
+    if (over.depthClamp) base.depthClamp = converted.depthClamp;  // a depth-only variant must cover what the colour pass will
     if (depthOnly) return base;
     if (over.depthTest) base.depthFunc = converted.depthFunc;
     if (over.depthWrite) base.depthWrite = converted.depthWrite;
@@ -64,6 +67,7 @@ gl::RasterState rasterOver(gl::RasterState base, const RenderStateOverride& over
         base.polygonOffsetUnits = converted.polygonOffsetUnits;
     }
     if (over.wireframe) base.wireframe = converted.wireframe;
+    if (over.alphaToCoverage) base.alphaToCoverage = converted.alphaToCoverage;
     return base;
 }
 

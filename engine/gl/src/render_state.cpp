@@ -37,6 +37,8 @@ void StateTracker::apply(const RasterState& s) {
         const GLboolean on = s.colorWrite ? GL_TRUE : GL_FALSE;
         glColorMask(on, on, on, on);
     }
+    if (all || s.depthClamp != mState.depthClamp) setEnabled(GL_DEPTH_CLAMP, s.depthClamp);
+    if (all || s.alphaToCoverage != mState.alphaToCoverage) setEnabled(GL_SAMPLE_ALPHA_TO_COVERAGE, s.alphaToCoverage);
     if (all) glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     mState = s;
     mStateKnown = true;

@@ -12,7 +12,18 @@ using namespace describe;  // the descriptions this module builds from
 using asset::MeshData;
 using asset::Vertex;
 
-MeshData makePatchGrid(glm::vec2 size, glm::ivec2 cells) {
+namespace {
+// Where grid line i of n lies, as a fraction of the size from 0 to 1. With growth g > 1 each cell is g times
+// the one before it, counted outwards from the centre: r(j) = s0 (g^j - 1) / (g - 1) at j cells out.
+float gridLine(int i, int n, float growth) {
+    if (growth <= 1.0f) return static_cast<float>(i) / static_cast<float>(n);
+    const double half = 0.5 * n, j = std::abs(i - half);
+    const double r = 0.5 * (std::pow(double(growth), j) - 1.0) / (std::pow(double(growth), half) - 1.0);
+    return static_cast<float>(0.5 + (i < half ? -r : r));
+}
+}  // namespace
+
+MeshData makePatchGrid(glm::vec2 size, glm::ivec2 cells, float growth) {
     MeshData mesh;
     mesh.name = "patch grid";
     mesh.topology = asset::Topology::Patches;
@@ -21,8 +32,8 @@ MeshData makePatchGrid(glm::vec2 size, glm::ivec2 cells) {
     for (int z = 0; z <= nz; ++z)
         for (int x = 0; x <= nx; ++x) {
             Vertex v;
-            const float u = static_cast<float>(x) / static_cast<float>(nx);
-            const float t = static_cast<float>(z) / static_cast<float>(nz);
+            const float u = gridLine(x, nx, growth);
+            const float t = gridLine(z, nz, growth);
             v.position = {(u - 0.5f) * size.x, 0.0f, (0.5f - t) * size.y};
             v.uv = {u, t};
             v.normal = {0, 1, 0};
@@ -160,7 +171,7 @@ MeshData makeCylinder(float radius, float height, int segments) {
 MeshData makeMesh(const MeshSpec& spec) {
     MeshData mesh;
     switch (spec.kind) {
-        case MeshKind::PatchGrid: mesh = makePatchGrid(spec.size, spec.cells); break;
+        case MeshKind::PatchGrid: mesh = makePatchGrid(spec.size, spec.cells, spec.growth); break;
         case MeshKind::Sphere: mesh = makeSphere(spec.radius, spec.segments, spec.rings); break;
         case MeshKind::Box: mesh = makeBox(spec.boxSize); break;
         case MeshKind::Cylinder: mesh = makeCylinder(spec.radius, spec.height, spec.segments); break;
@@ -182,7 +193,7 @@ std::string meshKey(const describe::MeshSpec& spec) {
     };
     auto addInt = [&key](int v) { key += " " + std::to_string(v); };
     switch (spec.kind) {
-        case describe::MeshKind::PatchGrid: add(spec.size.x), add(spec.size.y), addInt(spec.cells.x), addInt(spec.cells.y); break;
+        case describe::MeshKind::PatchGrid: add(spec.size.x), add(spec.size.y), addInt(spec.cells.x), addInt(spec.cells.y), add(spec.growth); break;
         case describe::MeshKind::Sphere: add(spec.radius), addInt(spec.segments), addInt(spec.rings); break;
         case describe::MeshKind::Box: add(spec.boxSize.x), add(spec.boxSize.y), add(spec.boxSize.z); break;
         case describe::MeshKind::Cylinder: add(spec.radius), add(spec.height), addInt(spec.segments); break;

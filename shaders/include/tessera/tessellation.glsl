@@ -35,7 +35,8 @@ float tessera_edgeFactor(vec3 a, vec3 b, int mode, vec4 distances, float targetP
     return tessera_distanceFactor(a, b, distances);
 }
 
-// True when the box lies wholly outside one plane of the camera frustum (the patch then gets factor 0).
+// True when the box lies wholly outside one plane of the camera frustum (the patch then gets factor 0). With
+// `depth_clamp` in the effect's state (TESSERA_DEPTH_CLAMP) the far plane clips nothing, so it culls nothing.
 bool tessera_boxOutsideView(vec3 lo, vec3 hi) {
 #if defined(TESSERA_PASS_SHADOW_ANY)
     // Shadow passes see from the light; culling by the camera would drop casters the camera cannot see.
@@ -52,7 +53,12 @@ bool tessera_boxOutsideView(vec3 lo, vec3 hi) {
         outside[4] += c.z < -c.w ? 1 : 0;
         outside[5] += c.z > c.w ? 1 : 0;
     }
-    for (int p = 0; p < 6; ++p)
+#if defined(TESSERA_DEPTH_CLAMP)
+    const int planes = 5;
+#else
+    const int planes = 6;
+#endif
+    for (int p = 0; p < planes; ++p)
         if (outside[p] == 8) return true;
     return false;
 #endif

@@ -22,6 +22,12 @@ struct RenderState {
     float polygonOffsetUnits = 0.0f;
     bool wireframe = false;
     bool colorWrite = true;
+    // Fragments past the near or far plane are kept, their depth clamped to it (GL_DEPTH_CLAMP): geometry that
+    // runs to the horizon (the ocean) is drawn beyond the camera's far plane.
+    bool depthClamp = false;
+    // The fragment's alpha becomes a sample coverage mask on multisampled targets (masked foliage, fences);
+    // on single-sample targets GL ignores it.
+    bool alphaToCoverage = false;
 
     bool operator==(const RenderState&) const = default;
 };
@@ -35,6 +41,8 @@ struct RenderStateOverride {
     std::optional<BlendMode> blend;
     std::optional<std::array<float, 2>> polygonOffset;  // factor, units
     std::optional<bool> wireframe;
+    std::optional<bool> depthClamp;
+    std::optional<bool> alphaToCoverage;
 
     [[nodiscard]] RenderState over(RenderState base) const {
         if (cull) base.cull = *cull;
@@ -46,6 +54,8 @@ struct RenderStateOverride {
             base.polygonOffsetUnits = (*polygonOffset)[1];
         }
         if (wireframe) base.wireframe = *wireframe;
+        if (depthClamp) base.depthClamp = *depthClamp;
+        if (alphaToCoverage) base.alphaToCoverage = *alphaToCoverage;
         return base;
     }
 };

@@ -95,6 +95,7 @@ struct MeshSpec {
     SourcePos pos;
     glm::vec2 size{1.0f};      // patch grid: extent in x and z; box uses boxSize
     glm::ivec2 cells{8, 8};    // patch grid cells
+    float growth = 1.0f;       // patch grid: each cell this many times the one nearer the centre
     glm::vec3 boxSize{1.0f};
     float radius = 0.5f;
     float height = 1.0f;

@@ -23,6 +23,8 @@ struct RasterState {
     float polygonOffsetUnits = 0.0f;
     bool wireframe = false;
     bool colorWrite = true;
+    bool depthClamp = false;       // GL_DEPTH_CLAMP
+    bool alphaToCoverage = false;  // GL_SAMPLE_ALPHA_TO_COVERAGE
 
     bool operator==(const RasterState&) const = default;
 };

@@ -13,6 +13,8 @@ struct GerstnerWave {
     float wavelength = 10.0f;
     float steepness = 0.5f;  // Q
     float speed = 1.0f;      // phase speed; phi = speed * w
+
+    bool operator==(const GerstnerWave&) const = default;
 };
 
 [[nodiscard]] glm::dvec3 gerstnerPosition(const std::vector<GerstnerWave>& waves, glm::dvec2 xz, double t);
