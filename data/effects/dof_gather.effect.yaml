@@ -8,7 +8,8 @@ stages:
 state: {cull: none, depth_test: off, depth_write: false}
 parameters:
   focusDistance: {type: float, default: 18.0, range: [0.1, 500.0], ui: drag, bind: camera.focus_distance}
-  focusRange:    {type: float, default: 10.0, range: [0.1, 500.0], ui: drag, bind: camera.focus_range}
+  focusRange:    {type: float, default: 10.0, range: [0.1, 500.0], ui: drag, bind: camera.focus_range, description: "the linear model's range (used when cocScale is 0)"}
+  cocScale:      {type: float, default: 0.0, range: [0.0, 1.0], ui: hidden, bind: camera.coc_scale, description: "thin lens: blur diameter in image heights per unit of (z - focus) / z (from the camera's aperture)"}
   maxRadius:     {type: float, default: 8.0, range: [1.0, 32.0]}
   radiusScale:   {type: float, default: 1.0, range: [0.25, 4.0]}
   sceneColor:    {type: texture2d, default: black}

@@ -142,13 +142,55 @@ TEST_F(Post, DepthOfFieldKeepsTheFocusPlaneAndBlursTheOthers) {
     EXPECT_LT(farAway, 30.0) << "the far plane must be blurred";
 }
 
+// The thin lens, against the lens equation: a sharp white-to-black edge on a wall at 20 m, focused at 5 m through
+// a 68 mm lens (fov 20 on a 24 mm sensor) at f/0.5. The circle of confusion's diameter on the sensor is
+// A f |z - S| / (z (S - f)) with A = f / N; its radius in pixels is that over the sensor's height times the image's.
+// A disc of radius r blurs an edge into the share of the disc on one side of a line: the profile's 10-90% width
+// is 2 x r, where x solves the segment area (acos(x) - x sqrt(1 - x^2)) / pi = 0.1. The gather samples the
+// disc by a spiral of taps, so the width is compared within 20%.
+TEST_F(Post, DepthOfFieldBlursAnEdgeByTheThinLensCircleOfConfusion) {
+    const int w = 320, h = 180;
+    const Frame blurred = renderTarget("tests/data/scenes/dof_lens.scene.yaml", "dof", w, h);
+    const Frame sharp = renderTarget("tests/data/scenes/dof_lens.scene.yaml", "dof", w, h, [](render::Renderer& r) { r.scene().camera.aperture = 64.0f; });
+    const double f = 0.5 * 0.024 / std::tan(10.0 * 3.14159265358979 / 180.0), N = 0.5, S = 5.0, z = 20.0;
+    const double diameterOnSensor = (f / N) * f * std::abs(z - S) / (z * (S - f));
+    const double radius = 0.5 * diameterOnSensor / 0.024 * h;
+    double x = 0.5;  // bisection of the disc segment's area share = 0.1
+    for (double lo = 0.0, hi = 1.0, i = 0; i < 60; ++i) {
+        x = 0.5 * (lo + hi);
+        ((std::acos(x) - x * std::sqrt(1.0 - x * x)) / 3.14159265358979 > 0.1 ? lo : hi) = x;
+    }
+    const double expectedWidth = 2.0 * x * radius;
+    auto width1090 = [&](const Frame& frame) {
+        double total = 0.0;
+        for (int y = 60; y < 120; ++y) {
+            const double white = frame.at(20, y), black = frame.at(w - 21, y);
+            double first = -1.0, last = -1.0;
+            for (int px = 1; px < w; ++px) {  // linear interpolation of where the profile crosses 90% and 10%
+                const double a = (frame.at(px - 1, y) - black) / (white - black), b = (frame.at(px, y) - black) / (white - black);
+                if (first < 0.0 && a >= 0.9 && b < 0.9) first = px - 1 + (a - 0.9) / (a - b);
+                if (last < 0.0 && a >= 0.1 && b < 0.1) last = px - 1 + (a - 0.1) / (a - b);
+            }
+            total += last - first;
+        }
+        return total / 60.0;
+    };
+    const double measured = width1090(blurred), sharpWidth = width1090(sharp);
+    std::printf("thin lens: circle of confusion radius %.2f px, 10-90%% edge width expected %.2f px, measured %.2f px (at f/64: %.2f px)\n", radius,
+                expectedWidth, measured, sharpWidth);
+    EXPECT_GT(radius, 4.0);  // a blur worth measuring, inside the effect's 16 px limit set by the probe pipeline
+    EXPECT_LT(radius, 15.0);
+    EXPECT_NEAR(measured, expectedWidth, 0.2 * expectedWidth);
+    EXPECT_LT(sharpWidth, 1.0);
+}
+
 TEST_F(Post, TempleWithBloomAndDepthOfFieldMatchesGolden) {
     const asset::ImageData image = renderScene("data/scenes/temple.scene.yaml", 320, 180);
     writeArtifact(image, "temple_post");
     expectMatchesGolden(image, "temple_post");
-    // Control: the focus 5% nearer (depth of field blurs other depths).
-    expectRejectedByGolden(renderScene("data/scenes/temple.scene.yaml", 320, 180, 0.0f,
-                                       [](render::Renderer& r) { r.scene().camera.focusDistance = r.scene().camera.focus() * 0.95f; }, true),
+    // Control: the seed's linear depth of field (full blur 10 m from the focus) instead of the temple camera's lens,
+    // at f/2.8 and 26 mm nearly all sharp, as a wide shot through a real lens is.
+    expectRejectedByGolden(renderScene("data/scenes/temple.scene.yaml", 320, 180, 0.0f, [](render::Renderer& r) { r.scene().camera.focusRange = 10.0f; }, true),
                            "temple_post");
 }
 

@@ -24,7 +24,8 @@ ParamType engineBindingType(EngineBinding binding) {
     switch (binding) {
         case EngineBinding::None:
         case EngineBinding::CameraFocusDistance:
-        case EngineBinding::CameraFocusRange: return ParamType::Float;
+        case EngineBinding::CameraFocusRange:
+        case EngineBinding::CameraCocScale: return ParamType::Float;
         case EngineBinding::ModelBaseColorMap:
         case EngineBinding::ModelNormalMap:
         case EngineBinding::ModelOcclusionMap:

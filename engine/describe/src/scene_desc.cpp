@@ -23,6 +23,15 @@ glm::mat4 Camera::view() const {
 }
 float Camera::focus() const { return focusDistance > 0.0f ? focusDistance : glm::length(target - position); }
 
+float Camera::focalLengthMm() const { return 0.5f * sensorHeight / std::tan(glm::radians(fovDegrees) * 0.5f); }
+
+float Camera::cocScale() const {
+    if (focusRange > 0.0f || orthographic || aperture <= 0.0f) return 0.0f;
+    const double f = focalLengthMm() * 1e-3, sensor = sensorHeight * 1e-3;
+    const double s = std::max(double(focus()), 2.0 * f);  // focused nearer than twice the focal length: macro, not modelled
+    return static_cast<float>(f * f / (aperture * (s - f)) / sensor);
+}
+
 glm::mat4 Camera::projection(float aspect) const {
     if (orthographic)
         return glm::ortho(-orthoHalfHeight * aspect, orthoHalfHeight * aspect, -orthoHalfHeight, orthoHalfHeight, nearPlane, farPlane);
@@ -83,7 +92,7 @@ void readIntIn(const Node* n, int& out, Diagnostics& d, int min, int max, const 
 
 Camera readCamera(const Node& node, Diagnostics& d) {
     Camera c;
-    MapReader r(node, d, "camera", {"position", "target", "fov", "near", "far", "focus_distance", "focus_range"});
+    MapReader r(node, d, "camera", {"position", "target", "fov", "near", "far", "focus_distance", "focus_range", "aperture", "sensor_height"});
     readVec3(r.optional("position"), c.position, d);
     readVec3(r.optional("target"), c.target, d);
     readFloat(r.optional("fov"), c.fovDegrees, d, 1.0f, 170.0f, "fov");
@@ -91,6 +100,8 @@ Camera readCamera(const Node& node, Diagnostics& d) {
     readFloat(r.optional("far"), c.farPlane, d, 1e-3f, 1e7f, "far");
     readFloat(r.optional("focus_distance"), c.focusDistance, d, 0.01f, 1e6f, "focus_distance");
     readFloat(r.optional("focus_range"), c.focusRange, d, 0.01f, 1e6f, "focus_range");
+    readFloat(r.optional("aperture"), c.aperture, d, 0.5f, 64.0f, "aperture");
+    readFloat(r.optional("sensor_height"), c.sensorHeight, d, 1.0f, 200.0f, "sensor_height");
     if (glm::length(c.target - c.position) < 1e-6f) d.error(node.pos(), "the camera's target is its position: it looks nowhere");
     if (c.nearPlane >= c.farPlane)
         d.error(node.pos(), "the camera's near plane (" + std::to_string(c.nearPlane) + ") must be nearer than its far plane (" + std::to_string(c.farPlane) + ")");

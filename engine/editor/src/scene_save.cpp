@@ -190,6 +190,7 @@ Result<std::string> patchScene(std::string_view text, const std::string& display
     if (c.position != c0.position) set("camera.position", yamlVec3(c.position));
     if (c.target != c0.target) set("camera.target", yamlVec3(c.target));
     if (c.fovDegrees != c0.fovDegrees) set("camera.fov", formatYamlNumber(c.fovDegrees));
+    if (c.aperture != c0.aperture) set("camera.aperture", formatYamlNumber(c.aperture));
     if (current.ambient != saved.ambient) set("ambient", yamlVec3(current.ambient));
     const describe::Environment &env = current.environment, &env0 = saved.environment;
     if (env.present && env0.present) {

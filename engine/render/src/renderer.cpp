@@ -439,7 +439,8 @@ void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameS
 }
 
 // Parameters bound to the camera (`bind: camera.*` in their effect): what is in focus is the camera's target
-// unless the scene sets a distance; a focus range of 0 keeps the pipeline's. Written only when it changed.
+// unless the scene sets a distance; the lens's circle of confusion (0 with a focus range: the linear model).
+// Written only when it changed.
 void Renderer::bindCameraValues() {
     for (effect::Material* m : mPostMaterials) {
         if (!m) continue;
@@ -447,6 +448,7 @@ void Renderer::bindCameraValues() {
             float value = 0.0f;
             if (p.bind == describe::EngineBinding::CameraFocusDistance) value = mScene.camera.focus();
             else if (p.bind == describe::EngineBinding::CameraFocusRange && mScene.camera.focusRange > 0.0f) value = mScene.camera.focusRange;
+            else if (p.bind == describe::EngineBinding::CameraCocScale) value = mScene.camera.cocScale();
             else continue;
             if (m->value(p.name) != std::vector<float>{value}) m->set(p.name, {value});
         }

@@ -51,6 +51,7 @@ enum class EngineBinding {
     None,
     CameraFocusDistance,
     CameraFocusRange,
+    CameraCocScale,
     ModelBaseColorMap,
     ModelHasBaseColorMap,
     ModelNormalMap,
@@ -240,9 +241,10 @@ struct EnumNames<describe::UiHint> {
 };
 template <>
 struct EnumNames<describe::EngineBinding> {
-    static constexpr std::array<std::string_view, 11> kNames{"none",
+    static constexpr std::array<std::string_view, 12> kNames{"none",
                                                              "camera.focus_distance",
                                                              "camera.focus_range",
+                                                             "camera.coc_scale",
                                                              "model.base_color_map",
                                                              "model.has_base_color_map",
                                                              "model.normal_map",

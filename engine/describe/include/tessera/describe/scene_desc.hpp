@@ -31,13 +31,23 @@ struct Camera {
     float fovDegrees = 60.0f;
     float nearPlane = 0.1f;
     float farPlane = 500.0f;
-    // Depth of field focus: the distance to `target` unless set; a focus range of 0 keeps the pipeline's.
+    // Depth of field focus: the distance to `target` unless set. The blur is a thin lens's: `aperture` is the
+    // f-number, the focal length follows from the field of view on a full-frame sensor (`sensorHeight` mm), so a
+    // wide shot is nearly all sharp and a long lens or a wide aperture blurs, as a camera does. A focus range
+    // (> 0) asks for the seed's linear model instead: full blur `focusRange` metres from the focus plane.
     float focusDistance = -1.0f;
     float focusRange = 0.0f;
+    float aperture = 2.8f;
+    float sensorHeight = 24.0f;
     glm::vec3 up{0.0f};             // zero: +Y (-Z when looking straight up or down); glTF cameras set theirs
     bool orthographic = false;      // glTF orthographic cameras
     float orthoHalfHeight = 1.0f;   // orthographic: half the view's height in metres
     [[nodiscard]] float focus() const;
+    // The thin lens's circle of confusion, as a diameter in image heights, is cocScale() * (z - S) / z for a
+    // point at depth z with the focus at S: f^2 / (N (S - f)) / sensor height. 0 with a focus range (the
+    // linear model), and for orthographic cameras.
+    [[nodiscard]] float cocScale() const;
+    [[nodiscard]] float focalLengthMm() const;
 
     [[nodiscard]] glm::mat4 view() const;
     [[nodiscard]] glm::mat4 projection(float aspect) const;
