@@ -10,10 +10,10 @@ cd "$here"
 B="$here/bench"
 F="--warmup ${WARMUP:-3} --frames ${FRAMES:-10} --size ${SIZE:-1920x1080}"
 run() { local name="$1"; shift; echo "== $name $(date +%T)" >&2; timeout "${LIMIT:-240}" "$B" "$@" $F --json "$OUT/$name.json" > "$OUT/$name.txt" 2> "$OUT/$name.err" || echo "   $name failed rc=$?" >&2; }
-# The forward pipeline with its scene target at 4 samples a pixel.
-sed 's/hdr: {format: rgba16f, scale: 1.0, depth: true}/hdr: {format: rgba16f, scale: 1.0, depth: true, samples: 4}/' \
-  data/pipelines/forward.pipeline.yaml > data/pipelines/forward_msaa4.pipeline.yaml
-grep -q "samples: 4" data/pipelines/forward_msaa4.pipeline.yaml || echo "msaa pipeline edit failed" >&2
+# The forward pipeline with its scene target at 1 sample a pixel (the file's default is 4).
+sed 's/hdr: {format: rgba16f, scale: 1.0, depth: true, samples: 4}/hdr: {format: rgba16f, scale: 1.0, depth: true}/' \
+  data/pipelines/forward.pipeline.yaml > data/pipelines/forward_msaa1.pipeline.yaml
+grep -q "samples: 4" data/pipelines/forward_msaa1.pipeline.yaml && echo "msaa pipeline edit failed" >&2
 nvidia-smi --query-gpu=name,driver_version --format=csv,noheader > "$OUT/gpu.txt" 2>&1
 for section in "$@"; do
   case "$section" in
@@ -33,7 +33,7 @@ for section in "$@"; do
       run temple_lighting data/scenes/temple.scene.yaml --compare lighting=reference,clustered
       run temple_prepass  data/scenes/temple.scene.yaml --compare depth_prepass=off,on ;;
     aa)
-      run temple_aa       data/scenes/temple.scene.yaml --compare pipeline=data/pipelines/forward.pipeline.yaml,data/pipelines/forward_msaa4.pipeline.yaml
+      run temple_aa       data/scenes/temple.scene.yaml --compare pipeline=data/pipelines/forward_msaa1.pipeline.yaml,data/pipelines/forward.pipeline.yaml
       run temple_fxaa     data/scenes/temple.scene.yaml --compare switch:fxaa=off,on ;;
     suite) "$here/bench_suite.sh" "$OUT/suite" "$B" "${SIZE:-1920x1080}" ;;
   esac

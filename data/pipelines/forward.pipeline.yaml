@@ -1,16 +1,17 @@
 schema: pipeline/1
-description: Shadow maps, opaque then transparent queues into HDR, fast bloom (mip chain), gather depth of field, tone mapping, FXAA (a switch, off by default).
+description: Shadow maps, opaque then transparent queues into HDR with 4x MSAA, fast bloom (mip chain), gather depth of field, tone mapping, FXAA (a switch, off by default).
 post_form: auto
 switches: {bloom: true, dof: true, fxaa: false}
-# `low`: what the game picks on a software renderer (llvmpipe): no depth of field, and the terrain tessellated to
-# 16-pixel edges on screen instead of by distance (temple at 960x540 on llvmpipe: 382 -> 238 ms, docs/benchmarks.md).
+# `low`: what the game picks on a software renderer (llvmpipe): no MSAA, no depth of field, and the terrain
+# tessellated to 16-pixel edges on screen instead of by distance (docs/benchmarks.md has the frame times).
 quality:
   low:
+    samples: {hdr: 1}
     switches: {dof: false}
     effects:
       data/effects/terrain.effect.yaml: {tessMode: 1, tessEdgePixels: 16}
 targets:
-  hdr: {format: rgba16f, scale: 1.0, depth: true}
+  hdr: {format: rgba16f, scale: 1.0, depth: true, samples: 4}
   scene_depth: {format: depth, scale: 1.0}
   bright: {format: rgba16f, scale: 1.0}
   down1: {format: rgba16f, scale: 0.5}

@@ -39,7 +39,7 @@ endforeach()
 # The explicit command that rewrites golden references (then look at every changed PNG before committing):
 #   cmake --build build --target update-goldens
 add_custom_target(update-goldens
-  COMMAND ${CMAKE_COMMAND} -E env TESSERA_UPDATE_GOLDENS=1 TESSERA_BACKEND=osmesa $<TARGET_FILE:tessera_gl_tests> --gtest_filter=*MatchesGolden*
+  COMMAND ${CMAKE_COMMAND} -E env TESSERA_UPDATE_GOLDENS=1 TESSERA_BACKEND=osmesa $<TARGET_FILE:tessera_gl_tests> --gtest_filter=*MatchesGolden*:*MatchGoldens*
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   DEPENDS tessera_gl_tests
   COMMENT "Rewriting tests/golden/*.png from the current renderer")

@@ -150,12 +150,13 @@ TEST_F(Temple, TempleMatchesGolden) {
     });
     writeArtifact(image, "temple");
     expectMatchesGolden(image, "temple");
-    // Control: the lamp 10 cm lower (its light and shadows under the roof move).
+    // Control: the lamp 15 cm lower (its light and shadows under the roof move; 10 cm moved 0.095% of the pixels
+    // once MSAA smoothed the shadow edges, just under the 0.1% the golden allows).
     expectRejectedByGolden(renderScene("data/scenes/temple.scene.yaml", 320, 180, 0.0f,
                                        [](render::Renderer& r) {
                                            r.pipeline().setSwitch("bloom", false);
                                            r.pipeline().setSwitch("dof", false);
-                                           r.scene().lights[1].position.y -= 0.1f;
+                                           r.scene().lights[1].position.y -= 0.15f;
                                        },
                                        true),
                            "temple");

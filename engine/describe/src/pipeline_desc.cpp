@@ -191,9 +191,9 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
     if (const Node* n = r.optional("quality")) {
         if (!n->isMap()) d.error(n->pos(), "quality must map preset names (low, ...) to what each changes");
         for (std::size_t i = 0; n->isMap() && i < n->size(); ++i) {
-            QualityPreset q{n->keys()[i].text(), n->keys()[i].pos(), {}, {}};
+            QualityPreset q{n->keys()[i].text(), n->keys()[i].pos(), {}, {}, {}};
             if (q.name == "high") d.error(q.pos, "'high' is the pipeline as the file says; name the other presets (low, ...)");
-            MapReader qr(n->items()[i], d, "quality preset", {"switches", "effects"});
+            MapReader qr(n->items()[i], d, "quality preset", {"switches", "effects", "samples"});
             if (!qr.valid()) continue;
             if (const Node* sw = qr.optional("switches")) {
                 if (!sw->isMap()) d.error(sw->pos(), "switches must map names to true or false");
@@ -210,6 +210,16 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
                     }
                     q.effects.emplace_back(fx->keys()[k].text(), readNumberValues(values, d));
                 }
+            }
+            if (const Node* sa = qr.optional("samples")) {
+                if (!sa->isMap()) d.error(sa->pos(), "samples must map target names to 1, 2, 4 or 8");
+                for (std::size_t k = 0; sa->isMap() && k < sa->size(); ++k)
+                    if (auto v = readFloats(sa->items()[k], 1, d)) {
+                        const float count = (*v)[0];
+                        if (count != 1.0f && count != 2.0f && count != 4.0f && count != 8.0f)
+                            d.error(sa->items()[k].pos(), "samples must be 1, 2, 4 or 8");
+                        else q.samples.emplace_back(sa->keys()[k].text(), static_cast<int>(count));
+                    }
             }
             qr.finish();
             p.quality.push_back(std::move(q));
@@ -255,6 +265,12 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
             bool declared = false;
             for (const auto& [n, v] : p.switches) declared = declared || n == name;
             if (!declared) d.error(q.pos, "quality preset '" + q.name + "' sets switch '" + name + "', which is not one of the pipeline's switches");
+        }
+    for (const QualityPreset& q : p.quality)
+        for (const auto& [name, count] : q.samples) {
+            const TargetDesc* t = p.target(name);
+            if (!t) d.error(q.pos, "quality preset '" + q.name + "' sets the samples of '" + name + "', which is not one of the pipeline's targets");
+            else if (count > 1 && t->format == TargetFormat::Depth) d.error(q.pos, "quality preset '" + q.name + "': a depth-only target is not multisampled");
         }
     for (const PassDesc& pass : p.passes)
         if (pass.depthOnly)

@@ -30,7 +30,13 @@ void RenderTarget::resolve() {
 }
 
 void RenderTargets::resize(const PipelineDesc& pipeline, int width, int height, int maxSamples) {
-    if (width == mWidth && height == mHeight && mTargets.size() == pipeline.targets.size()) return;
+    // A quality preset may change a target's samples between frames: the targets are made again then.
+    const bool sameSamples = mTargets.size() == pipeline.targets.size() &&
+                             std::all_of(pipeline.targets.begin(), pipeline.targets.end(), [&](const TargetDesc& desc) {
+                                 const auto it = mTargets.find(desc.name);
+                                 return it != mTargets.end() && it->second.desc.samples == desc.samples;
+                             });
+    if (width == mWidth && height == mHeight && sameSamples) return;
     mTargets.clear();
     mWidth = width;
     mHeight = height;

@@ -160,13 +160,17 @@ GLuint RenderWorld::repeat(const RenderObject& object, int count) {
 std::vector<Batch> RenderWorld::collect(const std::vector<RenderObject>& objects, describe::PassKind pass,
                                         const std::function<bool(const RenderObject&)>& wanted, const glm::mat4* cull, DrawOrder order,
                                         const glm::vec3& eye, PassCounters& counters) {
+    // Sorted by ranks of first appearance in the scene's order, not by addresses: the heap's addresses change from
+    // run to run, and so would the draw order, and with it which of two coplanar faces wins a pixel.
     struct Item {
         const RenderObject* object;
-        const void* program;
+        int program, material, mesh;
         float distance;
     };
     std::vector<Item> items;
     std::unordered_map<const effect::Material*, const void*> programs;  // resolved once per material, not per object
+    std::unordered_map<const void*, int> ranks;
+    auto rank = [&ranks](const void* p) { return ranks.try_emplace(p, static_cast<int>(ranks.size())).first->second; };
     for (const RenderObject& o : objects) {
         if (o.hidden || !wanted(o)) continue;
         ++counters.candidates;
@@ -182,16 +186,16 @@ std::vector<Batch> RenderWorld::collect(const std::vector<RenderObject>& objects
         if (inserted) it->second = o.material->drawProgram(pass);
         if (!it->second) continue;  // its program failed to build: reported then, never drawn
         const glm::vec3 centre = (o.worldBounds.min + o.worldBounds.max) * 0.5f;
-        items.push_back({&o, it->second, glm::length(centre - eye)});
+        items.push_back({&o, rank(it->second), rank(o.material), rank(o.mesh), glm::length(centre - eye)});
     }
     if (order == DrawOrder::BackToFront) {
         std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.distance > b.distance; });
     } else {
         // State first (fewer program, material and mesh changes), then front to back (early depth rejection).
         std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
-            if (a.program != b.program) return std::less<const void*>()(a.program, b.program);
-            if (a.object->material != b.object->material) return std::less<const void*>()(a.object->material, b.object->material);
-            if (a.object->mesh != b.object->mesh) return std::less<const void*>()(a.object->mesh, b.object->mesh);
+            if (a.program != b.program) return a.program < b.program;
+            if (a.material != b.material) return a.material < b.material;
+            if (a.mesh != b.mesh) return a.mesh < b.mesh;
             return a.distance < b.distance;
         });
     }

@@ -142,11 +142,21 @@ Diagnostics Renderer::setQuality(const std::string& name) {
     }
     // What the last preset changed goes back first: "high" is always the files' own settings.
     for (const auto& [switchName, on] : mQualitySwitches) mPipeline.setSwitch(switchName, on);
+    auto setSamples = [&](const std::string& target, int count) {
+        for (describe::TargetDesc& t : mPipeline.targets)
+            if (t.name == target) t.samples = count;
+    };
+    for (const auto& [target, count] : mQualitySamples) setSamples(target, count);
+    mQualitySamples.clear();
     for (const auto& [material, parameter, values] : mQualityValues) (void)material->set(parameter, values);
     mQualitySwitches.clear();
     mQualityValues.clear();
     mQuality = name;
     if (!preset) return d;
+    for (const auto& [target, count] : preset->samples) {
+        if (const describe::TargetDesc* t = mPipeline.target(target)) mQualitySamples.emplace_back(target, t->samples);
+        setSamples(target, count);
+    }
     for (const auto& [switchName, on] : preset->switches) {
         mQualitySwitches.emplace_back(switchName, mPipeline.switchOn(switchName));
         mPipeline.setSwitch(switchName, on);

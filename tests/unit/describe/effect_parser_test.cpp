@@ -299,7 +299,7 @@ TEST(EffectParser, EngineBindingErrors) {
               "t.effect.yaml:6:29: error: 'camera.focus_distance' fills a float parameter, not a vec2 one");
     EXPECT_EQ(firstError(errorsOf(kBase + "parameters:\n  focus: {type: float, bind: camera.focus_distanse}\n")),
               "t.effect.yaml:6:30: error: unknown engine binding 'camera.focus_distanse' (expected: none, camera.focus_distance, "
-              "camera.focus_range, model.base_color_map, model.has_base_color_map, model.normal_map, model.has_normal_map, "
+              "camera.focus_range, camera.coc_scale, model.base_color_map, model.has_base_color_map, model.normal_map, model.has_normal_map, "
               "model.occlusion_map, model.has_occlusion_map, model.roughness_map, model.has_roughness_map)");
 }
 

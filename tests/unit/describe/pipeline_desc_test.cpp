@@ -67,6 +67,16 @@ TEST(PipelineDesc, QualityPresetsParseAndNameOnlyDeclaredSwitches) {
     d = errorsOf(base + "quality:\n  high: {switches: {dof: false}}\n");
     ASSERT_EQ(d.size(), 1u) << d.str();
     EXPECT_EQ(firstError(d), "p.pipeline.yaml:14:3: error: 'high' is the pipeline as the file says; name the other presets (low, ...)");
+    // Samples a pixel per target: only declared colour targets, only 1, 2, 4 or 8.
+    auto sampled = parsePipeline(document("p.pipeline.yaml", base + "quality:\n  low: {samples: {hdr: 2}}\n"));
+    ASSERT_TRUE(sampled) << sampled.diagnostics().str();
+    EXPECT_EQ(sampled->preset("low")->samples, (std::vector<std::pair<std::string, int>>{{"hdr", 2}}));
+    d = errorsOf(base + "quality:\n  low: {samples: {hrd: 1}}\n");
+    ASSERT_EQ(d.size(), 1u) << d.str();
+    EXPECT_EQ(firstError(d), "p.pipeline.yaml:14:3: error: quality preset 'low' sets the samples of 'hrd', which is not one of the pipeline's targets");
+    d = errorsOf(base + "quality:\n  low: {samples: {hdr: 3}}\n");
+    ASSERT_EQ(d.size(), 1u) << d.str();
+    EXPECT_EQ(firstError(d), "p.pipeline.yaml:14:24: error: samples must be 1, 2, 4 or 8");
 }
 
 TEST(PipelineDesc, PassNamingAnUnknownTarget) {
@@ -148,6 +158,9 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     EXPECT_TRUE(p->switchOn("dof"));
     EXPECT_FALSE(p->switchOn("fxaa"));
     ASSERT_NE(p->preset("low"), nullptr) << "the game's preset for software renderers";
+    EXPECT_EQ(p->target("hdr")->samples, 4) << "the scene target is multisampled by default";
+    ASSERT_EQ(p->preset("low")->samples.size(), 1u);
+    EXPECT_EQ(p->preset("low")->samples[0], (std::pair<std::string, int>{"hdr", 1}));
     const PassDesc& tonemap = p->passes[17];
     EXPECT_EQ(tonemap.effect, "data/effects/tonemap.effect.yaml");
     ASSERT_EQ(tonemap.parameters.size(), 1u);
@@ -155,7 +168,7 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     ASSERT_EQ(tonemap.axes.size(), 1u);
     EXPECT_EQ(tonemap.axes[0].name, "TONEMAP");
     EXPECT_EQ(tonemap.axes[0].value, "aces");
-    EXPECT_EQ(tonemap.axes[0].valuePos.line, 117);  // the line of "axes: {TONEMAP: aces}"
+    EXPECT_EQ(tonemap.axes[0].valuePos.line, 118);  // the line of "axes: {TONEMAP: aces}"
     const PassDesc& composite = p->passes[15];
     EXPECT_EQ(composite.enabledIf, "bloom");
     EXPECT_EQ(composite.bypass, "sceneColor");

@@ -83,6 +83,7 @@ struct QualityPreset {
     SourcePos pos;
     std::vector<std::pair<std::string, bool>> switches;
     std::vector<std::pair<std::string, std::vector<MaterialValue>>> effects;  // effect file -> values
+    std::vector<std::pair<std::string, int>> samples;                         // target -> samples a pixel
 };
 
 struct PipelineDesc {
