@@ -89,6 +89,13 @@ TEST_F(Antialiasing, MsaaGainsAtLeast6DbAndFxaaGainsOfEdgePsnrOverNoAa) {
                 edges.size(), none, four, four - none, fast, fast - none, psnr(plain, reference, interior), psnr(msaa, reference, interior),
                 psnr(fxaa, reference, interior));
     EXPECT_GE(four - none, 6.0);
+    // That is the default: the forward pipeline draws its scene target at the samples measured here (its 'high'
+    // quality; 'low', for software renderers, draws one).
+    auto forward = describe::loadPipeline("data/pipelines/forward.pipeline.yaml", roots());
+    ASSERT_TRUE(forward.ok()) << forward.diagnostics().str();
+    auto measured = describe::loadPipeline("tests/data/pipelines/hdr_msaa.pipeline.yaml", roots());
+    ASSERT_TRUE(measured.ok()) << measured.diagnostics().str();
+    EXPECT_EQ(forward->target("hdr")->samples, measured->target("hdr")->samples);
     // MSAA shades once a pixel: away from edges it is the plain image.
     EXPECT_GT(psnr(msaa, plain, interior), 45.0);
     // FXAA: better edges, and the flat interior left nearly alone.
