@@ -1,19 +1,20 @@
 schema: pipeline/1
-description: Shadow maps, opaque then transparent queues into HDR with 4x MSAA, fast bloom (mip chain), gather depth of field, tone mapping, FXAA (a switch, off by default).
+description: Shadow maps, opaque queue into HDR with 4x MSAA, ambient occlusion, transparent queue, fast bloom (mip chain), gather depth of field, tone mapping, FXAA (a switch, off by default).
 post_form: auto
-switches: {bloom: true, dof: true, fxaa: false}
-# `low`: what the game picks on a software renderer (llvmpipe): no MSAA, no depth of field, and the terrain
-# tessellated to 16-pixel edges on screen instead of by distance (docs/benchmarks.md has the frame times).
+switches: {bloom: true, dof: true, fxaa: false, ao: true}
+# `low`: what the game picks on a software renderer (llvmpipe): no MSAA, no depth of field, no ambient occlusion, no terrain
+# detail, and the terrain tessellated to 16-pixel edges on screen instead of by distance (docs/benchmarks.md has the frame times).
 quality:
   low:
     samples: {hdr: 1}
-    switches: {dof: false}
+    switches: {dof: false, ao: false}
     effects:
-      data/effects/terrain.effect.yaml: {tessMode: 1, tessEdgePixels: 16}
+      data/effects/terrain.effect.yaml: {tessMode: 1, tessEdgePixels: 16, detail: 0}
       data/effects/ocean.effect.yaml: {tessDistances: [6.0, 90.0, 1.0, 10.0]}
 targets:
   hdr: {format: rgba16f, scale: 1.0, depth: true, samples: 4}
   scene_depth: {format: depth, scale: 1.0}
+  ao: {format: rgba8, scale: 1.0}
   bright: {format: rgba16f, scale: 1.0}
   down1: {format: rgba16f, scale: 0.5}
   down2: {format: rgba16f, scale: 0.25}
@@ -33,6 +34,9 @@ passes:
   - {type: scene, name: opaque, queue: opaque, target: hdr, clear: [0.46, 0.62, 0.80, 1.0]}
   - {type: post, name: sky, effect: data/effects/sky.effect.yaml, output: hdr}
   - {type: copy, name: copy depth, from: hdr, target: scene_depth}
+  # Ambient occlusion of the opaque scene (not the water drawn after it), multiplied into hdr.
+  - {type: post, name: ambient occlusion, effect: data/effects/ao.effect.yaml, inputs: {sceneDepth: scene_depth}, output: ao, enabled_if: ao}
+  - {type: post, name: apply ambient occlusion, effect: data/effects/ao_apply.effect.yaml, inputs: {occlusion: ao}, output: hdr, enabled_if: ao}
   - {type: scene, name: transparent, queue: transparent, target: hdr}
   - type: post
     name: bloom threshold

@@ -21,8 +21,11 @@ TEST_F(Quality, LowChangesWhatItSaysAndHighGivesTheVeryFrameBack) {
     for (const render::RenderObject& o : r.objects())
         if (o.material->effect().path() == "data/effects/terrain.effect.yaml") terrain = o.material;
     ASSERT_NE(terrain, nullptr);
-    ASSERT_EQ(terrain->value("tessMode"), std::vector<float>{0.0f});
+    ASSERT_EQ(terrain->value("tessEdgePixels"), std::vector<float>{12.0f});
+    ASSERT_EQ(terrain->value("detail"), std::vector<float>{1.0f});
+    ASSERT_EQ(r.pipeline().target("hdr")->samples, 4);
     ASSERT_TRUE(r.pipeline().switchOn("dof"));
+    ASSERT_TRUE(r.pipeline().switchOn("ao"));
     const asset::ImageData high = frame();
     EXPECT_EQ(r.quality(), "high");
 
@@ -30,8 +33,11 @@ TEST_F(Quality, LowChangesWhatItSaysAndHighGivesTheVeryFrameBack) {
     EXPECT_TRUE(d.empty()) << d.str();
     EXPECT_EQ(r.quality(), "low");
     EXPECT_FALSE(r.pipeline().switchOn("dof"));
+    EXPECT_FALSE(r.pipeline().switchOn("ao"));
+    EXPECT_EQ(r.pipeline().target("hdr")->samples, 1);
     EXPECT_EQ(terrain->value("tessMode"), std::vector<float>{1.0f});
     EXPECT_EQ(terrain->value("tessEdgePixels"), std::vector<float>{16.0f});
+    EXPECT_EQ(terrain->value("detail"), std::vector<float>{0.0f});
     const asset::ImageData low = frame();
     EXPECT_NE(low.bytes, high.bytes);
 
@@ -41,7 +47,9 @@ TEST_F(Quality, LowChangesWhatItSaysAndHighGivesTheVeryFrameBack) {
 
     EXPECT_TRUE(r.setQuality("high").empty());
     EXPECT_TRUE(r.pipeline().switchOn("dof"));
-    EXPECT_EQ(terrain->value("tessMode"), std::vector<float>{0.0f});
+    EXPECT_EQ(r.pipeline().target("hdr")->samples, 4);
+    EXPECT_EQ(terrain->value("tessEdgePixels"), std::vector<float>{12.0f});
+    EXPECT_EQ(terrain->value("detail"), std::vector<float>{1.0f});
     EXPECT_EQ(frame().bytes, high.bytes) << "high must be the files' own frame again";
 }
 

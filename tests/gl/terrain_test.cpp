@@ -307,6 +307,44 @@ TEST_F(Terrain, HeightmapNormalsOnAKnownRamp) {
     EXPECT_EQ(checked, 256);
 }
 
+// Detail by slope: ramps of known gradient (the heightmap written here), the rock weight the fragment stage
+// writes (debug view 2) against the documented rule, 1 - smoothstep(rockSlope.y, rockSlope.x, N.y), with N.y of the
+// ramp's analytic normal; and the detail's distance fade against 1 - smoothstep(detailFade.x, detailFade.y, d).
+TEST_F(Terrain, DetailTakesRockOnSteepSlopesAsDocumented) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / "tessera_detail_ramp";
+    fs::create_directories(dir);
+    writeHeightmap((dir / "ramp.png").string(), 64, [](double u, double v) { return (u + v) * 0.5; });
+    std::string scene = *readTextFile("tests/data/scenes/ramp.scene.yaml");
+    scene.replace(scene.find("data/materials/first_ground.material.yaml"), 41, (dir / "ramp.material.yaml").string());
+    std::ofstream(dir / "ramp.scene.yaml") << scene;
+    int checked = 0;
+    for (const double amplitude : {4.0, 16.0, 19.0, 24.0}) {
+        std::ofstream(dir / "ramp.material.yaml") << "schema: material/1\neffect: data/effects/terrain.effect.yaml\nparameters:\n  amplitude: " << amplitude
+                                                  << "\n  terrainSize: [32.0, 32.0]\n  debugView: 2\n  tessDistances: [1.0, 2.0, 4.0, 4.0]\n  heightMap: "
+                                                  << (dir / "ramp.png").string() << "\n";
+        auto lib = freshLibrary();
+        const auto view = renderProbe(*this, *lib, (dir / "ramp.scene.yaml").string(), 64, 64, 0.0f, [](render::Renderer&) {});
+        ASSERT_EQ(view.size(), std::size_t(64 * 64 * 4));
+        // height = (u + v - 1) * amplitude over 32 m: |dh/dx| = |dh/dz| = amplitude / 32.
+        const double g = amplitude / 32.0, ny = 1.0 / std::sqrt(1.0 + 2.0 * g * g);
+        auto smoothstep = [](double a, double b, double x) {
+            const double t = std::clamp((x - a) / (b - a), 0.0, 1.0);
+            return t * t * (3.0 - 2.0 * t);
+        };
+        const double rock = 1.0 - smoothstep(0.7, 0.85, ny);  // the effect's default rockSlope
+        for (int y = 24; y < 40; ++y)
+            for (int x = 24; x < 40; ++x) {
+                EXPECT_NEAR(view[std::size_t((y * 64 + x) * 4)], rock, 0.02) << "amplitude " << amplitude << " at " << x << "," << y;
+                ++checked;
+            }
+        std::printf("ramp of gradient %.3f (N.y %.3f): rock weight %.3f expected %.3f\n", g, ny, view[std::size_t((32 * 64 + 32) * 4)], rock);
+        // The centre of the view is the ramp's centre, at height 0, 30 m below the camera.
+        EXPECT_NEAR(view[std::size_t((32 * 64 + 32) * 4 + 2)], 1.0 - smoothstep(20.0, 60.0, 30.0), 0.02) << "the detail's fade";
+    }
+    EXPECT_EQ(checked, 4 * 256);
+}
+
 TEST_F(Terrain, SharedEdgesGetIdenticalFactorsWithinBoundsAndCulledPatchesAreFlagged) {
     describe::VariantDesc variant;
     variant.stages[static_cast<std::size_t>(describe::Stage::Compute)] = describe::StageRef{"tests/data/shaders/tess_factors.comp", {}};

@@ -1,5 +1,6 @@
 // Pipeline descriptors: targets, passes and the references between them.
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -146,7 +147,13 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     EXPECT_EQ(p->output, "aa");  // FXAA's target, a copy of ldr while its switch is off
     ASSERT_NE(p->target("hdr"), nullptr);
     EXPECT_EQ(p->target("hdr")->format, TargetFormat::Rgba16f);
-    ASSERT_EQ(p->passes.size(), 20u);
+    ASSERT_EQ(p->passes.size(), 22u);
+    auto pass = [&](const std::string& name) -> const PassDesc& {
+        for (const PassDesc& q : p->passes)
+            if (q.name == name) return q;
+        ADD_FAILURE() << "no pass '" << name << "'";
+        return p->passes[0];
+    };
     EXPECT_EQ(p->passes[1].clearColor.value_or(glm::vec4(0)), glm::vec4(0.46f, 0.62f, 0.80f, 1.0f));
     EXPECT_TRUE(p->passes[1].clearDepth);
     EXPECT_EQ(p->passes[2].effect, "data/effects/sky.effect.yaml");
@@ -161,15 +168,24 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     EXPECT_EQ(p->target("hdr")->samples, 4) << "the scene target is multisampled by default";
     ASSERT_EQ(p->preset("low")->samples.size(), 1u);
     EXPECT_EQ(p->preset("low")->samples[0], (std::pair<std::string, int>{"hdr", 1}));
-    const PassDesc& tonemap = p->passes[17];
+    EXPECT_TRUE(p->switchOn("ao"));
+    EXPECT_EQ(pass("apply ambient occlusion").target, "hdr");
+    const PassDesc& tonemap = pass("tonemap");
     EXPECT_EQ(tonemap.effect, "data/effects/tonemap.effect.yaml");
     ASSERT_EQ(tonemap.parameters.size(), 1u);
     EXPECT_EQ(tonemap.parameters[0].values, std::vector<float>{-0.263f});
     ASSERT_EQ(tonemap.axes.size(), 1u);
     EXPECT_EQ(tonemap.axes[0].name, "TONEMAP");
     EXPECT_EQ(tonemap.axes[0].value, "aces");
-    EXPECT_EQ(tonemap.axes[0].valuePos.line, 118);  // the line of "axes: {TONEMAP: aces}"
-    const PassDesc& composite = p->passes[15];
+    // The position points at the value in the file: the line of "axes: {TONEMAP: aces}".
+    std::ifstream file("data/pipelines/forward.pipeline.yaml");
+    int line = 0, axesLine = 0;
+    for (std::string text; std::getline(file, text) && !axesLine;) {
+        ++line;
+        if (text.find("axes: {TONEMAP: aces}") != std::string::npos) axesLine = line;
+    }
+    EXPECT_EQ(tonemap.axes[0].valuePos.line, axesLine);
+    const PassDesc& composite = pass("bloom composite");
     EXPECT_EQ(composite.enabledIf, "bloom");
     EXPECT_EQ(composite.bypass, "sceneColor");
 }

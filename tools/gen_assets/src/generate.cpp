@@ -56,6 +56,12 @@ void addTextures(std::vector<GeneratedFile>& files) {
              "Colour keyed to `island_height.png` and its slope: darker sand under water, beach at the waterline, grass, "
              "rock on steep slopes and above 0.7, pale bare rock on the peaks (no snow).");
 
+    const SurfaceTextures detail = generateTerrainDetail(256);
+    addImage(files, "textures/terrain_detail.png", detail.color,
+             "Tiling terrain detail, one material per channel around 0.5 (the terrain multiplies its colour by twice it): R grass "
+             "clumps and blades, G cracked rock, B rippled sand.");
+    addImage(files, "textures/terrain_detail_normal.png", detail.normal, "Tangent-space normal map of the rock detail's relief (tiles).");
+
     const BrickTextures brick = generateBrick(256);
     addImage(files, "textures/brick_color.png", brick.color,
              "Running-bond brick wall (8 courses of 4 bricks, tiles seamlessly), per-brick tint, a few darker burnt bricks, grey mortar.");

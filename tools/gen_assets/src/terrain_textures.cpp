@@ -84,4 +84,31 @@ asset::ImageData generateIslandColor(const asset::ImageData& height) {
     return image;
 }
 
+SurfaceTextures generateTerrainDetail(int size) {
+    SurfaceTextures out;
+    out.color = asset::ImageData::allocate(size, size, 3, asset::PixelType::U8);
+    std::vector<float> rockHeight(static_cast<std::size_t>(size * size));
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const float u = (static_cast<float>(x) + 0.5f) / static_cast<float>(size);
+            const float v = (static_cast<float>(y) + 0.5f) / static_cast<float>(size);
+            // Grass: clumps and blades (fine noise over broad patches).
+            const float grass = 0.5f + 0.22f * fractalNoise(u, v, {16, 16}, 3, kIslandSeed + 20) + 0.16f * fractalNoise(u, v, {64, 64}, 2, kIslandSeed + 21);
+            // Rock: ridged noise gives cracks between faces.
+            const float ridged = 1.0f - std::fabs(fractalNoise(u, v, {6, 6}, 5, kIslandSeed + 22));
+            const float cracks = std::pow(ridged, 3.0f);
+            const float rock = 0.30f + 0.45f * cracks + 0.10f * fractalNoise(u, v, {32, 32}, 2, kIslandSeed + 23);
+            rockHeight[static_cast<std::size_t>(y * size + x)] = 0.6f * cracks + 0.08f * fractalNoise(u, v, {32, 32}, 2, kIslandSeed + 23);
+            // Sand: wind ripples bent by noise, and grain.
+            const float warp = 0.6f * fractalNoise(u, v, {4, 4}, 2, kIslandSeed + 24);
+            const float ripples = std::sin((v * 24.0f + warp) * 6.28318530718f);
+            const float sand = 0.5f + 0.10f * ripples + 0.12f * fractalNoise(u, v, {64, 64}, 2, kIslandSeed + 25);
+            out.color.setSample(x, y, 0, std::clamp(grass, 0.0f, 1.0f));
+            out.color.setSample(x, y, 1, std::clamp(rock, 0.0f, 1.0f));
+            out.color.setSample(x, y, 2, std::clamp(sand, 0.0f, 1.0f));
+        }
+    out.normal = normalMapFromHeight(rockHeight, size, 4.0f);
+    return out;
+}
+
 }  // namespace tessera::gen_assets

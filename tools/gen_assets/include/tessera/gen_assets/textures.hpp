@@ -39,6 +39,10 @@ struct SurfaceTextures {
 [[nodiscard]] SurfaceTextures generateMetal(int size);
 // Wood: growth rings running along U, wobbling, with fine grain.
 [[nodiscard]] SurfaceTextures generateWood(int size);
+// Tiling detail for the terrain, one material per channel around a mean of about 0.5 (the terrain multiplies
+// its colour by twice the value): R grass clumps and blades, G cracked rock, B rippled sand; the normal map is
+// the rock's relief.
+[[nodiscard]] SurfaceTextures generateTerrainDetail(int size);
 // Limestone ashlar for the temple: courses of blocks with chipped edges and a rough face.
 [[nodiscard]] SurfaceTextures generateStone(int size);
 // Golden baked dough with darker swirl grooves that follow the pastry mesh's ridges (see pastry.hpp).

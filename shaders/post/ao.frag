@@ -1,0 +1,2 @@
+#include "ao.glsl"
+#include "tessera/post_fragment.glsl"
