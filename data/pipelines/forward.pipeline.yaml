@@ -10,7 +10,7 @@ quality:
     switches: {dof: false, ao: false}
     effects:
       data/effects/terrain.effect.yaml: {tessMode: 1, tessEdgePixels: 16, detail: 0}
-      data/effects/ocean.effect.yaml: {tessDistances: [6.0, 90.0, 1.0, 10.0]}
+      data/effects/ocean.effect.yaml: {tessDistances: [6.0, 90.0, 1.0, 10.0], waveCount: 3}
 targets:
   hdr: {format: rgba16f, scale: 1.0, depth: true, samples: 4}
   scene_depth: {format: depth, scale: 1.0}
