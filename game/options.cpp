@@ -9,7 +9,7 @@ namespace {
 void usage() {
     std::fprintf(stderr,
                  "usage: tessera [SCENE | MODEL] [--size WxH] [--no-vsync] [--no-panels] [--no-watch] [--root DIR] [--allow-root DIR]...\n"
-                 "               [--material FILE] [--select OBJECT] [--ui-scale S] [--quality high|low|auto] [--camera N]\n"
+                 "               [--material FILE] [--select OBJECT] [--ui-scale S] [--quality high|medium|low|auto] [--camera N]\n"
                  "               [--screenshot FILE.png [--frames N]]\n"
                  "  SCENE defaults to data/scenes/temple.scene.yaml. A MODEL (.gltf, .glb, .obj, ...) is viewed under the\n"
                  "  default sky and sun with its first camera (--camera N: its camera N) or one framing it. In the window: right mouse to look, WASD to move,\n"

@@ -5,6 +5,10 @@ switches: {bloom: true, dof: true, fxaa: false, ao: true}
 # `low`: what the game picks on a software renderer (llvmpipe): no MSAA, no depth of field, no ambient occlusion, no terrain
 # detail, and the terrain tessellated to 16-pixel edges on screen instead of by distance (docs/benchmarks.md has the frame times).
 quality:
+  # `medium`: FXAA instead of MSAA, for GPUs with little raster hardware (MSAA 4x cost the temple 8.5 ms on an H100).
+  medium:
+    samples: {hdr: 1}
+    switches: {fxaa: true}
   low:
     samples: {hdr: 1}
     switches: {dof: false, ao: false}

@@ -45,7 +45,17 @@ TEST_F(Quality, LowChangesWhatItSaysAndHighGivesTheVeryFrameBack) {
     EXPECT_EQ(r.quality(), "low") << "an unknown preset changes nothing";
     EXPECT_EQ(frame().bytes, low.bytes);
 
+    // medium: FXAA instead of MSAA, nothing else.
+    EXPECT_TRUE(r.setQuality("medium").empty());
+    EXPECT_EQ(r.pipeline().target("hdr")->samples, 1);
+    EXPECT_TRUE(r.pipeline().switchOn("fxaa"));
+    EXPECT_TRUE(r.pipeline().switchOn("dof"));
+    EXPECT_TRUE(r.pipeline().switchOn("ao"));
+    EXPECT_EQ(terrain->value("detail"), std::vector<float>{1.0f});
+    EXPECT_NE(frame().bytes, high.bytes);
+
     EXPECT_TRUE(r.setQuality("high").empty());
+    EXPECT_FALSE(r.pipeline().switchOn("fxaa"));
     EXPECT_TRUE(r.pipeline().switchOn("dof"));
     EXPECT_EQ(r.pipeline().target("hdr")->samples, 4);
     EXPECT_EQ(terrain->value("tessEdgePixels"), std::vector<float>{12.0f});

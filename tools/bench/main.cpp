@@ -383,6 +383,15 @@ int main(int argc, char** argv) {
     if (o.load) return measureLoad(*headless, o, logger);
     std::vector<RunResult> results;
     if (o.compareValues.empty()) o.compareValues.push_back("");
+    // On NVIDIA (H100, session 11) the first run in a process measured its opaque pass 4-6 ms slow whatever the
+    // configuration, even after 40 warm-up frames, and the same configuration again was not: one priming run of the
+    // first configuration, not reported. llvmpipe showed no such effect and is slow enough to skip it.
+    const bool prime = !headless->device.llvmpipe;
+    if (prime) {
+        auto sets = o.sets;
+        if (!o.compareKey.empty()) sets.emplace_back(o.compareKey, o.compareValues.front());
+        if (!run(*headless->library, *headless->state, o, sets, "priming run", logger)) return 1;
+    }
     for (const std::string& value : o.compareValues) {
         auto sets = o.sets;
         if (!o.compareKey.empty()) sets.emplace_back(o.compareKey, value);
@@ -391,10 +400,10 @@ int main(int argc, char** argv) {
         if (!r) return 1;
         results.push_back(*r);
     }
-    std::printf("device: %s | %s | %s (%s)\nscene: %s at %dx%d, %d warm-up + %d measured frames (wall with glFinish per pass; GPU from GL_TIME_ELAPSED%s)\n",
+    std::printf("device: %s | %s | %s (%s)\nscene: %s at %dx%d, %d warm-up + %d measured frames (wall with glFinish per pass; GPU from GL_TIME_ELAPSED%s)%s\n",
                 headless->device.vendor.c_str(), headless->device.renderer.c_str(), headless->device.version.c_str(),
                 headless->context->description().c_str(), o.scene.c_str(), o.width, o.height, o.warmup, o.frames,
-                headless->device.llvmpipe ? ", meaningless on llvmpipe" : "");
+                headless->device.llvmpipe ? ", meaningless on llvmpipe" : "", prime ? "; after one unreported priming run of the first configuration" : "");
     nlohmann::json out = {{"device", headless->device.renderer}, {"vendor", headless->device.vendor}, {"version", headless->device.version},
                           {"scene", o.scene}, {"width", o.width}, {"height", o.height}, {"frames", o.frames}, {"runs", nlohmann::json::array()}};
     for (const RunResult& r : results) {

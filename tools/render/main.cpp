@@ -1,6 +1,6 @@
 // tessera_render: renders a scene file, or a model file (.gltf, .glb, .obj, ...) under the default sky, headless to a PNG.
 //   tessera_render FILE --out x.png --size WxH [--time T] [--camera N] [--backend auto|osmesa|egl] [--stats] [--root DIR] [--switch NAME=on|off]...
-//                  [--quality high|low|auto]   (a pipeline quality preset; auto: low on a software renderer; default high)
+//                  [--quality high|medium|low|auto]   (a pipeline quality preset; auto: low on a software renderer; default high)
 //                  [--werror]   (any warning - load, shader compile, render - fails the run and writes nothing)
 #include <chrono>
 #include <cstdio>
@@ -18,7 +18,7 @@ using namespace tessera;
 namespace {
 int usage() {
     std::fprintf(stderr,
-                 "usage: tessera_render SCENE|MODEL --out FILE.png [--size WxH] [--time T] [--camera N] [--backend auto|osmesa|egl] [--stats] [--root DIR] [--allow-root DIR]... [--switch NAME=on|off]... [--quality high|low|auto] [--werror]\n"
+                 "usage: tessera_render SCENE|MODEL --out FILE.png [--size WxH] [--time T] [--camera N] [--backend auto|osmesa|egl] [--stats] [--root DIR] [--allow-root DIR]... [--switch NAME=on|off]... [--quality high|medium|low|auto] [--werror]\n"
                  "  MODEL (.gltf, .glb, .obj, ...): viewed under the default sky and sun with its first camera, its camera N, or one framing it\n");
     return 2;
 }
