@@ -5,7 +5,7 @@ switches: {bloom: true, dof: true, fxaa: false, ao: true}
 # `low`: what the game picks on a software renderer (llvmpipe): no MSAA, no depth of field, no ambient occlusion, no terrain
 # detail, and the terrain tessellated to 16-pixel edges on screen instead of by distance (docs/benchmarks.md has the frame times).
 quality:
-  # `medium`: FXAA instead of MSAA, for GPUs with little raster hardware (MSAA 4x cost the temple 8.5 ms on an H100).
+  # `medium`: FXAA instead of MSAA, for GPUs with little raster hardware (MSAA 4x costs the temple 2.9 of 6.7 ms on an H100).
   medium:
     samples: {hdr: 1}
     switches: {fxaa: true}
