@@ -30,5 +30,5 @@ parameters:
   smoothPerSample: {type: bool, default: false, define: SMOOTH_PER_SAMPLE, description: "the seed's method: smooth per vertex and pixel (slow; for comparison)"}
   heightMap:      {type: texture2d, default: black, sampler: {filter: linear, wrap: clamp}, smoothing: {enabled: smoothing, radius: smoothRadius}}
   colorMap:       {type: texture2d, default: white, srgb: true, sampler: {filter: trilinear, wrap: clamp}}
-  detailMap:      {type: texture2d, default: data/textures/terrain_detail.png, sampler: {filter: trilinear, wrap: repeat}}
-  detailNormalMap: {type: texture2d, default: data/textures/terrain_detail_normal.png, sampler: {filter: trilinear, wrap: repeat}}
+  detailMap:      {type: texture2d, default: data/textures/terrain_detail.png, sampler: {filter: trilinear, wrap: repeat}, used_when: detail}
+  detailNormalMap: {type: texture2d, default: data/textures/terrain_detail_normal.png, sampler: {filter: trilinear, wrap: repeat}, used_when: detail}
