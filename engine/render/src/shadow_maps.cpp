@@ -4,7 +4,6 @@
 #include <cmath>
 #include <unordered_map>
 
-
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "tessera/core/hash.hpp"

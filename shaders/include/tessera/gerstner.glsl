@@ -23,21 +23,6 @@ vec3 tessera_gerstnerPosition(vec2 xz, float t, vec4 waves[TESSERA_MAX_WAVES], v
     return p;
 }
 
-// Exact: the cross product of the exact partial derivatives of the summed position at grid point xz.
-vec3 tessera_gerstnerNormal(vec2 xz, float t, vec4 waves[TESSERA_MAX_WAVES], vec4 shapes[TESSERA_MAX_WAVES], int count) {
-    vec3 dx = vec3(1.0, 0.0, 0.0), dz = vec3(0.0, 0.0, 1.0);
-    for (int i = 0; i < count; ++i) {
-        if (!tessera_waveIsOn(waves[i])) continue;
-        vec2 D = normalize(waves[i].xy);
-        float A = waves[i].z, w = TESSERA_TAU / waves[i].w, Q = shapes[i].x, phi = shapes[i].y * w;
-        float theta = w * dot(D, xz) + phi * t;
-        float s = sin(theta), c = cos(theta);
-        dx += vec3(-Q * A * D.x * w * D.x * s, A * w * D.x * c, -Q * A * D.y * w * D.x * s);
-        dz += vec3(-Q * A * D.x * w * D.y * s, A * w * D.y * c, -Q * A * D.y * w * D.y * s);
-    }
-    return normalize(cross(dz, dx));
-}
-
 // The seed's closed form, evaluated at the displaced point P as the coursework did (kept for comparison:
 // it drops the cross terms between waves).
 vec3 tessera_gerstnerSeedNormal(vec3 P, float t, vec4 waves[TESSERA_MAX_WAVES], vec4 shapes[TESSERA_MAX_WAVES], int count) {
@@ -64,7 +49,8 @@ void tessera_gerstnerFade(inout vec4 waves[TESSERA_MAX_WAVES], int count, float 
         if (tessera_waveIsOn(waves[i])) waves[i].z *= 1.0 - smoothstep(fade.x, fade.y, distance / waves[i].w);
 }
 
-// What a pixel sees of the water at grid point xz: the normal, the Jacobian of the horizontal displacement
+// What a pixel sees of the water at grid point xz: the normal (with footprint 0 the exact one: the cross product of
+// the exact partial derivatives of the summed position, as scene::gerstnerNormal computes it on the CPU), the Jacobian of the horizontal displacement
 // (1 on still water; below 1 where the surface bunches towards a crest, 0 where it would fold: foam) and the
 // slope variance of the waves too short for the pixel. `footprint` is the grid distance one pixel spans (0: every
 // wave kept): a wave fades out between 4 and 2 pixels per wavelength, and what it took away, (A w)^2 / 2 per wave,
