@@ -30,6 +30,7 @@ targets:
   up3: {format: rgba16f, scale: 0.125}
   up4: {format: rgba16f, scale: 0.0625}
   bloomed: {format: rgba16f, scale: 1.0}
+  dof_half: {format: rgba16f, scale: 0.5}
   dof: {format: rgba16f, scale: 1.0}
   ldr: {format: rgba8, scale: 1.0}
   aa: {format: rgba8, scale: 1.0}
@@ -111,10 +112,18 @@ passes:
     parameters: {intensity: 0.6}
     enabled_if: bloom
     bypass: sceneColor
+  # Depth of field: the gather at half resolution, then composited over the sharp image at full resolution
+  # (data/effects/dof_gather.effect.yaml is the one-pass full-resolution form, tests/data/pipelines/dof_probe the reference).
   - type: post
     name: depth of field
-    effect: data/effects/dof_gather.effect.yaml
+    effect: data/effects/dof_half.effect.yaml
     inputs: {sceneColor: bloomed, sceneDepth: hdr.depth}
+    output: dof_half
+    enabled_if: dof
+  - type: post
+    name: depth of field composite
+    effect: data/effects/dof_composite.effect.yaml
+    inputs: {sceneColor: bloomed, sceneDepth: hdr.depth, blurred: dof_half}
     output: dof
     enabled_if: dof
     bypass: sceneColor

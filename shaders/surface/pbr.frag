@@ -30,13 +30,13 @@ vec3 perturbedNormal(vec3 N, vec3 mapped, float scale) {
 
 void main() {
     vec4 base = tessera_pbrBaseColor();
-    tessera_pbrAlphaTest(base.a);
+    const float coverage = tessera_pbrMaskCoverage(base.a);
 #if UNLIT
     // KHR_materials_unlit: the base colour is the output, untouched by lights, environment or emission.
 #if ALPHA_MODE == ALPHA_MODE_BLEND
     fragColor = base;
 #else
-    fragColor = vec4(base.rgb, 1.0);
+    fragColor = vec4(base.rgb, coverage);
 #endif
     return;
 #endif
@@ -87,6 +87,6 @@ void main() {
 #if ALPHA_MODE == ALPHA_MODE_BLEND
     fragColor = vec4(color, base.a);  // with the material's `state: {blend: alpha}`
 #else
-    fragColor = vec4(color, 1.0);
+    fragColor = vec4(color, coverage);
 #endif
 }

@@ -147,11 +147,15 @@ TEST_F(Post, DepthOfFieldKeepsTheFocusPlaneAndBlursTheOthers) {
 // A f |z - S| / (z (S - f)) with A = f / N; its radius in pixels is that over the sensor's height times the image's.
 // A disc of radius r blurs an edge into the share of the disc on one side of a line: the profile's 10-90% width
 // is 2 x r, where x solves the segment area (acos(x) - x sqrt(1 - x^2)) / pi = 0.1. The gather samples the
-// disc by a spiral of taps, so the width is compared within 20%.
-TEST_F(Post, DepthOfFieldBlursAnEdgeByTheThinLensCircleOfConfusion) {
+// disc by a spiral of taps, so the width is compared within 20%. Both forms: the full-resolution gather, and the
+// default half-resolution gather with its composite.
+class PostLens : public Post, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(PostLens, DepthOfFieldBlursAnEdgeByTheThinLensCircleOfConfusion) {
     const int w = 320, h = 180;
-    const Frame blurred = renderTarget("tests/data/scenes/dof_lens.scene.yaml", "dof", w, h);
-    const Frame sharp = renderTarget("tests/data/scenes/dof_lens.scene.yaml", "dof", w, h, [](render::Renderer& r) { r.scene().camera.aperture = 64.0f; });
+    const std::string scene = GetParam();
+    const Frame blurred = renderTarget(scene, "dof", w, h);
+    const Frame sharp = renderTarget(scene, "dof", w, h, [](render::Renderer& r) { r.scene().camera.aperture = 64.0f; });
     const double f = 0.5 * 0.024 / std::tan(10.0 * 3.14159265358979 / 180.0), N = 0.5, S = 5.0, z = 20.0;
     const double diameterOnSensor = (f / N) * f * std::abs(z - S) / (z * (S - f));
     const double radius = 0.5 * diameterOnSensor / 0.024 * h;
@@ -176,13 +180,16 @@ TEST_F(Post, DepthOfFieldBlursAnEdgeByTheThinLensCircleOfConfusion) {
         return total / 60.0;
     };
     const double measured = width1090(blurred), sharpWidth = width1090(sharp);
-    std::printf("thin lens: circle of confusion radius %.2f px, 10-90%% edge width expected %.2f px, measured %.2f px (at f/64: %.2f px)\n", radius,
+    std::printf("%s thin lens: circle of confusion radius %.2f px, 10-90%% edge width expected %.2f px, measured %.2f px (at f/64: %.2f px)\n", scene.c_str(), radius,
                 expectedWidth, measured, sharpWidth);
     EXPECT_GT(radius, 4.0);  // a blur worth measuring, inside the effect's 16 px limit set by the probe pipeline
     EXPECT_LT(radius, 15.0);
     EXPECT_NEAR(measured, expectedWidth, 0.2 * expectedWidth);
     EXPECT_LT(sharpWidth, 1.0);
 }
+
+INSTANTIATE_TEST_SUITE_P(Forms, PostLens, ::testing::Values("tests/data/scenes/dof_lens.scene.yaml", "tests/data/scenes/dof_lens_half.scene.yaml"),
+                         [](const auto& info) { return std::string(info.index == 0 ? "FullResolution" : "HalfResolution"); });
 
 TEST_F(Post, TempleWithBloomAndDepthOfFieldMatchesGolden) {
     const asset::ImageData image = renderScene("data/scenes/temple.scene.yaml", 320, 180);

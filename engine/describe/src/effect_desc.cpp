@@ -213,6 +213,8 @@ Result<VariantDesc> resolveVariant(const EffectDesc& effect, PassKind pass) {
     }
     // Geometry past the far plane is drawn: tessellated effects must not cull their patches by it.
     if (v.state.depthClamp) v.defines.push_back({"TESSERA_DEPTH_CLAMP", "1", {}});
+    // Its alpha is the share of samples covered (also defined by a material whose `state:` turns it on).
+    if (v.state.alphaToCoverage && pass == PassKind::Forward) v.defines.push_back({"TESSERA_ALPHA_TO_COVERAGE", "1", {}});
     return v;
 }
 

@@ -40,6 +40,9 @@ Result<std::unique_ptr<Material>> Material::create(const MaterialDesc& desc, Eff
     for (std::size_t i = 0; i < params.size(); ++i)
         m->mTexturePos[i] = values[i].valuePos.known() ? values[i].valuePos : values[i].pos.known() ? values[i].pos : params[i].pos;
     for (const Define& s : desc.switches) m->mSwitches.push_back(s);
+    // The shader must know whether its alpha becomes coverage (masked glTF materials): as the effect's own state does.
+    if (desc.state && desc.state->alphaToCoverage && *desc.state->alphaToCoverage && !effect.desc().state.alphaToCoverage)
+        m->mSwitches.push_back({"TESSERA_ALPHA_TO_COVERAGE", "1", desc.pos});
     for (std::size_t i = 0; i < params.size(); ++i)
         if (isTexture(params[i].type)) m->refreshTexture(i, d);
     m->mBlockData.assign(static_cast<std::size_t>(effect.materialBlockSize()), 0);

@@ -112,6 +112,8 @@ Result<Material*> Library::gltfMaterial(const std::string& key, const asset::Mod
     resolveAxisChoices(axes, (*fx)->desc(), kModelEffect, desc.switches, d);
     RenderStateOverride state;
     if (m.doubleSided) state.cull = CullMode::None;
+    // Mask: the cut-out edge is anti-aliased on a multisampled target (shaders/include/tessera/pbr_inputs.glsl).
+    if (m.alphaMode == asset::AlphaMode::Mask) state.alphaToCoverage = true;
     if (m.alphaMode == asset::AlphaMode::Blend) {
         state.blend = BlendMode::Alpha;
         state.depthWrite = false;

@@ -280,7 +280,8 @@ void checkContract(const EffectDesc& effect, const CompiledProgram& program, Dia
         return SourcePos{};
     };
     for (const UniformInfo& u : api.uniforms) {
-        if (startsWith(u.name, "tessera_")) continue;
+        // The engine's own, and built-ins a driver lists as uniforms (Mesa: gl_NumSamples).
+        if (startsWith(u.name, "tessera_") || startsWith(u.name, "gl_")) continue;
         const bool inMaterial = material && u.blockIndex == material->index;
         if (u.blockIndex >= 0 && !inMaterial) {
             bool engine = false;

@@ -30,4 +30,22 @@ void tessera_pbrAlphaTest(float alpha) {
     if (alpha < alphaCutoff) discard;
 #endif
 }
+
+// Mask mode in the forward pass. With alpha_to_coverage in the draw state (TESSERA_ALPHA_TO_COVERAGE: glTF's MASK
+// materials have it) on a multisampled target, the alpha sharpened to a one-pixel ramp around the cutoff (its distance from the cutoff in pixels, by the screen gradient) is the
+// share of samples covered, so a cut-out edge is anti-aliased as a silhouette is. On one sample, or without it, the
+// alpha test of the other passes. Returns the alpha to write.
+float tessera_pbrMaskCoverage(float alpha) {
+#if ALPHA_MODE == ALPHA_MODE_MASK
+#if defined(TESSERA_ALPHA_TO_COVERAGE)
+    if (gl_NumSamples > 1) {
+        float coverage = clamp((alpha - alphaCutoff) / max(length(vec2(dFdx(alpha), dFdy(alpha))), 1e-4) + 0.5, 0.0, 1.0);
+        if (coverage <= 0.0) discard;
+        return coverage;
+    }
+#endif
+    if (alpha < alphaCutoff) discard;
+#endif
+    return 1.0;
+}
 #endif

@@ -147,7 +147,7 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     EXPECT_EQ(p->output, "aa");  // FXAA's target, a copy of ldr while its switch is off
     ASSERT_NE(p->target("hdr"), nullptr);
     EXPECT_EQ(p->target("hdr")->format, TargetFormat::Rgba16f);
-    ASSERT_EQ(p->passes.size(), 22u);
+    ASSERT_EQ(p->passes.size(), 23u);
     auto pass = [&](const std::string& name) -> const PassDesc& {
         for (const PassDesc& q : p->passes)
             if (q.name == name) return q;
@@ -170,6 +170,10 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     EXPECT_EQ(p->preset("low")->samples[0], (std::pair<std::string, int>{"hdr", 1}));
     EXPECT_TRUE(p->switchOn("ao"));
     EXPECT_EQ(pass("apply ambient occlusion").target, "hdr");
+    EXPECT_EQ(pass("depth of field").effect, "data/effects/dof_half.effect.yaml") << "the half-resolution gather is the default";
+    EXPECT_EQ(pass("depth of field").target, "dof_half");
+    EXPECT_EQ(p->target("dof_half")->scale, 0.5f);
+    EXPECT_EQ(pass("depth of field composite").target, "dof");
     const PassDesc& tonemap = pass("tonemap");
     EXPECT_EQ(tonemap.effect, "data/effects/tonemap.effect.yaml");
     ASSERT_EQ(tonemap.parameters.size(), 1u);

@@ -1,0 +1,2 @@
+#include "dof_composite.glsl"
+#include "tessera/post_fragment.glsl"

@@ -1,0 +1,2 @@
+#include "dof_half.glsl"
+#include "tessera/post_compute.glsl"
