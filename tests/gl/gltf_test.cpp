@@ -472,7 +472,7 @@ TEST_F(Gltf, HotReloadOfTheModelItsBufferAndItsTexture) {
 }
 
 // glTF material features that land on the PBR effect's axes and state: unlit (the base colour is the
-// output), alpha blend (transparent queue, no shadow), double-sided (no culling).
+// output), alpha blend (transparent queue, no shadow), double-sided (no culling), mask (alpha-to-coverage).
 TEST_F(Gltf, UnlitBlendAndDoubleSidedMaterials) {
     const fs::path dir = folder() / "extensions";
     fs::create_directories(dir);
@@ -522,6 +522,27 @@ TEST_F(Gltf, UnlitBlendAndDoubleSidedMaterials) {
     EXPECT_NEAR(p[0], 0.8f, 1e-3f);
     EXPECT_NEAR(p[1], 0.4f, 1e-3f);
     EXPECT_NEAR(p[2], 0.2f, 1e-3f);
+    // Mask: opaque queue, alpha-to-coverage in the forward pass (its edges under MSAA: the Antialiasing tests),
+    // none in the shadow pass, which runs the alpha test.
+    for (auto& m : gltf["materials"])
+        if (m["name"] == "Iron") m["alphaMode"] = "MASK";
+    std::ofstream(dir / "mask.gltf") << gltf.dump();
+    const std::string maskScene = scene("mask", (dir / "mask.gltf").string(), {0, 0, 3.0f}, {0, 0, 0}, 30.0f, "tests/data/pipelines/hdr_msaa.pipeline.yaml");
+    auto masked = render::Renderer::create(*lib, state(), maskScene, logger());
+    ASSERT_TRUE(masked) << masked.diagnostics().str();
+    int checked = 0;
+    for (const render::RenderObject& o : (*masked)->objects())
+        if (o.name == "asset/post") {
+            EXPECT_EQ(o.queue, describe::Queue::Opaque);
+            const auto* forward = o.material->drawProgram(describe::PassKind::Forward);
+            const auto* shadow = o.material->drawProgram(describe::PassKind::Shadow);
+            ASSERT_NE(forward, nullptr);
+            ASSERT_NE(shadow, nullptr);
+            EXPECT_TRUE(o.material->raster(*forward, describe::PassKind::Forward).alphaToCoverage);
+            EXPECT_FALSE(o.material->raster(*shadow, describe::PassKind::Shadow).alphaToCoverage);
+            ++checked;
+        }
+    EXPECT_EQ(checked, 1);
 }
 
 // What a user sees when viewing sample models directly (render model.glb): compared with references, each with
