@@ -1,7 +1,7 @@
 schema: pipeline/1
-description: Shadow maps, opaque queue into HDR with 4x MSAA, ambient occlusion, transparent queue, fast bloom (mip chain), gather depth of field, tone mapping, FXAA (a switch, off by default).
+description: Shadow maps, opaque queue into HDR with 4x MSAA, ambient occlusion, height fog, transparent queue, fast bloom (mip chain), gather depth of field, tone mapping, FXAA (a switch, off by default).
 post_form: auto
-switches: {bloom: true, dof: true, fxaa: false, ao: true}
+switches: {bloom: true, dof: true, fxaa: false, ao: true, fog: true}
 # `low`: what the game picks on a software renderer (llvmpipe): no MSAA, no depth of field, no ambient occlusion, no terrain
 # detail, and the terrain tessellated to 16-pixel edges on screen instead of by distance (docs/benchmarks.md has the frame times).
 quality:
@@ -42,6 +42,8 @@ passes:
   # Ambient occlusion of the opaque scene (not the water drawn after it), multiplied into hdr.
   - {type: post, name: ambient occlusion, effect: data/effects/ao.effect.yaml, inputs: {sceneDepth: scene_depth}, output: ao, enabled_if: ao}
   - {type: post, name: apply ambient occlusion, effect: data/effects/ao_apply.effect.yaml, inputs: {occlusion: ao}, output: hdr, enabled_if: ao}
+  # The scene's height fog (environment.fog) over the opaque scene; the water and blended materials fog themselves.
+  - {type: post, name: fog, effect: data/effects/fog.effect.yaml, inputs: {sceneDepth: scene_depth}, output: hdr, enabled_if: fog}
   - {type: scene, name: transparent, queue: transparent, target: hdr}
   - type: post
     name: bloom threshold

@@ -7,7 +7,7 @@ description: >
 pipeline: data/pipelines/forward.pipeline.yaml
 camera: {position: [11.0, 11.5, 15.0], target: [0.0, 5.6, 0.0], fov: 50, near: 0.1, far: 400}
 ambient: [0.0, 0.0, 0.0]
-environment: {sky: {turbidity: 2.2, ground: [0.03, 0.12, 0.3]}, intensity: 0.3}
+environment: {sky: {turbidity: 2.2, ground: [0.03, 0.12, 0.3]}, intensity: 0.3, fog: {density: 0.0003, height: 0.0, falloff: 120.0}}
 lights:
   - name: sun
     type: directional

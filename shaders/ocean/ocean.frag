@@ -7,6 +7,7 @@
 #include "tessera/frame.glsl"
 #include "tessera/lighting.glsl"
 #include "tessera/environment.glsl"
+#include "tessera/fog.glsl"
 #include "tessera/pbr.glsl"
 #include "tessera/gerstner.glsl"
 #include "ocean_material.glsl"
@@ -88,5 +89,7 @@ void main() {
     float coverage = 1.0 - (1.0 - fresnel) * (1.0 - body);
     vec3 foamed = foamColor * diffuseLight;
     fragColor = vec4(mix(lit, foamed, foam), mix(coverage, 1.0, foam));
-    fragColor.rgb = min(fragColor.rgb, vec3(65504.0));
+    // Fogged as the opaque scene behind it was (premultiplied: the scattered light in the share it covers).
+    vec4 fog = tessera_fog(frame.cameraPosition.xyz, worldPosition);
+    fragColor.rgb = min(fragColor.rgb * fog.a + fog.rgb * fragColor.a, vec3(65504.0));
 }

@@ -4,6 +4,7 @@
 #include "tessera/frame.glsl"
 #include "tessera/pbr.glsl"
 #include "tessera/pbr_inputs.glsl"
+#include "tessera/fog.glsl"
 
 uniform sampler2D metallicRoughnessTexture;
 uniform sampler2D normalTexture;
@@ -85,7 +86,9 @@ void main() {
 #endif
     vec3 color = tessera_pbrShade(s) + emissive;
 #if ALPHA_MODE == ALPHA_MODE_BLEND
-    fragColor = vec4(color, base.a);  // with the material's `state: {blend: alpha}`
+    // With the material's `state: {blend: alpha}`; fogged here, as the opaque scene behind it was by its own pass.
+    vec4 fog = tessera_fog(frame.cameraPosition.xyz, worldPosition);
+    fragColor = vec4(color * fog.a + fog.rgb, base.a);
 #else
     fragColor = vec4(color, coverage);
 #endif

@@ -1,11 +1,13 @@
 // The environment (engine/render/environment.hpp) against answers computed independently on the CPU: the
 // GGX-prefiltered levels against a brute-force integral over every texel of the source cube, the irradiance
-// of an environment whose integral has a closed form, the sky's brightest direction against its sun.
+// of an environment whose integral has a closed form, the sky's brightest direction against its sun, height fog
+// against its extinction integrated along each pixel's ray.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 
 #include "gl_fixture.hpp"
+#include "pixel_rays.hpp"
 #include "tessera/asset/hdr_image.hpp"
 
 namespace tessera::testing {
@@ -233,6 +235,88 @@ TEST_F(Environment, TheSkyFollowsItsSunAndIsRebuiltWhenTheSunMoves) {
     // A frame with nothing changed builds nothing.
     r.render({64, 36});
     EXPECT_EQ(r.environment().builds(), builds + 1);
+}
+
+// Height fog (environment.fog, shaders/include/tessera/fog.glsl) against the extinction integrated numerically along
+// each pixel's ray on the CPU, in its hard cases: rays grazing a floor out to 200 m where the density changes
+// fastest with height, and level rays (no rise: the closed form's 0/0). Each fogged floor pixel must be
+// C T + I (1 - T), with C the same pixel without fog, T = exp(-integral of the density) and I the uniform
+// environment's radiance times the fog's colour. Control: the same with the density taken uniform at the camera's
+// height, which most pixels must reject.
+TEST_F(Environment, HeightFogMatchesTheExtinctionIntegratedAlongEachRay) {
+    const std::string scene = "tests/data/scenes/fog.scene.yaml";
+    const int w = 160, h = 90;
+    const std::vector<float> fogged = renderTargetFloat(scene, "hdr", w, h);
+    const std::vector<float> clear = renderTargetFloat(scene, "hdr", w, h, [](render::Renderer& r) { r.pipeline().setSwitch("fog", false); }, 0.0f, true);
+    ASSERT_EQ(fogged.size(), std::size_t(w * h * 4));
+    ASSERT_EQ(clear.size(), fogged.size());
+    const glm::dvec3 eye(0.0, 3.0, 0.0), inscatter = glm::dvec3(0.6, 0.7, 0.9) * glm::dvec3(1.0, 0.9, 0.8);
+    const double density = 0.05, falloff = 4.0;
+    const PixelRays rays(eye, {0.0, 2.4, -10.0}, 50.0, w, h, 0.5, 500.0);
+    auto transmittance = [&](const glm::dvec3& P, bool heightFalloff) {
+        const int steps = 4000;
+        const double length = glm::length(P - eye);
+        double tau = 0.0;
+        for (int i = 0; i < steps; ++i) {
+            const double y = eye.y + (P.y - eye.y) * (i + 0.5) / steps;
+            tau += density * std::exp(-(heightFalloff ? y : eye.y) / falloff) * length / steps;
+        }
+        return std::exp(-tau);
+    };
+    int compared = 0, wrong = 0, wrongIfUniform = 0, grazing = 0, onTheBox = 0;
+    double worst = 0.0, thinnest = 1.0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            // The box (centre (0.8, 2.2, -2), half size 0.3) in front of the floor: its pixels are fogged at its
+            // distance; its silhouette's pixels mix two depths and are left out.
+            const glm::dvec3 d = rays.direction(x, y);
+            auto hitBox = [&](double half, double& t) {
+                double near = 0.0, far = 1e9;
+                for (int a = 0; a < 3; ++a) {
+                    const double centre = glm::dvec3(0.8, 2.2, -2.0)[a];
+                    const double t0 = (centre - half - eye[a]) / d[a], t1 = (centre + half - eye[a]) / d[a];
+                    near = std::max(near, std::min(t0, t1));
+                    far = std::min(far, std::max(t0, t1));
+                }
+                t = near;
+                return near <= far;
+            };
+            double tBox = 0.0;
+            const bool onBox = hitBox(0.28, tBox);
+            if (!onBox && hitBox(0.32, tBox)) continue;
+            glm::dvec3 P;
+            if (onBox) {
+                P = eye + d * tBox;
+                ++onTheBox;
+            } else if (!rays.hitPlane(x, y, {0, 1, 0}, 0.0, P) || glm::length(P - eye) > 190.0) {
+                continue;
+            }
+            const double T = transmittance(P, true), uniformT = transmittance(P, false);
+            const std::size_t i = std::size_t(y * w + x) * 4;
+            double error = 0.0, errorIfUniform = 0.0;
+            for (int c = 0; c < 3; ++c) {
+                const double want = clear[i + c] * T + inscatter[c] * (1.0 - T);
+                error = std::max(error, std::abs(fogged[i + c] - want));
+                errorIfUniform = std::max(errorIfUniform, std::abs(fogged[i + c] - (clear[i + c] * uniformT + inscatter[c] * (1.0 - uniformT))));
+            }
+            ++compared;
+            grazing += !onBox && std::abs(d.y) < std::sin(5.0 * kPi / 180.0);
+            thinnest = std::min(thinnest, T);
+            worst = std::max(worst, error);
+            wrong += error > 2e-3;
+            wrongIfUniform += errorIfUniform > 2e-3;
+        }
+    std::printf("height fog: %d pixels (%d of the box 2 m away, %d within 5 degrees of grazing, transmittance down to %.3f), worst error %.5f, "
+                "%d wrong; uniform density would make %d wrong\n",
+                compared, onTheBox, grazing, thinnest, worst, wrong, wrongIfUniform);
+    EXPECT_GT(compared, 3000);
+    EXPECT_GT(grazing, 500);
+    EXPECT_GT(onTheBox, 100);
+    EXPECT_LT(thinnest, 0.2) << "the far floor must be deep in the fog";
+    EXPECT_EQ(wrong, 0);
+    EXPECT_GT(wrongIfUniform, compared / 2);
+    // Where nothing was drawn the fog adds nothing (the sky there is what it fades into).
+    EXPECT_EQ(fogged[(std::size_t(2) * w + 3) * 4], clear[(std::size_t(2) * w + 3) * 4]);
 }
 
 TEST_F(Environment, ABrokenImageIsAPositionedLoadError) {

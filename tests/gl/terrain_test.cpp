@@ -165,7 +165,9 @@ void compareGerstner(GlTest& test, bool offWaves, bool fade) {
                 ASSERT_TRUE(m.set("waves", edited));
                 ASSERT_TRUE(m.set("waveCount", {7.0f}));
             }
-            if (!fade) ASSERT_TRUE(m.set("waveFade", {0.0f, 0.0f}));
+            if (!fade) {
+                ASSERT_TRUE(m.set("waveFade", {0.0f, 0.0f}));
+            }
             waves = m.value("waves");
             shapes = m.value("waveShapes");
             waveFade = m.value("waveFade");
@@ -210,7 +212,9 @@ void compareGerstner(GlTest& test, bool offWaves, bool fade) {
                 "error %.2e (lowest Jacobian %.3f)\n",
                 offWaves ? " (waves off)" : "", fade ? " (distance fade)" : "", compared, faded, worstPosition, worstNormal, worstJacobian, lowestJacobian);
     EXPECT_GT(compared, 4000);
-    if (fade) EXPECT_GT(faded, compared / 2);  // the probe's camera is 30 m up: the short waves fade over most of the view
+    if (fade) {
+        EXPECT_GT(faded, compared / 2);
+    }  // the probe's camera is 30 m up: the short waves fade over most of the view
     EXPECT_LT(worstPosition, 2e-4);   // single precision sin/cos of arguments up to ~20 rad
     EXPECT_LT(worstNormal, 0.05);
     EXPECT_LT(worstJacobian, 1e-4);

@@ -323,7 +323,7 @@ Environment readEnvironment(const Node& node, Diagnostics& d) {
     Environment env;
     env.present = true;
     env.pos = node.pos();
-    MapReader e(node, d, "environment", {"color", "intensity", "sky", "image", "rotation", "size"});
+    MapReader e(node, d, "environment", {"color", "intensity", "sky", "image", "rotation", "size", "fog"});
     if (!e.valid()) return env;
     readVec3(e.optional("color"), env.color, d);
     readFloat(e.optional("intensity"), env.intensity, d, 0.0f, 1e5f, "environment intensity");
@@ -362,6 +362,15 @@ Environment readEnvironment(const Node& node, Diagnostics& d) {
                 if (auto on = readBool(*disc, d)) env.sky.sunDisc = *on;
             k.finish();
         }
+    }
+    if (const Node* fog = e.optional("fog")) {
+        env.fog.pos = fog->pos();
+        MapReader f(*fog, d, "fog", {"density", "height", "falloff", "color"});
+        readFloat(f.optional("density"), env.fog.density, d, 0.0f, 10.0f, "fog density (per metre)");
+        readFloat(f.optional("height"), env.fog.height, d, -1e5f, 1e5f, "fog height (m)");
+        readFloat(f.optional("falloff"), env.fog.falloff, d, 0.0f, 1e5f, "fog falloff (m)");
+        readVec3(f.optional("color"), env.fog.color, d);
+        f.finish();
     }
     e.finish();
     return env;

@@ -198,6 +198,10 @@ Result<std::string> patchScene(std::string_view text, const std::string& display
         if (env.intensity != env0.intensity) set("environment.intensity", formatYamlNumber(env.intensity));
         if (env.rotationDegrees != env0.rotationDegrees) set("environment.rotation", formatYamlNumber(env.rotationDegrees));
         if (env.sky.turbidity != env0.sky.turbidity) set("environment.sky.turbidity", formatYamlNumber(env.sky.turbidity));
+        if (env.fog.density != env0.fog.density) set("environment.fog.density", formatYamlNumber(env.fog.density));
+        if (env.fog.height != env0.fog.height) set("environment.fog.height", formatYamlNumber(env.fog.height));
+        if (env.fog.falloff != env0.fog.falloff) set("environment.fog.falloff", formatYamlNumber(env.fog.falloff));
+        if (env.fog.color != env0.fog.color) set("environment.fog.color", yamlVec3(env.fog.color));
     }
 
     const Reordered<Object> objects = reorder(saved.objects, current.objects, origins.objects, d, "object");
@@ -270,7 +274,8 @@ Result<std::string> patchScene(std::string_view text, const std::string& display
     if (p.ambient != current.ambient) mismatch("ambient");
     if (env.present && env0.present &&
         (p.environment.color != env.color || p.environment.intensity != env.intensity || p.environment.rotationDegrees != env.rotationDegrees ||
-         p.environment.sky.turbidity != env.sky.turbidity))
+         p.environment.sky.turbidity != env.sky.turbidity || p.environment.fog.density != env.fog.density || p.environment.fog.height != env.fog.height ||
+         p.environment.fog.falloff != env.fog.falloff || p.environment.fog.color != env.fog.color))
         mismatch("environment");
     if (p.objects.size() != objects.items.size()) mismatch(std::to_string(p.objects.size()) + " objects instead of " + std::to_string(objects.items.size()));
     else

@@ -77,7 +77,8 @@ void Library::addModelTextures(describe::MaterialDesc& desc, const describe::Eff
             case describe::EngineBinding::ModelHasRoughnessMap: return t.roughness;
             case describe::EngineBinding::None:
             case describe::EngineBinding::CameraFocusDistance:
-            case describe::EngineBinding::CameraFocusRange: return kNone;
+            case describe::EngineBinding::CameraFocusRange:
+            case describe::EngineBinding::CameraCocScale: return kNone;
         }
         return kNone;
     };

@@ -244,6 +244,10 @@ void Renderer::uploadLights(const FrameSettings& settings, bool assign) {
     mClusters.describe(block, camera.view, camera.projection, mScene.camera.nearPlane, mScene.camera.farPlane);
     block.ambient = glm::vec4(mScene.ambient, 0.0f);
     mEnvironment.fill(block);
+    if (const describe::Fog& fog = mScene.environment.fog; mScene.environment.present && fog.density > 0.0f) {
+        block.fog = glm::vec4(fog.density, fog.height, fog.falloff > 0.0f ? 1.0f / fog.falloff : 0.0f, 1.0f);
+        block.fogColor = glm::vec4(fog.color, 0.0f);
+    }
     mLightsBuffer.update(0, sizeof block, &block);
     mState.bindUniformBuffer(effect::block::kLights, mLightsBuffer.id(), 0, sizeof(LightsBlock));
     mClusters.upload(mLightData);

@@ -319,6 +319,13 @@ void SceneEditor::drawInspector(const describe::Camera& view) {
                 if (e.source != describe::EnvironmentSource::Uniform)
                     changed = ImGui::SliderFloat("rotation", &e.rotationDegrees, -180.0f, 180.0f, "%.0f deg") || changed;
                 if (e.source == describe::EnvironmentSource::Sky) changed = ImGui::SliderFloat("turbidity", &e.sky.turbidity, 1.7f, 10.0f, "%.2f") || changed;
+                // Height fog: density per metre at its height, falling by e every `falloff` metres (0: uniform).
+                changed = ImGui::DragFloat("fog density", &e.fog.density, 0.00002f, 0.0f, 10.0f, "%.5f /m") || changed;
+                if (e.fog.density > 0.0f) {
+                    changed = ImGui::DragFloat("fog height", &e.fog.height, 0.5f, -1e5f, 1e5f, "%.1f m") || changed;
+                    changed = ImGui::DragFloat("fog falloff", &e.fog.falloff, 1.0f, 0.0f, 1e5f, "%.0f m") || changed;
+                    changed = ImGui::ColorEdit3("fog colour", &e.fog.color.x, ImGuiColorEditFlags_Float) || changed;
+                }
             }
             if (changed) setEnvironment(e, ambient);
             break;

@@ -56,6 +56,8 @@ layout(std140) uniform Lights {
     vec4 environmentSH[9];  // irradiance: E(n) = sum of environmentSH[i].rgb * Y_i(n) (tessera/environment.glsl)
     vec4 sun;               // xyz towards the sun the sky follows, w: cos of its disc's radius (> 1: no disc)
     vec4 sunRadiance;       // rgb: radiance of the disc
+    vec4 fog;               // x: density per metre at height y, z: 1 / falloff (0: uniform), w: 1 when on (tessera/fog.glsl)
+    vec4 fogColor;          // rgb: tint of the light it scatters
 } lights;
 
 // Each cluster's list: counts first (one per cluster, at most the capacity), then `capacity` light indices

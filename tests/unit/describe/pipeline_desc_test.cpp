@@ -147,7 +147,7 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     EXPECT_EQ(p->output, "aa");  // FXAA's target, a copy of ldr while its switch is off
     ASSERT_NE(p->target("hdr"), nullptr);
     EXPECT_EQ(p->target("hdr")->format, TargetFormat::Rgba16f);
-    ASSERT_EQ(p->passes.size(), 23u);
+    ASSERT_EQ(p->passes.size(), 24u);
     auto pass = [&](const std::string& name) -> const PassDesc& {
         for (const PassDesc& q : p->passes)
             if (q.name == name) return q;
@@ -169,6 +169,8 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     ASSERT_EQ(p->preset("low")->samples.size(), 1u);
     EXPECT_EQ(p->preset("low")->samples[0], (std::pair<std::string, int>{"hdr", 1}));
     EXPECT_TRUE(p->switchOn("ao"));
+    EXPECT_TRUE(p->switchOn("fog"));
+    EXPECT_EQ(pass("fog").target, "hdr");
     EXPECT_EQ(pass("apply ambient occlusion").target, "hdr");
     EXPECT_EQ(pass("depth of field").effect, "data/effects/dof_half.effect.yaml") << "the half-resolution gather is the default";
     EXPECT_EQ(pass("depth of field").target, "dof_half");

@@ -316,6 +316,13 @@ TEST(SceneDesc, EnvironmentKinds) {
     ASSERT_TRUE(off) << off.diagnostics().str();
     EXPECT_EQ(off->environment.source, EnvironmentSource::Uniform);
     EXPECT_EQ(off->sun(), nullptr);
+    EXPECT_EQ(off->environment.fog.density, 0.0f) << "no fog unless asked for";
+    auto fog = parseScene(document("s.scene.yaml", kHeader + "environment: {sky: true, fog: {density: 0.001, height: 2, falloff: 50, color: [1, 0.9, 0.8]}}\n"));
+    ASSERT_TRUE(fog) << fog.diagnostics().str();
+    EXPECT_EQ(fog->environment.fog.density, 0.001f);
+    EXPECT_EQ(fog->environment.fog.height, 2.0f);
+    EXPECT_EQ(fog->environment.fog.falloff, 50.0f);
+    EXPECT_EQ(fog->environment.fog.color, glm::vec3(1.0f, 0.9f, 0.8f));
 }
 
 TEST(SceneDesc, EnvironmentErrors) {
@@ -328,6 +335,9 @@ TEST(SceneDesc, EnvironmentErrors) {
     EXPECT_EQ(firstError(errorsOf(kHeader + "environment: {sky: {turbidity: 20}}\n")).substr(0, 59),
               "s.scene.yaml:3:32: error: sky turbidity must be between 1.7");
     EXPECT_NE(firstError(errorsOf(kHeader + "environment: {sky: {haze: 2}}\n")).find("unknown key 'haze'"), std::string::npos);
+    EXPECT_EQ(firstError(errorsOf(kHeader + "environment: {fog: {density: -1}}\n")).substr(0, 63),
+              "s.scene.yaml:3:30: error: fog density (per metre) must be betwe");
+    EXPECT_NE(firstError(errorsOf(kHeader + "environment: {fog: {thickness: 2}}\n")).find("unknown key 'thickness'"), std::string::npos);
 }
 
 TEST(SceneDesc, NumbersBeyondAFloatAreErrorsNotInfinity) {

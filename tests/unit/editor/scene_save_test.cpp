@@ -115,7 +115,7 @@ TEST(SceneSave, MovedObjectsAndRetunedLightsReloadAsEditedWithTheCommentsKept) {
     EXPECT_GE(linesNotIn(text, *patched), 6);
 }
 
-// The light from everywhere: the environment's intensity, tint, rotation and the sky's turbidity, and the
+// The light from everywhere: the environment's intensity, tint, rotation, the sky's turbidity and the fog, and the
 // ambient, written into the temple's one-line flow mapping (keys inserted where missing), read back exactly.
 TEST(SceneSave, EnvironmentAndAmbientReloadAsEdited) {
     const std::string text = commentedTemple();
@@ -127,6 +127,9 @@ TEST(SceneSave, EnvironmentAndAmbientReloadAsEdited) {
     edited.environment.color = glm::vec3(1.0f, 0.9f, 0.8f);
     edited.environment.rotationDegrees = -30.0f;
     edited.environment.sky.turbidity = 3.5f;
+    edited.environment.fog.density = 0.002f;
+    edited.environment.fog.falloff = 40.0f;
+    edited.environment.fog.color = glm::vec3(0.9f, 0.95f, 1.0f);
     edited.ambient = glm::vec3(0.02f, 0.03f, 0.05f);
     auto patched = patchScene(text, kTemple, saved, edited, SceneOrigins::identity(saved.objects.size(), saved.lights.size()));
     ASSERT_TRUE(patched) << patched.diagnostics().str();
@@ -136,6 +139,10 @@ TEST(SceneSave, EnvironmentAndAmbientReloadAsEdited) {
     EXPECT_EQ(reread.environment.rotationDegrees, -30.0f);
     EXPECT_EQ(reread.environment.sky.turbidity, 3.5f);
     EXPECT_EQ(reread.environment.sky.ground, saved.environment.sky.ground);
+    EXPECT_EQ(reread.environment.fog.density, 0.002f);
+    EXPECT_EQ(reread.environment.fog.falloff, 40.0f);
+    EXPECT_EQ(reread.environment.fog.height, saved.environment.fog.height);
+    EXPECT_EQ(reread.environment.fog.color, edited.environment.fog.color);
     EXPECT_EQ(reread.ambient, edited.ambient);
     EXPECT_EQ(commentLines(*patched), commentLines(text));
 }

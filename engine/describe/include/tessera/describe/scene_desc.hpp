@@ -170,6 +170,18 @@ struct Sky {
     bool sunDisc = true;          // draw the sun's disc in the background (its light is the light's, not the sky's)
 };
 
+// Height fog, lit by the environment (`environment.fog`): extinction density(h) = density e^(-(h - height) / falloff)
+// per metre (falloff 0: the same at every height). What it scatters towards the eye is the environment's radiance
+// at the horizon in the view's direction (the sky above it), times `color`, so the far distance fades into the
+// sky. shaders/include/tessera/fog.glsl.
+struct Fog {
+    float density = 0.0f;   // per metre at `height`; 0: no fog
+    float height = 0.0f;    // metres
+    float falloff = 0.0f;   // metres over which the density falls by e; 0: uniform
+    glm::vec3 color{1.0f};  // tint of the scattered light
+    SourcePos pos;
+};
+
 struct Environment {
     bool present = false;
     SourcePos pos;
@@ -180,6 +192,7 @@ struct Environment {
     std::string image;            // .hdr file (image source)
     SourcePos imagePos;
     Sky sky;
+    Fog fog;
     int size = 128;               // cube face size in texels (power of two, 16..1024)
 };
 

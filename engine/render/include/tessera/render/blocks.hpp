@@ -61,6 +61,8 @@ struct LightsBlock {
     glm::vec4 environmentSH[9]{};  // irradiance E(n) = sum of rgb * Y_i(n), real spherical harmonics of bands 0-2
     glm::vec4 sun{0.0f, 1.0f, 0.0f, 2.0f};  // xyz towards the sun the sky follows, w: cos of its disc's radius (> 1: no disc)
     glm::vec4 sunRadiance{0.0f};            // rgb: radiance of the disc
+    glm::vec4 fog{0.0f};       // density per metre at height y, 1 / falloff (0: uniform), w: 1 when on (describe::Fog)
+    glm::vec4 fogColor{0.0f};  // rgb: tint of the light it scatters
 };
 static_assert(describe::kMaxDirectionalLights <= 8);
 
