@@ -1,9 +1,10 @@
 // The render world (#16): per-view culling at the frustum's edge, casters culled from the camera still casting,
 // instanced batches equal to one draw per object, only changed object blocks uploaded, and the solid builtin
-// textures sampled nearest.
+// textures sampled nearest; the plane culling test against the eight-corner one.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -67,6 +68,36 @@ std::string edgeScene(float insideX, float outsideX) {
                   " transform: {position: [%.6f, 0, 0]}}\n",
                   static_cast<double>(insideX), static_cast<double>(outsideX));
     return text;
+}
+
+// The culling test by planes (what collect() uses) against the 8 transformed corners (boundsTouch), for boxes of
+// every size around and behind perspective and orthographic views, many of them straddling a plane: the same
+// answer for all but boxes within rounding of a plane, and there the planes keep the box (conservative).
+TEST(ViewFrustum, AgreesWithTheEightCornerTest) {
+    std::mt19937 random(7);
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+    const glm::mat4 views[] = {glm::perspective(glm::radians(50.0f), 16.0f / 9.0f, 0.1f, 400.0f) * glm::lookAt(glm::vec3(3, 4, 5), glm::vec3(0), glm::vec3(0, 1, 0)),
+                               glm::ortho(-10.0f, 10.0f, -6.0f, 6.0f, 0.5f, 60.0f) * glm::lookAt(glm::vec3(0, 30, 0.1f), glm::vec3(0), glm::vec3(0, 1, 0)),
+                               glm::perspective(glm::radians(90.0f), 1.0f, 0.05f, 20.0f) * glm::lookAt(glm::vec3(0), glm::vec3(1, 0, 0), glm::vec3(0, -1, 0))};
+    int inside = 0, outside = 0, disagree = 0, planesKeepMore = 0;
+    for (const glm::mat4& vp : views) {
+        const render::ViewFrustum frustum(vp);
+        for (int i = 0; i < 20000; ++i) {
+            const glm::vec3 centre = glm::vec3(unit(random), unit(random), unit(random)) * 40.0f;
+            const glm::vec3 half = glm::abs(glm::vec3(unit(random), unit(random), unit(random))) * (i % 2 ? 0.5f : 8.0f);
+            const asset::Bounds b{centre - half, centre + half};
+            const bool corners = render::boundsTouch(vp, b), planes = frustum.touches(b);
+            (corners ? inside : outside) += 1;
+            if (corners != planes) {
+                ++disagree;
+                planesKeepMore += planes;
+            }
+        }
+    }
+    std::printf("frustum: %d boxes touch, %d do not; the plane test disagrees on %d (keeps %d of them)\n", inside, outside, disagree, planesKeepMore);
+    EXPECT_GT(inside, 5000);
+    EXPECT_GT(outside, 5000);
+    EXPECT_LE(disagree, 3);
 }
 
 TEST_F(RenderWorld, AnObjectJustInsideTheFrustumIsDrawnAndOneJustOutsideIsNot) {

@@ -210,6 +210,7 @@ struct RunResult {
     std::vector<Stats> wall, gpu;
     Stats frame;
     Stats submit;                               // CPU time inside Renderer::render (no glFinish in it)
+    Stats world;                                // of it, in the render world's per-object work (RenderWorld::cpuMs)
     std::vector<render::PassCounters> counters;  // of the last frame
     std::size_t objects = 0;
     render::LightReport lights;                 // of the last frame
@@ -249,7 +250,7 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         }
     render::FrameSettings frame{options.width, options.height};
     std::map<std::string, std::vector<double>> wall, gpu;
-    std::vector<double> frames, submits;
+    std::vector<double> frames, submits, worlds;
     std::vector<std::string> order;
     const int total = options.warmup + 2 * options.frames + 1;  // + 1: the last frame's query results arrive then
     for (int i = 0; i < total; ++i) {
@@ -266,6 +267,7 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         const double ms = millisecondsSince(start);
         if (!measuring) continue;
         if (queries) submits.push_back(submitMs);
+        if (queries) worlds.push_back((*renderer)->world().cpuMs());
         for (const auto& t : (*renderer)->timings()) {
             if (std::find(order.begin(), order.end(), t.name) == order.end()) order.push_back(t.name);
             if (queries && t.gpuMs >= 0.0) gpu[t.name].push_back(t.gpuMs);  // results arrive a frame or more later
@@ -274,7 +276,7 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         if (!queries) frames.push_back(ms);
     }
     std::fprintf(stderr, "\r%*s\r", 60, "");
-    RunResult result{label, order, {}, {}, stats(frames), stats(submits), (*renderer)->counters(), (*renderer)->objects().size(),
+    RunResult result{label, order, {}, {}, stats(frames), stats(submits), stats(worlds), (*renderer)->counters(), (*renderer)->objects().size(),
                      (*renderer)->lightReport(true)};
     for (const auto& name : order) {
         result.wall.push_back(stats(wall[name]));
@@ -417,6 +419,8 @@ int main(int argc, char** argv) {
         std::printf("  %-26s %12.3f   (%6.3f..%7.3f)\n", "frame", r.frame.median, r.frame.min, r.frame.max);
         std::printf("  %-26s %12.3f   (%6.3f..%7.3f)   time inside Renderer::render, no glFinish\n", "CPU submission", r.submit.median, r.submit.min,
                     r.submit.max);
+        std::printf("  %-26s %12.3f   (%6.3f..%7.3f)   of it: culling, sorting, batching, object blocks\n", "  render world", r.world.median, r.world.min,
+                    r.world.max);
         std::printf("  %s\n", r.lights.str().c_str());
         std::printf("  %zu objects:\n", r.objects);
         nlohmann::json counters = nlohmann::json::array();
@@ -427,7 +431,7 @@ int main(int argc, char** argv) {
         const nlohmann::json lights = {{"lights", r.lights.lights}, {"clustered", r.lights.clustered}, {"listed", r.lights.clusters.listed},
                                        {"most_in_cluster", r.lights.clusters.maxInCluster}, {"overflowing", r.lights.clusters.overflowing},
                                        {"shadowed", r.lights.shadowed}, {"over_budget", r.lights.overBudget}};
-        out["runs"].push_back({{"label", r.label}, {"frame_ms", r.frame.median}, {"submit_ms", r.submit.median}, {"objects", r.objects},
+        out["runs"].push_back({{"label", r.label}, {"frame_ms", r.frame.median}, {"submit_ms", r.submit.median}, {"world_ms", r.world.median}, {"objects", r.objects},
                                {"counters", counters}, {"lighting", lights}, {"passes", passes}});
     }
     if (results.size() > 1) {

@@ -1,5 +1,6 @@
 #include "tessera/effect/material.hpp"
 
+#include <atomic>
 #include <cstring>
 
 #include "tessera/core/hash.hpp"
@@ -13,6 +14,8 @@ using namespace describe;  // the descriptions this module builds from
 Result<std::unique_ptr<Material>> Material::create(const MaterialDesc& desc, Effect& effect, TextureCache& textures) {
     Diagnostics d;
     std::unique_ptr<Material> m(new Material());
+    static std::atomic<std::uint32_t> next{0};
+    m->mSerial = next++;
     m->mPath = desc.path;
     m->mDesc = desc;
     m->mFiles = desc.files;

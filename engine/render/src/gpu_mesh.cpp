@@ -1,12 +1,16 @@
 #include "tessera/render/gpu_mesh.hpp"
 
+#include <atomic>
+
 #include <cstddef>
 #include <span>
 
 namespace tessera::render {
 
 GpuMesh GpuMesh::upload(const asset::MeshData& mesh, const std::string& label) {
+    static std::atomic<std::uint32_t> next{0};
     GpuMesh out;
+    out.serial = next++;
     out.vertexArray = gl::VertexArray(label);
     out.vertices = gl::Buffer(label + " vertices", std::span<const asset::Vertex>(mesh.vertices));
     out.indices = gl::Buffer(label + " indices", std::span<const std::uint32_t>(mesh.indices));

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 #include <unordered_map>
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "tessera/core/clock.hpp"
 #include "tessera/effect/library.hpp"
 #include "tessera/gl/loader.hpp"
 #include "tessera/render/blocks.hpp"
@@ -96,11 +98,18 @@ void RenderWorld::beginFrame() {
     mFences[static_cast<std::size_t>(mSegment)].wait();
     mCursor = 0;
     mCommandCursor = 0;
+    mCpuMs = 0.0;
 }
 
 void RenderWorld::endFrame() { mFences[static_cast<std::size_t>(mSegment)].place(); }
 
 std::size_t RenderWorld::update(std::vector<RenderObject>& objects) {
+    const auto start = Clock::now();
+    struct Account {
+        double& total;
+        Clock::time_point start;
+        ~Account() { total += millisecondsSince(start); }
+    } account{mCpuMs, start};
     mLastUpload = 0;
     if (objects.size() != mWritten.size()) return 0;  // build() was not called for these objects
     std::size_t runStart = 0, runLength = 0;
@@ -157,48 +166,130 @@ GLuint RenderWorld::repeat(const RenderObject& object, int count) {
     return write(mScratch.data(), mScratch.size());
 }
 
+ViewFrustum::ViewFrustum(const glm::mat4& m) {
+    const glm::vec4 r0(m[0][0], m[1][0], m[2][0], m[3][0]), r1(m[0][1], m[1][1], m[2][1], m[3][1]), r2(m[0][2], m[1][2], m[2][2], m[3][2]),
+        r3(m[0][3], m[1][3], m[2][3], m[3][3]);
+    planes = {r3 + r0, r3 - r0, r3 + r1, r3 - r1, r3 + r2, r3 - r2};
+}
+
+bool ViewFrustum::touches(const asset::Bounds& b) const {
+    const glm::vec3 centre = (b.min + b.max) * 0.5f, half = (b.max - b.min) * 0.5f;
+    for (const glm::vec4& p : planes)
+        if (glm::dot(glm::vec3(p), centre) + glm::dot(glm::abs(glm::vec3(p)), half) + p.w < 0.0f) return false;
+    return true;
+}
+
+// A distance (>= 0) as bits that order as the distances do (IEEE 754: a positive float's bits are monotonic).
+std::uint32_t distanceBits(float d) {
+    std::uint32_t bits = 0;
+    const float positive = std::max(d, 0.0f);
+    std::memcpy(&bits, &positive, sizeof bits);
+    return bits;
+}
+
+// Back to front: by distance, far first. By state: program, material, mesh, then front to back. Ties fall to the
+// scene's order, so the unstable std::sort gives what a stable sort would. One 64-bit key an item where the ranks
+// fit (8 bits of programs, 14 of materials and meshes, the distance's top 28 bits: a relative step of 1e-6), else
+// the state packed alone and the distance compared as a float.
+void RenderWorld::sortItems(std::vector<Item>& items, DrawOrder order, int programs, int materials, int meshes) {
+    if (order == DrawOrder::BackToFront) {
+        for (Item& i : items) i.key = ~static_cast<std::uint64_t>(distanceBits(i.distance)) & 0xffffffffu;
+        radixSort(items);
+        return;
+    }
+    if (programs <= (1 << 8) && materials <= (1 << 14) && meshes <= (1 << 14)) {
+        for (Item& i : items)
+            i.key = (static_cast<std::uint64_t>(i.program) << 56) | (static_cast<std::uint64_t>(i.material) << 42) | (static_cast<std::uint64_t>(i.mesh) << 28) |
+                    (distanceBits(i.distance) >> 3);
+        radixSort(items);
+        return;
+    }
+    for (Item& i : items)
+        i.key = (static_cast<std::uint64_t>(i.program) << 44) | (static_cast<std::uint64_t>(i.material) << 22) | static_cast<std::uint64_t>(i.mesh);
+    std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
+        if (a.key != b.key) return a.key < b.key;
+        if (a.distance != b.distance) return a.distance < b.distance;
+        return a.index < b.index;
+    });
+}
+
+// Least significant digit first, 11 bits a pass, each pass stable: items come in the scene's order, so equal keys
+// keep it. A digit every item shares (most of the high ones) costs only its count.
+void RenderWorld::radixSort(std::vector<Item>& items) {
+    constexpr int kBits = 11, kBuckets = 1 << kBits;
+    std::vector<Item>& spare = radixSpare();
+    spare.resize(items.size());
+    std::array<std::uint32_t, kBuckets> count{};
+    for (int shift = 0; shift < 64; shift += kBits) {
+        count.fill(0);
+        for (const Item& i : items) ++count[(i.key >> shift) & (kBuckets - 1)];
+        if (std::find(count.begin(), count.end(), static_cast<std::uint32_t>(items.size())) != count.end()) continue;  // one digit for all
+        std::uint32_t sum = 0;
+        for (std::uint32_t& c : count) {
+            const std::uint32_t n = c;
+            c = sum;
+            sum += n;
+        }
+        for (const Item& i : items) spare[count[(i.key >> shift) & (kBuckets - 1)]++] = i;
+        items.swap(spare);
+    }
+}
+
+int RenderWorld::rankOf(std::vector<Rank>& table, std::uint32_t serial, int& next) const {
+    if (serial >= table.size()) table.resize(serial + 1);
+    Rank& r = table[serial];
+    if (r.generation != mGeneration) r = {mGeneration, next++, nullptr, 0};
+    return r.rank;
+}
+
 std::vector<Batch> RenderWorld::collect(const std::vector<RenderObject>& objects, describe::PassKind pass,
                                         const std::function<bool(const RenderObject&)>& wanted, const glm::mat4* cull, DrawOrder order,
                                         const glm::vec3& eye, PassCounters& counters) {
+    const auto start = Clock::now();
+    struct Account {
+        double& total;
+        Clock::time_point start;
+        ~Account() { total += millisecondsSince(start); }
+    } account{mCpuMs, start};
     // Sorted by ranks of first appearance in the scene's order, not by addresses: the heap's addresses change from
-    // run to run, and so would the draw order, and with it which of two coplanar faces wins a pixel.
-    struct Item {
-        const RenderObject* object;
-        int program, material, mesh;
-        float distance;
-    };
-    std::vector<Item> items;
-    std::unordered_map<const effect::Material*, const void*> programs;  // resolved once per material, not per object
-    std::unordered_map<const void*, int> ranks;
-    auto rank = [&ranks](const void* p) { return ranks.try_emplace(p, static_cast<int>(ranks.size())).first->second; };
-    for (const RenderObject& o : objects) {
+    // run to run, and so would the draw order, and with it which of two coplanar faces wins a pixel. The ranks of
+    // this call live in tables indexed by material and mesh serial, valid for one generation (one call).
+    ++mGeneration;
+    int nextMaterial = 0, nextMesh = 0;
+    std::vector<const void*>& programs = mProgramRanks;  // programs in order of first appearance (few)
+    programs.clear();
+    std::vector<Item>& items = mItems;
+    items.clear();
+    const bool onGpu = gpuCulling && gpuCullingAvailable();
+    const std::optional<ViewFrustum> frustum = culling && cull && !onGpu ? std::optional<ViewFrustum>(*cull) : std::nullopt;
+    for (std::size_t index = 0; index < objects.size(); ++index) {
+        const RenderObject& o = objects[index];
         if (o.hidden || !wanted(o)) continue;
         ++counters.candidates;
         // Displaced geometry (tessellated or animated effects) may leave its mesh's box: never culled here (its
         // effect culls its own patches).
         const bool displaced = o.mesh->patches || o.animated;
-        const bool onGpu = gpuCulling && gpuCullingAvailable();
-        if (culling && cull && !displaced && !onGpu && !boundsTouch(*cull, o.worldBounds)) {
+        if (frustum && !displaced && !frustum->touches(o.worldBounds)) {
             ++counters.culled;
             continue;
         }
-        auto [it, inserted] = programs.try_emplace(o.material, nullptr);
-        if (inserted) it->second = o.material->drawProgram(pass);
-        if (!it->second) continue;  // its program failed to build: reported then, never drawn
+        const std::uint32_t serial = o.material->serial();
+        const int material = rankOf(mMaterialRanks, serial, nextMaterial);
+        Rank& m = mMaterialRanks[serial];
+        if (!m.program) {
+            // Resolved once per material and call: its program for this pass, and that program's rank.
+            const void* program = o.material->drawProgram(pass);
+            if (!program) continue;  // its program failed to build: reported then, never drawn
+            auto it = std::find(programs.begin(), programs.end(), program);
+            m.programRank = static_cast<int>(it - programs.begin());
+            if (it == programs.end()) programs.push_back(program);
+            m.program = program;
+        }
+        const int mesh = rankOf(mMeshRanks, o.mesh->serial, nextMesh);
         const glm::vec3 centre = (o.worldBounds.min + o.worldBounds.max) * 0.5f;
-        items.push_back({&o, rank(it->second), rank(o.material), rank(o.mesh), glm::length(centre - eye)});
+        items.push_back({0, glm::length(centre - eye), static_cast<std::uint32_t>(index), m.programRank, material, mesh, &o});
     }
-    if (order == DrawOrder::BackToFront) {
-        std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.distance > b.distance; });
-    } else {
-        // State first (fewer program, material and mesh changes), then front to back (early depth rejection).
-        std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
-            if (a.program != b.program) return a.program < b.program;
-            if (a.material != b.material) return a.material < b.material;
-            if (a.mesh != b.mesh) return a.mesh < b.mesh;
-            return a.distance < b.distance;
-        });
-    }
+    sortItems(items, order, static_cast<int>(programs.size()), nextMaterial, nextMesh);
     std::vector<Batch> batches;
     reserve(items.size() * 5);  // the candidates, and for GPU culling a batch table of at most 4 per item
     mScratch.resize(items.size());

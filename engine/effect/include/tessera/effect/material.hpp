@@ -1,6 +1,7 @@
 #pragma once
 // Materials: an effect plus parameter values and textures. The std140 'Material' block is filled from
 // the offsets the effect's program reports, so C++ never mirrors a GLSL struct by hand.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +19,8 @@ public:
 
     [[nodiscard]] Effect& effect() const { return *mEffect; }
     [[nodiscard]] const std::string& path() const { return mPath; }
+    // Unique in the process, in order of creation (the render world indexes its per-frame tables by it).
+    [[nodiscard]] std::uint32_t serial() const { return mSerial; }
     [[nodiscard]] const describe::MaterialDesc& desc() const { return mDesc; }
     // The material file and its `extends` bases, resolved (hot reload edges); empty for built materials.
     [[nodiscard]] const std::vector<std::string>& files() const { return mFiles; }
@@ -55,6 +58,7 @@ private:
     void writeBlock();
     void refreshTexture(std::size_t index, Diagnostics& d);
     TextureCache* mTextureCache = nullptr;
+    std::uint32_t mSerial = 0;
     std::string mPath;
     describe::MaterialDesc mDesc;  // what it was built from: an effect reload rebuilds it from this
     std::vector<std::string> mFiles;

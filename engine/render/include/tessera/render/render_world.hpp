@@ -34,6 +34,13 @@ struct GpuMesh;
 
 // Conservative frustum test: false only when all 8 corners of `b` lie outside one clip plane of `viewProjection`.
 [[nodiscard]] bool boundsTouch(const glm::mat4& viewProjection, const asset::Bounds& b);
+// The same test by the six planes of the clip volume (world space, inside: dot(xyz, p) + w >= 0), extracted once
+// per view: a box is out when its corner furthest inside one plane is outside it. The render world culls by it.
+struct ViewFrustum {
+    std::array<glm::vec4, 6> planes;
+    explicit ViewFrustum(const glm::mat4& viewProjection);
+    [[nodiscard]] bool touches(const asset::Bounds& b) const;
+};
 // The axis-aligned box of `b` moved by `m`.
 [[nodiscard]] asset::Bounds transformBounds(const asset::Bounds& b, const glm::mat4& m);
 
@@ -73,6 +80,8 @@ public:
     // world bounds); the first call writes all. Returns the bytes written.
     std::size_t update(std::vector<RenderObject>& objects);
     [[nodiscard]] std::size_t bytesUploaded() const { return mLastUpload; }
+    // CPU time this frame in update() and collect(): the per-object part of submission (culling, sorting, batching).
+    [[nodiscard]] double cpuMs() const { return mCpuMs; }
     [[nodiscard]] std::size_t totalBytesUploaded() const { return mTotalUpload; }
     void bind(gl::StateTracker& state) const;
 
@@ -105,11 +114,38 @@ private:
     void grow(std::size_t needed);
     void cullOnGpu(std::vector<Batch>& batches, const glm::mat4* cull, PassCounters& counters);
     void useInstanceSource(const GpuMesh& mesh, const gl::Buffer& buffer) const;
+    // collect()'s per-call tables, kept between calls so a frame allocates nothing: a material's or mesh's rank
+    // of first appearance (valid while `generation` is the call's), and for materials their program and its rank.
+    struct Rank {
+        std::uint64_t generation = 0;
+        int rank = 0;
+        const void* program = nullptr;
+        int programRank = 0;
+    };
+    struct Item {
+        std::uint64_t key;    // what sortItems orders by
+        float distance;       // of the bounds' centre from the eye
+        std::uint32_t index;  // in the scene's order
+        int program, material, mesh;  // ranks
+        const RenderObject* object;
+    };
+    int rankOf(std::vector<Rank>& table, std::uint32_t serial, int& next) const;
+    static void sortItems(std::vector<Item>& items, DrawOrder order, int programs, int materials, int meshes);
+    static void radixSort(std::vector<Item>& items);
+    static std::vector<Item>& radixSpare() {
+        thread_local std::vector<Item> spare;  // the sort's second buffer, kept: a frame allocates nothing
+        return spare;
+    }
+    std::vector<Rank> mMaterialRanks, mMeshRanks;
+    std::vector<const void*> mProgramRanks;
+    std::vector<Item> mItems;
+    std::uint64_t mGeneration = 0;
 
     gl::Buffer mObjects;      // ObjectBlock per object slot
     std::vector<glm::mat4> mWritten;  // the matrix each slot was last written with
     bool mWrittenValid = false;
     std::size_t mLastUpload = 0, mTotalUpload = 0;
+    double mCpuMs = 0.0;
 
     static constexpr int kSegments = 3;  // frames in flight in the instance ring
     gl::Buffer mInstances;               // persistent, coherent: kSegments segments of mSegmentSize indices
