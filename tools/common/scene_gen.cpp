@@ -88,6 +88,8 @@ std::string generateScene(const SceneGenOptions& o) {
          "]}, material: data/materials/stone.material.yaml, transform: {position: [0.0, -0.1, 0.0]}}\n";
     const int meshes = std::clamp(o.meshes, 1, static_cast<int>(kMeshes.size()));
     const int materials = std::clamp(o.materials, 1, static_cast<int>(kMaterials.size()));
+    std::array<bool, kMeshes.size()> meshWritten{};
+    std::array<bool, kMaterials.size()> materialWritten{};
     for (int i = 0; i < n; ++i) {
         float x, z;
         if (o.layout == SceneGenOptions::Layout::Grid) {
@@ -98,9 +100,14 @@ std::string generateScene(const SceneGenOptions& o) {
             z = (unit(random) * 2.0f - 1.0f) * half;
         }
         const float yaw = o.layout == SceneGenOptions::Layout::Grid ? 0.0f : 360.0f * unit(random);
-        s += "  - {name: object " + std::to_string(i) + ", mesh: " + kMeshes[static_cast<std::size_t>(i % meshes)] +
-             ", material: " + kMaterials[static_cast<std::size_t>((i / meshes) % materials)] + ", transform: {position: [" + number(x) + ", 0.7, " +
-             number(z) + "], rotation: [0.0, " + number(yaw) + ", 0.0]}}\n";
+        // Each mesh and material is written once, as a YAML anchor, and named by alias after that: 100 000 objects
+        // stay well inside the descriptor size limit (about 90 bytes an object on a grid).
+        const std::size_t mesh = static_cast<std::size_t>(i % meshes), material = static_cast<std::size_t>((i / meshes) % materials);
+        const std::string meshAnchor = "m" + std::to_string(mesh), materialAnchor = "k" + std::to_string(material);
+        s += "  - {name: o" + std::to_string(i) + ", mesh: " + (meshWritten[mesh] ? "*" + meshAnchor : "&" + meshAnchor + " " + kMeshes[mesh]) +
+             ", material: " + (materialWritten[material] ? "*" + materialAnchor : "&" + materialAnchor + " " + kMaterials[material]) +
+             ", transform: {position: [" + number(x) + ", 0.7, " + number(z) + "]" + (yaw != 0.0f ? ", rotation: [0.0, " + number(yaw) + ", 0.0]" : "") + "}}\n";
+        meshWritten[mesh] = materialWritten[material] = true;
     }
     return s;
 }

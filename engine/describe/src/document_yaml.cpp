@@ -17,18 +17,21 @@ SourcePos position(const std::string& path, const YAML::Mark& mark) {
 }
 
 // A document may hold at most this many values once YAML's aliases are expanded (a "billion laughs" file
-// names a few nodes and expands to gigabytes); no descriptor comes near it.
-constexpr std::size_t kMaxValues = 1'000'000;
+// names a few nodes and expands to gigabytes): a million, or one a byte of the file when that is more (a value
+// written out takes at least two bytes, so a file without aliases never reaches it; a generated scene of 100 000
+// objects naming its meshes and materials by alias holds 1.5 million values in 9 MB).
+constexpr std::size_t kMinValueLimit = 1'000'000;
 
 class Converter {
 public:
-    Converter(const std::string& path, Diagnostics& diagnostics) : mPath(path), mDiagnostics(diagnostics) {}
+    Converter(const std::string& path, Diagnostics& diagnostics, std::size_t bytes)
+        : mPath(path), mDiagnostics(diagnostics), mMaxValues(std::max(kMinValueLimit, bytes)) {}
 
     Node convert(const YAML::Node& node) {
         const SourcePos pos = position(mPath, node.Mark());
         if (mStopped) return Node::null(pos);
-        if (++mValues > kMaxValues) {
-            mDiagnostics.error(pos, "the document expands to more than " + std::to_string(kMaxValues) +
+        if (++mValues > mMaxValues) {
+            mDiagnostics.error(pos, "the document expands to more than " + std::to_string(mMaxValues) +
                                         " values (YAML aliases repeat what they name); no descriptor is this large");
             mStopped = true;
             return Node::null(pos);
@@ -88,6 +91,7 @@ private:
     Diagnostics& mDiagnostics;
     std::vector<YAML::Node> mOpen;  // the sequences and maps being converted, outermost first
     std::size_t mValues = 0;
+    std::size_t mMaxValues;
     bool mStopped = false;
 };
 
@@ -128,7 +132,7 @@ Result<Node> parseYaml(const std::string& path, std::string_view text) {
         }
     try {
         const YAML::Node root = YAML::Load(std::string(text));
-        Node out = Converter(path, diagnostics).convert(root);
+        Node out = Converter(path, diagnostics, text.size()).convert(root);
         if (diagnostics.hasErrors()) return diagnostics;
         return out;
     } catch (const YAML::Exception& e) {

@@ -202,6 +202,17 @@ TEST(DocumentHostile, BillionLaughsStopsAtTheValueLimit) {
     EXPECT_NE(firstError(d).find("the document expands to more than 1000000 values"), std::string::npos) << d.str();
 }
 
+// A large file that names a map by alias on every line (as generated scenes of 100 000 objects do) expands to
+// more than a million values but fewer than it has bytes: it loads. The limit grows with the file, not with
+// what its aliases multiply.
+TEST(DocumentHostile, ALargeFileOfAliasesLoadsWithinItsSize) {
+    std::string text = "items:\n  - {mesh: &m {type: sphere, radius: 0.6, segments: 16, rings: 8}, at: [0, 0, 0]}\n";
+    for (int i = 1; i < 110000; ++i) text += "  - {mesh: *m, at: [" + std::to_string(i) + ", 0.7, 1]}\n";
+    const auto doc = parseDocument("many.yaml", text);
+    ASSERT_TRUE(doc) << doc.diagnostics().str();
+    EXPECT_EQ(doc->find("items")->size(), 110000u);  // 1.1 million values in 3.6 MB
+}
+
 TEST(DocumentHostile, JsonPositionsStayRightInAMillionLineFile) {
     std::string text = "[\n";
     for (int i = 0; i < 1'000'000; ++i) text += i ? ",\n 1" : " 1";
