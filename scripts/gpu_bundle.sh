@@ -20,6 +20,7 @@ for lib in $(ldd build-bundle/bin/bench build-bundle/bin/render | awk '/=> \//{p
   esac
 done
 cp -r data shaders schemas "$OUT/"
+mkdir -p "$OUT/tests" && cp -r tests/data "$OUT/tests/"  # the scenes of the goldens the device renders (cross)
 cat > "$OUT/run.sh" <<'RUN'
 #!/usr/bin/env bash
 # Runs a bundled tool with the bundled libraries, headless through the EGL device platform.
@@ -34,4 +35,5 @@ printf '#!/usr/bin/env bash\nexec "$(dirname "$0")/run.sh" bench "$@"\n' > "$OUT
 chmod +x "$OUT/bench"
 cp scripts/bench_suite.sh "$OUT/bench_suite.sh"
 cp scripts/gpu_device_run.sh "$OUT/device_run.sh"
+cp scripts/cross_driver.sh "$OUT/cross_driver.sh"
 du -sh "$OUT"

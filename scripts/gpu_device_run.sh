@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs on the NVIDIA device machine, from the bundle (scripts/gpu_bundle.sh copies it there as device_run.sh):
-#   .bundle/device_run.sh OUT_DIR SECTION...     SECTION: objects | lights | temple | aa | suite
+#   .bundle/device_run.sh OUT_DIR SECTION...     SECTION: objects | lights | temple | aa | dof | cross | suite
 # Every bench writes OUT_DIR/NAME.json and NAME.txt; at the end OUT_DIR/results.tar.gz holds them all (the
 # device tool brings back at most 8 files).
 set -uo pipefail
@@ -35,6 +35,13 @@ for section in "$@"; do
     aa)
       run temple_aa       data/scenes/temple.scene.yaml --compare pipeline=data/pipelines/forward_msaa1.pipeline.yaml,data/pipelines/forward.pipeline.yaml
       run temple_fxaa     data/scenes/temple.scene.yaml --compare switch:fxaa=off,on ;;
+    dof)
+      # The half-resolution gather and composite (the default) against the one-pass full-resolution gather.
+      sed 's#effect: data/effects/dof_half.effect.yaml#effect: data/effects/dof_gather.effect.yaml#; s#output: dof_half#output: dof#' \
+        data/pipelines/forward.pipeline.yaml > data/pipelines/forward_dof_full.pipeline.yaml
+      run temple_dof data/scenes/temple.scene.yaml --compare pipeline=data/pipelines/forward.pipeline.yaml,data/pipelines/forward_dof_full.pipeline.yaml
+      run temple_dof_compute data/scenes/temple.scene.yaml --set post_form=compute --compare pipeline=data/pipelines/forward.pipeline.yaml,data/pipelines/forward_dof_full.pipeline.yaml ;;
+    cross) "$here/cross_driver.sh" render "$OUT/cross" "$here/run.sh" render ;;
     suite) "$here/bench_suite.sh" "$OUT/suite" "$B" "${SIZE:-1920x1080}" ;;
   esac
 done
