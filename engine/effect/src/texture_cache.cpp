@@ -79,15 +79,18 @@ Result<gl::Texture> TextureCache::loadFile(const std::string& path, bool srgb, i
     const GLenum type = img.type == asset::PixelType::U8 ? GL_UNSIGNED_BYTE : img.type == asset::PixelType::U16 ? GL_UNSIGNED_SHORT : GL_FLOAT;
     // Images are stored top row first; GL's first row is the bottom (v = 0). Flip so v runs up the image
     // as every DCC tool assumes.
-    std::vector<std::uint8_t> flipped(img.bytes.size());
-    asset::flipRows(img.bytes.data(), flipped.data(), img.byteSize() / static_cast<std::size_t>(img.height), img.height);
-    t.upload(0, img.width, img.height, format, type, flipped.data());
+    asset::ImageData flipped = img;
+    asset::flipRows(img.bytes.data(), flipped.bytes.data(), img.byteSize() / static_cast<std::size_t>(img.height), img.height);
+    t.upload(0, img.width, img.height, format, type, flipped.bytes.data());
+    // The mip levels are made here, the same on every driver (asset::mipChain says why).
+    const std::vector<asset::ImageData> mips = asset::mipChain(flipped, srgb);
+    for (std::size_t level = 0; level < mips.size() && static_cast<int>(level) + 1 < levels; ++level)
+        t.upload(static_cast<int>(level) + 1, mips[level].width, mips[level].height, format, type, mips[level].bytes.data());
     if (img.channels == 1) {
         // Single-channel maps (AO, roughness, heights) read as grey in every channel.
         t.parameter(GL_TEXTURE_SWIZZLE_G, GL_RED);
         t.parameter(GL_TEXTURE_SWIZZLE_B, GL_RED);
     }
-    t.generateMipmaps();
     return t;
 }
 

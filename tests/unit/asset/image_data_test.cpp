@@ -6,6 +6,7 @@
 #include <stb_image_write.h>
 
 #include "tessera/asset/image_data.hpp"
+#include "tessera/asset/image_filter.hpp"
 #include "test_files.hpp"
 
 namespace tessera::asset {
@@ -169,6 +170,41 @@ TEST(ImageData, HugeDimensionsAreRefusedBeforeAllocating) {
     const Result<ImageData> loaded = loadImage(path);
     ASSERT_FALSE(loaded.ok());
     EXPECT_TRUE(loaded.diagnostics().contains("huge.png: error:")) << loaded.diagnostics().str();
+}
+
+// Mip levels made on the CPU (the same on every driver): sizes halve down to 1x1, odd rows and columns fold into
+// the last box, sRGB colour is averaged as linear light (alpha as is), linear data as it is stored.
+TEST(MipChain, HalvesToOneTexelAveragingSrgbAsLight) {
+    ImageData image = ImageData::allocate(4, 2, 4, PixelType::U8);
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 4; ++x) {
+            const bool white = (x + y) % 2 == 0;
+            for (int c = 0; c < 3; ++c) image.setSample(x, y, c, white ? 1.0f : 0.0f);
+            image.setSample(x, y, 3, white ? 1.0f : 0.0f);
+        }
+    const std::vector<ImageData> srgb = mipChain(image, true);
+    ASSERT_EQ(srgb.size(), 2u);  // 2x1, 1x1
+    EXPECT_EQ(srgb[0].width, 2);
+    EXPECT_EQ(srgb[0].height, 1);
+    EXPECT_EQ(srgb[1].width, 1);
+    // Half white, half black light is 0.5 linear: sRGB 0.7354 (188 of 255), not 128; alpha stays the plain mean.
+    EXPECT_EQ(srgb[0].bytes[0], 188);
+    EXPECT_EQ(srgb[0].bytes[3], 128);
+    EXPECT_EQ(srgb[1].bytes[0], 188);
+    const std::vector<ImageData> plain = mipChain(image, false);
+    EXPECT_EQ(plain[0].bytes[0], 128);
+    // 5x3: 2x1 then 1x1; the second column's box takes the last three columns (x 2..4), all rows.
+    ImageData odd = ImageData::allocate(5, 3, 1, PixelType::U16);
+    for (int y = 0; y < 3; ++y)
+        for (int x = 0; x < 5; ++x) odd.setSample(x, y, 0, x >= 2 ? 1.0f : 0.0f);
+    const std::vector<ImageData> levels = mipChain(odd, false);
+    ASSERT_EQ(levels.size(), 2u);
+    EXPECT_EQ(levels[0].width, 2);
+    EXPECT_EQ(levels[0].height, 1);
+    EXPECT_EQ(levels[0].sample(0, 0, 0), 0.0f);
+    EXPECT_EQ(levels[0].sample(1, 0, 0), 1.0f);
+    EXPECT_NEAR(levels[1].sample(0, 0, 0), 0.5f, 1e-4f);
+    EXPECT_TRUE(mipChain(ImageData::allocate(1, 1, 3, PixelType::U8), true).empty());
 }
 
 }  // namespace
