@@ -21,12 +21,6 @@ flat in vec3 flatGrid;
 flat in vec3 flatPosition;
 out vec4 fragColor;
 
-float linearDepth(float d) {
-    float n = frame.clip.x, f = frame.clip.y;
-    float z = d * 2.0 - 1.0;
-    return 2.0 * n * f / (f + n - z * (f - n));
-}
-
 void main() {
     float time = tessera_time();
     if (debugView == 1) { fragColor = vec4(flatGrid, 1.0); return; }
@@ -53,7 +47,7 @@ void main() {
     // Body: thickness along the view ray (the open sea, where no surface lies behind, is deep).
     vec2 screen = gl_FragCoord.xy * frame.viewport.zw;
     float behindDepth = texture(tessera_sceneDepth, screen).r;
-    float thickness = max(linearDepth(behindDepth) - linearDepth(gl_FragCoord.z), 0.0);
+    float thickness = max(tessera_linearDepth(behindDepth) - tessera_linearDepth(gl_FragCoord.z), 0.0);
     float depthAlpha = behindDepth >= 1.0 ? 1.0 : 1.0 - exp(-absorption * thickness);
     vec3 water = mix(shallowColor, deepColor, depthAlpha);
     float heightTerm = clamp(0.5 - waveHeight * heightAlpha, 0.0, 1.0);

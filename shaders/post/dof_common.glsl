@@ -5,10 +5,7 @@
 uniform sampler2D sceneColor;
 uniform sampler2D sceneDepth;
 
-float dofLinearDepth(float d) {
-    float n = frame.clip.x, f = frame.clip.y;
-    return 2.0 * n * f / (f + n - (d * 2.0 - 1.0) * (f - n));
-}
+float dofLinearDepth(float d) { return tessera_linearDepth(d); }
 // Radius in pixels of sceneColor (full resolution). A thin lens (cocScale > 0, from the camera's aperture and focal
 // length): the diameter is cocScale * (z - S) / z image heights. Otherwise the seed's linear model: full blur
 // focusRange metres from the focus plane.

@@ -52,6 +52,18 @@ std::vector<float> boxFilter(const std::vector<float>& big, int width, int heigh
     return out;
 }
 
+// Edge pixels: the reference differs from a 4-neighbour by more than 0.05 in luminance; the rest (but the border) interior.
+void splitEdges(const std::vector<float>& reference, int w, int h, std::vector<std::size_t>& edges, std::vector<std::size_t>& interior) {
+    for (int y = 1; y + 1 < h; ++y)
+        for (int x = 1; x + 1 < w; ++x) {
+            const std::size_t p = std::size_t(y * w + x);
+            double contrast = 0.0;
+            for (std::size_t q : {p - 1, p + 1, p - std::size_t(w), p + std::size_t(w)})
+                contrast = std::max(contrast, std::fabs(luminance(reference, p) - luminance(reference, q)));
+            (contrast > 0.05 ? edges : interior).push_back(p);
+        }
+}
+
 double psnr(const std::vector<float>& image, const std::vector<float>& reference, const std::vector<std::size_t>& pixels) {
     double squared = 0.0;
     for (std::size_t p : pixels)
@@ -65,16 +77,8 @@ TEST_F(Antialiasing, MsaaGainsAtLeast6DbAndFxaaGainsOfEdgePsnrOverNoAa) {
     const std::vector<float> big = renderTargetFloat(kScene, "hdr", w * factor, h * factor);
     ASSERT_EQ(big.size(), std::size_t(w * h * factor * factor * 4));
     const std::vector<float> reference = boxFilter(big, w, h, factor);
-    // Edge pixels: the reference differs from a 4-neighbour by more than 0.05 in luminance.
     std::vector<std::size_t> edges, interior;
-    for (int y = 1; y + 1 < h; ++y)
-        for (int x = 1; x + 1 < w; ++x) {
-            const std::size_t p = std::size_t(y * w + x);
-            double contrast = 0.0;
-            for (std::size_t q : {p - 1, p + 1, p - std::size_t(w), p + std::size_t(w)})
-                contrast = std::max(contrast, std::fabs(luminance(reference, p) - luminance(reference, q)));
-            (contrast > 0.05 ? edges : interior).push_back(p);
-        }
+    splitEdges(reference, w, h, edges, interior);
     ASSERT_GT(edges.size(), 300u) << "the scene must have silhouettes to measure";
 
     const std::vector<float> plain = renderTargetFloat(kScene, "hdr", w, h);
@@ -144,15 +148,8 @@ TEST_F(Antialiasing, AlphaToCoverageSmoothsMaskedEdgesUnderMsaa) {
     const std::vector<float> big = renderTargetFloat(scene("reference", plainPipeline, false), "hdr", w * factor, h * factor);
     ASSERT_EQ(big.size(), std::size_t(w * h * factor * factor * 4));
     const std::vector<float> reference = boxFilter(big, w, h, factor);
-    std::vector<std::size_t> edges;
-    for (int y = 1; y + 1 < h; ++y)
-        for (int x = 1; x + 1 < w; ++x) {
-            const std::size_t p = std::size_t(y * w + x);
-            double contrast = 0.0;
-            for (std::size_t q : {p - 1, p + 1, p - std::size_t(w), p + std::size_t(w)})
-                contrast = std::max(contrast, std::fabs(luminance(reference, p) - luminance(reference, q)));
-            if (contrast > 0.05) edges.push_back(p);
-        }
+    std::vector<std::size_t> edges, interior;
+    splitEdges(reference, w, h, edges, interior);
     ASSERT_GT(edges.size(), 300u) << "the cut-out must have edges to measure";
     const std::vector<float> test = renderTargetFloat(scene("test", plainPipeline, false), "hdr", w, h);
     const std::vector<float> msaa = renderTargetFloat(scene("msaa", msaaPipeline, false), "hdr", w, h);

@@ -44,6 +44,15 @@ asset::Bounds transformBounds(const asset::Bounds& b, const glm::mat4& m) {
 }
 
 namespace {
+// Adds the time from its construction to its destruction to `total` (milliseconds).
+struct AddTime {
+    double& total;
+    Clock::time_point start = Clock::now();
+    explicit AddTime(double& t) : total(t) {}
+    AddTime(const AddTime&) = delete;
+    AddTime& operator=(const AddTime&) = delete;
+    ~AddTime() { total += millisecondsSince(start); }
+};
 constexpr const char* kCullEffect = "data/effects/engine/cull_objects.effect.yaml";
 struct WorldBox {
     glm::vec4 lo, hi;
@@ -104,12 +113,7 @@ void RenderWorld::beginFrame() {
 void RenderWorld::endFrame() { mFences[static_cast<std::size_t>(mSegment)].place(); }
 
 std::size_t RenderWorld::update(std::vector<RenderObject>& objects) {
-    const auto start = Clock::now();
-    struct Account {
-        double& total;
-        Clock::time_point start;
-        ~Account() { total += millisecondsSince(start); }
-    } account{mCpuMs, start};
+    const AddTime account(mCpuMs);
     mLastUpload = 0;
     if (objects.size() != mWritten.size()) return 0;  // build() was not called for these objects
     std::size_t runStart = 0, runLength = 0;
@@ -245,12 +249,7 @@ int RenderWorld::rankOf(std::vector<Rank>& table, std::uint32_t serial, int& nex
 std::vector<Batch> RenderWorld::collect(const std::vector<RenderObject>& objects, describe::PassKind pass,
                                         const std::function<bool(const RenderObject&)>& wanted, const glm::mat4* cull, DrawOrder order,
                                         const glm::vec3& eye, PassCounters& counters) {
-    const auto start = Clock::now();
-    struct Account {
-        double& total;
-        Clock::time_point start;
-        ~Account() { total += millisecondsSince(start); }
-    } account{mCpuMs, start};
+    const AddTime account(mCpuMs);
     // Sorted by ranks of first appearance in the scene's order, not by addresses: the heap's addresses change from
     // run to run, and so would the draw order, and with it which of two coplanar faces wins a pixel. The ranks of
     // this call live in tables indexed by material and mesh serial, valid for one generation (one call).

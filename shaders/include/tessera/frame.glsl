@@ -14,3 +14,9 @@ layout(std140) uniform Frame {
 } frame;
 
 float tessera_time() { return frame.cameraPosition.w; }
+
+// View-space distance (positive) of a window depth in [0, 1] under the main camera's perspective projection.
+float tessera_linearDepth(float d) {
+    float n = frame.clip.x, f = frame.clip.y;
+    return 2.0 * n * f / (f + n - (d * 2.0 - 1.0) * (f - n));
+}
