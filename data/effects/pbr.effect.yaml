@@ -19,6 +19,9 @@ passes:
   shadow: {stages: {fragment: shaders/surface/pbr_shadow.frag}}
   shadow_cube_instanced: {stages: {fragment: shaders/surface/pbr_shadow_cube.frag}}
   shadow_cube_face: {stages: {fragment: shaders/surface/pbr_shadow_cube.frag}}
+  # Deferred shading (a scene pass with a G-buffer): the same stage writes the surface instead of lighting it
+  # (TESSERA_PASS_GBUFFER, shaders/include/tessera/gbuffer.glsl); data/effects/deferred_lighting.effect.yaml lights it.
+  gbuffer: true
 parameters:
   baseColorFactor:   {type: vec4, default: [1.0, 1.0, 1.0, 1.0], range: [0.0, 1.0], description: "linear RGB and alpha"}
   metallicFactor:    {type: float, default: 1.0, range: [0.0, 1.0]}

@@ -1,7 +1,9 @@
 schema: pipeline/1
 description: Shadow maps, opaque queue into HDR with 4x MSAA, ambient occlusion, height fog, transparent queue, fast bloom (mip chain), gather depth of field, tone mapping, FXAA (a switch, off by default).
 post_form: auto
-switches: {bloom: true, dof: true, fxaa: false, ao: true, fog: true}
+switches: {bloom: true, dof: true, fxaa: false, ao: true, fog: true, deferred: false}
+# `deferred`: the opaque queue's PBR materials write a G-buffer and are lit in a compute pass (issue #17); it needs the
+# single-sample `hdr` of the presets below (with 4 samples the opaque pass stays forward and the lighting pass is skipped).
 # `low`: what the game picks on a software renderer (llvmpipe): no MSAA, no depth of field, no ambient occlusion, no terrain
 # detail, and the terrain tessellated to 16-pixel edges on screen instead of by distance (docs/benchmarks.md has the frame times).
 quality:
@@ -18,6 +20,10 @@ quality:
 targets:
   hdr: {format: rgba16f, scale: 1.0, depth: true, samples: 4}
   scene_depth: {format: depth, scale: 1.0}
+  # The G-buffer (shaders/include/tessera/gbuffer.glsl): base colour + metallic, normal + roughness, receiver normal + occlusion + flag.
+  gbuffer0: {format: rgba16f, scale: 1.0}
+  gbuffer1: {format: rgba16f, scale: 1.0}
+  gbuffer2: {format: rgba16f, scale: 1.0}
   ao: {format: rgba8, scale: 1.0}
   bright: {format: rgba16f, scale: 1.0}
   down1: {format: rgba16f, scale: 0.5}
@@ -36,7 +42,14 @@ targets:
   aa: {format: rgba8, scale: 1.0}
 passes:
   - {type: shadows, name: shadows}
-  - {type: scene, name: opaque, queue: opaque, target: hdr, clear: [0.46, 0.62, 0.80, 1.0]}
+  - {type: scene, name: opaque, queue: opaque, target: hdr, clear: [0.46, 0.62, 0.80, 1.0], gbuffer: [gbuffer0, gbuffer1, gbuffer2], gbuffer_if: deferred}
+  - type: post
+    name: deferred lighting
+    effect: data/effects/deferred_lighting.effect.yaml
+    inputs: {sceneColor: hdr, sceneDepth: hdr.depth, gbuffer0: gbuffer0, gbuffer1: gbuffer1, gbuffer2: gbuffer2}
+    output: hdr
+    enabled_if: deferred
+    form: compute
   - {type: post, name: sky, effect: data/effects/sky.effect.yaml, output: hdr}
   - {type: copy, name: copy depth, from: hdr, target: scene_depth}
   # Ambient occlusion of the opaque scene (not the water drawn after it), multiplied into hdr.

@@ -5,6 +5,7 @@
 #include "tessera/pbr.glsl"
 #include "tessera/pbr_inputs.glsl"
 #include "tessera/fog.glsl"
+#include "tessera/gbuffer.glsl"
 
 uniform sampler2D metallicRoughnessTexture;
 uniform sampler2D normalTexture;
@@ -18,7 +19,7 @@ in vec3 worldPosition;
 in vec3 worldNormal;
 in vec3 worldTangent;
 in vec3 worldBitangent;
-out vec4 fragColor;
+layout(location = 0) out vec4 fragColor;  // in the gbuffer variant: the emission (tessera/gbuffer.glsl)
 
 // A tangent-space normal map applied to N with the interpolated tangent frame (Gram-Schmidt).
 vec3 perturbedNormal(vec3 N, vec3 mapped, float scale) {
@@ -38,6 +39,9 @@ void main() {
     fragColor = base;
 #else
     fragColor = vec4(base.rgb, coverage);
+#endif
+#ifdef TESSERA_PASS_GBUFFER
+    tessera_gbufferLitInPlace();
 #endif
     return;
 #endif
@@ -69,6 +73,7 @@ void main() {
     s.clearcoat = 0.0;
     s.clearcoatRoughness = 0.0;
     s.clearcoatNormal = geometric;
+    s.energyCompensation = ENERGY_COMPENSATION != 0 ? 1.0 : 0.0;
 #if CLEARCOAT
     s.clearcoat = clearcoatFactor * texture(clearcoatTexture, tessera_pbrUv(clearcoatUvSet, clearcoatUvTransform, clearcoatUvRotation)).r;
     s.clearcoatRoughness = clamp(clearcoatRoughnessFactor *
@@ -83,6 +88,16 @@ void main() {
     vec3 emissive = emissiveFactor * emissiveStrength;
 #if HAS_EMISSIVE_TEXTURE
     emissive *= texture(emissiveTexture, tessera_pbrUv(emissiveUvSet, emissiveUvTransform, emissiveUvRotation)).rgb;
+#endif
+#ifdef TESSERA_PASS_GBUFFER
+#if !CLEARCOAT && ALPHA_MODE != ALPHA_MODE_BLEND
+    // Deferred: the surface into the G-buffer, the emission here; the lighting pass adds the lights and the environment.
+    tessera_writeGbuffer(s);
+    fragColor = vec4(emissive, coverage);
+    return;
+#else
+    tessera_gbufferLitInPlace();  // what the lighting pass does not evaluate: lit here, as in the forward pass
+#endif
 #endif
     vec3 color = tessera_pbrShade(s) + emissive;
 #if ALPHA_MODE == ALPHA_MODE_BLEND

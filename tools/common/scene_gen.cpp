@@ -23,6 +23,10 @@ constexpr std::array<const char*, 5> kMaterials = {
     "data/materials/red_plastic.material.yaml", "data/materials/white_plastic.material.yaml", "data/materials/brushed_metal.material.yaml",
     "data/materials/wood.material.yaml", "data/materials/stone.material.yaml",
 };
+constexpr std::array<const char*, 5> kPbrMaterials = {
+    "data/materials/pbr/dielectric_r40.material.yaml", "data/materials/pbr/gold_r40.material.yaml", "data/materials/pbr/brushed_steel.material.yaml",
+    "data/materials/pbr/brick.material.yaml", "data/materials/pbr/dielectric_r80.material.yaml",
+};
 
 std::string number(float v) {
     char buffer[32];
@@ -44,6 +48,7 @@ std::string generateScene(const SceneGenOptions& o) {
     const int n = std::max(0, o.objects);
     const int side = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n)))));
     const float half = 0.5f * o.spacing * static_cast<float>(side);
+    const bool pbr = o.surface == SceneGenOptions::Surface::Pbr;
     std::mt19937 random(o.seed);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
 
@@ -85,7 +90,8 @@ std::string generateScene(const SceneGenOptions& o) {
     }
     s += "objects:\n";
     s += "  - {name: ground, mesh: {type: box, size: [" + number(2.0f * half + 4.0f) + ", 0.2, " + number(2.0f * half + 4.0f) +
-         "]}, material: data/materials/stone.material.yaml, transform: {position: [0.0, -0.1, 0.0]}}\n";
+         "]}, material: " + (pbr ? "data/materials/pbr/dielectric_r80.material.yaml" : "data/materials/stone.material.yaml") +
+         ", transform: {position: [0.0, -0.1, 0.0]}}\n";
     const int meshes = std::clamp(o.meshes, 1, static_cast<int>(kMeshes.size()));
     const int materials = std::clamp(o.materials, 1, static_cast<int>(kMaterials.size()));
     std::array<bool, kMeshes.size()> meshWritten{};
@@ -105,7 +111,7 @@ std::string generateScene(const SceneGenOptions& o) {
         const std::size_t mesh = static_cast<std::size_t>(i % meshes), material = static_cast<std::size_t>((i / meshes) % materials);
         const std::string meshAnchor = "m" + std::to_string(mesh), materialAnchor = "k" + std::to_string(material);
         s += "  - {name: o" + std::to_string(i) + ", mesh: " + (meshWritten[mesh] ? "*" + meshAnchor : "&" + meshAnchor + " " + kMeshes[mesh]) +
-             ", material: " + (materialWritten[material] ? "*" + materialAnchor : "&" + materialAnchor + " " + kMaterials[material]) +
+             ", material: " + (materialWritten[material] ? "*" + materialAnchor : "&" + materialAnchor + " " + (pbr ? kPbrMaterials : kMaterials)[material]) +
              ", transform: {position: [" + number(x) + ", 0.7, " + number(z) + "]" + (yaw != 0.0f ? ", rotation: [0.0, " + number(yaw) + ", 0.0]" : "") + "}}\n";
         meshWritten[mesh] = materialWritten[material] = true;
     }
@@ -116,6 +122,10 @@ bool setSceneGenOption(SceneGenOptions& o, const std::string& key, const std::st
     if (key == "objects") return parseInt(value, 0, 10'000'000, o.objects);
     if (key == "meshes") return parseInt(value, 1, static_cast<int>(kMeshes.size()), o.meshes);
     if (key == "materials") return parseInt(value, 1, static_cast<int>(kMaterials.size()), o.materials);
+    if (key == "surface" && (value == "seed" || value == "pbr")) {
+        o.surface = value == "pbr" ? SceneGenOptions::Surface::Pbr : SceneGenOptions::Surface::Seed;
+        return true;
+    }
     if (key == "lights") return parseInt(value, 0, static_cast<int>(describe::kMaxLights) - 2, o.extraLights);
     if (key == "shadowed_lights") return parseInt(value, 0, static_cast<int>(describe::kMaxLights) - 2, o.shadowedLights);
     if (key == "light_ranges" && (value == "fixed" || value == "scaled")) {

@@ -13,6 +13,7 @@ struct SceneGenOptions {
     enum class View { Overview, Inside } view = View::Overview;  // the whole field in view, or a camera at eye height inside it
     int meshes = 2;               // distinct meshes (sphere, box, cylinder, ... cycled)
     int materials = 3;            // distinct materials (cycled)
+    enum class Surface { Seed, Pbr } surface = Surface::Seed;  // the seed material (data/effects/lit) or glTF PBR (data/effects/pbr), ground too
     int extraLights = 0;          // small point and spot lights of random colour and range, added to the sun and the lamp
     int shadowedLights = 0;       // how many of them cast shadows
     bool scaledLightRanges = false;  // ranges shrink as 1/sqrt(lights) beyond 64 (about as many reach each point)
@@ -24,7 +25,7 @@ struct SceneGenOptions {
 
 // A scene/1 document (YAML). Materials and pipeline are named relative to the project root.
 [[nodiscard]] std::string generateScene(const SceneGenOptions& options);
-// Parses one `key=value` into the options (objects, layout, view, meshes, materials, lights, shadows,
+// Parses one `key=value` into the options (objects, layout, view, meshes, materials, surface, lights, shadows,
 // spacing, seed, pipeline); false for an unknown key or a value out of range.
 [[nodiscard]] bool setSceneGenOption(SceneGenOptions& options, const std::string& key, const std::string& value);
 

@@ -1,6 +1,6 @@
 // tessera_gen_scene (build/bin/gen_scene): writes a generated benchmark/test scene.
 //   gen_scene OUT.scene.yaml [KEY=VALUE]...
-// Keys: objects=N (1000), layout=grid|scatter, view=overview|inside, meshes=1..4, materials=1..5,
+// Keys: objects=N (1000), layout=grid|scatter, view=overview|inside, meshes=1..4, materials=1..5, surface=seed|pbr,
 //       lights=N (extra small point and spot lights), shadowed_lights=N (of them with shadows),
 //       light_ranges=fixed|scaled (scaled: range ~ 1/sqrt(N) beyond 64 lights), shadows=on|off
 //       (the sun and the lamp), spacing=M, seed=S, pipeline=FILE.
@@ -13,7 +13,7 @@
 
 int main(int argc, char** argv) {
     if (argc < 2 || argv[1][0] == '-') {
-        std::fprintf(stderr, "usage: gen_scene OUT.scene.yaml [objects=N] [layout=grid|scatter] [view=overview|inside] [meshes=N] [materials=N] "
+        std::fprintf(stderr, "usage: gen_scene OUT.scene.yaml [objects=N] [layout=grid|scatter] [view=overview|inside] [meshes=N] [materials=N] [surface=seed|pbr] "
                              "[lights=N] [shadowed_lights=N] [light_ranges=fixed|scaled] [shadows=on|off] [spacing=M] [seed=S] [pipeline=FILE]\n");
         return 2;
     }

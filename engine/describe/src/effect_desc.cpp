@@ -130,6 +130,9 @@ std::vector<PassKind> variantsOf(const EffectDesc& effect) {
         if ((override && override->disabled) || (shadow && shadow->disabled)) continue;
         out.push_back(pass);
     }
+    // Opt-in: an effect whose fragment stage can write its surface instead of lighting it says so.
+    if (const auto& gbuffer = effect.passes[static_cast<std::size_t>(PassKind::GBuffer)]; gbuffer && !gbuffer->disabled)
+        out.push_back(PassKind::GBuffer);
     return out;
 }
 
@@ -146,6 +149,7 @@ const char* passDefine(PassKind pass) {
         case PassKind::ShadowCubeInstanced: return "TESSERA_PASS_SHADOW_CUBE_INSTANCED";
         case PassKind::ShadowCubeFace: return "TESSERA_PASS_SHADOW_CUBE_FACE";
         case PassKind::Compute: return "TESSERA_PASS_COMPUTE";
+        case PassKind::GBuffer: return "TESSERA_PASS_GBUFFER";
     }
     return "TESSERA_PASS_FORWARD";
 }
@@ -179,7 +183,7 @@ Result<VariantDesc> resolveVariant(const EffectDesc& effect, PassKind pass) {
     }
     const bool cube = pass == PassKind::ShadowCube || pass == PassKind::ShadowCubeInstanced || pass == PassKind::ShadowCubeFace;
     if (cube) v.defines.push_back({"TESSERA_PASS_SHADOW_CUBE", "1", {}});
-    if (pass != PassKind::Forward && pass != PassKind::Compute) {
+    if (isDepthPass(pass)) {
         v.defines.push_back({"TESSERA_PASS_SHADOW_ANY", "1", {}});
         // Depth only: the forward fragment stage is replaced, the geometry stages are kept as they are so
         // that tessellated, displaced geometry casts exactly the shadow of what the camera sees.
@@ -208,7 +212,7 @@ Result<VariantDesc> resolveVariant(const EffectDesc& effect, PassKind pass) {
         // bring back blending or a disabled depth write: a shadow pass stays depth only whatever it changes.
         if (override->state) {
             v.state = *override->state;
-            if (pass != PassKind::Forward && pass != PassKind::Compute) makeDepthOnly(v.state);
+            if (isDepthPass(pass)) makeDepthOnly(v.state);
         }
     }
     // Geometry past the far plane is drawn: tessellated effects must not cull their patches by it.

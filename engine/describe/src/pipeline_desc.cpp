@@ -73,7 +73,7 @@ TargetDesc readTarget(const Node& key, const Node& node, Diagnostics& d) {
 PassDesc readPass(const Node& node, Diagnostics& d) {
     PassDesc p;
     p.pos = node.pos();
-    MapReader r(node, d, "pass", {"type", "name", "queue", "target", "from", "clear", "clear_depth", "effect", "inputs", "output", "parameters", "axes", "enabled_if", "bypass", "form", "depth_only", "depth_test"});
+    MapReader r(node, d, "pass", {"type", "name", "queue", "target", "from", "clear", "clear_depth", "effect", "inputs", "output", "parameters", "axes", "enabled_if", "bypass", "form", "depth_only", "depth_test", "gbuffer", "gbuffer_if"});
     if (const Node* n = r.required("type"))
         if (auto e = readEnum<PassType>(*n, "pass type", d)) p.type = *e;
     if (const Node* n = r.optional("name"))
@@ -120,6 +120,18 @@ PassDesc readPass(const Node& node, Diagnostics& d) {
         if (auto e = readEnum<DepthTest>(*n, "depth test", d)) {
             p.depthTest = *e;
             if (p.type != PassType::Scene) d.error(n->pos(), "depth_test is for scene passes");
+        }
+    if (const Node* n = r.optional("gbuffer")) {
+        if (!n->isSequence() || n->size() == 0) d.error(n->pos(), "gbuffer lists the G-buffer's targets: [name, ...]");
+        for (std::size_t i = 0; n->isSequence() && i < n->size(); ++i)
+            if (auto s = readString(n->items()[i], d)) p.gbuffer.push_back(*s);
+        if (p.type != PassType::Scene) d.error(n->pos(), "gbuffer is for scene passes");
+        if (p.gbuffer.size() > 7) d.error(n->pos(), "a G-buffer has at most 7 targets (8 colour attachments with the pass's target)");
+    }
+    if (const Node* n = r.optional("gbuffer_if"))
+        if (auto s = readString(*n, d)) {
+            p.gbufferIf = *s;
+            if (p.gbuffer.empty()) d.error(n->pos(), "gbuffer_if without a gbuffer");
         }
     if ((p.type == PassType::Scene || p.type == PassType::Post) && p.target.empty())
         d.error(node.pos(), "scene and post passes need a target ('target' or 'output')");
@@ -249,10 +261,19 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
         if (!pass.target.empty() && !known(pass.target)) d.error(pass.pos, "pass names unknown target '" + pass.target + "'");
         for (const auto& [param, target] : pass.inputs)
             if (!known(target)) d.error(pass.pos, "input '" + param + "' names unknown target '" + target + "'");
-        if (!pass.enabledIf.empty()) {
+        for (const auto& [key, name] : {std::pair{"enabled_if", pass.enabledIf}, std::pair{"gbuffer_if", pass.gbufferIf}}) {
+            if (name.empty()) continue;
             bool declared = false;
-            for (const auto& [name, on] : p.switches) declared = declared || name == pass.enabledIf;
-            if (!declared) d.error(pass.pos, "enabled_if names '" + pass.enabledIf + "', which is not one of the pipeline's switches");
+            for (const auto& [n, on] : p.switches) declared = declared || n == name;
+            if (!declared) d.error(pass.pos, std::string(key) + " names '" + name + "', which is not one of the pipeline's switches");
+        }
+        const TargetDesc* drawn = p.target(pass.target);
+        for (const std::string& name : pass.gbuffer) {
+            const TargetDesc* t = p.target(name);
+            if (!t) d.error(pass.pos, "gbuffer names unknown target '" + name + "'");
+            else if (t->format == TargetFormat::Depth) d.error(pass.pos, "G-buffer target '" + name + "' is depth only: it needs a colour format");
+            else if (t->samples > 1) d.error(pass.pos, "G-buffer target '" + name + "' is multisampled: the lighting reads one sample per pixel (samples: 1)");
+            else if (drawn && t->scale != drawn->scale) d.error(pass.pos, "G-buffer target '" + name + "' has another scale than '" + pass.target + "': they are drawn together");
         }
         if (!pass.bypass.empty()) {
             bool input = false;

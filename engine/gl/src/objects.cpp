@@ -190,7 +190,7 @@ void Framebuffer::drawBuffers(std::span<const GLenum> buffers) const {
     glNamedFramebufferDrawBuffers(mId, static_cast<GLsizei>(buffers.size()), buffers.data());
 }
 GLenum Framebuffer::status() const { return glCheckNamedFramebufferStatus(mId, GL_FRAMEBUFFER); }
-void Framebuffer::clearColor(const float rgba[4]) const { glClearNamedFramebufferfv(mId, GL_COLOR, 0, rgba); }
+void Framebuffer::clearColor(const float rgba[4], int drawBuffer) const { glClearNamedFramebufferfv(mId, GL_COLOR, drawBuffer, rgba); }
 void Framebuffer::clearDepth(float depth) const { glClearNamedFramebufferfv(mId, GL_DEPTH, 0, &depth); }
 void Framebuffer::blitTo(GLuint to, int fromWidth, int fromHeight, int toWidth, int toHeight, GLbitfield mask, GLenum filter) const {
     glBlitNamedFramebuffer(mId, to, 0, 0, fromWidth, fromHeight, 0, 0, toWidth, toHeight, mask, filter);

@@ -306,7 +306,7 @@ bool HotReloader::shadowVariantsAffected(effect::Effect& live, const std::set<st
         Diagnostics ignored;
         const effect::CompiledProgram* program = live.program(pass, {}, ignored);
         if (!program) continue;
-        auto& into = pass == describe::PassKind::Forward || pass == describe::PassKind::Compute ? forward : shadow;
+        auto& into = describe::isDepthPass(pass) ? shadow : forward;
         for (const std::string& dependency : program->dependencies) into.insert(canonicalPath(dependency));
     }
     // Only a file that feeds the forward program and no shadow program (typically a fragment stage) leaves

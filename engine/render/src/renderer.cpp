@@ -328,13 +328,48 @@ void Renderer::bindEngineTextures(const effect::CompiledProgram& program) {
                       mLibrary.textures().sampler({describe::Filter::Trilinear, describe::Wrap::Clamp, 1.0f}));
 }
 
-void Renderer::runScenePass(const PassDesc& pass, const FrameSettings& settings) {
+const gl::Framebuffer* Renderer::gbufferFramebuffer(const PassDesc& pass, std::size_t index, RenderTarget& target) {
+    if (pass.gbuffer.empty() || (!pass.gbufferIf.empty() && !mPipeline.switchOn(pass.gbufferIf)) || target.samples > 1) return nullptr;
+    std::vector<GLuint> textures{target.color.id(), target.depth.id()};
+    std::vector<RenderTarget*> gbuffer;
+    for (const std::string& name : pass.gbuffer) {
+        RenderTarget* t = mTargets.find(name);
+        if (!t || !t->color || t->samples > 1 || t->width != target.width || t->height != target.height) return nullptr;
+        gbuffer.push_back(t);
+        textures.push_back(t->color.id());
+    }
+    GbufferFramebuffer& g = mGbufferFramebuffers[index];
+    if (g.textures != textures) {
+        g.framebuffer = gl::Framebuffer("pass " + pass.name + " G-buffer");
+        g.framebuffer.attach(GL_COLOR_ATTACHMENT0, target.color);
+        if (target.depth) g.framebuffer.attach(GL_DEPTH_ATTACHMENT, target.depth);
+        for (std::size_t k = 0; k < gbuffer.size(); ++k)
+            g.framebuffer.attach(static_cast<GLenum>(GL_COLOR_ATTACHMENT1 + k), gbuffer[k]->color);
+        g.textures = std::move(textures);
+    }
+    return &g.framebuffer;
+}
+
+bool Renderer::readsUndrawnGbuffer(const PassDesc& pass) const {
+    for (const PassDesc& scene : mPipeline.passes)
+        for (const std::string& name : scene.gbuffer)
+            for (const auto& [param, reference] : pass.inputs)
+                if (reference.substr(0, reference.find('.')) == name && !mGbufferDrawn.count(name)) return true;
+    return false;
+}
+
+void Renderer::runScenePass(const PassDesc& pass, std::size_t index, const FrameSettings& settings) {
     RenderTarget* target = mTargets.find(pass.target);
     if (!target) return;
-    const gl::Framebuffer& framebuffer = target->drawInto();
+    const gl::Framebuffer* gbuffer = gbufferFramebuffer(pass, index, *target);
+    const gl::Framebuffer& framebuffer = gbuffer ? *gbuffer : target->drawInto();
+    // Attachment 0 is the target; 1... the G-buffer, which only objects with a `gbuffer` variant write.
+    std::vector<GLenum> allBuffers{GL_COLOR_ATTACHMENT0};
+    for (std::size_t k = 0; gbuffer && k < pass.gbuffer.size(); ++k) allBuffers.push_back(static_cast<GLenum>(GL_COLOR_ATTACHMENT1 + k));
+    if (gbuffer) gbuffer->drawBuffers(allBuffers);
     mState.bindFramebuffer(framebuffer.id());
     mState.viewport(0, 0, target->width, target->height);
-    if (pass.clearColor || pass.clearDepth) {
+    if (pass.clearColor || pass.clearDepth || gbuffer) {
         // Clears obey the write masks: open them first.
         gl::RasterState open;
         open.colorWrite = true;
@@ -342,6 +377,9 @@ void Renderer::runScenePass(const PassDesc& pass, const FrameSettings& settings)
         mState.apply(open);
         if (pass.clearColor) framebuffer.clearColor(&pass.clearColor->x);
         if (pass.clearDepth && target->depth) framebuffer.clearDepth(1.0f);
+        // Zero is "nothing for the lighting pass here" (tessera/gbuffer.glsl).
+        const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        for (std::size_t k = 1; gbuffer && k < allBuffers.size(); ++k) framebuffer.clearColor(zero, static_cast<int>(k));
     }
     FrameSettings sized = settings;
     sized.width = target->width;
@@ -368,9 +406,30 @@ void Renderer::runScenePass(const PassDesc& pass, const FrameSettings& settings)
     GLenum depthFunc = prepass ? GL_LEQUAL : 0;
     if (pass.depthTest) depthFunc = effect::rasterState(describe::RenderState{.depthTest = *pass.depthTest}).depthFunc;
     mDrawer.setPassDepth(depthFunc, pass.depthOnly ? 1.0f : 0.0f);
-    // A depth-only pass draws each object's depth-only (shadow) variant from the camera.
-    mDrawer.drawObjects(pass.depthOnly ? describe::PassKind::Shadow : describe::PassKind::Forward, inQueue, &frame.viewProjection, counters, order,
-                        settings.wireframe && !pass.depthOnly);
+    if (gbuffer && !pass.depthOnly) {
+        // Objects that light themselves first, into the target alone: the G-buffer keeps "nothing here" under them,
+        // and a deferred object drawn later in front of one writes all of it.
+        std::map<const effect::Material*, bool> deferred;
+        const auto isDeferred = [&deferred](const RenderObject& o) {
+            auto [it, added] = deferred.try_emplace(o.material, false);
+            if (added) it->second = o.material->drawProgram(describe::PassKind::GBuffer) != nullptr;
+            return it->second;
+        };
+        const GLenum first[] = {GL_COLOR_ATTACHMENT0};
+        gbuffer->drawBuffers(first);
+        mDrawer.drawObjects(describe::PassKind::Forward, [&](const RenderObject& o) { return inQueue(o) && !isDeferred(o); }, &frame.viewProjection,
+                            counters, order, settings.wireframe);
+        gbuffer->drawBuffers(allBuffers);
+        PassCounters deferredCounters{counters.pass + " (G-buffer)"};
+        mDrawer.drawObjects(describe::PassKind::GBuffer, [&](const RenderObject& o) { return inQueue(o) && isDeferred(o); }, &frame.viewProjection,
+                            deferredCounters, order, settings.wireframe);
+        mCounters.push_back(std::move(deferredCounters));
+        mGbufferDrawn.insert(pass.gbuffer.begin(), pass.gbuffer.end());
+    } else {
+        // A depth-only pass draws each object's depth-only (shadow) variant from the camera.
+        mDrawer.drawObjects(pass.depthOnly ? describe::PassKind::Shadow : describe::PassKind::Forward, inQueue, &frame.viewProjection, counters, order,
+                            settings.wireframe && !pass.depthOnly);
+    }
     mDrawer.setPassDepth(0, 0.0f);
     mCounters.push_back(std::move(counters));
 }
@@ -396,6 +455,9 @@ void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameS
     effect::Material* material = mPostMaterials[index];
     RenderTarget* target = mTargets.find(pass.target);
     if (!material || !target) return;
+    // A pass that reads a G-buffer no scene pass drew this frame (its switch off, a multisampled target): the scene
+    // was lit forward, and the pass has nothing to do.
+    if (readsUndrawnGbuffer(pass)) return;
     if (!pass.enabledIf.empty() && !mPipeline.switchOn(pass.enabledIf)) {
         // Disabled: hand the bypass input through unchanged so later passes still read a complete chain.
         for (const auto& [param, reference] : pass.inputs)
@@ -469,6 +531,7 @@ void Renderer::render(const FrameSettings& settings) {
     mWorld.update(mObjects);
     mCounters.clear();
     mTimings.clear();
+    mGbufferDrawn.clear();
     // The environment follows its sun: an edit of either rebuilds it here (a failure is reported once). A
     // build shows in the timings as its own entry.
     const int builds = mEnvironment.builds();
@@ -506,7 +569,7 @@ void Renderer::render(const FrameSettings& settings) {
                 uploadLights(settings, false);  // the maps' matrices; the clusters stay as assigned
                 break;
             }
-            case PassType::Scene: runScenePass(pass, settings); break;
+            case PassType::Scene: runScenePass(pass, i, settings); break;
             case PassType::Post: runPostPass(pass, i, settings); break;
             case PassType::Copy: runCopyPass(pass); break;
             case PassType::Ui:

@@ -29,12 +29,12 @@ void SceneDrawer::drawBatch(const Batch& batch, describe::PassKind pass, bool wi
     mState.useProgram(program->program.id());
     gl::RasterState rs = object.material->raster(*program, pass);
     rs.wireframe = wireframe && pass == describe::PassKind::Forward;
-    if (pass != describe::PassKind::Forward && mShadowSlopeBias > 0.0f) {
+    if (describe::isDepthPass(pass) && mShadowSlopeBias > 0.0f) {
         rs.polygonOffsetFactor = mShadowSlopeBias;
         rs.polygonOffsetUnits = 1.0f;
     }
     if (mPassDepthFunc != 0) rs.depthFunc = mPassDepthFunc;
-    if (pass != describe::PassKind::Forward && mDepthOnlyUnits > 0.0f) {
+    if (describe::isDepthPass(pass) && mDepthOnlyUnits > 0.0f) {
         // A depth pre-pass from the camera culls as the colour pass will (shadow variants may cull other faces).
         if (const effect::CompiledProgram* forward = object.material->drawProgram(describe::PassKind::Forward))
             rs.cullFace = object.material->raster(*forward, describe::PassKind::Forward).cullFace;

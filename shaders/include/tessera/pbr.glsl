@@ -35,6 +35,7 @@ struct TesseraPbrSurface {
     float clearcoat;       // the coat's strength, 0: none
     float clearcoatRoughness;
     vec3 clearcoatNormal;
+    float energyCompensation;  // 1: the multiple-scattering compensation (the ENERGY_COMPENSATION axis), 0: none
 };
 
 float tessera_distributionGgx(float NoH, float a) {
@@ -61,12 +62,9 @@ vec3 tessera_fresnelSchlick(float VoH, vec3 f0) {
 
 vec2 tessera_dfg(float NoV, float perceptualRoughness) { return texture(tessera_dfgLut, vec2(NoV, perceptualRoughness)).xy; }
 
-vec3 tessera_energyCompensation(vec2 dfg, vec3 f0) {
-#if ENERGY_COMPENSATION
-    return 1.0 + f0 * (1.0 / max(dfg.x + dfg.y, 1e-4) - 1.0);
-#else
-    return vec3(1.0);
-#endif
+// `on`: the surface's energyCompensation (a constant in a forward pass, from the G-buffer in deferred lighting).
+vec3 tessera_energyCompensation(vec2 dfg, vec3 f0, float on) {
+    return 1.0 + on * f0 * (1.0 / max(dfg.x + dfg.y, 1e-4) - 1.0);
 }
 
 // Outgoing radiance towards the camera: every light (with shadows), then the environment.
@@ -78,7 +76,7 @@ vec3 tessera_pbrShade(TesseraPbrSurface s) {
     vec3 f0 = mix(vec3(0.04), s.baseColor, s.metallic);
     vec3 diffuseColor = s.baseColor * (1.0 - s.metallic);
     vec2 dfg = tessera_dfg(NoV, roughness);
-    vec3 compensation = tessera_energyCompensation(dfg, f0);
+    vec3 compensation = tessera_energyCompensation(dfg, f0, s.energyCompensation);
     vec3 color = vec3(0.0);
     TesseraLightLoop loop = tessera_lightsAt(s.position);
     for (int k = 0; k < loop.count; ++k) {

@@ -19,7 +19,9 @@ uniform sampler2DArrayShadow tessera_shadow2D;
 uniform samplerCubeArrayShadow tessera_shadowCube;
 
 // The plane of the triangle being shaded (from screen-space derivatives), facing like N: the receiver plane
-// that PCF taps compare with. Call it from uniform control flow (before any light loop).
+// that PCF taps compare with. Call it from uniform control flow (before any light loop). Fragment stages only:
+// deferred lighting reads the one its G-buffer pass stored (tessera/gbuffer.glsl).
+#ifdef TESSERA_STAGE_FRAGMENT
 vec3 tessera_receiverNormal(vec3 worldPosition, vec3 N) {
     vec3 face = cross(dFdx(worldPosition), dFdy(worldPosition));
     float len = length(face);
@@ -27,6 +29,7 @@ vec3 tessera_receiverNormal(vec3 worldPosition, vec3 N) {
     face /= len;
     return dot(face, N) < 0.0 ? -face : face;
 }
+#endif
 
 vec3 tessera_shadowProject(mat4 m, vec3 world) {
     vec4 clip = m * vec4(world, 1.0);

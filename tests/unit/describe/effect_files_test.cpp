@@ -50,7 +50,8 @@ TEST(EffectFiles, LitValues) {
     EXPECT_EQ(colorMap->type, ParamType::Texture2D);
     EXPECT_TRUE(colorMap->srgb);
     EXPECT_EQ(colorMap->texture, "white");
-    EXPECT_EQ(variantsOf(*effect).size(), kPassKindCount - 1);  // every pass but compute, which only post effects have
+    // Every pass but compute (post effects only) and gbuffer (the effects that declare it: this one lights itself).
+    EXPECT_EQ(variantsOf(*effect).size(), kPassKindCount - 2);
 }
 
 TEST(EffectFiles, TerrainIsTessellatedAndTonemapIsPost) {

@@ -147,7 +147,7 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     EXPECT_EQ(p->output, "aa");  // FXAA's target, a copy of ldr while its switch is off
     ASSERT_NE(p->target("hdr"), nullptr);
     EXPECT_EQ(p->target("hdr")->format, TargetFormat::Rgba16f);
-    ASSERT_EQ(p->passes.size(), 24u);
+    ASSERT_EQ(p->passes.size(), 25u);
     auto pass = [&](const std::string& name) -> const PassDesc& {
         for (const PassDesc& q : p->passes)
             if (q.name == name) return q;
@@ -156,10 +156,15 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     };
     EXPECT_EQ(p->passes[1].clearColor.value_or(glm::vec4(0)), glm::vec4(0.46f, 0.62f, 0.80f, 1.0f));
     EXPECT_TRUE(p->passes[1].clearDepth);
-    EXPECT_EQ(p->passes[2].effect, "data/effects/sky.effect.yaml");
-    EXPECT_EQ(p->passes[2].target, "hdr");
-    EXPECT_EQ(p->passes[3].type, PassType::Copy);
-    EXPECT_EQ(p->passes[3].from, "hdr");
+    EXPECT_EQ(p->passes[1].gbuffer, (std::vector<std::string>{"gbuffer0", "gbuffer1", "gbuffer2"}));
+    EXPECT_EQ(p->passes[1].gbufferIf, "deferred");
+    EXPECT_FALSE(p->switchOn("deferred")) << "deferred shading is chosen by measurement, per quality preset";
+    EXPECT_EQ(p->passes[2].effect, "data/effects/deferred_lighting.effect.yaml");
+    EXPECT_EQ(p->passes[2].form, PassDesc::Form::Compute);
+    EXPECT_EQ(p->passes[3].effect, "data/effects/sky.effect.yaml");
+    EXPECT_EQ(p->passes[3].target, "hdr");
+    EXPECT_EQ(p->passes[4].type, PassType::Copy);
+    EXPECT_EQ(p->passes[4].from, "hdr");
     EXPECT_TRUE(p->postFormAuto);
     EXPECT_TRUE(p->switchOn("bloom"));
     EXPECT_TRUE(p->switchOn("dof"));
@@ -213,6 +218,30 @@ TEST(PipelineDesc, EnabledIfMustNameAPipelineSwitch) {
                        "  - {type: post, effect: e.yaml, inputs: {x: a}, output: b, enabled_if: blom}\noutput: b\n");
     ASSERT_FALSE(p.ok());
     EXPECT_EQ(p.diagnostics().items()[0].str(), "p.pipeline.yaml:5:5: error: enabled_if names 'blom', which is not one of the pipeline's switches");
+}
+
+TEST(PipelineDesc, GbufferTargetsAreCheckedWhereTheyAreNamed) {
+    auto p = parseText("schema: pipeline/1\ntargets: {a: {depth: true}, g: {}, ms: {samples: 4}, d: {format: depth}, half: {scale: 0.5}}\n"
+                       "switches: {deferred: true}\npasses:\n"
+                       "  - {type: scene, target: a, gbuffer: [g, nope, ms, d, half], gbuffer_if: deferd}\n"
+                       "  - {type: post, effect: e.yaml, inputs: {x: a}, output: g, gbuffer: [g]}\n"
+                       "  - {type: scene, target: a, gbuffer: []}\n"
+                       "  - {type: scene, target: a, gbuffer_if: deferred}\noutput: a\n");
+    ASSERT_FALSE(p.ok());
+    const Diagnostics& d = p.diagnostics();
+    EXPECT_TRUE(d.contains("p.pipeline.yaml:5:5: error: gbuffer_if names 'deferd', which is not one of the pipeline's switches")) << d.str();
+    EXPECT_TRUE(d.contains("p.pipeline.yaml:5:5: error: gbuffer names unknown target 'nope'")) << d.str();
+    EXPECT_TRUE(d.contains("p.pipeline.yaml:5:5: error: G-buffer target 'ms' is multisampled: the lighting reads one sample per pixel (samples: 1)")) << d.str();
+    EXPECT_TRUE(d.contains("p.pipeline.yaml:5:5: error: G-buffer target 'd' is depth only: it needs a colour format")) << d.str();
+    EXPECT_TRUE(d.contains("p.pipeline.yaml:5:5: error: G-buffer target 'half' has another scale than 'a': they are drawn together")) << d.str();
+    EXPECT_TRUE(d.contains("p.pipeline.yaml:6:70: error: gbuffer is for scene passes")) << d.str();
+    EXPECT_TRUE(d.contains("p.pipeline.yaml:7:39: error: gbuffer lists the G-buffer's targets: [name, ...]")) << d.str();
+    EXPECT_TRUE(d.contains("p.pipeline.yaml:8:42: error: gbuffer_if without a gbuffer")) << d.str();
+    EXPECT_FALSE(d.contains("'g'")) << d.str();
+    auto fine = parseText("schema: pipeline/1\ntargets: {a: {depth: true}, g: {}}\npasses:\n  - {type: scene, target: a, gbuffer: [g]}\noutput: a\n");
+    ASSERT_TRUE(fine) << fine.diagnostics().str();
+    EXPECT_EQ(fine->passes[0].gbuffer, std::vector<std::string>{"g"});
+    EXPECT_TRUE(fine->passes[0].gbufferIf.empty());
 }
 
 TEST(PipelineDesc, BypassMustNameAnInputAndCopyNeedsFrom) {

@@ -21,8 +21,14 @@ inline constexpr std::size_t kStageCount = 6;
 // (ShadowCubeInstanced), or one face per draw (ShadowCubeFace, the six-pass fallback).
 // Post effects may have two forms of the same stage: fragment (Forward: fullscreen triangle) and Compute
 // (dispatched over the output target), selected in the pipeline file.
-enum class PassKind { Forward, Shadow, ShadowCube, ShadowCubeInstanced, ShadowCubeFace, Compute };
-inline constexpr std::size_t kPassKindCount = 6;
+// GBuffer: the surface written into a scene pass's G-buffer instead of lit (deferred shading, issue #17); only
+// effects that declare it (`passes: {gbuffer: ...}`) have it: the others light themselves in their forward pass.
+enum class PassKind { Forward, Shadow, ShadowCube, ShadowCubeInstanced, ShadowCubeFace, Compute, GBuffer };
+inline constexpr std::size_t kPassKindCount = 7;
+// The depth-only variants (shadow maps, depth pre-pass, picking).
+[[nodiscard]] inline bool isDepthPass(PassKind pass) {
+    return pass == PassKind::Shadow || pass == PassKind::ShadowCube || pass == PassKind::ShadowCubeInstanced || pass == PassKind::ShadowCubeFace;
+}
 [[nodiscard]] const char* passKey(PassKind pass);  // "forward", "shadow", "shadow_cube", ...
 
 enum class ParamType { Float, Int, Bool, Vec2, Vec3, Vec4, Color, Mat4, Texture2D, TextureCube };
@@ -221,7 +227,7 @@ struct EnumNames<describe::Stage> {
 };
 template <>
 struct EnumNames<describe::PassKind> {
-    static constexpr std::array<std::string_view, 6> kNames{"forward", "shadow", "shadow_cube", "shadow_cube_instanced", "shadow_cube_face", "compute"};
+    static constexpr std::array<std::string_view, 7> kNames{"forward", "shadow", "shadow_cube", "shadow_cube_instanced", "shadow_cube_face", "compute", "gbuffer"};
 };
 template <>
 struct EnumNames<describe::ParamType> {

@@ -45,6 +45,13 @@ struct PassDesc {
     // back by one depth unit so the colour pass after it (`depth_test: lequal`) shades each pixel once.
     bool depthOnly = false;
     std::optional<DepthTest> depthTest;  // overrides the materials' depth test in this pass
+    // Deferred shading (issue #17): colour targets drawn together with `target` (attachments 1, 2, ...) into which
+    // objects whose effect has a `gbuffer` variant write their surface (the effect's lighting left to a later
+    // pass that reads them); every other object draws its forward variant into `target` alone. Used while the
+    // switch `gbuffer_if` is on (always without one) and every target has one sample; otherwise the pass draws
+    // everything forward, and post passes that read these targets are skipped that frame.
+    std::vector<std::string> gbuffer;
+    std::string gbufferIf;
     // copy: `from` target into `target` (colour into colour, depth into depth). The last copied depth is what
     // effects read as `tessera_sceneDepth` (water thickness, soft particles).
     std::string from;

@@ -43,7 +43,7 @@ public:
     // written over it.
     [[nodiscard]] gl::RasterState raster(const CompiledProgram& program, describe::PassKind pass) const {
         if (!mDesc.state) return program.raster;
-        return rasterOver(program.raster, *mDesc.state, pass != describe::PassKind::Forward && pass != describe::PassKind::Compute);
+        return rasterOver(program.raster, *mDesc.state, describe::isDepthPass(pass));
     }
     // Binds the material block and textures for drawing with `program` (a program of this material's effect).
     void bind(gl::StateTracker& state) const;

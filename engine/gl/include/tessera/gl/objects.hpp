@@ -153,7 +153,7 @@ public:
     void drawBuffers(std::span<const GLenum> buffers) const;
     // GL_FRAMEBUFFER_COMPLETE or the status enum.
     [[nodiscard]] GLenum status() const;
-    void clearColor(const float rgba[4]) const;  // draw buffer 0; obeys the colour write mask
+    void clearColor(const float rgba[4], int drawBuffer = 0) const;  // obeys the colour write mask
     void clearDepth(float depth) const;          // obeys the depth write mask
     // Copies [0, from size) into [0, to size) of `to` (0: the default framebuffer).
     void blitTo(GLuint to, int fromWidth, int fromHeight, int toWidth, int toHeight, GLbitfield mask, GLenum filter) const;

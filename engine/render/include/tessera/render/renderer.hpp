@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -186,7 +187,11 @@ private:
     void uploadLights(const FrameSettings& settings, bool assign);
     [[nodiscard]] bool readsDfgTable() const;
     void bindCameraValues();
-    void runScenePass(const describe::PassDesc& pass, const FrameSettings& settings);
+    void runScenePass(const describe::PassDesc& pass, std::size_t index, const FrameSettings& settings);
+    // The framebuffer of a scene pass's target and G-buffer (attachments 0, 1, ...), or nullptr when the pass has
+    // none or cannot use it this frame (its switch off, a multisampled target).
+    const gl::Framebuffer* gbufferFramebuffer(const describe::PassDesc& pass, std::size_t index, RenderTarget& target);
+    [[nodiscard]] bool readsUndrawnGbuffer(const describe::PassDesc& pass) const;
     void runPostPass(const describe::PassDesc& pass, std::size_t index, const FrameSettings& settings);
     void runCopyPass(const describe::PassDesc& pass);
     [[nodiscard]] bool usesCompute(const describe::PassDesc& pass) const;
@@ -234,6 +239,12 @@ private:
     std::vector<PassTiming> mTimings;
     GpuTimers mTimers;
     const gl::Texture* mSceneDepth = nullptr;  // the depth of the last copy pass this frame
+    struct GbufferFramebuffer {
+        gl::Framebuffer framebuffer;
+        std::vector<GLuint> textures;  // what it was made of (targets are remade when the size changes)
+    };
+    std::map<std::size_t, GbufferFramebuffer> mGbufferFramebuffers;  // per scene pass with a G-buffer
+    std::set<std::string> mGbufferDrawn;  // G-buffer targets written this frame
     EnvironmentLighting mEnvironment;
     gl::Texture mFarDepth;                     // 1x1 depth at the far plane, when no copy pass ran
 };
