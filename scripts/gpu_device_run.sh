@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs on the NVIDIA device machine, from the bundle (scripts/gpu_bundle.sh copies it there as device_run.sh):
-#   .bundle/device_run.sh OUT_DIR SECTION...     SECTION: objects | lights | temple | aa | dof | cross | suite
+#   .bundle/device_run.sh OUT_DIR SECTION...     SECTION: objects | lights | temple | aa | dof | deferred | cross | suite
 # Every bench writes OUT_DIR/NAME.json and NAME.txt; at the end OUT_DIR/results.tar.gz holds them all (the
 # device tool brings back at most 8 files).
 set -uo pipefail
@@ -41,6 +41,15 @@ for section in "$@"; do
         data/pipelines/forward.pipeline.yaml > data/pipelines/forward_dof_full.pipeline.yaml
       run temple_dof data/scenes/temple.scene.yaml --compare pipeline=data/pipelines/forward.pipeline.yaml,data/pipelines/forward_dof_full.pipeline.yaml
       run temple_dof_compute data/scenes/temple.scene.yaml --set post_form=compute --compare pipeline=data/pipelines/forward.pipeline.yaml,data/pipelines/forward_dof_full.pipeline.yaml ;;
+    deferred)
+      # Deferred shading (#17) against forward at one sample (the medium preset), the first value repeated last
+      # (the first configuration of a --compare has measured slow on this device).
+      for n in 6 254 1022; do
+        run deferred_pbr_lights_$n generated --set scene.objects=200 --set scene.surface=pbr --set scene.lights=$n --set quality=medium \
+          --compare switch:deferred=off,on,off
+      done
+      run deferred_gltf   data/scenes/gltf.scene.yaml --set quality=medium --compare switch:deferred=off,on,off
+      run deferred_temple data/scenes/temple.scene.yaml --set quality=medium --compare switch:deferred=off,on,off ;;
     cross) "$here/cross_driver.sh" render "$OUT/cross" "$here/run.sh" render ;;
     suite) "$here/bench_suite.sh" "$OUT/suite" "$B" "${SIZE:-1920x1080}" ;;
   esac

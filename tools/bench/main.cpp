@@ -11,7 +11,7 @@
 //       shadow_size=N (every light), size=WxH, quality=high|low (a pipeline quality preset), MATERIAL_PATH:PARAM=v[,v...] (a material or post parameter),
 //       post:PASS_NAME:PARAM=v (a post pass parameter),
 //       scene.KEY=VALUE (a generated scene, tools/common/scene_gen.hpp: scene.objects=N, scene.layout=grid|scatter,
-//       scene.view=overview|inside, scene.meshes, scene.materials, scene.lights, scene.shadows, scene.seed; the
+//       scene.view=overview|inside, scene.meshes, scene.materials, scene.surface=seed|pbr, scene.lights, scene.shadows, scene.seed; the
 //       SCENE argument is then `generated`), e.g. bench generated --compare scene.objects=100,1000,10000.
 // Per pass: wall time with glFinish around the pass (valid on every renderer) and GL_TIME_ELAPSED (valid
 // on NVIDIA; llvmpipe returns nonsense, so its column is only printed, never used for decisions).
