@@ -119,8 +119,8 @@ void Panels::sceneWindow(render::HotReloader& reloader, render::Renderer& render
         ImGui::Checkbox("GPU timers", &view.timing);
         stats.draw(renderer.timings());
         // What each pass drew of the scene's objects (culling and instancing at work).
-        if (ImGui::BeginTable("objects", 5, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) {
-            for (const char* column : {"pass", "wanted", "culled", "drawn", "draws"}) ImGui::TableSetupColumn(column);
+        if (ImGui::BeginTable("objects", 6, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) {
+            for (const char* column : {"pass", "wanted", "culled", "drawn", "draws", "triangles"}) ImGui::TableSetupColumn(column);
             ImGui::TableHeadersRow();
             for (const auto& c : renderer.counters()) {
                 ImGui::TableNextRow();
@@ -130,6 +130,8 @@ void Panels::sceneWindow(render::HotReloader& reloader, render::Renderer& render
                     ImGui::TableNextColumn();
                     ImGui::Text("%d", v);
                 }
+                ImGui::TableNextColumn();
+                ImGui::Text("%lld", c.triangles);
             }
             ImGui::EndTable();
         }

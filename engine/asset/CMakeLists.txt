@@ -1,4 +1,5 @@
 find_package(ZLIB REQUIRED)
+find_package(meshoptimizer REQUIRED)  # libmeshoptimizer-dev: levels of detail (mesh_lod.cpp)
 
 add_library(tessera_asset STATIC
   src/asset_roots.cpp
@@ -7,6 +8,7 @@ add_library(tessera_asset STATIC
   src/png_encode.cpp
   src/hdr_image.cpp
   src/mesh_data.cpp
+  src/mesh_lod.cpp
   src/model_import.cpp
   src/model_data.cpp
   src/gltf_document.cpp
@@ -19,4 +21,4 @@ add_library(tessera_asset STATIC
 target_include_directories(tessera_asset PUBLIC include PRIVATE src)
 target_link_libraries(tessera_asset
   PUBLIC tessera_core glm::glm
-  PRIVATE assimp::assimp PkgConfig::STB ZLIB::ZLIB nlohmann_json::nlohmann_json tessera_warnings)
+  PRIVATE assimp::assimp meshoptimizer::meshoptimizer PkgConfig::STB ZLIB::ZLIB nlohmann_json::nlohmann_json tessera_warnings)

@@ -1,6 +1,7 @@
 // The render world (#16): per-view culling at the frustum's edge, casters culled from the camera still casting,
 // instanced batches equal to one draw per object, only changed object blocks uploaded, and the solid builtin
 // textures sampled nearest; the plane culling test against the eight-corner one.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -245,6 +246,62 @@ TEST_F(RenderWorld, GpuCullingDrawsExactlyWhatTheCpuPathDraws) {
     std::size_t differing = 0;
     for (std::size_t i = 0; i < cpuImage.size(); ++i) differing += cpuImage[i] != gpuImage[i];
     EXPECT_EQ(differing, 0u) << "GPU-driven and CPU paths draw different images";
+}
+
+// Levels of detail (asset::buildLods): with lod_pixel_error 1 the far spheres of a field (seen from inside it) are
+// drawn at coarser levels, the nearest whole, and the frame stays close to the one of full meshes; a much larger
+// allowance moves it further (the control that the comparison can tell levels apart).
+TEST_F(RenderWorld, LevelsOfDetailThinFarObjectsAndLeaveNearOnesWhole) {
+    tools::SceneGenOptions options;
+    options.objects = 400;
+    options.meshes = 1;  // spheres of 224 triangles: levels of 112 and 56
+    options.view = tools::SceneGenOptions::View::Inside;  // near spheres large on screen, far ones a few pixels
+    options.pipeline = "tests/data/pipelines/hdr.pipeline.yaml";
+    auto r = load(writeScene("lod.scene.yaml", tools::generateScene(options)));
+    ASSERT_TRUE(r);
+    const auto frame = [&](float pixels, long long& triangles) {
+        r->pipeline().lodPixelError = pixels;
+        r->shadows().invalidate();
+        r->render({kWidth, kHeight});
+        triangles = counters(*r, "opaque")->triangles;
+        return hdr(*r);
+    };
+    long long whole = 0, leveled = 0, coarse = 0;
+    const std::vector<float> full = frame(0.0f, whole);
+    const std::vector<float> onePixel = frame(1.0f, leveled);
+    const std::vector<float> sixteen = frame(16.0f, coarse);
+    EXPECT_LT(leveled * 10, whole * 8) << leveled << " of " << whole << " triangles";
+    EXPECT_LT(coarse, leveled);
+    // The nearest sphere whole, the farthest thinned (the render world's choice, seen from the camera).
+    const glm::vec3 eye = r->scene().camera.position;
+    const render::RenderObject *nearest = nullptr, *farthest = nullptr;
+    for (const render::RenderObject& o : r->objects()) {
+        if (o.mesh->lods.size() < 2) continue;
+        const float d = glm::length((o.worldBounds.min + o.worldBounds.max) * 0.5f - eye);
+        if (!nearest || d < glm::length((nearest->worldBounds.min + nearest->worldBounds.max) * 0.5f - eye)) nearest = &o;
+        if (!farthest || d > glm::length((farthest->worldBounds.min + farthest->worldBounds.max) * 0.5f - eye)) farthest = &o;
+    }
+    ASSERT_TRUE(nearest && farthest);
+    r->pipeline().lodPixelError = 1.0f;
+    r->render({kWidth, kHeight});
+    EXPECT_EQ(r->world().lodOf(*nearest, eye), 0);
+    EXPECT_GT(r->world().lodOf(*farthest, eye), 0);
+    const auto psnr = [](const std::vector<float>& a, const std::vector<float>& b) {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            const double e = std::clamp(double(a[i]), 0.0, 1.0) - std::clamp(double(b[i]), 0.0, 1.0);
+            sum += e * e;
+        }
+        return 10.0 * std::log10(1.0 / std::max(sum / double(a.size()), 1e-12));
+    };
+    ASSERT_EQ(full.size(), onePixel.size());
+    const double fine = psnr(full, onePixel), rough = psnr(full, sixteen);
+    std::printf("levels of detail: %lld / %lld / %lld triangles (whole, 1 px, 16 px), PSNR against whole %.1f dB (1 px) %.1f dB (16 px)\n", whole,
+                leveled, coarse, fine, rough);
+    // Measured here: 26.4 dB (1 px: coarser spheres shade a little differently, their shadows move by their error)
+    // and 19.4 dB (16 px). An index range off by one level's offset draws garbage far below either.
+    EXPECT_GT(fine, 24.0);
+    EXPECT_LT(rough, fine - 3.0);
 }
 
 TEST_F(RenderWorld, MovingOneObjectUploadsOneBlock) {

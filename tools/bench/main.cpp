@@ -6,7 +6,7 @@
 //         the first load also compiles the programs, later ones find them in the library).
 // Keys: cube_method=geometry|instanced|six_pass, shadow_cache=on|off, lights=N (keep the first N),
 //       instancing=on|off, culling=on|off (the render world's reference paths), submission=cpu|gpu,
-//       pipeline=FILE, post_form=fragment|compute, lighting=clustered|reference, depth_prepass=on|off, shadow_budget=N,
+//       pipeline=FILE, post_form=fragment|compute, lighting=clustered|reference, depth_prepass=on|off, shadow_budget=N, lod_pixel_error=PX,
 //       clusters=XxYxZ (light cluster grid, e.g. 16x9x24), cluster_capacity=N, switch:NAME=on|off (a pipeline switch: bloom, dof),
 //       shadow_size=N (every light), size=WxH, quality=high|low (a pipeline quality preset), MATERIAL_PATH:PARAM=v[,v...] (a material or post parameter),
 //       post:PASS_NAME:PARAM=v (a post pass parameter),
@@ -170,6 +170,13 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
             else if (l.type == describe::LightType::Directional) l.shadow.cascades = n;
         }
         r.shadows().configure(r.scene(), r.shadows().viewportLayerSupported());
+        return true;
+    }
+    if (key == "lod_pixel_error") {
+        char* end = nullptr;
+        const float v = std::strtof(value.c_str(), &end);
+        if (value.empty() || *end != '\0' || !(v >= 0.0f && v <= 64.0f)) return false;
+        r.pipeline().lodPixelError = v;
         return true;
     }
     if (key == "size") return tools::parseSize(value, o.width, o.height);
@@ -425,8 +432,9 @@ int main(int argc, char** argv) {
         std::printf("  %zu objects:\n", r.objects);
         nlohmann::json counters = nlohmann::json::array();
         for (const auto& c : r.counters) {
-            std::printf("    %-24s %7d wanted %7d culled %7d drawn in %6d draws\n", c.pass.c_str(), c.candidates, c.culled, c.drawn, c.draws);
-            counters.push_back({{"pass", c.pass}, {"wanted", c.candidates}, {"culled", c.culled}, {"drawn", c.drawn}, {"draws", c.draws}});
+            std::printf("    %-24s %7d wanted %7d culled %7d drawn in %6d draws, %lld triangles\n", c.pass.c_str(), c.candidates, c.culled, c.drawn, c.draws,
+                        c.triangles);
+            counters.push_back({{"pass", c.pass}, {"wanted", c.candidates}, {"culled", c.culled}, {"drawn", c.drawn}, {"draws", c.draws}, {"triangles", c.triangles}});
         }
         const nlohmann::json lights = {{"lights", r.lights.lights}, {"clustered", r.lights.clustered}, {"listed", r.lights.clusters.listed},
                                        {"most_in_cluster", r.lights.clusters.maxInCluster}, {"overflowing", r.lights.clusters.overflowing},

@@ -149,7 +149,8 @@ int main(int argc, char** argv) {
                     (*renderer)->world().bytesUploaded());
         (*renderer)->world().resolveGpuCounters((*renderer)->counters());
         for (const auto& c : (*renderer)->counters())
-            std::printf("  %-24s %6d wanted %6d culled %6d drawn in %5d draws\n", c.pass.c_str(), c.candidates, c.culled, c.drawn, c.draws);
+            std::printf("  %-24s %6d wanted %6d culled %6d drawn in %5d draws, %lld triangles\n", c.pass.c_str(), c.candidates, c.culled, c.drawn, c.draws,
+                        c.triangles);
         std::printf("%s\n", (*renderer)->lightReport(true).str().c_str());
     }
     std::printf("%s\n", out.c_str());

@@ -177,7 +177,7 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
     Diagnostics d;
     PipelineDesc p;
     p.path = root.pos().file;
-    MapReader r(root, d, "pipeline", {"schema", "description", "targets", "passes", "output", "post_form", "switches", "lighting", "depth_prepass", "quality"});
+    MapReader r(root, d, "pipeline", {"schema", "description", "targets", "passes", "output", "post_form", "switches", "lighting", "depth_prepass", "quality", "lod_pixel_error"});
     if (!r.valid()) return d;
     readSchemaVersion(r.optional("schema"), root, "pipeline", kPipelineSchemaVersion, d);
     (void)r.optional("description");
@@ -187,6 +187,12 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
             p.computeByDefault = *e == PassDesc::Form::Compute;
         }
     if (const Node* n = r.optional("lighting")) p.lighting = readLighting(*n, d);
+    if (const Node* n = r.optional("lod_pixel_error"))
+        if (auto v = readNumber(*n, d)) {
+            p.lodPos = n->pos();
+            if (!(*v >= 0.0 && *v <= 64.0)) d.error(n->pos(), "lod_pixel_error is the error in pixels a level of detail may show: 0 (off) to 64");
+            else p.lodPixelError = static_cast<float>(*v);
+        }
     if (const Node* n = r.optional("depth_prepass")) {
         if (n->isScalar() && n->text() == "auto") {
             p.depthPrepassAuto = true;

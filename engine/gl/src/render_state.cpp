@@ -1,5 +1,7 @@
 #include "tessera/gl/render_state.hpp"
 
+#include <cstdint>
+
 #include "tessera/core/assert.hpp"
 
 namespace tessera::gl {
@@ -129,8 +131,9 @@ void StateTracker::invalidate() {
     mIndirect = ~0u;
 }
 
-void StateTracker::drawElements(GLenum mode, GLsizei indexCount, GLsizei instances, GLuint baseInstance) {
-    glDrawElementsInstancedBaseInstance(mode, indexCount, GL_UNSIGNED_INT, nullptr, instances, baseInstance);
+void StateTracker::drawElements(GLenum mode, GLsizei indexCount, GLsizei instances, GLuint baseInstance, GLuint firstIndex) {
+    const void* offset = reinterpret_cast<const void*>(static_cast<std::uintptr_t>(firstIndex) * sizeof(GLuint));
+    glDrawElementsInstancedBaseInstance(mode, indexCount, GL_UNSIGNED_INT, offset, instances, baseInstance);
 }
 
 void StateTracker::drawElementsIndirect(GLenum mode, GLuint commands, std::size_t offset) {

@@ -1,5 +1,7 @@
 #include "tessera/render/gpu_mesh.hpp"
 
+#include "tessera/asset/mesh_lod.hpp"
+
 #include <atomic>
 
 #include <cstddef>
@@ -13,8 +15,14 @@ GpuMesh GpuMesh::upload(const asset::MeshData& mesh, const std::string& label) {
     out.serial = next++;
     out.vertexArray = gl::VertexArray(label);
     out.vertices = gl::Buffer(label + " vertices", std::span<const asset::Vertex>(mesh.vertices));
-    out.indices = gl::Buffer(label + " indices", std::span<const std::uint32_t>(mesh.indices));
     out.indexCount = static_cast<GLsizei>(mesh.indices.size());
+    out.lods.push_back({0, out.indexCount, 0.0f});
+    std::vector<std::uint32_t> indices = mesh.indices;
+    for (asset::MeshLod& lod : asset::buildLods(mesh)) {
+        out.lods.push_back({static_cast<GLuint>(indices.size()), static_cast<GLsizei>(lod.indices.size()), lod.error});
+        indices.insert(indices.end(), lod.indices.begin(), lod.indices.end());
+    }
+    out.indices = gl::Buffer(label + " indices", std::span<const std::uint32_t>(indices));
     out.patches = mesh.topology == asset::Topology::Patches;
     out.patchVertices = mesh.patchVertices;
     out.bounds = mesh.bounds();

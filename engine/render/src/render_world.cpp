@@ -284,9 +284,10 @@ std::vector<Batch> RenderWorld::collect(const std::vector<RenderObject>& objects
             if (it == programs.end()) programs.push_back(program);
             m.program = program;
         }
-        const int mesh = rankOf(mMeshRanks, o.mesh->serial, nextMesh);
+        const int lod = onGpu ? 0 : lodOf(o, eye);
+        const int mesh = rankOf(mMeshRanks, o.mesh->serial * kMaxLods + static_cast<std::uint32_t>(lod), nextMesh);
         const glm::vec3 centre = (o.worldBounds.min + o.worldBounds.max) * 0.5f;
-        items.push_back({0, glm::length(centre - eye), static_cast<std::uint32_t>(index), m.programRank, material, mesh, &o});
+        items.push_back({0, glm::length(centre - eye), static_cast<std::uint32_t>(index), m.programRank, material, mesh, &o, lod});
     }
     sortItems(items, order, static_cast<int>(programs.size()), nextMaterial, nextMesh);
     std::vector<Batch> batches;
@@ -296,14 +297,16 @@ std::vector<Batch> RenderWorld::collect(const std::vector<RenderObject>& objects
     const GLuint first = write(mScratch.data(), mScratch.size());
     for (std::size_t i = 0; i < items.size(); ++i) {
         const RenderObject* o = items[i].object;
+        const int lod = items[i].lod;
+        counters.triangles += o->mesh->lods.empty() ? o->mesh->indexCount / 3 : o->mesh->lods[static_cast<std::size_t>(lod)].indexCount / 3;
         if (instancing && !batches.empty()) {
             Batch& last = batches.back();
-            if (last.object->mesh == o->mesh && last.object->material == o->material) {
+            if (last.object->mesh == o->mesh && last.object->material == o->material && last.lod == lod) {
                 ++last.count;
                 continue;
             }
         }
-        batches.push_back({o, first + static_cast<GLuint>(i), 1});
+        batches.push_back({o, first + static_cast<GLuint>(i), 1, -1, lod});
     }
     if (gpuCulling && gpuCullingAvailable() && !batches.empty()) {
         cullOnGpu(batches, cull, counters);
@@ -356,11 +359,28 @@ void RenderWorld::useInstanceSource(const GpuMesh& mesh, const gl::Buffer& buffe
     mesh.instanceSource = buffer.id();
 }
 
-void RenderWorld::draw(gl::StateTracker& state, const Batch& batch, GLenum mode, GLsizei indexCount) {
+int RenderWorld::lodOf(const RenderObject& o, const glm::vec3& eye) const {
+    const GpuMesh& mesh = *o.mesh;
+    if (!(lodPixelError > 0.0f && lodPixelScale > 0.0f) || mesh.lods.size() < 2 || mesh.patches || o.animated) return 0;
+    // The error grows with the object's largest scale and shrinks with its distance: from the eye to the nearest
+    // point of its world bounds (the mesh may come closer than its centre).
+    const float scale = std::max({glm::length(glm::vec3(o.model[0])), glm::length(glm::vec3(o.model[1])), glm::length(glm::vec3(o.model[2]))});
+    const float distance = glm::length(glm::clamp(eye, o.worldBounds.min, o.worldBounds.max) - eye);
+    if (distance <= 0.0f) return 0;
+    const float pixelsPerUnit = scale * lodPixelScale / distance;
+    for (std::size_t k = mesh.lods.size() - 1; k > 0; --k)
+        if (mesh.lods[k].error * pixelsPerUnit <= lodPixelError) return static_cast<int>(std::min<std::size_t>(k, kMaxLods - 1));
+    return 0;
+}
+
+void RenderWorld::draw(gl::StateTracker& state, const Batch& batch, GLenum mode) {
     const GpuMesh& mesh = *batch.object->mesh;
     if (batch.command < 0) {
         useInstanceSource(mesh, mInstances);
-        state.drawElements(mode, indexCount, batch.count, batch.first);
+        const bool leveled = !mesh.lods.empty() && batch.lod > 0;
+        const GLsizei count = leveled ? mesh.lods[static_cast<std::size_t>(batch.lod)].indexCount : mesh.indexCount;
+        const GLuint firstIndex = leveled ? mesh.lods[static_cast<std::size_t>(batch.lod)].firstIndex : 0;
+        state.drawElements(mode, count, batch.count, batch.first, firstIndex);
         return;
     }
     useInstanceSource(mesh, mVisible);

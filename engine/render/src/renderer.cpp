@@ -524,6 +524,11 @@ void Renderer::bindCameraValues() {
 void Renderer::render(const FrameSettings& settings) {
     gl::DebugGroup frameGroup("frame");
     mTargets.resize(mPipeline, settings.width, settings.height, mLibrary.capabilities().maxSamples);
+    // Levels of detail by the main view's pixels per radian (every view of the frame chooses as the camera does).
+    mWorld.lodPixelError = mPipeline.lodPixelError;
+    mWorld.lodPixelScale = mScene.camera.orthographic
+                               ? 0.0f
+                               : static_cast<float>(settings.height) / (2.0f * std::tan(glm::radians(mScene.camera.fovDegrees) * 0.5f));
     mFrameTime = settings.time;
     poseModels(settings.time);
     // Object blocks: only those whose transform changed since the last frame are written.

@@ -52,7 +52,7 @@ void SceneDrawer::drawBatch(const Batch& batch, describe::PassKind pass, bool wi
         mState.setPatchVertices(object.mesh->patchVertices);
         mode = GL_PATCHES;
     }
-    mWorld.draw(mState, batch, mode, object.mesh->indexCount);
+    mWorld.draw(mState, batch, mode);
 }
 
 int SceneDrawer::drawObjects(describe::PassKind pass, const std::function<bool(const RenderObject&)>& wanted, const glm::mat4* cull,

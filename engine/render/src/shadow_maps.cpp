@@ -501,7 +501,7 @@ void ShadowMaps::renderCube(ShadowSlot& slot, SceneDrawer& drawer, const std::ve
             }
         drawer.setShadowBlock(block);
         const int count = method == CubeMethod::Instanced ? instances : 1;
-        drawer.drawBatch({&o, drawer.world().repeat(o, count), count}, pass, false);
+        drawer.drawBatch({&o, drawer.world().repeat(o, count), count, -1, drawer.world().lodOf(o, glm::vec3(drawer.camera().cameraPosition))}, pass, false);
         ++counters.drawn;
         ++counters.draws;
     }

@@ -9,6 +9,7 @@ add_executable(tessera_asset_tests
   asset_roots_test.cpp
   gen_assets_test.cpp
   file_watcher_test.cpp
+  mesh_lod_test.cpp
 )
 target_link_libraries(tessera_asset_tests PRIVATE tessera_asset tessera_gen_assets_lib GTest::gtest_main PkgConfig::STB nlohmann_json::nlohmann_json tessera_warnings)
 # Tests read data/ relative to the project root.

@@ -105,6 +105,10 @@ struct PipelineDesc {
     // Every opaque scene pass preceded by a depth pre-pass of its objects (their depth-only variants; tessellated
     // objects excepted, see Renderer::runScenePass), then
     // shaded with `lequal`: each pixel's lighting runs once, for the price of drawing the geometry twice.
+    // Levels of detail (engine/render render_world.hpp, asset/mesh_lod.hpp): a mesh is drawn at its coarsest level
+    // whose error on screen stays within this many pixels; 0 (the default): always whole.
+    float lodPixelError = 0.0f;
+    SourcePos lodPos;
     bool depthPrepass = false;
     bool depthPrepassAuto = true;  // `depth_prepass: auto` (the default): the renderer picks (method_choice.hpp)
     std::vector<std::pair<std::string, bool>> switches;  // named on/off switches that passes' enabled_if refer to

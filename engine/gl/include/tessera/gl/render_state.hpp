@@ -53,7 +53,8 @@ public:
 
     // Work, issued through the same object that tracks what is bound (one per context).
     // 32-bit indices from offset 0; instance attributes start at `baseInstance` (gl_InstanceID still counts from 0).
-    void drawElements(GLenum mode, GLsizei indexCount, GLsizei instances, GLuint baseInstance = 0);
+    // `firstIndex`: where in the element buffer the indices start (a level of detail after the mesh's own).
+    void drawElements(GLenum mode, GLsizei indexCount, GLsizei instances, GLuint baseInstance = 0, GLuint firstIndex = 0);
     void bindStorageBuffer(int binding, GLuint buffer);
     // One indirect draw: the DrawElementsIndirectCommand at byte `offset` of `commands` (32-bit indices).
     void drawElementsIndirect(GLenum mode, GLuint commands, std::size_t offset);

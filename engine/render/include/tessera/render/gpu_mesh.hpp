@@ -1,7 +1,9 @@
 #pragma once
 // A mesh uploaded to the GPU: interleaved asset::Vertex data (locations 0 position, 1 normal, 2 uv,
-// 3 tangent, 4 bitangent) and 32-bit indices.
+// 3 tangent, 4 bitangent) and 32-bit indices; a triangle mesh's coarser levels of detail (asset::buildLods) follow its
+// own indices in the same buffer.
 #include <cstdint>
+#include <vector>
 
 #include "tessera/asset/mesh_data.hpp"
 #include "tessera/gl/objects.hpp"
@@ -13,6 +15,12 @@ struct GpuMesh {
     gl::Buffer vertices;
     gl::Buffer indices;
     GLsizei indexCount = 0;
+    struct Lod {
+        GLuint firstIndex = 0;
+        GLsizei indexCount = 0;
+        float error = 0.0f;  // how far it may lie from the full mesh, in the mesh's units
+    };
+    std::vector<Lod> lods;  // [0] the mesh itself, then coarser ones (none for patches and small meshes)
     bool patches = false;
     int patchVertices = 0;
     asset::Bounds bounds;

@@ -50,6 +50,7 @@ struct PassCounters {
     int culled = 0;      // of those, outside the view
     int drawn = 0;       // instances drawn (GPU culling: known after RenderWorld::resolveGpuCounters)
     int draws = 0;       // draw calls
+    long long triangles = 0;  // drawn (CPU path; GPU culling: of the candidates), at the levels of detail chosen
     std::vector<std::pair<int, int>> gpuCommands;  // GPU culling: (first command, count) of each list
 };
 
@@ -59,6 +60,7 @@ struct Batch {
     GLuint first = 0;
     GLsizei count = 0;
     int command = -1;  // GPU culling: its indirect command (the GPU wrote how many of `count` are drawn)
+    int lod = 0;       // the mesh's level of detail (GpuMesh::lods)
 };
 
 enum class DrawOrder { State, BackToFront };
@@ -67,6 +69,7 @@ class RenderWorld {
 public:
     static constexpr GLuint kInstanceLocation = 7;  // shaders/include/tessera/object.glsl
     static constexpr int kObjectBinding = 0;        // its storage buffer binding
+    static constexpr std::uint32_t kMaxLods = 8;    // levels of detail a mesh may have (its own included)
 
     // Buffers for `objects`, and the per-instance attribute on every mesh's vertex array. The library builds
     // the GPU culling program when it is first wanted.
@@ -92,8 +95,12 @@ public:
     // `count` copies of one object's index (the instanced cube-shadow method: one instance per face).
     [[nodiscard]] GLuint repeat(const RenderObject& object, int count);
 
-    // Draws a batch's instances: indirect with the GPU's count for GPU-culled batches.
-    void draw(gl::StateTracker& state, const Batch& batch, GLenum mode, GLsizei indexCount);
+    // Draws a batch's instances (at its level of detail): indirect with the GPU's count for GPU-culled batches.
+    void draw(gl::StateTracker& state, const Batch& batch, GLenum mode);
+    // The coarsest level of detail of the object's mesh whose error, seen from `eye`, stays within lodPixelError
+    // pixels (0 when levels are off or the mesh has none). Every view of a frame (the camera, each shadow view) asks
+    // with the camera's eye, so an object casts the shadow of the shape the camera sees.
+    [[nodiscard]] int lodOf(const RenderObject& object, const glm::vec3& eye) const;
     // GPU culling: reads back (a stall: tools and tests only) how many instances each list drew.
     void resolveGpuCounters(std::vector<PassCounters>& counters) const;
 
@@ -103,6 +110,11 @@ public:
     bool instancing = true;
     bool culling = true;
     bool gpuCulling = false;
+    // Levels of detail: on when both are positive. lodPixelScale is the main view's pixels per radian (its height
+    // over 2 tan(fov / 2)), set each frame by the renderer; lodPixelError the pipeline's `lod_pixel_error`. The GPU
+    // culling path draws every mesh whole (its compute pass chooses no level).
+    float lodPixelError = 0.0f;
+    float lodPixelScale = 0.0f;
     // Builds the GPU culling program (data/effects/engine/cull_objects.effect.yaml) on first call; false, with
     // gpuCullingProblems() saying why, when it cannot (the CPU path then draws).
     [[nodiscard]] bool gpuCullingAvailable();
@@ -126,8 +138,9 @@ private:
         std::uint64_t key;    // what sortItems orders by
         float distance;       // of the bounds' centre from the eye
         std::uint32_t index;  // in the scene's order
-        int program, material, mesh;  // ranks
+        int program, material, mesh;  // ranks (mesh: of the mesh at its level of detail)
         const RenderObject* object;
+        int lod;
     };
     int rankOf(std::vector<Rank>& table, std::uint32_t serial, int& next) const;
     static void sortItems(std::vector<Item>& items, DrawOrder order, int programs, int materials, int meshes);
