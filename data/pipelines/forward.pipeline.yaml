@@ -14,6 +14,9 @@ quality:
   low:
     samples: {hdr: 1}
     switches: {dof: false, ao: false}
+    # Levels of detail: a mesh drawn at its coarsest level whose error stays within a pixel (4000 generated objects on
+    # llvmpipe at 160x90: 79 -> 40 ms); the other presets draw meshes whole, as the goldens were made.
+    lod_pixel_error: 1.0
     effects:
       data/effects/terrain.effect.yaml: {tessMode: 1, tessEdgePixels: 16, detail: 0}
       data/effects/ocean.effect.yaml: {tessDistances: [6.0, 90.0, 1.0, 10.0], waveCount: 3}

@@ -70,6 +70,16 @@ TargetDesc readTarget(const Node& key, const Node& node, Diagnostics& d) {
     return t;
 }
 
+std::optional<float> readLodPixelError(const Node& node, Diagnostics& d) {
+    const auto v = readNumber(node, d);
+    if (!v) return std::nullopt;
+    if (!(*v >= 0.0 && *v <= 64.0)) {
+        d.error(node.pos(), "lod_pixel_error is the error in pixels a level of detail may show: 0 (off) to 64");
+        return std::nullopt;
+    }
+    return static_cast<float>(*v);
+}
+
 PassDesc readPass(const Node& node, Diagnostics& d) {
     PassDesc p;
     p.pos = node.pos();
@@ -188,11 +198,7 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
         }
     if (const Node* n = r.optional("lighting")) p.lighting = readLighting(*n, d);
     if (const Node* n = r.optional("lod_pixel_error"))
-        if (auto v = readNumber(*n, d)) {
-            p.lodPos = n->pos();
-            if (!(*v >= 0.0 && *v <= 64.0)) d.error(n->pos(), "lod_pixel_error is the error in pixels a level of detail may show: 0 (off) to 64");
-            else p.lodPixelError = static_cast<float>(*v);
-        }
+        if (auto v = readLodPixelError(*n, d)) p.lodPixelError = *v;
     if (const Node* n = r.optional("depth_prepass")) {
         if (n->isScalar() && n->text() == "auto") {
             p.depthPrepassAuto = true;
@@ -209,9 +215,9 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
     if (const Node* n = r.optional("quality")) {
         if (!n->isMap()) d.error(n->pos(), "quality must map preset names (low, ...) to what each changes");
         for (std::size_t i = 0; n->isMap() && i < n->size(); ++i) {
-            QualityPreset q{n->keys()[i].text(), n->keys()[i].pos(), {}, {}, {}};
+            QualityPreset q{n->keys()[i].text(), n->keys()[i].pos(), {}, {}, {}, {}};
             if (q.name == "high") d.error(q.pos, "'high' is the pipeline as the file says; name the other presets (low, ...)");
-            MapReader qr(n->items()[i], d, "quality preset", {"switches", "effects", "samples"});
+            MapReader qr(n->items()[i], d, "quality preset", {"switches", "effects", "samples", "lod_pixel_error"});
             if (!qr.valid()) continue;
             if (const Node* sw = qr.optional("switches")) {
                 if (!sw->isMap()) d.error(sw->pos(), "switches must map names to true or false");
@@ -239,6 +245,7 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
                         else q.samples.emplace_back(sa->keys()[k].text(), static_cast<int>(count));
                     }
             }
+            if (const Node* lod = qr.optional("lod_pixel_error")) q.lodPixelError = readLodPixelError(*lod, d);
             qr.finish();
             p.quality.push_back(std::move(q));
         }

@@ -148,6 +148,8 @@ Diagnostics Renderer::setQuality(const std::string& name) {
     };
     for (const auto& [target, count] : mQualitySamples) setSamples(target, count);
     mQualitySamples.clear();
+    if (mQualityLod) mPipeline.lodPixelError = *mQualityLod;
+    mQualityLod.reset();
     for (const auto& [material, parameter, values] : mQualityValues) (void)material->set(parameter, values);
     mQualitySwitches.clear();
     mQualityValues.clear();
@@ -156,6 +158,10 @@ Diagnostics Renderer::setQuality(const std::string& name) {
     for (const auto& [target, count] : preset->samples) {
         if (const describe::TargetDesc* t = mPipeline.target(target)) mQualitySamples.emplace_back(target, t->samples);
         setSamples(target, count);
+    }
+    if (preset->lodPixelError) {
+        mQualityLod = mPipeline.lodPixelError;
+        mPipeline.lodPixelError = *preset->lodPixelError;
     }
     for (const auto& [switchName, on] : preset->switches) {
         mQualitySwitches.emplace_back(switchName, mPipeline.switchOn(switchName));

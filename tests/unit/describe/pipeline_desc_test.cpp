@@ -171,6 +171,8 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     EXPECT_FALSE(p->switchOn("fxaa"));
     ASSERT_NE(p->preset("low"), nullptr) << "the game's preset for software renderers";
     EXPECT_EQ(p->target("hdr")->samples, 4) << "the scene target is multisampled by default";
+    EXPECT_EQ(p->lodPixelError, 0.0f) << "the goldens' preset draws meshes whole";
+    EXPECT_EQ(p->preset("low")->lodPixelError, 1.0f);
     ASSERT_EQ(p->preset("low")->samples.size(), 1u);
     EXPECT_EQ(p->preset("low")->samples[0], (std::pair<std::string, int>{"hdr", 1}));
     EXPECT_TRUE(p->switchOn("ao"));
@@ -242,6 +244,22 @@ TEST(PipelineDesc, GbufferTargetsAreCheckedWhereTheyAreNamed) {
     ASSERT_TRUE(fine) << fine.diagnostics().str();
     EXPECT_EQ(fine->passes[0].gbuffer, std::vector<std::string>{"g"});
     EXPECT_TRUE(fine->passes[0].gbufferIf.empty());
+}
+
+TEST(PipelineDesc, LodPixelErrorIsAPixelCountInTheFileOrAPreset) {
+    auto p = parseText("schema: pipeline/1\ntargets: {a: {}}\npasses: []\noutput: a\nlod_pixel_error: 1.5\nquality: {low: {lod_pixel_error: 4}}\n");
+    ASSERT_TRUE(p) << p.diagnostics().str();
+    EXPECT_EQ(p->lodPixelError, 1.5f);
+    ASSERT_NE(p->preset("low"), nullptr);
+    EXPECT_EQ(p->preset("low")->lodPixelError, 4.0f);
+    auto bad = parseText("schema: pipeline/1\ntargets: {a: {}}\npasses: []\noutput: a\nlod_pixel_error: -1\nquality: {low: {lod_pixel_error: 100}}\n");
+    ASSERT_FALSE(bad.ok());
+    EXPECT_TRUE(bad.diagnostics().contains("p.pipeline.yaml:5:18: error: lod_pixel_error is the error in pixels a level of detail may show: 0 (off) to 64"))
+        << bad.diagnostics().str();
+    EXPECT_TRUE(bad.diagnostics().contains("p.pipeline.yaml:6:34: error: lod_pixel_error is")) << bad.diagnostics().str();
+    auto none = parseText("schema: pipeline/1\ntargets: {a: {}}\npasses: []\noutput: a\n");
+    ASSERT_TRUE(none);
+    EXPECT_EQ(none->lodPixelError, 0.0f) << "meshes are drawn whole unless the pipeline says otherwise";
 }
 
 TEST(PipelineDesc, BypassMustNameAnInputAndCopyNeedsFrom) {

@@ -91,6 +91,7 @@ struct QualityPreset {
     std::vector<std::pair<std::string, bool>> switches;
     std::vector<std::pair<std::string, std::vector<MaterialValue>>> effects;  // effect file -> values
     std::vector<std::pair<std::string, int>> samples;                         // target -> samples a pixel
+    std::optional<float> lodPixelError;                                       // PipelineDesc::lodPixelError
 };
 
 struct PipelineDesc {
@@ -108,7 +109,6 @@ struct PipelineDesc {
     // Levels of detail (engine/render render_world.hpp, asset/mesh_lod.hpp): a mesh is drawn at its coarsest level
     // whose error on screen stays within this many pixels; 0 (the default): always whole.
     float lodPixelError = 0.0f;
-    SourcePos lodPos;
     bool depthPrepass = false;
     bool depthPrepassAuto = true;  // `depth_prepass: auto` (the default): the renderer picks (method_choice.hpp)
     std::vector<std::pair<std::string, bool>> switches;  // named on/off switches that passes' enabled_if refer to

@@ -216,6 +216,7 @@ private:
     std::string mQuality = "high";
     std::vector<std::pair<std::string, bool>> mQualitySwitches;  // what the preset changed, as it was
     std::vector<std::pair<std::string, int>> mQualitySamples;
+    std::optional<float> mQualityLod;  // the pipeline's lod_pixel_error before the preset changed it
     std::vector<std::tuple<effect::Material*, std::string, std::vector<float>>> mQualityValues;
     float mFrameTime = 0.0f;  // procedural meshes by parameters (scene::meshKey): one mesh, drawn instanced
     std::vector<RenderObject> mObjects;
