@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs on the NVIDIA device machine, from the bundle (scripts/gpu_bundle.sh copies it there as device_run.sh):
-#   .bundle/device_run.sh OUT_DIR SECTION...     SECTION: objects | lights | temple | aa | dof | deferred | cross | suite
+#   .bundle/device_run.sh OUT_DIR SECTION...     SECTION: objects | lights | temple | aa | dof | lod | deferred | cross | suite
 # Every bench writes OUT_DIR/NAME.json and NAME.txt; at the end OUT_DIR/results.tar.gz holds them all (the
 # device tool brings back at most 8 files).
 set -uo pipefail
@@ -41,6 +41,12 @@ for section in "$@"; do
         data/pipelines/forward.pipeline.yaml > data/pipelines/forward_dof_full.pipeline.yaml
       run temple_dof data/scenes/temple.scene.yaml --compare pipeline=data/pipelines/forward.pipeline.yaml,data/pipelines/forward_dof_full.pipeline.yaml
       run temple_dof_compute data/scenes/temple.scene.yaml --set post_form=compute --compare pipeline=data/pipelines/forward.pipeline.yaml,data/pipelines/forward_dof_full.pipeline.yaml ;;
+    lod)
+      # Levels of detail within a pixel against whole meshes (the first value repeated last).
+      for n in 100 10000 100000; do
+        run lod_objects_$n generated --set scene.objects=$n --compare lod_pixel_error=0,1,0
+      done
+      run lod_objects_10000_uncached generated --set scene.objects=10000 --set shadow_cache=off --compare lod_pixel_error=0,1,0 ;;
     deferred)
       # Deferred shading (#17) against forward at one sample (the medium preset), the first value repeated last
       # (the first configuration of a --compare has measured slow on this device).
