@@ -28,7 +28,7 @@ void SceneDrawer::drawBatch(const Batch& batch, describe::PassKind pass, bool wi
     if (!program) return;
     mState.useProgram(program->program.id());
     gl::RasterState rs = object.material->raster(*program, pass);
-    rs.wireframe = wireframe && pass == describe::PassKind::Forward;
+    rs.wireframe = wireframe && (pass == describe::PassKind::Forward || pass == describe::PassKind::GBuffer);
     if (describe::isDepthPass(pass) && mShadowSlopeBias > 0.0f) {
         rs.polygonOffsetFactor = mShadowSlopeBias;
         rs.polygonOffsetUnits = 1.0f;

@@ -331,13 +331,26 @@ ShadowStats ShadowMaps::render(SceneDrawer& drawer, const std::vector<RenderObje
     stats.overBudget = mOverBudget;
     // What a material draws in a pass, hashed once a frame per material and pass rather than once per caster and
     // light (10000 casters sharing a few materials spent ~3 ms a frame on NVIDIA in drawHash alone).
-    std::unordered_map<std::uintptr_t, std::size_t> drawHashes;
+    // Indexed by material serial and pass; 0 is "not hashed yet" (a hash of 0 is hashed again, harmlessly).
+    std::vector<std::size_t>& drawHashes = mDrawHashes;
+    drawHashes.clear();
     auto drawHash = [&drawHashes](const effect::Material& material, describe::PassKind pass) {
-        const std::uintptr_t id = reinterpret_cast<std::uintptr_t>(&material) * 16u + static_cast<std::uintptr_t>(pass);
-        auto [it, inserted] = drawHashes.try_emplace(id, 0u);
-        if (inserted) it->second = material.drawHash(pass);
-        return it->second;
+        const std::size_t id = static_cast<std::size_t>(material.serial()) * describe::kPassKindCount + static_cast<std::size_t>(pass);
+        if (id >= drawHashes.size()) drawHashes.resize(id + 1, 0u);
+        if (drawHashes[id] == 0u) drawHashes[id] = material.drawHash(pass);
+        return drawHashes[id];
     };
+    // Each caster's placement and mesh hashed once a frame, not once per light.
+    std::vector<std::size_t>& casterKeys = mCasterKeys;
+    casterKeys.assign(mSlots.empty() ? 0 : objects.size(), 0u);
+    for (std::size_t i = 0; i < casterKeys.size(); ++i) {
+        const RenderObject& o = objects[i];
+        if (!o.casts()) continue;
+        std::size_t k = 1469598103934665603ull;
+        hashFloats(k, &o.model[0][0], 16);
+        hashCombine(k, reinterpret_cast<std::size_t>(o.mesh));
+        casterKeys[i] = k;
+    }
     for (ShadowSlot& slot : mSlots) {
         if (slot.lightIndex < 0 || static_cast<std::size_t>(slot.lightIndex) >= scene.lights.size()) continue;
         const describe::Light& light = scene.lights[static_cast<std::size_t>(slot.lightIndex)];
@@ -362,10 +375,10 @@ ShadowStats ShadowMaps::render(SceneDrawer& drawer, const std::vector<RenderObje
         hashCombine(key, static_cast<std::size_t>(pass));
         hashCombine(key, static_cast<std::size_t>(slot.lightIndex));
         bool animated = false, tessellated = false;
-        for (const RenderObject& o : objects) {
+        for (std::size_t i = 0; i < objects.size(); ++i) {
+            const RenderObject& o = objects[i];
             if (!o.casts() || !withinRange(light, o.worldBounds)) continue;
-            hashFloats(key, &o.model[0][0], 16);
-            hashCombine(key, reinterpret_cast<std::size_t>(o.mesh));
+            hashCombine(key, casterKeys[i]);
             hashCombine(key, drawHash(*o.material, pass));
             animated = animated || o.animated;
             tessellated = tessellated || o.mesh->patches;

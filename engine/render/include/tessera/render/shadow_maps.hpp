@@ -98,6 +98,7 @@ private:
     void renderCube(ShadowSlot& slot, SceneDrawer& drawer, const std::vector<RenderObject>& objects, const describe::Light& light,
                     PassCounters& counters);
     std::vector<ShadowSlot> mSlots;
+    std::vector<std::size_t> mDrawHashes, mCasterKeys;  // render()'s per-frame tables, kept for their storage
     int mBudget = 16;
     int mOverBudget = 0;
     gl::Texture mMaps2D;
