@@ -298,7 +298,9 @@ std::vector<Batch> RenderWorld::collect(const std::vector<RenderObject>& objects
     for (std::size_t i = 0; i < items.size(); ++i) {
         const RenderObject* o = items[i].object;
         const int lod = items[i].lod;
-        counters.triangles += o->mesh->lods.empty() ? o->mesh->indexCount / 3 : o->mesh->lods[static_cast<std::size_t>(lod)].indexCount / 3;
+        // Patches become triangles in the tessellator, which the CPU does not count.
+        if (!o->mesh->patches)
+            counters.triangles += o->mesh->lods.empty() ? o->mesh->indexCount / 3 : o->mesh->lods[static_cast<std::size_t>(lod)].indexCount / 3;
         if (instancing && !batches.empty()) {
             Batch& last = batches.back();
             if (last.object->mesh == o->mesh && last.object->material == o->material && last.lod == lod) {

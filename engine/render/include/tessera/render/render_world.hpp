@@ -50,7 +50,7 @@ struct PassCounters {
     int culled = 0;      // of those, outside the view
     int drawn = 0;       // instances drawn (GPU culling: known after RenderWorld::resolveGpuCounters)
     int draws = 0;       // draw calls
-    long long triangles = 0;  // drawn (CPU path; GPU culling: of the candidates), at the levels of detail chosen
+    long long triangles = 0;  // drawn (CPU path; GPU culling: of the candidates), at the levels of detail chosen; patch meshes not counted
     std::vector<std::pair<int, int>> gpuCommands;  // GPU culling: (first command, count) of each list
 };
 
