@@ -328,36 +328,6 @@ void Renderer::bindEngineTextures(const effect::CompiledProgram& program) {
                       mLibrary.textures().sampler({describe::Filter::Trilinear, describe::Wrap::Clamp, 1.0f}));
 }
 
-const gl::Framebuffer* Renderer::gbufferFramebuffer(const PassDesc& pass, std::size_t index, RenderTarget& target) {
-    if (pass.gbuffer.empty() || (!pass.gbufferIf.empty() && !mPipeline.switchOn(pass.gbufferIf)) || target.samples > 1) return nullptr;
-    std::vector<GLuint> textures{target.color.id(), target.depth.id()};
-    std::vector<RenderTarget*> gbuffer;
-    for (const std::string& name : pass.gbuffer) {
-        RenderTarget* t = mTargets.find(name);
-        if (!t || !t->color || t->samples > 1 || t->width != target.width || t->height != target.height) return nullptr;
-        gbuffer.push_back(t);
-        textures.push_back(t->color.id());
-    }
-    GbufferFramebuffer& g = mGbufferFramebuffers[index];
-    if (g.textures != textures) {
-        g.framebuffer = gl::Framebuffer("pass " + pass.name + " G-buffer");
-        g.framebuffer.attach(GL_COLOR_ATTACHMENT0, target.color);
-        if (target.depth) g.framebuffer.attach(GL_DEPTH_ATTACHMENT, target.depth);
-        for (std::size_t k = 0; k < gbuffer.size(); ++k)
-            g.framebuffer.attach(static_cast<GLenum>(GL_COLOR_ATTACHMENT1 + k), gbuffer[k]->color);
-        g.textures = std::move(textures);
-    }
-    return &g.framebuffer;
-}
-
-bool Renderer::readsUndrawnGbuffer(const PassDesc& pass) const {
-    for (const PassDesc& scene : mPipeline.passes)
-        for (const std::string& name : scene.gbuffer)
-            for (const auto& [param, reference] : pass.inputs)
-                if (reference.substr(0, reference.find('.')) == name && !mGbufferDrawn.count(name)) return true;
-    return false;
-}
-
 void Renderer::runScenePass(const PassDesc& pass, std::size_t index, const FrameSettings& settings) {
     RenderTarget* target = mTargets.find(pass.target);
     if (!target) return;
@@ -407,24 +377,7 @@ void Renderer::runScenePass(const PassDesc& pass, std::size_t index, const Frame
     if (pass.depthTest) depthFunc = effect::rasterState(describe::RenderState{.depthTest = *pass.depthTest}).depthFunc;
     mDrawer.setPassDepth(depthFunc, pass.depthOnly ? 1.0f : 0.0f);
     if (gbuffer && !pass.depthOnly) {
-        // Objects that light themselves first, into the target alone: the G-buffer keeps "nothing here" under them,
-        // and a deferred object drawn later in front of one writes all of it.
-        std::map<const effect::Material*, bool> deferred;
-        const auto isDeferred = [&deferred](const RenderObject& o) {
-            auto [it, added] = deferred.try_emplace(o.material, false);
-            if (added) it->second = o.material->drawProgram(describe::PassKind::GBuffer) != nullptr;
-            return it->second;
-        };
-        const GLenum first[] = {GL_COLOR_ATTACHMENT0};
-        gbuffer->drawBuffers(first);
-        mDrawer.drawObjects(describe::PassKind::Forward, [&](const RenderObject& o) { return inQueue(o) && !isDeferred(o); }, &frame.viewProjection,
-                            counters, order, settings.wireframe);
-        gbuffer->drawBuffers(allBuffers);
-        PassCounters deferredCounters{counters.pass + " (G-buffer)"};
-        mDrawer.drawObjects(describe::PassKind::GBuffer, [&](const RenderObject& o) { return inQueue(o) && isDeferred(o); }, &frame.viewProjection,
-                            deferredCounters, order, settings.wireframe);
-        mCounters.push_back(std::move(deferredCounters));
-        mGbufferDrawn.insert(pass.gbuffer.begin(), pass.gbuffer.end());
+        drawWithGbuffer(pass, *gbuffer, allBuffers, frame, counters, order, settings.wireframe);
     } else {
         // A depth-only pass draws each object's depth-only (shadow) variant from the camera.
         mDrawer.drawObjects(pass.depthOnly ? describe::PassKind::Shadow : describe::PassKind::Forward, inQueue, &frame.viewProjection, counters, order,

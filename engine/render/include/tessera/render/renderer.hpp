@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -192,6 +193,10 @@ private:
     // none or cannot use it this frame (its switch off, a multisampled target).
     const gl::Framebuffer* gbufferFramebuffer(const describe::PassDesc& pass, std::size_t index, RenderTarget& target);
     [[nodiscard]] bool readsUndrawnGbuffer(const describe::PassDesc& pass) const;
+    // The pass's queue into `gbuffer`: objects that light themselves into attachment 0 alone, then those with a
+    // `gbuffer` variant into every attachment (renderer_gbuffer.cpp).
+    void drawWithGbuffer(const describe::PassDesc& pass, const gl::Framebuffer& gbuffer, std::span<const GLenum> allBuffers, const FrameBlock& frame,
+                         PassCounters& counters, DrawOrder order, bool wireframe);
     void runPostPass(const describe::PassDesc& pass, std::size_t index, const FrameSettings& settings);
     void runCopyPass(const describe::PassDesc& pass);
     [[nodiscard]] bool usesCompute(const describe::PassDesc& pass) const;
