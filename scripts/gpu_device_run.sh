@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs on the NVIDIA device machine, from the bundle (scripts/gpu_bundle.sh copies it there as device_run.sh):
-#   .bundle/device_run.sh OUT_DIR SECTION...     SECTION: objects | lights | temple | aa | dof | lod | deferred | cross | suite
+#   .bundle/device_run.sh OUT_DIR SECTION...     SECTION: rebuilds | objects | lights | temple | aa | dof | lod | deferred | cross | suite
 # Every bench writes OUT_DIR/NAME.json and NAME.txt; at the end OUT_DIR/results.tar.gz holds them all (the
 # device tool brings back at most 8 files).
 set -uo pipefail
@@ -15,8 +15,16 @@ sed 's/hdr: {format: rgba16f, scale: 1.0, depth: true, samples: 4}/hdr: {format:
   data/pipelines/forward.pipeline.yaml > data/pipelines/forward_msaa1.pipeline.yaml
 grep -q "samples: 4" data/pipelines/forward_msaa1.pipeline.yaml && echo "msaa pipeline edit failed" >&2
 nvidia-smi --query-gpu=name,driver_version --format=csv,noheader > "$OUT/gpu.txt" 2>&1
+# A renderer rebuilt in one context must draw what the first drew (issue #33): bench --check-rebuilds exits 2 if not.
+check() { local name="$1"; shift; echo "== $name $(date +%T)" >&2; timeout "${LIMIT:-240}" "$B" "$@" --warmup 2 --size "${SIZE:-1920x1080}" --check-rebuilds 5 > "$OUT/$name.txt" 2> "$OUT/$name.err"; local rc=$?; echo "   $name rc=$rc" >&2; echo "rc=$rc" >> "$OUT/$name.txt"; }
 for section in "$@"; do
   case "$section" in
+    rebuilds)
+      check rebuilds_temple      data/scenes/temple.scene.yaml
+      check rebuilds_temple_low  data/scenes/temple.scene.yaml --set quality=low
+      check rebuilds_points      generated --set scene.objects=100 --set scene.sun=off --set scene.shadows=off --set scene.lights=8
+      check rebuilds_lights1024  generated --set scene.objects=200 --set scene.sun=off --set scene.lights=1022 --set lighting=clustered
+      check rebuilds_objects     generated --set scene.objects=10000 ;;
     objects)
       run objects_cached     generated --compare scene.objects=100,1000,10000,100000
       run objects_uncached   generated --set shadow_cache=off --compare scene.objects=100,1000,10000,100000
@@ -30,6 +38,7 @@ for section in "$@"; do
       run night_lighting          data/scenes/night.scene.yaml --compare lighting=clustered,reference ;;
     temple)
       run temple_passes   data/scenes/temple.scene.yaml
+      run temple_quality  data/scenes/temple.scene.yaml --compare quality=high,medium,low
       run temple_lighting data/scenes/temple.scene.yaml --compare lighting=reference,clustered
       run temple_prepass  data/scenes/temple.scene.yaml --compare depth_prepass=off,on ;;
     aa)
@@ -55,7 +64,8 @@ for section in "$@"; do
           --compare switch:deferred=off,on,off
       done
       run deferred_gltf   data/scenes/gltf.scene.yaml --set quality=medium --compare switch:deferred=off,on,off
-      run deferred_temple data/scenes/temple.scene.yaml --set quality=medium --compare switch:deferred=off,on,off ;;
+      run deferred_temple data/scenes/temple.scene.yaml --set quality=medium --compare switch:deferred=off,on,off
+      run deferred_temple_low data/scenes/temple.scene.yaml --set quality=low --compare switch:deferred=off,on,off ;;
     cross) "$here/cross_driver.sh" render "$OUT/cross" "$here/run.sh" render ;;
     suite) "$here/bench_suite.sh" "$OUT/suite" "$B" "${SIZE:-1920x1080}" ;;
   esac

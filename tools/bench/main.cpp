@@ -1,6 +1,8 @@
 // tessera_bench (build/bin/bench): where a frame's time goes, pass by pass, and method comparisons in one run.
 //   bench SCENE [--size WxH] [--warmup N] [--frames M] [--set KEY=VALUE]... [--compare KEY=V1,V2,...]
 //         [--json FILE] [--backend auto|osmesa|egl] [--root DIR] [--allow-root DIR]...
+//   bench SCENE --check-rebuilds N [--set ...]: N + 1 renderers of the scene one after another in one context, each
+//         frame compared with the first renderer's (bit-identical, the same light report, no GL message), exit 2 if not
 //   bench MODEL_OR_SCENE --load [--frames M] [--json FILE]: import and load times instead of frames - the model
 //         file through asset::importModel alone, then the whole scene load (import, materials, GPU upload;
 //         the first load also compiles the programs, later ones find them in the library).
@@ -48,6 +50,7 @@ struct Options {
     std::string json;
     bool rebuildEnvironment = false;
     bool load = false;
+    int rebuilds = 0;  // --check-rebuilds N
 };
 
 struct Stats {
@@ -223,8 +226,10 @@ struct RunResult {
     render::LightReport lights;                 // of the last frame
 };
 
-std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, Options options, const std::vector<std::pair<std::string, std::string>>& sets,
-                             const std::string& label, const Logger& logger) {
+// The scene (generated from scene.KEY sets when asked) loaded into a new renderer with every set applied;
+// `options` takes the generated scene's path and the sets' frame size.
+std::unique_ptr<render::Renderer> makeRenderer(effect::Library& library, gl::StateTracker& state, Options& options,
+                                               const std::vector<std::pair<std::string, std::string>>& sets, const Logger& logger) {
     std::string pipeline;
     tools::SceneGenOptions generated;
     bool generate = options.scene == "generated";
@@ -233,7 +238,7 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         if (!startsWith(k, "scene.")) continue;
         if (!tools::setSceneGenOption(generated, k.substr(6), v)) {
             std::fprintf(stderr, "bench: cannot apply --set %s=%s\n", k.c_str(), v.c_str());
-            return std::nullopt;
+            return nullptr;
         }
         generate = true;
     }
@@ -242,19 +247,26 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         options.scene = (std::filesystem::temp_directory_path() / ("tessera_bench_" + std::to_string(::getpid()) + ".scene.yaml")).string();
         if (!writeFileAtomically(options.scene, tools::generateScene(generated))) {
             std::fprintf(stderr, "bench: cannot write %s\n", options.scene.c_str());
-            return std::nullopt;
+            return nullptr;
         }
     }
     auto renderer = render::Renderer::create(library, state, options.scene, logger, pipeline);
     if (!renderer) {
         std::fprintf(stderr, "%s", renderer.diagnostics().str().c_str());
-        return std::nullopt;
+        return nullptr;
     }
     for (const auto& [k, v] : sets)
         if (!apply(**renderer, library, options, k, v)) {
             std::fprintf(stderr, "bench: cannot apply --set %s=%s\n", k.c_str(), v.c_str());
-            return std::nullopt;
+            return nullptr;
         }
+    return std::move(*renderer);
+}
+
+std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, Options options, const std::vector<std::pair<std::string, std::string>>& sets,
+                             const std::string& label, const Logger& logger) {
+    auto renderer = makeRenderer(library, state, options, sets, logger);
+    if (!renderer) return std::nullopt;
     render::FrameSettings frame{options.width, options.height};
     std::map<std::string, std::vector<double>> wall, gpu;
     std::vector<double> frames, submits, worlds;
@@ -266,16 +278,16 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         const bool queries = i >= options.warmup + options.frames;
         frame.time = static_cast<float>(i) / 60.0f;
         frame.timing = !measuring ? render::TimingMode::Off : queries ? render::TimingMode::Queries : render::TimingMode::Finish;
-        if (options.rebuildEnvironment) (*renderer)->environment().invalidate();
+        if (options.rebuildEnvironment) renderer->environment().invalidate();
         const auto start = std::chrono::steady_clock::now();
-        (*renderer)->render(frame);
+        renderer->render(frame);
         const double submitMs = millisecondsSince(start);
         gl::finish();
         const double ms = millisecondsSince(start);
         if (!measuring) continue;
         if (queries) submits.push_back(submitMs);
-        if (queries) worlds.push_back((*renderer)->world().cpuMs());
-        for (const auto& t : (*renderer)->timings()) {
+        if (queries) worlds.push_back(renderer->world().cpuMs());
+        for (const auto& t : renderer->timings()) {
             if (std::find(order.begin(), order.end(), t.name) == order.end()) order.push_back(t.name);
             if (queries && t.gpuMs >= 0.0) gpu[t.name].push_back(t.gpuMs);  // results arrive a frame or more later
             else wall[t.name].push_back(t.cpuMs);
@@ -283,8 +295,8 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         if (!queries) frames.push_back(ms);
     }
     std::fprintf(stderr, "\r%*s\r", 60, "");
-    RunResult result{label, order, {}, {}, stats(frames), stats(submits), stats(worlds), (*renderer)->counters(), (*renderer)->objects().size(),
-                     (*renderer)->lightReport(true)};
+    RunResult result{label, order, {}, {}, stats(frames), stats(submits), stats(worlds), renderer->counters(), renderer->objects().size(),
+                     renderer->lightReport(true)};
     for (const auto& name : order) {
         result.wall.push_back(stats(wall[name]));
         result.gpu.push_back(stats(gpu[name]));
@@ -339,6 +351,63 @@ int measureLoad(tools::Headless& headless, const Options& o, const Logger& logge
     return headless.debug->errorCount() > 0 ? 1 : 0;
 }
 
+// True (after printing them) when GL error or undefined-behaviour messages were logged since the last call.
+bool glMessagesFailed(tools::Headless& headless, const std::string& label) {
+    if (headless.debug->errorCount() == 0) return false;
+    std::fprintf(stderr, "bench: %d GL error or undefined-behaviour message(s) during %s; no results reported:\n", headless.debug->errorCount(),
+                 label.c_str());
+    for (const std::string& e : headless.debug->errors()) std::fprintf(stderr, "  %s\n", e.c_str());
+    headless.debug->clearErrors();
+    return true;
+}
+
+// --check-rebuilds N: the scene's renderer built, drawn (the warm-up frames and one more) and destroyed N + 1
+// times in one context; every later renderer's last frame must be bit-identical to the first's, its light report
+// the same, and no GL error or undefined behaviour logged. Exit 0 when so, 2 when not. Drivers that give deleted
+// GL names to new objects (NVIDIA) are where this can fail (issue #33).
+int checkRebuilds(tools::Headless& headless, const Options& o, const Logger& logger) {
+    std::printf("device: %s | %s\nscene: %s at %dx%d, %d renderers one after another, %d frames each\n", headless.device.renderer.c_str(),
+                headless.device.version.c_str(), o.scene.c_str(), o.width, o.height, o.rebuilds + 1, o.warmup + 1);
+    std::vector<std::uint8_t> first;
+    std::string firstLights;
+    int failures = 0;
+    for (int i = 0; i <= o.rebuilds; ++i) {
+        Options options = o;
+        auto renderer = makeRenderer(*headless.library, *headless.state, options, o.sets, logger);
+        if (!renderer) return 1;
+        render::FrameSettings frame{options.width, options.height};
+        for (int f = 0; f <= options.warmup; ++f) {
+            frame.time = static_cast<float>(f) / 60.0f;
+            renderer->render(frame);
+        }
+        const asset::ImageData image = renderer->readOutput();
+        const std::string lights = renderer->lightReport(true).str();
+        const std::string label = "renderer " + std::to_string(i + 1);
+        failures += glMessagesFailed(headless, label) ? 1 : 0;
+        if (i == 0) {
+            first = image.bytes;
+            firstLights = lights;
+            std::printf("  %s: %s\n", label.c_str(), lights.c_str());
+            continue;
+        }
+        std::size_t differing = 0;
+        int worst = 0;
+        for (std::size_t b = 0; b < std::min(first.size(), image.bytes.size()); ++b) {
+            const int d = std::abs(static_cast<int>(first[b]) - static_cast<int>(image.bytes[b]));
+            differing += d > 0 ? 1 : 0;
+            worst = std::max(worst, d);
+        }
+        const bool same = first.size() == image.bytes.size() && differing == 0 && lights == firstLights;
+        std::printf("  %s: %s", label.c_str(), same ? "bit-identical to renderer 1" : "DIFFERS from renderer 1");
+        if (differing > 0) std::printf(" (%zu of %zu bytes, by up to %d)", differing, first.size(), worst);
+        if (lights != firstLights) std::printf("; lights: %s", lights.c_str());
+        std::printf("\n");
+        failures += same ? 0 : 1;
+    }
+    std::printf("%s\n", failures == 0 ? "rebuilds: all identical, no GL message" : "rebuilds: FAILED");
+    return failures == 0 ? 0 : 2;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -369,12 +438,13 @@ int main(int argc, char** argv) {
             }
         } else if (a == "--json") o.json = next();
         else if (a == "--load") o.load = true;
+        else if (a == "--check-rebuilds") o.rebuilds = std::max(1, std::atoi(next().c_str()));
         else if (a == "--backend") backendName = next();
         else if (a == "--root") root = next();
         else if (a == "--allow-root") allowed.push_back(next());
         else if (!a.empty() && a[0] != '-' && o.scene.empty()) o.scene = a;
         else {
-            std::fprintf(stderr, "usage: bench SCENE [--size WxH] [--warmup N] [--frames M] [--set K=V]... [--compare K=V1,V2] [--json F]\n");
+            std::fprintf(stderr, "usage: bench SCENE [--size WxH] [--warmup N] [--frames M] [--set K=V]... [--compare K=V1,V2] [--json F] [--check-rebuilds N]\n");
             return 2;
         }
     }
@@ -390,29 +460,25 @@ int main(int argc, char** argv) {
         return 1;
     }
     if (o.load) return measureLoad(*headless, o, logger);
+    if (o.rebuilds > 0) return checkRebuilds(*headless, o, logger);
     std::vector<RunResult> results;
     if (o.compareValues.empty()) o.compareValues.push_back("");
-    // On NVIDIA (H100, session 11) the first run in a process measured its opaque pass 4-6 ms slow whatever the
-    // configuration, even after 40 warm-up frames, and the same configuration again was not: one priming run of the
-    // first configuration, not reported. llvmpipe showed no such effect and is slow enough to skip it.
-    const bool prime = !headless->device.llvmpipe;
-    if (prime) {
-        auto sets = o.sets;
-        if (!o.compareKey.empty()) sets.emplace_back(o.compareKey, o.compareValues.front());
-        if (!run(*headless->library, *headless->state, o, sets, "priming run", logger)) return 1;
-    }
+    // Every configuration in a renderer of its own, each built after the last was destroyed (no priming run:
+    // the "slow first run" it was added against was the only run that drew right, issue #33).
     for (const std::string& value : o.compareValues) {
         auto sets = o.sets;
         if (!o.compareKey.empty()) sets.emplace_back(o.compareKey, value);
         const std::string label = o.compareKey.empty() ? "run" : o.compareKey + "=" + value;
         auto r = run(*headless->library, *headless->state, o, sets, label, logger);
         if (!r) return 1;
+        // A frame drawn through a GL error or undefined behaviour measures something else: no table at all.
+        if (glMessagesFailed(*headless, label)) return 2;
         results.push_back(*r);
     }
     std::printf("device: %s | %s | %s (%s)\nscene: %s at %dx%d, %d warm-up + %d measured frames (wall with glFinish per pass; GPU from GL_TIME_ELAPSED%s)%s\n",
                 headless->device.vendor.c_str(), headless->device.renderer.c_str(), headless->device.version.c_str(),
                 headless->context->description().c_str(), o.scene.c_str(), o.width, o.height, o.warmup, o.frames,
-                headless->device.llvmpipe ? ", meaningless on llvmpipe" : "", prime ? "; after one unreported priming run of the first configuration" : "");
+                headless->device.llvmpipe ? ", meaningless on llvmpipe" : "", "");
     nlohmann::json out = {{"device", headless->device.renderer}, {"vendor", headless->device.vendor}, {"version", headless->device.version},
                           {"scene", o.scene}, {"width", o.width}, {"height", o.height}, {"frames", o.frames}, {"runs", nlohmann::json::array()}};
     for (const RunResult& r : results) {

@@ -56,7 +56,7 @@ std::string generateScene(const SceneGenOptions& o) {
     s += "schema: scene/1\n";
     s += "description: Generated - " + std::to_string(n) + " objects (" + std::to_string(std::min<int>(o.meshes, kMeshes.size())) + " meshes, " +
          std::to_string(std::min<int>(o.materials, kMaterials.size())) + " materials) " + (o.layout == SceneGenOptions::Layout::Grid ? "on a grid" : "scattered") +
-         ", a sun and a lamp" + (o.extraLights > 0 ? " and " + std::to_string(o.extraLights) + " small lights" : std::string()) + ".\n";
+         (o.sun ? ", a sun and a lamp" : ", a lamp") + (o.extraLights > 0 ? " and " + std::to_string(o.extraLights) + " small lights" : std::string()) + ".\n";
     s += "pipeline: " + o.pipeline + "\n";
     if (o.view == SceneGenOptions::View::Overview) {
         const float d = std::max(6.0f, half * 1.9f);
@@ -68,8 +68,10 @@ std::string generateScene(const SceneGenOptions& o) {
     }
     s += "ambient: [0.06, 0.07, 0.08]\n";
     s += "lights:\n";
-    s += "  - {name: sun, type: directional, direction: [-0.45, -1.0, -0.3], color: [1.0, 0.95, 0.85], power: 2.0";
-    s += o.shadows ? ", shadow: {size: 1024, depth_bias: 0.01, pcf_radius: 1}}\n" : "}\n";
+    if (o.sun) {
+        s += "  - {name: sun, type: directional, direction: [-0.45, -1.0, -0.3], color: [1.0, 0.95, 0.85], power: 2.0";
+        s += o.shadows ? ", shadow: {size: 1024, depth_bias: 0.01, pcf_radius: 1}}\n" : "}\n";
+    }
     s += "  - {name: lamp, type: point, position: [1.0, 3.0, 1.0], color: [1.0, 0.7, 0.4], power: 6.0, attenuation: [1.0, 0.2, 0.1], range: 12.0";
     s += o.shadows ? ", shadow: {size: 256, depth_bias: 0.01}}\n" : "}\n";
     // Scaled ranges keep the lights reaching one point about constant from 64 lights on (range ~ 1/sqrt(N)).
@@ -146,8 +148,8 @@ bool setSceneGenOption(SceneGenOptions& o, const std::string& key, const std::st
         o.view = value == "overview" ? SceneGenOptions::View::Overview : SceneGenOptions::View::Inside;
         return true;
     }
-    if (key == "shadows" && (value == "on" || value == "off")) {
-        o.shadows = value == "on";
+    if ((key == "shadows" || key == "sun") && (value == "on" || value == "off")) {
+        (key == "shadows" ? o.shadows : o.sun) = value == "on";
         return true;
     }
     if (key == "spacing") {

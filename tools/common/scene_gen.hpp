@@ -18,6 +18,7 @@ struct SceneGenOptions {
     int shadowedLights = 0;       // how many of them cast shadows
     bool scaledLightRanges = false;  // ranges shrink as 1/sqrt(lights) beyond 64 (about as many reach each point)
     bool shadows = true;          // the sun and the lamp cast shadows
+    bool sun = true;              // off: point and spot lights only (no directional light, no 2D shadow map)
     float spacing = 2.0f;         // metres between grid neighbours (scatter: the same density)
     std::uint32_t seed = 1;
     std::string pipeline = "data/pipelines/forward.pipeline.yaml";
@@ -25,7 +26,7 @@ struct SceneGenOptions {
 
 // A scene/1 document (YAML). Materials and pipeline are named relative to the project root.
 [[nodiscard]] std::string generateScene(const SceneGenOptions& options);
-// Parses one `key=value` into the options (objects, layout, view, meshes, materials, surface, lights, shadows,
+// Parses one `key=value` into the options (objects, layout, view, meshes, materials, surface, lights, shadows, sun,
 // spacing, seed, pipeline); false for an unknown key or a value out of range.
 [[nodiscard]] bool setSceneGenOption(SceneGenOptions& options, const std::string& key, const std::string& value);
 

@@ -29,7 +29,9 @@ void GLAD_API_PTR DebugOutput::callback(GLenum source, GLenum type, GLuint /*id*
                                         const GLchar* message, const void* user) {
     auto* self = static_cast<DebugOutput*>(const_cast<void*>(user));
     const std::string_view text(message, length >= 0 ? static_cast<std::size_t>(length) : std::string_view(message).size());
-    const bool isError = type == GL_DEBUG_TYPE_ERROR;
+    // Undefined behaviour counts as an error: a frame drawn through it is not a frame to trust (NVIDIA reports a
+    // depth texture sampled without comparison, or none bound, this way; the draw goes on and draws wrong).
+    const bool isError = type == GL_DEBUG_TYPE_ERROR || type == GL_DEBUG_TYPE_UNDEFINED_BEHAVIOR;
     const bool expected = isError && self->mExpectingCompileErrors && source == GL_DEBUG_SOURCE_SHADER_COMPILER;
     std::string line = "GL: ";
     line += text;

@@ -6,7 +6,13 @@ namespace tessera::gl {
 
 bool loadFunctions(ProcLoader loader) {
     const int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(loader));
-    return version != 0 && GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) >= 45;
+    if (version == 0 || GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 45) return false;
+    // Context-wide state the engine never changes, set before any work: cube maps filter across their faces.
+    // (It was set by the state tracker's first raster-state change, after the first environment build had
+    // already prefiltered its cube without it: the first renderer in a context drew its reflections from other
+    // levels than every later one, issue #33.)
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    return true;
 }
 
 DeviceInfo queryDeviceInfo() {

@@ -1,6 +1,8 @@
 #include "tessera/gl/render_state.hpp"
 
+#include <algorithm>
 #include <cstdint>
+#include <vector>
 
 #include "tessera/core/assert.hpp"
 
@@ -8,7 +10,47 @@ namespace tessera::gl {
 
 namespace {
 void setEnabled(GLenum capability, bool enabled) { enabled ? glEnable(capability) : glDisable(capability); }
+
+// Every tracker alive, for forgetName. GL is driven from one thread. Never destroyed, so wrappers deleted during
+// static destruction still find it.
+std::vector<StateTracker*>& liveTrackers() {
+    static auto* trackers = new std::vector<StateTracker*>();
+    return *trackers;
+}
 }  // namespace
+
+void forgetName(ObjectKind kind, GLuint name) {
+    if (kind == ObjectKind::Other) return;
+    for (StateTracker* tracker : liveTrackers()) tracker->forget(kind, name);
+}
+
+StateTracker::StateTracker() { liveTrackers().push_back(this); }
+StateTracker::~StateTracker() { std::erase(liveTrackers(), this); }
+
+void StateTracker::forget(ObjectKind kind, GLuint name) {
+    // ~0u is "unknown": no real name, so the next bind of any object there reaches GL.
+    auto unknownIfNamed = [name](GLuint& slot) {
+        if (slot == name) slot = ~0u;
+    };
+    switch (kind) {
+        case ObjectKind::Buffer:
+            for (UniformBinding& u : mUniforms)
+                if (u.buffer == name) u = UniformBinding{};
+            std::for_each(mStorage.begin(), mStorage.end(), unknownIfNamed);
+            unknownIfNamed(mIndirect);
+            break;
+        case ObjectKind::Texture:
+            std::for_each(mTextures.begin(), mTextures.end(), unknownIfNamed);
+            for (ImageBinding& image : mImages)
+                if (image.texture == name) image = ImageBinding{};
+            break;
+        case ObjectKind::Sampler: std::for_each(mSamplers.begin(), mSamplers.end(), unknownIfNamed); break;
+        case ObjectKind::Framebuffer: unknownIfNamed(mFramebuffer); break;
+        case ObjectKind::VertexArray: unknownIfNamed(mVertexArray); break;
+        case ObjectKind::Program: unknownIfNamed(mProgram); break;
+        case ObjectKind::Other: break;
+    }
+}
 
 void StateTracker::apply(const RasterState& s) {
     const bool all = !mStateKnown;
@@ -41,7 +83,6 @@ void StateTracker::apply(const RasterState& s) {
     }
     if (all || s.depthClamp != mState.depthClamp) setEnabled(GL_DEPTH_CLAMP, s.depthClamp);
     if (all || s.alphaToCoverage != mState.alphaToCoverage) setEnabled(GL_SAMPLE_ALPHA_TO_COVERAGE, s.alphaToCoverage);
-    if (all) glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     mState = s;
     mStateKnown = true;
 }

@@ -1,5 +1,6 @@
 #pragma once
-// KHR_debug messages to the log. Counts error-type messages so tests can fail on any of them.
+// KHR_debug messages to the log. Counts messages of type error and undefined behaviour so tests and tools can
+// fail on any of them.
 #include <atomic>
 #include <string>
 #include <vector>

@@ -21,7 +21,8 @@ struct DeviceInfo {
     int maxSamples = 4;               // GL_MAX_SAMPLES (GL 4.5 guarantees 4)
 };
 
-// Returns false when the context does not provide GL 4.5 core.
+// Returns false when the context does not provide GL 4.5 core. Call with each new context current: it also sets
+// the context-wide state the engine relies on and never changes (seamless cube-map filtering).
 [[nodiscard]] bool loadFunctions(ProcLoader loader);
 [[nodiscard]] DeviceInfo queryDeviceInfo();
 // Waits until the context has finished all work (timing on renderers whose timer queries cannot be trusted).

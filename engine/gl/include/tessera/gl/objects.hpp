@@ -12,34 +12,42 @@
 namespace tessera::gl {
 
 struct BufferTraits {
+    static constexpr ObjectKind kKind = ObjectKind::Buffer;
     static constexpr GLenum kLabelIdentifier = GL_BUFFER;
     static void destroy(GLuint id) { glDeleteBuffers(1, &id); }
 };
 struct VertexArrayTraits {
+    static constexpr ObjectKind kKind = ObjectKind::VertexArray;
     static constexpr GLenum kLabelIdentifier = GL_VERTEX_ARRAY;
     static void destroy(GLuint id) { glDeleteVertexArrays(1, &id); }
 };
 struct TextureTraits {
+    static constexpr ObjectKind kKind = ObjectKind::Texture;
     static constexpr GLenum kLabelIdentifier = GL_TEXTURE;
     static void destroy(GLuint id) { glDeleteTextures(1, &id); }
 };
 struct SamplerTraits {
+    static constexpr ObjectKind kKind = ObjectKind::Sampler;
     static constexpr GLenum kLabelIdentifier = GL_SAMPLER;
     static void destroy(GLuint id) { glDeleteSamplers(1, &id); }
 };
 struct FramebufferTraits {
+    static constexpr ObjectKind kKind = ObjectKind::Framebuffer;
     static constexpr GLenum kLabelIdentifier = GL_FRAMEBUFFER;
     static void destroy(GLuint id) { glDeleteFramebuffers(1, &id); }
 };
 struct ShaderTraits {
+    static constexpr ObjectKind kKind = ObjectKind::Other;
     static constexpr GLenum kLabelIdentifier = GL_SHADER;
     static void destroy(GLuint id) { glDeleteShader(id); }
 };
 struct ProgramTraits {
+    static constexpr ObjectKind kKind = ObjectKind::Program;
     static constexpr GLenum kLabelIdentifier = GL_PROGRAM;
     static void destroy(GLuint id) { glDeleteProgram(id); }
 };
 struct QueryTraits {
+    static constexpr ObjectKind kKind = ObjectKind::Other;
     static constexpr GLenum kLabelIdentifier = GL_QUERY;
     static void destroy(GLuint id) { glDeleteQueries(1, &id); }
 };

@@ -1,11 +1,16 @@
 #pragma once
 // Fixed-function state in GL terms, and the one tracker through which every bind goes
 // (redundant calls dropped). Invalidate after foreign code (ImGui's backend) touched GL state.
+// Bindings are cached by GL name, and a deleted name may come back for the next object created: every object
+// wrapper tells all live trackers when it deletes its object (forgetName in handle.hpp), so nothing cached
+// outlives the object it named.
 #include <array>
 #include <optional>
 #include <cstdint>
 
 #include <glad/gl.h>
+
+#include "tessera/gl/handle.hpp"
 
 
 namespace tessera::gl {
@@ -34,6 +39,12 @@ public:
     static constexpr int kMaxTextureUnits = 32;
     static constexpr int kMaxUniformBindings = 16;
 
+    StateTracker();
+    ~StateTracker();
+    // Registered by address with the wrappers' deletion (forgetName): neither copied nor moved.
+    StateTracker(const StateTracker&) = delete;
+    StateTracker& operator=(const StateTracker&) = delete;
+
     void apply(const RasterState& state);
     void useProgram(GLuint program);
     void bindVertexArray(GLuint vertexArray);
@@ -50,6 +61,8 @@ public:
     void bindImage(int unit, GLuint texture, GLenum access, GLenum format, int level = 0, bool layered = false);
     // Forget everything known: the next call of each kind reaches GL.
     void invalidate();
+    // Forget every binding of one object (it is being deleted): the next bind of that name reaches GL.
+    void forget(ObjectKind kind, GLuint name);
 
     // Work, issued through the same object that tracks what is bound (one per context).
     // 32-bit indices from offset 0; instance attributes start at `baseInstance` (gl_InstanceID still counts from 0).
