@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One command for docs/benchmarks.md: runs the benchmark suite on this machine (llvmpipe) into docs/bench/llvmpipe,
 # then regenerates the report and plot from every device directory under docs/bench/ (the NVIDIA results come
-# from the GPU bundle: scripts/gpu_bundle.sh, then .bundle/bench_suite.sh there, copied into docs/bench/nvidia).
+# from the GPU bundle: scripts/gpu_bundle.sh, then .bundle/device_run.sh there, copied into docs/bench/nvidia/sessionN).
 #   scripts/bench_report.sh            run here, then report
 #   scripts/bench_report.sh --no-run   report only
 set -euo pipefail
@@ -13,4 +13,6 @@ if [ "${1:-}" != "--no-run" ]; then
   scripts/setup.sh build
   LP_NUM_THREADS=${LP_NUM_THREADS:-2} scripts/bench_suite.sh docs/bench/llvmpipe build/bin/bench 960x540 --backend egl
 fi
-/usr/bin/python3 scripts/bench_report.py docs/bench/*/
+# NVIDIA: the newest device run (session 14, issue #33); the older docs/bench/nvidia/*.json were measured by renderers
+# that shaded no clustered light and are kept only as history.
+/usr/bin/python3 scripts/bench_report.py docs/bench/llvmpipe/ docs/bench/nvidia/session14/

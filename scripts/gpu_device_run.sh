@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs on the NVIDIA device machine, from the bundle (scripts/gpu_bundle.sh copies it there as device_run.sh):
-#   .bundle/device_run.sh OUT_DIR SECTION...     SECTION: rebuilds | objects | lights | temple | aa | dof | lod | deferred | cross | suite
+#   .bundle/device_run.sh OUT_DIR SECTION...     SECTION: rebuilds | methods | objects | lights | temple | aa | dof | lod | deferred | cross | suite
 # Every bench writes OUT_DIR/NAME.json and NAME.txt; at the end OUT_DIR/results.tar.gz holds them all (the
 # device tool brings back at most 8 files).
 set -uo pipefail
@@ -25,6 +25,16 @@ for section in "$@"; do
       check rebuilds_points      generated --set scene.objects=100 --set scene.sun=off --set scene.shadows=off --set scene.lights=8
       check rebuilds_lights1024  generated --set scene.objects=200 --set scene.sun=off --set scene.lights=1022 --set lighting=clustered
       check rebuilds_objects     generated --set scene.objects=10000 ;;
+    methods)
+      # The `auto` choices of method_choice.cpp, each --compare with its first value repeated last.
+      run methods_cube            data/scenes/temple.scene.yaml --compare cube_method=geometry,instanced,six_pass,geometry
+      run methods_post            data/scenes/temple.scene.yaml --compare post_form=fragment,compute,fragment
+      run methods_submission      generated --set scene.objects=10000 --compare submission=cpu,gpu,cpu
+      run methods_prepass_medium  data/scenes/temple.scene.yaml --set quality=medium --compare depth_prepass=off,on,off
+      run methods_prepass_objects generated --set scene.objects=10000 --compare depth_prepass=off,on,off
+      run methods_prepass_pbr     generated --set scene.objects=200 --set scene.surface=pbr --set scene.lights=254 --compare depth_prepass=off,on,off
+      run methods_prepass_gltf    data/scenes/gltf.scene.yaml --compare depth_prepass=off,on,off
+      run methods_prepass_night   data/scenes/night.scene.yaml --compare depth_prepass=off,on,off ;;
     objects)
       run objects_cached     generated --compare scene.objects=100,1000,10000,100000
       run objects_uncached   generated --set shadow_cache=off --compare scene.objects=100,1000,10000,100000

@@ -38,6 +38,7 @@ void RenderTargets::resize(const PipelineDesc& pipeline, int width, int height, 
                              });
     if (width == mWidth && height == mHeight && sameSamples) return;
     mTargets.clear();
+    ++mGeneration;
     mWidth = width;
     mHeight = height;
     for (const TargetDesc& desc : pipeline.targets) {

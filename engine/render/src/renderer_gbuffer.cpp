@@ -8,22 +8,20 @@ using describe::PassDesc;
 
 const gl::Framebuffer* Renderer::gbufferFramebuffer(const PassDesc& pass, std::size_t index, RenderTarget& target) {
     if (pass.gbuffer.empty() || (!pass.gbufferIf.empty() && !mPipeline.switchOn(pass.gbufferIf)) || target.samples > 1) return nullptr;
-    std::vector<GLuint> textures{target.color.id(), target.depth.id()};
     std::vector<RenderTarget*> gbuffer;
     for (const std::string& name : pass.gbuffer) {
         RenderTarget* t = mTargets.find(name);
         if (!t || !t->color || t->samples > 1 || t->width != target.width || t->height != target.height) return nullptr;
         gbuffer.push_back(t);
-        textures.push_back(t->color.id());
     }
     GbufferFramebuffer& g = mGbufferFramebuffers[index];
-    if (g.textures != textures) {
+    if (g.generation != mTargets.generation()) {
         g.framebuffer = gl::Framebuffer("pass " + pass.name + " G-buffer");
         g.framebuffer.attach(GL_COLOR_ATTACHMENT0, target.color);
         if (target.depth) g.framebuffer.attach(GL_DEPTH_ATTACHMENT, target.depth);
         for (std::size_t k = 0; k < gbuffer.size(); ++k)
             g.framebuffer.attach(static_cast<GLenum>(GL_COLOR_ATTACHMENT1 + k), gbuffer[k]->color);
-        g.textures = std::move(textures);
+        g.generation = mTargets.generation();
     }
     return &g.framebuffer;
 }

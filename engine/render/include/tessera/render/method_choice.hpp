@@ -4,7 +4,7 @@
 //
 // | renderer            | cube shadows (vs six passes)            | post stages (vs fragment)                 |
 // | ------------------- | --------------------------------------- | ----------------------------------------- |
-// | NVIDIA (H200)       | instanced gl_Layer 0.71x, geometry 0.79x | compute: 0.05x (DOF) .. 0.41x per stage    |
+// | NVIDIA (H200)       | instanced gl_Layer 0.71x, geometry 0.79x | compute: the temple's frame 0.56x (s. 14)  |
 // | llvmpipe (Mesa 22.3)| instanced 0.86-0.88x, geometry 1.02-1.06x | fragment: compute no faster (1.0-1.5x)    |
 // | anything else       | geometry (never slower than six passes where measured) | fragment (the safe form)     |
 #include <string>

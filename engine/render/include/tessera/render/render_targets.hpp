@@ -1,5 +1,6 @@
 #pragma once
 // The pipeline's render targets at the current viewport size. Rebuilt when the size changes.
+#include <cstdint>
 #include <map>
 #include <string>
 
@@ -40,11 +41,15 @@ public:
     [[nodiscard]] const gl::Texture* texture(const std::string& reference);
     [[nodiscard]] int width() const { return mWidth; }
     [[nodiscard]] int height() const { return mHeight; }
+    // Counts the times the targets were made again: what caches a target's textures (a framebuffer of several
+    // targets) compares, never the GL names, which a driver may give again to the new textures.
+    [[nodiscard]] std::uint64_t generation() const { return mGeneration; }
 
 private:
     std::map<std::string, RenderTarget> mTargets;
     int mWidth = 0;
     int mHeight = 0;
+    std::uint64_t mGeneration = 0;
 };
 
 }  // namespace tessera::render
