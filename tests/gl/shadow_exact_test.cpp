@@ -12,6 +12,13 @@
 
 #include "gl_fixture.hpp"
 #include "ray_caster.hpp"
+#if TESSERA_HAVE_UI
+#include <imgui_internal.h>  // GImGui->HoveredId: where the panel's slider is
+
+#include "imgui_frames.hpp"
+#include "tessera/ui/light_editor.hpp"
+#include "tessera/ui/scene_editor.hpp"
+#endif
 
 namespace tessera::testing {
 namespace {
@@ -48,13 +55,18 @@ protected:
 
     ExactResult run(const std::string& scenePath, const std::string& name, int width, int height,
                     const std::function<void(render::Renderer&)>& tweak = {}) {
-        ExactResult result;
         auto renderer = render::Renderer::create(library(), state(), scenePath, logger());
         EXPECT_TRUE(renderer.ok()) << renderer.diagnostics().str();
-        if (!renderer) return result;
+        if (!renderer) return {};
         render::Renderer& r = **renderer;
         if (tweak) tweak(r);
         r.shadows().configure(r.scene(), headless().device.viewportLayerArray);
+        return compare(r, name, width, height);
+    }
+
+    // One frame of a renderer as it is, every pixel against the ray cast of its scene.
+    ExactResult compare(render::Renderer& r, const std::string& name, int width, int height) {
+        ExactResult result;
         render::FrameSettings settings{width, height};
         r.render(settings);
         int w = 0, h = 0;
@@ -226,6 +238,94 @@ TEST_F(ShadowExact, SpotShadowsOfOccludersNearTheReceiverMatchARayCast) {
         EXPECT_EQ(r.shadowWrongByOccluder[plate], 0) << "plate " << plate << " (" << r.shadowByOccluder[plate] << " shadow pixels)";
     }
     expectExact(r, 300, "spot");
+}
+
+// A lone spot's cone dragged from 95 to 105 degrees and back: across kMaxSpot2DAngle its shadow moves from the 2D
+// array to a cube map and back, and must stay exact all the way (issue #34: the editor's own rule of 90 degrees laid
+// nothing out again there, so the spot kept a 2D pool's slot the budget no longer gave it and lost its shadow).
+// Through the edit API, then through the light panel's slider dragged by the mouse.
+TEST_F(ShadowExact, ASpotConeDraggedAcrossTheCubeMapLimitKeepsItsExactShadow) {
+    auto created = render::Renderer::create(library(), state(), "tests/data/scenes/shadow_exact/spot.scene.yaml", logger());
+    ASSERT_TRUE(created.ok()) << created.diagnostics().str();
+    render::Renderer& r = **created;
+    auto expectShadowAt = [&](float outer, const std::string& how) {
+        const std::string name = "spot_cone_" + how + "_" + std::to_string(outer);
+        const ExactResult result = compare(r, name, 192, 192);
+        EXPECT_EQ(r.shadows().shadowedLights(), std::vector<int>{0}) << name << ": the spot has no shadow map";
+        EXPECT_EQ(r.lightReport(false).shadowed, 1) << name;
+        expectExact(result, 150, name);
+    };
+    // A cone this wide spreads the temple's 1024 texels over a frustum three times the width of its own 34 degrees:
+    // the PCF penumbra of the 5 cm plate then reaches past the comparison's 2-pixel margin (1-3 lit pixels 3-8/255
+    // dark at 94.6-99 degrees). Twice the texels keep this test about the layout.
+    describe::Light spot = r.scene().lights[0];
+    spot.shadow.size = 2048;
+    for (const float outer : {95.0f, 105.0f, 95.0f, 99.5f, 100.5f, 95.0f}) {
+        spot.outerAngleDegrees = outer;
+        r.setLight(0, spot);
+        ASSERT_EQ(render::usesCubeMap(r.scene().lights[0]), outer > render::kMaxSpot2DAngle);
+        expectShadowAt(outer, "api");
+    }
+#if TESSERA_HAVE_UI
+    // The panel: the light's widgets in a window, the "outer angle" slider found under the mouse, then dragged as an
+    // artist drags it, every change handed to the editor as scene_editor_view.cpp does.
+    ui::SceneEditor editor;
+    editor.attach(&r, 1, roots());
+    ImGuiFrames frames;
+    ImGuiID sliderId = 0;
+    bool hovered = false;
+    auto panel = [&](glm::vec2 mouse, bool down) {
+        hovered = false;
+        frames.frame(mouse, down, [&] {
+            ImGui::SetNextWindowPos(ImVec2(0, 0));
+            ImGui::SetNextWindowSize(ImVec2(600, 600));
+            ImGui::Begin("light", nullptr, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize);
+            sliderId = ImGui::GetID("outer angle");
+            describe::Light l = r.scene().lights[0];
+            if (ui::editLight(l, ui::convertedDepthBias(r, 0))) editor.setLight(0, l);
+            hovered = GImGui->HoveredId == sliderId;  // this frame's (GetHoveredID falls back to the last frame's)
+            ImGui::End();
+        });
+    };
+    std::optional<float> sliderY;
+    for (float y = 1.0f; y < 600.0f && !sliderY; y += 2.0f) {
+        panel({200.0f, y}, false);
+        if (hovered) sliderY = y + 1.0f;
+    }
+    ASSERT_TRUE(sliderY) << "no outer angle slider under the mouse";
+    float left = -1.0f, right = -1.0f;
+    for (float x = 0.0f; x < 600.0f; x += 1.0f) {
+        panel({x, *sliderY}, false);
+        if (hovered && left < 0.0f) left = x;
+        if (hovered) right = x;
+    }
+    ASSERT_GT(right - left, 100.0f);
+    // Press at the left end (the cone narrows to the inner angle: still a 2D map), drag right until past 105 degrees.
+    auto drag = [&](float from, float step, const std::function<bool(float)>& done) {
+        float x = from;
+        panel({x, *sliderY}, true);
+        while (!done(r.scene().lights[0].outerAngleDegrees) && x >= left && x <= right) {
+            x += step;
+            panel({x, *sliderY}, true);
+        }
+        panel({x, *sliderY}, false);
+        return x;
+    };
+    bool passed95 = false;
+    const float end = drag(left + 1.0f, 1.0f, [&](float a) {
+        passed95 = passed95 || (a >= 94.0f && a <= 96.0f);
+        return a >= 105.0f;
+    });
+    EXPECT_TRUE(passed95) << "the drag went from a narrow cone through 95 degrees";
+    ASSERT_GE(r.scene().lights[0].outerAngleDegrees, 105.0f);
+    ASSERT_TRUE(render::usesCubeMap(r.scene().lights[0]));
+    expectShadowAt(r.scene().lights[0].outerAngleDegrees, "panel");
+    drag(end, -1.0f, [](float a) { return a <= 95.0f; });
+    ASSERT_LE(r.scene().lights[0].outerAngleDegrees, 95.0f);
+    ASSERT_GT(r.scene().lights[0].outerAngleDegrees, 90.0f);
+    ASSERT_FALSE(render::usesCubeMap(r.scene().lights[0]));
+    expectShadowAt(r.scene().lights[0].outerAngleDegrees, "panel");
+#endif
 }
 
 // A point light 0.4 m from two walls: the walls are seen at grazing angles. PCF off and on, every cube method.

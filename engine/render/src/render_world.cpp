@@ -1,4 +1,5 @@
 #include "tessera/render/render_world.hpp"
+#include "tessera/render/sort_key.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -12,7 +13,7 @@
 #include "tessera/gl/loader.hpp"
 #include "tessera/render/blocks.hpp"
 #include "tessera/render/gpu_mesh.hpp"
-#include "tessera/render/renderer.hpp"
+#include "tessera/render/render_object.hpp"
 
 namespace tessera::render {
 
@@ -183,60 +184,26 @@ bool ViewFrustum::touches(const asset::Bounds& b) const {
     return true;
 }
 
-// A distance (>= 0) as bits that order as the distances do (IEEE 754: a positive float's bits are monotonic).
-std::uint32_t distanceBits(float d) {
-    std::uint32_t bits = 0;
-    const float positive = std::max(d, 0.0f);
-    std::memcpy(&bits, &positive, sizeof bits);
-    return bits;
-}
-
 // Back to front: by distance, far first. By state: program, material, mesh, then front to back. Ties fall to the
 // scene's order, so the unstable std::sort gives what a stable sort would. One 64-bit key an item where the ranks
-// fit (8 bits of programs, 14 of materials and meshes, the distance's top 28 bits: a relative step of 1e-6), else
-// the state packed alone and the distance compared as a float.
+// fit (sort_key.hpp's fields), else the state packed alone and the distance compared as a float.
 void RenderWorld::sortItems(std::vector<Item>& items, DrawOrder order, int programs, int materials, int meshes) {
     if (order == DrawOrder::BackToFront) {
-        for (Item& i : items) i.key = ~static_cast<std::uint64_t>(distanceBits(i.distance)) & 0xffffffffu;
-        radixSort(items);
+        for (Item& i : items) i.key = sort_key::farFirstKey(i.distance);
+        sort_key::radixSort(items, mSortSpare);
         return;
     }
-    if (programs <= (1 << 8) && materials <= (1 << 14) && meshes <= (1 << 14)) {
-        for (Item& i : items)
-            i.key = (static_cast<std::uint64_t>(i.program) << 56) | (static_cast<std::uint64_t>(i.material) << 42) | (static_cast<std::uint64_t>(i.mesh) << 28) |
-                    (distanceBits(i.distance) >> 3);
-        radixSort(items);
+    if (sort_key::fitsNarrow(programs, materials, meshes)) {
+        for (Item& i : items) i.key = sort_key::stateKey(i.program, i.material, i.mesh, i.distance);
+        sort_key::radixSort(items, mSortSpare);
         return;
     }
-    for (Item& i : items)
-        i.key = (static_cast<std::uint64_t>(i.program) << 44) | (static_cast<std::uint64_t>(i.material) << 22) | static_cast<std::uint64_t>(i.mesh);
+    for (Item& i : items) i.key = sort_key::wideStateKey(i.program, i.material, i.mesh);
     std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
         if (a.key != b.key) return a.key < b.key;
         if (a.distance != b.distance) return a.distance < b.distance;
         return a.index < b.index;
     });
-}
-
-// Least significant digit first, 11 bits a pass, each pass stable: items come in the scene's order, so equal keys
-// keep it. A digit every item shares (most of the high ones) costs only its count.
-void RenderWorld::radixSort(std::vector<Item>& items) {
-    constexpr int kBits = 11, kBuckets = 1 << kBits;
-    std::vector<Item>& spare = radixSpare();
-    spare.resize(items.size());
-    std::array<std::uint32_t, kBuckets> count{};
-    for (int shift = 0; shift < 64; shift += kBits) {
-        count.fill(0);
-        for (const Item& i : items) ++count[(i.key >> shift) & (kBuckets - 1)];
-        if (std::find(count.begin(), count.end(), static_cast<std::uint32_t>(items.size())) != count.end()) continue;  // one digit for all
-        std::uint32_t sum = 0;
-        for (std::uint32_t& c : count) {
-            const std::uint32_t n = c;
-            c = sum;
-            sum += n;
-        }
-        for (const Item& i : items) spare[count[(i.key >> shift) & (kBuckets - 1)]++] = i;
-        items.swap(spare);
-    }
 }
 
 int RenderWorld::rankOf(std::vector<Rank>& table, std::uint32_t serial, int& next) const {

@@ -155,7 +155,7 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     }
     if (d.hasErrors()) return d;
 
-    mDrawer.setup([this](const effect::CompiledProgram& program) { bindEngineTextures(program); });
+    mDrawer.setup();
     mLightsBuffer = gl::Buffer("lights block", sizeof(LightsBlock));
     const gl::DeviceInfo device = gl::queryDeviceInfo();
     if (device.maxVertexStorageBlocks < 1) {
@@ -178,6 +178,12 @@ Diagnostics Renderer::load(const std::string& scenePath, const std::string& pipe
     mShadows = std::make_unique<ShadowMaps>();
     mShadows->setBudget(mPipeline.lighting.shadowBudget);
     mShadows->configure(mScene, mLibrary.viewportLayerSupported());
+    // Members that stay where they are for the renderer's life (textures remade in place keep their address).
+    mEngineTextures = {&mShadows->maps2D(), &mShadows->mapsCube(), &mFarDepth,
+                       &mLibrary.textures().sampler({describe::Filter::Nearest, describe::Wrap::Clamp, 1.0f}), &mEnvironment,
+                       &mLibrary.textures().sampler({describe::Filter::Linear, describe::Wrap::Clamp, 1.0f}),
+                       &mLibrary.textures().sampler({describe::Filter::Trilinear, describe::Wrap::Clamp, 1.0f})};
+    mDrawer.setEngineTextures(mEngineTextures);
     const MethodChoice choice = chooseMethods(device, mLibrary.viewportLayerSupported());
     mWorld.gpuCulling = choice.gpuCulling && mWorld.gpuCullingAvailable();
     mShadows->setDefaultCubeMethod(choice.cube);
@@ -311,21 +317,9 @@ std::string LightReport::str() const {
     return s;
 }
 
-void Renderer::bindEngineTextures(const effect::CompiledProgram& program) {
-    if (const int unit = program.engineUnit("tessera_shadow2D"); unit >= 0) {
-        mState.bindTexture(unit, mShadows->maps2D().id());
-        mState.bindSampler(unit, 0);
-    }
-    if (const int unit = program.engineUnit("tessera_sceneDepth"); unit >= 0) {
-        mState.bindTexture(unit, mSceneDepth ? mSceneDepth->id() : mFarDepth.id());
-        mState.bindSampler(unit, mLibrary.textures().sampler({describe::Filter::Nearest, describe::Wrap::Clamp, 1.0f}).id());
-    }
-    if (const int unit = program.engineUnit("tessera_shadowCube"); unit >= 0) {
-        mState.bindTexture(unit, mShadows->mapsCube().id());
-        mState.bindSampler(unit, 0);
-    }
-    mEnvironment.bind(program, mState, mLibrary.textures().sampler({describe::Filter::Linear, describe::Wrap::Clamp, 1.0f}),
-                      mLibrary.textures().sampler({describe::Filter::Trilinear, describe::Wrap::Clamp, 1.0f}));
+void Renderer::setSceneDepth(const gl::Texture* depth) {
+    mEngineTextures.sceneDepth = depth ? depth : &mFarDepth;
+    mDrawer.setEngineTextures(mEngineTextures);
 }
 
 void Renderer::runScenePass(const PassDesc& pass, std::size_t index, const FrameSettings& settings) {
@@ -397,7 +391,7 @@ void Renderer::runCopyPass(const PassDesc& pass) {
     if (from->depth && to->depth) mask |= GL_DEPTH_BUFFER_BIT;
     if (!mask) return;
     from->framebuffer.blitTo(to->framebuffer.id(), from->width, from->height, to->width, to->height, mask, GL_NEAREST);
-    if (to->depth) mSceneDepth = &to->depth;
+    if (to->depth) setSceneDepth(&to->depth);
 }
 
 bool Renderer::usesCompute(const PassDesc& pass) const {
@@ -440,7 +434,7 @@ void Renderer::runPostPass(const PassDesc& pass, std::size_t index, const FrameS
                 mState.bindSampler(slot.textureUnit, mLibrary.textures().sampler({describe::Filter::Linear, describe::Wrap::Clamp, 1.0f}).id());
             }
     }
-    bindEngineTextures(*program);
+    bindEngineTextures(*program, mEngineTextures, mState);
     if (compute) {
         // The output image is image unit 0; work groups of 8x8 (shaders/include/tessera/post_compute.glsl).
         program->setImageUnit("tessera_output", 0);
@@ -507,7 +501,7 @@ void Renderer::render(const FrameSettings& settings) {
     uploadLights(settings, true);
     if (settings.timing == TimingMode::Finish) gl::finish();
     if (settings.timing != TimingMode::Off) mTimings.push_back({mClustered ? "light clusters" : "lights", millisecondsSince(lightsStart), -1.0});
-    mSceneDepth = nullptr;
+    setSceneDepth(nullptr);
     bindCameraValues();
     if (settings.timing == TimingMode::Queries) mTimers.beginFrame(mPipeline.passes.size());
     for (std::size_t i = 0; i < mPipeline.passes.size(); ++i) {

@@ -111,6 +111,13 @@ unsigned Renderer::debugViews(std::size_t object) const {
     return views;
 }
 
+void Renderer::setLight(std::size_t index, const describe::Light& light) {
+    if (index >= mScene.lights.size()) return;
+    const bool layout = shadowLayoutChanged(mScene.lights[index], light);
+    mScene.lights[index] = light;
+    if (layout && mShadows) mShadows->configure(mScene, mLibrary.viewportLayerSupported());
+}
+
 void Renderer::insertLight(std::size_t index, describe::Light light) {
     index = std::min(index, mScene.lights.size());
     for (ModelInstance& m : mModels)

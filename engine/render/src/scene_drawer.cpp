@@ -1,12 +1,11 @@
 #include "tessera/render/scene_drawer.hpp"
 
 #include "tessera/render/gpu_mesh.hpp"
-#include "tessera/render/renderer.hpp"
+#include "tessera/render/render_object.hpp"
 
 namespace tessera::render {
 
-void SceneDrawer::setup(EngineTextures engineTextures) {
-    mEngineTextures = std::move(engineTextures);
+void SceneDrawer::setup() {
     mFrameBuffer = gl::Buffer("frame block", sizeof(FrameBlock));
     mShadowBuffer = gl::Buffer("shadow block", sizeof(ShadowBlock));
 }
@@ -44,7 +43,7 @@ void SceneDrawer::drawBatch(const Batch& batch, describe::PassKind pass, bool wi
     }
     mState.apply(rs);
     object.material->bind(mState);
-    if (mEngineTextures) mEngineTextures(*program);
+    bindEngineTextures(*program, mEngineTextures, mState);
     mWorld.bind(mState);
     mState.bindVertexArray(object.mesh->vertexArray.id());
     GLenum mode = GL_TRIANGLES;

@@ -6,7 +6,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "tessera/core/hash.hpp"
-#include "tessera/render/renderer.hpp"  // RenderObject
+#include "tessera/render/gpu_mesh.hpp"
+#include "tessera/render/render_object.hpp"
 #include "tessera/render/scene_drawer.hpp"
 
 namespace tessera::render {
@@ -17,8 +18,6 @@ const char* cubeMethodName(CubeMethod method) { return enumName(method).data(); 
 
 namespace {
 
-// Spots whose full cone is at most this fit one perspective frustum with margin; wider ones use a cube.
-constexpr float kMaxSpot2DAngle = 100.0f;
 constexpr float kNearPlane = 0.05f;
 
 gl::Texture depthTexture(const std::string& label, GLenum target, int size, int layers) {
@@ -58,18 +57,6 @@ describe::PassKind cubePass(CubeMethod method) {
     return describe::PassKind::ShadowCube;
 }
 
-// Split distances of `count` cascades from `near` to `far`: `lambda` between uniform (0) and logarithmic (1).
-std::array<float, describe::kMaxCascades + 1> cascadeSplits(int count, float near, float far, float lambda) {
-    std::array<float, describe::kMaxCascades + 1> s{};
-    for (int i = 0; i <= count; ++i) {
-        const float f = static_cast<float>(i) / static_cast<float>(count);
-        s[static_cast<std::size_t>(i)] = lambda * near * std::pow(far / near, f) + (1.0f - lambda) * (near + (far - near) * f);
-    }
-    s[0] = near;
-    s[static_cast<std::size_t>(count)] = far;
-    return s;
-}
-
 // The smallest sphere around the camera frustum between view depths n and f (centre on the view axis, as a
 // view depth, and radius). It depends only on the projection, so it does not change while the camera turns.
 glm::vec2 sliceSphere(float n, float f, float tanX, float tanY) {
@@ -86,11 +73,6 @@ ShadowMaps::ShadowMaps()
     : mMaps2D(depthTexture("shadow maps 2D (none)", GL_TEXTURE_2D_ARRAY, 1, 1)),
       mMapsCube(depthTexture("shadow maps cube (none)", GL_TEXTURE_CUBE_MAP_ARRAY, 1, 1)) {}
 
-bool ShadowMaps::usesCube(const describe::Light& light) {
-    if (light.type == describe::LightType::Point) return true;
-    return light.type == describe::LightType::Spot && light.outerAngleDegrees > kMaxSpot2DAngle;
-}
-
 void ShadowMaps::configure(const describe::SceneDesc& scene, bool viewportLayerSupported) {
     mViewportLayer = viewportLayerSupported;
     mSlots.clear();
@@ -100,8 +82,9 @@ void ShadowMaps::configure(const describe::SceneDesc& scene, bool viewportLayerS
         const describe::Light& light = scene.lights[i];
         if (!light.shadow.enabled) continue;
         if (light.type != describe::LightType::Directional) {
-            (usesCube(light) ? wantingCube : wanting2D) += 1;
-            (usesCube(light) ? sizeCube : size2D) = std::max(usesCube(light) ? sizeCube : size2D, light.shadow.size);
+            const bool cube = usesCubeMap(light);
+            (cube ? wantingCube : wanting2D) += 1;
+            (cube ? sizeCube : size2D) = std::max(cube ? sizeCube : size2D, light.shadow.size);
             continue;
         }
         ShadowSlot slot;
@@ -119,13 +102,13 @@ void ShadowMaps::configure(const describe::SceneDesc& scene, bool viewportLayerS
     // Point and spot lights: budget pools, given out per frame (assignBudget).
     for (int k = 0; k < std::min(mBudget, wanting2D); ++k) {
         ShadowSlot slot;
-        slot.pool = 1;
+        slot.pool = ShadowPool::Spot2D;
         slot.layer = count2D++;
         mSlots.push_back(std::move(slot));
     }
     for (int k = 0; k < std::min(mBudget, wantingCube); ++k) {
         ShadowSlot slot;
-        slot.pool = 2;
+        slot.pool = ShadowPool::Cube;
         slot.cube = true;
         slot.layer = countCube++;
         mSlots.push_back(std::move(slot));
@@ -135,7 +118,7 @@ void ShadowMaps::configure(const describe::SceneDesc& scene, bool viewportLayerS
     mMapsCube = depthTexture("shadow maps cube", GL_TEXTURE_CUBE_MAP_ARRAY, countCube ? sizeCube : 1, std::max(1, countCube));
     int cascadeSlots = 0;
     for (ShadowSlot& slot : mSlots) {
-        const std::string label = slot.pool == 0 ? "shadow " + scene.lights[static_cast<std::size_t>(slot.lightIndex)].name
+        const std::string label = slot.pool == ShadowPool::Own ? "shadow " + scene.lights[static_cast<std::size_t>(slot.lightIndex)].name
                                                  : std::string(slot.cube ? "shadow cube " : "shadow spot ") + std::to_string(slot.layer);
         slot.size = slot.cube ? sizeCube : size2D;
         if (!slot.cube) {
@@ -164,50 +147,26 @@ void ShadowMaps::configure(const describe::SceneDesc& scene, bool viewportLayerS
 }
 
 void ShadowMaps::assignBudget(const describe::SceneDesc& scene, const FrameBlock& camera) {
-    struct Candidate {
-        float score;
-        int light;
-    };
-    std::vector<Candidate> candidates;
-    const glm::vec3 eye(camera.cameraPosition);
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        const describe::Light& light = scene.lights[i];
-        if (!light.shadow.enabled || light.type == describe::LightType::Directional) continue;
-        const asset::Bounds reach{light.position - glm::vec3(light.range), light.position + glm::vec3(light.range)};
-        if (!boundsTouch(camera.viewProjection, reach)) continue;  // lights nothing the camera sees
-        const float d = glm::length(light.position - eye), r = std::max(light.range, 1e-6f);
-        const float score = d <= r ? 2.0f - d / r : (r / d) * (r / d);
-        candidates.push_back({score, static_cast<int>(i)});
-    }
-    std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
     // The chosen, each with the pool of its kind; those beyond the budget (or their pool) stay unshadowed.
-    std::vector<int> chosen;
-    int free2D = 0, freeCube = 0, wanting = 0;
+    int free2D = 0, freeCube = 0;
     for (const ShadowSlot& slot : mSlots) {
-        if (slot.pool == 1) ++free2D;
-        if (slot.pool == 2) ++freeCube;
+        free2D += slot.pool == ShadowPool::Spot2D ? 1 : 0;
+        freeCube += slot.pool == ShadowPool::Cube ? 1 : 0;
     }
-    for (const describe::Light& light : scene.lights) wanting += light.shadow.enabled && light.type != describe::LightType::Directional ? 1 : 0;
-    for (const Candidate& c : candidates) {
-        int& pool = usesCube(scene.lights[static_cast<std::size_t>(c.light)]) ? freeCube : free2D;
-        if (static_cast<int>(chosen.size()) < mBudget && pool > 0) {
-            chosen.push_back(c.light);
-            --pool;
-        }
-    }
-    mOverBudget = wanting - static_cast<int>(chosen.size());  // out of view or beyond the budget: unshadowed
+    const std::vector<int> chosen = chooseShadowedLights(scene, camera.viewProjection, glm::vec3(camera.cameraPosition), mBudget, free2D, freeCube);
+    mOverBudget = lightsWantingShadowMaps(scene) - static_cast<int>(chosen.size());  // out of view or beyond the budget: unshadowed
     auto isChosen = [&](int light) { return std::find(chosen.begin(), chosen.end(), light) != chosen.end(); };
     // Keep slots whose light stays chosen (their cached maps stay valid); free the others.
     for (ShadowSlot& slot : mSlots)
-        if (slot.pool != 0 && slot.lightIndex >= 0 &&
+        if (slot.pool != ShadowPool::Own && slot.lightIndex >= 0 &&
             (!isChosen(slot.lightIndex) || static_cast<std::size_t>(slot.lightIndex) >= scene.lights.size() ||
-             (slot.pool == 2) != usesCube(scene.lights[static_cast<std::size_t>(slot.lightIndex)])))
+             slot.pool != shadowPoolFor(scene.lights[static_cast<std::size_t>(slot.lightIndex)])))
             slot.lightIndex = -1;
     for (int light : chosen) {
-        const bool cube = usesCube(scene.lights[static_cast<std::size_t>(light)]);
-        if (std::any_of(mSlots.begin(), mSlots.end(), [&](const ShadowSlot& s) { return s.pool != 0 && s.lightIndex == light; })) continue;
+        const ShadowPool pool = shadowPoolFor(scene.lights[static_cast<std::size_t>(light)]);
+        if (std::any_of(mSlots.begin(), mSlots.end(), [&](const ShadowSlot& s) { return s.pool != ShadowPool::Own && s.lightIndex == light; })) continue;
         for (ShadowSlot& slot : mSlots)
-            if (slot.pool == (cube ? 2 : 1) && slot.lightIndex < 0) {
+            if (slot.pool == pool && slot.lightIndex < 0) {
                 slot.lightIndex = light;
                 slot.cacheKey.fill(0);
                 break;
@@ -353,7 +312,7 @@ ShadowStats ShadowMaps::render(SceneDrawer& drawer, const std::vector<RenderObje
     for (ShadowSlot& slot : mSlots) {
         if (slot.lightIndex < 0 || static_cast<std::size_t>(slot.lightIndex) >= scene.lights.size()) continue;
         const describe::Light& light = scene.lights[static_cast<std::size_t>(slot.lightIndex)];
-        if (slot.pool != 0) ++stats.shadowed;
+        if (slot.pool != ShadowPool::Own) ++stats.shadowed;
         if (slot.cube) {
             slot.farPlane = light.range;
             slot.texelWorld = 2.0f / static_cast<float>(slot.size);

@@ -6,8 +6,8 @@
 
 namespace tessera::ui {
 
-std::pair<bool, bool> editLight(describe::Light& light, float convertedBias) {
-    bool changed = false, layout = false;
+bool editLight(describe::Light& light, float convertedBias) {
+    bool changed = false;
     int type = static_cast<int>(light.type);
     // ImGui's item list: the enum's names, each ended by a NUL.
     static const std::string kTypes = [] {
@@ -17,7 +17,7 @@ std::pair<bool, bool> editLight(describe::Light& light, float convertedBias) {
     }();
     if (ImGui::Combo("type", &type, kTypes.c_str())) {
         light.type = static_cast<describe::LightType>(type);
-        changed = layout = true;
+        changed = true;
     }
     changed = ImGui::ColorEdit3("colour", &light.color.x, ImGuiColorEditFlags_Float) || changed;
     changed = ImGui::DragFloat("power", &light.power, 0.05f, 0.0f, 1000.0f) || changed;
@@ -32,12 +32,9 @@ std::pair<bool, bool> editLight(describe::Light& light, float convertedBias) {
     }
     if (light.type == describe::LightType::Spot) {
         changed = ImGui::SliderFloat("inner angle", &light.innerAngleDegrees, 1.0f, light.outerAngleDegrees) || changed;
-        if (ImGui::SliderFloat("outer angle", &light.outerAngleDegrees, light.innerAngleDegrees, 179.0f)) {
-            changed = true;
-            layout = true;  // a wide cone moves the light from a 2D map to a cube map
-        }
+        changed = ImGui::SliderFloat("outer angle", &light.outerAngleDegrees, light.innerAngleDegrees, 179.0f) || changed;
     }
-    if (ImGui::Checkbox("shadow", &light.shadow.enabled)) changed = layout = true;
+    changed = ImGui::Checkbox("shadow", &light.shadow.enabled) || changed;
     if (light.shadow.enabled) {
         if (light.shadow.legacyBias >= 0.0f) {
             ImGui::TextDisabled("old 'bias' %.5f (light-space depth) in use", light.shadow.legacyBias);
@@ -53,7 +50,7 @@ std::pair<bool, bool> editLight(describe::Light& light, float convertedBias) {
         changed = ImGui::DragFloat("slope bias", &light.shadow.slopeBias, 0.05f, 0.0f, 16.0f, "%.2f") || changed;
         changed = ImGui::SliderInt("pcf radius", &light.shadow.pcfRadius, 0, 4) || changed;
     }
-    return {changed, layout};
+    return changed;
 }
 
 float convertedDepthBias(render::Renderer& renderer, std::size_t index) {

@@ -407,12 +407,7 @@ void SceneEditor::setLight(std::size_t light, const describe::Light& to, bool me
     const describe::Light before = mRenderer->scene().lights[light];
     auto apply = [this, light](const describe::Light& l) {
         if (!mRenderer || light >= mRenderer->scene().lights.size()) return;
-        describe::Light& now = mRenderer->scene().lights[light];
-        // A new type, shadow on or off, or a cone past 90 degrees moves the light to other shadow maps.
-        const bool layout = now.type != l.type || now.shadow.enabled != l.shadow.enabled || now.shadow.size != l.shadow.size ||
-                            (now.outerAngleDegrees > 90.0f) != (l.outerAngleDegrees > 90.0f);
-        now = l;
-        if (layout) mRenderer->shadows().configure(mRenderer->scene(), mRenderer->shadows().viewportLayerSupported());
+        mRenderer->setLight(light, l);  // lays the shadow maps out again when the change needs it
         remember();
     };
     apply(to);

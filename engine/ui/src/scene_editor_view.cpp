@@ -342,9 +342,7 @@ void SceneEditor::drawInspector(const describe::Camera& view) {
                 l.name = name;
                 setLight(mIndex, l, false);
             }
-            const auto [changed, layout] = editLight(l, convertedDepthBias(*mRenderer, mIndex));
-            (void)layout;  // setLight re-lays the shadow maps out when needed
-            if (changed) setLight(mIndex, l);
+            if (editLight(l, convertedDepthBias(*mRenderer, mIndex))) setLight(mIndex, l);  // the renderer lays shadows out again when needed
             break;
         }
         case Kind::Object: {

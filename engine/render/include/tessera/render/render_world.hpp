@@ -143,12 +143,9 @@ private:
         int lod;
     };
     int rankOf(std::vector<Rank>& table, std::uint32_t serial, int& next) const;
-    static void sortItems(std::vector<Item>& items, DrawOrder order, int programs, int materials, int meshes);
-    static void radixSort(std::vector<Item>& items);
-    static std::vector<Item>& radixSpare() {
-        thread_local std::vector<Item> spare;  // the sort's second buffer, kept: a frame allocates nothing
-        return spare;
-    }
+    // By sort_key's keys: back to front, or by program, material, mesh, then front to back; ties in scene order.
+    void sortItems(std::vector<Item>& items, DrawOrder order, int programs, int materials, int meshes);
+    std::vector<Item> mSortSpare;  // the radix sort's second buffer, kept: a frame allocates nothing
     std::vector<Rank> mMaterialRanks, mMeshRanks;
     std::vector<const void*> mProgramRanks;
     std::vector<Item> mItems;

@@ -21,6 +21,7 @@
 #include "tessera/render/gpu_timers.hpp"
 #include "tessera/render/light_clusters.hpp"
 #include "tessera/describe/pipeline_desc.hpp"
+#include "tessera/render/render_object.hpp"
 #include "tessera/render/render_targets.hpp"
 #include "tessera/render/render_world.hpp"
 #include "tessera/render/scene_drawer.hpp"
@@ -28,31 +29,6 @@
 #include "tessera/describe/scene_desc.hpp"
 
 namespace tessera::render {
-
-struct RenderObject {
-    std::string name;
-    const GpuMesh* mesh = nullptr;
-    effect::Material* material = nullptr;
-    glm::mat4 model{1.0f};
-    asset::Bounds worldBounds;
-    describe::Queue queue = describe::Queue::Opaque;
-    bool castShadows = true;
-    bool animated = false;  // its effect or its model's animation moves it with time (re-rendered into shadows every frame)
-    int slot = 0;           // index of its block in the render world's object buffer
-    int object = -1;        // the scene object that places it (index into the scene's objects)
-    int instance = -1;      // the model instance it belongs to (Renderer::models()), -1 for none
-    int node = -1;          // the node of that model that places it
-    int debugView = -1;     // >= 0: not the object itself but a debug view (DebugView) drawn over it
-    bool hidden = false;    // an editor hid it: not drawn in any pass, casts nothing, not picked
-    [[nodiscard]] bool casts() const { return castShadows && !hidden; }
-};
-
-// Debug views drawn over the shaded view, per scene object (editors): effects in data/effects/debug, with a
-// geometry stage each, drawn with the transparent queue on the object's own meshes (its base meshes:
-// tessellated objects have none, their patches need their own effect's tessellation).
-enum class DebugView { Wireframe, Normals, Count };
-inline constexpr const char* kDebugViewMaterials[] = {"data/materials/debug/wireframe.material.yaml", "data/materials/debug/normals.material.yaml"};
-[[nodiscard]] constexpr unsigned debugViewBit(DebugView v) { return 1u << static_cast<unsigned>(v); }
 
 // A scene object that places a whole model: its node tree (posed each frame when animated) places its
 // render objects and lights, under the object's own transform.
@@ -148,6 +124,10 @@ public:
     // effect does not take is a warning.
     [[nodiscard]] Diagnostics setQuality(const std::string& name);
     [[nodiscard]] const std::string& quality() const { return mQuality; }
+    // Editors: light `index` replaced by `light`; the shadow maps are laid out again when the change needs it
+    // (shadowLayoutChanged: shadows switched, another kind of map - a spot's cone across kMaxSpot2DAngle -, size or
+    // cascade count). The only way an editor changes a light.
+    void setLight(std::size_t index, const describe::Light& light);
     // Editors: a light put into the scene's lights at `index`, or taken out (shadow maps laid out again).
     void insertLight(std::size_t index, describe::Light light);
     void removeLight(std::size_t index);
@@ -200,7 +180,8 @@ private:
     void runPostPass(const describe::PassDesc& pass, std::size_t index, const FrameSettings& settings);
     void runCopyPass(const describe::PassDesc& pass);
     [[nodiscard]] bool usesCompute(const describe::PassDesc& pass) const;
-    void bindEngineTextures(const effect::CompiledProgram& program);
+    // The opaque scene's depth that later passes read (nullptr: none yet this frame, the far plane instead).
+    void setSceneDepth(const gl::Texture* depth);
     FrameBlock cameraFrame(const FrameSettings& settings) const;
 
     effect::Library& mLibrary;
@@ -244,10 +225,10 @@ private:
     std::unique_ptr<ShadowMaps> mShadows;
     std::vector<PassTiming> mTimings;
     GpuTimers mTimers;
-    const gl::Texture* mSceneDepth = nullptr;  // the depth of the last copy pass this frame
+    EngineTextures mEngineTextures;  // what draws bind besides their materials (the scene depth: the last copy pass's this frame)
     struct GbufferFramebuffer {
         gl::Framebuffer framebuffer;
-        std::vector<GLuint> textures;  // what it was made of (targets are remade when the size changes)
+        std::uint64_t generation = 0;  // of the targets it was made of (RenderTargets::generation; 0: never made)
     };
     std::map<std::size_t, GbufferFramebuffer> mGbufferFramebuffers;  // per scene pass with a G-buffer
     std::set<std::string> mGbufferDrawn;  // G-buffer targets written this frame

@@ -2,7 +2,7 @@
 // Executes draw lists: the engine's frame and shadow blocks, each batch's state (program, raster state,
 // material, engine textures, the object buffer) and its draw. Scene passes and shadow maps both draw through
 // it; neither the shadow maps nor the render world know the Renderer, which only builds the scene and runs the
-// pipeline's passes.
+// pipeline's passes. What a draw binds besides its material comes in as data (EngineTextures), never by a call back.
 #include <functional>
 #include <vector>
 
@@ -10,6 +10,7 @@
 #include "tessera/gl/objects.hpp"
 #include "tessera/gl/render_state.hpp"
 #include "tessera/render/blocks.hpp"
+#include "tessera/render/engine_textures.hpp"
 #include "tessera/render/render_world.hpp"
 
 namespace tessera::render {
@@ -18,11 +19,11 @@ struct RenderObject;
 
 class SceneDrawer {
 public:
-    // Binds the engine's textures (shadow maps, environment, scene depth) a program reads.
-    using EngineTextures = std::function<void(const effect::CompiledProgram&)>;
-
     SceneDrawer(gl::StateTracker& state, RenderWorld& world, std::vector<RenderObject>& objects) : mState(state), mWorld(world), mObjects(objects) {}
-    void setup(EngineTextures engineTextures);
+    void setup();
+    // The engine's textures every draw binds where its program reads them (the frame sets them, and again when one
+    // changes: the scene depth after the copy pass).
+    void setEngineTextures(const EngineTextures& textures) { mEngineTextures = textures; }
 
     void setFrameBlock(const FrameBlock& frame);
     void setShadowBlock(const ShadowBlock& block);

@@ -11,6 +11,7 @@
 #include "tessera/gl/objects.hpp"
 #include "tessera/render/blocks.hpp"
 #include "tessera/render/render_world.hpp"
+#include "tessera/render/shadow_layout.hpp"
 #include "tessera/describe/scene_desc.hpp"
 
 namespace tessera::render {
@@ -27,7 +28,7 @@ enum class CubeMethod { Geometry, Instanced, SixPass };
 // crashed compiling with PCF loops).
 struct ShadowSlot {
     int lightIndex = -1;           // the light it holds this frame; -1: a budget slot no light was given
-    int pool = 0;                  // 0: a directional light's own; 1: spot (2D) budget pool; 2: cube budget pool
+    ShadowPool pool = ShadowPool::Own;
     bool cube = false;
     int size = 0;
     int layer = 0;                 // 2D: first array layer (cascade c is layer + c); cube: cube index (first layer = 6 * layer)
@@ -64,10 +65,8 @@ public:
     // Point and spot lights shadowed per frame (the pipeline's `lighting.shadow_budget`); configure() after a change.
     void setBudget(int lights) { mBudget = std::max(0, lights); }
     [[nodiscard]] int budget() const { return mBudget; }
-    // Gives the budget's slots to the point and spot lights that matter most for this camera, in a fixed order:
-    // lights whose range the view does not reach get none; the rest rank by how much of the view their range
-    // covers, (range / distance)^2 (more than 1 with the camera inside it), ties by scene order. A light keeps
-    // the slot it had (and so its cached map) while it stays chosen.
+    // Gives the budget's slots to the point and spot lights that matter most for this camera (chooseShadowedLights
+    // in shadow_layout.hpp). A light keeps the slot it had (and so its cached map) while it stays chosen.
     void assignBudget(const describe::SceneDesc& scene, const FrameBlock& camera);
     // Renders the maps that are out of date (assignBudget first). Returns what was done.
     ShadowStats render(SceneDrawer& drawer, const std::vector<RenderObject>& objects, const describe::SceneDesc& scene, float time);
@@ -88,7 +87,6 @@ public:
     [[nodiscard]] bool caching() const { return mCaching; }
     void invalidate();
     [[nodiscard]] bool viewportLayerSupported() const { return mViewportLayer; }
-    [[nodiscard]] static bool usesCube(const describe::Light& light);
 
 private:
     CubeMethod methodFor(const describe::Light& light) const;
