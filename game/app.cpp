@@ -128,7 +128,9 @@ void App::updateCamera(double seconds) {
     if (mUi.wantsMouse() && !mLooking) input.scroll = 0.0;
     if (mUi.wantsKeyboard()) input.down = {};
     mCamera->update(input, mLooking, seconds);
-    mCamera->apply(renderer->scene().camera);  // also onto a renderer that a reload just replaced
+    describe::Camera view = renderer->scene().camera;
+    mCamera->apply(view);  // also onto a renderer that a reload just replaced
+    renderer->setCamera(view);
 }
 
 gl::StateTracker& App::drawFrame(int width, int height, double time) {

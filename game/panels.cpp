@@ -146,14 +146,15 @@ void Panels::sceneWindow(render::HotReloader& reloader, render::Renderer& render
         ImGui::Text("position %.2f %.2f %.2f   yaw %.0f  pitch %.0f", p.x, p.y, p.z, camera.yawDegrees(), camera.pitchDegrees());
         float speed = camera.speed();
         if (ImGui::SliderFloat("speed m/s", &speed, 0.1f, 500.0f, "%.1f", ImGuiSliderFlags_Logarithmic)) camera.setSpeed(speed);
-        ImGui::SliderFloat("fov", &renderer.scene().camera.fovDegrees, 10.0f, 120.0f, "%.0f deg");
+        describe::Camera lens = renderer.scene().camera;
+        bool lensChanged = ImGui::SliderFloat("fov", &lens.fovDegrees, 10.0f, 120.0f, "%.0f deg");
         float focus = camera.focusDistance();
         if (ImGui::SliderFloat("focus m", &focus, 0.1f, 200.0f, "%.1f", ImGuiSliderFlags_Logarithmic)) camera.setFocusDistance(focus);
-        describe::Camera& lens = renderer.scene().camera;
         if (lens.focusRange <= 0.0f) {
-            ImGui::SliderFloat("aperture f/", &lens.aperture, 0.5f, 22.0f, "%.1f", ImGuiSliderFlags_Logarithmic);
+            lensChanged = ImGui::SliderFloat("aperture f/", &lens.aperture, 0.5f, 22.0f, "%.1f", ImGuiSliderFlags_Logarithmic) || lensChanged;
             ImGui::TextDisabled("lens %.0f mm on a %.0f mm high sensor", lens.focalLengthMm(), lens.sensorHeight);
         }
+        if (lensChanged) renderer.setCamera(lens);
         ImGui::TextDisabled("right mouse: look   WASD/QE: move   Shift: fast   wheel: speed");
         ImGui::TextDisabled("Ctrl+Z / Ctrl+Shift+Z: undo / redo   Ctrl+S: save scene   F12: screenshot");
     }

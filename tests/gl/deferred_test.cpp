@@ -173,7 +173,7 @@ TEST_F(Deferred, MatchesTheForwardPassWithShadowsEnvironmentAndSelfLitEffects) {
     // The control: the frame with one light dimmed by 5% differs by more than that tolerance.
     const std::vector<float> dimmed = renderTargetFloat(scene, "hdr", kWidth, kHeight, [&](render::Renderer& r) {
         lit(true)(r);
-        r.scene().lights[5].power *= 0.95f;
+        editLight(r, 5, [&](describe::Light& l) { l.power *= 0.95f; });
     }, 0.0f, true);
     EXPECT_GT(compare(dimmed, forward, 1.0 / 255.0, 0.004).over, 20);
     asset::ImageData image = renderScene(scene, kWidth, kHeight, 0.0f, lit(true), true);

@@ -127,7 +127,7 @@ TEST_P(DescriptorGolden, MatchesGolden) {
     expectMatchesGolden(image, c.golden, c.test.tolerance, c.test.minMatching);
     // Control: the same case seen from a camera moved 2 cm must not pass.
     const asset::ImageData moved =
-        renderScene(scene, c.test.width, c.test.height, 0.0f, [](render::Renderer& r) { r.scene().camera.position += glm::vec3(0.02f, 0.02f, 0.0f); },
+        renderScene(scene, c.test.width, c.test.height, 0.0f, [](render::Renderer& r) { editCamera(r, [&](describe::Camera& c) { c.position += glm::vec3(0.02f, 0.02f, 0.0f); }); },
                     true);
     expectRejectedByGolden(moved, c.golden, c.test.tolerance, c.test.minMatching);
 }

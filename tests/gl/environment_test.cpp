@@ -228,7 +228,7 @@ TEST_F(Environment, TheSkyFollowsItsSunAndIsRebuiltWhenTheSunMoves) {
     const glm::dvec3 zenith = level.texel(2, level.size / 2, level.size / 2);
     EXPECT_GT(zenith.z / zenith.x, 1.2) << "blue over red at the zenith";
     // Move the sun (as the inspector does): the next frame rebuilds the sky around the new direction.
-    r.scene().lights[0].direction = glm::vec3(0.5f, -0.5f, -0.70710678f);
+    editLight(r, 0, [&](describe::Light& l) { l.direction = glm::vec3(0.5f, -0.5f, -0.70710678f); });
     r.render({64, 36});
     EXPECT_EQ(r.environment().builds(), builds + 1);
     EXPECT_LT(degreesBetween(brightestDirection(readLevel(r.environment().source(), 0)), -glm::dvec3(r.scene().lights[0].direction)), 6.0);

@@ -98,7 +98,7 @@ TEST_F(Foundation, FirstSceneMatchesGolden) {
     expectMatchesGolden(image, "first");
     // Control: the sun turned by about 2 degrees moves shading and the sphere's shadow.
     expectRejectedByGolden(renderScene("data/scenes/first.scene.yaml", 320, 180, 0.0f,
-                                       [](render::Renderer& r) { r.scene().lights[0].direction = glm::normalize(r.scene().lights[0].direction + glm::vec3(0.035f, 0.0f, 0.0f)); },
+                                       [](render::Renderer& r) { editLight(r, 0, [&](describe::Light& l) { l.direction = glm::normalize(r.scene().lights[0].direction + glm::vec3(0.035f, 0.0f, 0.0f)); }); },
                                        true),
                            "first");
 }
@@ -106,7 +106,7 @@ TEST_F(Foundation, FirstSceneMatchesGolden) {
 TEST_F(Foundation, PerturbedFirstSceneFailsTheGoldenComparison) {
     // The comparison must be able to fail: move the sun a little and expect a mismatch.
     const asset::ImageData image = renderScene("data/scenes/first.scene.yaml", 320, 180, 0.0f, [](render::Renderer& r) {
-        r.scene().lights[0].direction = glm::normalize(r.scene().lights[0].direction + glm::vec3(0.15f, 0.0f, 0.0f));
+        editLight(r, 0, [&](describe::Light& l) { l.direction = glm::normalize(r.scene().lights[0].direction + glm::vec3(0.15f, 0.0f, 0.0f)); });
     });
     auto golden = asset::loadImage((fs::current_path() / "tests/golden/first.png").string(), 4);
     ASSERT_TRUE(golden.ok());

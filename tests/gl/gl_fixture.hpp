@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -14,6 +15,24 @@
 #include "tessera/render/renderer.hpp"
 
 namespace tessera::testing {
+
+// Edits through the renderer's edit API (the scene description it exposes is read-only): a copy of light `index`,
+// the camera or the environment, changed by `edit`, then set.
+inline void editLight(render::Renderer& r, std::size_t index, const std::function<void(describe::Light&)>& edit) {
+    describe::Light light = r.scene().lights.at(index);
+    edit(light);
+    r.setLight(index, light);
+}
+inline void editCamera(render::Renderer& r, const std::function<void(describe::Camera&)>& edit) {
+    describe::Camera camera = r.scene().camera;
+    edit(camera);
+    r.setCamera(camera);
+}
+inline void editEnvironment(render::Renderer& r, const std::function<void(describe::Environment&)>& edit) {
+    describe::Environment environment = r.scene().environment;
+    edit(environment);
+    r.setEnvironment(environment, r.scene().ambient);
+}
 
 class GlTest : public ::testing::Test {
 public:

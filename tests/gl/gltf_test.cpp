@@ -558,7 +558,7 @@ TEST_F(Gltf, SampleModelsMatchGoldens) {
     for (const Case& c : cases) {
         const asset::ImageData image = renderScene(c.model, 240, 135, 0.5f);
         expectMatchesGolden(image, c.golden);
-        const asset::ImageData later = renderScene(c.model, 240, 135, 0.5f, [](render::Renderer& r) { r.scene().camera.position += glm::vec3(0.05f, 0, 0); }, true);
+        const asset::ImageData later = renderScene(c.model, 240, 135, 0.5f, [](render::Renderer& r) { editCamera(r, [&](describe::Camera& c) { c.position += glm::vec3(0.05f, 0, 0); }); }, true);
         expectRejectedByGolden(later, c.golden);
     }
 }

@@ -324,7 +324,7 @@ TEST_F(HotReload, AnEditedEnvironmentImageRelightsTheScene) {
 }
 
 TEST_F(HotReload, SceneFileRebuildsTheRendererAndKeepsTheCamera) {
-    mReloader->renderer()->scene().camera.position = {1.0f, 2.0f, 3.0f};
+    editCamera(*mReloader->renderer(), [&](describe::Camera& c) { c.position = {1.0f, 2.0f, 3.0f}; });
     std::string scene = kScene;
     scene.replace(scene.find("[4.0, 4.0, 0.01]"), 16, "[1.0, 1.0, 0.01]");  // a quarter of the target, centred
     save("data/hot/hot.scene.yaml", scene);

@@ -145,7 +145,7 @@ TEST_F(LightClusters, TwoHundredFiftySixLightsMatchACpuSum) {
     }
     // Control: one light's range a little shorter must be found by the same comparison.
     const std::vector<float> perturbed = render(scene, true, kWidth, kHeight, [](render::Renderer& r) {
-        for (std::size_t i = 1; i < r.scene().lights.size(); i += 8) r.scene().lights[i].range *= 0.8f;
+        for (std::size_t i = 1; i < r.scene().lights.size(); i += 8) editLight(r, i, [&](describe::Light& l) { l.range *= 0.8f; });
     });
     EXPECT_GT(compareWithCpu(scene, perturbed, kWidth, kHeight).wrong, 20);
 }
@@ -158,8 +158,8 @@ TEST_F(LightClusters, NoSeamsWhereTheCameraCrossesClusterBorders) {
     double worst = 0.0;
     for (int step = 0; step < 4; ++step) {
         auto move = [step](render::Renderer& r) {
-            r.scene().camera.position += glm::vec3(0.13f * float(step), 0.0f, -0.37f * float(step));
-            r.scene().camera.target += glm::vec3(0.13f * float(step), 0.0f, -0.37f * float(step));
+            editCamera(r, [&](describe::Camera& c) { c.position += glm::vec3(0.13f * float(step), 0.0f, -0.37f * float(step)); });
+            editCamera(r, [&](describe::Camera& c) { c.target += glm::vec3(0.13f * float(step), 0.0f, -0.37f * float(step)); });
         };
         const std::vector<float> clustered = render(scene, true, kWidth, kHeight, move);
         const std::vector<float> reference = render(scene, false, kWidth, kHeight, move);
@@ -248,8 +248,8 @@ TEST_F(LightClusters, ShadowBudgetGoesToTheLightsThatMatterMost) {
     r.render(frame);
     EXPECT_EQ(r.shadows().shadowedLights(), chosen);
     // Moving the camera to the far end gives the budget to other lights.
-    r.scene().camera.position = glm::vec3(0.0f, 1.0f, -44.0f);
-    r.scene().camera.target = glm::vec3(0.0f, 0.0f, -70.0f);
+    editCamera(r, [&](describe::Camera& c) { c.position = glm::vec3(0.0f, 1.0f, -44.0f); });
+    editCamera(r, [&](describe::Camera& c) { c.target = glm::vec3(0.0f, 0.0f, -70.0f); });
     r.render(frame);
     EXPECT_NE(r.shadows().shadowedLights(), chosen);
 }
@@ -264,11 +264,11 @@ TEST_F(LightClusters, OnlyChangedLightsAreUploaded) {
     EXPECT_EQ(r.lightReport(false).bytesUploaded, 65 * sizeof(render::LightData));  // the first frame: all of them
     r.render(frame);
     EXPECT_EQ(r.lightReport(false).bytesUploaded, 0u);
-    r.scene().lights[5].position.y += 0.25f;
+    editLight(r, 5, [&](describe::Light& l) { l.position.y += 0.25f; });
     r.render(frame);
     EXPECT_EQ(r.lightReport(false).bytesUploaded, sizeof(render::LightData));
-    r.scene().lights[3].color.x *= 0.5f;
-    r.scene().lights[9].range *= 0.5f;
+    editLight(r, 3, [&](describe::Light& l) { l.color.x *= 0.5f; });
+    editLight(r, 9, [&](describe::Light& l) { l.range *= 0.5f; });
     r.render(frame);
     EXPECT_EQ(r.lightReport(false).bytesUploaded, 7 * sizeof(render::LightData));  // the span from 3 to 9
 }

@@ -223,14 +223,14 @@ TEST_F(PbrGolden, MaterialRowUnderTheSkyMatchesGolden) {
                                       }
                                   }
                               },
-                              [](render::Renderer& r) { r.scene().environment.sky.turbidity = 3.3f; }});
+                              [](render::Renderer& r) { editEnvironment(r, [&](describe::Environment& e) { e.sky.turbidity = 3.3f; }); }});
 }
 
 TEST_F(PbrGolden, MaterialRowUnderTheHdrImageMatchesGolden) {
     // The same row lit by the generated .hdr (data/environments/studio_sky.hdr). Control: the image turned 3
     // degrees further (40 -> 43).
     expectGoldenWithControls("data/scenes/materials_hdr.scene.yaml", "materials_hdr",
-                             {[](render::Renderer& r) { r.scene().environment.rotationDegrees = 43.0f; }});
+                             {[](render::Renderer& r) { editEnvironment(r, [&](describe::Environment& e) { e.rotationDegrees = 43.0f; }); }});
 }
 
 }  // namespace

@@ -57,7 +57,7 @@ TEST_F(Picking, EachObjectsCentrePixelPicksThatObject) {
     EXPECT_EQ(pick(-1, 10), "<nothing>");
     EXPECT_EQ(pick(kWidth, 10), "<nothing>");
     // Looking away from everything: no object's box meets the ray, nothing is drawn for it.
-    mRenderer->scene().camera.target = glm::vec3(0.0f, 1.2f, 50.0f);
+    editCamera(*mRenderer, [&](describe::Camera& c) { c.target = glm::vec3(0.0f, 1.2f, 50.0f); });
     mRenderer->render({kWidth, kHeight});
     EXPECT_EQ(pick(80, 45), "<nothing>");
     EXPECT_EQ(mRenderer->pickCandidates(), 0);

@@ -155,7 +155,7 @@ TEST_P(PostLens, DepthOfFieldBlursAnEdgeByTheThinLensCircleOfConfusion) {
     const int w = 320, h = 180;
     const std::string scene = GetParam();
     const Frame blurred = renderTarget(scene, "dof", w, h);
-    const Frame sharp = renderTarget(scene, "dof", w, h, [](render::Renderer& r) { r.scene().camera.aperture = 64.0f; });
+    const Frame sharp = renderTarget(scene, "dof", w, h, [](render::Renderer& r) { editCamera(r, [&](describe::Camera& c) { c.aperture = 64.0f; }); });
     const double f = 0.5 * 0.024 / std::tan(10.0 * 3.14159265358979 / 180.0), N = 0.5, S = 5.0, z = 20.0;
     const double diameterOnSensor = (f / N) * f * std::abs(z - S) / (z * (S - f));
     const double radius = 0.5 * diameterOnSensor / 0.024 * h;
@@ -197,7 +197,7 @@ TEST_F(Post, TempleWithBloomAndDepthOfFieldMatchesGolden) {
     expectMatchesGolden(image, "temple_post");
     // Control: the seed's linear depth of field (full blur 10 m from the focus) instead of the temple camera's lens,
     // at f/2.8 and 26 mm nearly all sharp, as a wide shot through a real lens is.
-    expectRejectedByGolden(renderScene("data/scenes/temple.scene.yaml", 320, 180, 0.0f, [](render::Renderer& r) { r.scene().camera.focusRange = 10.0f; }, true),
+    expectRejectedByGolden(renderScene("data/scenes/temple.scene.yaml", 320, 180, 0.0f, [](render::Renderer& r) { editCamera(r, [&](describe::Camera& c) { c.focusRange = 10.0f; }); }, true),
                            "temple_post");
 }
 

@@ -227,7 +227,7 @@ TEST_F(ShadowExact, SpotShadowsOfOccludersNearTheReceiverMatchARayCast) {
     const describe::Light& templeSpot = temple->lights[2];
     ASSERT_EQ(templeSpot.type, describe::LightType::Spot);
     const ExactResult r = run("tests/data/scenes/shadow_exact/spot.scene.yaml", "spot", 256, 256, [&](render::Renderer& renderer) {
-        renderer.scene().lights[0].shadow = templeSpot.shadow;
+        editLight(renderer, 0, [&](describe::Light& l) { l.shadow = templeSpot.shadow; });
     });
     for (std::size_t plate = 1; plate < r.shadowByOccluder.size(); ++plate)
         std::fprintf(stderr, "[exact spot] plate %zu: %d shadow pixels compared, %d wrong\n", plate, r.shadowByOccluder[plate],
@@ -336,7 +336,7 @@ TEST_F(ShadowExact, PointLightShadowsOnGrazingWallsMatchARayCastWithAndWithoutPc
         for (render::CubeMethod method : methods) {
             const std::string name = std::string("point_pcf") + std::to_string(pcf) + "_" + render::cubeMethodName(method);
             const ExactResult r = run("tests/data/scenes/shadow_exact/point_room.scene.yaml", name, 256, 256, [&](render::Renderer& renderer) {
-                renderer.scene().lights[0].shadow.pcfRadius = pcf;
+                editLight(renderer, 0, [&](describe::Light& l) { l.shadow.pcfRadius = pcf; });
                 renderer.shadows().setDefaultCubeMethod(method);
             });
             EXPECT_EQ(r.litWrong, 0) << name << ": lit wall pixels rendered darker or brighter than the ray cast";
@@ -348,7 +348,7 @@ TEST_F(ShadowExact, DirectionalShadowsOfALowSunMatchARayCast) {
     for (int pcf : {0, 1}) {
         const std::string name = "directional_pcf" + std::to_string(pcf);
         const ExactResult r = run("tests/data/scenes/shadow_exact/directional.scene.yaml", name, 256, 256,
-                                  [&](render::Renderer& renderer) { renderer.scene().lights[0].shadow.pcfRadius = pcf; });
+                                  [&](render::Renderer& renderer) { editLight(renderer, 0, [&](describe::Light& l) { l.shadow.pcfRadius = pcf; }); });
         expectExact(r, 500, name);
     }
 }
@@ -370,7 +370,7 @@ TEST_F(ShadowExact, CascadesShadowANearSmallOccluderAndAFarOneExactly) {
     expectExact(r, 100, "cascades");
     // Control: one map fitted to the 300 m floor loses the small cube's shadow (most of its pixels lit).
     const ExactResult single = run(scene, "cascades_single", 256, 256, [](render::Renderer& renderer) {
-        renderer.scene().lights[0].shadow.cascades = 1;
+        editLight(renderer, 0, [&](describe::Light& l) { l.shadow.cascades = 1; });
     });
     EXPECT_GT(single.shadowWrongByOccluder[1], single.shadowByOccluder[1] / 2) << single.str();
 }
@@ -396,8 +396,8 @@ TEST_F(ShadowExact, CascadesMoveInWholeTexelsAndStayCachedForAStillCamera) {
     r.render(settings);
     EXPECT_EQ(r.shadows().slots()[0].renders, renders) << "still camera: cascades cached";
     // Moved 1.4 m and turned: every cascade moves (several texels), always by whole texels.
-    r.scene().camera.position += glm::vec3(1.37f, 0.0f, -0.71f);
-    r.scene().camera.target += glm::vec3(2.9f, 0.3f, -0.4f);
+    editCamera(r, [&](describe::Camera& c) { c.position += glm::vec3(1.37f, 0.0f, -0.71f); });
+    editCamera(r, [&](describe::Camera& c) { c.target += glm::vec3(2.9f, 0.3f, -0.4f); });
     r.render(settings);
     const auto& after = r.shadows().slots()[0];
     for (int c = 0; c < 3; ++c) {
@@ -417,13 +417,13 @@ TEST_F(ShadowExact, OldBiasKeyIsConvertedToMetres) {
     auto renderer = render::Renderer::create(library(), state(), "tests/data/scenes/shadow_exact/point_room.scene.yaml", logger());
     ASSERT_TRUE(renderer.ok());
     render::Renderer& r = **renderer;
-    r.scene().lights[0].shadow.legacyBias = 0.002f;  // what `bias: 0.002` reads as
+    editLight(r, 0, [&](describe::Light& l) { l.shadow.legacyBias = 0.002f; });  // what `bias: 0.002` reads as
     r.render({32, 32});
     EXPECT_NEAR(r.shadows().slots()[0].depthBias, 0.002f * 20.0f, 1e-6f) << "point light: bias * range (its far plane)";
     // Directional: the old map was an ortho box of depth 4 r - 0.01 around the casters (r: half their diagonal).
     auto sun = render::Renderer::create(library(), state(), "tests/data/scenes/shadow_exact/directional.scene.yaml", logger());
     ASSERT_TRUE(sun.ok());
-    (*sun)->scene().lights[0].shadow.legacyBias = 0.001f;
+    editLight(*(*sun), 0, [&](describe::Light& l) { l.shadow.legacyBias = 0.001f; });
     (*sun)->render({32, 32});
     asset::Bounds b{glm::vec3(1e30f), glm::vec3(-1e30f)};
     for (const render::RenderObject& o : (*sun)->objects()) {

@@ -31,7 +31,7 @@ protected:
         EXPECT_TRUE(renderer.ok()) << renderer.diagnostics().str();
         if (!renderer) return {};
         render::Renderer& r = **renderer;
-        r.scene().lights[0].type = type;
+        editLight(r, 0, [&](describe::Light& l) { l.type = type; });
         r.shadows().setDefaultCubeMethod(method);
         r.shadows().configure(r.scene(), headless().device.viewportLayerArray);
         Frame f;
@@ -92,7 +92,7 @@ TEST_F(Shadows, StaticCachingRendersAMapOnlyWhenItsLightOrACasterChanges) {
     r.render(frame);
     r.render(frame);
     EXPECT_EQ(renders(), first) << "static scene: no shadow map re-rendered";
-    r.scene().lights[1].position.x += 0.5f;  // the lamp moves: only its map is re-rendered
+    editLight(r, 1, [&](describe::Light& l) { l.position.x += 0.5f; });  // the lamp moves: only its map is re-rendered
     r.render(frame);
     EXPECT_EQ(renders(), first + 1);
     r.objects()[1].model[3][1] += 0.25f;  // the ball moves: both maps see it
@@ -206,7 +206,7 @@ TEST_F(Shadows, EditingACastersAmplitudeReRendersItsShadow) {
     EXPECT_GE(lib->textures().reload(heightmap, d), 1) << d.str();
     EXPECT_TRUE(lit({4.0f, 0.0f, 0.0f})) << "heightmap reload: no disc, no shadow";
     EXPECT_EQ(renders(), first + 3);
-    r.scene().lights[0].shadow.slopeBias += 0.5f;
+    editLight(r, 0, [&](describe::Light& l) { l.shadow.slopeBias += 0.5f; });
     (void)lit({4.0f, 0.0f, 0.0f});
     EXPECT_EQ(renders(), first + 4) << "light edit";
 }

@@ -96,7 +96,7 @@ TEST_F(Temple, RgbSpotsAddInAndOutOfEachOthersShadows) {
     for (int light = 0; light < 3; ++light)
         alone.push_back(renderHdr(scene, w, h, [&](render::Renderer& r) {
             for (int other = 0; other < 3; ++other)
-                if (other != light) r.scene().lights[std::size_t(other)].power = 0.0f;
+                if (other != light) editLight(r, std::size_t(other), [&](describe::Light& l) { l.power = 0.0f; });
         }));
     ASSERT_EQ(all.size(), std::size_t(w * h * 4));
     int shadowedSomewhere = 0, litByAll = 0;
@@ -135,7 +135,7 @@ TEST_F(Temple, ANinthLightLightsTheScene) {
     const fs::path path = fs::temp_directory_path() / "tessera_nine_lights.scene.yaml";
     std::ofstream(path) << text;
     const asset::ImageData nine = renderScene(path.string(), 160, 90);
-    const asset::ImageData eight = renderScene(path.string(), 160, 90, 0.0f, [](render::Renderer& r) { r.scene().lights[8].power = 0.0f; }, true);
+    const asset::ImageData eight = renderScene(path.string(), 160, 90, 0.0f, [](render::Renderer& r) { editLight(r, 8, [&](describe::Light& l) { l.power = 0.0f; }); }, true);
     ASSERT_EQ(nine.bytes.size(), eight.bytes.size());
     int brighter = 0;
     for (std::size_t i = 0; i < nine.bytes.size(); ++i) brighter += nine.bytes[i] > eight.bytes[i] + 8 ? 1 : 0;
@@ -156,7 +156,7 @@ TEST_F(Temple, TempleMatchesGolden) {
                                        [](render::Renderer& r) {
                                            r.pipeline().setSwitch("bloom", false);
                                            r.pipeline().setSwitch("dof", false);
-                                           r.scene().lights[1].position.y -= 0.15f;
+                                           editLight(r, 1, [&](describe::Light& l) { l.position.y -= 0.15f; });
                                        },
                                        true),
                            "temple");

@@ -53,7 +53,7 @@ TEST_F(Terrain, NoCracksBetweenPatchesFromSeveralCameras) {
     for (const glm::vec3& eye : cameras) {
         for (int mode = 0; mode < 2; ++mode) {
             const asset::ImageData image = renderScene("tests/data/scenes/crack_terrain.scene.yaml", 320, 180, 0.0f, [&](render::Renderer& r) {
-                r.scene().camera.position = eye;
+                editCamera(r, [&](describe::Camera& c) { c.position = eye; });
                 ASSERT_TRUE(r.objects()[0].material->set("tessMode", {float(mode)}));
             });
             ASSERT_EQ(image.width, 320);
@@ -74,7 +74,7 @@ TEST_F(Terrain, NoCracksInTheOceanOnAGrowingGrid) {
         for (int mode = 0; mode < 2; ++mode) {
             const float time = 1.3f * float(view + mode);
             const asset::ImageData image = renderScene("tests/data/scenes/crack_ocean.scene.yaml", 320, 180, time, [&](render::Renderer& r) {
-                r.scene().camera.position = eye;
+                editCamera(r, [&](describe::Camera& c) { c.position = eye; });
                 ASSERT_TRUE(r.objects()[0].material->set("tessMode", {float(mode)}));
             });
             ASSERT_EQ(image.width, 320);
@@ -96,7 +96,7 @@ TEST_F(Terrain, TerrainMatchesGolden) {
     expectMatchesGolden(image, "terrain");
     // Control: the camera 3 cm higher.
     expectRejectedByGolden(renderScene("tests/data/scenes/crack_terrain.scene.yaml", 320, 180, 0.0f,
-                                       [](render::Renderer& r) { r.scene().camera.position.y += 0.03f; }, true),
+                                       [](render::Renderer& r) { editCamera(r, [&](describe::Camera& c) { c.position.y += 0.03f; }); }, true),
                            "terrain");
 }
 

@@ -71,7 +71,7 @@ struct Probe {
     render::Renderer* renderer;
     // The output's first pixel for a uniform environment of radiance `L` (the image is uniform).
     glm::ivec3 operator()(const glm::dvec3& L) const {
-        renderer->scene().environment.color = glm::vec3(L);
+        editEnvironment(*renderer, [&](describe::Environment& e) { e.color = glm::vec3(L); });
         renderer->render({16, 16});
         const asset::ImageData image = renderer->readOutput();
         return {image.bytes[0], image.bytes[1], image.bytes[2]};
@@ -114,7 +114,7 @@ TEST_F(Tonemap, DitherSpreadsAFlatValueWithoutShiftingIt) {
     render::Renderer& r = **renderer;
     // A radiance between two 8-bit steps: without dither every pixel rounds the same way (a band edge).
     const glm::dvec3 L(0.2071, 0.2071, 0.2071);
-    r.scene().environment.color = glm::vec3(L);
+    editEnvironment(r, [&](describe::Environment& e) { e.color = glm::vec3(L); });
     effect::Material* tonemap = r.postMaterials().back();
     ASSERT_NE(tonemap, nullptr);
     ASSERT_TRUE(tonemap->set("dither", {1.0f}));

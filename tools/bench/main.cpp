@@ -81,7 +81,9 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
     if (key == "environment_size") {
         const int n = std::atoi(value.c_str());
         if (n < 16 || n > 1024 || (n & (n - 1)) != 0 || !r.scene().environment.present) return false;
-        r.scene().environment.size = n;
+        describe::Environment environment = r.scene().environment;
+        environment.size = n;
+        r.setEnvironment(environment, r.scene().ambient);
         return true;
     }
     if (key == "environment_rebuild") {
@@ -100,7 +102,11 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
         const auto method = enumFromName<render::CubeMethod>(value);
         if (!method) return false;
         r.shadows().setDefaultCubeMethod(*method);
-        for (auto& l : r.scene().lights) l.shadow.method = describe::CubeShadowMethod::Auto;
+        for (std::size_t i = 0; i < r.scene().lights.size(); ++i) {
+            describe::Light l = r.scene().lights[i];
+            l.shadow.method = describe::CubeShadowMethod::Auto;
+            r.setLight(i, l);
+        }
         return true;
     }
     if (key == "instancing" || key == "culling") {
@@ -159,8 +165,7 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
     if (key == "lights") {
         const auto n = static_cast<std::size_t>(std::atoi(value.c_str()));
         if (n > r.scene().lights.size()) return false;
-        r.scene().lights.resize(n);
-        r.shadows().configure(r.scene(), r.shadows().viewportLayerSupported());
+        while (r.scene().lights.size() > n) r.removeLight(r.scene().lights.size() - 1);
         return true;
     }
     if (key == "shadow_cascades" || key == "shadow_pcf") {
@@ -168,11 +173,12 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
         const int n = std::atoi(value.c_str());
         if (key == "shadow_cascades" && (n < 1 || n > describe::kMaxCascades)) return false;
         if (key == "shadow_pcf" && (n < 0 || n > 4)) return false;
-        for (auto& l : r.scene().lights) {
+        for (std::size_t i = 0; i < r.scene().lights.size(); ++i) {
+            describe::Light l = r.scene().lights[i];
             if (key == "shadow_pcf") l.shadow.pcfRadius = n;
             else if (l.type == describe::LightType::Directional) l.shadow.cascades = n;
+            r.setLight(i, l);  // lays the maps out again for a new cascade count
         }
-        r.shadows().configure(r.scene(), r.shadows().viewportLayerSupported());
         return true;
     }
     if (key == "lod_pixel_error") {

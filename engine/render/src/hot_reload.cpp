@@ -334,7 +334,7 @@ bool HotReloader::rebuildWhole(const std::string& reason) {
         return false;
     }
     // The viewer keeps looking where it was: a reload is not a restart.
-    if (mRenderer) (*renderer)->scene().camera = mRenderer->scene().camera;
+    if (mRenderer) (*renderer)->setCamera(mRenderer->scene().camera);
     mRenderer = renderer.take();  // the old renderer goes before the old library it points into
     mLibrary = std::move(library);
     // Everything was just rebuilt from the files as they are now.

@@ -200,6 +200,28 @@ Diagnostics Renderer::rebuildWorld(bool lightsChanged) {
     return d;
 }
 
+void Renderer::setTransform(std::size_t object, const describe::Transform& transform) {
+    if (object >= mScene.objects.size()) return;
+    mScene.objects[object].transform = transform;
+    transformChanged(object);  // a model's instance takes it from the scene in the next frame's pose
+}
+
+void Renderer::setObjectName(std::size_t object, const std::string& name) {
+    if (object < mScene.objects.size()) mScene.objects[object].name = name;
+}
+
+void Renderer::setCastShadows(std::size_t object, bool casts) {
+    if (object >= mScene.objects.size()) return;
+    mScene.objects[object].castShadows = casts;
+    for (RenderObject& r : mObjects)
+        if (r.object == static_cast<int>(object) && r.debugView < 0) r.castShadows = casts && !r.neverCasts;
+}
+
+void Renderer::setEnvironment(const describe::Environment& environment, const glm::vec3& ambient) {
+    mScene.environment = environment;  // EnvironmentLighting::update compares its inputs every frame
+    mScene.ambient = ambient;
+}
+
 void Renderer::transformChanged(std::size_t object) {
     if (object >= mScene.objects.size()) return;
     const glm::mat4 model = mScene.objects[object].transform.matrix();

@@ -35,7 +35,7 @@ void SceneEditor::attach(render::Renderer* renderer, std::uint64_t generation, c
     mRenderer = renderer;
     mGeneration = generation;
     if (!renderer) return;
-    describe::SceneDesc& live = renderer->scene();
+    const describe::SceneDesc& live = renderer->scene();
     // The file as it is now: what saving compares with (a model viewed directly has no scene file).
     describe::SceneDesc file;
     bool readable = !live.modelView.active;
@@ -92,19 +92,16 @@ void SceneEditor::reapply(const describe::SceneDesc& file) {
         if (mOrigins.objects[j] == editor::kNew) (void)r.insertObject(j, mEdited.objects[j]);
     for (std::size_t j = 0; j < mOrigins.lights.size() && j < mEdited.lights.size(); ++j)
         if (mOrigins.lights[j] == editor::kNew) r.insertLight(j, mEdited.lights[j]);
-    // Then the values.
-    describe::SceneDesc& live = r.scene();
+    // Then the values, through the renderer's edit API (which keeps its shadow layout and render objects in step).
+    const describe::SceneDesc& live = r.scene();
     for (std::size_t i = 0; i < live.objects.size() && i < mEdited.objects.size(); ++i) {
-        live.objects[i].transform = mEdited.objects[i].transform;
-        live.objects[i].name = mEdited.objects[i].name;
-        live.objects[i].castShadows = mEdited.objects[i].castShadows;
-        r.transformChanged(i);
+        r.setTransform(i, mEdited.objects[i].transform);
+        r.setObjectName(i, mEdited.objects[i].name);
+        r.setCastShadows(i, mEdited.objects[i].castShadows);
     }
     for (std::size_t i = 0; i < live.lights.size() && i < mEdited.lights.size() && i < mOrigins.lights.size(); ++i)
-        if (mOrigins.lights[i] != editor::kNotInFile) live.lights[i] = mEdited.lights[i];
-    live.environment = mEdited.environment;
-    live.ambient = mEdited.ambient;
-    r.shadows().configure(live, r.shadows().viewportLayerSupported());
+        if (mOrigins.lights[i] != editor::kNotInFile) r.setLight(i, mEdited.lights[i]);
+    r.setEnvironment(mEdited.environment, mEdited.ambient);
 }
 
 std::string SceneEditor::uniqueName(const std::string& base) const {
@@ -326,7 +323,7 @@ void SceneEditor::setName(std::size_t object, const std::string& name) {
     if (!mRenderer || object >= mRenderer->scene().objects.size() || mRenderer->scene().objects[object].name == name) return;
     auto apply = [this, object](const std::string& n) {
         if (!mRenderer || object >= mRenderer->scene().objects.size()) return;
-        mRenderer->scene().objects[object].name = n;
+        mRenderer->setObjectName(object, n);
         remember();
     };
     const std::string before = mRenderer->scene().objects[object].name;
@@ -392,8 +389,7 @@ void SceneEditor::setTransform(std::size_t object, const describe::Transform& to
     if (sameTransform(before, to)) return;
     auto apply = [this, object](const describe::Transform& t) {
         if (!mRenderer || object >= mRenderer->scene().objects.size()) return;
-        mRenderer->scene().objects[object].transform = t;
-        mRenderer->transformChanged(object);
+        mRenderer->setTransform(object, t);
         remember();
     };
     apply(to);
@@ -428,8 +424,7 @@ void SceneEditor::setEnvironment(const describe::Environment& to, const glm::vec
     const Lighting before{mRenderer->scene().environment, mRenderer->scene().ambient};
     auto apply = [this](const Lighting& v) {
         if (!mRenderer) return;
-        mRenderer->scene().environment = v.first;  // the renderer rebuilds the environment when its inputs change
-        mRenderer->scene().ambient = v.second;
+        mRenderer->setEnvironment(v.first, v.second);  // the renderer rebuilds the environment when its inputs change
         remember();
     };
     apply({to, ambient});

@@ -16,7 +16,7 @@ namespace tessera::ui {
 
 void SceneEditor::draw(const describe::Camera& view) {
     if (!mRenderer) return;
-    describe::SceneDesc& scene = mRenderer->scene();
+    const describe::SceneDesc& scene = mRenderer->scene();
     ImGui::BeginDisabled(!mHistory.canUndo());
     if (ImGui::Button("Undo")) undo();
     ImGui::EndDisabled();
@@ -282,7 +282,7 @@ void SceneEditor::drawAddMenu(const describe::Camera& view) {
 }
 
 void SceneEditor::drawInspector(const describe::Camera& view) {
-    describe::SceneDesc& scene = mRenderer->scene();
+    const describe::SceneDesc& scene = mRenderer->scene();
     switch (mKind) {
         case Kind::None: ImGui::TextDisabled("select a light or an object above"); break;
         case Kind::Camera: {
@@ -387,9 +387,7 @@ void SceneEditor::drawInspector(const describe::Camera& view) {
                 const std::size_t i = mIndex;
                 auto apply = [this, i](const bool& v) {
                     if (!mRenderer || i >= mRenderer->scene().objects.size()) return;
-                    mRenderer->scene().objects[i].castShadows = v;
-                    for (render::RenderObject& r : mRenderer->objects())
-                        if (r.object == static_cast<int>(i) && r.debugView < 0) r.castShadows = v;
+                    mRenderer->setCastShadows(i, v);
                     remember();
                 };
                 apply(casts);

@@ -25,6 +25,7 @@ struct RenderObject {
     asset::Bounds worldBounds;
     describe::Queue queue = describe::Queue::Opaque;
     bool castShadows = true;
+    bool neverCasts = false;  // a blended part of a model: in no shadow pass whatever its object says
     bool animated = false;  // its effect or its model's animation moves it with time (re-rendered into shadows every frame)
     int slot = 0;           // index of its block in the render world's object buffer
     int object = -1;        // the scene object that places it (index into the scene's objects)

@@ -90,13 +90,20 @@ public:
     [[nodiscard]] std::vector<float> readTargetFloat(const std::string& target, int& width, int& height);
     [[nodiscard]] RenderTargets& targets() { return mTargets; }
 
-    [[nodiscard]] describe::SceneDesc& scene() { return mScene; }
+    // What the scene says now, edits included (for saving and for panels). Changed only through the edit API below,
+    // each of which keeps the render objects, the render world, the shadow layout and the environment in step.
+    [[nodiscard]] const describe::SceneDesc& scene() const { return mScene; }
     [[nodiscard]] const describe::PipelineDesc& pipeline() const { return mPipeline; }
     [[nodiscard]] describe::PipelineDesc& pipeline() { return mPipeline; }
     [[nodiscard]] std::vector<RenderObject>& objects() { return mObjects; }
-    // After scene().objects[object].transform changed (an editor): its render objects follow it. Objects that
-    // place a model follow every frame anyway.
-    void transformChanged(std::size_t object);
+    // Edits (editors, tools, tests): scene object `object` moved, renamed, or casting shadows or not; the camera; the
+    // environment and ambient light (the environment is rebuilt in the next frame when what it is made of changed).
+    // Out-of-range indices change nothing.
+    void setTransform(std::size_t object, const describe::Transform& transform);
+    void setObjectName(std::size_t object, const std::string& name);
+    void setCastShadows(std::size_t object, bool casts);
+    void setCamera(const describe::Camera& camera) { mScene.camera = camera; }
+    void setEnvironment(const describe::Environment& environment, const glm::vec3& ambient);
     // Editors: an object put into the scene at `index` (at most the object count), built as a load builds it
     // (mesh, material, a model with its lights); with errors nothing of it stays. removeObject takes one out
     // with what it placed. Either rebuilds the render world's buffers.
@@ -162,6 +169,8 @@ private:
     void loadModel(std::size_t objectIndex, Diagnostics& d);
     void buildObject(std::size_t index, Diagnostics& d);
     Diagnostics rebuildWorld(bool lightsChanged);
+    // The render objects of scene object `object` (not a model's: those follow their pose) at its transform.
+    void transformChanged(std::size_t object);
     void poseModels(float time);
     void viewModel(Diagnostics& d);
     // The light buffer and block for this frame; `assign` also lists each cluster's lights (clustered lighting).
