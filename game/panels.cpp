@@ -203,7 +203,7 @@ Diagnostics Panels::savePipeline(render::Renderer& renderer, effect::Library& li
 
 void Panels::pipelineSection(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library, ViewSettings& view) {
     if (!header("Pipeline")) return;
-    describe::PipelineDesc& pipeline = renderer.pipeline();
+    const describe::PipelineDesc& pipeline = renderer.pipeline();
     const std::string document = pipeline.path;  // undo steps and "unsaved" of the pipeline file
     ImGui::TextDisabled("%s", pipeline.path.c_str());
     // The quality preset (a view setting: the file's own values are "high"; presets are not saved edits).
@@ -224,7 +224,7 @@ void Panels::pipelineSection(render::HotReloader& reloader, render::Renderer& re
         if (ImGui::Checkbox(name.c_str(), &value)) {
             const std::string n = name;  // setSwitch may touch the list this loop reads
             auto set = [r = &reloader, n](const bool& v) {
-                if (render::Renderer* current = r->renderer()) current->pipeline().setSwitch(n, v);
+                if (render::Renderer* current = r->renderer()) current->setSwitch(n, v);
             };
             set(value);
             mSceneEditor.history().change<bool>(std::string(value ? "switch on " : "switch off ") + n, {}, !value, value, set, document);

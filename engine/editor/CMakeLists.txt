@@ -7,3 +7,8 @@ add_library(tessera_editor STATIC
   src/pipeline_save.cpp)
 target_include_directories(tessera_editor PUBLIC include)
 target_link_libraries(tessera_editor PUBLIC tessera_core tessera_describe PRIVATE tessera_warnings)
+
+# The scene editing model on a live renderer (still no ImGui): selection, edits through the renderer's edit API as
+# undo steps, the hot reload's reconciliation, autosave and saving. engine/ui draws it.
+add_library(tessera_editor_scene STATIC src/scene_editing.cpp)
+target_link_libraries(tessera_editor_scene PUBLIC tessera_editor tessera_render PRIVATE tessera_warnings)

@@ -2,4 +2,4 @@ add_library(tessera_render STATIC src/gpu_mesh.cpp src/render_targets.cpp src/re
   src/renderer_models.cpp src/renderer_pick.cpp src/renderer_edit.cpp src/renderer_gbuffer.cpp src/shadow_maps.cpp src/shadow_layout.cpp src/engine_textures.cpp src/method_choice.cpp
   src/hot_reload.cpp src/present.cpp src/gpu_timers.cpp src/environment.cpp src/render_world.cpp src/scene_drawer.cpp src/light_clusters.cpp)
 target_include_directories(tessera_render PUBLIC include)
-target_link_libraries(tessera_render PUBLIC tessera_core tessera_gl tessera_describe tessera_effect tessera_scene PRIVATE tessera_warnings)
+target_link_libraries(tessera_render PUBLIC tessera_core tessera_gl tessera_describe tessera_effect tessera_geometry PRIVATE tessera_warnings)

@@ -8,11 +8,10 @@ add_library(tessera_ui STATIC
   src/light_editor.cpp
   src/frame_stats.cpp
   src/reload_view.cpp
-  src/scene_editor.cpp
   src/scene_editor_view.cpp
   src/toasts.cpp
   src/quit_prompt.cpp
   src/gizmo.cpp)
 target_include_directories(tessera_ui PUBLIC include)
-target_link_libraries(tessera_ui PUBLIC tessera_core tessera_effect tessera_scene tessera_render tessera_editor PkgConfig::IMGUI
+target_link_libraries(tessera_ui PUBLIC tessera_core tessera_effect tessera_geometry tessera_render tessera_editor tessera_editor_scene PkgConfig::IMGUI
   PRIVATE glfw ${CMAKE_DL_LIBS} tessera_warnings)

@@ -9,7 +9,7 @@
 
 #include "gl_fixture.hpp"
 #include "tessera/core/text.hpp"
-#include "tessera/scene/procedural.hpp"
+#include "tessera/geometry/procedural.hpp"
 
 namespace tessera::testing {
 namespace {
@@ -106,7 +106,7 @@ TEST_F(DebugViews, WireframeLinesLieOnTheProjectedTriangleEdges) {
     writeArtifact(lined, "debug_views_wireframe");
     // The mesh on the CPU: the edges of the triangles that face the camera (the others are behind the box).
     const describe::Object& o = mRenderer->scene().objects[0];
-    const asset::MeshData mesh = scene::makeMesh(o.mesh);
+    const asset::MeshData mesh = geometry::makeMesh(o.mesh);
     const glm::mat4 model = o.transform.matrix();
     const glm::vec3 eye = mRenderer->scene().camera.position;
     std::vector<Segment> edges;
@@ -141,7 +141,7 @@ TEST_F(DebugViews, NormalLinesRunAlongTheProjectedNormalsAndTangents) {
     const asset::ImageData lined = frame();
     writeArtifact(lined, "debug_views_normals");
     const describe::Object& o = mRenderer->scene().objects[0];
-    const asset::MeshData mesh = scene::makeMesh(o.mesh);
+    const asset::MeshData mesh = geometry::makeMesh(o.mesh);
     const glm::mat4 model = o.transform.matrix();
     const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(model)));
     const glm::vec3 eye = mRenderer->scene().camera.position;

@@ -6,11 +6,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "tessera/effect/glsl_preprocessor.hpp"
-#include "tessera/scene/procedural.hpp"
+#include "tessera/geometry/procedural.hpp"
 
 #include "gl_fixture.hpp"
 #include "ray_caster.hpp"
-#include "tessera/scene/gerstner.hpp"
+#include "tessera/geometry/gerstner.hpp"
 #include "tessera/core/text.hpp"
 #include <cstring>
 
@@ -175,7 +175,7 @@ void compareGerstner(GlTest& test, bool offWaves, bool fade) {
         });
         ASSERT_EQ(views[view].size(), std::size_t(w * h * 4));
     }
-    const auto cpuWaves = scene::gerstnerWaves(waves, shapes, count);
+    const auto cpuWaves = geometry::gerstnerWaves(waves, shapes, count);
     ASSERT_EQ(cpuWaves.size(), offWaves ? 4u : 5u);
     const glm::dvec3 eye(0.0, 30.0, 0.01);  // tests/data/scenes/ocean_probe.scene.yaml
     auto smoothstep = [](double a, double b, double x) {
@@ -196,11 +196,11 @@ void compareGerstner(GlTest& test, bool offWaves, bool fade) {
             for (auto& wave : displacing) wave.amplitude *= float(1.0 - smoothstep(waveFade[0], waveFade[1], distance / wave.wavelength));
             if (displacing != cpuWaves) ++faded;
         }
-        const glm::dvec3 cpuP = scene::gerstnerPosition(displacing, grid, time);
-        const glm::dvec3 cpuN = scene::gerstnerNormal(cpuWaves, grid, time);
+        const glm::dvec3 cpuP = geometry::gerstnerPosition(displacing, grid, time);
+        const glm::dvec3 cpuN = geometry::gerstnerNormal(cpuWaves, grid, time);
         const double e = 1e-4;
-        const glm::dvec3 ddx = (scene::gerstnerPosition(cpuWaves, grid + glm::dvec2(e, 0), time) - scene::gerstnerPosition(cpuWaves, grid - glm::dvec2(e, 0), time)) / (2 * e);
-        const glm::dvec3 ddz = (scene::gerstnerPosition(cpuWaves, grid + glm::dvec2(0, e), time) - scene::gerstnerPosition(cpuWaves, grid - glm::dvec2(0, e), time)) / (2 * e);
+        const glm::dvec3 ddx = (geometry::gerstnerPosition(cpuWaves, grid + glm::dvec2(e, 0), time) - geometry::gerstnerPosition(cpuWaves, grid - glm::dvec2(e, 0), time)) / (2 * e);
+        const glm::dvec3 ddz = (geometry::gerstnerPosition(cpuWaves, grid + glm::dvec2(0, e), time) - geometry::gerstnerPosition(cpuWaves, grid - glm::dvec2(0, e), time)) / (2 * e);
         const double cpuJ = ddx.x * ddz.z - ddx.z * ddz.x;
         worstPosition = std::max(worstPosition, glm::length(gpuP - cpuP));
         worstNormal = std::max(worstNormal, glm::degrees(std::acos(std::clamp(glm::dot(glm::normalize(gpuN), cpuN), -1.0, 1.0))));
@@ -355,7 +355,7 @@ TEST_F(Terrain, SharedEdgesGetIdenticalFactorsWithinBoundsAndCulledPatchesAreFla
     auto program = effect::buildProgram(variant, roots(), {{}, false, "tess factors"}, {});
     ASSERT_TRUE(program.ok()) << program.diagnostics().str();
     const glm::ivec2 cells(12, 12);
-    const asset::MeshData grid = scene::makePatchGrid({96.0f, 96.0f}, cells);
+    const asset::MeshData grid = geometry::makePatchGrid({96.0f, 96.0f}, cells);
     std::vector<glm::vec4> corners;
     for (std::uint32_t index : grid.indices) corners.emplace_back(grid.vertices[index].position, 1.0f);
     const std::size_t patches = corners.size() / 4;

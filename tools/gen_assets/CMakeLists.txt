@@ -10,7 +10,7 @@ add_library(tessera_gen_assets_lib STATIC
   src/environment_hdr.cpp
 )
 target_include_directories(tessera_gen_assets_lib PUBLIC include)
-target_link_libraries(tessera_gen_assets_lib PUBLIC tessera_asset PRIVATE tessera_scene nlohmann_json::nlohmann_json tessera_warnings)
+target_link_libraries(tessera_gen_assets_lib PUBLIC tessera_asset PRIVATE tessera_geometry nlohmann_json::nlohmann_json tessera_warnings)
 
 add_executable(tessera_gen_assets src/main.cpp)
 target_link_libraries(tessera_gen_assets PRIVATE tessera_gen_assets_lib tessera_warnings)

@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
         if (q.hasErrors()) return 1;
         warnings += static_cast<int>(q.size());
     }
-    for (const auto& [name, on] : switches) (*renderer)->pipeline().setSwitch(name, on);
+    for (const auto& [name, on] : switches) (*renderer)->setSwitch(name, on);
     render::FrameSettings frame;
     frame.width = width;
     frame.height = height;
@@ -147,8 +147,7 @@ int main(int argc, char** argv) {
         for (const auto& t : (*renderer)->timings()) std::printf("  pass %-24s %8.2f ms\n", t.name.c_str(), t.cpuMs);
         std::printf("objects: %zu, object blocks uploaded this frame: %zu bytes\n", (*renderer)->objects().size(),
                     (*renderer)->world().bytesUploaded());
-        (*renderer)->world().resolveGpuCounters((*renderer)->counters());
-        for (const auto& c : (*renderer)->counters())
+        for (const auto& c : (*renderer)->resolvedCounters())
             std::printf("  %-24s %6d wanted %6d culled %6d drawn in %5d draws, %lld triangles\n", c.pass.c_str(), c.candidates, c.culled, c.drawn, c.draws,
                         c.triangles);
         std::printf("%s\n", (*renderer)->lightReport(true).str().c_str());

@@ -193,31 +193,44 @@ Result<MaterialDesc> readMaterial(const Node& root, const EffectDesc& effect, co
     return Result<MaterialDesc>(material.take(), std::move(d));
 }
 
-Result<LoadedMaterial> loadMaterial(const std::string& path, const asset::AssetRoots& roots, const Capabilities& capabilities) {
+Result<MaterialDesc> loadMaterial(const std::string& path, const asset::AssetRoots& roots, const Capabilities& capabilities,
+                                  const EffectSource& effectFor) {
     auto document = loadResolvedDocument(roots.resolve(path), path, "material", roots);
     if (!document) return std::move(document.diagnostics());
     Diagnostics d = document.diagnostics();
     auto header = parseMaterialHeader(document->root);
     d.append(header.diagnostics());
     if (!header) return d;
-    LoadedMaterial out;
     if (header->effect.empty()) {  // an abstract base leaving the effect to its children
-        out.material = header.take();
-        out.material.files = document->files;
-        return Result<LoadedMaterial>(std::move(out), std::move(d));
+        MaterialDesc base = header.take();
+        base.files = document->files;
+        return Result<MaterialDesc>(std::move(base), std::move(d));
     }
-    auto effect = loadEffect(header->effect, roots, capabilities);
+    auto effect = effectFor(header->effect);
+    d.append(effect.diagnostics());
     if (!effect) {
-        d.append(effect.diagnostics());
         d.add({Severity::Note, header->effectPos, "while loading the effect of material '" + path + "'", {}, {}});
         return d;
     }
-    auto material = readMaterial(document->root, *effect, capabilities);
+    auto material = readMaterial(document->root, **effect, capabilities);
     d.append(material.diagnostics());
     if (!material) return d;
     material->files = document->files;
+    return Result<MaterialDesc>(material.take(), std::move(d));
+}
+
+Result<LoadedMaterial> loadMaterial(const std::string& path, const asset::AssetRoots& roots, const Capabilities& capabilities) {
+    LoadedMaterial out;
+    auto material = loadMaterial(path, roots, capabilities, [&](const std::string& effectPath) -> Result<const EffectDesc*> {
+        auto effect = loadEffect(effectPath, roots, capabilities);
+        if (!effect) return std::move(effect.diagnostics());
+        Diagnostics warnings = effect.diagnostics();
+        out.effect = effect.take();
+        return Result<const EffectDesc*>(&out.effect, std::move(warnings));
+    });
+    if (!material) return std::move(material.diagnostics());
+    Diagnostics d = material.diagnostics();
     out.material = material.take();
-    out.effect = effect.take();
     return Result<LoadedMaterial>(std::move(out), std::move(d));
 }
 

@@ -28,25 +28,26 @@ Result<Effect*> Library::effect(const std::string& path) {
     return Result<Effect*>(raw, std::move(warnings));
 }
 
-// The description chain (describe::loadMaterial: parse, defaults, validate, nothing compiled), then the build:
-// the effect compiled (or taken from the library) and the material made on it.
+// The description chain (describe::loadMaterial: parse, defaults, validate, nothing compiled) with the effect's
+// description taken from the effect itself, compiled here (or found in the library): the effect file is parsed
+// once, not once for the material's description and again for its build. Then the material made on it.
 Result<std::unique_ptr<Material>> Library::buildMaterial(const std::string& path, const asset::ModelMaterialTextures* modelTextures) {
-    auto loaded = describe::loadMaterial(path, mRoots, mCapabilities);
+    Effect* fx = nullptr;
+    auto loaded = describe::loadMaterial(path, mRoots, mCapabilities, [&](const std::string& effectPath) -> Result<const describe::EffectDesc*> {
+        auto found = effect(effectPath);
+        if (!found) return std::move(found.diagnostics());
+        fx = *found;
+        return Result<const describe::EffectDesc*>(&fx->desc(), found.diagnostics());
+    });
     if (!loaded) return std::move(loaded.diagnostics());
     Diagnostics d = loaded.diagnostics();
-    describe::MaterialDesc& desc = loaded->material;
-    if (desc.abstract) {
+    describe::MaterialDesc& desc = *loaded;
+    if (desc.abstract || !fx) {
         d.error(desc.pos, "'" + path + "' is abstract (a base for 'extends:'): it cannot be used directly");
         return d;
     }
-    auto fx = effect(desc.effect);
-    d.append(fx.diagnostics());
-    if (!fx) {
-        d.add({Severity::Note, desc.effectPos, "while loading the effect of material '" + path + "'", {}, {}});
-        return d;
-    }
-    if (modelTextures) addModelTextures(desc, (*fx)->desc(), *modelTextures);
-    auto built = Material::create(desc, **fx, mTextures);
+    if (modelTextures) addModelTextures(desc, fx->desc(), *modelTextures);
+    auto built = Material::create(desc, *fx, mTextures);
     d.append(built.diagnostics());
     if (!built) return d;
     return Result<std::unique_ptr<Material>>(built.take(), std::move(d));

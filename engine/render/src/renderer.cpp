@@ -15,7 +15,7 @@
 #include "tessera/core/text.hpp"
 #include "tessera/gl/loader.hpp"
 #include "tessera/render/method_choice.hpp"
-#include "tessera/scene/procedural.hpp"
+#include "tessera/geometry/procedural.hpp"
 
 namespace tessera::render {
 
@@ -99,9 +99,9 @@ void Renderer::buildObject(std::size_t index, Diagnostics& d) {
         return;
     }
     if (o.mesh.kind != describe::MeshKind::Model) {
-        const std::string key = scene::meshKey(o.mesh);
+        const std::string key = geometry::meshKey(o.mesh);
         auto [it, inserted] = mProcedural.try_emplace(key, nullptr);
-        if (inserted) it->second = upload(o, scene::makeMesh(o.mesh));
+        if (inserted) it->second = upload(o, geometry::makeMesh(o.mesh));
         if (it->second) placeObject(o, it->second, *material);
         return;
     }

@@ -53,7 +53,7 @@ bool editLight(describe::Light& light, float convertedBias) {
     return changed;
 }
 
-float convertedDepthBias(render::Renderer& renderer, std::size_t index) {
+float convertedDepthBias(const render::Renderer& renderer, std::size_t index) {
     float converted = renderer.scene().lights[index].shadow.depthBias;
     for (const render::ShadowSlot& s : renderer.shadows().slots())
         if (s.lightIndex == static_cast<int>(index)) converted = s.depthBias;

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tessera/gen_assets/model_writers.hpp"
-#include "tessera/scene/procedural.hpp"
+#include "tessera/geometry/procedural.hpp"
 
 namespace tessera::gen_assets {
 
@@ -65,9 +65,9 @@ Json addMesh(Buffer& buffer, const asset::MeshData& mesh, const std::string& nam
 std::string writeLanternGltf() {
     Buffer buffer;
     Json meshes = Json::array();
-    meshes.push_back(addMesh(buffer, scene::makeBox({0.12f, 1.2f, 0.12f}), "post", 0));
-    meshes.push_back(addMesh(buffer, scene::makeBox({0.5f, 0.06f, 0.06f}), "arm", 0));
-    meshes.push_back(addMesh(buffer, scene::makeSphere(0.12f, 24, 12), "globe", 1));
+    meshes.push_back(addMesh(buffer, geometry::makeBox({0.12f, 1.2f, 0.12f}), "post", 0));
+    meshes.push_back(addMesh(buffer, geometry::makeBox({0.5f, 0.06f, 0.06f}), "arm", 0));
+    meshes.push_back(addMesh(buffer, geometry::makeSphere(0.12f, 24, 12), "globe", 1));
 
     // A key every 90 degrees: glTF interpolates rotations along the shorter arc, so keys half a turn apart
     // would leave the direction to rounding.
@@ -121,9 +121,9 @@ std::vector<std::uint8_t> writeLargeGlb(std::size_t triangles, int materials) {
     const int segments = std::max(3, static_cast<int>(perMesh / (2 * static_cast<std::size_t>(rings))));
     const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(materials))));
     for (int m = 0; m < materials; ++m) {
-        asset::MeshData sphere = scene::makeSphere(0.45f, segments, rings);
+        asset::MeshData sphere = geometry::makeSphere(0.45f, segments, rings);
         // 16-bit indices in addMesh: split would be needed past 65535 vertices; keep each sphere below that.
-        if (sphere.vertices.size() > 65535) sphere = scene::makeSphere(0.45f, 255, 250);
+        if (sphere.vertices.size() > 65535) sphere = geometry::makeSphere(0.45f, 255, 250);
         const float hue = static_cast<float>(m) / static_cast<float>(std::max(1, materials));
         mats.push_back({{"name", "material " + std::to_string(m)},
                         {"pbrMetallicRoughness", {{"baseColorFactor", {0.5 + 0.5 * std::cos(6.2832 * hue), 0.5 + 0.5 * std::cos(6.2832 * (hue - 0.33)),

@@ -1,6 +1,7 @@
 #pragma once
 // A material file as data: which effect, parameter values and axis choices. Typed by the effect's description,
 // so a material is parsed and validated without compiling anything.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -80,5 +81,11 @@ struct LoadedMaterial {
     EffectDesc effect;  // empty path for an abstract base that names none
 };
 [[nodiscard]] Result<LoadedMaterial> loadMaterial(const std::string& path, const asset::AssetRoots& roots, const Capabilities& capabilities);
+// The same chain with the effect's description from the caller: `effectFor(path)` gives the description of the
+// effect the material names (an effect library that has parsed and compiled it already), so the effect file is
+// parsed once however many materials use it. Diagnostics it returns are the material's.
+using EffectSource = std::function<Result<const EffectDesc*>(const std::string& effectPath)>;
+[[nodiscard]] Result<MaterialDesc> loadMaterial(const std::string& path, const asset::AssetRoots& roots, const Capabilities& capabilities,
+                                                const EffectSource& effectFor);
 
 }  // namespace tessera::describe

@@ -94,7 +94,11 @@ public:
     // each of which keeps the render objects, the render world, the shadow layout and the environment in step.
     [[nodiscard]] const describe::SceneDesc& scene() const { return mScene; }
     [[nodiscard]] const describe::PipelineDesc& pipeline() const { return mPipeline; }
+    // The pipeline's own settings switched by tools (bench, tests); editors and the game use setSwitch.
     [[nodiscard]] describe::PipelineDesc& pipeline() { return mPipeline; }
+    // A pipeline switch (`switches:`) on or off, as the file's `NAME: true|false` would say.
+    void setSwitch(const std::string& name, bool on) { mPipeline.setSwitch(name, on); }
+    [[nodiscard]] const std::vector<RenderObject>& objects() const { return mObjects; }
     [[nodiscard]] std::vector<RenderObject>& objects() { return mObjects; }
     // Edits (editors, tools, tests): scene object `object` moved, renamed, or casting shadows or not; the camera; the
     // environment and ambient light (the environment is rebuilt in the next frame when what it is made of changed).
@@ -144,11 +148,19 @@ public:
     [[nodiscard]] const std::vector<std::string>& sceneFiles() const { return mSceneFiles; }
     [[nodiscard]] const std::vector<PassTiming>& timings() const { return mTimings; }
     [[nodiscard]] ShadowMaps& shadows() { return *mShadows; }
+    [[nodiscard]] const ShadowMaps& shadows() const { return *mShadows; }
     [[nodiscard]] EnvironmentLighting& environment() { return mEnvironment; }
     [[nodiscard]] gl::StateTracker& state() { return mState; }
-    [[nodiscard]] std::vector<effect::Material*>& postMaterials() { return mPostMaterials; }
+    // Per pipeline pass, its post material (nullptr for other passes): their values are edited on the material.
+    [[nodiscard]] const std::vector<effect::Material*>& postMaterials() const { return mPostMaterials; }
 
     [[nodiscard]] RenderWorld& world() { return mWorld; }
+    [[nodiscard]] const RenderWorld& world() const { return mWorld; }
+    // The last frame's counters with the GPU culling pass's counts read back (a stall: tools and tests).
+    [[nodiscard]] const std::vector<PassCounters>& resolvedCounters() {
+        mWorld.resolveGpuCounters(mCounters);
+        return mCounters;
+    }
     // Per pass of the last frame: objects wanted, culled, drawn and draw calls (shadow views summed per light).
     [[nodiscard]] const std::vector<PassCounters>& counters() const { return mCounters; }
     [[nodiscard]] std::vector<PassCounters>& counters() { return mCounters; }
@@ -213,7 +225,7 @@ private:
     std::vector<std::pair<std::string, int>> mQualitySamples;
     std::optional<float> mQualityLod;  // the pipeline's lod_pixel_error before the preset changed it
     std::vector<std::tuple<effect::Material*, std::string, std::vector<float>>> mQualityValues;
-    float mFrameTime = 0.0f;  // procedural meshes by parameters (scene::meshKey): one mesh, drawn instanced
+    float mFrameTime = 0.0f;  // procedural meshes by parameters (geometry::meshKey): one mesh, drawn instanced
     std::vector<RenderObject> mObjects;
     std::vector<ModelInstance> mModels;
     std::vector<std::string> mSceneFiles;

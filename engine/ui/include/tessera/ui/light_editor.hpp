@@ -10,6 +10,6 @@ namespace tessera::ui {
 // bias in metres the renderer made of an old `bias` (what "use depth bias in metres" sets).
 bool editLight(describe::Light& light, float convertedBias);
 // The depth bias in metres the renderer uses for light `index` (its shadow slot's), else the light's own.
-float convertedDepthBias(render::Renderer& renderer, std::size_t index);
+float convertedDepthBias(const render::Renderer& renderer, std::size_t index);
 
 }  // namespace tessera::ui

@@ -5,7 +5,7 @@
 
 #include <glm/glm.hpp>
 
-namespace tessera::scene {
+namespace tessera::geometry {
 
 struct GerstnerWave {
     glm::vec2 direction{1.0f, 0.0f};
@@ -25,4 +25,4 @@ struct GerstnerWave {
 // Waves from the ocean effect's `waves` / `waveShapes` vec4 arrays.
 [[nodiscard]] std::vector<GerstnerWave> gerstnerWaves(const std::vector<float>& waves, const std::vector<float>& shapes, int count);
 
-}  // namespace tessera::scene
+}  // namespace tessera::geometry

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "tessera/scene/gerstner.hpp"
+#include "tessera/geometry/gerstner.hpp"
 
-namespace tessera::scene {
+namespace tessera::geometry {
 namespace {
 
 std::vector<GerstnerWave> makeWaves(int count) {
@@ -77,4 +77,4 @@ TEST(Gerstner, WavesFromEffectArrays) {
 }
 
 }  // namespace
-}  // namespace tessera::scene
+}  // namespace tessera::geometry

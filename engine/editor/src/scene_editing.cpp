@@ -1,4 +1,4 @@
-#include "tessera/ui/scene_editor.hpp"
+#include "tessera/editor/scene_editing.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -8,7 +8,7 @@
 #include "tessera/core/text.hpp"
 #include "tessera/describe/document.hpp"
 
-namespace tessera::ui {
+namespace tessera::editor {
 
 namespace {
 
@@ -26,11 +26,11 @@ bool sameShape(const describe::SceneDesc& a, const describe::SceneDesc& b) {
 
 }  // namespace
 
-std::string SceneEditor::labelOf(const std::string& name, const char* kind, std::size_t i) {
+std::string SceneEditing::labelOf(const std::string& name, const char* kind, std::size_t i) {
     return name.empty() ? kind + std::string(" ") + std::to_string(i) : name;
 }
 
-void SceneEditor::attach(render::Renderer* renderer, std::uint64_t generation, const asset::AssetRoots& roots) {
+void SceneEditing::attach(render::Renderer* renderer, std::uint64_t generation, const asset::AssetRoots& roots) {
     if (renderer == mRenderer && generation == mGeneration) return;
     mRenderer = renderer;
     mGeneration = generation;
@@ -70,13 +70,13 @@ void SceneEditor::attach(render::Renderer* renderer, std::uint64_t generation, c
     mSaved = std::move(file);
     const std::size_t fileLights = mSaved.lights.size();
     if (!keep || !mHistory.dirty())
-        mOrigins = editor::SceneOrigins::identity(live.objects.size(), fileLights, live.lights.size() - std::min(live.lights.size(), fileLights));
+        mOrigins = SceneOrigins::identity(live.objects.size(), fileLights, live.lights.size() - std::min(live.lights.size(), fileLights));
     if (!keep) mHistory.markSaved();
     remember();
     reapplyViewSettings();
 }
 
-void SceneEditor::reapply(const describe::SceneDesc& file) {
+void SceneEditing::reapply(const describe::SceneDesc& file) {
     render::Renderer& r = *mRenderer;
     // Structure first: file objects and lights removed in the editor go again, added ones come back at their places.
     std::vector<bool> keptObjects(file.objects.size(), false), keptLights(file.lights.size(), false);
@@ -89,9 +89,9 @@ void SceneEditor::reapply(const describe::SceneDesc& file) {
     for (std::size_t i = file.lights.size(); i-- > 0;)
         if (!keptLights[i]) r.removeLight(i);
     for (std::size_t j = 0; j < mOrigins.objects.size() && j < mEdited.objects.size(); ++j)
-        if (mOrigins.objects[j] == editor::kNew) (void)r.insertObject(j, mEdited.objects[j]);
+        if (mOrigins.objects[j] == kNew) (void)r.insertObject(j, mEdited.objects[j]);
     for (std::size_t j = 0; j < mOrigins.lights.size() && j < mEdited.lights.size(); ++j)
-        if (mOrigins.lights[j] == editor::kNew) r.insertLight(j, mEdited.lights[j]);
+        if (mOrigins.lights[j] == kNew) r.insertLight(j, mEdited.lights[j]);
     // Then the values, through the renderer's edit API (which keeps its shadow layout and render objects in step).
     const describe::SceneDesc& live = r.scene();
     for (std::size_t i = 0; i < live.objects.size() && i < mEdited.objects.size(); ++i) {
@@ -100,11 +100,11 @@ void SceneEditor::reapply(const describe::SceneDesc& file) {
         r.setCastShadows(i, mEdited.objects[i].castShadows);
     }
     for (std::size_t i = 0; i < live.lights.size() && i < mEdited.lights.size() && i < mOrigins.lights.size(); ++i)
-        if (mOrigins.lights[i] != editor::kNotInFile) r.setLight(i, mEdited.lights[i]);
+        if (mOrigins.lights[i] != kNotInFile) r.setLight(i, mEdited.lights[i]);
     r.setEnvironment(mEdited.environment, mEdited.ambient);
 }
 
-std::string SceneEditor::uniqueName(const std::string& base) const {
+std::string SceneEditing::uniqueName(const std::string& base) const {
     auto taken = [&](const std::string& name) {
         for (const describe::Object& o : mRenderer->scene().objects)
             if (o.name == name) return true;
@@ -117,7 +117,7 @@ std::string SceneEditor::uniqueName(const std::string& base) const {
         if (!taken(base + " " + std::to_string(n))) return base + " " + std::to_string(n);
 }
 
-describe::Object SceneEditor::newObject(describe::MeshKind kind, const glm::vec3& at, const std::string& material, const std::string& file) const {
+describe::Object SceneEditing::newObject(describe::MeshKind kind, const glm::vec3& at, const std::string& material, const std::string& file) const {
     describe::Object o;
     o.mesh.kind = kind;
     o.material = material;
@@ -134,7 +134,7 @@ describe::Object SceneEditor::newObject(describe::MeshKind kind, const glm::vec3
     return o;
 }
 
-describe::Light SceneEditor::newLight(describe::LightType type, const glm::vec3& at) const {
+describe::Light SceneEditing::newLight(describe::LightType type, const glm::vec3& at) const {
     describe::Light l;
     l.type = type;
     l.position = at;
@@ -146,18 +146,18 @@ describe::Light SceneEditor::newLight(describe::LightType type, const glm::vec3&
     return l;
 }
 
-Diagnostics SceneEditor::insertObject(std::size_t index, const describe::Object& object, int origin) {
+Diagnostics SceneEditing::insertObject(std::size_t index, const describe::Object& object, int origin) {
     const std::size_t lights = mRenderer->scene().lights.size();
     Diagnostics d = mRenderer->insertObject(index, object);
     if (d.hasErrors()) return d;
     mOrigins.objects.insert(mOrigins.objects.begin() + static_cast<std::ptrdiff_t>(std::min(index, mOrigins.objects.size())), origin);
-    mOrigins.lights.insert(mOrigins.lights.end(), mRenderer->scene().lights.size() - lights, editor::kNotInFile);  // a model's lights
+    mOrigins.lights.insert(mOrigins.lights.end(), mRenderer->scene().lights.size() - lights, kNotInFile);  // a model's lights
     remember();
     reapplyViewSettings();
     return d;
 }
 
-void SceneEditor::setDebugViews(std::size_t object, unsigned views) {
+void SceneEditing::setDebugViews(std::size_t object, unsigned views) {
     if (!mRenderer || object >= mRenderer->scene().objects.size()) return;
     const std::string key = labelOf(mRenderer->scene().objects[object].name, "object", object);
     if (Diagnostics d = mRenderer->setDebugViews(object, views); d.hasErrors()) {
@@ -168,7 +168,7 @@ void SceneEditor::setDebugViews(std::size_t object, unsigned views) {
     else mDebugViews.erase(key);
 }
 
-void SceneEditor::setHidden(std::size_t object, bool hidden) {
+void SceneEditing::setHidden(std::size_t object, bool hidden) {
     if (!mRenderer || object >= mRenderer->scene().objects.size()) return;
     mRenderer->setHidden(object, hidden);
     const std::string key = labelOf(mRenderer->scene().objects[object].name, "object", object);
@@ -176,7 +176,7 @@ void SceneEditor::setHidden(std::size_t object, bool hidden) {
     else mHidden.erase(key);
 }
 
-void SceneEditor::reapplyViewSettings() {
+void SceneEditing::reapplyViewSettings() {
     if (!mRenderer || (mDebugViews.empty() && mHidden.empty())) return;
     const auto& objects = mRenderer->scene().objects;
     for (std::size_t i = 0; i < objects.size(); ++i) {
@@ -187,8 +187,8 @@ void SceneEditor::reapplyViewSettings() {
     }
 }
 
-std::pair<describe::Object, int> SceneEditor::takeObject(std::size_t index) {
-    std::pair<describe::Object, int> taken{mRenderer->scene().objects[index], index < mOrigins.objects.size() ? mOrigins.objects[index] : editor::kNew};
+std::pair<describe::Object, int> SceneEditing::takeObject(std::size_t index) {
+    std::pair<describe::Object, int> taken{mRenderer->scene().objects[index], index < mOrigins.objects.size() ? mOrigins.objects[index] : kNew};
     // The model's lights leave with it.
     std::vector<std::size_t> lights;
     for (const render::ModelInstance& m : mRenderer->models())
@@ -204,14 +204,14 @@ std::pair<describe::Object, int> SceneEditor::takeObject(std::size_t index) {
     return taken;
 }
 
-void SceneEditor::insertLight(std::size_t index, const describe::Light& light, int origin) {
+void SceneEditing::insertLight(std::size_t index, const describe::Light& light, int origin) {
     mRenderer->insertLight(index, light);
     mOrigins.lights.insert(mOrigins.lights.begin() + static_cast<std::ptrdiff_t>(std::min(index, mOrigins.lights.size())), origin);
     remember();
 }
 
-std::pair<describe::Light, int> SceneEditor::takeLight(std::size_t index) {
-    std::pair<describe::Light, int> taken{mRenderer->scene().lights[index], index < mOrigins.lights.size() ? mOrigins.lights[index] : editor::kNew};
+std::pair<describe::Light, int> SceneEditing::takeLight(std::size_t index) {
+    std::pair<describe::Light, int> taken{mRenderer->scene().lights[index], index < mOrigins.lights.size() ? mOrigins.lights[index] : kNew};
     mRenderer->removeLight(index);
     if (index < mOrigins.lights.size()) mOrigins.lights.erase(mOrigins.lights.begin() + static_cast<std::ptrdiff_t>(index));
     if (mKind == Kind::Light && mIndex >= mRenderer->scene().lights.size()) mKind = Kind::None;
@@ -219,23 +219,23 @@ std::pair<describe::Light, int> SceneEditor::takeLight(std::size_t index) {
     return taken;
 }
 
-Diagnostics SceneEditor::addObject(describe::Object object) {
+Diagnostics SceneEditing::addObject(describe::Object object) {
     Diagnostics d;
     if (!mRenderer) return d;
     const std::size_t index = mRenderer->scene().objects.size();
-    d = insertObject(index, object, editor::kNew);
+    d = insertObject(index, object, kNew);
     if (d.hasErrors()) {
         say("cannot add '" + object.name + "':\n" + d.str(), true);
         return d;
     }
     mHistory.record(
         "add " + object.name, [this, index] { (void)takeObject(index); },
-        [this, index, object] { (void)insertObject(index, object, editor::kNew); });
+        [this, index, object] { (void)insertObject(index, object, kNew); });
     selectObject(index);
     return d;
 }
 
-Diagnostics SceneEditor::duplicateObject(std::size_t object) {
+Diagnostics SceneEditing::duplicateObject(std::size_t object) {
     if (!mRenderer || object >= mRenderer->scene().objects.size()) return {};
     describe::Object copy = mRenderer->scene().objects[object];
     copy.name = uniqueName(copy.name);
@@ -243,7 +243,7 @@ Diagnostics SceneEditor::duplicateObject(std::size_t object) {
     return addObject(std::move(copy));
 }
 
-Diagnostics SceneEditor::addModel(const std::string& file, const glm::vec3& at) {
+Diagnostics SceneEditing::addModel(const std::string& file, const glm::vec3& at) {
     Diagnostics d;
     if (!mRenderer || !mRoots) return d;
     if (!mRoots->contains(file)) {
@@ -267,7 +267,7 @@ std::string lowerExtension(const std::string& path) {
     return extension;
 }
 
-int SceneEditor::dropFiles(const std::vector<std::string>& paths, const describe::Camera& view) {
+int SceneEditing::dropFiles(const std::vector<std::string>& paths, const describe::Camera& view) {
     static const char* kModels[] = {".gltf", ".glb", ".obj", ".fbx", ".dae", ".ply", ".stl", ".3ds"};
     const glm::vec3 forward = glm::normalize(view.target - view.position);
     int added = 0;
@@ -288,7 +288,7 @@ int SceneEditor::dropFiles(const std::vector<std::string>& paths, const describe
     return added;
 }
 
-void SceneEditor::removeObject(std::size_t object) {
+void SceneEditing::removeObject(std::size_t object) {
     if (!mRenderer || object >= mRenderer->scene().objects.size()) return;
     auto [taken, origin] = takeObject(object);
     mHistory.record(
@@ -296,20 +296,20 @@ void SceneEditor::removeObject(std::size_t object) {
         [this, object] { (void)takeObject(object); });
 }
 
-void SceneEditor::addLight(describe::Light light) {
+void SceneEditing::addLight(describe::Light light) {
     if (!mRenderer) return;
     // Before the lights that models bring (they follow the scene file's, in load order).
     std::size_t index = 0;
-    while (index < mOrigins.lights.size() && mOrigins.lights[index] != editor::kNotInFile) ++index;
-    insertLight(index, light, editor::kNew);
+    while (index < mOrigins.lights.size() && mOrigins.lights[index] != kNotInFile) ++index;
+    insertLight(index, light, kNew);
     mHistory.record(
-        "add " + light.name, [this, index] { (void)takeLight(index); }, [this, index, light] { insertLight(index, light, editor::kNew); });
+        "add " + light.name, [this, index] { (void)takeLight(index); }, [this, index, light] { insertLight(index, light, kNew); });
     selectLight(index);
 }
 
-void SceneEditor::removeLight(std::size_t light) {
+void SceneEditing::removeLight(std::size_t light) {
     if (!mRenderer || light >= mRenderer->scene().lights.size()) return;
-    if (light < mOrigins.lights.size() && mOrigins.lights[light] == editor::kNotInFile) {
+    if (light < mOrigins.lights.size() && mOrigins.lights[light] == kNotInFile) {
         say("a model's light is removed with its model (or by 'lights: false' on the object)", true);
         return;
     }
@@ -319,7 +319,7 @@ void SceneEditor::removeLight(std::size_t light) {
         [this, light] { (void)takeLight(light); });
 }
 
-void SceneEditor::setName(std::size_t object, const std::string& name) {
+void SceneEditing::setName(std::size_t object, const std::string& name) {
     if (!mRenderer || object >= mRenderer->scene().objects.size() || mRenderer->scene().objects[object].name == name) return;
     auto apply = [this, object](const std::string& n) {
         if (!mRenderer || object >= mRenderer->scene().objects.size()) return;
@@ -331,7 +331,7 @@ void SceneEditor::setName(std::size_t object, const std::string& name) {
     mHistory.change<std::string>("rename " + before, {}, before, name, apply);
 }
 
-Diagnostics SceneEditor::setMaterial(std::size_t object, const std::string& material) {
+Diagnostics SceneEditing::setMaterial(std::size_t object, const std::string& material) {
     if (!mRenderer || object >= mRenderer->scene().objects.size()) return {};
     describe::Object before = mRenderer->scene().objects[object];
     if (before.material == material || before.model) return {};
@@ -339,7 +339,7 @@ Diagnostics SceneEditor::setMaterial(std::size_t object, const std::string& mate
     after.material = material;
     auto apply = [this, object](const describe::Object& o) {
         if (!mRenderer || object >= mRenderer->scene().objects.size()) return Diagnostics{};
-        const int origin = object < mOrigins.objects.size() ? mOrigins.objects[object] : editor::kNew;
+        const int origin = object < mOrigins.objects.size() ? mOrigins.objects[object] : kNew;
         const describe::Object old = takeObject(object).first;
         Diagnostics d = insertObject(object, o, origin);
         if (d.hasErrors()) (void)insertObject(object, old, origin);
@@ -355,17 +355,17 @@ Diagnostics SceneEditor::setMaterial(std::size_t object, const std::string& mate
     return d;
 }
 
-void SceneEditor::selectObject(std::size_t object) {
+void SceneEditing::selectObject(std::size_t object) {
     mKind = Kind::Object;
     mIndex = object;
 }
 
-void SceneEditor::selectLight(std::size_t light) {
+void SceneEditing::selectLight(std::size_t light) {
     mKind = Kind::Light;
     mIndex = light;
 }
 
-void SceneEditor::remember() {
+void SceneEditing::remember() {
     if (!mRenderer) return;
     mEdited.objects = mRenderer->scene().objects;
     mEdited.lights = mRenderer->scene().lights;
@@ -373,7 +373,7 @@ void SceneEditor::remember() {
     mEdited.ambient = mRenderer->scene().ambient;
 }
 
-describe::SceneDesc SceneEditor::editedScene() const {
+describe::SceneDesc SceneEditing::editedScene() const {
     describe::SceneDesc s = mSaved;
     s.objects = mRenderer->scene().objects;
     s.lights = mRenderer->scene().lights;
@@ -383,7 +383,7 @@ describe::SceneDesc SceneEditor::editedScene() const {
     return s;
 }
 
-void SceneEditor::setTransform(std::size_t object, const describe::Transform& to, bool merge) {
+void SceneEditing::setTransform(std::size_t object, const describe::Transform& to, bool merge) {
     if (!mRenderer || object >= mRenderer->scene().objects.size()) return;
     const describe::Transform before = mRenderer->scene().objects[object].transform;
     if (sameTransform(before, to)) return;
@@ -398,7 +398,7 @@ void SceneEditor::setTransform(std::size_t object, const describe::Transform& to
     mHistory.change<describe::Transform>(verb + name, merge ? "objects[" + std::to_string(object) + "].transform" : std::string(), before, to, apply);
 }
 
-void SceneEditor::setLight(std::size_t light, const describe::Light& to, bool merge) {
+void SceneEditing::setLight(std::size_t light, const describe::Light& to, bool merge) {
     if (!mRenderer || light >= mRenderer->scene().lights.size()) return;
     const describe::Light before = mRenderer->scene().lights[light];
     auto apply = [this, light](const describe::Light& l) {
@@ -411,14 +411,14 @@ void SceneEditor::setLight(std::size_t light, const describe::Light& to, bool me
                                      before, to, apply);
 }
 
-void SceneEditor::setSceneCamera(const describe::Camera& to) {
+void SceneEditing::setSceneCamera(const describe::Camera& to) {
     const describe::Camera before = mCamera;
     mCamera = to;
     mHistory.change<describe::Camera>("scene camera", "camera", before, to, [this](const describe::Camera& c) { mCamera = c; });
     mHistory.closeMerge();
 }
 
-void SceneEditor::setEnvironment(const describe::Environment& to, const glm::vec3& ambient) {
+void SceneEditing::setEnvironment(const describe::Environment& to, const glm::vec3& ambient) {
     if (!mRenderer) return;
     using Lighting = std::pair<describe::Environment, glm::vec3>;
     const Lighting before{mRenderer->scene().environment, mRenderer->scene().ambient};
@@ -431,23 +431,23 @@ void SceneEditor::setEnvironment(const describe::Environment& to, const glm::vec
     mHistory.change<Lighting>("environment", "environment", before, {to, ambient}, apply);
 }
 
-bool SceneEditor::undo() { return step(false); }
-bool SceneEditor::redo() { return step(true); }
+bool SceneEditing::undo() { return step(false); }
+bool SceneEditing::redo() { return step(true); }
 
-bool SceneEditor::step(bool forward) {
+bool SceneEditing::step(bool forward) {
     const std::string label = forward ? mHistory.redoLabel() : mHistory.undoLabel();
     if (!(forward ? mHistory.redo() : mHistory.undo())) return false;
     say((forward ? "redid " : "undid ") + label, false);
     return true;
 }
 
-void SceneEditor::say(std::string message, bool error) {
+void SceneEditing::say(std::string message, bool error) {
     mMessage = std::move(message);
     mMessageIsError = error;
     mMessageNew = true;
 }
 
-void SceneEditor::autosave(double now) {
+void SceneEditing::autosave(double now) {
     if (!mRenderer || mSceneFile.empty() || !mAutosave.enabled()) return;
     if (!mHistory.dirty()) {
         if (mAutosaveWritten) mAutosave.discard(mSceneFile);  // saved, or undone back to the file
@@ -459,29 +459,29 @@ void SceneEditor::autosave(double now) {
     std::string why;
     const auto text = readRegularFile(mSceneFile, kMaxDescriptorBytes, why);
     if (!text) return;
-    auto patched = editor::patchScene(*text, mSceneFile, mSaved, editedScene(), mOrigins);
+    auto patched = patchScene(*text, mSceneFile, mSaved, editedScene(), mOrigins);
     if (patched && mAutosave.write(mSceneFile, *patched)) {
         mAutosavedRevision = mHistory.revision();
         mAutosaveWritten = true;
     }
 }
 
-Diagnostics SceneEditor::save() {
+Diagnostics SceneEditing::save() {
     Diagnostics d;
     if (!mRenderer || mScenePath.empty()) {
         d.error({}, "there is no scene file to save into (a model viewed directly, or the scene did not load)");
     } else {
         const describe::SceneDesc current = editedScene();
-        d = editor::saveScene(mSceneFile, mSaved, current, mOrigins);
+        d = saveScene(mSceneFile, mSaved, current, mOrigins);
         if (!d.hasErrors()) {
             // The file now lists the objects in their order, and the lights that are not a model's.
             mSaved.objects = current.objects;
             mSaved.lights.clear();
-            editor::SceneOrigins saved;
+            SceneOrigins saved;
             for (std::size_t i = 0; i < current.objects.size(); ++i) saved.objects.push_back(static_cast<int>(i));
             for (std::size_t j = 0; j < current.lights.size(); ++j) {
-                const bool model = j < mOrigins.lights.size() && mOrigins.lights[j] == editor::kNotInFile;
-                saved.lights.push_back(model ? editor::kNotInFile : static_cast<int>(mSaved.lights.size()));
+                const bool model = j < mOrigins.lights.size() && mOrigins.lights[j] == kNotInFile;
+                saved.lights.push_back(model ? kNotInFile : static_cast<int>(mSaved.lights.size()));
                 if (!model) mSaved.lights.push_back(current.lights[j]);
             }
             mOrigins = std::move(saved);
@@ -498,10 +498,10 @@ Diagnostics SceneEditor::save() {
     return d;
 }
 
-std::optional<std::pair<std::string, bool>> SceneEditor::takeMessage() {
+std::optional<std::pair<std::string, bool>> SceneEditing::takeMessage() {
     if (!mMessageNew) return std::nullopt;
     mMessageNew = false;
     return std::make_pair(mMessage, mMessageIsError);
 }
 
-}  // namespace tessera::ui
+}  // namespace tessera::editor

@@ -1,11 +1,11 @@
-#include "tessera/scene/procedural.hpp"
+#include "tessera/geometry/procedural.hpp"
 
 #include <cmath>
 #include <cstdio>
 
 #include <glm/gtc/constants.hpp>
 
-namespace tessera::scene {
+namespace tessera::geometry {
 
 using namespace describe;  // the descriptions this module builds from
 
@@ -204,4 +204,4 @@ std::string meshKey(const describe::MeshSpec& spec) {
     return key;
 }
 
-}  // namespace tessera::scene
+}  // namespace tessera::geometry

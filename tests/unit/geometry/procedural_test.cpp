@@ -4,9 +4,9 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
-#include "tessera/scene/procedural.hpp"
+#include "tessera/geometry/procedural.hpp"
 
-namespace tessera::scene {
+namespace tessera::geometry {
 namespace {
 
 using asset::MeshData;
@@ -188,4 +188,4 @@ TEST(Procedural, MeshSpecAppliesUvScale) {
 }
 
 }  // namespace
-}  // namespace tessera::scene
+}  // namespace tessera::geometry

@@ -1,8 +1,8 @@
-#include "tessera/scene/gerstner.hpp"
+#include "tessera/geometry/gerstner.hpp"
 
 #include <cmath>
 
-namespace tessera::scene {
+namespace tessera::geometry {
 
 namespace {
 constexpr double kTau = 6.28318530717958647692;
@@ -67,4 +67,4 @@ std::vector<GerstnerWave> gerstnerWaves(const std::vector<float>& waves, const s
     return out;
 }
 
-}  // namespace tessera::scene
+}  // namespace tessera::geometry

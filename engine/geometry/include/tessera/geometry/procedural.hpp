@@ -5,7 +5,7 @@
 #include "tessera/asset/mesh_data.hpp"
 #include "tessera/describe/scene_desc.hpp"
 
-namespace tessera::scene {
+namespace tessera::geometry {
 
 // Quad patches of 4 control points (counter-clockwise seen from +Y) on the XZ plane centred at the origin;
 // UV 0..1 over the whole grid. Neighbouring patches share their edge vertices exactly.
@@ -21,4 +21,4 @@ namespace tessera::scene {
 // Equal for two specs exactly when makeMesh makes the same mesh of them (objects then share one GPU mesh).
 [[nodiscard]] std::string meshKey(const describe::MeshSpec& spec);
 
-}  // namespace tessera::scene
+}  // namespace tessera::geometry
