@@ -28,7 +28,8 @@ seed() {  # seed corpus: the first byte picks the kind, as the targets read it
       done;;
     glsl)
       local i=0
-      for f in $(find shaders -name '*.glsl' -o -name '*.frag' -o -name '*.vert' | sort | head -60); do cp "$f" "$out/seed_$i"; i=$((i + 1)); done;;
+      for f in $(find shaders -name '*.glsl' -o -name '*.frag' -o -name '*.vert' | sort | head -60); do cp "$f" "$out/seed_$i"; i=$((i + 1)); done
+      cp tests/data/fuzz/glsl/* "$out/";;  # what it once crashed on (replayed by tests/unit/effect too)
     models)
       local i=0
       for f in data/models/*.gltf $(find /usr/share/assimp/models/glTF2 -name '*.gltf' -size -200k 2>/dev/null | sort | head -20); do

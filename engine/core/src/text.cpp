@@ -24,6 +24,11 @@ std::string sizeText(std::uintmax_t bytes) {
 }
 }  // namespace
 
+bool pathExists(const std::string& path) noexcept {
+    std::error_code error;
+    return std::filesystem::exists(std::filesystem::path(path), error) && !error;
+}
+
 std::string notARegularFile(const std::string& path) {
     namespace fs = std::filesystem;
     std::error_code error;

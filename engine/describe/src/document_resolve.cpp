@@ -141,7 +141,7 @@ private:
             mDiagnostics.error(extends.pos(), "base " + mKind + " " + mRoots.outside(extends.text()));
             return std::nullopt;
         }
-        if (!fs::exists(baseResolved)) {
+        if (!pathExists(baseResolved)) {
             mDiagnostics.error(extends.pos(), "base " + mKind + " '" + extends.text() + "' does not exist");
             return std::nullopt;
         }
@@ -163,7 +163,7 @@ private:
     std::string resolveBase(const std::string& resolvedChild, const std::string& name) const {
         if (fs::path(name).is_absolute()) return name;
         const fs::path sibling = (fs::path(resolvedChild).parent_path() / name).lexically_normal();
-        if (fs::exists(sibling)) return sibling.string();
+        if (pathExists(sibling.string())) return sibling.string();
         return mRoots.resolve(name);
     }
 
@@ -181,7 +181,7 @@ bool checkNamedFile(const asset::AssetRoots& roots, const std::string& path, con
         d.error(pos, what + " " + roots.outside(path));
         return false;
     }
-    if (!fs::exists(roots.resolve(path))) {
+    if (!pathExists(roots.resolve(path))) {
         d.error(pos, what + " '" + path + "' does not exist");
         return false;
     }

@@ -425,7 +425,7 @@ void checkEffectFiles(const EffectDesc& e, const asset::AssetRoots& roots, Diagn
         for (const std::string& b : kBuiltinTextures) builtin = builtin || b == p.texture;
         if (builtin) continue;
         if (!roots.contains(p.texture)) d.error(p.pos, "default texture of '" + p.name + "' " + roots.outside(p.texture));
-        else if (!std::filesystem::exists(roots.resolve(p.texture)))
+        else if (!pathExists(roots.resolve(p.texture)))
             d.error(p.pos, "default texture '" + p.texture + "' of '" + p.name + "' does not exist (builtins: " + joinList(kBuiltinTextures) + ")");
     }
 }

@@ -1,4 +1,5 @@
 #include "tessera/describe/scene_desc.hpp"
+#include "tessera/core/text.hpp"
 
 #include <cctype>
 #include <cmath>
@@ -481,7 +482,7 @@ SceneDesc modelViewerScene(const std::string& modelPath, int camera) {
 Result<SceneDesc> loadScene(const std::string& path, const asset::AssetRoots& roots, int camera) {
     if (isModelPath(path)) {
         Diagnostics d;
-        if (!std::filesystem::exists(roots.resolve(path))) {
+        if (!pathExists(roots.resolve(path))) {
             d.error(SourcePos{path}, "model file does not exist");
             return d;
         }

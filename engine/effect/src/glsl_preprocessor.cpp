@@ -138,7 +138,7 @@ private:
         const fs::path sibling = fs::path(parentDisplay).parent_path() / name;
         for (const fs::path& candidate : {sibling, fs::path("shaders/include") / name}) {
             const std::string path = candidate.lexically_normal().string();
-            if (fs::exists(mRoots.resolve(path))) {
+            if (pathExists(mRoots.resolve(path))) {
                 display = path;
                 resolved = mRoots.resolve(path);
                 return true;

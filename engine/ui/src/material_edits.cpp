@@ -127,7 +127,7 @@ Diagnostics saveMaterialAs(effect::Library& library, const std::string& key, con
     const std::string file = library.roots().resolve(newPath);
     if (!newPath.ends_with(".material.yaml")) d.error({newPath}, "a material file's name ends in .material.yaml");
     else if (!library.roots().contains(file)) d.error({newPath}, library.roots().outside(file));
-    else if (fs::exists(file)) d.error({newPath}, "the file exists already: choose another name (save as never writes over a file)");
+    else if (pathExists(file)) d.error({newPath}, "the file exists already: choose another name (save as never writes over a file)");
     if (extend && !MaterialEdits::saveable(key)) d.error({newPath}, key + " is not a material file, so nothing can extend it: save a copy");
     if (d.hasErrors()) return d;
     const describe::EffectDesc& effect = m.effect().desc();

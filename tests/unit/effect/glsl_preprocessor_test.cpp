@@ -1,4 +1,5 @@
 // #include resolution, cycles and missing files, and compiler logs mapped back through the line table.
+#include <optional>
 #include <regex>
 
 #include <gtest/gtest.h>
@@ -58,6 +59,18 @@ TEST_F(Preprocessor, PreludeThenFilesOnceEach) {
     EXPECT_EQ(text.find("float common1()", first + 1), std::string::npos);
     EXPECT_EQ(source->dependencies.size(), 3u);
     EXPECT_EQ(source->lineOrigin.size(), static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')));
+}
+
+// An include name longer than a file name may be (the GLSL fuzzer's find: std::filesystem::exists threw
+// ENAMETOOLONG out of the preprocessor): a positioned "cannot find include", nothing thrown.
+TEST_F(Preprocessor, AnIncludeNameTooLongForTheFileSystemIsNotFound) {
+    const std::string name = "tessera/" + std::string(5000, 'a') + ".glsl";
+    writeFile(mFolder / "shaders/x/long.frag", "#version 450\n#include \"" + name + "\"\nvoid main() {}\n");
+    std::optional<Result<ShaderSource>> source;
+    ASSERT_NO_THROW(source.emplace(run("shaders/x/long.frag")));
+    ASSERT_FALSE(source->ok());
+    EXPECT_NE(firstError(source->diagnostics()).find("shaders/x/long.frag:2:"), std::string::npos) << source->diagnostics().str();
+    EXPECT_NE(firstError(source->diagnostics()).find("cannot find include"), std::string::npos) << source->diagnostics().str();
 }
 
 TEST_F(Preprocessor, EveryOutputLineMapsToItsFileAndLine) {

@@ -15,6 +15,9 @@ inline constexpr std::size_t kMaxDescriptorBytes = 16u << 20;  // effect, materi
 inline constexpr std::size_t kMaxShaderBytes = 4u << 20;       // one stage or include
 inline constexpr std::size_t kMaxImageFileBytes = 512u << 20;  // PNG, JPEG, HDR...
 
+// Whether anything is at `path`, never throwing: a name too long, a loop of links or no permission count as nothing
+// there (std::filesystem::exists(path) throws on those, and paths here come from user files).
+[[nodiscard]] bool pathExists(const std::string& path) noexcept;
 // Empty for a regular file; else why it is not one ("it does not exist", "it is a FIFO, not a regular file", ...).
 [[nodiscard]] std::string notARegularFile(const std::string& path);
 // Reads a whole regular file of at most `maxBytes`; nullopt with `why` ("it does not exist", "it is a FIFO,
