@@ -2,12 +2,14 @@
 //   tessera_render FILE --out x.png --size WxH [--time T] [--camera N] [--backend auto|osmesa|egl] [--stats] [--root DIR] [--switch NAME=on|off]...
 //                  [--quality high|medium|low|auto]   (a pipeline quality preset; auto: low on a software renderer; default high)
 //                  [--werror]   (any warning - load, shader compile, render - fails the run and writes nothing)
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
 #include "headless.hpp"
+#include "tessera/core/text.hpp"
 #include "tessera/core/clock.hpp"
 #include "tessera/gl/loader.hpp"
 #include "tessera/asset/image_data.hpp"
@@ -110,7 +112,18 @@ int main(int argc, char** argv) {
         if (q.hasErrors()) return 1;
         warnings += static_cast<int>(q.size());
     }
-    for (const auto& [name, on] : switches) (*renderer)->setSwitch(name, on);
+    for (const auto& [name, on] : switches) {
+        // A switch the pipeline does not have would change nothing: say so, with the nearest name (hostile input #19).
+        std::vector<std::string> names;
+        for (const auto& [n, value] : (*renderer)->pipeline().switches) names.push_back(n);
+        if (std::find(names.begin(), names.end(), name) == names.end()) {
+            const auto near = nearest(name, names);
+            std::fprintf(stderr, "tessera_render: --switch %s: %s has no such switch (%s)%s\n", name.c_str(), (*renderer)->pipeline().path.c_str(),
+                         names.empty() ? "it has none" : ("it has " + joinList(names)).c_str(), near ? (": did you mean '" + *near + "'?").c_str() : "");
+            return 2;
+        }
+        (*renderer)->setSwitch(name, on);
+    }
     render::FrameSettings frame;
     frame.width = width;
     frame.height = height;

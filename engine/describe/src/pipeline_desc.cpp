@@ -1,9 +1,13 @@
 #include "tessera/describe/pipeline_desc.hpp"
 
+#include <algorithm>
+
 #include <filesystem>
 #include <set>
 
 #include "tessera/describe/document_resolve.hpp"
+#include "tessera/describe/effect_parser.hpp"
+#include "tessera/describe/material_desc.hpp"
 #include "tessera/describe/schema_reader.hpp"
 
 namespace tessera::describe {
@@ -215,7 +219,7 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
     if (const Node* n = r.optional("quality")) {
         if (!n->isMap()) d.error(n->pos(), "quality must map preset names (low, ...) to what each changes");
         for (std::size_t i = 0; n->isMap() && i < n->size(); ++i) {
-            QualityPreset q{n->keys()[i].text(), n->keys()[i].pos(), {}, {}, {}, {}};
+            QualityPreset q{n->keys()[i].text(), n->keys()[i].pos(), {}, {}, {}, {}, {}};
             if (q.name == "high") d.error(q.pos, "'high' is the pipeline as the file says; name the other presets (low, ...)");
             MapReader qr(n->items()[i], d, "quality preset", {"switches", "effects", "samples", "lod_pixel_error"});
             if (!qr.valid()) continue;
@@ -233,6 +237,7 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
                         continue;
                     }
                     q.effects.emplace_back(fx->keys()[k].text(), readNumberValues(values, d));
+                    q.effectPos.push_back(fx->keys()[k].pos());
                 }
             }
             if (const Node* sa = qr.optional("samples")) {
@@ -281,9 +286,24 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
             if (!declared) d.error(pass.pos, std::string(key) + " names '" + name + "', which is not one of the pipeline's switches");
         }
         const TargetDesc* drawn = p.target(pass.target);
+        // The G-buffer every `gbuffer` variant writes (shaders/include/tessera/gbuffer.glsl) is three half-float
+        // targets; fewer, repeated or 8-bit ones were accepted and drew deferred PBR black (hostile input #15).
+        const bool scenePass = pass.type == PassType::Scene;  // elsewhere a gbuffer is an error of its own
+        if (scenePass && !pass.gbuffer.empty() && pass.gbuffer.size() < 3)
+            d.error(pass.pos, "a G-buffer is three targets (shaders/include/tessera/gbuffer.glsl: base colour + metallic, normal + roughness, "
+                              "receiver normal + occlusion + flag); this one lists " + std::to_string(pass.gbuffer.size()));
+        for (std::size_t i = 0; scenePass && i < pass.gbuffer.size(); ++i) {
+            const std::string& name = pass.gbuffer[i];
+            if (std::find(pass.gbuffer.begin(), pass.gbuffer.begin() + static_cast<std::ptrdiff_t>(i), name) != pass.gbuffer.begin() + static_cast<std::ptrdiff_t>(i))
+                d.error(pass.pos, "gbuffer names '" + name + "' twice: each G-buffer target is an attachment of its own");
+            if (name == pass.target) d.error(pass.pos, "gbuffer names the pass's own target '" + name + "': the G-buffer is drawn beside it");
+        }
         for (const std::string& name : pass.gbuffer) {
             const TargetDesc* t = p.target(name);
             if (!t) d.error(pass.pos, "gbuffer names unknown target '" + name + "'");
+            else if (t->format == TargetFormat::Rgba8 || t->format == TargetFormat::R32f)
+                d.error(pass.pos, "G-buffer target '" + name + "' is " + (t->format == TargetFormat::Rgba8 ? "rgba8" : "r32f") +
+                                      ": it holds signed normals and linear colour in four channels (rgba16f or rgba32f)");
             else if (t->format == TargetFormat::Depth) d.error(pass.pos, "G-buffer target '" + name + "' is depth only: it needs a colour format");
             else if (t->samples > 1) d.error(pass.pos, "G-buffer target '" + name + "' is multisampled: the lighting reads one sample per pixel (samples: 1)");
             else if (drawn && t->scale != drawn->scale) d.error(pass.pos, "G-buffer target '" + name + "' has another scale than '" + pass.target + "': they are drawn together");
@@ -329,6 +349,20 @@ Result<PipelineDesc> loadPipeline(const std::string& path, const asset::AssetRoo
     Diagnostics d;
     for (const PassDesc& pass : pipeline->passes)
         if (!pass.effect.empty()) checkNamedFile(roots, pass.effect, pass.pos, "post effect", d);
+    // A quality preset's effect values, checked as a material's are (hostile input #16: a misspelt effect path was
+    // ignored and tessMode 7 applied): the effect must exist, and each value be one of its parameters, in range.
+    for (const QualityPreset& q : pipeline->quality)
+        for (std::size_t i = 0; i < q.effects.size(); ++i) {
+            const auto& [effectPath, values] = q.effects[i];
+            const SourcePos& pos = i < q.effectPos.size() ? q.effectPos[i] : q.pos;
+            if (!checkNamedFile(roots, effectPath, pos, "quality preset '" + q.name + "' effect", d)) continue;
+            auto effect = loadEffect(effectPath, roots);
+            if (!effect) {
+                d.append(effect.diagnostics());
+                continue;
+            }
+            validateMaterialValues(values, *effect, effectPath, d);
+        }
     if (d.hasErrors()) return d;
     return pipeline;
 }

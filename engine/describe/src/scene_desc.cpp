@@ -67,6 +67,22 @@ bool readVec3(const Node* n, glm::vec3& out, Diagnostics& d) {
     if (v) out = {(*v)[0], (*v)[1], (*v)[2]};
     return v.has_value();
 }
+// A colour in linear RGB: three finite numbers, none negative (HDR values above 1 are fine); a negative one would
+// subtract light, which no renderer path expects (it turned a PBR scene black or magenta).
+bool readColor(const Node* n, glm::vec3& out, Diagnostics& d, const char* what) {
+    if (!n) return false;
+    glm::vec3 c(0.0f);
+    if (!readVec3(n, c, d)) return false;
+    for (int k = 0; k < 3; ++k)
+        if (!std::isfinite(c[k]) || c[k] < 0.0f || c[k] > 1e6f) {
+            std::ostringstream found;
+            found << "[" << c.x << ", " << c.y << ", " << c.z << "]";
+            d.error(n->pos(), std::string(what) + " is a colour in linear RGB: three numbers from 0 to 1e6 (above 1 for HDR), found " + found.str());
+            return false;
+        }
+    out = c;
+    return true;
+}
 bool readVec2(const Node* n, glm::vec2& out, Diagnostics& d) {
     if (!n) return false;
     auto v = readFloats(*n, 2, d);
@@ -157,7 +173,7 @@ Light readLight(const Node& node, std::size_t index, Diagnostics& d) {
     readVec3(r.optional("direction"), l.direction, d);
     if (glm::length(l.direction) < 1e-6f) d.error(node.pos(), "light direction must not be zero");
     else l.direction = glm::normalize(l.direction);
-    readVec3(r.optional("color"), l.color, d);
+    readColor(r.optional("color"), l.color, d, "a light's color");
     readFloat(r.optional("power"), l.power, d, 0.0f, 1e6f, "power");
     if (const Node* a = r.optional("attenuation")) {
         readVec3(a, l.attenuation, d);
@@ -326,7 +342,7 @@ Environment readEnvironment(const Node& node, Diagnostics& d) {
     env.pos = node.pos();
     MapReader e(node, d, "environment", {"color", "intensity", "sky", "image", "rotation", "size", "fog"});
     if (!e.valid()) return env;
-    readVec3(e.optional("color"), env.color, d);
+    readColor(e.optional("color"), env.color, d, "the environment's color");
     readFloat(e.optional("intensity"), env.intensity, d, 0.0f, 1e5f, "environment intensity");
     readFloat(e.optional("rotation"), env.rotationDegrees, d, -360.0f, 360.0f, "environment rotation (degrees)");
     if (const Node* n = e.optional("size"))
@@ -353,7 +369,7 @@ Environment readEnvironment(const Node& node, Diagnostics& d) {
         } else {
             MapReader k(*sky, d, "sky", {"turbidity", "ground", "sun", "sun_disc"});
             readFloat(k.optional("turbidity"), env.sky.turbidity, d, 1.7f, 10.0f, "sky turbidity");
-            readVec3(k.optional("ground"), env.sky.ground, d);
+            readColor(k.optional("ground"), env.sky.ground, d, "the sky's ground albedo");
             if (const Node* sun = k.optional("sun"))
                 if (auto name = readString(*sun, d)) {
                     env.sky.sun = *name;
@@ -370,7 +386,7 @@ Environment readEnvironment(const Node& node, Diagnostics& d) {
         readFloat(f.optional("density"), env.fog.density, d, 0.0f, 10.0f, "fog density (per metre)");
         readFloat(f.optional("height"), env.fog.height, d, -1e5f, 1e5f, "fog height (m)");
         readFloat(f.optional("falloff"), env.fog.falloff, d, 0.0f, 1e5f, "fog falloff (m)");
-        readVec3(f.optional("color"), env.fog.color, d);
+        readColor(f.optional("color"), env.fog.color, d, "the fog's color");
         f.finish();
     }
     e.finish();
@@ -393,7 +409,7 @@ Result<SceneDesc> parseScene(const Node& root) {
             s.pipelinePos = n->pos();
         }
     if (const Node* n = r.optional("camera")) s.camera = readCamera(*n, d);
-    readVec3(r.optional("ambient"), s.ambient, d);
+    readColor(r.optional("ambient"), s.ambient, d, "ambient");
     if (const Node* n = r.optional("environment")) s.environment = readEnvironment(*n, d);
     if (const Node* n = r.optional("lights")) {
         if (!n->isSequence()) d.error(n->pos(), "lights must be a list");

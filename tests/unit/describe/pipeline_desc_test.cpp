@@ -240,10 +240,50 @@ TEST(PipelineDesc, GbufferTargetsAreCheckedWhereTheyAreNamed) {
     EXPECT_TRUE(d.contains("p.pipeline.yaml:7:39: error: gbuffer lists the G-buffer's targets: [name, ...]")) << d.str();
     EXPECT_TRUE(d.contains("p.pipeline.yaml:8:42: error: gbuffer_if without a gbuffer")) << d.str();
     EXPECT_FALSE(d.contains("'g'")) << d.str();
-    auto fine = parseText("schema: pipeline/1\ntargets: {a: {depth: true}, g: {}}\npasses:\n  - {type: scene, target: a, gbuffer: [g]}\noutput: a\n");
+    auto fine = parseText("schema: pipeline/1\ntargets: {a: {depth: true}, g: {format: rgba16f}, h: {format: rgba16f}, k: {format: rgba32f}}\npasses:\n"
+                          "  - {type: scene, target: a, gbuffer: [g, h, k]}\noutput: a\n");
     ASSERT_TRUE(fine) << fine.diagnostics().str();
-    EXPECT_EQ(fine->passes[0].gbuffer, std::vector<std::string>{"g"});
+    EXPECT_EQ(fine->passes[0].gbuffer, (std::vector<std::string>{"g", "h", "k"}));
     EXPECT_TRUE(fine->passes[0].gbufferIf.empty());
+}
+
+// Hostile input #15: too few, repeated or 8-bit G-buffer targets were accepted and drew deferred PBR black.
+TEST(PipelineDesc, AGbufferIsThreeDistinctHalfFloatTargetsBesideThePassTarget) {
+    auto p = parseText("schema: pipeline/1\ntargets: {a: {depth: true}, g: {format: rgba16f}, h: {format: rgba16f}, b: {format: rgba8}}\npasses:\n"
+                       "  - {type: scene, target: a, gbuffer: [g, h]}\n"
+                       "  - {type: scene, target: a, gbuffer: [g, g, h]}\n"
+                       "  - {type: scene, target: a, gbuffer: [g, h, a]}\n"
+                       "  - {type: scene, target: a, gbuffer: [g, h, b]}\noutput: a\n");
+    ASSERT_FALSE(p.ok());
+    const Diagnostics& d = p.diagnostics();
+    EXPECT_TRUE(d.contains("p.pipeline.yaml:4:5: error: a G-buffer is three targets")) << d.str();
+    EXPECT_TRUE(d.contains("this one lists 2")) << d.str();
+    EXPECT_TRUE(d.contains("p.pipeline.yaml:5:5: error: gbuffer names 'g' twice: each G-buffer target is an attachment of its own")) << d.str();
+    EXPECT_TRUE(d.contains("p.pipeline.yaml:6:5: error: gbuffer names the pass's own target 'a': the G-buffer is drawn beside it")) << d.str();
+    EXPECT_TRUE(d.contains("p.pipeline.yaml:7:5: error: G-buffer target 'b' is rgba8: it holds signed normals and linear colour in four channels (rgba16f or rgba32f)"))
+        << d.str();
+}
+
+// Hostile input #16: a preset's misspelt effect path was ignored, tessMode 7 applied, and validate never looked.
+TEST(PipelineDesc, QualityPresetEffectValuesAreCheckedAgainstTheirEffects) {
+    const std::filesystem::path folder = test::freshTempFolder("tessera_preset_test");
+    const std::string base = std::filesystem::current_path().string();
+    test::writeFile(folder / "p.pipeline.yaml",
+                    "schema: pipeline/1\ntargets: {a: {}}\npasses: []\noutput: a\nquality:\n  low:\n    effects:\n"
+                    "      data/effects/terain.effect.yaml: {tessMode: 1}\n"
+                    "      data/effects/terrain.effect.yaml: {tessMode: 7, tesMode: 1}\n");
+    asset::AssetRoots roots(base);
+    roots.allowFolderOf((folder / "p.pipeline.yaml").string());
+    auto p = loadPipeline((folder / "p.pipeline.yaml").string(), roots);
+    ASSERT_FALSE(p.ok());
+    const Diagnostics& d = p.diagnostics();
+    EXPECT_TRUE(d.contains("p.pipeline.yaml:8:7: error: quality preset 'low' effect 'data/effects/terain.effect.yaml' does not exist")) << d.str();
+    EXPECT_TRUE(d.contains("p.pipeline.yaml:9:")) << d.str();
+    EXPECT_TRUE(d.contains("tessMode")) << d.str();
+    EXPECT_TRUE(d.contains("tesMode")) << d.str();
+    // The shipped presets pass.
+    auto shipped = loadPipeline("data/pipelines/forward.pipeline.yaml", asset::AssetRoots(base));
+    EXPECT_TRUE(shipped.ok()) << shipped.diagnostics().str();
 }
 
 TEST(PipelineDesc, LodPixelErrorIsAPixelCountInTheFileOrAPreset) {

@@ -63,6 +63,23 @@ TEST(SceneDesc, LightTypeIsRequiredAndChecked) {
     EXPECT_EQ(d.items()[1].str(), "s.scene.yaml:5:12: error: unknown light type 'sun' (expected: directional, point, spot)");
 }
 
+// Hostile input #18: negative colours rendered wrong (a PBR scene black or magenta) and validated as fine.
+TEST(SceneDesc, NegativeOrNonFiniteColoursAreErrorsWhereTheyAreWritten) {
+    const auto d = errorsOf(kHeader + "ambient: [0.1, -0.2, 0.1]\n"
+                                      "environment: {color: [-1, 0, 0], sky: {ground: [0.3, -0.3, 0.3]}, fog: {density: 0.001, color: [1, 1, -5]}}\n"
+                                      "lights:\n  - {type: point, color: [1, .nan, 1]}\n  - {type: point, color: [-0.5, 1, 1]}\n");
+    EXPECT_TRUE(d.contains("s.scene.yaml:3:10: error: ambient is a colour in linear RGB: three numbers from 0 to 1e6 (above 1 for HDR), found [0.1, -0.2, 0.1]")) << d.str();
+    EXPECT_TRUE(d.contains("s.scene.yaml:4:22: error: the environment's color is a colour")) << d.str();
+    EXPECT_TRUE(d.contains("the sky's ground albedo is a colour")) << d.str();
+    EXPECT_TRUE(d.contains("the fog's color is a colour")) << d.str();
+    EXPECT_TRUE(d.contains("s.scene.yaml:6:")) << "a NaN colour component is an error: " << d.str();
+    EXPECT_TRUE(d.contains("s.scene.yaml:7:26: error: a light's color is a colour in linear RGB: three numbers from 0 to 1e6 (above 1 for HDR), found [-0.5, 1, 1]")) << d.str();
+    // HDR colours above 1 stay fine.
+    auto fine = parseScene(document("s.scene.yaml", kHeader + "ambient: [0, 0, 0]\nlights:\n  - {type: point, color: [40, 20, 0]}\n"));
+    ASSERT_TRUE(fine) << fine.diagnostics().str();
+    EXPECT_EQ(fine->lights[0].color, glm::vec3(40, 20, 0));
+}
+
 TEST(SceneDesc, UnknownLightKeySuggestsTheNearest) {
     const auto d = errorsOf(kHeader + "lights:\n  - type: point\n    colour: [1, 0, 0]\n");
     ASSERT_EQ(d.size(), 1u) << d.str();

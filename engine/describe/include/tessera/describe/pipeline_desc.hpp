@@ -90,6 +90,7 @@ struct QualityPreset {
     SourcePos pos;
     std::vector<std::pair<std::string, bool>> switches;
     std::vector<std::pair<std::string, std::vector<MaterialValue>>> effects;  // effect file -> values
+    std::vector<SourcePos> effectPos;                                         // where each effect file is named
     std::vector<std::pair<std::string, int>> samples;                         // target -> samples a pixel
     std::optional<float> lodPixelError;                                       // PipelineDesc::lodPixelError
 };
