@@ -4,6 +4,9 @@
 # copied next to them; data/ and shaders/. Run there with:  .bundle/run.sh bench SCENE ...  or the device
 # machine's measurements (issues #16-#18):  .bundle/device_run.sh OUT_DIR objects lights temple aa
 #   scripts/gpu_bundle.sh [OUT_DIR]     (default .bundle)
+# A device machine without libEGL (session 14's): download glvnd's packages here once (amd64: libegl1 libglvnd0
+# libopengl0 libgl1 libglx0 libgles2, `apt-get download` into the git-ignored .gl/), carry .gl with the bundle and
+# run `for f in .gl/*.deb; do dpkg -x $f /; done; ldconfig` there before the bundle.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT="${1:-.bundle}"
