@@ -13,6 +13,6 @@ if [ "${1:-}" != "--no-run" ]; then
   scripts/setup.sh build
   LP_NUM_THREADS=${LP_NUM_THREADS:-2} scripts/bench_suite.sh docs/bench/llvmpipe build/bin/bench 960x540 --backend egl
 fi
-# NVIDIA: the newest device run (session 14, issue #33); the older docs/bench/nvidia/*.json were measured by renderers
+# NVIDIA: the newest suite run (session 14 on an H200, issue #33; device_run.sh sections in docs/bench/nvidia/session14); the older docs/bench/nvidia/*.json were measured by renderers
 # that shaded no clustered light and are kept only as history.
-/usr/bin/python3 scripts/bench_report.py docs/bench/llvmpipe/ docs/bench/nvidia/session14/
+/usr/bin/python3 scripts/bench_report.py docs/bench/llvmpipe/ docs/bench/nvidia/session14_suite_h200/
