@@ -50,15 +50,13 @@ protected:
         }
         for (int i = 1; i <= kRebuilds; ++i) {
             const Drawn again = drawOnce(*lib, scene, setup);
-            std::size_t differing = 0;
-            for (std::size_t b = 0; b < std::min(first.image.bytes.size(), again.image.bytes.size()); ++b)
-                differing += first.image.bytes[b] != again.image.bytes[b] ? 1 : 0;
-            EXPECT_EQ(again.image.bytes.size(), first.image.bytes.size()) << "renderer " << i + 1;
-            EXPECT_EQ(differing, 0u) << "renderer " << i + 1 << " of " << name << " differs from the first in " << differing << " bytes";
+            const tools::CompareResult c = tools::compareImages(first.image, again.image, 0);  // tolerance 0: bit for bit
+            EXPECT_TRUE(c.sameSize) << "renderer " << i + 1;
+            EXPECT_EQ(c.matchingFraction, 1.0) << "renderer " << i + 1 << " of " << name << " differs from the first: " << c.str();
             EXPECT_EQ(again.lights.str(), first.lights.str()) << "renderer " << i + 1 << " of " << name;
             EXPECT_EQ(again.lights.clusters.listed, first.lights.clusters.listed);
             EXPECT_EQ(again.lights.shadowed, first.lights.shadowed);
-            if (differing > 0) writeArtifact(again.image, "lifetime_" + name + "_renderer" + std::to_string(i + 1));
+            if (!c.passes(1.0)) writeArtifact(again.image, "lifetime_" + name + "_renderer" + std::to_string(i + 1));
         }
     }
 };

@@ -30,6 +30,7 @@
 #include <nlohmann/json.hpp>
 
 #include "headless.hpp"
+#include "image_compare.hpp"
 #include "scene_gen.hpp"
 #include "tessera/core/clock.hpp"
 #include "tessera/gl/loader.hpp"
@@ -374,7 +375,7 @@ bool glMessagesFailed(tools::Headless& headless, const std::string& label) {
 int checkRebuilds(tools::Headless& headless, const Options& o, const Logger& logger) {
     std::printf("device: %s | %s\nscene: %s at %dx%d, %d renderers one after another, %d frames each\n", headless.device.renderer.c_str(),
                 headless.device.version.c_str(), o.scene.c_str(), o.width, o.height, o.rebuilds + 1, o.warmup + 1);
-    std::vector<std::uint8_t> first;
+    asset::ImageData first;
     std::string firstLights;
     int failures = 0;
     for (int i = 0; i <= o.rebuilds; ++i) {
@@ -391,21 +392,15 @@ int checkRebuilds(tools::Headless& headless, const Options& o, const Logger& log
         const std::string label = "renderer " + std::to_string(i + 1);
         failures += glMessagesFailed(headless, label) ? 1 : 0;
         if (i == 0) {
-            first = image.bytes;
+            first = image;
             firstLights = lights;
             std::printf("  %s: %s\n", label.c_str(), lights.c_str());
             continue;
         }
-        std::size_t differing = 0;
-        int worst = 0;
-        for (std::size_t b = 0; b < std::min(first.size(), image.bytes.size()); ++b) {
-            const int d = std::abs(static_cast<int>(first[b]) - static_cast<int>(image.bytes[b]));
-            differing += d > 0 ? 1 : 0;
-            worst = std::max(worst, d);
-        }
-        const bool same = first.size() == image.bytes.size() && differing == 0 && lights == firstLights;
+        const tools::CompareResult c = tools::compareImages(first, image, 0);  // tolerance 0: bit for bit
+        const bool same = c.passes(1.0) && lights == firstLights;
         std::printf("  %s: %s", label.c_str(), same ? "bit-identical to renderer 1" : "DIFFERS from renderer 1");
-        if (differing > 0) std::printf(" (%zu of %zu bytes, by up to %d)", differing, first.size(), worst);
+        if (!c.passes(1.0)) std::printf(" (%s)", c.str().c_str());
         if (lights != firstLights) std::printf("; lights: %s", lights.c_str());
         std::printf("\n");
         failures += same ? 0 : 1;

@@ -109,8 +109,8 @@ void Renderer::loadModel(std::size_t objectIndex, Diagnostics& d) {
             r.material = material;
             const bool blend = materialIndex >= 0 && model.pbrMaterials[static_cast<std::size_t>(materialIndex)].alphaMode == asset::AlphaMode::Blend;
             r.queue = blend ? describe::Queue::Transparent : o.queue;
-            r.castShadows = o.castShadows && !blend;
             r.neverCasts = blend;
+            r.castShadows = o.castShadows && !r.neverCasts;
             r.animated = instance.animation >= 0 || material->effect().desc().animated;
             r.slot = static_cast<int>(mObjects.size());
             r.instance = instanceIndex;

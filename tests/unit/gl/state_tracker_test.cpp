@@ -37,15 +37,21 @@ struct FakeGl {
         return name;
     }
     void destroy(std::string_view kind, GLuint name) { live[kind].erase(name); }
+    void createMany(std::string_view kind, GLsizei n, GLuint* out) {
+        for (GLsizei i = 0; i < n; ++i) out[i] = create(kind);
+    }
+    // A bind that reached GL.
+    void bind(GLuint& point, GLuint name) {
+        ++calls;
+        point = name;
+    }
     // GL 4.5 core, 5.1.2: a deleted object is unbound from every binding point of the current context.
     static void unbind(std::span<GLuint> points, GLuint name) { std::replace(points.begin(), points.end(), name, GLuint{0}); }
 };
 
 FakeGl* fake = nullptr;
 
-void GLAD_API_PTR createBuffers(GLsizei n, GLuint* out) {
-    for (GLsizei i = 0; i < n; ++i) out[i] = fake->create("Buffer");
-}
+void GLAD_API_PTR createBuffers(GLsizei n, GLuint* out) { fake->createMany("Buffer", n, out); }
 void GLAD_API_PTR bufferStorage(GLuint, GLsizeiptr, const void*, GLbitfield) {}
 void GLAD_API_PTR deleteBuffers(GLsizei n, const GLuint* names) {
     for (GLsizei i = 0; i < n; ++i) {
@@ -55,23 +61,12 @@ void GLAD_API_PTR deleteBuffers(GLsizei n, const GLuint* names) {
         fake->destroy("Buffer", names[i]);
     }
 }
-void GLAD_API_PTR bindBufferRange(GLenum, GLuint index, GLuint buffer, GLintptr, GLsizeiptr) {
-    ++fake->calls;
-    fake->uniformBuffers.at(index) = buffer;
-}
-void GLAD_API_PTR bindBufferBase(GLenum, GLuint index, GLuint buffer) {
-    ++fake->calls;
-    fake->storageBuffers.at(index) = buffer;
-}
-void GLAD_API_PTR bindBuffer(GLenum, GLuint buffer) {
-    ++fake->calls;
-    fake->indirectBuffer = buffer;
-}
+void GLAD_API_PTR bindBufferRange(GLenum, GLuint index, GLuint buffer, GLintptr, GLsizeiptr) { fake->bind(fake->uniformBuffers.at(index), buffer); }
+void GLAD_API_PTR bindBufferBase(GLenum, GLuint index, GLuint buffer) { fake->bind(fake->storageBuffers.at(index), buffer); }
+void GLAD_API_PTR bindBuffer(GLenum, GLuint buffer) { fake->bind(fake->indirectBuffer, buffer); }
 void GLAD_API_PTR drawElementsIndirect(GLenum, GLenum, const void*) {}
 
-void GLAD_API_PTR createTextures(GLenum, GLsizei n, GLuint* out) {
-    for (GLsizei i = 0; i < n; ++i) out[i] = fake->create("Texture");
-}
+void GLAD_API_PTR createTextures(GLenum, GLsizei n, GLuint* out) { fake->createMany("Texture", n, out); }
 void GLAD_API_PTR textureStorage2D(GLuint, GLsizei, GLenum, GLsizei, GLsizei) {}
 void GLAD_API_PTR deleteTextures(GLsizei n, const GLuint* names) {
     for (GLsizei i = 0; i < n; ++i) {
@@ -80,56 +75,35 @@ void GLAD_API_PTR deleteTextures(GLsizei n, const GLuint* names) {
         fake->destroy("Texture", names[i]);
     }
 }
-void GLAD_API_PTR bindTextureUnit(GLuint unit, GLuint texture) {
-    ++fake->calls;
-    fake->textureUnits.at(unit) = texture;
-}
-void GLAD_API_PTR bindImageTexture(GLuint unit, GLuint texture, GLint, GLboolean, GLint, GLenum, GLenum) {
-    ++fake->calls;
-    fake->imageUnits.at(unit) = texture;
-}
+void GLAD_API_PTR bindTextureUnit(GLuint unit, GLuint texture) { fake->bind(fake->textureUnits.at(unit), texture); }
+void GLAD_API_PTR bindImageTexture(GLuint unit, GLuint texture, GLint, GLboolean, GLint, GLenum, GLenum) { fake->bind(fake->imageUnits.at(unit), texture); }
 
-void GLAD_API_PTR createSamplers(GLsizei n, GLuint* out) {
-    for (GLsizei i = 0; i < n; ++i) out[i] = fake->create("Sampler");
-}
+void GLAD_API_PTR createSamplers(GLsizei n, GLuint* out) { fake->createMany("Sampler", n, out); }
 void GLAD_API_PTR deleteSamplers(GLsizei n, const GLuint* names) {
     for (GLsizei i = 0; i < n; ++i) {
         FakeGl::unbind(fake->samplerUnits, names[i]);
         fake->destroy("Sampler", names[i]);
     }
 }
-void GLAD_API_PTR bindSampler(GLuint unit, GLuint sampler) {
-    ++fake->calls;
-    fake->samplerUnits.at(unit) = sampler;
-}
+void GLAD_API_PTR bindSampler(GLuint unit, GLuint sampler) { fake->bind(fake->samplerUnits.at(unit), sampler); }
 
-void GLAD_API_PTR createFramebuffers(GLsizei n, GLuint* out) {
-    for (GLsizei i = 0; i < n; ++i) out[i] = fake->create("Framebuffer");
-}
+void GLAD_API_PTR createFramebuffers(GLsizei n, GLuint* out) { fake->createMany("Framebuffer", n, out); }
 void GLAD_API_PTR deleteFramebuffers(GLsizei n, const GLuint* names) {
     for (GLsizei i = 0; i < n; ++i) {
         if (fake->framebuffer == names[i]) fake->framebuffer = 0;  // reverts to the default framebuffer
         fake->destroy("Framebuffer", names[i]);
     }
 }
-void GLAD_API_PTR bindFramebuffer(GLenum, GLuint framebuffer) {
-    ++fake->calls;
-    fake->framebuffer = framebuffer;
-}
+void GLAD_API_PTR bindFramebuffer(GLenum, GLuint framebuffer) { fake->bind(fake->framebuffer, framebuffer); }
 
-void GLAD_API_PTR createVertexArrays(GLsizei n, GLuint* out) {
-    for (GLsizei i = 0; i < n; ++i) out[i] = fake->create("VertexArray");
-}
+void GLAD_API_PTR createVertexArrays(GLsizei n, GLuint* out) { fake->createMany("VertexArray", n, out); }
 void GLAD_API_PTR deleteVertexArrays(GLsizei n, const GLuint* names) {
     for (GLsizei i = 0; i < n; ++i) {
         if (fake->vertexArray == names[i]) fake->vertexArray = 0;
         fake->destroy("VertexArray", names[i]);
     }
 }
-void GLAD_API_PTR bindVertexArray(GLuint vertexArray) {
-    ++fake->calls;
-    fake->vertexArray = vertexArray;
-}
+void GLAD_API_PTR bindVertexArray(GLuint vertexArray) { fake->bind(fake->vertexArray, vertexArray); }
 
 class StateTrackerNames : public ::testing::Test {
 protected:
