@@ -117,7 +117,7 @@ void App::hotReload() {
 void App::updateCamera(double seconds) {
     render::Renderer* renderer = mReloader.renderer();
     if (!renderer) return;
-    if (!mCamera) mCamera = std::make_unique<CameraController>(renderer->scene().camera);
+    if (!mCamera) mCamera = std::make_unique<CameraController>(renderer->scene().desc().camera);
     platform::InputState input = mWindow.input();
     // A drag that starts over a panel belongs to the panel; one that starts over the scene keeps looking
     // even when the cursor crosses a panel.
@@ -128,9 +128,9 @@ void App::updateCamera(double seconds) {
     if (mUi.wantsMouse() && !mLooking) input.scroll = 0.0;
     if (mUi.wantsKeyboard()) input.down = {};
     mCamera->update(input, mLooking, seconds);
-    describe::Camera view = renderer->scene().camera;
+    describe::Camera view = renderer->scene().desc().camera;
     mCamera->apply(view);  // also onto a renderer that a reload just replaced
-    renderer->setCamera(view);
+    renderer->scene().setCamera(view);
 }
 
 gl::StateTracker& App::drawFrame(int width, int height, double time) {
@@ -176,7 +176,7 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
                 it = dropped.erase(it);
             }
         }
-        if (!dropped.empty()) (void)mSceneEditor.dropFiles(dropped, renderer->scene().camera);
+        if (!dropped.empty()) (void)mSceneEditor.dropFiles(dropped, renderer->scene().desc().camera);
     }
     if (renderer) {
         // A click on the view picks what is under it (answered a frame or two later, without a stall).
@@ -193,14 +193,14 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
     mClickPending = false;
     if (renderer && !mOptions.select.empty() && !mSelectionApplied) {
         mSelectionApplied = true;
-        const auto& objects = renderer->scene().objects;
+        const auto& objects = renderer->scene().desc().objects;
         for (std::size_t i = 0; i < objects.size(); ++i)
             if (objects[i].name == mOptions.select) mSceneEditor.selectObject(i);
     }
     mUi.beginFrame();
     if (renderer && mShowPanels) {
         const float aspect = static_cast<float>(width) / static_cast<float>(std::max(1, height));
-        const describe::Camera& camera = renderer->scene().camera;
+        const describe::Camera& camera = renderer->scene().desc().camera;
         mSceneEditor.manipulate(camera.projection(aspect) * camera.view(), width, height);
     }
     if (mShowPanels || !renderer) mPanels.draw(mReloader, mCamera.get(), mStats, mView, width, height);
@@ -223,7 +223,7 @@ void App::quitPrompt() {
                         if (saved) mSceneEditor.history().markSaved(key);
                         ok = saved && ok;
                     }
-                if (render::Renderer* renderer = mReloader.renderer(); renderer && mSceneEditor.history().dirty(renderer->pipeline().path))
+                if (render::Renderer* renderer = mReloader.renderer(); renderer && mSceneEditor.history().dirty(renderer->frame().pipeline().path))
                     ok = !mPanels.savePipeline(*renderer, *library).hasErrors() && ok;
             }
             mQuitAsked = false;

@@ -31,7 +31,7 @@ std::string keyOf(const effect::Library& library, const effect::Material* materi
 // Materials the scene draws with, in object order, each once.
 std::vector<std::string> sceneMaterials(render::Renderer& renderer, const effect::Library& library) {
     std::vector<std::string> keys;
-    for (const render::RenderObject& o : renderer.objects()) {
+    for (const render::RenderObject& o : renderer.scene().objects()) {
         const std::string key = keyOf(library, o.material);
         if (!key.empty() && std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
     }
@@ -47,7 +47,7 @@ std::string displayName(const std::string& key, render::Renderer& renderer) {
         const std::string file = key.substr(0, at);
         const int index = std::atoi(key.substr(key.rfind(':') + 1).c_str());
         std::string name;
-        for (const render::ModelInstance& m : renderer.models())
+        for (const render::ModelInstance& m : renderer.scene().models())
             if (m.data && m.data->path == file && index >= 0 && static_cast<std::size_t>(index) < m.data->materials.size()) {
                 name = m.data->materials[static_cast<std::size_t>(index)].name;
                 break;
@@ -61,7 +61,7 @@ std::string displayName(const std::string& key, render::Renderer& renderer) {
     }
     if (const auto at = key.find('#'); at != std::string::npos) {
         const auto pass = static_cast<std::size_t>(std::atoi(key.substr(at + 1).c_str()));
-        const auto& passes = renderer.pipeline().passes;
+        const auto& passes = renderer.frame().pipeline().passes;
         if (pass < passes.size()) return "pass '" + passes[pass].name + "' of " + fileName(key.substr(0, at));
     }
     return ui::shortMaterialName(key);
@@ -83,7 +83,7 @@ void Panels::draw(render::HotReloader& reloader, CameraController* camera, const
         // The material panel follows the outliner's selection.
         if (const int selected = mSceneEditor.selectedObject(); selected != mFollowed) {
             mFollowed = selected;
-            for (const render::RenderObject& r : renderer->objects())
+            for (const render::RenderObject& r : renderer->scene().objects())
                 if (r.object == selected && r.debugView < 0) {
                     if (const std::string key = keyOf(*library, r.material); !key.empty()) mSelected = key;
                     break;
@@ -101,7 +101,7 @@ void Panels::outlinerWindow(render::Renderer& renderer, int height) {
     const float top = std::floor(static_cast<float>(height) * 0.45f);
     ImGui::SetNextWindowPos(ImVec2(kMargin, top + kMargin), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(mSideWidth, static_cast<float>(height) - top - 2.0f * kMargin), ImGuiCond_FirstUseEver);
-    if (ImGui::Begin("Outliner")) mSceneEditor.draw(renderer.scene().camera);
+    if (ImGui::Begin("Outliner")) mSceneEditor.draw(renderer.scene().desc().camera);
     ImGui::End();
 }
 
@@ -110,19 +110,19 @@ void Panels::sceneWindow(render::HotReloader& reloader, render::Renderer& render
     ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(mSideWidth, std::floor(static_cast<float>(height) * 0.45f) - kMargin), ImGuiCond_FirstUseEver);
     if (!ImGui::Begin("Scene")) return ImGui::End();
-    ImGui::TextDisabled("%s", renderer.scene().path.c_str());
+    ImGui::TextDisabled("%s", renderer.scene().desc().path.c_str());
     if (header("Frame")) {
         ImGui::Checkbox("wireframe", &view.wireframe);
         ImGui::SameLine();
         ImGui::Checkbox("vsync", &view.vsync);
         ImGui::SameLine();
         ImGui::Checkbox("GPU timers", &view.timing);
-        stats.draw(renderer.timings());
+        stats.draw(renderer.frame().timings());
         // What each pass drew of the scene's objects (culling and instancing at work).
         if (ImGui::BeginTable("objects", 6, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) {
             for (const char* column : {"pass", "wanted", "culled", "drawn", "draws", "triangles"}) ImGui::TableSetupColumn(column);
             ImGui::TableHeadersRow();
-            for (const auto& c : renderer.counters()) {
+            for (const auto& c : renderer.frame().counters()) {
                 ImGui::TableNextRow();
                 ImGui::TableNextColumn();
                 ImGui::TextUnformatted(c.pass.c_str());
@@ -137,8 +137,8 @@ void Panels::sceneWindow(render::HotReloader& reloader, render::Renderer& render
         }
         // How the lights were found (clustered or the reference loop) and who got a shadow map; the cluster
         // counters are a few frames old (read back without a stall).
-        bool clustered = renderer.clusteredLighting();
-        if (renderer.lightClusters().ready() && ImGui::Checkbox("clustered lighting", &clustered)) renderer.setClusteredLighting(clustered);
+        bool clustered = renderer.frame().clusteredLighting();
+        if (renderer.frame().lightClusters().ready() && ImGui::Checkbox("clustered lighting", &clustered)) renderer.frame().setClusteredLighting(clustered);
         ImGui::TextWrapped("%s", renderer.lightReport(false).str().c_str());
     }
     if (header("Camera")) {
@@ -146,7 +146,7 @@ void Panels::sceneWindow(render::HotReloader& reloader, render::Renderer& render
         ImGui::Text("position %.2f %.2f %.2f   yaw %.0f  pitch %.0f", p.x, p.y, p.z, camera.yawDegrees(), camera.pitchDegrees());
         float speed = camera.speed();
         if (ImGui::SliderFloat("speed m/s", &speed, 0.1f, 500.0f, "%.1f", ImGuiSliderFlags_Logarithmic)) camera.setSpeed(speed);
-        describe::Camera lens = renderer.scene().camera;
+        describe::Camera lens = renderer.scene().desc().camera;
         bool lensChanged = ImGui::SliderFloat("fov", &lens.fovDegrees, 10.0f, 120.0f, "%.0f deg");
         float focus = camera.focusDistance();
         if (ImGui::SliderFloat("focus m", &focus, 0.1f, 200.0f, "%.1f", ImGuiSliderFlags_Logarithmic)) camera.setFocusDistance(focus);
@@ -154,7 +154,7 @@ void Panels::sceneWindow(render::HotReloader& reloader, render::Renderer& render
             lensChanged = ImGui::SliderFloat("aperture f/", &lens.aperture, 0.5f, 22.0f, "%.1f", ImGuiSliderFlags_Logarithmic) || lensChanged;
             ImGui::TextDisabled("lens %.0f mm on a %.0f mm high sensor", lens.focalLengthMm(), lens.sensorHeight);
         }
-        if (lensChanged) renderer.setCamera(lens);
+        if (lensChanged) renderer.scene().setCamera(lens);
         ImGui::TextDisabled("right mouse: look   WASD/QE: move   Shift: fast   wheel: speed");
         ImGui::TextDisabled("Ctrl+Z / Ctrl+Shift+Z: undo / redo   Ctrl+S: save scene   F12: screenshot");
     }
@@ -184,18 +184,18 @@ std::vector<std::string> Panels::inspectWithUndo(render::HotReloader& reloader, 
 
 Diagnostics Panels::savePipeline(render::Renderer& renderer, effect::Library& library) {
     // What differs from the file now: its switches and the post passes' values.
-    const describe::PipelineDesc& pipeline = renderer.pipeline();
+    const describe::PipelineDesc& pipeline = renderer.frame().pipeline();
     editor::PipelineValues live;
     live.switches = pipeline.switches;
-    for (std::size_t i = 0; i < renderer.postMaterials().size() && i < pipeline.passes.size(); ++i)
-        if (const effect::Material* m = renderer.postMaterials()[i])
+    for (std::size_t i = 0; i < renderer.frame().postMaterials().size() && i < pipeline.passes.size(); ++i)
+        if (const effect::Material* m = renderer.frame().postMaterials()[i])
             for (const describe::ParameterDesc& p : m->effect().desc().parameters)
                 if (!describe::isTexture(p.type) && p.bind == describe::EngineBinding::None) live.post.push_back({i, p, m->value(p.name)});
     auto file = describe::loadPipeline(pipeline.path, library.roots());
     Diagnostics d = file ? editor::savePipeline(library.roots().resolve(pipeline.path), pipeline.path, editor::pipelineChanges(*file, live)) : file.diagnostics();
     if (!d.hasErrors()) {
         mSceneEditor.history().markSaved(pipeline.path);
-        for (effect::Material* m : renderer.postMaterials())
+        for (effect::Material* m : renderer.frame().postMaterials())
             if (m) mEdits.forget(keyOf(library, m));
     }
     return d;
@@ -203,15 +203,15 @@ Diagnostics Panels::savePipeline(render::Renderer& renderer, effect::Library& li
 
 void Panels::pipelineSection(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library, ViewSettings& view) {
     if (!header("Pipeline")) return;
-    const describe::PipelineDesc& pipeline = renderer.pipeline();
+    const describe::PipelineDesc& pipeline = renderer.frame().pipeline();
     const std::string document = pipeline.path;  // undo steps and "unsaved" of the pipeline file
     ImGui::TextDisabled("%s", pipeline.path.c_str());
     // The quality preset (a view setting: the file's own values are "high"; presets are not saved edits).
-    if (!pipeline.quality.empty() && ImGui::BeginCombo("quality", renderer.quality().c_str())) {
+    if (!pipeline.quality.empty() && ImGui::BeginCombo("quality", renderer.frame().quality().c_str())) {
         std::vector<std::string> names{"high"};
         for (const describe::QualityPreset& q : pipeline.quality) names.push_back(q.name);
         for (const std::string& n : names)
-            if (ImGui::Selectable(n.c_str(), n == renderer.quality())) {
+            if (ImGui::Selectable(n.c_str(), n == renderer.frame().quality())) {
                 const Diagnostics d = renderer.setQuality(n);
                 mMessageIsError = d.hasErrors();
                 mMessage = d.empty() ? "" : d.str();
@@ -224,7 +224,7 @@ void Panels::pipelineSection(render::HotReloader& reloader, render::Renderer& re
         if (ImGui::Checkbox(name.c_str(), &value)) {
             const std::string n = name;  // setSwitch may touch the list this loop reads
             auto set = [r = &reloader, n](const bool& v) {
-                if (render::Renderer* current = r->renderer()) current->setSwitch(n, v);
+                if (render::Renderer* current = r->renderer()) current->frame().setSwitch(n, v);
             };
             set(value);
             mSceneEditor.history().change<bool>(std::string(value ? "switch on " : "switch off ") + n, {}, !value, value, set, document);
@@ -234,8 +234,8 @@ void Panels::pipelineSection(render::HotReloader& reloader, render::Renderer& re
     }
     ImGui::NewLine();
     const auto& passes = pipeline.passes;
-    for (std::size_t i = 0; i < renderer.postMaterials().size() && i < passes.size(); ++i) {
-        effect::Material* material = renderer.postMaterials()[i];
+    for (std::size_t i = 0; i < renderer.frame().postMaterials().size() && i < passes.size(); ++i) {
+        effect::Material* material = renderer.frame().postMaterials()[i];
         if (!material) continue;
         ImGui::PushID(static_cast<int>(i));
         const std::string name = passes[i].name.empty() ? "post " + std::to_string(i) : passes[i].name;
@@ -318,13 +318,13 @@ void Panels::saveAsActions(const std::string& key, render::Renderer& renderer, e
         // The selected object takes the new material (one undo step); the original goes back to its file.
         const int selected = mSceneEditor.selectedObject();
         bool uses = false;
-        for (const render::RenderObject& r : renderer.objects())
+        for (const render::RenderObject& r : renderer.scene().objects())
             uses = uses || (r.object == selected && r.debugView < 0 && keyOf(library, r.material) == key);
         if (ui::MaterialEdits::saveable(key)) {
             mEdits.forget(key);
             if (!library.reloadMaterial(key).hasErrors()) mSceneEditor.history().markSaved(key);
         }
-        if (uses && selected >= 0 && !renderer.scene().objects[static_cast<std::size_t>(selected)].model) {
+        if (uses && selected >= 0 && !renderer.scene().desc().objects[static_cast<std::size_t>(selected)].model) {
             (void)mSceneEditor.setMaterial(static_cast<std::size_t>(selected), path);
             mSelected = path;
         }

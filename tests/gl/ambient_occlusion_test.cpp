@@ -96,7 +96,7 @@ TEST_F(AmbientOcclusion, CornerMatchesTheHemisphereIntegralAndFlatGroundStaysOpe
 TEST_F(AmbientOcclusion, ComputeAndFragmentFormsAgree) {
     const std::string scenePath = "tests/data/scenes/ao_corner.scene.yaml";
     const std::vector<float> fragment = renderTargetFloat(scenePath, "ao", 160, 90);
-    const std::vector<float> compute = renderTargetFloat(scenePath, "ao", 160, 90, [](render::Renderer& r) { r.pipeline().computeByDefault = true; });
+    const std::vector<float> compute = renderTargetFloat(scenePath, "ao", 160, 90, [](render::Renderer& r) { r.frame().setComputePost(true); });
     ASSERT_EQ(fragment.size(), compute.size());
     double worst = 0.0;
     for (std::size_t i = 0; i < fragment.size(); ++i) worst = std::max(worst, double(std::abs(fragment[i] - compute[i])));

@@ -58,7 +58,7 @@ protected:
         return mRenderer->readOutput();
     }
     glm::mat4 viewProjection() const {
-        const describe::Camera& c = mRenderer->scene().camera;
+        const describe::Camera& c = mRenderer->scene().desc().camera;
         return glm::perspective(glm::radians(c.fovDegrees), float(kWidth) / float(kHeight), 0.1f, 100.0f) * glm::lookAt(c.position, c.target, glm::vec3(0, 1, 0));
     }
     glm::vec2 toPixels(const glm::vec3& world) const {
@@ -100,15 +100,15 @@ TEST_F(DebugViews, WireframeLinesLieOnTheProjectedTriangleEdges) {
     load("{type: box, size: [1.4, 1.4, 1.4]}", "[10, 25, 0]");
     const asset::ImageData shaded = frame();
     const unsigned wire = render::debugViewBit(render::DebugView::Wireframe);
-    ASSERT_FALSE(mRenderer->setDebugViews(0, wire).hasErrors());
-    EXPECT_EQ(mRenderer->debugViews(0), wire);
+    ASSERT_FALSE(mRenderer->scene().setDebugViews(0, wire).hasErrors());
+    EXPECT_EQ(mRenderer->scene().debugViews(0), wire);
     const asset::ImageData lined = frame();
     writeArtifact(lined, "debug_views_wireframe");
     // The mesh on the CPU: the edges of the triangles that face the camera (the others are behind the box).
-    const describe::Object& o = mRenderer->scene().objects[0];
+    const describe::Object& o = mRenderer->scene().desc().objects[0];
     const asset::MeshData mesh = geometry::makeMesh(o.mesh);
     const glm::mat4 model = o.transform.matrix();
-    const glm::vec3 eye = mRenderer->scene().camera.position;
+    const glm::vec3 eye = mRenderer->scene().desc().camera.position;
     std::vector<Segment> edges;
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         glm::vec3 p[3];
@@ -129,22 +129,22 @@ TEST_F(DebugViews, WireframeLinesLieOnTheProjectedTriangleEdges) {
             if (!changedNear(shaded, lined, glm::mix(e.a, e.b, t))) ++missing;
     EXPECT_EQ(missing, 0);
     // Off again: the very frame without it.
-    ASSERT_FALSE(mRenderer->setDebugViews(0, 0).hasErrors());
-    EXPECT_EQ(mRenderer->debugViews(0), 0u);
+    ASSERT_FALSE(mRenderer->scene().setDebugViews(0, 0).hasErrors());
+    EXPECT_EQ(mRenderer->scene().debugViews(0), 0u);
     EXPECT_EQ(frame().bytes, shaded.bytes);
 }
 
 TEST_F(DebugViews, NormalLinesRunAlongTheProjectedNormalsAndTangents) {
     load("{type: sphere, radius: 0.8, segments: 12, rings: 6}", "[0, 0, 0]");
     const asset::ImageData shaded = frame();
-    ASSERT_FALSE(mRenderer->setDebugViews(0, render::debugViewBit(render::DebugView::Normals)).hasErrors());
+    ASSERT_FALSE(mRenderer->scene().setDebugViews(0, render::debugViewBit(render::DebugView::Normals)).hasErrors());
     const asset::ImageData lined = frame();
     writeArtifact(lined, "debug_views_normals");
-    const describe::Object& o = mRenderer->scene().objects[0];
+    const describe::Object& o = mRenderer->scene().desc().objects[0];
     const asset::MeshData mesh = geometry::makeMesh(o.mesh);
     const glm::mat4 model = o.transform.matrix();
     const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(model)));
-    const glm::vec3 eye = mRenderer->scene().camera.position;
+    const glm::vec3 eye = mRenderer->scene().desc().camera.position;
     const float length = 0.15f;  // the effect's default lineLength
     std::vector<Segment> lines;
     std::vector<glm::vec2> mustShow;
@@ -169,12 +169,12 @@ TEST_F(DebugViews, NormalLinesRunAlongTheProjectedNormalsAndTangents) {
 
 TEST_F(DebugViews, AViewNeitherCastsNorPicksAndGoesWithItsObject) {
     load("{type: box, size: [1.4, 1.4, 1.4]}", "[0, 30, 0]");
-    const std::size_t objects = mRenderer->objects().size();
+    const std::size_t objects = mRenderer->scene().objects().size();
     const unsigned both = render::debugViewBit(render::DebugView::Wireframe) | render::debugViewBit(render::DebugView::Normals);
-    ASSERT_FALSE(mRenderer->setDebugViews(0, both).hasErrors());
-    EXPECT_EQ(mRenderer->debugViews(0), both);
-    EXPECT_EQ(mRenderer->objects().size(), objects * 3);
-    for (const render::RenderObject& r : mRenderer->objects())
+    ASSERT_FALSE(mRenderer->scene().setDebugViews(0, both).hasErrors());
+    EXPECT_EQ(mRenderer->scene().debugViews(0), both);
+    EXPECT_EQ(mRenderer->scene().objects().size(), objects * 3);
+    for (const render::RenderObject& r : mRenderer->scene().objects())
         if (r.debugView >= 0) {
             EXPECT_FALSE(r.castShadows);
             EXPECT_EQ(r.queue, describe::Queue::Transparent);
@@ -184,10 +184,10 @@ TEST_F(DebugViews, AViewNeitherCastsNorPicksAndGoesWithItsObject) {
     // Picking the box's centre finds the box, and the overlays are not candidates.
     const glm::vec2 centre = toPixels(glm::vec3(0.0f));
     mRenderer->requestPick(static_cast<int>(centre.x), static_cast<int>(centre.y));
-    EXPECT_EQ(mRenderer->pickCandidates(), static_cast<int>(objects));
+    EXPECT_EQ(mRenderer->frame().pickCandidates(), static_cast<int>(objects));
     EXPECT_EQ(mRenderer->pickResult(true), 0);
-    mRenderer->removeObject(0);
-    EXPECT_TRUE(mRenderer->objects().empty()) << "the views leave with their object";
+    mRenderer->scene().removeObject(0);
+    EXPECT_TRUE(mRenderer->scene().objects().empty()) << "the views leave with their object";
     (void)frame();
 }
 
@@ -197,15 +197,15 @@ TEST_F(DebugViews, AHiddenObjectLeavesTheFrameAndItsShadowAsIfRemoved) {
     load("{type: box, size: [0.8, 0.8, 0.8]}", "[0, 30, 0]",
          "  - {name: floor, mesh: {type: box, size: [6.0, 0.1, 6.0]}, material: data/materials/white_plastic.material.yaml, transform: {position: [0, -0.45, 0]}}\n");
     const asset::ImageData shown = frame();
-    mRenderer->setHidden(0, true);
-    EXPECT_TRUE(mRenderer->hidden(0));
+    mRenderer->scene().setHidden(0, true);
+    EXPECT_TRUE(mRenderer->scene().hidden(0));
     const asset::ImageData hidden = frame();
     const glm::vec2 centre = toPixels(glm::vec3(0.0f));
     mRenderer->requestPick(static_cast<int>(centre.x), static_cast<int>(centre.y));
     EXPECT_EQ(mRenderer->pickResult(true), 1) << "the floor behind it, not the hidden box";
-    mRenderer->setHidden(0, false);
+    mRenderer->scene().setHidden(0, false);
     EXPECT_EQ(frame().bytes, shown.bytes) << "shown again: the very frame";
-    mRenderer->removeObject(0);
+    mRenderer->scene().removeObject(0);
     const asset::ImageData removed = frame();
     ASSERT_NE(shown.bytes, removed.bytes) << "the box must show in the frame for this test to mean anything";
     EXPECT_EQ(hidden.bytes, removed.bytes) << "hidden must look as removed, shadow included";

@@ -21,7 +21,7 @@ namespace {
 constexpr int kWidth = 160, kHeight = 90;
 
 const render::PassCounters* findCounters(const render::Renderer& r, const std::string& pass) {
-    for (const render::PassCounters& c : r.counters())
+    for (const render::PassCounters& c : r.frame().counters())
         if (c.pass == pass) return &c;
     return nullptr;
 }
@@ -152,7 +152,7 @@ TEST_F(Deferred, MatchesTheForwardPassWithShadowsEnvironmentAndSelfLitEffects) {
     const auto lit = [&](bool deferred) {
         return [&, deferred](render::Renderer& r) {
             ASSERT_FALSE(r.setQuality("medium").hasErrors());
-            r.pipeline().setSwitch("deferred", deferred);
+            r.frame().setSwitch("deferred", deferred);
             if (!deferred) return;
             r.render({kWidth, kHeight});
             const render::PassCounters* g = findCounters(r, "opaque (G-buffer)");
@@ -192,7 +192,7 @@ TEST_F(Deferred, AMultisampledFrameIsLitForwardAndTheLightingPassSkipped) {
     const auto sequence = [&](bool deferred) {
         return [&, deferred](render::Renderer& r) {
             ASSERT_FALSE(r.setQuality("medium").hasErrors());
-            r.pipeline().setSwitch("deferred", deferred);
+            r.frame().setSwitch("deferred", deferred);
             r.render({96, 54});
             if (deferred) gbufferFirst = findCounters(r, "opaque (G-buffer)") != nullptr;
             ASSERT_FALSE(r.setQuality("high").hasErrors());

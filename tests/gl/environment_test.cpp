@@ -117,7 +117,11 @@ TEST_F(Environment, PrefilteredLevelsMatchABruteForceIntegral) {
     // few samples or a wrong source level show as noise or blur around it.
     auto renderer = render::Renderer::create(library(), state(), "tests/data/scenes/env_hdr64.scene.yaml", logger());
     ASSERT_TRUE(renderer) << renderer.diagnostics().str();
-    render::EnvironmentLighting& env = (*renderer)->environment();
+    // Built here from the scene the renderer loaded (as its own was), so the control below can change its samples.
+    render::EnvironmentLighting env;
+    ASSERT_FALSE(env.prepare(library(), state(), false).hasErrors());
+    ASSERT_FALSE(env.update((*renderer)->scene().desc(), library(), state()).hasErrors());
+    EXPECT_EQ(readLevel(env.prefiltered(), 2).rgba, readLevel((*renderer)->scene().environment().prefiltered(), 2).rgba) << "built as the renderer built its own";
     ASSERT_TRUE(env.prefiltered());
     ASSERT_EQ(env.prefiltered().levels(), render::kEnvironmentLevels);
     const std::vector<SourceTexel> texels = sourceTexels(readLevel(env.source(), 0));
@@ -132,7 +136,7 @@ TEST_F(Environment, PrefilteredLevelsMatchABruteForceIntegral) {
     }
     // Control: a sixty-fourth of the samples (256 at roughness 1) must fail the same bound.
     env.settings.samples = 4;
-    ASSERT_FALSE(env.update((*renderer)->scene(), library(), state()).hasErrors());
+    ASSERT_FALSE(env.update((*renderer)->scene().desc(), library(), state()).hasErrors());
     const LevelError control = prefilterError(env, texels, 4, 1);
     std::printf("control, 256 samples at roughness 1: RMS relative error %.4f\n", control.rms);
     EXPECT_GT(control.rms, 0.02);
@@ -182,7 +186,7 @@ TEST_F(Environment, IrradianceOfAnAnalyticEnvironmentMatchesItsClosedForm) {
                          << "', size: 64}\n";
     auto renderer = render::Renderer::create(library(), state(), scene, logger());
     ASSERT_TRUE(renderer) << renderer.diagnostics().str();
-    const auto& sh = (*renderer)->environment().irradianceSh();
+    const auto& sh = (*renderer)->scene().environment().irradianceSh();
     double worst = 0.0;
     for (int i = 0; i < 200; ++i) {
         // Directions spread over the sphere (a spiral), poles and grazing ones included.
@@ -219,22 +223,22 @@ TEST_F(Environment, TheSkyFollowsItsSunAndIsRebuiltWhenTheSunMoves) {
     auto renderer = render::Renderer::create(library(), state(), "tests/data/scenes/env_sky.scene.yaml", logger());
     ASSERT_TRUE(renderer) << renderer.diagnostics().str();
     render::Renderer& r = **renderer;
-    const int builds = r.environment().builds();
-    const glm::dvec3 sun = -glm::dvec3(r.scene().lights[0].direction);
+    const int builds = r.scene().environment().builds();
+    const glm::dvec3 sun = -glm::dvec3(r.scene().desc().lights[0].direction);
     // Preetham's sky is brightest around the sun (the circumsolar term), within a texel or two of it.
-    EXPECT_LT(degreesBetween(brightestDirection(readLevel(r.environment().source(), 0)), sun), 6.0);
+    EXPECT_LT(degreesBetween(brightestDirection(readLevel(r.scene().environment().source(), 0)), sun), 6.0);
     // The zenith is darker than the horizon below the sun, and the sky is bluer overhead than there.
-    const CubeLevel level = readLevel(r.environment().source(), 0);
+    const CubeLevel level = readLevel(r.scene().environment().source(), 0);
     const glm::dvec3 zenith = level.texel(2, level.size / 2, level.size / 2);
     EXPECT_GT(zenith.z / zenith.x, 1.2) << "blue over red at the zenith";
     // Move the sun (as the inspector does): the next frame rebuilds the sky around the new direction.
     editLight(r, 0, [&](describe::Light& l) { l.direction = glm::vec3(0.5f, -0.5f, -0.70710678f); });
     r.render({64, 36});
-    EXPECT_EQ(r.environment().builds(), builds + 1);
-    EXPECT_LT(degreesBetween(brightestDirection(readLevel(r.environment().source(), 0)), -glm::dvec3(r.scene().lights[0].direction)), 6.0);
+    EXPECT_EQ(r.scene().environment().builds(), builds + 1);
+    EXPECT_LT(degreesBetween(brightestDirection(readLevel(r.scene().environment().source(), 0)), -glm::dvec3(r.scene().desc().lights[0].direction)), 6.0);
     // A frame with nothing changed builds nothing.
     r.render({64, 36});
-    EXPECT_EQ(r.environment().builds(), builds + 1);
+    EXPECT_EQ(r.scene().environment().builds(), builds + 1);
 }
 
 // Height fog (environment.fog, shaders/include/tessera/fog.glsl) against the extinction integrated numerically along
@@ -247,7 +251,7 @@ TEST_F(Environment, HeightFogMatchesTheExtinctionIntegratedAlongEachRay) {
     const std::string scene = "tests/data/scenes/fog.scene.yaml";
     const int w = 160, h = 90;
     const std::vector<float> fogged = renderTargetFloat(scene, "hdr", w, h);
-    const std::vector<float> clear = renderTargetFloat(scene, "hdr", w, h, [](render::Renderer& r) { r.pipeline().setSwitch("fog", false); }, 0.0f, true);
+    const std::vector<float> clear = renderTargetFloat(scene, "hdr", w, h, [](render::Renderer& r) { r.frame().setSwitch("fog", false); }, 0.0f, true);
     ASSERT_EQ(fogged.size(), std::size_t(w * h * 4));
     ASSERT_EQ(clear.size(), fogged.size());
     const glm::dvec3 eye(0.0, 3.0, 0.0), inscatter = glm::dvec3(0.6, 0.7, 0.9) * glm::dvec3(1.0, 0.9, 0.8);

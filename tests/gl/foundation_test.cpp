@@ -48,7 +48,7 @@ std::vector<float> readCubeFace(const gl::Texture& cubes, int layer, int size) {
 void checkSixFaces(render::Renderer& r) {
     const int size = 64;
     for (int face = 0; face < 6; ++face) {
-        const auto depth = readCubeFace(r.shadows().mapsCube(), face, size);
+        const auto depth = readCubeFace(r.scene().shadows().mapsCube(), face, size);
         // The box on this face's axis is centred in it: its near side is 2.5 units away, range 10.
         const float center = depth[static_cast<std::size_t>((size / 2) * size + size / 2)];
         const float corner = depth[0];
@@ -86,8 +86,8 @@ TEST_F(Foundation, LayeredGeometryStageFillsAllSixCubeFaces) {
     ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
     render::FrameSettings frame{160, 90};
     (*renderer)->render(frame);
-    ASSERT_EQ((*renderer)->shadows().slots().size(), 1u);
-    EXPECT_TRUE((*renderer)->shadows().slots()[0].cube);
+    ASSERT_EQ((*renderer)->scene().shadows().slots().size(), 1u);
+    EXPECT_TRUE((*renderer)->scene().shadows().slots()[0].cube);
     checkSixFaces(**renderer);
 }
 
@@ -98,7 +98,7 @@ TEST_F(Foundation, FirstSceneMatchesGolden) {
     expectMatchesGolden(image, "first");
     // Control: the sun turned by about 2 degrees moves shading and the sphere's shadow.
     expectRejectedByGolden(renderScene("data/scenes/first.scene.yaml", 320, 180, 0.0f,
-                                       [](render::Renderer& r) { editLight(r, 0, [&](describe::Light& l) { l.direction = glm::normalize(r.scene().lights[0].direction + glm::vec3(0.035f, 0.0f, 0.0f)); }); },
+                                       [](render::Renderer& r) { editLight(r, 0, [&](describe::Light& l) { l.direction = glm::normalize(r.scene().desc().lights[0].direction + glm::vec3(0.035f, 0.0f, 0.0f)); }); },
                                        true),
                            "first");
 }
@@ -106,7 +106,7 @@ TEST_F(Foundation, FirstSceneMatchesGolden) {
 TEST_F(Foundation, PerturbedFirstSceneFailsTheGoldenComparison) {
     // The comparison must be able to fail: move the sun a little and expect a mismatch.
     const asset::ImageData image = renderScene("data/scenes/first.scene.yaml", 320, 180, 0.0f, [](render::Renderer& r) {
-        editLight(r, 0, [&](describe::Light& l) { l.direction = glm::normalize(r.scene().lights[0].direction + glm::vec3(0.15f, 0.0f, 0.0f)); });
+        editLight(r, 0, [&](describe::Light& l) { l.direction = glm::normalize(r.scene().desc().lights[0].direction + glm::vec3(0.15f, 0.0f, 0.0f)); });
     });
     auto golden = asset::loadImage((fs::current_path() / "tests/golden/first.png").string(), 4);
     ASSERT_TRUE(golden.ok());

@@ -89,7 +89,7 @@ std::vector<float> GlTest::renderTargetFloat(const std::string& scene, const std
     render::FrameSettings frame{width, height, time};
     (*renderer)->render(frame);
     int w = 0, h = 0;
-    auto pixels = (*renderer)->readTargetFloat(target, w, h);
+    auto pixels = (*renderer)->frame().readTargetFloat(target, w, h);
     EXPECT_EQ(w, width);
     EXPECT_EQ(h, height);
     return pixels;

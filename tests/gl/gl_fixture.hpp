@@ -19,19 +19,24 @@ namespace tessera::testing {
 // Edits through the renderer's edit API (the scene description it exposes is read-only): a copy of light `index`,
 // the camera or the environment, changed by `edit`, then set.
 inline void editLight(render::Renderer& r, std::size_t index, const std::function<void(describe::Light&)>& edit) {
-    describe::Light light = r.scene().lights.at(index);
+    describe::Light light = r.scene().desc().lights.at(index);
     edit(light);
-    r.setLight(index, light);
+    r.scene().setLight(index, light);
 }
 inline void editCamera(render::Renderer& r, const std::function<void(describe::Camera&)>& edit) {
-    describe::Camera camera = r.scene().camera;
+    describe::Camera camera = r.scene().desc().camera;
     edit(camera);
-    r.setCamera(camera);
+    r.scene().setCamera(camera);
+}
+inline void editTransform(render::Renderer& r, std::size_t object, const std::function<void(describe::Transform&)>& edit) {
+    describe::Transform transform = r.scene().desc().objects.at(object).transform;
+    edit(transform);
+    r.scene().setTransform(object, transform);
 }
 inline void editEnvironment(render::Renderer& r, const std::function<void(describe::Environment&)>& edit) {
-    describe::Environment environment = r.scene().environment;
+    describe::Environment environment = r.scene().desc().environment;
     edit(environment);
-    r.setEnvironment(environment, r.scene().ambient);
+    r.scene().setEnvironment(environment, r.scene().desc().ambient);
 }
 
 class GlTest : public ::testing::Test {

@@ -285,7 +285,7 @@ TEST_F(Gltf, CamerasFrameWhatTheFileSays) {
         auto lib = freshLibrary();
         auto renderer = render::Renderer::create(*lib, state(), path, logger(), {}, camera);
         ASSERT_TRUE(renderer) << renderer.diagnostics().str();
-        (*renderer)->pipeline().setSwitch("bloom", false);  // its glow would widen the square
+        (*renderer)->frame().setSwitch("bloom", false);  // its glow would widen the square
         (*renderer)->render({w, h});
         const asset::ImageData image = (*renderer)->readOutput();
         writeArtifact(image, "gltf_camera_" + std::to_string(camera));
@@ -349,11 +349,11 @@ TEST_F(Gltf, AnimationMovesTheNodeTreeAndItsLight) {
     ASSERT_TRUE(renderer) << renderer.diagnostics().str();
     render::Renderer& r = **renderer;
     const render::RenderObject* globe = nullptr;
-    for (const render::RenderObject& o : r.objects())
+    for (const render::RenderObject& o : r.scene().objects())
         if (o.name == "asset/globe") globe = &o;
     ASSERT_NE(globe, nullptr);
     const describe::Light* light = nullptr;
-    for (const describe::Light& l : r.scene().lights)
+    for (const describe::Light& l : r.scene().desc().lights)
         if (l.name == "asset/globe light") light = &l;
     ASSERT_NE(light, nullptr) << "KHR_lights_punctual joins the scene's lights";
     EXPECT_EQ(light->type, describe::LightType::Point);
@@ -386,7 +386,7 @@ TEST_F(Gltf, SceneRetunesMaterialsByName) {
     auto renderer = render::Renderer::create(*lib, state(), retuned, logger());
     ASSERT_TRUE(renderer) << renderer.diagnostics().str();
     bool sawIron = false, sawGlow = false;
-    for (const render::RenderObject& o : (*renderer)->objects()) {
+    for (const render::RenderObject& o : (*renderer)->scene().objects()) {
         if (o.name == "asset/post") {
             sawIron = true;
             EXPECT_EQ(o.material->value("baseColorFactor"), (std::vector<float>{0.1f, 0.8f, 0.1f, 1.0f}));
@@ -436,7 +436,7 @@ TEST_F(Gltf, HotReloadOfTheModelItsBufferAndItsTexture) {
         (void)reloader.apply(changes);
     };
     auto ironColour = [&] {
-        for (const render::RenderObject& o : reloader.renderer()->objects())
+        for (const render::RenderObject& o : reloader.renderer()->scene().objects())
             if (o.name == "lantern/post") return o.material->value("baseColorFactor");
         return std::vector<float>{};
     };
@@ -455,7 +455,7 @@ TEST_F(Gltf, HotReloadOfTheModelItsBufferAndItsTexture) {
     const int w = 64, h = 48;
     reloader.renderer()->render({w, h});
     int rw = 0, rh = 0;
-    const std::vector<float> before = reloader.renderer()->readTargetFloat("hdr", rw, rh);
+    const std::vector<float> before = reloader.renderer()->frame().readTargetFloat("hdr", rw, rh);
     asset::ImageData red = asset::ImageData::allocate(8, 8, 3, asset::PixelType::U8);
     for (int y = 0; y < 8; ++y)
         for (int x = 0; x < 8; ++x) red.setSample(x, y, 0, 1.0f);
@@ -463,7 +463,7 @@ TEST_F(Gltf, HotReloadOfTheModelItsBufferAndItsTexture) {
     fs::rename(dir / "CesiumLogoFlat.png.tmp", dir / "CesiumLogoFlat.png");
     apply();
     reloader.renderer()->render({w, h});
-    const std::vector<float> after = reloader.renderer()->readTargetFloat("hdr", rw, rh);
+    const std::vector<float> after = reloader.renderer()->frame().readTargetFloat("hdr", rw, rh);
     ASSERT_EQ(after.size(), before.size());
     const std::size_t centre = std::size_t((h / 2 * w + w / 2) * 4);
     EXPECT_GT(after[centre], 0.05f);
@@ -494,7 +494,7 @@ TEST_F(Gltf, UnlitBlendAndDoubleSidedMaterials) {
     auto lib = freshLibrary();
     auto renderer = render::Renderer::create(*lib, state(), scenePath, logger());
     ASSERT_TRUE(renderer) << renderer.diagnostics().str();
-    for (const render::RenderObject& o : (*renderer)->objects()) {
+    for (const render::RenderObject& o : (*renderer)->scene().objects()) {
         if (o.name == "asset/post") {
             EXPECT_EQ(o.queue, describe::Queue::Transparent);
             EXPECT_FALSE(o.castShadows);
@@ -531,7 +531,7 @@ TEST_F(Gltf, UnlitBlendAndDoubleSidedMaterials) {
     auto masked = render::Renderer::create(*lib, state(), maskScene, logger());
     ASSERT_TRUE(masked) << masked.diagnostics().str();
     int checked = 0;
-    for (const render::RenderObject& o : (*masked)->objects())
+    for (const render::RenderObject& o : (*masked)->scene().objects())
         if (o.name == "asset/post") {
             EXPECT_EQ(o.queue, describe::Queue::Opaque);
             const auto* forward = o.material->drawProgram(describe::PassKind::Forward);

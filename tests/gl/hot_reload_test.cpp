@@ -178,7 +178,7 @@ TEST_F(HotReload, AFragmentEditReusesTheProgramsItDidNotChange) {
     save("data/hot/hot.effect.yaml", shadowed);
     ASSERT_TRUE(reload());
     ASSERT_TRUE(mReloader->problems().empty()) << problems();
-    effect::Effect& effect = mReloader->renderer()->objects()[0].material->effect();
+    effect::Effect& effect = mReloader->renderer()->scene().objects()[0].material->effect();
     const std::size_t variants = effect.compiledVariantCount();
     ASSERT_EQ(variants, 2u) << "forward and the 2D shadow variant";
     EXPECT_EQ(effect.reusedProgramCount(), 1u) << "the descriptor changed the passes, not the forward program's sources or state";
@@ -205,7 +205,7 @@ TEST_F(HotReload, AFragmentEditReusesTheProgramsItDidNotChange) {
 
 TEST_F(HotReload, IncludeConstantChangeShowsInTheNextFrame) {
     EXPECT_EQ(centre(), (Rgb{255, 255, 255}));
-    effect::Material* material = mReloader->renderer()->objects()[0].material;
+    effect::Material* material = mReloader->renderer()->scene().objects()[0].material;
     save("shaders/hot/common.glsl", common("0.0, 0.0, 1.0"));
     ASSERT_TRUE(reload()) << "the watcher reported nothing";
     EXPECT_EQ(centre(), (Rgb{0, 0, 255}));
@@ -213,7 +213,7 @@ TEST_F(HotReload, IncludeConstantChangeShowsInTheNextFrame) {
     ASSERT_FALSE(mReloader->history().empty());
     EXPECT_EQ(mReloader->history().back().what, "effect data/hot/hot.effect.yaml");
     // Rebuilt in place: the render object's material is the same object, and no wholesale rebuild happened.
-    EXPECT_EQ(mReloader->renderer()->objects()[0].material, material);
+    EXPECT_EQ(mReloader->renderer()->scene().objects()[0].material, material);
     EXPECT_EQ(mReloader->generation(), 1u);
 }
 
@@ -279,11 +279,11 @@ TEST_F(HotReload, TextureChangesInPlaceAndADeletedOneShowsTheFallback) {
 }
 
 TEST_F(HotReload, MaterialFileReloadsInPlace) {
-    effect::Material* material = mReloader->renderer()->objects()[0].material;
+    effect::Material* material = mReloader->renderer()->scene().objects()[0].material;
     save("data/hot/hot.material.yaml", "schema: material/1\neffect: data/hot/hot.effect.yaml\nparameters:\n  tint: [1, 0, 0]\n  tintMap: data/hot/tint.png\n");
     ASSERT_TRUE(reload());
     EXPECT_EQ(centre(), (Rgb{255, 0, 0}));
-    EXPECT_EQ(mReloader->renderer()->objects()[0].material, material);
+    EXPECT_EQ(mReloader->renderer()->scene().objects()[0].material, material);
     save("data/hot/hot.material.yaml", "schema: material/1\neffect: data/hot/hot.effect.yaml\nparameters:\n  tnt: [0, 1, 0]\n");
     ASSERT_TRUE(reload());
     EXPECT_EQ(centre(), (Rgb{255, 0, 0}));
@@ -315,11 +315,11 @@ TEST_F(HotReload, AnEditedEnvironmentImageRelightsTheScene) {
     ASSERT_TRUE(reload());
     ASSERT_NE(mReloader->renderer(), nullptr) << problems();
     const float uniform = render::irradianceShOfUniform(glm::vec3(1.0f))[0].x;
-    EXPECT_NEAR(mReloader->renderer()->environment().irradianceSh()[0].x, uniform, 0.01f * uniform) << problems();
+    EXPECT_NEAR(mReloader->renderer()->scene().environment().irradianceSh()[0].x, uniform, 0.01f * uniform) << problems();
     // Saving the image (not the scene) relights it: a quarter of the radiance, a quarter of the irradiance.
     writeHdr(0.25f);
     ASSERT_TRUE(reload());
-    EXPECT_NEAR(mReloader->renderer()->environment().irradianceSh()[0].x, 0.25f * uniform, 0.01f * uniform) << problems();
+    EXPECT_NEAR(mReloader->renderer()->scene().environment().irradianceSh()[0].x, 0.25f * uniform, 0.01f * uniform) << problems();
     EXPECT_NE(mReloader->history().back().what.find("sky.hdr changed"), std::string::npos) << mReloader->history().back().what;
 }
 
@@ -332,7 +332,7 @@ TEST_F(HotReload, SceneFileRebuildsTheRendererAndKeepsTheCamera) {
     EXPECT_EQ(mReloader->generation(), 2u);
     EXPECT_EQ(centre(), (Rgb{255, 255, 255}));
     EXPECT_EQ(mLastImage.bytes[0], 0) << "the corner is background now";
-    EXPECT_EQ(mReloader->renderer()->scene().camera.position, glm::vec3(1.0f, 2.0f, 3.0f));
+    EXPECT_EQ(mReloader->renderer()->scene().desc().camera.position, glm::vec3(1.0f, 2.0f, 3.0f));
 
     save("data/hot/hot.scene.yaml", "schema: scene/1\npipeline: data/hot/flat.pipeline.yaml\nobjects:\n  - name: quad\n    mesh: {type: bx}\n");
     ASSERT_TRUE(reload());
@@ -345,7 +345,7 @@ TEST_F(HotReload, SceneFileRebuildsTheRendererAndKeepsTheCamera) {
     ASSERT_TRUE(reload());
     EXPECT_EQ(mReloader->generation(), 3u);
     EXPECT_TRUE(mReloader->problems().empty()) << problems();
-    EXPECT_EQ(mReloader->renderer()->scene().camera.position, glm::vec3(1.0f, 2.0f, 3.0f));
+    EXPECT_EQ(mReloader->renderer()->scene().desc().camera.position, glm::vec3(1.0f, 2.0f, 3.0f));
 }
 
 // Live GL objects, counted by asking GL about every name up to a bound past the highest one in use (Mesa
@@ -409,7 +409,7 @@ TEST_F(HotReload, TwoHundredRapidMixedSavesNeitherCrashNorLeak) {
 TEST_F(HotReload, InspectorEditsSurviveReloadsAndSaveRewritesOnlyTheirValues) {
     const std::string key = "data/hot/hot.material.yaml";
     ui::MaterialEdits edits;
-    effect::Material* material = mReloader->renderer()->objects()[0].material;
+    effect::Material* material = mReloader->renderer()->scene().objects()[0].material;
     ASSERT_TRUE(material->set("tint", {1.0f, 0.0f, 1.0f}));
     edits.record(key, *material, {"tint"});
     ASSERT_EQ(centre(), (Rgb{255, 0, 255}));
@@ -485,7 +485,7 @@ TEST_F(HotReload, ADroppedTextureIsUsedUndoneAndSaved) {
 // to the material as it draws, and neither writes over a file.
 TEST_F(HotReload, SaveAsWritesAVariantOrACopyThatDrawsTheSame) {
     const std::string key = "data/hot/hot.material.yaml";
-    effect::Material* material = mReloader->renderer()->objects()[0].material;
+    effect::Material* material = mReloader->renderer()->scene().objects()[0].material;
     ASSERT_TRUE(material->set("tint", {0.0f, 1.0f, 1.0f}));
     effect::Library& library = *mReloader->library();
     Diagnostics d = ui::saveMaterialAs(library, key, "data/hot/cyan.material.yaml", true);

@@ -42,8 +42,8 @@ protected:
     std::vector<float> render(const std::string& scenePath, bool clustered, int width = kWidth, int height = kHeight,
                               const std::function<void(render::Renderer&)>& tweak = {}) {
         return renderTargetFloat(scenePath, "hdr", width, height, [&](render::Renderer& r) {
-            r.setClusteredLighting(clustered);
-            EXPECT_EQ(r.clusteredLighting(), clustered);
+            r.frame().setClusteredLighting(clustered);
+            EXPECT_EQ(r.frame().clusteredLighting(), clustered);
             if (tweak) tweak(r);
         });
     }
@@ -112,8 +112,8 @@ protected:
 TEST_F(LightClusters, EightLightsMatchTheReferenceLoop) {
     // The seed-style scene of eight mixed lights with shadows: both methods, the same frame within 1/255.
     const std::string scene = "tests/data/scenes/eight_lights.scene.yaml";
-    const asset::ImageData clustered = renderScene(scene, 160, 90, 0.0f, [](render::Renderer& r) { r.setClusteredLighting(true); });
-    const asset::ImageData reference = renderScene(scene, 160, 90, 0.0f, [](render::Renderer& r) { r.setClusteredLighting(false); }, true);
+    const asset::ImageData clustered = renderScene(scene, 160, 90, 0.0f, [](render::Renderer& r) { r.frame().setClusteredLighting(true); });
+    const asset::ImageData reference = renderScene(scene, 160, 90, 0.0f, [](render::Renderer& r) { r.frame().setClusteredLighting(false); }, true);
     ASSERT_EQ(clustered.bytes.size(), reference.bytes.size());
     int worst = 0, differing = 0;
     for (std::size_t i = 0; i < clustered.bytes.size(); ++i) {
@@ -145,7 +145,7 @@ TEST_F(LightClusters, TwoHundredFiftySixLightsMatchACpuSum) {
     }
     // Control: one light's range a little shorter must be found by the same comparison.
     const std::vector<float> perturbed = render(scene, true, kWidth, kHeight, [](render::Renderer& r) {
-        for (std::size_t i = 1; i < r.scene().lights.size(); i += 8) editLight(r, i, [&](describe::Light& l) { l.range *= 0.8f; });
+        for (std::size_t i = 1; i < r.scene().desc().lights.size(); i += 8) editLight(r, i, [&](describe::Light& l) { l.range *= 0.8f; });
     });
     EXPECT_GT(compareWithCpu(scene, perturbed, kWidth, kHeight).wrong, 20);
 }
@@ -179,11 +179,11 @@ TEST_F(LightClusters, OverflowIsCountedAndWarnedOnce) {
     auto renderer = render::Renderer::create(*lib, state(), scene, capture);
     ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
     render::Renderer& r = **renderer;
-    EXPECT_TRUE(r.clusteredLighting());
-    EXPECT_EQ(r.lightClusters().grid(), glm::ivec3(8, 4, 8));
+    EXPECT_TRUE(r.frame().clusteredLighting());
+    EXPECT_EQ(r.frame().lightClusters().grid(), glm::ivec3(8, 4, 8));
     render::FrameSettings frame{kWidth, kHeight};
     for (int i = 0; i < 5; ++i) r.render(frame);
-    const render::ClusterStats stats = r.lightClusters().stats(true);
+    const render::ClusterStats stats = r.lightReport(true).clusters;
     ASSERT_TRUE(stats.valid);
     EXPECT_EQ(stats.clusters, 8 * 4 * 8);
     EXPECT_EQ(stats.capacity, 4);
@@ -198,7 +198,7 @@ TEST_F(LightClusters, OverflowIsCountedAndWarnedOnce) {
     auto second = render::Renderer::create(*lib2, state(), writeFloorScene("lights_roomy", 256, roomy), capture);
     ASSERT_TRUE(second.ok()) << second.diagnostics().str();
     (*second)->render(frame);
-    const render::ClusterStats fine = (*second)->lightClusters().stats(true);
+    const render::ClusterStats fine = (*second)->lightReport(true).clusters;
     ASSERT_TRUE(fine.valid);
     EXPECT_EQ(fine.overflowing, 0);
     EXPECT_EQ(fine.maxInCluster, stats.maxInCluster);
@@ -217,13 +217,13 @@ TEST_F(LightClusters, ShadowBudgetGoesToTheLightsThatMatterMost) {
     auto renderer = render::Renderer::create(*lib, state(), scene, logger());
     ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
     render::Renderer& r = **renderer;
-    EXPECT_EQ(r.shadows().budget(), 5);
+    EXPECT_EQ(r.scene().shadows().budget(), 5);
     render::FrameSettings frame{kWidth, kHeight};
     r.render(frame);
-    std::vector<int> chosen = r.shadows().shadowedLights();
+    std::vector<int> chosen = r.scene().shadows().shadowedLights();
     ASSERT_EQ(chosen.size(), 5u);
     // The expected choice, from the documented rule.
-    const describe::SceneDesc& s = r.scene();
+    const describe::SceneDesc& s = r.scene().desc();
     const float aspect = float(kWidth) / float(kHeight);
     const glm::mat4 viewProjection = s.camera.projection(aspect) * s.camera.view();
     std::vector<std::pair<float, int>> ranked;
@@ -246,12 +246,12 @@ TEST_F(LightClusters, ShadowBudgetGoesToTheLightsThatMatterMost) {
     EXPECT_EQ(sortedChosen, sortedExpected);
     // Stable: the same lights keep the same slots next frame (their cached maps stay).
     r.render(frame);
-    EXPECT_EQ(r.shadows().shadowedLights(), chosen);
+    EXPECT_EQ(r.scene().shadows().shadowedLights(), chosen);
     // Moving the camera to the far end gives the budget to other lights.
     editCamera(r, [&](describe::Camera& c) { c.position = glm::vec3(0.0f, 1.0f, -44.0f); });
     editCamera(r, [&](describe::Camera& c) { c.target = glm::vec3(0.0f, 0.0f, -70.0f); });
     r.render(frame);
-    EXPECT_NE(r.shadows().shadowedLights(), chosen);
+    EXPECT_NE(r.scene().shadows().shadowedLights(), chosen);
 }
 
 TEST_F(LightClusters, OnlyChangedLightsAreUploaded) {
@@ -288,9 +288,9 @@ TEST_F(LightClusters, DepthPrepassGivesTheSameFrame) {
     // pre-pass: the same frame within 1/255, the pre-pass counted as its own pass.
     auto noPost = [](bool prepass) {
         return [prepass](render::Renderer& r) {
-            r.pipeline().setSwitch("bloom", false);
-            r.pipeline().setSwitch("dof", false);
-            r.pipeline().depthPrepass = prepass;
+            r.frame().setSwitch("bloom", false);
+            r.frame().setSwitch("dof", false);
+            r.frame().setDepthPrepass(prepass);
         };
     };
     const asset::ImageData plain = renderScene("data/scenes/temple.scene.yaml", 160, 90, 0.0f, noPost(false));
@@ -299,7 +299,7 @@ TEST_F(LightClusters, DepthPrepassGivesTheSameFrame) {
                                                [&](render::Renderer& r) {
                                                    noPost(true)(r);
                                                    r.render(render::FrameSettings{160, 90});
-                                                   for (const auto& c : r.counters()) counted = counted || (c.pass.find("depth pre-pass") != std::string::npos && c.drawn > 0);
+                                                   for (const auto& c : r.frame().counters()) counted = counted || (c.pass.find("depth pre-pass") != std::string::npos && c.drawn > 0);
                                                },
                                                true);
     EXPECT_TRUE(counted);

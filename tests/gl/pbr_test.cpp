@@ -45,7 +45,7 @@ TEST_F(Pbr, DfgTableMatchesQuadrature) {
     auto lib = freshLibrary();
     auto renderer = render::Renderer::create(*lib, state(), "tests/data/scenes/pbr_furnace.scene.yaml", logger());
     ASSERT_TRUE(renderer) << renderer.diagnostics().str();
-    const gl::Texture& table = (*renderer)->environment().dfgLut();
+    const gl::Texture& table = (*renderer)->scene().environment().dfgLut();
     ASSERT_TRUE(table);
     const int n = render::kDfgLutSize;
     std::vector<float> texels(static_cast<std::size_t>(n * n * 2));
@@ -83,7 +83,7 @@ TEST_F(Pbr, WhiteFurnaceReflectsWhatArrivesAtEveryRoughness) {
                 const auto pixels = renderTargetFloat(
                     scene, "hdr", w, h,
                     [&](render::Renderer& r) {
-                        effect::Material& m = *r.objects()[0].material;
+                        effect::Material& m = *r.scene().objects()[0].material;
                         ASSERT_TRUE(m.set("metallicFactor", {float(metallic)}));
                         ASSERT_TRUE(m.set("roughnessFactor", {float(roughness)}));
                     },
@@ -135,7 +135,7 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
         const auto hdr = renderTargetFloat(
             c.clearcoat > 0.0 ? "tests/data/scenes/pbr_quad_clearcoat.scene.yaml" : "tests/data/scenes/pbr_quad.scene.yaml", "hdr", w, h,
             [&](render::Renderer& r) {
-                effect::Material& m = *r.objects()[0].material;
+                effect::Material& m = *r.scene().objects()[0].material;
                 ASSERT_TRUE(m.set("baseColorFactor", {float(c.baseColor.x), float(c.baseColor.y), float(c.baseColor.z), 1.0f}));
                 ASSERT_TRUE(m.set("metallicFactor", {float(c.metallic)}));
                 ASSERT_TRUE(m.set("roughnessFactor", {float(c.roughness)}));
@@ -188,8 +188,8 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
 }
 
 void noPost(render::Renderer& r) {
-    r.pipeline().setSwitch("bloom", false);
-    r.pipeline().setSwitch("dof", false);
+    r.frame().setSwitch("bloom", false);
+    r.frame().setSwitch("dof", false);
 }
 
 class PbrGolden : public Pbr {
@@ -217,7 +217,7 @@ TEST_F(PbrGolden, MaterialRowUnderTheSkyMatchesGolden) {
     // hazier (turbidity 3 -> 3.3).
     expectGoldenWithControls("data/scenes/materials.scene.yaml", "materials",
                              {[](render::Renderer& r) {
-                                  for (render::RenderObject& o : r.objects()) {
+                                  for (const render::RenderObject& o : r.scene().objects()) {
                                       if (o.material->path() == "data/materials/pbr/gold_r40.material.yaml") {
                                           ASSERT_TRUE(o.material->set("roughnessFactor", {0.44f}));
                                       }

@@ -31,7 +31,7 @@ protected:
         const std::optional<int> picked = mRenderer->pickResult(true);
         if (!picked) return "<no answer>";
         if (*picked < 0) return "<nothing>";
-        return mRenderer->scene().objects[static_cast<std::size_t>(*picked)].name;
+        return mRenderer->scene().desc().objects[static_cast<std::size_t>(*picked)].name;
     }
     // The camera as the scene file gives it, built here with glm (not the engine's Camera).
     glm::mat4 viewProjection() const {
@@ -60,7 +60,7 @@ TEST_F(Picking, EachObjectsCentrePixelPicksThatObject) {
     editCamera(*mRenderer, [&](describe::Camera& c) { c.target = glm::vec3(0.0f, 1.2f, 50.0f); });
     mRenderer->render({kWidth, kHeight});
     EXPECT_EQ(pick(80, 45), "<nothing>");
-    EXPECT_EQ(mRenderer->pickCandidates(), 0);
+    EXPECT_EQ(mRenderer->frame().pickCandidates(), 0);
 }
 
 TEST_F(Picking, TheBallsPixelsMatchARayCastAtTheSphereSilhouetteIncluded) {

@@ -83,7 +83,7 @@ TEST_F(Post, FastBloomFalloffAndEnergyMatchTheReference) {
 TEST_F(Post, ComputeAndFragmentFormsGiveTheSameImage) {
     for (const char* scene : {"tests/data/scenes/bloom_fast.scene.yaml", "tests/data/scenes/bloom_reference.scene.yaml"}) {
         const Frame fragment = renderTarget(scene, "ldr", 320, 180);
-        const Frame compute = renderTarget(scene, "ldr", 320, 180, [](render::Renderer& r) { r.pipeline().computeByDefault = true; });
+        const Frame compute = renderTarget(scene, "ldr", 320, 180, [](render::Renderer& r) { r.frame().setComputePost(true); });
         ASSERT_EQ(fragment.pixels.size(), compute.pixels.size());
         double worst = 0.0;
         for (std::size_t i = 0; i < fragment.pixels.size(); ++i) worst = std::max(worst, double(std::abs(fragment.pixels[i] - compute.pixels[i])));
@@ -91,7 +91,7 @@ TEST_F(Post, ComputeAndFragmentFormsGiveTheSameImage) {
     }
     const asset::ImageData fragmentTemple = renderScene("data/scenes/temple.scene.yaml", 192, 108);
     const asset::ImageData computeTemple =
-        renderScene("data/scenes/temple.scene.yaml", 192, 108, 0.0f, [](render::Renderer& r) { r.pipeline().computeByDefault = true; });
+        renderScene("data/scenes/temple.scene.yaml", 192, 108, 0.0f, [](render::Renderer& r) { r.frame().setComputePost(true); });
     const tools::CompareResult r = tools::compareImages(fragmentTemple, computeTemple, 1);
     EXPECT_TRUE(r.passes(1.0)) << r.str();
 }
@@ -100,9 +100,9 @@ TEST_F(Post, ExtremeInputsStayFiniteThroughTheWholeChain) {
     for (const char* scene : {"tests/data/scenes/bloom_fast.scene.yaml", "tests/data/scenes/bloom_reference.scene.yaml"})
         for (const char* target : {"bright", "bloomed", "dof", "ldr"}) {
             const Frame f = renderTarget(scene, target, 320, 180, [](render::Renderer& r) {
-                r.pipeline().setSwitch("dof", true);
-                ASSERT_TRUE(r.postMaterials()[0]->set("mode", {1.0f}));
-                ASSERT_TRUE(r.postMaterials()[0]->set("brightValue", {60000.0f}));
+                r.frame().setSwitch("dof", true);
+                ASSERT_TRUE(r.frame().postMaterials()[0]->set("mode", {1.0f}));
+                ASSERT_TRUE(r.frame().postMaterials()[0]->set("brightValue", {60000.0f}));
             });
             ASSERT_FALSE(f.pixels.empty());
             int bad = 0;
@@ -127,11 +127,11 @@ double psnr(const std::vector<float>& a, const std::vector<float>& b, int w, int
 TEST_F(Post, DepthOfFieldKeepsTheFocusPlaneAndBlursTheOthers) {
     const int w = 320, h = 180;
     // Focus comes from the scene's camera (focus_distance 18, focus_range 8): the renderer sets it each frame.
-    auto focus = [](render::Renderer& r) { r.pipeline().setSwitch("bloom", false); };
+    auto focus = [](render::Renderer& r) { r.frame().setSwitch("bloom", false); };
     const Frame on = renderTarget("tests/data/scenes/dof_planes.scene.yaml", "ldr", w, h, focus);
     const Frame off = renderTarget("tests/data/scenes/dof_planes.scene.yaml", "ldr", w, h, [&](render::Renderer& r) {
         focus(r);
-        r.pipeline().setSwitch("dof", false);
+        r.frame().setSwitch("dof", false);
     });
     ASSERT_EQ(on.pixels.size(), off.pixels.size());
     // The focus plane covers x 68..155, y 58..122 of the view (top row first); keep a margin from its edges.

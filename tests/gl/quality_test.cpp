@@ -18,23 +18,23 @@ TEST_F(Quality, LowChangesWhatItSaysAndHighGivesTheVeryFrameBack) {
         return r.readOutput();
     };
     effect::Material* terrain = nullptr;
-    for (const render::RenderObject& o : r.objects())
+    for (const render::RenderObject& o : r.scene().objects())
         if (o.material->effect().path() == "data/effects/terrain.effect.yaml") terrain = o.material;
     ASSERT_NE(terrain, nullptr);
     ASSERT_EQ(terrain->value("tessEdgePixels"), std::vector<float>{12.0f});
     ASSERT_EQ(terrain->value("detail"), std::vector<float>{1.0f});
-    ASSERT_EQ(r.pipeline().target("hdr")->samples, 4);
-    ASSERT_TRUE(r.pipeline().switchOn("dof"));
-    ASSERT_TRUE(r.pipeline().switchOn("ao"));
+    ASSERT_EQ(r.frame().pipeline().target("hdr")->samples, 4);
+    ASSERT_TRUE(r.frame().pipeline().switchOn("dof"));
+    ASSERT_TRUE(r.frame().pipeline().switchOn("ao"));
     const asset::ImageData high = frame();
-    EXPECT_EQ(r.quality(), "high");
+    EXPECT_EQ(r.frame().quality(), "high");
 
     const Diagnostics d = r.setQuality("low");
     EXPECT_TRUE(d.empty()) << d.str();
-    EXPECT_EQ(r.quality(), "low");
-    EXPECT_FALSE(r.pipeline().switchOn("dof"));
-    EXPECT_FALSE(r.pipeline().switchOn("ao"));
-    EXPECT_EQ(r.pipeline().target("hdr")->samples, 1);
+    EXPECT_EQ(r.frame().quality(), "low");
+    EXPECT_FALSE(r.frame().pipeline().switchOn("dof"));
+    EXPECT_FALSE(r.frame().pipeline().switchOn("ao"));
+    EXPECT_EQ(r.frame().pipeline().target("hdr")->samples, 1);
     EXPECT_EQ(terrain->value("tessMode"), std::vector<float>{1.0f});
     EXPECT_EQ(terrain->value("tessEdgePixels"), std::vector<float>{16.0f});
     EXPECT_EQ(terrain->value("detail"), std::vector<float>{0.0f});
@@ -42,22 +42,22 @@ TEST_F(Quality, LowChangesWhatItSaysAndHighGivesTheVeryFrameBack) {
     EXPECT_NE(low.bytes, high.bytes);
 
     EXPECT_TRUE(r.setQuality("ultra").hasErrors());
-    EXPECT_EQ(r.quality(), "low") << "an unknown preset changes nothing";
+    EXPECT_EQ(r.frame().quality(), "low") << "an unknown preset changes nothing";
     EXPECT_EQ(frame().bytes, low.bytes);
 
     // medium: FXAA instead of MSAA, nothing else.
     EXPECT_TRUE(r.setQuality("medium").empty());
-    EXPECT_EQ(r.pipeline().target("hdr")->samples, 1);
-    EXPECT_TRUE(r.pipeline().switchOn("fxaa"));
-    EXPECT_TRUE(r.pipeline().switchOn("dof"));
-    EXPECT_TRUE(r.pipeline().switchOn("ao"));
+    EXPECT_EQ(r.frame().pipeline().target("hdr")->samples, 1);
+    EXPECT_TRUE(r.frame().pipeline().switchOn("fxaa"));
+    EXPECT_TRUE(r.frame().pipeline().switchOn("dof"));
+    EXPECT_TRUE(r.frame().pipeline().switchOn("ao"));
     EXPECT_EQ(terrain->value("detail"), std::vector<float>{1.0f});
     EXPECT_NE(frame().bytes, high.bytes);
 
     EXPECT_TRUE(r.setQuality("high").empty());
-    EXPECT_FALSE(r.pipeline().switchOn("fxaa"));
-    EXPECT_TRUE(r.pipeline().switchOn("dof"));
-    EXPECT_EQ(r.pipeline().target("hdr")->samples, 4);
+    EXPECT_FALSE(r.frame().pipeline().switchOn("fxaa"));
+    EXPECT_TRUE(r.frame().pipeline().switchOn("dof"));
+    EXPECT_EQ(r.frame().pipeline().target("hdr")->samples, 4);
     EXPECT_EQ(terrain->value("tessEdgePixels"), std::vector<float>{12.0f});
     EXPECT_EQ(terrain->value("detail"), std::vector<float>{1.0f});
     EXPECT_EQ(frame().bytes, high.bytes) << "high must be the files' own frame again";

@@ -38,14 +38,14 @@ protected:
     }
 
     static const render::PassCounters* counters(const render::Renderer& r, const std::string& pass) {
-        for (const auto& c : r.counters())
+        for (const auto& c : r.frame().counters())
             if (c.pass == pass) return &c;
         return nullptr;
     }
 
     static std::vector<float> hdr(render::Renderer& r) {
         int w = 0, h = 0;
-        return r.readTargetFloat("hdr", w, h);
+        return r.frame().readTargetFloat("hdr", w, h);
     }
 
     std::unique_ptr<effect::Library> mLibrary;
@@ -122,14 +122,14 @@ TEST_F(RenderWorld, AnObjectJustInsideTheFrustumIsDrawnAndOneJustOutsideIsNot) {
     EXPECT_GT(culled[right], 0.25f) << "the box just inside the frustum was not drawn";
 
     // Nothing visible was lost: with culling off both are drawn and the image is the same.
-    r->world().culling = false;
+    r->scene().setCulling(false);
     r->render({kWidth, kHeight});
     EXPECT_EQ(counters(*r, "opaque")->drawn, 2);
     EXPECT_EQ(culled, hdr(*r)) << "culling changed the image";
 
     // Moved 10 cm left, the outside box enters the view and is drawn.
-    r->world().culling = true;
-    r->objects()[1].model = glm::translate(glm::mat4(1.0f), glm::vec3(edge - 0.05f + 0.5f, 0.0f, 0.0f));
+    r->scene().setCulling(true);
+    r->scene().setTransform(1, describe::Transform{.position = glm::vec3(edge - 0.05f + 0.5f, 0.0f, 0.0f)});
     r->render({kWidth, kHeight});
     EXPECT_EQ(counters(*r, "opaque")->culled, 0);
 }
@@ -166,7 +166,7 @@ TEST_F(RenderWorld, CastersCulledFromTheCameraStillCastIntoTheShadowViewsThatSee
     EXPECT_GE(bulb->drawn, 2) << "the bulb's cube faces see floor and occluder";
 
     // Under the occluder (world (0, 0, -2)) only ambient and the bulb's light arrive: far darker than beside it.
-    const describe::Camera& c = r->scene().camera;
+    const describe::Camera& c = r->scene().desc().camera;
     const glm::mat4 viewProjection = c.projection(static_cast<float>(kWidth) / kHeight) * c.view();
     auto at = [&](const std::vector<float>& image, glm::vec3 world) {
         const glm::vec4 p = viewProjection * glm::vec4(world, 1.0f);
@@ -178,7 +178,7 @@ TEST_F(RenderWorld, CastersCulledFromTheCameraStillCastIntoTheShadowViewsThatSee
     EXPECT_LT(under, 0.5f * beside) << "under " << under << ", beside " << beside;
 
     // The control: without the occluder's shadow the same pixel is lit.
-    r->objects()[1].castShadows = false;
+    r->scene().setCastShadows(1, false);
     r->render({kWidth, kHeight});
     EXPECT_GT(at(hdr(*r), {0.0f, 0.0f, -2.0f}), 0.8f * beside);
 }
@@ -197,8 +197,8 @@ TEST_F(RenderWorld, InstancedBatchesDrawTheSameImageAsOneDrawPerObject) {
     EXPECT_GT(batched.drawn, 100);
     EXPECT_LT(batched.draws, 10) << "2 meshes x 3 materials (+ the ground) should make a handful of batches";
 
-    r->world().instancing = false;
-    r->shadows().invalidate();  // the shadow maps drawn one by one too
+    r->scene().setInstancing(false);
+    r->scene().invalidateShadows();  // the shadow maps drawn one by one too
     r->render({kWidth, kHeight});
     const render::PassCounters single = *counters(*r, "opaque");
     EXPECT_EQ(single.draws, single.drawn);
@@ -222,17 +222,17 @@ TEST_F(RenderWorld, GpuCullingDrawsExactlyWhatTheCpuPathDraws) {
     options.pipeline = "tests/data/pipelines/hdr.pipeline.yaml";
     auto r = load(writeScene("gpu_cull.scene.yaml", tools::generateScene(options)));
     ASSERT_TRUE(r);
-    ASSERT_TRUE(r->world().gpuCullingAvailable());
+    ASSERT_TRUE(r->scene().gpuCullingAvailable());
     r->render({kWidth, kHeight});
     const render::PassCounters cpu = *counters(*r, "opaque");
     const std::vector<float> cpuImage = hdr(*r);
     EXPECT_GT(cpu.culled, 100);
     EXPECT_GT(cpu.drawn, 100);
 
-    r->world().gpuCulling = true;
-    r->shadows().invalidate();  // the shadow views culled on the GPU too
+    ASSERT_TRUE(r->scene().setGpuCulling(true));
+    r->scene().invalidateShadows();  // the shadow views culled on the GPU too
     r->render({kWidth, kHeight});
-    r->world().resolveGpuCounters(r->counters());
+    (void)r->resolvedCounters();
     const render::PassCounters gpu = *counters(*r, "opaque");
     EXPECT_FALSE(gpu.gpuCommands.empty()) << "the opaque list went through the compute pass";
     EXPECT_EQ(gpu.candidates, cpu.candidates);
@@ -260,8 +260,8 @@ TEST_F(RenderWorld, LevelsOfDetailThinFarObjectsAndLeaveNearOnesWhole) {
     auto r = load(writeScene("lod.scene.yaml", tools::generateScene(options)));
     ASSERT_TRUE(r);
     const auto frame = [&](float pixels, long long& triangles) {
-        r->pipeline().lodPixelError = pixels;
-        r->shadows().invalidate();
+        r->frame().setLodPixelError(pixels);
+        r->scene().invalidateShadows();
         r->render({kWidth, kHeight});
         triangles = counters(*r, "opaque")->triangles;
         return hdr(*r);
@@ -273,19 +273,19 @@ TEST_F(RenderWorld, LevelsOfDetailThinFarObjectsAndLeaveNearOnesWhole) {
     EXPECT_LT(leveled * 10, whole * 8) << leveled << " of " << whole << " triangles";
     EXPECT_LT(coarse, leveled);
     // The nearest sphere whole, the farthest thinned (the render world's choice, seen from the camera).
-    const glm::vec3 eye = r->scene().camera.position;
+    const glm::vec3 eye = r->scene().desc().camera.position;
     const render::RenderObject *nearest = nullptr, *farthest = nullptr;
-    for (const render::RenderObject& o : r->objects()) {
+    for (const render::RenderObject& o : r->scene().objects()) {
         if (o.mesh->lods.size() < 2) continue;
         const float d = glm::length((o.worldBounds.min + o.worldBounds.max) * 0.5f - eye);
         if (!nearest || d < glm::length((nearest->worldBounds.min + nearest->worldBounds.max) * 0.5f - eye)) nearest = &o;
         if (!farthest || d > glm::length((farthest->worldBounds.min + farthest->worldBounds.max) * 0.5f - eye)) farthest = &o;
     }
     ASSERT_TRUE(nearest && farthest);
-    r->pipeline().lodPixelError = 1.0f;
+    r->frame().setLodPixelError(1.0f);
     r->render({kWidth, kHeight});
-    EXPECT_EQ(r->world().lodOf(*nearest, eye), 0);
-    EXPECT_GT(r->world().lodOf(*farthest, eye), 0);
+    EXPECT_EQ(r->scene().world().lodOf(*nearest, eye), 0);
+    EXPECT_GT(r->scene().world().lodOf(*farthest, eye), 0);
     const auto psnr = [](const std::vector<float>& a, const std::vector<float>& b) {
         double sum = 0.0;
         for (std::size_t i = 0; i < a.size(); ++i) {
@@ -311,16 +311,17 @@ TEST_F(RenderWorld, MovingOneObjectUploadsOneBlock) {
     auto r = load(writeScene("upload.scene.yaml", tools::generateScene(options)));
     ASSERT_TRUE(r);
     r->render({kWidth, kHeight});
-    EXPECT_EQ(r->world().bytesUploaded(), r->objects().size() * sizeof(render::ObjectBlock)) << "the first frame writes every block";
+    EXPECT_EQ(r->scene().world().bytesUploaded(), r->scene().objects().size() * sizeof(render::ObjectBlock)) << "the first frame writes every block";
     r->render({kWidth, kHeight});
-    EXPECT_EQ(r->world().bytesUploaded(), 0u) << "nothing moved";
+    EXPECT_EQ(r->scene().world().bytesUploaded(), 0u) << "nothing moved";
     const std::vector<float> before = hdr(*r);
 
-    render::RenderObject& moved = r->objects()[7];
+    const render::RenderObject& moved = r->scene().objects()[7];
+    ASSERT_EQ(moved.object, 7);
     const glm::vec3 oldCentre = (moved.worldBounds.min + moved.worldBounds.max) * 0.5f;
-    moved.model = glm::translate(moved.model, glm::vec3(0.0f, 0.8f, 0.0f));
+    editTransform(*r, 7, [](describe::Transform& t) { t.position.y += 0.8f; });
     r->render({kWidth, kHeight});
-    EXPECT_EQ(r->world().bytesUploaded(), sizeof(render::ObjectBlock)) << "one object moved: one block";
+    EXPECT_EQ(r->scene().world().bytesUploaded(), sizeof(render::ObjectBlock)) << "one object moved: one block";
     const glm::vec3 newCentre = (moved.worldBounds.min + moved.worldBounds.max) * 0.5f;
     EXPECT_NEAR(newCentre.y - oldCentre.y, 0.8f, 1e-4f) << "its bounds follow its transform";
     EXPECT_NE(before, hdr(*r)) << "the moved object shows where it went";

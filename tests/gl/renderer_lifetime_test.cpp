@@ -82,8 +82,8 @@ TEST_F(RendererLifetime, PointLightsWithoutASunDrawTheSameInEveryLaterRenderer) 
 TEST_F(RendererLifetime, AThousandLightsDrawTheSameInEveryLaterRenderer) {
     const std::string scene = writeFloorScene("lifetime_lights1024", 1024);
     expectEveryRebuildDrawsTheFirstFrame(scene, "lights1024", [](render::Renderer& r) {
-        r.setClusteredLighting(true);
-        EXPECT_TRUE(r.clusteredLighting());
+        r.frame().setClusteredLighting(true);
+        EXPECT_TRUE(r.frame().clusteredLighting());
     });
 }
 

@@ -68,7 +68,7 @@ protected:
         attach();
     }
     std::size_t objectIndex(const std::string& name) {
-        const auto& objects = mReloader->renderer()->scene().objects;
+        const auto& objects = mReloader->renderer()->scene().desc().objects;
         for (std::size_t i = 0; i < objects.size(); ++i)
             if (objects[i].name == name) return i;
         ADD_FAILURE() << "no object " << name;
@@ -84,7 +84,7 @@ protected:
 TEST_F(SceneEditorGl, UndoRedoAndSaveGiveBackTheSameFramesThroughAReload) {
     const asset::ImageData original = frame();
     const std::size_t ball = objectIndex("ball");
-    describe::Transform moved = mReloader->renderer()->scene().objects[ball].transform;
+    describe::Transform moved = mReloader->renderer()->scene().desc().objects[ball].transform;
     // A drag over several frames: one undo step.
     for (int step = 1; step <= 4; ++step) {
         moved.position.x -= 0.25f;
@@ -94,7 +94,7 @@ TEST_F(SceneEditorGl, UndoRedoAndSaveGiveBackTheSameFramesThroughAReload) {
     EXPECT_EQ(mEditor.history().size(), 1u);
     const asset::ImageData afterMove = frame();
     EXPECT_GT(differingPixels(original, afterMove), 200) << "the ball did not move in the frame";
-    describe::Light sun = mReloader->renderer()->scene().lights[0];
+    describe::Light sun = mReloader->renderer()->scene().desc().lights[0];
     sun.power *= 0.5f;
     mEditor.setLight(0, sun, false);
     const asset::ImageData afterLight = frame();
@@ -146,8 +146,8 @@ TEST_F(SceneEditorGl, UndoRedoAndSaveGiveBackTheSameFramesThroughAReload) {
 TEST_F(SceneEditorGl, GizmoDragsAreOneUndoStepEachAndSaveTheirAngles) {
     const std::size_t ball = objectIndex("ball");
     const asset::ImageData original = frame();
-    const describe::Transform before = mReloader->renderer()->scene().objects[ball].transform;
-    const describe::Camera& c = mReloader->renderer()->scene().camera;
+    const describe::Transform before = mReloader->renderer()->scene().desc().objects[ball].transform;
+    const describe::Camera& c = mReloader->renderer()->scene().desc().camera;
     const glm::mat4 vp = glm::perspective(glm::radians(c.fovDegrees), 16.0f / 9.0f, 0.1f, 100.0f) * glm::lookAt(c.position, c.target, glm::vec3(0, 1, 0));
     const ui::GizmoView view{vp, {1280.0f, 720.0f}};
     mEditor.selectObject(ball);
@@ -165,7 +165,7 @@ TEST_F(SceneEditorGl, GizmoDragsAreOneUndoStepEachAndSaveTheirAngles) {
     std::vector<glm::vec2> path;
     for (int i = 0; i <= 10; ++i) path.push_back(at(before.position + glm::vec3(length * (0.9f + 0.09f * static_cast<float>(i)), 0, 0)));
     dragPath(path);
-    const describe::Transform scaled = mReloader->renderer()->scene().objects[ball].transform;
+    const describe::Transform scaled = mReloader->renderer()->scene().desc().objects[ball].transform;
     // The ratio of the axis points under the cursor's whole pixels at the end and at the grab (about 2).
     const glm::vec3 x(1, 0, 0);
     const float ratio = *ui::axisParameterUnder(view, before.position, x, mousePixel(path.back())) / *ui::axisParameterUnder(view, before.position, x, mousePixel(path.front()));
@@ -185,7 +185,7 @@ TEST_F(SceneEditorGl, GizmoDragsAreOneUndoStepEachAndSaveTheirAngles) {
         path.push_back(at(before.position + (u * std::cos(a) + v * std::sin(a)) * radius));
     }
     dragPath(path);
-    const describe::Transform turned = mReloader->renderer()->scene().objects[ball].transform;
+    const describe::Transform turned = mReloader->renderer()->scene().desc().objects[ball].transform;
     EXPECT_EQ(mEditor.history().size(), 2u);
     const float swept = sweptAngle(view, before.position, {0, 1, 0}, path);
     EXPECT_NEAR(swept, 1.5707963f, 0.05f);
@@ -196,9 +196,9 @@ TEST_F(SceneEditorGl, GizmoDragsAreOneUndoStepEachAndSaveTheirAngles) {
     EXPECT_GT(differingPixels(wide, afterTurn), 100) << "the widened ball did not turn in the frame";
 
     ASSERT_TRUE(mEditor.undo());
-    EXPECT_EQ(mReloader->renderer()->scene().objects[ball].transform.rotationDegrees, scaled.rotationDegrees);
+    EXPECT_EQ(mReloader->renderer()->scene().desc().objects[ball].transform.rotationDegrees, scaled.rotationDegrees);
     ASSERT_TRUE(mEditor.undo());
-    const describe::Transform undone = mReloader->renderer()->scene().objects[ball].transform;
+    const describe::Transform undone = mReloader->renderer()->scene().desc().objects[ball].transform;
     EXPECT_EQ(undone.position, before.position);
     EXPECT_EQ(undone.rotationDegrees, before.rotationDegrees);
     EXPECT_EQ(undone.scale, before.scale);
@@ -215,7 +215,7 @@ TEST_F(SceneEditorGl, GizmoDragsAreOneUndoStepEachAndSaveTheirAngles) {
 // frame back, and the saved file reloads to the edited frame.
 TEST_F(SceneEditorGl, AmbientEditsUndoAndSaveExactly) {
     const asset::ImageData original = frame();
-    describe::Environment environment = mReloader->renderer()->scene().environment;
+    describe::Environment environment = mReloader->renderer()->scene().desc().environment;
     mEditor.setEnvironment(environment, glm::vec3(0.3f, 0.25f, 0.2f));
     const asset::ImageData brighter = frame();
     EXPECT_GT(differingPixels(original, brighter), 1000);
@@ -234,7 +234,7 @@ TEST_F(SceneEditorGl, AmbientEditsUndoAndSaveExactly) {
 // added; every step undoes to the frame before it, and the saved file reloads to the edited frame.
 TEST_F(SceneEditorGl, ObjectsAndLightsAddedAndDeletedUndoAndSaveExactly) {
     const asset::ImageData original = frame();
-    const std::size_t objects = mReloader->renderer()->scene().objects.size();
+    const std::size_t objects = mReloader->renderer()->scene().desc().objects.size();
     ASSERT_FALSE(mEditor.addObject(mEditor.newObject(describe::MeshKind::Box, {0.0f, 1.7f, 0.8f}, "data/materials/wood.material.yaml")).hasErrors());
     const asset::ImageData withBox = frame();
     EXPECT_GT(differingPixels(original, withBox), 100);
@@ -243,7 +243,7 @@ TEST_F(SceneEditorGl, ObjectsAndLightsAddedAndDeletedUndoAndSaveExactly) {
                      .hasErrors());
     const asset::ImageData withModel = frame();
     EXPECT_GT(differingPixels(withBox, withModel), 30);
-    EXPECT_EQ(mReloader->renderer()->scene().objects.size(), objects + 2);
+    EXPECT_EQ(mReloader->renderer()->scene().desc().objects.size(), objects + 2);
     mEditor.removeObject(objectIndex("rod"));
     const asset::ImageData withoutRod = frame();
     EXPECT_GT(differingPixels(withModel, withoutRod), 20);
@@ -284,12 +284,12 @@ TEST_F(SceneEditorGl, ObjectsAndLightsAddedAndDeletedUndoAndSaveExactly) {
 // Files dropped onto the window: a model inside the roots is added where the view looks (and named in the
 // scene as the project names it), one outside the roots and a file that is no model are refused and named.
 TEST_F(SceneEditorGl, DroppedModelsAreAddedAndOthersRefused) {
-    const std::size_t objects = mReloader->renderer()->scene().objects.size();
-    const describe::Camera view = mReloader->renderer()->scene().camera;
+    const std::size_t objects = mReloader->renderer()->scene().desc().objects.size();
+    const describe::Camera view = mReloader->renderer()->scene().desc().camera;
     const std::string inside = (fs::current_path() / "data/models/pastry.obj").string();
     const std::string outside = (fs::temp_directory_path() / "tessera_not_a_root" / "x.obj").string();
     EXPECT_EQ(mEditor.dropFiles({inside, outside, (mDir / "notes.txt").string()}, view), 1);
-    const auto& now = mReloader->renderer()->scene().objects;
+    const auto& now = mReloader->renderer()->scene().desc().objects;
     ASSERT_EQ(now.size(), objects + 1);
     EXPECT_EQ(now.back().mesh.kind, describe::MeshKind::Model);
     EXPECT_EQ(now.back().mesh.model, "data/models/pastry.obj");
@@ -301,7 +301,7 @@ TEST_F(SceneEditorGl, DroppedModelsAreAddedAndOthersRefused) {
     EXPECT_NE(message->first.find("notes.txt"), std::string::npos) << message->first;
     EXPECT_EQ(mEditor.history().size(), 1u) << "one step: the model that was added";
     ASSERT_TRUE(mEditor.undo());
-    EXPECT_EQ(mReloader->renderer()->scene().objects.size(), objects);
+    EXPECT_EQ(mReloader->renderer()->scene().desc().objects.size(), objects);
 }
 
 }  // namespace

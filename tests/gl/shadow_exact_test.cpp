@@ -60,7 +60,6 @@ protected:
         if (!renderer) return {};
         render::Renderer& r = **renderer;
         if (tweak) tweak(r);
-        r.shadows().configure(r.scene(), headless().device.viewportLayerArray);
         return compare(r, name, width, height);
     }
 
@@ -70,12 +69,12 @@ protected:
         render::FrameSettings settings{width, height};
         r.render(settings);
         int w = 0, h = 0;
-        const std::vector<float> hdr = r.readTargetFloat("hdr", w, h);
+        const std::vector<float> hdr = r.frame().readTargetFloat("hdr", w, h);
         EXPECT_EQ(w, width);
         EXPECT_EQ(h, height);
         if (hdr.empty()) return result;
 
-        const describe::SceneDesc& scene = r.scene();
+        const describe::SceneDesc& scene = r.scene().desc();
         const RayCaster caster(scene);
         EXPECT_TRUE(caster.ok()) << "exact-answer scenes are made of boxes";
         const std::vector<ReferencePixel> ref = referenceImage(caster, scene, width, height, kAlbedo);
@@ -251,19 +250,19 @@ TEST_F(ShadowExact, ASpotConeDraggedAcrossTheCubeMapLimitKeepsItsExactShadow) {
     auto expectShadowAt = [&](float outer, const std::string& how) {
         const std::string name = "spot_cone_" + how + "_" + std::to_string(outer);
         const ExactResult result = compare(r, name, 192, 192);
-        EXPECT_EQ(r.shadows().shadowedLights(), std::vector<int>{0}) << name << ": the spot has no shadow map";
+        EXPECT_EQ(r.scene().shadows().shadowedLights(), std::vector<int>{0}) << name << ": the spot has no shadow map";
         EXPECT_EQ(r.lightReport(false).shadowed, 1) << name;
         expectExact(result, 150, name);
     };
     // A cone this wide spreads the temple's 1024 texels over a frustum three times the width of its own 34 degrees:
     // the PCF penumbra of the 5 cm plate then reaches past the comparison's 2-pixel margin (1-3 lit pixels 3-8/255
     // dark at 94.6-99 degrees). Twice the texels keep this test about the layout.
-    describe::Light spot = r.scene().lights[0];
+    describe::Light spot = r.scene().desc().lights[0];
     spot.shadow.size = 2048;
     for (const float outer : {95.0f, 105.0f, 95.0f, 99.5f, 100.5f, 95.0f}) {
         spot.outerAngleDegrees = outer;
-        r.setLight(0, spot);
-        ASSERT_EQ(render::usesCubeMap(r.scene().lights[0]), outer > render::kMaxSpot2DAngle);
+        r.scene().setLight(0, spot);
+        ASSERT_EQ(render::usesCubeMap(r.scene().desc().lights[0]), outer > render::kMaxSpot2DAngle);
         expectShadowAt(outer, "api");
     }
 #if TESSERA_HAVE_UI
@@ -281,7 +280,7 @@ TEST_F(ShadowExact, ASpotConeDraggedAcrossTheCubeMapLimitKeepsItsExactShadow) {
             ImGui::SetNextWindowSize(ImVec2(600, 600));
             ImGui::Begin("light", nullptr, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize);
             sliderId = ImGui::GetID("outer angle");
-            describe::Light l = r.scene().lights[0];
+            describe::Light l = r.scene().desc().lights[0];
             if (ui::editLight(l, ui::convertedDepthBias(r, 0))) editor.setLight(0, l);
             hovered = GImGui->HoveredId == sliderId;  // this frame's (GetHoveredID falls back to the last frame's)
             ImGui::End();
@@ -304,7 +303,7 @@ TEST_F(ShadowExact, ASpotConeDraggedAcrossTheCubeMapLimitKeepsItsExactShadow) {
     auto drag = [&](float from, float step, const std::function<bool(float)>& done) {
         float x = from;
         panel({x, *sliderY}, true);
-        while (!done(r.scene().lights[0].outerAngleDegrees) && x >= left && x <= right) {
+        while (!done(r.scene().desc().lights[0].outerAngleDegrees) && x >= left && x <= right) {
             x += step;
             panel({x, *sliderY}, true);
         }
@@ -317,14 +316,14 @@ TEST_F(ShadowExact, ASpotConeDraggedAcrossTheCubeMapLimitKeepsItsExactShadow) {
         return a >= 105.0f;
     });
     EXPECT_TRUE(passed95) << "the drag went from a narrow cone through 95 degrees";
-    ASSERT_GE(r.scene().lights[0].outerAngleDegrees, 105.0f);
-    ASSERT_TRUE(render::usesCubeMap(r.scene().lights[0]));
-    expectShadowAt(r.scene().lights[0].outerAngleDegrees, "panel");
+    ASSERT_GE(r.scene().desc().lights[0].outerAngleDegrees, 105.0f);
+    ASSERT_TRUE(render::usesCubeMap(r.scene().desc().lights[0]));
+    expectShadowAt(r.scene().desc().lights[0].outerAngleDegrees, "panel");
     drag(end, -1.0f, [](float a) { return a <= 95.0f; });
-    ASSERT_LE(r.scene().lights[0].outerAngleDegrees, 95.0f);
-    ASSERT_GT(r.scene().lights[0].outerAngleDegrees, 90.0f);
-    ASSERT_FALSE(render::usesCubeMap(r.scene().lights[0]));
-    expectShadowAt(r.scene().lights[0].outerAngleDegrees, "panel");
+    ASSERT_LE(r.scene().desc().lights[0].outerAngleDegrees, 95.0f);
+    ASSERT_GT(r.scene().desc().lights[0].outerAngleDegrees, 90.0f);
+    ASSERT_FALSE(render::usesCubeMap(r.scene().desc().lights[0]));
+    expectShadowAt(r.scene().desc().lights[0].outerAngleDegrees, "panel");
 #endif
 }
 
@@ -337,7 +336,7 @@ TEST_F(ShadowExact, PointLightShadowsOnGrazingWallsMatchARayCastWithAndWithoutPc
             const std::string name = std::string("point_pcf") + std::to_string(pcf) + "_" + render::cubeMethodName(method);
             const ExactResult r = run("tests/data/scenes/shadow_exact/point_room.scene.yaml", name, 256, 256, [&](render::Renderer& renderer) {
                 editLight(renderer, 0, [&](describe::Light& l) { l.shadow.pcfRadius = pcf; });
-                renderer.shadows().setDefaultCubeMethod(method);
+                renderer.scene().setCubeMethod(method);
             });
             EXPECT_EQ(r.litWrong, 0) << name << ": lit wall pixels rendered darker or brighter than the ray cast";
             expectExact(r, 500, name);
@@ -384,7 +383,7 @@ TEST_F(ShadowExact, CascadesMoveInWholeTexelsAndStayCachedForAStillCamera) {
     render::FrameSettings settings{64, 64};
     r.render(settings);
     const render::ShadowSlot before = [&] {
-        const auto& s = r.shadows().slots()[0];
+        const auto& s = r.scene().shadows().slots()[0];
         render::ShadowSlot copy;
         copy.viewProjection = s.viewProjection;
         copy.cascades = s.cascades;
@@ -392,14 +391,14 @@ TEST_F(ShadowExact, CascadesMoveInWholeTexelsAndStayCachedForAStillCamera) {
         return copy;
     }();
     ASSERT_EQ(before.cascades, 3);
-    const int renders = r.shadows().slots()[0].renders;
+    const int renders = r.scene().shadows().slots()[0].renders;
     r.render(settings);
-    EXPECT_EQ(r.shadows().slots()[0].renders, renders) << "still camera: cascades cached";
+    EXPECT_EQ(r.scene().shadows().slots()[0].renders, renders) << "still camera: cascades cached";
     // Moved 1.4 m and turned: every cascade moves (several texels), always by whole texels.
     editCamera(r, [&](describe::Camera& c) { c.position += glm::vec3(1.37f, 0.0f, -0.71f); });
     editCamera(r, [&](describe::Camera& c) { c.target += glm::vec3(2.9f, 0.3f, -0.4f); });
     r.render(settings);
-    const auto& after = r.shadows().slots()[0];
+    const auto& after = r.scene().shadows().slots()[0];
     for (int c = 0; c < 3; ++c) {
         const glm::mat4& a = before.viewProjection[std::size_t(c)];
         const glm::mat4& b = after.viewProjection[std::size_t(c)];
@@ -419,19 +418,19 @@ TEST_F(ShadowExact, OldBiasKeyIsConvertedToMetres) {
     render::Renderer& r = **renderer;
     editLight(r, 0, [&](describe::Light& l) { l.shadow.legacyBias = 0.002f; });  // what `bias: 0.002` reads as
     r.render({32, 32});
-    EXPECT_NEAR(r.shadows().slots()[0].depthBias, 0.002f * 20.0f, 1e-6f) << "point light: bias * range (its far plane)";
+    EXPECT_NEAR(r.scene().shadows().slots()[0].depthBias, 0.002f * 20.0f, 1e-6f) << "point light: bias * range (its far plane)";
     // Directional: the old map was an ortho box of depth 4 r - 0.01 around the casters (r: half their diagonal).
     auto sun = render::Renderer::create(library(), state(), "tests/data/scenes/shadow_exact/directional.scene.yaml", logger());
     ASSERT_TRUE(sun.ok());
     editLight(*(*sun), 0, [&](describe::Light& l) { l.shadow.legacyBias = 0.001f; });
     (*sun)->render({32, 32});
     asset::Bounds b{glm::vec3(1e30f), glm::vec3(-1e30f)};
-    for (const render::RenderObject& o : (*sun)->objects()) {
+    for (const render::RenderObject& o : (*sun)->scene().objects()) {
         b.min = glm::min(b.min, o.worldBounds.min);
         b.max = glm::max(b.max, o.worldBounds.max);
     }
     const float radius = glm::length(b.max - b.min) * 0.5f;
-    EXPECT_NEAR((*sun)->shadows().slots()[0].depthBias, 0.001f * (4.0f * radius - 0.01f), 1e-5f);
+    EXPECT_NEAR((*sun)->scene().shadows().slots()[0].depthBias, 0.001f * (4.0f * radius - 0.01f), 1e-5f);
 }
 
 }  // namespace

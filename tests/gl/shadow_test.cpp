@@ -32,15 +32,14 @@ protected:
         if (!renderer) return {};
         render::Renderer& r = **renderer;
         editLight(r, 0, [&](describe::Light& l) { l.type = type; });
-        r.shadows().setDefaultCubeMethod(method);
-        r.shadows().configure(r.scene(), headless().device.viewportLayerArray);
+        r.scene().setCubeMethod(method);  // lays the maps out again
         Frame f;
         f.width = 160;
         f.height = 120;
         render::FrameSettings settings{f.width, f.height};
         r.render(settings);
-        f.hdr = r.readTargetFloat("hdr", f.width, f.height);
-        const describe::Camera& c = r.scene().camera;
+        f.hdr = r.frame().readTargetFloat("hdr", f.width, f.height);
+        const describe::Camera& c = r.scene().desc().camera;
         f.viewProjection = c.projection(160.0f / 120.0f) * c.view();
         return f;
     }
@@ -83,7 +82,7 @@ TEST_F(Shadows, StaticCachingRendersAMapOnlyWhenItsLightOrACasterChanges) {
     render::FrameSettings frame{64, 36};
     auto renders = [&] {
         int n = 0;
-        for (const auto& s : r.shadows().slots()) n += s.renders;
+        for (const auto& s : r.scene().shadows().slots()) n += s.renders;
         return n;
     };
     r.render(frame);
@@ -95,10 +94,10 @@ TEST_F(Shadows, StaticCachingRendersAMapOnlyWhenItsLightOrACasterChanges) {
     editLight(r, 1, [&](describe::Light& l) { l.position.x += 0.5f; });  // the lamp moves: only its map is re-rendered
     r.render(frame);
     EXPECT_EQ(renders(), first + 1);
-    r.objects()[1].model[3][1] += 0.25f;  // the ball moves: both maps see it
+    editTransform(r, 1, [](describe::Transform& t) { t.position.y += 0.25f; });  // the ball moves: both maps see it
     r.render(frame);
     EXPECT_EQ(renders(), first + 3);
-    r.shadows().setCaching(false);
+    r.scene().setShadowCaching(false);
     r.render(frame);
     EXPECT_EQ(renders(), first + 5);
 }
@@ -145,8 +144,8 @@ TEST_F(Shadows, DisplacedTessellatedCasterShadowsWhereItsGeometryIs) {
     render::FrameSettings settings{160, 160};
     (*renderer)->render(settings);
     int w = 0, h = 0;
-    const auto hdr = (*renderer)->readTargetFloat("hdr", w, h);
-    const describe::Camera& c = (*renderer)->scene().camera;
+    const auto hdr = (*renderer)->frame().readTargetFloat("hdr", w, h);
+    const describe::Camera& c = (*renderer)->scene().desc().camera;
     const glm::mat4 vp = c.projection(1.0f) * c.view();
     auto at = [&](glm::vec3 world) {
         const glm::vec4 p = vp * glm::vec4(world, 1.0f);
@@ -179,18 +178,18 @@ TEST_F(Shadows, EditingACastersAmplitudeReRendersItsShadow) {
     auto lit = [&](glm::vec3 world) {
         r.render(settings);
         int w = 0, h = 0;
-        const auto hdr = r.readTargetFloat("hdr", w, h);
-        const describe::Camera& c = r.scene().camera;
+        const auto hdr = r.frame().readTargetFloat("hdr", w, h);
+        const describe::Camera& c = r.scene().desc().camera;
         const glm::vec4 p = c.projection(1.0f) * c.view() * glm::vec4(world, 1.0f);
         const int x = int((p.x / p.w * 0.5f + 0.5f) * float(w)), y = int((0.5f - p.y / p.w * 0.5f) * float(h));
         return hdr[std::size_t((y * w + x) * 4)] > 0.3f;
     };
-    auto renders = [&] { return r.shadows().slots()[0].renders; };
+    auto renders = [&] { return r.scene().shadows().slots()[0].renders; };
     EXPECT_FALSE(lit({4.0f, 0.0f, 0.0f})) << "amplitude 2: the disc's shadow lands 2 m along +x";
     const int first = renders();
     EXPECT_FALSE(lit({4.0f, 0.0f, 0.0f}));
     EXPECT_EQ(renders(), first) << "nothing changed: cached";
-    effect::Material* caster = r.objects()[1].material;
+    effect::Material* caster = r.scene().objects()[1].material;
     ASSERT_TRUE(caster->set("amplitude", {1.0f}));
     EXPECT_TRUE(lit({4.0f, 0.0f, 0.0f})) << "amplitude 1: the shadow moved back to x < 3.5";
     EXPECT_EQ(renders(), first + 1);
@@ -226,13 +225,13 @@ TEST_F(Shadows, EditingTheIslandsAmplitudeReRendersTheSunsMap) {
     render::Renderer& r = **renderer;
     render::FrameSettings frame{64, 36};
     r.render(frame);
-    ASSERT_EQ(r.objects()[0].name, "island");
-    const auto& sun = r.shadows().slots()[0];
-    ASSERT_EQ(r.scene().lights[std::size_t(sun.lightIndex)].name, "sun");
+    ASSERT_EQ(r.scene().objects()[0].name, "island");
+    const auto& sun = r.scene().shadows().slots()[0];
+    ASSERT_EQ(r.scene().desc().lights[std::size_t(sun.lightIndex)].name, "sun");
     const int before = sun.renders;
     r.render(frame);
     EXPECT_EQ(sun.renders, before) << "nothing changed";
-    ASSERT_TRUE(r.objects()[0].material->set("amplitude", {5.0f}));
+    ASSERT_TRUE(r.scene().objects()[0].material->set("amplitude", {5.0f}));
     r.render(frame);
     EXPECT_EQ(sun.renders, before + 1) << "the island moved";
 }

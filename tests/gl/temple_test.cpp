@@ -39,7 +39,7 @@ TEST_F(Temple, MaterialMatchesCpuReference) {
     };
     for (const MaterialCase& c : cases) {
         const auto hdr = renderHdr("tests/data/scenes/material_quad.scene.yaml", w, h, [&](render::Renderer& r) {
-            effect::Material& m = *r.objects()[0].material;
+            effect::Material& m = *r.scene().objects()[0].material;
             ASSERT_TRUE(m.set("diffuseColor", {float(c.m.diffuse.x), float(c.m.diffuse.y), float(c.m.diffuse.z)}));
             ASSERT_TRUE(m.set("specularColor", {float(c.m.specular.x), float(c.m.specular.y), float(c.m.specular.z)}));
             ASSERT_TRUE(m.set("specularPower", {float(c.m.power)}));
@@ -121,8 +121,8 @@ TEST_F(Temple, EightMixedLightsRenderWithoutGlErrors) {
     ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
     render::FrameSettings frame{160, 90};
     (*renderer)->render(frame);
-    EXPECT_EQ((*renderer)->scene().lights.size(), 8u);
-    EXPECT_EQ((*renderer)->shadows().slots().size(), 7u);
+    EXPECT_EQ((*renderer)->scene().desc().lights.size(), 8u);
+    EXPECT_EQ((*renderer)->scene().shadows().slots().size(), 7u);
     const asset::ImageData image = (*renderer)->readOutput();
     writeArtifact(image, "eight_lights");
     // The fixture's TearDown fails the test on any GL error message.
@@ -145,8 +145,8 @@ TEST_F(Temple, ANinthLightLightsTheScene) {
 TEST_F(Temple, TempleMatchesGolden) {
     // The scene itself: bloom and depth of field have their own golden (post_test.cpp).
     const asset::ImageData image = renderScene("data/scenes/temple.scene.yaml", 320, 180, 0.0f, [](render::Renderer& r) {
-        r.pipeline().setSwitch("bloom", false);
-        r.pipeline().setSwitch("dof", false);
+        r.frame().setSwitch("bloom", false);
+        r.frame().setSwitch("dof", false);
     });
     writeArtifact(image, "temple");
     expectMatchesGolden(image, "temple");
@@ -154,8 +154,8 @@ TEST_F(Temple, TempleMatchesGolden) {
     // once MSAA smoothed the shadow edges, just under the 0.1% the golden allows).
     expectRejectedByGolden(renderScene("data/scenes/temple.scene.yaml", 320, 180, 0.0f,
                                        [](render::Renderer& r) {
-                                           r.pipeline().setSwitch("bloom", false);
-                                           r.pipeline().setSwitch("dof", false);
+                                           r.frame().setSwitch("bloom", false);
+                                           r.frame().setSwitch("dof", false);
                                            editLight(r, 1, [&](describe::Light& l) { l.position.y -= 0.15f; });
                                        },
                                        true),

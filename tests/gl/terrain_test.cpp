@@ -54,7 +54,7 @@ TEST_F(Terrain, NoCracksBetweenPatchesFromSeveralCameras) {
         for (int mode = 0; mode < 2; ++mode) {
             const asset::ImageData image = renderScene("tests/data/scenes/crack_terrain.scene.yaml", 320, 180, 0.0f, [&](render::Renderer& r) {
                 editCamera(r, [&](describe::Camera& c) { c.position = eye; });
-                ASSERT_TRUE(r.objects()[0].material->set("tessMode", {float(mode)}));
+                ASSERT_TRUE(r.scene().objects()[0].material->set("tessMode", {float(mode)}));
             });
             ASSERT_EQ(image.width, 320);
             const int cracks = countCracks(image);
@@ -75,7 +75,7 @@ TEST_F(Terrain, NoCracksInTheOceanOnAGrowingGrid) {
             const float time = 1.3f * float(view + mode);
             const asset::ImageData image = renderScene("tests/data/scenes/crack_ocean.scene.yaml", 320, 180, time, [&](render::Renderer& r) {
                 editCamera(r, [&](describe::Camera& c) { c.position = eye; });
-                ASSERT_TRUE(r.objects()[0].material->set("tessMode", {float(mode)}));
+                ASSERT_TRUE(r.scene().objects()[0].material->set("tessMode", {float(mode)}));
             });
             ASSERT_EQ(image.width, 320);
             int water = 0;
@@ -113,7 +113,7 @@ TEST_F(Terrain, SmoothingIsComputedOnceAndChangesTheSurface) {
     auto renderer = render::Renderer::create(*lib, state(), "tests/data/scenes/crack_terrain.scene.yaml", logger());
     ASSERT_TRUE(renderer.ok()) << renderer.diagnostics().str();
     render::FrameSettings frame{160, 90};
-    effect::Material& m = *(*renderer)->objects()[0].material;
+    effect::Material& m = *(*renderer)->scene().objects()[0].material;
     ASSERT_TRUE(m.set("smoothing", {0.0f}));
     (*renderer)->render(frame);
     const asset::ImageData rough = (*renderer)->readOutput();
@@ -139,7 +139,7 @@ std::vector<float> renderProbe(GlTest& test, effect::Library& lib, const std::st
     (*renderer)->render(frame);
     int rw = 0, rh = 0;
     (void)test;
-    return (*renderer)->readTargetFloat("hdr", rw, rh);
+    return (*renderer)->frame().readTargetFloat("hdr", rw, rh);
 }
 
 // `offWaves`: the second wave's direction zeroed and the count raised past the waves given (zero slots). Those
@@ -157,7 +157,7 @@ void compareGerstner(GlTest& test, bool offWaves, bool fade) {
     for (int view = 1; view <= 4; ++view) {
         auto lib = GlTestAccess::freshLibrary();
         views[view] = renderProbe(test, *lib, "tests/data/scenes/ocean_probe.scene.yaml", w, h, time, [&](render::Renderer& r) {
-            effect::Material& m = *r.objects()[0].material;
+            effect::Material& m = *r.scene().objects()[0].material;
             ASSERT_TRUE(m.set("debugView", {float(view)}));
             if (offWaves) {
                 std::vector<float> edited = m.value("waves");

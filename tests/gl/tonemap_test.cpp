@@ -115,7 +115,7 @@ TEST_F(Tonemap, DitherSpreadsAFlatValueWithoutShiftingIt) {
     // A radiance between two 8-bit steps: without dither every pixel rounds the same way (a band edge).
     const glm::dvec3 L(0.2071, 0.2071, 0.2071);
     editEnvironment(r, [&](describe::Environment& e) { e.color = glm::vec3(L); });
-    effect::Material* tonemap = r.postMaterials().back();
+    effect::Material* tonemap = r.frame().postMaterials().back();
     ASSERT_NE(tonemap, nullptr);
     ASSERT_TRUE(tonemap->set("dither", {1.0f}));
     r.render({64, 64});

@@ -81,10 +81,10 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
     if (startsWith(key, "scene.")) return true;  // used when the scene was generated
     if (key == "environment_size") {
         const int n = std::atoi(value.c_str());
-        if (n < 16 || n > 1024 || (n & (n - 1)) != 0 || !r.scene().environment.present) return false;
-        describe::Environment environment = r.scene().environment;
+        if (n < 16 || n > 1024 || (n & (n - 1)) != 0 || !r.scene().desc().environment.present) return false;
+        describe::Environment environment = r.scene().desc().environment;
         environment.size = n;
-        r.setEnvironment(environment, r.scene().ambient);
+        r.scene().setEnvironment(environment, r.scene().desc().ambient);
         return true;
     }
     if (key == "environment_rebuild") {
@@ -96,45 +96,51 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
         // Every object drawn with another material (per-pixel cost of one material against another).
         auto material = library.material(value);
         if (!material) return false;
-        for (auto& object : r.objects()) object.material = *material;
-        return true;
+        bool any = false;
+        for (std::size_t i = 0; i < r.scene().desc().objects.size(); ++i) {
+            // Objects whose tessellation the material does not fit keep theirs (said once each).
+            const Diagnostics d = r.scene().setMaterial(i, *material);
+            if (!d.empty()) std::fprintf(stderr, "%s", d.str().c_str());
+            any = any || !d.hasErrors();
+        }
+        return any;
     }
     if (key == "cube_method") {
         const auto method = enumFromName<render::CubeMethod>(value);
         if (!method) return false;
-        r.shadows().setDefaultCubeMethod(*method);
-        for (std::size_t i = 0; i < r.scene().lights.size(); ++i) {
-            describe::Light l = r.scene().lights[i];
+        r.scene().setCubeMethod(*method);
+        for (std::size_t i = 0; i < r.scene().desc().lights.size(); ++i) {
+            describe::Light l = r.scene().desc().lights[i];
             l.shadow.method = describe::CubeShadowMethod::Auto;
-            r.setLight(i, l);
+            r.scene().setLight(i, l);
         }
         return true;
     }
     if (key == "instancing" || key == "culling") {
         // The render world's reference paths: one draw per object, or nothing culled.
-        (key == "instancing" ? r.world().instancing : r.world().culling) = value == "on";
+        if (key == "instancing") r.scene().setInstancing(value == "on");
+        else r.scene().setCulling(value == "on");
         return value == "on" || value == "off";
     }
     if (key == "submission") {
         // Where the frustum test runs: cpu (draw lists culled before they are written) or gpu (a compute
         // pass writes each batch's indirect draw).
-        if (value == "gpu" && !r.world().gpuCullingAvailable()) {
-            std::fprintf(stderr, "%s", r.world().gpuCullingProblems().str().c_str());
+        if (!r.scene().setGpuCulling(value == "gpu")) {
+            std::fprintf(stderr, "%s", r.scene().gpuCullingProblems().str().c_str());
             return false;
         }
-        r.world().gpuCulling = value == "gpu";
         return value == "gpu" || value == "cpu";
     }
     if (key == "lighting") {
         // How lit pixels find their lights: clustered, or the seed's loop over every light (the reference).
-        if (value == "clustered" && !r.lightClusters().ready()) return false;
-        r.setClusteredLighting(value == "clustered");
+        if (value == "clustered" && !r.frame().lightClusters().ready()) return false;
+        r.frame().setClusteredLighting(value == "clustered");
         return value == "clustered" || value == "reference";
     }
     if (key == "clusters" || key == "cluster_capacity") {
         // clusters=XxYxZ (tiles across, down, depth slices); cluster_capacity=N.
-        glm::ivec3 grid = r.lightClusters().grid();
-        int capacity = r.lightClusters().capacity();
+        glm::ivec3 grid = r.frame().lightClusters().grid();
+        int capacity = r.frame().lightClusters().capacity();
         std::string list = value;
         std::replace(list.begin(), list.end(), 'x', ',');
         const std::vector<float> v = numbers(list);
@@ -146,27 +152,26 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
             if (v.size() != 1 || v[0] < 1.0f || v[0] > static_cast<float>(describe::kMaxClusterCapacity)) return false;
             capacity = static_cast<int>(v[0]);
         }
-        return r.setClusterGrid(grid, capacity);
+        return r.frame().setClusterGrid(grid, capacity);
     }
     if (key == "depth_prepass") {
-        r.pipeline().depthPrepass = value == "on";
+        r.frame().setDepthPrepass(value == "on");
         return value == "on" || value == "off";
     }
     if (key == "shadow_budget") {
         const int n = std::atoi(value.c_str());
         if (n < 0 || n > describe::kMaxShadowBudget) return false;
-        r.shadows().setBudget(n);
-        r.shadows().configure(r.scene(), r.shadows().viewportLayerSupported());
+        r.scene().setShadowBudget(n);
         return true;
     }
     if (key == "shadow_cache") {
-        r.shadows().setCaching(value == "on");
+        r.scene().setShadowCaching(value == "on");
         return value == "on" || value == "off";
     }
     if (key == "lights") {
         const auto n = static_cast<std::size_t>(std::atoi(value.c_str()));
-        if (n > r.scene().lights.size()) return false;
-        while (r.scene().lights.size() > n) r.removeLight(r.scene().lights.size() - 1);
+        if (n > r.scene().desc().lights.size()) return false;
+        while (r.scene().desc().lights.size() > n) r.scene().removeLight(r.scene().desc().lights.size() - 1);
         return true;
     }
     if (key == "shadow_cascades" || key == "shadow_pcf") {
@@ -174,11 +179,11 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
         const int n = std::atoi(value.c_str());
         if (key == "shadow_cascades" && (n < 1 || n > describe::kMaxCascades)) return false;
         if (key == "shadow_pcf" && (n < 0 || n > 4)) return false;
-        for (std::size_t i = 0; i < r.scene().lights.size(); ++i) {
-            describe::Light l = r.scene().lights[i];
+        for (std::size_t i = 0; i < r.scene().desc().lights.size(); ++i) {
+            describe::Light l = r.scene().desc().lights[i];
             if (key == "shadow_pcf") l.shadow.pcfRadius = n;
             else if (l.type == describe::LightType::Directional) l.shadow.cascades = n;
-            r.setLight(i, l);  // lays the maps out again for a new cascade count
+            r.scene().setLight(i, l);  // lays the maps out again for a new cascade count
         }
         return true;
     }
@@ -186,7 +191,7 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
         char* end = nullptr;
         const float v = std::strtof(value.c_str(), &end);
         if (value.empty() || *end != '\0' || !(v >= 0.0f && v <= 64.0f)) return false;
-        r.pipeline().lodPixelError = v;
+        r.frame().setLodPixelError(v);
         return true;
     }
     if (key == "size") return tools::parseSize(value, o.width, o.height);
@@ -197,12 +202,11 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
         return !d.hasErrors();
     }
     if (key == "post_form") {
-        r.pipeline().computeByDefault = value == "compute";
-        r.pipeline().postFormAuto = false;
+        r.frame().setComputePost(value == "compute");
         return value == "compute" || value == "fragment";
     }
     if (startsWith(key, "switch:")) {
-        r.pipeline().setSwitch(key.substr(7), value == "on" || value == "1" || value == "true");
+        r.frame().setSwitch(key.substr(7), value == "on" || value == "1" || value == "true");
         return true;
     }
     const auto colon = key.find(':');
@@ -210,13 +214,11 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
     if (startsWith(key, "post:")) {
         const auto second = key.find(':', 5);
         const std::string pass = key.substr(5, second - 5), param = key.substr(second + 1);
-        for (std::size_t i = 0; i < r.pipeline().passes.size(); ++i)
-            if (r.pipeline().passes[i].name == pass && r.postMaterials()[i]) return r.postMaterials()[i]->set(param, numbers(value));
-        return false;
+        return r.frame().setPostValue(pass, param, numbers(value));
     }
     const std::string material = key.substr(0, colon), param = key.substr(colon + 1);
     bool any = false;
-    for (auto& object : r.objects())
+    for (const render::RenderObject& object : r.scene().objects())
         if (object.material->path() == material) any = object.material->set(param, numbers(value)) || any;
     return any;
 }
@@ -285,7 +287,7 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         const bool queries = i >= options.warmup + options.frames;
         frame.time = static_cast<float>(i) / 60.0f;
         frame.timing = !measuring ? render::TimingMode::Off : queries ? render::TimingMode::Queries : render::TimingMode::Finish;
-        if (options.rebuildEnvironment) renderer->environment().invalidate();
+        if (options.rebuildEnvironment) renderer->scene().invalidateEnvironment();
         const auto start = std::chrono::steady_clock::now();
         renderer->render(frame);
         const double submitMs = millisecondsSince(start);
@@ -293,8 +295,8 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         const double ms = millisecondsSince(start);
         if (!measuring) continue;
         if (queries) submits.push_back(submitMs);
-        if (queries) worlds.push_back(renderer->world().cpuMs());
-        for (const auto& t : renderer->timings()) {
+        if (queries) worlds.push_back(renderer->scene().world().cpuMs());
+        for (const auto& t : renderer->frame().timings()) {
             if (std::find(order.begin(), order.end(), t.name) == order.end()) order.push_back(t.name);
             if (queries && t.gpuMs >= 0.0) gpu[t.name].push_back(t.gpuMs);  // results arrive a frame or more later
             else wall[t.name].push_back(t.cpuMs);
@@ -302,7 +304,7 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         if (!queries) frames.push_back(ms);
     }
     std::fprintf(stderr, "\r%*s\r", 60, "");
-    RunResult result{label, order, {}, {}, stats(frames), stats(submits), stats(worlds), renderer->counters(), renderer->objects().size(),
+    RunResult result{label, order, {}, {}, stats(frames), stats(submits), stats(worlds), renderer->frame().counters(), renderer->scene().objects().size(),
                      renderer->lightReport(true)};
     for (const auto& name : order) {
         result.wall.push_back(stats(wall[name]));

@@ -115,14 +115,14 @@ int main(int argc, char** argv) {
     for (const auto& [name, on] : switches) {
         // A switch the pipeline does not have would change nothing: say so, with the nearest name (hostile input #19).
         std::vector<std::string> names;
-        for (const auto& [n, value] : (*renderer)->pipeline().switches) names.push_back(n);
+        for (const auto& [n, value] : (*renderer)->frame().pipeline().switches) names.push_back(n);
         if (std::find(names.begin(), names.end(), name) == names.end()) {
             const auto near = nearest(name, names);
-            std::fprintf(stderr, "tessera_render: --switch %s: %s has no such switch (%s)%s\n", name.c_str(), (*renderer)->pipeline().path.c_str(),
+            std::fprintf(stderr, "tessera_render: --switch %s: %s has no such switch (%s)%s\n", name.c_str(), (*renderer)->frame().pipeline().path.c_str(),
                          names.empty() ? "it has none" : ("it has " + joinList(names)).c_str(), near ? (": did you mean '" + *near + "'?").c_str() : "");
             return 2;
         }
-        (*renderer)->setSwitch(name, on);
+        (*renderer)->frame().setSwitch(name, on);
     }
     render::FrameSettings frame;
     frame.width = width;
@@ -157,9 +157,9 @@ int main(int argc, char** argv) {
         std::printf("context %.1f ms, load+compile %.1f ms (%zu effects, %zu materials), first frame %.1f ms (includes shader JIT), frame %.1f ms at %dx%d\n",
                     contextMs, loadMs, headless->library->effects().size(), headless->library->materials().size(), firstFrameMs,
                     frameMs, width, height);
-        for (const auto& t : (*renderer)->timings()) std::printf("  pass %-24s %8.2f ms\n", t.name.c_str(), t.cpuMs);
-        std::printf("objects: %zu, object blocks uploaded this frame: %zu bytes\n", (*renderer)->objects().size(),
-                    (*renderer)->world().bytesUploaded());
+        for (const auto& t : (*renderer)->frame().timings()) std::printf("  pass %-24s %8.2f ms\n", t.name.c_str(), t.cpuMs);
+        std::printf("objects: %zu, object blocks uploaded this frame: %zu bytes\n", (*renderer)->scene().objects().size(),
+                    (*renderer)->scene().world().bytesUploaded());
         for (const auto& c : (*renderer)->resolvedCounters())
             std::printf("  %-24s %6d wanted %6d culled %6d drawn in %5d draws, %lld triangles\n", c.pass.c_str(), c.candidates, c.culled, c.drawn, c.draws,
                         c.triangles);

@@ -35,7 +35,7 @@ void SceneEditing::attach(render::Renderer* renderer, std::uint64_t generation, 
     mRenderer = renderer;
     mGeneration = generation;
     if (!renderer) return;
-    const describe::SceneDesc& live = renderer->scene();
+    const describe::SceneDesc& live = renderer->scene().desc();
     // The file as it is now: what saving compares with (a model viewed directly has no scene file).
     describe::SceneDesc file;
     bool readable = !live.modelView.active;
@@ -85,30 +85,30 @@ void SceneEditing::reapply(const describe::SceneDesc& file) {
     for (const int o : mOrigins.lights)
         if (o >= 0 && static_cast<std::size_t>(o) < keptLights.size()) keptLights[static_cast<std::size_t>(o)] = true;
     for (std::size_t i = file.objects.size(); i-- > 0;)
-        if (!keptObjects[i]) r.removeObject(i);
+        if (!keptObjects[i]) r.scene().removeObject(i);
     for (std::size_t i = file.lights.size(); i-- > 0;)
-        if (!keptLights[i]) r.removeLight(i);
+        if (!keptLights[i]) r.scene().removeLight(i);
     for (std::size_t j = 0; j < mOrigins.objects.size() && j < mEdited.objects.size(); ++j)
-        if (mOrigins.objects[j] == kNew) (void)r.insertObject(j, mEdited.objects[j]);
+        if (mOrigins.objects[j] == kNew) (void)r.scene().insertObject(j, mEdited.objects[j]);
     for (std::size_t j = 0; j < mOrigins.lights.size() && j < mEdited.lights.size(); ++j)
-        if (mOrigins.lights[j] == kNew) r.insertLight(j, mEdited.lights[j]);
+        if (mOrigins.lights[j] == kNew) r.scene().insertLight(j, mEdited.lights[j]);
     // Then the values, through the renderer's edit API (which keeps its shadow layout and render objects in step).
-    const describe::SceneDesc& live = r.scene();
+    const describe::SceneDesc& live = r.scene().desc();
     for (std::size_t i = 0; i < live.objects.size() && i < mEdited.objects.size(); ++i) {
-        r.setTransform(i, mEdited.objects[i].transform);
-        r.setObjectName(i, mEdited.objects[i].name);
-        r.setCastShadows(i, mEdited.objects[i].castShadows);
+        r.scene().setTransform(i, mEdited.objects[i].transform);
+        r.scene().setObjectName(i, mEdited.objects[i].name);
+        r.scene().setCastShadows(i, mEdited.objects[i].castShadows);
     }
     for (std::size_t i = 0; i < live.lights.size() && i < mEdited.lights.size() && i < mOrigins.lights.size(); ++i)
-        if (mOrigins.lights[i] != kNotInFile) r.setLight(i, mEdited.lights[i]);
-    r.setEnvironment(mEdited.environment, mEdited.ambient);
+        if (mOrigins.lights[i] != kNotInFile) r.scene().setLight(i, mEdited.lights[i]);
+    r.scene().setEnvironment(mEdited.environment, mEdited.ambient);
 }
 
 std::string SceneEditing::uniqueName(const std::string& base) const {
     auto taken = [&](const std::string& name) {
-        for (const describe::Object& o : mRenderer->scene().objects)
+        for (const describe::Object& o : mRenderer->scene().desc().objects)
             if (o.name == name) return true;
-        for (const describe::Light& l : mRenderer->scene().lights)
+        for (const describe::Light& l : mRenderer->scene().desc().lights)
             if (l.name == name) return true;
         return false;
     };
@@ -147,20 +147,20 @@ describe::Light SceneEditing::newLight(describe::LightType type, const glm::vec3
 }
 
 Diagnostics SceneEditing::insertObject(std::size_t index, const describe::Object& object, int origin) {
-    const std::size_t lights = mRenderer->scene().lights.size();
-    Diagnostics d = mRenderer->insertObject(index, object);
+    const std::size_t lights = mRenderer->scene().desc().lights.size();
+    Diagnostics d = mRenderer->scene().insertObject(index, object);
     if (d.hasErrors()) return d;
     mOrigins.objects.insert(mOrigins.objects.begin() + static_cast<std::ptrdiff_t>(std::min(index, mOrigins.objects.size())), origin);
-    mOrigins.lights.insert(mOrigins.lights.end(), mRenderer->scene().lights.size() - lights, kNotInFile);  // a model's lights
+    mOrigins.lights.insert(mOrigins.lights.end(), mRenderer->scene().desc().lights.size() - lights, kNotInFile);  // a model's lights
     remember();
     reapplyViewSettings();
     return d;
 }
 
 void SceneEditing::setDebugViews(std::size_t object, unsigned views) {
-    if (!mRenderer || object >= mRenderer->scene().objects.size()) return;
-    const std::string key = labelOf(mRenderer->scene().objects[object].name, "object", object);
-    if (Diagnostics d = mRenderer->setDebugViews(object, views); d.hasErrors()) {
+    if (!mRenderer || object >= mRenderer->scene().desc().objects.size()) return;
+    const std::string key = labelOf(mRenderer->scene().desc().objects[object].name, "object", object);
+    if (Diagnostics d = mRenderer->scene().setDebugViews(object, views); d.hasErrors()) {
         say("cannot show the debug view of " + key + ":\n" + d.str(), true);
         return;
     }
@@ -169,52 +169,52 @@ void SceneEditing::setDebugViews(std::size_t object, unsigned views) {
 }
 
 void SceneEditing::setHidden(std::size_t object, bool hidden) {
-    if (!mRenderer || object >= mRenderer->scene().objects.size()) return;
-    mRenderer->setHidden(object, hidden);
-    const std::string key = labelOf(mRenderer->scene().objects[object].name, "object", object);
+    if (!mRenderer || object >= mRenderer->scene().desc().objects.size()) return;
+    mRenderer->scene().setHidden(object, hidden);
+    const std::string key = labelOf(mRenderer->scene().desc().objects[object].name, "object", object);
     if (hidden) mHidden.insert(key);
     else mHidden.erase(key);
 }
 
 void SceneEditing::reapplyViewSettings() {
     if (!mRenderer || (mDebugViews.empty() && mHidden.empty())) return;
-    const auto& objects = mRenderer->scene().objects;
+    const auto& objects = mRenderer->scene().desc().objects;
     for (std::size_t i = 0; i < objects.size(); ++i) {
         const std::string key = labelOf(objects[i].name, "object", i);
-        if (const auto it = mDebugViews.find(key); it != mDebugViews.end() && mRenderer->debugViews(i) != it->second)
-            (void)mRenderer->setDebugViews(i, it->second);
-        if (mHidden.count(key)) mRenderer->setHidden(i, true);
+        if (const auto it = mDebugViews.find(key); it != mDebugViews.end() && mRenderer->scene().debugViews(i) != it->second)
+            (void)mRenderer->scene().setDebugViews(i, it->second);
+        if (mHidden.count(key)) mRenderer->scene().setHidden(i, true);
     }
 }
 
 std::pair<describe::Object, int> SceneEditing::takeObject(std::size_t index) {
-    std::pair<describe::Object, int> taken{mRenderer->scene().objects[index], index < mOrigins.objects.size() ? mOrigins.objects[index] : kNew};
+    std::pair<describe::Object, int> taken{mRenderer->scene().desc().objects[index], index < mOrigins.objects.size() ? mOrigins.objects[index] : kNew};
     // The model's lights leave with it.
     std::vector<std::size_t> lights;
-    for (const render::ModelInstance& m : mRenderer->models())
+    for (const render::ModelInstance& m : mRenderer->scene().models())
         if (m.object == index)
             for (const auto& [light, l] : m.lights) lights.push_back(light);
     std::sort(lights.rbegin(), lights.rend());
     for (const std::size_t l : lights)
         if (l < mOrigins.lights.size()) mOrigins.lights.erase(mOrigins.lights.begin() + static_cast<std::ptrdiff_t>(l));
-    mRenderer->removeObject(index);
+    mRenderer->scene().removeObject(index);
     if (index < mOrigins.objects.size()) mOrigins.objects.erase(mOrigins.objects.begin() + static_cast<std::ptrdiff_t>(index));
-    if (mKind == Kind::Object && mIndex >= mRenderer->scene().objects.size()) mKind = Kind::None;
+    if (mKind == Kind::Object && mIndex >= mRenderer->scene().desc().objects.size()) mKind = Kind::None;
     remember();
     return taken;
 }
 
 void SceneEditing::insertLight(std::size_t index, const describe::Light& light, int origin) {
-    mRenderer->insertLight(index, light);
+    mRenderer->scene().insertLight(index, light);
     mOrigins.lights.insert(mOrigins.lights.begin() + static_cast<std::ptrdiff_t>(std::min(index, mOrigins.lights.size())), origin);
     remember();
 }
 
 std::pair<describe::Light, int> SceneEditing::takeLight(std::size_t index) {
-    std::pair<describe::Light, int> taken{mRenderer->scene().lights[index], index < mOrigins.lights.size() ? mOrigins.lights[index] : kNew};
-    mRenderer->removeLight(index);
+    std::pair<describe::Light, int> taken{mRenderer->scene().desc().lights[index], index < mOrigins.lights.size() ? mOrigins.lights[index] : kNew};
+    mRenderer->scene().removeLight(index);
     if (index < mOrigins.lights.size()) mOrigins.lights.erase(mOrigins.lights.begin() + static_cast<std::ptrdiff_t>(index));
-    if (mKind == Kind::Light && mIndex >= mRenderer->scene().lights.size()) mKind = Kind::None;
+    if (mKind == Kind::Light && mIndex >= mRenderer->scene().desc().lights.size()) mKind = Kind::None;
     remember();
     return taken;
 }
@@ -222,7 +222,7 @@ std::pair<describe::Light, int> SceneEditing::takeLight(std::size_t index) {
 Diagnostics SceneEditing::addObject(describe::Object object) {
     Diagnostics d;
     if (!mRenderer) return d;
-    const std::size_t index = mRenderer->scene().objects.size();
+    const std::size_t index = mRenderer->scene().desc().objects.size();
     d = insertObject(index, object, kNew);
     if (d.hasErrors()) {
         say("cannot add '" + object.name + "':\n" + d.str(), true);
@@ -236,8 +236,8 @@ Diagnostics SceneEditing::addObject(describe::Object object) {
 }
 
 Diagnostics SceneEditing::duplicateObject(std::size_t object) {
-    if (!mRenderer || object >= mRenderer->scene().objects.size()) return {};
-    describe::Object copy = mRenderer->scene().objects[object];
+    if (!mRenderer || object >= mRenderer->scene().desc().objects.size()) return {};
+    describe::Object copy = mRenderer->scene().desc().objects[object];
     copy.name = uniqueName(copy.name);
     copy.transform.position.x += 1.0f;  // beside the original, not inside it
     return addObject(std::move(copy));
@@ -289,7 +289,7 @@ int SceneEditing::dropFiles(const std::vector<std::string>& paths, const describ
 }
 
 void SceneEditing::removeObject(std::size_t object) {
-    if (!mRenderer || object >= mRenderer->scene().objects.size()) return;
+    if (!mRenderer || object >= mRenderer->scene().desc().objects.size()) return;
     auto [taken, origin] = takeObject(object);
     mHistory.record(
         "delete " + taken.name, [this, object, taken = taken, origin = origin] { (void)insertObject(object, taken, origin); },
@@ -308,7 +308,7 @@ void SceneEditing::addLight(describe::Light light) {
 }
 
 void SceneEditing::removeLight(std::size_t light) {
-    if (!mRenderer || light >= mRenderer->scene().lights.size()) return;
+    if (!mRenderer || light >= mRenderer->scene().desc().lights.size()) return;
     if (light < mOrigins.lights.size() && mOrigins.lights[light] == kNotInFile) {
         say("a model's light is removed with its model (or by 'lights: false' on the object)", true);
         return;
@@ -320,25 +320,25 @@ void SceneEditing::removeLight(std::size_t light) {
 }
 
 void SceneEditing::setName(std::size_t object, const std::string& name) {
-    if (!mRenderer || object >= mRenderer->scene().objects.size() || mRenderer->scene().objects[object].name == name) return;
+    if (!mRenderer || object >= mRenderer->scene().desc().objects.size() || mRenderer->scene().desc().objects[object].name == name) return;
     auto apply = [this, object](const std::string& n) {
-        if (!mRenderer || object >= mRenderer->scene().objects.size()) return;
-        mRenderer->setObjectName(object, n);
+        if (!mRenderer || object >= mRenderer->scene().desc().objects.size()) return;
+        mRenderer->scene().setObjectName(object, n);
         remember();
     };
-    const std::string before = mRenderer->scene().objects[object].name;
+    const std::string before = mRenderer->scene().desc().objects[object].name;
     apply(name);
     mHistory.change<std::string>("rename " + before, {}, before, name, apply);
 }
 
 Diagnostics SceneEditing::setMaterial(std::size_t object, const std::string& material) {
-    if (!mRenderer || object >= mRenderer->scene().objects.size()) return {};
-    describe::Object before = mRenderer->scene().objects[object];
+    if (!mRenderer || object >= mRenderer->scene().desc().objects.size()) return {};
+    describe::Object before = mRenderer->scene().desc().objects[object];
     if (before.material == material || before.model) return {};
     describe::Object after = before;
     after.material = material;
     auto apply = [this, object](const describe::Object& o) {
-        if (!mRenderer || object >= mRenderer->scene().objects.size()) return Diagnostics{};
+        if (!mRenderer || object >= mRenderer->scene().desc().objects.size()) return Diagnostics{};
         const int origin = object < mOrigins.objects.size() ? mOrigins.objects[object] : kNew;
         const describe::Object old = takeObject(object).first;
         Diagnostics d = insertObject(object, o, origin);
@@ -367,43 +367,43 @@ void SceneEditing::selectLight(std::size_t light) {
 
 void SceneEditing::remember() {
     if (!mRenderer) return;
-    mEdited.objects = mRenderer->scene().objects;
-    mEdited.lights = mRenderer->scene().lights;
-    mEdited.environment = mRenderer->scene().environment;
-    mEdited.ambient = mRenderer->scene().ambient;
+    mEdited.objects = mRenderer->scene().desc().objects;
+    mEdited.lights = mRenderer->scene().desc().lights;
+    mEdited.environment = mRenderer->scene().desc().environment;
+    mEdited.ambient = mRenderer->scene().desc().ambient;
 }
 
 describe::SceneDesc SceneEditing::editedScene() const {
     describe::SceneDesc s = mSaved;
-    s.objects = mRenderer->scene().objects;
-    s.lights = mRenderer->scene().lights;
-    s.environment = mRenderer->scene().environment;
-    s.ambient = mRenderer->scene().ambient;
+    s.objects = mRenderer->scene().desc().objects;
+    s.lights = mRenderer->scene().desc().lights;
+    s.environment = mRenderer->scene().desc().environment;
+    s.ambient = mRenderer->scene().desc().ambient;
     s.camera = mCamera;
     return s;
 }
 
 void SceneEditing::setTransform(std::size_t object, const describe::Transform& to, bool merge) {
-    if (!mRenderer || object >= mRenderer->scene().objects.size()) return;
-    const describe::Transform before = mRenderer->scene().objects[object].transform;
+    if (!mRenderer || object >= mRenderer->scene().desc().objects.size()) return;
+    const describe::Transform before = mRenderer->scene().desc().objects[object].transform;
     if (sameTransform(before, to)) return;
     auto apply = [this, object](const describe::Transform& t) {
-        if (!mRenderer || object >= mRenderer->scene().objects.size()) return;
-        mRenderer->setTransform(object, t);
+        if (!mRenderer || object >= mRenderer->scene().desc().objects.size()) return;
+        mRenderer->scene().setTransform(object, t);
         remember();
     };
     apply(to);
-    const std::string name = labelOf(mRenderer->scene().objects[object].name, "object", object);
+    const std::string name = labelOf(mRenderer->scene().desc().objects[object].name, "object", object);
     const char* verb = before.position != to.position ? "move " : before.rotationDegrees != to.rotationDegrees ? "rotate " : "scale ";
     mHistory.change<describe::Transform>(verb + name, merge ? "objects[" + std::to_string(object) + "].transform" : std::string(), before, to, apply);
 }
 
 void SceneEditing::setLight(std::size_t light, const describe::Light& to, bool merge) {
-    if (!mRenderer || light >= mRenderer->scene().lights.size()) return;
-    const describe::Light before = mRenderer->scene().lights[light];
+    if (!mRenderer || light >= mRenderer->scene().desc().lights.size()) return;
+    const describe::Light before = mRenderer->scene().desc().lights[light];
     auto apply = [this, light](const describe::Light& l) {
-        if (!mRenderer || light >= mRenderer->scene().lights.size()) return;
-        mRenderer->setLight(light, l);  // lays the shadow maps out again when the change needs it
+        if (!mRenderer || light >= mRenderer->scene().desc().lights.size()) return;
+        mRenderer->scene().setLight(light, l);  // lays the shadow maps out again when the change needs it
         remember();
     };
     apply(to);
@@ -421,10 +421,10 @@ void SceneEditing::setSceneCamera(const describe::Camera& to) {
 void SceneEditing::setEnvironment(const describe::Environment& to, const glm::vec3& ambient) {
     if (!mRenderer) return;
     using Lighting = std::pair<describe::Environment, glm::vec3>;
-    const Lighting before{mRenderer->scene().environment, mRenderer->scene().ambient};
+    const Lighting before{mRenderer->scene().desc().environment, mRenderer->scene().desc().ambient};
     auto apply = [this](const Lighting& v) {
         if (!mRenderer) return;
-        mRenderer->setEnvironment(v.first, v.second);  // the renderer rebuilds the environment when its inputs change
+        mRenderer->scene().setEnvironment(v.first, v.second);  // the renderer rebuilds the environment when its inputs change
         remember();
     };
     apply({to, ambient});

@@ -83,7 +83,7 @@ std::vector<std::string> HotReloader::watchFolders() const {
     }
     // A model (or a scene) kept elsewhere, e.g. a .glb viewed from the downloads folder: its own folder too.
     std::vector<std::string> files{mOptions.roots.resolve(mOptions.scenePath)};
-    if (mRenderer) files.insert(files.end(), mRenderer->sceneFiles().begin(), mRenderer->sceneFiles().end());
+    if (mRenderer) files.insert(files.end(), mRenderer->scene().files().begin(), mRenderer->scene().files().end());
     for (const std::string& file : files) {
         const std::string folder = fs::path(canonicalPath(file)).parent_path().string();
         const bool covered = std::any_of(folders.begin(), folders.end(), [&](const std::string& f) {
@@ -123,9 +123,9 @@ bool HotReloader::isSceneFile(const std::string& path) const {
     if (same(mOptions.scenePath)) return true;
     if (!mRenderer) return false;
     // What the renderer read to build the scene: pipeline, environment image, model files and their buffers.
-    for (const std::string& file : mRenderer->sceneFiles())
+    for (const std::string& file : mRenderer->scene().files())
         if (canonicalPath(file) == path) return true;
-    for (const describe::Object& o : mRenderer->scene().objects) {
+    for (const describe::Object& o : mRenderer->scene().desc().objects) {
         const std::string& model = o.model ? o.model->file : o.mesh.kind == describe::MeshKind::Model ? o.mesh.model : std::string();
         if (model.empty()) continue;
         // Companions of a model (an .mtl, a buffer Assimp found) sit next to it and share nothing we could
@@ -294,7 +294,7 @@ HotReloader::EffectReload HotReloader::reloadEffect(const std::string& key, cons
     fresh->forgetPrevious();
     mReusedPrograms += fresh->reusedProgramCount();
     *live = std::move(*fresh);
-    if (shadowsStale) mRenderer->shadows().invalidate();
+    if (shadowsStale) mRenderer->scene().invalidateShadows();
     record("effect " + key, "effect " + key, d, start);
     return EffectReload::Swapped;
 }
@@ -334,7 +334,7 @@ bool HotReloader::rebuildWhole(const std::string& reason) {
         return false;
     }
     // The viewer keeps looking where it was: a reload is not a restart.
-    if (mRenderer) (*renderer)->setCamera(mRenderer->scene().camera);
+    if (mRenderer) (*renderer)->scene().setCamera(mRenderer->scene().desc().camera);
     mRenderer = renderer.take();  // the old renderer goes before the old library it points into
     mLibrary = std::move(library);
     // Everything was just rebuilt from the files as they are now.

@@ -7,8 +7,8 @@ namespace tessera::render {
 using namespace describe;  // the descriptions this module builds from
 
 void presentToDefaultFramebuffer(Renderer& renderer, int width, int height) {
-    gl::StateTracker& state = renderer.state();
-    RenderTarget* output = renderer.targets().find(renderer.pipeline().output);
+    gl::StateTracker& state = renderer.frame().state();
+    RenderTarget* output = renderer.frame().findTarget(renderer.frame().pipeline().output);
     state.bindFramebuffer(0);
     state.viewport(0, 0, width, height);
     if (!output || !output->color) {

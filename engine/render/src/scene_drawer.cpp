@@ -44,20 +44,20 @@ void SceneDrawer::drawBatch(const Batch& batch, describe::PassKind pass, bool wi
     mState.apply(rs);
     object.material->bind(mState);
     bindEngineTextures(*program, mEngineTextures, mState);
-    mWorld.bind(mState);
+    mWorld->bind(mState);
     mState.bindVertexArray(object.mesh->vertexArray.id());
     GLenum mode = GL_TRIANGLES;
     if (object.mesh->patches) {
         mState.setPatchVertices(object.mesh->patchVertices);
         mode = GL_PATCHES;
     }
-    mWorld.draw(mState, batch, mode);
+    mWorld->draw(mState, batch, mode);
 }
 
 int SceneDrawer::drawObjects(describe::PassKind pass, const std::function<bool(const RenderObject&)>& wanted, const glm::mat4* cull,
                              PassCounters& counters, DrawOrder order, bool wireframe) {
     const glm::vec3 eye = glm::vec3(mCamera.cameraPosition);
-    const std::vector<Batch> batches = mWorld.collect(mObjects, pass, wanted, cull, order, eye, counters);
+    const std::vector<Batch> batches = mWorld->collect(*mObjects, pass, wanted, cull, order, eye, counters);
     for (const Batch& b : batches) drawBatch(b, pass, wireframe);
     counters.draws += static_cast<int>(batches.size());
     return static_cast<int>(batches.size());

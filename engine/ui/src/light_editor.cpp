@@ -54,8 +54,8 @@ bool editLight(describe::Light& light, float convertedBias) {
 }
 
 float convertedDepthBias(const render::Renderer& renderer, std::size_t index) {
-    float converted = renderer.scene().lights[index].shadow.depthBias;
-    for (const render::ShadowSlot& s : renderer.shadows().slots())
+    float converted = renderer.scene().desc().lights[index].shadow.depthBias;
+    for (const render::ShadowSlot& s : renderer.scene().shadows().slots())
         if (s.lightIndex == static_cast<int>(index)) converted = s.depthBias;
     return converted;
 }

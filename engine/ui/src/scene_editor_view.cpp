@@ -16,7 +16,7 @@ namespace tessera::ui {
 
 void SceneEditor::draw(const describe::Camera& view) {
     if (!mRenderer) return;
-    const describe::SceneDesc& scene = mRenderer->scene();
+    const describe::SceneDesc& scene = mRenderer->scene().desc();
     ImGui::BeginDisabled(!mHistory.canUndo());
     if (ImGui::Button("Undo")) undo();
     ImGui::EndDisabled();
@@ -70,10 +70,10 @@ void SceneEditor::draw(const describe::Camera& view) {
                 ImGui::PushID(static_cast<int>(i));
                 const describe::Object& o = scene.objects[i];
                 const std::string label = labelOf(o.name, "object", i) + (o.model ? "  (" + o.model->file + ")" : "") +
-                                          (mRenderer->hidden(i) ? "  (hidden)" : "");
+                                          (mRenderer->scene().hidden(i) ? "  (hidden)" : "");
                 const bool selected = mKind == Kind::Object && mIndex == i;
                 const render::ModelInstance* model = nullptr;
-                for (const render::ModelInstance& m : mRenderer->models())
+                for (const render::ModelInstance& m : mRenderer->scene().models())
                     if (m.object == i && m.data && !m.data->nodes.empty()) model = &m;
                 if (model) {
                     // A glTF model's node tree under its object (read only: the model file places its nodes).
@@ -133,10 +133,10 @@ void SceneEditor::drawOverlay(const glm::mat4& viewProjection, int width, int he
         if (pa && pb) draw->AddLine(ImVec2(pa->x, pa->y), ImVec2(pb->x, pb->y), colour, 1.5f);
     };
     if (mKind == Kind::Object) {
-        if (mIndex >= mRenderer->scene().objects.size()) return;
+        if (mIndex >= mRenderer->scene().desc().objects.size()) return;
         asset::Bounds box{glm::vec3(std::numeric_limits<float>::max()), glm::vec3(-std::numeric_limits<float>::max())};
         bool any = false;
-        for (const render::RenderObject& r : mRenderer->objects())
+        for (const render::RenderObject& r : mRenderer->scene().objects())
             if (r.object == static_cast<int>(mIndex)) {
                 box.min = glm::min(box.min, r.worldBounds.min);
                 box.max = glm::max(box.max, r.worldBounds.max);
@@ -154,8 +154,8 @@ void SceneEditor::drawOverlay(const glm::mat4& viewProjection, int width, int he
         }
         return;
     }
-    if (mIndex >= mRenderer->scene().lights.size()) return;
-    const describe::Light& l = mRenderer->scene().lights[mIndex];
+    if (mIndex >= mRenderer->scene().desc().lights.size()) return;
+    const describe::Light& l = mRenderer->scene().desc().lights[mIndex];
     constexpr int kSteps = 48;
     auto circle = [&](const glm::vec3& centre, const glm::vec3& u, const glm::vec3& v, float radius) {
         for (int i = 0; i < kSteps; ++i) {
@@ -204,17 +204,17 @@ void SceneEditor::manipulate(const glm::mat4& viewProjection, int width, int hei
     const GizmoView view{viewProjection, {static_cast<float>(width), static_cast<float>(height)}};
     GizmoSnap snap;
     if (io.KeyCtrl) snap = {0.25f, 15.0f, 0.1f};
-    if (mKind == Kind::Object && mIndex < mRenderer->scene().objects.size()) {
-        describe::Transform t = mRenderer->scene().objects[mIndex].transform;
+    if (mKind == Kind::Object && mIndex < mRenderer->scene().desc().objects.size()) {
+        describe::Transform t = mRenderer->scene().desc().objects[mIndex].transform;
         GizmoTarget target = GizmoTarget::of(t);
         if (mGizmo.manipulate(view, mGizmoMode, mGizmoSpace, target, snap)) {
             target.applyTo(t);
             setTransform(mIndex, t);
         }
-    } else if (mKind == Kind::Light && mIndex < mRenderer->scene().lights.size() &&
-               mRenderer->scene().lights[mIndex].type != describe::LightType::Directional) {
+    } else if (mKind == Kind::Light && mIndex < mRenderer->scene().desc().lights.size() &&
+               mRenderer->scene().desc().lights[mIndex].type != describe::LightType::Directional) {
         // Lights move and turn (a spot light's cone); they have no scale.
-        describe::Light l = mRenderer->scene().lights[mIndex];
+        describe::Light l = mRenderer->scene().desc().lights[mIndex];
         const GizmoMode mode = mGizmoMode == GizmoMode::Scale || (l.type == describe::LightType::Point && mGizmoMode == GizmoMode::Rotate)
                                    ? GizmoMode::Translate : mGizmoMode;
         GizmoTarget target{l.position, lightAxes(l.direction), glm::vec3(1.0f)};
@@ -282,7 +282,7 @@ void SceneEditor::drawAddMenu(const describe::Camera& view) {
 }
 
 void SceneEditor::drawInspector(const describe::Camera& view) {
-    const describe::SceneDesc& scene = mRenderer->scene();
+    const describe::SceneDesc& scene = mRenderer->scene().desc();
     switch (mKind) {
         case Kind::None: ImGui::TextDisabled("select a light or an object above"); break;
         case Kind::Camera: {
@@ -386,18 +386,18 @@ void SceneEditor::drawInspector(const describe::Camera& view) {
             if (ImGui::Checkbox("casts shadows", &casts)) {
                 const std::size_t i = mIndex;
                 auto apply = [this, i](const bool& v) {
-                    if (!mRenderer || i >= mRenderer->scene().objects.size()) return;
-                    mRenderer->setCastShadows(i, v);
+                    if (!mRenderer || i >= mRenderer->scene().desc().objects.size()) return;
+                    mRenderer->scene().setCastShadows(i, v);
                     remember();
                 };
                 apply(casts);
                 mHistory.change<bool>("shadows of " + labelOf(current.name, "object", i), {}, !casts, casts, apply);
             }
             // Hidden and debug views: view settings, not edits (no undo step, not saved).
-            bool visible = !mRenderer->hidden(mIndex);
+            bool visible = !mRenderer->scene().hidden(mIndex);
             if (ImGui::Checkbox("visible", &visible)) setHidden(mIndex, !visible);
             ImGui::SameLine();
-            unsigned views = mRenderer->debugViews(mIndex);
+            unsigned views = mRenderer->scene().debugViews(mIndex);
             bool wire = views & render::debugViewBit(render::DebugView::Wireframe);
             bool normals = views & render::debugViewBit(render::DebugView::Normals);
             const bool a = ImGui::Checkbox("wireframe", &wire);

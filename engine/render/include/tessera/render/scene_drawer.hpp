@@ -1,8 +1,8 @@
 #pragma once
 // Executes draw lists: the engine's frame and shadow blocks, each batch's state (program, raster state,
 // material, engine textures, the object buffer) and its draw. Scene passes and shadow maps both draw through
-// it; neither the shadow maps nor the render world know the Renderer, which only builds the scene and runs the
-// pipeline's passes. What a draw binds besides its material comes in as data (EngineTextures), never by a call back.
+// it; neither the shadow maps nor the render world know the FrameRenderer that runs the passes. What a draw binds
+// besides its material comes in as data (EngineTextures, the scene to draw), never by a call back.
 #include <functional>
 #include <vector>
 
@@ -19,8 +19,13 @@ struct RenderObject;
 
 class SceneDrawer {
 public:
-    SceneDrawer(gl::StateTracker& state, RenderWorld& world, std::vector<RenderObject>& objects) : mState(state), mWorld(world), mObjects(objects) {}
+    explicit SceneDrawer(gl::StateTracker& state) : mState(state) {}
     void setup();
+    // The scene drawn from now on (the frame sets it before its first pass).
+    void setScene(RenderWorld& world, const std::vector<RenderObject>& objects) {
+        mWorld = &world;
+        mObjects = &objects;
+    }
     // The engine's textures every draw binds where its program reads them (the frame sets them, and again when one
     // changes: the scene depth after the copy pass).
     void setEngineTextures(const EngineTextures& textures) { mEngineTextures = textures; }
@@ -46,12 +51,12 @@ public:
                     DrawOrder order = DrawOrder::State, bool wireframe = false);
 
     [[nodiscard]] gl::StateTracker& state() { return mState; }
-    [[nodiscard]] RenderWorld& world() { return mWorld; }
+    [[nodiscard]] RenderWorld& world() { return *mWorld; }
 
 private:
     gl::StateTracker& mState;
-    RenderWorld& mWorld;
-    std::vector<RenderObject>& mObjects;
+    RenderWorld* mWorld = nullptr;
+    const std::vector<RenderObject>* mObjects = nullptr;
     EngineTextures mEngineTextures;
     gl::Buffer mFrameBuffer;
     gl::Buffer mShadowBuffer;

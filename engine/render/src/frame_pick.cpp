@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <set>
 
-#include "tessera/render/renderer.hpp"
+#include "frame_passes.hpp"
+#include "tessera/render/render_scene.hpp"
 
 namespace tessera::render {
 
@@ -30,7 +31,7 @@ bool rayMeetsBox(const glm::vec3& origin, const glm::vec3& direction, const asse
 
 }  // namespace
 
-void Renderer::requestPick(int x, int y) {
+void FrameRenderer::requestPick(RenderScene& scene, int x, int y) {
     mPickQueries.clear();
     mPicked.reset();
     mPickCandidates = 0;
@@ -39,11 +40,7 @@ void Renderer::requestPick(int x, int y) {
         mPicked = -1;
         return;
     }
-    FrameSettings settings;
-    settings.width = w;
-    settings.height = h;
-    settings.time = mFrameTime;
-    const FrameBlock frame = cameraFrame(settings);  // as the last frame's scene passes saw it (same tessellation)
+    const FrameBlock frame = cameraFrame(scene.desc().camera, w, h, mFrameTime);  // as the last frame's scene passes saw it (same tessellation)
     // The pixel centre's ray, near plane to far plane; only objects whose world box it meets can cover the pixel.
     const float ndcX = (static_cast<float>(x) + 0.5f) / static_cast<float>(w) * 2.0f - 1.0f;
     const float ndcY = 1.0f - (static_cast<float>(y) + 0.5f) / static_cast<float>(h) * 2.0f;
@@ -52,7 +49,7 @@ void Renderer::requestPick(int x, int y) {
     nearPoint /= nearPoint.w;
     farPoint /= farPoint.w;
     std::set<const RenderObject*> candidates;
-    for (const RenderObject& r : mObjects)
+    for (const RenderObject& r : scene.objects())
         if (r.object >= 0 && r.debugView < 0 && !r.hidden && r.material->drawProgram(describe::PassKind::Shadow) &&
             rayMeetsBox(glm::vec3(nearPoint), glm::vec3(farPoint - nearPoint), r.worldBounds))
             candidates.insert(&r);
@@ -75,6 +72,7 @@ void Renderer::requestPick(int x, int y) {
     open.depthWrite = true;
     mState.apply(open);
     mPickFramebuffer.clearDepth(1.0f);
+    mDrawer.setScene(scene.mWorld, scene.objects());
     mDrawer.setFrameBlock(frame);
     mDrawer.setCamera(frame);
     mDrawer.setShadowSlopeBias(0.0f);
@@ -95,7 +93,7 @@ void Renderer::requestPick(int x, int y) {
     mState.scissor(std::nullopt);
 }
 
-std::optional<int> Renderer::pickResult(bool wait) {
+std::optional<int> FrameRenderer::pickResult(bool wait) {
     if (mPicked) {
         const int picked = *mPicked;
         mPicked.reset();

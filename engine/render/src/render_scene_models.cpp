@@ -1,4 +1,4 @@
-// Renderer, the part that places whole models (split from renderer.cpp): import, render objects per node,
+// RenderScene, the part that places whole models: import, render objects per node,
 // posing by time, the model viewer's camera and lights.
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "tessera/asset/model_import.hpp"
 #include "tessera/core/text.hpp"
-#include "tessera/render/renderer.hpp"
+#include "tessera/render/render_scene.hpp"
 
 namespace tessera::render {
 
@@ -35,7 +35,7 @@ describe::Light sceneLight(const asset::ModelLight& l, const std::string& prefix
 glm::vec3 nodeForward(const glm::mat4& world) { return glm::normalize(glm::vec3(world * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f))); }
 }  // namespace
 
-void Renderer::loadModel(std::size_t objectIndex, Diagnostics& d) {
+void RenderScene::loadModel(std::size_t objectIndex, Diagnostics& d) {
     const describe::Object& o = mScene.objects[objectIndex];
     const describe::ModelPlacement& placement = *o.model;
     auto imported = asset::importModel(mLibrary.roots().resolve(placement.file), {.roots = &mLibrary.roots()});
@@ -51,7 +51,7 @@ void Renderer::loadModel(std::size_t objectIndex, Diagnostics& d) {
     instance.data = std::make_shared<const asset::ModelData>(imported.take());
     const asset::ModelData& model = *instance.data;
     instance.pose = model.nodes;
-    mSceneFiles.insert(mSceneFiles.end(), model.files.begin(), model.files.end());
+    mFiles.insert(mFiles.end(), model.files.begin(), model.files.end());
     const int instanceIndex = static_cast<int>(mModels.size());
 
     // The animation: by name or index, "none" for the rest pose, the first one when not named.
@@ -143,7 +143,7 @@ void Renderer::loadModel(std::size_t objectIndex, Diagnostics& d) {
     mModels.push_back(std::move(instance));
 }
 
-void Renderer::poseModels(float time) {
+void RenderScene::poseModels(float time) {
     for (ModelInstance& instance : mModels) {
         const asset::ModelData& model = *instance.data;
         if (instance.animation >= 0) asset::sampleAnimation(model.animations[static_cast<std::size_t>(instance.animation)], time, instance.pose);
@@ -170,7 +170,7 @@ void Renderer::poseModels(float time) {
     }
 }
 
-void Renderer::viewModel(Diagnostics& d) {
+void RenderScene::viewModel(Diagnostics& d) {
     if (mModels.empty()) return;
     const ModelInstance& instance = mModels.front();
     const asset::ModelData& model = *instance.data;
@@ -181,7 +181,6 @@ void Renderer::viewModel(Diagnostics& d) {
             for (auto& [light, index] : m.lights) --light;
         mScene.environment.sky.sunDisc = false;
     }
-    mPipeline.setSwitch("dof", false);  // a model viewer shows the whole model sharp
     poseModels(0.0f);
     asset::Bounds bounds{glm::vec3(1e30f), glm::vec3(-1e30f)};
     for (const RenderObject& r : mObjects) {

@@ -1,12 +1,12 @@
-// Editors change the scene a renderer draws: objects moved, added and removed, lights added and removed. Each
+// The edit API of RenderScene: editors change the scene: objects moved, added and removed, lights added and removed. Each
 // keeps the render objects, model instances and light indices consistent and rebuilds what depends on them.
 #include <algorithm>
 
-#include "tessera/render/renderer.hpp"
+#include "tessera/render/render_scene.hpp"
 
 namespace tessera::render {
 
-Diagnostics Renderer::insertObject(std::size_t index, describe::Object object) {
+Diagnostics RenderScene::insertObject(std::size_t index, describe::Object object) {
     index = std::min(index, mScene.objects.size());
     auto shift = [&](int by) {
         for (RenderObject& r : mObjects)
@@ -32,7 +32,7 @@ Diagnostics Renderer::insertObject(std::size_t index, describe::Object object) {
     return d;
 }
 
-void Renderer::removeObject(std::size_t index) {
+void RenderScene::removeObject(std::size_t index) {
     if (index >= mScene.objects.size()) return;
     // Its model's lights leave the scene's lights; the other models' light indices close the gap.
     std::vector<std::size_t> lightsGone;
@@ -65,7 +65,7 @@ void Renderer::removeObject(std::size_t index) {
     (void)rebuildWorld(!lightsGone.empty());
 }
 
-Diagnostics Renderer::setDebugViews(std::size_t object, unsigned views) {
+Diagnostics RenderScene::setDebugViews(std::size_t object, unsigned views) {
     if (object >= mScene.objects.size()) return {};
     const int o = static_cast<int>(object);
     std::erase_if(mObjects, [&](const RenderObject& r) { return r.object == o && r.debugView >= 0; });
@@ -93,41 +93,41 @@ Diagnostics Renderer::setDebugViews(std::size_t object, unsigned views) {
     return d;
 }
 
-void Renderer::setHidden(std::size_t object, bool hidden) {
+void RenderScene::setHidden(std::size_t object, bool hidden) {
     for (RenderObject& r : mObjects)
         if (r.object == static_cast<int>(object)) r.hidden = hidden;
 }
 
-bool Renderer::hidden(std::size_t object) const {
+bool RenderScene::hidden(std::size_t object) const {
     for (const RenderObject& r : mObjects)
         if (r.object == static_cast<int>(object)) return r.hidden;
     return false;
 }
 
-unsigned Renderer::debugViews(std::size_t object) const {
+unsigned RenderScene::debugViews(std::size_t object) const {
     unsigned views = 0;
     for (const RenderObject& r : mObjects)
         if (r.object == static_cast<int>(object) && r.debugView >= 0) views |= debugViewBit(static_cast<DebugView>(r.debugView));
     return views;
 }
 
-void Renderer::setLight(std::size_t index, const describe::Light& light) {
+void RenderScene::setLight(std::size_t index, const describe::Light& light) {
     if (index >= mScene.lights.size()) return;
     const bool layout = shadowLayoutChanged(mScene.lights[index], light);
     mScene.lights[index] = light;
-    if (layout && mShadows) mShadows->configure(mScene, mLibrary.viewportLayerSupported());
+    if (layout) layOutShadows();
 }
 
-void Renderer::insertLight(std::size_t index, describe::Light light) {
+void RenderScene::insertLight(std::size_t index, describe::Light light) {
     index = std::min(index, mScene.lights.size());
     for (ModelInstance& m : mModels)
         for (auto& [l, modelLight] : m.lights)
             if (l >= index) ++l;
     mScene.lights.insert(mScene.lights.begin() + static_cast<std::ptrdiff_t>(index), std::move(light));
-    if (mShadows) mShadows->configure(mScene, mLibrary.viewportLayerSupported());
+    layOutShadows();
 }
 
-void Renderer::removeLight(std::size_t index) {
+void RenderScene::removeLight(std::size_t index) {
     if (index >= mScene.lights.size()) return;
     for (ModelInstance& m : mModels) {
         std::erase_if(m.lights, [&](const std::pair<std::size_t, int>& l) { return l.first == index; });
@@ -135,94 +135,54 @@ void Renderer::removeLight(std::size_t index) {
             if (l > index) --l;
     }
     mScene.lights.erase(mScene.lights.begin() + static_cast<std::ptrdiff_t>(index));
-    if (mShadows) mShadows->configure(mScene, mLibrary.viewportLayerSupported());
+    layOutShadows();
 }
 
-Diagnostics Renderer::setQuality(const std::string& name) {
-    Diagnostics d;
-    const describe::QualityPreset* preset = name == "high" ? nullptr : mPipeline.preset(name);
-    if (name != "high" && !preset) {
-        std::string known = "high";
-        for (const describe::QualityPreset& q : mPipeline.quality) known += ", " + q.name;
-        d.error({mPipeline.path}, "no quality preset '" + name + "' in " + mPipeline.path + " (it has: " + known + ")");
-        return d;
-    }
-    // What the last preset changed goes back first: "high" is always the files' own settings.
-    for (const auto& [switchName, on] : mQualitySwitches) mPipeline.setSwitch(switchName, on);
-    auto setSamples = [&](const std::string& target, int count) {
-        for (describe::TargetDesc& t : mPipeline.targets)
-            if (t.name == target) t.samples = count;
-    };
-    for (const auto& [target, count] : mQualitySamples) setSamples(target, count);
-    mQualitySamples.clear();
-    if (mQualityLod) mPipeline.lodPixelError = *mQualityLod;
-    mQualityLod.reset();
-    for (const auto& [material, parameter, values] : mQualityValues) (void)material->set(parameter, values);
-    mQualitySwitches.clear();
-    mQualityValues.clear();
-    mQuality = name;
-    if (!preset) return d;
-    for (const auto& [target, count] : preset->samples) {
-        if (const describe::TargetDesc* t = mPipeline.target(target)) mQualitySamples.emplace_back(target, t->samples);
-        setSamples(target, count);
-    }
-    if (preset->lodPixelError) {
-        mQualityLod = mPipeline.lodPixelError;
-        mPipeline.lodPixelError = *preset->lodPixelError;
-    }
-    for (const auto& [switchName, on] : preset->switches) {
-        mQualitySwitches.emplace_back(switchName, mPipeline.switchOn(switchName));
-        mPipeline.setSwitch(switchName, on);
-    }
-    std::vector<effect::Material*> materials;
-    for (const RenderObject& r : mObjects)
-        if (std::find(materials.begin(), materials.end(), r.material) == materials.end()) materials.push_back(r.material);
-    for (effect::Material* m : mPostMaterials)
-        if (m && std::find(materials.begin(), materials.end(), m) == materials.end()) materials.push_back(m);
-    for (const auto& [effectPath, values] : preset->effects)
-        for (effect::Material* m : materials) {
-            if (m->effect().path() != effectPath) continue;
-            for (const describe::MaterialValue& v : values) {
-                const std::vector<float> before = m->value(v.name);
-                if (!before.empty() && m->set(v.name, v.values)) mQualityValues.emplace_back(m, v.name, before);
-                else d.warning(v.pos, "quality preset '" + name + "': " + effectPath + " takes no value '" + v.name + "' of " + std::to_string(v.values.size()) + " number(s)");
-            }
-        }
-    return d;
-}
-
-Diagnostics Renderer::rebuildWorld(bool lightsChanged) {
-    std::vector<const GpuMesh*> meshes;
-    for (const auto& m : mMeshes) meshes.push_back(m.get());
-    Diagnostics d = mWorld.build(mObjects, meshes, mState, &mLibrary);
-    // Shadow caches hash their casters each frame; a new light list needs its maps laid out again.
-    if (lightsChanged && mShadows) mShadows->configure(mScene, mLibrary.viewportLayerSupported());
-    return d;
-}
-
-void Renderer::setTransform(std::size_t object, const describe::Transform& transform) {
+void RenderScene::setTransform(std::size_t object, const describe::Transform& transform) {
     if (object >= mScene.objects.size()) return;
     mScene.objects[object].transform = transform;
     transformChanged(object);  // a model's instance takes it from the scene in the next frame's pose
 }
 
-void Renderer::setObjectName(std::size_t object, const std::string& name) {
+void RenderScene::setObjectName(std::size_t object, const std::string& name) {
     if (object < mScene.objects.size()) mScene.objects[object].name = name;
 }
 
-void Renderer::setCastShadows(std::size_t object, bool casts) {
+void RenderScene::setCastShadows(std::size_t object, bool casts) {
     if (object >= mScene.objects.size()) return;
     mScene.objects[object].castShadows = casts;
     for (RenderObject& r : mObjects)
         if (r.object == static_cast<int>(object) && r.debugView < 0) r.castShadows = casts && !r.neverCasts;
 }
 
-void Renderer::setEnvironment(const describe::Environment& environment, const glm::vec3& ambient) {
+Diagnostics RenderScene::setMaterial(std::size_t object, effect::Material* material) {
+    Diagnostics d;
+    if (object >= mScene.objects.size() || !material) return d;
+    const describe::EffectDesc& effect = material->effect().desc();
+    for (const RenderObject& r : mObjects)
+        if (r.object == static_cast<int>(object) && r.debugView < 0 &&
+            (r.mesh->patches != effect.tessellated() || (r.mesh->patches && r.mesh->patchVertices != effect.patchVertices))) {
+            d.error(mScene.objects[object].materialPos, "object '" + mScene.objects[object].name + "': material '" + material->path() + "' " +
+                                                            (effect.tessellated() ? "is tessellated and its mesh is not a patch_grid of " +
+                                                                                        std::to_string(effect.patchVertices) + " control points"
+                                                                                  : "is not tessellated and its mesh is a patch_grid"));
+            return d;
+        }
+    for (RenderObject& r : mObjects)
+        if (r.object == static_cast<int>(object) && r.debugView < 0) {
+            r.material = material;
+            r.animated = material->effect().desc().animated || (r.instance >= 0 && mModels[static_cast<std::size_t>(r.instance)].animation >= 0);
+        }
+    d.append(rebuildWorld(false));
+    return d;
+}
+
+void RenderScene::setEnvironment(const describe::Environment& environment, const glm::vec3& ambient) {
     mScene.environment = environment;  // EnvironmentLighting::update compares its inputs every frame
     mScene.ambient = ambient;
 }
 
-void Renderer::transformChanged(std::size_t object) {
+void RenderScene::transformChanged(std::size_t object) {
     if (object >= mScene.objects.size()) return;
     const glm::mat4 model = mScene.objects[object].transform.matrix();
     for (RenderObject& r : mObjects) {
