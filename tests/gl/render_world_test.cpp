@@ -358,5 +358,56 @@ TEST_F(RenderWorld, SolidBuiltinTexturesAreSampledNearestAndFilesAsDeclared) {
     state().invalidate();
 }
 
+TEST_F(RenderWorld, SetMaterialChangesEveryPartOfAnObjectOrNothing) {
+    // The edit API's material: the temple's pastry (a model of several parts) drawn with one material, the island (a
+    // patch grid) refused a flat material with nothing changed.
+    const std::string scene = writeScene("materials.scene.yaml",
+                                         "schema: scene/1\n"
+                                         "pipeline: tests/data/pipelines/hdr.pipeline.yaml\n"
+                                         "camera: {position: [0, 1.5, 4], target: [0, 0.5, 0], fov: 40, near: 0.1, far: 50}\n"
+                                         "ambient: [0.2, 0.2, 0.2]\n"
+                                         "lights:\n"
+                                         "  - {name: key, type: directional, direction: [0.3, -1, -0.5], color: [1, 1, 1], power: 2}\n"
+                                         "objects:\n"
+                                         "  - {name: island, mesh: {type: patch_grid, size: [8, 8], cells: [2, 2]}, material: data/materials/island.material.yaml,"
+                                         " transform: {position: [0, -40, 0]}}\n"
+                                         "  - {name: pastry, mesh: {type: model, file: data/models/pastry.obj}, material: data/materials/pastry.material.yaml,"
+                                         " transform: {position: [0, 0.5, 0], scale: 1.3}}\n");
+    auto r = load(scene);
+    ASSERT_TRUE(r);
+    const auto& objects = r->scene().desc().objects;
+    std::size_t pastry = objects.size(), terrain = objects.size();
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+        if (objects[i].name == "pastry") pastry = i;
+        if (objects[i].name == "island") terrain = i;
+    }
+    ASSERT_LT(pastry, objects.size());
+    ASSERT_LT(terrain, objects.size());
+    auto stone = mLibrary->material("data/materials/stone.material.yaml");
+    ASSERT_TRUE(stone) << stone.diagnostics().str();
+    const auto materialsOf = [&](std::size_t object) {
+        std::vector<const effect::Material*> out;
+        for (const render::RenderObject& o : r->scene().objects())
+            if (o.object == static_cast<int>(object)) out.push_back(o.material);
+        return out;
+    };
+    const std::vector<const effect::Material*> terrainBefore = materialsOf(terrain);
+    const Diagnostics refused = r->scene().setMaterial(terrain, *stone);
+    EXPECT_TRUE(refused.hasErrors());
+    EXPECT_NE(refused.str().find("object 'island'"), std::string::npos) << refused.str();
+    EXPECT_EQ(materialsOf(terrain), terrainBefore) << "a refused material changes nothing";
+
+    r->render({96, 54});
+    const std::vector<float> before = hdr(*r);
+    const std::vector<const effect::Material*> pastryBefore = materialsOf(pastry);
+    ASSERT_GE(pastryBefore.size(), 1u);
+    ASSERT_FALSE(r->scene().setMaterial(pastry, *stone).hasErrors());
+    const std::vector<const effect::Material*> pastryAfter = materialsOf(pastry);
+    ASSERT_EQ(pastryAfter.size(), pastryBefore.size());
+    for (const effect::Material* m : pastryAfter) EXPECT_EQ(m, *stone);
+    r->render({96, 54});
+    EXPECT_NE(hdr(*r), before) << "the pastry drawn in stone";
+}
+
 }  // namespace
 }  // namespace tessera::testing

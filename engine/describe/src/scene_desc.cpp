@@ -333,6 +333,7 @@ Object readObject(const Node& node, std::size_t index, Diagnostics& d) {
         if (auto e = readEnum<Queue>(*n, "queue", d)) o.queue = *e;
     if (const Node* n = r.optional("cast_shadows"))
         if (auto b = readBool(*n, d)) o.castShadows = *b;
+    if (!o.model && o.mesh.kind == MeshKind::Model && !o.mesh.model.empty()) o.model = effectModelPlacement(o.mesh.model, o.mesh.pos);
     return o;
 }
 
@@ -446,13 +447,13 @@ void validateScene(const SceneDesc& s, const asset::AssetRoots& roots, Diagnosti
     if (s.environment.source == EnvironmentSource::Image) checkNamedFile(roots, s.environment.image, s.environment.imagePos, "environment image", d);
     for (const Object& o : s.objects) {
         if (o.model) {
+            if (!o.material.empty()) checkNamedFile(roots, o.material, o.materialPos, "material file", d);
             checkNamedFile(roots, o.model->file, o.model->pos, "model file", d);
             for (const MaterialOverride& m : o.model->materials)
                 if (!m.file.empty()) checkNamedFile(roots, m.file, m.pos, "material file", d);
             continue;
         }
         checkNamedFile(roots, o.material, o.materialPos, "material file", d);
-        if (o.mesh.kind == MeshKind::Model) checkNamedFile(roots, o.mesh.model, o.mesh.pos, "model file", d);
     }
 }
 
@@ -462,6 +463,15 @@ bool isModelPath(const std::string& path) {
     for (const char* e : {".gltf", ".glb", ".obj", ".fbx", ".dae", ".ply", ".stl", ".3ds"})
         if (ext == e) return true;
     return false;
+}
+
+ModelPlacement effectModelPlacement(const std::string& file, const SourcePos& pos) {
+    ModelPlacement m;
+    m.file = file;
+    m.pos = pos;
+    m.animation = "none";
+    m.lights = false;
+    return m;
 }
 
 SceneDesc modelViewerScene(const std::string& modelPath, int camera) {

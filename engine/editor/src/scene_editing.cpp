@@ -126,7 +126,10 @@ describe::Object SceneEditing::newObject(describe::MeshKind kind, const glm::vec
         case describe::MeshKind::Sphere: o.mesh.radius = 0.5f; break;
         case describe::MeshKind::Box: o.mesh.boxSize = glm::vec3(1.0f); break;
         case describe::MeshKind::Cylinder: o.mesh.radius = 0.4f, o.mesh.height = 1.0f; break;
-        case describe::MeshKind::Model: o.mesh.model = file; break;
+        case describe::MeshKind::Model:
+            o.mesh.model = file;
+            o.model = describe::effectModelPlacement(file, {});
+            break;
         case describe::MeshKind::PatchGrid: break;
     }
     const std::string stem = kind == describe::MeshKind::Model ? std::filesystem::path(file).stem().string() : std::string(enumName(kind));
@@ -334,7 +337,7 @@ void SceneEditing::setName(std::size_t object, const std::string& name) {
 Diagnostics SceneEditing::setMaterial(std::size_t object, const std::string& material) {
     if (!mRenderer || object >= mRenderer->scene().desc().objects.size()) return {};
     describe::Object before = mRenderer->scene().desc().objects[object];
-    if (before.material == material || before.model) return {};
+    if (before.material == material || !before.hasMaterial()) return {};
     describe::Object after = before;
     after.material = material;
     auto apply = [this, object](const describe::Object& o) {

@@ -73,7 +73,7 @@ std::string transformText(const describe::Transform& t) {
 
 std::vector<std::pair<std::string, std::string>> objectEntries(const Object& o) {
     std::vector<std::pair<std::string, std::string>> e{{"name", yamlString(o.name)}};
-    if (o.model) {
+    if (!o.hasMaterial()) {
         e.emplace_back("model", "{file: " + yamlString(o.model->file) + "}");
     } else {
         e.emplace_back("mesh", meshText(o.mesh));
@@ -216,7 +216,7 @@ Result<std::string> patchScene(std::string_view text, const std::string& display
         const Object& now = *objects.items[static_cast<std::size_t>(objects.fileIndex[i])];
         const std::string at = "objects[" + std::to_string(objects.fileIndex[i]) + "].";
         if (now.name != was.name) set(at + "name", yamlString(now.name));
-        if (now.material != was.material && !now.model) set(at + "material", yamlString(now.material));
+        if (now.material != was.material && now.hasMaterial()) set(at + "material", yamlString(now.material));
         if (now.transform.position != was.transform.position) set(at + "transform.position", yamlVec3(now.transform.position));
         if (now.transform.rotationDegrees != was.transform.rotationDegrees) set(at + "transform.rotation", yamlVec3(now.transform.rotationDegrees));
         if (now.transform.scale != was.transform.scale) set(at + "transform.scale", yamlScale(now.transform.scale));

@@ -126,7 +126,7 @@ bool HotReloader::isSceneFile(const std::string& path) const {
     for (const std::string& file : mRenderer->scene().files())
         if (canonicalPath(file) == path) return true;
     for (const describe::Object& o : mRenderer->scene().desc().objects) {
-        const std::string& model = o.model ? o.model->file : o.mesh.kind == describe::MeshKind::Model ? o.mesh.model : std::string();
+        const std::string& model = o.model ? o.model->file : std::string();
         if (model.empty()) continue;
         // Companions of a model (an .mtl, a buffer Assimp found) sit next to it and share nothing we could
         // match on besides the folder.

@@ -2,7 +2,6 @@
 // render world's buffers, the environment and the shadow layout; and what a frame asks of it (advance, environment).
 #include "tessera/render/render_scene.hpp"
 
-#include "tessera/asset/model_import.hpp"
 #include "tessera/geometry/procedural.hpp"
 #include "tessera/gl/loader.hpp"
 #include "tessera/render/method_choice.hpp"
@@ -47,41 +46,44 @@ Diagnostics RenderScene::build(const std::string& scenePath, int shadowBudget) {
     return d;
 }
 
-// Objects place meshes; procedural meshes of equal parameters are one mesh (so their objects can be drawn
-// instanced), model meshes are uploaded once per model.
+const GpuMesh* RenderScene::uploadMesh(const describe::Object& o, const asset::MeshData& mesh, Diagnostics& d) {
+    if (mesh.vertices.empty() || mesh.indices.empty()) {
+        d.error(o.pos, "object '" + o.name + "' has an empty mesh");
+        return nullptr;
+    }
+    mMeshes.push_back(std::make_unique<GpuMesh>(GpuMesh::upload(mesh, o.name)));
+    return mMeshes.back().get();
+}
+
+// A render object for scene object `o` at its transform: `mesh` drawn with `material`, whose tessellation must fit.
+void RenderScene::placeMesh(const describe::Object& o, const GpuMesh* mesh, effect::Material* material, Diagnostics& d) {
+    const bool tessellated = material->effect().desc().tessellated();
+    if (tessellated != mesh->patches) {
+        d.error(o.mesh.pos, "object '" + o.name + "': " +
+                                (tessellated ? std::string("its effect is tessellated and needs a patch_grid mesh")
+                                             : std::string("a patch_grid mesh needs a tessellated effect (tess_control and tess_evaluation stages)")));
+        return;
+    }
+    if (mesh->patches && mesh->patchVertices != material->effect().desc().patchVertices)
+        d.error(o.mesh.pos, "object '" + o.name + "': mesh patches have " + std::to_string(mesh->patchVertices) + " control points but the effect expects " +
+                                std::to_string(material->effect().desc().patchVertices));
+    RenderObject r;
+    r.name = o.name;
+    r.mesh = mesh;
+    r.material = material;
+    r.model = o.transform.matrix();
+    r.worldBounds = transformBounds(r.mesh->bounds, r.model);
+    r.queue = o.queue;
+    r.castShadows = o.castShadows;
+    r.animated = material->effect().desc().animated;
+    r.slot = static_cast<int>(mObjects.size());
+    r.object = static_cast<int>(&o - mScene.objects.data());
+    mObjects.push_back(r);
+}
+
+// An object places a model (loadModel) or a procedural mesh; procedural meshes of equal parameters are one mesh (so
+// their objects can be drawn instanced).
 void RenderScene::buildObject(std::size_t index, Diagnostics& d) {
-    auto placeObject = [&](const describe::Object& o, const GpuMesh* mesh, effect::Material* material) {
-        const bool tessellated = material->effect().desc().tessellated();
-        if (tessellated != mesh->patches) {
-            d.error(o.mesh.pos, "object '" + o.name + "': " +
-                                    (tessellated ? std::string("its effect is tessellated and needs a patch_grid mesh")
-                                                 : std::string("a patch_grid mesh needs a tessellated effect (tess_control and tess_evaluation stages)")));
-            return;
-        }
-        if (mesh->patches && mesh->patchVertices != material->effect().desc().patchVertices)
-            d.error(o.mesh.pos, "object '" + o.name + "': mesh patches have " + std::to_string(mesh->patchVertices) +
-                                    " control points but the effect expects " + std::to_string(material->effect().desc().patchVertices));
-        RenderObject r;
-        r.name = o.name;
-        r.mesh = mesh;
-        r.material = material;
-        r.model = o.transform.matrix();
-        r.worldBounds = transformBounds(r.mesh->bounds, r.model);
-        r.queue = o.queue;
-        r.castShadows = o.castShadows;
-        r.animated = material->effect().desc().animated;
-        r.slot = static_cast<int>(mObjects.size());
-        r.object = static_cast<int>(&o - mScene.objects.data());
-        mObjects.push_back(r);
-    };
-    auto upload = [&](const describe::Object& o, const asset::MeshData& mesh) -> const GpuMesh* {
-        if (mesh.vertices.empty() || mesh.indices.empty()) {
-            d.error(o.pos, "object '" + o.name + "' has an empty mesh");
-            return nullptr;
-        }
-        mMeshes.push_back(std::make_unique<GpuMesh>(GpuMesh::upload(mesh, o.name)));
-        return mMeshes.back().get();
-    };
     const describe::Object& o = mScene.objects[index];
     if (o.model) {
         loadModel(index, d);
@@ -93,33 +95,10 @@ void RenderScene::buildObject(std::size_t index, Diagnostics& d) {
         d.add({Severity::Note, o.materialPos, "while loading material of object '" + o.name + "'", {}, {}});
         return;
     }
-    if (o.mesh.kind != describe::MeshKind::Model) {
-        const std::string key = geometry::meshKey(o.mesh);
-        auto [it, inserted] = mProcedural.try_emplace(key, nullptr);
-        if (inserted) it->second = upload(o, geometry::makeMesh(o.mesh));
-        if (it->second) placeObject(o, it->second, *material);
-        return;
-    }
-    auto model = asset::importModel(mLibrary.roots().resolve(o.mesh.model), {.roots = &mLibrary.roots()});
-    if (!model) {
-        for (const Diagnostic& diag : model.diagnostics().items())
-            d.add({diag.severity, o.mesh.pos, "cannot load model '" + o.mesh.model + "': " + diag.message, {diag.pos}, {}});
-        return;
-    }
-    mFiles.insert(mFiles.end(), model->files.begin(), model->files.end());
-    for (const asset::EmbeddedImage& image : model->images) mLibrary.textures().addEmbedded(image);
-    std::vector<int> meshMaterial;
-    const std::vector<asset::MeshData> meshes = model->flattened(meshMaterial);
-    for (std::size_t i = 0; i < meshes.size(); ++i) {
-        effect::Material* used = *material;
-        const int materialIndex = meshMaterial[i];
-        if (materialIndex >= 0 && static_cast<std::size_t>(materialIndex) < model->materials.size()) {
-            auto derived = mLibrary.modelMaterial(o.material, model->materials[static_cast<std::size_t>(materialIndex)]);
-            d.append(derived.diagnostics());
-            if (derived) used = *derived;
-        }
-        if (const GpuMesh* uploaded = upload(o, meshes[i])) placeObject(o, uploaded, used);
-    }
+    const std::string key = geometry::meshKey(o.mesh);
+    auto [it, inserted] = mProcedural.try_emplace(key, nullptr);
+    if (inserted) it->second = uploadMesh(o, geometry::makeMesh(o.mesh), d);
+    if (it->second) placeMesh(o, it->second, *material, d);
 }
 
 Diagnostics RenderScene::rebuildWorld(bool lightsChanged) {

@@ -33,8 +33,20 @@ describe::Light sceneLight(const asset::ModelLight& l, const std::string& prefix
 
 // A light or camera looks down its node's -Z.
 glm::vec3 nodeForward(const glm::mat4& world) { return glm::normalize(glm::vec3(world * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f))); }
+
+// The animation a placement asks for: by name or index, "none" for the rest pose, the first one when not named.
+int chooseAnimation(const describe::ModelPlacement& placement, const asset::ModelData& model, Diagnostics& d) {
+    if (placement.animation.empty()) return model.animations.empty() ? -1 : 0;
+    if (placement.animation == "none") return -1;
+    for (std::size_t a = 0; a < model.animations.size(); ++a)
+        if (model.animations[a].name == placement.animation || std::to_string(a) == placement.animation) return static_cast<int>(a);
+    d.error(placement.animationPos,
+            "model '" + placement.file + "' has no animation '" + placement.animation + "' (it has " + std::to_string(model.animations.size()) + ")");
+    return -1;
+}
 }  // namespace
 
+// Every model a scene places comes through here, whichever way the file spelt it (describe::ModelPlacement).
 void RenderScene::loadModel(std::size_t objectIndex, Diagnostics& d) {
     const describe::Object& o = mScene.objects[objectIndex];
     const describe::ModelPlacement& placement = *o.model;
@@ -49,23 +61,20 @@ void RenderScene::loadModel(std::size_t objectIndex, Diagnostics& d) {
     ModelInstance instance;
     instance.object = objectIndex;
     instance.data = std::make_shared<const asset::ModelData>(imported.take());
+    instance.pose = instance.data->nodes;
+    instance.animation = chooseAnimation(placement, *instance.data, d);
+    mFiles.insert(mFiles.end(), instance.data->files.begin(), instance.data->files.end());
+    if (o.material.empty()) placeModelNodes(o, instance, static_cast<int>(mModels.size()), d);
+    else placeWithEffectMaterial(o, *instance.data, d);
+    if (placement.lights) addModelLights(o, instance, d);
+    mModels.push_back(std::move(instance));
+}
+
+// The model's own materials on the PBR effect (or the scene's retune by material name), a render object per mesh of
+// each node, posed with the node tree each frame.
+void RenderScene::placeModelNodes(const describe::Object& o, const ModelInstance& instance, int instanceIndex, Diagnostics& d) {
+    const describe::ModelPlacement& placement = *o.model;
     const asset::ModelData& model = *instance.data;
-    instance.pose = model.nodes;
-    mFiles.insert(mFiles.end(), model.files.begin(), model.files.end());
-    const int instanceIndex = static_cast<int>(mModels.size());
-
-    // The animation: by name or index, "none" for the rest pose, the first one when not named.
-    if (placement.animation.empty()) {
-        instance.animation = model.animations.empty() ? -1 : 0;
-    } else if (placement.animation != "none") {
-        for (std::size_t a = 0; a < model.animations.size(); ++a)
-            if (model.animations[a].name == placement.animation || std::to_string(a) == placement.animation) instance.animation = static_cast<int>(a);
-        if (instance.animation < 0)
-            d.error(placement.animationPos, "model '" + placement.file + "' has no animation '" + placement.animation + "' (it has " +
-                                                std::to_string(model.animations.size()) + ")");
-    }
-
-    // Materials: the model's own on the PBR effect, or the scene's retune by material name.
     std::vector<std::string> names;
     for (const asset::ModelMaterial& m : model.pbrMaterials) names.push_back(m.name);
     for (const describe::MaterialOverride& retune : placement.materials)
@@ -85,7 +94,6 @@ void RenderScene::loadModel(std::size_t objectIndex, Diagnostics& d) {
         d.append(made.diagnostics());
         return materials[index] = made ? *made : nullptr;
     };
-
     // Meshes once each (nodes may share one), then a render object per mesh of each node.
     std::vector<const GpuMesh*> gpu(model.meshes.size(), nullptr);
     for (std::size_t m = 0; m < model.meshes.size(); ++m) {
@@ -118,30 +126,56 @@ void RenderScene::loadModel(std::size_t objectIndex, Diagnostics& d) {
             r.node = static_cast<int>(n);
             mObjects.push_back(r);
         }
-
-    // KHR_lights_punctual joins the scene's lights (posed with the model below).
-    if (placement.lights) {
-        for (std::size_t l = 0; l < model.lights.size(); ++l) {
-            const bool directional = model.lights[l].type == asset::ModelLightType::Directional;
-            if (directional && std::count_if(mScene.lights.begin(), mScene.lights.end(), [](const describe::Light& x) {
-                                   return x.type == describe::LightType::Directional;
-                               }) >= static_cast<long>(describe::kMaxDirectionalLights)) {
-                d.warning(placement.pos, "model '" + placement.file + "': light " + std::to_string(l) + " is directional and the scene already has " +
-                                             std::to_string(describe::kMaxDirectionalLights) + "; it is left out");
-                continue;
-            }
-            if (mScene.lights.size() >= describe::kMaxLights) {
-                d.warning(placement.pos, "model '" + placement.file + "' has " + std::to_string(model.lights.size()) + " lights; the scene holds " +
-                                             std::to_string(describe::kMaxLights) + ", so " + std::to_string(model.lights.size() - l) + " are left out");
-                break;
-            }
-            instance.lights.emplace_back(mScene.lights.size(), static_cast<int>(l));
-            mScene.lights.push_back(sceneLight(model.lights[l], o.name + "/"));
-            mScene.lights.back().pos = placement.pos;
-        }
-    }
-    mModels.push_back(std::move(instance));
 }
+
+// The object's effect material on every part, each part's textures from the model's own material (an .obj's maps):
+// the meshes baked into the object's space (one rigid piece, placed by the object's transform alone).
+void RenderScene::placeWithEffectMaterial(const describe::Object& o, const asset::ModelData& model, Diagnostics& d) {
+    auto material = mLibrary.material(o.material);
+    d.append(material.diagnostics());
+    if (!material) {
+        d.add({Severity::Note, o.materialPos, "while loading material of object '" + o.name + "'", {}, {}});
+        return;
+    }
+    for (const asset::EmbeddedImage& image : model.images) mLibrary.textures().addEmbedded(image);
+    std::vector<int> meshMaterial;
+    const std::vector<asset::MeshData> meshes = model.flattened(meshMaterial);
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
+        effect::Material* used = *material;
+        const int materialIndex = meshMaterial[i];
+        if (materialIndex >= 0 && static_cast<std::size_t>(materialIndex) < model.materials.size()) {
+            auto derived = mLibrary.modelMaterial(o.material, model.materials[static_cast<std::size_t>(materialIndex)]);
+            d.append(derived.diagnostics());
+            if (derived) used = *derived;
+        }
+        if (const GpuMesh* uploaded = uploadMesh(o, meshes[i], d)) placeMesh(o, uploaded, used, d);
+    }
+}
+
+// KHR_lights_punctual joins the scene's lights (posed with the model each frame).
+void RenderScene::addModelLights(const describe::Object& o, ModelInstance& instance, Diagnostics& d) {
+    const describe::ModelPlacement& placement = *o.model;
+    const asset::ModelData& model = *instance.data;
+    for (std::size_t l = 0; l < model.lights.size(); ++l) {
+        const bool directional = model.lights[l].type == asset::ModelLightType::Directional;
+        if (directional && std::count_if(mScene.lights.begin(), mScene.lights.end(), [](const describe::Light& x) {
+                               return x.type == describe::LightType::Directional;
+                           }) >= static_cast<long>(describe::kMaxDirectionalLights)) {
+            d.warning(placement.pos, "model '" + placement.file + "': light " + std::to_string(l) + " is directional and the scene already has " +
+                                         std::to_string(describe::kMaxDirectionalLights) + "; it is left out");
+            continue;
+        }
+        if (mScene.lights.size() >= describe::kMaxLights) {
+            d.warning(placement.pos, "model '" + placement.file + "' has " + std::to_string(model.lights.size()) + " lights; the scene holds " +
+                                         std::to_string(describe::kMaxLights) + ", so " + std::to_string(model.lights.size() - l) + " are left out");
+            break;
+        }
+        instance.lights.emplace_back(mScene.lights.size(), static_cast<int>(l));
+        mScene.lights.push_back(sceneLight(model.lights[l], o.name + "/"));
+        mScene.lights.back().pos = placement.pos;
+    }
+}
+
 
 void RenderScene::poseModels(float time) {
     for (ModelInstance& instance : mModels) {

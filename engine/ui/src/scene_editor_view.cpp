@@ -353,7 +353,7 @@ void SceneEditor::drawInspector(const describe::Camera& view) {
             ImGui::InputText("name", name, sizeof name);
             if (ImGui::IsItemDeactivatedAfterEdit()) setName(mIndex, name);
             ImGui::TextDisabled("%s", o.model ? ("model " + o.model->file).c_str() : std::string(enumName(o.mesh.kind)).c_str());
-            if (!o.model) {
+            if (o.hasMaterial()) {
                 // Every material file under data/materials, as a list to pick from.
                 if (ImGui::BeginCombo("material", shortMaterialName(o.material).c_str())) {
                     if (ImGui::IsWindowAppearing()) {  // the folder is read when the list opens, not every frame

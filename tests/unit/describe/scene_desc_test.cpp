@@ -399,5 +399,32 @@ TEST(SceneDesc, ACameraLookingStraightDownHasAView) {
     EXPECT_NEAR(target.z, -19.5f, 1e-4f);
 }
 
+TEST(SceneDesc, BothSpellingsOfAModelArePlacements) {
+    // One way to place a model: `model:` (its own materials) and the seed's `mesh: {type: model}` with a material,
+    // read as a placement of the same file that keeps the material (no animation, no lights).
+    auto scene = parseScene(document("s.scene.yaml", kHeader + "objects:\n"
+                                                               "  - {name: a, model: {file: m.glb, animation: walk}}\n"
+                                                               "  - {name: b, mesh: {type: model, file: m.obj}, material: stone.material.yaml}\n"
+                                                               "  - {name: c, mesh: {type: sphere}, material: stone.material.yaml}\n"));
+    ASSERT_TRUE(scene) << scene.diagnostics().str();
+    const Object& a = scene->objects[0];
+    const Object& b = scene->objects[1];
+    const Object& c = scene->objects[2];
+    ASSERT_TRUE(a.model && b.model);
+    EXPECT_FALSE(c.model);
+    EXPECT_EQ(a.model->file, "m.glb");
+    EXPECT_EQ(a.model->animation, "walk");
+    EXPECT_TRUE(a.model->lights);
+    EXPECT_FALSE(a.hasMaterial());
+    EXPECT_EQ(b.model->file, "m.obj");
+    EXPECT_EQ(b.model->pos.str(), "s.scene.yaml:5:21") << "errors of the model point at its mesh";
+    EXPECT_EQ(b.model->animation, "none");
+    EXPECT_FALSE(b.model->lights);
+    EXPECT_TRUE(b.hasMaterial());
+    EXPECT_EQ(b.material, "stone.material.yaml");
+    EXPECT_EQ(b.mesh.kind, MeshKind::Model) << "the spelling is kept for saving";
+    EXPECT_TRUE(c.hasMaterial());
+}
+
 }  // namespace
 }  // namespace tessera::describe

@@ -194,6 +194,39 @@ TEST(SceneSave, AddedAndRemovedObjectsAndLightsAreWrittenInTheFilesStyle) {
     EXPECT_EQ(linesNotIn(commentsJoined(*patched), commentsJoined(text)), 0);
 }
 
+TEST(SceneSave, AModelSpeltAsAMeshKeepsItsSpellingAndItsMaterial) {
+    // The temple's pastry is `mesh: {type: model, file: ...}, material: ...`, read as a model placement: a changed
+    // material is saved in place, and a new object of that kind is written in the same spelling.
+    const std::string text = fileText(kTemple);
+    const SceneDesc saved = parse(text);
+    std::size_t pastry = saved.objects.size();
+    for (std::size_t i = 0; i < saved.objects.size(); ++i)
+        if (saved.objects[i].name == "pastry") pastry = i;
+    ASSERT_LT(pastry, saved.objects.size());
+    ASSERT_TRUE(saved.objects[pastry].model && saved.objects[pastry].hasMaterial());
+    SceneDesc edited = saved;
+    SceneOrigins origins = SceneOrigins::identity(saved.objects.size(), saved.lights.size());
+    edited.objects[pastry].material = "data/materials/wood.material.yaml";
+    describe::Object copy = saved.objects[pastry];
+    copy.name = "second pastry";
+    edited.objects.push_back(copy);
+    origins.objects.push_back(kNew);
+    auto patched = patchScene(text, kTemple, saved, edited, origins);
+    ASSERT_TRUE(patched) << patched.diagnostics().str();
+    const SceneDesc reread = parse(*patched);
+    ASSERT_EQ(reread.objects.size(), saved.objects.size() + 1);
+    EXPECT_EQ(reread.objects[pastry].material, "data/materials/wood.material.yaml");
+    ASSERT_TRUE(reread.objects[pastry].model);
+    EXPECT_EQ(reread.objects[pastry].model->file, saved.objects[pastry].model->file);
+    const describe::Object& added = reread.objects.back();
+    EXPECT_EQ(added.name, "second pastry");
+    EXPECT_EQ(added.mesh.kind, describe::MeshKind::Model);
+    EXPECT_EQ(added.material, saved.objects[pastry].material);
+    ASSERT_TRUE(added.model);
+    EXPECT_EQ(added.model->file, saved.objects[pastry].model->file);
+    EXPECT_EQ(added.model->animation, "none");
+}
+
 TEST(SceneSave, UndoingEveryEditSavesTheFileByteForByte) {
     const std::string text = fileText(kTemple);
     const SceneDesc saved = parse(text);

@@ -135,7 +135,9 @@ struct MaterialOverride {
 };
 
 // `model: {file: x.glb, materials: {...}, animation: 0}`: a whole model file (glTF's node tree, materials on
-// the PBR effect, lights) placed by the object's transform.
+// the PBR effect, lights) placed by the object's transform. The one way a scene places a model: the seed's spelling
+// `mesh: {type: model, file: x.obj}, material: M` is read as a placement too (effectModelPlacement), whose parts are
+// drawn with the object's material M instead (see Object::material).
 struct ModelPlacement {
     std::string file;
     SourcePos pos;
@@ -148,11 +150,15 @@ struct ModelPlacement {
 struct Object {
     std::string name;
     SourcePos pos;
-    std::optional<ModelPlacement> model;  // set: the object is a whole model (no mesh or material)
+    std::optional<ModelPlacement> model;  // set: the object is a whole model (its mesh only says how the file spelt it)
     MeshSpec mesh;
-    std::string material;  // empty for models: the model's own material mapping on `modelEffect`
+    // A procedural mesh's material; for a model, empty (its own materials on the PBR effect) or the effect material
+    // every part is drawn with, the model's own textures on it (the `mesh: {type: model}` spelling).
+    std::string material;
     SourcePos materialPos;
     Transform transform;
+    // Drawn with `material` (a procedural mesh, or a model spelt `mesh: {type: model}`), not a model's own materials.
+    [[nodiscard]] bool hasMaterial() const { return !model || !material.empty(); }
     Queue queue = Queue::Opaque;
     bool castShadows = true;
 };
@@ -226,6 +232,9 @@ void validateScene(const SceneDesc& scene, const asset::AssetRoots& roots, Diagn
 // pipeline, the default sky and sun, its camera `camera` (-1: its first, or one framing it).
 [[nodiscard]] Result<SceneDesc> loadScene(const std::string& path, const asset::AssetRoots& roots, int camera = -1);
 [[nodiscard]] bool isModelPath(const std::string& path);
+// The placement the `mesh: {type: model, file: F}` spelling stands for: F's parts in the object's space (its node tree
+// baked in, no animation, no lights), drawn with the object's material. Scene files and editors make it so.
+[[nodiscard]] ModelPlacement effectModelPlacement(const std::string& file, const SourcePos& pos);
 [[nodiscard]] SceneDesc modelViewerScene(const std::string& modelPath, int camera);
 
 }  // namespace tessera::describe

@@ -121,7 +121,13 @@ private:
     RenderScene(effect::Library& library, gl::StateTracker& state, const Logger& logger) : mLibrary(library), mLogger(logger), mState(state) {}
     Diagnostics build(const std::string& scenePath, int shadowBudget);
     void buildObject(std::size_t index, Diagnostics& d);
+    const GpuMesh* uploadMesh(const describe::Object& o, const asset::MeshData& mesh, Diagnostics& d);
+    void placeMesh(const describe::Object& o, const GpuMesh* mesh, effect::Material* material, Diagnostics& d);
+    // Models (render_scene_models.cpp): imported, then placed by their node tree or with the object's effect material.
     void loadModel(std::size_t objectIndex, Diagnostics& d);
+    void placeModelNodes(const describe::Object& o, const ModelInstance& instance, int instanceIndex, Diagnostics& d);
+    void placeWithEffectMaterial(const describe::Object& o, const asset::ModelData& model, Diagnostics& d);
+    void addModelLights(const describe::Object& o, ModelInstance& instance, Diagnostics& d);
     void viewModel(Diagnostics& d);
     Diagnostics rebuildWorld(bool lightsChanged);
     void layOutShadows();
