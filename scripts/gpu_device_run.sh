@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs on the NVIDIA device machine, from the bundle (scripts/gpu_bundle.sh copies it there as device_run.sh):
-#   .bundle/device_run.sh OUT_DIR SECTION...     SECTION: rebuilds | methods | objects | lights | temple | aa | dof | lod | deferred | cross | suite
+#   .bundle/device_run.sh OUT_DIR SECTION...     SECTION: rebuilds | reshape | methods | objects | lights | temple | aa | dof | lod | deferred | cross | suite
 # Every bench writes OUT_DIR/NAME.json and NAME.txt; at the end OUT_DIR/results.tar.gz holds them all (the
 # device tool brings back at most 8 files).
 set -uo pipefail
@@ -25,6 +25,16 @@ for section in "$@"; do
       check rebuilds_points      generated --set scene.objects=100 --set scene.sun=off --set scene.shadows=off --set scene.lights=8
       check rebuilds_lights1024  generated --set scene.objects=200 --set scene.sun=off --set scene.lights=1022 --set lighting=clustered
       check rebuilds_objects     generated --set scene.objects=10000 ;;
+    reshape)
+      # A refactor's before/after (issue #34): bin/bench_before (put into the bundle by hand: the binary of the
+      # commit before) against this bundle's bench, alternating, on the temple, 10 000 objects and 1022 lights.
+      before() { local name="$1"; shift; echo "== $name $(date +%T)" >&2; timeout "${LIMIT:-240}" "$here/run.sh" bench_before "$@" $F --json "$OUT/$name.json" > "$OUT/$name.txt" 2> "$OUT/$name.err" || echo "   $name failed rc=$?" >&2; }
+      L="--set scene.objects=200 --set lighting=clustered --set scene.lights=1022"
+      for k in 1 2; do
+        before reshape_temple_before$k data/scenes/temple.scene.yaml; run reshape_temple_after$k data/scenes/temple.scene.yaml
+        before reshape_objects_before$k generated --set scene.objects=10000; run reshape_objects_after$k generated --set scene.objects=10000
+        before reshape_lights_before$k generated $L; run reshape_lights_after$k generated $L
+      done ;;
     methods)
       # The `auto` choices of method_choice.cpp, each --compare with its first value repeated last.
       run methods_cube            data/scenes/temple.scene.yaml --compare cube_method=geometry,instanced,six_pass,geometry

@@ -277,6 +277,50 @@ void ShadowMaps::place2D(ShadowSlot& slot, const describe::Light& light, const a
     slot.depthBias = light.shadow.legacyBias >= 0.0f ? light.shadow.legacyBias * (4.0f * fittedRadius - 0.01f) : light.shadow.depthBias;
 }
 
+// What a material draws in a pass, hashed once a frame per material and pass rather than once per caster and light
+// (10000 casters sharing a few materials spent ~3 ms a frame on NVIDIA in drawHash alone). Indexed by material serial
+// and pass; 0 is "not hashed yet" (a hash of 0 is hashed again, harmlessly).
+std::size_t ShadowMaps::drawHash(const effect::Material& material, describe::PassKind pass) {
+    const std::size_t id = static_cast<std::size_t>(material.serial()) * describe::kPassKindCount + static_cast<std::size_t>(pass);
+    if (id >= mDrawHashes.size()) mDrawHashes.resize(id + 1, 0u);
+    if (mDrawHashes[id] == 0u) mDrawHashes[id] = material.drawHash(pass);
+    return mDrawHashes[id];
+}
+
+// Everything that changes what a light's map holds: the light's placement and settings, and each caster in range:
+// transform and mesh (mCasterKeys, this frame's), and what its material draws in the shadow pass (values, textures,
+// program); the time when a caster is animated, the camera when one is tessellated.
+std::size_t ShadowMaps::contentKey(const ShadowSlot& slot, const describe::Light& light, const std::vector<RenderObject>& objects, float time,
+                                   const FrameBlock& camera) {
+    const describe::PassKind pass = slot.cube ? cubePass(methodFor(light)) : describe::PassKind::Shadow;
+    std::size_t key = 1469598103934665603ull;
+    hashFloats(key, &light.position.x, 3);
+    hashFloats(key, &light.direction.x, 3);
+    hashFloats(key, &light.range, 1);
+    hashFloats(key, &light.outerAngleDegrees, 1);
+    hashFloats(key, &light.shadow.slopeBias, 1);
+    hashCombine(key, static_cast<std::size_t>(light.type));
+    hashCombine(key, static_cast<std::size_t>(pass));
+    hashCombine(key, static_cast<std::size_t>(slot.lightIndex));
+    bool animated = false, tessellated = false;
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+        const RenderObject& o = objects[i];
+        if (!o.casts() || !withinRange(light, o.worldBounds)) continue;
+        hashCombine(key, mCasterKeys[i]);
+        hashCombine(key, drawHash(*o.material, pass));
+        animated = animated || o.animated;
+        tessellated = tessellated || o.mesh->patches;
+    }
+    if (animated) hashFloats(key, &time, 1);  // animated casters: re-render every frame they move
+    if (tessellated) {
+        // Tessellation factors come from the main camera: the caster's shape follows it.
+        hashFloats(key, &camera.cameraViewProjection[0][0], 16);
+        hashFloats(key, &camera.cameraPosition.x, 3);
+        hashFloats(key, &camera.cameraViewport.x, 2);
+    }
+    return key;
+}
+
 ShadowStats ShadowMaps::render(SceneDrawer& drawer, const std::vector<RenderObject>& objects, const describe::SceneDesc& scene, float time) {
     ShadowStats stats;
     asset::Bounds casterBounds{glm::vec3(1e30f), glm::vec3(-1e30f)};
@@ -287,17 +331,7 @@ ShadowStats ShadowMaps::render(SceneDrawer& drawer, const std::vector<RenderObje
     }
     if (casterBounds.min.x > casterBounds.max.x) casterBounds = {glm::vec3(-1.0f), glm::vec3(1.0f)};
     stats.overBudget = mOverBudget;
-    // What a material draws in a pass, hashed once a frame per material and pass rather than once per caster and
-    // light (10000 casters sharing a few materials spent ~3 ms a frame on NVIDIA in drawHash alone).
-    // Indexed by material serial and pass; 0 is "not hashed yet" (a hash of 0 is hashed again, harmlessly).
-    std::vector<std::size_t>& drawHashes = mDrawHashes;
-    drawHashes.clear();
-    auto drawHash = [&drawHashes](const effect::Material& material, describe::PassKind pass) {
-        const std::size_t id = static_cast<std::size_t>(material.serial()) * describe::kPassKindCount + static_cast<std::size_t>(pass);
-        if (id >= drawHashes.size()) drawHashes.resize(id + 1, 0u);
-        if (drawHashes[id] == 0u) drawHashes[id] = material.drawHash(pass);
-        return drawHashes[id];
-    };
+    mDrawHashes.clear();
     // Each caster's placement and mesh hashed once a frame, not once per light.
     std::vector<std::size_t>& casterKeys = mCasterKeys;
     casterKeys.assign(mSlots.empty() ? 0 : objects.size(), 0u);
@@ -320,35 +354,7 @@ ShadowStats ShadowMaps::render(SceneDrawer& drawer, const std::vector<RenderObje
         } else {
             place2D(slot, light, casterBounds, drawer.camera());
         }
-        // Everything that changes what the map holds: the light's placement and settings, and each caster in
-        // range: transform, mesh, and what its material draws in the shadow pass (values, textures, program).
-        const describe::PassKind pass = slot.cube ? cubePass(methodFor(light)) : describe::PassKind::Shadow;
-        std::size_t key = 1469598103934665603ull;
-        hashFloats(key, &light.position.x, 3);
-        hashFloats(key, &light.direction.x, 3);
-        hashFloats(key, &light.range, 1);
-        hashFloats(key, &light.outerAngleDegrees, 1);
-        hashFloats(key, &light.shadow.slopeBias, 1);
-        hashCombine(key, static_cast<std::size_t>(light.type));
-        hashCombine(key, static_cast<std::size_t>(pass));
-        hashCombine(key, static_cast<std::size_t>(slot.lightIndex));
-        bool animated = false, tessellated = false;
-        for (std::size_t i = 0; i < objects.size(); ++i) {
-            const RenderObject& o = objects[i];
-            if (!o.casts() || !withinRange(light, o.worldBounds)) continue;
-            hashCombine(key, casterKeys[i]);
-            hashCombine(key, drawHash(*o.material, pass));
-            animated = animated || o.animated;
-            tessellated = tessellated || o.mesh->patches;
-        }
-        if (animated) hashFloats(key, &time, 1);  // animated casters: re-render every frame they move
-        if (tessellated) {
-            // Tessellation factors come from the main camera: the caster's shape follows it.
-            const FrameBlock& camera = drawer.camera();
-            hashFloats(key, &camera.cameraViewProjection[0][0], 16);
-            hashFloats(key, &camera.cameraPosition.x, 3);
-            hashFloats(key, &camera.cameraViewport.x, 2);
-        }
+        const std::size_t key = contentKey(slot, light, objects, time, drawer.camera());
         gl::DebugGroup group("shadow " + light.name);
         drawer.setShadowSlopeBias(light.shadow.slopeBias);
         PassCounters counters{"shadow " + light.name};

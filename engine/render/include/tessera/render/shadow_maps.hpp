@@ -90,6 +90,10 @@ public:
 
 private:
     CubeMethod methodFor(const describe::Light& light) const;
+    std::size_t drawHash(const effect::Material& material, describe::PassKind pass);
+    // The hash of what `slot`'s map of `light` holds this frame (its cache key before the cascade's matrix).
+    std::size_t contentKey(const ShadowSlot& slot, const describe::Light& light, const std::vector<RenderObject>& objects, float time,
+                           const FrameBlock& camera);
     // The 2D maps' matrices for this frame (cascades follow the camera, snapped to whole texels).
     void place2D(ShadowSlot& slot, const describe::Light& light, const asset::Bounds& casterBounds, const FrameBlock& camera) const;
     void render2D(ShadowSlot& slot, int cascade, SceneDrawer& drawer, PassCounters& counters);
