@@ -7,7 +7,11 @@
 
 #include "tessera/describe/pipeline_desc.hpp"
 #include "tessera/describe/scene_desc.hpp"
-#include "tessera/render/frame_renderer.hpp"
+#include "tessera/render/blocks.hpp"
+#include "tessera/render/engine_textures.hpp"
+#include "tessera/render/frame_settings.hpp"
+#include "tessera/render/render_targets.hpp"
+#include "tessera/render/scene_drawer.hpp"
 
 namespace tessera::render {
 

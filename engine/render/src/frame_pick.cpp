@@ -4,6 +4,7 @@
 #include <set>
 
 #include "frame_passes.hpp"
+#include "tessera/render/frame_renderer.hpp"
 #include "tessera/render/render_scene.hpp"
 
 namespace tessera::render {

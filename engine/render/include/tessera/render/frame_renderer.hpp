@@ -21,6 +21,7 @@
 #include "tessera/gl/render_state.hpp"
 #include "tessera/render/blocks.hpp"
 #include "tessera/render/engine_textures.hpp"
+#include "tessera/render/frame_settings.hpp"
 #include "tessera/render/gpu_timers.hpp"
 #include "tessera/render/light_clusters.hpp"
 #include "tessera/render/render_targets.hpp"
@@ -31,24 +32,6 @@
 namespace tessera::render {
 
 class RenderScene;
-
-enum class TimingMode { Off, Queries, Finish };
-
-struct PassTiming {
-    std::string name;
-    double cpuMs = 0.0;  // submission time; with TimingMode::Finish, submission plus GPU completion
-    double gpuMs = -1.0; // GL_TIME_ELAPSED of this pass in the newest frame whose result has arrived; -1 until then
-};
-
-// The view of one frame: its size, time and how it is measured.
-struct FrameSettings {
-    int width = 640;
-    int height = 360;
-    float time = 0.0f;
-    bool wireframe = false;
-    TimingMode timing = TimingMode::Off;
-    std::function<void()> ui;  // called for `ui` passes, with the output target bound
-};
 
 // How the last frame lit: the lights, the method, what the cluster assignment found, the shadow budget's use.
 struct LightReport {
@@ -62,12 +45,6 @@ struct LightReport {
     int budget = 0;
     std::size_t bytesUploaded = 0;  // of the light buffer this frame (only what changed)
     [[nodiscard]] std::string str() const;  // one line for render --stats, bench and the game
-};
-
-// The framebuffer of a scene pass's target and G-buffer (attachments 0, 1, ...), kept between frames.
-struct GbufferFramebuffer {
-    gl::Framebuffer framebuffer;
-    std::uint64_t generation = 0;  // of the targets it was made of (RenderTargets::generation; 0: never made)
 };
 
 class FrameRenderer {

@@ -52,4 +52,10 @@ private:
     std::uint64_t mGeneration = 0;
 };
 
+// The framebuffer of a scene pass's target and G-buffer (attachments 0, 1, ...), kept between frames.
+struct GbufferFramebuffer {
+    gl::Framebuffer framebuffer;
+    std::uint64_t generation = 0;  // of the targets it was made of (RenderTargets::generation; 0: never made)
+};
+
 }  // namespace tessera::render
