@@ -111,6 +111,8 @@ struct Document {
 // Mesh primitives (attribute types and counts), the node forest, skins, animations, textures, materials.
 void checkMeshes(Checker& check, Document& doc);
 void checkNodes(Checker& check, Document& doc);
+// Cameras: a far plane not beyond the near one (Assimp refuses the file in its own words otherwise).
+void checkCameras(Checker& check, Document& doc);
 void checkSkinsAndAnimations(Checker& check, Document& doc);
 
 }  // namespace tessera::asset::detail::gltf

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -289,33 +290,76 @@ ModelMaterial readMaterial(Reader& reader, const Json& m, std::size_t index) {
     return out;
 }
 
-ModelCamera readCamera(const Json& c, std::size_t index) {
+std::string shortNumber(float v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", static_cast<double>(v));
+    return buffer;
+}
+
+// A value glTF does not allow, said where the camera or light list starts (with its index and key), and what the
+// engine uses instead.
+struct Outside {
+    SourcePos pos;
+    std::string where;
+    Diagnostics& out;
+    void operator()(const char* key, float given, const std::string& allowed, const std::string& instead) const {
+        std::string value = std::isfinite(given) ? shortNumber(given) : std::string("non-finite");
+        out.warning(pos, where + "." + key + " is " + value + "; glTF allows " + allowed + ", so " + instead);
+    }
+};
+
+ModelCamera readCamera(const Json& c, std::size_t index, const Outside& outside) {
     ModelCamera out;
     out.name = text(c, "name");
     if (out.name.empty()) out.name = "camera " + std::to_string(index);
     out.orthographic = text(c, "type") == "orthographic";
     const Json& p = child(c, out.orthographic ? "orthographic" : "perspective");
-    out.yfov = std::clamp(number(p, "yfov", 0.8f), 0.01f, 3.1f);
+    const float yfov = number(p, "yfov", 0.8f), ymag = number(p, "ymag", 1.0f), znear = number(p, "znear", 0.1f), zfar = number(p, "zfar", 0.0f);
+    out.yfov = std::clamp(yfov, 0.01f, 3.1f);
+    if (!out.orthographic && !(yfov > 0.0f && yfov < 3.1415926f)) outside("yfov", yfov, "0 < yfov < pi", "the view uses " + shortNumber(out.yfov));
     out.aspect = std::max(0.0f, number(p, "aspectRatio", 0.0f));
-    out.ymag = std::max(1e-4f, std::abs(number(p, "ymag", 1.0f)));
-    out.znear = std::max(1e-4f, number(p, "znear", 0.1f));
-    out.zfar = std::max(0.0f, number(p, "zfar", 0.0f));
-    if (out.zfar != 0.0f && out.zfar <= out.znear) out.zfar = 0.0f;
+    out.ymag = std::max(1e-4f, std::abs(ymag));
+    if (out.orthographic && !(ymag != 0.0f)) outside("ymag", ymag, "any value but 0", "the view uses " + shortNumber(out.ymag));
+    out.znear = std::max(1e-4f, znear);
+    if (!(znear > 0.0f) && !(out.orthographic && znear == 0.0f)) outside("znear", znear, "znear > 0", "the view uses " + shortNumber(out.znear));
+    out.zfar = std::max(0.0f, zfar);
+    if (out.zfar != 0.0f && out.zfar <= out.znear) {
+        outside("zfar", zfar, "zfar > znear (" + shortNumber(out.znear) + ")", "the view's far plane is chosen to fit the model");
+        out.zfar = 0.0f;
+    }
     return out;
 }
 
-ModelLight readLight(const Json& l, std::size_t index) {
+ModelLight readLight(const Json& l, std::size_t index, const Outside& outside) {
     ModelLight out;
     out.name = text(l, "name");
     if (out.name.empty()) out.name = "light " + std::to_string(index);
     const std::string type = text(l, "type");
     out.type = type == "directional" ? ModelLightType::Directional : type == "spot" ? ModelLightType::Spot : ModelLightType::Point;
-    out.color = glm::clamp(numbers<3>(l, "color", glm::vec3(1.0f)), 0.0f, 1e6f);
-    out.intensity = std::clamp(number(l, "intensity", 1.0f), 0.0f, 1e9f);
-    out.range = std::max(0.0f, number(l, "range", 0.0f));
+    const glm::vec3 color = numbers<3>(l, "color", glm::vec3(1.0f));
+    out.color = glm::clamp(color, 0.0f, 1.0f);
+    for (int c = 0; c < 3; ++c)
+        if (!(color[c] >= 0.0f && color[c] <= 1.0f)) {
+            outside("color", color[c], "components in [0, 1]", "each is clamped into it (the light is [" + shortNumber(out.color.r) + ", " +
+                                                                    shortNumber(out.color.g) + ", " + shortNumber(out.color.b) + "])");
+            break;
+        }
+    const float intensity = number(l, "intensity", 1.0f);
+    out.intensity = std::clamp(intensity, 0.0f, 1e9f);
+    if (!(intensity >= 0.0f)) outside("intensity", intensity, "intensity >= 0", "the light gives no light");
+    else if (intensity > 1e9f) outside("intensity", intensity, "any intensity >= 0 but the engine holds at most 1e9", "it is 1e9");
+    const float range = number(l, "range", 0.0f);
+    out.range = std::max(0.0f, range);
+    if (child(l, "range").is_number() && !(range > 0.0f)) outside("range", range, "range > 0", "the range is infinite");
     const Json& spot = child(l, "spot");
-    out.innerCone = std::clamp(number(spot, "innerConeAngle", 0.0f), 0.0f, 1.5707963f);
-    out.outerCone = std::clamp(number(spot, "outerConeAngle", 0.7853982f), out.innerCone, 1.5707963f);
+    const float inner = number(spot, "innerConeAngle", 0.0f), outer = number(spot, "outerConeAngle", 0.7853982f);
+    out.innerCone = std::clamp(inner, 0.0f, 1.5707963f);
+    out.outerCone = std::clamp(outer, out.innerCone, 1.5707963f);
+    if (out.type == ModelLightType::Spot) {
+        if (!(inner >= 0.0f && inner < outer)) outside("spot.innerConeAngle", inner, "0 <= innerConeAngle < outerConeAngle", "it is " + shortNumber(out.innerCone));
+        if (!(outer > 0.0f && outer <= 1.5707964f))
+            outside("spot.outerConeAngle", outer, "0 < outerConeAngle <= pi/2", "it is " + shortNumber(out.outerCone));
+    }
     return out;
 }
 
@@ -363,9 +407,13 @@ void readGltfDocument(const std::string& path, const std::string& contents, cons
     for (std::size_t i = 0; materials.is_array() && i < materials.size(); ++i)
         model.pbrMaterials.push_back(readMaterial(reader, materials[i], i));
     const Json& cameras = child(root, "cameras");
-    for (std::size_t i = 0; cameras.is_array() && i < cameras.size(); ++i) model.cameras.push_back(readCamera(cameras[i], i));
+    const SourcePos camerasPos = gltfPosition(path, doc, "\"cameras\"");
+    for (std::size_t i = 0; cameras.is_array() && i < cameras.size(); ++i)
+        model.cameras.push_back(readCamera(cameras[i], i, Outside{camerasPos, "cameras[" + std::to_string(i) + "]", out}));
     const Json& lights = child(child(child(root, "extensions"), "KHR_lights_punctual"), "lights");
-    for (std::size_t i = 0; lights.is_array() && i < lights.size(); ++i) model.lights.push_back(readLight(lights[i], i));
+    const SourcePos lightsPos = gltfPosition(path, doc, "\"KHR_lights_punctual\"");
+    for (std::size_t i = 0; lights.is_array() && i < lights.size(); ++i)
+        model.lights.push_back(readLight(lights[i], i, Outside{lightsPos, "KHR_lights_punctual.lights[" + std::to_string(i) + "]", out}));
     for (const Json& buffer : child(root, "buffers")) {
         const std::string uri = text(buffer, "uri");
         if (!uri.empty() && uri.rfind("data:", 0) != 0) model.files.push_back(reader.file(uri));

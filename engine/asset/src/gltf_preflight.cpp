@@ -280,6 +280,7 @@ void checkDocument(Checker& check, Document& doc) {
     checkAccessors(check, doc);
     checkMeshes(check, doc);
     checkNodes(check, doc);
+    checkCameras(check, doc);
     checkSkinsAndAnimations(check, doc);
 }
 

@@ -1,4 +1,5 @@
 // glTF preflight, part two: everything that refers to accessors and nodes (see gltf_checker.hpp).
+#include <cstdio>
 #include <string>
 
 #include "gltf_checker.hpp"
@@ -151,6 +152,41 @@ void checkNodes(Checker& check, Document& doc) {
                     check.error("glTF scene " + std::to_string(s) + " names a node that does not exist");
     }
     (void)check.reference(doc.root, "scene", scenes.size(), "glTF document", "scene");
+}
+
+void checkCameras(Checker& check, Document& doc) {
+    const auto cameras = check.objects(doc.root, "cameras", "");
+    for (std::size_t c = 0; c < cameras.size(); ++c) {
+        const Json& camera = *cameras[c];
+        for (const char* kind : {"perspective", "orthographic"}) {
+            if (!camera.contains(kind) || !camera[kind].is_object()) continue;
+            const Json& p = camera[kind];
+            if (!p.contains("zfar") || !p["zfar"].is_number() || !p.contains("znear") || !p["znear"].is_number()) continue;
+            const double znear = p["znear"].get<double>(), zfar = p["zfar"].get<double>();
+            if (!(zfar > znear)) {
+                char values[96];
+                std::snprintf(values, sizeof values, "zfar %g is not greater than znear %g", zfar, znear);
+                check.error("glTF camera " + std::to_string(c) + " (" + kind + "): " + values + " (glTF requires zfar > znear)");
+            }
+        }
+    }
+    // A spot light's inner cone wider than its outer one (Assimp refuses that too).
+    if (!doc.root.contains("extensions") || !doc.root["extensions"].is_object()) return;
+    const Json& ext = doc.root["extensions"];
+    if (!ext.contains("KHR_lights_punctual") || !ext["KHR_lights_punctual"].is_object()) return;
+    const auto lights = check.objects(ext["KHR_lights_punctual"], "lights", "KHR_lights_punctual ");
+    for (std::size_t l = 0; l < lights.size(); ++l) {
+        const Json& light = *lights[l];
+        if (!light.contains("spot") || !light["spot"].is_object()) continue;
+        const Json& spot = light["spot"];
+        const double inner = spot.contains("innerConeAngle") && spot["innerConeAngle"].is_number() ? spot["innerConeAngle"].get<double>() : 0.0;
+        const double outer = spot.contains("outerConeAngle") && spot["outerConeAngle"].is_number() ? spot["outerConeAngle"].get<double>() : 0.7853981633974483;
+        if (inner > outer) {
+            char values[96];
+            std::snprintf(values, sizeof values, "innerConeAngle %g is larger than outerConeAngle %g", inner, outer);
+            check.error("glTF KHR_lights_punctual light " + std::to_string(l) + ": " + values + " (glTF requires inner < outer)");
+        }
+    }
 }
 
 void checkSkinsAndAnimations(Checker& check, Document& doc) {

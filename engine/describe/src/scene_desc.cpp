@@ -433,7 +433,11 @@ Result<SceneDesc> parseScene(const Node& root) {
     }
     if (const Node* n = r.optional("objects")) {
         if (!n->isSequence()) d.error(n->pos(), "objects must be a list");
-        for (std::size_t i = 0; n->isSequence() && i < n->size(); ++i) s.objects.push_back(readObject(n->items()[i], i, d));
+        if (n->isSequence() && n->size() > kMaxObjects)
+            d.error(n->pos(), "too many objects: a scene holds at most " + std::to_string(kMaxObjects) + ", this list has " +
+                                                       std::to_string(n->size()) + " (aliases count as the objects they repeat)");
+        else
+            for (std::size_t i = 0; n->isSequence() && i < n->size(); ++i) s.objects.push_back(readObject(n->items()[i], i, d));
     }
     if (!s.environment.sky.sun.empty() && (!s.sun() || s.sun()->name != s.environment.sky.sun))
         d.error(s.environment.sky.sunPos, "the sky follows the directional light '" + s.environment.sky.sun + "', which the scene does not have");

@@ -104,6 +104,84 @@ TEST(HostileModel, ValidTriangleBaselinesImport) {
     ASSERT_TRUE(glb.ok()) << glb.diagnostics().str();
 }
 
+// Issue #39 case 17: lights and cameras outside glTF's ranges were clamped without a word (a negative intensity or
+// colour turned a light off, 1e30 gave a white frame, yfov 0 or ymag 0 a one-colour frame). Each is now a warning
+// naming the list entry and key, at the list's position; what the engine uses is still a safe value.
+TEST(HostileModel, GltfLightsAndCamerasOutsideTheirRangesAreWarnedAbout) {
+    Json document = triangleGltf();
+    document["extensionsUsed"] = {"KHR_lights_punctual"};
+    document["extensions"]["KHR_lights_punctual"]["lights"] = Json::parse(R"([
+        {"type": "point", "intensity": -2},
+        {"type": "point", "intensity": 1e30},
+        {"type": "directional", "color": [-1, 0.5, 2]},
+        {"type": "spot", "spot": {"innerConeAngle": 0.5, "outerConeAngle": 0.5}},
+        {"type": "spot", "spot": {"outerConeAngle": 3.0}},
+        {"type": "point", "range": 0},
+        {"type": "point", "intensity": 5, "color": [1, 0.5, 0.25], "range": 10}])");
+    document["cameras"] = Json::parse(R"([
+        {"type": "perspective", "perspective": {"yfov": 0, "znear": 0.1}},
+        {"type": "perspective", "perspective": {"yfov": -1, "znear": 0.1}},
+        {"type": "orthographic", "orthographic": {"xmag": 1, "ymag": 0, "znear": 0, "zfar": 10}},
+        {"type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.1, "zfar": 100}}])");
+    // Each light and camera on a node of its own (the importer keeps those the scene places).
+    for (int i = 0; i < 7; ++i) {
+        document["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", i}}}}}});
+        document["scenes"][0]["nodes"].push_back(document["nodes"].size() - 1);
+    }
+    for (int i = 0; i < 4; ++i) {
+        document["nodes"].push_back({{"camera", i}});
+        document["scenes"][0]["nodes"].push_back(document["nodes"].size() - 1);
+    }
+    const std::string path = writeGltf("ranges.gltf", document);
+    const Result<ModelData> model = importModel(path);
+    ASSERT_TRUE(model) << model.diagnostics().str();
+    const Diagnostics& d = model.diagnostics();
+    for (const char* expected : {"KHR_lights_punctual.lights[0].intensity is -2; glTF allows intensity >= 0, so the light gives no light",
+                                 "KHR_lights_punctual.lights[1].intensity is 1e+30",
+                                 "KHR_lights_punctual.lights[2].color is -1; glTF allows components in [0, 1], so each is clamped into it (the light is [0, 0.5, 1])",
+                                 "KHR_lights_punctual.lights[3].spot.innerConeAngle is 0.5; glTF allows 0 <= innerConeAngle < outerConeAngle",
+                                 "KHR_lights_punctual.lights[4].spot.outerConeAngle is 3; glTF allows 0 < outerConeAngle <= pi/2",
+                                 "KHR_lights_punctual.lights[5].range is 0; glTF allows range > 0, so the range is infinite",
+                                 "cameras[0].yfov is 0; glTF allows 0 < yfov < pi", "cameras[1].yfov is -1",
+                                 "cameras[2].ymag is 0; glTF allows any value but 0"})
+        EXPECT_TRUE(d.contains(expected)) << "expected '" << expected << "' in:\n" << d.str();
+    EXPECT_FALSE(d.contains("lights[6]")) << "a light within range is not mentioned:\n" << d.str();
+    EXPECT_FALSE(d.contains("cameras[3]")) << d.str();
+    EXPECT_FALSE(d.contains("cameras[2].znear")) << "an orthographic znear of 0 is allowed:\n" << d.str();
+    for (const Diagnostic& item : d.items())
+        if (item.message.find("glTF allows") != std::string::npos) {
+            EXPECT_EQ(item.severity, Severity::Warning);
+            EXPECT_EQ(item.pos.file, path);
+            EXPECT_GT(item.pos.line, 0) << item.str();
+        }
+    // What the engine uses stays safe: no light brighter than its limit, no cone wider than a half turn.
+    ASSERT_EQ(model->lights.size(), 7u);
+    EXPECT_EQ(model->lights[0].intensity, 0.0f);
+    EXPECT_EQ(model->lights[1].intensity, 1e9f);
+    EXPECT_EQ(model->lights[2].color, glm::vec3(0.0f, 0.5f, 1.0f));
+    EXPECT_LE(model->lights[4].outerCone, 1.5707964f);
+    ASSERT_EQ(model->cameras.size(), 4u);
+    EXPECT_GT(model->cameras[0].yfov, 0.0f);
+    EXPECT_GT(model->cameras[2].ymag, 0.0f);
+}
+
+// Issue #39 case 22 (part): a far plane before the near one reached the user as Assimp's "aiCamera::mClipPlaneFar
+// must be >= aiCamera::mClipPlaneNear"; the preflight now says which camera and what glTF requires.
+TEST(HostileModel, GltfCameraFarPlaneBeforeItsNearPlane) {
+    Json document = triangleGltf();
+    document["cameras"] = Json::parse(R"([{"type": "perspective", "perspective": {"yfov": 0.8, "znear": 1, "zfar": 0.5}}])");
+    document["nodes"].push_back({{"camera", 0}});
+    document["scenes"][0]["nodes"].push_back(1);
+    expectFailure(writeGltf("far_before_near.gltf", document), "glTF camera 0 (perspective): zfar 0.5 is not greater than znear 1 (glTF requires zfar > znear)");
+    // The same for a spot light's cones ("aiLight::mAngleInnerCone is larger than aiLight::mAngleOuterCone").
+    Json spot = triangleGltf();
+    spot["extensionsUsed"] = {"KHR_lights_punctual"};
+    spot["extensions"]["KHR_lights_punctual"]["lights"] = Json::parse(R"([{"type": "spot", "spot": {"innerConeAngle": 1.0, "outerConeAngle": 0.5}}])");
+    spot["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+    spot["scenes"][0]["nodes"].push_back(1);
+    expectFailure(writeGltf("inner_wider.gltf", spot), "glTF KHR_lights_punctual light 0: innerConeAngle 1 is larger than outerConeAngle 0.5");
+}
+
 TEST(HostileModel, MissingFile) { expectFailure("data/models/does_not_exist.obj", "cannot open model file (it does not exist)"); }
 
 TEST(HostileModel, Directory) { expectFailure(freshTempFolder().string(), "is a directory"); }

@@ -399,6 +399,23 @@ TEST(SceneDesc, ACameraLookingStraightDownHasAView) {
     EXPECT_NEAR(target.z, -19.5f, 1e-4f);
 }
 
+TEST(SceneDesc, ObjectsBeyondTheLimitAreAnErrorInBoundedTime) {
+    // Issue #39 case 7: one object repeated by aliases under every size limit.
+    std::string text = kHeader + "objects:\n  - &o {mesh: box, material: m.material.yaml}\n";
+    text.reserve(text.size() + 8 * (kMaxObjects + 1));
+    for (std::size_t i = 1; i <= kMaxObjects; ++i) text += "  - *o\n";
+    const auto d = errorsOf(text);
+    ASSERT_EQ(d.size(), 1u) << d.str().substr(0, 2000);
+    EXPECT_EQ(firstError(d), std::string("s.scene.yaml:4:3: error: too many objects: a scene holds at most ") +
+                                 std::to_string(kMaxObjects) + ", this list has " + std::to_string(kMaxObjects + 1) +
+                                 " (aliases count as the objects they repeat)");
+    // At the limit the same list is a scene.
+    text.resize(text.size() - std::string("  - *o\n").size());
+    auto scene = parseScene(document("s.scene.yaml", text));
+    ASSERT_TRUE(scene) << scene.diagnostics().str().substr(0, 2000);
+    EXPECT_EQ(scene->objects.size(), kMaxObjects);
+}
+
 TEST(SceneDesc, BothSpellingsOfAModelArePlacements) {
     // One way to place a model: `model:` (its own materials) and the seed's `mesh: {type: model}` with a material,
     // read as a placement of the same file that keeps the material (no animation, no lights).

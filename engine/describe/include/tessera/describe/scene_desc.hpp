@@ -19,6 +19,9 @@ inline constexpr int kSceneSchemaVersion = 1;
 // light_clusters.hpp), so their number costs the light assignment, not every pixel; directional lights light
 // every pixel and are kept to a short list.
 inline constexpr std::size_t kMaxLights = 4096;
+// Objects in one scene file: bench's largest generated scene is 100 000; a million aliases of one object took 27-45 s
+// and 2 GB to read before this limit (issue #39 case 7).
+inline constexpr std::size_t kMaxObjects = 131072;
 inline constexpr std::size_t kMaxDirectionalLights = 8;
 // The seed's fixed loop: the reference lighting path (pipeline `lighting: {method: reference}`) and the
 // limit of the seed's own scenes' tests.
