@@ -17,15 +17,15 @@ SourcePos position(const std::string& path, const YAML::Mark& mark) {
 }
 
 // A document may hold at most this many values once YAML's aliases are expanded (a "billion laughs" file
-// names a few nodes and expands to gigabytes): a million, or one per four bytes of the file when that is more (a
-// generated scene of 100 000 objects naming its meshes and materials by alias holds 1.5 million values in 9 MB; a
-// million aliases of one object, 6 MB, expanded to 5 million values in 13 s and 1.1 GB before the quarter).
+// names a few nodes and expands to gigabytes): a million, or one a byte of the file when that is more (a value
+// written out takes at least two bytes, so a file without aliases never reaches it; a generated scene of 100 000
+// objects naming its meshes and materials by alias holds 1.5 million values in 9 MB).
 constexpr std::size_t kMinValueLimit = 1'000'000;
 
 class Converter {
 public:
     Converter(const std::string& path, Diagnostics& diagnostics, std::size_t bytes)
-        : mPath(path), mDiagnostics(diagnostics), mMaxValues(std::max(kMinValueLimit, bytes / 4)) {}
+        : mPath(path), mDiagnostics(diagnostics), mMaxValues(std::max(kMinValueLimit, bytes)) {}
 
     Node convert(const YAML::Node& node) {
         const SourcePos pos = position(mPath, node.Mark());

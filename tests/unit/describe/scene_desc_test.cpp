@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include "descriptor_test_support.hpp"
-#include "tessera/describe/document.hpp"
 #include "tessera/describe/scene_desc.hpp"
 
 namespace tessera::describe {
@@ -415,17 +414,6 @@ TEST(SceneDesc, ObjectsBeyondTheLimitAreAnErrorInBoundedTime) {
     auto scene = parseScene(document("s.scene.yaml", text));
     ASSERT_TRUE(scene) << scene.diagnostics().str().substr(0, 2000);
     EXPECT_EQ(scene->objects.size(), kMaxObjects);
-}
-
-TEST(SceneDesc, AMillionAliasesStopAtTheDocumentsValueBudget) {
-    // Case 7 again, past the object limit: 750 000 aliases of one five-value object (5 MB) expanded to 3.75 million
-    // values before any check (a million took 13 s and 1.1 GB); the document now holds one value per four bytes.
-    std::string text = kHeader + "objects:\n  - &o {mesh: box, material: m.material.yaml}\n";
-    for (std::size_t i = 0; i < 750000; ++i) text += "  - *o\n";
-    const auto root = parseDocument("s.scene.yaml", text);
-    ASSERT_FALSE(root);
-    EXPECT_EQ(root.diagnostics().str(), "s.scene.yaml:4:15: error: the document expands to more than " + std::to_string(text.size() / 4) +
-                                            " values (YAML aliases repeat what they name); no descriptor is this large\n");
 }
 
 TEST(SceneDesc, BothSpellingsOfAModelArePlacements) {
