@@ -3,6 +3,7 @@
 // texture orientation and samplers, KHR_texture_transform against the sample's own markers, clear coat as the
 // spec layers it, cameras' framing, node animation, lights, and scene-file retunes.
 #include <cmath>
+#include <set>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -469,6 +470,39 @@ TEST_F(Gltf, HotReloadOfTheModelItsBufferAndItsTexture) {
     EXPECT_GT(after[centre], 0.05f);
     EXPECT_LT(after[centre + 1], 0.02f * after[centre] + 1e-4f) << "the face shows the red image";
     EXPECT_GT(before[centre + 1], 0.05f) << "and did not before";
+}
+
+// Issue #39 case 12: a light or camera on a node of zero scale had a NaN direction; a directional one turned every PBR
+// object of the scene black, a camera gave a one-colour frame. Now a warning each, a light pointing down -Z and a
+// view framing the model.
+TEST_F(Gltf, ALightAndACameraOnZeroScaleNodesKeepADirection) {
+    const fs::path dir = folder() / "zero_scale";
+    fs::create_directories(dir);
+    nlohmann::json gltf = nlohmann::json::parse(*readTextFile(roots().resolve("data/models/lantern.gltf")));
+    for (auto& node : gltf["nodes"])
+        if (node.value("name", "") == "globe" || node.value("name", "") == "viewer") node["scale"] = {0.0, 0.0, 0.0};
+    gltf["extensions"]["KHR_lights_punctual"]["lights"][0]["type"] = "directional";
+    gltf["extensions"]["KHR_lights_punctual"]["lights"][0]["intensity"] = 3.0;
+    std::ofstream(dir / "flat.gltf") << gltf.dump();
+    auto lib = freshLibrary();
+    auto renderer = render::Renderer::create(*lib, state(), (dir / "flat.gltf").string(), logger());
+    ASSERT_TRUE(renderer) << renderer.diagnostics().str();
+    const Diagnostics& d = renderer.diagnostics();
+    EXPECT_TRUE(d.contains("whose transform has a zero scale: it has no direction, so it points down -Z")) << d.str();
+    EXPECT_TRUE(d.contains("whose transform has a zero scale (no direction): the view frames the model instead")) << d.str();
+    render::Renderer& r = **renderer;
+    r.render({96, 54, 0.5f});
+    for (const describe::Light& l : r.scene().desc().lights) {
+        EXPECT_TRUE(std::isfinite(l.direction.x) && std::isfinite(l.direction.y) && std::isfinite(l.direction.z)) << l.name;
+        EXPECT_NEAR(glm::length(l.direction), 1.0f, 1e-4f) << l.name;
+    }
+    const describe::Camera& camera = r.scene().desc().camera;
+    EXPECT_TRUE(std::isfinite(camera.target.x + camera.target.y + camera.target.z + camera.up.x + camera.up.y + camera.up.z));
+    const asset::ImageData image = r.readOutput();
+    std::set<std::uint32_t> colours;
+    for (std::size_t i = 0; i + 3 < image.bytes.size(); i += 4)
+        colours.insert(image.bytes[i] | (image.bytes[i + 1] << 8) | (image.bytes[i + 2] << 16));
+    EXPECT_GT(colours.size(), 50u) << "a frame of the model, not one colour";
 }
 
 // glTF material features that land on the PBR effect's axes and state: unlit (the base colour is the

@@ -31,8 +31,17 @@ describe::Light sceneLight(const asset::ModelLight& l, const std::string& prefix
     return out;
 }
 
-// A light or camera looks down its node's -Z.
-glm::vec3 nodeForward(const glm::mat4& world) { return glm::normalize(glm::vec3(world * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f))); }
+// A node that places a light or camera has no direction when its transform flattens space (a zero scale somewhere in
+// its chain): normalising its -Z gave NaN, and a directional light turned every PBR object of the scene black.
+bool hasDirection(const glm::mat4& world) {
+    const float det = glm::determinant(glm::mat3(world));
+    return std::isfinite(det) && std::abs(det) > 1e-12f;
+}
+
+// A light or camera looks down its node's -Z; `fallback` where the node has no direction.
+glm::vec3 nodeForward(const glm::mat4& world, const glm::vec3& fallback) {
+    return hasDirection(world) ? glm::normalize(glm::vec3(world * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f))) : fallback;
+}
 
 // The animation a placement asks for: by name or index, "none" for the rest pose, the first one when not named.
 int chooseAnimation(const describe::ModelPlacement& placement, const asset::ModelData& model, Diagnostics& d) {
@@ -173,6 +182,12 @@ void RenderScene::addModelLights(const describe::Object& o, ModelInstance& insta
         instance.lights.emplace_back(mScene.lights.size(), static_cast<int>(l));
         mScene.lights.push_back(sceneLight(model.lights[l], o.name + "/"));
         mScene.lights.back().pos = placement.pos;
+        mScene.lights.back().direction = glm::vec3(0.0f, 0.0f, -1.0f);  // until its node has a direction
+        const int node = model.lights[l].node;
+        if (node >= 0 && static_cast<std::size_t>(node) < instance.pose.size() &&
+            !hasDirection(asset::worldTransforms(instance.pose)[static_cast<std::size_t>(node)]))
+            d.warning(placement.pos, "model '" + placement.file + "': light " + std::to_string(l) + " ('" + model.lights[l].name + "') is on node " +
+                                         std::to_string(node) + ", whose transform has a zero scale: it has no direction, so it points down -Z");
     }
 }
 
@@ -188,7 +203,7 @@ void RenderScene::poseModels(float time) {
             const asset::ModelLight& l = model.lights[static_cast<std::size_t>(index)];
             const glm::mat4 m = placement * world[static_cast<std::size_t>(l.node)];
             mScene.lights[light].position = glm::vec3(m[3]);
-            mScene.lights[light].direction = nodeForward(m);
+            mScene.lights[light].direction = nodeForward(m, mScene.lights[light].direction);  // keeps the last while flattened
         }
     }
     for (RenderObject& r : mObjects) {
@@ -236,8 +251,17 @@ void RenderScene::viewModel(Diagnostics& d) {
     if (index >= 0) {
         const asset::ModelCamera& c = model.cameras[static_cast<std::size_t>(index)];
         const glm::mat4 world = mScene.objects[instance.object].transform.matrix() * asset::worldTransforms(instance.pose)[static_cast<std::size_t>(c.node)];
+        if (!hasDirection(world)) {
+            d.warning(SourcePos{mScene.path}, "the model's camera " + std::to_string(index) + " is on node " + std::to_string(c.node) +
+                                                  ", whose transform has a zero scale (no direction): the view frames the model instead");
+            index = -1;
+        }
+    }
+    if (index >= 0) {
+        const asset::ModelCamera& c = model.cameras[static_cast<std::size_t>(index)];
+        const glm::mat4 world = mScene.objects[instance.object].transform.matrix() * asset::worldTransforms(instance.pose)[static_cast<std::size_t>(c.node)];
         camera.position = glm::vec3(world[3]);
-        const glm::vec3 forward = nodeForward(world);
+        const glm::vec3 forward = nodeForward(world, glm::vec3(0.0f, 0.0f, -1.0f));
         camera.target = camera.position + forward * std::max(glm::dot(center - camera.position, forward), radius * 0.1f);
         camera.up = glm::normalize(glm::vec3(world * glm::vec4(0.0f, 1.0f, 0.0f, 0.0f)));
         camera.orthographic = c.orthographic;
