@@ -229,22 +229,45 @@ void convertNodes(const aiScene& scene, ModelData& model) {
     }
 }
 
-template <typename Key, typename Convert>
-AnimationChannel channel(int node, AnimationChannel::Property property, const Key* keys, unsigned count, double ticksPerSecond,
-                         Convert convert) {
-    AnimationChannel out;
-    out.node = node;
-    out.property = property;
-    for (unsigned k = 0; k < count; ++k) {
-        const float t = static_cast<float>(keys[k].mTime / ticksPerSecond);
-        if (!std::isfinite(t) || (!out.times.empty() && t < out.times.back())) continue;  // keys must increase
-        out.times.push_back(t);
-        out.values.push_back(convert(keys[k].mValue));
-    }
-    return out;
+// Why a key's value would pose its node wrongly (the node vanished at those times), or empty: non-finite numbers,
+// a translation past the coordinate limit, a scale past a million, a rotation of no length.
+std::string badKeyValue(AnimationChannel::Property property, const glm::vec4& v) {
+    using P = AnimationChannel::Property;
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z) || !std::isfinite(v.w)) return "is not finite (NaN or infinity)";
+    const float largest = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (property == P::Translation && largest > detail::kMaxCoordinate) return "moves the node beyond the coordinate limit of 1e12";
+    if (property == P::Scale && largest > 1e6f) return "scales the node by more than a million";
+    if (property == P::Rotation && glm::dot(v, v) < 1e-12f) return "is a rotation of zero length";
+    return {};
 }
 
-void convertAnimations(const aiScene& scene, ModelData& model) {
+template <typename Key, typename Convert>
+AnimationChannel channel(int node, AnimationChannel::Property property, const Key* keys, unsigned count, double ticksPerSecond,
+                         Convert convert, const std::string& where, const std::string& path, Diagnostics& out) {
+    AnimationChannel made;
+    made.node = node;
+    made.property = property;
+    static constexpr const char* kNames[] = {"translation", "rotation", "scale"};
+    for (unsigned k = 0; k < count; ++k) {
+        const float t = static_cast<float>(keys[k].mTime / ticksPerSecond);
+        const std::string key = where + " " + kNames[static_cast<int>(property)] + " key " + std::to_string(k);
+        if (!std::isfinite(t)) {
+            out.error(SourcePos{path}, "model " + key + " has a time that is not finite");
+            return {};
+        }
+        if (!made.times.empty() && t < made.times.back()) continue;  // keys must increase
+        const glm::vec4 value = convert(keys[k].mValue);
+        if (const std::string why = badKeyValue(property, value); !why.empty()) {
+            out.error(SourcePos{path}, "model " + key + " " + why);
+            return {};
+        }
+        made.times.push_back(t);
+        made.values.push_back(value);
+    }
+    return made;
+}
+
+void convertAnimations(const aiScene& scene, ModelData& model, const std::string& path, Diagnostics& diagnostics) {
     for (unsigned a = 0; a < scene.mNumAnimations; ++a) {
         const aiAnimation& anim = *scene.mAnimations[a];
         ModelAnimation out;
@@ -259,9 +282,10 @@ void convertAnimations(const aiScene& scene, ModelData& model) {
             auto vec = [](const aiVector3D& v) { return glm::vec4(v.x, v.y, v.z, 0.0f); };
             auto quat = [](const aiQuaternion& q) { return glm::vec4(q.x, q.y, q.z, q.w); };
             using P = AnimationChannel::Property;
-            for (AnimationChannel made : {channel(node, P::Translation, ch.mPositionKeys, ch.mNumPositionKeys, tps, vec),
-                                          channel(node, P::Rotation, ch.mRotationKeys, ch.mNumRotationKeys, tps, quat),
-                                          channel(node, P::Scale, ch.mScalingKeys, ch.mNumScalingKeys, tps, vec)}) {
+            const std::string where = "animation '" + out.name + "' of node '" + model.nodes[static_cast<std::size_t>(node)].name + "':";
+            for (AnimationChannel made : {channel(node, P::Translation, ch.mPositionKeys, ch.mNumPositionKeys, tps, vec, where, path, diagnostics),
+                                          channel(node, P::Rotation, ch.mRotationKeys, ch.mNumRotationKeys, tps, quat, where, path, diagnostics),
+                                          channel(node, P::Scale, ch.mScalingKeys, ch.mNumScalingKeys, tps, vec, where, path, diagnostics)}) {
                 // A single key is how Assimp writes "not animated" for the other two properties of a channel.
                 if (made.times.size() < 2) continue;
                 out.duration = std::max(out.duration, made.times.back());
@@ -353,7 +377,8 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
     if (std::none_of(model.meshes.begin(), model.meshes.end(), [](const MeshData& m) { return !m.indices.empty(); }))
         return fail(path, "model contains no triangles");
     convertNodes(*scene, model);
-    convertAnimations(*scene, model);
+    convertAnimations(*scene, model, path, diagnostics);
+    if (diagnostics.hasErrors()) return Result<ModelData>(std::move(diagnostics));
 
     // Validation guarantees material indices are in range, but a file with no materials at all is possible.
     for (int& material : model.meshMaterial)

@@ -182,6 +182,44 @@ TEST(HostileModel, GltfCameraFarPlaneBeforeItsNearPlane) {
     expectFailure(writeGltf("inner_wider.gltf", spot), "glTF KHR_lights_punctual light 0: innerConeAngle 1 is larger than outerConeAngle 0.5");
 }
 
+// Issue #39 case 13: NaN, infinite or huge animation values were imported and made the object vanish at those times
+// (the same 1e30 as a static scale is refused). A key of the triangle's node translated to `second`.
+Json animatedTriangle(const float second[3], const char* path = "translation") {
+    std::vector<std::uint8_t> bytes = triangleBuffer();
+    const float times[2] = {0.0f, 1.0f};
+    const float values[6] = {0.0f, 0.0f, 0.0f, second[0], second[1], second[2]};
+    const bool rotation = std::string(path) == "rotation";
+    const float quats[8] = {0, 0, 0, 1, second[0], second[1], second[2], 0};
+    bytes.resize(44 + 8 + (rotation ? 32 : 24));
+    std::memcpy(bytes.data() + 44, times, 8);
+    if (rotation) std::memcpy(bytes.data() + 52, quats, 32);
+    else std::memcpy(bytes.data() + 52, values, 24);
+    Json document = triangleGltf(bytes);
+    document["buffers"][0]["byteLength"] = bytes.size();
+    document["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 44}, {"byteLength", 8}});
+    document["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 52}, {"byteLength", rotation ? 32 : 24}});
+    document["accessors"].push_back({{"bufferView", 2}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}, {"min", {0.0}}, {"max", {1.0}}});
+    document["accessors"].push_back({{"bufferView", 3}, {"componentType", 5126}, {"count", 2}, {"type", rotation ? "VEC4" : "VEC3"}});
+    document["animations"] = Json::parse(R"([{"name": "move", "channels": [{"sampler": 0, "target": {"node": 0, "path": ""}}],
+                                               "samplers": [{"input": 2, "output": 3}]}])");
+    document["animations"][0]["channels"][0]["target"]["path"] = path;
+    return document;
+}
+
+TEST(HostileModel, GltfAnimationValuesThatWouldHideTheNodeAreErrors) {
+    const float fine[3] = {1.0f, 0.0f, 0.0f};
+    const Result<ModelData> ok = importModel(writeGltf("moving.gltf", animatedTriangle(fine)));
+    ASSERT_TRUE(ok) << ok.diagnostics().str();
+    ASSERT_EQ(ok->animations.size(), 1u) << "the baseline animates";
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    const float notFinite[3] = {nan, 0.0f, 0.0f}, infinite[3] = {0.0f, inf, 0.0f}, huge[3] = {1e30f, 0.0f, 0.0f}, zero[3] = {0.0f, 0.0f, 0.0f};
+    expectFailure(writeGltf("nan_key.gltf", animatedTriangle(notFinite)), "translation key 1 is not finite (NaN or infinity)");
+    expectFailure(writeGltf("inf_key.gltf", animatedTriangle(infinite)), "translation key 1 is not finite (NaN or infinity)");
+    expectFailure(writeGltf("huge_key.gltf", animatedTriangle(huge)), "translation key 1 moves the node beyond the coordinate limit of 1e12");
+    expectFailure(writeGltf("huge_scale.gltf", animatedTriangle(huge, "scale")), "scale key 1 scales the node by more than a million");
+    expectFailure(writeGltf("zero_rotation.gltf", animatedTriangle(zero, "rotation")), "rotation key 1 is a rotation of zero length");
+}
+
 TEST(HostileModel, MissingFile) { expectFailure("data/models/does_not_exist.obj", "cannot open model file (it does not exist)"); }
 
 TEST(HostileModel, Directory) { expectFailure(freshTempFolder().string(), "is a directory"); }
