@@ -230,6 +230,40 @@ TEST_F(SceneEditorGl, AmbientEditsUndoAndSaveExactly) {
     EXPECT_EQ(differingPixels(frame(), brighter), 0);
 }
 
+// A rename and a material change through the editor: the scene's description says them (edit API: setObjectName and
+// an object built again), each undoes, and the save writes both in place.
+TEST_F(SceneEditorGl, RenameAndMaterialChangeUndoAndSave) {
+    const asset::ImageData original = frame();
+    const auto& objects = mReloader->renderer()->scene().desc().objects;
+    std::size_t target = objects.size();
+    for (std::size_t i = 0; i < objects.size() && target == objects.size(); ++i)
+        if (objects[i].hasMaterial() && objects[i].mesh.kind != describe::MeshKind::PatchGrid) target = i;
+    ASSERT_LT(target, objects.size());
+    const std::string name = objects[target].name, material = objects[target].material;
+    mEditor.setName(target, "renamed thing");
+    EXPECT_EQ(mReloader->renderer()->scene().desc().objects[target].name, "renamed thing");
+    EXPECT_EQ(differingPixels(frame(), original), 0) << "a name draws nothing";
+    const std::string other = material == "data/materials/wood.material.yaml" ? "data/materials/stone.material.yaml" : "data/materials/wood.material.yaml";
+    ASSERT_FALSE(mEditor.setMaterial(target, other).hasErrors());
+    EXPECT_EQ(mReloader->renderer()->scene().desc().objects[target].material, other);
+    const asset::ImageData changed = frame();
+    EXPECT_GT(differingPixels(changed, original), 0) << "the object drawn with " << other;
+    ASSERT_TRUE(mEditor.undo());
+    EXPECT_EQ(mReloader->renderer()->scene().desc().objects[target].material, material);
+    EXPECT_EQ(differingPixels(frame(), original), 0);
+    ASSERT_TRUE(mEditor.undo());
+    EXPECT_EQ(mReloader->renderer()->scene().desc().objects[target].name, name);
+    ASSERT_TRUE(mEditor.redo());
+    ASSERT_TRUE(mEditor.redo());
+    const Diagnostics saved = mEditor.save();
+    ASSERT_FALSE(saved.hasErrors()) << saved.str();
+    const std::string text = readTextFile(mScene).value_or("");
+    EXPECT_NE(text.find("renamed thing"), std::string::npos) << text;
+    EXPECT_NE(text.find(other), std::string::npos) << text;
+    reloadAll();
+    EXPECT_EQ(differingPixels(frame(), changed), 0) << "the saved file reloads to the edited frame";
+}
+
 // An artist's small scene without a text editor: primitives and a model added, an object deleted, a light
 // added; every step undoes to the frame before it, and the saved file reloads to the edited frame.
 TEST_F(SceneEditorGl, ObjectsAndLightsAddedAndDeletedUndoAndSaveExactly) {
