@@ -1,4 +1,4 @@
-// Picking (Renderer::requestPick / pickResult): the object under a pixel, against an answer computed on the
+// Picking (FrameRenderer::requestPick / pickResult): the object under a pixel, against an answer computed on the
 // CPU from the scene's own numbers - each object's centre projected with glm, and for the ball every pixel of
 // its screen square against a ray cast at the analytic sphere (its silhouette, the hardest pixels, included
 // up to a 3% band where the 48 x 24 mesh and the sphere differ).

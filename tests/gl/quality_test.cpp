@@ -1,4 +1,4 @@
-// Quality presets (Renderer::setQuality, `quality:` in the pipeline): the shipped forward pipeline's `low`
+// Quality presets (FrameRenderer::setQuality, `quality:` in the pipeline): the shipped forward pipeline's `low`
 // turns depth of field off and tessellates the terrain by screen-space edge length; "high" puts the files'
 // own settings back, to the very frame; an unknown preset changes nothing.
 #include "gl_fixture.hpp"

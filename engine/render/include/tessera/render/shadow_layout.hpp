@@ -1,7 +1,7 @@
 #pragma once
 // The shadow layout's rules as pure functions of the scene description (no GL): which kind of map a light
 // takes, when an edit of a light must lay the maps out again, the cascades' split distances, and which point and
-// spot lights the budget shadows for a view. ShadowMaps applies them and Renderer::setLight asks them, so an
+// spot lights the budget shadows for a view. ShadowMaps applies them and RenderScene::setLight asks them, so an
 // editor never keeps a rule of its own (tests/unit/render/shadow_layout_test.cpp checks each without a context).
 #include <array>
 #include <cstdint>

@@ -1,7 +1,7 @@
 #pragma once
 // The scene's lights, edited in place: type, colour, power, position / direction, attenuation, range, cone,
 // shadow on/off. Whether an edit needs the shadow maps laid out again is the renderer's to say
-// (Renderer::setLight, render/shadow_layout.hpp), not the panel's.
+// (RenderScene::setLight, render/shadow_layout.hpp), not the panel's.
 #include "tessera/render/renderer.hpp"
 
 namespace tessera::ui {
