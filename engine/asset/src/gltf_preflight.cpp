@@ -275,6 +275,15 @@ void checkDocument(Checker& check, Document& doc) {
         check.error("glTF version '" + version + "' is not supported (only glTF 2)");
         return;
     }
+    // A file that says it needs a later glTF than 2.0 to be read right (asset.minVersion) is not read as 2.0.
+    if (asset->contains("minVersion")) {
+        const Json& min = (*asset)["minVersion"];
+        if (!min.is_string() || (min.get<std::string>() != "2.0" && min.get<std::string>() != "2.0.0")) {
+            check.error("glTF document needs glTF " + (min.is_string() ? min.get<std::string>() : min.dump()) +
+                        " to be read (asset.minVersion); only 2.0 is supported");
+            return;
+        }
+    }
     checkBuffers(check, doc);
     checkBufferViews(check, doc);
     checkAccessors(check, doc);

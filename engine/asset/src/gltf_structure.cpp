@@ -115,6 +115,11 @@ void checkNodes(Checker& check, Document& doc) {
         check.finiteNumbers(node, "matrix", 16, what);
         check.finiteNumbers(node, "translation", 3, what);
         check.finiteNumbers(node, "rotation", 4, what);
+        if (node.contains("rotation") && node["rotation"].is_array() && node["rotation"].size() == 4) {
+            double length = 0.0;
+            for (const Json& v : node["rotation"]) length += v.is_number() ? v.get<double>() * v.get<double>() : 1.0;
+            if (length < 1e-12) check.error(what + " has a 'rotation' of zero length (a unit quaternion is required; [0, 0, 0, 1] is none)");
+        }
         check.finiteNumbers(node, "scale", 3, what);
         if (!node.contains("children")) continue;
         if (!node["children"].is_array()) {

@@ -220,6 +220,22 @@ TEST(HostileModel, GltfAnimationValuesThatWouldHideTheNodeAreErrors) {
     expectFailure(writeGltf("zero_rotation.gltf", animatedTriangle(zero, "rotation")), "rotation key 1 is a rotation of zero length");
 }
 
+// Issue #39 case 19 (part): accepted without a word before: a node rotation of zero length (Assimp made it a
+// rotation of NaN or nothing), and a document that needs a later glTF to be read right (asset.minVersion 3.0).
+TEST(HostileModel, GltfZeroRotationAndALaterMinVersionAreErrors) {
+    Json zero = triangleGltf();
+    zero["nodes"][0]["rotation"] = {0.0, 0.0, 0.0, 0.0};
+    expectFailure(writeGltf("zero_rotation_node.gltf", zero), "glTF node 0 has a 'rotation' of zero length");
+    Json later = triangleGltf();
+    later["asset"]["minVersion"] = "3.0";
+    expectFailure(writeGltf("min_version.gltf", later), "glTF document needs glTF 3.0 to be read (asset.minVersion); only 2.0 is supported");
+    Json same = triangleGltf();
+    same["asset"]["minVersion"] = "2.0";
+    same["nodes"][0]["rotation"] = {0.0, 0.0, 0.7071068, 0.7071068};
+    const Result<ModelData> ok = importModel(writeGltf("min_version_2.gltf", same));
+    EXPECT_TRUE(ok) << ok.diagnostics().str();
+}
+
 TEST(HostileModel, MissingFile) { expectFailure("data/models/does_not_exist.obj", "cannot open model file (it does not exist)"); }
 
 TEST(HostileModel, Directory) { expectFailure(freshTempFolder().string(), "is a directory"); }
