@@ -79,6 +79,11 @@ Diagnostics FrameRenderer::build(describe::PipelineDesc pipeline) {
     mEmptyVertexArray = gl::VertexArray("fullscreen triangle");
     mFarDepth = gl::Texture("far-plane depth", GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, 1, 1, 1);
     mFarDepth.clear(1.0f);
+    // The frame's own engine textures (the library's samplers keep their address); the scene's are set per frame.
+    mEngineTextures.sceneDepth = &mFarDepth;
+    mEngineTextures.nearestClamp = &mLibrary.textures().sampler({describe::Filter::Nearest, describe::Wrap::Clamp, 1.0f});
+    mEngineTextures.linearClamp = &mLibrary.textures().sampler({describe::Filter::Linear, describe::Wrap::Clamp, 1.0f});
+    mEngineTextures.trilinearClamp = &mLibrary.textures().sampler({describe::Filter::Trilinear, describe::Wrap::Clamp, 1.0f});
     const MethodChoice choice = chooseMethods(gl::queryDeviceInfo(), mLibrary.viewportLayerSupported());
     {
         const describe::LightingDesc& lighting = mPipeline.lighting;
@@ -236,11 +241,10 @@ void FrameRenderer::render(RenderScene& scene, const FrameSettings& settings) {
     const describe::Camera& camera = scene.desc().camera;
     mTargets.resize(mPipeline, settings.width, settings.height, mLibrary.capabilities().maxSamples);
     mDrawer.setScene(scene.mWorld, scene.objects());
-    // What draws bind besides their materials: the scene's shadow maps and environment, the frame's samplers.
-    mEngineTextures = {&scene.shadows().maps2D(), &scene.shadows().mapsCube(), &mFarDepth,
-                       &mLibrary.textures().sampler({describe::Filter::Nearest, describe::Wrap::Clamp, 1.0f}), &scene.environment(),
-                       &mLibrary.textures().sampler({describe::Filter::Linear, describe::Wrap::Clamp, 1.0f}),
-                       &mLibrary.textures().sampler({describe::Filter::Trilinear, describe::Wrap::Clamp, 1.0f})};
+    // What draws bind besides their materials: the scene's shadow maps and environment (the samplers were set once).
+    mEngineTextures.shadow2D = &scene.shadows().maps2D();
+    mEngineTextures.shadowCube = &scene.shadows().mapsCube();
+    mEngineTextures.environment = &scene.environment();
     // Levels of detail by the main view's pixels per radian (every view of the frame chooses as the camera does).
     const float lodPixelScale =
         camera.orthographic ? 0.0f : static_cast<float>(settings.height) / (2.0f * std::tan(glm::radians(camera.fovDegrees) * 0.5f));
