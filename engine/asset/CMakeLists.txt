@@ -11,6 +11,7 @@ add_library(tessera_asset STATIC
   src/mesh_lod.cpp
   src/model_import.cpp
   src/model_data.cpp
+  src/gltf_animation.cpp
   src/gltf_document.cpp
   src/model_validate.cpp
   src/gltf_preflight.cpp

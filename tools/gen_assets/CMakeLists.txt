@@ -5,6 +5,7 @@ add_library(tessera_gen_assets_lib STATIC
   src/material_textures.cpp
   src/pastry.cpp
   src/model_writers.cpp
+  src/animation_assets.cpp
   src/lantern.cpp
   src/generate.cpp
   src/environment_hdr.cpp

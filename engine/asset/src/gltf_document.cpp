@@ -366,10 +366,6 @@ ModelLight readLight(const Json& l, std::size_t index, const Outside& outside) {
 // What the engine does not implement, said once per kind, at the first place it occurs.
 void reportUnsupported(const std::string& path, const GltfJson& doc, Diagnostics& out) {
     const Json& root = doc.root;
-    if (child(root, "skins").is_array() && !child(root, "skins").empty())
-        out.warning(gltfPosition(path, doc, "\"skins\""),
-                    "the model has " + std::to_string(child(root, "skins").size()) +
-                        " skin(s); skinning is not supported, so skinned meshes are drawn in their bind pose");
     bool morph = false;
     for (const Json& mesh : child(root, "meshes"))
         for (const Json& primitive : child(mesh, "primitives")) morph = morph || child(primitive, "targets").is_array();
@@ -419,6 +415,18 @@ void readGltfDocument(const std::string& path, const std::string& contents, cons
         if (!uri.empty() && uri.rfind("data:", 0) != 0) model.files.push_back(reader.file(uri));
     }
     reportUnsupported(path, doc, out);
+}
+
+GltfBuffers gltfBuffers(const std::string& path, const std::string& contents, const GltfJson& doc, const ModelFileScope& scope) {
+    struct Held {
+        ModelData unused;
+        Diagnostics ignored;
+        Reader reader;
+        Held(const std::string& path, const std::string& contents, const GltfJson& doc, const ModelFileScope& scope)
+            : reader(path, contents, doc, scope, unused, ignored) {}
+    };
+    auto held = std::make_shared<Held>(path, contents, doc, scope);
+    return [held](int index) { return held->reader.buffer(index); };
 }
 
 void checkIndexValues(const std::string& path, const std::string& contents, const GltfJson& doc, const ModelFileScope& scope, Diagnostics& out) {

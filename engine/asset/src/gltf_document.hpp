@@ -2,6 +2,8 @@
 // What the importer reads from a glTF document itself rather than from Assimp's scene: materials with their
 // textures, samplers and extensions, cameras, KHR_lights_punctual, embedded images, the buffer files, and the
 // features it does not implement (skins, morph targets, unsupported extensions), reported with positions.
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,10 @@ namespace tessera::asset::detail {
 // are resolved against the model's folder; one `scope` refuses is left out with a warning.
 void readGltfDocument(const std::string& path, const std::string& contents, const GltfJson& doc, const ModelFileScope& scope,
                       ModelData& model, Diagnostics& out);
+
+// The bytes of glTF buffer `index` (the .glb chunk, a data URI, a file `scope` allows; read once), empty when it has none.
+using GltfBuffers = std::function<std::shared_ptr<const std::string>(int index)>;
+[[nodiscard]] GltfBuffers gltfBuffers(const std::string& path, const std::string& contents, const GltfJson& doc, const ModelFileScope& scope);
 
 // Every primitive's index values against its vertex count (Assimp drops a triangle with a bad index without a
 // word, so a file with one drew 11 of 12 triangles): errors name meshes[m].primitives[p]. Reads the buffers.

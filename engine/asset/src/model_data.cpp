@@ -65,31 +65,85 @@ std::vector<MeshData> ModelData::flattened(std::vector<int>& materials) const {
     return out;
 }
 
+void AnimationChannel::sample(float seconds, float* out) const {
+    const auto w = static_cast<std::size_t>(width);
+    const bool cubic = interpolation == Interpolation::CubicSpline;
+    const std::size_t group = cubic ? 3 * w : w;  // floats per key
+    // A CUBICSPLINE key is (in-tangent, value, out-tangent): its value is the middle third.
+    auto value = [&](std::size_t key) { return values.data() + key * group + (cubic ? w : 0); };
+    if (times.empty() || values.size() < times.size() * group) {
+        std::fill(out, out + w, 0.0f);
+        return;
+    }
+    std::size_t prev = 0;
+    std::size_t next = 0;
+    if (seconds >= times.back()) {
+        prev = next = times.size() - 1;
+    } else if (seconds > times.front()) {
+        next = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), seconds) - times.begin());
+        prev = next - 1;
+    }
+    const float span = times[next] - times[prev];
+    if (prev == next || span <= 0.0f || interpolation == Interpolation::Step) {
+        std::copy(value(prev), value(prev) + w, out);
+        if (property == Property::Rotation) {
+            const glm::quat q = glm::normalize(glm::quat(out[3], out[0], out[1], out[2]));
+            out[0] = q.x, out[1] = q.y, out[2] = q.z, out[3] = q.w;
+        }
+        return;
+    }
+    const float t = std::clamp((seconds - times[prev]) / span, 0.0f, 1.0f);
+    if (cubic) {
+        // Hermite: v_k, its out-tangent b_k and the next key's in-tangent a_k+1 scaled by the key interval.
+        const float t2 = t * t, t3 = t2 * t;
+        const float h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t, h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
+        const float* v0 = value(prev);
+        const float* v1 = value(next);
+        const float* b0 = values.data() + prev * group + 2 * w;
+        const float* a1 = values.data() + next * group;
+        for (std::size_t i = 0; i < w; ++i) out[i] = h00 * v0[i] + h10 * span * b0[i] + h01 * v1[i] + h11 * span * a1[i];
+        if (property == Property::Rotation) {
+            const glm::quat q = glm::normalize(glm::quat(out[3], out[0], out[1], out[2]));
+            out[0] = q.x, out[1] = q.y, out[2] = q.z, out[3] = q.w;
+        }
+        return;
+    }
+    const float* a = value(prev);
+    const float* b = value(next);
+    if (property == Property::Rotation) {
+        // Spherical along the shorter arc.
+        glm::quat qa(a[3], a[0], a[1], a[2]);
+        glm::quat qb(b[3], b[0], b[1], b[2]);
+        if (glm::dot(qa, qb) < 0.0f) qb = -qb;
+        const glm::quat q = glm::normalize(glm::slerp(glm::normalize(qa), glm::normalize(qb), t));
+        out[0] = q.x, out[1] = q.y, out[2] = q.z, out[3] = q.w;
+        return;
+    }
+    for (std::size_t i = 0; i < w; ++i) out[i] = a[i] + (b[i] - a[i]) * t;
+}
+
 void sampleAnimation(const ModelAnimation& animation, float seconds, std::vector<ModelNode>& nodes) {
     const float t = animation.duration > 0.0f ? std::fmod(std::max(0.0f, seconds), animation.duration) : 0.0f;
+    std::vector<float> value;
     for (const AnimationChannel& c : animation.channels) {
-        if (c.node < 0 || static_cast<std::size_t>(c.node) >= nodes.size() || c.times.empty()) continue;
-        // The last key at or before t, and how far towards the next one t is.
-        std::size_t prev = 0;
-        std::size_t next = 0;
-        if (t >= c.times.back()) {
-            prev = next = c.times.size() - 1;
-        } else if (t > c.times.front()) {
-            next = static_cast<std::size_t>(std::upper_bound(c.times.begin(), c.times.end(), t) - c.times.begin());
-            prev = next - 1;
-        }
-        const float span = c.times[next] - c.times[prev];
-        const float f = c.step || span <= 0.0f ? 0.0f : std::clamp((t - c.times[prev]) / span, 0.0f, 1.0f);
+        if (c.node < 0 || static_cast<std::size_t>(c.node) >= nodes.size() || c.times.empty() || c.width <= 0) continue;
+        value.resize(static_cast<std::size_t>(c.width));
+        c.sample(t, value.data());
         ModelNode& node = nodes[static_cast<std::size_t>(c.node)];
-        const glm::vec4 a = c.values[prev];
-        const glm::vec4 b = c.values[next];
         switch (c.property) {
-            case AnimationChannel::Property::Translation: node.translation = glm::mix(glm::vec3(a), glm::vec3(b), f); break;
-            case AnimationChannel::Property::Scale: node.scale = glm::mix(glm::vec3(a), glm::vec3(b), f); break;
-            case AnimationChannel::Property::Rotation:
-                node.rotation = glm::normalize(glm::slerp(glm::quat(a.w, a.x, a.y, a.z), glm::quat(b.w, b.x, b.y, b.z), f));
-                break;
+            case AnimationChannel::Property::Translation: node.translation = {value[0], value[1], value[2]}; break;
+            case AnimationChannel::Property::Scale: node.scale = {value[0], value[1], value[2]}; break;
+            case AnimationChannel::Property::Rotation: node.rotation = glm::quat(value[3], value[0], value[1], value[2]); break;
+            case AnimationChannel::Property::Weights: node.weights = value; break;
         }
+    }
+}
+
+void skinMatrices(const ModelSkin& skin, const std::vector<glm::mat4>& world, std::vector<glm::mat4>& out) {
+    for (std::size_t j = 0; j < skin.joints.size(); ++j) {
+        const int node = skin.joints[j];
+        const glm::mat4 joint = node >= 0 && static_cast<std::size_t>(node) < world.size() ? world[static_cast<std::size_t>(node)] : glm::mat4(1.0f);
+        out.push_back(joint * (j < skin.inverseBind.size() ? skin.inverseBind[j] : glm::mat4(1.0f)));
     }
 }
 

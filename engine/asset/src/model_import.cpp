@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
+#include <map>
 #include <system_error>
 
 #include <assimp/DefaultIOSystem.h>
@@ -15,6 +16,7 @@
 
 #include <assimp/anim.h>
 
+#include "gltf_animation.hpp"
 #include "gltf_document.hpp"
 #include "gltf_preflight.hpp"
 #include "model_validate.hpp"
@@ -206,6 +208,80 @@ MeshData convertMesh(const aiMesh& mesh, unsigned index, const std::string& path
     return data;
 }
 
+// A skinned mesh's influences per vertex (its eight largest, normalised to sum to one) and its bones' inverse bind
+// matrices; the joints' nodes are found by name once the node tree is read (resolveSkinJoints).
+void convertSkin(const aiMesh& mesh, const std::string& label, const std::string& path, MeshData& data, ModelSkin& skin,
+                 std::vector<std::string>& boneNames, Diagnostics& out) {
+    if (mesh.mNumBones == 0 || data.vertices.empty()) return;
+    if (mesh.mNumBones > 65535) {
+        out.error(SourcePos{path}, label + " has " + std::to_string(mesh.mNumBones) + " joints; a skinned mesh may have at most 65535");
+        return;
+    }
+    std::vector<std::vector<std::pair<float, std::uint16_t>>> influences(data.vertices.size());
+    for (unsigned b = 0; b < mesh.mNumBones; ++b) {
+        const aiBone& bone = *mesh.mBones[b];
+        boneNames.emplace_back(bone.mName.C_Str());
+        const aiMatrix4x4& m = bone.mOffsetMatrix;  // row-major
+        skin.inverseBind.push_back(glm::transpose(glm::mat4(m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3, m.d4)));
+        for (unsigned w = 0; w < bone.mNumWeights; ++w) {
+            const aiVertexWeight& vw = bone.mWeights[w];
+            if (vw.mVertexId < influences.size() && std::isfinite(vw.mWeight) && vw.mWeight > 0.0f)
+                influences[vw.mVertexId].emplace_back(vw.mWeight, static_cast<std::uint16_t>(b));
+        }
+    }
+    for (const glm::mat4& ibm : skin.inverseBind)
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r)
+                if (!std::isfinite(ibm[c][r])) {
+                    out.error(SourcePos{path}, label + " has an inverse bind matrix that is not finite");
+                    return;
+                }
+    data.skin.resize(data.vertices.size());
+    skin.jointBounds.assign(mesh.mNumBones, Bounds{glm::vec3(1e30f), glm::vec3(-1e30f)});
+    std::size_t unweighted = 0, over = 0;
+    for (std::size_t v = 0; v < influences.size(); ++v) {
+        auto& list = influences[v];
+        std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+        if (list.size() > 8) {
+            ++over;
+            list.resize(8);
+        }
+        float sum = 0.0f;
+        for (const auto& [w, j] : list) sum += w;
+        if (list.empty() || sum <= 0.0f) {
+            ++unweighted;  // drawn where it is at rest, as by a joint that never moves
+            continue;
+        }
+        SkinInfluences& out = data.skin[v];
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            out.joints[i / 4][static_cast<int>(i % 4)] = list[i].second;
+            out.weights[i / 4][static_cast<int>(i % 4)] = list[i].first / sum;
+            Bounds& b = skin.jointBounds[list[i].second];
+            b.min = glm::min(b.min, data.vertices[v].position);
+            b.max = glm::max(b.max, data.vertices[v].position);
+        }
+    }
+    if (over > 0)
+        out.warning(SourcePos{path}, std::to_string(over) + " vertices of " + label + " have more than 8 joint influences; the 8 largest are kept");
+    if (unweighted > 0)
+        out.warning(SourcePos{path}, std::to_string(unweighted) + " vertices of " + label + " have no joint weight; they stay in their bind pose");
+}
+
+// The node of each joint (by the bone's name, which Assimp takes from the joint's node).
+void resolveSkinJoints(const std::vector<std::vector<std::string>>& boneNames, const std::string& path, ModelData& model, Diagnostics& out) {
+    std::map<std::string, int> byName;
+    for (std::size_t n = model.nodes.size(); n-- > 0;) byName[model.nodes[n].name] = static_cast<int>(n);  // the first of a name wins
+    for (std::size_t m = 0; m < boneNames.size(); ++m)
+        for (const std::string& name : boneNames[m]) {
+            const auto it = byName.find(name);
+            if (it == byName.end()) {
+                out.error(SourcePos{path}, "mesh '" + model.meshes[m].name + "' is skinned to a joint '" + name + "' that is no node of the model");
+                return;
+            }
+            model.meshSkins[m].joints.push_back(it->second);
+        }
+}
+
 // The node tree in pre-order (parents first), without recursion: hostile files nest deeply.
 void convertNodes(const aiScene& scene, ModelData& model) {
     std::vector<std::pair<const aiNode*, int>> pending{{scene.mRootNode, -1}};
@@ -229,24 +305,13 @@ void convertNodes(const aiScene& scene, ModelData& model) {
     }
 }
 
-// Why a key's value would pose its node wrongly (the node vanished at those times), or empty: non-finite numbers,
-// a translation past the coordinate limit, a scale past a million, a rotation of no length.
-std::string badKeyValue(AnimationChannel::Property property, const glm::vec4& v) {
-    using P = AnimationChannel::Property;
-    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z) || !std::isfinite(v.w)) return "is not finite (NaN or infinity)";
-    const float largest = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-    if (property == P::Translation && largest > detail::kMaxCoordinate) return "moves the node beyond the coordinate limit of 1e12";
-    if (property == P::Scale && largest > 1e6f) return "scales the node by more than a million";
-    if (property == P::Rotation && glm::dot(v, v) < 1e-12f) return "is a rotation of zero length";
-    return {};
-}
-
 template <typename Key, typename Convert>
 AnimationChannel channel(int node, AnimationChannel::Property property, const Key* keys, unsigned count, double ticksPerSecond,
                          Convert convert, const std::string& where, const std::string& path, Diagnostics& out) {
     AnimationChannel made;
     made.node = node;
     made.property = property;
+    made.width = property == AnimationChannel::Property::Rotation ? 4 : 3;
     static constexpr const char* kNames[] = {"translation", "rotation", "scale"};
     for (unsigned k = 0; k < count; ++k) {
         const float t = static_cast<float>(keys[k].mTime / ticksPerSecond);
@@ -257,12 +322,12 @@ AnimationChannel channel(int node, AnimationChannel::Property property, const Ke
         }
         if (!made.times.empty() && t < made.times.back()) continue;  // keys must increase
         const glm::vec4 value = convert(keys[k].mValue);
-        if (const std::string why = badKeyValue(property, value); !why.empty()) {
+        if (const std::string why = detail::badKeyValue(property, &value.x, made.width); !why.empty()) {
             out.error(SourcePos{path}, "model " + key + " " + why);
             return {};
         }
         made.times.push_back(t);
-        made.values.push_back(value);
+        made.values.insert(made.values.end(), &value.x, &value.x + made.width);
     }
     return made;
 }
@@ -356,16 +421,17 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
     model.files.push_back(path);
     // Mesh indices stay Assimp's (nodes refer to them); meshes without triangles are left empty and unused.
     std::size_t totalVertices = 0;
-    bool skinned = false;
+    std::vector<std::vector<std::string>> boneNames(scene->mNumMeshes);
+    model.meshSkins.resize(scene->mNumMeshes);
     bool morphed = false;
     for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
         const aiMesh& mesh = *scene->mMeshes[i];
         MeshData data;
         if ((mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) != 0) {
             data = convertMesh(mesh, i, path, diagnostics);
+            convertSkin(mesh, detail::meshLabel(mesh, i), path, data, model.meshSkins[i], boneNames[i], diagnostics);
             if (diagnostics.hasErrors()) return Result<ModelData>(std::move(diagnostics));
         }
-        skinned = skinned || mesh.mNumBones > 0;
         morphed = morphed || mesh.mNumAnimMeshes > 0;
         totalVertices += data.vertices.size();
         if (totalVertices > limits.maxVertices)
@@ -377,7 +443,9 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
     if (std::none_of(model.meshes.begin(), model.meshes.end(), [](const MeshData& m) { return !m.indices.empty(); }))
         return fail(path, "model contains no triangles");
     convertNodes(*scene, model);
-    convertAnimations(*scene, model, path, diagnostics);
+    resolveSkinJoints(boneNames, path, model, diagnostics);
+    // glTF's animations come from the document (below): Assimp 5.2 reads every sampler as LINEAR and drops weights.
+    if (!file.gltf) convertAnimations(*scene, model, path, diagnostics);
     if (diagnostics.hasErrors()) return Result<ModelData>(std::move(diagnostics));
 
     // Validation guarantees material indices are in range, but a file with no materials at all is possible.
@@ -387,7 +455,10 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
     if (file.gltf) {
         model.gltf = true;
         detail::readGltfDocument(path, file.contents, *file.gltf, scope, model, diagnostics);
-        detail::attachGltfNodes(*file.gltf, detail::matchGltfNodes(*file.gltf, *scene->mRootNode, model.nodes.size()), model);
+        const std::vector<int> gltfNode = detail::matchGltfNodes(*file.gltf, *scene->mRootNode, model.nodes.size());
+        detail::attachGltfNodes(*file.gltf, gltfNode, model);
+        detail::readGltfAnimations(path, *file.gltf, gltfNode, detail::gltfBuffers(path, file.contents, *file.gltf, scope), model, diagnostics);
+        if (diagnostics.hasErrors()) return Result<ModelData>(std::move(diagnostics));
         // Assimp orders materials its own way (not the document's) and adds a default one: each of its materials
         // is matched to the first unclaimed document material with the same name and factors, else the same
         // name, else the same factors, else the same position. Files often repeat a material under one name
@@ -438,7 +509,6 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
             model.materials.push_back(convertMaterial(*scene->mMaterials[i], i, folder, path, scope, diagnostics));
         for (unsigned i = 0; i < scene->mNumMaterials; ++i)
             model.pbrMaterials.push_back(basicMaterial(*scene->mMaterials[i], model.materials[i], i));
-        if (skinned) diagnostics.warning(SourcePos{path}, "the model has skinned meshes; skinning is not supported, so they are drawn in their bind pose");
         if (morphed) diagnostics.warning(SourcePos{path}, "the model has morph targets; they are not supported, so those meshes are drawn with their base shape");
     }
     for (std::size_t i = 0; i < model.meshes.size(); ++i) {

@@ -10,7 +10,9 @@ add_executable(tessera_asset_tests
   gen_assets_test.cpp
   file_watcher_test.cpp
   mesh_lod_test.cpp
+  animation_test.cpp
 )
+target_include_directories(tessera_asset_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_link_libraries(tessera_asset_tests PRIVATE tessera_asset tessera_gen_assets_lib GTest::gtest_main PkgConfig::STB nlohmann_json::nlohmann_json tessera_warnings)
 # Tests read data/ relative to the project root.
 gtest_discover_tests(tessera_asset_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

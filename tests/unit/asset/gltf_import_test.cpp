@@ -2,6 +2,7 @@
 // the node tree, materials in glTF's terms (matched to Assimp's reordered ones), samplers, texture transforms,
 // embedded images, cameras, lights, animation, what is not supported (said with a position), and the
 // package's invalid models (each a clean error or a safe load).
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -222,11 +223,11 @@ TEST(GltfImport, LanternTreeLightCameraAndAnimation) {
 }
 
 TEST(GltfImport, UnsupportedFeaturesAreSaidOnceWithAPosition) {
+    // Skins are supported (animation_test.cpp): no word about them.
     auto skin = importModel(sample("simple_skin/simple_skin.gltf"));
     ASSERT_TRUE(skin.ok()) << skin.diagnostics().str();
-    ASSERT_EQ(skin.diagnostics().items().size(), 1u) << skin.diagnostics().str();
-    EXPECT_NE(skin.diagnostics().items()[0].message.find("skinning is not supported"), std::string::npos);
-    EXPECT_GT(skin.diagnostics().items()[0].pos.line, 0) << "the warning points at the skins in the file";
+    EXPECT_EQ(skin.diagnostics().str(), "");
+    EXPECT_TRUE(std::any_of(skin->meshSkins.begin(), skin->meshSkins.end(), [](const ModelSkin& s) { return !s.joints.empty(); }));
 
     auto morph = importModel(sample("glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf"));
     ASSERT_TRUE(morph.ok()) << morph.diagnostics().str();

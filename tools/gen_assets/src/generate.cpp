@@ -105,6 +105,15 @@ void addModels(std::vector<GeneratedFile>& files) {
                                             "animation), an emissive globe carrying a KHR_lights_punctual point light (2 cd, range 6 m), "
                                             "and a camera; buffer as a base64 `data:` URI.",
                      bytesOf(writeLanternGltf())});
+    files.push_back({"models/interpolation.gltf", "Nine cubes, one per interpolation mode (STEP, LINEAR, CUBICSPLINE: rows) and animated path "
+                                                  "(translation, rotation, scale: columns), keys at 0, 0.5, 1.5 and 3 s, as Khronos's "
+                                                  "InterpolationTest; the tests evaluate the spec's formulas against it.",
+                     bytesOf(writeInterpolationGltf())});
+    files.push_back({"models/skinned_column.gltf", "A 2 m column (396 vertices) skinned to a chain of nine joints with eight influences per vertex "
+                                                   "(JOINTS_0 and JOINTS_1 as unsigned shorts); the skeleton is beside the mesh's node, which "
+                                                   "is moved 3 m in x (ignored, as the spec says for a skinned mesh). Animation `bend` (2 s): LINEAR, "
+                                                   "CUBICSPLINE and STEP samplers.",
+                     bytesOf(writeSkinnedColumnGltf())});
     addImage(files, "models/pastry_color.png", generatePastryColor(256),
              "Baked-dough colour: pale underside, golden top, browned ridges that follow the mesh's spiral and darker tips.");
 }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+#include <glm/gtc/type_precision.hpp>
 
 namespace tessera::asset {
 
@@ -18,6 +19,13 @@ struct Vertex {
     glm::vec4 color{1.0f};                  // vertex colour, linear RGBA (glTF COLOR_0); white where a mesh has none
 };
 
+// Up to eight joints influencing one vertex of a skinned mesh (glTF JOINTS_0/WEIGHTS_0 and JOINTS_1/WEIGHTS_1):
+// indices into the mesh's skin (asset::ModelSkin::joints), weights that sum to one (unused slots weigh 0).
+struct SkinInfluences {
+    glm::u16vec4 joints[2]{glm::u16vec4(0), glm::u16vec4(0)};
+    glm::vec4 weights[2]{glm::vec4(0.0f), glm::vec4(0.0f)};
+};
+
 enum class Topology { Triangles, Patches };  // Patches: `patchVertices` control points per patch
 
 struct Bounds {
@@ -29,6 +37,7 @@ struct MeshData {
     std::string name;
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;
+    std::vector<SkinInfluences> skin;  // one per vertex for a skinned mesh; empty for a rigid one
     Topology topology = Topology::Triangles;
     int patchVertices = 0;
 

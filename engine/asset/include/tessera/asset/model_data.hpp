@@ -80,6 +80,7 @@ struct ModelNode {
     glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
     glm::vec3 scale{1.0f};
     std::vector<int> meshes;        // indices into ModelData::meshes
+    std::vector<float> weights;     // morph target weights (the mesh's defaults, the node's, then animated)
     [[nodiscard]] glm::mat4 local() const;
 };
 
@@ -108,20 +109,35 @@ struct ModelLight {
     float outerCone = 0.7853982f;
 };
 
-// Keyframes of one node property. Values: translation/scale in xyz, rotation as a quaternion (x, y, z, w).
+// Keyframes of one node property, as glTF's animation samplers hold them. Values per key: translation and scale
+// xyz, rotation a quaternion (x, y, z, w), weights one per morph target (`width` of them). CUBICSPLINE keys hold
+// three such groups each: the in-tangent, the value, the out-tangent (glTF 2.0, Appendix C).
 struct AnimationChannel {
-    enum class Property { Translation, Rotation, Scale };
+    enum class Property { Translation, Rotation, Scale, Weights };
+    enum class Interpolation { Step, Linear, CubicSpline };
     int node = -1;
     Property property = Property::Translation;
-    bool step = false;              // STEP interpolation; otherwise linear (slerp for rotations)
+    Interpolation interpolation = Interpolation::Linear;
+    int width = 3;                  // floats per value: 3, 4, or the morph target count
     std::vector<float> times;       // seconds, increasing
-    std::vector<glm::vec4> values;
+    std::vector<float> values;      // times.size() * width (x3 for CUBICSPLINE)
+    // The value at `seconds` (held before the first key and after the last), `width` floats into `out`.
+    void sample(float seconds, float* out) const;
 };
 
 struct ModelAnimation {
     std::string name;
-    float duration = 0.0f;          // seconds
+    float duration = 0.0f;          // seconds: the last key of any channel
     std::vector<AnimationChannel> channels;
+};
+
+// A skin (glTF 2.0 skins): the nodes that are its joints and, per joint, the inverse bind matrix that takes a vertex
+// from the skinned mesh's space into the joint's at rest. A skinned vertex is sum_i w_i * world(joint_i) * IBM_i * p,
+// in the model's space: the skinned mesh's own node transform is not used (the spec's rule).
+struct ModelSkin {
+    std::vector<int> joints;             // indices into ModelData::nodes
+    std::vector<glm::mat4> inverseBind;  // one per joint
+    std::vector<Bounds> jointBounds;     // per joint: the mesh's vertices it moves, at rest (min > max: none)
 };
 
 // An image stored inside the model file (a .glb's binary chunk, a data URI): still encoded (PNG, JPEG).
@@ -135,6 +151,7 @@ struct ModelData {
     bool gltf = false;                            // materials came from the glTF document itself
     std::vector<MeshData> meshes;                 // triangles, with normals, UVs, tangents and bitangents, in node space
     std::vector<int> meshMaterial;                // index into materials, per mesh; -1 for the default material
+    std::vector<ModelSkin> meshSkins;             // per mesh: its joints (none for a rigid mesh); see MeshData::skin
     std::vector<ModelMaterialTextures> materials; // the maps per material (for effects that `bind: model.*`)
     std::vector<ModelMaterial> pbrMaterials;      // the same materials in glTF terms
     std::vector<ModelNode> nodes;                 // parents before children
@@ -153,8 +170,10 @@ struct ModelData {
     [[nodiscard]] Bounds bounds() const;
 };
 
-// Node locals with `animation` sampled at `seconds` (looping over its duration), in place.
+// Node locals (and morph weights) with `animation` sampled at `seconds` (looping over its duration), in place.
 void sampleAnimation(const ModelAnimation& animation, float seconds, std::vector<ModelNode>& nodes);
+// Joint matrices of `skin` for node world transforms `world` (model space): world[joint] * inverseBind, appended.
+void skinMatrices(const ModelSkin& skin, const std::vector<glm::mat4>& world, std::vector<glm::mat4>& out);
 // World transforms of `nodes` (parents before children).
 [[nodiscard]] std::vector<glm::mat4> worldTransforms(const std::vector<ModelNode>& nodes);
 

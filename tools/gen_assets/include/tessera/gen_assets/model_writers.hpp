@@ -20,6 +20,10 @@ namespace tessera::gen_assets {
 
 // A glTF scene of a lantern: node tree, a swinging-arm animation, a point light, a camera (lantern.cpp).
 [[nodiscard]] std::string writeLanternGltf();
+// glTF files for the animation tests (animation_assets.cpp): one cube per interpolation mode and path; a column
+// skinned to a chain of nine joints with eight influences per vertex.
+[[nodiscard]] std::string writeInterpolationGltf();
+[[nodiscard]] std::string writeSkinnedColumnGltf();
 // A large binary glTF for import benchmarks: `materials` spheres on a grid, each with its own material,
 // about `triangles` triangles in all.
 [[nodiscard]] std::vector<std::uint8_t> writeLargeGlb(std::size_t triangles, int materials);

@@ -1,0 +1,137 @@
+// glTF animation and skin import against the spec's formulas evaluated independently in double precision
+// (tests/common/gltf_spec.hpp reads the documents itself): every interpolation mode on every path, and the skinned
+// column's eight influences, joints beside the mesh's node and inverse bind matrices.
+#include <cmath>
+#include <map>
+
+#include <glm/gtc/quaternion.hpp>
+#include <gtest/gtest.h>
+
+#include "gltf_spec.hpp"
+#include "tessera/asset/model_import.hpp"
+
+namespace tessera::asset {
+namespace {
+
+ModelData load(const std::string& path) {
+    Result<ModelData> r = importModel(path);
+    EXPECT_TRUE(r.ok()) << r.diagnostics().str();
+    EXPECT_EQ(r.diagnostics().str(), "") << "no warnings expected";
+    return r.ok() ? r.take() : ModelData{};
+}
+
+int node(const ModelData& m, const std::string& name) {
+    for (std::size_t i = 0; i < m.nodes.size(); ++i)
+        if (m.nodes[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+TEST(GltfAnimation, EveryInterpolationModeAndPathFollowsTheSpec) {
+    const ModelData m = load("data/models/interpolation.gltf");
+    const test::GltfSpec spec("data/models/interpolation.gltf");
+    ASSERT_EQ(m.animations.size(), 1u);
+    const ModelAnimation& animation = m.animations[0];
+    EXPECT_FLOAT_EQ(animation.duration, 3.0f);
+    ASSERT_EQ(animation.channels.size(), 9u);
+    std::map<AnimationChannel::Interpolation, int> modes;
+    for (const AnimationChannel& c : animation.channels) ++modes[c.interpolation];
+    EXPECT_EQ(modes[AnimationChannel::Interpolation::Step], 3);
+    EXPECT_EQ(modes[AnimationChannel::Interpolation::Linear], 3);
+    EXPECT_EQ(modes[AnimationChannel::Interpolation::CubicSpline], 3);
+    double worstCubic = 0.0;
+    for (int i = 0; i < 20; ++i) {
+        const double t = 2.99 * i / 19.0;  // from the first key to just before the last, on and between keys
+        std::vector<ModelNode> pose = m.nodes;
+        sampleAnimation(animation, static_cast<float>(t), pose);
+        for (const char* mode : {"STEP", "LINEAR", "CUBICSPLINE"})
+            for (const char* path : {"translation", "rotation", "scale"}) {
+                const std::string name = std::string(mode) + " " + path;
+                const int n = node(m, name);
+                ASSERT_GE(n, 0) << name;
+                const glm::dmat4 expected = spec.local(spec.nodeNamed(name), 0, t);
+                const glm::mat4 actual = pose[static_cast<std::size_t>(n)].local();
+                for (int c = 0; c < 4; ++c)
+                    for (int r = 0; r < 4; ++r) {
+                        const double error = std::abs(expected[c][r] - actual[c][r]);
+                        EXPECT_LT(error, 2e-6) << name << " at t = " << t << " [" << c << "][" << r << "]";
+                        if (std::string(mode) == "CUBICSPLINE") worstCubic = std::max(worstCubic, error);
+                    }
+            }
+    }
+    // The cubic curves are not the straight line between keys (the test would pass for LINEAR otherwise).
+    std::vector<ModelNode> pose = m.nodes;
+    sampleAnimation(animation, 1.0f, pose);
+    const glm::vec3 cubic = pose[static_cast<std::size_t>(node(m, "CUBICSPLINE translation"))].translation;
+    const glm::vec3 linear = pose[static_cast<std::size_t>(node(m, "LINEAR translation"))].translation;
+    EXPECT_GT(glm::length(cubic - linear), 0.02f);
+}
+
+TEST(GltfAnimation, StepHoldsAndLoopsWrapAtTheDuration) {
+    const ModelData m = load("data/models/interpolation.gltf");
+    const int n = node(m, "STEP translation");
+    std::vector<ModelNode> pose = m.nodes;
+    sampleAnimation(m.animations[0], 1.49f, pose);
+    EXPECT_NEAR(pose[static_cast<std::size_t>(n)].translation.y, 1.0f, 1e-6f) << "the key at 0.5 s holds until 1.5 s";
+    sampleAnimation(m.animations[0], 1.5f, pose);
+    EXPECT_NEAR(pose[static_cast<std::size_t>(n)].translation.x, 0.8f, 1e-6f);
+    sampleAnimation(m.animations[0], 3.0f + 0.6f, pose);  // 0.6 s into the second loop
+    EXPECT_NEAR(pose[static_cast<std::size_t>(n)].translation.y, 1.0f, 1e-6f);
+    EXPECT_NEAR(pose[static_cast<std::size_t>(n)].translation.x, 0.0f, 1e-6f);
+}
+
+TEST(GltfSkin, EightInfluencesJointsBesideTheMeshAndThePosedVerticesFollowTheSpec) {
+    const ModelData m = load("data/models/skinned_column.gltf");
+    const test::GltfSpec spec("data/models/skinned_column.gltf");
+    const int column = node(m, "column");
+    ASSERT_GE(column, 0);
+    ASSERT_EQ(m.nodes[static_cast<std::size_t>(column)].meshes.size(), 1u);
+    const auto mesh = static_cast<std::size_t>(m.nodes[static_cast<std::size_t>(column)].meshes[0]);
+    const MeshData& data = m.meshes[mesh];
+    const ModelSkin& skin = m.meshSkins[mesh];
+    ASSERT_EQ(skin.joints.size(), 9u);
+    ASSERT_EQ(data.skin.size(), data.vertices.size());
+    std::size_t eight = 0;
+    for (const SkinInfluences& s : data.skin) {
+        eight += s.weights[1].w > 0.0f;
+        EXPECT_NEAR(s.weights[0].x + s.weights[0].y + s.weights[0].z + s.weights[0].w + s.weights[1].x + s.weights[1].y + s.weights[1].z + s.weights[1].w,
+                    1.0f, 1e-5f);
+    }
+    EXPECT_EQ(eight, data.vertices.size()) << "every vertex has eight joints (JOINTS_1/WEIGHTS_1 read)";
+    // The engine's vertices may be reordered by the importer: matched to the file's by rest position.
+    const std::vector<glm::dvec3> rest = spec.skinned(spec.nodeNamed("column"), -1, 0.0);
+    const test::GltfSpec& s = spec;
+    const std::vector<double> filePositions = s.floats(s.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"]);
+    std::vector<std::size_t> fileIndex(data.vertices.size());
+    for (std::size_t v = 0; v < data.vertices.size(); ++v) {
+        double best = 1e30;
+        for (std::size_t f = 0; f * 3 < filePositions.size(); ++f) {
+            const double d = glm::length(glm::dvec3(filePositions[f * 3], filePositions[f * 3 + 1], filePositions[f * 3 + 2]) - glm::dvec3(data.vertices[v].position));
+            if (d < best) best = d, fileIndex[v] = f;
+        }
+        ASSERT_LT(best, 1e-6);
+    }
+    double worst = 0.0, moved = 0.0;
+    for (double t : {0.0, 0.35, 0.7, 1.3, 1.99}) {
+        std::vector<ModelNode> pose = m.nodes;
+        sampleAnimation(m.animations[0], static_cast<float>(t), pose);
+        std::vector<glm::mat4> joints;
+        skinMatrices(skin, worldTransforms(pose), joints);
+        const std::vector<glm::dvec3> expected = spec.skinned(spec.nodeNamed("column"), 0, t);
+        for (std::size_t v = 0; v < data.vertices.size(); ++v) {
+            glm::mat4 blend(0.0f);
+            for (int set = 0; set < 2; ++set)
+                for (int i = 0; i < 4; ++i) blend += data.skin[v].weights[set][i] * joints[data.skin[v].joints[set][i]];
+            const glm::vec3 p(blend * glm::vec4(data.vertices[v].position, 1.0f));
+            worst = std::max(worst, glm::length(glm::dvec3(p) - expected[fileIndex[v]]));
+            moved = std::max(moved, glm::length(expected[fileIndex[v]] - rest[fileIndex[v]]));
+        }
+    }
+    EXPECT_LT(worst, 1e-4 * 2.0) << "within 1e-4 of the model's 2 m size";
+    EXPECT_GT(moved, 0.2) << "the animation bends the column";
+    // At rest (t = 0 above, within `worst`) the column is where the file puts its vertices: the mesh node's 3 m in x
+    // is not applied.
+    EXPECT_LT(glm::length(rest[0] - glm::dvec3(filePositions[0], filePositions[1], filePositions[2])), 1e-6);
+}
+
+}  // namespace
+}  // namespace tessera::asset

@@ -1,0 +1,227 @@
+// glTF files that test animation as the spec defines it (none of Khronos's samples here uses STEP or CUBICSPLINE):
+// - interpolation.gltf: nine cubes, one per interpolation mode and path (as Khronos's InterpolationTest), keys at
+//   uneven intervals so CUBICSPLINE's tangent scaling by the interval matters;
+// - skinned_column.gltf: a column skinned to a chain of nine joints with eight influences per vertex (JOINTS_0 and
+//   JOINTS_1 as unsigned shorts: Assimp 5.2 reads every set as the first one's type), the skeleton beside the mesh's node, not under it; the mesh's node
+//   is moved by 3 m in x, which the spec says a skinned mesh ignores. Its "bend" animation drives the joints with
+//   LINEAR, CUBICSPLINE and STEP samplers.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <nlohmann/json.hpp>
+
+#include "tessera/gen_assets/model_writers.hpp"
+#include "tessera/geometry/procedural.hpp"
+
+namespace tessera::gen_assets {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+struct Packed {
+    std::vector<std::uint8_t> bytes;
+    Json views = Json::array();
+    Json accessors = Json::array();
+    template <typename T>
+    int add(const std::vector<T>& data, const char* type, int componentType, std::size_t count, Json extra = Json::object()) {
+        while (bytes.size() % 4 != 0) bytes.push_back(0);
+        const std::size_t offset = bytes.size();
+        const std::size_t size = data.size() * sizeof(T);
+        bytes.resize(offset + size);
+        std::memcpy(bytes.data() + offset, data.data(), size);
+        views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", size}});
+        Json accessor = {{"bufferView", views.size() - 1}, {"componentType", componentType}, {"count", count}, {"type", type}};
+        accessor.update(extra);
+        accessors.push_back(accessor);
+        return static_cast<int>(accessors.size() - 1);
+    }
+    int times(const std::vector<float>& t) { return add(t, "SCALAR", 5126, t.size(), {{"min", {t.front()}}, {"max", {t.back()}}}); }
+    void finish(Json& gltf) {
+        gltf["accessors"] = accessors;
+        gltf["bufferViews"] = views;
+        gltf["buffers"] = Json::array({{{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64Encode(bytes)}}});
+    }
+};
+
+// Indices, positions (with bounds) and normals of `mesh` as one primitive's attributes.
+Json primitive(Packed& buffer, const asset::MeshData& mesh) {
+    std::vector<float> positions, normals;
+    glm::vec3 low(1e30f), high(-1e30f);
+    for (const asset::Vertex& v : mesh.vertices) {
+        positions.insert(positions.end(), {v.position.x, v.position.y, v.position.z});
+        normals.insert(normals.end(), {v.normal.x, v.normal.y, v.normal.z});
+        low = glm::min(low, v.position);
+        high = glm::max(high, v.position);
+    }
+    const std::vector<std::uint16_t> indices(mesh.indices.begin(), mesh.indices.end());
+    const int i = buffer.add(indices, "SCALAR", 5123, indices.size());
+    const int p = buffer.add(positions, "VEC3", 5126, mesh.vertices.size(), {{"min", {low.x, low.y, low.z}}, {"max", {high.x, high.y, high.z}}});
+    const int n = buffer.add(normals, "VEC3", 5126, mesh.vertices.size());
+    return {{"attributes", {{"POSITION", p}, {"NORMAL", n}}}, {"indices", i}, {"material", 0}};
+}
+
+Json header(const char* what) {
+    Json gltf;
+    gltf["asset"] = {{"version", "2.0"}, {"generator", std::string("tessera_gen_assets (tools/gen_assets): ") + what}};
+    gltf["scene"] = 0;
+    gltf["materials"] = Json::array({{{"name", "Clay"}, {"pbrMetallicRoughness", {{"baseColorFactor", {0.8, 0.55, 0.4, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.6}}}}});
+    return gltf;
+}
+
+std::vector<float> quat(float degrees, glm::vec3 axis) {
+    const glm::quat q = glm::angleAxis(glm::radians(degrees), glm::normalize(axis));
+    return {q.x, q.y, q.z, q.w};
+}
+
+void append(std::vector<float>& to, const std::vector<float>& v) { to.insert(to.end(), v.begin(), v.end()); }
+
+}  // namespace
+
+std::string writeInterpolationGltf() {
+    Packed buffer;
+    Json gltf = header("one cube per interpolation mode and animated path");
+    const std::vector<float> times = {0.0f, 0.5f, 1.5f, 3.0f};
+    const int input = buffer.times(times);
+    // Values per path (4 keys) and tangents for CUBICSPLINE (in and out per key).
+    const std::vector<std::vector<float>> translation = {{0, 0, 0}, {0, 1, 0}, {0.8f, 1, 0}, {0, 0.5f, 0.4f}};
+    const std::vector<std::vector<float>> rotation = {quat(0, {0, 1, 0}), quat(90, {0, 1, 0}), quat(120, {1, 1, 0}), quat(45, {0, 0, 1})};
+    const std::vector<std::vector<float>> scale = {{1, 1, 1}, {1.6f, 1, 1}, {1, 1.6f, 0.8f}, {0.5f, 0.5f, 0.5f}};
+    const std::vector<float> tangent3 = {0.6f, -0.8f, 0.3f};
+    const std::vector<float> tangent4 = {0.1f, -0.2f, 0.15f, 0.05f};
+    Json meshes = Json::array({{{"name", "cube"}, {"primitives", Json::array({primitive(buffer, geometry::makeBox({0.3f, 0.3f, 0.3f}))})}}});
+    Json nodes = Json::array(), roots = Json::array(), samplers = Json::array(), channels = Json::array();
+    const char* modes[] = {"STEP", "LINEAR", "CUBICSPLINE"};
+    const char* paths[] = {"translation", "rotation", "scale"};
+    for (int m = 0; m < 3; ++m)
+        for (int p = 0; p < 3; ++p) {
+            const auto& keys = p == 0 ? translation : p == 1 ? rotation : scale;
+            const std::vector<float>& tangent = p == 1 ? tangent4 : tangent3;
+            std::vector<float> values;
+            for (std::size_t k = 0; k < keys.size(); ++k) {
+                if (m == 2) {  // in-tangent, value, out-tangent; each key's differ
+                    std::vector<float> in = tangent, out = tangent;
+                    for (float& x : in) x *= static_cast<float>(k) * 0.5f - 0.5f;
+                    for (float& x : out) x *= 1.0f - static_cast<float>(k) * 0.3f;
+                    append(values, in);
+                    append(values, keys[k]);
+                    append(values, out);
+                } else {
+                    append(values, keys[k]);
+                }
+            }
+            const int output = buffer.add(values, p == 1 ? "VEC4" : "VEC3", 5126, keys.size() * (m == 2 ? 3 : 1));
+            const int holder = static_cast<int>(nodes.size());
+            nodes.push_back({{"name", std::string("slot ") + modes[m] + " " + paths[p]}, {"translation", {1.5 * p, 1.5 * m, 0.0}}, {"children", {holder + 1}}});
+            nodes.push_back({{"name", std::string(modes[m]) + " " + paths[p]}, {"mesh", 0}});
+            roots.push_back(holder);
+            samplers.push_back({{"input", input}, {"output", output}, {"interpolation", modes[m]}});
+            channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", holder + 1}, {"path", paths[p]}}}});
+        }
+    gltf["scenes"] = Json::array({{{"nodes", roots}}});
+    gltf["nodes"] = nodes;
+    gltf["meshes"] = meshes;
+    gltf["animations"] = Json::array({{{"name", "interpolation"}, {"samplers", samplers}, {"channels", channels}}});
+    buffer.finish(gltf);
+    return gltf.dump(1) + "\n";
+}
+
+std::string writeSkinnedColumnGltf() {
+    Packed buffer;
+    Json gltf = header("a column skinned to nine joints, eight influences per vertex");
+    constexpr int kJoints = 9, kRings = 33, kAround = 12;
+    constexpr float kHeight = 2.0f, kRadius = 0.15f, kStep = kHeight / (kJoints - 1);
+    // The column at rest: rings from y = 0 to 2, normals outwards; caps left open.
+    asset::MeshData column;
+    for (int r = 0; r < kRings; ++r)
+        for (int a = 0; a < kAround; ++a) {
+            const float angle = 6.2831853f * static_cast<float>(a) / kAround;
+            asset::Vertex v;
+            v.normal = {std::cos(angle), 0.0f, std::sin(angle)};
+            v.position = glm::vec3(kRadius * v.normal.x, kHeight * static_cast<float>(r) / (kRings - 1), kRadius * v.normal.z);
+            column.vertices.push_back(v);
+        }
+    for (int r = 0; r + 1 < kRings; ++r)
+        for (int a = 0; a < kAround; ++a) {
+            const auto i = static_cast<std::uint32_t>(r * kAround + a), j = static_cast<std::uint32_t>(r * kAround + (a + 1) % kAround);
+            column.indices.insert(column.indices.end(), {i, i + kAround, j, j, i + kAround, j + kAround});
+        }
+    Json prim = primitive(buffer, column);
+    // Eight influences: the eight joints nearest in height, weighted by a Gaussian of the distance.
+    std::vector<std::uint16_t> joints0, joints1;
+    std::vector<float> weights0, weights1;
+    for (const asset::Vertex& v : column.vertices) {
+        std::vector<std::pair<float, int>> near;
+        for (int j = 0; j < kJoints; ++j) near.emplace_back(std::abs(v.position.y - kStep * static_cast<float>(j)), j);
+        std::sort(near.begin(), near.end());
+        near.resize(8);
+        float sum = 0.0f;
+        std::vector<float> w;
+        for (const auto& [d, j] : near) w.push_back(std::exp(-(d / 0.35f) * (d / 0.35f)) + 1e-3f), sum += w.back();
+        for (int i = 0; i < 8; ++i) {
+            if (i < 4) joints0.push_back(static_cast<std::uint16_t>(near[static_cast<std::size_t>(i)].second)), weights0.push_back(w[static_cast<std::size_t>(i)] / sum);
+            else joints1.push_back(static_cast<std::uint16_t>(near[static_cast<std::size_t>(i)].second)), weights1.push_back(w[static_cast<std::size_t>(i)] / sum);
+        }
+    }
+    const std::size_t n = column.vertices.size();
+    prim["attributes"]["JOINTS_0"] = buffer.add(joints0, "VEC4", 5123, n);
+    prim["attributes"]["WEIGHTS_0"] = buffer.add(weights0, "VEC4", 5126, n);
+    prim["attributes"]["JOINTS_1"] = buffer.add(joints1, "VEC4", 5123, n);
+    prim["attributes"]["WEIGHTS_1"] = buffer.add(weights1, "VEC4", 5126, n);
+    // Nodes: 0 the mesh (moved 3 m in x, ignored for a skinned mesh), 1 the rig (0.5 m in z, a quarter turn about y),
+    // 2..10 the joint chain.
+    const glm::vec3 rigAt(0.0f, 0.0f, 0.5f);
+    const glm::quat rigTurn = glm::angleAxis(glm::radians(90.0f), glm::vec3(0, 1, 0));
+    Json nodes = Json::array({{{"name", "column"}, {"mesh", 0}, {"skin", 0}, {"translation", {3.0, 0.0, 0.0}}},
+                              {{"name", "rig"}, {"translation", {rigAt.x, rigAt.y, rigAt.z}}, {"rotation", {rigTurn.x, rigTurn.y, rigTurn.z, rigTurn.w}}, {"children", {2}}}});
+    std::vector<float> inverseBind;
+    Json jointList = Json::array();
+    for (int j = 0; j < kJoints; ++j) {
+        Json joint = {{"name", "joint " + std::to_string(j)}, {"translation", {0.0, j == 0 ? 0.0 : kStep, 0.0}}};
+        if (j + 1 < kJoints) joint["children"] = {3 + j};
+        nodes.push_back(joint);
+        jointList.push_back(2 + j);
+        // At rest joint j sits at the rig's transform times (0, j * step, 0).
+        const glm::mat4 world = glm::translate(glm::mat4(1.0f), rigAt) * glm::mat4_cast(rigTurn) *
+                                glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, kStep * static_cast<float>(j), 0.0f));
+        const glm::mat4 ibm = glm::inverse(world);
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) inverseBind.push_back(ibm[c][r]);
+    }
+    gltf["scenes"] = Json::array({{{"nodes", {0, 1}}}});
+    gltf["nodes"] = nodes;
+    gltf["meshes"] = Json::array({{{"name", "column"}, {"primitives", Json::array({prim})}}});
+    gltf["skins"] = Json::array({{{"name", "chain"}, {"joints", jointList}, {"skeleton", 1}, {"inverseBindMatrices", buffer.add(inverseBind, "MAT4", 5126, kJoints)}}});
+    // "bend": joints 1-8 turn about z and x; even joints LINEAR, odd CUBICSPLINE, the rig slides in x by STEP.
+    const std::vector<float> times = {0.0f, 0.7f, 2.0f};
+    const int input = buffer.times(times);
+    Json samplers = Json::array(), channels = Json::array();
+    for (int j = 1; j < kJoints; ++j) {
+        const bool cubic = j % 2 == 1;
+        std::vector<float> values;
+        const float degrees[] = {0.0f, 14.0f + 2.0f * static_cast<float>(j), -9.0f};
+        for (int k = 0; k < 3; ++k) {
+            const std::vector<float> q = quat(degrees[k], {1.0f, 0.0f, 0.3f * static_cast<float>(j % 3)});
+            if (cubic) {
+                append(values, {0.02f * static_cast<float>(k), -0.03f, 0.01f, 0.0f});
+                append(values, q);
+                append(values, {-0.04f, 0.02f * static_cast<float>(j % 2), 0.03f, 0.01f});
+            } else {
+                append(values, q);
+            }
+        }
+        samplers.push_back({{"input", input}, {"output", buffer.add(values, "VEC4", 5126, cubic ? 9 : 3)}, {"interpolation", cubic ? "CUBICSPLINE" : "LINEAR"}});
+        channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", 2 + j}, {"path", "rotation"}}}});
+    }
+    const std::vector<float> slide = {rigAt.x, rigAt.y, rigAt.z, 0.3f, 0.0f, 0.5f, -0.2f, 0.0f, 0.5f};
+    samplers.push_back({{"input", input}, {"output", buffer.add(slide, "VEC3", 5126, 3)}, {"interpolation", "STEP"}});
+    channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", 1}, {"path", "translation"}}}});
+    gltf["animations"] = Json::array({{{"name", "bend"}, {"samplers", samplers}, {"channels", channels}}});
+    buffer.finish(gltf);
+    return gltf.dump(1) + "\n";
+}
+
+}  // namespace tessera::gen_assets
