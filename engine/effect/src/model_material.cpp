@@ -123,4 +123,11 @@ Result<Material*> Library::gltfMaterial(const std::string& key, const asset::Mod
     return replaceMaterial(desc, **fx, std::move(d));  // made again on every load: the model may have changed
 }
 
+Result<Material*> Library::skinnedMaterial(const Material& base) {
+    MaterialDesc desc = base.desc();
+    desc.path = base.path() + "#skinned";
+    desc.switches.push_back({"TESSERA_SKINNED", "1", desc.pos});
+    return replaceMaterial(desc, base.effect(), {});
+}
+
 }  // namespace tessera::effect

@@ -106,6 +106,15 @@ void VertexArray::instanceAttribute(GLuint location, const Buffer& buffer) const
 
 void VertexArray::instanceBuffer(const Buffer& buffer) const { glVertexArrayVertexBuffer(mId, 1, buffer.id(), 0, sizeof(std::uint32_t)); }
 
+void VertexArray::secondVertexBuffer(const Buffer& buffer, GLsizei stride) const { glVertexArrayVertexBuffer(mId, 2, buffer.id(), 0, stride); }
+
+void VertexArray::secondAttribute(GLuint location, GLint components, GLenum type, GLuint offset) const {
+    glEnableVertexArrayAttrib(mId, location);
+    if (type == GL_FLOAT) glVertexArrayAttribFormat(mId, location, components, GL_FLOAT, GL_FALSE, offset);
+    else glVertexArrayAttribIFormat(mId, location, components, type, offset);
+    glVertexArrayAttribBinding(mId, location, 2);
+}
+
 Texture::Texture(std::string_view label, GLenum target, GLenum internalFormat, int width, int height, int levels, int layers)
     : Handle(createOne([target](GLuint* id) { glCreateTextures(target, 1, id); })),
       mTarget(target),

@@ -35,6 +35,15 @@ GpuMesh GpuMesh::upload(const asset::MeshData& mesh, const std::string& label) {
     out.vertexArray.attribute(4, 3, offsetof(asset::Vertex, bitangent));
     out.vertexArray.attribute(5, 2, offsetof(asset::Vertex, uv1));
     out.vertexArray.attribute(6, 4, offsetof(asset::Vertex, color));
+    if (!mesh.skin.empty() && mesh.skin.size() == mesh.vertices.size()) {
+        out.skinned = true;
+        out.skin = gl::Buffer(label + " skin", std::span<const asset::SkinInfluences>(mesh.skin));
+        out.vertexArray.secondVertexBuffer(out.skin, sizeof(asset::SkinInfluences));
+        out.vertexArray.secondAttribute(8, 4, GL_UNSIGNED_SHORT, offsetof(asset::SkinInfluences, joints));
+        out.vertexArray.secondAttribute(9, 4, GL_UNSIGNED_SHORT, offsetof(asset::SkinInfluences, joints) + sizeof(glm::u16vec4));
+        out.vertexArray.secondAttribute(10, 4, GL_FLOAT, offsetof(asset::SkinInfluences, weights));
+        out.vertexArray.secondAttribute(11, 4, GL_FLOAT, offsetof(asset::SkinInfluences, weights) + sizeof(glm::vec4));
+    }
     return out;
 }
 

@@ -2,6 +2,7 @@
 // posing by time, the model viewer's camera and lights.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 
 #include "tessera/asset/model_import.hpp"
@@ -92,16 +93,23 @@ void RenderScene::placeModelNodes(const describe::Object& o, const ModelInstance
             if (auto near = nearest(retune.name, names)) message += " (did you mean '" + *near + "'?)";
             d.error(retune.pos, message);
         }
-    std::map<int, effect::Material*> materials;
-    auto materialFor = [&](int index) -> effect::Material* {
-        if (auto it = materials.find(index); it != materials.end()) return it->second;
+    std::map<std::pair<int, bool>, effect::Material*> materials;
+    std::function<effect::Material*(int, bool)> materialFor = [&](int index, bool skinned) -> effect::Material* {
+        if (auto it = materials.find({index, skinned}); it != materials.end()) return it->second;
         const describe::MaterialOverride* retune = nullptr;
         for (const describe::MaterialOverride& r : placement.materials)
             if (index >= 0 && static_cast<std::size_t>(index) < names.size() && r.name == names[static_cast<std::size_t>(index)]) retune = &r;
+        if (skinned) {
+            effect::Material* rigid = materialFor(index, false);
+            if (!rigid) return materials[{index, true}] = nullptr;
+            auto made = mLibrary.skinnedMaterial(*rigid);
+            d.append(made.diagnostics());
+            return materials[{index, true}] = made ? *made : nullptr;
+        }
         const std::string key = model.path + "#gltf:" + o.name + ":" + std::to_string(index);
         auto made = mLibrary.gltfMaterial(key, model, index, retune);
         d.append(made.diagnostics());
-        return materials[index] = made ? *made : nullptr;
+        return materials[{index, false}] = made ? *made : nullptr;
     };
     // Meshes once each (nodes may share one), then a render object per mesh of each node.
     std::vector<const GpuMesh*> gpu(model.meshes.size(), nullptr);
@@ -114,7 +122,9 @@ void RenderScene::placeModelNodes(const describe::Object& o, const ModelInstance
         for (int m : model.nodes[n].meshes) {
             if (m < 0 || static_cast<std::size_t>(m) >= gpu.size() || !gpu[static_cast<std::size_t>(m)]) continue;
             const int materialIndex = model.meshMaterial[static_cast<std::size_t>(m)];
-            effect::Material* material = materialFor(materialIndex);
+            const bool skinned = gpu[static_cast<std::size_t>(m)]->skinned && static_cast<std::size_t>(m) < model.meshSkins.size() &&
+                                 !model.meshSkins[static_cast<std::size_t>(m)].joints.empty();
+            effect::Material* material = materialFor(materialIndex, skinned);
             if (!material) continue;
             if (material->effect().desc().tessellated()) {
                 d.error(placement.pos, "object '" + o.name + "': a model's material cannot use a tessellated effect");
@@ -133,6 +143,11 @@ void RenderScene::placeModelNodes(const describe::Object& o, const ModelInstance
             r.instance = instanceIndex;
             r.object = static_cast<int>(instance.object);
             r.node = static_cast<int>(n);
+            r.modelMesh = m;
+            if (skinned) {
+                r.firstJoint = static_cast<std::uint32_t>(mJointMatrices.size());
+                mJointMatrices.resize(mJointMatrices.size() + model.meshSkins[static_cast<std::size_t>(m)].joints.size(), glm::mat4(1.0f));
+            }
             mObjects.push_back(r);
         }
 }
@@ -206,16 +221,34 @@ void RenderScene::poseModels(float time) {
             mScene.lights[light].direction = nodeForward(m, mScene.lights[light].direction);  // keeps the last while flattened
         }
     }
+    // World transforms once per instance (parents before children), so a deep tree costs its nodes, not nodes x depth.
+    std::vector<std::vector<glm::mat4>> worlds(mModels.size());
+    for (std::size_t i = 0; i < mModels.size(); ++i) worlds[i] = asset::worldTransforms(mModels[i].pose);
     for (RenderObject& r : mObjects) {
         if (r.instance < 0) continue;
         const ModelInstance& instance = mModels[static_cast<std::size_t>(r.instance)];
-        // Nodes are posed in order, parents first: each object's world is its chain's product.
-        glm::mat4 world = mScene.objects[instance.object].transform.matrix();
-        std::vector<int> chain;
-        for (int n = r.node; n >= 0; n = instance.pose[static_cast<std::size_t>(n)].parent) chain.push_back(n);
-        for (auto it = chain.rbegin(); it != chain.rend(); ++it) world = world * instance.pose[static_cast<std::size_t>(*it)].local();
-        r.model = world;
-        r.worldBounds = transformBounds(r.mesh->bounds, world);
+        const glm::mat4 placement = mScene.objects[instance.object].transform.matrix();
+        const std::vector<glm::mat4>& world = worlds[static_cast<std::size_t>(r.instance)];
+        if (r.mesh->skinned && r.modelMesh >= 0) {
+            // Skinned: the joints pose it in the model's space (the mesh's own node is not used: glTF's rule); its
+            // bounds are the union of each joint's share of the mesh, moved by that joint.
+            const asset::ModelSkin& skin = instance.data->meshSkins[static_cast<std::size_t>(r.modelMesh)];
+            std::vector<glm::mat4> joints;
+            asset::skinMatrices(skin, world, joints);
+            std::copy(joints.begin(), joints.end(), mJointMatrices.begin() + r.firstJoint);
+            r.model = placement;
+            asset::Bounds b{glm::vec3(1e30f), glm::vec3(-1e30f)};
+            for (std::size_t j = 0; j < joints.size() && j < skin.jointBounds.size(); ++j) {
+                if (skin.jointBounds[j].min.x > skin.jointBounds[j].max.x) continue;
+                const asset::Bounds moved = transformBounds(skin.jointBounds[j], placement * joints[j]);
+                b.min = glm::min(b.min, moved.min);
+                b.max = glm::max(b.max, moved.max);
+            }
+            r.worldBounds = b.min.x <= b.max.x ? b : transformBounds(r.mesh->bounds, placement);
+            continue;
+        }
+        r.model = placement * world[static_cast<std::size_t>(r.node)];
+        r.worldBounds = transformBounds(r.mesh->bounds, r.model);
     }
 }
 

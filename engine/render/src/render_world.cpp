@@ -1,4 +1,6 @@
 #include "tessera/render/render_world.hpp"
+
+#include <limits>
 #include "tessera/render/sort_key.hpp"
 
 #include <algorithm>
@@ -132,14 +134,16 @@ std::size_t RenderWorld::update(std::vector<RenderObject>& objects) {
     for (std::size_t i = 0; i < objects.size(); ++i) {
         RenderObject& o = objects[i];
         const std::size_t slot = static_cast<std::size_t>(o.slot);
-        if (mWrittenValid && mWritten[slot] == o.model) continue;
+        // A skinned object's bounds follow its pose (RenderScene::poseModels): written every frame.
+        const bool skinned = o.mesh && o.mesh->skinned;
+        if (mWrittenValid && !skinned && mWritten[slot] == o.model) continue;
         // Contiguous changed slots go up in one call.
         if (runLength > 0 && runStart + runLength != slot) flush();
         if (runLength == 0) runStart = slot;
-        run.push_back({o.model, glm::inverseTranspose(o.model)});
+        run.push_back({o.model, glm::inverseTranspose(o.model), glm::uvec4(o.firstJoint, 0, 0, 0)});
         ++runLength;
         mWritten[slot] = o.model;
-        o.worldBounds = transformBounds(o.mesh->bounds, o.model);
+        if (!skinned) o.worldBounds = transformBounds(o.mesh->bounds, o.model);
         boxes.push_back({glm::vec4(o.worldBounds.min, 0.0f), glm::vec4(o.worldBounds.max, 0.0f)});
     }
     flush();
@@ -148,7 +152,34 @@ std::size_t RenderWorld::update(std::vector<RenderObject>& objects) {
     return mLastUpload;
 }
 
-void RenderWorld::bind(gl::StateTracker& state) const { state.bindStorageBuffer(kObjectBinding, mObjects.id()); }
+std::size_t RenderWorld::updateJoints(const std::vector<glm::mat4>& joints) {
+    if (joints.empty()) return 0;
+    if (mWrittenJoints.size() != joints.size()) {
+        mJoints = gl::Buffer("joint matrices", joints.size() * sizeof(glm::mat4));
+        mWrittenJoints.assign(joints.size(), glm::mat4(std::numeric_limits<float>::quiet_NaN()));  // nothing written yet
+    }
+    std::size_t written = 0;
+    for (std::size_t i = 0; i < joints.size();) {
+        if (joints[i] == mWrittenJoints[i]) {
+            ++i;
+            continue;
+        }
+        std::size_t end = i + 1;
+        while (end < joints.size() && joints[end] != mWrittenJoints[end]) ++end;
+        mJoints.update(i * sizeof(glm::mat4), (end - i) * sizeof(glm::mat4), joints.data() + i);
+        std::copy(joints.begin() + static_cast<std::ptrdiff_t>(i), joints.begin() + static_cast<std::ptrdiff_t>(end), mWrittenJoints.begin() + static_cast<std::ptrdiff_t>(i));
+        written += (end - i) * sizeof(glm::mat4);
+        i = end;
+    }
+    mLastUpload += written;
+    mTotalUpload += written;
+    return written;
+}
+
+void RenderWorld::bind(gl::StateTracker& state) const {
+    state.bindStorageBuffer(kObjectBinding, mObjects.id());
+    if (mJoints) state.bindStorageBuffer(kJointBinding, mJoints.id());
+}
 
 void RenderWorld::reserve(std::size_t count) {
     if (mCursor + count <= mSegmentSize) return;

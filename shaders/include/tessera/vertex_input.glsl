@@ -1,8 +1,26 @@
 // Vertex attributes of every engine mesh (engine/render GpuMesh).
+#if defined(TESSERA_SKINNED)
+// A skinned mesh (the engine defines TESSERA_SKINNED for every pass variant of a material on one): the stage reads
+// inPosition, inNormal, inTangent and inBitangent as usual and gets them posed by the mesh's joints
+// (tessera/object.glsl computes them), so no effect writes a skinned copy of itself.
+layout(location = 0) in vec3 tessera_restPosition;
+layout(location = 1) in vec3 tessera_restNormal;
+layout(location = 3) in vec3 tessera_restTangent;
+layout(location = 4) in vec3 tessera_restBitangent;
+layout(location = 8) in uvec4 tessera_joints0;   // indices into the mesh's skin (glTF JOINTS_0, JOINTS_1)
+layout(location = 9) in uvec4 tessera_joints1;
+layout(location = 10) in vec4 tessera_weights0;  // summing to one with tessera_weights1
+layout(location = 11) in vec4 tessera_weights1;
+#define inPosition tessera_skinnedPosition()
+#define inNormal tessera_skinnedNormal()
+#define inTangent tessera_skinnedTangent()
+#define inBitangent tessera_skinnedBitangent()
+#else
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
-layout(location = 2) in vec2 inUv;
 layout(location = 3) in vec3 inTangent;
 layout(location = 4) in vec3 inBitangent;
+#endif
+layout(location = 2) in vec2 inUv;
 layout(location = 5) in vec2 inUv1;    // second texture coordinate set (the first where a mesh has one)
 layout(location = 6) in vec4 inColor;  // vertex colour, linear RGBA (white where a mesh has none)

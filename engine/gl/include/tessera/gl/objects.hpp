@@ -106,6 +106,10 @@ public:
     void instanceAttribute(GLuint location, const Buffer& buffer) const;
     // Points binding 1 (the per-instance attribute) at another buffer.
     void instanceBuffer(const Buffer& buffer) const;
+    // A second per-vertex stream (binding 2, `stride` bytes a vertex): skinning's joints and weights.
+    void secondVertexBuffer(const Buffer& buffer, GLsizei stride) const;
+    // Attribute `location` read from binding 2: `type` GL_FLOAT (as floats) or an integer type (as integers, uvec).
+    void secondAttribute(GLuint location, GLint components, GLenum type, GLuint offset) const;
 };
 
 class Texture : public Handle<TextureTraits> {

@@ -93,7 +93,7 @@ private:
         GLsizeiptr size = -1;
     };
     std::array<UniformBinding, kMaxUniformBindings> mUniforms{};
-    std::array<GLuint, 8> mStorage{};
+    std::array<GLuint, 16> mStorage{};  // GL 4.5 guarantees 8 bindings; every device the engine runs on has 16 or more
     GLuint mIndirect = 0;
     struct ImageBinding {
         GLuint texture = ~0u;

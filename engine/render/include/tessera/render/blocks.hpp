@@ -69,6 +69,7 @@ static_assert(describe::kMaxDirectionalLights <= 8);
 struct ObjectBlock {
     glm::mat4 model{1.0f};
     glm::mat4 normalMatrix{1.0f};
+    glm::uvec4 skin{0};  // x: the object's first joint matrix (skinned meshes; shaders/include/tessera/object.glsl)
 };
 
 struct ShadowBlock {

@@ -1,6 +1,6 @@
 #pragma once
 // A mesh uploaded to the GPU: interleaved asset::Vertex data (locations 0 position, 1 normal, 2 uv,
-// 3 tangent, 4 bitangent) and 32-bit indices; a triangle mesh's coarser levels of detail (asset::buildLods) follow its
+// 3 tangent, 4 bitangent, 5 uv1, 6 colour; a skinned mesh's joints 8-9 and weights 10-11 from a second stream) and 32-bit indices; a triangle mesh's coarser levels of detail (asset::buildLods) follow its
 // own indices in the same buffer.
 #include <cstdint>
 #include <vector>
@@ -14,6 +14,7 @@ struct GpuMesh {
     gl::VertexArray vertexArray;
     gl::Buffer vertices;
     gl::Buffer indices;
+    gl::Buffer skin;            // a skinned mesh's asset::SkinInfluences per vertex (locations 8-11), else empty
     GLsizei indexCount = 0;
     struct Lod {
         GLuint firstIndex = 0;
@@ -22,6 +23,7 @@ struct GpuMesh {
     };
     std::vector<Lod> lods;  // [0] the mesh itself, then coarser ones (none for patches and small meshes)
     bool patches = false;
+    bool skinned = false;
     int patchVertices = 0;
     asset::Bounds bounds;
     mutable GLuint instanceSource = 0;  // the buffer its per-instance object indices come from (render world)

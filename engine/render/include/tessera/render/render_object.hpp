@@ -2,6 +2,7 @@
 // What the render layer draws: one mesh with one material at one place, as the scene's objects and their models'
 // nodes make them, and the editors' debug views over them. The render world, the scene drawer and the shadow maps
 // take these; none of them needs the Renderer that builds them.
+#include <cstdint>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -31,6 +32,8 @@ struct RenderObject {
     int object = -1;        // the scene object that places it (index into the scene's objects)
     int instance = -1;      // the model instance it belongs to (Renderer::models()), -1 for none
     int node = -1;          // the node of that model that places it
+    int modelMesh = -1;     // the mesh of that model it draws (asset::ModelData::meshes)
+    std::uint32_t firstJoint = 0;  // a skinned mesh: its first matrix in the scene's joint matrices (RenderScene::jointMatrices)
     int debugView = -1;     // >= 0: not the object itself but a debug view (DebugView) drawn over it
     bool hidden = false;    // an editor hid it: not drawn in any pass, casts nothing, not picked
     [[nodiscard]] bool casts() const { return castShadows && !hidden; }

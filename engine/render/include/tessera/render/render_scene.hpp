@@ -54,6 +54,8 @@ public:
     [[nodiscard]] const describe::SceneDesc& desc() const { return mScene; }
     [[nodiscard]] const std::vector<RenderObject>& objects() const { return mObjects; }
     [[nodiscard]] const std::vector<ModelInstance>& models() const { return mModels; }
+    // Joint matrices of every skinned object at the current pose (model space; RenderObject::firstJoint indexes them).
+    [[nodiscard]] const std::vector<glm::mat4>& jointMatrices() const { return mJointMatrices; }
     [[nodiscard]] const ShadowMaps& shadows() const { return *mShadows; }
     [[nodiscard]] const RenderWorld& world() const { return mWorld; }
     [[nodiscard]] const EnvironmentLighting& environment() const { return mEnvironment; }
@@ -151,6 +153,7 @@ private:
     std::map<std::string, const GpuMesh*> mProcedural;  // procedural meshes by parameters (geometry::meshKey): one mesh, drawn instanced
     std::vector<RenderObject> mObjects;
     std::vector<ModelInstance> mModels;
+    std::vector<glm::mat4> mJointMatrices;
     std::vector<std::string> mFiles;
     RenderWorld mWorld;
     std::unique_ptr<ShadowMaps> mShadows;

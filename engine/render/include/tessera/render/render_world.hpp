@@ -69,6 +69,7 @@ class RenderWorld {
 public:
     static constexpr GLuint kInstanceLocation = 7;  // shaders/include/tessera/object.glsl
     static constexpr int kObjectBinding = 0;        // its storage buffer binding
+    static constexpr int kJointBinding = 8;         // the joint matrices' (shaders/include/tessera/object.glsl)
     static constexpr std::uint32_t kMaxLods = 8;    // levels of detail a mesh may have (its own included)
 
     // Buffers for `objects`, and the per-instance attribute on every mesh's vertex array. The library builds
@@ -82,6 +83,9 @@ public:
     // Writes the blocks of objects whose matrix changed since they were last written (and refreshes their
     // world bounds); the first call writes all. Returns the bytes written.
     std::size_t update(std::vector<RenderObject>& objects);
+    // The joint matrices of every skinned object (RenderObject::firstJoint indexes them): only the matrices that
+    // changed since the last call are written. Returns the bytes written.
+    std::size_t updateJoints(const std::vector<glm::mat4>& joints);
     [[nodiscard]] std::size_t bytesUploaded() const { return mLastUpload; }
     // CPU time this frame in update() and collect(): the per-object part of submission (culling, sorting, batching).
     [[nodiscard]] double cpuMs() const { return mCpuMs; }
@@ -152,6 +156,8 @@ private:
     std::uint64_t mGeneration = 0;
 
     gl::Buffer mObjects;      // ObjectBlock per object slot
+    gl::Buffer mJoints;       // joint matrices of skinned objects
+    std::vector<glm::mat4> mWrittenJoints;
     std::vector<glm::mat4> mWritten;  // the matrix each slot was last written with
     bool mWrittenValid = false;
     std::size_t mLastUpload = 0, mTotalUpload = 0;
