@@ -2,6 +2,7 @@
 // (tests/common/gltf_spec.hpp reads the documents itself): every interpolation mode on every path, and the skinned
 // column's eight influences, joints beside the mesh's node and inverse bind matrices.
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include <glm/gtc/quaternion.hpp>
@@ -131,6 +132,71 @@ TEST(GltfSkin, EightInfluencesJointsBesideTheMeshAndThePosedVerticesFollowTheSpe
     // At rest (t = 0 above, within `worst`) the column is where the file puts its vertices: the mesh node's 3 m in x
     // is not applied.
     EXPECT_LT(glm::length(rest[0] - glm::dvec3(filePositions[0], filePositions[1], filePositions[2])), 1e-6);
+}
+
+}  // namespace
+}  // namespace tessera::asset
+
+namespace tessera::asset {
+namespace {
+
+// Khronos's skinned samples (tests/data/models/khronos, with their licences): every vertex posed by the engine's
+// import (influences, inverse bind matrices, joints) and animation sampling, at five times, against the spec.
+TEST(GltfSkin, KhronosSamplesPoseAsTheSpecSays) {
+    for (const char* name : {"SimpleSkin", "RiggedSimple", "RiggedFigure"}) {
+        const std::string path = std::string("tests/data/models/khronos/") + name + "/" + name + ".gltf";
+        SCOPED_TRACE(path);
+        Result<ModelData> imported = importModel(path);
+        ASSERT_TRUE(imported) << imported.diagnostics().str();
+        const ModelData& m = *imported;
+        const test::GltfSpec spec(path);
+        int skinnedNode = -1;
+        for (std::size_t n = 0; n < spec.doc["nodes"].size() && skinnedNode < 0; ++n)
+            if (spec.doc["nodes"][n].contains("skin")) skinnedNode = static_cast<int>(n);
+        ASSERT_GE(skinnedNode, 0);
+        std::size_t mesh = m.meshes.size();
+        for (std::size_t i = 0; i < m.meshes.size(); ++i)
+            if (!m.meshSkins[i].joints.empty()) mesh = i;
+        ASSERT_LT(mesh, m.meshes.size()) << "a skinned mesh was imported";
+        const MeshData& data = m.meshes[mesh];
+        const std::vector<glm::dvec3> rest = spec.skinned(skinnedNode, -1, 0.0);
+        const std::vector<double> positions = spec.floats(spec.doc["meshes"][spec.doc["nodes"][static_cast<std::size_t>(skinnedNode)]["mesh"].get<std::size_t>()]["primitives"][0]["attributes"]["POSITION"]);
+        std::vector<std::size_t> fileIndex(data.vertices.size());
+        for (std::size_t v = 0; v < data.vertices.size(); ++v) {
+            double best = 1e30;
+            for (std::size_t f = 0; f * 3 < positions.size(); ++f) {
+                const double d = glm::length(glm::dvec3(positions[f * 3], positions[f * 3 + 1], positions[f * 3 + 2]) - glm::dvec3(data.vertices[v].position));
+                if (d < best) best = d, fileIndex[v] = f;
+            }
+            ASSERT_LT(best, 1e-5);
+        }
+        glm::dvec3 low(1e30), high(-1e30);
+        for (const glm::dvec3& p : rest) low = glm::min(low, p), high = glm::max(high, p);
+        const double size = glm::length(high - low);
+        const double duration = m.animations.empty() ? 1.0 : m.animations[0].duration;
+        double worst = 0.0, moved = 0.0;
+        for (int i = 0; i < 5; ++i) {
+            const double t = duration * (0.05 + 0.9 * i / 4.0);
+            std::vector<ModelNode> pose = m.nodes;
+            if (!m.animations.empty()) sampleAnimation(m.animations[0], static_cast<float>(t), pose);
+            std::vector<glm::mat4> joints;
+            skinMatrices(m.meshSkins[mesh], worldTransforms(pose), joints);
+            const std::vector<glm::dvec3> expected = spec.skinned(skinnedNode, 0, t);
+            for (std::size_t v = 0; v < data.vertices.size(); ++v) {
+                glm::mat4 blend(0.0f);
+                float total = 0.0f;
+                for (int set = 0; set < 2; ++set)
+                    for (int k = 0; k < 4; ++k) blend += data.skin[v].weights[set][k] * joints[data.skin[v].joints[set][k]], total += data.skin[v].weights[set][k];
+                const glm::dvec3 p = total > 0.0f ? glm::dvec3(blend * glm::vec4(data.vertices[v].position, 1.0f)) : glm::dvec3(data.vertices[v].position);
+                worst = std::max(worst, glm::length(p - expected[fileIndex[v]]));
+                moved = std::max(moved, glm::length(expected[fileIndex[v]] - rest[fileIndex[v]]));
+            }
+        }
+        std::printf("%s: %zu vertices, %zu joints, worst %.2e of its size %.3f, moves up to %.3f\n", name, data.vertices.size(), m.meshSkins[mesh].joints.size(),
+                    worst, size, moved);
+        EXPECT_LT(worst, 1e-4 * size);
+        EXPECT_GT(moved, 0.01 * size) << "the animation moves it";
+    }
 }
 
 }  // namespace
