@@ -35,25 +35,24 @@ public:
     // Accessor elements as doubles (normalised integers mapped to [0, 1]).
     [[nodiscard]] std::vector<double> floats(int index) const {
         const auto& a = doc["accessors"][static_cast<std::size_t>(index)];
-        const auto& v = doc["bufferViews"][a["bufferView"].get<std::size_t>()];
         const std::string type = a["type"];
         const int width = type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : type == "VEC4" ? 4 : 16;
-        const int ct = a["componentType"];
-        const std::size_t size = ct == 5126 ? 4 : ct == 5123 ? 2 : 1;
-        const std::size_t stride = v.value("byteStride", 0) > 0 ? v["byteStride"].get<std::size_t>() : size * static_cast<std::size_t>(width);
-        const std::size_t start = v.value("byteOffset", std::size_t{0}) + a.value("byteOffset", std::size_t{0});
-        const std::string& bytes = buffers[v["buffer"].get<std::size_t>()];
+        const std::size_t count = a["count"].get<std::size_t>();
+        const int ct = a["componentType"].get<int>();
         const bool normalized = a.value("normalized", false);
-        std::vector<double> out;
-        for (std::size_t i = 0; i < a["count"].get<std::size_t>(); ++i)
-            for (int c = 0; c < width; ++c) {
-                const char* p = bytes.data() + start + i * stride + static_cast<std::size_t>(c) * size;
-                double x = 0;
-                if (ct == 5126) { float f; std::memcpy(&f, p, 4); x = f; }
-                else if (ct == 5123) { std::uint16_t u; std::memcpy(&u, p, 2); x = normalized ? u / 65535.0 : u; }
-                else { const auto u = static_cast<std::uint8_t>(*p); x = normalized ? u / 255.0 : u; }
-                out.push_back(x);
-            }
+        std::vector<double> out(count * static_cast<std::size_t>(width), 0.0);  // no bufferView: zeros
+        if (a.contains("bufferView"))
+            read(a["bufferView"].get<std::size_t>(), a.value("byteOffset", 0), count, width, ct, normalized, out.data());
+        if (a.contains("sparse")) {  // substitutions at listed elements
+            const auto& sparse = a["sparse"];
+            const std::size_t n = sparse["count"].get<std::size_t>();
+            std::vector<double> at(n), values(n * static_cast<std::size_t>(width));
+            read(sparse["indices"]["bufferView"].get<std::size_t>(), sparse["indices"].value("byteOffset", 0), n, 1, sparse["indices"]["componentType"].get<int>(), false, at.data());
+            read(sparse["values"]["bufferView"].get<std::size_t>(), sparse["values"].value("byteOffset", 0), n, width, ct, normalized, values.data());
+            for (std::size_t i = 0; i < n; ++i)
+                for (int c = 0; c < width; ++c)
+                    out[static_cast<std::size_t>(at[i]) * static_cast<std::size_t>(width) + static_cast<std::size_t>(c)] = values[i * static_cast<std::size_t>(width) + static_cast<std::size_t>(c)];
+        }
         return out;
     }
 
@@ -155,7 +154,10 @@ public:
         std::vector<glm::dmat4> joints;
         for (std::size_t j = 0; j < skin["joints"].size(); ++j)
             joints.push_back(global(skin["joints"][j].get<int>(), a, t) * glm::make_mat4(ibm.data() + 16 * j));
-        const std::vector<double> p = floats(attributes["POSITION"]);
+        // Morph targets first, then the joints (glTF 2.0, 3.7.3.3).
+        const std::vector<glm::dvec3> morphedPositions = morphed(n, a, t);
+        std::vector<double> p;
+        for (const glm::dvec3& x : morphedPositions) p.insert(p.end(), {x.x, x.y, x.z});
         std::vector<std::vector<double>> js, ws;
         for (int set = 0; attributes.contains("JOINTS_" + std::to_string(set)); ++set) {
             js.push_back(floats(attributes["JOINTS_" + std::to_string(set)]));
@@ -171,6 +173,61 @@ public:
         return out;
     }
 
+    // Node n's morph weights with animation `a` (-1: none) at time t: the animated ones, else the node's, else its mesh's.
+    [[nodiscard]] std::vector<double> weights(int n, int a, double t) const {
+        const auto& node = doc["nodes"][static_cast<std::size_t>(n)];
+        if (a >= 0) {
+            const auto& channels = doc["animations"][static_cast<std::size_t>(a)]["channels"];
+            for (std::size_t c = 0; c < channels.size(); ++c)
+                if (channels[c]["target"].value("node", -1) == n && channels[c]["target"]["path"] == "weights") return sample(a, static_cast<int>(c), t);
+        }
+        if (node.contains("weights")) return node["weights"].get<std::vector<double>>();
+        const auto& mesh = doc["meshes"][node["mesh"].get<std::size_t>()];
+        if (!mesh["primitives"][0].contains("targets")) return {};
+        if (mesh.contains("weights")) return mesh["weights"].get<std::vector<double>>();
+        return std::vector<double>(mesh["primitives"][0].value("targets", nlohmann::json::array()).size(), 0.0);
+    }
+
+    // The posed triangles of node n in the model's space: skinned where the node has a skin, else morphed and placed
+    // by the node's global transform.
+    [[nodiscard]] std::vector<glm::dvec3> posed(int n, int a, double t) const {
+        if (doc["nodes"][static_cast<std::size_t>(n)].contains("skin")) return skinned(n, a, t);
+        std::vector<glm::dvec3> out = morphed(n, a, t);
+        const glm::dmat4 m = global(n, a, t);
+        for (glm::dvec3& p : out) p = glm::dvec3(m * glm::dvec4(p, 1.0));
+        return out;
+    }
+    [[nodiscard]] std::vector<int> indices(int n) const {
+        const auto& primitive = doc["meshes"][doc["nodes"][static_cast<std::size_t>(n)]["mesh"].get<std::size_t>()]["primitives"][0];
+        std::vector<int> out;
+        if (primitive.contains("indices"))
+            for (double i : floats(primitive["indices"])) out.push_back(static_cast<int>(i));
+        else
+            for (std::size_t i = 0; i < doc["accessors"][primitive["attributes"]["POSITION"].get<std::size_t>()]["count"].get<std::size_t>(); ++i)
+                out.push_back(static_cast<int>(i));
+        return out;
+    }
+
+    // Primitive 0 of node n's mesh with its morph targets weighted (in the mesh's space): `attribute` POSITION,
+    // NORMAL (normalised) or TANGENT (xyz, normalised).
+    [[nodiscard]] std::vector<glm::dvec3> morphed(int n, int a, double t, const std::string& attribute = "POSITION") const {
+        const auto& primitive = doc["meshes"][doc["nodes"][static_cast<std::size_t>(n)]["mesh"].get<std::size_t>()]["primitives"][0];
+        const std::vector<double> base = floats(primitive["attributes"][attribute]);
+        const std::size_t width = attribute == "TANGENT" ? 4 : 3;
+        std::vector<glm::dvec3> out;
+        for (std::size_t v = 0; v * width < base.size(); ++v) out.emplace_back(base[v * width], base[v * width + 1], base[v * width + 2]);
+        const std::vector<double> w = weights(n, a, t);
+        const auto& targets = primitive.value("targets", nlohmann::json::array());
+        for (std::size_t k = 0; k < targets.size() && k < w.size(); ++k) {
+            if (!targets[k].contains(attribute)) continue;
+            const std::vector<double> d = floats(targets[k][attribute]);
+            for (std::size_t v = 0; v < out.size(); ++v) out[v] += w[k] * glm::dvec3(d[v * 3], d[v * 3 + 1], d[v * 3 + 2]);
+        }
+        if (attribute != "POSITION")
+            for (glm::dvec3& x : out) x = glm::normalize(x);
+        return out;
+    }
+
     [[nodiscard]] int nodeNamed(const std::string& name) const {
         for (std::size_t i = 0; i < doc["nodes"].size(); ++i)
             if (doc["nodes"][i].value("name", "") == name) return static_cast<int>(i);
@@ -178,6 +235,23 @@ public:
     }
 
 private:
+    void read(std::size_t view, int byteOffset, std::size_t count, int width, int ct, bool normalized, double* out) const {
+        const auto& v = doc["bufferViews"][view];
+        const std::size_t size = ct == 5126 || ct == 5125 ? 4 : ct == 5123 ? 2 : 1;
+        const std::size_t stride = v.value("byteStride", 0) > 0 ? v["byteStride"].get<std::size_t>() : size * static_cast<std::size_t>(width);
+        const std::size_t start = static_cast<std::size_t>(v.value("byteOffset", 0)) + static_cast<std::size_t>(byteOffset);
+        const std::string& bytes = buffers[v["buffer"].get<std::size_t>()];
+        for (std::size_t i = 0; i < count; ++i)
+            for (int c = 0; c < width; ++c) {
+                const char* p = bytes.data() + start + i * stride + static_cast<std::size_t>(c) * size;
+                double x = 0;
+                if (ct == 5126) { float f; std::memcpy(&f, p, 4); x = f; }
+                else if (ct == 5125) { std::uint32_t u; std::memcpy(&u, p, 4); x = u; }
+                else if (ct == 5123) { std::uint16_t u; std::memcpy(&u, p, 2); x = normalized ? u / 65535.0 : u; }
+                else { const auto u = static_cast<std::uint8_t>(*p); x = normalized ? u / 255.0 : u; }
+                out[i * static_cast<std::size_t>(width) + static_cast<std::size_t>(c)] = x;
+            }
+    }
     static std::vector<double> normalizedIf(const std::string& path, std::vector<double> v) {
         if (path != "rotation") return v;
         const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);

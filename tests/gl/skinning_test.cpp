@@ -16,22 +16,37 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kWidth = 200, kHeight = 150;
-const glm::dvec3 kEye(2.6, 1.6, 3.4), kTarget(0.0, 1.0, 0.5);
-constexpr double kFov = 38.0;
 
-std::string columnScene(const std::string& material) {
+struct View {
+    glm::dvec3 eye, target;
+    double fov = 38.0, nearPlane = 0.1, farPlane = 200.0;
+};
+
+// A view that frames `points` (the rest pose) with room to move, from in front, above and to the right.
+View framing(const std::vector<glm::dvec3>& points, double room) {
+    glm::dvec3 low(1e30), high(-1e30);
+    for (const glm::dvec3& p : points) low = glm::min(low, p), high = glm::max(high, p);
+    const glm::dvec3 centre = (low + high) * 0.5;
+    const double radius = glm::length(high - low) * 0.5 * room;
+    const double distance = radius / std::sin(glm::radians(38.0) * 0.5);
+    return {centre + glm::normalize(glm::dvec3(0.6, 0.5, 1.0)) * distance, centre, 38.0, distance * 0.05, distance * 10.0};
+}
+
+std::string modelScene(const std::string& name, const std::string& model, const std::string& material, const View& view) {
     const fs::path folder = fs::path(::testing::TempDir()) / "tessera_skinning";
     fs::create_directories(folder);
-    const fs::path path = folder / "column.scene.yaml";
+    const fs::path path = folder / (name + ".scene.yaml");
     std::ofstream out(path);
     out << "schema: scene/1\npipeline: tests/data/pipelines/hdr.pipeline.yaml\n"
-        << "camera: {position: [" << kEye.x << ", " << kEye.y << ", " << kEye.z << "], target: [" << kTarget.x << ", " << kTarget.y << ", " << kTarget.z
-        << "], fov: " << kFov << ", far: 200}\n"
+        << "camera: {position: [" << view.eye.x << ", " << view.eye.y << ", " << view.eye.z << "], target: [" << view.target.x << ", " << view.target.y << ", "
+        << view.target.z << "], fov: " << view.fov << ", near: " << view.nearPlane << ", far: " << view.farPlane << "}\n"
         << "ambient: [0, 0, 0]\nenvironment: {color: [0.2, 0.2, 0.2]}\nlights: []\n"
-        << "objects:\n  - name: column\n    model:\n      file: data/models/skinned_column.gltf\n";
-    if (!material.empty()) out << "      materials: {Clay: " << material << "}\n";
+        << "objects:\n  - name: asset\n    model:\n      file: " << model << "\n";
+    if (!material.empty()) out << "      materials: {" << material << "}\n";
     return path.string();
 }
+
+const View kColumnView{{2.6, 1.6, 3.4}, {0.0, 1.0, 0.5}, 38.0, 0.1, 200.0};
 
 // The nearest hit of the pixel's ray with the posed triangles (Moller-Trumbore), or false.
 bool castRay(const glm::dvec3& origin, const glm::dvec3& dir, const std::vector<glm::dvec3>& p, const std::vector<int>& indices, glm::dvec3& hit) {
@@ -60,8 +75,8 @@ struct Comparison {
     int covered = 0;
 };
 
-Comparison compare(const std::vector<float>& pixels, const std::vector<glm::dvec3>& posed, const std::vector<int>& indices) {
-    const PixelRays rays(kEye, kTarget, kFov, kWidth, kHeight, 0.1, 200.0);
+Comparison compare(const std::vector<float>& pixels, const View& view, const std::vector<glm::dvec3>& posed, const std::vector<int>& indices) {
+    const PixelRays rays(view.eye, view.target, view.fov, kWidth, kHeight, view.nearPlane, view.farPlane);
     std::vector<char> cpu(kWidth * kHeight, 0), gpu(kWidth * kHeight, 0);
     std::vector<glm::dvec3> hits(kWidth * kHeight);
     for (int y = 0; y < kHeight; ++y)
@@ -94,55 +109,92 @@ Comparison compare(const std::vector<float>& pixels, const std::vector<glm::dvec
     return out;
 }
 
-class Skinning : public GlTest {};
-
-TEST_F(Skinning, TheDrawnSurfaceIsTheSpecsPoseAtEveryTime) {
-    const test::GltfSpec spec("data/models/skinned_column.gltf");
-    const int column = spec.nodeNamed("column");
-    const std::vector<double> indexValues = [&] {
-        // The generated file's indices are unsigned shorts, which GltfSpec::floats reads too.
-        return spec.floats(spec.doc["meshes"][0]["primitives"][0]["indices"]);
-    }();
-    const std::vector<int> indices(indexValues.begin(), indexValues.end());
-    const std::string scene = columnScene("tests/data/materials/world_position.material.yaml");
-    for (double t : {0.0, 0.35, 1.3, 1.9}) {
-        const std::vector<float> pixels = renderTargetFloat(scene, "hdr", kWidth, kHeight, {}, static_cast<float>(t));
-        ASSERT_EQ(pixels.size(), std::size_t(kWidth * kHeight * 4));
-        const Comparison now = compare(pixels, spec.skinned(column, 0, t), indices);
-        std::printf("t = %.2f s: silhouette IoU %.4f over %d pixels, surface within %.2e m of the spec's pose", t, now.iou, now.covered, now.worstInside);
-        EXPECT_GE(now.iou, 0.99) << "silhouette at t = " << t;
-        EXPECT_GT(now.covered, 800) << "the column fills part of the view at t = " << t;
-        EXPECT_LT(now.worstInside, 2e-4) << "surface positions within 1e-4 of the 2 m model at t = " << t;
-        // Must differ: the pose 20 ms later is farther from what was drawn than the tolerance (not at rest, t = 0,
-        // where the first key holds still).
-        if (t > 0.0) {
-            const Comparison later = compare(pixels, spec.skinned(column, 0, t + 0.02), indices);
-            EXPECT_GT(later.worstInside, 2e-4) << "t = " << t << " against the pose at t + 20 ms";
-            std::printf(" (%.2e m from the pose 20 ms later)", later.worstInside);
+class Skinning : public GlTest {
+protected:
+    // Renders `model` (its materials replaced by world positions) at each time and compares with the spec's pose of
+    // node `node`: silhouette IoU >= 0.99, surface within 1e-4 of the model's size; and must differ from the pose
+    // 20 ms later (where it moves).
+    void expectSpecPose(const std::string& name, const std::string& model, const std::string& material, const std::string& node, const View* given,
+                        const std::vector<double>& times) {
+        const test::GltfSpec spec(model);
+        const int n = spec.nodeNamed(node);
+        ASSERT_GE(n, 0) << node;
+        const std::vector<int> indices = spec.indices(n);
+        const std::vector<glm::dvec3> rest = spec.posed(n, -1, 0.0);
+        glm::dvec3 low(1e30), high(-1e30);
+        for (const glm::dvec3& p : rest) low = glm::min(low, p), high = glm::max(high, p);
+        const double size = glm::length(high - low);
+        const View view = given ? *given : framing(rest, 1.6);
+        const std::string scene = modelScene(name, model, material + ": tests/data/materials/world_position.material.yaml", view);
+        for (double t : times) {
+            const std::vector<float> pixels = renderTargetFloat(scene, "hdr", kWidth, kHeight, {}, static_cast<float>(t));
+            ASSERT_EQ(pixels.size(), std::size_t(kWidth * kHeight * 4));
+            const Comparison now = compare(pixels, view, spec.posed(n, 0, t), indices);
+            std::printf("%s t = %.2f s: silhouette IoU %.4f over %d pixels, surface within %.2e of the spec's pose (model size %.3f)", name.c_str(), t, now.iou,
+                        now.covered, now.worstInside, size);
+            EXPECT_GE(now.iou, 0.99) << name << ": silhouette at t = " << t;
+            EXPECT_GT(now.covered, 800) << name << ": the model fills part of the view at t = " << t;
+            EXPECT_LT(now.worstInside, 1e-4 * size) << name << ": surface positions within 1e-4 of the model's size at t = " << t;
+            const Comparison later = compare(pixels, view, spec.posed(n, 0, t + 0.02), indices);
+            std::printf(" (%.2e from the pose 20 ms later)\n", later.worstInside);
+            if (t > 0.0) {
+                EXPECT_GT(later.worstInside, 1e-4 * size) << name << ": t = " << t << " against the pose at t + 20 ms";
+            }
         }
-        std::printf("\n");
     }
+};
+
+// The generated column: eight influences, joints beside the mesh's node, two morph targets under the joints.
+TEST_F(Skinning, TheDrawnSurfaceIsTheSpecsPoseAtEveryTime) {
+    expectSpecPose("column", "data/models/skinned_column.gltf", "Clay", "column", &kColumnView, {0.0, 0.35, 1.3, 1.9});
+}
+
+// Morph targets: the generated square's 100 (CUBICSPLINE weights, sparse accessors) and Khronos's cube (POSITION,
+// NORMAL and TANGENT targets).
+TEST_F(Skinning, MorphTargetsDrawTheSpecsShapeAtEveryTime) {
+    expectSpecPose("wave", "data/models/morph_wave.gltf", "Clay", "wave", nullptr, {0.1, 0.8, 1.7});
+    const test::GltfSpec cube("tests/data/models/khronos/AnimatedMorphCube/AnimatedMorphCube.gltf");
+    const std::string material = cube.doc["materials"][0]["name"];
+    expectSpecPose("morph_cube", "tests/data/models/khronos/AnimatedMorphCube/AnimatedMorphCube.gltf", material, cube.doc["nodes"][0]["name"], nullptr, {0.3, 1.1, 2.9});
 }
 
 TEST_F(Skinning, CullingBoundsFollowThePose) {
     const test::GltfSpec spec("data/models/skinned_column.gltf");
     const int column = spec.nodeNamed("column");
     auto lib = freshLibrary();
-    auto renderer = render::Renderer::create(*lib, state(), columnScene(""), logger());
+    auto renderer = render::Renderer::create(*lib, state(), modelScene("bounds", "data/models/skinned_column.gltf", "", kColumnView), logger());
     ASSERT_TRUE(renderer) << renderer.diagnostics().str();
     render::Renderer& r = **renderer;
     ASSERT_EQ(r.scene().objects().size(), 1u);
     EXPECT_TRUE(r.scene().objects()[0].mesh->skinned);
+    // Conservative bounds (the union of the joints' shares of the mesh, grown by the morph targets' ranges), as a
+    // frame gets past its budget for exact ones: they contain every posed vertex.
+    r.scene().setExactBoundsBudget(0);
     for (double t : {0.0, 0.5, 1.0, 1.6}) {
         r.render({64, 48, static_cast<float>(t)});
         const asset::Bounds b = r.scene().objects()[0].worldBounds;
         for (const glm::dvec3& p : spec.skinned(column, 0, t))
             for (int axis = 0; axis < 3; ++axis) {
+                EXPECT_GE(p[axis], b.min[axis] - 1e-5) << "conservative, t = " << t;
+                EXPECT_LE(p[axis], b.max[axis] + 1e-5) << "conservative, t = " << t;
+            }
+    }
+    r.scene().setExactBoundsBudget(render::RenderScene::kExactBoundsBudget);
+    for (double t : {0.0, 0.5, 1.0, 1.6}) {
+        r.render({64, 48, static_cast<float>(t)});
+        const asset::Bounds b = r.scene().objects()[0].worldBounds;
+        glm::dvec3 low(1e30), high(-1e30);
+        for (const glm::dvec3& p : spec.skinned(column, 0, t)) {
+            low = glm::min(low, p), high = glm::max(high, p);
+            for (int axis = 0; axis < 3; ++axis) {
                 EXPECT_GE(p[axis], b.min[axis] - 1e-5) << "t = " << t;
                 EXPECT_LE(p[axis], b.max[axis] + 1e-5) << "t = " << t;
             }
-        // Not the bind-pose box, nor one that would contain any pose: at most the column's own extent and some.
-        EXPECT_LT(b.max.y - b.min.y, 2.2f);
+        }
+        // Not the bind-pose box, nor one that would contain any pose: close to the posed vertices' own box.
+        const double tight = glm::length(high - low), given = glm::length(glm::dvec3(b.max - b.min));
+        std::printf("t = %.1f s: culling box diagonal %.3f m, the posed vertices' %.3f m\n", t, given, tight);
+        EXPECT_LT(given, 1.25 * tight) << "t = " << t;
     }
 }
 

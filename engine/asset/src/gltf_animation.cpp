@@ -167,6 +167,7 @@ void readGltfAnimations(const std::string& path, const GltfJson& doc, const std:
             weights = &child(meshes[static_cast<std::size_t>(meshIndex)], "weights");
         if (!weights->is_array()) continue;
         std::vector<float>& into = model.nodes[static_cast<std::size_t>(toModel[g])].weights;
+        into.clear();
         for (const Json& w : *weights) into.push_back(w.is_number() && std::isfinite(w.get<double>()) ? static_cast<float>(w.get<double>()) : 0.0f);
     }
     const Json& animations = child(root, "animations");

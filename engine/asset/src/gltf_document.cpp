@@ -366,12 +366,6 @@ ModelLight readLight(const Json& l, std::size_t index, const Outside& outside) {
 // What the engine does not implement, said once per kind, at the first place it occurs.
 void reportUnsupported(const std::string& path, const GltfJson& doc, Diagnostics& out) {
     const Json& root = doc.root;
-    bool morph = false;
-    for (const Json& mesh : child(root, "meshes"))
-        for (const Json& primitive : child(mesh, "primitives")) morph = morph || child(primitive, "targets").is_array();
-    if (morph)
-        out.warning(gltfPosition(path, doc, "\"targets\""),
-                    "the model has morph targets; they are not supported, so those meshes are drawn with their base shape");
     std::vector<std::string> unsupported;
     for (const Json& name : child(root, "extensionsUsed"))
         if (name.is_string() && kSupportedExtensions.count(name.get<std::string>()) == 0) unsupported.push_back(name.get<std::string>());

@@ -267,6 +267,44 @@ void convertSkin(const aiMesh& mesh, const std::string& label, const std::string
         out.warning(SourcePos{path}, std::to_string(unweighted) + " vertices of " + label + " have no joint weight; they stay in their bind pose");
 }
 
+// Morph targets as displacements from the base mesh (Assimp stores each as the displaced mesh; post-processing keeps
+// them in step with the base vertices).
+void convertMorphTargets(const aiMesh& mesh, const std::string& label, const std::string& path, MeshData& data, Diagnostics& out) {
+    if (mesh.mNumAnimMeshes == 0 || data.vertices.empty()) return;
+    for (unsigned t = 0; t < mesh.mNumAnimMeshes; ++t) {
+        const aiAnimMesh& target = *mesh.mAnimMeshes[t];
+        if (target.mNumVertices != mesh.mNumVertices) {
+            out.error(SourcePos{path}, label + " has morph target " + std::to_string(t) + " of " + std::to_string(target.mNumVertices) +
+                                           " vertices for a mesh of " + std::to_string(mesh.mNumVertices));
+            return;
+        }
+        MorphTarget made;
+        auto deltas = [&](const aiVector3D* moved, const aiVector3D* base, std::vector<glm::vec3>& into, const char* what) {
+            if (!moved || !base) return true;
+            into.resize(mesh.mNumVertices);
+            for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
+                const aiVector3D d = moved[i] - base[i];
+                if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.z) || std::abs(d.x) > detail::kMaxCoordinate ||
+                    std::abs(d.y) > detail::kMaxCoordinate || std::abs(d.z) > detail::kMaxCoordinate) {
+                    out.error(SourcePos{path}, label + " has morph target " + std::to_string(t) + " with a " + what + " displacement that is not finite or beyond 1e12");
+                    return false;
+                }
+                into[i] = {d.x, d.y, d.z};
+            }
+            return true;
+        };
+        if (!deltas(target.mVertices, mesh.mVertices, made.position, "position") || !deltas(target.mNormals, mesh.mNormals, made.normal, "normal") ||
+            !deltas(target.mTangents, mesh.mTangents, made.tangent, "tangent"))
+            return;
+        for (std::size_t i = 0; i < made.position.size(); ++i) {
+            const glm::vec3& d = made.position[i];
+            made.lowest = glm::min(made.lowest, d), made.highest = glm::max(made.highest, d);
+            if (d != glm::vec3(0.0f)) made.moved.push_back(static_cast<std::uint32_t>(i));
+        }
+        data.morphTargets.push_back(std::move(made));
+    }
+}
+
 // The node of each joint (by the bone's name, which Assimp takes from the joint's node).
 void resolveSkinJoints(const std::vector<std::vector<std::string>>& boneNames, const std::string& path, ModelData& model, Diagnostics& out) {
     std::map<std::string, int> byName;
@@ -423,16 +461,15 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
     std::size_t totalVertices = 0;
     std::vector<std::vector<std::string>> boneNames(scene->mNumMeshes);
     model.meshSkins.resize(scene->mNumMeshes);
-    bool morphed = false;
     for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
         const aiMesh& mesh = *scene->mMeshes[i];
         MeshData data;
         if ((mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) != 0) {
             data = convertMesh(mesh, i, path, diagnostics);
             convertSkin(mesh, detail::meshLabel(mesh, i), path, data, model.meshSkins[i], boneNames[i], diagnostics);
+            convertMorphTargets(mesh, detail::meshLabel(mesh, i), path, data, diagnostics);
             if (diagnostics.hasErrors()) return Result<ModelData>(std::move(diagnostics));
         }
-        morphed = morphed || mesh.mNumAnimMeshes > 0;
         totalVertices += data.vertices.size();
         if (totalVertices > limits.maxVertices)
             return fail(path, "model has " + std::to_string(totalVertices) + " or more vertices, over the limit of " +
@@ -444,6 +481,11 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
         return fail(path, "model contains no triangles");
     convertNodes(*scene, model);
     resolveSkinJoints(boneNames, path, model, diagnostics);
+    // Morph weights at rest as Assimp has them (a glTF document's own replace them below).
+    for (ModelNode& node : model.nodes)
+        for (int m : node.meshes)
+            if (node.weights.empty() && m >= 0 && static_cast<unsigned>(m) < scene->mNumMeshes)
+                for (unsigned t = 0; t < scene->mMeshes[m]->mNumAnimMeshes; ++t) node.weights.push_back(scene->mMeshes[m]->mAnimMeshes[t]->mWeight);
     // glTF's animations come from the document (below): Assimp 5.2 reads every sampler as LINEAR and drops weights.
     if (!file.gltf) convertAnimations(*scene, model, path, diagnostics);
     if (diagnostics.hasErrors()) return Result<ModelData>(std::move(diagnostics));
@@ -509,7 +551,6 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
             model.materials.push_back(convertMaterial(*scene->mMaterials[i], i, folder, path, scope, diagnostics));
         for (unsigned i = 0; i < scene->mNumMaterials; ++i)
             model.pbrMaterials.push_back(basicMaterial(*scene->mMaterials[i], model.materials[i], i));
-        if (morphed) diagnostics.warning(SourcePos{path}, "the model has morph targets; they are not supported, so those meshes are drawn with their base shape");
     }
     for (std::size_t i = 0; i < model.meshes.size(); ++i) {
         const int material = model.meshMaterial[i];

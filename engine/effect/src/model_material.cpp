@@ -123,10 +123,11 @@ Result<Material*> Library::gltfMaterial(const std::string& key, const asset::Mod
     return replaceMaterial(desc, **fx, std::move(d));  // made again on every load: the model may have changed
 }
 
-Result<Material*> Library::skinnedMaterial(const Material& base) {
+Result<Material*> Library::deformedMaterial(const Material& base, bool skinned, bool morphed) {
     MaterialDesc desc = base.desc();
-    desc.path = base.path() + "#skinned";
-    desc.switches.push_back({"TESSERA_SKINNED", "1", desc.pos});
+    desc.path = base.path() + (skinned && morphed ? "#skinned+morphed" : skinned ? "#skinned" : "#morphed");
+    if (skinned) desc.switches.push_back({"TESSERA_SKINNED", "1", desc.pos});
+    if (morphed) desc.switches.push_back({"TESSERA_MORPHED", "1", desc.pos});
     return replaceMaterial(desc, base.effect(), {});
 }
 

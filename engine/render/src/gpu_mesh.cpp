@@ -26,6 +26,8 @@ GpuMesh GpuMesh::upload(const asset::MeshData& mesh, const std::string& label) {
     out.patches = mesh.topology == asset::Topology::Patches;
     out.patchVertices = mesh.patchVertices;
     out.bounds = mesh.bounds();
+    out.vertexCount = static_cast<GLsizei>(mesh.vertices.size());
+    out.morphTargets = static_cast<int>(mesh.morphTargets.size());
     out.vertexArray.vertexBuffer(out.vertices, sizeof(asset::Vertex));
     out.vertexArray.indexBuffer(out.indices);
     out.vertexArray.attribute(0, 3, offsetof(asset::Vertex, position));

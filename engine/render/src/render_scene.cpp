@@ -139,7 +139,7 @@ void RenderScene::advance(float time, float lodPixelError, float lodPixelScale) 
     // Object blocks: only those whose transform changed since the last frame are written.
     mWorld.beginFrame();
     mWorld.update(mObjects);
-    mWorld.updateJoints(mJointMatrices);
+    mWorld.updateDeformers(mJointMatrices, mMorphDeltas, mMorphWeights);
 }
 
 bool RenderScene::updateEnvironment() {

@@ -2,6 +2,7 @@
 // posing by time, the model viewer's camera and lights.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <map>
 
@@ -93,30 +94,39 @@ void RenderScene::placeModelNodes(const describe::Object& o, const ModelInstance
             if (auto near = nearest(retune.name, names)) message += " (did you mean '" + *near + "'?)";
             d.error(retune.pos, message);
         }
-    std::map<std::pair<int, bool>, effect::Material*> materials;
-    std::function<effect::Material*(int, bool)> materialFor = [&](int index, bool skinned) -> effect::Material* {
-        if (auto it = materials.find({index, skinned}); it != materials.end()) return it->second;
+    // Keyed by (material index, deformation: bit 0 skinned, bit 1 morphed).
+    std::map<std::pair<int, int>, effect::Material*> materials;
+    std::function<effect::Material*(int, int)> materialFor = [&](int index, int deform) -> effect::Material* {
+        if (auto it = materials.find({index, deform}); it != materials.end()) return it->second;
         const describe::MaterialOverride* retune = nullptr;
         for (const describe::MaterialOverride& r : placement.materials)
             if (index >= 0 && static_cast<std::size_t>(index) < names.size() && r.name == names[static_cast<std::size_t>(index)]) retune = &r;
-        if (skinned) {
-            effect::Material* rigid = materialFor(index, false);
-            if (!rigid) return materials[{index, true}] = nullptr;
-            auto made = mLibrary.skinnedMaterial(*rigid);
+        if (deform != 0) {
+            effect::Material* rigid = materialFor(index, 0);
+            if (!rigid) return materials[{index, deform}] = nullptr;
+            auto made = mLibrary.deformedMaterial(*rigid, (deform & 1) != 0, (deform & 2) != 0);
             d.append(made.diagnostics());
-            return materials[{index, true}] = made ? *made : nullptr;
+            return materials[{index, deform}] = made ? *made : nullptr;
         }
         const std::string key = model.path + "#gltf:" + o.name + ":" + std::to_string(index);
         auto made = mLibrary.gltfMaterial(key, model, index, retune);
         d.append(made.diagnostics());
-        return materials[{index, false}] = made ? *made : nullptr;
+        return materials[{index, 0}] = made ? *made : nullptr;
     };
     // Meshes once each (nodes may share one), then a render object per mesh of each node.
     std::vector<const GpuMesh*> gpu(model.meshes.size(), nullptr);
+    std::vector<std::uint32_t> deltas(model.meshes.size(), 0);  // where each morphed mesh's displacements start
     for (std::size_t m = 0; m < model.meshes.size(); ++m) {
-        if (model.meshes[m].indices.empty()) continue;
-        mMeshes.push_back(std::make_unique<GpuMesh>(GpuMesh::upload(model.meshes[m], o.name + "/" + model.meshes[m].name)));
+        const asset::MeshData& mesh = model.meshes[m];
+        if (mesh.indices.empty()) continue;
+        mMeshes.push_back(std::make_unique<GpuMesh>(GpuMesh::upload(mesh, o.name + "/" + mesh.name)));
         gpu[m] = mMeshes.back().get();
+        deltas[m] = static_cast<std::uint32_t>(mMorphDeltas.size());
+        for (const asset::MorphTarget& target : mesh.morphTargets)
+            for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+                mMorphDeltas.push_back({glm::vec4(v < target.position.size() ? target.position[v] : glm::vec3(0.0f), 0.0f),
+                                        glm::vec4(v < target.normal.size() ? target.normal[v] : glm::vec3(0.0f), 0.0f),
+                                        glm::vec4(v < target.tangent.size() ? target.tangent[v] : glm::vec3(0.0f), 0.0f)});
     }
     for (std::size_t n = 0; n < model.nodes.size(); ++n)
         for (int m : model.nodes[n].meshes) {
@@ -124,7 +134,8 @@ void RenderScene::placeModelNodes(const describe::Object& o, const ModelInstance
             const int materialIndex = model.meshMaterial[static_cast<std::size_t>(m)];
             const bool skinned = gpu[static_cast<std::size_t>(m)]->skinned && static_cast<std::size_t>(m) < model.meshSkins.size() &&
                                  !model.meshSkins[static_cast<std::size_t>(m)].joints.empty();
-            effect::Material* material = materialFor(materialIndex, skinned);
+            const bool morphed = gpu[static_cast<std::size_t>(m)]->morphTargets > 0;
+            effect::Material* material = materialFor(materialIndex, (skinned ? 1 : 0) | (morphed ? 2 : 0));
             if (!material) continue;
             if (material->effect().desc().tessellated()) {
                 d.error(placement.pos, "object '" + o.name + "': a model's material cannot use a tessellated effect");
@@ -147,6 +158,11 @@ void RenderScene::placeModelNodes(const describe::Object& o, const ModelInstance
             if (skinned) {
                 r.firstJoint = static_cast<std::uint32_t>(mJointMatrices.size());
                 mJointMatrices.resize(mJointMatrices.size() + model.meshSkins[static_cast<std::size_t>(m)].joints.size(), glm::mat4(1.0f));
+            }
+            if (morphed) {
+                r.morphDeltas = deltas[static_cast<std::size_t>(m)];
+                r.morphFirst = static_cast<std::uint32_t>(mMorphWeights.size());
+                mMorphWeights.resize(mMorphWeights.size() + model.meshes[static_cast<std::size_t>(m)].morphTargets.size(), glm::uvec2(0));
             }
             mObjects.push_back(r);
         }
@@ -208,43 +224,30 @@ void RenderScene::addModelLights(const describe::Object& o, ModelInstance& insta
 
 
 void RenderScene::poseModels(float time) {
-    for (ModelInstance& instance : mModels) {
+    // World transforms once per instance (parents before children), so a deep tree costs its nodes, not nodes x depth.
+    std::vector<std::vector<glm::mat4>> worlds(mModels.size());
+    for (std::size_t i = 0; i < mModels.size(); ++i) {
+        ModelInstance& instance = mModels[i];
         const asset::ModelData& model = *instance.data;
         if (instance.animation >= 0) asset::sampleAnimation(model.animations[static_cast<std::size_t>(instance.animation)], time, instance.pose);
         // The object's transform is read every frame: moving it (an inspector, an editor) moves the whole tree.
         const glm::mat4 placement = mScene.objects[instance.object].transform.matrix();
-        const std::vector<glm::mat4> world = asset::worldTransforms(instance.pose);
+        worlds[i] = asset::worldTransforms(instance.pose);
         for (const auto& [light, index] : instance.lights) {
             const asset::ModelLight& l = model.lights[static_cast<std::size_t>(index)];
-            const glm::mat4 m = placement * world[static_cast<std::size_t>(l.node)];
+            const glm::mat4 m = placement * worlds[i][static_cast<std::size_t>(l.node)];
             mScene.lights[light].position = glm::vec3(m[3]);
             mScene.lights[light].direction = nodeForward(m, mScene.lights[light].direction);  // keeps the last while flattened
         }
     }
-    // World transforms once per instance (parents before children), so a deep tree costs its nodes, not nodes x depth.
-    std::vector<std::vector<glm::mat4>> worlds(mModels.size());
-    for (std::size_t i = 0; i < mModels.size(); ++i) worlds[i] = asset::worldTransforms(mModels[i].pose);
+    std::size_t exactBoundsBudget = mExactBoundsBudget;
     for (RenderObject& r : mObjects) {
         if (r.instance < 0) continue;
         const ModelInstance& instance = mModels[static_cast<std::size_t>(r.instance)];
         const glm::mat4 placement = mScene.objects[instance.object].transform.matrix();
         const std::vector<glm::mat4>& world = worlds[static_cast<std::size_t>(r.instance)];
-        if (r.mesh->skinned && r.modelMesh >= 0) {
-            // Skinned: the joints pose it in the model's space (the mesh's own node is not used: glTF's rule); its
-            // bounds are the union of each joint's share of the mesh, moved by that joint.
-            const asset::ModelSkin& skin = instance.data->meshSkins[static_cast<std::size_t>(r.modelMesh)];
-            std::vector<glm::mat4> joints;
-            asset::skinMatrices(skin, world, joints);
-            std::copy(joints.begin(), joints.end(), mJointMatrices.begin() + r.firstJoint);
-            r.model = placement;
-            asset::Bounds b{glm::vec3(1e30f), glm::vec3(-1e30f)};
-            for (std::size_t j = 0; j < joints.size() && j < skin.jointBounds.size(); ++j) {
-                if (skin.jointBounds[j].min.x > skin.jointBounds[j].max.x) continue;
-                const asset::Bounds moved = transformBounds(skin.jointBounds[j], placement * joints[j]);
-                b.min = glm::min(b.min, moved.min);
-                b.max = glm::max(b.max, moved.max);
-            }
-            r.worldBounds = b.min.x <= b.max.x ? b : transformBounds(r.mesh->bounds, placement);
+        if (r.modelMesh >= 0 && (r.mesh->skinned || r.mesh->morphTargets > 0)) {
+            poseDeformed(r, instance, world, placement, exactBoundsBudget);
             continue;
         }
         r.model = placement * world[static_cast<std::size_t>(r.node)];

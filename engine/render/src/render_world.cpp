@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstring>
 #include <optional>
+#include <span>
 #include <unordered_map>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -135,12 +136,12 @@ std::size_t RenderWorld::update(std::vector<RenderObject>& objects) {
         RenderObject& o = objects[i];
         const std::size_t slot = static_cast<std::size_t>(o.slot);
         // A skinned object's bounds follow its pose (RenderScene::poseModels): written every frame.
-        const bool skinned = o.mesh && o.mesh->skinned;
+        const bool skinned = o.mesh && (o.mesh->skinned || o.mesh->morphTargets > 0);  // deformed: bounds and active targets change
         if (mWrittenValid && !skinned && mWritten[slot] == o.model) continue;
         // Contiguous changed slots go up in one call.
         if (runLength > 0 && runStart + runLength != slot) flush();
         if (runLength == 0) runStart = slot;
-        run.push_back({o.model, glm::inverseTranspose(o.model), glm::uvec4(o.firstJoint, 0, 0, 0)});
+        run.push_back({o.model, glm::inverseTranspose(o.model), glm::uvec4(o.firstJoint, o.morphFirst, o.morphCount, 0)});
         ++runLength;
         mWritten[slot] = o.model;
         if (!skinned) o.worldBounds = transformBounds(o.mesh->bounds, o.model);
@@ -152,24 +153,41 @@ std::size_t RenderWorld::update(std::vector<RenderObject>& objects) {
     return mLastUpload;
 }
 
-std::size_t RenderWorld::updateJoints(const std::vector<glm::mat4>& joints) {
-    if (joints.empty()) return 0;
-    if (mWrittenJoints.size() != joints.size()) {
-        mJoints = gl::Buffer("joint matrices", joints.size() * sizeof(glm::mat4));
-        mWrittenJoints.assign(joints.size(), glm::mat4(std::numeric_limits<float>::quiet_NaN()));  // nothing written yet
+namespace {
+// Writes the runs of `now` that differ from `written` (grown to `now`'s size: a fresh buffer then, all written).
+template <typename T>
+std::size_t writeChanged(gl::Buffer& buffer, std::vector<T>& written, const std::vector<T>& now, const char* label, const T& unwritten) {
+    if (now.empty()) return 0;
+    if (written.size() != now.size()) {
+        buffer = gl::Buffer(label, now.size() * sizeof(T));
+        written.assign(now.size(), unwritten);
     }
-    std::size_t written = 0;
-    for (std::size_t i = 0; i < joints.size();) {
-        if (joints[i] == mWrittenJoints[i]) {
+    std::size_t bytes = 0;
+    for (std::size_t i = 0; i < now.size();) {
+        if (now[i] == written[i]) {
             ++i;
             continue;
         }
         std::size_t end = i + 1;
-        while (end < joints.size() && joints[end] != mWrittenJoints[end]) ++end;
-        mJoints.update(i * sizeof(glm::mat4), (end - i) * sizeof(glm::mat4), joints.data() + i);
-        std::copy(joints.begin() + static_cast<std::ptrdiff_t>(i), joints.begin() + static_cast<std::ptrdiff_t>(end), mWrittenJoints.begin() + static_cast<std::ptrdiff_t>(i));
-        written += (end - i) * sizeof(glm::mat4);
+        while (end < now.size() && now[end] != written[end]) ++end;
+        buffer.update(i * sizeof(T), (end - i) * sizeof(T), now.data() + i);
+        std::copy(now.begin() + static_cast<std::ptrdiff_t>(i), now.begin() + static_cast<std::ptrdiff_t>(end), written.begin() + static_cast<std::ptrdiff_t>(i));
+        bytes += (end - i) * sizeof(T);
         i = end;
+    }
+    return bytes;
+}
+}  // namespace
+
+std::size_t RenderWorld::updateDeformers(const std::vector<glm::mat4>& joints, const std::vector<MorphDelta>& morphDeltas,
+                                         const std::vector<glm::uvec2>& morphWeights) {
+    std::size_t written = writeChanged(mJoints, mWrittenJoints, joints, "joint matrices", glm::mat4(std::numeric_limits<float>::quiet_NaN()));
+    written += writeChanged(mMorphWeights, mWrittenMorphWeights, morphWeights, "active morph targets", glm::uvec2(~0u));
+    // Displacements never change once loaded; a model placed later adds to them.
+    if (!morphDeltas.empty() && morphDeltas.size() != mMorphDeltaCount) {
+        mMorphDeltas = gl::Buffer("morph target displacements", std::span<const MorphDelta>(morphDeltas));
+        mMorphDeltaCount = morphDeltas.size();
+        written += morphDeltas.size() * sizeof(MorphDelta);
     }
     mLastUpload += written;
     mTotalUpload += written;
@@ -179,6 +197,8 @@ std::size_t RenderWorld::updateJoints(const std::vector<glm::mat4>& joints) {
 void RenderWorld::bind(gl::StateTracker& state) const {
     state.bindStorageBuffer(kObjectBinding, mObjects.id());
     if (mJoints) state.bindStorageBuffer(kJointBinding, mJoints.id());
+    if (mMorphDeltas) state.bindStorageBuffer(kMorphDeltaBinding, mMorphDeltas.id());
+    if (mMorphWeights) state.bindStorageBuffer(kMorphWeightBinding, mMorphWeights.id());
 }
 
 void RenderWorld::reserve(std::size_t count) {

@@ -5,13 +5,56 @@
 struct TesseraObject {
     mat4 model;
     mat4 normalMatrix;
-    uvec4 skin;  // x: the object's first joint matrix in TesseraJoints (skinned meshes)
+    uvec4 deform;  // x: first joint matrix in TesseraJoints (skinned); y, z: first and count of active morph targets
 };
 layout(std430, binding = 0) readonly buffer TesseraObjects {
     TesseraObject tessera_objects[];
 };
 layout(location = 7) in uint tessera_objectIndex;
 #define object tessera_objects[tessera_objectIndex]
+
+#if defined(TESSERA_MORPHED)
+// Morph targets (render::RenderWorld): every displacement of every morphed mesh (binding 9), and per object its active
+// targets (binding 10): object.deform.y the first, .z how many; each (offset of its displacements, weight bits).
+struct TesseraMorphDelta {
+    vec4 position;
+    vec4 normal;
+    vec4 tangent;
+};
+layout(std430, binding = 9) readonly buffer TesseraMorphDeltas {
+    TesseraMorphDelta tessera_morphDeltas[];
+};
+layout(std430, binding = 10) readonly buffer TesseraMorphWeights {
+    uvec2 tessera_morphWeights[];
+};
+// The sum of the active targets' weighted displacements of this vertex: position, normal, tangent.
+void tessera_morphOffsets(out vec3 position, out vec3 normal, out vec3 tangent) {
+    position = vec3(0.0);
+    normal = vec3(0.0);
+    tangent = vec3(0.0);
+    for (uint i = 0u; i < object.deform.z; ++i) {
+        uvec2 target = tessera_morphWeights[object.deform.y + i];
+        float w = uintBitsToFloat(target.y);
+        TesseraMorphDelta d = tessera_morphDeltas[target.x + uint(gl_VertexID)];
+        position += w * d.position.xyz;
+        normal += w * d.normal.xyz;
+        tangent += w * d.tangent.xyz;
+    }
+}
+vec3 tessera_morphedPosition() { vec3 p, n, t; tessera_morphOffsets(p, n, t); return tessera_restPosition + p; }
+vec3 tessera_morphedNormal() { vec3 p, n, t; tessera_morphOffsets(p, n, t); return tessera_restNormal + n; }
+vec3 tessera_morphedTangent() { vec3 p, n, t; tessera_morphOffsets(p, n, t); return tessera_restTangent + t; }
+// glTF morphs no bitangent: it follows the morphed normal and tangent, with the rest frame's handedness.
+vec3 tessera_morphedBitangent() {
+    float handedness = dot(cross(tessera_restNormal, tessera_restTangent), tessera_restBitangent) < 0.0 ? -1.0 : 1.0;
+    return cross(tessera_morphedNormal(), tessera_morphedTangent()) * handedness;
+}
+#elif defined(TESSERA_SKINNED)
+vec3 tessera_morphedPosition() { return tessera_restPosition; }
+vec3 tessera_morphedNormal() { return tessera_restNormal; }
+vec3 tessera_morphedTangent() { return tessera_restTangent; }
+vec3 tessera_morphedBitangent() { return tessera_restBitangent; }
+#endif
 
 #if defined(TESSERA_SKINNED)
 // Joint matrices of every skinned object, model space (render::RenderWorld, binding 8): world(joint) * inverse bind.
@@ -20,7 +63,7 @@ layout(std430, binding = 8) readonly buffer TesseraJoints {
     mat4 tessera_jointMatrices[];
 };
 mat4 tessera_skinMatrix() {
-    uint first = object.skin.x;
+    uint first = object.deform.x;
     mat4 m = tessera_weights0.x * tessera_jointMatrices[first + tessera_joints0.x] +
              tessera_weights0.y * tessera_jointMatrices[first + tessera_joints0.y] +
              tessera_weights0.z * tessera_jointMatrices[first + tessera_joints0.z] +
@@ -33,9 +76,14 @@ mat4 tessera_skinMatrix() {
     // A vertex no joint weighs stays at rest.
     return tessera_weights0 == vec4(0.0) && tessera_weights1 == vec4(0.0) ? mat4(1.0) : m;
 }
-vec3 tessera_skinnedPosition() { return (tessera_skinMatrix() * vec4(tessera_restPosition, 1.0)).xyz; }
+vec3 tessera_deformedPosition() { return (tessera_skinMatrix() * vec4(tessera_morphedPosition(), 1.0)).xyz; }
 // Normals by the inverse transpose (joints may scale unevenly); tangents by the matrix itself.
-vec3 tessera_skinnedNormal() { return transpose(inverse(mat3(tessera_skinMatrix()))) * tessera_restNormal; }
-vec3 tessera_skinnedTangent() { return mat3(tessera_skinMatrix()) * tessera_restTangent; }
-vec3 tessera_skinnedBitangent() { return mat3(tessera_skinMatrix()) * tessera_restBitangent; }
+vec3 tessera_deformedNormal() { return transpose(inverse(mat3(tessera_skinMatrix()))) * tessera_morphedNormal(); }
+vec3 tessera_deformedTangent() { return mat3(tessera_skinMatrix()) * tessera_morphedTangent(); }
+vec3 tessera_deformedBitangent() { return mat3(tessera_skinMatrix()) * tessera_morphedBitangent(); }
+#elif defined(TESSERA_MORPHED)
+vec3 tessera_deformedPosition() { return tessera_morphedPosition(); }
+vec3 tessera_deformedNormal() { return tessera_morphedNormal(); }
+vec3 tessera_deformedTangent() { return tessera_morphedTangent(); }
+vec3 tessera_deformedBitangent() { return tessera_morphedBitangent(); }
 #endif

@@ -1,20 +1,23 @@
 // Vertex attributes of every engine mesh (engine/render GpuMesh).
-#if defined(TESSERA_SKINNED)
-// A skinned mesh (the engine defines TESSERA_SKINNED for every pass variant of a material on one): the stage reads
-// inPosition, inNormal, inTangent and inBitangent as usual and gets them posed by the mesh's joints
-// (tessera/object.glsl computes them), so no effect writes a skinned copy of itself.
+#if defined(TESSERA_SKINNED) || defined(TESSERA_MORPHED)
+// A skinned or morphed mesh (the engine defines TESSERA_SKINNED / TESSERA_MORPHED for every pass variant of a
+// material on one): the stage reads inPosition, inNormal, inTangent and inBitangent as usual and gets them deformed,
+// morph targets first, then the joints, as glTF orders them (tessera/object.glsl computes them), so no effect writes
+// a skinned or morphed copy of itself.
 layout(location = 0) in vec3 tessera_restPosition;
 layout(location = 1) in vec3 tessera_restNormal;
 layout(location = 3) in vec3 tessera_restTangent;
 layout(location = 4) in vec3 tessera_restBitangent;
+#if defined(TESSERA_SKINNED)
 layout(location = 8) in uvec4 tessera_joints0;   // indices into the mesh's skin (glTF JOINTS_0, JOINTS_1)
 layout(location = 9) in uvec4 tessera_joints1;
 layout(location = 10) in vec4 tessera_weights0;  // summing to one with tessera_weights1
 layout(location = 11) in vec4 tessera_weights1;
-#define inPosition tessera_skinnedPosition()
-#define inNormal tessera_skinnedNormal()
-#define inTangent tessera_skinnedTangent()
-#define inBitangent tessera_skinnedBitangent()
+#endif
+#define inPosition tessera_deformedPosition()
+#define inNormal tessera_deformedNormal()
+#define inTangent tessera_deformedTangent()
+#define inBitangent tessera_deformedBitangent()
 #else
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;

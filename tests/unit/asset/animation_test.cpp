@@ -118,20 +118,25 @@ TEST(GltfSkin, EightInfluencesJointsBesideTheMeshAndThePosedVerticesFollowTheSpe
         std::vector<glm::mat4> joints;
         skinMatrices(skin, worldTransforms(pose), joints);
         const std::vector<glm::dvec3> expected = spec.skinned(spec.nodeNamed("column"), 0, t);
+        const std::vector<float>& morphWeights = pose[static_cast<std::size_t>(column)].weights;
+        ASSERT_EQ(morphWeights.size(), 2u);
+        ASSERT_EQ(data.morphTargets.size(), 2u);
         for (std::size_t v = 0; v < data.vertices.size(); ++v) {
             glm::mat4 blend(0.0f);
             for (int set = 0; set < 2; ++set)
                 for (int i = 0; i < 4; ++i) blend += data.skin[v].weights[set][i] * joints[data.skin[v].joints[set][i]];
-            const glm::vec3 p(blend * glm::vec4(data.vertices[v].position, 1.0f));
+            glm::vec3 morphed = data.vertices[v].position;
+            for (std::size_t k = 0; k < 2; ++k) morphed += morphWeights[k] * data.morphTargets[k].position[v];
+            const glm::vec3 p(blend * glm::vec4(morphed, 1.0f));
             worst = std::max(worst, glm::length(glm::dvec3(p) - expected[fileIndex[v]]));
             moved = std::max(moved, glm::length(expected[fileIndex[v]] - rest[fileIndex[v]]));
         }
     }
     EXPECT_LT(worst, 1e-4 * 2.0) << "within 1e-4 of the model's 2 m size";
     EXPECT_GT(moved, 0.2) << "the animation bends the column";
-    // At rest (t = 0 above, within `worst`) the column is where the file puts its vertices: the mesh node's 3 m in x
-    // is not applied.
-    EXPECT_LT(glm::length(rest[0] - glm::dvec3(filePositions[0], filePositions[1], filePositions[2])), 1e-6);
+    // At rest the column is where the file puts its vertices (morphed by the mesh's default weights): the mesh
+    // node's 3 m in x is not applied.
+    EXPECT_LT(glm::length(rest[0] - glm::dvec3(filePositions[0], filePositions[1], filePositions[2])), 1e-6) << "the bottom ring does not bulge";
 }
 
 }  // namespace
@@ -196,6 +201,75 @@ TEST(GltfSkin, KhronosSamplesPoseAsTheSpecSays) {
                     worst, size, moved);
         EXPECT_LT(worst, 1e-4 * size);
         EXPECT_GT(moved, 0.01 * size) << "the animation moves it";
+    }
+}
+
+}  // namespace
+}  // namespace tessera::asset
+
+namespace tessera::asset {
+namespace {
+
+// Khronos's morph samples: the imported displacements weighted by the animated weights, against the spec.
+TEST(GltfMorph, KhronosSamplesMorphAsTheSpecSays) {
+    for (const char* name : {"SimpleMorph", "AnimatedMorphCube"}) {
+        const std::string path = std::string("tests/data/models/khronos/") + name + "/" + name + ".gltf";
+        SCOPED_TRACE(path);
+        Result<ModelData> imported = importModel(path);
+        ASSERT_TRUE(imported) << imported.diagnostics().str();
+        EXPECT_EQ(imported.diagnostics().str(), "");
+        const ModelData& m = *imported;
+        const test::GltfSpec spec(path);
+        int morphNode = -1;
+        for (std::size_t n = 0; n < m.nodes.size(); ++n)
+            if (!m.nodes[n].meshes.empty() && !m.meshes[static_cast<std::size_t>(m.nodes[n].meshes[0])].morphTargets.empty()) morphNode = static_cast<int>(n);
+        ASSERT_GE(morphNode, 0);
+        const int gltfNode = spec.nodeNamed(m.nodes[static_cast<std::size_t>(morphNode)].name) >= 0 ? spec.nodeNamed(m.nodes[static_cast<std::size_t>(morphNode)].name) : 0;
+        const MeshData& data = m.meshes[static_cast<std::size_t>(m.nodes[static_cast<std::size_t>(morphNode)].meshes[0])];
+        ASSERT_EQ(data.morphTargets.size(), 2u);
+        // Vertices matched to the file's by rest position and normal (a cube repeats positions across faces).
+        const std::vector<glm::dvec3> restP = spec.morphed(gltfNode, -1, 0.0);
+        const bool normals = spec.doc["meshes"][0]["primitives"][0]["attributes"].contains("NORMAL");
+        const std::vector<double> baseP = spec.floats(spec.doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"]);
+        const std::vector<double> baseN = normals ? spec.floats(spec.doc["meshes"][0]["primitives"][0]["attributes"]["NORMAL"]) : std::vector<double>();
+        std::vector<std::size_t> fileIndex(data.vertices.size());
+        for (std::size_t v = 0; v < data.vertices.size(); ++v) {
+            double best = 1e30;
+            for (std::size_t f = 0; f * 3 < baseP.size(); ++f) {
+                double d = glm::length(glm::dvec3(baseP[f * 3], baseP[f * 3 + 1], baseP[f * 3 + 2]) - glm::dvec3(data.vertices[v].position));
+                if (normals) d += glm::length(glm::dvec3(baseN[f * 3], baseN[f * 3 + 1], baseN[f * 3 + 2]) - glm::dvec3(data.vertices[v].normal));
+                if (d < best) best = d, fileIndex[v] = f;
+            }
+            ASSERT_LT(best, 1e-5);
+        }
+        double worst = 0.0, worstNormal = 0.0, moved = 0.0;
+        const double duration = m.animations.at(0).duration;
+        for (int i = 0; i < 7; ++i) {
+            const double t = duration * (0.02 + 0.96 * i / 6.0);
+            std::vector<ModelNode> pose = m.nodes;
+            sampleAnimation(m.animations[0], static_cast<float>(t), pose);
+            const std::vector<float>& w = pose[static_cast<std::size_t>(morphNode)].weights;
+            ASSERT_EQ(w.size(), 2u);
+            const std::vector<glm::dvec3> expected = spec.morphed(gltfNode, 0, t);
+            const std::vector<glm::dvec3> expectedN = normals ? spec.morphed(gltfNode, 0, t, "NORMAL") : std::vector<glm::dvec3>();
+            for (std::size_t v = 0; v < data.vertices.size(); ++v) {
+                glm::vec3 p = data.vertices[v].position, n = data.vertices[v].normal;
+                for (std::size_t k = 0; k < 2; ++k) {
+                    if (!data.morphTargets[k].position.empty()) p += w[k] * data.morphTargets[k].position[v];
+                    if (!data.morphTargets[k].normal.empty()) n += w[k] * data.morphTargets[k].normal[v];
+                }
+                worst = std::max(worst, glm::length(glm::dvec3(p) - expected[fileIndex[v]]));
+                moved = std::max(moved, glm::length(expected[fileIndex[v]] - restP[fileIndex[v]]));
+                if (normals)
+                    worstNormal = std::max(worstNormal, glm::degrees(std::acos(std::min(1.0, glm::dot(glm::normalize(glm::dvec3(n)), expectedN[fileIndex[v]])))));
+            }
+        }
+        std::printf("%s: %zu vertices, worst %.2e m, normals within %.4f degrees, moves up to %.3f\n", name, data.vertices.size(), worst, worstNormal, moved);
+        glm::dvec3 low(1e30), high(-1e30);
+        for (const glm::dvec3& p : restP) low = glm::min(low, p), high = glm::max(high, p);
+        EXPECT_LT(worst, 1e-4 * glm::length(high - low));
+        EXPECT_LT(worstNormal, 0.1);
+        EXPECT_GT(moved, 0.2 * glm::length(high - low)) << "the animation moves it";
     }
 }
 

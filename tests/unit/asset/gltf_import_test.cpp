@@ -231,8 +231,8 @@ TEST(GltfImport, UnsupportedFeaturesAreSaidOnceWithAPosition) {
 
     auto morph = importModel(sample("glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf"));
     ASSERT_TRUE(morph.ok()) << morph.diagnostics().str();
-    EXPECT_NE(morph.diagnostics().str().find("morph targets"), std::string::npos);
-    EXPECT_GT(morph.diagnostics().items()[0].pos.line, 0);
+    EXPECT_EQ(morph.diagnostics().str(), "") << "morph targets are supported (animation_test.cpp)";
+    EXPECT_TRUE(std::any_of(morph->meshes.begin(), morph->meshes.end(), [](const MeshData& m) { return m.morphTargets.size() == 2; }));
 
     auto specGloss = importModel(sample("BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf"));
     ASSERT_TRUE(specGloss.ok());

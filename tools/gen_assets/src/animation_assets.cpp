@@ -4,7 +4,10 @@
 // - skinned_column.gltf: a column skinned to a chain of nine joints with eight influences per vertex (JOINTS_0 and
 //   JOINTS_1 as unsigned shorts: Assimp 5.2 reads every set as the first one's type), the skeleton beside the mesh's node, not under it; the mesh's node
 //   is moved by 3 m in x, which the spec says a skinned mesh ignores. Its "bend" animation drives the joints with
-//   LINEAR, CUBICSPLINE and STEP samplers.
+//   LINEAR, CUBICSPLINE and STEP samplers; two morph targets (a bulge, a shear) are weighted before the joints.
+// - morph_wave.gltf: a 2 m square of 25 x 25 vertices with 100 morph targets (a bump each, POSITION and NORMAL, in
+//   sparse accessors),
+//   their weights animated by one CUBICSPLINE sampler (100 weights per key) so that many are active at once.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -167,6 +170,17 @@ std::string writeSkinnedColumnGltf() {
         }
     }
     const std::size_t n = column.vertices.size();
+    // Two morph targets, applied before the joints: a bulge around the middle and a twist-like sideways shear at the top.
+    std::vector<float> bulgeP, bulgeN, shearP;
+    for (const asset::Vertex& v : column.vertices) {
+        const float around = std::exp(-std::pow((v.position.y - 1.0f) / 0.3f, 2.0f));
+        bulgeP.insert(bulgeP.end(), {0.12f * around * v.normal.x, 0.0f, 0.12f * around * v.normal.z});
+        bulgeN.insert(bulgeN.end(), {0.0f, 0.0f, 0.0f});
+        const float up = v.position.y / kHeight;
+        shearP.insert(shearP.end(), {0.25f * up * up, 0.0f, -0.1f * up});
+    }
+    const int bulge = buffer.add(bulgeP, "VEC3", 5126, n), bulgeNormals = buffer.add(bulgeN, "VEC3", 5126, n), shear = buffer.add(shearP, "VEC3", 5126, n);
+    prim["targets"] = Json::array({{{"POSITION", bulge}, {"NORMAL", bulgeNormals}}, {{"POSITION", shear}}});
     prim["attributes"]["JOINTS_0"] = buffer.add(joints0, "VEC4", 5123, n);
     prim["attributes"]["WEIGHTS_0"] = buffer.add(weights0, "VEC4", 5126, n);
     prim["attributes"]["JOINTS_1"] = buffer.add(joints1, "VEC4", 5123, n);
@@ -193,7 +207,7 @@ std::string writeSkinnedColumnGltf() {
     }
     gltf["scenes"] = Json::array({{{"nodes", {0, 1}}}});
     gltf["nodes"] = nodes;
-    gltf["meshes"] = Json::array({{{"name", "column"}, {"primitives", Json::array({prim})}}});
+    gltf["meshes"] = Json::array({{{"name", "column"}, {"primitives", Json::array({prim})}, {"weights", {0.5, 0.0}}}});
     gltf["skins"] = Json::array({{{"name", "chain"}, {"joints", jointList}, {"skeleton", 1}, {"inverseBindMatrices", buffer.add(inverseBind, "MAT4", 5126, kJoints)}}});
     // "bend": joints 1-8 turn about z and x; even joints LINEAR, odd CUBICSPLINE, the rig slides in x by STEP.
     const std::vector<float> times = {0.0f, 0.7f, 2.0f};
@@ -216,10 +230,80 @@ std::string writeSkinnedColumnGltf() {
         samplers.push_back({{"input", input}, {"output", buffer.add(values, "VEC4", 5126, cubic ? 9 : 3)}, {"interpolation", cubic ? "CUBICSPLINE" : "LINEAR"}});
         channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", 2 + j}, {"path", "rotation"}}}});
     }
+    const std::vector<float> morph = {0.5f, 0.0f, 1.0f, 0.3f, 0.0f, 1.0f};
+    samplers.push_back({{"input", input}, {"output", buffer.add(morph, "SCALAR", 5126, 6)}, {"interpolation", "LINEAR"}});
+    channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", 0}, {"path", "weights"}}}});
     const std::vector<float> slide = {rigAt.x, rigAt.y, rigAt.z, 0.3f, 0.0f, 0.5f, -0.2f, 0.0f, 0.5f};
     samplers.push_back({{"input", input}, {"output", buffer.add(slide, "VEC3", 5126, 3)}, {"interpolation", "STEP"}});
     channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", 1}, {"path", "translation"}}}});
     gltf["animations"] = Json::array({{{"name", "bend"}, {"samplers", samplers}, {"channels", channels}}});
+    buffer.finish(gltf);
+    return gltf.dump(1) + "\n";
+}
+
+std::string writeMorphWaveGltf() {
+    Packed buffer;
+    Json gltf = header("a square with 100 morph targets");
+    constexpr int kSide = 25, kTargets = 100;
+    asset::MeshData square;
+    for (int z = 0; z < kSide; ++z)
+        for (int x = 0; x < kSide; ++x) {
+            asset::Vertex v;
+            v.position = {2.0f * x / (kSide - 1) - 1.0f, 0.0f, 2.0f * z / (kSide - 1) - 1.0f};
+            v.normal = {0.0f, 1.0f, 0.0f};
+            square.vertices.push_back(v);
+        }
+    for (int z = 0; z + 1 < kSide; ++z)
+        for (int x = 0; x + 1 < kSide; ++x) {
+            const auto i = static_cast<std::uint32_t>(z * kSide + x);
+            square.indices.insert(square.indices.end(), {i, i + kSide, i + 1, i + 1, i + kSide, i + kSide + 1});
+        }
+    Json prim = primitive(buffer, square);
+    Json targets = Json::array();
+    for (int k = 0; k < kTargets; ++k) {
+        // A bump centred on a 10 x 10 grid over the square: height h(x, z) and the normal's change.
+        const float cx = -0.9f + 0.2f * static_cast<float>(k % 10), cz = -0.9f + 0.2f * static_cast<float>(k / 10);
+        // Sparse accessors: a bump moves only the vertices near its centre (the rest stay at the accessor's zeros).
+        std::vector<std::uint16_t> moved;
+        std::vector<float> dp, dn;
+        for (std::size_t i = 0; i < square.vertices.size(); ++i) {
+            const glm::vec3& p = square.vertices[i].position;
+            const float dx = p.x - cx, dz = p.z - cz;
+            if (dx * dx + dz * dz > 0.09f) continue;
+            const float h = 0.15f * std::exp(-(dx * dx + dz * dz) / 0.02f);
+            const glm::vec3 n = glm::normalize(glm::vec3(h * 2.0f * dx / 0.02f, 1.0f, h * 2.0f * dz / 0.02f));
+            moved.push_back(static_cast<std::uint16_t>(i));
+            dp.insert(dp.end(), {0.0f, h, 0.0f});
+            dn.insert(dn.end(), {n.x, n.y - 1.0f, n.z});
+        }
+        auto sparse = [&](const std::vector<float>& values) {
+            const int indices = buffer.add(moved, "SCALAR", 5123, moved.size());
+            const int data = buffer.add(values, "VEC3", 5126, moved.size());
+            Json accessor = {{"componentType", 5126}, {"count", square.vertices.size()}, {"type", "VEC3"},
+                             {"sparse", {{"count", moved.size()}, {"indices", {{"bufferView", buffer.accessors[static_cast<std::size_t>(indices)]["bufferView"]}, {"componentType", 5123}}},
+                                         {"values", {{"bufferView", buffer.accessors[static_cast<std::size_t>(data)]["bufferView"]}}}}}};
+            if (&values == &dp) accessor["min"] = {0.0, 0.0, 0.0}, accessor["max"] = {0.0, 0.15, 0.0};
+            buffer.accessors.push_back(accessor);
+            return static_cast<int>(buffer.accessors.size() - 1);
+        };
+        targets.push_back({{"POSITION", sparse(dp)}, {"NORMAL", sparse(dn)}});
+    }
+    prim["targets"] = targets;
+    const std::vector<float> times = {0.0f, 0.6f, 1.5f, 2.0f};
+    const int input = buffer.times(times);
+    std::vector<float> values;  // per key: 100 in-tangents, 100 weights, 100 out-tangents
+    for (std::size_t key = 0; key < times.size(); ++key)
+        for (int part = 0; part < 3; ++part)
+            for (int k = 0; k < kTargets; ++k) {
+                const float phase = static_cast<float>(k) * 0.37f + static_cast<float>(key) * 1.3f;
+                values.push_back(part == 1 ? 0.5f + 0.5f * std::sin(phase) : (part == 0 ? 0.4f : -0.3f) * std::cos(phase));
+            }
+    gltf["scenes"] = Json::array({{{"nodes", {0}}}});
+    gltf["nodes"] = Json::array({{{"name", "wave"}, {"mesh", 0}, {"translation", {0.0, 0.2, 0.0}}}});
+    gltf["meshes"] = Json::array({{{"name", "wave"}, {"primitives", Json::array({prim})}}});
+    gltf["animations"] = Json::array({{{"name", "ripple"},
+                                       {"samplers", Json::array({{{"input", input}, {"output", buffer.add(values, "SCALAR", 5126, values.size())}, {"interpolation", "CUBICSPLINE"}}})},
+                                       {"channels", Json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}})}}});
     buffer.finish(gltf);
     return gltf.dump(1) + "\n";
 }

@@ -112,8 +112,11 @@ void addModels(std::vector<GeneratedFile>& files) {
     files.push_back({"models/skinned_column.gltf", "A 2 m column (396 vertices) skinned to a chain of nine joints with eight influences per vertex "
                                                    "(JOINTS_0 and JOINTS_1 as unsigned shorts); the skeleton is beside the mesh's node, which "
                                                    "is moved 3 m in x (ignored, as the spec says for a skinned mesh). Animation `bend` (2 s): LINEAR, "
-                                                   "CUBICSPLINE and STEP samplers.",
+                                                   "CUBICSPLINE and STEP samplers; two morph targets (a bulge, a shear) weighted before the joints.",
                      bytesOf(writeSkinnedColumnGltf())});
+    files.push_back({"models/morph_wave.gltf", "A 2 m square of 25 x 25 vertices with 100 morph targets (a bump each, POSITION and NORMAL in sparse accessors); "
+                                               "animation `ripple` (2 s) drives the 100 weights with one CUBICSPLINE sampler.",
+                     bytesOf(writeMorphWaveGltf())});
     addImage(files, "models/pastry_color.png", generatePastryColor(256),
              "Baked-dough colour: pale underside, golden top, browned ridges that follow the mesh's spiral and darker tips.");
 }

@@ -26,6 +26,16 @@ struct SkinInfluences {
     glm::vec4 weights[2]{glm::vec4(0.0f), glm::vec4(0.0f)};
 };
 
+// One morph target of a mesh (glTF mesh.primitives[].targets): per-vertex displacements, each list empty where the
+// target does not move that attribute.
+struct MorphTarget {
+    std::vector<glm::vec3> position;
+    std::vector<glm::vec3> normal;
+    std::vector<glm::vec3> tangent;
+    glm::vec3 lowest{0.0f}, highest{0.0f};  // the smallest and largest position displacement per axis (bounds of a pose)
+    std::vector<std::uint32_t> moved;       // the vertices whose position it displaces
+};
+
 enum class Topology { Triangles, Patches };  // Patches: `patchVertices` control points per patch
 
 struct Bounds {
@@ -38,6 +48,7 @@ struct MeshData {
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;
     std::vector<SkinInfluences> skin;  // one per vertex for a skinned mesh; empty for a rigid one
+    std::vector<MorphTarget> morphTargets;  // weighted by its node's ModelNode::weights, before skinning
     Topology topology = Topology::Triangles;
     int patchVertices = 0;
 

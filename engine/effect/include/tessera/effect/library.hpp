@@ -33,10 +33,10 @@ public:
     // model may have changed), replacing the entry in place.
     [[nodiscard]] Result<Material*> gltfMaterial(const std::string& key, const asset::ModelData& model, int index,
                                                  const describe::MaterialOverride* retune);
-    // `base` for a skinned mesh: the same description with TESSERA_SKINNED defined in every pass variant (the engine's
-    // vertex input then poses the mesh by its joints: shaders/include/tessera/vertex_input.glsl), under the key
-    // `<base path>#skinned`, made anew on every call as gltfMaterial's are.
-    [[nodiscard]] Result<Material*> skinnedMaterial(const Material& base);
+    // `base` for a skinned and/or morphed mesh: the same description with TESSERA_SKINNED / TESSERA_MORPHED defined in
+    // every pass variant (the engine's vertex input then deforms the mesh: shaders/include/tessera/vertex_input.glsl),
+    // under the key `<base path>#skinned`, `#morphed` or `#skinned+morphed`, made anew on every call as gltfMaterial's are.
+    [[nodiscard]] Result<Material*> deformedMaterial(const Material& base, bool skinned, bool morphed);
     // A material owned by a pipeline pass: the effect with the pass's parameter values. `outputImageFormat`:
     // the GLSL image format of the target the pass's compute form writes (empty: rgba16f).
     [[nodiscard]] Result<Material*> passMaterial(const std::string& key, const std::string& effectPath,

@@ -69,7 +69,16 @@ static_assert(describe::kMaxDirectionalLights <= 8);
 struct ObjectBlock {
     glm::mat4 model{1.0f};
     glm::mat4 normalMatrix{1.0f};
-    glm::uvec4 skin{0};  // x: the object's first joint matrix (skinned meshes; shaders/include/tessera/object.glsl)
+    // x: the object's first joint matrix (skinned), y: its first active morph target entry, z: how many are active
+    // (morphed meshes; shaders/include/tessera/object.glsl)
+    glm::uvec4 deform{0};
+};
+
+// One morph target's displacement of one vertex (RenderScene::morphDeltas): position, normal, tangent (xyz).
+struct MorphDelta {
+    glm::vec4 position{0.0f};
+    glm::vec4 normal{0.0f};
+    glm::vec4 tangent{0.0f};
 };
 
 struct ShadowBlock {

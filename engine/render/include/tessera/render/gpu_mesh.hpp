@@ -24,6 +24,8 @@ struct GpuMesh {
     std::vector<Lod> lods;  // [0] the mesh itself, then coarser ones (none for patches and small meshes)
     bool patches = false;
     bool skinned = false;
+    int morphTargets = 0;       // a morphed mesh's target count (their displacements live in the scene's buffer)
+    GLsizei vertexCount = 0;
     int patchVertices = 0;
     asset::Bounds bounds;
     mutable GLuint instanceSource = 0;  // the buffer its per-instance object indices come from (render world)

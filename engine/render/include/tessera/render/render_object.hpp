@@ -34,6 +34,9 @@ struct RenderObject {
     int node = -1;          // the node of that model that places it
     int modelMesh = -1;     // the mesh of that model it draws (asset::ModelData::meshes)
     std::uint32_t firstJoint = 0;  // a skinned mesh: its first matrix in the scene's joint matrices (RenderScene::jointMatrices)
+    std::uint32_t morphFirst = 0;  // a morphed mesh: its slots in the scene's active morph weights (one per target)
+    std::uint32_t morphCount = 0;  // of which this many are active (non-zero weight) now
+    std::uint32_t morphDeltas = 0; // where its mesh's displacements start in the scene's morph deltas (target-major)
     int debugView = -1;     // >= 0: not the object itself but a debug view (DebugView) drawn over it
     bool hidden = false;    // an editor hid it: not drawn in any pass, casts nothing, not picked
     [[nodiscard]] bool casts() const { return castShadows && !hidden; }

@@ -19,6 +19,7 @@
 #include "tessera/render/environment.hpp"
 #include "tessera/render/gpu_mesh.hpp"
 #include "tessera/render/render_object.hpp"
+#include "tessera/render/blocks.hpp"
 #include "tessera/render/render_world.hpp"
 #include "tessera/render/shadow_maps.hpp"
 
@@ -54,6 +55,10 @@ public:
     [[nodiscard]] const describe::SceneDesc& desc() const { return mScene; }
     [[nodiscard]] const std::vector<RenderObject>& objects() const { return mObjects; }
     [[nodiscard]] const std::vector<ModelInstance>& models() const { return mModels; }
+    // Vertex-influence evaluations a frame may spend on exact bounds of deformed meshes (the rest get conservative
+    // ones: the union of joints' shares, the sum of morph targets' ranges). Tests and bench set it.
+    static constexpr std::size_t kExactBoundsBudget = 500'000;
+    void setExactBoundsBudget(std::size_t evaluations) { mExactBoundsBudget = evaluations; }
     // Joint matrices of every skinned object at the current pose (model space; RenderObject::firstJoint indexes them).
     [[nodiscard]] const std::vector<glm::mat4>& jointMatrices() const { return mJointMatrices; }
     [[nodiscard]] const ShadowMaps& shadows() const { return *mShadows; }
@@ -136,6 +141,12 @@ private:
     // The render objects of scene object `object` (not a model's: those follow their pose) at its transform.
     void transformChanged(std::size_t object);
     void poseModels(float time);
+    // A skinned or morphed object's joint matrices, active morph targets, transform and bounds (render_scene_deform.cpp).
+    // Exact bounds cost vertices x influences: a frame spends at most kExactBoundsBudget on them, the rest get
+    // conservative ones.
+    void poseDeformed(RenderObject& r, const ModelInstance& instance, const std::vector<glm::mat4>& world, const glm::mat4& placement,
+                      std::size_t& exactBoundsBudget);
+    std::size_t mExactBoundsBudget = kExactBoundsBudget;
     [[nodiscard]] bool readsDfgTable() const;
 
     // For the frame: models posed at `time`, levels of detail chosen by `lodPixelError` at `lodPixelScale` pixels per
@@ -154,6 +165,10 @@ private:
     std::vector<RenderObject> mObjects;
     std::vector<ModelInstance> mModels;
     std::vector<glm::mat4> mJointMatrices;
+    std::vector<MorphDelta> mMorphDeltas;      // every morphed model mesh's displacements, target-major, once per mesh
+    std::vector<glm::uvec2> mMorphWeights;     // per morphed object, one slot per target: (its displacements, weight bits)
+    std::vector<glm::vec3> mMorphScratch;      // a deformed mesh's positions, for its bounds
+    std::vector<glm::mat4> mJointScratch;
     std::vector<std::string> mFiles;
     RenderWorld mWorld;
     std::unique_ptr<ShadowMaps> mShadows;

@@ -21,6 +21,7 @@
 #include "tessera/describe/effect_desc.hpp"
 #include "tessera/gl/objects.hpp"
 #include "tessera/gl/render_state.hpp"
+#include "tessera/render/blocks.hpp"
 
 namespace tessera::effect {
 class Library;
@@ -70,6 +71,8 @@ public:
     static constexpr GLuint kInstanceLocation = 7;  // shaders/include/tessera/object.glsl
     static constexpr int kObjectBinding = 0;        // its storage buffer binding
     static constexpr int kJointBinding = 8;         // the joint matrices' (shaders/include/tessera/object.glsl)
+    static constexpr int kMorphDeltaBinding = 9;    // morph targets' displacements
+    static constexpr int kMorphWeightBinding = 10;  // each morphed object's active targets
     static constexpr std::uint32_t kMaxLods = 8;    // levels of detail a mesh may have (its own included)
 
     // Buffers for `objects`, and the per-instance attribute on every mesh's vertex array. The library builds
@@ -83,9 +86,12 @@ public:
     // Writes the blocks of objects whose matrix changed since they were last written (and refreshes their
     // world bounds); the first call writes all. Returns the bytes written.
     std::size_t update(std::vector<RenderObject>& objects);
-    // The joint matrices of every skinned object (RenderObject::firstJoint indexes them): only the matrices that
-    // changed since the last call are written. Returns the bytes written.
-    std::size_t updateJoints(const std::vector<glm::mat4>& joints);
+    // What deforms meshes: the joint matrices of every skinned object (RenderObject::firstJoint indexes them), morph
+    // targets' displacements (written when their count changes) and each morphed object's active targets (offset into
+    // the displacements, weight as float bits). Only the parts that changed since the last call are written.
+    // Returns the bytes written.
+    std::size_t updateDeformers(const std::vector<glm::mat4>& joints, const std::vector<MorphDelta>& morphDeltas,
+                                const std::vector<glm::uvec2>& morphWeights);
     [[nodiscard]] std::size_t bytesUploaded() const { return mLastUpload; }
     // CPU time this frame in update() and collect(): the per-object part of submission (culling, sorting, batching).
     [[nodiscard]] double cpuMs() const { return mCpuMs; }
@@ -158,6 +164,9 @@ private:
     gl::Buffer mObjects;      // ObjectBlock per object slot
     gl::Buffer mJoints;       // joint matrices of skinned objects
     std::vector<glm::mat4> mWrittenJoints;
+    gl::Buffer mMorphDeltas, mMorphWeights;
+    std::size_t mMorphDeltaCount = 0;
+    std::vector<glm::uvec2> mWrittenMorphWeights;
     std::vector<glm::mat4> mWritten;  // the matrix each slot was last written with
     bool mWrittenValid = false;
     std::size_t mLastUpload = 0, mTotalUpload = 0;

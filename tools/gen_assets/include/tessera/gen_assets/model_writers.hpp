@@ -24,6 +24,7 @@ namespace tessera::gen_assets {
 // skinned to a chain of nine joints with eight influences per vertex.
 [[nodiscard]] std::string writeInterpolationGltf();
 [[nodiscard]] std::string writeSkinnedColumnGltf();
+[[nodiscard]] std::string writeMorphWaveGltf();
 // A large binary glTF for import benchmarks: `materials` spheres on a grid, each with its own material,
 // about `triangles` triangles in all.
 [[nodiscard]] std::vector<std::uint8_t> writeLargeGlb(std::size_t triangles, int materials);
