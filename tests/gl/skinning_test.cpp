@@ -200,3 +200,45 @@ TEST_F(Skinning, CullingBoundsFollowThePose) {
 
 }  // namespace
 }  // namespace tessera::testing
+
+namespace tessera::testing {
+namespace {
+
+// A scene's `animation:` controls, through the renderer: speed, offset and clamp map scene time to the animation's
+// (checked against the spec's sampling at the mapped time), and two animations blend by weight.
+TEST_F(Skinning, SceneAnimationControls) {
+    const test::GltfSpec spec("data/models/interpolation.gltf");
+    const int cube = spec.nodeNamed("LINEAR translation"), slot = spec.nodeNamed("slot LINEAR translation");
+    auto cubeAt = [&](const std::string& animation, double t) {
+        const std::string scene = modelScene("control", "data/models/interpolation.gltf\n      animation: " + animation, "", kColumnView);
+        auto lib = freshLibrary();
+        auto renderer = render::Renderer::create(*lib, state(), scene, logger());
+        EXPECT_TRUE(renderer) << renderer.diagnostics().str();
+        if (!renderer) return glm::dvec3(0.0);
+        (*renderer)->render({32, 24, static_cast<float>(t)});
+        for (const render::RenderObject& o : (*renderer)->scene().objects())
+            if (o.name == "asset/LINEAR translation") return glm::dvec3(o.model[3]);
+        ADD_FAILURE() << "no cube";
+        return glm::dvec3(0.0);
+    };
+    auto expected = [&](int animation, double animationTime) { return glm::dvec3((spec.local(slot, -1, 0) * spec.local(cube, animation, animationTime))[3]); };
+    // speed 2, offset 0.5: scene time 0.4 s is 1.3 s of the animation; 2 s is 4.5 s, looped to 1.5 s or clamped to 3 s.
+    EXPECT_LT(glm::length(cubeAt("{name: interpolation, speed: 2, offset: 0.5}", 0.4) - expected(0, 1.3)), 1e-5);
+    EXPECT_LT(glm::length(cubeAt("{name: interpolation, speed: 2, offset: 0.5}", 2.0) - expected(0, 1.5)), 1e-5);
+    EXPECT_LT(glm::length(cubeAt("{name: interpolation, speed: 2, offset: 0.5, wrap: clamp}", 2.0) - expected(0, 3.0)), 1e-5);
+    EXPECT_GT(glm::length(expected(0, 1.5) - expected(0, 3.0)), 0.1) << "loop and clamp differ there";
+    // Blended: 3 parts interpolation, 1 part lift (which moves only this cube).
+    const glm::dvec3 blended = cubeAt("[{name: interpolation, weight: 3}, {name: lift, weight: 1}]", 1.0);
+    const glm::dvec3 slotAt = glm::dvec3(spec.local(slot, -1, 0)[3]);
+    const glm::dvec3 want = slotAt + 0.75 * (expected(0, 1.0) - slotAt) + 0.25 * (expected(1, 1.0) - slotAt);
+    EXPECT_LT(glm::length(blended - want), 1e-5) << "blended at (" << blended.x << ", " << blended.y << ", " << blended.z << ")";
+    // A name the file does not have is an error naming the nearest.
+    const std::string wrong = modelScene("control_wrong", "data/models/interpolation.gltf\n      animation: lfit", "", kColumnView);
+    auto lib = freshLibrary();
+    auto renderer = render::Renderer::create(*lib, state(), wrong, logger());
+    ASSERT_FALSE(renderer);
+    EXPECT_NE(renderer.diagnostics().str().find("has no animation 'lfit' (it has 2) (did you mean 'lift'?)"), std::string::npos) << renderer.diagnostics().str();
+}
+
+}  // namespace
+}  // namespace tessera::testing

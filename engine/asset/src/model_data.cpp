@@ -123,7 +123,49 @@ void AnimationChannel::sample(float seconds, float* out) const {
 }
 
 void sampleAnimation(const ModelAnimation& animation, float seconds, std::vector<ModelNode>& nodes) {
-    const float t = animation.duration > 0.0f ? std::fmod(std::max(0.0f, seconds), animation.duration) : 0.0f;
+    sampleAnimationAt(animation, animationTime(animation, seconds, 1.0f, 0.0f, true), nodes);
+}
+
+float animationTime(const ModelAnimation& animation, float sceneSeconds, float speed, float offset, bool loop) {
+    const float t = offset + speed * sceneSeconds;
+    if (!(animation.duration > 0.0f) || !std::isfinite(t)) return 0.0f;
+    if (!loop) return std::clamp(t, 0.0f, animation.duration);
+    const float wrapped = std::fmod(t, animation.duration);
+    return wrapped < 0.0f ? wrapped + animation.duration : wrapped;
+}
+
+void blendPoses(const std::vector<std::pair<const std::vector<ModelNode>*, float>>& poses, std::vector<ModelNode>& out) {
+    float total = 0.0f;
+    for (const auto& [pose, w] : poses) total += std::max(0.0f, w);
+    if (poses.empty()) return;
+    if (total <= 0.0f) {
+        out = *poses.front().first;
+        return;
+    }
+    for (std::size_t n = 0; n < out.size(); ++n) {
+        ModelNode& node = out[n];
+        glm::vec3 translation(0.0f), scale(0.0f);
+        glm::quat rotation(0.0f, 0.0f, 0.0f, 0.0f);
+        std::vector<float> weights;
+        const glm::quat reference = (*poses.front().first)[n].rotation;
+        for (const auto& [pose, w] : poses) {
+            const float share = std::max(0.0f, w) / total;
+            const ModelNode& from = (*pose)[n];
+            translation += share * from.translation;
+            scale += share * from.scale;
+            const glm::quat q = glm::dot(from.rotation, reference) < 0.0f ? -from.rotation : from.rotation;
+            rotation = glm::quat(rotation.w + share * q.w, rotation.x + share * q.x, rotation.y + share * q.y, rotation.z + share * q.z);
+            if (weights.size() < from.weights.size()) weights.resize(from.weights.size(), 0.0f);
+            for (std::size_t i = 0; i < from.weights.size(); ++i) weights[i] += share * from.weights[i];
+        }
+        node.translation = translation;
+        node.scale = scale;
+        node.rotation = glm::dot(rotation, rotation) > 1e-12f ? glm::normalize(rotation) : reference;
+        node.weights = std::move(weights);
+    }
+}
+
+void sampleAnimationAt(const ModelAnimation& animation, float t, std::vector<ModelNode>& nodes) {
     std::vector<float> value;
     for (const AnimationChannel& c : animation.channels) {
         if (c.node < 0 || static_cast<std::size_t>(c.node) >= nodes.size() || c.times.empty() || c.width <= 0) continue;

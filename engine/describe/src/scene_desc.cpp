@@ -263,6 +263,28 @@ MaterialOverride readMaterialOverride(const Node& key, const Node& value, Diagno
     return m;
 }
 
+AnimationChoice readAnimationChoice(const Node& node, Diagnostics& d) {
+    AnimationChoice a;
+    a.pos = node.pos();
+    if (!node.isMap()) {
+        if (auto s = readString(node, d)) a.name = *s;
+        return a;
+    }
+    MapReader r(node, d, "animation", {"name", "speed", "offset", "wrap", "weight"});
+    if (const Node* n = r.required("name"))
+        if (auto s = readString(*n, d)) a.name = *s;
+    readFloat(r.optional("speed"), a.speed, d, -100.0f, 100.0f, "speed");
+    readFloat(r.optional("offset"), a.offset, d, -1e6f, 1e6f, "offset");
+    readFloat(r.optional("weight"), a.weight, d, 0.0f, 1000.0f, "weight");
+    if (const Node* n = r.optional("wrap"))
+        if (auto s = readString(*n, d)) {
+            if (*s == "loop" || *s == "clamp") a.loop = *s == "loop";
+            else d.error(n->pos(), "wrap is '" + *s + "' (expected loop or clamp)");
+        }
+    r.finish();
+    return a;
+}
+
 ModelPlacement readModelPlacement(const Node& node, Diagnostics& d) {
     ModelPlacement m;
     m.pos = node.pos();
@@ -280,11 +302,17 @@ ModelPlacement readModelPlacement(const Node& node, Diagnostics& d) {
         if (!n->isMap()) d.error(n->pos(), "materials must map the model's material names to a material file or parameter values");
         for (std::size_t i = 0; n->isMap() && i < n->size(); ++i) m.materials.push_back(readMaterialOverride(n->keys()[i], n->items()[i], d));
     }
-    if (const Node* n = r.optional("animation"))
-        if (auto s = readString(*n, d)) {
-            m.animation = *s;
-            m.animationPos = n->pos();
+    if (const Node* n = r.optional("animation")) {
+        if (n->isSequence()) {
+            for (std::size_t i = 0; i < n->size(); ++i) m.animations.push_back(readAnimationChoice(n->items()[i], d));
+            if (m.animations.empty()) d.error(n->pos(), "animation is an empty list (name one or more, or none for the rest pose)");
+        } else {
+            m.animations.push_back(readAnimationChoice(*n, d));
         }
+        float total = 0.0f;
+        for (const AnimationChoice& a : m.animations) total += a.weight;
+        if (m.animations.size() > 1 && total <= 0.0f) d.error(n->pos(), "the animations' weights add up to 0 (give one a weight above 0)");
+    }
     if (const Node* n = r.optional("lights"))
         if (auto b = readBool(*n, d)) m.lights = *b;
     r.finish();
@@ -473,7 +501,7 @@ ModelPlacement effectModelPlacement(const std::string& file, const SourcePos& po
     ModelPlacement m;
     m.file = file;
     m.pos = pos;
-    m.animation = "none";
+    m.animations = {AnimationChoice{"none", pos}};
     m.lights = false;
     return m;
 }

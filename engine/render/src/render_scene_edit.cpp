@@ -171,7 +171,7 @@ Diagnostics RenderScene::setMaterial(std::size_t object, effect::Material* mater
     for (RenderObject& r : mObjects)
         if (r.object == static_cast<int>(object) && r.debugView < 0) {
             r.material = material;
-            r.animated = material->effect().desc().animated || (r.instance >= 0 && mModels[static_cast<std::size_t>(r.instance)].animation >= 0);
+            r.animated = material->effect().desc().animated || (r.instance >= 0 && !mModels[static_cast<std::size_t>(r.instance)].playing.empty());
         }
     d.append(rebuildWorld(false));
     return d;

@@ -45,15 +45,29 @@ glm::vec3 nodeForward(const glm::mat4& world, const glm::vec3& fallback) {
     return hasDirection(world) ? glm::normalize(glm::vec3(world * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f))) : fallback;
 }
 
-// The animation a placement asks for: by name or index, "none" for the rest pose, the first one when not named.
-int chooseAnimation(const describe::ModelPlacement& placement, const asset::ModelData& model, Diagnostics& d) {
-    if (placement.animation.empty()) return model.animations.empty() ? -1 : 0;
-    if (placement.animation == "none") return -1;
-    for (std::size_t a = 0; a < model.animations.size(); ++a)
-        if (model.animations[a].name == placement.animation || std::to_string(a) == placement.animation) return static_cast<int>(a);
-    d.error(placement.animationPos,
-            "model '" + placement.file + "' has no animation '" + placement.animation + "' (it has " + std::to_string(model.animations.size()) + ")");
-    return -1;
+// What a placement plays: each choice by name or index ("none": nothing), the file's first animation when it names none.
+std::vector<ModelInstance::Playing> chooseAnimations(const describe::ModelPlacement& placement, const asset::ModelData& model, Diagnostics& d) {
+    std::vector<ModelInstance::Playing> out;
+    if (placement.animations.empty()) {
+        if (!model.animations.empty()) out.push_back({});
+        return out;
+    }
+    for (const describe::AnimationChoice& choice : placement.animations) {
+        if (choice.name == "none") continue;
+        int found = -1;
+        for (std::size_t a = 0; a < model.animations.size() && found < 0; ++a)
+            if (model.animations[a].name == choice.name || std::to_string(a) == choice.name) found = static_cast<int>(a);
+        if (found < 0) {
+            std::vector<std::string> names;
+            for (const asset::ModelAnimation& a : model.animations) names.push_back(a.name);
+            std::string message = "model '" + placement.file + "' has no animation '" + choice.name + "' (it has " + std::to_string(model.animations.size()) + ")";
+            if (auto near = nearest(choice.name, names)) message += " (did you mean '" + *near + "'?)";
+            d.error(choice.pos, message);
+            continue;
+        }
+        out.push_back({found, choice.speed, choice.offset, choice.weight, choice.loop});
+    }
+    return out;
 }
 }  // namespace
 
@@ -73,7 +87,7 @@ void RenderScene::loadModel(std::size_t objectIndex, Diagnostics& d) {
     instance.object = objectIndex;
     instance.data = std::make_shared<const asset::ModelData>(imported.take());
     instance.pose = instance.data->nodes;
-    instance.animation = chooseAnimation(placement, *instance.data, d);
+    instance.playing = chooseAnimations(placement, *instance.data, d);
     mFiles.insert(mFiles.end(), instance.data->files.begin(), instance.data->files.end());
     if (o.material.empty()) placeModelNodes(o, instance, static_cast<int>(mModels.size()), d);
     else placeWithEffectMaterial(o, *instance.data, d);
@@ -149,7 +163,7 @@ void RenderScene::placeModelNodes(const describe::Object& o, const ModelInstance
             r.queue = blend ? describe::Queue::Transparent : o.queue;
             r.neverCasts = blend;
             r.castShadows = o.castShadows && !r.neverCasts;
-            r.animated = instance.animation >= 0 || material->effect().desc().animated;
+            r.animated = !instance.playing.empty() || material->effect().desc().animated;
             r.slot = static_cast<int>(mObjects.size());
             r.instance = instanceIndex;
             r.object = static_cast<int>(instance.object);
@@ -223,13 +237,35 @@ void RenderScene::addModelLights(const describe::Object& o, ModelInstance& insta
 }
 
 
+// The instance's pose at scene time `time`: each animation it plays sampled from the rest pose, blended by weight.
+void RenderScene::animate(ModelInstance& instance, float time) {
+    const asset::ModelData& model = *instance.data;
+    if (instance.playing.empty()) return;
+    auto sampled = [&](const ModelInstance::Playing& p, std::vector<asset::ModelNode>& pose) {
+        const asset::ModelAnimation& a = model.animations[static_cast<std::size_t>(p.animation)];
+        asset::sampleAnimationAt(a, asset::animationTime(a, time, p.speed, p.offset, p.loop), pose);
+    };
+    instance.pose = model.nodes;
+    if (instance.playing.size() == 1) {
+        sampled(instance.playing.front(), instance.pose);
+        return;
+    }
+    std::vector<std::vector<asset::ModelNode>> poses(instance.playing.size(), model.nodes);
+    std::vector<std::pair<const std::vector<asset::ModelNode>*, float>> weighted;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        sampled(instance.playing[i], poses[i]);
+        weighted.emplace_back(&poses[i], instance.playing[i].weight);
+    }
+    asset::blendPoses(weighted, instance.pose);
+}
+
 void RenderScene::poseModels(float time) {
     // World transforms once per instance (parents before children), so a deep tree costs its nodes, not nodes x depth.
     std::vector<std::vector<glm::mat4>> worlds(mModels.size());
     for (std::size_t i = 0; i < mModels.size(); ++i) {
         ModelInstance& instance = mModels[i];
         const asset::ModelData& model = *instance.data;
-        if (instance.animation >= 0) asset::sampleAnimation(model.animations[static_cast<std::size_t>(instance.animation)], time, instance.pose);
+        animate(instance, time);
         // The object's transform is read every frame: moving it (an inspector, an editor) moves the whole tree.
         const glm::mat4 placement = mScene.objects[instance.object].transform.matrix();
         worlds[i] = asset::worldTransforms(instance.pose);

@@ -30,8 +30,9 @@ int node(const ModelData& m, const std::string& name) {
 TEST(GltfAnimation, EveryInterpolationModeAndPathFollowsTheSpec) {
     const ModelData m = load("data/models/interpolation.gltf");
     const test::GltfSpec spec("data/models/interpolation.gltf");
-    ASSERT_EQ(m.animations.size(), 1u);
+    ASSERT_EQ(m.animations.size(), 2u);
     const ModelAnimation& animation = m.animations[0];
+    EXPECT_EQ(animation.name, "interpolation");
     EXPECT_FLOAT_EQ(animation.duration, 3.0f);
     ASSERT_EQ(animation.channels.size(), 9u);
     std::map<AnimationChannel::Interpolation, int> modes;
@@ -271,6 +272,40 @@ TEST(GltfMorph, KhronosSamplesMorphAsTheSpecSays) {
         EXPECT_LT(worstNormal, 0.1);
         EXPECT_GT(moved, 0.2 * glm::length(high - low)) << "the animation moves it";
     }
+}
+
+}  // namespace
+}  // namespace tessera::asset
+
+namespace tessera::asset {
+namespace {
+
+// Control: speed, offset, loop or clamp; and two animations blended by weight.
+TEST(GltfAnimation, TimeMappingAndBlending) {
+    const ModelData m = load("data/models/interpolation.gltf");
+    const ModelAnimation& a = m.animations[0];
+    EXPECT_FLOAT_EQ(animationTime(a, 1.0f, 2.0f, 0.5f, true), 2.5f);
+    EXPECT_FLOAT_EQ(animationTime(a, 2.0f, 2.0f, 0.5f, true), 1.5f) << "4.5 s loops to 1.5 s";
+    EXPECT_FLOAT_EQ(animationTime(a, 2.0f, 2.0f, 0.5f, false), 3.0f) << "clamped at the last key";
+    EXPECT_FLOAT_EQ(animationTime(a, 1.0f, -1.0f, 0.0f, true), 2.0f) << "backwards from the end";
+    EXPECT_FLOAT_EQ(animationTime(a, 1.0f, -1.0f, 0.0f, false), 0.0f);
+    const int cube = node(m, "LINEAR translation");
+    std::vector<ModelNode> first = m.nodes, second = m.nodes, blended = m.nodes;
+    sampleAnimationAt(m.animations[0], 1.0f, first);
+    sampleAnimationAt(m.animations[1], 1.0f, second);
+    blendPoses({{&first, 3.0f}, {&second, 1.0f}}, blended);
+    const glm::vec3 want = 0.75f * first[static_cast<std::size_t>(cube)].translation + 0.25f * second[static_cast<std::size_t>(cube)].translation;
+    EXPECT_LT(glm::length(blended[static_cast<std::size_t>(cube)].translation - want), 1e-6f);
+    EXPECT_NEAR(second[static_cast<std::size_t>(cube)].translation.y, 2.0f / 3.0f, 1e-6f);
+    // A rotation only one animation moves is blended with the other's rest rotation, on the shorter arc.
+    const int turning = node(m, "LINEAR rotation");
+    const glm::quat q = first[static_cast<std::size_t>(turning)].rotation;
+    const glm::quat b = blended[static_cast<std::size_t>(turning)].rotation;
+    EXPECT_NEAR(glm::length(glm::vec4(b.x, b.y, b.z, b.w)), 1.0f, 1e-6f);
+    const float angle = 2.0f * std::acos(std::min(1.0f, std::abs(glm::dot(q, glm::quat(1, 0, 0, 0)))));
+    const float blendedAngle = 2.0f * std::acos(std::min(1.0f, std::abs(glm::dot(b, glm::quat(1, 0, 0, 0)))));
+    EXPECT_GT(blendedAngle, 0.5f * angle);
+    EXPECT_LT(blendedAngle, angle);
 }
 
 }  // namespace

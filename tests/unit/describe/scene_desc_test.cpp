@@ -134,10 +134,11 @@ TEST(SceneDesc, ModelObjectsPlaceAWholeFileWithRetunes) {
     ASSERT_EQ(scene->objects.size(), 2u);
     ASSERT_TRUE(scene->objects[0].model.has_value());
     EXPECT_EQ(scene->objects[0].model->file, "x.glb");
-    EXPECT_TRUE(scene->objects[0].model->animation.empty());
+    EXPECT_TRUE(scene->objects[0].model->animations.empty());
     const ModelPlacement& b = *scene->objects[1].model;
     EXPECT_EQ(b.file, "y.gltf");
-    EXPECT_EQ(b.animation, "none");
+    ASSERT_EQ(b.animations.size(), 1u);
+    EXPECT_EQ(b.animations[0].name, "none");
     EXPECT_FALSE(b.lights);
     ASSERT_EQ(b.materials.size(), 2u);
     EXPECT_EQ(b.materials[0].name, "Tire");
@@ -430,17 +431,65 @@ TEST(SceneDesc, BothSpellingsOfAModelArePlacements) {
     ASSERT_TRUE(a.model && b.model);
     EXPECT_FALSE(c.model);
     EXPECT_EQ(a.model->file, "m.glb");
-    EXPECT_EQ(a.model->animation, "walk");
+    ASSERT_EQ(a.model->animations.size(), 1u);
+    EXPECT_EQ(a.model->animations[0].name, "walk");
     EXPECT_TRUE(a.model->lights);
     EXPECT_FALSE(a.hasMaterial());
     EXPECT_EQ(b.model->file, "m.obj");
     EXPECT_EQ(b.model->pos.str(), "s.scene.yaml:5:21") << "errors of the model point at its mesh";
-    EXPECT_EQ(b.model->animation, "none");
+    ASSERT_EQ(b.model->animations.size(), 1u);
+    EXPECT_EQ(b.model->animations[0].name, "none");
     EXPECT_FALSE(b.model->lights);
     EXPECT_TRUE(b.hasMaterial());
     EXPECT_EQ(b.material, "stone.material.yaml");
     EXPECT_EQ(b.mesh.kind, MeshKind::Model) << "the spelling is kept for saving";
     EXPECT_TRUE(c.hasMaterial());
+}
+
+}  // namespace
+}  // namespace tessera::describe
+
+namespace tessera::describe {
+namespace {
+
+// `animation:` takes a name, one animation with its controls, or a list blended by weight; bad controls are errors
+// with positions.
+TEST(SceneDesc, AnimationChoicesWithSpeedOffsetWrapAndWeight) {
+    auto scene = parseScene(document("s.scene.yaml", kHeader + "objects:\n"
+                                                               "  - {name: a, model: {file: m.glb, animation: {name: walk, speed: 1.5, offset: 0.25, wrap: clamp}}}\n"
+                                                               "  - name: b\n"
+                                                               "    model:\n"
+                                                               "      file: m.glb\n"
+                                                               "      animation:\n"
+                                                               "        - {name: walk, weight: 0.75}\n"
+                                                               "        - wave\n"));
+    ASSERT_TRUE(scene) << scene.diagnostics().str();
+    const ModelPlacement& a = *scene->objects[0].model;
+    ASSERT_EQ(a.animations.size(), 1u);
+    EXPECT_EQ(a.animations[0].name, "walk");
+    EXPECT_FLOAT_EQ(a.animations[0].speed, 1.5f);
+    EXPECT_FLOAT_EQ(a.animations[0].offset, 0.25f);
+    EXPECT_FALSE(a.animations[0].loop);
+    const ModelPlacement& b = *scene->objects[1].model;
+    ASSERT_EQ(b.animations.size(), 2u);
+    EXPECT_FLOAT_EQ(b.animations[0].weight, 0.75f);
+    EXPECT_TRUE(b.animations[0].loop);
+    EXPECT_EQ(b.animations[1].name, "wave");
+    EXPECT_FLOAT_EQ(b.animations[1].weight, 1.0f);
+    EXPECT_EQ(b.animations[1].pos.line, 10);
+
+    for (const auto& [text, message] : std::vector<std::pair<std::string, std::string>>{
+             {"{name: walk, wrap: bounce}", "wrap is 'bounce' (expected loop or clamp)"},
+             {"{name: walk, speed: 1000}", "speed"},
+             {"{name: walk, weight: -1}", "weight"},
+             {"{speed: 2}", "name"},
+             {"[]", "animation is an empty list"},
+             {"[{name: a, weight: 0}, {name: b, weight: 0}]", "weights add up to 0"}}) {
+        auto bad = parseScene(document("s.scene.yaml", kHeader + "objects:\n  - {name: a, model: {file: m.glb, animation: " + text + "}}\n"));
+        EXPECT_FALSE(bad) << text;
+        EXPECT_NE(bad.diagnostics().str().find(message), std::string::npos) << text << ": " << bad.diagnostics().str();
+        EXPECT_NE(bad.diagnostics().str().find("s.scene.yaml:"), std::string::npos) << "with a position";
+    }
 }
 
 }  // namespace

@@ -224,7 +224,8 @@ TEST(SceneSave, AModelSpeltAsAMeshKeepsItsSpellingAndItsMaterial) {
     EXPECT_EQ(added.material, saved.objects[pastry].material);
     ASSERT_TRUE(added.model);
     EXPECT_EQ(added.model->file, saved.objects[pastry].model->file);
-    EXPECT_EQ(added.model->animation, "none");
+    ASSERT_EQ(added.model->animations.size(), 1u);
+    EXPECT_EQ(added.model->animations[0].name, "none");
 }
 
 TEST(SceneSave, UndoingEveryEditSavesTheFileByteForByte) {

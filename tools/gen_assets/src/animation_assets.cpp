@@ -127,7 +127,14 @@ std::string writeInterpolationGltf() {
     gltf["scenes"] = Json::array({{{"nodes", roots}}});
     gltf["nodes"] = nodes;
     gltf["meshes"] = meshes;
-    gltf["animations"] = Json::array({{{"name", "interpolation"}, {"samplers", samplers}, {"channels", channels}}});
+    // A second animation for blending tests: the LINEAR translation cube lifted 2 m over 3 s.
+    const std::vector<float> lift = {0, 0, 0, 0, 2, 0};
+    const int liftTimes = buffer.times({0.0f, 3.0f});
+    const int liftValues = buffer.add(lift, "VEC3", 5126, 2);
+    gltf["animations"] = Json::array({{{"name", "interpolation"}, {"samplers", samplers}, {"channels", channels}},
+                                      {{"name", "lift"},
+                                       {"samplers", Json::array({{{"input", liftTimes}, {"output", liftValues}}})},
+                                       {"channels", Json::array({{{"sampler", 0}, {"target", {{"node", 7}, {"path", "translation"}}}}})}}});  // node 7: "LINEAR translation"
     buffer.finish(gltf);
     return gltf.dump(1) + "\n";
 }

@@ -107,7 +107,8 @@ void addModels(std::vector<GeneratedFile>& files) {
                      bytesOf(writeLanternGltf())});
     files.push_back({"models/interpolation.gltf", "Nine cubes, one per interpolation mode (STEP, LINEAR, CUBICSPLINE: rows) and animated path "
                                                   "(translation, rotation, scale: columns), keys at 0, 0.5, 1.5 and 3 s, as Khronos's "
-                                                  "InterpolationTest; the tests evaluate the spec's formulas against it.",
+                                                  "InterpolationTest; the tests evaluate the spec's formulas against it. A second animation, `lift`, raises the "
+                                                  "LINEAR translation cube 2 m in 3 s (blending tests).",
                      bytesOf(writeInterpolationGltf())});
     files.push_back({"models/skinned_column.gltf", "A 2 m column (396 vertices) skinned to a chain of nine joints with eight influences per vertex "
                                                    "(JOINTS_0 and JOINTS_1 as unsigned shorts); the skeleton is beside the mesh's node, which "

@@ -172,6 +172,13 @@ struct ModelData {
 
 // Node locals (and morph weights) with `animation` sampled at `seconds` (looping over its duration), in place.
 void sampleAnimation(const ModelAnimation& animation, float seconds, std::vector<ModelNode>& nodes);
+// The same at `seconds` of the animation itself (before its first key and after its last the ends hold).
+void sampleAnimationAt(const ModelAnimation& animation, float seconds, std::vector<ModelNode>& nodes);
+// The animation's own time at scene time `sceneSeconds`: offset + speed * t, wrapped into [0, duration) or clamped to it.
+[[nodiscard]] float animationTime(const ModelAnimation& animation, float sceneSeconds, float speed, float offset, bool loop);
+// Poses blended by weight, node by node: translation, scale and morph weights averaged, rotations averaged on the
+// same hemisphere and normalised. Weights are normalised (all 0: the first pose). Every pose has `out`'s nodes.
+void blendPoses(const std::vector<std::pair<const std::vector<ModelNode>*, float>>& poses, std::vector<ModelNode>& out);
 // Joint matrices of `skin` for node world transforms `world` (model space): world[joint] * inverseBind, appended.
 void skinMatrices(const ModelSkin& skin, const std::vector<glm::mat4>& world, std::vector<glm::mat4>& out);
 // World transforms of `nodes` (parents before children).

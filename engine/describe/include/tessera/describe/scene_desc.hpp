@@ -141,12 +141,22 @@ struct MaterialOverride {
 // the PBR effect, lights) placed by the object's transform. The one way a scene places a model: the seed's spelling
 // `mesh: {type: model, file: x.obj}, material: M` is read as a placement too (effectModelPlacement), whose parts are
 // drawn with the object's material M instead (see Object::material).
+// One animation a placement plays: `animation: walk`, `animation: {name: walk, speed: 1.5, offset: 0.2, wrap: clamp}`,
+// or a list of them blended by weight.
+struct AnimationChoice {
+    std::string name;     // its name or index in the file; "none" holds the rest pose
+    SourcePos pos;
+    float speed = 1.0f;   // animation seconds per scene second (negative plays backwards)
+    float offset = 0.0f;  // animation seconds at scene time 0
+    bool loop = true;     // false: clamp, held at its first and last keys
+    float weight = 1.0f;  // its share where several play (shares are normalised per node)
+};
+
 struct ModelPlacement {
     std::string file;
     SourcePos pos;
     std::vector<MaterialOverride> materials;
-    std::string animation;          // its name or index; "none" holds the rest pose; empty: the first, if any
-    SourcePos animationPos;
+    std::vector<AnimationChoice> animations;  // empty: the file's first animation, if any
     bool lights = true;             // the model's KHR_lights_punctual lights join the scene's
 };
 

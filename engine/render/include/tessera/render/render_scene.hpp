@@ -36,7 +36,13 @@ struct ModelInstance {
     std::size_t object = 0;                      // index into the scene's objects
     std::shared_ptr<const asset::ModelData> data;
     std::vector<asset::ModelNode> pose;          // node locals now
-    int animation = -1;                          // into data->animations; -1 holds the rest pose
+    // What it plays (the placement's choices resolved): none holds the rest pose.
+    struct Playing {
+        int animation = 0;                       // into data->animations
+        float speed = 1.0f, offset = 0.0f, weight = 1.0f;
+        bool loop = true;
+    };
+    std::vector<Playing> playing;
     std::vector<std::pair<std::size_t, int>> lights;  // (index into the scene's lights, model light)
 };
 
@@ -141,6 +147,7 @@ private:
     // The render objects of scene object `object` (not a model's: those follow their pose) at its transform.
     void transformChanged(std::size_t object);
     void poseModels(float time);
+    static void animate(ModelInstance& instance, float time);
     // A skinned or morphed object's joint matrices, active morph targets, transform and bounds (render_scene_deform.cpp).
     // Exact bounds cost vertices x influences: a frame spends at most kExactBoundsBudget on them, the rest get
     // conservative ones.
