@@ -46,11 +46,12 @@ int App::run() {
         handleKeys();
         hotReload();
         updateCamera(now - last);
+        mView.playback.advance(now - last);
         last = now;
         const int width = mWindow.framebufferWidth();
         const int height = mWindow.framebufferHeight();
         if (width <= 0 || height <= 0) continue;  // minimised: nothing to draw into
-        gl::StateTracker& state = drawFrame(width, height, now - start);
+        gl::StateTracker& state = drawFrame(width, height, mView.playback.time);
         if (!mOptions.screenshot.empty() && ++frames >= mOptions.frames) return writeScreenshot(state, width, height, mOptions.screenshot) ? 0 : 1;
         if (mScreenshotWanted) takeScreenshot(state, width, height);
         mWindow.swapBuffers();

@@ -92,6 +92,7 @@ void Panels::draw(render::HotReloader& reloader, CameraController* camera, const
         sceneWindow(reloader, *renderer, *library, *camera, stats, view, height);
         outlinerWindow(*renderer, height);
         materialWindow(reloader, *renderer, *library, width, height);
+        timelineWindow(*renderer, view.playback, width, height);
     }
     if (!reloader.problems().empty() || !renderer) reloadWindow(reloader, width, height);
 }
@@ -363,6 +364,30 @@ void Panels::materialActions(const std::string& key, effect::Library& library) {
     ui::sameLineIfFits("no unsaved edits");
     ImGui::TextDisabled(edits ? "%zu unsaved" : "no unsaved edits", edits);
     if (!mMessage.empty()) ImGui::TextColored(mMessageIsError ? ImVec4(1, 0.45f, 0.4f, 1) : ImVec4(0.55f, 0.9f, 0.55f, 1), "%s", mMessage.c_str());
+}
+
+void Panels::timelineWindow(render::Renderer& renderer, ui::Playback& playback, int width, int height) {
+    std::vector<ui::TimelineModel> models;
+    bool animated = false;
+    for (const render::ModelInstance& m : renderer.scene().models()) {
+        ui::TimelineModel shown;
+        shown.name = renderer.scene().desc().objects[m.object].name;
+        for (const asset::ModelAnimation& a : m.data->animations) shown.animations.push_back(a.name);
+        if (!m.playing.empty()) {
+            shown.playing = m.playing.front().animation;
+            shown.duration = m.data->animations[static_cast<std::size_t>(shown.playing)].duration;
+        }
+        animated = animated || !shown.animations.empty();
+        models.push_back(std::move(shown));
+    }
+    if (!animated) return;
+    // Along the bottom, between the side columns.
+    const float w = static_cast<float>(width) - 2.0f * (mSideWidth + 2.0f * kMargin);
+    ImGui::SetNextWindowPos(ImVec2(mSideWidth + 2.0f * kMargin, static_cast<float>(height) - 7.0f * ImGui::GetFrameHeightWithSpacing()), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(std::max(320.0f, w), 6.0f * ImGui::GetFrameHeightWithSpacing()), ImGuiCond_FirstUseEver);
+    if (ImGui::Begin("Timeline"))
+        if (const auto chosen = mTimeline.draw(playback, models)) renderer.scene().setAnimation(chosen->first, chosen->second);
+    ImGui::End();
 }
 
 void Panels::reloadWindow(const render::HotReloader& reloader, int width, int height) {

@@ -11,10 +11,12 @@
 #include "tessera/ui/frame_stats.hpp"
 #include "tessera/ui/material_edits.hpp"
 #include "tessera/ui/scene_editor.hpp"
+#include "tessera/ui/timeline.hpp"
 
 namespace tessera::game {
 
 struct ViewSettings {
+    ui::Playback playback;  // the scene clock (the timeline panel)
     bool wireframe = false;
     bool vsync = true;
     bool timing = true;  // GPU timer queries per pass (TimingMode::Queries)
@@ -48,11 +50,14 @@ private:
     void materialActions(const std::string& key, effect::Library& library);
     // "Save as" a variant (extends the original) or a copy, into a new file the selected object then uses.
     void saveAsActions(const std::string& key, render::Renderer& renderer, effect::Library& library);
+    // Play, pause, scrub, speed and which animation each model plays (shown when a model has animations).
+    void timelineWindow(render::Renderer& renderer, ui::Playback& playback, int width, int height);
     void reloadWindow(const render::HotReloader& reloader, int width, int height);
 
     ui::MaterialEdits& mEdits;
     ui::SceneEditor& mSceneEditor;
-    std::string mSelected;  // library key of the material shown on the right
+    std::string mSelected;
+    ui::Timeline mTimeline;  // library key of the material shown on the right
     int mFollowed = -1;
     float mSideWidth = 370.0f;  // this frame's side panel width     // the outliner's selected object the material panel last followed
     std::pair<std::string, std::string> mTextureSlot;

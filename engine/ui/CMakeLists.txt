@@ -11,6 +11,7 @@ add_library(tessera_ui STATIC
   src/scene_editor_view.cpp
   src/toasts.cpp
   src/quit_prompt.cpp
+  src/timeline.cpp
   src/gizmo.cpp)
 target_include_directories(tessera_ui PUBLIC include)
 target_link_libraries(tessera_ui PUBLIC tessera_core tessera_effect tessera_geometry tessera_render tessera_editor tessera_editor_scene PkgConfig::IMGUI

@@ -232,6 +232,27 @@ TEST_F(Skinning, SceneAnimationControls) {
     const glm::dvec3 slotAt = glm::dvec3(spec.local(slot, -1, 0)[3]);
     const glm::dvec3 want = slotAt + 0.75 * (expected(0, 1.0) - slotAt) + 0.25 * (expected(1, 1.0) - slotAt);
     EXPECT_LT(glm::length(blended - want), 1e-5) << "blended at (" << blended.x << ", " << blended.y << ", " << blended.z << ")";
+    // The edit API (the timeline panel): another animation, then the rest pose.
+    {
+        auto lib = freshLibrary();
+        auto renderer = render::Renderer::create(*lib, state(), modelScene("control_edit", "data/models/interpolation.gltf", "", kColumnView), logger());
+        ASSERT_TRUE(renderer) << renderer.diagnostics().str();
+        render::Renderer& r = **renderer;
+        auto cubeNow = [&] {
+            for (const render::RenderObject& o : r.scene().objects())
+                if (o.name == "asset/LINEAR translation") return glm::dvec3(o.model[3]);
+            return glm::dvec3(0.0);
+        };
+        r.scene().setAnimation(0, 1);
+        r.render({32, 24, 1.5f});
+        EXPECT_LT(glm::length(cubeNow() - expected(1, 1.5)), 1e-5) << "lift plays";
+        ASSERT_EQ(r.scene().desc().objects[0].model->animations.size(), 1u);
+        EXPECT_EQ(r.scene().desc().objects[0].model->animations[0].name, "lift");
+        r.scene().setAnimation(0, -1);
+        r.render({32, 24, 1.5f});
+        EXPECT_LT(glm::length(cubeNow() - glm::dvec3((spec.local(slot, -1, 0) * spec.local(cube, -1, 0))[3])), 1e-5) << "the rest pose";
+        EXPECT_FALSE(r.scene().objects()[0].animated);
+    }
     // A name the file does not have is an error naming the nearest.
     const std::string wrong = modelScene("control_wrong", "data/models/interpolation.gltf\n      animation: lfit", "", kColumnView);
     auto lib = freshLibrary();

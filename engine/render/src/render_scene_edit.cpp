@@ -155,6 +155,19 @@ void RenderScene::setCastShadows(std::size_t object, bool casts) {
         if (r.object == static_cast<int>(object) && r.debugView < 0) r.castShadows = casts && !r.neverCasts;
 }
 
+void RenderScene::setAnimation(std::size_t model, int animation) {
+    if (model >= mModels.size()) return;
+    ModelInstance& instance = mModels[model];
+    const bool valid = animation >= 0 && static_cast<std::size_t>(animation) < instance.data->animations.size();
+    instance.playing.clear();
+    if (valid) instance.playing.push_back({animation});
+    instance.pose = instance.data->nodes;  // the rest pose until the next frame poses it
+    if (describe::Object& o = mScene.objects[instance.object]; o.model)
+        o.model->animations = {describe::AnimationChoice{valid ? instance.data->animations[static_cast<std::size_t>(animation)].name : "none", o.model->pos}};
+    for (RenderObject& r : mObjects)
+        if (r.instance == static_cast<int>(model)) r.animated = valid || r.material->effect().desc().animated;
+}
+
 Diagnostics RenderScene::setMaterial(std::size_t object, effect::Material* material) {
     Diagnostics d;
     if (object >= mScene.objects.size() || !material) return d;

@@ -81,6 +81,9 @@ public:
     void setTransform(std::size_t object, const describe::Transform& transform);
     void setObjectName(std::size_t object, const std::string& name);
     void setCastShadows(std::size_t object, bool casts);
+    // What model instance `model` (models()) plays: animation `animation` of its file, looping at speed 1 (-1: its
+    // rest pose). The scene description follows (the object's model animation).
+    void setAnimation(std::size_t model, int animation);
     // Every render object of scene object `object` (its model's parts too, not its debug views) drawn with `material`;
     // an error and nothing changed when the material's tessellation does not fit a mesh.
     [[nodiscard]] Diagnostics setMaterial(std::size_t object, effect::Material* material);
