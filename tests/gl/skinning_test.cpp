@@ -2,6 +2,7 @@
 // double precision from the document): each pixel's world position where the renderer put the surface, the
 // silhouette against a CPU ray cast of the posed triangles, and the culling bounds against every posed vertex.
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -48,14 +49,17 @@ std::string modelScene(const std::string& name, const std::string& model, const 
 
 const View kColumnView{{2.6, 1.6, 3.4}, {0.0, 1.0, 0.5}, 38.0, 0.1, 200.0};
 
-// The nearest hit of the pixel's ray with the posed triangles (Moller-Trumbore), or false.
-bool castRay(const glm::dvec3& origin, const glm::dvec3& dir, const std::vector<glm::dvec3>& p, const std::vector<int>& indices, glm::dvec3& hit) {
+// The nearest hit of the pixel's ray with the posed triangles (Moller-Trumbore), or false. `backsOnly`: only triangles
+// the ray meets from behind (a shadow ray from a receiver meets the casters' faces that face the light, the ones a
+// shadow map with back faces culled holds).
+bool castRay(const glm::dvec3& origin, const glm::dvec3& dir, const std::vector<glm::dvec3>& p, const std::vector<int>& indices, glm::dvec3& hit,
+             bool backsOnly = false) {
     double best = 1e30;
     for (std::size_t i = 0; i + 2 < indices.size(); i += 3) {
         const glm::dvec3 a = p[static_cast<std::size_t>(indices[i])], b = p[static_cast<std::size_t>(indices[i + 1])], c = p[static_cast<std::size_t>(indices[i + 2])];
         const glm::dvec3 e1 = b - a, e2 = c - a, q = glm::cross(dir, e2);
         const double det = glm::dot(e1, q);
-        if (std::abs(det) < 1e-14) continue;
+        if (std::abs(det) < 1e-14 || (backsOnly && det > 0.0)) continue;
         const glm::dvec3 s = origin - a;
         const double u = glm::dot(s, q) / det;
         const glm::dvec3 r = glm::cross(s, e1);
@@ -259,6 +263,106 @@ TEST_F(Skinning, SceneAnimationControls) {
     auto renderer = render::Renderer::create(*lib, state(), wrong, logger());
     ASSERT_FALSE(renderer);
     EXPECT_NE(renderer.diagnostics().str().find("has no animation 'lfit' (it has 2) (did you mean 'lift'?)"), std::string::npos) << renderer.diagnostics().str();
+}
+
+}  // namespace
+}  // namespace tessera::testing
+
+namespace tessera::testing {
+namespace {
+
+// A skinned and morphed caster's shadow on a floor, against a ray cast of the spec's pose (the column is an open
+// tube: like the shadow map, the ray cast counts the faces that face the light, as the material culls back faces): every floor pixel whose
+// 5 x 5 neighbourhood is all lit or all shadowed in the ray cast must be lit or dark in the render (lit: within 10 %
+// of the floor's lit radiance; dark: below a tenth of it). The same ray cast of the rest pose must disagree.
+TEST_F(Skinning, PosedCasterShadowMatchesARayCastOfThePose) {
+    const test::GltfSpec spec("data/models/skinned_column.gltf");
+    const int column = spec.nodeNamed("column");
+    const std::vector<int> indices = spec.indices(column);
+    const View view{{0.8, 3.2, 3.0}, {-1.2, 0.0, -0.2}, 55.0, 0.1, 200.0};
+    const glm::dvec3 toLight = glm::normalize(glm::dvec3(0.9, 0.5, 0.35));
+    const fs::path folder = fs::path(::testing::TempDir()) / "tessera_skinning";
+    fs::create_directories(folder);
+    const fs::path path = folder / "shadow.scene.yaml";
+    {
+        std::ofstream out(path);
+        out << "schema: scene/1\npipeline: tests/data/pipelines/hdr.pipeline.yaml\n"
+            << "camera: {position: [" << view.eye.x << ", " << view.eye.y << ", " << view.eye.z << "], target: [" << view.target.x << ", " << view.target.y << ", "
+            << view.target.z << "], fov: " << view.fov << "}\nambient: [0, 0, 0]\nenvironment: {color: [0, 0, 0]}\n"
+            << "lights:\n  - {name: sun, type: directional, direction: [" << -toLight.x << ", " << -toLight.y << ", " << -toLight.z
+            << "], power: 1.0, shadow: {size: 2048, pcf_radius: 1}}\n"
+            << "objects:\n  - {name: floor, mesh: {type: box, size: [8, 0.2, 8]}, material: tests/data/materials/matte.material.yaml, transform: {position: [0, -0.1, 0]}}\n"
+            << "  - name: column\n    model: data/models/skinned_column.gltf\n";
+    }
+    const double t = 1.3;
+    const std::vector<float> pixels = renderTargetFloat(path.string(), "hdr", kWidth, kHeight, {}, static_cast<float>(t));
+    ASSERT_EQ(pixels.size(), std::size_t(kWidth * kHeight * 4));
+    const PixelRays rays(view.eye, view.target, view.fov, kWidth, kHeight, view.nearPlane, view.farPlane);
+    // Ray cast: 0 not floor (the column, or nothing), 1 lit floor, 2 shadowed floor.
+    auto classify = [&](const std::vector<glm::dvec3>& posed) {
+        std::vector<int> out(kWidth * kHeight, 0);
+        for (int y = 0; y < kHeight; ++y)
+            for (int x = 0; x < kWidth; ++x) {
+                const glm::dvec3 dir = rays.direction(x, y);
+                glm::dvec3 floorHit;
+                if (!rays.hitPlane(x, y, {0, 1, 0}, 0.0, floorHit) || std::abs(floorHit.x) > 3.9 || std::abs(floorHit.z) > 3.9) continue;
+                glm::dvec3 casterHit;
+                if (castRay(rays.eye, dir, posed, indices, casterHit) && glm::length(casterHit - rays.eye) < glm::length(floorHit - rays.eye)) continue;
+                glm::dvec3 blocker;
+                out[static_cast<std::size_t>(y * kWidth + x)] = castRay(floorHit + toLight * 1e-6, toLight, posed, indices, blocker, true) ? 2 : 1;
+            }
+        return out;
+    };
+    const std::vector<int> posed = classify(spec.skinned(column, 0, t));
+    const std::vector<int> rest = classify(spec.skinned(column, -1, 0.0));
+    // The floor's lit radiance: the brightest floor pixels (a directional light on a flat floor is uniform).
+    std::vector<float> lit;
+    for (std::size_t i = 0; i < posed.size(); ++i)
+        if (posed[i] == 1) lit.push_back(0.2126f * pixels[i * 4] + 0.7152f * pixels[i * 4 + 1] + 0.0722f * pixels[i * 4 + 2]);
+    ASSERT_GT(lit.size(), 1000u);
+    std::nth_element(lit.begin(), lit.begin() + static_cast<std::ptrdiff_t>(lit.size() / 2), lit.end());
+    const float level = lit[lit.size() / 2];
+    ASSERT_GT(level, 0.05f);
+    auto wrongAgainst = [&](const std::vector<int>& truth, int& compared, int& shadowed) {
+        int wrong = 0;
+        compared = shadowed = 0;
+        for (int y = 2; y + 2 < kHeight; ++y)
+            for (int x = 2; x + 2 < kWidth; ++x) {
+                const int c = truth[static_cast<std::size_t>(y * kWidth + x)];
+                if (c == 0) continue;
+                bool uniform = true;
+                for (int dy = -2; dy <= 2; ++dy)
+                    for (int dx = -2; dx <= 2; ++dx) uniform = uniform && truth[static_cast<std::size_t>((y + dy) * kWidth + x + dx)] == c;
+                if (!uniform) continue;
+                const std::size_t i = static_cast<std::size_t>(y * kWidth + x);
+                const float v = 0.2126f * pixels[i * 4] + 0.7152f * pixels[i * 4 + 1] + 0.0722f * pixels[i * 4 + 2];
+                ++compared;
+                shadowed += c == 2;
+                const bool ok = c == 1 ? std::abs(v - level) <= 0.1f * level : v < 0.1f * level;
+                wrong += !ok;
+                if (!ok && &truth == &posed) std::printf("  wrong at (%d, %d): %s in the ray cast, %.4f (lit %.4f)\n", x, y, c == 1 ? "lit" : "shadowed", v, level);
+            }
+        return wrong;
+    };
+    int compared = 0, shadowed = 0;
+    const int wrong = wrongAgainst(posed, compared, shadowed);
+    int restCompared = 0, restShadowed = 0;
+    const int restWrong = wrongAgainst(rest, restCompared, restShadowed);
+    asset::ImageData picture = asset::ImageData::allocate(kWidth, kHeight, 3, asset::PixelType::U8);
+    for (int y = 0; y < kHeight; ++y)
+        for (int x = 0; x < kWidth; ++x) {
+            const std::size_t i = static_cast<std::size_t>(y * kWidth + x);
+            const float v = std::clamp(0.2126f * pixels[i * 4] + 0.7152f * pixels[i * 4 + 1] + 0.0722f * pixels[i * 4 + 2], 0.0f, 1.0f);
+            picture.setSample(x, y, 0, v);
+            picture.setSample(x, y, 1, posed[i] == 2 ? 1.0f : v);
+            picture.setSample(x, y, 2, v);
+        }
+    writeArtifact(picture, "skinning/posed_shadow");  // green where the ray cast puts the shadow
+    std::printf("posed caster: %d floor pixels compared (%d in its shadow), %d wrong; against the rest pose's shadow %d of %d wrong\n", compared, shadowed, wrong,
+                restWrong, restCompared);
+    EXPECT_GT(shadowed, 80) << "the shadow falls on the floor in view";
+    EXPECT_EQ(wrong, 0);
+    EXPECT_GT(restWrong, 100) << "the rest pose's shadow is elsewhere";
 }
 
 }  // namespace

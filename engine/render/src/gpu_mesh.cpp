@@ -18,7 +18,10 @@ GpuMesh GpuMesh::upload(const asset::MeshData& mesh, const std::string& label) {
     out.indexCount = static_cast<GLsizei>(mesh.indices.size());
     out.lods.push_back({0, out.indexCount, 0.0f});
     std::vector<std::uint32_t> indices = mesh.indices;
-    for (asset::MeshLod& lod : asset::buildLods(mesh)) {
+    // A deformed mesh keeps its full detail: a level's error bound holds for the rest shape, not for a pose (a bent
+    // column's simplified tip cast a shadow 7 px short).
+    const bool deformed = !mesh.skin.empty() || !mesh.morphTargets.empty();
+    for (asset::MeshLod& lod : deformed ? std::vector<asset::MeshLod>{} : asset::buildLods(mesh)) {
         out.lods.push_back({static_cast<GLuint>(indices.size()), static_cast<GLsizei>(lod.indices.size()), lod.error});
         indices.insert(indices.end(), lod.indices.begin(), lod.indices.end());
     }
