@@ -1,5 +1,7 @@
 // glTF preflight, part two: everything that refers to accessors and nodes (see gltf_checker.hpp).
 #include <cstdio>
+#include <optional>
+#include <vector>
 #include <string>
 
 #include "gltf_checker.hpp"
@@ -66,6 +68,21 @@ void checkAttributes(Checker& check, Document& doc, const Json& attributes, cons
         count = info.count;
     }
     if (!target && !attributes.contains("POSITION")) check.error(what + " has no POSITION attribute");
+    // Assimp 5.2 reads every JOINTS_n (WEIGHTS_n) set as the first set's component type and fails on a file that mixes
+    // them ("elemSize 8 > targetElemSize 4"): said here, with what to change.
+    for (const char* prefix : {"JOINTS_", "WEIGHTS_"}) {
+        const std::string first = std::string(prefix) + "0";
+        if (!attributes.contains(first) || !attributes[first].is_number_unsigned() || attributes[first].get<std::uint64_t>() >= doc.accessors.size()) continue;
+        const std::uint64_t type = doc.accessors[attributes[first].get<std::uint64_t>()].componentType;
+        for (int set = 1; set < 8; ++set) {
+            const std::string name = std::string(prefix) + std::to_string(set);
+            if (!attributes.contains(name) || !attributes[name].is_number_unsigned() || attributes[name].get<std::uint64_t>() >= doc.accessors.size()) continue;
+            const std::uint64_t other = doc.accessors[attributes[name].get<std::uint64_t>()].componentType;
+            if (other != type)
+                check.error(what + " attribute " + name + " has componentType " + std::to_string(other) + " and " + first + " has " + std::to_string(type) +
+                            " (the importer needs every set of one attribute in one component type)");
+        }
+    }
 }
 
 
@@ -212,14 +229,43 @@ void checkSkinsAndAnimations(Checker& check, Document& doc) {
     for (std::size_t a = 0; a < animations.size(); ++a) {
         const std::string what = "glTF animation " + std::to_string(a);
         const auto samplers = check.objects(*animations[a], "samplers", what + " ");
+        std::vector<std::optional<std::uint64_t>> inputs, outputs;
         for (const Json* sampler : samplers) {
-            (void)check.reference(*sampler, "input", doc.accessors.size(), what + " sampler", "accessor");
-            (void)check.reference(*sampler, "output", doc.accessors.size(), what + " sampler", "accessor");
+            inputs.push_back(check.reference(*sampler, "input", doc.accessors.size(), what + " sampler", "accessor"));
+            outputs.push_back(check.reference(*sampler, "output", doc.accessors.size(), what + " sampler", "accessor"));
+            if (inputs.back() && (doc.accessors[*inputs.back()].type != "SCALAR" || doc.accessors[*inputs.back()].componentType != 5126))
+                check.error(what + " sampler " + std::to_string(inputs.size() - 1) + " has an input that is not SCALAR of FLOAT (key times)");
         }
-        for (const Json* channel : check.objects(*animations[a], "channels", what + " ")) {
-            (void)check.reference(*channel, "sampler", samplers.size(), what + " channel", "sampler");
-            if (channel->contains("target") && (*channel)["target"].is_object())
-                (void)check.reference((*channel)["target"], "node", nodeCount, what + " channel target", "node");
+        const auto channels = check.objects(*animations[a], "channels", what + " ");
+        for (std::size_t c = 0; c < channels.size(); ++c) {
+            const Json* channel = channels[c];
+            const auto s = check.reference(*channel, "sampler", samplers.size(), what + " channel", "sampler");
+            if (!channel->contains("target") || !(*channel)["target"].is_object()) continue;
+            const Json& target = (*channel)["target"];
+            (void)check.reference(target, "node", nodeCount, what + " channel target", "node");
+            // Key counts as the path needs them (Assimp reads as many values as it expects: past the array otherwise).
+            if (!s || !inputs[*s] || !outputs[*s] || !target.contains("path") || !target["path"].is_string()) continue;
+            const std::string path = target["path"];
+            const Json& sampler = *samplers[*s];
+            const bool cubic = sampler.contains("interpolation") && sampler["interpolation"] == "CUBICSPLINE";
+            const AccessorInfo& in = doc.accessors[*inputs[*s]];
+            const AccessorInfo& out = doc.accessors[*outputs[*s]];
+            const std::uint64_t perKey = cubic ? 3 : 1;
+            const std::string channelWhat = what + " channel " + std::to_string(c) + " (" + path + ")";
+            if (path == "translation" || path == "rotation" || path == "scale") {
+                const char* type = path == "rotation" ? "VEC4" : "VEC3";
+                if (out.type != type)
+                    check.error(channelWhat + " has output values of type " + out.type + " (expected " + type + ")");
+                else if (out.count != in.count * perKey)
+                    check.error(channelWhat + " has " + std::to_string(in.count) + " key times and " + std::to_string(out.count) + " output values (" +
+                                (cubic ? "CUBICSPLINE needs 3 per key: in-tangent, value, out-tangent" : "one per key") + ")");
+            } else if (path == "weights") {
+                if (out.type != "SCALAR")
+                    check.error(channelWhat + " has output values of type " + out.type + " (expected SCALAR, one per morph target per key)");
+                else if (in.count == 0 || out.count % (in.count * perKey) != 0)
+                    check.error(channelWhat + " has " + std::to_string(out.count) + " output values for " + std::to_string(in.count) +
+                                " key times (a multiple of " + std::to_string(perKey) + " x the key count is needed)");
+            }
         }
     }
     const auto images = check.objects(doc.root, "images", "");

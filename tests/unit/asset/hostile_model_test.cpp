@@ -1,6 +1,7 @@
 // Hostile model files: each must give a failure naming the file and the reason, never a crash or a hang
 // (run these under TESSERA_SANITIZE too).
 #include <cstring>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -234,6 +235,80 @@ TEST(HostileModel, GltfZeroRotationAndALaterMinVersionAreErrors) {
     same["nodes"][0]["rotation"] = {0.0, 0.0, 0.7071068, 0.7071068};
     const Result<ModelData> ok = importModel(writeGltf("min_version_2.gltf", same));
     EXPECT_TRUE(ok) << ok.diagnostics().str();
+}
+
+// Issue #39 case 4: a CUBICSPLINE sampler whose output holds as many values as it has keys (it needs three per key)
+// made Assimp read past the array (a crash at 2M keys): a preflight error now, as are outputs of the wrong type.
+TEST(HostileModel, GltfSamplerOutputsThatDoNotFitTheirKeysAreErrors) {
+    const float fine[3] = {1.0f, 0.0f, 0.0f};
+    Json cubic = animatedTriangle(fine);
+    cubic["animations"][0]["samplers"][0]["interpolation"] = "CUBICSPLINE";
+    expectFailure(writeGltf("cubic_short.gltf", cubic),
+                  "glTF animation 0 channel 0 (translation) has 2 key times and 2 output values (CUBICSPLINE needs 3 per key: in-tangent, value, out-tangent)");
+    Json wrongType = animatedTriangle(fine, "rotation");
+    wrongType["animations"][0]["channels"][0]["target"]["path"] = "scale";
+    expectFailure(writeGltf("rotation_as_scale.gltf", wrongType), "glTF animation 0 channel 0 (scale) has output values of type VEC4 (expected VEC3)");
+    Json times = animatedTriangle(fine);
+    times["accessors"][2]["type"] = "VEC2";
+    times["accessors"][2]["count"] = 1;
+    expectFailure(writeGltf("times_vec2.gltf", times), "glTF animation 0 sampler 0 has an input that is not SCALAR of FLOAT (key times)");
+}
+
+// Assimp 5.2 fails on JOINTS_0 and JOINTS_1 of different component types with "elemSize 8 > targetElemSize 4": the
+// preflight says what is wrong. A skin without inverseBindMatrices (optional: identity) poses as the spec says.
+TEST(HostileModel, GltfSkinEdgeCases) {
+    std::ifstream in("data/models/skinned_column.gltf");
+    const Json column = Json::parse(in);
+    Json mixed = column;
+    const int joints1 = mixed["meshes"][0]["primitives"][0]["attributes"]["JOINTS_1"];
+    mixed["accessors"][static_cast<std::size_t>(joints1)]["componentType"] = 5121;
+    expectFailure(writeGltf("mixed_joints.gltf", mixed), "attribute JOINTS_1 has componentType 5121 and JOINTS_0 has 5123");
+    Json identity = column;
+    identity["skins"][0].erase("inverseBindMatrices");
+    const Result<ModelData> loaded = importModel(writeGltf("no_inverse_bind.gltf", identity));
+    ASSERT_TRUE(loaded) << loaded.diagnostics().str();
+    bool skinned = false;
+    for (const ModelSkin& skin : loaded->meshSkins)
+        for (const glm::mat4& m : skin.inverseBind) {
+            skinned = true;
+            EXPECT_EQ(m, glm::mat4(1.0f)) << "a missing inverse bind matrix is the identity";
+        }
+    EXPECT_TRUE(skinned);
+    // The same in a .glb (the repaired document is rebuilt around its binary chunk): a triangle skinned to one joint.
+    std::vector<std::uint8_t> bin = triangleBuffer();
+    const std::uint8_t joints[12] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+    const float weights[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+    bin.insert(bin.end(), joints, joints + 12);
+    bin.resize(bin.size() + 48);
+    std::memcpy(bin.data() + 56, weights, 48);
+    Json document = triangleGltf(bin);
+    document["buffers"][0].erase("uri");
+    document["buffers"][0]["byteLength"] = bin.size();
+    document["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 44}, {"byteLength", 12}});
+    document["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 56}, {"byteLength", 48}});
+    document["accessors"].push_back({{"bufferView", 2}, {"componentType", 5121}, {"count", 3}, {"type", "VEC4"}});
+    document["accessors"].push_back({{"bufferView", 3}, {"componentType", 5126}, {"count", 3}, {"type", "VEC4"}});
+    document["meshes"][0]["primitives"][0]["attributes"]["JOINTS_0"] = 2;
+    document["meshes"][0]["primitives"][0]["attributes"]["WEIGHTS_0"] = 3;
+    document["nodes"][0]["skin"] = 0;
+    document["nodes"].push_back({{"name", "joint"}, {"translation", {0.0, 1.0, 0.0}}});
+    document["scenes"][0]["nodes"].push_back(1);
+    document["skins"] = Json::array({{{"joints", {1}}}});
+    std::string json = document.dump();
+    while (json.size() % 4 != 0) json += ' ';
+    std::string glb = "glTF";
+    appendU32(glb, 2);
+    appendU32(glb, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+    appendU32(glb, static_cast<std::uint32_t>(json.size()));
+    glb += "JSON" + json;
+    appendU32(glb, static_cast<std::uint32_t>(bin.size()));
+    glb += std::string("BIN\0", 4);
+    glb.append(bin.begin(), bin.end());
+    const Result<ModelData> fromGlb = importModel(writeFile(freshTempFolder() / "no_inverse_bind.glb", glb));
+    ASSERT_TRUE(fromGlb) << fromGlb.diagnostics().str();
+    std::size_t joined = 0;
+    for (const ModelSkin& skin : fromGlb->meshSkins) joined += skin.joints.size();
+    EXPECT_EQ(joined, 1u);
 }
 
 TEST(HostileModel, MissingFile) { expectFailure("data/models/does_not_exist.obj", "cannot open model file (it does not exist)"); }
