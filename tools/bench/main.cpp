@@ -10,6 +10,7 @@
 //       instancing=on|off, culling=on|off (the render world's reference paths), submission=cpu|gpu,
 //       pipeline=FILE, post_form=fragment|compute, lighting=clustered|reference, depth_prepass=on|off, shadow_budget=N, lod_pixel_error=PX,
 //       clusters=XxYxZ (light cluster grid, e.g. 16x9x24), cluster_capacity=N, switch:NAME=on|off (a pipeline switch: bloom, dof),
+//       exact_bounds_budget=N (vertex-influence evaluations a frame spends on exact bounds of skinned and morphed meshes),
 //       shadow_size=N (every light), size=WxH, quality=high|low (a pipeline quality preset), MATERIAL_PATH:PARAM=v[,v...] (a material or post parameter),
 //       post:PASS_NAME:PARAM=v (a post pass parameter),
 //       scene.KEY=VALUE (a generated scene, tools/common/scene_gen.hpp: scene.objects=N, scene.layout=grid|scatter,
@@ -164,6 +165,12 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
         r.scene().setShadowBudget(n);
         return true;
     }
+    if (key == "exact_bounds_budget") {
+        const long n = std::atol(value.c_str());
+        if (n < 0) return false;
+        r.scene().setExactBoundsBudget(static_cast<std::size_t>(n));
+        return true;
+    }
     if (key == "shadow_cache") {
         r.scene().setShadowCaching(value == "on");
         return value == "on" || value == "off";
@@ -230,6 +237,7 @@ struct RunResult {
     Stats frame;
     Stats submit;                               // CPU time inside Renderer::render (no glFinish in it)
     Stats world;                                // of it, in the render world's per-object work (RenderWorld::cpuMs)
+    Stats pose;                                 // of it, posing models (RenderScene::poseMs: animation, joints, morphs)
     std::vector<render::PassCounters> counters;  // of the last frame
     std::size_t objects = 0;
     render::LightReport lights;                 // of the last frame
@@ -278,7 +286,7 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
     if (!renderer) return std::nullopt;
     render::FrameSettings frame{options.width, options.height};
     std::map<std::string, std::vector<double>> wall, gpu;
-    std::vector<double> frames, submits, worlds;
+    std::vector<double> frames, submits, worlds, poses;
     std::vector<std::string> order;
     const int total = options.warmup + 2 * options.frames + 1;  // + 1: the last frame's query results arrive then
     for (int i = 0; i < total; ++i) {
@@ -296,6 +304,7 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         if (!measuring) continue;
         if (queries) submits.push_back(submitMs);
         if (queries) worlds.push_back(renderer->scene().world().cpuMs());
+        if (queries) poses.push_back(renderer->scene().poseMs());
         for (const auto& t : renderer->frame().timings()) {
             if (std::find(order.begin(), order.end(), t.name) == order.end()) order.push_back(t.name);
             if (queries && t.gpuMs >= 0.0) gpu[t.name].push_back(t.gpuMs);  // results arrive a frame or more later
@@ -304,8 +313,8 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         if (!queries) frames.push_back(ms);
     }
     std::fprintf(stderr, "\r%*s\r", 60, "");
-    RunResult result{label, order, {}, {}, stats(frames), stats(submits), stats(worlds), renderer->frame().counters(), renderer->scene().objects().size(),
-                     renderer->lightReport(true)};
+    RunResult result{label, order, {}, {}, stats(frames), stats(submits), stats(worlds), stats(poses), renderer->frame().counters(),
+                     renderer->scene().objects().size(), renderer->lightReport(true)};
     for (const auto& name : order) {
         result.wall.push_back(stats(wall[name]));
         result.gpu.push_back(stats(gpu[name]));
@@ -497,6 +506,8 @@ int main(int argc, char** argv) {
                     r.submit.max);
         std::printf("  %-26s %12.3f   (%6.3f..%7.3f)   of it: culling, sorting, batching, object blocks\n", "  render world", r.world.median, r.world.min,
                     r.world.max);
+        std::printf("  %-26s %12.3f   (%6.3f..%7.3f)   of it: posing models (animation, joint matrices, morph weights, bounds)\n", "  posing", r.pose.median,
+                    r.pose.min, r.pose.max);
         std::printf("  %s\n", r.lights.str().c_str());
         std::printf("  %zu objects:\n", r.objects);
         nlohmann::json counters = nlohmann::json::array();
@@ -508,7 +519,7 @@ int main(int argc, char** argv) {
         const nlohmann::json lights = {{"lights", r.lights.lights}, {"clustered", r.lights.clustered}, {"listed", r.lights.clusters.listed},
                                        {"most_in_cluster", r.lights.clusters.maxInCluster}, {"overflowing", r.lights.clusters.overflowing},
                                        {"shadowed", r.lights.shadowed}, {"over_budget", r.lights.overBudget}};
-        out["runs"].push_back({{"label", r.label}, {"frame_ms", r.frame.median}, {"submit_ms", r.submit.median}, {"world_ms", r.world.median}, {"objects", r.objects},
+        out["runs"].push_back({{"label", r.label}, {"frame_ms", r.frame.median}, {"submit_ms", r.submit.median}, {"world_ms", r.world.median}, {"pose_ms", r.pose.median}, {"objects", r.objects},
                                {"counters", counters}, {"lighting", lights}, {"passes", passes}});
     }
     if (results.size() > 1) {

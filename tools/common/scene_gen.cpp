@@ -110,6 +110,12 @@ std::string generateScene(const SceneGenOptions& o) {
         const float yaw = o.layout == SceneGenOptions::Layout::Grid ? 0.0f : 360.0f * unit(random);
         // Each mesh and material is written once, as a YAML anchor, and named by alias after that: 100 000 objects
         // stay well inside the descriptor size limit (about 90 bytes an object on a grid).
+        if (!o.model.empty()) {
+            // A crowd: every placement plays the file's first animation from its own offset (no two share a pose).
+            s += "  - {name: o" + std::to_string(i) + ", model: {file: " + o.model + ", animation: {name: \"0\", offset: " + number(0.137f * static_cast<float>(i)) +
+                 "}}, transform: {position: [" + number(x) + ", 0.0, " + number(z) + "]" + (yaw != 0.0f ? ", rotation: [0.0, " + number(yaw) + ", 0.0]" : "") + "}}\n";
+            continue;
+        }
         const std::size_t mesh = static_cast<std::size_t>(i % meshes), material = static_cast<std::size_t>((i / meshes) % materials);
         const std::string meshAnchor = "m" + std::to_string(mesh), materialAnchor = "k" + std::to_string(material);
         s += "  - {name: o" + std::to_string(i) + ", mesh: " + (meshWritten[mesh] ? "*" + meshAnchor : "&" + meshAnchor + " " + kMeshes[mesh]) +
@@ -133,6 +139,10 @@ bool setSceneGenOption(SceneGenOptions& o, const std::string& key, const std::st
     if (key == "light_ranges" && (value == "fixed" || value == "scaled")) {
         o.scaledLightRanges = value == "scaled";
         return true;
+    }
+    if (key == "model") {
+        o.model = value;
+        return !value.empty();
     }
     if (key == "seed") {
         int seed = 0;

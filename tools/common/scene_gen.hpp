@@ -21,13 +21,15 @@ struct SceneGenOptions {
     bool sun = true;              // off: point and spot lights only (no directional light, no 2D shadow map)
     float spacing = 2.0f;         // metres between grid neighbours (scatter: the same density)
     std::uint32_t seed = 1;
+    std::string model;            // set: every object places this model file (its own materials) instead of a mesh, playing its first
+                                  // animation from an offset of its own
     std::string pipeline = "data/pipelines/forward.pipeline.yaml";
 };
 
 // A scene/1 document (YAML). Materials and pipeline are named relative to the project root.
 [[nodiscard]] std::string generateScene(const SceneGenOptions& options);
 // Parses one `key=value` into the options (objects, layout, view, meshes, materials, surface, lights, shadows, sun,
-// spacing, seed, pipeline); false for an unknown key or a value out of range.
+// spacing, seed, pipeline, model); false for an unknown key or a value out of range.
 [[nodiscard]] bool setSceneGenOption(SceneGenOptions& options, const std::string& key, const std::string& value);
 
 }  // namespace tessera::tools

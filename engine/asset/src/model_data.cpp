@@ -12,13 +12,18 @@ glm::mat4 ModelNode::local() const {
 }
 
 std::vector<glm::mat4> worldTransforms(const std::vector<ModelNode>& nodes) {
-    std::vector<glm::mat4> world(nodes.size(), glm::mat4(1.0f));
+    std::vector<glm::mat4> world;
+    worldTransforms(nodes, world);
+    return world;
+}
+
+void worldTransforms(const std::vector<ModelNode>& nodes, std::vector<glm::mat4>& world) {
+    world.resize(nodes.size());
     for (std::size_t i = 0; i < nodes.size(); ++i) {
         const int parent = nodes[i].parent;
         world[i] = parent >= 0 && static_cast<std::size_t>(parent) < i ? world[static_cast<std::size_t>(parent)] * nodes[i].local()
                                                                        : nodes[i].local();
     }
-    return world;
 }
 
 std::vector<glm::mat4> ModelData::worldTransforms() const { return asset::worldTransforms(nodes); }

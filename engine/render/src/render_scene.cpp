@@ -2,6 +2,8 @@
 // render world's buffers, the environment and the shadow layout; and what a frame asks of it (advance, environment).
 #include "tessera/render/render_scene.hpp"
 
+#include <chrono>
+
 #include "tessera/geometry/procedural.hpp"
 #include "tessera/gl/loader.hpp"
 #include "tessera/render/method_choice.hpp"
@@ -135,7 +137,9 @@ bool RenderScene::readsDfgTable() const {
 void RenderScene::advance(float time, float lodPixelError, float lodPixelScale) {
     mWorld.lodPixelError = lodPixelError;
     mWorld.lodPixelScale = lodPixelScale;
+    const auto poseStart = std::chrono::steady_clock::now();
     poseModels(time);
+    mPoseMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - poseStart).count();
     // Object blocks: only those whose transform changed since the last frame are written.
     mWorld.beginFrame();
     mWorld.update(mObjects);

@@ -36,7 +36,7 @@ void RenderScene::poseDeformed(RenderObject& r, const ModelInstance& instance, c
     if (skin) {
         // The joints pose it in the model's space (the mesh's own node is not used: glTF's rule).
         asset::skinMatrices(*skin, world, joints);
-        std::copy(joints.begin(), joints.end(), mJointMatrices.begin() + r.firstJoint);
+        std::copy(joints.begin(), joints.end(), mJointMatrices.begin() + r.firstJoint);  // joints: a kept scratch, no allocation
         cost += mesh.vertices.size() * 8;
         r.model = placement;
     } else {

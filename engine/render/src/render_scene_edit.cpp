@@ -162,6 +162,7 @@ void RenderScene::setAnimation(std::size_t model, int animation) {
     instance.playing.clear();
     if (valid) instance.playing.push_back({animation});
     instance.pose = instance.data->nodes;  // the rest pose until the next frame poses it
+    instance.blended.clear();
     if (describe::Object& o = mScene.objects[instance.object]; o.model)
         o.model->animations = {describe::AnimationChoice{valid ? instance.data->animations[static_cast<std::size_t>(animation)].name : "none", o.model->pos}};
     for (RenderObject& r : mObjects)

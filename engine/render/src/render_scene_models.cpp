@@ -237,7 +237,9 @@ void RenderScene::addModelLights(const describe::Object& o, ModelInstance& insta
 }
 
 
-// The instance's pose at scene time `time`: each animation it plays sampled from the rest pose, blended by weight.
+// The instance's pose at scene time `time`: each animation it plays sampled, blended by weight. A channel overwrites
+// what it animates every frame and nothing else changes, so poses start at rest once (load, setAnimation) and are
+// never copied again.
 void RenderScene::animate(ModelInstance& instance, float time) {
     const asset::ModelData& model = *instance.data;
     if (instance.playing.empty()) return;
@@ -245,33 +247,31 @@ void RenderScene::animate(ModelInstance& instance, float time) {
         const asset::ModelAnimation& a = model.animations[static_cast<std::size_t>(p.animation)];
         asset::sampleAnimationAt(a, asset::animationTime(a, time, p.speed, p.offset, p.loop), pose);
     };
-    instance.pose = model.nodes;
     if (instance.playing.size() == 1) {
         sampled(instance.playing.front(), instance.pose);
         return;
     }
-    std::vector<std::vector<asset::ModelNode>> poses(instance.playing.size(), model.nodes);
+    if (instance.blended.size() != instance.playing.size()) instance.blended.assign(instance.playing.size(), model.nodes);
     std::vector<std::pair<const std::vector<asset::ModelNode>*, float>> weighted;
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-        sampled(instance.playing[i], poses[i]);
-        weighted.emplace_back(&poses[i], instance.playing[i].weight);
+    for (std::size_t i = 0; i < instance.blended.size(); ++i) {
+        sampled(instance.playing[i], instance.blended[i]);
+        weighted.emplace_back(&instance.blended[i], instance.playing[i].weight);
     }
     asset::blendPoses(weighted, instance.pose);
 }
 
 void RenderScene::poseModels(float time) {
     // World transforms once per instance (parents before children), so a deep tree costs its nodes, not nodes x depth.
-    std::vector<std::vector<glm::mat4>> worlds(mModels.size());
-    for (std::size_t i = 0; i < mModels.size(); ++i) {
-        ModelInstance& instance = mModels[i];
+    for (ModelInstance& instance : mModels) {
         const asset::ModelData& model = *instance.data;
         animate(instance, time);
         // The object's transform is read every frame: moving it (an inspector, an editor) moves the whole tree.
-        const glm::mat4 placement = mScene.objects[instance.object].transform.matrix();
-        worlds[i] = asset::worldTransforms(instance.pose);
+        instance.placement = mScene.objects[instance.object].transform.matrix();
+        const glm::mat4& placement = instance.placement;
+        asset::worldTransforms(instance.pose, instance.world);
         for (const auto& [light, index] : instance.lights) {
             const asset::ModelLight& l = model.lights[static_cast<std::size_t>(index)];
-            const glm::mat4 m = placement * worlds[i][static_cast<std::size_t>(l.node)];
+            const glm::mat4 m = placement * instance.world[static_cast<std::size_t>(l.node)];
             mScene.lights[light].position = glm::vec3(m[3]);
             mScene.lights[light].direction = nodeForward(m, mScene.lights[light].direction);  // keeps the last while flattened
         }
@@ -280,8 +280,8 @@ void RenderScene::poseModels(float time) {
     for (RenderObject& r : mObjects) {
         if (r.instance < 0) continue;
         const ModelInstance& instance = mModels[static_cast<std::size_t>(r.instance)];
-        const glm::mat4 placement = mScene.objects[instance.object].transform.matrix();
-        const std::vector<glm::mat4>& world = worlds[static_cast<std::size_t>(r.instance)];
+        const glm::mat4& placement = instance.placement;
+        const std::vector<glm::mat4>& world = instance.world;
         if (r.modelMesh >= 0 && (r.mesh->skinned || r.mesh->morphTargets > 0)) {
             poseDeformed(r, instance, world, placement, exactBoundsBudget);
             continue;

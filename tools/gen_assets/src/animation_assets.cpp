@@ -248,6 +248,76 @@ std::string writeSkinnedColumnGltf() {
     return gltf.dump(1) + "\n";
 }
 
+std::string writeSkinnedCharacterGltf(int vertices, bool skinned) {
+    Packed buffer;
+    Json gltf = header(skinned ? "a benchmark figure skinned to 16 joints" : "the benchmark figure, not skinned");
+    constexpr int kJoints = 16, kAround = 50;
+    const int rings = std::max(2, vertices / kAround);
+    const float height = 1.8f, step = height / (kJoints - 1);
+    asset::MeshData body;
+    for (int r = 0; r < rings; ++r)
+        for (int a = 0; a < kAround; ++a) {
+            const float angle = 6.2831853f * static_cast<float>(a) / kAround, y = height * static_cast<float>(r) / static_cast<float>(rings - 1);
+            const float radius = 0.12f + 0.06f * std::sin(3.0f * y);
+            asset::Vertex v;
+            v.normal = {std::cos(angle), 0.0f, std::sin(angle)};
+            v.position = {radius * v.normal.x, y, radius * v.normal.z};
+            body.vertices.push_back(v);
+        }
+    for (int r = 0; r + 1 < rings; ++r)
+        for (int a = 0; a < kAround; ++a) {
+            const auto i = static_cast<std::uint32_t>(r * kAround + a), j = static_cast<std::uint32_t>(r * kAround + (a + 1) % kAround);
+            body.indices.insert(body.indices.end(), {i, i + kAround, j, j, i + kAround, j + kAround});
+        }
+    Json prim = primitive(buffer, body);
+    Json nodes = Json::array({{{"name", "figure"}, {"mesh", 0}}});
+    Json jointList = Json::array();
+    std::vector<float> inverseBind;
+    for (int j = 0; j < kJoints; ++j) {
+        Json joint = {{"name", "bone " + std::to_string(j)}, {"translation", {0.0, j == 0 ? 0.0 : step, 0.0}}};
+        if (j + 1 < kJoints) joint["children"] = {2 + j};
+        nodes.push_back(joint);
+        jointList.push_back(1 + j);
+        const glm::mat4 ibm = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, -step * static_cast<float>(j), 0.0f));
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) inverseBind.push_back(ibm[c][r]);
+    }
+    if (skinned) {
+        std::vector<std::uint16_t> joints;
+        std::vector<float> weights;
+        for (const asset::Vertex& v : body.vertices) {
+            const float at = v.position.y / step;
+            const int low = std::clamp(static_cast<int>(at), 0, kJoints - 2);
+            const float f = std::clamp(at - static_cast<float>(low), 0.0f, 1.0f);
+            const int prev = std::max(0, low - 1), next = std::min(kJoints - 1, low + 2);
+            // Four influences: the two bones around the vertex and their neighbours.
+            float w[4] = {0.15f * (1.0f - f), 0.7f * (1.0f - f) + 0.05f, 0.7f * f + 0.05f, 0.15f * f};
+            const float sum = w[0] + w[1] + w[2] + w[3];
+            joints.insert(joints.end(), {static_cast<std::uint16_t>(prev), static_cast<std::uint16_t>(low), static_cast<std::uint16_t>(low + 1), static_cast<std::uint16_t>(next)});
+            for (float x : w) weights.push_back(x / sum);
+        }
+        prim["attributes"]["JOINTS_0"] = buffer.add(joints, "VEC4", 5123, body.vertices.size());
+        prim["attributes"]["WEIGHTS_0"] = buffer.add(weights, "VEC4", 5126, body.vertices.size());
+        nodes[0]["skin"] = 0;
+        gltf["skins"] = Json::array({{{"joints", jointList}, {"inverseBindMatrices", buffer.add(inverseBind, "MAT4", 5126, kJoints)}}});
+    }
+    gltf["scenes"] = Json::array({{{"nodes", {0, 1}}}});
+    gltf["nodes"] = nodes;
+    gltf["meshes"] = Json::array({{{"name", "figure"}, {"primitives", Json::array({prim})}}});
+    // Every bone sways (the same animation drives the rigid figure's bones, which move nothing there).
+    const int input = buffer.times({0.0f, 0.5f, 1.0f});
+    Json samplers = Json::array(), channels = Json::array();
+    for (int j = 1; j < kJoints; ++j) {
+        std::vector<float> values;
+        for (float degrees : {-6.0f, 6.0f, -6.0f}) append(values, quat(degrees, {1.0f, 0.0f, 0.2f}));
+        samplers.push_back({{"input", input}, {"output", buffer.add(values, "VEC4", 5126, 3)}});
+        channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", 1 + j}, {"path", "rotation"}}}});
+    }
+    gltf["animations"] = Json::array({{{"name", "sway"}, {"samplers", samplers}, {"channels", channels}}});
+    buffer.finish(gltf);
+    return gltf.dump() + "\n";
+}
+
 std::string writeMorphWaveGltf() {
     Packed buffer;
     Json gltf = header("a square with 100 morph targets");

@@ -183,5 +183,7 @@ void blendPoses(const std::vector<std::pair<const std::vector<ModelNode>*, float
 void skinMatrices(const ModelSkin& skin, const std::vector<glm::mat4>& world, std::vector<glm::mat4>& out);
 // World transforms of `nodes` (parents before children).
 [[nodiscard]] std::vector<glm::mat4> worldTransforms(const std::vector<ModelNode>& nodes);
+// The same into `out` (resized; no allocation once it has the size): what a frame uses.
+void worldTransforms(const std::vector<ModelNode>& nodes, std::vector<glm::mat4>& out);
 
 }  // namespace tessera::asset

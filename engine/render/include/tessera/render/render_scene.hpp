@@ -43,6 +43,10 @@ struct ModelInstance {
         bool loop = true;
     };
     std::vector<Playing> playing;
+    std::vector<glm::mat4> world;                // node world transforms now (model space)
+    glm::mat4 placement{1.0f};                   // the scene object's transform now
+    // One pose per animation while several blend: each starts at rest, and only what its channels animate changes.
+    std::vector<std::vector<asset::ModelNode>> blended;
     std::vector<std::pair<std::size_t, int>> lights;  // (index into the scene's lights, model light)
 };
 
@@ -65,6 +69,8 @@ public:
     // ones: the union of joints' shares, the sum of morph targets' ranges). Tests and bench set it.
     static constexpr std::size_t kExactBoundsBudget = 500'000;
     void setExactBoundsBudget(std::size_t evaluations) { mExactBoundsBudget = evaluations; }
+    // CPU time of the last frame's posing (animation sampling, node transforms, joint matrices, morph weights, bounds).
+    [[nodiscard]] double poseMs() const { return mPoseMs; }
     // Joint matrices of every skinned object at the current pose (model space; RenderObject::firstJoint indexes them).
     [[nodiscard]] const std::vector<glm::mat4>& jointMatrices() const { return mJointMatrices; }
     [[nodiscard]] const ShadowMaps& shadows() const { return *mShadows; }
@@ -156,6 +162,7 @@ private:
     // conservative ones.
     void poseDeformed(RenderObject& r, const ModelInstance& instance, const std::vector<glm::mat4>& world, const glm::mat4& placement,
                       std::size_t& exactBoundsBudget);
+    double mPoseMs = 0.0;
     std::size_t mExactBoundsBudget = kExactBoundsBudget;
     [[nodiscard]] bool readsDfgTable() const;
 

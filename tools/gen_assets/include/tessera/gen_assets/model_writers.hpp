@@ -25,6 +25,9 @@ namespace tessera::gen_assets {
 [[nodiscard]] std::string writeInterpolationGltf();
 [[nodiscard]] std::string writeSkinnedColumnGltf();
 [[nodiscard]] std::string writeMorphWaveGltf();
+// A benchmark figure of about `vertices` vertices skinned to a chain of 16 bones (4 influences) with a sway animation,
+// or the same mesh and nodes without the skin (`skinned` false).
+[[nodiscard]] std::string writeSkinnedCharacterGltf(int vertices, bool skinned);
 // A large binary glTF for import benchmarks: `materials` spheres on a grid, each with its own material,
 // about `triangles` triangles in all.
 [[nodiscard]] std::vector<std::uint8_t> writeLargeGlb(std::size_t triangles, int materials);
