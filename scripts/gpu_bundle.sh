@@ -24,6 +24,10 @@ for lib in $(ldd build-bundle/bin/bench build-bundle/bin/render | awk '/=> \//{p
 done
 cp -r data shaders schemas "$OUT/"
 mkdir -p "$OUT/tests" && cp -r tests/data "$OUT/tests/"  # the scenes of the goldens the device renders (cross)
+# The skinning benchmark's figure with and without its skin (device_run.sh skinning).
+GEN=build-bundle/bin/tessera_gen_assets; [ -x "$GEN" ] || GEN=build/bin/tessera_gen_assets
+"$GEN" --skinned-character "$OUT/data/models/bench_figure_skinned.gltf" >/dev/null
+"$GEN" --skinned-character "$OUT/data/models/bench_figure_rigid.gltf" --rigid >/dev/null
 cat > "$OUT/run.sh" <<'RUN'
 #!/usr/bin/env bash
 # Runs a bundled tool with the bundled libraries, headless through the EGL device platform.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs on the NVIDIA device machine, from the bundle (scripts/gpu_bundle.sh copies it there as device_run.sh):
-#   .bundle/device_run.sh OUT_DIR SECTION...     SECTION: rebuilds | reshape | methods | objects | lights | temple | aa | dof | lod | deferred | cross | suite
+#   .bundle/device_run.sh OUT_DIR SECTION...     SECTION: rebuilds | reshape | skinning | methods | objects | lights | temple | aa | dof | lod | deferred | cross | suite
 # Every bench writes OUT_DIR/NAME.json and NAME.txt; at the end OUT_DIR/results.tar.gz holds them all (the
 # device tool brings back at most 8 files).
 set -uo pipefail
@@ -45,6 +45,13 @@ for section in "$@"; do
       run methods_prepass_pbr     generated --set scene.objects=200 --set scene.surface=pbr --set scene.lights=254 --compare depth_prepass=off,on,off
       run methods_prepass_gltf    data/scenes/gltf.scene.yaml --compare depth_prepass=off,on,off
       run methods_prepass_night   data/scenes/night.scene.yaml --compare depth_prepass=off,on,off ;;
+    skinning)
+      # Skinning's cost (issue #35): N copies of a 10k-vertex figure skinned to 16 bones against the same mesh without
+      # its skin, each from its own animation offset (gpu_bundle.sh generates both); the first value repeated last.
+      S=data/models/bench_figure_skinned.gltf; R=data/models/bench_figure_rigid.gltf
+      for n in 1 100 1000; do
+        LIMIT=400 run skinning_$n generated --set scene.objects=$n --set scene.surface=pbr --set scene.model=$S --compare scene.model=$S,$R,$S
+      done ;;
     objects)
       run objects_cached     generated --compare scene.objects=100,1000,10000,100000
       run objects_uncached   generated --set shadow_cache=off --compare scene.objects=100,1000,10000,100000
