@@ -25,26 +25,6 @@ std::int64_t integer(const Json& object, const char* key, std::int64_t fallback)
     return v.is_number_integer() ? v.get<std::int64_t>() : fallback;
 }
 
-int components(const std::string& type) {
-    if (type == "SCALAR") return 1;
-    if (type == "VEC2") return 2;
-    if (type == "VEC3") return 3;
-    if (type == "VEC4") return 4;
-    if (type == "MAT2") return 4;
-    if (type == "MAT3") return 9;
-    if (type == "MAT4") return 16;
-    return 0;
-}
-
-std::size_t componentBytes(std::int64_t type) {
-    switch (type) {
-        case 5120: case 5121: return 1;
-        case 5122: case 5123: return 2;
-        case 5125: case 5126: return 4;
-        default: return 0;
-    }
-}
-
 // One component as glTF defines it: floats as they are, normalised integers mapped to [0, 1] or [-1, 1].
 float component(const unsigned char* p, std::int64_t type, bool normalized) {
     switch (type) {
@@ -68,7 +48,7 @@ bool readElements(const Json& root, std::int64_t view, std::size_t offset, std::
     }
     const Json& v = views[static_cast<std::size_t>(view)];
     const std::shared_ptr<const std::string> bytes = buffers(static_cast<int>(integer(v, "buffer", -1)));
-    const std::size_t size = componentBytes(type);
+    const auto size = static_cast<std::size_t>(gltfComponentSize(static_cast<std::uint64_t>(type)));
     const std::size_t element = size * static_cast<std::size_t>(width);
     const std::size_t stride = integer(v, "byteStride", 0) > 0 ? static_cast<std::size_t>(integer(v, "byteStride", 0)) : element;
     const std::size_t start = static_cast<std::size_t>(std::max<std::int64_t>(0, integer(v, "byteOffset", 0))) + offset;
@@ -95,7 +75,7 @@ std::optional<std::vector<float>> accessorFloats(const GltfJson& doc, std::int64
     }
     const Json& a = accessors[static_cast<std::size_t>(index)];
     const std::string type = child(a, "type").is_string() ? child(a, "type").get<std::string>() : "";
-    if (components(type) != width) {
+    if (gltfComponentCount(type) != width) {
         why = "accessor " + std::to_string(index) + " is " + (type.empty() ? std::string("of no type") : type) + ", not of " + std::to_string(width) +
               " component(s)";
         return std::nullopt;

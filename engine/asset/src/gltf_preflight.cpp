@@ -30,26 +30,6 @@ std::uint32_t readLittleEndian32(const std::string& bytes, std::size_t offset) {
     return value;
 }
 
-int componentSize(std::uint64_t componentType) {
-    switch (componentType) {
-        case 5120: case 5121: return 1;  // BYTE, UNSIGNED_BYTE
-        case 5122: case 5123: return 2;  // SHORT, UNSIGNED_SHORT
-        case 5125: case 5126: return 4;  // UNSIGNED_INT, FLOAT
-        default: return 0;
-    }
-}
-
-int componentCount(const std::string& type) {
-    if (type == "SCALAR") return 1;
-    if (type == "VEC2") return 2;
-    if (type == "VEC3") return 3;
-    if (type == "VEC4") return 4;
-    if (type == "MAT2") return 4;
-    if (type == "MAT3") return 9;
-    if (type == "MAT4") return 16;
-    return 0;
-}
-
 std::string percentDecode(std::string_view text) {
     std::string out;
     for (std::size_t i = 0; i < text.size(); ++i) {
@@ -210,7 +190,7 @@ void checkSparse(Checker& check, Document& doc, const Json& sparse, const Access
                 check.error(partWhat + " has componentType " + std::to_string(type) + " (expected an unsigned integer type)");
                 continue;
             }
-            bytes = static_cast<std::uint64_t>(componentSize(type));
+            bytes = static_cast<std::uint64_t>(gltfComponentSize(type));
         }
         const std::uint64_t offset = check.unsignedValue(block, "byteOffset", partWhat).value_or(0);
         if (!fits(offset, bytes, count, bytes, doc.viewBytes[*view]))
@@ -229,8 +209,8 @@ void checkAccessors(Checker& check, Document& doc) {
         if (accessor.contains("type") && accessor["type"].is_string()) info.type = accessor["type"].get<std::string>();
         doc.accessors.push_back(info);
 
-        const int size = componentSize(info.componentType);
-        const int components = componentCount(info.type);
+        const int size = gltfComponentSize(info.componentType);
+        const int components = gltfComponentCount(info.type);
         if (size == 0) check.error(what + " has unknown componentType " + std::to_string(info.componentType));
         if (components == 0) check.error(what + " has unknown type '" + info.type + "'");
         if (info.count == 0 || info.count > doc.maxElements) {
@@ -361,5 +341,26 @@ std::optional<GltfJson> preflightGltf(const std::string& path, const std::string
     if (check.failed()) return std::nullopt;
     return GltfJson{std::move(root), text, binaryOffset, static_cast<std::size_t>(binaryChunkBytes.value_or(0)), binaryChunkBytes.has_value()};
 }
+
+int gltfComponentSize(std::uint64_t componentType) {
+    switch (componentType) {
+        case 5120: case 5121: return 1;  // BYTE, UNSIGNED_BYTE
+        case 5122: case 5123: return 2;  // SHORT, UNSIGNED_SHORT
+        case 5125: case 5126: return 4;  // UNSIGNED_INT, FLOAT
+        default: return 0;
+    }
+}
+
+int gltfComponentCount(const std::string& type) {
+    if (type == "SCALAR") return 1;
+    if (type == "VEC2") return 2;
+    if (type == "VEC3") return 3;
+    if (type == "VEC4") return 4;
+    if (type == "MAT2") return 4;
+    if (type == "MAT3") return 9;
+    if (type == "MAT4") return 16;
+    return 0;
+}
+
 
 }  // namespace tessera::asset::detail

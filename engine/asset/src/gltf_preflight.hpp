@@ -30,6 +30,11 @@ struct GltfJson {
     bool hasBinary = false;
 };
 
+// Bytes of one component of a glTF componentType (5120-5126; 0 for any other), and components of an accessor type
+// ("VEC3": 3; 0 for an unknown one).
+[[nodiscard]] int gltfComponentSize(std::uint64_t componentType);
+[[nodiscard]] int gltfComponentCount(const std::string& type);
+
 // Adds errors naming `path` for everything that would make the import unsafe. `maxElements` bounds every
 // accessor's element count; buffer files must be ones `scope` lets the model read. Returns the document when it
 // has no errors.

@@ -16,6 +16,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
+#include "gltf_buffer.hpp"
 #include "tessera/gen_assets/model_writers.hpp"
 #include "tessera/geometry/procedural.hpp"
 
@@ -25,30 +26,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-struct Packed {
-    std::vector<std::uint8_t> bytes;
-    Json views = Json::array();
-    Json accessors = Json::array();
-    template <typename T>
-    int add(const std::vector<T>& data, const char* type, int componentType, std::size_t count, Json extra = Json::object()) {
-        while (bytes.size() % 4 != 0) bytes.push_back(0);
-        const std::size_t offset = bytes.size();
-        const std::size_t size = data.size() * sizeof(T);
-        bytes.resize(offset + size);
-        std::memcpy(bytes.data() + offset, data.data(), size);
-        views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", size}});
-        Json accessor = {{"bufferView", views.size() - 1}, {"componentType", componentType}, {"count", count}, {"type", type}};
-        accessor.update(extra);
-        accessors.push_back(accessor);
-        return static_cast<int>(accessors.size() - 1);
-    }
-    int times(const std::vector<float>& t) { return add(t, "SCALAR", 5126, t.size(), {{"min", {t.front()}}, {"max", {t.back()}}}); }
-    void finish(Json& gltf) {
-        gltf["accessors"] = accessors;
-        gltf["bufferViews"] = views;
-        gltf["buffers"] = Json::array({{{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64Encode(bytes)}}});
-    }
-};
+using Packed = GltfBuffer;
 
 // Indices, positions (with bounds) and normals of `mesh` as one primitive's attributes.
 Json primitive(Packed& buffer, const asset::MeshData& mesh) {

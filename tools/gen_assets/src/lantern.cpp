@@ -8,6 +8,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
+#include "gltf_buffer.hpp"
 #include "tessera/gen_assets/model_writers.hpp"
 #include "tessera/geometry/procedural.hpp"
 
@@ -17,26 +18,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-struct Buffer {
-    std::vector<std::uint8_t> bytes;
-    Json views = Json::array();
-    Json accessors = Json::array();
-
-    void align() {
-        while (bytes.size() % 4 != 0) bytes.push_back(0);
-    }
-    int add(const void* data, std::size_t size, const std::string& type, int componentType, std::size_t count, Json extra = Json::object()) {
-        align();
-        const std::size_t offset = bytes.size();
-        bytes.resize(offset + size);
-        std::memcpy(bytes.data() + offset, data, size);
-        views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", size}});
-        Json accessor = {{"bufferView", views.size() - 1}, {"componentType", componentType}, {"count", count}, {"type", type}};
-        accessor.update(extra);
-        accessors.push_back(accessor);
-        return static_cast<int>(accessors.size() - 1);
-    }
-};
+using Buffer = GltfBuffer;
 
 // A mesh's primitive attributes (positions with min/max, normals, uv with glTF's v down, 16-bit indices).
 Json addMesh(Buffer& buffer, const asset::MeshData& mesh, const std::string& name, int material) {
@@ -106,9 +88,7 @@ std::string writeLanternGltf() {
     gltf["animations"] = Json::array({{{"name", "swing"},
                                        {"samplers", Json::array({{{"input", input}, {"output", output}, {"interpolation", "LINEAR"}}})},
                                        {"channels", Json::array({{{"sampler", 0}, {"target", {{"node", 2}, {"path", "rotation"}}}}})}}});
-    gltf["accessors"] = buffer.accessors;
-    gltf["bufferViews"] = buffer.views;
-    gltf["buffers"] = Json::array({{{"byteLength", buffer.bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64Encode(buffer.bytes)}}});
+    buffer.finish(gltf);
     return gltf.dump(1) + "\n";
 }
 

@@ -1,0 +1,50 @@
+#pragma once
+// One glTF buffer being written by the generators (lantern.cpp, animation_assets.cpp): data appended 4-byte aligned,
+// a buffer view and an accessor per piece, then embedded as a base64 data URI (finish) or kept for a .glb.
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tessera/gen_assets/model_writers.hpp"
+
+namespace tessera::gen_assets {
+
+struct GltfBuffer {
+    using Json = nlohmann::ordered_json;
+    std::vector<std::uint8_t> bytes;
+    Json views = Json::array();
+    Json accessors = Json::array();
+
+    void align() {
+        while (bytes.size() % 4 != 0) bytes.push_back(0);
+    }
+    // `size` bytes as an accessor of `count` elements; returns its index.
+    int add(const void* data, std::size_t size, const std::string& type, int componentType, std::size_t count, Json extra = Json::object()) {
+        align();
+        const std::size_t offset = bytes.size();
+        bytes.resize(offset + size);
+        std::memcpy(bytes.data() + offset, data, size);
+        views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", size}});
+        Json accessor = {{"bufferView", views.size() - 1}, {"componentType", componentType}, {"count", count}, {"type", type}};
+        accessor.update(extra);
+        accessors.push_back(accessor);
+        return static_cast<int>(accessors.size() - 1);
+    }
+    template <typename T>
+    int add(const std::vector<T>& data, const char* type, int componentType, std::size_t count, Json extra = Json::object()) {
+        return add(data.data(), data.size() * sizeof(T), type, componentType, count, std::move(extra));
+    }
+    // Key times (with the min and max glTF requires of an animation input).
+    int times(const std::vector<float>& t) { return add(t, "SCALAR", 5126, t.size(), {{"min", {t.front()}}, {"max", {t.back()}}}); }
+    // Accessors, views and the buffer as a data URI into `gltf`.
+    void finish(Json& gltf) const {
+        gltf["accessors"] = accessors;
+        gltf["bufferViews"] = views;
+        gltf["buffers"] = Json::array({{{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64Encode(bytes)}}});
+    }
+};
+
+}  // namespace tessera::gen_assets
