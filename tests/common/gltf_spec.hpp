@@ -228,6 +228,32 @@ public:
         return out;
     }
 
+    // The skinned normals of primitive 0 of node n at time t (morphed first), normalised: the blended joint matrix's
+    // inverse transpose applied to each normal.
+    [[nodiscard]] std::vector<glm::dvec3> skinnedNormals(int n, int a, double t) const {
+        const auto& node = doc["nodes"][static_cast<std::size_t>(n)];
+        const auto& skin = doc["skins"][node["skin"].get<std::size_t>()];
+        const auto& attributes = doc["meshes"][node["mesh"].get<std::size_t>()]["primitives"][0]["attributes"];
+        const std::vector<double> ibm = floats(skin["inverseBindMatrices"]);
+        std::vector<glm::dmat4> joints;
+        for (std::size_t j = 0; j < skin["joints"].size(); ++j)
+            joints.push_back(global(skin["joints"][j].get<int>(), a, t) * glm::make_mat4(ibm.data() + 16 * j));
+        const std::vector<glm::dvec3> normals = morphed(n, a, t, "NORMAL");
+        std::vector<std::vector<double>> js, ws;
+        for (int set = 0; attributes.contains("JOINTS_" + std::to_string(set)); ++set) {
+            js.push_back(floats(attributes["JOINTS_" + std::to_string(set)]));
+            ws.push_back(floats(attributes["WEIGHTS_" + std::to_string(set)]));
+        }
+        std::vector<glm::dvec3> out;
+        for (std::size_t v = 0; v < normals.size(); ++v) {
+            glm::dmat4 m(0.0);
+            for (std::size_t s = 0; s < js.size(); ++s)
+                for (std::size_t i = 0; i < 4; ++i) m += ws[s][v * 4 + i] * joints[static_cast<std::size_t>(js[s][v * 4 + i])];
+            out.push_back(glm::normalize(glm::transpose(glm::inverse(glm::dmat3(m))) * normals[v]));
+        }
+        return out;
+    }
+
     [[nodiscard]] int nodeNamed(const std::string& name) const {
         for (std::size_t i = 0; i < doc["nodes"].size(); ++i)
             if (doc["nodes"][i].value("name", "") == name) return static_cast<int>(i);

@@ -367,3 +367,77 @@ TEST_F(Skinning, PosedCasterShadowMatchesARayCastOfThePose) {
 
 }  // namespace
 }  // namespace tessera::testing
+
+namespace tessera::testing {
+namespace {
+
+// The nearest triangle the ray meets and the barycentric weights of the hit, or -1.
+int castRayTriangle(const glm::dvec3& origin, const glm::dvec3& dir, const std::vector<glm::dvec3>& p, const std::vector<int>& indices, glm::dvec2& uv) {
+    double best = 1e30;
+    int found = -1;
+    for (std::size_t i = 0; i + 2 < indices.size(); i += 3) {
+        const glm::dvec3 a = p[static_cast<std::size_t>(indices[i])], b = p[static_cast<std::size_t>(indices[i + 1])], c = p[static_cast<std::size_t>(indices[i + 2])];
+        const glm::dvec3 e1 = b - a, e2 = c - a, q = glm::cross(dir, e2);
+        const double det = glm::dot(e1, q);
+        if (std::abs(det) < 1e-14) continue;
+        const glm::dvec3 s = origin - a;
+        const double u = glm::dot(s, q) / det;
+        const glm::dvec3 r = glm::cross(s, e1);
+        const double v = glm::dot(dir, r) / det;
+        const double t = glm::dot(e2, r) / det;
+        if (u < 0 || v < 0 || u + v > 1 || t <= 0 || t >= best) continue;
+        best = t;
+        found = static_cast<int>(i);
+        uv = {u, v};
+    }
+    return found;
+}
+
+// Shading normals of the skinned, morphed column against the spec's (the blended joint matrix's inverse transpose on
+// the morphed normal, interpolated across the hit triangle as the rasteriser does): within 0.1 degree.
+TEST_F(Skinning, NormalsFollowTheSpecsPose) {
+    const test::GltfSpec spec("data/models/skinned_column.gltf");
+    const int column = spec.nodeNamed("column");
+    const std::vector<int> indices = spec.indices(column);
+    const std::string scene = modelScene("column_normals", "data/models/skinned_column.gltf", "Clay: tests/data/materials/world_normal.material.yaml", kColumnView);
+    const PixelRays rays(kColumnView.eye, kColumnView.target, kColumnView.fov, kWidth, kHeight, kColumnView.nearPlane, kColumnView.farPlane);
+    for (double t : {0.35, 1.3}) {
+        const std::vector<float> pixels = renderTargetFloat(scene, "hdr", kWidth, kHeight, {}, static_cast<float>(t));
+        ASSERT_EQ(pixels.size(), std::size_t(kWidth * kHeight * 4));
+        const std::vector<glm::dvec3> posed = spec.skinned(column, 0, t);
+        const std::vector<glm::dvec3> normals = spec.skinnedNormals(column, 0, t);
+        const std::vector<glm::dvec3> later = spec.skinnedNormals(column, 0, t + 0.02);
+        double worst = 0.0, worstLater = 0.0;
+        int compared = 0;
+        for (int y = 2; y + 2 < kHeight; y += 1)
+            for (int x = 2; x + 2 < kWidth; x += 1) {
+                const std::size_t i = static_cast<std::size_t>(y * kWidth + x);
+                if (pixels[i * 4 + 3] < 0.5f) continue;
+                // Away from the silhouette: every neighbour within 2 px covered too.
+                bool inside = true;
+                for (int dy = -2; dy <= 2; ++dy)
+                    for (int dx = -2; dx <= 2; ++dx) inside = inside && pixels[static_cast<std::size_t>((y + dy) * kWidth + x + dx) * 4 + 3] > 0.5f;
+                if (!inside) continue;
+                glm::dvec2 uv;
+                const int tri = castRayTriangle(rays.eye, rays.direction(x, y), posed, indices, uv);
+                if (tri < 0) continue;
+                auto at = [&](const std::vector<glm::dvec3>& n) {
+                    return glm::normalize((1.0 - uv.x - uv.y) * n[static_cast<std::size_t>(indices[static_cast<std::size_t>(tri)])] +
+                                          uv.x * n[static_cast<std::size_t>(indices[static_cast<std::size_t>(tri) + 1])] +
+                                          uv.y * n[static_cast<std::size_t>(indices[static_cast<std::size_t>(tri) + 2])]);
+                };
+                const glm::dvec3 drawn = glm::normalize(glm::dvec3(pixels[i * 4], pixels[i * 4 + 1], pixels[i * 4 + 2]));
+                worst = std::max(worst, glm::degrees(std::acos(std::min(1.0, glm::dot(drawn, at(normals))))));
+                worstLater = std::max(worstLater, glm::degrees(std::acos(std::min(1.0, glm::dot(drawn, at(later))))));
+                ++compared;
+            }
+        std::printf("column normals at t = %.2f s: %d pixels, within %.4f degrees of the spec's (%.3f degrees from the pose 20 ms later)\n", t, compared, worst,
+                    worstLater);
+        EXPECT_GT(compared, 500);
+        EXPECT_LT(worst, 0.1) << "t = " << t;
+        EXPECT_GT(worstLater, 0.1) << "must differ: the pose 20 ms later";
+    }
+}
+
+}  // namespace
+}  // namespace tessera::testing

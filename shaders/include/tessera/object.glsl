@@ -27,23 +27,28 @@ layout(std430, binding = 9) readonly buffer TesseraMorphDeltas {
 layout(std430, binding = 10) readonly buffer TesseraMorphWeights {
     uvec2 tessera_morphWeights[];
 };
-// The sum of the active targets' weighted displacements of this vertex: position, normal, tangent.
-void tessera_morphOffsets(out vec3 position, out vec3 normal, out vec3 tangent) {
-    position = vec3(0.0);
-    normal = vec3(0.0);
-    tangent = vec3(0.0);
+// The sum of the active targets' weighted displacements of this vertex (position, normal, tangent), summed once: the
+// stage reads inPosition, inNormal, ... each as often as it likes.
+vec3 tessera_morphOffset[3];
+bool tessera_morphSummed = false;
+void tessera_sumMorphs() {
+    if (tessera_morphSummed) return;
+    tessera_morphSummed = true;
+    tessera_morphOffset[0] = vec3(0.0);
+    tessera_morphOffset[1] = vec3(0.0);
+    tessera_morphOffset[2] = vec3(0.0);
     for (uint i = 0u; i < object.deform.z; ++i) {
         uvec2 target = tessera_morphWeights[object.deform.y + i];
         float w = uintBitsToFloat(target.y);
         TesseraMorphDelta d = tessera_morphDeltas[target.x + uint(gl_VertexID)];
-        position += w * d.position.xyz;
-        normal += w * d.normal.xyz;
-        tangent += w * d.tangent.xyz;
+        tessera_morphOffset[0] += w * d.position.xyz;
+        tessera_morphOffset[1] += w * d.normal.xyz;
+        tessera_morphOffset[2] += w * d.tangent.xyz;
     }
 }
-vec3 tessera_morphedPosition() { vec3 p, n, t; tessera_morphOffsets(p, n, t); return tessera_restPosition + p; }
-vec3 tessera_morphedNormal() { vec3 p, n, t; tessera_morphOffsets(p, n, t); return tessera_restNormal + n; }
-vec3 tessera_morphedTangent() { vec3 p, n, t; tessera_morphOffsets(p, n, t); return tessera_restTangent + t; }
+vec3 tessera_morphedPosition() { tessera_sumMorphs(); return tessera_restPosition + tessera_morphOffset[0]; }
+vec3 tessera_morphedNormal() { tessera_sumMorphs(); return tessera_restNormal + tessera_morphOffset[1]; }
+vec3 tessera_morphedTangent() { tessera_sumMorphs(); return tessera_restTangent + tessera_morphOffset[2]; }
 // glTF morphs no bitangent: it follows the morphed normal and tangent, with the rest frame's handedness.
 vec3 tessera_morphedBitangent() {
     float handedness = dot(cross(tessera_restNormal, tessera_restTangent), tessera_restBitangent) < 0.0 ? -1.0 : 1.0;
@@ -62,7 +67,12 @@ vec3 tessera_morphedBitangent() { return tessera_restBitangent; }
 layout(std430, binding = 8) readonly buffer TesseraJoints {
     mat4 tessera_jointMatrices[];
 };
+// The vertex's blended joint matrix, blended once (see tessera_sumMorphs).
+mat4 tessera_skin;
+bool tessera_skinBlended = false;
 mat4 tessera_skinMatrix() {
+    if (tessera_skinBlended) return tessera_skin;
+    tessera_skinBlended = true;
     uint first = object.deform.x;
     mat4 m = tessera_weights0.x * tessera_jointMatrices[first + tessera_joints0.x] +
              tessera_weights0.y * tessera_jointMatrices[first + tessera_joints0.y] +
@@ -74,11 +84,18 @@ mat4 tessera_skinMatrix() {
              tessera_weights1.z * tessera_jointMatrices[first + tessera_joints1.z] +
              tessera_weights1.w * tessera_jointMatrices[first + tessera_joints1.w];
     // A vertex no joint weighs stays at rest.
-    return tessera_weights0 == vec4(0.0) && tessera_weights1 == vec4(0.0) ? mat4(1.0) : m;
+    tessera_skin = tessera_weights0 == vec4(0.0) && tessera_weights1 == vec4(0.0) ? mat4(1.0) : m;
+    return tessera_skin;
 }
 vec3 tessera_deformedPosition() { return (tessera_skinMatrix() * vec4(tessera_morphedPosition(), 1.0)).xyz; }
-// Normals by the inverse transpose (joints may scale unevenly); tangents by the matrix itself.
-vec3 tessera_deformedNormal() { return transpose(inverse(mat3(tessera_skinMatrix()))) * tessera_morphedNormal(); }
+// Normals by the cofactor matrix (the inverse transpose times the determinant: right for joints that scale unevenly,
+// without a division), its sign kept for mirroring joints; unit length as a rigid mesh's are.
+vec3 tessera_deformedNormal() {
+    mat3 m = mat3(tessera_skinMatrix());
+    mat3 cofactor = mat3(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1]));
+    vec3 n = cofactor * tessera_morphedNormal();
+    return (dot(m[0], cofactor[0]) < 0.0 ? -1.0 : 1.0) * n * inversesqrt(max(dot(n, n), 1e-30));
+}
 vec3 tessera_deformedTangent() { return mat3(tessera_skinMatrix()) * tessera_morphedTangent(); }
 vec3 tessera_deformedBitangent() { return mat3(tessera_skinMatrix()) * tessera_morphedBitangent(); }
 #elif defined(TESSERA_MORPHED)
