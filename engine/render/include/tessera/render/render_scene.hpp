@@ -67,7 +67,7 @@ public:
     [[nodiscard]] const std::vector<ModelInstance>& models() const { return mModels; }
     // Vertex-influence evaluations a frame may spend on exact bounds of deformed meshes (the rest get conservative
     // ones: the union of joints' shares, the sum of morph targets' ranges). Tests and bench set it.
-    static constexpr std::size_t kExactBoundsBudget = 500'000;
+    static constexpr std::size_t kExactBoundsBudget = 100'000;  // about 0.6 ms on the H200 host's CPU
     void setExactBoundsBudget(std::size_t evaluations) { mExactBoundsBudget = evaluations; }
     // CPU time of the last frame's posing (animation sampling, node transforms, joint matrices, morph weights, bounds).
     [[nodiscard]] double poseMs() const { return mPoseMs; }
