@@ -184,6 +184,17 @@ TEST_F(Skinning, CullingBoundsFollowThePose) {
             }
     }
     r.scene().setExactBoundsBudget(render::RenderScene::kExactBoundsBudget);
+    // A debug view over the skinned, morphed part draws with its deformed copy (the pose, not the rest shape).
+    ASSERT_TRUE(r.scene().setDebugViews(0, render::debugViewBit(render::DebugView::Wireframe)).empty());
+    bool overlay = false;
+    for (const render::RenderObject& o : r.scene().objects())
+        if (o.debugView >= 0) {
+            overlay = true;
+            EXPECT_NE(o.material->path().find("#skinned+morphed"), std::string::npos) << o.material->path();
+        }
+    EXPECT_TRUE(overlay);
+    r.render({64, 48, 0.5f});
+    ASSERT_TRUE(r.scene().setDebugViews(0, 0).empty());
     for (double t : {0.0, 0.5, 1.0, 1.6}) {
         r.render({64, 48, static_cast<float>(t)});
         const asset::Bounds b = r.scene().objects()[0].worldBounds;

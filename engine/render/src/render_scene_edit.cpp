@@ -80,6 +80,13 @@ Diagnostics RenderScene::setDebugViews(std::size_t object, unsigned views) {
             if (r.object != o || r.mesh->patches) continue;
             RenderObject overlay = r;
             overlay.material = *material;
+            // Over a skinned or morphed part, the view's own deformed copy: it draws the pose, not the rest shape.
+            if (r.mesh->skinned || r.mesh->morphTargets > 0) {
+                auto deformed = mLibrary.deformedMaterial(**material, r.mesh->skinned, r.mesh->morphTargets > 0);
+                d.append(deformed.diagnostics());
+                if (!deformed) continue;
+                overlay.material = *deformed;
+            }
             overlay.queue = describe::Queue::Transparent;
             overlay.castShadows = false;
             overlay.animated = false;
