@@ -13,6 +13,7 @@ add_library(tessera_asset STATIC
   src/model_data.cpp
   src/gltf_animation.cpp
   src/gltf_document.cpp
+  src/model_deform.cpp
   src/model_validate.cpp
   src/gltf_preflight.cpp
   src/gltf_structure.cpp
