@@ -5,8 +5,12 @@
 // (Khronos PBR Neutral, exposure 1); reports PSNR per model and writes side-by-side images and results.md.
 // Not part of CI: the viewer's environment filtering takes minutes in software. See README.md.
 //
+// A model with "times" in models.json is compared at each of those animation instants (its animation "animation",
+// default 0): Tessera renders with `render SCENE --time T` and the scene's `model: {file, animation}`, the viewer
+// with state.animationIndices = [animation] and its animation timer fixed at T.
+//
 //   node tools/sample_viewer_compare/compare.mjs [--models A,B] [--size 320x240] [--out docs/gltf_compare]
-//        [--reuse-tessera] [--reuse-khronos] [--no-docs]
+//        [--reuse-tessera] [--reuse-khronos] [--no-docs] [--config models.json]
 import { spawnSync } from "node:child_process";
 import fs from "node:fs";
 import http from "node:http";
@@ -26,7 +30,8 @@ const tesseraEnvRotation = 180;
 
 // ---- arguments
 const args = process.argv.slice(2);
-const opt = { size: "320x240", out: "docs/gltf_compare", models: null, reuseTessera: false, reuseKhronos: false, docs: true };
+const opt = { size: "320x240", out: "docs/gltf_compare", models: null, reuseTessera: false, reuseKhronos: false, docs: true,
+    config: path.join(toolDir, "models.json") };
 for (let i = 0; i < args.length; ++i) {
     const a = args[i];
     if (a === "--size") opt.size = args[++i];
@@ -35,10 +40,11 @@ for (let i = 0; i < args.length; ++i) {
     else if (a === "--reuse-tessera") opt.reuseTessera = true;
     else if (a === "--reuse-khronos") opt.reuseKhronos = true;
     else if (a === "--no-docs") opt.docs = false;
+    else if (a === "--config") opt.config = path.resolve(args[++i]);
     else { console.error(`unknown argument '${a}'`); process.exit(2); }
 }
 const [width, height] = opt.size.split("x").map(Number);
-const config = JSON.parse(fs.readFileSync(path.join(toolDir, "models.json"), "utf8"));
+const config = JSON.parse(fs.readFileSync(opt.config, "utf8"));
 let models = config.models;
 if (opt.models) models = models.filter((m) => opt.models.includes(m.name));
 const work = path.join(toolDir, "out");
@@ -105,8 +111,10 @@ function gltfBounds(file) {
 function cameraFor(model) {
     const file = path.resolve(root, model.file);
     const { lo, hi } = gltfBounds(file);
-    const center = [0, 1, 2].map((k) => (lo[k] + hi[k]) / 2);
-    const radius = Math.max(1e-3, Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) / 2);
+    // "frame": {center, radius} in models.json replaces the bounds, where they do not show what moves: a skinned
+    // mesh ignores its node's transform (the bounds put it there), an animation can leave the rest pose's box.
+    const center = model.frame?.center ?? [0, 1, 2].map((k) => (lo[k] + hi[k]) / 2);
+    const radius = model.frame?.radius ?? Math.max(1e-3, Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) / 2);
     const fov = config.fovDegrees;
     // Fit the bounding sphere in the smaller of the vertical and horizontal fov.
     const half = Math.min(fov / 2, (Math.atan(Math.tan((fov * Math.PI) / 360) * (width / height)) * 180) / Math.PI) * Math.PI / 180;
@@ -119,8 +127,12 @@ function cameraFor(model) {
 
 // ---- Tessera
 const fmt = (v) => `[${v.map((x) => Number(x.toPrecision(7))).join(", ")}]`;
-function renderTessera(model, cam, outPng, withModel = true) {
-    const scene = path.join(work, `${model.name}${withModel ? "" : ".background"}.scene.yaml`);
+// instant: null (the scene's default: the first animation, at scene time 0) or {animation, time}.
+function renderTessera(model, cam, outPng, withModel = true, instant = null, label = model.name) {
+    const scene = path.join(work, `${withModel ? label : model.name + ".background"}.scene.yaml`);
+    const modelLines = instant
+        ? ["    model:", `      file: ${model.file}`, `      animation: ${instant.animation}`]
+        : [`    model: ${model.file}`];
     fs.writeFileSync(scene, [
         "schema: scene/1",
         `pipeline: ${pipeline}`,
@@ -128,10 +140,14 @@ function renderTessera(model, cam, outPng, withModel = true) {
         "ambient: [0, 0, 0]",
         `environment: {image: data/environments/studio_sky.hdr, intensity: 1.0, size: 256, rotation: ${tesseraEnvRotation}}`,
         "lights: []",
-        ...(withModel ? ["objects:", "  - name: asset", `    model: ${model.file}`] : ["objects: []"]),
+        ...(withModel ? ["objects:", "  - name: asset", ...modelLines] : ["objects: []"]),
         ""].join("\n"));
     const t0 = Date.now();
-    const r = spawnSync("nice", ["-n", "10", path.join(root, "build/bin/render"), scene, "--out", outPng, "--size", `${width}x${height}`], {
+    const timeArgs = withModel && instant ? ["--time", String(instant.time)] : [];
+    // render refuses model files outside the project unless their folder is allowed (e.g. Debian's assimp-testmodels).
+    const modelDir = path.dirname(path.resolve(root, model.file));
+    const allowArgs = withModel && path.relative(root, modelDir).startsWith("..") ? ["--allow-root", modelDir] : [];
+    const r = spawnSync("nice", ["-n", "10", path.join(root, "build/bin/render"), scene, "--out", outPng, "--size", `${width}x${height}`, ...timeArgs, ...allowArgs], {
         cwd: root, encoding: "utf8", env: { ...process.env, TESSERA_BACKEND: process.env.TESSERA_BACKEND ?? "egl", LP_NUM_THREADS: process.env.LP_NUM_THREADS ?? "2" },
     });
     const ms = Date.now() - t0;
@@ -214,12 +230,20 @@ async function renderKhronos(jobs) {
         const env = await page.evaluate((a, b) => window.setupEnvironment(a, b), `${base}/env.hdr`, `${base}/lut_sheen_E.png`);
         log(`viewer: environment ready in ${(env.ms / 1000).toFixed(1)} s (mip count ${env.mipCount}, intensity scale ${env.intensityScale})`);
         results.environmentMs = env.ms;
-        for (const { model, index, cam, outPng } of jobs) {
-            const url = `${base}/models/${index}/${encodeURIComponent(path.basename(model.file))}`;
-            const r = await page.evaluate((u, c, w, h) => window.renderModel(u, c, w, h), url, cam, width, height);
+        let loaded = null, load = null;
+        for (const { model, index, cam, outPng, instant, label } of jobs) {
+            if (loaded !== index) {  // jobs of one model are consecutive: load it once for all its instants
+                const url = `${base}/models/${index}/${encodeURIComponent(path.basename(model.file))}`;
+                load = await page.evaluate((u) => window.loadModel(u), url);
+                loaded = index;
+                log(`viewer: ${model.name} loaded in ${(load.loadMs / 1000).toFixed(1)} s (${load.animations} animations)`);
+                if (instant && instant.animation >= load.animations) log(`viewer: ${model.name} has no animation ${instant.animation}`);
+            }
+            const r = await page.evaluate((c, w, h, a, t) => window.renderModel(c, w, h, a, t), cam, width, height,
+                instant ? instant.animation : null, instant ? instant.time : null);
             fs.writeFileSync(outPng, Buffer.from(r.png.split(",")[1], "base64"));
-            results[model.name] = { loadMs: r.loadMs, firstFrameMs: r.firstFrameMs, frameMs: r.frameMs, glError: r.glError };
-            log(`viewer: ${model.name} load ${(r.loadMs / 1000).toFixed(1)} s, first frame ${(r.firstFrameMs / 1000).toFixed(1)} s, frame ${r.frameMs.toFixed(0)} ms, glError ${r.glError}`);
+            results[label] = { loadMs: load.loadMs, firstFrameMs: r.firstFrameMs, frameMs: r.frameMs, glError: r.glError, timerSec: r.elapsedSec };
+            log(`viewer: ${label}${instant ? ` (animation ${instant.animation}, timer at ${r.elapsedSec} s)` : ""} first frame ${(r.firstFrameMs / 1000).toFixed(1)} s, frame ${r.frameMs.toFixed(0)} ms, glError ${r.glError}`);
         }
     } finally {
         clearInterval(reniceTimer);
@@ -273,23 +297,31 @@ function diffImage(a, b, file) {
 
 // ---- main
 const t0 = Date.now();
-const jobs = models.map((model) => ({ model, index: config.models.indexOf(model), cam: cameraFor(model) }));
+// One job per model, or one per animation instant of a model with "times" (label NAME_tT.TT).
+const timeKey = (t) => t.toFixed(2);
+const jobs = models.flatMap((model) => {
+    const base = { model, index: config.models.indexOf(model), cam: cameraFor(model) };
+    if (!Array.isArray(model.times) || model.times.length === 0) return [{ ...base, instant: null, label: model.name }];
+    return model.times.map((time) => ({ ...base, instant: { animation: model.animation ?? 0, time }, label: `${model.name}_t${timeKey(time)}` }));
+});
 const tessera = {};
+const backgroundsDone = new Set();
 for (const job of jobs) {
-    job.tesseraPng = path.join(work, `${job.model.name}.tessera.png`);
-    job.outPng = path.join(work, `${job.model.name}.khronos.png`);
-    job.backgroundPng = path.join(work, `${job.model.name}.tessera_background.png`);
+    job.tesseraPng = path.join(work, `${job.label}.tessera.png`);
+    job.outPng = path.join(work, `${job.label}.khronos.png`);
+    job.backgroundPng = path.join(work, `${job.model.name}.tessera_background.png`);  // the same for every instant
     const reuse = opt.reuseTessera && fs.existsSync(job.tesseraPng) && fs.existsSync(job.backgroundPng);
     if (reuse) continue;
-    log(`tessera: ${job.model.name} ...`);
+    log(`tessera: ${job.label}${job.instant ? ` (animation ${job.instant.animation}, --time ${job.instant.time})` : ""} ...`);
     try {
-        tessera[job.model.name] = renderTessera(job.model, job.cam, job.tesseraPng);
+        tessera[job.label] = renderTessera(job.model, job.cam, job.tesseraPng, true, job.instant, job.label);
         // The environment alone, for the mask of the model's pixels in Tessera's image.
-        renderTessera(job.model, job.cam, job.backgroundPng, false);
-        log(`tessera: ${job.model.name} in ${(tessera[job.model.name].ms / 1000).toFixed(1)} s`);
+        if (!backgroundsDone.has(job.model.name)) renderTessera(job.model, job.cam, job.backgroundPng, false);
+        backgroundsDone.add(job.model.name);
+        log(`tessera: ${job.label} in ${(tessera[job.label].ms / 1000).toFixed(1)} s`);
     } catch (e) {
-        log(`tessera: ${job.model.name} FAILED: ${e.message}`);
-        tessera[job.model.name] = { error: e.message };
+        log(`tessera: ${job.label} FAILED: ${e.message}`);
+        tessera[job.label] = { error: e.message };
     }
 }
 let khronos = {};
@@ -299,7 +331,7 @@ if (khronosJobs.length) khronos = await renderKhronos(khronosJobs);
 const rows = [];
 if (opt.docs) fs.mkdirSync(outDir, { recursive: true });
 for (const job of jobs) {
-    const name = job.model.name;
+    const name = job.label;
     if (!fs.existsSync(job.tesseraPng) || !fs.existsSync(job.outPng)) { rows.push({ name, error: tessera[name]?.error ?? "missing render" }); continue; }
     const a = readPng(job.tesseraPng), b = readPng(job.outPng);
     if (a.width !== b.width || a.height !== b.height) { rows.push({ name, error: `sizes differ: ${a.width}x${a.height} vs ${b.width}x${b.height}` }); continue; }
@@ -312,7 +344,7 @@ for (const job of jobs) {
             for (let k = 0; k < 3; ++k) if (a.data[i * 4 + k] !== bg.data[i * 4 + k]) mask[i] = 1;
         coverage = mask.reduce((s, v) => s + v, 0) / mask.length;
     }
-    const row = { name, file: job.model.file, psnr: psnr(a, b), psnrSrgb: psnr(a, b, reencode),
+    const row = { name, model: job.model.name, time: job.instant?.time, animation: job.instant?.animation, file: job.model.file, psnr: psnr(a, b), psnrSrgb: psnr(a, b, reencode),
         psnrModel: mask ? psnr(a, b, null, mask) : NaN, coverage, camera: job.cam, tessera: tessera[name], khronos: khronos[name] };
     rows.push(row);
     log(`${name}: PSNR ${row.psnr.toFixed(2)} dB (viewer re-encoded with the exact sRGB curve: ${row.psnrSrgb.toFixed(2)} dB; over Tessera's model pixels, ${(100 * coverage).toFixed(0)}% of the image: ${row.psnrModel.toFixed(2)} dB)`);
@@ -321,12 +353,34 @@ for (const job of jobs) {
         diffImage(a, b, path.join(outDir, `${name}_diff.png`));
     }
 }
+// For each animated model, how much the pose changes between its instants: PSNR between the first instant's image
+// and each later one, per renderer (a high value would mean the instants look alike, i.e. the time was not applied).
+const between = [];
+for (const model of models.filter((m) => Array.isArray(m.times) && m.times.length > 1)) {
+    const own = jobs.filter((j) => j.model === model && fs.existsSync(j.tesseraPng) && fs.existsSync(j.outPng));
+    for (const j of own.slice(1)) {
+        const e = { model: model.name, from: own[0].instant.time, to: j.instant.time,
+            tessera: psnr(readPng(own[0].tesseraPng), readPng(j.tesseraPng)), khronos: psnr(readPng(own[0].outPng), readPng(j.outPng)) };
+        between.push(e);
+        log(`${model.name}: t ${e.from} against t ${e.to}: Tessera ${e.tessera.toFixed(2)} dB, viewer ${e.khronos.toFixed(2)} dB (PSNR between the instants' images)`);
+    }
+}
 const totalS = (Date.now() - t0) / 1000;
 log(`done in ${totalS.toFixed(0)} s`);
-fs.writeFileSync(path.join(work, "results.json"), JSON.stringify({ width, height, totalS, environmentMs: khronos.environmentMs, rows }, null, 2));
+fs.writeFileSync(path.join(work, "results.json"), JSON.stringify({ width, height, totalS, environmentMs: khronos.environmentMs, rows, between }, null, 2));
 
 if (opt.docs) {
-    const notes = Object.fromEntries(config.models.map((m) => [m.name, m.notes ?? ""]));
+    // The model's notes on its first row; an instant's own note (timeNotes, keyed by the time as in the label) on its row.
+    const byName = Object.fromEntries(config.models.map((m) => [m.name, m]));
+    const noted = new Set();
+    const noteFor = (r) => {
+        const m = byName[r.model] ?? {};
+        const parts = [];
+        if (!noted.has(r.model)) { noted.add(r.model); if (m.notes) parts.push(m.notes); }
+        else if (r.time !== undefined) parts.push("(see the first row of this model)");
+        if (r.time !== undefined && m.timeNotes?.[timeKey(r.time)]) parts.push(m.timeNotes[timeKey(r.time)]);
+        return parts.join(" ");
+    };
     const f2 = (x) => (Number.isFinite(x) ? x.toFixed(2) : "inf");
     const lines = [
         "# Tessera vs the Khronos glTF Sample Viewer",
@@ -338,7 +392,13 @@ if (opt.docs) {
         "on the left, `@khronosgroup/gltf-viewer` 1.1.0 in headless Chromium (SwiftShader WebGL 2) on the right. Both use the same",
         "camera (45 degree vertical fov framing the bounding sphere), `data/environments/studio_sky.hdr` as image-based light and",
         "background (unblurred), Khronos PBR Neutral at exposure 1, no MSAA, no bloom, no depth of field, no shadows. The files'",
-        "own KHR_lights_punctual lights are on in both; the files' cameras and animations are not used. `NAME_diff.png` is |Tessera - Khronos| x 4.",
+        "own KHR_lights_punctual lights are on in both; the files' cameras are not used. `NAME_diff.png` is |Tessera - Khronos| x 4.",
+        "",
+        "Animated models are compared at the instants listed in `models.json` (rows `NAME_tT`, T in seconds): Tessera renders",
+        "`build/bin/render SCENE --time T` with the scene's `model: {file, animation: N}`, the viewer plays only animation N",
+        "(`state.animationIndices = [N]`) with its animation timer fixed at T (`animationTimer.setFixedTime(T)`). Both wrap T by",
+        "the animation's last key time. The camera frames the rest pose's bounds (the same camera for every instant). Models",
+        "without times: Tessera plays the first animation at t = 0, the viewer shows the rest pose (no animation).",
         "",
         "PSNR is over all pixels, R, G and B, 8-bit. The viewer encodes its output with pow(c, 1/2.2) where Tessera uses the",
         "exact sRGB curve; the second PSNR column re-encodes each viewer pixel with the exact curve (through its 8-bit value)",
@@ -351,9 +411,14 @@ if (opt.docs) {
         "| --- | ---: | ---: | ---: | ---: | --- | --- |",
         ...rows.map((r) => r.error
             ? `| ${r.name} | - | - | - | - | - | not compared: ${r.error.split("\n")[0].slice(0, 200)} |`
-            : `| ${r.name} | ${f2(r.psnr)} | ${f2(r.psnrSrgb)} | ${f2(r.psnrModel)} | ${Number.isFinite(r.coverage) ? (100 * r.coverage).toFixed(0) + "%" : "-"} | [side by side](${r.name}.png), [diff](${r.name}_diff.png) | ${notes[r.name]} |`),
+            : `| ${r.name} | ${f2(r.psnr)} | ${f2(r.psnrSrgb)} | ${f2(r.psnrModel)} | ${Number.isFinite(r.coverage) ? (100 * r.coverage).toFixed(0) + "%" : "-"} | [side by side](${r.name}.png), [diff](${r.name}_diff.png) | ${noteFor(r)} |`),
         "",
     ];
+    if (between.length)
+        lines.push("How far each animated model moves between its instants: PSNR between the first instant's image and the later one,",
+            "per renderer (the same camera; low values mean the poses differ, so the time is applied):", "",
+            "| model | instants (s) | Tessera t1 vs t2 (dB) | viewer t1 vs t2 (dB) |", "| --- | --- | ---: | ---: |",
+            ...between.map((e) => `| ${e.model} | ${e.from}, ${e.to} | ${f2(e.tessera)} | ${f2(e.khronos)} |`), "");
     if (khronos.environmentMs !== undefined)
         lines.push(`Run time of this run: ${totalS.toFixed(0)} s in all, of which the viewer's environment filtering took ${(khronos.environmentMs / 1000).toFixed(0)} s.`, "");
     const extra = path.join(toolDir, "results_notes.md");
