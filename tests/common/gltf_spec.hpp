@@ -145,31 +145,39 @@ public:
         return -1;
     }
 
-    // The skinned positions of primitive 0 of node n's mesh (skin of node n) at time t, in the model's space.
-    [[nodiscard]] std::vector<glm::dvec3> skinned(int n, int a, double t) const {
-        const auto& node = doc["nodes"][static_cast<std::size_t>(n)];
-        const auto& skin = doc["skins"][node["skin"].get<std::size_t>()];
-        const auto& attributes = doc["meshes"][node["mesh"].get<std::size_t>()]["primitives"][0]["attributes"];
+    // Node n's skin's joint matrices at time t: global(joint) * inverse bind matrix (glTF 2.0, 3.7.3.3).
+    [[nodiscard]] std::vector<glm::dmat4> jointMatrices(int n, int a, double t) const {
+        const auto& skin = doc["skins"][doc["nodes"][static_cast<std::size_t>(n)]["skin"].get<std::size_t>()];
         const std::vector<double> ibm = floats(skin["inverseBindMatrices"]);
         std::vector<glm::dmat4> joints;
         for (std::size_t j = 0; j < skin["joints"].size(); ++j)
             joints.push_back(global(skin["joints"][j].get<int>(), a, t) * glm::make_mat4(ibm.data() + 16 * j));
-        // Morph targets first, then the joints (glTF 2.0, 3.7.3.3).
-        const std::vector<glm::dvec3> morphedPositions = morphed(n, a, t);
-        std::vector<double> p;
-        for (const glm::dvec3& x : morphedPositions) p.insert(p.end(), {x.x, x.y, x.z});
+        return joints;
+    }
+
+    // Per vertex of primitive 0 of node n's mesh, the weighted sum of its joints' matrices at time t (every JOINTS_n set).
+    [[nodiscard]] std::vector<glm::dmat4> blendedJoints(int n, int a, double t) const {
+        const auto& node = doc["nodes"][static_cast<std::size_t>(n)];
+        const auto& attributes = doc["meshes"][node["mesh"].get<std::size_t>()]["primitives"][0]["attributes"];
+        const std::vector<glm::dmat4> joints = jointMatrices(n, a, t);
         std::vector<std::vector<double>> js, ws;
         for (int set = 0; attributes.contains("JOINTS_" + std::to_string(set)); ++set) {
             js.push_back(floats(attributes["JOINTS_" + std::to_string(set)]));
             ws.push_back(floats(attributes["WEIGHTS_" + std::to_string(set)]));
         }
-        std::vector<glm::dvec3> out;
-        for (std::size_t v = 0; v * 3 < p.size(); ++v) {
-            glm::dmat4 m(0.0);
+        std::vector<glm::dmat4> out(js.empty() ? 0 : js[0].size() / 4, glm::dmat4(0.0));
+        for (std::size_t v = 0; v < out.size(); ++v)
             for (std::size_t s = 0; s < js.size(); ++s)
-                for (std::size_t i = 0; i < 4; ++i) m += ws[s][v * 4 + i] * joints[static_cast<std::size_t>(js[s][v * 4 + i])];
-            out.push_back(glm::dvec3(m * glm::dvec4(p[v * 3], p[v * 3 + 1], p[v * 3 + 2], 1.0)));
-        }
+                for (std::size_t i = 0; i < 4; ++i) out[v] += ws[s][v * 4 + i] * joints[static_cast<std::size_t>(js[s][v * 4 + i])];
+        return out;
+    }
+
+    // The skinned positions of primitive 0 of node n's mesh (skin of node n) at time t, in the model's space: morph
+    // targets first, then the joints (glTF 2.0, 3.7.3.3).
+    [[nodiscard]] std::vector<glm::dvec3> skinned(int n, int a, double t) const {
+        const std::vector<glm::dmat4> m = blendedJoints(n, a, t);
+        std::vector<glm::dvec3> out = morphed(n, a, t);
+        for (std::size_t v = 0; v < out.size() && v < m.size(); ++v) out[v] = glm::dvec3(m[v] * glm::dvec4(out[v], 1.0));
         return out;
     }
 
@@ -231,26 +239,9 @@ public:
     // The skinned normals of primitive 0 of node n at time t (morphed first), normalised: the blended joint matrix's
     // inverse transpose applied to each normal.
     [[nodiscard]] std::vector<glm::dvec3> skinnedNormals(int n, int a, double t) const {
-        const auto& node = doc["nodes"][static_cast<std::size_t>(n)];
-        const auto& skin = doc["skins"][node["skin"].get<std::size_t>()];
-        const auto& attributes = doc["meshes"][node["mesh"].get<std::size_t>()]["primitives"][0]["attributes"];
-        const std::vector<double> ibm = floats(skin["inverseBindMatrices"]);
-        std::vector<glm::dmat4> joints;
-        for (std::size_t j = 0; j < skin["joints"].size(); ++j)
-            joints.push_back(global(skin["joints"][j].get<int>(), a, t) * glm::make_mat4(ibm.data() + 16 * j));
-        const std::vector<glm::dvec3> normals = morphed(n, a, t, "NORMAL");
-        std::vector<std::vector<double>> js, ws;
-        for (int set = 0; attributes.contains("JOINTS_" + std::to_string(set)); ++set) {
-            js.push_back(floats(attributes["JOINTS_" + std::to_string(set)]));
-            ws.push_back(floats(attributes["WEIGHTS_" + std::to_string(set)]));
-        }
-        std::vector<glm::dvec3> out;
-        for (std::size_t v = 0; v < normals.size(); ++v) {
-            glm::dmat4 m(0.0);
-            for (std::size_t s = 0; s < js.size(); ++s)
-                for (std::size_t i = 0; i < 4; ++i) m += ws[s][v * 4 + i] * joints[static_cast<std::size_t>(js[s][v * 4 + i])];
-            out.push_back(glm::normalize(glm::transpose(glm::inverse(glm::dmat3(m))) * normals[v]));
-        }
+        const std::vector<glm::dmat4> m = blendedJoints(n, a, t);
+        std::vector<glm::dvec3> out = morphed(n, a, t, "NORMAL");
+        for (std::size_t v = 0; v < out.size() && v < m.size(); ++v) out[v] = glm::normalize(glm::transpose(glm::inverse(glm::dmat3(m[v]))) * out[v]);
         return out;
     }
 

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "gl_fixture.hpp"
 #include "gltf_spec.hpp"
 #include "pixel_rays.hpp"
@@ -274,6 +276,61 @@ TEST_F(Skinning, SceneAnimationControls) {
     auto renderer = render::Renderer::create(*lib, state(), wrong, logger());
     ASSERT_FALSE(renderer);
     EXPECT_NE(renderer.diagnostics().str().find("has no animation 'lfit' (it has 2) (did you mean 'lift'?)"), std::string::npos) << renderer.diagnostics().str();
+}
+
+// A file placed three times is imported once (its warning comes once) and uploaded once (one GPU mesh per model mesh,
+// shared), while each placement keeps its own pose: its own animation offset, its own joint matrices.
+TEST_F(Skinning, AFilePlacedThreeTimesIsImportedOnceAndPosedThreeTimes) {
+    const fs::path folder = fs::path(::testing::TempDir()) / "tessera_skinning";
+    fs::create_directories(folder);
+    nlohmann::json doc = nlohmann::json::parse(std::ifstream("data/models/skinned_column.gltf"));
+    doc["extensionsUsed"] = {"EXT_made_up"};
+    const fs::path model = folder / "shared_column.gltf";
+    std::ofstream(model) << doc.dump();
+    const fs::path scene = folder / "shared.scene.yaml";
+    {
+        std::ofstream out(scene);
+        out << "schema: scene/1\npipeline: tests/data/pipelines/hdr.pipeline.yaml\n"
+            << "camera: {position: [0, 2, 12], target: [0, 1, 0]}\nambient: [0, 0, 0]\nenvironment: {color: [0.2, 0.2, 0.2]}\nlights: []\nobjects:\n";
+        for (int i = 0; i < 3; ++i)
+            out << "  - name: column" << i << "\n    transform: {position: [" << (i - 1) * 3 << ", 0, 0]}\n    model:\n      file: " << model.string()
+                << "\n      animation: {name: \"0\", offset: " << 0.3 * i << "}\n";
+    }
+    auto lib = freshLibrary();
+    auto renderer = render::Renderer::create(*lib, state(), scene.string(), logger());
+    ASSERT_TRUE(renderer) << renderer.diagnostics().str();
+    const std::string messages = renderer.diagnostics().str();
+    std::size_t warnings = 0;
+    for (std::size_t at = messages.find("EXT_made_up"); at != std::string::npos; at = messages.find("EXT_made_up", at + 1)) ++warnings;
+    EXPECT_EQ(warnings, 1u) << messages;
+    render::Renderer& r = **renderer;
+    r.render({32, 24, 0.5f});
+    const auto& objects = r.scene().objects();
+    ASSERT_EQ(objects.size(), 3u);
+    EXPECT_EQ(objects[0].mesh, objects[1].mesh);
+    EXPECT_EQ(objects[0].mesh, objects[2].mesh);
+    ASSERT_EQ(r.scene().models().size(), 3u);
+    EXPECT_EQ(r.scene().models()[0].data, r.scene().models()[2].data) << "one import";
+    // Each placement's joints: the spec's at its own time (scene time 0.5 s plus its offset), differing between them.
+    const test::GltfSpec spec(model.string());
+    int skinned = -1;
+    for (std::size_t n = 0; n < spec.doc["nodes"].size() && skinned < 0; ++n)
+        if (spec.doc["nodes"][n].contains("skin")) skinned = static_cast<int>(n);
+    ASSERT_GE(skinned, 0);
+    const std::vector<glm::mat4>& joints = r.scene().jointMatrices();
+    const std::size_t perSkin = joints.size() / 3;
+    ASSERT_GT(perSkin, 0u);
+    for (int i = 0; i < 3; ++i) {
+        const std::vector<glm::dmat4> want = spec.jointMatrices(skinned, 0, 0.5 + 0.3 * i);
+        ASSERT_EQ(want.size(), perSkin);
+        double worst = 0.0;
+        for (std::size_t j = 0; j < perSkin; ++j)
+            for (int c = 0; c < 4; ++c) worst = std::max(worst, glm::length(glm::dvec4(joints[objects[static_cast<std::size_t>(i)].firstJoint + j][c]) - want[j][c]));
+        EXPECT_LT(worst, 1e-4) << "placement " << i;
+    }
+    double apart = 0.0;
+    for (int c = 0; c < 4; ++c) apart = std::max(apart, glm::length(glm::dvec4(joints[objects[0].firstJoint + perSkin - 1][c] - joints[objects[1].firstJoint + perSkin - 1][c])));
+    EXPECT_GT(apart, 1e-3) << "offsets pose the placements differently";
 }
 
 }  // namespace

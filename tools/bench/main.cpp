@@ -238,6 +238,7 @@ struct RunResult {
     Stats submit;                               // CPU time inside Renderer::render (no glFinish in it)
     Stats world;                                // of it, in the render world's per-object work (RenderWorld::cpuMs)
     Stats pose;                                 // of it, posing models (RenderScene::poseMs: animation, joints, morphs)
+    Stats animate, joints, bounds;              // posing's steps (RenderScene::poseTimes)
     std::vector<render::PassCounters> counters;  // of the last frame
     std::size_t objects = 0;
     render::LightReport lights;                 // of the last frame
@@ -286,7 +287,7 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
     if (!renderer) return std::nullopt;
     render::FrameSettings frame{options.width, options.height};
     std::map<std::string, std::vector<double>> wall, gpu;
-    std::vector<double> frames, submits, worlds, poses;
+    std::vector<double> frames, submits, worlds, poses, animates, jointSteps, boundSteps;
     std::vector<std::string> order;
     const int total = options.warmup + 2 * options.frames + 1;  // + 1: the last frame's query results arrive then
     for (int i = 0; i < total; ++i) {
@@ -305,6 +306,9 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         if (queries) submits.push_back(submitMs);
         if (queries) worlds.push_back(renderer->scene().world().cpuMs());
         if (queries) poses.push_back(renderer->scene().poseMs());
+        if (queries) animates.push_back(renderer->scene().poseTimes().animateMs);
+        if (queries) jointSteps.push_back(renderer->scene().poseTimes().jointsMs);
+        if (queries) boundSteps.push_back(renderer->scene().poseTimes().boundsMs);
         for (const auto& t : renderer->frame().timings()) {
             if (std::find(order.begin(), order.end(), t.name) == order.end()) order.push_back(t.name);
             if (queries && t.gpuMs >= 0.0) gpu[t.name].push_back(t.gpuMs);  // results arrive a frame or more later
@@ -313,7 +317,7 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         if (!queries) frames.push_back(ms);
     }
     std::fprintf(stderr, "\r%*s\r", 60, "");
-    RunResult result{label, order, {}, {}, stats(frames), stats(submits), stats(worlds), stats(poses), renderer->frame().counters(),
+    RunResult result{label, order, {}, {}, stats(frames), stats(submits), stats(worlds), stats(poses), stats(animates), stats(jointSteps), stats(boundSteps), renderer->frame().counters(),
                      renderer->scene().objects().size(), renderer->lightReport(true)};
     for (const auto& name : order) {
         result.wall.push_back(stats(wall[name]));
@@ -508,6 +512,10 @@ int main(int argc, char** argv) {
                     r.world.max);
         std::printf("  %-26s %12.3f   (%6.3f..%7.3f)   of it: posing models (animation, joint matrices, morph weights, bounds)\n", "  posing", r.pose.median,
                     r.pose.min, r.pose.max);
+        std::printf("  %-26s %12.3f   (%6.3f..%7.3f)   of posing: animation sampling and node transforms\n", "    animation", r.animate.median, r.animate.min, r.animate.max);
+        std::printf("  %-26s %12.3f   (%6.3f..%7.3f)   of posing: joint matrices, active morph targets, part transforms\n", "    joints", r.joints.median,
+                    r.joints.min, r.joints.max);
+        std::printf("  %-26s %12.3f   (%6.3f..%7.3f)   of posing: bounds that follow the pose\n", "    bounds", r.bounds.median, r.bounds.min, r.bounds.max);
         std::printf("  %s\n", r.lights.str().c_str());
         std::printf("  %zu objects:\n", r.objects);
         nlohmann::json counters = nlohmann::json::array();
@@ -519,7 +527,8 @@ int main(int argc, char** argv) {
         const nlohmann::json lights = {{"lights", r.lights.lights}, {"clustered", r.lights.clustered}, {"listed", r.lights.clusters.listed},
                                        {"most_in_cluster", r.lights.clusters.maxInCluster}, {"overflowing", r.lights.clusters.overflowing},
                                        {"shadowed", r.lights.shadowed}, {"over_budget", r.lights.overBudget}};
-        out["runs"].push_back({{"label", r.label}, {"frame_ms", r.frame.median}, {"submit_ms", r.submit.median}, {"world_ms", r.world.median}, {"pose_ms", r.pose.median}, {"objects", r.objects},
+        out["runs"].push_back({{"label", r.label}, {"frame_ms", r.frame.median}, {"submit_ms", r.submit.median}, {"world_ms", r.world.median}, {"pose_ms", r.pose.median},
+                               {"pose_animation_ms", r.animate.median}, {"pose_joints_ms", r.joints.median}, {"pose_bounds_ms", r.bounds.median}, {"objects", r.objects},
                                {"counters", counters}, {"lighting", lights}, {"passes", passes}});
     }
     if (results.size() > 1) {

@@ -246,6 +246,7 @@ void readGltfAnimations(const std::string& path, const GltfJson& doc, const std:
             ch.times = std::move(*times);
             ch.values = std::move(*values);
             made.duration = std::max(made.duration, ch.times.back());
+            ch.prepare();
             made.channels.push_back(std::move(ch));
         }
         if (!made.channels.empty()) model.animations.push_back(std::move(made));

@@ -3,12 +3,20 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace tessera::asset {
 
 glm::mat4 ModelNode::local() const {
-    return glm::translate(glm::mat4(1.0f), translation) * glm::mat4_cast(rotation) * glm::scale(glm::mat4(1.0f), scale);
+    // T * R * S composed directly (the rotation's columns scaled, the translation as the last column): posing a crowd
+    // builds thousands a frame.
+    glm::mat4 m = glm::mat4_cast(rotation);
+    m[0] *= scale.x;
+    m[1] *= scale.y;
+    m[2] *= scale.z;
+    m[3] = glm::vec4(translation, 1.0f);
+    return m;
 }
 
 std::vector<glm::mat4> worldTransforms(const std::vector<ModelNode>& nodes) {
@@ -116,15 +124,50 @@ void AnimationChannel::sample(float seconds, float* out) const {
     const float* a = value(prev);
     const float* b = value(next);
     if (property == Property::Rotation) {
-        // Spherical along the shorter arc.
+        // Spherical along the shorter arc: glm::slerp's formula, the interval's angle computed once where prepared.
         glm::quat qa(a[3], a[0], a[1], a[2]);
         glm::quat qb(b[3], b[0], b[1], b[2]);
         if (glm::dot(qa, qb) < 0.0f) qb = -qb;
-        const glm::quat q = glm::normalize(glm::slerp(glm::normalize(qa), glm::normalize(qb), t));
+        glm::quat q;
+        if (prev < arcs.size() && arcs[prev].w != 0.0f) {
+            // Prepared (keys normalised in place): sin((1-t)a) = sin(a) cos(ta) - cos(a) sin(ta), so one sine and cosine.
+            const glm::vec4& arc = arcs[prev];
+            const float s = std::sin(t * arc.x), c = std::cos(t * arc.x);
+            q = ((arc.y * c - arc.z * s) * qa + s * qb) * arc.w;
+        } else {
+            q = glm::slerp(glm::normalize(qa), glm::normalize(qb), t);
+        }
+        q = glm::normalize(q);
         out[0] = q.x, out[1] = q.y, out[2] = q.z, out[3] = q.w;
         return;
     }
     for (std::size_t i = 0; i < w; ++i) out[i] = a[i] + (b[i] - a[i]) * t;
+}
+
+void AnimationChannel::prepare() {
+    arcs.clear();
+    if (property != Property::Rotation || interpolation != Interpolation::Linear || width != 4 || values.size() < times.size() * 4) return;
+    // The keys normalised once (glTF's rotations are unit quaternions; sample() normalised them every time).
+    for (std::size_t k = 0; k < times.size(); ++k) {
+        float* v = values.data() + k * 4;
+        const float length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
+        if (!(length > 0.0f) || !std::isfinite(length)) return;  // left as read: sample() handles them as before
+    }
+    for (std::size_t k = 0; k < times.size(); ++k) {
+        float* v = values.data() + k * 4;
+        const glm::quat q = glm::normalize(glm::quat(v[3], v[0], v[1], v[2]));
+        v[0] = q.x, v[1] = q.y, v[2] = q.z, v[3] = q.w;
+    }
+    arcs.resize(times.size() > 1 ? times.size() - 1 : 0, glm::vec4(0.0f));
+    for (std::size_t k = 0; k + 1 < times.size(); ++k) {
+        const float* a = values.data() + k * 4;
+        const float* b = a + 4;
+        const float cosine = std::abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
+        // Nearly equal keys (glm::slerp's own threshold) stay with glm::slerp, which interpolates them linearly (w = 0).
+        if (!std::isfinite(cosine) || cosine > 1.0f - glm::epsilon<float>()) continue;
+        const float angle = std::acos(cosine);
+        arcs[k] = {angle, std::sin(angle), std::cos(angle), 1.0f / std::sin(angle)};
+    }
 }
 
 void sampleAnimation(const ModelAnimation& animation, float seconds, std::vector<ModelNode>& nodes) {
@@ -171,17 +214,22 @@ void blendPoses(const std::vector<std::pair<const std::vector<ModelNode>*, float
 }
 
 void sampleAnimationAt(const ModelAnimation& animation, float t, std::vector<ModelNode>& nodes) {
-    std::vector<float> value;
     for (const AnimationChannel& c : animation.channels) {
         if (c.node < 0 || static_cast<std::size_t>(c.node) >= nodes.size() || c.times.empty() || c.width <= 0) continue;
-        value.resize(static_cast<std::size_t>(c.width));
-        c.sample(t, value.data());
         ModelNode& node = nodes[static_cast<std::size_t>(c.node)];
+        if (c.property == AnimationChannel::Property::Weights) {  // straight into the node's weights (no allocation once sized)
+            node.weights.resize(static_cast<std::size_t>(c.width));
+            c.sample(t, node.weights.data());
+            continue;
+        }
+        float value[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+        if (c.width > 4) continue;  // the import gives translation and scale 3 floats, rotation 4
+        c.sample(t, value);
         switch (c.property) {
             case AnimationChannel::Property::Translation: node.translation = {value[0], value[1], value[2]}; break;
             case AnimationChannel::Property::Scale: node.scale = {value[0], value[1], value[2]}; break;
             case AnimationChannel::Property::Rotation: node.rotation = glm::quat(value[3], value[0], value[1], value[2]); break;
-            case AnimationChannel::Property::Weights: node.weights = value; break;
+            case AnimationChannel::Property::Weights: break;
         }
     }
 }

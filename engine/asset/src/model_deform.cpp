@@ -51,9 +51,12 @@ void convertSkin(const aiMesh& mesh, const std::string& label, const std::string
         for (const auto& [w, j] : list) sum += w;
         if (list.empty() || sum <= 0.0f) {
             ++unweighted;  // drawn where it is at rest, as by a joint that never moves
+            skin.unweightedBounds.min = glm::min(skin.unweightedBounds.min, data.vertices[v].position);
+            skin.unweightedBounds.max = glm::max(skin.unweightedBounds.max, data.vertices[v].position);
             continue;
         }
         SkinInfluences& out = data.skin[v];
+        skin.influences += list.size();
         for (std::size_t i = 0; i < list.size(); ++i) {
             out.joints[i / 4][static_cast<int>(i % 4)] = list[i].second;
             out.weights[i / 4][static_cast<int>(i % 4)] = list[i].first / sum;

@@ -348,6 +348,7 @@ void convertAnimations(const aiScene& scene, ModelData& model, const std::string
                 // A single key is how Assimp writes "not animated" for the other two properties of a channel.
                 if (made.times.size() < 2) continue;
                 out.duration = std::max(out.duration, made.times.back());
+                made.prepare();
                 out.channels.push_back(std::move(made));
             }
         }

@@ -1,8 +1,10 @@
 // RenderScene, the part that places whole models: import, render objects per node,
 // posing by time, the model viewer's camera and lights.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <functional>
 #include <map>
 
@@ -71,24 +73,40 @@ std::vector<ModelInstance::Playing> chooseAnimations(const describe::ModelPlacem
 }
 }  // namespace
 
+// A model file's import, once per resolved path: its messages come at the first placement (a failed import's errors
+// at every placement, each of which fails).
+RenderScene::ImportedModel& RenderScene::imported(const std::string& file, const describe::ModelPlacement& placement, Diagnostics& d) {
+    auto [it, first] = mImported.try_emplace(file);
+    ImportedModel& entry = it->second;
+    if (first) {
+        auto result = asset::importModel(file, {.roots = &mLibrary.roots()});
+        entry.problems = result.diagnostics();
+        if (result) {
+            entry.data = std::make_shared<const asset::ModelData>(result.take());
+            mFiles.insert(mFiles.end(), entry.data->files.begin(), entry.data->files.end());
+        }
+    }
+    if (!entry.data) {
+        for (const Diagnostic& diag : entry.problems.items())
+            d.add({diag.severity, placement.pos, "cannot load model '" + placement.file + "': " + diag.message, {diag.pos}, {}});
+    } else if (first) {
+        for (const Diagnostic& diag : entry.problems.items())
+            d.add({diag.severity, diag.pos.known() ? diag.pos : placement.pos, diag.message, {}, {}});
+    }
+    return entry;
+}
+
 // Every model a scene places comes through here, whichever way the file spelt it (describe::ModelPlacement).
 void RenderScene::loadModel(std::size_t objectIndex, Diagnostics& d) {
     const describe::Object& o = mScene.objects[objectIndex];
     const describe::ModelPlacement& placement = *o.model;
-    auto imported = asset::importModel(mLibrary.roots().resolve(placement.file), {.roots = &mLibrary.roots()});
-    if (!imported) {
-        for (const Diagnostic& diag : imported.diagnostics().items())
-            d.add({diag.severity, placement.pos, "cannot load model '" + placement.file + "': " + diag.message, {diag.pos}, {}});
-        return;
-    }
-    for (const Diagnostic& diag : imported.diagnostics().items())
-        d.add({diag.severity, diag.pos.known() ? diag.pos : placement.pos, diag.message, {}, {}});
+    const ImportedModel& model = imported(mLibrary.roots().resolve(placement.file), placement, d);
+    if (!model.data) return;
     ModelInstance instance;
     instance.object = objectIndex;
-    instance.data = std::make_shared<const asset::ModelData>(imported.take());
+    instance.data = model.data;
     instance.pose = instance.data->nodes;
     instance.playing = chooseAnimations(placement, *instance.data, d);
-    mFiles.insert(mFiles.end(), instance.data->files.begin(), instance.data->files.end());
     if (o.material.empty()) placeModelNodes(o, instance, static_cast<int>(mModels.size()), d);
     else placeWithEffectMaterial(o, *instance.data, d);
     if (placement.lights) addModelLights(o, instance, d);
@@ -127,21 +145,28 @@ void RenderScene::placeModelNodes(const describe::Object& o, const ModelInstance
         d.append(made.diagnostics());
         return materials[{index, 0}] = made ? *made : nullptr;
     };
-    // Meshes once each (nodes may share one), then a render object per mesh of each node.
-    std::vector<const GpuMesh*> gpu(model.meshes.size(), nullptr);
-    std::vector<std::uint32_t> deltas(model.meshes.size(), 0);  // where each morphed mesh's displacements start
-    for (std::size_t m = 0; m < model.meshes.size(); ++m) {
-        const asset::MeshData& mesh = model.meshes[m];
-        if (mesh.indices.empty()) continue;
-        mMeshes.push_back(std::make_unique<GpuMesh>(GpuMesh::upload(mesh, o.name + "/" + mesh.name)));
-        gpu[m] = mMeshes.back().get();
-        deltas[m] = static_cast<std::uint32_t>(mMorphDeltas.size());
-        for (const asset::MorphTarget& target : mesh.morphTargets)
-            for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
-                mMorphDeltas.push_back({glm::vec4(v < target.position.size() ? target.position[v] : glm::vec3(0.0f), 0.0f),
-                                        glm::vec4(v < target.normal.size() ? target.normal[v] : glm::vec3(0.0f), 0.0f),
-                                        glm::vec4(v < target.tangent.size() ? target.tangent[v] : glm::vec3(0.0f), 0.0f)});
+    // Meshes once per file (nodes and placements share them), then a render object per mesh of each node.
+    ImportedModel& file = mImported.at(mLibrary.roots().resolve(placement.file));
+    if (!file.uploaded) {
+        file.uploaded = true;
+        file.meshes.assign(model.meshes.size(), nullptr);
+        file.morphDeltas.assign(model.meshes.size(), 0);
+        const std::string fileName = std::filesystem::path(model.path).filename().string();
+        for (std::size_t m = 0; m < model.meshes.size(); ++m) {
+            const asset::MeshData& mesh = model.meshes[m];
+            if (mesh.indices.empty()) continue;
+            mMeshes.push_back(std::make_unique<GpuMesh>(GpuMesh::upload(mesh, fileName + "/" + mesh.name)));
+            file.meshes[m] = mMeshes.back().get();
+            file.morphDeltas[m] = static_cast<std::uint32_t>(mMorphDeltas.size());
+            for (const asset::MorphTarget& target : mesh.morphTargets)
+                for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
+                    mMorphDeltas.push_back({glm::vec4(v < target.position.size() ? target.position[v] : glm::vec3(0.0f), 0.0f),
+                                            glm::vec4(v < target.normal.size() ? target.normal[v] : glm::vec3(0.0f), 0.0f),
+                                            glm::vec4(v < target.tangent.size() ? target.tangent[v] : glm::vec3(0.0f), 0.0f)});
+        }
     }
+    const std::vector<const GpuMesh*>& gpu = file.meshes;
+    const std::vector<std::uint32_t>& deltas = file.morphDeltas;
     for (std::size_t n = 0; n < model.nodes.size(); ++n)
         for (int m : model.nodes[n].meshes) {
             if (m < 0 || static_cast<std::size_t>(m) >= gpu.size() || !gpu[static_cast<std::size_t>(m)]) continue;
@@ -261,7 +286,10 @@ void RenderScene::animate(ModelInstance& instance, float time) {
 }
 
 void RenderScene::poseModels(float time) {
+    using Clock = std::chrono::steady_clock;
+    auto since = [](Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); };
     // World transforms once per instance (parents before children), so a deep tree costs its nodes, not nodes x depth.
+    auto start = Clock::now();
     for (ModelInstance& instance : mModels) {
         const asset::ModelData& model = *instance.data;
         animate(instance, time);
@@ -276,19 +304,23 @@ void RenderScene::poseModels(float time) {
             mScene.lights[light].direction = nodeForward(m, mScene.lights[light].direction);  // keeps the last while flattened
         }
     }
-    std::size_t exactBoundsBudget = mExactBoundsBudget;
+    mPoseTimes.animateMs = since(start);
+    start = Clock::now();
     for (RenderObject& r : mObjects) {
         if (r.instance < 0) continue;
         const ModelInstance& instance = mModels[static_cast<std::size_t>(r.instance)];
-        const glm::mat4& placement = instance.placement;
-        const std::vector<glm::mat4>& world = instance.world;
-        if (r.modelMesh >= 0 && (r.mesh->skinned || r.mesh->morphTargets > 0)) {
-            poseDeformed(r, instance, world, placement, exactBoundsBudget);
-            continue;
-        }
-        r.model = placement * world[static_cast<std::size_t>(r.node)];
-        r.worldBounds = transformBounds(r.mesh->bounds, r.model);
+        if (r.modelMesh >= 0 && (r.mesh->skinned || r.mesh->morphTargets > 0)) deform(r, instance);
+        else r.model = instance.placement * instance.world[static_cast<std::size_t>(r.node)];
     }
+    mPoseTimes.jointsMs = since(start);
+    start = Clock::now();
+    std::size_t exactBoundsBudget = mExactBoundsBudget;
+    for (RenderObject& r : mObjects) {
+        if (r.instance < 0) continue;
+        if (r.modelMesh >= 0 && (r.mesh->skinned || r.mesh->morphTargets > 0)) deformedBounds(r, mModels[static_cast<std::size_t>(r.instance)], exactBoundsBudget);
+        else r.worldBounds = transformBounds(r.mesh->bounds, r.model);
+    }
+    mPoseTimes.boundsMs = since(start);
 }
 
 void RenderScene::viewModel(Diagnostics& d) {

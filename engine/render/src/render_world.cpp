@@ -37,6 +37,13 @@ bool boundsTouch(const glm::mat4& viewProjection, const asset::Bounds& b) {
 }
 
 asset::Bounds transformBounds(const asset::Bounds& b, const glm::mat4& m) {
+    if (m[0][3] == 0.0f && m[1][3] == 0.0f && m[2][3] == 0.0f && m[3][3] == 1.0f) {
+        // Affine (every model transform): the centre moved, the half extent through |M| (Arvo), a third of the corners' cost.
+        const glm::vec3 centre = (b.min + b.max) * 0.5f, half = (b.max - b.min) * 0.5f;
+        const glm::vec3 c = glm::vec3(m * glm::vec4(centre, 1.0f));
+        const glm::vec3 e = glm::abs(glm::vec3(m[0])) * half.x + glm::abs(glm::vec3(m[1])) * half.y + glm::abs(glm::vec3(m[2])) * half.z;
+        return {c - e, c + e};
+    }
     asset::Bounds out{glm::vec3(1e30f), glm::vec3(-1e30f)};
     for (int i = 0; i < 8; ++i) {
         const glm::vec3 corner{(i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z};

@@ -121,8 +121,13 @@ struct AnimationChannel {
     int width = 3;                  // floats per value: 3, 4, or the morph target count
     std::vector<float> times;       // seconds, increasing
     std::vector<float> values;      // times.size() * width (x3 for CUBICSPLINE)
+    // LINEAR rotations: per key interval, the angle a between its two keys along the shorter arc, sin a, cos a and
+    // 1 / sin a (prepare() fills it and normalises the keys; sample() works without, computing them each time).
+    std::vector<glm::vec4> arcs;
     // The value at `seconds` (held before the first key and after the last), `width` floats into `out`.
     void sample(float seconds, float* out) const;
+    // What sample() can compute once: the arcs of a LINEAR rotation. Called by the importers once the keys are read.
+    void prepare();
 };
 
 struct ModelAnimation {
@@ -138,6 +143,8 @@ struct ModelSkin {
     std::vector<int> joints;             // indices into ModelData::nodes
     std::vector<glm::mat4> inverseBind;  // one per joint
     std::vector<Bounds> jointBounds;     // per joint: the mesh's vertices it moves, at rest (min > max: none)
+    Bounds unweightedBounds{glm::vec3(1e30f), glm::vec3(-1e30f)};  // the vertices no joint weighs (they stay at rest)
+    std::size_t influences = 0;          // non-zero (vertex, joint) weights over the mesh (what exact bounds cost)
 };
 
 // An image stored inside the model file (a .glb's binary chunk, a data URI): still encoded (PNG, JPEG).

@@ -71,6 +71,12 @@ public:
     void setExactBoundsBudget(std::size_t evaluations) { mExactBoundsBudget = evaluations; }
     // CPU time of the last frame's posing (animation sampling, node transforms, joint matrices, morph weights, bounds).
     [[nodiscard]] double poseMs() const { return mPoseMs; }
+    // The last frame's posing in its three steps: animation sampling and node transforms, joint matrices and active morph
+    // targets (with rigid parts' transforms), bounds.
+    struct PoseTimes {
+        double animateMs = 0.0, jointsMs = 0.0, boundsMs = 0.0;
+    };
+    [[nodiscard]] const PoseTimes& poseTimes() const { return mPoseTimes; }
     // Joint matrices of every skinned object at the current pose (model space; RenderObject::firstJoint indexes them).
     [[nodiscard]] const std::vector<glm::mat4>& jointMatrices() const { return mJointMatrices; }
     [[nodiscard]] const ShadowMaps& shadows() const { return *mShadows; }
@@ -157,11 +163,12 @@ private:
     void transformChanged(std::size_t object);
     void poseModels(float time);
     static void animate(ModelInstance& instance, float time);
-    // A skinned or morphed object's joint matrices, active morph targets, transform and bounds (render_scene_deform.cpp).
-    // Exact bounds cost vertices x influences: a frame spends at most kExactBoundsBudget on them, the rest get
-    // conservative ones.
-    void poseDeformed(RenderObject& r, const ModelInstance& instance, const std::vector<glm::mat4>& world, const glm::mat4& placement,
-                      std::size_t& exactBoundsBudget);
+    // A skinned or morphed object's active morph targets, joint matrices and transform, then its bounds
+    // (render_scene_deform.cpp). Exact bounds cost vertices x influences: a frame spends at most kExactBoundsBudget on
+    // them, the rest get conservative ones.
+    void deform(RenderObject& r, const ModelInstance& instance);
+    void deformedBounds(RenderObject& r, const ModelInstance& instance, std::size_t& exactBoundsBudget);
+    PoseTimes mPoseTimes;
     double mPoseMs = 0.0;
     std::size_t mExactBoundsBudget = kExactBoundsBudget;
     [[nodiscard]] bool readsDfgTable() const;
@@ -181,11 +188,21 @@ private:
     std::map<std::string, const GpuMesh*> mProcedural;  // procedural meshes by parameters (geometry::meshKey): one mesh, drawn instanced
     std::vector<RenderObject> mObjects;
     std::vector<ModelInstance> mModels;
+    // A model file is imported once and its meshes uploaded once, however many objects place it (a crowd of 1000
+    // shares one copy); keyed by the resolved path. A failed import is kept too (each placement reports its errors).
+    struct ImportedModel {
+        std::shared_ptr<const asset::ModelData> data;
+        Diagnostics problems;                        // the import's messages (warnings reported at the first placement)
+        bool uploaded = false;
+        std::vector<const GpuMesh*> meshes;          // per model mesh (null: nothing to draw)
+        std::vector<std::uint32_t> morphDeltas;      // where each morphed mesh's displacements start in mMorphDeltas
+    };
+    std::map<std::string, ImportedModel> mImported;
+    ImportedModel& imported(const std::string& file, const describe::ModelPlacement& placement, Diagnostics& d);
     std::vector<glm::mat4> mJointMatrices;
     std::vector<MorphDelta> mMorphDeltas;      // every morphed model mesh's displacements, target-major, once per mesh
     std::vector<glm::uvec2> mMorphWeights;     // per morphed object, one slot per target: (its displacements, weight bits)
     std::vector<glm::vec3> mMorphScratch;      // a deformed mesh's positions, for its bounds
-    std::vector<glm::mat4> mJointScratch;
     std::vector<std::string> mFiles;
     RenderWorld mWorld;
     std::unique_ptr<ShadowMaps> mShadows;
