@@ -121,13 +121,142 @@ std::string badKeyValue(AnimationChannel::Property property, const float* v, int
     using P = AnimationChannel::Property;
     for (int i = 0; i < width; ++i)
         if (!std::isfinite(v[i])) return "is not finite (NaN or infinity)";
-    if (property == P::Weights) return {};
+    if (property == P::Weights || property == P::Pointer) return {};
     const float largest = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
     if (property == P::Translation && largest > kMaxCoordinate) return "moves the node beyond the coordinate limit of 1e12";
     if (property == P::Scale && largest > 1e6f) return "scales the node by more than a million";
     if (property == P::Rotation && v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3] < 1e-12f) return "is a rotation of zero length";
     return {};
 }
+
+namespace {
+
+// A JSON pointer's reference tokens ("/a/b~1c" -> a, b/c).
+std::vector<std::string> pointerTokens(const std::string& pointer) {
+    std::vector<std::string> out;
+    if (pointer.empty() || pointer[0] != '/') return out;
+    std::string token;
+    for (std::size_t i = 1; i <= pointer.size(); ++i) {
+        if (i == pointer.size() || pointer[i] == '/') {
+            out.push_back(token);
+            token.clear();
+        } else if (pointer[i] == '~' && i + 1 < pointer.size() && (pointer[i + 1] == '0' || pointer[i + 1] == '1')) {
+            token += pointer[++i] == '0' ? '~' : '/';
+        } else {
+            token += pointer[i];
+        }
+    }
+    return out;
+}
+
+std::optional<int> indexToken(const std::string& token) {
+    if (token.empty() || token.size() > 9 || !std::all_of(token.begin(), token.end(), [](char c) { return c >= '0' && c <= '9'; })) return std::nullopt;
+    return std::stoi(token);
+}
+
+// What a KHR_animation_pointer pointer animates, as the engine holds it: a node property (into `ch`'s property), or a
+// material, light or camera property (ch.pointer), with the value's width. Empty on success, else why it is not
+// supported. Indices are checked against the document's arrays.
+std::string readPointer(const std::string& pointer, const Json& root, const std::vector<int>& toModel, AnimationChannel& ch) {
+    using P = AnimationChannel::Property;
+    using K = AnimationPointer::Kind;
+    const std::vector<std::string> t = pointerTokens(pointer);
+    auto count = [&](const Json& array) { return array.is_array() ? array.size() : 0; };
+    auto joined = [&](std::size_t from) {
+        std::string out;
+        for (std::size_t i = from; i < t.size(); ++i) out += (out.empty() ? "" : "/") + t[i];
+        return out;
+    };
+    if (t.size() >= 3 && t[0] == "nodes") {
+        const auto n = indexToken(t[1]);
+        if (!n || static_cast<std::size_t>(*n) >= toModel.size()) return "names a node the file does not have";
+        if (t.size() != 3) return "animates a node property other than translation, rotation, scale or weights";
+        if (t[2] == "translation") ch.property = P::Translation, ch.width = 3;
+        else if (t[2] == "rotation") ch.property = P::Rotation, ch.width = 4;
+        else if (t[2] == "scale") ch.property = P::Scale, ch.width = 3;
+        else if (t[2] == "weights") ch.property = P::Weights, ch.width = 0;
+        else return "animates a node property other than translation, rotation, scale or weights";
+        ch.node = toModel[static_cast<std::size_t>(*n)];
+        return ch.node < 0 ? "names a node outside the scene" : "";
+    }
+    ch.property = P::Pointer;
+    if (t.size() >= 3 && t[0] == "materials") {
+        const auto m = indexToken(t[1]);
+        if (!m || static_cast<std::size_t>(*m) >= count(child(root, "materials"))) return "names a material the file does not have";
+        ch.pointer = {K::Material, *m, "", 0};
+        const std::string rest = joined(2);
+        static const std::pair<const char*, std::pair<const char*, int>> kFactors[] = {
+            {"pbrMetallicRoughness/baseColorFactor", {"baseColorFactor", 4}},
+            {"pbrMetallicRoughness/metallicFactor", {"metallicFactor", 1}},
+            {"pbrMetallicRoughness/roughnessFactor", {"roughnessFactor", 1}},
+            {"emissiveFactor", {"emissiveFactor", 3}},
+            {"alphaCutoff", {"alphaCutoff", 1}},
+            {"normalTexture/scale", {"normalScale", 1}},
+            {"occlusionTexture/strength", {"occlusionStrength", 1}},
+            {"extensions/KHR_materials_emissive_strength/emissiveStrength", {"emissiveStrength", 1}},
+            {"extensions/KHR_materials_clearcoat/clearcoatFactor", {"clearcoatFactor", 1}},
+            {"extensions/KHR_materials_clearcoat/clearcoatRoughnessFactor", {"clearcoatRoughnessFactor", 1}},
+            {"extensions/KHR_materials_clearcoat/clearcoatNormalTexture/scale", {"clearcoatNormalScale", 1}}};
+        for (const auto& [path, target] : kFactors)
+            if (rest == path) {
+                ch.pointer.property = target.first;
+                ch.width = target.second;
+                return "";
+            }
+        // A texture's KHR_texture_transform: offset (xy of <prefix>UvTransform), scale (zw), rotation.
+        static const std::pair<const char*, const char*> kTextures[] = {
+            {"pbrMetallicRoughness/baseColorTexture", "baseColor"},
+            {"pbrMetallicRoughness/metallicRoughnessTexture", "metallicRoughness"},
+            {"normalTexture", "normal"},
+            {"occlusionTexture", "occlusion"},
+            {"emissiveTexture", "emissive"},
+            {"extensions/KHR_materials_clearcoat/clearcoatTexture", "clearcoat"},
+            {"extensions/KHR_materials_clearcoat/clearcoatRoughnessTexture", "clearcoatRoughness"},
+            {"extensions/KHR_materials_clearcoat/clearcoatNormalTexture", "clearcoatNormal"}};
+        for (const auto& [path, prefix] : kTextures) {
+            const std::string transform = std::string(path) + "/extensions/KHR_texture_transform/";
+            if (rest.rfind(transform, 0) != 0) continue;
+            const std::string field = rest.substr(transform.size());
+            if (field == "offset") ch.pointer.property = std::string(prefix) + "UvTransform", ch.pointer.component = 0, ch.width = 2;
+            else if (field == "scale") ch.pointer.property = std::string(prefix) + "UvTransform", ch.pointer.component = 2, ch.width = 2;
+            else if (field == "rotation") ch.pointer.property = std::string(prefix) + "UvRotation", ch.width = 1;
+            else return "animates a texture transform's '" + field + "' (offset, scale and rotation can be animated)";
+            return "";
+        }
+        return "animates a material property the engine does not animate (factors of the core material, emissive strength, clear coat and texture transforms can be)";
+    }
+    if (t.size() >= 5 && t[0] == "extensions" && t[1] == "KHR_lights_punctual" && t[2] == "lights") {
+        const auto l = indexToken(t[3]);
+        if (!l || static_cast<std::size_t>(*l) >= count(child(child(child(root, "extensions"), "KHR_lights_punctual"), "lights")))
+            return "names a light the file does not have";
+        ch.pointer = {K::Light, *l, "", 0};
+        const std::string rest = joined(4);
+        if (rest == "color") ch.pointer.property = "color", ch.width = 3;
+        else if (rest == "intensity") ch.pointer.property = "intensity", ch.width = 1;
+        else if (rest == "range") ch.pointer.property = "range", ch.width = 1;
+        else if (rest == "spot/innerConeAngle") ch.pointer.property = "innerCone", ch.width = 1;
+        else if (rest == "spot/outerConeAngle") ch.pointer.property = "outerCone", ch.width = 1;
+        else return "animates a light property other than color, intensity, range and the spot cone angles";
+        return "";
+    }
+    if (t.size() >= 4 && t[0] == "cameras") {
+        const auto c = indexToken(t[1]);
+        if (!c || static_cast<std::size_t>(*c) >= count(child(root, "cameras"))) return "names a camera the file does not have";
+        ch.pointer = {K::Camera, *c, "", 0};
+        ch.width = 1;
+        const std::string rest = joined(2);
+        if (rest == "perspective/yfov") ch.pointer.property = "yfov";
+        else if (rest == "perspective/znear" || rest == "orthographic/znear") ch.pointer.property = "znear";
+        else if (rest == "perspective/zfar" || rest == "orthographic/zfar") ch.pointer.property = "zfar";
+        else if (rest == "orthographic/xmag") ch.pointer.property = "xmag";
+        else if (rest == "orthographic/ymag") ch.pointer.property = "ymag";
+        else return "animates a camera property other than yfov, znear, zfar, xmag and ymag";
+        return "";
+    }
+    return "points at something the engine does not animate (nodes, materials, KHR_lights_punctual lights and cameras can be)";
+}
+
+}  // namespace
 
 void readGltfAnimations(const std::string& path, const GltfJson& doc, const std::vector<int>& gltfNode, const GltfBuffers& buffers, ModelData& model,
                         Diagnostics& out) {
@@ -166,17 +295,26 @@ void readGltfAnimations(const std::string& path, const GltfJson& doc, const std:
             const std::string property = child(target, "path").is_string() ? child(target, "path").get<std::string>() : "";
             using P = AnimationChannel::Property;
             AnimationChannel ch;
-            if (property == "translation") ch.property = P::Translation, ch.width = 3;
-            else if (property == "rotation") ch.property = P::Rotation, ch.width = 4;
-            else if (property == "scale") ch.property = P::Scale, ch.width = 3;
-            else if (property == "weights") ch.property = P::Weights, ch.width = 0;
-            else {
-                out.warning(pos, where + " animates '" + property + "', which is not a node's translation, rotation, scale or weights (KHR_animation_pointer is not supported); it is left out");
-                continue;
+            if (property == "pointer") {
+                const Json& p = child(child(child(target, "extensions"), "KHR_animation_pointer"), "pointer");
+                const std::string pointer = p.is_string() ? p.get<std::string>() : "";
+                if (const std::string why = readPointer(pointer, root, toModel, ch); !why.empty()) {
+                    out.warning(pos, where + ": KHR_animation_pointer '" + pointer + "' " + why + "; the channel is left out");
+                    continue;
+                }
+            } else {
+                if (property == "translation") ch.property = P::Translation, ch.width = 3;
+                else if (property == "rotation") ch.property = P::Rotation, ch.width = 4;
+                else if (property == "scale") ch.property = P::Scale, ch.width = 3;
+                else if (property == "weights") ch.property = P::Weights, ch.width = 0;
+                else {
+                    out.warning(pos, where + " animates '" + property + "', which is not a node's translation, rotation, scale or weights, nor a KHR_animation_pointer 'pointer'; it is left out");
+                    continue;
+                }
+                const std::int64_t node = integer(target, "node", -1);
+                if (node < 0 || static_cast<std::size_t>(node) >= toModel.size() || toModel[static_cast<std::size_t>(node)] < 0) continue;  // not in the scene
+                ch.node = toModel[static_cast<std::size_t>(node)];
             }
-            const std::int64_t node = integer(target, "node", -1);
-            if (node < 0 || static_cast<std::size_t>(node) >= toModel.size() || toModel[static_cast<std::size_t>(node)] < 0) continue;  // not in the scene
-            ch.node = toModel[static_cast<std::size_t>(node)];
             const std::int64_t s = integer(channel, "sampler", -1);
             if (!samplers.is_array() || s < 0 || static_cast<std::size_t>(s) >= samplers.size()) continue;  // the preflight said so
             const Json& sampler = samplers[static_cast<std::size_t>(s)];
@@ -217,10 +355,11 @@ void readGltfAnimations(const std::string& path, const GltfJson& doc, const std:
                                    " needs " + std::to_string(keys * perKey) + ")");
                 return;
             }
-            static constexpr const char* kNames[] = {"translation", "rotation", "scale", "weights"};
+            static constexpr const char* kNames[] = {"translation", "rotation", "scale", "weights", "pointer"};
             bool decreasing = false;
             for (std::size_t k = 0; k < keys; ++k) {
-                const std::string key = "model animation '" + made.name + "' of node '" + model.nodes[static_cast<std::size_t>(ch.node)].name + "': " +
+                const std::string owner = ch.node >= 0 ? "of node '" + model.nodes[static_cast<std::size_t>(ch.node)].name + "'" : "channel " + std::to_string(c);
+                const std::string key = "model animation '" + made.name + "' " + owner + ": " +
                                         kNames[static_cast<int>(ch.property)] + " key " + std::to_string(k);
                 if (!std::isfinite((*times)[k])) {
                     out.error(pos, key + " has a time that is not finite");

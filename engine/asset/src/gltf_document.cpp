@@ -23,7 +23,7 @@ using Json = nlohmann::json;
 // Extensions whose effect on the image the PBR effect reproduces; every other one used is reported once.
 const std::set<std::string> kSupportedExtensions = {
     "KHR_materials_emissive_strength", "KHR_materials_unlit", "KHR_materials_clearcoat", "KHR_texture_transform",
-    "KHR_lights_punctual", "KHR_mesh_quantization"};
+    "KHR_lights_punctual", "KHR_mesh_quantization", "KHR_animation_pointer"};
 
 float number(const Json& object, const char* key, float fallback) {
     if (!object.is_object() || !object.contains(key) || !object[key].is_number()) return fallback;

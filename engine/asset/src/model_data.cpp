@@ -229,7 +229,8 @@ void sampleAnimationAt(const ModelAnimation& animation, float t, std::vector<Mod
             case AnimationChannel::Property::Translation: node.translation = {value[0], value[1], value[2]}; break;
             case AnimationChannel::Property::Scale: node.scale = {value[0], value[1], value[2]}; break;
             case AnimationChannel::Property::Rotation: node.rotation = glm::quat(value[3], value[0], value[1], value[2]); break;
-            case AnimationChannel::Property::Weights: break;
+            case AnimationChannel::Property::Weights:
+            case AnimationChannel::Property::Pointer: break;
         }
     }
 }

@@ -181,7 +181,9 @@ const gl::Sampler& TextureCache::sampler(const SamplerDesc& desc) {
     const GLint min = desc.filter == Filter::Nearest ? GL_NEAREST : desc.filter == Filter::Linear ? GL_LINEAR : GL_LINEAR_MIPMAP_LINEAR;
     s.parameter(GL_TEXTURE_MAG_FILTER, mag);
     s.parameter(GL_TEXTURE_MIN_FILTER, min);
-    if (desc.anisotropy > 1.0f && (GLAD_GL_ARB_texture_filter_anisotropic || GLAD_GL_EXT_texture_filter_anisotropic))
+    // No anisotropy where either filter is NEAREST: llvmpipe filters such a texture linearly (along the footprint) when
+    // it is set, so a glTF sampler's nearest texels (pixel art, lookup tables) came out blurred.
+    if (desc.filter != Filter::Nearest && magnify != Filter::Nearest && desc.anisotropy > 1.0f && (GLAD_GL_ARB_texture_filter_anisotropic || GLAD_GL_EXT_texture_filter_anisotropic))
         s.parameterf(GL_TEXTURE_MAX_ANISOTROPY, desc.anisotropy);
     return mSamplers.emplace(key, std::move(s)).first->second;
 }

@@ -2,6 +2,7 @@
 // keeps the render objects, model instances and light indices consistent and rebuilds what depends on them.
 #include <algorithm>
 
+#include "tessera/asset/model_data.hpp"
 #include "tessera/render/render_scene.hpp"
 
 namespace tessera::render {
@@ -166,8 +167,21 @@ void RenderScene::setAnimation(std::size_t model, int animation) {
     if (model >= mModels.size()) return;
     ModelInstance& instance = mModels[model];
     const bool valid = animation >= 0 && static_cast<std::size_t>(animation) < instance.data->animations.size();
+    // What the old animation pointed at goes back to the file's values (materials as made, lights, cameras).
+    for (const ModelInstance::Playing& p : instance.playing)
+        for (const asset::AnimationChannel& c : instance.data->animations[static_cast<std::size_t>(p.animation)].channels) {
+            if (c.property != asset::AnimationChannel::Property::Pointer || c.pointer.kind != asset::AnimationPointer::Kind::Material) continue;
+            if (static_cast<std::size_t>(c.pointer.index) >= instance.materials.size()) continue;
+            for (effect::Material* m : instance.materials[static_cast<std::size_t>(c.pointer.index)])
+                for (const describe::MaterialValue& v : m->desc().values)
+                    if (v.name == c.pointer.property && !v.values.empty()) m->set(v.name, v.values);
+        }
+    instance.lightState = instance.data->lights;
+    instance.cameraState = instance.data->cameras;
+    for (const auto& [light, modelLight] : instance.lights) applyModelLight(instance.lightState[static_cast<std::size_t>(modelLight)], mScene.lights[light]);
     instance.playing.clear();
     if (valid) instance.playing.push_back({animation});
+    instance.pointers = playsPointers(instance);
     instance.pose = instance.data->nodes;  // the rest pose until the next frame poses it
     instance.blended.clear();
     if (describe::Object& o = mScene.objects[instance.object]; o.model)

@@ -25,14 +25,16 @@ describe::Light sceneLight(const asset::ModelLight& l, const std::string& prefix
     out.type = l.type == asset::ModelLightType::Directional ? describe::LightType::Directional
                : l.type == asset::ModelLightType::Spot      ? describe::LightType::Spot
                                                              : describe::LightType::Point;
-    out.color = l.color;
-    out.power = l.intensity;
-    out.attenuation = {0.0f, 0.0f, 1.0f};
-    const float brightest = l.intensity * std::max({l.color.r, l.color.g, l.color.b});
-    out.range = l.range > 0.0f ? l.range : std::clamp(std::sqrt(brightest * 1000.0f), 1.0f, 1000.0f);
-    out.innerAngleDegrees = glm::degrees(l.innerCone) * 2.0f;  // the scene gives full cone angles
-    out.outerAngleDegrees = std::max(glm::degrees(l.outerCone) * 2.0f, out.innerAngleDegrees + 0.01f);
+    RenderScene::applyModelLight(l, out);
     return out;
+}
+
+// What the model camera `c` (as animated now) sets on the view: its projection.
+void applyModelCamera(const asset::ModelCamera& c, describe::Camera& camera) {
+    camera.orthographic = c.orthographic;
+    camera.orthoHalfHeight = c.ymag;
+    camera.fovDegrees = glm::degrees(c.yfov);
+    camera.nearPlane = c.znear;
 }
 
 // A node that places a light or camera has no direction when its transform flattens space (a zero scale somewhere in
@@ -107,6 +109,9 @@ void RenderScene::loadModel(std::size_t objectIndex, Diagnostics& d) {
     instance.data = model.data;
     instance.pose = instance.data->nodes;
     instance.playing = chooseAnimations(placement, *instance.data, d);
+    instance.lightState = instance.data->lights;
+    instance.cameraState = instance.data->cameras;
+    instance.pointers = playsPointers(instance);
     if (o.material.empty()) placeModelNodes(o, instance, static_cast<int>(mModels.size()), d);
     else placeWithEffectMaterial(o, *instance.data, d);
     if (placement.lights) addModelLights(o, instance, d);
@@ -115,7 +120,7 @@ void RenderScene::loadModel(std::size_t objectIndex, Diagnostics& d) {
 
 // The model's own materials on the PBR effect (or the scene's retune by material name), a render object per mesh of
 // each node, posed with the node tree each frame.
-void RenderScene::placeModelNodes(const describe::Object& o, const ModelInstance& instance, int instanceIndex, Diagnostics& d) {
+void RenderScene::placeModelNodes(const describe::Object& o, ModelInstance& instance, int instanceIndex, Diagnostics& d) {
     const describe::ModelPlacement& placement = *o.model;
     const asset::ModelData& model = *instance.data;
     std::vector<std::string> names;
@@ -126,10 +131,11 @@ void RenderScene::placeModelNodes(const describe::Object& o, const ModelInstance
             if (auto near = nearest(retune.name, names)) message += " (did you mean '" + *near + "'?)";
             d.error(retune.pos, message);
         }
-    // Keyed by (material index, deformation: bit 0 skinned, bit 1 morphed).
+    // Keyed by (material index, deformation: bit 0 skinned, bit 1 morphed); each copy listed for pointer animation.
     std::map<std::pair<int, int>, effect::Material*> materials;
-    std::function<effect::Material*(int, int)> materialFor = [&](int index, int deform) -> effect::Material* {
-        if (auto it = materials.find({index, deform}); it != materials.end()) return it->second;
+    instance.materials.assign(model.pbrMaterials.size(), {});
+    std::function<effect::Material*(int, int)> materialFor;
+    auto make = [&](int index, int deform) -> effect::Material* {
         const describe::MaterialOverride* retune = nullptr;
         for (const describe::MaterialOverride& r : placement.materials)
             if (index >= 0 && static_cast<std::size_t>(index) < names.size() && r.name == names[static_cast<std::size_t>(index)]) retune = &r;
@@ -144,6 +150,12 @@ void RenderScene::placeModelNodes(const describe::Object& o, const ModelInstance
         auto made = mLibrary.gltfMaterial(key, model, index, retune);
         d.append(made.diagnostics());
         return materials[{index, 0}] = made ? *made : nullptr;
+    };
+    materialFor = [&](int index, int deform) -> effect::Material* {
+        if (auto it = materials.find({index, deform}); it != materials.end()) return it->second;
+        effect::Material* m = make(index, deform);
+        if (m && index >= 0 && static_cast<std::size_t>(index) < instance.materials.size()) instance.materials[static_cast<std::size_t>(index)].push_back(m);
+        return m;
     };
     // Meshes once per file (nodes and placements share them), then a render object per mesh of each node.
     ImportedModel& file = mImported.at(mLibrary.roots().resolve(placement.file));
@@ -285,6 +297,74 @@ void RenderScene::animate(ModelInstance& instance, float time) {
     asset::blendPoses(weighted, instance.pose);
 }
 
+void RenderScene::applyModelLight(const asset::ModelLight& l, describe::Light& out) {
+    out.color = glm::max(l.color, glm::vec3(0.0f));
+    out.power = std::max(l.intensity, 0.0f);
+    out.attenuation = {0.0f, 0.0f, 1.0f};
+    const float brightest = out.power * std::max({out.color.r, out.color.g, out.color.b});
+    out.range = l.range > 0.0f ? l.range : std::clamp(std::sqrt(brightest * 1000.0f), 1.0f, 1000.0f);
+    const float inner = std::clamp(l.innerCone, 0.0f, 1.5707963f), outer = std::clamp(l.outerCone, inner, 1.5707963f);
+    out.innerAngleDegrees = glm::degrees(inner) * 2.0f;  // the scene gives full cone angles
+    out.outerAngleDegrees = std::max(glm::degrees(outer) * 2.0f, out.innerAngleDegrees + 0.01f);
+}
+
+bool RenderScene::playsPointers(const ModelInstance& instance) {
+    for (const ModelInstance::Playing& p : instance.playing)
+        for (const asset::AnimationChannel& c : instance.data->animations[static_cast<std::size_t>(p.animation)].channels)
+            if (c.property == asset::AnimationChannel::Property::Pointer) return true;
+    return false;
+}
+
+void RenderScene::animatePointers(ModelInstance& instance, float time) {
+    using K = asset::AnimationPointer::Kind;
+    const asset::ModelData& model = *instance.data;
+    bool cameraChanged = false;
+    // Several animations playing: each writes what it points at in turn (the last one listed wins where two overlap).
+    for (const ModelInstance::Playing& p : instance.playing) {
+        const asset::ModelAnimation& a = model.animations[static_cast<std::size_t>(p.animation)];
+        const float t = asset::animationTime(a, time, p.speed, p.offset, p.loop);
+        for (const asset::AnimationChannel& c : a.channels) {
+            if (c.property != asset::AnimationChannel::Property::Pointer || c.width <= 0 || c.width > 4 || c.times.empty()) continue;
+            float v[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+            c.sample(t, v);
+            const auto index = static_cast<std::size_t>(c.pointer.index);
+            const std::string& property = c.pointer.property;
+            if (c.pointer.kind == K::Material && index < instance.materials.size()) {
+                for (effect::Material* m : instance.materials[index]) {
+                    std::vector<float> value = m->value(property);
+                    const auto first = static_cast<std::size_t>(c.pointer.component);
+                    if (value.size() < first + static_cast<std::size_t>(c.width)) continue;  // not a parameter of this material
+                    if (std::equal(v, v + c.width, value.begin() + static_cast<std::ptrdiff_t>(first))) continue;
+                    std::copy(v, v + c.width, value.begin() + static_cast<std::ptrdiff_t>(first));
+                    m->set(property, value);
+                }
+            } else if (c.pointer.kind == K::Light && index < instance.lightState.size()) {
+                asset::ModelLight& l = instance.lightState[index];
+                if (property == "color") l.color = {v[0], v[1], v[2]};
+                else if (property == "intensity") l.intensity = v[0];
+                else if (property == "range") l.range = v[0];
+                else if (property == "innerCone") l.innerCone = v[0];
+                else if (property == "outerCone") l.outerCone = v[0];
+                for (const auto& [light, modelLight] : instance.lights)
+                    if (static_cast<std::size_t>(modelLight) == index) applyModelLight(l, mScene.lights[light]);
+            } else if (c.pointer.kind == K::Camera && index < instance.cameraState.size()) {
+                asset::ModelCamera& camera = instance.cameraState[index];
+                if (property == "yfov") camera.yfov = std::clamp(v[0], 1e-3f, 3.14f);
+                else if (property == "znear") camera.znear = std::max(v[0], 1e-6f);
+                else if (property == "zfar") camera.zfar = std::max(v[0], 0.0f);
+                else if (property == "ymag") camera.ymag = std::max(std::abs(v[0]), 1e-6f);
+                cameraChanged = cameraChanged || static_cast<int>(index) == mViewCamera;
+            }
+        }
+    }
+    // The view follows the model camera it looks through (a model view's first model).
+    if (cameraChanged && mScene.modelView.active && !mModels.empty() && &instance == &mModels.front()) {
+        const asset::ModelCamera& c = instance.cameraState[static_cast<std::size_t>(mViewCamera)];
+        applyModelCamera(c, mScene.camera);
+        if (c.zfar > 0.0f) mScene.camera.farPlane = c.zfar;
+    }
+}
+
 void RenderScene::poseModels(float time) {
     using Clock = std::chrono::steady_clock;
     auto since = [](Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); };
@@ -293,6 +373,7 @@ void RenderScene::poseModels(float time) {
     for (ModelInstance& instance : mModels) {
         const asset::ModelData& model = *instance.data;
         animate(instance, time);
+        if (instance.pointers) animatePointers(instance, time);
         // The object's transform is read every frame: moving it (an inspector, an editor) moves the whole tree.
         instance.placement = mScene.objects[instance.object].transform.matrix();
         const glm::mat4& placement = instance.placement;
@@ -368,11 +449,9 @@ void RenderScene::viewModel(Diagnostics& d) {
         const glm::vec3 forward = nodeForward(world, glm::vec3(0.0f, 0.0f, -1.0f));
         camera.target = camera.position + forward * std::max(glm::dot(center - camera.position, forward), radius * 0.1f);
         camera.up = glm::normalize(glm::vec3(world * glm::vec4(0.0f, 1.0f, 0.0f, 0.0f)));
-        camera.orthographic = c.orthographic;
-        camera.orthoHalfHeight = c.ymag;
-        camera.fovDegrees = glm::degrees(c.yfov);
-        camera.nearPlane = c.znear;
+        applyModelCamera(c, camera);
         camera.farPlane = c.zfar > 0.0f ? c.zfar : std::max(1000.0f, glm::length(center - camera.position) + radius * 4.0f);
+        mViewCamera = index;
         return;
     }
     // No camera: one in front, a little above and to the right, the whole bounding sphere in view.

@@ -3,10 +3,12 @@
 // column's eight influences, joints beside the mesh's node and inverse bind matrices.
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <map>
 
 #include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "gltf_spec.hpp"
 #include "tessera/asset/model_import.hpp"
@@ -306,6 +308,75 @@ TEST(GltfAnimation, TimeMappingAndBlending) {
     const float blendedAngle = 2.0f * std::acos(std::min(1.0f, std::abs(glm::dot(b, glm::quat(1, 0, 0, 0)))));
     EXPECT_GT(blendedAngle, 0.5f * angle);
     EXPECT_LT(blendedAngle, angle);
+}
+
+}  // namespace
+}  // namespace tessera::asset
+
+namespace tessera::asset {
+namespace {
+
+// KHR_animation_pointer: each pointer of the generated file read as its target (material parameter and component,
+// light and camera property, a node's translation), its values sampled as the spec's sampler gives them.
+TEST(GltfAnimation, PointersReadAsTheirTargetsAndSampleAsTheSpecSays) {
+    const ModelData m = load("data/models/animation_pointer.gltf");
+    const test::GltfSpec spec("data/models/animation_pointer.gltf");
+    ASSERT_EQ(m.animations.size(), 1u);
+    const ModelAnimation& a = m.animations[0];
+    ASSERT_EQ(a.channels.size(), 7u);
+    using K = AnimationPointer::Kind;
+    using P = AnimationChannel::Property;
+    struct Want {
+        P property;
+        K kind;
+        int index;
+        const char* name;
+        int component, width;
+    };
+    const Want want[] = {{P::Pointer, K::Material, 0, "baseColorFactor", 0, 4}, {P::Pointer, K::Material, 0, "baseColorUvTransform", 0, 2},
+                         {P::Pointer, K::Light, 0, "color", 0, 3},              {P::Pointer, K::Light, 0, "intensity", 0, 1},
+                         {P::Pointer, K::Light, 0, "outerCone", 0, 1},          {P::Pointer, K::Camera, 0, "yfov", 0, 1},
+                         {P::Translation, K::Material, -1, "", 0, 3}};
+    for (std::size_t c = 0; c < 7; ++c) {
+        const AnimationChannel& ch = a.channels[c];
+        EXPECT_EQ(ch.property, want[c].property) << c;
+        EXPECT_EQ(ch.width, want[c].width) << c;
+        if (ch.property == P::Pointer) {
+            EXPECT_EQ(ch.pointer.kind, want[c].kind) << c;
+            EXPECT_EQ(ch.pointer.index, want[c].index) << c;
+            EXPECT_EQ(ch.pointer.property, want[c].name) << c;
+            EXPECT_EQ(ch.pointer.component, want[c].component) << c;
+        } else {
+            EXPECT_EQ(ch.node, node(m, "lamp"));
+        }
+        for (double t : {0.0, 0.3, 1.0, 1.7, 2.5}) {
+            float got[4] = {};
+            ch.sample(static_cast<float>(t), got);
+            const std::vector<double> expected = spec.sample(0, static_cast<int>(c), t);
+            ASSERT_EQ(expected.size(), static_cast<std::size_t>(ch.width));
+            for (int i = 0; i < ch.width; ++i) EXPECT_NEAR(got[i], expected[static_cast<std::size_t>(i)], 1e-6) << "channel " << c << " at " << t;
+        }
+    }
+}
+
+// Pointers the engine cannot follow are a warning each (naming the pointer and why) and left out; the rest play.
+TEST(GltfAnimation, UnsupportedPointersAreNamedAndLeftOut) {
+    nlohmann::json doc = nlohmann::json::parse(std::ifstream("data/models/animation_pointer.gltf"));
+    auto& channels = doc["animations"][0]["channels"];
+    for (const char* pointer : {"/materials/0/extensions/KHR_materials_sheen/sheenColorFactor", "/materials/7/alphaCutoff", "/nodes/99/translation",
+                                "/meshes/0/weights", "/cameras/0/perspective/aspectRatio", "materials/0/alphaCutoff"})
+        channels.push_back({{"sampler", 3}, {"target", {{"path", "pointer"}, {"extensions", {{"KHR_animation_pointer", {{"pointer", pointer}}}}}}}});
+    const std::string path = ::testing::TempDir() + "/pointer_unsupported.gltf";
+    std::ofstream(path) << doc.dump();
+    Result<ModelData> r = importModel(path);
+    ASSERT_TRUE(r.ok()) << r.diagnostics().str();
+    const std::string messages = r.diagnostics().str();
+    for (const char* why : {"'/materials/0/extensions/KHR_materials_sheen/sheenColorFactor' animates a material property the engine does not animate",
+                            "'/materials/7/alphaCutoff' names a material the file does not have", "'/nodes/99/translation' names a node the file does not have",
+                            "'/meshes/0/weights' points at something the engine does not animate",
+                            "'/cameras/0/perspective/aspectRatio' animates a camera property other than", "'materials/0/alphaCutoff' points at something"})
+        EXPECT_NE(messages.find(why), std::string::npos) << why << "\n" << messages;
+    EXPECT_EQ(r.value().animations.at(0).channels.size(), 7u) << "the supported ones play";
 }
 
 }  // namespace

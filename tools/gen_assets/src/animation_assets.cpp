@@ -8,6 +8,9 @@
 // - morph_wave.gltf: a 2 m square of 25 x 25 vertices with 100 morph targets (a bump each, POSITION and NORMAL, in
 //   sparse accessors),
 //   their weights animated by one CUBICSPLINE sampler (100 weights per key) so that many are active at once.
+// - animation_pointer.gltf: KHR_animation_pointer on every kind the engine animates: an unlit quad's base colour
+//   factor and its texture's KHR_texture_transform offset, a spot light's colour, intensity and outer cone, a
+//   camera's yfov, and a node translation through a pointer.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -18,6 +21,7 @@
 
 #include "gltf_buffer.hpp"
 #include "tessera/gen_assets/model_writers.hpp"
+#include "tessera/asset/image_data.hpp"
 #include "tessera/geometry/procedural.hpp"
 
 namespace tessera::gen_assets {
@@ -359,6 +363,68 @@ std::string writeMorphWaveGltf() {
     gltf["animations"] = Json::array({{{"name", "ripple"},
                                        {"samplers", Json::array({{{"input", input}, {"output", buffer.add(values, "SCALAR", 5126, values.size())}, {"interpolation", "CUBICSPLINE"}}})},
                                        {"channels", Json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}})}}});
+    buffer.finish(gltf);
+    return gltf.dump(1) + "\n";
+}
+
+}  // namespace tessera::gen_assets
+
+namespace tessera::gen_assets {
+
+std::string writeAnimationPointerGltf() {
+    Packed buffer;
+    Json gltf = header("KHR_animation_pointer on a material, its texture transform, a light, a camera and a node");
+    gltf["extensionsUsed"] = {"KHR_animation_pointer", "KHR_materials_unlit", "KHR_texture_transform", "KHR_lights_punctual"};
+    // A 2 m quad facing +Z, glTF texture coordinates (v down); a 4 x 1 texture of grey levels, sampled nearest.
+    const std::vector<float> positions = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+    const std::vector<float> normals = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+    const std::vector<float> uvs = {0, 1, 1, 1, 1, 0, 0, 0};
+    const std::vector<std::uint16_t> indices = {0, 1, 2, 0, 2, 3};
+    Json prim = {{"attributes",
+                  {{"POSITION", buffer.add(positions, "VEC3", 5126, 4, {{"min", {-1, -1, 0}}, {"max", {1, 1, 0}}})},
+                   {"NORMAL", buffer.add(normals, "VEC3", 5126, 4)},
+                   {"TEXCOORD_0", buffer.add(uvs, "VEC2", 5126, 4)}}},
+                 {"indices", buffer.add(indices, "SCALAR", 5123, 6)},
+                 {"material", 0}};
+    asset::ImageData image = asset::ImageData::allocate(4, 1, 3, asset::PixelType::U8);
+    const std::uint8_t levels[4] = {0, 255, 128, 64};
+    for (int x = 0; x < 4; ++x)
+        for (int c = 0; c < 3; ++c) image.bytes[static_cast<std::size_t>(x * 3 + c)] = levels[x];
+    gltf["images"] = Json::array({{{"uri", "data:image/png;base64," + base64Encode(asset::encodePng(image))}}});
+    gltf["samplers"] = Json::array({{{"magFilter", 9728}, {"minFilter", 9728}}});
+    gltf["textures"] = Json::array({{{"source", 0}, {"sampler", 0}}});
+    gltf["materials"] = Json::array({{{"name", "Panel"},
+                                      {"pbrMetallicRoughness",
+                                       {{"baseColorFactor", {1.0, 0.0, 0.0, 1.0}},
+                                        {"baseColorTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"offset", {0.0, 0.0}}}}}}}}}},
+                                      {"extensions", {{"KHR_materials_unlit", Json::object()}}}}});
+    gltf["meshes"] = Json::array({{{"name", "panel"}, {"primitives", Json::array({prim})}}});
+    gltf["extensions"] = {{"KHR_lights_punctual",
+                           {{"lights", Json::array({{{"name", "spot"}, {"type", "spot"}, {"color", {1.0, 1.0, 1.0}}, {"intensity", 10.0}, {"range", 20.0},
+                                                     {"spot", {{"innerConeAngle", 0.2}, {"outerConeAngle", 0.5}}}}})}}}};
+    gltf["cameras"] = Json::array({{{"name", "view"}, {"type", "perspective"}, {"perspective", {{"yfov", 0.6}, {"znear", 0.1}, {"zfar", 100.0}}}}});
+    // Nodes: 0 the panel, 1 the camera 4 m in front, 2 the spot light (moved by a pointer to its node's translation).
+    gltf["nodes"] = Json::array({{{"name", "panel"}, {"mesh", 0}},
+                                 {{"name", "camera"}, {"camera", 0}, {"translation", {0.0, 0.0, 4.0}}},
+                                 {{"name", "lamp"}, {"translation", {0.0, 2.0, 2.0}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}}});
+    gltf["scenes"] = Json::array({{{"nodes", {0, 1, 2}}}});
+    const std::vector<float> times = {0.0f, 1.0f, 2.0f};
+    const int input = buffer.times(times);
+    Json samplers = Json::array(), channels = Json::array();
+    auto animate = [&](const std::string& pointer, const std::vector<float>& values, const char* type, const char* interpolation) {
+        const std::size_t width = std::string(type) == "SCALAR" ? 1 : static_cast<std::size_t>(type[3] - '0');
+        samplers.push_back({{"input", input}, {"output", buffer.add(values, type, 5126, values.size() / width)}, {"interpolation", interpolation}});
+        channels.push_back({{"sampler", samplers.size() - 1},
+                            {"target", {{"path", "pointer"}, {"extensions", {{"KHR_animation_pointer", {{"pointer", pointer}}}}}}}});
+    };
+    animate("/materials/0/pbrMetallicRoughness/baseColorFactor", {1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1}, "VEC4", "LINEAR");
+    animate("/materials/0/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform/offset", {0, 0, 0.25f, 0, 0.5f, 0}, "VEC2", "LINEAR");
+    animate("/extensions/KHR_lights_punctual/lights/0/color", {1, 1, 1, 1, 0.5f, 0, 0, 0.5f, 1}, "VEC3", "LINEAR");
+    animate("/extensions/KHR_lights_punctual/lights/0/intensity", {10, 40, 5}, "SCALAR", "STEP");
+    animate("/extensions/KHR_lights_punctual/lights/0/spot/outerConeAngle", {0.5f, 0.7f, 0.6f}, "SCALAR", "LINEAR");
+    animate("/cameras/0/perspective/yfov", {0.6f, 0.9f, 0.7f}, "SCALAR", "LINEAR");
+    animate("/nodes/2/translation", {0, 2, 2, 1, 2, 2, 1, 3, 2}, "VEC3", "LINEAR");
+    gltf["animations"] = Json::array({{{"name", "pointers"}, {"samplers", samplers}, {"channels", channels}}});
     buffer.finish(gltf);
     return gltf.dump(1) + "\n";
 }

@@ -118,6 +118,11 @@ void addModels(std::vector<GeneratedFile>& files) {
     files.push_back({"models/morph_wave.gltf", "A 2 m square of 25 x 25 vertices with 100 morph targets (a bump each, POSITION and NORMAL in sparse accessors); "
                                                "animation `ripple` (2 s) drives the 100 weights with one CUBICSPLINE sampler.",
                      bytesOf(writeMorphWaveGltf())});
+    files.push_back({"models/animation_pointer.gltf", "KHR_animation_pointer: an unlit 2 m panel whose base colour factor (LINEAR red, green, blue) "
+                                                      "and texture offset (0 to 0.5 in u) are animated, over a 4 x 1 grey texture (0, 255, 128, 64, "
+                                                      "nearest); a spot light's colour, intensity (STEP 10, 40, 5) and outer cone, a camera's yfov "
+                                                      "and the light's node translation through pointers; keys at 0, 1 and 2 s.",
+                     bytesOf(writeAnimationPointerGltf())});
     addImage(files, "models/pastry_color.png", generatePastryColor(256),
              "Baked-dough colour: pale underside, golden top, browned ridges that follow the mesh's spiral and darker tips.");
 }

@@ -112,13 +112,25 @@ struct ModelLight {
 // Keyframes of one node property, as glTF's animation samplers hold them. Values per key: translation and scale
 // xyz, rotation a quaternion (x, y, z, w), weights one per morph target (`width` of them). CUBICSPLINE keys hold
 // three such groups each: the in-tangent, the value, the out-tangent (glTF 2.0, Appendix C).
+// KHR_animation_pointer: a channel that animates a material, light or camera property instead of a node's.
+struct AnimationPointer {
+    enum class Kind { Material, Light, Camera };
+    Kind kind = Kind::Material;
+    int index = -1;                 // into pbrMaterials, lights or cameras (document order)
+    // Material: the PBR effect's parameter (baseColorFactor, baseColorUvTransform, ...); light: color, intensity,
+    // range, innerCone, outerCone; camera: yfov, znear, zfar, xmag, ymag.
+    std::string property;
+    int component = 0;              // the first component of `property` the value writes (a texture transform's scale: 2)
+};
+
 struct AnimationChannel {
-    enum class Property { Translation, Rotation, Scale, Weights };
+    enum class Property { Translation, Rotation, Scale, Weights, Pointer };
     enum class Interpolation { Step, Linear, CubicSpline };
-    int node = -1;
+    int node = -1;                  // -1 for a pointer
     Property property = Property::Translation;
+    AnimationPointer pointer;       // what a Pointer channel animates
     Interpolation interpolation = Interpolation::Linear;
-    int width = 3;                  // floats per value: 3, 4, or the morph target count
+    int width = 3;                  // floats per value: 3, 4, the morph target count, or the pointer property's
     std::vector<float> times;       // seconds, increasing
     std::vector<float> values;      // times.size() * width (x3 for CUBICSPLINE)
     // LINEAR rotations: per key interval, the angle a between its two keys along the shorter arc, sin a, cos a and

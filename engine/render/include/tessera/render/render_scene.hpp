@@ -26,6 +26,8 @@
 namespace tessera::asset {
 struct ModelData;
 struct ModelNode;
+struct ModelLight;
+struct ModelCamera;
 }  // namespace tessera::asset
 
 namespace tessera::render {
@@ -48,6 +50,12 @@ struct ModelInstance {
     // One pose per animation while several blend: each starts at rest, and only what its channels animate changes.
     std::vector<std::vector<asset::ModelNode>> blended;
     std::vector<std::pair<std::size_t, int>> lights;  // (index into the scene's lights, model light)
+    // KHR_animation_pointer targets: per model material every copy its parts draw with (rigid, skinned, morphed), and
+    // the instance's own lights and cameras as animated now.
+    std::vector<std::vector<effect::Material*>> materials;
+    std::vector<asset::ModelLight> lightState;
+    std::vector<asset::ModelCamera> cameraState;
+    bool pointers = false;                       // some animation it plays has pointer channels
 };
 
 class RenderScene {
@@ -65,6 +73,9 @@ public:
     [[nodiscard]] const describe::SceneDesc& desc() const { return mScene; }
     [[nodiscard]] const std::vector<RenderObject>& objects() const { return mObjects; }
     [[nodiscard]] const std::vector<ModelInstance>& models() const { return mModels; }
+    // What KHR_lights_punctual light `l` (as animated now) sets on a scene light: colour, power (glTF's units are the
+    // scene's), range (an infinite one ends where the light falls to 1/1000) and full cone angles.
+    static void applyModelLight(const asset::ModelLight& l, describe::Light& out);
     // Vertex-influence evaluations a frame may spend on exact bounds of deformed meshes (the rest get conservative
     // ones: the union of joints' shares, the sum of morph targets' ranges). Tests and bench set it.
     static constexpr std::size_t kExactBoundsBudget = 100'000;  // about 0.6 ms on the H200 host's CPU
@@ -153,7 +164,7 @@ private:
     void placeMesh(const describe::Object& o, const GpuMesh* mesh, effect::Material* material, Diagnostics& d);
     // Models (render_scene_models.cpp): imported, then placed by their node tree or with the object's effect material.
     void loadModel(std::size_t objectIndex, Diagnostics& d);
-    void placeModelNodes(const describe::Object& o, const ModelInstance& instance, int instanceIndex, Diagnostics& d);
+    void placeModelNodes(const describe::Object& o, ModelInstance& instance, int instanceIndex, Diagnostics& d);
     void placeWithEffectMaterial(const describe::Object& o, const asset::ModelData& model, Diagnostics& d);
     void addModelLights(const describe::Object& o, ModelInstance& instance, Diagnostics& d);
     void viewModel(Diagnostics& d);
@@ -163,6 +174,11 @@ private:
     void transformChanged(std::size_t object);
     void poseModels(float time);
     static void animate(ModelInstance& instance, float time);
+    // The instance's KHR_animation_pointer channels at scene time `time`: material values, its lights, the viewed camera.
+    void animatePointers(ModelInstance& instance, float time);
+    // Whether what the instance plays has pointer channels (ModelInstance::pointers).
+    static bool playsPointers(const ModelInstance& instance);
+    int mViewCamera = -1;                        // the model camera a model view looks through (-1: none)
     // A skinned or morphed object's active morph targets, joint matrices and transform, then its bounds
     // (render_scene_deform.cpp). Exact bounds cost vertices x influences: a frame spends at most kExactBoundsBudget on
     // them, the rest get conservative ones.
