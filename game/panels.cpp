@@ -28,11 +28,13 @@ std::string keyOf(const effect::Library& library, const effect::Material* materi
     return {};
 }
 
-// Materials the scene draws with, in object order, each once.
+// Materials the scene draws with, in object order, each once (a deformed copy as its base).
 std::vector<std::string> sceneMaterials(render::Renderer& renderer, const effect::Library& library) {
     std::vector<std::string> keys;
     for (const render::RenderObject& o : renderer.scene().objects()) {
-        const std::string key = keyOf(library, o.material);
+        std::string key = keyOf(library, o.material);
+        // A skinned or morphed copy is listed as the material it was made from (edits reach every copy).
+        if (const std::string base = effect::Library::baseKey(key); base != key && library.materials().count(base)) key = base;
         if (!key.empty() && std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
     }
     return keys;
@@ -169,13 +171,18 @@ std::vector<std::string> Panels::inspectWithUndo(render::HotReloader& reloader, 
     for (const describe::ParameterDesc& p : material.effect().desc().parameters)
         if (!describe::isTexture(p.type)) before[p.name] = material.value(p.name);
     const std::vector<std::string> changed = ui::inspectParameters(material);
+    if (effect::Library* library = reloader.library())
+        for (effect::Material* copy : library->deformedCopies(key))
+            for (const std::string& name : changed) copy->set(name, material.value(name));
     for (const std::string& name : changed) {
         // Undo and redo find the material by its key when they run: a reload may have rebuilt it.
         auto set = [r = &reloader, edits = &mEdits, key, name](const std::vector<float>& v) {
             effect::Library* library = r->library();
             if (!library) return;
-            if (const auto it = library->materials().find(key); it != library->materials().end() && it->second->set(name, v))
+            if (const auto it = library->materials().find(key); it != library->materials().end() && it->second->set(name, v)) {
                 edits->record(key, *it->second, {name});
+                for (effect::Material* copy : library->deformedCopies(key)) copy->set(name, v);
+            }
         };
         mSceneEditor.history().change<std::vector<float>>(name + " of " + label, key + "/" + name, before[name], material.value(name), set, document);
     }

@@ -509,3 +509,38 @@ TEST_F(Skinning, NormalsFollowTheSpecsPose) {
 
 }  // namespace
 }  // namespace tessera::testing
+
+namespace tessera::testing {
+namespace {
+
+// A material file that a skinned part draws with is edited on disk: its skinned copy is made again from it (in place,
+// still deforming), and an edit of the base reaches the copies through deformedCopies.
+TEST_F(Skinning, AReloadedMaterialRemakesItsDeformedCopies) {
+    const fs::path folder = fs::path(::testing::TempDir()) / "tessera_skinning";
+    fs::create_directories(folder);
+    const fs::path file = folder / "skin_paint.material.yaml";
+    auto write = [&](float red) {
+        std::ofstream(file) << "schema: material/1\neffect: data/effects/pbr.effect.yaml\nparameters:\n  baseColorFactor: [" << red << ", 0.3, 0.4, 1.0]\n";
+    };
+    write(0.2f);
+    auto lib = freshLibrary();
+    auto base = lib->material(file.string());
+    ASSERT_TRUE(base) << base.diagnostics().str();
+    auto copy = lib->deformedMaterial(**base, true, false);
+    ASSERT_TRUE(copy) << copy.diagnostics().str();
+    effect::Material* skinned = *copy;
+    EXPECT_FLOAT_EQ(skinned->value("baseColorFactor").at(0), 0.2f);
+    EXPECT_EQ(effect::Library::baseKey(skinned->path()), (*base)->path());
+    ASSERT_EQ(lib->deformedCopies((*base)->path()).size(), 1u);
+    EXPECT_EQ(lib->deformedCopies((*base)->path())[0], skinned);
+    write(0.9f);
+    const Diagnostics d = lib->reloadMaterial(file.string());
+    EXPECT_FALSE(d.hasErrors()) << d.str();
+    EXPECT_FLOAT_EQ(skinned->value("baseColorFactor").at(0), 0.9f) << "the copy follows the file";
+    bool deforms = false;
+    for (const describe::Define& s : skinned->switches()) deforms = deforms || s.name == "TESSERA_SKINNED";
+    EXPECT_TRUE(deforms) << "and still skins";
+}
+
+}  // namespace
+}  // namespace tessera::testing

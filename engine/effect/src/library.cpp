@@ -1,10 +1,17 @@
 #include "tessera/effect/library.hpp"
 
+#include <tuple>
+
 #include "tessera/describe/document_resolve.hpp"
 
 namespace tessera::effect {
 
 using namespace describe;  // the descriptions this module builds from
+
+namespace {
+// deformedMaterial's key suffixes, longest first (so "#skinned+morphed" is not read as "#morphed").
+constexpr std::tuple<const char*, bool, bool> kDeformedKeys[] = {{"#skinned+morphed", true, true}, {"#skinned", true, false}, {"#morphed", false, true}};
+}  // namespace
 
 Library::Library(asset::AssetRoots roots, const describe::Capabilities& capabilities)
     : mRoots(std::move(roots)), mCapabilities(capabilities), mTextures(mRoots, capabilities.maxTextureSize) {}
@@ -156,7 +163,29 @@ Diagnostics Library::reloadMaterial(const std::string& path) {
     Diagnostics d = built.diagnostics();
     if (auto it = mMaterials.find(path); it != mMaterials.end()) *it->second = std::move(*built.take());
     else mMaterials.emplace(path, built.take());
+    // Its skinned and morphed copies (deformedMaterial) are made from it again, in place.
+    const Material& base = *mMaterials.at(path);
+    for (const auto& [suffix, skinned, morphed] : kDeformedKeys)
+        if (mMaterials.count(path + suffix)) {
+            auto copy = deformedMaterial(base, skinned, morphed);
+            d.append(copy.diagnostics());
+        }
     return d;
+}
+
+std::vector<Material*> Library::deformedCopies(const std::string& key) const {
+    std::vector<Material*> out;
+    for (const auto& [suffix, skinned, morphed] : kDeformedKeys)
+        if (const auto it = mMaterials.find(key + suffix); it != mMaterials.end()) out.push_back(it->second.get());
+    return out;
+}
+
+std::string Library::baseKey(const std::string& key) {
+    for (const auto& [suffix, skinned, morphed] : kDeformedKeys) {
+        const std::string s = suffix;
+        if (key.size() > s.size() && key.compare(key.size() - s.size(), s.size(), s) == 0) return key.substr(0, key.size() - s.size());
+    }
+    return key;
 }
 
 }  // namespace tessera::effect

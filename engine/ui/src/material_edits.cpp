@@ -43,8 +43,12 @@ void MaterialEdits::reapply(effect::Library& library) {
             continue;
         }
         auto& values = it->second;
-        for (auto v = values.begin(); v != values.end();)
-            v = found->second->set(v->first, v->second) ? std::next(v) : values.erase(v);
+        for (auto v = values.begin(); v != values.end();) {
+            const bool kept = found->second->set(v->first, v->second);
+            if (kept)
+                for (effect::Material* copy : library.deformedCopies(it->first)) copy->set(v->first, v->second);  // remade from the file
+            v = kept ? std::next(v) : values.erase(v);
+        }
         it = values.empty() ? mEdits.erase(it) : std::next(it);
     }
 }

@@ -37,6 +37,10 @@ public:
     // every pass variant (the engine's vertex input then deforms the mesh: shaders/include/tessera/vertex_input.glsl),
     // under the key `<base path>#skinned`, `#morphed` or `#skinned+morphed`, made anew on every call as gltfMaterial's are.
     [[nodiscard]] Result<Material*> deformedMaterial(const Material& base, bool skinned, bool morphed);
+    // The deformed copies made of the material under `key` (what an edit of it must reach too); `baseKey` the key a
+    // copy was made from (the key itself for any other).
+    [[nodiscard]] std::vector<Material*> deformedCopies(const std::string& key) const;
+    [[nodiscard]] static std::string baseKey(const std::string& key);
     // A material owned by a pipeline pass: the effect with the pass's parameter values. `outputImageFormat`:
     // the GLSL image format of the target the pass's compute form writes (empty: rgba16f).
     [[nodiscard]] Result<Material*> passMaterial(const std::string& key, const std::string& effectPath,
