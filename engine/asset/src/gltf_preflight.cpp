@@ -84,6 +84,10 @@ void checkBuffers(Checker& check, Document& doc) {
             check.error(what + " has no positive 'byteLength'");
             continue;
         }
+        if (length > kMaxBufferBytes) {
+            check.error(what + " says " + std::to_string(length) + " bytes (the engine reads buffers of up to " + std::to_string(kMaxBufferBytes >> 20) + " MiB)");
+            continue;
+        }
         if (!buffer.contains("uri")) {
             if (i != 0 || !doc.binaryChunkBytes)
                 check.error(what + " has no 'uri' and is not the binary chunk of a .glb file");

@@ -153,14 +153,36 @@ void checkNodes(Checker& check, Document& doc) {
             else parent[c] = n;
         }
     }
-    // With single parents, a cycle is a parent chain longer than the node count.
+    // With single parents, each node's depth once (memoised, so a chain of any length costs its nodes, not nodes x
+    // depth): a node met again on its own walk up is a cycle; a tree deeper than kMaxNodeDepth is refused (Assimp reads
+    // node trees recursively: 20 000 levels exhausted its stack).
+    constexpr std::size_t kUnknown = ~std::size_t{0}, kWalking = kUnknown - 1;
+    std::vector<std::size_t> depth(nodes.size(), kUnknown);
+    std::vector<std::size_t> walk;
     for (std::size_t n = 0; n < nodes.size() && !check.failed(); ++n) {
-        std::size_t steps = 0;
-        for (std::optional<std::size_t> at = parent[n]; at; at = parent[*at]) {
-            if (++steps > nodes.size()) {
-                check.error("glTF node " + std::to_string(n) + " is its own ancestor (the node graph has a cycle)");
+        walk.clear();
+        bool cycle = false;
+        for (std::size_t at = n;;) {  // up to a root, a node of known depth, or one already on this walk
+            if (depth[at] == kWalking) {
+                cycle = true;
                 break;
             }
+            if (depth[at] != kUnknown) break;
+            depth[at] = kWalking;
+            walk.push_back(at);
+            if (!parent[at]) break;
+            at = *parent[at];
+        }
+        if (cycle) {
+            check.error("glTF node " + std::to_string(n) + " is its own ancestor (the node graph has a cycle)");
+            break;
+        }
+        // Down the walk: each node one below its parent (whose depth is known by then), a root at 0.
+        for (auto it = walk.rbegin(); it != walk.rend(); ++it) depth[*it] = parent[*it] ? depth[*parent[*it]] + 1 : 0;
+        if (depth[n] > kMaxNodeDepth) {
+            check.error("glTF node " + std::to_string(n) + " is " + std::to_string(depth[n]) + " levels below its root (the engine reads node trees up to " +
+                        std::to_string(kMaxNodeDepth) + " levels deep)");
+            break;
         }
     }
     const auto scenes = check.objects(doc.root, "scenes", "");
@@ -176,7 +198,36 @@ void checkNodes(Checker& check, Document& doc) {
     (void)check.reference(doc.root, "scene", scenes.size(), "glTF document", "scene");
 }
 
+// Every KHR_texture_transform in a material (any texture, core or extension): Assimp's JSON reader asserts on an
+// offset or scale that is not two numbers, or a rotation that is not a number.
+void checkTextureTransforms(Checker& check, const Json& value, const std::string& what) {
+    if (value.is_array()) {
+        for (const Json& v : value) checkTextureTransforms(check, v, what);
+        return;
+    }
+    if (!value.is_object()) return;
+    for (const auto& [key, v] : value.items()) {
+        if (key == "KHR_texture_transform") {
+            if (!v.is_object()) {
+                check.error(what + " has a KHR_texture_transform that is not an object");
+                continue;
+            }
+            for (const char* pair : {"offset", "scale"})
+                if (v.contains(pair) && !(v[pair].is_array() && v[pair].size() == 2 && v[pair][0].is_number() && v[pair][1].is_number()))
+                    check.error(what + " has a KHR_texture_transform '" + pair + "' that is not two numbers (" + v[pair].dump().substr(0, 40) + ")");
+            if (v.contains("rotation") && !v["rotation"].is_number())
+                check.error(what + " has a KHR_texture_transform 'rotation' that is not a number");
+            if (v.contains("texCoord") && !v["texCoord"].is_number_unsigned())
+                check.error(what + " has a KHR_texture_transform 'texCoord' that is not a non-negative integer");
+            continue;
+        }
+        checkTextureTransforms(check, v, what);
+    }
+}
+
 void checkCameras(Checker& check, Document& doc) {
+    const auto materials = check.objects(doc.root, "materials", "");
+    for (std::size_t m = 0; m < materials.size(); ++m) checkTextureTransforms(check, *materials[m], "glTF material " + std::to_string(m));
     const auto cameras = check.objects(doc.root, "cameras", "");
     for (std::size_t c = 0; c < cameras.size(); ++c) {
         const Json& camera = *cameras[c];
@@ -220,6 +271,11 @@ void checkSkinsAndAnimations(Checker& check, Document& doc) {
             if (doc.accessors[*matrices].type != "MAT4" || doc.accessors[*matrices].componentType != 5126)
                 check.error(what + " has inverseBindMatrices that are not MAT4 of FLOAT");
         (void)check.reference(*skins[s], "skeleton", nodeCount, what, "node");
+        if (skins[s]->contains("joints") && (*skins[s])["joints"].is_array() && (*skins[s])["joints"].size() > kMaxSkinJoints) {
+            check.error(what + " has " + std::to_string((*skins[s])["joints"].size()) + " joints (the engine skins with up to " + std::to_string(kMaxSkinJoints) +
+                        " joints a skin)");
+            continue;
+        }
         if (skins[s]->contains("joints") && (*skins[s])["joints"].is_array())
             for (const Json& joint : (*skins[s])["joints"])
                 if (!joint.is_number_unsigned() || joint.get<std::uint64_t>() >= nodeCount)

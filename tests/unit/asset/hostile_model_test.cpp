@@ -1,6 +1,7 @@
 // Hostile model files: each must give a failure naming the file and the reason, never a crash or a hang
 // (run these under TESSERA_SANITIZE too).
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <string>
@@ -539,6 +540,90 @@ TEST(HostileModel, GlbBadChunks) {
     binLength[binHeader] = '\x7f';
     binLength[binHeader + 1] = '\x7f';
     expectFailure(writeFile(folder / "bin_length.glb", binLength), "the binary chunk says");
+}
+
+// Issue #39 case 1: a KHR_texture_transform whose offset or scale is not two numbers made Assimp's JSON reader assert
+// (SIGABRT); now a positioned error naming the material.
+TEST(HostileModel, GltfTextureTransformOfTheWrongShapeIsAnError) {
+    const char* bad[] = {"[1]", "[]", "[\"a\", \"b\"]", "[1, 2, 3]", "7"};
+    for (const char* value : bad)
+        for (const char* field : {"offset", "scale"}) {
+            Json document = triangleGltf();
+            document["materials"] = Json::parse(std::string(R"([{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "extensions": {"KHR_texture_transform": {")") +
+                                                field + "\": " + value + "}}}}}]");
+            document["meshes"][0]["primitives"][0]["material"] = 0;
+            document["textures"] = Json::parse(R"([{"source": 0}])");
+            document["images"] = Json::parse(R"([{"uri": "missing.png"}])");
+            document["extensionsUsed"] = {"KHR_texture_transform"};
+            expectFailure(writeGltf(std::string("transform_") + field + ".gltf", document),
+                          std::string("glTF material 0 has a KHR_texture_transform '") + field + "' that is not two numbers");
+        }
+    Json rotation = triangleGltf();
+    rotation["materials"] = Json::parse(R"([{"normalTexture": {"index": 0, "extensions": {"KHR_texture_transform": {"rotation": "half"}}}}])");
+    expectFailure(writeGltf("transform_rotation.gltf", rotation), "glTF material 0 has a KHR_texture_transform 'rotation' that is not a number");
+}
+
+// Issue #39 case 3: a node chain 20 000 deep overflowed Assimp's recursive reader, and at 100 000 the cycle check took
+// 10 s (quadratic). Now depths are computed once per node (linear) and trees deeper than 1000 levels are refused; a
+// chain of exactly 1000 levels still imports.
+TEST(HostileModel, GltfNodeChainsDeeperThanTheLimitAreRefused) {
+    auto chain = [](std::size_t levels) {
+        Json document = triangleGltf();
+        Json nodes = Json::array();
+        for (std::size_t n = 0; n <= levels; ++n) {
+            Json node = Json::object();
+            if (n < levels) node["children"] = {n + 1};
+            else node["mesh"] = 0;
+            nodes.push_back(node);
+        }
+        document["nodes"] = nodes;
+        return document;
+    };
+    const Result<ModelData> ok = importModel(writeGltf("chain_1000.gltf", chain(1000)));
+    EXPECT_TRUE(ok.ok()) << ok.diagnostics().str();
+    expectFailure(writeGltf("chain_1001.gltf", chain(1001)), "glTF node 1001 is 1001 levels below its root (the engine reads node trees up to 1000 levels deep)");
+    expectFailure(writeGltf("chain_100000.gltf", chain(100000)), "levels below its root");  // was 10 s of cycle check, then a crash
+    // A cycle is still found (now by the same linear walk).
+    Json cycle = chain(3);
+    cycle["nodes"][3]["children"] = {1};
+    cycle["scenes"][0]["nodes"] = {0};
+    expectFailure(writeGltf("cycle.gltf", cycle), "has two parents");
+    Json loop = triangleGltf();
+    loop["nodes"] = Json::parse(R"([{"mesh": 0}, {"children": [2]}, {"children": [1]}])");
+    expectFailure(writeGltf("loop.gltf", loop), "is its own ancestor (the node graph has a cycle)");
+}
+
+// Issue #39 case 6: a skin of 50 000 joints took Assimp 9 s (it compares every bone name with every other); skins are
+// limited to 4096 joints.
+TEST(HostileModel, GltfSkinsWithTooManyJointsAreRefused) {
+    Json document = triangleGltf();
+    Json nodes = Json::array({{{"mesh", 0}, {"skin", 0}}});
+    Json joints = Json::array();
+    for (int j = 1; j <= 4097; ++j) {
+        nodes.push_back(Json::object());
+        joints.push_back(j);
+    }
+    document["nodes"] = nodes;
+    document["scenes"][0]["nodes"] = Json::array();
+    for (int n = 0; n <= 4097; ++n) document["scenes"][0]["nodes"].push_back(n);
+    document["skins"] = Json::array({{{"joints", joints}}});
+    expectFailure(writeGltf("joints_4097.gltf", document), "glTF skin 0 has 4097 joints (the engine skins with up to 4096 joints a skin)");
+}
+
+// Issue #39 case 8: a small .gltf whose buffer claims 5 GiB of a sparse file was read whole (24 s, 5 GB); buffers are
+// limited to 1 GiB, checked before anything is read.
+TEST(HostileModel, GltfBuffersOverTheSizeLimitAreRefusedBeforeReading) {
+    const auto folder = freshTempFolder();
+    Json document = triangleGltf();
+    document["buffers"][0] = {{"byteLength", 5ull << 30}, {"uri", "huge.bin"}};
+    {
+        std::ofstream bin(folder / "huge.bin", std::ios::binary);
+        const std::vector<std::uint8_t> bytes = triangleBuffer();
+        bin.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    }
+    std::filesystem::resize_file(folder / "huge.bin", 5ull << 30);  // sparse: no disk used
+    expectFailure(writeFile(folder / "huge.gltf", document.dump()), "glTF buffer 0 says 5368709120 bytes (the engine reads buffers of up to 1024 MiB)");
+    std::filesystem::remove(folder / "huge.bin");
 }
 
 }  // namespace
