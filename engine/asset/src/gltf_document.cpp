@@ -375,6 +375,24 @@ void reportUnsupported(const std::string& path, const GltfJson& doc, Diagnostics
         out.warning(gltfPosition(path, doc, "\"extensionsUsed\""),
                     "the model uses glTF extensions the engine does not implement (" + list + "); it is drawn without them");
     }
+    // Morph targets of texture coordinates and colours: Assimp 5.2 reads only POSITION, NORMAL and TANGENT targets.
+    const Json& meshes = child(root, "meshes");
+    for (std::size_t m = 0; meshes.is_array() && m < meshes.size(); ++m) {
+        const Json& primitives = child(meshes[m], "primitives");
+        for (std::size_t p = 0; primitives.is_array() && p < primitives.size(); ++p) {
+            const Json& targets = child(primitives[p], "targets");
+            for (std::size_t t = 0; targets.is_array() && t < targets.size(); ++t) {
+                if (!targets[t].is_object()) continue;
+                for (const auto& [semantic, accessor] : targets[t].items())
+                    if (semantic != "POSITION" && semantic != "NORMAL" && semantic != "TANGENT") {
+                        out.warning(gltfPosition(path, doc, "\"targets\""), "meshes[" + std::to_string(m) + "].primitives[" + std::to_string(p) + "].targets[" +
+                                                                                 std::to_string(t) + "] displaces " + semantic +
+                                                                                 ", which the engine does not morph (POSITION, NORMAL and TANGENT are); it keeps its rest values");
+                        return;  // once per file
+                    }
+            }
+        }
+    }
 }
 
 }  // namespace

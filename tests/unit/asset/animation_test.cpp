@@ -3,6 +3,7 @@
 // column's eight influences, joints beside the mesh's node and inverse bind matrices.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 
@@ -377,6 +378,33 @@ TEST(GltfAnimation, UnsupportedPointersAreNamedAndLeftOut) {
                             "'/cameras/0/perspective/aspectRatio' animates a camera property other than", "'materials/0/alphaCutoff' points at something"})
         EXPECT_NE(messages.find(why), std::string::npos) << why << "\n" << messages;
     EXPECT_EQ(r.value().animations.at(0).channels.size(), 7u) << "the supported ones play";
+}
+
+}  // namespace
+}  // namespace tessera::asset
+
+namespace tessera::asset {
+namespace {
+
+// Morph targets of texture coordinates or colours are not morphed (Assimp 5.2 reads POSITION, NORMAL and TANGENT
+// targets only): a warning naming the target and the attribute, the rest of the morph still plays.
+TEST(GltfMorph, TexcoordAndColourTargetsAreNamedAsNotMorphed) {
+    nlohmann::json doc = nlohmann::json::parse(std::ifstream("tests/data/models/khronos/SimpleMorph/SimpleMorph.gltf"));
+    for (const auto& buffer : doc["buffers"])  // the copy goes beside its buffer files
+        if (buffer.contains("uri") && buffer["uri"].get<std::string>().rfind("data:", 0) != 0)
+            std::filesystem::copy_file("tests/data/models/khronos/SimpleMorph/" + buffer["uri"].get<std::string>(),
+                                       ::testing::TempDir() + "/" + buffer["uri"].get<std::string>(), std::filesystem::copy_options::overwrite_existing);
+    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 8}, {"byteLength", 24}});
+    doc["accessors"].push_back({{"bufferView", doc["bufferViews"].size() - 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC2"}});
+    doc["meshes"][0]["primitives"][0]["targets"][1]["TEXCOORD_0"] = doc["accessors"].size() - 1;
+    const std::string path = ::testing::TempDir() + "/morph_texcoord.gltf";
+    std::ofstream(path) << doc.dump();
+    Result<ModelData> r = importModel(path);
+    ASSERT_TRUE(r.ok()) << r.diagnostics().str();
+    EXPECT_TRUE(r.diagnostics().contains("meshes[0].primitives[0].targets[1] displaces TEXCOORD_0, which the engine does not morph")) << r.diagnostics().str();
+    std::size_t targets = 0;
+    for (const MeshData& m : r.value().meshes) targets += m.morphTargets.size();
+    EXPECT_EQ(targets, 2u);
 }
 
 }  // namespace
