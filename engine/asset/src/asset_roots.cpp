@@ -21,6 +21,13 @@ fs::path normalised(const fs::path& path) {
     return normal;
 }
 
+// With every symbolic link of its existing part resolved (the part that does not exist yet kept as written).
+fs::path realPath(const fs::path& path) {
+    std::error_code error;
+    const fs::path real = fs::weakly_canonical(path, error);
+    return error ? path : normalised(real);
+}
+
 bool below(const fs::path& path, const fs::path& folder) {
     const fs::path relative = path.lexically_relative(folder);
     return !relative.empty() && *relative.begin() != "..";
@@ -84,15 +91,22 @@ void AssetRoots::allowFolderOf(const std::string& file) {
 }
 
 bool AssetRoots::inside(const std::string& path, const std::string& folder) {
-    return below(normalised(fs::path(path)), normalised(fs::path(folder)));
+    const fs::path p = normalised(fs::path(path)), f = normalised(fs::path(folder));
+    return below(p, f) && below(realPath(p), realPath(f));  // as written and where it really is (see contains)
 }
 
 bool AssetRoots::contains(const std::string& path) const {
     const fs::path full = normalised(fs::path(resolve(path)));
-    if (below(full, fs::path(mRoot))) return true;
-    for (const std::string& a : mAllowed)
-        if (below(full, fs::path(a))) return true;
-    return false;
+    auto inAny = [&](const fs::path& p, auto&& folder) {
+        if (below(p, folder(mRoot))) return true;
+        for (const std::string& a : mAllowed)
+            if (below(p, folder(a))) return true;
+        return false;
+    };
+    // As written first, then where it really is: a symbolic link inside a root that leads out of every root is
+    // outside (issue #39 case 9: textures, models and `validate` followed such links to any file on the machine).
+    if (!inAny(full, [](const std::string& f) { return fs::path(f); })) return false;
+    return inAny(realPath(full), [](const std::string& f) { return realPath(fs::path(f)); });
 }
 
 std::string AssetRoots::outside(const std::string& path) const {

@@ -78,5 +78,29 @@ TEST_F(AssetRootsTest, EnvironmentOverrideWins) {
     EXPECT_FALSE(AssetRoots::discover((mFolder / "project").string()).has_value());
 }
 
+// Issue #39 case 9: containment was lexical, so a symbolic link inside the project that leads outside was followed
+// (textures, models, environment images, `validate`). Now a path must be inside a root as written and as it really is.
+TEST_F(AssetRootsTest, SymbolicLinksLeadingOutOfEveryRootAreOutside) {
+    const fs::path project = mFolder / "project";
+    test::writeFile(mFolder / "elsewhere" / "secret.txt", "not for the engine");
+    test::writeFile(project / "data" / "textures" / "real.png", "x");
+    fs::create_directory_symlink(mFolder / "elsewhere", project / "data" / "escape");
+    fs::create_symlink(mFolder / "elsewhere" / "secret.txt", project / "data" / "textures" / "secret.png");
+    fs::create_symlink(project / "data" / "textures" / "real.png", project / "data" / "textures" / "alias.png");
+    AssetRoots roots(project.string());
+    EXPECT_FALSE(roots.contains("data/escape/secret.txt")) << "a folder link out of the project";
+    EXPECT_FALSE(roots.contains("data/textures/secret.png")) << "a file link out of the project";
+    EXPECT_FALSE(roots.contains("data/escape/not_yet_written.png")) << "below a link out, even before the file exists";
+    EXPECT_TRUE(roots.contains("data/textures/alias.png")) << "a link that stays inside";
+    EXPECT_TRUE(roots.contains("data/textures/real.png"));
+    EXPECT_TRUE(roots.contains("data/textures/new_file.png")) << "a file not written yet";
+    EXPECT_FALSE(AssetRoots::inside((project / "data" / "escape" / "secret.txt").string(), (project / "data").string())) << "a model's folder too";
+    EXPECT_TRUE(AssetRoots::inside((project / "data" / "textures" / "alias.png").string(), (project / "data").string()));
+    // Allowing the link's target on purpose lets it through.
+    roots.allow((mFolder / "elsewhere").string());
+    EXPECT_TRUE(roots.contains("data/escape/secret.txt"));
+    EXPECT_TRUE(roots.contains("data/textures/secret.png"));
+}
+
 }  // namespace
 }  // namespace tessera::asset

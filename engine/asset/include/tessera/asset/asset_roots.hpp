@@ -27,9 +27,11 @@ public:
     void allowFolderOf(const std::string& file);
     [[nodiscard]] const std::vector<std::string>& allowed() const { return mAllowed; }
     // Whether `path` (resolved as resolve() does, then lexically normalised) lies inside the root or an allowed
-    // folder. Lexical: a symbolic link inside the root is followed on purpose by whoever made it.
+    // folder, both as written and with its symbolic links resolved: a link inside the root that leads outside every
+    // root is outside (allow its target with --allow-root to follow it).
     [[nodiscard]] bool contains(const std::string& path) const;
-    // Whether `path` lies in `folder` or below it, compared lexically after making both absolute and normal.
+    // Whether `path` lies in `folder` or below it, after making both absolute and normal, both as written and with
+    // their symbolic links resolved.
     [[nodiscard]] static bool inside(const std::string& path, const std::string& folder);
     // The message for a path that is not inside: what was searched and how to allow more.
     [[nodiscard]] std::string outside(const std::string& path) const;
