@@ -6,6 +6,8 @@
 #include <cstring>
 #include <filesystem>
 #include <optional>
+#include <set>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -66,6 +68,59 @@ int nestingDepth(std::string_view text) {
 }
 
 
+// A SAX pass over the JSON before it is parsed: a key repeated in one object is refused (this parser keeps the last,
+// Assimp's the first, so the checks would read another document than the importer), and a syntax error is found with
+// its byte offset.
+class KeyCheck : public nlohmann::json_sax<Json> {
+public:
+    std::string duplicate;
+    std::optional<std::size_t> errorByte;
+    std::string errorWhat;
+    bool null() override { return true; }
+    bool boolean(bool) override { return true; }
+    bool number_integer(number_integer_t) override { return true; }
+    bool number_unsigned(number_unsigned_t) override { return true; }
+    bool number_float(number_float_t, const string_t&) override { return true; }
+    bool string(string_t&) override { return true; }
+    bool binary(binary_t&) override { return true; }
+    bool start_object(std::size_t) override {
+        mOpen.emplace_back();
+        return true;
+    }
+    bool key(string_t& k) override {
+        if (!mOpen.back().insert(k).second) {
+            duplicate = k;
+            return false;
+        }
+        return true;
+    }
+    bool end_object() override {
+        mOpen.pop_back();
+        return true;
+    }
+    bool start_array(std::size_t) override { return true; }
+    bool end_array() override { return true; }
+    bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) override {
+        errorByte = position;
+        errorWhat = e.what();
+        return false;
+    }
+
+private:
+    std::vector<std::set<std::string>> mOpen;  // the keys of each object still open
+};
+
+// "line L, column C" of byte `offset` (1-based, as editors count).
+std::string lineColumn(std::string_view text, std::size_t offset) {
+    offset = std::min(offset, text.size());
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i < offset; ++i) {
+        if (text[i] == '\n') ++line, column = 1;
+        else ++column;
+    }
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
 std::uint64_t base64DecodedSize(std::string_view payload) {
     std::uint64_t size = payload.size() / 4 * 3;
     if (!payload.empty() && payload.back() == '=') --size;
@@ -110,6 +165,17 @@ void checkBuffers(Checker& check, Document& doc) {
             const std::string_view header(uri.data(), comma);
             const std::string_view payload(uri.data() + comma + 1, uri.size() - comma - 1);
             const bool base64 = header.size() >= 7 && header.substr(header.size() - 7) == ";base64";
+            if (base64) {
+                // Decoders differ on anything else (the engine's skipped it, Assimp's does not): the checks would read other bytes.
+                const auto junk = std::find_if(payload.begin(), payload.end(), [](char c) {
+                    return !(std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '/' || c == '=');
+                });
+                if (junk != payload.end()) {
+                    check.error(what + " has a base64 data URI with a character that is not base64 at character " +
+                                std::to_string(junk - payload.begin()) + " of its data");
+                    continue;
+                }
+            }
             const std::uint64_t available = base64 ? base64DecodedSize(payload) : payload.size();
             if (available < length)
                 check.error(what + " says " + std::to_string(length) + " bytes but its data URI holds " +
@@ -333,6 +399,20 @@ std::optional<GltfJson> preflightGltf(const std::string& path, const std::string
     }
     if (nestingDepth(text) > kMaxNesting) {
         check.error("glTF JSON nests deeper than " + std::to_string(kMaxNesting) + " levels");
+        return std::nullopt;
+    }
+    KeyCheck keys;
+    (void)Json::sax_parse(text.begin(), text.end(), &keys, nlohmann::detail::input_format_t::json, /*strict=*/true);
+    if (keys.errorByte) {
+        // nlohmann counts the byte after the offending one; its message names what it expected.
+        const std::size_t at = *keys.errorByte > 0 ? *keys.errorByte - 1 : 0;
+        std::string what = keys.errorWhat;
+        if (const auto colon = what.find("syntax error"); colon != std::string::npos) what = what.substr(colon);
+        check.error("glTF JSON does not parse at " + lineColumn(text, at) + ": " + what);
+        return std::nullopt;
+    }
+    if (!keys.duplicate.empty()) {
+        check.error("glTF JSON repeats the key '" + keys.duplicate + "' in one object (readers disagree on which one counts: keep one)");
         return std::nullopt;
     }
     Json root = Json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);

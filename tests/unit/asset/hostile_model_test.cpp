@@ -626,5 +626,33 @@ TEST(HostileModel, GltfBuffersOverTheSizeLimitAreRefusedBeforeReading) {
     std::filesystem::remove(folder / "huge.bin");
 }
 
+// Issue #39 case 11: the index check read another document than Assimp does. Sparse substitutions of the index
+// accessor are now applied before the check; a base64 data URI with characters outside the alphabet (decoders
+// disagree on them) and a key repeated in one JSON object (last-wins here, first-wins in Assimp) are errors.
+TEST(HostileModel, GltfIndexCheckReadsWhatTheImporterReads) {
+    Json sparse = triangleGltf();
+    sparse["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 2}});  // u16 0: replace index 0
+    sparse["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 14}, {"byteLength", 2}});  // the high half of 1.0f: 16256
+    sparse["accessors"][1]["sparse"] = {{"count", 1},
+                                        {"indices", {{"bufferView", 2}, {"componentType", 5123}}},
+                                        {"values", {{"bufferView", 3}}}};
+    expectFailure(writeGltf("sparse_indices.gltf", sparse),
+                  "meshes[0].primitives[0]: 1 of 3 indices are out of range (the first, index 0, is 16256; the primitive has 3 vertices)");
+    Json junk = triangleGltf();
+    std::string uri = junk["buffers"][0]["uri"];
+    uri.insert(uri.find(',') + 9, "!*");
+    junk["buffers"][0]["uri"] = uri;
+    expectFailure(writeGltf("junk_base64.gltf", junk), "glTF buffer 0 has a base64 data URI with a character that is not base64 at character 8 of its data");
+    std::string text = triangleGltf().dump();
+    text.replace(text.find("\"scene\":0"), 9, "\"scene\":0,\"scene\":7");
+    expectFailure(writeFile(test::freshTempFolder() / "duplicate.gltf", text), "glTF JSON repeats the key 'scene' in one object");
+}
+
+// Issue #39 case 22 (part): a JSON syntax error says where it is.
+TEST(HostileModel, GltfSyntaxErrorsSayLineAndColumn) {
+    expectFailure(writeFile(test::freshTempFolder() / "syntax.gltf", "{\n  \"asset\": {\"version\": \"2.0\"},\n  \"nodes\": [{\"mesh\": 0}\n}\n"),
+                  "glTF JSON does not parse at line 4, column 1: syntax error");
+}
+
 }  // namespace
 }  // namespace tessera::asset
