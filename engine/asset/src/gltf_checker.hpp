@@ -20,8 +20,8 @@ namespace fs = std::filesystem;
 
 inline constexpr std::size_t kMaxErrors = 20;  // one broken array can produce thousands of identical errors
 inline constexpr std::size_t kMaxNodeDepth = 1000;  // real files nest nodes tens deep; Assimp's recursive reader overflowed at 20 000
-inline constexpr std::size_t kMaxSkinJoints = 4096;
-inline constexpr std::uint64_t kMaxBufferBytes = std::uint64_t{1} << 30;  // Assimp reads a buffer whole: 5 GiB took 24 s and 5 GB  // real rigs have tens to hundreds; Assimp compares every bone name with every other
+inline constexpr std::size_t kMaxSkinJoints = 4096;  // real rigs have tens to hundreds; Assimp compares every bone name with every other
+inline constexpr std::uint64_t kMaxBufferBytes = std::uint64_t{1} << 30;  // Assimp reads a buffer whole: 5 GiB took 24 s and 5 GB
 
 struct AccessorInfo {
     std::string type;

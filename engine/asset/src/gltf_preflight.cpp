@@ -397,6 +397,10 @@ std::optional<GltfJson> preflightGltf(const std::string& path, const std::string
             }
         }
     }
+    if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") {  // Assimp then finds "no suitable reader" (issue #39 case 22)
+        check.error("glTF JSON starts with a UTF-8 byte order mark, which glTF forbids: save the file without it (its first 3 bytes)");
+        return std::nullopt;
+    }
     if (nestingDepth(text) > kMaxNesting) {
         check.error("glTF JSON nests deeper than " + std::to_string(kMaxNesting) + " levels");
         return std::nullopt;

@@ -107,8 +107,17 @@ void checkMeshes(Checker& check, Document& doc) {
                                 " with componentType " + std::to_string(info.componentType) +
                                 " (expected SCALAR of an unsigned integer type)");
             }
-            if (const auto mode = check.unsignedValue(primitive, "mode", what); mode && *mode > 6)
-                check.error(what + " has unknown mode " + std::to_string(*mode));
+            const auto mode = check.unsignedValue(primitive, "mode", what);
+            if (mode && *mode > 6) check.error(what + " has unknown mode " + std::to_string(*mode));
+            // Too few indices for one triangle of a strip or fan (Assimp allocated for a negative count: bad_alloc), or
+            // a triangle list that is not whole triangles (issue #39 case 22).
+            const std::uint64_t drawMode = mode.value_or(4);
+            if (const auto indices = check.reference(primitive, "indices", doc.accessors.size(), what, "accessor"); indices && drawMode >= 4 && drawMode <= 6) {
+                const std::uint64_t count = doc.accessors[*indices].count;
+                if ((drawMode == 4 && count % 3 != 0) || count < 3)
+                    check.error(what + " has " + std::to_string(count) + " indices for " +
+                                (drawMode == 4 ? "a triangle list (expected a multiple of 3)" : drawMode == 5 ? "a triangle strip (expected at least 3)" : "a triangle fan (expected at least 3)"));
+            }
             (void)check.reference(primitive, "material", materials, what, "material");
             const auto targets = check.objects(primitive, "targets", what + " ");
             for (std::size_t t = 0; t < targets.size(); ++t)
@@ -267,9 +276,14 @@ void checkSkinsAndAnimations(Checker& check, Document& doc) {
     const auto skins = check.objects(doc.root, "skins", "");
     for (std::size_t s = 0; s < skins.size(); ++s) {
         const std::string what = "glTF skin " + std::to_string(s);
-        if (const auto matrices = check.reference(*skins[s], "inverseBindMatrices", doc.accessors.size(), what, "accessor"))
+        if (const auto matrices = check.reference(*skins[s], "inverseBindMatrices", doc.accessors.size(), what, "accessor")) {
             if (doc.accessors[*matrices].type != "MAT4" || doc.accessors[*matrices].componentType != 5126)
                 check.error(what + " has inverseBindMatrices that are not MAT4 of FLOAT");
+            else if (skins[s]->contains("joints") && (*skins[s])["joints"].is_array() && doc.accessors[*matrices].count < (*skins[s])["joints"].size())
+                // Assimp reads one per joint: past the accessor otherwise (issue #39 case 19).
+                check.error(what + " has " + std::to_string(doc.accessors[*matrices].count) + " inverse bind matrices for " +
+                            std::to_string((*skins[s])["joints"].size()) + " joints (glTF needs one per joint)");
+        }
         (void)check.reference(*skins[s], "skeleton", nodeCount, what, "node");
         if (skins[s]->contains("joints") && (*skins[s])["joints"].is_array() && (*skins[s])["joints"].size() > kMaxSkinJoints) {
             check.error(what + " has " + std::to_string((*skins[s])["joints"].size()) + " joints (the engine skins with up to " + std::to_string(kMaxSkinJoints) +

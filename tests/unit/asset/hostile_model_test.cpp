@@ -264,6 +264,10 @@ TEST(HostileModel, GltfSkinEdgeCases) {
     const int joints1 = mixed["meshes"][0]["primitives"][0]["attributes"]["JOINTS_1"];
     mixed["accessors"][static_cast<std::size_t>(joints1)]["componentType"] = 5121;
     expectFailure(writeGltf("mixed_joints.gltf", mixed), "attribute JOINTS_1 has componentType 5121 and JOINTS_0 has 5123");
+    Json fewer = column;  // issue #39 case 19: one inverse bind matrix short (Assimp read past the accessor)
+    const int ibm = fewer["skins"][0]["inverseBindMatrices"];
+    fewer["accessors"][static_cast<std::size_t>(ibm)]["count"] = fewer["skins"][0]["joints"].size() - 1;
+    expectFailure(writeGltf("fewer_inverse_bind.gltf", fewer), "glTF skin 0 has 8 inverse bind matrices for 9 joints (glTF needs one per joint)");
     Json identity = column;
     identity["skins"][0].erase("inverseBindMatrices");
     const Result<ModelData> loaded = importModel(writeGltf("no_inverse_bind.gltf", identity));
@@ -652,6 +656,20 @@ TEST(HostileModel, GltfIndexCheckReadsWhatTheImporterReads) {
 TEST(HostileModel, GltfSyntaxErrorsSayLineAndColumn) {
     expectFailure(writeFile(test::freshTempFolder() / "syntax.gltf", "{\n  \"asset\": {\"version\": \"2.0\"},\n  \"nodes\": [{\"mesh\": 0}\n}\n"),
                   "glTF JSON does not parse at line 4, column 1: syntax error");
+}
+
+// Issue #39 case 22: what reached the user in Assimp's words ("No suitable reader", "std::bad_alloc") is a positioned
+// preflight error: a byte order mark, a strip of one index, a triangle list of whole triangles only.
+TEST(HostileModel, GltfByteOrderMarkAndShortIndexListsAreNamed) {
+    expectFailure(writeFile(test::freshTempFolder() / "bom.gltf", "\xEF\xBB\xBF" + triangleGltf().dump()),
+                  "glTF JSON starts with a UTF-8 byte order mark, which glTF forbids");
+    Json strip = triangleGltf();
+    strip["meshes"][0]["primitives"][0]["mode"] = 5;
+    strip["accessors"][1]["count"] = 1;
+    expectFailure(writeGltf("strip_1.gltf", strip), "glTF mesh 0 primitive 0 has 1 indices for a triangle strip (expected at least 3)");
+    Json list = triangleGltf();
+    list["accessors"][1]["count"] = 2;
+    expectFailure(writeGltf("list_2.gltf", list), "glTF mesh 0 primitive 0 has 2 indices for a triangle list (expected a multiple of 3)");
 }
 
 }  // namespace
