@@ -67,20 +67,6 @@ const Json& element(const Json& root, const char* array, int index) {
     return a[static_cast<std::size_t>(index)];
 }
 
-std::string percentDecoded(const std::string& uri) {
-    std::string out;
-    for (std::size_t i = 0; i < uri.size(); ++i) {
-        if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
-            std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
-            out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
-            i += 2;
-        } else {
-            out += uri[i];
-        }
-    }
-    return out;
-}
-
 int base64Value(char c) {
     if (c >= 'A' && c <= 'Z') return c - 'A';
     if (c >= 'a' && c <= 'z') return c - 'a' + 26;
@@ -126,14 +112,7 @@ public:
         return std::make_shared<const std::string>(base64 ? decodeBase64(payload) : std::string(payload));
     }
 
-    std::string file(const std::string& uri) const {
-        std::string decoded = percentDecoded(uri);
-        for (char& c : decoded)
-            if (c == '\\') c = '/';
-        fs::path p(decoded);
-        if (p.is_relative()) p = mFolder / p;
-        return p.lexically_normal().string();
-    }
+    std::string file(const std::string& uri) const { return gltfUriFile(mFolder.string(), uri); }
 
     std::shared_ptr<const std::string> buffer(int index) {
         if (auto it = mBuffers.find(index); it != mBuffers.end()) return it->second;

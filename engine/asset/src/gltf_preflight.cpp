@@ -182,7 +182,7 @@ void checkBuffers(Checker& check, Document& doc) {
                             std::to_string(available));
             continue;
         }
-        const fs::path file = doc.folder / fs::path(percentDecode(uri));
+        const fs::path file = gltfUriFile(doc.folder.string(), uri);
         if (const std::string why = doc.scope.refuse(file.string()); !why.empty()) {
             check.error(what + " refers to '" + uri + "', which " + why + " (looked for " + file.lexically_normal().string() + ")");
             continue;
@@ -428,6 +428,14 @@ std::optional<GltfJson> preflightGltf(const std::string& path, const std::string
     checkDocument(check, doc);
     if (check.failed()) return std::nullopt;
     return GltfJson{std::move(root), text, binaryOffset, static_cast<std::size_t>(binaryChunkBytes.value_or(0)), binaryChunkBytes.has_value()};
+}
+
+std::string gltfUriFile(const std::string& folder, const std::string& uri) {
+    std::string decoded = percentDecode(uri);
+    std::replace(decoded.begin(), decoded.end(), '\\', '/');
+    fs::path p(decoded);
+    if (p.is_relative()) p = fs::path(folder) / p;
+    return p.lexically_normal().string();
 }
 
 int gltfComponentSize(std::uint64_t componentType) {

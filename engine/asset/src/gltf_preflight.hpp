@@ -30,6 +30,11 @@ struct GltfJson {
     bool hasBinary = false;
 };
 
+// The file a glTF URI (not a data URI) names, relative to the model's folder: percent-decoded, '\\' read as '/',
+// lexically normal. The preflight and the engine's own reader both resolve URIs through it, so the file one checks is
+// the file the other reads (issue #39 case 10).
+[[nodiscard]] std::string gltfUriFile(const std::string& folder, const std::string& uri);
+
 // Bytes of one component of a glTF componentType (5120-5126; 0 for any other), and components of an accessor type
 // ("VEC3": 3; 0 for an unknown one).
 [[nodiscard]] int gltfComponentSize(std::uint64_t componentType);

@@ -672,5 +672,20 @@ TEST(HostileModel, GltfByteOrderMarkAndShortIndexListsAreNamed) {
     expectFailure(writeGltf("list_2.gltf", list), "glTF mesh 0 primitive 0 has 2 indices for a triangle list (expected a multiple of 3)");
 }
 
+// Issue #39 case 10: the preflight and the engine's reader normalised a URI differently ('\\' read as a separator by
+// one only), so a file literally named "..\\secret.bin" in the model's folder passed the check while the reader
+// opened ../secret.bin outside it. Both now resolve URIs through one function; the outside file is refused.
+TEST(HostileModel, GltfUrisAreResolvedOnceForTheCheckAndTheRead) {
+    const auto folder = freshTempFolder();
+    std::filesystem::create_directories(folder / "model");
+    const std::vector<std::uint8_t> bytes = triangleBuffer();
+    const std::string buffer(bytes.begin(), bytes.end());
+    writeFile(folder / "secret.bin", buffer);              // outside the model's folder
+    writeFile(folder / "model" / "..\\secret.bin", buffer);  // a legal file name on Linux, inside it
+    Json document = triangleGltf();
+    document["buffers"][0]["uri"] = "..\\secret.bin";
+    expectFailure(writeFile(folder / "model" / "backslash.gltf", document.dump()), "glTF buffer 0 refers to '..\\secret.bin', which");
+}
+
 }  // namespace
 }  // namespace tessera::asset
