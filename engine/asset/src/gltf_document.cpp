@@ -11,6 +11,7 @@
 
 #include <assimp/scene.h>
 
+#include "tessera/asset/image_data.hpp"
 #include "tessera/core/text.hpp"
 
 namespace tessera::asset::detail {
@@ -141,11 +142,16 @@ public:
         const std::string uri = text(image, "uri");
         if (!uri.empty() && uri.rfind("data:", 0) != 0) {
             name = file(uri);
+            // A texture that cannot be read is left out with a warning at the model's images (the material draws its
+            // factor alone), not an error at the effect's parameter that failed the whole load (issue #39 case 20).
+            const SourcePos at = gltfPosition(mPath, mDoc, "\"images\"");
             if (const std::string why = mScope.refuse(name); !why.empty()) {
-                mOut.warning(SourcePos{mPath}, where + " uses images[" + std::to_string(index) + "] '" + uri + "', which " + why +
-                                                   " (looked for " + name + ")");
-                // Left out, so nothing reads it: a missing file draws as the factor alone, as before.
-                if (!mScope.mayName(name)) name.clear();
+                mOut.warning(at, where + " uses images[" + std::to_string(index) + "] '" + uri + "', which " + why + " (looked for " + name +
+                                     "); it is drawn without it");
+                name.clear();
+            } else if (const std::string problem = imageFileProblem(name); !problem.empty()) {
+                mOut.warning(at, where + " uses images[" + std::to_string(index) + "] '" + uri + "', but " + problem + "; it is drawn without it");
+                name.clear();
             }
         } else {
             std::shared_ptr<const std::string> bytes = dataUri(uri);
@@ -158,7 +164,13 @@ public:
                     bytes = std::make_shared<const std::string>(data->substr(offset, length));
             }
             if (!bytes || bytes->empty()) {
-                mOut.warning(SourcePos{mPath}, where + " uses images[" + std::to_string(index) + "], which has no data");
+                mOut.warning(gltfPosition(mPath, mDoc, "\"images\""), where + " uses images[" + std::to_string(index) + "], which has no data");
+                mImages[index] = {};
+                return {};
+            }
+            if (const std::string problem = encodedImageProblem(*bytes); !problem.empty()) {
+                mOut.warning(gltfPosition(mPath, mDoc, "\"images\""),
+                             where + " uses images[" + std::to_string(index) + "] (embedded), but " + problem + "; it is drawn without it");
                 mImages[index] = {};
                 return {};
             }

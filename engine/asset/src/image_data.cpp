@@ -1,5 +1,6 @@
 #include "tessera/asset/image_data.hpp"
 
+#include <cstdio>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -108,6 +109,24 @@ Result<ImageData> loadImage(const std::string& path, int desiredChannels) {
     const std::optional<std::string> contents = readRegularFile(path, kMaxImageFileBytes, why);
     if (!contents) return fail(path, "cannot open image file (" + why + ")");
     return decodeImage(*contents, path, desiredChannels);
+}
+
+std::string encodedImageProblem(const std::string& encoded) {
+    if (encoded.empty()) return "it is empty";
+    if (encoded.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) return "it is over 2 GiB";
+    int width = 0, height = 0, channels = 0;
+    if (!stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(encoded.data()), static_cast<int>(encoded.size()), &width, &height, &channels))
+        return "it cannot be decoded (" + stbReason() + ")";
+    return {};
+}
+
+std::string imageFileProblem(const std::string& path) {
+    std::FILE* file = std::fopen(path.c_str(), "rb");
+    if (!file) return "it cannot be opened";
+    int width = 0, height = 0, channels = 0;
+    const bool ok = stbi_info_from_file(file, &width, &height, &channels) != 0;
+    std::fclose(file);
+    return ok ? std::string() : "it cannot be decoded (" + stbReason() + ")";
 }
 
 Result<ImageData> decodeImage(const std::string& encoded, const std::string& path, int desiredChannels) {

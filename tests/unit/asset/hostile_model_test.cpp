@@ -687,5 +687,32 @@ TEST(HostileModel, GltfUrisAreResolvedOnceForTheCheckAndTheRead) {
     expectFailure(writeFile(folder / "model" / "backslash.gltf", document.dump()), "glTF buffer 0 refers to '..\\secret.bin', which");
 }
 
+// Issue #39 case 20: a missing or undecodable glTF texture was an error at data/effects/pbr.effect.yaml:45:3 that
+// failed the load. Now a warning at the model's "images" naming the material, the image and why; the material draws
+// without that texture (its factor alone).
+TEST(HostileModel, GltfTexturesThatCannotBeReadAreWarningsAtTheModel) {
+    const auto folder = freshTempFolder();
+    writeFile(folder / "garbage.png", garbage(300, 11));
+    for (const auto& [uri, why] : {std::pair<std::string, std::string>{"missing.png", "which does not exist"},
+                                   {"garbage.png", "but it cannot be decoded"}}) {
+        Json document = triangleGltf();
+        document["materials"] = Json::parse(R"([{"name": "skin", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}])");
+        document["meshes"][0]["primitives"][0]["material"] = 0;
+        document["textures"] = Json::parse(R"([{"source": 0}])");
+        document["images"] = Json::array({{{"uri", uri}}});
+        const std::string path = writeFile(folder / ("texture_" + uri + ".gltf"), document.dump());
+        const Result<ModelData> r = importModel(path);
+        ASSERT_TRUE(r.ok()) << r.diagnostics().str();
+        EXPECT_TRUE(r.diagnostics().contains("uses images[0] '" + uri + "', " + why)) << r.diagnostics().str();
+        EXPECT_TRUE(r.diagnostics().contains("it is drawn without it")) << r.diagnostics().str();
+        EXPECT_FALSE(r.diagnostics().contains("pbr.effect.yaml")) << r.diagnostics().str();
+        bool positioned = false;
+        for (const Diagnostic& d : r.diagnostics().items()) positioned = positioned || (d.pos.file == path && d.pos.known());
+        EXPECT_TRUE(positioned) << "at the model's line";
+        ASSERT_EQ(r.value().pbrMaterials.size(), 1u);
+        EXPECT_FALSE(r.value().pbrMaterials[0].baseColorTexture.present());
+    }
+}
+
 }  // namespace
 }  // namespace tessera::asset

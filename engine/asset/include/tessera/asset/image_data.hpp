@@ -38,6 +38,10 @@ void flipRows(const void* in, void* out, std::size_t rowBytes, int rows);
 [[nodiscard]] Result<ImageData> loadImage(const std::string& path, int desiredChannels = 0);
 // The same from bytes already in memory (an image inside a .glb); `path` names it in messages.
 [[nodiscard]] Result<ImageData> decodeImage(const std::string& encoded, const std::string& path, int desiredChannels = 0);
+// Why an image file or encoded bytes would not decode (its header read: the format, the size limit), or "" when it
+// would: what a model's texture is checked with before a material depends on it.
+[[nodiscard]] std::string imageFileProblem(const std::string& path);
+[[nodiscard]] std::string encodedImageProblem(const std::string& encoded);
 // Writes an 8-bit or 16-bit PNG (16-bit is written big-endian as PNG requires). Returns false on failure.
 [[nodiscard]] bool writePng(const std::string& path, const ImageData& image);
 // The bytes writePng writes (a complete PNG file); empty for F32 or an inconsistent image. Equal images give
