@@ -51,12 +51,13 @@ std::string modelScene(const std::string& name, const std::string& model, const 
 
 const View kColumnView{{2.6, 1.6, 3.4}, {0.0, 1.0, 0.5}, 38.0, 0.1, 200.0};
 
-// The nearest hit of the pixel's ray with the posed triangles (Moller-Trumbore), or false. `backsOnly`: only triangles
-// the ray meets from behind (a shadow ray from a receiver meets the casters' faces that face the light, the ones a
-// shadow map with back faces culled holds).
-bool castRay(const glm::dvec3& origin, const glm::dvec3& dir, const std::vector<glm::dvec3>& p, const std::vector<int>& indices, glm::dvec3& hit,
-             bool backsOnly = false) {
-    double best = 1e30;
+// The nearest triangle the ray meets (Moller-Trumbore: its first index, the hit's distance along `dir` and barycentric
+// weights), or -1. `backsOnly`: only triangles the ray meets from behind (a shadow ray from a receiver meets the
+// casters' faces that face the light, the ones a shadow map with back faces culled holds).
+int castRayTriangle(const glm::dvec3& origin, const glm::dvec3& dir, const std::vector<glm::dvec3>& p, const std::vector<int>& indices, glm::dvec2& uv,
+                    double& distance, bool backsOnly = false) {
+    distance = 1e30;
+    int found = -1;
     for (std::size_t i = 0; i + 2 < indices.size(); i += 3) {
         const glm::dvec3 a = p[static_cast<std::size_t>(indices[i])], b = p[static_cast<std::size_t>(indices[i + 1])], c = p[static_cast<std::size_t>(indices[i + 2])];
         const glm::dvec3 e1 = b - a, e2 = c - a, q = glm::cross(dir, e2);
@@ -67,11 +68,21 @@ bool castRay(const glm::dvec3& origin, const glm::dvec3& dir, const std::vector<
         const glm::dvec3 r = glm::cross(s, e1);
         const double v = glm::dot(dir, r) / det;
         const double t = glm::dot(e2, r) / det;
-        if (u < 0 || v < 0 || u + v > 1 || t <= 0 || t >= best) continue;
-        best = t;
+        if (u < 0 || v < 0 || u + v > 1 || t <= 0 || t >= distance) continue;
+        distance = t;
+        found = static_cast<int>(i);
+        uv = {u, v};
     }
-    if (best >= 1e30) return false;
-    hit = origin + dir * best;
+    return found;
+}
+
+// The nearest hit of the pixel's ray with the posed triangles, or false (castRayTriangle).
+bool castRay(const glm::dvec3& origin, const glm::dvec3& dir, const std::vector<glm::dvec3>& p, const std::vector<int>& indices, glm::dvec3& hit,
+             bool backsOnly = false) {
+    glm::dvec2 uv;
+    double distance = 0.0;
+    if (castRayTriangle(origin, dir, p, indices, uv, distance, backsOnly) < 0) return false;
+    hit = origin + dir * distance;
     return true;
 }
 
@@ -439,28 +450,6 @@ TEST_F(Skinning, PosedCasterShadowMatchesARayCastOfThePose) {
 namespace tessera::testing {
 namespace {
 
-// The nearest triangle the ray meets and the barycentric weights of the hit, or -1.
-int castRayTriangle(const glm::dvec3& origin, const glm::dvec3& dir, const std::vector<glm::dvec3>& p, const std::vector<int>& indices, glm::dvec2& uv) {
-    double best = 1e30;
-    int found = -1;
-    for (std::size_t i = 0; i + 2 < indices.size(); i += 3) {
-        const glm::dvec3 a = p[static_cast<std::size_t>(indices[i])], b = p[static_cast<std::size_t>(indices[i + 1])], c = p[static_cast<std::size_t>(indices[i + 2])];
-        const glm::dvec3 e1 = b - a, e2 = c - a, q = glm::cross(dir, e2);
-        const double det = glm::dot(e1, q);
-        if (std::abs(det) < 1e-14) continue;
-        const glm::dvec3 s = origin - a;
-        const double u = glm::dot(s, q) / det;
-        const glm::dvec3 r = glm::cross(s, e1);
-        const double v = glm::dot(dir, r) / det;
-        const double t = glm::dot(e2, r) / det;
-        if (u < 0 || v < 0 || u + v > 1 || t <= 0 || t >= best) continue;
-        best = t;
-        found = static_cast<int>(i);
-        uv = {u, v};
-    }
-    return found;
-}
-
 // Shading normals of the skinned, morphed column against the spec's (the blended joint matrix's inverse transpose on
 // the morphed normal, interpolated across the hit triangle as the rasteriser does): within 0.1 degree.
 TEST_F(Skinning, NormalsFollowTheSpecsPose) {
@@ -487,7 +476,8 @@ TEST_F(Skinning, NormalsFollowTheSpecsPose) {
                     for (int dx = -2; dx <= 2; ++dx) inside = inside && pixels[static_cast<std::size_t>((y + dy) * kWidth + x + dx) * 4 + 3] > 0.5f;
                 if (!inside) continue;
                 glm::dvec2 uv;
-                const int tri = castRayTriangle(rays.eye, rays.direction(x, y), posed, indices, uv);
+                double distance = 0.0;
+                const int tri = castRayTriangle(rays.eye, rays.direction(x, y), posed, indices, uv, distance);
                 if (tri < 0) continue;
                 auto at = [&](const std::vector<glm::dvec3>& n) {
                     return glm::normalize((1.0 - uv.x - uv.y) * n[static_cast<std::size_t>(indices[static_cast<std::size_t>(tri)])] +
