@@ -408,6 +408,42 @@ TEST_F(Gltf, SceneRetunesMaterialsByName) {
     EXPECT_NE(failed.diagnostics().str().find("retune_wrong.scene.yaml:"), std::string::npos) << "the error points into the scene file";
 }
 
+// Retune values are typed by the parameter's declared type, as a material file's are (#39 case 23): a bool takes
+// true/false (not 1 number, not 2), a texture takes a path (not a list), each error at the value in the scene file.
+TEST_F(Gltf, RetunesAreTypedByTheDeclaredTypeOfTheParameter) {
+    auto lib = freshLibrary();
+    const std::string typed =
+        scene("retune_typed", "\n      file: data/models/lantern.gltf\n      materials:\n        Iron: {useBaseColorTexture: true, metallicFactor: 0.5}", {0, 1.5f, 4},
+              {0, 1, 0}, 45.0f);
+    auto renderer = render::Renderer::create(*lib, state(), typed, logger());
+    ASSERT_TRUE(renderer) << renderer.diagnostics().str();
+    bool sawIron = false;
+    for (const render::RenderObject& o : (*renderer)->scene().objects())
+        if (o.name == "asset/post") {
+            sawIron = true;
+            EXPECT_EQ(o.material->value("useBaseColorTexture"), std::vector<float>{1.0f});
+            EXPECT_EQ(o.material->value("metallicFactor"), std::vector<float>{0.5f});
+        }
+    EXPECT_TRUE(sawIron);
+    struct Case {
+        const char* values;
+        const char* message;
+        int column;  // of the value, in the line `        Iron: {...}`
+    };
+    for (const Case& c : {Case{"{useBaseColorTexture: 2}", "expected true or false, found '2'", 37},
+                          Case{"{baseColorTexture: [5]}", "expected a text value, found a list", 34},
+                          Case{"{roughnessFactor: yes}", "expected a finite number, found 'yes'", 33}}) {
+        const std::string wrong = scene("retune_typed_wrong", std::string("\n      file: data/models/lantern.gltf\n      materials:\n        Iron: ") + c.values,
+                                        {0, 1.5f, 4}, {0, 1, 0}, 45.0f);
+        auto failed = render::Renderer::create(*lib, state(), wrong, logger());
+        ASSERT_FALSE(failed) << c.values;
+        const std::string text = failed.diagnostics().str();
+        EXPECT_NE(text.find(c.message), std::string::npos) << c.values << ": " << text;
+        EXPECT_NE(text.find("retune_typed_wrong.scene.yaml:13:" + std::to_string(c.column)), std::string::npos) << c.values << ": " << text;
+        EXPECT_EQ(text.find("number(s)"), std::string::npos) << "one error per value: " << text;
+    }
+}
+
 // Hot reload of a model kept outside the project (its folder is watched): an edit of the .gltf rebuilds the
 // scene with the new material; an edit of its texture reloads the texture in place.
 TEST_F(Gltf, HotReloadOfTheModelItsBufferAndItsTexture) {

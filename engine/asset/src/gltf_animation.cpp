@@ -25,22 +25,23 @@ std::int64_t integer(const Json& object, const char* key, std::int64_t fallback)
     return v.is_number_integer() ? v.get<std::int64_t>() : fallback;
 }
 
-// One component as glTF defines it: floats as they are, normalised integers mapped to [0, 1] or [-1, 1].
-float component(const unsigned char* p, std::int64_t type, bool normalized) {
+// One component as glTF defines it: floats as they are, normalised integers mapped to [0, 1] or [-1, 1] (in float,
+// as a float reader would), other integers exactly (a double holds every 32-bit value).
+double component(const unsigned char* p, std::int64_t type, bool normalized) {
     switch (type) {
         case 5126: { float f; std::memcpy(&f, p, 4); return f; }
-        case 5120: { const auto v = static_cast<std::int8_t>(p[0]); return normalized ? std::max(v / 127.0f, -1.0f) : static_cast<float>(v); }
-        case 5121: return normalized ? p[0] / 255.0f : static_cast<float>(p[0]);
-        case 5122: { std::int16_t v; std::memcpy(&v, p, 2); return normalized ? std::max(v / 32767.0f, -1.0f) : static_cast<float>(v); }
-        case 5123: { std::uint16_t v; std::memcpy(&v, p, 2); return normalized ? v / 65535.0f : static_cast<float>(v); }
-        case 5125: { std::uint32_t v; std::memcpy(&v, p, 4); return static_cast<float>(v); }
-        default: return 0.0f;
+        case 5120: { const auto v = static_cast<std::int8_t>(p[0]); return normalized ? std::max(v / 127.0f, -1.0f) : static_cast<double>(v); }
+        case 5121: return normalized ? p[0] / 255.0f : static_cast<double>(p[0]);
+        case 5122: { std::int16_t v; std::memcpy(&v, p, 2); return normalized ? std::max(v / 32767.0f, -1.0f) : static_cast<double>(v); }
+        case 5123: { std::uint16_t v; std::memcpy(&v, p, 2); return normalized ? v / 65535.0f : static_cast<double>(v); }
+        case 5125: { std::uint32_t v; std::memcpy(&v, p, 4); return static_cast<double>(v); }
+        default: return 0.0;
     }
 }
 
 // `count` elements of `width` components starting `offset` bytes into buffer view `view` (its stride, or packed).
 bool readElements(const Json& root, std::int64_t view, std::size_t offset, std::size_t count, int width, std::int64_t type, bool normalized,
-                  const GltfBuffers& buffers, std::vector<float>& out, std::size_t first, std::string& why) {
+                  const GltfBuffers& buffers, std::vector<double>& out, std::size_t first, std::string& why) {
     const Json& views = child(root, "bufferViews");
     if (!views.is_array() || view < 0 || static_cast<std::size_t>(view) >= views.size()) {
         why = "names bufferView " + std::to_string(view) + ", which does not exist";
@@ -67,7 +68,7 @@ bool readElements(const Json& root, std::int64_t view, std::size_t offset, std::
 
 }  // namespace
 
-std::optional<std::vector<float>> accessorFloats(const GltfJson& doc, std::int64_t index, int width, const GltfBuffers& buffers, std::string& why) {
+std::optional<std::vector<double>> accessorValues(const GltfJson& doc, std::int64_t index, int width, const GltfBuffers& buffers, std::string& why) {
     const Json& accessors = child(doc.root, "accessors");
     if (!accessors.is_array() || index < 0 || static_cast<std::size_t>(index) >= accessors.size()) {
         why = "accessor " + std::to_string(index) + " does not exist";
@@ -83,7 +84,7 @@ std::optional<std::vector<float>> accessorFloats(const GltfJson& doc, std::int64
     const std::int64_t componentType = integer(a, "componentType", 0);
     const bool normalized = child(a, "normalized").is_boolean() && child(a, "normalized").get<bool>();
     const auto count = static_cast<std::size_t>(std::max<std::int64_t>(0, integer(a, "count", 0)));
-    std::vector<float> out(count * static_cast<std::size_t>(width), 0.0f);  // no bufferView: zeros (then sparse values)
+    std::vector<double> out(count * static_cast<std::size_t>(width), 0.0);  // no bufferView: zeros (then sparse values)
     std::string reason;
     if (a.contains("bufferView") &&
         !readElements(doc.root, integer(a, "bufferView", -1), static_cast<std::size_t>(std::max<std::int64_t>(0, integer(a, "byteOffset", 0))), count,
@@ -95,8 +96,8 @@ std::optional<std::vector<float>> accessorFloats(const GltfJson& doc, std::int64
         const auto n = static_cast<std::size_t>(std::max<std::int64_t>(0, integer(sparse, "count", 0)));
         const Json& indices = child(sparse, "indices");
         const Json& values = child(sparse, "values");
-        std::vector<float> at(n);
-        std::vector<float> replaced(n * static_cast<std::size_t>(width));
+        std::vector<double> at(n);
+        std::vector<double> replaced(n * static_cast<std::size_t>(width));
         if (!readElements(doc.root, integer(indices, "bufferView", -1), static_cast<std::size_t>(std::max<std::int64_t>(0, integer(indices, "byteOffset", 0))), n, 1,
                           integer(indices, "componentType", 5125), false, buffers, at, 0, reason) ||
             !readElements(doc.root, integer(values, "bufferView", -1), static_cast<std::size_t>(std::max<std::int64_t>(0, integer(values, "byteOffset", 0))), n, width,
@@ -106,7 +107,7 @@ std::optional<std::vector<float>> accessorFloats(const GltfJson& doc, std::int64
         }
         for (std::size_t i = 0; i < n; ++i) {
             const auto element = static_cast<std::size_t>(at[i]);
-            if (at[i] < 0.0f || element >= count) {
+            if (at[i] < 0.0 || element >= count) {
                 why = "accessor " + std::to_string(index) + "'s sparse index " + std::to_string(i) + " is past its " + std::to_string(count) + " elements";
                 return std::nullopt;
             }
@@ -115,6 +116,12 @@ std::optional<std::vector<float>> accessorFloats(const GltfJson& doc, std::int64
         }
     }
     return out;
+}
+
+std::optional<std::vector<float>> accessorFloats(const GltfJson& doc, std::int64_t index, int width, const GltfBuffers& buffers, std::string& why) {
+    const std::optional<std::vector<double>> values = accessorValues(doc, index, width, buffers, why);
+    if (!values) return std::nullopt;
+    return std::vector<float>(values->begin(), values->end());  // exact: every value was a float or a smaller integer
 }
 
 std::string badKeyValue(AnimationChannel::Property property, const float* v, int width) {

@@ -9,9 +9,12 @@
 
 namespace tessera::asset::detail {
 
-// Accessor `index` as floats, `width` components per element (its type must have that many), normalised integers
-// mapped as glTF says, a missing bufferView as zeros, sparse substitutions applied. nullopt with `why` when it
-// cannot be read.
+// The one accessor reader: accessor `index`, `width` components per element (its type must have that many),
+// normalised integers mapped as glTF says, other integers exact, a missing bufferView as zeros, sparse
+// substitutions applied (as an importer reads them). nullopt with `why` when it cannot be read.
+[[nodiscard]] std::optional<std::vector<double>> accessorValues(const GltfJson& doc, std::int64_t index, int width, const GltfBuffers& buffers,
+                                                                std::string& why);
+// The same as floats (animation keys, morph weights).
 [[nodiscard]] std::optional<std::vector<float>> accessorFloats(const GltfJson& doc, std::int64_t index, int width, const GltfBuffers& buffers,
                                                                std::string& why);
 

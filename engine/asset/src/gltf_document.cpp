@@ -11,6 +11,7 @@
 
 #include <assimp/scene.h>
 
+#include "gltf_animation.hpp"
 #include "tessera/asset/image_data.hpp"
 #include "tessera/core/text.hpp"
 
@@ -432,79 +433,73 @@ GltfBuffers gltfBuffers(const std::string& path, const std::string& contents, co
     return [held](int index) { return held->reader.buffer(index); };
 }
 
-namespace {
-
-// The unsigned integers accessor `accessor` holds as an importer reads them: its buffer view's elements (zeros without
-// one), then its sparse substitutions. Empty where the data does not fit (the preflight reported it).
-std::vector<std::uint64_t> unsignedValues(Reader& reader, const GltfJson& doc, const Json& accessor) {
-    auto readRun = [&](const Json& view, std::size_t start, std::size_t count, int type, std::size_t stride, std::vector<std::uint64_t>& out) {
-        const std::shared_ptr<const std::string> data = reader.buffer(integer(view, "buffer", -1));
-        const std::size_t size = type == 5121 ? 1 : type == 5123 ? 2 : 4;
-        if (stride == 0) stride = size;
-        start += static_cast<std::size_t>(integer(view, "byteOffset", 0));
-        if (count == 0 || start + (count - 1) * stride + size > data->size()) return false;
-        out.resize(count);
-        for (std::size_t i = 0; i < count; ++i) {
-            const auto* b = reinterpret_cast<const unsigned char*>(data->data() + start + i * stride);
-            std::uint64_t v = 0;
-            for (std::size_t k = size; k-- > 0;) v = (v << 8) | b[k];
-            out[i] = v;
-        }
-        return true;
-    };
-    const auto count = static_cast<std::size_t>(integer(accessor, "count", 0));
-    const int type = static_cast<int>(integer(accessor, "componentType", 0));
-    std::vector<std::uint64_t> values(count, 0);
-    if (accessor.contains("bufferView")) {
-        const Json& view = element(doc.root, "bufferViews", integer(accessor, "bufferView", -1));
-        if (!readRun(view, static_cast<std::size_t>(integer(accessor, "byteOffset", 0)), count, type, static_cast<std::size_t>(integer(view, "byteStride", 0)), values))
-            return {};
-    }
-    const Json& sparse = child(accessor, "sparse");
-    if (sparse.is_object()) {
-        const auto substituted = static_cast<std::size_t>(integer(sparse, "count", 0));
-        const Json& indices = child(sparse, "indices");
-        const Json& replacements = child(sparse, "values");
-        std::vector<std::uint64_t> where, what;
-        if (!readRun(element(doc.root, "bufferViews", integer(indices, "bufferView", -1)), static_cast<std::size_t>(integer(indices, "byteOffset", 0)), substituted,
-                     static_cast<int>(integer(indices, "componentType", 0)), 0, where) ||
-            !readRun(element(doc.root, "bufferViews", integer(replacements, "bufferView", -1)), static_cast<std::size_t>(integer(replacements, "byteOffset", 0)),
-                     substituted, type, 0, what))
-            return {};
-        for (std::size_t i = 0; i < substituted; ++i)
-            if (where[i] < values.size()) values[static_cast<std::size_t>(where[i])] = what[i];
-    }
-    return values;
-}
-
-}  // namespace
-
-void checkIndexValues(const std::string& path, const std::string& contents, const GltfJson& doc, const ModelFileScope& scope, Diagnostics& out) {
+void checkAccessorValues(const std::string& path, const std::string& contents, const GltfJson& doc, const ModelFileScope& scope, Diagnostics& out) {
     ModelData unused;
     Reader reader(path, contents, doc, scope, unused, out);
+    const GltfBuffers buffers = [&reader](int index) { return reader.buffer(index); };
     const Json& meshes = child(doc.root, "meshes");
+    const SourcePos meshesPos = gltfPosition(path, doc, "\"meshes\"");
     for (std::size_t m = 0; meshes.is_array() && m < meshes.size(); ++m) {
         const Json& primitives = child(meshes[m], "primitives");
         for (std::size_t p = 0; primitives.is_array() && p < primitives.size(); ++p) {
             const Json& primitive = primitives[p];
-            const Json& indices = element(doc.root, "accessors", integer(primitive, "indices", -1));
+            const std::int64_t indices = integer(primitive, "indices", -1);
             const Json& position = element(doc.root, "accessors", integer(child(primitive, "attributes"), "POSITION", -1));
-            if (!indices.is_object() || !position.is_object()) continue;
+            if (indices < 0 || !position.is_object()) continue;
+            const std::string what = "meshes[" + std::to_string(m) + "].primitives[" + std::to_string(p) + "]";
             const std::uint64_t vertices = static_cast<std::uint64_t>(integer(position, "count", 0));
             // As the importer reads them: sparse substitutions included (they bypassed this check before).
-            const std::vector<std::uint64_t> values = unsignedValues(reader, doc, indices);
+            std::string why;
+            const std::optional<std::vector<double>> values = accessorValues(doc, indices, 1, buffers, why);
+            if (!values) {
+                out.error(meshesPos, what + ": its indices cannot be read: " + why);
+                continue;
+            }
             std::size_t bad = 0;
-            std::uint64_t first = 0;
+            double first = 0;
             std::size_t firstAt = 0;
-            for (std::size_t i = 0; i < values.size(); ++i)
-                if (values[i] >= vertices && bad++ == 0) {
-                    first = values[i];
+            for (std::size_t i = 0; i < values->size(); ++i)
+                if ((*values)[i] >= static_cast<double>(vertices) && bad++ == 0) {
+                    first = (*values)[i];
                     firstAt = i;
                 }
             if (bad > 0)
-                out.error(SourcePos{path}, "meshes[" + std::to_string(m) + "].primitives[" + std::to_string(p) + "]: " + std::to_string(bad) + " of " +
-                                               std::to_string(values.size()) + " indices are out of range (the first, index " + std::to_string(firstAt) +
-                                               ", is " + std::to_string(first) + "; the primitive has " + std::to_string(vertices) + " vertices)");
+                out.error(meshesPos, what + ": " + std::to_string(bad) + " of " + std::to_string(values->size()) +
+                                               " indices are out of range (the first, index " + std::to_string(firstAt) + ", is " +
+                                               std::to_string(static_cast<std::uint64_t>(first)) + "; the primitive has " + std::to_string(vertices) +
+                                               " vertices)");
+        }
+    }
+    // Key times must increase (glTF: strictly): Assimp's validation refuses a file whose later key is earlier, in its
+    // own words ("mPositionKeys[1].mTime (2000.00000) is larger than aiAnimation::mDuration"), so say it here.
+    const auto seconds = [](double t) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%g s", t);
+        return std::string(text);
+    };
+    const Json& animations = child(doc.root, "animations");
+    const SourcePos animationsPos = gltfPosition(path, doc, "\"animations\"");
+    for (std::size_t a = 0; animations.is_array() && a < animations.size(); ++a) {
+        const Json& samplers = child(animations[a], "samplers");
+        for (std::size_t k = 0; samplers.is_array() && k < samplers.size(); ++k) {
+            const std::string what = "animations[" + std::to_string(a) + "].samplers[" + std::to_string(k) + "]";
+            std::string why;
+            const std::optional<std::vector<double>> times = accessorValues(doc, integer(samplers[k], "input", -1), 1, buffers, why);
+            if (!times) {
+                out.error(animationsPos, what + ": its key times cannot be read: " + why);
+                continue;
+            }
+            for (std::size_t i = 0; i < times->size(); ++i) {
+                if (!std::isfinite((*times)[i])) {
+                    out.error(animationsPos, what + ": key time " + std::to_string(i) + " is not finite (NaN or infinity)");
+                    break;
+                }
+                if (i > 0 && !((*times)[i] > (*times)[i - 1])) {
+                    out.error(animationsPos, what + ": key time " + std::to_string(i) + " (" + seconds((*times)[i]) + ") is not after key " +
+                                                   std::to_string(i - 1) + " (" + seconds((*times)[i - 1]) + "); glTF requires key times to increase");
+                    break;
+                }
+            }
         }
     }
 }

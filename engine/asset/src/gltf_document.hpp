@@ -25,9 +25,10 @@ void readGltfDocument(const std::string& path, const std::string& contents, cons
 using GltfBuffers = std::function<std::shared_ptr<const std::string>(int index)>;
 [[nodiscard]] GltfBuffers gltfBuffers(const std::string& path, const std::string& contents, const GltfJson& doc, const ModelFileScope& scope);
 
-// Every primitive's index values against its vertex count (Assimp drops a triangle with a bad index without a
-// word, so a file with one drew 11 of 12 triangles): errors name meshes[m].primitives[p]. Reads the buffers.
-void checkIndexValues(const std::string& path, const std::string& contents, const GltfJson& doc, const ModelFileScope& scope, Diagnostics& out);
+// What the preflight cannot see without reading the buffers: every primitive's index values against its vertex
+// count (Assimp drops a triangle with a bad index without a word, so a file with one drew 11 of 12 triangles) and
+// every sampler's key times finite and increasing. Errors name meshes[m].primitives[p] / animations[a].samplers[s].
+void checkAccessorValues(const std::string& path, const std::string& contents, const GltfJson& doc, const ModelFileScope& scope, Diagnostics& out);
 
 // For each ModelData node (built from Assimp's tree, parents first), the glTF node it came from, or -1 (the
 // root Assimp adds above several scene roots). Matched by position in the tree (Assimp keeps glTF's child

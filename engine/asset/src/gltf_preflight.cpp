@@ -394,6 +394,13 @@ std::optional<GltfJson> preflightGltf(const std::string& path, const std::string
                 }
                 binaryChunkBytes = binBytes;
                 binaryOffset = static_cast<std::size_t>(next + 8);
+            } else if (jsonBytes % 4 != 0 && 20ull + jsonBytes + 8 <= total &&
+                       readLittleEndian32(contents, static_cast<std::size_t>(20ull + jsonBytes + 4)) == kChunkBinary) {
+                // Readers skip to the next 4-byte boundary for the binary chunk (Assimp then found no buffer data).
+                check.error("binary glTF: the JSON chunk is " + std::to_string(jsonBytes) +
+                            " bytes, not a multiple of 4, and the binary chunk follows it unpadded; the .glb format pads the JSON "
+                            "chunk with spaces to a multiple of 4 (write the file again with a conforming exporter)");
+                return std::nullopt;
             }
         }
     }

@@ -1,4 +1,5 @@
 // glTF preflight, part two: everything that refers to accessors and nodes (see gltf_checker.hpp).
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 #include <vector>
@@ -126,6 +127,34 @@ void checkMeshes(Checker& check, Document& doc) {
     }
 }
 
+// Why a node's matrix is not a composition of translation, rotation and scale (glTF requires it: animation,
+// skinning and the importer's decomposition assume it), or null: its bottom row must be 0 0 0 1 and the columns
+// of its upper 3x3 mutually orthogonal (any lengths, zero included). The tolerance (cosine 1e-3) admits matrices
+// written as floats.
+const char* nonTrsMatrix(const Json& node) {
+    if (!node.contains("matrix")) return nullptr;
+    const Json& m = node["matrix"];
+    if (!m.is_array() || m.size() != 16) return nullptr;  // finiteNumbers reports the shape
+    double v[16];
+    for (std::size_t i = 0; i < 16; ++i) {
+        if (!m[i].is_number()) return nullptr;
+        v[i] = m[i].get<double>();
+    }
+    if (!std::isfinite(v[0])) return nullptr;
+    const double scale = std::max({std::abs(v[0]), std::abs(v[5]), std::abs(v[10]), std::abs(v[12]), std::abs(v[13]), std::abs(v[14]), 1.0});
+    if (std::abs(v[3]) > 1e-6 * scale || std::abs(v[7]) > 1e-6 * scale || std::abs(v[11]) > 1e-6 * scale || std::abs(v[15] - 1.0) > 1e-6)
+        return "is projective (its bottom row is not 0 0 0 1)";
+    for (int a = 0; a < 3; ++a)
+        for (int b = a + 1; b < 3; ++b) {
+            const double* ca = v + 4 * a;
+            const double* cb = v + 4 * b;
+            const double dot = ca[0] * cb[0] + ca[1] * cb[1] + ca[2] * cb[2];
+            const double lengths = std::sqrt((ca[0] * ca[0] + ca[1] * ca[1] + ca[2] * ca[2]) * (cb[0] * cb[0] + cb[1] * cb[1] + cb[2] * cb[2]));
+            if (std::abs(dot) > 1e-3 * lengths) return "shears (its columns are not at right angles)";
+        }
+    return nullptr;
+}
+
 void checkNodes(Checker& check, Document& doc) {
     const auto count = [&](const char* key) {
         return doc.root.contains(key) && doc.root[key].is_array() ? doc.root[key].size() : std::size_t{0};
@@ -139,6 +168,8 @@ void checkNodes(Checker& check, Document& doc) {
         (void)check.reference(node, "skin", count("skins"), what, "skin");
         (void)check.reference(node, "camera", count("cameras"), what, "camera");
         check.finiteNumbers(node, "matrix", 16, what);
+        if (const char* why = nonTrsMatrix(node))
+            check.error(what + " has a 'matrix' that " + why + "; glTF requires a matrix to be a translation, rotation and scale (write those instead)");
         check.finiteNumbers(node, "translation", 3, what);
         check.finiteNumbers(node, "rotation", 4, what);
         if (node.contains("rotation") && node["rotation"].is_array() && node["rotation"].size() == 4) {

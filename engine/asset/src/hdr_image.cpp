@@ -1,10 +1,11 @@
 #include "tessera/asset/hdr_image.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
 
-#include <stb_image.h>
 #include <stb_image_write.h>
 
 #include "tessera/core/text.hpp"
@@ -75,41 +76,76 @@ Header readHeader(const std::string& bytes) {
     return h;
 }
 
-// Walks every scanline (flat or run-length encoded) without decoding; the first one that the data does not
-// complete, or that is malformed, is the error.
-std::string checkScanlines(const std::string& bytes, const Header& h) {
+// One pixel of RGBE as stb_image converts it (no half-unit offset), so images read the same as before: the
+// mantissas times 2^(exponent - 136), exponent 0 being black.
+struct RgbeScale {
+    float table[256];
+    RgbeScale() {
+        table[0] = 0.0f;
+        for (int e = 1; e < 256; ++e) table[e] = std::ldexp(1.0f, e - (128 + 8));
+    }
+};
+const RgbeScale kRgbeScale;
+
+void addRgbe(const unsigned char* rgbe, float* rgb) {
+    const float scale = kRgbeScale.table[rgbe[3]];
+    rgb[0] += static_cast<float>(rgbe[0]) * scale;
+    rgb[1] += static_cast<float>(rgbe[1]) * scale;
+    rgb[2] += static_cast<float>(rgbe[2]) * scale;
+}
+
+// Decodes every scanline, each flat or run-length encoded on its own as the Radiance format allows (stb_image,
+// meeting a flat scanline after run-length ones, restarts the image from its first pixel with the rest of the data
+// read as flat: case 14 of #39), and box-filters `factor` x `factor` blocks into `out` (factor 1: the pixels as
+// they are). The first scanline that the data does not complete, or that is malformed, is the error.
+std::string decodeScanlines(const std::string& bytes, const Header& h, int factor, ImageData& out) {
     const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
     std::size_t at = h.dataStart;
     const std::size_t size = bytes.size();
+    const auto width = static_cast<std::size_t>(h.width);
+    std::vector<unsigned char> row(width * 4);
+    std::vector<float> sums(static_cast<std::size_t>(out.width) * 3, 0.0f);
+    auto* pixels = reinterpret_cast<float*>(out.bytes.data());
     for (int y = 0; y < h.height; ++y) {
         const std::string where = "scanline " + std::to_string(y + 1) + " of " + std::to_string(h.height);
         if (at + 4 > size) return "the data ends at " + where + " (truncated file)";
         const bool rle = h.width >= 8 && h.width < 32768 && data[at] == 2 && data[at + 1] == 2 && (data[at + 2] & 0x80) == 0;
         if (!rle) {
-            const std::size_t bytesNeeded = static_cast<std::size_t>(h.width) * 4;
-            if (at + bytesNeeded > size) return "the data ends at " + where + " (truncated file)";
-            at += bytesNeeded;
-            continue;
-        }
-        if (((data[at + 2] << 8) | data[at + 3]) != h.width) return where + " says it is " + std::to_string((data[at + 2] << 8) | data[at + 3]) +
-                                                                  " pixels wide, the image " + std::to_string(h.width);
-        at += 4;
-        for (int component = 0; component < 4; ++component) {
-            int filled = 0;
-            while (filled < h.width) {
-                if (at >= size) return "the data ends at " + where + " (truncated file)";
-                int count = data[at++];
-                if (count > 128) {
-                    count -= 128;
+            if (at + width * 4 > size) return "the data ends at " + where + " (truncated file)";
+            std::memcpy(row.data(), data + at, width * 4);
+            at += width * 4;
+        } else {
+            if (((data[at + 2] << 8) | data[at + 3]) != h.width)
+                return where + " says it is " + std::to_string((data[at + 2] << 8) | data[at + 3]) + " pixels wide, the image " + std::to_string(h.width);
+            at += 4;
+            for (std::size_t component = 0; component < 4; ++component) {
+                std::size_t filled = 0;
+                while (filled < width) {
                     if (at >= size) return "the data ends at " + where + " (truncated file)";
-                    ++at;
-                } else {
+                    std::size_t count = data[at++];
+                    const bool run = count > 128;
+                    if (run) count -= 128;
                     if (count == 0) return where + " has an empty run (corrupt data)";
-                    if (at + static_cast<std::size_t>(count) > size) return "the data ends at " + where + " (truncated file)";
-                    at += static_cast<std::size_t>(count);
+                    if (filled + count > width) return where + " has a run past its end (corrupt data)";
+                    if (at + (run ? 1 : count) > size) return "the data ends at " + where + " (truncated file)";
+                    for (std::size_t i = 0; i < count; ++i) row[(filled + i) * 4 + component] = run ? data[at] : data[at + i];
+                    at += run ? 1 : count;
+                    filled += count;
                 }
-                filled += count;
-                if (filled > h.width) return where + " has a run past its end (corrupt data)";
+            }
+        }
+        for (std::size_t x = 0; x < width; ++x) addRgbe(&row[x * 4], &sums[(x / static_cast<std::size_t>(factor)) * 3]);
+        if ((y + 1) % factor != 0 && y + 1 != h.height) continue;
+        // A block's mean over the pixels it holds (the last row and column of blocks may hold fewer).
+        const int blockRows = (y % factor) + 1;
+        float* outRow = pixels + static_cast<std::size_t>(y / factor) * static_cast<std::size_t>(out.width) * 3;
+        for (int ox = 0; ox < out.width; ++ox) {
+            const int blockColumns = std::min(factor, h.width - ox * factor);
+            const float count = static_cast<float>(blockRows * blockColumns);
+            for (int c = 0; c < 3; ++c) {
+                float& sum = sums[static_cast<std::size_t>(ox) * 3 + static_cast<std::size_t>(c)];
+                outRow[ox * 3 + c] = count == 1.0f ? sum : sum / count;
+                sum = 0.0f;
             }
         }
     }
@@ -118,28 +154,24 @@ std::string checkScanlines(const std::string& bytes, const Header& h) {
 
 }  // namespace
 
-Result<ImageData> decodeHdrImage(const std::string& bytes, const std::string& name) {
+Result<ImageData> decodeHdrImage(const std::string& bytes, const std::string& name, int keepWidth) {
     const Header header = readHeader(bytes);
     if (!header.error.empty()) return fail(name, header.error);
-    if (const std::string error = checkScanlines(bytes, header); !error.empty()) return fail(name, error);
-    int w = 0, h = 0, channels = 0;
-    float* pixels = stbi_loadf_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &w, &h, &channels, 3);
-    if (!pixels) {
-        const char* reason = stbi_failure_reason();
-        return fail(name, std::string("cannot decode the HDR image: ") + (reason ? reason : "unknown reason"));
-    }
-    ImageData image = ImageData::allocate(w, h, 3, PixelType::F32);
-    std::memcpy(image.bytes.data(), pixels, image.bytes.size());
-    stbi_image_free(pixels);
+    // Halved while the result stays at least keepWidth wide: what a consumer that samples no finer needs, in
+    // a fraction of the memory (a 16384x8192 image is 1.5 GiB of floats).
+    int factor = 1;
+    while (keepWidth > 0 && header.width / (factor * 2) >= keepWidth) factor *= 2;
+    ImageData image = ImageData::allocate((header.width + factor - 1) / factor, (header.height + factor - 1) / factor, 3, PixelType::F32);
+    if (const std::string error = decodeScanlines(bytes, header, factor, image); !error.empty()) return fail(name, error);
     return image;
 }
 
-Result<ImageData> loadHdrImage(const std::string& path) {
+Result<ImageData> loadHdrImage(const std::string& path, int keepWidth) {
     // A header says at most 16384x8192 pixels of 4 bytes; more than that plus a header is not an image we take.
     std::string why;
     const std::optional<std::string> contents = readRegularFile(path, std::size_t{kMaxHdrWidth} * kMaxHdrHeight * 4 + 65536, why);
     if (!contents) return fail(path, "cannot open the HDR image (" + why + ")");
-    return decodeHdrImage(*contents, path);
+    return decodeHdrImage(*contents, path, keepWidth);
 }
 
 std::vector<std::uint8_t> encodeHdr(const ImageData& image) {

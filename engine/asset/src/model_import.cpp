@@ -1,5 +1,6 @@
 #include "tessera/asset/model_import.hpp"
 
+#include <cctype>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -24,6 +25,7 @@
 #include "model_deform.hpp"
 #include "model_validate.hpp"
 #include "obj_preflight.hpp"
+#include "tessera/asset/image_data.hpp"
 #include "tessera/core/text.hpp"
 
 namespace tessera::asset {
@@ -69,13 +71,17 @@ public:
             if (std::find(mRefused.begin(), mRefused.end(), file) == mRefused.end()) mRefused.push_back("'" + std::string(file) + "', which " + why);
             return nullptr;
         }
-        return Assimp::DefaultIOSystem::Open(file, mode);
+        Assimp::IOStream* stream = Assimp::DefaultIOSystem::Open(file, mode);
+        if (stream) mOpened.emplace_back(file);
+        return stream;
     }
     [[nodiscard]] const std::vector<std::string>& refused() const { return mRefused; }
+    [[nodiscard]] const std::vector<std::string>& opened() const { return mOpened; }
 
 private:
     const detail::ModelFileScope& mScope;
     std::vector<std::string> mRefused;
+    std::vector<std::string> mOpened;
     std::string mReplacedPath, mReplaced;
 };
 
@@ -168,7 +174,7 @@ std::optional<Diagnostics> checkFile(const std::string& path, const ModelImportL
     // Sniffed from the bytes, so a .glb renamed to .obj is still checked before Assimp's glTF reader sees it.
     if (const auto container = detail::sniffGltf(file.contents); container != detail::GltfContainer::None) {
         file.gltf = detail::preflightGltf(path, file.contents, container, std::uint64_t{limits.maxVertices} * 8, scope, out);
-        if (file.gltf) detail::checkIndexValues(path, file.contents, *file.gltf, scope, out);
+        if (file.gltf) detail::checkAccessorValues(path, file.contents, *file.gltf, scope, out);
     } else if (detail::looksLikeObj(path)) {
         detail::preflightObj(path, file.contents, out);
     }
@@ -176,8 +182,44 @@ std::optional<Diagnostics> checkFile(const std::string& path, const ModelImportL
     return std::nullopt;
 }
 
-std::string resolveTexture(const fs::path& folder, const aiString& given, const std::string& materialName,
-                           const std::string& path, const detail::ModelFileScope& scope, Diagnostics& warnings) {
+// Where the material libraries Assimp read (.mtl files) name each texture: the file, line and column of the
+// name in its map_/bump/norm/disp/refl statement, so a texture that cannot be used is reported there.
+using TextureSites = std::map<std::string, SourcePos>;
+TextureSites materialLibrarySites(const std::vector<std::string>& opened) {
+    TextureSites sites;
+    for (const std::string& file : opened) {
+        std::string ext = fs::path(file).extension().string();
+        for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (ext != ".mtl") continue;
+        const std::optional<std::string> text = readTextFile(file);
+        if (!text) continue;
+        std::size_t lineStart = 0;
+        for (int line = 1; lineStart < text->size(); ++line) {
+            std::size_t end = text->find('\n', lineStart);
+            if (end == std::string::npos) end = text->size();
+            std::string_view l(text->data() + lineStart, end - lineStart);
+            while (!l.empty() && (l.back() == '\r' || l.back() == ' ' || l.back() == '\t')) l.remove_suffix(1);
+            const std::size_t first = l.find_first_not_of(" \t");
+            if (first != std::string_view::npos) {
+                const std::string_view statement = l.substr(first, l.find_first_of(" \t", first) - first);
+                const bool names = statement.rfind("map_", 0) == 0 || statement == "bump" || statement == "norm" || statement == "disp" ||
+                                   statement == "refl";
+                const std::size_t nameAt = l.find_last_of(" \t");
+                if (names && nameAt != std::string_view::npos && nameAt > first) {
+                    SourcePos pos{file};
+                    pos.line = line;
+                    pos.column = static_cast<int>(nameAt) + 2;
+                    sites.emplace(std::string(l.substr(nameAt + 1)), pos);  // the first statement naming it
+                }
+            }
+            lineStart = end + 1;
+        }
+    }
+    return sites;
+}
+
+std::string resolveTexture(const fs::path& folder, const aiString& given, const std::string& materialName, const std::string& path,
+                           const detail::ModelFileScope& scope, const TextureSites& sites, Diagnostics& warnings) {
     std::string name = given.C_Str();
     if (name.empty()) return {};
     if (name[0] == '*') {
@@ -191,37 +233,45 @@ std::string resolveTexture(const fs::path& folder, const aiString& given, const 
     fs::path texture(name);
     if (texture.is_relative()) texture = folder / texture;
     const std::string resolved = texture.lexically_normal().string();
+    // A texture that cannot be used is left out with a warning where it is named (the material draws without it),
+    // not an error at the effect's texture parameter that failed the whole load (issue #39 case 20).
+    const auto site = sites.find(given.C_Str());
+    const SourcePos at = site != sites.end() ? site->second : SourcePos{path};
+    const std::string named = "material '" + materialName + "' names texture '" + std::string(given.C_Str()) + "'";
     if (const std::string why = scope.refuse(resolved); !why.empty()) {
-        warnings.warning(SourcePos{path}, "material '" + materialName + "' names texture '" + std::string(given.C_Str()) + "', which " + why +
-                                              " (looked for " + resolved + ")");
-        if (!scope.mayName(resolved)) return {};  // never read
+        warnings.warning(at, named + ", which " + why + " (looked for " + resolved + "); it is drawn without it");
+        return {};
+    }
+    if (const std::string problem = imageFileProblem(resolved); !problem.empty()) {
+        warnings.warning(at, named + ", but " + problem + " (" + resolved + "); it is drawn without it");
+        return {};
     }
     return resolved;
 }
 
 std::string firstTexture(const aiMaterial& material, std::initializer_list<aiTextureType> types, const fs::path& folder,
-                         const std::string& materialName, const std::string& path, const detail::ModelFileScope& scope,
+                         const std::string& materialName, const std::string& path, const detail::ModelFileScope& scope, const TextureSites& sites,
                          Diagnostics& warnings) {
     for (aiTextureType type : types) {
         aiString texture;
         if (material.GetTextureCount(type) > 0 && material.GetTexture(type, 0, &texture) == AI_SUCCESS)
-            return resolveTexture(folder, texture, materialName, path, scope, warnings);
+            return resolveTexture(folder, texture, materialName, path, scope, sites, warnings);
     }
     return {};
 }
 
-ModelMaterialTextures convertMaterial(const aiMaterial& material, unsigned index, const fs::path& folder,
-                                      const std::string& path, const detail::ModelFileScope& scope, Diagnostics& warnings) {
+ModelMaterialTextures convertMaterial(const aiMaterial& material, unsigned index, const fs::path& folder, const std::string& path,
+                                      const detail::ModelFileScope& scope, const TextureSites& sites, Diagnostics& warnings) {
     ModelMaterialTextures out;
     aiString name;
     out.name = material.Get(AI_MATKEY_NAME, name) == AI_SUCCESS && name.length > 0 ? std::string(name.C_Str())
                                                                                   : "material " + std::to_string(index);
-    out.color = firstTexture(material, {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE}, folder, out.name, path, scope, warnings);
+    out.color = firstTexture(material, {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE}, folder, out.name, path, scope, sites, warnings);
     // OBJ files often put normal maps under map_bump, which Assimp reports as a height map.
-    out.normal = firstTexture(material, {aiTextureType_NORMALS, aiTextureType_HEIGHT}, folder, out.name, path, scope, warnings);
+    out.normal = firstTexture(material, {aiTextureType_NORMALS, aiTextureType_HEIGHT}, folder, out.name, path, scope, sites, warnings);
     out.ambientOcclusion =
-        firstTexture(material, {aiTextureType_AMBIENT_OCCLUSION, aiTextureType_LIGHTMAP}, folder, out.name, path, scope, warnings);
-    out.roughness = firstTexture(material, {aiTextureType_DIFFUSE_ROUGHNESS}, folder, out.name, path, scope, warnings);
+        firstTexture(material, {aiTextureType_AMBIENT_OCCLUSION, aiTextureType_LIGHTMAP}, folder, out.name, path, scope, sites, warnings);
+    out.roughness = firstTexture(material, {aiTextureType_DIFFUSE_ROUGHNESS}, folder, out.name, path, scope, sites, warnings);
     return out;
 }
 
@@ -506,8 +556,9 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
             model.materials.push_back({m.name, m.baseColorTexture.image, m.normalTexture.image, m.occlusionTexture.image, {}});
     } else {
         const fs::path folder = fs::path(path).parent_path();
+        const TextureSites sites = materialLibrarySites(io->opened());
         for (unsigned i = 0; i < scene->mNumMaterials; ++i)
-            model.materials.push_back(convertMaterial(*scene->mMaterials[i], i, folder, path, scope, diagnostics));
+            model.materials.push_back(convertMaterial(*scene->mMaterials[i], i, folder, path, scope, sites, diagnostics));
         for (unsigned i = 0; i < scene->mNumMaterials; ++i)
             model.pbrMaterials.push_back(basicMaterial(*scene->mMaterials[i], model.materials[i], i));
     }

@@ -79,6 +79,43 @@ void resolveAxisChoices(const std::vector<AxisChoice>& choices, const EffectDesc
 }
 
 
+std::vector<MaterialValue> readMaterialValues(const Node& params, const EffectDesc& effect, const std::string& effectPath, Diagnostics& d) {
+    std::vector<MaterialValue> out;
+    std::vector<std::string> names;
+    for (const ParameterDesc& p : effect.parameters) names.push_back(p.name);
+    if (!params.isMap()) {
+        d.error(params.pos(), "parameters must be a mapping of name to value");
+        return out;
+    }
+    for (std::size_t i = 0; i < params.size(); ++i) {
+        const Node& key = params.keys()[i];
+        const Node& value = params.items()[i];
+        const ParameterDesc* p = effect.parameter(key.text());
+        if (!p) {
+            std::string message = "effect '" + effectPath + "' has no parameter '" + key.text() + "'";
+            if (auto s = nearest(key.text(), names)) message += " (did you mean '" + *s + "'?)";
+            d.add({Severity::Error, key.pos(), message, {effect.pos}, {}});
+            continue;
+        }
+        MaterialValue v{p->name, key.pos(), {}, {}};
+        // A value overriding a base material's says which base it overrides.
+        SourcePos valuePos = value.pos();
+        if (valuePos.inheritedFrom.empty()) valuePos.inheritedFrom = key.pos().inheritedFrom;
+        if (isTexture(p->type)) {
+            auto t = readString(value, d);
+            if (!t) continue;  // the error is said; checking its absence would say it twice
+            v.texture = *t;
+        } else {
+            auto values = readParameterValue(value, p->type, d, p->arraySize);
+            if (!values) continue;
+            v.values = *values;
+        }
+        v.valuePos = valuePos;
+        out.push_back(std::move(v));
+    }
+    return out;
+}
+
 Result<MaterialDesc> parseMaterial(const Node& root, const EffectDesc& effect) {
     auto header = parseMaterialHeader(root);
     if (!header) return header;
@@ -90,33 +127,7 @@ Result<MaterialDesc> parseMaterial(const Node& root, const EffectDesc& effect) {
     (void)reader.optional("extends");
     if (const Node* axes = reader.optional("axes")) resolveAxisChoices(readAxisChoices(*axes, d), effect, m.effect, m.switches, d);
     if (const Node* state = reader.optional("state")) m.state = readRenderState(*state, d);
-    std::vector<std::string> names;
-    for (const ParameterDesc& p : effect.parameters) names.push_back(p.name);
-    if (const Node* params = reader.optional("parameters")) {
-        if (!params->isMap()) d.error(params->pos(), "parameters must be a mapping of name to value");
-        for (std::size_t i = 0; params->isMap() && i < params->size(); ++i) {
-            const Node& key = params->keys()[i];
-            const Node& value = params->items()[i];
-            const ParameterDesc* p = effect.parameter(key.text());
-            if (!p) {
-                std::string message = "effect '" + m.effect + "' has no parameter '" + key.text() + "'";
-                if (auto s = nearest(key.text(), names)) message += " (did you mean '" + *s + "'?)";
-                d.add({Severity::Error, key.pos(), message, {p ? p->pos : effect.pos}, {}});
-                continue;
-            }
-            MaterialValue v{p->name, key.pos(), {}, {}};
-            // A value overriding a base material's says which base it overrides.
-            SourcePos valuePos = value.pos();
-            if (valuePos.inheritedFrom.empty()) valuePos.inheritedFrom = key.pos().inheritedFrom;
-            if (isTexture(p->type)) {
-                if (auto t = readString(value, d)) v.texture = *t;
-            } else if (auto values = readParameterValue(value, p->type, d, p->arraySize)) {
-                v.values = *values;
-            }
-            v.valuePos = valuePos;
-            m.values.push_back(std::move(v));
-        }
-    }
+    if (const Node* params = reader.optional("parameters")) m.values = readMaterialValues(*params, effect, m.effect, d);
     reader.finish();
     if (d.hasErrors()) return d;
     return m;

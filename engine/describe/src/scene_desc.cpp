@@ -248,18 +248,7 @@ MaterialOverride readMaterialOverride(const Node& key, const Node& value, Diagno
         d.error(value.pos(), "a material override is a material file or a mapping of parameter values");
         return m;
     }
-    for (std::size_t i = 0; i < value.size(); ++i) {
-        MaterialValue v{value.keys()[i].text(), value.keys()[i].pos(), {}, {}, value.items()[i].pos(), {}};
-        const Node& given = value.items()[i];
-        // Typed later against the effect; a scalar that is not a number names a texture.
-        Diagnostics probe;
-        if (given.isScalar() && !readNumber(given, probe)) {
-            if (auto s = readString(given, d)) v.texture = *s;
-        } else if (auto f = readFloats(given, given.isSequence() ? given.size() : 1, d)) {
-            v.values = *f;
-        }
-        m.values.push_back(std::move(v));
-    }
+    m.parameters = value;
     return m;
 }
 

@@ -102,8 +102,11 @@ Result<Material*> Library::gltfMaterial(const std::string& key, const asset::Mod
     }
     Diagnostics d = fx.diagnostics();
     if (retune) {
-        validateMaterialValues(retune->values, (*fx)->desc(), kModelEffect, d);
-        desc.values.insert(desc.values.end(), retune->values.begin(), retune->values.end());
+        // Typed as a material file's values are (a bool takes true/false, a texture a path), then checked.
+        const std::vector<MaterialValue> values =
+            retune->parameters.isMap() ? readMaterialValues(retune->parameters, (*fx)->desc(), kModelEffect, d) : std::vector<MaterialValue>{};
+        validateMaterialValues(values, (*fx)->desc(), kModelEffect, d);
+        desc.values.insert(desc.values.end(), values.begin(), values.end());
     }
     const char* alpha = m.alphaMode == asset::AlphaMode::Mask ? "mask" : m.alphaMode == asset::AlphaMode::Blend ? "blend" : "opaque";
     const std::vector<AxisChoice> axes = {{"ALPHA_MODE", desc.pos, alpha, desc.pos},

@@ -121,7 +121,9 @@ Diagnostics EnvironmentLighting::dispatchSource(const Inputs& in, const describe
         return {};
     }
     // An equirectangular image.
-    auto image = asset::loadHdrImage(library.roots().resolve(in.image));
+    // Decoded no finer than the level env_equirect.comp samples (4x the face size wide): the largest image in
+    // 100 MiB instead of 1.5 GiB (#39 case 21), the same cube.
+    auto image = asset::loadHdrImage(library.roots().resolve(in.image), 4 * in.size);
     if (!image) {
         Diagnostics d;
         for (const Diagnostic& diag : image.diagnostics().items())

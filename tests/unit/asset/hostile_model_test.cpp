@@ -1,5 +1,7 @@
 // Hostile model files: each must give a failure naming the file and the reason, never a crash or a hang
 // (run these under TESSERA_SANITIZE too).
+#include <array>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -186,9 +188,9 @@ TEST(HostileModel, GltfCameraFarPlaneBeforeItsNearPlane) {
 
 // Issue #39 case 13: NaN, infinite or huge animation values were imported and made the object vanish at those times
 // (the same 1e30 as a static scale is refused). A key of the triangle's node translated to `second`.
-Json animatedTriangle(const float second[3], const char* path = "translation") {
+Json animatedTriangle(const float second[3], const char* path = "translation", std::array<float, 2> keyTimes = {0.0f, 1.0f}) {
     std::vector<std::uint8_t> bytes = triangleBuffer();
-    const float times[2] = {0.0f, 1.0f};
+    const float times[2] = {keyTimes[0], keyTimes[1]};
     const float values[6] = {0.0f, 0.0f, 0.0f, second[0], second[1], second[2]};
     const bool rotation = std::string(path) == "rotation";
     const float quats[8] = {0, 0, 0, 1, second[0], second[1], second[2], 0};
@@ -235,6 +237,38 @@ TEST(HostileModel, GltfZeroRotationAndALaterMinVersionAreErrors) {
     same["asset"]["minVersion"] = "2.0";
     same["nodes"][0]["rotation"] = {0.0, 0.0, 0.7071068, 0.7071068};
     const Result<ModelData> ok = importModel(writeGltf("min_version_2.gltf", same));
+    EXPECT_TRUE(ok) << ok.diagnostics().str();
+}
+
+// Issue #39 case 19 (shear) and glTF's rule that a node matrix is translation x rotation x scale: a sheared or
+// projective matrix was decomposed by Assimp into something else without a word. A rotated, unevenly scaled and
+// moved matrix (and a zero scale) still imports.
+TEST(HostileModel, GltfMatricesThatAreNotTranslationRotationScaleAreErrors) {
+    Json shear = triangleGltf();
+    shear["nodes"][0]["matrix"] = {1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    expectFailure(writeGltf("shear.gltf", shear), "glTF node 0 has a 'matrix' that shears (its columns are not at right angles)");
+    Json projective = triangleGltf();
+    projective["nodes"][0]["matrix"] = {1, 0, 0, 0.2, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    expectFailure(writeGltf("projective.gltf", projective), "glTF node 0 has a 'matrix' that is projective");
+    // Rotation of 30 degrees about z, scale (2, 3, 0), translation (5, -1, 2), written as floats.
+    const double c = std::cos(0.5235987756), s = std::sin(0.5235987756);
+    Json trs = triangleGltf();
+    trs["nodes"][0]["matrix"] = {static_cast<float>(2 * c), static_cast<float>(2 * s), 0, 0, static_cast<float>(-3 * s), static_cast<float>(3 * c), 0, 0, 0, 0, 0, 0,
+                                 5, -1, 2, 1};
+    const Result<ModelData> ok = importModel(writeGltf("trs_matrix.gltf", trs));
+    EXPECT_TRUE(ok) << ok.diagnostics().str();
+}
+
+// Issue #39 case 22: key times that do not increase reached the user in Assimp's words ("mPositionKeys[1].mTime
+// (2000.00000) is larger than aiAnimation::mDuration"); equal times too (glTF: strictly increasing).
+TEST(HostileModel, GltfKeyTimesThatDoNotIncreaseAreErrors) {
+    const float fine[3] = {1.0f, 0.0f, 0.0f};
+    expectFailure(writeGltf("decreasing.gltf", animatedTriangle(fine, "translation", {2.0f, 1.0f})),
+                  "animations[0].samplers[0]: key time 1 (1 s) is not after key 0 (2 s); glTF requires key times to increase");
+    expectFailure(writeGltf("equal.gltf", animatedTriangle(fine, "translation", {0.5f, 0.5f})), "key time 1 (0.5 s) is not after key 0 (0.5 s)");
+    expectFailure(writeGltf("nan_time.gltf", animatedTriangle(fine, "translation", {0.0f, std::numeric_limits<float>::quiet_NaN()})),
+                  "animations[0].samplers[0]: key time 1 is not finite");
+    const Result<ModelData> ok = importModel(writeGltf("increasing.gltf", animatedTriangle(fine, "translation", {0.25f, 0.5f})));
     EXPECT_TRUE(ok) << ok.diagnostics().str();
 }
 
@@ -544,6 +578,26 @@ TEST(HostileModel, GlbBadChunks) {
     binLength[binHeader] = '\x7f';
     binLength[binHeader + 1] = '\x7f';
     expectFailure(writeFile(folder / "bin_length.glb", binLength), "the binary chunk says");
+}
+
+// Issue #39 case 22: a .glb whose JSON chunk is not padded to 4 bytes, the binary chunk straight after it, was
+// "buffer 0 has no 'uri' and is not the binary chunk of a .glb file" (readers look for it at the next boundary).
+TEST(HostileModel, GlbWithAnUnpaddedJsonChunkIsNamed) {
+    Json document = triangleGltf();
+    document["buffers"][0].erase("uri");
+    std::string json = document.dump();
+    while (json.size() % 4 != 1) json += ' ';
+    const std::vector<std::uint8_t> bin = triangleBuffer();
+    std::string glb = "glTF";
+    appendU32(glb, 2);
+    appendU32(glb, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+    appendU32(glb, static_cast<std::uint32_t>(json.size()));
+    glb += "JSON" + json;
+    appendU32(glb, static_cast<std::uint32_t>(bin.size()));
+    glb += std::string("BIN\0", 4);
+    glb.append(bin.begin(), bin.end());
+    expectFailure(writeFile(freshTempFolder() / "unpadded.glb", glb), "the JSON chunk is " + std::to_string(json.size()) +
+                                                                         " bytes, not a multiple of 4, and the binary chunk follows it unpadded");
 }
 
 // Issue #39 case 1: a KHR_texture_transform whose offset or scale is not two numbers made Assimp's JSON reader assert

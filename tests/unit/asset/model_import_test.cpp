@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tessera/asset/image_data.hpp"
 #include "tessera/asset/model_import.hpp"
 #include "test_files.hpp"
 
@@ -123,11 +124,17 @@ TEST(ModelImport, MissingNormalsAndUvsAreGenerated) {
     }
 }
 
+// A 1x1 PNG: the importer reads a texture's header to check that it can be used.
+std::string tinyPng() {
+    const std::vector<std::uint8_t> png = encodePng(ImageData::allocate(1, 1, 3, PixelType::U8));
+    return {png.begin(), png.end()};
+}
+
 TEST(ModelImport, MaterialTexturesResolveRelativeToTheModel) {
     const auto folder = freshTempFolder();
-    writeFile(folder / "tex" / "c.png", "not read by the importer");
-    writeFile(folder / "tex" / "n.png", "");
-    writeFile(folder / "tex" / "r.png", "");
+    writeFile(folder / "tex" / "c.png", tinyPng());
+    writeFile(folder / "tex" / "n.png", tinyPng());
+    writeFile(folder / "tex" / "r.png", tinyPng());
     writeFile(folder / "models" / "m.mtl", "newmtl shiny\nmap_Kd ../tex/c.png\nmap_Bump ..\\tex\\n.png\nmap_Pr ../tex/r.png\n");
     const std::string path = writeFile(folder / "models" / "m.obj",
                                        "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl shiny\nf 1/1 2/2 3/3\n");
@@ -157,7 +164,7 @@ TEST(ModelImport, TexturesOutsideTheModelsFolderAndTheRootsAreNotRead) {
     EXPECT_TRUE(material.color.empty()) << material.color;
     EXPECT_TRUE(material.normal.empty()) << material.normal;
     const std::string models = (folder / "models").string();
-    EXPECT_TRUE(result.diagnostics().contains(path + ": warning: material 'shiny' names texture '../tex/c.png', which is outside the model's folder " +
+    EXPECT_TRUE(result.diagnostics().contains((folder / "models" / "m.mtl").string() + ":2:8: warning: material 'shiny' names texture '../tex/c.png', which is outside the model's folder " +
                                               models + " and the asset roots"))
         << result.diagnostics().str();
     EXPECT_TRUE(result.diagnostics().contains("names texture '/etc/passwd', which is outside the model's folder")) << result.diagnostics().str();
@@ -230,14 +237,27 @@ TEST(ModelImport, DegenerateFacesAreWarnedAndSmallTrianglesKept) {
     EXPECT_EQ(triangles, 2u + 2u);  // the small and the large triangle, and the repaired quad's two
 }
 
-TEST(ModelImport, MissingTextureIsAWarningNamingIt) {
+// Issue #39 case 20 (OBJ): a missing or undecodable texture is a warning at the .mtl line that names it, and the
+// material draws without it (before: an error at data/effects/pbr.effect.yaml:45:3 that failed the load).
+TEST(ModelImport, MissingTextureIsAWarningAtTheMaterialLibraryLine) {
     const auto folder = freshTempFolder();
-    writeFile(folder / "m.mtl", "newmtl dull\nmap_Kd gone.png\n");
-    const std::string path = writeFile(folder / "m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl dull\nf 1 2 3\n");
+    writeFile(folder / "broken.png", "not a PNG at all, only text");
+    writeFile(folder / "ok.png", tinyPng());
+    const std::string mtl = writeFile(folder / "m.mtl", "# two materials\nnewmtl dull\nKd 1 1 1\nmap_Kd gone.png\n\nnewmtl odd\n  map_Kd -s 1 1 1 broken.png\nmap_Bump ok.png\n");
+    const std::string path = writeFile(folder / "m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nusemtl dull\nf 1 2 3\nusemtl odd\nf 2 4 3\n");
     const Result<ModelData> result = importModel(path);
     ASSERT_TRUE(result.ok()) << result.diagnostics().str();
-    EXPECT_TRUE(result.diagnostics().contains(path + ": warning: material 'dull' names texture 'gone.png', which does not exist"))
+    EXPECT_TRUE(result.diagnostics().contains(mtl + ":4:8: warning: material 'dull' names texture 'gone.png', which does not exist"))
         << result.diagnostics().str();
+    EXPECT_TRUE(result.diagnostics().contains(mtl + ":7:19: warning: material 'odd' names texture 'broken.png', but it cannot be decoded"))
+        << result.diagnostics().str();
+    EXPECT_TRUE(result.diagnostics().contains("it is drawn without it")) << result.diagnostics().str();
+    std::map<std::string, const ModelMaterialTextures*> byName;
+    for (const ModelMaterialTextures& m : result->materials) byName[m.name] = &m;
+    ASSERT_TRUE(byName.count("dull") && byName.count("odd"));
+    EXPECT_TRUE(byName["dull"]->color.empty());
+    EXPECT_TRUE(byName["odd"]->color.empty());
+    EXPECT_EQ(byName["odd"]->normal, (folder / "ok.png").string()) << "the usable texture is kept";
 }
 
 TEST(ModelImport, VertexLimitIsEnforced) {

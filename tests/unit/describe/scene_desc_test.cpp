@@ -144,10 +144,12 @@ TEST(SceneDesc, ModelObjectsPlaceAWholeFileWithRetunes) {
     EXPECT_EQ(b.materials[0].name, "Tire");
     EXPECT_EQ(b.materials[0].file, "data/materials/rubber.material.yaml");
     EXPECT_EQ(b.materials[0].pos.line, 11);
-    ASSERT_EQ(b.materials[1].values.size(), 3u);
-    EXPECT_EQ(b.materials[1].values[0].values, std::vector<float>{0.2f});
-    EXPECT_EQ(b.materials[1].values[1].values, (std::vector<float>{1, 0, 0, 1}));
-    EXPECT_EQ(b.materials[1].values[2].texture, "t.png");
+    // Kept as written: typed against the PBR effect when the model loads (tests/gl: ModelRetunes...).
+    ASSERT_TRUE(b.materials[1].parameters.isMap());
+    ASSERT_EQ(b.materials[1].parameters.size(), 3u);
+    EXPECT_EQ(b.materials[1].parameters.keys()[0].text(), "roughnessFactor");
+    EXPECT_TRUE(b.materials[1].parameters.items()[1].isSequence());
+    EXPECT_EQ(b.materials[1].parameters.items()[2].text(), "t.png");
 }
 
 TEST(SceneDesc, ModelObjectErrors) {

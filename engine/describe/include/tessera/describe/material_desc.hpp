@@ -59,6 +59,10 @@ struct MaterialDesc {
 // Values are typed by the effect's declarations; unknown names get the nearest declared one. `axes` picks a
 // value of each of the effect's permutation axes (the rest keep their defaults) into `switches`.
 [[nodiscard]] Result<MaterialDesc> parseMaterial(const Node& root, const EffectDesc& effect);
+// A `parameters:` mapping typed by the effect's declarations (bool, int, float/vecN, arrays, texture paths), as a
+// material file's and a scene's model retune (`materials: {Body: {...}}`) are; unknown names get the nearest.
+[[nodiscard]] std::vector<MaterialValue> readMaterialValues(const Node& params, const EffectDesc& effect, const std::string& effectPath,
+                                                           Diagnostics& d);
 
 // The defaults: one value per parameter of the effect, in its declaration order - the material's where it
 // gives one, the effect's default otherwise (pos then points at the declaration).

@@ -134,7 +134,7 @@ struct MaterialOverride {
     std::string name;
     SourcePos pos;
     std::string file;
-    std::vector<MaterialValue> values;
+    Node parameters;  // the values as written (a map), typed by readMaterialValues against the effect when the model loads
 };
 
 // `model: {file: x.glb, materials: {...}, animation: 0}`: a whole model file (glTF's node tree, materials on
