@@ -2,11 +2,11 @@
 # Builds the libFuzzer targets (tests/fuzz) with clang, ASan and UBSan in build-fuzz, and runs each for SECONDS
 # (default 60) from a seed corpus of the project's own files. A crash leaves its input in build-fuzz/crashes/;
 # turn it into a regression test. Prints each target's executions per second and coverage.
-#   scripts/fuzz.sh [SECONDS] [TARGET...]        (targets: descriptors glsl models)
+#   scripts/fuzz.sh [SECONDS] [TARGET...]        (targets: descriptors glsl models gltf hdr)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_EACH="${1:-60}"; shift || true
-TARGETS=("$@"); [ ${#TARGETS[@]} -eq 0 ] && TARGETS=(descriptors glsl models)
+TARGETS=("$@"); [ ${#TARGETS[@]} -eq 0 ] && TARGETS=(descriptors glsl models gltf hdr)
 TESSERA_SETUP_TESTS=1 scripts/setup.sh build >/dev/null  # the packages (and clang below)
 command -v clang++ >/dev/null || { SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"; $SUDO apt-get install -y -qq --no-install-recommends clang >/dev/null; }
 if [ ! -f build-fuzz/build.ninja ]; then
@@ -37,6 +37,14 @@ seed() {  # seed corpus: the first byte picks the kind, as the targets read it
       for f in $(find /usr/share/assimp/models/glTF2 -name '*.glb' -size -200k 2>/dev/null | sort | head -5); do
         { printf '\x01'; cat "$f"; } > "$out/seed_$i"; i=$((i + 1)); done
       for f in data/models/*.obj; do { printf '\x02'; head -c 100000 "$f"; } > "$out/seed_$i"; i=$((i + 1)); done;;
+    gltf)  # structure-aware: documents with embedded buffers, and the hostile cases of #39 (tests/data/fuzz/gltf)
+      local i=0
+      for f in data/models/*.gltf tests/data/models/khronos/*/*.gltf tests/data/fuzz/gltf/*; do
+        [ "$(stat -c %s "$f")" -le 200000 ] && cp "$f" "$out/seed_$i"; i=$((i + 1)); done;;
+    hdr)  # the first byte is the width kept (0: all)
+      local i=0
+      for f in data/environments/*.hdr tests/data/fuzz/hdr/*; do
+        for k in 0 16; do { printf "\\x$(printf %02x $k)"; cat "$f"; } > "$out/seed_$i"; i=$((i + 1)); done; done;;
   esac
 }
 status=0

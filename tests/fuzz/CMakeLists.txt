@@ -1,5 +1,5 @@
 # libFuzzer targets (configure with clang and -DTESSERA_FUZZ=ON; scripts/fuzz.sh does): one per parser.
-foreach(target descriptors glsl models)
+foreach(target descriptors glsl models gltf hdr)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   set_target_properties(fuzz_${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
@@ -7,3 +7,5 @@ endforeach()
 target_link_libraries(fuzz_descriptors PRIVATE tessera_describe tessera_warnings)
 target_link_libraries(fuzz_glsl PRIVATE tessera_effect tessera_warnings)
 target_link_libraries(fuzz_models PRIVATE tessera_asset tessera_warnings)
+target_link_libraries(fuzz_gltf PRIVATE tessera_asset nlohmann_json::nlohmann_json tessera_warnings)
+target_link_libraries(fuzz_hdr PRIVATE tessera_asset tessera_warnings)

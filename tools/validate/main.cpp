@@ -66,7 +66,8 @@ Diagnostics build(const std::string& path, FileKind kind, effect::Library& libra
                                      .diagnostics());
             return d;
         }
-        case FileKind::Scene: return render::Renderer::create(library, state, path, logger).diagnostics();
+        case FileKind::Scene:
+        case FileKind::Model: return render::Renderer::create(library, state, path, logger).diagnostics();  // a model: as the viewer shows it
         case FileKind::Unknown: break;
     }
     return {};
@@ -78,6 +79,8 @@ Diagnostics validateFile(const std::string& path, effect::Library& library, gl::
     const FileKind kind = tools::kindOf(path);
     const tools::Description described = tools::describeFile(path, library.roots(), library.capabilities());
     if (kind == FileKind::Unknown) return described.diagnostics;
+    if (kind == FileKind::Model)  // no schema; the build imports it again (cheap next to the GL work) and adds what the materials say
+        return described.diagnostics.hasErrors() ? described.diagnostics : tools::mergeNew(described.diagnostics, build(path, kind, library, state, logger));
     const Diagnostics schema = tools::checkAgainstSchema(path, library.roots());
     if (described.diagnostics.hasErrors() || described.abstract) return tools::combineDiagnostics(schema, described.diagnostics);
     return tools::combineDiagnostics(schema, tools::mergeNew(described.diagnostics, build(path, kind, library, state, logger)));
@@ -90,7 +93,9 @@ std::vector<std::string> everyDescriptor(const asset::AssetRoots& roots, const f
     for (auto it = fs::recursive_directory_iterator(folder, fs::directory_options::skip_permission_denied, error);
          !error && it != fs::recursive_directory_iterator(); it.increment(error)) {
         const fs::directory_entry& entry = *it;
-        if (!entry.is_regular_file(error) || tools::kindOf(entry.path().string()) == FileKind::Unknown) continue;
+        // Descriptors only: models are checked where a scene places them, or when named (`validate m.gltf`).
+        const FileKind kind = tools::kindOf(entry.path().string());
+        if (!entry.is_regular_file(error) || kind == FileKind::Unknown || kind == FileKind::Model) continue;
         const fs::path relative = fs::relative(entry.path(), roots.root(), error);
         const bool inside = !error && !relative.empty() && *relative.begin() != "..";
         found.push_back(inside ? relative.string() : entry.path().string());

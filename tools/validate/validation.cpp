@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "tessera/asset/model_import.hpp"
 #include "tessera/core/text.hpp"
 #include "tessera/describe/effect_parser.hpp"
 #include "tessera/describe/material_desc.hpp"
@@ -21,6 +22,7 @@ FileKind kindOf(const std::string& path) {
         if (endsWith(path, std::string(".pipeline") + ext)) return FileKind::Pipeline;
         if (endsWith(path, std::string(".scene") + ext)) return FileKind::Scene;
     }
+    if (describe::isModelPath(path)) return FileKind::Model;
     return FileKind::Unknown;
 }
 
@@ -30,6 +32,7 @@ const char* kindName(FileKind kind) {
         case FileKind::Material: return "material";
         case FileKind::Pipeline: return "pipeline";
         case FileKind::Scene: return "scene";
+        case FileKind::Model: return "model";
         case FileKind::Unknown: return "unknown";
     }
     return "unknown";
@@ -41,6 +44,7 @@ int currentSchemaVersion(FileKind kind) {
         case FileKind::Material: return describe::kMaterialSchemaVersion;
         case FileKind::Pipeline: return describe::kPipelineSchemaVersion;
         case FileKind::Scene: return describe::kSceneSchemaVersion;
+        case FileKind::Model:
         case FileKind::Unknown: return 0;
     }
     return 0;
@@ -49,6 +53,7 @@ int currentSchemaVersion(FileKind kind) {
 Diagnostics checkAgainstSchema(const std::string& path, const asset::AssetRoots& roots) {
     Diagnostics d;
     const FileKind kind = kindOf(path);
+    if (kind == FileKind::Model || kind == FileKind::Unknown) return d;  // glTF has its own schema, which the importer's preflight checks
     auto document = describe::loadDocument(roots.resolve(path), path);
     if (!document) return document.diagnostics();
     const describe::Node* version = document->isMap() ? document->find("schema") : nullptr;
@@ -76,10 +81,14 @@ Description describeFile(const std::string& path, const asset::AssetRoots& roots
         }
         case FileKind::Pipeline: return {describe::loadPipeline(path, roots).diagnostics(), false};
         case FileKind::Scene: return {describe::loadScene(path, roots).diagnostics(), false};
+        case FileKind::Model: {
+            // The importer's checks (the glTF preflight, the accessor values, Assimp, the document's own readers).
+            return {asset::importModel(roots.resolve(path), {.roots = &roots}).diagnostics(), false};
+        }
         case FileKind::Unknown: break;
     }
     Diagnostics d;
-    d.error({path}, "not a descriptor (expected *.effect|material|pipeline|scene.yaml or .json)");
+    d.error({path}, "not a descriptor or a model (expected *.effect|material|pipeline|scene.yaml or .json, or .gltf, .glb, .obj, ...)");
     return {d, false};
 }
 

@@ -12,13 +12,15 @@
 
 namespace tessera::tools {
 
-enum class FileKind { Effect, Material, Pipeline, Scene, Unknown };
+// Model: a model file (.gltf, .glb, .obj, ...), checked by the importer and built as the model viewer shows it.
+enum class FileKind { Effect, Material, Pipeline, Scene, Model, Unknown };
 
 [[nodiscard]] FileKind kindOf(const std::string& path);
 [[nodiscard]] const char* kindName(FileKind kind);  // "effect", "material", ...
 [[nodiscard]] int currentSchemaVersion(FileKind kind);
 
-// The file as written (no migration, no `extends` merge) against the schema its `schema:` key names.
+// The file as written (no migration, no `extends` merge) against the schema its `schema:` key names (nothing
+// for a model).
 [[nodiscard]] Diagnostics checkAgainstSchema(const std::string& path, const asset::AssetRoots& roots);
 // The description chain (engine/describe: document, parse, defaults, pure validation against the given
 // capabilities), no GL: what a file's problems are before anything is built. The engine's build runs the

@@ -387,6 +387,48 @@ void reportUnsupported(const std::string& path, const GltfJson& doc, Diagnostics
     }
 }
 
+// The texture coordinate set each texture of a material reads (its texCoord, or KHR_texture_transform's), by the
+// texture's key ("baseColorTexture", "clearcoatNormalTexture", ...), wherever it sits in the material.
+void textureSets(const Json& value, const std::string& key, std::vector<std::pair<std::string, int>>& out) {
+    if (value.is_object()) {
+        if (key.size() > 7 && key.compare(key.size() - 7, 7, "Texture") == 0 && value.contains("index")) {
+            int set = integer(value, "texCoord", 0);
+            const Json& transform = child(child(value, "extensions"), "KHR_texture_transform");
+            if (transform.is_object() && transform.contains("texCoord")) set = integer(transform, "texCoord", set);
+            out.emplace_back(key, set);
+        }
+        for (const auto& [k, v] : value.items()) textureSets(v, k, out);
+    } else if (value.is_array()) {
+        for (const Json& v : value) textureSets(v, key, out);
+    }
+}
+
+// A primitive drawn with a textured material but without the texture coordinates the texture reads (glTF-Validator:
+// MESH_PRIMITIVE_TOO_FEW_TEXCOORDS): every vertex samples one texel. Said once per primitive.
+void reportMissingTexcoords(const std::string& path, const GltfJson& doc, Diagnostics& out) {
+    const Json& meshes = child(doc.root, "meshes");
+    const SourcePos at = gltfPosition(path, doc, "\"meshes\"");
+    for (std::size_t m = 0; meshes.is_array() && m < meshes.size(); ++m) {
+        const Json& primitives = child(meshes[m], "primitives");
+        for (std::size_t p = 0; primitives.is_array() && p < primitives.size(); ++p) {
+            const int materialIndex = integer(primitives[p], "material", -1);
+            const Json& material = element(doc.root, "materials", materialIndex);
+            if (!material.is_object()) continue;
+            std::vector<std::pair<std::string, int>> sets;
+            textureSets(material, "", sets);
+            const Json& attributes = child(primitives[p], "attributes");
+            for (const auto& [texture, set] : sets) {
+                const std::string semantic = "TEXCOORD_" + std::to_string(set);
+                if (attributes.is_object() && attributes.contains(semantic)) continue;
+                out.warning(at, "meshes[" + std::to_string(m) + "].primitives[" + std::to_string(p) + "] is drawn with materials[" + std::to_string(materialIndex) +
+                                    "] ('" + text(material, "name") + "'), whose " + texture + " reads " + semantic +
+                                    ", which the primitive does not have: every vertex samples the texture at (0, 0)");
+                break;
+            }
+        }
+    }
+}
+
 }  // namespace
 
 SourcePos gltfPosition(const std::string& path, const GltfJson& doc, const std::string& needle) {
@@ -419,6 +461,7 @@ void readGltfDocument(const std::string& path, const std::string& contents, cons
         if (!uri.empty() && uri.rfind("data:", 0) != 0) model.files.push_back(reader.file(uri));
     }
     reportUnsupported(path, doc, out);
+    reportMissingTexcoords(path, doc, out);
 }
 
 GltfBuffers gltfBuffers(const std::string& path, const std::string& contents, const GltfJson& doc, const ModelFileScope& scope) {

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <unordered_set>
 #include <sstream>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -466,15 +467,21 @@ Result<SceneDesc> parseScene(const Node& root) {
 void validateScene(const SceneDesc& s, const asset::AssetRoots& roots, Diagnostics& d) {
     checkNamedFile(roots, s.pipeline, s.pipelinePos, "pipeline file", d);
     if (s.environment.source == EnvironmentSource::Image) checkNamedFile(roots, s.environment.image, s.environment.imagePos, "environment image", d);
+    // Each file checked once (the check resolves links: syscalls), however many objects name it: 131 072 objects
+    // sharing one material took 4 s of readlink before.
+    std::unordered_set<std::string> found;
+    const auto check = [&](const std::string& path, const SourcePos& pos, const char* what) {
+        if (found.count(path) == 0 && checkNamedFile(roots, path, pos, what, d)) found.insert(path);
+    };
     for (const Object& o : s.objects) {
         if (o.model) {
-            if (!o.material.empty()) checkNamedFile(roots, o.material, o.materialPos, "material file", d);
-            checkNamedFile(roots, o.model->file, o.model->pos, "model file", d);
+            if (!o.material.empty()) check(o.material, o.materialPos, "material file");
+            check(o.model->file, o.model->pos, "model file");
             for (const MaterialOverride& m : o.model->materials)
-                if (!m.file.empty()) checkNamedFile(roots, m.file, m.pos, "material file", d);
+                if (!m.file.empty()) check(m.file, m.pos, "material file");
             continue;
         }
-        checkNamedFile(roots, o.material, o.materialPos, "material file", d);
+        check(o.material, o.materialPos, "material file");
     }
 }
 

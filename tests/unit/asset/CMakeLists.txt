@@ -11,6 +11,7 @@ add_executable(tessera_asset_tests
   file_watcher_test.cpp
   mesh_lod_test.cpp
   animation_test.cpp
+  fuzz_corpus_test.cpp
 )
 target_include_directories(tessera_asset_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_link_libraries(tessera_asset_tests PRIVATE tessera_asset tessera_gen_assets_lib GTest::gtest_main PkgConfig::STB nlohmann_json::nlohmann_json tessera_warnings)

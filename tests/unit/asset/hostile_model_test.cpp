@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tessera/asset/image_data.hpp"
 #include "tessera/asset/model_import.hpp"
 #include "tessera/gen_assets/model_writers.hpp"
 #include "test_files.hpp"
@@ -578,6 +579,29 @@ TEST(HostileModel, GlbBadChunks) {
     binLength[binHeader] = '\x7f';
     binLength[binHeader + 1] = '\x7f';
     expectFailure(writeFile(folder / "bin_length.glb", binLength), "the binary chunk says");
+}
+
+// A textured material on a primitive without the texture coordinates it reads (glTF-Validator's
+// MESH_PRIMITIVE_TOO_FEW_TEXCOORDS; found comparing verdicts with it): a warning, every vertex samples one texel.
+TEST(HostileModel, GltfTexturesReadingTexcoordsThePrimitiveLacksAreWarnedAbout) {
+    const auto folder = freshTempFolder();
+    const std::vector<std::uint8_t> png = encodePng(ImageData::allocate(1, 1, 3, PixelType::U8));
+    writeFile(folder / "t.png", std::string(png.begin(), png.end()));
+    Json document = triangleGltf();
+    document["materials"] = Json::parse(R"([{"name": "skin", "occlusionTexture": {"index": 0, "texCoord": 1}}])");
+    document["meshes"][0]["primitives"][0]["material"] = 0;
+    document["textures"] = Json::parse(R"([{"source": 0}])");
+    document["images"] = Json::parse(R"([{"uri": "t.png"}])");
+    const std::string path = writeFile(folder / "no_uv.gltf", document.dump());
+    const Result<ModelData> r = importModel(path);
+    ASSERT_TRUE(r.ok()) << r.diagnostics().str();
+    EXPECT_TRUE(r.diagnostics().contains("meshes[0].primitives[0] is drawn with materials[0] ('skin'), whose occlusionTexture reads TEXCOORD_1, which the "
+                                         "primitive does not have"))
+        << r.diagnostics().str();
+    for (const Diagnostic& d : r.diagnostics().items())
+        if (d.message.find("TEXCOORD_1") != std::string::npos) {
+            EXPECT_GT(d.pos.line, 0) << "at the model's meshes";
+        }
 }
 
 // Issue #39 case 22: a .glb whose JSON chunk is not padded to 4 bytes, the binary chunk straight after it, was

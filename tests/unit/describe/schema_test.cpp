@@ -57,6 +57,19 @@ TEST(Schemas, EveryShippedFileValidatesAgainstItsSchemaAndLoads) {
     }
 }
 
+// `validate model.gltf`: a model is a kind of its own, checked by the importer (no descriptor schema).
+TEST(Schemas, ModelsAreCheckedByTheImporter) {
+    EXPECT_EQ(tools::kindOf("a/b.glb"), tools::FileKind::Model);
+    EXPECT_EQ(tools::kindOf("a/b.GLTF"), tools::FileKind::Model);
+    EXPECT_EQ(tools::kindOf("a/b.obj"), tools::FileKind::Model);
+    EXPECT_TRUE(tools::checkAgainstSchema("data/models/lantern.gltf", projectRoots()).empty());
+    const Diagnostics shear = tools::describeFile("tests/data/fuzz/gltf/case19_shear_matrix.gltf", projectRoots()).diagnostics;
+    EXPECT_TRUE(shear.hasErrors());
+    EXPECT_TRUE(shear.contains("has a 'matrix' that shears")) << shear.str();
+    const Diagnostics fine = tools::describeFile("data/models/lantern.gltf", projectRoots()).diagnostics;
+    EXPECT_FALSE(fine.hasErrors()) << fine.str();
+}
+
 TEST(Schemas, GoodCorpusPassesSchemaAndLoader) {
     const auto files = descriptorsUnder("tests/data/schema/good");
     EXPECT_GE(files.size(), 8u);

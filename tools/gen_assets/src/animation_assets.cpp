@@ -168,7 +168,7 @@ std::string writeSkinnedColumnGltf() {
         const float up = v.position.y / kHeight;
         shearP.insert(shearP.end(), {0.25f * up * up, 0.0f, -0.1f * up});
     }
-    const int bulge = buffer.add(bulgeP, "VEC3", 5126, n), bulgeNormals = buffer.add(bulgeN, "VEC3", 5126, n), shear = buffer.add(shearP, "VEC3", 5126, n);
+    const int bulge = buffer.positions(bulgeP), bulgeNormals = buffer.add(bulgeN, "VEC3", 5126, n), shear = buffer.positions(shearP);
     prim["targets"] = Json::array({{{"POSITION", bulge}, {"NORMAL", bulgeNormals}}, {{"POSITION", shear}}});
     prim["attributes"]["JOINTS_0"] = buffer.add(joints0, "VEC4", 5123, n);
     prim["attributes"]["WEIGHTS_0"] = buffer.add(weights0, "VEC4", 5126, n);

@@ -1,6 +1,7 @@
 #pragma once
 // One glTF buffer being written by the generators (lantern.cpp, animation_assets.cpp): data appended 4-byte aligned,
 // a buffer view and an accessor per piece, then embedded as a base64 data URI (finish) or kept for a .glb.
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -36,6 +37,17 @@ struct GltfBuffer {
     template <typename T>
     int add(const std::vector<T>& data, const char* type, int componentType, std::size_t count, Json extra = Json::object()) {
         return add(data.data(), data.size() * sizeof(T), type, componentType, count, std::move(extra));
+    }
+    // Positions (VEC3 floats, a mesh's or a morph target's) with the min and max glTF requires of every POSITION accessor.
+    int positions(const std::vector<float>& xyz) {
+        Json low = Json::array(), high = Json::array();
+        for (std::size_t c = 0; c < 3; ++c) {
+            float lo = xyz.empty() ? 0.0f : xyz[c], hi = lo;
+            for (std::size_t i = c; i < xyz.size(); i += 3) lo = std::min(lo, xyz[i]), hi = std::max(hi, xyz[i]);
+            low.push_back(lo);
+            high.push_back(hi);
+        }
+        return add(xyz, "VEC3", 5126, xyz.size() / 3, {{"min", low}, {"max", high}});
     }
     // Key times (with the min and max glTF requires of an animation input).
     int times(const std::vector<float>& t) { return add(t, "SCALAR", 5126, t.size(), {{"min", {t.front()}}, {"max", {t.back()}}}); }
