@@ -17,6 +17,7 @@ add_library(tessera_asset STATIC
   src/model_validate.cpp
   src/gltf_preflight.cpp
   src/gltf_structure.cpp
+  src/json_locate.cpp
   src/obj_preflight.cpp
   src/file_watcher.cpp
 )

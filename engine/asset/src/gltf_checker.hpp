@@ -6,10 +6,12 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "json_locate.hpp"
 #include "model_validate.hpp"
 #include "tessera/core/diagnostic.hpp"
 
@@ -21,6 +23,7 @@ namespace fs = std::filesystem;
 inline constexpr std::size_t kMaxErrors = 20;  // one broken array can produce thousands of identical errors
 inline constexpr std::size_t kMaxNodeDepth = 1000;  // real files nest nodes tens deep; Assimp's recursive reader overflowed at 20 000
 inline constexpr std::size_t kMaxSkinJoints = 4096;  // real rigs have tens to hundreds; Assimp compares every bone name with every other
+inline constexpr std::uint64_t kMaxAnimationValues = std::uint64_t{1} << 24;  // sampler output values per file: 16.7M rotations are 256 MiB of keys
 inline constexpr std::uint64_t kMaxBufferBytes = std::uint64_t{1} << 30;  // Assimp reads a buffer whole: 5 GiB took 24 s and 5 GB
 
 struct AccessorInfo {
@@ -33,9 +36,12 @@ class Checker {
 public:
     Checker(const std::string& path, Diagnostics& out) : mPath(path), mOut(out) {}
 
+    // The JSON text once known (a .glb's JSON chunk): errors are then positioned at the element they name
+    // ("glTF node 4 ..." at nodes[4]'s line and column).
+    void setText(std::string_view text) { mText = text; }
     void error(const std::string& message) {
         ++mErrors;
-        if (mErrors <= kMaxErrors) mOut.error(SourcePos{mPath}, message);
+        if (mErrors <= kMaxErrors) mOut.error(gltfMessagePosition(mPath, mText, message), message);
         if (mErrors == kMaxErrors + 1) mOut.error(SourcePos{mPath}, "too many glTF errors; stopped reporting");
     }
     [[nodiscard]] bool failed() const { return mErrors > 0; }
@@ -95,6 +101,7 @@ public:
 private:
     static inline const Json kEmpty = Json::object();
     const std::string& mPath;
+    std::string_view mText;
     Diagnostics& mOut;
     std::size_t mErrors = 0;
 };

@@ -12,6 +12,7 @@
 #include <assimp/scene.h>
 
 #include "gltf_animation.hpp"
+#include "json_locate.hpp"
 #include "tessera/asset/image_data.hpp"
 #include "tessera/core/text.hpp"
 
@@ -407,7 +408,6 @@ void textureSets(const Json& value, const std::string& key, std::vector<std::pai
 // MESH_PRIMITIVE_TOO_FEW_TEXCOORDS): every vertex samples one texel. Said once per primitive.
 void reportMissingTexcoords(const std::string& path, const GltfJson& doc, Diagnostics& out) {
     const Json& meshes = child(doc.root, "meshes");
-    const SourcePos at = gltfPosition(path, doc, "\"meshes\"");
     for (std::size_t m = 0; meshes.is_array() && m < meshes.size(); ++m) {
         const Json& primitives = child(meshes[m], "primitives");
         for (std::size_t p = 0; primitives.is_array() && p < primitives.size(); ++p) {
@@ -420,9 +420,10 @@ void reportMissingTexcoords(const std::string& path, const GltfJson& doc, Diagno
             for (const auto& [texture, set] : sets) {
                 const std::string semantic = "TEXCOORD_" + std::to_string(set);
                 if (attributes.is_object() && attributes.contains(semantic)) continue;
-                out.warning(at, "meshes[" + std::to_string(m) + "].primitives[" + std::to_string(p) + "] is drawn with materials[" + std::to_string(materialIndex) +
-                                    "] ('" + text(material, "name") + "'), whose " + texture + " reads " + semantic +
-                                    ", which the primitive does not have: every vertex samples the texture at (0, 0)");
+                const std::string message = "meshes[" + std::to_string(m) + "].primitives[" + std::to_string(p) + "] is drawn with materials[" +
+                                            std::to_string(materialIndex) + "] ('" + text(material, "name") + "'), whose " + texture + " reads " + semantic +
+                                            ", which the primitive does not have: every vertex samples the texture at (0, 0)";
+                out.warning(gltfMessagePosition(path, doc.text, message), message);
                 break;
             }
         }
@@ -480,8 +481,9 @@ void checkAccessorValues(const std::string& path, const std::string& contents, c
     ModelData unused;
     Reader reader(path, contents, doc, scope, unused, out);
     const GltfBuffers buffers = [&reader](int index) { return reader.buffer(index); };
+    // At the element each names (meshes[m].primitives[p], animations[a].samplers[s]).
+    const auto say = [&](const std::string& message) { out.error(gltfMessagePosition(path, doc.text, message), message); };
     const Json& meshes = child(doc.root, "meshes");
-    const SourcePos meshesPos = gltfPosition(path, doc, "\"meshes\"");
     for (std::size_t m = 0; meshes.is_array() && m < meshes.size(); ++m) {
         const Json& primitives = child(meshes[m], "primitives");
         for (std::size_t p = 0; primitives.is_array() && p < primitives.size(); ++p) {
@@ -495,7 +497,7 @@ void checkAccessorValues(const std::string& path, const std::string& contents, c
             std::string why;
             const std::optional<std::vector<double>> values = accessorValues(doc, indices, 1, buffers, why);
             if (!values) {
-                out.error(meshesPos, what + ": its indices cannot be read: " + why);
+                say(what + ": its indices cannot be read: " + why);
                 continue;
             }
             std::size_t bad = 0;
@@ -507,7 +509,7 @@ void checkAccessorValues(const std::string& path, const std::string& contents, c
                     firstAt = i;
                 }
             if (bad > 0)
-                out.error(meshesPos, what + ": " + std::to_string(bad) + " of " + std::to_string(values->size()) +
+                say(what + ": " + std::to_string(bad) + " of " + std::to_string(values->size()) +
                                                " indices are out of range (the first, index " + std::to_string(firstAt) + ", is " +
                                                std::to_string(static_cast<std::uint64_t>(first)) + "; the primitive has " + std::to_string(vertices) +
                                                " vertices)");
@@ -521,7 +523,6 @@ void checkAccessorValues(const std::string& path, const std::string& contents, c
         return std::string(text);
     };
     const Json& animations = child(doc.root, "animations");
-    const SourcePos animationsPos = gltfPosition(path, doc, "\"animations\"");
     for (std::size_t a = 0; animations.is_array() && a < animations.size(); ++a) {
         const Json& samplers = child(animations[a], "samplers");
         for (std::size_t k = 0; samplers.is_array() && k < samplers.size(); ++k) {
@@ -529,16 +530,16 @@ void checkAccessorValues(const std::string& path, const std::string& contents, c
             std::string why;
             const std::optional<std::vector<double>> times = accessorValues(doc, integer(samplers[k], "input", -1), 1, buffers, why);
             if (!times) {
-                out.error(animationsPos, what + ": its key times cannot be read: " + why);
+                say(what + ": its key times cannot be read: " + why);
                 continue;
             }
             for (std::size_t i = 0; i < times->size(); ++i) {
                 if (!std::isfinite((*times)[i])) {
-                    out.error(animationsPos, what + ": key time " + std::to_string(i) + " is not finite (NaN or infinity)");
+                    say(what + ": key time " + std::to_string(i) + " is not finite (NaN or infinity)");
                     break;
                 }
                 if (i > 0 && !((*times)[i] > (*times)[i - 1])) {
-                    out.error(animationsPos, what + ": key time " + std::to_string(i) + " (" + seconds((*times)[i]) + ") is not after key " +
+                    say(what + ": key time " + std::to_string(i) + " (" + seconds((*times)[i]) + ") is not after key " +
                                                    std::to_string(i - 1) + " (" + seconds((*times)[i - 1]) + "); glTF requires key times to increase");
                     break;
                 }

@@ -431,6 +431,7 @@ std::optional<GltfJson> preflightGltf(const std::string& path, const std::string
         check.error("glTF JSON does not parse");
         return std::nullopt;
     }
+    check.setText(text);
     Document doc{root, fs::path(path).parent_path(), scope, binaryChunkBytes, maxElements, {}, {}, {}, {}};
     checkDocument(check, doc);
     if (check.failed()) return std::nullopt;

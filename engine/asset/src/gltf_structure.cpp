@@ -327,6 +327,7 @@ void checkSkinsAndAnimations(Checker& check, Document& doc) {
                     check.error(what + " names a joint node that does not exist");
     }
     const auto animations = check.objects(doc.root, "animations", "");
+    std::uint64_t keys = 0;  // output values, each a key's (or a CUBICSPLINE key's three)
     for (std::size_t a = 0; a < animations.size(); ++a) {
         const std::string what = "glTF animation " + std::to_string(a);
         const auto samplers = check.objects(*animations[a], "samplers", what + " ");
@@ -334,6 +335,12 @@ void checkSkinsAndAnimations(Checker& check, Document& doc) {
         for (const Json* sampler : samplers) {
             inputs.push_back(check.reference(*sampler, "input", doc.accessors.size(), what + " sampler", "accessor"));
             outputs.push_back(check.reference(*sampler, "output", doc.accessors.size(), what + " sampler", "accessor"));
+            if (outputs.back()) keys += doc.accessors[*outputs.back()].count;
+            if (keys > kMaxAnimationValues) {
+                check.error(what + " brings the file's animation values past " + std::to_string(kMaxAnimationValues) +
+                            " (the engine reads up to that many per file: an hour of 60 Hz keys for 77 channels)");
+                return;
+            }
             if (inputs.back() && (doc.accessors[*inputs.back()].type != "SCALAR" || doc.accessors[*inputs.back()].componentType != 5126))
                 check.error(what + " sampler " + std::to_string(inputs.size() - 1) + " has an input that is not SCALAR of FLOAT (key times)");
         }

@@ -247,7 +247,16 @@ TEST(HostileModel, GltfZeroRotationAndALaterMinVersionAreErrors) {
 TEST(HostileModel, GltfMatricesThatAreNotTranslationRotationScaleAreErrors) {
     Json shear = triangleGltf();
     shear["nodes"][0]["matrix"] = {1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-    expectFailure(writeGltf("shear.gltf", shear), "glTF node 0 has a 'matrix' that shears (its columns are not at right angles)");
+    const std::string shearPath = writeFile(freshTempFolder() / "shear.gltf", shear.dump(1));
+    expectFailure(shearPath, "glTF node 0 has a 'matrix' that shears (its columns are not at right angles)");
+    // Positioned at the node: the line after `"nodes": [`, where dump(1) writes its `{`.
+    const Diagnostics said = importModel(shearPath).diagnostics();
+    ASSERT_FALSE(said.empty());
+    const std::string text = shear.dump(1);
+    const std::size_t nodes = text.find("\"nodes\"");
+    const int nodeLine = 2 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nodes), '\n'));
+    EXPECT_EQ(said.items().front().pos.line, nodeLine) << said.str();
+    EXPECT_EQ(said.items().front().pos.column, 3) << said.str();  // elements of a top-level array are indented 2
     Json projective = triangleGltf();
     projective["nodes"][0]["matrix"] = {1, 0, 0, 0.2, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     expectFailure(writeGltf("projective.gltf", projective), "glTF node 0 has a 'matrix' that is projective");
@@ -258,6 +267,16 @@ TEST(HostileModel, GltfMatricesThatAreNotTranslationRotationScaleAreErrors) {
                                  5, -1, 2, 1};
     const Result<ModelData> ok = importModel(writeGltf("trs_matrix.gltf", trs));
     EXPECT_TRUE(ok) << ok.diagnostics().str();
+}
+
+// The limit on animation data (with the 1 GiB buffer limit, a file could hold 268M keys): counted from the
+// accessors before anything is read.
+TEST(HostileModel, GltfAnimationsOverTheValueLimitAreRefused) {
+    const float fine[3] = {1.0f, 0.0f, 0.0f};
+    Json many = animatedTriangle(fine);
+    many["accessors"][3]["count"] = 20'000'000;  // claimed only: the limit is checked before the data
+    many["accessors"][2]["count"] = 20'000'000;
+    expectFailure(writeGltf("many_keys.gltf", many), "glTF animation 0 brings the file's animation values past 16777216");
 }
 
 // Issue #39 case 22: key times that do not increase reached the user in Assimp's words ("mPositionKeys[1].mTime
