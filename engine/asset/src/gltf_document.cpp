@@ -368,7 +368,7 @@ void reportUnsupported(const std::string& path, const GltfJson& doc, Diagnostics
         out.warning(gltfPosition(path, doc, "\"extensionsUsed\""),
                     "the model uses glTF extensions the engine does not implement (" + list + "); it is drawn without them");
     }
-    // Morph targets of texture coordinates and colours: Assimp 5.2 reads only POSITION, NORMAL and TANGENT targets.
+    // Morph targets of attributes the engine does not draw (texture sets past 1, colours past 0, joints, custom ones).
     const Json& meshes = child(root, "meshes");
     for (std::size_t m = 0; meshes.is_array() && m < meshes.size(); ++m) {
         const Json& primitives = child(meshes[m], "primitives");
@@ -377,10 +377,11 @@ void reportUnsupported(const std::string& path, const GltfJson& doc, Diagnostics
             for (std::size_t t = 0; targets.is_array() && t < targets.size(); ++t) {
                 if (!targets[t].is_object()) continue;
                 for (const auto& [semantic, accessor] : targets[t].items())
-                    if (semantic != "POSITION" && semantic != "NORMAL" && semantic != "TANGENT") {
+                    if (semantic != "POSITION" && semantic != "NORMAL" && semantic != "TANGENT" && semantic != "TEXCOORD_0" && semantic != "TEXCOORD_1" &&
+                        semantic != "COLOR_0") {
                         out.warning(gltfPosition(path, doc, "\"targets\""), "meshes[" + std::to_string(m) + "].primitives[" + std::to_string(p) + "].targets[" +
                                                                                  std::to_string(t) + "] displaces " + semantic +
-                                                                                 ", which the engine does not morph (POSITION, NORMAL and TANGENT are); it keeps its rest values");
+                                                                                 ", which the engine does not morph (POSITION, NORMAL, TANGENT, TEXCOORD_0, TEXCOORD_1 and COLOR_0 are); it keeps its rest values");
                         return;  // once per file
                     }
             }

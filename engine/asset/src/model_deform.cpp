@@ -5,9 +5,12 @@
 #include <cmath>
 #include <map>
 
+#include "gltf_animation.hpp"
 #include "model_validate.hpp"
 
 namespace tessera::asset::detail {
+
+using Json = nlohmann::json;
 
 // A skinned mesh's influences per vertex (its eight largest, normalised to sum to one) and its bones' inverse bind
 // matrices; the joints' nodes are found by name once the node tree is read (resolveSkinJoints).
@@ -73,6 +76,74 @@ void convertSkin(const aiMesh& mesh, const std::string& label, const std::string
 
 // Morph targets as displacements from the base mesh (Assimp stores each as the displaced mesh; post-processing keeps
 // them in step with the base vertices).
+void addGltfTargetAttributes(const std::string& path, const GltfJson& doc, const GltfBuffers& buffers, aiScene& raw, Diagnostics& out) {
+    const Json& meshes = doc.root.contains("meshes") ? doc.root["meshes"] : Json();
+    if (!meshes.is_array()) return;
+    std::size_t primitiveCount = 0;
+    for (const Json& mesh : meshes)
+        if (mesh.contains("primitives") && mesh["primitives"].is_array()) primitiveCount += mesh["primitives"].size();
+    bool hasTargets = false;
+    for (const Json& mesh : meshes)
+        for (const Json& primitive : mesh.value("primitives", Json::array()))
+            for (const Json& target : primitive.value("targets", Json::array()))
+                for (const char* semantic : {"TEXCOORD_0", "TEXCOORD_1", "COLOR_0"}) hasTargets = hasTargets || target.contains(semantic);
+    if (!hasTargets) return;
+    const SourcePos at = gltfPosition(path, doc, "\"targets\"");
+    if (primitiveCount != raw.mNumMeshes) {
+        out.warning(at, "the importer made " + std::to_string(raw.mNumMeshes) + " meshes of the file's " + std::to_string(primitiveCount) +
+                            " primitives, so their TEXCOORD and COLOR morph targets cannot be matched; they keep their rest values");
+        return;
+    }
+    unsigned k = 0;
+    for (std::size_t m = 0; m < meshes.size(); ++m)
+        for (const Json& primitive : meshes[m].value("primitives", Json::array())) {
+            aiMesh& mesh = *raw.mMeshes[k++];
+            const Json targets = primitive.value("targets", Json::array());
+            for (std::size_t t = 0; t < targets.size() && t < mesh.mNumAnimMeshes; ++t) {
+                aiAnimMesh& target = *mesh.mAnimMeshes[t];
+                const std::string where = "meshes[" + std::to_string(m) + "] target " + std::to_string(t);
+                // glTF's v runs down the image; Assimp's (and the engine's) up: v' = 1 - v, so a displacement dv is -dv.
+                for (unsigned set = 0; set < 2; ++set) {
+                    const std::string semantic = "TEXCOORD_" + std::to_string(set);
+                    if (!targets[t].contains(semantic)) continue;
+                    std::string why;
+                    const auto deltas = accessorValues(doc, targets[t][semantic].is_number_integer() ? targets[t][semantic].get<std::int64_t>() : -1, 2, buffers, why);
+                    if (!deltas || deltas->size() != 2 * std::size_t{mesh.mNumVertices} || !mesh.mTextureCoords[set]) {
+                        out.warning(at, where + "'s " + semantic + " displacement " + (deltas ? "has no base set to displace" : why) + "; it is left out");
+                        continue;
+                    }
+                    // The target's own copy (freed with it by Assimp's aiAnimMesh), carried by post-processing as positions are.
+                    if (!target.mTextureCoords[set]) target.mTextureCoords[set] = new aiVector3D[mesh.mNumVertices];
+                    for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
+                        target.mTextureCoords[set][i].x = mesh.mTextureCoords[set][i].x + static_cast<float>((*deltas)[2 * i]);
+                        target.mTextureCoords[set][i].y = mesh.mTextureCoords[set][i].y - static_cast<float>((*deltas)[2 * i + 1]);
+                    }
+                }
+                if (targets[t].contains("COLOR_0")) {
+                    const Json& accessor = targets[t]["COLOR_0"];
+                    const std::int64_t index = accessor.is_number_integer() ? accessor.get<std::int64_t>() : -1;
+                    const Json& info = index >= 0 && doc.root.contains("accessors") && static_cast<std::size_t>(index) < doc.root["accessors"].size()
+                                           ? doc.root["accessors"][static_cast<std::size_t>(index)]
+                                           : Json();
+                    const int width = info.is_object() && info.value("type", "") == "VEC3" ? 3 : 4;
+                    std::string why;
+                    const auto deltas = accessorValues(doc, index, width, buffers, why);
+                    if (!deltas || deltas->size() != static_cast<std::size_t>(width) * mesh.mNumVertices || !mesh.mColors[0]) {
+                        out.warning(at, where + "'s COLOR_0 displacement " + (deltas ? "has no base colours to displace" : why) + "; it is left out");
+                        continue;
+                    }
+                    if (!target.mColors[0]) target.mColors[0] = new aiColor4D[mesh.mNumVertices];
+                    for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
+                        const double* d = deltas->data() + static_cast<std::size_t>(width) * i;
+                        const aiColor4D& base = mesh.mColors[0][i];
+                        target.mColors[0][i] = aiColor4D(base.r + static_cast<float>(d[0]), base.g + static_cast<float>(d[1]), base.b + static_cast<float>(d[2]),
+                                                         base.a + (width == 4 ? static_cast<float>(d[3]) : 0.0f));
+                    }
+                }
+            }
+        }
+}
+
 void convertMorphTargets(const aiMesh& mesh, const std::string& label, const std::string& path, MeshData& data, Diagnostics& out) {
     if (mesh.mNumAnimMeshes == 0 || data.vertices.empty()) return;
     for (unsigned t = 0; t < mesh.mNumAnimMeshes; ++t) {
@@ -100,6 +171,31 @@ void convertMorphTargets(const aiMesh& mesh, const std::string& label, const std
         if (!deltas(target.mVertices, mesh.mVertices, made.position, "position") || !deltas(target.mNormals, mesh.mNormals, made.normal, "normal") ||
             !deltas(target.mTangents, mesh.mTangents, made.tangent, "tangent"))
             return;
+        // Texture coordinates and colours (a glTF file's come from addGltfTargetAttributes): kept only where they move.
+        for (unsigned set = 0; set < 2; ++set) {
+            std::vector<glm::vec3> moved;
+            if (!deltas(target.mTextureCoords[set], mesh.mTextureCoords[set], moved, "texture coordinate")) return;
+            if (std::any_of(moved.begin(), moved.end(), [](const glm::vec3& d) { return d.x != 0.0f || d.y != 0.0f; })) {
+                std::vector<glm::vec2>& into = set == 0 ? made.uv0 : made.uv1;
+                into.reserve(moved.size());
+                for (const glm::vec3& d : moved) into.emplace_back(d.x, d.y);
+            }
+        }
+        if (target.mColors[0] && mesh.mColors[0]) {
+            std::vector<glm::vec4> moved(mesh.mNumVertices);
+            bool any = false;
+            for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
+                const aiColor4D d(target.mColors[0][i].r - mesh.mColors[0][i].r, target.mColors[0][i].g - mesh.mColors[0][i].g,
+                                  target.mColors[0][i].b - mesh.mColors[0][i].b, target.mColors[0][i].a - mesh.mColors[0][i].a);
+                if (!std::isfinite(d.r) || !std::isfinite(d.g) || !std::isfinite(d.b) || !std::isfinite(d.a)) {
+                    out.error(SourcePos{path}, label + " has morph target " + std::to_string(t) + " with a colour displacement that is not finite");
+                    return;
+                }
+                moved[i] = {d.r, d.g, d.b, d.a};
+                any = any || moved[i] != glm::vec4(0.0f);
+            }
+            if (any) made.color = std::move(moved);
+        }
         for (std::size_t i = 0; i < made.position.size(); ++i) {
             const glm::vec3& d = made.position[i];
             made.lowest = glm::min(made.lowest, d), made.highest = glm::max(made.highest, d);

@@ -459,6 +459,10 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
     for (const std::string& refused : io->refused()) diagnostics.warning(SourcePos{path}, "the model names " + refused + "; it is not read");
     detail::validateRawScene(*raw, path, limits, diagnostics);
     if (diagnostics.hasErrors()) return Result<ModelData>(std::move(diagnostics));
+    // The document's buffers, read once for the readers below (targets' attributes, animations).
+    const detail::GltfBuffers buffers = file.gltf ? detail::gltfBuffers(path, file.contents, *file.gltf, scope) : detail::GltfBuffers{};
+    // The importer's own scene, still raw: the targets' texture coordinates and colours join it before post-processing.
+    if (file.gltf) detail::addGltfTargetAttributes(path, *file.gltf, buffers, *const_cast<aiScene*>(raw), diagnostics);
 
     const aiScene* scene = importer.ApplyPostProcessing(kPostProcess);
     if (!scene || !scene->mRootNode) return fail(path, "cannot process model: " + assimpError(importer));
@@ -508,7 +512,7 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
         detail::readGltfDocument(path, file.contents, *file.gltf, scope, model, diagnostics);
         const std::vector<int> gltfNode = detail::matchGltfNodes(*file.gltf, *scene->mRootNode, model.nodes.size());
         detail::attachGltfNodes(*file.gltf, gltfNode, model);
-        detail::readGltfAnimations(path, *file.gltf, gltfNode, detail::gltfBuffers(path, file.contents, *file.gltf, scope), model, diagnostics);
+        detail::readGltfAnimations(path, *file.gltf, gltfNode, buffers, model, diagnostics);
         if (diagnostics.hasErrors()) return Result<ModelData>(std::move(diagnostics));
         // Assimp orders materials its own way (not the document's) and adds a default one: each of its materials
         // is matched to the first unclaimed document material with the same name and factors, else the same

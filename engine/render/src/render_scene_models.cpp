@@ -174,7 +174,9 @@ void RenderScene::placeModelNodes(const describe::Object& o, ModelInstance& inst
                 for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
                     mMorphDeltas.push_back({glm::vec4(v < target.position.size() ? target.position[v] : glm::vec3(0.0f), 0.0f),
                                             glm::vec4(v < target.normal.size() ? target.normal[v] : glm::vec3(0.0f), 0.0f),
-                                            glm::vec4(v < target.tangent.size() ? target.tangent[v] : glm::vec3(0.0f), 0.0f)});
+                                            glm::vec4(v < target.tangent.size() ? target.tangent[v] : glm::vec3(0.0f), 0.0f),
+                                            glm::vec4(v < target.uv0.size() ? target.uv0[v] : glm::vec2(0.0f), v < target.uv1.size() ? target.uv1[v] : glm::vec2(0.0f)),
+                                            v < target.color.size() ? target.color[v] : glm::vec4(0.0f)});
         }
     }
     const std::vector<const GpuMesh*>& gpu = file.meshes;

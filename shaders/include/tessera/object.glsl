@@ -20,6 +20,8 @@ struct TesseraMorphDelta {
     vec4 position;
     vec4 normal;
     vec4 tangent;
+    vec4 uv;     // xy: TEXCOORD_0, zw: TEXCOORD_1
+    vec4 color;  // COLOR_0
 };
 layout(std430, binding = 9) readonly buffer TesseraMorphDeltas {
     TesseraMorphDelta tessera_morphDeltas[];
@@ -27,9 +29,11 @@ layout(std430, binding = 9) readonly buffer TesseraMorphDeltas {
 layout(std430, binding = 10) readonly buffer TesseraMorphWeights {
     uvec2 tessera_morphWeights[];
 };
-// The sum of the active targets' weighted displacements of this vertex (position, normal, tangent), summed once: the
-// stage reads inPosition, inNormal, ... each as often as it likes.
+// The sum of the active targets' weighted displacements of this vertex (position, normal, tangent; texture
+// coordinates and colour), summed once: the stage reads inPosition, inNormal, inUv, ... each as often as it likes.
 vec3 tessera_morphOffset[3];
+vec4 tessera_morphUvOffset;
+vec4 tessera_morphColorOffset;
 bool tessera_morphSummed = false;
 void tessera_sumMorphs() {
     if (tessera_morphSummed) return;
@@ -37,6 +41,8 @@ void tessera_sumMorphs() {
     tessera_morphOffset[0] = vec3(0.0);
     tessera_morphOffset[1] = vec3(0.0);
     tessera_morphOffset[2] = vec3(0.0);
+    tessera_morphUvOffset = vec4(0.0);
+    tessera_morphColorOffset = vec4(0.0);
     for (uint i = 0u; i < object.deform.z; ++i) {
         uvec2 target = tessera_morphWeights[object.deform.y + i];
         float w = uintBitsToFloat(target.y);
@@ -44,8 +50,13 @@ void tessera_sumMorphs() {
         tessera_morphOffset[0] += w * d.position.xyz;
         tessera_morphOffset[1] += w * d.normal.xyz;
         tessera_morphOffset[2] += w * d.tangent.xyz;
+        tessera_morphUvOffset += w * d.uv;
+        tessera_morphColorOffset += w * d.color;
     }
 }
+vec2 tessera_morphedUv() { tessera_sumMorphs(); return tessera_restUv + tessera_morphUvOffset.xy; }
+vec2 tessera_morphedUv1() { tessera_sumMorphs(); return tessera_restUv1 + tessera_morphUvOffset.zw; }
+vec4 tessera_morphedColor() { tessera_sumMorphs(); return tessera_restColor + tessera_morphColorOffset; }
 vec3 tessera_morphedPosition() { tessera_sumMorphs(); return tessera_restPosition + tessera_morphOffset[0]; }
 vec3 tessera_morphedNormal() { tessera_sumMorphs(); return tessera_restNormal + tessera_morphOffset[1]; }
 vec3 tessera_morphedTangent() { tessera_sumMorphs(); return tessera_restTangent + tessera_morphOffset[2]; }

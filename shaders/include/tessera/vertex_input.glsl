@@ -24,6 +24,16 @@ layout(location = 1) in vec3 inNormal;
 layout(location = 3) in vec3 inTangent;
 layout(location = 4) in vec3 inBitangent;
 #endif
+#if defined(TESSERA_MORPHED)
+// Morph targets move texture coordinates and colours too (glTF TEXCOORD_0/1, COLOR_0 targets).
+layout(location = 2) in vec2 tessera_restUv;
+layout(location = 5) in vec2 tessera_restUv1;
+layout(location = 6) in vec4 tessera_restColor;
+#define inUv tessera_morphedUv()
+#define inUv1 tessera_morphedUv1()
+#define inColor tessera_morphedColor()
+#else
 layout(location = 2) in vec2 inUv;
 layout(location = 5) in vec2 inUv1;    // second texture coordinate set (the first where a mesh has one)
 layout(location = 6) in vec4 inColor;  // vertex colour, linear RGBA (white where a mesh has none)
+#endif

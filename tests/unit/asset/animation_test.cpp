@@ -214,6 +214,37 @@ TEST(GltfSkin, KhronosSamplesPoseAsTheSpecSays) {
 namespace tessera::asset {
 namespace {
 
+// TEXCOORD_0 and COLOR_0 targets (Assimp 5.2 reads neither): the imported displacements against the file's accessors
+// read by the spec evaluator, vertices matched by rest position; v displacements change sign (the engine's v runs up).
+TEST(GltfMorph, TexcoordAndColorTargetsAreReadAsTheFileHoldsThem) {
+    const std::string path = "data/models/morph_uv_color.gltf";
+    Result<ModelData> imported = importModel(path);
+    ASSERT_TRUE(imported) << imported.diagnostics().str();
+    EXPECT_FALSE(imported.diagnostics().contains("does not morph")) << imported.diagnostics().str();
+    const test::GltfSpec spec(path);
+    const nlohmann::json& primitive = spec.doc["meshes"][0]["primitives"][0];
+    const std::vector<double> baseP = spec.floats(primitive["attributes"]["POSITION"].get<int>());
+    const std::vector<double> uvDelta = spec.floats(primitive["targets"][0]["TEXCOORD_0"].get<int>());
+    const std::vector<double> colorDelta = spec.floats(primitive["targets"][1]["COLOR_0"].get<int>());
+    const MeshData& data = imported->meshes.at(0);
+    ASSERT_EQ(data.morphTargets.size(), 2u);
+    const MorphTarget& uv = data.morphTargets[0];
+    const MorphTarget& color = data.morphTargets[1];
+    ASSERT_EQ(uv.uv0.size(), data.vertices.size());
+    ASSERT_EQ(color.color.size(), data.vertices.size());
+    EXPECT_TRUE(uv.color.empty() && color.uv0.empty() && uv.uv1.empty()) << "only what each target moves";
+    for (std::size_t v = 0; v < data.vertices.size(); ++v) {
+        std::size_t f = 0;
+        for (; f * 3 < baseP.size(); ++f)
+            if (glm::length(glm::dvec3(baseP[f * 3], baseP[f * 3 + 1], baseP[f * 3 + 2]) - glm::dvec3(data.vertices[v].position)) < 1e-6) break;
+        ASSERT_LT(f * 3, baseP.size()) << "vertex " << v << " is one of the file's";
+        EXPECT_FLOAT_EQ(uv.uv0[v].x, static_cast<float>(uvDelta[f * 2])) << v;
+        EXPECT_FLOAT_EQ(uv.uv0[v].y, static_cast<float>(-uvDelta[f * 2 + 1])) << v;
+        for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(color.color[v][c], static_cast<float>(colorDelta[f * 3 + static_cast<std::size_t>(c)])) << v;
+        EXPECT_EQ(color.color[v].a, 0.0f) << "a VEC3 colour target leaves alpha";
+    }
+}
+
 // Khronos's morph samples: the imported displacements weighted by the animated weights, against the spec.
 TEST(GltfMorph, KhronosSamplesMorphAsTheSpecSays) {
     for (const char* name : {"SimpleMorph", "AnimatedMorphCube"}) {
@@ -386,9 +417,9 @@ TEST(GltfAnimation, UnsupportedPointersAreNamedAndLeftOut) {
 namespace tessera::asset {
 namespace {
 
-// Morph targets of texture coordinates or colours are not morphed (Assimp 5.2 reads POSITION, NORMAL and TANGENT
-// targets only): a warning naming the target and the attribute, the rest of the morph still plays.
-TEST(GltfMorph, TexcoordAndColourTargetsAreNamedAsNotMorphed) {
+// Morph targets of sets the engine does not draw (TEXCOORD_2, COLOR_1) are named, and a TEXCOORD_0 target on a mesh
+// without texture coordinates has nothing to displace: warnings, the rest of the morph still plays.
+TEST(GltfMorph, TargetsOfSetsTheEngineDoesNotDrawAreNamed) {
     nlohmann::json doc = nlohmann::json::parse(std::ifstream("tests/data/models/khronos/SimpleMorph/SimpleMorph.gltf"));
     for (const auto& buffer : doc["buffers"])  // the copy goes beside its buffer files
         if (buffer.contains("uri") && buffer["uri"].get<std::string>().rfind("data:", 0) != 0)
@@ -397,11 +428,13 @@ TEST(GltfMorph, TexcoordAndColourTargetsAreNamedAsNotMorphed) {
     doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 8}, {"byteLength", 24}});
     doc["accessors"].push_back({{"bufferView", doc["bufferViews"].size() - 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC2"}});
     doc["meshes"][0]["primitives"][0]["targets"][1]["TEXCOORD_0"] = doc["accessors"].size() - 1;
+    doc["meshes"][0]["primitives"][0]["targets"][0]["TEXCOORD_2"] = doc["accessors"].size() - 1;
     const std::string path = ::testing::TempDir() + "/morph_texcoord.gltf";
     std::ofstream(path) << doc.dump();
     Result<ModelData> r = importModel(path);
     ASSERT_TRUE(r.ok()) << r.diagnostics().str();
-    EXPECT_TRUE(r.diagnostics().contains("meshes[0].primitives[0].targets[1] displaces TEXCOORD_0, which the engine does not morph")) << r.diagnostics().str();
+    EXPECT_TRUE(r.diagnostics().contains("meshes[0].primitives[0].targets[0] displaces TEXCOORD_2, which the engine does not morph")) << r.diagnostics().str();
+    EXPECT_TRUE(r.diagnostics().contains("meshes[0] target 1's TEXCOORD_0 displacement has no base set to displace; it is left out")) << r.diagnostics().str();
     std::size_t targets = 0;
     for (const MeshData& m : r.value().meshes) targets += m.morphTargets.size();
     EXPECT_EQ(targets, 2u);

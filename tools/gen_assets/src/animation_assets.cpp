@@ -11,6 +11,8 @@
 // - animation_pointer.gltf: KHR_animation_pointer on every kind the engine animates: an unlit quad's base colour
 //   factor and its texture's KHR_texture_transform offset, a spot light's colour, intensity and outer cone, a
 //   camera's yfov, and a node translation through a pointer.
+// - morph_uv_color.gltf: the same unlit panel with two morph targets of the attributes Assimp does not morph:
+//   TEXCOORD_0 (a texel's shift) and COLOR_0 (towards cyan), their weights animated one after the other.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -64,7 +66,31 @@ std::vector<float> quat(float degrees, glm::vec3 axis) {
 
 void append(std::vector<float>& to, const std::vector<float>& v) { to.insert(to.end(), v.begin(), v.end()); }
 
+// A 2 m quad facing +Z (glTF texture coordinates, v down) as one primitive with material 0, over a 4 x 1 texture of
+// grey levels 0, 255, 128, 64 sampled nearest (images, samplers and textures into `gltf`).
+Json greyPanel(Packed& buffer, Json& gltf) {
+    const std::vector<float> positions = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+    const std::vector<float> normals = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+    const std::vector<float> uvs = {0, 1, 1, 1, 1, 0, 0, 0};
+    const std::vector<std::uint16_t> indices = {0, 1, 2, 0, 2, 3};
+    Json prim = {{"attributes",
+                  {{"POSITION", buffer.add(positions, "VEC3", 5126, 4, {{"min", {-1, -1, 0}}, {"max", {1, 1, 0}}})},
+                   {"NORMAL", buffer.add(normals, "VEC3", 5126, 4)},
+                   {"TEXCOORD_0", buffer.add(uvs, "VEC2", 5126, 4)}}},
+                 {"indices", buffer.add(indices, "SCALAR", 5123, 6)},
+                 {"material", 0}};
+    asset::ImageData image = asset::ImageData::allocate(4, 1, 3, asset::PixelType::U8);
+    const std::uint8_t levels[4] = {0, 255, 128, 64};
+    for (int x = 0; x < 4; ++x)
+        for (int c = 0; c < 3; ++c) image.bytes[static_cast<std::size_t>(x * 3 + c)] = levels[x];
+    gltf["images"] = Json::array({{{"uri", "data:image/png;base64," + base64Encode(asset::encodePng(image))}}});
+    gltf["samplers"] = Json::array({{{"magFilter", 9728}, {"minFilter", 9728}}});
+    gltf["textures"] = Json::array({{{"source", 0}, {"sampler", 0}}});
+    return prim;
+}
+
 }  // namespace
+
 
 std::string writeInterpolationGltf() {
     Packed buffer;
@@ -375,24 +401,7 @@ std::string writeAnimationPointerGltf() {
     Packed buffer;
     Json gltf = header("KHR_animation_pointer on a material, its texture transform, a light, a camera and a node");
     gltf["extensionsUsed"] = {"KHR_animation_pointer", "KHR_materials_unlit", "KHR_texture_transform", "KHR_lights_punctual"};
-    // A 2 m quad facing +Z, glTF texture coordinates (v down); a 4 x 1 texture of grey levels, sampled nearest.
-    const std::vector<float> positions = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
-    const std::vector<float> normals = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
-    const std::vector<float> uvs = {0, 1, 1, 1, 1, 0, 0, 0};
-    const std::vector<std::uint16_t> indices = {0, 1, 2, 0, 2, 3};
-    Json prim = {{"attributes",
-                  {{"POSITION", buffer.add(positions, "VEC3", 5126, 4, {{"min", {-1, -1, 0}}, {"max", {1, 1, 0}}})},
-                   {"NORMAL", buffer.add(normals, "VEC3", 5126, 4)},
-                   {"TEXCOORD_0", buffer.add(uvs, "VEC2", 5126, 4)}}},
-                 {"indices", buffer.add(indices, "SCALAR", 5123, 6)},
-                 {"material", 0}};
-    asset::ImageData image = asset::ImageData::allocate(4, 1, 3, asset::PixelType::U8);
-    const std::uint8_t levels[4] = {0, 255, 128, 64};
-    for (int x = 0; x < 4; ++x)
-        for (int c = 0; c < 3; ++c) image.bytes[static_cast<std::size_t>(x * 3 + c)] = levels[x];
-    gltf["images"] = Json::array({{{"uri", "data:image/png;base64," + base64Encode(asset::encodePng(image))}}});
-    gltf["samplers"] = Json::array({{{"magFilter", 9728}, {"minFilter", 9728}}});
-    gltf["textures"] = Json::array({{{"source", 0}, {"sampler", 0}}});
+    Json prim = greyPanel(buffer, gltf);
     gltf["materials"] = Json::array({{{"name", "Panel"},
                                       {"pbrMetallicRoughness",
                                        {{"baseColorFactor", {1.0, 0.0, 0.0, 1.0}},
@@ -425,6 +434,34 @@ std::string writeAnimationPointerGltf() {
     animate("/cameras/0/perspective/yfov", {0.6f, 0.9f, 0.7f}, "SCALAR", "LINEAR");
     animate("/nodes/2/translation", {0, 2, 2, 1, 2, 2, 1, 3, 2}, "VEC3", "LINEAR");
     gltf["animations"] = Json::array({{{"name", "pointers"}, {"samplers", samplers}, {"channels", channels}}});
+    buffer.finish(gltf);
+    return gltf.dump(1) + "\n";
+}
+
+std::string writeMorphUvColorGltf() {
+    Packed buffer;
+    Json gltf = header("morph targets of texture coordinates and vertex colours");
+    gltf["extensionsUsed"] = {"KHR_materials_unlit"};
+    Json prim = greyPanel(buffer, gltf);
+    // White vertex colours (VEC4), and two targets: 0 moves TEXCOORD_0 by one texel in u (a quarter) and by a
+    // different amount per vertex in v (which the 1-texel-high texture does not show); 1 takes COLOR_0 towards
+    // cyan (VEC3: red -0.5, blue -0.25).
+    prim["attributes"]["COLOR_0"] = buffer.add(std::vector<float>(16, 1.0f), "VEC4", 5126, 4);
+    const std::vector<float> uvShift = {0.25f, 0.0f, 0.25f, 0.1f, 0.25f, 0.2f, 0.25f, 0.3f};
+    const std::vector<float> colorShift = {-0.5f, 0.0f, -0.25f, -0.5f, 0.0f, -0.25f, -0.5f, 0.0f, -0.25f, -0.5f, 0.0f, -0.25f};
+    prim["targets"] = Json::array({{{"TEXCOORD_0", buffer.add(uvShift, "VEC2", 5126, 4)}}, {{"COLOR_0", buffer.add(colorShift, "VEC3", 5126, 4)}}});
+    gltf["materials"] = Json::array({{{"name", "Panel"},
+                                      {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}},
+                                      {"extensions", {{"KHR_materials_unlit", Json::object()}}}}});
+    gltf["meshes"] = Json::array({{{"name", "panel"}, {"primitives", Json::array({prim})}, {"weights", {0.0, 0.0}}}});
+    gltf["nodes"] = Json::array({{{"name", "panel"}, {"mesh", 0}}});
+    gltf["scenes"] = Json::array({{{"nodes", {0}}}});
+    // "shift": the texture weight 0 -> 1 over 1 s then held, the colour weight 0 -> 1 from 1 s to 2 s.
+    const int input = buffer.times({0.0f, 1.0f, 2.0f});
+    const int output = buffer.add(std::vector<float>{0, 0, 1, 0, 1, 1}, "SCALAR", 5126, 6);
+    gltf["animations"] = Json::array({{{"name", "shift"},
+                                       {"samplers", Json::array({{{"input", input}, {"output", output}, {"interpolation", "LINEAR"}}})},
+                                       {"channels", Json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}})}}});
     buffer.finish(gltf);
     return gltf.dump(1) + "\n";
 }

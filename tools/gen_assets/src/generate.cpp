@@ -123,6 +123,11 @@ void addModels(std::vector<GeneratedFile>& files) {
                                                       "nearest); a spot light's colour, intensity (STEP 10, 40, 5) and outer cone, a camera's yfov "
                                                       "and the light's node translation through pointers; keys at 0, 1 and 2 s.",
                      bytesOf(writeAnimationPointerGltf())});
+    files.push_back({"models/morph_uv_color.gltf", "Morph targets of texture coordinates and colours: the unlit panel of animation_pointer.gltf "
+                                                   "with white vertex colours, target 0 moving TEXCOORD_0 a quarter in u (one texel), target 1 "
+                                                   "moving COLOR_0 by (-0.5, 0, -0.25); animation `shift` weighs target 0 from 0 to 1 over the "
+                                                   "first second, target 1 over the next.",
+                     bytesOf(writeMorphUvColorGltf())});
     addImage(files, "models/pastry_color.png", generatePastryColor(256),
              "Baked-dough colour: pale underside, golden top, browned ridges that follow the mesh's spiral and darker tips.");
 }

@@ -32,6 +32,8 @@ struct MorphTarget {
     std::vector<glm::vec3> position;
     std::vector<glm::vec3> normal;
     std::vector<glm::vec3> tangent;
+    std::vector<glm::vec2> uv0, uv1;  // texture coordinate sets 0 and 1 (glTF TEXCOORD_0/1, v up as Vertex::uv)
+    std::vector<glm::vec4> color;     // vertex colour (glTF COLOR_0)
     glm::vec3 lowest{0.0f}, highest{0.0f};  // the smallest and largest position displacement per axis (bounds of a pose)
     std::vector<std::uint32_t> moved;       // the vertices whose position it displaces
 };

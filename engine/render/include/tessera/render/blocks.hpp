@@ -74,11 +74,14 @@ struct ObjectBlock {
     glm::uvec4 deform{0};
 };
 
-// One morph target's displacement of one vertex (RenderScene::morphDeltas): position, normal, tangent (xyz).
+// One morph target's displacement of one vertex (RenderScene::morphDeltas): position, normal, tangent (xyz), both
+// texture coordinate sets (xy: TEXCOORD_0, zw: TEXCOORD_1) and the vertex colour. 80 bytes a vertex per target.
 struct MorphDelta {
     glm::vec4 position{0.0f};
     glm::vec4 normal{0.0f};
     glm::vec4 tangent{0.0f};
+    glm::vec4 uv{0.0f};
+    glm::vec4 color{0.0f};
 };
 
 struct ShadowBlock {

@@ -27,6 +27,8 @@ namespace tessera::gen_assets {
 [[nodiscard]] std::string writeMorphWaveGltf();
 // KHR_animation_pointer on a material, its texture transform, a light, a camera and a node (animation_assets.cpp).
 [[nodiscard]] std::string writeAnimationPointerGltf();
+// Morph targets of TEXCOORD_0 and COLOR_0 on an unlit textured panel (animation_assets.cpp).
+[[nodiscard]] std::string writeMorphUvColorGltf();
 // A benchmark figure of about `vertices` vertices skinned to a chain of 16 bones (4 influences) with a sway animation,
 // or the same mesh and nodes without the skin (`skinned` false).
 [[nodiscard]] std::string writeSkinnedCharacterGltf(int vertices, bool skinned);
