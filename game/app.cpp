@@ -79,7 +79,8 @@ void App::handleKeys() {
     }
     if (pressed(platform::Key::F12)) mScreenshotWanted = true;
     // A left click on the view (not on a panel) picks; the right button is the camera's.
-    if (input.leftMouse && !mLeftWasDown && !mUi.wantsMouse() && !mLooking && !mSceneEditor.gizmoHasMouse()) mClickPending = true;
+    if (input.leftMouse && !mLeftWasDown && !mUi.wantsMouse() && !mLooking && !mSceneEditor.gizmoHasMouse() && !input.isDown(platform::Key::Alt))
+        mClickPending = true;
     mLeftWasDown = input.leftMouse;
     // The gizmo: 1 move, 2 rotate, 3 scale, 4 world / local axes.
     if (!typing && !input.isDown(platform::Key::Control)) {
@@ -96,6 +97,20 @@ void App::handleKeys() {
         if (pressed(platform::Key::Z)) (void)(shift ? mSceneEditor.redo() : mSceneEditor.undo());
         if (pressed(platform::Key::Y)) (void)mSceneEditor.redo();
         if (pressed(platform::Key::S) && mSceneEditor.dirty()) (void)mSceneEditor.save();
+        if (pressed(platform::Key::D)) (void)mSceneEditor.run(editor::SceneEditing::Command::Duplicate);
+    }
+    if (!typing && !mUi.wantsKeyboard()) {
+        if (pressed(platform::Key::Delete)) (void)mSceneEditor.run(editor::SceneEditing::Command::Delete);
+        if (pressed(platform::Key::F2)) (void)mSceneEditor.run(editor::SceneEditing::Command::Rename);
+        // F frames the selection (everything when nothing is selected), Home everything.
+        const bool frameSelection = pressed(platform::Key::F) && !input.isDown(platform::Key::Control);
+        if ((frameSelection || pressed(platform::Key::Home)) && mCamera) {
+            std::optional<asset::Bounds> box = frameSelection ? mSceneEditor.selectionBounds() : std::nullopt;
+            if (!box) box = mSceneEditor.sceneBounds();
+            if (box)
+                mCamera->frame((box->min + box->max) * 0.5f, 0.5f * glm::length(box->max - box->min),
+                               static_cast<float>(mWindow.framebufferWidth()) / static_cast<float>(std::max(1, mWindow.framebufferHeight())));
+        }
     }
     for (std::size_t i = 0; i < mWasDown.size(); ++i) mWasDown[i] = input.down[i];
 }
@@ -118,20 +133,38 @@ void App::hotReload() {
 void App::updateCamera(double seconds) {
     render::Renderer* renderer = mReloader.renderer();
     if (!renderer) return;
-    if (!mCamera) mCamera = std::make_unique<CameraController>(renderer->scene().desc().camera);
-    platform::InputState input = mWindow.input();
-    // A drag that starts over a panel belongs to the panel; one that starts over the scene keeps looking
-    // even when the cursor crosses a panel.
+    if (!mCamera) {
+        const std::optional<asset::Bounds> scene = mSceneEditor.sceneBounds();
+        mCamera = std::make_unique<editor::ViewCamera>(renderer->scene().desc().camera, scene ? 0.5f * glm::length(scene->max - scene->min) : 0.0f);
+    }
+    const platform::InputState& input = mWindow.input();
+    // A drag that starts over a panel belongs to the panel; one that starts over the scene keeps its camera
+    // move even when the cursor crosses a panel. Right button: fly; middle button or Alt + left: orbit (Shift: pan).
     const bool wasLooking = mLooking;
     if (!input.rightMouse) mLooking = false;
     else if (!mLooking && !mUi.wantsMouse()) mLooking = true;
     if (mLooking != wasLooking) mWindow.setCursorCaptured(mLooking);
-    if (mUi.wantsMouse() && !mLooking) input.scroll = 0.0;
-    if (mUi.wantsKeyboard()) input.down = {};
-    mCamera->update(input, mLooking, seconds);
-    describe::Camera view = renderer->scene().desc().camera;
-    mCamera->apply(view);  // also onto a renderer that a reload just replaced
-    renderer->scene().setCamera(view);
+    const bool alt = input.isDown(platform::Key::Alt);
+    const bool orbitButton = input.middleMouse || (alt && input.leftMouse);
+    if (!orbitButton) mDrag = editor::ViewInput::Drag::None;
+    else if (mDrag == editor::ViewInput::Drag::None && !mUi.wantsMouse() && !mSceneEditor.gizmoHasMouse())
+        mDrag = input.isDown(platform::Key::Shift) ? editor::ViewInput::Drag::Pan : editor::ViewInput::Drag::Orbit;
+    editor::ViewInput view;
+    view.drag = mLooking ? editor::ViewInput::Drag::Look : mDrag;
+    view.dx = input.mouseDeltaX;
+    view.dy = input.mouseDeltaY;
+    view.scroll = mUi.wantsMouse() && view.drag == editor::ViewInput::Drag::None ? 0.0 : input.scroll;
+    if (!mUi.wantsKeyboard()) {
+        using platform::Key;
+        const auto axis = [&](Key plus, Key minus) { return (input.isDown(plus) ? 1.0f : 0.0f) - (input.isDown(minus) ? 1.0f : 0.0f); };
+        view.move = {axis(Key::D, Key::A), axis(Key::E, Key::Q), axis(Key::W, Key::S)};
+        view.fast = input.isDown(Key::Shift);
+        view.modifier = input.isDown(Key::Control) || alt || input.isDown(Key::Super);
+    }
+    mCamera->update(view, seconds, static_cast<float>(mWindow.framebufferHeight()));
+    describe::Camera camera = renderer->scene().desc().camera;
+    mCamera->apply(camera);  // also onto a renderer that a reload just replaced
+    renderer->scene().setCamera(camera);
 }
 
 gl::StateTracker& App::drawFrame(int width, int height, double time) {

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "camera_controller.hpp"
+#include "tessera/editor/view_camera.hpp"
 #include "options.hpp"
 #include "panels.hpp"
 #include "tessera/asset/file_watcher.hpp"
@@ -47,7 +47,7 @@ private:
     asset::FileWatcher* mWatcher;
     ui::ImGuiLayer& mUi;
     const Logger& mLogger;
-    std::unique_ptr<CameraController> mCamera;  // made from the scene's camera once it first loads
+    std::unique_ptr<editor::ViewCamera> mCamera;  // made from the scene's camera once it first loads
     ui::MaterialEdits mEdits;
     ui::FrameStats mStats;
     ui::SceneEditor mSceneEditor;
@@ -58,7 +58,8 @@ private:
     ViewSettings mView;
     std::uint64_t mSeenReloads = 0;
     bool mShowPanels = true;
-    bool mLooking = false;
+    bool mLooking = false;  // the right button flies the view (a drag that began over the scene)
+    editor::ViewInput::Drag mDrag = editor::ViewInput::Drag::None;  // middle button / Alt + left: orbit, with Shift: pan
     bool mVsyncApplied = true;
     std::array<bool, static_cast<std::size_t>(platform::Key::Count)> mWasDown{};
     bool mQuitAsked = false;      // the quit prompt is open

@@ -75,7 +75,7 @@ bool header(const char* label) {
 }
 }  // namespace
 
-void Panels::draw(render::HotReloader& reloader, CameraController* camera, const ui::FrameStats& stats, ViewSettings& view, int width,
+void Panels::draw(render::HotReloader& reloader, editor::ViewCamera* camera, const ui::FrameStats& stats, ViewSettings& view, int width,
                   int height) {
     render::Renderer* renderer = reloader.renderer();
     effect::Library* library = reloader.library();
@@ -108,7 +108,7 @@ void Panels::outlinerWindow(render::Renderer& renderer, int height) {
     ImGui::End();
 }
 
-void Panels::sceneWindow(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library, CameraController& camera, const ui::FrameStats& stats,
+void Panels::sceneWindow(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library, editor::ViewCamera& camera, const ui::FrameStats& stats,
                          ViewSettings& view, int height) {
     ImGui::SetNextWindowPos(ImVec2(kMargin, kMargin), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(mSideWidth, std::floor(static_cast<float>(height) * 0.45f) - kMargin), ImGuiCond_FirstUseEver);

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "camera_controller.hpp"
+#include "tessera/editor/view_camera.hpp"
 #include "tessera/render/hot_reload.hpp"
 #include "tessera/ui/frame_stats.hpp"
 #include "tessera/ui/material_edits.hpp"
@@ -34,10 +34,10 @@ public:
     // "save all" too).
     [[nodiscard]] Diagnostics savePipeline(render::Renderer& renderer, effect::Library& library);
     // `camera` is null until the scene first loaded.
-    void draw(render::HotReloader& reloader, CameraController* camera, const ui::FrameStats& stats, ViewSettings& view, int width, int height);
+    void draw(render::HotReloader& reloader, editor::ViewCamera* camera, const ui::FrameStats& stats, ViewSettings& view, int width, int height);
 
 private:
-    void sceneWindow(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library, CameraController& camera, const ui::FrameStats& stats,
+    void sceneWindow(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library, editor::ViewCamera& camera, const ui::FrameStats& stats,
                      ViewSettings& view, int height);
     // Switches and post passes' values, with undo, saved into the pipeline file.
     void pipelineSection(render::HotReloader& reloader, render::Renderer& renderer, effect::Library& library, ViewSettings& view);

@@ -4,7 +4,8 @@ add_library(tessera_editor STATIC
   src/edit_history.cpp
   src/scene_save.cpp
   src/autosave.cpp
-  src/pipeline_save.cpp)
+  src/pipeline_save.cpp
+  src/view_camera.cpp)
 target_include_directories(tessera_editor PUBLIC include)
 target_link_libraries(tessera_editor PUBLIC tessera_core tessera_describe PRIVATE tessera_warnings)
 

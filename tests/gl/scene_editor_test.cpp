@@ -315,6 +315,57 @@ TEST_F(SceneEditorGl, ObjectsAndLightsAddedAndDeletedUndoAndSaveExactly) {
     EXPECT_EQ(differingPixels(frame(), withoutRod), 0);
 }
 
+// Issue #38 defect 11: Delete, Ctrl+D and F2 did nothing on the selection. The shortcuts' commands on a selected
+// object: duplicate (a new object, selected, drawn), rename (the inspector's name field asked for the keyboard
+// once), delete (gone, one undo step); with nothing selected they do nothing.
+TEST_F(SceneEditorGl, TheSelectionsShortcutsDuplicateRenameAndDelete) {
+    using Command = editor::SceneEditing::Command;
+    const asset::ImageData original = frame();
+    const std::size_t objects = mReloader->renderer()->scene().desc().objects.size();
+    mEditor.clearSelection();
+    EXPECT_FALSE(mEditor.run(Command::Delete));
+    EXPECT_FALSE(mEditor.run(Command::Duplicate));
+    EXPECT_FALSE(mEditor.run(Command::Rename));
+    EXPECT_EQ(mReloader->renderer()->scene().desc().objects.size(), objects);
+    const std::size_t rod = objectIndex("rod");
+    mEditor.selectObject(rod);
+    ASSERT_TRUE(mEditor.run(Command::Duplicate));
+    ASSERT_EQ(mReloader->renderer()->scene().desc().objects.size(), objects + 1);
+    EXPECT_EQ(mEditor.selectedObject(), static_cast<int>(objects)) << "the copy is selected";
+    ASSERT_TRUE(mEditor.run(Command::Rename));
+    EXPECT_TRUE(mEditor.takeRenameRequest());
+    EXPECT_FALSE(mEditor.takeRenameRequest()) << "once";
+    ASSERT_TRUE(mEditor.run(Command::Delete));
+    mEditor.selectObject(rod);
+    ASSERT_TRUE(mEditor.run(Command::Delete));
+    EXPECT_EQ(mReloader->renderer()->scene().desc().objects.size(), objects - 1);
+    const asset::ImageData withoutRod = frame();
+    EXPECT_GT(differingPixels(original, withoutRod), 20) << "the rod is gone from the frame";
+    ASSERT_TRUE(mEditor.undo());
+    EXPECT_EQ(differingPixels(frame(), original), 0) << "one undo step brings it back";
+}
+
+// Issue #38 defect 11: a new box spawned 4 m ahead at eye height and filled the view. New objects stand on the ground
+// under the view's centre, sized to a tenth of their distance; above the horizon, at the target's distance.
+TEST(ScenePlacement, NewObjectsStandOnTheGroundUnderTheViewSizedToIt) {
+    describe::Camera view;
+    view.position = {0.0f, 5.0f, 11.0f};
+    view.target = {0.0f, 1.0f, 0.0f};
+    const editor::SceneEditing::Placement p = editor::SceneEditing::placeInView(view);
+    // The view's centre meets y = 0 at (0, 0, 11 - 5 * 11 / 4) = (0, 0, -2.75).
+    EXPECT_NEAR(p.position.x, 0.0f, 1e-5f);
+    EXPECT_NEAR(p.position.z, -2.75f, 1e-4f);
+    const float distance = glm::length(glm::vec3(0.0f, 0.0f, -2.75f) - view.position);
+    EXPECT_NEAR(p.scale, 0.1f * distance, 1e-4f);
+    EXPECT_NEAR(p.position.y, 0.5f * p.scale, 1e-5f) << "standing on the ground";
+    describe::Camera sky = view;
+    sky.target = {0.0f, 9.0f, 0.0f};  // looking up: no ground under the centre
+    const editor::SceneEditing::Placement q = editor::SceneEditing::placeInView(sky);
+    EXPECT_NEAR(q.position.y, 0.5f * q.scale, 1e-5f);
+    EXPECT_LT(q.position.z, 11.0f);
+    EXPECT_LT(q.scale, 2.0f) << "not filling the view";
+}
+
 // Files dropped onto the window: a model inside the roots is added where the view looks (and named in the
 // scene as the project names it), one outside the roots and a file that is no model are refused and named.
 TEST_F(SceneEditorGl, DroppedModelsAreAddedAndOthersRefused) {

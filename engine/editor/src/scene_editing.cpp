@@ -117,6 +117,50 @@ std::string SceneEditing::uniqueName(const std::string& base) const {
         if (!taken(base + " " + std::to_string(n))) return base + " " + std::to_string(n);
 }
 
+SceneEditing::Placement SceneEditing::placeInView(const describe::Camera& view) {
+    const glm::vec3 eye = view.position;
+    const glm::vec3 toTarget = view.target - view.position;
+    const float targetDistance = std::max(glm::length(toTarget), 1.0f);
+    const glm::vec3 forward = glm::length(toTarget) > 1e-6f ? toTarget / glm::length(toTarget) : glm::vec3(0.0f, 0.0f, -1.0f);
+    glm::vec3 ground;
+    const float along = forward.y < -1e-3f ? -eye.y / forward.y : -1.0f;  // where the view's centre meets y = 0
+    if (along > 0.0f && along < 20.0f * targetDistance) {
+        ground = eye + forward * along;
+    } else {
+        ground = eye + forward * targetDistance;
+        ground.y = 0.0f;
+    }
+    Placement p;
+    p.scale = std::clamp(0.1f * glm::length(ground - eye), 0.05f, 20.0f);
+    p.position = ground + glm::vec3(0.0f, 0.5f * p.scale, 0.0f);  // a unit primitive (half-height 0.5) standing on it
+    return p;
+}
+
+bool SceneEditing::run(Command command) {
+    if (!mRenderer) return false;
+    const describe::SceneDesc& scene = mRenderer->scene().desc();
+    switch (command) {
+        case Command::Delete:
+            if (mKind == Kind::Object && mIndex < scene.objects.size()) {
+                removeObject(mIndex);
+                return true;
+            }
+            if (mKind == Kind::Light && mIndex < mOrigins.lights.size() && mOrigins.lights[mIndex] != kNotInFile) {
+                removeLight(mIndex);
+                return true;
+            }
+            return false;
+        case Command::Duplicate:
+            if (mKind != Kind::Object || mIndex >= scene.objects.size()) return false;
+            return !duplicateObject(mIndex).hasErrors();
+        case Command::Rename:
+            if (mKind != Kind::Object || mIndex >= scene.objects.size()) return false;
+            mRenameRequested = true;
+            return true;
+    }
+    return false;
+}
+
 describe::Object SceneEditing::newObject(describe::MeshKind kind, const glm::vec3& at, const std::string& material, const std::string& file) const {
     describe::Object o;
     o.mesh.kind = kind;
@@ -361,6 +405,37 @@ Diagnostics SceneEditing::setMaterial(std::size_t object, const std::string& mat
 void SceneEditing::selectObject(std::size_t object) {
     mKind = Kind::Object;
     mIndex = object;
+}
+
+namespace {
+void grow(std::optional<asset::Bounds>& into, const asset::Bounds& b) {
+    if (!into) into = b;
+    else into = asset::Bounds{glm::min(into->min, b.min), glm::max(into->max, b.max)};
+}
+}  // namespace
+
+std::optional<asset::Bounds> SceneEditing::selectionBounds() const {
+    if (!mRenderer) return std::nullopt;
+    std::optional<asset::Bounds> out;
+    if (mKind == Kind::Object) {
+        for (const render::RenderObject& o : mRenderer->scene().objects())
+            if (o.object == static_cast<int>(mIndex) && o.debugView < 0) grow(out, o.worldBounds);
+    } else if (mKind == Kind::Light && mIndex < mRenderer->scene().desc().lights.size()) {
+        const glm::vec3 at = mRenderer->scene().desc().lights[mIndex].position;
+        out = asset::Bounds{at - glm::vec3(1.0f), at + glm::vec3(1.0f)};
+    }
+    return out;
+}
+
+std::optional<asset::Bounds> SceneEditing::sceneBounds() const {
+    if (!mRenderer) return std::nullopt;
+    std::optional<asset::Bounds> out;
+    for (const render::RenderObject& o : mRenderer->scene().objects()) {
+        const glm::vec3 size = o.worldBounds.max - o.worldBounds.min;
+        if (o.debugView >= 0 || std::max({size.x, size.y, size.z}) > 1000.0f) continue;
+        grow(out, o.worldBounds);
+    }
+    return out;
 }
 
 void SceneEditing::selectLight(std::size_t light) {

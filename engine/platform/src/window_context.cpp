@@ -44,6 +44,12 @@ int glfwKey(Key key) {
         case Key::Digit2: return GLFW_KEY_2;
         case Key::Digit3: return GLFW_KEY_3;
         case Key::Digit4: return GLFW_KEY_4;
+        case Key::Alt: return GLFW_KEY_LEFT_ALT;
+        case Key::Super: return GLFW_KEY_LEFT_SUPER;
+        case Key::F: return GLFW_KEY_F;
+        case Key::Home: return GLFW_KEY_HOME;
+        case Key::Delete: return GLFW_KEY_DELETE;
+        case Key::F2: return GLFW_KEY_F2;
         case Key::Count: break;
     }
     return GLFW_KEY_UNKNOWN;
@@ -99,7 +105,12 @@ void WindowContext::pollEvents() {
         mInput.down[static_cast<std::size_t>(Key::Control)] || glfwGetKey(mWindow, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
     mInput.down[static_cast<std::size_t>(Key::Shift)] =
         mInput.down[static_cast<std::size_t>(Key::Shift)] || glfwGetKey(mWindow, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+    mInput.down[static_cast<std::size_t>(Key::Alt)] =
+        mInput.down[static_cast<std::size_t>(Key::Alt)] || glfwGetKey(mWindow, GLFW_KEY_RIGHT_ALT) == GLFW_PRESS;
+    mInput.down[static_cast<std::size_t>(Key::Super)] =
+        mInput.down[static_cast<std::size_t>(Key::Super)] || glfwGetKey(mWindow, GLFW_KEY_RIGHT_SUPER) == GLFW_PRESS;
     mInput.rightMouse = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+    mInput.middleMouse = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
     mInput.leftMouse = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
     double x = 0.0, y = 0.0;
     glfwGetCursorPos(mWindow, &x, &y);

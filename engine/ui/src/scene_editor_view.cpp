@@ -245,15 +245,19 @@ void SceneEditor::drawGizmoChoice() {
 }
 
 void SceneEditor::drawAddMenu(const describe::Camera& view) {
-    // New things go where the player looks: a few metres in front of the view.
-    const glm::vec3 forward = glm::normalize(view.target - view.position);
-    const glm::vec3 at = view.position + forward * 4.0f;
+    // New things go where the player looks: on the ground under the view's centre, sized to the distance.
+    const Placement place = placeInView(view);
+    const glm::vec3 at = place.position;
+    const auto sized = [&](describe::Object o) {
+        o.transform.scale = glm::vec3(place.scale);
+        return o;
+    };
     if (ImGui::Button("+ object")) ImGui::OpenPopup("add object");
     ImGui::SameLine();
     if (ImGui::Button("+ light")) ImGui::OpenPopup("add light");
     if (ImGui::BeginPopup("add object")) {
         for (const describe::MeshKind kind : {describe::MeshKind::Sphere, describe::MeshKind::Box, describe::MeshKind::Cylinder})
-            if (ImGui::Selectable(std::string(enumName(kind)).c_str())) (void)addObject(newObject(kind, at, mNewMaterial));
+            if (ImGui::Selectable(std::string(enumName(kind)).c_str())) (void)addObject(sized(newObject(kind, at, mNewMaterial)));
         ImGui::Separator();
         ImGui::SetNextItemWidth(220.0f);
         ImGui::InputText("##model", mModelPath, sizeof mModelPath);
@@ -267,7 +271,7 @@ void SceneEditor::drawAddMenu(const describe::Camera& view) {
     }
     if (ImGui::BeginPopup("add light")) {
         for (const describe::LightType type : {describe::LightType::Point, describe::LightType::Spot, describe::LightType::Directional})
-            if (ImGui::Selectable(std::string(enumName(type)).c_str())) addLight(newLight(type, at + glm::vec3(0.0f, 2.0f, 0.0f)));
+            if (ImGui::Selectable(std::string(enumName(type)).c_str())) addLight(newLight(type, at + glm::vec3(0.0f, 2.0f * place.scale + 1.0f, 0.0f)));
         ImGui::EndPopup();
     }
     if (mKind == Kind::Object || (mKind == Kind::Light && mIndex < mOrigins.lights.size() && mOrigins.lights[mIndex] != editor::kNotInFile)) {
@@ -350,6 +354,7 @@ void SceneEditor::drawInspector(const describe::Camera& view) {
             const describe::Object& o = scene.objects[mIndex];
             char name[128] = {};
             o.name.copy(name, sizeof name - 1);
+            if (takeRenameRequest()) ImGui::SetKeyboardFocusHere();  // F2
             ImGui::InputText("name", name, sizeof name);
             if (ImGui::IsItemDeactivatedAfterEdit()) setName(mIndex, name);
             ImGui::TextDisabled("%s", o.model ? ("model " + o.model->file).c_str() : std::string(enumName(o.mesh.kind)).c_str());

@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tessera/editor/autosave.hpp"
@@ -63,6 +64,21 @@ public:
     // Returns how many objects were added.
     int dropFiles(const std::vector<std::string>& paths, const describe::Camera& view);
     void removeLight(std::size_t light);
+    // Where a new object goes and how large (unit-sized primitives are scaled by `scale`): on the ground (y = 0)
+    // under the view's centre, sized to a tenth of its distance, standing on the ground; where the view looks
+    // above the horizon, at the scene camera's target distance, still on the ground. Before, a new box spawned
+    // 4 m ahead at eye height and filled the view.
+    struct Placement {
+        glm::vec3 position{0.0f};
+        float scale = 1.0f;
+    };
+    [[nodiscard]] static Placement placeInView(const describe::Camera& view);
+    // The selection's shortcuts: Delete removes it (an object, or a light of the scene file), Ctrl+D duplicates an
+    // object, F2 asks the inspector to put the keyboard in its name field (renameRequested, once). False when there
+    // is nothing selected it applies to.
+    enum class Command { Delete, Duplicate, Rename };
+    bool run(Command command);
+    [[nodiscard]] bool takeRenameRequest() { return std::exchange(mRenameRequested, false); }
     // A primitive mesh (sphere, box, cylinder) or a model file (kind Model, `file`) at `at`, named uniquely.
     [[nodiscard]] describe::Object newObject(describe::MeshKind kind, const glm::vec3& at, const std::string& material, const std::string& file = {}) const;
     [[nodiscard]] describe::Light newLight(describe::LightType type, const glm::vec3& at) const;
@@ -76,6 +92,11 @@ public:
     void selectLight(std::size_t light);
     [[nodiscard]] int selectedObject() const { return mKind == Kind::Object ? static_cast<int>(mIndex) : -1; }
     void clearSelection() { mKind = Kind::None; }
+    // What F and Home frame: the selected object's world box (its parts', for a model; a selected light: a metre
+    // round it), and every object's but those larger than a kilometre (an ocean to the horizon, a sky dome), which
+    // would frame nothing; nullopt when there is nothing to frame.
+    [[nodiscard]] std::optional<asset::Bounds> selectionBounds() const;
+    [[nodiscard]] std::optional<asset::Bounds> sceneBounds() const;
 
 protected:
     // The structural steps, with the origins kept parallel (undo and redo call these).
@@ -115,6 +136,7 @@ protected:
     bool mAutosaveWritten = false;
     bool mAutosavePending = false;  // a side file from an earlier session is newer than the scene
     std::string mNewMaterial = "data/materials/white_plastic.material.yaml";
+    bool mRenameRequested = false;
     std::map<std::string, unsigned> mDebugViews;  // by object label
     std::set<std::string> mHidden;                // labels of hidden objects
 };

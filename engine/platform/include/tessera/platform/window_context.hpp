@@ -11,12 +11,13 @@ struct GLFWwindow;  // for ImGui's GLFW backend in engine/ui; nothing outside th
 
 namespace tessera::platform {
 
-enum class Key { W, A, S, D, Q, E, Shift, Escape, F1, F5, Space, F12, Control, Z, Y, Digit1, Digit2, Digit3, Digit4, Count };
+enum class Key { W, A, S, D, Q, E, Shift, Escape, F1, F5, Space, F12, Control, Z, Y, Digit1, Digit2, Digit3, Digit4, Alt, Super, F, Home, Delete, F2, Count };
 
 struct InputState {
     std::array<bool, static_cast<std::size_t>(Key::Count)> down{};
     bool rightMouse = false;
     bool leftMouse = false;
+    bool middleMouse = false;
     double mouseX = 0.0;  // the cursor in framebuffer pixels, top-left origin
     double mouseY = 0.0;
     double mouseDeltaX = 0.0;
