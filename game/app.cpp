@@ -270,6 +270,7 @@ void App::quitPrompt() {
             return;
         }
         case ui::QuitPrompt::Choice::Quit:
+            mSceneEditor.discardEdits();
             mQuitConfirmed = true;
             mQuitAsked = false;
             mWindow.requestClose();

@@ -315,6 +315,24 @@ TEST_F(SceneEditorGl, ObjectsAndLightsAddedAndDeletedUndoAndSaveExactly) {
     EXPECT_EQ(differingPixels(frame(), withoutRod), 0);
 }
 
+// Issue #38 defect 3: "Quit without saving" kept the autosave, so the next start offered to restore the edit the user
+// had declined. Discarding removes the side file, and later frames (before the window closes) write none.
+TEST_F(SceneEditorGl, QuitWithoutSavingDiscardsTheAutosave) {
+    describe::Transform moved = mReloader->renderer()->scene().desc().objects[objectIndex("rod")].transform;
+    moved.position.x += 0.5f;
+    mEditor.setTransform(objectIndex("rod"), moved);
+    mEditor.autosave(100.0);
+    const fs::path side = mEditor.autosaveStore().sideFile(mScene);
+    ASSERT_TRUE(fs::exists(side)) << "the edit was autosaved";
+    mEditor.discardEdits();
+    EXPECT_FALSE(fs::exists(side));
+    moved.position.x += 0.5f;
+    mEditor.setTransform(objectIndex("rod"), moved);
+    mEditor.autosave(200.0);
+    EXPECT_FALSE(fs::exists(side)) << "not written again while quitting";
+    EXPECT_FALSE(mEditor.autosaveStore().pending(mScene)) << "nothing to restore on the next start";
+}
+
 // Issue #38 defect 11: Delete, Ctrl+D and F2 did nothing on the selection. The shortcuts' commands on a selected
 // object: duplicate (a new object, selected, drawn), rename (the inspector's name field asked for the keyboard
 // once), delete (gone, one undo step); with nothing selected they do nothing.

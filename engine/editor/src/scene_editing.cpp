@@ -525,8 +525,14 @@ void SceneEditing::say(std::string message, bool error) {
     mMessageNew = true;
 }
 
+void SceneEditing::discardEdits() {
+    mEditsDiscarded = true;
+    if (!mSceneFile.empty() && mAutosave.enabled()) mAutosave.discard(mSceneFile);
+    mAutosaveWritten = false;
+}
+
 void SceneEditing::autosave(double now) {
-    if (!mRenderer || mSceneFile.empty() || !mAutosave.enabled()) return;
+    if (!mRenderer || mSceneFile.empty() || !mAutosave.enabled() || mEditsDiscarded) return;
     if (!mHistory.dirty()) {
         if (mAutosaveWritten) mAutosave.discard(mSceneFile);  // saved, or undone back to the file
         mAutosaveWritten = false;

@@ -44,6 +44,39 @@ SceneOrigins SceneOrigins::identity(std::size_t objects, std::size_t fileLights,
 namespace {
 
 std::string yamlScale(const glm::vec3& s) { return s.x == s.y && s.y == s.z ? formatYamlNumber(s.x) : yamlVec3(s); }
+
+// The node at a dotted path with indices ("objects[3].transform.position"), or null.
+const describe::Node* nodeAt(const describe::Node& root, const std::string& path) {
+    const describe::Node* at = &root;
+    std::size_t i = 0;
+    while (at && i < path.size()) {
+        std::size_t end = path.find_first_of(".[", i);
+        if (end == std::string::npos) end = path.size();
+        if (end > i) at = at->isMap() ? at->find(path.substr(i, end - i)) : nullptr;
+        i = end;
+        if (i < path.size() && path[i] == '[') {
+            const std::size_t close = path.find(']', i);
+            if (close == std::string::npos) return nullptr;
+            const std::size_t index = std::stoul(path.substr(i + 1, close - i - 1));
+            at = at && at->isSequence() && index < at->size() ? &at->items()[index] : nullptr;
+            i = close + 1;
+        }
+        if (i < path.size() && path[i] == '.') ++i;
+    }
+    return at;
+}
+
+// A vector as the file writes it, with the components the edit did not change in their own text ("2.0" stays
+// "2.0", not "2"; issue #38 defect 7): only a component whose value changed is written anew.
+std::string keptVec3(const describe::Node* written, const glm::vec3& now, const glm::vec3& was) {
+    if (!written || !written->isSequence() || written->size() != 3) return yamlVec3(now);
+    std::string out = "[";
+    for (int k = 0; k < 3; ++k) {
+        const describe::Node& item = written->items()[static_cast<std::size_t>(k)];
+        out += (k ? ", " : "") + (now[k] == was[k] && item.isScalar() ? item.text() : formatYamlNumber(now[k]));
+    }
+    return out + "]";
+}
 std::string yamlBool(bool b) { return b ? "true" : "false"; }
 
 std::string meshText(const describe::MeshSpec& m) {
@@ -185,23 +218,25 @@ Result<std::string> patchScene(std::string_view text, const std::string& display
     describe::YamlEditor e = opened.take();
     Diagnostics d;
     auto set = [&](const std::string& path, const std::string& value) { d.append(e.set(path, value)); };
+    // A vector edit keeps the text of the components it did not change (the path is read before the edit).
+    auto setVec3 = [&](const std::string& path, const glm::vec3& now, const glm::vec3& was) { set(path, keptVec3(nodeAt(e.root(), path), now, was)); };
 
     const describe::Camera &c = current.camera, &c0 = saved.camera;
-    if (c.position != c0.position) set("camera.position", yamlVec3(c.position));
-    if (c.target != c0.target) set("camera.target", yamlVec3(c.target));
+    if (c.position != c0.position) setVec3("camera.position", c.position, c0.position);
+    if (c.target != c0.target) setVec3("camera.target", c.target, c0.target);
     if (c.fovDegrees != c0.fovDegrees) set("camera.fov", formatYamlNumber(c.fovDegrees));
     if (c.aperture != c0.aperture) set("camera.aperture", formatYamlNumber(c.aperture));
-    if (current.ambient != saved.ambient) set("ambient", yamlVec3(current.ambient));
+    if (current.ambient != saved.ambient) setVec3("ambient", current.ambient, saved.ambient);
     const describe::Environment &env = current.environment, &env0 = saved.environment;
     if (env.present && env0.present) {
-        if (env.color != env0.color) set("environment.color", yamlVec3(env.color));
+        if (env.color != env0.color) setVec3("environment.color", env.color, env0.color);
         if (env.intensity != env0.intensity) set("environment.intensity", formatYamlNumber(env.intensity));
         if (env.rotationDegrees != env0.rotationDegrees) set("environment.rotation", formatYamlNumber(env.rotationDegrees));
         if (env.sky.turbidity != env0.sky.turbidity) set("environment.sky.turbidity", formatYamlNumber(env.sky.turbidity));
         if (env.fog.density != env0.fog.density) set("environment.fog.density", formatYamlNumber(env.fog.density));
         if (env.fog.height != env0.fog.height) set("environment.fog.height", formatYamlNumber(env.fog.height));
         if (env.fog.falloff != env0.fog.falloff) set("environment.fog.falloff", formatYamlNumber(env.fog.falloff));
-        if (env.fog.color != env0.fog.color) set("environment.fog.color", yamlVec3(env.fog.color));
+        if (env.fog.color != env0.fog.color) setVec3("environment.fog.color", env.fog.color, env0.fog.color);
     }
 
     const Reordered<Object> objects = reorder(saved.objects, current.objects, origins.objects, d, "object");
@@ -217,8 +252,9 @@ Result<std::string> patchScene(std::string_view text, const std::string& display
         const std::string at = "objects[" + std::to_string(objects.fileIndex[i]) + "].";
         if (now.name != was.name) set(at + "name", yamlString(now.name));
         if (now.material != was.material && now.hasMaterial()) set(at + "material", yamlString(now.material));
-        if (now.transform.position != was.transform.position) set(at + "transform.position", yamlVec3(now.transform.position));
-        if (now.transform.rotationDegrees != was.transform.rotationDegrees) set(at + "transform.rotation", yamlVec3(now.transform.rotationDegrees));
+        if (now.transform.position != was.transform.position) setVec3(at + "transform.position", now.transform.position, was.transform.position);
+        if (now.transform.rotationDegrees != was.transform.rotationDegrees)
+            setVec3(at + "transform.rotation", now.transform.rotationDegrees, was.transform.rotationDegrees);
         if (now.transform.scale != was.transform.scale) set(at + "transform.scale", yamlScale(now.transform.scale));
         if (now.castShadows != was.castShadows) set(at + "cast_shadows", yamlBool(now.castShadows));
         if (now.queue != was.queue) set(at + "queue", std::string(enumName(now.queue)));
@@ -231,11 +267,11 @@ Result<std::string> patchScene(std::string_view text, const std::string& display
         const std::string at = "lights[" + std::to_string(lights.fileIndex[i]) + "].";
         if (now.name != was.name) set(at + "name", yamlString(now.name));
         if (now.type != was.type) set(at + "type", std::string(enumName(now.type)));
-        if (now.position != was.position) set(at + "position", yamlVec3(now.position));
-        if (now.direction != was.direction) set(at + "direction", yamlVec3(now.direction));
-        if (now.color != was.color) set(at + "color", yamlVec3(now.color));
+        if (now.position != was.position) setVec3(at + "position", now.position, was.position);
+        if (now.direction != was.direction) setVec3(at + "direction", now.direction, was.direction);
+        if (now.color != was.color) setVec3(at + "color", now.color, was.color);
         if (now.power != was.power) set(at + "power", formatYamlNumber(now.power));
-        if (now.attenuation != was.attenuation) set(at + "attenuation", yamlVec3(now.attenuation));
+        if (now.attenuation != was.attenuation) setVec3(at + "attenuation", now.attenuation, was.attenuation);
         if (now.range != was.range) set(at + "range", formatYamlNumber(now.range));
         if (now.innerAngleDegrees != was.innerAngleDegrees) set(at + "inner_angle", formatYamlNumber(now.innerAngleDegrees));
         if (now.outerAngleDegrees != was.outerAngleDegrees) set(at + "outer_angle", formatYamlNumber(now.outerAngleDegrees));

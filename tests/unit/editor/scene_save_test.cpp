@@ -297,3 +297,28 @@ TEST(SceneSave, NamesAreQuotedOnlyWhenTheyWouldReadAsSomethingElse) {
     EXPECT_EQ(yamlString("say \"hi\" #1"), "\"say \\\"hi\\\" #1\"");
     EXPECT_EQ(yamlString(""), "\"\"");
 }
+
+// Issue #38 defect 7: a move along x rewrote the components the user did not change (`[0.0, 2.0, 0.0]` became
+// `[1.9633286, 2, 0]`). The untouched components keep their own text, in flow and block layouts alike.
+TEST(SceneSave, UntouchedComponentsOfAnEditedVectorKeepTheirText) {
+    const std::string text = "schema: scene/1\npipeline: data/pipelines/forward.pipeline.yaml\n"
+                             "camera: {position: [0.0, 5.00, 11], target: [0, 1.0, 0]}\n"
+                             "lights:\n  - name: lamp\n    type: point\n    position: [1.50, 2.0, -0.0]\n    color: [1.0, 0.9, 0.8]\n"
+                             "objects:\n  - name: box\n    mesh: {type: box}\n    material: data/materials/brick.material.yaml\n"
+                             "    transform: {position: [0.0, 2.0, 0.0], rotation: [0.0, 45.0, 0.0]}\n";
+    const SceneDesc saved = parse(text);
+    SceneDesc edited = saved;
+    edited.objects[0].transform.position.x = 1.9633286f;
+    edited.objects[0].transform.rotationDegrees.z = 10.0f;
+    edited.lights[0].position.y = 2.5f;
+    edited.camera.position.z = 12.0f;
+    auto patched = patchScene(text, "s.scene.yaml", saved, edited, SceneOrigins::identity(1, 1));
+    ASSERT_TRUE(patched) << patched.diagnostics().str();
+    EXPECT_NE(patched->find("transform: {position: [1.9633286, 2.0, 0.0], rotation: [0.0, 45.0, 10]}"), std::string::npos) << *patched;
+    EXPECT_NE(patched->find("    position: [1.50, 2.5, -0.0]\n"), std::string::npos) << *patched;
+    EXPECT_NE(patched->find("camera: {position: [0.0, 5.00, 12], target: [0, 1.0, 0]}"), std::string::npos) << *patched;
+    EXPECT_NE(patched->find("    color: [1.0, 0.9, 0.8]\n"), std::string::npos) << "an unedited vector is not touched at all";
+    const SceneDesc reread = parse(*patched);
+    EXPECT_EQ(reread.objects[0].transform.position, edited.objects[0].transform.position);
+    EXPECT_EQ(reread.lights[0].position, edited.lights[0].position);
+}

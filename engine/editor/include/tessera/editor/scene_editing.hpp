@@ -33,6 +33,9 @@ public:
     // file in the user's config folder (editor/autosave.hpp). `now` in seconds.
     void autosave(double now);
     void setAutosaveFolder(std::filesystem::path folder) { mAutosave = editor::Autosave(std::move(folder)); }
+    // "Quit without saving": the side file goes, and no later frame writes it again (issue #38 defect 3: the next
+    // start offered to restore the edits the user had just declined).
+    void discardEdits();
     [[nodiscard]] const editor::Autosave& autosaveStore() const { return mAutosave; }
     [[nodiscard]] Diagnostics save();
     [[nodiscard]] bool dirty() const { return mHistory.dirty(); }
@@ -137,6 +140,7 @@ protected:
     bool mAutosavePending = false;  // a side file from an earlier session is newer than the scene
     std::string mNewMaterial = "data/materials/white_plastic.material.yaml";
     bool mRenameRequested = false;
+    bool mEditsDiscarded = false;
     std::map<std::string, unsigned> mDebugViews;  // by object label
     std::set<std::string> mHidden;                // labels of hidden objects
 };
