@@ -507,6 +507,17 @@ TEST_F(HotReload, SaveAsWritesAVariantOrACopyThatDrawsTheSame) {
         EXPECT_EQ((*loaded)->value("tint"), material->value("tint")) << path;
         EXPECT_EQ((*loaded)->texturePath("tintMap"), material->texturePath("tintMap")) << path;
     }
+    // A base that leaves a value to the effect's default: the variant writes only what the edit changed, not the
+    // defaults (issue #38 defect 4: 14 values for 2 changed, so it stopped following its base).
+    save("data/hot/sparse.material.yaml", "schema: material/1\neffect: data/hot/hot.effect.yaml\nparameters:\n  tint: [1, 0, 0]\n");
+    auto sparse = library.material("data/hot/sparse.material.yaml");
+    ASSERT_TRUE(sparse) << sparse.diagnostics().str();
+    ASSERT_TRUE((*sparse)->set("tint", {0.5f, 0.0f, 0.0f}));
+    d = ui::saveMaterialAs(library, "data/hot/sparse.material.yaml", "data/hot/sparse_variant.material.yaml", true);
+    ASSERT_FALSE(d.hasErrors()) << d.str();
+    EXPECT_EQ(readTextFile((mRoot / "data/hot/sparse_variant.material.yaml").string()).value_or(""),
+              "schema: material/1\nextends: sparse.material.yaml\ndescription: \"A variant of data/hot/sparse.material.yaml, saved from the editor.\"\n"
+              "parameters:\n  tint: [0.5, 0, 0]\n");
     // Never over a file, never outside the project, never without the suffix.
     EXPECT_TRUE(ui::saveMaterialAs(library, key, "data/hot/cyan.material.yaml", true).hasErrors());
     EXPECT_TRUE(ui::saveMaterialAs(library, key, "/tmp/tessera_outside.material.yaml", false).hasErrors());

@@ -138,14 +138,12 @@ Diagnostics saveMaterialAs(effect::Library& library, const std::string& key, con
     // What the new file must give: against the original's values when it extends it, the effect's defaults otherwise.
     std::map<std::string, const describe::MaterialValue*> base;
     std::vector<describe::MaterialValue> defaults;
-    if (extend) {
-        for (const describe::MaterialValue& v : m.desc().values) base[v.name] = &v;
-    } else {
-        describe::MaterialDesc none;
-        none.effect = m.desc().effect;
-        defaults = describe::materialValues(none, effect);
-        for (const describe::MaterialValue& v : defaults) base[v.name] = &v;
-    }
+    // Every value the base resolves to (its own and the effect's defaults it leaves): issue #38 defect 4, a variant
+    // of a file giving 2 values wrote all 14, so it stopped following later edits of its base.
+    describe::MaterialDesc none;
+    none.effect = m.desc().effect;
+    defaults = describe::materialValues(extend ? m.desc() : none, effect);
+    for (const describe::MaterialValue& v : defaults) base[v.name] = &v;
     std::string text = "schema: material/1\n";
     if (extend) text += "extends: " + editor::yamlString(fs::relative(library.roots().resolve(key), fs::path(file).parent_path()).generic_string()) + "\n";
     else text += "effect: " + editor::yamlString(m.desc().effect) + "\n";
