@@ -121,8 +121,37 @@ std::string toJsonText(const Node& node) {
 Result<Node> parseYaml(const std::string& path, std::string_view text);
 Result<Node> parseJson(const std::string& path, std::string_view text);
 
+namespace {
+// The text of line `line` (1-based) and a caret under `column`, as a compiler shows a syntax error.
+std::string lineWithCaret(std::string_view text, int line, int column) {
+    std::size_t start = 0;
+    for (int l = 1; l < line && start != std::string_view::npos; ++l) {
+        start = text.find('\n', start);
+        if (start != std::string_view::npos) ++start;
+    }
+    if (start == std::string_view::npos || start > text.size()) return {};
+    std::size_t end = text.find('\n', start);
+    std::string_view shown = text.substr(start, (end == std::string_view::npos ? text.size() : end) - start);
+    if (!shown.empty() && shown.back() == '\r') shown.remove_suffix(1);
+    if (shown.size() > 200) return {};  // a minified or binary line tells nothing
+    for (const char c : shown)
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\t') return {};  // a NUL or a lone carriage return: not printable as a line
+    std::string caret;
+    for (int c = 1; c < column && static_cast<std::size_t>(c) <= shown.size(); ++c) caret += shown[static_cast<std::size_t>(c - 1)] == '\t' ? '\t' : ' ';
+    return std::string(shown) + "\n    " + caret + "^";
+}
+}  // namespace
+
 Result<Node> parseDocument(const std::string& path, std::string_view text) {
-    return endsWith(path, ".json") ? parseJson(path, text) : parseYaml(path, text);
+    Result<Node> parsed = endsWith(path, ".json") ? parseJson(path, text) : parseYaml(path, text);
+    if (parsed) return parsed;
+    // Syntax errors show their line, as the GLSL path does (issue #38 defect 8).
+    Diagnostics d;
+    for (Diagnostic item : parsed.diagnostics().items()) {
+        if (item.sourceLine.empty() && item.pos.file == path && item.pos.line > 0) item.sourceLine = lineWithCaret(text, item.pos.line, item.pos.column);
+        d.add(std::move(item));
+    }
+    return d;
 }
 
 Result<Node> loadDocument(const std::string& path, const std::string& displayPath) {

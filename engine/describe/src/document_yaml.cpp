@@ -1,9 +1,10 @@
 // YAML through yaml-cpp. Its marks are 0-based; ours are 1-based.
 #include <algorithm>
-#include <yaml-cpp/yaml.h>
-
+#include <optional>
 #include <set>
 #include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 #include "tessera/describe/document.hpp"
 
@@ -116,6 +117,30 @@ SourcePos positionAt(const std::string& path, std::string_view text, std::size_t
     return pos;
 }
 
+// The innermost '[' or '{' before `end` that no bracket closes (quoted text and comments skipped), or nullopt.
+std::optional<std::size_t> unclosedBracket(std::string_view text, std::size_t end) {
+    std::vector<std::size_t> open;
+    char quote = 0;
+    for (std::size_t i = 0; i < std::min(end, text.size()); ++i) {
+        const char c = text[i];
+        if (quote) {
+            if (c == '\\' && quote == '"') ++i;
+            else if (c == quote) quote = 0;
+            continue;
+        }
+        if (c == '#' && (i == 0 || text[i - 1] == ' ' || text[i - 1] == '\t' || text[i - 1] == '\n')) {
+            const std::size_t eol = text.find('\n', i);
+            i = eol == std::string_view::npos ? text.size() : eol;
+            continue;
+        }
+        if ((c == '"' || c == '\'') && (i == 0 || std::string_view(" \t\n[{,:").find(text[i - 1]) != std::string_view::npos)) quote = c;
+        else if (c == '[' || c == '{') open.push_back(i);
+        else if ((c == ']' || c == '}') && !open.empty()) open.pop_back();
+    }
+    if (open.empty()) return std::nullopt;
+    return open.back();
+}
+
 }  // namespace
 
 Result<Node> parseYaml(const std::string& path, std::string_view text) {
@@ -136,7 +161,17 @@ Result<Node> parseYaml(const std::string& path, std::string_view text) {
         if (diagnostics.hasErrors()) return diagnostics;
         return out;
     } catch (const YAML::Exception& e) {
-        // e.msg is the message without yaml-cpp's own "line N, column M" prefix.
+        // e.msg is the message without yaml-cpp's own "line N, column M" prefix. An unclosed bracket is noticed
+        // lines later (where the reader gives up): the message points at the bracket that was opened.
+        if (e.msg == "end of sequence flow not found" || e.msg == "end of map flow not found") {
+            if (const auto opened = unclosedBracket(text, e.mark.pos >= 0 ? static_cast<std::size_t>(e.mark.pos) : text.size())) {
+                const SourcePos noticed = position(path, e.mark);
+                diagnostics.error(positionAt(path, text, *opened),
+                                  std::string(text[*opened] == '[' ? "this '[' list is not closed with ']'" : "this '{' mapping is not closed with '}'") +
+                                      " (the reader gave up at " + std::to_string(noticed.line) + ":" + std::to_string(noticed.column) + ")");
+                return diagnostics;
+            }
+        }
         diagnostics.error(position(path, e.mark), yamlMessage(e.msg));
         return diagnostics;
     }

@@ -42,19 +42,27 @@ TEST(DocumentYaml, SyntaxErrorNamesYamlCppPositionPlusOne) {
     // yaml-cpp marks the second ':' at 0-based (0, 4).
     const auto d = failureOf(parseDocument("bad.yaml", "a: b: c\n"));
     ASSERT_EQ(d.size(), 1u);
-    EXPECT_EQ(firstError(d), "bad.yaml:1:5: error: unexpected ':' here (check the indentation above, or quote a value that contains ': ')");
+    EXPECT_EQ(firstError(d), "bad.yaml:1:5: error: unexpected ':' here (check the indentation above, or quote a value that contains ': ')\n    a: b: c\n        ^");
 }
 
-TEST(DocumentYaml, UnterminatedFlowSequenceIsReportedAtTheEnd) {
-    const auto d = failureOf(parseDocument("bad.yaml", "schema: effect/1\nstages: [a, b\n"));
+// Issue #38 defect 8: a missing ']' was reported where the reader gave up, lines later, without the line. Now at the
+// bracket that was opened, with its line and a caret (as the GLSL path shows its errors).
+TEST(DocumentYaml, AnUnclosedBracketIsReportedWhereItOpensWithItsLine) {
+    auto d = failureOf(parseDocument("bad.yaml", "schema: effect/1\nstages: [a, b\n"));
     ASSERT_EQ(d.size(), 1u);
-    EXPECT_EQ(firstError(d), "bad.yaml:3:1: error: a '[' list is not closed with ']'");
+    EXPECT_EQ(firstError(d), "bad.yaml:2:9: error: this '[' list is not closed with ']' (the reader gave up at 3:1)\n    stages: [a, b\n            ^");
+    d = failureOf(parseDocument("m.material.yaml", "schema: material/1\neffect: e.yaml\nparameters:\n  roughness: 0.5  # [not this one]\n"
+                                                   "  albedo: {r: '[', g: [0.2, 0.1]\n  metallic: 0.0\n"));
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_EQ(d.items().front().pos.line, 5);
+    EXPECT_EQ(d.items().front().pos.column, 11) << "the '{', past the quoted '[' and the closed list";
+    EXPECT_NE(firstError(d).find("this '{' mapping is not closed with '}'"), std::string::npos) << firstError(d);
 }
 
 TEST(DocumentYaml, BadIndentation) {
     const auto d = failureOf(parseDocument("bad.yaml", "schema: effect/1\nstages:\n  vertex: a\n fragment: b\n"));
     ASSERT_EQ(d.size(), 1u);
-    EXPECT_EQ(firstError(d), "bad.yaml:4:2: error: this line's indentation matches no mapping above it (indent it as its siblings are)");
+    EXPECT_EQ(firstError(d), "bad.yaml:4:2: error: this line's indentation matches no mapping above it (indent it as its siblings are)\n     fragment: b\n     ^");
 }
 
 // yaml-cpp's own words for these were "unknown escape character", "illegal map value" and "bad file".
@@ -73,15 +81,15 @@ TEST(DocumentYaml, BytesAndLimitsYamlCppMisreportsGetMessagesOfTheirOwn) {
 TEST(DocumentYaml, DuplicateKeyPointsAtTheSecondOne) {
     const auto d = failureOf(parseDocument("dup.yaml", "schema: effect/1\nstages:\n  vertex: a\n  vertex: b\n"));
     ASSERT_EQ(d.size(), 1u);
-    EXPECT_EQ(firstError(d), "dup.yaml:4:3: error: duplicate key 'vertex'");
+    EXPECT_EQ(firstError(d), "dup.yaml:4:3: error: duplicate key 'vertex'\n      vertex: b\n      ^");
 }
 
 TEST(DocumentYaml, AllDuplicateKeysAreReported) {
     const auto d = failureOf(parseDocument("dup.yaml", "a: 1\nb: 2\na: 3\nc: {x: 1, x: 2}\nb: 4\n"));
     ASSERT_EQ(d.size(), 3u);
-    EXPECT_EQ(d.items()[0].str(), "dup.yaml:3:1: error: duplicate key 'a'");
-    EXPECT_EQ(d.items()[1].str(), "dup.yaml:4:11: error: duplicate key 'x'");
-    EXPECT_EQ(d.items()[2].str(), "dup.yaml:5:1: error: duplicate key 'b'");
+    EXPECT_EQ(d.items()[0].str(), "dup.yaml:3:1: error: duplicate key 'a'\n    a: 3\n    ^");
+    EXPECT_EQ(d.items()[1].str(), "dup.yaml:4:11: error: duplicate key 'x'\n    c: {x: 1, x: 2}\n              ^");
+    EXPECT_EQ(d.items()[2].str(), "dup.yaml:5:1: error: duplicate key 'b'\n    b: 4\n    ^");
 }
 
 TEST(DocumentJson, ChosenByExtension) {
@@ -95,7 +103,7 @@ TEST(DocumentJson, TrailingCommaIsASyntaxErrorAtTheBrace) {
     const auto d = failureOf(parseDocument("bad.json", "{\n  \"schema\": \"effect/1\",\n}\n"));
     ASSERT_EQ(d.size(), 1u);
     EXPECT_EQ(firstError(d),
-              "bad.json:3:1: error: JSON syntax error while parsing object key - unexpected '}'; expected string literal");
+              "bad.json:3:1: error: JSON syntax error while parsing object key - unexpected '}'; expected string literal\n    }\n    ^");
 }
 
 TEST(DocumentJson, MissingColonIsReportedAtTheValue) {
@@ -146,7 +154,7 @@ TEST(DocumentJson, UnexpectedEndOfInput) {
 TEST(DocumentJson, DuplicateKeyPointsAtTheSecondOne) {
     const auto d = failureOf(parseDocument("dup.json", "{\n  \"stages\": {\n    \"vertex\": \"a\",\n    \"vertex\": \"b\"\n  }\n}\n"));
     ASSERT_EQ(d.size(), 1u);
-    EXPECT_EQ(firstError(d), "dup.json:4:5: error: duplicate key 'vertex'");
+    EXPECT_EQ(firstError(d), "dup.json:4:5: error: duplicate key 'vertex'\n        \"vertex\": \"b\"\n        ^");
 }
 
 TEST(DocumentJson, SameKeyInDifferentObjectsIsNoDuplicate) {
