@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include "tessera/core/text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cctype>
@@ -308,12 +310,14 @@ void Panels::materialWindow(render::HotReloader& reloader, render::Renderer& ren
 void Panels::saveAsActions(const std::string& key, render::Renderer& renderer, effect::Library& library) {
     if (mSaveAsFor != key) {  // a name to start from, next to the original
         mSaveAsFor = key;
-        std::string base = ui::MaterialEdits::saveable(key) ? key.substr(0, key.size() - std::string(".material.yaml").size()) + "_variant" : std::string();
-        if (base.empty()) {
+        std::string base;
+        if (!ui::MaterialEdits::saveable(key)) {
             base = "data/materials/";
             for (const char c : displayName(key, renderer)) base += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(static_cast<unsigned char>(c))) : '_';
         }
-        std::snprintf(mSaveAsPath, sizeof mSaveAsPath, "%s.material.yaml", base.c_str());
+        const std::string suggested =
+            ui::suggestVariantPath(base.empty() ? key : base, [&](const std::string& p) { return pathExists(library.roots().resolve(p)); });
+        std::snprintf(mSaveAsPath, sizeof mSaveAsPath, "%s", suggested.c_str());
     }
     ImGui::SetNextItemWidth(-1.0f);
     ImGui::InputText("##save as", mSaveAsPath, sizeof mSaveAsPath);

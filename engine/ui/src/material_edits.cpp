@@ -1,5 +1,6 @@
 #include "tessera/ui/material_edits.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "tessera/core/text.hpp"
@@ -117,6 +118,20 @@ std::string shortMaterialName(const std::string& path) {
     if (s.starts_with("data/materials/")) s = s.substr(15);
     if (s.ends_with(".material.yaml")) s.resize(s.size() - 14);
     return s;
+}
+
+std::string suggestVariantPath(const std::string& key, const std::function<bool(const std::string&)>& exists) {
+    const std::string suffix = ".material.yaml";
+    std::string stem = key.size() > suffix.size() && key.ends_with(suffix) ? key.substr(0, key.size() - suffix.size()) : key;
+    // "_variant" or "_variant_N" already there: the same family, numbered on.
+    if (const std::size_t at = stem.rfind("_variant"); at != std::string::npos) {
+        const std::string tail = stem.substr(at + 8);
+        const bool numbered = tail.size() > 1 && tail[0] == '_' && std::all_of(tail.begin() + 1, tail.end(), [](char c) { return c >= '0' && c <= '9'; });
+        if (tail.empty() || numbered) stem.resize(at);
+    }
+    std::string path = stem + "_variant" + suffix;
+    for (int n = 2; exists(path) && n < 10000; ++n) path = stem + "_variant_" + std::to_string(n) + suffix;
+    return path;
 }
 
 Diagnostics saveMaterialAs(effect::Library& library, const std::string& key, const std::string& newPath, bool extend) {

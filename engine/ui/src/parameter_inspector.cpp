@@ -15,6 +15,7 @@ using describe::ParameterDesc;
 using describe::UiHint;
 
 constexpr float kStackedBelow = 330.0f;  // content width (at UI scale 1) under which names go above their widgets
+constexpr float kMinWidgetWidth = 140.0f;  // a slider or colour edit narrower than this is not worth keeping beside its name
 
 // Drag speed: about 1/200 of the declared range per pixel, or a small fixed step for unbounded values.
 float dragSpeed(const ParameterDesc& p) { return p.hasRange ? std::max(1e-4f, (p.rangeMax - p.rangeMin) / 200.0f) : 0.01f; }
@@ -130,13 +131,20 @@ std::vector<std::string> inspectParameters(effect::Material& material) {
             if (!ignored.empty()) ImGui::PushStyleVar(ImGuiStyleVar_Alpha, ImGui::GetStyle().Alpha * 0.5f);
             // In a narrow panel (a small window) the name goes on its own line above a full-width widget, so
             // neither is cut off; checkboxes keep theirs beside them.
+            // Otherwise the widget is as wide as leaves its whole name beside it (issue #38 defect 10: the default
+            // width cut "clearcoatRoughnessFactor" to "clearcoatRoughn"), or the name goes above it.
             const bool checkbox = p.type == ParamType::Bool || (p.type == ParamType::Float && p.ui == UiHint::Checkbox);
-            const bool stacked = !checkbox && ImGui::GetContentRegionAvail().x < kStackedBelow * ImGui::GetIO().FontGlobalScale;
+            const float scale = ImGui::GetIO().FontGlobalScale;
+            const float avail = ImGui::GetContentRegionAvail().x;
+            const float labelWidth = ImGui::CalcTextSize(p.name.c_str()).x + ImGui::GetStyle().ItemInnerSpacing.x;
+            const bool stacked = !checkbox && (avail < kStackedBelow * scale || avail - labelWidth < kMinWidgetWidth * scale);
             std::string label = p.name;
             if (stacked) {
                 ImGui::TextUnformatted(p.name.c_str());
                 ImGui::SetNextItemWidth(-1.0f);
                 label = "##" + p.name;
+            } else if (!checkbox) {
+                ImGui::SetNextItemWidth(std::min(avail - labelWidth, std::max(kMinWidgetWidth * scale, avail * 0.65f)));
             }
             edited = editElement(p, label.c_str(), value.data());
             tooltip(p);

@@ -384,7 +384,14 @@ void SceneEditor::drawInspector(const describe::Camera& view) {
             const describe::Object& current = scene.objects[mIndex];  // setMaterial rebuilt the list
             describe::Transform t = current.transform;
             bool changed = ImGui::DragFloat3("position", &t.position.x, 0.02f);
-            changed = ImGui::DragFloat3("rotation", &t.rotationDegrees.x, 0.5f, -360.0f, 360.0f, "%.1f deg") || changed;
+            // Shown without "-0.0 deg" (a decomposed or typed rotation's negative zeros and float noise round to it).
+            glm::vec3 shown = t.rotationDegrees;
+            for (int k = 0; k < 3; ++k)
+                if (std::abs(shown[k]) < 0.05f) shown[k] = 0.0f;
+            if (ImGui::DragFloat3("rotation", &shown.x, 0.5f, -360.0f, 360.0f, "%.1f deg")) {
+                t.rotationDegrees = shown;
+                changed = true;
+            }
             changed = ImGui::DragFloat3("scale", &t.scale.x, 0.01f, 1e-3f, 1e3f) || changed;
             if (changed) setTransform(mIndex, t);
             bool casts = current.castShadows;

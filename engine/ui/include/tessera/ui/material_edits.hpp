@@ -3,6 +3,7 @@
 // the edits survive rebuilds that re-read materials from their files (a whole-scene reload) and can be
 // written back on an explicit save: only the value text of the edited keys changes in the file, comments
 // and every other line stay as they were.
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -48,6 +49,11 @@ private:
 // A material file as lists show it where room is short: "pbr/brick" for data/materials/pbr/brick.material.yaml
 // (other paths as they are).
 [[nodiscard]] std::string shortMaterialName(const std::string& path);
+
+// The name "Save as" starts from for material file `key`: "<name>_variant.material.yaml" beside it, or _variant_2,
+// _3, ... where that exists; a key that is itself a variant ("red_plastic_variant") is numbered, not suffixed
+// again ("red_plastic_variant_variant" was issue #38 defect 10).
+[[nodiscard]] std::string suggestVariantPath(const std::string& key, const std::function<bool(const std::string&)>& exists);
 
 // "Save as": the material the library holds under `materialKey`, as it draws now (unsaved edits included),
 // into a new material file `newPath` (relative to the project root, ending in .material.yaml; never over an

@@ -1,0 +1,61 @@
+// The material panel's layout and naming (issue #38 defect 10): every parameter's name fits beside its widget or
+// goes above it (never cut off, "clearcoatRoughn"), and "Save as" suggests a variant name that does not pile up
+// suffixes ("red_plastic_variant_variant").
+#if TESSERA_HAVE_UI
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include <set>
+
+#include "gl_fixture.hpp"
+#include "imgui_frames.hpp"
+#include "tessera/ui/material_edits.hpp"
+#include "tessera/ui/parameter_inspector.hpp"
+
+namespace tessera::testing {
+namespace {
+
+class MaterialPanel : public GlTest {};
+
+// At several panel widths, nothing the inspector lays out reaches past the window's right edge (a cut name would).
+TEST_F(MaterialPanel, EveryParameterNameFitsBesideOrAboveItsWidget) {
+    auto lib = freshLibrary();
+    auto material = lib->material("data/materials/pbr/gold_r20.material.yaml");
+    ASSERT_TRUE(material) << material.diagnostics().str();
+    bool sawLongName = false;
+    for (const auto& p : (*material)->effect().desc().parameters) sawLongName = sawLongName || p.name == "clearcoatRoughnessFactor";
+    ASSERT_TRUE(sawLongName) << "the PBR effect has the name the defect was seen with";
+    for (const float width : {300.0f, 380.0f, 420.0f, 520.0f, 700.0f}) {
+        ImGuiFrames frames;
+        float reached = 0.0f, edge = 0.0f;
+        for (int f = 0; f < 2; ++f)
+            frames.frame({0, 0}, false, [&] {
+                ImGui::SetNextWindowPos(ImVec2(0, 0));
+                ImGui::SetNextWindowSize(ImVec2(width, 2000.0f));
+                ImGui::Begin("material", nullptr, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoSavedSettings);
+                (void)ui::inspectParameters(**material);
+                const ImGuiWindow* window = ImGui::GetCurrentWindow();
+                reached = window->DC.CursorMaxPos.x;
+                edge = window->WorkRect.Max.x;
+                ImGui::End();
+            });
+        EXPECT_LE(reached, edge + 1.0f) << "at a panel " << width << " px wide something reaches " << reached - edge << " px past the edge";
+    }
+}
+
+TEST(MaterialPanelNames, SaveAsSuggestsAVariantNameWithoutPilingUpSuffixes) {
+    std::set<std::string> files;
+    const auto exists = [&](const std::string& p) { return files.count(p) > 0; };
+    EXPECT_EQ(ui::suggestVariantPath("data/materials/red_plastic.material.yaml", exists), "data/materials/red_plastic_variant.material.yaml");
+    files.insert("data/materials/red_plastic_variant.material.yaml");
+    EXPECT_EQ(ui::suggestVariantPath("data/materials/red_plastic.material.yaml", exists), "data/materials/red_plastic_variant_2.material.yaml");
+    EXPECT_EQ(ui::suggestVariantPath("data/materials/red_plastic_variant.material.yaml", exists), "data/materials/red_plastic_variant_2.material.yaml")
+        << "a variant's variant is numbered, not red_plastic_variant_variant";
+    files.insert("data/materials/red_plastic_variant_2.material.yaml");
+    EXPECT_EQ(ui::suggestVariantPath("data/materials/red_plastic_variant_2.material.yaml", exists), "data/materials/red_plastic_variant_3.material.yaml");
+    EXPECT_EQ(ui::suggestVariantPath("data/materials/my_variantish.material.yaml", exists), "data/materials/my_variantish_variant.material.yaml");
+}
+
+}  // namespace
+}  // namespace tessera::testing
+#endif
