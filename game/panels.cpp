@@ -50,14 +50,10 @@ std::string displayName(const std::string& key, render::Renderer& renderer) {
     if (const auto at = key.find("#gltf:"); at != std::string::npos) {
         const std::string file = key.substr(0, at);
         const int index = std::atoi(key.substr(key.rfind(':') + 1).c_str());
-        std::string name;
+        const asset::ModelData* model = nullptr;
         for (const render::ModelInstance& m : renderer.scene().models())
-            if (m.data && m.data->path == file && index >= 0 && static_cast<std::size_t>(index) < m.data->materials.size()) {
-                name = m.data->materials[static_cast<std::size_t>(index)].name;
-                break;
-            }
-        if (name.empty()) name = index < 0 ? "default material" : "material " + std::to_string(index);
-        return fileName(file) + " : " + name;
+            if (m.data && m.data->path == file) model = m.data.get();
+        return ui::modelMaterialLabel(file, model, index);
     }
     if (const auto at = key.find("#model:"); at != std::string::npos) {
         const std::string color = key.substr(at + 7, key.find('|', at) - at - 7);

@@ -9,6 +9,7 @@
 
 #include "gl_fixture.hpp"
 #include "imgui_frames.hpp"
+#include "tessera/asset/model_import.hpp"
 #include "tessera/ui/material_edits.hpp"
 #include "tessera/ui/parameter_inspector.hpp"
 
@@ -54,6 +55,26 @@ TEST(MaterialPanelNames, SaveAsSuggestsAVariantNameWithoutPilingUpSuffixes) {
     files.insert("data/materials/red_plastic_variant_2.material.yaml");
     EXPECT_EQ(ui::suggestVariantPath("data/materials/red_plastic_variant_2.material.yaml", exists), "data/materials/red_plastic_variant_3.material.yaml");
     EXPECT_EQ(ui::suggestVariantPath("data/materials/my_variantish.material.yaml", exists), "data/materials/my_variantish_variant.material.yaml");
+}
+
+// Issue #38 defect 9: 2CylinderEngine names 34 materials with 8 names (Material_20 many times); the list could not
+// tell them apart. Each label now carries its index and the nodes drawn with it, and no two labels are the same.
+TEST(MaterialPanelNames, ModelMaterialsNamedAlikeAreToldApartByIndexAndNodes) {
+    const std::string path = "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+    Result<asset::ModelData> model = asset::importModel(path);
+    ASSERT_TRUE(model) << model.diagnostics().str();
+    std::set<std::string> names, labels;
+    for (std::size_t i = 0; i < model->materials.size(); ++i) {
+        names.insert(model->materials[i].name);
+        const std::string label = ui::modelMaterialLabel(path, &*model, static_cast<int>(i));
+        EXPECT_NE(label.find("2CylinderEngine.glb : " + model->materials[i].name + " [materials " + std::to_string(i) + "]"), std::string::npos) << label;
+        EXPECT_TRUE(labels.insert(label).second) << "two materials labelled alike: " << label;
+    }
+    EXPECT_LT(names.size(), model->materials.size()) << "the file repeats names (the case this is for)";
+    bool namedNodes = false;
+    for (const std::string& label : labels) namedNodes = namedNodes || label.find(" - node") != std::string::npos;
+    EXPECT_TRUE(namedNodes);
+    EXPECT_EQ(ui::modelMaterialLabel(path, &*model, -1), "2CylinderEngine.glb : default material");
 }
 
 }  // namespace

@@ -120,6 +120,29 @@ std::string shortMaterialName(const std::string& path) {
     return s;
 }
 
+std::string modelMaterialLabel(const std::string& file, const asset::ModelData* model, int index) {
+    const std::string shown = std::filesystem::path(file).filename().string();
+    if (index < 0) return shown + " : default material";
+    const bool known = model && static_cast<std::size_t>(index) < model->materials.size();
+    std::string label = shown + " : " + (known && !model->materials[static_cast<std::size_t>(index)].name.empty()
+                                             ? model->materials[static_cast<std::size_t>(index)].name
+                                             : "material " + std::to_string(index));
+    label += " [materials " + std::to_string(index) + "]";
+    if (!known) return label;
+    std::vector<std::string> nodes;
+    for (const asset::ModelNode& node : model->nodes)
+        for (const int mesh : node.meshes)
+            if (mesh >= 0 && static_cast<std::size_t>(mesh) < model->meshMaterial.size() && model->meshMaterial[static_cast<std::size_t>(mesh)] == index) {
+                nodes.push_back(node.name.empty() ? "(unnamed node)" : node.name);
+                break;
+            }
+    if (nodes.empty()) return label + " - no node";
+    label += " - node" + std::string(nodes.size() > 1 ? "s " : " ");
+    for (std::size_t i = 0; i < nodes.size() && i < 3; ++i) label += (i ? ", " : "") + nodes[i];
+    if (nodes.size() > 3) label += " and " + std::to_string(nodes.size() - 3) + " more";
+    return label;
+}
+
 std::string suggestVariantPath(const std::string& key, const std::function<bool(const std::string&)>& exists) {
     const std::string suffix = ".material.yaml";
     std::string stem = key.size() > suffix.size() && key.ends_with(suffix) ? key.substr(0, key.size() - suffix.size()) : key;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tessera/asset/model_data.hpp"
 #include "tessera/editor/edit_history.hpp"
 #include "tessera/effect/library.hpp"
 
@@ -49,6 +50,10 @@ private:
 // A material file as lists show it where room is short: "pbr/brick" for data/materials/pbr/brick.material.yaml
 // (other paths as they are).
 [[nodiscard]] std::string shortMaterialName(const std::string& path);
+// A model material's name in the material list ("2CylinderEngine.glb : Material_20 [materials 3] - nodes a, b"): the
+// file's name for it, its index, and the nodes drawn with it (up to three, then how many more), so materials a file
+// names alike can be told apart (issue #38 defect 9). `model` is the imported file, `index` the glTF material.
+[[nodiscard]] std::string modelMaterialLabel(const std::string& file, const asset::ModelData* model, int index);
 
 // The name "Save as" starts from for material file `key`: "<name>_variant.material.yaml" beside it, or _variant_2,
 // _3, ... where that exists; a key that is itself a variant ("red_plastic_variant") is numbered, not suffixed
