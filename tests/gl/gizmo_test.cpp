@@ -207,6 +207,37 @@ TEST(Gizmo, NothingChangesWithoutAGrab) {
     EXPECT_EQ(after.position, start.position);
 }
 
+// Issue #38 defect 5: the gizmo drew over every panel and modal (the quit prompt's Cancel button). It draws into the
+// background list, under every window, and a window over it takes the click.
+TEST(Gizmo, DrawsUnderEveryWindow) {
+    ImGuiFrames frames;
+    ui::Gizmo gizmo;
+    ui::GizmoTarget target;
+    std::size_t background = 0, foreground = 0;
+    frames.frame({0, 0}, false, [&] {
+        ImGui::SetNextWindowPos(ImVec2(0, 0));
+        ImGui::SetNextWindowSize(ImVec2(1280, 720));
+        ImGui::Begin("a panel over the whole view", nullptr, ImGuiWindowFlags_NoSavedSettings);
+        ImGui::End();
+        (void)gizmo.manipulate(kView, ui::GizmoMode::Translate, ui::GizmoSpace::World, target, {});
+        background = static_cast<std::size_t>(ImGui::GetBackgroundDrawList()->VtxBuffer.Size);
+        foreground = static_cast<std::size_t>(ImGui::GetForegroundDrawList()->VtxBuffer.Size);
+    });
+    EXPECT_GT(background, 0u) << "the gizmo is drawn";
+    EXPECT_EQ(foreground, 0u) << "and nothing over the windows";
+    // A press on an arrow's tip under the panel: the panel has the mouse, the gizmo takes nothing.
+    const glm::vec2 tip = screen(target.position + glm::vec3(ui::Gizmo::handleLength(kView, target.position), 0.0f, 0.0f));
+    for (bool down : {false, true, true})
+        frames.frame(tip, down, [&] {
+            ImGui::SetNextWindowPos(ImVec2(0, 0));
+            ImGui::SetNextWindowSize(ImVec2(1280, 720));
+            ImGui::Begin("a panel over the whole view", nullptr, ImGuiWindowFlags_NoSavedSettings);
+            ImGui::End();
+            (void)gizmo.manipulate(kView, ui::GizmoMode::Translate, ui::GizmoSpace::World, target, {});
+        });
+    EXPECT_FALSE(gizmo.dragging());
+}
+
 }  // namespace
 }  // namespace tessera::testing
 #endif

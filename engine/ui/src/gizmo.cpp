@@ -215,7 +215,8 @@ bool Gizmo::manipulate(const GizmoView& view, GizmoMode mode, GizmoSpace space, 
             }
         }
     }
-    ImDrawList* draw = ImGui::GetForegroundDrawList();
+    // Under every window (panels, the quit prompt, the reload error): issue #38 defect 5, it drew over them all.
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
     const ImU32 colours[3] = {IM_COL32(230, 70, 70, 255), IM_COL32(90, 210, 90, 255), IM_COL32(80, 130, 240, 255)};
     const ImU32 highlight = IM_COL32(255, 230, 80, 255);
     for (int a = 0; a < 3; ++a) {
