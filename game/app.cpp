@@ -239,6 +239,7 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
     }
     if (mShowPanels || !renderer) mPanels.draw(mReloader, mCamera.get(), mStats, mView, width, height);
     if (auto message = mSceneEditor.takeMessage()) mToasts.push(message->first, message->second, mWindow.seconds());
+    if (auto message = mPanels.takeMessage()) mToasts.push(message->first, message->second, mWindow.seconds());
     if (mQuitAsked) quitPrompt();
     mToasts.draw(mWindow.seconds(), width, height);
     mUi.endFrame(state);

@@ -370,7 +370,13 @@ void Panels::materialActions(const std::string& key, effect::Library& library) {
     ImGui::EndDisabled();
     ui::sameLineIfFits("no unsaved edits");
     ImGui::TextDisabled(edits ? "%zu unsaved" : "no unsaved edits", edits);
-    if (!mMessage.empty()) ImGui::TextColored(mMessageIsError ? ImVec4(1, 0.45f, 0.4f, 1) : ImVec4(0.55f, 0.9f, 0.55f, 1), "%s", mMessage.c_str());
+}
+
+std::optional<std::pair<std::string, bool>> Panels::takeMessage() {
+    if (mMessage.empty()) return std::nullopt;
+    std::pair<std::string, bool> out{std::move(mMessage), mMessageIsError};
+    mMessage.clear();
+    return out;
 }
 
 void Panels::timelineWindow(render::Renderer& renderer, ui::Playback& playback, int width, int height) {

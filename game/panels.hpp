@@ -2,6 +2,7 @@
 // The game's windows, composed from engine/ui's generated inspectors: view and timings, camera, the outliner
 // (lights and objects, undo, save) and post settings on the left; the selected material (parameters, textures, save) on the right; hot reload
 // problems at the bottom whenever something is broken.
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,6 +35,8 @@ public:
     // "save all" too).
     [[nodiscard]] Diagnostics savePipeline(render::Renderer& renderer, effect::Library& library);
     // `camera` is null until the scene first loaded.
+    // The last save's, revert's or "save as"'s outcome, once (the app shows it as a toast).
+    [[nodiscard]] std::optional<std::pair<std::string, bool>> takeMessage();
     void draw(render::HotReloader& reloader, editor::ViewCamera* camera, const ui::FrameStats& stats, ViewSettings& view, int width, int height);
 
 private:
@@ -63,7 +66,7 @@ private:
     std::pair<std::string, std::string> mTextureSlot;
     std::string mSaveAsFor;   // the material mSaveAsPath was proposed for
     char mSaveAsPath[256] = {};
-    std::string mMessage;   // result of the last save
+    std::string mMessage;   // result of the last save, handed to the toasts (takeMessage), not a line that pushes the panel's rows down
     bool mMessageIsError = false;
 };
 

@@ -12,6 +12,7 @@
 #include "tessera/asset/model_import.hpp"
 #include "tessera/ui/material_edits.hpp"
 #include "tessera/ui/parameter_inspector.hpp"
+#include "tessera/ui/toasts.hpp"
 
 namespace tessera::testing {
 namespace {
@@ -55,6 +56,28 @@ TEST(MaterialPanelNames, SaveAsSuggestsAVariantNameWithoutPilingUpSuffixes) {
     files.insert("data/materials/red_plastic_variant_2.material.yaml");
     EXPECT_EQ(ui::suggestVariantPath("data/materials/red_plastic_variant_2.material.yaml", exists), "data/materials/red_plastic_variant_3.material.yaml");
     EXPECT_EQ(ui::suggestVariantPath("data/materials/my_variantish.material.yaml", exists), "data/materials/my_variantish_variant.material.yaml");
+}
+
+// Issue #38 defect 6: toasts were drawn under the (focused) material panel. They are the front-most window, and the
+// panel keeps the keyboard's focus.
+TEST(MaterialPanelNames, ToastsShowInFrontOfAFocusedPanel) {
+    ImGuiFrames frames;
+    ui::Toasts toasts;
+    toasts.push("saved 1 value(s) into data/materials/brick.material.yaml", false, 0.0);
+    std::string front, focused;
+    for (int f = 0; f < 3; ++f)
+        frames.frame({640, 700}, f == 1, [&] {
+            ImGui::SetNextWindowPos(ImVec2(0, 0));
+            ImGui::SetNextWindowSize(ImVec2(1280, 720));
+            ImGui::Begin("Material", nullptr, ImGuiWindowFlags_NoSavedSettings);  // clicked: focused, brought to front
+            ImGui::End();
+            toasts.draw(0.5, 1280, 720);
+            ImGuiContext& g = *ImGui::GetCurrentContext();
+            front = g.Windows.back()->Name;
+            focused = g.NavWindow ? g.NavWindow->Name : "";
+        });
+    EXPECT_EQ(front, "##toasts");
+    EXPECT_EQ(focused, "Material");
 }
 
 // Issue #38 defect 9: 2CylinderEngine names 34 materials with 8 names (Material_20 many times); the list could not

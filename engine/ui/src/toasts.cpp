@@ -1,6 +1,7 @@
 #include "tessera/ui/toasts.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <algorithm>
 
@@ -19,7 +20,11 @@ void Toasts::draw(double now, int width, int height) {
     ImGui::SetNextWindowBgAlpha(0.8f);
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
                                    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoInputs;
-    if (ImGui::Begin("##toasts", nullptr, flags)) {
+    const bool open = ImGui::Begin("##toasts", nullptr, flags);
+    // In front of every panel without taking the keyboard's focus (issue #38 defect 6: toasts showed under the
+    // material panel).
+    ImGui::BringWindowToDisplayFront(ImGui::GetCurrentWindow());
+    if (open) {
         ImGui::PushTextWrapPos(std::min(520.0f, static_cast<float>(width) * 0.6f));
         for (const Toast& t : mToasts) {
             const float fade = static_cast<float>(std::clamp(t.until - now, 0.0, 1.0));
