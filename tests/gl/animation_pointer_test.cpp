@@ -7,30 +7,21 @@
 
 #include "gl_fixture.hpp"
 #include "gltf_spec.hpp"
+#include "grey_panel.hpp"
 
 namespace tessera::testing {
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kWidth = 160, kHeight = 90;
+constexpr int kWidth = kPanelWidth, kHeight = kPanelHeight;
 constexpr const char* kModel = "data/models/animation_pointer.gltf";
 
 class AnimationPointer : public GlTest {};
 
-double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
-
 TEST_F(AnimationPointer, MaterialLightAndCameraFollowTheirPointers) {
     const test::GltfSpec spec(kModel);
-    const fs::path folder = fs::path(::testing::TempDir()) / "tessera_pointer";
-    fs::create_directories(folder);
-    const std::string scene = (folder / "pointer.scene.yaml").string();
-    std::ofstream(scene) << "schema: scene/1\npipeline: tests/data/pipelines/hdr.pipeline.yaml\n"
-                         << "camera: {position: [0, 0, 4], target: [0, 0, 0], fov: 45, near: 0.1, far: 100}\n"
-                         << "ambient: [0, 0, 0]\nenvironment: {color: [0, 0, 0]}\nlights: []\n"
-                         << "objects:\n  - name: asset\n    model: " << kModel << "\n";
-    const double tanHalf = std::tan(glm::radians(45.0) * 0.5), aspect = static_cast<double>(kWidth) / kHeight;
-    const int levels[4] = {0, 255, 128, 64};
+    const std::string scene = greyPanelScene("tessera_pointer", kModel);
     for (double t : {0.25, 1.25, 1.8}) {
         const std::vector<double> factor = spec.sample(0, 0, t), offset = spec.sample(0, 1, t);
         auto lib = freshLibrary();
@@ -42,21 +33,8 @@ TEST_F(AnimationPointer, MaterialLightAndCameraFollowTheirPointers) {
         const std::vector<float> pixels = r.frame().readTargetFloat("hdr", w, h);
         ASSERT_EQ(w, kWidth);
         // The middle row: where each pixel's ray meets the panel (z = 0), its texel after the animated offset.
-        const int y = kHeight / 2;
-        int checked = 0;
-        double worst = 0.0;
-        for (int x = 0; x < kWidth; ++x) {
-            const double ndc = 2.0 * (x + 0.5) / kWidth - 1.0;
-            const double px = 4.0 * ndc * tanHalf * aspect;
-            const double u = (px + 1.0) / 2.0 + offset[0];
-            const double cell = (u - std::floor(u)) * 4.0;
-            const double pixelInCells = (4.0 * tanHalf * aspect * 2.0 / kWidth) * 2.0;  // one pixel (metres) in texels (2 m: 4)
-            if (std::abs(px) > 1.0 - 0.05 || std::abs(cell - std::round(cell)) < 1.5 * pixelInCells) continue;  // edges and texel borders
-            const double texel = srgbToLinear(levels[static_cast<int>(cell) % 4] / 255.0);
-            const float* p = &pixels[(static_cast<std::size_t>(y) * kWidth + static_cast<std::size_t>(x)) * 4];
-            for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(p[c] - factor[static_cast<std::size_t>(c)] * texel));
-            ++checked;
-        }
+        const double colour[3] = {factor[0], factor[1], factor[2]};
+        const auto [checked, worst] = checkGreyPanelRow(pixels, offset[0], colour);
         EXPECT_GE(checked, 30) << "t = " << t;  // the panel is about 54 pixels wide
         EXPECT_LT(worst, 4e-3) << "panel pixels against factor x texel at t = " << t;
         // The spot light: colour, intensity (STEP), outer cone (full angle in the scene), its node moved by a pointer.

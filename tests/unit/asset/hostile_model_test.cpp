@@ -81,12 +81,13 @@ void appendU32(std::string& out, std::uint32_t value) {
     for (int shift = 0; shift < 32; shift += 8) out += static_cast<char>(value >> shift);
 }
 
-// The triangle as a .glb: JSON chunk plus BIN chunk.
-std::string triangleGlb() {
+// The triangle as a .glb: JSON chunk plus BIN chunk. `jsonRemainder` 0 pads the JSON chunk as the format says;
+// 1-3 leave it that many bytes past a multiple of 4 (the binary chunk straight after it).
+std::string triangleGlb(std::size_t jsonRemainder = 0) {
     Json document = triangleGltf();
     document["buffers"][0].erase("uri");
     std::string json = document.dump();
-    while (json.size() % 4 != 0) json += ' ';
+    while (json.size() % 4 != jsonRemainder) json += ' ';
     const std::vector<std::uint8_t> bin = triangleBuffer();
     std::string out = "glTF";
     appendU32(out, 2);
@@ -626,20 +627,9 @@ TEST(HostileModel, GltfTexturesReadingTexcoordsThePrimitiveLacksAreWarnedAbout) 
 // Issue #39 case 22: a .glb whose JSON chunk is not padded to 4 bytes, the binary chunk straight after it, was
 // "buffer 0 has no 'uri' and is not the binary chunk of a .glb file" (readers look for it at the next boundary).
 TEST(HostileModel, GlbWithAnUnpaddedJsonChunkIsNamed) {
-    Json document = triangleGltf();
-    document["buffers"][0].erase("uri");
-    std::string json = document.dump();
-    while (json.size() % 4 != 1) json += ' ';
-    const std::vector<std::uint8_t> bin = triangleBuffer();
-    std::string glb = "glTF";
-    appendU32(glb, 2);
-    appendU32(glb, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
-    appendU32(glb, static_cast<std::uint32_t>(json.size()));
-    glb += "JSON" + json;
-    appendU32(glb, static_cast<std::uint32_t>(bin.size()));
-    glb += std::string("BIN\0", 4);
-    glb.append(bin.begin(), bin.end());
-    expectFailure(writeFile(freshTempFolder() / "unpadded.glb", glb), "the JSON chunk is " + std::to_string(json.size()) +
+    const std::string glb = triangleGlb(1);
+    const std::size_t jsonBytes = static_cast<std::uint8_t>(glb[12]) | static_cast<std::uint8_t>(glb[13]) << 8;
+    expectFailure(writeFile(freshTempFolder() / "unpadded.glb", glb), "the JSON chunk is " + std::to_string(jsonBytes) +
                                                                          " bytes, not a multiple of 4, and the binary chunk follows it unpadded");
 }
 
