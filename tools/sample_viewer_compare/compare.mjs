@@ -179,7 +179,7 @@ function startServer() {
         else if (url.startsWith("/viewer/")) file = path.join(viewerDist, path.normalize(url.slice(8)));
         else {
             const m = url.match(/^\/models\/(\d+)\/(.+)$/);
-            if (m && models[+m[1]]) file = path.join(path.dirname(path.resolve(root, models[+m[1]].file)), path.normalize(m[2]));
+            if (m && config.models[+m[1]]) file = path.join(path.dirname(path.resolve(root, config.models[+m[1]].file)), path.normalize(m[2]));  // by the index in the whole list (--models filters it)
         }
         if (!file || !fs.existsSync(file) || !fs.statSync(file).isFile()) { res.writeHead(404); res.end(); return; }
         res.writeHead(200, { "Content-Type": mime[path.extname(file).toLowerCase()] ?? "application/octet-stream" });
