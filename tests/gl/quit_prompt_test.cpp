@@ -60,6 +60,29 @@ TEST(QuitPrompt, TheModalShowsTheFilesAndAnswersWithTheButtonClicked) {
     }
 }
 
+// Issue #38 defect 2: with only a model's material edited (a glTF opened on its own), "Save all and quit" saved nothing
+// and quit, the edits lost without a word. Such edits are marked live only, and the prompt does not offer to save
+// what cannot be saved; with a file beside them it offers to save the files.
+TEST(QuitPrompt, EditsThatCannotBeSavedAreNotOfferedASave) {
+    editor::EditHistory history;
+    ui::MaterialEdits edits;
+    int value = 0;
+    auto set = [&](const int& v) { value = v; };
+    history.change<int>("clearcoatRoughnessFactor", {}, 0, 1, set, "models/ClearCoatTest.gltf#gltf:ClearCoatTest:3");
+    const std::vector<std::string> modelOnly = ui::unsavedWork(history, edits);
+    ASSERT_EQ(modelOnly, (std::vector<std::string>{"models/ClearCoatTest.gltf#gltf:ClearCoatTest:3 (live only)"}));
+    for (const bool withFile : {false, true}) {
+        std::vector<std::string> unsaved = modelOnly;
+        if (withFile) unsaved.push_back("data/materials/brick.material.yaml");
+        ImGuiFrames frames;
+        ui::QuitPrompt prompt;
+        for (int f = 0; f < 3; ++f) frames.frame({0, 0}, false, [&] { (void)prompt.draw(unsaved); });
+        EXPECT_GT(prompt.buttonCentre(ui::QuitPrompt::Choice::Quit).x, 0.0f);
+        if (withFile) EXPECT_GT(prompt.buttonCentre(ui::QuitPrompt::Choice::SaveAll).x, 0.0f) << "the file can be saved";
+        else EXPECT_EQ(prompt.buttonCentre(ui::QuitPrompt::Choice::SaveAll).x, 0.0f) << "nothing could be saved: no such button";
+    }
+}
+
 }  // namespace
 }  // namespace tessera::testing
 #endif
