@@ -363,16 +363,11 @@ void readGltfAnimations(const std::string& path, const GltfJson& doc, const std:
                 return;
             }
             static constexpr const char* kNames[] = {"translation", "rotation", "scale", "weights", "pointer"};
-            bool decreasing = false;
+            // Key times are finite and increasing: checkAccessorValues refused the file before Assimp read it otherwise.
             for (std::size_t k = 0; k < keys; ++k) {
                 const std::string owner = ch.node >= 0 ? "of node '" + model.nodes[static_cast<std::size_t>(ch.node)].name + "'" : "channel " + std::to_string(c);
                 const std::string key = "model animation '" + made.name + "' " + owner + ": " +
                                         kNames[static_cast<int>(ch.property)] + " key " + std::to_string(k);
-                if (!std::isfinite((*times)[k])) {
-                    out.error(pos, key + " has a time that is not finite");
-                    return;
-                }
-                if (k > 0 && (*times)[k] < (*times)[k - 1]) decreasing = true;
                 // Tangents of a CUBICSPLINE key are checked as values are: finite.
                 for (std::size_t g = 0; g < perKey; ++g) {
                     const float* v = values->data() + k * group + g * static_cast<std::size_t>(ch.width);
@@ -384,10 +379,6 @@ void readGltfAnimations(const std::string& path, const GltfJson& doc, const std:
                         return;
                     }
                 }
-            }
-            if (decreasing) {
-                out.warning(pos, where + ": its key times decrease somewhere (glTF requires them to increase); the channel is left out");
-                continue;
             }
             ch.times = std::move(*times);
             ch.values = std::move(*values);

@@ -77,15 +77,18 @@ void convertSkin(const aiMesh& mesh, const std::string& label, const std::string
 // Morph targets as displacements from the base mesh (Assimp stores each as the displaced mesh; post-processing keeps
 // them in step with the base vertices).
 void addGltfTargetAttributes(const std::string& path, const GltfJson& doc, const GltfBuffers& buffers, aiScene& raw, Diagnostics& out) {
-    const Json& meshes = doc.root.contains("meshes") ? doc.root["meshes"] : Json();
-    if (!meshes.is_array()) return;
+    // The arrays read in place (value() would copy each).
+    static const Json kNone = Json::array();
+    const auto arrayOf = [](const Json& object, const char* key) -> const Json& {
+        return object.is_object() && object.contains(key) && object[key].is_array() ? object[key] : kNone;
+    };
+    const Json& meshes = arrayOf(doc.root, "meshes");
     std::size_t primitiveCount = 0;
-    for (const Json& mesh : meshes)
-        if (mesh.contains("primitives") && mesh["primitives"].is_array()) primitiveCount += mesh["primitives"].size();
+    for (const Json& mesh : meshes) primitiveCount += arrayOf(mesh, "primitives").size();
     bool hasTargets = false;
     for (const Json& mesh : meshes)
-        for (const Json& primitive : mesh.value("primitives", Json::array()))
-            for (const Json& target : primitive.value("targets", Json::array()))
+        for (const Json& primitive : arrayOf(mesh, "primitives"))
+            for (const Json& target : arrayOf(primitive, "targets"))
                 for (const char* semantic : {"TEXCOORD_0", "TEXCOORD_1", "COLOR_0"}) hasTargets = hasTargets || target.contains(semantic);
     if (!hasTargets) return;
     const SourcePos at = gltfPosition(path, doc, "\"targets\"");
@@ -96,9 +99,9 @@ void addGltfTargetAttributes(const std::string& path, const GltfJson& doc, const
     }
     unsigned k = 0;
     for (std::size_t m = 0; m < meshes.size(); ++m)
-        for (const Json& primitive : meshes[m].value("primitives", Json::array())) {
+        for (const Json& primitive : arrayOf(meshes[m], "primitives")) {
             aiMesh& mesh = *raw.mMeshes[k++];
-            const Json targets = primitive.value("targets", Json::array());
+            const Json& targets = arrayOf(primitive, "targets");
             for (std::size_t t = 0; t < targets.size() && t < mesh.mNumAnimMeshes; ++t) {
                 aiAnimMesh& target = *mesh.mAnimMeshes[t];
                 const std::string where = "meshes[" + std::to_string(m) + "] target " + std::to_string(t);

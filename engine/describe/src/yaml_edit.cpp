@@ -214,6 +214,12 @@ Walk walk(const Node& root, const std::vector<YamlPathStep>& steps, const std::f
 
 }  // namespace
 
+const Node* YamlEditor::find(std::string_view path) const {
+    auto steps = parseYamlPath(path);
+    if (!steps) return nullptr;
+    return walk(mRoot, *steps, [this](const Node& n) { return isFlow(n); }).node;
+}
+
 Diagnostics YamlEditor::set(std::string_view path, std::string_view inlineValue) {
     Diagnostics d;
     auto steps = parseYamlPath(path);

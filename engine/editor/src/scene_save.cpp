@@ -45,27 +45,6 @@ namespace {
 
 std::string yamlScale(const glm::vec3& s) { return s.x == s.y && s.y == s.z ? formatYamlNumber(s.x) : yamlVec3(s); }
 
-// The node at a dotted path with indices ("objects[3].transform.position"), or null.
-const describe::Node* nodeAt(const describe::Node& root, const std::string& path) {
-    const describe::Node* at = &root;
-    std::size_t i = 0;
-    while (at && i < path.size()) {
-        std::size_t end = path.find_first_of(".[", i);
-        if (end == std::string::npos) end = path.size();
-        if (end > i) at = at->isMap() ? at->find(path.substr(i, end - i)) : nullptr;
-        i = end;
-        if (i < path.size() && path[i] == '[') {
-            const std::size_t close = path.find(']', i);
-            if (close == std::string::npos) return nullptr;
-            const std::size_t index = std::stoul(path.substr(i + 1, close - i - 1));
-            at = at && at->isSequence() && index < at->size() ? &at->items()[index] : nullptr;
-            i = close + 1;
-        }
-        if (i < path.size() && path[i] == '.') ++i;
-    }
-    return at;
-}
-
 // A vector as the file writes it, with the components the edit did not change in their own text ("2.0" stays
 // "2.0", not "2"; issue #38 defect 7): only a component whose value changed is written anew.
 std::string keptVec3(const describe::Node* written, const glm::vec3& now, const glm::vec3& was) {
@@ -219,7 +198,7 @@ Result<std::string> patchScene(std::string_view text, const std::string& display
     Diagnostics d;
     auto set = [&](const std::string& path, const std::string& value) { d.append(e.set(path, value)); };
     // A vector edit keeps the text of the components it did not change (the path is read before the edit).
-    auto setVec3 = [&](const std::string& path, const glm::vec3& now, const glm::vec3& was) { set(path, keptVec3(nodeAt(e.root(), path), now, was)); };
+    auto setVec3 = [&](const std::string& path, const glm::vec3& now, const glm::vec3& was) { set(path, keptVec3(e.find(path), now, was)); };
 
     const describe::Camera &c = current.camera, &c0 = saved.camera;
     if (c.position != c0.position) setVec3("camera.position", c.position, c0.position);

@@ -33,6 +33,8 @@ public:
 
     [[nodiscard]] const std::string& text() const { return mText; }
     [[nodiscard]] const Node& root() const { return mRoot; }
+    // The node at `path` ("objects[3].transform.position"), or null where the path leads nowhere.
+    [[nodiscard]] const Node* find(std::string_view path) const;
 
     // Sets the value at `path` to `inlineValue` (YAML flow text: "0.5", "[1, 2, 3]", "{size: 512}", "true").
     // A missing last key, or missing parent mappings, are inserted; a missing sequence item is an error.
