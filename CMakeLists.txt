@@ -43,6 +43,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(assimp REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)  # libwebp-dev: glTF EXT_texture_webp
 if(TESSERA_WITH_OSMESA)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 endif()

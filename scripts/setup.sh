@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 PACKAGES=(build-essential cmake ninja-build pkg-config python3-glad
           libglfw3-dev libglm-dev libimgui-dev libstb-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev
           libosmesa6-dev libegl-dev libegl1-mesa-dev libgl1-mesa-dri libgtest-dev libgmock-dev zlib1g-dev
-          libmeshoptimizer-dev)
+          libmeshoptimizer-dev libwebp-dev)
 # Test data: Khronos glTF sample models (and invalid ones) in /usr/share/assimp/models; scripts/test.sh asks for it.
 if [ "${TESSERA_SETUP_TESTS:-0}" = 1 ]; then PACKAGES+=(assimp-testmodels); fi
 

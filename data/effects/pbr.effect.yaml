@@ -2,8 +2,8 @@ schema: effect/1
 description: >
   The glTF 2.0 metallic-roughness material (shaders/include/tessera/pbr.glsl): GGX, height-correlated Smith,
   Schlick Fresnel, Lambert diffuse, multiple-scattering compensation, lit by the scene's lights and its
-  environment, with KHR_materials_clearcoat, KHR_materials_emissive_strength, KHR_materials_unlit and
-  KHR_texture_transform.
+  environment, with KHR_materials_clearcoat, KHR_materials_emissive_strength, KHR_materials_ior,
+  KHR_materials_specular, KHR_materials_unlit and KHR_texture_transform.
   Parameters are named as glTF names them. glTF's doubleSided is the material's `state: {cull: none}`;
   alphaMode blend is ALPHA_MODE blend with `state: {blend: alpha, depth_write: false}` in the transparent queue
   (data/materials/pbr/glass.material.yaml).
@@ -34,6 +34,9 @@ parameters:
   clearcoatFactor:          {type: float, default: 0.0, range: [0.0, 1.0], description: "KHR_materials_clearcoat: strength of the coat (axis CLEARCOAT on)"}
   clearcoatRoughnessFactor: {type: float, default: 0.0, range: [0.0, 1.0], description: "the coat's perceptual roughness"}
   clearcoatNormalScale:     {type: float, default: 1.0, range: [0.0, 4.0]}
+  ior:                 {type: float, default: 1.5, used_when: SPECULAR, range: [1.0, 5.0], description: "KHR_materials_ior: index of refraction of the dielectric (axis SPECULAR on)"}
+  specularFactor:      {type: float, default: 1.0, used_when: SPECULAR, range: [0.0, 1.0], description: "KHR_materials_specular: strength of the dielectric's reflection (axis SPECULAR on)"}
+  specularColorFactor: {type: color, default: [1.0, 1.0, 1.0], used_when: SPECULAR, ui: color, description: "KHR_materials_specular: tint of the dielectric's reflection at normal incidence"}
   # Each map sits behind a switch (a compile-time define), so a material without it compiles without its fetch.
   useBaseColorTexture:         {type: bool, default: false, define: HAS_BASE_COLOR_TEXTURE, bind: model.has_base_color_map}
   useMetallicRoughnessTexture: {type: bool, default: false, define: HAS_METALLIC_ROUGHNESS_TEXTURE}
@@ -42,6 +45,8 @@ parameters:
   useEmissiveTexture:          {type: bool, default: false, define: HAS_EMISSIVE_TEXTURE}
   useVertexColor:              {type: bool, default: false, define: HAS_VERTEX_COLOR, description: "multiply base colour by the mesh's COLOR_0"}
   useClearcoatNormalTexture:   {type: bool, default: false, define: HAS_CLEARCOAT_NORMAL_TEXTURE, description: "the coat's normal map (CLEARCOAT on)"}
+  useSpecularTexture:          {type: bool, default: false, define: HAS_SPECULAR_TEXTURE, description: "specularTexture's alpha scales specularFactor (SPECULAR on)"}
+  useSpecularColorTexture:     {type: bool, default: false, define: HAS_SPECULAR_COLOR_TEXTURE, description: "specularColorTexture's RGB scales specularColorFactor (SPECULAR on)"}
   baseColorTexture:         {type: texture2d, default: white, srgb: true, bind: model.base_color_map, used_when: useBaseColorTexture}
   metallicRoughnessTexture: {type: texture2d, default: white, used_when: useMetallicRoughnessTexture, description: "G roughness, B metallic"}
   normalTexture:            {type: texture2d, default: flat_normal, bind: model.normal_map, used_when: useNormalTexture}
@@ -50,6 +55,8 @@ parameters:
   clearcoatTexture:          {type: texture2d, default: white, used_when: CLEARCOAT, description: "R: coat strength"}
   clearcoatRoughnessTexture: {type: texture2d, default: white, used_when: CLEARCOAT, description: "G: coat roughness"}
   clearcoatNormalTexture:    {type: texture2d, default: flat_normal, used_when: useClearcoatNormalTexture, description: "the coat's own normal map"}
+  specularTexture:           {type: texture2d, default: white, used_when: useSpecularTexture, description: "A: specular strength"}
+  specularColorTexture:      {type: texture2d, default: white, srgb: true, used_when: useSpecularColorTexture, description: "RGB: specular colour"}
   # KHR_texture_transform, per texture (shaders/include/tessera/texture_transform.glsl).
   baseColorUvTransform: {type: vec4, default: [0.0, 0.0, 1.0, 1.0], used_when: useBaseColorTexture, description: "baseColorTexture: KHR_texture_transform offset (xy) and scale (zw)"}
   baseColorUvRotation:  {type: float, default: 0.0, range: [-6.2832, 6.2832], used_when: useBaseColorTexture, description: "baseColorTexture: rotation in radians"}
@@ -75,9 +82,16 @@ parameters:
   clearcoatNormalUvTransform: {type: vec4, default: [0.0, 0.0, 1.0, 1.0], used_when: useClearcoatNormalTexture, description: "clearcoatNormalTexture: KHR_texture_transform offset (xy) and scale (zw)"}
   clearcoatNormalUvRotation:  {type: float, default: 0.0, range: [-6.2832, 6.2832], used_when: useClearcoatNormalTexture, description: "clearcoatNormalTexture: rotation in radians"}
   clearcoatNormalUvSet:       {type: int, default: 0, range: [0, 1], used_when: useClearcoatNormalTexture, description: "clearcoatNormalTexture: texture coordinate set (glTF texCoord)"}
+  specularUvTransform: {type: vec4, default: [0.0, 0.0, 1.0, 1.0], used_when: useSpecularTexture, description: "specularTexture: KHR_texture_transform offset (xy) and scale (zw)"}
+  specularUvRotation:  {type: float, default: 0.0, range: [-6.2832, 6.2832], used_when: useSpecularTexture, description: "specularTexture: rotation in radians"}
+  specularUvSet:       {type: int, default: 0, range: [0, 1], used_when: useSpecularTexture, description: "specularTexture: texture coordinate set (glTF texCoord)"}
+  specularColorUvTransform: {type: vec4, default: [0.0, 0.0, 1.0, 1.0], used_when: useSpecularColorTexture, description: "specularColorTexture: KHR_texture_transform offset (xy) and scale (zw)"}
+  specularColorUvRotation:  {type: float, default: 0.0, range: [-6.2832, 6.2832], used_when: useSpecularColorTexture, description: "specularColorTexture: rotation in radians"}
+  specularColorUvSet:       {type: int, default: 0, range: [0, 1], used_when: useSpecularColorTexture, description: "specularColorTexture: texture coordinate set (glTF texCoord)"}
 axes:
   ALPHA_MODE: {type: enum, values: [opaque, mask, blend], default: opaque, description: "glTF alphaMode"}
   CLEARCOAT: {type: bool, default: false, description: "KHR_materials_clearcoat: a second, dielectric specular layer"}
+  SPECULAR: {type: bool, default: false, description: "KHR_materials_ior / KHR_materials_specular: the dielectric's reflectance from ior, specularFactor and specularColorFactor"}
   UNLIT: {type: bool, default: false, description: "KHR_materials_unlit: the base colour as the output, no lighting"}
   ENERGY_COMPENSATION: {type: bool, default: true, description: "multiple-scattering compensation of the specular lobe"}
 variant_budget: 128

@@ -9,10 +9,12 @@ add_library(tessera_asset STATIC
   src/hdr_image.cpp
   src/mesh_data.cpp
   src/mesh_lod.cpp
+  src/mesh_tangents.cpp
   src/model_import.cpp
   src/model_data.cpp
   src/gltf_animation.cpp
   src/gltf_document.cpp
+  src/gltf_extensions.cpp
   src/model_deform.cpp
   src/model_validate.cpp
   src/gltf_preflight.cpp
@@ -24,4 +26,4 @@ add_library(tessera_asset STATIC
 target_include_directories(tessera_asset PUBLIC include PRIVATE src)
 target_link_libraries(tessera_asset
   PUBLIC tessera_core glm::glm
-  PRIVATE assimp::assimp meshoptimizer::meshoptimizer PkgConfig::STB ZLIB::ZLIB nlohmann_json::nlohmann_json tessera_warnings)
+  PRIVATE assimp::assimp meshoptimizer::meshoptimizer PkgConfig::STB PkgConfig::WEBP ZLIB::ZLIB nlohmann_json::nlohmann_json tessera_warnings)

@@ -14,6 +14,8 @@ uniform sampler2D emissiveTexture;
 uniform sampler2D clearcoatTexture;
 uniform sampler2D clearcoatRoughnessTexture;
 uniform sampler2D clearcoatNormalTexture;
+uniform sampler2D specularTexture;
+uniform sampler2D specularColorTexture;
 
 in vec3 worldPosition;
 in vec3 worldNormal;
@@ -74,6 +76,23 @@ void main() {
     s.clearcoatRoughness = 0.0;
     s.clearcoatNormal = geometric;
     s.energyCompensation = ENERGY_COMPENSATION != 0 ? 1.0 : 0.0;
+    s.specularF0 = vec3(0.04);
+    s.specularWeight = 1.0;
+#if SPECULAR
+    // KHR_materials_ior and KHR_materials_specular: the dielectric's f0 from the ior, tinted (A of specularTexture
+    // scales the weight, RGB of specularColorTexture the colour).
+    float reflectance = (ior - 1.0) / (ior + 1.0);
+    vec3 specularColor = specularColorFactor;
+    float specularWeight = specularFactor;
+#if HAS_SPECULAR_TEXTURE
+    specularWeight *= texture(specularTexture, tessera_pbrUv(specularUvSet, specularUvTransform, specularUvRotation)).a;
+#endif
+#if HAS_SPECULAR_COLOR_TEXTURE
+    specularColor *= texture(specularColorTexture, tessera_pbrUv(specularColorUvSet, specularColorUvTransform, specularColorUvRotation)).rgb;
+#endif
+    s.specularF0 = min(vec3(reflectance * reflectance) * specularColor, vec3(1.0));
+    s.specularWeight = specularWeight;
+#endif
 #if CLEARCOAT
     s.clearcoat = clearcoatFactor * texture(clearcoatTexture, tessera_pbrUv(clearcoatUvSet, clearcoatUvTransform, clearcoatUvRotation)).r;
     s.clearcoatRoughness = clamp(clearcoatRoughnessFactor *
@@ -90,7 +109,7 @@ void main() {
     emissive *= texture(emissiveTexture, tessera_pbrUv(emissiveUvSet, emissiveUvTransform, emissiveUvRotation)).rgb;
 #endif
 #ifdef TESSERA_PASS_GBUFFER
-#if !CLEARCOAT && ALPHA_MODE != ALPHA_MODE_BLEND
+#if !CLEARCOAT && !SPECULAR && ALPHA_MODE != ALPHA_MODE_BLEND
     // Deferred: the surface into the G-buffer, the emission here; the lighting pass adds the lights and the environment.
     tessera_writeGbuffer(s);
     fragColor = vec4(emissive, coverage);

@@ -57,9 +57,21 @@ struct Material {
     double roughness = 0.5;  // perceptual
     double clearcoat = 0.0;  // KHR_materials_clearcoat strength (0: no coat)
     double clearcoatRoughness = 0.0;
+    // KHR_materials_ior / KHR_materials_specular (the defaults are the core material's).
+    double ior = 1.5;
+    double specularFactor = 1.0;
+    glm::dvec3 specularColor{1.0};
 };
 
-// BRDF times N.L for one light direction (no energy compensation), glTF appendix B with f90 = 1.
+// The dielectric's reflectance at normal incidence, KHR_materials_specular: ((ior - 1) / (ior + 1))^2 tinted, at most 1.
+inline glm::dvec3 dielectricF0(const Material& m) {
+    const double r = (m.ior - 1.0) / (m.ior + 1.0);
+    return glm::min(glm::dvec3(r * r) * m.specularColor, glm::dvec3(1.0));
+}
+
+// BRDF times N.L for one light direction (no energy compensation), glTF appendix B: the metal's Fresnel with
+// f0 = base colour, the dielectric's with f0 from dielectricF0 and both ends scaled by the specular factor
+// (KHR_materials_specular's dielectric_brdf = fresnel_mix), the two BRDFs mixed by metalness.
 inline glm::dvec3 shade(const Material& m, const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& L) {
     const double NoL = glm::dot(N, L);
     if (NoL <= 0.0) return glm::dvec3(0.0);
@@ -67,10 +79,11 @@ inline glm::dvec3 shade(const Material& m, const glm::dvec3& N, const glm::dvec3
     const double a = std::pow(std::max(m.roughness, 0.045), 2.0);
     const glm::dvec3 H = glm::normalize(V + L);
     const double NoH = glm::dot(N, H), VoH = glm::dot(V, H);
-    const glm::dvec3 f0 = glm::mix(glm::dvec3(0.04), m.baseColor, m.metallic);
-    const glm::dvec3 specular = distributionGgx(NoH, a) * visibility(NoV, NoL, a) * schlick(VoH, f0);
-    const glm::dvec3 diffuse = m.baseColor * (1.0 - m.metallic) / kPi * (1.0 - schlick(VoH, glm::dvec3(0.04)).x);
-    const glm::dvec3 base = (diffuse + specular) * NoL;
+    const double lobe = distributionGgx(NoH, a) * visibility(NoV, NoL, a);
+    const glm::dvec3 dielectricF = m.specularFactor * schlick(VoH, dielectricF0(m));
+    const glm::dvec3 dielectric = m.baseColor / kPi * (glm::dvec3(1.0) - dielectricF) + lobe * dielectricF;
+    const glm::dvec3 metal = lobe * schlick(VoH, m.baseColor);
+    const glm::dvec3 base = glm::mix(dielectric, metal, m.metallic) * NoL;
     if (m.clearcoat <= 0.0) return base;
     // The coat (glTF KHR_materials_clearcoat): a dielectric GGX lobe with Kelemen's visibility 1 / (4 (V.H)^2)
     // on the same normal, and the base attenuated by the coat's Fresnel.

@@ -116,6 +116,39 @@ TEST_F(Pbr, WhiteFurnaceReflectsWhatArrivesAtEveryRoughness) {
     }
 }
 
+// KHR_materials_ior and KHR_materials_specular conserve energy: whatever the dielectric's Fresnel reflects, its
+// diffuse does not, so a white dielectric in a white furnace reflects what arrives at any ior and specular weight.
+TEST_F(Pbr, WhiteFurnaceHoldsForEveryIorAndSpecularWeight) {
+    const int w = 96, h = 96;
+    const auto sphere = spherePixels(w, h, 0.05);
+    bool first = true;
+    for (double ior : {1.0, 1.5, 2.5, 4.0})
+        for (double weight : {1.0, 0.4})
+            for (double roughness : {0.0, 0.5, 1.0}) {
+                const auto pixels = renderTargetFloat(
+                    "tests/data/scenes/pbr_furnace_specular.scene.yaml", "hdr", w, h,
+                    [&](render::Renderer& r) {
+                        effect::Material& m = *r.scene().objects()[0].material;
+                        ASSERT_TRUE(m.set("metallicFactor", {0.0f}));
+                        ASSERT_TRUE(m.set("roughnessFactor", {float(roughness)}));
+                        ASSERT_TRUE(m.set("ior", {float(ior)}));
+                        ASSERT_TRUE(m.set("specularFactor", {float(weight)}));
+                    },
+                    0.0f, !first);
+                first = false;
+                ASSERT_EQ(pixels.size(), std::size_t(w * h * 4));
+                double lowest = 1e9, highest = -1e9;
+                for (const SpherePixel& p : sphere)
+                    for (int ch = 0; ch < 3; ++ch) {
+                        lowest = std::min(lowest, double(pixels[std::size_t(p.index * 4 + ch)]));
+                        highest = std::max(highest, double(pixels[std::size_t(p.index * 4 + ch)]));
+                    }
+                std::printf("furnace ior %.1f specular %.1f roughness %.2f: %.4f .. %.4f\n", ior, weight, roughness, lowest, highest);
+                EXPECT_NEAR(lowest, 1.0, 0.01) << "ior " << ior << " specular " << weight << " roughness " << roughness;
+                EXPECT_NEAR(highest, 1.0, 0.01) << "ior " << ior << " specular " << weight << " roughness " << roughness;
+            }
+}
+
 TEST_F(Pbr, BrdfMatchesCpuReference) {
     // The uncompensated material, so every pixel is the glTF BRDF alone; tolerance 1% relative plus 1e-3.
     const int w = 96, h = 64;
@@ -127,13 +160,23 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
         // With a clear coat (CLEARCOAT on): a sharp coat over rough copper, a half-strength rough coat over red.
         {{0.95, 0.64, 0.54}, 1.0, 0.7, 1.0, 0.1},
         {{0.8, 0.1, 0.1}, 0.0, 0.6, 0.5, 0.4},
+        // KHR_materials_ior / KHR_materials_specular (SPECULAR on): a high ior, ior 1 (Fresnel's grazing part only),
+        // a weak tinted specular, and a metal (which neither changes).
+        {{0.8, 0.2, 0.1}, 0.0, 0.4, 0.0, 0.0, 2.4},
+        {{0.9, 0.9, 0.9}, 0.0, 0.3, 0.0, 0.0, 1.0},
+        {{0.2, 0.5, 0.9}, 0.0, 0.2, 0.0, 0.0, 1.8, 0.4, {1.0, 0.3, 0.6}},
+        {{1.0, 0.77, 0.34}, 1.0, 0.3, 0.0, 0.0, 2.0, 0.5, {0.2, 1.0, 1.0}},
     };
     const glm::dmat4 inverse = glm::inverse(glm::perspective(glm::radians(60.0), double(w) / h, 0.1, 500.0) *
                                             glm::lookAt(glm::dvec3(0, 0, 3), glm::dvec3(0), glm::dvec3(0, 1, 0)));
     for (const pbr::Material& c : cases) {
         const bool first = &c == &cases[0];  // later cases reuse its library (each sets every value it varies)
+        const bool specular = c.ior != 1.5 || c.specularFactor != 1.0 || c.specularColor != glm::dvec3(1.0);
         const auto hdr = renderTargetFloat(
-            c.clearcoat > 0.0 ? "tests/data/scenes/pbr_quad_clearcoat.scene.yaml" : "tests/data/scenes/pbr_quad.scene.yaml", "hdr", w, h,
+            c.clearcoat > 0.0 ? "tests/data/scenes/pbr_quad_clearcoat.scene.yaml"
+            : specular        ? "tests/data/scenes/pbr_quad_specular.scene.yaml"
+                              : "tests/data/scenes/pbr_quad.scene.yaml",
+            "hdr", w, h,
             [&](render::Renderer& r) {
                 effect::Material& m = *r.scene().objects()[0].material;
                 ASSERT_TRUE(m.set("baseColorFactor", {float(c.baseColor.x), float(c.baseColor.y), float(c.baseColor.z), 1.0f}));
@@ -141,6 +184,9 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
                 ASSERT_TRUE(m.set("roughnessFactor", {float(c.roughness)}));
                 ASSERT_TRUE(m.set("clearcoatFactor", {float(c.clearcoat)}));
                 ASSERT_TRUE(m.set("clearcoatRoughnessFactor", {float(c.clearcoatRoughness)}));
+                ASSERT_TRUE(m.set("ior", {float(c.ior)}));
+                ASSERT_TRUE(m.set("specularFactor", {float(c.specularFactor)}));
+                ASSERT_TRUE(m.set("specularColorFactor", {float(c.specularColor.x), float(c.specularColor.y), float(c.specularColor.z)}));
             },
             0.0f, !first);
         ASSERT_EQ(hdr.size(), std::size_t(w * h * 4));
@@ -149,8 +195,14 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
         const glm::dvec3 fillPos(1.0, 0.5, 1.5), fillRadiance = glm::dvec3(0.6, 0.7, 1.0) * 2.0;
         int compared = 0, coatShows = 0;
         double worst = 0.0;
+        // What the case's layer changes: the same material without its coat, or with the core's ior and specular.
         pbr::Material uncoated = c;
         uncoated.clearcoat = 0.0;
+        if (c.clearcoat <= 0.0) {
+            uncoated.ior = 1.5;
+            uncoated.specularFactor = 1.0;
+            uncoated.specularColor = glm::dvec3(1.0);
+        }
         for (int y = 2; y < h; y += 3)
             for (int x = 2; x < w; x += 3) {
                 const glm::dvec2 ndc((x + 0.5) / w * 2.0 - 1.0, 1.0 - (y + 0.5) / h * 2.0);
@@ -168,7 +220,11 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
                 want += fillRadiance * (window * window / (1.0 + 0.3 * d + 0.2 * d * d)) * pbr::shade(c, N, V, toFill / d);
                 const glm::dvec3 withoutCoat = keyRadiance * pbr::shade(uncoated, N, V, keyL) +
                                                fillRadiance * (window * window / (1.0 + 0.3 * d + 0.2 * d * d)) * pbr::shade(uncoated, N, V, toFill / d);
-                if (std::abs(withoutCoat.x - want.x) > 3.0 * (1e-3 + 0.01 * want.x)) ++coatShows;
+                for (int ch = 0; ch < 3; ++ch)
+                    if (std::abs(withoutCoat[ch] - want[ch]) > 3.0 * (1e-3 + 0.01 * want[ch])) {
+                        ++coatShows;
+                        break;
+                    }
                 for (int ch = 0; ch < 3; ++ch) {
                     const double got = hdr[std::size_t((y * w + x) * 4 + ch)];
                     const double tolerance = 1e-3 + 0.01 * std::abs(want[ch]);
@@ -179,11 +235,15 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
             }
         EXPECT_GT(compared, 300);
         // The coat cases test the coat: without it, pixels (its highlight, at least) would be far outside the tolerance.
-        if (c.clearcoat > 0.0) {
-            EXPECT_GE(coatShows, 10) << "the coat barely changes the image";
+        // So do the ior/specular cases, but for the metal, which they must not change.
+        if (c.clearcoat > 0.0 || (specular && c.metallic < 0.5)) {
+            EXPECT_GE(coatShows, 10) << "the layer barely changes the image";
+        } else if (specular) {
+            EXPECT_EQ(coatShows, 0) << "ior and specular changed a metal";
         }
-        std::printf("PBR BRDF metallic %.0f roughness %.2f clear coat %.1f (roughness %.1f): %d pixels, worst error %.3f of tolerance\n", c.metallic,
-                    c.roughness, c.clearcoat, c.clearcoatRoughness, compared, worst);
+        std::printf("PBR BRDF metallic %.0f roughness %.2f clear coat %.1f (roughness %.1f) ior %.1f specular %.1f: %d pixels, %d changed by the layer, "
+                    "worst error %.3f of tolerance\n",
+                    c.metallic, c.roughness, c.clearcoat, c.clearcoatRoughness, c.ior, c.specularFactor, compared, coatShows, worst);
     }
 }
 

@@ -7,6 +7,7 @@ add_library(tessera_gen_assets_lib STATIC
   src/model_writers.cpp
   src/animation_assets.cpp
   src/lantern.cpp
+  src/material_grids.cpp
   src/generate.cpp
   src/environment_hdr.cpp
 )

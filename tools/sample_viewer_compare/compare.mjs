@@ -345,9 +345,9 @@ for (const job of jobs) {
         coverage = mask.reduce((s, v) => s + v, 0) / mask.length;
     }
     const row = { name, model: job.model.name, time: job.instant?.time, animation: job.instant?.animation, file: job.model.file, psnr: psnr(a, b), psnrSrgb: psnr(a, b, reencode),
-        psnrModel: mask ? psnr(a, b, null, mask) : NaN, coverage, camera: job.cam, tessera: tessera[name], khronos: khronos[name] };
+        psnrModel: mask ? psnr(a, b, null, mask) : NaN, psnrModelSrgb: mask ? psnr(a, b, reencode, mask) : NaN, coverage, camera: job.cam, tessera: tessera[name], khronos: khronos[name] };
     rows.push(row);
-    log(`${name}: PSNR ${row.psnr.toFixed(2)} dB (viewer re-encoded with the exact sRGB curve: ${row.psnrSrgb.toFixed(2)} dB; over Tessera's model pixels, ${(100 * coverage).toFixed(0)}% of the image: ${row.psnrModel.toFixed(2)} dB)`);
+    log(`${name}: PSNR ${row.psnr.toFixed(2)} dB (viewer re-encoded with the exact sRGB curve: ${row.psnrSrgb.toFixed(2)} dB; over Tessera's model pixels, ${(100 * coverage).toFixed(0)}% of the image: ${row.psnrModel.toFixed(2)} dB, re-encoded: ${row.psnrModelSrgb.toFixed(2)} dB)`);
     if (opt.docs) {
         sideBySide(a, b, path.join(outDir, `${name}.png`));
         diffImage(a, b, path.join(outDir, `${name}_diff.png`));
@@ -405,13 +405,14 @@ if (opt.docs) {
         "to separate that difference from shading differences.",
         "",
         "The third PSNR column is over the model's pixels only (where Tessera's image differs from its environment-only",
-        "render of the same camera; their share of the image is given), to separate the backgrounds' difference (see below).",
+        "render of the same camera; their share of the image is given), to separate the backgrounds' difference (see below);",
+        "the fourth is the same with the viewer's pixels re-encoded as in the second.",
         "",
-        "| model | PSNR (dB) | PSNR, viewer re-encoded to sRGB (dB) | PSNR, model pixels (dB) | model pixels | images | notes |",
-        "| --- | ---: | ---: | ---: | ---: | --- | --- |",
+        "| model | PSNR (dB) | PSNR, viewer re-encoded to sRGB (dB) | PSNR, model pixels (dB) | PSNR, model pixels, re-encoded (dB) | model pixels | images | notes |",
+        "| --- | ---: | ---: | ---: | ---: | ---: | --- | --- |",
         ...rows.map((r) => r.error
-            ? `| ${r.name} | - | - | - | - | - | not compared: ${r.error.split("\n")[0].slice(0, 200)} |`
-            : `| ${r.name} | ${f2(r.psnr)} | ${f2(r.psnrSrgb)} | ${f2(r.psnrModel)} | ${Number.isFinite(r.coverage) ? (100 * r.coverage).toFixed(0) + "%" : "-"} | [side by side](${r.name}.png), [diff](${r.name}_diff.png) | ${noteFor(r)} |`),
+            ? `| ${r.name} | - | - | - | - | - | - | not compared: ${r.error.split("\n")[0].slice(0, 200)} |`
+            : `| ${r.name} | ${f2(r.psnr)} | ${f2(r.psnrSrgb)} | ${f2(r.psnrModel)} | ${f2(r.psnrModelSrgb)} | ${Number.isFinite(r.coverage) ? (100 * r.coverage).toFixed(0) + "%" : "-"} | [side by side](${r.name}.png), [diff](${r.name}_diff.png) | ${noteFor(r)} |`),
         "",
     ];
     if (between.length)

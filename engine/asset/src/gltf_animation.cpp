@@ -203,7 +203,10 @@ std::string readPointer(const std::string& pointer, const Json& root, const std:
             {"extensions/KHR_materials_emissive_strength/emissiveStrength", {"emissiveStrength", 1}},
             {"extensions/KHR_materials_clearcoat/clearcoatFactor", {"clearcoatFactor", 1}},
             {"extensions/KHR_materials_clearcoat/clearcoatRoughnessFactor", {"clearcoatRoughnessFactor", 1}},
-            {"extensions/KHR_materials_clearcoat/clearcoatNormalTexture/scale", {"clearcoatNormalScale", 1}}};
+            {"extensions/KHR_materials_clearcoat/clearcoatNormalTexture/scale", {"clearcoatNormalScale", 1}},
+            {"extensions/KHR_materials_ior/ior", {"ior", 1}},
+            {"extensions/KHR_materials_specular/specularFactor", {"specularFactor", 1}},
+            {"extensions/KHR_materials_specular/specularColorFactor", {"specularColorFactor", 3}}};
         for (const auto& [path, target] : kFactors)
             if (rest == path) {
                 ch.pointer.property = target.first;
@@ -219,7 +222,9 @@ std::string readPointer(const std::string& pointer, const Json& root, const std:
             {"emissiveTexture", "emissive"},
             {"extensions/KHR_materials_clearcoat/clearcoatTexture", "clearcoat"},
             {"extensions/KHR_materials_clearcoat/clearcoatRoughnessTexture", "clearcoatRoughness"},
-            {"extensions/KHR_materials_clearcoat/clearcoatNormalTexture", "clearcoatNormal"}};
+            {"extensions/KHR_materials_clearcoat/clearcoatNormalTexture", "clearcoatNormal"},
+            {"extensions/KHR_materials_specular/specularTexture", "specular"},
+            {"extensions/KHR_materials_specular/specularColorTexture", "specularColor"}};
         for (const auto& [path, prefix] : kTextures) {
             const std::string transform = std::string(path) + "/extensions/KHR_texture_transform/";
             if (rest.rfind(transform, 0) != 0) continue;

@@ -23,11 +23,6 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-// Extensions whose effect on the image the PBR effect reproduces; every other one used is reported once.
-const std::set<std::string> kSupportedExtensions = {
-    "KHR_materials_emissive_strength", "KHR_materials_unlit", "KHR_materials_clearcoat", "KHR_texture_transform",
-    "KHR_lights_punctual", "KHR_mesh_quantization", "KHR_animation_pointer"};
-
 float number(const Json& object, const char* key, float fallback) {
     if (!object.is_object() || !object.contains(key) || !object[key].is_number()) return fallback;
     const double v = object[key].get<double>();
@@ -189,10 +184,19 @@ public:
         const int index = integer(info, "index", -1);
         const Json& texture = element(mDoc.root, "textures", index);
         if (!texture.is_object()) return out;
-        const int source = integer(texture, "source", -1);
+        // EXT_texture_webp's image where there is one (decoded by libwebp; the plain source is its fallback), else the
+        // plain source; KHR_texture_basisu's KTX2 image cannot be decoded (no Basis Universal decoder in Debian).
+        const Json& extensions = child(texture, "extensions");
+        int source = integer(child(extensions, "EXT_texture_webp"), "source", -1);
+        if (source < 0) source = integer(texture, "source", -1);
         if (source < 0) {
-            mOut.warning(SourcePos{mPath}, where + ": textures[" + std::to_string(index) +
-                                               "] has no 'source' the engine can read (KHR_texture_basisu and EXT_texture_webp are not supported); it is ignored");
+            const bool basisu = child(extensions, "KHR_texture_basisu").is_object();
+            mOut.warning(gltfPosition(mPath, mDoc, "\"textures\""),
+                         where + ": textures[" + std::to_string(index) + "] has " +
+                             (basisu ? std::string("only a KTX2 image (KHR_texture_basisu), which the engine cannot decode (there is no Basis Universal "
+                                                   "decoder in Debian) and no PNG, JPEG or WebP fallback")
+                                     : std::string("no image the engine can read (no 'source')")) +
+                             "; it is drawn without it");
             return out;
         }
         out.image = image(source, where);
@@ -268,6 +272,16 @@ ModelMaterial readMaterial(Reader& reader, const Json& m, std::size_t index) {
         out.clearcoatNormalTexture = reader.texture(child(coat, "clearcoatNormalTexture"), where);
         out.clearcoatNormalScale = number(child(coat, "clearcoatNormalTexture"), "scale", 1.0f);
     }
+    const Json& ior = child(extensions, "KHR_materials_ior");
+    const Json& specular = child(extensions, "KHR_materials_specular");
+    if (ior.is_object() || specular.is_object()) {
+        out.specular = true;
+        out.ior = number(ior, "ior", 1.5f);
+        out.specularFactor = number(specular, "specularFactor", 1.0f);
+        out.specularColor = numbers<3>(specular, "specularColorFactor", glm::vec3(1.0f));
+        out.specularTexture = reader.texture(child(specular, "specularTexture"), where);
+        out.specularColorTexture = reader.texture(child(specular, "specularColorTexture"), where);
+    }
     // Values outside glTF's ranges are clamped into them (the effect's ranges are the same).
     out.baseColor = glm::clamp(out.baseColor, 0.0f, 1.0f);
     out.metallic = std::clamp(out.metallic, 0.0f, 1.0f);
@@ -280,6 +294,9 @@ ModelMaterial readMaterial(Reader& reader, const Json& m, std::size_t index) {
     out.clearcoatFactor = std::clamp(out.clearcoatFactor, 0.0f, 1.0f);
     out.clearcoatRoughness = std::clamp(out.clearcoatRoughness, 0.0f, 1.0f);
     out.clearcoatNormalScale = std::clamp(out.clearcoatNormalScale, 0.0f, 4.0f);
+    out.ior = std::clamp(out.ior, 1.0f, 5.0f);
+    out.specularFactor = std::clamp(out.specularFactor, 0.0f, 1.0f);
+    out.specularColor = glm::clamp(out.specularColor, 0.0f, 1.0f);
     return out;
 }
 
@@ -356,18 +373,9 @@ ModelLight readLight(const Json& l, std::size_t index, const Outside& outside) {
     return out;
 }
 
-// What the engine does not implement, said once per kind, at the first place it occurs.
+// What the engine does not implement, said once per kind, at the first place it occurs (extensions: gltf_extensions.hpp).
 void reportUnsupported(const std::string& path, const GltfJson& doc, Diagnostics& out) {
     const Json& root = doc.root;
-    std::vector<std::string> unsupported;
-    for (const Json& name : child(root, "extensionsUsed"))
-        if (name.is_string() && kSupportedExtensions.count(name.get<std::string>()) == 0) unsupported.push_back(name.get<std::string>());
-    if (!unsupported.empty()) {
-        std::string list;
-        for (const std::string& name : unsupported) list += (list.empty() ? "" : ", ") + name;
-        out.warning(gltfPosition(path, doc, "\"extensionsUsed\""),
-                    "the model uses glTF extensions the engine does not implement (" + list + "); it is drawn without them");
-    }
     // Morph targets of attributes the engine does not draw (texture sets past 1, colours past 0, joints, custom ones).
     const Json& meshes = child(root, "meshes");
     for (std::size_t m = 0; meshes.is_array() && m < meshes.size(); ++m) {

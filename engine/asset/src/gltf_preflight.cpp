@@ -14,6 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "gltf_checker.hpp"
+#include "gltf_extensions.hpp"
+#include "json_locate.hpp"
 
 namespace tessera::asset::detail {
 
@@ -434,7 +436,8 @@ std::optional<GltfJson> preflightGltf(const std::string& path, const std::string
     check.setText(text);
     Document doc{root, fs::path(path).parent_path(), scope, binaryChunkBytes, maxElements, {}, {}, {}, {}};
     checkDocument(check, doc);
-    if (check.failed()) return std::nullopt;
+    const bool extensionsOk = checkGltfExtensions(path, text, root, out);
+    if (check.failed() || !extensionsOk) return std::nullopt;
     return GltfJson{std::move(root), text, binaryOffset, static_cast<std::size_t>(binaryChunkBytes.value_or(0)), binaryChunkBytes.has_value()};
 }
 

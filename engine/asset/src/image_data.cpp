@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include <stb_image.h>
+#include <webp/decode.h>
 
 #include "tessera/core/text.hpp"
 
@@ -101,6 +102,47 @@ ImageData ImageData::allocate(int width, int height, int channels, PixelType typ
     return image;
 }
 
+namespace {
+
+// WebP (glTF EXT_texture_webp), which stb_image does not read: a RIFF container of type WEBP, decoded by libwebp.
+bool isWebp(std::string_view bytes) { return bytes.size() >= 12 && bytes.substr(0, 4) == "RIFF" && bytes.substr(8, 4) == "WEBP"; }
+
+std::string webpProblem(std::string_view bytes) {
+    int width = 0, height = 0;
+    if (!WebPGetInfo(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), &width, &height)) return "it cannot be decoded (not a valid WebP image)";
+    return {};
+}
+
+Result<ImageData> decodeWebp(const std::string& encoded, const std::string& path, int desiredChannels) {
+    const auto* data = reinterpret_cast<const std::uint8_t*>(encoded.data());
+    WebPBitstreamFeatures features;
+    if (WebPGetFeatures(data, encoded.size(), &features) != VP8_STATUS_OK) return fail(path, "cannot decode WebP image: its header is not valid");
+    const int fileChannels = features.has_alpha ? 4 : 3;
+    const int channels = desiredChannels != 0 ? desiredChannels : fileChannels;
+    if (features.width <= 0 || features.height <= 0 ||
+        static_cast<std::uint64_t>(features.width) * static_cast<std::uint64_t>(features.height) * 4u > kMaxDecodedBytes)
+        return fail(path, "image is " + std::to_string(features.width) + "x" + std::to_string(features.height) +
+                              ", over the 1 GiB limit for decoded images");
+    int w = 0, h = 0;
+    std::uint8_t* rgba = WebPDecodeRGBA(data, encoded.size(), &w, &h);
+    if (!rgba) return fail(path, "cannot decode WebP image: its data is not valid");
+    ImageData image = ImageData::allocate(w, h, channels, PixelType::U8);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(w) * static_cast<std::size_t>(h); ++i) {
+        const std::uint8_t* p = rgba + 4 * i;
+        std::uint8_t* out = image.bytes.data() + static_cast<std::size_t>(channels) * i;
+        if (channels <= 2) {  // grey (and alpha), as stb_image makes them: the luma of RGB
+            out[0] = static_cast<std::uint8_t>((77u * p[0] + 150u * p[1] + 29u * p[2]) >> 8);
+            if (channels == 2) out[1] = p[3];
+        } else {
+            std::copy_n(p, channels, out);
+        }
+    }
+    WebPFree(rgba);
+    return image;
+}
+
+}  // namespace
+
 Result<ImageData> loadImage(const std::string& path, int desiredChannels) {
     TESSERA_ASSERT(desiredChannels >= 0 && desiredChannels <= 4);
     // One read, then every stb call works on the same bytes (no reopening between probing and decoding). Only
@@ -114,6 +156,7 @@ Result<ImageData> loadImage(const std::string& path, int desiredChannels) {
 std::string encodedImageProblem(const std::string& encoded) {
     if (encoded.empty()) return "it is empty";
     if (encoded.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) return "it is over 2 GiB";
+    if (isWebp(encoded)) return webpProblem(encoded);
     int width = 0, height = 0, channels = 0;
     if (!stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(encoded.data()), static_cast<int>(encoded.size()), &width, &height, &channels))
         return "it cannot be decoded (" + stbReason() + ")";
@@ -123,6 +166,13 @@ std::string encodedImageProblem(const std::string& encoded) {
 std::string imageFileProblem(const std::string& path) {
     std::FILE* file = std::fopen(path.c_str(), "rb");
     if (!file) return "it cannot be opened";
+    char header[4096];
+    const std::size_t got = std::fread(header, 1, sizeof header, file);
+    if (isWebp(std::string_view(header, got))) {
+        std::fclose(file);
+        return webpProblem(std::string_view(header, got));
+    }
+    std::rewind(file);
     int width = 0, height = 0, channels = 0;
     const bool ok = stbi_info_from_file(file, &width, &height, &channels) != 0;
     std::fclose(file);
@@ -134,6 +184,7 @@ Result<ImageData> decodeImage(const std::string& encoded, const std::string& pat
     if (encoded.empty()) return fail(path, "image file is empty");
     if (encoded.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
         return fail(path, "image file is too large (over 2 GiB)");
+    if (isWebp(encoded)) return decodeWebp(encoded, path, desiredChannels);
     const auto* data = reinterpret_cast<const stbi_uc*>(encoded.data());
     const int length = static_cast<int>(encoded.size());
 

@@ -26,6 +26,7 @@
 #include "model_validate.hpp"
 #include "obj_preflight.hpp"
 #include "tessera/asset/image_data.hpp"
+#include "tessera/asset/mesh_tangents.hpp"
 #include "tessera/core/text.hpp"
 
 namespace tessera::asset {
@@ -39,9 +40,11 @@ namespace {
 // of the image; it converts glTF's top-left origin), which is what effect::TextureCache expects when it
 // flips ImageData's top-first rows on upload.
 // Meshes stay in their nodes' space (no aiProcess_PreTransformVertices): the node tree is imported.
+// No aiProcess_CalcTangentSpace: a mesh without the file's tangents gets MikkTSpace ones (generateTangents, as
+// glTF says), which normal maps are baked against; Assimp's are per-vertex averages of unprojected face tangents.
 constexpr unsigned kPostProcess = aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_SortByPType |
                                   aiProcess_FindDegenerates | aiProcess_FindInvalidData | aiProcess_GenSmoothNormals |
-                                  aiProcess_CalcTangentSpace | aiProcess_JoinIdenticalVertices;
+                                  aiProcess_JoinIdenticalVertices;
 
 Result<ModelData> fail(const std::string& path, std::string message) {
     return Result<ModelData>::failure(SourcePos{path}, std::move(message));
@@ -145,6 +148,7 @@ std::string withInverseBindMatrices(const detail::GltfJson& doc, const std::stri
 struct CheckedFile {
     std::string contents;
     std::optional<detail::GltfJson> gltf;
+    Diagnostics warnings;  // what the checks said about a file they let through (extensions it uses, ...)
 };
 
 // Checks that need only the file system and the bytes; errors when the file must not go on to Assimp.
@@ -179,6 +183,7 @@ std::optional<Diagnostics> checkFile(const std::string& path, const ModelImportL
         detail::preflightObj(path, file.contents, out);
     }
     if (out.hasErrors()) return out;
+    file.warnings = std::move(out);
     return std::nullopt;
 }
 
@@ -455,7 +460,7 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
     raw = importer.ApplyPostProcessing(aiProcess_ValidateDataStructure);
     if (!raw) return fail(path, "model is malformed: " + assimpError(importer));
 
-    Diagnostics diagnostics;
+    Diagnostics diagnostics = std::move(file.warnings);
     for (const std::string& refused : io->refused()) diagnostics.warning(SourcePos{path}, "the model names " + refused + "; it is not read");
     detail::validateRawScene(*raw, path, limits, diagnostics);
     if (diagnostics.hasErrors()) return Result<ModelData>(std::move(diagnostics));
@@ -481,6 +486,7 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
             data = convertMesh(mesh, i, path, diagnostics);
             detail::convertSkin(mesh, detail::meshLabel(mesh, i), path, data, model.meshSkins[i], boneNames[i], diagnostics);
             detail::convertMorphTargets(mesh, detail::meshLabel(mesh, i), path, data, diagnostics);
+            if (!mesh.mTangents && mesh.mTextureCoords[0]) generateTangents(data);
             if (diagnostics.hasErrors()) return Result<ModelData>(std::move(diagnostics));
         }
         totalVertices += data.vertices.size();

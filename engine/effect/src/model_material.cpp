@@ -100,6 +100,13 @@ Result<Material*> Library::gltfMaterial(const std::string& key, const asset::Mod
         v.texture("clearcoatRoughness", "", m.clearcoatRoughnessTexture);
         v.texture("clearcoatNormal", "useClearcoatNormalTexture", m.clearcoatNormalTexture);
     }
+    if (m.specular) {
+        v.number("ior", {m.ior});
+        v.number("specularFactor", {m.specularFactor});
+        v.number("specularColorFactor", {m.specularColor.r, m.specularColor.g, m.specularColor.b});
+        v.texture("specular", "useSpecularTexture", m.specularTexture);
+        v.texture("specularColor", "useSpecularColorTexture", m.specularColorTexture);
+    }
     Diagnostics d = fx.diagnostics();
     if (retune) {
         // Typed as a material file's values are (a bool takes true/false, a texture a path), then checked.
@@ -111,6 +118,7 @@ Result<Material*> Library::gltfMaterial(const std::string& key, const asset::Mod
     const char* alpha = m.alphaMode == asset::AlphaMode::Mask ? "mask" : m.alphaMode == asset::AlphaMode::Blend ? "blend" : "opaque";
     const std::vector<AxisChoice> axes = {{"ALPHA_MODE", desc.pos, alpha, desc.pos},
                                           {"CLEARCOAT", desc.pos, m.clearcoat ? "true" : "false", desc.pos},
+                                          {"SPECULAR", desc.pos, m.specular ? "true" : "false", desc.pos},
                                           {"UNLIT", desc.pos, m.unlit ? "true" : "false", desc.pos}};
     resolveAxisChoices(axes, (*fx)->desc(), kModelEffect, desc.switches, d);
     RenderStateOverride state;

@@ -5,6 +5,9 @@
 // lobe (F = 1) single scattering reflects A + B, so the lobe is scaled by 1 + f0 (1 / (A + B) - 1).
 // KHR_materials_clearcoat adds a dielectric layer (f0 0.04, GGX with Kelemen's visibility, its own roughness
 // and normal) over the base, which keeps what the coat's Fresnel lets through (glTF's clearcoat mix).
+// KHR_materials_ior and KHR_materials_specular set the dielectric's Fresnel: f0 = ((ior - 1) / (ior + 1))^2 times
+// the specular colour (at most 1), both ends scaled by the specular weight (f90 = the weight); the diffuse keeps
+// what that Fresnel does not reflect. Their defaults (ior 1.5, weight 1, white) are the core material's 0.04 and 1.
 // tests/gl/pbr_test.cpp checks it against a CPU evaluation and a white furnace.
 #ifndef TESSERA_PBR_GLSL
 #define TESSERA_PBR_GLSL
@@ -16,6 +19,9 @@
 #endif
 #ifndef CLEARCOAT
 #define CLEARCOAT 0
+#endif
+#ifndef SPECULAR
+#define SPECULAR 0
 #endif
 
 uniform sampler2D tessera_dfgLut;  // x = A, y = B of the split sum; u = N.V, v = perceptual roughness
@@ -35,6 +41,8 @@ struct TesseraPbrSurface {
     float clearcoat;       // the coat's strength, 0: none
     float clearcoatRoughness;
     vec3 clearcoatNormal;
+    vec3 specularF0;       // the dielectric's reflectance at normal incidence (0.04 for glTF's default ior 1.5)
+    float specularWeight;  // KHR_materials_specular's factor: scales the dielectric's Fresnel (its f90)
     float energyCompensation;  // 1: the multiple-scattering compensation (the ENERGY_COMPENSATION axis), 0: none
 };
 
@@ -55,10 +63,11 @@ float tessera_visibilitySmithGgx(float NoV, float NoL, float a) {
 // Kelemen and Szirmay-Kalos's visibility for the coat (cheap, and a coat is smooth).
 float tessera_visibilityKelemen(float LoH) { return 0.25 / max(LoH * LoH, 1e-4); }
 
-vec3 tessera_fresnelSchlick(float VoH, vec3 f0) {
+vec3 tessera_fresnelSchlick(float VoH, vec3 f0, float f90) {
     float f = pow(clamp(1.0 - VoH, 0.0, 1.0), 5.0);  // a rounded dot of 1.0000001 must not reach pow(negative)
-    return f0 + (1.0 - f0) * f;
+    return f0 + (f90 - f0) * f;
 }
+vec3 tessera_fresnelSchlick(float VoH, vec3 f0) { return tessera_fresnelSchlick(VoH, f0, 1.0); }
 
 vec2 tessera_dfg(float NoV, float perceptualRoughness) { return texture(tessera_dfgLut, vec2(NoV, perceptualRoughness)).xy; }
 
@@ -73,7 +82,9 @@ vec3 tessera_pbrShade(TesseraPbrSurface s) {
     float NoV = max(dot(N, V), 1e-4);
     float roughness = max(s.perceptualRoughness, TESSERA_MIN_ROUGHNESS);
     float a = roughness * roughness;
-    vec3 f0 = mix(vec3(0.04), s.baseColor, s.metallic);
+    // The dielectric's Fresnel (weighted) and the metal's (the base colour, f90 1), mixed by metalness.
+    vec3 f0 = mix(s.specularF0 * s.specularWeight, s.baseColor, s.metallic);
+    float f90 = mix(s.specularWeight, 1.0, s.metallic);
     vec3 diffuseColor = s.baseColor * (1.0 - s.metallic);
     vec2 dfg = tessera_dfg(NoV, roughness);
     vec3 compensation = tessera_energyCompensation(dfg, f0, s.energyCompensation);
@@ -87,9 +98,9 @@ vec3 tessera_pbrShade(TesseraPbrSurface s) {
         if (NoL <= 0.0 || dot(radiance, radiance) <= 0.0) continue;
         vec3 H = normalize(V + L);
         float NoH = max(dot(N, H), 0.0), VoH = max(dot(V, H), 0.0);
-        vec3 F = tessera_fresnelSchlick(VoH, f0);
+        vec3 F = tessera_fresnelSchlick(VoH, f0, f90);
         vec3 specular = tessera_distributionGgx(NoH, a) * tessera_visibilitySmithGgx(NoV, NoL, a) * F * compensation;
-        vec3 diffuse = diffuseColor / TESSERA_PI * (1.0 - tessera_fresnelSchlick(VoH, vec3(0.04)));
+        vec3 diffuse = diffuseColor / TESSERA_PI * (1.0 - s.specularWeight * tessera_fresnelSchlick(VoH, s.specularF0));
         vec3 reflected = (diffuse + specular) * NoL;
 #if CLEARCOAT
         // The coat: its lobe on its own normal, and what its Fresnel reflects taken from the base.
@@ -104,8 +115,10 @@ vec3 tessera_pbrShade(TesseraPbrSurface s) {
     if (tessera_hasEnvironment()) {
         // Split sum: the lobe's directional albedo (f0 A + B) times the prefiltered radiance; the dielectric's
         // diffuse keeps what its specular does not reflect.
-        vec3 specularAlbedo = (f0 * dfg.x + dfg.y) * compensation;
-        float dielectricAlbedo = 0.04 * dfg.x + dfg.y;
+        vec3 specularAlbedo = (f0 * dfg.x + f90 * dfg.y) * compensation;
+        // (compensated as its lobe is, so a white dielectric in a white furnace reflects exactly what arrives)
+        vec3 dielectricF0 = s.specularF0 * s.specularWeight;
+        vec3 dielectricAlbedo = (dielectricF0 * dfg.x + s.specularWeight * dfg.y) * tessera_energyCompensation(dfg, dielectricF0, s.energyCompensation);
         vec3 R = reflect(-V, N);
         vec3 indirect = specularAlbedo * tessera_environmentRadiance(R, roughness);
         indirect += diffuseColor * (1.0 - dielectricAlbedo) * tessera_environmentIrradiance(N) / TESSERA_PI;

@@ -16,6 +16,6 @@ add_executable(tessera_asset_tests
 )
 # json_locate_test.cpp tests an internal header of the importer.
 target_include_directories(tessera_asset_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common ${PROJECT_SOURCE_DIR}/engine/asset/src)
-target_link_libraries(tessera_asset_tests PRIVATE tessera_asset tessera_gen_assets_lib GTest::gtest_main PkgConfig::STB nlohmann_json::nlohmann_json tessera_warnings)
+target_link_libraries(tessera_asset_tests PRIVATE tessera_asset tessera_gen_assets_lib GTest::gtest_main PkgConfig::STB PkgConfig::WEBP nlohmann_json::nlohmann_json tessera_warnings)
 # Tests read data/ relative to the project root.
 gtest_discover_tests(tessera_asset_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

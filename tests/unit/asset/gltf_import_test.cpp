@@ -4,6 +4,7 @@
 // package's invalid models (each a clean error or a safe load).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <webp/encode.h>
+
+#include "tessera/asset/image_data.hpp"
 #include "tessera/asset/model_import.hpp"
 
 namespace tessera::asset {
@@ -276,6 +280,128 @@ TEST(GltfImport, InvalidSampleModelsAreCleanErrors) {
         EXPECT_NE(r.diagnostics().str().find(c.message), std::string::npos) << c.file << ": " << r.diagnostics().str();
         for (const Diagnostic& d : r.diagnostics().items()) EXPECT_EQ(d.pos.file, path) << c.file << ": every message names the file";
     }
+}
+
+}  // namespace
+}  // namespace tessera::asset
+
+namespace tessera::asset {
+namespace {
+
+// KHR_draco_mesh_compression (decoded by Debian's Assimp): every mesh of the Draco sample has the uncompressed
+// sample's vertices (the same 2CylinderEngine, as a .glb), each within half the position quantization step per axis.
+TEST(GltfImport, DracoCompressedMeshesDecodeToTheUncompressedVertices) {
+    const Result<ModelData> draco = importModel(sample("draco/2CylinderEngine.gltf"));
+    ASSERT_TRUE(draco.ok()) << draco.diagnostics().str();
+    EXPECT_FALSE(draco.diagnostics().contains("KHR_draco_mesh_compression")) << draco.diagnostics().str();
+    const ModelData plain = load(sample("2CylinderEngine-glTF-Binary/2CylinderEngine.glb"));
+    ASSERT_EQ(draco->meshes.size(), plain.meshes.size());
+    double worstSteps = 0.0;
+    std::size_t compared = 0, dropped = 0;
+    for (std::size_t m = 0; m < plain.meshes.size(); ++m) {
+        const MeshData& a = draco->meshes[m];
+        const MeshData& b = plain.meshes[m];
+        // Quantizing can put two corners of a thin triangle on one grid point; the importer drops such triangles.
+        EXPECT_LE(a.indices.size(), b.indices.size()) << "mesh " << m;
+        EXPECT_GE(a.indices.size() * 100, b.indices.size() * 99) << "mesh " << m;
+        dropped += (b.indices.size() - std::min(a.indices.size(), b.indices.size())) / 3;
+        const Bounds box = b.bounds();
+        const glm::vec3 extent = box.max - box.min;
+        const float extentMax = std::max({extent.x, extent.y, extent.z});
+        // Draco quantizes positions on a grid over the mesh's largest extent; the sample was written by gltf-pipeline,
+        // whose default is 11 bits. Rounding to the grid moves a vertex by at most half a step per axis.
+        const float step = extentMax / float((1 << 11) - 1);
+        for (const Vertex& v : a.vertices) {
+            float nearest = 1e30f;
+            for (const Vertex& w : b.vertices) nearest = std::min(nearest, glm::length(v.position - w.position));
+            worstSteps = std::max(worstSteps, double(nearest / step));
+            ++compared;
+        }
+    }
+    std::printf("Draco: %zu vertices of %zu meshes, worst distance to the uncompressed mesh %.2f quantization steps; %zu triangles "
+                "made degenerate by quantization\n", compared, plain.meshes.size(), worstSteps, dropped);
+    EXPECT_GT(compared, 1000u);
+    EXPECT_LE(worstSteps, std::sqrt(3.0) / 2.0 + 0.01);
+}
+
+// KHR_materials_ior and KHR_materials_specular as the generated grid writes them; absent, the core's values.
+TEST(GltfImport, IorAndSpecularAreReadAsWritten) {
+    const ModelData m = load("data/models/ior_specular_grid.gltf");
+    ASSERT_EQ(m.pbrMaterials.size(), 20u);
+    const ModelMaterial& smoothIor3 = m.pbrMaterials[4];
+    EXPECT_TRUE(smoothIor3.specular);
+    EXPECT_FLOAT_EQ(smoothIor3.ior, 3.0f);
+    EXPECT_FLOAT_EQ(smoothIor3.specularFactor, 1.0f);
+    const ModelMaterial& weak = m.pbrMaterials[11];
+    EXPECT_TRUE(weak.specular);
+    EXPECT_FLOAT_EQ(weak.ior, 1.5f);
+    EXPECT_FLOAT_EQ(weak.specularFactor, 0.25f);
+    const ModelMaterial& red = m.pbrMaterials[15];
+    EXPECT_FLOAT_EQ(red.ior, 2.0f);
+    EXPECT_EQ(red.specularColor, glm::vec3(1.0f, 0.1f, 0.1f));
+    const ModelData plain = load(sample("BoxTextured-glTF/BoxTextured.gltf"));
+    ASSERT_FALSE(plain.pbrMaterials.empty());
+    EXPECT_FALSE(plain.pbrMaterials[0].specular);
+    EXPECT_FLOAT_EQ(plain.pbrMaterials[0].ior, 1.5f);
+}
+
+}  // namespace
+}  // namespace tessera::asset
+
+namespace tessera::asset {
+namespace {
+
+// Texture sources beyond PNG and JPEG: EXT_texture_webp's image is preferred to the plain fallback (decoded by
+// libwebp); a KHR_texture_basisu (KTX2) image cannot be decoded, so its fallback is used, and a texture with only a
+// KTX2 image is left out with a warning that says why.
+TEST(GltfImport, WebpTexturesAreReadAndKtx2OnesFallBack) {
+    namespace fs = std::filesystem;
+    const fs::path from = fs::path(sample("BoxTextured-glTF/BoxTextured.gltf")).parent_path();
+    const fs::path folder = fs::temp_directory_path() / "tessera_gltf_texture_sources";
+    fs::create_directories(folder);
+    for (const char* file : {"BoxTextured0.bin", "CesiumLogoFlat.png"}) fs::copy_file(from / file, folder / file, fs::copy_options::overwrite_existing);
+    {
+        const std::uint8_t rgb[6] = {200, 40, 10, 20, 220, 30};  // 2 x 1, encoded by libwebp
+        std::uint8_t* encoded = nullptr;
+        const std::size_t size = WebPEncodeLosslessRGB(rgb, 2, 1, 6, &encoded);
+        ASSERT_GT(size, 0u);
+        std::ofstream(folder / "logo.webp", std::ios::binary).write(reinterpret_cast<const char*>(encoded), static_cast<std::streamsize>(size));
+        WebPFree(encoded);
+    }
+    std::ofstream(folder / "logo.ktx2", std::ios::binary) << "\xabKTX 20\xbb\r\n\x1a\n";
+    nlohmann::json doc = nlohmann::json::parse(std::ifstream(from / "BoxTextured.gltf"));
+    doc["images"].push_back({{"uri", "logo.webp"}});
+    doc["images"].push_back({{"uri", "logo.ktx2"}});
+    auto load = [&](const std::string& name) {
+        std::ofstream(folder / name) << doc.dump(1);
+        return importModel((folder / name).string());
+    };
+    doc["extensionsUsed"] = {"EXT_texture_webp"};
+    doc["textures"][0]["extensions"] = {{"EXT_texture_webp", {{"source", 1}}}};
+    auto webp = load("webp.gltf");
+    ASSERT_TRUE(webp.ok()) << webp.diagnostics().str();
+    EXPECT_EQ(webp.diagnostics().str(), "");
+    EXPECT_EQ(fs::path(webp->pbrMaterials[0].baseColorTexture.image).filename(), "logo.webp");
+    const Result<ImageData> pixels = loadImage(webp->pbrMaterials[0].baseColorTexture.image);
+    ASSERT_TRUE(pixels.ok()) << pixels.diagnostics().str();
+    EXPECT_EQ(pixels->width, 2);
+    EXPECT_EQ(pixels->sample(1, 0, 1), 220.0f / 255.0f);
+
+    doc["extensionsUsed"] = {"KHR_texture_basisu"};
+    doc["textures"][0]["extensions"] = {{"KHR_texture_basisu", {{"source", 2}}}};
+    auto fallback = load("basisu_fallback.gltf");
+    ASSERT_TRUE(fallback.ok()) << fallback.diagnostics().str();
+    EXPECT_EQ(fs::path(fallback->pbrMaterials[0].baseColorTexture.image).filename(), "CesiumLogoFlat.png");
+    EXPECT_TRUE(fallback.diagnostics().contains("KHR_texture_basisu, which the engine does not implement: KTX2")) << fallback.diagnostics().str();
+
+    doc["extensionsRequired"] = {"KHR_texture_basisu"};
+    doc["textures"][0].erase("source");
+    EXPECT_FALSE(load("basisu_required.gltf").ok()) << "a required extension the engine lacks";
+    doc.erase("extensionsRequired");
+    auto only = load("basisu_only.gltf");
+    ASSERT_TRUE(only.ok()) << only.diagnostics().str();
+    EXPECT_FALSE(only->pbrMaterials[0].baseColorTexture.present());
+    EXPECT_TRUE(only.diagnostics().contains("has only a KTX2 image (KHR_texture_basisu), which the engine cannot decode")) << only.diagnostics().str();
 }
 
 }  // namespace

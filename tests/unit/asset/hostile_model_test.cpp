@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <string>
 #include <vector>
@@ -799,6 +800,52 @@ TEST(HostileModel, GltfTexturesThatCannotBeReadAreWarningsAtTheModel) {
         ASSERT_EQ(r.value().pbrMaterials.size(), 1u);
         EXPECT_FALSE(r.value().pbrMaterials[0].baseColorTexture.present());
     }
+}
+
+}  // namespace
+}  // namespace tessera::asset
+
+namespace tessera::asset {
+namespace {
+
+// glTF's rule for extensions: a file that requires one the engine does not implement is refused at that entry (it
+// cannot be shown as meant); one it only uses is a warning that says what will look different; one it implements
+// (or that changes nothing drawn) says nothing.
+TEST(HostileModel, GltfExtensionsRequiredAreRefusedAndExtensionsUsedSayWhatIsMissing) {
+    auto withExtensions = [](const Json& used, const Json& required) {
+        Json document = triangleGltf();
+        document["extensionsUsed"] = used;
+        if (!required.is_null()) document["extensionsRequired"] = required;
+        return writeGltf("extensions.gltf", document);
+    };
+    const std::string sheen = withExtensions({"KHR_materials_ior", "KHR_materials_sheen"}, {"KHR_materials_ior", "KHR_materials_sheen"});
+    expectFailure(sheen, "the model requires glTF extension KHR_materials_sheen (extensionsRequired), which the engine does not implement: "
+                         "cloth sheen is not drawn");
+    {
+        const Result<ModelData> r = importModel(sheen);
+        ASSERT_FALSE(r.ok());
+        ASSERT_EQ(r.diagnostics().items().size(), 1u) << r.diagnostics().str();  // ior is implemented: no word about it
+        const Diagnostic& d = r.diagnostics().items().front();
+        // dump() writes one line: the error is at the second entry of extensionsRequired.
+        std::ifstream in(sheen);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        EXPECT_EQ(d.pos.line, 1);
+        EXPECT_EQ(std::size_t(d.pos.column), text.find("\"KHR_materials_sheen\"", text.find("\"extensionsRequired\"")) + 1) << d.str();
+    }
+    expectFailure(withExtensions({"EXT_made_up"}, {"EXT_made_up"}), "requires glTF extension EXT_made_up (extensionsRequired), which the engine does not implement "
+                                                                    "(an extension it does not know)");
+
+    const Result<ModelData> used = importModel(withExtensions({"KHR_materials_sheen", "KHR_materials_specular", "EXT_made_up"}, nullptr));
+    ASSERT_TRUE(used.ok()) << used.diagnostics().str();
+    EXPECT_TRUE(used.diagnostics().contains("the model uses glTF extension KHR_materials_sheen, which the engine does not implement: cloth sheen is not drawn"))
+        << used.diagnostics().str();
+    EXPECT_TRUE(used.diagnostics().contains("EXT_made_up")) << used.diagnostics().str();
+    EXPECT_FALSE(used.diagnostics().contains("KHR_materials_specular")) << used.diagnostics().str();
+    for (const Diagnostic& d : used.diagnostics().items()) EXPECT_GT(d.pos.column, 0) << d.str();
+
+    const Result<ModelData> implemented = importModel(withExtensions({"KHR_materials_ior", "KHR_draco_mesh_compression"}, {"KHR_materials_ior"}));
+    ASSERT_TRUE(implemented.ok()) << implemented.diagnostics().str();
+    EXPECT_EQ(implemented.diagnostics().str(), "");
 }
 
 }  // namespace

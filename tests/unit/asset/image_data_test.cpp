@@ -1,9 +1,12 @@
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <stb_image_write.h>
+#include <webp/encode.h>
+#include <webp/types.h>
 
 #include "tessera/asset/image_data.hpp"
 #include "tessera/asset/image_filter.hpp"
@@ -50,6 +53,42 @@ TEST(ImageData, EightBitPngRoundTripIsExact) {
         EXPECT_EQ(loaded->height, 7);
         EXPECT_EQ(loaded->channels, channels);
         EXPECT_EQ(loaded->bytes, image.bytes);
+    }
+}
+
+// WebP (glTF EXT_texture_webp) through libwebp: a lossless file decodes to its pixels exactly, with and without alpha
+// (encoded here by libwebp's encoder), from a file and from memory; a damaged one is named as such.
+TEST(ImageData, LosslessWebpDecodesToItsPixels) {
+    const auto folder = freshTempFolder();
+    for (int channels : {3, 4}) {
+        ImageData image = patternImage(13, 7, channels, PixelType::U8);
+        if (channels == 4)
+            for (std::size_t i = 3; i < image.bytes.size(); i += 4) image.bytes[i] = std::max<std::uint8_t>(image.bytes[i], 1);  // no fully clear texel (its colour is free)
+        std::uint8_t* encoded = nullptr;
+        const std::size_t size = channels == 4 ? WebPEncodeLosslessRGBA(image.bytes.data(), 13, 7, 13 * 4, &encoded)
+                                               : WebPEncodeLosslessRGB(image.bytes.data(), 13, 7, 13 * 3, &encoded);
+        ASSERT_GT(size, 0u);
+        const std::string bytes(reinterpret_cast<const char*>(encoded), size);
+        WebPFree(encoded);
+        const std::string path = writeFile(folder / ("pattern" + std::to_string(channels) + ".webp"), bytes);
+        EXPECT_EQ(imageFileProblem(path), "");
+        EXPECT_EQ(encodedImageProblem(bytes), "");
+        const Result<ImageData> loaded = loadImage(path);
+        ASSERT_TRUE(loaded.ok()) << loaded.diagnostics().str();
+        EXPECT_EQ(loaded->width, 13);
+        EXPECT_EQ(loaded->height, 7);
+        EXPECT_EQ(loaded->channels, channels);
+        EXPECT_EQ(loaded->bytes, image.bytes);
+        const Result<ImageData> rgba = decodeImage(bytes, "memory.webp", 4);
+        ASSERT_TRUE(rgba.ok());
+        EXPECT_EQ(rgba->channels, 4);
+        EXPECT_EQ(rgba->bytes[0], image.bytes[0]);
+        std::string damaged = bytes.substr(0, 40);
+        damaged[30] ^= 0x55;
+        const Result<ImageData> bad = decodeImage(damaged, "bad.webp");
+        ASSERT_FALSE(bad.ok());
+        EXPECT_TRUE(bad.diagnostics().contains("bad.webp")) << bad.diagnostics().str();
+        EXPECT_TRUE(bad.diagnostics().contains("WebP")) << bad.diagnostics().str();
     }
 }
 

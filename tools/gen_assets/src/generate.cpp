@@ -128,6 +128,11 @@ void addModels(std::vector<GeneratedFile>& files) {
                                                    "moving COLOR_0 by (-0.5, 0, -0.25); animation `shift` weighs target 0 from 0 to 1 over the "
                                                    "first second, target 1 over the next.",
                      bytesOf(writeMorphUvColorGltf())});
+    files.push_back({"models/ior_specular_grid.gltf", "KHR_materials_ior and KHR_materials_specular, as Khronos's IORTestGrid and "
+                                                      "SpecularTest: 20 spheres in four rows, ior 1 to 3 on a dark blue dielectric "
+                                                      "(roughness 0.1, then 0.5), specularFactor 0 to 1, and five specularColorFactor "
+                                                      "tints at ior 2 on grey.",
+                     bytesOf(writeIorSpecularGridGltf())});
     addImage(files, "models/pastry_color.png", generatePastryColor(256),
              "Baked-dough colour: pale underside, golden top, browned ridges that follow the mesh's spiral and darker tips.");
 }

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tessera/asset/mesh_data.hpp"
 #include "tessera/gen_assets/model_writers.hpp"
 
 namespace tessera::gen_assets {
@@ -51,6 +52,23 @@ struct GltfBuffer {
     }
     // Key times (with the min and max glTF requires of an animation input).
     int times(const std::vector<float>& t) { return add(t, "SCALAR", 5126, t.size(), {{"min", {t.front()}}, {"max", {t.back()}}}); }
+    // A mesh's attributes (positions with min/max, normals, uv with glTF's v down) and 16-bit indices, as a
+    // primitive without a material; meshes may share it.
+    Json primitive(const asset::MeshData& mesh) {
+        std::vector<float> xyz, normals, uvs;
+        for (const asset::Vertex& v : mesh.vertices) {
+            xyz.insert(xyz.end(), {v.position.x, v.position.y, v.position.z});
+            normals.insert(normals.end(), {v.normal.x, v.normal.y, v.normal.z});
+            uvs.insert(uvs.end(), {v.uv.x, 1.0f - v.uv.y});
+        }
+        std::vector<std::uint16_t> indices(mesh.indices.begin(), mesh.indices.end());
+        const std::size_t n = mesh.vertices.size();
+        const int i = add(indices, "SCALAR", 5123, indices.size());
+        const int p = positions(xyz);
+        const int nn = add(normals, "VEC3", 5126, n);
+        const int t = add(uvs, "VEC2", 5126, n);
+        return {{"attributes", {{"POSITION", p}, {"NORMAL", nn}, {"TEXCOORD_0", t}}}, {"indices", i}};
+    }
     // Accessors, views and the buffer as a data URI into `gltf`.
     void finish(Json& gltf) const {
         gltf["accessors"] = accessors;

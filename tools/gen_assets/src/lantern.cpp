@@ -20,26 +20,11 @@ using Json = nlohmann::ordered_json;
 
 using Buffer = GltfBuffer;
 
-// A mesh's primitive attributes (positions with min/max, normals, uv with glTF's v down, 16-bit indices).
+// A mesh of one primitive with `material`.
 Json addMesh(Buffer& buffer, const asset::MeshData& mesh, const std::string& name, int material) {
-    std::vector<float> positions, normals, uvs;
-    glm::vec3 low(1e30f), high(-1e30f);
-    for (const asset::Vertex& v : mesh.vertices) {
-        positions.insert(positions.end(), {v.position.x, v.position.y, v.position.z});
-        normals.insert(normals.end(), {v.normal.x, v.normal.y, v.normal.z});
-        uvs.insert(uvs.end(), {v.uv.x, 1.0f - v.uv.y});
-        low = glm::min(low, v.position);
-        high = glm::max(high, v.position);
-    }
-    std::vector<std::uint16_t> indices(mesh.indices.begin(), mesh.indices.end());
-    const std::size_t n = mesh.vertices.size();
-    const int i = buffer.add(indices.data(), indices.size() * 2, "SCALAR", 5123, indices.size());
-    const int p = buffer.add(positions.data(), positions.size() * 4, "VEC3", 5126, n,
-                             {{"min", {low.x, low.y, low.z}}, {"max", {high.x, high.y, high.z}}});
-    const int nn = buffer.add(normals.data(), normals.size() * 4, "VEC3", 5126, n);
-    const int t = buffer.add(uvs.data(), uvs.size() * 4, "VEC2", 5126, n);
-    return {{"name", name},
-            {"primitives", Json::array({{{"attributes", {{"POSITION", p}, {"NORMAL", nn}, {"TEXCOORD_0", t}}}, {"indices", i}, {"material", material}}})}};
+    Json primitive = buffer.primitive(mesh);
+    primitive["material"] = material;
+    return {{"name", name}, {"primitives", Json::array({primitive})}};
 }
 
 }  // namespace

@@ -67,9 +67,14 @@ struct ModelMaterial {
     float clearcoatFactor = 0.0f;
     float clearcoatRoughness = 0.0f;
     float clearcoatNormalScale = 1.0f;
+    bool specular = false;          // KHR_materials_ior or KHR_materials_specular present
+    float ior = 1.5f;               // KHR_materials_ior
+    float specularFactor = 1.0f;    // KHR_materials_specular
+    glm::vec3 specularColor{1.0f};
     bool vertexColors = false;      // a primitive using it has COLOR_0 (set per mesh by the importer)
     ModelTexture baseColorTexture, metallicRoughnessTexture, normalTexture, occlusionTexture, emissiveTexture;
     ModelTexture clearcoatTexture, clearcoatRoughnessTexture, clearcoatNormalTexture;
+    ModelTexture specularTexture, specularColorTexture;
 };
 
 // A node of the model's tree. Its local transform is translation * rotation * scale.
