@@ -22,7 +22,7 @@ constexpr Extension kExtensions[] = {
     {"KHR_materials_specular", ""},
     {"KHR_texture_transform", ""},
     {"KHR_lights_punctual", ""},
-    {"KHR_mesh_quantization", ""},
+    {"KHR_mesh_quantization", ""},       // dequantized before Assimp reads the file (gltf_normalize.cpp)
     {"KHR_animation_pointer", ""},
     {"KHR_draco_mesh_compression", ""},  // decoded by Assimp (Debian's is built with Draco)
     {"KHR_xmp_json_ld", ""},             // metadata: nothing to draw
@@ -38,8 +38,8 @@ constexpr Extension kExtensions[] = {
     {"KHR_texture_basisu", "KTX2 (Basis Universal) textures cannot be decoded (there is no decoder in Debian): the file's PNG or JPEG fallback is drawn where it has one, else nothing"},
     {"EXT_texture_webp", ""},            // decoded by libwebp (image_data.cpp)
     {"EXT_texture_avif", "AVIF textures cannot be decoded; a texture without another image is left out"},
-    {"EXT_meshopt_compression", "meshopt-compressed buffers cannot be decoded; only the file's uncompressed fallback data is drawn"},
-    {"KHR_meshopt_compression", "meshopt-compressed buffers cannot be decoded; only the file's uncompressed fallback data is drawn"},
+    {"EXT_meshopt_compression", ""},     // decoded by meshoptimizer (gltf_normalize.cpp)
+    {"KHR_meshopt_compression", ""},
     {"EXT_mesh_gpu_instancing", "each instanced node is drawn once, without its instances"},
     {"KHR_node_visibility", "nodes the file hides are drawn"},
     {"EXT_lights_image_based", "the file's image-based light is not used (the scene's environment lights it)"},

@@ -11,20 +11,27 @@ namespace tessera::asset::detail::gltf {
 
 namespace {
 
-bool attributeTypeOk(const std::string& semantic, const AccessorInfo& info, std::string& expected) {
+// `quantized`: the file uses KHR_mesh_quantization, which allows integer positions, normals, tangents and texture
+// coordinates (gltf_normalize.hpp turns them into floats before anything reads them).
+bool attributeTypeOk(const std::string& semantic, const AccessorInfo& info, bool quantized, std::string& expected) {
     const auto startsWith = [&](const char* prefix) { return semantic.rfind(prefix, 0) == 0; };
     const std::uint64_t t = info.componentType;
-    if (semantic == "POSITION" || semantic == "NORMAL") {
-        expected = "VEC3 of FLOAT";
-        return info.type == "VEC3" && t == 5126;
+    const bool anyInteger = t >= 5120 && t <= 5123, signedInteger = t == 5120 || t == 5122;
+    if (semantic == "POSITION") {
+        expected = quantized ? "VEC3 of FLOAT, BYTE, UNSIGNED_BYTE, SHORT or UNSIGNED_SHORT (KHR_mesh_quantization)" : "VEC3 of FLOAT";
+        return info.type == "VEC3" && (t == 5126 || (quantized && anyInteger));
+    }
+    if (semantic == "NORMAL") {
+        expected = quantized ? "VEC3 of FLOAT, normalized BYTE or normalized SHORT (KHR_mesh_quantization)" : "VEC3 of FLOAT";
+        return info.type == "VEC3" && (t == 5126 || (quantized && signedInteger));
     }
     if (semantic == "TANGENT") {
-        expected = "VEC4 of FLOAT";
-        return info.type == "VEC4" && t == 5126;
+        expected = quantized ? "VEC4 of FLOAT, normalized BYTE or normalized SHORT (KHR_mesh_quantization)" : "VEC4 of FLOAT";
+        return info.type == "VEC4" && (t == 5126 || (quantized && signedInteger));
     }
     if (startsWith("TEXCOORD_")) {
-        expected = "VEC2 of FLOAT, UNSIGNED_BYTE or UNSIGNED_SHORT";
-        return info.type == "VEC2" && (t == 5126 || t == 5121 || t == 5123);
+        expected = quantized ? "VEC2 of FLOAT, BYTE, UNSIGNED_BYTE, SHORT or UNSIGNED_SHORT (KHR_mesh_quantization)" : "VEC2 of FLOAT, UNSIGNED_BYTE or UNSIGNED_SHORT";
+        return info.type == "VEC2" && (t == 5126 || t == 5121 || t == 5123 || (quantized && anyInteger));
     }
     if (startsWith("COLOR_")) {
         expected = "VEC3 or VEC4 of FLOAT, UNSIGNED_BYTE or UNSIGNED_SHORT";
@@ -39,6 +46,13 @@ bool attributeTypeOk(const std::string& semantic, const AccessorInfo& info, std:
         return info.type == "VEC4" && (t == 5126 || t == 5121 || t == 5123);
     }
     return true;  // application-specific attributes ("_FOO") are ignored by Assimp
+}
+
+bool usesQuantization(const Json& root) {
+    if (!root.contains("extensionsUsed") || !root["extensionsUsed"].is_array()) return false;
+    for (const Json& name : root["extensionsUsed"])
+        if (name == "KHR_mesh_quantization") return true;
+    return false;
 }
 
 void checkAttributes(Checker& check, Document& doc, const Json& attributes, const std::string& what, bool target) {
@@ -56,9 +70,11 @@ void checkAttributes(Checker& check, Document& doc, const Json& attributes, cons
         const std::uint64_t index = value.get<std::uint64_t>();
         const AccessorInfo& info = doc.accessors[index];
         std::string expected;
-        // Morph targets store VEC3 deltas for tangents too.
-        const bool ok = target && semantic == "TANGENT" ? info.type == "VEC3" && info.componentType == 5126
-                                                         : attributeTypeOk(semantic, info, expected);
+        // Morph targets store VEC3 deltas for tangents too (KHR_mesh_quantization: signed integers for all three).
+        const bool quantized = usesQuantization(doc.root);
+        const bool ok = target && semantic == "TANGENT"
+                            ? info.type == "VEC3" && (info.componentType == 5126 || (quantized && (info.componentType == 5120 || info.componentType == 5122)))
+                            : attributeTypeOk(semantic, info, quantized, expected);
         if (!ok)
             check.error(attributeWhat + " uses accessor " + std::to_string(index) + " of type " + info.type +
                         " with componentType " + std::to_string(info.componentType) + " (expected " +

@@ -22,6 +22,7 @@
 #include "gltf_animation.hpp"
 #include "gltf_document.hpp"
 #include "gltf_preflight.hpp"
+#include "gltf_normalize.hpp"
 #include "model_deform.hpp"
 #include "model_validate.hpp"
 #include "obj_preflight.hpp"
@@ -88,67 +89,11 @@ private:
     std::string mReplacedPath, mReplaced;
 };
 
-std::string base64(const std::string& bytes) {
-    static const char* kTable = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (std::size_t i = 0; i < bytes.size(); i += 3) {
-        const std::uint32_t n = (static_cast<std::uint8_t>(bytes[i]) << 16) | (i + 1 < bytes.size() ? static_cast<std::uint8_t>(bytes[i + 1]) << 8 : 0) |
-                                (i + 2 < bytes.size() ? static_cast<std::uint8_t>(bytes[i + 2]) : 0);
-        out += kTable[(n >> 18) & 63];
-        out += kTable[(n >> 12) & 63];
-        out += i + 1 < bytes.size() ? kTable[(n >> 6) & 63] : '=';
-        out += i + 2 < bytes.size() ? kTable[n & 63] : '=';
-    }
-    return out;
-}
-
-// Assimp 5.2 crashes on a skin without inverseBindMatrices (optional in glTF: identity matrices; issue #39 case 2):
-// the document it reads gets them, in a data URI buffer of their own. Empty when no skin lacks them.
-std::string withInverseBindMatrices(const detail::GltfJson& doc, const std::string& contents) {
-    nlohmann::json root = doc.root;
-    bool changed = false;
-    if (!root.contains("skins") || !root["skins"].is_array()) return {};
-    for (nlohmann::json& skin : root["skins"]) {
-        if (!skin.is_object() || skin.contains("inverseBindMatrices") || !skin.contains("joints") || !skin["joints"].is_array()) continue;
-        const std::size_t joints = skin["joints"].size();
-        std::string bytes(joints * 64, '\0');
-        for (std::size_t j = 0; j < joints; ++j)
-            for (int d = 0; d < 4; ++d) {
-                const float one = 1.0f;
-                std::memcpy(bytes.data() + j * 64 + static_cast<std::size_t>(d) * 20, &one, 4);
-            }
-        root["buffers"].push_back({{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64(bytes)}});
-        root["bufferViews"].push_back({{"buffer", root["buffers"].size() - 1}, {"byteLength", bytes.size()}});
-        root["accessors"].push_back({{"bufferView", root["bufferViews"].size() - 1}, {"componentType", 5126}, {"count", joints}, {"type", "MAT4"}});
-        skin["inverseBindMatrices"] = root["accessors"].size() - 1;
-        changed = true;
-    }
-    if (!changed) return {};
-    std::string text = root.dump();
-    if (!doc.hasBinary) return text;
-    // A .glb: the same binary chunk after the new JSON chunk.
-    while (text.size() % 4 != 0) text += ' ';
-    auto u32 = [](std::string& out, std::uint32_t v) {
-        for (int i = 0; i < 4; ++i) out += static_cast<char>((v >> (8 * i)) & 0xFFu);
-    };
-    const std::string binary = contents.substr(doc.binaryOffset, doc.binaryBytes);
-    std::string out;
-    out += "glTF";
-    u32(out, 2);
-    u32(out, static_cast<std::uint32_t>(12 + 8 + text.size() + 8 + binary.size()));
-    u32(out, static_cast<std::uint32_t>(text.size()));
-    out += "JSON";
-    out += text;
-    u32(out, static_cast<std::uint32_t>(binary.size()));
-    out += std::string("BIN\0", 4);
-    out += binary;
-    return out;
-}
-
 struct CheckedFile {
     std::string contents;
     std::optional<detail::GltfJson> gltf;
     Diagnostics warnings;  // what the checks said about a file they let through (extensions it uses, ...)
+    bool rewritten = false;  // gltf->root differs from the file (decoded, dequantized, repaired: gltf_normalize.hpp)
 };
 
 // Checks that need only the file system and the bytes; errors when the file must not go on to Assimp.
@@ -178,7 +123,8 @@ std::optional<Diagnostics> checkFile(const std::string& path, const ModelImportL
     // Sniffed from the bytes, so a .glb renamed to .obj is still checked before Assimp's glTF reader sees it.
     if (const auto container = detail::sniffGltf(file.contents); container != detail::GltfContainer::None) {
         file.gltf = detail::preflightGltf(path, file.contents, container, std::uint64_t{limits.maxVertices} * 8, scope, out);
-        if (file.gltf) detail::checkAccessorValues(path, file.contents, *file.gltf, scope, out);
+        if (file.gltf && detail::normalizeGltf(path, file.contents, *file.gltf, scope, file.rewritten, out))
+            detail::checkAccessorValues(path, file.contents, *file.gltf, scope, out);
     } else if (detail::looksLikeObj(path)) {
         detail::preflightObj(path, file.contents, out);
     }
@@ -445,8 +391,10 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
     Assimp::Importer importer;
     auto* io = new ScopedIOSystem(scope);
     importer.SetIOHandler(io);  // owned by the importer from here
-    if (file.gltf)
-        if (std::string repaired = withInverseBindMatrices(*file.gltf, file.contents); !repaired.empty()) io->replace(path, std::move(repaired));
+    if (file.gltf) {
+        if (detail::addMissingInverseBindMatrices(*file.gltf)) file.rewritten = true;
+        if (file.rewritten) io->replace(path, detail::gltfBytes(*file.gltf, file.contents));
+    }
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
     importer.SetPropertyBool(AI_CONFIG_PP_FD_REMOVE, true);
     // Degenerate means two corners at one position. Assimp's area test (on unless turned off) compares a

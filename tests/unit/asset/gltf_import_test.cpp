@@ -406,3 +406,84 @@ TEST(GltfImport, WebpTexturesAreReadAndKtx2OnesFallBack) {
 
 }  // namespace
 }  // namespace tessera::asset
+
+namespace tessera::asset {
+namespace {
+
+glm::mat4 worldOf(const ModelData& m, int node) {
+    glm::mat4 world(1.0f);
+    for (int n = node; n >= 0; n = m.nodes[static_cast<std::size_t>(n)].parent) world = m.nodes[static_cast<std::size_t>(n)].local() * world;
+    return world;
+}
+
+// KHR_mesh_quantization and EXT_meshopt_compression (tests/data/models/meshopt, written by gltfpack from the pastry):
+// every vertex, in world space (gltfpack dequantizes through the node's scale), lies within half a quantization step
+// per axis of one of the uncompressed pastry's, its normal within the 8-bit quantization of one there, and the
+// triangles are all there.
+TEST(GltfImport, QuantizedAndMeshoptCompressedFilesDecodeToTheUncompressedMesh) {
+    const ModelData original = load("data/models/pastry.gltf");
+    ASSERT_EQ(original.meshes.size(), 1u);
+    const MeshData& reference = original.meshes[0];
+    const Bounds box = reference.bounds();
+    const glm::vec3 extent = box.max - box.min;
+    const float step = std::max({extent.x, extent.y, extent.z}) / float((1 << 14) - 1);  // gltfpack -vp 14 (its default)
+    for (const char* file : {"pastry_quantized.gltf", "pastry_meshopt.glb", "pastry_meshopt_cc.gltf"}) {
+        Result<ModelData> packed = importModel(std::string("tests/data/models/meshopt/") + file);
+        ASSERT_TRUE(packed.ok()) << file << ": " << packed.diagnostics().str();
+        EXPECT_EQ(packed.diagnostics().str(), "") << file;
+        ASSERT_EQ(packed->meshes.size(), 1u);
+        const MeshData& mesh = packed->meshes[0];
+        EXPECT_EQ(mesh.indices.size(), reference.indices.size()) << file;
+        int node = -1;
+        for (std::size_t n = 0; n < packed->nodes.size(); ++n)
+            if (!packed->nodes[n].meshes.empty()) node = static_cast<int>(n);
+        ASSERT_GE(node, 0);
+        const glm::mat4 world = worldOf(*packed, node);
+        const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(world)));
+        double worstSteps = 0.0, worstNormalDegrees = 0.0;
+        for (const Vertex& v : mesh.vertices) {
+            const glm::vec3 p = glm::vec3(world * glm::vec4(v.position, 1.0f));
+            const glm::vec3 n = glm::normalize(normalMatrix * v.normal);
+            float nearest = 1e30f;
+            const Vertex* match = nullptr;
+            for (const Vertex& w : reference.vertices)
+                if (const float d = glm::length(p - w.position); d < nearest) nearest = d, match = &w;
+            worstSteps = std::max(worstSteps, double(nearest / step));
+            worstNormalDegrees = std::max(worstNormalDegrees, double(glm::degrees(std::acos(std::clamp(glm::dot(n, match->normal), -1.0f, 1.0f)))));
+        }
+        std::printf("%s: %zu vertices, worst %.2f quantization steps from the uncompressed mesh, normals within %.2f degrees\n", file,
+                    mesh.vertices.size(), worstSteps, worstNormalDegrees);
+        EXPECT_LE(worstSteps, std::sqrt(3.0) / 2.0 + 0.01) << file;
+        // An 8-bit signed component is within 1/254 of the true one: under a degree for a unit normal. gltfpack -cc
+        // stores normals octahedrally in 8 bits a component: half a grid step (1/255) on each axis of the octahedron,
+        // stretched up to twice where it folds, is 2 sqrt(2) / 255 rad = 1.27 degrees.
+        EXPECT_LT(worstNormalDegrees, std::string(file) == "pastry_meshopt_cc.gltf" ? 1.27 : 1.0) << file;
+    }
+}
+
+// Compressed data that cannot be decoded is an error at its buffer view, not a mesh of zeros.
+TEST(GltfImport, MeshoptDataThatCannotBeDecodedIsAnErrorAtItsView) {
+    namespace fs = std::filesystem;
+    const fs::path folder = fs::temp_directory_path() / "tessera_meshopt_damaged";
+    fs::create_directories(folder);
+    nlohmann::json doc = nlohmann::json::parse(std::ifstream("tests/data/models/meshopt/pastry_meshopt_cc.gltf"));
+    std::ifstream in("tests/data/models/meshopt/pastry_meshopt_cc.bin", std::ios::binary);
+    std::string bin((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    bin[0] = 0;  // the first view's stream header (meshoptimizer's vertex codec starts with 0xA0)
+    std::ofstream(folder / "pastry_meshopt_cc.bin", std::ios::binary) << bin;
+    std::ofstream(folder / "damaged.gltf") << doc.dump(1);
+    const Result<ModelData> damaged = importModel((folder / "damaged.gltf").string());
+    ASSERT_FALSE(damaged.ok());
+    EXPECT_TRUE(damaged.diagnostics().contains("bufferViews[0]: its meshopt-compressed data cannot be decoded")) << damaged.diagnostics().str();
+    EXPECT_GT(damaged.diagnostics().items().front().pos.line, 0) << damaged.diagnostics().str();
+
+    doc["bufferViews"][1]["extensions"]["EXT_meshopt_compression"]["filter"] = "SPIRAL";
+    std::ofstream(folder / "pastry_meshopt_cc.bin", std::ios::binary) << std::ifstream("tests/data/models/meshopt/pastry_meshopt_cc.bin", std::ios::binary).rdbuf();
+    std::ofstream(folder / "filter.gltf") << doc.dump(1);
+    const Result<ModelData> filter = importModel((folder / "filter.gltf").string());
+    ASSERT_FALSE(filter.ok());
+    EXPECT_TRUE(filter.diagnostics().contains("bufferViews[1]: its meshopt-compressed data has filter 'SPIRAL'")) << filter.diagnostics().str();
+}
+
+}  // namespace
+}  // namespace tessera::asset
