@@ -128,7 +128,7 @@ std::string badKeyValue(AnimationChannel::Property property, const float* v, int
     using P = AnimationChannel::Property;
     for (int i = 0; i < width; ++i)
         if (!std::isfinite(v[i])) return "is not finite (NaN or infinity)";
-    if (property == P::Weights || property == P::Pointer) return {};
+    if (property == P::Weights || property == P::Pointer || property == P::Visible) return {};
     const float largest = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
     if (property == P::Translation && largest > kMaxCoordinate) return "moves the node beyond the coordinate limit of 1e12";
     if (property == P::Scale && largest > 1e6f) return "scales the node by more than a million";
@@ -177,7 +177,12 @@ std::string readPointer(const std::string& pointer, const Json& root, const std:
     if (t.size() >= 3 && t[0] == "nodes") {
         const auto n = indexToken(t[1]);
         if (!n || static_cast<std::size_t>(*n) >= toModel.size()) return "names a node the file does not have";
-        if (t.size() != 3) return "animates a node property other than translation, rotation, scale or weights";
+        if (t.size() == 5 && t[2] == "extensions" && t[3] == "KHR_node_visibility" && t[4] == "visible") {
+            ch.property = P::Visible, ch.width = 1;
+            ch.node = toModel[static_cast<std::size_t>(*n)];
+            return ch.node < 0 ? "names a node outside the scene" : "";
+        }
+        if (t.size() != 3) return "animates a node property other than translation, rotation, scale, weights or KHR_node_visibility's visible";
         if (t[2] == "translation") ch.property = P::Translation, ch.width = 3;
         else if (t[2] == "rotation") ch.property = P::Rotation, ch.width = 4;
         else if (t[2] == "scale") ch.property = P::Scale, ch.width = 3;
@@ -367,7 +372,7 @@ void readGltfAnimations(const std::string& path, const GltfJson& doc, const std:
                                    " needs " + std::to_string(keys * perKey) + ")");
                 return;
             }
-            static constexpr const char* kNames[] = {"translation", "rotation", "scale", "weights", "pointer"};
+            static constexpr const char* kNames[] = {"translation", "rotation", "scale", "weights", "pointer", "visible"};
             // Key times are finite and increasing: checkAccessorValues refused the file before Assimp read it otherwise.
             for (std::size_t k = 0; k < keys; ++k) {
                 const std::string owner = ch.node >= 0 ? "of node '" + model.nodes[static_cast<std::size_t>(ch.node)].name + "'" : "channel " + std::to_string(c);

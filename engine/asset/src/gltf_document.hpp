@@ -38,6 +38,13 @@ void checkAccessorValues(const std::string& path, const std::string& contents, c
 // Attaches cameras and lights to the nodes that carry them (`gltfNode` from matchGltfNodes).
 void attachGltfNodes(const GltfJson& doc, const std::vector<int>& gltfNode, ModelData& model);
 
+// EXT_mesh_gpu_instancing: each instance of a node becomes a child node of it with the instance's transform and
+// the node's meshes (the node then draws none itself); drawn like any nodes, the render world instances them. At most
+// kMaxInstances per file.
+inline constexpr std::size_t kMaxInstances = 131072;
+void readGltfInstances(const std::string& path, const GltfJson& doc, const std::vector<int>& gltfNode, const GltfBuffers& buffers, ModelData& model,
+                       Diagnostics& out);
+
 // Where `needle` ("\"skins\"") first occurs in the document, as a position in `path` (glb: the JSON chunk's line).
 [[nodiscard]] SourcePos gltfPosition(const std::string& path, const GltfJson& doc, const std::string& needle);
 

@@ -40,8 +40,8 @@ constexpr Extension kExtensions[] = {
     {"EXT_texture_avif", "AVIF textures cannot be decoded; a texture without another image is left out"},
     {"EXT_meshopt_compression", ""},     // decoded by meshoptimizer (gltf_normalize.cpp)
     {"KHR_meshopt_compression", ""},
-    {"EXT_mesh_gpu_instancing", "each instanced node is drawn once, without its instances"},
-    {"KHR_node_visibility", "nodes the file hides are drawn"},
+    {"EXT_mesh_gpu_instancing", ""},     // instances as child nodes (gltf_document.cpp readGltfInstances)
+    {"KHR_node_visibility", ""},
     {"EXT_lights_image_based", "the file's image-based light is not used (the scene's environment lights it)"},
 };
 

@@ -206,6 +206,11 @@ void blendPoses(const std::vector<std::pair<const std::vector<ModelNode>*, float
             if (weights.size() < from.weights.size()) weights.resize(from.weights.size(), 0.0f);
             for (std::size_t i = 0; i < from.weights.size(); ++i) weights[i] += share * from.weights[i];
         }
+        // Visible where the poses that show it weigh at least half.
+        float shown = 0.0f;
+        for (const auto& [pose, w] : poses)
+            if ((*pose)[n].visible) shown += std::max(0.0f, w) / total;
+        node.visible = shown >= 0.5f;
         node.translation = translation;
         node.scale = scale;
         node.rotation = glm::dot(rotation, rotation) > 1e-12f ? glm::normalize(rotation) : reference;
@@ -229,6 +234,7 @@ void sampleAnimationAt(const ModelAnimation& animation, float t, std::vector<Mod
             case AnimationChannel::Property::Translation: node.translation = {value[0], value[1], value[2]}; break;
             case AnimationChannel::Property::Scale: node.scale = {value[0], value[1], value[2]}; break;
             case AnimationChannel::Property::Rotation: node.rotation = glm::quat(value[3], value[0], value[1], value[2]); break;
+            case AnimationChannel::Property::Visible: node.visible = value[0] >= 0.5f; break;  // booleans key 0 and 1 (STEP)
             case AnimationChannel::Property::Weights:
             case AnimationChannel::Property::Pointer: break;
         }

@@ -467,6 +467,7 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
         const std::vector<int> gltfNode = detail::matchGltfNodes(*file.gltf, *scene->mRootNode, model.nodes.size());
         detail::attachGltfNodes(*file.gltf, gltfNode, model);
         detail::readGltfAnimations(path, *file.gltf, gltfNode, buffers, model, diagnostics);
+        detail::readGltfInstances(path, *file.gltf, gltfNode, buffers, model, diagnostics);
         if (diagnostics.hasErrors()) return Result<ModelData>(std::move(diagnostics));
         // Assimp orders materials its own way (not the document's) and adds a default one: each of its materials
         // is matched to the first unclaimed document material with the same name and factors, else the same

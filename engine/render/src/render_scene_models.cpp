@@ -380,6 +380,11 @@ void RenderScene::poseModels(float time) {
         instance.placement = mScene.objects[instance.object].transform.matrix();
         const glm::mat4& placement = instance.placement;
         asset::worldTransforms(instance.pose, instance.world);
+        instance.shown.resize(instance.pose.size());
+        for (std::size_t n = 0; n < instance.pose.size(); ++n) {  // parents first
+            const int parent = instance.pose[n].parent;
+            instance.shown[n] = instance.pose[n].visible && (parent < 0 || static_cast<std::size_t>(parent) >= n || instance.shown[static_cast<std::size_t>(parent)]);
+        }
         for (const auto& [light, index] : instance.lights) {
             const asset::ModelLight& l = model.lights[static_cast<std::size_t>(index)];
             const glm::mat4 m = placement * instance.world[static_cast<std::size_t>(l.node)];
@@ -394,6 +399,7 @@ void RenderScene::poseModels(float time) {
         const ModelInstance& instance = mModels[static_cast<std::size_t>(r.instance)];
         if (r.modelMesh >= 0 && (r.mesh->skinned || r.mesh->morphTargets > 0)) deform(r, instance);
         else r.model = instance.placement * instance.world[static_cast<std::size_t>(r.node)];
+        r.nodeHidden = r.node >= 0 && static_cast<std::size_t>(r.node) < instance.shown.size() && !instance.shown[static_cast<std::size_t>(r.node)];
     }
     mPoseTimes.jointsMs = since(start);
     start = Clock::now();

@@ -288,7 +288,7 @@ std::vector<Batch> RenderWorld::collect(const std::vector<RenderObject>& objects
     const std::optional<ViewFrustum> frustum = culling && cull && !onGpu ? std::optional<ViewFrustum>(*cull) : std::nullopt;
     for (std::size_t index = 0; index < objects.size(); ++index) {
         const RenderObject& o = objects[index];
-        if (o.hidden || !wanted(o)) continue;
+        if (!o.shown() || !wanted(o)) continue;
         ++counters.candidates;
         // Displaced geometry (tessellated or animated effects) may leave its mesh's box: never culled here (its
         // effect culls its own patches).

@@ -487,3 +487,44 @@ TEST(GltfImport, MeshoptDataThatCannotBeDecodedIsAnErrorAtItsView) {
 
 }  // namespace
 }  // namespace tessera::asset
+
+namespace tessera::asset {
+namespace {
+
+// EXT_mesh_gpu_instancing: each instance a child of its node with the instance's transform and the node's mesh (the
+// node drawing none itself); KHR_node_visibility: the file's visible flags, and the pointer that animates one.
+TEST(GltfImport, GpuInstancesBecomeChildNodesAndVisibilityIsRead) {
+    const ModelData m = load("data/models/node_extensions.gltf");
+    const int boxes = node(m, "boxes"), lamp = node(m, "lamp"), bulb = node(m, "bulb");
+    ASSERT_GE(boxes, 0);
+    ASSERT_GE(lamp, 0);
+    ASSERT_GE(bulb, 0);
+    EXPECT_TRUE(m.nodes[static_cast<std::size_t>(boxes)].meshes.empty()) << "the instanced node draws only through its instances";
+    const glm::vec3 translations[] = {{-3, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {3, 0, 0}};
+    const glm::vec3 scales[] = {{1, 1, 1}, {1, 1, 1}, {0.5f, 0.5f, 0.5f}, {1, 2, 1}};
+    for (int i = 0; i < 4; ++i) {
+        const int n = node(m, "boxes instance " + std::to_string(i));
+        ASSERT_GE(n, 0) << i;
+        const ModelNode& instance = m.nodes[static_cast<std::size_t>(n)];
+        EXPECT_EQ(instance.parent, boxes);
+        EXPECT_EQ(instance.meshes.size(), 1u);
+        EXPECT_EQ(instance.translation, translations[i]);
+        EXPECT_EQ(instance.scale, scales[i]);
+        EXPECT_NEAR(glm::degrees(glm::angle(instance.rotation)), i == 1 ? 45.0f : 0.0f, 1e-3f) << i;
+    }
+    EXPECT_FALSE(m.nodes[static_cast<std::size_t>(lamp)].visible);
+    EXPECT_TRUE(m.nodes[static_cast<std::size_t>(bulb)].visible);
+    ASSERT_EQ(m.animations.size(), 1u);
+    ASSERT_EQ(m.animations[0].channels.size(), 1u);
+    const AnimationChannel& show = m.animations[0].channels[0];
+    EXPECT_EQ(show.property, AnimationChannel::Property::Visible);
+    EXPECT_EQ(show.node, lamp);
+    std::vector<ModelNode> pose = m.nodes;
+    sampleAnimationAt(m.animations[0], 0.5f, pose);
+    EXPECT_FALSE(pose[static_cast<std::size_t>(lamp)].visible);
+    sampleAnimationAt(m.animations[0], 1.5f, pose);
+    EXPECT_TRUE(pose[static_cast<std::size_t>(lamp)].visible);
+}
+
+}  // namespace
+}  // namespace tessera::asset

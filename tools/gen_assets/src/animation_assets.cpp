@@ -467,3 +467,48 @@ std::string writeMorphUvColorGltf() {
 }
 
 }  // namespace tessera::gen_assets
+
+namespace tessera::gen_assets {
+
+std::string writeNodeExtensionsGltf() {
+    Packed buffer;
+    Json gltf = header("EXT_mesh_gpu_instancing and KHR_node_visibility (animated through KHR_animation_pointer)");
+    gltf["extensionsUsed"] = {"EXT_mesh_gpu_instancing", "KHR_node_visibility", "KHR_animation_pointer", "KHR_materials_unlit"};
+    const Json box = buffer.primitive(geometry::makeBox({1.0f, 1.0f, 1.0f}));
+    auto unlit = [](const char* name, Json color) {
+        Json m = {{"name", name}, {"pbrMetallicRoughness", {{"baseColorFactor", std::move(color)}}}};
+        m["extensions"]["KHR_materials_unlit"] = Json::object();
+        return m;
+    };
+    gltf["materials"] = Json::array({unlit("red", {1.0, 0.0, 0.0, 1.0}), unlit("green", {0.0, 1.0, 0.0, 1.0})});
+    Json red = box, green = box;
+    red["material"] = 0;
+    green["material"] = 1;
+    gltf["meshes"] = Json::array({{{"name", "box"}, {"primitives", Json::array({red})}}, {{"name", "bulb"}, {"primitives", Json::array({green})}}});
+    // Four instances of the red box along x: plain, turned 45 degrees about +Y, half size, twice as tall.
+    const float s = 0.38268343f, c = 0.92387953f;  // sin and cos of 22.5 degrees
+    const int translation = buffer.add(std::vector<float>{-3, 0, 0, -1, 0, 0, 1, 0, 0, 3, 0, 0}, "VEC3", 5126, 4);
+    const int rotation = buffer.add(std::vector<float>{0, 0, 0, 1, 0, s, 0, c, 0, 0, 0, 1, 0, 0, 0, 1}, "VEC4", 5126, 4);
+    const int scale = buffer.add(std::vector<float>{1, 1, 1, 1, 1, 1, 0.5f, 0.5f, 0.5f, 1, 2, 1}, "VEC3", 5126, 4);
+    // Nodes: 0 the instanced boxes; 1 a lamp hidden at rest, over 2 its green bulb (visible itself, hidden with its parent).
+    Json boxes = {{"name", "boxes"}, {"mesh", 0}};
+    boxes["extensions"]["EXT_mesh_gpu_instancing"]["attributes"] = {{"TRANSLATION", translation}, {"ROTATION", rotation}, {"SCALE", scale}};
+    Json lamp = {{"name", "lamp"}, {"translation", {0.0, 2.0, 0.0}}, {"children", {2}}};
+    lamp["extensions"]["KHR_node_visibility"]["visible"] = false;
+    Json bulb = {{"name", "bulb"}, {"mesh", 1}, {"scale", {0.5, 0.5, 0.5}}};
+    bulb["extensions"]["KHR_node_visibility"]["visible"] = true;
+    gltf["nodes"] = Json::array({boxes, lamp, bulb});
+    gltf["scenes"] = Json::array({{{"nodes", {0, 1}}}});
+    // "show" (2 s): the lamp appears at 1 s (booleans key as unsigned bytes 0 and 1, STEP).
+    const int input = buffer.times({0.0f, 1.0f, 2.0f});
+    const int output = buffer.add(std::vector<std::uint8_t>{0, 1, 1, 0}, "SCALAR", 5121, 3);
+    Json channel = {{"sampler", 0}, {"target", {{"path", "pointer"}}}};
+    channel["target"]["extensions"]["KHR_animation_pointer"]["pointer"] = "/nodes/1/extensions/KHR_node_visibility/visible";
+    Json show = {{"name", "show"}, {"samplers", Json::array({{{"input", input}, {"output", output}, {"interpolation", "STEP"}}})}};
+    show["channels"] = Json::array({channel});
+    gltf["animations"] = Json::array({show});
+    buffer.finish(gltf);
+    return gltf.dump(1) + "\n";
+}
+
+}  // namespace tessera::gen_assets

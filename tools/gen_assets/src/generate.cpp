@@ -128,6 +128,11 @@ void addModels(std::vector<GeneratedFile>& files) {
                                                    "moving COLOR_0 by (-0.5, 0, -0.25); animation `shift` weighs target 0 from 0 to 1 over the "
                                                    "first second, target 1 over the next.",
                      bytesOf(writeMorphUvColorGltf())});
+    files.push_back({"models/node_extensions.gltf", "EXT_mesh_gpu_instancing and KHR_node_visibility: one unlit red 1 m box node drawn as four "
+                                                    "instances at x = -3, -1, 1, 3 (plain, turned 45 degrees about +Y, half size, twice as tall); a "
+                                                    "lamp node at (0, 2, 0) hidden at rest over its green 0.5 m bulb (visible itself, so hidden with "
+                                                    "its parent); animation `show` (2 s) makes the lamp visible at 1 s through KHR_animation_pointer (STEP).",
+                     bytesOf(writeNodeExtensionsGltf())});
     files.push_back({"models/ior_specular_grid.gltf", "KHR_materials_ior and KHR_materials_specular, as Khronos's IORTestGrid and "
                                                       "SpecularTest: 20 spheres in four rows, ior 1 to 3 on a dark blue dielectric "
                                                       "(roughness 0.1, then 0.5), specularFactor 0 to 1, and five specularColorFactor "

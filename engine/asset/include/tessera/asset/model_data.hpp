@@ -86,6 +86,7 @@ struct ModelNode {
     glm::vec3 scale{1.0f};
     std::vector<int> meshes;        // indices into ModelData::meshes
     std::vector<float> weights;     // morph target weights (the mesh's defaults, the node's, then animated)
+    bool visible = true;            // KHR_node_visibility: false hides it and every node below it (animatable)
     [[nodiscard]] glm::mat4 local() const;
 };
 
@@ -129,7 +130,7 @@ struct AnimationPointer {
 };
 
 struct AnimationChannel {
-    enum class Property { Translation, Rotation, Scale, Weights, Pointer };
+    enum class Property { Translation, Rotation, Scale, Weights, Pointer, Visible };  // Visible: KHR_node_visibility through a pointer
     enum class Interpolation { Step, Linear, CubicSpline };
     int node = -1;                  // -1 for a pointer
     Property property = Property::Translation;

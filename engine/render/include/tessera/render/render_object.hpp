@@ -39,7 +39,9 @@ struct RenderObject {
     std::uint32_t morphDeltas = 0; // where its mesh's displacements start in the scene's morph deltas (target-major)
     int debugView = -1;     // >= 0: not the object itself but a debug view (DebugView) drawn over it
     bool hidden = false;    // an editor hid it: not drawn in any pass, casts nothing, not picked
-    [[nodiscard]] bool casts() const { return castShadows && !hidden; }
+    bool nodeHidden = false;  // its model hides its node or one above it now (KHR_node_visibility): the same, while so
+    [[nodiscard]] bool shown() const { return !hidden && !nodeHidden; }
+    [[nodiscard]] bool casts() const { return castShadows && shown(); }
 };
 
 // Debug views drawn over the shaded view, per scene object (editors): effects in data/effects/debug, with a

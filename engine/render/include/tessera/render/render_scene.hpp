@@ -46,6 +46,7 @@ struct ModelInstance {
     };
     std::vector<Playing> playing;
     std::vector<glm::mat4> world;                // node world transforms now (model space)
+    std::vector<bool> shown;                     // per node now: it and every node above it visible (KHR_node_visibility)
     glm::mat4 placement{1.0f};                   // the scene object's transform now
     // One pose per animation while several blend: each starts at rest, and only what its channels animate changes.
     std::vector<std::vector<asset::ModelNode>> blended;
