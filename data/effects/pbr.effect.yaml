@@ -3,7 +3,8 @@ description: >
   The glTF 2.0 metallic-roughness material (shaders/include/tessera/pbr.glsl): GGX, height-correlated Smith,
   Schlick Fresnel, Lambert diffuse, multiple-scattering compensation, lit by the scene's lights and its
   environment, with KHR_materials_clearcoat, KHR_materials_emissive_strength, KHR_materials_ior,
-  KHR_materials_specular, KHR_materials_unlit and KHR_texture_transform.
+  KHR_materials_specular, KHR_materials_transmission, KHR_materials_volume, KHR_materials_unlit and
+  KHR_texture_transform.
   Parameters are named as glTF names them. glTF's doubleSided is the material's `state: {cull: none}`;
   alphaMode blend is ALPHA_MODE blend with `state: {blend: alpha, depth_write: false}` in the transparent queue
   (data/materials/pbr/glass.material.yaml).
@@ -37,6 +38,10 @@ parameters:
   ior:                 {type: float, default: 1.5, used_when: SPECULAR, range: [1.0, 5.0], description: "KHR_materials_ior: index of refraction of the dielectric (axis SPECULAR on)"}
   specularFactor:      {type: float, default: 1.0, used_when: SPECULAR, range: [0.0, 1.0], description: "KHR_materials_specular: strength of the dielectric's reflection (axis SPECULAR on)"}
   specularColorFactor: {type: color, default: [1.0, 1.0, 1.0], used_when: SPECULAR, ui: color, description: "KHR_materials_specular: tint of the dielectric's reflection at normal incidence"}
+  transmissionFactor:  {type: float, default: 0.0, range: [0.0, 1.0], used_when: TRANSMISSION, description: "KHR_materials_transmission: share of the diffuse light that comes through the surface (axis TRANSMISSION on; the object in the transparent queue)"}
+  thicknessFactor:     {type: float, default: 0.0, range: [0.0, 100.0], ui: drag, used_when: TRANSMISSION, description: "KHR_materials_volume: thickness under the surface in the mesh's units (0: thin-walled, no refraction)"}
+  attenuationDistance: {type: float, default: 0.0, range: [0.0, 1000000.0], ui: drag, used_when: TRANSMISSION, description: "KHR_materials_volume: how far light goes in the volume before it is attenuationColor (0: infinitely far)"}
+  attenuationColor:    {type: color, default: [1.0, 1.0, 1.0], ui: color, used_when: TRANSMISSION, description: "KHR_materials_volume: the colour white light becomes after attenuationDistance"}
   # Each map sits behind a switch (a compile-time define), so a material without it compiles without its fetch.
   useBaseColorTexture:         {type: bool, default: false, define: HAS_BASE_COLOR_TEXTURE, bind: model.has_base_color_map}
   useMetallicRoughnessTexture: {type: bool, default: false, define: HAS_METALLIC_ROUGHNESS_TEXTURE}
@@ -45,6 +50,8 @@ parameters:
   useEmissiveTexture:          {type: bool, default: false, define: HAS_EMISSIVE_TEXTURE}
   useVertexColor:              {type: bool, default: false, define: HAS_VERTEX_COLOR, description: "multiply base colour by the mesh's COLOR_0"}
   useClearcoatNormalTexture:   {type: bool, default: false, define: HAS_CLEARCOAT_NORMAL_TEXTURE, description: "the coat's normal map (CLEARCOAT on)"}
+  useTransmissionTexture:      {type: bool, default: false, define: HAS_TRANSMISSION_TEXTURE, description: "transmissionTexture's R scales transmissionFactor (TRANSMISSION on)"}
+  useThicknessTexture:         {type: bool, default: false, define: HAS_THICKNESS_TEXTURE, description: "thicknessTexture's G scales thicknessFactor (TRANSMISSION on)"}
   useSpecularTexture:          {type: bool, default: false, define: HAS_SPECULAR_TEXTURE, description: "specularTexture's alpha scales specularFactor (SPECULAR on)"}
   useSpecularColorTexture:     {type: bool, default: false, define: HAS_SPECULAR_COLOR_TEXTURE, description: "specularColorTexture's RGB scales specularColorFactor (SPECULAR on)"}
   baseColorTexture:         {type: texture2d, default: white, srgb: true, bind: model.base_color_map, used_when: useBaseColorTexture}
@@ -55,6 +62,8 @@ parameters:
   clearcoatTexture:          {type: texture2d, default: white, used_when: CLEARCOAT, description: "R: coat strength"}
   clearcoatRoughnessTexture: {type: texture2d, default: white, used_when: CLEARCOAT, description: "G: coat roughness"}
   clearcoatNormalTexture:    {type: texture2d, default: flat_normal, used_when: useClearcoatNormalTexture, description: "the coat's own normal map"}
+  transmissionTexture:       {type: texture2d, default: white, used_when: useTransmissionTexture, description: "R: transmission"}
+  thicknessTexture:          {type: texture2d, default: white, used_when: useThicknessTexture, description: "G: thickness"}
   specularTexture:           {type: texture2d, default: white, used_when: useSpecularTexture, description: "A: specular strength"}
   specularColorTexture:      {type: texture2d, default: white, srgb: true, used_when: useSpecularColorTexture, description: "RGB: specular colour"}
   # KHR_texture_transform, per texture (shaders/include/tessera/texture_transform.glsl).
@@ -88,10 +97,17 @@ parameters:
   specularColorUvTransform: {type: vec4, default: [0.0, 0.0, 1.0, 1.0], used_when: useSpecularColorTexture, description: "specularColorTexture: KHR_texture_transform offset (xy) and scale (zw)"}
   specularColorUvRotation:  {type: float, default: 0.0, range: [-6.2832, 6.2832], used_when: useSpecularColorTexture, description: "specularColorTexture: rotation in radians"}
   specularColorUvSet:       {type: int, default: 0, range: [0, 1], used_when: useSpecularColorTexture, description: "specularColorTexture: texture coordinate set (glTF texCoord)"}
+  transmissionUvTransform: {type: vec4, default: [0.0, 0.0, 1.0, 1.0], used_when: useTransmissionTexture, description: "transmissionTexture: KHR_texture_transform offset (xy) and scale (zw)"}
+  transmissionUvRotation:  {type: float, default: 0.0, range: [-6.2832, 6.2832], used_when: useTransmissionTexture, description: "transmissionTexture: rotation in radians"}
+  transmissionUvSet:       {type: int, default: 0, range: [0, 1], used_when: useTransmissionTexture, description: "transmissionTexture: texture coordinate set (glTF texCoord)"}
+  thicknessUvTransform: {type: vec4, default: [0.0, 0.0, 1.0, 1.0], used_when: useThicknessTexture, description: "thicknessTexture: KHR_texture_transform offset (xy) and scale (zw)"}
+  thicknessUvRotation:  {type: float, default: 0.0, range: [-6.2832, 6.2832], used_when: useThicknessTexture, description: "thicknessTexture: rotation in radians"}
+  thicknessUvSet:       {type: int, default: 0, range: [0, 1], used_when: useThicknessTexture, description: "thicknessTexture: texture coordinate set (glTF texCoord)"}
 axes:
   ALPHA_MODE: {type: enum, values: [opaque, mask, blend], default: opaque, description: "glTF alphaMode"}
   CLEARCOAT: {type: bool, default: false, description: "KHR_materials_clearcoat: a second, dielectric specular layer"}
   SPECULAR: {type: bool, default: false, description: "KHR_materials_ior / KHR_materials_specular: the dielectric's reflectance from ior, specularFactor and specularColorFactor"}
+  TRANSMISSION: {type: bool, default: false, description: "KHR_materials_transmission / KHR_materials_volume: light through the surface from the opaque scene behind it (draw in the transparent queue after a colour copy pass)"}
   UNLIT: {type: bool, default: false, description: "KHR_materials_unlit: the base colour as the output, no lighting"}
   ENERGY_COMPENSATION: {type: bool, default: true, description: "multiple-scattering compensation of the specular lobe"}
 variant_budget: 128

@@ -23,6 +23,9 @@ quality:
 targets:
   hdr: {format: rgba16f, scale: 1.0, depth: true, samples: 4}
   scene_depth: {format: depth, scale: 1.0}
+  # The opaque scene's colour with its mip chain, which transmissive materials refract (KHR_materials_transmission);
+  # the copy into it runs only while a shown object's program reads it.
+  scene_color: {format: rgba16f, scale: 1.0, mips: 12}
   # The G-buffer (shaders/include/tessera/gbuffer.glsl): base colour + metallic, normal + roughness, receiver normal + occlusion + flag.
   gbuffer0: {format: rgba16f, scale: 1.0}
   gbuffer1: {format: rgba16f, scale: 1.0}
@@ -60,6 +63,7 @@ passes:
   - {type: post, name: apply ambient occlusion, effect: data/effects/ao_apply.effect.yaml, inputs: {occlusion: ao}, output: hdr, enabled_if: ao}
   # The scene's height fog (environment.fog) over the opaque scene; the water and blended materials fog themselves.
   - {type: post, name: fog, effect: data/effects/fog.effect.yaml, inputs: {sceneDepth: scene_depth}, output: hdr, enabled_if: fog}
+  - {type: copy, name: copy colour, from: hdr, target: scene_color}
   - {type: scene, name: transparent, queue: transparent, target: hdr}
   - type: post
     name: bloom threshold

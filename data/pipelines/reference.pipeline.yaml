@@ -5,6 +5,7 @@ switches: {bloom: true, dof: true}
 targets:
   hdr: {format: rgba16f, scale: 1.0, depth: true}
   scene_depth: {format: depth, scale: 1.0}
+  scene_color: {format: rgba16f, scale: 1.0, mips: 12}  # transmission's view of the opaque scene (forward.pipeline.yaml)
   bright: {format: rgba16f, scale: 1.0}
   blur_h: {format: rgba16f, scale: 1.0}
   blur_v: {format: rgba16f, scale: 1.0}
@@ -16,6 +17,7 @@ passes:
   - {type: scene, name: opaque, queue: opaque, target: hdr, clear: [0.46, 0.62, 0.80, 1.0]}
   - {type: post, name: sky, effect: data/effects/sky.effect.yaml, output: hdr}
   - {type: copy, name: copy depth, from: hdr, target: scene_depth}
+  - {type: copy, name: copy colour, from: hdr, target: scene_color}
   - {type: scene, name: transparent, queue: transparent, target: hdr}
   - type: post
     name: bloom threshold

@@ -16,11 +16,16 @@ uniform sampler2D clearcoatRoughnessTexture;
 uniform sampler2D clearcoatNormalTexture;
 uniform sampler2D specularTexture;
 uniform sampler2D specularColorTexture;
+uniform sampler2D transmissionTexture;
+uniform sampler2D thicknessTexture;
 
 in vec3 worldPosition;
 in vec3 worldNormal;
 in vec3 worldTangent;
 in vec3 worldBitangent;
+#if TRANSMISSION
+flat in float objectScale;  // the object's mean axis scale (KHR_materials_volume's thickness is in mesh units)
+#endif
 layout(location = 0) out vec4 fragColor;  // in the gbuffer variant: the emission (tessera/gbuffer.glsl)
 
 // A tangent-space normal map applied to N with the interpolated tangent frame (Gram-Schmidt).
@@ -78,6 +83,27 @@ void main() {
     s.energyCompensation = ENERGY_COMPENSATION != 0 ? 1.0 : 0.0;
     s.specularF0 = vec3(0.04);
     s.specularWeight = 1.0;
+    s.ior = 1.5;
+    s.transmission = 0.0;
+    s.thickness = 0.0;
+    s.attenuationColor = vec3(1.0);
+    s.attenuationDistance = 0.0;
+#if SPECULAR || TRANSMISSION
+    s.ior = ior;
+#endif
+#if TRANSMISSION
+    // KHR_materials_transmission (R of transmissionTexture) and KHR_materials_volume (G of thicknessTexture).
+    s.transmission = transmissionFactor;
+#if HAS_TRANSMISSION_TEXTURE
+    s.transmission *= texture(transmissionTexture, tessera_pbrUv(transmissionUvSet, transmissionUvTransform, transmissionUvRotation)).r;
+#endif
+    s.thickness = thicknessFactor * objectScale;
+#if HAS_THICKNESS_TEXTURE
+    s.thickness *= texture(thicknessTexture, tessera_pbrUv(thicknessUvSet, thicknessUvTransform, thicknessUvRotation)).g;
+#endif
+    s.attenuationColor = attenuationColor;
+    s.attenuationDistance = attenuationDistance * objectScale;
+#endif
 #if SPECULAR
     // KHR_materials_ior and KHR_materials_specular: the dielectric's f0 from the ior, tinted (A of specularTexture
     // scales the weight, RGB of specularColorTexture the colour).
@@ -109,7 +135,7 @@ void main() {
     emissive *= texture(emissiveTexture, tessera_pbrUv(emissiveUvSet, emissiveUvTransform, emissiveUvRotation)).rgb;
 #endif
 #ifdef TESSERA_PASS_GBUFFER
-#if !CLEARCOAT && !SPECULAR && ALPHA_MODE != ALPHA_MODE_BLEND
+#if !CLEARCOAT && !SPECULAR && !TRANSMISSION && ALPHA_MODE != ALPHA_MODE_BLEND
     // Deferred: the surface into the G-buffer, the emission here; the lighting pass adds the lights and the environment.
     tessera_writeGbuffer(s);
     fragColor = vec4(emissive, coverage);

@@ -10,6 +10,9 @@ out vec3 worldBitangent;
 out vec2 uv0;
 out vec2 uv1;
 out vec4 vertexColor;
+#if defined(TRANSMISSION) && TRANSMISSION
+flat out float objectScale;  // KHR_materials_volume: thickness and attenuation distance are in the mesh's units
+#endif
 
 void main() {
     vec4 world = object.model * vec4(inPosition, 1.0);
@@ -20,5 +23,8 @@ void main() {
     uv0 = inUv;
     uv1 = inUv1;
     vertexColor = inColor;
+#if defined(TRANSMISSION) && TRANSMISSION
+    objectScale = (length(object.model[0].xyz) + length(object.model[1].xyz) + length(object.model[2].xyz)) / 3.0;
+#endif
     tessera_emitPosition(world.xyz);
 }

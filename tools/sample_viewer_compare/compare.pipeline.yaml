@@ -7,9 +7,11 @@ post_form: fragment
 targets:
   hdr: {format: rgba16f, scale: 1.0, depth: true}
   ldr: {format: rgba8, scale: 1.0}
+  scene_color: {format: rgba16f, scale: 1.0, mips: 12}
 passes:
   - {type: scene, name: opaque, queue: opaque, target: hdr, clear: [0.0, 0.0, 0.0, 1.0]}
   - {type: post, name: sky, effect: data/effects/sky.effect.yaml, output: hdr}
+  - {type: copy, name: copy colour, from: hdr, target: scene_color}
   - {type: scene, name: transparent, queue: transparent, target: hdr}
   - type: post
     name: tonemap

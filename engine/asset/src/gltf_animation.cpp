@@ -211,7 +211,11 @@ std::string readPointer(const std::string& pointer, const Json& root, const std:
             {"extensions/KHR_materials_clearcoat/clearcoatNormalTexture/scale", {"clearcoatNormalScale", 1}},
             {"extensions/KHR_materials_ior/ior", {"ior", 1}},
             {"extensions/KHR_materials_specular/specularFactor", {"specularFactor", 1}},
-            {"extensions/KHR_materials_specular/specularColorFactor", {"specularColorFactor", 3}}};
+            {"extensions/KHR_materials_specular/specularColorFactor", {"specularColorFactor", 3}},
+            {"extensions/KHR_materials_transmission/transmissionFactor", {"transmissionFactor", 1}},
+            {"extensions/KHR_materials_volume/thicknessFactor", {"thicknessFactor", 1}},
+            {"extensions/KHR_materials_volume/attenuationDistance", {"attenuationDistance", 1}},
+            {"extensions/KHR_materials_volume/attenuationColor", {"attenuationColor", 3}}};
         for (const auto& [path, target] : kFactors)
             if (rest == path) {
                 ch.pointer.property = target.first;
@@ -229,7 +233,9 @@ std::string readPointer(const std::string& pointer, const Json& root, const std:
             {"extensions/KHR_materials_clearcoat/clearcoatRoughnessTexture", "clearcoatRoughness"},
             {"extensions/KHR_materials_clearcoat/clearcoatNormalTexture", "clearcoatNormal"},
             {"extensions/KHR_materials_specular/specularTexture", "specular"},
-            {"extensions/KHR_materials_specular/specularColorTexture", "specularColor"}};
+            {"extensions/KHR_materials_specular/specularColorTexture", "specularColor"},
+            {"extensions/KHR_materials_transmission/transmissionTexture", "transmission"},
+            {"extensions/KHR_materials_volume/thicknessTexture", "thickness"}};
         for (const auto& [path, prefix] : kTextures) {
             const std::string transform = std::string(path) + "/extensions/KHR_texture_transform/";
             if (rest.rfind(transform, 0) != 0) continue;

@@ -282,6 +282,17 @@ ModelMaterial readMaterial(Reader& reader, const Json& m, std::size_t index) {
         out.specularTexture = reader.texture(child(specular, "specularTexture"), where);
         out.specularColorTexture = reader.texture(child(specular, "specularColorTexture"), where);
     }
+    const Json& transmission = child(extensions, "KHR_materials_transmission");
+    if (transmission.is_object()) {
+        const Json& volume = child(extensions, "KHR_materials_volume");
+        out.transmission = true;
+        out.transmissionFactor = number(transmission, "transmissionFactor", 0.0f);
+        out.transmissionTexture = reader.texture(child(transmission, "transmissionTexture"), where);
+        out.thickness = number(volume, "thicknessFactor", 0.0f);
+        out.thicknessTexture = reader.texture(child(volume, "thicknessTexture"), where);
+        out.attenuationDistance = number(volume, "attenuationDistance", 0.0f);
+        out.attenuationColor = numbers<3>(volume, "attenuationColor", glm::vec3(1.0f));
+    }
     // Values outside glTF's ranges are clamped into them (the effect's ranges are the same).
     out.baseColor = glm::clamp(out.baseColor, 0.0f, 1.0f);
     out.metallic = std::clamp(out.metallic, 0.0f, 1.0f);
@@ -297,6 +308,10 @@ ModelMaterial readMaterial(Reader& reader, const Json& m, std::size_t index) {
     out.ior = std::clamp(out.ior, 1.0f, 5.0f);
     out.specularFactor = std::clamp(out.specularFactor, 0.0f, 1.0f);
     out.specularColor = glm::clamp(out.specularColor, 0.0f, 1.0f);
+    out.transmissionFactor = std::clamp(out.transmissionFactor, 0.0f, 1.0f);
+    out.thickness = std::clamp(out.thickness, 0.0f, 100.0f);
+    out.attenuationDistance = std::clamp(out.attenuationDistance, 0.0f, 1e6f);
+    out.attenuationColor = glm::clamp(out.attenuationColor, 0.0f, 1.0f);
     return out;
 }
 

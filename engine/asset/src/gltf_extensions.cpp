@@ -26,8 +26,8 @@ constexpr Extension kExtensions[] = {
     {"KHR_animation_pointer", ""},
     {"KHR_draco_mesh_compression", ""},  // decoded by Assimp (Debian's is built with Draco)
     {"KHR_xmp_json_ld", ""},             // metadata: nothing to draw
-    {"KHR_materials_transmission", "transmissive (glass-like) surfaces are drawn opaque"},
-    {"KHR_materials_volume", "volumes are drawn without their thickness and attenuation colour"},
+    {"KHR_materials_transmission", ""},  // needs a colour copy pass in the pipeline (data/pipelines/forward.pipeline.yaml has one)
+    {"KHR_materials_volume", ""},
     {"KHR_materials_sheen", "cloth sheen is not drawn"},
     {"KHR_materials_iridescence", "thin-film iridescence is not drawn"},
     {"KHR_materials_anisotropy", "anisotropic highlights are drawn round"},

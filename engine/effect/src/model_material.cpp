@@ -107,6 +107,15 @@ Result<Material*> Library::gltfMaterial(const std::string& key, const asset::Mod
         v.texture("specular", "useSpecularTexture", m.specularTexture);
         v.texture("specularColor", "useSpecularColorTexture", m.specularColorTexture);
     }
+    if (m.transmission) {
+        v.number("transmissionFactor", {m.transmissionFactor});
+        v.number("thicknessFactor", {m.thickness});
+        v.number("attenuationDistance", {m.attenuationDistance});
+        v.number("attenuationColor", {m.attenuationColor.r, m.attenuationColor.g, m.attenuationColor.b});
+        v.texture("transmission", "useTransmissionTexture", m.transmissionTexture);
+        v.texture("thickness", "useThicknessTexture", m.thicknessTexture);
+        if (!m.specular) v.number("ior", {m.ior});
+    }
     Diagnostics d = fx.diagnostics();
     if (retune) {
         // Typed as a material file's values are (a bool takes true/false, a texture a path), then checked.
@@ -119,6 +128,7 @@ Result<Material*> Library::gltfMaterial(const std::string& key, const asset::Mod
     const std::vector<AxisChoice> axes = {{"ALPHA_MODE", desc.pos, alpha, desc.pos},
                                           {"CLEARCOAT", desc.pos, m.clearcoat ? "true" : "false", desc.pos},
                                           {"SPECULAR", desc.pos, m.specular ? "true" : "false", desc.pos},
+                                          {"TRANSMISSION", desc.pos, m.transmission ? "true" : "false", desc.pos},
                                           {"UNLIT", desc.pos, m.unlit ? "true" : "false", desc.pos}};
     resolveAxisChoices(axes, (*fx)->desc(), kModelEffect, desc.switches, d);
     RenderStateOverride state;

@@ -13,6 +13,7 @@ void bindEngineTextures(const effect::CompiledProgram& program, const EngineText
     };
     bind("tessera_shadow2D", t.shadow2D, nullptr);
     bind("tessera_sceneDepth", t.sceneDepth, t.nearestClamp);
+    bind("tessera_sceneColor", t.sceneColor, t.trilinearClamp);
     bind("tessera_shadowCube", t.shadowCube, nullptr);
     if (t.environment && t.linearClamp && t.trilinearClamp) t.environment->bind(program, state, *t.linearClamp, *t.trilinearClamp);
 }

@@ -41,6 +41,11 @@ void runScenePass(PassContext& c, const describe::PassDesc& pass, GbufferFramebu
 // `emptyVertexArray`; a disabled one hands its bypass input through.
 void runPostPass(PassContext& c, const describe::PassDesc& pass, effect::Material& material, const gl::VertexArray& emptyVertexArray);
 // A copy pass: colour and depth blitted; returns the depth it wrote (the scene depth later passes read), or nullptr.
-const gl::Texture* runCopyPass(PassContext& c, const describe::PassDesc& pass);
+// A copy pass (post_pass.cpp): `from` into `target`; a colour target with mips gets them made. What it copied.
+struct CopyResult {
+    const gl::Texture* depth = nullptr;
+    const gl::Texture* color = nullptr;
+};
+CopyResult runCopyPass(PassContext& c, const describe::PassDesc& pass);
 
 }  // namespace tessera::render

@@ -79,6 +79,9 @@ Diagnostics FrameRenderer::build(describe::PipelineDesc pipeline) {
     mEmptyVertexArray = gl::VertexArray("fullscreen triangle");
     mFarDepth = gl::Texture("far-plane depth", GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, 1, 1, 1);
     mFarDepth.clear(1.0f);
+    mNoSceneColor = gl::Texture("no scene colour", GL_TEXTURE_2D, GL_RGBA16F, 1, 1, 1);
+    mNoSceneColor.clear(0.0f);
+    mEngineTextures.sceneColor = &mNoSceneColor;
     // The frame's own engine textures (the library's samplers keep their address); the scene's are set per frame.
     mEngineTextures.sceneDepth = &mFarDepth;
     mEngineTextures.nearestClamp = &mLibrary.textures().sampler({describe::Filter::Nearest, describe::Wrap::Clamp, 1.0f});
@@ -204,6 +207,11 @@ std::string LightReport::str() const {
     return s;
 }
 
+void FrameRenderer::setSceneColor(const gl::Texture* color) {
+    mEngineTextures.sceneColor = color ? color : &mNoSceneColor;
+    mDrawer.setEngineTextures(mEngineTextures);
+}
+
 void FrameRenderer::setSceneDepth(const gl::Texture* depth) {
     mEngineTextures.sceneDepth = depth ? depth : &mFarDepth;
     mDrawer.setEngineTextures(mEngineTextures);
@@ -266,6 +274,7 @@ void FrameRenderer::render(RenderScene& scene, const FrameSettings& settings) {
     if (settings.timing == TimingMode::Finish) gl::finish();
     if (settings.timing != TimingMode::Off) mTimings.push_back({mClustered ? "light clusters" : "lights", millisecondsSince(lightsStart), -1.0});
     setSceneDepth(nullptr);
+    setSceneColor(nullptr);
     bindCameraValues(camera);
     if (settings.timing == TimingMode::Queries) mTimers.beginFrame(mPipeline.passes.size());
     PassContext context{mState, mDrawer, mTargets, mPipeline, camera, settings, mEngineTextures, mCounters};
@@ -283,9 +292,15 @@ void FrameRenderer::render(RenderScene& scene, const FrameSettings& settings) {
                 // A pass that reads a G-buffer no scene pass drew this frame: the scene was lit forward, nothing to do.
                 if (mPostMaterials[i] && !readsUndrawnGbuffer(mPipeline, pass, mGbufferDrawn)) runPostPass(context, pass, *mPostMaterials[i], mEmptyVertexArray);
                 break;
-            case PassType::Copy:
-                if (const gl::Texture* depth = runCopyPass(context, pass)) setSceneDepth(depth);
+            case PassType::Copy: {
+                // A colour copy (with its mips: the opaque scene transmission refracts) only while something reads it.
+                const RenderTarget* to = mTargets.find(pass.target);
+                if (to && to->color && !to->depth && !scene.readsEngineTexture("tessera_sceneColor")) break;
+                const CopyResult copied = runCopyPass(context, pass);
+                if (copied.depth) setSceneDepth(copied.depth);
+                if (copied.color) setSceneColor(copied.color);
                 break;
+            }
             case PassType::Ui:
                 if (settings.ui) {
                     if (RenderTarget* t = mTargets.find(pass.target.empty() ? mPipeline.output : pass.target)) {

@@ -64,17 +64,23 @@ void runPostPass(PassContext& c, const PassDesc& pass, effect::Material& materia
     c.state.drawArrays(GL_TRIANGLES, 3);
 }
 
-const gl::Texture* runCopyPass(PassContext& c, const PassDesc& pass) {
+CopyResult runCopyPass(PassContext& c, const PassDesc& pass) {
     RenderTarget* from = c.targets.find(pass.from);
     RenderTarget* to = c.targets.find(pass.target);
-    if (!from || !to || from->width != to->width || from->height != to->height) return nullptr;
+    if (!from || !to || from->width != to->width || from->height != to->height) return {};
     from->resolve();
     GLbitfield mask = 0;
     if (from->color && to->color) mask |= GL_COLOR_BUFFER_BIT;
     if (from->depth && to->depth) mask |= GL_DEPTH_BUFFER_BIT;
-    if (!mask) return nullptr;
+    if (!mask) return {};
     from->framebuffer.blitTo(to->framebuffer.id(), from->width, from->height, to->width, to->height, mask, GL_NEAREST);
-    return to->depth ? &to->depth : nullptr;
+    CopyResult out;
+    if (to->depth && (mask & GL_DEPTH_BUFFER_BIT)) out.depth = &to->depth;
+    if (to->color && (mask & GL_COLOR_BUFFER_BIT)) {
+        if (to->color.levels() > 1) to->color.generateMipmaps();  // the blurred levels transmission reads by roughness
+        out.color = &to->color;
+    }
+    return out;
 }
 
 }  // namespace tessera::render

@@ -101,6 +101,14 @@ Diagnostics RenderScene::setDebugViews(std::size_t object, unsigned views) {
     return d;
 }
 
+bool RenderScene::readsEngineTexture(const std::string& name) const {
+    for (const RenderObject& r : mObjects) {
+        if (!r.shown() || !r.material) continue;
+        if (const effect::CompiledProgram* program = r.material->drawProgram(describe::PassKind::Forward); program && program->engineUnit(name) >= 0) return true;
+    }
+    return false;
+}
+
 void RenderScene::setHidden(std::size_t object, bool hidden) {
     for (RenderObject& r : mObjects)
         if (r.object == static_cast<int>(object)) r.hidden = hidden;

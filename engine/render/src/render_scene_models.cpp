@@ -198,8 +198,10 @@ void RenderScene::placeModelNodes(const describe::Object& o, ModelInstance& inst
             r.name = o.name + "/" + (model.nodes[n].name.empty() ? "node " + std::to_string(n) : model.nodes[n].name);
             r.mesh = gpu[static_cast<std::size_t>(m)];
             r.material = material;
-            const bool blend = materialIndex >= 0 && model.pbrMaterials[static_cast<std::size_t>(materialIndex)].alphaMode == asset::AlphaMode::Blend;
-            r.queue = blend ? describe::Queue::Transparent : o.queue;
+            const asset::ModelMaterial* source = materialIndex >= 0 ? &model.pbrMaterials[static_cast<std::size_t>(materialIndex)] : nullptr;
+            const bool blend = source && source->alphaMode == asset::AlphaMode::Blend;
+            // Transmission reads the opaque scene's colour (a copy pass before the transparent queue): drawn after it.
+            r.queue = blend || (source && source->transmission) ? describe::Queue::Transparent : o.queue;
             r.neverCasts = blend;
             r.castShadows = o.castShadows && !r.neverCasts;
             r.animated = !instance.playing.empty() || material->effect().desc().animated;

@@ -8,6 +8,11 @@
 // KHR_materials_ior and KHR_materials_specular set the dielectric's Fresnel: f0 = ((ior - 1) / (ior + 1))^2 times
 // the specular colour (at most 1), both ends scaled by the specular weight (f90 = the weight); the diffuse keeps
 // what that Fresnel does not reflect. Their defaults (ior 1.5, weight 1, white) are the core material's 0.04 and 1.
+// KHR_materials_transmission replaces that share of the dielectric's diffuse light by light from behind the surface:
+// the opaque scene (tessera_sceneColor, a copy pass's mip chain, blurred by roughness widened by the ior as the Khronos
+// viewer does) seen through the refracted ray; with KHR_materials_volume the ray crosses `thickness` (measured along
+// the normal, so a slab is exact) and is attenuated by Beer-Lambert, attenuationColor after attenuationDistance.
+// Lights behind the surface shine through it on a GGX lobe about their direction mirrored through the surface.
 // tests/gl/pbr_test.cpp checks it against a CPU evaluation and a white furnace.
 #ifndef TESSERA_PBR_GLSL
 #define TESSERA_PBR_GLSL
@@ -22,6 +27,9 @@
 #endif
 #ifndef SPECULAR
 #define SPECULAR 0
+#endif
+#ifndef TRANSMISSION
+#define TRANSMISSION 0
 #endif
 
 uniform sampler2D tessera_dfgLut;  // x = A, y = B of the split sum; u = N.V, v = perceptual roughness
@@ -43,6 +51,11 @@ struct TesseraPbrSurface {
     vec3 clearcoatNormal;
     vec3 specularF0;       // the dielectric's reflectance at normal incidence (0.04 for glTF's default ior 1.5)
     float specularWeight;  // KHR_materials_specular's factor: scales the dielectric's Fresnel (its f90)
+    float ior;             // index of refraction (transmission's refraction and blur)
+    float transmission;    // KHR_materials_transmission: share of the diffuse light that comes through the surface
+    float thickness;       // KHR_materials_volume: world-space thickness under the surface (0: thin-walled)
+    vec3 attenuationColor; // what white light becomes after attenuationDistance in the volume
+    float attenuationDistance;  // 0: no attenuation (glTF's infinity)
     float energyCompensation;  // 1: the multiple-scattering compensation (the ENERGY_COMPENSATION axis), 0: none
 };
 
@@ -76,6 +89,36 @@ vec3 tessera_energyCompensation(vec2 dfg, vec3 f0, float on) {
     return 1.0 + on * f0 * (1.0 / max(dfg.x + dfg.y, 1e-4) - 1.0);
 }
 
+#if TRANSMISSION
+uniform sampler2D tessera_sceneColor;  // the opaque scene this frame, with mips (engine/render engine_textures.hpp)
+
+// Beer-Lambert over `distance` in the volume: attenuationColor^(distance / attenuationDistance).
+vec3 tessera_volumeAttenuation(float distance, vec3 color, float attenuationDistance) {
+    if (attenuationDistance <= 0.0 || distance <= 0.0) return vec3(1.0);
+    return pow(max(color, vec3(1e-6)), vec3(distance / attenuationDistance));
+}
+
+// The ray through the volume: refracted at the surface, `thickness` deep along the normal.
+vec3 tessera_transmissionRay(TesseraPbrSurface s, vec3 N, vec3 V) {
+    if (s.thickness <= 0.0) return vec3(0.0);
+    vec3 r = refract(-V, N, 1.0 / max(s.ior, 1.0));
+    return r * (s.thickness / max(dot(-N, r), 0.2));
+}
+
+// Light from behind the surface, before the surface's colour and Fresnel: the opaque scene where the ray leaves the
+// volume, blurred by the roughness (widened by the ior), attenuated on its way through.
+vec3 tessera_transmittedLight(TesseraPbrSurface s, vec3 N, vec3 V) {
+    vec3 ray = tessera_transmissionRay(s, N, V);
+    vec4 clip = frame.cameraViewProjection * vec4(s.position + ray, 1.0);
+    vec2 at = clip.xy / max(clip.w, 1e-6) * 0.5 + 0.5;
+    // The blur as a share of the view whatever its size (the Khronos viewer's: level 10 r of a 1024-pixel mip chain).
+    float rough = s.perceptualRoughness * clamp(s.ior * 2.0 - 2.0, 0.0, 1.0);
+    float lod = max(log2(max(frame.cameraViewport.x, 1.0)) - 10.0 + 10.0 * rough, 0.0);
+    vec3 behind = textureLod(tessera_sceneColor, at, lod).rgb;
+    return behind * tessera_volumeAttenuation(length(ray), s.attenuationColor, s.attenuationDistance);
+}
+#endif
+
 // Outgoing radiance towards the camera: every light (with shadows), then the environment.
 vec3 tessera_pbrShade(TesseraPbrSurface s) {
     vec3 N = s.normal, V = s.view;
@@ -95,13 +138,29 @@ vec3 tessera_pbrShade(TesseraPbrSurface s) {
         vec3 L;
         vec3 radiance = tessera_lightIncoming(i, s.position, L);
         float NoL = dot(N, L);
-        if (NoL <= 0.0 || dot(radiance, radiance) <= 0.0) continue;
+        if (dot(radiance, radiance) <= 0.0) continue;
+        vec3 through = vec3(0.0);
+#if TRANSMISSION
+        // A light on either side shines through on a GGX lobe about its direction mirrored through the surface.
+        vec3 mirrored = L - 2.0 * N * dot(N, L);
+        float NoM = dot(N, mirrored);
+        if (s.transmission > 0.0 && NoM > 0.0) {
+            float at = a * clamp(s.ior * 2.0 - 2.0, 0.0, 1.0);
+            at = max(at, TESSERA_MIN_ROUGHNESS * TESSERA_MIN_ROUGHNESS);
+            vec3 Ht = normalize(V + mirrored);
+            vec3 Ft = s.specularWeight * tessera_fresnelSchlick(max(dot(V, Ht), 0.0), s.specularF0);
+            through = diffuseColor * s.transmission * (1.0 - Ft) * tessera_distributionGgx(max(dot(N, Ht), 0.0), at) *
+                      tessera_visibilitySmithGgx(NoV, NoM, at) * NoM;
+        }
+#endif
+        if (NoL <= 0.0 && dot(through, through) <= 0.0) continue;
+        NoL = max(NoL, 0.0);
         vec3 H = normalize(V + L);
         float NoH = max(dot(N, H), 0.0), VoH = max(dot(V, H), 0.0);
         vec3 F = tessera_fresnelSchlick(VoH, f0, f90);
         vec3 specular = tessera_distributionGgx(NoH, a) * tessera_visibilitySmithGgx(NoV, NoL, a) * F * compensation;
-        vec3 diffuse = diffuseColor / TESSERA_PI * (1.0 - s.specularWeight * tessera_fresnelSchlick(VoH, s.specularF0));
-        vec3 reflected = (diffuse + specular) * NoL;
+        vec3 diffuse = diffuseColor / TESSERA_PI * (1.0 - s.specularWeight * tessera_fresnelSchlick(VoH, s.specularF0)) * (1.0 - s.transmission);
+        vec3 reflected = (diffuse + specular) * NoL + through;
 #if CLEARCOAT
         // The coat: its lobe on its own normal, and what its Fresnel reflects taken from the base.
         float coatNoL = max(dot(s.clearcoatNormal, L), 0.0), coatNoH = max(dot(s.clearcoatNormal, H), 0.0);
@@ -112,24 +171,29 @@ vec3 tessera_pbrShade(TesseraPbrSurface s) {
 #endif
         color += reflected * radiance * tessera_shadow(i, s.position, s.geometricNormal);
     }
-    if (tessera_hasEnvironment()) {
-        // Split sum: the lobe's directional albedo (f0 A + B) times the prefiltered radiance; the dielectric's
-        // diffuse keeps what its specular does not reflect.
-        vec3 specularAlbedo = (f0 * dfg.x + f90 * dfg.y) * compensation;
-        // (compensated as its lobe is, so a white dielectric in a white furnace reflects exactly what arrives)
-        vec3 dielectricF0 = s.specularF0 * s.specularWeight;
-        vec3 dielectricAlbedo = (dielectricF0 * dfg.x + s.specularWeight * dfg.y) * tessera_energyCompensation(dfg, dielectricF0, s.energyCompensation);
+    // Split sum: the lobe's directional albedo (f0 A + B) times the prefiltered radiance; the dielectric's diffuse
+    // keeps what its specular does not reflect (compensated as its lobe is, so a white dielectric in a white furnace
+    // reflects exactly what arrives), and so does the light transmission brings through it.
+    vec3 specularAlbedo = (f0 * dfg.x + f90 * dfg.y) * compensation;
+    vec3 dielectricF0 = s.specularF0 * s.specularWeight;
+    vec3 dielectricAlbedo = (dielectricF0 * dfg.x + s.specularWeight * dfg.y) * tessera_energyCompensation(dfg, dielectricF0, s.energyCompensation);
+    vec3 indirect = vec3(0.0);
+    bool environment = tessera_hasEnvironment();
+    if (environment) {
         vec3 R = reflect(-V, N);
-        vec3 indirect = specularAlbedo * tessera_environmentRadiance(R, roughness);
-        indirect += diffuseColor * (1.0 - dielectricAlbedo) * tessera_environmentIrradiance(N) / TESSERA_PI;
-#if CLEARCOAT
-        float coatNoV = max(dot(s.clearcoatNormal, V), 1e-4);
-        float coatF = tessera_fresnelSchlick(coatNoV, vec3(0.04)).x * s.clearcoat;
-        float coatRoughness = max(s.clearcoatRoughness, TESSERA_MIN_ROUGHNESS);
-        indirect = indirect * (1.0 - coatF) + tessera_environmentRadiance(reflect(-V, s.clearcoatNormal), coatRoughness) * coatF;
-#endif
-        color += indirect * s.occlusion;
+        indirect = specularAlbedo * tessera_environmentRadiance(R, roughness);
+        indirect += diffuseColor * (1.0 - dielectricAlbedo) * (1.0 - s.transmission) * tessera_environmentIrradiance(N) / TESSERA_PI;
     }
+#if TRANSMISSION
+    indirect += diffuseColor * (1.0 - dielectricAlbedo) * s.transmission * tessera_transmittedLight(s, N, V);
+#endif
+#if CLEARCOAT
+    float coatNoV = max(dot(s.clearcoatNormal, V), 1e-4);
+    float coatF = tessera_fresnelSchlick(coatNoV, vec3(0.04)).x * s.clearcoat;
+    float coatRoughness = max(s.clearcoatRoughness, TESSERA_MIN_ROUGHNESS);
+    indirect = indirect * (1.0 - coatF) + (environment ? tessera_environmentRadiance(reflect(-V, s.clearcoatNormal), coatRoughness) * coatF : vec3(0.0));
+#endif
+    color += indirect * s.occlusion;
     return color;
 }
 #endif

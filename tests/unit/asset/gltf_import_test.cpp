@@ -528,3 +528,27 @@ TEST(GltfImport, GpuInstancesBecomeChildNodesAndVisibilityIsRead) {
 
 }  // namespace
 }  // namespace tessera::asset
+
+namespace tessera::asset {
+namespace {
+
+// KHR_materials_transmission and KHR_materials_volume as the generated grid writes them (volume only with transmission).
+TEST(GltfImport, TransmissionAndVolumeAreReadAsWritten) {
+    const ModelData m = load("data/models/transmission_grid.gltf");
+    ASSERT_EQ(m.pbrMaterials.size(), 16u);  // 15 spheres and the board
+    const ModelMaterial& half = m.pbrMaterials[2];
+    EXPECT_TRUE(half.transmission);
+    EXPECT_FLOAT_EQ(half.transmissionFactor, 0.5f);
+    EXPECT_FLOAT_EQ(half.thickness, 0.0f) << "thin-walled without KHR_materials_volume";
+    const ModelMaterial& orange = m.pbrMaterials[11];
+    EXPECT_FLOAT_EQ(orange.thickness, 0.9f);
+    EXPECT_FLOAT_EQ(orange.attenuationDistance, 0.6f);
+    EXPECT_EQ(orange.attenuationColor, glm::vec3(1.0f, 0.55f, 0.2f));
+    EXPECT_FALSE(orange.specular);
+    EXPECT_TRUE(m.pbrMaterials[14].specular) << "the ior 2 sphere";
+    EXPECT_FLOAT_EQ(m.pbrMaterials[14].ior, 2.0f);
+    EXPECT_FALSE(m.pbrMaterials[15].transmission) << "the board";
+}
+
+}  // namespace
+}  // namespace tessera::asset

@@ -147,7 +147,7 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     EXPECT_EQ(p->output, "aa");  // FXAA's target, a copy of ldr while its switch is off
     ASSERT_NE(p->target("hdr"), nullptr);
     EXPECT_EQ(p->target("hdr")->format, TargetFormat::Rgba16f);
-    ASSERT_EQ(p->passes.size(), 25u);
+    ASSERT_EQ(p->passes.size(), 26u);
     auto pass = [&](const std::string& name) -> const PassDesc& {
         for (const PassDesc& q : p->passes)
             if (q.name == name) return q;
@@ -165,6 +165,11 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     EXPECT_EQ(p->passes[3].target, "hdr");
     EXPECT_EQ(p->passes[4].type, PassType::Copy);
     EXPECT_EQ(p->passes[4].from, "hdr");
+    // Transmission's view of the opaque scene: a colour copy with mips, just before the transparent queue.
+    EXPECT_EQ(pass("copy colour").type, PassType::Copy);
+    EXPECT_EQ(pass("copy colour").target, "scene_color");
+    ASSERT_NE(p->target("scene_color"), nullptr);
+    EXPECT_EQ(p->target("scene_color")->mips, 12);
     EXPECT_TRUE(p->postFormAuto);
     EXPECT_TRUE(p->switchOn("bloom"));
     EXPECT_TRUE(p->switchOn("dof"));

@@ -133,6 +133,11 @@ void addModels(std::vector<GeneratedFile>& files) {
                                                     "lamp node at (0, 2, 0) hidden at rest over its green 0.5 m bulb (visible itself, so hidden with "
                                                     "its parent); animation `show` (2 s) makes the lamp visible at 1 s through KHR_animation_pointer (STEP).",
                      bytesOf(writeNodeExtensionsGltf())});
+    files.push_back({"models/transmission_grid.gltf", "KHR_materials_transmission and KHR_materials_volume, as Khronos's TransmissionTest and "
+                                                      "TransmissionRoughnessTest: 15 white spheres 1 m in front of an unlit checkerboard "
+                                                      "(10 cm cells): transmissionFactor 0 to 1, roughness 0 to 1 at full transmission, and "
+                                                      "solid spheres (thickness 0.9 m) tinted by attenuation colours over 0.6 m, the last at ior 2.",
+                     bytesOf(writeTransmissionGridGltf())});
     files.push_back({"models/ior_specular_grid.gltf", "KHR_materials_ior and KHR_materials_specular, as Khronos's IORTestGrid and "
                                                       "SpecularTest: 20 spheres in four rows, ior 1 to 3 on a dark blue dielectric "
                                                       "(roughness 0.1, then 0.5), specularFactor 0 to 1, and five specularColorFactor "

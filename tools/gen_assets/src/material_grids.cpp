@@ -8,6 +8,7 @@
 
 #include "gltf_buffer.hpp"
 #include "tessera/gen_assets/model_writers.hpp"
+#include "tessera/asset/image_data.hpp"
 #include "tessera/geometry/procedural.hpp"
 
 namespace tessera::gen_assets {
@@ -17,7 +18,8 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 // The materials laid out in rows (top first) of spheres 1 m apart in x and y, all sharing one sphere's accessors.
-std::string writeSphereGrid(const std::vector<std::vector<Json>>& rows, const Json& extensionsUsed, const std::string& generator) {
+// `backdrop`: when true, an unlit checkerboard (10 cm cells, embedded PNG) 1 m behind the spheres, 6 x 5 m.
+std::string writeSphereGrid(const std::vector<std::vector<Json>>& rows, const Json& extensionsUsed, const std::string& generator, bool backdrop = false) {
     GltfBuffer buffer;
     asset::MeshData sphere = geometry::makeSphere(0.45f, 64, 32);
     // Without the poles' zero-area triangles (two corners at one position), which importers warn about.
@@ -43,6 +45,39 @@ std::string writeSphereGrid(const std::vector<std::vector<Json>>& rows, const Js
             roots.push_back(index);
         }
     Json gltf;
+    if (backdrop) {
+        asset::ImageData checker = asset::ImageData::allocate(64, 64, 3, asset::PixelType::U8);
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 64; ++x)
+                for (int k = 0; k < 3; ++k) checker.setSample(x, y, k, ((x / 32 + y / 32) % 2) ? 0.85f : (k == 2 ? 0.35f : 0.12f));
+        const std::vector<std::uint8_t> png = asset::encodePng(checker);
+        buffer.align();
+        const std::size_t offset = buffer.bytes.size();
+        buffer.bytes.insert(buffer.bytes.end(), png.begin(), png.end());
+        buffer.views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", png.size()}});
+        gltf["images"] = Json::array({{{"bufferView", buffer.views.size() - 1}, {"mimeType", "image/png"}}});
+        gltf["samplers"] = Json::array({{{"magFilter", 9728}, {"minFilter", 9987}}});
+        gltf["textures"] = Json::array({{{"source", 0}, {"sampler", 0}}});
+        // A 6 x 5 m panel: uv 0..30 and 0..25 over it, so the 2 x 2-cell texture gives 10 cm cells.
+        asset::MeshData panel;
+        for (int j = 0; j < 2; ++j)
+            for (int i = 0; i < 2; ++i) {
+                asset::Vertex v;
+                v.position = {6.0f * float(i) - 3.0f, 5.0f * float(j) - 2.5f, -1.0f};
+                v.normal = {0.0f, 0.0f, 1.0f};
+                v.uv = {30.0f * float(i), 25.0f * float(j)};
+                panel.vertices.push_back(v);
+            }
+        panel.indices = {0, 1, 3, 0, 3, 2};
+        Json p = buffer.primitive(panel);
+        p["material"] = materials.size();
+        Json board = {{"name", "checkerboard"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}};
+        board["extensions"]["KHR_materials_unlit"] = Json::object();
+        materials.push_back(board);
+        meshes.push_back({{"name", "checkerboard"}, {"primitives", Json::array({p})}});
+        nodes.push_back({{"name", "checkerboard"}, {"mesh", meshes.size() - 1}});
+        roots.push_back(nodes.size() - 1);
+    }
     gltf["asset"] = {{"version", "2.0"}, {"generator", generator}};
     gltf["extensionsUsed"] = extensionsUsed;
     gltf["scene"] = 0;
@@ -59,6 +94,31 @@ Json dielectric(const std::string& name, Json base, double roughness) {
 }
 
 }  // namespace
+
+std::string writeTransmissionGridGltf() {
+    std::vector<std::vector<Json>> rows(3);
+    auto glass = [](const std::string& name, double transmission, double roughness) {
+        Json m = dielectric(name, {1.0, 1.0, 1.0, 1.0}, roughness);
+        m["extensions"]["KHR_materials_transmission"] = {{"transmissionFactor", transmission}};
+        // Thin-walled, said explicitly: the same as no KHR_materials_volume in the spec, but the Khronos viewer 1.1.0
+        // reads an uninitialised thickness without the extension (its MATERIAL_VOLUME is off), which refracts.
+        m["extensions"]["KHR_materials_volume"] = {{"thicknessFactor", 0.0}};
+        return m;
+    };
+    // Row 1: transmissionFactor 0 .. 1 (thin-walled, smooth); row 2: roughness 0 .. 1 (fully transmissive).
+    for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) rows[0].push_back(glass("transmission " + std::to_string(t).substr(0, 4), t, 0.0));
+    for (double r : {0.0, 0.25, 0.5, 0.75, 1.0}) rows[1].push_back(glass("roughness " + std::to_string(r).substr(0, 4), 1.0, r));
+    // Row 3: KHR_materials_volume: solid spheres (thickness the 0.9 m diameter), tinted by attenuation, the last at ior 2.
+    const Json tints[] = {{1.0, 1.0, 1.0}, {1.0, 0.55, 0.2}, {0.3, 0.9, 0.4}, {0.3, 0.5, 1.0}, {0.9, 0.9, 0.9}};
+    for (int k = 0; k < 5; ++k) {
+        Json m = glass("volume " + std::to_string(k), 1.0, 0.05);
+        m["extensions"]["KHR_materials_volume"] = {{"thicknessFactor", 0.9}, {"attenuationDistance", 0.6}, {"attenuationColor", tints[k]}};
+        if (k == 4) m["extensions"]["KHR_materials_ior"] = {{"ior", 2.0}};
+        rows[2].push_back(m);
+    }
+    return writeSphereGrid(rows, {"KHR_materials_transmission", "KHR_materials_volume", "KHR_materials_ior", "KHR_materials_unlit"},
+                           "tessera_gen_assets (tools/gen_assets/src/material_grids.cpp)", true);
+}
 
 std::string writeIorSpecularGridGltf() {
     const Json blue = {0.05, 0.08, 0.3, 1.0};

@@ -71,10 +71,16 @@ struct ModelMaterial {
     float ior = 1.5f;               // KHR_materials_ior
     float specularFactor = 1.0f;    // KHR_materials_specular
     glm::vec3 specularColor{1.0f};
+    bool transmission = false;      // KHR_materials_transmission present (KHR_materials_volume only counts with it)
+    float transmissionFactor = 0.0f;
+    float thickness = 0.0f;         // KHR_materials_volume, in the mesh's units (0: thin-walled)
+    float attenuationDistance = 0.0f;  // 0: infinite (glTF's default)
+    glm::vec3 attenuationColor{1.0f};
     bool vertexColors = false;      // a primitive using it has COLOR_0 (set per mesh by the importer)
     ModelTexture baseColorTexture, metallicRoughnessTexture, normalTexture, occlusionTexture, emissiveTexture;
     ModelTexture clearcoatTexture, clearcoatRoughnessTexture, clearcoatNormalTexture;
     ModelTexture specularTexture, specularColorTexture;
+    ModelTexture transmissionTexture, thicknessTexture;
 };
 
 // A node of the model's tree. Its local transform is translation * rotation * scale.

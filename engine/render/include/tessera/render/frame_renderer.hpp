@@ -126,6 +126,7 @@ private:
     void runShadowPasses(RenderScene& scene, const FrameSettings& settings);
     // The opaque scene's depth that later passes read (nullptr: none yet this frame, the far plane instead).
     void setSceneDepth(const gl::Texture* depth);
+    void setSceneColor(const gl::Texture* color);
 
     effect::Library& mLibrary;
     const Logger& mLogger;
@@ -147,6 +148,7 @@ private:
     EngineTextures mEngineTextures;  // what draws bind besides their materials (the scene depth: the last copy pass's this frame)
     gl::VertexArray mEmptyVertexArray;
     gl::Texture mFarDepth;  // 1x1 depth at the far plane, when no copy pass ran
+    gl::Texture mNoSceneColor;  // 1x1 black, when no colour copy pass ran
     std::map<std::size_t, GbufferFramebuffer> mGbufferFramebuffers;  // per scene pass with a G-buffer
     std::set<std::string> mGbufferDrawn;  // G-buffer targets written this frame
     float mFrameTime = 0.0f;

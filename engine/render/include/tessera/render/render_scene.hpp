@@ -126,6 +126,8 @@ public:
     // Scene object `object` hidden (not drawn anywhere, casting nothing, not picked) or shown again.
     void setHidden(std::size_t object, bool hidden);
     [[nodiscard]] bool hidden(std::size_t object) const;
+    // Whether a shown object's forward program reads the engine texture `name` ("tessera_sceneColor": transmission).
+    [[nodiscard]] bool readsEngineTexture(const std::string& name) const;
     // Light `index` replaced by `light`; the shadow maps are laid out again when the change needs it
     // (shadowLayoutChanged: shadows switched, another kind of map - a spot's cone across kMaxSpot2DAngle -, size or
     // cascade count). The only way an editor changes a light.

@@ -31,6 +31,8 @@ namespace tessera::gen_assets {
 [[nodiscard]] std::string writeMorphUvColorGltf();
 // EXT_mesh_gpu_instancing and KHR_node_visibility (animation_assets.cpp).
 [[nodiscard]] std::string writeNodeExtensionsGltf();
+// KHR_materials_transmission and KHR_materials_volume over a checkerboard (material_grids.cpp).
+[[nodiscard]] std::string writeTransmissionGridGltf();
 // KHR_materials_ior and KHR_materials_specular swept over a 5 x 4 grid of spheres (material_grids.cpp).
 [[nodiscard]] std::string writeIorSpecularGridGltf();
 // A benchmark figure of about `vertices` vertices skinned to a chain of 16 bones (4 influences) with a sway animation,
