@@ -3,8 +3,8 @@ description: >
   The glTF 2.0 metallic-roughness material (shaders/include/tessera/pbr.glsl): GGX, height-correlated Smith,
   Schlick Fresnel, Lambert diffuse, multiple-scattering compensation, lit by the scene's lights and its
   environment, with KHR_materials_clearcoat, KHR_materials_emissive_strength, KHR_materials_ior,
-  KHR_materials_specular, KHR_materials_transmission, KHR_materials_volume, KHR_materials_unlit and
-  KHR_texture_transform.
+  KHR_materials_specular, KHR_materials_transmission, KHR_materials_volume, KHR_materials_sheen,
+  KHR_materials_unlit and KHR_texture_transform.
   Parameters are named as glTF names them. glTF's doubleSided is the material's `state: {cull: none}`;
   alphaMode blend is ALPHA_MODE blend with `state: {blend: alpha, depth_write: false}` in the transparent queue
   (data/materials/pbr/glass.material.yaml).
@@ -42,6 +42,8 @@ parameters:
   thicknessFactor:     {type: float, default: 0.0, range: [0.0, 100.0], ui: drag, used_when: TRANSMISSION, description: "KHR_materials_volume: thickness under the surface in the mesh's units (0: thin-walled, no refraction)"}
   attenuationDistance: {type: float, default: 0.0, range: [0.0, 1000000.0], ui: drag, used_when: TRANSMISSION, description: "KHR_materials_volume: how far light goes in the volume before it is attenuationColor (0: infinitely far)"}
   attenuationColor:    {type: color, default: [1.0, 1.0, 1.0], ui: color, used_when: TRANSMISSION, description: "KHR_materials_volume: the colour white light becomes after attenuationDistance"}
+  sheenColorFactor:     {type: color, default: [0.0, 0.0, 0.0], ui: color, used_when: SHEEN, description: "KHR_materials_sheen: colour of the sheen (axis SHEEN on)"}
+  sheenRoughnessFactor: {type: float, default: 0.0, range: [0.0, 1.0], used_when: SHEEN, description: "KHR_materials_sheen: roughness of the sheen lobe"}
   # Each map sits behind a switch (a compile-time define), so a material without it compiles without its fetch.
   useBaseColorTexture:         {type: bool, default: false, define: HAS_BASE_COLOR_TEXTURE, bind: model.has_base_color_map}
   useMetallicRoughnessTexture: {type: bool, default: false, define: HAS_METALLIC_ROUGHNESS_TEXTURE}
@@ -52,6 +54,8 @@ parameters:
   useClearcoatNormalTexture:   {type: bool, default: false, define: HAS_CLEARCOAT_NORMAL_TEXTURE, description: "the coat's normal map (CLEARCOAT on)"}
   useTransmissionTexture:      {type: bool, default: false, define: HAS_TRANSMISSION_TEXTURE, description: "transmissionTexture's R scales transmissionFactor (TRANSMISSION on)"}
   useThicknessTexture:         {type: bool, default: false, define: HAS_THICKNESS_TEXTURE, description: "thicknessTexture's G scales thicknessFactor (TRANSMISSION on)"}
+  useSheenColorTexture:        {type: bool, default: false, define: HAS_SHEEN_COLOR_TEXTURE, description: "sheenColorTexture's RGB scales sheenColorFactor (SHEEN on)"}
+  useSheenRoughnessTexture:    {type: bool, default: false, define: HAS_SHEEN_ROUGHNESS_TEXTURE, description: "sheenRoughnessTexture's A scales sheenRoughnessFactor (SHEEN on)"}
   useSpecularTexture:          {type: bool, default: false, define: HAS_SPECULAR_TEXTURE, description: "specularTexture's alpha scales specularFactor (SPECULAR on)"}
   useSpecularColorTexture:     {type: bool, default: false, define: HAS_SPECULAR_COLOR_TEXTURE, description: "specularColorTexture's RGB scales specularColorFactor (SPECULAR on)"}
   baseColorTexture:         {type: texture2d, default: white, srgb: true, bind: model.base_color_map, used_when: useBaseColorTexture}
@@ -64,6 +68,8 @@ parameters:
   clearcoatNormalTexture:    {type: texture2d, default: flat_normal, used_when: useClearcoatNormalTexture, description: "the coat's own normal map"}
   transmissionTexture:       {type: texture2d, default: white, used_when: useTransmissionTexture, description: "R: transmission"}
   thicknessTexture:          {type: texture2d, default: white, used_when: useThicknessTexture, description: "G: thickness"}
+  sheenColorTexture:         {type: texture2d, default: white, srgb: true, used_when: useSheenColorTexture, description: "RGB: sheen colour"}
+  sheenRoughnessTexture:     {type: texture2d, default: white, used_when: useSheenRoughnessTexture, description: "A: sheen roughness"}
   specularTexture:           {type: texture2d, default: white, used_when: useSpecularTexture, description: "A: specular strength"}
   specularColorTexture:      {type: texture2d, default: white, srgb: true, used_when: useSpecularColorTexture, description: "RGB: specular colour"}
   # KHR_texture_transform, per texture (shaders/include/tessera/texture_transform.glsl).
@@ -103,11 +109,19 @@ parameters:
   thicknessUvTransform: {type: vec4, default: [0.0, 0.0, 1.0, 1.0], used_when: useThicknessTexture, description: "thicknessTexture: KHR_texture_transform offset (xy) and scale (zw)"}
   thicknessUvRotation:  {type: float, default: 0.0, range: [-6.2832, 6.2832], used_when: useThicknessTexture, description: "thicknessTexture: rotation in radians"}
   thicknessUvSet:       {type: int, default: 0, range: [0, 1], used_when: useThicknessTexture, description: "thicknessTexture: texture coordinate set (glTF texCoord)"}
+  sheenColorUvTransform: {type: vec4, default: [0.0, 0.0, 1.0, 1.0], used_when: useSheenColorTexture, description: "sheenColorTexture: KHR_texture_transform offset (xy) and scale (zw)"}
+  sheenColorUvRotation:  {type: float, default: 0.0, range: [-6.2832, 6.2832], used_when: useSheenColorTexture, description: "sheenColorTexture: rotation in radians"}
+  sheenColorUvSet:       {type: int, default: 0, range: [0, 1], used_when: useSheenColorTexture, description: "sheenColorTexture: texture coordinate set (glTF texCoord)"}
+  sheenRoughnessUvTransform: {type: vec4, default: [0.0, 0.0, 1.0, 1.0], used_when: useSheenRoughnessTexture, description: "sheenRoughnessTexture: KHR_texture_transform offset (xy) and scale (zw)"}
+  sheenRoughnessUvRotation:  {type: float, default: 0.0, range: [-6.2832, 6.2832], used_when: useSheenRoughnessTexture, description: "sheenRoughnessTexture: rotation in radians"}
+  sheenRoughnessUvSet:       {type: int, default: 0, range: [0, 1], used_when: useSheenRoughnessTexture, description: "sheenRoughnessTexture: texture coordinate set (glTF texCoord)"}
 axes:
   ALPHA_MODE: {type: enum, values: [opaque, mask, blend], default: opaque, description: "glTF alphaMode"}
   CLEARCOAT: {type: bool, default: false, description: "KHR_materials_clearcoat: a second, dielectric specular layer"}
   SPECULAR: {type: bool, default: false, description: "KHR_materials_ior / KHR_materials_specular: the dielectric's reflectance from ior, specularFactor and specularColorFactor"}
   TRANSMISSION: {type: bool, default: false, description: "KHR_materials_transmission / KHR_materials_volume: light through the surface from the opaque scene behind it (draw in the transparent queue after a colour copy pass)"}
+  SHEEN: {type: bool, default: false, description: "KHR_materials_sheen: a cloth-like Charlie lobe over the base"}
   UNLIT: {type: bool, default: false, description: "KHR_materials_unlit: the base colour as the output, no lighting"}
   ENERGY_COMPENSATION: {type: bool, default: true, description: "multiple-scattering compensation of the specular lobe"}
-variant_budget: 128
+# Six bool axes and a three-way one: 192 permutations could exist; a scene compiles the few it uses.
+variant_budget: 256

@@ -2,7 +2,10 @@
 // (texel centres), A = integral of (1 - Fc) f cos and B = integral of Fc f cos over the hemisphere, where f is
 // GGX with height-correlated Smith visibility and Fc = (1 - V.H)^5, so a lobe with f0 reflects f0 A + B.
 // Estimated by importance sampling the GGX normal distribution (Hammersley points). Built once at load.
+// z: the directional albedo of KHR_materials_sheen's lobe (tessera/sheen.glsl) at sheen roughness v, for the
+// albedo scaling of the layer under it; estimated with light directions spread evenly over the hemisphere.
 #include "tessera/post_common.glsl"
+#include "tessera/sheen.glsl"
 
 const int kSamples = 2048;
 const float kPi = 3.14159265358979;
@@ -44,7 +47,19 @@ vec4 postMain(vec2 uv, ivec2 pixel) {
         float Fc = pow(clamp(1.0 - VoH, 0.0, 1.0), 5.0);
         sum += vec2(1.0 - Fc, Fc) * weight;
     }
-    return vec4(sum / float(kSamples), 0.0, 1.0);
+    float sheen = 0.0;
+    float sheenRoughness = max(uv.y, TESSERA_MIN_SHEEN_ROUGHNESS);
+    for (int i = 0; i < kSamples; ++i) {
+        vec2 xi = hammersley(uint(i), uint(kSamples));
+        float phi = 2.0 * kPi * xi.x;
+        // Uniform over the hemisphere (pdf 1 / 2 pi): the lobe of a sharp sheen seen at grazing lies at grazing light.
+        float cosTheta = 1.0 - xi.y, sinTheta = sqrt(max(1.0 - cosTheta * cosTheta, 0.0));
+        vec3 L = vec3(sinTheta * cos(phi), sinTheta * sin(phi), cosTheta);
+        vec3 H = normalize(V + L);
+        float NoL = max(cosTheta, 1e-4);
+        sheen += 2.0 * kPi * tessera_sheenDistribution(H.z, sheenRoughness) * tessera_sheenVisibility(NoV, NoL, sheenRoughness) * NoL;
+    }
+    return vec4(sum / float(kSamples), sheen / float(kSamples), 1.0);
 }
 
 #include "tessera/post_compute.glsl"

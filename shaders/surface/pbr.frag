@@ -18,6 +18,8 @@ uniform sampler2D specularTexture;
 uniform sampler2D specularColorTexture;
 uniform sampler2D transmissionTexture;
 uniform sampler2D thicknessTexture;
+uniform sampler2D sheenColorTexture;
+uniform sampler2D sheenRoughnessTexture;
 
 in vec3 worldPosition;
 in vec3 worldNormal;
@@ -88,6 +90,19 @@ void main() {
     s.thickness = 0.0;
     s.attenuationColor = vec3(1.0);
     s.attenuationDistance = 0.0;
+    s.sheenColor = vec3(0.0);
+    s.sheenRoughness = 0.0;
+#if SHEEN
+    // KHR_materials_sheen: RGB of sheenColorTexture, A of sheenRoughnessTexture.
+    s.sheenColor = sheenColorFactor;
+#if HAS_SHEEN_COLOR_TEXTURE
+    s.sheenColor *= texture(sheenColorTexture, tessera_pbrUv(sheenColorUvSet, sheenColorUvTransform, sheenColorUvRotation)).rgb;
+#endif
+    s.sheenRoughness = sheenRoughnessFactor;
+#if HAS_SHEEN_ROUGHNESS_TEXTURE
+    s.sheenRoughness *= texture(sheenRoughnessTexture, tessera_pbrUv(sheenRoughnessUvSet, sheenRoughnessUvTransform, sheenRoughnessUvRotation)).a;
+#endif
+#endif
 #if SPECULAR || TRANSMISSION
     s.ior = ior;
 #endif
@@ -135,7 +150,7 @@ void main() {
     emissive *= texture(emissiveTexture, tessera_pbrUv(emissiveUvSet, emissiveUvTransform, emissiveUvRotation)).rgb;
 #endif
 #ifdef TESSERA_PASS_GBUFFER
-#if !CLEARCOAT && !SPECULAR && !TRANSMISSION && ALPHA_MODE != ALPHA_MODE_BLEND
+#if !CLEARCOAT && !SPECULAR && !TRANSMISSION && !SHEEN && ALPHA_MODE != ALPHA_MODE_BLEND
     // Deferred: the surface into the G-buffer, the emission here; the lighting pass adds the lights and the environment.
     tessera_writeGbuffer(s);
     fragColor = vec4(emissive, coverage);

@@ -101,3 +101,40 @@ TEST_F(NodeExtensions, InstancesAndHiddenNodesDrawAsTheFileSays) {
 
 }  // namespace
 }  // namespace tessera::testing
+
+namespace tessera::testing {
+namespace {
+
+// KHR_materials_variants chosen by the scene's `model: {variant: NAME}`: the box's unlit colour is the mapped
+// material's, the default where the variant maps nothing; an unknown name is a positioned error with a suggestion.
+TEST_F(NodeExtensions, AModelsVariantIsChosenInTheScene) {
+    const fs::path folder = fs::path(::testing::TempDir()) / "tessera_variants";
+    fs::create_directories(folder);
+    auto scene = [&](const std::string& variant) {
+        const std::string path = (folder / "variant.scene.yaml").string();
+        std::ofstream(path) << "schema: scene/1\npipeline: tests/data/pipelines/hdr.pipeline.yaml\n"
+                            << "camera: {position: [0, 0, 4], target: [0, 0, 0], fov: 40}\nambient: [0, 0, 0]\nenvironment: {color: [0, 0, 0]}\nlights: []\n"
+                            << "objects:\n  - name: box\n    model:\n      file: data/models/variants.gltf\n"
+                            << (variant.empty() ? std::string() : "      variant: " + variant + "\n");
+        return path;
+    };
+    const std::pair<std::string, glm::vec3> cases[] = {{"", {1, 0, 0}}, {"green", {0, 1, 0}}, {"blue", {0, 0, 1}}, {"'red again'", {1, 0, 0}}};
+    for (const auto& [variant, colour] : cases) {
+        auto lib = freshLibrary();
+        auto renderer = render::Renderer::create(*lib, state(), scene(variant), logger());
+        ASSERT_TRUE(renderer) << renderer.diagnostics().str();
+        (*renderer)->render({64, 48, 0.0f});
+        int w = 0, h = 0;
+        const std::vector<float> pixels = (*renderer)->frame().readTargetFloat("hdr", w, h);
+        const float* centre = &pixels[std::size_t((24 * w + 32) * 4)];
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(centre[c], colour[c], 1e-3) << "variant " << variant << " channel " << c;
+    }
+    auto lib = freshLibrary();
+    auto wrong = render::Renderer::create(*lib, state(), scene("bleu"), logger());
+    ASSERT_FALSE(wrong);
+    EXPECT_TRUE(wrong.diagnostics().contains("variant.scene.yaml:11:16")) << wrong.diagnostics().str();
+    EXPECT_TRUE(wrong.diagnostics().contains("has no variant 'bleu' (did you mean 'blue'?)")) << wrong.diagnostics().str();
+}
+
+}  // namespace
+}  // namespace tessera::testing

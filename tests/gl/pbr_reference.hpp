@@ -4,6 +4,8 @@
 // importance-samples half vectors), and the BRDF from the glTF spec's appendix B formulas written out here.
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
 
 #include <glm/glm.hpp>
 
@@ -51,6 +53,59 @@ inline glm::dvec2 dfgQuadrature(double NoV, double roughness) {
     return sum;
 }
 
+// KHR_materials_sheen, written from the papers: the "Charlie" distribution (Estevez and Kulla 2017, "Production
+// Friendly Microfacet Sheen BRDF") D(h) = (2 + 1/a) sin(theta_h)^(1/a) / (2 pi) with a = roughness^2, and their
+// visibility 1 / ((1 + Lambda(N.V) + Lambda(N.L)) 4 N.V N.L), Lambda from the paper's fitted curve (its table of
+// five coefficients, interpolated in (1 - a)^2), evaluated as the paper says: directly below cos 0.5, mirrored above.
+inline double sheenDistribution(double NoH, double roughness) {
+    const double a = std::max(roughness * roughness, 1e-6), sin2 = std::max(1.0 - NoH * NoH, 0.0);
+    return (2.0 + 1.0 / a) * std::pow(sin2, 0.5 / a) / (2.0 * kPi);
+}
+inline double sheenLambdaCurve(double x, double a) {
+    const double t = (1.0 - a) * (1.0 - a);
+    const double c[5] = {21.5473 + (25.3245 - 21.5473) * t, 3.82987 + (3.32435 - 3.82987) * t, 0.19823 + (0.16801 - 0.19823) * t,
+                         -1.97760 + (-1.27393 + 1.97760) * t, -4.32054 + (-4.85967 + 4.32054) * t};
+    return c[0] / (1.0 + c[1] * std::pow(x, c[2])) + c[3] * x + c[4];
+}
+inline double sheenLambda(double cosTheta, double a) {
+    return cosTheta < 0.5 ? std::exp(sheenLambdaCurve(cosTheta, a)) : std::exp(2.0 * sheenLambdaCurve(0.5, a) - sheenLambdaCurve(1.0 - cosTheta, a));
+}
+inline double sheenVisibility(double NoV, double NoL, double roughness) {
+    const double a = std::max(roughness * roughness, 1e-6);
+    return std::clamp(1.0 / ((1.0 + sheenLambda(NoV, a) + sheenLambda(NoL, a)) * 4.0 * NoV * NoL), 0.0, 1.0);
+}
+// The sheen lobe's directional albedo for a white sheen: the integral of D V N.L over the hemisphere (midpoint rule;
+// the lobe is broad, 400 x 200 steps converge to 1e-4).
+inline double sheenAlbedoQuadrature(double NoV, double roughness) {
+    const int thetaSteps = 400, phiSteps = 200;
+    const glm::dvec3 V(std::sqrt(1.0 - NoV * NoV), 0.0, NoV);
+    double sum = 0.0;
+    const double dTheta = 0.5 * kPi / thetaSteps, dPhi = kPi / phiSteps;
+    for (int i = 0; i < thetaSteps; ++i) {
+        const double theta = (i + 0.5) * dTheta, sinTheta = std::sin(theta), cosTheta = std::cos(theta);
+        for (int j = 0; j < phiSteps; ++j) {
+            const double phi = (j + 0.5) * dPhi;
+            const glm::dvec3 L(sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta);
+            const glm::dvec3 H = glm::normalize(V + L);
+            sum += sheenDistribution(H.z, roughness) * sheenVisibility(NoV, cosTheta, roughness) * cosTheta * sinTheta * dTheta * dPhi * 2.0;
+        }
+    }
+    return sum;
+}
+
+// The same, interpolated linearly between quadratures at N.V = k / 256 (each computed once per roughness).
+inline double sheenAlbedo(double NoV, double roughness) {
+    static std::map<std::pair<double, int>, double> cache;
+    const double x = std::clamp(NoV, 1.0 / 256.0, 1.0) * 256.0;
+    const int k = std::min(static_cast<int>(x), 255);
+    auto at = [&](int i) {
+        const auto key = std::make_pair(roughness, i);
+        if (auto it = cache.find(key); it != cache.end()) return it->second;
+        return cache[key] = sheenAlbedoQuadrature(i / 256.0, roughness);
+    };
+    return at(k) + (at(k + 1) - at(k)) * (x - k);
+}
+
 struct Material {
     glm::dvec3 baseColor{1.0};
     double metallic = 0.0;
@@ -61,6 +116,9 @@ struct Material {
     double ior = 1.5;
     double specularFactor = 1.0;
     glm::dvec3 specularColor{1.0};
+    // KHR_materials_sheen (black: none)
+    glm::dvec3 sheenColor{0.0};
+    double sheenRoughness = 0.0;
 };
 
 // The dielectric's reflectance at normal incidence, KHR_materials_specular: ((ior - 1) / (ior + 1))^2 tinted, at most 1.
@@ -83,7 +141,15 @@ inline glm::dvec3 shade(const Material& m, const glm::dvec3& N, const glm::dvec3
     const glm::dvec3 dielectricF = m.specularFactor * schlick(VoH, dielectricF0(m));
     const glm::dvec3 dielectric = m.baseColor / kPi * (glm::dvec3(1.0) - dielectricF) + lobe * dielectricF;
     const glm::dvec3 metal = lobe * schlick(VoH, m.baseColor);
-    const glm::dvec3 base = glm::mix(dielectric, metal, m.metallic) * NoL;
+    glm::dvec3 base = glm::mix(dielectric, metal, m.metallic) * NoL;
+    if (m.sheenColor != glm::dvec3(0.0)) {
+        // KHR_materials_sheen: the sheen lobe over the base, which is scaled by what the sheen's albedo leaves, the
+        // smaller of its value at N.V and at N.L.
+        const double peak = std::max({m.sheenColor.x, m.sheenColor.y, m.sheenColor.z});
+        const double r = std::max(m.sheenRoughness, 0.07);
+        const double scale = std::min(1.0 - peak * sheenAlbedo(NoV, r), 1.0 - peak * sheenAlbedo(NoL, r));
+        base = base * scale + m.sheenColor * sheenDistribution(NoH, r) * sheenVisibility(NoV, NoL, r) * NoL;
+    }
     if (m.clearcoat <= 0.0) return base;
     // The coat (glTF KHR_materials_clearcoat): a dielectric GGX lobe with Kelemen's visibility 1 / (4 (V.H)^2)
     // on the same normal, and the base attenuated by the coat's Fresnel.

@@ -70,6 +70,28 @@ TEST_F(Pbr, DfgTableMatchesQuadrature) {
     std::printf("DFG table: worst absolute error against quadrature %.4f\n", worst);
 }
 
+// The DFG table's z: the sheen lobe's albedo (tessera/sheen.glsl), against midpoint quadrature of the Charlie
+// distribution and visibility written out from the paper (pbr_reference.hpp), grazing angles included.
+TEST_F(Pbr, SheenAlbedoTableMatchesQuadrature) {
+    auto lib = freshLibrary();
+    auto renderer = render::Renderer::create(*lib, state(), "tests/data/scenes/pbr_furnace.scene.yaml", logger());
+    ASSERT_TRUE(renderer) << renderer.diagnostics().str();
+    const gl::Texture& table = (*renderer)->scene().environment().dfgLut();
+    const int n = render::kDfgLutSize;
+    std::vector<float> texels(static_cast<std::size_t>(n * n * 4));
+    table.read(GL_RGBA, GL_FLOAT, texels.size() * sizeof(float), texels.data());
+    double worst = 0.0;
+    for (int row : {7, 19, 31, 47, 63})        // sheen roughness 0.12 .. 1.0
+        for (int column : {2, 12, 31, 60}) {  // N.V 0.04 .. 0.95
+            const double NoV = (column + 0.5) / n, roughness = std::max((row + 0.5) / n, 0.07);
+            const double want = pbr::sheenAlbedoQuadrature(NoV, roughness);
+            const double got = texels[std::size_t((row * n + column) * 4 + 2)];
+            worst = std::max(worst, std::abs(got - want));
+            EXPECT_NEAR(got, want, 0.01) << "N.V " << NoV << ", sheen roughness " << roughness;
+        }
+    std::printf("sheen albedo table: worst absolute error against quadrature %.4f\n", worst);
+}
+
 TEST_F(Pbr, WhiteFurnaceReflectsWhatArrivesAtEveryRoughness) {
     const int w = 96, h = 96;
     const auto sphere = spherePixels(w, h, 0.05);
@@ -149,6 +171,35 @@ TEST_F(Pbr, WhiteFurnaceHoldsForEveryIorAndSpecularWeight) {
             }
 }
 
+// A white sheen over a white dielectric: the base keeps 1 - E of what the sheen's albedo E takes, so the furnace holds.
+TEST_F(Pbr, WhiteFurnaceHoldsUnderAWhiteSheen) {
+    const int w = 96, h = 96;
+    const auto sphere = spherePixels(w, h, 0.05);
+    bool first = true;
+    for (double sheenRoughness : {0.1, 0.5, 1.0})
+        for (double roughness : {0.2, 0.8}) {
+            const auto pixels = renderTargetFloat(
+                "tests/data/scenes/pbr_furnace_sheen.scene.yaml", "hdr", w, h,
+                [&](render::Renderer& r) {
+                    effect::Material& m = *r.scene().objects()[0].material;
+                    ASSERT_TRUE(m.set("roughnessFactor", {float(roughness)}));
+                    ASSERT_TRUE(m.set("sheenRoughnessFactor", {float(sheenRoughness)}));
+                },
+                0.0f, !first);
+            first = false;
+            ASSERT_EQ(pixels.size(), std::size_t(w * h * 4));
+            double lowest = 1e9, highest = -1e9;
+            for (const SpherePixel& p : sphere)
+                for (int ch = 0; ch < 3; ++ch) {
+                    lowest = std::min(lowest, double(pixels[std::size_t(p.index * 4 + ch)]));
+                    highest = std::max(highest, double(pixels[std::size_t(p.index * 4 + ch)]));
+                }
+            std::printf("furnace sheen roughness %.1f over roughness %.1f: %.4f .. %.4f\n", sheenRoughness, roughness, lowest, highest);
+            EXPECT_NEAR(lowest, 1.0, 0.01) << "sheen roughness " << sheenRoughness << " roughness " << roughness;
+            EXPECT_NEAR(highest, 1.0, 0.01) << "sheen roughness " << sheenRoughness << " roughness " << roughness;
+        }
+}
+
 TEST_F(Pbr, BrdfMatchesCpuReference) {
     // The uncompensated material, so every pixel is the glTF BRDF alone; tolerance 1% relative plus 1e-3.
     const int w = 96, h = 64;
@@ -166,15 +217,20 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
         {{0.9, 0.9, 0.9}, 0.0, 0.3, 0.0, 0.0, 1.0},
         {{0.2, 0.5, 0.9}, 0.0, 0.2, 0.0, 0.0, 1.8, 0.4, {1.0, 0.3, 0.6}},
         {{1.0, 0.77, 0.34}, 1.0, 0.3, 0.0, 0.0, 2.0, 0.5, {0.2, 1.0, 1.0}},
+        // KHR_materials_sheen (SHEEN on): a tinted sheen over dark velvet, a white rough one over red.
+        {{0.1, 0.1, 0.3}, 0.0, 0.8, 0.0, 0.0, 1.5, 1.0, {1.0, 1.0, 1.0}, {1.0, 0.7, 0.9}, 0.6},
+        {{0.5, 0.1, 0.1}, 0.0, 0.5, 0.0, 0.0, 1.5, 1.0, {1.0, 1.0, 1.0}, {1.0, 1.0, 1.0}, 0.8},
     };
     const glm::dmat4 inverse = glm::inverse(glm::perspective(glm::radians(60.0), double(w) / h, 0.1, 500.0) *
                                             glm::lookAt(glm::dvec3(0, 0, 3), glm::dvec3(0), glm::dvec3(0, 1, 0)));
     for (const pbr::Material& c : cases) {
         const bool first = &c == &cases[0];  // later cases reuse its library (each sets every value it varies)
         const bool specular = c.ior != 1.5 || c.specularFactor != 1.0 || c.specularColor != glm::dvec3(1.0);
+        const bool sheen = c.sheenColor != glm::dvec3(0.0);
         const auto hdr = renderTargetFloat(
             c.clearcoat > 0.0 ? "tests/data/scenes/pbr_quad_clearcoat.scene.yaml"
             : specular        ? "tests/data/scenes/pbr_quad_specular.scene.yaml"
+            : sheen           ? "tests/data/scenes/pbr_quad_sheen.scene.yaml"
                               : "tests/data/scenes/pbr_quad.scene.yaml",
             "hdr", w, h,
             [&](render::Renderer& r) {
@@ -187,6 +243,8 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
                 ASSERT_TRUE(m.set("ior", {float(c.ior)}));
                 ASSERT_TRUE(m.set("specularFactor", {float(c.specularFactor)}));
                 ASSERT_TRUE(m.set("specularColorFactor", {float(c.specularColor.x), float(c.specularColor.y), float(c.specularColor.z)}));
+                ASSERT_TRUE(m.set("sheenColorFactor", {float(c.sheenColor.x), float(c.sheenColor.y), float(c.sheenColor.z)}));
+                ASSERT_TRUE(m.set("sheenRoughnessFactor", {float(c.sheenRoughness)}));
             },
             0.0f, !first);
         ASSERT_EQ(hdr.size(), std::size_t(w * h * 4));
@@ -202,6 +260,7 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
             uncoated.ior = 1.5;
             uncoated.specularFactor = 1.0;
             uncoated.specularColor = glm::dvec3(1.0);
+            uncoated.sheenColor = glm::dvec3(0.0);
         }
         for (int y = 2; y < h; y += 3)
             for (int x = 2; x < w; x += 3) {
@@ -236,14 +295,14 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
         EXPECT_GT(compared, 300);
         // The coat cases test the coat: without it, pixels (its highlight, at least) would be far outside the tolerance.
         // So do the ior/specular cases, but for the metal, which they must not change.
-        if (c.clearcoat > 0.0 || (specular && c.metallic < 0.5)) {
+        if (c.clearcoat > 0.0 || sheen || (specular && c.metallic < 0.5)) {
             EXPECT_GE(coatShows, 10) << "the layer barely changes the image";
         } else if (specular) {
             EXPECT_EQ(coatShows, 0) << "ior and specular changed a metal";
         }
-        std::printf("PBR BRDF metallic %.0f roughness %.2f clear coat %.1f (roughness %.1f) ior %.1f specular %.1f: %d pixels, %d changed by the layer, "
+        std::printf("PBR BRDF metallic %.0f roughness %.2f clear coat %.1f (roughness %.1f) ior %.1f specular %.1f sheen %.1f: %d pixels, %d changed by the layer, "
                     "worst error %.3f of tolerance\n",
-                    c.metallic, c.roughness, c.clearcoat, c.clearcoatRoughness, c.ior, c.specularFactor, compared, coatShows, worst);
+                    c.metallic, c.roughness, c.clearcoat, c.clearcoatRoughness, c.ior, c.specularFactor, c.sheenColor.x, compared, coatShows, worst);
     }
 }
 

@@ -159,12 +159,43 @@ function renderTessera(model, cam, outPng, withModel = true, instant = null, lab
 // ---- Khronos viewer in headless Chromium
 const mime = { ".html": "text/html", ".js": "text/javascript", ".mjs": "text/javascript", ".wasm": "application/wasm", ".png": "image/png",
     ".jpg": "image/jpeg", ".jpeg": "image/jpeg", ".gltf": "model/gltf+json", ".glb": "model/gltf-binary", ".bin": "application/octet-stream", ".hdr": "application/octet-stream" };
+// The viewer's assets/images/lut_sheen_E.png is not in the npm package: the same table is built here, the
+// albedo of KHR_materials_sheen's Charlie lobe (Estevez and Kulla 2017: the distribution and their fitted visibility,
+// as shaders/include/tessera/sheen.glsl and tests/gl/pbr_reference.hpp write them) for N.V along x and sheen roughness
+// along y (row 0 roughness near 0, as the viewer samples it), by midpoint quadrature over the hemisphere.
+function sheenAlbedo(NoV, roughness) {
+    const a = Math.max(roughness * roughness, 1e-6);
+    const curve = (x) => {
+        const t = (1 - a) * (1 - a), m = (p, q) => p + (q - p) * t;
+        return m(21.5473, 25.3245) / (1 + m(3.82987, 3.32435) * Math.pow(x, m(0.19823, 0.16801))) + m(-1.9776, -1.27393) * x + m(-4.32054, -4.85967);
+    };
+    const lambda = (c) => (c < 0.5 ? Math.exp(curve(c)) : Math.exp(2 * curve(0.5) - curve(1 - c)));
+    const V = [Math.sqrt(1 - NoV * NoV), 0, NoV];
+    const steps = 128, dTheta = Math.PI / 2 / steps, dPhi = Math.PI / steps;
+    let sum = 0;
+    for (let i = 0; i < steps; ++i) {
+        const theta = (i + 0.5) * dTheta, st = Math.sin(theta), ct = Math.cos(theta);
+        for (let j = 0; j < steps; ++j) {
+            const phi = (j + 0.5) * dPhi;
+            const H = [V[0] + st * Math.cos(phi), st * Math.sin(phi), V[2] + ct];
+            const hz = H[2] / Math.hypot(H[0], H[1], H[2]);
+            const D = (2 + 1 / a) * Math.pow(Math.max(1 - hz * hz, 0), 0.5 / a) / (2 * Math.PI);
+            const vis = Math.min(Math.max(1 / ((1 + lambda(NoV) + lambda(ct)) * 4 * NoV * ct), 0), 1);
+            sum += D * vis * ct * st * dTheta * dPhi * 2;
+        }
+    }
+    return sum;
+}
 function sheenLutPng() {
-    // Placeholder for the viewer's assets/images/lut_sheen_E.png (not in the npm package): only read for
-    // KHR_materials_sheen, which none of the compared models uses.
-    const png = new PNG({ width: 4, height: 4 });
-    png.data.fill(0);
-    for (let i = 3; i < png.data.length; i += 4) png.data[i] = 255;
+    const size = 32;
+    const png = new PNG({ width: size, height: size });
+    for (let y = 0; y < size; ++y)
+        for (let x = 0; x < size; ++x) {
+            const e = Math.round(255 * Math.min(1, sheenAlbedo((x + 0.5) / size, Math.max((y + 0.5) / size, 0.07))));
+            const i = (y * size + x) * 4;
+            png.data[i] = png.data[i + 1] = png.data[i + 2] = e;
+            png.data[i + 3] = 255;
+        }
     return PNG.sync.write(png);
 }
 function startServer() {

@@ -215,7 +215,9 @@ std::string readPointer(const std::string& pointer, const Json& root, const std:
             {"extensions/KHR_materials_transmission/transmissionFactor", {"transmissionFactor", 1}},
             {"extensions/KHR_materials_volume/thicknessFactor", {"thicknessFactor", 1}},
             {"extensions/KHR_materials_volume/attenuationDistance", {"attenuationDistance", 1}},
-            {"extensions/KHR_materials_volume/attenuationColor", {"attenuationColor", 3}}};
+            {"extensions/KHR_materials_volume/attenuationColor", {"attenuationColor", 3}},
+            {"extensions/KHR_materials_sheen/sheenColorFactor", {"sheenColorFactor", 3}},
+            {"extensions/KHR_materials_sheen/sheenRoughnessFactor", {"sheenRoughnessFactor", 1}}};
         for (const auto& [path, target] : kFactors)
             if (rest == path) {
                 ch.pointer.property = target.first;
@@ -235,7 +237,9 @@ std::string readPointer(const std::string& pointer, const Json& root, const std:
             {"extensions/KHR_materials_specular/specularTexture", "specular"},
             {"extensions/KHR_materials_specular/specularColorTexture", "specularColor"},
             {"extensions/KHR_materials_transmission/transmissionTexture", "transmission"},
-            {"extensions/KHR_materials_volume/thicknessTexture", "thickness"}};
+            {"extensions/KHR_materials_volume/thicknessTexture", "thickness"},
+            {"extensions/KHR_materials_sheen/sheenColorTexture", "sheenColor"},
+            {"extensions/KHR_materials_sheen/sheenRoughnessTexture", "sheenRoughness"}};
         for (const auto& [path, prefix] : kTextures) {
             const std::string transform = std::string(path) + "/extensions/KHR_texture_transform/";
             if (rest.rfind(transform, 0) != 0) continue;

@@ -293,6 +293,14 @@ ModelMaterial readMaterial(Reader& reader, const Json& m, std::size_t index) {
         out.attenuationDistance = number(volume, "attenuationDistance", 0.0f);
         out.attenuationColor = numbers<3>(volume, "attenuationColor", glm::vec3(1.0f));
     }
+    const Json& sheen = child(extensions, "KHR_materials_sheen");
+    if (sheen.is_object()) {
+        out.sheen = true;
+        out.sheenColor = numbers<3>(sheen, "sheenColorFactor", glm::vec3(0.0f));
+        out.sheenRoughness = number(sheen, "sheenRoughnessFactor", 0.0f);
+        out.sheenColorTexture = reader.texture(child(sheen, "sheenColorTexture"), where);
+        out.sheenRoughnessTexture = reader.texture(child(sheen, "sheenRoughnessTexture"), where);
+    }
     // Values outside glTF's ranges are clamped into them (the effect's ranges are the same).
     out.baseColor = glm::clamp(out.baseColor, 0.0f, 1.0f);
     out.metallic = std::clamp(out.metallic, 0.0f, 1.0f);
@@ -312,6 +320,8 @@ ModelMaterial readMaterial(Reader& reader, const Json& m, std::size_t index) {
     out.thickness = std::clamp(out.thickness, 0.0f, 100.0f);
     out.attenuationDistance = std::clamp(out.attenuationDistance, 0.0f, 1e6f);
     out.attenuationColor = glm::clamp(out.attenuationColor, 0.0f, 1.0f);
+    out.sheenColor = glm::clamp(out.sheenColor, 0.0f, 1.0f);
+    out.sheenRoughness = std::clamp(out.sheenRoughness, 0.0f, 1.0f);
     return out;
 }
 
@@ -687,6 +697,41 @@ void readGltfInstances(const std::string& path, const GltfJson& doc, const std::
             }
             model.nodes.push_back(std::move(instance));
         }
+    }
+}
+
+void readGltfVariants(const std::string& path, const GltfJson& doc, ModelData& model, Diagnostics& out) {
+    const Json& names = child(child(child(doc.root, "extensions"), "KHR_materials_variants"), "variants");
+    if (!names.is_array() || names.empty()) return;
+    for (std::size_t v = 0; v < names.size(); ++v) {
+        std::string name = text(names[v], "name");
+        model.variants.push_back(name.empty() ? "variant " + std::to_string(v) : name);
+    }
+    std::vector<const Json*> primitives;
+    for (const Json& mesh : child(doc.root, "meshes"))
+        for (const Json& primitive : child(mesh, "primitives")) primitives.push_back(&primitive);
+    if (primitives.size() != model.meshes.size()) {
+        out.warning(gltfPosition(path, doc, "\"KHR_materials_variants\""),
+                    "the importer made " + std::to_string(model.meshes.size()) + " meshes of the file's " + std::to_string(primitives.size()) +
+                        " primitives, so KHR_materials_variants' mappings cannot be matched; every variant shows the default materials");
+        model.meshVariants.assign(model.meshes.size(), std::vector<int>(model.variants.size(), -1));
+        return;
+    }
+    const int materials = static_cast<int>(model.pbrMaterials.size());
+    for (std::size_t k = 0; k < primitives.size(); ++k) {
+        std::vector<int> chosen(model.variants.size(), -1);
+        for (const Json& mapping : child(child(child(*primitives[k], "extensions"), "KHR_materials_variants"), "mappings")) {
+            const int material = integer(mapping, "material", -1);
+            if (material < 0 || material >= materials) {
+                out.warning(gltfPosition(path, doc, "\"mappings\""), "a KHR_materials_variants mapping names material " + std::to_string(material) +
+                                                                         ", which the file does not have; it is left out");
+                continue;
+            }
+            for (const Json& v : child(mapping, "variants"))
+                if (v.is_number_integer() && v.get<std::int64_t>() >= 0 && static_cast<std::size_t>(v.get<std::int64_t>()) < chosen.size())
+                    chosen[static_cast<std::size_t>(v.get<std::int64_t>())] = material;
+        }
+        model.meshVariants.push_back(std::move(chosen));
     }
 }
 

@@ -45,6 +45,10 @@ inline constexpr std::size_t kMaxInstances = 131072;
 void readGltfInstances(const std::string& path, const GltfJson& doc, const std::vector<int>& gltfNode, const GltfBuffers& buffers, ModelData& model,
                        Diagnostics& out);
 
+// KHR_materials_variants: model.variants and model.meshVariants, each model mesh being one primitive in document
+// order (a warning where the counts differ and the mappings cannot be matched).
+void readGltfVariants(const std::string& path, const GltfJson& doc, ModelData& model, Diagnostics& out);
+
 // Where `needle` ("\"skins\"") first occurs in the document, as a position in `path` (glb: the JSON chunk's line).
 [[nodiscard]] SourcePos gltfPosition(const std::string& path, const GltfJson& doc, const std::string& needle);
 

@@ -28,12 +28,12 @@ constexpr Extension kExtensions[] = {
     {"KHR_xmp_json_ld", ""},             // metadata: nothing to draw
     {"KHR_materials_transmission", ""},  // needs a colour copy pass in the pipeline (data/pipelines/forward.pipeline.yaml has one)
     {"KHR_materials_volume", ""},
-    {"KHR_materials_sheen", "cloth sheen is not drawn"},
+    {"KHR_materials_sheen", ""},
     {"KHR_materials_iridescence", "thin-film iridescence is not drawn"},
     {"KHR_materials_anisotropy", "anisotropic highlights are drawn round"},
     {"KHR_materials_dispersion", "dispersion is not drawn"},
     {"KHR_materials_diffuse_transmission", "light through thin surfaces is not drawn"},
-    {"KHR_materials_variants", "only each primitive's default material is shown"},
+    {"KHR_materials_variants", ""},      // chosen by a scene's `model: {variant: NAME}`
     {"KHR_materials_pbrSpecularGlossiness", "specular-glossiness materials are drawn with their metal-roughness values (the core defaults where the file has none)"},
     {"KHR_texture_basisu", "KTX2 (Basis Universal) textures cannot be decoded (there is no decoder in Debian): the file's PNG or JPEG fallback is drawn where it has one, else nothing"},
     {"EXT_texture_webp", ""},            // decoded by libwebp (image_data.cpp)

@@ -511,6 +511,7 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
             }
         for (int& material : model.meshMaterial)
             if (material >= 0) material = toGltf[static_cast<std::size_t>(material)];
+        detail::readGltfVariants(path, *file.gltf, model, diagnostics);
         for (const ModelMaterial& m : model.pbrMaterials)
             model.materials.push_back({m.name, m.baseColorTexture.image, m.normalTexture.image, m.occlusionTexture.image, {}});
     } else {

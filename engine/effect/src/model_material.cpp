@@ -116,6 +116,12 @@ Result<Material*> Library::gltfMaterial(const std::string& key, const asset::Mod
         v.texture("thickness", "useThicknessTexture", m.thicknessTexture);
         if (!m.specular) v.number("ior", {m.ior});
     }
+    if (m.sheen) {
+        v.number("sheenColorFactor", {m.sheenColor.r, m.sheenColor.g, m.sheenColor.b});
+        v.number("sheenRoughnessFactor", {m.sheenRoughness});
+        v.texture("sheenColor", "useSheenColorTexture", m.sheenColorTexture);
+        v.texture("sheenRoughness", "useSheenRoughnessTexture", m.sheenRoughnessTexture);
+    }
     Diagnostics d = fx.diagnostics();
     if (retune) {
         // Typed as a material file's values are (a bool takes true/false, a texture a path), then checked.
@@ -129,6 +135,7 @@ Result<Material*> Library::gltfMaterial(const std::string& key, const asset::Mod
                                           {"CLEARCOAT", desc.pos, m.clearcoat ? "true" : "false", desc.pos},
                                           {"SPECULAR", desc.pos, m.specular ? "true" : "false", desc.pos},
                                           {"TRANSMISSION", desc.pos, m.transmission ? "true" : "false", desc.pos},
+                                          {"SHEEN", desc.pos, m.sheen ? "true" : "false", desc.pos},
                                           {"UNLIT", desc.pos, m.unlit ? "true" : "false", desc.pos}};
     resolveAxisChoices(axes, (*fx)->desc(), kModelEffect, desc.switches, d);
     RenderStateOverride state;

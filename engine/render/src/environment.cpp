@@ -52,12 +52,12 @@ std::array<glm::vec3, 9> irradianceShOfUniform(const glm::vec3& radiance) {
 
 Diagnostics EnvironmentLighting::prepare(effect::Library& library, gl::StateTracker& state, bool needed) {
     if (!needed || mDfgLut) return {};
-    auto engine = engineProgram(library, kDfgLutEffect, "engine#dfg_lut", "rg16f");
+    auto engine = engineProgram(library, kDfgLutEffect, "engine#dfg_lut", "rgba16f");
     if (!engine) return engine.diagnostics();
-    mDfgLut = gl::Texture("dfg table", GL_TEXTURE_2D, GL_RG16F, kDfgLutSize, kDfgLutSize, 1);
+    mDfgLut = gl::Texture("dfg table", GL_TEXTURE_2D, GL_RGBA16F, kDfgLutSize, kDfgLutSize, 1);
     state.useProgram(engine->program->program.id());
     engine->program->setImageUnit("tessera_output", 0);
-    state.bindImage(0, mDfgLut.id(), GL_WRITE_ONLY, GL_RG16F);
+    state.bindImage(0, mDfgLut.id(), GL_WRITE_ONLY, GL_RGBA16F);
     state.dispatch(kDfgLutSize / 8, kDfgLutSize / 8, 1);
     state.memoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
     return {};

@@ -181,10 +181,29 @@ void RenderScene::placeModelNodes(const describe::Object& o, ModelInstance& inst
     }
     const std::vector<const GpuMesh*>& gpu = file.meshes;
     const std::vector<std::uint32_t>& deltas = file.morphDeltas;
+    // KHR_materials_variants: the placement's variant swaps the materials of the meshes it maps.
+    int variant = -1;
+    if (!placement.variant.empty()) {
+        for (std::size_t v = 0; v < model.variants.size(); ++v)
+            if (model.variants[v] == placement.variant) variant = static_cast<int>(v);
+        if (variant < 0) {
+            std::string message = "model '" + placement.file + "' has no variant '" + placement.variant + "'";
+            if (model.variants.empty()) message += " (it has none: KHR_materials_variants is not in the file)";
+            else if (auto near = nearest(placement.variant, model.variants)) message += " (did you mean '" + *near + "'?)";
+            else {
+                message += " (it has:";
+                for (const std::string& name : model.variants) message += " '" + name + "'";
+                message += ")";
+            }
+            d.error(placement.variantPos, message);
+        }
+    }
     for (std::size_t n = 0; n < model.nodes.size(); ++n)
         for (int m : model.nodes[n].meshes) {
             if (m < 0 || static_cast<std::size_t>(m) >= gpu.size() || !gpu[static_cast<std::size_t>(m)]) continue;
-            const int materialIndex = model.meshMaterial[static_cast<std::size_t>(m)];
+            int materialIndex = model.meshMaterial[static_cast<std::size_t>(m)];
+            if (variant >= 0 && static_cast<std::size_t>(m) < model.meshVariants.size() && model.meshVariants[static_cast<std::size_t>(m)][static_cast<std::size_t>(variant)] >= 0)
+                materialIndex = model.meshVariants[static_cast<std::size_t>(m)][static_cast<std::size_t>(variant)];
             const bool skinned = gpu[static_cast<std::size_t>(m)]->skinned && static_cast<std::size_t>(m) < model.meshSkins.size() &&
                                  !model.meshSkins[static_cast<std::size_t>(m)].joints.empty();
             const bool morphed = gpu[static_cast<std::size_t>(m)]->morphTargets > 0;

@@ -5,7 +5,7 @@
 //   gbuffer2  receiver-plane normal (tessera_receiverNormal, octahedral xy), occlusion, and where the lighting pass
 //             lights the pixel 1 + the energy compensation (1 or 2; 0: nothing drawn there, or an object that lit itself)
 // The `gbuffer` variant of an effect (TESSERA_PASS_GBUFFER) writes these at locations 1-3 and its emission at 0;
-// what the lighting pass does not evaluate (a clear coat, KHR_materials_ior/specular, transmission, unlit, blending) it lights in place and
+// what the lighting pass does not evaluate (a clear coat, KHR_materials_ior/specular, transmission, sheen, unlit, blending) it lights in place and
 // marks 0 (tessera_gbufferLitInPlace).
 #ifndef TESSERA_GBUFFER_GLSL
 #define TESSERA_GBUFFER_GLSL
@@ -59,6 +59,8 @@ TesseraPbrSurface tessera_readGbuffer(vec4 g0, vec4 g1, vec4 g2) {
     s.thickness = 0.0;
     s.attenuationColor = vec3(1.0);
     s.attenuationDistance = 0.0;
+    s.sheenColor = vec3(0.0);
+    s.sheenRoughness = 0.0;
     s.energyCompensation = g2.w > 1.5 ? 1.0 : 0.0;
     return s;
 }

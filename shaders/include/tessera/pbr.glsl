@@ -13,11 +13,14 @@
 // viewer does) seen through the refracted ray; with KHR_materials_volume the ray crosses `thickness` (measured along
 // the normal, so a slab is exact) and is attenuated by Beer-Lambert, attenuationColor after attenuationDistance.
 // Lights behind the surface shine through it on a GGX lobe about their direction mirrored through the surface.
+// KHR_materials_sheen lays a "Charlie" lobe (tessera/sheen.glsl) over the base, which keeps what the sheen's albedo
+// (the DFG table's z) leaves: 1 - max(sheen colour) E(N.V), and for a light the smaller of that at N.V and at N.L.
 // tests/gl/pbr_test.cpp checks it against a CPU evaluation and a white furnace.
 #ifndef TESSERA_PBR_GLSL
 #define TESSERA_PBR_GLSL
 #include "tessera/environment.glsl"
 #include "tessera/shadows.glsl"
+#include "tessera/sheen.glsl"
 
 #ifndef ENERGY_COMPENSATION
 #define ENERGY_COMPENSATION 1
@@ -30,6 +33,9 @@
 #endif
 #ifndef TRANSMISSION
 #define TRANSMISSION 0
+#endif
+#ifndef SHEEN
+#define SHEEN 0
 #endif
 
 uniform sampler2D tessera_dfgLut;  // x = A, y = B of the split sum; u = N.V, v = perceptual roughness
@@ -56,6 +62,8 @@ struct TesseraPbrSurface {
     float thickness;       // KHR_materials_volume: world-space thickness under the surface (0: thin-walled)
     vec3 attenuationColor; // what white light becomes after attenuationDistance in the volume
     float attenuationDistance;  // 0: no attenuation (glTF's infinity)
+    vec3 sheenColor;       // KHR_materials_sheen: black for none
+    float sheenRoughness;
     float energyCompensation;  // 1: the multiple-scattering compensation (the ENERGY_COMPENSATION axis), 0: none
 };
 
@@ -83,6 +91,7 @@ vec3 tessera_fresnelSchlick(float VoH, vec3 f0, float f90) {
 vec3 tessera_fresnelSchlick(float VoH, vec3 f0) { return tessera_fresnelSchlick(VoH, f0, 1.0); }
 
 vec2 tessera_dfg(float NoV, float perceptualRoughness) { return texture(tessera_dfgLut, vec2(NoV, perceptualRoughness)).xy; }
+float tessera_sheenAlbedo(float NoV, float sheenRoughness) { return texture(tessera_dfgLut, vec2(NoV, sheenRoughness)).z; }
 
 // `on`: the surface's energyCompensation (a constant in a forward pass, from the G-buffer in deferred lighting).
 vec3 tessera_energyCompensation(vec2 dfg, vec3 f0, float on) {
@@ -161,6 +170,15 @@ vec3 tessera_pbrShade(TesseraPbrSurface s) {
         vec3 specular = tessera_distributionGgx(NoH, a) * tessera_visibilitySmithGgx(NoV, NoL, a) * F * compensation;
         vec3 diffuse = diffuseColor / TESSERA_PI * (1.0 - s.specularWeight * tessera_fresnelSchlick(VoH, s.specularF0)) * (1.0 - s.transmission);
         vec3 reflected = (diffuse + specular) * NoL + through;
+#if SHEEN
+        {
+            float sheenR = max(s.sheenRoughness, TESSERA_MIN_SHEEN_ROUGHNESS);
+            float peak = max(s.sheenColor.r, max(s.sheenColor.g, s.sheenColor.b));
+            float scaling = min(1.0 - peak * tessera_sheenAlbedo(NoV, sheenR), 1.0 - peak * tessera_sheenAlbedo(max(NoL, 1e-4), sheenR));
+            reflected = reflected * scaling +
+                        s.sheenColor * tessera_sheenDistribution(NoH, sheenR) * tessera_sheenVisibility(NoV, max(NoL, 1e-4), sheenR) * NoL;
+        }
+#endif
 #if CLEARCOAT
         // The coat: its lobe on its own normal, and what its Fresnel reflects taken from the base.
         float coatNoL = max(dot(s.clearcoatNormal, L), 0.0), coatNoH = max(dot(s.clearcoatNormal, H), 0.0);
@@ -186,6 +204,17 @@ vec3 tessera_pbrShade(TesseraPbrSurface s) {
     }
 #if TRANSMISSION
     indirect += diffuseColor * (1.0 - dielectricAlbedo) * s.transmission * tessera_transmittedLight(s, N, V);
+#endif
+#if SHEEN
+    {
+        // The sheen lobe lit by the environment prefiltered at its roughness about the normal (its lobe is broad and
+        // faces the normal, as the Khronos viewer's Charlie-filtered lookup does), scaled by its albedo.
+        float sheenR = max(s.sheenRoughness, TESSERA_MIN_SHEEN_ROUGHNESS);
+        float E = tessera_sheenAlbedo(NoV, sheenR);
+        float peak = max(s.sheenColor.r, max(s.sheenColor.g, s.sheenColor.b));
+        indirect *= 1.0 - peak * E;
+        if (environment) indirect += s.sheenColor * E * tessera_environmentRadiance(N, sheenR);
+    }
 #endif
 #if CLEARCOAT
     float coatNoV = max(dot(s.clearcoatNormal, V), 1e-4);

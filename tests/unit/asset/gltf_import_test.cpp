@@ -552,3 +552,33 @@ TEST(GltfImport, TransmissionAndVolumeAreReadAsWritten) {
 
 }  // namespace
 }  // namespace tessera::asset
+
+namespace tessera::asset {
+namespace {
+
+TEST(GltfImport, SheenIsReadAsWritten) {
+    const ModelData m = load("data/models/sheen_grid.gltf");
+    ASSERT_EQ(m.pbrMaterials.size(), 20u);
+    const ModelMaterial& red = m.pbrMaterials[7];
+    EXPECT_TRUE(red.sheen);
+    EXPECT_EQ(red.sheenColor, glm::vec3(1.0f, 0.2f, 0.1f));
+    EXPECT_FLOAT_EQ(red.sheenRoughness, 0.5f);
+    EXPECT_FALSE(load(sample("BoxTextured-glTF/BoxTextured.gltf")).pbrMaterials[0].sheen);
+}
+
+}  // namespace
+}  // namespace tessera::asset
+
+namespace tessera::asset {
+namespace {
+
+TEST(GltfImport, VariantsMapPrimitivesToMaterials) {
+    const ModelData m = load("data/models/variants.gltf");
+    EXPECT_EQ(m.variants, (std::vector<std::string>{"green", "blue", "red again"}));
+    ASSERT_EQ(m.meshVariants.size(), 1u);
+    EXPECT_EQ(m.meshVariants[0], (std::vector<int>{1, 2, -1}));
+    EXPECT_EQ(m.pbrMaterials[1].name, "green");
+}
+
+}  // namespace
+}  // namespace tessera::asset

@@ -133,6 +133,13 @@ void addModels(std::vector<GeneratedFile>& files) {
                                                     "lamp node at (0, 2, 0) hidden at rest over its green 0.5 m bulb (visible itself, so hidden with "
                                                     "its parent); animation `show` (2 s) makes the lamp visible at 1 s through KHR_animation_pointer (STEP).",
                      bytesOf(writeNodeExtensionsGltf())});
+    files.push_back({"models/variants.gltf", "KHR_materials_variants: one unlit 1 m box, red by default; variant `green` makes it green, "
+                                             "`blue` blue, and `red again` maps nothing (the default stays).",
+                     bytesOf(writeVariantsGltf())});
+    files.push_back({"models/sheen_grid.gltf", "KHR_materials_sheen, as Khronos's SheenTestGrid: 20 spheres, sheen roughness 0.1 to 1 "
+                                               "along each row; white, red and blue sheens over a dark blue base, and a white sheen over "
+                                               "light grey.",
+                     bytesOf(writeSheenGridGltf())});
     files.push_back({"models/transmission_grid.gltf", "KHR_materials_transmission and KHR_materials_volume, as Khronos's TransmissionTest and "
                                                       "TransmissionRoughnessTest: 15 white spheres 1 m in front of an unlit checkerboard "
                                                       "(10 cm cells): transmissionFactor 0 to 1, roughness 0 to 1 at full transmission, and "

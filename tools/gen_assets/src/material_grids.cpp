@@ -95,6 +95,47 @@ Json dielectric(const std::string& name, Json base, double roughness) {
 
 }  // namespace
 
+std::string writeVariantsGltf() {
+    // KHR_materials_variants: one unlit box, red by default; the variant "green" maps it to green, "blue" to blue, and
+    // "red again" maps nothing (the default stays).
+    GltfBuffer buffer;
+    Json primitive = buffer.primitive(geometry::makeBox({1.0f, 1.0f, 1.0f}));
+    primitive["material"] = 0;
+    primitive["extensions"]["KHR_materials_variants"]["mappings"] =
+        Json::array({{{"material", 1}, {"variants", {0}}}, {{"material", 2}, {"variants", {1}}}});
+    auto unlit = [](const char* name, Json color) {
+        Json m = {{"name", name}, {"pbrMetallicRoughness", {{"baseColorFactor", std::move(color)}}}};
+        m["extensions"]["KHR_materials_unlit"] = Json::object();
+        return m;
+    };
+    Json gltf;
+    gltf["asset"] = {{"version", "2.0"}, {"generator", "tessera_gen_assets (tools/gen_assets/src/material_grids.cpp)"}};
+    gltf["extensionsUsed"] = {"KHR_materials_variants", "KHR_materials_unlit"};
+    gltf["extensions"]["KHR_materials_variants"]["variants"] = Json::array({{{"name", "green"}}, {{"name", "blue"}}, {{"name", "red again"}}});
+    gltf["scene"] = 0;
+    gltf["scenes"] = Json::array({{{"nodes", {0}}}});
+    gltf["nodes"] = Json::array({{{"name", "box"}, {"mesh", 0}}});
+    gltf["meshes"] = Json::array({{{"name", "box"}, {"primitives", Json::array({primitive})}}});
+    gltf["materials"] = Json::array({unlit("red", {1.0, 0.0, 0.0, 1.0}), unlit("green", {0.0, 1.0, 0.0, 1.0}), unlit("blue", {0.0, 0.0, 1.0, 1.0})});
+    buffer.finish(gltf);
+    return gltf.dump(1) + "\n";
+}
+
+std::string writeSheenGridGltf() {
+    // As Khronos's SheenTestGrid: sheen roughness along the rows (0.1 .. 1), a white, a red and a blue sheen over a dark
+    // blue base, and a white sheen over white.
+    std::vector<std::vector<Json>> rows(4);
+    const Json colors[] = {{1.0, 1.0, 1.0}, {1.0, 0.2, 0.1}, {0.2, 0.4, 1.0}, {1.0, 1.0, 1.0}};
+    for (int r = 0; r < 4; ++r)
+        for (double roughness : {0.1, 0.3, 0.5, 0.75, 1.0}) {
+            Json m = dielectric("sheen " + std::to_string(r) + " roughness " + std::to_string(roughness).substr(0, 4),
+                                r == 3 ? Json{0.8, 0.8, 0.8, 1.0} : Json{0.02, 0.03, 0.12, 1.0}, 0.7);
+            m["extensions"]["KHR_materials_sheen"] = {{"sheenColorFactor", colors[r]}, {"sheenRoughnessFactor", roughness}};
+            rows[static_cast<std::size_t>(r)].push_back(m);
+        }
+    return writeSphereGrid(rows, {"KHR_materials_sheen"}, "tessera_gen_assets (tools/gen_assets/src/material_grids.cpp)");
+}
+
 std::string writeTransmissionGridGltf() {
     std::vector<std::vector<Json>> rows(3);
     auto glass = [](const std::string& name, double transmission, double roughness) {

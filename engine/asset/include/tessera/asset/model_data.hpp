@@ -76,11 +76,15 @@ struct ModelMaterial {
     float thickness = 0.0f;         // KHR_materials_volume, in the mesh's units (0: thin-walled)
     float attenuationDistance = 0.0f;  // 0: infinite (glTF's default)
     glm::vec3 attenuationColor{1.0f};
+    bool sheen = false;             // KHR_materials_sheen present
+    glm::vec3 sheenColor{0.0f};
+    float sheenRoughness = 0.0f;
     bool vertexColors = false;      // a primitive using it has COLOR_0 (set per mesh by the importer)
     ModelTexture baseColorTexture, metallicRoughnessTexture, normalTexture, occlusionTexture, emissiveTexture;
     ModelTexture clearcoatTexture, clearcoatRoughnessTexture, clearcoatNormalTexture;
     ModelTexture specularTexture, specularColorTexture;
     ModelTexture transmissionTexture, thicknessTexture;
+    ModelTexture sheenColorTexture, sheenRoughnessTexture;
 };
 
 // A node of the model's tree. Its local transform is translation * rotation * scale.
@@ -191,6 +195,10 @@ struct ModelData {
     std::vector<ModelAnimation> animations;
     std::vector<EmbeddedImage> images;
     std::vector<std::string> files;               // every file it was read from (the model, .bin buffers, .mtl)
+    // KHR_materials_variants: the variants' names, and per mesh the material each variant gives it (an index into
+    // pbrMaterials; -1: the mesh keeps its own). Empty without the extension.
+    std::vector<std::string> variants;
+    std::vector<std::vector<int>> meshVariants;
 
     // Node world transforms (root to leaf products) at rest, or with the animation sampled at `seconds`.
     [[nodiscard]] std::vector<glm::mat4> worldTransforms() const;

@@ -158,6 +158,8 @@ struct ModelPlacement {
     std::vector<MaterialOverride> materials;
     std::vector<AnimationChoice> animations;  // empty: the file's first animation, if any
     bool lights = true;             // the model's KHR_lights_punctual lights join the scene's
+    std::string variant;            // KHR_materials_variants: the variant shown (by name); empty: the default materials
+    SourcePos variantPos;
 };
 
 struct Object {

@@ -77,7 +77,7 @@ private:
     [[nodiscard]] Diagnostics build(const Inputs& inputs, const describe::SceneDesc& scene, effect::Library& library, gl::StateTracker& state);
     [[nodiscard]] Diagnostics dispatchSource(const Inputs& inputs, const describe::SceneDesc& scene, effect::Library& library, gl::StateTracker& state);
 
-    gl::Texture mDfgLut;       // RG16F: x = A, y = B; u = N.V, v = perceptual roughness
+    gl::Texture mDfgLut;       // RGBA16F: x = A, y = B, z = the sheen lobe's albedo (KHR_materials_sheen); u = N.V, v = perceptual roughness
     gl::Texture mSource;       // RGBA16F cube with box-filtered mips
     gl::Texture mPrefiltered;  // RGBA16F cube, kEnvironmentLevels levels
     gl::Texture mEquirect;     // the image source, RGB32F with mips

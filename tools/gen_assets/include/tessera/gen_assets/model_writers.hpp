@@ -31,6 +31,10 @@ namespace tessera::gen_assets {
 [[nodiscard]] std::string writeMorphUvColorGltf();
 // EXT_mesh_gpu_instancing and KHR_node_visibility (animation_assets.cpp).
 [[nodiscard]] std::string writeNodeExtensionsGltf();
+// KHR_materials_variants on one box (material_grids.cpp).
+[[nodiscard]] std::string writeVariantsGltf();
+// KHR_materials_sheen over a 5 x 4 grid of spheres (material_grids.cpp).
+[[nodiscard]] std::string writeSheenGridGltf();
 // KHR_materials_transmission and KHR_materials_volume over a checkerboard (material_grids.cpp).
 [[nodiscard]] std::string writeTransmissionGridGltf();
 // KHR_materials_ior and KHR_materials_specular swept over a 5 x 4 grid of spheres (material_grids.cpp).
