@@ -1,7 +1,7 @@
 #pragma once
 // An independent glTF 2.0 animation and skinning evaluator for tests, in double precision, written from the spec
 // (glTF 2.0 sections 3.7.3 and 3.11, Appendix C) without the engine's code: it reads the document's JSON and its
-// data-URI buffer itself. Handles what the generated and sample test files use: tightly packed or strided
+// buffers itself (data URIs, or files beside the document). Handles what the generated and sample test files use: tightly packed or strided
 // accessors of float, unsigned byte and unsigned short (normalised or not), TRS nodes and matrices.
 #include <algorithm>
 #include <cmath>
@@ -26,7 +26,16 @@ public:
     explicit GltfSpec(const std::string& path) {
         std::ifstream in(path, std::ios::binary);
         doc = nlohmann::json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
-        for (const auto& b : doc["buffers"]) buffers.push_back(decode(b["uri"].get<std::string>()));
+        const std::string folder = path.find('/') == std::string::npos ? std::string() : path.substr(0, path.rfind('/') + 1);
+        for (const auto& b : doc["buffers"]) {
+            const std::string uri = b["uri"].get<std::string>();
+            if (uri.rfind("data:", 0) == 0) {
+                buffers.push_back(decode(uri));
+            } else {
+                std::ifstream file(folder + uri, std::ios::binary);
+                buffers.push_back(std::string(std::istreambuf_iterator<char>(file), {}));
+            }
+        }
     }
 
     nlohmann::json doc;

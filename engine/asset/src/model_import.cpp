@@ -233,6 +233,11 @@ MeshData convertMesh(const aiMesh& mesh, unsigned index, const std::string& path
     const std::string label = detail::meshLabel(mesh, index);
     const aiVector3D* uvs = mesh.mTextureCoords[0];
     const bool hasTangents = mesh.mTangents && mesh.mBitangents;
+    // After aiProcess_SortByPType a mesh holds one kind of primitive: triangles, lines (glTF's loops and strips
+    // arrive as line lists) or points.
+    const unsigned corners = (mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) ? 3u : (mesh.mPrimitiveTypes & aiPrimitiveType_LINE) ? 2u : 1u;
+    data.topology = corners == 3 ? Topology::Triangles : corners == 2 ? Topology::Lines : Topology::Points;
+    data.hasNormals = corners == 3 || mesh.mNormals;
     data.vertices.resize(mesh.mNumVertices);
     std::size_t repairedNormals = 0;
     for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
@@ -257,16 +262,16 @@ MeshData convertMesh(const aiMesh& mesh, unsigned index, const std::string& path
             v.tangent = {mesh.mTangents[i].x, mesh.mTangents[i].y, mesh.mTangents[i].z};
             v.bitangent = {mesh.mBitangents[i].x, mesh.mBitangents[i].y, mesh.mBitangents[i].z};
         }
-        if (!detail::repairTangentFrame(v, hasTangents)) ++repairedNormals;
+        if (!detail::repairTangentFrame(v, hasTangents) && data.hasNormals) ++repairedNormals;
     }
     if (repairedNormals > 0)
         out.warning(SourcePos{path}, std::to_string(repairedNormals) + " vertices of " + label +
                                          " have no usable normal; +Y is used instead");
-    data.indices.reserve(static_cast<std::size_t>(mesh.mNumFaces) * 3);
+    data.indices.reserve(static_cast<std::size_t>(mesh.mNumFaces) * corners);
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
         const aiFace& face = mesh.mFaces[f];
-        if (face.mNumIndices != 3) continue;  // points and lines left by sorting; we draw triangles only
-        for (unsigned k = 0; k < 3; ++k) {
+        if (face.mNumIndices != corners) continue;
+        for (unsigned k = 0; k < corners; ++k) {
             if (face.mIndices[k] >= mesh.mNumVertices) {
                 out.error(SourcePos{path}, "model has a face index out of range in " + label);
                 return data;
@@ -395,7 +400,6 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
         if (detail::addMissingInverseBindMatrices(*file.gltf)) file.rewritten = true;
         if (file.rewritten) io->replace(path, detail::gltfBytes(*file.gltf, file.contents));
     }
-    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
     importer.SetPropertyBool(AI_CONFIG_PP_FD_REMOVE, true);
     // Degenerate means two corners at one position. Assimp's area test (on unless turned off) compares a
     // triangle's absolute area with 1e-6, which drops every small triangle of a model built in metres.
@@ -430,7 +434,7 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
     for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
         const aiMesh& mesh = *scene->mMeshes[i];
         MeshData data;
-        if ((mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) != 0) {
+        if ((mesh.mPrimitiveTypes & (aiPrimitiveType_TRIANGLE | aiPrimitiveType_POINT | aiPrimitiveType_LINE)) != 0) {
             data = convertMesh(mesh, i, path, diagnostics);
             detail::convertSkin(mesh, detail::meshLabel(mesh, i), path, data, model.meshSkins[i], boneNames[i], diagnostics);
             detail::convertMorphTargets(mesh, detail::meshLabel(mesh, i), path, data, diagnostics);
@@ -445,7 +449,7 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
         model.meshMaterial.push_back(static_cast<int>(mesh.mMaterialIndex));
     }
     if (std::none_of(model.meshes.begin(), model.meshes.end(), [](const MeshData& m) { return !m.indices.empty(); }))
-        return fail(path, "model contains no triangles");
+        return fail(path, "model contains nothing to draw (no triangles, lines or points)");
     convertNodes(*scene, model);
     detail::resolveSkinJoints(boneNames, path, model, diagnostics);
     // Morph weights at rest as Assimp has them (a glTF document's own replace them below).

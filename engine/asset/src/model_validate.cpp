@@ -188,9 +188,9 @@ void validateRawScene(const aiScene& scene, const std::string& path, const Model
     }
     bool anySurface = false;
     for (unsigned i = 0; i < scene.mNumMeshes; ++i)
-        anySurface = anySurface || (scene.mMeshes[i]->mPrimitiveTypes & (aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON)) != 0;
+        anySurface = anySurface || (scene.mMeshes[i]->mPrimitiveTypes & (aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON | aiPrimitiveType_LINE | aiPrimitiveType_POINT)) != 0;
     if (!anySurface) {
-        out.error(pos, "model contains no triangles or polygons (only points or lines)");
+        out.error(pos, "model contains nothing to draw (no triangles, polygons, lines or points)");
         return;
     }
     std::uint64_t totalVertices = 0;

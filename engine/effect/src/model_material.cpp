@@ -159,4 +159,14 @@ Result<Material*> Library::deformedMaterial(const Material& base, bool skinned, 
     return replaceMaterial(desc, base.effect(), {});
 }
 
+Result<Material*> Library::unlitMaterial(const Material& base) {
+    MaterialDesc desc = base.desc();
+    desc.path = base.path() + "#unlit";
+    bool set = false;
+    for (Define& s : desc.switches)
+        if (s.name == "UNLIT") s.value = "1", set = true;
+    if (!set) desc.switches.push_back({"UNLIT", "1", desc.pos});
+    return replaceMaterial(desc, base.effect(), {});
+}
+
 }  // namespace tessera::effect

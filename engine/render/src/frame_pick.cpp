@@ -51,7 +51,7 @@ void FrameRenderer::requestPick(RenderScene& scene, int x, int y) {
     farPoint /= farPoint.w;
     std::set<const RenderObject*> candidates;
     for (const RenderObject& r : scene.objects())
-        if (r.object >= 0 && r.debugView < 0 && r.shown() && r.material->drawProgram(describe::PassKind::Shadow) &&
+        if (r.object >= 0 && r.debugView < 0 && r.shown() && r.mesh->primitive == GL_TRIANGLES && r.material->drawProgram(describe::PassKind::Shadow) &&
             rayMeetsBox(glm::vec3(nearPoint), glm::vec3(farPoint - nearPoint), r.worldBounds))
             candidates.insert(&r);
     mPickCandidates = static_cast<int>(candidates.size());

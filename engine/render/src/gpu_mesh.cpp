@@ -27,6 +27,7 @@ GpuMesh GpuMesh::upload(const asset::MeshData& mesh, const std::string& label) {
     }
     out.indices = gl::Buffer(label + " indices", std::span<const std::uint32_t>(indices));
     out.patches = mesh.topology == asset::Topology::Patches;
+    out.primitive = mesh.topology == asset::Topology::Points ? GL_POINTS : mesh.topology == asset::Topology::Lines ? GL_LINES : GL_TRIANGLES;
     out.patchVertices = mesh.patchVertices;
     out.bounds = mesh.bounds();
     out.vertexCount = static_cast<GLsizei>(mesh.vertices.size());

@@ -78,7 +78,7 @@ Diagnostics RenderScene::setDebugViews(std::size_t object, unsigned views) {
         d.append(material.diagnostics());
         if (!material) continue;
         for (const RenderObject& r : mObjects) {
-            if (r.object != o || r.mesh->patches) continue;
+            if (r.object != o || r.mesh->patches || r.mesh->primitive != GL_TRIANGLES) continue;  // the views' geometry stages take triangles
             RenderObject overlay = r;
             overlay.material = *material;
             // Over a skinned or morphed part, the view's own deformed copy: it draws the pose, not the rest shape.

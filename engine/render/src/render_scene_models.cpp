@@ -131,7 +131,7 @@ void RenderScene::placeModelNodes(const describe::Object& o, ModelInstance& inst
             if (auto near = nearest(retune.name, names)) message += " (did you mean '" + *near + "'?)";
             d.error(retune.pos, message);
         }
-    // Keyed by (material index, deformation: bit 0 skinned, bit 1 morphed); each copy listed for pointer animation.
+    // Keyed by (material index, variant: bit 0 skinned, bit 1 morphed, bit 2 unlit); each copy listed for pointer animation.
     std::map<std::pair<int, int>, effect::Material*> materials;
     instance.materials.assign(model.pbrMaterials.size(), {});
     std::function<effect::Material*(int, int)> materialFor;
@@ -139,6 +139,13 @@ void RenderScene::placeModelNodes(const describe::Object& o, ModelInstance& inst
         const describe::MaterialOverride* retune = nullptr;
         for (const describe::MaterialOverride& r : placement.materials)
             if (index >= 0 && static_cast<std::size_t>(index) < names.size() && r.name == names[static_cast<std::size_t>(index)]) retune = &r;
+        if (deform & 4) {  // points or lines without normals: glTF draws them unlit
+            effect::Material* lit = materialFor(index, deform & 3);
+            if (!lit) return materials[{index, deform}] = nullptr;
+            auto made = mLibrary.unlitMaterial(*lit);
+            d.append(made.diagnostics());
+            return materials[{index, deform}] = made ? *made : nullptr;
+        }
         if (deform != 0) {
             effect::Material* rigid = materialFor(index, 0);
             if (!rigid) return materials[{index, deform}] = nullptr;
@@ -207,7 +214,8 @@ void RenderScene::placeModelNodes(const describe::Object& o, ModelInstance& inst
             const bool skinned = gpu[static_cast<std::size_t>(m)]->skinned && static_cast<std::size_t>(m) < model.meshSkins.size() &&
                                  !model.meshSkins[static_cast<std::size_t>(m)].joints.empty();
             const bool morphed = gpu[static_cast<std::size_t>(m)]->morphTargets > 0;
-            effect::Material* material = materialFor(materialIndex, (skinned ? 1 : 0) | (morphed ? 2 : 0));
+            const bool unlit = !model.meshes[static_cast<std::size_t>(m)].hasNormals;
+            effect::Material* material = materialFor(materialIndex, (skinned ? 1 : 0) | (morphed ? 2 : 0) | (unlit ? 4 : 0));
             if (!material) continue;
             if (material->effect().desc().tessellated()) {
                 d.error(placement.pos, "object '" + o.name + "': a model's material cannot use a tessellated effect");
@@ -221,7 +229,7 @@ void RenderScene::placeModelNodes(const describe::Object& o, ModelInstance& inst
             const bool blend = source && source->alphaMode == asset::AlphaMode::Blend;
             // Transmission reads the opaque scene's colour (a copy pass before the transparent queue): drawn after it.
             r.queue = blend || (source && source->transmission) ? describe::Queue::Transparent : o.queue;
-            r.neverCasts = blend;
+            r.neverCasts = blend || r.mesh->primitive != GL_TRIANGLES;  // points and lines cast nothing
             r.castShadows = o.castShadows && !r.neverCasts;
             r.animated = !instance.playing.empty() || material->effect().desc().animated;
             r.slot = static_cast<int>(mObjects.size());

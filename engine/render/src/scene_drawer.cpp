@@ -46,7 +46,7 @@ void SceneDrawer::drawBatch(const Batch& batch, describe::PassKind pass, bool wi
     bindEngineTextures(*program, mEngineTextures, mState);
     mWorld->bind(mState);
     mState.bindVertexArray(object.mesh->vertexArray.id());
-    GLenum mode = GL_TRIANGLES;
+    GLenum mode = object.mesh->primitive;
     if (object.mesh->patches) {
         mState.setPatchVertices(object.mesh->patchVertices);
         mode = GL_PATCHES;

@@ -451,8 +451,15 @@ TEST(HostileModel, ObjNonFiniteNormalsAndUvs) {
 
 TEST(HostileModel, ObjWithoutTriangles) {
     const auto folder = freshTempFolder();
-    expectFailure(writeFile(folder / "lines.obj", "v 0 0 0\nv 1 0 0\nl 1 2\n"), "model contains no triangles or polygons (only points or lines)");
-    expectFailure(writeFile(folder / "points.obj", "v 0 0 0\np 1\n"), "");
+    // Lines are drawn (glTF modes 1-3; an OBJ's `l`): a file of lines alone loads as one lines mesh.
+    const Result<ModelData> lines = importModel(writeFile(folder / "lines.obj", "v 0 0 0\nv 1 0 0\nl 1 2\n"));
+    ASSERT_TRUE(lines.ok()) << lines.diagnostics().str();
+    ASSERT_EQ(lines->meshes.size(), 1u);
+    EXPECT_EQ(lines->meshes[0].topology, Topology::Lines);
+    EXPECT_EQ(lines->meshes[0].indices, (std::vector<std::uint32_t>{0, 1}));
+    const Result<ModelData> points = importModel(writeFile(folder / "points.obj", "# three points\nv 0 0 0\nv 1 0 0\nv 0 1 0\np 1 2 3\n"));
+    ASSERT_TRUE(points.ok()) << points.diagnostics().str();
+    EXPECT_EQ(points->meshes.at(0).topology, Topology::Points);
     expectFailure(writeFile(folder / "nothing.obj", "# only a comment\n"), "model contains no meshes");
 }
 

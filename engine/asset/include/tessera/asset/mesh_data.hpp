@@ -38,7 +38,9 @@ struct MorphTarget {
     std::vector<std::uint32_t> moved;       // the vertices whose position it displaces
 };
 
-enum class Topology { Triangles, Patches };  // Patches: `patchVertices` control points per patch
+// Patches: `patchVertices` control points per patch. Points and Lines (glTF modes 0-3; loops and strips arrive as line
+// lists): one or two indices per primitive, drawn without shadows, their material unlit when the file gives no normals.
+enum class Topology { Triangles, Patches, Points, Lines };
 
 struct Bounds {
     glm::vec3 min{0.0f};
@@ -53,6 +55,7 @@ struct MeshData {
     std::vector<MorphTarget> morphTargets;  // weighted by its node's ModelNode::weights, before skinning
     Topology topology = Topology::Triangles;
     int patchVertices = 0;
+    bool hasNormals = true;  // false: points or lines the file gave no normals (glTF: drawn unlit)
 
     [[nodiscard]] Bounds bounds() const;
 };

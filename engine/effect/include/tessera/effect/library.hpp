@@ -37,6 +37,8 @@ public:
     // every pass variant (the engine's vertex input then deforms the mesh: shaders/include/tessera/vertex_input.glsl),
     // under the key `<base path>#skinned`, `#morphed` or `#skinned+morphed`, made anew on every call as gltfMaterial's are.
     [[nodiscard]] Result<Material*> deformedMaterial(const Material& base, bool skinned, bool morphed);
+    // The copy of a PBR material with UNLIT on ("#unlit"): glTF draws points and lines without normals unlit.
+    [[nodiscard]] Result<Material*> unlitMaterial(const Material& base);
     // The deformed copies made of the material under `key` (what an edit of it must reach too); `baseKey` the key a
     // copy was made from (the key itself for any other).
     [[nodiscard]] std::vector<Material*> deformedCopies(const std::string& key) const;

@@ -23,6 +23,7 @@ struct GpuMesh {
     };
     std::vector<Lod> lods;  // [0] the mesh itself, then coarser ones (none for patches and small meshes)
     bool patches = false;
+    GLenum primitive = GL_TRIANGLES;  // GL_POINTS, GL_LINES (glTF modes 0-3) or GL_TRIANGLES; patches draw GL_PATCHES
     bool skinned = false;
     int morphTargets = 0;       // a morphed mesh's target count (their displacements live in the scene's buffer)
     GLsizei vertexCount = 0;
