@@ -32,25 +32,32 @@ inline glm::dvec3 schlick(double VoH, const glm::dvec3& f0) { return f0 + (glm::
 // light directions, by the midpoint rule in (theta, phi) on the hemisphere (the integrand is symmetric in phi).
 // The grid follows the lobe's width: 800 / roughness steps in theta (at least 800, at most 3200), a quarter of
 // that in phi, which converges to 1e-3 for roughness >= 0.25 at N.V down to 0.05 (a coarser grid did not).
-inline glm::dvec2 dfgQuadrature(double NoV, double roughness) {
-    const int thetaSteps = static_cast<int>(std::clamp(800.0 / std::max(roughness, 0.01), 800.0, 3200.0)), phiSteps = thetaSteps / 4;
-    const double a = roughness * roughness;
+// The integral over the hemisphere of light directions of f(L, H) (H the half vector with V at N.V), by the
+// midpoint rule in (theta, phi): the integrand is symmetric in phi, so phi covers half the circle, twice.
+template <typename T, typename F>
+T hemisphereIntegral(double NoV, int thetaSteps, int phiSteps, F f) {
     const glm::dvec3 V(std::sqrt(1.0 - NoV * NoV), 0.0, NoV);
-    glm::dvec2 sum(0.0);
+    T sum(0.0);
     const double dTheta = 0.5 * kPi / thetaSteps, dPhi = kPi / phiSteps;
     for (int i = 0; i < thetaSteps; ++i) {
         const double theta = (i + 0.5) * dTheta, sinTheta = std::sin(theta), cosTheta = std::cos(theta);
         for (int j = 0; j < phiSteps; ++j) {
             const double phi = (j + 0.5) * dPhi;
             const glm::dvec3 L(sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta);
-            const glm::dvec3 H = glm::normalize(V + L);
-            const double VoH = glm::dot(V, H);
-            const double f = distributionGgx(H.z, a) * visibility(NoV, cosTheta, a) * cosTheta * sinTheta * dTheta * dPhi * 2.0;
-            const double Fc = std::pow(1.0 - VoH, 5.0);
-            sum += glm::dvec2(1.0 - Fc, Fc) * f;
+            sum += f(L, glm::normalize(V + L)) * (sinTheta * dTheta * dPhi * 2.0);
         }
     }
     return sum;
+}
+
+inline glm::dvec2 dfgQuadrature(double NoV, double roughness) {
+    const int thetaSteps = static_cast<int>(std::clamp(800.0 / std::max(roughness, 0.01), 800.0, 3200.0));
+    const double a = roughness * roughness;
+    const glm::dvec3 V(std::sqrt(1.0 - NoV * NoV), 0.0, NoV);
+    return hemisphereIntegral<glm::dvec2>(NoV, thetaSteps, thetaSteps / 4, [&](const glm::dvec3& L, const glm::dvec3& H) {
+        const double Fc = std::pow(1.0 - glm::dot(V, H), 5.0);
+        return glm::dvec2(1.0 - Fc, Fc) * (distributionGgx(H.z, a) * visibility(NoV, L.z, a) * L.z);
+    });
 }
 
 // KHR_materials_sheen, written from the papers: the "Charlie" distribution (Estevez and Kulla 2017, "Production
@@ -77,20 +84,9 @@ inline double sheenVisibility(double NoV, double NoL, double roughness) {
 // The sheen lobe's directional albedo for a white sheen: the integral of D V N.L over the hemisphere (midpoint rule;
 // the lobe is broad, 400 x 200 steps converge to 1e-4).
 inline double sheenAlbedoQuadrature(double NoV, double roughness) {
-    const int thetaSteps = 400, phiSteps = 200;
-    const glm::dvec3 V(std::sqrt(1.0 - NoV * NoV), 0.0, NoV);
-    double sum = 0.0;
-    const double dTheta = 0.5 * kPi / thetaSteps, dPhi = kPi / phiSteps;
-    for (int i = 0; i < thetaSteps; ++i) {
-        const double theta = (i + 0.5) * dTheta, sinTheta = std::sin(theta), cosTheta = std::cos(theta);
-        for (int j = 0; j < phiSteps; ++j) {
-            const double phi = (j + 0.5) * dPhi;
-            const glm::dvec3 L(sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta);
-            const glm::dvec3 H = glm::normalize(V + L);
-            sum += sheenDistribution(H.z, roughness) * sheenVisibility(NoV, cosTheta, roughness) * cosTheta * sinTheta * dTheta * dPhi * 2.0;
-        }
-    }
-    return sum;
+    return hemisphereIntegral<double>(NoV, 400, 200, [&](const glm::dvec3& L, const glm::dvec3& H) {
+        return sheenDistribution(H.z, roughness) * sheenVisibility(NoV, L.z, roughness) * L.z;
+    });
 }
 
 // The same, interpolated linearly between quadratures at N.V = k / 256 (each computed once per roughness).

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <cstdio>
+#include <utility>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -39,6 +40,17 @@ std::vector<SpherePixel> spherePixels(int w, int h, double minNoV) {
             if (NoV >= minNoV) out.push_back({y * w + x, NoV});
         }
     return out;
+}
+
+// The smallest and largest channel over the sphere's pixels of an RGBA float image.
+std::pair<double, double> sphereRange(const std::vector<float>& pixels, const std::vector<SpherePixel>& sphere) {
+    double lowest = 1e9, highest = -1e9;
+    for (const SpherePixel& p : sphere)
+        for (int ch = 0; ch < 3; ++ch) {
+            lowest = std::min(lowest, double(pixels[std::size_t(p.index * 4 + ch)]));
+            highest = std::max(highest, double(pixels[std::size_t(p.index * 4 + ch)]));
+        }
+    return {lowest, highest};
 }
 
 TEST_F(Pbr, DfgTableMatchesQuadrature) {
@@ -159,12 +171,7 @@ TEST_F(Pbr, WhiteFurnaceHoldsForEveryIorAndSpecularWeight) {
                     0.0f, !first);
                 first = false;
                 ASSERT_EQ(pixels.size(), std::size_t(w * h * 4));
-                double lowest = 1e9, highest = -1e9;
-                for (const SpherePixel& p : sphere)
-                    for (int ch = 0; ch < 3; ++ch) {
-                        lowest = std::min(lowest, double(pixels[std::size_t(p.index * 4 + ch)]));
-                        highest = std::max(highest, double(pixels[std::size_t(p.index * 4 + ch)]));
-                    }
+                const auto [lowest, highest] = sphereRange(pixels, sphere);
                 std::printf("furnace ior %.1f specular %.1f roughness %.2f: %.4f .. %.4f\n", ior, weight, roughness, lowest, highest);
                 EXPECT_NEAR(lowest, 1.0, 0.01) << "ior " << ior << " specular " << weight << " roughness " << roughness;
                 EXPECT_NEAR(highest, 1.0, 0.01) << "ior " << ior << " specular " << weight << " roughness " << roughness;
@@ -188,12 +195,7 @@ TEST_F(Pbr, WhiteFurnaceHoldsUnderAWhiteSheen) {
                 0.0f, !first);
             first = false;
             ASSERT_EQ(pixels.size(), std::size_t(w * h * 4));
-            double lowest = 1e9, highest = -1e9;
-            for (const SpherePixel& p : sphere)
-                for (int ch = 0; ch < 3; ++ch) {
-                    lowest = std::min(lowest, double(pixels[std::size_t(p.index * 4 + ch)]));
-                    highest = std::max(highest, double(pixels[std::size_t(p.index * 4 + ch)]));
-                }
+            const auto [lowest, highest] = sphereRange(pixels, sphere);
             std::printf("furnace sheen roughness %.1f over roughness %.1f: %.4f .. %.4f\n", sheenRoughness, roughness, lowest, highest);
             EXPECT_NEAR(lowest, 1.0, 0.01) << "sheen roughness " << sheenRoughness << " roughness " << roughness;
             EXPECT_NEAR(highest, 1.0, 0.01) << "sheen roughness " << sheenRoughness << " roughness " << roughness;
