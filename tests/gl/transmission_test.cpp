@@ -172,5 +172,17 @@ TEST_F(Transmission, SlabRefractsAndAttenuatesAsARayTraceSays) {
     }
 }
 
+// A pipeline without a colour copy pass cannot show what is behind glass: said when the scene loads.
+TEST_F(Transmission, APipelineWithoutAColourCopyIsWarnedAbout) {
+    const std::string scene = writeScene(fs::path(::testing::TempDir()) / "tessera_transmission_nocopy", {0.0, 0.0});
+    auto lib = freshLibrary();
+    auto renderer = render::Renderer::create(*lib, state(), scene, logger(), "tests/data/pipelines/hdr.pipeline.yaml");
+    ASSERT_TRUE(renderer) << renderer.diagnostics().str();
+    EXPECT_TRUE(renderer.diagnostics().contains("hdr.pipeline.yaml: warning: the scene has transmissive materials")) << renderer.diagnostics().str();
+    auto with = render::Renderer::create(*lib, state(), scene, logger());
+    ASSERT_TRUE(with);
+    EXPECT_FALSE(with.diagnostics().contains("transmissive")) << with.diagnostics().str();
+}
+
 }  // namespace
 }  // namespace tessera::testing

@@ -1,5 +1,7 @@
 #include "tessera/render/renderer.hpp"
 
+#include <algorithm>
+
 namespace tessera::render {
 
 Result<std::unique_ptr<Renderer>> Renderer::create(effect::Library& library, gl::StateTracker& state, const std::string& scenePath, const Logger& logger,
@@ -21,6 +23,18 @@ Result<std::unique_ptr<Renderer>> Renderer::create(effect::Library& library, gl:
     if (!scene || !frame) return d;
     renderer->mScene = scene.take();
     renderer->mFrame = frame.take();
+    // Transmissive materials refract the opaque scene a colour copy pass makes; without one they see black.
+    if (renderer->mScene->readsEngineTexture("tessera_sceneColor")) {
+        const describe::PipelineDesc& p = renderer->mFrame->pipeline();
+        const bool copiesColour = std::any_of(p.passes.begin(), p.passes.end(), [&](const describe::PassDesc& pass) {
+            const describe::TargetDesc* t = p.target(pass.target);
+            return pass.type == describe::PassType::Copy && t && t->format != describe::TargetFormat::Depth;
+        });
+        if (!copiesColour)
+            d.warning(SourcePos{p.path}, "the scene has transmissive materials (KHR_materials_transmission), but the pipeline has no copy pass into a "
+                                         "colour target with mips before its transparent queue (data/pipelines/forward.pipeline.yaml's 'copy colour'): "
+                                         "they show black behind them");
+    }
     // A model viewer shows the whole model sharp.
     if (renderer->mScene->modelView() && !renderer->mScene->models().empty()) renderer->mFrame->setSwitch("dof", false);
     return Result<std::unique_ptr<Renderer>>(std::move(renderer), std::move(d));
