@@ -9,6 +9,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include "gl_fixture.hpp"
 
 namespace tessera::testing {
@@ -134,6 +136,33 @@ TEST_F(NodeExtensions, AModelsVariantIsChosenInTheScene) {
     ASSERT_FALSE(wrong);
     EXPECT_TRUE(wrong.diagnostics().contains("variant.scene.yaml:11:16")) << wrong.diagnostics().str();
     EXPECT_TRUE(wrong.diagnostics().contains("has no variant 'bleu' (did you mean 'blue'?)")) << wrong.diagnostics().str();
+}
+
+}  // namespace
+}  // namespace tessera::testing
+
+namespace tessera::testing {
+namespace {
+
+// `model: {file, scene: NAME|INDEX}` places that scene of the file; two placements of two scenes import twice.
+TEST_F(NodeExtensions, AModelBlockChoosesTheFilesScene) {
+    const fs::path folder = fs::path(::testing::TempDir()) / "tessera_scenes";
+    fs::create_directories(folder);
+    nlohmann::json doc = nlohmann::json::parse(std::ifstream("data/models/interpolation.gltf"));
+    doc["scenes"].push_back({{"name", "one"}, {"nodes", {doc["scenes"][0]["nodes"][0]}}});
+    std::ofstream(folder / "scenes.gltf") << doc.dump(1);
+    const std::string scene = (folder / "scenes.scene.yaml").string();
+    std::ofstream(scene) << "schema: scene/1\npipeline: tests/data/pipelines/hdr.pipeline.yaml\ncamera: {position: [0, 0, 10], target: [0, 0, 0]}\n"
+                         << "ambient: [0, 0, 0]\nenvironment: {color: [0, 0, 0]}\nlights: []\nobjects:\n"
+                         << "  - name: all\n    model: {file: '" << (folder / "scenes.gltf").string() << "', animation: none}\n"
+                         << "  - name: one\n    model: {file: '" << (folder / "scenes.gltf").string() << "', scene: one, animation: none}\n";
+    auto lib = freshLibrary();
+    auto renderer = render::Renderer::create(*lib, state(), scene, logger());
+    ASSERT_TRUE(renderer) << renderer.diagnostics().str();
+    int all = 0, one = 0;
+    for (const render::RenderObject& o : (*renderer)->scene().objects()) (o.object == 0 ? all : one) += 1;
+    EXPECT_EQ(one, 1);
+    EXPECT_EQ(all, 9) << "the file's default scene: nine cubes";
 }
 
 }  // namespace

@@ -393,6 +393,22 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
     const detail::ModelFileScope scope(path, limits.roots);
     if (std::optional<Diagnostics> problems = checkFile(path, limits, scope, file)) return Result<ModelData>(std::move(*problems));
 
+    if (!limits.scene.empty()) {
+        // Which of the file's scenes to import: Assimp reads the document's default, so the document says this one.
+        if (!file.gltf) return fail(path, "a scene (" + limits.scene + ") can be chosen only in a glTF file");
+        const nlohmann::json& scenes = file.gltf->root.contains("scenes") ? file.gltf->root["scenes"] : nlohmann::json::array();
+        int chosen = -1;
+        std::string names;
+        for (std::size_t i = 0; scenes.is_array() && i < scenes.size(); ++i) {
+            const std::string name = scenes[i].is_object() && scenes[i].contains("name") && scenes[i]["name"].is_string() ? scenes[i]["name"].get<std::string>() : "";
+            if (name == limits.scene || std::to_string(i) == limits.scene) chosen = static_cast<int>(i);
+            names += (names.empty() ? "" : ", ") + std::to_string(i) + (name.empty() ? "" : " '" + name + "'");
+        }
+        if (chosen < 0)
+            return fail(path, "model has no scene '" + limits.scene + "' (" + (names.empty() ? std::string("it has none") : "it has " + names) + ")");
+        file.gltf->root["scene"] = chosen;
+        file.rewritten = true;
+    }
     Assimp::Importer importer;
     auto* io = new ScopedIOSystem(scope);
     importer.SetIOHandler(io);  // owned by the importer from here

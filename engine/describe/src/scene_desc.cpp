@@ -282,7 +282,7 @@ ModelPlacement readModelPlacement(const Node& node, Diagnostics& d) {
         if (auto s = readString(node, d)) m.file = *s;
         return m;
     }
-    MapReader r(node, d, "model", {"file", "materials", "animation", "lights", "variant"});
+    MapReader r(node, d, "model", {"file", "materials", "animation", "lights", "variant", "scene"});
     if (const Node* n = r.required("file"))
         if (auto s = readString(*n, d)) {
             m.file = *s;
@@ -305,6 +305,8 @@ ModelPlacement readModelPlacement(const Node& node, Diagnostics& d) {
     }
     if (const Node* n = r.optional("lights"))
         if (auto b = readBool(*n, d)) m.lights = *b;
+    if (const Node* n = r.optional("scene"))
+        if (auto s = readString(*n, d)) m.scene = *s;
     if (const Node* n = r.optional("variant"))
         if (auto s = readString(*n, d)) {
             m.variant = *s;

@@ -75,13 +75,20 @@ std::vector<ModelInstance::Playing> chooseAnimations(const describe::ModelPlacem
 }
 }  // namespace
 
+// One import per resolved file and chosen scene.
+std::string RenderScene::importKey(const describe::ModelPlacement& placement) const {
+    const std::string file = mLibrary.roots().resolve(placement.file);
+    return placement.scene.empty() ? file : file + "#scene=" + placement.scene;
+}
+
 // A model file's import, once per resolved path: its messages come at the first placement (a failed import's errors
 // at every placement, each of which fails).
 RenderScene::ImportedModel& RenderScene::imported(const std::string& file, const describe::ModelPlacement& placement, Diagnostics& d) {
     auto [it, first] = mImported.try_emplace(file);
     ImportedModel& entry = it->second;
     if (first) {
-        auto result = asset::importModel(file, {.roots = &mLibrary.roots()});
+        const std::string path = file.substr(0, file.find("#scene="));
+        auto result = asset::importModel(path, {.roots = &mLibrary.roots(), .scene = placement.scene});
         entry.problems = result.diagnostics();
         if (result) {
             entry.data = std::make_shared<const asset::ModelData>(result.take());
@@ -102,7 +109,7 @@ RenderScene::ImportedModel& RenderScene::imported(const std::string& file, const
 void RenderScene::loadModel(std::size_t objectIndex, Diagnostics& d) {
     const describe::Object& o = mScene.objects[objectIndex];
     const describe::ModelPlacement& placement = *o.model;
-    const ImportedModel& model = imported(mLibrary.roots().resolve(placement.file), placement, d);
+    const ImportedModel& model = imported(importKey(placement), placement, d);
     if (!model.data) return;
     ModelInstance instance;
     instance.object = objectIndex;
@@ -165,7 +172,7 @@ void RenderScene::placeModelNodes(const describe::Object& o, ModelInstance& inst
         return m;
     };
     // Meshes once per file (nodes and placements share them), then a render object per mesh of each node.
-    ImportedModel& file = mImported.at(mLibrary.roots().resolve(placement.file));
+    ImportedModel& file = mImported.at(importKey(placement));
     if (!file.uploaded) {
         file.uploaded = true;
         file.meshes.assign(model.meshes.size(), nullptr);

@@ -582,3 +582,37 @@ TEST(GltfImport, VariantsMapPrimitivesToMaterials) {
 
 }  // namespace
 }  // namespace tessera::asset
+
+namespace tessera::asset {
+namespace {
+
+// Every scene of a file: ModelImportLimits::scene (a scene's `model: {scene: ...}`) imports that scene's nodes, by name
+// or index; an unknown one is an error listing what the file has.
+TEST(GltfImport, AChosenSceneIsImported) {
+    namespace fs = std::filesystem;
+    const fs::path folder = fs::temp_directory_path() / "tessera_gltf_scenes";
+    fs::create_directories(folder);
+    nlohmann::json doc = nlohmann::json::parse(std::ifstream("data/models/interpolation.gltf"));
+    const std::size_t nodes = doc["scenes"][0]["nodes"].size();
+    ASSERT_GT(nodes, 2u);
+    doc["scenes"][0]["name"] = "all";
+    doc["scenes"].push_back({{"name", "first two"}, {"nodes", {doc["scenes"][0]["nodes"][0], doc["scenes"][0]["nodes"][1]}}});
+    const std::string path = (folder / "scenes.gltf").string();
+    std::ofstream(path) << doc.dump(1);
+    const ModelData all = load(path);
+    auto meshNodes = [](const ModelData& m) {
+        return std::count_if(m.nodes.begin(), m.nodes.end(), [](const ModelNode& n) { return !n.meshes.empty(); });
+    };
+    for (const char* choice : {"first two", "1"}) {
+        Result<ModelData> two = importModel(path, {.scene = choice});
+        ASSERT_TRUE(two.ok()) << two.diagnostics().str();
+        EXPECT_EQ(meshNodes(*two), 2) << choice;
+        EXPECT_GT(meshNodes(all), 2) << choice;
+    }
+    const Result<ModelData> none = importModel(path, {.scene = "second"});
+    ASSERT_FALSE(none.ok());
+    EXPECT_TRUE(none.diagnostics().contains("model has no scene 'second' (it has 0 'all', 1 'first two')")) << none.diagnostics().str();
+}
+
+}  // namespace
+}  // namespace tessera::asset

@@ -15,6 +15,8 @@ struct ModelImportLimits {
     // Files the model names (buffers, images, .mtl) are read only from its own folder (and below) or from inside
     // these roots; others are refused with a message (errors for geometry, warnings for textures).
     const AssetRoots* roots = nullptr;
+    // glTF: the scene to import, by name or index (a scene's `model: {scene: ...}`); empty: the file's default scene.
+    std::string scene;
 };
 
 // glTF 2 (.gltf/.glb), OBJ, FBX and whatever else Assimp reads. Errors name the file (and for glTF the

@@ -160,6 +160,7 @@ struct ModelPlacement {
     bool lights = true;             // the model's KHR_lights_punctual lights join the scene's
     std::string variant;            // KHR_materials_variants: the variant shown (by name); empty: the default materials
     SourcePos variantPos;
+    std::string scene;              // glTF: the file's scene to place, by name or index; empty: its default scene
 };
 
 struct Object {

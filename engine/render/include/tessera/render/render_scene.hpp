@@ -216,7 +216,8 @@ private:
         std::vector<const GpuMesh*> meshes;          // per model mesh (null: nothing to draw)
         std::vector<std::uint32_t> morphDeltas;      // where each morphed mesh's displacements start in mMorphDeltas
     };
-    std::map<std::string, ImportedModel> mImported;
+    std::map<std::string, ImportedModel> mImported;  // by importKey
+    [[nodiscard]] std::string importKey(const describe::ModelPlacement& placement) const;
     ImportedModel& imported(const std::string& file, const describe::ModelPlacement& placement, Diagnostics& d);
     std::vector<glm::mat4> mJointMatrices;
     std::vector<MorphDelta> mMorphDeltas;      // every morphed model mesh's displacements, target-major, once per mesh
