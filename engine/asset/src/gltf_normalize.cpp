@@ -33,13 +33,6 @@ std::string base64(const std::string& bytes) {
     return out;
 }
 
-const Json* meshoptOf(const Json& object) {
-    if (!object.is_object() || !object.contains("extensions") || !object["extensions"].is_object()) return nullptr;
-    for (const char* name : {"KHR_meshopt_compression", "EXT_meshopt_compression"})
-        if (object["extensions"].contains(name) && object["extensions"][name].is_object()) return &object["extensions"][name];
-    return nullptr;
-}
-
 std::uint64_t unsignedOr(const Json& object, const char* key, std::uint64_t fallback) {
     return object.contains(key) && object[key].is_number_unsigned() ? object[key].get<std::uint64_t>() : fallback;
 }
@@ -119,6 +112,18 @@ std::map<std::int64_t, int> quantizableAccessors(const Json& root) {
 
 }  // namespace
 
+const Json* meshoptExtension(const Json& object) {
+    if (!object.is_object() || !object.contains("extensions") || !object["extensions"].is_object()) return nullptr;
+    for (const char* name : {"KHR_meshopt_compression", "EXT_meshopt_compression"})
+        if (object["extensions"].contains(name) && object["extensions"][name].is_object()) return &object["extensions"][name];
+    return nullptr;
+}
+
+bool isMeshoptFallback(const Json& buffer) {
+    const Json* ext = meshoptExtension(buffer);
+    return ext && ext->value("fallback", false) == true;
+}
+
 bool normalizeGltf(const std::string& path, const std::string& contents, GltfJson& doc, const ModelFileScope& scope, bool& changed, Diagnostics& out) {
     changed = false;
     Json& root = doc.root;
@@ -130,7 +135,7 @@ bool normalizeGltf(const std::string& path, const std::string& contents, GltfJso
     Json& views = root["bufferViews"];
     std::vector<std::pair<std::size_t, std::size_t>> redirected;  // view, offset in the decoded buffer
     for (std::size_t v = 0; v < views.size(); ++v) {
-        const Json* ext = meshoptOf(views[v]);
+        const Json* ext = meshoptExtension(views[v]);
         if (!ext) continue;
         std::size_t offset = 0;
         if (const std::string why = decodeView(*ext, buffers, decoded, offset); !why.empty()) {
@@ -226,7 +231,7 @@ std::string gltfBytes(const GltfJson& doc, const std::string& contents) {
     // empty data URI, so Assimp, which reads every buffer, finds one; no view reads them any more.
     if (root.contains("buffers") && root["buffers"].is_array())
         for (Json& buffer : root["buffers"])
-            if (const Json* ext = meshoptOf(buffer); ext && !buffer.contains("uri") && ext->value("fallback", false)) {
+            if (!buffer.contains("uri") && isMeshoptFallback(buffer)) {
                 buffer["uri"] = "data:application/octet-stream;base64,";
                 buffer["byteLength"] = 0;
             }

@@ -15,6 +15,11 @@
 
 namespace tessera::asset::detail {
 
+// A buffer view's or buffer's EXT_meshopt_compression or KHR_meshopt_compression object, or nullptr.
+[[nodiscard]] const nlohmann::json* meshoptExtension(const nlohmann::json& object);
+// A buffer those extensions mark as the fallback of compressed views (it may hold no data).
+[[nodiscard]] bool isMeshoptFallback(const nlohmann::json& buffer);
+
 // Decodes and dequantizes `doc.root` in place (see above). Returns false, with errors, for compressed data that
 // cannot be decoded; true otherwise (`changed` says whether anything was rewritten).
 bool normalizeGltf(const std::string& path, const std::string& contents, GltfJson& doc, const ModelFileScope& scope, bool& changed,

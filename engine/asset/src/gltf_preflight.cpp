@@ -15,6 +15,7 @@
 
 #include "gltf_checker.hpp"
 #include "gltf_extensions.hpp"
+#include "gltf_normalize.hpp"
 #include "json_locate.hpp"
 
 namespace tessera::asset::detail {
@@ -130,21 +131,6 @@ std::uint64_t base64DecodedSize(std::string_view payload) {
     return size;
 }
 
-// A buffer EXT_/KHR_meshopt_compression marks as the fallback of compressed views: it may hold no data (no uri).
-bool isMeshoptFallback(const Json& buffer) {
-    if (!buffer.is_object() || !buffer.contains("extensions") || !buffer["extensions"].is_object()) return false;
-    for (const char* name : {"EXT_meshopt_compression", "KHR_meshopt_compression"}) {
-        const auto ext = buffer["extensions"].find(name);
-        if (ext != buffer["extensions"].end() && ext->is_object() && ext->value("fallback", false) == true) return true;
-    }
-    return false;
-}
-
-bool isMeshoptCompressed(const Json& view) {
-    if (!view.is_object() || !view.contains("extensions") || !view["extensions"].is_object()) return false;
-    return view["extensions"].contains("EXT_meshopt_compression") || view["extensions"].contains("KHR_meshopt_compression");
-}
-
 void checkBuffers(Checker& check, Document& doc) {
     const auto buffers = check.objects(doc.root, "buffers", "");
     for (std::size_t i = 0; i < buffers.size(); ++i) {
@@ -230,7 +216,7 @@ void checkBufferViews(Checker& check, Document& doc) {
         }
         if (length == 0) check.error(what + " has no positive 'byteLength'");
         const auto& buffers = doc.root["buffers"];
-        if (!isMeshoptCompressed(view) && *buffer < buffers.size() && isMeshoptFallback(buffers[*buffer]) && !buffers[*buffer].contains("uri"))
+        if (!meshoptExtension(view) && *buffer < buffers.size() && isMeshoptFallback(buffers[*buffer]) && !buffers[*buffer].contains("uri"))
             check.error(what + " reads buffer " + std::to_string(*buffer) + ", a meshopt fallback buffer that holds no data, without being compressed itself");
         if (view.contains("byteStride") && (stride < 4 || stride > 252 || stride % 4 != 0))
             check.error(what + " has byteStride " + std::to_string(stride) + " (expected a multiple of 4 in 4..252)");

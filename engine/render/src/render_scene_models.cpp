@@ -83,12 +83,11 @@ std::string RenderScene::importKey(const describe::ModelPlacement& placement) co
 
 // A model file's import, once per resolved path: its messages come at the first placement (a failed import's errors
 // at every placement, each of which fails).
-RenderScene::ImportedModel& RenderScene::imported(const std::string& file, const describe::ModelPlacement& placement, Diagnostics& d) {
-    auto [it, first] = mImported.try_emplace(file);
+RenderScene::ImportedModel& RenderScene::imported(const describe::ModelPlacement& placement, Diagnostics& d) {
+    auto [it, first] = mImported.try_emplace(importKey(placement));
     ImportedModel& entry = it->second;
     if (first) {
-        const std::string path = file.substr(0, file.find("#scene="));
-        auto result = asset::importModel(path, {.roots = &mLibrary.roots(), .scene = placement.scene});
+        auto result = asset::importModel(mLibrary.roots().resolve(placement.file), {.roots = &mLibrary.roots(), .scene = placement.scene});
         entry.problems = result.diagnostics();
         if (result) {
             entry.data = std::make_shared<const asset::ModelData>(result.take());
@@ -109,7 +108,7 @@ RenderScene::ImportedModel& RenderScene::imported(const std::string& file, const
 void RenderScene::loadModel(std::size_t objectIndex, Diagnostics& d) {
     const describe::Object& o = mScene.objects[objectIndex];
     const describe::ModelPlacement& placement = *o.model;
-    const ImportedModel& model = imported(importKey(placement), placement, d);
+    const ImportedModel& model = imported(placement, d);
     if (!model.data) return;
     ModelInstance instance;
     instance.object = objectIndex;

@@ -218,7 +218,7 @@ private:
     };
     std::map<std::string, ImportedModel> mImported;  // by importKey
     [[nodiscard]] std::string importKey(const describe::ModelPlacement& placement) const;
-    ImportedModel& imported(const std::string& file, const describe::ModelPlacement& placement, Diagnostics& d);
+    ImportedModel& imported(const describe::ModelPlacement& placement, Diagnostics& d);
     std::vector<glm::mat4> mJointMatrices;
     std::vector<MorphDelta> mMorphDeltas;      // every morphed model mesh's displacements, target-major, once per mesh
     std::vector<glm::uvec2> mMorphWeights;     // per morphed object, one slot per target: (its displacements, weight bits)
