@@ -20,6 +20,12 @@ uniform sampler2D transmissionTexture;
 uniform sampler2D thicknessTexture;
 uniform sampler2D sheenColorTexture;
 uniform sampler2D sheenRoughnessTexture;
+uniform sampler2D anisotropyTexture;
+uniform sampler2D iridescenceTexture;
+uniform sampler2D iridescenceThicknessTexture;
+uniform sampler2D diffuseTransmissionTexture;
+uniform sampler2D diffuseTransmissionColorTexture;
+uniform sampler2D specularGlossinessTexture;
 
 in vec3 worldPosition;
 in vec3 worldNormal;
@@ -92,6 +98,57 @@ void main() {
     s.attenuationDistance = 0.0;
     s.sheenColor = vec3(0.0);
     s.sheenRoughness = 0.0;
+    s.anisotropy = 0.0;
+    s.anisotropyDirection = vec3(1.0, 0.0, 0.0);
+    s.iridescence = 0.0;
+    s.iridescenceIor = 1.3;
+    s.iridescenceThickness = 0.0;
+    s.dispersion = 0.0;
+    s.diffuseTransmission = 0.0;
+    s.diffuseTransmissionColor = vec3(1.0);
+#if ANISOTROPY
+    {
+        // KHR_materials_anisotropy: the direction (cos, sin of the rotation) turned by anisotropyTexture's RG, in the
+        // tangent frame; its B scales the strength.
+        vec2 direction = vec2(1.0, 0.0);
+        float strength = anisotropyStrength;
+#if HAS_ANISOTROPY_TEXTURE
+        vec3 t = texture(anisotropyTexture, tessera_pbrUv(anisotropyUvSet, anisotropyUvTransform, anisotropyUvRotation)).xyz;
+        direction = t.xy * 2.0 - 1.0;
+        strength *= t.z;
+#endif
+        direction = mat2(cos(anisotropyRotation), sin(anisotropyRotation), -sin(anisotropyRotation), cos(anisotropyRotation)) * direction;
+        vec3 T = normalize(worldTangent - dot(worldTangent, N) * N);
+        vec3 B = normalize(worldBitangent - dot(worldBitangent, N) * N - dot(worldBitangent, T) * T);
+        s.anisotropyDirection = normalize(T * direction.x + B * direction.y);
+        s.anisotropy = clamp(strength, 0.0, 1.0);
+    }
+#endif
+#if IRIDESCENCE
+    // KHR_materials_iridescence: R of iridescenceTexture scales the factor, G of iridescenceThicknessTexture picks the
+    // thickness between minimum and maximum (the maximum without it).
+    s.iridescence = iridescenceFactor;
+#if HAS_IRIDESCENCE_TEXTURE
+    s.iridescence *= texture(iridescenceTexture, tessera_pbrUv(iridescenceUvSet, iridescenceUvTransform, iridescenceUvRotation)).r;
+#endif
+    s.iridescenceIor = iridescenceIor;
+    s.iridescenceThickness = iridescenceThicknessMaximum;
+#if HAS_IRIDESCENCE_THICKNESS_TEXTURE
+    s.iridescenceThickness = mix(iridescenceThicknessMinimum, iridescenceThicknessMaximum,
+                                 texture(iridescenceThicknessTexture, tessera_pbrUv(iridescenceThicknessUvSet, iridescenceThicknessUvTransform, iridescenceThicknessUvRotation)).g);
+#endif
+#endif
+#if DIFFUSE_TRANSMISSION
+    // KHR_materials_diffuse_transmission: A of diffuseTransmissionTexture, RGB of diffuseTransmissionColorTexture.
+    s.diffuseTransmission = diffuseTransmissionFactor;
+#if HAS_DIFFUSE_TRANSMISSION_TEXTURE
+    s.diffuseTransmission *= texture(diffuseTransmissionTexture, tessera_pbrUv(diffuseTransmissionUvSet, diffuseTransmissionUvTransform, diffuseTransmissionUvRotation)).a;
+#endif
+    s.diffuseTransmissionColor = diffuseTransmissionColorFactor;
+#if HAS_DIFFUSE_TRANSMISSION_COLOR_TEXTURE
+    s.diffuseTransmissionColor *= texture(diffuseTransmissionColorTexture, tessera_pbrUv(diffuseTransmissionColorUvSet, diffuseTransmissionColorUvTransform, diffuseTransmissionColorUvRotation)).rgb;
+#endif
+#endif
 #if SHEEN
     // KHR_materials_sheen: RGB of sheenColorTexture, A of sheenRoughnessTexture.
     s.sheenColor = sheenColorFactor;
@@ -118,6 +175,7 @@ void main() {
 #endif
     s.attenuationColor = attenuationColor;
     s.attenuationDistance = attenuationDistance * objectScale;
+    s.dispersion = dispersion;
 #endif
 #if SPECULAR
     // KHR_materials_ior and KHR_materials_specular: the dielectric's f0 from the ior, tinted (A of specularTexture
@@ -130,6 +188,12 @@ void main() {
 #endif
 #if HAS_SPECULAR_COLOR_TEXTURE
     specularColor *= texture(specularColorTexture, tessera_pbrUv(specularColorUvSet, specularColorUvTransform, specularColorUvRotation)).rgb;
+#endif
+#if HAS_SPECULAR_GLOSSINESS_TEXTURE
+    // KHR_materials_pbrSpecularGlossiness (converted on import): RGB the specular colour, A the glossiness.
+    vec4 specularGlossiness = texture(specularGlossinessTexture, tessera_pbrUv(specularGlossinessUvSet, specularGlossinessUvTransform, specularGlossinessUvRotation));
+    specularColor *= specularGlossiness.rgb;
+    s.perceptualRoughness = clamp(1.0 - (1.0 - roughnessFactor) * specularGlossiness.a, 0.0, 1.0);
 #endif
     s.specularF0 = min(vec3(reflectance * reflectance) * specularColor, vec3(1.0));
     s.specularWeight = specularWeight;
@@ -150,7 +214,7 @@ void main() {
     emissive *= texture(emissiveTexture, tessera_pbrUv(emissiveUvSet, emissiveUvTransform, emissiveUvRotation)).rgb;
 #endif
 #ifdef TESSERA_PASS_GBUFFER
-#if !CLEARCOAT && !SPECULAR && !TRANSMISSION && !SHEEN && ALPHA_MODE != ALPHA_MODE_BLEND
+#if !CLEARCOAT && !SPECULAR && !TRANSMISSION && !SHEEN && !ANISOTROPY && !IRIDESCENCE && !DIFFUSE_TRANSMISSION && ALPHA_MODE != ALPHA_MODE_BLEND
     // Deferred: the surface into the G-buffer, the emission here; the lighting pass adds the lights and the environment.
     tessera_writeGbuffer(s);
     fragColor = vec4(emissive, coverage);

@@ -4,6 +4,7 @@
 // importance-samples half vectors), and the BRDF from the glTF spec's appendix B formulas written out here.
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <map>
 #include <utility>
 
@@ -115,6 +116,12 @@ struct Material {
     // KHR_materials_sheen (black: none)
     glm::dvec3 sheenColor{0.0};
     double sheenRoughness = 0.0;
+    // KHR_materials_anisotropy: strength (0: none) and the direction's angle from the tangent (+X on the test quad).
+    double anisotropy = 0.0;
+    double anisotropyRotation = 0.0;
+    // KHR_materials_diffuse_transmission (0: none)
+    double diffuseTransmission = 0.0;
+    glm::dvec3 diffuseTransmissionColor{1.0};
 };
 
 // The dielectric's reflectance at normal incidence, KHR_materials_specular: ((ior - 1) / (ior + 1))^2 tinted, at most 1.
@@ -126,16 +133,41 @@ inline glm::dvec3 dielectricF0(const Material& m) {
 // BRDF times N.L for one light direction (no energy compensation), glTF appendix B: the metal's Fresnel with
 // f0 = base colour, the dielectric's with f0 from dielectricF0 and both ends scaled by the specular factor
 // (KHR_materials_specular's dielectric_brdf = fresnel_mix), the two BRDFs mixed by metalness.
+// KHR_materials_anisotropy's lobe, Heitz 2014 ("Understanding the masking-shadowing function", eq. 85 and 86 with
+// anisotropic GGX): D = 1 / (pi at ab ((T.H / at)^2 + (B.H / ab)^2 + (N.H)^2)^2), Lambda(w) = (-1 + sqrt(1 + (at^2 (T.w)^2 +
+// ab^2 (B.w)^2) / (N.w)^2)) / 2, and the height-correlated G2 / (4 N.L N.V); glTF's at = mix(alpha, 1, strength^2), ab = alpha.
+inline double anisotropicLobe(const glm::dvec3& N, const glm::dvec3& T, const glm::dvec3& V, const glm::dvec3& L, double a, double strength) {
+    const glm::dvec3 B = glm::cross(N, T), H = glm::normalize(V + L);
+    const double at = a + (1.0 - a) * strength * strength, ab = std::max(a, 1e-3);
+    const double e = std::pow(glm::dot(T, H) / at, 2.0) + std::pow(glm::dot(B, H) / ab, 2.0) + std::pow(glm::dot(N, H), 2.0);
+    const double D = 1.0 / (kPi * at * ab * e * e);
+    auto lambda = [&](const glm::dvec3& w) {
+        const double c = glm::dot(N, w);
+        return (-1.0 + std::sqrt(1.0 + (at * at * std::pow(glm::dot(T, w), 2.0) + ab * ab * std::pow(glm::dot(B, w), 2.0)) / (c * c))) * 0.5;
+    };
+    const double NoL = glm::dot(N, L), NoV = std::max(glm::dot(N, V), 1e-4);
+    return D / ((1.0 + lambda(V) + lambda(L)) * 4.0 * NoL * NoV);
+}
+
 inline glm::dvec3 shade(const Material& m, const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& L) {
     const double NoL = glm::dot(N, L);
-    if (NoL <= 0.0) return glm::dvec3(0.0);
     const double NoV = std::max(glm::dot(N, V), 1e-4);
+    if (NoL <= 0.0) {
+        // KHR_materials_diffuse_transmission: a light behind the surface comes through on a Lambert lobe about -N of the
+        // transmission colour, out through the front face's dielectric Fresnel (at the view).
+        if (m.diffuseTransmission <= 0.0) return glm::dvec3(0.0);
+        const glm::dvec3 out = glm::dvec3(1.0) - m.specularFactor * schlick(NoV, dielectricF0(m));
+        return m.diffuseTransmissionColor * (m.diffuseTransmission * (1.0 - m.metallic) / kPi * -NoL) * out;
+    }
     const double a = std::pow(std::max(m.roughness, 0.045), 2.0);
     const glm::dvec3 H = glm::normalize(V + L);
     const double NoH = glm::dot(N, H), VoH = glm::dot(V, H);
-    const double lobe = distributionGgx(NoH, a) * visibility(NoV, NoL, a);
+    const glm::dvec3 tangent(1.0, 0.0, 0.0), bitangent = glm::cross(N, tangent);
+    const double lobe = m.anisotropy > 0.0
+                            ? anisotropicLobe(N, tangent * std::cos(m.anisotropyRotation) + bitangent * std::sin(m.anisotropyRotation), V, L, a, m.anisotropy)
+                            : distributionGgx(NoH, a) * visibility(NoV, NoL, a);
     const glm::dvec3 dielectricF = m.specularFactor * schlick(VoH, dielectricF0(m));
-    const glm::dvec3 dielectric = m.baseColor / kPi * (glm::dvec3(1.0) - dielectricF) + lobe * dielectricF;
+    const glm::dvec3 dielectric = m.baseColor / kPi * (glm::dvec3(1.0) - dielectricF) * (1.0 - m.diffuseTransmission) + lobe * dielectricF;
     const glm::dvec3 metal = lobe * schlick(VoH, m.baseColor);
     glm::dvec3 base = glm::mix(dielectric, metal, m.metallic) * NoL;
     if (m.sheenColor != glm::dvec3(0.0)) {
@@ -153,6 +185,37 @@ inline glm::dvec3 shade(const Material& m, const glm::dvec3& N, const glm::dvec3
     const double Fc = schlick(VoH, glm::dvec3(0.04)).x * m.clearcoat;
     const double coat = distributionGgx(NoH, ac) * 0.25 / (VoH * VoH) * Fc * NoL;
     return base * (1.0 - Fc) + glm::dvec3(coat);
+}
+
+// KHR_materials_iridescence's answer computed another way: a film of index filmIor, `thickness` nanometres thick, on
+// a dielectric of index baseIor, seen at cosTheta from air. Per wavelength (380 to 780 nm, 1 nm steps) the exact Airy
+// reflectance |r|^2, r = (r12 + r23 e^{i delta}) / (1 + r12 r23 e^{i delta}) with Fresnel's amplitudes for s and p light
+// (averaged), delta = 2 pi 2 n2 d cos(theta2) / lambda; weighted by the CIE 1931 colour matching functions (Wyman, Sloan
+// and Shirley 2013's multi-lobe fit), to XYZ, to linear sRGB, each channel divided by a flat spectrum's (so no film is grey).
+inline glm::dvec3 thinFilmReflectance(double filmIor, double thickness, double cosTheta, double baseIor) {
+    auto lobe = [](double x, double mu, double below, double above) {
+        const double t = (x - mu) / (x < mu ? below : above);
+        return std::exp(-0.5 * t * t);
+    };
+    const glm::dmat3 xyzToRgb(3.2404542, -0.9692660, 0.0556434, -1.5371385, 1.8760108, -0.2040259, -0.4985314, 0.0415560, 1.0572252);
+    const double sin1Sq = 1.0 - cosTheta * cosTheta;
+    const double c2 = std::sqrt(1.0 - sin1Sq / (filmIor * filmIor)), c3 = std::sqrt(1.0 - sin1Sq / (baseIor * baseIor));
+    const double n2 = filmIor, n3 = baseIor, c1 = cosTheta;
+    const double r12[2] = {(c1 - n2 * c2) / (c1 + n2 * c2), (n2 * c1 - c2) / (n2 * c1 + c2)};
+    const double r23[2] = {(n2 * c2 - n3 * c3) / (n2 * c2 + n3 * c3), (n3 * c2 - n2 * c3) / (n3 * c2 + n2 * c3)};
+    glm::dvec3 xyz(0.0), white(0.0);
+    for (double lambda = 380.0; lambda <= 780.0; lambda += 1.0) {
+        const glm::dvec3 cmf(1.056 * lobe(lambda, 599.8, 37.9, 31.0) + 0.362 * lobe(lambda, 442.0, 16.0, 26.7) - 0.065 * lobe(lambda, 501.1, 20.4, 26.2),
+                             0.821 * lobe(lambda, 568.8, 46.9, 40.5) + 0.286 * lobe(lambda, 530.9, 16.3, 31.1),
+                             1.217 * lobe(lambda, 437.0, 11.8, 36.0) + 0.681 * lobe(lambda, 459.0, 26.0, 13.8));
+        const double delta = 2.0 * kPi * 2.0 * n2 * thickness * c2 / lambda;
+        const std::complex<double> z = std::polar(1.0, delta);
+        double R = 0.0;
+        for (int p = 0; p < 2; ++p) R += 0.5 * std::norm((r12[p] + r23[p] * z) / (1.0 + r12[p] * r23[p] * z));
+        xyz += R * cmf;
+        white += cmf;
+    }
+    return (xyzToRgb * xyz) / (xyzToRgb * white);
 }
 
 }  // namespace tessera::testing::pbr

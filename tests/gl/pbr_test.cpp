@@ -202,6 +202,86 @@ TEST_F(Pbr, WhiteFurnaceHoldsUnderAWhiteSheen) {
         }
 }
 
+// KHR_materials_iridescence and KHR_materials_diffuse_transmission conserve energy: a white base keeps what the film
+// reflects (1 - F per channel) and sends what it transmits from the environment behind it (here as bright as in front).
+TEST_F(Pbr, WhiteFurnaceHoldsUnderAFilmAndDiffuseTransmission) {
+    const int w = 96, h = 96;
+    const auto sphere = spherePixels(w, h, 0.05);
+    bool first = true;
+    for (double thickness : {0.0, 300.0, 700.0})
+        for (double transmission : {0.0, 0.7})
+            for (double roughness : {0.1, 0.7}) {
+                const auto pixels = renderTargetFloat(
+                    "tests/data/scenes/pbr_furnace_diffuse_transmission.scene.yaml", "hdr", w, h,
+                    [&](render::Renderer& r) {
+                        effect::Material& m = *r.scene().objects()[0].material;
+                        ASSERT_TRUE(m.set("metallicFactor", {0.0f}));
+                        ASSERT_TRUE(m.set("roughnessFactor", {float(roughness)}));
+                        ASSERT_TRUE(m.set("iridescenceFactor", {1.0f}));
+                        ASSERT_TRUE(m.set("iridescenceThicknessMaximum", {float(thickness)}));
+                        ASSERT_TRUE(m.set("diffuseTransmissionFactor", {float(transmission)}));
+                    },
+                    0.0f, !first);
+                first = false;
+                ASSERT_EQ(pixels.size(), std::size_t(w * h * 4));
+                const auto [lowest, highest] = sphereRange(pixels, sphere);
+                std::printf("furnace film %.0f nm diffuse transmission %.1f roughness %.1f: %.4f .. %.4f\n", thickness, transmission, roughness, lowest, highest);
+                EXPECT_NEAR(lowest, 1.0, 0.01) << "film " << thickness << " transmission " << transmission << " roughness " << roughness;
+                EXPECT_NEAR(highest, 1.0, 0.01) << "film " << thickness << " transmission " << transmission << " roughness " << roughness;
+            }
+}
+
+// The thin film against an answer computed another way: a black dielectric (ior 1.5) under a film, as a mirror in a
+// uniform environment, shows the film's reflectance at each pixel's N.V; the CPU sums the exact Airy reflectance over
+// wavelengths (pbr::thinFilmReflectance). From normal incidence to N.V 0.15 (below it the sphere mesh's 3.75 degree
+// facets move N.V by more than the tolerance), films thinner and thicker than the base's index, and a thickness (900 nm)
+// where the fringes are tight. The tolerance, 0.012 + 3%: the spec's method integrates the spectrum with Belcour and
+// Barla's Gaussian fit of the colour matching functions' Fourier transform, this with Wyman et al.'s fit of the functions;
+// the two differ by up to 0.009 in reflectance in these cases (a NumPy evaluation of the same series with either gave
+// 0.0085 against 0.0164 in red for the 2.0 film at normal incidence, where the GPU gives 0.0086).
+TEST_F(Pbr, ThinFilmMatchesASpectralAirySum) {
+    const int w = 96, h = 96;
+    const auto sphere = spherePixels(w, h, 0.15);
+    struct Film {
+        double ior, thickness;
+    };
+    bool first = true;
+    for (const Film f : {Film{1.3, 250.0}, Film{1.3, 450.0}, Film{2.0, 300.0}, Film{1.3, 900.0}}) {
+        const auto pixels = renderTargetFloat(
+            "tests/data/scenes/pbr_furnace_iridescence.scene.yaml", "hdr", w, h,
+            [&](render::Renderer& r) {
+                effect::Material& m = *r.scene().objects()[0].material;
+                ASSERT_TRUE(m.set("baseColorFactor", {0.0f, 0.0f, 0.0f, 1.0f}));
+                ASSERT_TRUE(m.set("metallicFactor", {0.0f}));
+                ASSERT_TRUE(m.set("roughnessFactor", {0.0f}));
+                ASSERT_TRUE(m.set("iridescenceFactor", {1.0f}));
+                ASSERT_TRUE(m.set("iridescenceIor", {float(f.ior)}));
+                ASSERT_TRUE(m.set("iridescenceThicknessMaximum", {float(f.thickness)}));
+            },
+            0.0f, !first);
+        first = false;
+        ASSERT_EQ(pixels.size(), std::size_t(w * h * 4));
+        double worst = 0.0, spread = 0.0;
+        int differs = 0;
+        for (const SpherePixel& p : sphere) {
+            const glm::dvec3 want = pbr::thinFilmReflectance(f.ior, f.thickness, p.NoV, 1.5);
+            const glm::dvec3 bare = pbr::thinFilmReflectance(f.ior, 0.0, p.NoV, 1.5);
+            spread = std::max(spread, std::max({want.x, want.y, want.z}) - std::min({want.x, want.y, want.z}));
+            bool apart = false;
+            for (int ch = 0; ch < 3; ++ch) {
+                const double got = pixels[std::size_t(p.index * 4 + ch)];
+                worst = std::max(worst, std::abs(got - want[ch]));
+                EXPECT_NEAR(got, want[ch], 0.012 + 0.03 * want[ch]) << "film ior " << f.ior << " " << f.thickness << " nm, N.V " << p.NoV << " channel " << ch;
+                apart = apart || std::abs(bare[ch] - want[ch]) > 2.0 * (0.012 + 0.03 * want[ch]);
+            }
+            differs += apart;
+        }
+        std::printf("thin film ior %.1f %.0f nm: %zu pixels, worst difference %.4f, colour spread up to %.3f, %d pixels the bare surface would fail\n",
+                    f.ior, f.thickness, sphere.size(), worst, spread, differs);
+        EXPECT_GT(differs, int(sphere.size()) / 4) << "the film must change the answer";
+    }
+}
+
 TEST_F(Pbr, BrdfMatchesCpuReference) {
     // The uncompensated material, so every pixel is the glTF BRDF alone; tolerance 1% relative plus 1e-3.
     const int w = 96, h = 64;
@@ -222,6 +302,14 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
         // KHR_materials_sheen (SHEEN on): a tinted sheen over dark velvet, a white rough one over red.
         {{0.1, 0.1, 0.3}, 0.0, 0.8, 0.0, 0.0, 1.5, 1.0, {1.0, 1.0, 1.0}, {1.0, 0.7, 0.9}, 0.6},
         {{0.5, 0.1, 0.1}, 0.0, 0.5, 0.0, 0.0, 1.5, 1.0, {1.0, 1.0, 1.0}, {1.0, 1.0, 1.0}, 0.8},
+        // KHR_materials_pbrSpecularGlossiness as imported: a dielectric whose f0 is the specular colour (0.5, 0.3, 0.1):
+        // specularColorFactor above 1 (f0 / 0.04), which KHR_materials_specular allows.
+        {{0.1, 0.2, 0.3}, 0.0, 0.35, 0.0, 0.0, 1.5, 1.0, {12.5, 7.5, 2.5}},
+        // KHR_materials_anisotropy (ANISOTROPY on): a brushed metal along the tangent, a dielectric turned 0.7 radians.
+        {.baseColor = {0.95, 0.9, 0.85}, .metallic = 1.0, .roughness = 0.4, .anisotropy = 0.8},
+        {.baseColor = {0.8, 0.1, 0.1}, .metallic = 0.0, .roughness = 0.3, .anisotropy = 0.5, .anisotropyRotation = 0.7},
+        // KHR_materials_diffuse_transmission (DIFFUSE_TRANSMISSION on), its key light behind the square.
+        {.baseColor = {0.3, 0.6, 0.2}, .metallic = 0.0, .roughness = 0.5, .diffuseTransmission = 0.6, .diffuseTransmissionColor = {0.9, 0.8, 0.2}},
     };
     const glm::dmat4 inverse = glm::inverse(glm::perspective(glm::radians(60.0), double(w) / h, 0.1, 500.0) *
                                             glm::lookAt(glm::dvec3(0, 0, 3), glm::dvec3(0), glm::dvec3(0, 1, 0)));
@@ -229,10 +317,13 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
         const bool first = &c == &cases[0];  // later cases reuse its library (each sets every value it varies)
         const bool specular = c.ior != 1.5 || c.specularFactor != 1.0 || c.specularColor != glm::dvec3(1.0);
         const bool sheen = c.sheenColor != glm::dvec3(0.0);
+        const bool anisotropic = c.anisotropy > 0.0, transmits = c.diffuseTransmission > 0.0;
         const auto hdr = renderTargetFloat(
             c.clearcoat > 0.0 ? "tests/data/scenes/pbr_quad_clearcoat.scene.yaml"
             : specular        ? "tests/data/scenes/pbr_quad_specular.scene.yaml"
             : sheen           ? "tests/data/scenes/pbr_quad_sheen.scene.yaml"
+            : anisotropic     ? "tests/data/scenes/pbr_quad_anisotropy.scene.yaml"
+            : transmits       ? "tests/data/scenes/pbr_quad_diffuse_transmission.scene.yaml"
                               : "tests/data/scenes/pbr_quad.scene.yaml",
             "hdr", w, h,
             [&](render::Renderer& r) {
@@ -247,11 +338,17 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
                 ASSERT_TRUE(m.set("specularColorFactor", {float(c.specularColor.x), float(c.specularColor.y), float(c.specularColor.z)}));
                 ASSERT_TRUE(m.set("sheenColorFactor", {float(c.sheenColor.x), float(c.sheenColor.y), float(c.sheenColor.z)}));
                 ASSERT_TRUE(m.set("sheenRoughnessFactor", {float(c.sheenRoughness)}));
+                ASSERT_TRUE(m.set("anisotropyStrength", {float(c.anisotropy)}));
+                ASSERT_TRUE(m.set("anisotropyRotation", {float(c.anisotropyRotation)}));
+                ASSERT_TRUE(m.set("diffuseTransmissionFactor", {float(c.diffuseTransmission)}));
+                const glm::vec3 dt(c.diffuseTransmissionColor);
+                ASSERT_TRUE(m.set("diffuseTransmissionColorFactor", {dt.x, dt.y, dt.z}));
             },
             0.0f, !first);
         ASSERT_EQ(hdr.size(), std::size_t(w * h * 4));
         const glm::dvec3 N(0, 0, 1), eye(0, 0, 3);
-        const glm::dvec3 keyL = -glm::normalize(glm::dvec3(-0.3, -0.4, -1.0)), keyRadiance = glm::dvec3(1.0, 0.9, 0.8) * 1.5;
+        // The key light shines from behind the square in the diffuse transmission scene.
+        const glm::dvec3 keyL = -glm::normalize(glm::dvec3(-0.3, -0.4, -1.0) * (transmits ? -1.0 : 1.0)), keyRadiance = glm::dvec3(1.0, 0.9, 0.8) * 1.5;
         const glm::dvec3 fillPos(1.0, 0.5, 1.5), fillRadiance = glm::dvec3(0.6, 0.7, 1.0) * 2.0;
         int compared = 0, coatShows = 0;
         double worst = 0.0;
@@ -263,6 +360,8 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
             uncoated.specularFactor = 1.0;
             uncoated.specularColor = glm::dvec3(1.0);
             uncoated.sheenColor = glm::dvec3(0.0);
+            uncoated.anisotropy = 0.0;
+            uncoated.diffuseTransmission = 0.0;
         }
         for (int y = 2; y < h; y += 3)
             for (int x = 2; x < w; x += 3) {
@@ -297,14 +396,15 @@ TEST_F(Pbr, BrdfMatchesCpuReference) {
         EXPECT_GT(compared, 300);
         // The coat cases test the coat: without it, pixels (its highlight, at least) would be far outside the tolerance.
         // So do the ior/specular cases, but for the metal, which they must not change.
-        if (c.clearcoat > 0.0 || sheen || (specular && c.metallic < 0.5)) {
+        if (c.clearcoat > 0.0 || sheen || anisotropic || transmits || (specular && c.metallic < 0.5)) {
             EXPECT_GE(coatShows, 10) << "the layer barely changes the image";
         } else if (specular) {
             EXPECT_EQ(coatShows, 0) << "ior and specular changed a metal";
         }
-        std::printf("PBR BRDF metallic %.0f roughness %.2f clear coat %.1f (roughness %.1f) ior %.1f specular %.1f sheen %.1f: %d pixels, %d changed by the layer, "
-                    "worst error %.3f of tolerance\n",
-                    c.metallic, c.roughness, c.clearcoat, c.clearcoatRoughness, c.ior, c.specularFactor, c.sheenColor.x, compared, coatShows, worst);
+        std::printf("PBR BRDF metallic %.0f roughness %.2f clear coat %.1f (roughness %.1f) ior %.1f specular %.1f (colour %.1f) sheen %.1f anisotropy %.1f "
+                    "(%.1f rad) diffuse transmission %.1f: %d pixels, %d changed by the layer, worst error %.3f of tolerance\n",
+                    c.metallic, c.roughness, c.clearcoat, c.clearcoatRoughness, c.ior, c.specularFactor, c.specularColor.x, c.sheenColor.x, c.anisotropy,
+                    c.anisotropyRotation, c.diffuseTransmission, compared, coatShows, worst);
     }
 }
 

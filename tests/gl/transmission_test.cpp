@@ -26,6 +26,7 @@ struct Case {
     double thickness, roughness;
     glm::dvec3 attenuationColor{1.0};
     double attenuationDistance = 0.0;
+    double dispersion = 0.0;  // KHR_materials_dispersion: red and blue refract at ior -/+ (ior - 1) 0.025 dispersion
 };
 
 std::string writeScene(const fs::path& folder, const Case& c) {
@@ -43,7 +44,8 @@ std::string writeScene(const fs::path& folder, const Case& c) {
         << "schema: material/1\neffect: data/effects/pbr.effect.yaml\naxes: {TRANSMISSION: true}\nparameters:\n"
         << "  baseColorFactor: [1, 1, 1, 1]\n  metallicFactor: 0.0\n  roughnessFactor: " << c.roughness << "\n  transmissionFactor: 1.0\n"
         << "  ior: " << kIor << "\n  thicknessFactor: " << c.thickness << "\n  attenuationDistance: " << c.attenuationDistance << "\n"
-        << "  attenuationColor: [" << c.attenuationColor.x << ", " << c.attenuationColor.y << ", " << c.attenuationColor.z << "]\n";
+        << "  attenuationColor: [" << c.attenuationColor.x << ", " << c.attenuationColor.y << ", " << c.attenuationColor.z << "]\n"
+        << "  dispersion: " << c.dispersion << "\n";
     const double tilt = glm::radians(kTilt);
     const glm::dvec3 n(std::sin(tilt), 0.0, std::cos(tilt));
     const glm::dvec3 centre = -n * (std::max(c.thickness, 0.01) * 0.5);  // the front face through the origin
@@ -66,8 +68,9 @@ TEST_F(Transmission, SlabRefractsAndAttenuatesAsARayTraceSays) {
     const double tilt = glm::radians(kTilt);
     const glm::dvec3 n(std::sin(tilt), 0.0, std::cos(tilt)), across(std::cos(tilt), 0.0, -std::sin(tilt));
     const double f0 = std::pow((kIor - 1.0) / (kIor + 1.0), 2.0);
-    const Case cases[] = {{0.25, 0.0}, {0.0, 0.0}, {0.25, 0.0, {0.4, 0.7, 0.9}, 0.25}, {0.25, 0.5}};
+    const Case cases[] = {{0.25, 0.0}, {0.0, 0.0}, {0.25, 0.0, {0.4, 0.7, 0.9}, 0.25}, {0.25, 0.5}, {0.25, 0.0, {0.4, 0.7, 0.9}, 0.25, 10.0}};
     std::vector<double> sharpBoard;  // the roughness 0 case's slab pixels, for the blur check
+    std::vector<float> withoutDispersion;  // the attenuated case's image, for the dispersion check
     for (const Case& c : cases) {
         const std::string scene = writeScene(fs::path(::testing::TempDir()) / "tessera_transmission", c);
         auto lib = freshLibrary();
@@ -91,26 +94,35 @@ TEST_F(Transmission, SlabRefractsAndAttenuatesAsARayTraceSays) {
                         picture.setSample(kW + x, y, k, std::pow(image[std::size_t((y * kW + x) * 4 + k)], 1.0f / 2.2f));
                     }
             char name[96];
-            std::snprintf(name, sizeof name, "transmission_t%.2f_r%.1f_a%.1f", c.thickness, c.roughness, c.attenuationDistance);
+            std::snprintf(name, sizeof name, "transmission_t%.2f_r%.1f_a%.1f_d%.0f", c.thickness, c.roughness, c.attenuationDistance, c.dispersion);
             writeArtifact(picture, name);
         }
         // The board's red channel around a screen point (rows top first): the range over the 5 x 5 pixels about it. The
         // engine, as the Khronos viewer and Filament do, reads the opaque scene where the exit point projects, that is
         // along the ray from the eye through it instead of along the exit ray: 1.6 pixels from the traced point here
         // (a 6 cm shift seen from 2.8 m, 0.8 m in front of the board). Compared where the board is one value that far.
-        auto boardRange = [&](const glm::dvec3& world) {
+        const int reach = 2;
+        auto boardRange = [&](const glm::dvec3& world, int channel = 0) {
             const glm::dvec4 clip = viewProjection * glm::dvec4(world, 1.0);
             const double px = (clip.x / clip.w * 0.5 + 0.5) * kW - 0.5, py = (0.5 - clip.y / clip.w * 0.5) * kH - 0.5;
             std::pair<double, double> range{1e9, -1e9};
-            for (int dy = -2; dy <= 2; ++dy)
-                for (int dx = -2; dx <= 2; ++dx) {
+            for (int dy = -reach; dy <= reach; ++dy)
+                for (int dx = -reach; dx <= reach; ++dx) {
                     const int x = std::clamp(int(std::lround(px)) + dx, 0, kW - 1), y = std::clamp(int(std::lround(py)) + dy, 0, kH - 1);
-                    const double v = board[std::size_t((y * kW + x) * 4)];
+                    const double v = board[std::size_t((y * kW + x) * 4 + channel)];
                     range = {std::min(range.first, v), std::max(range.second, v)};
                 }
             return range;
         };
         int compared = 0, refractionShows = 0;
+        double errorDispersed = 0.0, errorUndispersed = 0.0;  // the dispersion case: summed over the slab's pixels
+        // The board's value at the screen point a world point projects to (nearest pixel).
+        auto boardAt = [&](const glm::dvec3& world, int channel) {
+            const glm::dvec4 clip = viewProjection * glm::dvec4(world, 1.0);
+            const int px = std::clamp(int(std::lround((clip.x / clip.w * 0.5 + 0.5) * kW - 0.5)), 0, kW - 1);
+            const int py = std::clamp(int(std::lround((0.5 - clip.y / clip.w * 0.5) * kH - 0.5)), 0, kH - 1);
+            return double(board[std::size_t((py * kW + px) * 4 + channel)]);
+        };
         double sum = 0.0, sumSquares = 0.0, wantSum = 0.0;
         std::vector<double> slabPixels;
         for (int y = 0; y < kH; ++y)
@@ -121,17 +133,55 @@ TEST_F(Transmission, SlabRefractsAndAttenuatesAsARayTraceSays) {
                 const glm::dvec3 P = kEye + d * (glm::dot(n, -kEye) / glm::dot(n, d));
                 if (std::abs(glm::dot(P, across)) > 0.65 || std::abs(P.y) > 0.5) continue;  // inside the slab's face, off its edges
                 const double NoV = glm::dot(n, -d);
-                const glm::dvec3 refracted = glm::refract(d, n, 1.0 / kIor);
-                const double path = c.thickness / glm::dot(-n, refracted);
-                const glm::dvec3 exit = P + refracted * path;
-                const glm::dvec3 onBoard = exit + d * ((kBoard + 0.005 - exit.z) / d.z);  // it leaves parallel to the ray
                 const double fresnel = f0 + (1.0 - f0) * std::pow(1.0 - NoV, 5.0);
-                double through = 1.0 - fresnel;
-                if (c.attenuationDistance > 0.0) through *= std::pow(c.attenuationColor.x, path / c.attenuationDistance);
+                // Where the ray of a channel at `ior` meets the board, and what the volume lets through on its way.
+                glm::dvec3 exit(0.0);
+                auto trace = [&](double ior, int channel, double& through) {
+                    const glm::dvec3 refracted = glm::refract(d, n, 1.0 / ior);
+                    const double path = c.thickness / glm::dot(-n, refracted);
+                    exit = P + refracted * path;
+                    through = 1.0 - fresnel;
+                    if (c.attenuationDistance > 0.0) through *= std::pow(c.attenuationColor[channel], path / c.attenuationDistance);
+                    return exit + d * ((kBoard + 0.005 - exit.z) / d.z);  // it leaves parallel to the ray
+                };
+                double through = 0.0;
+                const glm::dvec3 onBoard = trace(kIor, 0, through);
                 const double got = image[std::size_t((y * kW + x) * 4)];
                 slabPixels.push_back(got);
                 sum += got, sumSquares += got * got;
                 if (c.roughness > 0.0) continue;
+                if (c.dispersion > 0.0) {
+                    // Red at ior - spread, blue at ior + spread: each channel its own traced ray.
+                    const double spread = (kIor - 1.0) * 0.025 * c.dispersion;
+                    {
+                        // Every slab pixel, cell edges included: the board's red and blue where the engine's approximation of
+                        // their own rays reads it (the exit point's projection), against where the green ray's would.
+                        double throughRed = 0.0, throughBlue = 0.0, unused = 0.0;
+                        trace(kIor - spread, 0, throughRed);
+                        const glm::dvec3 red = exit;
+                        trace(kIor + spread, 2, throughBlue);
+                        const glm::dvec3 blue = exit;
+                        trace(kIor, 0, unused);
+                        const glm::dvec3 green = exit;
+                        const double gotBlue = image[std::size_t((y * kW + x) * 4 + 2)];
+                        errorDispersed += std::abs(got - boardAt(red, 0) * throughRed) + std::abs(gotBlue - boardAt(blue, 2) * throughBlue);
+                        errorUndispersed += std::abs(got - boardAt(green, 0) * throughRed) + std::abs(gotBlue - boardAt(green, 2) * throughBlue);
+                    }
+                    // Compared where the board is one value about both the traced point and (the engine's approximation, above)
+                    // the exit point's projection.
+                    double throughRed = 0.0, throughBlue = 0.0;
+                    const auto [rLow, rHigh] = boardRange(trace(kIor - spread, 0, throughRed), 0);
+                    const auto [reLow, reHigh] = boardRange(exit, 0);
+                    const auto [bLow, bHigh] = boardRange(trace(kIor + spread, 2, throughBlue), 2);
+                    const auto [beLow, beHigh] = boardRange(exit, 2);
+                    if (rHigh - rLow > 0.01 || bHigh - bLow > 0.01 || reHigh - reLow > 0.01 || beHigh - beLow > 0.01) continue;
+                    if (std::abs(reLow - rLow) > 0.01 || std::abs(beLow - bLow) > 0.01) continue;
+                    const double gotBlue = image[std::size_t((y * kW + x) * 4 + 2)];
+                    EXPECT_NEAR(got, rLow * throughRed, 0.01 * rLow * throughRed + 2e-3) << "red of pixel " << x << "," << y << " with dispersion";
+                    EXPECT_NEAR(gotBlue, bLow * throughBlue, 0.01 * bLow * throughBlue + 2e-3) << "blue of pixel " << x << "," << y << " with dispersion";
+                    ++compared;
+                    continue;
+                }
                 const auto [low, high] = boardRange(onBoard);
                 if (high - low > 0.01) continue;  // a cell edge near the point: the traced ray's light is not one value
                 const double want = low * through;
@@ -145,9 +195,9 @@ TEST_F(Transmission, SlabRefractsAndAttenuatesAsARayTraceSays) {
                 if (sHigh - sLow <= 0.01 && std::abs(sLow - low) > 0.1) ++refractionShows;
             }
         const double mean = sum / double(slabPixels.size()), variance = sumSquares / double(slabPixels.size()) - mean * mean;
-        std::printf("transmission thickness %.2f roughness %.1f attenuation %.1f: %zu slab pixels (mean %.4f, sd %.4f), %d compared, "
+        std::printf("transmission thickness %.2f roughness %.1f attenuation %.1f dispersion %.0f: %zu slab pixels (mean %.4f, sd %.4f), %d compared, "
                     "%d that an unrefracted ray would get wrong\n",
-                    c.thickness, c.roughness, c.attenuationDistance, slabPixels.size(), mean, std::sqrt(variance), compared, refractionShows);
+                    c.thickness, c.roughness, c.attenuationDistance, c.dispersion, slabPixels.size(), mean, std::sqrt(variance), compared, refractionShows);
         if (c.roughness > 0.0) {
             // Rough glass blurs the board (the mip chain by roughness): the same light on average, far less contrast. At
             // roughness 0.5 the level read is 10 r - 10 + log2(240) = 2.9: about 7.5 pixels across, near a 9-pixel cell, which
@@ -162,6 +212,23 @@ TEST_F(Transmission, SlabRefractsAndAttenuatesAsARayTraceSays) {
             continue;
         }
         if (c.thickness > 0.0 && c.attenuationDistance == 0.0) sharpBoard = slabPixels;
+        if (c.dispersion > 0.0) {
+            // Red and blue leave 2 cm apart on the board (about 2 pixels): near the cells' edges the channels see other
+            // cells than without dispersion (the case before this one, the same but for it).
+            int apart = 0;
+            for (std::size_t i = 0; i < image.size(); i += 4)
+                apart += std::abs(image[i] - withoutDispersion[i]) > 0.05 || std::abs(image[i + 2] - withoutDispersion[i + 2]) > 0.05;
+            std::printf("dispersion: %d pixels differ from the same glass without it; mean error of red and blue against their own rays' exit points %.4f, "
+                        "against the green ray's %.4f\n",
+                        apart, errorDispersed / double(slabPixels.size()), errorUndispersed / double(slabPixels.size()));
+            EXPECT_GT(compared, 250);  // both channels' traced points and exit points inside one cell each
+            // Over every slab pixel (cell edges included), red and blue follow their own rays far better than the green one's.
+            // (Where the traced light is one value, above, each channel matches the true ray trace within 1%.)
+            EXPECT_LT(errorDispersed, 0.5 * errorUndispersed);
+            EXPECT_GT(apart, 200) << "dispersion must be able to fail";
+            continue;
+        }
+        if (c.attenuationDistance > 0.0) withoutDispersion = image;
         EXPECT_GT(compared, 1000) << "thickness " << c.thickness;  // pixels whose traced light is one board value
         // With thickness the ray moves by a few pixels on the board: many compared pixels would differ without it.
         if (c.thickness > 0.0) {

@@ -217,7 +217,16 @@ std::string readPointer(const std::string& pointer, const Json& root, const std:
             {"extensions/KHR_materials_volume/attenuationDistance", {"attenuationDistance", 1}},
             {"extensions/KHR_materials_volume/attenuationColor", {"attenuationColor", 3}},
             {"extensions/KHR_materials_sheen/sheenColorFactor", {"sheenColorFactor", 3}},
-            {"extensions/KHR_materials_sheen/sheenRoughnessFactor", {"sheenRoughnessFactor", 1}}};
+            {"extensions/KHR_materials_sheen/sheenRoughnessFactor", {"sheenRoughnessFactor", 1}},
+            {"extensions/KHR_materials_dispersion/dispersion", {"dispersion", 1}},
+            {"extensions/KHR_materials_anisotropy/anisotropyStrength", {"anisotropyStrength", 1}},
+            {"extensions/KHR_materials_anisotropy/anisotropyRotation", {"anisotropyRotation", 1}},
+            {"extensions/KHR_materials_iridescence/iridescenceFactor", {"iridescenceFactor", 1}},
+            {"extensions/KHR_materials_iridescence/iridescenceIor", {"iridescenceIor", 1}},
+            {"extensions/KHR_materials_iridescence/iridescenceThicknessMinimum", {"iridescenceThicknessMinimum", 1}},
+            {"extensions/KHR_materials_iridescence/iridescenceThicknessMaximum", {"iridescenceThicknessMaximum", 1}},
+            {"extensions/KHR_materials_diffuse_transmission/diffuseTransmissionFactor", {"diffuseTransmissionFactor", 1}},
+            {"extensions/KHR_materials_diffuse_transmission/diffuseTransmissionColorFactor", {"diffuseTransmissionColorFactor", 3}}};
         for (const auto& [path, target] : kFactors)
             if (rest == path) {
                 ch.pointer.property = target.first;
@@ -239,7 +248,12 @@ std::string readPointer(const std::string& pointer, const Json& root, const std:
             {"extensions/KHR_materials_transmission/transmissionTexture", "transmission"},
             {"extensions/KHR_materials_volume/thicknessTexture", "thickness"},
             {"extensions/KHR_materials_sheen/sheenColorTexture", "sheenColor"},
-            {"extensions/KHR_materials_sheen/sheenRoughnessTexture", "sheenRoughness"}};
+            {"extensions/KHR_materials_sheen/sheenRoughnessTexture", "sheenRoughness"},
+            {"extensions/KHR_materials_anisotropy/anisotropyTexture", "anisotropy"},
+            {"extensions/KHR_materials_iridescence/iridescenceTexture", "iridescence"},
+            {"extensions/KHR_materials_iridescence/iridescenceThicknessTexture", "iridescenceThickness"},
+            {"extensions/KHR_materials_diffuse_transmission/diffuseTransmissionTexture", "diffuseTransmission"},
+            {"extensions/KHR_materials_diffuse_transmission/diffuseTransmissionColorTexture", "diffuseTransmissionColor"}};
         for (const auto& [path, prefix] : kTextures) {
             const std::string transform = std::string(path) + "/extensions/KHR_texture_transform/";
             if (rest.rfind(transform, 0) != 0) continue;

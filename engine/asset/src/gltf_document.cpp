@@ -260,6 +260,50 @@ ModelMaterial readMaterial(Reader& reader, const Json& m, std::size_t index) {
         out.sheenColorTexture = reader.texture(child(sheen, "sheenColorTexture"), where);
         out.sheenRoughnessTexture = reader.texture(child(sheen, "sheenRoughnessTexture"), where);
     }
+    out.dispersion = number(child(extensions, "KHR_materials_dispersion"), "dispersion", 0.0f);
+    const Json& anisotropy = child(extensions, "KHR_materials_anisotropy");
+    if (anisotropy.is_object()) {
+        out.anisotropy = true;
+        out.anisotropyStrength = number(anisotropy, "anisotropyStrength", 0.0f);
+        out.anisotropyRotation = number(anisotropy, "anisotropyRotation", 0.0f);
+        out.anisotropyTexture = reader.texture(child(anisotropy, "anisotropyTexture"), where);
+    }
+    const Json& iridescence = child(extensions, "KHR_materials_iridescence");
+    if (iridescence.is_object()) {
+        out.iridescence = true;
+        out.iridescenceFactor = number(iridescence, "iridescenceFactor", 0.0f);
+        out.iridescenceIor = number(iridescence, "iridescenceIor", 1.3f);
+        out.iridescenceThicknessMinimum = number(iridescence, "iridescenceThicknessMinimum", 100.0f);
+        out.iridescenceThicknessMaximum = number(iridescence, "iridescenceThicknessMaximum", 400.0f);
+        out.iridescenceTexture = reader.texture(child(iridescence, "iridescenceTexture"), where);
+        out.iridescenceThicknessTexture = reader.texture(child(iridescence, "iridescenceThicknessTexture"), where);
+    }
+    const Json& diffuseTransmission = child(extensions, "KHR_materials_diffuse_transmission");
+    if (diffuseTransmission.is_object()) {
+        out.diffuseTransmission = true;
+        out.diffuseTransmissionFactor = number(diffuseTransmission, "diffuseTransmissionFactor", 0.0f);
+        out.diffuseTransmissionColor = numbers<3>(diffuseTransmission, "diffuseTransmissionColorFactor", glm::vec3(1.0f));
+        out.diffuseTransmissionTexture = reader.texture(child(diffuseTransmission, "diffuseTransmissionTexture"), where);
+        out.diffuseTransmissionColorTexture = reader.texture(child(diffuseTransmission, "diffuseTransmissionColorTexture"), where);
+    }
+    const Json& specularGlossiness = child(extensions, "KHR_materials_pbrSpecularGlossiness");
+    if (specularGlossiness.is_object()) {
+        // The archived specular-glossiness model as the metal-roughness one with KHR_materials_specular: a dielectric
+        // (metallic 0) whose f0 is the specular colour (the core's 0.04 times specularColorFactor = specular / 0.04), roughness
+        // 1 - glossiness, the diffuse colour as the base colour. The diffuse keeps what that Fresnel does not reflect, as
+        // the spec-gloss model's diffuse * (1 - max(specular)) does, only per direction.
+        out.specularGlossiness = true;
+        out.baseColor = numbers<4>(specularGlossiness, "diffuseFactor", glm::vec4(1.0f));
+        out.baseColorTexture = reader.texture(child(specularGlossiness, "diffuseTexture"), where);
+        out.metallic = 0.0f;
+        out.metallicRoughnessTexture = {};
+        out.roughness = 1.0f - std::clamp(number(specularGlossiness, "glossinessFactor", 1.0f), 0.0f, 1.0f);
+        out.specular = true;
+        out.ior = 1.5f;
+        out.specularFactor = 1.0f;
+        out.specularColor = glm::clamp(numbers<3>(specularGlossiness, "specularFactor", glm::vec3(1.0f)), 0.0f, 1.0f) / 0.04f;
+        out.specularGlossinessTexture = reader.texture(child(specularGlossiness, "specularGlossinessTexture"), where);
+    }
     // Values outside glTF's ranges are clamped into them (the effect's ranges are the same).
     out.baseColor = glm::clamp(out.baseColor, 0.0f, 1.0f);
     out.metallic = std::clamp(out.metallic, 0.0f, 1.0f);
@@ -274,13 +318,22 @@ ModelMaterial readMaterial(Reader& reader, const Json& m, std::size_t index) {
     out.clearcoatNormalScale = std::clamp(out.clearcoatNormalScale, 0.0f, 4.0f);
     out.ior = std::clamp(out.ior, 1.0f, 5.0f);
     out.specularFactor = std::clamp(out.specularFactor, 0.0f, 1.0f);
-    out.specularColor = glm::clamp(out.specularColor, 0.0f, 1.0f);
+    out.specularColor = glm::clamp(out.specularColor, 0.0f, 25.0f);  // above 1 allowed (f0 is capped at 1): 1 / 0.04 reaches f0 1
     out.transmissionFactor = std::clamp(out.transmissionFactor, 0.0f, 1.0f);
     out.thickness = std::clamp(out.thickness, 0.0f, 100.0f);
     out.attenuationDistance = std::clamp(out.attenuationDistance, 0.0f, 1e6f);
     out.attenuationColor = glm::clamp(out.attenuationColor, 0.0f, 1.0f);
     out.sheenColor = glm::clamp(out.sheenColor, 0.0f, 1.0f);
     out.sheenRoughness = std::clamp(out.sheenRoughness, 0.0f, 1.0f);
+    out.dispersion = std::clamp(out.dispersion, 0.0f, 20.0f);
+    out.anisotropyStrength = std::clamp(out.anisotropyStrength, 0.0f, 1.0f);
+    out.anisotropyRotation = std::isfinite(out.anisotropyRotation) ? std::remainder(out.anisotropyRotation, 6.2831853f) : 0.0f;
+    out.iridescenceFactor = std::clamp(out.iridescenceFactor, 0.0f, 1.0f);
+    out.iridescenceIor = std::clamp(out.iridescenceIor, 1.0f, 3.0f);
+    out.iridescenceThicknessMinimum = std::clamp(out.iridescenceThicknessMinimum, 0.0f, 2000.0f);
+    out.iridescenceThicknessMaximum = std::clamp(out.iridescenceThicknessMaximum, 0.0f, 2000.0f);
+    out.diffuseTransmissionFactor = std::clamp(out.diffuseTransmissionFactor, 0.0f, 1.0f);
+    out.diffuseTransmissionColor = glm::clamp(out.diffuseTransmissionColor, 0.0f, 1.0f);
     return out;
 }
 

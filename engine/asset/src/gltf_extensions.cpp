@@ -29,12 +29,12 @@ constexpr Extension kExtensions[] = {
     {"KHR_materials_transmission", ""},  // needs a colour copy pass in the pipeline (data/pipelines/forward.pipeline.yaml has one)
     {"KHR_materials_volume", ""},
     {"KHR_materials_sheen", ""},
-    {"KHR_materials_iridescence", "thin-film iridescence is not drawn"},
-    {"KHR_materials_anisotropy", "anisotropic highlights are drawn round"},
-    {"KHR_materials_dispersion", "dispersion is not drawn"},
-    {"KHR_materials_diffuse_transmission", "light through thin surfaces is not drawn"},
+    {"KHR_materials_iridescence", ""},
+    {"KHR_materials_anisotropy", ""},
+    {"KHR_materials_dispersion", ""},    // with KHR_materials_transmission and a volume
+    {"KHR_materials_diffuse_transmission", ""},
     {"KHR_materials_variants", ""},      // chosen by a scene's `model: {variant: NAME}`
-    {"KHR_materials_pbrSpecularGlossiness", "specular-glossiness materials are drawn with their metal-roughness values (the core defaults where the file has none)"},
+    {"KHR_materials_pbrSpecularGlossiness", ""},  // converted to metal-roughness with KHR_materials_specular (gltf_document.cpp)
     {"KHR_texture_basisu", "KTX2 (Basis Universal) textures cannot be decoded (there is no decoder in Debian): the file's PNG or JPEG fallback is drawn where it has one, else nothing"},
     {"EXT_texture_webp", ""},            // decoded by libwebp (image_data.cpp)
     {"EXT_texture_avif", "AVIF textures cannot be decoded; a texture without another image is left out"},

@@ -122,6 +122,27 @@ Result<Material*> Library::gltfMaterial(const std::string& key, const asset::Mod
         v.texture("sheenColor", "useSheenColorTexture", m.sheenColorTexture);
         v.texture("sheenRoughness", "useSheenRoughnessTexture", m.sheenRoughnessTexture);
     }
+    if (m.transmission && m.dispersion > 0.0f) v.number("dispersion", {m.dispersion});
+    if (m.specularGlossiness) v.texture("specularGlossiness", "useSpecularGlossinessTexture", m.specularGlossinessTexture);
+    if (m.anisotropy) {
+        v.number("anisotropyStrength", {m.anisotropyStrength});
+        v.number("anisotropyRotation", {m.anisotropyRotation});
+        v.texture("anisotropy", "useAnisotropyTexture", m.anisotropyTexture);
+    }
+    if (m.iridescence) {
+        v.number("iridescenceFactor", {m.iridescenceFactor});
+        v.number("iridescenceIor", {m.iridescenceIor});
+        v.number("iridescenceThicknessMinimum", {m.iridescenceThicknessMinimum});
+        v.number("iridescenceThicknessMaximum", {m.iridescenceThicknessMaximum});
+        v.texture("iridescence", "useIridescenceTexture", m.iridescenceTexture);
+        v.texture("iridescenceThickness", "useIridescenceThicknessTexture", m.iridescenceThicknessTexture);
+    }
+    if (m.diffuseTransmission) {
+        v.number("diffuseTransmissionFactor", {m.diffuseTransmissionFactor});
+        v.number("diffuseTransmissionColorFactor", {m.diffuseTransmissionColor.r, m.diffuseTransmissionColor.g, m.diffuseTransmissionColor.b});
+        v.texture("diffuseTransmission", "useDiffuseTransmissionTexture", m.diffuseTransmissionTexture);
+        v.texture("diffuseTransmissionColor", "useDiffuseTransmissionColorTexture", m.diffuseTransmissionColorTexture);
+    }
     Diagnostics d = fx.diagnostics();
     if (retune) {
         // Typed as a material file's values are (a bool takes true/false, a texture a path), then checked.
@@ -136,6 +157,9 @@ Result<Material*> Library::gltfMaterial(const std::string& key, const asset::Mod
                                           {"SPECULAR", desc.pos, m.specular ? "true" : "false", desc.pos},
                                           {"TRANSMISSION", desc.pos, m.transmission ? "true" : "false", desc.pos},
                                           {"SHEEN", desc.pos, m.sheen ? "true" : "false", desc.pos},
+                                          {"ANISOTROPY", desc.pos, m.anisotropy ? "true" : "false", desc.pos},
+                                          {"IRIDESCENCE", desc.pos, m.iridescence ? "true" : "false", desc.pos},
+                                          {"DIFFUSE_TRANSMISSION", desc.pos, m.diffuseTransmission ? "true" : "false", desc.pos},
                                           {"UNLIT", desc.pos, m.unlit ? "true" : "false", desc.pos}};
     resolveAxisChoices(axes, (*fx)->desc(), kModelEffect, desc.switches, d);
     RenderStateOverride state;

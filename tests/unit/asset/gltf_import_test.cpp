@@ -238,9 +238,26 @@ TEST(GltfImport, UnsupportedFeaturesAreSaidOnceWithAPosition) {
     EXPECT_EQ(morph.diagnostics().str(), "") << "morph targets are supported (animation_test.cpp)";
     EXPECT_TRUE(std::any_of(morph->meshes.begin(), morph->meshes.end(), [](const MeshData& m) { return m.morphTargets.size() == 2; }));
 
+}
+
+// KHR_materials_pbrSpecularGlossiness (archived, still in older files) is converted on import: a dielectric with
+// KHR_materials_specular whose f0 is the specular colour (specularColorFactor = specular / 0.04, above 1 as that
+// extension allows), roughness 1 - glossiness, the diffuse colour and texture as the base colour's. Nothing to warn of.
+TEST(GltfImport, SpecularGlossinessBecomesMetalRoughnessWithSpecular) {
     auto specGloss = importModel(sample("BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf"));
-    ASSERT_TRUE(specGloss.ok());
-    EXPECT_NE(specGloss.diagnostics().str().find("KHR_materials_pbrSpecularGlossiness"), std::string::npos);
+    ASSERT_TRUE(specGloss.ok()) << specGloss.diagnostics().str();
+    EXPECT_EQ(specGloss.diagnostics().str(), "");
+    ASSERT_EQ(specGloss->pbrMaterials.size(), 1u);
+    const ModelMaterial& m = specGloss->pbrMaterials[0];
+    EXPECT_TRUE(m.specularGlossiness);
+    EXPECT_TRUE(m.specular);
+    EXPECT_EQ(m.metallic, 0.0f);
+    EXPECT_NEAR(m.roughness, 0.0f, 1e-6f);  // glossiness 1
+    EXPECT_NEAR(m.specularColor.r, 0.2f / 0.04f, 1e-4f);  // f0 0.2 = 0.04 x 5
+    EXPECT_NEAR(m.ior, 1.5f, 1e-6f);
+    EXPECT_TRUE(m.baseColorTexture.present());
+    EXPECT_EQ(m.baseColor, glm::vec4(1.0f));
+    EXPECT_FALSE(m.specularGlossinessTexture.present());
 }
 
 // The package's invalid models: each is refused with a message naming the file, or loads safely.

@@ -825,26 +825,26 @@ TEST(HostileModel, GltfExtensionsRequiredAreRefusedAndExtensionsUsedSayWhatIsMis
         if (!required.is_null()) document["extensionsRequired"] = required;
         return writeGltf("extensions.gltf", document);
     };
-    const std::string iridescence = withExtensions({"KHR_materials_ior", "KHR_materials_iridescence"}, {"KHR_materials_ior", "KHR_materials_iridescence"});
-    expectFailure(iridescence, "the model requires glTF extension KHR_materials_iridescence (extensionsRequired), which the engine does not implement: "
-                         "thin-film iridescence is not drawn");
+    const std::string avif = withExtensions({"KHR_materials_ior", "EXT_texture_avif"}, {"KHR_materials_ior", "EXT_texture_avif"});
+    expectFailure(avif, "the model requires glTF extension EXT_texture_avif (extensionsRequired), which the engine does not implement: "
+                         "AVIF textures cannot be decoded; a texture without another image is left out");
     {
-        const Result<ModelData> r = importModel(iridescence);
+        const Result<ModelData> r = importModel(avif);
         ASSERT_FALSE(r.ok());
         ASSERT_EQ(r.diagnostics().items().size(), 1u) << r.diagnostics().str();  // ior is implemented: no word about it
         const Diagnostic& d = r.diagnostics().items().front();
         // dump() writes one line: the error is at the second entry of extensionsRequired.
-        std::ifstream in(iridescence);
+        std::ifstream in(avif);
         const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
         EXPECT_EQ(d.pos.line, 1);
-        EXPECT_EQ(std::size_t(d.pos.column), text.find("\"KHR_materials_iridescence\"", text.find("\"extensionsRequired\"")) + 1) << d.str();
+        EXPECT_EQ(std::size_t(d.pos.column), text.find("\"EXT_texture_avif\"", text.find("\"extensionsRequired\"")) + 1) << d.str();
     }
     expectFailure(withExtensions({"EXT_made_up"}, {"EXT_made_up"}), "requires glTF extension EXT_made_up (extensionsRequired), which the engine does not implement "
                                                                     "(an extension it does not know)");
 
-    const Result<ModelData> used = importModel(withExtensions({"KHR_materials_iridescence", "KHR_materials_specular", "EXT_made_up"}, nullptr));
+    const Result<ModelData> used = importModel(withExtensions({"EXT_texture_avif", "KHR_materials_specular", "EXT_made_up"}, nullptr));
     ASSERT_TRUE(used.ok()) << used.diagnostics().str();
-    EXPECT_TRUE(used.diagnostics().contains("the model uses glTF extension KHR_materials_iridescence, which the engine does not implement: thin-film iridescence is not drawn"))
+    EXPECT_TRUE(used.diagnostics().contains("the model uses glTF extension EXT_texture_avif, which the engine does not implement: AVIF textures cannot be decoded; a texture without another image is left out"))
         << used.diagnostics().str();
     EXPECT_TRUE(used.diagnostics().contains("EXT_made_up")) << used.diagnostics().str();
     EXPECT_FALSE(used.diagnostics().contains("KHR_materials_specular")) << used.diagnostics().str();

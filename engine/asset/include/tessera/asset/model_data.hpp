@@ -79,12 +79,28 @@ struct ModelMaterial {
     bool sheen = false;             // KHR_materials_sheen present
     glm::vec3 sheenColor{0.0f};
     float sheenRoughness = 0.0f;
+    float dispersion = 0.0f;        // KHR_materials_dispersion (with transmission)
+    bool anisotropy = false;        // KHR_materials_anisotropy present
+    float anisotropyStrength = 0.0f;
+    float anisotropyRotation = 0.0f;  // radians
+    bool iridescence = false;       // KHR_materials_iridescence present
+    float iridescenceFactor = 0.0f;
+    float iridescenceIor = 1.3f;
+    float iridescenceThicknessMinimum = 100.0f;  // nanometres
+    float iridescenceThicknessMaximum = 400.0f;
+    bool diffuseTransmission = false;  // KHR_materials_diffuse_transmission present
+    float diffuseTransmissionFactor = 0.0f;
+    glm::vec3 diffuseTransmissionColor{1.0f};
+    bool specularGlossiness = false;   // converted from KHR_materials_pbrSpecularGlossiness (drawn through `specular`)
     bool vertexColors = false;      // a primitive using it has COLOR_0 (set per mesh by the importer)
     ModelTexture baseColorTexture, metallicRoughnessTexture, normalTexture, occlusionTexture, emissiveTexture;
     ModelTexture clearcoatTexture, clearcoatRoughnessTexture, clearcoatNormalTexture;
     ModelTexture specularTexture, specularColorTexture;
     ModelTexture transmissionTexture, thicknessTexture;
     ModelTexture sheenColorTexture, sheenRoughnessTexture;
+    ModelTexture anisotropyTexture, iridescenceTexture, iridescenceThicknessTexture;
+    ModelTexture diffuseTransmissionTexture, diffuseTransmissionColorTexture;
+    ModelTexture specularGlossinessTexture;  // KHR_materials_pbrSpecularGlossiness: RGB specular, A glossiness
 };
 
 // A node of the model's tree. Its local transform is translation * rotation * scale.
