@@ -264,6 +264,47 @@ TEST_F(SceneEditorGl, RenameAndMaterialChangeUndoAndSave) {
     EXPECT_EQ(differingPixels(frame(), changed), 0) << "the saved file reloads to the edited frame";
 }
 
+// KHR_materials_variants in the editor: a model's variant chosen (the object built again with it), undone and redone to
+// the same frames, an unknown one refused with nothing recorded, and saved both as a new object's `model:` block and in
+// place in the file, which reloads to the edited frame.
+TEST_F(SceneEditorGl, AModelsVariantIsChosenUndoneAndSaved) {
+    ASSERT_FALSE(mEditor.addModel("data/models/variants.gltf", {0.0f, 1.0f, 0.5f}).hasErrors());
+    const std::size_t box = mReloader->renderer()->scene().desc().objects.size() - 1;
+    ASSERT_TRUE(mReloader->renderer()->scene().desc().objects[box].model);
+    const asset::ImageData red = frame();
+    ASSERT_FALSE(mEditor.setModelVariant(box, "green").hasErrors());
+    EXPECT_EQ(mReloader->renderer()->scene().desc().objects[box].model->variant, "green");
+    const asset::ImageData green = frame();
+    EXPECT_GT(differingPixels(red, green), 50) << "the green variant draws the box green";
+    const std::size_t steps = mEditor.history().size();
+    EXPECT_TRUE(mEditor.setModelVariant(box, "bleu").hasErrors());
+    EXPECT_EQ(mEditor.history().size(), steps);
+    EXPECT_EQ(differingPixels(frame(), green), 0) << "a variant the file lacks changes nothing";
+    ASSERT_TRUE(mEditor.undo());
+    EXPECT_EQ(differingPixels(frame(), red), 0);
+    ASSERT_TRUE(mEditor.redo());
+    EXPECT_EQ(differingPixels(frame(), green), 0);
+
+    Diagnostics saved = mEditor.save();
+    ASSERT_FALSE(saved.hasErrors()) << saved.str();
+    std::string text = readTextFile(mScene).value_or("");
+    EXPECT_NE(text.find("variant: green"), std::string::npos) << text;
+    reloadAll();
+    EXPECT_EQ(differingPixels(frame(), green), 0) << "the saved file reloads to the edited frame";
+    // Now an object of the file: patched in place.
+    const std::size_t inFile = objectIndex(mReloader->renderer()->scene().desc().objects[box].name);
+    ASSERT_FALSE(mEditor.setModelVariant(inFile, "blue").hasErrors());
+    const asset::ImageData blue = frame();
+    EXPECT_GT(differingPixels(green, blue), 50);
+    saved = mEditor.save();
+    ASSERT_FALSE(saved.hasErrors()) << saved.str();
+    text = readTextFile(mScene).value_or("");
+    EXPECT_NE(text.find("variant: blue"), std::string::npos) << text;
+    EXPECT_NE(text.find("this comment must survive saving"), std::string::npos);
+    reloadAll();
+    EXPECT_EQ(differingPixels(frame(), blue), 0);
+}
+
 // An artist's small scene without a text editor: primitives and a model added, an object deleted, a light
 // added; every step undoes to the frame before it, and the saved file reloads to the edited frame.
 TEST_F(SceneEditorGl, ObjectsAndLightsAddedAndDeletedUndoAndSaveExactly) {

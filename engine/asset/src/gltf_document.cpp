@@ -365,6 +365,10 @@ ModelCamera readCamera(const Json& c, std::size_t index, const Outside& outside)
     out.yfov = std::clamp(yfov, 0.01f, 3.1f);
     if (!out.orthographic && !(yfov > 0.0f && yfov < 3.1415926f)) outside("yfov", yfov, "0 < yfov < pi", "the view uses " + shortNumber(out.yfov));
     out.aspect = std::max(0.0f, number(p, "aspectRatio", 0.0f));
+    if (out.orthographic) {
+        const float xmag = std::abs(number(p, "xmag", 0.0f));  // the frame's width / height is xmag / ymag
+        out.aspect = xmag > 0.0f && std::abs(ymag) > 0.0f && std::isfinite(xmag / std::abs(ymag)) ? xmag / std::abs(ymag) : 0.0f;
+    }
     out.ymag = std::max(1e-4f, std::abs(ymag));
     if (out.orthographic && !(ymag != 0.0f)) outside("ymag", ymag, "any value but 0", "the view uses " + shortNumber(out.ymag));
     out.znear = std::max(1e-4f, znear);

@@ -396,9 +396,11 @@ void validateEffect(const EffectDesc& e, const Capabilities& caps, Diagnostics& 
         validateParameter(e, p, d);
         textures += isTexture(p.type) ? 1 : 0;
     }
-    if (textures > caps.maxTextureUnits)
-        d.error(e.pos, "the effect declares " + std::to_string(textures) + " textures; this device binds at most " +
-                           std::to_string(caps.maxTextureUnits) + " to one stage");
+    // Declarations take units; what one stage of one variant samples (at most maxTextureUnits) is the linker's to check,
+    // since a texture behind a switch is not in the variants without it.
+    if (textures + kEngineTextureUnits > caps.maxCombinedTextureUnits)
+        d.error(e.pos, "the effect declares " + std::to_string(textures) + " textures; with the engine's " + std::to_string(kEngineTextureUnits) +
+                           " a draw binds at most " + std::to_string(caps.maxCombinedTextureUnits));
     validateTests(e, d);
     detail::checkSections(e, d);
     if (e.abstract || d.hasErrors()) return;

@@ -34,10 +34,23 @@ float Camera::cocScale() const {
     return static_cast<float>(f * f / (aperture * (s - f)) / sensor);
 }
 
+namespace {
+// How much taller the field must be so a frame of `composed` width / height fits a view of `aspect`.
+float fitScale(float composed, float aspect) { return composed > 0.0f && aspect > 0.0f && aspect < composed ? composed / aspect : 1.0f; }
+}  // namespace
+
+float Camera::fovYDegrees(float aspect) const {
+    const float scale = fitScale(aspectRatio, aspect);
+    if (scale == 1.0f) return fovDegrees;
+    return glm::degrees(2.0f * std::atan(std::tan(glm::radians(fovDegrees) * 0.5f) * scale));
+}
+
 glm::mat4 Camera::projection(float aspect) const {
-    if (orthographic)
-        return glm::ortho(-orthoHalfHeight * aspect, orthoHalfHeight * aspect, -orthoHalfHeight, orthoHalfHeight, nearPlane, farPlane);
-    return glm::perspective(glm::radians(fovDegrees), aspect, nearPlane, farPlane);
+    if (orthographic) {
+        const float half = orthoHalfHeight * fitScale(aspectRatio, aspect);
+        return glm::ortho(-half * aspect, half * aspect, -half, half, nearPlane, farPlane);
+    }
+    return glm::perspective(glm::radians(fovYDegrees(aspect)), aspect, nearPlane, farPlane);
 }
 
 glm::mat4 Transform::matrix() const {

@@ -384,6 +384,20 @@ Diagnostics SceneEditing::setMaterial(std::size_t object, const std::string& mat
     if (before.material == material || !before.hasMaterial()) return {};
     describe::Object after = before;
     after.material = material;
+    return rebuildObject(object, before, after, "material of " + before.name, "cannot use " + material);
+}
+
+Diagnostics SceneEditing::setModelVariant(std::size_t object, const std::string& variant) {
+    if (!mRenderer || object >= mRenderer->scene().desc().objects.size()) return {};
+    describe::Object before = mRenderer->scene().desc().objects[object];
+    if (!before.model || before.model->variant == variant) return {};
+    describe::Object after = before;
+    after.model->variant = variant;
+    return rebuildObject(object, before, after, "variant of " + before.name, "cannot show variant '" + variant + "'");
+}
+
+Diagnostics SceneEditing::rebuildObject(std::size_t object, const describe::Object& before, const describe::Object& after, const std::string& step,
+                                        const std::string& failure) {
     auto apply = [this, object](const describe::Object& o) {
         if (!mRenderer || object >= mRenderer->scene().desc().objects.size()) return Diagnostics{};
         const int origin = object < mOrigins.objects.size() ? mOrigins.objects[object] : kNew;
@@ -394,10 +408,10 @@ Diagnostics SceneEditing::setMaterial(std::size_t object, const std::string& mat
     };
     Diagnostics d = apply(after);
     if (d.hasErrors()) {
-        say("cannot use " + material + ":\n" + d.str(), true);
+        say(failure + ":\n" + d.str(), true);
         return d;
     }
-    mHistory.change<describe::Object>("material of " + before.name, {}, before, after, [apply](const describe::Object& o) { (void)apply(o); });
+    mHistory.change<describe::Object>(step, {}, before, after, [apply](const describe::Object& o) { (void)apply(o); });
     selectObject(object);
     return d;
 }

@@ -86,7 +86,10 @@ std::string transformText(const describe::Transform& t) {
 std::vector<std::pair<std::string, std::string>> objectEntries(const Object& o) {
     std::vector<std::pair<std::string, std::string>> e{{"name", yamlString(o.name)}};
     if (!o.hasMaterial()) {
-        e.emplace_back("model", "{file: " + yamlString(o.model->file) + "}");
+        std::string model = "{file: " + yamlString(o.model->file);
+        if (!o.model->variant.empty()) model += ", variant: " + yamlString(o.model->variant);
+        if (!o.model->scene.empty()) model += ", scene: " + yamlString(o.model->scene);
+        e.emplace_back("model", model + "}");
     } else {
         e.emplace_back("mesh", meshText(o.mesh));
         e.emplace_back("material", yamlString(o.material));
@@ -165,6 +168,7 @@ std::string objectDifference(const Object& a, const Object& b) {
     if (a.castShadows != b.castShadows) return "cast_shadows";
     if (a.queue != b.queue) return "queue";
     if (a.model.has_value() != b.model.has_value() || (!a.model && a.mesh.kind != b.mesh.kind)) return "mesh";
+    if (a.model && a.model->variant != b.model->variant) return "variant";
     return {};
 }
 
@@ -237,6 +241,17 @@ Result<std::string> patchScene(std::string_view text, const std::string& display
         if (now.transform.scale != was.transform.scale) set(at + "transform.scale", yamlScale(now.transform.scale));
         if (now.castShadows != was.castShadows) set(at + "cast_shadows", yamlBool(now.castShadows));
         if (now.queue != was.queue) set(at + "queue", std::string(enumName(now.queue)));
+        if (now.model && was.model && now.model->variant != was.model->variant) {
+            // KHR_materials_variants: `model: {file, variant}` (a plain `model: file` becomes that mapping).
+            const describe::Node* model = e.root().find("objects")->items()[static_cast<std::size_t>(objects.fileIndex[i])].find("model");
+            if (model && model->isMap()) {
+                set(at + "model.variant", yamlString(now.model->variant));
+            } else {
+                std::string text = "{file: " + yamlString(now.model->file);
+                if (!now.model->variant.empty()) text += ", variant: " + yamlString(now.model->variant);
+                set(at + "model", text + "}");
+            }
+        }
         if (objectDifference(now, was) == "mesh") d.error({displayPath}, "object '" + now.name + "': a changed mesh kind is not saved in place");
     }
     for (std::size_t i = 0; i < saved.lights.size(); ++i) {

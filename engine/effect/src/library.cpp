@@ -1,8 +1,10 @@
 #include "tessera/effect/library.hpp"
 
+#include <algorithm>
 #include <tuple>
 
 #include "tessera/describe/document_resolve.hpp"
+#include "tessera/gl/render_state.hpp"
 
 namespace tessera::effect {
 
@@ -21,6 +23,7 @@ describe::Capabilities capabilitiesOf(const gl::DeviceInfo& device) {
     c.viewportLayerArray = device.viewportLayerArray;
     c.maxPatchVertices = device.maxPatchVertices;
     c.maxTextureUnits = device.maxTextureUnits;
+    c.maxCombinedTextureUnits = std::min(device.maxCombinedTextureUnits, gl::StateTracker::kMaxTextureUnits);
     c.maxTextureSize = device.maxTextureSize;
     c.maxSamples = device.maxSamples;
     return c;

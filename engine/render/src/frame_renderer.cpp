@@ -255,7 +255,9 @@ void FrameRenderer::render(RenderScene& scene, const FrameSettings& settings) {
     mEngineTextures.environment = &scene.environment();
     // Levels of detail by the main view's pixels per radian (every view of the frame chooses as the camera does).
     const float lodPixelScale =
-        camera.orthographic ? 0.0f : static_cast<float>(settings.height) / (2.0f * std::tan(glm::radians(camera.fovDegrees) * 0.5f));
+        camera.orthographic ? 0.0f
+                            : static_cast<float>(settings.height) /
+                                  (2.0f * std::tan(glm::radians(camera.fovYDegrees(static_cast<float>(settings.width) / static_cast<float>(std::max(1, settings.height)))) * 0.5f));
     mFrameTime = settings.time;
     scene.advance(settings.time, mPipeline.lodPixelError, lodPixelScale);
     mCounters.clear();

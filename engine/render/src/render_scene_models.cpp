@@ -34,6 +34,7 @@ void applyModelCamera(const asset::ModelCamera& c, describe::Camera& camera) {
     camera.orthographic = c.orthographic;
     camera.orthoHalfHeight = c.ymag;
     camera.fovDegrees = glm::degrees(c.yfov);
+    camera.aspectRatio = c.aspect;  // the frame it composes stays whole in a narrower view
     camera.nearPlane = c.znear;
 }
 
@@ -499,6 +500,7 @@ void RenderScene::viewModel(Diagnostics& d) {
     }
     // No camera: one in front, a little above and to the right, the whole bounding sphere in view.
     camera.fovDegrees = 45.0f;
+    camera.aspectRatio = 0.0f;
     const float distance = radius / std::sin(glm::radians(camera.fovDegrees) * 0.5f) * 1.05f;
     camera.target = center;
     camera.position = center + glm::normalize(glm::vec3(0.3f, 0.25f, 1.0f)) * distance;

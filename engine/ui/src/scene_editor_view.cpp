@@ -358,6 +358,24 @@ void SceneEditor::drawInspector(const describe::Camera& view) {
             ImGui::InputText("name", name, sizeof name);
             if (ImGui::IsItemDeactivatedAfterEdit()) setName(mIndex, name);
             ImGui::TextDisabled("%s", o.model ? ("model " + o.model->file).c_str() : std::string(enumName(o.mesh.kind)).c_str());
+            if (o.model) {
+                // KHR_materials_variants: the file's material variants, chosen here and saved as `model: {variant}`.
+                const std::vector<std::string>* variants = nullptr;
+                for (const render::ModelInstance& m : mRenderer->scene().models())
+                    if (m.object == mIndex && m.data && !m.data->variants.empty()) variants = &m.data->variants;
+                if (variants && ImGui::BeginCombo("variant", o.model->variant.empty() ? "(default materials)" : o.model->variant.c_str())) {
+                    std::string chosen = o.model->variant;
+                    bool picked = false;
+                    if (ImGui::Selectable("(default materials)", chosen.empty())) chosen.clear(), picked = true;
+                    for (const std::string& v : *variants)
+                        if (ImGui::Selectable(v.c_str(), v == chosen)) chosen = v, picked = true;
+                    ImGui::EndCombo();
+                    if (picked && chosen != o.model->variant) {
+                        (void)setModelVariant(mIndex, chosen);  // errors are said as messages
+                        break;                                  // the object was built again
+                    }
+                }
+            }
             if (o.hasMaterial()) {
                 // Every material file under data/materials, as a list to pick from.
                 if (ImGui::BeginCombo("material", shortMaterialName(o.material).c_str())) {

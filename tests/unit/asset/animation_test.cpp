@@ -395,7 +395,7 @@ TEST(GltfAnimation, PointersReadAsTheirTargetsAndSampleAsTheSpecSays) {
 TEST(GltfAnimation, UnsupportedPointersAreNamedAndLeftOut) {
     nlohmann::json doc = nlohmann::json::parse(std::ifstream("data/models/animation_pointer.gltf"));
     auto& channels = doc["animations"][0]["channels"];
-    for (const char* pointer : {"/materials/0/extensions/KHR_materials_iridescence/iridescenceFactor", "/materials/7/alphaCutoff", "/nodes/99/translation",
+    for (const char* pointer : {"/materials/0/extensions/KHR_materials_pbrSpecularGlossiness/glossinessFactor", "/materials/7/alphaCutoff", "/nodes/99/translation",
                                 "/meshes/0/weights", "/cameras/0/perspective/aspectRatio", "materials/0/alphaCutoff"})
         channels.push_back({{"sampler", 3}, {"target", {{"path", "pointer"}, {"extensions", {{"KHR_animation_pointer", {{"pointer", pointer}}}}}}}});
     const std::string path = ::testing::TempDir() + "/pointer_unsupported.gltf";
@@ -403,7 +403,7 @@ TEST(GltfAnimation, UnsupportedPointersAreNamedAndLeftOut) {
     Result<ModelData> r = importModel(path);
     ASSERT_TRUE(r.ok()) << r.diagnostics().str();
     const std::string messages = r.diagnostics().str();
-    for (const char* why : {"'/materials/0/extensions/KHR_materials_iridescence/iridescenceFactor' animates a material property the engine does not animate",
+    for (const char* why : {"'/materials/0/extensions/KHR_materials_pbrSpecularGlossiness/glossinessFactor' animates a material property the engine does not animate",
                             "'/materials/7/alphaCutoff' names a material the file does not have", "'/nodes/99/translation' names a node the file does not have",
                             "'/meshes/0/weights' points at something the engine does not animate",
                             "'/cameras/0/perspective/aspectRatio' animates a camera property other than", "'materials/0/alphaCutoff' points at something"})

@@ -183,8 +183,10 @@ TEST(GltfImport, CamerasAttachToTheirNodes) {
     EXPECT_FLOAT_EQ(m.cameras[0].yfov, 0.7f);
     EXPECT_FLOAT_EQ(m.cameras[0].znear, 0.01f);
     EXPECT_FLOAT_EQ(m.cameras[0].zfar, 100.0f);
+    EXPECT_FLOAT_EQ(m.cameras[0].aspect, 1.0f);  // aspectRatio
     EXPECT_TRUE(m.cameras[1].orthographic);
     EXPECT_FLOAT_EQ(m.cameras[1].ymag, 1.0f);
+    EXPECT_FLOAT_EQ(m.cameras[1].aspect, 1.0f);  // xmag / ymag
     for (const ModelCamera& c : m.cameras) {
         ASSERT_GE(c.node, 0);
         const glm::vec3 at(m.worldTransforms()[static_cast<std::size_t>(c.node)][3]);

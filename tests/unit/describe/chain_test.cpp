@@ -103,14 +103,14 @@ TEST(DescriptionChain, APassStateIsWrittenOverTheEffectsState) {
 TEST(DescriptionChain, ValidationTakesTheDevicesCapabilitiesAsAValue) {
     const std::string text = "schema: effect/1\nstages: {vertex: a.vert, tess_control: a.tesc, tess_evaluation: a.tese, fragment: a.frag}\n"
                              "patch_vertices: 20\nparameters:\n  a: {type: texture2d}\n  b: {type: texture2d}\n  c: {type: texture2d}\n";
-    EXPECT_TRUE(readEffect(document("c.effect.yaml", text))) << "GL 4.5's guaranteed limits allow 20 control points and 16 textures";
+    EXPECT_TRUE(readEffect(document("c.effect.yaml", text))) << "GL 4.5's guaranteed limits allow 20 control points and 3 textures";
     Capabilities small;
     small.maxPatchVertices = 16;
-    small.maxTextureUnits = 2;
+    small.maxCombinedTextureUnits = 10;  // 3 declared and the engine's 8 do not fit
     const Diagnostics d = test::failureOf(readEffect(document("c.effect.yaml", text), small));
     ASSERT_EQ(d.size(), 2u) << d.str();
     EXPECT_EQ(d.items()[0].str(), "c.effect.yaml:3:17: error: patch_vertices must be between 1 and 16");
-    EXPECT_EQ(d.items()[1].str(), "c.effect.yaml:1:1: error: the effect declares 3 textures; this device binds at most 2 to one stage");
+    EXPECT_EQ(d.items()[1].str(), "c.effect.yaml:1:1: error: the effect declares 3 textures; with the engine's 8 a draw binds at most 10");
 }
 
 TEST(DescriptionChain, ValidationReadsNoFilesAndTheFileCheckIsItsOwnStep) {

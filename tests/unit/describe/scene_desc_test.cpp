@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <string>
 
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include "descriptor_test_support.hpp"
@@ -24,6 +26,39 @@ std::string lights(int count, const std::string& type = "point") {
     std::string out = "lights:\n";
     for (int i = 0; i < count; ++i) out += "  - {type: " + type + ", position: [" + std::to_string(i) + ", 1, 0]}\n";
     return out;
+}
+
+// A camera that composes a frame (glTF's aspectRatio) keeps all of it in any view: in a narrower view the point at the
+// frame's side edge, tan(xfov / 2) = aspectRatio tan(yfov / 2) off the axis at unit distance, lands on the view's side edge;
+// in a wider one the vertical field is the camera's own. Orthographic: xmag = aspectRatio ymag the same way.
+TEST(SceneDesc, ACamerasAspectRatioKeepsItsFrameWhole) {
+    Camera c;
+    c.fovDegrees = 40.0f;
+    c.aspectRatio = 2.0f;
+    c.nearPlane = 0.1f;
+    c.farPlane = 100.0f;
+    const float halfY = std::tan(glm::radians(20.0f)), halfX = 2.0f * halfY;
+    auto ndc = [](const glm::mat4& p, glm::vec3 v) {
+        const glm::vec4 clip = p * glm::vec4(v, 1.0f);
+        return glm::vec2(clip) / clip.w;
+    };
+    for (float aspect : {1.0f, 0.5f, 1.5f}) {  // narrower than the frame: its sides fit exactly
+        const glm::vec2 edge = ndc(c.projection(aspect), {halfX, 0.0f, -1.0f});
+        EXPECT_NEAR(edge.x, 1.0f, 1e-5f) << "view aspect " << aspect;
+        EXPECT_LT(ndc(c.projection(aspect), {0.0f, halfY, -1.0f}).y, 1.0f) << "the frame's top is inside the view";
+    }
+    for (float aspect : {2.0f, 3.0f}) {  // as wide or wider: the top edge is the camera's yfov
+        EXPECT_NEAR(ndc(c.projection(aspect), {0.0f, halfY, -1.0f}).y, 1.0f, 1e-5f) << "view aspect " << aspect;
+        EXPECT_LE(ndc(c.projection(aspect), {halfX, 0.0f, -1.0f}).x, 1.0f + 1e-5f);
+        EXPECT_FLOAT_EQ(c.fovYDegrees(aspect), 40.0f);
+    }
+    c.aspectRatio = 0.0f;  // none: the vertical field whatever the view
+    EXPECT_NEAR(ndc(c.projection(0.5f), {0.0f, halfY, -1.0f}).y, 1.0f, 1e-5f);
+    c.orthographic = true;
+    c.orthoHalfHeight = 1.5f;
+    c.aspectRatio = 2.0f;  // xmag 3, ymag 1.5
+    EXPECT_NEAR(ndc(c.projection(1.0f), {3.0f, 0.0f, -1.0f}).x, 1.0f, 1e-5f);
+    EXPECT_NEAR(ndc(c.projection(2.5f), {0.0f, 1.5f, -1.0f}).y, 1.0f, 1e-5f);
 }
 
 TEST(SceneDesc, ThousandsOfLightsAreAllowed) {

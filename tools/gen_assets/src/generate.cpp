@@ -150,6 +150,20 @@ void addModels(std::vector<GeneratedFile>& files) {
                                                       "(roughness 0.1, then 0.5), specularFactor 0 to 1, and five specularColorFactor "
                                                       "tints at ior 2 on grey.",
                      bytesOf(writeIorSpecularGridGltf())});
+    files.push_back({"models/anisotropy_grid.gltf", "KHR_materials_anisotropy, as Khronos's AnisotropyStrengthTest and AnisotropyRotationTest: "
+                                                    "15 spheres, strength 0 to 1 on a rough metal, the direction turned 0 to pi at strength 0.8, "
+                                                    "and strength 0 to 1 on a red dielectric.",
+                     bytesOf(writeAnisotropyGridGltf())});
+    files.push_back({"models/iridescence_grid.gltf", "KHR_materials_iridescence, as Khronos's IridescenceDielectricSpheres: 20 spheres, film "
+                                                     "thickness 100 to 900 nm on black, film ior 1.2 to 2 at 400 nm, iridescenceFactor 0 to 1, "
+                                                     "and thickness 100 to 900 nm on gold.",
+                     bytesOf(writeIridescenceGridGltf())});
+    files.push_back({"models/diffuse_transmission_grid.gltf", "KHR_materials_diffuse_transmission: 10 double-sided light green spheres, "
+                                                              "diffuseTransmissionFactor 0 to 1 (white), then five transmission colours at 1.",
+                     bytesOf(writeDiffuseTransmissionGridGltf())});
+    files.push_back({"models/dispersion_grid.gltf", "KHR_materials_dispersion, as Khronos's DispersionTest: 10 solid glass spheres in front of "
+                                                    "an unlit checkerboard, dispersion 0 to 10 at ior 1.5, then at ior 1.8.",
+                     bytesOf(writeDispersionGridGltf())});
     addImage(files, "models/pastry_color.png", generatePastryColor(256),
              "Baked-dough colour: pale underside, golden top, browned ridges that follow the mesh's spiral and darker tips.");
 }

@@ -189,4 +189,86 @@ std::string writeIorSpecularGridGltf() {
     return writeSphereGrid(rows, {"KHR_materials_ior", "KHR_materials_specular"}, "tessera_gen_assets (tools/gen_assets/src/material_grids.cpp)");
 }
 
+std::string writeAnisotropyGridGltf() {
+    // As Khronos's AnisotropyStrengthTest and AnisotropyRotationTest: strength 0 .. 1 on a rough metal, the direction
+    // turned 0 .. pi at strength 0.8, and strength 0 .. 1 on a red dielectric.
+    std::vector<std::vector<Json>> rows(3);
+    for (double strength : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+        Json m = {{"name", "metal strength " + std::to_string(strength).substr(0, 4)},
+                  {"pbrMetallicRoughness", {{"baseColorFactor", {0.95, 0.93, 0.88, 1.0}}, {"metallicFactor", 1.0}, {"roughnessFactor", 0.4}}}};
+        m["extensions"]["KHR_materials_anisotropy"] = {{"anisotropyStrength", strength}};
+        rows[0].push_back(m);
+    }
+    for (int k = 0; k < 5; ++k) {
+        const double rotation = 3.14159265358979 * k / 4.0;
+        Json m = {{"name", "rotation " + std::to_string(k)},
+                  {"pbrMetallicRoughness", {{"baseColorFactor", {0.95, 0.93, 0.88, 1.0}}, {"metallicFactor", 1.0}, {"roughnessFactor", 0.4}}}};
+        m["extensions"]["KHR_materials_anisotropy"] = {{"anisotropyStrength", 0.8}, {"anisotropyRotation", rotation}};
+        rows[1].push_back(m);
+    }
+    for (double strength : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+        Json m = dielectric("dielectric strength " + std::to_string(strength).substr(0, 4), {0.6, 0.05, 0.05, 1.0}, 0.3);
+        m["extensions"]["KHR_materials_anisotropy"] = {{"anisotropyStrength", strength}};
+        rows[2].push_back(m);
+    }
+    return writeSphereGrid(rows, {"KHR_materials_anisotropy"}, "tessera_gen_assets (tools/gen_assets/src/material_grids.cpp)");
+}
+
+std::string writeIridescenceGridGltf() {
+    // As Khronos's IridescenceDielectricSpheres and IridescenceMetallicSpheres: film thickness 100 .. 900 nm on a black
+    // dielectric, film ior 1.2 .. 2.0 at 400 nm, iridescenceFactor 0 .. 1, and thickness on a gold metal.
+    std::vector<std::vector<Json>> rows(4);
+    auto film = [](Json m, double factor, double ior, double thickness) {
+        m["extensions"]["KHR_materials_iridescence"] = {
+            {"iridescenceFactor", factor}, {"iridescenceIor", ior}, {"iridescenceThicknessMinimum", 0.0}, {"iridescenceThicknessMaximum", thickness}};
+        return m;
+    };
+    for (double thickness : {100.0, 300.0, 500.0, 700.0, 900.0})
+        rows[0].push_back(film(dielectric("thickness " + std::to_string(int(thickness)), {0.02, 0.02, 0.02, 1.0}, 0.2), 1.0, 1.3, thickness));
+    for (double ior : {1.2, 1.4, 1.6, 1.8, 2.0})
+        rows[1].push_back(film(dielectric("film ior " + std::to_string(ior).substr(0, 3), {0.02, 0.02, 0.02, 1.0}, 0.2), 1.0, ior, 400.0));
+    for (double factor : {0.0, 0.25, 0.5, 0.75, 1.0})
+        rows[2].push_back(film(dielectric("factor " + std::to_string(factor).substr(0, 4), {0.02, 0.02, 0.02, 1.0}, 0.2), factor, 1.3, 400.0));
+    for (double thickness : {100.0, 300.0, 500.0, 700.0, 900.0}) {
+        Json gold = {{"name", "gold thickness " + std::to_string(int(thickness))},
+                     {"pbrMetallicRoughness", {{"baseColorFactor", {1.0, 0.78, 0.34, 1.0}}, {"metallicFactor", 1.0}, {"roughnessFactor", 0.25}}}};
+        rows[3].push_back(film(gold, 1.0, 1.5, thickness));
+    }
+    return writeSphereGrid(rows, {"KHR_materials_iridescence"}, "tessera_gen_assets (tools/gen_assets/src/material_grids.cpp)");
+}
+
+std::string writeDiffuseTransmissionGridGltf() {
+    // KHR_materials_diffuse_transmission, as Khronos's DiffuseTransmissionTest: factor 0 .. 1 with a white transmission
+    // colour, then coloured transmission at full factor, on a light green base (double-sided, thin).
+    std::vector<std::vector<Json>> rows(2);
+    auto leaf = [](const std::string& name, double factor, Json color) {
+        Json m = dielectric(name, {0.3, 0.6, 0.2, 1.0}, 0.6);
+        m["doubleSided"] = true;
+        m["extensions"]["KHR_materials_diffuse_transmission"] = {{"diffuseTransmissionFactor", factor}, {"diffuseTransmissionColorFactor", std::move(color)}};
+        return m;
+    };
+    for (double factor : {0.0, 0.25, 0.5, 0.75, 1.0}) rows[0].push_back(leaf("factor " + std::to_string(factor).substr(0, 4), factor, {1.0, 1.0, 1.0}));
+    const Json colors[] = {{1.0, 0.2, 0.2}, {1.0, 0.8, 0.2}, {0.2, 1.0, 0.3}, {0.2, 0.4, 1.0}, {0.0, 0.0, 0.0}};
+    int k = 0;
+    for (const Json& c : colors) rows[1].push_back(leaf("colour " + std::to_string(k++), 1.0, c));
+    return writeSphereGrid(rows, {"KHR_materials_diffuse_transmission"}, "tessera_gen_assets (tools/gen_assets/src/material_grids.cpp)");
+}
+
+std::string writeDispersionGridGltf() {
+    // KHR_materials_dispersion, as Khronos's DispersionTest: solid glass spheres (thickness their 0.9 m diameter, ior 1.5)
+    // in front of the checkerboard, dispersion 0 .. 10 (Abbe number infinite .. 2); a second row at ior 1.8.
+    std::vector<std::vector<Json>> rows(2);
+    for (double ior : {1.5, 1.8})
+        for (double dispersion : {0.0, 1.0, 3.0, 6.0, 10.0}) {
+            Json m = dielectric("ior " + std::to_string(ior).substr(0, 3) + " dispersion " + std::to_string(int(dispersion)), {1.0, 1.0, 1.0, 1.0}, 0.0);
+            m["extensions"]["KHR_materials_transmission"] = {{"transmissionFactor", 1.0}};
+            m["extensions"]["KHR_materials_volume"] = {{"thicknessFactor", 0.9}};
+            m["extensions"]["KHR_materials_ior"] = {{"ior", ior}};
+            m["extensions"]["KHR_materials_dispersion"] = {{"dispersion", dispersion}};
+            rows[ior < 1.6 ? 0 : 1].push_back(m);
+        }
+    return writeSphereGrid(rows, {"KHR_materials_transmission", "KHR_materials_volume", "KHR_materials_ior", "KHR_materials_dispersion", "KHR_materials_unlit"},
+                           "tessera_gen_assets (tools/gen_assets/src/material_grids.cpp)", true);
+}
+
 }  // namespace tessera::gen_assets

@@ -121,7 +121,7 @@ struct ModelCamera {
     int node = -1;                  // the node that places it (it looks down its -Z, +Y up)
     bool orthographic = false;
     float yfov = 0.8f;              // radians (perspective)
-    float aspect = 0.0f;            // 0: the viewport's
+    float aspect = 0.0f;            // aspectRatio (perspective) or xmag / ymag (orthographic): the frame it composes; 0: the viewport's
     float ymag = 1.0f;              // half height (orthographic)
     float znear = 0.1f;
     float zfar = 0.0f;              // 0: infinite (perspective)

@@ -45,6 +45,10 @@ struct Camera {
     glm::vec3 up{0.0f};             // zero: +Y (-Z when looking straight up or down); glTF cameras set theirs
     bool orthographic = false;      // glTF orthographic cameras
     float orthoHalfHeight = 1.0f;   // orthographic: half the view's height in metres
+    // > 0: the width / height of the frame this camera composes (glTF's aspectRatio, or xmag / ymag). A view narrower
+    // than it widens the field (fov or height) so the whole frame stays in view; a wider one shows more at the sides.
+    // 0: the field is the view's vertical one whatever its shape.
+    float aspectRatio = 0.0f;
     [[nodiscard]] float focus() const;
     // The thin lens's circle of confusion, as a diameter in image heights, is cocScale() * (z - S) / z for a
     // point at depth z with the focus at S: f^2 / (N (S - f)) / sensor height. 0 with a focus range (the
@@ -54,6 +58,8 @@ struct Camera {
 
     [[nodiscard]] glm::mat4 view() const;
     [[nodiscard]] glm::mat4 projection(float aspect) const;
+    // The vertical field the projection uses in a view of `aspect`: fovDegrees, widened where aspectRatio asks.
+    [[nodiscard]] float fovYDegrees(float aspect) const;
 };
 
 enum class LightType { Directional, Point, Spot };

@@ -55,6 +55,9 @@ public:
     void setName(std::size_t object, const std::string& name);
     // Another material for an object (its render objects are built again); errors leave it as it was.
     [[nodiscard]] Diagnostics setMaterial(std::size_t object, const std::string& material);
+    // A model object shown in another KHR_materials_variants variant (by name; empty: the file's default materials),
+    // one undo step, saved as `model: {variant}`; an unknown one is an error and leaves it as it was.
+    [[nodiscard]] Diagnostics setModelVariant(std::size_t object, const std::string& variant);
     // Objects and lights added, duplicated or removed; each one undo step, selected when added.
     [[nodiscard]] Diagnostics addObject(describe::Object object);
     [[nodiscard]] Diagnostics duplicateObject(std::size_t object);
@@ -104,6 +107,9 @@ public:
 protected:
     // The structural steps, with the origins kept parallel (undo and redo call these).
     Diagnostics insertObject(std::size_t index, const describe::Object& object, int origin);
+    // Object `object` built again as `after` (one undo step named `step`, back to `before`); `failure` leads the message.
+    Diagnostics rebuildObject(std::size_t object, const describe::Object& before, const describe::Object& after, const std::string& step,
+                              const std::string& failure);
     std::pair<describe::Object, int> takeObject(std::size_t index);
     void insertLight(std::size_t index, const describe::Light& light, int origin);
     std::pair<describe::Light, int> takeLight(std::size_t index);

@@ -17,6 +17,7 @@ struct DeviceInfo {
     int programBinaryFormats = 0;     // GL_NUM_PROGRAM_BINARY_FORMATS
     int maxPatchVertices = 32;        // GL_MAX_PATCH_VERTICES
     int maxTextureUnits = 16;         // GL_MAX_TEXTURE_IMAGE_UNITS
+    int maxCombinedTextureUnits = 96; // GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS
     int maxTextureSize = 16384;       // GL_MAX_TEXTURE_SIZE
     int maxSamples = 4;               // GL_MAX_SAMPLES (GL 4.5 guarantees 4)
 };

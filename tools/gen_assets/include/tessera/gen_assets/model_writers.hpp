@@ -35,6 +35,10 @@ namespace tessera::gen_assets {
 [[nodiscard]] std::string writeVariantsGltf();
 // KHR_materials_sheen over a 5 x 4 grid of spheres (material_grids.cpp).
 [[nodiscard]] std::string writeSheenGridGltf();
+[[nodiscard]] std::string writeAnisotropyGridGltf();
+[[nodiscard]] std::string writeIridescenceGridGltf();
+[[nodiscard]] std::string writeDiffuseTransmissionGridGltf();
+[[nodiscard]] std::string writeDispersionGridGltf();
 // KHR_materials_transmission and KHR_materials_volume over a checkerboard (material_grids.cpp).
 [[nodiscard]] std::string writeTransmissionGridGltf();
 // KHR_materials_ior and KHR_materials_specular swept over a 5 x 4 grid of spheres (material_grids.cpp).
