@@ -142,6 +142,53 @@ TEST_F(Environment, PrefilteredLevelsMatchABruteForceIntegral) {
     EXPECT_GT(control.rms, 0.02);
 }
 
+// KHR_materials_sheen's environment: each level against the radiance averaged with weight D_charlie(N.H) N.L (Estevez
+// and Kulla's distribution, H between N and L) by brute force over every source texel. The Charlie lobe of low roughness
+// lies along the horizon of N, so this is also the case GGX-style sampling would get wrong.
+TEST_F(Environment, SheenLevelsMatchABruteForceCharlieIntegral) {
+    auto renderer = render::Renderer::create(library(), state(), "tests/data/scenes/env_hdr64.scene.yaml", logger());
+    ASSERT_TRUE(renderer) << renderer.diagnostics().str();
+    const render::EnvironmentLighting& env = (*renderer)->scene().environment();
+    ASSERT_TRUE(env.sheen());
+    ASSERT_EQ(env.sheen().width(), render::kSheenCubeSize);
+    const std::vector<SourceTexel> texels = sourceTexels(readLevel(env.source(), 0));
+    for (int level : {0, 2, 4}) {
+        const double roughness = std::max(level / 4.0, 0.07), a = roughness * roughness;
+        const CubeLevel gpu = readLevel(env.sheen(), level);
+        double squared = 0.0, worst = 0.0, againstGgx = 0.0;
+        int count = 0;
+        for (int face = 0; face < 6; ++face)
+            for (int y = 0; y < gpu.size; ++y)
+                for (int x = 0; x < gpu.size; ++x) {
+                    const glm::dvec3 N = cubeDirection(face, (x + 0.5) / gpu.size * 2.0 - 1.0, (y + 0.5) / gpu.size * 2.0 - 1.0);
+                    glm::dvec3 sum(0.0);
+                    double weight = 0.0;
+                    for (const SourceTexel& t : texels) {
+                        const double NoL = glm::dot(N, t.direction);
+                        if (NoL <= 0.0) continue;
+                        const double NoH = glm::dot(N, glm::normalize(N + t.direction));
+                        const double w = (2.0 + 1.0 / a) * std::pow(1.0 - NoH * NoH, 0.5 / a) / (2.0 * kPi) * NoL * t.solidAngle;
+                        sum += t.radiance * w;
+                        weight += w;
+                    }
+                    const glm::dvec3 want = sum / weight, ggx = prefilteredReference(texels, N, roughness);
+                    const glm::dvec3 got = gpu.texel(face, x, y);
+                    for (int c = 0; c < 3; ++c) {
+                        const double relative = (got[c] - want[c]) / want[c];
+                        squared += relative * relative;
+                        worst = std::max(worst, std::abs(relative));
+                        againstGgx += std::pow((ggx[c] - want[c]) / want[c], 2.0);
+                        ++count;
+                    }
+                }
+        const double rms = std::sqrt(squared / count), ggxRms = std::sqrt(againstGgx / count);
+        std::printf("sheen level %d (roughness %.2f): RMS relative error %.4f, worst %.4f; the GGX lobe's average would be off by %.3f RMS\n", level,
+                    roughness, rms, worst, ggxRms);
+        EXPECT_LE(rms, 0.03) << "level " << level;
+        EXPECT_GT(ggxRms, 3.0 * rms) << "the Charlie lobe must differ from what the GGX cube holds";
+    }
+}
+
 // L(d) = 1 + 0.5 d.y + 0.25 d.x + 0.3 d.z^2 (red), 0.8 + 0.2 d.z (green), 1 (blue): bands 0-2 only, so its
 // irradiance is exact in 9 coefficients: E(n) = pi (1 + 0.1) + 2 pi / 3 (0.5 n.y + 0.25 n.x) + 0.3 pi / 4 (n.z^2 - 1/3)
 // (d.z^2 = 1/3 + (d.z^2 - 1/3), the second a band-2 function), and for green pi 0.8 + 2 pi / 3 0.2 n.z.

@@ -157,11 +157,13 @@ Diagnostics EnvironmentLighting::build(const Inputs& in, const describe::SceneDe
         mSource = gl::Texture("environment source", GL_TEXTURE_CUBE_MAP, GL_RGBA16F, in.size, in.size, levelsFor(in.size));
         mPrefiltered = gl::Texture("environment prefiltered", GL_TEXTURE_CUBE_MAP, GL_RGBA16F, in.size, in.size, kEnvironmentLevels);
     }
+    if (!mSheen) mSheen = gl::Texture("environment sheen", GL_TEXTURE_CUBE_MAP, GL_RGBA16F, kSheenCubeSize, kSheenCubeSize, kEnvironmentLevels);
     if (in.source == describe::EnvironmentSource::Uniform) {
         // Exact: every texel of every level is the colour, and so is every prefiltered lobe.
         const float rgba[4] = {in.radiance.x, in.radiance.y, in.radiance.z, 1.0f};
         mSource.clearColor(rgba);
         mPrefiltered.clearColor(rgba);
+        mSheen.clearColor(rgba);
         mIrradianceSh = irradianceShOfUniform(in.radiance);
         mLastBuildMs = millisecondsSince(start);
         ++mBuilds;
@@ -195,6 +197,18 @@ Diagnostics EnvironmentLighting::build(const Inputs& in, const describe::SceneDe
         const auto groups = static_cast<GLuint>((size + 7) / 8);
         state.dispatch(groups, groups, 6);
     }
+    // The sheen levels, every one filtered (a Charlie lobe of any roughness is wide).
+    prefilter->material->set("charlie", {1.0f});
+    prefilter->material->set("samples", {static_cast<float>(kSheenSamples)});
+    for (int level = 0; level < kEnvironmentLevels; ++level) {
+        const int size = std::max(1, kSheenCubeSize >> level);
+        prefilter->material->set("roughness", {std::max(static_cast<float>(level) / static_cast<float>(kEnvironmentLevels - 1), 0.07f)});
+        prefilter->material->bind(state);
+        state.bindImage(0, mSheen.id(), GL_WRITE_ONLY, GL_RGBA16F, level, true);
+        const auto groups = static_cast<GLuint>((size + 7) / 8);
+        state.dispatch(groups, groups, 6);
+    }
+    prefilter->material->set("charlie", {0.0f});
 
     // Irradiance: project a small level of the source, then convolve with the cosine lobe.
     auto sh = engineProgram(library, kEnvShEffect, "engine#env_sh", "rgba32f");
@@ -239,6 +253,10 @@ void EnvironmentLighting::bind(const effect::CompiledProgram& program, gl::State
     }
     if (const int unit = program.engineUnit("tessera_environmentMap"); unit >= 0 && mPrefiltered) {
         state.bindTexture(unit, mPrefiltered.id());
+        state.bindSampler(unit, trilinear.id());
+    }
+    if (const int unit = program.engineUnit("tessera_environmentSheen"); unit >= 0 && mSheen) {
+        state.bindTexture(unit, mSheen.id());
         state.bindSampler(unit, trilinear.id());
     }
 }

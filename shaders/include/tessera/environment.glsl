@@ -7,6 +7,7 @@
 #include "tessera/lights.glsl"
 
 uniform samplerCube tessera_environmentMap;
+uniform samplerCube tessera_environmentSheen;  // the same light prefiltered with KHR_materials_sheen's Charlie lobe
 
 bool tessera_hasEnvironment() { return lights.environment.w > 0.5; }
 
@@ -27,5 +28,9 @@ vec3 tessera_environmentIrradiance(vec3 n) {
 // Radiance along R, prefiltered for a GGX lobe of the given perceptual roughness.
 vec3 tessera_environmentRadiance(vec3 R, float perceptualRoughness) {
     return textureLod(tessera_environmentMap, R, perceptualRoughness * lights.environment.x).rgb;
+}
+// Radiance along R, prefiltered for a Charlie sheen lobe of the given roughness (render/environment.cpp).
+vec3 tessera_environmentSheenRadiance(vec3 R, float sheenRoughness) {
+    return textureLod(tessera_environmentSheen, R, sheenRoughness * lights.environment.x).rgb;
 }
 #endif

@@ -316,13 +316,13 @@ vec3 tessera_pbrShade(TesseraPbrSurface s) {
 #endif
 #if SHEEN
     {
-        // The sheen lobe lit by the environment prefiltered at its roughness about the normal (its lobe is broad and
-        // faces the normal, as the Khronos viewer's Charlie-filtered lookup does), scaled by its albedo.
+        // The sheen lobe lit by the environment prefiltered with the Charlie lobe at its roughness, looked up along the
+        // reflected ray (as the Khronos viewer does), scaled by its albedo.
         float sheenR = max(s.sheenRoughness, TESSERA_MIN_SHEEN_ROUGHNESS);
         float E = tessera_sheenAlbedo(NoV, sheenR);
         float peak = max(s.sheenColor.r, max(s.sheenColor.g, s.sheenColor.b));
         indirect *= 1.0 - peak * E;
-        if (environment) indirect += s.sheenColor * E * tessera_environmentRadiance(N, sheenR);
+        if (environment) indirect += s.sheenColor * E * tessera_environmentSheenRadiance(reflect(-V, N), sheenR);
     }
 #endif
 #if CLEARCOAT

@@ -21,6 +21,8 @@ namespace tessera::render {
 
 inline constexpr int kDfgLutSize = 64;
 inline constexpr int kEnvironmentLevels = 5;  // prefiltered levels: perceptual roughness = level / 4
+inline constexpr int kSheenCubeSize = 16;     // the Charlie-prefiltered cube (its lobe is broad: 16 texels a face suffice)
+inline constexpr int kSheenSamples = 512;     // samples (drawn with the Charlie lobe's density) per texel of every sheen level
 inline constexpr const char* kDfgLutEffect = "data/effects/engine/dfg_lut.effect.yaml";
 inline constexpr const char* kEnvSkyEffect = "data/effects/engine/env_sky.effect.yaml";
 inline constexpr const char* kEnvEquirectEffect = "data/effects/engine/env_equirect.effect.yaml";
@@ -53,6 +55,9 @@ public:
     [[nodiscard]] const gl::Texture& dfgLut() const { return mDfgLut; }
     [[nodiscard]] const gl::Texture& source() const { return mSource; }
     [[nodiscard]] const gl::Texture& prefiltered() const { return mPrefiltered; }
+    // KHR_materials_sheen's environment: kEnvironmentLevels levels of kSheenCubeSize, prefiltered with the Charlie lobe
+    // at sheen roughness level / 4 (at least 0.07).
+    [[nodiscard]] const gl::Texture& sheen() const { return mSheen; }
     [[nodiscard]] const std::array<glm::vec3, 9>& irradianceSh() const { return mIrradianceSh; }
     [[nodiscard]] double lastBuildMilliseconds() const { return mLastBuildMs; }
     [[nodiscard]] int builds() const { return mBuilds; }
@@ -80,6 +85,7 @@ private:
     gl::Texture mDfgLut;       // RGBA16F: x = A, y = B, z = the sheen lobe's albedo (KHR_materials_sheen); u = N.V, v = perceptual roughness
     gl::Texture mSource;       // RGBA16F cube with box-filtered mips
     gl::Texture mPrefiltered;  // RGBA16F cube, kEnvironmentLevels levels
+    gl::Texture mSheen;        // RGBA16F cube, kSheenCubeSize, kEnvironmentLevels levels (Charlie)
     gl::Texture mEquirect;     // the image source, RGB32F with mips
     gl::Texture mShTexels;     // 9x1 RGBA32F: radiance SH written by env_sh.comp
     std::optional<Inputs> mBuilt;
