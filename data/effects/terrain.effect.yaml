@@ -24,7 +24,7 @@ parameters:
   detailStrength: {type: float, default: 1.0, range: [0.0, 1.0], ui: slider}
   detailFade:     {type: vec2, default: [20.0, 60.0], range: [[0, 100000], [0, 100000]], description: "metres from the camera: full detail to x, none from y"}
   rockSlope:      {type: vec2, default: [0.85, 0.7], range: [[0, 1], [0, 1]], description: "normal's y: rock begins below x, is full below y"}
-  sandHeight:     {type: vec2, default: [0.4, 1.0], range: [[-1000, 1000], [-1000, 1000]], description: "metres above the terrain's zero: sand below x, grass from y"}
+  sandLevel:      {type: vec2, default: [0.5, 0.54], range: [[0, 1], [0, 1]], description: "the height map's value (0..1, whatever the amplitude): sand detail below x, grass from y (the island's colour map turns green at 0.52)"}
   smoothing:      {type: bool, default: false, description: "Gaussian smoothing of the heightmap, computed once into a texture"}
   smoothRadius:   {type: int, default: 2, range: [0, 8], description: "smoothing kernel radius in texels"}
   smoothPerSample: {type: bool, default: false, define: SMOOTH_PER_SAMPLE, description: "the seed's method: smooth per vertex and pixel (slow; for comparison)"}

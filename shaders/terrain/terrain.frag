@@ -27,11 +27,12 @@ vec3 terrainNormal(vec2 st) {
     return normalize(cross(T, B));
 }
 
-// Which detail a point takes: rock where the ground is steeper than rockSlope (N.y from x down to y), sand below
-// sandHeight (metres above the terrain's zero, from y down to x), grass elsewhere. Weights sum to 1.
-vec3 detailWeights(vec3 N, float height) {
+// Which detail a point takes: rock where the ground is steeper than rockSlope (N.y from x down to y), sand where the
+// height map is below sandLevel (from y down to x: the colour map's own shore, so the sand's ripples stay off the grass
+// whatever the amplitude), grass elsewhere. Weights sum to 1.
+vec3 detailWeights(vec3 N, float level) {
     float rock = 1.0 - smoothstep(rockSlope.y, rockSlope.x, N.y);
-    float sand = (1.0 - smoothstep(sandHeight.x, sandHeight.y, height)) * (1.0 - rock);
+    float sand = (1.0 - smoothstep(sandLevel.x, sandLevel.y, level)) * (1.0 - rock);
     return vec3(1.0 - rock - sand, rock, sand);
 }
 
@@ -54,7 +55,7 @@ void main() {
 #if defined(TERRAIN_DETAIL) && TERRAIN_DETAIL
     // A compile-time switch: llvmpipe runs both sides of a branch, so the low preset compiles the detail out.
     {
-        vec3 weights = detailWeights(N, worldPosition.y - heightOffset);
+        vec3 weights = detailWeights(N, tessera_terrainHeight(heightMap, uv, smoothRadius));
         float fade = detailStrength * (1.0 - smoothstep(detailFade.x, detailFade.y, distance(frame.cameraPosition.xyz, worldPosition)));
         if (debugView == 2) { fragColor = vec4(weights.y, weights.z, fade, 1.0); return; }
         vec3 above = texture(detailMap, worldPosition.xz / detailScale).rgb;

@@ -349,6 +349,49 @@ TEST_F(Terrain, DetailTakesRockOnSteepSlopesAsDocumented) {
     EXPECT_EQ(checked, 4 * 256);
 }
 
+// Detail by height: the sand (and its ripples) follows the height map's own shore, sandLevel in the map's values, not
+// metres: on a ramp h = 0.3 + 0.4 u (the heightmap written here) at two amplitudes and an offset, the sand weight the
+// fragment stage writes (debug view 2's G) against 1 - smoothstep(0.5, 0.54, h) at each pixel's u, which the camera's
+// projection gives. In metres (the rule before, sand from 1 m down to 0.4 m) the grass of the first scene took the sand's
+// stripes: the island's colour map turns green at h = 0.52, 0.06 m above its zero.
+TEST_F(Terrain, DetailTakesSandBelowTheHeightMapsShoreWhateverTheAmplitude) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / "tessera_sand_ramp";
+    fs::create_directories(dir);
+    auto level = [](double u) { return 0.3 + 0.4 * u; };
+    writeHeightmap((dir / "ramp.png").string(), 256, [&](double u, double) { return level(u); });
+    std::string scene = *readTextFile("tests/data/scenes/ramp.scene.yaml");
+    scene.replace(scene.find("data/materials/first_ground.material.yaml"), 41, (dir / "ramp.material.yaml").string());
+    std::ofstream(dir / "ramp.scene.yaml") << scene;
+    auto smoothstep = [](double a, double b, double x) {
+        const double t = std::clamp((x - a) / (b - a), 0.0, 1.0);
+        return t * t * (3.0 - 2.0 * t);
+    };
+    const int size = 96;
+    const double halfWidth = 30.0 * std::tan(glm::radians(30.0));  // the camera 30 m above the centre, fov 60, square view
+    for (const auto& [amplitude, offset] : {std::pair{1.5, 0.0}, std::pair{6.0, 0.0}, std::pair{6.0, -2.0}}) {
+        std::ofstream(dir / "ramp.material.yaml") << "schema: material/1\neffect: data/effects/terrain.effect.yaml\nparameters:\n  amplitude: " << amplitude
+                                                  << "\n  heightOffset: " << offset << "\n  terrainSize: [32.0, 32.0]\n  debugView: 2\n  tessDistances: [1.0, 2.0, 4.0, 4.0]\n"
+                                                  << "  heightMap: " << (dir / "ramp.png").string() << "\n";
+        auto lib = freshLibrary();
+        const auto view = renderProbe(*this, *lib, (dir / "ramp.scene.yaml").string(), size, size, 0.0f, [](render::Renderer&) {});
+        ASSERT_EQ(view.size(), std::size_t(size * size * 4));
+        int sand = 0, grass = 0, checked = 0;
+        for (int x = 4; x < size - 4; ++x) {
+            // Pixel column x looks at world x (the slope is gentle: the displacement moves it by a few millimetres).
+            const double worldX = ((x + 0.5) / size * 2.0 - 1.0) * halfWidth, u = worldX / 32.0 + 0.5;
+            if (u < 0.08 || u > 0.92) continue;  // near the terrain's edges, which the displacement moves in or out of view
+            const double want = 1.0 - smoothstep(0.5, 0.54, level(u));
+            const double got = view[std::size_t((size / 2 * size + x) * 4 + 1)];
+            EXPECT_NEAR(got, want, 0.05) << "amplitude " << amplitude << " offset " << offset << " at u " << u;
+            sand += want > 0.99, grass += want < 0.01, ++checked;
+        }
+        std::printf("sand on a ramp, amplitude %.1f offset %.1f: %d columns (%d sand, %d grass)\n", amplitude, offset, checked, sand, grass);
+        EXPECT_GT(sand, 10);
+        EXPECT_GT(grass, 10);
+    }
+}
+
 TEST_F(Terrain, SharedEdgesGetIdenticalFactorsWithinBoundsAndCulledPatchesAreFlagged) {
     describe::VariantDesc variant;
     variant.stages[static_cast<std::size_t>(describe::Stage::Compute)] = describe::StageRef{"tests/data/shaders/tess_factors.comp", {}};
