@@ -82,11 +82,18 @@ def load_table(entries):
 def table(data):
     runs = data["runs"]
     base = runs[0]
-    lines = ["| run | frame ms | ratio | heaviest passes (wall ms) |", "| --- | ---: | ---: | --- |"]
+    # The player's frame first (free-running: frames back to back, one glFinish) where the run has it (bench from
+    # session 20 on), then the timed frame (glFinish around every pass).
+    free = all("free_frame_ms" in r for r in runs)
+    lines = (["| run | free-running frame ms | ratio | timed frame ms | heaviest passes (wall ms) |", "| --- | ---: | ---: | ---: | --- |"] if free else
+             ["| run | frame ms | ratio | heaviest passes (wall ms) |", "| --- | ---: | ---: | --- |"])
     for run in runs:
         passes = sorted(run["passes"], key=lambda p: -p["wall_ms"])[:4]
         detail = ", ".join(f"{p['pass']} {p['wall_ms']:.2f}" for p in passes)
-        lines.append(f"| {run['label']} | {run['frame_ms']:.2f} | {run['frame_ms'] / base['frame_ms']:.3f}x | {detail} |")
+        if free:
+            lines.append(f"| {run['label']} | {run['free_frame_ms']:.2f} | {run['free_frame_ms'] / base['free_frame_ms']:.3f}x | {run['frame_ms']:.2f} | {detail} |")
+        else:
+            lines.append(f"| {run['label']} | {run['frame_ms']:.2f} | {run['frame_ms'] / base['frame_ms']:.3f}x | {detail} |")
     return "\n".join(lines)
 
 
@@ -110,7 +117,10 @@ def pass_table(data):
     lines = ["| pass | wall ms (median) | min..max | GPU ms (timer query) |", "| --- | ---: | ---: | ---: |"]
     for p in run["passes"]:
         lines.append(f"| {p['pass']} | {p['wall_ms']:.3f} | {p['wall_min_ms']:.2f}..{p['wall_max_ms']:.2f} | {p['gpu_ms']:.3f} |")
-    lines.append(f"| **frame** | **{run['frame_ms']:.2f}** | | |")
+    lines.append(f"| **frame** (glFinish around every pass) | **{run['frame_ms']:.2f}** | | |")
+    if "free_frame_ms" in run:
+        lines.insert(0, f"Free-running (the player's frame: frames back to back, one glFinish): **{run['free_frame_ms']:.2f} ms**, "
+                        f"of it {run['free_cpu_ms']:.2f} ms in the CPU's Renderer::render.\n")
     return "\n".join(lines)
 
 

@@ -230,12 +230,16 @@ bool apply(render::Renderer& r, effect::Library& library, Options& o, const std:
     return any;
 }
 
+constexpr int kFreeRunningBatches = 3;  // free-running batches of --frames frames each (their median is reported)
+
 struct RunResult {
     std::string label;
     std::vector<std::string> passes;
     std::vector<Stats> wall, gpu;
     Stats frame;
     Stats submit;                               // CPU time inside Renderer::render (no glFinish in it)
+    Stats freeFrame;                            // free-running: frames submitted back to back, one glFinish, divided by their count
+    Stats freeCpu;                              // the CPU's time per frame in those runs (inside Renderer::render; the driver may wait in it)
     Stats world;                                // of it, in the render world's per-object work (RenderWorld::cpuMs)
     Stats pose;                                 // of it, posing models (RenderScene::poseMs: animation, joints, morphs)
     Stats animate, joints, bounds;              // posing's steps (RenderScene::poseTimes)
@@ -316,9 +320,29 @@ std::optional<RunResult> run(effect::Library& library, gl::StateTracker& state, 
         }
         if (!queries) frames.push_back(ms);
     }
+    // The player's frame: batches of `frames` frames back to back without timing (CPU and GPU overlap as in the game's
+    // loop), one glFinish after each batch; the batch's wall time over its frames, and the CPU's share of it.
+    std::vector<double> freeFrames, freeCpu;
+    for (int batch = 0; batch < kFreeRunningBatches; ++batch) {
+        std::fprintf(stderr, "\r[%s] free-running %d/%d   ", label.c_str(), batch + 1, kFreeRunningBatches);
+        frame.timing = render::TimingMode::Off;
+        gl::finish();
+        double cpu = 0.0;
+        const auto start = std::chrono::steady_clock::now();
+        for (int i = 0; i < options.frames; ++i) {
+            frame.time = static_cast<float>(total + batch * options.frames + i) / 60.0f;
+            if (options.rebuildEnvironment) renderer->scene().invalidateEnvironment();
+            const auto submitted = std::chrono::steady_clock::now();
+            renderer->render(frame);
+            cpu += millisecondsSince(submitted);
+        }
+        gl::finish();
+        freeFrames.push_back(millisecondsSince(start) / options.frames);
+        freeCpu.push_back(cpu / options.frames);
+    }
     std::fprintf(stderr, "\r%*s\r", 60, "");
-    RunResult result{label, order, {}, {}, stats(frames), stats(submits), stats(worlds), stats(poses), stats(animates), stats(jointSteps), stats(boundSteps), renderer->frame().counters(),
-                     renderer->scene().objects().size(), renderer->lightReport(true)};
+    RunResult result{label, order, {}, {}, stats(frames), stats(submits), stats(freeFrames), stats(freeCpu), stats(worlds), stats(poses), stats(animates), stats(jointSteps),
+                     stats(boundSteps), renderer->frame().counters(), renderer->scene().objects().size(), renderer->lightReport(true)};
     for (const auto& name : order) {
         result.wall.push_back(stats(wall[name]));
         result.gpu.push_back(stats(gpu[name]));
@@ -499,13 +523,17 @@ int main(int argc, char** argv) {
                           {"scene", o.scene}, {"width", o.width}, {"height", o.height}, {"frames", o.frames}, {"runs", nlohmann::json::array()}};
     for (const RunResult& r : results) {
         std::printf("\n%-28s %12s %18s %12s\n", r.label.c_str(), "wall ms", "(min..max)", "GPU ms");
+        std::printf("  %-26s %12.3f   (%6.3f..%7.3f)   the player's frame: %d frames back to back, one glFinish (median of %d runs)\n", "free-running frame",
+                    r.freeFrame.median, r.freeFrame.min, r.freeFrame.max, o.frames, kFreeRunningBatches);
+        std::printf("  %-26s %12.3f   (%6.3f..%7.3f)   of it, the CPU inside Renderer::render\n", "  CPU frame", r.freeCpu.median, r.freeCpu.min, r.freeCpu.max);
         nlohmann::json passes = nlohmann::json::array();
         for (std::size_t i = 0; i < r.passes.size(); ++i) {
             std::printf("  %-26s %12.3f   (%6.3f..%7.3f) %12.3f\n", r.passes[i].c_str(), r.wall[i].median, r.wall[i].min, r.wall[i].max, r.gpu[i].median);
             passes.push_back({{"pass", r.passes[i]}, {"wall_ms", r.wall[i].median}, {"wall_min_ms", r.wall[i].min}, {"wall_max_ms", r.wall[i].max},
                               {"gpu_ms", r.gpu[i].median}});
         }
-        std::printf("  %-26s %12.3f   (%6.3f..%7.3f)\n", "frame", r.frame.median, r.frame.min, r.frame.max);
+        std::printf("  %-26s %12.3f   (%6.3f..%7.3f)   glFinish around every pass (the passes' sum and their waits)\n", "frame, timed", r.frame.median, r.frame.min,
+                    r.frame.max);
         std::printf("  %-26s %12.3f   (%6.3f..%7.3f)   time inside Renderer::render, no glFinish\n", "CPU submission", r.submit.median, r.submit.min,
                     r.submit.max);
         std::printf("  %-26s %12.3f   (%6.3f..%7.3f)   of it: culling, sorting, batching, object blocks\n", "  render world", r.world.median, r.world.min,
@@ -527,14 +555,15 @@ int main(int argc, char** argv) {
         const nlohmann::json lights = {{"lights", r.lights.lights}, {"clustered", r.lights.clustered}, {"listed", r.lights.clusters.listed},
                                        {"most_in_cluster", r.lights.clusters.maxInCluster}, {"overflowing", r.lights.clusters.overflowing},
                                        {"shadowed", r.lights.shadowed}, {"over_budget", r.lights.overBudget}};
-        out["runs"].push_back({{"label", r.label}, {"frame_ms", r.frame.median}, {"submit_ms", r.submit.median}, {"world_ms", r.world.median}, {"pose_ms", r.pose.median},
+        out["runs"].push_back({{"label", r.label}, {"free_frame_ms", r.freeFrame.median}, {"free_cpu_ms", r.freeCpu.median}, {"frame_ms", r.frame.median}, {"submit_ms", r.submit.median}, {"world_ms", r.world.median}, {"pose_ms", r.pose.median},
                                {"pose_animation_ms", r.animate.median}, {"pose_joints_ms", r.joints.median}, {"pose_bounds_ms", r.bounds.median}, {"objects", r.objects},
                                {"counters", counters}, {"lighting", lights}, {"passes", passes}});
     }
     if (results.size() > 1) {
-        std::printf("\nratios against %s (frame, and per pass where both ran it):\n", results.front().label.c_str());
+        std::printf("\nratios against %s (free-running frame, timed frame, and per pass where both ran it):\n", results.front().label.c_str());
         for (const RunResult& r : results) {
-            std::printf("  %-28s frame %.3fx", r.label.c_str(), r.frame.median / std::max(1e-9, results.front().frame.median));
+            std::printf("  %-28s free-running %.3fx | frame %.3fx", r.label.c_str(), r.freeFrame.median / std::max(1e-9, results.front().freeFrame.median),
+                        r.frame.median / std::max(1e-9, results.front().frame.median));
             for (std::size_t i = 0; i < r.passes.size(); ++i)
                 for (std::size_t j = 0; j < results.front().passes.size(); ++j)
                     if (r.passes[i] == results.front().passes[j] && results.front().wall[j].median > 0.05)

@@ -1,6 +1,7 @@
 // tessera_render: renders a scene file, or a model file (.gltf, .glb, .obj, ...) under the default sky, headless to a PNG.
 //   tessera_render FILE --out x.png --size WxH [--time T] [--camera N] [--backend auto|osmesa|egl] [--stats] [--root DIR] [--switch NAME=on|off]...
-//                  [--quality high|medium|low|auto]   (a pipeline quality preset; auto: low on a software renderer; default high)
+//                  [--quality high|medium|low|auto]   (a pipeline quality preset; auto, the default: low on a software renderer, as the
+//                  game picks there - MSAA 4x costs llvmpipe 5-6x the opaque and water passes - high elsewhere; the goldens use high)
 //                  [--werror]   (any warning - load, shader compile, render - fails the run and writes nothing)
 #include <algorithm>
 #include <chrono>
@@ -35,7 +36,7 @@ int main(int argc, char** argv) {
     bool stats = false;
     bool werror = false;
     std::vector<std::pair<std::string, bool>> switches;  // pipeline switches, e.g. dof=off
-    std::string quality = "high";                         // the files as they are: the goldens' settings
+    std::string quality = "auto";                         // what the game takes on this device (high: the files as they are, the goldens' settings)
     std::vector<std::string> allowed;                    // --allow-root folders
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -106,7 +107,10 @@ int main(int argc, char** argv) {
     if (!renderer) return 1;
     for (const auto& item : renderer.diagnostics().items()) warnings += item.severity == Severity::Warning ? 1 : 0;
     const double loadMs = since(t1);
-    if (quality == "auto") quality = gl::queryDeviceInfo().llvmpipe ? "low" : "high";
+    if (quality == "auto") {
+        quality = gl::queryDeviceInfo().llvmpipe ? "low" : "high";
+        if (stats) std::fprintf(stderr, "quality auto: %s (%s)\n", quality.c_str(), quality == "low" ? "a software renderer; --quality high for the goldens' settings" : "a GPU");
+    }
     if (const Diagnostics q = (*renderer)->setQuality(quality); !q.empty()) {
         std::fprintf(stderr, "%s", q.str().c_str());
         if (q.hasErrors()) return 1;

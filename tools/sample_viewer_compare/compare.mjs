@@ -147,7 +147,7 @@ function renderTessera(model, cam, outPng, withModel = true, instant = null, lab
     // render refuses model files outside the project unless their folder is allowed (e.g. Debian's assimp-testmodels).
     const modelDir = path.dirname(path.resolve(root, model.file));
     const allowArgs = withModel && path.relative(root, modelDir).startsWith("..") ? ["--allow-root", modelDir] : [];
-    const r = spawnSync("nice", ["-n", "10", path.join(root, "build/bin/render"), scene, "--out", outPng, "--size", `${width}x${height}`, ...timeArgs, ...allowArgs], {
+    const r = spawnSync("nice", ["-n", "10", path.join(root, "build/bin/render"), scene, "--out", outPng, "--size", `${width}x${height}`, "--quality", "high", ...timeArgs, ...allowArgs], {
         cwd: root, encoding: "utf8", env: { ...process.env, TESSERA_BACKEND: process.env.TESSERA_BACKEND ?? "egl", LP_NUM_THREADS: process.env.LP_NUM_THREADS ?? "2" },
     });
     const ms = Date.now() - t0;
