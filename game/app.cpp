@@ -27,6 +27,18 @@ App::App(const GameOptions& options, platform::WindowContext& window, render::Ho
     mShowPanels = options.panels;
     mView.quality = options.quality;
     mPanels.select(options.material);
+    // "Save as scene" of a model viewed on its own writes its material edits as the placement's overrides.
+    mSceneEditor.setModelOverrides([this] {
+        std::vector<editor::ModelOverride> out;
+        render::Renderer* renderer = mReloader.renderer();
+        if (!renderer || !mReloader.library()) return out;
+        for (const render::ModelInstance& m : renderer->scene().models())
+            if (m.data && m.object < renderer->scene().desc().objects.size()) {
+                auto some = mEdits.modelOverrides(*m.data, renderer->scene().desc().objects[m.object].name, *mReloader.library());
+                out.insert(out.end(), some.begin(), some.end());
+            }
+        return out;
+    });
 }
 
 int App::run() {

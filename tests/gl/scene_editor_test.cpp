@@ -3,6 +3,9 @@
 // frame, and the history survives that reload.
 #if TESSERA_HAVE_UI
 #include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "gl_fixture.hpp"
 #include "imgui_frames.hpp"
@@ -10,6 +13,7 @@
 #include "tessera/describe/yaml_patch.hpp"
 #include "tessera/render/hot_reload.hpp"
 #include "tessera/ui/gizmo.hpp"
+#include "tessera/ui/material_edits.hpp"
 #include "tessera/ui/scene_editor.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -303,6 +307,62 @@ TEST_F(SceneEditorGl, AModelsVariantIsChosenUndoneAndSaved) {
     EXPECT_NE(text.find("this comment must survive saving"), std::string::npos);
     reloadAll();
     EXPECT_EQ(differingPixels(frame(), blue), 0);
+}
+
+// Issue #38 item 3: a glTF opened on its own, a material edited, "Save as scene": the new scene places the model with the
+// edit as a `materials:` override, reloads to the edited frame (not the file's), and a second material named alike in
+// the file is retuned by its index alone.
+TEST_F(SceneEditorGl, AModelViewedOnItsOwnIsSavedAsASceneWithItsEditsAsOverrides) {
+    // The variants box, with a second, unused material named as the first (a file that names two alike).
+    nlohmann::json doc = nlohmann::json::parse(std::ifstream("data/models/variants.gltf"));
+    doc["materials"][1]["name"] = "red";
+    doc.erase("extensionsUsed");
+    doc["extensions"].erase("KHR_materials_variants");
+    for (auto& mesh : doc["meshes"])
+        for (auto& primitive : mesh["primitives"]) primitive.erase("extensions");
+    doc["extensionsUsed"] = {"KHR_materials_unlit"};
+    const std::string model = (mDir / "box.gltf").string();
+    std::ofstream(model) << doc.dump(1);
+    asset::AssetRoots roots = GlTest::roots();
+    roots.allowFolderOf(model);
+    auto lib = freshLibrary();
+    auto renderer = render::Renderer::create(*lib, state(), model, logger());
+    ASSERT_TRUE(renderer) << renderer.diagnostics().str();
+    render::Renderer& r = **renderer;
+    r.frame().setSwitch("dof", false);
+    auto draw = [](render::Renderer& with) {
+        with.render({96, 54});
+        return with.frame().readOutput();
+    };
+    const asset::ImageData before = draw(r);
+    ui::SceneEditor editor;
+    editor.attach(&r, 1, roots);
+    // The material panel's edit: the box's material (glTF index 0, the object named after the file) turned yellow.
+    const std::string key = model + "#gltf:box:0";
+    ASSERT_TRUE(lib->materials().count(key)) << key;
+    effect::Material& material = *lib->materials().at(key);
+    ASSERT_TRUE(material.set("baseColorFactor", {1.0f, 0.8f, 0.0f, 1.0f}));
+    ui::MaterialEdits edits;
+    edits.record(key, material, {"baseColorFactor"});
+    const asset::ImageData edited = draw(r);
+    EXPECT_GT(differingPixels(before, edited), 200);
+    const std::vector<editor::ModelOverride> overrides = edits.modelOverrides(*r.scene().models().at(0).data, "box", *lib);
+    ASSERT_EQ(overrides.size(), 1u);
+    EXPECT_EQ(overrides[0].material, "#0") << "two materials are named 'red': the override names the index";
+    const std::string scene = (mDir / "box.scene.yaml").string();
+    const Diagnostics saved = editor.saveModelViewAs(scene, r.scene().desc().camera, overrides);
+    ASSERT_FALSE(saved.hasErrors()) << saved.str();
+    EXPECT_TRUE(editor.saveModelViewAs(scene, r.scene().desc().camera, overrides).hasErrors()) << "never over an existing file";
+    const std::string text = readTextFile(scene).value_or("");
+    EXPECT_NE(text.find("\"#0\": {baseColorFactor: [1, 0.8, 0, 1]}"), std::string::npos) << text;
+    // The saved scene, loaded as a scene: the edited frame, from a library that never saw the edit.
+    auto otherLib = freshLibrary();
+    auto reloaded = render::Renderer::create(*otherLib, state(), scene, logger());
+    ASSERT_TRUE(reloaded) << reloaded.diagnostics().str() << text;
+    (*reloaded)->frame().setSwitch("dof", false);
+    const asset::ImageData again = draw(**reloaded);
+    EXPECT_LE(differingPixels(again, edited), 5) << text;
+    EXPECT_GT(differingPixels(again, before), 200);
 }
 
 // An artist's small scene without a text editor: primitives and a model added, an object deleted, a light

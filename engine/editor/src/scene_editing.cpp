@@ -564,6 +564,31 @@ void SceneEditing::autosave(double now) {
     }
 }
 
+Diagnostics SceneEditing::saveModelViewAs(const std::string& path, const describe::Camera& view, const std::vector<ModelOverride>& overrides) {
+    Diagnostics d;
+    if (!mRenderer) return d;
+    const describe::SceneDesc& live = mRenderer->scene().desc();
+    // The lights the model did not bring (the view's sun): the model's come back with it.
+    std::vector<std::size_t> sceneLights;
+    for (std::size_t i = 0; i < live.lights.size(); ++i) {
+        bool fromModel = false;
+        for (const render::ModelInstance& m : mRenderer->scene().models())
+            for (const auto& [light, unused] : m.lights) fromModel = fromModel || light == i;
+        if (!fromModel) sceneLights.push_back(i);
+    }
+    const std::string file = mRoots ? mRoots->resolve(path) : path;
+    if (std::filesystem::exists(file)) {
+        d.error({path}, "exists already: the model's scene is saved into a new file only");
+    } else if (auto text = modelViewSceneText(live, view, sceneLights, overrides, path); !text) {
+        d = text.diagnostics();
+    } else if (!writeFileAtomically(file, *text)) {
+        d.error({path}, "cannot be written");
+    }
+    say(d.hasErrors() ? d.str() : "saved the model with " + std::to_string(overrides.size()) + " material override(s) as " + path + ": open it to go on with them",
+        d.hasErrors());
+    return d;
+}
+
 Diagnostics SceneEditing::save() {
     Diagnostics d;
     if (!mRenderer || mScenePath.empty()) {

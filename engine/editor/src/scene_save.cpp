@@ -194,6 +194,69 @@ std::string lightDifference(const Light& a, const Light& b) {
 
 }  // namespace
 
+Result<std::string> modelViewSceneText(const describe::SceneDesc& live, const describe::Camera& view, const std::vector<std::size_t>& sceneLights,
+                                       const std::vector<ModelOverride>& overrides, const std::string& displayPath) {
+    Diagnostics d;
+    const Object* model = nullptr;
+    for (const Object& o : live.objects)
+        if (o.model && !model) model = &o;
+    if (!live.modelView.active || !model) {
+        d.error({displayPath}, "only a model viewed on its own is saved as a new scene");
+        return d;
+    }
+    std::string text = "schema: scene/1\n";
+    text += "description: " + yamlString(model->model->file + " as viewed in the editor, its material edits as overrides (re-exporting the model keeps them)") + "\n";
+    text += "pipeline: " + yamlString(live.pipeline) + "\n";
+    text += "camera: {position: " + yamlVec3(view.position) + ", target: " + yamlVec3(view.target) + ", fov: " + formatYamlNumber(view.fovDegrees) +
+            ", near: " + formatYamlNumber(view.nearPlane) + ", far: " + formatYamlNumber(view.farPlane) + "}\n";
+    text += "ambient: " + yamlVec3(live.ambient) + "\n";
+    const describe::Environment& env = live.environment;
+    if (env.present) {
+        std::string e = "{";
+        if (env.source == describe::EnvironmentSource::Sky)
+            e += "sky: {turbidity: " + formatYamlNumber(env.sky.turbidity) + ", ground: " + yamlVec3(env.sky.ground) + ", sun_disc: " + yamlBool(env.sky.sunDisc) + "}";
+        else if (env.source == describe::EnvironmentSource::Image)
+            e += "image: " + yamlString(env.image);
+        else
+            e += "color: " + yamlVec3(env.color);
+        e += ", intensity: " + formatYamlNumber(env.intensity) + ", rotation: " + formatYamlNumber(env.rotationDegrees) + "}";
+        text += "environment: " + e + "\n";
+    }
+    text += "lights:";
+    if (sceneLights.empty()) text += " []";
+    text += "\n";
+    for (const std::size_t i : sceneLights) {
+        if (i >= live.lights.size()) continue;
+        std::string line;
+        for (const auto& [key, value] : lightEntries(live.lights[i])) line += (line.empty() ? "" : ", ") + key + ": " + value;
+        text += "  - {" + line + "}\n";
+    }
+    text += "objects:\n  - name: " + yamlString(model->name) + "\n    model:\n      file: " + yamlString(model->model->file) + "\n";
+    if (!overrides.empty()) {
+        text += "      materials:\n";
+        for (const ModelOverride& o : overrides) {
+            std::string values;
+            for (const auto& [name, value] : o.values) values += (values.empty() ? "" : ", ") + name + ": " + value;
+            text += "        " + yamlString(o.material) + ": {" + values + "}\n";
+        }
+    }
+    text += "    transform: " + transformText(model->transform) + "\n";
+    // Read back: it must be a scene, with the overrides as written.
+    auto document = describe::parseDocument(displayPath, text);
+    if (!document) return document.diagnostics();
+    auto parsed = describe::parseScene(*document);
+    if (!parsed) {
+        d.error({displayPath}, "the scene written for the model would not load, so nothing is written:");
+        d.append(parsed.diagnostics());
+        return d;
+    }
+    if (parsed->objects.size() != 1 || !parsed->objects[0].model || parsed->objects[0].model->materials.size() != overrides.size()) {
+        d.error({displayPath}, "the scene written for the model does not read back as its overrides; nothing is written");
+        return d;
+    }
+    return text;
+}
+
 Result<std::string> patchScene(std::string_view text, const std::string& displayPath, const describe::SceneDesc& saved, const describe::SceneDesc& current,
                                const SceneOrigins& origins) {
     auto opened = describe::YamlEditor::open(displayPath, std::string(text));

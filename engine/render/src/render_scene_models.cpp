@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -132,8 +133,14 @@ void RenderScene::placeModelNodes(const describe::Object& o, ModelInstance& inst
     const asset::ModelData& model = *instance.data;
     std::vector<std::string> names;
     for (const asset::ModelMaterial& m : model.pbrMaterials) names.push_back(m.name);
+    // A retune names a material, or one glTF material by its index ("#3": files that name several alike).
+    auto byIndex = [&](const std::string& name) {
+        if (name.size() < 2 || name[0] != '#' || name.find_first_not_of("0123456789", 1) != std::string::npos) return -1;
+        const long index = std::strtol(name.c_str() + 1, nullptr, 10);
+        return index >= 0 && static_cast<std::size_t>(index) < names.size() ? static_cast<int>(index) : -1;
+    };
     for (const describe::MaterialOverride& retune : placement.materials)
-        if (std::find(names.begin(), names.end(), retune.name) == names.end()) {
+        if (byIndex(retune.name) < 0 && std::find(names.begin(), names.end(), retune.name) == names.end()) {
             std::string message = "model '" + placement.file + "' has no material '" + retune.name + "'";
             if (auto near = nearest(retune.name, names)) message += " (did you mean '" + *near + "'?)";
             d.error(retune.pos, message);
@@ -144,8 +151,10 @@ void RenderScene::placeModelNodes(const describe::Object& o, ModelInstance& inst
     std::function<effect::Material*(int, int)> materialFor;
     auto make = [&](int index, int deform) -> effect::Material* {
         const describe::MaterialOverride* retune = nullptr;
+        for (const describe::MaterialOverride& r : placement.materials)  // by name, then (the more precise) by index
+            if (index >= 0 && static_cast<std::size_t>(index) < names.size() && r.name == names[static_cast<std::size_t>(index)] && !retune) retune = &r;
         for (const describe::MaterialOverride& r : placement.materials)
-            if (index >= 0 && static_cast<std::size_t>(index) < names.size() && r.name == names[static_cast<std::size_t>(index)]) retune = &r;
+            if (index >= 0 && byIndex(r.name) == index) retune = &r;
         if (deform & 4) {  // points or lines without normals: glTF draws them unlit
             effect::Material* lit = materialFor(index, deform & 3);
             if (!lit) return materials[{index, deform}] = nullptr;

@@ -62,6 +62,29 @@ std::size_t MaterialEdits::count(const std::string& materialKey) const {
 
 bool MaterialEdits::saveable(const std::string& materialKey) { return materialKey.find('#') == std::string::npos; }
 
+std::vector<editor::ModelOverride> MaterialEdits::modelOverrides(const asset::ModelData& model, const std::string& object,
+                                                                const effect::Library& library) const {
+    std::vector<editor::ModelOverride> out;
+    for (std::size_t index = 0; index < model.pbrMaterials.size(); ++index) {
+        const std::string key = model.path + "#gltf:" + object + ":" + std::to_string(index);
+        const auto values = mEdits.find(key);
+        const auto textures = mTextures.find(key);
+        const auto material = library.materials().find(key);
+        if ((values == mEdits.end() && textures == mTextures.end()) || material == library.materials().end()) continue;
+        const std::string& name = model.pbrMaterials[index].name;
+        const auto alike = std::count_if(model.pbrMaterials.begin(), model.pbrMaterials.end(), [&](const asset::ModelMaterial& m) { return m.name == name; });
+        editor::ModelOverride o{alike == 1 ? name : "#" + std::to_string(index), {}};
+        const describe::EffectDesc& desc = material->second->effect().desc();
+        if (values != mEdits.end())
+            for (const auto& [parameter, v] : values->second)
+                if (const describe::ParameterDesc* p = desc.parameter(parameter)) o.values.emplace_back(parameter, describe::formatParameterValue(*p, v).text);
+        if (textures != mTextures.end())
+            for (const auto& [parameter, file] : textures->second) o.values.emplace_back(parameter, editor::yamlString(file));
+        if (!o.values.empty()) out.push_back(std::move(o));
+    }
+    return out;
+}
+
 Diagnostics MaterialEdits::save(const std::string& key, effect::Library& library) {
     Diagnostics d;
     const auto found = mEdits.find(key);

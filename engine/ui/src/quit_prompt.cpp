@@ -30,7 +30,7 @@ QuitPrompt::Choice QuitPrompt::draw(const std::vector<std::string>& unsaved) {
     const auto liveOnly = static_cast<std::size_t>(std::count_if(unsaved.begin(), unsaved.end(), [](const std::string& u) { return u.ends_with(kLiveOnly); }));
     if (liveOnly > 0)
         ImGui::TextWrapped("Edits marked live only have no file to go into and are lost on quitting: keep them with Save as variant or copy "
-                           "in the material panel first.");
+                           "in the material panel, or, for a model opened on its own, Save as scene in the scene panel (its edits as overrides).");
     Choice choice = Choice::None;
     mCentres[static_cast<int>(Choice::SaveAll)] = ImVec2(0.0f, 0.0f);
     auto button = [&](const char* label, Choice c) {

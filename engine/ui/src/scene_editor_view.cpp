@@ -28,6 +28,13 @@ void SceneEditor::draw(const describe::Camera& view) {
     ImGui::BeginDisabled(!mHistory.dirty() || mScenePath.empty());
     if (ImGui::Button("Save scene")) (void)save();
     ImGui::EndDisabled();
+    if (scene.modelView.active) {
+        // A model on its own has no scene file: this writes one that places it with the material edits as overrides.
+        sameLineIfFits("Save as scene");
+        if (ImGui::Button("Save as scene")) (void)saveModelViewAs(suggestModelScenePath(), view, mModelOverrides ? mModelOverrides() : std::vector<editor::ModelOverride>{});
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("writes %s: the model with its material edits as overrides, kept when the model is exported again",
+                                                      suggestModelScenePath().c_str());
+    }
     sameLineIfFits("unsaved edits");
     ImGui::TextDisabled(mScenePath.empty() ? "(no scene file)" : mHistory.dirty() ? "unsaved edits" : "saved");
     if (mHistory.canUndo()) ImGui::TextDisabled("Ctrl+Z: %s", mHistory.undoLabel().c_str());
@@ -99,6 +106,15 @@ void SceneEditor::draw(const describe::Camera& view) {
     drawInspector(view);
     // A drag ends when its widget lets go: the next change is a new undo step.
     if (!ImGui::IsAnyItemActive() && !mGizmo.dragging()) mHistory.closeMerge();
+}
+
+std::string SceneEditor::suggestModelScenePath() const {
+    if (!mRenderer || mRenderer->scene().desc().objects.empty()) return "data/scenes/model.scene.yaml";
+    const std::string stem = std::filesystem::path(mRenderer->scene().desc().path).stem().string();
+    for (int n = 1;; ++n) {
+        const std::string path = "data/scenes/" + stem + (n > 1 ? "_" + std::to_string(n) : std::string()) + ".scene.yaml";
+        if (!std::filesystem::exists(mRoots ? mRoots->resolve(path) : path)) return path;
+    }
 }
 
 void SceneEditor::drawModelNodes(const asset::ModelData& model) {

@@ -55,6 +55,10 @@ public:
     void setName(std::size_t object, const std::string& name);
     // Another material for an object (its render objects are built again); errors leave it as it was.
     [[nodiscard]] Diagnostics setMaterial(std::size_t object, const std::string& material);
+    // A model viewed on its own (no scene file) saved as scene file `path` (relative to the project root; never over an
+    // existing file) that places it with `view` as the camera, the environment and sun, and `overrides` as its
+    // `materials:` (issue #38: re-exporting the model keeps the artist's tweaks). Said as a message either way.
+    [[nodiscard]] Diagnostics saveModelViewAs(const std::string& path, const describe::Camera& view, const std::vector<ModelOverride>& overrides);
     // A model object shown in another KHR_materials_variants variant (by name; empty: the file's default materials),
     // one undo step, saved as `model: {variant}`; an unknown one is an error and leaves it as it was.
     [[nodiscard]] Diagnostics setModelVariant(std::size_t object, const std::string& variant);

@@ -32,6 +32,19 @@ struct SceneOrigins {
 [[nodiscard]] Diagnostics saveScene(const std::string& path, const describe::SceneDesc& saved, const describe::SceneDesc& current,
                                     const SceneOrigins& origins);
 
+// One material of a model retuned in a scene's `model: {materials: ...}`: the file's name for it, or "#INDEX" where the
+// file names several alike; each parameter with its YAML value text.
+struct ModelOverride {
+    std::string material;
+    std::vector<std::pair<std::string, std::string>> values;
+};
+
+// A model viewed directly (describe::modelViewerScene) as the text of a scene file that places it: `view` as the
+// camera, the environment, ambient and the lights that are not the model's (`sceneLights` of `live`'s), and the model
+// object with `overrides` as its materials. Read back by the scene parser before it is returned.
+[[nodiscard]] Result<std::string> modelViewSceneText(const describe::SceneDesc& live, const describe::Camera& view, const std::vector<std::size_t>& sceneLights,
+                                                     const std::vector<ModelOverride>& overrides, const std::string& displayPath);
+
 // YAML text of values as the scene files write them.
 [[nodiscard]] std::string yamlVec3(const glm::vec3& v);
 [[nodiscard]] std::string yamlString(const std::string& s);  // plain when it reads back as itself, else quoted

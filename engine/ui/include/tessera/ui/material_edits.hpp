@@ -10,6 +10,7 @@
 
 #include "tessera/asset/model_data.hpp"
 #include "tessera/editor/edit_history.hpp"
+#include "tessera/editor/scene_save.hpp"
 #include "tessera/effect/library.hpp"
 
 namespace tessera::render {
@@ -38,6 +39,11 @@ public:
     }
     // Only materials loaded from a material file can be saved (pipeline passes and model-derived ones have none).
     [[nodiscard]] static bool saveable(const std::string& materialKey);
+    // The edits of the materials of `model` placed as scene object `object` (keys "<model path>#gltf:<object>:<index>") as
+    // a scene's `model: {materials:}` overrides: the file's name for each, or "#INDEX" where it names several alike; each
+    // value as the material files write it. `library` holds the materials (for their parameters' types).
+    [[nodiscard]] std::vector<editor::ModelOverride> modelOverrides(const asset::ModelData& model, const std::string& object,
+                                                                    const effect::Library& library) const;
     // Writes the edits into the material's file (atomically) and forgets them. Nothing is written unless the
     // patched text parses and reads back exactly the edited values.
     [[nodiscard]] Diagnostics save(const std::string& materialKey, effect::Library& library);

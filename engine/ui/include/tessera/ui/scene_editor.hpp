@@ -2,7 +2,9 @@
 // The scene editor's panels: an outliner of the camera, lights and objects, the selected item's inspector, the
 // add menu, and over the view the selection's overlay and gizmo. What they change goes through the editing model
 // (editor/scene_editing.hpp: undo steps, reload reconciliation, autosave, saving), which this draws.
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "tessera/editor/scene_editing.hpp"
 #include "tessera/ui/gizmo.hpp"
@@ -24,6 +26,12 @@ public:
     // 0.25 m, 15 degrees, 0.1x), one undo step per drag. The game's keys 1/2/3 pick the mode, 4 the axes.
     void manipulate(const glm::mat4& viewProjection, int width, int height);
     void setGizmo(GizmoMode mode, GizmoSpace space) { mGizmoMode = mode, mGizmoSpace = space; }
+    // Where the material edits of a model viewed on its own come from when "Save as scene" writes them as overrides
+    // (the app's MaterialEdits::modelOverrides of that model).
+    void setModelOverrides(std::function<std::vector<editor::ModelOverride>()> overrides) { mModelOverrides = std::move(overrides); }
+    // The scene file "Save as scene" proposes for a model viewed on its own: data/scenes/<model's name>.scene.yaml, or
+    // _2, _3, ... where that exists.
+    [[nodiscard]] std::string suggestModelScenePath() const;
     [[nodiscard]] GizmoMode gizmoMode() const { return mGizmoMode; }
     [[nodiscard]] GizmoSpace gizmoSpace() const { return mGizmoSpace; }
     // The cursor is on a gizmo arrow (or dragging one): a click there is not a pick.
@@ -36,6 +44,7 @@ private:
     void drawModelNodes(const asset::ModelData& model);  // a glTF model's node tree, in the outliner
 
     std::vector<std::string> mMaterialFiles;  // read when the material list opens
+    std::function<std::vector<editor::ModelOverride>()> mModelOverrides;
     char mModelPath[256] = "data/models/pastry.obj";
     Gizmo mGizmo;
     GizmoMode mGizmoMode = GizmoMode::Translate;
