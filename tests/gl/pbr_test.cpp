@@ -4,7 +4,9 @@
 #include <cmath>
 #include <functional>
 #include <cstdio>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -14,7 +16,12 @@
 namespace tessera::testing {
 namespace {
 
-class Pbr : public GlTest {};
+class Pbr : public GlTest {
+protected:
+    // A white furnace of a layer's material: `scene`'s sphere with each set of (parameter, value) of `cases` in turn,
+    // every pixel of it within 1% of the radiance 1 that arrives. One library for all the renders.
+    void expectFurnaceHolds(const std::string& scene, const std::vector<std::vector<std::pair<std::string, float>>>& cases);
+};
 
 // Pixels of the unit sphere at the origin seen from (0, 0, 3) with a 45 degree field of view: the view ray's
 // hit point and N.V, for pixels whose centre ray hits it with N.V >= minNoV (the silhouette's partly covered
@@ -150,85 +157,58 @@ TEST_F(Pbr, WhiteFurnaceReflectsWhatArrivesAtEveryRoughness) {
     }
 }
 
-// KHR_materials_ior and KHR_materials_specular conserve energy: whatever the dielectric's Fresnel reflects, its
-// diffuse does not, so a white dielectric in a white furnace reflects what arrives at any ior and specular weight.
-TEST_F(Pbr, WhiteFurnaceHoldsForEveryIorAndSpecularWeight) {
+void Pbr::expectFurnaceHolds(const std::string& scene, const std::vector<std::vector<std::pair<std::string, float>>>& cases) {
     const int w = 96, h = 96;
     const auto sphere = spherePixels(w, h, 0.05);
     bool first = true;
-    for (double ior : {1.0, 1.5, 2.5, 4.0})
-        for (double weight : {1.0, 0.4})
-            for (double roughness : {0.0, 0.5, 1.0}) {
-                const auto pixels = renderTargetFloat(
-                    "tests/data/scenes/pbr_furnace_specular.scene.yaml", "hdr", w, h,
-                    [&](render::Renderer& r) {
-                        effect::Material& m = *r.scene().objects()[0].material;
-                        ASSERT_TRUE(m.set("metallicFactor", {0.0f}));
-                        ASSERT_TRUE(m.set("roughnessFactor", {float(roughness)}));
-                        ASSERT_TRUE(m.set("ior", {float(ior)}));
-                        ASSERT_TRUE(m.set("specularFactor", {float(weight)}));
-                    },
-                    0.0f, !first);
-                first = false;
-                ASSERT_EQ(pixels.size(), std::size_t(w * h * 4));
-                const auto [lowest, highest] = sphereRange(pixels, sphere);
-                std::printf("furnace ior %.1f specular %.1f roughness %.2f: %.4f .. %.4f\n", ior, weight, roughness, lowest, highest);
-                EXPECT_NEAR(lowest, 1.0, 0.01) << "ior " << ior << " specular " << weight << " roughness " << roughness;
-                EXPECT_NEAR(highest, 1.0, 0.01) << "ior " << ior << " specular " << weight << " roughness " << roughness;
-            }
+    for (const auto& values : cases) {
+        const auto pixels = renderTargetFloat(
+            scene, "hdr", w, h,
+            [&](render::Renderer& r) {
+                effect::Material& m = *r.scene().objects()[0].material;
+                for (const auto& [name, value] : values) ASSERT_TRUE(m.set(name, {value})) << name;
+            },
+            0.0f, !first);
+        first = false;
+        ASSERT_EQ(pixels.size(), std::size_t(w * h * 4));
+        const auto [lowest, highest] = sphereRange(pixels, sphere);
+        std::string label;
+        for (const auto& [name, value] : values) label += " " + name + " " + std::to_string(value).substr(0, 5);
+        std::printf("furnace%s: %.4f .. %.4f\n", label.c_str(), lowest, highest);
+        EXPECT_NEAR(lowest, 1.0, 0.01) << label;
+        EXPECT_NEAR(highest, 1.0, 0.01) << label;
+    }
+}
+
+// KHR_materials_ior and KHR_materials_specular conserve energy: whatever the dielectric's Fresnel reflects, its
+// diffuse does not, so a white dielectric in a white furnace reflects what arrives at any ior and specular weight.
+TEST_F(Pbr, WhiteFurnaceHoldsForEveryIorAndSpecularWeight) {
+    std::vector<std::vector<std::pair<std::string, float>>> cases;
+    for (float ior : {1.0f, 1.5f, 2.5f, 4.0f})
+        for (float weight : {1.0f, 0.4f})
+            for (float roughness : {0.0f, 0.5f, 1.0f})
+                cases.push_back({{"metallicFactor", 0.0f}, {"roughnessFactor", roughness}, {"ior", ior}, {"specularFactor", weight}});
+    expectFurnaceHolds("tests/data/scenes/pbr_furnace_specular.scene.yaml", cases);
 }
 
 // A white sheen over a white dielectric: the base keeps 1 - E of what the sheen's albedo E takes, so the furnace holds.
 TEST_F(Pbr, WhiteFurnaceHoldsUnderAWhiteSheen) {
-    const int w = 96, h = 96;
-    const auto sphere = spherePixels(w, h, 0.05);
-    bool first = true;
-    for (double sheenRoughness : {0.1, 0.5, 1.0})
-        for (double roughness : {0.2, 0.8}) {
-            const auto pixels = renderTargetFloat(
-                "tests/data/scenes/pbr_furnace_sheen.scene.yaml", "hdr", w, h,
-                [&](render::Renderer& r) {
-                    effect::Material& m = *r.scene().objects()[0].material;
-                    ASSERT_TRUE(m.set("roughnessFactor", {float(roughness)}));
-                    ASSERT_TRUE(m.set("sheenRoughnessFactor", {float(sheenRoughness)}));
-                },
-                0.0f, !first);
-            first = false;
-            ASSERT_EQ(pixels.size(), std::size_t(w * h * 4));
-            const auto [lowest, highest] = sphereRange(pixels, sphere);
-            std::printf("furnace sheen roughness %.1f over roughness %.1f: %.4f .. %.4f\n", sheenRoughness, roughness, lowest, highest);
-            EXPECT_NEAR(lowest, 1.0, 0.01) << "sheen roughness " << sheenRoughness << " roughness " << roughness;
-            EXPECT_NEAR(highest, 1.0, 0.01) << "sheen roughness " << sheenRoughness << " roughness " << roughness;
-        }
+    std::vector<std::vector<std::pair<std::string, float>>> cases;
+    for (float sheenRoughness : {0.1f, 0.5f, 1.0f})
+        for (float roughness : {0.2f, 0.8f}) cases.push_back({{"roughnessFactor", roughness}, {"sheenRoughnessFactor", sheenRoughness}});
+    expectFurnaceHolds("tests/data/scenes/pbr_furnace_sheen.scene.yaml", cases);
 }
 
 // KHR_materials_iridescence and KHR_materials_diffuse_transmission conserve energy: a white base keeps what the film
 // reflects (1 - F per channel) and sends what it transmits from the environment behind it (here as bright as in front).
 TEST_F(Pbr, WhiteFurnaceHoldsUnderAFilmAndDiffuseTransmission) {
-    const int w = 96, h = 96;
-    const auto sphere = spherePixels(w, h, 0.05);
-    bool first = true;
-    for (double thickness : {0.0, 300.0, 700.0})
-        for (double transmission : {0.0, 0.7})
-            for (double roughness : {0.1, 0.7}) {
-                const auto pixels = renderTargetFloat(
-                    "tests/data/scenes/pbr_furnace_diffuse_transmission.scene.yaml", "hdr", w, h,
-                    [&](render::Renderer& r) {
-                        effect::Material& m = *r.scene().objects()[0].material;
-                        ASSERT_TRUE(m.set("metallicFactor", {0.0f}));
-                        ASSERT_TRUE(m.set("roughnessFactor", {float(roughness)}));
-                        ASSERT_TRUE(m.set("iridescenceFactor", {1.0f}));
-                        ASSERT_TRUE(m.set("iridescenceThicknessMaximum", {float(thickness)}));
-                        ASSERT_TRUE(m.set("diffuseTransmissionFactor", {float(transmission)}));
-                    },
-                    0.0f, !first);
-                first = false;
-                ASSERT_EQ(pixels.size(), std::size_t(w * h * 4));
-                const auto [lowest, highest] = sphereRange(pixels, sphere);
-                std::printf("furnace film %.0f nm diffuse transmission %.1f roughness %.1f: %.4f .. %.4f\n", thickness, transmission, roughness, lowest, highest);
-                EXPECT_NEAR(lowest, 1.0, 0.01) << "film " << thickness << " transmission " << transmission << " roughness " << roughness;
-                EXPECT_NEAR(highest, 1.0, 0.01) << "film " << thickness << " transmission " << transmission << " roughness " << roughness;
-            }
+    std::vector<std::vector<std::pair<std::string, float>>> cases;
+    for (float thickness : {0.0f, 300.0f, 700.0f})
+        for (float transmission : {0.0f, 0.7f})
+            for (float roughness : {0.1f, 0.7f})
+                cases.push_back({{"metallicFactor", 0.0f}, {"roughnessFactor", roughness}, {"iridescenceFactor", 1.0f},
+                                 {"iridescenceThicknessMaximum", thickness}, {"diffuseTransmissionFactor", transmission}});
+    expectFurnaceHolds("tests/data/scenes/pbr_furnace_diffuse_transmission.scene.yaml", cases);
 }
 
 // The thin film against an answer computed another way: a black dielectric (ior 1.5) under a film, as a mirror in a

@@ -107,11 +107,17 @@ int main(int argc, char** argv) {
     if (!renderer) return 1;
     for (const auto& item : renderer.diagnostics().items()) warnings += item.severity == Severity::Warning ? 1 : 0;
     const double loadMs = since(t1);
-    if (quality == "auto") {
-        quality = gl::queryDeviceInfo().llvmpipe ? "low" : "high";
-        if (stats) std::fprintf(stderr, "quality auto: %s (%s)\n", quality.c_str(), quality == "low" ? "a software renderer; --quality high for the goldens' settings" : "a GPU");
+    const bool automatic = quality == "auto";
+    if (automatic) quality = gl::queryDeviceInfo().llvmpipe ? "low" : "high";
+    Diagnostics q = (*renderer)->setQuality(quality);
+    if (automatic && q.hasErrors() && quality != "high") {  // a pipeline without that preset: as its files say
+        quality = "high";
+        q = (*renderer)->setQuality(quality);
     }
-    if (const Diagnostics q = (*renderer)->setQuality(quality); !q.empty()) {
+    if (automatic && stats)
+        std::fprintf(stderr, "quality auto: %s (%s)\n", quality.c_str(),
+                     quality == "low" ? "a software renderer; --quality high for the goldens' settings" : "a GPU, or a pipeline without a low preset");
+    if (!q.empty()) {
         std::fprintf(stderr, "%s", q.str().c_str());
         if (q.hasErrors()) return 1;
         warnings += static_cast<int>(q.size());
