@@ -89,7 +89,11 @@ void App::handleKeys() {
         // The renderer may be new: the editor follows it before a shortcut below edits the scene.
         mSceneEditor.attach(mReloader.renderer(), mReloader.generation(), mReloader.roots());
     }
-    if (pressed(platform::Key::F12)) mScreenshotWanted = true;
+    if (pressed(platform::Key::F12)) {
+        // F12: the view as the player sees it, without panels, gizmo or overlays; Shift+F12: the window as it is.
+        mScreenshotWanted = true;
+        mScreenshotWithUi = mWindow.input().isDown(platform::Key::Shift);
+    }
     // A left click on the view (not on a panel) picks; the right button is the camera's.
     if (input.leftMouse && !mLeftWasDown && !mUi.wantsMouse() && !mLooking && !mSceneEditor.gizmoHasMouse() && !input.isDown(platform::Key::Alt))
         mClickPending = true;
@@ -196,6 +200,8 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
         // settings.ui stays empty: the panels draw onto the window after the blit, not into the pipeline's target.
         renderer->render(settings);
         render::presentToDefaultFramebuffer(*renderer, width, height);
+        // The view alone is in the window now: the panels and the gizmo draw over it below.
+        if (mScreenshotWanted && !mScreenshotWithUi) takeScreenshot(state, width, height);
     } else {
         render::clearDefaultFramebuffer(state, width, height);
     }

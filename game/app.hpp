@@ -65,6 +65,7 @@ private:
     bool mQuitAsked = false;      // the quit prompt is open
     bool mQuitConfirmed = false;  // "quit without saving" (or everything saved)
     bool mScreenshotWanted = false;
+    bool mScreenshotWithUi = false;  // Shift+F12: with the panels (F12: the view alone)
     bool mSelectionApplied = false;  // --select
     bool mLeftWasDown = false;
     bool mClickPending = false;      // a click on the view: pick at the cursor this frame

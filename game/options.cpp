@@ -13,7 +13,7 @@ void usage() {
                  "               [--screenshot FILE.png [--frames N]]\n"
                  "  SCENE defaults to data/scenes/temple.scene.yaml. A MODEL (.gltf, .glb, .obj, ...) is viewed under the\n"
                  "  default sky and sun with its first camera (--camera N: its camera N) or one framing it. In the window: right mouse to look, WASD to move,\n"
-                 "  Q/E down/up, Shift faster, scroll to change speed, F1 panels, F5 reload everything, F12 screenshot (screenshots/),\n"
+                 "  Q/E down/up, Shift faster, scroll to change speed, F1 panels, F5 reload everything, F12 screenshot of the view (screenshots/; Shift+F12 with the panels),\n"
                  "  Ctrl+Z / Ctrl+Shift+Z undo / redo, Ctrl+S save the scene, Esc quit (asks first with unsaved edits).\n"
                  "  --select OBJECT selects that scene object in the outliner at start; --ui-scale S sizes the panels (default: the\n"
                  "  monitor's content scale). Drop .gltf/.glb/.obj files onto the window to add them, an image on a texture slot.\n"

@@ -157,7 +157,7 @@ void Panels::sceneWindow(render::HotReloader& reloader, render::Renderer& render
         }
         if (lensChanged) renderer.scene().setCamera(lens);
         ImGui::TextDisabled("right mouse: look   WASD/QE: move   Shift: fast   wheel: speed");
-        ImGui::TextDisabled("Ctrl+Z / Ctrl+Shift+Z: undo / redo   Ctrl+S: save scene   F12: screenshot");
+        ImGui::TextDisabled("Ctrl+Z / Ctrl+Shift+Z: undo / redo   Ctrl+S: save scene   F12: screenshot (Shift: with panels)");
     }
     pipelineSection(reloader, renderer, library, view);
     ImGui::End();
