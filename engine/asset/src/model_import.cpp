@@ -409,6 +409,26 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
         file.gltf->root["scene"] = chosen;
         file.rewritten = true;
     }
+    if (file.gltf) {
+        // The scene Assimp will read (the document's default, else the first) must place something: Assimp 5.2 crashed
+        // on a default scene without nodes beside one with nodes (fuzz_gltf, session 20).
+        const nlohmann::json& root = file.gltf->root;
+        const nlohmann::json& scenes = root.contains("scenes") && root["scenes"].is_array() ? root["scenes"] : nlohmann::json::array();
+        const std::size_t drawn = root.contains("scene") && root["scene"].is_number_unsigned() ? root["scene"].get<std::size_t>() : 0;
+        auto placesNodes = [&](std::size_t i) {
+            return i < scenes.size() && scenes[i].is_object() && scenes[i].contains("nodes") && scenes[i]["nodes"].is_array() && !scenes[i]["nodes"].empty();
+        };
+        if (drawn < scenes.size() && !placesNodes(drawn)) {
+            std::string others;
+            for (std::size_t i = 0; i < scenes.size(); ++i)
+                if (placesNodes(i)) {
+                    const bool named = scenes[i].contains("name") && scenes[i]["name"].is_string();
+                    others += (others.empty() ? "" : ", ") + std::string("scenes[") + std::to_string(i) + "]" + (named ? " '" + scenes[i]["name"].get<std::string>() + "'" : "");
+                }
+            return fail(path, "model contains no meshes: the scene it draws, scenes[" + std::to_string(drawn) + "], has no nodes" +
+                                  (others.empty() ? std::string() : " (" + others + " has: choose it with model: {scene: ...})"));
+        }
+    }
     Assimp::Importer importer;
     auto* io = new ScopedIOSystem(scope);
     importer.SetIOHandler(io);  // owned by the importer from here

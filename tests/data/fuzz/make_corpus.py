@@ -146,6 +146,10 @@ def main():
     d["nodes"].append({"camera": 0})
     d["scenes"][0]["nodes"] = [0, 1]
     write("case22_zfar_before_znear.gltf", d)
+    # Session 20's fuzz_gltf find: the default scene has no nodes while another has them (Assimp 5.2 crashed on it).
+    d = triangle()
+    d["scenes"] = [{}, {"name": "full", "nodes": [0]}]
+    write("case36_default_scene_without_nodes.gltf", d)
     # A .glb whose JSON chunk is not padded to 4 bytes, the binary chunk straight after it.
     d = triangle()
     del d["buffers"][0]["uri"]

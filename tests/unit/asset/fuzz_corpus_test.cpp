@@ -47,6 +47,7 @@ TEST(FuzzCorpus, EveryHostileGltfGivesItsMessage) {
         {"case22_key_times_decreasing.gltf", {false, "key time 2 (1 s) is not after key 1 (2 s)"}},
         {"case22_strip_of_one_index.gltf", {false, "has 1 indices for a triangle strip (expected at least 3)"}},
         {"case22_zfar_before_znear.gltf", {false, "zfar 1 is not greater than znear 10"}},
+        {"case36_default_scene_without_nodes.gltf", {false, "model contains no meshes: the scene it draws, scenes[0], has no nodes (scenes[1] 'full' has: choose it with model: {scene: ...})"}},
     };
     std::size_t replayed = 0;
     for (const auto& entry : fs::directory_iterator("tests/data/fuzz/gltf")) {
