@@ -16,6 +16,7 @@ add_library(tessera_asset STATIC
   src/gltf_document.cpp
   src/gltf_extensions.cpp
   src/gltf_instances.cpp
+  src/gltf_materials.cpp
   src/gltf_normalize.cpp
   src/model_deform.cpp
   src/model_validate.cpp

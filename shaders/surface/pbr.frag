@@ -36,13 +36,18 @@ flat in float objectScale;  // the object's mean axis scale (KHR_materials_volum
 #endif
 layout(location = 0) out vec4 fragColor;  // in the gbuffer variant: the emission (tessera/gbuffer.glsl)
 
-// A tangent-space normal map applied to N with the interpolated tangent frame (Gram-Schmidt).
-vec3 perturbedNormal(vec3 N, vec3 mapped, float scale) {
+// The interpolated tangent frame made orthonormal about N (Gram-Schmidt): tangent, bitangent, N.
+mat3 tangentFrame(vec3 N) {
     vec3 T = normalize(worldTangent - dot(worldTangent, N) * N);
     vec3 B = normalize(worldBitangent - dot(worldBitangent, N) * N - dot(worldBitangent, T) * T);
+    return mat3(T, B, N);
+}
+
+// A tangent-space normal map applied to N with that frame.
+vec3 perturbedNormal(vec3 N, vec3 mapped, float scale) {
     vec3 t = mapped * 2.0 - 1.0;
     t.xy *= scale;
-    return normalize(mat3(T, B, N) * t);
+    return normalize(tangentFrame(N) * t);
 }
 
 void main() {
@@ -118,9 +123,7 @@ void main() {
         strength *= t.z;
 #endif
         direction = mat2(cos(anisotropyRotation), sin(anisotropyRotation), -sin(anisotropyRotation), cos(anisotropyRotation)) * direction;
-        vec3 T = normalize(worldTangent - dot(worldTangent, N) * N);
-        vec3 B = normalize(worldBitangent - dot(worldBitangent, N) * N - dot(worldBitangent, T) * T);
-        s.anisotropyDirection = normalize(T * direction.x + B * direction.y);
+        s.anisotropyDirection = normalize(tangentFrame(N) * vec3(direction, 0.0));
         s.anisotropy = clamp(strength, 0.0, 1.0);
     }
 #endif

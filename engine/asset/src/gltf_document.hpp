@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "gltf_preflight.hpp"
 #include "model_validate.hpp"
 #include "tessera/asset/model_data.hpp"
@@ -20,6 +22,11 @@ namespace tessera::asset::detail {
 // are resolved against the model's folder; one `scope` refuses is left out with a warning.
 void readGltfDocument(const std::string& path, const std::string& contents, const GltfJson& doc, const ModelFileScope& scope,
                       ModelData& model, Diagnostics& out);
+
+// glTF material `index` (`m`, its JSON) with its extensions, each texture read by `texture` (a textureInfo and the
+// material's name for messages); values clamped into glTF's ranges (gltf_materials.cpp).
+using GltfTextureReader = std::function<ModelTexture(const nlohmann::json& info, const std::string& where)>;
+[[nodiscard]] ModelMaterial readGltfMaterial(const GltfTextureReader& texture, const nlohmann::json& m, std::size_t index);
 
 // The bytes of glTF buffer `index` (the .glb chunk, a data URI, a file `scope` allows; read once), empty when it has none.
 using GltfBuffers = std::function<std::shared_ptr<const std::string>(int index)>;

@@ -386,6 +386,11 @@ ModelMaterial basicMaterial(const aiMaterial& material, const ModelMaterialTextu
     return out;
 }
 
+// A glTF scene's name; empty when it has none.
+std::string gltfSceneName(const nlohmann::json& scene) {
+    return scene.is_object() && scene.contains("name") && scene["name"].is_string() ? scene["name"].get<std::string>() : std::string();
+}
+
 }  // namespace
 
 Result<ModelData> importModel(const std::string& path, const ModelImportLimits& limits) {
@@ -400,7 +405,7 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
         int chosen = -1;
         std::string names;
         for (std::size_t i = 0; scenes.is_array() && i < scenes.size(); ++i) {
-            const std::string name = scenes[i].is_object() && scenes[i].contains("name") && scenes[i]["name"].is_string() ? scenes[i]["name"].get<std::string>() : "";
+            const std::string name = gltfSceneName(scenes[i]);
             if (name == limits.scene || std::to_string(i) == limits.scene) chosen = static_cast<int>(i);
             names += (names.empty() ? "" : ", ") + std::to_string(i) + (name.empty() ? "" : " '" + name + "'");
         }
@@ -422,8 +427,8 @@ Result<ModelData> importModel(const std::string& path, const ModelImportLimits& 
             std::string others;
             for (std::size_t i = 0; i < scenes.size(); ++i)
                 if (placesNodes(i)) {
-                    const bool named = scenes[i].contains("name") && scenes[i]["name"].is_string();
-                    others += (others.empty() ? "" : ", ") + std::string("scenes[") + std::to_string(i) + "]" + (named ? " '" + scenes[i]["name"].get<std::string>() + "'" : "");
+                    const std::string name = gltfSceneName(scenes[i]);
+                    others += (others.empty() ? "" : ", ") + std::string("scenes[") + std::to_string(i) + "]" + (name.empty() ? "" : " '" + name + "'");
                 }
             return fail(path, "model contains no meshes: the scene it draws, scenes[" + std::to_string(drawn) + "], has no nodes" +
                                   (others.empty() ? std::string() : " (" + others + " has: choose it with model: {scene: ...})"));

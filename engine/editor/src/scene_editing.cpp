@@ -1,3 +1,7 @@
+// The editing model (SceneEditing): every edit as an undo step over the live scene, with the file origins, autosave
+// and saving that depend on the same history. Over 600 lines as one class on purpose: its parts share the history,
+// the origins and the saved description, and splitting it into files would only spread the class (the text of a
+// saved scene is built in scene_save.cpp; what a scene holds is asked of render::RenderScene).
 #include "tessera/editor/scene_editing.hpp"
 
 #include <algorithm>
@@ -570,12 +574,8 @@ Diagnostics SceneEditing::saveModelViewAs(const std::string& path, const describ
     const describe::SceneDesc& live = mRenderer->scene().desc();
     // The lights the model did not bring (the view's sun): the model's come back with it.
     std::vector<std::size_t> sceneLights;
-    for (std::size_t i = 0; i < live.lights.size(); ++i) {
-        bool fromModel = false;
-        for (const render::ModelInstance& m : mRenderer->scene().models())
-            for (const auto& [light, unused] : m.lights) fromModel = fromModel || light == i;
-        if (!fromModel) sceneLights.push_back(i);
-    }
+    for (std::size_t i = 0; i < live.lights.size(); ++i)
+        if (!mRenderer->scene().modelLight(i)) sceneLights.push_back(i);
     const std::string file = mRoots ? mRoots->resolve(path) : path;
     if (std::filesystem::exists(file)) {
         d.error({path}, "exists already: the model's scene is saved into a new file only");

@@ -185,29 +185,25 @@ Diagnostics EnvironmentLighting::build(const Inputs& in, const describe::SceneDe
         state.bindSampler(unit, trilinear.id());
     }
     prefilter->material->set("lodBias", {in.lodBias});
-    for (int level = 1; level < kEnvironmentLevels; ++level) {
-        const int size = std::max(1, in.size >> level);
+    // One level of `cube` (`size` texels a face) at perceptual roughness `roughness`, with `samples` per texel.
+    auto prefilterLevel = [&](const gl::Texture& cube, int level, int size, float roughness, int samples) {
+        prefilter->material->set("samples", {static_cast<float>(samples)});
+        prefilter->material->set("roughness", {roughness});
+        prefilter->material->bind(state);
+        state.bindImage(0, cube.id(), GL_WRITE_ONLY, GL_RGBA16F, level, true);
+        const auto groups = static_cast<GLuint>((size + 7) / 8);
+        state.dispatch(groups, groups, 6);
+    };
+    for (int level = 1; level < kEnvironmentLevels; ++level)
         // Four times the samples per level (a quarter of the texels): each level costs the same, and the wide
         // lobes, where few samples leave visible noise, get thousands.
-        const int samples = std::min(in.samples << (2 * (level - 1)), kMaxPrefilterSamples);
-        prefilter->material->set("samples", {static_cast<float>(samples)});
-        prefilter->material->set("roughness", {static_cast<float>(level) / static_cast<float>(kEnvironmentLevels - 1)});
-        prefilter->material->bind(state);
-        state.bindImage(0, mPrefiltered.id(), GL_WRITE_ONLY, GL_RGBA16F, level, true);
-        const auto groups = static_cast<GLuint>((size + 7) / 8);
-        state.dispatch(groups, groups, 6);
-    }
+        prefilterLevel(mPrefiltered, level, std::max(1, in.size >> level), static_cast<float>(level) / static_cast<float>(kEnvironmentLevels - 1),
+                       std::min(in.samples << (2 * (level - 1)), kMaxPrefilterSamples));
     // The sheen levels, every one filtered (a Charlie lobe of any roughness is wide).
     prefilter->material->set("charlie", {1.0f});
-    prefilter->material->set("samples", {static_cast<float>(kSheenSamples)});
-    for (int level = 0; level < kEnvironmentLevels; ++level) {
-        const int size = std::max(1, kSheenCubeSize >> level);
-        prefilter->material->set("roughness", {std::max(static_cast<float>(level) / static_cast<float>(kEnvironmentLevels - 1), 0.07f)});
-        prefilter->material->bind(state);
-        state.bindImage(0, mSheen.id(), GL_WRITE_ONLY, GL_RGBA16F, level, true);
-        const auto groups = static_cast<GLuint>((size + 7) / 8);
-        state.dispatch(groups, groups, 6);
-    }
+    for (int level = 0; level < kEnvironmentLevels; ++level)
+        prefilterLevel(mSheen, level, std::max(1, kSheenCubeSize >> level),
+                       std::max(static_cast<float>(level) / static_cast<float>(kEnvironmentLevels - 1), 0.07f), kSheenSamples);
     prefilter->material->set("charlie", {0.0f});
 
     // Irradiance: project a small level of the source, then convolve with the cosine lobe.

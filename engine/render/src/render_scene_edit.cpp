@@ -109,6 +109,13 @@ bool RenderScene::readsEngineTexture(const std::string& name) const {
     return false;
 }
 
+bool RenderScene::modelLight(std::size_t light) const {
+    for (const ModelInstance& m : mModels)
+        for (const auto& [index, unused] : m.lights)
+            if (index == light) return true;
+    return false;
+}
+
 void RenderScene::setHidden(std::size_t object, bool hidden) {
     for (RenderObject& r : mObjects)
         if (r.object == static_cast<int>(object)) r.hidden = hidden;

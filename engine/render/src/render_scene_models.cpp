@@ -169,7 +169,7 @@ void RenderScene::placeModelNodes(const describe::Object& o, ModelInstance& inst
             d.append(made.diagnostics());
             return materials[{index, deform}] = made ? *made : nullptr;
         }
-        const std::string key = model.path + "#gltf:" + o.name + ":" + std::to_string(index);
+        const std::string key = modelMaterialKey(model.path, o.name, static_cast<std::size_t>(index));
         auto made = mLibrary.gltfMaterial(key, model, index, retune);
         d.append(made.diagnostics());
         return materials[{index, 0}] = made ? *made : nullptr;

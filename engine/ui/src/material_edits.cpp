@@ -9,6 +9,7 @@
 #include "tessera/describe/yaml_patch.hpp"
 #include "tessera/editor/scene_save.hpp"
 #include "tessera/render/hot_reload.hpp"
+#include "tessera/render/render_scene.hpp"
 
 namespace tessera::ui {
 
@@ -66,7 +67,7 @@ std::vector<editor::ModelOverride> MaterialEdits::modelOverrides(const asset::Mo
                                                                 const effect::Library& library) const {
     std::vector<editor::ModelOverride> out;
     for (std::size_t index = 0; index < model.pbrMaterials.size(); ++index) {
-        const std::string key = model.path + "#gltf:" + object + ":" + std::to_string(index);
+        const std::string key = render::modelMaterialKey(model.path, object, index);
         const auto values = mEdits.find(key);
         const auto textures = mTextures.find(key);
         const auto material = library.materials().find(key);

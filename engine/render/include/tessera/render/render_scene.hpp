@@ -59,6 +59,12 @@ struct ModelInstance {
     bool pointers = false;                       // some animation it plays has pointer channels
 };
 
+// The library key of glTF material `index` of model file `modelPath` placed as scene object `object`
+// ("<path>#gltf:<object>:<index>"): each placement's materials are its own, edited and saved by that key.
+[[nodiscard]] inline std::string modelMaterialKey(const std::string& modelPath, const std::string& object, std::size_t index) {
+    return modelPath + "#gltf:" + object + ":" + std::to_string(index);
+}
+
 class RenderScene {
 public:
     // Builds everything `desc` places (read from `scenePath`): meshes uploaded, materials made, models imported and
@@ -97,6 +103,8 @@ public:
     // Files whose change means a rebuild: the scene, its pipeline, the environment image, model files and their
     // buffers (resolved; hot reload compares them).
     [[nodiscard]] const std::vector<std::string>& files() const { return mFiles; }
+    // Light `light` of desc().lights came with a model (KHR_lights_punctual), not from the scene file.
+    [[nodiscard]] bool modelLight(std::size_t light) const;
     // A model file viewed directly (the model viewer): its camera and lights were made for it.
     [[nodiscard]] bool modelView() const { return mScene.modelView.active; }
 

@@ -39,7 +39,7 @@ public:
     }
     // Only materials loaded from a material file can be saved (pipeline passes and model-derived ones have none).
     [[nodiscard]] static bool saveable(const std::string& materialKey);
-    // The edits of the materials of `model` placed as scene object `object` (keys "<model path>#gltf:<object>:<index>") as
+    // The edits of the materials of `model` placed as scene object `object` (keys render::modelMaterialKey) as
     // a scene's `model: {materials:}` overrides: the file's name for each, or "#INDEX" where it names several alike; each
     // value as the material files write it. `library` holds the materials (for their parameters' types).
     [[nodiscard]] std::vector<editor::ModelOverride> modelOverrides(const asset::ModelData& model, const std::string& object,
