@@ -1,7 +1,13 @@
 schema: pipeline/1
-description: Shadow maps, opaque queue into HDR with 4x MSAA, ambient occlusion, height fog, transparent queue, fast bloom (mip chain), gather depth of field, tone mapping, FXAA (a switch, off by default).
+description: Shadow maps, opaque queue into HDR with 4x MSAA, ambient occlusion, height fog, transparent queue, temporal anti-aliasing (a switch, off by default), fast bloom (mip chain), gather depth of field, tone mapping, FXAA (a switch, off by default).
 post_form: auto
-switches: {bloom: true, dof: true, fxaa: false, ao: true, fog: true, deferred: false}
+switches: {bloom: true, dof: true, fxaa: false, ao: true, fog: true, deferred: false, taa: false}
+# `taa`: temporal anti-aliasing. The camera is jittered while it is on (`jitter_if`), and the resolve after tone mapping
+# blends each frame's display image into the history in linear light (what a supersampled frame would show: resolving the
+# HDR image before tone mapping measured 3-4 dB worse). Every pass before it (AO, fog, the water, bloom, depth of field,
+# tone mapping) works on the jittered frame and its depth; FXAA and the UI after it see the resolved image. It wants a
+# single-sample `hdr` (the presets that turn it on set one).
+jitter_if: taa
 # `deferred`: the opaque queue's PBR materials write a G-buffer and are lit in a compute pass (issue #17); it needs the
 # single-sample `hdr` of the presets below (with 4 samples the opaque pass stays forward and the lighting pass is skipped).
 # `low`: what the game picks on a software renderer (llvmpipe): no MSAA, no depth of field, no ambient occlusion, no terrain
@@ -11,6 +17,11 @@ quality:
   medium:
     samples: {hdr: 1}
     switches: {fxaa: true}
+  # `taa`: temporal anti-aliasing instead of MSAA (tests/gl/temporal_aa_test.cpp: a still view's edges 34.8 dB from a
+  # 16-sample supersampled frame against MSAA 4x's 26.9 dB on llvmpipe); `high` keeps MSAA until it is timed on the device.
+  taa:
+    samples: {hdr: 1}
+    switches: {taa: true}
   low:
     samples: {hdr: 1}
     switches: {dof: false, ao: false}
@@ -31,6 +42,11 @@ targets:
   gbuffer1: {format: rgba16f, scale: 1.0}
   gbuffer2: {format: rgba16f, scale: 1.0}
   ao: {format: rgba8, scale: 1.0}
+  # Temporal anti-aliasing: the resolve in linear light (alpha: each pixel's view depth), the last frame's resolve, and
+  # the sharpened image, encoded for the display like ldr.
+  taa: {format: rgba16f, scale: 1.0}
+  taa_history: {format: rgba16f, scale: 1.0}
+  resolved: {format: rgba8, scale: 1.0}
   bright: {format: rgba16f, scale: 1.0}
   down1: {format: rgba16f, scale: 0.5}
   down2: {format: rgba16f, scale: 0.25}
@@ -157,9 +173,26 @@ passes:
     parameters: {ev100: -0.263}  # EV100 log2(1 / 1.2): radiance 1 exposes to 1
     axes: {TONEMAP: aces}        # or neutral (Khronos PBR Neutral), agx
   - type: post
+    name: temporal anti-aliasing
+    effect: data/effects/taa.effect.yaml
+    inputs: {sceneColor: ldr, sceneDepth: hdr.depth, history: taa_history}
+    output: taa
+    parameters: {encoded: 1.0}
+    enabled_if: taa
+    bypass: sceneColor
+  - {type: copy, name: keep history, from: taa, target: taa_history, enabled_if: taa}
+  - type: post
+    name: sharpen
+    effect: data/effects/taa_sharpen.effect.yaml
+    inputs: {sceneColor: taa}
+    output: resolved
+    parameters: {encode: 1.0, sharpness: 0.1}
+    enabled_if: taa
+    bypass: sceneColor
+  - type: post
     name: fxaa
     effect: data/effects/fxaa.effect.yaml
-    inputs: {sceneColor: ldr}
+    inputs: {sceneColor: resolved}
     output: aa
     enabled_if: fxaa
     bypass: sceneColor

@@ -4,7 +4,7 @@ target_link_libraries(tessera_gl_fixture PUBLIC tessera_tool_common GTest::gtest
 
 add_executable(tessera_gl_tests foundation_test.cpp temple_test.cpp shadow_test.cpp shadow_exact_test.cpp terrain_test.cpp post_test.cpp
   hot_reload_test.cpp descriptor_tests_test.cpp pbr_test.cpp environment_test.cpp tonemap_test.cpp pbr_features_test.cpp gltf_test.cpp hostile_input_test.cpp
-  render_world_test.cpp light_clusters_test.cpp antialiasing_test.cpp scene_editor_test.cpp picking_test.cpp gizmo_test.cpp debug_views_test.cpp quit_prompt_test.cpp quality_test.cpp ambient_occlusion_test.cpp deferred_test.cpp renderer_lifetime_test.cpp skinning_test.cpp timeline_test.cpp animation_pointer_test.cpp morph_attributes_test.cpp material_panel_test.cpp tangent_test.cpp node_extensions_test.cpp transmission_test.cpp primitive_modes_test.cpp)
+  render_world_test.cpp light_clusters_test.cpp antialiasing_test.cpp scene_editor_test.cpp picking_test.cpp gizmo_test.cpp debug_views_test.cpp quit_prompt_test.cpp quality_test.cpp ambient_occlusion_test.cpp deferred_test.cpp renderer_lifetime_test.cpp skinning_test.cpp timeline_test.cpp animation_pointer_test.cpp morph_attributes_test.cpp material_panel_test.cpp tangent_test.cpp node_extensions_test.cpp transmission_test.cpp primitive_modes_test.cpp temporal_aa_test.cpp)
 target_include_directories(tessera_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_link_libraries(tessera_gl_tests PRIVATE tessera_gl_fixture GTest::gtest_main nlohmann_json::nlohmann_json tessera_warnings)
 # descriptor_tests_test.cpp runs tools/validate --json end to end.

@@ -192,6 +192,8 @@ TEST_F(Foundation, EngineBlockLayoutsMatchReflection) {
     EXPECT_EQ(offset("Frame.cameraViewProjection"), static_cast<GLint>(offsetof(render::FrameBlock, cameraViewProjection)));
     EXPECT_EQ(offset("Frame.cameraPosition"), static_cast<GLint>(offsetof(render::FrameBlock, cameraPosition)));
     EXPECT_EQ(offset("Frame.clip"), static_cast<GLint>(offsetof(render::FrameBlock, clip)));
+    EXPECT_EQ(offset("Frame.previousViewProjection"), static_cast<GLint>(offsetof(render::FrameBlock, previousViewProjection)));
+    EXPECT_EQ(offset("Frame.temporal"), static_cast<GLint>(offsetof(render::FrameBlock, temporal)));
     EXPECT_EQ(offset("Lights.count"), static_cast<GLint>(offsetof(render::LightsBlock, count)));
     EXPECT_EQ(offset("Lights.ambient"), static_cast<GLint>(offsetof(render::LightsBlock, ambient)));
     EXPECT_EQ(offset("Lights.directional"), static_cast<GLint>(offsetof(render::LightsBlock, directional)));

@@ -191,7 +191,7 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
     Diagnostics d;
     PipelineDesc p;
     p.path = root.pos().file;
-    MapReader r(root, d, "pipeline", {"schema", "description", "targets", "passes", "output", "post_form", "switches", "lighting", "depth_prepass", "quality", "lod_pixel_error"});
+    MapReader r(root, d, "pipeline", {"schema", "description", "targets", "passes", "output", "post_form", "switches", "lighting", "depth_prepass", "quality", "lod_pixel_error", "jitter_if"});
     if (!r.valid()) return d;
     readSchemaVersion(r.optional("schema"), root, "pipeline", kPipelineSchemaVersion, d);
     (void)r.optional("description");
@@ -211,6 +211,11 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
             p.depthPrepassAuto = false;
         }
     }
+    if (const Node* n = r.optional("jitter_if"))
+        if (auto s = readString(*n, d)) {
+            p.jitterIf = *s;
+            p.jitterPos = n->pos();
+        }
     if (const Node* n = r.optional("switches")) {
         if (!n->isMap()) d.error(n->pos(), "switches must map names to true or false");
         for (std::size_t i = 0; n->isMap() && i < n->size(); ++i)
@@ -313,6 +318,11 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
             for (const auto& [param, target] : pass.inputs) input = input || param == pass.bypass;
             if (!input) d.error(pass.pos, "bypass names '" + pass.bypass + "', which is not one of the pass's inputs");
         }
+    }
+    if (!p.jitterIf.empty()) {
+        bool declared = false;
+        for (const auto& [n, on] : p.switches) declared = declared || n == p.jitterIf;
+        if (!declared) d.error(p.jitterPos, "jitter_if names '" + p.jitterIf + "', which is not one of the pipeline's switches");
     }
     for (const QualityPreset& q : p.quality)
         for (const auto& [name, on] : q.switches) {

@@ -25,10 +25,14 @@ struct PassContext {
     const FrameSettings& settings;
     const EngineTextures& engineTextures;
     std::vector<PassCounters>& counters;  // the frame's, each pass appends its own
+    const TemporalState& temporal;         // the main camera's jitter and last frame
 };
 
-// The camera's frame block for a view of `width` x `height` at `time`.
-[[nodiscard]] FrameBlock cameraFrame(const describe::Camera& camera, int width, int height, float time);
+// The camera's frame block for a view of `width` x `height` at `time`; with `temporal`, jittered by it and
+// carrying its last frame.
+[[nodiscard]] FrameBlock cameraFrame(const describe::Camera& camera, int width, int height, float time, const TemporalState* temporal = nullptr);
+// The Halton (2,3) offset of frame `index` in pixels, each coordinate in [-0.5, 0.5).
+[[nodiscard]] glm::vec2 jitterOffset(int index);
 
 // A scene pass (scene_pass.cpp): the pass's queue into its target, with a depth pre-pass when the pipeline asks, into
 // the target and its G-buffer when it has one (`gbuffer`: that framebuffer, made again when the targets changed;

@@ -41,7 +41,7 @@ void FrameRenderer::requestPick(RenderScene& scene, int x, int y) {
         mPicked = -1;
         return;
     }
-    const FrameBlock frame = cameraFrame(scene.desc().camera, w, h, mFrameTime);  // as the last frame's scene passes saw it (same tessellation)
+    const FrameBlock frame = cameraFrame(scene.desc().camera, w, h, mFrameTime, &mTemporal);  // as the last frame's scene passes saw it (same tessellation)
     // The pixel centre's ray, near plane to far plane; only objects whose world box it meets can cover the pixel.
     const float ndcX = (static_cast<float>(x) + 0.5f) / static_cast<float>(w) * 2.0f - 1.0f;
     const float ndcY = 1.0f - (static_cast<float>(y) + 0.5f) / static_cast<float>(h) * 2.0f;

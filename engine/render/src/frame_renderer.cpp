@@ -33,11 +33,36 @@ const char* imageFormatName(TargetFormat format) {
 
 }  // namespace
 
-FrameBlock cameraFrame(const describe::Camera& camera, int width, int height, float time) {
+namespace {
+float halton(int index, int base) {
+    float f = 1.0f, r = 0.0f;
+    for (int i = index; i > 0; i /= base) {
+        f /= static_cast<float>(base);
+        r += f * static_cast<float>(i % base);
+    }
+    return r;
+}
+}  // namespace
+
+glm::vec2 jitterOffset(int index) {
+    const int i = index % kJitterSamples + 1;  // index 0 of the sequence is (0, 0) for every base
+    return {halton(i, 2) - 0.5f, halton(i, 3) - 0.5f};
+}
+
+FrameBlock cameraFrame(const describe::Camera& camera, int width, int height, float time, const TemporalState* temporal) {
     FrameBlock f;
     const float aspect = static_cast<float>(width) / static_cast<float>(std::max(1, height));
     f.view = camera.view();
     f.projection = camera.projection(aspect);
+    f.previousViewProjection = temporal ? temporal->previousViewProjection : f.projection * f.view;
+    if (temporal) {
+        // The offset is added in clip space (x += jitter.x * w), which moves perspective and orthographic views alike.
+        glm::mat4 shift(1.0f);
+        shift[3][0] = temporal->jitter.x;
+        shift[3][1] = temporal->jitter.y;
+        f.projection = shift * f.projection;
+        f.temporal = glm::vec4(temporal->jitter, static_cast<float>(temporal->historyFrames), 0.0f);
+    }
     f.viewProjection = f.projection * f.view;
     f.inverseViewProjection = glm::inverse(f.viewProjection);
     f.cameraViewProjection = f.viewProjection;
@@ -63,6 +88,9 @@ Diagnostics FrameRenderer::build(describe::PipelineDesc pipeline) {
     Diagnostics d;
     mPipeline = std::move(pipeline);
     mPostMaterials.assign(mPipeline.passes.size(), nullptr);
+    mPassInputs.clear();
+    for (const PassDesc& pass : mPipeline.passes)
+        for (const auto& [param, reference] : pass.inputs) mPassInputs.insert(reference.substr(0, reference.find('.')));
     for (std::size_t i = 0; i < mPipeline.passes.size(); ++i) {
         const PassDesc& pass = mPipeline.passes[i];
         if (pass.type != PassType::Post) continue;
@@ -235,7 +263,7 @@ void FrameRenderer::bindCameraValues(const describe::Camera& camera) {
 }
 
 void FrameRenderer::runShadowPasses(RenderScene& scene, const FrameSettings& settings) {
-    mDrawer.setCamera(cameraFrame(scene.desc().camera, settings.width, settings.height, settings.time));
+    mDrawer.setCamera(cameraFrame(scene.desc().camera, settings.width, settings.height, settings.time, &mTemporal));
     ShadowMaps& shadows = *scene.mShadows;
     shadows.assignBudget(scene.desc(), mDrawer.camera());
     mShadowStats = shadows.render(mDrawer, scene.objects(), scene.desc(), settings.time);
@@ -248,6 +276,7 @@ void FrameRenderer::render(RenderScene& scene, const FrameSettings& settings) {
     gl::DebugGroup frameGroup("frame");
     const describe::Camera& camera = scene.desc().camera;
     mTargets.resize(mPipeline, settings.width, settings.height, mLibrary.capabilities().maxSamples);
+    mTargets.clearAliases();
     mDrawer.setScene(scene.mWorld, scene.objects());
     // What draws bind besides their materials: the scene's shadow maps and environment (the samplers were set once).
     mEngineTextures.shadow2D = &scene.shadows().maps2D();
@@ -279,7 +308,8 @@ void FrameRenderer::render(RenderScene& scene, const FrameSettings& settings) {
     setSceneColor(nullptr);
     bindCameraValues(camera);
     if (settings.timing == TimingMode::Queries) mTimers.beginFrame(mPipeline.passes.size());
-    PassContext context{mState, mDrawer, mTargets, mPipeline, camera, settings, mEngineTextures, mCounters};
+    updateTemporal(camera, settings);
+    PassContext context{mState, mDrawer, mTargets, mPipeline, camera, settings, mEngineTextures, mCounters, mTemporal};
     for (std::size_t i = 0; i < mPipeline.passes.size(); ++i) {
         const PassDesc& pass = mPipeline.passes[i];
         const std::string name = pass.name.empty() ? std::string(enumName(pass.type)) + " " + std::to_string(i) : pass.name;
@@ -295,9 +325,11 @@ void FrameRenderer::render(RenderScene& scene, const FrameSettings& settings) {
                 if (mPostMaterials[i] && !readsUndrawnGbuffer(mPipeline, pass, mGbufferDrawn)) runPostPass(context, pass, *mPostMaterials[i], mEmptyVertexArray);
                 break;
             case PassType::Copy: {
-                // A colour copy (with its mips: the opaque scene transmission refracts) only while something reads it.
+                if (!pass.enabledIf.empty() && !mPipeline.switchOn(pass.enabledIf)) break;
+                // A colour copy no pass reads as an input (the opaque scene transmission refracts, with its mips) only
+                // while a shown object's program reads it.
                 const RenderTarget* to = mTargets.find(pass.target);
-                if (to && to->color && !to->depth && !scene.readsEngineTexture("tessera_sceneColor")) break;
+                if (to && to->color && !to->depth && !mPassInputs.count(pass.target) && !scene.readsEngineTexture("tessera_sceneColor")) break;
                 const CopyResult copied = runCopyPass(context, pass);
                 if (copied.depth) setSceneDepth(copied.depth);
                 if (copied.color) setSceneColor(copied.color);
@@ -323,6 +355,24 @@ void FrameRenderer::render(RenderScene& scene, const FrameSettings& settings) {
         mTimings.push_back(timing);
     }
     scene.mWorld.endFrame();
+    mTemporalLast = {camera.projection(static_cast<float>(settings.width) / static_cast<float>(std::max(1, settings.height))) * camera.view(), settings.width,
+                     settings.height, mTemporal.jitter != glm::vec2(0.0f)};
+}
+
+void FrameRenderer::updateTemporal(const describe::Camera& camera, const FrameSettings& settings) {
+    const bool jittered = !mPipeline.jitterIf.empty() && mPipeline.switchOn(mPipeline.jitterIf);
+    const glm::mat4 current = camera.projection(static_cast<float>(settings.width) / static_cast<float>(std::max(1, settings.height))) * camera.view();
+    // History is kept while the last frame was jittered at this size; anything else starts it again.
+    const bool continues = jittered && mTemporalLast.jittered && mTemporalLast.width == settings.width && mTemporalLast.height == settings.height;
+    mTemporal.historyFrames = continues ? mTemporal.historyFrames + 1 : 0;
+    mTemporal.previousViewProjection = continues ? mTemporalLast.viewProjection : current;
+    if (jittered) {
+        const glm::vec2 pixels = jitterOffset(mJitterIndex++);
+        mTemporal.jitter = {2.0f * pixels.x / static_cast<float>(std::max(1, settings.width)), 2.0f * pixels.y / static_cast<float>(std::max(1, settings.height))};
+    } else {
+        mTemporal.jitter = glm::vec2(0.0f);
+        mJitterIndex = 0;
+    }
 }
 
 Diagnostics FrameRenderer::setQuality(const RenderScene& scene, const std::string& name) {

@@ -12,20 +12,28 @@ bool usesCompute(const describe::PipelineDesc& pipeline, const PassDesc& pass) {
     return pass.form == PassDesc::Form::Compute || (pass.form == PassDesc::Form::Default && pipeline.computeByDefault);
 }
 
-// Disabled: the bypass input handed through unchanged, so later passes still read a complete chain.
+// Disabled: the bypass input handed through unchanged, so later passes still read a complete chain. Where the
+// input has the output's size the output reads as the input for the rest of the frame (RenderTargets::alias); a
+// target of another size gets a filtered copy.
 void bypass(PassContext& c, const PassDesc& pass, RenderTarget& target) {
     for (const auto& [param, reference] : pass.inputs)
-        if (param == pass.bypass)
-            if (RenderTarget* from = c.targets.find(reference.substr(0, reference.find('.'))); from && from->color && target.samples == 1) {
-                from->resolve();
-                from->framebuffer.blitTo(target.framebuffer.id(), from->width, from->height, target.width, target.height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+        if (param == pass.bypass) {
+            const std::string source = reference.substr(0, reference.find('.'));
+            RenderTarget* from = c.targets.find(source);
+            if (!from || !from->color || target.samples != 1) continue;
+            if (from->width == target.width && from->height == target.height) {
+                c.targets.alias(pass.target, source);
+                continue;
             }
+            from->resolve();
+            from->framebuffer.blitTo(target.framebuffer.id(), from->width, from->height, target.width, target.height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+        }
 }
 
 }  // namespace
 
 void runPostPass(PassContext& c, const PassDesc& pass, effect::Material& material, const gl::VertexArray& emptyVertexArray) {
-    RenderTarget* target = c.targets.find(pass.target);
+    RenderTarget* target = c.targets.write(pass.target);
     if (!target) return;
     if (!pass.enabledIf.empty() && !c.pipeline.switchOn(pass.enabledIf)) {
         bypass(c, pass, *target);
@@ -36,7 +44,7 @@ void runPostPass(PassContext& c, const PassDesc& pass, effect::Material& materia
     const bool compute = usesCompute(c.pipeline, pass) && material.effect().hasVariant(describe::PassKind::Compute) && target->samples == 1;
     const effect::CompiledProgram* program = material.drawProgram(compute ? describe::PassKind::Compute : describe::PassKind::Forward);
     if (!program) return;
-    c.drawer.setFrameBlock(cameraFrame(c.camera, target->width, target->height, c.settings.time));
+    c.drawer.setFrameBlock(cameraFrame(c.camera, target->width, target->height, c.settings.time, &c.temporal));
     c.state.useProgram(program->program.id());
     material.bind(c.state);
     for (const auto& [param, reference] : pass.inputs) {
@@ -66,7 +74,7 @@ void runPostPass(PassContext& c, const PassDesc& pass, effect::Material& materia
 
 CopyResult runCopyPass(PassContext& c, const PassDesc& pass) {
     RenderTarget* from = c.targets.find(pass.from);
-    RenderTarget* to = c.targets.find(pass.target);
+    RenderTarget* to = c.targets.write(pass.target);
     if (!from || !to || from->width != to->width || from->height != to->height) return {};
     from->resolve();
     GLbitfield mask = 0;

@@ -94,8 +94,22 @@ void RenderTargets::resize(const PipelineDesc& pipeline, int width, int height, 
 }
 
 RenderTarget* RenderTargets::find(const std::string& name) {
+    const auto alias = mAliases.find(name);
+    auto it = mTargets.find(alias == mAliases.end() ? name : alias->second);
+    return it == mTargets.end() ? nullptr : &it->second;
+}
+
+RenderTarget* RenderTargets::write(const std::string& name) {
+    mAliases.erase(name);
     auto it = mTargets.find(name);
     return it == mTargets.end() ? nullptr : &it->second;
+}
+
+void RenderTargets::alias(const std::string& name, const std::string& source) {
+    const auto through = mAliases.find(source);
+    const std::string real = through == mAliases.end() ? source : through->second;
+    if (real == name) mAliases.erase(name);
+    else mAliases[name] = real;
 }
 
 const gl::Texture* RenderTargets::texture(const std::string& reference) {

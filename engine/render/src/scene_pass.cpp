@@ -82,7 +82,7 @@ bool readsUndrawnGbuffer(const describe::PipelineDesc& pipeline, const PassDesc&
 }
 
 void runScenePass(PassContext& c, const PassDesc& pass, GbufferFramebuffer& gbufferCache, std::set<std::string>& gbufferDrawn) {
-    RenderTarget* target = c.targets.find(pass.target);
+    RenderTarget* target = c.targets.write(pass.target);
     if (!target) return;
     const gl::Framebuffer* gbuffer = gbufferFramebuffer(c, pass, *target, gbufferCache);
     const gl::Framebuffer& framebuffer = gbuffer ? *gbuffer : target->drawInto();
@@ -93,7 +93,7 @@ void runScenePass(PassContext& c, const PassDesc& pass, GbufferFramebuffer& gbuf
     c.state.bindFramebuffer(framebuffer.id());
     c.state.viewport(0, 0, target->width, target->height);
     if (pass.clearColor || pass.clearDepth || gbuffer) clearPassTarget(c, pass, *target, framebuffer, gbuffer ? allBuffers.size() : 1);
-    const FrameBlock frame = cameraFrame(c.camera, target->width, target->height, c.settings.time);
+    const FrameBlock frame = cameraFrame(c.camera, target->width, target->height, c.settings.time, &c.temporal);
     c.drawer.setFrameBlock(frame);
     PassCounters counters{pass.name.empty() ? std::string(enumName(pass.queue)) : pass.name};
     const describe::Queue queue = pass.queue;

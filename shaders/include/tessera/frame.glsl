@@ -11,6 +11,8 @@ layout(std140) uniform Frame {
     vec4 viewport;        // width, height, 1/width, 1/height of the target drawn now
     vec4 cameraViewport;  // the same for the main camera's view
     vec4 clip;            // near, far, pass (0 forward, 1 shadow), unused
+    mat4 previousViewProjection;  // the main camera's last frame, unjittered (temporal anti-aliasing)
+    vec4 temporal;        // xy: this frame's projection offset in NDC; z: frames the history holds (0: none)
 } frame;
 
 float tessera_time() { return frame.cameraPosition.w; }

@@ -144,10 +144,10 @@ TEST(PipelineDesc, MissingPassesAndOutput) {
 TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     auto p = loadPipeline("data/pipelines/forward.pipeline.yaml", asset::AssetRoots(std::filesystem::current_path().string()));
     ASSERT_TRUE(p) << p.diagnostics().str();
-    EXPECT_EQ(p->output, "aa");  // FXAA's target, a copy of ldr while its switch is off
+    EXPECT_EQ(p->output, "aa");  // FXAA's target, read as its input while its switch is off
     ASSERT_NE(p->target("hdr"), nullptr);
     EXPECT_EQ(p->target("hdr")->format, TargetFormat::Rgba16f);
-    ASSERT_EQ(p->passes.size(), 26u);
+    ASSERT_EQ(p->passes.size(), 29u);
     auto pass = [&](const std::string& name) -> const PassDesc& {
         for (const PassDesc& q : p->passes)
             if (q.name == name) return q;
@@ -171,6 +171,15 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     ASSERT_NE(p->target("scene_color"), nullptr);
     EXPECT_EQ(p->target("scene_color")->mips, 12);
     EXPECT_TRUE(p->postFormAuto);
+    // Temporal AA: off by default, the camera jittered while it is on, the resolve of the tone-mapped image kept as
+    // the next frame's history, FXAA reading the resolve (its bypass while off).
+    EXPECT_FALSE(p->switchOn("taa"));
+    EXPECT_EQ(p->jitterIf, "taa");
+    EXPECT_EQ(pass("temporal anti-aliasing").inputs.front(), (std::pair<std::string, std::string>{"sceneColor", "ldr"}));
+    EXPECT_EQ(pass("keep history").from, "taa");
+    EXPECT_EQ(pass("keep history").enabledIf, "taa");
+    EXPECT_EQ(pass("fxaa").inputs.front().second, "resolved");
+    ASSERT_NE(p->preset("taa"), nullptr);
     EXPECT_TRUE(p->switchOn("bloom"));
     EXPECT_TRUE(p->switchOn("dof"));
     EXPECT_FALSE(p->switchOn("fxaa"));
@@ -225,6 +234,15 @@ TEST(PipelineDesc, EnabledIfMustNameAPipelineSwitch) {
                        "  - {type: post, effect: e.yaml, inputs: {x: a}, output: b, enabled_if: blom}\noutput: b\n");
     ASSERT_FALSE(p.ok());
     EXPECT_EQ(p.diagnostics().items()[0].str(), "p.pipeline.yaml:5:5: error: enabled_if names 'blom', which is not one of the pipeline's switches");
+}
+
+TEST(PipelineDesc, JitterIfMustNameAPipelineSwitch) {
+    auto p = parseText("schema: pipeline/1\ntargets: {a: {}}\nswitches: {taa: true}\njitter_if: tAA\npasses:\n  - {type: scene, queue: opaque, target: a}\noutput: a\n");
+    ASSERT_FALSE(p.ok());
+    EXPECT_EQ(p.diagnostics().items()[0].str(), "p.pipeline.yaml:4:12: error: jitter_if names 'tAA', which is not one of the pipeline's switches");
+    auto good = parseText("schema: pipeline/1\ntargets: {a: {}}\nswitches: {taa: true}\njitter_if: taa\npasses:\n  - {type: scene, queue: opaque, target: a}\noutput: a\n");
+    ASSERT_TRUE(good.ok()) << good.diagnostics().str();
+    EXPECT_EQ(good->jitterIf, "taa");
 }
 
 TEST(PipelineDesc, GbufferTargetsAreCheckedWhereTheyAreNamed) {

@@ -113,6 +113,11 @@ struct PipelineDesc {
     bool depthPrepass = false;
     bool depthPrepassAuto = true;  // `depth_prepass: auto` (the default): the renderer picks (method_choice.hpp)
     std::vector<std::pair<std::string, bool>> switches;  // named on/off switches that passes' enabled_if refer to
+    // Temporal anti-aliasing (`jitter_if: taa`): while that switch is on, the main camera's projection moves by a
+    // sub-pixel offset each frame (Halton 2,3 over kJitterSamples frames) and every pass's frame block carries the
+    // last frame's view-projection; empty: never jittered.
+    std::string jitterIf;
+    SourcePos jitterPos;
     std::vector<QualityPreset> quality;                   // presets besides "high" (the file as it is)
     [[nodiscard]] const QualityPreset* preset(const std::string& name) const;
     [[nodiscard]] bool switchOn(const std::string& name) const;

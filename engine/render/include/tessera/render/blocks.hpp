@@ -19,8 +19,14 @@ struct FrameBlock {
     glm::vec4 viewport{1.0f};        // width, height, 1/width, 1/height of the target drawn now
     glm::vec4 cameraViewport{1.0f};  // the same for the main camera's view
     glm::vec4 clip{0.1f, 500.0f, 0.0f, 0.0f};  // near, far, pass (0 forward, 1 shadow), unused
+    // Temporal anti-aliasing (PipelineDesc::jitterIf): the main camera's last frame, unjittered (the current frame's
+    // without a last one), and this frame's jitter.
+    glm::mat4 previousViewProjection{1.0f};
+    // xy: the projection's offset this frame in NDC (0 unjittered); z: frames the history holds (0: none, it starts
+    // again, e.g. after a resize), w: unused
+    glm::vec4 temporal{0.0f};
 };
-static_assert(sizeof(FrameBlock) == 5 * 64 + 4 * 16);
+static_assert(sizeof(FrameBlock) == 6 * 64 + 5 * 16);
 
 struct LightData {
     glm::vec4 positionType{0.0f};     // xyz position, w type (0 directional, 1 point, 2 spot)

@@ -124,6 +124,8 @@ private:
     void uploadLights(RenderScene& scene, const FrameSettings& settings, bool assign);
     void bindCameraValues(const describe::Camera& camera);
     void runShadowPasses(RenderScene& scene, const FrameSettings& settings);
+    // This frame's jitter and history (PipelineDesc::jitterIf) from the last frame's.
+    void updateTemporal(const describe::Camera& camera, const FrameSettings& settings);
     // The opaque scene's depth that later passes read (nullptr: none yet this frame, the far plane instead).
     void setSceneDepth(const gl::Texture* depth);
     void setSceneColor(const gl::Texture* color);
@@ -151,7 +153,16 @@ private:
     gl::Texture mNoSceneColor;  // 1x1 black, when no colour copy pass ran
     std::map<std::size_t, GbufferFramebuffer> mGbufferFramebuffers;  // per scene pass with a G-buffer
     std::set<std::string> mGbufferDrawn;  // G-buffer targets written this frame
+    std::set<std::string> mPassInputs;    // targets some pass reads as an input
     float mFrameTime = 0.0f;
+    // Temporal anti-aliasing: this frame's state and what the last frame was.
+    TemporalState mTemporal;
+    struct {
+        glm::mat4 viewProjection{1.0f};
+        int width = 0, height = 0;
+        bool jittered = false;
+    } mTemporalLast;
+    int mJitterIndex = 0;
     // Quality presets: what the current one changed, as it was.
     std::string mQuality = "high";
     std::vector<std::pair<std::string, bool>> mQualitySwitches;

@@ -4,6 +4,8 @@
 #include <functional>
 #include <string>
 
+#include <glm/glm.hpp>
+
 namespace tessera::render {
 
 enum class TimingMode { Off, Queries, Finish };
@@ -23,5 +25,16 @@ struct FrameSettings {
     TimingMode timing = TimingMode::Off;
     std::function<void()> ui;  // called for `ui` passes, with the output target bound
 };
+
+// The main camera's temporal state for one frame (PipelineDesc::jitterIf): its sub-pixel jitter and last frame.
+struct TemporalState {
+    glm::vec2 jitter{0.0f};                  // the projection's offset in NDC this frame
+    glm::mat4 previousViewProjection{1.0f};  // unjittered, last frame's (this frame's when there was none)
+    int historyFrames = 0;                   // frames of history a temporal pass may use (0: start again)
+};
+
+// Jittered frames cycle through this many offsets (the Halton (2,3) sequence from index 1). 32: a still view then
+// converges within 32 dB of a 16-sample supersampled one; 16 offsets of Halton (2,3) stop at 30.8 dB (temporal_aa_test).
+inline constexpr int kJitterSamples = 32;
 
 }  // namespace tessera::render

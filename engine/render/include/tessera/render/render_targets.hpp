@@ -36,7 +36,13 @@ class RenderTargets {
 public:
     // `maxSamples`: the device's GL_MAX_SAMPLES (a target asking for more gets that many).
     void resize(const describe::PipelineDesc& pipeline, int width, int height, int maxSamples = 8);
+    // The target a pass reads by that name: itself, or what a disabled pass handed through to it this frame.
     [[nodiscard]] RenderTarget* find(const std::string& name);
+    // The target a pass writes: always itself (a hand-through to it ends).
+    [[nodiscard]] RenderTarget* write(const std::string& name);
+    // A disabled pass with a bypass: `name` reads as `source` for the rest of the frame instead of being a copy of it.
+    void alias(const std::string& name, const std::string& source);
+    void clearAliases() { mAliases.clear(); }
     // "hdr" -> colour texture, "hdr.depth" -> depth texture, resolved first; nullptr when unknown.
     [[nodiscard]] const gl::Texture* texture(const std::string& reference);
     [[nodiscard]] int width() const { return mWidth; }
@@ -47,6 +53,7 @@ public:
 
 private:
     std::map<std::string, RenderTarget> mTargets;
+    std::map<std::string, std::string> mAliases;  // name -> the target it reads as this frame (never itself an alias)
     int mWidth = 0;
     int mHeight = 0;
     std::uint64_t mGeneration = 0;

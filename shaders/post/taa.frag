@@ -1,0 +1,2 @@
+#include "taa.glsl"
+#include "tessera/post_fragment.glsl"

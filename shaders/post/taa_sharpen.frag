@@ -1,0 +1,2 @@
+#include "taa_sharpen.glsl"
+#include "tessera/post_fragment.glsl"

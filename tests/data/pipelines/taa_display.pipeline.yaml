@@ -1,0 +1,41 @@
+schema: pipeline/1
+description: >
+  Tests - temporal anti-aliasing as a player sees it: the opaque scene in half floats, ACES tone mapping without
+  dither, then the resolve of the tone-mapped image, its history and sharpening into the 8-bit output
+  (tests/gl/temporal_aa_test.cpp; the switch off gives the same pipeline without it).
+switches: {taa: true}
+jitter_if: taa
+targets:
+  hdr: {format: rgba16f, depth: true, samples: 1}
+  ldr: {format: rgba8}
+  taa: {format: rgba16f}
+  taa_history: {format: rgba16f}
+  resolved: {format: rgba8}
+passes:
+  - {type: shadows}
+  - {type: scene, queue: opaque, target: hdr, clear: [0.46, 0.62, 0.80, 1.0]}
+  - type: post
+    name: tonemap
+    effect: data/effects/tonemap.effect.yaml
+    inputs: {sceneColor: hdr}
+    output: ldr
+    parameters: {ev100: -0.263034406, dither: 0.0}
+    axes: {TONEMAP: aces}
+  - type: post
+    name: temporal anti-aliasing
+    effect: data/effects/taa.effect.yaml
+    inputs: {sceneColor: ldr, sceneDepth: hdr.depth, history: taa_history}
+    output: taa
+    parameters: {encoded: 1.0}
+    enabled_if: taa
+    bypass: sceneColor
+  - {type: copy, name: keep history, from: taa, target: taa_history, enabled_if: taa}
+  - type: post
+    name: sharpen
+    effect: data/effects/taa_sharpen.effect.yaml
+    inputs: {sceneColor: taa}
+    output: resolved
+    parameters: {encode: 1.0, sharpness: 0.0}
+    enabled_if: taa
+    bypass: sceneColor
+output: resolved
