@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs on the NVIDIA device machine, from the bundle (scripts/gpu_bundle.sh copies it there as device_run.sh):
-#   .bundle/device_run.sh OUT_DIR SECTION...     SECTION: rebuilds | reshape | skinning | methods | objects | lights | temple | aa | dof | lod | deferred | cross | suite
+#   .bundle/device_run.sh OUT_DIR SECTION...     SECTION: rebuilds | reshape | skinning | methods | objects | lights | temple | taa | aa | dof | lod | deferred | cross | suite
 # Every bench writes OUT_DIR/NAME.json and NAME.txt; at the end OUT_DIR/results.tar.gz holds them all (the
 # device tool brings back at most 8 files).
 set -uo pipefail
@@ -68,6 +68,12 @@ for section in "$@"; do
       run temple_quality  data/scenes/temple.scene.yaml --compare quality=high,medium,low
       run temple_lighting data/scenes/temple.scene.yaml --compare lighting=reference,clustered
       run temple_prepass  data/scenes/temple.scene.yaml --compare depth_prepass=off,on ;;
+    taa)
+      # Temporal AA (issue #37): the taa preset against MSAA (high) and FXAA (medium), its passes, and its post passes
+      # in their fragment and compute forms (at one sample the passes into hdr may run compute).
+      run temple_taa           data/scenes/temple.scene.yaml --compare quality=high,taa,medium
+      run temple_taa_passes    data/scenes/temple.scene.yaml --set quality=taa
+      run temple_taa_post_form data/scenes/temple.scene.yaml --set quality=taa --compare post_form=fragment,compute ;;
     aa)
       run temple_aa       data/scenes/temple.scene.yaml --compare pipeline=data/pipelines/forward_msaa1.pipeline.yaml,data/pipelines/forward.pipeline.yaml
       run temple_fxaa     data/scenes/temple.scene.yaml --compare switch:fxaa=off,on ;;

@@ -45,6 +45,8 @@ targets:
   # Temporal anti-aliasing: the resolve in linear light (alpha: each pixel's view depth), the last frame's resolve, and
   # the sharpened image, encoded for the display like ldr.
   taa: {format: rgba16f, scale: 1.0}
+  # Objects that moved since the last frame: their screen motion, and their depth (the motion pass).
+  motion: {format: rgba16f, depth: true}
   taa_history: {format: rgba16f, scale: 1.0}
   resolved: {format: rgba8, scale: 1.0}
   bright: {format: rgba16f, scale: 1.0}
@@ -81,6 +83,8 @@ passes:
   - {type: post, name: fog, effect: data/effects/fog.effect.yaml, inputs: {sceneDepth: scene_depth}, output: hdr, enabled_if: fog}
   - {type: copy, name: copy colour, from: hdr, target: scene_color}
   - {type: scene, name: transparent, queue: transparent, target: hdr}
+  # What moved on its own since the last frame, for the resolve (the camera's motion it finds from the depth).
+  - {type: scene, name: motion, queue: opaque, target: motion, clear: [0, 0, 0, 0], motion: true, enabled_if: taa}
   - type: post
     name: bloom threshold
     effect: data/effects/bloom_threshold.effect.yaml
@@ -175,7 +179,7 @@ passes:
   - type: post
     name: temporal anti-aliasing
     effect: data/effects/taa.effect.yaml
-    inputs: {sceneColor: ldr, sceneDepth: hdr.depth, history: taa_history}
+    inputs: {sceneColor: ldr, sceneDepth: hdr.depth, history: taa_history, motion: motion, motionDepth: motion.depth}
     output: taa
     parameters: {encoded: 1.0}
     enabled_if: taa

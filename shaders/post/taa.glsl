@@ -2,8 +2,8 @@
 // SIGGRAPH 2014, and Salvi's variance notes): each frame the camera is jittered by a sub-pixel Halton (2,3) offset
 // (PipelineDesc::jitterIf), so a still pixel sees a different point of its footprint every frame; averaging them
 // over frames is supersampling. Moving content: each pixel's surface point is found again in the last frame from
-// its depth and the last frame's view-projection (camera motion; objects moving on their own are handled by the
-// two guards below, not by motion vectors yet). Guards against a wrong history:
+// its depth and the last frame's view-projection (camera motion), or, where an object that moved is what the pixel
+// shows, by the motion its motion variant drew (shaders/engine/motion.frag). Guards against a wrong history:
 //   - disocclusion: the history also keeps each pixel's view depth (alpha); where every pixel round the point's
 //     place in the last frame was nearer than the point was then, the point was hidden and its history is someone
 //     else's: it is dropped;
@@ -21,6 +21,8 @@
 uniform sampler2D sceneColor;  // this frame, jittered: linear HDR, or the tone-mapped display image (`encoded`)
 uniform sampler2D sceneDepth;  // its window depth
 uniform sampler2D history;     // the last resolve: rgb, a = view depth
+uniform sampler2D motion;      // objects that moved (the motion pass): their screen motion in NDC (xy), a = 1 where drawn
+uniform sampler2D motionDepth; // and their depth, to tell whether what the motion pass drew is what this pixel shows
 
 vec3 tessera_toYCoCg(vec3 c) { return vec3(0.25 * c.r + 0.5 * c.g + 0.25 * c.b, 0.5 * c.r - 0.5 * c.b, -0.25 * c.r + 0.5 * c.g - 0.25 * c.b); }
 vec3 tessera_fromYCoCg(vec3 c) { return vec3(c.x + c.y - c.z, c.x + c.z, c.x - c.y - c.z); }
@@ -76,9 +78,15 @@ vec4 postMain(vec2 interpolatedUv, ivec2 pixel) {
     float viewDepth = (frame.viewProjection * world).w;
     vec4 previous = frame.previousViewProjection * world;
     vec2 previousNdc = previous.xy / previous.w;
-    vec2 motion = (uv * 2.0 - 1.0 - frame.temporal.xy) - previousNdc;  // unjittered NDC, this frame minus the last
-    vec2 historyUv = uv - 0.5 * motion;
-    if (frame.temporal.z < 0.5 || any(lessThan(historyUv, vec2(0.0))) || any(greaterThan(historyUv, vec2(1.0))) || previous.w <= 0.0)
+    vec2 movement = (uv * 2.0 - 1.0 - frame.temporal.xy) - previousNdc;  // unjittered NDC, this frame minus the last
+    float previousDepth = previous.w;
+    vec4 objectMotion = texelFetch(motion, pixel, 0);
+    if (objectMotion.a > 0.5 && abs(texelFetch(motionDepth, pixel, 0).r - depth) <= 1e-5) {
+        movement = objectMotion.xy;
+        previousDepth = viewDepth;  // its depth then is not known: as now (a moving object's depth changes little a frame)
+    }
+    vec2 historyUv = uv - 0.5 * movement;
+    if (frame.temporal.z < 0.5 || any(lessThan(historyUv, vec2(0.0))) || any(greaterThan(historyUv, vec2(1.0))) || previousDepth <= 0.0)
         return vec4(current, viewDepth);
     // Disoccluded: every history pixel round where the point was is nearer than the point was then: something stood
     // in front of it. A 3x3 neighbourhood, since at a still edge each pixel's depth flips between the two surfaces
@@ -90,12 +98,22 @@ vec4 postMain(vec2 interpolatedUv, ivec2 pixel) {
     for (int j = -1; j <= 1; ++j)
         for (int i = -1; i <= 1; ++i) {
             float historyDepth = texelFetch(history, clamp(historyPixel + ivec2(i, j), ivec2(0), historySize - 1), 0).a;
-            disoccluded = disoccluded && historyDepth < previous.w * (1.0 - depthRejection);
+            disoccluded = disoccluded && historyDepth < previousDepth * (1.0 - depthRejection);
         }
     vec3 past = tessera_toYCoCg(taaHistoryAt(historyUv, historySize));
     past = tessera_fromYCoCg(clamp(past, low, high));
-    float speed = length(0.5 * motion * vec2(size));  // pixels a frame
+    float speed = length(0.5 * movement * vec2(size));  // pixels a frame
     float weight = max(1.0 / (frame.temporal.z + 1.0), mix(feedback, movingFeedback, clamp(speed, 0.0, 1.0)));
+    // Beside an object that moves otherwise than this pixel (half a pixel a frame or more apart), the history may
+    // hold that object's edge as it was: the neighbourhood then still has its colour, so the clamp cannot tell. Such
+    // pixels take `edgeFeedback` of this frame.
+    float apart = 0.0;
+    for (int j = -1; j <= 1; ++j)
+        for (int i = -1; i <= 1; ++i) {
+            vec4 m = texelFetch(motion, clamp(pixel + ivec2(i, j), ivec2(0), size - 1), 0);
+            if (m.a > 0.5) apart = max(apart, length(0.5 * (m.xy - movement) * vec2(size)));
+        }
+    if (apart >= 0.5) weight = max(weight, edgeFeedback);
     if (disoccluded) weight = 1.0;
     return vec4(mix(past, current, weight), viewDepth);
 }

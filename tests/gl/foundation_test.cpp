@@ -25,9 +25,10 @@ TEST_F(Foundation, EveryDataEffectCompilesEveryVariant) {
         auto fx = lib->effect(path);
         ASSERT_TRUE(fx.ok()) << fx.diagnostics().str();
         EXPECT_FALSE(fx.diagnostics().hasErrors()) << fx.diagnostics().str();
+        // Built with the effect: every variant but those built when first drawn (the motion pass's), compiled below.
         std::size_t expected = 0;
         for (PassKind pass : describe::variantsOf((*fx)->desc()))
-            expected += pass == PassKind::ShadowCubeInstanced && !headless().device.viewportLayerArray ? 0 : 1;
+            expected += (pass == PassKind::ShadowCubeInstanced && !headless().device.viewportLayerArray) || describe::isBuiltOnDemand(pass) ? 0 : 1;
         EXPECT_EQ((*fx)->compiledVariantCount(), expected) << path;
         for (PassKind pass : describe::variantsOf((*fx)->desc())) {
             if (pass == PassKind::ShadowCubeInstanced && !headless().device.viewportLayerArray) continue;

@@ -325,6 +325,12 @@ TEST_F(RenderWorld, MovingOneObjectUploadsOneBlock) {
     const glm::vec3 newCentre = (moved.worldBounds.min + moved.worldBounds.max) * 0.5f;
     EXPECT_NEAR(newCentre.y - oldCentre.y, 0.8f, 1e-4f) << "its bounds follow its transform";
     EXPECT_NE(before, hdr(*r)) << "the moved object shows where it went";
+    EXPECT_TRUE(moved.moved);
+    r->render({kWidth, kHeight});
+    EXPECT_EQ(r->scene().world().bytesUploaded(), sizeof(render::ObjectBlock)) << "the frame after: its block again, its motion back to still";
+    EXPECT_FALSE(moved.moved);
+    r->render({kWidth, kHeight});
+    EXPECT_EQ(r->scene().world().bytesUploaded(), 0u);
 }
 
 TEST_F(RenderWorld, SolidBuiltinTexturesAreSampledNearestAndFilesAsDeclared) {

@@ -91,7 +91,9 @@ TEST_F(TemporalAa, AStillViewConvergesToTheSupersampledView) {
         auto r = load(taaScene);
         ASSERT_TRUE(r);
         r->frame().setComputePost(form == 1);
-        if (form == 2) ASSERT_TRUE(r->frame().setPostValue("sharpen", "sharpness", {0.1f}));
+        if (form == 2) {
+            ASSERT_TRUE(r->frame().setPostValue("sharpen", "sharpness", {0.1f}));
+        }
         for (int frame = 0; frame < 2 * render::kJitterSamples; ++frame) r->render(render::FrameSettings{w, h, 0.0f});
         resolved[form] = read(*r, "resolved", w, h);
         ASSERT_EQ(resolved[form].size(), reference.size());
@@ -110,10 +112,11 @@ TEST_F(TemporalAa, AStillViewConvergesToTheSupersampledView) {
 }
 
 // A box moving right by a pixel a frame over a flat backdrop (lit from the camera, so its shadow stays hidden behind
-// it): every pixel it uncovered four or more frames ago, and now two or more pixels from it, shows the backdrop
-// again, within 2/255 of the frame drawn without TAA (the answer: that frame, with the box where it is now). Pixels
-// closer to the box are not held to it: the box's edges are tilted 20 degrees, so a pixel it left four frames ago
-// can still be 1.5 pixels from the edge, inside the resolve's neighbourhood; the note of issue #37 has the number.
+// it): every pixel it uncovered four or more frames ago and not next to it now (a pixel of the edge itself, which the
+// jitter moves) shows the backdrop again, within 2/255 of the frame drawn without TAA (the answer: that frame, with
+// the box where it is now). The box's edges are tilted 20 degrees, so a pixel it left four frames ago can still be
+// 1.5 pixels from the edge, inside the resolve's neighbourhood, where the clamp keeps the box's colour: there the
+// motion pass is what tells the resolve that the box moved away. Without it (the control) that band keeps a trail.
 TEST_F(TemporalAa, AnObjectMovingAPixelAFrameLeavesNoTrail) {
     const fs::path path = fs::path(::testing::TempDir()) / "taa_moving.scene.yaml";
     std::ofstream(path) << "schema: scene/1\npipeline: " << kDisplayPipeline
@@ -125,62 +128,52 @@ TEST_F(TemporalAa, AnObjectMovingAPixelAFrameLeavesNoTrail) {
     const int w = 160, h = 90, frames = 24;
     // A pixel at the box's depth (4.5 m: its centre), for a 45-degree view 90 pixels high.
     const float step = 2.0f * 4.5f * std::tan(glm::radians(22.5f)) / float(h);
-    auto taa = load(path.string()), plain = load(path.string());
-    ASSERT_TRUE(taa && plain);
-    plain->frame().setSwitch("taa", false);
-    // The backdrop alone (the box far off to the side), against which the box's pixels are found.
-    editTransform(*plain, 1, [&](describe::Transform& t) { t.position.x = 100.0f; });
-    plain->render(render::FrameSettings{w, h, 0.0f});
-    const std::vector<float> backdrop = read(*plain, "resolved", w, h);
-    std::vector<std::vector<bool>> covered;
-    int checked = 0;
-    double worst = 0.0, worstBand = 0.0;
-    for (int k = 0; k < frames; ++k) {
-        for (render::Renderer* r : {taa.get(), plain.get()}) {
-            editTransform(*r, 1, [&](describe::Transform& t) { t.position.x = -1.2f + step * float(k); });
-            r->render(render::FrameSettings{w, h, 0.0f});
-        }
-        const std::vector<float> now = read(*taa, "resolved", w, h), answer = read(*plain, "resolved", w, h);
-        ASSERT_EQ(now.size(), answer.size());
-        // Where the box is in the unjittered frame.
-        std::vector<bool> mask(std::size_t(w * h), false);
-        for (std::size_t p = 0; p < mask.size(); ++p)
-            for (int c = 0; c < 3; ++c) mask[p] = mask[p] || std::fabs(answer[p * 4 + std::size_t(c)] - backdrop[p * 4 + std::size_t(c)]) > 1.5f / 255.0f;
-        covered.push_back(mask);
-        if (k < 8) continue;
-        for (int y = 1; y + 1 < h; ++y)
-            for (int x = 1; x + 1 < w; ++x) {
-                const std::size_t p = std::size_t(y * w + x);
-                // How far the box is now: within 1 pixel (the resolve's 3x3 neighbourhood reaches it), within 2.
-                bool within1 = false, within2 = false, recently = false, before = false;
-                for (int j = -2; j <= 2; ++j)
-                    for (int i = -2; i <= 2; ++i) {
-                        if (x + i < 0 || x + i >= w || y + j < 0 || y + j >= h || !covered[std::size_t(k)][std::size_t((y + j) * w + x + i)]) continue;
-                        within2 = true;
-                        within1 = within1 || (std::abs(i) <= 1 && std::abs(j) <= 1);
-                    }
-                for (int f = k - 3; f < k; ++f) recently = recently || covered[std::size_t(f)][p];
-                for (int f = k - 8; f <= k - 4; ++f) before = before || covered[std::size_t(f)][p];
-                if (within1 || recently || !before) continue;
-                double difference = 0.0;
-                for (int c = 0; c < 3; ++c) difference = std::max(difference, double(std::fabs(now[p * 4 + std::size_t(c)] - answer[p * 4 + std::size_t(c)])));
-                if (within2) {
-                    worstBand = std::max(worstBand, difference);
-                    continue;
-                }
-                ++checked;
-                worst = std::max(worst, difference);
+    int checked[2] = {0, 0};
+    double worst[2] = {0.0, 0.0};
+    for (int withMotion = 0; withMotion < 2; ++withMotion) {
+        auto taa = load(path.string()), plain = load(path.string());
+        ASSERT_TRUE(taa && plain);
+        taa->frame().setSwitch("motion_vectors", withMotion == 1);
+        plain->frame().setSwitch("taa", false);
+        // The backdrop alone (the box far off to the side), against which the box's pixels are found.
+        editTransform(*plain, 1, [&](describe::Transform& t) { t.position.x = 100.0f; });
+        plain->render(render::FrameSettings{w, h, 0.0f});
+        const std::vector<float> backdrop = read(*plain, "resolved", w, h);
+        std::vector<std::vector<bool>> covered;
+        for (int k = 0; k < frames; ++k) {
+            for (render::Renderer* r : {taa.get(), plain.get()}) {
+                editTransform(*r, 1, [&](describe::Transform& t) { t.position.x = -1.2f + step * float(k); });
+                r->render(render::FrameSettings{w, h, 0.0f});
             }
-        if (k == frames - 1) {
-            save(now, w, h, "taa/moving_taa");
-            save(answer, w, h, "taa/moving_plain");
+            const std::vector<float> now = read(*taa, "resolved", w, h), answer = read(*plain, "resolved", w, h);
+            ASSERT_EQ(now.size(), answer.size());
+            // Where the box is in the unjittered frame.
+            std::vector<bool> mask(std::size_t(w * h), false);
+            for (std::size_t p = 0; p < mask.size(); ++p)
+                for (int c = 0; c < 3; ++c) mask[p] = mask[p] || std::fabs(answer[p * 4 + std::size_t(c)] - backdrop[p * 4 + std::size_t(c)]) > 1.5f / 255.0f;
+            covered.push_back(mask);
+            if (k < 8) continue;
+            for (int y = 1; y + 1 < h; ++y)
+                for (int x = 1; x + 1 < w; ++x) {
+                    const std::size_t p = std::size_t(y * w + x);
+                    bool nextToIt = false, recently = false, before = false;
+                    for (int j = -1; j <= 1; ++j)
+                        for (int i = -1; i <= 1; ++i) nextToIt = nextToIt || covered[std::size_t(k)][std::size_t((y + j) * w + x + i)];
+                    for (int f = k - 3; f < k; ++f) recently = recently || covered[std::size_t(f)][p];
+                    for (int f = k - 8; f <= k - 4; ++f) before = before || covered[std::size_t(f)][p];
+                    if (nextToIt || recently || !before) continue;
+                    ++checked[withMotion];
+                    for (int c = 0; c < 3; ++c)
+                        worst[withMotion] = std::max(worst[withMotion], double(std::fabs(now[p * 4 + std::size_t(c)] - answer[p * 4 + std::size_t(c)])));
+                }
+            if (k == frames - 1) save(now, w, h, withMotion ? "taa/moving_box" : "taa/moving_box_without_motion_vectors");
         }
     }
-    std::printf("trail: %d pixels uncovered 4-8 frames before and 2 or more from the box now, worst difference from the backdrop %.1f/255; "
-                "1-2 pixels from it (not asserted: without motion vectors an edge that left cannot be told from one the jitter missed) %.1f/255\n",
-                checked, worst * 255.0, worstBand * 255.0);
-    EXPECT_GT(checked, 200);
-    EXPECT_LE(worst, 2.0 / 255.0 + 1e-6);
+    std::printf("trail: %d pixels uncovered 4-8 frames before; worst difference from the backdrop %.1f/255 (without the motion pass %.1f/255)\n",
+                checked[1], worst[1] * 255.0, worst[0] * 255.0);
+    EXPECT_GT(checked[1], 1000);
+    EXPECT_LE(worst[1], 2.0 / 255.0 + 1e-6);
+    EXPECT_GT(worst[0], 2.0 / 255.0) << "the control: without the motion pass the band by the edge keeps a trail";
 }
 
 // Specular aliasing: a small glossy metal sphere with a fine normal map, far away, under two suns. Over 16 frames of a
@@ -250,6 +243,72 @@ TEST_F(TemporalAa, GlintsOfABumpyGlossySphereFlickerFarLess) {
     ASSERT_GT(pixels, 200);
     ASSERT_LT(pixels, w * h / 4);
     EXPECT_GE(before, 4.0 * after);
+}
+
+// Motion vectors: a textured box moving right by a pixel a frame keeps its texture. Its history is found where its
+// motion variant says the point was (the motion pass), not where the camera alone would put it; without the pass the
+// resolve blends each pixel with the texture a pixel to its left, and the clamp only limits how much. Measured over
+// the box's inside (2 pixels in from its unjittered silhouette) against the frame drawn without TAA.
+TEST_F(TemporalAa, AMovingObjectsOwnMotionKeepsItsTextureSharp) {
+    const fs::path dir = fs::path(::testing::TempDir()) / "tessera_taa_motion";
+    fs::create_directories(dir);
+    const fs::path material = dir / "bricks.material.yaml";
+    std::ofstream(material) << "schema: material/1\neffect: data/effects/pbr.effect.yaml\n"
+                               "parameters: {metallicFactor: 0.0, roughnessFactor: 0.8, useBaseColorTexture: true, baseColorTexture: data/textures/brick_color.png,"
+                               " baseColorUvTransform: [0, 0, 2, 2]}\n";
+    const fs::path path = dir / "moving_bricks.scene.yaml";
+    std::ofstream(path) << "schema: scene/1\npipeline: " << kDisplayPipeline
+                        << "\ncamera: {position: [0, 0, 5], target: [0, 0, 0], fov: 45}\nambient: [0.2, 0.2, 0.2]\n"
+                           "lights:\n  - {name: sun, type: directional, direction: [0.2, -0.3, -1], color: [1, 1, 1], power: 1.5}\n"
+                           "objects:\n"
+                           "  - {name: backdrop, mesh: {type: box, size: [12, 8, 0.1]}, material: tests/data/materials/matte.material.yaml, transform: {position: [0, 0, -1]}}\n"
+                           "  - {name: box, mesh: {type: box, size: [1.4, 1.4, 0.2]}, material: '" << material.string() << "', transform: {position: [-1.0, 0, 0.5]}}\n";
+    const int w = 160, h = 90, frames = 24;
+    const float step = 2.0f * 4.5f * std::tan(glm::radians(22.5f)) / float(h);
+    double insidePsnr[2] = {0.0, 0.0};
+    int insidePixels = 0;
+    for (int withMotion = 0; withMotion < 2; ++withMotion) {
+        auto taa = load(path.string()), plain = load(path.string());
+        ASSERT_TRUE(taa && plain);
+        taa->frame().setSwitch("motion_vectors", withMotion == 1);
+        plain->frame().setSwitch("taa", false);
+        std::vector<float> now, answer;
+        for (int k = 0; k < frames; ++k)
+            for (render::Renderer* r : {taa.get(), plain.get()}) {
+                editTransform(*r, 1, [&](describe::Transform& t) { t.position.x = -1.0f + step * float(k); });
+                r->render(render::FrameSettings{w, h, 0.0f});
+            }
+        now = read(*taa, "resolved", w, h);
+        answer = read(*plain, "resolved", w, h);
+        // The box's inside: its pixels in the unjittered frame (the backdrop is grey, the bricks are not), 2 pixels in.
+        editTransform(*plain, 1, [&](describe::Transform& t) { t.position.x = 100.0f; });
+        plain->render(render::FrameSettings{w, h, 0.0f});
+        const std::vector<float> backdrop = read(*plain, "resolved", w, h);
+        auto onBox = [&](int x, int y) {
+            const std::size_t p = std::size_t(y * w + x);
+            for (int c = 0; c < 3; ++c)
+                if (std::fabs(answer[p * 4 + std::size_t(c)] - backdrop[p * 4 + std::size_t(c)]) > 1.5f / 255.0f) return true;
+            return false;
+        };
+        std::vector<std::size_t> inside;
+        for (int y = 2; y + 2 < h; ++y)
+            for (int x = 2; x + 2 < w; ++x) {
+                bool all = true;
+                for (int j = -2; j <= 2 && all; ++j)
+                    for (int i = -2; i <= 2 && all; ++i) all = onBox(x + i, y + j);
+                if (all) inside.push_back(std::size_t(y * w + x));
+            }
+        insidePixels = int(inside.size());
+        insidePsnr[withMotion] = psnr(now, answer, inside);
+        save(now, w, h, withMotion ? "taa/bricks_motion_vectors" : "taa/bricks_camera_motion_only");
+        if (withMotion) save(answer, w, h, "taa/bricks_plain");
+    }
+    std::printf("moving bricks, inside the box (%d pixels) against the frame without TAA: camera motion only %.2f dB, with its motion vectors %.2f dB\n",
+                insidePixels, insidePsnr[0], insidePsnr[1]);
+    ASSERT_GT(insidePixels, 400);
+    // Measured 51.5 dB with, 39.8 dB without.
+    EXPECT_GE(insidePsnr[1], 45.0);
+    EXPECT_GE(insidePsnr[1] - insidePsnr[0], 6.0);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 //                  [--quality high|medium|low|auto]   (a pipeline quality preset; auto, the default: low on a software renderer, as the
 //                  game picks there - MSAA 4x costs llvmpipe 5-6x the opaque and water passes - high elsewhere; the goldens use high)
 //                  [--werror]   (any warning - load, shader compile, render - fails the run and writes nothing)
+//                  [--frames N] (frames drawn, the last written and timed; 2 by default; temporal AA converges over 64: --quality taa --frames 64)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -21,7 +22,7 @@ using namespace tessera;
 namespace {
 int usage() {
     std::fprintf(stderr,
-                 "usage: tessera_render SCENE|MODEL --out FILE.png [--size WxH] [--time T] [--camera N] [--backend auto|osmesa|egl] [--stats] [--root DIR] [--allow-root DIR]... [--switch NAME=on|off]... [--quality high|medium|low|auto] [--werror]\n"
+                 "usage: tessera_render SCENE|MODEL --out FILE.png [--size WxH] [--time T] [--camera N] [--backend auto|osmesa|egl] [--stats] [--root DIR] [--allow-root DIR]... [--switch NAME=on|off]... [--quality high|medium|low|taa|auto] [--frames N] [--werror]\n"
                  "  MODEL (.gltf, .glb, .obj, ...): viewed under the default sky and sun with its first camera, its camera N, or one framing it\n");
     return 2;
 }
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
     bool stats = false;
     bool werror = false;
     std::vector<std::pair<std::string, bool>> switches;  // pipeline switches, e.g. dof=off
+    int frames = 2;  // the first (its programs' first draws) and the timed last
     std::string quality = "auto";                         // what the game takes on this device (high: the files as they are, the goldens' settings)
     std::vector<std::string> allowed;                    // --allow-root folders
     for (int i = 1; i < argc; ++i) {
@@ -70,6 +72,7 @@ int main(int argc, char** argv) {
             switches.emplace_back(s.substr(0, eq), s.substr(eq + 1) == "on");
         }
         else if (a == "--quality") quality = next();
+        else if (a == "--frames") frames = std::max(2, std::atoi(next().c_str()));
         else if (a == "--help" || a == "-h") return usage(), 0;
         else if (!a.empty() && a[0] != '-' && scene.empty()) scene = a;
         else {
@@ -142,6 +145,7 @@ int main(int argc, char** argv) {
     (*renderer)->render(frame);
     gl::finish();
     const double firstFrameMs = since(t2);
+    for (int k = 2; k < frames; ++k) (*renderer)->render(frame);  // a temporal pass's history
     const auto t3 = std::chrono::steady_clock::now();
     frame.timing = render::TimingMode::Finish;
     (*renderer)->render(frame);

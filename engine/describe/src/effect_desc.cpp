@@ -130,6 +130,11 @@ std::vector<PassKind> variantsOf(const EffectDesc& effect) {
         if ((override && override->disabled) || (shadow && shadow->disabled)) continue;
         out.push_back(pass);
     }
+    // Every scene effect can say how its objects moved (the engine's fragment stage); `motion: false` turns it off. A
+    // geometry stage of the effect's own would have to hand on the motion (shadow_pass.glsl): without a `motion:`
+    // override naming its stages such an effect has none, and its objects move as the camera says.
+    if (const auto& motion = effect.passes[static_cast<std::size_t>(PassKind::Motion)]; motion ? !motion->disabled : !effect.hasStage(Stage::Geometry))
+        out.push_back(PassKind::Motion);
     // Opt-in: an effect whose fragment stage can write its surface instead of lighting it says so.
     if (const auto& gbuffer = effect.passes[static_cast<std::size_t>(PassKind::GBuffer)]; gbuffer && !gbuffer->disabled)
         out.push_back(PassKind::GBuffer);
@@ -140,6 +145,7 @@ namespace {
 constexpr const char* kShadowFragment = "shaders/engine/shadow_depth.frag";
 constexpr const char* kCubeFragment = "shaders/engine/shadow_cube.frag";
 constexpr const char* kCubeGeometry = "shaders/engine/shadow_cube.geom";
+constexpr const char* kMotionFragment = "shaders/engine/motion.frag";
 
 const char* passDefine(PassKind pass) {
     switch (pass) {
@@ -150,6 +156,7 @@ const char* passDefine(PassKind pass) {
         case PassKind::ShadowCubeFace: return "TESSERA_PASS_SHADOW_CUBE_FACE";
         case PassKind::Compute: return "TESSERA_PASS_COMPUTE";
         case PassKind::GBuffer: return "TESSERA_PASS_GBUFFER";
+        case PassKind::Motion: return "TESSERA_PASS_MOTION";
     }
     return "TESSERA_PASS_FORWARD";
 }
@@ -189,6 +196,14 @@ Result<VariantDesc> resolveVariant(const EffectDesc& effect, PassKind pass) {
         // that tessellated, displaced geometry casts exactly the shadow of what the camera sees.
         v.stages[static_cast<std::size_t>(Stage::Fragment)] = StageRef{cube ? kCubeFragment : kShadowFragment, {}};
         makeDepthOnly(v.state);
+    }
+    if (pass == PassKind::Motion) {
+        // The geometry stages as they are, the engine's fragment stage: screen motion into colour, depth as drawn.
+        v.stages[static_cast<std::size_t>(Stage::Fragment)] = StageRef{kMotionFragment, {}};
+        v.state.blend = BlendMode::Off;
+        v.state.colorWrite = true;
+        v.state.depthWrite = true;
+        if (v.state.depthTest == DepthTest::Off) v.state.depthTest = DepthTest::Less;
     }
     if (pass == PassKind::ShadowCube) {
         auto& geometry = v.stages[static_cast<std::size_t>(Stage::Geometry)];

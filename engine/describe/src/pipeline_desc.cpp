@@ -87,7 +87,7 @@ std::optional<float> readLodPixelError(const Node& node, Diagnostics& d) {
 PassDesc readPass(const Node& node, Diagnostics& d) {
     PassDesc p;
     p.pos = node.pos();
-    MapReader r(node, d, "pass", {"type", "name", "queue", "target", "from", "clear", "clear_depth", "effect", "inputs", "output", "parameters", "axes", "enabled_if", "bypass", "form", "depth_only", "depth_test", "gbuffer", "gbuffer_if"});
+    MapReader r(node, d, "pass", {"type", "name", "queue", "target", "from", "clear", "clear_depth", "effect", "inputs", "output", "parameters", "axes", "enabled_if", "bypass", "form", "depth_only", "depth_test", "gbuffer", "gbuffer_if", "motion"});
     if (const Node* n = r.required("type"))
         if (auto e = readEnum<PassType>(*n, "pass type", d)) p.type = *e;
     if (const Node* n = r.optional("name"))
@@ -129,6 +129,11 @@ PassDesc readPass(const Node& node, Diagnostics& d) {
         if (auto b = readBool(*n, d)) {
             p.depthOnly = *b;
             if (*b && p.type != PassType::Scene) d.error(n->pos(), "depth_only is for scene passes (a depth pre-pass)");
+        }
+    if (const Node* n = r.optional("motion"))
+        if (auto b = readBool(*n, d)) {
+            p.motion = *b;
+            if (*b && p.type != PassType::Scene) d.error(n->pos(), "motion is for scene passes (the objects that moved, drawn with their motion variants)");
         }
     if (const Node* n = r.optional("depth_test"))
         if (auto e = readEnum<DepthTest>(*n, "depth test", d)) {

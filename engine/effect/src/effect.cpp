@@ -205,7 +205,7 @@ Result<std::unique_ptr<Effect>> Effect::load(const std::string& path, const Effe
     effect->mSlots.clear();
     d.append(effect->buildLayout(*forward));
     for (PassKind pass : variants) {
-        if (pass == variants.front()) continue;
+        if (pass == variants.front() || describe::isBuiltOnDemand(pass)) continue;
         if (pass == PassKind::ShadowCubeInstanced && !context.capabilities.viewportLayerArray) continue;
         (void)effect->program(pass, {}, d);
     }

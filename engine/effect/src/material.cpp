@@ -52,7 +52,8 @@ Result<std::unique_ptr<Material>> Material::create(const MaterialDesc& desc, Eff
     if (!m->mBlockData.empty()) m->mBlock = gl::Buffer("material " + desc.path, m->mBlockData.size());
     m->writeBlock();
     // Compile the variants this material's switches need now, so errors show at load time.
-    for (PassKind pass : variantsOf(effect.desc())) (void)m->program(pass, d);
+    for (PassKind pass : variantsOf(effect.desc()))
+        if (!describe::isBuiltOnDemand(pass)) (void)m->program(pass, d);
     if (d.hasErrors()) return d;
     m->mDrawSwitches = m->mSwitches;
     return Result<std::unique_ptr<Material>>(std::move(m), std::move(d));
@@ -121,7 +122,8 @@ bool Material::set(const std::string& name, const std::vector<float>& value) {
             // A compile-time switch: build every variant of the new permutation now (edit time), never at draw
             // time. Until they build, the last good permutation keeps drawing.
             mSwitchDiagnostics = Diagnostics{};
-            for (PassKind pass : variantsOf(mEffect->desc())) (void)program(pass, mSwitchDiagnostics);
+            for (PassKind pass : variantsOf(mEffect->desc()))
+                if (!describe::isBuiltOnDemand(pass)) (void)program(pass, mSwitchDiagnostics);
             if (!mSwitchDiagnostics.hasErrors()) mDrawSwitches = mSwitches;
         }
         writeBlock();

@@ -5,11 +5,13 @@
 #include <string>
 #include <vector>
 
+#include "tessera/core/log.hpp"
 #include "tessera/describe/pipeline_desc.hpp"
 #include "tessera/describe/scene_desc.hpp"
 #include "tessera/render/blocks.hpp"
 #include "tessera/render/engine_textures.hpp"
 #include "tessera/render/frame_settings.hpp"
+#include "tessera/render/render_object.hpp"
 #include "tessera/render/render_targets.hpp"
 #include "tessera/render/scene_drawer.hpp"
 
@@ -26,6 +28,9 @@ struct PassContext {
     const EngineTextures& engineTextures;
     std::vector<PassCounters>& counters;  // the frame's, each pass appends its own
     const TemporalState& temporal;         // the main camera's jitter and last frame
+    const std::vector<RenderObject>& objects;  // the scene's (the motion pass builds their motion variants)
+    const Logger& logger;
+    std::set<const effect::Material*>& reported;  // materials whose on-demand variant failed, said once
 };
 
 // The camera's frame block for a view of `width` x `height` at `time`; with `temporal`, jittered by it and

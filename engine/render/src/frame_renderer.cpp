@@ -309,7 +309,7 @@ void FrameRenderer::render(RenderScene& scene, const FrameSettings& settings) {
     bindCameraValues(camera);
     if (settings.timing == TimingMode::Queries) mTimers.beginFrame(mPipeline.passes.size());
     updateTemporal(camera, settings);
-    PassContext context{mState, mDrawer, mTargets, mPipeline, camera, settings, mEngineTextures, mCounters, mTemporal};
+    PassContext context{mState, mDrawer, mTargets, mPipeline, camera, settings, mEngineTextures, mCounters, mTemporal, scene.objects(), mLogger, mReported};
     for (std::size_t i = 0; i < mPipeline.passes.size(); ++i) {
         const PassDesc& pass = mPipeline.passes[i];
         const std::string name = pass.name.empty() ? std::string(enumName(pass.type)) + " " + std::to_string(i) : pass.name;
@@ -319,7 +319,9 @@ void FrameRenderer::render(RenderScene& scene, const FrameSettings& settings) {
         const auto start = std::chrono::steady_clock::now();
         switch (pass.type) {
             case PassType::Shadows: runShadowPasses(scene, settings); break;
-            case PassType::Scene: runScenePass(context, pass, mGbufferFramebuffers[i], mGbufferDrawn); break;
+            case PassType::Scene:
+                if (pass.enabledIf.empty() || mPipeline.switchOn(pass.enabledIf)) runScenePass(context, pass, mGbufferFramebuffers[i], mGbufferDrawn);
+                break;
             case PassType::Post:
                 // A pass that reads a G-buffer no scene pass drew this frame: the scene was lit forward, nothing to do.
                 if (mPostMaterials[i] && !readsUndrawnGbuffer(mPipeline, pass, mGbufferDrawn)) runPostPass(context, pass, *mPostMaterials[i], mEmptyVertexArray);

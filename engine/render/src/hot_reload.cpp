@@ -283,7 +283,8 @@ HotReloader::EffectReload HotReloader::reloadEffect(const std::string& key, cons
     // swapped: a switch combination that fails to compile must not replace a working one.
     for (const auto& [materialKey, material] : mLibrary->materials())
         if (&material->effect() == live)
-            for (describe::PassKind pass : describe::variantsOf(fresh->desc())) (void)fresh->program(pass, material->switches(), d);
+            for (describe::PassKind pass : describe::variantsOf(fresh->desc()))
+                if (!describe::isBuiltOnDemand(pass)) (void)fresh->program(pass, material->switches(), d);
     if (d.hasErrors()) {
         record("effect " + key, "effect " + key, d, start);
         return EffectReload::Failed;
@@ -303,6 +304,7 @@ bool HotReloader::shadowVariantsAffected(effect::Effect& live, const std::set<st
     if (changedPaths.empty()) return true;
     std::set<std::string> forward, shadow;
     for (describe::PassKind pass : describe::variantsOf(live.desc())) {
+        if (describe::isBuiltOnDemand(pass)) continue;
         Diagnostics ignored;
         const effect::CompiledProgram* program = live.program(pass, {}, ignored);
         if (!program) continue;

@@ -82,6 +82,7 @@ Diagnostics RenderWorld::build(const std::vector<RenderObject>& objects, const s
     mObjects = gl::Buffer("object blocks", sizeof(ObjectBlock) * std::max<std::size_t>(1, objects.size()));
     mBounds = gl::Buffer("object world boxes", sizeof(WorldBox) * std::max<std::size_t>(1, objects.size()));
     mWritten.assign(objects.size(), glm::mat4(0.0f));
+    mMoving.assign(objects.size(), false);
     mWrittenValid = false;
     mMeshes = meshes;
     // Every object once per view is the common case: room for the camera and a few shadow views per frame.
@@ -144,13 +145,17 @@ std::size_t RenderWorld::update(std::vector<RenderObject>& objects) {
         const std::size_t slot = static_cast<std::size_t>(o.slot);
         // A skinned object's bounds follow its pose (RenderScene::poseModels): written every frame.
         const bool skinned = o.mesh && (o.mesh->skinned || o.mesh->morphTargets > 0);  // deformed: bounds and active targets change
-        if (mWrittenValid && !skinned && mWritten[slot] == o.model) continue;
+        o.moved = mWrittenValid && mWritten[slot] != o.model;
+        // One that moved last frame is written again still (its motion back to identity).
+        if (mWrittenValid && !skinned && !o.moved && !mMoving[slot]) continue;
         // Contiguous changed slots go up in one call.
         if (runLength > 0 && runStart + runLength != slot) flush();
         if (runLength == 0) runStart = slot;
-        run.push_back({o.model, glm::inverseTranspose(o.model), glm::uvec4(o.firstJoint, o.morphFirst, o.morphCount, 0)});
+        const glm::mat4 motion = o.moved ? mWritten[slot] * glm::inverse(o.model) : glm::mat4(1.0f);
+        run.push_back({o.model, glm::inverseTranspose(o.model), glm::uvec4(o.firstJoint, o.morphFirst, o.morphCount, 0), motion});
         ++runLength;
         mWritten[slot] = o.model;
+        mMoving[slot] = o.moved;
         if (!skinned) o.worldBounds = transformBounds(o.mesh->bounds, o.model);
         boxes.push_back({glm::vec4(o.worldBounds.min, 0.0f), glm::vec4(o.worldBounds.max, 0.0f)});
     }

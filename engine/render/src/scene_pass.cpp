@@ -100,6 +100,20 @@ void runScenePass(PassContext& c, const PassDesc& pass, GbufferFramebuffer& gbuf
     const DrawOrder order = queue == describe::Queue::Transparent ? DrawOrder::BackToFront : DrawOrder::State;
     c.drawer.setCamera(frame);
     const auto inQueue = [queue](const RenderObject& o) { return o.queue == queue; };
+    if (pass.motion) {
+        // The objects that moved, with their motion variants, built when an object first needs one.
+        const auto moved = [queue](const RenderObject& o) { return o.queue == queue && o.moved && o.shown(); };
+        for (const RenderObject& o : c.objects)
+            if (moved(o) && !o.material->drawProgram(describe::PassKind::Motion)) {
+                Diagnostics d;
+                (void)o.material->program(describe::PassKind::Motion, d);
+                if (d.hasErrors() && c.reported.insert(o.material).second) c.logger.warning(d.str());
+            }
+        c.drawer.setPassDepth(0, 0.0f);
+        c.drawer.drawObjects(describe::PassKind::Motion, moved, &frame.viewProjection, counters, order);
+        c.counters.push_back(std::move(counters));
+        return;
+    }
     // The pipeline's depth_prepass: the opaque queue's depth first, then its colour where the depth is equal.
     const bool prepass = c.pipeline.depthPrepass && queue == describe::Queue::Opaque && !pass.depthOnly && target->depth;
     if (prepass) {

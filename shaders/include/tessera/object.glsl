@@ -6,6 +6,7 @@ struct TesseraObject {
     mat4 model;
     mat4 normalMatrix;
     uvec4 deform;  // x: first joint matrix in TesseraJoints (skinned); y, z: first and count of active morph targets
+    mat4 motion;   // world now -> world in the last frame: last frame's model * inverse(model) (identity when still)
 };
 layout(std430, binding = 0) readonly buffer TesseraObjects {
     TesseraObject tessera_objects[];

@@ -17,6 +17,14 @@ out vec3 tessera_shadowWorld;
 #endif
 #endif
 
+// The motion pass (temporal anti-aliasing): where the point is now and where it was in the last frame, in clip space
+// (shaders/engine/motion.frag turns them into motion). Rigid motion comes from the object's block in a vertex stage;
+// a point made in a later stage (tessellated terrain, the ocean) or moved by joints or morph targets counts as still.
+#if defined(TESSERA_PASS_MOTION) && defined(TESSERA_LAST_VERTEX_STAGE)
+out vec4 tessera_motionNow;
+out vec4 tessera_motionBefore;
+#endif
+
 // Instanced cube pass: the face of this instance travels from the vertex stage through tessellation.
 #if defined(TESSERA_PASS_SHADOW_CUBE_INSTANCED)
 #if defined(TESSERA_STAGE_VERTEX) && !defined(TESSERA_LAST_VERTEX_STAGE)
@@ -65,6 +73,15 @@ void tessera_emitPosition(vec3 world) {
 #elif defined(TESSERA_PASS_SHADOW_CUBE_FACE)
     gl_Position = shadow.faceViewProjection[shadow.faceInfo.x] * vec4(world, 1.0);
     tessera_shadowWorld = world;
+#elif defined(TESSERA_PASS_MOTION)
+    gl_Position = frame.viewProjection * vec4(world, 1.0);
+    tessera_motionNow = gl_Position;
+#if defined(TESSERA_STAGE_VERTEX) && defined(object)
+    vec3 before = (object.motion * vec4(world, 1.0)).xyz;
+#else
+    vec3 before = world;
+#endif
+    tessera_motionBefore = frame.previousViewProjection * vec4(before, 1.0);
 #else
     gl_Position = frame.viewProjection * vec4(world, 1.0);
 #endif

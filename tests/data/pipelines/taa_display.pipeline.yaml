@@ -3,17 +3,20 @@ description: >
   Tests - temporal anti-aliasing as a player sees it: the opaque scene in half floats, ACES tone mapping without
   dither, then the resolve of the tone-mapped image, its history and sharpening into the 8-bit output
   (tests/gl/temporal_aa_test.cpp; the switch off gives the same pipeline without it).
-switches: {taa: true}
+switches: {taa: true, motion_vectors: true}
 jitter_if: taa
 targets:
   hdr: {format: rgba16f, depth: true, samples: 1}
   ldr: {format: rgba8}
   taa: {format: rgba16f}
+  # Objects that moved since the last frame: their screen motion, and their depth (the motion pass).
+  motion: {format: rgba16f, depth: true}
   taa_history: {format: rgba16f}
   resolved: {format: rgba8}
 passes:
   - {type: shadows}
   - {type: scene, queue: opaque, target: hdr, clear: [0.46, 0.62, 0.80, 1.0]}
+  - {type: scene, name: motion, queue: opaque, target: motion, clear: [0, 0, 0, 0], motion: true, enabled_if: motion_vectors}
   - type: post
     name: tonemap
     effect: data/effects/tonemap.effect.yaml
@@ -24,7 +27,7 @@ passes:
   - type: post
     name: temporal anti-aliasing
     effect: data/effects/taa.effect.yaml
-    inputs: {sceneColor: ldr, sceneDepth: hdr.depth, history: taa_history}
+    inputs: {sceneColor: ldr, sceneDepth: hdr.depth, history: taa_history, motion: motion, motionDepth: motion.depth}
     output: taa
     parameters: {encoded: 1.0}
     enabled_if: taa

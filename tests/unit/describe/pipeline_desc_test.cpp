@@ -147,7 +147,7 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     EXPECT_EQ(p->output, "aa");  // FXAA's target, read as its input while its switch is off
     ASSERT_NE(p->target("hdr"), nullptr);
     EXPECT_EQ(p->target("hdr")->format, TargetFormat::Rgba16f);
-    ASSERT_EQ(p->passes.size(), 29u);
+    ASSERT_EQ(p->passes.size(), 30u);
     auto pass = [&](const std::string& name) -> const PassDesc& {
         for (const PassDesc& q : p->passes)
             if (q.name == name) return q;
@@ -177,6 +177,8 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     EXPECT_EQ(p->jitterIf, "taa");
     EXPECT_EQ(pass("temporal anti-aliasing").inputs.front(), (std::pair<std::string, std::string>{"sceneColor", "ldr"}));
     EXPECT_EQ(pass("keep history").from, "taa");
+    EXPECT_TRUE(pass("motion").motion);
+    EXPECT_EQ(pass("motion").enabledIf, "taa");
     EXPECT_EQ(pass("keep history").enabledIf, "taa");
     EXPECT_EQ(pass("fxaa").inputs.front().second, "resolved");
     ASSERT_NE(p->preset("taa"), nullptr);

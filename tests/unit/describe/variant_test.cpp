@@ -42,15 +42,38 @@ std::string stagePath(const VariantDesc& v, Stage s) {
 TEST(Variants, SurfacesHaveEveryShadowVariantPostEffectsOnlyForward) {
     EXPECT_EQ(variantsOf(effectOf(kTessellated)),
               (std::vector<PassKind>{PassKind::Forward, PassKind::Shadow, PassKind::ShadowCube, PassKind::ShadowCubeInstanced,
-                                     PassKind::ShadowCubeFace}));
+                                     PassKind::ShadowCubeFace, PassKind::Motion}));
     EXPECT_EQ(variantsOf(effectOf("schema: effect/1\nkind: post\nstages: {vertex: a, fragment: b}\n")),
               std::vector<PassKind>{PassKind::Forward});
 }
 
 TEST(Variants, ShadowFalseTurnsOffEveryShadowVariant) {
-    EXPECT_EQ(variantsOf(effectOf(kTessellated + "passes: {shadow: false}\n")), std::vector<PassKind>{PassKind::Forward});
+    EXPECT_EQ(variantsOf(effectOf(kTessellated + "passes: {shadow: false}\n")), (std::vector<PassKind>{PassKind::Forward, PassKind::Motion}));
     EXPECT_EQ(variantsOf(effectOf(kTessellated + "passes: {shadow_cube: false}\n")),
-              (std::vector<PassKind>{PassKind::Forward, PassKind::Shadow, PassKind::ShadowCubeInstanced, PassKind::ShadowCubeFace}));
+              (std::vector<PassKind>{PassKind::Forward, PassKind::Shadow, PassKind::ShadowCubeInstanced, PassKind::ShadowCubeFace, PassKind::Motion}));
+}
+
+// The motion variant (temporal anti-aliasing): the effect's geometry stages with the engine's fragment stage, drawn
+// opaque with depth; built on demand; `motion: false` turns it off.
+TEST(Variants, TheMotionVariantKeepsTheGeometryStagesAndWritesColourAndDepth) {
+    const EffectDesc e = effectOf(kTessellated);
+    auto v = resolveVariant(e, PassKind::Motion);
+    ASSERT_TRUE(v) << v.diagnostics().str();
+    EXPECT_EQ(stagePath(*v, Stage::Fragment), "shaders/engine/motion.frag");
+    EXPECT_EQ(stagePath(*v, Stage::TessEvaluation), "s/t.tese");
+    EXPECT_TRUE(hasDefine(*v, "TESSERA_PASS_MOTION"));
+    EXPECT_FALSE(hasDefine(*v, "TESSERA_PASS_SHADOW_ANY"));
+    EXPECT_EQ(v->state.blend, BlendMode::Off);
+    EXPECT_TRUE(v->state.colorWrite);
+    EXPECT_TRUE(v->state.depthWrite);
+    EXPECT_NE(v->state.depthTest, DepthTest::Off) << "the effect's state had depth_test: off";
+    EXPECT_TRUE(isBuiltOnDemand(PassKind::Motion));
+    EXPECT_FALSE(isBuiltOnDemand(PassKind::Shadow));
+    const std::vector<PassKind> without = variantsOf(effectOf(kTessellated + "passes: {motion: false}\n"));
+    EXPECT_EQ(std::count(without.begin(), without.end(), PassKind::Motion), 0);
+    // A geometry stage of its own would not hand the motion on: no motion variant unless `motion:` says how.
+    const std::vector<PassKind> geometry = variantsOf(effectOf("schema: effect/1\nstages: {vertex: a.vert, geometry: a.geom, fragment: a.frag}\n"));
+    EXPECT_EQ(std::count(geometry.begin(), geometry.end(), PassKind::Motion), 0);
 }
 
 TEST(Variants, ForwardKeepsTheEffectsStagesAndState) {

@@ -23,8 +23,11 @@ inline constexpr std::size_t kStageCount = 6;
 // (dispatched over the output target), selected in the pipeline file.
 // GBuffer: the surface written into a scene pass's G-buffer instead of lit (deferred shading, issue #17); only
 // effects that declare it (`passes: {gbuffer: ...}`) have it: the others light themselves in their forward pass.
-enum class PassKind { Forward, Shadow, ShadowCube, ShadowCubeInstanced, ShadowCubeFace, Compute, GBuffer };
-inline constexpr std::size_t kPassKindCount = 7;
+// Motion: the object's motion on screen since the last frame (temporal anti-aliasing), drawn only for objects that
+// moved; built when first drawn (isBuiltOnDemand), not with the material.
+enum class PassKind { Forward, Shadow, ShadowCube, ShadowCubeInstanced, ShadowCubeFace, Compute, GBuffer, Motion };
+inline constexpr std::size_t kPassKindCount = 8;
+[[nodiscard]] inline bool isBuiltOnDemand(PassKind pass) { return pass == PassKind::Motion; }
 // The depth-only variants (shadow maps, depth pre-pass, picking).
 [[nodiscard]] inline bool isDepthPass(PassKind pass) {
     return pass == PassKind::Shadow || pass == PassKind::ShadowCube || pass == PassKind::ShadowCubeInstanced || pass == PassKind::ShadowCubeFace;
@@ -227,7 +230,7 @@ struct EnumNames<describe::Stage> {
 };
 template <>
 struct EnumNames<describe::PassKind> {
-    static constexpr std::array<std::string_view, 7> kNames{"forward", "shadow", "shadow_cube", "shadow_cube_instanced", "shadow_cube_face", "compute", "gbuffer"};
+    static constexpr std::array<std::string_view, 8> kNames{"forward", "shadow", "shadow_cube", "shadow_cube_instanced", "shadow_cube_face", "compute", "gbuffer", "motion"};
 };
 template <>
 struct EnumNames<describe::ParamType> {

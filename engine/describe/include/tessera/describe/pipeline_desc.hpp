@@ -44,6 +44,9 @@ struct PassDesc {
     // A depth pre-pass: the queue's objects drawn depth only (their shadow variants, from the camera), pushed
     // back by one depth unit so the colour pass after it (`depth_test: lequal`) shades each pixel once.
     bool depthOnly = false;
+    // A scene pass of the objects that moved since the last frame, each drawn with its motion variant (screen motion
+    // into the target's colour, temporal anti-aliasing).
+    bool motion = false;
     std::optional<DepthTest> depthTest;  // overrides the materials' depth test in this pass
     // Deferred shading (issue #17): colour targets drawn together with `target` (attachments 1, 2, ...) into which
     // objects whose effect has a `gbuffer` variant write their surface (the effect's lighting left to a later

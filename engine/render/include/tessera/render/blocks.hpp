@@ -78,6 +78,9 @@ struct ObjectBlock {
     // x: the object's first joint matrix (skinned), y: its first active morph target entry, z: how many are active
     // (morphed meshes; shaders/include/tessera/object.glsl)
     glm::uvec4 deform{0};
+    // World now -> world in the last frame (temporal anti-aliasing's motion pass): the last frame's model times the
+    // inverse of this one; identity for an object that did not move.
+    glm::mat4 motion{1.0f};
 };
 
 // One morph target's displacement of one vertex (RenderScene::morphDeltas): position, normal, tangent (xyz), both

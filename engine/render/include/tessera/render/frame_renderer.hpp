@@ -154,6 +154,7 @@ private:
     std::map<std::size_t, GbufferFramebuffer> mGbufferFramebuffers;  // per scene pass with a G-buffer
     std::set<std::string> mGbufferDrawn;  // G-buffer targets written this frame
     std::set<std::string> mPassInputs;    // targets some pass reads as an input
+    std::set<const effect::Material*> mReported;  // on-demand variants (motion) that failed to build, said once
     float mFrameTime = 0.0f;
     // Temporal anti-aliasing: this frame's state and what the last frame was.
     TemporalState mTemporal;

@@ -29,6 +29,7 @@ struct RenderObject {
     bool neverCasts = false;  // a blended part of a model: in no shadow pass whatever its object says
     bool animated = false;  // its effect or its model's animation moves it with time (re-rendered into shadows every frame)
     int slot = 0;           // index of its block in the render world's object buffer
+    bool moved = false;     // its model changed since the last frame (RenderWorld::update): the motion pass draws it
     int object = -1;        // the scene object that places it (index into the scene's objects)
     int instance = -1;      // the model instance it belongs to (Renderer::models()), -1 for none
     int node = -1;          // the node of that model that places it

@@ -168,6 +168,7 @@ private:
     std::size_t mMorphDeltaCount = 0;
     std::vector<glm::uvec2> mWrittenMorphWeights;
     std::vector<glm::mat4> mWritten;  // the matrix each slot was last written with
+    std::vector<bool> mMoving;        // per slot: written last with a motion other than identity (it moved that frame)
     bool mWrittenValid = false;
     std::size_t mLastUpload = 0, mTotalUpload = 0;
     double mCpuMs = 0.0;
