@@ -6,6 +6,7 @@ description: >
 stages:
   vertex: shaders/engine/fullscreen.vert
   fragment: shaders/post/fog.frag
+  compute: shaders/post/fog.comp
 state: {cull: none, depth_test: off, depth_write: false, blend: premultiplied}
 parameters:
   sceneDepth: {type: texture2d, default: white}

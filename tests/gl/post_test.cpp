@@ -94,6 +94,20 @@ TEST_F(Post, ComputeAndFragmentFormsGiveTheSameImage) {
         renderScene("data/scenes/temple.scene.yaml", 192, 108, 0.0f, [](render::Renderer& r) { r.frame().setComputePost(true); });
     const tools::CompareResult r = tools::compareImages(fragmentTemple, computeTemple, 1);
     EXPECT_TRUE(r.passes(1.0)) << r.str();
+    // At one sample (medium) the passes into the scene target run their compute forms too: ambient occlusion applied
+    // and the fog, which blend into it by hand (the target read and written as an image).
+    auto medium = [](bool compute) {
+        return [compute](render::Renderer& r) {
+            ASSERT_FALSE(r.setQuality("medium").hasErrors());
+            r.frame().setComputePost(compute);
+        };
+    };
+    const asset::ImageData fragmentMedium = renderScene("data/scenes/temple.scene.yaml", 192, 108, 0.0f, medium(false));
+    const asset::ImageData computeMedium = renderScene("data/scenes/temple.scene.yaml", 192, 108, 0.0f, medium(true));
+    const tools::CompareResult m = tools::compareImages(fragmentMedium, computeMedium, 1);
+    EXPECT_TRUE(m.passes(1.0)) << m.str();
+    const tools::CompareResult notTheSame = tools::compareImages(fragmentMedium, fragmentTemple, 1);
+    EXPECT_FALSE(notTheSame.passes(1.0)) << "medium and high must differ, or the check above proves nothing";
 }
 
 TEST_F(Post, ExtremeInputsStayFiniteThroughTheWholeChain) {

@@ -101,7 +101,8 @@ const CompiledProgram* Effect::program(PassKind pass, const std::vector<Define>&
     }
     // The engine's declarations before the stage's code: the Material block, and the compute form's output image.
     std::string prelude = mBlockSource;
-    if (!image.empty()) prelude += "layout(" + image + ") writeonly uniform image2D tessera_output;\n";
+    // Read and written: a compute form may blend into what the target holds (fog, ambient occlusion applied).
+    if (!image.empty()) prelude += "layout(" + image + ") uniform image2D tessera_output;\n";
     BuildOptions options{permuted, mViewportLayer, mPath + " [" + passKey(pass) + "]", mProgramCache, prelude, {}};
     std::shared_ptr<CompiledProgram> previous;
     if (mPrevious)

@@ -59,7 +59,7 @@ void runPostPass(PassContext& c, const PassDesc& pass, effect::Material& materia
     if (compute) {
         // The output image is image unit 0; work groups of 8x8 (shaders/include/tessera/post_compute.glsl).
         program->setImageUnit("tessera_output", 0);
-        c.state.bindImage(0, target->color.id(), GL_WRITE_ONLY, target->color.internalFormat());
+        c.state.bindImage(0, target->color.id(), GL_READ_WRITE, target->color.internalFormat());
         c.state.dispatch(static_cast<GLuint>((target->width + 7) / 8), static_cast<GLuint>((target->height + 7) / 8), 1);
         // Later passes sample what this one wrote, or blit it.
         c.state.memoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
