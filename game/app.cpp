@@ -26,6 +26,7 @@ App::App(const GameOptions& options, platform::WindowContext& window, render::Ho
     mVsyncApplied = options.vsync;  // the window was created with it
     mShowPanels = options.panels;
     mView.quality = options.quality;
+    mQualityFallback = options.qualityFallback;
     mPanels.select(options.material);
     // "Save as scene" of a model viewed on its own writes its material edits as the placement's overrides.
     mSceneEditor.setModelOverrides([this] {
@@ -210,7 +211,9 @@ gl::StateTracker& App::drawFrame(int width, int height, double time) {
     // Every new renderer (a load, a reload) draws with the chosen quality preset.
     if (renderer && mQualityGeneration != mReloader.generation()) {
         mQualityGeneration = mReloader.generation();
-        if (const Diagnostics q = renderer->setQuality(mView.quality); !q.empty()) mToasts.push(q.str(), q.hasErrors(), mWindow.seconds());
+        Diagnostics q = renderer->setQuality(mView.quality);
+        if (q.hasErrors() && mQualityFallback && mView.quality != "high") q = renderer->setQuality("high");
+        if (!q.empty()) mToasts.push(q.str(), q.hasErrors(), mWindow.seconds());
     }
     if (std::vector<std::string> dropped = mWindow.takeDroppedFiles(); !dropped.empty() && renderer) {
         // An image dropped on a texture slot of the material panel goes into that slot; models go into the scene.

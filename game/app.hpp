@@ -54,6 +54,7 @@ private:
     ui::Toasts mToasts;
     ui::QuitPrompt mQuitPrompt;
     std::uint64_t mQualityGeneration = ~std::uint64_t{0};  // the renderer the quality preset was applied to
+    bool mQualityFallback = false;  // GameOptions::qualityFallback
     Panels mPanels{mEdits, mSceneEditor};
     ViewSettings mView;
     std::uint64_t mSeenReloads = 0;

@@ -49,8 +49,14 @@ int main(int argc, char** argv) {
         return 1;
     }
     game::GameOptions chosen = *options;
-    if (chosen.quality == "auto") chosen.quality = device.llvmpipe ? "low" : "high";
-    logger.info("quality preset: " + chosen.quality + (options->quality == "auto" ? " (auto: a software renderer gets low)" : ""));
+    // auto: low on a software renderer; on a GPU temporal AA (measured on an H200 at 1080p: the temple 8.4 ms against
+    // MSAA's 13.6, and 34.8 against 26.9 dB of edge PSNR; docs/bench/nvidia/session21), falling back to the files'
+    // own settings where a pipeline has no taa preset.
+    if (chosen.quality == "auto") {
+        chosen.quality = device.llvmpipe ? "low" : "taa";
+        chosen.qualityFallback = true;
+    }
+    logger.info("quality preset: " + chosen.quality + (options->quality == "auto" ? " (auto: low on a software renderer, taa on a GPU)" : ""));
     game::App app(chosen, **window, reloader, watcher.get(), **ui, logger);
     return app.run();
 }

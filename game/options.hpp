@@ -18,7 +18,8 @@ struct GameOptions {
     std::string material;    // shown in the inspector at start (e.g. data/materials/brick.material.yaml)
     std::string select;      // the scene object selected in the outliner at start
     float uiScale = 0.0f;    // --ui-scale; 0: the monitor's content scale
-    std::string quality = "auto";  // --quality high|low|auto (a pipeline preset; auto: low on a software renderer)
+    std::string quality = "auto";  // --quality high|low|taa|auto (a pipeline preset; auto: low on a software renderer, taa on a GPU)
+    bool qualityFallback = false;  // a pipeline without that preset draws as its files say (auto's choice)
     std::string screenshot;  // non-empty: render `frames` frames, write the window (panels included) here, exit
     int frames = 5;
     int camera = -1;         // a model file as the scene: its camera N (-1: its first, or one framing it)

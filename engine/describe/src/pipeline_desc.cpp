@@ -87,7 +87,7 @@ std::optional<float> readLodPixelError(const Node& node, Diagnostics& d) {
 PassDesc readPass(const Node& node, Diagnostics& d) {
     PassDesc p;
     p.pos = node.pos();
-    MapReader r(node, d, "pass", {"type", "name", "queue", "target", "from", "clear", "clear_depth", "effect", "inputs", "output", "parameters", "axes", "enabled_if", "bypass", "form", "depth_only", "depth_test", "gbuffer", "gbuffer_if", "motion"});
+    MapReader r(node, d, "pass", {"type", "name", "queue", "target", "from", "clear", "clear_depth", "effect", "inputs", "output", "parameters", "axes", "enabled_if", "bypass", "form", "depth_only", "depth_test", "gbuffer", "gbuffer_if", "motion", "swap"});
     if (const Node* n = r.required("type"))
         if (auto e = readEnum<PassType>(*n, "pass type", d)) p.type = *e;
     if (const Node* n = r.optional("name"))
@@ -129,6 +129,11 @@ PassDesc readPass(const Node& node, Diagnostics& d) {
         if (auto b = readBool(*n, d)) {
             p.depthOnly = *b;
             if (*b && p.type != PassType::Scene) d.error(n->pos(), "depth_only is for scene passes (a depth pre-pass)");
+        }
+    if (const Node* n = r.optional("swap"))
+        if (auto b = readBool(*n, d)) {
+            p.swap = *b;
+            if (*b && p.type != PassType::Copy) d.error(n->pos(), "swap is for copy passes (the two targets trade their images)");
         }
     if (const Node* n = r.optional("motion"))
         if (auto b = readBool(*n, d)) {
@@ -317,6 +322,13 @@ Result<PipelineDesc> parsePipeline(const Node& root) {
             else if (t->format == TargetFormat::Depth) d.error(pass.pos, "G-buffer target '" + name + "' is depth only: it needs a colour format");
             else if (t->samples > 1) d.error(pass.pos, "G-buffer target '" + name + "' is multisampled: the lighting reads one sample per pixel (samples: 1)");
             else if (drawn && t->scale != drawn->scale) d.error(pass.pos, "G-buffer target '" + name + "' has another scale than '" + pass.target + "': they are drawn together");
+        }
+        if (pass.swap) {
+            const TargetDesc* a = p.target(pass.from);
+            const TargetDesc* b = p.target(pass.target);
+            if (a && b && (a->format != b->format || a->scale != b->scale || a->samples != b->samples || a->depth || b->depth || a->mips != b->mips))
+                d.error(pass.pos, "swap trades the images of '" + pass.from + "' and '" + pass.target +
+                                      "': they need one format, scale, sample count and mip count, and no depth");
         }
         if (!pass.bypass.empty()) {
             bool input = false;

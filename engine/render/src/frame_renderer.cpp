@@ -55,6 +55,8 @@ FrameBlock cameraFrame(const describe::Camera& camera, int width, int height, fl
     f.view = camera.view();
     f.projection = camera.projection(aspect);
     f.previousViewProjection = temporal ? temporal->previousViewProjection : f.projection * f.view;
+    // Unjittered: tessellation factors (and the shadow caches keyed on them) stay the same from frame to frame.
+    f.cameraViewProjection = f.projection * f.view;
     if (temporal) {
         // The offset is added in clip space (x += jitter.x * w), which moves perspective and orthographic views alike.
         glm::mat4 shift(1.0f);
@@ -65,7 +67,6 @@ FrameBlock cameraFrame(const describe::Camera& camera, int width, int height, fl
     }
     f.viewProjection = f.projection * f.view;
     f.inverseViewProjection = glm::inverse(f.viewProjection);
-    f.cameraViewProjection = f.viewProjection;
     f.cameraPosition = glm::vec4(camera.position, time);
     f.viewport = {static_cast<float>(width), static_cast<float>(height), 1.0f / static_cast<float>(width), 1.0f / static_cast<float>(std::max(1, height))};
     f.cameraViewport = f.viewport;
@@ -263,7 +264,8 @@ void FrameRenderer::bindCameraValues(const describe::Camera& camera) {
 }
 
 void FrameRenderer::runShadowPasses(RenderScene& scene, const FrameSettings& settings) {
-    mDrawer.setCamera(cameraFrame(scene.desc().camera, settings.width, settings.height, settings.time, &mTemporal));
+    // Unjittered: the shadow maps and their caches follow the camera, not its sub-pixel jitter.
+    mDrawer.setCamera(cameraFrame(scene.desc().camera, settings.width, settings.height, settings.time));
     ShadowMaps& shadows = *scene.mShadows;
     shadows.assignBudget(scene.desc(), mDrawer.camera());
     mShadowStats = shadows.render(mDrawer, scene.objects(), scene.desc(), settings.time);

@@ -76,6 +76,12 @@ CopyResult runCopyPass(PassContext& c, const PassDesc& pass) {
     RenderTarget* from = c.targets.find(pass.from);
     RenderTarget* to = c.targets.write(pass.target);
     if (!from || !to || from->width != to->width || from->height != to->height) return {};
+    if (pass.swap) {
+        // Checked at load: one format, size and sample count, no depth. Nothing caches a target's texture past a pass.
+        std::swap(from->color, to->color);
+        std::swap(from->framebuffer, to->framebuffer);
+        return {};
+    }
     from->resolve();
     GLbitfield mask = 0;
     if (from->color && to->color) mask |= GL_COLOR_BUFFER_BIT;

@@ -6,7 +6,7 @@ layout(std140) uniform Frame {
     mat4 projection;
     mat4 viewProjection;
     mat4 inverseViewProjection;
-    mat4 cameraViewProjection;  // the main camera, also in shadow passes
+    mat4 cameraViewProjection;  // the main camera, also in shadow passes; never jittered
     vec4 cameraPosition;  // xyz, w = time in seconds
     vec4 viewport;        // width, height, 1/width, 1/height of the target drawn now
     vec4 cameraViewport;  // the same for the main camera's view

@@ -159,7 +159,7 @@ vec3 tessera_transmissionRay(TesseraPbrSurface s, vec3 N, vec3 V, float ior) {
 vec3 tessera_sceneBehind(TesseraPbrSurface s, vec3 N, vec3 V, float ior, out float path) {
     vec3 ray = tessera_transmissionRay(s, N, V, ior);
     path = length(ray);
-    vec4 clip = frame.cameraViewProjection * vec4(s.position + ray, 1.0);
+    vec4 clip = frame.viewProjection * vec4(s.position + ray, 1.0);  // as the opaque scene was drawn (jittered too)
     vec2 at = clip.xy / max(clip.w, 1e-6) * 0.5 + 0.5;
     // The blur as a share of the view whatever its size (the Khronos viewer's: level 10 r of a 1024-pixel mip chain).
     float rough = s.perceptualRoughness * clamp(ior * 2.0 - 2.0, 0.0, 1.0);

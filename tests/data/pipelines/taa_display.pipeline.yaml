@@ -32,7 +32,6 @@ passes:
     parameters: {encoded: 1.0}
     enabled_if: taa
     bypass: sceneColor
-  - {type: copy, name: keep history, from: taa, target: taa_history, enabled_if: taa}
   - type: post
     name: sharpen
     effect: data/effects/taa_sharpen.effect.yaml
@@ -41,4 +40,6 @@ passes:
     parameters: {encode: 1.0, sharpness: 0.0}
     enabled_if: taa
     bypass: sceneColor
+  # The resolve becomes the next frame's history: the two targets trade their images (no copy).
+  - {type: copy, name: keep history, from: taa, target: taa_history, swap: true, enabled_if: taa}
 output: resolved

@@ -180,6 +180,7 @@ TEST(PipelineDesc, ForwardPipelineLoadsFromTheProject) {
     EXPECT_TRUE(pass("motion").motion);
     EXPECT_EQ(pass("motion").enabledIf, "taa");
     EXPECT_EQ(pass("keep history").enabledIf, "taa");
+    EXPECT_TRUE(pass("keep history").swap);
     EXPECT_EQ(pass("fxaa").inputs.front().second, "resolved");
     ASSERT_NE(p->preset("taa"), nullptr);
     EXPECT_TRUE(p->switchOn("bloom"));
@@ -245,6 +246,19 @@ TEST(PipelineDesc, JitterIfMustNameAPipelineSwitch) {
     auto good = parseText("schema: pipeline/1\ntargets: {a: {}}\nswitches: {taa: true}\njitter_if: taa\npasses:\n  - {type: scene, queue: opaque, target: a}\noutput: a\n");
     ASSERT_TRUE(good.ok()) << good.diagnostics().str();
     EXPECT_EQ(good->jitterIf, "taa");
+}
+
+TEST(PipelineDesc, ASwapIsBetweenTwoColourTargetsOfOneKind) {
+    auto bad = parseText("schema: pipeline/1\ntargets: {a: {format: rgba16f}, b: {format: rgba8}}\npasses:\n"
+                         "  - {type: copy, from: a, target: b, swap: true}\n  - {type: post, effect: e.yaml, inputs: {x: a}, output: b, swap: true}\noutput: b\n");
+    ASSERT_FALSE(bad.ok());
+    ASSERT_EQ(bad.diagnostics().items().size(), 2u) << bad.diagnostics().str();
+    EXPECT_EQ(bad.diagnostics().items()[0].str(), "p.pipeline.yaml:5:67: error: swap is for copy passes (the two targets trade their images)");
+    EXPECT_EQ(bad.diagnostics().items()[1].str(),
+              "p.pipeline.yaml:4:5: error: swap trades the images of 'a' and 'b': they need one format, scale, sample count and mip count, and no depth");
+    auto good = parseText("schema: pipeline/1\ntargets: {a: {format: rgba16f}, b: {format: rgba16f}}\npasses:\n  - {type: copy, from: a, target: b, swap: true}\noutput: b\n");
+    ASSERT_TRUE(good.ok()) << good.diagnostics().str();
+    EXPECT_TRUE(good->passes[0].swap);
 }
 
 TEST(PipelineDesc, GbufferTargetsAreCheckedWhereTheyAreNamed) {

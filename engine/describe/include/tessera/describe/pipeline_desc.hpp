@@ -58,6 +58,9 @@ struct PassDesc {
     // copy: `from` target into `target` (colour into colour, depth into depth). The last copied depth is what
     // effects read as `tessera_sceneDepth` (water thickness, soft particles).
     std::string from;
+    // `swap: true`: the two colour targets (one format, one size, one sample) trade their images instead of one being
+    // copied into the other: a history kept for the next frame at no cost.
+    bool swap = false;
     // post
     std::string effect;
     std::vector<std::pair<std::string, std::string>> inputs;  // sampler parameter -> target name ("name.depth" for depth)

@@ -13,7 +13,8 @@ struct FrameBlock {
     glm::mat4 projection{1.0f};
     glm::mat4 viewProjection{1.0f};
     glm::mat4 inverseViewProjection{1.0f};
-    // The main camera, also in shadow passes: tessellation factors computed from it match the view exactly.
+    // The main camera, also in shadow passes: tessellation factors computed from it match the view exactly. Never
+    // jittered (temporal anti-aliasing), so they do not change from frame to frame either.
     glm::mat4 cameraViewProjection{1.0f};
     glm::vec4 cameraPosition{0.0f};  // xyz, w = time in seconds
     glm::vec4 viewport{1.0f};        // width, height, 1/width, 1/height of the target drawn now

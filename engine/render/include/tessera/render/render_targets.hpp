@@ -22,10 +22,12 @@ struct RenderTarget {
     gl::Texture multisampleDepth;
     gl::Framebuffer multisampleFramebuffer;
     bool unresolved = false;
+    bool clean = false;  // cleared and not drawn into since (a motion pass with nothing to draw then skips its clear)
 
     // The framebuffer a pass draws into; marks a multisampled target as needing a resolve.
     [[nodiscard]] const gl::Framebuffer& drawInto() {
         unresolved = samples > 1;
+        clean = false;
         return samples > 1 ? multisampleFramebuffer : framebuffer;
     }
     // Brings color/depth up to date with the multisampled images (a blit: colour averaged, depth of one sample).
