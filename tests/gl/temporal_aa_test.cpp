@@ -58,6 +58,18 @@ protected:
         EXPECT_EQ(height, h);
         return pixels;
     }
+    // A PBR material of `parameters` and a scene of the display pipeline (`body`: its camera, lights and objects, where
+    // MATERIAL names that material), written where the tests may write; the scene's path.
+    static std::string writeScene(const std::string& name, const std::string& parameters, std::string body) {
+        const fs::path dir = fs::path(::testing::TempDir()) / ("tessera_taa_" + name);
+        fs::create_directories(dir);
+        const fs::path material = dir / (name + ".material.yaml");
+        std::ofstream(material) << "schema: material/1\neffect: data/effects/pbr.effect.yaml\nparameters: {" << parameters << "}\n";
+        for (std::size_t at = body.find("MATERIAL"); at != std::string::npos; at = body.find("MATERIAL")) body.replace(at, 8, "'" + material.string() + "'");
+        const fs::path scene = dir / (name + ".scene.yaml");
+        std::ofstream(scene) << "schema: scene/1\npipeline: " << kDisplayPipeline << "\n" << body;
+        return scene.string();
+    }
     // A display image (sRGB-encoded) as a PNG.
     static void save(const std::vector<float>& image, int w, int h, const std::string& name) {
         asset::ImageData out = asset::ImageData::allocate(w, h, 4, asset::PixelType::U8);
@@ -180,22 +192,16 @@ TEST_F(TemporalAa, AnObjectMovingAPixelAFrameLeavesNoTrail) {
 // still camera each pixel of the jittered frames (the tone-mapped image before the resolve) swings as the jitter
 // lands on or off a glint; the resolve's swings are at least 4 times smaller (mean per-pixel variance in linear light).
 TEST_F(TemporalAa, GlintsOfABumpyGlossySphereFlickerFarLess) {
-    const fs::path dir = fs::path(::testing::TempDir()) / "tessera_taa_glints";
-    fs::create_directories(dir);
-    const fs::path material = dir / "bumpy.material.yaml";
-    std::ofstream(material) << "schema: material/1\neffect: data/effects/pbr.effect.yaml\n"
-                               "parameters: {baseColorFactor: [1, 1, 1, 1], metallicFactor: 1.0, roughnessFactor: 0.08, useNormalTexture: true,"
-                               " normalTexture: data/textures/stone_normal.png, normalUvTransform: [0, 0, 8, 8], normalScale: 1.5}\n";
-    const fs::path scene = dir / "glints.scene.yaml";
-    std::ofstream(scene) << "schema: scene/1\npipeline: " << kDisplayPipeline
-                         << "\ncamera: {position: [0, 0, 6], target: [0, 0, 0], fov: 45}\nambient: [0.02, 0.02, 0.02]\n"
-                            "environment: {sky: {turbidity: 2.2}, intensity: 1.0}\nlights:\n"
-                            "  - {name: key, type: directional, direction: [-0.3, -0.5, -1], color: [1, 1, 1], power: 4.0}\n"
-                            "  - {name: rim, type: directional, direction: [0.6, 0.2, -1], color: [1, 0.9, 0.8], power: 3.0}\n"
-                            "objects:\n  - {name: ball, mesh: {type: sphere, radius: 0.8, segments: 64, rings: 32}, material: '"
-                         << material.string() << "'}\n";
+    const std::string scene = writeScene("glints",
+                                         "baseColorFactor: [1, 1, 1, 1], metallicFactor: 1.0, roughnessFactor: 0.08, useNormalTexture: true,"
+                                         " normalTexture: data/textures/stone_normal.png, normalUvTransform: [0, 0, 8, 8], normalScale: 1.5",
+                                         "camera: {position: [0, 0, 6], target: [0, 0, 0], fov: 45}\nambient: [0.02, 0.02, 0.02]\n"
+                                         "environment: {sky: {turbidity: 2.2}, intensity: 1.0}\nlights:\n"
+                                         "  - {name: key, type: directional, direction: [-0.3, -0.5, -1], color: [1, 1, 1], power: 4.0}\n"
+                                         "  - {name: rim, type: directional, direction: [0.6, 0.2, -1], color: [1, 0.9, 0.8], power: 3.0}\n"
+                                         "objects:\n  - {name: ball, mesh: {type: sphere, radius: 0.8, segments: 64, rings: 32}, material: MATERIAL}\n");
     const int w = 160, h = 90;
-    auto r = load(scene.string());
+    auto r = load(scene);
     ASSERT_TRUE(r);
     const int warmup = 2 * render::kJitterSamples, window = 16;
     std::vector<std::vector<float>> jittered, resolved;
@@ -250,25 +256,18 @@ TEST_F(TemporalAa, GlintsOfABumpyGlossySphereFlickerFarLess) {
 // resolve blends each pixel with the texture a pixel to its left, and the clamp only limits how much. Measured over
 // the box's inside (2 pixels in from its unjittered silhouette) against the frame drawn without TAA.
 TEST_F(TemporalAa, AMovingObjectsOwnMotionKeepsItsTextureSharp) {
-    const fs::path dir = fs::path(::testing::TempDir()) / "tessera_taa_motion";
-    fs::create_directories(dir);
-    const fs::path material = dir / "bricks.material.yaml";
-    std::ofstream(material) << "schema: material/1\neffect: data/effects/pbr.effect.yaml\n"
-                               "parameters: {metallicFactor: 0.0, roughnessFactor: 0.8, useBaseColorTexture: true, baseColorTexture: data/textures/brick_color.png,"
-                               " baseColorUvTransform: [0, 0, 2, 2]}\n";
-    const fs::path path = dir / "moving_bricks.scene.yaml";
-    std::ofstream(path) << "schema: scene/1\npipeline: " << kDisplayPipeline
-                        << "\ncamera: {position: [0, 0, 5], target: [0, 0, 0], fov: 45}\nambient: [0.2, 0.2, 0.2]\n"
-                           "lights:\n  - {name: sun, type: directional, direction: [0.2, -0.3, -1], color: [1, 1, 1], power: 1.5}\n"
-                           "objects:\n"
-                           "  - {name: backdrop, mesh: {type: box, size: [12, 8, 0.1]}, material: tests/data/materials/matte.material.yaml, transform: {position: [0, 0, -1]}}\n"
-                           "  - {name: box, mesh: {type: box, size: [1.4, 1.4, 0.2]}, material: '" << material.string() << "', transform: {position: [-1.0, 0, 0.5]}}\n";
+    const std::string path = writeScene(
+        "bricks", "metallicFactor: 0.0, roughnessFactor: 0.8, useBaseColorTexture: true, baseColorTexture: data/textures/brick_color.png, baseColorUvTransform: [0, 0, 2, 2]",
+        "camera: {position: [0, 0, 5], target: [0, 0, 0], fov: 45}\nambient: [0.2, 0.2, 0.2]\n"
+        "lights:\n  - {name: sun, type: directional, direction: [0.2, -0.3, -1], color: [1, 1, 1], power: 1.5}\nobjects:\n"
+        "  - {name: backdrop, mesh: {type: box, size: [12, 8, 0.1]}, material: tests/data/materials/matte.material.yaml, transform: {position: [0, 0, -1]}}\n"
+        "  - {name: box, mesh: {type: box, size: [1.4, 1.4, 0.2]}, material: MATERIAL, transform: {position: [-1.0, 0, 0.5]}}\n");
     const int w = 160, h = 90, frames = 24;
     const float step = 2.0f * 4.5f * std::tan(glm::radians(22.5f)) / float(h);
     double insidePsnr[2] = {0.0, 0.0};
     int insidePixels = 0;
     for (int withMotion = 0; withMotion < 2; ++withMotion) {
-        auto taa = load(path.string()), plain = load(path.string());
+        auto taa = load(path), plain = load(path);
         ASSERT_TRUE(taa && plain);
         taa->frame().setSwitch("motion_vectors", withMotion == 1);
         plain->frame().setSwitch("taa", false);
