@@ -359,13 +359,13 @@ void FrameRenderer::render(RenderScene& scene, const FrameSettings& settings) {
         mTimings.push_back(timing);
     }
     scene.mWorld.endFrame();
-    mTemporalLast = {camera.projection(static_cast<float>(settings.width) / static_cast<float>(std::max(1, settings.height))) * camera.view(), settings.width,
-                     settings.height, mTemporal.jitter != glm::vec2(0.0f)};
+    mTemporalLast = {mTemporalViewProjection, settings.width, settings.height, mTemporal.jitter != glm::vec2(0.0f)};
 }
 
 void FrameRenderer::updateTemporal(const describe::Camera& camera, const FrameSettings& settings) {
     const bool jittered = !mPipeline.jitterIf.empty() && mPipeline.switchOn(mPipeline.jitterIf);
     const glm::mat4 current = camera.projection(static_cast<float>(settings.width) / static_cast<float>(std::max(1, settings.height))) * camera.view();
+    mTemporalViewProjection = current;  // what the next frame's history was drawn from
     // History is kept while the last frame was jittered at this size; anything else starts it again.
     const bool continues = jittered && mTemporalLast.jittered && mTemporalLast.width == settings.width && mTemporalLast.height == settings.height;
     mTemporal.historyFrames = continues ? mTemporal.historyFrames + 1 : 0;

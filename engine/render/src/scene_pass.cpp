@@ -87,8 +87,8 @@ void runScenePass(PassContext& c, const PassDesc& pass, GbufferFramebuffer& gbuf
     if (!target) return;
     // A motion pass with nothing that moved into a target it cleared and left so: nothing to draw or clear (its
     // clear of a full-resolution target and depth cost 0.44 ms of an H200's frame).
-    const bool anyMoved = pass.motion && std::any_of(c.objects.begin(), c.objects.end(),
-                                                     [&](const RenderObject& o) { return o.queue == pass.queue && o.moved && o.shown(); });
+    const auto moved = [&pass](const RenderObject& o) { return o.queue == pass.queue && o.moved && o.shown(); };
+    const bool anyMoved = pass.motion && std::any_of(c.objects.begin(), c.objects.end(), moved);
     if (pass.motion && !anyMoved && target->clean) {
         c.counters.push_back(PassCounters{pass.name});
         return;
@@ -111,7 +111,6 @@ void runScenePass(PassContext& c, const PassDesc& pass, GbufferFramebuffer& gbuf
     const auto inQueue = [queue](const RenderObject& o) { return o.queue == queue; };
     if (pass.motion) {
         // The objects that moved, with their motion variants, built when an object first needs one.
-        const auto moved = [queue](const RenderObject& o) { return o.queue == queue && o.moved && o.shown(); };
         for (const RenderObject& o : c.objects)
             if (moved(o) && !o.material->drawProgram(describe::PassKind::Motion)) {
                 Diagnostics d;

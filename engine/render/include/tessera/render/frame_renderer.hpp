@@ -164,6 +164,7 @@ private:
         bool jittered = false;
     } mTemporalLast;
     int mJitterIndex = 0;
+    glm::mat4 mTemporalViewProjection{1.0f};  // this frame's camera, unjittered
     // Quality presets: what the current one changed, as it was.
     std::string mQuality = "high";
     std::vector<std::pair<std::string, bool>> mQualitySwitches;
